@@ -1,0 +1,11 @@
+/*
+ * registry.c: the emitters, in a fixed order. Adding a backend is one line.
+ */
+#include "emitter.h"
+
+extern const struct ta_emitter ta_emitter_ir;
+
+const struct ta_emitter *const ta_emitters[] = {
+    &ta_emitter_ir,
+};
+const size_t ta_nemitters = sizeof(ta_emitters) / sizeof(ta_emitters[0]);

@@ -1,0 +1,48 @@
+/*
+ * fbm.c: fractional Brownian motion, the base texture
+ *     value = 0.5 + 0.5 * amplitude * fbm(scale * P + offset)
+ * where fbm is the sum of ta_fbm3 (include/texanim/noise.h). |fbm| is at
+ * most the sum of the octave weights A, so the value lies within
+ * 0.5 +- 0.5 * amplitude * A; colour maps clamp their argument to [0,1].
+ */
+#include "effect.h"
+#include "texanim/noise.h"
+
+enum { SCALE, OFFSET, OCTAVES, LACUNARITY, GAIN, AMPLITUDE, SEED };
+
+static const struct ta_param_def params[] = {
+    [SCALE] = { "scale", TA_PARAM_FLOAT, { 4 }, 1e-6, 1e6, "frequency: points are multiplied by it", NULL },
+    [OFFSET] = { "offset", TA_PARAM_VEC3, { 0, 0, 0 }, -1e6, 1e6, "added to the scaled point", NULL },
+    [OCTAVES] = { "octaves", TA_PARAM_FLOAT, { 6 }, 0, TA_MAX_OCTAVES, "number of octaves; a fraction fades the last one in", NULL },
+    [LACUNARITY] = { "lacunarity", TA_PARAM_FLOAT, { 2 }, 1, 8, "frequency ratio of successive octaves", NULL },
+    [GAIN] = { "gain", TA_PARAM_FLOAT, { 0.5 }, 0, 1, "amplitude ratio of successive octaves", NULL },
+    [AMPLITUDE] = { "amplitude", TA_PARAM_FLOAT, { 1 }, 0, 16, "contrast of the value around 0.5", NULL },
+    [SEED] = { "seed", TA_PARAM_INT, { 0 }, -1000000, 1000000, "integer lattice offset", NULL },
+};
+
+static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
+{
+    struct ta_ir *ir = L->ir;
+    uint32_t q = ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, SCALE)),
+                           ta_lower_vec3(L, e, OFFSET));
+    uint32_t args[4] = { q, ta_lower_param(L, e, OCTAVES), ta_lower_param(L, e, LACUNARITY),
+                         ta_lower_param(L, e, GAIN) };
+    uint32_t f = ta_ir_op(ir, TA_OP_FBM, args, 4, (int32_t)ta_effect_value(e, SEED), 0);
+    *out = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 0.5),
+                     ta_ir_op2(ir, TA_OP_MUL,
+                               ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 0.5),
+                                         ta_lower_param(L, e, AMPLITUDE)),
+                               f));
+    return 0;
+}
+
+const struct ta_effect_def ta_effect_fbm = {
+    .info = {
+        .name = "fbm",
+        .kind = TA_EFFECT_BASE,
+        .doc = "fractional Brownian motion: a sum of noise octaves",
+        .nparams = sizeof(params) / sizeof(params[0]),
+        .params = params,
+    },
+    .lower = lower,
+};

@@ -1,0 +1,74 @@
+/*
+ * prog.h: programs (the lowered, folded IR of a scene), evaluation and the
+ * C reference renderer.
+ *
+ * A program is built from a scene once and is then immutable: any number of
+ * threads may evaluate one program at the same time. Evaluation runs the IR
+ * over blocks of points (structure of arrays); values that depend only on
+ * time are computed once per call. The double-precision evaluation is the
+ * reference every backend is compared against; the float one is for speed.
+ *
+ * Colours are linear RGB. Values are not clamped unless the scene says so.
+ */
+#ifndef TEXANIM_PROG_H
+#define TEXANIM_PROG_H
+
+#include <stddef.h>
+
+#include "texanim/common.h"
+#include "texanim/scene.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct ta_prog ta_prog;
+
+struct ta_prog_params {
+    struct ta_logger log;
+};
+TA_API void ta_prog_params_default(struct ta_prog_params *p);
+
+/* Lowers a scene into a program; constant subexpressions are folded and
+ * nodes that do not reach an output are pruned. p may be NULL. */
+TA_API int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params *p,
+                          struct ta_error *err);
+/* A copy of `in` with ntime fixed to `ntime`: everything that depends only
+ * on time becomes a constant, and what no longer reaches an output is
+ * pruned. Evaluating the result at any ntime equals evaluating `in` at
+ * `ntime`. */
+TA_API int ta_prog_fold(ta_prog **out, const ta_prog *in, double ntime, struct ta_error *err);
+TA_API void ta_prog_destroy(ta_prog **p);
+
+/* Number of IR nodes (for tests and tools). */
+TA_API size_t ta_prog_size(const ta_prog *p);
+/* Whether the program still reads ntime. */
+TA_API int ta_prog_uses_time(const ta_prog *p);
+/* The scene settings the program was built with. */
+TA_API void ta_prog_settings(const ta_prog *p, struct ta_scene_settings *st);
+
+/* Evaluates n points (x[i], y[i], z[i]) at `ntime` into linear RGB.
+ * Output arrays may be NULL when not wanted; `value` (the scalar texture
+ * value before the colour map) likewise. Returns 0 or TA_ERR_INVAL
+ * (NULL program, NULL inputs with n > 0, non-finite ntime) or TA_ERR_NOMEM. */
+TA_API int ta_eval(const ta_prog *p, double ntime, size_t n,
+                   const double *x, const double *y, const double *z,
+                   double *r, double *g, double *b, double *value);
+TA_API int ta_evalf(const ta_prog *p, float ntime, size_t n,
+                    const float *x, const float *y, const float *z,
+                    float *r, float *g, float *b, float *value);
+
+/* The C reference renderer: rows [row0, row1) of a width x height image of
+ * the view (see struct ta_view for the pixel-centre mapping) at `ntime`,
+ * written as interleaved RGB doubles, 3 * width values per row, starting
+ * at `rgb` for row0. */
+TA_API int ta_render_rows(const ta_prog *p, double ntime, const struct ta_view *view,
+                          int width, int height, int row0, int row1, double *rgb);
+TA_API int ta_render_rowsf(const ta_prog *p, double ntime, const struct ta_view *view,
+                           int width, int height, int row0, int row1, float *rgb);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TEXANIM_PROG_H */

@@ -1,0 +1,67 @@
+/*
+ * effect.h: effect descriptors, instances and the lowering context.
+ */
+#ifndef TA_EFFECT_H
+#define TA_EFFECT_H
+
+#include <stdint.h>
+
+#include "internal.h"
+#include "ir.h"
+#include "texanim/scene.h"
+#include "texanim/spline.h"
+
+struct ta_lower;
+struct ta_effect;
+
+/* Lowering hook: appends IR for one instance. For a base effect `in` is
+ * the (moved) point and *out the scalar value; for a motion `in` and *out
+ * are points; for a colour map `in` is the value and *out the colour.
+ * Returns 0 or a negative error (with ta_lower_fail). */
+typedef int (*ta_lower_fn)(struct ta_lower *L, const struct ta_effect *e, uint32_t in,
+                           uint32_t *out);
+
+struct ta_effect_def {
+    struct ta_effect_info info;
+    ta_lower_fn lower;
+};
+
+/* One parameter value of an instance. */
+struct ta_pvalue {
+    double v[3];
+    int bound;                 /* FLOAT only: value(t) = bind.a + bind.b * f(t) */
+    struct ta_binding bind;
+    size_t ncolors;            /* COLORS only */
+    double colors[TA_PALETTE_MAX][3];
+};
+
+struct ta_effect {
+    const struct ta_effect_def *def;
+    struct ta_pvalue *values;  /* def->info.nparams entries */
+};
+
+/* The registry (effects/registry.c). */
+extern const struct ta_effect_def *const ta_effect_defs[];
+extern const size_t ta_effect_ndefs;
+const struct ta_effect_def *ta_effect_def_find(const char *name);
+
+/* Lowering context. */
+struct ta_lower {
+    struct ta_ir *ir;
+    struct ta_error *err;
+    const struct ta_logger *log;
+};
+
+/* A FLOAT/INT/BOOL/ENUM parameter as an IR node: a constant, or the
+ * expression a + b * f(clamp(ntime, 0, 1)) when bound. */
+uint32_t ta_lower_param(struct ta_lower *L, const struct ta_effect *e, size_t idx);
+/* A VEC3 parameter as a constant vector node. */
+uint32_t ta_lower_vec3(struct ta_lower *L, const struct ta_effect *e, size_t idx);
+/* The plain value of a parameter (its constant; `a + b*f(0)` when bound). */
+double ta_effect_value(const struct ta_effect *e, size_t idx);
+/* The IR of f(clamp(ntime, 0, 1)) for a time function. */
+uint32_t ta_lower_timefn(struct ta_lower *L, const struct ta_timefn *f);
+
+int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...) TA_PRINTF(3, 4);
+
+#endif /* TA_EFFECT_H */

@@ -1,0 +1,128 @@
+/*
+ * emit.c: the public emitter entry points: validation, then dispatch.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "emitter.h"
+#include "internal.h"
+
+void ta_emit_params_default(struct ta_emit_params *p)
+{
+    if (!p)
+        return;
+    memset(p, 0, sizeof(*p));
+    p->backend = "ir";
+    p->prefix = "ta";
+    p->mode = TA_EMIT_EXACT;
+}
+
+void ta_text_free(struct ta_text *t)
+{
+    if (!t)
+        return;
+    free(t->data);
+    t->data = NULL;
+    t->len = 0;
+}
+
+size_t ta_emitter_count(void)
+{
+    return ta_nemitters;
+}
+
+const char *ta_emitter_name(size_t index)
+{
+    return index < ta_nemitters ? ta_emitters[index]->name : NULL;
+}
+
+static const struct ta_emitter *find(const char *name)
+{
+    size_t i;
+    if (!name)
+        return NULL;
+    for (i = 0; i < ta_nemitters; i++)
+        if (!strcmp(ta_emitters[i]->name, name))
+            return ta_emitters[i];
+    return NULL;
+}
+
+const char *ta_emitter_extension(const char *name)
+{
+    const struct ta_emitter *e = find(name);
+    return e ? e->ext : NULL;
+}
+
+static int prefix_ok(const char *s)
+{
+    size_t n = strlen(s), i;
+    if (n < 1 || n > 16)
+        return 0;
+    if (!((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z')))
+        return 0;
+    for (i = 1; i < n; i++) {
+        char c = s[i];
+        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+              c == '_'))
+            return 0;
+    }
+    return 1;
+}
+
+int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *out,
+            struct ta_error *err)
+{
+    const struct ta_emitter *e;
+    struct ta_emit_params def;
+    struct ta_names names;
+    struct ta_buf b;
+    const char *prefix;
+    int r;
+    if (out) {
+        out->data = NULL;
+        out->len = 0;
+    }
+    if (!p || !out)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "ta_emit: NULL program or output");
+    if (!ep) {
+        ta_emit_params_default(&def);
+        ep = &def;
+    }
+    e = find(ep->backend);
+    if (!e)
+        return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "no emitter named '%s'",
+                       ep->backend ? ep->backend : "(null)");
+    if (ep->mode != TA_EMIT_EXACT && ep->mode != TA_EMIT_NATIVE)
+        return ta_fail(err, &p->log, TA_ERR_INVAL, "emit mode must be exact or native");
+    prefix = ep->prefix ? ep->prefix : "ta";
+    if (!prefix_ok(prefix))
+        return ta_fail(err, &p->log, TA_ERR_INVAL,
+                       "identifier prefix must be a letter followed by up to 15 letters, "
+                       "digits or '_'");
+    if (e->reserved) {
+        size_t i;
+        for (i = 0; e->reserved[i]; i++)
+            if (!strcmp(e->reserved[i], prefix))
+                return ta_fail(err, &p->log, TA_ERR_INVAL,
+                               "identifier prefix '%s' is a reserved word of %s", prefix,
+                               e->name);
+    }
+    ta_names_init(&names, prefix);
+    ta_buf_init(&b);
+    r = e->emit(p, ep, &names, &b, err);
+    if (r == 0 && b.failed)
+        r = ta_fail(err, &p->log, b.failed, "emitting %s failed: %s", e->name,
+                    ta_strerror(b.failed));
+    if (r < 0) {
+        ta_buf_free(&b);
+        return r;
+    }
+    if (!b.data) {
+        b.data = calloc(1, 1);
+        if (!b.data)
+            return ta_fail(err, &p->log, TA_ERR_NOMEM, "out of memory");
+    }
+    out->data = b.data;
+    out->len = b.len;
+    return 0;
+}

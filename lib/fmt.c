@@ -1,0 +1,67 @@
+/*
+ * fmt.c: locale-independent number text.
+ *
+ * snprintf and strtod follow LC_NUMERIC, which a program may have set to a
+ * locale with a decimal comma. Both are run here under a private "C"
+ * locale made current for this thread only (POSIX uselocale), so the
+ * caller's locale and other threads are untouched.
+ */
+#include <locale.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+static locale_t c_locale_enter(locale_t *old)
+{
+    locale_t c = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    *old = c ? uselocale(c) : (locale_t)0;
+    return c;
+}
+
+static void c_locale_leave(locale_t c, locale_t old)
+{
+    if (c) {
+        uselocale(old);
+        freelocale(c);
+    }
+}
+
+int ta_fmt_double(char *buf, size_t size, double v)
+{
+    locale_t old, c;
+    int prec, n = 0;
+    if (!buf || !size)
+        return 0;
+    if (v != v)
+        return snprintf(buf, size, "nan");
+    if (v - v != 0)
+        return snprintf(buf, size, v < 0 ? "-inf" : "inf");
+    c = c_locale_enter(&old);
+    for (prec = 15; prec <= 17; prec++) {
+        n = snprintf(buf, size, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    c_locale_leave(c, old);
+    return n;
+}
+
+int ta_parse_double(const char *s, double *out, const char **end)
+{
+    locale_t old, c;
+    char *e;
+    double v;
+    if (!s || !out)
+        return TA_ERR_INVAL;
+    c = c_locale_enter(&old);
+    v = strtod(s, &e);
+    c_locale_leave(c, old);
+    if (e == s)
+        return TA_ERR_INVAL;
+    *out = v;
+    if (end)
+        *end = e;
+    return 0;
+}

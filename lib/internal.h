@@ -1,0 +1,42 @@
+/*
+ * internal.h: helpers shared by the library's own files (not installed).
+ */
+#ifndef TA_INTERNAL_H
+#define TA_INTERNAL_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+#include "texanim/common.h"
+
+#if defined(__GNUC__)
+#  define TA_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#  define TA_PRINTF(a, b)
+#endif
+
+#define TA_ARRAY_SIZE(a) (sizeof(a) / sizeof((a)[0]))
+
+/* Fills `err` (when not NULL) with code and message, sends the message to
+ * `log` (when set) at TA_LOG_ERROR, and returns `code`. */
+int ta_fail(struct ta_error *err, const struct ta_logger *log, int code,
+            const char *fmt, ...) TA_PRINTF(4, 5);
+/* Same with a file location (file may be NULL; line/col 1-based or 0). */
+int ta_fail_at(struct ta_error *err, const struct ta_logger *log, int code,
+               const char *file, int line, int col, const char *fmt, ...) TA_PRINTF(7, 8);
+/* Sends a message to a logger at a level (no-op when log or log->fn is NULL). */
+void ta_log(const struct ta_logger *log, enum ta_log_level level, const char *fmt, ...)
+    TA_PRINTF(3, 4);
+
+/* Locale-independent number formatting and parsing. ta_fmt_double writes
+ * the shortest of %.15g/%.16g/%.17g that reads back to the same double,
+ * always with '.' as decimal point; returns the length. ta_parse_double
+ * reads a number the way strtod does in the "C" locale; returns 0 and sets
+ * *end, or TA_ERR_INVAL if nothing was read. */
+int ta_fmt_double(char *buf, size_t size, double v);
+int ta_parse_double(const char *s, double *out, const char **end);
+
+/* True when v is neither NaN nor infinite. */
+int ta_isfinite(double v);
+
+#endif /* TA_INTERNAL_H */

@@ -1,0 +1,453 @@
+/*
+ * ir.c: the IR builder (eager folding, hash-consing), scalar evaluation of
+ * one node, and rebuilding (pruning and folding of time and parameters).
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+#include "ir.h"
+#include "noise_int.h"
+#include "texanim/spline.h"
+
+const struct ta_opinfo ta_opinfo[TA_OP_COUNT] = {
+#define F TA_T_F
+#define V TA_T_V
+#define OP(id, name, nargs, res, args) { name, nargs, res, args },
+#include "ops.h"
+#undef OP
+#undef F
+#undef V
+};
+
+int ta_ir_init(struct ta_ir *ir)
+{
+    memset(ir, 0, sizeof(*ir));
+    ir->cap = 64;
+    ir->nodes = calloc(ir->cap, sizeof(*ir->nodes));
+    ir->acap = 128;
+    ir->args = calloc(ir->acap, sizeof(*ir->args));
+    ir->hcap = 256;
+    ir->hash = calloc(ir->hcap, sizeof(*ir->hash));
+    if (!ir->nodes || !ir->args || !ir->hash) {
+        ta_ir_free(ir);
+        return TA_ERR_NOMEM;
+    }
+    ir->nnodes = 1; /* node 0 is "none" */
+    ir->nargs = 0;
+    return 0;
+}
+
+void ta_ir_free(struct ta_ir *ir)
+{
+    free(ir->nodes);
+    free(ir->args);
+    free(ir->hash);
+    memset(ir, 0, sizeof(*ir));
+}
+
+static uint64_t mix64(uint64_t h, uint64_t v)
+{
+    h ^= v + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
+    return h;
+}
+
+static uint64_t dbits(double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof(u));
+    return u;
+}
+
+static uint64_t node_hash(const struct ta_node *n, const uint32_t *args)
+{
+    uint64_t h = 1469598103934665603u;
+    uint32_t k;
+    h = mix64(h, n->op);
+    h = mix64(h, n->type);
+    h = mix64(h, (uint32_t)n->i0);
+    h = mix64(h, (uint32_t)n->i1);
+    h = mix64(h, dbits(n->imm[0]));
+    h = mix64(h, dbits(n->imm[1]));
+    h = mix64(h, dbits(n->imm[2]));
+    for (k = 0; k < n->nargs; k++)
+        h = mix64(h, args[k]);
+    return h;
+}
+
+static int node_equal(const struct ta_ir *ir, const struct ta_node *a, const struct ta_node *b,
+                      const uint32_t *bargs)
+{
+    if (a->op != b->op || a->type != b->type || a->nargs != b->nargs || a->i0 != b->i0 ||
+        a->i1 != b->i1)
+        return 0;
+    if (dbits(a->imm[0]) != dbits(b->imm[0]) || dbits(a->imm[1]) != dbits(b->imm[1]) ||
+        dbits(a->imm[2]) != dbits(b->imm[2]))
+        return 0;
+    return !a->nargs || !memcmp(ir->args + a->args, bargs, a->nargs * sizeof(*bargs));
+}
+
+static int grow_hash(struct ta_ir *ir)
+{
+    size_t ncap = ir->hcap * 2, i;
+    uint32_t *nh = calloc(ncap, sizeof(*nh));
+    if (!nh)
+        return TA_ERR_NOMEM;
+    for (i = 1; i < ir->nnodes; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        size_t j = (size_t)node_hash(n, ir->args + n->args) & (ncap - 1);
+        while (nh[j])
+            j = (j + 1) & (ncap - 1);
+        nh[j] = (uint32_t)i;
+    }
+    free(ir->hash);
+    ir->hash = nh;
+    ir->hcap = ncap;
+    return 0;
+}
+
+static uint32_t intern(struct ta_ir *ir, const struct ta_node *tmpl, const uint32_t *args)
+{
+    uint64_t h;
+    size_t j;
+    struct ta_node *n;
+    if (ir->failed)
+        return 0;
+    h = node_hash(tmpl, args);
+    for (j = (size_t)h & (ir->hcap - 1); ir->hash[j]; j = (j + 1) & (ir->hcap - 1)) {
+        if (node_equal(ir, &ir->nodes[ir->hash[j]], tmpl, args))
+            return ir->hash[j];
+    }
+    if (ir->nnodes >= TA_IR_MAX_NODES) {
+        ir->failed = TA_ERR_LIMIT;
+        return 0;
+    }
+    if (ir->nnodes == ir->cap) {
+        struct ta_node *nn = realloc(ir->nodes, ir->cap * 2 * sizeof(*nn));
+        if (!nn) {
+            ir->failed = TA_ERR_NOMEM;
+            return 0;
+        }
+        ir->nodes = nn;
+        ir->cap *= 2;
+    }
+    if (ir->nargs + tmpl->nargs > ir->acap) {
+        size_t ncap = ir->acap * 2 + tmpl->nargs;
+        uint32_t *na = realloc(ir->args, ncap * sizeof(*na));
+        if (!na) {
+            ir->failed = TA_ERR_NOMEM;
+            return 0;
+        }
+        ir->args = na;
+        ir->acap = ncap;
+    }
+    n = &ir->nodes[ir->nnodes];
+    *n = *tmpl;
+    n->args = (uint32_t)ir->nargs;
+    if (tmpl->nargs)
+        memcpy(ir->args + ir->nargs, args, tmpl->nargs * sizeof(*args));
+    ir->nargs += tmpl->nargs;
+    ir->hash[j] = (uint32_t)ir->nnodes;
+    ir->nnodes++;
+    if (ir->nnodes * 2 > ir->hcap && grow_hash(ir) < 0) {
+        ir->failed = TA_ERR_NOMEM;
+        return 0;
+    }
+    return (uint32_t)(ir->nnodes - 1);
+}
+
+uint32_t ta_ir_const(struct ta_ir *ir, double v)
+{
+    struct ta_node n;
+    memset(&n, 0, sizeof(n));
+    n.op = TA_OP_CONST;
+    n.type = TA_T_F;
+    n.uniform = 1;
+    n.imm[0] = v;
+    return intern(ir, &n, NULL);
+}
+
+uint32_t ta_ir_constv(struct ta_ir *ir, double x, double y, double z)
+{
+    struct ta_node n;
+    memset(&n, 0, sizeof(n));
+    n.op = TA_OP_CONSTV;
+    n.type = TA_T_V;
+    n.uniform = 1;
+    n.imm[0] = x;
+    n.imm[1] = y;
+    n.imm[2] = z;
+    return intern(ir, &n, NULL);
+}
+
+static int is_const(const struct ta_ir *ir, uint32_t a)
+{
+    int op = ir->nodes[a].op;
+    return op == TA_OP_CONST || op == TA_OP_CONSTV;
+}
+
+static int is_constval(const struct ta_ir *ir, uint32_t a, double v)
+{
+    const struct ta_node *n = &ir->nodes[a];
+    if (n->op == TA_OP_CONST)
+        return n->imm[0] == v;
+    if (n->op == TA_OP_CONSTV)
+        return n->imm[0] == v && n->imm[1] == v && n->imm[2] == v;
+    return 0;
+}
+
+#define MAXARGS (TA_SPLINE_MAX_KNOTS + 1)
+
+uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_t nargs,
+                  int32_t i0, int32_t i1)
+{
+    const struct ta_opinfo *oi;
+    struct ta_node n;
+    uint32_t k;
+    int allconst = 1;
+    if (ir->failed)
+        return 0;
+    if ((unsigned)op >= TA_OP_COUNT) {
+        ir->failed = TA_ERR_INVAL;
+        return 0;
+    }
+    oi = &ta_opinfo[op];
+    if (oi->nargs >= 0 ? nargs != (uint32_t)oi->nargs : (nargs < 2 || nargs > MAXARGS)) {
+        ir->failed = TA_ERR_INVAL;
+        return 0;
+    }
+    memset(&n, 0, sizeof(n));
+    n.op = (uint16_t)op;
+    n.type = (uint8_t)oi->result;
+    n.nargs = nargs;
+    n.i0 = i0;
+    n.i1 = i1;
+    n.uniform = op != TA_OP_P;
+    for (k = 0; k < nargs; k++) {
+        char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+        uint32_t a = args[k];
+        if (!a || a >= ir->nnodes ||
+            ir->nodes[a].type != (want == 'V' ? TA_T_V : TA_T_F)) {
+            ir->failed = TA_ERR_INVAL;
+            return 0;
+        }
+        if (!ir->nodes[a].uniform)
+            n.uniform = 0;
+        if (!is_const(ir, a))
+            allconst = 0;
+    }
+    if (op == TA_OP_CONST || op == TA_OP_CONSTV || op == TA_OP_P || op == TA_OP_NTIME ||
+        op == TA_OP_PARAM)
+        allconst = 0;
+    /* Identities that leave nothing to compute. */
+    if (op == TA_OP_MUL && is_constval(ir, args[1], 1.0))
+        return args[0];
+    if (op == TA_OP_MUL && is_constval(ir, args[0], 1.0))
+        return args[1];
+    if ((op == TA_OP_ADD || op == TA_OP_SUB) && is_constval(ir, args[1], 0.0))
+        return args[0];
+    if (op == TA_OP_ADD && is_constval(ir, args[0], 0.0))
+        return args[1];
+    if (op == TA_OP_VSCALE && is_constval(ir, args[1], 1.0))
+        return args[0];
+    if ((op == TA_OP_VADD || op == TA_OP_VSUB) && is_constval(ir, args[1], 0.0))
+        return args[0];
+    if (op == TA_OP_VADD && is_constval(ir, args[0], 0.0))
+        return args[1];
+    if (allconst) {
+        double argv[MAXARGS][3], out[3];
+        for (k = 0; k < nargs; k++)
+            memcpy(argv[k], ir->nodes[args[k]].imm, sizeof(argv[k]));
+        n.args = 0;
+        if (ta_ir_eval_node(ir, &n, (const double (*)[3])argv, 0, NULL, out) == 0 ||
+            (n.op == TA_OP_SPLINE || n.op == TA_OP_SPLINEV)) {
+            /* Splines read their argument values from argv too. */
+            if (oi->result == TA_T_V)
+                return ta_ir_constv(ir, out[0], out[1], out[2]);
+            return ta_ir_const(ir, out[0]);
+        }
+    }
+    return intern(ir, &n, args);
+}
+
+uint32_t ta_ir_op1(struct ta_ir *ir, enum ta_op op, uint32_t a)
+{
+    return ta_ir_op(ir, op, &a, 1, 0, 0);
+}
+
+uint32_t ta_ir_op2(struct ta_ir *ir, enum ta_op op, uint32_t a, uint32_t b)
+{
+    uint32_t v[2] = { a, b };
+    return ta_ir_op(ir, op, v, 2, 0, 0);
+}
+
+uint32_t ta_ir_op3(struct ta_ir *ir, enum ta_op op, uint32_t a, uint32_t b, uint32_t c)
+{
+    uint32_t v[3] = { a, b, c };
+    return ta_ir_op(ir, op, v, 3, 0, 0);
+}
+
+static double smoothstep1(double lo, double hi, double x)
+{
+    double v;
+    if (x < lo)
+        return 0;
+    if (x >= hi)
+        return 1;
+    v = (x - lo) / (hi - lo);
+    return v * v * (3 - 2 * v);
+}
+
+int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const double (*a)[3],
+                    double ntime, const double *params, double o[3])
+{
+    double t;
+    int k;
+    (void)ir;
+    o[0] = o[1] = o[2] = 0;
+    switch ((enum ta_op)n->op) {
+    case TA_OP_CONST: o[0] = n->imm[0]; break;
+    case TA_OP_CONSTV: memcpy(o, n->imm, sizeof(n->imm)); break;
+    case TA_OP_P: return -1;
+    case TA_OP_NTIME: o[0] = ntime; break;
+    case TA_OP_PARAM: o[0] = params ? params[n->i0] : 0; break;
+    case TA_OP_ADD: o[0] = a[0][0] + a[1][0]; break;
+    case TA_OP_SUB: o[0] = a[0][0] - a[1][0]; break;
+    case TA_OP_MUL: o[0] = a[0][0] * a[1][0]; break;
+    case TA_OP_DIV: o[0] = a[0][0] / a[1][0]; break;
+    case TA_OP_NEG: o[0] = -a[0][0]; break;
+    case TA_OP_MIN: o[0] = a[0][0] < a[1][0] ? a[0][0] : a[1][0]; break;
+    case TA_OP_MAX: o[0] = a[0][0] > a[1][0] ? a[0][0] : a[1][0]; break;
+    case TA_OP_ABS: o[0] = a[0][0] < 0 ? -a[0][0] : a[0][0]; break;
+    case TA_OP_FLOOR: o[0] = floor(a[0][0]); break;
+    case TA_OP_MOD: o[0] = a[0][0] - a[1][0] * floor(a[0][0] / a[1][0]); break;
+    case TA_OP_SQRT: o[0] = sqrt(a[0][0]); break;
+    case TA_OP_POW: o[0] = pow(a[0][0], a[1][0]); break;
+    case TA_OP_EXP: o[0] = exp(a[0][0]); break;
+    case TA_OP_SIN: o[0] = sin(a[0][0]); break;
+    case TA_OP_COS: o[0] = cos(a[0][0]); break;
+    case TA_OP_ATAN2: o[0] = atan2(a[0][0], a[1][0]); break;
+    case TA_OP_CLAMP:
+        t = a[0][0] > a[1][0] ? a[0][0] : a[1][0];
+        o[0] = t < a[2][0] ? t : a[2][0];
+        break;
+    case TA_OP_MIX: o[0] = a[0][0] * (1 - a[2][0]) + a[1][0] * a[2][0]; break;
+    case TA_OP_STEP: o[0] = a[1][0] < a[0][0] ? 0 : 1; break;
+    case TA_OP_SMOOTHSTEP: o[0] = smoothstep1(a[0][0], a[1][0], a[2][0]); break;
+    case TA_OP_SELLT: o[0] = a[0][0] < a[1][0] ? a[2][0] : a[3][0]; break;
+    case TA_OP_VEC: o[0] = a[0][0]; o[1] = a[1][0]; o[2] = a[2][0]; break;
+    case TA_OP_VX: o[0] = a[0][0]; break;
+    case TA_OP_VY: o[0] = a[0][1]; break;
+    case TA_OP_VZ: o[0] = a[0][2]; break;
+    case TA_OP_VADD: for (k = 0; k < 3; k++) o[k] = a[0][k] + a[1][k]; break;
+    case TA_OP_VSUB: for (k = 0; k < 3; k++) o[k] = a[0][k] - a[1][k]; break;
+    case TA_OP_VMUL: for (k = 0; k < 3; k++) o[k] = a[0][k] * a[1][k]; break;
+    case TA_OP_VSCALE: for (k = 0; k < 3; k++) o[k] = a[0][k] * a[1][0]; break;
+    case TA_OP_VMIX:
+        for (k = 0; k < 3; k++) o[k] = a[0][k] * (1 - a[2][0]) + a[1][k] * a[2][0];
+        break;
+    case TA_OP_VCLAMP:
+        for (k = 0; k < 3; k++) {
+            t = a[0][k] > a[1][0] ? a[0][k] : a[1][0];
+            o[k] = t < a[2][0] ? t : a[2][0];
+        }
+        break;
+    case TA_OP_DOT: o[0] = a[0][0] * a[1][0] + a[0][1] * a[1][1] + a[0][2] * a[1][2]; break;
+    case TA_OP_LENGTH:
+        o[0] = sqrt(a[0][0] * a[0][0] + a[0][1] * a[0][1] + a[0][2] * a[0][2]);
+        break;
+    case TA_OP_NOISE3: o[0] = ta_noise3(a[0][0], a[0][1], a[0][2], n->i0); break;
+    case TA_OP_SNOISE3: o[0] = ta_snoise3(a[0][0], a[0][1], a[0][2], n->i0); break;
+    case TA_OP_NOISE4: o[0] = ta_noise4(a[0][0], a[0][1], a[0][2], a[1][0], n->i0, n->i1); break;
+    case TA_OP_VNOISE3: ta_vnoise3(a[0][0], a[0][1], a[0][2], n->i0, o); break;
+    case TA_OP_FBM:
+    case TA_OP_TURB:
+        ta_fractal_batch(1, &a[0][0], &a[0][1], &a[0][2], NULL, 0, a[1][0], a[2][0], a[3][0],
+                         n->i0, n->op == TA_OP_TURB, o);
+        break;
+    case TA_OP_FBM4:
+    case TA_OP_TURB4:
+        ta_fractal_batch(1, &a[0][0], &a[0][1], &a[0][2], &a[1][0], n->i1, a[2][0], a[3][0],
+                         a[4][0], n->i0, n->op == TA_OP_TURB4, o);
+        break;
+    case TA_OP_SPLINE: {
+        double knots[TA_SPLINE_MAX_KNOTS];
+        for (k = 1; k < (int)n->nargs; k++)
+            knots[k - 1] = a[k][0];
+        if (ta_spline_eval((enum ta_spline_basis)n->i0, a[0][0], n->nargs - 1, knots, o) < 0)
+            o[0] = NAN;
+        break;
+    }
+    case TA_OP_SPLINEV: {
+        double knots[TA_SPLINE_MAX_KNOTS][3];
+        for (k = 1; k < (int)n->nargs; k++)
+            memcpy(knots[k - 1], a[k], sizeof(knots[0]));
+        if (ta_spline_eval_color((enum ta_spline_basis)n->i0, a[0][0], n->nargs - 1,
+                                 (const double (*)[3])knots, o) < 0)
+            o[0] = o[1] = o[2] = NAN;
+        break;
+    }
+    case TA_OP_COUNT: return -1;
+    }
+    return 0;
+}
+
+int ta_ir_rebuild(struct ta_ir *out, const struct ta_ir *in, uint32_t *roots, size_t nroots,
+                  int fold_time, double ntime, int fold_params, const double *params)
+{
+    unsigned char *live;
+    uint32_t *map;
+    size_t i;
+    int r;
+    if ((r = ta_ir_init(out)) < 0)
+        return r;
+    live = calloc(in->nnodes, 1);
+    map = calloc(in->nnodes, sizeof(*map));
+    if (!live || !map) {
+        free(live);
+        free(map);
+        ta_ir_free(out);
+        return TA_ERR_NOMEM;
+    }
+    for (i = 0; i < nroots; i++)
+        if (roots[i] < in->nnodes)
+            live[roots[i]] = 1;
+    for (i = in->nnodes; i-- > 1;) {
+        const struct ta_node *n = &in->nodes[i];
+        uint32_t k;
+        if (!live[i])
+            continue;
+        for (k = 0; k < n->nargs; k++)
+            live[in->args[n->args + k]] = 1;
+    }
+    for (i = 1; i < in->nnodes; i++) {
+        const struct ta_node *n = &in->nodes[i];
+        uint32_t args[MAXARGS], k;
+        if (!live[i])
+            continue;
+        if (n->op == TA_OP_CONST) {
+            map[i] = ta_ir_const(out, n->imm[0]);
+        } else if (n->op == TA_OP_CONSTV) {
+            map[i] = ta_ir_constv(out, n->imm[0], n->imm[1], n->imm[2]);
+        } else if (n->op == TA_OP_NTIME && fold_time) {
+            map[i] = ta_ir_const(out, ntime);
+        } else if (n->op == TA_OP_PARAM && fold_params) {
+            map[i] = ta_ir_const(out, params[n->i0]);
+        } else {
+            for (k = 0; k < n->nargs; k++)
+                args[k] = map[in->args[n->args + k]];
+            map[i] = ta_ir_op(out, (enum ta_op)n->op, args, n->nargs, n->i0, n->i1);
+        }
+    }
+    for (i = 0; i < nroots; i++)
+        roots[i] = roots[i] < in->nnodes ? map[roots[i]] : 0;
+    free(live);
+    free(map);
+    if (out->failed) {
+        r = out->failed;
+        ta_ir_free(out);
+        return r;
+    }
+    return 0;
+}

@@ -1,0 +1,344 @@
+/*
+ * lower.c: lowering a scene into a program, folding time, and the
+ * program's lifetime and evaluation plan.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "effect.h"
+#include "internal.h"
+#include "prog_int.h"
+
+int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof(msg), fmt, ap);
+    va_end(ap);
+    return ta_fail(L->err, L->log, code, "%s", msg);
+}
+
+double ta_effect_value(const struct ta_effect *e, size_t idx)
+{
+    return e->values[idx].v[0];
+}
+
+uint32_t ta_lower_timefn(struct ta_lower *L, const struct ta_timefn *f)
+{
+    struct ta_ir *ir = L->ir;
+    uint32_t t = ta_ir_op3(ir, TA_OP_CLAMP, ta_ir_op(ir, TA_OP_NTIME, NULL, 0, 0, 0),
+                           ta_ir_const(ir, 0), ta_ir_const(ir, 1));
+    uint32_t one = ta_ir_const(ir, 1);
+    int k;
+    switch (f->kind) {
+    case TA_TIMEFN_IDENTITY:
+        return t;
+    case TA_TIMEFN_INVERSE:
+        return ta_ir_op2(ir, TA_OP_SUB, one, t);
+    case TA_TIMEFN_POWER:
+        return ta_ir_op2(ir, TA_OP_POW, t, ta_ir_const(ir, f->p));
+    case TA_TIMEFN_SMOOTHSTEP:
+        return ta_ir_op2(ir, TA_OP_MUL, ta_ir_op2(ir, TA_OP_MUL, t, t),
+                         ta_ir_op2(ir, TA_OP_SUB, ta_ir_const(ir, 3),
+                                   ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 2), t)));
+    case TA_TIMEFN_EASE_IN:
+        return ta_ir_op2(ir, TA_OP_SUB, one,
+                         ta_ir_op1(ir, TA_OP_COS, ta_ir_op2(ir, TA_OP_MUL, t,
+                                                            ta_ir_const(ir, 1.5707963267948966))));
+    case TA_TIMEFN_EASE_OUT:
+        return ta_ir_op1(ir, TA_OP_SIN,
+                         ta_ir_op2(ir, TA_OP_MUL, t, ta_ir_const(ir, 1.5707963267948966)));
+    case TA_TIMEFN_EASE_IN_OUT:
+        return ta_ir_op2(ir, TA_OP_MUL,
+                         ta_ir_op2(ir, TA_OP_SUB, one,
+                                   ta_ir_op1(ir, TA_OP_COS,
+                                             ta_ir_op2(ir, TA_OP_MUL, t,
+                                                       ta_ir_const(ir, 3.141592653589793)))),
+                         ta_ir_const(ir, 0.5));
+    case TA_TIMEFN_PIECEWISE: {
+        uint32_t acc = ta_ir_const(ir, f->y[0]);
+        for (k = 0; k + 1 < f->npoints; k++) {
+            uint32_t seg = ta_ir_op3(ir, TA_OP_CLAMP,
+                                     ta_ir_op2(ir, TA_OP_DIV,
+                                               ta_ir_op2(ir, TA_OP_SUB, t,
+                                                         ta_ir_const(ir, f->t[k])),
+                                               ta_ir_const(ir, f->t[k + 1] - f->t[k])),
+                                     ta_ir_const(ir, 0), one);
+            acc = ta_ir_op2(ir, TA_OP_ADD, acc,
+                            ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, f->y[k + 1] - f->y[k]),
+                                      seg));
+        }
+        return acc;
+    }
+    default:
+        return 0;
+    }
+}
+
+uint32_t ta_lower_param(struct ta_lower *L, const struct ta_effect *e, size_t idx)
+{
+    const struct ta_pvalue *pv = &e->values[idx];
+    if (!pv->bound)
+        return ta_ir_const(L->ir, pv->v[0]);
+    return ta_ir_op2(L->ir, TA_OP_ADD, ta_ir_const(L->ir, pv->bind.a),
+                     ta_ir_op2(L->ir, TA_OP_MUL, ta_ir_const(L->ir, pv->bind.b),
+                               ta_lower_timefn(L, &pv->bind.f)));
+}
+
+uint32_t ta_lower_vec3(struct ta_lower *L, const struct ta_effect *e, size_t idx)
+{
+    const double *v = e->values[idx].v;
+    return ta_ir_constv(L->ir, v[0], v[1], v[2]);
+}
+
+void ta_prog_params_default(struct ta_prog_params *p)
+{
+    if (p)
+        memset(p, 0, sizeof(*p));
+}
+
+static void plan_free(struct ta_plan *pl)
+{
+    free(pl->order);
+    free(pl->slot);
+    free(pl->bcast);
+    free(pl->bslot);
+    memset(pl, 0, sizeof(*pl));
+}
+
+void ta_prog_destroy(ta_prog **pp)
+{
+    if (!pp || !*pp)
+        return;
+    ta_ir_free(&(*pp)->ir);
+    plan_free(&(*pp)->plan);
+    free(*pp);
+    *pp = NULL;
+}
+
+/* Whether argument k of node n is read as a per-point array (otherwise the
+ * kernel reads the uniform value directly). */
+static int reads_array(const struct ta_node *n, uint32_t k)
+{
+    switch (n->op) {
+    case TA_OP_FBM:
+    case TA_OP_TURB:
+        return k == 0;
+    case TA_OP_FBM4:
+    case TA_OP_TURB4:
+        return k <= 1;
+    case TA_OP_SPLINE:
+    case TA_OP_SPLINEV:
+        return k == 0;
+    default:
+        return 1;
+    }
+}
+
+int ta_prog_plan(struct ta_prog *p)
+{
+    struct ta_ir *ir = &p->ir;
+    struct ta_plan *pl = &p->plan;
+    size_t nn = ir->nnodes, i;
+    size_t *last = NULL;
+    int32_t *free1 = NULL, *free3 = NULL;
+    size_t nfree1 = 0, nfree3 = 0;
+    int r = TA_ERR_NOMEM;
+    plan_free(pl);
+    pl->order = calloc(nn, sizeof(*pl->order));
+    pl->slot = malloc(nn * sizeof(*pl->slot));
+    pl->bcast = calloc(nn, sizeof(*pl->bcast));
+    pl->bslot = malloc(nn * sizeof(*pl->bslot));
+    last = calloc(nn, sizeof(*last));
+    free1 = malloc(nn * sizeof(*free1));
+    free3 = malloc(nn * sizeof(*free3));
+    if (!pl->order || !pl->slot || !pl->bcast || !pl->bslot || !last || !free1 || !free3)
+        goto fail;
+    for (i = 0; i < nn; i++)
+        pl->slot[i] = pl->bslot[i] = -1;
+    /* Last use of every node by a varying node; outputs live to the end. */
+    for (i = 1; i < nn; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        uint32_t k;
+        if (n->uniform)
+            continue;
+        for (k = 0; k < n->nargs; k++) {
+            uint32_t a = ta_ir_args(ir, n)[k];
+            last[a] = i;
+            if (ir->nodes[a].uniform && reads_array(n, k) && pl->bslot[a] < 0) {
+                pl->bslot[a] = (int32_t)pl->nbslots;
+                pl->nbslots += ir->nodes[a].type == TA_T_V ? 3 : 1;
+                pl->bcast[pl->nbcast++] = a;
+            }
+        }
+    }
+    last[p->out_color] = last[p->out_value] = nn;
+    for (i = 1; i < nn; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        uint32_t k;
+        if (n->uniform || n->op == TA_OP_P)
+            continue;
+        /* Free the slots of arguments whose last use is this node: after
+         * allocating the result, so a kernel never writes into its input. */
+        if (n->type == TA_T_V)
+            pl->slot[i] = nfree3 ? free3[--nfree3] : (int32_t)(pl->nslots += 3) - 3;
+        else
+            pl->slot[i] = nfree1 ? free1[--nfree1] : (int32_t)(pl->nslots += 1) - 1;
+        pl->order[pl->norder++] = (uint32_t)i;
+        for (k = 0; k < n->nargs; k++) {
+            uint32_t a = ta_ir_args(ir, n)[k];
+            int dup = 0;
+            uint32_t j;
+            for (j = 0; j < k; j++)
+                dup |= ta_ir_args(ir, n)[j] == a;
+            if (dup || last[a] != i || ir->nodes[a].uniform || pl->slot[a] < 0)
+                continue;
+            if (ir->nodes[a].type == TA_T_V)
+                free3[nfree3++] = pl->slot[a];
+            else
+                free1[nfree1++] = pl->slot[a];
+        }
+    }
+    r = 0;
+fail:
+    free(last);
+    free(free1);
+    free(free3);
+    return r;
+}
+
+static int finish(struct ta_prog *p, const struct ta_ir *src, double ntime, int fold_time,
+                  struct ta_error *err)
+{
+    uint32_t roots[2] = { p->out_color, p->out_value };
+    double params[TA_MAX_PARAMS];
+    size_t i;
+    int r;
+    for (i = 0; i < p->nparams; i++)
+        params[i] = p->params[i].def;
+    r = ta_ir_rebuild(&p->ir, src, roots, 2, fold_time, ntime, 0, params);
+    if (r < 0)
+        return ta_fail(err, &p->log, r, "building the program failed: %s", ta_strerror(r));
+    p->out_color = roots[0];
+    p->out_value = roots[1];
+    if ((r = ta_prog_plan(p)) < 0) {
+        ta_ir_free(&p->ir);
+        return ta_fail(err, &p->log, r, "planning the program failed: %s", ta_strerror(r));
+    }
+    return 0;
+}
+
+int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params *pp,
+                   struct ta_error *err)
+{
+    struct ta_prog *p;
+    struct ta_ir ir;
+    struct ta_lower L;
+    const struct ta_logger *log = pp ? &pp->log : NULL;
+    uint32_t pt, val, col;
+    size_t i;
+    int r;
+    if (!out)
+        return ta_fail(err, log, TA_ERR_INVAL, "ta_prog_create: NULL output pointer");
+    *out = NULL;
+    if (!s)
+        return ta_fail(err, log, TA_ERR_INVAL, "ta_prog_create: NULL scene");
+    if (!ta_scene_base(s))
+        return ta_fail(err, log, TA_ERR_STATE, "the scene has no base texture");
+    p = calloc(1, sizeof(*p));
+    if (!p)
+        return ta_fail(err, log, TA_ERR_NOMEM, "out of memory");
+    if (pp)
+        p->log = pp->log;
+    ta_scene_get_settings(s, &p->settings);
+    if ((r = ta_ir_init(&ir)) < 0) {
+        free(p);
+        return ta_fail(err, log, r, "out of memory");
+    }
+    L.ir = &ir;
+    L.err = err;
+    L.log = log;
+    pt = ta_ir_op(&ir, TA_OP_P, NULL, 0, 0, 0);
+    for (i = 0; i < ta_scene_motion_count(s); i++) {
+        const struct ta_effect *m = ta_scene_motion(s, i);
+        if ((r = m->def->lower(&L, m, pt, &pt)) < 0)
+            goto fail;
+    }
+    if ((r = ta_scene_base(s)->def->lower(&L, ta_scene_base(s), pt, &val)) < 0)
+        goto fail;
+    if (ta_scene_color(s)) {
+        if ((r = ta_scene_color(s)->def->lower(&L, ta_scene_color(s), val, &col)) < 0)
+            goto fail;
+    } else {
+        col = ta_ir_op3(&ir, TA_OP_VEC, val, val, val);
+    }
+    if (ir.failed) {
+        r = ta_fail(err, log, ir.failed, "lowering the scene failed: %s", ta_strerror(ir.failed));
+        goto fail;
+    }
+    p->out_color = col;
+    p->out_value = val;
+    if ((r = finish(p, &ir, 0, 0, err)) < 0)
+        goto fail;
+    ta_ir_free(&ir);
+    *out = p;
+    return 0;
+fail:
+    ta_ir_free(&ir);
+    free(p);
+    return r;
+}
+
+int ta_prog_fold(ta_prog **out, const ta_prog *in, double ntime, struct ta_error *err)
+{
+    struct ta_prog *p;
+    int r;
+    if (!out)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "ta_prog_fold: NULL output pointer");
+    *out = NULL;
+    if (!in || !ta_isfinite(ntime))
+        return ta_fail(err, in ? &in->log : NULL, TA_ERR_INVAL,
+                       "ta_prog_fold: NULL program or non-finite ntime");
+    p = calloc(1, sizeof(*p));
+    if (!p)
+        return ta_fail(err, &in->log, TA_ERR_NOMEM, "out of memory");
+    p->log = in->log;
+    p->settings = in->settings;
+    p->nparams = in->nparams;
+    memcpy(p->params, in->params, sizeof(p->params));
+    p->out_color = in->out_color;
+    p->out_value = in->out_value;
+    p->time_folded = 1;
+    p->folded_ntime = ntime;
+    if ((r = finish(p, &in->ir, ntime, 1, err)) < 0) {
+        free(p);
+        return r;
+    }
+    *out = p;
+    return 0;
+}
+
+size_t ta_prog_size(const ta_prog *p)
+{
+    return p ? p->ir.nnodes - 1 : 0;
+}
+
+int ta_prog_uses_time(const ta_prog *p)
+{
+    size_t i;
+    if (!p)
+        return 0;
+    for (i = 1; i < p->ir.nnodes; i++)
+        if (p->ir.nodes[i].op == TA_OP_NTIME)
+            return 1;
+    return 0;
+}
+
+void ta_prog_settings(const ta_prog *p, struct ta_scene_settings *st)
+{
+    if (p && st)
+        *st = p->settings;
+}

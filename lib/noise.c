@@ -1,0 +1,234 @@
+/*
+ * noise.c: the reference gradient noise (see include/texanim/noise.h).
+ */
+#include <math.h>
+
+#include "internal.h"
+#include "noise_int.h"
+#include "noise_perm.h"
+
+/* Perlin's improved-noise gradients, indexed by h mod 16. */
+static const signed char ta_grad3[16][3] = {
+    { 1, 1, 0 }, { -1, 1, 0 }, { 1, -1, 0 }, { -1, -1, 0 },
+    { 1, 0, 1 }, { -1, 0, 1 }, { 1, 0, -1 }, { -1, 0, -1 },
+    { 0, 1, 1 }, { 0, -1, 1 }, { 0, 1, -1 }, { 0, -1, -1 },
+    { 1, 1, 0 }, { 0, -1, 1 }, { -1, 1, 0 }, { 0, -1, -1 },
+};
+
+/* The 32 edge directions of the 4-cube, indexed by h mod 32: entry g has a
+ * zero on axis g >> 3 and, on the other three axes in order, the signs of
+ * bits 0, 1 and 2 of g (set = negative). */
+#define G4(z, s) { (z) == 0 ? 0 : ((s) & 1 ? -1 : 1), \
+                   (z) == 1 ? 0 : (((s) >> ((z) < 1 ? 1 : 0)) & 1 ? -1 : 1), \
+                   (z) == 2 ? 0 : (((s) >> ((z) < 2 ? 2 : 1)) & 1 ? -1 : 1), \
+                   (z) == 3 ? 0 : (((s) >> 2) & 1 ? -1 : 1) }
+static const signed char ta_grad4[32][4] = {
+    G4(0, 0), G4(0, 1), G4(0, 2), G4(0, 3), G4(0, 4), G4(0, 5), G4(0, 6), G4(0, 7),
+    G4(1, 0), G4(1, 1), G4(1, 2), G4(1, 3), G4(1, 4), G4(1, 5), G4(1, 6), G4(1, 7),
+    G4(2, 0), G4(2, 1), G4(2, 2), G4(2, 3), G4(2, 4), G4(2, 5), G4(2, 6), G4(2, 7),
+    G4(3, 0), G4(3, 1), G4(3, 2), G4(3, 3), G4(3, 4), G4(3, 5), G4(3, 6), G4(3, 7),
+};
+#undef G4
+
+#define REAL double
+#define SFX _d
+#define LIT(x) x
+#include "noise_tmpl.h"
+#undef REAL
+#undef SFX
+#undef LIT
+
+#define REAL float
+#define SFX _f
+#define LIT(x) x##f
+#include "noise_tmpl.h"
+#undef REAL
+#undef SFX
+#undef LIT
+
+int ta_seed_reduce(int seed)
+{
+    int s = seed % 289;
+    return s < 0 ? s + 289 : s;
+}
+
+static int wperiod_ok(int wp)
+{
+    return wp <= 0 || wp > 289 ? 289 : wp;
+}
+
+double ta_noise3(double x, double y, double z, int seed)
+{
+    return 0.5 + 0.5 * snoise3_s_d(x, y, z, ta_seed_reduce(seed));
+}
+
+float ta_noise3f(float x, float y, float z, int seed)
+{
+    return 0.5f + 0.5f * snoise3_s_f(x, y, z, ta_seed_reduce(seed));
+}
+
+double ta_snoise3(double x, double y, double z, int seed)
+{
+    return snoise3_s_d(x, y, z, ta_seed_reduce(seed));
+}
+
+float ta_snoise3f(float x, float y, float z, int seed)
+{
+    return snoise3_s_f(x, y, z, ta_seed_reduce(seed));
+}
+
+double ta_snoise4(double x, double y, double z, double w, int seed, int wperiod)
+{
+    return snoise4_s_d(x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod));
+}
+
+float ta_snoise4f(float x, float y, float z, float w, int seed, int wperiod)
+{
+    return snoise4_s_f(x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod));
+}
+
+double ta_noise4(double x, double y, double z, double w, int seed, int wperiod)
+{
+    return 0.5 + 0.5 * ta_snoise4(x, y, z, w, seed, wperiod);
+}
+
+float ta_noise4f(float x, float y, float z, float w, int seed, int wperiod)
+{
+    return 0.5f + 0.5f * ta_snoise4f(x, y, z, w, seed, wperiod);
+}
+
+void ta_vnoise3(double x, double y, double z, int seed, double out[3])
+{
+    if (!out)
+        return;
+    out[0] = ta_noise3(x, y, z, seed);
+    out[1] = ta_noise3(x, y, z, seed + 101);
+    out[2] = ta_noise3(x, y, z, seed + 203);
+}
+
+void ta_fractal_params_default(struct ta_fractal_params *p)
+{
+    if (!p)
+        return;
+    p->octaves = 4;
+    p->lacunarity = 2;
+    p->gain = 0.5;
+    p->seed = 0;
+}
+
+int ta_fractal_params_check(const struct ta_fractal_params *p, struct ta_error *err)
+{
+    if (!p)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "fractal parameters: NULL pointer");
+    if (!(p->octaves >= 0 && p->octaves <= TA_MAX_OCTAVES))
+        return ta_fail(err, NULL, TA_ERR_RANGE, "octaves must lie in [0, %d] (got %g)",
+                       TA_MAX_OCTAVES, p->octaves);
+    if (!(p->lacunarity > 0 && p->lacunarity <= 16))
+        return ta_fail(err, NULL, TA_ERR_RANGE, "lacunarity must lie in (0, 16] (got %g)",
+                       p->lacunarity);
+    if (!(p->gain >= 0 && p->gain <= 4))
+        return ta_fail(err, NULL, TA_ERR_RANGE, "gain must lie in [0, 4] (got %g)", p->gain);
+    return 0;
+}
+
+double ta_fractal_amplitude(const struct ta_fractal_params *p)
+{
+    double sum = 0, a = 1;
+    int full, k;
+    if (ta_fractal_params_check(p, NULL) < 0)
+        return NAN;
+    full = (int)p->octaves;
+    for (k = 0; k < full; k++) {
+        sum += a;
+        a *= p->gain;
+    }
+    return sum + (p->octaves - full) * a;
+}
+
+static double fractal1(double x, double y, double z, const struct ta_fractal_params *p, int turb)
+{
+    double out;
+    if (ta_fractal_params_check(p, NULL) < 0)
+        return NAN;
+    fractal_b_d(1, &x, &y, &z, NULL, 289, p->octaves, p->lacunarity, p->gain, p->seed, turb,
+                &out);
+    return out;
+}
+
+double ta_fbm3(double x, double y, double z, const struct ta_fractal_params *p)
+{
+    return fractal1(x, y, z, p, 0);
+}
+
+double ta_turbulence3(double x, double y, double z, const struct ta_fractal_params *p)
+{
+    return fractal1(x, y, z, p, 1);
+}
+
+void ta_snoise3_batch(size_t n, const double *x, const double *y, const double *z, int seed,
+                      double *out)
+{
+    snoise3_b_d(n, x, y, z, ta_seed_reduce(seed), out);
+}
+
+void ta_snoise3f_batch(size_t n, const float *x, const float *y, const float *z, int seed,
+                       float *out)
+{
+    snoise3_b_f(n, x, y, z, ta_seed_reduce(seed), out);
+}
+
+void ta_snoise4_batch(size_t n, const double *x, const double *y, const double *z,
+                      const double *w, int seed, int wperiod, double *out)
+{
+    snoise4_b_d(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
+}
+
+void ta_snoise4f_batch(size_t n, const float *x, const float *y, const float *z,
+                       const float *w, int seed, int wperiod, float *out)
+{
+    snoise4_b_f(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
+}
+
+void ta_noise3_batch(size_t n, const double *x, const double *y, const double *z, int seed,
+                     double *out)
+{
+    size_t i;
+    if (!n || !x || !y || !z || !out)
+        return;
+    snoise3_b_d(n, x, y, z, ta_seed_reduce(seed), out);
+    for (i = 0; i < n; i++)
+        out[i] = 0.5 + 0.5 * out[i];
+}
+
+void ta_noise3f_batch(size_t n, const float *x, const float *y, const float *z, int seed,
+                      float *out)
+{
+    size_t i;
+    if (!n || !x || !y || !z || !out)
+        return;
+    snoise3_b_f(n, x, y, z, ta_seed_reduce(seed), out);
+    for (i = 0; i < n; i++)
+        out[i] = 0.5f + 0.5f * out[i];
+}
+
+void ta_fractal_batch(size_t n, const double *x, const double *y, const double *z,
+                      const double *w, int wperiod, double octaves, double lacunarity,
+                      double gain, int seed, int turb, double *out)
+{
+    fractal_b_d(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain, seed, turb, out);
+}
+
+void ta_fractalf_batch(size_t n, const float *x, const float *y, const float *z,
+                       const float *w, int wperiod, float octaves, float lacunarity,
+                       float gain, int seed, int turb, float *out)
+{
+    fractal_b_f(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain, seed, turb, out);
+}
+
+void ta_fbm3_batch(size_t n, const double *x, const double *y, const double *z,
+                   const struct ta_fractal_params *p, double *out)
+{
+    if (!n || !x || !y || !z || !out || ta_fractal_params_check(p, NULL) < 0)
+        return;
+    fractal_b_d(n, x, y, z, NULL, 289, p->octaves, p->lacunarity, p->gain, p->seed, 0, out);
+}

@@ -1,0 +1,238 @@
+/*
+ * noise_tmpl.h: the noise kernels, written once for double and once for
+ * float. Included by noise.c with REAL (double or float), SFX (a name
+ * suffix) and LIT(x) (a literal of type REAL) defined.
+ *
+ * Every operation and its order is part of the definition of the noise:
+ * the RSL and POV-Ray emitters print the same sequence.
+ */
+
+#define CAT2(a, b) a##b
+#define CAT(a, b) CAT2(a, b)
+#define FN(name) CAT(name, SFX)
+
+/* Splits a coordinate into the lattice cell reduced mod 289 (plus the
+ * reduced seed, reduced again: 0..288) and the fraction in [0,1). */
+static inline void FN(split)(REAL v, int seedm, int *cell, REAL *frac)
+{
+    int c;
+    if (v > LIT(-2147483000.0) && v < LIT(2147483000.0)) {
+        int i = (int)v;
+        i -= (v < (REAL)i);
+        *frac = v - (REAL)i;
+        c = i % 289;
+    } else if (v == v && v - v == 0) {
+        /* Large but finite: floor and fmod are exact. */
+        REAL f = (REAL)floor((double)v);
+        *frac = v - f;
+        c = (int)fmod((double)f, 289.0);
+    } else {
+        /* NaN or infinite: the lattice origin, which gives noise 0.5. */
+        *frac = 0;
+        c = 0;
+    }
+    if (c < 0)
+        c += 289;
+    c += seedm;
+    if (c >= 289)
+        c -= 289;
+    *cell = c;
+}
+
+static inline REAL FN(fade)(REAL t)
+{
+    return t * t * t * (t * (t * LIT(6.0) - LIT(15.0)) + LIT(10.0));
+}
+
+static inline REAL FN(lerp)(REAL t, REAL a, REAL b)
+{
+    return a + t * (b - a);
+}
+
+static inline REAL FN(grad3)(int h, REAL x, REAL y, REAL z)
+{
+    int g = h & 15;
+    return (REAL)ta_grad3[g][0] * x + (REAL)ta_grad3[g][1] * y + (REAL)ta_grad3[g][2] * z;
+}
+
+static inline REAL FN(grad4)(int h, REAL x, REAL y, REAL z, REAL w)
+{
+    int g = h & 31;
+    return (REAL)ta_grad4[g][0] * x + (REAL)ta_grad4[g][1] * y + (REAL)ta_grad4[g][2] * z
+         + (REAL)ta_grad4[g][3] * w;
+}
+
+/* The unscaled 3-D sum n from split coordinates. */
+static inline REAL FN(core3)(int X, int Y, int Z, REAL fx, REAL fy, REAL fz)
+{
+    const unsigned short *P = ta_perm578;
+    int a = P[X], b = P[X + 1];
+    int aa = P[a + Y], ab = P[a + Y + 1], ba = P[b + Y], bb = P[b + Y + 1];
+    REAL gx = fx - 1, gy = fy - 1, gz = fz - 1;
+    REAL u = FN(fade)(fx), v = FN(fade)(fy), w = FN(fade)(fz);
+    REAL n000 = FN(grad3)(P[aa + Z], fx, fy, fz);
+    REAL n100 = FN(grad3)(P[ba + Z], gx, fy, fz);
+    REAL n010 = FN(grad3)(P[ab + Z], fx, gy, fz);
+    REAL n110 = FN(grad3)(P[bb + Z], gx, gy, fz);
+    REAL n001 = FN(grad3)(P[aa + Z + 1], fx, fy, gz);
+    REAL n101 = FN(grad3)(P[ba + Z + 1], gx, fy, gz);
+    REAL n011 = FN(grad3)(P[ab + Z + 1], fx, gy, gz);
+    REAL n111 = FN(grad3)(P[bb + Z + 1], gx, gy, gz);
+    REAL y0 = FN(lerp)(v, FN(lerp)(u, n000, n100), FN(lerp)(u, n010, n110));
+    REAL y1 = FN(lerp)(v, FN(lerp)(u, n001, n101), FN(lerp)(u, n011, n111));
+    return FN(lerp)(w, y0, y1);
+}
+
+static inline REAL FN(core4)(int X, int Y, int Z, int W, int W1, REAL fx, REAL fy, REAL fz,
+                             REAL fw)
+{
+    const unsigned short *P = ta_perm578;
+    int a = P[X], b = P[X + 1];
+    int aa = P[a + Y], ab = P[a + Y + 1], ba = P[b + Y], bb = P[b + Y + 1];
+    int aaa = P[aa + Z], aba = P[ab + Z], baa = P[ba + Z], bba = P[bb + Z];
+    int aab = P[aa + Z + 1], abb = P[ab + Z + 1], bab = P[ba + Z + 1], bbb = P[bb + Z + 1];
+    REAL gx = fx - 1, gy = fy - 1, gz = fz - 1, gw = fw - 1;
+    REAL u = FN(fade)(fx), v = FN(fade)(fy), s = FN(fade)(fz), t = FN(fade)(fw);
+    REAL r[2];
+    int k;
+    for (k = 0; k < 2; k++) {
+        int Wk = k ? W1 : W;
+        REAL dw = k ? gw : fw;
+        REAL n000 = FN(grad4)(P[aaa + Wk], fx, fy, fz, dw);
+        REAL n100 = FN(grad4)(P[baa + Wk], gx, fy, fz, dw);
+        REAL n010 = FN(grad4)(P[aba + Wk], fx, gy, fz, dw);
+        REAL n110 = FN(grad4)(P[bba + Wk], gx, gy, fz, dw);
+        REAL n001 = FN(grad4)(P[aab + Wk], fx, fy, gz, dw);
+        REAL n101 = FN(grad4)(P[bab + Wk], gx, fy, gz, dw);
+        REAL n011 = FN(grad4)(P[abb + Wk], fx, gy, gz, dw);
+        REAL n111 = FN(grad4)(P[bbb + Wk], gx, gy, gz, dw);
+        REAL y0 = FN(lerp)(v, FN(lerp)(u, n000, n100), FN(lerp)(u, n010, n110));
+        REAL y1 = FN(lerp)(v, FN(lerp)(u, n001, n101), FN(lerp)(u, n011, n111));
+        r[k] = FN(lerp)(s, y0, y1);
+    }
+    return FN(lerp)(t, r[0], r[1]);
+}
+
+/* The w lattice cell for a period wp in 1..289 (its successor wraps). */
+static inline void FN(split_w)(REAL v, int seedm, int wp, int *cell, int *cell1, REAL *frac)
+{
+    int c;
+    FN(split)(v, 0, &c, frac);
+    /* c is floor(v) mod 289; reduce it mod wp instead when wp < 289. */
+    if (wp < 289) {
+        /* floor(v) mod wp from floor(v) mod 289 is not possible in general:
+         * recompute from the coordinate. */
+        double f = floor((double)v);
+        if (!(f == f) || f - f != 0)
+            f = 0;
+        c = (int)fmod(f, (double)wp);
+        if (c < 0)
+            c += wp;
+    }
+    c += seedm % wp;
+    if (c >= wp)
+        c -= wp;
+    *cell = c;
+    *cell1 = c + 1 == wp ? 0 : c + 1;
+}
+
+static REAL FN(snoise3_s)(REAL x, REAL y, REAL z, int seedm)
+{
+    int X, Y, Z;
+    REAL fx, fy, fz;
+    FN(split)(x, seedm, &X, &fx);
+    FN(split)(y, seedm, &Y, &fy);
+    FN(split)(z, seedm, &Z, &fz);
+    return LIT(0.96) * FN(core3)(X, Y, Z, fx, fy, fz);
+}
+
+static REAL FN(snoise4_s)(REAL x, REAL y, REAL z, REAL w, int seedm, int wp)
+{
+    int X, Y, Z, W, W1;
+    REAL fx, fy, fz, fw;
+    FN(split)(x, seedm, &X, &fx);
+    FN(split)(y, seedm, &Y, &fy);
+    FN(split)(z, seedm, &Z, &fz);
+    FN(split_w)(w, seedm, wp, &W, &W1, &fw);
+    return LIT(0.64) * FN(core4)(X, Y, Z, W, W1, fx, fy, fz, fw);
+}
+
+#define TA_NB 64
+
+/* Batched signed 3-D noise: split in one loop, hash and blend in another. */
+static void FN(snoise3_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, int seedm,
+                          REAL *out)
+{
+    int X[TA_NB], Y[TA_NB], Z[TA_NB];
+    REAL fx[TA_NB], fy[TA_NB], fz[TA_NB];
+    size_t base;
+    for (base = 0; base < n; base += TA_NB) {
+        size_t m = n - base < TA_NB ? n - base : TA_NB, i;
+        for (i = 0; i < m; i++) {
+            FN(split)(x[base + i], seedm, &X[i], &fx[i]);
+            FN(split)(y[base + i], seedm, &Y[i], &fy[i]);
+            FN(split)(z[base + i], seedm, &Z[i], &fz[i]);
+        }
+        for (i = 0; i < m; i++)
+            out[base + i] = LIT(0.96) * FN(core3)(X[i], Y[i], Z[i], fx[i], fy[i], fz[i]);
+    }
+}
+
+static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, const REAL *w,
+                          int seedm, int wp, REAL *out)
+{
+    size_t i;
+    for (i = 0; i < n; i++)
+        out[i] = FN(snoise4_s)(x[i], y[i], z[i], w[i], seedm, wp);
+}
+
+/* Fractal sum over blocks: octave i at P * lac^i (the factor built by
+ * repeated multiplication), seed + i, weight gain^i; the fraction of a
+ * non-integral octave count weights one more octave. */
+static void FN(fractal_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, const REAL *w,
+                          int wp, REAL octaves, REAL lac, REAL gain, int seed, int turb,
+                          REAL *out)
+{
+    REAL px[TA_NB], py[TA_NB], pz[TA_NB], pw[TA_NB], s[TA_NB];
+    int full = (int)octaves;
+    REAL frac = octaves - (REAL)full;
+    int nb = full + (frac > 0);
+    size_t base;
+    for (base = 0; base < n; base += TA_NB) {
+        size_t m = n - base < TA_NB ? n - base : TA_NB, i;
+        REAL f = 1, a = 1;
+        int k;
+        for (i = 0; i < m; i++)
+            out[base + i] = 0;
+        for (k = 0; k < nb; k++) {
+            REAL wk = k < full ? a : frac * a;
+            int sm = ta_seed_reduce(seed + k);
+            for (i = 0; i < m; i++) {
+                px[i] = x[base + i] * f;
+                py[i] = y[base + i] * f;
+                pz[i] = z[base + i] * f;
+            }
+            if (w) {
+                for (i = 0; i < m; i++)
+                    pw[i] = w[base + i] * f;
+                FN(snoise4_b)(m, px, py, pz, pw, sm, wp, s);
+            } else {
+                FN(snoise3_b)(m, px, py, pz, sm, s);
+            }
+            if (turb) {
+                for (i = 0; i < m; i++)
+                    out[base + i] = out[base + i] + wk * (s[i] < 0 ? -s[i] : s[i]);
+            } else {
+                for (i = 0; i < m; i++)
+                    out[base + i] = out[base + i] + wk * s[i];
+            }
+            f = f * lac;
+            a = a * gain;
+        }
+    }
+}
+
+#undef TA_NB
+#undef FN
+#undef CAT
+#undef CAT2

@@ -1,0 +1,93 @@
+project('texanim', 'c',
+  version: run_command(find_program('tools/version.sh'), check: true).stdout().strip(),
+  license: 'MIT',
+  meson_version: '>= 1.0.0',
+  default_options: [
+    'c_std=c99',
+    'warning_level=2',
+    'buildtype=release',
+    'default_library=both',
+  ])
+
+cc = meson.get_compiler('c')
+
+# The version lives in include/texanim/version.h; check that Meson read it right.
+ver_h = files('include/texanim/version.h')
+ver_parts = meson.project_version().split('.')
+foreach part : [['MAJOR', 0], ['MINOR', 1], ['PATCH', 2]]
+  v = cc.get_define('TA_VERSION_' + part[0], prefix: '#include "include/texanim/version.h"',
+                    include_directories: include_directories('.'))
+  if v != ver_parts[part[1]]
+    error('version.h and project version disagree on ' + part[0])
+  endif
+endforeach
+
+extra_warnings = cc.get_supported_arguments([
+  '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wpointer-arith',
+  '-Wcast-align', '-Wwrite-strings', '-Wundef', '-Wformat=2', '-Wvla',
+  '-Wdouble-promotion', '-Wmissing-declarations', '-Wold-style-definition',
+  '-Werror=implicit-function-declaration', '-Werror=return-type',
+  '-Wno-unused-parameter',
+])
+add_project_arguments(extra_warnings, language: 'c')
+# POSIX 2008 for newlocale/uselocale (locale-independent number text).
+add_project_arguments('-D_POSIX_C_SOURCE=200809L', language: 'c')
+
+m_dep = cc.find_library('m', required: false)
+thread_dep = dependency('threads')
+
+inc = include_directories('include')
+lib_inc = include_directories('lib')
+
+lib_sources = files(
+  'lib/error.c',
+  'lib/fmt.c',
+  'lib/noise.c',
+  'lib/spline.c',
+  'lib/timefn.c',
+  'lib/scene.c',
+  'lib/ir.c',
+  'lib/lower.c',
+  'lib/eval.c',
+  'lib/buf.c',
+  'lib/emit.c',
+  'effects/registry.c',
+  'effects/fbm.c',
+  'effects/linear.c',
+  'effects/palette.c',
+  'backends/registry.c',
+  'backends/ir.c',
+)
+
+libtexanim = library('texanim', lib_sources,
+  include_directories: [inc, lib_inc],
+  c_args: ['-DTA_BUILDING_LIB'],
+  dependencies: [m_dep],
+  gnu_symbol_visibility: 'hidden',
+  version: meson.project_version(),
+  install: true)
+
+# Internal objects for unit tests that reach below the public API.
+libtexanim_static = libtexanim.get_static_lib()
+
+texanim_dep = declare_dependency(link_with: libtexanim, include_directories: inc)
+meson.override_dependency('texanim', texanim_dep)
+texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
+  include_directories: [inc, lib_inc], dependencies: [m_dep])
+
+install_subdir('include/texanim', install_dir: get_option('includedir'))
+
+pkg = import('pkgconfig')
+pkg.generate(libtexanim,
+  name: 'texanim',
+  description: 'Animated procedural textures emitted as RenderMan SL and POV-Ray SDL',
+  libraries_private: ['-lm'])
+
+subdir('tools')
+subdir('tests')
+
+summary({
+  'build type': get_option('buildtype'),
+  'library': get_option('default_library'),
+  'cmocka': cmocka_dep.found(),
+}, section: 'texanim')
