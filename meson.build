@@ -91,3 +91,9 @@ summary({
   'library': get_option('default_library'),
   'cmocka': cmocka_dep.found(),
 }, section: 'texanim')
+
+add_test_setup('valgrind',
+  exe_wrapper: [find_program('valgrind', required: false).found() ? 'valgrind' : 'false',
+                '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite,indirect',
+                '--track-origins=yes', '-q'],
+  timeout_multiplier: 20)

@@ -1,1 +1,37 @@
 cmocka_dep = dependency('cmocka', required: true)
+
+# One cmocka executable per area; all in suite 'unit'.
+unit_tests = {
+  #NOISE 'noise': 'test_noise.c',
+  'spline': 'test_spline.c',
+  'timefn': 'test_timefn.c',
+  'ir': 'test_ir.c',
+  'api': 'test_api.c',
+}
+foreach name, src : unit_tests
+  exe = executable('test_' + name, src,
+    dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
+  test(name, exe, suite: 'unit', timeout: 300)
+endforeach
+
+# Every public header compiles on its own under -std=c99 -Wpedantic.
+headers = ['version.h', 'common.h', 'noise.h', 'spline.h', 'timefn.h', 'scene.h', 'prog.h',
+           'emit.h', 'texanim.h']
+foreach h : headers
+  src = configure_file(input: 'header_test.c.in',
+    output: 'header_' + h.underscorify() + '.c',
+    configuration: {'HEADER': h})
+  exe = executable('header_' + h.underscorify(), src,
+    include_directories: inc,
+    c_args: ['-std=c99', '-Wpedantic', '-Werror', '-Wall', '-Wextra'])
+  test('header ' + h, exe, suite: 'headers')
+endforeach
+
+# The README's first command's main job, run in a temporary directory.
+test('mainjob', find_program('mainjob.sh'),
+  args: [texanim_exe],
+  suite: 'mainjob',
+  timeout: 300)
+
+# The benchmark binary runs (figures are not asserted: that is the benchmark's job).
+test('bench smoke', bench_exe, args: ['--quick'], suite: 'unit', timeout: 120)

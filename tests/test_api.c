@@ -1,0 +1,336 @@
+/*
+ * test_api.c: every error path of the public API, logging, error records,
+ * lifetimes and concurrent evaluation of one program.
+ */
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "test_common.h"
+
+#include <texanim/texanim.h>
+
+struct logbuf {
+    int count;
+    char last[768];
+};
+
+static void log_cb(void *priv, enum ta_log_level level, const char *msg)
+{
+    struct logbuf *lb = priv;
+    (void)level;
+    lb->count++;
+    snprintf(lb->last, sizeof(lb->last), "%s", msg);
+}
+
+static void test_strerror_and_version(void **state)
+{
+    int codes[] = { TA_OK, TA_ERR_INVAL, TA_ERR_NOMEM, TA_ERR_RANGE, TA_ERR_NOTFOUND, TA_ERR_TYPE,
+                    TA_ERR_PARSE, TA_ERR_IO, TA_ERR_LIMIT, TA_ERR_STATE, TA_ERR_UNSUPPORTED };
+    size_t i, j;
+    (void)state;
+    for (i = 0; i < sizeof(codes) / sizeof(codes[0]); i++) {
+        assert_non_null(ta_strerror(codes[i]));
+        for (j = 0; j < i; j++)
+            assert_string_not_equal(ta_strerror(codes[i]), ta_strerror(codes[j]));
+    }
+    assert_string_equal(ta_strerror(-9999), "unknown error");
+    assert_int_equal(ta_version(), TA_VERSION_INT);
+    assert_non_null(ta_version_string());
+}
+
+static void test_scene_errors(void **state)
+{
+    struct ta_scene_params sp;
+    struct ta_scene_settings st;
+    struct logbuf lb;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_effect *e = NULL, *m;
+    double v3[3] = { 1, 2, 3 }, bad3[3] = { 1, NAN, 3 };
+    double cols[2][3] = { { 0, 0, 0 }, { 1, 1, 1 } };
+    int i;
+    (void)state;
+    memset(&lb, 0, sizeof(lb));
+    assert_int_equal(ta_scene_create(NULL, NULL), TA_ERR_INVAL);
+    ta_scene_params_default(&sp);
+    sp.log.fn = log_cb;
+    sp.log.priv = &lb;
+    sp.log.max_level = TA_LOG_DEBUG;
+    assert_int_equal(ta_scene_create(&s, &sp), 0);
+    /* unknown effect: error record and log */
+    assert_int_equal(ta_scene_add(s, "no-such-effect", &e, &err), TA_ERR_NOTFOUND);
+    assert_null(e);
+    assert_int_equal(err.code, TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "no-such-effect"));
+    assert_int_equal(lb.count, 1);
+    assert_non_null(strstr(lb.last, "no-such-effect"));
+    assert_int_equal(ta_scene_add(NULL, "fbm", &e, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_scene_add(s, NULL, &e, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_scene_add(s, "fbm", &e, NULL), 0); /* err may be NULL */
+    assert_non_null(e);
+    assert_ptr_equal(ta_scene_base(s), e);
+    /* parameters: unknown key, wrong type, out of range, non-finite */
+    assert_int_equal(ta_effect_set_float(e, "nope", 1, &err), TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "nope"));
+    assert_int_equal(ta_effect_set_float(e, "offset", 1, &err), TA_ERR_TYPE);
+    assert_int_equal(ta_effect_set_float(e, "octaves", 17, &err), TA_ERR_RANGE);
+    assert_non_null(strstr(err.msg, "octaves"));
+    assert_int_equal(ta_effect_set_float(e, "octaves", NAN, &err), TA_ERR_RANGE);
+    assert_int_equal(ta_effect_set_float(e, "octaves", INFINITY, &err), TA_ERR_RANGE);
+    assert_int_equal(ta_effect_set_float(e, "seed", 1.5, &err), TA_ERR_TYPE);
+    assert_int_equal(ta_effect_set_int(e, "seed", 12, &err), 0);
+    assert_int_equal(ta_effect_set_vec3(e, "offset", bad3, &err), TA_ERR_RANGE);
+    assert_int_equal(ta_effect_set_vec3(e, "offset", NULL, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_effect_set_vec3(e, "scale", v3, &err), TA_ERR_TYPE);
+    assert_int_equal(ta_effect_set_vec3(e, "offset", v3, &err), 0);
+    {
+        double got[3], f;
+        assert_int_equal(ta_effect_get_vec3(e, "offset", got), 0);
+        assert_memory_equal(got, v3, sizeof(got));
+        assert_int_equal(ta_effect_get_float(e, "seed", &f), 0);
+        assert_true(f == 12);
+        assert_int_equal(ta_effect_get_float(e, "zzz", &f), TA_ERR_NOTFOUND);
+    }
+    assert_int_equal(ta_effect_set_enum(e, "scale", "x", &err), TA_ERR_TYPE);
+    assert_int_equal(ta_effect_set_colors(e, "scale", 2, cols, &err), TA_ERR_TYPE);
+    /* a failed set leaves the value unchanged */
+    {
+        double f;
+        assert_int_equal(ta_effect_set_float(e, "gain", 0.25, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "gain", 2, &err), TA_ERR_RANGE);
+        assert_int_equal(ta_effect_get_float(e, "gain", &f), 0);
+        assert_true(f == 0.25);
+    }
+    /* bindings */
+    {
+        struct ta_binding b;
+        memset(&b, 0, sizeof(b));
+        ta_timefn_default(&b.f);
+        b.a = 0.5;
+        b.b = 0.2;
+        assert_int_equal(ta_effect_bind(e, "gain", &b, &err), 0);
+        b.b = 0.9; /* a + b = 1.4 > 1 */
+        assert_int_equal(ta_effect_bind(e, "gain", &b, &err), TA_ERR_RANGE);
+        b.b = 0.2;
+        b.f.kind = TA_TIMEFN_POWER;
+        b.f.p = -1;
+        assert_int_equal(ta_effect_bind(e, "gain", &b, &err), TA_ERR_RANGE);
+        b.f.p = 2;
+        b.a = NAN;
+        assert_int_equal(ta_effect_bind(e, "gain", &b, &err), TA_ERR_RANGE);
+        b.a = 0;
+        assert_int_equal(ta_effect_bind(e, "seed", &b, &err), TA_ERR_TYPE);
+        assert_int_equal(ta_effect_bind(e, "gain", NULL, &err), TA_ERR_INVAL);
+    }
+    /* colour effect */
+    assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 0, cols, &err), TA_ERR_RANGE);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 65, cols, &err), TA_ERR_RANGE);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 2, NULL, &err), TA_ERR_RANGE);
+    cols[1][1] = NAN;
+    assert_int_equal(ta_effect_set_colors(e, "colors", 2, cols, &err), TA_ERR_RANGE);
+    cols[1][1] = 1;
+    assert_int_equal(ta_effect_set_colors(e, "colors", 2, cols, &err), 0);
+    assert_int_equal(ta_effect_set_enum(e, "interp", "cubic", &err), TA_ERR_NOTFOUND);
+    assert_int_equal(ta_effect_set_enum(e, "interp", NULL, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_effect_set_enum(e, "interp", "linear", &err), 0);
+    /* motions: a limit */
+    for (i = 0; i < TA_MAX_MOTIONS; i++)
+        assert_int_equal(ta_scene_add(s, "linear", &m, &err), 0);
+    assert_int_equal(ta_scene_add(s, "linear", &m, &err), TA_ERR_LIMIT);
+    assert_int_equal(ta_scene_motion_count(s), TA_MAX_MOTIONS);
+    assert_null(ta_scene_motion(s, TA_MAX_MOTIONS));
+    /* settings */
+    assert_int_equal(ta_scene_get_settings(s, &st), 0);
+    st.frames = 0;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    st.frames = 5;
+    st.width = TA_MAX_IMAGE_SIZE + 1;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    st.width = 10;
+    st.view.x1 = st.view.x0;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    st.view.x1 = st.view.x0 + 1;
+    st.view.z = NAN;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    st.view.z = 0;
+    st.loop = 2;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    st.loop = 0;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+    assert_true(ta_scene_frame_time(s, 0) == 0);
+    assert_true(ta_scene_frame_time(s, 4) == 1);
+    st.loop = 1;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+    assert_true(ta_scene_frame_time(s, 4) == 0.8);
+    st.loop = 0;
+    st.frames = 1;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+    assert_true(ta_scene_frame_time(s, 0) == 0);
+    ta_scene_destroy(&s);
+    assert_null(s);
+    ta_scene_destroy(&s); /* &NULL is fine */
+    ta_scene_destroy(NULL);
+}
+
+static void test_prog_errors(void **state)
+{
+    ta_scene *s = NULL;
+    ta_prog *p = NULL, *f = NULL;
+    struct ta_error err;
+    struct ta_view view = { -1, 1, -1, 1, 0 };
+    double x = 0.5, y = 0.5, z = 0.5, r, g, b, rgb[12];
+    struct ta_emit_params ep;
+    struct ta_text t;
+    (void)state;
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), TA_ERR_STATE);
+    assert_non_null(strstr(err.msg, "base"));
+    assert_int_equal(ta_prog_create(NULL, s, NULL, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_prog_create(&p, NULL, NULL, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_scene_add(s, "fbm", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    /* the program is independent of the scene */
+    ta_scene_destroy(&s);
+    assert_int_equal(ta_eval(p, 0.5, 1, &x, &y, &z, &r, &g, &b, NULL), 0);
+    assert_true(r == g && g == b); /* no colour map: grey */
+    assert_int_equal(ta_eval(NULL, 0.5, 1, &x, &y, &z, &r, &g, &b, NULL), TA_ERR_INVAL);
+    assert_int_equal(ta_eval(p, NAN, 1, &x, &y, &z, &r, &g, &b, NULL), TA_ERR_INVAL);
+    assert_int_equal(ta_eval(p, 0.5, 1, NULL, &y, &z, &r, &g, &b, NULL), TA_ERR_INVAL);
+    assert_int_equal(ta_eval(p, 0.5, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL), 0);
+    assert_int_equal(ta_evalf(p, NAN, 0, NULL, NULL, NULL, NULL, NULL, NULL, NULL), TA_ERR_INVAL);
+    assert_int_equal(ta_prog_fold(&f, p, INFINITY, &err), TA_ERR_INVAL);
+    assert_null(f);
+    assert_int_equal(ta_prog_fold(NULL, p, 0, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_render_rows(p, 0, &view, 2, 2, 0, 2, rgb), 0);
+    assert_int_equal(ta_render_rows(p, 0, &view, 2, 2, 1, 3, rgb), TA_ERR_INVAL);
+    assert_int_equal(ta_render_rows(p, 0, &view, 0, 2, 0, 1, rgb), TA_ERR_INVAL);
+    assert_int_equal(ta_render_rows(p, 0, NULL, 2, 2, 0, 1, rgb), TA_ERR_INVAL);
+    assert_int_equal(ta_render_rows(p, 0, &view, 2, 2, 0, 1, NULL), TA_ERR_INVAL);
+    view.x0 = NAN;
+    assert_int_equal(ta_render_rows(p, 0, &view, 2, 2, 0, 1, rgb), TA_ERR_INVAL);
+    /* emitters */
+    assert_true(ta_emitter_count() >= 1);
+    assert_string_equal(ta_emitter_name(0), "ir");
+    assert_null(ta_emitter_name(ta_emitter_count()));
+    assert_string_equal(ta_emitter_extension("ir"), ".ir");
+    assert_null(ta_emitter_extension("nope"));
+    ta_emit_params_default(&ep);
+    ep.backend = "nope";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    ep.backend = "ir";
+    ep.prefix = "9bad";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.prefix = "a\"b";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.prefix = "abcdefghijklmnopq";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.prefix = "ok_1";
+    ep.mode = (enum ta_emit_mode)7;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.mode = TA_EMIT_EXACT;
+    assert_int_equal(ta_emit(NULL, &ep, &t, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_emit(p, &ep, NULL, &err), TA_ERR_INVAL);
+    assert_int_equal(ta_emit(p, NULL, &t, &err), 0);
+    ta_text_free(&t);
+    assert_null(t.data);
+    ta_text_free(NULL);
+    ta_prog_destroy(&p);
+    assert_null(p);
+    ta_prog_destroy(&p);
+    ta_prog_destroy(NULL);
+}
+
+static void test_registry(void **state)
+{
+    size_t i, k;
+    (void)state;
+    assert_true(ta_effect_count() >= 3);
+    for (i = 0; i < ta_effect_count(); i++) {
+        const struct ta_effect_info *ei = ta_effect_info_get(i);
+        assert_non_null(ei);
+        assert_ptr_equal(ta_effect_info_find(ei->name), ei);
+        assert_non_null(ta_effect_kind_name(ei->kind));
+        assert_non_null(ei->doc);
+        for (k = 0; k < ei->nparams; k++) {
+            const struct ta_param_def *pd = &ei->params[k];
+            assert_non_null(pd->key);
+            assert_non_null(pd->doc);
+            assert_true(pd->min <= pd->max);
+            if (pd->type == TA_PARAM_FLOAT || pd->type == TA_PARAM_INT)
+                assert_true(pd->def[0] >= pd->min && pd->def[0] <= pd->max);
+        }
+    }
+    assert_null(ta_effect_info_get(ta_effect_count()));
+    assert_null(ta_effect_info_find("nope"));
+    assert_null(ta_effect_info_find(NULL));
+}
+
+struct job {
+    const ta_prog *p;
+    double *out;
+    int ret;
+};
+
+static void *worker(void *arg)
+{
+    struct job *j = arg;
+    struct ta_view v = { -1, 1, -1, 1, 0.3 };
+    int k;
+    for (k = 0; k < 5 && j->ret == 0; k++)
+        j->ret = ta_render_rows(j->p, 0.4, &v, 64, 64, 0, 64, j->out);
+    return NULL;
+}
+
+/* One program evaluated from several threads at once gives the same image
+ * as one thread. */
+static void test_threads(void **state)
+{
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    struct job jobs[4];
+    pthread_t th[4];
+    double *ref = malloc(64 * 64 * 3 * sizeof(double));
+    int i;
+    (void)state;
+    assert_non_null(ref);
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "linear", NULL, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "fbm", NULL, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "palette", NULL, NULL), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, NULL), 0);
+    {
+        struct job j = { p, ref, 0 };
+        worker(&j);
+        assert_int_equal(j.ret, 0);
+    }
+    for (i = 0; i < 4; i++) {
+        jobs[i].p = p;
+        jobs[i].out = malloc(64 * 64 * 3 * sizeof(double));
+        jobs[i].ret = 0;
+        assert_non_null(jobs[i].out);
+        assert_int_equal(pthread_create(&th[i], NULL, worker, &jobs[i]), 0);
+    }
+    for (i = 0; i < 4; i++) {
+        pthread_join(th[i], NULL);
+        assert_int_equal(jobs[i].ret, 0);
+        assert_memory_equal(jobs[i].out, ref, 64 * 64 * 3 * sizeof(double));
+        free(jobs[i].out);
+    }
+    free(ref);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_strerror_and_version),
+        cmocka_unit_test(test_scene_errors),
+        cmocka_unit_test(test_prog_errors),
+        cmocka_unit_test(test_registry),
+        cmocka_unit_test(test_threads),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
