@@ -7,28 +7,10 @@
 #include "noise_int.h"
 #include "noise_perm.h"
 
-/* Perlin's improved-noise gradients, indexed by h mod 16. */
-static const signed char ta_grad3[16][3] = {
-    { 1, 1, 0 }, { -1, 1, 0 }, { 1, -1, 0 }, { -1, -1, 0 },
-    { 1, 0, 1 }, { -1, 0, 1 }, { 1, 0, -1 }, { -1, 0, -1 },
-    { 0, 1, 1 }, { 0, -1, 1 }, { 0, 1, -1 }, { 0, -1, -1 },
-    { 1, 1, 0 }, { 0, -1, 1 }, { -1, 1, 0 }, { 0, -1, -1 },
-};
-
-/* The 32 edge directions of the 4-cube, indexed by h mod 32: entry g has a
- * zero on axis g >> 3 and, on the other three axes in order, the signs of
- * bits 0, 1 and 2 of g (set = negative). */
-#define G4(z, s) { (z) == 0 ? 0 : ((s) & 1 ? -1 : 1), \
-                   (z) == 1 ? 0 : (((s) >> ((z) < 1 ? 1 : 0)) & 1 ? -1 : 1), \
-                   (z) == 2 ? 0 : (((s) >> ((z) < 2 ? 2 : 1)) & 1 ? -1 : 1), \
-                   (z) == 3 ? 0 : (((s) >> 2) & 1 ? -1 : 1) }
-static const signed char ta_grad4[32][4] = {
-    G4(0, 0), G4(0, 1), G4(0, 2), G4(0, 3), G4(0, 4), G4(0, 5), G4(0, 6), G4(0, 7),
-    G4(1, 0), G4(1, 1), G4(1, 2), G4(1, 3), G4(1, 4), G4(1, 5), G4(1, 6), G4(1, 7),
-    G4(2, 0), G4(2, 1), G4(2, 2), G4(2, 3), G4(2, 4), G4(2, 5), G4(2, 6), G4(2, 7),
-    G4(3, 0), G4(3, 1), G4(3, 2), G4(3, 3), G4(3, 4), G4(3, 5), G4(3, 6), G4(3, 7),
-};
-#undef G4
+/* Gradients: Perlin's improved-noise set indexed by h mod 16 (3-D), and
+ * the 32 edge directions of the 4-cube indexed by h mod 32, entry g having
+ * a zero on axis g >> 3 and, on the other three axes in order, the signs of
+ * bits 0, 1 and 2 of g (set = negative). The tables are in noise_tmpl.h. */
 
 #define REAL double
 #define SFX _d

@@ -39,6 +39,29 @@ static inline void FN(split)(REAL v, int seedm, int *cell, REAL *frac)
     *cell = c;
 }
 
+/* The gradient sets of noise.c in REAL, so the dot products need no
+ * integer conversions. */
+static const REAL FN(grad3_tab)[16][4] = {
+#define G(a, b, c) { (REAL)(a), (REAL)(b), (REAL)(c), 0 }
+    G(1, 1, 0), G(-1, 1, 0), G(1, -1, 0), G(-1, -1, 0),
+    G(1, 0, 1), G(-1, 0, 1), G(1, 0, -1), G(-1, 0, -1),
+    G(0, 1, 1), G(0, -1, 1), G(0, 1, -1), G(0, -1, -1),
+    G(1, 1, 0), G(0, -1, 1), G(-1, 1, 0), G(0, -1, -1),
+#undef G
+};
+
+static const REAL FN(grad4_tab)[32][4] = {
+#define G4(z, s) { (z) == 0 ? 0 : ((s) & 1 ? -1 : 1), \
+                   (z) == 1 ? 0 : (((s) >> ((z) < 1 ? 1 : 0)) & 1 ? -1 : 1), \
+                   (z) == 2 ? 0 : (((s) >> ((z) < 2 ? 2 : 1)) & 1 ? -1 : 1), \
+                   (z) == 3 ? 0 : (((s) >> 2) & 1 ? -1 : 1) }
+    G4(0, 0), G4(0, 1), G4(0, 2), G4(0, 3), G4(0, 4), G4(0, 5), G4(0, 6), G4(0, 7),
+    G4(1, 0), G4(1, 1), G4(1, 2), G4(1, 3), G4(1, 4), G4(1, 5), G4(1, 6), G4(1, 7),
+    G4(2, 0), G4(2, 1), G4(2, 2), G4(2, 3), G4(2, 4), G4(2, 5), G4(2, 6), G4(2, 7),
+    G4(3, 0), G4(3, 1), G4(3, 2), G4(3, 3), G4(3, 4), G4(3, 5), G4(3, 6), G4(3, 7),
+#undef G4
+};
+
 static inline REAL FN(fade)(REAL t)
 {
     return t * t * t * (t * (t * LIT(6.0) - LIT(15.0)) + LIT(10.0));
@@ -51,15 +74,14 @@ static inline REAL FN(lerp)(REAL t, REAL a, REAL b)
 
 static inline REAL FN(grad3)(int h, REAL x, REAL y, REAL z)
 {
-    int g = h & 15;
-    return (REAL)ta_grad3[g][0] * x + (REAL)ta_grad3[g][1] * y + (REAL)ta_grad3[g][2] * z;
+    const REAL *g = FN(grad3_tab)[h & 15];
+    return g[0] * x + g[1] * y + g[2] * z;
 }
 
 static inline REAL FN(grad4)(int h, REAL x, REAL y, REAL z, REAL w)
 {
-    int g = h & 31;
-    return (REAL)ta_grad4[g][0] * x + (REAL)ta_grad4[g][1] * y + (REAL)ta_grad4[g][2] * z
-         + (REAL)ta_grad4[g][3] * w;
+    const REAL *g = FN(grad4_tab)[h & 31];
+    return g[0] * x + g[1] * y + g[2] * z + g[3] * w;
 }
 
 /* The unscaled 3-D sum n from split coordinates. */
