@@ -8,7 +8,7 @@
 #include "effect.h"
 #include "texanim/noise.h"
 
-enum { SCALE, OFFSET, OCTAVES, LACUNARITY, GAIN, AMPLITUDE, SEED };
+enum { SCALE, OFFSET, OCTAVES, LACUNARITY, GAIN, AMPLITUDE, SEED, WEIGHT };
 
 static const struct ta_param_def params[] = {
     [SCALE] = { "scale", TA_PARAM_FLOAT, { 4 }, 1e-6, 1e6, "frequency: points are multiplied by it", NULL },
@@ -18,6 +18,7 @@ static const struct ta_param_def params[] = {
     [GAIN] = { "gain", TA_PARAM_FLOAT, { 0.5 }, 0, 1, "amplitude ratio of successive octaves", NULL },
     [AMPLITUDE] = { "amplitude", TA_PARAM_FLOAT, { 1 }, 0, 16, "contrast of the value around 0.5", NULL },
     [SEED] = { "seed", TA_PARAM_INT, { 0 }, -1000000, 1000000, "integer lattice offset", NULL },
+    [WEIGHT] = { "weight", TA_PARAM_FLOAT, { 1 }, -16, 16, "weight of this term in the sum of base textures", NULL },
 };
 
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)

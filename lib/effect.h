@@ -33,6 +33,10 @@ struct ta_pvalue {
     struct ta_binding bind;
     size_t ncolors;            /* COLORS only */
     double colors[TA_PALETTE_MAX][3];
+    size_t nlist;              /* FLOATS and TIMEFNS */
+    double list[TA_LIST_MAX];
+    struct ta_timefn fn;       /* TIMEFN */
+    struct ta_timefn *fns;     /* TIMEFNS: TA_LIST_MAX entries, allocated */
 };
 
 struct ta_effect {
@@ -50,7 +54,13 @@ struct ta_lower {
     struct ta_ir *ir;
     struct ta_error *err;
     const struct ta_logger *log;
+    int loop;  /* the scene loops: time-dependent parts must be periodic in ntime */
 };
+
+/* Finds a parameter index by key (or -1). */
+int ta_effect_param_index(const struct ta_effect_def *d, const char *key);
+/* The NTIME node. */
+uint32_t ta_lower_ntime(struct ta_lower *L);
 
 /* A FLOAT/INT/BOOL/ENUM parameter as an IR node: a constant, or the
  * expression a + b * f(clamp(ntime, 0, 1)) when bound. */
@@ -59,7 +69,9 @@ uint32_t ta_lower_param(struct ta_lower *L, const struct ta_effect *e, size_t id
 uint32_t ta_lower_vec3(struct ta_lower *L, const struct ta_effect *e, size_t idx);
 /* The plain value of a parameter (its constant; `a + b*f(0)` when bound). */
 double ta_effect_value(const struct ta_effect *e, size_t idx);
-/* The IR of f(clamp(ntime, 0, 1)) for a time function. */
+/* The IR of f(u) for a time function, where u = clamp(ntime, 0, 1); in a
+ * looping scene u = 0.5 - 0.5 cos(2 pi ntime), so that f(u) at ntime 0
+ * and 1 agree. */
 uint32_t ta_lower_timefn(struct ta_lower *L, const struct ta_timefn *f);
 
 int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...) TA_PRINTF(3, 4);

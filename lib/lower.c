@@ -26,12 +26,23 @@ double ta_effect_value(const struct ta_effect *e, size_t idx)
     return e->values[idx].v[0];
 }
 
+uint32_t ta_lower_ntime(struct ta_lower *L)
+{
+    return ta_ir_op(L->ir, TA_OP_NTIME, NULL, 0, 0, 0);
+}
+
 uint32_t ta_lower_timefn(struct ta_lower *L, const struct ta_timefn *f)
 {
     struct ta_ir *ir = L->ir;
-    uint32_t t = ta_ir_op3(ir, TA_OP_CLAMP, ta_ir_op(ir, TA_OP_NTIME, NULL, 0, 0, 0),
-                           ta_ir_const(ir, 0), ta_ir_const(ir, 1));
-    uint32_t one = ta_ir_const(ir, 1);
+    uint32_t one = ta_ir_const(ir, 1), t;
+    if (L->loop)
+        t = ta_ir_op2(ir, TA_OP_SUB, ta_ir_const(ir, 0.5),
+                      ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 0.5),
+                                ta_ir_op1(ir, TA_OP_COS,
+                                          ta_ir_op2(ir, TA_OP_MUL, ta_lower_ntime(L),
+                                                    ta_ir_const(ir, 6.283185307179586)))));
+    else
+        t = ta_ir_op3(ir, TA_OP_CLAMP, ta_lower_ntime(L), ta_ir_const(ir, 0), one);
     int k;
     switch (f->kind) {
     case TA_TIMEFN_IDENTITY:
@@ -246,7 +257,7 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     *out = NULL;
     if (!s)
         return ta_fail(err, log, TA_ERR_INVAL, "ta_prog_create: NULL scene");
-    if (!ta_scene_base(s))
+    if (!ta_scene_count(s, TA_EFFECT_BASE))
         return ta_fail(err, log, TA_ERR_STATE, "the scene has no base texture");
     p = calloc(1, sizeof(*p));
     if (!p)
@@ -261,16 +272,32 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     L.ir = &ir;
     L.err = err;
     L.log = log;
+    L.loop = p->settings.loop;
     pt = ta_ir_op(&ir, TA_OP_P, NULL, 0, 0, 0);
-    for (i = 0; i < ta_scene_motion_count(s); i++) {
-        const struct ta_effect *m = ta_scene_motion(s, i);
+    for (i = 0; i < ta_scene_count(s, TA_EFFECT_MOTION); i++) {
+        const struct ta_effect *m = ta_scene_get(s, TA_EFFECT_MOTION, i);
         if ((r = m->def->lower(&L, m, pt, &pt)) < 0)
             goto fail;
     }
-    if ((r = ta_scene_base(s)->def->lower(&L, ta_scene_base(s), pt, &val)) < 0)
-        goto fail;
-    if (ta_scene_color(s)) {
-        if ((r = ta_scene_color(s)->def->lower(&L, ta_scene_color(s), val, &col)) < 0)
+    val = 0;
+    for (i = 0; i < ta_scene_count(s, TA_EFFECT_BASE); i++) {
+        const struct ta_effect *b = ta_scene_get(s, TA_EFFECT_BASE, i);
+        int wi = ta_effect_param_index(b->def, "weight");
+        uint32_t q;
+        if ((r = b->def->lower(&L, b, pt, &q)) < 0)
+            goto fail;
+        if (wi >= 0)
+            q = ta_ir_op2(&ir, TA_OP_MUL, ta_lower_param(&L, b, (size_t)wi), q);
+        val = val ? ta_ir_op2(&ir, TA_OP_ADD, val, q) : q;
+    }
+    for (i = 0; i < ta_scene_count(s, TA_EFFECT_SHAPE); i++) {
+        const struct ta_effect *sh = ta_scene_get(s, TA_EFFECT_SHAPE, i);
+        if ((r = sh->def->lower(&L, sh, val, &val)) < 0)
+            goto fail;
+    }
+    if (ta_scene_count(s, TA_EFFECT_COLOR)) {
+        const struct ta_effect *c = ta_scene_get(s, TA_EFFECT_COLOR, 0);
+        if ((r = c->def->lower(&L, c, val, &col)) < 0)
             goto fail;
     } else {
         col = ta_ir_op3(&ir, TA_OP_VEC, val, val, val);

@@ -11,10 +11,16 @@
 struct ta_scene {
     struct ta_logger log;
     struct ta_scene_settings settings;
-    struct ta_effect *base;
-    struct ta_effect *color;
-    struct ta_effect *motions[TA_MAX_MOTIONS];
-    size_t nmotions;
+    /* per kind: the instances in order */
+    struct ta_effect *fx[TA_EFFECT_KIND_COUNT][TA_MAX_MOTIONS];
+    size_t n[TA_EFFECT_KIND_COUNT];
+};
+
+static const size_t kind_max[TA_EFFECT_KIND_COUNT] = {
+    [TA_EFFECT_BASE] = TA_MAX_TERMS,
+    [TA_EFFECT_MOTION] = TA_MAX_MOTIONS,
+    [TA_EFFECT_SHAPE] = TA_MAX_SHAPES,
+    [TA_EFFECT_COLOR] = 1,
 };
 
 int ta_isfinite(double v)
@@ -54,6 +60,7 @@ const char *ta_effect_kind_name(enum ta_effect_kind kind)
     switch (kind) {
     case TA_EFFECT_BASE: return "base";
     case TA_EFFECT_MOTION: return "motion";
+    case TA_EFFECT_SHAPE: return "shape";
     case TA_EFFECT_COLOR: return "color";
     default: return NULL;
     }
@@ -79,6 +86,16 @@ void ta_scene_settings_default(struct ta_scene_settings *s)
     s->view.y0 = -1;
     s->view.y1 = 1;
     s->view.z = 0;
+    s->camera.kind = TA_CAMERA_PLANE;
+    s->camera.projection = TA_PROJ_ORTHOGRAPHIC;
+    s->camera.fov = 40;
+    s->camera.distance = 4;
+    s->camera.radius = 1;
+    s->camera.lit = 0;
+    s->camera.light[0] = -1;
+    s->camera.light[1] = 1;
+    s->camera.light[2] = 1;
+    s->camera.ambient = 0.1;
 }
 
 int ta_scene_create(ta_scene **out, const struct ta_scene_params *p)
@@ -99,23 +116,25 @@ int ta_scene_create(ta_scene **out, const struct ta_scene_params *p)
 
 static void effect_free(struct ta_effect *e)
 {
+    size_t i;
     if (!e)
         return;
+    for (i = 0; i < e->def->info.nparams; i++)
+        free(e->values[i].fns);
     free(e->values);
     free(e);
 }
 
 void ta_scene_destroy(ta_scene **ps)
 {
-    size_t i;
+    size_t i, k;
     ta_scene *s;
     if (!ps || !*ps)
         return;
     s = *ps;
-    effect_free(s->base);
-    effect_free(s->color);
-    for (i = 0; i < s->nmotions; i++)
-        effect_free(s->motions[i]);
+    for (k = 0; k < TA_EFFECT_KIND_COUNT; k++)
+        for (i = 0; i < s->n[k]; i++)
+            effect_free(s->fx[k][i]);
     free(s);
     *ps = NULL;
 }
@@ -139,6 +158,22 @@ int ta_scene_set_settings(ta_scene *s, const struct ta_scene_settings *st, struc
         !(st->view.y1 > st->view.y0))
         return ta_fail(err, log, TA_ERR_RANGE,
                        "view window must be finite with x1 > x0 and y1 > y0");
+    {
+        const struct ta_camera *c = &st->camera;
+        int k, ok = 1;
+        for (k = 0; k < 3; k++)
+            ok &= ta_isfinite(c->light[k]) && ta_isfinite(c->background[k]) &&
+                  c->background[k] >= 0;
+        if ((unsigned)c->kind > TA_CAMERA_SPHERE || (unsigned)c->projection > TA_PROJ_PERSPECTIVE)
+            return ta_fail(err, log, TA_ERR_RANGE, "camera: unknown kind or projection");
+        if (!(c->fov > 0 && c->fov < 170) || !(c->distance > 0 && c->distance < 1e6) ||
+            !(c->radius > 0 && c->radius < 1e6) || (c->lit != 0 && c->lit != 1) ||
+            !(c->ambient >= 0 && c->ambient <= 1) || !ok ||
+            (c->lit && c->light[0] == 0 && c->light[1] == 0 && c->light[2] == 0))
+            return ta_fail(err, log, TA_ERR_RANGE,
+                           "camera: fov must lie in (0,170), distance and radius must be "
+                           "positive, ambient in [0,1], light a non-zero finite direction");
+    }
     s->settings = *st;
     return 0;
 }
@@ -177,10 +212,23 @@ static int effect_new(const struct ta_effect_def *d, struct ta_effect **out)
     for (i = 0; i < d->info.nparams; i++) {
         const struct ta_param_def *pd = &d->info.params[i];
         memcpy(e->values[i].v, pd->def, sizeof(pd->def));
-        if (pd->type == TA_PARAM_COLORS) {
-            /* Default palette: black to white. */
-            e->values[i].ncolors = 2;
-            e->values[i].colors[1][0] = e->values[i].colors[1][1] = e->values[i].colors[1][2] = 1;
+        if (pd->type == TA_PARAM_COLORS && pd->min >= 1) {
+            /* Default palette: black to white (or black alone). */
+            e->values[i].ncolors = pd->min > 2 ? (size_t)pd->min : (pd->max >= 2 ? 2 : 1);
+            if (e->values[i].ncolors >= 2) {
+                size_t k, nc = e->values[i].ncolors;
+                for (k = 0; k < nc; k++)
+                    e->values[i].colors[k][0] = e->values[i].colors[k][1] =
+                        e->values[i].colors[k][2] = (double)k / (double)(nc - 1);
+            }
+        }
+        ta_timefn_default(&e->values[i].fn);
+        if (pd->type == TA_PARAM_TIMEFNS) {
+            e->values[i].fns = calloc(TA_LIST_MAX, sizeof(*e->values[i].fns));
+            if (!e->values[i].fns) {
+                effect_free(e);
+                return TA_ERR_NOMEM;
+            }
         }
     }
     *out = e;
@@ -199,47 +247,29 @@ int ta_scene_add(ta_scene *s, const char *name, ta_effect **out, struct ta_error
     d = ta_effect_def_find(name);
     if (!d)
         return ta_fail(err, &s->log, TA_ERR_NOTFOUND, "no effect named '%s'", name);
-    if (d->info.kind == TA_EFFECT_MOTION && s->nmotions >= TA_MAX_MOTIONS)
-        return ta_fail(err, &s->log, TA_ERR_LIMIT, "a scene holds at most %d motions",
-                       TA_MAX_MOTIONS);
+    if (d->info.kind != TA_EFFECT_COLOR && s->n[d->info.kind] >= kind_max[d->info.kind])
+        return ta_fail(err, &s->log, TA_ERR_LIMIT, "a scene holds at most %zu %s effects",
+                       kind_max[d->info.kind], ta_effect_kind_name(d->info.kind));
     if ((r = effect_new(d, &e)) < 0)
         return ta_fail(err, &s->log, r, "out of memory adding effect '%s'", name);
-    switch (d->info.kind) {
-    case TA_EFFECT_BASE:
-        effect_free(s->base);
-        s->base = e;
-        break;
-    case TA_EFFECT_COLOR:
-        effect_free(s->color);
-        s->color = e;
-        break;
-    default:
-        s->motions[s->nmotions++] = e;
-        break;
+    if (d->info.kind == TA_EFFECT_COLOR && s->n[TA_EFFECT_COLOR]) {
+        effect_free(s->fx[TA_EFFECT_COLOR][0]);
+        s->n[TA_EFFECT_COLOR] = 0;
     }
+    s->fx[d->info.kind][s->n[d->info.kind]++] = e;
     if (out)
         *out = e;
     return 0;
 }
 
-ta_effect *ta_scene_base(const ta_scene *s)
+size_t ta_scene_count(const ta_scene *s, enum ta_effect_kind kind)
 {
-    return s ? s->base : NULL;
+    return s && (unsigned)kind < TA_EFFECT_KIND_COUNT ? s->n[kind] : 0;
 }
 
-ta_effect *ta_scene_color(const ta_scene *s)
+ta_effect *ta_scene_get(const ta_scene *s, enum ta_effect_kind kind, size_t i)
 {
-    return s ? s->color : NULL;
-}
-
-size_t ta_scene_motion_count(const ta_scene *s)
-{
-    return s ? s->nmotions : 0;
-}
-
-ta_effect *ta_scene_motion(const ta_scene *s, size_t i)
-{
-    return s && i < s->nmotions ? s->motions[i] : NULL;
+    return s && (unsigned)kind < TA_EFFECT_KIND_COUNT && i < s->n[kind] ? s->fx[kind][i] : NULL;
 }
 
 const struct ta_effect_info *ta_effect_info_of(const ta_effect *e)
@@ -247,14 +277,22 @@ const struct ta_effect_info *ta_effect_info_of(const ta_effect *e)
     return e ? &e->def->info : NULL;
 }
 
-static int find_param(const ta_effect *e, const char *key, struct ta_error *err)
+int ta_effect_param_index(const struct ta_effect_def *d, const char *key)
 {
     size_t i;
+    for (i = 0; i < d->info.nparams; i++)
+        if (!strcmp(d->info.params[i].key, key))
+            return (int)i;
+    return -1;
+}
+
+static int find_param(const ta_effect *e, const char *key, struct ta_error *err)
+{
+    int i;
     if (!e || !key)
         return ta_fail(err, NULL, TA_ERR_INVAL, "effect parameter: NULL argument");
-    for (i = 0; i < e->def->info.nparams; i++)
-        if (!strcmp(e->def->info.params[i].key, key))
-            return (int)i;
+    if ((i = ta_effect_param_index(e->def, key)) >= 0)
+        return i;
     return ta_fail(err, NULL, TA_ERR_NOTFOUND, "effect '%s' has no parameter '%s'",
                    e->def->info.name, key);
 }
@@ -369,6 +407,69 @@ int ta_effect_set_colors(ta_effect *e, const char *key, size_t n, const double (
     }
     memcpy(e->values[i].colors, rgb, n * sizeof(*rgb));
     e->values[i].ncolors = n;
+    return 0;
+}
+
+static int param_of_type(ta_effect *e, const char *key, enum ta_param_type type,
+                         const char *what, struct ta_error *err)
+{
+    int i = find_param(e, key, err);
+    if (i < 0)
+        return i;
+    if (e->def->info.params[i].type != type)
+        return ta_fail(err, NULL, TA_ERR_TYPE, "%s.%s is not %s", e->def->info.name, key, what);
+    return i;
+}
+
+int ta_effect_set_floats(ta_effect *e, const char *key, size_t n, const double *v,
+                         struct ta_error *err)
+{
+    int i = param_of_type(e, key, TA_PARAM_FLOATS, "a list of numbers", err), r;
+    size_t k;
+    if (i < 0)
+        return i;
+    if (n > TA_LIST_MAX || (n && !v))
+        return ta_fail(err, NULL, TA_ERR_RANGE, "%s.%s holds at most %d numbers (got %zu)",
+                       e->def->info.name, key, TA_LIST_MAX, n);
+    for (k = 0; k < n; k++)
+        if ((r = check_range(e, &e->def->info.params[i], v[k], err)) < 0)
+            return r;
+    if (n)
+        memcpy(e->values[i].list, v, n * sizeof(*v));
+    e->values[i].nlist = n;
+    return 0;
+}
+
+int ta_effect_set_timefn(ta_effect *e, const char *key, const struct ta_timefn *f,
+                         struct ta_error *err)
+{
+    int i = param_of_type(e, key, TA_PARAM_TIMEFN, "a time function", err), r;
+    if (i < 0)
+        return i;
+    if (!f)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "%s.%s: NULL time function", e->def->info.name, key);
+    if ((r = ta_timefn_check(f, err)) < 0)
+        return r;
+    e->values[i].fn = *f;
+    return 0;
+}
+
+int ta_effect_set_timefns(ta_effect *e, const char *key, size_t n, const struct ta_timefn *f,
+                          struct ta_error *err)
+{
+    int i = param_of_type(e, key, TA_PARAM_TIMEFNS, "a list of time functions", err), r;
+    size_t k;
+    if (i < 0)
+        return i;
+    if (n > TA_LIST_MAX || (n && !f))
+        return ta_fail(err, NULL, TA_ERR_RANGE, "%s.%s holds at most %d time functions (got %zu)",
+                       e->def->info.name, key, TA_LIST_MAX, n);
+    for (k = 0; k < n; k++)
+        if ((r = ta_timefn_check(&f[k], err)) < 0)
+            return r;
+    if (n)
+        memcpy(e->values[i].fns, f, n * sizeof(*f));
+    e->values[i].nlist = n;
     return 0;
 }
 

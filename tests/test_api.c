@@ -69,7 +69,7 @@ static void test_scene_errors(void **state)
     assert_int_equal(ta_scene_add(s, NULL, &e, &err), TA_ERR_INVAL);
     assert_int_equal(ta_scene_add(s, "fbm", &e, NULL), 0); /* err may be NULL */
     assert_non_null(e);
-    assert_ptr_equal(ta_scene_base(s), e);
+    assert_ptr_equal(ta_scene_get(s, TA_EFFECT_BASE, 0), e);
     /* parameters: unknown key, wrong type, out of range, non-finite */
     assert_int_equal(ta_effect_set_float(e, "nope", 1, &err), TA_ERR_NOTFOUND);
     assert_non_null(strstr(err.msg, "nope"));
@@ -139,8 +139,8 @@ static void test_scene_errors(void **state)
     for (i = 0; i < TA_MAX_MOTIONS; i++)
         assert_int_equal(ta_scene_add(s, "linear", &m, &err), 0);
     assert_int_equal(ta_scene_add(s, "linear", &m, &err), TA_ERR_LIMIT);
-    assert_int_equal(ta_scene_motion_count(s), TA_MAX_MOTIONS);
-    assert_null(ta_scene_motion(s, TA_MAX_MOTIONS));
+    assert_int_equal(ta_scene_count(s, TA_EFFECT_MOTION), TA_MAX_MOTIONS);
+    assert_null(ta_scene_get(s, TA_EFFECT_MOTION, TA_MAX_MOTIONS));
     /* settings */
     assert_int_equal(ta_scene_get_settings(s, &st), 0);
     st.frames = 0;

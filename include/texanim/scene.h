@@ -1,11 +1,16 @@
 /*
  * scene.h: the scene model and the effect registry.
  *
- * A scene holds one base texture, a stack of point motions applied in
- * order before the texture is evaluated, and one colour map. Each is an
- * instance of a registered effect: a name, a kind and a table of typed
- * parameters with defaults and ranges. Any float parameter can instead be
- * bound to a function of time, value(t) = a + b * f(t) (the paper's eq. 2).
+ * A scene is evaluated at a point P and a time ntime as
+ *     P'  = motion_m(... motion_1(P))                 (paper sec. 2.1)
+ *     q   = sum_i weight_i * base_i(P')               (eq. 1-2)
+ *     v   = shape_k(... shape_1(q))                   (eq. 3-4)
+ *     rgb = color(v)                                  (sec. 2.3)
+ * Each stage is an instance of a registered effect: a name, a kind and a
+ * table of typed parameters with defaults and ranges. Any float parameter
+ * can instead be bound to a function of time, value(t) = a + b * f(t)
+ * (eq. 2 and 4); every base effect has a float parameter `weight`.
+ * Without a colour map the colour is grey (v, v, v).
  *
  * Lifetime: a scene owns its effect instances; `ta_effect` handles stay
  * valid until the scene is destroyed. A scene is not thread-safe while it
@@ -27,8 +32,9 @@ typedef struct ta_scene ta_scene;
 typedef struct ta_effect ta_effect;
 
 enum ta_effect_kind {
-    TA_EFFECT_BASE = 0,  /* the texture: point -> value in [0,1] */
+    TA_EFFECT_BASE = 0,  /* a texture term: point -> value (usually in [0,1]) */
     TA_EFFECT_MOTION,    /* point -> moved point, applied before the base */
+    TA_EFFECT_SHAPE,     /* value -> value, applied after the sum of the terms */
     TA_EFFECT_COLOR,     /* value -> linear RGB colour */
     TA_EFFECT_KIND_COUNT
 };
@@ -39,8 +45,13 @@ enum ta_param_type {
     TA_PARAM_BOOL,      /* 0 or 1 */
     TA_PARAM_VEC3,      /* three reals */
     TA_PARAM_ENUM,      /* one of a list of names, stored as its index */
-    TA_PARAM_COLORS,    /* a list of 1..TA_PALETTE_MAX linear RGB colours */
+    TA_PARAM_COLORS,    /* a list of linear RGB colours (count in [min, max]) */
+    TA_PARAM_FLOATS,    /* a list of 0..TA_LIST_MAX reals, each in [min, max] */
+    TA_PARAM_TIMEFN,    /* one time function (default: identity) */
+    TA_PARAM_TIMEFNS,   /* a list of 0..TA_LIST_MAX time functions */
 };
+
+#define TA_LIST_MAX 64
 
 /* One parameter of an effect. For VEC3 the default is def[0..2] and the
  * range applies to each component. For ENUM, `enums` is a NULL-terminated
@@ -79,6 +90,30 @@ struct ta_view {
     double x0, x1, y0, y1, z;
 };
 
+/* The camera of the C reference renderer (and of the emitted reference
+ * scenes). A plane camera looks down -z at the plane z = view.z; a sphere
+ * camera looks at a sphere of `radius` at the origin. Orthographic views
+ * show the window of `view` (for a sphere, the window frames the sphere);
+ * perspective views put the eye at (0, 0, view.z + distance) looking down
+ * -z with a horizontal field of view of `fov` degrees. Pixels where the
+ * view misses the sphere get `background`. With `lit`, the colour is
+ * multiplied by ambient + (1 - ambient) * max(0, N . L) for the unit light
+ * direction `light` (Lambert), N the surface normal. */
+enum ta_camera_kind { TA_CAMERA_PLANE = 0, TA_CAMERA_SPHERE };
+enum ta_projection { TA_PROJ_ORTHOGRAPHIC = 0, TA_PROJ_PERSPECTIVE };
+
+struct ta_camera {
+    enum ta_camera_kind kind;         /* default plane */
+    enum ta_projection projection;    /* default orthographic */
+    double fov;                       /* degrees, (0, 170); default 40 */
+    double distance;                  /* > 0; default 4 */
+    double radius;                    /* sphere radius > 0; default 1 */
+    int lit;                          /* 0 or 1; default 0 */
+    double light[3];                  /* default (-1, 1, 1), normalised when used */
+    double ambient;                   /* [0,1]; default 0.1 */
+    double background[3];             /* default black */
+};
+
 /* Scene-wide settings. Frame i of N has ntime = i / (N - 1) (0 for N = 1),
  * or i / N when `loop` is set. */
 struct ta_scene_settings {
@@ -86,11 +121,14 @@ struct ta_scene_settings {
     int width, height;    /* 1..TA_MAX_IMAGE_SIZE; default 256 x 256 */
     int loop;             /* 0 or 1 */
     struct ta_view view;  /* default: x and y in [-1,1], z = 0 */
+    struct ta_camera camera;
 };
 
 #define TA_MAX_FRAMES 100000
 #define TA_MAX_IMAGE_SIZE 16384
 #define TA_MAX_MOTIONS 32
+#define TA_MAX_SHAPES 32
+#define TA_MAX_TERMS 8
 
 struct ta_scene_params {
     struct ta_logger log;
@@ -110,16 +148,15 @@ TA_API int ta_scene_get_settings(const ta_scene *s, struct ta_scene_settings *st
 TA_API double ta_scene_frame_time(const ta_scene *s, int i);
 
 /* Adds an instance of the named effect with its default parameters. A base
- * or colour effect replaces the scene's current one; a motion is pushed on
- * top of the stack. `out` may be NULL. */
+ * effect adds a term to the sum, a motion or shape is pushed on top of its
+ * stack, and a colour effect replaces the scene's colour map. `out` may be
+ * NULL. Fails with TA_ERR_LIMIT past TA_MAX_TERMS, TA_MAX_MOTIONS or
+ * TA_MAX_SHAPES. */
 TA_API int ta_scene_add(ta_scene *s, const char *effect, ta_effect **out, struct ta_error *err);
 
-/* The effects of a scene: the base (or NULL), the colour map (or NULL),
- * and the motions in order. */
-TA_API ta_effect *ta_scene_base(const ta_scene *s);
-TA_API ta_effect *ta_scene_color(const ta_scene *s);
-TA_API size_t ta_scene_motion_count(const ta_scene *s);
-TA_API ta_effect *ta_scene_motion(const ta_scene *s, size_t i);
+/* The effects of a scene of one kind, in order (the colour map: 0 or 1). */
+TA_API size_t ta_scene_count(const ta_scene *s, enum ta_effect_kind kind);
+TA_API ta_effect *ta_scene_get(const ta_scene *s, enum ta_effect_kind kind, size_t i);
 
 TA_API const struct ta_effect_info *ta_effect_info_of(const ta_effect *e);
 
@@ -132,6 +169,12 @@ TA_API int ta_effect_set_vec3(ta_effect *e, const char *key, const double v[3], 
 TA_API int ta_effect_set_enum(ta_effect *e, const char *key, const char *name, struct ta_error *err);
 TA_API int ta_effect_set_colors(ta_effect *e, const char *key, size_t n, const double (*rgb)[3],
                                 struct ta_error *err);
+TA_API int ta_effect_set_floats(ta_effect *e, const char *key, size_t n, const double *v,
+                                struct ta_error *err);
+TA_API int ta_effect_set_timefn(ta_effect *e, const char *key, const struct ta_timefn *f,
+                                struct ta_error *err);
+TA_API int ta_effect_set_timefns(ta_effect *e, const char *key, size_t n,
+                                 const struct ta_timefn *f, struct ta_error *err);
 
 /* A float parameter bound to time: value(ntime) = a + b * f(ntime). */
 struct ta_binding {
