@@ -1,9 +1,10 @@
-project('texanim', 'c',
+project('texanim', 'c', 'cpp',
   version: run_command(find_program('tools/version.sh'), check: true).stdout().strip(),
   license: 'MIT',
   meson_version: '>= 1.0.0',
   default_options: [
     'c_std=c99',
+    'cpp_std=c++17',
     'warning_level=2',
     'buildtype=release',
     'default_library=both',

@@ -4,6 +4,7 @@
  * followed by the outputs. Constants print so they read back exactly.
  */
 #include "emitter.h"
+#include "internal.h"
 #include "texanim/spline.h"
 
 static int emit_ir(const struct ta_prog *p, const struct ta_emit_params *ep,
@@ -12,8 +13,8 @@ static int emit_ir(const struct ta_prog *p, const struct ta_emit_params *ep,
     const struct ta_ir *ir = &p->ir;
     size_t i;
     (void)names;
-    (void)err;
-    (void)ep;
+    if (ep->part != TA_PART_MAIN)
+        return ta_fail(err, &p->log, TA_ERR_UNSUPPORTED, "the ir backend has only a main part");
     ta_buf_printf(b, "# texanim IR: %zu nodes", ir->nnodes - 1);
     if (p->time_folded) {
         ta_buf_puts(b, ", ntime folded to ");

@@ -15,6 +15,22 @@ void ta_emit_params_default(struct ta_emit_params *p)
     p->backend = "ir";
     p->prefix = "ta";
     p->mode = TA_EMIT_EXACT;
+    p->part = TA_PART_MAIN;
+    p->basename = "texanim";
+}
+
+static int basename_ok(const char *s)
+{
+    size_t n = strlen(s), i;
+    if (n < 1 || n > 64 || s[0] == '.' || s[0] == '-')
+        return 0;
+    for (i = 0; i < n; i++) {
+        char c = s[i];
+        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+              c == '_' || c == '-' || c == '.'))
+            return 0;
+    }
+    return 1;
 }
 
 void ta_text_free(struct ta_text *t)
@@ -94,6 +110,15 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
                        ep->backend ? ep->backend : "(null)");
     if (ep->mode != TA_EMIT_EXACT && ep->mode != TA_EMIT_NATIVE)
         return ta_fail(err, &p->log, TA_ERR_INVAL, "emit mode must be exact or native");
+    if ((unsigned)ep->part > TA_PART_INI)
+        return ta_fail(err, &p->log, TA_ERR_INVAL, "unknown output part %d", (int)ep->part);
+    if (ep->basename && !basename_ok(ep->basename))
+        return ta_fail(err, &p->log, TA_ERR_INVAL,
+                       "file base name must be 1..64 letters, digits, '_', '-' or '.', "
+                       "not starting with '.' or '-'");
+    if (ep->width < 0 || ep->height < 0 || ep->width > TA_MAX_IMAGE_SIZE ||
+        ep->height > TA_MAX_IMAGE_SIZE || ep->frames < 0 || ep->frames > TA_MAX_FRAMES)
+        return ta_fail(err, &p->log, TA_ERR_RANGE, "image size or frame count out of range");
     prefix = ep->prefix ? ep->prefix : "ta";
     if (!prefix_ok(prefix))
         return ta_fail(err, &p->log, TA_ERR_INVAL,

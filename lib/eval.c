@@ -180,3 +180,121 @@ int ta_render_rowsf(const ta_prog *p, double ntime, const struct ta_view *v, int
     free(buf);
     return ret;
 }
+
+/* One primary ray per pixel centre. Returns 1 and the hit point and normal
+ * when the ray meets the scene's surface. */
+static int camera_ray(const struct ta_scene_settings *st, int i, int j, double hit[3],
+                      double nrm[3])
+{
+    const struct ta_camera *c = &st->camera;
+    const struct ta_view *v = &st->view;
+    double px = v->x0 + (i + 0.5) * (v->x1 - v->x0) / st->width;
+    double py = v->y1 - (j + 0.5) * (v->y1 - v->y0) / st->height;
+    double o[3], d[3];
+    if (c->projection == TA_PROJ_ORTHOGRAPHIC) {
+        o[0] = px;
+        o[1] = py;
+        o[2] = v->z + c->distance;
+        d[0] = 0;
+        d[1] = 0;
+        d[2] = -1;
+    } else {
+        double tx = tan(c->fov * 3.141592653589793 / 360.0);
+        double sx = (2.0 * (i + 0.5) / st->width - 1.0) * tx;
+        double sy = (1.0 - 2.0 * (j + 0.5) / st->height) * tx * st->height / st->width;
+        double len = sqrt(sx * sx + sy * sy + 1.0);
+        o[0] = 0;
+        o[1] = 0;
+        o[2] = (c->kind == TA_CAMERA_PLANE ? v->z : 0) + c->distance;
+        d[0] = sx / len;
+        d[1] = sy / len;
+        d[2] = -1.0 / len;
+    }
+    if (c->kind == TA_CAMERA_PLANE) {
+        double t = (v->z - o[2]) / d[2];
+        hit[0] = o[0] + t * d[0];
+        hit[1] = o[1] + t * d[1];
+        hit[2] = v->z;
+        nrm[0] = 0;
+        nrm[1] = 0;
+        nrm[2] = 1;
+        return 1;
+    } else {
+        /* |o + t d|^2 = r^2, nearest t */
+        double b = o[0] * d[0] + o[1] * d[1] + o[2] * d[2];
+        double cc = o[0] * o[0] + o[1] * o[1] + o[2] * o[2] - c->radius * c->radius;
+        double disc = b * b - cc, t;
+        int k;
+        if (disc < 0)
+            return 0;
+        t = -b - sqrt(disc);
+        for (k = 0; k < 3; k++) {
+            hit[k] = o[k] + t * d[k];
+            nrm[k] = hit[k] / c->radius;
+        }
+        return 1;
+    }
+}
+
+int ta_render_scene_rows(const ta_prog *p, double ntime, const struct ta_scene_settings *st,
+                         int row0, int row1, double *rgb)
+{
+    const struct ta_camera *c;
+    double *buf, light[3] = { 0, 0, 0 }, ll;
+    unsigned char *hitmask;
+    int w, j, i, k, ret = 0;
+    if (!p || !st || !rgb || !ta_isfinite(ntime) || st->width < 1 || st->height < 1 ||
+        st->width > TA_MAX_IMAGE_SIZE || st->height > TA_MAX_IMAGE_SIZE || row0 < 0 ||
+        row1 > st->height || row0 > row1)
+        return TA_ERR_INVAL;
+    c = &st->camera;
+    w = st->width;
+    ll = sqrt(c->light[0] * c->light[0] + c->light[1] * c->light[1] + c->light[2] * c->light[2]);
+    if (c->lit && !(ll > 0))
+        return TA_ERR_INVAL;
+    for (k = 0; k < 3 && c->lit; k++)
+        light[k] = c->light[k] / ll;
+    buf = malloc((size_t)w * 9 * sizeof(*buf));
+    hitmask = malloc((size_t)w);
+    if (!buf || !hitmask) {
+        free(buf);
+        free(hitmask);
+        return TA_ERR_NOMEM;
+    }
+    for (j = row0; j < row1 && ret == 0; j++) {
+        double *out = rgb + (size_t)(j - row0) * 3 * w;
+        size_t n = 0, m;
+        for (i = 0; i < w; i++) {
+            double hit[3], nrm[3];
+            hitmask[i] = (unsigned char)camera_ray(st, i, j, hit, nrm);
+            if (!hitmask[i])
+                continue;
+            buf[n] = hit[0];
+            buf[w + n] = hit[1];
+            buf[2 * w + n] = hit[2];
+            buf[6 * w + n] = nrm[0] * light[0] + nrm[1] * light[1] + nrm[2] * light[2];
+            n++;
+        }
+        ret = ta_eval(p, ntime, n, buf, buf + w, buf + 2 * w, buf + 3 * w, buf + 4 * w,
+                      buf + 5 * w, NULL);
+        for (i = 0, m = 0; i < w; i++) {
+            if (!hitmask[i]) {
+                for (k = 0; k < 3; k++)
+                    out[3 * i + k] = c->background[k];
+                continue;
+            }
+            for (k = 0; k < 3; k++) {
+                double col = buf[(3 + k) * w + m];
+                if (c->lit) {
+                    double ndl = buf[6 * w + m] > 0 ? buf[6 * w + m] : 0;
+                    col *= c->ambient + (1 - c->ambient) * ndl;
+                }
+                out[3 * i + k] = col;
+            }
+            m++;
+        }
+    }
+    free(buf);
+    free(hitmask);
+    return ret;
+}

@@ -89,7 +89,7 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
         break;
     case TA_OP_VNOISE3:
         for (c = 0; c < 3; c++) {
-            SNOISE3_B(m, a[0][0], a[0][1], a[0][2], n->i0 + (c == 0 ? 0 : c == 1 ? 101 : 203),
+            SNOISE3_B(m, a[0][0], a[0][1], a[0][2], ta_seed_reduce(n->i0) + (c == 0 ? 0 : c == 1 ? 101 : 203),
                       o[c]);
             LOOP o[c][i] = LIT(0.5) + LIT(0.5) * o[c][i];
         }

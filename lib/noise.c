@@ -83,6 +83,7 @@ void ta_vnoise3(double x, double y, double z, int seed, double out[3])
 {
     if (!out)
         return;
+    seed = ta_seed_reduce(seed);
     out[0] = ta_noise3(x, y, z, seed);
     out[1] = ta_noise3(x, y, z, seed + 101);
     out[2] = ta_noise3(x, y, z, seed + 203);

@@ -52,8 +52,8 @@ static const REAL FN(grad3_tab)[16][4] = {
 
 static const REAL FN(grad4_tab)[32][4] = {
 #define G4(z, s) { (z) == 0 ? 0 : ((s) & 1 ? -1 : 1), \
-                   (z) == 1 ? 0 : (((s) >> ((z) < 1 ? 1 : 0)) & 1 ? -1 : 1), \
-                   (z) == 2 ? 0 : (((s) >> ((z) < 2 ? 2 : 1)) & 1 ? -1 : 1), \
+                   (z) == 1 ? 0 : (((s) >> ((z) < 1 ? 0 : 1)) & 1 ? -1 : 1), \
+                   (z) == 2 ? 0 : (((s) >> ((z) < 2 ? 1 : 2)) & 1 ? -1 : 1), \
                    (z) == 3 ? 0 : (((s) >> 2) & 1 ? -1 : 1) }
     G4(0, 0), G4(0, 1), G4(0, 2), G4(0, 3), G4(0, 4), G4(0, 5), G4(0, 6), G4(0, 7),
     G4(1, 0), G4(1, 1), G4(1, 2), G4(1, 3), G4(1, 4), G4(1, 5), G4(1, 6), G4(1, 7),
@@ -228,7 +228,7 @@ static void FN(fractal_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
             out[base + i] = 0;
         for (k = 0; k < nb; k++) {
             REAL wk = k < full ? a : frac * a;
-            int sm = ta_seed_reduce(seed + k);
+            int sm = ta_seed_reduce(ta_seed_reduce(seed) + k);
             for (i = 0; i < m; i++) {
                 px[i] = x[base + i] * f;
                 py[i] = y[base + i] * f;

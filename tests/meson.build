@@ -2,7 +2,7 @@ cmocka_dep = dependency('cmocka', required: true)
 
 # One cmocka executable per area; all in suite 'unit'.
 unit_tests = {
-  #NOISE 'noise': 'test_noise.c',
+  'noise': 'test_noise.c',
   'spline': 'test_spline.c',
   'timefn': 'test_timefn.c',
   'ir': 'test_ir.c',

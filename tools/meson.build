@@ -1,3 +1,8 @@
+oiio_dep = dependency('OpenImageIO')
+taimage = static_library('taimage', 'image.cc', dependencies: [oiio_dep])
+taimage_dep = declare_dependency(link_with: taimage, include_directories: include_directories('.'),
+  dependencies: [oiio_dep])
+
 texanim_exe = executable('texanim', 'texanim.c',
   dependencies: [texanim_dep, m_dep, thread_dep],
   install: true)

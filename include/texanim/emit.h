@@ -23,11 +23,39 @@ enum ta_emit_mode {
     TA_EMIT_NATIVE,    /* the target's own noise (faster, different values) */
 };
 
+/* Which file of a backend's output to print. Backends that have no such
+ * part fail with TA_ERR_UNSUPPORTED.
+ *   MAIN          rsl: the surface shader (.sl); pov: the scene (.pov);
+ *                 ir: the dump
+ *   INCLUDE       pov: the include file (.inc) with the texture's functions,
+ *                 pigment and normal, for the user's own scenes
+ *   DISPLACEMENT  rsl: the scalar texture as a displacement shader
+ *   RIB           rsl: the RIB that renders the reference view
+ *   INI           pov: the INI of a clock-driven animation */
+enum ta_emit_part {
+    TA_PART_MAIN = 0,
+    TA_PART_INCLUDE,
+    TA_PART_DISPLACEMENT,
+    TA_PART_RIB,
+    TA_PART_INI,
+};
+
 struct ta_emit_params {
     const char *backend;   /* registered emitter name, e.g. "ir" */
     const char *prefix;    /* identifier prefix: [A-Za-z][A-Za-z0-9_]*, <= 16 chars; default "ta" */
     enum ta_emit_mode mode;
-    int snippet;           /* emit the code chunk only, not a whole shader/scene */
+    enum ta_emit_part part;
+    int snippet;           /* MAIN only: the code chunk alone, to paste into a shader/scene */
+    int lit;               /* rsl MAIN: plastic lighting instead of the unlit colour */
+    int clock;             /* pov: read ntime from `clock` (one scene for every frame) */
+    /* File names one output uses to name another (pov MAIN includes
+     * "BASENAME.inc"; INI names "BASENAME.pov" and its output; RIB names
+     * the shader "BASENAME" and the image "BASENAME.tif"). Letters, digits,
+     * '_', '-' and '.', 1..64 characters, not starting with '.' or '-';
+     * default "texanim". */
+    const char *basename;
+    int width, height;     /* image size for scenes, RIB and INI; 0 = the program's settings */
+    int frames;            /* INI and RIB: the number of frames; 0 = the program's settings */
 };
 TA_API void ta_emit_params_default(struct ta_emit_params *p);
 

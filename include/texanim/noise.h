@@ -18,7 +18,7 @@
  * over every gradient assignment, see tests/test_noise.c). The signed noise is
  * s = 0.96 n (3-D) or s = 0.64 n (4-D), in [-1,1], and the noise is
  * 0.5 + 0.5 s, in [0,1]; it is exactly 0.5 at every lattice point. Observed
- * over a million random points: 3-D noise 0.06..0.97, 4-D 0.17..0.83, mean 0.5
+ * over a million random points: 3-D noise 0.04..0.97, 4-D 0.17..0.85, mean 0.5
  * (the bound needs an adversarial hash). A NaN or infinite coordinate is
  * treated as the lattice origin of its axis.
  *
@@ -60,8 +60,8 @@ TA_API float ta_noise4f(float x, float y, float z, float w, int seed, int wperio
 /* Signed noise 2*noise - 1, in [-1,1]; 0 at integer points. */
 TA_API double ta_snoise3(double x, double y, double z, int seed);
 
-/* Vector noise: three independent noises in [0,1] (seeds seed, seed+101,
- * seed+203), one per component. */
+/* Vector noise: three independent noises in [0,1] (seeds s, s+101, s+203
+ * with s the seed reduced to 0..288), one per component. */
 TA_API void ta_vnoise3(double x, double y, double z, int seed, double out[3]);
 
 /* Parameters of a fractal sum. Octave i (0-based) samples the noise at

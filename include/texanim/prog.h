@@ -67,6 +67,13 @@ TA_API int ta_render_rows(const ta_prog *p, double ntime, const struct ta_view *
 TA_API int ta_render_rowsf(const ta_prog *p, double ntime, const struct ta_view *view,
                            int width, int height, int row0, int row1, float *rgb);
 
+/* The same for the scene's whole camera (struct ta_camera in scene.h):
+ * plane or sphere, orthographic or perspective, unlit or Lambert lit.
+ * Rows [row0, row1) of st->width x st->height. */
+TA_API int ta_render_scene_rows(const ta_prog *p, double ntime,
+                                const struct ta_scene_settings *st, int row0, int row1,
+                                double *rgb);
+
 #ifdef __cplusplus
 }
 #endif
