@@ -56,6 +56,8 @@ lib_sources = files(
   'effects/fbm.c',
   'effects/linear.c',
   'effects/palette.c',
+  'effects/palettes.c',
+  'effects/hermite.c',
   'backends/registry.c',
   'backends/ir.c',
 )

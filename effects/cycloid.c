@@ -12,10 +12,11 @@
  * rise 0.5) give the paper's code
  *     angle = 6 * PI * ntime;
  *     P2 -= (0.05 * (1 - 0.2 * cos(angle)), 0.05 * (fi - 0.2 * sin(angle)), -0.5 * ntime);
- * with fi = phase_y. Seen across the axis the point circles with radius
- * k radius while it moves along the axis, which traces a cycloid (curtate
- * for k < 1 at the paper's ratio of rise to circling). At ntime 0 the
- * point is moved by -(radius_x (1 - k), radius_y phase_y, 0).
+ * with fi = phase_y. The point circles across the axis on an ellipse of
+ * semi-axes k radius_x and k radius_y, centred at -(radius_x e1 +
+ * radius_y phase_y e2), while it moves along the axis (the paper calls the
+ * path a cycloid). At ntime 0 the point is moved by -(radius_x (1 - k) e1
+ * + radius_y phase_y e2).
  *
  * Loop mode: periods is rounded to the nearest integer (floor(periods +
  * 0.5)) and rise is ignored (taken as 0), so ntime 1 gives ntime 0 again.

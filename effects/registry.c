@@ -7,10 +7,14 @@
 extern const struct ta_effect_def ta_effect_fbm;
 extern const struct ta_effect_def ta_effect_linear;
 extern const struct ta_effect_def ta_effect_palette;
+extern const struct ta_effect_def ta_effect_palettes;
+extern const struct ta_effect_def ta_effect_hermite;
 
 const struct ta_effect_def *const ta_effect_defs[] = {
     &ta_effect_fbm,
     &ta_effect_linear,
     &ta_effect_palette,
+    &ta_effect_palettes,
+    &ta_effect_hermite,
 };
 const size_t ta_effect_ndefs = sizeof(ta_effect_defs) / sizeof(ta_effect_defs[0]);

@@ -7,6 +7,7 @@ unit_tests = {
   'timefn': 'test_timefn.c',
   'ir': 'test_ir.c',
   'api': 'test_api.c',
+  'colors': 'test_colors.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,

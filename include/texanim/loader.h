@@ -17,14 +17,16 @@
  *   TA_ERR_IO       the file cannot be opened or read (with strerror text)
  *   TA_ERR_LIMIT    the file is larger than TA_MAX_SCENE_FILE bytes, or a
  *                   section has more effects than a scene holds
- *   TA_ERR_PARSE    not well-formed YAML, not one document, an empty file,
+ *   TA_ERR_PARSE    not well-formed YAML (including nesting deeper than
+ *                   libfyaml's limit), not one document, an empty file,
  *                   aliases or tags, an unknown or duplicate key, a missing
- *                   or unsupported format version, an unknown effect or one
- *                   of the wrong kind for its section
+ *                   or unsupported format version, an effect of the wrong
+ *                   kind for its section
  *   TA_ERR_TYPE     a value of the wrong type (text for a number, ...)
  *   TA_ERR_RANGE    a value outside its range, NaN or infinite
- *   TA_ERR_NOTFOUND an unknown choice for a choice parameter
+ *   TA_ERR_NOTFOUND an unknown effect, choice or time function name
  *   TA_ERR_NOMEM    an allocation failed
+ * Unknown keys and names come with the closest known one suggested.
  *
  * Ownership: on success *out is a new scene owned by the caller (destroy it
  * with ta_scene_destroy); it logs through p->log like ta_scene_create.
