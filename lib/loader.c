@@ -127,11 +127,20 @@ static int node_loc(struct ld *L, struct fy_node *n, int *line, int *col, int de
     if (!n || depth > LD_MAXDEPTH)
         return 0;
     if (fy_node_get_type(n) == FYNT_SCALAR) {
-        if (!tok_loc(fy_node_get_scalar_token(n), line, col))
+        struct fy_token *t = fy_node_get_scalar_token(n);
+        const struct fy_mark *m = t ? fy_token_start_mark(t) : NULL;
+        enum fy_node_style st = fy_node_get_style(n);
+        if (!tok_loc(t, line, col))
             return 0;
-        /* An alias token starts after its '*'. */
-        if (fy_node_get_style(n) == FYNS_ALIAS && *col > 1)
-            (*col)--;
+        /* Alias and quoted scalar tokens start after their '*' or quote:
+         * point at that character instead. */
+        if ((st == FYNS_ALIAS || st == FYNS_SINGLE_QUOTED || st == FYNS_DOUBLE_QUOTED) && m &&
+            *col > 1 && m->input_pos > 0 && m->input_pos <= L->len) {
+            char c = L->text[m->input_pos - 1];
+            if ((st == FYNS_ALIAS && c == '*') || (st == FYNS_SINGLE_QUOTED && c == '\'') ||
+                (st == FYNS_DOUBLE_QUOTED && c == '"'))
+                (*col)--;
+        }
         return 1;
     }
     if (L->diag) {

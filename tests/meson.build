@@ -8,6 +8,7 @@ unit_tests = {
   'ir': 'test_ir.c',
   'api': 'test_api.c',
   'colors': 'test_colors.c',
+  'bases': 'test_bases.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,
