@@ -15,6 +15,12 @@ extern const struct ta_effect_def ta_effect_scale;
 extern const struct ta_effect_def ta_effect_power;
 extern const struct ta_effect_def ta_effect_remap;
 extern const struct ta_effect_def ta_effect_linear;
+extern const struct ta_effect_def ta_effect_helix;
+extern const struct ta_effect_def ta_effect_spiral;
+extern const struct ta_effect_def ta_effect_cycloid;
+extern const struct ta_effect_def ta_effect_perturb;
+extern const struct ta_effect_def ta_effect_attractor;
+extern const struct ta_effect_def ta_effect_lens;
 extern const struct ta_effect_def ta_effect_palette;
 extern const struct ta_effect_def ta_effect_palettes;
 extern const struct ta_effect_def ta_effect_hermite;
@@ -28,6 +34,12 @@ const struct ta_effect_def *const ta_effect_defs[] = {
     &ta_effect_marble,
     &ta_effect_wood,
     &ta_effect_linear,
+    &ta_effect_helix,
+    &ta_effect_spiral,
+    &ta_effect_cycloid,
+    &ta_effect_perturb,
+    &ta_effect_attractor,
+    &ta_effect_lens,
     &ta_effect_palette,
     &ta_effect_palettes,
     &ta_effect_hermite,

@@ -86,6 +86,7 @@
 #define LD_MAXKEYS 64     /* keys of one mapping we track (effect parameters and more) */
 #define LD_NAME 64        /* longest key or name we compare */
 #define LD_MAXDEPTH 256   /* nesting guard of the alias/tag walk */
+#define LD_MAXEFFECTS 256 /* effects of one kind listed in a suggestion */
 
 /* ---- context and errors ------------------------------------------------ */
 
@@ -886,8 +887,19 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
                     section, describe(namen, t, sizeof(t)));
     s = fy_node_get_scalar(namen, &len);
     if (scalar_name(namen, name, sizeof(name)) < 0 || !(info = ta_effect_info_find(name))) {
+        /* Suggest an effect of this section's kind, else any effect. */
+        const char *kinded[LD_MAXEFFECTS], *any;
+        struct names kn = { strv_at, kinded, 0 };
+        int named = scalar_name(namen, name, sizeof(name)) == 0;
+        for (i = 0; (size_t)i < effects.n && kn.n < LD_MAXEFFECTS; i++)
+            if (ta_effect_info_get((size_t)i)->kind == kind)
+                kinded[kn.n++] = ta_effect_info_get((size_t)i)->name;
         quote_text(s, len, t, sizeof(t));
-        hint(&effects, scalar_name(namen, name, sizeof(name)) == 0 ? name : NULL, h, sizeof(h));
+        if (named && !suggest(&kn, name) && (any = suggest(&effects, name)) != NULL)
+            snprintf(h, sizeof(h), "; did you mean '%s' (a %s effect)?", any,
+                     ta_effect_kind_name(ta_effect_info_find(any)->kind));
+        else
+            hint(&kn, named ? name : NULL, h, sizeof(h));
         return fail(L, TA_ERR_NOTFOUND, namen, NULL, "unknown effect '%s' in %s%s", t, section, h);
     }
     if (info->kind != kind)

@@ -9,6 +9,7 @@ unit_tests = {
   'api': 'test_api.c',
   'colors': 'test_colors.c',
   'bases': 'test_bases.c',
+  'motions': 'test_motions.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,

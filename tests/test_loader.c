@@ -742,13 +742,26 @@ static void test_err_duplicate_key(void **state)
 
 static void test_err_effects(void **state)
 {
+    struct ta_error err;
+    ta_scene *s = NULL;
     (void)state;
     check_error("texanim: 1\nbase:\n  - fbn: {}\n", TA_ERR_NOTFOUND, 3, 5,
                 "unknown effect 'fbn' in base; did you mean 'fbm'?");
     check_error("texanim: 1\ncolor: {palete: {}}\n", TA_ERR_NOTFOUND, 2, 9,
                 "unknown effect 'palete' in color; did you mean 'palette'?");
+    /* no close name: the effects of the section's kind are listed */
     check_error("texanim: 1\nbase: [qqqqqqq]\n", TA_ERR_NOTFOUND, 2, 8,
-                "unknown effect 'qqqqqqq' in base; expected one of: fbm, linear, palette");
+                "unknown effect 'qqqqqqq' in base; expected one of: ");
+    check_error("texanim: 1\ncolor: qqqqqqq\n", TA_ERR_NOTFOUND, 2, 8,
+                "unknown effect 'qqqqqqq' in color; expected one of: ");
+    assert_int_equal(ta_scene_load_string(&s, "texanim: 1\ncolor: qqqqqqq\n", 25, NULL, NULL,
+                                          &err), TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "palette"));
+    assert_null(strstr(err.msg, "fbm"));
+    assert_null(strstr(err.msg, "linear"));
+    /* a close name of another kind says so */
+    check_error("texanim: 1\nbase: [linaer]\n", TA_ERR_NOTFOUND, 2, 8,
+                "did you mean 'linear' (a motion effect)?");
     /* the wrong kind for the section */
     check_error("texanim: 1\nbase:\n  - linear: {}\n", TA_ERR_PARSE, 3, 5,
                 "effect 'linear' is a motion effect and cannot be used in base");

@@ -1,0 +1,1175 @@
+/*
+ * test_rsl.c: the RenderMan Shading Language backend.
+ *
+ * No RenderMan renderer runs in CI, so the output is checked three ways:
+ *   1. structure: every part and mode of programs built from the public
+ *      API (fbm, linear, palette) and of one program per IR op: balanced
+ *      braces and parentheses, exactly one return per function, functions
+ *      defined before use (so no recursion), every ?: condition and every
+ *      && / || operand a relation, every declared name prefixed (or one of
+ *      the shader's fixed parameters), every prefixed name declared,
+ *      determinism, disjoint names for two prefixes, reserved prefixes
+ *      rejected;
+ *   2. the exact-mode noise: the helper functions as printed (identifiers
+ *      reduced to their stems) equal the texts below, and a C emulation of
+ *      those same formulas in float agrees with ta_noise3f / ta_noise4f /
+ *      the float fractal sums, its hash stages equal the integer table for
+ *      all 578 stage inputs and its cell reduction equals integer mod 289;
+ *   3. the RIB: declares ntime, one FrameBegin per frame with the right
+ *      ntime, the view and the image names.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "test_common.h"
+
+#include "ir.h"
+#include "noise_int.h"
+#include "noise_perm.h"
+#include "prog_int.h"
+#include <texanim/texanim.h>
+
+/* ------------------------------------------------------------------ */
+/* Programs. */
+
+static struct ta_prog *prog_new(void)
+{
+    struct ta_prog *p = calloc(1, sizeof(*p));
+    assert_non_null(p);
+    assert_int_equal(ta_ir_init(&p->ir), 0);
+    ta_scene_settings_default(&p->settings);
+    return p;
+}
+
+static void prog_finish(struct ta_prog *p, uint32_t color, uint32_t value)
+{
+    assert_int_equal(p->ir.failed, 0);
+    assert_true(color != 0 && value != 0);
+    p->out_color = color;
+    p->out_value = value;
+    assert_int_equal(ta_prog_plan(p), 0);
+}
+
+static void prog_free(struct ta_prog *p)
+{
+    ta_prog *q = p;
+    ta_prog_destroy(&q);
+}
+
+/* The scene of test_ir.c: linear + fbm with time bindings + palette. */
+static ta_prog *scene_prog(int with_bindings, int loop, int frames)
+{
+    static const double pal[4][3] = { { 0, 0, 0.2 }, { 0.1, 0.5, 0.9 }, { 0.9, 0.9, 0.3 },
+                                      { 1, 1, 1 } };
+    const double dir[3] = { 0.3, 1, -0.2 };
+    struct ta_scene_settings st;
+    struct ta_binding bind;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    ta_effect *e;
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    ta_scene_settings_default(&st);
+    st.loop = loop;
+    if (frames)
+        st.frames = frames;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+    assert_int_equal(ta_scene_add(s, "linear", &e, &err), 0);
+    assert_int_equal(ta_effect_set_vec3(e, "direction", dir, &err), 0);
+    assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+    if (with_bindings) {
+        memset(&bind, 0, sizeof(bind));
+        ta_timefn_default(&bind.f);
+        bind.a = 3;
+        bind.b = 2.5;
+        bind.f.kind = TA_TIMEFN_SMOOTHSTEP;
+        assert_int_equal(ta_effect_bind(e, "octaves", &bind, &err), 0);
+        bind.a = 0.4;
+        bind.b = 0.2;
+        bind.f.kind = TA_TIMEFN_IDENTITY;
+        assert_int_equal(ta_effect_bind(e, "gain", &bind, &err), 0);
+    }
+    assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 4, pal, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    ta_scene_destroy(&s);
+    return p;
+}
+
+static size_t spline_knots(enum ta_spline_basis b)
+{
+    return b == TA_SPLINE_HERMITE ? 8 : 7;
+}
+
+/* One program per op (as tests/test_ir.c builds them), with every spline
+ * basis, a w period, two parameters and a uniform chain on ntime. */
+static struct ta_prog *op_prog(int op, int variant)
+{
+    struct ta_prog *p = prog_new();
+    struct ta_ir *ir = &p->ir;
+    const struct ta_opinfo *oi = &ta_opinfo[op];
+    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+    uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), Y = ta_ir_op1(ir, TA_OP_VY, P);
+    uint32_t Z = ta_ir_op1(ir, TA_OP_VZ, P);
+    uint32_t T = ta_ir_op(ir, TA_OP_NTIME, NULL, 0, 0, 0);
+    uint32_t A = ta_ir_op(ir, TA_OP_PARAM, NULL, 0, 0, 0);
+    uint32_t B = ta_ir_op(ir, TA_OP_PARAM, NULL, 0, 1, 0);
+    uint32_t U = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op1(ir, TA_OP_SIN, T), A); /* uniform */
+    uint32_t fargs[5] = { X, Y, Z, ta_ir_op2(ir, TA_OP_ADD, X, Y), U };
+    uint32_t args[TA_SPLINE_MAX_KNOTS + 1], res, color, value;
+    int nargs = oi->nargs, k;
+    int32_t i0 = 3, i1 = 0;
+    p->nparams = 2;
+    snprintf(p->params[0].name, sizeof(p->params[0].name), "fbm.scale");
+    p->params[0].def = 0.25;
+    snprintf(p->params[1].name, sizeof(p->params[1].name), "weird */ name");
+    p->params[1].def = -2;
+    if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
+        i0 = variant;
+        nargs = 1 + (int)spline_knots((enum ta_spline_basis)variant);
+    }
+    for (k = 0; k < nargs; k++) {
+        char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+        if (want == 'V')
+            args[k] = k == 0 ? P : ta_ir_op3(ir, TA_OP_VEC, fargs[(k + 1) % 4], fargs[k % 4], T);
+        else
+            args[k] = fargs[k % 5];
+    }
+    if (op == TA_OP_FBM || op == TA_OP_TURB) {
+        args[1] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 2.5), T);
+        args[2] = variant ? B : ta_ir_const(ir, 2);
+        args[3] = ta_ir_const(ir, 0.5);
+    }
+    if (op == TA_OP_FBM4 || op == TA_OP_TURB4) {
+        args[2] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 2.5), T);
+        args[3] = ta_ir_const(ir, 2);
+        args[4] = ta_ir_const(ir, 0.5);
+    }
+    if (op == TA_OP_NOISE4 || op == TA_OP_FBM4 || op == TA_OP_TURB4)
+        i1 = variant ? 0 : 5;
+    if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
+        args[0] = ta_ir_op1(ir, TA_OP_NOISE3, P);
+        if (variant == 1) /* constant knots */
+            for (k = 1; k < nargs; k++)
+                args[k] = op == TA_OP_SPLINE ? ta_ir_const(ir, k * 0.25 - 1)
+                                             : ta_ir_constv(ir, k * 0.1, 1 - k * 0.1, -0.5);
+    }
+    if (op == TA_OP_SQRT || op == TA_OP_POW)
+        args[0] = ta_ir_op1(ir, TA_OP_ABS, args[0]);
+    res = ta_ir_op(ir, (enum ta_op)op, args, (uint32_t)nargs, i0, i1);
+    assert_int_not_equal(res, 0);
+    if (oi->result == TA_T_V) {
+        color = res;
+        value = ta_ir_op1(ir, TA_OP_VX, res);
+    } else {
+        color = ta_ir_op3(ir, TA_OP_VEC, res, X, ta_ir_op2(ir, TA_OP_MUL, U, res));
+        value = res;
+    }
+    prog_finish(p, color, value);
+    return p;
+}
+
+static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+                       enum ta_emit_mode mode, int snippet, int lit)
+{
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    int r;
+    ta_emit_params_default(&ep);
+    ep.backend = "rsl";
+    ep.prefix = prefix;
+    ep.part = part;
+    ep.mode = mode;
+    ep.snippet = snippet;
+    ep.lit = lit;
+    ep.basename = "anim_01";
+    r = ta_emit(p, &ep, &t, &err);
+    if (r != 0)
+        print_error("emit failed: %s\n", err.msg);
+    assert_int_equal(r, 0);
+    assert_non_null(t.data);
+    assert_int_equal(strlen(t.data), t.len);
+    return t.data;
+}
+
+/* ------------------------------------------------------------------ */
+/* A small RSL scanner. */
+
+/* The text with comments and string literals blanked (same length). */
+static char *strip(const char *s)
+{
+    size_t n = strlen(s), i;
+    char *o = malloc(n + 1);
+    assert_non_null(o);
+    memcpy(o, s, n + 1);
+    for (i = 0; i < n; i++) {
+        if (o[i] == '/' && o[i + 1] == '*') {
+            size_t j = i;
+            while (j < n && !(o[j] == '*' && o[j + 1] == '/'))
+                o[j++] = ' ';
+            assert_true(j < n); /* unterminated comment */
+            o[j] = o[j + 1] = ' ';
+            i = j + 1;
+        } else if (o[i] == '"') {
+            size_t j = i + 1;
+            while (j < n && o[j] != '"') {
+                assert_true(o[j] != '\n');
+                o[j++] = ' ';
+            }
+            assert_true(j < n);
+            i = j;
+        }
+    }
+    return o;
+}
+
+static int is_id0(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
+static int is_id(char c)
+{
+    return is_id0(c) || (c >= '0' && c <= '9');
+}
+
+/* Reads the identifier at s[i] (which must start one) into out. */
+static size_t ident_at(const char *s, size_t i, char *out, size_t size)
+{
+    size_t j = 0;
+    while (is_id(s[i]) && j + 1 < size)
+        out[j++] = s[i++];
+    out[j] = 0;
+    return j;
+}
+
+static size_t skip_ws(const char *s, size_t i)
+{
+    while (s[i] == ' ' || s[i] == '\n' || s[i] == '\t')
+        i++;
+    return i;
+}
+
+static int has_relation(const char *s, size_t a, size_t b)
+{
+    size_t i;
+    for (i = a; i < b; i++)
+        if (s[i] == '<' || s[i] == '>' || (s[i] == '=' && s[i + 1] == '=') ||
+            (s[i] == '!' && s[i + 1] == '='))
+            return 1;
+    return 0;
+}
+
+/* Start of the operand that ends just before position `i` (ternary
+ * condition or left operand of && / ||). */
+static size_t operand_start(const char *s, size_t i)
+{
+    int depth = 0;
+    while (i > 0) {
+        char c = s[i - 1];
+        if (c == ')')
+            depth++;
+        else if (c == '(') {
+            if (depth == 0)
+                return i;
+            depth--;
+        } else if (depth == 0) {
+            if (c == ',' || c == ';' || c == '{' || c == '}' || c == '?' || c == ':')
+                return i;
+            if ((c == '&' || c == '|') && i >= 2 && s[i - 2] == c)
+                return i;
+            if (c == '=' && i >= 2 && s[i - 2] != '=' && s[i - 2] != '<' && s[i - 2] != '>' &&
+                s[i - 2] != '!' && s[i] != '=')
+                return i;
+        }
+        i--;
+    }
+    return 0;
+}
+
+/* End of the operand that starts at position `i` (right of && / ||). */
+static size_t operand_end(const char *s, size_t i)
+{
+    int depth = 0;
+    for (; s[i]; i++) {
+        char c = s[i];
+        if (c == '(')
+            depth++;
+        else if (c == ')') {
+            if (depth == 0)
+                return i;
+            depth--;
+        } else if (depth == 0) {
+            if (c == ',' || c == ';' || c == '?' || c == ':')
+                return i;
+            if ((c == '&' || c == '|') && s[i + 1] == c)
+                return i;
+        }
+    }
+    return i;
+}
+
+static const char *const type_words[] = { "float", "point", "color", "normal", "vector",
+                                          "string", "matrix", "void", NULL };
+static const char *const fixed_names[] = { "ntime", "Ka", "Kd", "Ks", "Km", "roughness",
+                                           "specularcolor", NULL };
+
+static int in_list(const char *const *l, const char *w)
+{
+    for (; *l; l++)
+        if (!strcmp(*l, w))
+            return 1;
+    return 0;
+}
+
+#define MAXDECL 4096
+
+struct scan {
+    char decl[MAXDECL][48]; /* declared names, in order */
+    size_t ndecl;
+    char func[256][48];     /* function names, in definition order */
+    size_t nfunc;
+    int nshaders;
+};
+
+static int declared(const struct scan *sc, const char *w)
+{
+    size_t i;
+    for (i = 0; i < sc->ndecl; i++)
+        if (!strcmp(sc->decl[i], w))
+            return 1;
+    return 0;
+}
+
+static int prefixed(const char *w, const char *prefix)
+{
+    size_t n = strlen(prefix);
+    return !strncmp(w, prefix, n) && w[n] == '_';
+}
+
+/* The structural checks of one shader or snippet. */
+static void check_rsl(const char *text, const char *prefix, int snippet, struct scan *sc)
+{
+    char *s = strip(text);
+    size_t n = strlen(s), i;
+    int brace = 0, paren = 0;
+    size_t stmt_start = 0;   /* start of the current depth-0 header */
+    int in_func = 0, returns = 0, func_index = -1;
+    char w[64], prev[64] = "";
+    memset(sc, 0, sizeof(*sc));
+    /* no non-finite literals, no lone booleans */
+    assert_null(strstr(s, "nan"));
+    assert_null(strstr(s, "inf"));
+    for (i = 0; i < n; i++) {
+        char c = s[i];
+        if (c == '(')
+            paren++;
+        else if (c == ')') {
+            paren--;
+            assert_true(paren >= 0);
+        } else if (c == '{') {
+            if (brace == 0) {
+                /* a function, a shader, or (in a snippet) an if block */
+                size_t h = skip_ws(s, stmt_start);
+                char head[64];
+                ident_at(s, h, head, sizeof(head));
+                if (in_list(type_words, head)) {
+                    size_t j = skip_ws(s, h + strlen(head));
+                    char fname[64];
+                    ident_at(s, j, fname, sizeof(fname));
+                    assert_true(prefixed(fname, prefix));
+                    assert_true(sc->nfunc < 256);
+                    snprintf(sc->func[sc->nfunc], sizeof(sc->func[0]), "%s", fname);
+                    func_index = (int)sc->nfunc++;
+                    in_func = 1;
+                    returns = 0;
+                } else if (!strcmp(head, "surface") || !strcmp(head, "displacement")) {
+                    assert_false(snippet);
+                    sc->nshaders++;
+                    in_func = 2;
+                    returns = 0;
+                    func_index = -1;
+                } else {
+                    assert_true(snippet);
+                    assert_true(!strcmp(head, "if"));
+                    in_func = 0;
+                }
+            }
+            brace++;
+        } else if (c == '}') {
+            brace--;
+            assert_true(brace >= 0);
+            if (brace == 0) {
+                if (in_func == 1)
+                    assert_int_equal(returns, 1);
+                if (in_func == 2)
+                    assert_int_equal(returns, 0);
+                in_func = 0;
+                stmt_start = i + 1;
+            }
+        } else if (c == ';' && brace == 0 && paren == 0) {
+            stmt_start = i + 1;
+        } else if (c == '?') {
+            size_t a = operand_start(s, i);
+            if (!has_relation(s, a, i)) {
+                print_error("?: condition without a relation: %.*s\n", (int)(i - a), s + a);
+                fail();
+            }
+        } else if ((c == '&' || c == '|') && s[i + 1] == c) {
+            size_t a = operand_start(s, i), b = operand_end(s, i + 2);
+            assert_true(has_relation(s, a, i));
+            assert_true(has_relation(s, i + 2, b));
+            i++;
+        } else if (is_id0(c) && (i == 0 || !is_id(s[i - 1]))) {
+            size_t len = ident_at(s, i, w, sizeof(w));
+            size_t j = skip_ws(s, i + len);
+            if (!strcmp(w, "return")) {
+                assert_true(in_func == 1);
+                returns++;
+            }
+            /* a declaration: type name followed by = ; , ) or, for a
+             * function or a shader, ( at depth 0 */
+            if ((in_list(type_words, prev) &&
+                 (s[j] == '=' || s[j] == ';' || s[j] == ',' || s[j] == ')' ||
+                  (s[j] == '(' && brace == 0))) ||
+                ((!strcmp(prev, "surface") || !strcmp(prev, "displacement")) && s[j] == '(')) {
+                if (!prefixed(w, prefix) && !(in_list(fixed_names, w) && !snippet)) {
+                    print_error("declared name '%s' lacks the prefix '%s'\n", w, prefix);
+                    fail();
+                }
+                if (s[j] != '(' && !declared(sc, w)) {
+                    assert_true(sc->ndecl < MAXDECL);
+                    snprintf(sc->decl[sc->ndecl++], sizeof(sc->decl[0]), "%s", w);
+                }
+                if (s[j] == '(') {
+                    assert_true(sc->ndecl < MAXDECL);
+                    snprintf(sc->decl[sc->ndecl++], sizeof(sc->decl[0]), "%s", w);
+                }
+            } else if (prefixed(w, prefix) && strcmp(w + strlen(prefix), "_P")) {
+                /* a use: declared before (functions too: no recursion) */
+                if (!declared(sc, w)) {
+                    print_error("'%s' used before its declaration\n", w);
+                    fail();
+                }
+                if (in_func == 1 && func_index >= 0)
+                    assert_true(strcmp(w, sc->func[func_index]) != 0);
+            }
+            snprintf(prev, sizeof(prev), "%s", w);
+            i += len - 1;
+            continue;
+        }
+        if (c != ' ' && c != '\n' && c != '\t')
+            prev[0] = 0;
+    }
+    assert_int_equal(brace, 0);
+    assert_int_equal(paren, 0);
+    if (!snippet)
+        assert_int_equal(sc->nshaders, 1);
+    free(s);
+}
+
+/* Every part of a program in both modes: structure and determinism. */
+static void check_program(const ta_prog *p)
+{
+    static const struct {
+        enum ta_emit_part part;
+        int snippet, lit;
+    } parts[] = {
+        { TA_PART_MAIN, 0, 0 },
+        { TA_PART_MAIN, 0, 1 },
+        { TA_PART_MAIN, 1, 0 },
+        { TA_PART_DISPLACEMENT, 0, 0 },
+    };
+    struct scan *sc = malloc(sizeof(*sc)), *sc2 = malloc(sizeof(*sc2));
+    size_t i, m, j, k;
+    assert_non_null(sc);
+    assert_non_null(sc2);
+    for (m = 0; m < 2; m++) {
+        enum ta_emit_mode mode = m ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
+        for (i = 0; i < sizeof(parts) / sizeof(parts[0]); i++) {
+            char *a = emit_text(p, "ta", parts[i].part, mode, parts[i].snippet, parts[i].lit);
+            char *b = emit_text(p, "ta", parts[i].part, mode, parts[i].snippet, parts[i].lit);
+            char *c = emit_text(p, "ta_b", parts[i].part, mode, parts[i].snippet, parts[i].lit);
+            assert_string_equal(a, b);
+            check_rsl(a, "ta", parts[i].snippet, sc);
+            check_rsl(c, "ta_b", parts[i].snippet, sc2);
+            /* two prefixes: disjoint names (the fixed shader parameters
+             * live in each shader's own parameter list) */
+            for (j = 0; j < sc->ndecl; j++)
+                for (k = 0; k < sc2->ndecl; k++)
+                    if (!in_list(fixed_names, sc->decl[j]))
+                        assert_true(strcmp(sc->decl[j], sc2->decl[k]) != 0);
+            if (parts[i].part == TA_PART_MAIN && !parts[i].snippet) {
+                assert_non_null(strstr(a, "surface ta_surface(\n    float ntime = 0"));
+                assert_non_null(strstr(a, "point ta_P = transform(\"shader\", P);"));
+                assert_non_null(strstr(a, "Oi = Os;"));
+                assert_non_null(strstr(a, parts[i].lit ? "specular(ta_Nf, -normalize(I), roughness)"
+                                                       : "Ci = Os * ta_color;"));
+            }
+            if (parts[i].snippet) {
+                assert_null(strstr(a, "surface"));
+                assert_non_null(strstr(a, "float ta_value = "));
+                assert_non_null(strstr(a, "color ta_color = color(xcomp("));
+                assert_null(strstr(a, "ta_P ="));
+            }
+            if (parts[i].part == TA_PART_DISPLACEMENT) {
+                assert_non_null(strstr(a, "displacement ta_displace(\n    float ntime = 0;\n"
+                                          "    float Km = 0.1"));
+                assert_non_null(strstr(a, "N = calculatenormal(P);"));
+            }
+            if (mode == TA_EMIT_NATIVE)
+                assert_null(strstr(a, "_perm"));
+            free(a);
+            free(b);
+            free(c);
+        }
+    }
+    free(sc);
+    free(sc2);
+}
+
+static void test_structure_scenes(void **state)
+{
+    int b, loop;
+    (void)state;
+    for (b = 0; b < 2; b++) {
+        for (loop = 0; loop < 2; loop++) {
+            ta_prog *p = scene_prog(b, loop, 0), *f = NULL;
+            struct ta_error err;
+            char *t;
+            check_program(p);
+            /* a time-folded program too */
+            assert_int_equal(ta_prog_fold(&f, p, 0.5, &err), 0);
+            check_program(f);
+            /* helpers only when used, each once */
+            t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+            assert_non_null(strstr(t, "float ta_perm0(float "));
+            assert_null(strstr(strstr(t, "float ta_perm0(") + 1, "float ta_perm0("));
+            assert_null(strstr(t, "_snoisew")); /* no 4-D noise in this scene */
+            assert_null(strstr(t, "_cellw"));
+            free(t);
+            ta_prog_destroy(&f);
+            ta_prog_destroy(&p);
+        }
+    }
+}
+
+static void test_structure_ops(void **state)
+{
+    int op;
+    (void)state;
+    for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
+        int nvar = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 2, v;
+        for (v = 0; v < nvar; v++) {
+            struct ta_prog *p = op_prog(op, v);
+            check_program(p);
+            prog_free(p);
+        }
+    }
+}
+
+/* Details of the printed code: classes, parameters, splines, noise calls. */
+static void test_printed_details(void **state)
+{
+    struct ta_prog *p;
+    char *t;
+    (void)state;
+    /* parameters become shader parameters with their defaults; the
+     * uniform chain on ntime is declared uniform */
+    p = op_prog(TA_OP_ADD, 0);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+    assert_non_null(strstr(t, ";\n    float ta_param0 = 0.25 /* fbm.scale */"));
+    assert_non_null(strstr(t, ";\n    float ta_param1 = -2 /* weird ?? name */"));
+    assert_non_null(strstr(t, "uniform float ta_sin"));
+    assert_non_null(strstr(t, " = sin(ntime);"));
+    assert_null(strstr(t, "uniform float ta_vx")); /* varying */
+    free(t);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 1, 0);
+    assert_non_null(strstr(t, "    uniform float ta_param0 = 0.25;"));
+    free(t);
+    prog_free(p);
+    /* built-in spline for catmull-rom and linear, written out otherwise */
+    p = op_prog(TA_OP_SPLINE, TA_SPLINE_CATMULL_ROM);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+    assert_non_null(strstr(t, "= spline(\"catmull-rom\", ta_"));
+    free(t);
+    prog_free(p);
+    p = op_prog(TA_OP_SPLINEV, TA_SPLINE_LINEAR);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
+    assert_non_null(strstr(t, "point ta_splinev"));
+    assert_non_null(strstr(t, "= spline(\"linear\", ta_"));
+    free(t);
+    prog_free(p);
+    p = op_prog(TA_OP_SPLINE, TA_SPLINE_BSPLINE);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+    assert_null(strstr(t, "spline(\""));
+    assert_non_null(strstr(t, "/* bspline spline over 7 knots */"));
+    assert_non_null(strstr(t, " = 4 * ta_sv"));                  /* nseg = 4 */
+    assert_non_null(strstr(t, " = min(floor(ta_su"));
+    assert_non_null(strstr(t, "), 3);\n"));
+    assert_non_null(strstr(t, "    if (ta_ss"));
+    assert_non_null(strstr(t, " > 3 - 0.5) {\n"));
+    assert_null(strstr(t, " > 4 - 0.5) {\n"));
+    free(t);
+    prog_free(p);
+    /* exact and native noise calls */
+    p = op_prog(TA_OP_NOISE4, 0);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+    assert_non_null(strstr(t, "= 0.5 + 0.5 * ta_snoisew"));
+    assert_non_null(strstr(t, ", 3, 5);\n")); /* seed 3, w period 5 */
+    free(t);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
+    assert_non_null(strstr(t, "= float pnoise((ta_P + point("));
+    assert_non_null(strstr(t, "point(256, 256, 256), 5);\n"));
+    free(t);
+    prog_free(p);
+    p = op_prog(TA_OP_SNOISE3, 0);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
+    assert_non_null(strstr(t, "= 2 * (float noise((ta_P + point("));
+    free(t);
+    prog_free(p);
+    p = op_prog(TA_OP_VNOISE3, 0);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+    assert_non_null(strstr(t, ", 3), 0.5 + 0.5 * ta_snoise"));
+    assert_non_null(strstr(t, ", 104), 0.5 + 0.5 * ta_snoise"));
+    assert_non_null(strstr(t, ", 206));\n"));
+    free(t);
+    prog_free(p);
+}
+
+static void test_errors(void **state)
+{
+    ta_prog *p = scene_prog(0, 0, 0);
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    static const char *const bad[] = { "surface", "float", "noise", "P", "Ci", "ntime", "if",
+                                       "spline", NULL };
+    size_t i;
+    (void)state;
+    ta_emit_params_default(&ep);
+    ep.backend = "rsl";
+    assert_string_equal(ta_emitter_extension("rsl"), ".sl");
+    for (i = 0; bad[i]; i++) {
+        ep.prefix = bad[i];
+        assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+        assert_null(t.data);
+    }
+    ep.prefix = "ta";
+    ep.part = TA_PART_INCLUDE;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ep.part = TA_PART_INI;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ep.part = TA_PART_DISPLACEMENT;
+    ep.snippet = 1;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ta_prog_destroy(&p);
+}
+
+/* ------------------------------------------------------------------ */
+/* 2. The exact-mode noise: printed text and a float emulation of it. */
+
+/* The text of the function whose name starts with `name`, with every
+ * prefixed identifier reduced to its stem (prefix and counter removed). */
+static char *canon_function(const char *text, const char *prefix, const char *name)
+{
+    char head[64];
+    const char *a, *e;
+    char *o;
+    size_t j = 0, np = strlen(prefix);
+    snprintf(head, sizeof(head), " %s", name);
+    a = strstr(text, head);
+    assert_non_null(a);
+    while (a > text && a[-1] != '\n')
+        a--;
+    e = strstr(a, "\n}\n");
+    assert_non_null(e);
+    e += 2;
+    o = malloc((size_t)(e - a) + 1);
+    assert_non_null(o);
+    while (a < e) {
+        if (!strncmp(a, prefix, np) && a[np] == '_' && (a == text || !is_id(a[-1]))) {
+            a += np + 1;
+            while (is_id0(*a) && *a != '_')
+                o[j++] = *a++;
+            while (*a >= '0' && *a <= '9')
+                a++;
+        } else {
+            o[j++] = *a++;
+        }
+    }
+    o[j] = 0;
+    return o;
+}
+
+static const char perm_text[] =
+    "float perm(float v)\n{\n"
+    "    float r = v - 289 * floor((v + 0.5) / 289);\n"
+    "    float x = (34 * r + 10) * r;\n"
+    "    float h = x - 289 * floor((x + 0.5) / 289);\n"
+    "    return h;\n}";
+static const char fade_text[] =
+    "float fade(float t)\n{\n"
+    "    float f = t * t * t * (t * (t * 6 - 15) + 10);\n"
+    "    return f;\n}";
+static const char lerp_text[] =
+    "float lerp(float t; float a; float b)\n{\n"
+    "    float l = a + t * (b - a);\n"
+    "    return l;\n}";
+static const char cell_text[] =
+    "float cell(float v; float sm)\n{\n"
+    "    float fl = floor(v);\n"
+    "    float c = fl - 289 * floor(fl / 289);\n"
+    "    c = c < 0 ? c + 289 : c;\n"
+    "    c = c > 288.5 ? c - 289 : c;\n"
+    "    c = c + sm;\n"
+    "    c = c > 288.5 ? c - 289 : c;\n"
+    "    return c;\n}";
+static const char cellw_text[] =
+    "float cellw(float v; float sm; float wp)\n{\n"
+    "    float fl = floor(v);\n"
+    "    float c = fl - wp * floor(fl / wp);\n"
+    "    float sw = sm - wp * floor(sm / wp);\n"
+    "    c = c < 0 ? c + wp : c;\n"
+    "    c = c > wp - 0.5 ? c - wp : c;\n"
+    "    c = c + sw;\n"
+    "    c = c > wp - 0.5 ? c - wp : c;\n"
+    "    return c;\n}";
+static const char grad_text[] =
+    "float grad(float h; float x; float y; float z)\n{\n"
+    "    float hs = h - 16 * floor(h / 16);\n"
+    "    float b = hs - 2 * floor(hs / 2);\n"
+    "    float b = floor(hs / 2) - 2 * floor(hs / 4);\n"
+    "    float u = hs < 7.5 ? x : y;\n"
+    "    float v = hs < 3.5 ? y : (hs < 11.5 ? z : (b < 0.5 ? x : z));\n"
+    "    float g = (b < 0.5 ? u : -u) + (b < 0.5 ? v : -v);\n"
+    "    return g;\n}";
+static const char gradw_text[] =
+    "float gradw(float h; float x; float y; float z; float w)\n{\n"
+    "    float hs = h - 32 * floor(h / 32);\n"
+    "    float ax = floor(hs / 8);\n"
+    "    float s = hs - 8 * ax;\n"
+    "    float b = s - 2 * floor(s / 2);\n"
+    "    float b = floor(s / 2) - 2 * floor(s / 4);\n"
+    "    float b = floor(s / 4);\n"
+    "    float a = ax < 0.5 ? y : x;\n"
+    "    float a = ax < 1.5 ? z : y;\n"
+    "    float a = ax < 2.5 ? w : z;\n"
+    "    float sg = ax < 0.5 ? b : b;\n"
+    "    float sg = ax < 1.5 ? b : b;\n"
+    "    float sg = ax < 2.5 ? b : b;\n"
+    "    float g = (sg < 0.5 ? a : -a) + (sg < 0.5 ? a : -a) + (sg < 0.5 ? a : -a);\n"
+    "    return g;\n}";
+
+/* The float emulation of those functions (same operations, same order). */
+static float e_perm(float v)
+{
+    float r = v - 289.0f * floorf((v + 0.5f) / 289.0f);
+    float x = (34.0f * r + 10.0f) * r;
+    float h = x - 289.0f * floorf((x + 0.5f) / 289.0f);
+    return h;
+}
+
+static float e_fade(float t)
+{
+    return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
+}
+
+static float e_lerp(float t, float a, float b)
+{
+    return a + t * (b - a);
+}
+
+static float e_cell(float v, float sm)
+{
+    float fl = floorf(v);
+    float c = fl - 289.0f * floorf(fl / 289.0f);
+    c = c < 0 ? c + 289.0f : c;
+    c = c > 288.5f ? c - 289.0f : c;
+    c = c + sm;
+    c = c > 288.5f ? c - 289.0f : c;
+    return c;
+}
+
+static float e_cellw(float v, float sm, float wp)
+{
+    float fl = floorf(v);
+    float c = fl - wp * floorf(fl / wp);
+    float sw = sm - wp * floorf(sm / wp);
+    c = c < 0 ? c + wp : c;
+    c = c > wp - 0.5f ? c - wp : c;
+    c = c + sw;
+    c = c > wp - 0.5f ? c - wp : c;
+    return c;
+}
+
+static float e_grad3(float h, float x, float y, float z)
+{
+    float hs = h - 16.0f * floorf(h / 16.0f);
+    float b0 = hs - 2.0f * floorf(hs / 2.0f);
+    float b1 = floorf(hs / 2.0f) - 2.0f * floorf(hs / 4.0f);
+    float u = hs < 7.5f ? x : y;
+    float v = hs < 3.5f ? y : (hs < 11.5f ? z : (b0 < 0.5f ? x : z));
+    return (b0 < 0.5f ? u : -u) + (b1 < 0.5f ? v : -v);
+}
+
+static float e_grad4(float h, float x, float y, float z, float w)
+{
+    float hs = h - 32.0f * floorf(h / 32.0f);
+    float ax = floorf(hs / 8.0f);
+    float s = hs - 8.0f * ax;
+    float b0 = s - 2.0f * floorf(s / 2.0f);
+    float b1 = floorf(s / 2.0f) - 2.0f * floorf(s / 4.0f);
+    float b2 = floorf(s / 4.0f);
+    float a = ax < 0.5f ? y : x;
+    float b = ax < 1.5f ? z : y;
+    float c = ax < 2.5f ? w : z;
+    float sa = ax < 0.5f ? b1 : b0;
+    float sb = ax < 1.5f ? b2 : b0;
+    float sc = ax < 2.5f ? b2 : b1;
+    return (sa < 0.5f ? a : -a) + (sb < 0.5f ? b : -b) + (sc < 0.5f ? c : -c);
+}
+
+/* The head of both noises (print_noise_head) and the snoise bodies. */
+static float e_snoise3(float x, float y, float z, float sm)
+{
+    float X = e_cell(x, sm), Y = e_cell(y, sm), Z = e_cell(z, sm);
+    float fx = x - floorf(x), fy = y - floorf(y), fz = z - floorf(z);
+    float gx = fx - 1, gy = fy - 1, gz = fz - 1;
+    float u = e_fade(fx), v = e_fade(fy), w = e_fade(fz);
+    float a = e_perm(X), b = e_perm(X + 1);
+    float aa = e_perm(a + Y), ab = e_perm(a + Y + 1), ba = e_perm(b + Y), bb = e_perm(b + Y + 1);
+    float n000 = e_grad3(e_perm(aa + Z), fx, fy, fz);
+    float n100 = e_grad3(e_perm(ba + Z), gx, fy, fz);
+    float n010 = e_grad3(e_perm(ab + Z), fx, gy, fz);
+    float n110 = e_grad3(e_perm(bb + Z), gx, gy, fz);
+    float n001 = e_grad3(e_perm(aa + Z + 1), fx, fy, gz);
+    float n101 = e_grad3(e_perm(ba + Z + 1), gx, fy, gz);
+    float n011 = e_grad3(e_perm(ab + Z + 1), fx, gy, gz);
+    float n111 = e_grad3(e_perm(bb + Z + 1), gx, gy, gz);
+    float y0 = e_lerp(v, e_lerp(u, n000, n100), e_lerp(u, n010, n110));
+    float y1 = e_lerp(v, e_lerp(u, n001, n101), e_lerp(u, n011, n111));
+    return 0.96f * e_lerp(w, y0, y1);
+}
+
+static float e_snoise4(float x, float y, float z, float w, float sm, float wp)
+{
+    float X = e_cell(x, sm), Y = e_cell(y, sm), Z = e_cell(z, sm);
+    float fx = x - floorf(x), fy = y - floorf(y), fz = z - floorf(z);
+    float gx = fx - 1, gy = fy - 1, gz = fz - 1;
+    float u = e_fade(fx), v = e_fade(fy), s = e_fade(fz);
+    float a = e_perm(X), b = e_perm(X + 1);
+    float aa = e_perm(a + Y), ab = e_perm(a + Y + 1), ba = e_perm(b + Y), bb = e_perm(b + Y + 1);
+    float W0 = e_cellw(w, sm, wp);
+    float W1 = W0 + 1 > wp - 0.5f ? 0 : W0 + 1;
+    float fw = w - floorf(w), gw = fw - 1, t = e_fade(fw);
+    float h3[8], r[2];
+    int k, q;
+    const float src[4] = { aa, ba, ab, bb };
+    for (q = 0; q < 8; q++)
+        h3[q] = e_perm(src[q & 3] + Z + (q >= 4 ? 1.0f : 0.0f));
+    for (k = 0; k < 2; k++) {
+        float c[8], y0, y1;
+        for (q = 0; q < 8; q++) {
+            int i = q & 1, j = (q >> 1) & 1, l = (q >> 2) & 1;
+            c[q] = e_grad4(e_perm(h3[q] + (k ? W1 : W0)), i ? gx : fx, j ? gy : fy, l ? gz : fz,
+                           k ? gw : fw);
+        }
+        y0 = e_lerp(v, e_lerp(u, c[0], c[1]), e_lerp(u, c[2], c[3]));
+        y1 = e_lerp(v, e_lerp(u, c[4], c[5]), e_lerp(u, c[6], c[7]));
+        r[k] = e_lerp(s, y0, y1);
+    }
+    return 0.64f * e_lerp(t, r[0], r[1]);
+}
+
+/* The fractal helper (print_fractal, kinds 0 and 1). */
+static float e_fractal(float x, float y, float z, const float *w, float wp, float oct, float lac,
+                       float gain, float sm0, float turb)
+{
+    float full = floorf(oct), fr = oct - full, nb = fr > 0 ? full + 1 : full;
+    float f = 1, a = 1, sum = 0, sm = sm0, k, wk, s;
+    for (k = 0; k < nb; k = k + 1) {
+        wk = k < full ? a : fr * a;
+        s = w ? e_snoise4(x * f, y * f, z * f, *w * f, sm, wp) : e_snoise3(x * f, y * f, z * f, sm);
+        sum = sum + wk * (turb > 0.5f ? fabsf(s) : s);
+        f = f * lac;
+        a = a * gain;
+        sm = sm + 1;
+        sm = sm > 288.5f ? sm - 289 : sm;
+    }
+    return sum;
+}
+
+static void test_printed_noise_text(void **state)
+{
+    struct ta_prog *p = op_prog(TA_OP_FBM4, 0);
+    char *t = emit_text(p, "tx", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0), *c;
+    static const struct {
+        const char *name, *text;
+    } fns[] = {
+        { "tx_perm", perm_text }, { "tx_fade", fade_text }, { "tx_lerp", lerp_text },
+        { "tx_cell", cell_text }, { "tx_cellw", cellw_text }, { "tx_grad", grad_text },
+        { "tx_gradw", gradw_text },
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof(fns) / sizeof(fns[0]); i++) {
+        char nm[32];
+        /* the name followed by its counter */
+        const char *at = strstr(t, fns[i].name);
+        assert_non_null(at);
+        while (at && !(at[strlen(fns[i].name)] >= '0' && at[strlen(fns[i].name)] <= '9'))
+            at = strstr(at + 1, fns[i].name);
+        assert_non_null(at);
+        snprintf(nm, sizeof(nm), "%.*s", (int)(strcspn(at, "(")), at);
+        c = canon_function(t, "tx", nm);
+        if (strcmp(c, fns[i].text)) {
+            print_error("printed:\n%s\nexpected:\n%s\n", c, fns[i].text);
+            fail();
+        }
+        free(c);
+    }
+    /* the noise bodies: the hash chain and the blend as emulated */
+    c = canon_function(t, "tx", strstr(t, "float tx_snoise") + 6);
+    assert_non_null(strstr(c, "float c = xcomp(p);\n    float c = ycomp(p);\n"));
+    assert_non_null(strstr(c, "float i = cell(c, sm);\n"));
+    assert_non_null(strstr(c, "float f = c - floor(c);\n"));
+    assert_non_null(strstr(c, "float g = f - 1;\n"));
+    assert_non_null(strstr(c, "float ha = perm(i);\n    float hb = perm(i + 1);\n"
+                              "    float haa = perm(ha + i);\n    float hab = perm(ha + i + 1);\n"
+                              "    float hba = perm(hb + i);\n    float hbb = perm(hb + i + 1);\n"));
+    assert_non_null(strstr(c, "float n = grad(perm(hbb + i + 1), g, g, g);\n"));
+    assert_non_null(strstr(c, "float y = lerp(u, lerp(u, n, n), lerp(u, n, n));\n"));
+    assert_non_null(strstr(c, "float s = 0.96 * z;\n    return s;\n}"));
+    free(c);
+    c = canon_function(t, "tx", strstr(t, "float tx_snoisew") + 6);
+    assert_non_null(strstr(c, "float iw = cellw(w, sm, wp);\n"
+                              "    float iw = iw + 1 > wp - 0.5 ? 0 : iw + 1;\n"
+                              "    float fw = w - floor(w);\n    float gw = fw - 1;\n"
+                              "    float uw = fade(fw);\n"));
+    assert_non_null(strstr(c, "float hbbb = perm(hbb + i + 1);\n"));
+    assert_non_null(strstr(c, "float n = gradw(perm(hbbb + iw), g, g, g, gw);\n"));
+    assert_non_null(strstr(c, "float s = 0.64 * lerp(uw, r, r);\n"));
+    free(c);
+    c = canon_function(t, "tx", strstr(t, "float tx_fractalw") + 6);
+    assert_non_null(strstr(c, "float full = floor(oct);\n    float fr = oct - full;\n"
+                              "    float nb = fr > 0 ? full + 1 : full;\n"));
+    assert_non_null(strstr(c, "        wk = k < full ? a : fr * a;\n"
+                              "        s = snoisew(p * f, w * f, sm, wp);\n"
+                              "        sum = sum + wk * (turb > 0.5 ? abs(s) : s);\n"
+                              "        f = f * lac;\n        a = a * gain;\n"
+                              "        sm = sm + 1;\n        sm = sm > 288.5 ? sm - 289 : sm;\n"));
+    free(c);
+    free(t);
+    prog_free(p);
+}
+
+/* Every hash stage input 0..577 gives the integer table's value, exactly. */
+static void test_emulated_hash_exact(void **state)
+{
+    int v;
+    (void)state;
+    for (v = 0; v < 578; v++) {
+        long r = v % 289;
+        assert_true(e_perm((float)v) == (float)ta_perm578[v]);
+        assert_int_equal(ta_perm578[v], (34 * r + 10) * r % 289);
+    }
+}
+
+/* The cell reduction equals integer mod 289 (plus seed) over |v| < 2^24 - 289. */
+static void test_emulated_cell_exact(void **state)
+{
+    uint64_t seed = 11;
+    long i;
+    int sm;
+    (void)state;
+    for (i = -200000; i <= 200000; i++) {
+        long want = ((i % 289) + 289) % 289;
+        assert_true(e_cell((float)i + 0.25f, 0) == (float)want);
+    }
+    for (i = 0; i < 200000; i++) {
+        long m = (long)test_rng_range(&seed, -16777216.0 + 290, 16777216.0 - 290);
+        long near = (m / 289) * 289 + (long)(i % 3) - 1; /* multiples of 289 and neighbours */
+        long vals[2] = { m, near }, want;
+        int k;
+        sm = (int)(i % 289);
+        for (k = 0; k < 2; k++) {
+            want = ((vals[k] % 289) + 289) % 289 + sm;
+            if (want >= 289)
+                want -= 289;
+            assert_true(e_cell((float)vals[k], (float)sm) == (float)want);
+        }
+    }
+    for (sm = 1; sm <= 289; sm++) {
+        for (i = -3000; i <= 3000; i += 7) {
+            long s2 = (long)(i % 289 + 289) % 289;
+            long want = ((i % sm) + sm) % sm + s2 % sm;
+            if (want >= sm)
+                want -= sm;
+            assert_true(e_cellw((float)i + 0.5f, (float)s2, (float)sm) == (float)want);
+        }
+    }
+}
+
+static void test_emulated_noise_agrees(void **state)
+{
+    uint64_t seed = 77;
+    int i;
+    float maxd3 = 0, maxd4 = 0;
+    (void)state;
+    for (i = 0; i < 200000; i++) {
+        double range = i < 150000 ? 300 : (i < 190000 ? 20000 : 1e6);
+        float x = (float)test_rng_range(&seed, -range, range);
+        float y = (float)test_rng_range(&seed, -range, range);
+        float z = (float)test_rng_range(&seed, -range, range);
+        float w = (float)test_rng_range(&seed, -50, 50);
+        int s = (int)test_rng_range(&seed, -1000, 1000);
+        static const int wps[4] = { 0, 1, 5, 289 };
+        int wp = wps[i & 3];
+        float e3 = 0.5f + 0.5f * e_snoise3(x, y, z, (float)ta_seed_reduce(s));
+        float r3 = ta_noise3f(x, y, z, s);
+        float e4 = 0.5f + 0.5f * e_snoise4(x, y, z, w, (float)ta_seed_reduce(s),
+                                           (float)(wp ? wp : 289));
+        float r4 = ta_noise4f(x, y, z, w, s, wp);
+        float d3 = fabsf(e3 - r3), d4 = fabsf(e4 - r4);
+        maxd3 = d3 > maxd3 ? d3 : maxd3;
+        maxd4 = d4 > maxd4 ? d4 : maxd4;
+        if (i < 4)
+            assert_true(e3 >= 0 && e3 <= 1);
+    }
+    printf("emulated exact-mode noise vs ta_noise3f: max |diff| %.3g; 4-D: %.3g\n",
+           (double)maxd3, (double)maxd4);
+    assert_true(maxd3 <= 1e-6f);
+    assert_true(maxd4 <= 1e-6f);
+    /* lattice points give 0.5 */
+    assert_true(0.5f + 0.5f * e_snoise3(3, -4, 5, 7) == 0.5f);
+}
+
+static void test_emulated_fractal_agrees(void **state)
+{
+    enum { N = 2000 };
+    static float x[N], y[N], z[N], w[N], out[N];
+    static const float octs[5] = { 0, 1, 2.5f, 6, 8.75f };
+    uint64_t seed = 5;
+    int i, o, turb, four;
+    float maxd = 0;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        x[i] = (float)test_rng_range(&seed, -20, 20);
+        y[i] = (float)test_rng_range(&seed, -20, 20);
+        z[i] = (float)test_rng_range(&seed, -20, 20);
+        w[i] = (float)test_rng_range(&seed, -5, 5);
+    }
+    for (four = 0; four < 2; four++)
+        for (turb = 0; turb < 2; turb++)
+            for (o = 0; o < 5; o++) {
+                int sd = 287 + o;  /* seeds that wrap past 288 */
+                float wp = four && o & 1 ? 7.0f : 289.0f;
+                ta_fractalf_batch(N, x, y, z, four ? w : NULL, (int)wp, octs[o], 2.0f, 0.5f, sd,
+                                  turb, out);
+                for (i = 0; i < N; i++) {
+                    float e = e_fractal(x[i], y[i], z[i], four ? &w[i] : NULL, wp, octs[o], 2.0f,
+                                        0.5f, (float)ta_seed_reduce(sd), (float)turb);
+                    float d = fabsf(e - out[i]);
+                    maxd = d > maxd ? d : maxd;
+                }
+            }
+    printf("emulated exact-mode fractal sums vs ta_fractalf_batch: max |diff| %.3g\n",
+           (double)maxd);
+    assert_true(maxd <= 1e-5f);
+}
+
+/* ------------------------------------------------------------------ */
+/* 3. The RIB. */
+
+static void check_rib(const ta_prog *p, int frames, int loop, int want_frames)
+{
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    char line[256];
+    const char *s;
+    int i, count = 0;
+    ta_emit_params_default(&ep);
+    ep.backend = "rsl";
+    ep.prefix = "shd";
+    ep.part = TA_PART_RIB;
+    ep.basename = "my-anim.v2";
+    ep.frames = frames;
+    ep.width = 64;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+    assert_true(strncmp(t.data, "##RenderMan RIB\n", 16) == 0);
+    assert_non_null(strstr(t.data, "Declare \"ntime\" \"uniform float\"\n"));
+    assert_non_null(strstr(t.data, "    Format 64 256 1\n"));
+    assert_non_null(strstr(t.data, "    Projection \"orthographic\"\n"));
+    assert_non_null(strstr(t.data, "    ScreenWindow -1 1 -1 1\n"));
+    assert_non_null(strstr(t.data, "    PixelSamples 1 1\n"));
+    assert_non_null(strstr(t.data, "    PixelFilter \"box\" 1 1\n"));
+    assert_non_null(strstr(t.data, "    Hider \"hidden\" \"jitter\" [0]\n"));
+    assert_non_null(strstr(t.data, "    Quantize \"rgba\" 0 0 0 0\n"));
+    assert_non_null(strstr(t.data, "        ShadingRate 0.25\n"));
+    assert_non_null(strstr(t.data, "        ShadingInterpolation \"smooth\"\n"));
+    assert_non_null(strstr(t.data, "Patch \"bilinear\" \"P\" [-1 1 0  1 1 0  -1 -1 0  1 -1 0]"));
+    for (s = t.data; (s = strstr(s, "FrameBegin ")) != NULL; s++)
+        count++;
+    assert_int_equal(count, want_frames);
+    for (s = t.data; (s = strstr(s, "FrameEnd\n")) != NULL; s++)
+        count--;
+    assert_int_equal(count, 0);
+    for (i = 0; i < want_frames; i++) {
+        char num[40];
+        double tm = loop ? (double)i / want_frames
+                         : (want_frames > 1 ? (double)i / (want_frames - 1) : 0.0);
+        const char *fb, *next;
+        double got;
+        char *end;
+        snprintf(line, sizeof(line), "FrameBegin %d\n", i);
+        fb = strstr(t.data, line);
+        assert_non_null(fb);
+        next = strstr(fb + 1, "FrameBegin ");
+        snprintf(line, sizeof(line), "    Display \"my-anim.v2.%04d.tif\" \"file\" \"rgba\"\n", i);
+        s = strstr(fb, line);
+        assert_non_null(s);
+        assert_true(!next || s < next);
+        s = strstr(fb, "Surface \"shd_surface\" \"uniform float ntime\" [");
+        assert_non_null(s);
+        assert_true(!next || s < next);
+        s += strlen("Surface \"shd_surface\" \"uniform float ntime\" [");
+        snprintf(num, sizeof(num), "%.*s", (int)strcspn(s, "]"), s);
+        got = strtod(num, &end);
+        assert_true(*end == 0);
+        assert_true(got == tm); /* printed to round-trip */
+    }
+    ta_text_free(&t);
+}
+
+static void test_rib(void **state)
+{
+    ta_prog *p = scene_prog(1, 0, 0), *q = scene_prog(1, 1, 12);
+    (void)state;
+    check_rib(p, 5, 0, 5);
+    check_rib(p, 1, 0, 1);
+    check_rib(p, 0, 0, 16); /* the settings' frame count */
+    check_rib(q, 0, 1, 12); /* looping: i / N */
+    check_rib(q, 3, 1, 3);
+    ta_prog_destroy(&p);
+    ta_prog_destroy(&q);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_structure_scenes),
+        cmocka_unit_test(test_structure_ops),
+        cmocka_unit_test(test_printed_details),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_printed_noise_text),
+        cmocka_unit_test(test_emulated_hash_exact),
+        cmocka_unit_test(test_emulated_cell_exact),
+        cmocka_unit_test(test_emulated_noise_agrees),
+        cmocka_unit_test(test_emulated_fractal_agrees),
+        cmocka_unit_test(test_rib),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
