@@ -52,22 +52,6 @@ static const struct ta_param_def params[] = {
     [FALLOFF] = { "falloff", TA_PARAM_ENUM, { F_GAUSSIAN }, 0, 2, "how the move falls off with the distance: gaussian, inverse (quadratic) or constant", falloff_names },
 };
 
-/* u = v / |v| (fb when v is zero), without overflow or underflow. */
-static void unit3(const double v[3], const double fb[3], double u[3])
-{
-    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2]))), a[3], l;
-    int k;
-    if (!(m > 0)) {
-        for (k = 0; k < 3; k++)
-            u[k] = fb[k];
-        return;
-    }
-    for (k = 0; k < 3; k++)
-        a[k] = v[k] / m;
-    l = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (k = 0; k < 3; k++)
-        u[k] = a[k] / l;
-}
 
 /* u - (u.a) a, the part of u across the unit vector a. */
 static uint32_t across(struct ta_ir *ir, uint32_t u, const double a[3])
@@ -86,7 +70,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     u = ta_ir_op2(ir, TA_OP_VSUB, in, ta_lower_vec3(L, e, CENTER));
     switch ((int)ta_effect_value(e, SHAPE)) {
     case S_LINE:
-        unit3(dir, yaxis, a);
+        ta_unit3(dir, yaxis, a);
         d = across(ir, u, a);
         break;
     case S_SEGMENT: {
@@ -105,7 +89,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     }
     case S_RING: {
         uint32_t p, den;
-        unit3(dir, yaxis, a);
+        ta_unit3(dir, yaxis, a);
         rad = ta_lower_param(L, e, RADIUS);
         p = across(ir, u, a);
         den = ta_ir_op1(ir, TA_OP_SQRT,

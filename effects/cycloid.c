@@ -37,41 +37,7 @@ static const struct ta_param_def params[] = {
     [RISE] = { "rise", TA_PARAM_FLOAT, { 0.5 }, -1e6, 1e6, "distance moved along the axis from ntime 0 to 1; ignored (0) in loop mode", NULL },
 };
 
-/* u = v / |v| (fb when v is zero), without overflow or underflow. */
-static void unit3(const double v[3], const double fb[3], double u[3])
-{
-    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2]))), a[3], l;
-    int k;
-    if (!(m > 0)) {
-        for (k = 0; k < 3; k++)
-            u[k] = fb[k];
-        return;
-    }
-    for (k = 0; k < 3; k++)
-        a[k] = v[k] / m;
-    l = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (k = 0; k < 3; k++)
-        u[k] = a[k] / l;
-}
 
-/* e1, e2 with (e1, e2, a) right-handed orthonormal (see the top comment). */
-static void frame(const double a[3], double e1[3], double e2[3])
-{
-    int j = 0, k;
-    double l;
-    if (fabs(a[1]) < fabs(a[j]))
-        j = 1;
-    if (fabs(a[2]) < fabs(a[j]))
-        j = 2;
-    for (k = 0; k < 3; k++)
-        e1[k] = (k == j) - a[j] * a[k];
-    l = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-    for (k = 0; k < 3; k++)
-        e1[k] /= l;
-    e2[0] = a[1] * e1[2] - a[2] * e1[1];
-    e2[1] = a[2] * e1[0] - a[0] * e1[2];
-    e2[2] = a[0] * e1[1] - a[1] * e1[0];
-}
 
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
@@ -79,8 +45,8 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     struct ta_ir *ir = L->ir;
     double a[3], e1[3], e2[3];
     uint32_t t = ta_lower_ntime(L), periods, angle, k, u1, u2, v;
-    unit3(e->values[AXIS].v, zaxis, a);
-    frame(a, e1, e2);
+    ta_unit3(e->values[AXIS].v, zaxis, a);
+    ta_frame3(a, e1, e2);
     periods = ta_lower_param(L, e, PERIODS);
     if (L->loop)
         periods = ta_ir_op1(ir, TA_OP_FLOOR, ta_ir_op2(ir, TA_OP_ADD, periods, ta_ir_const(ir, 0.5)));

@@ -39,41 +39,7 @@ static const struct ta_param_def params[] = {
     [DRIFT] = { "drift", TA_PARAM_FLOAT, { 0 }, -10, 10, "radial drift: points move out by the factor exp(drift*T*fall), in when negative", NULL },
 };
 
-/* u = v / |v| (fb when v is zero), without overflow or underflow. */
-static void unit3(const double v[3], const double fb[3], double u[3])
-{
-    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2]))), a[3], l;
-    int k;
-    if (!(m > 0)) {
-        for (k = 0; k < 3; k++)
-            u[k] = fb[k];
-        return;
-    }
-    for (k = 0; k < 3; k++)
-        a[k] = v[k] / m;
-    l = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (k = 0; k < 3; k++)
-        u[k] = a[k] / l;
-}
 
-/* e1, e2 with (e1, e2, a) right-handed orthonormal (see the top comment). */
-static void frame(const double a[3], double e1[3], double e2[3])
-{
-    int j = 0, k;
-    double l;
-    if (fabs(a[1]) < fabs(a[j]))
-        j = 1;
-    if (fabs(a[2]) < fabs(a[j]))
-        j = 2;
-    for (k = 0; k < 3; k++)
-        e1[k] = (k == j) - a[j] * a[k];
-    l = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-    for (k = 0; k < 3; k++)
-        e1[k] /= l;
-    e2[0] = a[1] * e1[2] - a[2] * e1[1];
-    e2[1] = a[2] * e1[0] - a[0] * e1[2];
-    e2[2] = a[0] * e1[1] - a[1] * e1[0];
-}
 
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
@@ -82,8 +48,8 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     struct ta_timefn id;
     double a[3], e1[3], e2[3];
     uint32_t t, ve1, ve2, d, x1, x2, r2, rad, fall, ang, c, s, n1, n2;
-    unit3(e->values[AXIS].v, zaxis, a);
-    frame(a, e1, e2);
+    ta_unit3(e->values[AXIS].v, zaxis, a);
+    ta_frame3(a, e1, e2);
     ve1 = ta_ir_constv(ir, e1[0], e1[1], e1[2]);
     ve2 = ta_ir_constv(ir, e2[0], e2[1], e2[2]);
     if (L->loop) {

@@ -59,6 +59,13 @@ struct ta_lower {
 
 /* Finds a parameter index by key (or -1). */
 int ta_effect_param_index(const struct ta_effect_def *d, const char *key);
+/* Geometry helpers for lowering (plain C, on constants): u = v/|v| (fb when
+ * v is zero), computed without overflow; and an orthonormal frame (e1, e2)
+ * perpendicular to the unit vector a, with (e1, e2, a) right-handed: e1 is
+ * the coordinate axis with the smallest |a_k| (the first on a tie) made
+ * perpendicular to a, e2 = a x e1. */
+void ta_unit3(const double v[3], const double fb[3], double u[3]);
+void ta_frame3(const double a[3], double e1[3], double e2[3]);
 /* The NTIME node. */
 uint32_t ta_lower_ntime(struct ta_lower *L);
 

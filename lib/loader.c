@@ -50,10 +50,14 @@
  *            piecewise
  *   TIMEFNS  [TIMEFN, ...]
  *
- * Scalars. Numbers are plain (unquoted) scalars read in the C locale; the
- * whole scalar must be a number, and NaN and infinities (.nan, .inf) are
- * rejected; integers must have no fraction. Booleans are `true` or `false`.
- * Names (keys, effects, choices) may be quoted.
+ * Scalars. Numbers are plain (unquoted) scalars read as strtod reads them
+ * in the C locale (so 2, -0.5, 1e-3 and 0x10 are numbers, whatever the
+ * program's locale); the whole scalar must be a number, and NaN and
+ * infinities (.nan, .inf, nan, 1e999) are rejected; integers must have no
+ * fraction. Booleans are `true` or `false` (0 and 1 are accepted too).
+ * Names (keys, effects, choices) may be quoted. Positions in messages are
+ * 1-based line:column of the offending key or value; an empty value is
+ * reported at its key.
  *
  * Rejected: unknown keys anywhere (with the closest known key suggested),
  * duplicate keys, YAML aliases and tags, more than one document, an empty

@@ -26,6 +26,43 @@ double ta_effect_value(const struct ta_effect *e, size_t idx)
     return e->values[idx].v[0];
 }
 
+/* u = v / |v| (fb when v is zero), without overflow or underflow. */
+void ta_unit3(const double v[3], const double fb[3], double u[3])
+{
+    double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2]))), a[3], l;
+    int k;
+    if (!(m > 0)) {
+        for (k = 0; k < 3; k++)
+            u[k] = fb[k];
+        return;
+    }
+    for (k = 0; k < 3; k++)
+        a[k] = v[k] / m;
+    l = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    for (k = 0; k < 3; k++)
+        u[k] = a[k] / l;
+}
+
+/* e1, e2 with (e1, e2, a) right-handed orthonormal e1 is the coordinate axis with the smallest |a_k| (the
+ * first on a tie) made perpendicular to a, e2 = a x e1. */
+void ta_frame3(const double a[3], double e1[3], double e2[3])
+{
+    int j = 0, k;
+    double l;
+    if (fabs(a[1]) < fabs(a[j]))
+        j = 1;
+    if (fabs(a[2]) < fabs(a[j]))
+        j = 2;
+    for (k = 0; k < 3; k++)
+        e1[k] = (k == j) - a[j] * a[k];
+    l = sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+    for (k = 0; k < 3; k++)
+        e1[k] /= l;
+    e2[0] = a[1] * e1[2] - a[2] * e1[1];
+    e2[1] = a[2] * e1[0] - a[0] * e1[2];
+    e2[2] = a[0] * e1[1] - a[1] * e1[0];
+}
+
 uint32_t ta_lower_ntime(struct ta_lower *L)
 {
     return ta_ir_op(L->ir, TA_OP_NTIME, NULL, 0, 0, 0);
