@@ -35,6 +35,7 @@ add_project_arguments(extra_warnings, language: 'c')
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', language: 'c')
 
 m_dep = cc.find_library('m', required: false)
+fyaml_dep = dependency('libfyaml')
 thread_dep = dependency('threads')
 
 inc = include_directories('include')
@@ -52,6 +53,8 @@ lib_sources = files(
   'lib/eval.c',
   'lib/buf.c',
   'lib/emit.c',
+  'lib/loader.c',
+  'lib/presets.c',
   'effects/registry.c',
   'effects/fbm.c',
   'effects/noise.c',
@@ -77,10 +80,28 @@ lib_sources = files(
   'backends/ir.c',
 )
 
-libtexanim = library('texanim', lib_sources,
+embed_exe = executable('embed', 'tools/embed.c', native: true)
+preset_files = files(
+  'effects/presets/absorption.yaml',
+  'effects/presets/apple.yaml',
+  'effects/presets/clouds.yaml',
+  'effects/presets/flame.yaml',
+  'effects/presets/lava.yaml',
+  'effects/presets/lens.yaml',
+  'effects/presets/planet.yaml',
+  'effects/presets/ripples.yaml',
+  'effects/presets/smoke.yaml',
+  'effects/presets/whirlpool.yaml',
+)
+presets_c = custom_target('presets.c',
+  output: 'presets_data.c',
+  input: preset_files,
+  command: [embed_exe, '@OUTPUT@', '@INPUT@'])
+
+libtexanim = library('texanim', lib_sources, presets_c,
   include_directories: [inc, lib_inc],
   c_args: ['-DTA_BUILDING_LIB'],
-  dependencies: [m_dep],
+  dependencies: [m_dep, fyaml_dep],
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),
   install: true)
@@ -91,7 +112,7 @@ libtexanim_static = libtexanim.get_static_lib()
 texanim_dep = declare_dependency(link_with: libtexanim, include_directories: inc)
 meson.override_dependency('texanim', texanim_dep)
 texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
-  include_directories: [inc, lib_inc], dependencies: [m_dep])
+  include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
 
 install_subdir('include/texanim', install_dir: get_option('includedir'))
 
@@ -99,7 +120,8 @@ pkg = import('pkgconfig')
 pkg.generate(libtexanim,
   name: 'texanim',
   description: 'Animated procedural textures emitted as RenderMan SL and POV-Ray SDL',
-  libraries_private: ['-lm'])
+  libraries_private: ['-lm'],
+  requires_private: ['libfyaml'])
 
 subdir('tools')
 subdir('tests')

@@ -332,7 +332,7 @@ static void print_grad3(struct rsl *r, struct ta_buf *b)
 
 static void print_grad4(struct rsl *r, struct ta_buf *b)
 {
-    struct loc h, x, y, z, w, h32, ax, s, b0, b1, b2, a, bb, c, sa, sb, sc, g;
+    struct loc h, x, y, z, w, h32, ax, s, b0, b1, b2, a, bb, c, g;
     fresh(r, "h", h.s);
     fresh(r, "x", x.s);
     fresh(r, "y", y.s);
@@ -347,13 +347,10 @@ static void print_grad4(struct rsl *r, struct ta_buf *b)
     fresh(r, "a", a.s);
     fresh(r, "a", bb.s);
     fresh(r, "a", c.s);
-    fresh(r, "sg", sa.s);
-    fresh(r, "sg", sb.s);
-    fresh(r, "sg", sc.s);
     fresh(r, "g", g.s);
     ta_buf_printf(b,
-                  "/* The 4-D gradient of entry h mod 32 (zero on axis (h mod 32) / 8; the\n"
-                  " * signs of the other three axes as lib/noise_tmpl.h's table gives them). */\n"
+                  "/* The 4-D gradient of entry h mod 32: zero on axis (h mod 32) / 8, and on\n"
+                  " * the other three axes, in order, the signs of bits 0, 1, 2 (set = -). */\n"
                   "float %s(float %s; float %s; float %s; float %s; float %s)\n{\n"
                   "    float %s = %s - 32 * floor(%s / 32);\n"
                   "    float %s = floor(%s / 8);\n"
@@ -361,9 +358,6 @@ static void print_grad4(struct rsl *r, struct ta_buf *b)
                   "    float %s = %s - 2 * floor(%s / 2);\n"
                   "    float %s = floor(%s / 2) - 2 * floor(%s / 4);\n"
                   "    float %s = floor(%s / 4);\n"
-                  "    float %s = %s < 0.5 ? %s : %s;\n"
-                  "    float %s = %s < 1.5 ? %s : %s;\n"
-                  "    float %s = %s < 2.5 ? %s : %s;\n"
                   "    float %s = %s < 0.5 ? %s : %s;\n"
                   "    float %s = %s < 1.5 ? %s : %s;\n"
                   "    float %s = %s < 2.5 ? %s : %s;\n"
@@ -380,10 +374,7 @@ static void print_grad4(struct rsl *r, struct ta_buf *b)
                   a.s, ax.s, y.s, x.s,
                   bb.s, ax.s, z.s, y.s,
                   c.s, ax.s, w.s, z.s,
-                  sa.s, ax.s, b1.s, b0.s,
-                  sb.s, ax.s, b2.s, b0.s,
-                  sc.s, ax.s, b2.s, b1.s,
-                  g.s, sa.s, a.s, a.s, sb.s, bb.s, bb.s, sc.s, c.s, c.s,
+                  g.s, b0.s, a.s, a.s, b1.s, bb.s, bb.s, b2.s, c.s, c.s,
                   g.s);
 }
 

@@ -16,8 +16,6 @@
  * ntime 0 and 1 then give the same texture. A bound evolve is not allowed
  * in a looping scene (it must set a constant period).
  */
-#include <math.h>
-
 #include "effect.h"
 #include "texanim/noise.h"
 
@@ -35,57 +33,17 @@ static const struct ta_param_def params[] = {
     [WEIGHT] = { "weight", TA_PARAM_FLOAT, { 1 }, -16, 16, "weight of this term in the sum of base textures", NULL },
 };
 
-/* The fourth coordinate of an evolving texture: returns 0 when the texture
- * is 3-D (evolve 0), 1 with *w (w = evolve * ntime) and *wp (the w period,
- * 0 for the lattice's) set, or a negative error. */
-static int evolve_w(struct ta_lower *L, const struct ta_effect *e, uint32_t *w, int *wp)
-{
-    const struct ta_pvalue *pv = &e->values[EVOLVE];
-    double r;
-    if (!pv->bound && pv->v[0] == 0)
-        return 0;
-    if (!L->loop) {
-        *wp = 0;
-        *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_lower_param(L, e, EVOLVE), ta_lower_ntime(L));
-        return 1;
-    }
-    if (pv->bound)
-        return ta_lower_fail(L, TA_ERR_UNSUPPORTED,
-                             "fbm: evolve cannot be bound to time in a looping scene "
-                             "(it sets the period of the noise in w)");
-    r = floor(pv->v[0] + 0.5);
-    if (r < 1)
-        r = 1;
-    *wp = (int)r;
-    *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_ir_const(L->ir, r), ta_lower_ntime(L));
-    return 1;
-}
-
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
-    uint32_t q = ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, SCALE)),
-                           ta_lower_vec3(L, e, OFFSET));
+    uint32_t q = ta_lower_point(L, e, in, SCALE, OFFSET);
     uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_lower_param(L, e, LACUNARITY);
     uint32_t gain = ta_lower_param(L, e, GAIN), w = 0, f;
     int32_t seed = (int32_t)ta_effect_value(e, SEED);
-    int wp = 0, r = evolve_w(L, e, &w, &wp);
+    int wp = 0, r = ta_lower_evolve(L, e, EVOLVE, &w, &wp);
     if (r < 0)
         return r;
-    if (r) {
-        uint32_t args[5];
-        if (L->loop)
-            lac = ta_ir_op1(ir, TA_OP_FLOOR, ta_ir_op2(ir, TA_OP_ADD, lac, ta_ir_const(ir, 0.5)));
-        args[0] = q;
-        args[1] = w;
-        args[2] = oct;
-        args[3] = lac;
-        args[4] = gain;
-        f = ta_ir_op(ir, TA_OP_FBM4, args, 5, seed, wp);
-    } else {
-        uint32_t args[4] = { q, oct, lac, gain };
-        f = ta_ir_op(ir, TA_OP_FBM, args, 4, seed, 0);
-    }
+    f = ta_lower_fractal(L, q, w, wp, oct, lac, gain, seed, 0);
     *out = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 0.5),
                      ta_ir_op2(ir, TA_OP_MUL,
                                ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 0.5),

@@ -25,8 +25,6 @@
  * noise made periodic in w with period E (ntime 0 and 1 agree); a bound
  * evolve is then refused.
  */
-#include <math.h>
-
 #include "effect.h"
 #include "texanim/noise.h"
 
@@ -48,32 +46,6 @@ static const struct ta_param_def params[] = {
     [ANCHORED] = { "anchored", TA_PARAM_BOOL, { 1 }, 0, 1, "1: the envelope stays at the unmoved point, only the turbulence follows the motions", NULL },
     [WEIGHT] = { "weight", TA_PARAM_FLOAT, { 1 }, -16, 16, "weight of this term in the sum of base textures", NULL },
 };
-
-/* The fourth coordinate of an evolving texture: returns 0 when the texture
- * is 3-D (evolve 0), 1 with *w (w = evolve * ntime) and *wp (the w period,
- * 0 for the lattice's) set, or a negative error. */
-static int evolve_w(struct ta_lower *L, const struct ta_effect *e, uint32_t *w, int *wp)
-{
-    const struct ta_pvalue *pv = &e->values[EVOLVE];
-    double r;
-    if (!pv->bound && pv->v[0] == 0)
-        return 0;
-    if (!L->loop) {
-        *wp = 0;
-        *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_lower_param(L, e, EVOLVE), ta_lower_ntime(L));
-        return 1;
-    }
-    if (pv->bound)
-        return ta_lower_fail(L, TA_ERR_UNSUPPORTED,
-                             "flame: evolve cannot be bound to time in a looping scene "
-                             "(it sets the period of the noise in w)");
-    r = floor(pv->v[0] + 0.5);
-    if (r < 1)
-        r = 1;
-    *wp = (int)r;
-    *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_ir_const(L->ir, r), ta_lower_ntime(L));
-    return 1;
-}
 
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
@@ -99,15 +71,9 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
                             ta_ir_op2(ir, TA_OP_DIV, ta_ir_const(ir, 1), ta_lower_param(L, e, STRETCH)),
                             ta_ir_const(ir, 1)));
     q = ta_ir_op2(ir, TA_OP_VADD, q, ta_lower_vec3(L, e, OFFSET));
-    if ((r = evolve_w(L, e, &w, &wp)) < 0)
+    if ((r = ta_lower_evolve(L, e, EVOLVE, &w, &wp)) < 0)
         return r;
-    if (r) {
-        uint32_t args[5] = { q, w, oct, lac, gain };
-        t = ta_ir_op(ir, TA_OP_TURB4, args, 5, seed, wp);
-    } else {
-        uint32_t args[4] = { q, oct, lac, gain };
-        t = ta_ir_op(ir, TA_OP_TURB, args, 4, seed, 0);
-    }
+    t = ta_lower_fractal(L, q, w, wp, oct, lac, gain, seed, TA_FRACTAL_TURB | TA_FRACTAL_WHOLE_LAC);
     *out = ta_ir_op3(ir, TA_OP_CLAMP,
                      ta_ir_op2(ir, TA_OP_SUB, env, ta_ir_op2(ir, TA_OP_MUL, ta_lower_param(L, e, AMPLITUDE), t)),
                      ta_ir_const(ir, 0), ta_ir_const(ir, 1));

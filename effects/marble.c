@@ -29,10 +29,10 @@ static const struct ta_param_def params[] = {
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
-    uint32_t q = ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, SCALE)),
-                           ta_lower_vec3(L, e, OFFSET));
-    uint32_t args[4] = { q, ta_lower_param(L, e, OCTAVES), ta_ir_const(ir, 2), ta_ir_const(ir, 0.5) };
-    uint32_t t = ta_ir_op(ir, TA_OP_TURB, args, 4, (int32_t)ta_effect_value(e, SEED), 0);
+    uint32_t q = ta_lower_point(L, e, in, SCALE, OFFSET);
+    uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_ir_const(ir, 2), gain = ta_ir_const(ir, 0.5);
+    uint32_t t = ta_lower_fractal(L, q, 0, 0, oct, lac, gain, (int32_t)ta_effect_value(e, SEED),
+                                  TA_FRACTAL_TURB);
     uint32_t s = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op2(ir, TA_OP_DOT, in, ta_lower_vec3(L, e, DIRECTION)),
                            ta_ir_op2(ir, TA_OP_MUL, ta_lower_param(L, e, TURBULENCE), t));
     uint32_t a = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op2(ir, TA_OP_MUL, ta_lower_param(L, e, FREQUENCY), s),

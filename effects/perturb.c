@@ -22,8 +22,6 @@
  * ntime 1 gives ntime 0 again; a time binding of evolve is then rejected
  * (TA_ERR_UNSUPPORTED), since the period must be a constant.
  */
-#include <math.h>
-
 #include "effect.h"
 #include "texanim/noise.h"
 
@@ -55,25 +53,11 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     struct ta_ir *ir = L->ir;
     int kind = (int)ta_effect_value(e, NOISE);
     int seed = (int)ta_effect_value(e, SEED);
-    int evolve = e->values[EVOLVE].bound || ta_effect_value(e, EVOLVE) != 0;
-    int32_t wperiod = 0;
+    int wperiod = 0, evolve;
     uint32_t q, w = 0, d, s;
-    q = ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, FREQUENCY)),
-                  ta_lower_vec3(L, e, OFFSET));
-    if (evolve) {
-        if (L->loop) {
-            double n = floor(ta_effect_value(e, EVOLVE) + 0.5);
-            if (e->values[EVOLVE].bound)
-                return ta_lower_fail(L, TA_ERR_UNSUPPORTED,
-                                     "perturb.evolve cannot be bound to time in a looping scene "
-                                     "(it sets the noise's w period)");
-            n = n < 1 ? 1 : n;
-            wperiod = (int32_t)n;
-            w = ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, n), ta_lower_ntime(L));
-        } else {
-            w = ta_ir_op2(ir, TA_OP_MUL, ta_lower_param(L, e, EVOLVE), ta_lower_ntime(L));
-        }
-    }
+    q = ta_lower_point(L, e, in, FREQUENCY, OFFSET);
+    if ((evolve = ta_lower_evolve(L, e, EVOLVE, &w, &wperiod)) < 0)
+        return evolve;
     switch (kind) {
     case D_VECTOR:
         if (evolve) {
@@ -90,18 +74,14 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
                           ta_ir_constv(ir, 1, 1, 1));
         }
         break;
-    case D_TURBULENCE:
-        if (evolve) {
-            uint32_t a5[5] = { q, w, ta_lower_param(L, e, OCTAVES), ta_ir_const(ir, 2),
-                               ta_ir_const(ir, 0.5) };
-            s = ta_ir_op(ir, TA_OP_TURB4, a5, 5, seed, wperiod);
-        } else {
-            uint32_t a4[4] = { q, ta_lower_param(L, e, OCTAVES), ta_ir_const(ir, 2),
-                               ta_ir_const(ir, 0.5) };
-            s = ta_ir_op(ir, TA_OP_TURB, a4, 4, seed, 0);
-        }
+    case D_TURBULENCE: {
+        uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_ir_const(ir, 2);
+        uint32_t gain = ta_ir_const(ir, 0.5);
+        s = ta_lower_fractal(L, q, w, wperiod, oct, lac, gain, seed,
+                             TA_FRACTAL_TURB | TA_FRACTAL_WHOLE_LAC);
         d = ta_ir_op3(ir, TA_OP_VEC, s, s, s);
         break;
+    }
     default:
         if (evolve) {
             uint32_t a2[2] = { q, w };

@@ -38,11 +38,10 @@ static const struct ta_param_def params[] = {
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
-    uint32_t q = ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, SCALE)),
-                           ta_lower_vec3(L, e, OFFSET));
-    uint32_t args[4] = { q, ta_lower_param(L, e, OCTAVES), ta_lower_param(L, e, LACUNARITY),
-                         ta_lower_param(L, e, GAIN) };
-    uint32_t f = ta_ir_op(ir, TA_OP_FBM, args, 4, (int32_t)ta_effect_value(e, SEED), 0);
+    uint32_t q = ta_lower_point(L, e, in, SCALE, OFFSET);
+    uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_lower_param(L, e, LACUNARITY);
+    uint32_t gain = ta_lower_param(L, e, GAIN);
+    uint32_t f = ta_lower_fractal(L, q, 0, 0, oct, lac, gain, (int32_t)ta_effect_value(e, SEED), 0);
     uint32_t h = ta_ir_op2(ir, TA_OP_SUB, f, ta_lower_param(L, e, SEA_LEVEL));
     *out = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 0.5),
                      ta_ir_op2(ir, TA_OP_MUL,

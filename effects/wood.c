@@ -55,8 +55,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     len = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     for (k = 0; k < 3; k++)
         a[k] /= len;
-    q = ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, SCALE)),
-                  ta_lower_vec3(L, e, OFFSET));
+    q = ta_lower_point(L, e, in, SCALE, OFFSET);
     jit = ta_ir_op(ir, TA_OP_VNOISE3, &q, 1, (int32_t)ta_effect_value(e, SEED), 0);
     jit = ta_ir_op2(ir, TA_OP_VSUB, ta_ir_op2(ir, TA_OP_VSCALE, jit, ta_ir_const(ir, 2)),
                     ta_ir_constv(ir, 1, 1, 1));

@@ -81,6 +81,31 @@ double ta_effect_value(const struct ta_effect *e, size_t idx);
  * and 1 agree. */
 uint32_t ta_lower_timefn(struct ta_lower *L, const struct ta_timefn *f);
 
+/* The fourth coordinate of an evolving noise texture, from its evolve
+ * parameter (index evolve_idx): returns 0 when the texture is 3-D (evolve 0,
+ * unbound), or 1 with *w = evolve * ntime and *wp = 0 (the lattice's w
+ * period). In a looping scene evolve is rounded to a whole number E >= 1,
+ * *w = E * ntime and *wp = E; a bound evolve is then refused with
+ * TA_ERR_UNSUPPORTED (it must set a constant period) and a message naming
+ * the effect. */
+int ta_lower_evolve(struct ta_lower *L, const struct ta_effect *e, size_t evolve_idx, uint32_t *w,
+                    int *wp);
+/* The scaled point scale * in + offset of a noise texture (scale_idx a FLOAT
+ * parameter, offset_idx a VEC3). */
+uint32_t ta_lower_point(struct ta_lower *L, const struct ta_effect *e, uint32_t in, size_t scale_idx,
+                        size_t offset_idx);
+/* Flags of ta_lower_fractal. */
+enum {
+    TA_FRACTAL_TURB = 1,      /* turbulence (TURB/TURB4) instead of fbm (FBM/FBM4) */
+    TA_FRACTAL_WHOLE_LAC = 2, /* the lacunarity is a whole-number constant: never round it */
+};
+/* A fractal sum at the point q: 3-D (FBM or TURB) when w is 0, else 4-D
+ * (FBM4 or TURB4) at w with w period wp (from ta_lower_evolve). A 4-D sum in
+ * a looping scene rounds the lacunarity to a whole number (floor(l + 0.5)),
+ * so that every octave's w is periodic too, unless TA_FRACTAL_WHOLE_LAC. */
+uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, uint32_t octaves,
+                          uint32_t lacunarity, uint32_t gain, int32_t seed, int flags);
+
 int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...) TA_PRINTF(3, 4);
 
 #endif /* TA_EFFECT_H */

@@ -142,6 +142,61 @@ uint32_t ta_lower_vec3(struct ta_lower *L, const struct ta_effect *e, size_t idx
     return ta_ir_constv(L->ir, v[0], v[1], v[2]);
 }
 
+int ta_lower_evolve(struct ta_lower *L, const struct ta_effect *e, size_t evolve_idx, uint32_t *w,
+                    int *wp)
+{
+    const struct ta_pvalue *pv = &e->values[evolve_idx];
+    double r;
+    if (!pv->bound && pv->v[0] == 0)
+        return 0;
+    if (!L->loop) {
+        *wp = 0;
+        *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_lower_param(L, e, evolve_idx), ta_lower_ntime(L));
+        return 1;
+    }
+    if (pv->bound)
+        return ta_lower_fail(L, TA_ERR_UNSUPPORTED,
+                             "%s: %s cannot be bound to time in a looping scene "
+                             "(it sets the period of the noise in w)",
+                             e->def->info.name, e->def->info.params[evolve_idx].key);
+    r = floor(pv->v[0] + 0.5);
+    if (r < 1)
+        r = 1;
+    *wp = (int)r;
+    *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_ir_const(L->ir, r), ta_lower_ntime(L));
+    return 1;
+}
+
+uint32_t ta_lower_point(struct ta_lower *L, const struct ta_effect *e, uint32_t in, size_t scale_idx,
+                        size_t offset_idx)
+{
+    struct ta_ir *ir = L->ir;
+    return ta_ir_op2(ir, TA_OP_VADD, ta_ir_op2(ir, TA_OP_VSCALE, in, ta_lower_param(L, e, scale_idx)),
+                     ta_lower_vec3(L, e, offset_idx));
+}
+
+uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, uint32_t octaves,
+                          uint32_t lacunarity, uint32_t gain, int32_t seed, int flags)
+{
+    struct ta_ir *ir = L->ir;
+    int turb = (flags & TA_FRACTAL_TURB) != 0;
+    if (w) {
+        uint32_t args[5];
+        if (L->loop && !(flags & TA_FRACTAL_WHOLE_LAC))
+            lacunarity = ta_ir_op1(ir, TA_OP_FLOOR,
+                                   ta_ir_op2(ir, TA_OP_ADD, lacunarity, ta_ir_const(ir, 0.5)));
+        args[0] = q;
+        args[1] = w;
+        args[2] = octaves;
+        args[3] = lacunarity;
+        args[4] = gain;
+        return ta_ir_op(ir, turb ? TA_OP_TURB4 : TA_OP_FBM4, args, 5, seed, wp);
+    } else {
+        uint32_t args[4] = { q, octaves, lacunarity, gain };
+        return ta_ir_op(ir, turb ? TA_OP_TURB : TA_OP_FBM, args, 4, seed, 0);
+    }
+}
+
 void ta_prog_params_default(struct ta_prog_params *p)
 {
     if (p)

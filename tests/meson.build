@@ -10,6 +10,8 @@ unit_tests = {
   'colors': 'test_colors.c',
   'bases': 'test_bases.c',
   'motions': 'test_motions.c',
+  'loader': 'test_loader.c',
+  'presets': 'test_presets.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,
@@ -19,7 +21,7 @@ endforeach
 
 # Every public header compiles on its own under -std=c99 -Wpedantic.
 headers = ['version.h', 'common.h', 'noise.h', 'spline.h', 'timefn.h', 'scene.h', 'prog.h',
-           'emit.h', 'texanim.h']
+           'emit.h', 'loader.h', 'presets.h', 'texanim.h']
 foreach h : headers
   src = configure_file(input: 'header_test.c.in',
     output: 'header_' + h.underscorify() + '.c',

@@ -189,23 +189,23 @@ static void assert_same_settings(const ta_scene *a, const ta_scene *b)
     assert_memory_equal(&x, &y, sizeof(x));
 }
 
-static char *write_temp(const char *text, size_t len)
+/* Writes `text` to a new temporary file, loads it and removes the file
+ * before checking anything, so a failing test leaves nothing behind. The
+ * file's name is left in `path`. */
+static int load_temp(const char *text, size_t len, char path[64], ta_scene **out,
+                     const struct ta_scene_params *sp, struct ta_error *err)
 {
-    char *path = malloc(64);
-    int fd;
-    assert_non_null(path);
+    ssize_t n;
+    int fd, closed, r;
     snprintf(path, 64, "/tmp/test_loader_XXXXXX");
     fd = mkstemp(path);
     assert_true(fd >= 0);
-    assert_int_equal(write(fd, text, len), (ssize_t)len);
-    assert_int_equal(close(fd), 0);
-    return path;
-}
-
-static void remove_temp(char *path)
-{
+    n = write(fd, text, len);
+    closed = close(fd);
+    r = n == (ssize_t)len && closed == 0 ? ta_scene_load_file(out, path, sp, err) : -1000;
     assert_int_equal(unlink(path), 0);
-    free(path);
+    assert_int_not_equal(r, -1000);
+    return r;
 }
 
 /* ---- valid scenes ---------------------------------------------------------- */
@@ -308,11 +308,9 @@ static void test_file_equals_c_api(void **state)
 {
     struct ta_error err;
     ta_scene *a = NULL, *b;
-    char *path;
+    char path[64];
     (void)state;
-    path = write_temp(full_scene, strlen(full_scene));
-    assert_int_equal(ta_scene_load_file(&a, path, NULL, &err), 0);
-    remove_temp(path);
+    assert_int_equal(load_temp(full_scene, strlen(full_scene), path, &a, NULL, &err), 0);
     assert_non_null(a);
     b = build_full_c();
     assert_same_settings(a, b);
@@ -861,17 +859,14 @@ static void test_err_files(void **state)
     struct logbuf lb;
     struct ta_error err;
     ta_scene *s = (ta_scene *)&lb;
-    char *path, *big, msg[300], gone[64];
+    static const char bad[] = "texanim: 1\nbase:\n  - fbm: {octave: 3}\n";
+    char path[64], *big, msg[300];
     int r;
     (void)state;
 
     /* an error in a real file names the path */
-    {
-        static const char bad[] = "texanim: 1\nbase:\n  - fbm: {octave: 3}\n";
-        path = write_temp(bad, strlen(bad));
-    }
     params_with_log(&sp, &lb);
-    r = ta_scene_load_file(&s, path, &sp, &err);
+    r = load_temp(bad, strlen(bad), path, &s, &sp, &err);
     assert_int_equal(r, TA_ERR_PARSE);
     assert_null(s);
     assert_string_equal(err.file, path);
@@ -882,16 +877,15 @@ static void test_err_files(void **state)
     snprintf(msg, sizeof(msg), "%s:3:11: unknown key 'octave'", path);
     assert_non_null(strstr(lb.last, msg));
 
-    /* a missing file: TA_ERR_IO with the strerror text, no position */
-    snprintf(gone, sizeof(gone), "%s", path); /* keep the name, remove the file */
-    remove_temp(path);
+    /* a missing file (the one just removed): TA_ERR_IO with the strerror
+     * text, no position */
     s = (ta_scene *)&lb;
     params_with_log(&sp, &lb);
-    r = ta_scene_load_file(&s, gone, &sp, &err);
+    r = ta_scene_load_file(&s, path, &sp, &err);
     assert_int_equal(r, TA_ERR_IO);
     assert_int_equal(err.code, TA_ERR_IO);
     assert_null(s);
-    assert_string_equal(err.file, gone);
+    assert_string_equal(err.file, path);
     assert_int_equal(err.line, 0);
     assert_int_equal(err.col, 0);
     assert_non_null(strstr(err.msg, strerror(ENOENT)));
@@ -908,25 +902,24 @@ static void test_err_files(void **state)
     memcpy(big, "texanim: 1\n", 11);
     memset(big + 11, '#', (size_t)TA_MAX_SCENE_FILE - 11);
     big[TA_MAX_SCENE_FILE] = '\n'; /* TA_MAX_SCENE_FILE + 1 bytes */
-    path = write_temp(big, (size_t)TA_MAX_SCENE_FILE + 1);
     params_with_log(&sp, &lb);
-    assert_int_equal(ta_scene_load_file(&s, path, &sp, &err), TA_ERR_LIMIT);
+    r = load_temp(big, (size_t)TA_MAX_SCENE_FILE + 1, path, &s, &sp, &err);
+    assert_int_equal(r, TA_ERR_LIMIT);
     assert_null(s);
+    assert_string_equal(err.file, path);
     assert_int_equal(err.line, 0);
     assert_non_null(strstr(err.msg, "too large"));
     assert_int_equal(lb.count, 1);
-    remove_temp(path);
     assert_int_equal(ta_scene_load_string(&s, big, (size_t)TA_MAX_SCENE_FILE + 1, "big", NULL,
                                           &err), TA_ERR_LIMIT);
     assert_null(s);
     assert_non_null(strstr(err.msg, "too large"));
     /* exactly the limit is fine */
     big[TA_MAX_SCENE_FILE - 1] = '\n';
-    path = write_temp(big, (size_t)TA_MAX_SCENE_FILE);
-    assert_int_equal(ta_scene_load_file(&s, path, NULL, &err), 0);
-    ta_scene_destroy(&s);
-    remove_temp(path);
+    r = load_temp(big, (size_t)TA_MAX_SCENE_FILE, path, &s, NULL, &err);
     free(big);
+    assert_int_equal(r, 0);
+    ta_scene_destroy(&s);
 }
 
 static void test_bad_arguments(void **state)

@@ -169,6 +169,23 @@ static struct ta_prog *op_prog(int op, int variant)
     return p;
 }
 
+/* A program with 3-D and 4-D fractal sums and noises. */
+static struct ta_prog *noise_prog(void)
+{
+    struct ta_prog *p = prog_new();
+    struct ta_ir *ir = &p->ir;
+    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+    uint32_t T = ta_ir_op(ir, TA_OP_NTIME, NULL, 0, 0, 0);
+    uint32_t a3[4] = { P, ta_ir_const(ir, 4.5), ta_ir_const(ir, 2), ta_ir_const(ir, 0.5) };
+    uint32_t a4[5] = { P, T, ta_ir_const(ir, 3), ta_ir_const(ir, 2), ta_ir_const(ir, 0.5) };
+    uint32_t f3 = ta_ir_op(ir, TA_OP_FBM, a3, 4, 7, 0);
+    uint32_t f4 = ta_ir_op(ir, TA_OP_TURB4, a4, 5, 300, 4);
+    uint32_t n3 = ta_ir_op(ir, TA_OP_NOISE3, &P, 1, -5, 0);
+    uint32_t c = ta_ir_op3(ir, TA_OP_VEC, f3, f4, n3);
+    prog_finish(p, c, ta_ir_op2(ir, TA_OP_ADD, f3, f4));
+    return p;
+}
+
 static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
                        enum ta_emit_mode mode, int snippet, int lit)
 {
@@ -326,9 +343,9 @@ static int in_list(const char *const *l, const char *w)
 #define MAXDECL 4096
 
 struct scan {
-    char decl[MAXDECL][48]; /* declared names, in order */
+    char decl[MAXDECL][64]; /* declared names, in order */
     size_t ndecl;
-    char func[256][48];     /* function names, in definition order */
+    char func[256][64];     /* function names, in definition order */
     size_t nfunc;
     int nshaders;
 };
@@ -357,10 +374,8 @@ static void check_rsl(const char *text, const char *prefix, int snippet, struct 
     size_t stmt_start = 0;   /* start of the current depth-0 header */
     int in_func = 0, returns = 0, func_index = -1;
     char w[64], prev[64] = "";
+    size_t prev_pos = 0;
     memset(sc, 0, sizeof(*sc));
-    /* no non-finite literals, no lone booleans */
-    assert_null(strstr(s, "nan"));
-    assert_null(strstr(s, "inf"));
     for (i = 0; i < n; i++) {
         char c = s[i];
         if (c == '(')
@@ -424,6 +439,8 @@ static void check_rsl(const char *text, const char *prefix, int snippet, struct 
         } else if (is_id0(c) && (i == 0 || !is_id(s[i - 1]))) {
             size_t len = ident_at(s, i, w, sizeof(w));
             size_t j = skip_ws(s, i + len);
+            /* no non-finite literals */
+            assert_true(strcmp(w, "nan") != 0 && strcmp(w, "inf") != 0);
             if (!strcmp(w, "return")) {
                 assert_true(in_func == 1);
                 returns++;
@@ -432,7 +449,7 @@ static void check_rsl(const char *text, const char *prefix, int snippet, struct 
              * function or a shader, ( at depth 0 */
             if ((in_list(type_words, prev) &&
                  (s[j] == '=' || s[j] == ';' || s[j] == ',' || s[j] == ')' ||
-                  (s[j] == '(' && brace == 0))) ||
+                  (s[j] == '(' && brace == 0 && prev_pos == skip_ws(s, stmt_start)))) ||
                 ((!strcmp(prev, "surface") || !strcmp(prev, "displacement")) && s[j] == '(')) {
                 if (!prefixed(w, prefix) && !(in_list(fixed_names, w) && !snippet)) {
                     print_error("declared name '%s' lacks the prefix '%s'\n", w, prefix);
@@ -456,6 +473,7 @@ static void check_rsl(const char *text, const char *prefix, int snippet, struct 
                     assert_true(strcmp(w, sc->func[func_index]) != 0);
             }
             snprintf(prev, sizeof(prev), "%s", w);
+            prev_pos = i;
             i += len - 1;
             continue;
         }
@@ -557,8 +575,11 @@ static void test_structure_scenes(void **state)
 
 static void test_structure_ops(void **state)
 {
+    struct ta_prog *np = noise_prog();
     int op;
     (void)state;
+    check_program(np);
+    prog_free(np);
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
         int nvar = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 2, v;
         for (v = 0; v < nvar; v++) {
@@ -756,10 +777,7 @@ static const char gradw_text[] =
     "    float a = ax < 0.5 ? y : x;\n"
     "    float a = ax < 1.5 ? z : y;\n"
     "    float a = ax < 2.5 ? w : z;\n"
-    "    float sg = ax < 0.5 ? b : b;\n"
-    "    float sg = ax < 1.5 ? b : b;\n"
-    "    float sg = ax < 2.5 ? b : b;\n"
-    "    float g = (sg < 0.5 ? a : -a) + (sg < 0.5 ? a : -a) + (sg < 0.5 ? a : -a);\n"
+    "    float g = (b < 0.5 ? a : -a) + (b < 0.5 ? a : -a) + (b < 0.5 ? a : -a);\n"
     "    return g;\n}";
 
 /* The float emulation of those functions (same operations, same order). */
@@ -825,10 +843,7 @@ static float e_grad4(float h, float x, float y, float z, float w)
     float a = ax < 0.5f ? y : x;
     float b = ax < 1.5f ? z : y;
     float c = ax < 2.5f ? w : z;
-    float sa = ax < 0.5f ? b1 : b0;
-    float sb = ax < 1.5f ? b2 : b0;
-    float sc = ax < 2.5f ? b2 : b1;
-    return (sa < 0.5f ? a : -a) + (sb < 0.5f ? b : -b) + (sc < 0.5f ? c : -c);
+    return (b0 < 0.5f ? a : -a) + (b1 < 0.5f ? b : -b) + (b2 < 0.5f ? c : -c);
 }
 
 /* The head of both noises (print_noise_head) and the snoise bodies. */
@@ -903,7 +918,7 @@ static float e_fractal(float x, float y, float z, const float *w, float wp, floa
 
 static void test_printed_noise_text(void **state)
 {
-    struct ta_prog *p = op_prog(TA_OP_FBM4, 0);
+    struct ta_prog *p = noise_prog();
     char *t = emit_text(p, "tx", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0), *c;
     static const struct {
         const char *name, *text;

@@ -12,5 +12,7 @@
 #include "texanim/scene.h"
 #include "texanim/prog.h"
 #include "texanim/emit.h"
+#include "texanim/loader.h"
+#include "texanim/presets.h"
 
 #endif /* TEXANIM_TEXANIM_H */
