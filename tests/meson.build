@@ -40,3 +40,11 @@ test('mainjob', find_program('mainjob.sh'),
 
 # The benchmark binary runs (figures are not asserted: that is the benchmark's job).
 test('bench smoke', bench_exe, args: ['--quick'], suite: 'unit', timeout: 120)
+
+# The effect reference in texanim(5) is the descriptors' (see tools/update-man.sh).
+test('man effects', find_program('../tools/update-man.sh'),
+  args: [gen_man_effects, meson.project_source_root() / 'man' / 'texanim.5'],
+  suite: 'unit')
+test('man lint', find_program('man-lint.sh'),
+  args: [meson.project_source_root() / 'man'],
+  suite: 'unit')

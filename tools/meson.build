@@ -10,3 +10,8 @@ texanim_exe = executable('texanim', 'texanim.c',
 bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c',
   dependencies: [texanim_dep, m_dep])
 benchmark('noise', bench_exe, timeout: 600)
+
+gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
+  dependencies: [texanim_dep])
+run_target('update-man', command: [find_program('update-man.sh'), gen_man_effects,
+  meson.project_source_root() / 'man' / 'texanim.5', '--update'])

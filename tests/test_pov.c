@@ -1,0 +1,1353 @@
+/*
+ * test_pov.c: the POV-Ray 3.7 SDL emitter.
+ *
+ * Conformance: POV-Ray parses a scene made of emitted include texts (each
+ * with its own prefix, one per program and time) and evaluates their
+ * functions at parse time, printing the values with #debug into a file
+ * (+GD); the values are compared with ta_eval in double. Structure: the
+ * forbidden directives, determinism, prefixes, parts. Render: a 32 x 32
+ * scene rendered to a 16-bit PPM (readable without libraries) is compared
+ * with the C reference renderer pixel by pixel.
+ *
+ * POV-Ray runs in a private mkdtemp directory with HOME pointed there (an
+ * empty $HOME/.povray/3.7/povray.conf) and POVINI set to an INI written
+ * there. Without povray on PATH the POV-Ray tests are skipped.
+ */
+#include <dirent.h>
+#include <fcntl.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "test_common.h"
+
+#include "ir.h"
+#include "prog_int.h"
+#include <texanim/texanim.h>
+
+/* ------------------------------------------------------------------------
+ * A growable string.
+ */
+struct tbuf {
+    char *d;
+    size_t n, cap;
+};
+
+static void tb_printf(struct tbuf *b, const char *fmt, ...) TA_TEST_PRINTF(2, 3);
+
+static void tb_printf(struct tbuf *b, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+    va_start(ap, fmt);
+    n = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    assert_true(n >= 0);
+    if (b->n + (size_t)n + 1 > b->cap) {
+        size_t nc = (b->n + (size_t)n + 1) * 2;
+        char *nd = realloc(b->d, nc);
+        assert_non_null(nd);
+        b->d = nd;
+        b->cap = nc;
+    }
+    va_start(ap, fmt);
+    vsnprintf(b->d + b->n, (size_t)n + 1, fmt, ap);
+    va_end(ap);
+    b->n += (size_t)n;
+}
+
+static void tb_puts(struct tbuf *b, const char *s)
+{
+    tb_printf(b, "%s", s);
+}
+
+static void tb_free(struct tbuf *b)
+{
+    free(b->d);
+    memset(b, 0, sizeof(*b));
+}
+
+/* ------------------------------------------------------------------------
+ * Running POV-Ray in a sandbox.
+ */
+struct sandbox {
+    char dir[64];
+    char home[128];
+    char ini[128];
+};
+
+static int have_povray(void)
+{
+    const char *path = getenv("PATH");
+    char buf[4096];
+    const char *s = path;
+    if (!path)
+        return 0;
+    while (*s) {
+        const char *e = strchr(s, ':');
+        size_t n = e ? (size_t)(e - s) : strlen(s);
+        if (n && n < sizeof(buf) - 16) {
+            memcpy(buf, s, n);
+            memcpy(buf + n, "/povray", 8);
+            if (access(buf, X_OK) == 0)
+                return 1;
+        }
+        if (!e)
+            break;
+        s = e + 1;
+    }
+    return 0;
+}
+
+static void sb_write(const struct sandbox *sb, const char *name, const char *text, size_t len)
+{
+    char path[256];
+    FILE *f;
+    snprintf(path, sizeof(path), "%s/%s", sb->dir, name);
+    f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(text, 1, len, f), len);
+    assert_int_equal(fclose(f), 0);
+}
+
+static char *sb_read(const struct sandbox *sb, const char *name, size_t *len)
+{
+    char path[256];
+    FILE *f;
+    char *d;
+    long n;
+    snprintf(path, sizeof(path), "%s/%s", sb->dir, name);
+    f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    d = malloc((size_t)n + 1);
+    assert_non_null(d);
+    assert_int_equal(fread(d, 1, (size_t)n, f), (size_t)n);
+    d[n] = 0;
+    fclose(f);
+    if (len)
+        *len = (size_t)n;
+    return d;
+}
+
+static void sb_open(struct sandbox *sb)
+{
+    char path[256];
+    static const char ini[] = "; texanim test INI (POVINI)\nVerbose=Off\n";
+    snprintf(sb->dir, sizeof(sb->dir), "/tmp/ta_pov_XXXXXX");
+    assert_non_null(mkdtemp(sb->dir));
+    snprintf(sb->home, sizeof(sb->home), "%s/home", sb->dir);
+    assert_int_equal(mkdir(sb->home, 0700), 0);
+    snprintf(path, sizeof(path), "%s/.povray", sb->home);
+    assert_int_equal(mkdir(path, 0700), 0);
+    snprintf(path, sizeof(path), "%s/.povray/3.7", sb->home);
+    assert_int_equal(mkdir(path, 0700), 0);
+    sb_write(sb, "home/.povray/3.7/povray.conf", "", 0);
+    snprintf(sb->ini, sizeof(sb->ini), "%s/test.ini", sb->dir);
+    sb_write(sb, "test.ini", ini, sizeof(ini) - 1);
+}
+
+static void sb_close(struct sandbox *sb)
+{
+    char path[512];
+    DIR *d;
+    struct dirent *de;
+    if (getenv("TA_POV_KEEP")) {
+        print_message("kept %s\n", sb->dir);
+        return;
+    }
+    d = opendir(sb->dir);
+    if (d) {
+        while ((de = readdir(d)) != NULL) {
+            if (!strcmp(de->d_name, ".") || !strcmp(de->d_name, "..") ||
+                !strcmp(de->d_name, "home"))
+                continue;
+            snprintf(path, sizeof(path), "%s/%s", sb->dir, de->d_name);
+            unlink(path);
+        }
+        closedir(d);
+    }
+    snprintf(path, sizeof(path), "%s/.povray/3.7/povray.conf", sb->home);
+    unlink(path);
+    snprintf(path, sizeof(path), "%s/.povray/3.7", sb->home);
+    rmdir(path);
+    snprintf(path, sizeof(path), "%s/.povray", sb->home);
+    rmdir(path);
+    rmdir(sb->home);
+    rmdir(sb->dir);
+}
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Runs povray with the given arguments (NULL-terminated) in the sandbox;
+ * returns its exit status. stdout and stderr go to out.txt and err.txt. */
+static int sb_run(const struct sandbox *sb, const char *const *args, double *secs)
+{
+    const char *argv[32];
+    double t0 = now_seconds();
+    pid_t pid;
+    int st = 0, n = 0;
+    argv[n++] = "povray";
+    while (*args && n < 31)
+        argv[n++] = *args++;
+    argv[n] = NULL;
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        int fo, fe;
+        if (chdir(sb->dir) != 0)
+            _exit(126);
+        setenv("HOME", sb->home, 1);
+        setenv("POVINI", sb->ini, 1);
+        fo = open("out.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        fe = open("err.txt", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fo < 0 || fe < 0)
+            _exit(126);
+        dup2(fo, 1);
+        dup2(fe, 2);
+        close(fo);
+        close(fe);
+        execvp("povray", (char *const *)argv);
+        _exit(127);
+    }
+    assert_true(waitpid(pid, &st, 0) == pid);
+    if (secs)
+        *secs = now_seconds() - t0;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* Prints POV-Ray's parse and trace time lines, and the error output when
+ * the run failed. */
+static void sb_report(const struct sandbox *sb, const char *what, int status, double secs)
+{
+    char *e = sb_read(sb, "err.txt", NULL), *line;
+    char parse[128] = "", trace[128] = "";
+    if (e) {
+        if ((line = strstr(e, "Parse Time:")) != NULL)
+            sscanf(line, "Parse Time: %127[^\n]", parse);
+        if ((line = strstr(e, "Trace Time:")) != NULL)
+            sscanf(line, "Trace Time: %127[^\n]", trace);
+    }
+    print_message("%s: povray exit %d, %.2f s wall; parse %s; trace %s\n", what, status, secs,
+                  parse, trace);
+    if (status != 0 && e) {
+        size_t n = strlen(e);
+        print_message("%s\n", n > 3000 ? e + n - 3000 : e);
+    }
+    free(e);
+}
+
+/* ------------------------------------------------------------------------
+ * Programs.
+ */
+
+/* A program built directly on the IR (as in test_ir.c). */
+static struct ta_prog *prog_new(void)
+{
+    struct ta_prog *p = calloc(1, sizeof(*p));
+    assert_non_null(p);
+    assert_int_equal(ta_ir_init(&p->ir), 0);
+    ta_scene_settings_default(&p->settings);
+    return p;
+}
+
+static void prog_finish(struct ta_prog *p, uint32_t color, uint32_t value)
+{
+    assert_int_equal(p->ir.failed, 0);
+    assert_true(color != 0 && value != 0);
+    p->out_color = color;
+    p->out_value = value;
+    assert_int_equal(ta_prog_plan(p), 0);
+}
+
+enum variant { VAR_VARYING, VAR_MIXED, VAR_UNIFORM, VAR_COUNT };
+
+/* One op with varying, mixed (first argument varying, the rest depending
+ * on time only) or uniform (time only) arguments. */
+static struct ta_prog *op_prog(int op, int variant, int32_t i0, int32_t i1, int nargs_spline)
+{
+    struct ta_prog *p = prog_new();
+    struct ta_ir *ir = &p->ir;
+    const struct ta_opinfo *oi = &ta_opinfo[op];
+    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+    uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), Y = ta_ir_op1(ir, TA_OP_VY, P);
+    uint32_t Z = ta_ir_op1(ir, TA_OP_VZ, P);
+    uint32_t T = ta_ir_op(ir, TA_OP_NTIME, NULL, 0, 0, 0);
+    uint32_t vf[5], uf[5], args[TA_SPLINE_MAX_KNOTS + 1], res, color, value;
+    int nargs = oi->nargs, k;
+    vf[0] = X;
+    vf[1] = Y;
+    vf[2] = Z;
+    vf[3] = ta_ir_op2(ir, TA_OP_ADD, X, Y);
+    vf[4] = T;
+    uf[0] = T;
+    uf[1] = ta_ir_op2(ir, TA_OP_SUB, ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 2), T),
+                      ta_ir_const(ir, 1));
+    uf[2] = ta_ir_op2(ir, TA_OP_ADD, T, ta_ir_const(ir, 0.5));
+    uf[3] = ta_ir_op2(ir, TA_OP_SUB, ta_ir_const(ir, 0.25), ta_ir_op2(ir, TA_OP_MUL, T, T));
+    uf[4] = ta_ir_op1(ir, TA_OP_SIN, ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 3), T));
+    if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV)
+        nargs = nargs_spline;
+    for (k = 0; k < nargs; k++) {
+        char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+        int vary = variant == VAR_VARYING || (variant == VAR_MIXED && k == 0);
+        const uint32_t *f = vary ? vf : uf;
+        if (want == 'V')
+            args[k] = vary && k == 0 ? P
+                                     : ta_ir_op3(ir, TA_OP_VEC, f[(k + 1) % 4], f[k % 4],
+                                                 vary ? T : f[(k + 2) % 5]);
+        else
+            args[k] = f[k % 5];
+    }
+    if (op == TA_OP_FBM || op == TA_OP_TURB) {
+        args[1] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 2.5), T);
+        args[2] = variant == VAR_MIXED ? ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 1.5), T)
+                                       : ta_ir_const(ir, 2);
+        args[3] = variant == VAR_MIXED ? ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 0.3), T)
+                                       : ta_ir_const(ir, 0.5);
+    }
+    if (op == TA_OP_FBM4 || op == TA_OP_TURB4) {
+        args[2] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 2.5), T);
+        args[3] = ta_ir_const(ir, 2);
+        args[4] = ta_ir_const(ir, 0.5);
+    }
+    if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
+        /* the value sweeps past both ends of [0,1] */
+        uint32_t a0 = variant == VAR_UNIFORM ? ta_ir_op2(ir, TA_OP_SUB, ta_ir_op2(ir, TA_OP_MUL,
+                                                         ta_ir_const(ir, 1.6), T),
+                                                         ta_ir_const(ir, 0.3))
+                                             : X;
+        args[0] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op2(ir, TA_OP_MUL, a0, ta_ir_const(ir, 0.3)),
+                            ta_ir_const(ir, 0.5));
+        if (variant == VAR_UNIFORM)
+            args[0] = a0;
+    }
+    if (op == TA_OP_SQRT || op == TA_OP_POW)
+        args[0] = ta_ir_op1(ir, TA_OP_ABS, args[0]);
+    res = ta_ir_op(ir, (enum ta_op)op, args, (uint32_t)nargs, i0, i1);
+    assert_int_not_equal(res, 0);
+    if (oi->result == TA_T_V) {
+        color = res;
+        value = ta_ir_op1(ir, TA_OP_VX, res);
+    } else {
+        color = ta_ir_op3(ir, TA_OP_VEC, res, X, res);
+        value = res;
+    }
+    prog_finish(p, color, value);
+    return p;
+}
+
+static void bind(ta_effect *e, const char *key, double a, double b, enum ta_timefn_kind kind,
+                 double pp)
+{
+    struct ta_binding bd;
+    struct ta_error err;
+    memset(&bd, 0, sizeof(bd));
+    ta_timefn_default(&bd.f);
+    bd.a = a;
+    bd.b = b;
+    bd.f.kind = kind;
+    bd.f.p = pp;
+    assert_int_equal(ta_effect_bind(e, key, &bd, &err), 0);
+}
+
+/* Scenes from the public effects:
+ *   0: fbm + palette (defaults);
+ *   1: linear + fbm with octaves, gain and amplitude bound to time + palette;
+ *   2: a looping fbm evolving in 4-D + a linear palette;
+ *   3: turbulence-free linear gradients (x and y in the colour). */
+static ta_prog *effect_prog(int which)
+{
+    static const double pal[4][3] = {
+        { 0, 0, 0.2 }, { 0.1, 0.5, 0.9 }, { 0.9, 0.9, 0.3 }, { 1, 1, 1 }
+    };
+    static const double pal2[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+    const double dir[3] = { 0.3, 1, -0.2 };
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    ta_effect *e;
+    struct ta_error err;
+    struct ta_scene_settings st;
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    switch (which) {
+    case 0:
+        assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+        assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+        assert_int_equal(ta_effect_set_colors(e, "colors", 4, pal, &err), 0);
+        break;
+    case 1:
+        assert_int_equal(ta_scene_add(s, "linear", &e, &err), 0);
+        assert_int_equal(ta_effect_set_vec3(e, "direction", dir, &err), 0);
+        assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+        bind(e, "octaves", 3, 2.5, TA_TIMEFN_SMOOTHSTEP, 0);
+        bind(e, "gain", 0.4, 0.2, TA_TIMEFN_IDENTITY, 0);
+        bind(e, "amplitude", 1, -0.5, TA_TIMEFN_POWER, 2);
+        assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+        assert_int_equal(ta_effect_set_colors(e, "colors", 4, pal, &err), 0);
+        break;
+    case 2:
+        assert_int_equal(ta_scene_get_settings(s, &st), 0);
+        st.loop = 1;
+        assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+        assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "evolve", 3, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "octaves", 3.5, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "seed", -17, &err), 0);
+        assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+        assert_int_equal(ta_effect_set_colors(e, "colors", 3, pal2, &err), 0);
+        assert_int_equal(ta_effect_set_enum(e, "interp", "linear", &err), 0);
+        break;
+    default:
+        assert_int_equal(ta_scene_add(s, "linear", &e, &err), 0);
+        assert_int_equal(ta_effect_set_vec3(e, "direction", dir, &err), 0);
+        assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+        assert_int_equal(ta_effect_set_colors(e, "colors", 4, pal, &err), 0);
+        break;
+    }
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    ta_scene_destroy(&s);
+    return p;
+}
+
+/* ------------------------------------------------------------------------
+ * Emitting.
+ */
+
+static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+                       enum ta_emit_mode mode, int clock, int snippet)
+{
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    int r;
+    ta_emit_params_default(&ep);
+    ep.backend = "pov";
+    ep.prefix = prefix;
+    ep.part = part;
+    ep.mode = mode;
+    ep.clock = clock;
+    ep.snippet = snippet;
+    r = ta_emit(p, &ep, &t, &err);
+    if (r != 0)
+        print_error("ta_emit: %s\n", err.msg);
+    assert_int_equal(r, 0);
+    assert_int_equal(strlen(t.data), t.len);
+    return t.data;
+}
+
+/* ------------------------------------------------------------------------
+ * Conformance.
+ */
+
+struct points {
+    size_t n;
+    double *x, *y, *z;
+};
+
+static void points_make(struct points *pt, size_t nrand, uint64_t seed, double range)
+{
+    static const double special[][3] = {
+        { 0, 0, 0 }, { 1, 2, 3 }, { -1, -2, -3 }, { 0.5, -0.5, 0.25 }, { 288.75, -289.5, 577.25 },
+        { -1e-300, 1e-300, -0.0 }, { 1e6 + 0.3, -2.5e6 - 0.7, 123456.789 },
+        { 3e9 + 0.25, -2.5e9 - 0.5, 2147483000.5 }, { -2147483100.25, 2147483647.5, 1e12 + 0.125 },
+        { 4, -4, 3.999999999 }, { 0.999999999999, -0.999999999999, 2 },
+    };
+    size_t ns = sizeof(special) / sizeof(special[0]), i;
+    pt->n = nrand + ns;
+    pt->x = malloc(pt->n * sizeof(double));
+    pt->y = malloc(pt->n * sizeof(double));
+    pt->z = malloc(pt->n * sizeof(double));
+    assert_true(pt->x && pt->y && pt->z);
+    for (i = 0; i < ns; i++) {
+        pt->x[i] = special[i][0];
+        pt->y[i] = special[i][1];
+        pt->z[i] = special[i][2];
+    }
+    for (i = ns; i < pt->n; i++) {
+        pt->x[i] = test_rng_range(&seed, -range, range);
+        pt->y[i] = test_rng_range(&seed, -range, range);
+        pt->z[i] = test_rng_range(&seed, -range, range);
+    }
+}
+
+static void points_free(struct points *pt)
+{
+    free(pt->x);
+    free(pt->y);
+    free(pt->z);
+}
+
+static void points_sdl(struct tbuf *b, const struct points *pt)
+{
+    size_t i;
+    int c;
+    const double *v[3];
+    static const char *const nm[3] = { "TSTX", "TSTY", "TSTZ" };
+    v[0] = pt->x;
+    v[1] = pt->y;
+    v[2] = pt->z;
+    tb_printf(b, "#declare TSTN = %zu;\n", pt->n);
+    for (c = 0; c < 3; c++) {
+        tb_printf(b, "#declare %s = array[%zu] {", nm[c], pt->n);
+        for (i = 0; i < pt->n; i++)
+            tb_printf(b, "%s%s%.17g", i ? "," : "", i % 4 ? " " : "\n  ", v[c][i]);
+        tb_puts(b, "\n}\n");
+    }
+}
+
+/* One program at one time: the include text and the loop that prints its
+ * four functions at every point. */
+struct unit {
+    const ta_prog *p;
+    double t;
+    int native;
+};
+
+static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, int fold,
+                     int clock)
+{
+    char *inc;
+    ta_prog *f = NULL;
+    struct ta_error err;
+    if (fold) {
+        assert_int_equal(ta_prog_fold(&f, u->p, u->t, &err), 0);
+        inc = emit_text(f, prefix, TA_PART_INCLUDE, u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT,
+                        clock, 0);
+        ta_prog_destroy(&f);
+        assert_null(strstr(inc, "ntime"));
+    } else {
+        if (!clock)
+            tb_printf(b, "#declare ntime = %.17g;\n", u->t);
+        inc = emit_text(u->p, prefix, TA_PART_INCLUDE, u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT,
+                        clock, 0);
+    }
+    tb_puts(b, inc);
+    free(inc);
+    tb_printf(b,
+              "#declare TSTI = 0;\n"
+              "#while (TSTI < TSTN)\n"
+              "#debug concat(str(%s_value(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
+              "#debug concat(str(%s_r(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
+              "#debug concat(str(%s_g(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
+              "#debug concat(str(%s_b(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
+              "#declare TSTI = TSTI + 1;\n"
+              "#end\n",
+              prefix, prefix, prefix, prefix);
+}
+
+struct stats {
+    double maxabs, maxrel;
+    size_t n, same, bad;
+};
+
+static void cmp_value(struct stats *st, double pv, double ref, const char *what, size_t unit,
+                      size_t pt, int ch)
+{
+    double d, rel;
+    st->n++;
+    if (pv != pv || ref != ref) {
+        if (!(pv != pv && ref != ref)) {
+            if (st->bad++ < 10)
+                print_message("%s unit %zu point %zu ch %d: pov %.17g ref %.17g\n", what, unit,
+                              pt, ch, pv, ref);
+        } else {
+            st->same++;
+        }
+        return;
+    }
+    if (pv == ref) {
+        st->same++;
+        return;
+    }
+    d = fabs(pv - ref);
+    rel = d / (fabs(ref) > 1 ? fabs(ref) : 1);
+    if (d > st->maxabs)
+        st->maxabs = d;
+    if (rel > st->maxrel)
+        st->maxrel = rel;
+    if (rel > 1e-9 && st->bad++ < 10)
+        print_message("%s unit %zu point %zu ch %d: pov %.17g ref %.17g\n", what, unit, pt, ch,
+                      pv, ref);
+}
+
+/* Evaluates units in one POV-Ray run; fold selects folded programs (one
+ * per time), otherwise the unfolded programs read ntime. clock_arg, when
+ * set, is the +K option (clock mode: one time, read back from POV-Ray). */
+static void run_conformance(const char *what, const struct unit *units, size_t nunits,
+                            const struct points *pt, int fold, const char *clock_arg,
+                            struct stats *st, int check)
+{
+    struct sandbox sb;
+    struct tbuf scene;
+    char prefix[16], *out, *s, *e;
+    const char *args[12];
+    double secs, pclock = 0, *x, *r, *g, *b, *v;
+    size_t i, j, nargs = 0;
+    int status;
+    memset(&scene, 0, sizeof(scene));
+    tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+    points_sdl(&scene, pt);
+    if (clock_arg)
+        tb_puts(&scene, "#debug concat(str(clock, 0, 20), \"\\n\")\n");
+    for (i = 0; i < nunits; i++) {
+        snprintf(prefix, sizeof(prefix), "U%zu", i);
+        unit_sdl(&scene, &units[i], prefix, fold, clock_arg != NULL);
+    }
+    sb_open(&sb);
+    sb_write(&sb, "conf.pov", scene.d, scene.n);
+    args[nargs++] = "+Iconf.pov";
+    args[nargs++] = "+W1";
+    args[nargs++] = "+H1";
+    args[nargs++] = "-D";
+    args[nargs++] = "-F";
+    args[nargs++] = "+GDdebug.txt";
+    if (clock_arg)
+        args[nargs++] = clock_arg;
+    args[nargs] = NULL;
+    status = sb_run(&sb, args, &secs);
+    sb_report(&sb, what, status, secs);
+    assert_int_equal(status, 0);
+    out = sb_read(&sb, "debug.txt", NULL);
+    assert_non_null(out);
+    s = out;
+    if (clock_arg) {
+        pclock = strtod(s, &e);
+        assert_true(e != s);
+        s = e;
+    }
+    x = malloc(5 * pt->n * sizeof(double));
+    assert_non_null(x);
+    r = x + pt->n;
+    g = r + pt->n;
+    b = g + pt->n;
+    v = b + pt->n;
+    for (i = 0; i < nunits; i++) {
+        double t = clock_arg ? pclock : units[i].t;
+        assert_int_equal(ta_eval(units[i].p, t, pt->n, pt->x, pt->y, pt->z, r, g, b, v), 0);
+        for (j = 0; j < pt->n; j++) {
+            double pv[4];
+            int c;
+            for (c = 0; c < 4; c++) {
+                pv[c] = strtod(s, &e);
+                if (e == s) {
+                    print_error("%s: debug output ends at unit %zu point %zu\n", what, i, j);
+                    fail();
+                }
+                s = e;
+            }
+            if (check) {
+                cmp_value(st, pv[0], v[j], what, i, j, 0);
+                cmp_value(st, pv[1], r[j], what, i, j, 1);
+                cmp_value(st, pv[2], g[j], what, i, j, 2);
+                cmp_value(st, pv[3], b[j], what, i, j, 3);
+            } else {
+                for (c = 0; c < 4; c++) {
+                    st->n++;
+                    if (!(pv[c] - pv[c] == 0))
+                        st->bad++;
+                }
+            }
+        }
+    }
+    while (*s == ' ' || *s == '\n' || *s == '\r')
+        s++;
+    assert_int_equal(*s, 0);
+    free(x);
+    free(out);
+    tb_free(&scene);
+    sb_close(&sb);
+}
+
+static void report(const char *what, const struct stats *st)
+{
+    print_message("%s: %zu values, %zu identical, max |diff| %.3g, max relative %.3g, %zu bad\n",
+                  what, st->n, st->same, st->maxabs, st->maxrel, st->bad);
+}
+
+/* Every op of the IR, with varying, mixed and uniform arguments, at three
+ * times (unfolded: POV-Ray computes the uniform values from ntime). */
+static void test_conformance_ops(void **state)
+{
+    struct unit units[512];
+    struct ta_prog *progs[512];
+    size_t nu = 0, np = 0, i;
+    struct points pt;
+    struct stats st;
+    static const double times[3] = { 0.1, 0.6, 0.95 };
+    int op, var, k;
+    (void)state;
+    if (!have_povray())
+        skip();
+    for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
+        for (var = 0; var < VAR_COUNT; var++) {
+            int nb = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 1, bi;
+            for (bi = 0; bi < nb; bi++) {
+                int32_t i0 = 3, i1 = 0;
+                int nsp = 7;
+                if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
+                    i0 = bi;
+                    nsp = bi == TA_SPLINE_BEZIER ? 8 : 7;
+                    if (bi == TA_SPLINE_HERMITE)
+                        nsp = 7; /* 6 knots */
+                }
+                if (op == TA_OP_NOISE4 || op == TA_OP_FBM4 || op == TA_OP_TURB4)
+                    i1 = var == VAR_MIXED ? 0 : 5;
+                if (op >= TA_OP_NOISE3 && op <= TA_OP_TURB4 && var == VAR_UNIFORM)
+                    i0 = -123457;
+                progs[np] = op_prog(op, var, i0, i1, nsp);
+                for (k = 0; k < 3; k++) {
+                    units[nu].p = progs[np];
+                    units[nu].t = times[k];
+                    units[nu].native = 0;
+                    nu++;
+                }
+                np++;
+            }
+        }
+    }
+    /* noise seeds and periods */
+    {
+        static const int32_t seeds[] = { 0, -1, 288, 289, 1000000, -1000000 };
+        for (k = 0; k < (int)(sizeof(seeds) / sizeof(seeds[0])); k++) {
+            progs[np] = op_prog(k % 2 ? TA_OP_NOISE4 : TA_OP_VNOISE3, VAR_VARYING, seeds[k],
+                                k == 1 ? 1 : k == 3 ? 289 : 7, 7);
+            units[nu].p = progs[np++];
+            units[nu].t = 0.3;
+            units[nu].native = 0;
+            nu++;
+        }
+    }
+    assert_true(nu <= 512);
+    points_make(&pt, 50, 0xabcdefu, 4);
+    memset(&st, 0, sizeof(st));
+    run_conformance("ops", units, nu, &pt, 0, NULL, &st, 1);
+    report("exact, every op (unfolded, ntime at parse time)", &st);
+    assert_int_equal(st.bad, 0);
+    assert_true(st.maxrel <= 1e-9);
+    for (i = 0; i < np; i++)
+        ta_prog_destroy(&progs[i]);
+    points_free(&pt);
+}
+
+/* Scenes from the public effects, folded and unfolded, at several times. */
+static void test_conformance_effects(void **state)
+{
+    static const double times[5] = { 0, 0.3, 0.5, 0.71, 1 };
+    struct unit units[32];
+    ta_prog *progs[4];
+    size_t nu = 0;
+    struct points pt;
+    struct stats st;
+    int w, k, fold;
+    (void)state;
+    if (!have_povray())
+        skip();
+    for (w = 0; w < 4; w++)
+        progs[w] = effect_prog(w);
+    for (w = 0; w < 4; w++)
+        for (k = 0; k < 5; k++) {
+            units[nu].p = progs[w];
+            units[nu].t = times[k];
+            units[nu].native = 0;
+            nu++;
+        }
+    points_make(&pt, 150, 0x5eedu, 2);
+    for (fold = 0; fold < 2; fold++) {
+        memset(&st, 0, sizeof(st));
+        run_conformance(fold ? "effects, folded" : "effects, unfolded", units, nu, &pt, fold,
+                        NULL, &st, 1);
+        report(fold ? "exact, effects folded per time" : "exact, effects unfolded (ntime)", &st);
+        assert_int_equal(st.bad, 0);
+        assert_true(st.maxrel <= 1e-9);
+    }
+    points_free(&pt);
+    for (w = 0; w < 4; w++)
+        ta_prog_destroy(&progs[w]);
+}
+
+/* Clock mode: one scene, ntime = clock given on the command line. */
+static void test_conformance_clock(void **state)
+{
+    struct unit units[3];
+    ta_prog *progs[3];
+    struct points pt;
+    struct stats st;
+    static const char *const clocks[2] = { "+K0.37", "+K1" };
+    int k;
+    (void)state;
+    if (!have_povray())
+        skip();
+    progs[0] = effect_prog(1);
+    progs[1] = effect_prog(2);
+    progs[2] = (ta_prog *)op_prog(TA_OP_FBM, VAR_MIXED, 11, 0, 7);
+    for (k = 0; k < 3; k++) {
+        units[k].p = progs[k];
+        units[k].t = 0;
+        units[k].native = 0;
+    }
+    points_make(&pt, 300, 0xc10cu, 2);
+    memset(&st, 0, sizeof(st));
+    for (k = 0; k < 2; k++)
+        run_conformance(clocks[k], units, 3, &pt, 0, clocks[k], &st, 1);
+    report("exact, clock mode", &st);
+    assert_int_equal(st.bad, 0);
+    assert_true(st.maxrel <= 1e-9);
+    points_free(&pt);
+    for (k = 0; k < 3; k++)
+        ta_prog_destroy(&progs[k]);
+}
+
+/* Native mode parses and gives finite values (they differ from the
+ * reference by design). */
+static void test_native_parses(void **state)
+{
+    struct unit units[8];
+    ta_prog *progs[3];
+    struct points pt;
+    struct stats st;
+    size_t nu = 0;
+    int k;
+    (void)state;
+    if (!have_povray())
+        skip();
+    progs[0] = effect_prog(0);
+    progs[1] = effect_prog(2);
+    progs[2] = (ta_prog *)op_prog(TA_OP_VNOISE3, VAR_VARYING, 5, 0, 7);
+    for (k = 0; k < 3; k++) {
+        units[nu].p = progs[k];
+        units[nu].t = 0.4;
+        units[nu].native = 1;
+        nu++;
+    }
+    points_make(&pt, 100, 0x7au, 3);
+    memset(&st, 0, sizeof(st));
+    run_conformance("native", units, nu, &pt, 1, NULL, &st, 0);
+    print_message("native mode: %zu values, %zu not finite\n", st.n, st.bad);
+    assert_int_equal(st.bad, 0);
+    points_free(&pt);
+    for (k = 0; k < 3; k++)
+        ta_prog_destroy(&progs[k]);
+}
+
+/* The pigment gives the colour exactly, also for channels of exactly 0 and
+ * 1 and for values outside [0,1] (clamped, not wrapped). */
+static void test_pigment_exact(void **state)
+{
+    static const double vals[] = { 0, 1, -0.25, 1.5, 0.3, 0.999, 2, -1 };
+    struct ta_prog *p;
+    struct sandbox sb;
+    struct tbuf scene;
+    const char *args[8];
+    char *inc, *out, *s, *e;
+    uint32_t P, X, Y, Z;
+    double secs;
+    size_t i, j, nv = sizeof(vals) / sizeof(vals[0]);
+    int status, c;
+    (void)state;
+    if (!have_povray())
+        skip();
+    p = prog_new();
+    P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
+    X = ta_ir_op1(&p->ir, TA_OP_VX, P);
+    Y = ta_ir_op1(&p->ir, TA_OP_VY, P);
+    Z = ta_ir_op1(&p->ir, TA_OP_VZ, P);
+    prog_finish(p, P, ta_ir_op2(&p->ir, TA_OP_ADD, X, ta_ir_op2(&p->ir, TA_OP_MUL, Y, Z)));
+    memset(&scene, 0, sizeof(scene));
+    tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+    inc = emit_text(p, "pg", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+    tb_puts(&scene, inc);
+    free(inc);
+    tb_puts(&scene, "#declare TSTPF = function { pigment { pg_pigment } }\n");
+    for (i = 0; i < nv; i++)
+        for (j = 0; j < nv; j++)
+            tb_printf(&scene,
+                      "#declare TSTC = TSTPF(%.17g, %.17g, %.17g);\n"
+                      "#debug concat(str(TSTC.red, 0, 20), \" \", str(TSTC.green, 0, 20), \"\\n\")\n"
+                      "#debug concat(str(TSTC.blue, 0, 20), \"\\n\")\n",
+                      vals[i], vals[j], vals[(i + j) % nv]);
+    sb_open(&sb);
+    sb_write(&sb, "pig.pov", scene.d, scene.n);
+    args[0] = "+Ipig.pov";
+    args[1] = "+W1";
+    args[2] = "+H1";
+    args[3] = "-D";
+    args[4] = "-F";
+    args[5] = "+GDdebug.txt";
+    args[6] = NULL;
+    status = sb_run(&sb, args, &secs);
+    sb_report(&sb, "pigment", status, secs);
+    assert_int_equal(status, 0);
+    out = sb_read(&sb, "debug.txt", NULL);
+    assert_non_null(out);
+    s = out;
+    for (i = 0; i < nv; i++)
+        for (j = 0; j < nv; j++) {
+            double in[3], want, got;
+            in[0] = vals[i];
+            in[1] = vals[j];
+            in[2] = vals[(i + j) % nv];
+            for (c = 0; c < 3; c++) {
+                got = strtod(s, &e);
+                assert_true(e != s);
+                s = e;
+                want = in[c] < 0 ? 0 : in[c] > 1 ? 1 : in[c];
+                if (want == 0 || want == 1) {
+                    if (got != want)
+                        print_error("pigment channel %d of %g: %.17g, want %g\n", c, in[c], got,
+                                    want);
+                    assert_true(got == want);
+                } else {
+                    /* colours are single precision in POV-Ray */
+                    assert_near(got, want, 2e-7);
+                }
+            }
+        }
+    free(out);
+    tb_free(&scene);
+    sb_close(&sb);
+    ta_prog_destroy(&p);
+}
+
+/* ------------------------------------------------------------------------
+ * Structure.
+ */
+
+/* No directive but #declare/#ifndef/#if/#end/#version/#include
+ * "functions.inc", no quotes elsewhere, no file access of any kind. */
+static void check_safe(const char *t, int native)
+{
+    static const char *const banned[] = {
+        "#fopen", "#read", "#write", "#fclose", "#system", "file_exists", "image_map",
+        "density_file", "load_file", "save_file", "height_field", "ttf", "Command", "#macro",
+        "#undef", "#local", "#render", "#statistics", "#warning", "#error", "#debug",
+    };
+    const char *s;
+    size_t i;
+    int includes = 0;
+    for (i = 0; i < sizeof(banned) / sizeof(banned[0]); i++) {
+        if (strstr(t, banned[i]))
+            print_error("forbidden '%s' in output\n", banned[i]);
+        assert_null(strstr(t, banned[i]));
+    }
+    for (s = strchr(t, '#'); s; s = strchr(s + 1, '#')) {
+        static const char *const ok[] = { "#declare ", "#ifndef (", "#if (", "#end",
+                                          "#version 3.7;", "#include \"functions.inc\"\n" };
+        int good = 0;
+        for (i = 0; i < sizeof(ok) / sizeof(ok[0]); i++)
+            if (!strncmp(s, ok[i], strlen(ok[i])))
+                good = 1;
+        if (!good)
+            print_error("unexpected directive: %.40s\n", s);
+        assert_true(good);
+        if (!strncmp(s, "#include", 8))
+            includes++;
+    }
+    assert_int_equal(includes, native ? 1 : 0);
+    /* quotes only around functions.inc */
+    for (s = strchr(t, '"'); s; s = strchr(s + 1, '"')) {
+        assert_true(!strncmp(s, "\"functions.inc\"", 15) || !strncmp(s - 13, "\"functions.inc", 14));
+        if (!strncmp(s, "\"functions.inc\"", 15))
+            s += 14;
+    }
+}
+
+static int ident_char(char c)
+{
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+/* Every #declare'd identifier and every function parameter (but x, y, z)
+ * starts with the prefix and an underscore, and is at most 40 characters. */
+static void check_prefix(const char *t, const char *prefix)
+{
+    size_t pl = strlen(prefix);
+    const char *s;
+    size_t ndecl = 0;
+    for (s = strstr(t, "#declare "); s; s = strstr(s + 1, "#declare ")) {
+        const char *id = s + 9, *e = id;
+        while (ident_char(*e))
+            e++;
+        assert_true(e - id <= 40);
+        if (e - id == 5 && !strncmp(id, "ntime", 5))
+            continue;
+        if (!(strncmp(id, prefix, pl) == 0 && id[pl] == '_'))
+            print_error("identifier %.*s without prefix %s\n", (int)(e - id), id, prefix);
+        assert_true(strncmp(id, prefix, pl) == 0 && id[pl] == '_');
+        ndecl++;
+    }
+    assert_true(ndecl >= 6);
+    for (s = strstr(t, "function("); s; s = strstr(s + 1, "function(")) {
+        const char *q = s + 9;
+        while (*q && *q != ')') {
+            const char *e;
+            while (*q == ' ' || *q == ',')
+                q++;
+            e = q;
+            while (ident_char(*e))
+                e++;
+            assert_true(e > q);
+            if (!(e - q == 1 && (*q == 'x' || *q == 'y' || *q == 'z'))) {
+                assert_true(strncmp(q, prefix, pl) == 0 && q[pl] == '_');
+                assert_true(e - q <= 40);
+            }
+            q = e;
+        }
+    }
+}
+
+static void test_structure(void **state)
+{
+    ta_prog *progs[5], *f = NULL;
+    struct ta_error err;
+    int k, mode, clock, part;
+    (void)state;
+    for (k = 0; k < 4; k++)
+        progs[k] = effect_prog(k);
+    progs[4] = (ta_prog *)op_prog(TA_OP_SMOOTHSTEP, VAR_MIXED, 0, 0, 7);
+    for (k = 0; k < 5; k++) {
+        for (mode = 0; mode < 2; mode++)
+            for (clock = 0; clock < 2; clock++)
+                for (part = 0; part < 3; part++) {
+                    enum ta_emit_part pp = part == 0 ? TA_PART_MAIN
+                                           : part == 1 ? TA_PART_INCLUDE : TA_PART_INI;
+                    const char *pre = k % 2 ? "Tex_1" : "ta";
+                    char *a = emit_text(progs[k], pre, pp, (enum ta_emit_mode)mode, clock, 0);
+                    char *b = emit_text(progs[k], pre, pp, (enum ta_emit_mode)mode, clock, 0);
+                    int uses_time = ta_prog_uses_time(progs[k]);
+                    /* same input, same bytes */
+                    assert_string_equal(a, b);
+                    if (pp != TA_PART_INI) {
+                        int native_inc = mode == TA_EMIT_NATIVE && k != 3;
+                        check_safe(a, native_inc);
+                        check_prefix(a, pre);
+                        if (!uses_time) {
+                            assert_null(strstr(a, "ntime"));
+                            assert_null(strstr(a, "clock"));
+                        } else if (clock) {
+                            assert_null(strstr(a, "ntime"));
+                            assert_non_null(strstr(a, "clock"));
+                        } else {
+                            assert_non_null(strstr(a, "#ifndef (ntime) #declare ntime = 0; #end"));
+                            assert_null(strstr(a, "clock"));
+                        }
+                        if (pp == TA_PART_MAIN) {
+                            assert_true(!strncmp(a, "//", 2));
+                            assert_non_null(strstr(a, "#version 3.7;"));
+                            assert_non_null(strstr(a, "assumed_gamma 1.0"));
+                            assert_non_null(strstr(a, "orthographic"));
+                            assert_non_null(strstr(a, "finish { ambient 1 diffuse 0 }"));
+                        }
+                    }
+                    free(a);
+                    free(b);
+                }
+        /* folded: no time at all */
+        assert_int_equal(ta_prog_fold(&f, progs[k], 0.5, &err), 0);
+        for (clock = 0; clock < 2; clock++) {
+            char *a = emit_text(f, "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, clock, 0);
+            char *m = emit_text(f, "ta", TA_PART_MAIN, TA_EMIT_EXACT, clock, 1);
+            assert_null(strstr(a, "ntime"));
+            assert_null(strstr(a, "clock"));
+            /* the snippet is the include text */
+            assert_string_equal(a, m);
+            free(a);
+            free(m);
+        }
+        ta_prog_destroy(&f);
+    }
+    for (k = 0; k < 5; k++)
+        ta_prog_destroy(&progs[k]);
+}
+
+static void test_ini(void **state)
+{
+    ta_prog *p = effect_prog(2); /* a loop */
+    ta_prog *q = effect_prog(0);
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    static const char *const keys[] = {
+        "Input_File_Name=", "Output_File_Name=", "Output_File_Type=", "Bits_Per_Color=",
+        "File_Gamma=", "Width=", "Height=", "Antialias=", "Initial_Frame=", "Final_Frame=",
+        "Initial_Clock=", "Final_Clock=",
+    };
+    const char *s;
+    size_t k, found = 0;
+    (void)state;
+    ta_emit_params_default(&ep);
+    ep.backend = "pov";
+    ep.part = TA_PART_INI;
+    ep.clock = 1;
+    ep.basename = "anim-1.x";
+    ep.frames = 16;
+    ep.width = 320;
+    ep.height = 200;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+    for (s = t.data; *s; s = strchr(s, '\n') + 1) {
+        if (*s == ';') {
+            assert_null(strchr(s, '\n') ? NULL : s);
+            continue;
+        }
+        for (k = 0; k < sizeof(keys) / sizeof(keys[0]); k++)
+            if (!strncmp(s, keys[k], strlen(keys[k])))
+                break;
+        if (k == sizeof(keys) / sizeof(keys[0]))
+            print_error("unexpected INI line: %.60s\n", s);
+        assert_true(k < sizeof(keys) / sizeof(keys[0]));
+        found++;
+        if (!strchr(s, '\n'))
+            break;
+    }
+    assert_int_equal(found, sizeof(keys) / sizeof(keys[0]));
+    assert_non_null(strstr(t.data, "Input_File_Name=anim-1.x.pov\n"));
+    assert_non_null(strstr(t.data, "Output_File_Name=anim-1.x.png\n"));
+    assert_non_null(strstr(t.data, "Final_Frame=15\n"));
+    assert_non_null(strstr(t.data, "Final_Clock=0.9375\n"));
+    assert_non_null(strstr(t.data, "Width=320\nHeight=200\n"));
+    assert_non_null(strstr(t.data, "Antialias=Off\n"));
+    assert_non_null(strstr(t.data, "File_Gamma=1.0\n"));
+    assert_non_null(strstr(t.data, "+SF"));
+    assert_null(strstr(t.data, "Command"));
+    assert_null(strstr(t.data, "Shellout"));
+    ta_text_free(&t);
+    /* not a loop: the clock runs to 1 */
+    assert_int_equal(ta_emit(q, &ep, &t, &err), 0);
+    assert_non_null(strstr(t.data, "Final_Clock=1\n"));
+    ta_text_free(&t);
+    ta_prog_destroy(&p);
+    ta_prog_destroy(&q);
+}
+
+static void test_errors(void **state)
+{
+    ta_prog *p = effect_prog(0);
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    (void)state;
+    ta_emit_params_default(&ep);
+    ep.backend = "pov";
+    assert_string_equal(ta_emitter_extension("pov"), ".pov");
+    ep.prefix = "clock";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.prefix = "pigment";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.prefix = "x";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.prefix = "ta";
+    ep.part = TA_PART_RIB;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ep.part = TA_PART_DISPLACEMENT;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ta_prog_destroy(&p);
+}
+
+/* Two includes with different prefixes, and the pigment and normal of
+ * both, in one scene: POV-Ray parses and renders it. */
+static void test_two_prefixes(void **state)
+{
+    ta_prog *a = effect_prog(1), *b = effect_prog(2);
+    struct sandbox sb;
+    struct tbuf scene;
+    const char *args[8];
+    char *t;
+    double secs;
+    int status;
+    (void)state;
+    if (!have_povray()) {
+        ta_prog_destroy(&a);
+        ta_prog_destroy(&b);
+        skip();
+    }
+    memset(&scene, 0, sizeof(scene));
+    tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+                    "#declare ntime = 0.5;\n");
+    t = emit_text(a, "first", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+    tb_puts(&scene, t);
+    free(t);
+    t = emit_text(b, "second", TA_PART_INCLUDE, TA_EMIT_NATIVE, 0, 0);
+    tb_puts(&scene, t);
+    free(t);
+    t = emit_text(b, "third", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+    tb_puts(&scene, t);
+    free(t);
+    tb_puts(&scene,
+            "camera { orthographic location <0, 0, 5> direction <0, 0, -1> right <2, 0, 0>"
+            " up <0, 2, 0> }\n"
+            "light_source { <0, 0, 10> rgb 1 }\n"
+            "box { <-1, -1, 0>, <0, 1, 0.1> texture { pigment { first_pigment }"
+            " normal { first_normal } finish { ambient 1 diffuse 0 } } }\n"
+            "box { <0, -1, 0>, <1, 0, 0.1> texture { pigment { second_pigment }"
+            " normal { second_normal } } }\n"
+            "box { <0, 0, 0>, <1, 1, 0.1> texture { pigment { third_pigment } } }\n");
+    sb_open(&sb);
+    sb_write(&sb, "two.pov", scene.d, scene.n);
+    args[0] = "+Itwo.pov";
+    args[1] = "+W8";
+    args[2] = "+H8";
+    args[3] = "-D";
+    args[4] = "-F";
+    args[5] = NULL;
+    status = sb_run(&sb, args, &secs);
+    sb_report(&sb, "two prefixes", status, secs);
+    assert_int_equal(status, 0);
+    tb_free(&scene);
+    sb_close(&sb);
+    ta_prog_destroy(&a);
+    ta_prog_destroy(&b);
+}
+
+/* ------------------------------------------------------------------------
+ * Render.
+ */
+
+/* Reads a binary PPM (P6) with 8 or 16 bits into doubles in [0,1]. */
+static double *read_ppm(const char *d, size_t len, int *w, int *h)
+{
+    int maxval, n = 0, i;
+    const unsigned char *p;
+    double *rgb;
+    if (sscanf(d, "P6 %d %d %d%n", w, h, &maxval, &n) != 3 || n <= 0)
+        return NULL;
+    p = (const unsigned char *)d + n + 1;
+    if (maxval < 1 || maxval > 65535)
+        return NULL;
+    if ((size_t)(p - (const unsigned char *)d) +
+            (size_t)(*w) * (size_t)(*h) * 3 * (maxval > 255 ? 2 : 1) > len)
+        return NULL;
+    rgb = malloc((size_t)(*w) * (size_t)(*h) * 3 * sizeof(double));
+    assert_non_null(rgb);
+    for (i = 0; i < *w * *h * 3; i++) {
+        unsigned v = maxval > 255 ? (unsigned)p[2 * i] << 8 | p[2 * i + 1] : p[i];
+        rgb[i] = (double)v / maxval;
+    }
+    return rgb;
+}
+
+/* A MAIN scene rendered at 32 x 32 with a non-square, off-centre view
+ * window: every pixel equals the C reference renderer's pixel (16-bit
+ * quantisation), so the camera samples the same pixel centres. */
+static void test_render(void **state)
+{
+    enum { W = 32, H = 32 };
+    struct sandbox sb;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL, *f = NULL;
+    ta_effect *e;
+    struct ta_error err;
+    struct ta_scene_settings st;
+    static const double pal[3][3] = { { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 0.5 } };
+    const double dir[3] = { 0.9, 0.45, 0 };
+    const char *args[12];
+    char *text, *img;
+    size_t len;
+    double secs, *rgb, ref[W * H * 3], maxd = 0;
+    int status, w, h, i, pass;
+    (void)state;
+    if (!have_povray())
+        skip();
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_scene_get_settings(s, &st), 0);
+    st.width = W;
+    st.height = H;
+    st.view.x0 = -1.5;
+    st.view.x1 = 0.5;
+    st.view.y0 = 0.25;
+    st.view.y1 = 1.5;
+    st.view.z = 0.3;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+    assert_int_equal(ta_scene_add(s, "linear", &e, &err), 0);
+    assert_int_equal(ta_effect_set_vec3(e, "direction", dir, &err), 0);
+    assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 3, pal, &err), 0);
+    assert_int_equal(ta_effect_set_enum(e, "interp", "linear", &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    for (pass = 0; pass < 2; pass++) {
+        /* pass 0: the gradient (position check); pass 1: fbm */
+        if (pass == 1) {
+            ta_scene_destroy(&s);
+            ta_prog_destroy(&p);
+            assert_int_equal(ta_scene_create(&s, NULL), 0);
+            assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+            assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+            assert_int_equal(ta_effect_set_float(e, "scale", 6, &err), 0);
+            assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+            assert_int_equal(ta_effect_set_colors(e, "colors", 3, pal, &err), 0);
+            assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        }
+        assert_int_equal(ta_prog_fold(&f, p, 0.4, &err), 0);
+        text = emit_text(f, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+        check_safe(text, 0);
+        sb_open(&sb);
+        sb_write(&sb, "scene.pov", text, strlen(text));
+        args[0] = "+Iscene.pov";
+        args[1] = "+W32";
+        args[2] = "+H32";
+        args[3] = "-D";
+        args[4] = "-A";
+        args[5] = "+FP16";
+        args[6] = "File_Gamma=1.0";
+        args[7] = "+Orender.ppm";
+        args[8] = NULL;
+        status = sb_run(&sb, args, &secs);
+        sb_report(&sb, pass ? "render 32x32 fbm" : "render 32x32 gradient", status, secs);
+        assert_int_equal(status, 0);
+        img = sb_read(&sb, "render.ppm", &len);
+        assert_non_null(img);
+        rgb = read_ppm(img, len, &w, &h);
+        assert_non_null(rgb);
+        assert_int_equal(w, W);
+        assert_int_equal(h, H);
+        assert_int_equal(ta_render_rows(f, 0.4, &st.view, W, H, 0, H, ref), 0);
+        maxd = 0;
+        for (i = 0; i < W * H * 3; i++) {
+            double r = ref[i] < 0 ? 0 : ref[i] > 1 ? 1 : ref[i];
+            double d = fabs(rgb[i] - r);
+            if (d > maxd)
+                maxd = d;
+            if (d > 1.01 / 65535 + 1e-6)
+                print_error("pixel %d,%d ch %d: pov %.6f ref %.6f\n", (i / 3) % W, (i / 3) / W,
+                            i % 3, rgb[i], r);
+            assert_true(d <= 1.01 / 65535 + 1e-6);
+        }
+        print_message("render pass %d: max |pixel - reference| = %.3g (1/65535 = %.3g)\n", pass,
+                      maxd, 1.0 / 65535);
+        free(rgb);
+        free(img);
+        free(text);
+        sb_close(&sb);
+        ta_prog_destroy(&f);
+    }
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_structure),
+        cmocka_unit_test(test_ini),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_pigment_exact),
+        cmocka_unit_test(test_two_prefixes),
+        cmocka_unit_test(test_conformance_effects),
+        cmocka_unit_test(test_conformance_clock),
+        cmocka_unit_test(test_conformance_ops),
+        cmocka_unit_test(test_native_parses),
+        cmocka_unit_test(test_render),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
