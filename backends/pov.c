@@ -52,7 +52,7 @@
  *
  * Fractal sums (FBM, TURB, FBM4, TURB4) become one function per node:
  * octave k samples the point times lacunarity^k (built by repeated
- * multiplication) with seed + k, weighted gain^k, the fraction of a
+ * multiplication) with the reduced seed + k, weighted gain^k, the fraction of a
  * non-integral octave count weighting one more octave, summed in order.
  * When the octave count is a constant the octaves are unrolled; when it
  * depends on time (clock mode) TA_MAX_OCTAVES terms are written, each
@@ -798,8 +798,8 @@ static int build(struct pov *P)
         case TA_OP_VNOISE3:
             memcpy(pt, A[ia[0]], sizeof(pt));
             o[0] = noise3(P, pt, seedm(nd->i0));
-            o[1] = noise3(P, pt, seedm((long long)nd->i0 + 101));
-            o[2] = noise3(P, pt, seedm((long long)nd->i0 + 203));
+            o[1] = noise3(P, pt, seedm(seedm(nd->i0) + 101));
+            o[2] = noise3(P, pt, seedm(seedm(nd->i0) + 203));
             break;
         case TA_OP_FBM:
         case TA_OP_TURB:
@@ -1011,7 +1011,9 @@ static void t_lerp(struct ta_buf *b, const char *t, const char *a, const char *c
     ta_buf_printf(b, "(%s+(%s*(%s-%s)))", a, t, c, a);
 }
 
-/* The gradient tables of lib/noise_tmpl.h. */
+/* The gradient tables of lib/noise_tmpl.h: Perlin's improved-noise set
+ * (3-D, h mod 16) and the 32 edge directions of the 4-cube (h mod 32: a
+ * zero on axis g >> 3, the signs of bits 0, 1, 2 on the other axes). */
 static const signed char grad3_tab[16][3] = {
     { 1, 1, 0 }, { -1, 1, 0 }, { 1, -1, 0 }, { -1, -1, 0 },
     { 1, 0, 1 }, { -1, 0, 1 }, { 1, 0, -1 }, { -1, 0, -1 },
@@ -1023,8 +1025,8 @@ static void grad4_entry(int g, signed char out[4])
 {
     int z = g >> 3, s = g & 7;
     out[0] = (signed char)(z == 0 ? 0 : ((s & 1) ? -1 : 1));
-    out[1] = (signed char)(z == 1 ? 0 : (((s >> (z < 1 ? 1 : 0)) & 1) ? -1 : 1));
-    out[2] = (signed char)(z == 2 ? 0 : (((s >> (z < 2 ? 2 : 1)) & 1) ? -1 : 1));
+    out[1] = (signed char)(z == 1 ? 0 : (((s >> (z < 1 ? 0 : 1)) & 1) ? -1 : 1));
+    out[2] = (signed char)(z == 2 ? 0 : (((s >> (z < 2 ? 1 : 2)) & 1) ? -1 : 1));
     out[3] = (signed char)(z == 3 ? 0 : (((s >> 2) & 1) ? -1 : 1));
 }
 
@@ -1395,7 +1397,7 @@ static void emit_dhelper(struct pov *P, struct ta_buf *b, struct dhelper *d)
             ta_buf_puts(b, "(");
     }
     for (k = 0; k < d->nterms; k++) {
-        int sm = seedm((long long)d->seed + k), c;
+        int sm = seedm(seedm(d->seed) + k), c;
         if (d->guarded) {
             ta_buf_printf(b, "\n#if (");
             uref(P, b, d->nb);
@@ -1783,7 +1785,7 @@ static int emit_include(struct pov *P, struct ta_buf *b)
                   "//   %s_pigment: that colour as a pigment; %s_normal: the value as bumps\n",
                   P->native ? "native" : "exact", pre, pre, pre, pre);
     if (P->p->time_folded) {
-        ta_buf_puts(b, "// time folded to ntime = ");
+        ta_buf_puts(b, "// time folded: the frame at t = ");
         ta_buf_num(b, P->p->folded_ntime);
         ta_buf_puts(b, "\n");
     }
@@ -1889,7 +1891,7 @@ static int emit_main(struct pov *P, struct ta_buf *b)
                   "// Render with +W%d +H%d Antialias=Off File_Gamma=1.0 (linear output),\n"
                   "// e.g. +FN16 for 16-bit PNG.%s\n",
                   w, h, w, h,
-                  P->clock ? " ntime is the clock (use the animation INI)." : "");
+                  P->clock ? " Time is the clock: render it with the animation INI." : "");
     ta_buf_puts(b, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
     if (emit_include(P, b) < 0)
         return P->failed;

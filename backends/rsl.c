@@ -484,7 +484,6 @@ static void print_snoise4(struct rsl *r, struct ta_buf *b)
 {
     struct nz z;
     struct loc w, wp, W[2], fw, gw, uw, h3[8], n[2], s;
-    const char *hash[4];
     int k;
     fresh(r, "p", z.p.s);
     fresh(r, "w", w.s);
@@ -541,7 +540,6 @@ static void print_snoise4(struct rsl *r, struct ta_buf *b)
         ta_buf_printf(b, "    float %s = %s(%s, %s, %s);\n", n[k].s, r->hn[H_LERP], z.u[2].s,
                       y0.s, y1.s);
     }
-    (void)hash;
     fresh(r, "s", s.s);
     ta_buf_printf(b, "    float %s = 0.64 * %s(%s, %s, %s);\n    return %s;\n}\n\n", s.s,
                   r->hn[H_LERP], uw.s, n[0].s, n[1].s, s.s);
@@ -856,7 +854,8 @@ static void print_node(struct rsl *r, struct ta_buf *b, uint32_t i)
     case TA_OP_SIN: fmt_args(r, b, a, "sin(%0)"); break;
     case TA_OP_COS: fmt_args(r, b, a, "cos(%0)"); break;
     case TA_OP_ATAN2: fmt_args(r, b, a, "atan(%0, %1)"); break;
-    case TA_OP_CLAMP: fmt_args(r, b, a, "clamp(%0, %1, %2)"); break;
+    /* min(max(a, lo), hi) as the reference (aqsis's clamp() gives lo when lo > hi) */
+    case TA_OP_CLAMP: fmt_args(r, b, a, "min(max(%0, %1), %2)"); break;
     case TA_OP_MIX: fmt_args(r, b, a, "%0 * (1 - %2) + %1 * %2"); break;
     case TA_OP_STEP: fmt_args(r, b, a, "step(%0, %1)"); break;
     case TA_OP_SMOOTHSTEP: fmt_args(r, b, a, "smoothstep(%0, %1, %2)"); break;
@@ -875,8 +874,8 @@ static void print_node(struct rsl *r, struct ta_buf *b, uint32_t i)
     case TA_OP_VMIX: fmt_args(r, b, a, "%0 * (1 - %2) + %1 * %2"); break;
     case TA_OP_VCLAMP:
         fmt_args(r, b, a,
-                 "point(clamp(xcomp(%0), %1, %2), clamp(ycomp(%0), %1, %2), "
-                 "clamp(zcomp(%0), %1, %2))");
+                 "point(min(max(xcomp(%0), %1), %2), min(max(ycomp(%0), %1), %2), "
+                 "min(max(zcomp(%0), %1), %2))");
         break;
     case TA_OP_DOT:
         fmt_args(r, b, a, "xcomp(%0) * xcomp(%1) + ycomp(%0) * ycomp(%1) + zcomp(%0) * zcomp(%1)");
@@ -1189,7 +1188,7 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part)
         print_color_out(r, out, nm);
         if (r->ep->lit) {
             char nf[NAME_SIZE];
-            snprintf(nf, sizeof(nf), "%s_Nf", prefix);
+            fresh(r, "Nf", nf);
             ta_buf_printf(out,
                           "    normal %s = faceforward(normalize(N), I);\n"
                           "    Oi = Os;\n"

@@ -38,7 +38,13 @@ struct tbuf {
     size_t n, cap;
 };
 
-static void tb_printf(struct tbuf *b, const char *fmt, ...) TA_TEST_PRINTF(2, 3);
+#if defined(__GNUC__)
+#define TP_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define TP_PRINTF(a, b)
+#endif
+
+static void tb_printf(struct tbuf *b, const char *fmt, ...) TP_PRINTF(2, 3);
 
 static void tb_printf(struct tbuf *b, const char *fmt, ...)
 {
@@ -141,7 +147,10 @@ static char *sb_read(const struct sandbox *sb, const char *name, size_t *len)
 static void sb_open(struct sandbox *sb)
 {
     char path[256];
-    static const char ini[] = "; texanim test INI (POVINI)\nVerbose=Off\n";
+    static const char *const libs[] = { "/usr/share/povray-3.7/include",
+                                        "/usr/local/share/povray-3.7/include" };
+    struct tbuf ini;
+    size_t i;
     snprintf(sb->dir, sizeof(sb->dir), "/tmp/ta_pov_XXXXXX");
     assert_non_null(mkdtemp(sb->dir));
     snprintf(sb->home, sizeof(sb->home), "%s/home", sb->dir);
@@ -152,7 +161,14 @@ static void sb_open(struct sandbox *sb)
     assert_int_equal(mkdir(path, 0700), 0);
     sb_write(sb, "home/.povray/3.7/povray.conf", "", 0);
     snprintf(sb->ini, sizeof(sb->ini), "%s/test.ini", sb->dir);
-    sb_write(sb, "test.ini", ini, sizeof(ini) - 1);
+    /* the system INI is not read: name the include directory here */
+    memset(&ini, 0, sizeof(ini));
+    tb_puts(&ini, "; texanim test INI (POVINI)\n");
+    for (i = 0; i < sizeof(libs) / sizeof(libs[0]); i++)
+        if (access(libs[i], R_OK) == 0)
+            tb_printf(&ini, "Library_Path=%s\n", libs[i]);
+    sb_write(sb, "test.ini", ini.d, ini.n);
+    tb_free(&ini);
 }
 
 static void sb_close(struct sandbox *sb)
@@ -366,9 +382,11 @@ static void bind(ta_effect *e, const char *key, double a, double b, enum ta_time
 
 /* Scenes from the public effects:
  *   0: fbm + palette (defaults);
- *   1: linear + fbm with octaves, gain and amplitude bound to time + palette;
+ *   1: linear motion + fbm with octaves, gain and amplitude bound to time
+ *      + palette;
  *   2: a looping fbm evolving in 4-D + a linear palette;
- *   3: turbulence-free linear gradients (x and y in the colour). */
+ *   3: linear motion + fbm with other fractal parameters and a
+ *      one-colour palette (a constant colour). */
 static ta_prog *effect_prog(int which)
 {
     static const double pal[4][3] = {
@@ -413,8 +431,14 @@ static ta_prog *effect_prog(int which)
     default:
         assert_int_equal(ta_scene_add(s, "linear", &e, &err), 0);
         assert_int_equal(ta_effect_set_vec3(e, "direction", dir, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "speed", 2.5, &err), 0);
+        assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "octaves", 2.25, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "lacunarity", 2.7, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "gain", 0.6, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, "seed", 5, &err), 0);
         assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
-        assert_int_equal(ta_effect_set_colors(e, "colors", 4, pal, &err), 0);
+        assert_int_equal(ta_effect_set_colors(e, "colors", 1, pal2, &err), 0);
         break;
     }
     assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
@@ -539,10 +563,10 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
     tb_printf(b,
               "#declare TSTI = 0;\n"
               "#while (TSTI < TSTN)\n"
-              "#debug concat(str(%s_value(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
-              "#debug concat(str(%s_r(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
-              "#debug concat(str(%s_g(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
-              "#debug concat(str(%s_b(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \"\\n\")\n"
+              "#debug concat(str(%s_value(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
+              "#debug concat(str(%s_r(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
+              "#debug concat(str(%s_g(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
+              "#debug concat(str(%s_b(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
               "#declare TSTI = TSTI + 1;\n"
               "#end\n",
               prefix, prefix, prefix, prefix);
@@ -592,7 +616,7 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
 {
     struct sandbox sb;
     struct tbuf scene;
-    char prefix[16], *out, *s, *e;
+    char prefix[24], *out, *s, *e;
     const char *args[12];
     double secs, pclock = 0, *x, *r, *g, *b, *v;
     size_t i, j, nargs = 0;
@@ -601,7 +625,7 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
     tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
     points_sdl(&scene, pt);
     if (clock_arg)
-        tb_puts(&scene, "#debug concat(str(clock, 0, 20), \"\\n\")\n");
+        tb_puts(&scene, "#debug concat(str(clock, 0, 20), \";\\n\")\n");
     for (i = 0; i < nunits; i++) {
         snprintf(prefix, sizeof(prefix), "U%zu", i);
         unit_sdl(&scene, &units[i], prefix, fold, clock_arg != NULL);
@@ -622,11 +646,16 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
     assert_int_equal(status, 0);
     out = sb_read(&sb, "debug.txt", NULL);
     assert_non_null(out);
+    /* records end with ';'; the stream wraps long lines anywhere */
+    for (s = e = out; *s; s++)
+        if (*s != ' ' && *s != '\n' && *s != '\r' && *s != '\t')
+            *e++ = *s;
+    *e = 0;
     s = out;
     if (clock_arg) {
         pclock = strtod(s, &e);
-        assert_true(e != s);
-        s = e;
+        assert_true(e != s && *e == ';');
+        s = e + 1;
     }
     x = malloc(5 * pt->n * sizeof(double));
     assert_non_null(x);
@@ -642,11 +671,12 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
             int c;
             for (c = 0; c < 4; c++) {
                 pv[c] = strtod(s, &e);
-                if (e == s) {
-                    print_error("%s: debug output ends at unit %zu point %zu\n", what, i, j);
+                if (e == s || *e != ';') {
+                    print_error("%s: bad debug output at unit %zu point %zu: %.40s\n", what, i,
+                                j, s);
                     fail();
                 }
-                s = e;
+                s = e + 1;
             }
             if (check) {
                 cmp_value(st, pv[0], v[j], what, i, j, 0);
@@ -662,8 +692,6 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
             }
         }
     }
-    while (*s == ' ' || *s == '\n' || *s == '\r')
-        s++;
     assert_int_equal(*s, 0);
     free(x);
     free(out);
@@ -990,7 +1018,11 @@ static void check_prefix(const char *t, const char *prefix)
     }
     assert_true(ndecl >= 6);
     for (s = strstr(t, "function("); s; s = strstr(s + 1, "function(")) {
-        const char *q = s + 9;
+        const char *q = s + 9, *ls = s;
+        while (ls > t && ls[-1] != '\n')
+            ls--;
+        if (!strncmp(ls, "//", 2))
+            continue; /* a comment */
         while (*q && *q != ')') {
             const char *e;
             while (*q == ' ' || *q == ',')
@@ -1096,20 +1128,19 @@ static void test_ini(void **state)
     ep.width = 320;
     ep.height = 200;
     assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
-    for (s = t.data; *s; s = strchr(s, '\n') + 1) {
-        if (*s == ';') {
-            assert_null(strchr(s, '\n') ? NULL : s);
-            continue;
+    for (s = t.data; *s;) {
+        const char *nl = strchr(s, '\n');
+        assert_non_null(nl); /* every line ends */
+        if (*s != ';') {
+            for (k = 0; k < sizeof(keys) / sizeof(keys[0]); k++)
+                if (!strncmp(s, keys[k], strlen(keys[k])))
+                    break;
+            if (k == sizeof(keys) / sizeof(keys[0]))
+                print_error("unexpected INI line: %.60s\n", s);
+            assert_true(k < sizeof(keys) / sizeof(keys[0]));
+            found++;
         }
-        for (k = 0; k < sizeof(keys) / sizeof(keys[0]); k++)
-            if (!strncmp(s, keys[k], strlen(keys[k])))
-                break;
-        if (k == sizeof(keys) / sizeof(keys[0]))
-            print_error("unexpected INI line: %.60s\n", s);
-        assert_true(k < sizeof(keys) / sizeof(keys[0]));
-        found++;
-        if (!strchr(s, '\n'))
-            break;
+        s = nl + 1;
     }
     assert_int_equal(found, sizeof(keys) / sizeof(keys[0]));
     assert_non_null(strstr(t.data, "Input_File_Name=anim-1.x.pov\n"));
@@ -1217,12 +1248,34 @@ static void test_two_prefixes(void **state)
 /* Reads a binary PPM (P6) with 8 or 16 bits into doubles in [0,1]. */
 static double *read_ppm(const char *d, size_t len, int *w, int *h)
 {
-    int maxval, n = 0, i;
-    const unsigned char *p;
+    int maxval = 0, i, field = 0, vals[3];
+    const unsigned char *p = (const unsigned char *)d, *end = p + len;
     double *rgb;
-    if (sscanf(d, "P6 %d %d %d%n", w, h, &maxval, &n) != 3 || n <= 0)
+    if (len < 2 || p[0] != 'P' || p[1] != '6')
         return NULL;
-    p = (const unsigned char *)d + n + 1;
+    p += 2;
+    /* width, height and maxval, with # comments between them */
+    while (field < 3 && p < end) {
+        if (*p == '#') {
+            while (p < end && *p != '\n')
+                p++;
+        } else if (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t') {
+            p++;
+        } else if (*p >= '0' && *p <= '9') {
+            int v = 0;
+            while (p < end && *p >= '0' && *p <= '9')
+                v = v * 10 + (*p++ - '0');
+            vals[field++] = v;
+        } else {
+            return NULL;
+        }
+    }
+    if (field < 3 || p >= end)
+        return NULL;
+    p++; /* the single whitespace after maxval */
+    *w = vals[0];
+    *h = vals[1];
+    maxval = vals[2];
     if (maxval < 1 || maxval > 65535)
         return NULL;
     if ((size_t)(p - (const unsigned char *)d) +
@@ -1250,7 +1303,6 @@ static void test_render(void **state)
     struct ta_error err;
     struct ta_scene_settings st;
     static const double pal[3][3] = { { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 0.5 } };
-    const double dir[3] = { 0.9, 0.45, 0 };
     const char *args[12];
     char *text, *img;
     size_t len;
@@ -1269,12 +1321,21 @@ static void test_render(void **state)
     st.view.y1 = 1.5;
     st.view.z = 0.3;
     assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
-    assert_int_equal(ta_scene_add(s, "linear", &e, &err), 0);
-    assert_int_equal(ta_effect_set_vec3(e, "direction", dir, &err), 0);
-    assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
-    assert_int_equal(ta_effect_set_colors(e, "colors", 3, pal, &err), 0);
-    assert_int_equal(ta_effect_set_enum(e, "interp", "linear", &err), 0);
-    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    {
+        /* colour = ((x + 1.5)/2, (y - 0.25)/1.25, 0.5): a pixel's position
+         * is its colour */
+        struct ta_prog *g = prog_new();
+        struct ta_ir *ir = &g->ir;
+        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+        uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), Y = ta_ir_op1(ir, TA_OP_VY, P);
+        uint32_t R = ta_ir_op2(ir, TA_OP_MUL, ta_ir_op2(ir, TA_OP_ADD, X, ta_ir_const(ir, 1.5)),
+                               ta_ir_const(ir, 0.5));
+        uint32_t G = ta_ir_op2(ir, TA_OP_MUL, ta_ir_op2(ir, TA_OP_SUB, Y, ta_ir_const(ir, 0.25)),
+                               ta_ir_const(ir, 0.8));
+        g->settings = st;
+        prog_finish(g, ta_ir_op3(ir, TA_OP_VEC, R, G, ta_ir_const(ir, 0.5)), X);
+        p = g;
+    }
     for (pass = 0; pass < 2; pass++) {
         /* pass 0: the gradient (position check); pass 1: fbm */
         if (pass == 1) {

@@ -522,7 +522,7 @@ static void check_program(const ta_prog *p)
                 assert_non_null(strstr(a, "surface ta_surface(\n    float ntime = 0"));
                 assert_non_null(strstr(a, "point ta_P = transform(\"shader\", P);"));
                 assert_non_null(strstr(a, "Oi = Os;"));
-                assert_non_null(strstr(a, parts[i].lit ? "specular(ta_Nf, -normalize(I), roughness)"
+                assert_non_null(strstr(a, parts[i].lit ? ", -normalize(I), roughness));"
                                                        : "Ci = Os * ta_color;"));
             }
             if (parts[i].snippet) {

@@ -22,6 +22,7 @@
 
 #include <texanim/texanim.h>
 
+#include "bench.h"
 #include "perlin_ref.h"
 
 #define GRID_MAX 512
@@ -214,7 +215,7 @@ static int write_csv(const char *path, double ns[M_COUNT][N_SPACINGS])
     return 0;
 }
 
-int main(int argc, char **argv)
+int ta_bench_main(int argc, char **argv)
 {
     int quick = 0;
     const char *csv = NULL;
@@ -290,3 +291,10 @@ int main(int argc, char **argv)
         return 1;
     return 0;
 }
+
+#ifndef TA_BENCH_NO_MAIN
+int main(int argc, char **argv)
+{
+    return ta_bench_main(argc, argv);
+}
+#endif

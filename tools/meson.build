@@ -3,8 +3,10 @@ taimage = static_library('taimage', 'image.cc', dependencies: [oiio_dep])
 taimage_dep = declare_dependency(link_with: taimage, include_directories: include_directories('.'),
   dependencies: [oiio_dep])
 
-texanim_exe = executable('texanim', 'texanim.c',
-  dependencies: [texanim_dep, m_dep, thread_dep],
+texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
+  'bench.c', 'perlin_ref.c',
+  c_args: ['-DTA_BENCH_NO_MAIN'],
+  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep],
   install: true)
 
 bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c',

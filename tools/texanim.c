@@ -1,202 +1,297 @@
 /*
- * texanim.c: the command-line tool (public API only).
- *
- *   texanim demo [-o DIR] [--frames N] [--size WxH] [--force]
- *       the main job on the built-in preset: evaluates every frame with the
- *       C reference renderer and prints per-frame statistics of the colour.
+ * texanim.c: the command-line tool (public API only): the subcommand table,
+ * and list, show, check, bench and demo.
  */
-#include <errno.h>
-#include <getopt.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <texanim/texanim.h>
+#include "bench.h"
+#include "cli.h"
 
-static void log_stderr(void *priv, enum ta_log_level level, const char *msg)
+static const char *kind_label(enum ta_effect_kind k)
 {
-    (void)priv;
-    fprintf(stderr, "texanim: %s%s\n", level == TA_LOG_WARN ? "warning: " : "", msg);
+    return ta_effect_kind_name(k);
 }
 
-static int parse_int(const char *s, long lo, long hi, long *out)
+static int cmd_list(int argc, char **argv)
 {
-    char *end;
-    long v;
-    errno = 0;
-    v = strtol(s, &end, 10);
-    if (errno || end == s || *end || v < lo || v > hi)
-        return -1;
-    *out = v;
-    return 0;
+    size_t i;
+    (void)argv;
+    if (argc > 1) {
+        cli_error("list", "takes no arguments");
+        return CLI_USAGE;
+    }
+    printf("effects:\n");
+    for (i = 0; i < ta_effect_count(); i++) {
+        const struct ta_effect_info *e = ta_effect_info_get(i);
+        printf("  %-12s %-7s %s\n", e->name, kind_label(e->kind), e->doc);
+    }
+    printf("presets:\n");
+    for (i = 0; i < ta_preset_count(); i++) {
+        const char *t = ta_preset_text(ta_preset_name(i)), *nl;
+        /* the first comment line, after "# NAME: " */
+        const char *c = t[0] == '#' ? strchr(t, ':') : NULL;
+        c = c ? c + 2 : "";
+        nl = strchr(c, '\n');
+        printf("  %-12s %.*s\n", ta_preset_name(i), nl ? (int)(nl - c) : (int)strlen(c), c);
+    }
+    return CLI_OK;
 }
 
-static int parse_size(const char *s, int *w, int *h)
+static const char *ptype(enum ta_param_type t)
 {
-    char buf[64], *x;
-    long a, b;
-    if (strlen(s) >= sizeof(buf))
-        return -1;
-    strcpy(buf, s);
-    x = strchr(buf, 'x');
-    if (!x)
-        return -1;
-    *x = 0;
-    if (parse_int(buf, 1, TA_MAX_IMAGE_SIZE, &a) < 0 || parse_int(x + 1, 1, TA_MAX_IMAGE_SIZE, &b) < 0)
-        return -1;
-    *w = (int)a;
-    *h = (int)b;
-    return 0;
+    switch (t) {
+    case TA_PARAM_FLOAT: return "float";
+    case TA_PARAM_INT: return "int";
+    case TA_PARAM_BOOL: return "bool";
+    case TA_PARAM_VEC3: return "vec3";
+    case TA_PARAM_ENUM: return "choice";
+    case TA_PARAM_COLORS: return "colors";
+    case TA_PARAM_FLOATS: return "floats";
+    case TA_PARAM_TIMEFN: return "timefn";
+    case TA_PARAM_TIMEFNS: return "timefns";
+    }
+    return "?";
 }
 
-/* The built-in preset: fBm drifting along a line through a fire palette. */
-static int build_preset(ta_scene *s, struct ta_error *err)
+static int cmd_show(int argc, char **argv)
 {
-    static const double fire[5][3] = {
-        { 0.02, 0.0, 0.0 }, { 0.4, 0.02, 0.0 }, { 0.9, 0.25, 0.02 }, { 1.0, 0.7, 0.2 }, { 1.0, 1.0, 0.85 },
-    };
-    const double up[3] = { 0, -1, 0 };
-    ta_effect *e;
-    int r;
-    if ((r = ta_scene_add(s, "fbm", &e, err)) < 0 || (r = ta_effect_set_float(e, "scale", 3, err)) < 0 ||
-        (r = ta_effect_set_float(e, "amplitude", 1.6, err)) < 0)
+    const struct ta_effect_info *e;
+    const char *text;
+    size_t k;
+    if (argc != 2) {
+        cli_error("show", "give one effect or preset name (texanim list shows them)");
+        return CLI_USAGE;
+    }
+    if ((text = ta_preset_text(argv[1]))) {
+        fputs(text, stdout);
+        return CLI_OK;
+    }
+    e = ta_effect_info_find(argv[1]);
+    if (!e) {
+        cli_error("show", "no effect or preset named '%s'", argv[1]);
+        return CLI_FAIL;
+    }
+    printf("%s (%s): %s\n", e->name, kind_label(e->kind), e->doc);
+    for (k = 0; k < e->nparams; k++) {
+        const struct ta_param_def *p = &e->params[k];
+        printf("  %-12s %-7s ", p->key, ptype(p->type));
+        switch (p->type) {
+        case TA_PARAM_FLOAT:
+        case TA_PARAM_INT:
+            printf("default %g, range [%g, %g]", p->def[0], p->min, p->max);
+            break;
+        case TA_PARAM_BOOL:
+            printf("default %s", p->def[0] != 0 ? "true" : "false");
+            break;
+        case TA_PARAM_VEC3:
+            printf("default [%g, %g, %g], range [%g, %g]", p->def[0], p->def[1], p->def[2], p->min,
+                   p->max);
+            break;
+        case TA_PARAM_ENUM: {
+            size_t j;
+            printf("default %s, one of", p->enums[(size_t)p->def[0]]);
+            for (j = 0; p->enums[j]; j++)
+                printf(" %s", p->enums[j]);
+            break;
+        }
+        case TA_PARAM_COLORS:
+            printf("%g to %g colours", p->min, p->max);
+            break;
+        case TA_PARAM_FLOATS:
+            printf("each in [%g, %g]", p->min, p->max);
+            break;
+        default:
+            printf("default identity");
+            break;
+        }
+        printf("\n  %-12s %-7s %s\n", "", "", p->doc);
+    }
+    return CLI_OK;
+}
+
+static int cmd_check(int argc, char **argv)
+{
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    struct ta_error err;
+    char name[128];
+    size_t n;
+    int k;
+    if (argc != 2) {
+        cli_error("check", "give one scene file or preset");
+        return CLI_USAGE;
+    }
+    if (cli_load_scene("check", argv[1], &s, name, sizeof(name)) < 0)
+        return CLI_FAIL;
+    if (ta_prog_create(&p, s, NULL, &err) < 0) {
+        cli_error("check", "%s: %s", argv[1], err.msg);
+        ta_scene_destroy(&s);
+        return CLI_FAIL;
+    }
+    for (k = 0, n = 0; k < TA_EFFECT_KIND_COUNT; k++)
+        n += ta_scene_count(s, (enum ta_effect_kind)k);
+    printf("%s: ok (%zu effects, %zu IR nodes)\n", argv[1], n, ta_prog_size(p));
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+    return CLI_OK;
+}
+
+static int cmd_bench(int argc, char **argv)
+{
+    return ta_bench_main(argc, argv);
+}
+
+/* Runs a subcommand on a NULL-terminated argument list (copied, since
+ * getopt may permute it). */
+static int run_cmd(int (*fn)(int, char **), const char *const *args)
+{
+    char store[16][1024], *argv[17];
+    int n;
+    for (n = 0; args[n] && n < 16; n++) {
+        snprintf(store[n], sizeof(store[n]), "%s", args[n]);
+        argv[n] = store[n];
+    }
+    argv[n] = NULL;
+    return fn(n, argv);
+}
+
+/* The main job of the README's first command: frames, a GIF and a contact
+ * sheet of the preset from the C reference, and its RSL and POV-Ray code. */
+static int cmd_demo(int argc, char **argv)
+{
+    const char *dir = "out", *preset = "flame", *frames = NULL, *size = NULL;
+    char pat[1024], gif[1024], sheet[1024], rsl[1024], pov[1024];
+    const char *args[16];
+    int force = 0, i, r, n, b;
+    for (i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "-o") && i + 1 < argc)
+            dir = argv[++i];
+        else if (!strcmp(argv[i], "--force"))
+            force = 1;
+        else if (!strcmp(argv[i], "--frames") && i + 1 < argc)
+            frames = argv[++i];
+        else if (!strcmp(argv[i], "--size") && i + 1 < argc)
+            size = argv[++i];
+        else if (!strcmp(argv[i], "--help")) {
+            printf("usage: texanim demo [PRESET] [--frames N] [--size WxH] [-o DIR] [--force]\n");
+            return CLI_OK;
+        } else if (argv[i][0] != '-' && !ta_preset_text(argv[i])) {
+            cli_error("demo", "no preset named '%s' (texanim list shows them)", argv[i]);
+            return CLI_USAGE;
+        } else if (argv[i][0] != '-')
+            preset = argv[i];
+        else {
+            cli_error("demo", "unknown option '%s'", argv[i]);
+            return CLI_USAGE;
+        }
+    }
+    snprintf(pat, sizeof(pat), "%s/%s-%%04d.png", dir, preset);
+    snprintf(gif, sizeof(gif), "%s/%s.gif", dir, preset);
+    snprintf(sheet, sizeof(sheet), "%s/%s-sheet.png", dir, preset);
+    snprintf(rsl, sizeof(rsl), "%s/rsl", dir);
+    snprintf(pov, sizeof(pov), "%s/pov", dir);
+    /* emit first: it makes the directories */
+    for (b = 0; b < 2; b++) {
+        n = 0;
+        args[n++] = "emit";
+        args[n++] = "--backend";
+        args[n++] = b ? "pov" : "rsl";
+        if (frames) {
+            args[n++] = "--frames";
+            args[n++] = frames;
+        }
+        if (size) {
+            args[n++] = "--size";
+            args[n++] = size;
+        }
+        if (force)
+            args[n++] = "--force";
+        args[n++] = preset;
+        args[n++] = "-o";
+        args[n++] = b ? pov : rsl;
+        args[n] = NULL;
+        if ((r = run_cmd(cmd_emit, args)) != CLI_OK)
+            return r;
+    }
+    n = 0;
+    args[n++] = "render";
+    args[n++] = preset;
+    args[n++] = "-o";
+    args[n++] = pat;
+    args[n++] = "--gif";
+    args[n++] = gif;
+    args[n++] = "--sheet";
+    args[n++] = sheet;
+    if (frames) {
+        args[n++] = "--frames";
+        args[n++] = frames;
+    }
+    if (size) {
+        args[n++] = "--size";
+        args[n++] = size;
+    }
+    if (force)
+        args[n++] = "--force";
+    args[n] = NULL;
+    if ((r = run_cmd(cmd_render, args)) != CLI_OK)
         return r;
-    if ((r = ta_scene_add(s, "linear", &e, err)) < 0 || (r = ta_effect_set_vec3(e, "direction", up, err)) < 0 ||
-        (r = ta_effect_set_float(e, "speed", 1, err)) < 0)
-        return r;
-    if ((r = ta_scene_add(s, "palette", &e, err)) < 0 ||
-        (r = ta_effect_set_colors(e, "colors", 5, fire, err)) < 0)
-        return r;
-    return 0;
+    printf("texanim demo: frames %s, %s, %s; code in %s and %s\n", pat, gif, sheet, rsl, pov);
+    return CLI_OK;
 }
+
+static const struct {
+    const char *name;
+    int (*fn)(int, char **);
+    const char *help;
+} commands[] = {
+    { "list", cmd_list, "the effects and presets" },
+    { "show", cmd_show, "an effect's parameters or a preset's scene" },
+    { "check", cmd_check, "validate a scene file" },
+    { "emit", cmd_emit, "write RSL, POV-Ray or IR code" },
+    { "render", cmd_render, "render frames with the C reference renderer" },
+    { "pov", cmd_pov, "render frames with POV-Ray" },
+    { "compare", cmd_compare, "differences between two images or frame sequences" },
+    { "bench", cmd_bench, "the speed and accuracy benchmark" },
+    { "demo", cmd_demo, "the quick-start job: frames, GIF, sheet and code of a preset" },
+};
 
 static int usage(FILE *f)
 {
-    fprintf(f,
-            "usage: texanim demo [--frames N] [--size WxH] [-o DIR] [--force]\n"
-            "       texanim --version | --help\n");
-    return f == stdout ? 0 : 2;
-}
-
-static int cmd_demo(int argc, char **argv)
-{
-    static const struct option opts[] = {
-        { "frames", required_argument, NULL, 'n' }, { "size", required_argument, NULL, 's' },
-        { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
-        { "help", no_argument, NULL, 'h' },         { NULL, 0, NULL, 0 },
-    };
-    struct ta_scene_params sp;
-    struct ta_scene_settings st;
-    struct ta_prog_params pp;
-    struct ta_error err;
-    ta_scene *s = NULL;
-    ta_prog *p = NULL;
-    double *rgb = NULL;
-    long frames = 8;
-    int w = 128, h = 128, c, i, ret = 1;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "o:n:s:fh", opts, NULL)) != -1) {
-        long v;
-        switch (c) {
-        case 'n':
-            if (parse_int(optarg, 1, TA_MAX_FRAMES, &v) < 0) {
-                fprintf(stderr, "texanim demo: --frames takes a whole number in 1..%d, got '%s'\n",
-                        TA_MAX_FRAMES, optarg);
-                return 2;
-            }
-            frames = v;
-            break;
-        case 's':
-            if (parse_size(optarg, &w, &h) < 0) {
-                fprintf(stderr, "texanim demo: --size takes WxH (e.g. 256x256), got '%s'\n", optarg);
-                return 2;
-            }
-            break;
-        case 'o':
-        case 'f':
-            break;
-        case 'h':
-            return usage(stdout);
-        default:
-            return usage(stderr);
-        }
-    }
-    ta_scene_params_default(&sp);
-    sp.log.fn = log_stderr;
-    sp.log.max_level = TA_LOG_WARN;
-    if (ta_scene_create(&s, &sp) < 0 || build_preset(s, &err) < 0) {
-        fprintf(stderr, "texanim demo: %s\n", s ? err.msg : "out of memory");
-        goto done;
-    }
-    ta_scene_get_settings(s, &st);
-    st.frames = (int)frames;
-    st.width = w;
-    st.height = h;
-    if (ta_scene_set_settings(s, &st, &err) < 0) {
-        fprintf(stderr, "texanim demo: %s\n", err.msg);
-        goto done;
-    }
-    ta_prog_params_default(&pp);
-    if (ta_prog_create(&p, s, &pp, &err) < 0) {
-        fprintf(stderr, "texanim demo: %s\n", err.msg);
-        goto done;
-    }
-    rgb = malloc((size_t)w * h * 3 * sizeof(*rgb));
-    if (!rgb) {
-        fprintf(stderr, "texanim demo: out of memory\n");
-        goto done;
-    }
-    printf("texanim %s: built-in preset, %ld frames of %dx%d, %zu IR nodes\n", ta_version_string(),
-           frames, w, h, ta_prog_size(p));
-    printf("frame  ntime     mean_r    mean_g    mean_b    min_lum   max_lum\n");
-    for (i = 0; i < frames; i++) {
-        double t = ta_scene_frame_time(s, i), sum[3] = { 0, 0, 0 }, lmin = INFINITY, lmax = -INFINITY;
-        size_t k, np = (size_t)w * h;
-        if (ta_render_rows(p, t, &st.view, w, h, 0, h, rgb) < 0) {
-            fprintf(stderr, "texanim demo: frame %d: evaluation failed\n", i);
-            goto done;
-        }
-        for (k = 0; k < np; k++) {
-            double l = 0.2126 * rgb[3 * k] + 0.7152 * rgb[3 * k + 1] + 0.0722 * rgb[3 * k + 2];
-            sum[0] += rgb[3 * k];
-            sum[1] += rgb[3 * k + 1];
-            sum[2] += rgb[3 * k + 2];
-            if (!(l == l)) {
-                fprintf(stderr, "texanim demo: frame %d: NaN at pixel %zu\n", i, k);
-                goto done;
-            }
-            lmin = l < lmin ? l : lmin;
-            lmax = l > lmax ? l : lmax;
-        }
-        printf("%5d  %.6f  %.6f  %.6f  %.6f  %.6f  %.6f\n", i, t, sum[0] / np, sum[1] / np, sum[2] / np,
-               lmin, lmax);
-    }
-    ret = 0;
-done:
-    free(rgb);
-    ta_prog_destroy(&p);
-    ta_scene_destroy(&s);
-    return ret;
+    size_t i;
+    fprintf(f, "usage: texanim COMMAND [OPTIONS]   (texanim COMMAND --help for each)\n");
+    for (i = 0; i < sizeof(commands) / sizeof(commands[0]); i++)
+        fprintf(f, "  %-8s %s\n", commands[i].name, commands[i].help);
+    fprintf(f, "  --version\n");
+    return f == stdout ? CLI_OK : CLI_USAGE;
 }
 
 int main(int argc, char **argv)
 {
+    size_t i;
     if (argc < 2)
         return usage(stderr);
     if (!strcmp(argv[1], "--version")) {
-        printf("texanim %s\n", ta_version_string());
+        printf("texanim %d.%d.%d (library %s)\n", TA_VERSION_MAJOR, TA_VERSION_MINOR, TA_VERSION_PATCH,
+               ta_version_string());
         if (ta_version() != TA_VERSION_INT) {
-            fprintf(stderr, "texanim: library version %s does not match the headers\n",
-                    ta_version_string());
-            return 1;
+            cli_error(NULL, "the library (%s) does not match the headers this program was built with",
+                      ta_version_string());
+            return CLI_FAIL;
         }
-        return 0;
+        return CLI_OK;
     }
-    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))
+    if (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help"))
         return usage(stdout);
-    if (!strcmp(argv[1], "demo"))
-        return cmd_demo(argc - 1, argv + 1);
-    fprintf(stderr, "texanim: unknown command '%s'\n", argv[1]);
+    if (ta_version() != TA_VERSION_INT) {
+        cli_error(NULL, "the library (%s) does not match the headers this program was built with",
+                  ta_version_string());
+        return CLI_FAIL;
+    }
+    for (i = 0; i < sizeof(commands) / sizeof(commands[0]); i++)
+        if (!strcmp(argv[1], commands[i].name))
+            return commands[i].fn(argc - 1, argv + 1);
+    cli_error(NULL, "unknown command '%s'", argv[1]);
     return usage(stderr);
 }

@@ -1,0 +1,367 @@
+/*
+ * cmd_emit.c: `texanim emit`, the emitters' files into a directory, and
+ * `texanim compare`, differences between images or frame sequences.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "image.h"
+
+struct outfile {
+    char path[PATH_MAX];
+    struct ta_text text;
+};
+
+static int mkdirs(const char *dir)
+{
+    char tmp[PATH_MAX], *p;
+    if (snprintf(tmp, sizeof(tmp), "%s", dir) >= (int)sizeof(tmp))
+        return -1;
+    for (p = tmp + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = 0;
+        if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+            return -1;
+        *p = '/';
+    }
+    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+        return -1;
+    return 0;
+}
+
+int cmd_emit(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        { "backend", required_argument, NULL, 'b' }, { "mode", required_argument, NULL, 'm' },
+        { "snippet", no_argument, NULL, 'S' },      { "clock", no_argument, NULL, 'C' },
+        { "prefix", required_argument, NULL, 'p' }, { "lit", no_argument, NULL, 'l' },
+        { "frames", required_argument, NULL, 'n' }, { "size", required_argument, NULL, 's' },
+        { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
+        { "help", no_argument, NULL, 'h' },         { NULL, 0, NULL, 0 },
+    };
+    const char *backend = NULL, *dir = NULL, *prefix = "ta";
+    enum ta_emit_mode mode = TA_EMIT_EXACT;
+    int snippet = 0, clock = 0, lit = 0, force = 0, w = 0, h = 0, c, ret = CLI_FAIL, i;
+    long frames = 0;
+    struct outfile *out = NULL;
+    size_t nout = 0, k;
+    struct ta_scene_settings st;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    char name[128], e2[512];
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "b:m:p:n:s:o:fh", opts, NULL)) != -1) {
+        switch (c) {
+        case 'b': backend = optarg; break;
+        case 'm':
+            if (!strcmp(optarg, "exact"))
+                mode = TA_EMIT_EXACT;
+            else if (!strcmp(optarg, "native"))
+                mode = TA_EMIT_NATIVE;
+            else {
+                cli_error("emit", "--mode takes exact or native, not '%s'", optarg);
+                return CLI_USAGE;
+            }
+            break;
+        case 'S': snippet = 1; break;
+        case 'C': clock = 1; break;
+        case 'p': prefix = optarg; break;
+        case 'l': lit = 1; break;
+        case 'n':
+            if (cli_int(optarg, 1, TA_MAX_FRAMES, &frames) < 0) {
+                cli_error("emit", "--frames takes a whole number in 1..%d", TA_MAX_FRAMES);
+                return CLI_USAGE;
+            }
+            break;
+        case 's':
+            if (cli_size(optarg, &w, &h) < 0) {
+                cli_error("emit", "--size takes WxH, e.g. 256x256");
+                return CLI_USAGE;
+            }
+            break;
+        case 'o': dir = optarg; break;
+        case 'f': force = 1; break;
+        case 'h':
+            printf("usage: texanim emit --backend rsl|pov|ir [--mode exact|native] [--snippet] "
+                   "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] [--force] "
+                   "SCENE -o DIR\n");
+            return CLI_OK;
+        default:
+            fprintf(stderr, "usage: texanim emit --backend rsl|pov|ir [options] SCENE -o DIR\n");
+            return CLI_USAGE;
+        }
+    }
+    if (!backend || !ta_emitter_extension(backend)) {
+        cli_error("emit", "--backend takes one of: rsl, pov, ir");
+        return CLI_USAGE;
+    }
+    if (optind + 1 != argc || !dir) {
+        cli_error("emit", "give one SCENE and -o DIR");
+        return CLI_USAGE;
+    }
+    if (clock && strcmp(backend, "pov")) {
+        cli_error("emit", "--clock is for the pov backend");
+        return CLI_USAGE;
+    }
+    if (cli_load_scene("emit", argv[optind], &s, name, sizeof(name)) < 0)
+        return CLI_FAIL;
+    ta_scene_get_settings(s, &st);
+    if (frames)
+        st.frames = (int)frames;
+    if (w) {
+        st.width = w;
+        st.height = h;
+    }
+    if (ta_scene_set_settings(s, &st, &err) < 0 || ta_prog_create(&p, s, NULL, &err) < 0) {
+        cli_error("emit", "%s", err.msg);
+        goto done;
+    }
+    out = calloc((size_t)st.frames + 4, sizeof(*out));
+    if (!out) {
+        cli_error("emit", "out of memory");
+        goto done;
+    }
+    {
+        struct ta_emit_params ep;
+        struct {
+            enum ta_emit_part part;
+            const char *suffix;
+            int folded_frame; /* -1: unfolded */
+        } parts[8];
+        size_t np = 0, j;
+        ta_emit_params_default(&ep);
+        ep.backend = backend;
+        ep.mode = mode;
+        ep.prefix = prefix;
+        ep.snippet = snippet;
+        ep.lit = lit;
+        ep.clock = clock;
+        ep.basename = name;
+        ep.width = st.width;
+        ep.height = st.height;
+        ep.frames = st.frames;
+        if (!strcmp(backend, "ir")) {
+            parts[np].part = TA_PART_MAIN, parts[np].suffix = ".ir", parts[np++].folded_frame = -1;
+        } else if (!strcmp(backend, "rsl")) {
+            parts[np].part = TA_PART_MAIN, parts[np].suffix = snippet ? "_snippet.sl" : ".sl",
+            parts[np++].folded_frame = -1;
+            if (!snippet) {
+                parts[np].part = TA_PART_DISPLACEMENT, parts[np].suffix = "_displace.sl",
+                parts[np++].folded_frame = -1;
+                parts[np].part = TA_PART_RIB, parts[np].suffix = ".rib", parts[np++].folded_frame = -1;
+            }
+        } else if (snippet) {
+            parts[np].part = TA_PART_INCLUDE, parts[np].suffix = ".inc", parts[np++].folded_frame = -1;
+        } else if (clock) {
+            parts[np].part = TA_PART_MAIN, parts[np].suffix = ".pov", parts[np++].folded_frame = -1;
+            parts[np].part = TA_PART_INI, parts[np].suffix = ".ini", parts[np++].folded_frame = -1;
+        } else {
+            parts[np].part = TA_PART_INCLUDE, parts[np].suffix = ".inc", parts[np++].folded_frame = -1;
+            parts[np].part = TA_PART_MAIN, parts[np].suffix = NULL, parts[np++].folded_frame = 0;
+        }
+        for (j = 0; j < np; j++) {
+            int f0 = parts[j].folded_frame < 0 ? -1 : 0, f1 = parts[j].folded_frame < 0 ? 0 : st.frames;
+            for (i = f0; i < f1 || (f0 < 0 && i == -1); i++) {
+                ta_prog *use = p, *folded = NULL;
+                struct outfile *of = &out[nout];
+                ep.part = parts[j].part;
+                if (i >= 0) {
+                    if (ta_prog_fold(&folded, p, ta_scene_frame_time(s, i), &err) < 0) {
+                        cli_error("emit", "frame %d: %s", i, err.msg);
+                        goto done;
+                    }
+                    use = folded;
+                    snprintf(of->path, sizeof(of->path), "%s/%s-%04d.pov", dir, name, i);
+                } else {
+                    snprintf(of->path, sizeof(of->path), "%s/%s%s", dir, name, parts[j].suffix);
+                }
+                if (ta_emit(use, &ep, &of->text, &err) < 0) {
+                    ta_prog_destroy(&folded);
+                    cli_error("emit", "%s%s%s", i >= 0 ? "frame " : "", i >= 0 ? of->path : "",
+                              err.msg);
+                    goto done;
+                }
+                ta_prog_destroy(&folded);
+                nout++;
+                if (i == -1)
+                    break;
+            }
+        }
+    }
+    if (mkdirs(dir) < 0) {
+        cli_error("emit", "%s: %s", dir, strerror(errno));
+        goto done;
+    }
+    for (k = 0; k < nout; k++)
+        if (cli_check_new("emit", out[k].path, force) < 0)
+            goto done;
+    for (k = 0; k < nout; k++) {
+        if (cli_write_text(out[k].path, out[k].text.data, out[k].text.len, e2, sizeof(e2)) < 0) {
+            cli_error("emit", "%s", e2);
+            goto done;
+        }
+    }
+    printf("texanim emit: %zu file%s in %s\n", nout, nout == 1 ? "" : "s", dir);
+    ret = CLI_OK;
+done:
+    for (k = 0; out && k < nout; k++)
+        ta_text_free(&out[k].text);
+    free(out);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+    return ret;
+}
+
+/* ---- compare ----------------------------------------------------------- */
+
+struct stats {
+    double max, sum2;
+    size_t n;
+};
+
+static int compare_one(const char *a, const char *b, struct stats *S, float **diff, int *dw, int *dh)
+{
+    float *pa = NULL, *pb = NULL;
+    int wa, ha, wb, hb;
+    size_t i, n;
+    char err[512];
+    if (tai_read(a, 0, &wa, &ha, &pa, NULL, err, sizeof(err)) < 0 ||
+        tai_read(b, 0, &wb, &hb, &pb, NULL, err, sizeof(err)) < 0) {
+        cli_error("compare", "%s", err);
+        free(pa);
+        free(pb);
+        return -1;
+    }
+    if (wa != wb || ha != hb) {
+        cli_error("compare", "%s is %dx%d but %s is %dx%d", a, wa, ha, b, wb, hb);
+        free(pa);
+        free(pb);
+        return -1;
+    }
+    n = (size_t)wa * ha * 3;
+    if (diff && !*diff) {
+        *diff = calloc(n, sizeof(float));
+        *dw = wa;
+        *dh = ha;
+    }
+    for (i = 0; i < n; i++) {
+        double d = fabs((double)pa[i] - (double)pb[i]);
+        S->max = d > S->max ? d : S->max;
+        S->sum2 += d * d;
+        if (diff && *diff && *dw == wa && *dh == ha && d > (*diff)[i])
+            (*diff)[i] = (float)d;
+    }
+    S->n += n;
+    free(pa);
+    free(pb);
+    return 0;
+}
+
+int cmd_compare(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        { "diff", required_argument, NULL, 'd' },      { "scale", required_argument, NULL, 'x' },
+        { "tolerance", required_argument, NULL, 't' }, { "frames", required_argument, NULL, 'n' },
+        { "force", no_argument, NULL, 'f' },           { "help", no_argument, NULL, 'h' },
+        { NULL, 0, NULL, 0 },
+    };
+    const char *diffpath = NULL;
+    double scale = 16, tol = -1, rms, psnr;
+    long frames = 0;
+    int force = 0, c, seq, dw = 0, dh = 0;
+    struct stats S = { 0, 0, 0 };
+    float *diff = NULL;
+    char pa[PATH_MAX], pb[PATH_MAX], err[512];
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "d:t:n:fh", opts, NULL)) != -1) {
+        switch (c) {
+        case 'd': diffpath = optarg; break;
+        case 'x':
+            if (cli_double(optarg, 1e-6, 1e6, &scale) < 0) {
+                cli_error("compare", "--scale takes a positive number");
+                return CLI_USAGE;
+            }
+            break;
+        case 't':
+            if (cli_double(optarg, 0, 1e9, &tol) < 0) {
+                cli_error("compare", "--tolerance takes a number >= 0");
+                return CLI_USAGE;
+            }
+            break;
+        case 'n':
+            if (cli_int(optarg, 1, TA_MAX_FRAMES, &frames) < 0) {
+                cli_error("compare", "--frames takes a whole number");
+                return CLI_USAGE;
+            }
+            break;
+        case 'f': force = 1; break;
+        case 'h':
+            printf("usage: texanim compare [--diff FILE [--scale S]] [--tolerance T] [--frames N] A B\n");
+            return CLI_OK;
+        default:
+            fprintf(stderr, "usage: texanim compare [options] A B\n");
+            return CLI_USAGE;
+        }
+    }
+    if (optind + 2 != argc) {
+        cli_error("compare", "give two images, or two frame patterns such as a-%%04d.png");
+        return CLI_USAGE;
+    }
+    if (diffpath && cli_check_new("compare", diffpath, force) < 0)
+        return CLI_FAIL;
+    seq = cli_pattern(argv[optind], 0, pa, sizeof(pa)) == 0;
+    if (seq != (cli_pattern(argv[optind + 1], 0, pb, sizeof(pb)) == 0)) {
+        cli_error("compare", "compare two images or two frame patterns, not one of each");
+        return CLI_USAGE;
+    }
+    if (!seq) {
+        if (compare_one(argv[optind], argv[optind + 1], &S, diffpath ? &diff : NULL, &dw, &dh) < 0)
+            return CLI_FAIL;
+    } else {
+        int i;
+        for (i = 0; frames ? i < frames : 1; i++) {
+            cli_pattern(argv[optind], i, pa, sizeof(pa));
+            cli_pattern(argv[optind + 1], i, pb, sizeof(pb));
+            if (!frames && access(pa, F_OK) != 0)
+                break;
+            if (compare_one(pa, pb, &S, diffpath ? &diff : NULL, &dw, &dh) < 0) {
+                free(diff);
+                return CLI_FAIL;
+            }
+        }
+        if (!i) {
+            cli_error("compare", "no frames: %s does not exist", pa);
+            return CLI_FAIL;
+        }
+        printf("frames: %d\n", i);
+    }
+    rms = S.n ? sqrt(S.sum2 / (double)S.n) : 0;
+    psnr = rms > 0 ? 20 * log10(1.0 / rms) : INFINITY;
+    printf("max: %.9g\nrms: %.9g\npsnr: %s%.3f dB\n", S.max, rms, isinf(psnr) ? "" : "",
+           isinf(psnr) ? 999.0 : psnr);
+    if (diffpath && diff) {
+        size_t i, n = (size_t)dw * dh * 3;
+        for (i = 0; i < n; i++)
+            diff[i] = (float)(diff[i] * scale > 1 ? 1 : diff[i] * scale);
+        if (tai_write(diffpath, dw, dh, diff, 8, 0, err, sizeof(err)) < 0) {
+            cli_error("compare", "%s", err);
+            free(diff);
+            return CLI_FAIL;
+        }
+    }
+    free(diff);
+    if (tol >= 0 && S.max > tol) {
+        cli_error("compare", "max difference %.9g exceeds the tolerance %.9g", S.max, tol);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
