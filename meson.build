@@ -78,6 +78,7 @@ lib_sources = files(
   'effects/hermite.c',
   'backends/registry.c',
   'backends/ir.c',
+  'backends/rsl.c',
 )
 
 embed_exe = executable('embed', 'tools/embed.c', native: true)

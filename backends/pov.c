@@ -1773,6 +1773,15 @@ done:
 
 static const char *const out_names[4] = { "value", "r", "g", "b" };
 
+static int uses_time(const struct pov *P)
+{
+    size_t i;
+    for (i = 1; i < P->nn; i++)
+        if (P->mark[i] && P->n[i].op == S_TIME)
+            return 1;
+    return 0;
+}
+
 static int emit_include(struct pov *P, struct ta_buf *b)
 {
     const char *pre = P->names->prefix;
@@ -1794,10 +1803,8 @@ static int emit_include(struct pov *P, struct ta_buf *b)
         if (P->fixed_used[FH_NN3] || P->fixed_used[FH_NN4])
             ta_buf_puts(b, "#include \"functions.inc\"\n");
     }
-    for (i = 1; i < P->nn; i++) {
-        if (P->mark[i] && P->n[i].op == S_TIME && !P->clock)
-            ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
-    }
+    if (!P->clock && uses_time(P))
+        ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
     for (i = 1; i < P->nn; i++) {
         const struct snode *s = &P->n[i];
         if (!P->mark[i] || s->op != S_PARAM)
@@ -1891,7 +1898,8 @@ static int emit_main(struct pov *P, struct ta_buf *b)
                   "// Render with +W%d +H%d Antialias=Off File_Gamma=1.0 (linear output),\n"
                   "// e.g. +FN16 for 16-bit PNG.%s\n",
                   w, h, w, h,
-                  P->clock ? " Time is the clock: render it with the animation INI." : "");
+                  P->clock && uses_time(P) ? " Time is the clock: render it with the animation INI."
+                                           : "");
     ta_buf_puts(b, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
     if (emit_include(P, b) < 0)
         return P->failed;

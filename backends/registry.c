@@ -4,8 +4,10 @@
 #include "emitter.h"
 
 extern const struct ta_emitter ta_emitter_ir;
+extern const struct ta_emitter ta_emitter_rsl;
 
 const struct ta_emitter *const ta_emitters[] = {
     &ta_emitter_ir,
+    &ta_emitter_rsl,
 };
 const size_t ta_nemitters = sizeof(ta_emitters) / sizeof(ta_emitters[0]);

@@ -12,6 +12,7 @@ unit_tests = {
   'motions': 'test_motions.c',
   'loader': 'test_loader.c',
   'presets': 'test_presets.c',
+  'rsl': 'test_rsl.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,

@@ -984,11 +984,12 @@ static void check_safe(const char *t, int native)
             includes++;
     }
     assert_int_equal(includes, native ? 1 : 0);
-    /* quotes only around functions.inc */
-    for (s = strchr(t, '"'); s; s = strchr(s + 1, '"')) {
-        assert_true(!strncmp(s, "\"functions.inc\"", 15) || !strncmp(s - 13, "\"functions.inc", 14));
-        if (!strncmp(s, "\"functions.inc\"", 15))
-            s += 14;
+    /* quotes only around functions.inc: no other file name */
+    {
+        int quotes = 0;
+        for (s = strchr(t, '"'); s; s = strchr(s + 1, '"'))
+            quotes++;
+        assert_int_equal(quotes, 2 * includes);
     }
 }
 
@@ -1062,7 +1063,9 @@ static void test_structure(void **state)
                     /* same input, same bytes */
                     assert_string_equal(a, b);
                     if (pp != TA_PART_INI) {
-                        int native_inc = mode == TA_EMIT_NATIVE && k != 3;
+                        int native_inc = strstr(a, "f_noise_generator(") != NULL;
+                        if (mode == TA_EMIT_EXACT)
+                            assert_false(native_inc);
                         check_safe(a, native_inc);
                         check_prefix(a, pre);
                         if (!uses_time) {

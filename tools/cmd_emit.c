@@ -257,7 +257,7 @@ static int compare_one(const char *a, const char *b, struct stats *S, float **di
         double d = fabs((double)pa[i] - (double)pb[i]);
         S->max = d > S->max ? d : S->max;
         S->sum2 += d * d;
-        if (diff && *diff && *dw == wa && *dh == ha && d > (*diff)[i])
+        if (diff && *diff && *dw == wa && *dh == ha && d > (double)(*diff)[i])
             (*diff)[i] = (float)d;
     }
     S->n += n;

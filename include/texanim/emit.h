@@ -50,7 +50,7 @@ struct ta_emit_params {
     int clock;             /* pov: read ntime from `clock` (one scene for every frame) */
     /* File names one output uses to name another (pov MAIN includes
      * "BASENAME.inc"; INI names "BASENAME.pov" and its output; RIB names
-     * the shader "BASENAME" and the image "BASENAME.tif"). Letters, digits,
+     * the images "BASENAME.NNNN.tif" and the shader PREFIX_surface). Letters, digits,
      * '_', '-' and '.', 1..64 characters, not starting with '.' or '-';
      * default "texanim". */
     const char *basename;
