@@ -345,13 +345,15 @@ int cmd_compare(int argc, char **argv)
         printf("frames: %d\n", i);
     }
     rms = S.n ? sqrt(S.sum2 / (double)S.n) : 0;
-    psnr = rms > 0 ? 20 * log10(1.0 / rms) : INFINITY;
-    printf("max: %.9g\nrms: %.9g\npsnr: %s%.3f dB\n", S.max, rms, isinf(psnr) ? "" : "",
-           isinf(psnr) ? 999.0 : psnr);
+    psnr = rms > 0 ? 20 * log10(1.0 / rms) : (double)INFINITY;
+    if (isinf(psnr))
+        printf("max: %.9g\nrms: %.9g\npsnr: inf (identical)\n", S.max, rms);
+    else
+        printf("max: %.9g\nrms: %.9g\npsnr: %.3f dB\n", S.max, rms, psnr);
     if (diffpath && diff) {
         size_t i, n = (size_t)dw * dh * 3;
         for (i = 0; i < n; i++)
-            diff[i] = (float)(diff[i] * scale > 1 ? 1 : diff[i] * scale);
+            diff[i] = (float)((double)diff[i] * scale > 1 ? 1 : (double)diff[i] * scale);
         if (tai_write(diffpath, dw, dh, diff, 8, 0, err, sizeof(err)) < 0) {
             cli_error("compare", "%s", err);
             free(diff);
