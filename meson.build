@@ -115,6 +115,7 @@ meson.override_dependency('texanim', texanim_dep)
 texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
   include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
 
+install_man('man/texanim.1', 'man/texanim.3', 'man/texanim.5')
 install_subdir('include/texanim', install_dir: get_option('includedir'))
 
 pkg = import('pkgconfig')

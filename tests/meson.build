@@ -49,3 +49,8 @@ test('man effects', find_program('../tools/update-man.sh'),
 test('man lint', find_program('man-lint.sh'),
   args: [meson.project_source_root() / 'man'],
   suite: 'unit')
+test('man example', find_program('man-example.sh'),
+  args: [meson.project_source_root() / 'man' / 'texanim.3',
+         meson.project_source_root() / 'include', meson.project_build_root()],
+  depends: [libtexanim],
+  suite: 'unit')

@@ -514,6 +514,42 @@ static void points_free(struct points *pt)
     free(pt->z);
 }
 
+/* TSTP(v) prints v so that it reads back exactly: %.20f for |v| >= 1e-3
+ * (17 or more significant digits), otherwise a mantissa scaled by an exact
+ * power of two and its exponent ("m p k" = m * 2^k); each record ends with
+ * ';'. */
+static const char tstp_macro[] =
+    "#macro TSTP(V)\n"
+    "  #local TSTA = abs(V);\n"
+    "  #if (TSTA * 1e3 < 1 & TSTA * 1e300 > 1)\n"
+    "    #local TSTK = floor(ln(TSTA) / ln(2));\n"
+    "    #debug concat(str(V * pow(2, -TSTK), 0, 20), \"p\", str(TSTK, 0, 0), \";\\n\")\n"
+    "  #else\n"
+    "    #debug concat(str(V, 0, 20), \";\\n\")\n"
+    "  #end\n"
+    "#end\n";
+
+/* Reads one TSTP record. */
+static int read_record(char **s, double *v)
+{
+    char *e;
+    *v = strtod(*s, &e);
+    if (e == *s)
+        return -1;
+    if (*e == 'p') {
+        char *e2;
+        long k = strtol(e + 1, &e2, 10);
+        if (e2 == e + 1)
+            return -1;
+        *v = ldexp(*v, (int)k);
+        e = e2;
+    }
+    if (*e != ';')
+        return -1;
+    *s = e + 1;
+    return 0;
+}
+
 static void points_sdl(struct tbuf *b, const struct points *pt)
 {
     size_t i;
@@ -563,10 +599,10 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
     tb_printf(b,
               "#declare TSTI = 0;\n"
               "#while (TSTI < TSTN)\n"
-              "#debug concat(str(%s_value(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
-              "#debug concat(str(%s_r(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
-              "#debug concat(str(%s_g(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
-              "#debug concat(str(%s_b(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]), 0, 20), \";\\n\")\n"
+              "TSTP(%s_value(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+              "TSTP(%s_r(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+              "TSTP(%s_g(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+              "TSTP(%s_b(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
               "#declare TSTI = TSTI + 1;\n"
               "#end\n",
               prefix, prefix, prefix, prefix);
@@ -623,6 +659,7 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
     int status;
     memset(&scene, 0, sizeof(scene));
     tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+    tb_puts(&scene, tstp_macro);
     points_sdl(&scene, pt);
     if (clock_arg)
         tb_puts(&scene, "#debug concat(str(clock, 0, 20), \";\\n\")\n");
@@ -670,13 +707,11 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
             double pv[4];
             int c;
             for (c = 0; c < 4; c++) {
-                pv[c] = strtod(s, &e);
-                if (e == s || *e != ';') {
+                if (read_record(&s, &pv[c]) < 0) {
                     print_error("%s: bad debug output at unit %zu point %zu: %.40s\n", what, i,
                                 j, s);
                     fail();
                 }
-                s = e + 1;
             }
             if (check) {
                 cmp_value(st, pv[0], v[j], what, i, j, 0);
