@@ -79,6 +79,7 @@ lib_sources = files(
   'backends/registry.c',
   'backends/ir.c',
   'backends/rsl.c',
+  'backends/pov.c',
 )
 
 embed_exe = executable('embed', 'tools/embed.c', native: true)

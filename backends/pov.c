@@ -25,14 +25,20 @@
  * The IR is first split into a DAG of scalar operations (a vector is three
  * scalars), hash-consed and folded where C and POV-Ray compute the same
  * double (+ - * / min max abs floor sqrt select and the libm functions).
- * A value used more than once (or a very deep one) is computed once and
- * passed on as a parameter: the texture becomes a chain of functions,
- *     #declare ta_c7 = function(ta_a0, ta_a1, ta_a2, ta_a3) { ...expression... }
- *     #declare ta_c6 = function(ta_a0, ta_a1, ta_a2) { ta_c7(ta_a0, ta_a1, ta_a2, (ta_a0*2)) }
- *     #declare ta_value = function(x, y, z) { ta_c6(x, y, z) }
- * each stage computing the values that the next needs from the ones it got.
+ * A value read more than once (or a very deep one) is computed once and
+ * passed on as a parameter: the texture becomes a chain of functions, each
+ * stage computing from its parameters the values the next stage needs:
+ *     #declare ta_c75 = function(ta_a0, ta_a1) { select((ta_a0-1), ...ta_a1..., ...) }
+ *     #declare ta_c74 = function(ta_a0, ta_a1) { ta_c75(ta_a1, (ta_a0-ta_a1)) }
+ *     #declare ta_c73 = function(ta_a0) { ta_c74(ta_a0, min(floor(ta_a0),2)) }
+ *     #declare ta_r = function(x, y, z) { ta_c73((3*min(max(...,0),1))) }
+ * (a palette: u = 3 clamp(v), the segment s = min(floor(u), 2), t = u - s,
+ * then a select() tree over s). Parameter names come from the allocator, so
+ * they never equal a keyword or a #declare'd name. When more than 56
+ * values would be live at once, the cheapest are recomputed where they are
+ * read instead (TA_ERR_LIMIT if that is not enough).
  * POV-Ray's function compiler turns a division by a constant into a
- * multiplication by its reciprocal and pow(x, 2..5) into products, which
+ * multiplication by its reciprocal and pow(x, 2..8) into products, which
  * round differently; a uniform divisor or exponent is therefore written as
  * max(c, c), which the compiler does not fold.
  *
@@ -52,15 +58,25 @@
  *
  * Fractal sums (FBM, TURB, FBM4, TURB4) become one function per node:
  * octave k samples the point times lacunarity^k (built by repeated
- * multiplication) with the reduced seed + k, weighted gain^k, the fraction of a
- * non-integral octave count weighting one more octave, summed in order.
+ * multiplication) with the reduced seed + k, weighted gain^k, the fraction
+ * of a non-integral octave count weighting one more octave, summed in
+ * order.
  * When the octave count is a constant the octaves are unrolled; when it
- * depends on time (clock mode) TA_MAX_OCTAVES terms are written, each
- * behind a parse-time #if on the octave count of the frame.
+ * depends on time (an unfolded program) TA_MAX_OCTAVES terms are written,
+ * each behind a parse-time #if on the octave count of the frame (so more
+ * than TA_MAX_OCTAVES octaves are cut to TA_MAX_OCTAVES there). Octaves,
+ * lacunarity and gain must not depend on the point (TA_ERR_UNSUPPORTED).
  *
- * Splines use the reference's clamp, segment and Horner order; the select()
- * tree over the segment picks precomputed coefficients when the knots are
- * uniform.
+ * Splines use the reference's clamp, segment and Horner order (the
+ * expanded polynomial, not POV-Ray's slower cubic_spline); the select()
+ * tree over the segment picks coefficients precomputed in C (constant
+ * knots) or at parse time (knots that depend on time).
+ *
+ * Pigment: POV-Ray wraps function-pattern values outside [0,1] (and maps
+ * through fmod(v, 1.00001)), so each channel is clamped to [0,1] inside
+ * its function and the three channels are averaged from pigments with the
+ * colour maps [0 rgb 0][1 rgb <3,0,0>] etc.: a channel of exactly 0 or 1
+ * comes out exactly (colours are single precision in POV-Ray).
  *
  * The text contains no #fopen/#read/#write, and no #include but
  * "functions.inc" in native mode; the only file names are in the INI.
@@ -1516,21 +1532,32 @@ static int mark_all(struct pov *P)
  */
 
 struct chain {
+    uint32_t root;
     uint32_t *list;       /* varying nodes reachable from the root, ascending */
     size_t nlist;
-    uint32_t *uses;       /* per node */
-    unsigned char *mat;   /* per node: passed as a parameter */
+    uint32_t *uses;       /* per node: references from the list */
     unsigned char *in;    /* per node: in the list */
+    unsigned char *force; /* per node: always recomputed, never a parameter */
+    unsigned char *mat;   /* per node: passed as a parameter */
+    int *depth, *size;    /* per node: of its expansion */
     int *level;           /* per node: stage that receives it (mat) */
     int *lvlin;           /* per node: highest level its expansion reads */
     int *last;            /* per node: last stage that reads it (mat) */
     const char **pname;   /* per node: name in the current stage */
+    uint32_t *params, *nparams; /* scratch: a stage's parameters */
+    int K;                /* the last stage */
 };
 
 static int cmp_u32(const void *x, const void *y)
 {
     uint32_t a = *(const uint32_t *)x, b = *(const uint32_t *)y;
     return a < b ? -1 : a > b;
+}
+
+static int is_point(const struct pov *P, uint32_t id)
+{
+    int op = P->n[id].op;
+    return op == S_X || op == S_Y || op == S_Z;
 }
 
 /* Records, for the expression of `id` evaluated at stage `st`, the last
@@ -1550,12 +1577,123 @@ static void note_uses(struct pov *P, struct chain *c, uint32_t id, int st, int t
         note_uses(P, c, P->a[s->args + k], st, 0);
 }
 
+/* The parameters of stage k + 1 (the values of level <= k + 1 read at
+ * stage k + 1 or later), ascending; returns their number. */
+static size_t stage_params(const struct chain *c, int k, uint32_t *out)
+{
+    size_t i, n = 0;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        if (c->mat[id] && c->level[id] <= k + 1 && c->last[id] >= k + 1)
+            out[n++] = id;
+    }
+    return n;
+}
+
+/* Decides which values become parameters and at which stage. Returns 0,
+ * or the number of a stage with more than POV_MAX_PARAMS parameters
+ * (their ids in c->nparams, *np of them). */
+static int chain_plan(struct pov *P, struct chain *c, size_t *np)
+{
+    size_t i;
+    int k;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i], k2;
+        const struct snode *s = &P->n[id];
+        int d = 0, z = 1, li = 0;
+        c->mat[id] = 0;
+        c->level[id] = 0;
+        if (is_point(P, id)) {
+            c->mat[id] = 1;
+            c->depth[id] = 0;
+            c->size[id] = 1;
+            c->lvlin[id] = 0;
+            continue;
+        }
+        for (k2 = 0; k2 < s->nargs; k2++) {
+            uint32_t a = P->a[s->args + k2];
+            if (P->n[a].uniform) {
+                z++;
+                continue;
+            }
+            if (c->mat[a]) {
+                z++;
+                if (c->level[a] > li)
+                    li = c->level[a];
+            } else {
+                if (c->depth[a] > d)
+                    d = c->depth[a];
+                z += c->size[a];
+                if (c->lvlin[a] > li)
+                    li = c->lvlin[a];
+            }
+        }
+        c->depth[id] = d + 1;
+        c->size[id] = z;
+        c->lvlin[id] = li;
+        if (id != c->root && !c->force[id] &&
+            (c->uses[id] > 1 || d + 1 > POV_MAX_DEPTH || z > POV_MAX_SIZE)) {
+            c->mat[id] = 1;
+            c->level[id] = li + 1;
+        }
+    }
+    c->K = c->mat[c->root] ? 0 : c->lvlin[c->root];
+    for (i = 0; i < c->nlist; i++)
+        c->last[c->list[i]] = -1;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        if (c->mat[id] && !is_point(P, id))
+            note_uses(P, c, id, c->level[id] - 1, 1);
+    }
+    if (c->mat[c->root])
+        c->last[c->root] = 0;
+    else
+        note_uses(P, c, c->root, c->K, 1);
+    for (k = 0; k < c->K; k++) {
+        *np = stage_params(c, k, c->nparams);
+        if (*np > POV_MAX_PARAMS)
+            return k + 1;
+    }
+    return 0;
+}
+
+static int cmp_size(const void *x, const void *y, const int *size)
+{
+    uint32_t a = *(const uint32_t *)x, b = *(const uint32_t *)y;
+    if (size[a] != size[b])
+        return size[a] < size[b] ? -1 : 1;
+    return a < b ? -1 : a > b;
+}
+
+/* Too many live values: recompute the cheapest ones where they are used
+ * instead of passing them on. Returns 1 when something changed. */
+static int chain_demote(struct pov *P, struct chain *c, size_t np)
+{
+    size_t i, j, n = 0, want = np - POV_MAX_PARAMS;
+    uint32_t *cand = c->params;
+    for (i = 0; i < np; i++) {
+        uint32_t id = c->nparams[i];
+        if (!is_point(P, id) && c->size[id] <= 64 && c->depth[id] <= POV_MAX_DEPTH / 2)
+            cand[n++] = id;
+    }
+    /* insertion sort by size (small lists) */
+    for (i = 1; i < n; i++)
+        for (j = i; j > 0 && cmp_size(&cand[j - 1], &cand[j], c->size) > 0; j--) {
+            uint32_t t = cand[j];
+            cand[j] = cand[j - 1];
+            cand[j - 1] = t;
+        }
+    for (i = 0; i < n && i < want; i++)
+        c->force[cand[i]] = 1;
+    return n > 0;
+}
+
 static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry)
 {
     struct chain c;
-    uint32_t *stack = NULL, *params = NULL, *nparams = NULL;
+    uint32_t *stack = NULL;
     size_t sp = 0, i, np = 0, nnp = 0;
-    int K, k, r = 0, *depth = NULL, *size = NULL;
+    int K = 0, k, r = 0, tries;
     char (*stname)[48] = NULL;
     struct ta_buf *stages = NULL;
     struct ectx ec;
@@ -1566,21 +1704,23 @@ static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const ch
         ta_buf_puts(out, " }\n");
         return P->failed;
     }
+    c.root = root;
     c.list = malloc(P->nn * sizeof(*c.list));
     c.uses = calloc(P->nn, sizeof(*c.uses));
-    c.mat = calloc(P->nn, 1);
     c.in = calloc(P->nn, 1);
+    c.force = calloc(P->nn, 1);
+    c.mat = calloc(P->nn, 1);
+    c.depth = calloc(P->nn, sizeof(int));
+    c.size = calloc(P->nn, sizeof(int));
     c.level = calloc(P->nn, sizeof(int));
     c.lvlin = calloc(P->nn, sizeof(int));
     c.last = calloc(P->nn, sizeof(int));
     c.pname = calloc(P->nn, sizeof(*c.pname));
+    c.params = malloc(P->nn * sizeof(*c.params));
+    c.nparams = malloc(P->nn * sizeof(*c.nparams));
     stack = malloc(P->nn * sizeof(*stack));
-    depth = calloc(P->nn, sizeof(int));
-    size = calloc(P->nn, sizeof(int));
-    params = malloc(P->nn * sizeof(*params));
-    nparams = malloc(P->nn * sizeof(*nparams));
-    if (!c.list || !c.uses || !c.mat || !c.in || !c.level || !c.lvlin || !c.last || !c.pname ||
-        !stack || !depth || !size || !params || !nparams) {
+    if (!c.list || !c.uses || !c.in || !c.force || !c.mat || !c.depth || !c.size || !c.level ||
+        !c.lvlin || !c.last || !c.pname || !c.params || !c.nparams || !stack) {
         r = pov_fail(P, TA_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -1603,61 +1743,17 @@ static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const ch
         }
     }
     qsort(c.list, c.nlist, sizeof(*c.list), cmp_u32);
-    /* which values become parameters, and at which stage */
-    for (i = 0; i < c.nlist; i++) {
-        uint32_t id = c.list[i], k2;
-        const struct snode *s = &P->n[id];
-        int d = 0, z = 1, li = 0;
-        if (s->op == S_X || s->op == S_Y || s->op == S_Z) {
-            c.mat[id] = 1;
-            c.level[id] = 0;
-            continue;
-        }
-        for (k2 = 0; k2 < s->nargs; k2++) {
-            uint32_t a = P->a[s->args + k2];
-            if (P->n[a].uniform) {
-                z++;
-                continue;
-            }
-            if (c.mat[a]) {
-                z++;
-                if (c.level[a] > li)
-                    li = c.level[a];
-            } else {
-                if (depth[a] > d)
-                    d = depth[a];
-                z += size[a];
-                if (c.lvlin[a] > li)
-                    li = c.lvlin[a];
-            }
-        }
-        depth[id] = d + 1;
-        size[id] = z;
-        c.lvlin[id] = li;
-        if (id != root && (c.uses[id] > 1 || depth[id] > POV_MAX_DEPTH || size[id] > POV_MAX_SIZE)) {
-            c.mat[id] = 1;
-            c.level[id] = li + 1;
+    for (tries = 0;; tries++) {
+        if (!chain_plan(P, &c, &np))
+            break;
+        if (tries == 64 || !chain_demote(P, &c, np)) {
+            r = pov_fail(P, TA_ERR_LIMIT,
+                         "more than 56 values are live at once: the texture is too complex "
+                         "for one chain of POV-Ray functions");
+            goto done;
         }
     }
-    if (c.mat[root]) {
-        /* the root is the point itself */
-        K = 0;
-    } else {
-        K = c.lvlin[root];
-    }
-    for (i = 0; i < c.nlist; i++) {
-        uint32_t id = c.list[i];
-        c.last[id] = -1;
-    }
-    for (i = 0; i < c.nlist; i++) {
-        uint32_t id = c.list[i];
-        if (c.mat[id] && P->n[id].op != S_X && P->n[id].op != S_Y && P->n[id].op != S_Z)
-            note_uses(P, &c, id, c.level[id] - 1, 1);
-    }
-    if (c.mat[root])
-        c.last[root] = 0;
-    else
-        note_uses(P, &c, root, K, 1);
+    K = c.K;
     stname = calloc((size_t)K + 1, sizeof(*stname));
     stages = calloc((size_t)K + 1, sizeof(*stages));
     if (!stname || !stages) {
@@ -1670,38 +1766,25 @@ static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const ch
     ec.pname = c.pname;
     ec.mat = c.mat;
     ec.fn = 1;
-    /* stage k: parameters are the values with level <= k read at stage >= k */
-    np = 0;
+    /* stage k reads its parameters and computes the next stage's */
     for (k = 0; k <= K && !P->failed; k++) {
         struct ta_buf *b = &stages[k];
         size_t j;
         ta_buf_init(b);
         if (k == 0) {
-            /* x, y, z */
             np = 0;
             for (i = 0; i < c.nlist; i++) {
                 uint32_t id = c.list[i];
                 int op = P->n[id].op;
-                if (op == S_X)
-                    c.pname[id] = "x";
-                else if (op == S_Y)
-                    c.pname[id] = "y";
-                else if (op == S_Z)
-                    c.pname[id] = "z";
-                else
+                if (!is_point(P, id))
                     continue;
-                params[np++] = id;
+                c.pname[id] = op == S_X ? "x" : op == S_Y ? "y" : "z";
+                c.params[np++] = id;
             }
             ta_buf_printf(b, "#declare %s = function(x, y, z) {\n  ", stname[0]);
         } else {
-            if (np > POV_MAX_PARAMS) {
-                r = pov_fail(P, TA_ERR_LIMIT,
-                             "more than 56 values are live at once: the texture is too "
-                             "complex for one chain of POV-Ray functions");
-                goto done;
-            }
             for (j = 0; j < np; j++)
-                c.pname[params[j]] = P->pool[j];
+                c.pname[c.params[j]] = P->pool[j];
             fn_head(P, b, stname[k], (int)np);
         }
         if (k == K) {
@@ -1711,16 +1794,10 @@ static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const ch
                 expr(P, b, root, &ec);
             ta_buf_puts(b, "\n}\n");
         } else {
-            /* the next stage's parameters */
-            nnp = 0;
-            for (i = 0; i < c.nlist; i++) {
-                uint32_t id = c.list[i];
-                if (c.mat[id] && c.level[id] <= k + 1 && c.last[id] >= k + 1)
-                    nparams[nnp++] = id;
-            }
+            nnp = stage_params(&c, k, c.nparams);
             ta_buf_printf(b, "%s(", stname[k + 1]);
             for (j = 0; j < nnp; j++) {
-                uint32_t id = nparams[j];
+                uint32_t id = c.nparams[j];
                 if (j)
                     ta_buf_puts(b, ",\n  ");
                 if (c.level[id] <= k) {
@@ -1736,12 +1813,13 @@ static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const ch
             ta_buf_puts(b, ")\n}\n");
         }
         for (j = 0; j < np; j++)
-            c.pname[params[j]] = NULL;
+            c.pname[c.params[j]] = NULL;
         if (k < K) {
-            memcpy(params, nparams, nnp * sizeof(*params));
+            memcpy(c.params, c.nparams, nnp * sizeof(*c.params));
             np = nnp;
         }
     }
+    /* callees first */
     for (k = K; k >= 0; k--)
         ta_buf_append(out, &stages[k]);
     r = P->failed;
@@ -1753,17 +1831,18 @@ done:
     free(stname);
     free(c.list);
     free(c.uses);
-    free(c.mat);
     free(c.in);
+    free(c.force);
+    free(c.mat);
+    free(c.depth);
+    free(c.size);
     free(c.level);
     free(c.lvlin);
     free(c.last);
     free(c.pname);
+    free(c.params);
+    free(c.nparams);
     free(stack);
-    free(depth);
-    free(size);
-    free(params);
-    free(nparams);
     return r ? r : P->failed;
 }
 
@@ -1856,6 +1935,19 @@ static int emit_include(struct pov *P, struct ta_buf *b)
         ta_buf_printf(b, "// %s\n", k ? "colour channel" : "texture value");
         emit_chain(P, b, P->roots[k], name);
     }
+    if (P->roots[1] == P->roots[2] && P->roots[2] == P->roots[3]) {
+        /* grey: one function instead of three */
+        ta_buf_printf(b,
+                      "// the colour, exactly: grey, clamped to [0,1] inside the function\n"
+                      "// (a function pattern wraps values outside [0,1])\n"
+                      "#declare %s_pigment = pigment {\n"
+                      "  function { max(0, min(1, %s_r(x, y, z))) }\n"
+                      "  color_map { [0 rgb 0] [1 rgb 1] }\n"
+                      "}\n"
+                      "#declare %s_normal = normal { function { %s_value(x, y, z) } }\n",
+                      pre, pre, pre, pre);
+        return P->failed;
+    }
     ta_buf_printf(b,
                   "// the colour, exactly: each channel clamped to [0,1] inside its function\n"
                   "// (a function pattern wraps values outside [0,1])\n"
@@ -1947,12 +2039,14 @@ static int emit_ini(struct pov *P, struct ta_buf *b)
         ta_buf_num(b, (double)(frames - 1) / (double)frames);
     else
         ta_buf_puts(b, "1");
-    ta_buf_printf(b,
-                  "\n"
-                  "; To share the frames between machines, give each one a subset on the\n"
-                  "; command line after this INI, e.g. +SF0 +EF%d on one and +SF%d +EF%d on\n"
-                  "; another (frame numbers; a fraction in (0,1) is a part of the animation).\n",
-                  frames / 2 > 0 ? frames / 2 - 1 : 0, frames / 2, frames - 1);
+    ta_buf_puts(b, "\n");
+    if (frames >= 2)
+        ta_buf_printf(b,
+                      "; To share the frames between machines, give each one a subset on the\n"
+                      "; command line after this INI, e.g. +SF0 +EF%d on one and +SF%d +EF%d\n"
+                      "; on another (frame numbers; a fraction in (0,1) is a part of the\n"
+                      "; animation).\n",
+                      frames / 2 - 1, frames / 2, frames - 1);
     return 0;
 }
 

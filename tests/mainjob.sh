@@ -17,7 +17,7 @@ done
 [ -s out/flame-sheet.png ] || { echo "missing contact sheet"; exit 1; }
 if command -v iinfo >/dev/null 2>&1; then
     iinfo -a out/flame.gif | grep -q "6 subimages" || { iinfo -a out/flame.gif | head; echo "GIF has not 6 frames"; exit 1; }
-    iinfo out/flame-sheet.png | grep -q "PNG" || { echo "sheet is not a PNG"; exit 1; }
+    iinfo out/flame-sheet.png | grep -qi "png" || { echo "sheet is not a PNG"; exit 1; }
 fi
 grep -q '^surface ' out/rsl/flame.sl || { echo "no surface shader"; exit 1; }
 grep -q 'FrameBegin' out/rsl/flame.rib || { echo "no RIB frames"; exit 1; }

@@ -20,6 +20,11 @@ foreach name, src : unit_tests
   test(name, exe, suite: 'unit', timeout: 300)
 endforeach
 
+# POV-Ray conformance: emitted functions evaluated by POV-Ray against ta_eval.
+test_pov = executable('test_pov', 'test_pov.c',
+  dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
+test('pov', test_pov, suite: 'render', timeout: 600)
+
 # Every public header compiles on its own under -std=c99 -Wpedantic.
 headers = ['version.h', 'common.h', 'noise.h', 'spline.h', 'timefn.h', 'scene.h', 'prog.h',
            'emit.h', 'loader.h', 'presets.h', 'texanim.h']

@@ -4,10 +4,12 @@
  * Conformance: POV-Ray parses a scene made of emitted include texts (each
  * with its own prefix, one per program and time) and evaluates their
  * functions at parse time, printing the values with #debug into a file
- * (+GD); the values are compared with ta_eval in double. Structure: the
- * forbidden directives, determinism, prefixes, parts. Render: a 32 x 32
- * scene rendered to a 16-bit PPM (readable without libraries) is compared
- * with the C reference renderer pixel by pixel.
+ * (+GD) in a form that reads back exactly; the values are compared with
+ * ta_eval in double. Exact mode must agree bit for bit (and so within the
+ * required 1e-9). Structure: the forbidden directives, determinism,
+ * prefixes, parts, the INI. Render: a 32 x 32 MAIN scene rendered to a
+ * 16-bit PPM (+FP16: the same pipeline as PNG, but readable without a
+ * library) is compared with the C reference renderer pixel by pixel.
  *
  * POV-Ray runs in a private mkdtemp directory with HOME pointed there (an
  * empty $HOME/.povray/3.7/povray.conf) and POVINI set to an INI written
@@ -110,6 +112,15 @@ static int have_povray(void)
     return 0;
 }
 
+/* POV-Ray tests are skipped, with a message, when povray is missing. */
+static int need_povray(void)
+{
+    if (have_povray())
+        return 1;
+    print_message("povray is not on PATH: test skipped\n");
+    return 0;
+}
+
 static void sb_write(const struct sandbox *sb, const char *name, const char *text, size_t len)
 {
     char path[256];
@@ -151,7 +162,10 @@ static void sb_open(struct sandbox *sb)
                                         "/usr/local/share/povray-3.7/include" };
     struct tbuf ini;
     size_t i;
-    snprintf(sb->dir, sizeof(sb->dir), "/tmp/ta_pov_XXXXXX");
+    const char *tmp = getenv("TMPDIR");
+    if (!tmp || !*tmp || strlen(tmp) > 40)
+        tmp = "/tmp";
+    snprintf(sb->dir, sizeof(sb->dir), "%s/ta_pov_XXXXXX", tmp);
     assert_non_null(mkdtemp(sb->dir));
     snprintf(sb->home, sizeof(sb->home), "%s/home", sb->dir);
     assert_int_equal(mkdir(sb->home, 0700), 0);
@@ -515,13 +529,13 @@ static void points_free(struct points *pt)
 }
 
 /* TSTP(v) prints v so that it reads back exactly: %.20f for |v| >= 1e-3
- * (17 or more significant digits), otherwise a mantissa scaled by an exact
- * power of two and its exponent ("m p k" = m * 2^k); each record ends with
- * ';'. */
+ * (17 or more significant digits), otherwise (down to 1e-307) a mantissa
+ * scaled by an exact power of two and its exponent ("m p k" = m * 2^k);
+ * each record ends with ';'. */
 static const char tstp_macro[] =
     "#macro TSTP(V)\n"
     "  #local TSTA = abs(V);\n"
-    "  #if (TSTA * 1e3 < 1 & TSTA * 1e300 > 1)\n"
+    "  #if (TSTA * 1e3 < 1 & TSTA * 1e300 * 1e7 > 1)\n"
     "    #local TSTK = floor(ln(TSTA) / ln(2));\n"
     "    #debug concat(str(V * pow(2, -TSTK), 0, 20), \"p\", str(TSTK, 0, 0), \";\\n\")\n"
     "  #else\n"
@@ -611,6 +625,7 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
 struct stats {
     double maxabs, maxrel;
     size_t n, same, bad;
+    size_t differ; /* not bit-identical (beyond 1e-307, where printing is exact) */
 };
 
 static void cmp_value(struct stats *st, double pv, double ref, const char *what, size_t unit,
@@ -634,6 +649,8 @@ static void cmp_value(struct stats *st, double pv, double ref, const char *what,
     }
     d = fabs(pv - ref);
     rel = d / (fabs(ref) > 1 ? fabs(ref) : 1);
+    if (fabs(ref) >= 1e-307 || fabs(pv) >= 1e-307)
+        st->differ++;
     if (d > st->maxabs)
         st->maxabs = d;
     if (rel > st->maxrel)
@@ -736,8 +753,9 @@ static void run_conformance(const char *what, const struct unit *units, size_t n
 
 static void report(const char *what, const struct stats *st)
 {
-    print_message("%s: %zu values, %zu identical, max |diff| %.3g, max relative %.3g, %zu bad\n",
-                  what, st->n, st->same, st->maxabs, st->maxrel, st->bad);
+    print_message("%s: %zu values, %zu bit-identical, %zu differ, max |diff| %.3g, "
+                  "max relative %.3g, %zu bad\n",
+                  what, st->n, st->same, st->differ, st->maxabs, st->maxrel, st->bad);
 }
 
 /* Every op of the IR, with varying, mixed and uniform arguments, at three
@@ -752,7 +770,7 @@ static void test_conformance_ops(void **state)
     static const double times[3] = { 0.1, 0.6, 0.95 };
     int op, var, k;
     (void)state;
-    if (!have_povray())
+    if (!need_povray())
         skip();
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
         for (var = 0; var < VAR_COUNT; var++) {
@@ -793,6 +811,68 @@ static void test_conformance_ops(void **state)
             nu++;
         }
     }
+    /* constants POV-Ray's function compiler would rewrite: x/c becomes
+     * x*(1/c) and pow(x, 2..8) products unless the emitter hides them */
+    {
+        static const double cs[] = { 2, 3, 4, 5, 6, 7, 8, 0.5, -1, 0.1, 10 };
+        for (k = 0; k < (int)(sizeof(cs) / sizeof(cs[0])); k++) {
+            struct ta_prog *q = prog_new();
+            struct ta_ir *ir = &q->ir;
+            uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+            uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), Y = ta_ir_op1(ir, TA_OP_VY, P);
+            uint32_t c = ta_ir_const(ir, cs[k]);
+            uint32_t pw = ta_ir_op2(ir, TA_OP_POW, ta_ir_op1(ir, TA_OP_ABS, X), c);
+            uint32_t dv = ta_ir_op2(ir, TA_OP_DIV, Y, c);
+            prog_finish(q, ta_ir_op3(ir, TA_OP_VEC, pw, dv, ta_ir_op2(ir, TA_OP_DIV, c, X)), pw);
+            progs[np] = q;
+            units[nu].p = progs[np++];
+            units[nu].t = 0;
+            units[nu].native = 0;
+            nu++;
+        }
+    }
+    /* more live values than a POV-Ray function takes parameters: a spline
+     * over 60 varying knots, each read by four segments */
+    {
+        struct ta_prog *q = prog_new();
+        struct ta_ir *ir = &q->ir;
+        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+        uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), Y = ta_ir_op1(ir, TA_OP_VY, P);
+        uint32_t Z = ta_ir_op1(ir, TA_OP_VZ, P), a[61], sp;
+        a[0] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op2(ir, TA_OP_MUL, X, ta_ir_const(ir, 0.2)),
+                         ta_ir_const(ir, 0.5));
+        for (k = 1; k <= 60; k++)
+            a[k] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op2(ir, TA_OP_MUL, Y, ta_ir_const(ir, k)),
+                             ta_ir_op1(ir, TA_OP_SIN, ta_ir_op2(ir, TA_OP_MUL, Z,
+                                                                 ta_ir_const(ir, 0.1 * k))));
+        sp = ta_ir_op(ir, TA_OP_SPLINE, a, 61, TA_SPLINE_CATMULL_ROM, 0);
+        prog_finish(q, ta_ir_op3(ir, TA_OP_VEC, sp, X, Y), sp);
+        progs[np] = q;
+        units[nu].p = progs[np++];
+        units[nu].t = 0;
+        units[nu].native = 0;
+        nu++;
+    }
+    /* a program parameter (its default) */
+    {
+        struct ta_prog *q = prog_new();
+        struct ta_ir *ir = &q->ir;
+        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+        uint32_t X = ta_ir_op1(ir, TA_OP_VX, P);
+        uint32_t par = ta_ir_op(ir, TA_OP_PARAM, NULL, 0, 0, 0), v;
+        q->nparams = 1;
+        snprintf(q->params[0].name, sizeof(q->params[0].name), "gain");
+        q->params[0].def = 0.7;
+        q->params[0].min = 0;
+        q->params[0].max = 1;
+        v = ta_ir_op2(ir, TA_OP_MUL, X, ta_ir_op2(ir, TA_OP_ADD, par, ta_ir_const(ir, 0.125)));
+        prog_finish(q, ta_ir_op3(ir, TA_OP_VEC, v, par, X), v);
+        progs[np] = q;
+        units[nu].p = progs[np++];
+        units[nu].t = 0;
+        units[nu].native = 0;
+        nu++;
+    }
     assert_true(nu <= 512);
     points_make(&pt, 50, 0xabcdefu, 4);
     memset(&st, 0, sizeof(st));
@@ -800,6 +880,7 @@ static void test_conformance_ops(void **state)
     report("exact, every op (unfolded, ntime at parse time)", &st);
     assert_int_equal(st.bad, 0);
     assert_true(st.maxrel <= 1e-9);
+    assert_int_equal(st.differ, 0);
     for (i = 0; i < np; i++)
         ta_prog_destroy(&progs[i]);
     points_free(&pt);
@@ -816,7 +897,7 @@ static void test_conformance_effects(void **state)
     struct stats st;
     int w, k, fold;
     (void)state;
-    if (!have_povray())
+    if (!need_povray())
         skip();
     for (w = 0; w < 4; w++)
         progs[w] = effect_prog(w);
@@ -835,6 +916,7 @@ static void test_conformance_effects(void **state)
         report(fold ? "exact, effects folded per time" : "exact, effects unfolded (ntime)", &st);
         assert_int_equal(st.bad, 0);
         assert_true(st.maxrel <= 1e-9);
+        assert_int_equal(st.differ, 0);
     }
     points_free(&pt);
     for (w = 0; w < 4; w++)
@@ -851,11 +933,11 @@ static void test_conformance_clock(void **state)
     static const char *const clocks[2] = { "+K0.37", "+K1" };
     int k;
     (void)state;
-    if (!have_povray())
+    if (!need_povray())
         skip();
     progs[0] = effect_prog(1);
     progs[1] = effect_prog(2);
-    progs[2] = (ta_prog *)op_prog(TA_OP_FBM, VAR_MIXED, 11, 0, 7);
+    progs[2] = op_prog(TA_OP_FBM, VAR_MIXED, 11, 0, 7);
     for (k = 0; k < 3; k++) {
         units[k].p = progs[k];
         units[k].t = 0;
@@ -868,6 +950,7 @@ static void test_conformance_clock(void **state)
     report("exact, clock mode", &st);
     assert_int_equal(st.bad, 0);
     assert_true(st.maxrel <= 1e-9);
+    assert_int_equal(st.differ, 0);
     points_free(&pt);
     for (k = 0; k < 3; k++)
         ta_prog_destroy(&progs[k]);
@@ -884,11 +967,11 @@ static void test_native_parses(void **state)
     size_t nu = 0;
     int k;
     (void)state;
-    if (!have_povray())
+    if (!need_povray())
         skip();
     progs[0] = effect_prog(0);
     progs[1] = effect_prog(2);
-    progs[2] = (ta_prog *)op_prog(TA_OP_VNOISE3, VAR_VARYING, 5, 0, 7);
+    progs[2] = op_prog(TA_OP_VNOISE3, VAR_VARYING, 5, 0, 7);
     for (k = 0; k < 3; k++) {
         units[nu].p = progs[k];
         units[nu].t = 0.4;
@@ -905,12 +988,26 @@ static void test_native_parses(void **state)
         ta_prog_destroy(&progs[k]);
 }
 
+/* One channel of a pigment: exactly 0 and 1 at the ends (not wrapped by
+ * the colour map's fmod), single precision in between. */
+static void check_channel(int c, double in, double got, double want)
+{
+    if (want == 0 || want == 1) {
+        if (got != want)
+            print_error("pigment channel %d of %g: %.17g, want %g\n", c, in, got, want);
+        assert_true(got == want);
+    } else {
+        /* colours are single precision in POV-Ray */
+        assert_near(got, want, 2e-7);
+    }
+}
+
 /* The pigment gives the colour exactly, also for channels of exactly 0 and
  * 1 and for values outside [0,1] (clamped, not wrapped). */
 static void test_pigment_exact(void **state)
 {
     static const double vals[] = { 0, 1, -0.25, 1.5, 0.3, 0.999, 2, -1 };
-    struct ta_prog *p;
+    struct ta_prog *p, *q;
     struct sandbox sb;
     struct tbuf scene;
     const char *args[8];
@@ -920,7 +1017,7 @@ static void test_pigment_exact(void **state)
     size_t i, j, nv = sizeof(vals) / sizeof(vals[0]);
     int status, c;
     (void)state;
-    if (!have_povray())
+    if (!need_povray())
         skip();
     p = prog_new();
     P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
@@ -928,12 +1025,21 @@ static void test_pigment_exact(void **state)
     Y = ta_ir_op1(&p->ir, TA_OP_VY, P);
     Z = ta_ir_op1(&p->ir, TA_OP_VZ, P);
     prog_finish(p, P, ta_ir_op2(&p->ir, TA_OP_ADD, X, ta_ir_op2(&p->ir, TA_OP_MUL, Y, Z)));
+    /* and a grey one (one function pigment) */
+    q = prog_new();
+    P = ta_ir_op(&q->ir, TA_OP_P, NULL, 0, 0, 0);
+    X = ta_ir_op1(&q->ir, TA_OP_VX, P);
+    prog_finish(q, ta_ir_op3(&q->ir, TA_OP_VEC, X, X, X), X);
     memset(&scene, 0, sizeof(scene));
     tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
     inc = emit_text(p, "pg", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
     tb_puts(&scene, inc);
     free(inc);
-    tb_puts(&scene, "#declare TSTPF = function { pigment { pg_pigment } }\n");
+    inc = emit_text(q, "gr", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+    tb_puts(&scene, inc);
+    free(inc);
+    tb_puts(&scene, "#declare TSTPF = function { pigment { pg_pigment } }\n"
+                    "#declare TSTGF = function { pigment { gr_pigment } }\n");
     for (i = 0; i < nv; i++)
         for (j = 0; j < nv; j++)
             tb_printf(&scene,
@@ -941,6 +1047,12 @@ static void test_pigment_exact(void **state)
                       "#debug concat(str(TSTC.red, 0, 20), \" \", str(TSTC.green, 0, 20), \"\\n\")\n"
                       "#debug concat(str(TSTC.blue, 0, 20), \"\\n\")\n",
                       vals[i], vals[j], vals[(i + j) % nv]);
+    for (i = 0; i < nv; i++)
+        tb_printf(&scene,
+                  "#declare TSTC = TSTGF(%.17g, 0.5, 0.25);\n"
+                  "#debug concat(str(TSTC.red, 0, 20), \" \", str(TSTC.green, 0, 20), \"\\n\")\n"
+                  "#debug concat(str(TSTC.blue, 0, 20), \"\\n\")\n",
+                  vals[i]);
     sb_open(&sb);
     sb_write(&sb, "pig.pov", scene.d, scene.n);
     args[0] = "+Ipig.pov";
@@ -967,21 +1079,21 @@ static void test_pigment_exact(void **state)
                 assert_true(e != s);
                 s = e;
                 want = in[c] < 0 ? 0 : in[c] > 1 ? 1 : in[c];
-                if (want == 0 || want == 1) {
-                    if (got != want)
-                        print_error("pigment channel %d of %g: %.17g, want %g\n", c, in[c], got,
-                                    want);
-                    assert_true(got == want);
-                } else {
-                    /* colours are single precision in POV-Ray */
-                    assert_near(got, want, 2e-7);
-                }
+                check_channel(c, in[c], got, want);
             }
+        }
+    for (i = 0; i < nv; i++)
+        for (c = 0; c < 3; c++) {
+            double got = strtod(s, &e);
+            assert_true(e != s);
+            s = e;
+            check_channel(c, vals[i], got, vals[i] < 0 ? 0 : vals[i] > 1 ? 1 : vals[i]);
         }
     free(out);
     tb_free(&scene);
     sb_close(&sb);
     ta_prog_destroy(&p);
+    ta_prog_destroy(&q);
 }
 
 /* ------------------------------------------------------------------------
@@ -1084,7 +1196,7 @@ static void test_structure(void **state)
     (void)state;
     for (k = 0; k < 4; k++)
         progs[k] = effect_prog(k);
-    progs[4] = (ta_prog *)op_prog(TA_OP_SMOOTHSTEP, VAR_MIXED, 0, 0, 7);
+    progs[4] = op_prog(TA_OP_SMOOTHSTEP, VAR_MIXED, 0, 0, 7);
     for (k = 0; k < 5; k++) {
         for (mode = 0; mode < 2; mode++)
             for (clock = 0; clock < 2; clock++)
@@ -1222,6 +1334,31 @@ static void test_errors(void **state)
     ep.part = TA_PART_DISPLACEMENT;
     assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
     ta_prog_destroy(&p);
+    ep.part = TA_PART_INCLUDE;
+    {
+        /* octaves that depend on the point, and a constant that is not
+         * finite, cannot be written */
+        struct ta_prog *q = prog_new();
+        struct ta_ir *ir = &q->ir;
+        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+        uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), args[4], f;
+        args[0] = P;
+        args[1] = X;
+        args[2] = ta_ir_const(ir, 2);
+        args[3] = ta_ir_const(ir, 0.5);
+        f = ta_ir_op(ir, TA_OP_FBM, args, 4, 0, 0);
+        prog_finish(q, ta_ir_op3(ir, TA_OP_VEC, f, f, f), f);
+        assert_int_equal(ta_emit(q, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+        ta_prog_destroy(&q);
+        q = prog_new();
+        ir = &q->ir;
+        P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+        X = ta_ir_op1(ir, TA_OP_VX, P);
+        f = ta_ir_op2(ir, TA_OP_MUL, X, ta_ir_const(ir, HUGE_VAL));
+        prog_finish(q, ta_ir_op3(ir, TA_OP_VEC, f, f, f), f);
+        assert_int_equal(ta_emit(q, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+        ta_prog_destroy(&q);
+    }
 }
 
 /* Two includes with different prefixes, and the pigment and normal of
@@ -1236,7 +1373,7 @@ static void test_two_prefixes(void **state)
     double secs;
     int status;
     (void)state;
-    if (!have_povray()) {
+    if (!need_povray()) {
         ta_prog_destroy(&a);
         ta_prog_destroy(&b);
         skip();
@@ -1347,7 +1484,7 @@ static void test_render(void **state)
     double secs, *rgb, ref[W * H * 3], maxd = 0;
     int status, w, h, i, pass;
     (void)state;
-    if (!have_povray())
+    if (!need_povray())
         skip();
     assert_int_equal(ta_scene_create(&s, NULL), 0);
     assert_int_equal(ta_scene_get_settings(s, &st), 0);
