@@ -43,7 +43,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     int wp = 0, r = ta_lower_evolve(L, e, EVOLVE, &w, &wp);
     if (r < 0)
         return r;
-    f = ta_lower_fractal(L, q, w, wp, oct, lac, gain, seed, 0);
+    f = ta_lower_fractal(L, q, w, wp, ta_effect_max_abs(e, SCALE), oct, lac, gain, seed, 0);
     *out = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 0.5),
                      ta_ir_op2(ir, TA_OP_MUL,
                                ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, 0.5),

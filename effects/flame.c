@@ -73,7 +73,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     q = ta_ir_op2(ir, TA_OP_VADD, q, ta_lower_vec3(L, e, OFFSET));
     if ((r = ta_lower_evolve(L, e, EVOLVE, &w, &wp)) < 0)
         return r;
-    t = ta_lower_fractal(L, q, w, wp, oct, lac, gain, seed, TA_FRACTAL_TURB | TA_FRACTAL_WHOLE_LAC);
+    t = ta_lower_fractal(L, q, w, wp, ta_effect_max_abs(e, SCALE) * (ta_effect_max_abs(e, STRETCH) < 1 ? 1 / ta_effect_max_abs(e, STRETCH) : 1), oct, lac, gain, seed, TA_FRACTAL_TURB | TA_FRACTAL_WHOLE_LAC);
     *out = ta_ir_op3(ir, TA_OP_CLAMP,
                      ta_ir_op2(ir, TA_OP_SUB, env, ta_ir_op2(ir, TA_OP_MUL, ta_lower_param(L, e, AMPLITUDE), t)),
                      ta_ir_const(ir, 0), ta_ir_const(ir, 1));

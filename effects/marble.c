@@ -31,7 +31,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     struct ta_ir *ir = L->ir;
     uint32_t q = ta_lower_point(L, e, in, SCALE, OFFSET);
     uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_ir_const(ir, 2), gain = ta_ir_const(ir, 0.5);
-    uint32_t t = ta_lower_fractal(L, q, 0, 0, oct, lac, gain, (int32_t)ta_effect_value(e, SEED),
+    uint32_t t = ta_lower_fractal(L, q, 0, 0, ta_effect_max_abs(e, SCALE), oct, lac, gain, (int32_t)ta_effect_value(e, SEED),
                                   TA_FRACTAL_TURB);
     uint32_t s = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op2(ir, TA_OP_DOT, in, ta_lower_vec3(L, e, DIRECTION)),
                            ta_ir_op2(ir, TA_OP_MUL, ta_lower_param(L, e, TURBULENCE), t));

@@ -77,7 +77,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     case D_TURBULENCE: {
         uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_ir_const(ir, 2);
         uint32_t gain = ta_ir_const(ir, 0.5);
-        s = ta_lower_fractal(L, q, w, wperiod, oct, lac, gain, seed,
+        s = ta_lower_fractal(L, q, w, wperiod, ta_effect_max_abs(e, FREQUENCY), oct, lac, gain, seed,
                              TA_FRACTAL_TURB | TA_FRACTAL_WHOLE_LAC);
         d = ta_ir_op3(ir, TA_OP_VEC, s, s, s);
         break;

@@ -41,7 +41,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     uint32_t q = ta_lower_point(L, e, in, SCALE, OFFSET);
     uint32_t oct = ta_lower_param(L, e, OCTAVES), lac = ta_lower_param(L, e, LACUNARITY);
     uint32_t gain = ta_lower_param(L, e, GAIN);
-    uint32_t f = ta_lower_fractal(L, q, 0, 0, oct, lac, gain, (int32_t)ta_effect_value(e, SEED), 0);
+    uint32_t f = ta_lower_fractal(L, q, 0, 0, ta_effect_max_abs(e, SCALE), oct, lac, gain, (int32_t)ta_effect_value(e, SEED), 0);
     uint32_t h = ta_ir_op2(ir, TA_OP_SUB, f, ta_lower_param(L, e, SEA_LEVEL));
     *out = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 0.5),
                      ta_ir_op2(ir, TA_OP_MUL,

@@ -41,7 +41,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     int wp = 0, r = ta_lower_evolve(L, e, EVOLVE, &w, &wp);
     if (r < 0)
         return r;
-    t = ta_lower_fractal(L, q, w, wp, oct, lac, gain, seed, TA_FRACTAL_TURB);
+    t = ta_lower_fractal(L, q, w, wp, ta_effect_max_abs(e, SCALE), oct, lac, gain, seed, TA_FRACTAL_TURB);
     *out = ta_ir_op2(L->ir, TA_OP_MUL, ta_lower_param(L, e, AMPLITUDE), t);
     return 0;
 }

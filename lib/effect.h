@@ -55,8 +55,12 @@ struct ta_lower {
     struct ta_error *err;
     const struct ta_logger *log;
     int loop;  /* the scene loops: time-dependent parts must be periodic in ntime */
+    double pixel; /* > 0: the pixel footprint in scene units (octave cut); 0: full detail */
 };
 
+/* The largest magnitude a FLOAT parameter takes over time (|v|, or
+ * max(|a|, |a + b|) when bound). */
+double ta_effect_max_abs(const struct ta_effect *e, size_t idx);
 /* Finds a parameter index by key (or -1). */
 int ta_effect_param_index(const struct ta_effect_def *d, const char *key);
 /* Geometry helpers for lowering (plain C, on constants): u = v/|v| (fb when
@@ -103,7 +107,11 @@ enum {
  * (FBM4 or TURB4) at w with w period wp (from ta_lower_evolve). A 4-D sum in
  * a looping scene rounds the lacunarity to a whole number (floor(l + 0.5)),
  * so that every octave's w is periodic too, unless TA_FRACTAL_WHOLE_LAC. */
-uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, uint32_t octaves,
+/* `freq` is the largest factor by which the fractal's input q scales the
+ * point (e.g. the effect's scale): with a pixel footprint set (L->pixel > 0)
+ * octaves whose features fall below two pixels are cut, the last one faded. */
+uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, double freq,
+                          uint32_t octaves,
                           uint32_t lacunarity, uint32_t gain, int32_t seed, int flags);
 
 int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...) TA_PRINTF(3, 4);

@@ -10,6 +10,7 @@
 #include "effect.h"
 #include "internal.h"
 #include "prog_int.h"
+#include "texanim/noise.h"
 
 int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...)
 {
@@ -175,11 +176,36 @@ uint32_t ta_lower_point(struct ta_lower *L, const struct ta_effect *e, uint32_t 
                      ta_lower_vec3(L, e, offset_idx));
 }
 
-uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, uint32_t octaves,
-                          uint32_t lacunarity, uint32_t gain, int32_t seed, int flags)
+double ta_effect_max_abs(const struct ta_effect *e, size_t idx)
+{
+    const struct ta_pvalue *pv = &e->values[idx];
+    double a, b;
+    if (!pv->bound)
+        return fabs(pv->v[0]);
+    a = fabs(pv->bind.a);
+    b = fabs(pv->bind.a + pv->bind.b);
+    return a > b ? a : b;
+}
+
+uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, double freq,
+                          uint32_t octaves, uint32_t lacunarity, uint32_t gain, int32_t seed,
+                          int flags)
 {
     struct ta_ir *ir = L->ir;
     int turb = (flags & TA_FRACTAL_TURB) != 0;
+    if (L->pixel > 0 && freq > 0) {
+        /* Octave i has features of 1 / (freq lac^i) units; keep those of at
+         * least two pixels: i < 1 + log(1 / (2 pixel freq)) / log(lac). */
+        const struct ta_node *ln = &ir->nodes[lacunarity];
+        double lac = ln->op == TA_OP_CONST ? ln->imm[0] : 2;
+        if (lac > 1) {
+            double m = 1 + log(1 / (2 * L->pixel * freq)) / log(lac);
+            if (m < 0)
+                m = 0;
+            if (m < TA_MAX_OCTAVES)
+                octaves = ta_ir_op2(ir, TA_OP_MIN, octaves, ta_ir_const(ir, m));
+        }
+    }
     if (w) {
         uint32_t args[5];
         if (L->loop && !(flags & TA_FRACTAL_WHOLE_LAC))
@@ -334,6 +360,22 @@ static int finish(struct ta_prog *p, const struct ta_ir *src, double ntime, int 
     return 0;
 }
 
+/* The size of a pixel in scene units where the camera sees the texture
+ * (the nearest point for perspective views). */
+static double footprint(const struct ta_scene_settings *st)
+{
+    const struct ta_camera *c = &st->camera;
+    double px = (st->view.x1 - st->view.x0) / st->width, py = (st->view.y1 - st->view.y0) / st->height;
+    if (c->projection == TA_PROJ_PERSPECTIVE) {
+        double d = c->kind == TA_CAMERA_SPHERE ? c->distance - c->radius : c->distance;
+        if (d < 1e-6)
+            d = 1e-6;
+        px = 2 * d * tan(c->fov * 3.141592653589793 / 360) / st->width;
+        py = px;
+    }
+    return px < py ? px : py;
+}
+
 int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params *pp,
                    struct ta_error *err)
 {
@@ -365,6 +407,7 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     L.err = err;
     L.log = log;
     L.loop = p->settings.loop;
+    L.pixel = pp && pp->detail == TA_DETAIL_FOOTPRINT ? footprint(&p->settings) : 0;
     pt = ta_ir_op(&ir, TA_OP_P, NULL, 0, 0, 0);
     for (i = 0; i < ta_scene_count(s, TA_EFFECT_MOTION); i++) {
         const struct ta_effect *m = ta_scene_get(s, TA_EFFECT_MOTION, i);

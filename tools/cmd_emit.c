@@ -45,8 +45,10 @@ int cmd_emit(int argc, char **argv)
         { "prefix", required_argument, NULL, 'p' }, { "lit", no_argument, NULL, 'l' },
         { "frames", required_argument, NULL, 'n' }, { "size", required_argument, NULL, 's' },
         { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
-        { "help", no_argument, NULL, 'h' },         { NULL, 0, NULL, 0 },
+        { "help", no_argument, NULL, 'h' },         { "detail", required_argument, NULL, 'D' },
+        { NULL, 0, NULL, 0 },
     };
+    enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = "ta";
     enum ta_emit_mode mode = TA_EMIT_EXACT;
     int snippet = 0, clock = 0, lit = 0, force = 0, w = 0, h = 0, c, ret = CLI_FAIL, i;
@@ -88,6 +90,16 @@ int cmd_emit(int argc, char **argv)
                 return CLI_USAGE;
             }
             break;
+        case 'D':
+            if (!strcmp(optarg, "full"))
+                detail = TA_DETAIL_FULL;
+            else if (!strcmp(optarg, "footprint"))
+                detail = TA_DETAIL_FOOTPRINT;
+            else {
+                cli_error("emit", "--detail takes full or footprint, not '%s'", optarg);
+                return CLI_USAGE;
+            }
+            break;
         case 'o': dir = optarg; break;
         case 'f': force = 1; break;
         case 'h':
@@ -121,7 +133,16 @@ int cmd_emit(int argc, char **argv)
         st.width = w;
         st.height = h;
     }
-    if (ta_scene_set_settings(s, &st, &err) < 0 || ta_prog_create(&p, s, NULL, &err) < 0) {
+    {
+        struct ta_prog_params pp;
+        ta_prog_params_default(&pp);
+        pp.detail = detail;
+        if (ta_scene_set_settings(s, &st, &err) < 0 || ta_prog_create(&p, s, &pp, &err) < 0) {
+            cli_error("emit", "%s", err.msg);
+            goto done;
+        }
+    }
+    if (0) {
         cli_error("emit", "%s", err.msg);
         goto done;
     }

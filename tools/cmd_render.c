@@ -9,6 +9,7 @@
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
+#include <stdarg.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,6 +36,7 @@ struct ropts {
     long sheet_cols;
     int force, quiet;
     enum ta_emit_mode mode;
+    enum ta_detail detail;
 };
 
 struct rjob {
@@ -58,7 +60,7 @@ static void usage(FILE *f, const char *cmd)
     fprintf(f,
             "usage: texanim %s %s[--frames N] [--size WxH] [--threads N] [--range A:B]\n"
             "       [--depth 8|16|32] [--linear|--srgb] [--gif FILE [--fps F]] [--sheet FILE]\n"
-            "       [--sheet-cols N] %s[--force] [--quiet] -o PATTERN\n",
+            "       [--sheet-cols N] [--detail full|footprint] %s[--force] [--quiet] -o PATTERN\n",
             cmd, !strcmp(cmd, "render") ? "[SCENE] " : "SCENE ",
             !strcmp(cmd, "pov") ? "[--mode exact|native] " : "");
 }
@@ -78,12 +80,18 @@ static int ext_is(const char *path, const char *ext)
     return 1;
 }
 
-static void fail_job(struct rjob *J, const char *fmt, const char *a, const char *b)
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void fail_job(struct rjob *J, const char *fmt, ...)
 {
+    va_list ap;
     pthread_mutex_lock(&J->lock);
     if (!J->failed) {
         J->failed = 1;
-        snprintf(J->errmsg, sizeof(J->errmsg), fmt, a, b);
+        va_start(ap, fmt);
+        vsnprintf(J->errmsg, sizeof(J->errmsg), fmt, ap);
+        va_end(ap);
     }
     pthread_mutex_unlock(&J->lock);
 }
@@ -138,8 +146,8 @@ static void remove_tree(const char *dir)
 
 static int run_povray(struct rjob *J, int frame, const char *scene, const char *png, const char *log)
 {
-    char wopt[32], hopt[32], inopt[PATH_MAX + 8], outopt[PATH_MAX + 8], home[PATH_MAX + 16],
-        ini[PATH_MAX + 16];
+    char wopt[32], hopt[32], inopt[PATH_MAX + 80], outopt[PATH_MAX + 80], home[PATH_MAX + 16],
+        ini[PATH_MAX + 32];
     int status;
     pid_t pid;
     snprintf(wopt, sizeof(wopt), "+W%d", J->st.width);
@@ -222,7 +230,7 @@ static float *render_frame(struct rjob *J, int frame)
         struct ta_text text = { NULL, 0 };
         struct ta_error err;
         ta_prog *folded = NULL;
-        char scene[PATH_MAX], png[PATH_MAX], log[PATH_MAX], msg[1024], e2[256];
+        char scene[PATH_MAX + 64], png[PATH_MAX + 64], log[PATH_MAX + 64], msg[1024], e2[256];
         float *px = NULL;
         int w, h, st;
         snprintf(scene, sizeof(scene), "%s/f%d.pov", J->tmpdir, frame);
@@ -343,7 +351,7 @@ static int run(struct ropts *o)
     ta_prog *p = NULL;
     pthread_t th[256];
     char name[128], path[PATH_MAX], e2[512];
-    int nth, i, ret = CLI_FAIL, started = 0;
+    int nth, i, ret = CLI_FAIL, started = 0, r_create;
     memset(&J, 0, sizeof(J));
     pthread_mutex_init(&J.lock, NULL);
     if (cli_load_scene(o->cmd, o->scene_arg, &s, name, sizeof(name)) < 0)
@@ -359,7 +367,13 @@ static int run(struct ropts *o)
         cli_error(o->cmd, "%s", err.msg);
         goto done;
     }
-    if (ta_prog_create(&p, s, NULL, &err) < 0) {
+    {
+        struct ta_prog_params pp;
+        ta_prog_params_default(&pp);
+        pp.detail = o->detail;
+        r_create = ta_prog_create(&p, s, &pp, &err);
+    }
+    if (r_create < 0) {
         if (err.line > 0)
             fprintf(stderr, "%s:%d:%d: %s\n", err.file, err.line, err.col, err.msg);
         else
@@ -475,6 +489,7 @@ static int parse(int argc, char **argv, struct ropts *o)
         { "sheet-cols", required_argument, NULL, 'c' }, { "mode", required_argument, NULL, 'm' },
         { "output", required_argument, NULL, 'o' },  { "force", no_argument, NULL, 'f' },
         { "quiet", no_argument, NULL, 'q' },         { "help", no_argument, NULL, 'h' },
+        { "detail", required_argument, NULL, 'D' },
         { NULL, 0, NULL, 0 },
     };
     int c;
@@ -529,6 +544,14 @@ static int parse(int argc, char **argv, struct ropts *o)
             if (!o->pov)
                 goto bad;
             break;
+        case 'D':
+            if (!strcmp(optarg, "full"))
+                o->detail = TA_DETAIL_FULL;
+            else if (!strcmp(optarg, "footprint"))
+                o->detail = TA_DETAIL_FOOTPRINT;
+            else
+                goto bad;
+            break;
         case 'o': o->pattern = optarg; break;
         case 'f': o->force = 1; break;
         case 'q': o->quiet = 1; break;
@@ -540,7 +563,8 @@ static int parse(int argc, char **argv, struct ropts *o)
         cli_error(o->cmd, "invalid value '%s' for --%s", optarg,
                   c == 'n' ? "frames" : c == 's' ? "size (WxH)" : c == 'j' ? "threads (1..256)"
                   : c == 'r' ? "range (A:B, 0-based, A <= B)" : c == 'd' ? "depth (8, 16 or 32)"
-                  : c == 'F' ? "fps (0.1..100)" : c == 'c' ? "sheet-cols (1..64)" : "mode (exact or native)");
+                  : c == 'F' ? "fps (0.1..100)" : c == 'c' ? "sheet-cols (1..64)"
+                  : c == 'D' ? "detail (full or footprint)" : "mode (exact or native)");
         return -1;
     }
     if (optind < argc)

@@ -24,8 +24,18 @@ extern "C" {
 
 typedef struct ta_prog ta_prog;
 
+/* How much detail a program models. FOOTPRINT stops adding fractal octaves
+ * whose features are smaller than two pixels of the scene's camera and
+ * image size (the last one faded in), in the C reference and in every
+ * emitted shader alike: detail finer than a pixel only aliases. */
+enum ta_detail {
+    TA_DETAIL_FULL = 0,
+    TA_DETAIL_FOOTPRINT,
+};
+
 struct ta_prog_params {
     struct ta_logger log;
+    enum ta_detail detail;  /* default TA_DETAIL_FULL */
 };
 TA_API void ta_prog_params_default(struct ta_prog_params *p);
 

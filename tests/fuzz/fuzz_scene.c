@@ -1,0 +1,268 @@
+/*
+ * fuzz_scene.c: a fuzz target over the whole path of a scene file.
+ *
+ *   bytes -> ta_scene_load_string -> ta_prog_create -> ta_eval, ta_evalf
+ *   (a few points at two times) and ta_render_scene_rows (a 3 x 2 image)
+ *   -> ta_emit with every emitter, exact and native, every part (parts a
+ *   backend lacks must fail with TA_ERR_UNSUPPORTED) -> ta_prog_fold at a
+ *   time, evaluated against the unfolded program and emitted as a POV-Ray
+ *   scene (what `texanim pov` does per frame) -> free everything.
+ *
+ * Besides crashes, leaks and hangs, the target aborts when a documented
+ * contract breaks: a failure leaves *out NULL and fills the error record
+ * (code, a message, positions >= 0) and logs once; emitted text is
+ * NUL-terminated at its length; the same program emits the same bytes; a
+ * folded program evaluates as the program at the folding time.
+ *
+ * Work is capped: the loader's limits bound the scene (at most 1 MiB of
+ * text, 8 terms, 32 motions, 32 shapes), and programs with more than
+ * FUZZ_MAX_EMIT_NODES IR nodes skip the emitters and the folding (they
+ * are still evaluated). The emit flags (snippet, lit, clock) and the
+ * image size of the scene parts come from a hash of the input, so one
+ * input always takes the same path.
+ *
+ * Built two ways (tests/meson.build): with libFuzzer (-fsanitize=fuzzer,
+ * clang) as the fuzzer, and with tests/fuzz/replay.c, whose main() runs
+ * the target over corpus files with any compiler (suite 'fuzz').
+ */
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <texanim/texanim.h>
+#include <texanim/loader.h>
+
+/* Programs larger than this skip the emit and fold steps. The presets
+ * lower to at most a few thousand nodes; the largest scenes the loader
+ * accepts (8 terms of 16 octaves, 32 motions, 32 shapes, a palettes map of
+ * 64 functions) reach some tens of thousands. */
+#ifndef FUZZ_MAX_EMIT_NODES
+#define FUZZ_MAX_EMIT_NODES 50000
+#endif
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+#define CHECK(cond)                                                                         \
+    do {                                                                                    \
+        if (!(cond)) {                                                                      \
+            fprintf(stderr, "fuzz_scene: contract broken at %s:%d: %s\n", __FILE__,         \
+                    __LINE__, #cond);                                                       \
+            abort();                                                                        \
+        }                                                                                   \
+    } while (0)
+
+struct logcount {
+    int errors, total;
+};
+
+static void log_fn(void *priv, enum ta_log_level level, const char *msg)
+{
+    struct logcount *lc = priv;
+    CHECK(msg != NULL);
+    CHECK(strlen(msg) < 4096);
+    CHECK(!strchr(msg, '\n'));
+    lc->total++;
+    if (level == TA_LOG_ERROR)
+        lc->errors++;
+}
+
+static int known_code(int r)
+{
+    return r <= 0 && r >= TA_ERR_UNSUPPORTED;
+}
+
+static void check_error_record(int r, const struct ta_error *err)
+{
+    CHECK(known_code(r) && r < 0);
+    CHECK(err->code == r);
+    CHECK(memchr(err->msg, 0, sizeof(err->msg)) != NULL);
+    CHECK(memchr(err->file, 0, sizeof(err->file)) != NULL);
+    CHECK(err->msg[0] != 0);
+    CHECK(err->line >= 0 && err->col >= 0);
+    CHECK(err->line > 0 || err->col == 0);
+}
+
+static uint32_t hash_bytes(const uint8_t *d, size_t n)
+{
+    uint32_t h = 2166136261u;
+    size_t i;
+    for (i = 0; i < n; i++)
+        h = (h ^ d[i]) * 16777619u;
+    return h;
+}
+
+#define NPTS 5
+
+static const double px[NPTS] = { 0, 0.5, -0.75, 3.25, -1e3 };
+static const double py[NPTS] = { 0, -0.25, 0.9, 1e-3, 7.5 };
+static const double pz[NPTS] = { 0, 0.37, -2, 0.5, 1e2 };
+
+static int same_value(double a, double b)
+{
+    if (isnan(a) || isnan(b))
+        return isnan(a) && isnan(b);
+    if (isinf(a) || isinf(b))
+        return a == b;
+    return fabs(a - b) <= 1e-9 * (1 + fabs(a) + fabs(b));
+}
+
+static void eval_prog(const ta_prog *p, double t, double out[4][NPTS])
+{
+    float fx[NPTS], fy[NPTS], fz[NPTS], fr[NPTS], fg[NPTS], fb[NPTS], fv[NPTS];
+    int i;
+    CHECK(ta_eval(p, t, NPTS, px, py, pz, out[0], out[1], out[2], out[3]) == 0);
+    /* NULL outputs are allowed */
+    CHECK(ta_eval(p, t, 2, px, py, pz, NULL, NULL, NULL, out[3]) == 0);
+    for (i = 0; i < NPTS; i++) {
+        fx[i] = (float)px[i];
+        fy[i] = (float)py[i];
+        fz[i] = (float)pz[i];
+    }
+    CHECK(ta_evalf(p, (float)t, NPTS, fx, fy, fz, fr, fg, fb, fv) == 0);
+}
+
+static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mode,
+                     enum ta_emit_part part, uint32_t h)
+{
+    struct ta_emit_params ep;
+    struct ta_text t = { NULL, 0 }, t2 = { NULL, 0 };
+    struct ta_error err;
+    int r;
+    ta_emit_params_default(&ep);
+    ep.backend = backend;
+    ep.mode = mode;
+    ep.part = part;
+    ep.snippet = part == TA_PART_MAIN && (h & 1);
+    ep.lit = (h >> 1) & 1;
+    ep.clock = (h >> 2) & 1;
+    if ((h >> 3) & 1) {
+        ep.width = 1 + (int)((h >> 4) & 63);
+        ep.height = 1 + (int)((h >> 10) & 63);
+        ep.frames = 1 + (int)((h >> 16) & 7);
+    }
+    memset(&err, 0, sizeof(err));
+    r = ta_emit(p, &ep, &t, &err);
+    if (r < 0) {
+        check_error_record(r, &err);
+        CHECK(t.data == NULL && t.len == 0);
+        /* ir has only a main part; the other backends say which they have */
+        if (!strcmp(backend, "ir"))
+            CHECK(part == TA_PART_MAIN || r == TA_ERR_UNSUPPORTED);
+        return;
+    }
+    CHECK(!strcmp(backend, "ir") ? part == TA_PART_MAIN : 1);
+    CHECK(t.data != NULL);
+    CHECK(strlen(t.data) == t.len);
+    /* deterministic: the cheap main part of ir, emitted again */
+    if (!strcmp(backend, "ir")) {
+        CHECK(ta_emit(p, &ep, &t2, &err) == 0);
+        CHECK(t2.len == t.len && !memcmp(t.data, t2.data, t.len));
+        ta_text_free(&t2);
+    }
+    ta_text_free(&t);
+    CHECK(t.data == NULL);
+}
+
+static void emit_all(const ta_prog *p, uint32_t h)
+{
+    static const enum ta_emit_part parts[] = { TA_PART_MAIN, TA_PART_INCLUDE,
+                                               TA_PART_DISPLACEMENT, TA_PART_RIB, TA_PART_INI };
+    static const char *const backends[] = { "ir", "rsl", "pov" };
+    size_t b, k;
+    int m;
+    for (b = 0; b < sizeof(backends) / sizeof(backends[0]); b++)
+        for (m = 0; m < 2; m++)
+            for (k = 0; k < sizeof(parts) / sizeof(parts[0]); k++)
+                emit_one(p, backends[b], m ? TA_EMIT_NATIVE : TA_EMIT_EXACT, parts[k], h);
+}
+
+static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS], uint32_t h)
+{
+    struct ta_error err;
+    ta_prog *f = NULL;
+    double got[4][NPTS];
+    int r, i, c;
+    memset(&err, 0, sizeof(err));
+    r = ta_prog_fold(&f, p, t, &err);
+    if (r < 0) {
+        check_error_record(r, &err);
+        CHECK(f == NULL);
+        return;
+    }
+    CHECK(f != NULL);
+    CHECK(!ta_prog_uses_time(f));
+    eval_prog(f, 0.25, got); /* any time: the folded program reads none */
+    for (c = 0; c < 4; c++)
+        for (i = 0; i < NPTS; i++)
+            if (!same_value(ref[c][i], got[c][i])) {
+                fprintf(stderr, "fuzz_scene: fold at %.17g: channel %d point %d: %.17g != %.17g\n",
+                        t, c, i, ref[c][i], got[c][i]);
+                CHECK(!"ta_prog_fold changed a value");
+            }
+    emit_one(f, "pov", (h >> 20) & 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT, TA_PART_MAIN, h);
+    ta_prog_destroy(&f);
+    CHECK(f == NULL);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    struct ta_scene_params sp;
+    struct ta_scene_settings st;
+    struct logcount lc;
+    struct ta_error err;
+    ta_scene *s = (ta_scene *)&lc; /* not NULL: the loader must clear it */
+    ta_prog *p = NULL;
+    double v1[4][NPTS], v2[4][NPTS], rgb[3 * 3 * 2];
+    uint32_t h = hash_bytes(data, size);
+    int r;
+
+    memset(&lc, 0, sizeof(lc));
+    ta_scene_params_default(&sp);
+    sp.log.fn = log_fn;
+    sp.log.priv = &lc;
+    sp.log.max_level = TA_LOG_DEBUG;
+    memset(&err, 0, sizeof(err));
+    r = ta_scene_load_string(&s, (const char *)data, size, "fuzz.yaml", &sp, &err);
+    if (r < 0) {
+        check_error_record(r, &err);
+        CHECK(s == NULL);
+        CHECK(lc.errors == 1);
+        CHECK(!strcmp(err.file, "fuzz.yaml"));
+        return 0;
+    }
+    CHECK(r == 0 && s != NULL);
+    CHECK(lc.errors == 0);
+
+    memset(&err, 0, sizeof(err));
+    r = ta_prog_create(&p, s, NULL, &err);
+    if (r < 0) {
+        check_error_record(r, &err);
+        CHECK(p == NULL);
+        ta_scene_destroy(&s);
+        return 0;
+    }
+    CHECK(p != NULL && ta_prog_size(p) > 0);
+
+    eval_prog(p, 0.0, v1);
+    eval_prog(p, 0.625, v2);
+
+    /* the scene's own camera, on a tiny image */
+    ta_prog_settings(p, &st);
+    st.width = 3;
+    st.height = 2;
+    CHECK(ta_render_scene_rows(p, 0.5, &st, 0, 2, rgb) == 0);
+
+    if (ta_prog_size(p) <= FUZZ_MAX_EMIT_NODES) {
+        emit_all(p, h);
+        fold_and_check(p, 0.625, (const double(*)[NPTS])v2, h);
+    }
+
+    ta_prog_destroy(&p);
+    CHECK(p == NULL);
+    ta_scene_destroy(&s);
+    CHECK(s == NULL);
+    return 0;
+}
