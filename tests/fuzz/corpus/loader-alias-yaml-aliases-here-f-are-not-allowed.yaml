@@ -1,0 +1,3 @@
+texanim: 1
+frames: &f 3
+size: [*f, 2]

@@ -1,0 +1,3 @@
+texanim: 1
+frames: 2
+frames: 3

@@ -1,0 +1,2 @@
+texanim: 1
+base: {fbm: {scale: 2}}

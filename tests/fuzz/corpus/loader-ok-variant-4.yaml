@@ -1,0 +1,6 @@
+texanim: 1
+base:
+  - fbm:
+  - 'fbm': {}
+motions: []
+shapes:

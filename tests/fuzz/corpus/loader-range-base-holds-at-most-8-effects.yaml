@@ -1,0 +1,2 @@
+texanim: 1
+base: [fbm, fbm, fbm, fbm, fbm, fbm, fbm, fbm, fbm]

@@ -1,0 +1,3 @@
+texanim: 1
+camera:
+  ambient: 1.5

@@ -1,0 +1,2 @@
+texanim: 1
+size: [1, 2]]

@@ -1,0 +1,3 @@
+texanim: 1
+base:
+  - fbm: {weight: {a: 1, bb: 3}}

@@ -1,0 +1,2 @@
+texanim: 1
+view: {x: [-1, 1], zz: 0}

@@ -1,0 +1,4 @@
+# comment
+
+frames: 2
+size: [4, 4]

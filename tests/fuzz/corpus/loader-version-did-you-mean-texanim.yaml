@@ -1,0 +1,1 @@
+texanum: 1

@@ -1,0 +1,1 @@
+texanim: one

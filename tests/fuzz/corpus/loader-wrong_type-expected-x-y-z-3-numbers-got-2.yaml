@@ -1,0 +1,3 @@
+texanim: 1
+base:
+  - fbm: {offset: [1, 2]}
