@@ -50,12 +50,12 @@ test('bench smoke', bench_exe, args: ['--quick'], suite: 'unit', timeout: 120)
 # The effect reference in texanim(5) is the descriptors' (see tools/update-man.sh).
 test('man effects', find_program('../tools/update-man.sh'),
   args: [gen_man_effects, meson.project_source_root() / 'man' / 'texanim.5'],
-  suite: 'unit')
+  suite: 'docs')
 test('man lint', find_program('man-lint.sh'),
   args: [meson.project_source_root() / 'man'],
-  suite: 'unit')
+  suite: 'docs')
 test('man example', find_program('man-example.sh'),
   args: [meson.project_source_root() / 'man' / 'texanim.3',
          meson.project_source_root() / 'include', meson.project_build_root()],
   depends: [libtexanim],
-  suite: 'unit')
+  suite: 'docs')
