@@ -1978,38 +1978,112 @@ static void view_size(const struct pov *P, int *w, int *h, int *frames)
         *frames = 1;
 }
 
+static void vec3(struct pov *P, struct ta_buf *b, double x, double y, double z)
+{
+    ta_buf_puts(b, "<");
+    lit(P, b, x);
+    ta_buf_puts(b, ", ");
+    lit(P, b, y);
+    ta_buf_puts(b, ", ");
+    lit(P, b, z);
+    ta_buf_puts(b, ">");
+}
+
+/* The camera, the light and the object of the C reference renderer
+ * (camera_ray() and ta_render_scene_rows() in lib/eval.c); see the notes at
+ * the top of the file. */
 static int emit_main(struct pov *P, struct ta_buf *b)
 {
     const struct ta_view *v = &P->p->settings.view;
+    const struct ta_camera *c = &P->p->settings.camera;
+    int sphere = c->kind == TA_CAMERA_SPHERE, persp = c->projection == TA_PROJ_PERSPECTIVE;
     int w, h, frames;
     if (P->ep->snippet)
         return emit_include(P, b);
     view_size(P, &w, &h, &frames);
+    if (sphere && !(c->radius > 0 && ta_isfinite(c->radius)))
+        return pov_fail(P, TA_ERR_INVAL, "the sphere camera needs a radius > 0");
+    if (persp && !(c->fov > 0 && c->fov < 180 && c->distance > 0))
+        return pov_fail(P, TA_ERR_INVAL, "the perspective camera needs 0 < fov < 180 and distance > 0");
     ta_buf_printf(b,
-                  "// texanim scene for POV-Ray 3.7: the view window at %d x %d pixels.\n"
+                  "// texanim scene for POV-Ray 3.7: %s%s at %d x %d pixels%s.\n"
                   "// Render with +W%d +H%d Antialias=Off File_Gamma=1.0 (linear output),\n"
                   "// e.g. +FN16 for 16-bit PNG.%s\n",
-                  w, h, w, h,
+                  persp ? "a perspective view of " : "an orthographic view of ",
+                  sphere ? "the sphere" : "the plane", w, h, c->lit ? ", lit" : "", w, h,
                   P->clock && uses_time(P) ? " Time is the clock: render it with the animation INI."
                                            : "");
-    ta_buf_puts(b, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+    ta_buf_puts(b, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 ambient_light rgb 1 }\n");
     if (emit_include(P, b) < 0)
         return P->failed;
-    ta_buf_puts(b, "camera {\n  orthographic\n  location <");
-    lit(P, b, 0.5 * (v->x0 + v->x1));
-    ta_buf_puts(b, ", ");
-    lit(P, b, 0.5 * (v->y0 + v->y1));
-    ta_buf_puts(b, ", ");
-    lit(P, b, v->z + 1);
-    ta_buf_puts(b, ">\n  direction <0, 0, -1>\n  right <");
-    lit(P, b, v->x1 - v->x0);
-    ta_buf_puts(b, ", 0, 0>\n  up <0, ");
-    lit(P, b, v->y1 - v->y0);
-    ta_buf_printf(b, ", 0>\n}\nplane {\n  z, ");
-    lit(P, b, v->z);
-    ta_buf_printf(b, "\n  texture {\n    pigment { %s_pigment }\n"
-                     "    finish { ambient 1 diffuse 0 }\n  }\n}\n",
-                  P->names->prefix);
+    ta_buf_puts(b, "background { rgb ");
+    vec3(P, b, c->background[0], c->background[1], c->background[2]);
+    ta_buf_puts(b, " }\n");
+    if (!persp) {
+        /* POV-Ray: origin = location + ((i + 0.5)/W - 0.5) right +
+         * (0.5 - (j + 0.5)/H) up, direction -z: the window's pixel centres.
+         * The sphere camera starts in front of the sphere (the C reference
+         * takes the nearer root of the whole line, the front hemisphere). */
+        double zc = v->z + (c->distance > 0 ? c->distance : 1);
+        if (sphere && !(zc > 2 * c->radius))
+            zc = 2 * c->radius + (c->distance > 0 ? c->distance : 1);
+        ta_buf_puts(b, "camera {\n  orthographic\n  location ");
+        vec3(P, b, 0.5 * (v->x0 + v->x1), 0.5 * (v->y0 + v->y1), zc);
+        ta_buf_puts(b, "\n  direction <0, 0, -1>\n  right ");
+        vec3(P, b, v->x1 - v->x0, 0, 0);
+        ta_buf_puts(b, "\n  up ");
+        vec3(P, b, 0, v->y1 - v->y0, 0);
+        ta_buf_puts(b, "\n}\n");
+    } else {
+        /* POV-Ray: direction = normalise(d + ((i + 0.5)/W - 0.5) right +
+         * (0.5 - (j + 0.5)/H) up) with d = -z, right = 2 tan(fov/2) x and
+         * up = 2 tan(fov/2) H/W y: the reference's
+         * ((2(i + 0.5)/W - 1) tan(fov/2), (1 - 2(j + 0.5)/H) tan(fov/2) H/W, -1).
+         * No `angle`: POV-Ray would rescale the direction instead. */
+        double tx = tan(c->fov * 3.141592653589793 / 360.0);
+        ta_buf_puts(b, "camera {\n  perspective\n  location ");
+        vec3(P, b, 0, 0, (sphere ? 0 : v->z) + c->distance);
+        ta_buf_puts(b, "\n  direction <0, 0, -1>\n  right ");
+        vec3(P, b, 2 * tx, 0, 0);
+        ta_buf_puts(b, "\n  up ");
+        vec3(P, b, 0, 2 * tx * h / w, 0);
+        ta_buf_puts(b, "\n}\n");
+    }
+    if (c->lit) {
+        /* Lambert: POV-Ray adds ambient * ambient_light * pigment and, for a
+         * light on the front side (N.L >= 1e-10), N.L * diffuse * pigment *
+         * light colour (brilliance 1: no power; no albedo: no rescaling;
+         * no specular, phong or shadow test). A parallel light's direction is
+         * normalise(location - point_at); the location is L scaled by a power
+         * of two, which normalises to the same bits as L. */
+        double ll = sqrt(c->light[0] * c->light[0] + c->light[1] * c->light[1] +
+                         c->light[2] * c->light[2]);
+        double s = 1;
+        if (!(ll > 0) || !ta_isfinite(ll))
+            return pov_fail(P, TA_ERR_INVAL, "the light direction is zero");
+        while (ll * s < 1000)
+            s *= 2;
+        ta_buf_puts(b, "light_source {\n  ");
+        vec3(P, b, c->light[0] * s, c->light[1] * s, c->light[2] * s);
+        ta_buf_puts(b, "\n  color rgb 1\n  parallel\n  point_at <0, 0, 0>\n  shadowless\n}\n");
+    }
+    if (sphere) {
+        ta_buf_puts(b, "sphere {\n  <0, 0, 0>, ");
+        lit(P, b, c->radius);
+    } else {
+        ta_buf_puts(b, "plane {\n  z, ");
+        lit(P, b, v->z);
+    }
+    ta_buf_printf(b, "\n  texture {\n    pigment { %s_pigment }\n", P->names->prefix);
+    if (c->lit) {
+        ta_buf_puts(b, "    finish { ambient ");
+        lit(P, b, c->ambient);
+        ta_buf_puts(b, " diffuse ");
+        lit(P, b, 1 - c->ambient);
+        ta_buf_puts(b, " brilliance 1 specular 0 phong 0 }\n  }\n}\n");
+    } else {
+        ta_buf_puts(b, "    finish { ambient 1 diffuse 0 }\n  }\n}\n");
+    }
     return P->failed;
 }
 

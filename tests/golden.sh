@@ -45,8 +45,8 @@ frames=4
 size=64x64
 stored_frames='0000 0001'
 unstored_frames='0002 0003'
-max_files=6     # differing files shown in full ...
-max_lines=24    # ... with at most this many diff lines each
+max_files=4     # differing files shown in full ...
+max_lines=20    # ... with at most this many diff lines each
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -55,18 +55,24 @@ export LC_ALL=C
 presets=$("$exe" list | sed -n '/^presets:/,$p' | sed 1d | awk '{print $1}')
 [ -n "$presets" ] || { echo "golden: '$1 list' shows no presets" >&2; exit 1; }
 
-# Regenerate everything into $tmp/new.
-for p in $presets; do
+# Regenerate everything into $tmp/new, one background job per preset.
+emit_preset() {
     for b in rsl pov ir; do
-        if ! "$exe" emit --backend $b "$p" -o "$tmp/new/$p/$b" --frames $frames --size $size \
-                > "$tmp/emit.log" 2>&1; then
-            echo "golden: emit --backend $b $p failed:" >&2; cat "$tmp/emit.log" >&2; exit 1
+        if ! "$exe" emit --backend $b "$1" -o "$tmp/new/$1/$b" --frames $frames --size $size \
+                > "$tmp/log.$1.$b" 2>&1; then
+            { echo "golden: emit --backend $b $1 failed:"; cat "$tmp/log.$1.$b"; } > "$tmp/fail.$1"
+            return
         fi
     done
     for f in $stored_frames $unstored_frames; do
-        [ -s "$tmp/new/$p/pov/$p-$f.pov" ] || { echo "golden: $p: no POV frame $f" >&2; exit 1; }
+        [ -s "$tmp/new/$1/pov/$1-$f.pov" ] || { echo "golden: $1: no POV frame $f" > "$tmp/fail.$1"; return; }
     done
-    for f in $unstored_frames; do rm -f "$tmp/new/$p/pov/$p-$f.pov"; done
+    for f in $unstored_frames; do rm -f "$tmp/new/$1/pov/$1-$f.pov"; done
+}
+for p in $presets; do emit_preset "$p" & done
+wait
+for p in $presets; do
+    [ ! -e "$tmp/fail.$p" ] || { cat "$tmp/fail.$p" >&2; exit 1; }
 done
 
 if [ $update = 1 ]; then

@@ -13,6 +13,8 @@ unit_tests = {
   'loader': 'test_loader.c',
   'presets': 'test_presets.c',
   'rsl': 'test_rsl.c',
+  'locale': 'test_locale.c',
+  'limits': 'test_limits.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,

@@ -36,11 +36,13 @@
 #include <texanim/loader.h>
 
 /* Programs larger than this skip the emit and fold steps. The presets
- * lower to at most a few thousand nodes; the largest scenes the loader
- * accepts (8 terms of 16 octaves, 32 motions, 32 shapes, a palettes map of
- * 64 functions) reach some tens of thousands. */
+ * lower to 22..96 nodes; a scene at every loader limit (8 terms of 16
+ * octaves, 32 motions with bindings, 32 shapes, a palettes map of 64
+ * colours and 64 time functions) to about 650, emitted everywhere in some
+ * 30 ms. So the cap is a guard, not a filter: no accepted scene found so far
+ * reaches it. */
 #ifndef FUZZ_MAX_EMIT_NODES
-#define FUZZ_MAX_EMIT_NODES 50000
+#define FUZZ_MAX_EMIT_NODES 4096
 #endif
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
