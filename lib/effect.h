@@ -37,6 +37,7 @@ struct ta_pvalue {
     double list[TA_LIST_MAX];
     struct ta_timefn fn;       /* TIMEFN */
     struct ta_timefn *fns;     /* TIMEFNS: TA_LIST_MAX entries, allocated */
+    char exposed[32];          /* FLOAT: the program parameter it is exposed as, or "" */
 };
 
 struct ta_effect {
@@ -56,6 +57,7 @@ struct ta_lower {
     const struct ta_logger *log;
     int loop;  /* the scene loops: time-dependent parts must be periodic in ntime */
     double pixel; /* > 0: the pixel footprint in scene units (octave cut); 0: full detail */
+    struct ta_prog *prog; /* receives exposed parameters */
 };
 
 /* The largest magnitude a FLOAT parameter takes over time (|v|, or

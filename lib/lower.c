@@ -130,6 +130,25 @@ uint32_t ta_lower_timefn(struct ta_lower *L, const struct ta_timefn *f)
 uint32_t ta_lower_param(struct ta_lower *L, const struct ta_effect *e, size_t idx)
 {
     const struct ta_pvalue *pv = &e->values[idx];
+    if (pv->exposed[0] && L->prog) {
+        struct ta_prog *p = L->prog;
+        size_t k;
+        for (k = 0; k < p->nparams; k++)
+            if (!strcmp(p->params[k].name, pv->exposed))
+                break;
+        if (k == p->nparams) {
+            if (p->nparams == TA_MAX_PARAMS) {
+                L->ir->failed = TA_ERR_LIMIT;
+                return 0;
+            }
+            snprintf(p->params[k].name, sizeof(p->params[k].name), "%s", pv->exposed);
+            p->params[k].def = pv->v[0];
+            p->params[k].min = e->def->info.params[idx].min;
+            p->params[k].max = e->def->info.params[idx].max;
+            p->nparams++;
+        }
+        return ta_ir_op(L->ir, TA_OP_PARAM, NULL, 0, (int32_t)k, 0);
+    }
     if (!pv->bound)
         return ta_ir_const(L->ir, pv->v[0]);
     return ta_ir_op2(L->ir, TA_OP_ADD, ta_ir_const(L->ir, pv->bind.a),
@@ -382,6 +401,7 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     struct ta_prog *p;
     struct ta_ir ir;
     struct ta_lower L;
+    memset(&L, 0, sizeof(L));
     const struct ta_logger *log = pp ? &pp->log : NULL;
     uint32_t pt, val, col;
     size_t i;
@@ -407,6 +427,7 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     L.err = err;
     L.log = log;
     L.loop = p->settings.loop;
+    L.prog = p;
     L.pixel = pp && pp->detail == TA_DETAIL_FOOTPRINT ? footprint(&p->settings) : 0;
     pt = ta_ir_op(&ir, TA_OP_P, NULL, 0, 0, 0);
     for (i = 0; i < ta_scene_count(s, TA_EFFECT_MOTION); i++) {

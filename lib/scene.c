@@ -486,6 +486,9 @@ int ta_effect_bind(ta_effect *e, const char *key, const struct ta_binding *b,
     if (pd->type != TA_PARAM_FLOAT)
         return ta_fail(err, NULL, TA_ERR_TYPE, "%s.%s cannot change over time",
                        e->def->info.name, key);
+    if (e->values[i].exposed[0])
+        return ta_fail(err, NULL, TA_ERR_STATE, "%s.%s is exposed as a parameter and cannot change "
+                       "over time", e->def->info.name, key);
     if (!ta_isfinite(b->a) || !ta_isfinite(b->b))
         return ta_fail(err, NULL, TA_ERR_RANGE, "%s.%s: a and b must be finite",
                        e->def->info.name, key);
@@ -497,6 +500,33 @@ int ta_effect_bind(ta_effect *e, const char *key, const struct ta_binding *b,
     e->values[i].bind = *b;
     e->values[i].bound = 1;
     e->values[i].v[0] = b->a + b->b * ta_timefn_eval(&b->f, 0);
+    return 0;
+}
+
+int ta_effect_expose(ta_effect *e, const char *key, const char *name, struct ta_error *err)
+{
+    int i = param_of_type(e, key, TA_PARAM_FLOAT, "a number parameter", err);
+    size_t n, k;
+    if (i < 0)
+        return i;
+    if (!name)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "%s.%s: NULL parameter name", e->def->info.name, key);
+    n = strlen(name);
+    if (n < 1 || n > 31 || !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= 'a' && name[0] <= 'z')))
+        return ta_fail(err, NULL, TA_ERR_INVAL,
+                       "%s.%s: a parameter name is a letter followed by up to 30 letters, digits "
+                       "or '_'", e->def->info.name, key);
+    for (k = 1; k < n; k++) {
+        char c = name[k];
+        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'))
+            return ta_fail(err, NULL, TA_ERR_INVAL,
+                           "%s.%s: a parameter name is a letter followed by up to 30 letters, "
+                           "digits or '_'", e->def->info.name, key);
+    }
+    if (e->values[i].bound)
+        return ta_fail(err, NULL, TA_ERR_STATE, "%s.%s changes over time and cannot be exposed",
+                       e->def->info.name, key);
+    memcpy(e->values[i].exposed, name, n + 1);
     return 0;
 }
 

@@ -323,6 +323,62 @@ static void test_threads(void **state)
     ta_scene_destroy(&s);
 }
 
+/* An exposed parameter becomes a program parameter: the emitted shader
+ * takes it as an argument, and the C reference evaluates its default. */
+static void test_expose(void **state)
+{
+    ta_scene *s = NULL, *s2 = NULL;
+    ta_prog *p = NULL, *p2 = NULL;
+    ta_effect *e, *e2;
+    struct ta_error err;
+    struct ta_binding b;
+    struct ta_emit_params ep;
+    struct ta_text t;
+    double x = 0.3, y = 0.2, z = 0.1, v1, v2;
+    (void)state;
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+    assert_int_equal(ta_effect_set_float(e, "scale", 3, &err), 0);
+    assert_int_equal(ta_effect_expose(e, "scale", "9freq", &err), TA_ERR_INVAL);
+    assert_int_equal(ta_effect_expose(e, "scale", "fr eq", &err), TA_ERR_INVAL);
+    assert_int_equal(ta_effect_expose(e, "scale", "*/ #include", &err), TA_ERR_INVAL);
+    assert_int_equal(ta_effect_expose(e, "seed", "s", &err), TA_ERR_TYPE);
+    assert_int_equal(ta_effect_expose(e, "scale", "freq", &err), 0);
+    memset(&b, 0, sizeof(b));
+    ta_timefn_default(&b.f);
+    b.a = 1;
+    b.b = 1;
+    assert_int_equal(ta_effect_bind(e, "scale", &b, &err), TA_ERR_STATE);
+    assert_int_equal(ta_effect_bind(e, "gain", &b, &err), TA_ERR_RANGE); /* a + b = 2 > 1 */
+    b.a = 0.5;
+    b.b = 0.1;
+    assert_int_equal(ta_effect_bind(e, "gain", &b, &err), 0);
+    assert_int_equal(ta_effect_expose(e, "gain", "g", &err), TA_ERR_STATE);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    /* the same scene without the exposed parameter evaluates the same */
+    assert_int_equal(ta_scene_create(&s2, NULL), 0);
+    assert_int_equal(ta_scene_add(s2, "fbm", &e2, &err), 0);
+    assert_int_equal(ta_effect_set_float(e2, "scale", 3, &err), 0);
+    assert_int_equal(ta_effect_bind(e2, "gain", &b, &err), 0);
+    assert_int_equal(ta_prog_create(&p2, s2, NULL, &err), 0);
+    assert_int_equal(ta_eval(p, 0.4, 1, &x, &y, &z, NULL, NULL, NULL, &v1), 0);
+    assert_int_equal(ta_eval(p2, 0.4, 1, &x, &y, &z, NULL, NULL, NULL, &v2), 0);
+    assert_true(v1 == v2);
+    ta_emit_params_default(&ep);
+    ep.backend = "rsl";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+    assert_non_null(strstr(t.data, "float ta_param0 = 3"));
+    ta_text_free(&t);
+    ep.backend = "ir";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+    assert_non_null(strstr(t.data, "param #0"));
+    ta_text_free(&t);
+    ta_prog_destroy(&p);
+    ta_prog_destroy(&p2);
+    ta_scene_destroy(&s);
+    ta_scene_destroy(&s2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -331,6 +387,7 @@ int main(void)
         cmocka_unit_test(test_prog_errors),
         cmocka_unit_test(test_registry),
         cmocka_unit_test(test_threads),
+        cmocka_unit_test(test_expose),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -186,6 +186,16 @@ struct ta_binding {
 TA_API int ta_effect_bind(ta_effect *e, const char *key, const struct ta_binding *b,
                           struct ta_error *err);
 
+/* Makes a FLOAT parameter a parameter of the generated code: an argument
+ * of the RSL shader and a #declare of the POV-Ray scene, with the
+ * parameter's current value as its default, so it can be changed without
+ * generating the code again. `name` ([A-Za-z][A-Za-z0-9_]*, at most 31
+ * characters) names it in the program (two effects exposing the same name
+ * share one parameter); the emitted identifier comes from the emitter's
+ * name allocator. An exposed parameter cannot also be bound to time
+ * (TA_ERR_STATE); the C reference evaluates it at its default. */
+TA_API int ta_effect_expose(ta_effect *e, const char *key, const char *name, struct ta_error *err);
+
 /* Getters (for tools and tests). */
 TA_API int ta_effect_get_float(const ta_effect *e, const char *key, double *v);
 TA_API int ta_effect_get_vec3(const ta_effect *e, const char *key, double v[3]);
