@@ -27,6 +27,12 @@ test_pov = executable('test_pov', 'test_pov.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
 test('pov', test_pov, suite: 'render', timeout: 600)
 
+# Stability where methods fail: large coordinates, degenerate motions,
+# overshoot, time outside [0,1], non-finite input, a sweep of random scenes.
+test_stability = executable('test_stability', 'test_stability.c',
+  dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
+test('stability', test_stability, suite: 'stability', timeout: 300)
+
 # Every public header compiles on its own under -std=c99 -Wpedantic.
 headers = ['version.h', 'common.h', 'noise.h', 'spline.h', 'timefn.h', 'scene.h', 'prog.h',
            'emit.h', 'loader.h', 'presets.h', 'texanim.h']
