@@ -52,6 +52,13 @@ test('mainjob', find_program('mainjob.sh'),
   suite: 'mainjob',
   timeout: 300)
 
+# Golden files: the emitted RSL, POV-Ray and IR code of every preset (tests/golden/).
+# Regenerate with TA_UPDATE_GOLDEN=1 meson test -C build golden (see tests/golden.sh).
+test('golden', find_program('golden.sh'),
+  args: [texanim_exe, meson.current_source_dir() / 'golden'],
+  suite: 'golden',
+  timeout: 300)
+
 # The benchmark binary runs (figures are not asserted: that is the benchmark's job).
 test('bench smoke', bench_exe, args: ['--quick'], suite: 'unit', timeout: 120)
 

@@ -796,7 +796,7 @@ static void test_spline_overshoot(void **state)
     static const double up[3][3] = { { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 1 } };
     static const double down[3][3] = { { 1, 1, 1 }, { 0, 0, 0 }, { 0, 0, 0 } };
     static const double bump[4][3] = { { 0, 0, 0 }, { 1, 1, 1 }, { 1, 1, 1 }, { 0, 0, 0 } };
-    double arg, mn, mx, r[3];
+    double arg = 0, mn = 0, mx, r[3];
     uint64_t rng = 31337;
     int trial;
     (void)state;
