@@ -5,13 +5,30 @@
  *   INCLUDE  the texture as #declare'd functions for the user's own scenes:
  *            PREFIX_value(x,y,z), PREFIX_r/_g/_b(x,y,z), PREFIX_pigment and
  *            PREFIX_normal (see emit_include for the layout);
- *   MAIN     a complete scene: #version, assumed_gamma 1, the include text,
- *            an orthographic camera looking down -z at the plane z = view.z
- *            that shows exactly the view window (POV-Ray traces pixel (i, j)
- *            through x0 + (i + 0.5)(x1 - x0)/W, y1 - (j + 0.5)(y1 - y0)/H,
- *            the C reference's pixel centres), and that plane with the
- *            pigment and finish { ambient 1 diffuse 0 }, so a pixel is the
- *            pigment's colour; with `snippet` the include text alone;
+ *   MAIN     a complete scene: #version, assumed_gamma 1, the include text
+ *            and the C reference renderer's camera (camera_ray() in
+ *            lib/eval.c), so POV-Ray traces the same rays through the same
+ *            pixel centres; POV-Ray's ray for pixel (i, j) of W x H starts
+ *            at location + a right + b up (orthographic) or goes along
+ *            normalise(direction + a right + b up) (perspective), with
+ *            a = (i + 0.5)/W - 0.5 and b = 0.5 - (j + 0.5)/H:
+ *            - orthographic: location at the window's centre, right and up
+ *              the window's width and height, direction -z, so the rays go
+ *              through x0 + (i + 0.5)(x1 - x0)/W, y1 - (j + 0.5)(y1 - y0)/H;
+ *            - perspective: the eye at (0, 0, (plane ? view.z : 0) +
+ *              distance), direction -z, right 2 tan(fov/2) x, up
+ *              2 tan(fov/2) (H/W) y (no `angle`);
+ *            the object is the plane z = view.z or a sphere of `radius` at
+ *            the origin, the texture is evaluated at the hit point (object
+ *            space = world space) and `background` shows where the sphere
+ *            is missed. Unlit: finish { ambient 1 diffuse 0 }, no light,
+ *            so a pixel is the pigment's colour. Lit: finish { ambient A
+ *            diffuse 1 - A }, brilliance 1, no specular or phong,
+ *            ambient_light 1 and one parallel shadowless light of colour 1
+ *            along L, so a pixel is colour * (A + (1 - A) max(0, N.L)) as in
+ *            the reference (POV-Ray adds nothing for N.L < 1e-10 and keeps
+ *            colours in single precision: within one 16-bit step). With
+ *            `snippet` the include text alone;
  *   INI      the settings of a clock-driven animation of BASENAME.pov.
  *
  * Time: a time-folded program contains no time at all. Otherwise the
@@ -2022,8 +2039,10 @@ static int emit_main(struct pov *P, struct ta_buf *b)
     if (!persp) {
         /* POV-Ray: origin = location + ((i + 0.5)/W - 0.5) right +
          * (0.5 - (j + 0.5)/H) up, direction -z: the window's pixel centres.
-         * The sphere camera starts in front of the sphere (the C reference
-         * takes the nearer root of the whole line, the front hemisphere). */
+         * The reference takes the nearer root of the whole line (t may be
+         * negative), i.e. the front hemisphere wherever its camera is;
+         * POV-Ray takes the first hit beyond a small depth tolerance, so
+         * its camera is kept well in front of the sphere. */
         double zc = v->z + (c->distance > 0 ? c->distance : 1);
         if (sphere && !(zc > 2 * c->radius))
             zc = 2 * c->radius + (c->distance > 0 ? c->distance : 1);
@@ -2039,7 +2058,11 @@ static int emit_main(struct pov *P, struct ta_buf *b)
          * (0.5 - (j + 0.5)/H) up) with d = -z, right = 2 tan(fov/2) x and
          * up = 2 tan(fov/2) H/W y: the reference's
          * ((2(i + 0.5)/W - 1) tan(fov/2), (1 - 2(j + 0.5)/H) tan(fov/2) H/W, -1).
-         * No `angle`: POV-Ray would rescale the direction instead. */
+         * (The x components are the same doubles.) `angle` would give the
+         * same rays by rescaling the direction to |right| / (2 tan(angle/2));
+         * explicit vectors skip that rounding. With the eye inside the
+         * sphere (distance < radius) both see the surface in front of the
+         * eye, from inside. */
         double tx = tan(c->fov * 3.141592653589793 / 360.0);
         ta_buf_puts(b, "camera {\n  perspective\n  location ");
         vec3(P, b, 0, 0, (sphere ? 0 : v->z) + c->distance);
@@ -2055,7 +2078,7 @@ static int emit_main(struct pov *P, struct ta_buf *b)
          * light colour (brilliance 1: no power; no albedo: no rescaling;
          * no specular, phong or shadow test). A parallel light's direction is
          * normalise(location - point_at); the location is L scaled by a power
-         * of two, which normalises to the same bits as L. */
+         * of two to be far away, which changes no bit of that direction. */
         double ll = sqrt(c->light[0] * c->light[0] + c->light[1] * c->light[1] +
                          c->light[2] * c->light[2]);
         double s = 1;

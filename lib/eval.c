@@ -227,7 +227,12 @@ static int camera_ray(const struct ta_scene_settings *st, int i, int j, double h
         int k;
         if (disc < 0)
             return 0;
+        /* the nearest intersection in front of the eye */
         t = -b - sqrt(disc);
+        if (t < 0)
+            t = -b + sqrt(disc);
+        if (t < 0)
+            return 0;
         for (k = 0; k < 3; k++) {
             hit[k] = o[k] + t * d[k];
             nrm[k] = hit[k] / c->radius;

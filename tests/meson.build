@@ -26,6 +26,13 @@ endforeach
 test_pov = executable('test_pov', 'test_pov.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
 test('pov', test_pov, suite: 'render', timeout: 600)
+# POV-Ray renders the reference renderer's images: every preset and the camera scenes of
+# tests/data; exact mode to one 16-bit step, native mode measured (tests/render.sh).
+test('render images', find_program('render.sh'),
+  args: [texanim_exe, meson.current_source_dir() / 'data'],
+  suite: 'render',
+  is_parallel: false,
+  timeout: 900)
 
 # Stability where methods fail: large coordinates, degenerate motions,
 # overshoot, time outside [0,1], non-finite input, a sweep of random scenes.

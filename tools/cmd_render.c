@@ -105,7 +105,9 @@ static int pov_setup(struct rjob *J)
     static const char conf[] = "[File I/O Security]\nrestricted\n\n[Shellout Security]\nforbidden\n\n"
                                "[Permitted Paths]\nread* = /usr/share/povray-3.7/include\n";
     static const char ini[] = "; texanim: POV-Ray settings for its frame renders\nDisplay=Off\n"
-                              "Verbose=Off\nPause_When_Done=Off\n";
+                              "Verbose=Off\nPause_When_Done=Off\n"
+                              "Library_Path=/usr/share/povray-3.7/include\n"
+                              "Library_Path=/usr/local/share/povray-3.7/include\n";
     snprintf(J->tmpdir, sizeof(J->tmpdir), "%s/texanim-pov-XXXXXX", tmp && *tmp ? tmp : "/tmp");
     if (!mkdtemp(J->tmpdir)) {
         snprintf(J->errmsg, sizeof(J->errmsg), "cannot make a private directory: %s", strerror(errno));
@@ -535,13 +537,15 @@ static int parse(int argc, char **argv, struct ropts *o)
                 goto bad;
             break;
         case 'm':
+            if (!o->pov) {
+                cli_error(o->cmd, "--mode is for texanim pov (render always uses the reference noise)");
+                return -1;
+            }
             if (!strcmp(optarg, "exact"))
                 o->mode = TA_EMIT_EXACT;
             else if (!strcmp(optarg, "native"))
                 o->mode = TA_EMIT_NATIVE;
             else
-                goto bad;
-            if (!o->pov)
                 goto bad;
             break;
         case 'D':

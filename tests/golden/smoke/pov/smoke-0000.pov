@@ -1,8 +1,8 @@
-// texanim scene for POV-Ray 3.7: the view window at 64 x 64 pixels.
+// texanim scene for POV-Ray 3.7: an orthographic view of the plane at 64 x 64 pixels.
 // Render with +W64 +H64 Antialias=Off File_Gamma=1.0 (linear output),
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
-global_settings { assumed_gamma 1.0 }
+global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // texanim: texture functions for POV-Ray 3.7 (exact noise)
 //   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
 //   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
@@ -125,9 +125,10 @@ global_settings { assumed_gamma 1.0 }
   }
 }
 #declare ta_normal = normal { function { ta_value(x, y, z) } }
+background { rgb <0, 0, 0> }
 camera {
   orthographic
-  location <0, 0, 1>
+  location <0, 0, 4>
   direction <0, 0, -1>
   right <2, 0, 0>
   up <0, 2, 0>
