@@ -51,6 +51,7 @@ lib_sources = files(
   'lib/ir.c',
   'lib/lower.c',
   'lib/eval.c',
+  'lib/bound.c',
   'lib/buf.c',
   'lib/emit.c',
   'lib/loader.c',

@@ -1401,6 +1401,7 @@ static const char *const rsl_reserved[] = {
 const struct ta_emitter ta_emitter_rsl = {
     .name = "rsl",
     .ext = ".sl",
+    .single_precision = 1,
     .reserved = rsl_reserved,
     .emit = emit_rsl,
 };

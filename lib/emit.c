@@ -1,6 +1,7 @@
 /*
  * emit.c: the public emitter entry points: validation, then dispatch.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -131,6 +132,18 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
                 return ta_fail(err, &p->log, TA_ERR_INVAL,
                                "identifier prefix '%s' is a reserved word of %s", prefix,
                                e->name);
+    }
+    if (e->single_precision) {
+        /* Half an 8-bit step of noise error: 3 R 2^-24 = 1/512. */
+        double R;
+        if (ta_prog_coord_bound(p, &R) == 0 && R > 16777216.0 / (3.0 * 512.0))
+            ta_log(&p->log, TA_LOG_WARN,
+                   "%s: the noise is sampled at coordinates up to %.3g, where 32-bit floats keep "
+                   "about %d fraction bits: expect the %s noise to differ from the reference by up "
+                   "to %.2g; bring the texture toward the origin (offsets moved by multiples of "
+                   "289 give the same noise)",
+                   e->name, R, R < 8388608.0 ? 23 - (int)floor(log2(R)) : 0, e->name,
+                   R < 8388608.0 ? 3 * R / 16777216.0 : 1.0);
     }
     ta_names_init(&names, prefix);
     ta_buf_init(&b);

@@ -13,6 +13,7 @@ struct ta_emitter {
     const char *name;
     const char *ext;               /* main output's file extension */
     const char *const *reserved;   /* NULL-terminated words no identifier may equal */
+    int single_precision;          /* the target evaluates in 32-bit floats */
     /* Prints the program; `names` is initialised with the caller's prefix. */
     int (*emit)(const struct ta_prog *p, const struct ta_emit_params *ep,
                 struct ta_names *names, struct ta_buf *out, struct ta_error *err);

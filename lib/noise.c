@@ -28,6 +28,13 @@
 #undef SFX
 #undef LIT
 
+double ta_noise_recentre(double x)
+{
+    if (!(x == x) || x - x != 0)
+        return x;
+    return x - 289.0 * floor(x / 289.0 + 0.5);
+}
+
 int ta_seed_reduce(int seed)
 {
     int s = seed % 289;

@@ -379,6 +379,53 @@ static void test_expose(void **state)
     ta_scene_destroy(&s2);
 }
 
+/* The coordinate bound, and the warning of single-precision targets. */
+static void test_precision_warning(void **state)
+{
+    struct logbuf lb;
+    struct ta_prog_params pp;
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    ta_effect *e;
+    double R, off[3] = { 0, 0, 0 };
+    int big;
+    (void)state;
+    for (big = 0; big < 2; big++) {
+        memset(&lb, 0, sizeof(lb));
+        assert_int_equal(ta_scene_create(&s, NULL), 0);
+        assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+        off[0] = big ? 50000 : 0.5;
+        assert_int_equal(ta_effect_set_vec3(e, "offset", off, &err), 0);
+        ta_prog_params_default(&pp);
+        pp.log.fn = log_cb;
+        pp.log.priv = &lb;
+        pp.log.max_level = TA_LOG_WARN;
+        assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+        assert_int_equal(ta_prog_coord_bound(p, &R), 0);
+        /* view [-1,1], scale 4, offset, 6 octaves of lacunarity 2: 2^5 */
+        assert_true(R >= (4 + off[0]) * 32 && R <= (4 + off[0]) * 32 * 1.0001 + 1e-9);
+        ta_emit_params_default(&ep);
+        ep.backend = "pov"; /* double precision: no warning */
+        assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+        ta_text_free(&t);
+        assert_int_equal(lb.count, 0);
+        ep.backend = "rsl";
+        assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+        ta_text_free(&t);
+        assert_int_equal(lb.count, big);
+        if (big)
+            assert_non_null(strstr(lb.last, "fraction bits"));
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
+    assert_true(ta_noise_recentre(289.0 * 1000 + 0.25) == 0.25);
+    assert_true(ta_noise3(289.0 * 1000 + 0.25, 1.5, -0.75, 3) == ta_noise3(0.25, 1.5, -0.75, 3));
+    assert_int_equal(ta_prog_coord_bound(NULL, &R), TA_ERR_INVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -388,6 +435,7 @@ int main(void)
         cmocka_unit_test(test_registry),
         cmocka_unit_test(test_threads),
         cmocka_unit_test(test_expose),
+        cmocka_unit_test(test_precision_warning),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -57,6 +57,14 @@ TA_API float ta_noise3f(float x, float y, float z, int seed);
 TA_API double ta_noise4(double x, double y, double z, double w, int seed, int wperiod);
 TA_API float ta_noise4f(float x, float y, float z, float w, int seed, int wperiod);
 
+/* Lattice-aligned re-centring: x - 289 round(x / 289), in [-144.5, 144.5].
+ * The noise has period 289 along every axis, so for |x| < 2^52 (where the
+ * subtraction is exact) the noise at the re-centred coordinate equals the
+ * noise at x exactly, while a float evaluation of it keeps its precision.
+ * For fractal sums it applies to the constant offset when the lacunarity is
+ * a whole number (octave i sees lacunarity^i times it). */
+TA_API double ta_noise_recentre(double x);
+
 /* Signed noise 2*noise - 1, in [-1,1]; 0 at integer points. */
 TA_API double ta_snoise3(double x, double y, double z, int seed);
 

@@ -77,6 +77,15 @@ TA_API int ta_render_rows(const ta_prog *p, double ntime, const struct ta_view *
 TA_API int ta_render_rowsf(const ta_prog *p, double ntime, const struct ta_view *view,
                            int width, int height, int row0, int row1, float *rgb);
 
+/* The largest |coordinate| that reaches a noise lattice anywhere the
+ * scene's camera looks, over ntime in [0,1] (an interval bound over the
+ * program, so it may overestimate). Float evaluation (ta_evalf, RSL) keeps
+ * about 24 - log2(bound) fraction bits there: its noise differs from the
+ * double reference by up to about 3 * bound * 2^-24, and from 2^23 on the
+ * float noise is constant. Double evaluation (the C reference, POV-Ray)
+ * holds up to 2^52. */
+TA_API int ta_prog_coord_bound(const ta_prog *p, double *bound);
+
 /* The same for the scene's whole camera (struct ta_camera in scene.h):
  * plane or sphere, orthographic or perspective, unlit or Lambert lit.
  * Rows [row0, row1) of st->width x st->height. */
