@@ -66,6 +66,13 @@ test('golden', find_program('golden.sh'),
   suite: 'golden',
   timeout: 300)
 
+# The command-line tool end to end: exit statuses, messages, outputs, no leftovers.
+test('cli', find_program('cli.sh'),
+  args: [meson.project_build_root(), meson.project_source_root()],
+  depends: [texanim_exe],
+  suite: 'cli',
+  timeout: 600)
+
 # The benchmark binary runs (figures are not asserted: that is the benchmark's job).
 test('bench smoke', bench_exe, args: ['--quick'], suite: 'unit', timeout: 120)
 

@@ -923,6 +923,61 @@ static void test_conformance_effects(void **state)
         ta_prog_destroy(&progs[w]);
 }
 
+/* Every preset at two times, and every registered effect in a small scene
+ * of its kind (a base alone, a motion or shape before/after fbm, a colour
+ * map after fbm), with default parameters: POV-Ray's values equal ta_eval. */
+static void test_conformance_presets(void **state)
+{
+    static const double times[2] = { 0.23, 0.8 };
+    struct unit units[64];
+    ta_prog *progs[64];
+    size_t nu = 0, np = 0, i;
+    struct points pt;
+    struct stats st;
+    struct ta_error err;
+    (void)state;
+    if (!need_povray())
+        skip();
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        int k;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&progs[np], s, NULL, &err), 0);
+        ta_scene_destroy(&s);
+        for (k = 0; k < 2; k++) {
+            units[nu].p = progs[np];
+            units[nu].t = times[k];
+            units[nu].native = 0;
+            nu++;
+        }
+        np++;
+    }
+    for (i = 0; i < ta_effect_count(); i++) {
+        const struct ta_effect_info *ei = ta_effect_info_get(i);
+        ta_scene *s = NULL;
+        assert_int_equal(ta_scene_create(&s, NULL), 0);
+        if (ei->kind != TA_EFFECT_BASE)
+            assert_int_equal(ta_scene_add(s, "fbm", NULL, &err), 0);
+        assert_int_equal(ta_scene_add(s, ei->name, NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&progs[np], s, NULL, &err), 0);
+        ta_scene_destroy(&s);
+        units[nu].p = progs[np];
+        units[nu].t = 0.37;
+        units[nu].native = 0;
+        nu++;
+        np++;
+    }
+    points_make(&pt, 40, 0xfeedu, 1.5);
+    memset(&st, 0, sizeof(st));
+    run_conformance("presets and effects, folded", units, nu, &pt, 1, NULL, &st, 1);
+    report("exact, every preset and effect kind", &st);
+    assert_int_equal(st.bad, 0);
+    assert_true(st.maxrel <= 1e-9);
+    points_free(&pt);
+    for (i = 0; i < np; i++)
+        ta_prog_destroy(&progs[i]);
+}
+
 /* Clock mode: one scene, ntime = clock given on the command line. */
 static void test_conformance_clock(void **state)
 {
@@ -1580,6 +1635,7 @@ int main(void)
         cmocka_unit_test(test_pigment_exact),
         cmocka_unit_test(test_two_prefixes),
         cmocka_unit_test(test_conformance_effects),
+        cmocka_unit_test(test_conformance_presets),
         cmocka_unit_test(test_conformance_clock),
         cmocka_unit_test(test_conformance_ops),
         cmocka_unit_test(test_native_parses),

@@ -3,6 +3,8 @@
  */
 #include <errno.h>
 #include <limits.h>
+#include <pthread.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -132,6 +134,8 @@ int cli_load_scene(const char *cmd, const char *arg, ta_scene **out, char *name,
         else if (r == TA_ERR_IO && !strchr(arg, '/') && !strchr(arg, '.'))
             cli_error(cmd, "'%s' is neither a scene file nor a preset (texanim list shows the presets)",
                       arg);
+        else if (err.msg[0] && !strstr(err.msg, arg))
+            cli_error(cmd, "%s: %s", arg, err.msg);
         else
             cli_error(cmd, "%s", err.msg[0] ? err.msg : ta_strerror(r));
         return -1;
@@ -153,42 +157,97 @@ int cli_load_scene(const char *cmd, const char *arg, ta_scene **out, char *name,
     return 0;
 }
 
+/* SIGINT and SIGTERM are held (in this thread) while a temporary file
+ * exists, so that an interrupt cannot leave one behind: a pending signal is
+ * delivered once the file is renamed or removed. */
+static void hold_signals(sigset_t *old)
+{
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &set, old);
+}
+
+static void release_signals(const sigset_t *old)
+{
+    pthread_sigmask(SIG_SETMASK, old, NULL);
+}
+
 int cli_write_text(const char *path, const char *text, size_t len, char *err, size_t errsize)
 {
     char tmp[PATH_MAX + 32];
+    sigset_t old;
     FILE *f;
-    int ok;
+    int ok, e;
     if (snprintf(tmp, sizeof(tmp), "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof(tmp)) {
         snprintf(err, errsize, "%s: path too long", path);
         return -1;
     }
+    hold_signals(&old);
     f = fopen(tmp, "wb");
     if (!f) {
         snprintf(err, errsize, "%s: %s", path, strerror(errno));
+        release_signals(&old);
         return -1;
     }
+    errno = 0;
     ok = fwrite(text, 1, len, f) == len;
     ok &= fflush(f) == 0;
-    if (fclose(f) != 0)
+    e = errno;
+    if (fclose(f) != 0) {
         ok = 0;
+        e = e ? e : errno;
+    }
     if (!ok) {
-        snprintf(err, errsize, "%s: %s", path, strerror(errno ? errno : EIO));
+        snprintf(err, errsize, "%s: %s", path, strerror(e ? e : EIO));
         unlink(tmp);
+        release_signals(&old);
         return -1;
     }
     if (rename(tmp, path) != 0) {
         snprintf(err, errsize, "%s: %s", path, strerror(errno));
         unlink(tmp);
+        release_signals(&old);
         return -1;
     }
+    release_signals(&old);
     return 0;
 }
 
 int cli_check_new(const char *cmd, const char *path, int force)
 {
     struct stat st;
-    if (!force && stat(path, &st) == 0) {
-        cli_error(cmd, "%s exists (use --force to overwrite)", path);
+    char dir[PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            cli_error(cmd, "%s is a directory", path);
+            return -1;
+        }
+        if (!force) {
+            cli_error(cmd, "%s exists (use --force to overwrite)", path);
+            return -1;
+        }
+        return 0;
+    }
+    /* The file is written as a temporary beside it and renamed: its
+     * directory must exist (checked before anything is written, so that a
+     * run does not fail after writing some of its files). */
+    if (!slash)
+        snprintf(dir, sizeof(dir), ".");
+    else if (slash == path)
+        snprintf(dir, sizeof(dir), "/");
+    else if (snprintf(dir, sizeof(dir), "%.*s", (int)(slash - path), path) >= (int)sizeof(dir)) {
+        cli_error(cmd, "%s: path too long", path);
+        return -1;
+    }
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        cli_error(cmd, "%s: the directory %s does not exist", path, dir);
+        return -1;
+    }
+    if (access(dir, W_OK | X_OK) != 0) {
+        cli_error(cmd, "%s: the directory %s is not writable", path, dir);
         return -1;
     }
     return 0;

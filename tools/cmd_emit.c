@@ -6,6 +6,7 @@
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -37,6 +38,68 @@ static int mkdirs(const char *dir)
     return 0;
 }
 
+/* Writes every file under a temporary name first and renames them only when
+ * all are complete, so that a failure leaves none of them written (and no
+ * temporary file); SIGINT and SIGTERM wait until the end. */
+static int write_all(const struct outfile *out, size_t nout, char *err, size_t errsize)
+{
+    char tmp[PATH_MAX + 32];
+    sigset_t set, old;
+    size_t k, made = 0;
+    int ret = -1;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    sigprocmask(SIG_BLOCK, &set, &old);
+    for (k = 0; k < nout; k++, made++) {
+        FILE *f;
+        int ok, e;
+        if (snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid()) >= (int)sizeof(tmp)) {
+            snprintf(err, errsize, "%s: path too long", out[k].path);
+            goto fail;
+        }
+        if (!(f = fopen(tmp, "wb"))) {
+            snprintf(err, errsize, "%s: %s", out[k].path, strerror(errno));
+            goto fail;
+        }
+        errno = 0;
+        ok = fwrite(out[k].text.data, 1, out[k].text.len, f) == out[k].text.len;
+        ok &= fflush(f) == 0;
+        e = errno;
+        if (fclose(f) != 0) {
+            ok = 0;
+            e = e ? e : errno;
+        }
+        if (!ok) {
+            snprintf(err, errsize, "%s: %s", out[k].path, strerror(e ? e : EIO));
+            made++; /* remove this one too */
+            goto fail;
+        }
+    }
+    for (k = 0; k < nout; k++) {
+        snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid());
+        if (rename(tmp, out[k].path) != 0) {
+            snprintf(err, errsize, "%s: %s", out[k].path, strerror(errno));
+            /* the files renamed so far are complete; drop the rest */
+            for (; k < nout; k++) {
+                snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid());
+                unlink(tmp);
+            }
+            goto done;
+        }
+    }
+    ret = 0;
+    goto done;
+fail:
+    for (k = 0; k < made; k++) {
+        snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid());
+        unlink(tmp);
+    }
+done:
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    return ret;
+}
+
 int cmd_emit(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -51,7 +114,7 @@ int cmd_emit(int argc, char **argv)
     enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = "ta";
     enum ta_emit_mode mode = TA_EMIT_EXACT;
-    int snippet = 0, clock = 0, lit = 0, force = 0, w = 0, h = 0, c, ret = CLI_FAIL, i;
+    int snippet = 0, clock = 0, lit = 0, force = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
     long frames = 0;
     struct outfile *out = NULL;
     size_t nout = 0, k;
@@ -218,6 +281,10 @@ int cmd_emit(int argc, char **argv)
             }
         }
     }
+    {
+        struct stat sd;
+        made_dir = stat(dir, &sd) != 0;
+    }
     if (mkdirs(dir) < 0) {
         cli_error("emit", "%s: %s", dir, strerror(errno));
         goto done;
@@ -225,15 +292,15 @@ int cmd_emit(int argc, char **argv)
     for (k = 0; k < nout; k++)
         if (cli_check_new("emit", out[k].path, force) < 0)
             goto done;
-    for (k = 0; k < nout; k++) {
-        if (cli_write_text(out[k].path, out[k].text.data, out[k].text.len, e2, sizeof(e2)) < 0) {
-            cli_error("emit", "%s", e2);
-            goto done;
-        }
+    if (write_all(out, nout, e2, sizeof(e2)) < 0) {
+        cli_error("emit", "%s", e2);
+        goto done;
     }
     printf("texanim emit: %zu file%s in %s\n", nout, nout == 1 ? "" : "s", dir);
     ret = CLI_OK;
 done:
+    if (ret != CLI_OK && made_dir)
+        rmdir(dir); /* only if still empty */
     for (k = 0; out && k < nout; k++)
         ta_text_free(&out[k].text);
     free(out);
@@ -373,9 +440,18 @@ int cmd_compare(int argc, char **argv)
         printf("max: %.9g\nrms: %.9g\npsnr: %.3f dB\n", S.max, rms, psnr);
     if (diffpath && diff) {
         size_t i, n = (size_t)dw * dh * 3;
+        sigset_t set, old;
+        int r;
         for (i = 0; i < n; i++)
             diff[i] = (float)((double)diff[i] * scale > 1 ? 1 : (double)diff[i] * scale);
-        if (tai_write(diffpath, dw, dh, diff, 8, 0, err, sizeof(err)) < 0) {
+        sigemptyset(&set);
+        sigaddset(&set, SIGINT);
+        sigaddset(&set, SIGTERM);
+        /* no temporary file left by an interrupt */
+        sigprocmask(SIG_BLOCK, &set, &old);
+        r = tai_write(diffpath, dw, dh, diff, 8, 0, err, sizeof(err));
+        sigprocmask(SIG_SETMASK, &old, NULL);
+        if (r < 0) {
             cli_error("compare", "%s", err);
             free(diff);
             return CLI_FAIL;

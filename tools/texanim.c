@@ -14,10 +14,19 @@ static const char *kind_label(enum ta_effect_kind k)
     return ta_effect_kind_name(k);
 }
 
+/* "--help" or "-h" as a subcommand's only argument. */
+static int is_help(int argc, char **argv)
+{
+    return argc == 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"));
+}
+
 static int cmd_list(int argc, char **argv)
 {
     size_t i;
-    (void)argv;
+    if (is_help(argc, argv)) {
+        printf("usage: texanim list\nThe effects (name, kind, summary) and the presets.\n");
+        return CLI_OK;
+    }
     if (argc > 1) {
         cli_error("list", "takes no arguments");
         return CLI_USAGE;
@@ -58,19 +67,38 @@ static const char *ptype(enum ta_param_type t)
 static int cmd_show(int argc, char **argv)
 {
     const struct ta_effect_info *e;
-    const char *text;
+    const char *text, *name;
     size_t k;
-    if (argc != 2) {
+    int only = 0; /* 'e': --effect, 'p': --preset */
+    if (is_help(argc, argv)) {
+        printf("usage: texanim show [--effect|--preset] NAME\nAn effect's parameters, or a "
+               "preset's scene file (a preset when NAME is both, unless --effect).\n");
+        return CLI_OK;
+    }
+    if (argc == 3 && (!strcmp(argv[1], "--effect") || !strcmp(argv[1], "--preset"))) {
+        only = argv[1][2];
+        argv++;
+        argc--;
+    }
+    if (argc != 2 || argv[1][0] == '-') {
         cli_error("show", "give one effect or preset name (texanim list shows them)");
         return CLI_USAGE;
     }
-    if ((text = ta_preset_text(argv[1]))) {
+    name = argv[1];
+    text = only == 'e' ? NULL : ta_preset_text(name);
+    e = only == 'p' ? NULL : ta_effect_info_find(name);
+    if (text) {
+        /* Some names (flame, lens) are both; the scene file stays alone on
+         * stdout, so that it can be redirected into a file. */
+        if (e && !only)
+            fprintf(stderr, "texanim show: '%s' is also an effect: texanim show --effect %s\n", name,
+                    name);
         fputs(text, stdout);
         return CLI_OK;
     }
-    e = ta_effect_info_find(argv[1]);
     if (!e) {
-        cli_error("show", "no effect or preset named '%s'", argv[1]);
+        cli_error("show", "no %s named '%s'",
+                  only == 'e' ? "effect" : only == 'p' ? "preset" : "effect or preset", name);
         return CLI_FAIL;
     }
     printf("%s (%s): %s\n", e->name, kind_label(e->kind), e->doc);
@@ -119,6 +147,11 @@ static int cmd_check(int argc, char **argv)
     char name[128];
     size_t n;
     int k;
+    if (is_help(argc, argv)) {
+        printf("usage: texanim check SCENE\nLoads and lowers a scene file or preset; errors are "
+               "printed as file:line:col: message.\n");
+        return CLI_OK;
+    }
     if (argc != 2) {
         cli_error("check", "give one scene file or preset");
         return CLI_USAGE;
