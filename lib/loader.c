@@ -1224,6 +1224,66 @@ static int only_comments(const char *s, size_t len)
     return 1;
 }
 
+/* Finds the first NUL byte or byte that is not part of well-formed UTF-8
+ * (RFC 3629: no overlong forms, surrogates or code points past U+10FFFF)
+ * and its 1-based line and column (in characters, as libfyaml counts
+ * them). Returns 1 when there is one. libfyaml 0.7.12 loops forever on some
+ * malformed sequences (e.g. "%\xff", a directive name) and silently ends
+ * the stream at a NUL byte (dropping the rest of the file), so the loader
+ * checks before parsing. */
+static int utf8_bad(const char *s, size_t len, size_t *at, int *line, int *col)
+{
+    size_t i = 0, n, k;
+    int ln = 1, c = 1;
+    if (len >= 3 && !memcmp(s, "\xef\xbb\xbf", 3))
+        i = 3; /* a byte-order mark takes no column */
+    while (i < len) {
+        unsigned char b = (unsigned char)s[i];
+        unsigned long cp, min;
+        if (b == 0)
+            break;
+        if (b < 0x80) {
+            if (b == '\n' || b == '\r') {
+                if (b == '\r' && i + 1 < len && s[i + 1] == '\n')
+                    i++;
+                ln++;
+                c = 1;
+            } else {
+                c++;
+            }
+            i++;
+            continue;
+        }
+        if (b >= 0xc2 && b <= 0xdf) {
+            n = 1;
+            cp = b & 0x1fu;
+            min = 0x80;
+        } else if (b >= 0xe0 && b <= 0xef) {
+            n = 2;
+            cp = b & 0x0fu;
+            min = 0x800;
+        } else if (b >= 0xf0 && b <= 0xf4) {
+            n = 3;
+            cp = b & 0x07u;
+            min = 0x10000;
+        } else {
+            break;
+        }
+        if (len - i <= n)
+            break;
+        for (k = 1; k <= n && ((unsigned char)s[i + k] & 0xc0) == 0x80; k++)
+            cp = (cp << 6) | ((unsigned char)s[i + k] & 0x3fu);
+        if (k <= n || cp < min || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+            break;
+        i += n + 1;
+        c++;
+    }
+    *at = i;
+    *line = ln;
+    *col = c;
+    return i < len;
+}
+
 static int load_text(ta_scene **out, const char *text, size_t len, const char *file,
                      const struct ta_scene_params *p, struct ta_error *err)
 {
@@ -1233,7 +1293,8 @@ static int load_text(ta_scene **out, const char *text, size_t len, const char *f
     struct fy_parser *fyp = NULL;
     struct fy_document *doc = NULL, *doc2 = NULL;
     struct fy_node *root;
-    int r;
+    size_t bad;
+    int r, line, col;
 
     memset(&L, 0, sizeof(L));
     L.file = file;
@@ -1244,6 +1305,13 @@ static int load_text(ta_scene **out, const char *text, size_t len, const char *f
     if (len > TA_MAX_SCENE_FILE)
         return fail_loc(&L, TA_ERR_LIMIT, 0, 0,
                         "scene file too large: %zu bytes (at most %d)", len, TA_MAX_SCENE_FILE);
+    if (utf8_bad(text, len, &bad, &line, &col))
+        return text[bad] ? fail_loc(&L, TA_ERR_PARSE, line, col,
+                                    "not UTF-8 text: byte 0x%02x starts no valid UTF-8 "
+                                    "character (scene files are UTF-8 text)",
+                                    (unsigned)(unsigned char)text[bad])
+                         : fail_loc(&L, TA_ERR_PARSE, line, col,
+                                    "not text: a NUL byte (scene files are UTF-8 text)");
     if (len == 0 || only_comments(text, len))
         return fail_loc(&L, TA_ERR_PARSE, 1, 1, "empty scene file");
 

@@ -74,7 +74,7 @@ test('cli', find_program('cli.sh'),
   timeout: 600)
 
 # The benchmark binary runs (figures are not asserted: that is the benchmark's job).
-test('bench smoke', bench_exe, args: ['--quick'], suite: 'unit', timeout: 120)
+test('bench smoke', bench_exe, args: ['--quick', '--no-pov'], suite: 'unit', timeout: 120)
 
 # The effect reference in texanim(5) is the descriptors' (see tools/update-man.sh).
 test('man effects', find_program('../tools/update-man.sh'),
@@ -88,3 +88,26 @@ test('man example', find_program('man-example.sh'),
          meson.project_source_root() / 'include', meson.project_build_root()],
   depends: [libtexanim],
   suite: 'docs')
+
+# Fuzzing: the whole path (bytes -> loader -> lowering -> evaluation -> every
+# emitter). The replay runs the corpus with any compiler (and under the
+# sanitizers in CI); with clang, fuzz_scene is a libFuzzer target.
+fuzz_replay = executable('fuzz_replay', 'fuzz/fuzz_scene.c', 'fuzz/replay.c',
+  dependencies: [texanim_internal_dep, m_dep])
+test('fuzz corpus', fuzz_replay, args: [meson.current_source_dir() / 'fuzz' / 'corpus'],
+  env: ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
+        'UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1'],
+  suite: 'fuzz', timeout: 300)
+if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
+    args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+  executable('fuzz_scene', 'fuzz/fuzz_scene.c', lib_sources, presets_c,
+    c_args: ['-fsanitize=fuzzer', '-DTA_BUILDING_LIB'], link_args: ['-fsanitize=fuzzer'],
+    include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
+endif
+
+# The bad-input catalogue through the real tool: message, exit code, no file left.
+test('badinput', find_program('badinput.sh'), args: [meson.project_build_root()],
+  depends: [texanim_exe], suite: 'badinput', timeout: 600)

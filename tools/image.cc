@@ -1,7 +1,10 @@
 // image.cc: the OpenImageIO side of tools/image.h (C-callable).
 #include "image.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+
+#include <cerrno>
 
 #include <cmath>
 #include <cstdio>
@@ -47,11 +50,32 @@ std::vector<float> encode(const float *rgb, size_t n, bool srgb)
     return v;
 }
 
-int finish(std::unique_ptr<ImageOutput> &out, const std::string &tmp, const char *path,
-           char *err, size_t errsize)
+// The encoded file is built in memory (OpenImageIO's writers ignore failed
+// writes: a full disk gave a truncated file and success), then written here
+// with every step checked.
+int finish(std::unique_ptr<ImageOutput> &out, Filesystem::IOVecOutput &mem,
+           const std::string &tmp, const char *path, char *err, size_t errsize)
 {
     if (!out->close()) {
         set_err(err, errsize, std::string(path) + ": " + out->geterror());
+        return -1;
+    }
+    const std::vector<unsigned char> &b = mem.buffer();
+    FILE *f = std::fopen(tmp.c_str(), "wb");
+    if (!f) {
+        set_err(err, errsize, std::string(path) + ": " + std::strerror(errno));
+        return -1;
+    }
+    errno = 0;
+    bool ok = std::fwrite(b.data(), 1, b.size(), f) == b.size();
+    ok = std::fflush(f) == 0 && ok;
+    int e = errno;
+    if (std::fclose(f) != 0 && ok) {
+        ok = false;
+        e = errno;
+    }
+    if (!ok) {
+        set_err(err, errsize, std::string(path) + ": " + std::strerror(e ? e : EIO));
         std::remove(tmp.c_str());
         return -1;
     }
@@ -98,18 +122,17 @@ extern "C" int tai_write(const char *path, int w, int h, const float *rgb, int d
         spec.attribute("oiio:Gamma", 1.0f);
     std::string tmp = temp_name(path);
     std::vector<float> px = encode(rgb, (size_t)w * h * 3, srgb && !isfloat);
-    if (!out->open(tmp, spec)) {
+    Filesystem::IOVecOutput mem;
+    if (!out->set_ioproxy(&mem) || !out->open(tmp, spec)) {
         set_err(err, errsize, std::string(path) + ": " + out->geterror());
-        std::remove(tmp.c_str());
         return -1;
     }
     if (!out->write_image(TypeDesc::FLOAT, px.data())) {
         set_err(err, errsize, std::string(path) + ": " + out->geterror());
         out->close();
-        std::remove(tmp.c_str());
         return -1;
     }
-    return finish(out, tmp, path, err, errsize);
+    return finish(out, mem, tmp, path, err, errsize);
 }
 
 extern "C" int tai_write_gif(const char *path, int w, int h, int n, const float *const *frames,
@@ -130,9 +153,9 @@ extern "C" int tai_write_gif(const char *path, int w, int h, int n, const float 
     spec.attribute("oiio:ColorSpace", "sRGB");
     std::vector<ImageSpec> specs((size_t)n, spec);
     std::string tmp = temp_name(path);
-    if (!out->open(tmp, n, specs.data())) {
+    Filesystem::IOVecOutput mem;
+    if (!out->set_ioproxy(&mem) || !out->open(tmp, n, specs.data())) {
         set_err(err, errsize, std::string(path) + ": " + out->geterror());
-        std::remove(tmp.c_str());
         return -1;
     }
     for (int i = 0; i < n; i++) {
@@ -142,11 +165,10 @@ extern "C" int tai_write_gif(const char *path, int w, int h, int n, const float 
             set_err(err, errsize, std::string(path) + ": frame " + std::to_string(i) + ": " +
                                       out->geterror());
             out->close();
-            std::remove(tmp.c_str());
             return -1;
         }
     }
-    return finish(out, tmp, path, err, errsize);
+    return finish(out, mem, tmp, path, err, errsize);
 }
 
 extern "C" int tai_read(const char *path, int sub, int *w, int *h, float **rgb, int *nsub,

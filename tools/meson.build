@@ -10,8 +10,10 @@ texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', '
   install: true)
 
 bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c',
-  dependencies: [texanim_dep, m_dep])
-benchmark('noise', bench_exe, timeout: 600)
+  c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')],
+  dependencies: [texanim_dep, m_dep, thread_dep])
+benchmark('speed and accuracy', bench_exe,
+  args: ['--chart', meson.current_build_dir() / 'bench'], timeout: 900)
 
 gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])

@@ -303,6 +303,9 @@ static int usage(FILE *f)
 int main(int argc, char **argv)
 {
     size_t i;
+    /* A full disk or a file-size limit makes writes fail with EFBIG, which
+     * is reported like any write error, instead of killing the process. */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2)
         return usage(stderr);
     if (!strcmp(argv[1], "--version")) {

@@ -1,0 +1,157 @@
+#!/bin/sh
+# badinput.sh BUILD_DIR: the bad-input catalogue through the real CLI.
+#
+# Each scene case (a file in tests/badinput/) goes through `texanim check`
+# and `texanim render` (frames, a GIF and a contact sheet asked for); each
+# must exit with its status, print its message (a substring, and
+# FILE:LINE:COL where the error has a position) and leave no file behind
+# (output, temporary or hidden). Then the output cases: a frame path through
+# a regular file used as a directory, and a full disk simulated with
+# RLIMIT_FSIZE (`ulimit -f`: the frame's write fails, the renderer must say
+# so, exit 1 and leave neither the frame nor its temporary file; CI runs as
+# root, so permission bits would prove nothing). Prints 'N passed, M failed'.
+set -u
+
+if [ $# -ne 1 ]; then
+    echo "usage: $0 BUILD_DIR" >&2
+    exit 2
+fi
+T=$1/tools/texanim
+D=$(cd "$(dirname "$0")" && pwd)/badinput
+if [ ! -x "$T" ]; then
+    echo "badinput: $T is not an executable" >&2
+    exit 2
+fi
+W=$(mktemp -d "${TMPDIR:-/tmp}/texanim-badinput.XXXXXX") || exit 2
+trap 'rm -rf "$W"' EXIT INT TERM
+pass=0
+fail=0
+
+ok() {
+    pass=$((pass + 1))
+    echo "ok   $1"
+}
+
+bad() {
+    fail=$((fail + 1))
+    echo "FAIL $1: $2"
+    if [ -s "$W/err" ]; then
+        sed 's/^/     | /' "$W/err" | head -5
+    fi
+}
+
+# The files in a directory, hidden ones too (none expected).
+leftovers() {
+    ls -A "$1" 2>/dev/null | tr '\n' ' '
+}
+
+# expect NAME WANT_STATUS GOT_STATUS SUBSTRING [FILE:LINE:COL]
+# Checks the status and stderr ($W/err) of the command just run.
+expect() {
+    if [ "$3" -ne "$2" ]; then
+        bad "$1" "exit status $3, expected $2"
+    elif ! grep -qF -- "$4" "$W/err"; then
+        bad "$1" "no '$4' in the message"
+    elif [ -n "${5-}" ] && ! grep -qF -- "$5: " "$W/err"; then
+        bad "$1" "no position '$5: ' in the message"
+    elif [ -n "$(leftovers "$W/out")" ]; then
+        bad "$1" "left files behind: $(leftovers "$W/out")"
+    else
+        ok "$1"
+    fi
+}
+
+# scene NAME FILE STATUS SUBSTRING [LINE:COL]: check and render.
+scene() {
+    name=$1 file=$2 status=$3 msg=$4 pos=
+    [ -n "${5-}" ] && pos=$file:$5
+    rm -rf "$W/out" && mkdir "$W/out"
+    "$T" check "$file" >"$W/log" 2>"$W/err"
+    expect "$name (check)" "$status" $? "$msg" "$pos"
+    rm -rf "$W/out" && mkdir "$W/out"
+    "$T" render "$file" --quiet --threads 1 --frames 2 --size 16x16 -o "$W/out/f-%04d.png" \
+        --gif "$W/out/a.gif" --sheet "$W/out/s.png" >"$W/log" 2>"$W/err"
+    expect "$name (render)" "$status" $? "$msg" "$pos"
+}
+
+# ---- scenes: one case per class ---------------------------------------------
+
+scene "YAML syntax" "$D/syntax.yaml" 1 "YAML syntax error: mismatched flow mapping end" 3:18
+scene "wrong type" "$D/wrong-type.yaml" 1 "fbm.scale: expected a number, got 'abc'" 3:18
+scene "out of range" "$D/out-of-range.yaml" 1 "fbm.octaves must lie in [0, 16]" 3:20
+scene "NaN" "$D/nan.yaml" 1 "fbm.scale: expected a finite number, got '.nan'" 3:18
+scene "infinity" "$D/inf.yaml" 1 "fbm.weight: expected a finite number, got '-.inf'" 3:19
+scene "unknown key" "$D/unknown-key.yaml" 1 "unknown key 'octave' in fbm; did you mean 'octaves'?" 3:11
+scene "unknown effect" "$D/unknown-effect.yaml" 1 "unknown effect 'fbn' in base; did you mean 'fbm'?" 3:5
+scene "duplicate key" "$D/duplicate-key.yaml" 1 \
+    "duplicate key 'fov' in camera (first given at line 3, column 3)" 5:3
+scene "huge number (1e400)" "$D/huge-float.yaml" 1 "fbm.scale: expected a finite number, got '1e400'" 3:18
+scene "huge frame count" "$D/huge-frames.yaml" 1 "frames must lie in 1..100000" 2:9
+scene "deep nesting (1000 [)" "$D/deep-nesting.yaml" 1 "YAML syntax error: Max depth" 2:69
+scene "alias bomb (billion laughs)" "$D/alias-bomb.yaml" 1 "YAML aliases (here *lol0) are not allowed" 4:14
+scene "YAML tag" "$D/tag.yaml" 1 "YAML tags (here !!int) are not allowed" 2:9
+scene "two documents" "$D/two-documents.yaml" 1 "a scene file holds one YAML document" 2:1
+scene "no format version" "$D/no-version.yaml" 1 "missing format version" 1:1
+scene "empty file" "$D/empty.yaml" 1 "empty scene file" 1:1
+scene "binary garbage" "$D/binary-garbage.bin" 1 "not text: a NUL byte" 1:8
+scene "non-UTF-8 key" "$D/non-utf8-key.yaml" 1 "not UTF-8 text: byte 0xe9" 3:13
+scene "non-UTF-8 effect name" "$D/non-utf8-name.yaml" 1 "not UTF-8 text: byte 0xff" 3:6
+# Valid YAML that fails when lowered: no position, the file named.
+scene "lowering error" "$D/lowering.yaml" 1 \
+    "lowering.yaml: palettes.functions holds 1 time functions"
+# Over the 1 MiB limit (made here, not stored): no position.
+{
+    echo "texanim: 1"
+    head -c 1048576 /dev/zero | tr '\0' '#'
+} >"$W/large.yaml"
+scene "file over 1 MiB" "$W/large.yaml" 1 "scene file too large"
+scene "missing file" "$W/no-such.yaml" 1 "cannot open scene file: No such file or directory"
+mkdir "$W/dir.yaml"
+scene "directory as scene" "$W/dir.yaml" 1 "cannot read scene file: Is a directory"
+
+# ---- outputs ----------------------------------------------------------------
+
+# A frame path through a regular file.
+rm -rf "$W/out" && mkdir "$W/out"
+: >"$W/out/plain"
+"$T" render "$D/ok-256.yaml" --quiet -o "$W/out/plain/f-%d.png" >"$W/log" 2>"$W/err"
+st=$?
+if [ "$st" -ne 1 ]; then
+    bad "path through a regular file" "exit status $st, expected 1"
+elif ! grep -qF "$W/out/plain/f-0.png" "$W/err"; then
+    bad "path through a regular file" "the message does not name $W/out/plain/f-0.png"
+elif [ "$(leftovers "$W/out")" != "plain " ] || [ -s "$W/out/plain" ]; then
+    bad "path through a regular file" "left files behind: $(leftovers "$W/out")"
+else
+    ok "path through a regular file"
+fi
+
+# A full disk: files of at most 8 blocks (4 KiB in dash, 8 in bash), and a
+# 256x256 16-bit frame (some 400 KB). First with SIGXFSZ at its default (the CLI
+# must not be killed by it), then ignored by the caller (the write itself
+# fails with EFBIG).
+for how in default ignored; do
+    rm -rf "$W/out" && mkdir "$W/out"
+    # (The outer group keeps the shell's own "File size limit exceeded"
+    # notice, should the CLI die of SIGXFSZ, out of the test's output.)
+    {
+        (
+            [ "$how" = ignored ] && trap '' XFSZ
+            ulimit -f 8 && exec "$T" render "$D/ok-256.yaml" --quiet --depth 16 -o "$W/out/f-%d.png"
+        ) >"$W/log" 2>"$W/err"
+        st=$?
+    } 2>/dev/null
+    name="full disk (ulimit -f 8, SIGXFSZ $how)"
+    if [ "$st" -ne 1 ]; then
+        bad "$name" "exit status $st, expected 1 (left: $(leftovers "$W/out"))"
+    elif ! grep -qF "$W/out/f-0.png" "$W/err"; then
+        bad "$name" "the message does not name $W/out/f-0.png"
+    elif [ -n "$(leftovers "$W/out")" ]; then
+        bad "$name" "left files behind: $(leftovers "$W/out")"
+    else
+        ok "$name"
+    fi
+done
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,5 @@
+texanim: 1
+camera:
+  fov: 20
+  lit: true
+  fov: 30

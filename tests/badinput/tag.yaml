@@ -1,0 +1,2 @@
+texanim: 1
+frames: !!int 3

@@ -1,0 +1,3 @@
+texanim: 1
+base:
+  - fbm: {scale: 1e400}

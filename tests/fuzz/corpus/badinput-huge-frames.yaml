@@ -1,0 +1,3 @@
+texanim: 1
+frames: 99999999999999999999
+base: fbm

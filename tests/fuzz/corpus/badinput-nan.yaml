@@ -1,0 +1,3 @@
+texanim: 1
+base:
+  - fbm: {scale: .nan}

@@ -1,0 +1,7 @@
+texanim: 1
+frames: 4
+loop: false
+camera: {type: sphere, projection: perspective, lit: true}
+base: fbm
+motions:
+  - helix: {axis: [20, -40, 60], radius: {a: 30, b: 30, f: smoothstep}, periods: {a: -40, b: 60, f: smoothstep}, rise: {a: -40, b: 60, f: smoothstep}, phase: {a: -40, b: 60, f: smoothstep}}

@@ -1,0 +1,6 @@
+texanim: 1
+frames: 4
+loop: true
+base: fbm
+color:
+  - palette: {colors: [[0, 0.5, 0.25], [0.5, 0.5, 0.25], [1, 0.5, 0.25]], interp: catmull-rom}
