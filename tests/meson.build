@@ -15,6 +15,7 @@ unit_tests = {
   'rsl': 'test_rsl.c',
   'locale': 'test_locale.c',
   'limits': 'test_limits.c',
+  'fullrun': 'test_fullrun.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,
@@ -111,3 +112,7 @@ endif
 # The bad-input catalogue through the real tool: message, exit code, no file left.
 test('badinput', find_program('badinput.sh'), args: [meson.project_build_root()],
   depends: [texanim_exe], suite: 'badinput', timeout: 600)
+
+# Generated-code safety, POV-Ray isolation and determinism through the tool.
+test('safety', find_program('safety.sh'), args: [meson.project_build_root()],
+  depends: [texanim_exe], suite: 'safety', timeout: 600)
