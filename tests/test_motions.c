@@ -465,6 +465,7 @@ static struct ta_prog *moved_prog(const ta_scene *s)
     assert_int_equal(ta_ir_init(&p->ir), 0);
     ta_scene_get_settings(s, &st);
     p->settings = st;
+    memset(&L, 0, sizeof(L));
     L.ir = &p->ir;
     L.err = &err;
     L.log = NULL;
