@@ -251,6 +251,16 @@ uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_
         return args[1];
     if (op == TA_OP_VSCALE && is_constval(ir, args[1], 1.0))
         return args[0];
+    /* A factor of zero removes its operand: effects keep every value
+     * finite, so 0 * x is 0, and an effect switched off (a strength or an
+     * amplitude of 0) leaves no trace in the program or the emitted code. */
+    if (op == TA_OP_MUL && (is_constval(ir, args[0], 0.0) || is_constval(ir, args[1], 0.0)))
+        return ta_ir_const(ir, 0);
+    if ((op == TA_OP_VSCALE || op == TA_OP_VMUL) &&
+        (is_constval(ir, args[0], 0.0) || is_constval(ir, args[1], 0.0)))
+        return ta_ir_constv(ir, 0, 0, 0);
+    if (op == TA_OP_DOT && (is_constval(ir, args[0], 0.0) || is_constval(ir, args[1], 0.0)))
+        return ta_ir_const(ir, 0);
     if ((op == TA_OP_VADD || op == TA_OP_VSUB) && is_constval(ir, args[1], 0.0))
         return args[0];
     if (op == TA_OP_VADD && is_constval(ir, args[0], 0.0))
@@ -393,57 +403,72 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
     return 0;
 }
 
+/* Rebuilds in post-order from the roots (arguments in order), so the
+ * result depends only on what reaches the outputs: nodes that were created
+ * and then left unused (an effect switched off) leave no trace, not even in
+ * the numbering. */
 int ta_ir_rebuild(struct ta_ir *out, const struct ta_ir *in, uint32_t *roots, size_t nroots,
                   int fold_time, double ntime, int fold_params, const double *params)
 {
-    unsigned char *live;
-    uint32_t *map;
-    size_t i;
+    unsigned char *state;
+    uint32_t *map, *stack, *next;
+    size_t i, sp;
     int r;
     if ((r = ta_ir_init(out)) < 0)
         return r;
-    live = calloc(in->nnodes, 1);
+    state = calloc(in->nnodes, 1);
     map = calloc(in->nnodes, sizeof(*map));
-    if (!live || !map) {
-        free(live);
+    stack = malloc(in->nnodes * sizeof(*stack));
+    next = calloc(in->nnodes, sizeof(*next));
+    if (!state || !map || !stack || !next) {
+        free(state);
         free(map);
+        free(stack);
+        free(next);
         ta_ir_free(out);
         return TA_ERR_NOMEM;
     }
-    for (i = 0; i < nroots; i++)
-        if (roots[i] < in->nnodes)
-            live[roots[i]] = 1;
-    for (i = in->nnodes; i-- > 1;) {
-        const struct ta_node *n = &in->nodes[i];
-        uint32_t k;
-        if (!live[i])
+    for (i = 0; i < nroots; i++) {
+        if (roots[i] == 0 || roots[i] >= in->nnodes || state[roots[i]])
             continue;
-        for (k = 0; k < n->nargs; k++)
-            live[in->args[n->args + k]] = 1;
-    }
-    for (i = 1; i < in->nnodes; i++) {
-        const struct ta_node *n = &in->nodes[i];
-        uint32_t args[MAXARGS], k;
-        if (!live[i])
-            continue;
-        if (n->op == TA_OP_CONST) {
-            map[i] = ta_ir_const(out, n->imm[0]);
-        } else if (n->op == TA_OP_CONSTV) {
-            map[i] = ta_ir_constv(out, n->imm[0], n->imm[1], n->imm[2]);
-        } else if (n->op == TA_OP_NTIME && fold_time) {
-            map[i] = ta_ir_const(out, ntime);
-        } else if (n->op == TA_OP_PARAM && fold_params) {
-            map[i] = ta_ir_const(out, params[n->i0]);
-        } else {
-            for (k = 0; k < n->nargs; k++)
-                args[k] = map[in->args[n->args + k]];
-            map[i] = ta_ir_op(out, (enum ta_op)n->op, args, n->nargs, n->i0, n->i1);
+        sp = 0;
+        stack[sp++] = roots[i];
+        state[roots[i]] = 1;
+        while (sp) {
+            uint32_t t = stack[sp - 1];
+            const struct ta_node *n = &in->nodes[t];
+            if (next[t] < n->nargs) {
+                uint32_t a = in->args[n->args + next[t]++];
+                if (!state[a]) {
+                    state[a] = 1;
+                    stack[sp++] = a;
+                }
+                continue;
+            }
+            sp--;
+            state[t] = 2;
+            if (n->op == TA_OP_CONST) {
+                map[t] = ta_ir_const(out, n->imm[0]);
+            } else if (n->op == TA_OP_CONSTV) {
+                map[t] = ta_ir_constv(out, n->imm[0], n->imm[1], n->imm[2]);
+            } else if (n->op == TA_OP_NTIME && fold_time) {
+                map[t] = ta_ir_const(out, ntime);
+            } else if (n->op == TA_OP_PARAM && fold_params) {
+                map[t] = ta_ir_const(out, params[n->i0]);
+            } else {
+                uint32_t args[MAXARGS], k;
+                for (k = 0; k < n->nargs; k++)
+                    args[k] = map[in->args[n->args + k]];
+                map[t] = ta_ir_op(out, (enum ta_op)n->op, args, n->nargs, n->i0, n->i1);
+            }
         }
     }
     for (i = 0; i < nroots; i++)
         roots[i] = roots[i] < in->nnodes ? map[roots[i]] : 0;
-    free(live);
+    free(state);
     free(map);
+    free(stack);
+    free(next);
     if (out->failed) {
         r = out->failed;
         ta_ir_free(out);

@@ -120,11 +120,62 @@ static void test_deep_scene_linear(void **state)
     }
 }
 
+/* An effect switched off (a zero strength or amplitude) leaves no trace:
+ * the emitted code equals that of the scene without it, byte for byte. */
+static void test_switched_off_leaves_no_trace(void **state)
+{
+    static const char *const backends[] = { "ir", "rsl", "pov" };
+    static const char *const off[][2] = {
+        { "perturb", "amplitude" }, { "attractor", "strength" }, { "lens", "strength" },
+        { "linear", "speed" }, { "helix", "radius" },
+    };
+    size_t k, b;
+    (void)state;
+    for (k = 0; k < sizeof(off) / sizeof(off[0]); k++) {
+        ta_scene *s1 = NULL, *s2 = NULL;
+        ta_prog *p1 = NULL, *p2 = NULL;
+        ta_effect *e;
+        struct ta_error err;
+        assert_int_equal(ta_scene_create(&s1, NULL), 0);
+        assert_int_equal(ta_scene_create(&s2, NULL), 0);
+        assert_int_equal(ta_scene_add(s1, off[k][0], &e, &err), 0);
+        assert_int_equal(ta_effect_set_float(e, off[k][1], 0, &err), 0);
+        if (!strcmp(off[k][0], "helix"))
+            assert_int_equal(ta_effect_set_float(e, "rise", 0, &err), 0);
+        assert_int_equal(ta_scene_add(s1, "fbm", NULL, &err), 0);
+        assert_int_equal(ta_scene_add(s2, "fbm", NULL, &err), 0);
+        assert_int_equal(ta_scene_add(s1, "palette", NULL, &err), 0);
+        assert_int_equal(ta_scene_add(s2, "palette", NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p1, s1, NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p2, s2, NULL, &err), 0);
+        for (b = 0; b < 3; b++) {
+            struct ta_emit_params ep;
+            struct ta_text t1, t2;
+            ta_emit_params_default(&ep);
+            ep.backend = backends[b];
+            assert_int_equal(ta_emit(p1, &ep, &t1, &err), 0);
+            assert_int_equal(ta_emit(p2, &ep, &t2, &err), 0);
+            if (t1.len != t2.len || memcmp(t1.data, t2.data, t1.len)) {
+                print_error("%s with %s 0 leaves a trace in the %s code\n", off[k][0], off[k][1],
+                            backends[b]);
+                fail();
+            }
+            ta_text_free(&t1);
+            ta_text_free(&t2);
+        }
+        ta_prog_destroy(&p1);
+        ta_prog_destroy(&p2);
+        ta_scene_destroy(&s1);
+        ta_scene_destroy(&s2);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_limits_enforced),
         cmocka_unit_test(test_deep_scene_linear),
+        cmocka_unit_test(test_switched_off_leaves_no_trace),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

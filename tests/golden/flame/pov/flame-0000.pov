@@ -50,20 +50,20 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 }
 // texture value
 #declare ta_c74 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a4*ta_a4))-(0.9*ta_fb72(((ta_a2+ta_a3)*3),(((ta_a0+ta_a3)*3)*0.5),((ta_a1+ta_a3)*3)))),0),1)
+  min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a2*ta_a2))-(0.9*ta_fb72(((ta_a3+ta_a4)*3),(((ta_a0+ta_a4)*3)*0.5),((ta_a1+ta_a4)*3)))),0),1)
 }
 #declare ta_c73 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
   ta_c74(ta_a0,
   ta_a1,
   ta_a2,
-  (ta_sn64((ta_a2*4),(ta_a0*4),(ta_a1*4),289)*0.05),
-  ta_a3)
+  ta_a3,
+  (ta_sn64((ta_a3*4),(ta_a0*4),(ta_a1*4),289)*0.05))
 }
 #declare ta_value = function(x, y, z) {
   ta_c73(y,
   z,
-  (x-0.04000000000000001),
-  (x/max(0.55,0.55)))
+  (x/max(0.55,0.55)),
+  (x-0.04000000000000001))
 }
 // colour channel
 #declare ta_c79 = function(ta_a0, ta_a1) {
@@ -78,20 +78,20 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(ta_a0),4))
 }
 #declare ta_c76 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c77((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a4*ta_a4))-(0.9*ta_fb72(((ta_a2+ta_a3)*3),(((ta_a0+ta_a3)*3)*0.5),((ta_a1+ta_a3)*3)))),0),1),0),1)))
+  ta_c77((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a2*ta_a2))-(0.9*ta_fb72(((ta_a3+ta_a4)*3),(((ta_a0+ta_a4)*3)*0.5),((ta_a1+ta_a4)*3)))),0),1),0),1)))
 }
 #declare ta_c75 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
   ta_c76(ta_a0,
   ta_a1,
   ta_a2,
-  (ta_sn64((ta_a2*4),(ta_a0*4),(ta_a1*4),289)*0.05),
-  ta_a3)
+  ta_a3,
+  (ta_sn64((ta_a3*4),(ta_a0*4),(ta_a1*4),289)*0.05))
 }
 #declare ta_r = function(x, y, z) {
   ta_c75(y,
   z,
-  (x-0.04000000000000001),
-  (x/max(0.55,0.55)))
+  (x/max(0.55,0.55)),
+  (x-0.04000000000000001))
 }
 // colour channel
 #declare ta_c84 = function(ta_a0, ta_a1) {
@@ -106,20 +106,20 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(ta_a0),4))
 }
 #declare ta_c81 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c82((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a4*ta_a4))-(0.9*ta_fb72(((ta_a2+ta_a3)*3),(((ta_a0+ta_a3)*3)*0.5),((ta_a1+ta_a3)*3)))),0),1),0),1)))
+  ta_c82((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a2*ta_a2))-(0.9*ta_fb72(((ta_a3+ta_a4)*3),(((ta_a0+ta_a4)*3)*0.5),((ta_a1+ta_a4)*3)))),0),1),0),1)))
 }
 #declare ta_c80 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
   ta_c81(ta_a0,
   ta_a1,
   ta_a2,
-  (ta_sn64((ta_a2*4),(ta_a0*4),(ta_a1*4),289)*0.05),
-  ta_a3)
+  ta_a3,
+  (ta_sn64((ta_a3*4),(ta_a0*4),(ta_a1*4),289)*0.05))
 }
 #declare ta_g = function(x, y, z) {
   ta_c80(y,
   z,
-  (x-0.04000000000000001),
-  (x/max(0.55,0.55)))
+  (x/max(0.55,0.55)),
+  (x-0.04000000000000001))
 }
 // colour channel
 #declare ta_c89 = function(ta_a0, ta_a1) {
@@ -134,20 +134,20 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(ta_a0),4))
 }
 #declare ta_c86 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c87((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a4*ta_a4))-(0.9*ta_fb72(((ta_a2+ta_a3)*3),(((ta_a0+ta_a3)*3)*0.5),((ta_a1+ta_a3)*3)))),0),1),0),1)))
+  ta_c87((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a2*ta_a2))-(0.9*ta_fb72(((ta_a3+ta_a4)*3),(((ta_a0+ta_a4)*3)*0.5),((ta_a1+ta_a4)*3)))),0),1),0),1)))
 }
 #declare ta_c85 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
   ta_c86(ta_a0,
   ta_a1,
   ta_a2,
-  (ta_sn64((ta_a2*4),(ta_a0*4),(ta_a1*4),289)*0.05),
-  ta_a3)
+  ta_a3,
+  (ta_sn64((ta_a3*4),(ta_a0*4),(ta_a1*4),289)*0.05))
 }
 #declare ta_b = function(x, y, z) {
   ta_c85(y,
   z,
-  (x-0.04000000000000001),
-  (x/max(0.55,0.55)))
+  (x/max(0.55,0.55)),
+  (x-0.04000000000000001))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])

@@ -40,16 +40,16 @@
 #declare ta_u74 = (0.2*ta_u73);
 #declare ta_u75 = (1-ta_u74);
 #declare ta_u76 = (0.05*ta_u75);
-#declare ta_u77 = sin(ta_u72);
-#declare ta_u78 = (0.2*ta_u77);
-#declare ta_u79 = (0-ta_u78);
-#declare ta_u80 = (0.05*ta_u79);
-#declare ta_u81 = ((-0)*ta_u80);
-#declare ta_u82 = (0*ta_u80);
-#declare ta_u83 = (0*ta_u76);
-#declare ta_u84 = (ta_u76+ta_u81);
-#declare ta_u85 = (ta_u83+ta_u82);
-#declare ta_u86 = (ta_u83+ta_u80);
+#declare ta_u77 = (0*ta_u76);
+#declare ta_u78 = sin(ta_u72);
+#declare ta_u79 = (0.2*ta_u78);
+#declare ta_u80 = (0-ta_u79);
+#declare ta_u81 = (0.05*ta_u80);
+#declare ta_u82 = ((-0)*ta_u81);
+#declare ta_u83 = (0*ta_u81);
+#declare ta_u84 = (ta_u76+ta_u82);
+#declare ta_u85 = (ta_u77+ta_u83);
+#declare ta_u86 = (ta_u77+ta_u81);
 #declare ta_u87 = (1.5*ntime);
 #declare ta_u88 = (-ta_u87);
 #declare ta_u89 = (0*ta_u88);
@@ -67,22 +67,22 @@
 }
 // texture value
 #declare ta_c96 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a5*ta_a5))-(0.9*ta_fb94(((ta_a1+ta_a4)*3),(((ta_a2+ta_a4)*3)*0.5),((ta_a3+ta_a4)*3)))),0),1)
+  min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1)
 }
 #declare ta_c95 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c96(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
-  (ta_sn64((ta_a1*4),(ta_a2*4),(ta_a3*4),289)*0.05),
-  ta_a4)
+  ta_a4,
+  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
 }
 #declare ta_value = function(x, y, z) {
   ta_c95(y,
+  (x/max(0.55,0.55)),
   (x-ta_u91),
   (y-ta_u92),
-  (z-ta_u93),
-  (x/max(0.55,0.55)))
+  (z-ta_u93))
 }
 // colour channel
 #declare ta_c101 = function(ta_a0, ta_a1) {
@@ -97,22 +97,22 @@
   min(floor(ta_a0),4))
 }
 #declare ta_c98 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c99((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a5*ta_a5))-(0.9*ta_fb94(((ta_a1+ta_a4)*3),(((ta_a2+ta_a4)*3)*0.5),((ta_a3+ta_a4)*3)))),0),1),0),1)))
+  ta_c99((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1),0),1)))
 }
 #declare ta_c97 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c98(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
-  (ta_sn64((ta_a1*4),(ta_a2*4),(ta_a3*4),289)*0.05),
-  ta_a4)
+  ta_a4,
+  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
 }
 #declare ta_r = function(x, y, z) {
   ta_c97(y,
+  (x/max(0.55,0.55)),
   (x-ta_u91),
   (y-ta_u92),
-  (z-ta_u93),
-  (x/max(0.55,0.55)))
+  (z-ta_u93))
 }
 // colour channel
 #declare ta_c106 = function(ta_a0, ta_a1) {
@@ -127,22 +127,22 @@
   min(floor(ta_a0),4))
 }
 #declare ta_c103 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c104((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a5*ta_a5))-(0.9*ta_fb94(((ta_a1+ta_a4)*3),(((ta_a2+ta_a4)*3)*0.5),((ta_a3+ta_a4)*3)))),0),1),0),1)))
+  ta_c104((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1),0),1)))
 }
 #declare ta_c102 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c103(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
-  (ta_sn64((ta_a1*4),(ta_a2*4),(ta_a3*4),289)*0.05),
-  ta_a4)
+  ta_a4,
+  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
 }
 #declare ta_g = function(x, y, z) {
   ta_c102(y,
+  (x/max(0.55,0.55)),
   (x-ta_u91),
   (y-ta_u92),
-  (z-ta_u93),
-  (x/max(0.55,0.55)))
+  (z-ta_u93))
 }
 // colour channel
 #declare ta_c111 = function(ta_a0, ta_a1) {
@@ -157,22 +157,22 @@
   min(floor(ta_a0),4))
 }
 #declare ta_c108 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c109((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a5*ta_a5))-(0.9*ta_fb94(((ta_a1+ta_a4)*3),(((ta_a2+ta_a4)*3)*0.5),((ta_a3+ta_a4)*3)))),0),1),0),1)))
+  ta_c109((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1),0),1)))
 }
 #declare ta_c107 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c108(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
-  (ta_sn64((ta_a1*4),(ta_a2*4),(ta_a3*4),289)*0.05),
-  ta_a4)
+  ta_a4,
+  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
 }
 #declare ta_b = function(x, y, z) {
   ta_c107(y,
+  (x/max(0.55,0.55)),
   (x-ta_u91),
   (y-ta_u92),
-  (z-ta_u93),
-  (x/max(0.55,0.55)))
+  (z-ta_u93))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])

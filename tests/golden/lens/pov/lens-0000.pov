@@ -48,97 +48,53 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   +(0.125*abs(ta_sn64((ta_a0*8),(ta_a1*8),(ta_a2*8),292))))
 }
 // texture value
-#declare ta_c74 = function(ta_a0, ta_a1, ta_a2) {
-  (0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15))))
-}
-#declare ta_c73 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c74((ta_a0+((ta_a0*ta_a3)*0)),
-  (ta_a1+((ta_a1*ta_a3)*0)),
-  (ta_a2+((ta_a2*ta_a3)*0)))
-}
 #declare ta_value = function(x, y, z) {
-  ta_c73(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  (0.5+(0.5*sin(min(max((5*(((x+(y*0.3))+(z*0))+(0.5*ta_fb72((x*1.2),(y*1.2),((z*1.2)+0.37))))),(-1e+15)),1e+15))))
 }
 // colour channel
-#declare ta_c79 = function(ta_a0, ta_a1) {
+#declare ta_c75 = function(ta_a0, ta_a1) {
   select((ta_a0-1),((((((0.025000000000000022*ta_a1)+0.10000000000000003)*ta_a1)+0.125)*ta_a1)+0.05),select((ta_a0-2),(((((((-0.375)*ta_a1)+0.525)*ta_a1)+0.39999999999999997)*ta_a1)+0.3),((((((0.17500000000000016*ta_a1)+(-0.4))*ta_a1)+0.32499999999999996)*ta_a1)+0.85)))
 }
-#declare ta_c78 = function(ta_a0, ta_a1) {
-  ta_c79(ta_a1,
+#declare ta_c74 = function(ta_a0, ta_a1) {
+  ta_c75(ta_a1,
   (ta_a0-ta_a1))
 }
-#declare ta_c77 = function(ta_a0) {
-  ta_c78(ta_a0,
+#declare ta_c73 = function(ta_a0) {
+  ta_c74(ta_a0,
   min(floor(ta_a0),2))
-}
-#declare ta_c76 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c77((3*min(max((0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
-}
-#declare ta_c75 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c76((ta_a0+((ta_a0*ta_a3)*0)),
-  (ta_a1+((ta_a1*ta_a3)*0)),
-  (ta_a2+((ta_a2*ta_a3)*0)))
 }
 #declare ta_r = function(x, y, z) {
-  ta_c75(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  ta_c73((3*min(max((0.5+(0.5*sin(min(max((5*(((x+(y*0.3))+(z*0))+(0.5*ta_fb72((x*1.2),(y*1.2),((z*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 // colour channel
-#declare ta_c84 = function(ta_a0, ta_a1) {
+#declare ta_c78 = function(ta_a0, ta_a1) {
   select((ta_a0-1),(((((((-0.04999999999999993)*ta_a1)+0.2)*ta_a1)+0.15)*ta_a1)+0.05),select((ta_a0-2),(((((((-0.4)*ta_a1)+0.5)*ta_a1)+0.39999999999999997)*ta_a1)+0.35),((((((0.34999999999999987*ta_a1)+(-0.6499999999999999))*ta_a1)+0.2)*ta_a1)+0.85)))
 }
-#declare ta_c83 = function(ta_a0, ta_a1) {
-  ta_c84(ta_a1,
+#declare ta_c77 = function(ta_a0, ta_a1) {
+  ta_c78(ta_a1,
   (ta_a0-ta_a1))
 }
-#declare ta_c82 = function(ta_a0) {
-  ta_c83(ta_a0,
+#declare ta_c76 = function(ta_a0) {
+  ta_c77(ta_a0,
   min(floor(ta_a0),2))
-}
-#declare ta_c81 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c82((3*min(max((0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
-}
-#declare ta_c80 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c81((ta_a0+((ta_a0*ta_a3)*0)),
-  (ta_a1+((ta_a1*ta_a3)*0)),
-  (ta_a2+((ta_a2*ta_a3)*0)))
 }
 #declare ta_g = function(x, y, z) {
-  ta_c80(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  ta_c76((3*min(max((0.5+(0.5*sin(min(max((5*(((x+(y*0.3))+(z*0))+(0.5*ta_fb72((x*1.2),(y*1.2),((z*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 // colour channel
-#declare ta_c89 = function(ta_a0, ta_a1) {
+#declare ta_c81 = function(ta_a0, ta_a1) {
   select((ta_a0-1),(((((((-0.3799999999999999)*ta_a1)+0.62)*ta_a1)+0.24)*ta_a1)+0.12),select((ta_a0-2),(((((((-0.1600000000000003)*ta_a1)+0.020000000000000184)*ta_a1)+0.34)*ta_a1)+0.6),((((((0.5*ta_a1)+(-0.7999999999999998))*ta_a1)+(-0.09999999999999998))*ta_a1)+0.8)))
 }
-#declare ta_c88 = function(ta_a0, ta_a1) {
-  ta_c89(ta_a1,
+#declare ta_c80 = function(ta_a0, ta_a1) {
+  ta_c81(ta_a1,
   (ta_a0-ta_a1))
 }
-#declare ta_c87 = function(ta_a0) {
-  ta_c88(ta_a0,
+#declare ta_c79 = function(ta_a0) {
+  ta_c80(ta_a0,
   min(floor(ta_a0),2))
 }
-#declare ta_c86 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c87((3*min(max((0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
-}
-#declare ta_c85 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c86((ta_a0+((ta_a0*ta_a3)*0)),
-  (ta_a1+((ta_a1*ta_a3)*0)),
-  (ta_a2+((ta_a2*ta_a3)*0)))
-}
 #declare ta_b = function(x, y, z) {
-  ta_c85(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  ta_c79((3*min(max((0.5+(0.5*sin(min(max((5*(((x+(y*0.3))+(z*0))+(0.5*ta_fb72((x*1.2),(y*1.2),((z*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])

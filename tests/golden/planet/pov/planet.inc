@@ -37,46 +37,46 @@
 }
 #declare ta_u72 = max(ntime,0);
 #declare ta_u73 = min(ta_u72,1);
-#declare ta_u74 = (0.2*ta_u73);
-#declare ta_u75 = (0.5+ta_u74);
-#declare ta_u76 = (0*ta_u75);
-#declare ta_u77 = select((-7),ta_u75,ta_u76);
-#declare ta_u78 = (ta_u75*ta_u75);
-#declare ta_u79 = (0*ta_u78);
-#declare ta_u80 = select((-6),ta_u78,ta_u79);
-#declare ta_u81 = (ta_u78*ta_u75);
-#declare ta_u82 = (0*ta_u81);
-#declare ta_u83 = select((-5),ta_u81,ta_u82);
-#declare ta_u84 = (ta_u81*ta_u75);
-#declare ta_u85 = (0*ta_u84);
-#declare ta_u86 = select((-4),ta_u84,ta_u85);
-#declare ta_u87 = (ta_u84*ta_u75);
-#declare ta_u88 = (0*ta_u87);
-#declare ta_u89 = select((-3),ta_u87,ta_u88);
-#declare ta_u90 = (ta_u87*ta_u75);
-#declare ta_u91 = (0*ta_u90);
-#declare ta_u92 = select((-2),ta_u90,ta_u91);
-#declare ta_u93 = (ta_u90*ta_u75);
-#declare ta_u94 = (0*ta_u93);
-#declare ta_u95 = select((-1),ta_u93,ta_u94);
+#declare ta_u74 = pow(ta_u73,2);
+#declare ta_u75 = ((-1.25)*ta_u74);
+#declare ta_u76 = (2.5+ta_u75);
+#declare ta_u77 = (0.5*ta_u76);
+#declare ta_u78 = (0.2*ta_u73);
+#declare ta_u79 = (0.5+ta_u78);
+#declare ta_u80 = (0*ta_u79);
+#declare ta_u81 = select((-7),ta_u79,ta_u80);
+#declare ta_u82 = (ta_u79*ta_u79);
+#declare ta_u83 = (0*ta_u82);
+#declare ta_u84 = select((-6),ta_u82,ta_u83);
+#declare ta_u85 = (ta_u82*ta_u79);
+#declare ta_u86 = (0*ta_u85);
+#declare ta_u87 = select((-5),ta_u85,ta_u86);
+#declare ta_u88 = (ta_u85*ta_u79);
+#declare ta_u89 = (0*ta_u88);
+#declare ta_u90 = select((-4),ta_u88,ta_u89);
+#declare ta_u91 = (ta_u88*ta_u79);
+#declare ta_u92 = (0*ta_u91);
+#declare ta_u93 = select((-3),ta_u91,ta_u92);
+#declare ta_u94 = (ta_u91*ta_u79);
+#declare ta_u95 = (0*ta_u94);
+#declare ta_u96 = select((-2),ta_u94,ta_u95);
+#declare ta_u97 = (ta_u94*ta_u79);
+#declare ta_u98 = (0*ta_u97);
+#declare ta_u99 = select((-1),ta_u97,ta_u98);
 // fbm, seed 0
-#declare ta_fb96 = function(ta_a0, ta_a1, ta_a2) {
+#declare ta_fb100 = function(ta_a0, ta_a1, ta_a2) {
   ((((((((ta_sn64(ta_a0,ta_a1,ta_a2,289))
-  +(ta_u77*ta_sn64((ta_a0*2),(ta_a1*2),(ta_a2*2),290)))
-  +(ta_u80*ta_sn64((ta_a0*4),(ta_a1*4),(ta_a2*4),291)))
-  +(ta_u83*ta_sn64((ta_a0*8),(ta_a1*8),(ta_a2*8),292)))
-  +(ta_u86*ta_sn64((ta_a0*16),(ta_a1*16),(ta_a2*16),293)))
-  +(ta_u89*ta_sn64((ta_a0*32),(ta_a1*32),(ta_a2*32),294)))
-  +(ta_u92*ta_sn64((ta_a0*64),(ta_a1*64),(ta_a2*64),295)))
-  +(ta_u95*ta_sn64((ta_a0*128),(ta_a1*128),(ta_a2*128),296)))
+  +(ta_u81*ta_sn64((ta_a0*2),(ta_a1*2),(ta_a2*2),290)))
+  +(ta_u84*ta_sn64((ta_a0*4),(ta_a1*4),(ta_a2*4),291)))
+  +(ta_u87*ta_sn64((ta_a0*8),(ta_a1*8),(ta_a2*8),292)))
+  +(ta_u90*ta_sn64((ta_a0*16),(ta_a1*16),(ta_a2*16),293)))
+  +(ta_u93*ta_sn64((ta_a0*32),(ta_a1*32),(ta_a2*32),294)))
+  +(ta_u96*ta_sn64((ta_a0*64),(ta_a1*64),(ta_a2*64),295)))
+  +(ta_u99*ta_sn64((ta_a0*128),(ta_a1*128),(ta_a2*128),296)))
 }
-#declare ta_u97 = pow(ta_u73,2);
-#declare ta_u98 = ((-1.25)*ta_u97);
-#declare ta_u99 = (2.5+ta_u98);
-#declare ta_u100 = (0.5*ta_u99);
 // texture value
 #declare ta_value = function(x, y, z) {
-  (0.5+(ta_u100*ta_fb96(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7))))
+  (0.5+(ta_u77*ta_fb100(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7))))
 }
 // colour channel
 #declare ta_c103 = function(ta_a0, ta_a1) {
@@ -91,7 +91,7 @@
   min(floor(ta_a0),7))
 }
 #declare ta_r = function(x, y, z) {
-  ta_c101((8*min(max((0.5+(ta_u100*ta_fb96(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7)))),0),1)))
+  ta_c101((8*min(max((0.5+(ta_u77*ta_fb100(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7)))),0),1)))
 }
 // colour channel
 #declare ta_c106 = function(ta_a0, ta_a1) {
@@ -106,7 +106,7 @@
   min(floor(ta_a0),7))
 }
 #declare ta_g = function(x, y, z) {
-  ta_c104((8*min(max((0.5+(ta_u100*ta_fb96(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7)))),0),1)))
+  ta_c104((8*min(max((0.5+(ta_u77*ta_fb100(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7)))),0),1)))
 }
 // colour channel
 #declare ta_c110 = function(ta_a0, ta_a1, ta_a2) {
@@ -126,7 +126,7 @@
   min(floor(ta_a0),7))
 }
 #declare ta_b = function(x, y, z) {
-  ta_c107((8*min(max((0.5+(ta_u100*ta_fb96(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7)))),0),1)))
+  ta_c107((8*min(max((0.5+(ta_u77*ta_fb100(((x*1.5)+0.3),((y*1.5)+0.1),((z*1.5)+0.7)))),0),1)))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])

@@ -43,14 +43,14 @@
   ta_n67((ta_a0-floor(ta_a0)),(ta_a1-floor(ta_a1)),(ta_a2-floor(ta_a2)),mod((floor(mod(ta_a0,289))+ta_a3),289),mod((floor(mod(ta_a1,289))+ta_a3),289),mod((floor(mod(ta_a2,289))+ta_a3),289))
 }
 #declare ta_u74 = (6.283185307179586*ntime);
-#declare ta_u75 = sin(ta_u74);
-#declare ta_u76 = ((-0)*ta_u75);
-#declare ta_u77 = (0*ta_u75);
-#declare ta_u78 = cos(ta_u74);
-#declare ta_u79 = (0*ta_u78);
-#declare ta_u80 = (ta_u78+ta_u76);
-#declare ta_u81 = (ta_u79+ta_u77);
-#declare ta_u82 = (ta_u79+ta_u75);
+#declare ta_u75 = cos(ta_u74);
+#declare ta_u76 = (0*ta_u75);
+#declare ta_u77 = sin(ta_u74);
+#declare ta_u78 = ((-0)*ta_u77);
+#declare ta_u79 = (0*ta_u77);
+#declare ta_u80 = (ta_u75+ta_u78);
+#declare ta_u81 = (ta_u76+ta_u79);
+#declare ta_u82 = (ta_u76+ta_u77);
 #declare ta_u83 = (ta_u80-1);
 #declare ta_u84 = (ta_u83*0.15);
 #declare ta_u85 = (ta_u81*0.15);

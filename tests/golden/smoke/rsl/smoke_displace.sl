@@ -118,11 +118,11 @@ displacement ta_displace(
 {
     point ta_P = transform("shader", P);
     uniform float ta_mul82 = 6.283185307179586 * ntime;
-    uniform float ta_sin83 = sin(ta_mul82);
-    uniform point ta_vscale84 = point(0, 0, 1) * ta_sin83;
-    uniform float ta_cos85 = cos(ta_mul82);
-    uniform point ta_vscale86 = point(1, 0, 0) * ta_cos85;
-    uniform point ta_vadd87 = ta_vscale86 + ta_vscale84;
+    uniform float ta_cos83 = cos(ta_mul82);
+    uniform point ta_vscale84 = point(1, 0, 0) * ta_cos83;
+    uniform float ta_sin85 = sin(ta_mul82);
+    uniform point ta_vscale86 = point(0, 0, 1) * ta_sin85;
+    uniform point ta_vadd87 = ta_vscale84 + ta_vscale86;
     uniform point ta_vsub88 = ta_vadd87 - point(1, 0, 0);
     uniform point ta_vscale89 = ta_vsub88 * 0.15;
     uniform float ta_mul90 = 1.2 * ntime;

@@ -48,16 +48,16 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   +(0.125*abs(ta_sn64((ta_a0*8),(ta_a1*8),(ta_a2*8),292))))
 }
 // texture value
-#declare ta_c79 = function(ta_a0, ta_a1, ta_a2) {
+#declare ta_c77 = function(ta_a0, ta_a1, ta_a2) {
   (0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15))))
 }
-#declare ta_c78 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c79((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+#declare ta_c76 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c77((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
-#declare ta_c77 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c78(ta_a0,
+#declare ta_c75 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c76(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
@@ -65,30 +65,12 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a4,
   (0*ta_a4))
 }
-#declare ta_c76 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c77(ta_a0,
-  ta_a1,
-  ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
-}
-#declare ta_c75 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c76(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  exp(ta_a5))
-}
 #declare ta_c74 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c75(ta_a0,
   ta_a1,
   ta_a2,
-  ta_a3,
-  ta_a4,
-  (0*(1/(1+(((ta_a3*ta_a3)+(ta_a4*ta_a4))/max(0.2025,0.2025))))))
+  (ta_a3-ta_a3),
+  (ta_a4-ta_a4))
 }
 #declare ta_c73 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
   ta_c74(ta_a0,
@@ -104,27 +86,27 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (z*0))
 }
 // colour channel
-#declare ta_c89 = function(ta_a0, ta_a1) {
+#declare ta_c85 = function(ta_a0, ta_a1) {
   select((ta_a0-2),select((ta_a0-1),((((0.05*ta_a1)+(-0.05))*ta_a1)*ta_a1),(((((0.14999999999999997*ta_a1)+(-0.09999999999999998))*ta_a1)+0.05)*ta_a1)),select((ta_a0-3),(((((((-0.2749999999999999)*ta_a1)+0.475)*ta_a1)+0.3)*ta_a1)+0.1),(((((((-0.09999999999999998)*ta_a1)+0.025000000000000022)*ta_a1)+0.425)*ta_a1)+0.6)))
 }
-#declare ta_c88 = function(ta_a0, ta_a1) {
-  ta_c89(ta_a1,
+#declare ta_c84 = function(ta_a0, ta_a1) {
+  ta_c85(ta_a1,
   (ta_a0-ta_a1))
 }
-#declare ta_c87 = function(ta_a0) {
-  ta_c88(ta_a0,
+#declare ta_c83 = function(ta_a0) {
+  ta_c84(ta_a0,
   min(floor(ta_a0),3))
 }
-#declare ta_c86 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c87((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
+#declare ta_c82 = function(ta_a0, ta_a1, ta_a2) {
+  ta_c83((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
-#declare ta_c85 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c86((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+#declare ta_c81 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c82((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
-#declare ta_c84 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c85(ta_a0,
+#declare ta_c80 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c81(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
@@ -132,66 +114,48 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a4,
   (0*ta_a4))
 }
-#declare ta_c83 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c84(ta_a0,
+#declare ta_c79 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c80(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  (ta_a3-ta_a3),
+  (ta_a4-ta_a4))
 }
-#declare ta_c82 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c83(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  exp(ta_a5))
-}
-#declare ta_c81 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c82(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (0*(1/(1+(((ta_a3*ta_a3)+(ta_a4*ta_a4))/max(0.2025,0.2025))))))
-}
-#declare ta_c80 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c81(ta_a0,
+#declare ta_c78 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
+  ta_c79(ta_a0,
   ta_a1,
   ta_a2,
   ((ta_a0+(ta_a1*0))+ta_a3),
   (((ta_a0*0)+ta_a1)+ta_a3))
 }
 #declare ta_r = function(x, y, z) {
-  ta_c80(x,
+  ta_c78(x,
   y,
   z,
   (z*0))
 }
 // colour channel
-#declare ta_c99 = function(ta_a0, ta_a1) {
+#declare ta_c93 = function(ta_a0, ta_a1) {
   select((ta_a0-2),select((ta_a0-1),(((((((-0.02500000000000005)*ta_a1)+0.1)*ta_a1)+0.07500000000000001)*ta_a1)+0.05),((((((0.024999999999999967*ta_a1)+0.025000000000000022)*ta_a1)+0.2)*ta_a1)+0.2)),select((ta_a0-3),(((((((-0.19999999999999984)*ta_a1)+0.2749999999999999)*ta_a1)+0.32499999999999996)*ta_a1)+0.45),((((((0.04999999999999982*ta_a1)+(-0.17500000000000004))*ta_a1)+0.275)*ta_a1)+0.85)))
 }
-#declare ta_c98 = function(ta_a0, ta_a1) {
-  ta_c99(ta_a1,
+#declare ta_c92 = function(ta_a0, ta_a1) {
+  ta_c93(ta_a1,
   (ta_a0-ta_a1))
 }
-#declare ta_c97 = function(ta_a0) {
-  ta_c98(ta_a0,
+#declare ta_c91 = function(ta_a0) {
+  ta_c92(ta_a0,
   min(floor(ta_a0),3))
 }
-#declare ta_c96 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c97((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
+#declare ta_c90 = function(ta_a0, ta_a1, ta_a2) {
+  ta_c91((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
-#declare ta_c95 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c96((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+#declare ta_c89 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c90((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
-#declare ta_c94 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c95(ta_a0,
+#declare ta_c88 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c89(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
@@ -199,71 +163,53 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a4,
   (0*ta_a4))
 }
-#declare ta_c93 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c94(ta_a0,
+#declare ta_c87 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c88(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  (ta_a3-ta_a3),
+  (ta_a4-ta_a4))
 }
-#declare ta_c92 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c93(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  exp(ta_a5))
-}
-#declare ta_c91 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c92(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (0*(1/(1+(((ta_a3*ta_a3)+(ta_a4*ta_a4))/max(0.2025,0.2025))))))
-}
-#declare ta_c90 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c91(ta_a0,
+#declare ta_c86 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
+  ta_c87(ta_a0,
   ta_a1,
   ta_a2,
   ((ta_a0+(ta_a1*0))+ta_a3),
   (((ta_a0*0)+ta_a1)+ta_a3))
 }
 #declare ta_g = function(x, y, z) {
-  ta_c90(x,
+  ta_c86(x,
   y,
   z,
   (z*0))
 }
 // colour channel
-#declare ta_c110 = function(ta_a0, ta_a1, ta_a2) {
+#declare ta_c102 = function(ta_a0, ta_a1, ta_a2) {
   select((ta_a0-2),select((ta_a0-1),(((((ta_a2+0.2750000000000001)*ta_a1)+0.125)*ta_a1)+0.15),((((((0.07500000000000023*ta_a1)+(-0.10000000000000003))*ta_a1)+0.22499999999999998)*ta_a1)+0.4)),select((ta_a0-3),(((((ta_a2+0.19999999999999996)*ta_a1)+0.25)*ta_a1)+0.6),((((((0.050000000000000044*ta_a1)+(-0.1499999999999999))*ta_a1)+0.2)*ta_a1)+0.9)))
 }
-#declare ta_c109 = function(ta_a0, ta_a1) {
-  ta_c110(ta_a0,
+#declare ta_c101 = function(ta_a0, ta_a1) {
+  ta_c102(ta_a0,
   ta_a1,
   ((-0.15000000000000013)*ta_a1))
 }
-#declare ta_c108 = function(ta_a0, ta_a1) {
-  ta_c109(ta_a1,
+#declare ta_c100 = function(ta_a0, ta_a1) {
+  ta_c101(ta_a1,
   (ta_a0-ta_a1))
 }
-#declare ta_c107 = function(ta_a0) {
-  ta_c108(ta_a0,
+#declare ta_c99 = function(ta_a0) {
+  ta_c100(ta_a0,
   min(floor(ta_a0),3))
 }
-#declare ta_c106 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c107((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
+#declare ta_c98 = function(ta_a0, ta_a1, ta_a2) {
+  ta_c99((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
-#declare ta_c105 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c106((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+#declare ta_c97 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c98((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
-#declare ta_c104 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c105(ta_a0,
+#declare ta_c96 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c97(ta_a0,
   ta_a1,
   ta_a2,
   ta_a3,
@@ -271,40 +217,22 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a4,
   (0*ta_a4))
 }
-#declare ta_c103 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c104(ta_a0,
+#declare ta_c95 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c96(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  (ta_a3-ta_a3),
+  (ta_a4-ta_a4))
 }
-#declare ta_c102 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c103(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  exp(ta_a5))
-}
-#declare ta_c101 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c102(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (0*(1/(1+(((ta_a3*ta_a3)+(ta_a4*ta_a4))/max(0.2025,0.2025))))))
-}
-#declare ta_c100 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c101(ta_a0,
+#declare ta_c94 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
+  ta_c95(ta_a0,
   ta_a1,
   ta_a2,
   ((ta_a0+(ta_a1*0))+ta_a3),
   (((ta_a0*0)+ta_a1)+ta_a3))
 }
 #declare ta_b = function(x, y, z) {
-  ta_c100(x,
+  ta_c94(x,
   y,
   z,
   (z*0))

@@ -52,9 +52,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15))))
 }
 #declare ta_c79 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c80((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c80((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c78 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c79(ta_a0,
@@ -69,8 +69,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c78(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c76 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c77(ta_a0,
@@ -78,9 +78,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c75 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c76(ta_a0,
@@ -88,8 +88,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  (3.141592653589793*ta_a5),
-  exp((0.09999999999999999*ta_a5)))
+  exp((0.09999999999999999*ta_a5)),
+  (3.141592653589793*ta_a5))
 }
 #declare ta_c74 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c75(ta_a0,
@@ -128,9 +128,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c89((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 #declare ta_c87 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c88((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c88((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c86 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c87(ta_a0,
@@ -145,8 +145,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c86(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c84 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c85(ta_a0,
@@ -154,9 +154,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c83 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c84(ta_a0,
@@ -164,8 +164,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  (3.141592653589793*ta_a5),
-  exp((0.09999999999999999*ta_a5)))
+  exp((0.09999999999999999*ta_a5)),
+  (3.141592653589793*ta_a5))
 }
 #declare ta_c82 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c83(ta_a0,
@@ -204,9 +204,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c100((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 #declare ta_c98 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c99((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c99((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c97 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c98(ta_a0,
@@ -221,8 +221,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c97(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c95 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c96(ta_a0,
@@ -230,9 +230,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c94 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c95(ta_a0,
@@ -240,8 +240,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  (3.141592653589793*ta_a5),
-  exp((0.09999999999999999*ta_a5)))
+  exp((0.09999999999999999*ta_a5)),
+  (3.141592653589793*ta_a5))
 }
 #declare ta_c93 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c94(ta_a0,
@@ -285,9 +285,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c111((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb72((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 #declare ta_c109 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c110((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c110((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c108 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c109(ta_a0,
@@ -302,8 +302,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_c108(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c106 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c107(ta_a0,
@@ -311,9 +311,9 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c105 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c106(ta_a0,
@@ -321,8 +321,8 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a2,
   ta_a3,
   ta_a4,
-  (3.141592653589793*ta_a5),
-  exp((0.09999999999999999*ta_a5)))
+  exp((0.09999999999999999*ta_a5)),
+  (3.141592653589793*ta_a5))
 }
 #declare ta_c104 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c105(ta_a0,

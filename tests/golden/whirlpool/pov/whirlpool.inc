@@ -35,8 +35,8 @@
 #declare ta_sn64 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
   ta_n65((ta_a0-floor(ta_a0)),(ta_a1-floor(ta_a1)),(ta_a2-floor(ta_a2)),mod((floor(mod(ta_a0,289))+ta_a3),289),mod((floor(mod(ta_a1,289))+ta_a3),289),mod((floor(mod(ta_a2,289))+ta_a3),289))
 }
-#declare ta_u72 = (9.42477796076938*ntime);
-#declare ta_u73 = (0.3*ntime);
+#declare ta_u72 = (0.3*ntime);
+#declare ta_u73 = (9.42477796076938*ntime);
 // turbulence, seed 0
 #declare ta_fb74 = function(ta_a0, ta_a1, ta_a2) {
   ((((abs(ta_sn64(ta_a0,ta_a1,ta_a2,289)))
@@ -49,9 +49,9 @@
   (0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb74((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15))))
 }
 #declare ta_c81 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c82((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c82((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c80 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c81(ta_a0,
@@ -66,8 +66,8 @@
   ta_c80(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c78 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c79(ta_a0,
@@ -75,9 +75,9 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c77 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c78(ta_a0,
@@ -85,8 +85,8 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  (ta_u72*ta_a5),
-  exp((ta_u73*ta_a5)))
+  exp((ta_u72*ta_a5)),
+  (ta_u73*ta_a5))
 }
 #declare ta_c76 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c77(ta_a0,
@@ -125,9 +125,9 @@
   ta_c91((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb74((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 #declare ta_c89 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c90((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c90((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c88 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c89(ta_a0,
@@ -142,8 +142,8 @@
   ta_c88(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c86 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c87(ta_a0,
@@ -151,9 +151,9 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c85 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c86(ta_a0,
@@ -161,8 +161,8 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  (ta_u72*ta_a5),
-  exp((ta_u73*ta_a5)))
+  exp((ta_u72*ta_a5)),
+  (ta_u73*ta_a5))
 }
 #declare ta_c84 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c85(ta_a0,
@@ -201,9 +201,9 @@
   ta_c102((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb74((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 #declare ta_c100 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c101((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c101((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c99 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c100(ta_a0,
@@ -218,8 +218,8 @@
   ta_c99(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c97 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c98(ta_a0,
@@ -227,9 +227,9 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c96 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c97(ta_a0,
@@ -237,8 +237,8 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  (ta_u72*ta_a5),
-  exp((ta_u73*ta_a5)))
+  exp((ta_u72*ta_a5)),
+  (ta_u73*ta_a5))
 }
 #declare ta_c95 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c96(ta_a0,
@@ -282,9 +282,9 @@
   ta_c113((4*min(max((0.5+(0.5*sin(min(max((6*(((ta_a0+(ta_a1*0))+(ta_a2*0))+(0.8*ta_fb74((ta_a0*2),(ta_a1*2),((ta_a2*2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
 }
 #declare ta_c111 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c112((ta_a0+(ta_a5+ta_a4)),
-  (ta_a1+(ta_a6+ta_a3)),
-  (ta_a2+(ta_a6+ta_a4)))
+  ta_c112((ta_a0+(ta_a3+ta_a6)),
+  (ta_a1+(ta_a4+ta_a5)),
+  (ta_a2+(ta_a4+ta_a6)))
 }
 #declare ta_c110 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c111(ta_a0,
@@ -299,8 +299,8 @@
   ta_c110(ta_a0,
   ta_a1,
   ta_a2,
-  ((ta_a7*((ta_a4*ta_a5)-(ta_a3*ta_a6)))-ta_a4),
-  ((ta_a7*((ta_a3*ta_a5)+(ta_a4*ta_a6)))-ta_a3))
+  ((ta_a5*((ta_a3*ta_a6)+(ta_a4*ta_a7)))-ta_a3),
+  ((ta_a5*((ta_a4*ta_a6)-(ta_a3*ta_a7)))-ta_a4))
 }
 #declare ta_c108 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
   ta_c109(ta_a0,
@@ -308,9 +308,9 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  cos(ta_a5),
-  sin(ta_a5),
-  ta_a6)
+  ta_a5,
+  cos(ta_a6),
+  sin(ta_a6))
 }
 #declare ta_c107 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
   ta_c108(ta_a0,
@@ -318,8 +318,8 @@
   ta_a2,
   ta_a3,
   ta_a4,
-  (ta_u72*ta_a5),
-  exp((ta_u73*ta_a5)))
+  exp((ta_u72*ta_a5)),
+  (ta_u73*ta_a5))
 }
 #declare ta_c106 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c107(ta_a0,
