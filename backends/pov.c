@@ -6,7 +6,7 @@
  *            PREFIX_value(x,y,z), PREFIX_r/_g/_b(x,y,z), PREFIX_pigment and
  *            PREFIX_normal (see emit_include for the layout);
  *   MAIN     a complete scene: #version, assumed_gamma 1, the include text
- *            and the C reference renderer's camera (camera_ray() in
+ *            and the C reference renderer's camera (ta_camera_ray() in
  *            lib/eval.c), so POV-Ray traces the same rays through the same
  *            pixel centres; POV-Ray's ray for pixel (i, j) of W x H starts
  *            at location + a right + b up (orthographic) or goes along
@@ -2007,7 +2007,7 @@ static void vec3(struct pov *P, struct ta_buf *b, double x, double y, double z)
 }
 
 /* The camera, the light and the object of the C reference renderer
- * (camera_ray() and ta_render_scene_rows() in lib/eval.c); see the notes at
+ * (ta_camera_ray() and ta_render_scene_rows() in lib/eval.c); see the notes at
  * the top of the file. */
 static int emit_main(struct pov *P, struct ta_buf *b)
 {

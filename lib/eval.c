@@ -181,10 +181,7 @@ int ta_render_rowsf(const ta_prog *p, double ntime, const struct ta_view *v, int
     return ret;
 }
 
-/* One primary ray per pixel centre. Returns 1 and the hit point and normal
- * when the ray meets the scene's surface. */
-static int camera_ray(const struct ta_scene_settings *st, int i, int j, double hit[3],
-                      double nrm[3])
+int ta_camera_ray(const struct ta_scene_settings *st, int i, int j, double hit[3], double nrm[3])
 {
     const struct ta_camera *c = &st->camera;
     const struct ta_view *v = &st->view;
@@ -271,7 +268,7 @@ int ta_render_scene_rows(const ta_prog *p, double ntime, const struct ta_scene_s
         size_t n = 0, m;
         for (i = 0; i < w; i++) {
             double hit[3], nrm[3];
-            hitmask[i] = (unsigned char)camera_ray(st, i, j, hit, nrm);
+            hitmask[i] = (unsigned char)ta_camera_ray(st, i, j, hit, nrm);
             if (!hitmask[i])
                 continue;
             buf[n] = hit[0];

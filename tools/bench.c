@@ -810,57 +810,6 @@ static double prog_noise_calls(const ta_prog *p, double ntime)
     return calls;
 }
 
-/* The C reference renderer's camera (see ta_render_scene_rows): one primary
- * ray per pixel centre; 1 and the hit point and normal on a hit. */
-static int cam_ray(const struct ta_scene_settings *st, int i, int j, double hit[3], double nrm[3])
-{
-    const struct ta_camera *c = &st->camera;
-    const struct ta_view *v = &st->view;
-    double px = v->x0 + (i + 0.5) * (v->x1 - v->x0) / st->width;
-    double py = v->y1 - (j + 0.5) * (v->y1 - v->y0) / st->height;
-    double o[3], d[3];
-    if (c->projection == TA_PROJ_ORTHOGRAPHIC) {
-        o[0] = px;
-        o[1] = py;
-        o[2] = v->z + c->distance;
-        d[0] = 0;
-        d[1] = 0;
-        d[2] = -1;
-    } else {
-        double tx = tan(c->fov * 3.141592653589793 / 360.0);
-        double sx = (2.0 * (i + 0.5) / st->width - 1.0) * tx;
-        double sy = (1.0 - 2.0 * (j + 0.5) / st->height) * tx * st->height / st->width;
-        double len = sqrt(sx * sx + sy * sy + 1.0);
-        o[0] = 0;
-        o[1] = 0;
-        o[2] = (c->kind == TA_CAMERA_PLANE ? v->z : 0) + c->distance;
-        d[0] = sx / len;
-        d[1] = sy / len;
-        d[2] = -1.0 / len;
-    }
-    if (c->kind == TA_CAMERA_PLANE) {
-        double t = (v->z - o[2]) / d[2];
-        hit[0] = o[0] + t * d[0];
-        hit[1] = o[1] + t * d[1];
-        hit[2] = v->z;
-        nrm[0] = 0;
-        nrm[1] = 0;
-        nrm[2] = 1;
-        return 1;
-    } else {
-        double b = o[0] * d[0] + o[1] * d[1] + o[2] * d[2];
-        double cc = o[0] * o[0] + o[1] * o[1] + o[2] * o[2] - c->radius * c->radius;
-        double disc = b * b - cc, t;
-        if (disc < 0)
-            return 0;
-        t = -b - sqrt(disc);
-        for (int k = 0; k < 3; k++) {
-            hit[k] = o[k] + t * d[k];
-            nrm[k] = hit[k] / c->radius;
-        }
-        return 1;
-    }
-}
 
 static int is_plain_plane(const struct ta_scene_settings *st)
 {
@@ -935,7 +884,7 @@ static int my_render_row(enum rmode mode, const ta_prog *p, double t,
     unit_light(st, light);
     for (i = 0; i < w; i++) {
         double hit[3] = { 0, 0, 0 }, nrm[3] = { 0, 0, 0 };
-        B->hit[i] = (unsigned char)cam_ray(st, i, j, hit, nrm);
+        B->hit[i] = (unsigned char)ta_camera_ray(st, i, j, hit, nrm);
         if (!B->hit[i])
             continue;
         B->x[n] = hit[0];

@@ -86,6 +86,14 @@ TA_API int ta_render_rowsf(const ta_prog *p, double ntime, const struct ta_view 
  * holds up to 2^52. */
 TA_API int ta_prog_coord_bound(const ta_prog *p, double *bound);
 
+/* The reference renderer's primary ray through the centre of pixel (i, j)
+ * (i from the left, j from the top) of the camera of `st`: returns 1 and
+ * writes the hit point and the unit surface normal when the ray meets the
+ * plane or sphere, 0 when it misses. Arguments are not checked (it is the
+ * per-pixel inner step of ta_render_scene_rows). */
+TA_API int ta_camera_ray(const struct ta_scene_settings *st, int i, int j, double hit[3],
+                         double nrm[3]);
+
 /* The same for the scene's whole camera (struct ta_camera in scene.h):
  * plane or sphere, orthographic or perspective, unlit or Lambert lit.
  * Rows [row0, row1) of st->width x st->height. */
