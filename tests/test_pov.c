@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 #include "test_common.h"
+#include "test_prog.h"
 
 #include "ir.h"
 #include "prog_int.h"
@@ -284,24 +285,6 @@ static void sb_report(const struct sandbox *sb, const char *what, int status, do
  * Programs.
  */
 
-/* A program built directly on the IR (as in test_ir.c). */
-static struct ta_prog *prog_new(void)
-{
-    struct ta_prog *p = calloc(1, sizeof(*p));
-    assert_non_null(p);
-    assert_int_equal(ta_ir_init(&p->ir), 0);
-    ta_scene_settings_default(&p->settings);
-    return p;
-}
-
-static void prog_finish(struct ta_prog *p, uint32_t color, uint32_t value)
-{
-    assert_int_equal(p->ir.failed, 0);
-    assert_true(color != 0 && value != 0);
-    p->out_color = color;
-    p->out_value = value;
-    assert_int_equal(ta_prog_plan(p), 0);
-}
 
 enum variant { VAR_VARYING, VAR_MIXED, VAR_UNIFORM, VAR_COUNT };
 
