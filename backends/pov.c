@@ -195,8 +195,12 @@ enum sop {
     S_ADD, S_SUB, S_MUL, S_DIV, S_NEG, S_MIN, S_MAX, S_ABS, S_FLOOR, S_INT, S_SQRT, S_POW,
     S_EXP, S_SIN, S_COS, S_ATAN2,
     S_SEL,           /* select(a, b, c): a < 0 ? b : c */
-    S_CALL,          /* helper aux (fixed helper, or FH_COUNT + dynamic helper) */
+    S_CALL,          /* helper aux (fixed helper, FH_COUNT + dynamic helper, or
+                      * SPL_AUX + spline with the component in num) */
 };
+
+/* Calls of a POV-Ray spline (ep->native_splines) have aux SPL_AUX + index. */
+#define SPL_AUX (1 << 24)
 
 /* Fixed helpers, printed once each in this order when used. */
 enum fixed_helper { FH_MOD, FH_SMOOTH, FH_SN3, FH_SN4, FH_NN3, FH_NN4, FH_COUNT };
@@ -226,6 +230,15 @@ struct dhelper {
     char name[48];
 };
 
+/* A catmull-rom or linear spline written as POV-Ray's own spline. */
+struct pspline {
+    int linear, vec, nk;
+    uint32_t knot[3][TA_SPLINE_MAX_KNOTS]; /* uniform sdag ids per channel */
+    size_t pos;                            /* sdag size when created */
+    int used;
+    char name[48];
+};
+
 struct pov {
     const struct ta_prog *p;
     const struct ta_emit_params *ep;
@@ -244,6 +257,8 @@ struct pov {
 
     struct dhelper *dh;
     size_t ndh, dhcap;
+    struct pspline *spl;
+    size_t nspl, splcap;
 
     uint32_t (*comp)[3]; /* IR node -> scalar ids */
 
@@ -664,6 +679,44 @@ static uint32_t spline_tree(struct pov *P, uint32_t fs, const uint32_t *leaf, in
               spline_tree(P, fs, leaf, mid, hi));
 }
 
+/* The spline as a call of POV-Ray's cubic_spline or linear_spline over
+ * knots at (j - 1) / (nk - 3), j = 0 .. nk - 1 (the ends outside [0, 1],
+ * which the clamped v never reaches past). Returns 0 when a knot depends
+ * on the point (then the polynomial is written). */
+static int native_spline(struct pov *P, const struct ta_node *nd, const uint32_t *iargs, int vec,
+                         uint32_t v, uint32_t out[3])
+{
+    struct pspline *sp;
+    int nk = (int)nd->nargs - 1, ch, j;
+    for (j = 0; j < nk; j++)
+        for (ch = 0; ch < (vec ? 3 : 1); ch++)
+            if (!P->n[P->comp[iargs[1 + j]][vec ? ch : 0]].uniform)
+                return 0;
+    if (P->nspl == P->splcap) {
+        size_t nc = P->splcap ? P->splcap * 2 : 4;
+        struct pspline *ns = realloc(P->spl, nc * sizeof(*ns));
+        if (!ns) {
+            pov_fail(P, TA_ERR_NOMEM, "out of memory");
+            return 1;
+        }
+        P->spl = ns;
+        P->splcap = nc;
+    }
+    sp = &P->spl[P->nspl];
+    memset(sp, 0, sizeof(*sp));
+    sp->linear = nd->i0 == TA_SPLINE_LINEAR;
+    sp->vec = vec;
+    sp->nk = nk;
+    for (j = 0; j < nk; j++)
+        for (ch = 0; ch < 3; ch++)
+            sp->knot[ch][j] = P->comp[iargs[1 + j]][vec ? ch : 0];
+    sp->pos = P->nn;
+    P->nspl++;
+    for (ch = 0; ch < 3; ch++)
+        out[ch] = sintern(P, S_CALL, SPL_AUX + (int32_t)(P->nspl - 1), vec ? ch : 0, &v, 1);
+    return 1;
+}
+
 static int spline(struct pov *P, const struct ta_node *nd, const uint32_t *iargs, int vec,
                   uint32_t out[3])
 {
@@ -675,6 +728,9 @@ static int spline(struct pov *P, const struct ta_node *nd, const uint32_t *iargs
         return pov_fail(P, TA_ERR_INVAL, "invalid spline");
     nseg = (nk - 4) / step + 1;
     v = s2(P, S_MIN, s2(P, S_MAX, P->comp[iargs[0]][0], snum(P, 0)), snum(P, 1));
+    if (P->ep->native_splines && (nd->i0 == TA_SPLINE_CATMULL_ROM || nd->i0 == TA_SPLINE_LINEAR))
+        if (native_spline(P, nd, iargs, vec, v, out))
+            return P->failed;
     u = s2(P, S_MUL, snum(P, nseg), v);
     fs = s2(P, S_MIN, s1(P, S_FLOOR, u), snum(P, nseg - 1));
     t = s2(P, S_SUB, u, fs);
@@ -876,6 +932,8 @@ static void lit(struct pov *P, struct ta_buf *b, double v)
 
 static const char *helper_name(const struct pov *P, int32_t aux)
 {
+    if (aux >= SPL_AUX)
+        return P->spl[aux - SPL_AUX].name;
     return aux < FH_COUNT ? P->fixed_name[aux] : P->dh[aux - FH_COUNT].name;
 }
 
@@ -1006,6 +1064,8 @@ static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx
             arg_text(P, b, a[k], c);
         }
         ta_buf_puts(b, ")");
+        if (s->aux >= SPL_AUX)
+            ta_buf_puts(b, s->num == 0 ? ".x" : s->num == 1 ? ".y" : ".z");
         break;
     }
 }
@@ -1410,6 +1470,33 @@ static void emit_fixed(struct pov *P, struct ta_buf *b, int h)
     }
 }
 
+/* A spline as a function of one parameter returning a vector (3 channels,
+ * or the value in .x). */
+static void emit_spline(struct pov *P, struct ta_buf *b, struct pspline *sp)
+{
+    int j, ch;
+    ta_names_fresh(P->names, "sp", sp->name, sizeof(sp->name));
+    ta_buf_printf(b, "// %s spline over %d knots (POV-Ray's own)\n",
+                  sp->linear ? "linear" : "catmull-rom", sp->nk);
+    ta_buf_printf(b, "#declare %s = function { spline { %s\n", sp->name,
+                  sp->linear ? "linear_spline" : "cubic_spline");
+    for (j = 0; j < sp->nk; j++) {
+        ta_buf_puts(b, "  ");
+        lit(P, b, (double)(j - 1) / (double)(sp->nk - 3));
+        ta_buf_puts(b, ", <");
+        for (ch = 0; ch < (sp->vec ? 3 : 2); ch++) {
+            if (ch)
+                ta_buf_puts(b, ", ");
+            if (sp->vec || ch == 0)
+                uref(P, b, sp->knot[ch][j]);
+            else
+                ta_buf_puts(b, "0");
+        }
+        ta_buf_puts(b, ">\n");
+    }
+    ta_buf_puts(b, "} }\n");
+}
+
 /* A fractal sum helper: function(x, y, z[, w]). */
 static void emit_dhelper(struct pov *P, struct ta_buf *b, struct dhelper *d)
 {
@@ -1497,9 +1584,18 @@ static int mark_all(struct pov *P)
     while (sp) {
         uint32_t id = stack[--sp], k;
         const struct snode *s = &P->n[id];
-        uint32_t deps[2 * POV_MAX_UNROLL + 16];
+        uint32_t deps[3 * TA_SPLINE_MAX_KNOTS + 2 * POV_MAX_UNROLL + 16];
         uint32_t nd = 0;
-        if (s->op == S_CALL) {
+        if (s->op == S_CALL && s->aux >= SPL_AUX) {
+            struct pspline *ps = &P->spl[s->aux - SPL_AUX];
+            if (!ps->used) {
+                int j, ch;
+                ps->used = 1;
+                for (j = 0; j < ps->nk; j++)
+                    for (ch = 0; ch < (ps->vec ? 3 : 1); ch++)
+                        deps[nd++] = ps->knot[ch][j];
+            }
+        } else if (s->op == S_CALL) {
             if (s->aux < FH_COUNT) {
                 P->fixed_used[s->aux] = 1;
             } else {
@@ -1882,7 +1978,7 @@ static int emit_include(struct pov *P, struct ta_buf *b)
 {
     const char *pre = P->names->prefix;
     struct ectx ec;
-    size_t i, hd;
+    size_t i, hd, hs;
     int h, k;
     ta_buf_printf(b,
                   "// texanim: texture functions for POV-Ray 3.7 (%s noise)\n"
@@ -1918,12 +2014,18 @@ static int emit_include(struct pov *P, struct ta_buf *b)
     ec.mat = NULL;
     ec.fn = 0;
     hd = 0;
+    hs = 0;
     for (i = 1; i <= P->nn && !P->failed; i++) {
         const struct snode *s;
         while (hd < P->ndh && P->dh[hd].pos <= i) {
             if (P->dh[hd].used)
                 emit_dhelper(P, b, &P->dh[hd]);
             hd++;
+        }
+        while (hs < P->nspl && P->spl[hs].pos <= i) {
+            if (P->spl[hs].used)
+                emit_spline(P, b, &P->spl[hs]);
+            hs++;
         }
         if (i == P->nn)
             break;
@@ -2200,6 +2302,7 @@ done:
     free(P.a);
     free(P.hash);
     free(P.dh);
+    free(P.spl);
     free(P.comp);
     free(P.mark);
     free(P.uname);

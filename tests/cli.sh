@@ -287,6 +287,11 @@ g_emit() {
     that "bad backend: message" err_has "--backend takes one of"
     expect "--clock with rsl" 2 "$T" emit --backend rsl --clock flame -o x1
     that "--clock with rsl: message" err_has "--clock is for the pov backend"
+    expect "--native-splines with rsl" 2 "$T" emit --backend rsl --native-splines flame -o x1
+    that "--native-splines with rsl: message" err_has "--native-splines is for the pov backend"
+    expect "emit pov --native-splines" 0 "$T" emit --backend pov --native-splines --frames 2 --size 32x32 flame -o povn
+    that "pov --native-splines: the colour map is POV-Ray's cubic_spline" grep -q "cubic_spline" povn/flame.inc
+    that "pov without --native-splines: no cubic_spline" sh -c '! grep -q "cubic_spline" pov/flame.inc'
     that "usage errors make no directory" test ! -e x1
 
     # bad prefix: failure 1, a message, nothing written

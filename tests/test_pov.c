@@ -447,8 +447,8 @@ static ta_prog *effect_prog(int which)
  * Emitting.
  */
 
-static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
-                       enum ta_emit_mode mode, int clock, int snippet)
+static char *emit_text_sp(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+                          enum ta_emit_mode mode, int clock, int snippet, int splines)
 {
     struct ta_emit_params ep;
     struct ta_text t;
@@ -461,12 +461,19 @@ static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part p
     ep.mode = mode;
     ep.clock = clock;
     ep.snippet = snippet;
+    ep.native_splines = splines;
     r = ta_emit(p, &ep, &t, &err);
     if (r != 0)
         print_error("ta_emit: %s\n", err.msg);
     assert_int_equal(r, 0);
     assert_int_equal(strlen(t.data), t.len);
     return t.data;
+}
+
+static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+                       enum ta_emit_mode mode, int clock, int snippet)
+{
+    return emit_text_sp(p, prefix, part, mode, clock, snippet, 0);
 }
 
 /* ------------------------------------------------------------------------
@@ -571,6 +578,7 @@ struct unit {
     const ta_prog *p;
     double t;
     int native;
+    int splines; /* ep.native_splines */
 };
 
 static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, int fold,
@@ -581,15 +589,15 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
     struct ta_error err;
     if (fold) {
         assert_int_equal(ta_prog_fold(&f, u->p, u->t, &err), 0);
-        inc = emit_text(f, prefix, TA_PART_INCLUDE, u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT,
-                        clock, 0);
+        inc = emit_text_sp(f, prefix, TA_PART_INCLUDE,
+                           u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT, clock, 0, u->splines);
         ta_prog_destroy(&f);
         assert_null(strstr(inc, "ntime"));
     } else {
         if (!clock)
             tb_printf(b, "#declare ntime = %.17g;\n", u->t);
-        inc = emit_text(u->p, prefix, TA_PART_INCLUDE, u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT,
-                        clock, 0);
+        inc = emit_text_sp(u->p, prefix, TA_PART_INCLUDE,
+                           u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT, clock, 0, u->splines);
     }
     tb_puts(b, inc);
     free(inc);
@@ -753,6 +761,7 @@ static void test_conformance_ops(void **state)
     static const double times[3] = { 0.1, 0.6, 0.95 };
     int op, var, k;
     (void)state;
+    memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
@@ -880,6 +889,7 @@ static void test_conformance_effects(void **state)
     struct stats st;
     int w, k, fold;
     (void)state;
+    memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
     for (w = 0; w < 4; w++)
@@ -919,6 +929,7 @@ static void test_conformance_presets(void **state)
     struct stats st;
     struct ta_error err;
     (void)state;
+    memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
     for (i = 0; i < ta_preset_count(); i++) {
@@ -961,6 +972,58 @@ static void test_conformance_presets(void **state)
         ta_prog_destroy(&progs[i]);
 }
 
+/* POV-Ray's own cubic_spline / linear_spline for the colour maps
+ * (ep.native_splines): every preset, folded and reading ntime, agrees with
+ * the reference to rounding, and the splines are really POV-Ray's. */
+static void test_conformance_native_splines(void **state)
+{
+    static const double times[2] = { 0.23, 0.8 };
+    struct unit units[64];
+    ta_prog *progs[32];
+    size_t nu = 0, np = 0, i;
+    struct points pt;
+    struct stats st;
+    struct ta_error err;
+    int k, fold, ncubic = 0;
+    (void)state;
+    memset(units, 0, sizeof(units));
+    if (!need_povray())
+        skip();
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        char *inc;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&progs[np], s, NULL, &err), 0);
+        ta_scene_destroy(&s);
+        inc = emit_text_sp(progs[np], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0, 1);
+        ncubic += strstr(inc, "cubic_spline") != NULL;
+        free(inc);
+        for (k = 0; k < 2; k++) {
+            units[nu].p = progs[np];
+            units[nu].t = times[k];
+            units[nu].native = 0;
+            units[nu].splines = 1;
+            nu++;
+        }
+        np++;
+    }
+    /* the palettes of most presets are catmull-rom */
+    assert_true(ncubic >= 5);
+    points_make(&pt, 40, 0x5b1eu, 1.5);
+    for (fold = 0; fold < 2; fold++) {
+        memset(&st, 0, sizeof(st));
+        run_conformance(fold ? "native splines, folded" : "native splines, ntime", units, nu, &pt,
+                        fold, NULL, &st, 1);
+        report(fold ? "exact with POV-Ray's splines, folded" : "exact with POV-Ray's splines",
+               &st);
+        assert_int_equal(st.bad, 0);
+        assert_true(st.maxrel <= 1e-9);
+    }
+    points_free(&pt);
+    for (i = 0; i < np; i++)
+        ta_prog_destroy(&progs[i]);
+}
+
 /* Clock mode: one scene, ntime = clock given on the command line. */
 static void test_conformance_clock(void **state)
 {
@@ -971,6 +1034,7 @@ static void test_conformance_clock(void **state)
     static const char *const clocks[2] = { "+K0.37", "+K1" };
     int k;
     (void)state;
+    memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
     progs[0] = effect_prog(1);
@@ -1005,6 +1069,7 @@ static void test_native_parses(void **state)
     size_t nu = 0;
     int k;
     (void)state;
+    memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
     progs[0] = effect_prog(0);
@@ -1620,6 +1685,7 @@ int main(void)
         cmocka_unit_test(test_conformance_effects),
         cmocka_unit_test(test_conformance_presets),
         cmocka_unit_test(test_conformance_clock),
+        cmocka_unit_test(test_conformance_native_splines),
         cmocka_unit_test(test_conformance_ops),
         cmocka_unit_test(test_native_parses),
         cmocka_unit_test(test_render),

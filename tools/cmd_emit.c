@@ -109,12 +109,12 @@ int cmd_emit(int argc, char **argv)
         { "frames", required_argument, NULL, 'n' }, { "size", required_argument, NULL, 's' },
         { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
         { "help", no_argument, NULL, 'h' },         { "detail", required_argument, NULL, 'D' },
-        { NULL, 0, NULL, 0 },
+        { "native-splines", no_argument, NULL, 'N' }, { NULL, 0, NULL, 0 },
     };
     enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = "ta";
     enum ta_emit_mode mode = TA_EMIT_EXACT;
-    int snippet = 0, clock = 0, lit = 0, force = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
+    int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
     long frames = 0;
     struct outfile *out = NULL;
     size_t nout = 0, k;
@@ -139,6 +139,7 @@ int cmd_emit(int argc, char **argv)
             break;
         case 'S': snippet = 1; break;
         case 'C': clock = 1; break;
+        case 'N': native_splines = 1; break;
         case 'p': prefix = optarg; break;
         case 'l': lit = 1; break;
         case 'n':
@@ -167,8 +168,8 @@ int cmd_emit(int argc, char **argv)
         case 'f': force = 1; break;
         case 'h':
             printf("usage: texanim emit --backend rsl|pov|ir [--mode exact|native] [--snippet] "
-                   "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] [--force] "
-                   "SCENE -o DIR\n");
+                   "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] "
+                   "[--detail full|footprint] [--native-splines]\n       [--force] SCENE -o DIR\n");
             return CLI_OK;
         default:
             fprintf(stderr, "usage: texanim emit --backend rsl|pov|ir [options] SCENE -o DIR\n");
@@ -185,6 +186,10 @@ int cmd_emit(int argc, char **argv)
     }
     if (clock && strcmp(backend, "pov")) {
         cli_error("emit", "--clock is for the pov backend");
+        return CLI_USAGE;
+    }
+    if (native_splines && strcmp(backend, "pov")) {
+        cli_error("emit", "--native-splines is for the pov backend");
         return CLI_USAGE;
     }
     if (cli_load_scene("emit", argv[optind], &s, name, sizeof(name)) < 0)
@@ -204,10 +209,6 @@ int cmd_emit(int argc, char **argv)
             cli_error("emit", "%s", err.msg);
             goto done;
         }
-    }
-    if (0) {
-        cli_error("emit", "%s", err.msg);
-        goto done;
     }
     out = calloc((size_t)st.frames + 4, sizeof(*out));
     if (!out) {
@@ -229,6 +230,7 @@ int cmd_emit(int argc, char **argv)
         ep.snippet = snippet;
         ep.lit = lit;
         ep.clock = clock;
+        ep.native_splines = native_splines;
         ep.basename = name;
         ep.width = st.width;
         ep.height = st.height;

@@ -56,6 +56,11 @@ struct ta_emit_params {
     const char *basename;
     int width, height;     /* image size for scenes, RIB and INI; 0 = the program's settings */
     int frames;            /* INI and RIB: the number of frames; 0 = the program's settings */
+    /* pov: catmull-rom and linear splines with constant-over-the-image knots
+     * as POV-Ray's cubic_spline / linear_spline (one `function { spline {} }`
+     * each) instead of the expanded polynomial: slower, and equal only to
+     * rounding. rsl always uses the built-in spline() for these two. */
+    int native_splines;
 };
 TA_API void ta_emit_params_default(struct ta_emit_params *p);
 
