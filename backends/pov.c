@@ -284,29 +284,16 @@ static int pov_fail(struct pov *P, int code, const char *msg)
     return code;
 }
 
-static uint64_t mix64(uint64_t h, uint64_t v)
-{
-    h ^= v + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
-    return h;
-}
-
-static uint64_t dbits(double d)
-{
-    uint64_t u;
-    memcpy(&u, &d, sizeof(u));
-    return u;
-}
-
 static uint64_t shash(int op, int32_t aux, double num, const uint32_t *args, uint32_t nargs)
 {
     uint64_t h = 1469598103934665603u;
     uint32_t k;
-    h = mix64(h, (uint64_t)op);
-    h = mix64(h, (uint32_t)aux);
-    h = mix64(h, dbits(num));
-    h = mix64(h, nargs);
+    h = ta_hash_mix(h, (uint64_t)op);
+    h = ta_hash_mix(h, (uint32_t)aux);
+    h = ta_hash_mix(h, ta_hash_dbits(num));
+    h = ta_hash_mix(h, nargs);
     for (k = 0; k < nargs; k++)
-        h = mix64(h, args[k]);
+        h = ta_hash_mix(h, args[k]);
     return h;
 }
 
@@ -353,8 +340,8 @@ static uint32_t sintern(struct pov *P, int op, int32_t aux, double num, const ui
     h = shash(op, aux, num, args, nargs);
     for (j = (size_t)h & (P->hcap - 1); P->hash[j]; j = (j + 1) & (P->hcap - 1)) {
         const struct snode *o = &P->n[P->hash[j]];
-        if (o->op == op && o->aux == aux && dbits(o->num) == dbits(num) && o->nargs == nargs &&
-            (!nargs || !memcmp(P->a + o->args, args, nargs * sizeof(*args))))
+        if (o->op == op && o->aux == aux && ta_hash_dbits(o->num) == ta_hash_dbits(num) &&
+            o->nargs == nargs && (!nargs || !memcmp(P->a + o->args, args, nargs * sizeof(*args))))
             return P->hash[j];
     }
     if (P->nn >= (1u << 26)) {

@@ -6,6 +6,8 @@
 
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "texanim/common.h"
 
@@ -35,6 +37,21 @@ void ta_log(const struct ta_logger *log, enum ta_log_level level, const char *fm
  * *end, or TA_ERR_INVAL if nothing was read. */
 int ta_fmt_double(char *buf, size_t size, double v);
 int ta_parse_double(const char *s, double *out, const char **end);
+
+/* Hash mixing for the hash-consing tables (IR builder, POV-Ray scalar
+ * DAG): one step, and the bits of a double (so that -0 and 0 differ). */
+static inline uint64_t ta_hash_mix(uint64_t h, uint64_t v)
+{
+    h ^= v + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
+    return h;
+}
+
+static inline uint64_t ta_hash_dbits(double d)
+{
+    uint64_t u;
+    memcpy(&u, &d, sizeof(u));
+    return u;
+}
 
 /* True when v is neither NaN nor infinite. */
 int ta_isfinite(double v);

@@ -47,32 +47,19 @@ void ta_ir_free(struct ta_ir *ir)
     memset(ir, 0, sizeof(*ir));
 }
 
-static uint64_t mix64(uint64_t h, uint64_t v)
-{
-    h ^= v + 0x9e3779b97f4a7c15u + (h << 6) + (h >> 2);
-    return h;
-}
-
-static uint64_t dbits(double d)
-{
-    uint64_t u;
-    memcpy(&u, &d, sizeof(u));
-    return u;
-}
-
 static uint64_t node_hash(const struct ta_node *n, const uint32_t *args)
 {
     uint64_t h = 1469598103934665603u;
     uint32_t k;
-    h = mix64(h, n->op);
-    h = mix64(h, n->type);
-    h = mix64(h, (uint32_t)n->i0);
-    h = mix64(h, (uint32_t)n->i1);
-    h = mix64(h, dbits(n->imm[0]));
-    h = mix64(h, dbits(n->imm[1]));
-    h = mix64(h, dbits(n->imm[2]));
+    h = ta_hash_mix(h, n->op);
+    h = ta_hash_mix(h, n->type);
+    h = ta_hash_mix(h, (uint32_t)n->i0);
+    h = ta_hash_mix(h, (uint32_t)n->i1);
+    h = ta_hash_mix(h, ta_hash_dbits(n->imm[0]));
+    h = ta_hash_mix(h, ta_hash_dbits(n->imm[1]));
+    h = ta_hash_mix(h, ta_hash_dbits(n->imm[2]));
     for (k = 0; k < n->nargs; k++)
-        h = mix64(h, args[k]);
+        h = ta_hash_mix(h, args[k]);
     return h;
 }
 
@@ -82,8 +69,9 @@ static int node_equal(const struct ta_ir *ir, const struct ta_node *a, const str
     if (a->op != b->op || a->type != b->type || a->nargs != b->nargs || a->i0 != b->i0 ||
         a->i1 != b->i1)
         return 0;
-    if (dbits(a->imm[0]) != dbits(b->imm[0]) || dbits(a->imm[1]) != dbits(b->imm[1]) ||
-        dbits(a->imm[2]) != dbits(b->imm[2]))
+    if (ta_hash_dbits(a->imm[0]) != ta_hash_dbits(b->imm[0]) ||
+        ta_hash_dbits(a->imm[1]) != ta_hash_dbits(b->imm[1]) ||
+        ta_hash_dbits(a->imm[2]) != ta_hash_dbits(b->imm[2]))
         return 0;
     return !a->nargs || !memcmp(ir->args + a->args, bargs, a->nargs * sizeof(*bargs));
 }
