@@ -29,7 +29,14 @@
  *              figure), and a constant-pigment scene; each mode's
  *              error against the C reference (clamped to [0,1] as POV-Ray
  *              clamps its colours; 16-bit PPM output).
- *   rsl        only with an `aqsis` executable on PATH (skipped otherwise).
+ *   rsl        only with `aqsis` and `aqsl` on PATH (skipped otherwise):
+ *              128x128, all 8 frames in one aqsis process (the emitted RIB,
+ *              ntime a uniform shader parameter of the full program), exact
+ *              against native mode and a constant shader under the same
+ *              RIB; aqsis's CPU time per pixel, and each mode's error
+ *              against the C reference on the view's plane (ta_render_rows:
+ *              the RIB renders the plane, also for the sphere presets;
+ *              unclamped, as the shader writes Ci; float TIFF output).
  *   precision  max |noise error| against coordinate magnitude 1..1e9 for
  *              float and double (errors against the re-centred double
  *              evaluation: the noise has period 289).
@@ -51,6 +58,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
@@ -60,6 +68,7 @@
 #include <texanim/texanim.h>
 
 #include "bench.h"
+#include "image.h"
 #include "perlin_ref.h"
 
 #define PROG "texanim-bench"
@@ -190,7 +199,7 @@ struct row {
     double ratio;        /* time against the study's baseline (< 0: none) */
     int w, h, frames;
     char errvs[40];      /* what the error is measured against */
-    char note[160];
+    char note[256];
     enum panel panel;
 };
 
@@ -1638,7 +1647,8 @@ done:
 
 struct pov_res {
     int ok;
-    double ns_exact, ns_native, ns_const;
+    double ns_exact, ns_native, ns_const, ns_spline;
+    double spline_max; /* POV-Ray's splines against the polynomial, max |diff| */
 };
 static struct pov_res pov_res[NSCENES];
 
@@ -1869,11 +1879,13 @@ static int study_pov(int quick, int si, struct povenv *P)
     ta_scene *s = NULL;
     ta_prog *full = NULL;
     double *ref = xmalloc(np * 3 * sizeof(double)), *img = xmalloc(np * 3 * sizeof(double));
-    double tr[2] = { 0, 0 }, tconst = 0, tc = 0;
-    struct err_acc e[2];
+    double *img0 = xmalloc(np * 3 * sizeof(double));
+    double tr[3] = { 0, 0, 0 }, tconst = 0, tc = 0;
+    struct err_acc e[3], esp;
     char err[512] = "";
     int ret = -1, m, fi;
     memset(e, 0, sizeof(e));
+    memset(&esp, 0, sizeof(esp));
     if (load_preset(&s, name, W, H, NF, &st) < 0 || !(full = make_prog(s, TA_DETAIL_FULL, name)))
         goto done;
     for (fi = 0; fi < FR; fi++) {
@@ -1888,15 +1900,17 @@ static int study_pov(int quick, int si, struct povenv *P)
         if (ta_prog_fold(&fold, full, t, NULL) < 0)
             goto done;
         {
-            struct ta_text text[2] = { { NULL, 0 }, { NULL, 0 } };
-            double best[2] = { INFINITY, INFINITY }, trace;
+            /* exact, native, and exact with POV-Ray's own splines */
+            struct ta_text text[3] = { { NULL, 0 }, { NULL, 0 }, { NULL, 0 } };
+            double best[3] = { INFINITY, INFINITY, INFINITY }, trace;
             int bad = 0;
-            for (m = 0; m < 2 && !bad; m++) {
+            for (m = 0; m < 3 && !bad; m++) {
                 struct ta_emit_params ep;
                 struct ta_error te;
                 ta_emit_params_default(&ep);
                 ep.backend = "pov";
-                ep.mode = m == 0 ? TA_EMIT_EXACT : TA_EMIT_NATIVE;
+                ep.mode = m == 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
+                ep.native_splines = m == 2;
                 ep.width = W;
                 ep.height = H;
                 if (ta_emit(fold, &ep, &text[m], &te) < 0) {
@@ -1904,9 +1918,9 @@ static int study_pov(int quick, int si, struct povenv *P)
                     bad = 1;
                 }
             }
-            /* Both modes in turn, PR times; the fastest of each. */
+            /* The modes in turn, PR times; the fastest of each. */
             for (int rep = 0; rep < PR && !bad; rep++) {
-                for (m = 0; m < 2 && !bad; m++) {
+                for (m = 0; m < 3 && !bad; m++) {
                     if (pov_run(P, text[m].data, W, H, &trace, rep == 0 ? img : NULL, err,
                                 sizeof(err)) < 0) {
                         bad = 1;
@@ -1914,8 +1928,13 @@ static int study_pov(int quick, int si, struct povenv *P)
                     }
                     if (trace < best[m])
                         best[m] = trace;
-                    if (rep == 0)
+                    if (rep == 0) {
                         err_add(&e[m], img, ref, np * 3);
+                        if (m == 0)
+                            memcpy(img0, img, np * 3 * sizeof(double));
+                        else if (m == 2)
+                            err_add(&esp, img, img0, np * 3);
+                    }
                 }
             }
             /* Once per scene: the same scene with a constant pigment, for
@@ -1938,21 +1957,21 @@ static int study_pov(int quick, int si, struct povenv *P)
                     free(t2);
                 }
             }
-            ta_text_free(&text[0]);
-            ta_text_free(&text[1]);
+            for (m = 0; m < 3; m++)
+                ta_text_free(&text[m]);
             if (bad) {
                 ta_prog_destroy(&fold);
                 goto fail;
             }
-            tr[0] += best[0];
-            tr[1] += best[1];
+            for (m = 0; m < 3; m++)
+                tr[m] += best[m];
         }
         ta_prog_destroy(&fold);
     }
     {
-        static const char *const mn[2] = { "pov-exact", "pov-native" };
+        static const char *const mn[3] = { "pov-exact", "pov-native", "pov-exact-splines" };
         const double cref = tc / FR;
-        for (m = 0; m < 2; m++) {
+        for (m = 0; m < 3; m++) {
             struct row *rw = row_new("pov", mn[m], name);
             rw->spf = tr[m] / FR;
             rw->nsps = rw->spf / (double)np * 1e9;
@@ -1966,7 +1985,10 @@ static int study_pov(int quick, int si, struct povenv *P)
             snprintf(rw->errvs, sizeof(rw->errvs), "c-double (clamped)");
             snprintf(rw->note, sizeof(rw->note),
                      "POV-Ray Trace Time (CPU-seconds), 1 thread, frames 2 and 5 of 8; ratio vs "
-                     "c-double at this size");
+                     "c-double at this size%s",
+                     m == 2 ? "; catmull-rom/linear colour maps as POV-Ray's cubic_spline/"
+                              "linear_spline instead of the expanded polynomial"
+                            : "");
         }
         {
             struct row *rw = row_new("pov", "c-double", name);
@@ -1993,10 +2015,15 @@ static int study_pov(int quick, int si, struct povenv *P)
         pov_res[si].ns_exact = tr[0] / FR / (double)np * 1e9;
         pov_res[si].ns_native = tr[1] / FR / (double)np * 1e9;
         pov_res[si].ns_const = tconst >= 0 ? tconst / (double)np * 1e9 : -1;
+        pov_res[si].ns_spline = tr[2] / FR / (double)np * 1e9;
+        pov_res[si].spline_max = esp.max;
         printf("   %-10s exact %8.0f ns/px, native %6.0f ns/px, constant %5.0f ns/px: "
                "exact/native %.1fx; error vs C: exact %.2g, native %.2g (max)\n",
                name, pov_res[si].ns_exact, pov_res[si].ns_native, pov_res[si].ns_const,
                tr[0] / tr[1], e[0].max, e[1].max);
+        printf("   %-10s POV-Ray's splines %8.0f ns/px: %.2fx the polynomial; image difference "
+               "%.2g (max), error vs C %.2g\n",
+               name, pov_res[si].ns_spline, tr[2] / tr[0], esp.max, e[2].max);
         fflush(stdout);
     }
     ret = 0;
@@ -2007,9 +2034,477 @@ fail:
 done:
     free(ref);
     free(img);
+    free(img0);
     ta_prog_destroy(&full);
     ta_scene_destroy(&s);
     return ret;
+}
+
+/* ------------------------------------------------------------------------
+ * Study 6: RenderMan SL exact against native mode (Aqsis)
+ * ------------------------------------------------------------------------ */
+
+struct rsl_res {
+    int ok;
+    double ns_exact, ns_native, ns_const;
+};
+static struct rsl_res rsl_res[NSCENES];
+
+/* Aqsis and aqsl in a private directory: it is the working directory and
+ * HOME of every child, and the emitted RIB's shader search path starts
+ * with ".". */
+struct rslenv {
+    char dir[512];
+    int ready;
+};
+
+/* The shaders of one scene: exact, native and the constant one, each with
+ * its own prefix (so its own shader name, .sl, .slx and RIB). */
+#define RSL_NSHADERS 3
+static const char *const rsl_prefix[RSL_NSHADERS] = { "tx", "tn", "tc" };
+#define RSL_MAX_FRAMES 8
+#define RSL_LOG "child.log"
+#define RSL_IMAGE "f"
+
+static int rsl_setup(struct rslenv *E)
+{
+    const char *tmp = getenv("TMPDIR");
+    snprintf(E->dir, sizeof(E->dir), "%s/texanim-bench-rsl-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (!mkdtemp(E->dir)) {
+        fprintf(stderr, PROG ": cannot make a private directory: %s\n", strerror(errno));
+        return -1;
+    }
+    E->ready = 1;
+    return 0;
+}
+
+/* Removes the frames of the last render (they are read after each one). */
+static void rsl_unlink_frames(const struct rslenv *E)
+{
+    char path[700];
+    for (int f = 0; f < RSL_MAX_FRAMES; f++) {
+        snprintf(path, sizeof(path), "%s/" RSL_IMAGE ".%04d.tif", E->dir, f);
+        unlink(path);
+    }
+}
+
+static void rsl_cleanup(struct rslenv *E)
+{
+    static const char *const ext[] = { ".sl", ".rib", "_surface.slx" };
+    char path[700];
+    if (!E->ready)
+        return;
+    for (int k = 0; k < RSL_NSHADERS; k++)
+        for (size_t i = 0; i < sizeof(ext) / sizeof(ext[0]); i++) {
+            snprintf(path, sizeof(path), "%s/%s%s", E->dir, rsl_prefix[k], ext[i]);
+            unlink(path);
+        }
+    rsl_unlink_frames(E);
+    snprintf(path, sizeof(path), "%s/" RSL_LOG, E->dir);
+    unlink(path);
+    if (rmdir(E->dir) != 0)
+        note("RSL: cannot remove %s: %s", E->dir, strerror(errno));
+    E->ready = 0;
+}
+
+static double tv_s(struct timeval tv)
+{
+    return (double)tv.tv_sec + 1e-6 * (double)tv.tv_usec;
+}
+
+/* Runs `exe a1 a2 a3` (a2, a3 may be NULL; exe looked up on PATH) in the
+ * directory, stdout and stderr to RSL_LOG. Returns the exit status, or -1
+ * when it could not be run or was killed; *cpu is the child's CPU time
+ * (user + system), the growth of getrusage(RUSAGE_CHILDREN) over its wait
+ * (POSIX has no wait4; the benchmark has no other children then). */
+static int rsl_child(const struct rslenv *E, const char *exe, const char *a1, const char *a2,
+                     const char *a3, double *cpu, char *err, size_t errsize)
+{
+    char logp[700];
+    struct rusage r0, r1;
+    pid_t pid;
+    int status;
+    snprintf(logp, sizeof(logp), "%s/" RSL_LOG, E->dir);
+    *cpu = -1;
+    if (getrusage(RUSAGE_CHILDREN, &r0) != 0) {
+        snprintf(err, errsize, "getrusage: %s", strerror(errno));
+        return -1;
+    }
+    pid = fork();
+    if (pid < 0) {
+        snprintf(err, errsize, "fork: %s", strerror(errno));
+        return -1;
+    }
+    if (pid == 0) {
+        int fd = open(logp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fd < 0)
+            _exit(126);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        close(fd);
+        if (chdir(E->dir) != 0)
+            _exit(126);
+        setenv("HOME", E->dir, 1);
+        execlp(exe, exe, a1, a2, a3, (char *)NULL);
+        _exit(127);
+    }
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR) {
+            snprintf(err, errsize, "waitpid: %s", strerror(errno));
+            return -1;
+        }
+    if (getrusage(RUSAGE_CHILDREN, &r1) == 0)
+        *cpu = tv_s(r1.ru_utime) - tv_s(r0.ru_utime) + tv_s(r1.ru_stime) - tv_s(r0.ru_stime);
+    if (!WIFEXITED(status)) {
+        snprintf(err, errsize, "%s was killed (status %d)", exe, status);
+        return -1;
+    }
+    if (WEXITSTATUS(status) == 126 || WEXITSTATUS(status) == 127) {
+        snprintf(err, errsize, "%s could not be run", exe);
+        return -1;
+    }
+    return WEXITSTATUS(status);
+}
+
+/* The first line of RSL_LOG containing `key`, from `key` on, into line;
+ * returns whether there is one. With key NULL, the last non-empty line. */
+static void copy_trunc(char *dst, size_t n, const char *src)
+{
+    size_t k = strlen(src);
+    if (k >= n)
+        k = n - 1;
+    memcpy(dst, src, k);
+    dst[k] = 0;
+}
+
+static int rsl_log_find(const struct rslenv *E, const char *key, char *line, size_t n)
+{
+    char path[700], buf[512];
+    int found = 0;
+    FILE *f;
+    snprintf(path, sizeof(path), "%s/" RSL_LOG, E->dir);
+    line[0] = 0;
+    if (!(f = fopen(path, "r")))
+        return 0;
+    while (fgets(buf, sizeof(buf), f)) {
+        const char *q;
+        buf[strcspn(buf, "\r\n")] = 0;
+        if (!key) {
+            if (buf[0])
+                copy_trunc(line, n, buf);
+            continue;
+        }
+        if ((q = strstr(buf, key))) {
+            copy_trunc(line, n, q);
+            found = 1;
+            break;
+        }
+    }
+    fclose(f);
+    return key ? found : line[0] != 0;
+}
+
+/* Writes PREFIX.sl and compiles it with aqsl to PREFIX_surface.slx (the
+ * shader name the RIB of that prefix asks for). An unresolved function is
+ * a failure (aqsl only warns and exits 0). */
+static int rsl_compile(const struct rslenv *E, const char *prefix, const char *text, char *err,
+                       size_t errsize)
+{
+    char src[700], slx[700], srcname[64], slxname[64], line[300];
+    double cpu;
+    int st;
+    snprintf(srcname, sizeof(srcname), "%s.sl", prefix);
+    snprintf(slxname, sizeof(slxname), "%s_surface.slx", prefix);
+    snprintf(src, sizeof(src), "%s/%s", E->dir, srcname);
+    snprintf(slx, sizeof(slx), "%s/%s", E->dir, slxname);
+    unlink(slx);
+    if (write_file(src, text, strlen(text)) < 0) {
+        snprintf(err, errsize, "cannot write %s", srcname);
+        return -1;
+    }
+    st = rsl_child(E, "aqsl", "-o", slxname, srcname, &cpu, err, errsize);
+    if (st < 0)
+        return -1;
+    if (st != 0) {
+        if (!rsl_log_find(E, "ERROR", line, sizeof(line)))
+            rsl_log_find(E, NULL, line, sizeof(line));
+        snprintf(err, errsize, "aqsl %s: status %d: %s", srcname, st, line);
+        return -1;
+    }
+    if (rsl_log_find(E, "WARNING: Unresolved function", line, sizeof(line))) {
+        snprintf(err, errsize, "aqsl %s: %s", srcname, line);
+        return -1;
+    }
+    if (access(slx, R_OK) != 0) {
+        snprintf(err, errsize, "aqsl %s wrote no %s", srcname, slxname);
+        return -1;
+    }
+    return 0;
+}
+
+/* Renders PREFIX.rib (written by the caller) with aqsis; *cpu is its CPU
+ * time. Any ERROR in its output is a failure (aqsis exits 0 on a missing
+ * shader or a broken RIB). */
+static int rsl_render(const struct rslenv *E, const char *prefix, double *cpu, char *err,
+                      size_t errsize)
+{
+    char rib[64], line[300];
+    int st;
+    snprintf(rib, sizeof(rib), "%s.rib", prefix);
+    rsl_unlink_frames(E);
+    st = rsl_child(E, "aqsis", rib, NULL, NULL, cpu, err, errsize);
+    if (st < 0)
+        return -1;
+    if (rsl_log_find(E, "ERROR", line, sizeof(line))) {
+        snprintf(err, errsize, "aqsis %s: %s", rib, line);
+        return -1;
+    }
+    if (st != 0) {
+        rsl_log_find(E, NULL, line, sizeof(line));
+        snprintf(err, errsize, "aqsis %s: status %d: %s", rib, st, line);
+        return -1;
+    }
+    if (*cpu < 0) {
+        snprintf(err, errsize, "no CPU time for aqsis");
+        return -1;
+    }
+    return 0;
+}
+
+/* Reads the nf frames of the last render and adds their RGB errors against
+ * ref (nf frames of w x h interleaved RGB). */
+static int rsl_compare(const struct rslenv *E, int w, int h, int nf, const double *ref,
+                       struct err_acc *e, char *err, size_t errsize)
+{
+    const size_t np = (size_t)w * h;
+    double *img = xmalloc(np * 3 * sizeof(double));
+    char path[700], ierr[300];
+    int ret = 0;
+    for (int f = 0; f < nf && ret == 0; f++) {
+        float *px = NULL;
+        int iw, ih;
+        snprintf(path, sizeof(path), "%s/" RSL_IMAGE ".%04d.tif", E->dir, f);
+        if (tai_read(path, 0, &iw, &ih, &px, NULL, ierr, sizeof(ierr)) < 0) {
+            snprintf(err, errsize, "frame %d: %s", f, ierr);
+            ret = -1;
+        } else if (iw != w || ih != h) {
+            snprintf(err, errsize, "frame %d is %dx%d, not %dx%d", f, iw, ih, w, h);
+            ret = -1;
+        } else {
+            for (size_t q = 0; q < np * 3; q++)
+                img[q] = (double)px[q];
+            err_add(e, img, ref + (size_t)f * np * 3, np * 3);
+        }
+        free(px);
+    }
+    free(img);
+    return ret;
+}
+
+/* The constant shader: the cost of everything but the texture. */
+static const char rsl_const_sl[] = "/* texanim-bench: a constant surface (the renderer's fixed cost) */\n"
+                                   "surface tc_surface(uniform float ntime = 0)\n"
+                                   "{\n    Oi = 1;\n    Ci = color(0.5, 0.5, 0.5);\n}\n";
+
+static int study_rsl(int quick, int si, struct rslenv *E)
+{
+    static const char *const mn[RSL_NSHADERS] = { "rsl-exact", "rsl-native", "rsl-constant" };
+    const char *name = scene_names[si];
+    /* Every frame of the preset's 8 (the RIB renders frames 0..N-1 at the
+     * preset's frame times); quick: 1 frame at ntime 0. */
+    const int W = quick ? 16 : 128, H = W, NF = quick ? 1 : RSL_MAX_FRAMES, PR = quick ? 1 : 2;
+    const size_t np = (size_t)W * H;
+    struct ta_scene_settings st;
+    ta_scene *s = NULL;
+    ta_prog *full = NULL;
+    double *ref = xmalloc(np * 3 * NF * sizeof(double));
+    double tc = 0, best[RSL_NSHADERS];
+    struct err_acc e[2];
+    struct ta_text sl[2] = { { NULL, 0 }, { NULL, 0 } };
+    char err[512] = "", merr[RSL_NSHADERS][512], path[700];
+    int ret = -1, m, f, plane, ok[RSL_NSHADERS];
+
+    memset(e, 0, sizeof(e));
+    for (m = 0; m < RSL_NSHADERS; m++) {
+        best[m] = INFINITY;
+        ok[m] = 1;
+        merr[m][0] = 0;
+    }
+    if (load_preset(&s, name, W, H, NF, &st) < 0 || !(full = make_prog(s, TA_DETAIL_FULL, name))) {
+        snprintf(err, sizeof(err), "cannot load the preset");
+        goto fail;
+    }
+    plane = st.camera.kind == TA_CAMERA_PLANE;
+    /* The C reference on the view's plane at the pixel centres (the RIB's
+     * micropolygon vertices), every frame; the fastest of PR runs. */
+    for (f = 0; f < NF; f++) {
+        double t = ta_scene_frame_time(s, f), b = INFINITY;
+        for (int rep = 0; rep < PR; rep++) {
+            double t0 = cpu_s();
+            if (ta_render_rows(full, t, &st.view, W, H, 0, H, ref + (size_t)f * np * 3) < 0) {
+                snprintf(err, sizeof(err), "ta_render_rows failed");
+                goto fail;
+            }
+            t0 = cpu_s() - t0;
+            if (t0 < b)
+                b = t0;
+        }
+        tc += b;
+    }
+    /* The shaders (the full program: ntime is a uniform parameter) and a
+     * RIB per prefix, all compiled before any render. A mode that fails
+     * to emit, compile or render is left out (with a note); the others go
+     * on. */
+    for (m = 0; m < RSL_NSHADERS; m++) {
+        struct ta_emit_params ep;
+        struct ta_error te;
+        struct ta_text rib = { NULL, 0 };
+        ta_emit_params_default(&ep);
+        ep.backend = "rsl";
+        ep.prefix = rsl_prefix[m];
+        ep.mode = m == 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
+        ep.basename = RSL_IMAGE;
+        ep.width = W;
+        ep.height = H;
+        ep.frames = NF;
+        if (m < 2) {
+            ep.part = TA_PART_MAIN;
+            if (ta_emit(full, &ep, &sl[m], &te) < 0) {
+                snprintf(merr[m], sizeof(merr[m]), "emit: %.400s", te.msg);
+                ok[m] = 0;
+                continue;
+            }
+        }
+        ep.part = TA_PART_RIB;
+        if (ta_emit(full, &ep, &rib, &te) < 0) {
+            snprintf(merr[m], sizeof(merr[m]), "emit RIB: %.400s", te.msg);
+            ok[m] = 0;
+            continue;
+        }
+        snprintf(path, sizeof(path), "%s/%s.rib", E->dir, rsl_prefix[m]);
+        if (write_file(path, rib.data, rib.len) < 0) {
+            snprintf(merr[m], sizeof(merr[m]), "cannot write %s.rib", rsl_prefix[m]);
+            ok[m] = 0;
+        }
+        ta_text_free(&rib);
+        if (ok[m] && rsl_compile(E, rsl_prefix[m], m < 2 ? sl[m].data : rsl_const_sl, merr[m],
+                                 sizeof(merr[m])) < 0)
+            ok[m] = 0;
+    }
+    /* Exact, native and constant in turn, PR times; the fastest of each;
+     * the frames of the first run compared with the reference. */
+    for (int rep = 0; rep < PR; rep++) {
+        for (m = 0; m < RSL_NSHADERS; m++) {
+            double cpu;
+            if (!ok[m])
+                continue;
+            if (rsl_render(E, rsl_prefix[m], &cpu, merr[m], sizeof(merr[m])) < 0 ||
+                (rep == 0 && m < 2 &&
+                 rsl_compare(E, W, H, NF, ref, &e[m], merr[m], sizeof(merr[m])) < 0)) {
+                ok[m] = 0;
+                continue;
+            }
+            if (cpu < best[m])
+                best[m] = cpu;
+        }
+    }
+    for (m = 0; m < RSL_NSHADERS; m++)
+        if (!ok[m])
+            note("%s: %s failed: %s", name, mn[m], merr[m]);
+    if (!ok[0] && !ok[1] && !ok[2])
+        goto done;
+    {
+        const double cref = tc / NF;
+        for (m = 0; m < RSL_NSHADERS; m++) {
+            struct row *rw;
+            if (!ok[m])
+                continue;
+            rw = row_new("rsl", mn[m], name);
+            rw->spf = best[m] / NF;
+            rw->nsps = rw->spf / (double)np * 1e9;
+            rw->ratio = rw->spf / cref;
+            rw->w = W;
+            rw->h = H;
+            rw->frames = NF;
+            if (m < 2) {
+                rw->has_err = 1;
+                rw->e = e[m];
+                rw->panel = PANEL_IMPL;
+                snprintf(rw->errvs, sizeof(rw->errvs), "c-double (plane view)");
+                snprintf(rw->note, sizeof(rw->note),
+                         "aqsis CPU time, %d frames per process, ~4 shaded points/px (ShadingRate "
+                         "0.25); ratio vs c-double at this size%s",
+                         NF, plane ? "" : "; sphere preset: its plane view");
+            } else {
+                snprintf(rw->note, sizeof(rw->note),
+                         "the same RIB with a constant shader (aqsis start-up, grids, output)");
+            }
+        }
+        {
+            struct row *rw = row_new("rsl", "c-double", name);
+            rw->spf = cref;
+            rw->nsps = cref / (double)np * 1e9;
+            rw->ratio = 1;
+            rw->w = W;
+            rw->h = H;
+            rw->frames = NF;
+            snprintf(rw->note, sizeof(rw->note),
+                     "C reference on the view's plane at the RSL size (ta_render_rows, CPU time)");
+        }
+        for (m = 0; m < RSL_NSHADERS; m++)
+            best[m] = ok[m] ? best[m] / NF / (double)np * 1e9 : -1;
+        rsl_res[si].ok = ok[0] && ok[1];
+        rsl_res[si].ns_exact = best[0];
+        rsl_res[si].ns_native = best[1];
+        rsl_res[si].ns_const = best[2];
+        printf("   %-10s exact %8.0f ns/px, native %6.0f ns/px, constant %5.0f ns/px: "
+               "exact/native %.1fx; error vs C: exact %.2g, native %.2g (max)%s\n",
+               name, best[0], best[1], best[2], ok[0] && ok[1] ? best[0] / best[1] : -1.0,
+               ok[0] ? e[0].max : -1.0, ok[1] ? e[1].max : -1.0, plane ? "" : " (plane view)");
+        fflush(stdout);
+    }
+    ret = ok[0] && ok[1] ? 0 : -1;
+    goto done;
+fail:
+    note("%s: RSL study failed: %s", name, err);
+    ret = -1;
+done:
+    ta_text_free(&sl[0]);
+    ta_text_free(&sl[1]);
+    free(ref);
+    ta_prog_destroy(&full);
+    ta_scene_destroy(&s);
+    return ret;
+}
+
+/* The RSL line of the targets (no target is set: reported as measured). */
+static void print_rsl_targets(int nscenes)
+{
+    double lr = 0, lb = 0;
+    int n = 0, nb = 0;
+    for (int si = 0; si < nscenes; si++) {
+        const struct rsl_res *p = &rsl_res[si];
+        double rb = -1;
+        if (!p->ok)
+            continue;
+        if (p->ns_const >= 0 && p->ns_native > p->ns_const)
+            rb = (p->ns_exact - p->ns_const) / (p->ns_native - p->ns_const);
+        lr += log(p->ns_exact / p->ns_native);
+        n++;
+        if (rb > 0) {
+            lb += log(rb);
+            nb++;
+        }
+        printf("   (5) %-10s RSL exact/native per pixel %.1fx (beyond a constant shader %.1fx) "
+               "[no target: as measured]\n",
+               scene_names[si], p->ns_exact / p->ns_native, rb);
+    }
+    if (n)
+        printf("   (5) overall (geometric mean) %.1fx (beyond constant %.1fx) [no target: as "
+               "measured]\n",
+               exp(lr / n), nb ? exp(lb / nb) : -1.0);
+    else
+        printf("   (5) RSL: not measured\n");
 }
 
 /* ------------------------------------------------------------------------
@@ -2448,9 +2943,29 @@ static void print_targets(int did_pov, int nscenes)
         if (n)
             printf("   (4) overall (geometric mean) %.1fx (beyond constant %.1fx) [<= 10]: %s\n",
                    exp(lr / n), nb ? exp(lb / nb) : -1.0, verdict(exp(lr / n) <= 10));
+        /* SDL splines: POV-Ray's cubic_spline against the expanded polynomial */
+        {
+            double ls = 0, mx = 0;
+            int ns = 0;
+            for (int si = 0; si < nscenes; si++) {
+                const struct pov_res *p = &pov_res[si];
+                if (!p->ok || !(p->ns_spline > 0))
+                    continue;
+                ls += log(p->ns_spline / p->ns_exact);
+                if (p->spline_max > mx)
+                    mx = p->spline_max;
+                ns++;
+            }
+            if (ns)
+                printf("   (reported) POV-Ray's cubic_spline colour maps against the expanded "
+                       "polynomial: %.2fx the time per pixel (geometric mean), images differ by "
+                       "at most %.2g\n",
+                       exp(ls / ns), mx);
+        }
     } else {
         printf("   (4) POV-Ray: not measured\n");
     }
+    print_rsl_targets(nscenes);
     printf("\n");
 }
 
@@ -2470,9 +2985,12 @@ static void usage(FILE *f, const char *argv0)
             "footprint octave cut, the static scene and 2 threads; at 128x128 the octave\n"
             "count 1..10 and the footprint cut against an 8x8-supersampled reference;\n"
             "POV-Ray exact against native mode (128x128 x 2 frames, 1 thread, POV-Ray's\n"
-            "Trace Time); RSL only when `aqsis` is on PATH; and the noise's error against\n"
-            "coordinate magnitude (1..1e9) in float and double. Prints every figure, the\n"
-            "aggregated chart points and the targets. A full run takes a few minutes.\n"
+            "Trace Time); when `aqsis` and `aqsl` are on PATH, RSL exact against native\n"
+            "mode and a constant shader (128x128 x 8 frames per aqsis process, its CPU\n"
+            "time, errors against the C reference on the view's plane); and the noise's\n"
+            "error against coordinate magnitude (1..1e9) in float and double. Prints every\n"
+            "figure, the aggregated chart points and the targets. A full run takes a few\n"
+            "minutes.\n"
             "  --quick      tiny sizes, 1 repetition (a smoke test; figures meaningless)\n"
             "  --csv FILE   write one row per method x scene as CSV to FILE\n"
             "  --chart DIR  write DIR/bench.csv, bench-chart.dat, precision.csv and, with\n"
@@ -2570,10 +3088,23 @@ int ta_bench_main(int argc, char **argv)
     if (noise_measure(quick, 0) < 0)
         return 1;
     noise_report();
-    if (on_path("aqsis"))
-        note("RSL: aqsis is on PATH, but this benchmark does not time RSL renders yet");
-    else
+    if (on_path("aqsis") && on_path("aqsl")) {
+        struct rslenv E;
+        memset(&E, 0, sizeof(E));
+        printf("== rsl: %s, %d frame%s per aqsis process, aqsis CPU time (ShadingRate 0.25: "
+               "~4 shaded points per pixel); the view's plane\n",
+               quick ? "16x16" : "128x128", quick ? 1 : RSL_MAX_FRAMES, quick ? "" : "s");
+        if (rsl_setup(&E) == 0) {
+            for (int si = 0; si < NSCENES; si++)
+                study_rsl(quick, si, &E);
+        } else {
+            note("RSL study skipped: no private directory");
+        }
+        rsl_cleanup(&E);
+        printf("\n");
+    } else {
         note("RSL exact vs native skipped: no aqsis on PATH");
+    }
 
     print_table();
     na = aggregate(aggs, sizeof(aggs) / sizeof(aggs[0]));

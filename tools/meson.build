@@ -11,7 +11,7 @@ texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', '
 
 bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c',
   c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')],
-  dependencies: [texanim_dep, m_dep, thread_dep])
+  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep])
 benchmark('speed and accuracy', bench_exe,
   args: ['--chart', meson.current_build_dir() / 'bench'], timeout: 900)
 
