@@ -111,7 +111,8 @@ enum {
  * so that every octave's w is periodic too, unless TA_FRACTAL_WHOLE_LAC. */
 /* `freq` is the largest factor by which the fractal's input q scales the
  * point (e.g. the effect's scale): with a pixel footprint set (L->pixel > 0)
- * octaves whose features fall below two pixels are cut, the last one faded. */
+ * octaves whose lattice cells fall below 1.5 pixels are faded out and cut
+ * (turbulence keeps the mean of the octaves cut). */
 uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, double freq,
                           uint32_t octaves,
                           uint32_t lacunarity, uint32_t gain, int32_t seed, int flags);

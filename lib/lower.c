@@ -9,8 +9,18 @@
 
 #include "effect.h"
 #include "internal.h"
+#include "noise_int.h"
 #include "prog_int.h"
 #include "texanim/noise.h"
+
+/* The footprint cut (TA_DETAIL_FOOTPRINT): an octave keeps its full weight
+ * while its lattice cell spans at least TA_CUT_PIXELS pixels and fades to 0
+ * over the next octave (down to 0.75 pixels for lacunarity 2). Chosen
+ * against 8x8-supersampled renders of the presets (texanim bench --only
+ * octaves): 1.5 gave lower errors than 2 and 1. */
+#define TA_CUT_PIXELS 1.5
+
+
 
 int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...)
 {
@@ -206,19 +216,42 @@ double ta_effect_max_abs(const struct ta_effect *e, size_t idx)
     return a > b ? a : b;
 }
 
+/* What the turbulence octaves cut at the footprint add on average: mean
+ * times the sum over octaves k of gain^k (clamp(full - k) - clamp(cut - k)),
+ * clamp to [0, 1] being an octave's weight in the sum (the last one
+ * fractional). Uniform, and a constant when the octave count and gain are. */
+static uint32_t cut_mean(struct ta_ir *ir, uint32_t full, uint32_t cut, uint32_t gain,
+                         double mean)
+{
+    uint32_t acc = ta_ir_const(ir, 0), gk = ta_ir_const(ir, 1), zero = ta_ir_const(ir, 0),
+             one = ta_ir_const(ir, 1);
+    int k;
+    for (k = 0; k < TA_MAX_OCTAVES; k++) {
+        uint32_t kk = ta_ir_const(ir, k);
+        uint32_t d = ta_ir_op2(
+            ir, TA_OP_SUB, ta_ir_op3(ir, TA_OP_CLAMP, ta_ir_op2(ir, TA_OP_SUB, full, kk), zero, one),
+            ta_ir_op3(ir, TA_OP_CLAMP, ta_ir_op2(ir, TA_OP_SUB, cut, kk), zero, one));
+        acc = ta_ir_op2(ir, TA_OP_ADD, acc, ta_ir_op2(ir, TA_OP_MUL, gk, d));
+        gk = ta_ir_op2(ir, TA_OP_MUL, gk, gain);
+    }
+    return ta_ir_op2(ir, TA_OP_MUL, ta_ir_const(ir, mean), acc);
+}
+
 uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, double freq,
                           uint32_t octaves, uint32_t lacunarity, uint32_t gain, int32_t seed,
                           int flags)
 {
     struct ta_ir *ir = L->ir;
     int turb = (flags & TA_FRACTAL_TURB) != 0;
+    uint32_t full = octaves, sum;
     if (L->pixel > 0 && freq > 0) {
-        /* Octave i has features of 1 / (freq lac^i) units; keep those of at
-         * least two pixels: i < 1 + log(1 / (2 pixel freq)) / log(lac). */
+        /* Octave i has lattice cells of 1 / (freq lac^i) units; its weight
+         * is clamp(m - i, 0, 1) with m = 1 + log(1 / (TA_CUT_PIXELS pixel
+         * freq)) / log(lac). Cut turbulence octaves leave their mean. */
         const struct ta_node *ln = &ir->nodes[lacunarity];
         double lac = ln->op == TA_OP_CONST ? ln->imm[0] : 2;
         if (lac > 1) {
-            double m = 1 + log(1 / (2 * L->pixel * freq)) / log(lac);
+            double m = 1 + log(1 / (TA_CUT_PIXELS * L->pixel * freq)) / log(lac);
             if (m < 0)
                 m = 0;
             if (m < TA_MAX_OCTAVES)
@@ -235,11 +268,16 @@ uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, do
         args[2] = octaves;
         args[3] = lacunarity;
         args[4] = gain;
-        return ta_ir_op(ir, turb ? TA_OP_TURB4 : TA_OP_FBM4, args, 5, seed, wp);
+        sum = ta_ir_op(ir, turb ? TA_OP_TURB4 : TA_OP_FBM4, args, 5, seed, wp);
     } else {
         uint32_t args[4] = { q, octaves, lacunarity, gain };
-        return ta_ir_op(ir, turb ? TA_OP_TURB : TA_OP_FBM, args, 4, seed, 0);
+        sum = ta_ir_op(ir, turb ? TA_OP_TURB : TA_OP_FBM, args, 4, seed, 0);
     }
+    if (turb && octaves != full)
+        sum = ta_ir_op2(ir, TA_OP_ADD, sum,
+                        cut_mean(ir, full, octaves, gain,
+                                 w ? TA_SNOISE4_MEAN_ABS : TA_SNOISE3_MEAN_ABS));
+    return sum;
 }
 
 void ta_prog_params_default(struct ta_prog_params *p)

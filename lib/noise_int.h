@@ -12,6 +12,13 @@
 #define TA_SNOISE3_SCALE 0.96
 #define TA_SNOISE4_SCALE 0.64
 
+/* The mean of |s| over space, for turbulence octaves cut at the pixel
+ * footprint (their average over a pixel): measured over 2e7 random points
+ * of one period for seeds 0, 1, 2 (0.21143 and 0.15252, standard error
+ * 3e-5; tests/test_noise.c checks them). The mean of s is 0 (|mean| < 2e-4). */
+#define TA_SNOISE3_MEAN_ABS 0.21143
+#define TA_SNOISE4_MEAN_ABS 0.15252
+
 /* Batched signed noises (out = s). wperiod as in ta_noise4 (0 = 289). */
 void ta_snoise3_batch(size_t n, const double *x, const double *y, const double *z, int seed,
                       double *out);

@@ -16,6 +16,7 @@ unit_tests = {
   'locale': 'test_locale.c',
   'limits': 'test_limits.c',
   'fullrun': 'test_fullrun.c',
+  'detail': 'test_detail.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,

@@ -1255,6 +1255,33 @@ static void test_reference_model(void **state)
     }
 }
 
+/* The means of |s| that the footprint cut adds for cut turbulence octaves
+ * (lib/noise_int.h), over 1e6 random points of a period (standard error
+ * about 1.3e-4): within 1e-3. The mean of s itself is 0. */
+static void test_mean_abs(void **state)
+{
+    struct rng r = { 0x3ea2u };
+    double a3 = 0, a4 = 0, m3 = 0, m4 = 0;
+    const long n = 1000000;
+    long i;
+    (void)state;
+    for (i = 0; i < n; i++) {
+        double x = rng_range(&r, 0, 289), y = rng_range(&r, 0, 289), z = rng_range(&r, 0, 289),
+               w = rng_range(&r, 0, 289);
+        double s3 = ta_snoise3(x, y, z, (int)(i % 7)), s4 = 2 * ta_noise4(x, y, z, w, 0, 0) - 1;
+        a3 += fabs(s3);
+        a4 += fabs(s4);
+        m3 += s3;
+        m4 += s4;
+    }
+    print_message("E|s3| %.5f (constant %.5f), E|s4| %.5f (constant %.5f), E s3 %.5f, E s4 %.5f\n",
+                  a3 / n, TA_SNOISE3_MEAN_ABS, a4 / n, TA_SNOISE4_MEAN_ABS, m3 / n, m4 / n);
+    assert_near(a3 / n, TA_SNOISE3_MEAN_ABS, 1e-3);
+    assert_near(a4 / n, TA_SNOISE4_MEAN_ABS, 1e-3);
+    assert_near(m3 / n, 0, 1e-3);
+    assert_near(m4 / n, 0, 1e-3);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1273,6 +1300,7 @@ int main(void)
         cmocka_unit_test(test_vnoise),
         cmocka_unit_test(test_gradient_sets),
         cmocka_unit_test(test_reference_model),
+        cmocka_unit_test(test_mean_abs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

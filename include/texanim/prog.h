@@ -25,9 +25,11 @@ extern "C" {
 typedef struct ta_prog ta_prog;
 
 /* How much detail a program models. FOOTPRINT stops adding fractal octaves
- * whose features are smaller than two pixels of the scene's camera and
- * image size (the last one faded in), in the C reference and in every
- * emitted shader alike: detail finer than a pixel only aliases. */
+ * whose lattice cells are smaller than the pixels of the scene's camera and
+ * image size: full weight down to 1.5 pixels, faded to 0 over the next
+ * octave; turbulence adds the mean of the octaves it cuts (|noise| does not
+ * average to 0). The same in the C reference and in every emitted shader:
+ * detail finer than a pixel only aliases. */
 enum ta_detail {
     TA_DETAIL_FULL = 0,
     TA_DETAIL_FOOTPRINT,
