@@ -2670,9 +2670,15 @@ static const char *chart_label(const char *method, char *buf, size_t n)
     return buf;
 }
 
+static int close_points(const struct agg *p, const struct agg *q)
+{
+    double rx = p->ratio / q->ratio, ry = plot_err(p) / plot_err(q);
+    return rx > 1 / 1.1 && rx < 1.1 && ry > 1 / 1.1 && ry < 1.1;
+}
+
 static int write_chart_data(const char *dir, struct agg *a, size_t na)
 {
-    char path[1024], *tmp, lab[64];
+    char path[1024], *tmp, lab[128];
     FILE *f;
     snprintf(path, sizeof(path), "%s/bench-chart.dat", dir);
     if (!(f = open_tmp(path, &tmp)))
@@ -2713,8 +2719,25 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
         fprintf(f, "# block %d\n", blk);
         for (size_t i = 0; i < n; i++) {
             const struct agg *p = &a[idx[i]];
-            fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%d\n", chart_label(p->method, lab, sizeof(lab)),
-                    p->ratio, plot_err(p), p->rms, p->max, p->nscenes);
+            int dup = 0;
+            /* points within 10% of an earlier one in both axes share its
+             * entry, labelled "a = b", so that labels do not overprint */
+            for (size_t j = 0; j < i && !dup; j++)
+                dup = blk == 0 && close_points(&a[idx[j]], p);
+            if (dup)
+                continue;
+            chart_label(p->method, lab, sizeof(lab));
+            for (size_t j = i + 1; j < n; j++) {
+                char l2[64];
+                if (blk == 0 && close_points(p, &a[idx[j]]) &&
+                    strlen(lab) + 3 + strlen(chart_label(a[idx[j]].method, l2, sizeof(l2))) <
+                        sizeof(lab)) {
+                    strcat(lab, " = ");
+                    strcat(lab, l2);
+                }
+            }
+            fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%d\n", lab, p->ratio, plot_err(p), p->rms, p->max,
+                    p->nscenes);
         }
     }
     return close_tmp(f, tmp, path);
@@ -2976,7 +2999,7 @@ static void print_targets(int did_pov, int nscenes)
 static void usage(FILE *f, const char *argv0)
 {
     fprintf(f,
-            "usage: %s [--quick] [--csv FILE] [--chart DIR] [--no-pov] [--help]\n"
+            "usage: %s [--quick] [--csv FILE] [--chart DIR] [--no-pov] [--only STUDY] [--help]\n"
             "The speed-against-accuracy benchmark (issue 6). For the presets flame, lens,\n"
             "planet, absorption and apple it measures, in one run: the noise against a\n"
             "scalar Perlin improved noise (%dx%d grid, spacings 1/32 and 1.618, %d-octave\n"
@@ -2997,6 +3020,8 @@ static void usage(FILE *f, const char *argv0)
             "               gnuplot, bench.svg, bench.png, precision.svg, precision.png\n"
             "               (script: tools/bench-chart.gp, or $TEXANIM_BENCH_CHART_GP)\n"
             "  --no-pov     skip the POV-Ray study\n"
+            "  --only STUDY run one study: noise (with the precision study), main,\n"
+            "               octaves, pov or rsl (no targets are printed)\n"
             "  --help       this text\n",
             argv0, GRID_MAX, GRID_MAX, OCTAVES);
 }
@@ -3004,7 +3029,7 @@ static void usage(FILE *f, const char *argv0)
 int ta_bench_main(int argc, char **argv)
 {
     int quick = 0, no_pov = 0, did_pov = 0, fails = 0;
-    const char *csv = NULL, *chart = NULL;
+    const char *csv = NULL, *chart = NULL, *only = NULL;
     double t_start = wall_s();
     struct agg aggs[64];
     size_t na;
@@ -3014,6 +3039,14 @@ int ta_bench_main(int argc, char **argv)
             quick = 1;
         } else if (strcmp(argv[a], "--no-pov") == 0) {
             no_pov = 1;
+        } else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc) {
+            only = argv[++a];
+            if (strcmp(only, "noise") && strcmp(only, "main") && strcmp(only, "octaves") &&
+                strcmp(only, "pov") && strcmp(only, "rsl")) {
+                fprintf(stderr, PROG ": --only takes noise, main, octaves, pov or rsl, not '%s'\n",
+                        only);
+                return 2;
+            }
         } else if (strcmp(argv[a], "--csv") == 0 && a + 1 < argc) {
             csv = argv[++a];
         } else if (strcmp(argv[a], "--chart") == 0 && a + 1 < argc) {
@@ -3043,30 +3076,38 @@ int ta_bench_main(int argc, char **argv)
            "repetitions; load average %.2f\n\n",
            ta_version_string(), quick ? ", --quick (tiny sizes: figures meaningless)" : "",
            load_average());
-    printf("== noise: first pass (reported at the end)\n\n");
-    fflush(stdout);
-    if (noise_measure(quick, 1) < 0)
-        return 1;
-    study_precision(quick);
+#define RUN(study) (!only || !strcmp(only, study))
+    if (RUN("noise")) {
+        printf("== noise: first pass (reported at the end)\n\n");
+        fflush(stdout);
+        if (noise_measure(quick, 1) < 0)
+            return 1;
+        study_precision(quick);
+    }
+    if (RUN("main")) {
+        printf("== main: %s, %d frames, 1 thread; ratios against c-double "
+               "(ta_render_scene_rows)\n",
+               quick ? "64x64" : "512x512", quick ? 2 : 8);
+        for (int si = 0; si < NSCENES; si++)
+            if (study_main(quick, si) < 0) {
+                note("%s: main study failed", scene_names[si]);
+                fails++;
+            }
+        printf("\n");
+    }
+    if (RUN("octaves")) {
+        printf("== octaves: %s, %d frames; error against the full program supersampled %s\n",
+               quick ? "32x32" : "128x128", quick ? 2 : 8, quick ? "2x2" : "8x8");
+        for (int si = 0; si < NSCENES; si++)
+            if (study_octaves(quick, si) < 0) {
+                note("%s: octave study failed", scene_names[si]);
+                fails++;
+            }
+        printf("\n");
+    }
 
-    printf("== main: %s, %d frames, 1 thread; ratios against c-double "
-           "(ta_render_scene_rows)\n",
-           quick ? "64x64" : "512x512", quick ? 2 : 8);
-    for (int si = 0; si < NSCENES; si++)
-        if (study_main(quick, si) < 0) {
-            note("%s: main study failed", scene_names[si]);
-            fails++;
-        }
-    printf("\n== octaves: %s, %d frames; error against the full program supersampled %s\n",
-           quick ? "32x32" : "128x128", quick ? 2 : 8, quick ? "2x2" : "8x8");
-    for (int si = 0; si < NSCENES; si++)
-        if (study_octaves(quick, si) < 0) {
-            note("%s: octave study failed", scene_names[si]);
-            fails++;
-        }
-    printf("\n");
-
-    if (no_pov) {
+    if (!RUN("pov")) {
+    } else if (no_pov) {
         note("POV-Ray study skipped (--no-pov)");
     } else if (!on_path("povray")) {
         note("POV-Ray study skipped: no povray on PATH");
@@ -3085,10 +3126,13 @@ int ta_bench_main(int argc, char **argv)
         pov_cleanup(&P);
         printf("\n");
     }
-    if (noise_measure(quick, 0) < 0)
-        return 1;
-    noise_report();
-    if (on_path("aqsis") && on_path("aqsl")) {
+    if (RUN("noise")) {
+        if (noise_measure(quick, 0) < 0)
+            return 1;
+        noise_report();
+    }
+    if (!RUN("rsl")) {
+    } else if (on_path("aqsis") && on_path("aqsl")) {
         struct rslenv E;
         memset(&E, 0, sizeof(E));
         printf("== rsl: %s, %d frame%s per aqsis process, aqsis CPU time (ShadingRate 0.25: "
@@ -3111,7 +3155,9 @@ int ta_bench_main(int argc, char **argv)
     mark_pareto(aggs, na, PANEL_IMPL);
     mark_pareto(aggs, na, PANEL_DETAIL);
     print_aggregates(aggs, na);
-    print_targets(did_pov, NSCENES);
+    if (!only)
+        print_targets(did_pov, NSCENES);
+#undef RUN
 
     if (nnotes) {
         printf("== notes\n");
