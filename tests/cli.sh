@@ -248,6 +248,10 @@ g_help() {
         expect "$c --help" 0 "$T" $c --help
         that "$c --help: a usage line on stdout" out_has "usage:"
     done
+    expect "bench --only octaves --quick" 0 "$T" bench --quick --only octaves
+    that "bench --only octaves: that study alone" sh -c 'grep -q "== octaves" out && ! grep -q "== main" out && ! grep -q "== targets" out'
+    expect "bench --only with a bad study" 2 "$T" bench --only nosuch
+    that "bench --only nosuch: message" err_has "--only takes noise, main, octaves, pov or rsl"
 }
 
 g_emit() {
