@@ -1919,8 +1919,12 @@ static int study_pov(int quick, int si, struct povenv *P)
                 }
             }
             /* The modes in turn, PR times; the fastest of each. */
-            for (int rep = 0; rep < PR && !bad; rep++) {
+            /* native traces are short (~0.05 s a frame here): three times
+             * as many runs of it, for a steadier denominator */
+            for (int rep = 0; rep < 3 * PR && !bad; rep++) {
                 for (m = 0; m < 3 && !bad; m++) {
+                    if (m != 1 && rep >= PR)
+                        continue;
                     if (pov_run(P, text[m].data, W, H, &trace, rep == 0 ? img : NULL, err,
                                 sizeof(err)) < 0) {
                         bad = 1;
