@@ -916,6 +916,30 @@ static void test_conformance_effects(void **state)
         ta_prog_destroy(&progs[w]);
 }
 
+/* Appends every preset's program to progs and a unit per preset and time
+ * (two times) to units; `splines` sets ep.native_splines. */
+static void preset_units(struct unit *units, size_t *nu, ta_prog **progs, size_t *np,
+                         const double times[2], int splines)
+{
+    struct ta_error err;
+    size_t i;
+    int k;
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&progs[*np], s, NULL, &err), 0);
+        ta_scene_destroy(&s);
+        for (k = 0; k < 2; k++) {
+            units[*nu].p = progs[*np];
+            units[*nu].t = times[k];
+            units[*nu].native = 0;
+            units[*nu].splines = splines;
+            (*nu)++;
+        }
+        (*np)++;
+    }
+}
+
 /* Every preset at two times, and every registered effect in a small scene
  * of its kind (a base alone, a motion or shape before/after fbm, a colour
  * map after fbm), with default parameters: POV-Ray's values equal ta_eval. */
@@ -932,20 +956,7 @@ static void test_conformance_presets(void **state)
     memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
-    for (i = 0; i < ta_preset_count(); i++) {
-        ta_scene *s = NULL;
-        int k;
-        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
-        assert_int_equal(ta_prog_create(&progs[np], s, NULL, &err), 0);
-        ta_scene_destroy(&s);
-        for (k = 0; k < 2; k++) {
-            units[nu].p = progs[np];
-            units[nu].t = times[k];
-            units[nu].native = 0;
-            nu++;
-        }
-        np++;
-    }
+    preset_units(units, &nu, progs, &np, times, 0);
     for (i = 0; i < ta_effect_count(); i++) {
         const struct ta_effect_info *ei = ta_effect_info_get(i);
         ta_scene *s = NULL;
@@ -983,29 +994,16 @@ static void test_conformance_native_splines(void **state)
     size_t nu = 0, np = 0, i;
     struct points pt;
     struct stats st;
-    struct ta_error err;
-    int k, fold, ncubic = 0;
+    int fold, ncubic = 0;
     (void)state;
     memset(units, 0, sizeof(units));
     if (!need_povray())
         skip();
-    for (i = 0; i < ta_preset_count(); i++) {
-        ta_scene *s = NULL;
-        char *inc;
-        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
-        assert_int_equal(ta_prog_create(&progs[np], s, NULL, &err), 0);
-        ta_scene_destroy(&s);
-        inc = emit_text_sp(progs[np], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0, 1);
+    preset_units(units, &nu, progs, &np, times, 1);
+    for (i = 0; i < np; i++) {
+        char *inc = emit_text_sp(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0, 1);
         ncubic += strstr(inc, "cubic_spline") != NULL;
         free(inc);
-        for (k = 0; k < 2; k++) {
-            units[nu].p = progs[np];
-            units[nu].t = times[k];
-            units[nu].native = 0;
-            units[nu].splines = 1;
-            nu++;
-        }
-        np++;
     }
     /* the palettes of most presets are catmull-rom */
     assert_true(ncubic >= 5);

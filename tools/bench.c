@@ -2481,34 +2481,67 @@ done:
     return ret;
 }
 
-/* The RSL line of the targets (no target is set: reported as measured). */
-static void print_rsl_targets(int nscenes)
+static const char *verdict(int ok)
+{
+    return ok ? "holds" : "MISSED";
+}
+
+/* One renderer's exact/native per-pixel ratios for the targets: per scene
+ * and the geometric mean, also beyond the constant pigment or shader
+ * (target <= 0: none set, reported as measured). */
+struct ratio_in {
+    int ok;
+    double ns_exact, ns_native, ns_const;
+};
+
+static void print_exact_native(const char *num, const char *renderer, const char *constant,
+                               const struct ratio_in *r, int nscenes, double target)
 {
     double lr = 0, lb = 0;
     int n = 0, nb = 0;
+    char tg[48];
+    if (target > 0)
+        snprintf(tg, sizeof(tg), "<= %g", target);
+    else
+        snprintf(tg, sizeof(tg), "no target");
     for (int si = 0; si < nscenes; si++) {
-        const struct rsl_res *p = &rsl_res[si];
-        double rb = -1;
+        const struct ratio_in *p = &r[si];
+        double rb = -1, q;
         if (!p->ok)
             continue;
         if (p->ns_const >= 0 && p->ns_native > p->ns_const)
             rb = (p->ns_exact - p->ns_const) / (p->ns_native - p->ns_const);
-        lr += log(p->ns_exact / p->ns_native);
+        q = p->ns_exact / p->ns_native;
+        lr += log(q);
         n++;
         if (rb > 0) {
             lb += log(rb);
             nb++;
         }
-        printf("   (5) %-10s RSL exact/native per pixel %.1fx (beyond a constant shader %.1fx) "
-               "[no target: as measured]\n",
-               scene_names[si], p->ns_exact / p->ns_native, rb);
+        printf("   (%s) %-10s %s exact/native per pixel %.1fx (beyond a constant %s %.1fx) "
+               "[%s]: %s\n",
+               num, scene_names[si], renderer, q, constant, rb, tg,
+               target > 0 ? verdict(q <= target) : "as measured");
     }
     if (n)
-        printf("   (5) overall (geometric mean) %.1fx (beyond constant %.1fx) [no target: as "
-               "measured]\n",
-               exp(lr / n), nb ? exp(lb / nb) : -1.0);
+        printf("   (%s) overall (geometric mean) %.1fx (beyond constant %.1fx) [%s]: %s\n", num,
+               exp(lr / n), nb ? exp(lb / nb) : -1.0, tg,
+               target > 0 ? verdict(exp(lr / n) <= target) : "as measured");
     else
-        printf("   (5) RSL: not measured\n");
+        printf("   (%s) %s: not measured\n", num, renderer);
+}
+
+/* The RSL line of the targets (no target is set: reported as measured). */
+static void print_rsl_targets(int nscenes)
+{
+    struct ratio_in r[NSCENES];
+    for (int si = 0; si < nscenes; si++) {
+        r[si].ok = rsl_res[si].ok;
+        r[si].ns_exact = rsl_res[si].ns_exact;
+        r[si].ns_native = rsl_res[si].ns_native;
+        r[si].ns_const = rsl_res[si].ns_const;
+    }
+    print_exact_native("5", "RSL", "shader", r, nscenes, 0);
 }
 
 /* ------------------------------------------------------------------------
@@ -2874,11 +2907,6 @@ static void print_aggregates(const struct agg *a, size_t na)
     printf("\n");
 }
 
-static const char *verdict(int ok)
-{
-    return ok ? "holds" : "MISSED";
-}
-
 static void print_targets(int did_pov, int nscenes)
 {
     printf("== targets\n");
@@ -2947,29 +2975,14 @@ static void print_targets(int did_pov, int nscenes)
     }
     /* 4: POV-Ray exact against native. */
     if (did_pov) {
-        double lr = 0, lb = 0;
-        int n = 0, nb = 0;
+        struct ratio_in r[NSCENES];
         for (int si = 0; si < nscenes; si++) {
-            const struct pov_res *p = &pov_res[si];
-            double rb = -1;
-            if (!p->ok)
-                continue;
-            if (p->ns_const >= 0 && p->ns_native > p->ns_const)
-                rb = (p->ns_exact - p->ns_const) / (p->ns_native - p->ns_const);
-            lr += log(p->ns_exact / p->ns_native);
-            n++;
-            if (rb > 0) {
-                lb += log(rb);
-                nb++;
-            }
-            printf("   (4) %-10s POV exact/native per pixel %.1fx (beyond a constant pigment "
-                   "%.1fx) [<= 10]: %s\n",
-                   scene_names[si], p->ns_exact / p->ns_native, rb,
-                   verdict(p->ns_exact / p->ns_native <= 10));
+            r[si].ok = pov_res[si].ok;
+            r[si].ns_exact = pov_res[si].ns_exact;
+            r[si].ns_native = pov_res[si].ns_native;
+            r[si].ns_const = pov_res[si].ns_const;
         }
-        if (n)
-            printf("   (4) overall (geometric mean) %.1fx (beyond constant %.1fx) [<= 10]: %s\n",
-                   exp(lr / n), nb ? exp(lb / nb) : -1.0, verdict(exp(lr / n) <= 10));
+        print_exact_native("4", "POV", "pigment", r, nscenes, 10);
         /* SDL splines: POV-Ray's cubic_spline against the expanded polynomial */
         {
             double ls = 0, mx = 0;
