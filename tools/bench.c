@@ -1775,6 +1775,42 @@ static int read_ppm(const char *path, int w, int h, double *rgb)
     return 0;
 }
 
+/* Runs argv[0] (from PATH) in dir with HOME = dir (and POVINI = povini when
+ * set), its stdout and stderr into logp, and waits for it. Returns 0 and
+ * its wait status, or -1 with a message. A child that cannot open the log
+ * or enter dir exits 126, one that cannot run argv[0] 127. */
+static int run_logged(const char *dir, const char *logp, const char *povini,
+                      const char *const argv[], int *status, char *err, size_t errsize)
+{
+    pid_t pid = fork();
+    if (pid < 0) {
+        snprintf(err, errsize, "fork: %s", strerror(errno));
+        return -1;
+    }
+    if (pid == 0) {
+        int fd = open(logp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        if (fd < 0)
+            _exit(126);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        close(fd);
+        if (chdir(dir) != 0)
+            _exit(126);
+        setenv("HOME", dir, 1);
+        if (povini)
+            setenv("POVINI", povini, 1);
+        /* execvp does not write to argv; its prototype predates const */
+        execvp(argv[0], (char *const *)argv);
+        _exit(127);
+    }
+    while (waitpid(pid, status, 0) < 0)
+        if (errno != EINTR) {
+            snprintf(err, errsize, "waitpid: %s", strerror(errno));
+            return -1;
+        }
+    return 0;
+}
+
 /* Runs POV-Ray on the scene text; returns 0 and POV-Ray's Trace Time in
  * seconds (its CPU-seconds figure; the elapsed one when that is missing),
  * and reads the image when rgb is not NULL. */
@@ -1783,7 +1819,6 @@ static int pov_run(struct povenv *P, const char *text, int w, int h, double *tra
 {
     char scene[700], img[700], logp[700], wopt[32], hopt[32], inopt[720], outopt[720], ini[700],
         line[512];
-    pid_t pid;
     int status;
     FILE *lf;
     snprintf(scene, sizeof(scene), "%s/f.pov", P->dir);
@@ -1799,32 +1834,13 @@ static int pov_run(struct povenv *P, const char *text, int w, int h, double *tra
         snprintf(err, errsize, "cannot write the scene file");
         return -1;
     }
-    pid = fork();
-    if (pid < 0) {
-        snprintf(err, errsize, "fork: %s", strerror(errno));
-        return -1;
-    }
-    if (pid == 0) {
-        int fd = open(logp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        if (fd >= 0) {
-            dup2(fd, 1);
-            dup2(fd, 2);
-            close(fd);
-        }
-        if (chdir(P->dir) != 0)
-            _exit(126);
-        setenv("HOME", P->dir, 1);
-        setenv("POVINI", ini, 1);
-        execlp("povray", "povray", inopt, outopt, wopt, hopt, "+FP16", "-D", "+WT1",
-               "+L/usr/share/povray-3.7/include", "Antialias=Off", "File_Gamma=1.0",
-               "Verbose=Off", (char *)NULL);
-        _exit(127);
-    }
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) {
-            snprintf(err, errsize, "waitpid: %s", strerror(errno));
+    {
+        const char *const av[] = { "povray", inopt, outopt, wopt, hopt, "+FP16", "-D", "+WT1",
+                                   "+L/usr/share/povray-3.7/include", "Antialias=Off",
+                                   "File_Gamma=1.0", "Verbose=Off", NULL };
+        if (run_logged(P->dir, logp, ini, av, &status, err, errsize) < 0)
             return -1;
-        }
+    }
     *trace = -1;
     lf = fopen(logp, "r");
     if (lf) {
@@ -2126,7 +2142,6 @@ static int rsl_child(const struct rslenv *E, const char *exe, const char *a1, co
 {
     char logp[700];
     struct rusage r0, r1;
-    pid_t pid;
     int status;
     snprintf(logp, sizeof(logp), "%s/" RSL_LOG, E->dir);
     *cpu = -1;
@@ -2134,29 +2149,11 @@ static int rsl_child(const struct rslenv *E, const char *exe, const char *a1, co
         snprintf(err, errsize, "getrusage: %s", strerror(errno));
         return -1;
     }
-    pid = fork();
-    if (pid < 0) {
-        snprintf(err, errsize, "fork: %s", strerror(errno));
-        return -1;
-    }
-    if (pid == 0) {
-        int fd = open(logp, O_WRONLY | O_CREAT | O_TRUNC, 0600);
-        if (fd < 0)
-            _exit(126);
-        dup2(fd, 1);
-        dup2(fd, 2);
-        close(fd);
-        if (chdir(E->dir) != 0)
-            _exit(126);
-        setenv("HOME", E->dir, 1);
-        execlp(exe, exe, a1, a2, a3, (char *)NULL);
-        _exit(127);
-    }
-    while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR) {
-            snprintf(err, errsize, "waitpid: %s", strerror(errno));
+    {
+        const char *const av[] = { exe, a1, a2, a3, NULL };
+        if (run_logged(E->dir, logp, NULL, av, &status, err, errsize) < 0)
             return -1;
-        }
+    }
     if (getrusage(RUSAGE_CHILDREN, &r1) == 0)
         *cpu = tv_s(r1.ru_utime) - tv_s(r0.ru_utime) + tv_s(r1.ru_stime) - tv_s(r0.ru_stime);
     if (!WIFEXITED(status)) {
