@@ -76,7 +76,10 @@ test('cli', find_program('cli.sh'),
   timeout: 600)
 
 # The benchmark binary runs (figures are not asserted: that is the benchmark's job).
-test('bench smoke', bench_exe, args: ['--quick', '--no-pov'], suite: 'unit', timeout: 120)
+# Its own suite: it links OpenImageIO (the RSL study reads Aqsis's TIFFs), whose
+# start-up code valgrind cannot run (SIGILL in libhwy), so .ci/run gives it to
+# the sanitizer build but not to the valgrind run of the unit suite.
+test('bench smoke', bench_exe, args: ['--quick', '--no-pov'], suite: 'bench', timeout: 120)
 
 # The effect reference in texanim(5) is the descriptors' (see tools/update-man.sh).
 test('man effects', find_program('../tools/update-man.sh'),
