@@ -397,17 +397,6 @@ static int isnumv(const struct pov *P, uint32_t a, double v)
     return isnum(P, a) && P->n[a].num == v;
 }
 
-static double smoothstep1(double lo, double hi, double x)
-{
-    double v;
-    if (x < lo)
-        return 0;
-    if (x >= hi)
-        return 1;
-    v = (x - lo) / (hi - lo);
-    return v * v * (3 - 2 * v);
-}
-
 /* An operation, folded when C computes exactly what POV-Ray would. */
 static uint32_t sop(struct pov *P, int op, const uint32_t *args, uint32_t nargs)
 {
@@ -499,7 +488,7 @@ static uint32_t scall(struct pov *P, int helper, const uint32_t *args, uint32_t 
         return snum(P, a - b * floor(a / b));
     }
     if (allnum && helper == FH_SMOOTH)
-        return snum(P, smoothstep1(P->n[args[0]].num, P->n[args[1]].num, P->n[args[2]].num));
+        return snum(P, ta_smoothstep(P->n[args[0]].num, P->n[args[1]].num, P->n[args[2]].num));
     return sintern(P, S_CALL, helper, 0, args, nargs);
 }
 
@@ -1179,6 +1168,62 @@ static void t_cell(struct ta_buf *b, const char *v, const char *t)
     ta_buf_printf(b, "mod((floor(mod(%s,289))+%s),289)", v, t);
 }
 
+/* The last stage of the noise chains: function(t, a, b) = scale * lerp. */
+static void t_last_stage(struct pov *P, struct ta_buf *b, const char *name, const char *scale)
+{
+    char (*q)[48] = P->pool;
+    fn_head(P, b, name, 3);
+    ta_buf_printf(b, "(%s*", scale);
+    t_lerp(b, q[0], q[1], q[2]);
+    ta_buf_puts(b, ")\n}\n");
+}
+
+/* A lerp stage of the noise chains: function(t, p1 .. p_npass, a0, b0, a1,
+ * b1, ...) calling next(p1 .. p_npass, lerp(t, a0, b0), ...). */
+static void t_lerp_stage(struct pov *P, struct ta_buf *b, const char *name, const char *next,
+                         int npass, int nlerps)
+{
+    char (*q)[48] = P->pool;
+    int k;
+    fn_head(P, b, name, 1 + npass + 2 * nlerps);
+    ta_buf_printf(b, "%s(", next);
+    for (k = 0; k < npass; k++)
+        ta_buf_printf(b, "%s,", q[1 + k]);
+    for (k = 0; k < nlerps; k++) {
+        if (k)
+            ta_buf_puts(b, ",");
+        t_lerp(b, q[0], q[1 + npass + 2 * k], q[2 + npass + 2 * k]);
+    }
+    ta_buf_puts(b, ")\n}\n");
+}
+
+/* The gradient stage: function(f_1 .. f_dim, h over the 2^dim corners)
+ * calling next(the fades, each corner's gradient dot its offsets), with
+ * the corner bits in axis order (bit k: f_k - 1 instead of f_k). */
+static void t_grad_stage(struct pov *P, struct ta_buf *b, const char *name, const char *next,
+                         int dim)
+{
+    char (*q)[48] = P->pool;
+    char g[4][64];
+    int k, s, nc = 1 << dim;
+    fn_head(P, b, name, dim + nc);
+    for (k = 0; k < dim; k++)
+        snprintf(g[k], sizeof(g[k]), "(%s-1)", q[k]);
+    ta_buf_printf(b, "%s(", next);
+    for (k = 0; k < dim; k++) {
+        t_fade(b, q[k]);
+        ta_buf_puts(b, ",");
+    }
+    for (s = 0; s < nc; s++) {
+        const char *d[4];
+        for (k = 0; k < dim; k++)
+            d[k] = (s >> k) & 1 ? g[k] : q[k];
+        ta_buf_puts(b, "\n  ");
+        t_grad(b, q[dim + s], 0, dim == 3 ? 15 : 31, d, dim);
+        ta_buf_puts(b, s < nc - 1 ? "," : ")\n}\n");
+    }
+}
+
 /* Exact signed 3-D noise: function(x, y, z, 289 + seed) in 8 stages. */
 static void helper_sn3(struct pov *P, struct ta_buf *b, const char *entry)
 {
@@ -1189,48 +1234,13 @@ static void helper_sn3(struct pov *P, struct ta_buf *b, const char *entry)
     for (k = 1; k < 8; k++)
         ta_names_fresh(P->names, "n", nm[k], sizeof(nm[k]));
     ta_buf_puts(b, "// exact signed 3-D noise (lib/noise_tmpl.h): function(x, y, z, 289 + seed)\n");
-    /* stage 7: (w, e, f) -> 0.96 lerp */
-    fn_head(P, b, nm[7], 3);
-    ta_buf_puts(b, "(0.96*");
-    t_lerp(b, q[0], q[1], q[2]);
-    ta_buf_puts(b, ")\n}\n");
-    /* stage 6: (v, w, a, b, c, d) */
-    fn_head(P, b, nm[6], 6);
-    ta_buf_printf(b, "%s(%s,", nm[7], q[1]);
-    t_lerp(b, q[0], q[2], q[3]);
-    ta_buf_puts(b, ",");
-    t_lerp(b, q[0], q[4], q[5]);
-    ta_buf_puts(b, ")\n}\n");
-    /* stage 5: (u, v, w, n000, n100, n010, n110, n001, n101, n011, n111) */
-    fn_head(P, b, nm[5], 11);
-    ta_buf_printf(b, "%s(%s,%s", nm[6], q[1], q[2]);
-    for (k = 0; k < 4; k++) {
-        ta_buf_puts(b, ",");
-        t_lerp(b, q[0], q[3 + 2 * k], q[4 + 2 * k]);
-    }
-    ta_buf_puts(b, ")\n}\n");
+    /* stage 7: (w, e, f) -> 0.96 lerp; 6: (v, w, a, b, c, d); 5: (u, v, w,
+     * n000, n100, n010, n110, n001, n101, n011, n111) */
+    t_last_stage(P, b, nm[7], "0.96");
+    t_lerp_stage(P, b, nm[6], nm[7], 1, 2);
+    t_lerp_stage(P, b, nm[5], nm[6], 2, 4);
     /* stage 4: (fx, fy, fz, h000 .. h111) -> fades and gradients */
-    fn_head(P, b, nm[4], 11);
-    {
-        char g[3][64];
-        snprintf(g[0], sizeof(g[0]), "(%s-1)", q[0]);
-        snprintf(g[1], sizeof(g[1]), "(%s-1)", q[1]);
-        snprintf(g[2], sizeof(g[2]), "(%s-1)", q[2]);
-        ta_buf_printf(b, "%s(", nm[5]);
-        for (k = 0; k < 3; k++) {
-            t_fade(b, q[k]);
-            ta_buf_puts(b, ",");
-        }
-        for (s = 0; s < 8; s++) {
-            const char *d[3];
-            d[0] = (s & 1) ? g[0] : q[0];
-            d[1] = (s & 2) ? g[1] : q[1];
-            d[2] = (s & 4) ? g[2] : q[2];
-            ta_buf_puts(b, "\n  ");
-            t_grad(b, q[3 + s], 0, 15, d, 3);
-            ta_buf_puts(b, s < 7 ? "," : ")\n}\n");
-        }
-    }
+    t_grad_stage(P, b, nm[4], nm[5], 3);
     /* stage 3: (fx, fy, fz, aa+Z, ab+Z, ba+Z, bb+Z) -> hashes mod 16 in the
      * order 000 100 010 110 001 101 011 111 */
     fn_head(P, b, nm[3], 7);
@@ -1286,56 +1296,14 @@ static void helper_sn4(struct pov *P, struct ta_buf *b, const char *entry)
         ta_names_fresh(P->names, "n", nm[k], sizeof(nm[k]));
     ta_buf_puts(b, "// exact signed 4-D noise (lib/noise_tmpl.h): function(x, y, z, w, 289 + seed,"
                    " wperiod, wperiod + seed % wperiod)\n");
-    /* stage 9: (t, r0, r1) */
-    fn_head(P, b, nm[9], 3);
-    ta_buf_puts(b, "(0.64*");
-    t_lerp(b, q[0], q[1], q[2]);
-    ta_buf_puts(b, ")\n}\n");
-    /* stage 8: (s, t, y0a, y1a, y0b, y1b) */
-    fn_head(P, b, nm[8], 6);
-    ta_buf_printf(b, "%s(%s,", nm[9], q[1]);
-    t_lerp(b, q[0], q[2], q[3]);
-    ta_buf_puts(b, ",");
-    t_lerp(b, q[0], q[4], q[5]);
-    ta_buf_puts(b, ")\n}\n");
-    /* stage 7: (v, s, t, A0, B0, C0, D0, A1, B1, C1, D1) */
-    fn_head(P, b, nm[7], 11);
-    ta_buf_printf(b, "%s(%s,%s", nm[8], q[1], q[2]);
-    for (k = 0; k < 4; k++) {
-        ta_buf_puts(b, ",");
-        t_lerp(b, q[0], q[3 + 2 * k], q[4 + 2 * k]);
-    }
-    ta_buf_puts(b, ")\n}\n");
-    /* stage 6: (u, v, s, t, n x 16) */
-    fn_head(P, b, nm[6], 20);
-    ta_buf_printf(b, "%s(%s,%s,%s", nm[7], q[1], q[2], q[3]);
-    for (k = 0; k < 8; k++) {
-        ta_buf_puts(b, ",");
-        t_lerp(b, q[0], q[4 + 2 * k], q[5 + 2 * k]);
-    }
-    ta_buf_puts(b, ")\n}\n");
+    /* stage 9: (t, r0, r1) -> 0.64 lerp; 8: (s, t, y0a, y1a, y0b, y1b); 7:
+     * (v, s, t, A0, B0, C0, D0, A1, B1, C1, D1); 6: (u, v, s, t, n x 16) */
+    t_last_stage(P, b, nm[9], "0.64");
+    t_lerp_stage(P, b, nm[8], nm[9], 1, 2);
+    t_lerp_stage(P, b, nm[7], nm[8], 2, 4);
+    t_lerp_stage(P, b, nm[6], nm[7], 3, 8);
     /* stage 5: (fx, fy, fz, fw, h x 16) -> fades and gradients */
-    fn_head(P, b, nm[5], 20);
-    {
-        char g[4][64];
-        for (k = 0; k < 4; k++)
-            snprintf(g[k], sizeof(g[k]), "(%s-1)", q[k]);
-        ta_buf_printf(b, "%s(", nm[6]);
-        for (k = 0; k < 4; k++) {
-            t_fade(b, q[k]);
-            ta_buf_puts(b, ",");
-        }
-        for (s = 0; s < 16; s++) {
-            const char *d[4];
-            d[0] = (s & 1) ? g[0] : q[0];
-            d[1] = (s & 2) ? g[1] : q[1];
-            d[2] = (s & 4) ? g[2] : q[2];
-            d[3] = (s & 8) ? g[3] : q[3];
-            ta_buf_puts(b, "\n  ");
-            t_grad(b, q[4 + s], 0, 31, d, 4);
-            ta_buf_puts(b, s < 15 ? "," : ")\n}\n");
-        }
-    }
+    t_grad_stage(P, b, nm[5], nm[6], 4);
     /* stage 4: (fx, fy, fz, fw, W, W1, aaa, aba, baa, bba, aab, abb, bab, bbb)
      * -> hashes mod 32, for W then W1, in the order 000 100 010 110 001 101
      * 011 111 (aaa baa aba bba aab bab abb bbb) */

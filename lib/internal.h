@@ -53,6 +53,20 @@ static inline uint64_t ta_hash_dbits(double d)
     return u;
 }
 
+/* smoothstep(lo, hi, x) as the evaluator computes it: 0 below lo, 1 from
+ * hi on, v^2 (3 - 2 v) with v = (x - lo) / (hi - lo) between (folding in
+ * the IR builder and in the POV-Ray emitter). */
+static inline double ta_smoothstep(double lo, double hi, double x)
+{
+    double v;
+    if (x < lo)
+        return 0;
+    if (x >= hi)
+        return 1;
+    v = (x - lo) / (hi - lo);
+    return v * v * (3 - 2 * v);
+}
+
 /* True when v is neither NaN nor infinite. */
 int ta_isfinite(double v);
 

@@ -286,17 +286,6 @@ uint32_t ta_ir_op3(struct ta_ir *ir, enum ta_op op, uint32_t a, uint32_t b, uint
     return ta_ir_op(ir, op, v, 3, 0, 0);
 }
 
-static double smoothstep1(double lo, double hi, double x)
-{
-    double v;
-    if (x < lo)
-        return 0;
-    if (x >= hi)
-        return 1;
-    v = (x - lo) / (hi - lo);
-    return v * v * (3 - 2 * v);
-}
-
 int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const double (*a)[3],
                     double ntime, const double *params, double o[3])
 {
@@ -332,7 +321,7 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
         break;
     case TA_OP_MIX: o[0] = a[0][0] * (1 - a[2][0]) + a[1][0] * a[2][0]; break;
     case TA_OP_STEP: o[0] = a[1][0] < a[0][0] ? 0 : 1; break;
-    case TA_OP_SMOOTHSTEP: o[0] = smoothstep1(a[0][0], a[1][0], a[2][0]); break;
+    case TA_OP_SMOOTHSTEP: o[0] = ta_smoothstep(a[0][0], a[1][0], a[2][0]); break;
     case TA_OP_SELLT: o[0] = a[0][0] < a[1][0] ? a[2][0] : a[3][0]; break;
     case TA_OP_VEC: o[0] = a[0][0]; o[1] = a[1][0]; o[2] = a[2][0]; break;
     case TA_OP_VX: o[0] = a[0][0]; break;
