@@ -1147,6 +1147,22 @@ enum mm {
     MM_COUNT
 };
 
+/* Renders a frame of p into img with one thread, keeps the CPU time in
+ * *best when lower, and adds the error against ref to e (when not NULL). */
+static int timed_scene(const ta_prog *p, double t, const struct ta_scene_settings *st,
+                       double *img, const double *ref, double *best, struct err_acc *e)
+{
+    double t0 = cpu_s();
+    if (ta_render_scene_rows(p, t, st, 0, st->height, img) < 0)
+        return -1;
+    t0 = cpu_s() - t0;
+    if (t0 < *best)
+        *best = t0;
+    if (e)
+        err_add(e, img, ref, 3 * (size_t)st->width * st->height);
+    return 0;
+}
+
 static int study_main(int quick, int si)
 {
     const char *name = scene_names[si];
@@ -1336,35 +1352,16 @@ static int study_main(int quick, int si)
                         err_add(&e[MM_LUT0 + k], img, ref, 3 * np);
                 }
             }
-            /* Linear palette. */
-            if (linear_differs) {
-                t0 = cpu_s();
-                if (ta_render_scene_rows(plin, t, &st, 0, H, img) < 0)
-                    goto done_bufs;
-                t0 = cpu_s() - t0;
-                if (t0 < tbest[MM_LINEAR])
-                    tbest[MM_LINEAR] = t0;
-                if (first)
-                    err_add(&e[MM_LINEAR], img, ref, 3 * np);
-            }
-            /* Footprint octave cut at this size. */
-            t0 = cpu_s();
-            if (ta_render_scene_rows(pfoot, t, &st, 0, H, img) < 0)
+            /* Linear palette, footprint octave cut at this size, static
+             * scene. */
+            if (linear_differs && timed_scene(plin, t, &st, img, ref, &tbest[MM_LINEAR],
+                                              first ? &e[MM_LINEAR] : NULL) < 0)
                 goto done_bufs;
-            t0 = cpu_s() - t0;
-            if (t0 < tbest[MM_FOOT])
-                tbest[MM_FOOT] = t0;
-            if (first)
-                err_add(&e[MM_FOOT], img, ref, 3 * np);
-            /* Static scene. */
-            t0 = cpu_s();
-            if (ta_render_scene_rows(pstat, t, &st, 0, H, img) < 0)
+            if (timed_scene(pfoot, t, &st, img, ref, &tbest[MM_FOOT],
+                            first ? &e[MM_FOOT] : NULL) < 0 ||
+                timed_scene(pstat, t, &st, img, ref, &tbest[MM_STATIC],
+                            first ? &e[MM_STATIC] : NULL) < 0)
                 goto done_bufs;
-            t0 = cpu_s() - t0;
-            if (t0 < tbest[MM_STATIC])
-                tbest[MM_STATIC] = t0;
-            if (first)
-                err_add(&e[MM_STATIC], img, ref, 3 * np);
             /* Two threads (wall time). */
             dt = wall_s();
             if (render_threads(full, t, &st, img, 2, &t0) < 0)
