@@ -69,6 +69,7 @@
 
 #include "bench.h"
 #include "image.h"
+#include "povsandbox.h"
 #include "perlin_ref.h"
 
 #define PROG "texanim-bench"
@@ -1671,27 +1672,13 @@ static int write_file(const char *path, const char *text, size_t len)
  * and restricts file I/O (as `texanim pov` does). */
 static int pov_setup(struct povenv *P)
 {
-    char path[700];
-    const char *tmp = getenv("TMPDIR");
-    static const char conf[] = "[File I/O Security]\nrestricted\n\n[Shellout Security]\nforbidden\n\n"
-                               "[Permitted Paths]\nread* = /usr/share/povray-3.7/include\n";
     static const char ini[] = "; texanim-bench: POV-Ray settings\nDisplay=Off\nVerbose=Off\n"
                               "Pause_When_Done=Off\n";
-    snprintf(P->dir, sizeof(P->dir), "%s/texanim-bench-XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(P->dir)) {
-        fprintf(stderr, PROG ": cannot make a private directory: %s\n", strerror(errno));
+    char err[512];
+    if (pov_sandbox_make(P->dir, sizeof(P->dir), "texanim-bench", ini, err, sizeof(err)) < 0) {
+        fprintf(stderr, PROG ": %s\n", err);
         return -1;
     }
-    snprintf(path, sizeof(path), "%s/.povray", P->dir);
-    mkdir(path, 0700);
-    snprintf(path, sizeof(path), "%s/.povray/3.7", P->dir);
-    mkdir(path, 0700);
-    snprintf(path, sizeof(path), "%s/.povray/3.7/povray.conf", P->dir);
-    if (write_file(path, conf, sizeof(conf) - 1) < 0)
-        return -1;
-    snprintf(path, sizeof(path), "%s/povray.ini", P->dir);
-    if (write_file(path, ini, sizeof(ini) - 1) < 0)
-        return -1;
     P->ready = 1;
     return 0;
 }

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "povsandbox.h"
 #include "image.h"
 
 struct ropts {
@@ -100,33 +101,12 @@ static void fail_job(struct rjob *J, const char *fmt, ...)
  * directory, POVINI our INI, and the user povray.conf forbids shell-outs. */
 static int pov_setup(struct rjob *J)
 {
-    char path[PATH_MAX + 64], err[256];
-    const char *tmp = getenv("TMPDIR");
-    static const char conf[] = "[File I/O Security]\nrestricted\n\n[Shellout Security]\nforbidden\n\n"
-                               "[Permitted Paths]\nread* = /usr/share/povray-3.7/include\n";
     static const char ini[] = "; texanim: POV-Ray settings for its frame renders\nDisplay=Off\n"
                               "Verbose=Off\nPause_When_Done=Off\n"
                               "Library_Path=/usr/share/povray-3.7/include\n"
                               "Library_Path=/usr/local/share/povray-3.7/include\n";
-    snprintf(J->tmpdir, sizeof(J->tmpdir), "%s/texanim-pov-XXXXXX", tmp && *tmp ? tmp : "/tmp");
-    if (!mkdtemp(J->tmpdir)) {
-        snprintf(J->errmsg, sizeof(J->errmsg), "cannot make a private directory: %s", strerror(errno));
-        return -1;
-    }
-    snprintf(path, sizeof(path), "%s/.povray", J->tmpdir);
-    mkdir(path, 0700);
-    snprintf(path, sizeof(path), "%s/.povray/3.7", J->tmpdir);
-    mkdir(path, 0700);
-    snprintf(path, sizeof(path), "%s/.povray/3.7/povray.conf", J->tmpdir);
-    if (cli_write_text(path, conf, sizeof(conf) - 1, err, sizeof(err)) < 0)
-        goto fail;
-    snprintf(path, sizeof(path), "%s/povray.ini", J->tmpdir);
-    if (cli_write_text(path, ini, sizeof(ini) - 1, err, sizeof(err)) < 0)
-        goto fail;
-    return 0;
-fail:
-    snprintf(J->errmsg, sizeof(J->errmsg), "%s", err);
-    return -1;
+    return pov_sandbox_make(J->tmpdir, sizeof(J->tmpdir), "texanim-pov", ini, J->errmsg,
+                            sizeof(J->errmsg));
 }
 
 static void remove_tree(const char *dir)

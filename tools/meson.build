@@ -4,12 +4,12 @@ taimage_dep = declare_dependency(link_with: taimage, include_directories: includ
   dependencies: [oiio_dep])
 
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'bench.c', 'perlin_ref.c',
+  'povsandbox.c', 'bench.c', 'perlin_ref.c',
   c_args: ['-DTA_BENCH_NO_MAIN'],
   dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep],
   install: true)
 
-bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c',
+bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c', 'povsandbox.c',
   c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')],
   dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep])
 benchmark('speed and accuracy', bench_exe,
