@@ -7,14 +7,11 @@
 #include "internal.h"
 #include "texanim/spline.h"
 
-static int emit_ir(const struct ta_prog *p, const struct ta_emit_params *ep,
-                   struct ta_names *names, struct ta_buf *b, struct ta_error *err)
+static int emit_ir(const struct ta_emit_req *rq, struct ta_buf *b)
 {
+    const struct ta_prog *p = rq->p;
     const struct ta_ir *ir = &p->ir;
     size_t i;
-    (void)names;
-    if (ep->part != TA_PART_MAIN)
-        return ta_fail(err, &p->log, TA_ERR_UNSUPPORTED, "the ir backend has only a main part");
     ta_buf_printf(b, "# texanim IR: %zu nodes", ir->nnodes - 1);
     if (p->time_folded) {
         ta_buf_puts(b, ", ntime folded to ");
@@ -61,9 +58,16 @@ static int emit_ir(const struct ta_prog *p, const struct ta_emit_params *ep,
     return 0;
 }
 
+static const struct ta_emit_part_info ir_parts[] = {
+    { "dump", ".ir", "default", 0, "", "the program's IR, one line per node, and its outputs" },
+};
+
 const struct ta_emitter ta_emitter_ir = {
     .name = "ir",
     .ext = ".ir",
     .reserved = NULL,
+    .modes = 1u << TA_EMIT_EXACT | 1u << TA_EMIT_NATIVE,
+    .parts = ir_parts,
+    .nparts = TA_ARRAY_SIZE(ir_parts),
     .emit = emit_ir,
 };

@@ -244,7 +244,7 @@ struct pov {
     const struct ta_emit_params *ep;
     struct ta_names *names;
     struct ta_error *err;
-    int native, clock;
+    int native, clock, native_splines;
     int failed; /* sticky TA_ERR_* */
 
     /* scalar DAG */
@@ -704,7 +704,7 @@ static int spline(struct pov *P, const struct ta_node *nd, const uint32_t *iargs
         return pov_fail(P, TA_ERR_INVAL, "invalid spline");
     nseg = (nk - 4) / step + 1;
     v = s2(P, S_MIN, s2(P, S_MAX, P->comp[iargs[0]][0], snum(P, 0)), snum(P, 1));
-    if (P->ep->native_splines && (nd->i0 == TA_SPLINE_CATMULL_ROM || nd->i0 == TA_SPLINE_LINEAR))
+    if (P->native_splines && (nd->i0 == TA_SPLINE_CATMULL_ROM || nd->i0 == TA_SPLINE_LINEAR))
         if (native_spline(P, nd, iargs, vec, v, out))
             return P->failed;
     u = s2(P, S_MUL, snum(P, nseg), v);
@@ -2072,8 +2072,6 @@ static int emit_main(struct pov *P, struct ta_buf *b)
     const struct ta_camera *c = &P->p->settings.camera;
     int sphere = c->kind == TA_CAMERA_SPHERE, persp = c->projection == TA_PROJ_PERSPECTIVE;
     int w, h, frames;
-    if (P->ep->snippet)
-        return emit_include(P, b);
     view_size(P, &w, &h, &frames);
     if (sphere && !(c->radius > 0 && ta_isfinite(c->radius)))
         return pov_fail(P, TA_ERR_INVAL, "the sphere camera needs a radius > 0");
@@ -2204,14 +2202,19 @@ static int emit_ini(struct pov *P, struct ta_buf *b)
     return 0;
 }
 
-static int emit_pov(const struct ta_prog *p, const struct ta_emit_params *ep,
-                    struct ta_names *names, struct ta_buf *b, struct ta_error *err)
+/* The parts, in the order of pov_parts[]. */
+enum { PART_SCENE, PART_INCLUDE, PART_ANIMATION, PART_INI };
+
+extern const struct ta_emitter ta_emitter_pov;
+
+static int emit_pov(const struct ta_emit_req *rq, struct ta_buf *b)
 {
+    const struct ta_prog *p = rq->p;
+    const struct ta_emit_params *ep = rq->ep;
+    struct ta_names *names = rq->names;
+    struct ta_error *err = rq->err;
     struct pov P;
     int r, k;
-    if (ep->part == TA_PART_DISPLACEMENT || ep->part == TA_PART_RIB)
-        return ta_fail(err, &p->log, TA_ERR_UNSUPPORTED,
-                       "the pov backend has main, include and ini parts");
     if (!p->out_color || !p->out_value || p->out_color >= p->ir.nnodes ||
         p->out_value >= p->ir.nnodes)
         return ta_fail(err, &p->log, TA_ERR_INVAL, "pov: the program has no outputs");
@@ -2220,9 +2223,10 @@ static int emit_pov(const struct ta_prog *p, const struct ta_emit_params *ep,
     P.ep = ep;
     P.names = names;
     P.err = err;
-    P.native = ep->mode == TA_EMIT_NATIVE;
-    P.clock = ep->clock != 0;
-    if (ep->part == TA_PART_INI)
+    P.native = rq->native;
+    P.clock = rq->part == PART_ANIMATION || ta_emit_has(&ta_emitter_pov, rq, "clock");
+    P.native_splines = ta_emit_has(&ta_emitter_pov, rq, "native-splines");
+    if (rq->part == PART_INI)
         return emit_ini(&P, b);
     for (k = 0; k < 64; k++)
         ta_names_fresh(names, "a", P.pool[k], sizeof(P.pool[k]));
@@ -2246,7 +2250,7 @@ static int emit_pov(const struct ta_prog *p, const struct ta_emit_params *ep,
     }
     if (mark_all(&P) < 0)
         goto fail;
-    if (ep->part == TA_PART_MAIN)
+    if (rq->part == PART_SCENE || rq->part == PART_ANIMATION)
         emit_main(&P, b);
     else
         emit_include(&P, b);
@@ -2264,9 +2268,31 @@ done:
     return r;
 }
 
+static const struct ta_emit_part_info pov_parts[] = {
+    { "scene", ".pov", "default", 1, "native-splines",
+      "a complete scene: the texture's functions, the scene's camera, object and light" },
+    { "include", ".inc", "default snippet", 0, "clock native-splines",
+      "the texture as functions, a pigment and a normal, for one's own scenes" },
+    { "animation", ".pov", "clock", 0, "native-splines",
+      "one scene for every frame, timed by POV-Ray's clock" },
+    { "ini", ".ini", "clock", 0, "",
+      "the INI that renders the animation scene's frames" },
+};
+
+static const struct ta_emit_option_info pov_options[] = {
+    { "clock", "the include reads ntime from POV-Ray's clock instead of a declared ntime" },
+    { "native-splines", "catmull-rom and linear colour maps as POV-Ray's own cubic_spline and "
+                        "linear_spline (slower, equal to rounding)" },
+};
+
 const struct ta_emitter ta_emitter_pov = {
     .name = "pov",
     .ext = ".pov",
     .reserved = pov_reserved,
+    .modes = 1u << TA_EMIT_EXACT | 1u << TA_EMIT_NATIVE,
+    .parts = pov_parts,
+    .nparts = TA_ARRAY_SIZE(pov_parts),
+    .options = pov_options,
+    .noptions = TA_ARRAY_SIZE(pov_options),
     .emit = emit_pov,
 };

@@ -77,11 +77,14 @@ static const char *const helper_stem[H_COUNT] = {
 
 #define NAME_SIZE 48
 
+/* The parts, in the order of rsl_parts[]. */
+enum { TA_PART_MAIN, TA_PART_DISPLACEMENT, TA_PART_RIB, TA_PART_SNIPPET };
+
 struct rsl {
     const struct ta_prog *p;
     const struct ta_emit_params *ep;
     struct ta_names *names;
-    int native;
+    int native, lit, snippet;
     unsigned char *live;   /* per node: reaches a wanted output */
     unsigned char *udecl;  /* per node: declared uniform */
     char (*name)[NAME_SIZE];
@@ -90,6 +93,8 @@ struct rsl {
     char hn[H_COUNT][NAME_SIZE];
     char pname[NAME_SIZE]; /* PREFIX_P */
 };
+
+extern const struct ta_emitter ta_emitter_rsl;
 
 /* Native-mode seed offsets: seed s moves the point by s * these. */
 static const double seed_offset[3] = { 1.731, 2.337, 3.119 };
@@ -1135,7 +1140,7 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part)
     const char *prefix = r->names->prefix;
     size_t i;
     char nm[NAME_SIZE];
-    int snippet = part == TA_PART_MAIN && r->ep->snippet;
+    int snippet = part == TA_PART_MAIN && r->snippet;
     snprintf(r->pname, sizeof(r->pname), "%s_P", prefix);
     for (i = 0; i < r->p->nparams; i++)
         fresh(r, "param", r->param[i]);
@@ -1179,14 +1184,14 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part)
     if (part == TA_PART_MAIN) {
         ta_buf_printf(out, "surface %s_surface(\n    float ntime = 0", prefix);
         print_params(r, out);
-        if (r->ep->lit)
+        if (r->lit)
             ta_buf_puts(out, ";\n    float Ka = 1;\n    float Kd = 0.5;\n    float Ks = 0.5;\n"
                              "    float roughness = 0.1;\n    color specularcolor = 1");
         ta_buf_printf(out, ")\n{\n    point %s = transform(\"shader\", P);\n", r->pname);
         print_body(r, out);
         snprintf(nm, sizeof(nm), "%s_color", prefix);
         print_color_out(r, out, nm);
-        if (r->ep->lit) {
+        if (r->lit) {
             char nf[NAME_SIZE];
             fresh(r, "Nf", nf);
             ta_buf_printf(out,
@@ -1276,7 +1281,7 @@ static int emit_rib(struct rsl *r, struct ta_buf *b, struct ta_error *err)
         ta_buf_puts(b, "\n    Translate 0 0 ");
         ta_buf_num(b, d);
         ta_buf_puts(b, "\n    Scale 1 1 -1\n    WorldBegin\n");
-        if (r->ep->lit) {
+        if (r->lit) {
             const struct ta_camera *c = &st->camera;
             ta_buf_puts(b, "        LightSource \"ambientlight\" 1 \"intensity\" [");
             ta_buf_num(b, c->ambient);
@@ -1328,40 +1333,35 @@ static int emit_rib(struct rsl *r, struct ta_buf *b, struct ta_error *err)
 
 /* ------------------------------------------------------------------ */
 
-static int emit_rsl(const struct ta_prog *p, const struct ta_emit_params *ep,
-                    struct ta_names *names, struct ta_buf *out, struct ta_error *err)
+static int emit_rsl(const struct ta_emit_req *rq, struct ta_buf *out)
 {
+    const struct ta_prog *p = rq->p;
+    struct ta_error *err = rq->err;
     struct rsl r;
     int res;
     memset(&r, 0, sizeof(r));
     r.p = p;
-    r.ep = ep;
-    r.names = names;
-    r.native = ep->mode == TA_EMIT_NATIVE;
+    r.ep = rq->ep;
+    r.names = rq->names;
+    r.native = rq->native;
+    r.lit = ta_emit_has(&ta_emitter_rsl, rq, "lit");
+    r.snippet = rq->part == TA_PART_SNIPPET;
     if (p->nparams > TA_MAX_PARAMS)
         return ta_fail(err, &p->log, TA_ERR_INVAL, "too many program parameters");
-    switch (ep->part) {
+    switch (rq->part) {
     case TA_PART_MAIN:
-        res = prepare(&r, 1, ep->snippet, err);
+    case TA_PART_SNIPPET:
+        res = prepare(&r, 1, r.snippet, err);
         if (res == 0)
             res = emit_shader(&r, out, TA_PART_MAIN);
         break;
     case TA_PART_DISPLACEMENT:
-        if (ep->snippet) {
-            res = ta_fail(err, &p->log, TA_ERR_UNSUPPORTED,
-                          "the rsl backend prints snippets of the main part only");
-            break;
-        }
         res = prepare(&r, 0, 1, err);
         if (res == 0)
             res = emit_shader(&r, out, TA_PART_DISPLACEMENT);
         break;
-    case TA_PART_RIB:
-        res = emit_rib(&r, out, err);
-        break;
     default:
-        res = ta_fail(err, &p->log, TA_ERR_UNSUPPORTED,
-                      "the rsl backend has no such part (main, displacement and rib only)");
+        res = emit_rib(&r, out, err);
         break;
     }
     free(r.live);
@@ -1398,10 +1398,33 @@ static const char *const rsl_reserved[] = {
     NULL,
 };
 
+static const struct ta_emit_part_info rsl_parts[] = {
+    { "surface", ".sl", "default", 0, "lit native-splines",
+      "the surface shader PREFIX_surface(float ntime; ...): the texture's colour, unlit or lit" },
+    { "displacement", "_displace.sl", "default", 0, "native-splines",
+      "the displacement shader PREFIX_displace(float ntime; float Km; ...): P moved along N by "
+      "Km (value - 0.5)" },
+    { "rib", ".rib", "default", 0, "lit",
+      "a RIB that renders the scene's view, one frame block per frame" },
+    { "snippet", "_snippet.sl", "snippet", 0, "native-splines",
+      "the helper functions and a block computing PREFIX_value and PREFIX_color, to paste into "
+      "one's own shader" },
+};
+
+static const struct ta_emit_option_info rsl_options[] = {
+    { "lit", "the surface shader and the RIB light the texture (the plastic model)" },
+    { "native-splines", "catmull-rom and linear splines through the built-in spline()" },
+};
+
 const struct ta_emitter ta_emitter_rsl = {
     .name = "rsl",
     .ext = ".sl",
     .single_precision = 1,
     .reserved = rsl_reserved,
+    .modes = 1u << TA_EMIT_EXACT | 1u << TA_EMIT_NATIVE,
+    .parts = rsl_parts,
+    .nparts = TA_ARRAY_SIZE(rsl_parts),
+    .options = rsl_options,
+    .noptions = TA_ARRAY_SIZE(rsl_options),
     .emit = emit_rsl,
 };

@@ -16,7 +16,6 @@ void ta_emit_params_default(struct ta_emit_params *p)
     p->backend = "ir";
     p->prefix = "ta";
     p->mode = TA_EMIT_EXACT;
-    p->part = TA_PART_MAIN;
     p->basename = "texanim";
 }
 
@@ -70,6 +69,88 @@ const char *ta_emitter_extension(const char *name)
     return e ? e->ext : NULL;
 }
 
+unsigned ta_emitter_modes(const char *name)
+{
+    const struct ta_emitter *e = find(name);
+    return e ? e->modes : 0;
+}
+
+size_t ta_emitter_part_count(const char *name)
+{
+    const struct ta_emitter *e = find(name);
+    return e ? e->nparts : 0;
+}
+
+const struct ta_emit_part_info *ta_emitter_part(const char *name, size_t index)
+{
+    const struct ta_emitter *e = find(name);
+    return e && index < e->nparts ? &e->parts[index] : NULL;
+}
+
+size_t ta_emitter_option_count(const char *name)
+{
+    const struct ta_emitter *e = find(name);
+    return e ? e->noptions : 0;
+}
+
+const struct ta_emit_option_info *ta_emitter_option(const char *name, size_t index)
+{
+    const struct ta_emitter *e = find(name);
+    return e && index < e->noptions ? &e->options[index] : NULL;
+}
+
+/* Whether `word` is one of the space-separated words of `list`. */
+static int in_words(const char *list, const char *word, size_t len)
+{
+    const char *s = list;
+    while (s && *s) {
+        size_t n = strcspn(s, " ");
+        if (n == len && !strncmp(s, word, len))
+            return 1;
+        s += n;
+        s += strspn(s, " ");
+    }
+    return 0;
+}
+
+int ta_emit_has(const struct ta_emitter *e, const struct ta_emit_req *rq, const char *name)
+{
+    size_t i;
+    for (i = 0; i < e->noptions; i++)
+        if (!strcmp(e->options[i].name, name))
+            return (rq->opts >> i) & 1;
+    return 0;
+}
+
+/* Parses ep->options into a bit mask of the backend's options, checking
+ * that each applies to the part. */
+static int parse_options(const struct ta_emitter *e, const struct ta_prog *p, const char *s,
+                         const struct ta_emit_part_info *part, unsigned *opts,
+                         struct ta_error *err)
+{
+    *opts = 0;
+    while (s && *s) {
+        size_t n, i;
+        s += strspn(s, ", ");
+        n = strcspn(s, ", ");
+        if (!n)
+            break;
+        for (i = 0; i < e->noptions; i++)
+            if (strlen(e->options[i].name) == n && !strncmp(e->options[i].name, s, n))
+                break;
+        if (i == e->noptions)
+            return ta_fail(err, &p->log, TA_ERR_INVAL, "the %s backend has no option '%.*s'",
+                           e->name, (int)(n > 32 ? 32 : n), s);
+        if (!in_words(part->options, s, n))
+            return ta_fail(err, &p->log, TA_ERR_INVAL,
+                           "option '%s' does not apply to the %s part of the %s backend",
+                           e->options[i].name, part->name, e->name);
+        *opts |= 1u << i;
+        s += n;
+    }
+    return 0;
+}
+
 static int prefix_ok(const char *s)
 {
     size_t n = strlen(s), i;
@@ -90,7 +171,7 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
             struct ta_error *err)
 {
     const struct ta_emitter *e;
-    struct ta_emit_params def;
+    struct ta_emit_req rq;
     struct ta_names names;
     struct ta_buf b;
     const char *prefix;
@@ -99,20 +180,32 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
         out->data = NULL;
         out->len = 0;
     }
-    if (!p || !out)
-        return ta_fail(err, NULL, TA_ERR_INVAL, "ta_emit: NULL program or output");
-    if (!ep) {
-        ta_emit_params_default(&def);
-        ep = &def;
-    }
+    if (!p || !out || !ep)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "ta_emit: NULL program, parameters or output");
+    if (!ep->backend)
+        return ta_fail(err, &p->log, TA_ERR_INVAL, "ta_emit: no backend given (backend is NULL)");
+    memset(&rq, 0, sizeof(rq));
     e = find(ep->backend);
     if (!e)
-        return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "no emitter named '%s'",
-                       ep->backend ? ep->backend : "(null)");
+        return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "no emitter named '%.64s'", ep->backend);
     if (ep->mode != TA_EMIT_EXACT && ep->mode != TA_EMIT_NATIVE)
         return ta_fail(err, &p->log, TA_ERR_INVAL, "emit mode must be exact or native");
-    if ((unsigned)ep->part > TA_PART_INI)
-        return ta_fail(err, &p->log, TA_ERR_INVAL, "unknown output part %d", (int)ep->part);
+    if (!((e->modes >> ep->mode) & 1))
+        return ta_fail(err, &p->log, TA_ERR_UNSUPPORTED, "the %s backend has no %s mode",
+                       e->name, ep->mode == TA_EMIT_NATIVE ? "native" : "exact");
+    rq.part = 0;
+    if (ep->part) {
+        size_t i;
+        for (i = 0; i < e->nparts; i++)
+            if (!strcmp(e->parts[i].name, ep->part))
+                break;
+        if (i == e->nparts)
+            return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "the %s backend has no part '%.64s'",
+                           e->name, ep->part);
+        rq.part = (int)i;
+    }
+    if ((r = parse_options(e, p, ep->options, &e->parts[rq.part], &rq.opts, err)) < 0)
+        return r;
     if (ep->basename && !basename_ok(ep->basename))
         return ta_fail(err, &p->log, TA_ERR_INVAL,
                        "file base name must be 1..64 letters, digits, '_', '-' or '.', "
@@ -147,7 +240,12 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
     }
     ta_names_init(&names, prefix);
     ta_buf_init(&b);
-    r = e->emit(p, ep, &names, &b, err);
+    rq.p = p;
+    rq.ep = ep;
+    rq.native = ep->mode == TA_EMIT_NATIVE;
+    rq.names = &names;
+    rq.err = err;
+    r = e->emit(&rq, &b);
     if (r == 0 && b.failed)
         r = ta_fail(err, &p->log, b.failed, "emitting %s failed: %s", e->name,
                     ta_strerror(b.failed));

@@ -9,15 +9,36 @@
 #include "prog_int.h"
 #include "texanim/emit.h"
 
+/* What ta_emit() hands a backend after validating the request. */
+struct ta_emit_req {
+    const struct ta_prog *p;
+    const struct ta_emit_params *ep;
+    int part;              /* index into the backend's parts */
+    unsigned opts;         /* bit k: the backend's option k was given */
+    int native;            /* ep->mode == TA_EMIT_NATIVE */
+    struct ta_names *names;
+    struct ta_error *err;
+};
+
 struct ta_emitter {
     const char *name;
     const char *ext;               /* main output's file extension */
     const char *const *reserved;   /* NULL-terminated words no identifier may equal */
     int single_precision;          /* the target evaluates in 32-bit floats */
-    /* Prints the program; `names` is initialised with the caller's prefix. */
-    int (*emit)(const struct ta_prog *p, const struct ta_emit_params *ep,
-                struct ta_names *names, struct ta_buf *out, struct ta_error *err);
+    unsigned modes;                /* bit per enum ta_emit_mode */
+    const struct ta_emit_part_info *parts;
+    size_t nparts;
+    const struct ta_emit_option_info *options;
+    size_t noptions;
+    /* Per-op templates (NULL for the text dump): every primitive op of
+     * lib/ops.h has one (tests/test_expand.c checks). */
+    const char *const *tmpl;
+    /* Prints the requested part into `out`. */
+    int (*emit)(const struct ta_emit_req *rq, struct ta_buf *out);
 };
+
+/* Whether the request has option `name` of its backend. */
+int ta_emit_has(const struct ta_emitter *e, const struct ta_emit_req *rq, const char *name);
 
 extern const struct ta_emitter *const ta_emitters[];
 extern const size_t ta_nemitters;

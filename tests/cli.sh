@@ -290,9 +290,13 @@ g_emit() {
     expect "bad backend" 2 "$T" emit --backend vrml flame -o x1
     that "bad backend: message" err_has "--backend takes one of"
     expect "--clock with rsl" 2 "$T" emit --backend rsl --clock flame -o x1
-    that "--clock with rsl: message" err_has "--clock is for the pov backend"
-    expect "--native-splines with rsl" 2 "$T" emit --backend rsl --native-splines flame -o x1
-    that "--native-splines with rsl: message" err_has "--native-splines is for the pov backend"
+    that "--clock with rsl: message" err_has "the rsl backend has no clock outputs"
+    expect "--native-splines with ir" 2 "$T" emit --backend ir --native-splines flame -o x1
+    that "--native-splines with ir: message" err_has "--native-splines is not an option of the ir backend"
+    expect "--lit with pov" 2 "$T" emit --backend pov --lit flame -o x1
+    that "--lit with pov: message" err_has "--lit is not an option of the pov backend"
+    expect "--backend unknown" 2 "$T" emit --backend osl flame -o x1
+    that "--backend unknown: the registry's names" err_has "--backend takes one of: ir, rsl, pov"
     expect "emit pov --native-splines" 0 "$T" emit --backend pov --native-splines --frames 2 --size 32x32 flame -o povn
     that "pov --native-splines: the colour map is POV-Ray's cubic_spline" grep -q "cubic_spline" povn/flame.inc
     that "pov without --native-splines: no cubic_spline" sh -c '! grep -q "cubic_spline" pov/flame.inc'

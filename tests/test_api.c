@@ -232,7 +232,21 @@ static void test_prog_errors(void **state)
     ep.mode = TA_EMIT_EXACT;
     assert_int_equal(ta_emit(NULL, &ep, &t, &err), TA_ERR_INVAL);
     assert_int_equal(ta_emit(p, &ep, NULL, &err), TA_ERR_INVAL);
-    assert_int_equal(ta_emit(p, NULL, &t, &err), 0);
+    assert_int_equal(ta_emit(p, NULL, &t, &err), TA_ERR_INVAL);
+    assert_null(t.data);
+    ep.backend = NULL;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "no backend given"));
+    ep.backend = "pov";
+    ep.part = "surface";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "no part 'surface'"));
+    ep.part = NULL;
+    ep.options = "lit";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "no option 'lit'"));
+    ep.options = "native-splines, native-splines";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
     ta_text_free(&t);
     assert_null(t.data);
     ta_text_free(NULL);
@@ -265,6 +279,54 @@ static void test_registry(void **state)
     assert_null(ta_effect_info_get(ta_effect_count()));
     assert_null(ta_effect_info_find("nope"));
     assert_null(ta_effect_info_find(NULL));
+}
+
+/* Every backend describes its parts and options; every part belongs to a
+ * set, and names only options the backend has. */
+static void test_emitter_registry(void **state)
+{
+    size_t b, k, q;
+    (void)state;
+    assert_true(ta_emitter_count() >= 3);
+    for (b = 0; b < ta_emitter_count(); b++) {
+        const char *name = ta_emitter_name(b);
+        size_t np = ta_emitter_part_count(name), no = ta_emitter_option_count(name);
+        assert_non_null(name);
+        assert_non_null(ta_emitter_extension(name));
+        assert_true(ta_emitter_modes(name) & (1u << TA_EMIT_EXACT));
+        assert_true(np >= 1);
+        for (k = 0; k < np; k++) {
+            const struct ta_emit_part_info *pi = ta_emitter_part(name, k);
+            const char *s;
+            assert_non_null(pi);
+            assert_non_null(pi->name);
+            assert_non_null(pi->suffix);
+            assert_non_null(pi->doc);
+            assert_true(strstr(pi->sets, "default") || strstr(pi->sets, "snippet") ||
+                        strstr(pi->sets, "clock"));
+            for (q = 0; q < k; q++)
+                assert_string_not_equal(ta_emitter_part(name, q)->name, pi->name);
+            /* each option word of the part is an option of the backend */
+            for (s = pi->options; *s;) {
+                size_t n = strcspn(s, " "), j;
+                int found = 0;
+                for (j = 0; j < no; j++)
+                    found |= strlen(ta_emitter_option(name, j)->name) == n &&
+                             !strncmp(ta_emitter_option(name, j)->name, s, n);
+                assert_true(found);
+                s += n;
+                s += strspn(s, " ");
+            }
+        }
+        assert_null(ta_emitter_part(name, np));
+        for (k = 0; k < no; k++)
+            assert_non_null(ta_emitter_option(name, k)->doc);
+        assert_null(ta_emitter_option(name, no));
+    }
+    assert_null(ta_emitter_name(ta_emitter_count()));
+    assert_int_equal(ta_emitter_part_count("nope"), 0);
+    assert_null(ta_emitter_part("nope", 0));
+    assert_int_equal(ta_emitter_modes(NULL), 0);
 }
 
 struct job {
@@ -433,6 +495,7 @@ int main(void)
         cmocka_unit_test(test_scene_errors),
         cmocka_unit_test(test_prog_errors),
         cmocka_unit_test(test_registry),
+        cmocka_unit_test(test_emitter_registry),
         cmocka_unit_test(test_threads),
         cmocka_unit_test(test_expose),
         cmocka_unit_test(test_precision_warning),

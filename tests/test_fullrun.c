@@ -14,14 +14,14 @@
 
 static void run_preset(const char *name)
 {
-    static const char *backends[] = { "ir", "rsl", "pov" };
     ta_scene *s = NULL;
     ta_prog *p = NULL, *f = NULL;
     struct ta_error err;
     struct ta_scene_settings st;
     double *rgb;
     float *rgbf;
-    int i, b, part, mode, emitted = 0;
+    size_t b, part;
+    int i, mode, emitted = 0;
     assert_int_equal(ta_scene_load_preset(&s, name, NULL, &err), 0);
     ta_scene_get_settings(s, &st);
     st.width = 24;
@@ -39,23 +39,23 @@ static void run_preset(const char *name)
                                          0, st.height, rgbf), 0);
     }
     assert_int_equal(ta_prog_fold(&f, p, ta_scene_frame_time(s, 1), &err), 0);
-    for (b = 0; b < 3; b++)
-        for (part = TA_PART_MAIN; part <= TA_PART_INI; part++)
+    for (b = 0; b < ta_emitter_count(); b++)
+        for (part = 0; part < ta_emitter_part_count(ta_emitter_name(b)); part++)
             for (mode = 0; mode < 2; mode++) {
                 struct ta_emit_params ep;
                 struct ta_text t;
                 int k;
                 for (k = 0; k < 2; k++) {
                     ta_emit_params_default(&ep);
-                    ep.backend = backends[b];
-                    ep.part = (enum ta_emit_part)part;
+                    ep.backend = ta_emitter_name(b);
+                    ep.part = ta_emitter_part(ep.backend, part)->name;
                     ep.mode = mode ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
                     if (ta_emit(k ? f : p, &ep, &t, &err) == 0) {
                         assert_true(t.len > 0 && strlen(t.data) == t.len);
                         ta_text_free(&t);
                         emitted++;
                     } else {
-                        assert_int_equal(err.code, TA_ERR_UNSUPPORTED);
+                        fail_msg("%s %s: %s", ep.backend, ep.part, err.msg);
                     }
                 }
             }

@@ -12,9 +12,6 @@
 
 #include <texanim/texanim.h>
 
-static const char *backends[] = { "ir", "rsl", "pov" };
-static const enum ta_emit_part parts[] = { TA_PART_MAIN, TA_PART_INCLUDE, TA_PART_DISPLACEMENT,
-                                           TA_PART_RIB, TA_PART_INI };
 
 /* Everything a preset produces, concatenated: every backend's every part,
  * exact and native, and the colours at a few points. */
@@ -29,14 +26,14 @@ static char *produce(const char *preset, size_t *len)
     assert_non_null(all);
     assert_int_equal(ta_scene_load_preset(&s, preset, NULL, &err), 0);
     assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
-    for (b = 0; b < 3; b++)
-        for (k = 0; k < sizeof(parts) / sizeof(parts[0]); k++)
+    for (b = 0; b < ta_emitter_count(); b++)
+        for (k = 0; k < ta_emitter_part_count(ta_emitter_name(b)); k++)
             for (mode = 0; mode < 2; mode++) {
                 struct ta_emit_params ep;
                 struct ta_text t;
                 ta_emit_params_default(&ep);
-                ep.backend = backends[b];
-                ep.part = parts[k];
+                ep.backend = ta_emitter_name(b);
+                ep.part = ta_emitter_part(ep.backend, k)->name;
                 ep.mode = mode ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
                 ep.frames = 3;
                 if (ta_emit(p, &ep, &t, &err) < 0)

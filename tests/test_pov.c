@@ -447,21 +447,31 @@ static ta_prog *effect_prog(int which)
  * Emitting.
  */
 
-static char *emit_text_sp(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+/* The pov backend's outputs: the scene (with `clock`, the animation scene),
+ * the include (the snippet) and the INI. */
+enum { TA_PART_MAIN, TA_PART_INCLUDE, TA_PART_INI, TA_PART_RIB, TA_PART_DISPLACEMENT };
+
+static char *emit_text_sp(const ta_prog *p, const char *prefix, int part,
                           enum ta_emit_mode mode, int clock, int snippet, int splines)
 {
     struct ta_emit_params ep;
     struct ta_text t;
     struct ta_error err;
+    char opts[64] = "";
     int r;
+    if (snippet)
+        part = TA_PART_INCLUDE;
     ta_emit_params_default(&ep);
     ep.backend = "pov";
     ep.prefix = prefix;
-    ep.part = part;
+    ep.part = part == TA_PART_INCLUDE ? "include" : part == TA_PART_INI ? "ini"
+            : clock ? "animation" : "scene";
     ep.mode = mode;
-    ep.clock = clock;
-    ep.snippet = snippet;
-    ep.native_splines = splines;
+    if (clock && part == TA_PART_INCLUDE)
+        strcat(opts, "clock,");
+    if (splines && part != TA_PART_INI)
+        strcat(opts, "native-splines");
+    ep.options = opts;
     r = ta_emit(p, &ep, &t, &err);
     if (r != 0)
         print_error("ta_emit: %s\n", err.msg);
@@ -470,7 +480,7 @@ static char *emit_text_sp(const ta_prog *p, const char *prefix, enum ta_emit_par
     return t.data;
 }
 
-static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+static char *emit_text(const ta_prog *p, const char *prefix, int part,
                        enum ta_emit_mode mode, int clock, int snippet)
 {
     return emit_text_sp(p, prefix, part, mode, clock, snippet, 0);
@@ -1302,7 +1312,7 @@ static void test_structure(void **state)
         for (mode = 0; mode < 2; mode++)
             for (clock = 0; clock < 2; clock++)
                 for (part = 0; part < 3; part++) {
-                    enum ta_emit_part pp = part == 0 ? TA_PART_MAIN
+                    int pp = part == 0 ? TA_PART_MAIN
                                            : part == 1 ? TA_PART_INCLUDE : TA_PART_INI;
                     const char *pre = k % 2 ? "Tex_1" : "ta";
                     char *a = emit_text(progs[k], pre, pp, (enum ta_emit_mode)mode, clock, 0);
@@ -1372,8 +1382,7 @@ static void test_ini(void **state)
     (void)state;
     ta_emit_params_default(&ep);
     ep.backend = "pov";
-    ep.part = TA_PART_INI;
-    ep.clock = 1;
+    ep.part = "ini";
     ep.basename = "anim-1.x";
     ep.frames = 16;
     ep.width = 320;
@@ -1430,12 +1439,16 @@ static void test_errors(void **state)
     ep.prefix = "x";
     assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
     ep.prefix = "ta";
-    ep.part = TA_PART_RIB;
-    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
-    ep.part = TA_PART_DISPLACEMENT;
-    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ep.part = "rib";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    ep.part = "displacement";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    ep.part = "ini";
+    ep.options = "clock";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    ep.options = NULL;
     ta_prog_destroy(&p);
-    ep.part = TA_PART_INCLUDE;
+    ep.part = "include";
     {
         /* octaves that depend on the point, and a constant that is not
          * finite, cannot be written */

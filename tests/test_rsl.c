@@ -168,7 +168,17 @@ static struct ta_prog *noise_prog(void)
     return p;
 }
 
-static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part part,
+/* The parts of the rsl backend, by name. */
+enum { TA_PART_MAIN, TA_PART_DISPLACEMENT, TA_PART_RIB };
+
+static const char *part_name(int part, int snippet)
+{
+    return part == TA_PART_RIB ? "rib"
+         : part == TA_PART_DISPLACEMENT ? "displacement"
+         : snippet ? "snippet" : "surface";
+}
+
+static char *emit_text(const ta_prog *p, const char *prefix, int part,
                        enum ta_emit_mode mode, int snippet, int lit)
 {
     struct ta_emit_params ep;
@@ -178,10 +188,9 @@ static char *emit_text(const ta_prog *p, const char *prefix, enum ta_emit_part p
     ta_emit_params_default(&ep);
     ep.backend = "rsl";
     ep.prefix = prefix;
-    ep.part = part;
+    ep.part = part_name(part, snippet);
     ep.mode = mode;
-    ep.snippet = snippet;
-    ep.lit = lit;
+    ep.options = lit ? "lit" : NULL;
     ep.basename = "anim_01";
     r = ta_emit(p, &ep, &t, &err);
     if (r != 0)
@@ -473,7 +482,7 @@ static void check_rsl(const char *text, const char *prefix, int snippet, struct 
 static void check_program(const ta_prog *p)
 {
     static const struct {
-        enum ta_emit_part part;
+        int part;
         int snippet, lit;
     } parts[] = {
         { TA_PART_MAIN, 0, 0 },
@@ -660,13 +669,17 @@ static void test_errors(void **state)
         assert_null(t.data);
     }
     ep.prefix = "ta";
-    ep.part = TA_PART_INCLUDE;
-    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
-    ep.part = TA_PART_INI;
-    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
-    ep.part = TA_PART_DISPLACEMENT;
-    ep.snippet = 1;
-    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_UNSUPPORTED);
+    ep.part = "include";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    ep.part = "ini";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    ep.part = "displacement";
+    ep.options = "lit";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "does not apply"));
+    ep.options = "clock";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "no option 'clock'"));
     ta_prog_destroy(&p);
 }
 
@@ -1091,7 +1104,7 @@ static void check_rib(const ta_prog *p, int frames, int loop, int want_frames)
     ta_emit_params_default(&ep);
     ep.backend = "rsl";
     ep.prefix = "shd";
-    ep.part = TA_PART_RIB;
+    ep.part = "rib";
     ep.basename = "my-anim.v2";
     ep.frames = frames;
     ep.width = 64;

@@ -1910,7 +1910,8 @@ static int study_pov(int quick, int si, struct povenv *P)
                 ta_emit_params_default(&ep);
                 ep.backend = "pov";
                 ep.mode = m == 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
-                ep.native_splines = m == 2;
+                ep.part = "scene";
+                ep.options = m == 2 ? "native-splines" : NULL;
                 ep.width = W;
                 ep.height = H;
                 if (ta_emit(fold, &ep, &text[m], &te) < 0) {
@@ -2353,14 +2354,14 @@ static int study_rsl(int quick, int si, struct rslenv *E)
         ep.height = H;
         ep.frames = NF;
         if (m < 2) {
-            ep.part = TA_PART_MAIN;
+            ep.part = "surface";
             if (ta_emit(full, &ep, &sl[m], &te) < 0) {
                 snprintf(merr[m], sizeof(merr[m]), "emit: %.400s", te.msg);
                 ok[m] = 0;
                 continue;
             }
         }
-        ep.part = TA_PART_RIB;
+        ep.part = "rib";
         if (ta_emit(full, &ep, &rib, &te) < 0) {
             snprintf(merr[m], sizeof(merr[m]), "emit RIB: %.400s", te.msg);
             ok[m] = 0;

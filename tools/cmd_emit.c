@@ -100,6 +100,20 @@ done:
     return ret;
 }
 
+/* Whether `word` is one of the space-separated words of `list`. */
+static int has_word(const char *list, const char *word)
+{
+    size_t n = strlen(word);
+    while (list && *list) {
+        size_t m = strcspn(list, " ");
+        if (m == n && !strncmp(list, word, n))
+            return 1;
+        list += m;
+        list += strspn(list, " ");
+    }
+    return 0;
+}
+
 int cmd_emit(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -117,7 +131,8 @@ int cmd_emit(int argc, char **argv)
     int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
     long frames = 0;
     struct outfile *out = NULL;
-    size_t nout = 0, k;
+    size_t nout = 0, k, nopt;
+    const char *set, *opt[4];
     struct ta_scene_settings st;
     struct ta_error err;
     ta_scene *s = NULL;
@@ -167,30 +182,61 @@ int cmd_emit(int argc, char **argv)
         case 'o': dir = optarg; break;
         case 'f': force = 1; break;
         case 'h':
-            printf("usage: texanim emit --backend rsl|pov|ir [--mode exact|native] [--snippet] "
+            printf("usage: texanim emit --backend NAME [--mode exact|native] [--snippet] "
                    "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] "
                    "[--detail full|footprint] [--native-splines]\n       [--force] SCENE -o DIR\n");
             return CLI_OK;
         default:
-            fprintf(stderr, "usage: texanim emit --backend rsl|pov|ir [options] SCENE -o DIR\n");
+            fprintf(stderr, "usage: texanim emit --backend NAME [options] SCENE -o DIR\n");
             return CLI_USAGE;
         }
     }
     if (!backend || !ta_emitter_extension(backend)) {
-        cli_error("emit", "--backend takes one of: rsl, pov, ir");
+        char list[256] = "";
+        size_t j;
+        for (j = 0; j < ta_emitter_count(); j++) {
+            strncat(list, j ? ", " : "", sizeof(list) - strlen(list) - 1);
+            strncat(list, ta_emitter_name(j), sizeof(list) - strlen(list) - 1);
+        }
+        cli_error("emit", "--backend takes one of: %s", list);
         return CLI_USAGE;
     }
     if (optind + 1 != argc || !dir) {
         cli_error("emit", "give one SCENE and -o DIR");
         return CLI_USAGE;
     }
-    if (clock && strcmp(backend, "pov")) {
-        cli_error("emit", "--clock is for the pov backend");
-        return CLI_USAGE;
-    }
-    if (native_splines && strcmp(backend, "pov")) {
-        cli_error("emit", "--native-splines is for the pov backend");
-        return CLI_USAGE;
+    set = snippet ? "snippet" : clock ? "clock" : "default";
+    /* the options given; each must apply to a part of the chosen set */
+    nopt = 0;
+    if (lit)
+        opt[nopt++] = "lit";
+    if (clock)
+        opt[nopt++] = "clock";
+    if (native_splines)
+        opt[nopt++] = "native-splines";
+    {
+        size_t j, q, nparts = ta_emitter_part_count(backend);
+        int inset = 0;
+        for (j = 0; j < nparts; j++)
+            inset |= has_word(ta_emitter_part(backend, j)->sets, set);
+        if (!inset) {
+            cli_error("emit", "the %s backend has no %s outputs (--%s)", backend, set,
+                      snippet ? "snippet" : "clock");
+            return CLI_USAGE;
+        }
+        for (q = 0; q < nopt; q++) {
+            int used = 0;
+            for (j = 0; j < nparts; j++) {
+                const struct ta_emit_part_info *pi = ta_emitter_part(backend, j);
+                used |= has_word(pi->sets, set) && has_word(pi->options, opt[q]);
+            }
+            /* --clock selects the clock set; as an option it only reaches the include */
+            if (!used && !(clock && !strcmp(opt[q], "clock"))) {
+                cli_error("emit", "--%s is not an option of the %s backend's %s outputs", opt[q],
+                          backend, set);
+                return CLI_USAGE;
+            }
+        }
     }
     if (cli_load_scene("emit", argv[optind], &s, name, sizeof(name)) < 0)
         return CLI_FAIL;
@@ -210,65 +256,51 @@ int cmd_emit(int argc, char **argv)
             goto done;
         }
     }
-    out = calloc((size_t)st.frames + 4, sizeof(*out));
+    out = calloc(ta_emitter_part_count(backend) * ((size_t)st.frames + 1), sizeof(*out));
     if (!out) {
         cli_error("emit", "out of memory");
         goto done;
     }
     {
         struct ta_emit_params ep;
-        struct {
-            enum ta_emit_part part;
-            const char *suffix;
-            int folded_frame; /* -1: unfolded */
-        } parts[8];
-        size_t np = 0, j;
+        size_t j, nparts = ta_emitter_part_count(backend);
         ta_emit_params_default(&ep);
         ep.backend = backend;
         ep.mode = mode;
         ep.prefix = prefix;
-        ep.snippet = snippet;
-        ep.lit = lit;
-        ep.clock = clock;
-        ep.native_splines = native_splines;
         ep.basename = name;
         ep.width = st.width;
         ep.height = st.height;
         ep.frames = st.frames;
-        if (!strcmp(backend, "ir")) {
-            parts[np].part = TA_PART_MAIN, parts[np].suffix = ".ir", parts[np++].folded_frame = -1;
-        } else if (!strcmp(backend, "rsl")) {
-            parts[np].part = TA_PART_MAIN, parts[np].suffix = snippet ? "_snippet.sl" : ".sl",
-            parts[np++].folded_frame = -1;
-            if (!snippet) {
-                parts[np].part = TA_PART_DISPLACEMENT, parts[np].suffix = "_displace.sl",
-                parts[np++].folded_frame = -1;
-                parts[np].part = TA_PART_RIB, parts[np].suffix = ".rib", parts[np++].folded_frame = -1;
+        for (j = 0; j < nparts; j++) {
+            const struct ta_emit_part_info *pi = ta_emitter_part(backend, j);
+            char optbuf[64] = "";
+            size_t q;
+            int f0, f1;
+            if (!has_word(pi->sets, set))
+                continue;
+            for (q = 0; q < nopt; q++) {
+                if (!has_word(pi->options, opt[q]))
+                    continue;
+                strncat(optbuf, *optbuf ? "," : "", sizeof(optbuf) - strlen(optbuf) - 1);
+                strncat(optbuf, opt[q], sizeof(optbuf) - strlen(optbuf) - 1);
             }
-        } else if (snippet) {
-            parts[np].part = TA_PART_INCLUDE, parts[np].suffix = ".inc", parts[np++].folded_frame = -1;
-        } else if (clock) {
-            parts[np].part = TA_PART_MAIN, parts[np].suffix = ".pov", parts[np++].folded_frame = -1;
-            parts[np].part = TA_PART_INI, parts[np].suffix = ".ini", parts[np++].folded_frame = -1;
-        } else {
-            parts[np].part = TA_PART_INCLUDE, parts[np].suffix = ".inc", parts[np++].folded_frame = -1;
-            parts[np].part = TA_PART_MAIN, parts[np].suffix = NULL, parts[np++].folded_frame = 0;
-        }
-        for (j = 0; j < np; j++) {
-            int f0 = parts[j].folded_frame < 0 ? -1 : 0, f1 = parts[j].folded_frame < 0 ? 0 : st.frames;
+            ep.part = pi->name;
+            ep.options = optbuf;
+            f0 = pi->per_frame ? 0 : -1;
+            f1 = pi->per_frame ? st.frames : 0;
             for (i = f0; i < f1 || (f0 < 0 && i == -1); i++) {
                 ta_prog *use = p, *folded = NULL;
                 struct outfile *of = &out[nout];
-                ep.part = parts[j].part;
                 if (i >= 0) {
                     if (ta_prog_fold(&folded, p, ta_scene_frame_time(s, i), &err) < 0) {
                         cli_error("emit", "frame %d: %s", i, err.msg);
                         goto done;
                     }
                     use = folded;
-                    snprintf(of->path, sizeof(of->path), "%s/%s-%04d.pov", dir, name, i);
+                    snprintf(of->path, sizeof(of->path), "%s/%s-%04d%s", dir, name, i, pi->suffix);
                 } else {
-                    snprintf(of->path, sizeof(of->path), "%s/%s%s", dir, name, parts[j].suffix);
+                    snprintf(of->path, sizeof(of->path), "%s/%s%s", dir, name, pi->suffix);
                 }
                 if (ta_emit(use, &ep, &of->text, &err) < 0) {
                     ta_prog_destroy(&folded);

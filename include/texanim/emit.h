@@ -2,6 +2,11 @@
  * emit.h: printing a program as code through a registered emitter
  * ("ir" text dump; "rsl" and "pov" backends).
  *
+ * Each backend describes itself: the files it writes (its parts, with
+ * their suffixes and the output sets they belong to), the options it
+ * takes and the modes it has. Callers ask the registry instead of knowing
+ * backends by name.
+ *
  * Output is deterministic: the same program and parameters give the same
  * bytes, in every locale. Identifiers come from a fresh-name allocator and
  * start with the caller's prefix, so several outputs can share one file.
@@ -23,44 +28,46 @@ enum ta_emit_mode {
     TA_EMIT_NATIVE,    /* the target's own noise (faster, different values) */
 };
 
-/* Which file of a backend's output to print. Backends that have no such
- * part fail with TA_ERR_UNSUPPORTED.
- *   MAIN          rsl: the surface shader (.sl); pov: the scene (.pov);
- *                 ir: the dump
- *   INCLUDE       pov: the include file (.inc) with the texture's functions,
- *                 pigment and normal, for the user's own scenes
- *   DISPLACEMENT  rsl: the scalar texture as a displacement shader
- *   RIB           rsl: the RIB that renders the reference view
- *   INI           pov: the INI of a clock-driven animation */
-enum ta_emit_part {
-    TA_PART_MAIN = 0,
-    TA_PART_INCLUDE,
-    TA_PART_DISPLACEMENT,
-    TA_PART_RIB,
-    TA_PART_INI,
+/* One output of a backend: a file of what `texanim emit` writes. */
+struct ta_emit_part_info {
+    const char *name;    /* e.g. "surface", "include" */
+    const char *suffix;  /* appended to the base name (".sl", "_displace.sl"); for a
+                          * per-frame part "-NNNN" (the frame number) goes before it */
+    const char *sets;    /* the output sets it belongs to, space-separated:
+                          * "default" (what emit writes), "snippet" (the code to paste
+                          * into one's own shader or scene), "clock" (one scene for
+                          * every frame, timed by the renderer) */
+    int per_frame;       /* written once per frame, from the program folded to that
+                          * frame's time (ta_prog_fold) */
+    const char *options; /* the backend options that apply to it, space-separated */
+    const char *doc;     /* one sentence */
+};
+
+/* One backend option (see struct ta_emit_params.options). */
+struct ta_emit_option_info {
+    const char *name;    /* e.g. "lit" */
+    const char *doc;     /* one sentence */
 };
 
 struct ta_emit_params {
-    const char *backend;   /* registered emitter name, e.g. "ir" */
+    const char *backend;   /* registered emitter name, e.g. "rsl"; required */
+    const char *part;      /* one of the backend's part names; NULL: its first part */
     const char *prefix;    /* identifier prefix: [A-Za-z][A-Za-z0-9_]*, <= 16 chars; default "ta" */
     enum ta_emit_mode mode;
-    enum ta_emit_part part;
-    int snippet;           /* MAIN only: the code chunk alone, to paste into a shader/scene */
-    int lit;               /* rsl MAIN: plastic lighting instead of the unlit colour */
-    int clock;             /* pov: read ntime from `clock` (one scene for every frame) */
-    /* File names one output uses to name another (pov MAIN includes
-     * "BASENAME.inc"; INI names "BASENAME.pov" and its output; RIB names
-     * the images "BASENAME.NNNN.tif" and the shader PREFIX_surface). Letters, digits,
+    /* Backend options that apply to the part, as names separated by commas
+     * or spaces (e.g. "lit" or "clock,native-splines"); NULL or "" for none.
+     * An unknown option, or one that does not apply to the part, is an
+     * error (TA_ERR_INVAL). */
+    const char *options;
+    /* File names one output uses to name another (pov scene and animation
+     * parts include nothing but name their images; the INI names
+     * "BASENAME.pov" and its output; the RIB names the images
+     * "BASENAME.NNNN.tif" and the shader PREFIX_surface). Letters, digits,
      * '_', '-' and '.', 1..64 characters, not starting with '.' or '-';
      * default "texanim". */
     const char *basename;
     int width, height;     /* image size for scenes, RIB and INI; 0 = the program's settings */
     int frames;            /* INI and RIB: the number of frames; 0 = the program's settings */
-    /* pov: catmull-rom and linear splines with constant-over-the-image knots
-     * as POV-Ray's cubic_spline / linear_spline (one `function { spline {} }`
-     * each) instead of the expanded polynomial: slower, and equal only to
-     * rounding. rsl always uses the built-in spline() for these two. */
-    int native_splines;
 };
 TA_API void ta_emit_params_default(struct ta_emit_params *p);
 
@@ -74,10 +81,25 @@ TA_API void ta_text_free(struct ta_text *t);
 /* The registry of emitters, in a fixed order. */
 TA_API size_t ta_emitter_count(void);
 TA_API const char *ta_emitter_name(size_t index);
-/* The file extension of an emitter's main output (".ir", ".sl", ".pov"). */
+/* The file extension of an emitter's main output (".ir", ".sl", ".pov"),
+ * or NULL when there is no emitter of that name. */
 TA_API const char *ta_emitter_extension(const char *name);
+/* The modes a backend has, as a bit mask of 1 << enum ta_emit_mode (0 when
+ * there is no emitter of that name). */
+TA_API unsigned ta_emitter_modes(const char *name);
+/* A backend's parts and options, in a fixed order: the count (0 for an
+ * unknown backend) and entry `index` (NULL past the end). The entries are
+ * static and owned by the library. */
+TA_API size_t ta_emitter_part_count(const char *name);
+TA_API const struct ta_emit_part_info *ta_emitter_part(const char *name, size_t index);
+TA_API size_t ta_emitter_option_count(const char *name);
+TA_API const struct ta_emit_option_info *ta_emitter_option(const char *name, size_t index);
 
-/* Prints `p` with the chosen emitter into *out. */
+/* Prints part ep->part of `p` with the chosen emitter into *out. Errors:
+ * TA_ERR_INVAL (NULL arguments or backend, a malformed prefix or base
+ * name, an unknown or inapplicable option), TA_ERR_NOTFOUND (no such
+ * backend or part), TA_ERR_UNSUPPORTED (the program uses something the
+ * target cannot express), TA_ERR_RANGE, TA_ERR_LIMIT, TA_ERR_NOMEM. */
 TA_API int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *out,
                    struct ta_error *err);
 

@@ -126,20 +126,31 @@ static void eval_prog(const ta_prog *p, double t, double out[4][NPTS])
     CHECK(ta_evalf(p, (float)t, NPTS, fx, fy, fz, fr, fg, fb, fv) == 0);
 }
 
-static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mode,
-                     enum ta_emit_part part, uint32_t h)
+/* Emits part `part` of a backend with some of the part's options (bits of h). */
+static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mode, size_t part,
+                     uint32_t h)
 {
+    const struct ta_emit_part_info *pi = ta_emitter_part(backend, part);
     struct ta_emit_params ep;
     struct ta_text t = { NULL, 0 }, t2 = { NULL, 0 };
     struct ta_error err;
-    int r;
+    char opts[128] = "";
+    size_t k;
+    int r, bit = 0;
+    CHECK(pi != NULL);
     ta_emit_params_default(&ep);
     ep.backend = backend;
     ep.mode = mode;
-    ep.part = part;
-    ep.snippet = part == TA_PART_MAIN && (h & 1);
-    ep.lit = (h >> 1) & 1;
-    ep.clock = (h >> 2) & 1;
+    ep.part = pi->name;
+    for (k = 0; k < ta_emitter_option_count(backend); k++) {
+        const char *o = ta_emitter_option(backend, k)->name, *w = strstr(pi->options, o);
+        size_t n = strlen(o);
+        if (w && (w[n] == 0 || w[n] == ' ') && ((h >> bit++) & 1) && strlen(opts) + n + 2 < sizeof(opts)) {
+            strcat(opts, *opts ? "," : "");
+            strcat(opts, o);
+        }
+    }
+    ep.options = opts;
     if ((h >> 3) & 1) {
         ep.width = 1 + (int)((h >> 4) & 63);
         ep.height = 1 + (int)((h >> 10) & 63);
@@ -150,15 +161,14 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
     if (r < 0) {
         check_error_record(r, &err);
         CHECK(t.data == NULL && t.len == 0);
-        /* ir has only a main part; the other backends say which they have */
-        if (!strcmp(backend, "ir"))
-            CHECK(part == TA_PART_MAIN || r == TA_ERR_UNSUPPORTED);
+        /* a valid request fails only for what the target cannot express */
+        CHECK(r == TA_ERR_UNSUPPORTED || r == TA_ERR_LIMIT || r == TA_ERR_NOMEM ||
+              r == TA_ERR_INVAL);
         return;
     }
-    CHECK(!strcmp(backend, "ir") ? part == TA_PART_MAIN : 1);
     CHECK(t.data != NULL);
     CHECK(strlen(t.data) == t.len);
-    /* deterministic: the cheap main part of ir, emitted again */
+    /* deterministic: the cheap first part of ir, emitted again */
     if (!strcmp(backend, "ir")) {
         CHECK(ta_emit(p, &ep, &t2, &err) == 0);
         CHECK(t2.len == t.len && !memcmp(t.data, t2.data, t.len));
@@ -168,17 +178,20 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
     CHECK(t.data == NULL);
 }
 
+/* Every part of every registered emitter, in each of its modes. */
 static void emit_all(const ta_prog *p, uint32_t h)
 {
-    static const enum ta_emit_part parts[] = { TA_PART_MAIN, TA_PART_INCLUDE,
-                                               TA_PART_DISPLACEMENT, TA_PART_RIB, TA_PART_INI };
-    static const char *const backends[] = { "ir", "rsl", "pov" };
     size_t b, k;
     int m;
-    for (b = 0; b < sizeof(backends) / sizeof(backends[0]); b++)
-        for (m = 0; m < 2; m++)
-            for (k = 0; k < sizeof(parts) / sizeof(parts[0]); k++)
-                emit_one(p, backends[b], m ? TA_EMIT_NATIVE : TA_EMIT_EXACT, parts[k], h);
+    for (b = 0; b < ta_emitter_count(); b++) {
+        const char *name = ta_emitter_name(b);
+        for (m = 0; m < 2; m++) {
+            if (!((ta_emitter_modes(name) >> m) & 1))
+                continue;
+            for (k = 0; k < ta_emitter_part_count(name); k++)
+                emit_one(p, name, m ? TA_EMIT_NATIVE : TA_EMIT_EXACT, k, h);
+        }
+    }
 }
 
 static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS], uint32_t h)
@@ -204,7 +217,7 @@ static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS]
                         t, c, i, ref[c][i], got[c][i]);
                 CHECK(!"ta_prog_fold changed a value");
             }
-    emit_one(f, "pov", (h >> 20) & 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT, TA_PART_MAIN, h);
+    emit_one(f, "pov", (h >> 20) & 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT, 0, h);
     ta_prog_destroy(&f);
     CHECK(f == NULL);
 }
