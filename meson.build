@@ -27,7 +27,7 @@ extra_warnings = cc.get_supported_arguments([
   '-Wshadow', '-Wstrict-prototypes', '-Wmissing-prototypes', '-Wpointer-arith',
   '-Wcast-align', '-Wwrite-strings', '-Wundef', '-Wformat=2', '-Wvla',
   '-Wdouble-promotion', '-Wmissing-declarations', '-Wold-style-definition',
-  '-Werror=implicit-function-declaration', '-Werror=return-type',
+  '-Werror=implicit-function-declaration', '-Werror=return-type', '-Werror=switch',
   '-Wno-unused-parameter',
 ])
 add_project_arguments(extra_warnings, language: 'c')
@@ -51,6 +51,7 @@ lib_sources = files(
   'lib/ir.c',
   'lib/lower.c',
   'lib/eval.c',
+  'lib/expand.c',
   'lib/bound.c',
   'lib/buf.c',
   'lib/emit.c',

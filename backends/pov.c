@@ -878,6 +878,7 @@ static int build(struct pov *P)
             break;
         case TA_OP_SPLINE: spline(P, nd, ia, 0, o); break;
         case TA_OP_SPLINEV: spline(P, nd, ia, 1, o); break;
+        case TA_OP_ARG: case TA_OP_CALL: case TA_OP_WMUL:
         case TA_OP_COUNT: return pov_fail(P, TA_ERR_INVAL, "unknown IR op");
         }
         if (nd->type == TA_T_F)

@@ -236,6 +236,15 @@ int ta_prog_coord_bound(const ta_prog *p, double *bound)
         case TA_OP_SELLT:
             hull(o, &v[a[2]], &v[a[3]]);
             break;
+        case TA_OP_WMUL:
+            mul1(A->lo[0], A->hi[0], B->lo[0], B->hi[0], &o->lo[0], &o->hi[0]);
+            set1(o, o->lo[0], o->hi[0]);
+            break;
+        case TA_OP_ARG:
+        case TA_OP_CALL:
+            /* only in expanded programs, which are not bounded here */
+            set1(o, -INFINITY, INFINITY);
+            break;
         case TA_OP_VEC:
             for (k = 0; k < 3; k++) {
                 o->lo[k] = v[a[k]].lo[0];

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "expand.h"
 #include "internal.h"
 #include "noise_int.h"
 #include "prog_int.h"
@@ -299,4 +300,20 @@ int ta_render_scene_rows(const ta_prog *p, double ntime, const struct ta_scene_s
     free(buf);
     free(hitmask);
     return ret;
+}
+
+int ta_xeval(const struct ta_xprog *x, double ntime, size_t n, const double *px,
+             const double *py, const double *pz, double *r, double *g, double *b, double *value)
+{
+    if (!x || !x->src || (n && (!px || !py || !pz)))
+        return TA_ERR_INVAL;
+    return xeval_d(x, ntime, n, px, py, pz, r, g, b, value);
+}
+
+int ta_xevalf(const struct ta_xprog *x, float ntime, size_t n, const float *px, const float *py,
+              const float *pz, float *r, float *g, float *b, float *value)
+{
+    if (!x || !x->src || (n && (!px || !py || !pz)))
+        return TA_ERR_INVAL;
+    return xeval_f(x, ntime, n, px, py, pz, r, g, b, value);
 }

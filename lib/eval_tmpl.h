@@ -9,8 +9,15 @@
 #define CAT(a, b) CAT2(a, b)
 #define FN(name) CAT(name, SFX)
 
+struct FN(xctx);
+static void FN(xcall)(const struct FN(xctx) *c, const struct ta_node *n, size_t m,
+                      REAL *const (*a)[3], REAL *out);
+
+/* One node over m points. `xc` is the expanded program a CALL refers to
+ * (NULL for programs from ta_prog_create, which have none). */
 static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m,
-                       REAL *const *o, REAL *const (*a)[3], const double *uval)
+                       REAL *const *o, REAL *const (*a)[3], const double *uval,
+                       const struct FN(xctx) *xc)
 {
     const uint32_t *args = ta_ir_args(ir, n);
     size_t i;
@@ -49,6 +56,13 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
         }
         break;
     case TA_OP_SELLT: LOOP o[0][i] = A(0)[i] < A(1)[i] ? A(2)[i] : A(3)[i]; break;
+    case TA_OP_WMUL: LOOP o[0][i] = A(0)[i] * A(1)[i]; break;
+    case TA_OP_CALL:
+        if (xc)
+            FN(xcall)(xc, n, m, a, o[0]);
+        else
+            LOOP o[0][i] = (REAL)NAN;
+        break;
     case TA_OP_VEC:
         for (c = 0; c < 3; c++)
             LOOP o[c][i] = a[c][0][i];
@@ -143,7 +157,11 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
         }
         break;
     }
-    default:
+    case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
+    case TA_OP_ARG:
+        /* leaves: their values are set up by the caller */
+        break;
+    case TA_OP_COUNT:
         break;
     }
 #undef A
@@ -211,7 +229,7 @@ static int FN(eval)(const struct ta_prog *p, double ntime, size_t n, const REAL 
                 av[j][1] = cp[3 * an + 1];
                 av[j][2] = cp[3 * an + 2];
             }
-            FN(kernel)(ir, nd, m, o, (REAL *const (*)[3])av, uval);
+            FN(kernel)(ir, nd, m, o, (REAL *const (*)[3])av, uval, NULL);
         }
         for (k = 0; k < 4; k++) {
             uint32_t on = outn[k];
@@ -232,6 +250,141 @@ done:
     free(work);
     free(cp);
     return ret;
+}
+
+
+/* ------------------------------------------------------------------ */
+/* Expanded programs (lib/expand.h): every node in REAL, block by block. */
+
+struct FN(xctx) {
+    const struct ta_xprog *x;
+    REAL ntime;
+    REAL params[TA_MAX_PARAMS];
+    const double *uval; /* the main IR's uniform values, for kept composite ops */
+};
+
+/* Runs `ir` over m points into vals (3 m per node); args[k] is ARG k. */
+static int FN(xrun)(const struct FN(xctx) *c, const struct ta_ir *ir, size_t m,
+                    REAL *const *args, REAL *const *P, REAL *vals, REAL **cp,
+                    const double *uval)
+{
+    size_t i, j;
+    for (i = 1; i < ir->nnodes; i++) {
+        const struct ta_node *nd = &ir->nodes[i];
+        REAL *o = vals + 3 * i * m;
+        int k;
+        for (k = 0; k < 3; k++)
+            cp[3 * i + k] = o + k * m;
+        if (ta_opinfo[nd->op].flags & TA_OPF_LEAF) {
+            for (k = 0; k < 3; k++) {
+                REAL v = 0;
+                if (nd->op == TA_OP_P || nd->op == TA_OP_ARG) {
+                    cp[3 * i + k] = nd->op == TA_OP_P ? P[k] : args[nd->i0];
+                    continue;
+                }
+                if (nd->op == TA_OP_CONST || nd->op == TA_OP_CONSTV)
+                    v = (REAL)nd->imm[nd->op == TA_OP_CONST ? 0 : k];
+                else if (nd->op == TA_OP_NTIME)
+                    v = c->ntime;
+                else if (nd->op == TA_OP_PARAM)
+                    v = c->params[nd->i0];
+                for (j = 0; j < m; j++)
+                    o[k * m + j] = v;
+            }
+            continue;
+        }
+        {
+            REAL *av[TA_SPLINE_MAX_KNOTS + 1][3];
+            uint32_t q;
+            for (q = 0; q < nd->nargs; q++) {
+                uint32_t an = ta_ir_args(ir, nd)[q];
+                av[q][0] = cp[3 * an];
+                av[q][1] = cp[3 * an + 1];
+                av[q][2] = cp[3 * an + 2];
+            }
+            FN(kernel)(ir, nd, m, cp + 3 * i, (REAL *const (*)[3])av, uval, c);
+        }
+    }
+    return 0;
+}
+
+static void FN(xcall)(const struct FN(xctx) *c, const struct ta_node *n, size_t m,
+                      REAL *const (*a)[3], REAL *out)
+{
+    const struct ta_xfn *f = &c->x->fn[n->i0];
+    REAL *args[8], *vals, **cp;
+    uint32_t k;
+    size_t j;
+    vals = malloc(f->ir.nnodes * 3 * m * sizeof(*vals));
+    cp = malloc(f->ir.nnodes * 3 * sizeof(*cp));
+    if (!vals || !cp || n->nargs > 8 || (unsigned)n->i0 >= TA_XF_COUNT) {
+        for (j = 0; j < m; j++)
+            out[j] = (REAL)NAN;
+        free(vals);
+        free(cp);
+        return;
+    }
+    for (k = 0; k < n->nargs; k++)
+        args[k] = a[k][0];
+    FN(xrun)(c, &f->ir, m, args, NULL, vals, cp, NULL);
+    memcpy(out, cp[3 * f->root], m * sizeof(*out));
+    free(vals);
+    free(cp);
+}
+
+static int FN(xeval)(const struct ta_xprog *x, double ntime, size_t n, const REAL *px,
+                     const REAL *py, const REAL *pz, REAL *r, REAL *g, REAL *b, REAL *value)
+{
+    const struct ta_ir *ir = &x->ir;
+    struct FN(xctx) c;
+    double params[TA_MAX_PARAMS], *uval;
+    REAL *vals, **cp, *outs[4] = { r, g, b, value };
+    uint32_t outn[4] = { x->out_color, x->out_color, x->out_color, x->out_value };
+    size_t i, base;
+    int k;
+    memset(&c, 0, sizeof(c));
+    c.x = x;
+    c.ntime = (REAL)ntime;
+    for (i = 0; i < x->src->nparams; i++) {
+        params[i] = x->src->params[i].def;
+        c.params[i] = (REAL)params[i];
+    }
+    uval = calloc(ir->nnodes * 3, sizeof(*uval));
+    vals = malloc(ir->nnodes * 3 * TA_BLOCK * sizeof(*vals));
+    cp = malloc(ir->nnodes * 3 * sizeof(*cp));
+    if (!uval || !vals || !cp) {
+        free(uval);
+        free(vals);
+        free(cp);
+        return TA_ERR_NOMEM;
+    }
+    /* uniform values in double, for what the C reference computes */
+    for (i = 1; i < ir->nnodes; i++) {
+        const struct ta_node *nd = &ir->nodes[i];
+        double argv[TA_SPLINE_MAX_KNOTS + 1][3];
+        uint32_t q;
+        if (!nd->uniform)
+            continue;
+        for (q = 0; q < nd->nargs; q++)
+            memcpy(argv[q], uval + 3 * ta_ir_args(ir, nd)[q], sizeof(argv[q]));
+        ta_ir_eval_node(ir, nd, (const double (*)[3])argv, ntime, params, uval + 3 * i);
+    }
+    c.uval = uval;
+    for (base = 0; base < n; base += TA_BLOCK) {
+        size_t m = n - base < TA_BLOCK ? n - base : TA_BLOCK;
+        REAL *P[3];
+        P[0] = (REAL *)(px + base);
+        P[1] = (REAL *)(py + base);
+        P[2] = (REAL *)(pz + base);
+        FN(xrun)(&c, ir, m, NULL, P, vals, cp, uval);
+        for (k = 0; k < 4; k++)
+            if (outs[k])
+                memcpy(outs[k] + base, cp[3 * outn[k] + (k < 3 ? k : 0)], m * sizeof(REAL));
+    }
+    free(uval);
+    free(vals);
+    free(cp);
+    return 0;
 }
 
 #undef FN

@@ -14,11 +14,20 @@
 const struct ta_opinfo ta_opinfo[TA_OP_COUNT] = {
 #define F TA_T_F
 #define V TA_T_V
-#define OP(id, name, nargs, res, args) { name, nargs, res, args },
+#define LEAF TA_OPF_LEAF
+#define FOLD TA_OPF_FOLD
+#define UNIF TA_OPF_UNIF
+#define COMP TA_OPF_COMP
+#define OP(id, name, nargs, res, args, imm, flags) \
+    { name, nargs, res, args, TA_IMM_##imm, flags },
 #include "ops.h"
 #undef OP
 #undef F
 #undef V
+#undef LEAF
+#undef FOLD
+#undef UNIF
+#undef COMP
 };
 
 int ta_ir_init(struct ta_ir *ir)
@@ -201,7 +210,9 @@ uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_
         return 0;
     }
     oi = &ta_opinfo[op];
-    if (oi->nargs >= 0 ? nargs != (uint32_t)oi->nargs : (nargs < 2 || nargs > MAXARGS)) {
+    /* variable counts: at least one argument; a spline has a value and knots */
+    if (oi->nargs >= 0 ? nargs != (uint32_t)oi->nargs
+                       : (nargs < (oi->imm == TA_IMM_BASIS ? 2u : 1u) || nargs > MAXARGS)) {
         ir->failed = TA_ERR_INVAL;
         return 0;
     }
@@ -211,7 +222,7 @@ uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_
     n.nargs = nargs;
     n.i0 = i0;
     n.i1 = i1;
-    n.uniform = op != TA_OP_P;
+    n.uniform = op != TA_OP_P && op != TA_OP_ARG;
     for (k = 0; k < nargs; k++) {
         char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
         uint32_t a = args[k];
@@ -225,8 +236,7 @@ uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_
         if (!is_const(ir, a))
             allconst = 0;
     }
-    if (op == TA_OP_CONST || op == TA_OP_CONSTV || op == TA_OP_P || op == TA_OP_NTIME ||
-        op == TA_OP_PARAM)
+    if (!(oi->flags & TA_OPF_FOLD))
         allconst = 0;
     /* Identities that leave nothing to compute. */
     if (op == TA_OP_MUL && is_constval(ir, args[1], 1.0))
@@ -253,6 +263,9 @@ uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_
         return args[0];
     if (op == TA_OP_VADD && is_constval(ir, args[0], 0.0))
         return args[1];
+    /* A known weight needs no guard. */
+    if (op == TA_OP_WMUL && is_const(ir, args[0]))
+        return ta_ir_op2(ir, TA_OP_MUL, args[0], args[1]);
     if (allconst) {
         double argv[MAXARGS][3], out[3];
         for (k = 0; k < nargs; k++)
@@ -297,6 +310,8 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
     case TA_OP_CONST: o[0] = n->imm[0]; break;
     case TA_OP_CONSTV: memcpy(o, n->imm, sizeof(n->imm)); break;
     case TA_OP_P: return -1;
+    case TA_OP_ARG: return -1;   /* helper bodies: evaluated by lib/expand.c */
+    case TA_OP_CALL: return -1;
     case TA_OP_NTIME: o[0] = ntime; break;
     case TA_OP_PARAM: o[0] = params ? params[n->i0] : 0; break;
     case TA_OP_ADD: o[0] = a[0][0] + a[1][0]; break;
@@ -323,6 +338,7 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
     case TA_OP_STEP: o[0] = a[1][0] < a[0][0] ? 0 : 1; break;
     case TA_OP_SMOOTHSTEP: o[0] = ta_smoothstep(a[0][0], a[1][0], a[2][0]); break;
     case TA_OP_SELLT: o[0] = a[0][0] < a[1][0] ? a[2][0] : a[3][0]; break;
+    case TA_OP_WMUL: o[0] = a[0][0] * a[1][0]; break;
     case TA_OP_VEC: o[0] = a[0][0]; o[1] = a[1][0]; o[2] = a[2][0]; break;
     case TA_OP_VX: o[0] = a[0][0]; break;
     case TA_OP_VY: o[0] = a[0][1]; break;

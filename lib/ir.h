@@ -20,7 +20,7 @@
 #include "texanim/common.h"
 
 enum ta_op {
-#define OP(id, name, nargs, res, args) TA_OP_##id,
+#define OP(id, name, nargs, res, args, imm, flags) TA_OP_##id,
 #include "ops.h"
 #undef OP
     TA_OP_COUNT
@@ -28,12 +28,40 @@ enum ta_op {
 
 enum ta_type { TA_T_F = 1, TA_T_V = 2 };
 
+/* What a node's immediates hold (the imm column of ops.h). */
+enum ta_imm {
+    TA_IMM_NONE = 0,
+    TA_IMM_CONST,  /* imm[0] */
+    TA_IMM_CONSTV, /* imm[0..2] */
+    TA_IMM_PARAM,  /* i0: parameter index */
+    TA_IMM_ARG,    /* i0: argument index of a helper function */
+    TA_IMM_SEED,   /* i0: noise seed */
+    TA_IMM_SEEDW,  /* i0: seed, i1: w period (0 = 289) */
+    TA_IMM_BASIS,  /* i0: enum ta_spline_basis */
+    TA_IMM_FN,     /* i0: helper function (enum ta_xhelper) */
+};
+
+/* The flags column of ops.h. */
+#define TA_OPF_LEAF 1u
+#define TA_OPF_FOLD 2u
+#define TA_OPF_UNIF 4u
+#define TA_OPF_COMP 8u
+
 struct ta_opinfo {
     const char *name;
     int nargs;
     enum ta_type result;
     const char *args;
+    enum ta_imm imm;
+    unsigned flags;
 };
+
+/* A primitive op: one every backend has a template for. */
+static inline int ta_op_primitive(unsigned op)
+{
+    extern const struct ta_opinfo ta_opinfo[];
+    return !(ta_opinfo[op].flags & (TA_OPF_LEAF | TA_OPF_COMP));
+}
 extern const struct ta_opinfo ta_opinfo[TA_OP_COUNT];
 
 struct ta_node {

@@ -17,6 +17,7 @@ unit_tests = {
   'limits': 'test_limits.c',
   'fullrun': 'test_fullrun.c',
   'detail': 'test_detail.c',
+  'expand': 'test_expand.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,

@@ -79,6 +79,8 @@ static void test_ops_batch_equals_scalar(void **state)
     int op;
     (void)state;
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
+        if (op == TA_OP_CALL) /* only in expanded programs */
+            continue;
         struct ta_prog *p = prog_new();
         struct ta_ir *ir = &p->ir;
         const struct ta_opinfo *oi = &ta_opinfo[op];

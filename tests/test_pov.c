@@ -775,6 +775,8 @@ static void test_conformance_ops(void **state)
     if (!need_povray())
         skip();
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
+        if (op == TA_OP_CALL) /* only in expanded programs */
+            continue;
         for (var = 0; var < VAR_COUNT; var++) {
             int nb = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 1, bi;
             for (bi = 0; bi < nb; bi++) {

@@ -78,79 +78,6 @@ static ta_prog *scene_prog(int with_bindings, int loop, int frames)
     return p;
 }
 
-static size_t spline_knots(enum ta_spline_basis b)
-{
-    return b == TA_SPLINE_HERMITE ? 8 : 7;
-}
-
-/* One program per op (as tests/test_ir.c builds them), with every spline
- * basis, a w period, two parameters and a uniform chain on ntime. */
-static struct ta_prog *op_prog(int op, int variant)
-{
-    struct ta_prog *p = prog_new();
-    struct ta_ir *ir = &p->ir;
-    const struct ta_opinfo *oi = &ta_opinfo[op];
-    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
-    uint32_t X = ta_ir_op1(ir, TA_OP_VX, P), Y = ta_ir_op1(ir, TA_OP_VY, P);
-    uint32_t Z = ta_ir_op1(ir, TA_OP_VZ, P);
-    uint32_t T = ta_ir_op(ir, TA_OP_NTIME, NULL, 0, 0, 0);
-    uint32_t A = ta_ir_op(ir, TA_OP_PARAM, NULL, 0, 0, 0);
-    uint32_t B = ta_ir_op(ir, TA_OP_PARAM, NULL, 0, 1, 0);
-    uint32_t U = ta_ir_op2(ir, TA_OP_ADD, ta_ir_op1(ir, TA_OP_SIN, T), A); /* uniform */
-    uint32_t fargs[5] = { X, Y, Z, ta_ir_op2(ir, TA_OP_ADD, X, Y), U };
-    uint32_t args[TA_SPLINE_MAX_KNOTS + 1], res, color, value;
-    int nargs = oi->nargs, k;
-    int32_t i0 = 3, i1 = 0;
-    p->nparams = 2;
-    snprintf(p->params[0].name, sizeof(p->params[0].name), "fbm.scale");
-    p->params[0].def = 0.25;
-    snprintf(p->params[1].name, sizeof(p->params[1].name), "weird */ name");
-    p->params[1].def = -2;
-    if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
-        i0 = variant;
-        nargs = 1 + (int)spline_knots((enum ta_spline_basis)variant);
-    }
-    for (k = 0; k < nargs; k++) {
-        char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
-        if (want == 'V')
-            args[k] = k == 0 ? P : ta_ir_op3(ir, TA_OP_VEC, fargs[(k + 1) % 4], fargs[k % 4], T);
-        else
-            args[k] = fargs[k % 5];
-    }
-    if (op == TA_OP_FBM || op == TA_OP_TURB) {
-        args[1] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 2.5), T);
-        args[2] = variant ? B : ta_ir_const(ir, 2);
-        args[3] = ta_ir_const(ir, 0.5);
-    }
-    if (op == TA_OP_FBM4 || op == TA_OP_TURB4) {
-        args[2] = ta_ir_op2(ir, TA_OP_ADD, ta_ir_const(ir, 2.5), T);
-        args[3] = ta_ir_const(ir, 2);
-        args[4] = ta_ir_const(ir, 0.5);
-    }
-    if (op == TA_OP_NOISE4 || op == TA_OP_FBM4 || op == TA_OP_TURB4)
-        i1 = variant ? 0 : 5;
-    if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
-        args[0] = ta_ir_op1(ir, TA_OP_NOISE3, P);
-        if (variant == 1) /* constant knots */
-            for (k = 1; k < nargs; k++)
-                args[k] = op == TA_OP_SPLINE ? ta_ir_const(ir, k * 0.25 - 1)
-                                             : ta_ir_constv(ir, k * 0.1, 1 - k * 0.1, -0.5);
-    }
-    if (op == TA_OP_SQRT || op == TA_OP_POW)
-        args[0] = ta_ir_op1(ir, TA_OP_ABS, args[0]);
-    res = ta_ir_op(ir, (enum ta_op)op, args, (uint32_t)nargs, i0, i1);
-    assert_int_not_equal(res, 0);
-    if (oi->result == TA_T_V) {
-        color = res;
-        value = ta_ir_op1(ir, TA_OP_VX, res);
-    } else {
-        color = ta_ir_op3(ir, TA_OP_VEC, res, X, ta_ir_op2(ir, TA_OP_MUL, U, res));
-        value = res;
-    }
-    prog_finish(p, color, value);
-    return p;
-}
-
 /* A program with 3-D and 4-D fractal sums and noises. */
 static struct ta_prog *noise_prog(void)
 {
@@ -572,9 +499,11 @@ static void test_structure_ops(void **state)
     check_program(np);
     prog_free(np);
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
+        if (op == TA_OP_CALL) /* only in expanded programs */
+            continue;
         int nvar = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 2, v;
         for (v = 0; v < nvar; v++) {
-            struct ta_prog *p = op_prog(op, v);
+            struct ta_prog *p = ir_op_prog(op, v);
             check_program(p);
             prog_free(p);
         }
@@ -589,7 +518,7 @@ static void test_printed_details(void **state)
     (void)state;
     /* parameters become shader parameters with their defaults; the
      * uniform chain on ntime is declared uniform */
-    p = op_prog(TA_OP_ADD, 0);
+    p = ir_op_prog(TA_OP_ADD, 0);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
     assert_non_null(strstr(t, ";\n    float ta_param0 = 0.25 /* fbm.scale */"));
     assert_non_null(strstr(t, ";\n    float ta_param1 = -2 /* weird ?? name */"));
@@ -602,18 +531,18 @@ static void test_printed_details(void **state)
     free(t);
     prog_free(p);
     /* built-in spline for catmull-rom and linear, written out otherwise */
-    p = op_prog(TA_OP_SPLINE, TA_SPLINE_CATMULL_ROM);
+    p = ir_op_prog(TA_OP_SPLINE, TA_SPLINE_CATMULL_ROM);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
     assert_non_null(strstr(t, "= spline(\"catmull-rom\", ta_"));
     free(t);
     prog_free(p);
-    p = op_prog(TA_OP_SPLINEV, TA_SPLINE_LINEAR);
+    p = ir_op_prog(TA_OP_SPLINEV, TA_SPLINE_LINEAR);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
     assert_non_null(strstr(t, "point ta_splinev"));
     assert_non_null(strstr(t, "= spline(\"linear\", ta_"));
     free(t);
     prog_free(p);
-    p = op_prog(TA_OP_SPLINE, TA_SPLINE_BSPLINE);
+    p = ir_op_prog(TA_OP_SPLINE, TA_SPLINE_BSPLINE);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
     assert_null(strstr(t, "spline(\""));
     assert_non_null(strstr(t, "/* bspline spline over 7 knots */"));
@@ -626,7 +555,7 @@ static void test_printed_details(void **state)
     free(t);
     prog_free(p);
     /* exact and native noise calls */
-    p = op_prog(TA_OP_NOISE4, 0);
+    p = ir_op_prog(TA_OP_NOISE4, 0);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
     assert_non_null(strstr(t, "= 0.5 + 0.5 * ta_snoisew"));
     assert_non_null(strstr(t, ", 3, 5);\n")); /* seed 3, w period 5 */
@@ -636,12 +565,12 @@ static void test_printed_details(void **state)
     assert_non_null(strstr(t, "point(256, 256, 256), 5);\n"));
     free(t);
     prog_free(p);
-    p = op_prog(TA_OP_SNOISE3, 0);
+    p = ir_op_prog(TA_OP_SNOISE3, 0);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
     assert_non_null(strstr(t, "= 2 * (float noise((ta_P + point("));
     free(t);
     prog_free(p);
-    p = op_prog(TA_OP_VNOISE3, 0);
+    p = ir_op_prog(TA_OP_VNOISE3, 0);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
     assert_non_null(strstr(t, ", 3), 0.5 + 0.5 * ta_snoise"));
     assert_non_null(strstr(t, ", 104), 0.5 + 0.5 * ta_snoise"));

@@ -1,0 +1,876 @@
+/*
+ * expand.c: the reference algorithms as primitive IR (see expand.h).
+ *
+ * Every operation and its order is part of the definition: the C kernels
+ * of lib/noise_tmpl.h and lib/spline.c compute the same sequence, and
+ * tests/test_expand.c checks that both give the same values.
+ *
+ *   noise     a coordinate v splits into the fraction v - floor(v) and
+ *             the lattice cell floor(v) mod 289 plus the reduced seed (mod
+ *             289); the hash stage perm(v) = ((34 v + 10) v) mod 289 for v
+ *             in 0..577 (a float target reduces v mod 289 first, so every
+ *             intermediate stays below 2^23); Perlin's improved-noise
+ *             gradients by h mod 16 (the 32 edge directions of the 4-cube
+ *             by h mod 32 in 4-D), dotted with the corner offsets; the
+ *             quintic fade; lerps a + t (b - a); s = 0.96 n (0.64 n in
+ *             4-D) and noise = 0.5 + 0.5 s.
+ *   fractals  octave k samples the point times lacunarity^k (repeated
+ *             multiplication) with the reduced seed + k, weighted gain^k;
+ *             the fraction of a non-integral octave count weights one more
+ *             octave; summed in order. An octave count that is not a
+ *             constant writes TA_MAX_OCTAVES octaves behind weights that
+ *             are 0 past the count (WMUL: a target need not compute them).
+ *   splines   the value clamped to [0,1], the segment min(floor(n v), n -
+ *             1), t = n v - segment, each segment's coefficients
+ *             ((m0 k0 + m1 k1) + m2 k2) + m3 k3 and Horner's rule in t,
+ *             the segment chosen by a select tree.
+ *
+ * Constants are folded in double as the C reference computes them; for a
+ * float target the octave factors and weights, which the float kernels
+ * compute in float, are folded in float.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "expand.h"
+#include "internal.h"
+#include "noise_int.h"
+#include "texanim/spline.h"
+
+static const struct {
+    const char *stem, *doc;
+    uint32_t nargs;
+} helpers[TA_XF_COUNT] = {
+    [TA_XF_PERM] = { "perm", "one hash stage: ((34 v + 10) v) mod 289 for v in 0..577", 1 },
+    [TA_XF_FADE] = { "fade", "the quintic fade t^3 (t (6 t - 15) + 10)", 1 },
+    [TA_XF_LERP] = { "lerp", "a + t (b - a)", 3 },
+    [TA_XF_CELL] = { "cell", "the lattice cell of v mod 289 plus the reduced seed sm, in 0..288", 2 },
+    [TA_XF_CELLW] = { "cellw", "the w cell of v mod the period wp plus sw = seed mod wp", 3 },
+    [TA_XF_GRAD3] = { "grad", "Perlin's improved-noise gradient h mod 16 dotted with (x, y, z)", 4 },
+    [TA_XF_GRAD4] = { "gradw", "the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs "
+                               "from bits 0, 1, 2) dotted with (x, y, z, w)", 5 },
+    [TA_XF_SNOISE3] = { "snoise", "signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed "
+                                  "mod 289", 4 },
+    [TA_XF_SNOISE4] = { "snoisew", "signed 4-D reference noise 0.64 n in [-1,1], periodic in w "
+                                   "with the integer period wp; sm the seed mod 289, sw the seed "
+                                   "mod wp", 7 },
+};
+
+const char *ta_xhelper_stem(enum ta_xhelper h)
+{
+    return (unsigned)h < TA_XF_COUNT ? helpers[h].stem : NULL;
+}
+
+const char *ta_xhelper_doc(enum ta_xhelper h)
+{
+    return (unsigned)h < TA_XF_COUNT ? helpers[h].doc : NULL;
+}
+
+/* A builder: the program being built, the IR the nodes go to. */
+struct xb {
+    struct ta_xprog *x;
+    struct ta_ir *ir;
+    const struct ta_expand_params *o;
+};
+
+static uint32_t K(struct xb *b, double v)
+{
+    return ta_ir_const(b->ir, v);
+}
+
+static uint32_t op1(struct xb *b, enum ta_op op, uint32_t a)
+{
+    return ta_ir_op1(b->ir, op, a);
+}
+
+static uint32_t op2(struct xb *b, enum ta_op op, uint32_t a, uint32_t c)
+{
+    return ta_ir_op2(b->ir, op, a, c);
+}
+
+static uint32_t op3(struct xb *b, enum ta_op op, uint32_t a, uint32_t c, uint32_t d)
+{
+    return ta_ir_op3(b->ir, op, a, c, d);
+}
+
+static uint32_t sel(struct xb *b, uint32_t a, uint32_t c, uint32_t t, uint32_t f)
+{
+    uint32_t v[4] = { a, c, t, f };
+    return ta_ir_op(b->ir, TA_OP_SELLT, v, 4, 0, 0);
+}
+
+static const struct ta_node *node(const struct xb *b, uint32_t a)
+{
+    return &b->ir->nodes[a];
+}
+
+static int is_k(const struct xb *b, uint32_t a)
+{
+    return a && node(b, a)->op == TA_OP_CONST;
+}
+
+/* A product of two constants as the target computes it (in float for a
+ * float target), otherwise the operation. */
+static uint32_t kmul(struct xb *b, uint32_t a, uint32_t c)
+{
+    if (b->o->single && is_k(b, a) && is_k(b, c))
+        return K(b, (double)((float)node(b, a)->imm[0] * (float)node(b, c)->imm[0]));
+    return op2(b, TA_OP_MUL, a, c);
+}
+
+/* Component k of a vector: through VEC and CONSTV, else VX/VY/VZ. */
+static uint32_t comp(struct xb *b, uint32_t v, int k)
+{
+    const struct ta_node *n = node(b, v);
+    static const enum ta_op cop[3] = { TA_OP_VX, TA_OP_VY, TA_OP_VZ };
+    if (n->op == TA_OP_VEC)
+        return ta_ir_args(b->ir, n)[k];
+    if (n->op == TA_OP_CONSTV)
+        return K(b, n->imm[k]);
+    return op1(b, cop[k], v);
+}
+
+static uint32_t vec(struct xb *b, uint32_t x, uint32_t y, uint32_t z)
+{
+    return op3(b, TA_OP_VEC, x, y, z);
+}
+
+/* x - n floor(x * (1/n)) for an integer-valued x and a constant n; the
+ * quotient's rounding can make the result n too large or too small, which
+ * the two selects correct, or (x + 0.5) when x is known to be a
+ * non-negative integer below 2^23 / 2^52 (no correction needed). */
+static uint32_t rem_k(struct xb *b, uint32_t x, double n, int nonneg)
+{
+    uint32_t q, r;
+    if (nonneg) {
+        q = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, op2(b, TA_OP_ADD, x, K(b, 0.5)), K(b, 1 / n)));
+        return op2(b, TA_OP_SUB, x, op2(b, TA_OP_MUL, K(b, n), q));
+    }
+    q = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, x, K(b, 1 / n)));
+    r = op2(b, TA_OP_SUB, x, op2(b, TA_OP_MUL, K(b, n), q));
+    r = sel(b, r, K(b, 0), op2(b, TA_OP_ADD, r, K(b, n)), r);
+    return sel(b, r, K(b, n - 0.5), r, op2(b, TA_OP_SUB, r, K(b, n)));
+}
+
+/* ------------------------------------------------------------------ */
+/* Helper bodies. */
+
+static uint32_t helper(struct xb *b, enum ta_xhelper h, const uint32_t *args);
+
+static uint32_t perm_body(struct xb *b, uint32_t v)
+{
+    uint32_t x;
+    if (b->o->single)
+        v = rem_k(b, v, 289, 1); /* v mod 289 first: (34 r + 10) r < 2^22 */
+    x = op2(b, TA_OP_MUL, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), v), K(b, 10)), v);
+    return rem_k(b, x, 289, 1);
+}
+
+static uint32_t fade_body(struct xb *b, uint32_t t)
+{
+    uint32_t t3 = op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, t, t), t);
+    uint32_t in = op2(b, TA_OP_SUB, op2(b, TA_OP_MUL, t, K(b, 6)), K(b, 15));
+    return op2(b, TA_OP_MUL, t3, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, t, in), K(b, 10)));
+}
+
+static uint32_t lerp_body(struct xb *b, uint32_t t, uint32_t a, uint32_t c)
+{
+    return op2(b, TA_OP_ADD, a, op2(b, TA_OP_MUL, t, op2(b, TA_OP_SUB, c, a)));
+}
+
+/* floor(v) mod n plus s (mod n), with n and s integer-valued nodes in
+ * range (n a constant or an argument). */
+static uint32_t cell_mod(struct xb *b, uint32_t v, uint32_t n, uint32_t s)
+{
+    uint32_t fl = op1(b, TA_OP_FLOOR, v), top, c;
+    if (is_k(b, n)) {
+        c = rem_k(b, fl, node(b, n)->imm[0], 0);
+        top = K(b, node(b, n)->imm[0] - 0.5);
+    } else {
+        uint32_t q = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, fl, op2(b, TA_OP_DIV, K(b, 1), n)));
+        c = op2(b, TA_OP_SUB, fl, op2(b, TA_OP_MUL, n, q));
+        top = op2(b, TA_OP_SUB, n, K(b, 0.5));
+        c = sel(b, c, K(b, 0), op2(b, TA_OP_ADD, c, n), c);
+        c = sel(b, c, top, c, op2(b, TA_OP_SUB, c, n));
+    }
+    c = op2(b, TA_OP_ADD, c, s);
+    return sel(b, c, top, c, op2(b, TA_OP_SUB, c, n));
+}
+
+/* Perlin's 16 gradients (h mod 16) and the 32 edges of the 4-cube. */
+static const signed char grad3_tab[16][3] = {
+    { 1, 1, 0 }, { -1, 1, 0 }, { 1, -1, 0 }, { -1, -1, 0 },
+    { 1, 0, 1 }, { -1, 0, 1 }, { 1, 0, -1 }, { -1, 0, -1 },
+    { 0, 1, 1 }, { 0, -1, 1 }, { 0, 1, -1 }, { 0, -1, -1 },
+    { 1, 1, 0 }, { 0, -1, 1 }, { -1, 1, 0 }, { 0, -1, -1 },
+};
+
+static void grad4_entry(int g, signed char out[4])
+{
+    int z = g >> 3, s = g & 7, k, bit = 0;
+    for (k = 0; k < 4; k++)
+        out[k] = (signed char)(k == z ? 0 : ((s >> bit++) & 1) ? -1 : 1);
+}
+
+/* The dot product with a gradient of +-1/0 components in axis order, the
+ * zero terms left out (x + 0 y = x). */
+static uint32_t dot_leaf(struct xb *b, const signed char *g, const uint32_t *d, int dim)
+{
+    uint32_t acc = 0;
+    int k;
+    for (k = 0; k < dim; k++) {
+        if (!g[k])
+            continue;
+        if (!acc)
+            acc = g[k] > 0 ? d[k] : op1(b, TA_OP_NEG, d[k]);
+        else
+            acc = op2(b, g[k] > 0 ? TA_OP_ADD : TA_OP_SUB, acc, d[k]);
+    }
+    return acc ? acc : K(b, 0);
+}
+
+static uint32_t grad_tree(struct xb *b, uint32_t h, int lo, int hi, const uint32_t *d, int dim)
+{
+    signed char e[4];
+    int mid;
+    if (lo == hi) {
+        if (dim == 3)
+            memcpy(e, grad3_tab[lo], 3);
+        else
+            grad4_entry(lo, e);
+        return dot_leaf(b, e, d, dim);
+    }
+    mid = (lo + hi + 1) / 2;
+    return sel(b, h, K(b, mid), grad_tree(b, h, lo, mid - 1, d, dim),
+               grad_tree(b, h, mid, hi, d, dim));
+}
+
+/* h mod 2^k, exact (a power of two). */
+static uint32_t mod_pow2(struct xb *b, uint32_t h, double m)
+{
+    return op2(b, TA_OP_SUB, h,
+               op2(b, TA_OP_MUL, K(b, m), op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, h, K(b, 1 / m)))));
+}
+
+/* Bit k (0, 1, 2) of an integer 0..7 as 0/1: floor(s / 2^k) mod 2. */
+static uint32_t bit(struct xb *b, uint32_t s, int k)
+{
+    uint32_t q = k ? op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, s, K(b, 1.0 / (1 << k)))) : s;
+    return k == 2 ? q : mod_pow2(b, q, 2);
+}
+
+static uint32_t signed_by(struct xb *b, uint32_t bitv, uint32_t v)
+{
+    return sel(b, bitv, K(b, 0.5), v, op1(b, TA_OP_NEG, v));
+}
+
+static uint32_t grad3_body(struct xb *b, uint32_t h, const uint32_t *d)
+{
+    uint32_t hs = mod_pow2(b, h, 16), b0, u, v;
+    if (b->o->grad_select)
+        return grad_tree(b, hs, 0, 15, d, 3);
+    /* u = h < 8 ? x : y; v = h < 4 ? y : (h is 12 or 14 ? x : z); signs from bits 0, 1 */
+    b0 = bit(b, hs, 0);
+    u = sel(b, hs, K(b, 7.5), d[0], d[1]);
+    v = sel(b, hs, K(b, 3.5), d[1], sel(b, hs, K(b, 11.5), d[2], sel(b, b0, K(b, 0.5), d[0], d[2])));
+    return op2(b, TA_OP_ADD, signed_by(b, b0, u), signed_by(b, bit(b, hs, 1), v));
+}
+
+static uint32_t grad4_body(struct xb *b, uint32_t h, const uint32_t *d)
+{
+    uint32_t h32 = mod_pow2(b, h, 32), ax, s, t0, t1, t2;
+    if (b->o->grad_select)
+        return grad_tree(b, h32, 0, 31, d, 4);
+    /* the zero axis h / 8; the others in order take the signs of bits 0, 1, 2 */
+    ax = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, h32, K(b, 0.125)));
+    s = op2(b, TA_OP_SUB, h32, op2(b, TA_OP_MUL, K(b, 8), ax));
+    t0 = signed_by(b, bit(b, s, 0), sel(b, ax, K(b, 0.5), d[1], d[0]));
+    t1 = signed_by(b, bit(b, s, 1), sel(b, ax, K(b, 1.5), d[2], d[1]));
+    t2 = signed_by(b, bit(b, s, 2), sel(b, ax, K(b, 2.5), d[3], d[2]));
+    return op2(b, TA_OP_ADD, op2(b, TA_OP_ADD, t0, t1), t2);
+}
+
+static uint32_t perm(struct xb *b, uint32_t v)
+{
+    return helper(b, TA_XF_PERM, &v);
+}
+
+static uint32_t fade(struct xb *b, uint32_t t)
+{
+    return helper(b, TA_XF_FADE, &t);
+}
+
+static uint32_t lerp(struct xb *b, uint32_t t, uint32_t a, uint32_t c)
+{
+    uint32_t v[3] = { t, a, c };
+    return helper(b, TA_XF_LERP, v);
+}
+
+static uint32_t plus1(struct xb *b, uint32_t a)
+{
+    return op2(b, TA_OP_ADD, a, K(b, 1));
+}
+
+/* The noise's shared start: fractions, offsets, fades, the three cells
+ * and the first two hash levels (aa, ba, ab, bb in corner order). */
+struct nhead {
+    uint32_t f[4], g[4], u[4], X[3], h2[4];
+};
+
+static void noise_head(struct xb *b, const uint32_t *p, uint32_t sm, struct nhead *z)
+{
+    uint32_t a, c, aY, bY;
+    int k;
+    for (k = 0; k < 3; k++) {
+        uint32_t cv[2] = { p[k], sm };
+        z->f[k] = op2(b, TA_OP_SUB, p[k], op1(b, TA_OP_FLOOR, p[k]));
+        z->X[k] = helper(b, TA_XF_CELL, cv);
+    }
+    for (k = 0; k < 3; k++)
+        z->g[k] = op2(b, TA_OP_SUB, z->f[k], K(b, 1));
+    for (k = 0; k < 3; k++)
+        z->u[k] = fade(b, z->f[k]);
+    a = perm(b, z->X[0]);
+    c = perm(b, plus1(b, z->X[0]));
+    aY = op2(b, TA_OP_ADD, a, z->X[1]);
+    bY = op2(b, TA_OP_ADD, c, z->X[1]);
+    z->h2[0] = perm(b, aY);           /* aa */
+    z->h2[1] = perm(b, bY);           /* ba */
+    z->h2[2] = perm(b, plus1(b, aY)); /* ab */
+    z->h2[3] = perm(b, plus1(b, bY)); /* bb */
+}
+
+/* The eight corners (i, j, k) of a cube blended trilinearly: corner reads
+ * hash[i + 2 j + 4 k] and the offsets f or g per axis (and `dw` as the 4-D
+ * gradient's fourth). */
+static uint32_t cube(struct xb *b, const struct nhead *z, const uint32_t *hash, uint32_t dw,
+                     int four)
+{
+    uint32_t n[8], y0, y1;
+    int c;
+    for (c = 0; c < 8; c++) {
+        uint32_t a[5];
+        a[0] = hash[c];
+        a[1] = c & 1 ? z->g[0] : z->f[0];
+        a[2] = c & 2 ? z->g[1] : z->f[1];
+        a[3] = c & 4 ? z->g[2] : z->f[2];
+        a[4] = dw;
+        n[c] = helper(b, four ? TA_XF_GRAD4 : TA_XF_GRAD3, a);
+    }
+    y0 = lerp(b, z->u[1], lerp(b, z->u[0], n[0], n[1]), lerp(b, z->u[0], n[2], n[3]));
+    y1 = lerp(b, z->u[1], lerp(b, z->u[0], n[4], n[5]), lerp(b, z->u[0], n[6], n[7]));
+    return lerp(b, z->u[2], y0, y1);
+}
+
+static uint32_t snoise3_body(struct xb *b, const uint32_t *a)
+{
+    struct nhead z;
+    uint32_t hash[8];
+    int c;
+    noise_head(b, a, a[3], &z);
+    for (c = 0; c < 8; c++) {
+        uint32_t v = op2(b, TA_OP_ADD, z.h2[c & 3], z.X[2]);
+        hash[c] = perm(b, c & 4 ? plus1(b, v) : v);
+    }
+    return op2(b, TA_OP_MUL, K(b, TA_SNOISE3_SCALE), cube(b, &z, hash, 0, 0));
+}
+
+/* a: x, y, z, w, sm (seed mod 289), wp (w period), sw (seed mod wp) */
+static uint32_t snoise4_body(struct xb *b, const uint32_t *a)
+{
+    struct nhead z;
+    uint32_t h3[8], W[2], r[2], cw[3];
+    int c, k;
+    noise_head(b, a, a[4], &z);
+    cw[0] = a[3];
+    cw[1] = a[6];
+    cw[2] = a[5];
+    W[0] = helper(b, TA_XF_CELLW, cw);
+    W[1] = sel(b, plus1(b, W[0]), op2(b, TA_OP_SUB, a[5], K(b, 0.5)), plus1(b, W[0]), K(b, 0));
+    z.f[3] = op2(b, TA_OP_SUB, a[3], op1(b, TA_OP_FLOOR, a[3]));
+    z.g[3] = op2(b, TA_OP_SUB, z.f[3], K(b, 1));
+    z.u[3] = fade(b, z.f[3]);
+    /* third level: corner (i, j, k) hashes h2[i + 2 j] + Z (+1 for k) */
+    for (c = 0; c < 8; c++) {
+        uint32_t v = op2(b, TA_OP_ADD, z.h2[c & 3], z.X[2]);
+        h3[c] = perm(b, c & 4 ? plus1(b, v) : v);
+    }
+    for (k = 0; k < 2; k++) {
+        uint32_t hash[8];
+        for (c = 0; c < 8; c++)
+            hash[c] = perm(b, op2(b, TA_OP_ADD, h3[c], W[k]));
+        r[k] = cube(b, &z, hash, k ? z.g[3] : z.f[3], 1);
+    }
+    return op2(b, TA_OP_MUL, K(b, TA_SNOISE4_SCALE), lerp(b, z.u[3], r[0], r[1]));
+}
+
+static uint32_t helper_body(struct xb *b, enum ta_xhelper h, const uint32_t *a)
+{
+    switch (h) {
+    case TA_XF_PERM: return perm_body(b, a[0]);
+    case TA_XF_FADE: return fade_body(b, a[0]);
+    case TA_XF_LERP: return lerp_body(b, a[0], a[1], a[2]);
+    case TA_XF_CELL: return cell_mod(b, a[0], K(b, 289), a[1]);
+    case TA_XF_CELLW: return cell_mod(b, a[0], a[2], a[1]);
+    case TA_XF_GRAD3: return grad3_body(b, a[0], a + 1);
+    case TA_XF_GRAD4: return grad4_body(b, a[0], a + 1);
+    case TA_XF_SNOISE3: return snoise3_body(b, a);
+    case TA_XF_SNOISE4: return snoise4_body(b, a);
+    case TA_XF_COUNT: break;
+    }
+    b->ir->failed = TA_ERR_INVAL;
+    return 0;
+}
+
+/* A helper: called when the target prints it as a function (its body
+ * built once, on first use), inlined otherwise. */
+static uint32_t helper(struct xb *b, enum ta_xhelper h, const uint32_t *args)
+{
+    struct ta_xfn *f = &b->x->fn[h];
+    uint32_t n = helpers[h].nargs, k;
+    if (!(b->o->functions & (1u << h)))
+        return helper_body(b, h, args);
+    if (!f->built) {
+        struct xb fb = { b->x, &f->ir, b->o };
+        uint32_t a[8];
+        f->built = 1;
+        if (ta_ir_init(&f->ir) < 0) {
+            b->ir->failed = TA_ERR_NOMEM;
+            return 0;
+        }
+        for (k = 0; k < n; k++)
+            a[k] = ta_ir_op(&f->ir, TA_OP_ARG, NULL, 0, (int32_t)k, 0);
+        f->nargs = n;
+        f->root = helper_body(&fb, h, a);
+        if (f->ir.failed)
+            b->ir->failed = f->ir.failed;
+    }
+    b->x->used |= 1u << h;
+    return ta_ir_op(b->ir, TA_OP_CALL, args, n, (int32_t)h, 0);
+}
+
+/* ------------------------------------------------------------------ */
+/* Noise ops. */
+
+static int keeps(const struct xb *b, enum ta_op op)
+{
+    return (b->o->keep >> op) & 1;
+}
+
+static int seed_plus(int32_t seed, int k)
+{
+    long long s = ((long long)ta_seed_reduce(seed) + k) % 289;
+    return (int)(s < 0 ? s + 289 : s);
+}
+
+static int wperiod(int32_t i1)
+{
+    return i1 <= 0 || i1 > 289 ? 289 : (int)i1;
+}
+
+/* p moved by s * seed_offset (native noise takes its seed this way). */
+static uint32_t seeded_point(struct xb *b, uint32_t p, uint32_t s)
+{
+    uint32_t o[3];
+    int k;
+    if (is_k(b, s) && node(b, s)->imm[0] == 0)
+        return p;
+    for (k = 0; k < 3; k++)
+        o[k] = op2(b, TA_OP_MUL, s, K(b, b->o->seed_offset[k]));
+    if (b->o->scalar)
+        return vec(b, op2(b, TA_OP_ADD, comp(b, p, 0), o[0]), op2(b, TA_OP_ADD, comp(b, p, 1), o[1]),
+                   op2(b, TA_OP_ADD, comp(b, p, 2), o[2]));
+    return op2(b, TA_OP_VADD, p, vec(b, o[0], o[1], o[2]));
+}
+
+/* Signed 3-D noise of the point p with the reduced seed sm. */
+static uint32_t snoise3(struct xb *b, uint32_t p, int sm)
+{
+    uint32_t a[4];
+    if (keeps(b, TA_OP_SNOISE3))
+        return ta_ir_op(b->ir, TA_OP_SNOISE3, &(uint32_t){ seeded_point(b, p, K(b, sm)) }, 1, 0, 0);
+    if (keeps(b, TA_OP_NOISE3)) {
+        uint32_t q = seeded_point(b, p, K(b, sm));
+        uint32_t n = ta_ir_op(b->ir, TA_OP_NOISE3, &q, 1, 0, 0);
+        return op2(b, TA_OP_SUB, op2(b, TA_OP_MUL, K(b, 2), n), K(b, 1));
+    }
+    a[0] = comp(b, p, 0);
+    a[1] = comp(b, p, 1);
+    a[2] = comp(b, p, 2);
+    a[3] = K(b, sm);
+    return helper(b, TA_XF_SNOISE3, a);
+}
+
+static uint32_t noise3(struct xb *b, uint32_t p, int sm)
+{
+    if (keeps(b, TA_OP_NOISE3)) {
+        uint32_t q = seeded_point(b, p, K(b, sm));
+        return ta_ir_op(b->ir, TA_OP_NOISE3, &q, 1, 0, 0);
+    }
+    return op2(b, TA_OP_ADD, K(b, 0.5), op2(b, TA_OP_MUL, K(b, 0.5), snoise3(b, p, sm)));
+}
+
+/* Native 3-D noise in [0,1] of p + W * seed_offset (a target without 4-D
+ * noise blends two such slices). */
+static uint32_t native_slice(struct xb *b, uint32_t p, uint32_t W)
+{
+    uint32_t q = seeded_point(b, p, W);
+    return ta_ir_op(b->ir, TA_OP_NOISE3, &q, 1, 0, 0);
+}
+
+/* Signed 4-D noise; `unit` gives the [0,1] form instead. */
+static uint32_t noise4(struct xb *b, uint32_t p, uint32_t w, int sm, int wp, int unit)
+{
+    uint32_t a[7], s;
+    if (keeps(b, TA_OP_NOISE4)) {
+        uint32_t v[2] = { seeded_point(b, p, K(b, sm)), w };
+        uint32_t n = ta_ir_op(b->ir, TA_OP_NOISE4, v, 2, 0, wp);
+        return unit ? n : op2(b, TA_OP_SUB, op2(b, TA_OP_MUL, K(b, 2), n), K(b, 1));
+    }
+    if (keeps(b, TA_OP_NOISE3)) {
+        /* two 3-D slices at the w cell and the next, faded over w */
+        uint32_t cw[3] = { w, K(b, sm % wp), K(b, wp) }, W0, W1, fw, n;
+        W0 = helper(b, TA_XF_CELLW, cw);
+        W1 = sel(b, plus1(b, W0), K(b, wp - 0.5), plus1(b, W0), K(b, 0));
+        fw = op2(b, TA_OP_SUB, w, op1(b, TA_OP_FLOOR, w));
+        n = lerp(b, fade(b, fw), native_slice(b, p, W0), native_slice(b, p, W1));
+        return unit ? n : op2(b, TA_OP_SUB, op2(b, TA_OP_MUL, K(b, 2), n), K(b, 1));
+    }
+    a[0] = comp(b, p, 0);
+    a[1] = comp(b, p, 1);
+    a[2] = comp(b, p, 2);
+    a[3] = w;
+    a[4] = K(b, sm);
+    a[5] = K(b, wp);
+    a[6] = K(b, sm % wp);
+    s = helper(b, TA_XF_SNOISE4, a);
+    return unit ? op2(b, TA_OP_ADD, K(b, 0.5), op2(b, TA_OP_MUL, K(b, 0.5), s)) : s;
+}
+
+/* A fractal sum over the point p (and w): see the top of the file. */
+static uint32_t fractal(struct xb *b, uint32_t p, uint32_t w, uint32_t oct, uint32_t lac,
+                        uint32_t gain, int32_t seed, int wp, int turb)
+{
+    uint32_t sum = K(b, 0), f = K(b, 1), a = K(b, 1), full, frac;
+    int n, k, fixed;
+    if (!node(b, oct)->uniform || !node(b, lac)->uniform || !node(b, gain)->uniform) {
+        b->ir->failed = TA_ERR_UNSUPPORTED;
+        return 0;
+    }
+    fixed = is_k(b, oct);
+    if (fixed) {
+        double o = node(b, oct)->imm[0], fl;
+        if (!(o >= 0 && o <= TA_MAX_OCTAVES)) {
+            b->ir->failed = TA_ERR_RANGE;
+            return 0;
+        }
+        fl = (double)(int)o;
+        full = K(b, fl);
+        /* frac = octaves - full, in the target's precision */
+        frac = K(b, b->o->single ? (double)((float)o - (float)fl) : o - fl);
+        n = (int)fl + (o - fl > 0);
+    } else {
+        full = op1(b, TA_OP_FLOOR, oct);
+        frac = op2(b, TA_OP_SUB, oct, full);
+        n = TA_MAX_OCTAVES;
+    }
+    if (b->o->single) {
+        lac = is_k(b, lac) ? K(b, (double)(float)node(b, lac)->imm[0]) : lac;
+        gain = is_k(b, gain) ? K(b, (double)(float)node(b, gain)->imm[0]) : gain;
+    }
+    for (k = 0; k < n; k++) {
+        uint32_t wk, q, s;
+        int sm = seed_plus(seed, k);
+        if (fixed)
+            wk = k < (int)node(b, full)->imm[0] ? a : kmul(b, frac, a);
+        else
+            wk = sel(b, K(b, k), full, a, sel(b, K(b, k), plus1(b, full), kmul(b, frac, a), K(b, 0)));
+        if (b->o->scalar)
+            q = vec(b, op2(b, TA_OP_MUL, comp(b, p, 0), f), op2(b, TA_OP_MUL, comp(b, p, 1), f),
+                    op2(b, TA_OP_MUL, comp(b, p, 2), f));
+        else
+            q = op2(b, TA_OP_VSCALE, p, f);
+        s = w ? noise4(b, q, op2(b, TA_OP_MUL, w, f), sm, wp, 0) : snoise3(b, q, sm);
+        if (turb)
+            s = op1(b, TA_OP_ABS, s);
+        sum = op2(b, TA_OP_ADD, sum, op2(b, fixed ? TA_OP_MUL : TA_OP_WMUL, wk, s));
+        f = kmul(b, f, lac);
+        a = kmul(b, a, gain);
+    }
+    return sum;
+}
+
+/* ------------------------------------------------------------------ */
+/* Splines. */
+
+static uint32_t spline_tree(struct xb *b, uint32_t s, const uint32_t *leaf, int lo, int hi)
+{
+    int mid;
+    if (lo == hi)
+        return leaf[lo];
+    mid = (lo + hi + 1) / 2;
+    return sel(b, s, K(b, mid), spline_tree(b, s, leaf, lo, mid - 1),
+               spline_tree(b, s, leaf, mid, hi));
+}
+
+/* One channel of a spline: `knots` are scalar nodes. */
+static uint32_t spline1(struct xb *b, const double *m, int step, int nseg, uint32_t s, uint32_t t,
+                        const uint32_t *knots)
+{
+    uint32_t leaf[TA_SPLINE_MAX_KNOTS];
+    int g, j, q;
+    for (g = 0; g < nseg; g++) {
+        uint32_t c[4], acc;
+        for (j = 0; j < 4; j++) {
+            c[j] = 0;
+            for (q = 0; q < 4; q++) {
+                uint32_t term = op2(b, TA_OP_MUL, K(b, m[4 * j + q]), knots[g * step + q]);
+                c[j] = c[j] ? op2(b, TA_OP_ADD, c[j], term) : term;
+            }
+        }
+        acc = c[0];
+        for (j = 1; j < 4; j++)
+            acc = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, acc, t), c[j]);
+        leaf[g] = acc;
+    }
+    return spline_tree(b, s, leaf, 0, nseg - 1);
+}
+
+static uint32_t spline(struct xb *b, const struct ta_node *n, const uint32_t *a, int vector)
+{
+    double m[16];
+    int step, nseg, nk = (int)n->nargs - 1, ch, k;
+    uint32_t v, u, s, t, out[3], kn[TA_SPLINE_MAX_KNOTS];
+    if (ta_spline_basis_matrix((enum ta_spline_basis)n->i0, m, &step) < 0 ||
+        ta_spline_check((enum ta_spline_basis)n->i0, (size_t)nk, NULL) < 0) {
+        b->ir->failed = TA_ERR_INVAL;
+        return 0;
+    }
+    nseg = (nk - 4) / step + 1;
+    v = op2(b, TA_OP_MIN, op2(b, TA_OP_MAX, a[0], K(b, 0)), K(b, 1));
+    if (b->o->keep_splines &&
+        (n->i0 == TA_SPLINE_CATMULL_ROM || n->i0 == TA_SPLINE_LINEAR)) {
+        int uni = 1;
+        for (k = 1; k <= nk; k++)
+            uni &= node(b, a[k])->uniform;
+        if (uni) {
+            uint32_t args[TA_SPLINE_MAX_KNOTS + 1];
+            args[0] = v;
+            memcpy(args + 1, a + 1, (size_t)nk * sizeof(*args));
+            return ta_ir_op(b->ir, vector ? TA_OP_SPLINEV : TA_OP_SPLINE, args, (uint32_t)nk + 1,
+                            n->i0, 0);
+        }
+    }
+    u = op2(b, TA_OP_MUL, K(b, nseg), v);
+    s = op2(b, TA_OP_MIN, op1(b, TA_OP_FLOOR, u), K(b, nseg - 1));
+    t = op2(b, TA_OP_SUB, u, s);
+    for (ch = 0; ch < (vector ? 3 : 1); ch++) {
+        for (k = 0; k < nk; k++)
+            kn[k] = vector ? comp(b, a[1 + k], ch) : a[1 + k];
+        out[ch] = spline1(b, m, step, nseg, s, t, kn);
+    }
+    return vector ? vec(b, out[0], out[1], out[2]) : out[0];
+}
+
+/* ------------------------------------------------------------------ */
+/* The program. */
+
+/* Component-wise vector ops for a scalar target. */
+static uint32_t vmap2(struct xb *b, enum ta_op op, uint32_t x, uint32_t y, int ybcast)
+{
+    uint32_t c[3];
+    int k;
+    for (k = 0; k < 3; k++)
+        c[k] = op2(b, op, comp(b, x, k), ybcast ? y : comp(b, y, k));
+    return vec(b, c[0], c[1], c[2]);
+}
+
+static uint32_t mix1(struct xb *b, uint32_t x, uint32_t y, uint32_t t)
+{
+    return op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, x, op2(b, TA_OP_SUB, K(b, 1), t)),
+               op2(b, TA_OP_MUL, y, t));
+}
+
+static uint32_t clamp1(struct xb *b, uint32_t x, uint32_t lo, uint32_t hi)
+{
+    return op2(b, TA_OP_MIN, op2(b, TA_OP_MAX, x, lo), hi);
+}
+
+static uint32_t dot3(struct xb *b, uint32_t x, uint32_t y)
+{
+    uint32_t s = op2(b, TA_OP_MUL, comp(b, x, 0), comp(b, y, 0));
+    s = op2(b, TA_OP_ADD, s, op2(b, TA_OP_MUL, comp(b, x, 1), comp(b, y, 1)));
+    return op2(b, TA_OP_ADD, s, op2(b, TA_OP_MUL, comp(b, x, 2), comp(b, y, 2)));
+}
+
+/* The scalar form of a compound op, or 0 when the op is primitive. */
+static uint32_t scalar_form(struct xb *b, const struct ta_node *n, const uint32_t *a)
+{
+    uint32_t c[3], v, poly;
+    int k;
+    switch ((enum ta_op)n->op) {
+    case TA_OP_MOD:
+        return op2(b, TA_OP_SUB, a[0],
+                   op2(b, TA_OP_MUL, a[1], op1(b, TA_OP_FLOOR, op2(b, TA_OP_DIV, a[0], a[1]))));
+    case TA_OP_CLAMP: return clamp1(b, a[0], a[1], a[2]);
+    case TA_OP_MIX: return mix1(b, a[0], a[1], a[2]);
+    case TA_OP_STEP: return sel(b, a[1], a[0], K(b, 0), K(b, 1));
+    case TA_OP_SMOOTHSTEP:
+        v = op2(b, TA_OP_DIV, op2(b, TA_OP_SUB, a[2], a[0]), op2(b, TA_OP_SUB, a[1], a[0]));
+        poly = op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, v, v),
+                   op2(b, TA_OP_SUB, K(b, 3), op2(b, TA_OP_MUL, K(b, 2), v)));
+        return sel(b, a[2], a[0], K(b, 0), sel(b, a[2], a[1], poly, K(b, 1)));
+    case TA_OP_VX: return comp(b, a[0], 0);
+    case TA_OP_VY: return comp(b, a[0], 1);
+    case TA_OP_VZ: return comp(b, a[0], 2);
+    case TA_OP_VADD: return vmap2(b, TA_OP_ADD, a[0], a[1], 0);
+    case TA_OP_VSUB: return vmap2(b, TA_OP_SUB, a[0], a[1], 0);
+    case TA_OP_VMUL: return vmap2(b, TA_OP_MUL, a[0], a[1], 0);
+    case TA_OP_VSCALE: return vmap2(b, TA_OP_MUL, a[0], a[1], 1);
+    case TA_OP_VMIX:
+        for (k = 0; k < 3; k++)
+            c[k] = mix1(b, comp(b, a[0], k), comp(b, a[1], k), a[2]);
+        return vec(b, c[0], c[1], c[2]);
+    case TA_OP_VCLAMP:
+        for (k = 0; k < 3; k++)
+            c[k] = clamp1(b, comp(b, a[0], k), a[1], a[2]);
+        return vec(b, c[0], c[1], c[2]);
+    case TA_OP_DOT: return dot3(b, a[0], a[1]);
+    case TA_OP_LENGTH: return op1(b, TA_OP_SQRT, dot3(b, a[0], a[0]));
+    case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
+    case TA_OP_ARG: case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV:
+    case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR:
+    case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
+    case TA_OP_ATAN2: case TA_OP_SELLT: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_CALL:
+    case TA_OP_NOISE3: case TA_OP_SNOISE3: case TA_OP_NOISE4: case TA_OP_VNOISE3:
+    case TA_OP_FBM: case TA_OP_TURB: case TA_OP_FBM4: case TA_OP_TURB4:
+    case TA_OP_SPLINE: case TA_OP_SPLINEV: case TA_OP_COUNT:
+        break;
+    }
+    return 0; /* primitive for a scalar target, or composite */
+}
+
+/* The expansion of one source node (its arguments already mapped). */
+static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_t *a)
+{
+    uint32_t r;
+    int sm = ta_seed_reduce(n->i0), k;
+    if (b->o->scalar && (r = scalar_form(b, n, a)) != 0)
+        return r;
+    switch ((enum ta_op)n->op) {
+    case TA_OP_VX: return comp(b, a[0], 0);
+    case TA_OP_VY: return comp(b, a[0], 1);
+    case TA_OP_VZ: return comp(b, a[0], 2);
+    case TA_OP_CONST: return K(b, n->imm[0]);
+    case TA_OP_CONSTV: return ta_ir_constv(b->ir, n->imm[0], n->imm[1], n->imm[2]);
+    case TA_OP_NOISE3: return noise3(b, a[0], sm);
+    case TA_OP_SNOISE3: return snoise3(b, a[0], sm);
+    case TA_OP_NOISE4: return noise4(b, a[0], a[1], sm, wperiod(n->i1), 1);
+    case TA_OP_VNOISE3:
+        if (keeps(b, TA_OP_VNOISE3)) {
+            uint32_t q = seeded_point(b, a[0], K(b, sm));
+            return ta_ir_op(b->ir, TA_OP_VNOISE3, &q, 1, 0, 0);
+        }
+        {
+            uint32_t c[3];
+            static const int off[3] = { 0, 101, 203 };
+            for (k = 0; k < 3; k++)
+                c[k] = noise3(b, a[0], seed_plus(sm, off[k]));
+            return vec(b, c[0], c[1], c[2]);
+        }
+    case TA_OP_FBM:
+    case TA_OP_TURB:
+        return fractal(b, a[0], 0, a[1], a[2], a[3], n->i0, 289, n->op == TA_OP_TURB);
+    case TA_OP_FBM4:
+    case TA_OP_TURB4:
+        return fractal(b, a[0], a[1], a[2], a[3], a[4], n->i0, wperiod(n->i1),
+                       n->op == TA_OP_TURB4);
+    case TA_OP_SPLINE: return spline(b, n, a, 0);
+    case TA_OP_SPLINEV: return spline(b, n, a, 1);
+    case TA_OP_ARG:
+    case TA_OP_CALL:
+    case TA_OP_COUNT:
+        b->ir->failed = TA_ERR_INVAL; /* not in a program from ta_prog_create */
+        return 0;
+    case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
+    case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV: case TA_OP_NEG:
+    case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD:
+    case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
+    case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
+    case TA_OP_SELLT: case TA_OP_WMUL: case TA_OP_VEC:
+    case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL: case TA_OP_VSCALE:
+    case TA_OP_VMIX: case TA_OP_VCLAMP: case TA_OP_DOT: case TA_OP_LENGTH:
+        break;
+    }
+    /* a primitive op: itself */
+    return ta_ir_op(b->ir, (enum ta_op)n->op, a, n->nargs, n->i0, n->i1);
+}
+
+void ta_xprog_free(struct ta_xprog *x)
+{
+    int h;
+    if (!x)
+        return;
+    ta_ir_free(&x->ir);
+    for (h = 0; h < TA_XF_COUNT; h++)
+        if (x->fn[h].built)
+            ta_ir_free(&x->fn[h].ir);
+    memset(x, 0, sizeof(*x));
+}
+
+/* Keeps only what reaches the roots. */
+static int prune(struct ta_ir *ir, uint32_t *roots, size_t nroots)
+{
+    struct ta_ir out;
+    int r = ta_ir_rebuild(&out, ir, roots, nroots, 0, 0, 0, NULL);
+    if (r < 0)
+        return r;
+    ta_ir_free(ir);
+    *ir = out;
+    return 0;
+}
+
+int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expand_params *o,
+              struct ta_error *err)
+{
+    const struct ta_ir *src = &p->ir;
+    struct xb b;
+    uint32_t *map, roots[2];
+    size_t i;
+    int r, h;
+    memset(x, 0, sizeof(*x));
+    x->src = p;
+    if ((r = ta_ir_init(&x->ir)) < 0)
+        return ta_fail(err, &p->log, r, "out of memory");
+    map = calloc(src->nnodes, sizeof(*map));
+    if (!map)
+        return ta_fail(err, &p->log, TA_ERR_NOMEM, "out of memory");
+    b.x = x;
+    b.ir = &x->ir;
+    b.o = o;
+    for (i = 1; i < src->nnodes && !x->ir.failed; i++) {
+        const struct ta_node *n = &src->nodes[i];
+        uint32_t a[TA_SPLINE_MAX_KNOTS + 1], k;
+        for (k = 0; k < n->nargs; k++)
+            a[k] = map[ta_ir_args(src, n)[k]];
+        map[i] = expand_node(&b, n, a);
+    }
+    roots[0] = p->out_color < src->nnodes ? map[p->out_color] : 0;
+    roots[1] = p->out_value < src->nnodes ? map[p->out_value] : 0;
+    free(map);
+    r = x->ir.failed;
+    if (r == 0)
+        r = prune(&x->ir, roots, 2);
+    for (h = 0; h < TA_XF_COUNT && r == 0; h++)
+        if (x->fn[h].built)
+            r = x->fn[h].ir.failed ? x->fn[h].ir.failed : prune(&x->fn[h].ir, &x->fn[h].root, 1);
+    if (r < 0)
+        return ta_fail(err, &p->log, r, "expanding the program failed: %s",
+                       r == TA_ERR_UNSUPPORTED
+                           ? "fractal octaves, lacunarity and gain must not depend on the point"
+                           : ta_strerror(r));
+    x->out_color = roots[0];
+    x->out_value = roots[1];
+    return 0;
+}
