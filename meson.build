@@ -80,6 +80,7 @@ lib_sources = files(
   'effects/hermite.c',
   'backends/registry.c',
   'backends/ir.c',
+  'backends/cfamily.c',
   'backends/rsl.c',
   'backends/pov.c',
 )
@@ -116,7 +117,8 @@ libtexanim_static = libtexanim.get_static_lib()
 texanim_dep = declare_dependency(link_with: libtexanim, include_directories: inc)
 meson.override_dependency('texanim', texanim_dep)
 texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
-  include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
+  include_directories: [inc, lib_inc, include_directories('backends')],
+  dependencies: [m_dep, fyaml_dep])
 
 install_man('man/texanim.1', 'man/texanim.3', 'man/texanim.5')
 install_subdir('include/texanim', install_dir: get_option('includedir'))

@@ -113,6 +113,15 @@ static int in_words(const char *list, const char *word, size_t len)
     return 0;
 }
 
+const char *ta_emitter_tmpl(const struct ta_emitter *e, unsigned op)
+{
+    size_t i;
+    for (i = 0; i < e->nover; i++)
+        if (e->over[i].op == op)
+            return e->over[i].fmt;
+    return e->tmpl && op < TA_OP_COUNT ? e->tmpl[op] : NULL;
+}
+
 int ta_emit_has(const struct ta_emitter *e, const struct ta_emit_req *rq, const char *name)
 {
     size_t i;

@@ -20,6 +20,12 @@ struct ta_emit_req {
     struct ta_error *err;
 };
 
+/* A language's own template for one op, over a shared table. */
+struct ta_tmpl_over {
+    unsigned op;
+    const char *fmt;
+};
+
 struct ta_emitter {
     const char *name;
     const char *ext;               /* main output's file extension */
@@ -30,12 +36,18 @@ struct ta_emitter {
     size_t nparts;
     const struct ta_emit_option_info *options;
     size_t noptions;
-    /* Per-op templates (NULL for the text dump): every primitive op of
-     * lib/ops.h has one (tests/test_expand.c checks). */
+    /* Per-op templates (NULL for the text dump), with the language's
+     * overrides of a shared table: every primitive op of lib/ops.h has one
+     * (tests/test_expand.c checks). */
     const char *const *tmpl;
+    const struct ta_tmpl_over *over;
+    size_t nover;
     /* Prints the requested part into `out`. */
     int (*emit)(const struct ta_emit_req *rq, struct ta_buf *out);
 };
+
+/* The template of `op`: the override, else the table's entry (NULL: none). */
+const char *ta_emitter_tmpl(const struct ta_emitter *e, unsigned op);
 
 /* Whether the request has option `name` of its backend. */
 int ta_emit_has(const struct ta_emitter *e, const struct ta_emit_req *rq, const char *name);

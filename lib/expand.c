@@ -41,20 +41,28 @@
 static const struct {
     const char *stem, *doc;
     uint32_t nargs;
+    const char *args[7];
 } helpers[TA_XF_COUNT] = {
-    [TA_XF_PERM] = { "perm", "one hash stage: ((34 v + 10) v) mod 289 for v in 0..577", 1 },
-    [TA_XF_FADE] = { "fade", "the quintic fade t^3 (t (6 t - 15) + 10)", 1 },
-    [TA_XF_LERP] = { "lerp", "a + t (b - a)", 3 },
-    [TA_XF_CELL] = { "cell", "the lattice cell of v mod 289 plus the reduced seed sm, in 0..288", 2 },
-    [TA_XF_CELLW] = { "cellw", "the w cell of v mod the period wp plus sw = seed mod wp", 3 },
-    [TA_XF_GRAD3] = { "grad", "Perlin's improved-noise gradient h mod 16 dotted with (x, y, z)", 4 },
+    [TA_XF_PERM] = { "perm", "one hash stage: ((34 v + 10) v) mod 289 for v in 0..577", 1,
+                     { "v" } },
+    [TA_XF_FADE] = { "fade", "the quintic fade t^3 (t (6 t - 15) + 10)", 1, { "t" } },
+    [TA_XF_LERP] = { "lerp", "a + t (b - a)", 3, { "t", "a", "b" } },
+    [TA_XF_CELL] = { "cell", "the lattice cell of v mod 289 plus the reduced seed sm, in 0..288",
+                     2, { "v", "sm" } },
+    [TA_XF_CELLW] = { "cellw", "the w cell of v mod the period wp plus sw = seed mod wp", 3,
+                      { "v", "sw", "wp" } },
+    [TA_XF_GRAD3] = { "grad", "Perlin's improved-noise gradient h mod 16 dotted with (x, y, z)",
+                      4, { "h", "x", "y", "z" } },
     [TA_XF_GRAD4] = { "gradw", "the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs "
-                               "from bits 0, 1, 2) dotted with (x, y, z, w)", 5 },
+                               "from bits 0, 1, 2) dotted with (x, y, z, w)",
+                      5, { "h", "x", "y", "z", "w" } },
     [TA_XF_SNOISE3] = { "snoise", "signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed "
-                                  "mod 289", 4 },
+                                  "mod 289",
+                        4, { "x", "y", "z", "sm" } },
     [TA_XF_SNOISE4] = { "snoisew", "signed 4-D reference noise 0.64 n in [-1,1], periodic in w "
                                    "with the integer period wp; sm the seed mod 289, sw the seed "
-                                   "mod wp", 7 },
+                                   "mod wp",
+                        7, { "x", "y", "z", "w", "sm", "wp", "sw" } },
 };
 
 const char *ta_xhelper_stem(enum ta_xhelper h)
@@ -65,6 +73,11 @@ const char *ta_xhelper_stem(enum ta_xhelper h)
 const char *ta_xhelper_doc(enum ta_xhelper h)
 {
     return (unsigned)h < TA_XF_COUNT ? helpers[h].doc : NULL;
+}
+
+const char *ta_xhelper_arg(enum ta_xhelper h, unsigned k)
+{
+    return (unsigned)h < TA_XF_COUNT && k < helpers[h].nargs ? helpers[h].args[k] : NULL;
 }
 
 /* A builder: the program being built, the IR the nodes go to. */
@@ -625,9 +638,16 @@ static uint32_t spline1(struct xb *b, const double *m, int step, int nseg, uint3
         for (j = 0; j < 4; j++) {
             c[j] = 0;
             for (q = 0; q < 4; q++) {
-                uint32_t term = op2(b, TA_OP_MUL, K(b, m[4 * j + q]), knots[g * step + q]);
+                /* m k, with 0 k = 0 (left out), 1 k = k, -1 k = -k */
+                double mq = m[4 * j + q];
+                uint32_t kq = knots[g * step + q], term;
+                if (mq == 0)
+                    continue;
+                term = mq == 1 ? kq : mq == -1 ? op1(b, TA_OP_NEG, kq) : op2(b, TA_OP_MUL, K(b, mq), kq);
                 c[j] = c[j] ? op2(b, TA_OP_ADD, c[j], term) : term;
             }
+            if (!c[j])
+                c[j] = K(b, 0);
         }
         acc = c[0];
         for (j = 1; j < 4; j++)
@@ -819,6 +839,17 @@ void ta_xprog_free(struct ta_xprog *x)
     memset(x, 0, sizeof(*x));
 }
 
+/* The helpers an IR calls. */
+static unsigned calls(const struct ta_ir *ir)
+{
+    unsigned u = 0;
+    size_t i;
+    for (i = 1; i < ir->nnodes; i++)
+        if (ir->nodes[i].op == TA_OP_CALL)
+            u |= 1u << ir->nodes[i].i0;
+    return u;
+}
+
 /* Keeps only what reaches the roots. */
 static int prune(struct ta_ir *ir, uint32_t *roots, size_t nroots)
 {
@@ -856,8 +887,10 @@ int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expan
             a[k] = map[ta_ir_args(src, n)[k]];
         map[i] = expand_node(&b, n, a);
     }
-    roots[0] = p->out_color < src->nnodes ? map[p->out_color] : 0;
-    roots[1] = p->out_value < src->nnodes ? map[p->out_value] : 0;
+    roots[0] = p->out_color < src->nnodes && (o->outputs & TA_XOUT_COLOR || !o->outputs)
+                   ? map[p->out_color] : 0;
+    roots[1] = p->out_value < src->nnodes && (o->outputs & TA_XOUT_VALUE || !o->outputs)
+                   ? map[p->out_value] : 0;
     free(map);
     r = x->ir.failed;
     if (r == 0)
@@ -865,6 +898,16 @@ int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expan
     for (h = 0; h < TA_XF_COUNT && r == 0; h++)
         if (x->fn[h].built)
             r = x->fn[h].ir.failed ? x->fn[h].ir.failed : prune(&x->fn[h].ir, &x->fn[h].root, 1);
+    /* the helpers still called after pruning: callers come after callees */
+    x->used = calls(&x->ir);
+    for (h = TA_XF_COUNT; h-- > 0 && r == 0;)
+        if ((x->used >> h) & 1)
+            x->used |= calls(&x->fn[h].ir);
+    for (h = 0; h < TA_XF_COUNT; h++)
+        if (x->fn[h].built && !((x->used >> h) & 1)) {
+            ta_ir_free(&x->fn[h].ir);
+            memset(&x->fn[h], 0, sizeof(x->fn[h]));
+        }
     if (r < 0)
         return ta_fail(err, &p->log, r, "expanding the program failed: %s",
                        r == TA_ERR_UNSUPPORTED

@@ -60,7 +60,11 @@ struct ta_expand_params {
     int keep_splines;   /* catmull-rom and linear splines with uniform knots are kept
                          * (the target's own spline) */
     double seed_offset[3]; /* kept noise: seed s moves the point by s * this */
+    int outputs;        /* TA_XOUT_* bits: the outputs to keep (0: both) */
 };
+
+#define TA_XOUT_COLOR 1
+#define TA_XOUT_VALUE 2
 
 /* A helper function: its body, whose ARG nodes are its arguments. */
 struct ta_xfn {
@@ -81,6 +85,8 @@ struct ta_xprog {
 /* The stem (for the name allocator) and a one-line description of a helper. */
 const char *ta_xhelper_stem(enum ta_xhelper h);
 const char *ta_xhelper_doc(enum ta_xhelper h);
+/* The name stem of argument k of a helper (NULL past its last). */
+const char *ta_xhelper_arg(enum ta_xhelper h, unsigned k);
 
 /* Expands `p` into `x` (which the caller frees with ta_xprog_free, also
  * after a failure). Returns 0, TA_ERR_NOMEM, TA_ERR_LIMIT, or

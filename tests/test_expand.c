@@ -41,16 +41,16 @@ struct cfg {
 
 /* Double targets and double evaluations of every form. */
 static const struct cfg dcfg[] = {
-    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 } } },
-    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 } } },
-    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 } } },
-    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 } } },
+    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0 } },
+    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0 } },
+    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0 } },
+    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0 } },
 };
 
 /* Float targets. */
 static const struct cfg fcfg[] = {
-    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 } } },
-    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 } } },
+    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0 } },
+    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0 } },
 };
 
 static int same(double a, double b)
@@ -551,7 +551,7 @@ static void test_templates(void **state)
         if (!e->tmpl)
             fail_msg("the %s backend has no op templates", e->name);
         for (op = 0; op < TA_OP_COUNT; op++)
-            if (ta_op_primitive(op) && !e->tmpl[op])
+            if (ta_op_primitive(op) && !ta_emitter_tmpl(e, op))
                 fail_msg("the %s backend has no template for %s", e->name, ta_opinfo[op].name);
     }
 }

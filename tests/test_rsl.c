@@ -18,16 +18,20 @@
  *   3. the RIB: declares ntime, one FrameBegin per frame with the right
  *      ntime, the view and the image names.
  */
+#include <dlfcn.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "test_common.h"
 #include "test_prog.h"
 
+#include "buf.h"
+#include "expand.h"
 #include "ir.h"
-#include "noise_int.h"
-#include "noise_perm.h"
 #include "prog_int.h"
+#include "rsl.h"
 #include <texanim/texanim.h>
 
 /* ------------------------------------------------------------------ */
@@ -514,60 +518,62 @@ static void test_structure_ops(void **state)
 static void test_printed_details(void **state)
 {
     struct ta_prog *p;
-    char *t;
+    char *t, *sub;
     (void)state;
     /* parameters become shader parameters with their defaults; the
-     * uniform chain on ntime is declared uniform */
-    p = ir_op_prog(TA_OP_ADD, 0);
-    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
-    assert_non_null(strstr(t, ";\n    float ta_param0 = 0.25 /* fbm.scale */"));
-    assert_non_null(strstr(t, ";\n    float ta_param1 = -2 /* weird ?? name */"));
-    assert_non_null(strstr(t, "uniform float ta_sin"));
-    assert_non_null(strstr(t, " = sin(ntime);"));
-    assert_null(strstr(t, "uniform float ta_vx")); /* varying */
-    free(t);
-    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 1, 0);
-    assert_non_null(strstr(t, "    uniform float ta_param0 = 0.25;"));
-    free(t);
-    prog_free(p);
-    /* built-in spline for catmull-rom and linear, written out otherwise */
+     * uniform chain on ntime is a uniform local, the point never */
     p = ir_op_prog(TA_OP_SPLINE, TA_SPLINE_CATMULL_ROM);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
-    assert_non_null(strstr(t, "= spline(\"catmull-rom\", ta_"));
-    free(t);
-    prog_free(p);
-    p = ir_op_prog(TA_OP_SPLINEV, TA_SPLINE_LINEAR);
-    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
-    assert_non_null(strstr(t, "point ta_splinev"));
-    assert_non_null(strstr(t, "= spline(\"linear\", ta_"));
-    free(t);
-    prog_free(p);
-    p = ir_op_prog(TA_OP_SPLINE, TA_SPLINE_BSPLINE);
-    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
+    assert_non_null(strstr(t, ";\n    float ta_param"));
+    assert_non_null(strstr(t, " = 0.25 /* fbm.scale */"));
+    assert_non_null(strstr(t, " = -2 /* weird ?? name */)"));
+    sub = strstr(t, "    uniform float ta_add");
+    assert_non_null(sub);
+    assert_true(strstr(sub, "= sin(ntime) + ta_param") == strchr(sub, '='));
+    assert_null(strstr(t, "uniform float ta_vx")); /* varying */
+    /* exact mode: the spline written out, a select tree over 4 segments */
     assert_null(strstr(t, "spline(\""));
-    assert_non_null(strstr(t, "/* bspline spline over 7 knots */"));
-    assert_non_null(strstr(t, " = 4 * ta_sv"));                  /* nseg = 4 */
-    assert_non_null(strstr(t, " = min(floor(ta_su"));
+    assert_non_null(strstr(t, " = 4 * min(max(0.5 + 0.5 * ta_snoise"));
+    assert_non_null(strstr(t, " = min(floor(ta_mul"));
     assert_non_null(strstr(t, "), 3);\n"));
-    assert_non_null(strstr(t, "    if (ta_ss"));
-    assert_non_null(strstr(t, " > 3 - 0.5) {\n"));
-    assert_null(strstr(t, " > 4 - 0.5) {\n"));
+    assert_non_null(strstr(t, " < 2 ? ("));
+    free(t);
+    t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 1, 0);
+    assert_non_null(strstr(t, "    uniform float ta_param"));
+    assert_non_null(strstr(t, " = 0.25; /* fbm.scale */"));
     free(t);
     prog_free(p);
-    /* exact and native noise calls */
+    /* native-splines: the built-in spline where the knots are uniform */
+    p = ir_op_prog(TA_OP_SPLINEV, TA_SPLINE_LINEAR);
+    {
+        struct ta_emit_params ep;
+        struct ta_text tx;
+        struct ta_error err;
+        ta_emit_params_default(&ep);
+        ep.backend = "rsl";
+        ep.part = "surface";
+        ep.options = "native-splines";
+        assert_int_equal(ta_emit(p, &ep, &tx, &err), 0);
+        assert_non_null(strstr(tx.data, "point ta_rgb = spline(\"linear\", min(max("));
+        ta_text_free(&tx);
+    }
+    prog_free(p);
+    /* exact and native noise calls: seed 3, w period 5, seed mod period 3 */
     p = ir_op_prog(TA_OP_NOISE4, 0);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
-    assert_non_null(strstr(t, "= 0.5 + 0.5 * ta_snoisew"));
-    assert_non_null(strstr(t, ", 3, 5);\n")); /* seed 3, w period 5 */
+    assert_non_null(strstr(t, " = 0.5 + 0.5 * ta_snoisew"));
+    assert_non_null(strstr(t, ", 3, 5, 3);\n"));
     free(t);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
-    assert_non_null(strstr(t, "= float pnoise((ta_P + point("));
+    assert_non_null(strstr(t, " = float pnoise((ta_P + point("));
     assert_non_null(strstr(t, "point(256, 256, 256), 5);\n"));
+    assert_null(strstr(t, "_perm"));
     free(t);
     prog_free(p);
     p = ir_op_prog(TA_OP_SNOISE3, 0);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_NATIVE, 0, 0);
-    assert_non_null(strstr(t, "= 2 * (float noise((ta_P + point("));
+    assert_non_null(strstr(t, " = float noise((ta_P + point("));
+    assert_non_null(strstr(t, " = 2 * ta_noise"));
     free(t);
     prog_free(p);
     p = ir_op_prog(TA_OP_VNOISE3, 0);
@@ -613,410 +619,184 @@ static void test_errors(void **state)
 }
 
 /* ------------------------------------------------------------------ */
-/* 2. The exact-mode noise: printed text and a float emulation of it. */
+/* 2. The printed program computes the expanded program's float values.
+ *
+ * The RSL of many programs (every op, every preset), each under its own
+ * prefix, is compiled as one C++ file: C++ reads this RSL subset as it is
+ * (float, point and colour values, ?:, user functions) given the
+ * built-ins below, defined as RISpec 3.2 defines them; the parameter
+ * separator ';' of RSL function headers becomes ','. Floating constants
+ * are single precision (-fsingle-precision-constant) and nothing is
+ * contracted, so the compiled code computes in IEEE float what a float
+ * RenderMan renderer computes. Its values must equal ta_xevalf of the
+ * expansion the backend prints, bit for bit: a wrong template, a swapped
+ * operand or a lost parenthesis shows. (What C++ cannot check is the
+ * renderer's own built-ins; tests/aqsis.sh renders with Aqsis.) */
 
-/* The text of the function whose name starts with `name`, with every
- * prefixed identifier reduced to its stem (prefix and counter removed). */
-static char *canon_function(const char *text, const char *prefix, const char *name)
+static const char cxx_prelude[] =
+    "extern \"C\" { float floorf(float); float sqrtf(float); float powf(float, float);\n"
+    "  float expf(float); float sinf(float); float cosf(float); float atan2f(float, float); }\n"
+    "#define uniform\n"
+    "struct point { float x, y, z; point(float a, float b, float c) : x(a), y(b), z(c) {} };\n"
+    "typedef point color;\n"
+    "static point operator+(point a, point b) { return point(a.x + b.x, a.y + b.y, a.z + b.z); }\n"
+    "static point operator-(point a, point b) { return point(a.x - b.x, a.y - b.y, a.z - b.z); }\n"
+    "static point operator*(point a, float s) { return point(a.x * s, a.y * s, a.z * s); }\n"
+    "static float xcomp(point p) { return p.x; }\n"
+    "static float ycomp(point p) { return p.y; }\n"
+    "static float zcomp(point p) { return p.z; }\n"
+    "static float floor(float x) { return floorf(x); }\n"
+    "static float sqrt(float x) { return sqrtf(x); }\n"
+    "static float pow(float x, float y) { return powf(x, y); }\n"
+    "static float exp(float x) { return expf(x); }\n"
+    "static float sin(float x) { return sinf(x); }\n"
+    "static float cos(float x) { return cosf(x); }\n"
+    "static float atan(float y, float x) { return atan2f(y, x); }\n"
+    "static float abs(float x) { return x < 0 ? -x : x; }\n"
+    "static float min(float a, float b) { return a < b ? a : b; }\n"
+    "static float max(float a, float b) { return a > b ? a : b; }\n"
+    "static float step(float e, float x) { return x < e ? 0 : 1; }\n"
+    "static float smoothstep(float lo, float hi, float x)\n"
+    "{ float v = (x - lo) / (hi - lo); return x < lo ? 0 : (x >= hi ? 1 : v * v * (3 - 2 * v)); }\n";
+
+/* Appends the snippet of p under `prefix` and an entry point
+ * PREFIX_eval(P, ntime, out[4]) to the C++ text. */
+static void cxx_unit(struct ta_buf *b, const ta_prog *p, const char *prefix)
 {
-    char head[64];
-    const char *a, *e;
-    char *o;
-    size_t j = 0, np = strlen(prefix);
-    snprintf(head, sizeof(head), " %s", name);
-    a = strstr(text, head);
-    assert_non_null(a);
-    while (a > text && a[-1] != '\n')
-        a--;
-    e = strstr(a, "\n}\n");
-    assert_non_null(e);
-    e += 2;
-    o = malloc((size_t)(e - a) + 1);
-    assert_non_null(o);
-    while (a < e) {
-        if (!strncmp(a, prefix, np) && a[np] == '_' && (a == text || !is_id(a[-1]))) {
-            a += np + 1;
-            while (is_id0(*a) && *a != '_')
-                o[j++] = *a++;
-            while (*a >= '0' && *a <= '9')
-                a++;
-        } else {
-            o[j++] = *a++;
+    char *t = emit_text(p, prefix, TA_PART_MAIN, TA_EMIT_EXACT, 1, 0), *line, *save = NULL;
+    char begin[64];
+    int in_block = 0;
+    snprintf(begin, sizeof(begin), "/* ---- BEGIN %s block ---- */", prefix);
+    for (line = strtok_r(t, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        size_t n = strlen(line);
+        if (!strcmp(line, begin)) {
+            ta_buf_printf(b, "extern \"C\" void %s_eval(const float *P, float ntime, float *out)\n"
+                             "{\n    point %s_P(P[0], P[1], P[2]);\n", prefix, prefix);
+            in_block = 1;
+            continue;
         }
-    }
-    o[j] = 0;
-    return o;
-}
-
-static const char perm_text[] =
-    "float perm(float v)\n{\n"
-    "    float r = v - 289 * floor((v + 0.5) / 289);\n"
-    "    float x = (34 * r + 10) * r;\n"
-    "    float h = x - 289 * floor((x + 0.5) / 289);\n"
-    "    return h;\n}";
-static const char fade_text[] =
-    "float fade(float t)\n{\n"
-    "    float f = t * t * t * (t * (t * 6 - 15) + 10);\n"
-    "    return f;\n}";
-static const char lerp_text[] =
-    "float lerp(float t; float a; float b)\n{\n"
-    "    float l = a + t * (b - a);\n"
-    "    return l;\n}";
-static const char cell_text[] =
-    "float cell(float v; float sm)\n{\n"
-    "    float fl = floor(v);\n"
-    "    float c = fl - 289 * floor(fl / 289);\n"
-    "    c = c < 0 ? c + 289 : c;\n"
-    "    c = c > 288.5 ? c - 289 : c;\n"
-    "    c = c + sm;\n"
-    "    c = c > 288.5 ? c - 289 : c;\n"
-    "    return c;\n}";
-static const char cellw_text[] =
-    "float cellw(float v; float sm; float wp)\n{\n"
-    "    float fl = floor(v);\n"
-    "    float c = fl - wp * floor(fl / wp);\n"
-    "    float sw = sm - wp * floor(sm / wp);\n"
-    "    c = c < 0 ? c + wp : c;\n"
-    "    c = c > wp - 0.5 ? c - wp : c;\n"
-    "    c = c + sw;\n"
-    "    c = c > wp - 0.5 ? c - wp : c;\n"
-    "    return c;\n}";
-static const char grad_text[] =
-    "float grad(float h; float x; float y; float z)\n{\n"
-    "    float hs = h - 16 * floor(h / 16);\n"
-    "    float b = hs - 2 * floor(hs / 2);\n"
-    "    float b = floor(hs / 2) - 2 * floor(hs / 4);\n"
-    "    float u = hs < 7.5 ? x : y;\n"
-    "    float v = hs < 3.5 ? y : (hs < 11.5 ? z : (b < 0.5 ? x : z));\n"
-    "    float g = (b < 0.5 ? u : -u) + (b < 0.5 ? v : -v);\n"
-    "    return g;\n}";
-static const char gradw_text[] =
-    "float gradw(float h; float x; float y; float z; float w)\n{\n"
-    "    float hs = h - 32 * floor(h / 32);\n"
-    "    float ax = floor(hs / 8);\n"
-    "    float s = hs - 8 * ax;\n"
-    "    float b = s - 2 * floor(s / 2);\n"
-    "    float b = floor(s / 2) - 2 * floor(s / 4);\n"
-    "    float b = floor(s / 4);\n"
-    "    float a = ax < 0.5 ? y : x;\n"
-    "    float a = ax < 1.5 ? z : y;\n"
-    "    float a = ax < 2.5 ? w : z;\n"
-    "    float g = (b < 0.5 ? a : -a) + (b < 0.5 ? a : -a) + (b < 0.5 ? a : -a);\n"
-    "    return g;\n}";
-
-/* The float emulation of those functions (same operations, same order). */
-static float e_perm(float v)
-{
-    float r = v - 289.0f * floorf((v + 0.5f) / 289.0f);
-    float x = (34.0f * r + 10.0f) * r;
-    float h = x - 289.0f * floorf((x + 0.5f) / 289.0f);
-    return h;
-}
-
-static float e_fade(float t)
-{
-    return t * t * t * (t * (t * 6.0f - 15.0f) + 10.0f);
-}
-
-static float e_lerp(float t, float a, float b)
-{
-    return a + t * (b - a);
-}
-
-static float e_cell(float v, float sm)
-{
-    float fl = floorf(v);
-    float c = fl - 289.0f * floorf(fl / 289.0f);
-    c = c < 0 ? c + 289.0f : c;
-    c = c > 288.5f ? c - 289.0f : c;
-    c = c + sm;
-    c = c > 288.5f ? c - 289.0f : c;
-    return c;
-}
-
-static float e_cellw(float v, float sm, float wp)
-{
-    float fl = floorf(v);
-    float c = fl - wp * floorf(fl / wp);
-    float sw = sm - wp * floorf(sm / wp);
-    c = c < 0 ? c + wp : c;
-    c = c > wp - 0.5f ? c - wp : c;
-    c = c + sw;
-    c = c > wp - 0.5f ? c - wp : c;
-    return c;
-}
-
-static float e_grad3(float h, float x, float y, float z)
-{
-    float hs = h - 16.0f * floorf(h / 16.0f);
-    float b0 = hs - 2.0f * floorf(hs / 2.0f);
-    float b1 = floorf(hs / 2.0f) - 2.0f * floorf(hs / 4.0f);
-    float u = hs < 7.5f ? x : y;
-    float v = hs < 3.5f ? y : (hs < 11.5f ? z : (b0 < 0.5f ? x : z));
-    return (b0 < 0.5f ? u : -u) + (b1 < 0.5f ? v : -v);
-}
-
-static float e_grad4(float h, float x, float y, float z, float w)
-{
-    float hs = h - 32.0f * floorf(h / 32.0f);
-    float ax = floorf(hs / 8.0f);
-    float s = hs - 8.0f * ax;
-    float b0 = s - 2.0f * floorf(s / 2.0f);
-    float b1 = floorf(s / 2.0f) - 2.0f * floorf(s / 4.0f);
-    float b2 = floorf(s / 4.0f);
-    float a = ax < 0.5f ? y : x;
-    float b = ax < 1.5f ? z : y;
-    float c = ax < 2.5f ? w : z;
-    return (b0 < 0.5f ? a : -a) + (b1 < 0.5f ? b : -b) + (b2 < 0.5f ? c : -c);
-}
-
-/* The head of both noises (print_noise_head) and the snoise bodies. */
-static float e_snoise3(float x, float y, float z, float sm)
-{
-    float X = e_cell(x, sm), Y = e_cell(y, sm), Z = e_cell(z, sm);
-    float fx = x - floorf(x), fy = y - floorf(y), fz = z - floorf(z);
-    float gx = fx - 1, gy = fy - 1, gz = fz - 1;
-    float u = e_fade(fx), v = e_fade(fy), w = e_fade(fz);
-    float a = e_perm(X), b = e_perm(X + 1);
-    float aa = e_perm(a + Y), ab = e_perm(a + Y + 1), ba = e_perm(b + Y), bb = e_perm(b + Y + 1);
-    float n000 = e_grad3(e_perm(aa + Z), fx, fy, fz);
-    float n100 = e_grad3(e_perm(ba + Z), gx, fy, fz);
-    float n010 = e_grad3(e_perm(ab + Z), fx, gy, fz);
-    float n110 = e_grad3(e_perm(bb + Z), gx, gy, fz);
-    float n001 = e_grad3(e_perm(aa + Z + 1), fx, fy, gz);
-    float n101 = e_grad3(e_perm(ba + Z + 1), gx, fy, gz);
-    float n011 = e_grad3(e_perm(ab + Z + 1), fx, gy, gz);
-    float n111 = e_grad3(e_perm(bb + Z + 1), gx, gy, gz);
-    float y0 = e_lerp(v, e_lerp(u, n000, n100), e_lerp(u, n010, n110));
-    float y1 = e_lerp(v, e_lerp(u, n001, n101), e_lerp(u, n011, n111));
-    return 0.96f * e_lerp(w, y0, y1);
-}
-
-static float e_snoise4(float x, float y, float z, float w, float sm, float wp)
-{
-    float X = e_cell(x, sm), Y = e_cell(y, sm), Z = e_cell(z, sm);
-    float fx = x - floorf(x), fy = y - floorf(y), fz = z - floorf(z);
-    float gx = fx - 1, gy = fy - 1, gz = fz - 1;
-    float u = e_fade(fx), v = e_fade(fy), s = e_fade(fz);
-    float a = e_perm(X), b = e_perm(X + 1);
-    float aa = e_perm(a + Y), ab = e_perm(a + Y + 1), ba = e_perm(b + Y), bb = e_perm(b + Y + 1);
-    float W0 = e_cellw(w, sm, wp);
-    float W1 = W0 + 1 > wp - 0.5f ? 0 : W0 + 1;
-    float fw = w - floorf(w), gw = fw - 1, t = e_fade(fw);
-    float h3[8], r[2];
-    int k, q;
-    const float src[4] = { aa, ba, ab, bb };
-    for (q = 0; q < 8; q++)
-        h3[q] = e_perm(src[q & 3] + Z + (q >= 4 ? 1.0f : 0.0f));
-    for (k = 0; k < 2; k++) {
-        float c[8], y0, y1;
-        for (q = 0; q < 8; q++) {
-            int i = q & 1, j = (q >> 1) & 1, l = (q >> 2) & 1;
-            c[q] = e_grad4(e_perm(h3[q] + (k ? W1 : W0)), i ? gx : fx, j ? gy : fy, l ? gz : fz,
-                           k ? gw : fw);
+        if (in_block && !strncmp(line, "/* ---- END", 11)) {
+            ta_buf_printf(b, "    out[0] = %s_color.x;\n    out[1] = %s_color.y;\n"
+                             "    out[2] = %s_color.z;\n    out[3] = %s_value;\n}\n",
+                          prefix, prefix, prefix, prefix);
+            in_block = 0;
+            continue;
         }
-        y0 = e_lerp(v, e_lerp(u, c[0], c[1]), e_lerp(u, c[2], c[3]));
-        y1 = e_lerp(v, e_lerp(u, c[4], c[5]), e_lerp(u, c[6], c[7]));
-        r[k] = e_lerp(s, y0, y1);
-    }
-    return 0.64f * e_lerp(t, r[0], r[1]);
-}
-
-/* The fractal helper (print_fractal, kinds 0 and 1). */
-static float e_fractal(float x, float y, float z, const float *w, float wp, float oct, float lac,
-                       float gain, float sm0, float turb)
-{
-    float full = floorf(oct), fr = oct - full, nb = fr > 0 ? full + 1 : full;
-    float f = 1, a = 1, sum = 0, sm = sm0, k, wk, s;
-    for (k = 0; k < nb; k = k + 1) {
-        wk = k < full ? a : fr * a;
-        s = w ? e_snoise4(x * f, y * f, z * f, *w * f, sm, wp) : e_snoise3(x * f, y * f, z * f, sm);
-        sum = sum + wk * (turb > 0.5f ? fabsf(s) : s);
-        f = f * lac;
-        a = a * gain;
-        sm = sm + 1;
-        sm = sm > 288.5f ? sm - 289 : sm;
-    }
-    return sum;
-}
-
-static void test_printed_noise_text(void **state)
-{
-    struct ta_prog *p = noise_prog();
-    char *t = emit_text(p, "tx", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0), *c;
-    static const struct {
-        const char *name, *text;
-    } fns[] = {
-        { "tx_perm", perm_text }, { "tx_fade", fade_text }, { "tx_lerp", lerp_text },
-        { "tx_cell", cell_text }, { "tx_cellw", cellw_text }, { "tx_grad", grad_text },
-        { "tx_gradw", gradw_text },
-    };
-    size_t i;
-    (void)state;
-    for (i = 0; i < sizeof(fns) / sizeof(fns[0]); i++) {
-        char nm[32];
-        /* the name followed by its counter */
-        const char *at = strstr(t, fns[i].name);
-        assert_non_null(at);
-        while (at && !(at[strlen(fns[i].name)] >= '0' && at[strlen(fns[i].name)] <= '9'))
-            at = strstr(at + 1, fns[i].name);
-        assert_non_null(at);
-        snprintf(nm, sizeof(nm), "%.*s", (int)(strcspn(at, "(")), at);
-        c = canon_function(t, "tx", nm);
-        if (strcmp(c, fns[i].text)) {
-            print_error("printed:\n%s\nexpected:\n%s\n", c, fns[i].text);
-            fail();
+        if (!in_block && !strncmp(line, "float ", 6) && n && line[n - 1] == ')') {
+            /* a function header: "; float " separates parameters */
+            char *s;
+            while ((s = strstr(line, "; float ")) != NULL)
+                s[0] = ',';
         }
-        free(c);
+        ta_buf_puts(b, line);
+        ta_buf_puts(b, "\n");
     }
-    /* the noise bodies: the hash chain and the blend as emulated */
-    c = canon_function(t, "tx", strstr(t, "float tx_snoise") + 6);
-    assert_non_null(strstr(c, "float c = xcomp(p);\n    float c = ycomp(p);\n"));
-    assert_non_null(strstr(c, "float i = cell(c, sm);\n"));
-    assert_non_null(strstr(c, "float f = c - floor(c);\n"));
-    assert_non_null(strstr(c, "float g = f - 1;\n"));
-    assert_non_null(strstr(c, "float ha = perm(i);\n    float hb = perm(i + 1);\n"
-                              "    float haa = perm(ha + i);\n    float hab = perm(ha + i + 1);\n"
-                              "    float hba = perm(hb + i);\n    float hbb = perm(hb + i + 1);\n"));
-    assert_non_null(strstr(c, "float n = grad(perm(hbb + i + 1), g, g, g);\n"));
-    assert_non_null(strstr(c, "float y = lerp(u, lerp(u, n, n), lerp(u, n, n));\n"));
-    assert_non_null(strstr(c, "float s = 0.96 * z;\n    return s;\n}"));
-    free(c);
-    c = canon_function(t, "tx", strstr(t, "float tx_snoisew") + 6);
-    assert_non_null(strstr(c, "float iw = cellw(w, sm, wp);\n"
-                              "    float iw = iw + 1 > wp - 0.5 ? 0 : iw + 1;\n"
-                              "    float fw = w - floor(w);\n    float gw = fw - 1;\n"
-                              "    float uw = fade(fw);\n"));
-    assert_non_null(strstr(c, "float hbbb = perm(hbb + i + 1);\n"));
-    assert_non_null(strstr(c, "float n = gradw(perm(hbbb + iw), g, g, g, gw);\n"));
-    assert_non_null(strstr(c, "float s = 0.64 * lerp(uw, r, r);\n"));
-    free(c);
-    c = canon_function(t, "tx", strstr(t, "float tx_fractalw") + 6);
-    assert_non_null(strstr(c, "float full = floor(oct);\n    float fr = oct - full;\n"
-                              "    float nb = fr > 0 ? full + 1 : full;\n"));
-    assert_non_null(strstr(c, "        wk = k < full ? a : fr * a;\n"
-                              "        s = snoisew(p * f, w * f, sm, wp);\n"
-                              "        sum = sum + wk * (turb > 0.5 ? abs(s) : s);\n"
-                              "        f = f * lac;\n        a = a * gain;\n"
-                              "        sm = sm + 1;\n        sm = sm > 288.5 ? sm - 289 : sm;\n"));
-    free(c);
     free(t);
-    prog_free(p);
 }
 
-/* Every hash stage input 0..577 gives the integer table's value, exactly. */
-static void test_emulated_hash_exact(void **state)
-{
-    int v;
-    (void)state;
-    for (v = 0; v < 578; v++) {
-        long r = v % 289;
-        assert_true(e_perm((float)v) == (float)ta_perm578[v]);
-        assert_int_equal(ta_perm578[v], (34 * r + 10) * r % 289);
-    }
-}
+typedef void (*cxx_fn)(const float *, float, float *);
 
-/* The cell reduction equals integer mod 289 (plus seed) over |v| < 2^24 - 289. */
-static void test_emulated_cell_exact(void **state)
+static void test_compiled_as_cxx(void **state)
 {
-    uint64_t seed = 11;
-    long i;
-    int sm;
+    enum { NP = 320, MAXP = 160 };
+    static const float times[2] = { 0.0f, 0.62f };
+    ta_prog *progs[MAXP];
+    struct ta_buf b;
+    char dir[] = "/tmp/ta_rsl_cxx_XXXXXX", src[128], so[160], cmd[512];
+    float px[NP], py[NP], pz[NP];
+    void *h;
+    size_t np = 0, i, nval = 0;
+    uint32_t seed = 99;
+    int op, v, k;
     (void)state;
-    for (i = -200000; i <= 200000; i++) {
-        long want = ((i % 289) + 289) % 289;
-        assert_true(e_cell((float)i + 0.25f, 0) == (float)want);
+    for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
+        int nv = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 2;
+        if (op == TA_OP_CALL)
+            continue;
+        assert_true(np + (size_t)nv + 1 + ta_preset_count() <= MAXP);
+        for (v = 0; v < nv; v++)
+            progs[np++] = ir_op_prog(op, v);
     }
-    for (i = 0; i < 200000; i++) {
-        long m = (long)test_rng_range(&seed, -16777216.0 + 290, 16777216.0 - 290);
-        long near = (m / 289) * 289 + (long)(i % 3) - 1; /* multiples of 289 and neighbours */
-        long vals[2] = { m, near }, want;
-        int k;
-        sm = (int)(i % 289);
+    progs[np++] = noise_prog();
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        struct ta_error err;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&progs[np++], s, NULL, &err), 0);
+        ta_scene_destroy(&s);
+    }
+    ta_buf_init(&b);
+    ta_buf_puts(&b, cxx_prelude);
+    for (i = 0; i < np; i++) {
+        char pre[16];
+        snprintf(pre, sizeof(pre), "t%zu", i);
+        cxx_unit(&b, progs[i], pre);
+    }
+    assert_int_equal(b.failed, 0);
+    assert_non_null(mkdtemp(dir));
+    snprintf(src, sizeof(src), "%s/all.cc", dir);
+    snprintf(so, sizeof(so), "%s/all.so", dir);
+    {
+        FILE *f = fopen(src, "w");
+        assert_non_null(f);
+        assert_int_equal(fwrite(b.data, 1, b.len, f), b.len);
+        assert_int_equal(fclose(f), 0);
+    }
+    ta_buf_free(&b);
+    snprintf(cmd, sizeof(cmd),
+             "c++ -std=c++11 -O1 -fsingle-precision-constant -ffp-contract=off -fPIC -shared "
+             "-Wno-narrowing -o %s %s", so, src);
+    if (system(cmd) != 0)
+        fail_msg("the RSL did not compile as C++: %s", src);
+    h = dlopen(so, RTLD_NOW);
+    assert_non_null(h);
+    for (i = 0; i < NP; i++) {
+        float u[3];
+        for (k = 0; k < 3; k++) {
+            seed = seed * 1664525u + 1013904223u;
+            u[k] = (float)((seed >> 8) & 0xffff) / 65536.0f;
+        }
+        /* the view's range, a wider one, and lattice points */
+        px[i] = i % 5 == 0 ? (float)(int)(u[0] * 40 - 20) : (u[0] - 0.5f) * (i % 2 ? 3.0f : 60.0f);
+        py[i] = (u[1] - 0.5f) * (i % 3 ? 3.0f : 60.0f);
+        pz[i] = i % 7 == 0 ? 0.0f : (u[2] - 0.5f) * 4.0f;
+    }
+    for (i = 0; i < np; i++) {
+        char fn[32];
+        cxx_fn f;
+        struct ta_expand_params xp;
+        struct ta_xprog x;
+        struct ta_error err;
+        float ref[4][NP];
+        snprintf(fn, sizeof(fn), "t%zu_eval", i);
+        *(void **)&f = dlsym(h, fn);
+        assert_non_null(f);
+        ta_rsl_expand_params(0, 0, &xp);
+        assert_int_equal(ta_expand(&x, progs[i], &xp, &err), 0);
         for (k = 0; k < 2; k++) {
-            want = ((vals[k] % 289) + 289) % 289 + sm;
-            if (want >= 289)
-                want -= 289;
-            assert_true(e_cell((float)vals[k], (float)sm) == (float)want);
-        }
-    }
-    for (sm = 1; sm <= 289; sm++) {
-        for (i = -3000; i <= 3000; i += 7) {
-            long s2 = (long)(i % 289 + 289) % 289;
-            long want = ((i % sm) + sm) % sm + s2 % sm;
-            if (want >= sm)
-                want -= sm;
-            assert_true(e_cellw((float)i + 0.5f, (float)s2, (float)sm) == (float)want);
-        }
-    }
-}
-
-static void test_emulated_noise_agrees(void **state)
-{
-    uint64_t seed = 77;
-    int i;
-    float maxd3 = 0, maxd4 = 0;
-    (void)state;
-    for (i = 0; i < 200000; i++) {
-        double range = i < 150000 ? 300 : (i < 190000 ? 20000 : 1e6);
-        float x = (float)test_rng_range(&seed, -range, range);
-        float y = (float)test_rng_range(&seed, -range, range);
-        float z = (float)test_rng_range(&seed, -range, range);
-        float w = (float)test_rng_range(&seed, -50, 50);
-        int s = (int)test_rng_range(&seed, -1000, 1000);
-        static const int wps[4] = { 0, 1, 5, 289 };
-        int wp = wps[i & 3];
-        float e3 = 0.5f + 0.5f * e_snoise3(x, y, z, (float)ta_seed_reduce(s));
-        float r3 = ta_noise3f(x, y, z, s);
-        float e4 = 0.5f + 0.5f * e_snoise4(x, y, z, w, (float)ta_seed_reduce(s),
-                                           (float)(wp ? wp : 289));
-        float r4 = ta_noise4f(x, y, z, w, s, wp);
-        float d3 = fabsf(e3 - r3), d4 = fabsf(e4 - r4);
-        maxd3 = d3 > maxd3 ? d3 : maxd3;
-        maxd4 = d4 > maxd4 ? d4 : maxd4;
-        if (i < 4)
-            assert_true(e3 >= 0 && e3 <= 1);
-    }
-    printf("emulated exact-mode noise vs ta_noise3f: max |diff| %.3g; 4-D: %.3g\n",
-           (double)maxd3, (double)maxd4);
-    assert_true(maxd3 <= 1e-6f);
-    assert_true(maxd4 <= 1e-6f);
-    /* lattice points give 0.5 */
-    assert_true(0.5f + 0.5f * e_snoise3(3, -4, 5, 7) == 0.5f);
-}
-
-static void test_emulated_fractal_agrees(void **state)
-{
-    enum { N = 2000 };
-    static float x[N], y[N], z[N], w[N], out[N];
-    static const float octs[5] = { 0, 1, 2.5f, 6, 8.75f };
-    uint64_t seed = 5;
-    int i, o, turb, four;
-    float maxd = 0;
-    (void)state;
-    for (i = 0; i < N; i++) {
-        x[i] = (float)test_rng_range(&seed, -20, 20);
-        y[i] = (float)test_rng_range(&seed, -20, 20);
-        z[i] = (float)test_rng_range(&seed, -20, 20);
-        w[i] = (float)test_rng_range(&seed, -5, 5);
-    }
-    for (four = 0; four < 2; four++)
-        for (turb = 0; turb < 2; turb++)
-            for (o = 0; o < 5; o++) {
-                int sd = 287 + o;  /* seeds that wrap past 288 */
-                float wp = four && o & 1 ? 7.0f : 289.0f;
-                ta_fractalf_batch(N, x, y, z, four ? w : NULL, (int)wp, octs[o], 2.0f, 0.5f, sd,
-                                  turb, out);
-                for (i = 0; i < N; i++) {
-                    float e = e_fractal(x[i], y[i], z[i], four ? &w[i] : NULL, wp, octs[o], 2.0f,
-                                        0.5f, (float)ta_seed_reduce(sd), (float)turb);
-                    float d = fabsf(e - out[i]);
-                    maxd = d > maxd ? d : maxd;
-                }
+            size_t j;
+            int c;
+            assert_int_equal(ta_xevalf(&x, times[k], NP, px, py, pz, ref[0], ref[1], ref[2],
+                                       ref[3]), 0);
+            for (j = 0; j < NP; j++) {
+                float P[3] = { px[j], py[j], pz[j] }, out[4];
+                f(P, times[k], out);
+                for (c = 0; c < 4; c++, nval++)
+                    if (!(out[c] == ref[c][j] || (out[c] != out[c] && ref[c][j] != ref[c][j])))
+                        fail_msg("program %zu, t %g, output %d at (%.9g, %.9g, %.9g): compiled "
+                                 "RSL %.9g, expanded program %.9g", i, (double)times[k], c,
+                                 (double)P[0], (double)P[1], (double)P[2], (double)out[c],
+                                 (double)ref[c][j]);
             }
-    printf("emulated exact-mode fractal sums vs ta_fractalf_batch: max |diff| %.3g\n",
-           (double)maxd);
-    assert_true(maxd <= 1e-5f);
+        }
+        ta_xprog_free(&x);
+        ta_prog_destroy(&progs[i]);
+    }
+    print_message("compiled RSL of %zu programs: %zu values equal to ta_xevalf\n", np, nval);
+    dlclose(h);
+    unlink(so);
+    unlink(src);
+    rmdir(dir);
 }
 
 /* ------------------------------------------------------------------ */
@@ -1103,11 +883,7 @@ int main(void)
         cmocka_unit_test(test_structure_ops),
         cmocka_unit_test(test_printed_details),
         cmocka_unit_test(test_errors),
-        cmocka_unit_test(test_printed_noise_text),
-        cmocka_unit_test(test_emulated_hash_exact),
-        cmocka_unit_test(test_emulated_cell_exact),
-        cmocka_unit_test(test_emulated_noise_agrees),
-        cmocka_unit_test(test_emulated_fractal_agrees),
+        cmocka_unit_test(test_compiled_as_cxx),
         cmocka_unit_test(test_rib),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
