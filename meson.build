@@ -83,6 +83,7 @@ lib_sources = files(
   'backends/cfamily.c',
   'backends/rsl.c',
   'backends/pov.c',
+  'backends/pov_func.c',
 )
 
 embed_exe = executable('embed', 'tools/embed.c', native: true)

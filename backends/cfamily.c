@@ -24,6 +24,7 @@ const char *const ta_cfamily_tmpl[TA_OP_COUNT] = {
     [TA_OP_ABS] = "abs(%0)",
     [TA_OP_FLOOR] = "floor(%0)",
     [TA_OP_MOD] = "%0 - %1 * floor(%0 / %1)",
+    [TA_OP_IMOD] = "%0 - %1 * floor((%0 + 0.5) / %1)",
     [TA_OP_SQRT] = "sqrt(%0)",
     [TA_OP_POW] = "pow(%0, %1)",
     [TA_OP_EXP] = "exp(%0)",
@@ -36,6 +37,7 @@ const char *const ta_cfamily_tmpl[TA_OP_COUNT] = {
     [TA_OP_STEP] = "step(%0, %1)",
     [TA_OP_SMOOTHSTEP] = "smoothstep(%0, %1, %2)",
     [TA_OP_SELLT] = "%0 < %1 ? %2 : %3",
+    [TA_OP_SEL3] = "%0 < %1 ? %2 : (%0 == %1 ? %3 : %4)",
     [TA_OP_WMUL] = "%0 != 0 ? %0 * %1 : 0",
     [TA_OP_VEC] = "vec3(%0, %1, %2)",
     [TA_OP_VX] = "%0.x",
@@ -49,6 +51,7 @@ const char *const ta_cfamily_tmpl[TA_OP_COUNT] = {
     [TA_OP_VCLAMP] = "min(max(%0, %1), %2)",
     [TA_OP_DOT] = "%0.x * %1.x + %0.y * %1.y + %0.z * %1.z",
     [TA_OP_LENGTH] = "sqrt(%0.x * %0.x + %0.y * %0.y + %0.z * %0.z)",
+    [TA_OP_VSELLT] = "%0 < %1 ? %2 : %3",
     [TA_OP_CALL] = "%f(%*0)",
 };
 
@@ -430,10 +433,10 @@ int ta_cprint_init(struct ta_cprint *c, const struct ta_clang *L, const struct t
     c->names = names;
     for (i = 0; i < TA_OP_COUNT; i++)
         c->tmpl[i] = ta_emitter_tmpl(L->e, (unsigned)i);
+    for (i = 0; i < x->src->nparams; i++)
+        ta_names_fresh(names, "param", c->param[i], TA_CNAME);
     for (h = 0; h < TA_XF_COUNT; h++)
         if ((x->used >> h) & 1)
             ta_names_fresh(names, ta_xhelper_stem((enum ta_xhelper)h), c->fname[h], TA_CNAME);
-    for (i = 0; i < x->src->nparams; i++)
-        ta_names_fresh(names, "param", c->param[i], TA_CNAME);
     return 0;
 }

@@ -26,9 +26,10 @@
  * Native mode keeps the renderer's noise: NOISE3 = noise(p), NOISE4 =
  * noise(p, w) (pnoise with a w period when one is asked for), VNOISE3 =
  * point noise(p), seeds as point offsets; signed noise and fractal sums
- * are built from them by the expansion. Option `native-splines` keeps
- * catmull-rom and linear splines with uniform knots as the built-in
- * spline() (the same end behaviour as ours, equal only to rounding).
+ * are built from them by the expansion. Native mode, and option
+ * `native-splines` in exact mode, keep catmull-rom and linear splines with
+ * uniform knots as the built-in spline() (the same end behaviour as ours,
+ * equal only to rounding).
  *
  * RSL rules kept: booleans only from relations (the templates' ?:
  * conditions are relations), exactly one return per function, no
@@ -55,8 +56,9 @@ struct rsl {
     int native, lit, splines;
 };
 
-/* Native-mode seed offsets: seed s moves the point by s * these. */
-static const double seed_offset[3] = { 1.731, 2.337, 3.119 };
+/* Native-mode seed offsets: seed s moves the point by s * these (binary
+ * fractions, so s times them prints short). */
+static const double seed_offset[3] = { 1.75, 2.375, 3.125 };
 /* pnoise's period along the point axes (native NOISE4 with a w period). */
 #define NATIVE_PPERIOD 256
 
@@ -107,11 +109,11 @@ static int rsl_native(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
     case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ARG: case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV:
     case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR:
-    case TA_OP_MOD: case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN:
+    case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN:
     case TA_OP_COS: case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP:
-    case TA_OP_SMOOTHSTEP: case TA_OP_SELLT: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_VX:
+    case TA_OP_SMOOTHSTEP: case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_VX:
     case TA_OP_VY: case TA_OP_VZ: case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL:
-    case TA_OP_VSCALE: case TA_OP_VMIX: case TA_OP_VCLAMP: case TA_OP_DOT: case TA_OP_LENGTH:
+    case TA_OP_VSCALE: case TA_OP_VMIX: case TA_OP_VCLAMP: case TA_OP_DOT: case TA_OP_LENGTH: case TA_OP_VSELLT:
     case TA_OP_CALL: case TA_OP_COUNT:
         return TA_ERR_UNSUPPORTED;
     }
@@ -159,7 +161,7 @@ void ta_rsl_expand_params(int native, int splines, struct ta_expand_params *xp)
     xp->single = 1;
     xp->functions = (1u << TA_XF_COUNT) - 1;
     xp->keep = native ? 1ull << TA_OP_NOISE3 | 1ull << TA_OP_NOISE4 | 1ull << TA_OP_VNOISE3 : 0;
-    xp->keep_splines = splines;
+    xp->keep_splines = splines || native; /* native: the renderer's spline() too */
     memcpy(xp->seed_offset, seed_offset, sizeof(seed_offset));
 }
 

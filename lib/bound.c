@@ -234,7 +234,15 @@ int ta_prog_coord_bound(const ta_prog *p, double *bound)
             set1(o, 0, 1);
             break;
         case TA_OP_SELLT:
+        case TA_OP_VSELLT:
             hull(o, &v[a[2]], &v[a[3]]);
+            break;
+        case TA_OP_SEL3:
+            hull(o, &v[a[2]], &v[a[3]]);
+            hull(o, o, &v[a[4]]);
+            break;
+        case TA_OP_IMOD:
+            set1(o, 0, B->hi[0]);
             break;
         case TA_OP_WMUL:
             mul1(A->lo[0], A->hi[0], B->lo[0], B->hi[0], &o->lo[0], &o->hi[0]);

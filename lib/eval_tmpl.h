@@ -35,6 +35,9 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
     case TA_OP_ABS: LOOP o[0][i] = A(0)[i] < 0 ? -A(0)[i] : A(0)[i]; break;
     case TA_OP_FLOOR: LOOP o[0][i] = M_FLOOR(A(0)[i]); break;
     case TA_OP_MOD: LOOP o[0][i] = A(0)[i] - A(1)[i] * M_FLOOR(A(0)[i] / A(1)[i]); break;
+    case TA_OP_IMOD:
+        LOOP o[0][i] = A(0)[i] - A(1)[i] * M_FLOOR((A(0)[i] + LIT(0.5)) / A(1)[i]);
+        break;
     case TA_OP_SQRT: LOOP o[0][i] = M_SQRT(A(0)[i]); break;
     case TA_OP_POW: LOOP o[0][i] = M_POW(A(0)[i], A(1)[i]); break;
     case TA_OP_EXP: LOOP o[0][i] = M_EXP(A(0)[i]); break;
@@ -56,6 +59,9 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
         }
         break;
     case TA_OP_SELLT: LOOP o[0][i] = A(0)[i] < A(1)[i] ? A(2)[i] : A(3)[i]; break;
+    case TA_OP_SEL3:
+        LOOP o[0][i] = A(0)[i] < A(1)[i] ? A(2)[i] : A(0)[i] == A(1)[i] ? A(3)[i] : A(4)[i];
+        break;
     case TA_OP_WMUL: LOOP o[0][i] = A(0)[i] * A(1)[i]; break;
     case TA_OP_CALL:
         if (xc)
@@ -84,6 +90,10 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
                 REAL t = a[0][c][i] > a[1][0][i] ? a[0][c][i] : a[1][0][i];
                 o[c][i] = t < a[2][0][i] ? t : a[2][0][i];
             }
+        break;
+    case TA_OP_VSELLT:
+        for (c = 0; c < 3; c++)
+            LOOP o[c][i] = a[0][0][i] < a[1][0][i] ? a[2][c][i] : a[3][c][i];
         break;
     case TA_OP_DOT:
         LOOP o[0][i] = a[0][0][i] * a[1][0][i] + a[0][1][i] * a[1][1][i] + a[0][2][i] * a[1][2][i];

@@ -63,6 +63,9 @@ static const struct {
                                    "with the integer period wp; sm the seed mod 289, sw the seed "
                                    "mod wp",
                         7, { "x", "y", "z", "w", "sm", "wp", "sw" } },
+    [TA_XF_SLICE4] = { "nnoisew", "native 4-D noise in [0,1]: the renderer's 3-D noise at the w "
+                                  "cell and the next (seed sw mod the period wp), faded over w",
+                       6, { "x", "y", "z", "w", "sw", "wp" } },
 };
 
 const char *ta_xhelper_stem(enum ta_xhelper h)
@@ -149,21 +152,22 @@ static uint32_t vec(struct xb *b, uint32_t x, uint32_t y, uint32_t z)
     return op3(b, TA_OP_VEC, x, y, z);
 }
 
-/* x - n floor(x * (1/n)) for an integer-valued x and a constant n; the
- * quotient's rounding can make the result n too large or too small, which
- * the two selects correct, or (x + 0.5) when x is known to be a
- * non-negative integer below 2^23 / 2^52 (no correction needed). */
-static uint32_t rem_k(struct xb *b, uint32_t x, double n, int nonneg)
+/* x mod n for an integer-valued x and a constant n: x - n floor(x * (1/n)),
+ * whose quotient's rounding can make the result n too large or too small,
+ * corrected by two selects. */
+static uint32_t rem_k(struct xb *b, uint32_t x, double n)
 {
     uint32_t q, r;
-    if (nonneg) {
-        q = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, op2(b, TA_OP_ADD, x, K(b, 0.5)), K(b, 1 / n)));
-        return op2(b, TA_OP_SUB, x, op2(b, TA_OP_MUL, K(b, n), q));
-    }
     q = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, x, K(b, 1 / n)));
     r = op2(b, TA_OP_SUB, x, op2(b, TA_OP_MUL, K(b, n), q));
     r = sel(b, r, K(b, 0), op2(b, TA_OP_ADD, r, K(b, n)), r);
     return sel(b, r, K(b, n - 0.5), r, op2(b, TA_OP_SUB, r, K(b, n)));
+}
+
+/* x mod n for a non-negative integer x (below 2^22) and a constant n. */
+static uint32_t imod(struct xb *b, uint32_t x, double n)
+{
+    return op2(b, TA_OP_IMOD, x, K(b, n));
 }
 
 /* ------------------------------------------------------------------ */
@@ -173,11 +177,18 @@ static uint32_t helper(struct xb *b, enum ta_xhelper h, const uint32_t *args);
 
 static uint32_t perm_body(struct xb *b, uint32_t v)
 {
-    uint32_t x;
+    const struct ta_node *n = node(b, v);
+    uint32_t x, u;
     if (b->o->single)
-        v = rem_k(b, v, 289, 1); /* v mod 289 first: (34 r + 10) r < 2^22 */
-    x = op2(b, TA_OP_MUL, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), v), K(b, 10)), v);
-    return rem_k(b, x, 289, 1);
+        v = imod(b, v, 289); /* v mod 289 first: (34 r + 10) r < 2^22 */
+    if (!b->o->single && n->op == TA_OP_ADD && is_k(b, ta_ir_args(b->ir, n)[1]) &&
+        node(b, ta_ir_args(b->ir, n)[1])->imm[0] == 1)
+        /* v = a + 1: 34 v + 10 = 34 a + 44, the same integer */
+        u = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), ta_ir_args(b->ir, n)[0]), K(b, 44));
+    else
+        u = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), v), K(b, 10));
+    x = op2(b, TA_OP_MUL, u, v);
+    return imod(b, x, 289);
 }
 
 static uint32_t fade_body(struct xb *b, uint32_t t)
@@ -192,23 +203,23 @@ static uint32_t lerp_body(struct xb *b, uint32_t t, uint32_t a, uint32_t c)
     return op2(b, TA_OP_ADD, a, op2(b, TA_OP_MUL, t, op2(b, TA_OP_SUB, c, a)));
 }
 
-/* floor(v) mod n plus s (mod n), with n and s integer-valued nodes in
- * range (n a constant or an argument). */
+/* (floor(v) + s) mod n, the lattice cell plus a seed, for integer-valued
+ * n >= 1 and 0 <= s < n (n a constant or an argument). In double the
+ * quotient of an integer t below 2^52 by n is correctly rounded and never
+ * reaches the next integer, so t - n floor(t / n) is exact as it stands;
+ * a float target (whose division may be a * (1/b), one ulp off) takes the
+ * quotient by the reciprocal and corrects the remainder by n. */
 static uint32_t cell_mod(struct xb *b, uint32_t v, uint32_t n, uint32_t s)
 {
-    uint32_t fl = op1(b, TA_OP_FLOOR, v), top, c;
-    if (is_k(b, n)) {
-        c = rem_k(b, fl, node(b, n)->imm[0], 0);
-        top = K(b, node(b, n)->imm[0] - 0.5);
-    } else {
-        uint32_t q = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, fl, op2(b, TA_OP_DIV, K(b, 1), n)));
-        c = op2(b, TA_OP_SUB, fl, op2(b, TA_OP_MUL, n, q));
-        top = op2(b, TA_OP_SUB, n, K(b, 0.5));
-        c = sel(b, c, K(b, 0), op2(b, TA_OP_ADD, c, n), c);
-        c = sel(b, c, top, c, op2(b, TA_OP_SUB, c, n));
-    }
-    c = op2(b, TA_OP_ADD, c, s);
-    return sel(b, c, top, c, op2(b, TA_OP_SUB, c, n));
+    uint32_t t = op2(b, TA_OP_ADD, op1(b, TA_OP_FLOOR, v), s), c;
+    if (!b->o->single)
+        return op2(b, TA_OP_IMOD, t, n);
+    if (is_k(b, n))
+        return rem_k(b, t, node(b, n)->imm[0]);
+    c = op2(b, TA_OP_SUB, t, op2(b, TA_OP_MUL, n,
+                                 op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, t, op2(b, TA_OP_DIV, K(b, 1), n)))));
+    c = sel(b, c, K(b, 0), op2(b, TA_OP_ADD, c, n), c);
+    return sel(b, c, op2(b, TA_OP_SUB, n, K(b, 0.5)), c, op2(b, TA_OP_SUB, c, n));
 }
 
 /* Perlin's 16 gradients (h mod 16) and the 32 edges of the 4-cube. */
@@ -254,23 +265,22 @@ static uint32_t grad_tree(struct xb *b, uint32_t h, int lo, int hi, const uint32
             grad4_entry(lo, e);
         return dot_leaf(b, e, d, dim);
     }
-    mid = (lo + hi + 1) / 2;
-    return sel(b, h, K(b, mid), grad_tree(b, h, lo, mid - 1, d, dim),
-               grad_tree(b, h, mid, hi, d, dim));
-}
-
-/* h mod 2^k, exact (a power of two). */
-static uint32_t mod_pow2(struct xb *b, uint32_t h, double m)
-{
-    return op2(b, TA_OP_SUB, h,
-               op2(b, TA_OP_MUL, K(b, m), op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, h, K(b, 1 / m)))));
+    if (hi == lo + 1)
+        return sel(b, h, K(b, hi), grad_tree(b, h, lo, lo, d, dim), grad_tree(b, h, hi, hi, d, dim));
+    /* a three-way select: below, at and above the middle */
+    mid = (lo + hi) / 2;
+    {
+        uint32_t v[5] = { h, K(b, mid), grad_tree(b, h, lo, mid - 1, d, dim),
+                          grad_tree(b, h, mid, mid, d, dim), grad_tree(b, h, mid + 1, hi, d, dim) };
+        return ta_ir_op(b->ir, TA_OP_SEL3, v, 5, 0, 0);
+    }
 }
 
 /* Bit k (0, 1, 2) of an integer 0..7 as 0/1: floor(s / 2^k) mod 2. */
 static uint32_t bit(struct xb *b, uint32_t s, int k)
 {
     uint32_t q = k ? op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, s, K(b, 1.0 / (1 << k)))) : s;
-    return k == 2 ? q : mod_pow2(b, q, 2);
+    return k == 2 ? q : imod(b, q, 2);
 }
 
 static uint32_t signed_by(struct xb *b, uint32_t bitv, uint32_t v)
@@ -280,7 +290,7 @@ static uint32_t signed_by(struct xb *b, uint32_t bitv, uint32_t v)
 
 static uint32_t grad3_body(struct xb *b, uint32_t h, const uint32_t *d)
 {
-    uint32_t hs = mod_pow2(b, h, 16), b0, u, v;
+    uint32_t hs = imod(b, h, 16), b0, u, v;
     if (b->o->grad_select)
         return grad_tree(b, hs, 0, 15, d, 3);
     /* u = h < 8 ? x : y; v = h < 4 ? y : (h is 12 or 14 ? x : z); signs from bits 0, 1 */
@@ -292,7 +302,7 @@ static uint32_t grad3_body(struct xb *b, uint32_t h, const uint32_t *d)
 
 static uint32_t grad4_body(struct xb *b, uint32_t h, const uint32_t *d)
 {
-    uint32_t h32 = mod_pow2(b, h, 32), ax, s, t0, t1, t2;
+    uint32_t h32 = imod(b, h, 32), ax, s, t0, t1, t2;
     if (b->o->grad_select)
         return grad_tree(b, h32, 0, 31, d, 4);
     /* the zero axis h / 8; the others in order take the signs of bits 0, 1, 2 */
@@ -418,9 +428,12 @@ static uint32_t snoise4_body(struct xb *b, const uint32_t *a)
     return op2(b, TA_OP_MUL, K(b, TA_SNOISE4_SCALE), lerp(b, z.u[3], r[0], r[1]));
 }
 
+static uint32_t slice4_body(struct xb *b, const uint32_t *a);
+
 static uint32_t helper_body(struct xb *b, enum ta_xhelper h, const uint32_t *a)
 {
     switch (h) {
+    case TA_XF_SLICE4: return slice4_body(b, a);
     case TA_XF_PERM: return perm_body(b, a[0]);
     case TA_XF_FADE: return fade_body(b, a[0]);
     case TA_XF_LERP: return lerp_body(b, a[0], a[1], a[2]);
@@ -488,7 +501,7 @@ static uint32_t seeded_point(struct xb *b, uint32_t p, uint32_t s)
     uint32_t o[3];
     int k;
     if (is_k(b, s) && node(b, s)->imm[0] == 0)
-        return p;
+        return b->o->scalar ? vec(b, comp(b, p, 0), comp(b, p, 1), comp(b, p, 2)) : p;
     for (k = 0; k < 3; k++)
         o[k] = op2(b, TA_OP_MUL, s, K(b, b->o->seed_offset[k]));
     if (b->o->scalar)
@@ -532,6 +545,17 @@ static uint32_t native_slice(struct xb *b, uint32_t p, uint32_t W)
     return ta_ir_op(b->ir, TA_OP_NOISE3, &q, 1, 0, 0);
 }
 
+/* a: x, y, z, w, sw, wp: two 3-D slices at the w cell and the next,
+ * faded over w. */
+static uint32_t slice4_body(struct xb *b, const uint32_t *a)
+{
+    uint32_t cw[3] = { a[3], a[4], a[5] }, p = vec(b, a[0], a[1], a[2]), W0, W1, fw;
+    W0 = helper(b, TA_XF_CELLW, cw);
+    W1 = sel(b, plus1(b, W0), op2(b, TA_OP_SUB, a[5], K(b, 0.5)), plus1(b, W0), K(b, 0));
+    fw = op2(b, TA_OP_SUB, a[3], op1(b, TA_OP_FLOOR, a[3]));
+    return lerp(b, fade(b, fw), native_slice(b, p, W0), native_slice(b, p, W1));
+}
+
 /* Signed 4-D noise; `unit` gives the [0,1] form instead. */
 static uint32_t noise4(struct xb *b, uint32_t p, uint32_t w, int sm, int wp, int unit)
 {
@@ -542,12 +566,8 @@ static uint32_t noise4(struct xb *b, uint32_t p, uint32_t w, int sm, int wp, int
         return unit ? n : op2(b, TA_OP_SUB, op2(b, TA_OP_MUL, K(b, 2), n), K(b, 1));
     }
     if (keeps(b, TA_OP_NOISE3)) {
-        /* two 3-D slices at the w cell and the next, faded over w */
-        uint32_t cw[3] = { w, K(b, sm % wp), K(b, wp) }, W0, W1, fw, n;
-        W0 = helper(b, TA_XF_CELLW, cw);
-        W1 = sel(b, plus1(b, W0), K(b, wp - 0.5), plus1(b, W0), K(b, 0));
-        fw = op2(b, TA_OP_SUB, w, op1(b, TA_OP_FLOOR, w));
-        n = lerp(b, fade(b, fw), native_slice(b, p, W0), native_slice(b, p, W1));
+        uint32_t v[6] = { comp(b, p, 0), comp(b, p, 1), comp(b, p, 2), w, K(b, sm % wp), K(b, wp) };
+        uint32_t n = helper(b, TA_XF_SLICE4, v);
         return unit ? n : op2(b, TA_OP_SUB, op2(b, TA_OP_MUL, K(b, 2), n), K(b, 1));
     }
     a[0] = comp(b, p, 0);
@@ -627,6 +647,20 @@ static uint32_t spline_tree(struct xb *b, uint32_t s, const uint32_t *leaf, int 
                spline_tree(b, s, leaf, mid, hi));
 }
 
+static uint32_t vspline_tree(struct xb *b, uint32_t s, const uint32_t *leaf, int lo, int hi)
+{
+    uint32_t v[4];
+    int mid;
+    if (lo == hi)
+        return leaf[lo];
+    mid = (lo + hi + 1) / 2;
+    v[0] = s;
+    v[1] = K(b, mid);
+    v[2] = vspline_tree(b, s, leaf, lo, mid - 1);
+    v[3] = vspline_tree(b, s, leaf, mid, hi);
+    return ta_ir_op(b->ir, TA_OP_VSELLT, v, 4, 0, 0);
+}
+
 /* One channel of a spline: `knots` are scalar nodes. */
 static uint32_t spline1(struct xb *b, const double *m, int step, int nseg, uint32_t s, uint32_t t,
                         const uint32_t *knots)
@@ -657,6 +691,42 @@ static uint32_t spline1(struct xb *b, const double *m, int step, int nseg, uint3
     return spline_tree(b, s, leaf, 0, nseg - 1);
 }
 
+/* A spline for a target with vectors and locals: the segment's four
+ * knots chosen by select trees, then one set of coefficients and one
+ * Horner evaluation (points at once for colours, k m written as k * m).
+ * The same arithmetic as the C reference, which also picks the knots
+ * first; shorter text than a polynomial per segment, and the knots print
+ * as they were given. */
+static uint32_t spline_knots(struct xb *b, const double *m, int step, int nseg, uint32_t s,
+                             uint32_t t, const uint32_t *knots, int vector)
+{
+    uint32_t k[4], c[4], acc, leaf[TA_SPLINE_MAX_KNOTS];
+    enum ta_op mul = vector ? TA_OP_VSCALE : TA_OP_MUL, add = vector ? TA_OP_VADD : TA_OP_ADD;
+    int g, j, q;
+    for (q = 0; q < 4; q++) {
+        for (g = 0; g < nseg; g++)
+            leaf[g] = knots[g * step + q];
+        k[q] = vector ? vspline_tree(b, s, leaf, 0, nseg - 1) : spline_tree(b, s, leaf, 0, nseg - 1);
+    }
+    for (j = 0; j < 4; j++) {
+        c[j] = 0;
+        for (q = 0; q < 4; q++) {
+            double mq = m[4 * j + q];
+            uint32_t term;
+            if (mq == 0)
+                continue;
+            term = mq == 1 ? k[q] : vector ? op2(b, mul, k[q], K(b, mq)) : op2(b, mul, K(b, mq), k[q]);
+            c[j] = c[j] ? op2(b, add, c[j], term) : term;
+        }
+        if (!c[j])
+            c[j] = vector ? ta_ir_constv(b->ir, 0, 0, 0) : K(b, 0);
+    }
+    acc = c[0];
+    for (j = 1; j < 4; j++)
+        acc = op2(b, add, op2(b, mul, acc, t), c[j]);
+    return acc;
+}
+
 static uint32_t spline(struct xb *b, const struct ta_node *n, const uint32_t *a, int vector)
 {
     double m[16];
@@ -675,16 +745,20 @@ static uint32_t spline(struct xb *b, const struct ta_node *n, const uint32_t *a,
         for (k = 1; k <= nk; k++)
             uni &= node(b, a[k])->uniform;
         if (uni) {
-            uint32_t args[TA_SPLINE_MAX_KNOTS + 1];
+            uint32_t args[TA_SPLINE_MAX_KNOTS + 1], r;
             args[0] = v;
             memcpy(args + 1, a + 1, (size_t)nk * sizeof(*args));
-            return ta_ir_op(b->ir, vector ? TA_OP_SPLINEV : TA_OP_SPLINE, args, (uint32_t)nk + 1,
-                            n->i0, 0);
+            r = ta_ir_op(b->ir, vector ? TA_OP_SPLINEV : TA_OP_SPLINE, args, (uint32_t)nk + 1,
+                         n->i0, 0);
+            /* a scalar target reads the channels */
+            return vector && b->o->scalar ? vec(b, comp(b, r, 0), comp(b, r, 1), comp(b, r, 2)) : r;
         }
     }
     u = op2(b, TA_OP_MUL, K(b, nseg), v);
     s = op2(b, TA_OP_MIN, op1(b, TA_OP_FLOOR, u), K(b, nseg - 1));
     t = op2(b, TA_OP_SUB, u, s);
+    if (!b->o->scalar)
+        return spline_knots(b, m, step, nseg, s, t, a + 1, vector);
     for (ch = 0; ch < (vector ? 3 : 1); ch++) {
         for (k = 0; k < nk; k++)
             kn[k] = vector ? comp(b, a[1 + k], ch) : a[1 + k];
@@ -758,11 +832,15 @@ static uint32_t scalar_form(struct xb *b, const struct ta_node *n, const uint32_
         return vec(b, c[0], c[1], c[2]);
     case TA_OP_DOT: return dot3(b, a[0], a[1]);
     case TA_OP_LENGTH: return op1(b, TA_OP_SQRT, dot3(b, a[0], a[0]));
+    case TA_OP_VSELLT:
+        for (k = 0; k < 3; k++)
+            c[k] = sel(b, a[0], a[1], comp(b, a[2], k), comp(b, a[3], k));
+        return vec(b, c[0], c[1], c[2]);
     case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ARG: case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV:
-    case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR:
+    case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_IMOD:
     case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
-    case TA_OP_ATAN2: case TA_OP_SELLT: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_CALL:
+    case TA_OP_ATAN2: case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_CALL:
     case TA_OP_NOISE3: case TA_OP_SNOISE3: case TA_OP_NOISE4: case TA_OP_VNOISE3:
     case TA_OP_FBM: case TA_OP_TURB: case TA_OP_FBM4: case TA_OP_TURB4:
     case TA_OP_SPLINE: case TA_OP_SPLINEV: case TA_OP_COUNT:
@@ -815,12 +893,12 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
         return 0;
     case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV: case TA_OP_NEG:
-    case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD:
+    case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD: case TA_OP_IMOD:
     case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
     case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
-    case TA_OP_SELLT: case TA_OP_WMUL: case TA_OP_VEC:
+    case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC:
     case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL: case TA_OP_VSCALE:
-    case TA_OP_VMIX: case TA_OP_VCLAMP: case TA_OP_DOT: case TA_OP_LENGTH:
+    case TA_OP_VMIX: case TA_OP_VCLAMP: case TA_OP_DOT: case TA_OP_LENGTH: case TA_OP_VSELLT:
         break;
     }
     /* a primitive op: itself */
@@ -892,6 +970,9 @@ int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expan
     roots[1] = p->out_value < src->nnodes && (o->outputs & TA_XOUT_VALUE || !o->outputs)
                    ? map[p->out_value] : 0;
     free(map);
+    /* a scalar target reads the colour's components */
+    if (o->scalar && roots[0])
+        roots[0] = vec(&b, comp(&b, roots[0], 0), comp(&b, roots[0], 1), comp(&b, roots[0], 2));
     r = x->ir.failed;
     if (r == 0)
         r = prune(&x->ir, roots, 2);

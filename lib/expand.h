@@ -42,6 +42,7 @@ enum ta_xhelper {
     TA_XF_GRAD4,   /* 4-D gradient h dotted with (x, y, z, w) */
     TA_XF_SNOISE3, /* signed 3-D noise of (x, y, z) with a reduced seed */
     TA_XF_SNOISE4, /* signed 4-D noise of (x, y, z, w), seed, w period */
+    TA_XF_SLICE4,  /* native 4-D noise from two slices of the target's 3-D noise */
     TA_XF_COUNT
 };
 

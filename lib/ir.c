@@ -324,6 +324,7 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
     case TA_OP_ABS: o[0] = a[0][0] < 0 ? -a[0][0] : a[0][0]; break;
     case TA_OP_FLOOR: o[0] = floor(a[0][0]); break;
     case TA_OP_MOD: o[0] = a[0][0] - a[1][0] * floor(a[0][0] / a[1][0]); break;
+    case TA_OP_IMOD: o[0] = a[0][0] - a[1][0] * floor((a[0][0] + 0.5) / a[1][0]); break;
     case TA_OP_SQRT: o[0] = sqrt(a[0][0]); break;
     case TA_OP_POW: o[0] = pow(a[0][0], a[1][0]); break;
     case TA_OP_EXP: o[0] = exp(a[0][0]); break;
@@ -338,6 +339,9 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
     case TA_OP_STEP: o[0] = a[1][0] < a[0][0] ? 0 : 1; break;
     case TA_OP_SMOOTHSTEP: o[0] = ta_smoothstep(a[0][0], a[1][0], a[2][0]); break;
     case TA_OP_SELLT: o[0] = a[0][0] < a[1][0] ? a[2][0] : a[3][0]; break;
+    case TA_OP_SEL3:
+        o[0] = a[0][0] < a[1][0] ? a[2][0] : a[0][0] == a[1][0] ? a[3][0] : a[4][0];
+        break;
     case TA_OP_WMUL: o[0] = a[0][0] * a[1][0]; break;
     case TA_OP_VEC: o[0] = a[0][0]; o[1] = a[1][0]; o[2] = a[2][0]; break;
     case TA_OP_VX: o[0] = a[0][0]; break;
@@ -357,6 +361,7 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
         }
         break;
     case TA_OP_DOT: o[0] = a[0][0] * a[1][0] + a[0][1] * a[1][1] + a[0][2] * a[1][2]; break;
+    case TA_OP_VSELLT: memcpy(o, a[0][0] < a[1][0] ? a[2] : a[3], 3 * sizeof(*o)); break;
     case TA_OP_LENGTH:
         o[0] = sqrt(a[0][0] * a[0][0] + a[0][1] * a[0][1] + a[0][2] * a[0][2]);
         break;

@@ -44,6 +44,11 @@ OP(MAX,        "max",        2, F, "FF",    NONE,   FOLD | UNIF)
 OP(ABS,        "abs",        1, F, "F",     NONE,   FOLD | UNIF)
 OP(FLOOR,      "floor",      1, F, "F",     NONE,   FOLD | UNIF)
 OP(MOD,        "mod",        2, F, "FF",    NONE,   FOLD | UNIF)   /* a - b*floor(a/b), as RSL mod */
+OP(IMOD,       "imod",       2, F, "FF",    NONE,   FOLD | UNIF)   /* a mod b in [0, b), exact, for
+                                                                     * integers |a| < 2^21 (2^51 in
+                                                                     * double) and 1 <= b <= 289:
+                                                                     * a - b*floor((a + 0.5)/b), or a
+                                                                     * target's exact remainder */
 OP(SQRT,       "sqrt",       1, F, "F",     NONE,   FOLD | UNIF)
 OP(POW,        "pow",        2, F, "FF",    NONE,   FOLD | UNIF)
 OP(EXP,        "exp",        1, F, "F",     NONE,   FOLD | UNIF)
@@ -55,6 +60,7 @@ OP(MIX,        "mix",        3, F, "FFF",   NONE,   FOLD | UNIF)   /* a*(1-t) + 
 OP(STEP,       "step",       2, F, "FF",    NONE,   FOLD | UNIF)   /* x < edge ? 0 : 1 (edge, x) */
 OP(SMOOTHSTEP, "smoothstep", 3, F, "FFF",   NONE,   FOLD | UNIF)   /* (lo, hi, x) */
 OP(SELLT,      "sellt",      4, F, "FFFF",  NONE,   FOLD | UNIF)   /* a < b ? c : d */
+OP(SEL3,       "sel3",       5, F, "FFFFF", NONE,   FOLD | UNIF)   /* a < b ? c : a == b ? d : e */
 OP(WMUL,       "wmul",       2, F, "FF",    NONE,   FOLD | UNIF)   /* w * x, w uniform; x need not
                                                                      * be computed where w == 0 */
 /* vectors */
@@ -70,6 +76,7 @@ OP(VMIX,       "vmix",       3, V, "VVF",   NONE,   FOLD | UNIF)
 OP(VCLAMP,     "vclamp",     3, V, "VFF",   NONE,   FOLD | UNIF)
 OP(DOT,        "dot",        2, F, "VV",    NONE,   FOLD | UNIF)
 OP(LENGTH,     "length",     1, F, "V",     NONE,   FOLD | UNIF)
+OP(VSELLT,     "vsellt",     4, V, "FFVV",  NONE,   FOLD | UNIF)   /* a < b ? c : d, vectors */
 /* helper functions of expanded programs (lib/expand.h) */
 OP(CALL,       "call",      -1, F, "FF",    FN,     0)
 /* noise */

@@ -350,6 +350,11 @@ static struct ta_prog *op_prog(int op, int variant, int32_t i0, int32_t i1, int 
     }
     if (op == TA_OP_SQRT || op == TA_OP_POW)
         args[0] = ta_ir_op1(ir, TA_OP_ABS, args[0]);
+    if (op == TA_OP_IMOD) {
+        /* integer remainders: an integer of either sign by 17 */
+        args[0] = ta_ir_op1(ir, TA_OP_FLOOR, ta_ir_op2(ir, TA_OP_MUL, args[0], ta_ir_const(ir, 37)));
+        args[1] = ta_ir_const(ir, 17);
+    }
     res = ta_ir_op(ir, (enum ta_op)op, args, (uint32_t)nargs, i0, i1);
     assert_int_not_equal(res, 0);
     if (oi->result == TA_T_V) {
@@ -763,8 +768,8 @@ static void report(const char *what, const struct stats *st)
  * times (unfolded: POV-Ray computes the uniform values from ntime). */
 static void test_conformance_ops(void **state)
 {
-    struct unit units[512];
-    struct ta_prog *progs[512];
+    struct unit units[768];
+    struct ta_prog *progs[768];
     size_t nu = 0, np = 0, i;
     struct points pt;
     struct stats st;
@@ -877,7 +882,7 @@ static void test_conformance_ops(void **state)
         units[nu].native = 0;
         nu++;
     }
-    assert_true(nu <= 512);
+    assert_true(nu <= 768);
     points_make(&pt, 50, 0xabcdefu, 4);
     memset(&st, 0, sizeof(st));
     run_conformance("ops", units, nu, &pt, 0, NULL, &st, 1);

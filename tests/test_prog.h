@@ -92,6 +92,11 @@ static inline struct ta_prog *ir_op_prog(int op, int variant)
     }
     if (op == TA_OP_SQRT || op == TA_OP_POW)
         args[0] = ta_ir_op1(ir, TA_OP_ABS, args[0]);
+    if (op == TA_OP_IMOD) {
+        /* integer remainders: an integer of either sign by 17 */
+        args[0] = ta_ir_op1(ir, TA_OP_FLOOR, ta_ir_op2(ir, TA_OP_MUL, args[0], ta_ir_const(ir, 37)));
+        args[1] = ta_ir_const(ir, 17);
+    }
     res = ta_ir_op(ir, (enum ta_op)op, args, (uint32_t)nargs, i0, i1);
     assert_int_not_equal(res, 0);
     if (oi->result == TA_T_V) {

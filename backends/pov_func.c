@@ -1,0 +1,1022 @@
+/*
+ * pov_func.c: the texture as POV-Ray 3.7 SDL functions.
+ *
+ * The program is the scalar expansion of lib/expand.c (vectors split into
+ * components, gradients as select() trees, which POV-Ray evaluates one
+ * branch of), printed through the op templates below: C and POV-Ray
+ * compute the same doubles, so the values are ta_eval's bit for bit.
+ *
+ * Values that depend only on time and parameters are #declare'd floats
+ * computed when the scene is parsed (POV-Ray copies them into a function
+ * when it parses the function, so one parse is one frame). SDL functions
+ * are single expressions without local variables: a value read more than
+ * once (or a very deep one) is computed once and passed on as a
+ * parameter, so each output becomes a chain of functions, each stage
+ * computing from its parameters the values the next stage needs:
+ *     #declare ta_c75 = function(ta_a0, ta_a1) { select((ta_a0-1), ...ta_a1..., ...) }
+ *     #declare ta_c74 = function(ta_a0, ta_a1) { ta_c75(ta_a1, (ta_a0-ta_a1)) }
+ *     #declare ta_r = function(x, y, z) { ta_c74((3*min(max(...,0),1)), ...) }
+ * A single operation on passed values (x + 1, f - 1) is recomputed where
+ * it is read instead. The signed noises are helper functions, chains of
+ * their own over their arguments, called from the outputs' chains.
+ * Parameter names come from the allocator, so they never equal a keyword
+ * or a #declare'd name. When more than 56 values would be live at once,
+ * the cheapest are recomputed where they are read (TA_ERR_LIMIT if that is
+ * not enough).
+ *
+ * POV-Ray's function compiler turns a division by a constant into a
+ * multiplication by its reciprocal and pow(x, 2..8) into products, which
+ * round differently; inside a function a uniform divisor or exponent is
+ * therefore written max(c, c) (%g in the templates), which it does not
+ * fold.
+ *
+ * Native mode keeps POV-Ray's f_noise_generator(x, y, z, 2) for 3-D noise
+ * (seeds offset the point; 4-D noise blends two 3-D slices over the w
+ * cell); option native-splines keeps catmull-rom and linear colour maps as
+ * POV-Ray's own cubic_spline / linear_spline over knots at (j - 1)/(n - 3).
+ */
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+#include "pov.h"
+#include "texanim/spline.h"
+
+/* %N an argument, %gN an argument guarded against constant folding, %*N
+ * the arguments from N on, %f the called function's name. SDL functions
+ * have floats only: the vector templates serve SDL expressions outside
+ * them (the scalar expansion leaves no vector op inside). */
+const char *const ta_pov_tmpl[TA_OP_COUNT] = {
+    [TA_OP_ADD] = "(%0+%1)",
+    [TA_OP_SUB] = "(%0-%1)",
+    [TA_OP_MUL] = "(%0*%1)",
+    [TA_OP_DIV] = "(%0/%g1)",
+    [TA_OP_NEG] = "(-%0)",
+    [TA_OP_MIN] = "min(%0,%1)",
+    [TA_OP_MAX] = "max(%0,%1)",
+    [TA_OP_ABS] = "abs(%0)",
+    [TA_OP_FLOOR] = "floor(%0)",
+    [TA_OP_MOD] = "(%0-(%1*floor((%0/%g1))))",
+    /* fmod is exact; the second one brings a negative remainder into [0, b) */
+    [TA_OP_IMOD] = "mod((mod(%0,%1)+%1),%1)",
+    [TA_OP_SQRT] = "sqrt(%0)",
+    [TA_OP_POW] = "pow(%0,%g1)",
+    [TA_OP_EXP] = "exp(%0)",
+    [TA_OP_SIN] = "sin(%0)",
+    [TA_OP_COS] = "cos(%0)",
+    [TA_OP_ATAN2] = "atan2(%0,%1)",
+    [TA_OP_CLAMP] = "min(max(%0,%1),%2)",
+    [TA_OP_MIX] = "((%0*(1-%2))+(%1*%2))",
+    [TA_OP_STEP] = "select((%1-%0),0,1)",
+    [TA_OP_SMOOTHSTEP] = "select((%2-%0),0,select((%2-%1),((((%2-%0)/(%1-%0))*((%2-%0)/(%1-%0)))"
+                         "*(3-(2*((%2-%0)/(%1-%0))))),1))",
+    [TA_OP_SELLT] = "select((%0-%1),%2,%3)",
+    [TA_OP_SEL3] = "select((%0-%1),%2,%3,%4)",
+    [TA_OP_WMUL] = "select((-abs(%0)),(%0*%1),0)",
+    [TA_OP_VEC] = "<%0,%1,%2>",
+    [TA_OP_VX] = "%0.x",
+    [TA_OP_VY] = "%0.y",
+    [TA_OP_VZ] = "%0.z",
+    [TA_OP_VADD] = "(%0+%1)",
+    [TA_OP_VSUB] = "(%0-%1)",
+    [TA_OP_VMUL] = "(%0*%1)",
+    [TA_OP_VSCALE] = "(%0*%1)",
+    [TA_OP_VMIX] = "((%0*(1-%2))+(%1*%2))",
+    [TA_OP_VCLAMP] = "<min(max(%0.x,%1),%2),min(max(%0.y,%1),%2),min(max(%0.z,%1),%2)>",
+    [TA_OP_DOT] = "vdot(%0,%1)",
+    [TA_OP_LENGTH] = "vlength(%0)",
+    [TA_OP_VSELLT] = "<select((%0-%1),%2.x,%3.x),select((%0-%1),%2.y,%3.y),select((%0-%1),%2.z,%3.z)>",
+    [TA_OP_CALL] = "%f(%*0)",
+};
+
+#define POV_MAX_PARAMS 56
+#define POV_MAX_DEPTH 40
+#define POV_MAX_SIZE 1500
+
+int pov_fail(struct pov *P, int code, const char *msg)
+{
+    if (!P->failed) {
+        P->failed = code;
+        ta_fail(P->err, &P->p->log, code, "pov: %s", msg);
+    }
+    return code;
+}
+
+void pov_lit(struct pov *P, struct ta_buf *b, double v)
+{
+    if (!ta_isfinite(v)) {
+        pov_fail(P, TA_ERR_UNSUPPORTED, "a constant is not finite");
+        ta_buf_puts(b, "0");
+        return;
+    }
+    if (v < 0 || (v == 0 && signbit(v))) {
+        ta_buf_puts(b, "(");
+        ta_buf_num(b, v);
+        ta_buf_puts(b, ")");
+    } else {
+        ta_buf_num(b, v);
+    }
+}
+
+static const struct ta_node *N(const struct pov *P, uint32_t id)
+{
+    return &P->ir->nodes[id];
+}
+
+static uint32_t A(const struct pov *P, uint32_t id, uint32_t k)
+{
+    return ta_ir_args(P->ir, N(P, id))[k];
+}
+
+/* A varying leaf: the point's components (x, y, z) or a helper's argument. */
+static int is_point(const struct pov *P, uint32_t id)
+{
+    const struct ta_node *n = N(P, id);
+    if (n->op == TA_OP_ARG)
+        return 1;
+    return (n->op == TA_OP_VX || n->op == TA_OP_VY || n->op == TA_OP_VZ) &&
+           N(P, A(P, id, 0))->op == TA_OP_P;
+}
+
+/* A value of the main program that is its own function, called with the
+ * point from the first stage of the chain computing `self`. */
+static int is_call(const struct pov *P, uint32_t id, uint32_t self)
+{
+    return P->ir == &P->x.ir && id != self && P->shared[id][0];
+}
+
+static const char *point_name(const struct pov *P, uint32_t id)
+{
+    static const char *const xyz[3] = { "x", "y", "z" };
+    return xyz[N(P, id)->op - TA_OP_VX];
+}
+
+/* Text of a uniform value: a literal, the time, a parameter or its name. */
+static void uref(struct pov *P, struct ta_buf *b, uint32_t id)
+{
+    const struct ta_node *n = N(P, id);
+    if (n->op == TA_OP_CONST)
+        pov_lit(P, b, n->imm[0]);
+    else if (n->op == TA_OP_NTIME)
+        ta_buf_puts(b, P->clock ? "clock" : "ntime");
+    else if (P->ir == &P->x.ir && P->uname[id][0])
+        ta_buf_puts(b, P->uname[id]);
+    else
+        pov_fail(P, TA_ERR_INVAL, "internal: undeclared uniform value");
+}
+
+/* Expression context: how the current stage names its parameters. */
+struct ectx {
+    const char **pname;          /* per node: the parameter name in this stage, or NULL */
+    const unsigned char *mat;
+    int fn;                      /* 1 inside a function body (guards constant divisors) */
+    uint32_t self;               /* the value the chain computes */
+};
+
+static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c);
+
+static void arg_text(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c)
+{
+    if (N(P, id)->uniform)
+        uref(P, b, id);
+    else if (c->pname && c->pname[id])
+        ta_buf_puts(b, c->pname[id]);
+    else if (c->mat && c->mat[id])
+        pov_fail(P, TA_ERR_INVAL, "internal: value not passed to its stage");
+    else
+        expr(P, b, id, c);
+}
+
+/* Component k of a vector argument of a kept op. */
+static void comp_text(struct pov *P, struct ta_buf *b, uint32_t v, int k, const struct ectx *c)
+{
+    static const char *const xyz[3] = { "x", "y", "z" };
+    if (N(P, v)->op == TA_OP_VEC)
+        arg_text(P, b, A(P, v, (uint32_t)k), c);
+    else if (N(P, v)->op == TA_OP_P)
+        ta_buf_puts(b, c->pname ? xyz[k] : "0");
+    else
+        pov_fail(P, TA_ERR_INVAL, "internal: a vector that is not built from components");
+}
+
+/* POV-Ray's own noise and splines (native mode, native-splines). */
+static void native(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c)
+{
+    const struct ta_node *n = N(P, id);
+    int k;
+    if (n->op == TA_OP_NOISE3) {
+        ta_buf_puts(b, "f_noise_generator(");
+        for (k = 0; k < 3; k++) {
+            comp_text(P, b, A(P, id, 0), k, c);
+            ta_buf_puts(b, ",");
+        }
+        ta_buf_puts(b, "2)");
+    } else if (n->op == TA_OP_SPLINE || n->op == TA_OP_SPLINEV) {
+        ta_buf_printf(b, "%s(", P->uname[id]);
+        arg_text(P, b, A(P, id, 0), c);
+        ta_buf_puts(b, n->op == TA_OP_SPLINE ? ").x" : ")");
+    } else {
+        pov_fail(P, TA_ERR_UNSUPPORTED, "an op POV-Ray cannot express");
+    }
+}
+
+/* Whether a value is known to be >= 0 (a remainder, a non-negative
+ * constant, and sums, products and floors of such). */
+static int nonneg(const struct pov *P, uint32_t id)
+{
+    const struct ta_node *n = N(P, id);
+    if (n->op == TA_OP_CONST)
+        return n->imm[0] >= 0;
+    if (n->op == TA_OP_IMOD)
+        return 1;
+    if (n->op == TA_OP_ADD || n->op == TA_OP_MUL)
+        return nonneg(P, A(P, id, 0)) && nonneg(P, A(P, id, 1));
+    if (n->op == TA_OP_FLOOR)
+        return nonneg(P, A(P, id, 0));
+    return 0;
+}
+
+/* The expression of a node through its template. */
+static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c)
+{
+    const struct ta_node *n = N(P, id);
+    const char *t = ta_pov_tmpl[n->op], *s;
+    /* a remainder of a non-negative value needs one fmod */
+    if (n->op == TA_OP_IMOD && nonneg(P, A(P, id, 0)))
+        t = "mod(%0,%1)";
+    if (is_point(P, id)) {
+        pov_fail(P, TA_ERR_INVAL, "internal: point not passed to its stage");
+        return;
+    }
+    if (is_call(P, id, c->self)) {
+        ta_buf_printf(b, "%s(x,y,z)", P->shared[id]);
+        return;
+    }
+    if (ta_opinfo[n->op].flags & TA_OPF_COMP) {
+        native(P, b, id, c);
+        return;
+    }
+    if (ta_opinfo[n->op].flags & TA_OPF_LEAF) {
+        uref(P, b, id);
+        return;
+    }
+    for (s = t; *s; s++) {
+        if (s[0] == '%' && s[1] >= '0' && s[1] <= '9') {
+            arg_text(P, b, A(P, id, (uint32_t)(s[1] - '0')), c);
+            s++;
+        } else if (s[0] == '%' && s[1] == 'g') {
+            uint32_t a = A(P, id, (uint32_t)(s[2] - '0'));
+            if (c->fn && N(P, a)->uniform) {
+                ta_buf_puts(b, "max(");
+                uref(P, b, a);
+                ta_buf_puts(b, ",");
+                uref(P, b, a);
+                ta_buf_puts(b, ")");
+            } else {
+                arg_text(P, b, a, c);
+            }
+            s += 2;
+        } else if (s[0] == '%' && s[1] == '*') {
+            uint32_t k;
+            for (k = (uint32_t)(s[2] - '0'); k < n->nargs; k++) {
+                if (k > (uint32_t)(s[2] - '0'))
+                    ta_buf_puts(b, ",");
+                arg_text(P, b, A(P, id, k), c);
+            }
+            s += 2;
+        } else if (s[0] == '%' && s[1] == 'f') {
+            ta_buf_puts(b, P->fname[n->i0]);
+            s++;
+        } else {
+            ta_buf_printf(b, "%c", *s);
+        }
+    }
+}
+
+/* ------------------------------------------------------------------------
+ * Chains of functions.
+ */
+
+/* What a node of a chain should be: as the rules decide, recomputed where
+ * read, passed from the stage before its first reader, or passed from the
+ * earliest stage its inputs allow. */
+enum { PREF_AUTO = 0, PREF_INLINE, PREF_MAT, PREF_MAT_EARLY };
+
+struct chain {
+    uint32_t root;
+    uint32_t *list;       /* varying nodes reachable from the root, ascending */
+    size_t nlist;
+    uint32_t *uses;       /* per node: references from the list */
+    unsigned char *in;    /* per node: in the list */
+    unsigned char *force; /* per node: always recomputed, never a parameter */
+    unsigned char *mat;   /* per node: passed as a parameter */
+    int *depth, *size;    /* per node: of its expansion */
+    int *level;           /* per node: stage that receives it (mat) */
+    int *lvlin;           /* per node: highest level its expansion reads */
+    int *last;            /* per node: last stage that reads it (mat) */
+    int *need;            /* per node: first stage that reads it */
+    unsigned char *armonly; /* per node: read only inside select() branches */
+    unsigned char *pref;  /* per node: PREF_* (what the search below chose) */
+    const char **pname;   /* per node: name in the current stage */
+    uint32_t *params, *nparams; /* scratch: a stage's parameters */
+    int K;                /* the last stage */
+};
+
+static int cmp_u32(const void *x, const void *y)
+{
+    uint32_t a = *(const uint32_t *)x, b = *(const uint32_t *)y;
+    return a < b ? -1 : a > b;
+}
+
+/* Records, for the expression of `id` evaluated at stage `st`, the last
+ * use of every parameter it reads. */
+static void note_uses(struct pov *P, struct chain *c, uint32_t id, int st, int top)
+{
+    const struct ta_node *n = N(P, id);
+    uint32_t k;
+    if (n->uniform)
+        return;
+    if (!top && c->mat[id]) {
+        if (c->last[id] < st)
+            c->last[id] = st;
+        return;
+    }
+    for (k = 0; k < n->nargs; k++)
+        note_uses(P, c, A(P, id, k), st, 0);
+}
+
+/* The parameters of stage k + 1 (the values of level <= k + 1 read at
+ * stage k + 1 or later), ascending; returns their number. */
+static size_t stage_params(const struct chain *c, int k, uint32_t *out)
+{
+    size_t i, n = 0;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        if (c->mat[id] && c->level[id] <= k + 1 && c->last[id] >= k + 1)
+            out[n++] = id;
+    }
+    return n;
+}
+
+/* Decides which values become parameters and at which stage. Returns 0,
+ * or the number of a stage with more than POV_MAX_PARAMS parameters
+ * (their ids in c->nparams, *np of them). */
+static int chain_plan(struct pov *P, struct chain *c, size_t *np)
+{
+    size_t i;
+    int k;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i], k2;
+        const struct ta_node *n = N(P, id);
+        int d = 0, z = 1, li = 0;
+        c->mat[id] = 0;
+        c->level[id] = 0;
+        if (is_point(P, id) || is_call(P, id, c->root)) {
+            /* a call reads the point: computed in the first stage */
+            c->mat[id] = 1;
+            c->level[id] = is_point(P, id) ? 0 : 1;
+            c->depth[id] = 0;
+            c->size[id] = 1;
+            c->lvlin[id] = 0;
+            continue;
+        }
+        for (k2 = 0; k2 < n->nargs; k2++) {
+            uint32_t a = A(P, id, k2);
+            if (N(P, a)->uniform) {
+                z++;
+                continue;
+            }
+            if (c->mat[a]) {
+                z++;
+                if (c->level[a] > li)
+                    li = c->level[a];
+            } else {
+                if (c->depth[a] > d)
+                    d = c->depth[a];
+                z += c->size[a];
+                if (c->lvlin[a] > li)
+                    li = c->lvlin[a];
+            }
+        }
+        c->depth[id] = d + 1;
+        c->size[id] = z;
+        c->lvlin[id] = li;
+        /* vectors are not values a function can pass; one operation on
+         * passed values is cheaper recomputed than passed; a cheap value
+         * read only by select() branches is computed only where its branch
+         * is taken, as a parameter it would be computed always */
+        if (id != c->root && !c->force[id] && n->type == TA_T_F &&
+            (c->pref[id] >= PREF_MAT || d + 1 > POV_MAX_DEPTH || z > POV_MAX_SIZE ||
+             (!c->pref[id] && z > 3 && !(c->armonly[id] && z <= 24) && c->uses[id] > 1))) {
+            c->mat[id] = 1;
+            c->level[id] = li + 1;
+        }
+    }
+    c->K = c->mat[c->root] ? 0 : c->lvlin[c->root];
+    /* each passed value is computed as late as its first reader allows:
+     * in the stage before it, where its inputs are passed anyway (users
+     * come after their inputs in the list) */
+    for (i = 0; i < c->nlist; i++)
+        c->need[c->list[i]] = INT_MAX;
+    c->need[c->root] = c->K;
+    for (i = c->nlist; i-- > 0;) {
+        uint32_t id = c->list[i], k2;
+        int at;
+        if (c->need[id] == INT_MAX || is_point(P, id) || is_call(P, id, c->root))
+            continue;
+        if (c->mat[id] && id != c->root) {
+            if (c->need[id] > c->level[id] && c->pref[id] != PREF_MAT_EARLY)
+                c->level[id] = c->need[id];
+            at = c->level[id] - 1;
+        } else {
+            at = c->need[id];
+        }
+        for (k2 = 0; k2 < N(P, id)->nargs; k2++) {
+            uint32_t a = A(P, id, k2);
+            if (!N(P, a)->uniform && at < c->need[a])
+                c->need[a] = at;
+        }
+    }
+    for (i = 0; i < c->nlist; i++)
+        c->last[c->list[i]] = -1;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        if (c->mat[id] && !is_point(P, id) && !is_call(P, id, c->root))
+            note_uses(P, c, id, c->level[id] - 1, 1);
+    }
+    if (c->mat[c->root])
+        c->last[c->root] = 0;
+    else
+        note_uses(P, c, c->root, c->K, 1);
+    for (k = 0; k < c->K; k++) {
+        *np = stage_params(c, k, c->nparams);
+        if (*np > POV_MAX_PARAMS)
+            return k + 1;
+    }
+    return 0;
+}
+
+/* Too many live values: recompute the cheapest ones where they are used
+ * instead of passing them on. Returns 1 when something changed. */
+static int chain_demote(struct pov *P, struct chain *c, size_t np)
+{
+    size_t i, j, n = 0, want = np - POV_MAX_PARAMS;
+    uint32_t *cand = c->params;
+    for (i = 0; i < np; i++) {
+        uint32_t id = c->nparams[i];
+        if (!is_point(P, id) && c->size[id] <= 64 && c->depth[id] <= POV_MAX_DEPTH / 2)
+            cand[n++] = id;
+    }
+    /* insertion sort by size, then id (small lists) */
+    for (i = 1; i < n; i++)
+        for (j = i; j > 0 && (c->size[cand[j - 1]] > c->size[cand[j]] ||
+                              (c->size[cand[j - 1]] == c->size[cand[j]] && cand[j - 1] > cand[j]));
+             j--) {
+            uint32_t t = cand[j];
+            cand[j] = cand[j - 1];
+            cand[j - 1] = t;
+        }
+    for (i = 0; i < n && i < want; i++)
+        c->force[cand[i]] = 1;
+    return n > 0;
+}
+
+/* The cost of a plan in VM instructions, roughly: a parameter costs 2 in
+ * each stage it is passed to, a stage call 17, and a value recomputed where
+ * it is read costs its size at each further reader. */
+static long plan_cost(struct pov *P, struct chain *c)
+{
+    size_t np, i;
+    long cost;
+    int k;
+    if (chain_plan(P, c, &np))
+        return LONG_MAX;
+    cost = 17L * c->K;
+    for (k = 0; k < c->K; k++)
+        cost += 2L * (long)stage_params(c, k, c->nparams);
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        if (!c->mat[id] && !is_point(P, id) && c->uses[id] > 1 && !c->armonly[id])
+            cost += (long)c->size[id] * ((long)c->uses[id] - 1);
+    }
+    return cost;
+}
+
+/* Improves the plan one node at a time: each value that is worth a
+ * parameter is tried recomputed, passed late and passed early, and keeps
+ * what makes the chain cheapest (a few passes, a bounded number of plans). */
+static void chain_search(struct pov *P, struct chain *c)
+{
+    long best = plan_cost(P, c);
+    int pass, budget = 400000 / (int)(c->nlist + 1);
+    size_t i;
+    if (best == LONG_MAX)
+        return;
+    for (pass = 0; pass < 4 && budget > 0; pass++) {
+        int improved = 0;
+        for (i = 0; i < c->nlist && budget > 0; i++) {
+            uint32_t id = c->list[i];
+            unsigned char cur = c->pref[id], s;
+            if (is_point(P, id) || is_call(P, id, c->root) || id == c->root ||
+                N(P, id)->type != TA_T_F || c->size[id] <= 3)
+                continue;
+            for (s = PREF_INLINE; s <= PREF_MAT_EARLY; s++) {
+                long cost;
+                if (s == cur)
+                    continue;
+                c->pref[id] = s;
+                c->force[id] = s == PREF_INLINE;
+                cost = plan_cost(P, c);
+                budget--;
+                if (cost < best) {
+                    best = cost;
+                    cur = s;
+                    improved = 1;
+                }
+            }
+            c->pref[id] = cur;
+            c->force[id] = cur == PREF_INLINE;
+        }
+        if (!improved)
+            break;
+    }
+    plan_cost(P, c);
+}
+
+static void fn_head(struct pov *P, struct ta_buf *b, const char *name, size_t nparams)
+{
+    size_t k;
+    ta_buf_printf(b, "#declare %s = function(", name);
+    for (k = 0; k < nparams; k++)
+        ta_buf_printf(b, "%s%s", k ? ", " : "", P->pool[k]);
+    ta_buf_puts(b, ") {\n  ");
+}
+
+/* The chain of functions computing `root` of the current IR, entered as
+ * `entry`; the points are x, y, z (or a helper's arguments in order). */
+static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry,
+                      uint32_t nargs)
+{
+    struct chain c;
+    uint32_t *stack = NULL;
+    size_t sp = 0, i, np = 0, nnp = 0, nn = P->ir->nnodes;
+    int K = 0, k, r = 0, tries;
+    char (*stname)[POV_NAME] = NULL;
+    struct ta_buf *stages = NULL;
+    struct ectx ec;
+    memset(&c, 0, sizeof(c));
+    if (N(P, root)->uniform) {
+        ta_buf_printf(out, "#declare %s = function(x, y, z) { ", entry);
+        uref(P, out, root);
+        ta_buf_puts(out, " }\n");
+        return P->failed;
+    }
+    c.root = root;
+    c.list = malloc(nn * sizeof(*c.list));
+    c.uses = calloc(nn, sizeof(*c.uses));
+    c.in = calloc(nn, 1);
+    c.force = calloc(nn, 1);
+    c.mat = calloc(nn, 1);
+    c.depth = calloc(nn, sizeof(int));
+    c.size = calloc(nn, sizeof(int));
+    c.level = calloc(nn, sizeof(int));
+    c.lvlin = calloc(nn, sizeof(int));
+    c.last = calloc(nn, sizeof(int));
+    c.need = calloc(nn, sizeof(int));
+    c.armonly = malloc(nn);
+    c.pref = calloc(nn, 1);
+    c.pname = calloc(nn, sizeof(*c.pname));
+    c.params = malloc(nn * sizeof(*c.params));
+    c.nparams = malloc(nn * sizeof(*c.nparams));
+    stack = malloc(nn * sizeof(*stack));
+    if (!c.list || !c.uses || !c.in || !c.force || !c.mat || !c.depth || !c.size || !c.level ||
+        !c.lvlin || !c.last || !c.need || !c.armonly || !c.pref || !c.pname || !c.params || !c.nparams || !stack) {
+        r = pov_fail(P, TA_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    /* the varying nodes the root reads (points are leaves here) */
+    memset(c.armonly, 1, nn);
+    c.in[root] = 1;
+    stack[sp++] = root;
+    while (sp) {
+        uint32_t id = stack[--sp], k2;
+        c.list[c.nlist++] = id;
+        if (is_point(P, id) || is_call(P, id, root))
+            continue;
+        for (k2 = 0; k2 < N(P, id)->nargs; k2++) {
+            uint32_t a = A(P, id, k2);
+            if (N(P, a)->uniform)
+                continue;
+            c.uses[a]++;
+            if (!c.in[a]) {
+                c.in[a] = 1;
+                stack[sp++] = a;
+            }
+        }
+    }
+    qsort(c.list, c.nlist, sizeof(*c.list), cmp_u32);
+    /* read only where a select() branch is taken: every reader is a
+     * select's branch or itself read only so (readers come after) */
+    c.armonly[root] = 0;
+    for (i = c.nlist; i-- > 0;) {
+        uint32_t id = c.list[i], k2;
+        if (is_point(P, id) || is_call(P, id, root))
+            continue;
+        for (k2 = 0; k2 < N(P, id)->nargs; k2++)
+            if (!c.armonly[id] && !((N(P, id)->op == TA_OP_SELLT || N(P, id)->op == TA_OP_SEL3) && k2 >= 2))
+                c.armonly[A(P, id, k2)] = 0;
+    }
+    for (tries = 0;; tries++) {
+        if (!chain_plan(P, &c, &np)) {
+            chain_search(P, &c);
+            break;
+        }
+        if (tries == 64 || !chain_demote(P, &c, np)) {
+            r = pov_fail(P, TA_ERR_LIMIT,
+                         "more than 56 values are live at once: the texture is too complex "
+                         "for one chain of POV-Ray functions");
+            goto done;
+        }
+    }
+    K = c.K;
+    stname = calloc((size_t)K + 1, sizeof(*stname));
+    stages = calloc((size_t)K + 1, sizeof(*stages));
+    if (!stname || !stages) {
+        r = pov_fail(P, TA_ERR_NOMEM, "out of memory");
+        goto done;
+    }
+    snprintf(stname[0], sizeof(stname[0]), "%s", entry);
+    for (k = 1; k <= K; k++)
+        ta_names_fresh(P->names, "c", stname[k], sizeof(stname[k]));
+    ec.pname = c.pname;
+    ec.mat = c.mat;
+    ec.fn = 1;
+    ec.self = root;
+    /* stage k reads its parameters and computes the next stage's */
+    for (k = 0; k <= K && !P->failed; k++) {
+        struct ta_buf *b = &stages[k];
+        size_t j;
+        ta_buf_init(b);
+        if (k == 0) {
+            np = 0;
+            for (i = 0; i < c.nlist; i++) {
+                uint32_t id = c.list[i];
+                if (!is_point(P, id))
+                    continue;
+                c.pname[id] = N(P, id)->op == TA_OP_ARG ? P->pool[N(P, id)->i0] : point_name(P, id);
+                c.params[np++] = id;
+            }
+            if (nargs)
+                fn_head(P, b, stname[0], nargs);
+            else
+                ta_buf_printf(b, "#declare %s = function(x, y, z) {\n  ", stname[0]);
+        } else {
+            for (j = 0; j < np; j++)
+                c.pname[c.params[j]] = P->pool[j];
+            fn_head(P, b, stname[k], np);
+        }
+        if (k == K) {
+            if (c.mat[root])
+                ta_buf_puts(b, c.pname[root]);
+            else
+                expr(P, b, root, &ec);
+            ta_buf_puts(b, "\n}\n");
+        } else {
+            nnp = stage_params(&c, k, c.nparams);
+            ta_buf_printf(b, "%s(", stname[k + 1]);
+            for (j = 0; j < nnp; j++) {
+                uint32_t id = c.nparams[j];
+                if (j)
+                    ta_buf_puts(b, ",\n  ");
+                if (c.level[id] <= k) {
+                    if (!c.pname[id]) {
+                        r = pov_fail(P, TA_ERR_INVAL, "internal: lost a live value");
+                        goto done;
+                    }
+                    ta_buf_puts(b, c.pname[id]);
+                } else {
+                    expr(P, b, id, &ec);
+                }
+            }
+            ta_buf_puts(b, ")\n}\n");
+        }
+        for (j = 0; j < np; j++)
+            c.pname[c.params[j]] = NULL;
+        if (k < K) {
+            memcpy(c.params, c.nparams, nnp * sizeof(*c.params));
+            np = nnp;
+        }
+    }
+    /* callees first */
+    for (k = K; k >= 0; k--)
+        ta_buf_append(out, &stages[k]);
+    r = P->failed;
+done:
+    if (stages)
+        for (k = 0; k <= K; k++)
+            ta_buf_free(&stages[k]);
+    free(stages);
+    free(stname);
+    free(c.list);
+    free(c.uses);
+    free(c.in);
+    free(c.force);
+    free(c.mat);
+    free(c.depth);
+    free(c.size);
+    free(c.level);
+    free(c.lvlin);
+    free(c.last);
+    free(c.need);
+    free(c.armonly);
+    free(c.pref);
+    free(c.pname);
+    free(c.params);
+    free(c.nparams);
+    free(stack);
+    return r ? r : P->failed;
+}
+
+/* ------------------------------------------------------------------------
+ * The include text.
+ */
+
+int pov_prepare(struct pov *P)
+{
+    struct ta_expand_params xp;
+    const struct ta_ir *ir;
+    uint32_t roots[2];
+    size_t i;
+    int k;
+    memset(&xp, 0, sizeof(xp));
+    xp.grad_select = 1;
+    xp.scalar = 1;
+    xp.functions = 1u << TA_XF_SNOISE3 | 1u << TA_XF_SNOISE4 | 1u << TA_XF_SLICE4;
+    xp.keep = P->native ? 1ull << TA_OP_NOISE3 : 0;
+    xp.keep_splines = P->splines;
+    /* binary fractions: s times them prints short */
+    xp.seed_offset[0] = 1.75;
+    xp.seed_offset[1] = 3.125;
+    xp.seed_offset[2] = 2.25;
+    if ((k = ta_expand(&P->x, P->p, &xp, P->err)) < 0)
+        return P->failed = k;
+    ir = &P->x.ir;
+    P->live = calloc(ir->nnodes, 1);
+    P->uname = calloc(ir->nnodes, sizeof(*P->uname));
+    P->shared = calloc(ir->nnodes, sizeof(*P->shared));
+    if (!P->live || !P->uname || !P->shared)
+        return pov_fail(P, TA_ERR_NOMEM, "out of memory");
+    roots[0] = P->x.out_color;
+    roots[1] = P->x.out_value;
+    for (k = 0; k < 2; k++)
+        P->live[roots[k]] = 1;
+    for (i = ir->nnodes; i-- > 1;)
+        if (P->live[i]) {
+            uint32_t q;
+            for (q = 0; q < ir->nodes[i].nargs; q++)
+                P->live[ta_ir_args(ir, &ir->nodes[i])[q]] = 1;
+        }
+    for (k = 0; k < TA_XF_COUNT; k++)
+        if ((P->x.used >> k) & 1)
+            ta_names_fresh(P->names, "sn", P->fname[k], sizeof(P->fname[k]));
+    for (k = 0; k < 64; k++)
+        ta_names_fresh(P->names, "a", P->pool[k], sizeof(P->pool[k]));
+    return 0;
+}
+
+int pov_uses_time(const struct pov *P)
+{
+    size_t i;
+    for (i = 1; i < P->x.ir.nnodes; i++)
+        if (P->live[i] && P->x.ir.nodes[i].op == TA_OP_NTIME)
+            return 1;
+    return 0;
+}
+
+/* A kept spline as a function of one parameter returning a vector. */
+static void emit_spline(struct pov *P, struct ta_buf *b, uint32_t id)
+{
+    const struct ta_node *n = N(P, id);
+    uint32_t j, nk = n->nargs - 1;
+    int ch;
+    ta_names_fresh(P->names, "sp", P->uname[id], sizeof(P->uname[id]));
+    ta_buf_printf(b, "// %s spline over %u knots (POV-Ray's own)\n",
+                  n->i0 == TA_SPLINE_LINEAR ? "linear" : "catmull-rom", (unsigned)nk);
+    ta_buf_printf(b, "#declare %s = function { spline { %s\n", P->uname[id],
+                  n->i0 == TA_SPLINE_LINEAR ? "linear_spline" : "cubic_spline");
+    for (j = 0; j < nk; j++) {
+        uint32_t k = A(P, id, j + 1);
+        ta_buf_puts(b, "  ");
+        pov_lit(P, b, ((double)j - 1) / ((double)nk - 3));
+        ta_buf_puts(b, ", <");
+        for (ch = 0; ch < 3; ch++) {
+            if (ch)
+                ta_buf_puts(b, ", ");
+            if (n->op == TA_OP_SPLINE)
+                ch ? ta_buf_puts(b, "0") : uref(P, b, k);
+            else if (N(P, k)->op == TA_OP_CONSTV)
+                pov_lit(P, b, N(P, k)->imm[ch]);
+            else
+                uref(P, b, A(P, k, (uint32_t)ch));
+        }
+        ta_buf_puts(b, ">\n");
+    }
+    ta_buf_puts(b, "} }\n");
+}
+
+static const char *const out_names[4] = { "value", "r", "g", "b" };
+
+/* Values read by more than one output (the texture value under its colour
+ * map) become functions of their own, which the outputs' chains call, as
+ * large as they can be: a value is shared when its readers are not all
+ * shared by the same outputs. A shared output keeps its own name when
+ * only later outputs read it. */
+static int share(struct pov *P, struct ta_buf *b, const uint32_t *roots)
+{
+    const struct ta_ir *ir = &P->x.ir;
+    size_t nn = ir->nnodes, i;
+    unsigned char *mask = calloc(nn, 1), *notop = calloc(nn, 1);
+    uint32_t *weight = calloc(nn, sizeof(*weight));
+    int k;
+    if (!mask || !notop || !weight) {
+        free(mask);
+        free(notop);
+        free(weight);
+        return pov_fail(P, TA_ERR_NOMEM, "out of memory");
+    }
+    for (k = 0; k < 4; k++)
+        if (roots[k])
+            mask[roots[k]] |= (unsigned char)(1u << k);
+    for (i = nn; i-- > 1;) {
+        uint32_t q;
+        for (q = 0; q < ir->nodes[i].nargs; q++)
+            mask[ta_ir_args(ir, &ir->nodes[i])[q]] |= mask[i];
+    }
+    for (i = 1; i < nn; i++) {
+        uint32_t q;
+        for (q = 0; q < ir->nodes[i].nargs; q++) {
+            uint32_t a = ta_ir_args(ir, &ir->nodes[i])[q];
+            if (mask[a] == mask[i])
+                notop[a] = 1;
+        }
+    }
+    P->ir = ir;
+    for (i = 1; i < nn && !P->failed; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        int bits = (mask[i] & 1) + (mask[i] >> 1 & 1) + (mask[i] >> 2 & 1) + (mask[i] >> 3 & 1);
+        uint32_t q, w = 1;
+        /* its own work: what a shared value it reads costs is not repeated */
+        for (q = 0; q < n->nargs; q++) {
+            uint32_t a = ta_ir_args(ir, n)[q];
+            w += P->shared[a][0] ? 1 : weight[a];
+        }
+        weight[i] = w > 100000 ? 100000 : w;
+        if (n->uniform || n->type != TA_T_F || bits < 2 || notop[i] || weight[i] < 24 ||
+            is_point(P, (uint32_t)i))
+            continue;
+        /* an output read only by later outputs is itself the function */
+        for (k = 0; k < 4; k++)
+            if (roots[k] == i && !(mask[i] & ((1u << k) - 1)))
+                break;
+        if (k < 4) {
+            snprintf(P->shared[i], POV_NAME, "%s_%s", P->names->prefix, out_names[k]);
+            ta_buf_printf(b, "// %s\n", k ? "colour channel" : "texture value");
+        } else {
+            ta_names_fresh(P->names, "s", P->shared[i], POV_NAME);
+            ta_buf_puts(b, "// a value the outputs share\n");
+        }
+        emit_chain(P, b, (uint32_t)i, P->shared[i], 0);
+    }
+    free(mask);
+    free(notop);
+    free(weight);
+    return P->failed;
+}
+
+int pov_include(struct pov *P, struct ta_buf *b)
+{
+    const char *pre = P->names->prefix;
+    const struct ta_ir *ir = &P->x.ir;
+    const struct ta_node *col = &ir->nodes[P->x.out_color];
+    struct ectx ec = { NULL, NULL, 0, 0 };
+    uint32_t roots[4];
+    size_t i;
+    int h, k;
+    ta_buf_printf(b,
+                  "// texanim: texture functions for POV-Ray 3.7 (%s noise)\n"
+                  "//   %s_value(x,y,z): the texture value; %s_r/_g/_b(x,y,z): its colour\n"
+                  "//   %s_pigment: that colour as a pigment; %s_normal: the value as bumps\n",
+                  P->native ? "native" : "exact", pre, pre, pre, pre);
+    if (P->p->time_folded) {
+        ta_buf_puts(b, "// time folded: the frame at t = ");
+        ta_buf_num(b, P->p->folded_ntime);
+        ta_buf_puts(b, "\n");
+    }
+    if (P->native) {
+        ta_buf_puts(b, "// native mode: POV-Ray's noise; values differ from texanim's reference\n");
+        for (i = 1; i < ir->nnodes; i++)
+            if (P->live[i] && ir->nodes[i].op == TA_OP_NOISE3)
+                break;
+        if (i < ir->nnodes || (P->x.used >> TA_XF_SLICE4) & 1)
+            ta_buf_puts(b, "#include \"functions.inc\"\n");
+    }
+    if (!P->clock && pov_uses_time(P))
+        ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
+    P->ir = ir;
+    for (i = 1; i < ir->nnodes; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        if (!P->live[i] || n->op != TA_OP_PARAM)
+            continue;
+        ta_names_fresh(P->names, "par", P->uname[i], sizeof(P->uname[i]));
+        ta_buf_printf(b, "#ifndef (%s) #declare %s = ", P->uname[i], P->uname[i]);
+        pov_lit(P, b, P->p->params[n->i0].def);
+        ta_buf_puts(b, "; #end\n");
+    }
+    /* the noise helpers, each a chain over its arguments */
+    for (h = 0; h < TA_XF_COUNT && !P->failed; h++) {
+        if (!((P->x.used >> h) & 1))
+            continue;
+        P->ir = &P->x.fn[h].ir;
+        ta_buf_printf(b, "// %s\n", ta_xhelper_doc((enum ta_xhelper)h));
+        emit_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs);
+    }
+    P->ir = ir;
+    /* uniform values and kept splines, in dependency order */
+    for (i = 1; i < ir->nnodes && !P->failed; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        if (!P->live[i])
+            continue;
+        if (n->op == TA_OP_SPLINE || n->op == TA_OP_SPLINEV) {
+            emit_spline(P, b, (uint32_t)i);
+            continue;
+        }
+        if (!n->uniform || (ta_opinfo[n->op].flags & TA_OPF_LEAF))
+            continue;
+        ta_names_fresh(P->names, "u", P->uname[i], sizeof(P->uname[i]));
+        ta_buf_printf(b, "#declare %s = ", P->uname[i]);
+        expr(P, b, (uint32_t)i, &ec);
+        ta_buf_puts(b, ";\n");
+    }
+    /* the outputs: value, then the colour's components */
+    roots[0] = P->x.out_value;
+    for (k = 0; k < 3; k++)
+        roots[1 + k] = col->op == TA_OP_VEC ? ta_ir_args(ir, col)[k] : 0;
+    if (share(P, b, roots) < 0)
+        return P->failed;
+    for (k = 0; k < 4 && !P->failed; k++) {
+        char name[POV_NAME];
+        int j;
+        snprintf(name, sizeof(name), "%s_%s", pre, out_names[k]);
+        for (j = 0; j < k; j++)
+            if (roots[j] && roots[j] == roots[k])
+                break;
+        if (j < k) {
+            ta_buf_printf(b, "#declare %s = function(x, y, z) { %s_%s(x, y, z) }\n", name, pre,
+                          out_names[j]);
+            continue;
+        }
+        if (roots[k] && P->shared[roots[k]][0])
+            continue; /* written with the shared values */
+        ta_buf_printf(b, "// %s\n", k ? "colour channel" : "texture value");
+        if (!roots[k]) {
+            /* a constant colour */
+            if (col->op != TA_OP_CONSTV)
+                return pov_fail(P, TA_ERR_INVAL, "internal: the colour has no components");
+            ta_buf_printf(b, "#declare %s = function(x, y, z) { ", name);
+            pov_lit(P, b, col->imm[k - 1]);
+            ta_buf_puts(b, " }\n");
+            continue;
+        }
+        emit_chain(P, b, roots[k], name, 0);
+    }
+    if (roots[1] && roots[1] == roots[2] && roots[2] == roots[3]) {
+        /* grey: one function instead of three */
+        ta_buf_printf(b,
+                      "// the colour, exactly: grey, clamped to [0,1] inside the function\n"
+                      "// (a function pattern wraps values outside [0,1])\n"
+                      "#declare %s_pigment = pigment {\n"
+                      "  function { max(0, min(1, %s_r(x, y, z))) }\n"
+                      "  color_map { [0 rgb 0] [1 rgb 1] }\n"
+                      "}\n"
+                      "#declare %s_normal = normal { function { %s_value(x, y, z) } }\n",
+                      pre, pre, pre, pre);
+        return P->failed;
+    }
+    ta_buf_printf(b,
+                  "// the colour, exactly: each channel clamped to [0,1] inside its function\n"
+                  "// (a function pattern wraps values outside [0,1])\n"
+                  "#declare %s_pigment = pigment {\n"
+                  "  average\n"
+                  "  pigment_map {\n"
+                  "    [1 function { max(0, min(1, %s_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]\n"
+                  "    [1 function { max(0, min(1, %s_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]\n"
+                  "    [1 function { max(0, min(1, %s_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]\n"
+                  "  }\n"
+                  "}\n"
+                  "#declare %s_normal = normal { function { %s_value(x, y, z) } }\n",
+                  pre, pre, pre, pre, pre, pre);
+    return P->failed;
+}
