@@ -24,10 +24,13 @@ foreach name, src : unit_tests
   test(name, exe, suite: 'unit', timeout: 300)
 endforeach
 
-# POV-Ray conformance: emitted functions evaluated by POV-Ray against ta_eval.
+# The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,
+# errors) and needs no POV-Ray; 'pov' evaluates the emitted functions in
+# POV-Ray against ta_eval and renders (exit 77, skipped, without povray).
 test_pov = executable('test_pov', 'test_pov.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
-test('pov', test_pov, suite: 'render', timeout: 600)
+test('pov emit', test_pov, args: ['emit'], suite: 'unit', timeout: 300)
+test('pov', test_pov, args: ['povray'], suite: 'render', timeout: 600)
 # POV-Ray renders the reference renderer's images: every preset and the camera scenes of
 # tests/data; exact mode to one 16-bit step, native mode measured (tests/render.sh).
 test('render images', find_program('render.sh'),

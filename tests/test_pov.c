@@ -13,7 +13,9 @@
  *
  * POV-Ray runs in a private mkdtemp directory with HOME pointed there (an
  * empty $HOME/.povray/3.7/povray.conf) and POVINI set to an INI written
- * there. Without povray on PATH the POV-Ray tests are skipped.
+ * there. Two tests (see main()): `test_pov emit` (structure, INI, errors)
+ * needs no POV-Ray; `test_pov povray` (conformance, pigments, renders)
+ * exits 77 without povray on PATH, or fails when TA_REQUIRE names povray.
  */
 #include <dirent.h>
 #include <fcntl.h>
@@ -89,38 +91,6 @@ struct sandbox {
     char home[128];
     char ini[128];
 };
-
-static int have_povray(void)
-{
-    const char *path = getenv("PATH");
-    char buf[4096];
-    const char *s = path;
-    if (!path)
-        return 0;
-    while (*s) {
-        const char *e = strchr(s, ':');
-        size_t n = e ? (size_t)(e - s) : strlen(s);
-        if (n && n < sizeof(buf) - 16) {
-            memcpy(buf, s, n);
-            memcpy(buf + n, "/povray", 8);
-            if (access(buf, X_OK) == 0)
-                return 1;
-        }
-        if (!e)
-            break;
-        s = e + 1;
-    }
-    return 0;
-}
-
-/* POV-Ray tests are skipped, with a message, when povray is missing. */
-static int need_povray(void)
-{
-    if (have_povray())
-        return 1;
-    print_message("povray is not on PATH: test skipped\n");
-    return 0;
-}
 
 static void sb_write(const struct sandbox *sb, const char *name, const char *text, size_t len)
 {
@@ -772,8 +742,6 @@ static void test_conformance_ops(void **state)
     int op, var, k;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
         for (var = 0; var < VAR_COUNT; var++) {
             int nb = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 1, bi;
@@ -900,8 +868,6 @@ static void test_conformance_effects(void **state)
     int w, k, fold;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     for (w = 0; w < 4; w++)
         progs[w] = effect_prog(w);
     for (w = 0; w < 4; w++)
@@ -964,8 +930,6 @@ static void test_conformance_presets(void **state)
     struct ta_error err;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     preset_units(units, &nu, progs, &np, times, 0);
     for (i = 0; i < ta_effect_count(); i++) {
         const struct ta_effect_info *ei = ta_effect_info_get(i);
@@ -1007,8 +971,6 @@ static void test_conformance_native_splines(void **state)
     int fold, ncubic = 0;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     preset_units(units, &nu, progs, &np, times, 1);
     for (i = 0; i < np; i++) {
         char *inc = emit_text_sp(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0, 1);
@@ -1043,8 +1005,6 @@ static void test_conformance_clock(void **state)
     int k;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     progs[0] = effect_prog(1);
     progs[1] = effect_prog(2);
     progs[2] = op_prog(TA_OP_FBM, VAR_MIXED, 11, 0, 7);
@@ -1078,8 +1038,6 @@ static void test_native_parses(void **state)
     int k;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     progs[0] = effect_prog(0);
     progs[1] = effect_prog(2);
     progs[2] = op_prog(TA_OP_VNOISE3, VAR_VARYING, 5, 0, 7);
@@ -1128,8 +1086,6 @@ static void test_pigment_exact(void **state)
     size_t i, j, nv = sizeof(vals) / sizeof(vals[0]);
     int status, c;
     (void)state;
-    if (!need_povray())
-        skip();
     p = prog_new();
     P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
     X = ta_ir_op1(&p->ir, TA_OP_VX, P);
@@ -1487,11 +1443,6 @@ static void test_two_prefixes(void **state)
     double secs;
     int status;
     (void)state;
-    if (!need_povray()) {
-        ta_prog_destroy(&a);
-        ta_prog_destroy(&b);
-        skip();
-    }
     memset(&scene, 0, sizeof(scene));
     tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
                     "#declare ntime = 0.5;\n");
@@ -1594,12 +1545,10 @@ static void test_render(void **state)
     static const double pal[3][3] = { { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 0.5 } };
     const char *args[12];
     char *text, *img;
-    size_t len;
+    size_t len = 0;
     double secs, *rgb, ref[W * H * 3], maxd = 0;
     int status, w, h, i, pass;
     (void)state;
-    if (!need_povray())
-        skip();
     assert_int_equal(ta_scene_create(&s, NULL), 0);
     assert_int_equal(ta_scene_get_settings(s, &st), 0);
     st.width = W;
@@ -1685,12 +1634,18 @@ static void test_render(void **state)
     ta_scene_destroy(&s);
 }
 
-int main(void)
+/* Two groups, two tests: `test_pov emit` needs no POV-Ray (the emitted
+ * text); `test_pov povray` runs POV-Ray and, when it is missing, exits 77
+ * (skipped) or 1 (TA_REQUIRE=povray) before running anything. Without an
+ * argument both run. */
+int main(int argc, char **argv)
 {
-    const struct CMUnitTest tests[] = {
+    const struct CMUnitTest emit_tests[] = {
         cmocka_unit_test(test_structure),
         cmocka_unit_test(test_ini),
         cmocka_unit_test(test_errors),
+    };
+    const struct CMUnitTest povray_tests[] = {
         cmocka_unit_test(test_pigment_exact),
         cmocka_unit_test(test_two_prefixes),
         cmocka_unit_test(test_conformance_effects),
@@ -1701,5 +1656,19 @@ int main(void)
         cmocka_unit_test(test_native_parses),
         cmocka_unit_test(test_render),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    const char *group = argc > 1 ? argv[1] : "";
+    int all = argc < 2, failed = 0, need;
+    if (argc > 2 || (!all && strcmp(group, "emit") && strcmp(group, "povray"))) {
+        fprintf(stderr, "usage: %s [emit|povray]\n", argv[0]);
+        return 2;
+    }
+    if (all || !strcmp(group, "emit"))
+        failed += cmocka_run_group_tests_name("emit", emit_tests, NULL, NULL);
+    if (all || !strcmp(group, "povray")) {
+        need = test_require("povray", test_have_program("povray"));
+        if (need)
+            return failed ? 1 : need;
+        failed += cmocka_run_group_tests_name("povray", povray_tests, NULL, NULL);
+    }
+    return failed ? 1 : 0;
 }
