@@ -499,15 +499,16 @@ static void points_free(struct points *pt)
 }
 
 /* TSTP(v) prints v so that it reads back exactly: %.20f for |v| >= 1e-3
- * (17 or more significant digits), otherwise (down to 1e-307) a mantissa
- * scaled by an exact power of two and its exponent ("m p k" = m * 2^k);
- * each record ends with ';'. */
+ * (17 or more significant digits), otherwise, subnormal numbers included,
+ * a mantissa in [1, 2) scaled by exact powers of two (two factors: 2^1074
+ * alone would overflow) and its exponent ("m p k" = m * 2^k); zero prints
+ * as zero. Each record ends with ';'. */
 static const char tstp_macro[] =
     "#macro TSTP(V)\n"
     "  #local TSTA = abs(V);\n"
-    "  #if (TSTA * 1e3 < 1 & TSTA * 1e300 * 1e7 > 1)\n"
+    "  #if (TSTA * 1e3 < 1 & TSTA > 0)\n"
     "    #local TSTK = floor(ln(TSTA) / ln(2));\n"
-    "    #debug concat(str(V * pow(2, -TSTK), 0, 20), \"p\", str(TSTK, 0, 0), \";\\n\")\n"
+    "    #debug concat(str(V * pow(2, 600) * pow(2, -TSTK - 600), 0, 20), \"p\", str(TSTK, 0, 0), \";\\n\")\n"
     "  #else\n"
     "    #debug concat(str(V, 0, 20), \";\\n\")\n"
     "  #end\n"
@@ -596,7 +597,7 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
 struct stats {
     double maxabs, maxrel;
     size_t n, same, bad;
-    size_t differ; /* not bit-identical (beyond 1e-307, where printing is exact) */
+    size_t differ; /* not bit-identical */
 };
 
 static void cmp_value(struct stats *st, double pv, double ref, const char *what, size_t unit,
@@ -620,8 +621,7 @@ static void cmp_value(struct stats *st, double pv, double ref, const char *what,
     }
     d = fabs(pv - ref);
     rel = d / (fabs(ref) > 1 ? fabs(ref) : 1);
-    if (fabs(ref) >= 1e-307 || fabs(pv) >= 1e-307)
-        st->differ++;
+    st->differ++;
     if (d > st->maxabs)
         st->maxabs = d;
     if (rel > st->maxrel)
@@ -727,6 +727,66 @@ static void report(const char *what, const struct stats *st)
     print_message("%s: %zu values, %zu bit-identical, %zu differ, max |diff| %.3g, "
                   "max relative %.3g, %zu bad\n",
                   what, st->n, st->same, st->differ, st->maxabs, st->maxrel, st->bad);
+}
+
+/* The read-back itself is exact: values made in SDL as m * pow(2, k),
+ * normal, subnormal down to 2^-1074, zero, negative, around the 1e-3
+ * switch of TSTP and large, printed by TSTP and read by read_record, equal
+ * ldexp(m, k) bit for bit. Without it "bit for bit" could hide a rounding
+ * in the printing (as it did below 1e-307 before). */
+static void test_readback_exact(void **state)
+{
+    static const struct { double m; int k; } vals[] = {
+        { 1, -1074 }, { -3, -1074 }, { 12345, -1074 }, { 1.5, -1030 }, { -1.75, -1023 },
+        { 1, -1022 }, { 1.9999999999999998, -1022 }, { 1.2345678901234567, -700 },
+        { -1, -11 }, { 1.0000000000000002, -10 }, { 1.9999999999999998, -10 },
+        { 1, -9 }, { -1.3333333333333333, 0 }, { 1.1, 40 }, { -1.5, 1000 }, { 0, 0 },
+    };
+    size_t nv = sizeof(vals) / sizeof(vals[0]), i;
+    struct sandbox sb;
+    struct tbuf scene;
+    const char *args[8];
+    char *out, *s, *e;
+    double secs;
+    int status;
+    (void)state;
+    memset(&scene, 0, sizeof(scene));
+    tb_puts(&scene, "#version 3.7;\n");
+    tb_puts(&scene, tstp_macro);
+    for (i = 0; i < nv; i++) /* m * 2^k is exact: the m have few enough bits */
+        tb_printf(&scene, "TSTP(%.17g * pow(2, %d))\n", vals[i].m, vals[i].k);
+    sb_open(&sb);
+    sb_write(&sb, "rb.pov", scene.d, scene.n);
+    args[0] = "+Irb.pov";
+    args[1] = "+W1";
+    args[2] = "+H1";
+    args[3] = "-D";
+    args[4] = "-F";
+    args[5] = "+GDdebug.txt";
+    args[6] = NULL;
+    status = sb_run(&sb, args, &secs);
+    sb_report(&sb, "read-back", status, secs);
+    assert_int_equal(status, 0);
+    out = sb_read(&sb, "debug.txt", NULL);
+    assert_non_null(out);
+    for (s = e = out; *s; s++)
+        if (*s != ' ' && *s != '\n' && *s != '\r' && *s != '\t')
+            *e++ = *s;
+    *e = 0;
+    s = out;
+    for (i = 0; i < nv; i++) {
+        double got, want = ldexp(vals[i].m, vals[i].k);
+        assert_int_equal(read_record(&s, &got), 0);
+        if (memcmp(&got, &want, sizeof(got)) != 0 && !(got == 0 && want == 0)) {
+            print_error("read-back of %.17g * 2^%d: %a, want %a\n", vals[i].m, vals[i].k, got,
+                        want);
+            fail();
+        }
+    }
+    assert_int_equal(*s, 0);
+    free(out);
+    tb_free(&scene);
+    sb_close(&sb);
 }
 
 /* Every op of the IR, with varying, mixed and uniform arguments, at three
@@ -1646,6 +1706,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_errors),
     };
     const struct CMUnitTest povray_tests[] = {
+        cmocka_unit_test(test_readback_exact),
         cmocka_unit_test(test_pigment_exact),
         cmocka_unit_test(test_two_prefixes),
         cmocka_unit_test(test_conformance_effects),
