@@ -953,9 +953,9 @@ static void test_conformance_effects(void **state)
 }
 
 /* Appends every preset's program to progs and a unit per preset and time
- * (two times) to units; `splines` sets ep.native_splines. */
+ * (ntimes times) to units; `splines` sets ep.native_splines. */
 static void preset_units(struct unit *units, size_t *nu, ta_prog **progs, size_t *np,
-                         const double times[2], int splines)
+                         const double *times, int ntimes, int splines)
 {
     struct ta_error err;
     size_t i;
@@ -965,7 +965,7 @@ static void preset_units(struct unit *units, size_t *nu, ta_prog **progs, size_t
         assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
         assert_int_equal(ta_prog_create(&progs[*np], s, NULL, &err), 0);
         ta_scene_destroy(&s);
-        for (k = 0; k < 2; k++) {
+        for (k = 0; k < ntimes; k++) {
             units[*nu].p = progs[*np];
             units[*nu].t = times[k];
             units[*nu].native = 0;
@@ -990,7 +990,7 @@ static void test_conformance_presets(void **state)
     struct ta_error err;
     (void)state;
     memset(units, 0, sizeof(units));
-    preset_units(units, &nu, progs, &np, times, 0);
+    preset_units(units, &nu, progs, &np, times, 2, 0);
     for (i = 0; i < ta_effect_count(); i++) {
         const struct ta_effect_info *ei = ta_effect_info_get(i);
         ta_scene *s = NULL;
@@ -1012,6 +1012,42 @@ static void test_conformance_presets(void **state)
     report("exact, every preset and effect kind", &st);
     assert_int_equal(st.bad, 0);
     assert_true(st.maxrel <= 1e-9);
+    assert_int_equal(st.differ, 0);
+    points_free(&pt);
+    for (i = 0; i < np; i++)
+        ta_prog_destroy(&progs[i]);
+}
+
+/* Every preset's default include (part "include", exact mode, no options)
+ * of the unfolded program, as a user includes it: `#declare ntime = T;`
+ * before it, at three times; POV-Ray's values equal ta_eval's at those
+ * times bit for bit. */
+static void test_conformance_presets_unfolded(void **state)
+{
+    static const double times[3] = { 0.23, 0.61, 1 };
+    struct unit units[96];
+    ta_prog *progs[32];
+    size_t nu = 0, np = 0, i;
+    struct points pt;
+    struct stats st;
+    (void)state;
+    memset(units, 0, sizeof(units));
+    assert_true(ta_preset_count() <= 32);
+    preset_units(units, &nu, progs, &np, times, 3, 0);
+    /* they are animated: the include reads ntime */
+    for (i = 0; i < np; i++) {
+        char *inc = emit_text(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+        assert_true(ta_prog_uses_time(progs[i]));
+        assert_non_null(strstr(inc, "#ifndef (ntime) #declare ntime = 0; #end"));
+        free(inc);
+    }
+    points_make(&pt, 40, 0x0f01du, 1.5);
+    memset(&st, 0, sizeof(st));
+    run_conformance("presets, unfolded", units, nu, &pt, 0, NULL, &st, 1);
+    report("exact, every preset unfolded (ntime declared before the include)", &st);
+    assert_int_equal(st.n, 4 * pt.n * nu);
+    assert_int_equal(st.bad, 0);
+    assert_int_equal(st.differ, 0);
     points_free(&pt);
     for (i = 0; i < np; i++)
         ta_prog_destroy(&progs[i]);
@@ -1031,7 +1067,7 @@ static void test_conformance_native_splines(void **state)
     int fold, ncubic = 0;
     (void)state;
     memset(units, 0, sizeof(units));
-    preset_units(units, &nu, progs, &np, times, 1);
+    preset_units(units, &nu, progs, &np, times, 2, 1);
     for (i = 0; i < np; i++) {
         char *inc = emit_text_sp(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0, 1);
         ncubic += strstr(inc, "cubic_spline") != NULL;
@@ -1711,6 +1747,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_two_prefixes),
         cmocka_unit_test(test_conformance_effects),
         cmocka_unit_test(test_conformance_presets),
+        cmocka_unit_test(test_conformance_presets_unfolded),
         cmocka_unit_test(test_conformance_clock),
         cmocka_unit_test(test_conformance_native_splines),
         cmocka_unit_test(test_conformance_ops),
