@@ -2,7 +2,9 @@
  * test_locale.c: output does not depend on the C locale. A program that
  * sets a comma-decimal locale (de_DE.UTF-8) gets the same scene, the same
  * emitted bytes and the same values as one in the "C" locale; and the same
- * scene gives identical code and values run after run.
+ * scene gives identical code and values run after run. Without the
+ * de_DE.UTF-8 locale the test is skipped (exit 77) once the run-after-run
+ * check has passed, or fails with TA_REQUIRE=locale (tests/test_common.h).
  */
 #include <locale.h>
 #include <stdlib.h>
@@ -67,25 +69,34 @@ static char *produce(const char *preset, size_t *len)
     return all;
 }
 
+/* The same scene gives the same bytes and values run after run. */
+static void test_repeatable(void **state)
+{
+    size_t i;
+    (void)state;
+    setlocale(LC_ALL, "C");
+    for (i = 0; i < ta_preset_count(); i++) {
+        size_t la, lb;
+        char *a = produce(ta_preset_name(i), &la), *b = produce(ta_preset_name(i), &lb);
+        assert_int_equal(la, lb);
+        assert_memory_equal(a, b, la);
+        free(a);
+        free(b);
+    }
+}
+
+/* The same in de_DE.UTF-8 as in "C". */
 static void test_locale_independent(void **state)
 {
     size_t i;
     (void)state;
     for (i = 0; i < ta_preset_count(); i++) {
         const char *name = ta_preset_name(i);
-        size_t la, lb, lc;
-        char *a, *b, *c;
+        size_t la, lc;
+        char *a, *c;
         setlocale(LC_ALL, "C");
         a = produce(name, &la);
-        b = produce(name, &lb);
-        assert_int_equal(la, lb);
-        assert_memory_equal(a, b, la); /* run after run */
-        if (!setlocale(LC_ALL, "de_DE.UTF-8")) {
-            free(a);
-            free(b);
-            setlocale(LC_ALL, "C");
-            skip(); /* the locale is not installed (CI installs it) */
-        }
+        assert_non_null(setlocale(LC_ALL, "de_DE.UTF-8"));
         {
             char buf[32];
             snprintf(buf, sizeof(buf), "%.1f", 0.5);
@@ -98,7 +109,6 @@ static void test_locale_independent(void **state)
             fail();
         }
         free(a);
-        free(b);
         free(c);
     }
 }
@@ -111,8 +121,7 @@ static void test_loader_locale(void **state)
     struct ta_error err;
     double v;
     (void)state;
-    if (!setlocale(LC_ALL, "de_DE.UTF-8"))
-        skip();
+    assert_non_null(setlocale(LC_ALL, "de_DE.UTF-8"));
     assert_int_equal(ta_scene_load_string(&s, text, sizeof(text) - 1, "t.yaml", NULL, &err), 0);
     setlocale(LC_ALL, "C");
     assert_int_equal(ta_effect_get_float(ta_scene_get(s, TA_EFFECT_BASE, 0), "scale", &v), 0);
@@ -122,11 +131,22 @@ static void test_loader_locale(void **state)
     ta_scene_destroy(&s);
 }
 
+/* The first group needs no locale; the second needs de_DE.UTF-8 and,
+ * when it is not installed, makes the test exit 77 (skipped) or 1
+ * (TA_REQUIRE=locale) after the first group passed. */
 int main(void)
 {
-    const struct CMUnitTest tests[] = {
+    const struct CMUnitTest c_tests[] = {
+        cmocka_unit_test(test_repeatable),
+    };
+    const struct CMUnitTest de_tests[] = {
         cmocka_unit_test(test_locale_independent),
         cmocka_unit_test(test_loader_locale),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    int failed = cmocka_run_group_tests_name("C locale", c_tests, NULL, NULL), need;
+    need = test_require("locale", test_have_locale("de_DE.UTF-8"));
+    if (need)
+        return failed ? 1 : need;
+    failed += cmocka_run_group_tests_name("de_DE.UTF-8", de_tests, NULL, NULL);
+    return failed ? 1 : 0;
 }
