@@ -15,7 +15,11 @@
 # cases run as a few groups in parallel (the executable takes about half a
 # second to start, OpenImageIO's libraries being many); each group prints
 # "ok: ..." or "FAIL: ..." per check, and the last line is
-# "N passed, M failed".  The exit status is 0 only when nothing failed.
+# "N passed, M failed".  The exit status is 0 only when nothing failed and
+# nothing was skipped: checks that need iinfo (openimageio-tools), povray or
+# the de_DE.UTF-8 locale print "skip: ..." when the tool is missing, and
+# the test then exits 77 (skipped), or fails when TA_REQUIRE names the
+# tool (tests/require.sh).
 # TA_CLI_GROUPS (e.g. "render compare") runs only some of the groups:
 # info help emit render render2 compare pov interrupt locale.
 #
@@ -25,6 +29,7 @@
 # and must be regenerated (reviewing the change) when the renderer's output
 # is meant to change.
 set -eu
+. "$(dirname "$0")/require.sh"
 
 [ $# -ge 1 ] && [ $# -le 2 ] || { echo "usage: $0 BUILD_DIR [SOURCE_DIR]" >&2; exit 2; }
 build=$(cd "$1" && pwd)
@@ -38,9 +43,11 @@ trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT TERM HUP
 
 have_iinfo=0
-command -v iinfo >/dev/null 2>&1 && have_iinfo=1
+ta_have oiio && have_iinfo=1
 have_povray=0
-command -v povray >/dev/null 2>&1 && have_povray=1
+ta_have povray && have_povray=1
+have_locale=0
+ta_have locale && have_locale=1
 
 # ---- helpers (run inside a group's subshell, in its own directory) -------
 
@@ -60,8 +67,15 @@ bad() {
     fi
 }
 
+# skip TOOL DESC: the checks DESC need TOOL (a name of tests/require.sh),
+# which is missing; a failure when TA_REQUIRE names TOOL.
 skip() {
-    echo "skip: $1"
+    if ta_required "$1"; then
+        bad "$2: $1 is missing and TA_REQUIRE names it"
+    else
+        echo "skip: $2 ($1 is missing)"
+        echo "$1" >>"$tmp/skipped"
+    fi
 }
 
 # expect DESC RC CMD...: runs CMD with stdout in ./out and stderr in ./err
@@ -384,7 +398,7 @@ g_render() {
 
     that "no temporary files left by render" no_temps .
     if [ $have_iinfo = 0 ]; then
-        skip "image read-back (no iinfo)"
+        skip oiio "image read-back"
         return 0
     fi
     describe fl-0000.png fmt/l-1.png fmt/s-1.png fmt/e-1.exr fmt/h-1.exr fmt/t-1.tif fmt/t-1.tiff
@@ -432,7 +446,7 @@ g_render2() {
 
     # read back
     if [ $have_iinfo = 0 ]; then
-        skip "image read-back (no iinfo)"
+        skip oiio "image read-back"
         return 0
     fi
     describe ex/f-1.png gs/a.gif gs/b.gif gs/r.gif gs/s.png gs/s3.png gs/r.png
@@ -488,12 +502,14 @@ g_compare() {
         describe d/diff.png fr/flame-frame3-64.png
         that "--diff: an image of the inputs' size" img_is d/diff.png "16x16 uint8 png"
         that "the reference frame: 64x64 16-bit" img_is fr/flame-frame3-64.png "64x64 uint16 png"
+    else
+        skip oiio "compare: image read-back"
     fi
 }
 
 g_pov() {
     if [ $have_povray = 0 ]; then
-        skip "pov (no povray)"
+        skip povray "pov"
         return 0
     fi
     mkdir ptmp
@@ -509,6 +525,8 @@ g_pov() {
         describe p-0.png p-1.png
         that "pov: frame 0 a 16-bit PNG of 32x32" img_is p-0.png "32x32 uint16 png"
         that "pov: frame 1 a 16-bit PNG of 32x32" img_is p-1.png "32x32 uint16 png"
+    else
+        skip oiio "pov: image read-back"
     fi
 }
 
@@ -532,15 +550,16 @@ g_interrupt() {
     n=$(count run/f-*.png)
     that "SIGINT: stopped early ($n of 400 frames)" test "$n" -gt 0 -a "$n" -lt 400
     that "SIGINT: no temporary files" no_temps run
-    if [ $have_iinfo = 1 ] && [ "$n" -gt 0 ]; then
+    if [ $have_iinfo = 0 ]; then
+        skip oiio "SIGINT: frames read back"
+    elif [ "$n" -gt 0 ]; then
         that "SIGINT: every frame left is a complete PNG" readable run/f-*.png
     fi
 }
 
 g_locale() {
-    loc=$(locale -a 2>/dev/null | grep -i '^de_DE\.utf-\{0,1\}8$' | head -n 1 || :)
-    if [ -z "$loc" ]; then
-        skip "locale: de_DE.UTF-8 is not installed (locale -a)"
+    if [ $have_locale = 0 ]; then
+        skip locale "locale"
         return 0
     fi
     mkdir de c
@@ -556,6 +575,8 @@ g_locale() {
     if [ $have_iinfo = 1 ]; then
         describe de/a.gif
         that "de_DE: --fps 12.5 read as 12.5" meta de/a.gif "FramesPerSecond: 100/8 (12.5)"
+    else
+        skip oiio "locale: GIF read back"
     fi
 }
 
@@ -591,4 +612,5 @@ for g in $groups; do
     total_fail=$((total_fail + f))
 done
 echo "$total_pass passed, $total_fail failed"
-[ "$total_fail" -eq 0 ]
+[ ! -s "$tmp/skipped" ] || ta_skipped=" $(sort -u "$tmp/skipped" | tr '\n' ' ' | sed 's/ $//')"
+ta_exit "$total_fail"

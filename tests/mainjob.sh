@@ -3,7 +3,11 @@
 # temporary directory and checks what it made: the frames, the animated
 # GIF, the contact sheet, and the RSL and POV-Ray code; then that a second
 # run refuses to overwrite without --force and replaces its outputs with it.
+# The GIF's frames and the sheet are read back with iinfo: without it the
+# rest runs and the test exits 77 (skipped), or 1 with TA_REQUIRE=oiio
+# (tests/require.sh).
 set -eu
+. "$(dirname "$0")/require.sh"
 exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -15,7 +19,7 @@ done
 [ ! -e out/flame-0006.png ] || { echo "too many frames"; exit 1; }
 [ -s out/flame.gif ] || { echo "missing GIF"; exit 1; }
 [ -s out/flame-sheet.png ] || { echo "missing contact sheet"; exit 1; }
-if command -v iinfo >/dev/null 2>&1; then
+if ta_want oiio; then
     iinfo -a out/flame.gif | grep -q "6 subimages" || { iinfo -a out/flame.gif | head; echo "GIF has not 6 frames"; exit 1; }
     iinfo out/flame-sheet.png | grep -qi "png" || { echo "sheet is not a PNG"; exit 1; }
 fi
@@ -32,4 +36,5 @@ if find out -name '.*tmp*' -o -name '*.tmp*' | grep -q .; then echo "temporary f
 if "$exe" demo --frames 6 --size 64x64 -o out 2>err.txt; then echo "overwrote without --force"; exit 1; fi
 grep -q "exists" err.txt || { cat err.txt; exit 1; }
 "$exe" demo --frames 6 --size 64x64 -o out --force > /dev/null
-echo "mainjob ok"
+[ -n "$ta_skipped$ta_missing_required" ] || echo "mainjob ok"
+ta_exit 0

@@ -25,15 +25,14 @@
 #   native mode  POV-Ray's own noise: max and RMS are printed, not asserted
 #                (but the frames must render).
 #
-# Exit 77 (skipped) when povray is not installed.
+# Exit 77 (skipped) when povray is not installed, 1 when TA_REQUIRE names
+# povray (tests/require.sh).
 set -eu
+. "$(dirname "$0")/require.sh"
 exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 data=${2:-$(dirname "$0")/data}
 tol=1.55e-5
-if ! command -v povray >/dev/null 2>&1; then
-    echo "povray is not installed: skipped"
-    exit 77
-fi
+ta_need povray
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 start=$(date +%s)

@@ -7,7 +7,11 @@
 #  - a povray.ini with a shell-out in the working directory is not read;
 #  - frames are byte-identical for 1 and 2 threads, and code for any locale.
 # Usage: safety.sh BUILD_DIR
+# The POV-Ray checks need povray, the locale checks de_DE.UTF-8: without
+# them the rest runs and the test exits 77 (skipped), or 1 when TA_REQUIRE
+# names the missing tool (tests/require.sh).
 set -eu
+. "$(dirname "$0")/require.sh"
 build=$(cd "$1" && pwd)
 tx="$build/tools/texanim"
 dir=$(mktemp -d)
@@ -49,14 +53,14 @@ line' 'hash#include "x"' 'end*comment' '#fopen F "passwd" read' '#declare ntime 
         done
     done
     # and the POV-Ray scene still parses and renders
-    if command -v povray >/dev/null 2>&1; then
+    if ta_want povray; then
         if "$tx" pov --frames 1 --size 8x8 --quiet --force "$f" -o "r$i-%d.png" 2>err.txt && [ -s "r$i-0.png" ]; then ok
         else bad "pov render of [$name]: $(cat err.txt)"; fi
     fi
 done
 
 # A povray.ini with a shell-out in the current directory is not read.
-if command -v povray >/dev/null 2>&1; then
+if ta_want povray; then
     mkdir cwd && cd cwd
     printf 'Pre_Scene_Command=touch %s/SHELLOUT\nPre_Frame_Command=touch %s/SHELLOUT\n' "$dir" "$dir" > povray.ini
     "$tx" pov flame --frames 1 --size 8x8 --quiet -o f-%d.png
@@ -68,14 +72,12 @@ fi
 "$tx" render planet --frames 4 --size 48x48 --threads 1 --quiet -o t1-%d.png
 "$tx" render planet --frames 4 --size 48x48 --threads 2 --quiet -o t2-%d.png
 for k in 0 1 2 3; do cmp -s t1-$k.png t2-$k.png && ok || bad "frame $k differs between 1 and 2 threads"; done
-if locale -a 2>/dev/null | grep -qi '^de_DE.utf8$'; then
+if ta_want locale; then
     LC_ALL=de_DE.UTF-8 "$tx" render planet --frames 4 --size 48x48 --quiet -o de-%d.png
     for k in 0 1 2 3; do cmp -s t1-$k.png de-$k.png && ok || bad "frame $k differs under de_DE.UTF-8"; done
     "$tx" emit --backend pov planet -o c-pov > /dev/null
     LC_ALL=de_DE.UTF-8 "$tx" emit --backend pov planet -o de-pov > /dev/null
     diff -r c-pov de-pov > /dev/null && ok || bad "POV-Ray code differs under de_DE.UTF-8"
-else
-    echo "note: de_DE.UTF-8 is not installed; locale checks skipped"
 fi
 echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+ta_exit "$fail"
