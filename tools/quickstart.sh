@@ -7,7 +7,7 @@ set -eu
 cd "$(dirname "$0")/.."
 
 PKGS="meson ninja-build pkg-config gcc g++ libcmocka-dev libfyaml-dev povray povray-includes
-libopenimageio-dev openimageio-tools gnuplot-nox valgrind"
+libopenimageio-dev openimageio-tools gnuplot-nox valgrind groff-base"
 missing=""
 for p in $PKGS; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
