@@ -18,10 +18,12 @@ unit_tests = {
   'fullrun': 'test_fullrun.c',
   'detail': 'test_detail.c',
 }
+unit_exes = {}
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,
     dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
   test(name, exe, suite: 'unit', timeout: 300)
+  unit_exes += {name: exe}
 endforeach
 
 # The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,
@@ -38,6 +40,15 @@ test('render images', find_program('render.sh'),
   suite: 'render',
   is_parallel: false,
   timeout: 900)
+
+# A missing tool is a skip (exit 77), and a failure when TA_REQUIRE names it
+# (tests/require.sh, tests/test_common.h): tests that need povray, iinfo,
+# groff or de_DE.UTF-8 run with them hidden (tests/missing-tools.sh).
+test('missing tools', find_program('missing-tools.sh'),
+  args: [meson.project_build_root(), meson.project_source_root()],
+  depends: [test_pov, unit_exes['locale'], texanim_exe],
+  suite: 'render',
+  timeout: 300)
 
 # Stability where methods fail: large coordinates, degenerate motions,
 # overshoot, time outside [0,1], non-finite input, a sweep of random scenes.
