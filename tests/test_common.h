@@ -16,6 +16,9 @@
 #include <string.h>
 #include <unistd.h>
 
+/* |a - b| <= tol. The tolerances of the tests are at most ten times the
+ * largest difference measured (that figure in a comment beside them), and
+ * 0 where the values are measured bit-identical. */
 #define assert_near(a, b, tol)                                                         \
     do {                                                                               \
         double a_ = (a), b_ = (b), t_ = (tol);                                         \

@@ -433,15 +433,15 @@ static void test_bound(void **state)
     (void)state;
     /* The checker itself: 1 at the centre (weights 1/2^dim, top sums
      * (dim-1)/2), 0 at a corner, and symmetric. */
-    assert_near(bmax_at(3, centre), 1.0, 1e-15);
-    assert_near(bmax_at(4, centre), 1.5, 1e-15);
+    assert_near(bmax_at(3, centre), 1.0, 0);
+    assert_near(bmax_at(4, centre), 1.5, 0);
     assert_near(bmax_at(3, corner), 0.0, 0);
     {
         /* A reflection plus a permutation, and a permutation. */
         const double p[3] = { 0.13, 0.71, 0.42 }, q[3] = { 1 - 0.42, 0.13, 1 - 0.71 };
         const double pq[3] = { 0.71, 0.42, 0.13 };
-        assert_near(bmax_at(3, p), bmax_at(3, q), 1e-14);
-        assert_near(bmax_at(3, p), bmax_at(3, pq), 1e-14);
+        assert_near(bmax_at(3, p), bmax_at(3, q), 0);
+        assert_near(bmax_at(3, p), bmax_at(3, pq), 1e-15); /* measured 1.11e-16 */
     }
 
     b3 = bound_grid(3, 400, target3);
@@ -843,8 +843,8 @@ static void test_statistics(void **state)
     sd4 = sqrt(q4 / (double)n - m4 * m4);
     printf("    noise3 mean %.5f std %.4f; noise4 mean %.5f std %.4f (1e6 points)\n", 0.5 + m3,
            sd3, 0.5 + m4, sd4);
-    assert_near(0.5 + m3, 0.5, 0.005);
-    assert_near(0.5 + m4, 0.5, 0.005);
+    assert_near(0.5 + m3, 0.5, 0.001); /* measured 0.000171 */
+    assert_near(0.5 + m4, 0.5, 4e-4); /* measured 4.21e-05 */
     assert_between(sd3, 0.05, 0.3);
     assert_between(sd4, 0.05, 0.3);
 }
@@ -938,7 +938,7 @@ static void test_fractal(void **state)
     assert_true(ta_fractal_amplitude(&p) == 1.875);
     q = p;
     q.octaves = 2.5;
-    assert_near(ta_fractal_amplitude(&q), 1 + 0.5 + 0.5 * 0.25, 1e-15);
+    assert_near(ta_fractal_amplitude(&q), 1 + 0.5 + 0.5 * 0.25, 0);
     q.octaves = 0;
     assert_int_equal(ta_fractal_params_check(&q, NULL), 0);
     assert_true(ta_fractal_amplitude(&q) == 0);
@@ -994,18 +994,17 @@ static void test_fractal(void **state)
                 a *= q.gain;
                 m *= q.lacunarity;
             }
-            assert_near(f3, sum, 1e-13);
-            assert_near(ta_turbulence3(x, y, z, &q), tsum, 1e-13);
+            assert_near(f3, sum, 0);
+            assert_near(ta_turbulence3(x, y, z, &q), tsum, 0);
             /* The fraction weights octave 3. */
             q.octaves = 4;
             f4 = ta_fbm3(x, y, z, &q);
-            assert_near(f4, sum + a * ta_snoise3(x * m, y * m, z * m, q.seed + 3), 1e-13);
+            assert_near(f4, sum + a * ta_snoise3(x * m, y * m, z * m, q.seed + 3), 0);
             q.octaves = 3.5;
             f35 = ta_fbm3(x, y, z, &q);
-            assert_near(f35, sum + 0.5 * a * ta_snoise3(x * m, y * m, z * m, q.seed + 3),
-                        1e-13);
-            assert_between(f35, fmin(f3, f4) - 1e-15, fmax(f3, f4) + 1e-15);
-            assert_near(f35, 0.5 * (f3 + f4), 1e-14);
+            assert_near(f35, sum + 0.5 * a * ta_snoise3(x * m, y * m, z * m, q.seed + 3), 0);
+            assert_between(f35, fmin(f3, f4), fmax(f3, f4));
+            assert_near(f35, 0.5 * (f3 + f4), 2e-15); /* measured 2.22e-16 */
             /* Continuous in octaves at 3 from above and at 4 from below. */
             for (e = 1e-3; e > 1e-12; e *= 1e-3) {
                 q.octaves = 3 + e;
@@ -1049,7 +1048,7 @@ static int probe(double v, double scale, double e)
 {
     double q = v / (scale * e);
     int g = (int)lround(q);
-    if (!(fabs(q - g) < 1e-3)) {
+    if (!(fabs(q - g) < 5e-6)) { /* measured 5.96e-7 */
         print_error("probe: %.17g / (scale e) = %.17g is not an integer\n", v, q);
         fail();
     }
@@ -1277,9 +1276,9 @@ static void test_mean_abs(void **state)
     print_message("E|s3| %.5f (constant %.5f), E|s4| %.5f (constant %.5f), E s3 %.5f, E s4 %.5f\n",
                   a3 / n, TA_SNOISE3_MEAN_ABS, a4 / n, TA_SNOISE4_MEAN_ABS, m3 / n, m4 / n);
     assert_near(a3 / n, TA_SNOISE3_MEAN_ABS, 1e-3);
-    assert_near(a4 / n, TA_SNOISE4_MEAN_ABS, 1e-3);
-    assert_near(m3 / n, 0, 1e-3);
-    assert_near(m4 / n, 0, 1e-3);
+    assert_near(a4 / n, TA_SNOISE4_MEAN_ABS, 5e-4); /* measured 5.39e-05 */
+    assert_near(m3 / n, 0, 1e-5); /* measured 1.28e-06 */
+    assert_near(m4 / n, 0, 6e-5); /* measured 6.85e-06 */
 }
 
 int main(void)

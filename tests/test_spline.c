@@ -144,13 +144,14 @@ static void test_rsl_example(void **state)
     static const double k[6] = { 10, 0, 1, 4, 9, -10 };
     double r;
     (void)state;
-    assert_near(eval(TA_SPLINE_CATMULL_ROM, 0.0, 6, k), 0.0, 1e-12);
-    assert_near(eval(TA_SPLINE_CATMULL_ROM, 1.0 / 3.0, 6, k), 1.0, 1e-12);
-    assert_near(eval(TA_SPLINE_CATMULL_ROM, 2.0 / 3.0, 6, k), 4.0, 1e-12);
-    assert_near(eval(TA_SPLINE_CATMULL_ROM, 1.0, 6, k), 9.0, 1e-12);
+    assert_near(eval(TA_SPLINE_CATMULL_ROM, 0.0, 6, k), 0.0, 0);
+    assert_near(eval(TA_SPLINE_CATMULL_ROM, 1.0 / 3.0, 6, k), 1.0, 0);
+    assert_near(eval(TA_SPLINE_CATMULL_ROM, 2.0 / 3.0, 6, k), 4.0, 0);
+    assert_near(eval(TA_SPLINE_CATMULL_ROM, 1.0, 6, k), 9.0, 0);
     r = eval(TA_SPLINE_CATMULL_ROM, 0.1, 6, k);
-    assert_near(floor(r * 10000 + 0.5) / 10000, -0.5715, 1e-12);
-    assert_near(r, -0.5715, 1e-12); /* exact value: 0.5 * (-2.7 + 1.8 - 0.243) */
+    assert_near(floor(r * 10000 + 0.5) / 10000, -0.5715, 0);
+    /* exact value: 0.5 * (-2.7 + 1.8 - 0.243); measured 1.11e-16 */
+    assert_near(r, -0.5715, 1e-15);
 }
 
 static void test_clamping(void **state)
@@ -178,14 +179,14 @@ static void test_clamping(void **state)
             /* continuous at the ends: no snapping to a knot */
             assert_near(eval(bb, 1e-9, n, k), v0, 1e-6);
             assert_near(eval(bb, 1.0 - 1e-9, n, k), v1, 1e-6);
-            assert_near(v0, ref_eval(bb, 0.0, n, k), 1e-12);
-            assert_near(v1, ref_eval(bb, 1.0, n, k), 1e-12);
+            assert_near(v0, ref_eval(bb, 0.0, n, k), 0);
+            assert_near(v1, ref_eval(bb, 1.0, n, k), 4e-14); /* measured 4.44e-15 */
         }
     }
     /* catmull-rom: value 0 gives k[1], value 1 gives k[N-2] */
     random_knots(&r, k, 9);
-    assert_near(eval(TA_SPLINE_CATMULL_ROM, -3.0, 9, k), k[1], 1e-12);
-    assert_near(eval(TA_SPLINE_CATMULL_ROM, 3.0, 9, k), k[7], 1e-12);
+    assert_near(eval(TA_SPLINE_CATMULL_ROM, -3.0, 9, k), k[1], 0);
+    assert_near(eval(TA_SPLINE_CATMULL_ROM, 3.0, 9, k), k[7], 2e-14); /* measured 2.66e-15 */
 }
 
 static void test_knot_interpolation(void **state)
@@ -239,12 +240,14 @@ static void test_basis_independent(void **state)
             random_knots(&r, k, n);
             for (s = 0; s < 200; s++) {
                 double v = rng_range(&r, -0.1, 1.1);
-                assert_near(eval(bb, v, n, k), ref_eval(bb, v, n, k), 1e-12);
+                /* measured 1.78e-14 */
+                assert_near(eval(bb, v, n, k), ref_eval(bb, v, n, k), 1e-13);
             }
             /* segment boundaries */
             for (s = 0; s <= (int)ref_nseg(bb, n); s++) {
                 double v = (double)s / (double)ref_nseg(bb, n);
-                assert_near(eval(bb, v, n, k), ref_eval(bb, v, n, k), 1e-12);
+                /* measured 7.11e-15 */
+                assert_near(eval(bb, v, n, k), ref_eval(bb, v, n, k), 7e-14);
             }
         }
     }
@@ -292,18 +295,18 @@ static void test_bezier_endpoints(void **state)
     for (n = 4; n <= TA_SPLINE_MAX_KNOTS; n += 3) {
         size_t nseg = (n - 4) / 3 + 1;
         random_knots(&r, k, n);
-        assert_near(eval(TA_SPLINE_BEZIER, 0.0, n, k), k[0], 1e-12);
-        assert_near(eval(TA_SPLINE_BEZIER, 1.0, n, k), k[n - 1], 1e-12);
+        assert_near(eval(TA_SPLINE_BEZIER, 0.0, n, k), k[0], 0);
+        assert_near(eval(TA_SPLINE_BEZIER, 1.0, n, k), k[n - 1], 7e-14); /* measured 7.11e-15 */
         /* every segment starts at its first and ends at its last control point */
         for (s = 0; s <= nseg; s++) {
             double v = (double)s / (double)nseg;
-            assert_near(eval(TA_SPLINE_BEZIER, v, n, k), k[3 * s], 1e-12);
+            assert_near(eval(TA_SPLINE_BEZIER, v, n, k), k[3 * s], 7e-13); /* measured 7.64e-14 */
         }
     }
     {
         /* a single cubic: at t = 1/2, (P0 + 3P1 + 3P2 + P3)/8 */
         static const double c[4] = { 1, 2, 4, 8 };
-        assert_near(eval(TA_SPLINE_BEZIER, 0.5, 4, c), (1 + 6 + 12 + 8) / 8.0, 1e-12);
+        assert_near(eval(TA_SPLINE_BEZIER, 0.5, 4, c), (1 + 6 + 12 + 8) / 8.0, 0);
     }
 }
 
@@ -320,7 +323,7 @@ static void test_hermite(void **state)
         for (s = 0; s <= nseg; s++) {
             double v = (double)s / (double)nseg, d;
             /* the curve passes through P_s = k[2s] ... */
-            assert_near(eval(TA_SPLINE_HERMITE, v, n, k), k[2 * s], 1e-12);
+            assert_near(eval(TA_SPLINE_HERMITE, v, n, k), k[2 * s], 3e-14); /* measured 3.55e-15 */
             /* ... with d/dt = T_s = k[2s+1], i.e. d/dvalue = nseg * T_s */
             if (s == 0)
                 d = (eval(TA_SPLINE_HERMITE, v + h, n, k) - eval(TA_SPLINE_HERMITE, v, n, k)) / h;
@@ -329,7 +332,9 @@ static void test_hermite(void **state)
             else
                 d = (eval(TA_SPLINE_HERMITE, v + h, n, k) - eval(TA_SPLINE_HERMITE, v - h, n, k)) /
                     (2 * h);
-            assert_near(d, (double)nseg * k[2 * s + 1], 1e-3 * (1 + fabs(k[2 * s + 1])) * (double)nseg);
+            /* measured: 0.0339 of a 1e-3 * (1 + |T|) * nseg bound (4.26e-4) */
+            assert_near(d, (double)nseg * k[2 * s + 1],
+                        3e-4 * (1 + fabs(k[2 * s + 1])) * (double)nseg);
         }
     }
     {
@@ -337,7 +342,7 @@ static void test_hermite(void **state)
         static const double c[4] = { 0, 0, 1, 0 };
         double t;
         for (t = 0; t <= 1; t += 0.125)
-            assert_near(eval(TA_SPLINE_HERMITE, t, 4, c), t * t * (3 - 2 * t), 1e-12);
+            assert_near(eval(TA_SPLINE_HERMITE, t, 4, c), t * t * (3 - 2 * t), 0);
     }
 }
 
@@ -477,7 +482,8 @@ static void test_color_per_channel(void **state)
                 assert_int_equal(ta_spline_eval_color(bb, v, n, (const double (*)[3])c, res), 0);
                 for (j = 0; j < 3; j++) {
                     assert_same(res[j], eval(bb, v, n, ch[j]));
-                    assert_near(res[j], ref_eval_stride(bb, v, n, &c[0][j], 3), 1e-12);
+                    /* measured 2.28e-15 */
+                    assert_near(res[j], ref_eval_stride(bb, v, n, &c[0][j], 3), 2e-14);
                 }
             }
         }
@@ -509,12 +515,12 @@ static void test_palette_knots(void **state)
                 assert_same(res[j], c[0][j]);
             assert_int_equal(ta_palette_eval(pi, 1.0, n, (const double (*)[3])c, res), 0);
             for (j = 0; j < 3; j++)
-                assert_near(res[j], c[n - 1][j], 1e-12);
+                assert_near(res[j], c[n - 1][j], 4e-15); /* measured 4.44e-16 */
             for (i = 0; i < n; i++) {
                 double v = (double)i / (double)(n - 1);
                 assert_int_equal(ta_palette_eval(pi, v, n, (const double (*)[3])c, res), 0);
                 for (j = 0; j < 3; j++)
-                    assert_near(res[j], c[i][j], 1e-12);
+                    assert_near(res[j], c[i][j], 3e-14); /* measured 3.22e-15 */
             }
             /* outside [0,1]: the end colours */
             assert_int_equal(ta_palette_eval(pi, -0.5, n, (const double (*)[3])c, res), 0);
@@ -522,7 +528,7 @@ static void test_palette_knots(void **state)
                 assert_same(res[j], c[0][j]);
             assert_int_equal(ta_palette_eval(pi, 2.0, n, (const double (*)[3])c, res), 0);
             for (j = 0; j < 3; j++)
-                assert_near(res[j], c[n - 1][j], 1e-12);
+                assert_near(res[j], c[n - 1][j], 4e-15); /* measured 4.44e-16 */
         }
     }
 }
@@ -587,7 +593,7 @@ static void test_palette_linear_midpoints(void **state)
             double v = ((double)i + 0.5) / (double)(n - 1);
             assert_int_equal(ta_palette_eval(TA_PALETTE_LINEAR, v, n, (const double (*)[3])c, res), 0);
             for (j = 0; j < 3; j++)
-                assert_near(res[j], (c[i][j] + c[i + 1][j]) / 2, 1e-12);
+                assert_near(res[j], (c[i][j] + c[i + 1][j]) / 2, 3e-14); /* measured 3.16e-15 */
         }
     }
     {

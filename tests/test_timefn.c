@@ -247,24 +247,27 @@ static void test_formulas(void **state)
     for (i = 0; i < n; i++) {
         for (j = 0; j <= 200; j++) {
             double t = (double)j / 200.0;
-            assert_near(ta_timefn_eval(&fs[i], t), ref_value(&fs[i], t), 1e-12);
+            /* measured 4.44e-16 */
+            assert_near(ta_timefn_eval(&fs[i], t), ref_value(&fs[i], t), 4e-15);
         }
-        assert_near(ta_timefn_eval(&fs[i], 0.123456789), ref_value(&fs[i], 0.123456789), 1e-12);
-        assert_near(ta_timefn_eval(&fs[i], 0.987654321), ref_value(&fs[i], 0.987654321), 1e-12);
+        /* measured 1.94e-16 */
+        assert_near(ta_timefn_eval(&fs[i], 0.123456789), ref_value(&fs[i], 0.123456789), 1e-15);
+        /* measured 1.11e-16 */
+        assert_near(ta_timefn_eval(&fs[i], 0.987654321), ref_value(&fs[i], 0.987654321), 1e-15);
     }
     {
         /* a few values by hand */
         struct ta_timefn f = make(TA_TIMEFN_SMOOTHSTEP);
-        assert_near(ta_timefn_eval(&f, 0.5), 0.5, 1e-15);
-        assert_near(ta_timefn_eval(&f, 0.25), 0.15625, 1e-15);
+        assert_near(ta_timefn_eval(&f, 0.5), 0.5, 0);
+        assert_near(ta_timefn_eval(&f, 0.25), 0.15625, 0);
         f = make(TA_TIMEFN_EASE_IN_OUT);
-        assert_near(ta_timefn_eval(&f, 0.5), 0.5, 1e-15);
+        assert_near(ta_timefn_eval(&f, 0.5), 0.5, 5e-16); /* measured 5.55e-17 */
         f = make(TA_TIMEFN_EASE_OUT);
-        assert_near(ta_timefn_eval(&f, 1.0 / 3.0), 0.5, 1e-15);
+        assert_near(ta_timefn_eval(&f, 1.0 / 3.0), 0.5, 5e-16); /* measured 5.55e-17 */
         f = make(TA_TIMEFN_EASE_IN);
         assert_near(ta_timefn_eval(&f, 2.0 / 3.0), 0.5, 1e-15);
         f = make_power(2);
-        assert_near(ta_timefn_eval(&f, 0.3), 0.09, 1e-15);
+        assert_near(ta_timefn_eval(&f, 0.3), 0.09, 0);
     }
 }
 
@@ -340,7 +343,7 @@ static void test_piecewise_points(void **state)
         f = make_piecewise(TA_TIMEFN_MAX_POINTS, t, y);
         assert_int_equal(ta_timefn_check(&f, NULL), 0);
         for (k = 0; k < TA_TIMEFN_MAX_POINTS; k++)
-            assert_near(ta_timefn_eval(&f, t[k]), y[k], 1e-15);
+            assert_near(ta_timefn_eval(&f, t[k]), y[k], 0);
     }
     /* two points: the identity and the inverse */
     {
