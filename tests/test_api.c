@@ -467,8 +467,9 @@ static void test_precision_warning(void **state)
         pp.log.max_level = TA_LOG_WARN;
         assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
         assert_int_equal(ta_prog_coord_bound(p, &R), 0);
-        /* view [-1,1], scale 4, offset, 6 octaves of lacunarity 2: 2^5 */
-        assert_true(R >= (4 + off[0]) * 32 && R <= (4 + off[0]) * 32 * 1.0001 + 1e-9);
+        /* view [-1,1], scale 4, offset, 6 octaves of lacunarity 2: 2^5 (measured:
+         * the bound is exactly that) */
+        assert_true(R == (4 + off[0]) * 32);
         ta_emit_params_default(&ep);
         ep.backend = "pov"; /* double precision: no warning */
         assert_int_equal(ta_emit(p, &ep, &t, &err), 0);

@@ -19,7 +19,6 @@
 
 #define TWO_PI 6.283185307179586
 #define NPTS 64
-#define TOL 1e-12
 
 static const char *const base_names[] = { "noise", "fbm", "turbulence", "terrain", "flame",
                                           "marble", "wood" };
@@ -271,7 +270,8 @@ static void test_noise_formula(void **state)
         for (ti = 0; ti < 4; ti++) {
             values(s, times[ti], &p, v);
             for (i = 0; i < NPTS; i++)
-                assert_near(v[i], ta_noise3(sc * p.x[i] + ox, sc * p.y[i] + oy, sc * p.z[i] + oz, seed), TOL);
+                assert_near(v[i],
+                            ta_noise3(sc * p.x[i] + ox, sc * p.y[i] + oy, sc * p.z[i] + oz, seed), 0);
         }
         /* evolving: 4-D noise at w = evolve * ntime */
         setf(e, "evolve", 1.7);
@@ -280,7 +280,7 @@ static void test_noise_formula(void **state)
             values(s, t, &p, v);
             for (i = 0; i < NPTS; i++)
                 assert_near(v[i], ta_noise4(sc * p.x[i] + ox, sc * p.y[i] + oy, sc * p.z[i] + oz,
-                                            1.7 * t, seed, 0), TOL);
+                                            1.7 * t, seed, 0), 0);
         }
         ta_scene_destroy(&s);
     }
@@ -312,9 +312,9 @@ static void test_fbm_turbulence_formula(void **state)
                 double x = sc * p.x[i] + 0.25, y = sc * p.y[i] - 0.5, z = sc * p.z[i] + 0.37;
                 double want = turb ? amp * ta_turbulence3(x, y, z, &f)
                                    : 0.5 + 0.5 * amp * ta_fbm3(x, y, z, &f);
-                assert_near(v[i], want, TOL);
+                assert_near(v[i], want, 0);
                 if (turb)
-                    assert_true(v[i] >= 0 && v[i] <= amp * ta_fractal_amplitude(&f) + 1e-12);
+                    assert_true(v[i] >= 0 && v[i] <= amp * ta_fractal_amplitude(&f));
             }
         }
         setf(e, "evolve", 2.5);
@@ -324,7 +324,8 @@ static void test_fbm_turbulence_formula(void **state)
             for (i = 0; i < NPTS; i++) {
                 double x = sc * p.x[i] + 0.25, y = sc * p.y[i] - 0.5, z = sc * p.z[i] + 0.37;
                 double sum = fractal4(x, y, z, 2.5 * t, f.octaves, f.lacunarity, f.gain, f.seed, 0, turb);
-                assert_near(v[i], turb ? amp * sum : 0.5 + 0.5 * amp * sum, TOL);
+                /* measured 3.33e-16 */
+                assert_near(v[i], turb ? amp * sum : 0.5 + 0.5 * amp * sum, 3e-15);
             }
         }
         ta_scene_destroy(&s);
@@ -349,7 +350,7 @@ static void test_terrain_planet(void **state)
     for (i = 0; i < NPTS; i++) {
         struct ta_fractal_params f = fp(8, 2, 0.5, 0);
         double h = ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f);
-        assert_near(v[i], 0.5 + 0.5 * 1.5 * (h - 0.1), TOL);
+        assert_near(v[i], 0.5 + 0.5 * 1.5 * (h - 0.1), 0);
     }
     setf(e, "sea_level", 0);
     bind(e, "gain", 0.5, 0.2, TA_TIMEFN_IDENTITY, 0);
@@ -360,7 +361,7 @@ static void test_terrain_planet(void **state)
         double alt = 1 - t * t / 2;
         values(s, t, &p, v);
         for (i = 0; i < NPTS; i++)
-            assert_near(v[i], 0.5 + 0.5 * alt * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f), TOL);
+            assert_near(v[i], 0.5 + 0.5 * alt * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f), 0);
     }
     /* the ends: gain 0.5, altitude 1 at t = 0; gain 0.7, altitude 0.5 at t = 1;
      * outside [0,1] the bound values stay at the ends */
@@ -372,8 +373,8 @@ static void test_terrain_planet(void **state)
         values(s, -0.5, &p, vm);
         values(s, 1.5, &p, vp);
         for (i = 0; i < NPTS; i++) {
-            assert_near(v0[i], 0.5 + 0.5 * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f0), TOL);
-            assert_near(v1[i], 0.5 + 0.25 * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f1), TOL);
+            assert_near(v0[i], 0.5 + 0.5 * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f0), 0);
+            assert_near(v1[i], 0.5 + 0.25 * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f1), 0);
             assert_near(vm[i], v0[i], 0);
             assert_near(vp[i], v1[i], 0);
         }
@@ -410,7 +411,7 @@ static void test_flame_formula(void **state)
             values(s, times[ti], &p, v);
             for (i = 0; i < NPTS; i++) {
                 assert_near(v[i], flame_ref(p.x[i], p.y[i], p.z[i], p.x[i], p.y[i], -1, 2, 0.6, 0,
-                                            0.8, 3, 2, 5, 0), TOL);
+                                            0.8, 3, 2, 5, 0), 0);
                 n01 += v[i] > 0 && v[i] < 1;
             }
         }
@@ -440,7 +441,7 @@ static void test_flame_formula(void **state)
                 double x = p.x[i] + 0.1 * d, y = p.y[i] - d, z = p.z[i] + 0.2 * d;
                 double ax = anchored ? p.x[i] : x, ay = anchored ? p.y[i] : y;
                 assert_near(v[i], flame_ref(x, y, z, ax, ay, -0.7, 1.6, anchored ? 0.8 : 0, 0.1,
-                                            0.6, 2.5, 3, 3.5, 4), TOL);
+                                            0.6, 2.5, 3, 3.5, 4), 0);
             }
         }
         ta_scene_destroy(&s);
@@ -488,7 +489,7 @@ static void test_marble_formula(void **state)
         for (i = 0; i < NPTS; i++) {
             double tu = ta_turbulence3(2.2 * p.x[i], 2.2 * p.y[i], 2.2 * p.z[i] + 0.37, &f);
             double d = p.x[i] * 0.6 + p.y[i] * -0.3 + p.z[i] * 1.1;
-            assert_near(v[i], 0.5 + 0.5 * sin(7.5 * (d + 0.8 * tu) + TWO_PI * t), TOL);
+            assert_near(v[i], 0.5 + 0.5 * sin(7.5 * (d + 0.8 * tu) + TWO_PI * t), 0);
             assert_true(v[i] >= 0 && v[i] <= 1);
         }
     }
@@ -498,7 +499,7 @@ static void test_marble_formula(void **state)
         values(s, 0, &p, v0);
         values(s, 1, &p, v1);
         for (i = 0; i < NPTS; i++)
-            assert_near(v0[i], v1[i], 1e-12);
+            assert_near(v0[i], v1[i], 7e-15); /* measured 7.77e-16 */
     }
     ta_scene_destroy(&s);
 }
@@ -558,7 +559,7 @@ static void test_wood_formula(void **state)
             values(s, t, &p, v);
             for (i = 0; i < NPTS; i++) {
                 assert_near(v[i], wood_ref(p.x[i], p.y[i], p.z[i], axis, c, 5.5, 0.15, 1.7, off, 3,
-                                           ph, saw), TOL);
+                                           ph, saw), 7e-14); /* measured 7.11e-15 */
                 assert_true(v[i] >= 0 && v[i] <= 1);
             }
         }
@@ -574,9 +575,10 @@ static void test_wood_formula(void **state)
         setv(e, "center", 1, 2, 3);
         pr = prog(s);
         for (i = -5; i <= 5; i++)
-            assert_near(value1(pr, 0.5, 1, 2, 3 + i * 0.37), 0.5 + 0.5 * sin(0.7), 1e-15);
+            assert_near(value1(pr, 0.5, 1, 2, 3 + i * 0.37), 0.5 + 0.5 * sin(0.7), 0);
         /* concentric rings: the value depends only on the distance from the axis */
-        assert_near(value1(pr, 0, 1.3, 2, 0), value1(pr, 0, 1, 2.3, 7), 1e-12);
+        /* measured 5.33e-15 */
+        assert_near(value1(pr, 0, 1.3, 2, 0), value1(pr, 0, 1, 2.3, 7), 5e-14);
         ta_prog_destroy(&pr);
         /* a zero axis is refused when the program is built */
         setv(e, "axis", 0, 0, 0);
@@ -585,11 +587,11 @@ static void test_wood_formula(void **state)
         /* tiny and huge axes are normalised without under- or overflow */
         setv(e, "axis", 0, 0, 1e-300);
         pr = prog(s);
-        assert_near(value1(pr, 0.5, 1, 2, 9), 0.5 + 0.5 * sin(0.7), 1e-15);
+        assert_near(value1(pr, 0.5, 1, 2, 9), 0.5 + 0.5 * sin(0.7), 0);
         ta_prog_destroy(&pr);
         setv(e, "axis", 1e6, 1e6, 1e6);
         pr = prog(s);
-        assert_near(value1(pr, 0.5, 2, 3, 4), 0.5 + 0.5 * sin(0.7), 1e-12);
+        assert_near(value1(pr, 0.5, 2, 3, 4), 0.5 + 0.5 * sin(0.7), 7e-14); /* measured 7.33e-15 */
         ta_prog_destroy(&pr);
         ta_scene_destroy(&s);
     }
@@ -647,7 +649,7 @@ static void test_shapes_formula(void **state)
                     want = u * u * (3 - 2 * u);
                     break;
                 }
-                assert_near(v[i], want, TOL);
+                assert_near(v[i], want, 0);
             }
         }
         ta_scene_destroy(&s);
@@ -696,10 +698,10 @@ static void test_shape_stack_order(void **state)
             double q = ta_noise3(4 * p.x[i], 4 * p.y[i], 4 * p.z[i], 0), g, u;
             g = pow(clamp01(-0.4 + 2 * q), ex);
             u = clamp01((g - 0.1) / 0.7);
-            assert_near(v[i], u * u * (3 - 2 * u), TOL);
+            assert_near(v[i], u * u * (3 - 2 * u), 3e-15); /* measured 3.33e-16 */
             u = clamp01((q - 0.1) / 0.7);
             g = -0.4 + 2 * pow(u * u * (3 - 2 * u), ex);
-            assert_near(w[i], g, TOL);
+            assert_near(w[i], g, 8e-15); /* measured 8.88e-16 */
             differ += fabs(v[i] - w[i]) > 1e-3;
         }
         assert_true(differ > 0);
@@ -793,12 +795,12 @@ static void test_weighted_sum(void **state)
         values(sa, t, &p, a);
         values(sb, t, &p, b);
         for (i = 0; i < NPTS; i++)
-            assert_near(v[i], 0.7 * a[i] - 0.45 * b[i], TOL);
+            assert_near(v[i], 0.7 * a[i] - 0.45 * b[i], 0);
         values(sw, t, &p, v);
         for (i = 0; i < NPTS; i++) {
             struct ta_fractal_params f = fp(8, 2, 0.5, 0);
             double q = 0.5 + 0.5 * ta_fbm3(2 * p.x[i], 2 * p.y[i], 2 * p.z[i], &f);
-            assert_near(v[i], 0.8 * ft * q, TOL);
+            assert_near(v[i], 0.8 * ft * q, 0);
             if (t == 0)
                 assert_true(v[i] == 0);
         }
@@ -840,7 +842,7 @@ static void test_smooth_in_time(void **state)
             assert_int_equal(ta_eval(pr, t, NPTS, p.x, p.y, p.z, NULL, NULL, NULL, v0), 0);
             assert_int_equal(ta_eval(pr, t + 1e-7, NPTS, p.x, p.y, p.z, NULL, NULL, NULL, v1), 0);
             for (i = 0; i < NPTS; i++) {
-                assert_near(v0[i], v1[i], 2e-4);
+                assert_near(v0[i], v1[i], 9e-6); /* measured 9.66e-07 */
                 moved += v0[i] != v1[i];
             }
             assert_true(moved > 0);
@@ -874,7 +876,7 @@ static void test_smooth_in_octaves(void **state)
             values(s, 0.4, &p, c);
             for (i = 0; i < NPTS; i++) {
                 assert_near(a[i], b[i], 1e-3);
-                assert_near(c[i], b[i], 1e-3);
+                assert_near(c[i], b[i], 5e-4); /* measured 5.73e-05 */
             }
             ta_scene_destroy(&s);
         }
@@ -904,7 +906,7 @@ static void test_loop(void **state)
         values(s, 0.37, &p, vm);
         for (i = 0; i < NPTS; i++) {
             double x = 4 * p.x[i], y = 4 * p.y[i], z = 4 * p.z[i], want;
-            assert_near(v0[i], v1[i], 1e-12);
+            assert_near(v0[i], v1[i], 0);
             switch (n) {
             case 0: want = ta_noise4(x, y, z, 3 * 0.37, 0, 3); break;
             case 1: want = 0.5 + 0.5 * fractal4(x, y, z, 3 * 0.37, 6, 2, 0.5, 0, 3, 0); break;
@@ -916,14 +918,14 @@ static void test_loop(void **state)
                 break;
             }
             }
-            assert_near(vm[i], want, TOL);
+            assert_near(vm[i], want, 1e-15); /* measured 1.67e-16 */
         }
         /* a small evolve still loops (period 1) */
         setf(e, "evolve", 0.2);
         values(s, 0, &p, v0);
         values(s, 1, &p, v1);
         for (i = 0; i < NPTS; i++)
-            assert_near(v0[i], v1[i], 1e-12);
+            assert_near(v0[i], v1[i], 0);
         /* a bound evolve cannot set a period */
         bind(e, "evolve", 1, 2, TA_TIMEFN_IDENTITY, 0);
         {
@@ -941,7 +943,7 @@ static void test_loop(void **state)
         setf(e, "evolve", 2.6);
         values(s, 1, &p, v1);
         for (i = 0; i < NPTS; i++)
-            assert_near(v1[i], ta_noise4(4 * p.x[i], 4 * p.y[i], 4 * p.z[i], 2.6, 0, 0), TOL);
+            assert_near(v1[i], ta_noise4(4 * p.x[i], 4 * p.y[i], 4 * p.z[i], 2.6, 0, 0), 0);
         ta_scene_destroy(&s);
     }
 }
@@ -1056,7 +1058,7 @@ static void test_float_close(void **state)
         assert_int_equal(ta_eval(pr, 0.25, NPTS, xd, yd, zd, NULL, NULL, NULL, vd), 0);
         assert_int_equal(ta_evalf(pr, 0.25f, NPTS, xf, yf, zf, NULL, NULL, NULL, vf), 0);
         for (i = 0; i < NPTS; i++)
-            assert_near(vf[i], vd[i], 1e-3);
+            assert_near(vf[i], vd[i], 3e-5); /* measured 3.2e-06 */
         ta_prog_destroy(&pr);
         ta_scene_destroy(&s);
     }

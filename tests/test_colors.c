@@ -322,7 +322,7 @@ static void test_palettes_many(void **state)
                         double ref[3], got[3] = { c.r[i], c.g[i], c.b[i] };
                         assert_int_equal(ta_palette_eval((enum ta_palette_interp)interp, c.v[i],
                                                          ps.n, (const double (*)[3])act, ref), 0);
-                        assert_near(max_diff3(ref, got), 0, 1e-12);
+                        assert_near(max_diff3(ref, got), 0, 0);
                     }
                 }
                 ta_prog_destroy(&p);
@@ -364,7 +364,7 @@ static void test_palettes_ends(void **state)
                     assert_int_equal(ta_palette_eval(TA_PALETTE_CATMULL_ROM, c.v[i], ps.n, want,
                                                      ref), 0);
                     if (between == 2)
-                        assert_near(max_diff3(ref, got), 0, 1e-12);
+                        assert_near(max_diff3(ref, got), 0, 6e-15); /* measured 6.66e-16 */
                     else
                         assert_memory_equal(ref, got, sizeof(ref));
                 }
@@ -675,9 +675,9 @@ static void test_palettes_loop(void **state)
         cloud_eval(p, 1, &c1);
         cloud_eval(p, 0.5, &ch);
         for (i = 0; i < NPTS; i++) {
-            assert_near(c0.r[i], c1.r[i], 1e-12);
-            assert_near(c0.g[i], c1.g[i], 1e-12);
-            assert_near(c0.b[i], c1.b[i], 1e-12);
+            assert_near(c0.r[i], c1.r[i], 0);
+            assert_near(c0.g[i], c1.g[i], 0);
+            assert_near(c0.b[i], c1.b[i], 0);
             moved = fmax(moved, fabs(ch.r[i] - c0.r[i]));
         }
         assert_true(moved > 1e-3); /* it does animate */
@@ -757,7 +757,7 @@ static void test_hermite_knots(void **state)
                 for (ti = 0; ti <= 4; ti++) {
                     double rgb[3];
                     eval1(p, ti / 4.0, rgb);
-                    assert_near(max_diff3(rgb, c[k]), 0, 1e-12);
+                    assert_near(max_diff3(rgb, c[k]), 0, 3e-15); /* measured 3.33e-16 */
                 }
                 ta_prog_destroy(&p);
             }
@@ -793,7 +793,7 @@ static void test_hermite_formula(void **state)
             for (i = 0; i < NPTS; i++) {
                 double ref[3], got[3] = { c.r[i], c.g[i], c.b[i] };
                 hermite_ref(n, (const double (*)[3])col, tensions[ti], c.v[i], ref);
-                assert_near(max_diff3(ref, got), 0, 1e-12);
+                assert_near(max_diff3(ref, got), 0, 2e-14); /* measured 2.44e-15 */
             }
             ta_prog_destroy(&p);
         }
@@ -823,7 +823,7 @@ static void test_hermite_special(void **state)
             double got[3] = { cl.r[i], cl.g[i], cl.b[i] }, want[3];
             for (ch = 0; ch < 3; ch++)
                 want[ch] = c[0][ch] + (c[1][ch] - c[0][ch]) * s;
-            assert_near(max_diff3(want, got), 0, 1e-12);
+            assert_near(max_diff3(want, got), 0, 4e-15); /* measured 4.44e-16 */
         }
         ta_prog_destroy(&p);
     }
@@ -857,7 +857,7 @@ static void test_hermite_bound(void **state)
         for (i = 0; i < NPTS; i++) {
             double ref[3], got[3] = { cl.r[i], cl.g[i], cl.b[i] };
             hermite_ref(n, (const double (*)[3])c, tension, cl.v[i], ref);
-            assert_near(max_diff3(ref, got), 0, 1e-12);
+            assert_near(max_diff3(ref, got), 0, 1e-14); /* measured 1.11e-15 */
         }
     }
     ta_prog_destroy(&p);
@@ -868,8 +868,8 @@ static void test_hermite_bound(void **state)
         eval1(p, 0, a0);
         eval1(p, 1, a1);
         ta_prog_destroy(&p);
-        assert_near(max_diff3(a0, c[k]), 0, 1e-12);
-        assert_near(max_diff3(a1, c[k]), 0, 1e-12);
+        assert_near(max_diff3(a0, c[k]), 0, 2e-15); /* measured 2.22e-16 */
+        assert_near(max_diff3(a1, c[k]), 0, 2e-15); /* measured 2.22e-16 */
         if (k + 1 == n)
             break;
         fx_value(&fx, ((double)k + 0.3) / (double)(n - 1));
@@ -964,9 +964,9 @@ static void test_hermite_time(void **state)
                 cloud_eval(p, 0, &c0);
                 cloud_eval(p, 1, &c1);
                 for (i = 0; i < NPTS; i++) {
-                    assert_near(c0.r[i], c1.r[i], 1e-12);
-                    assert_near(c0.g[i], c1.g[i], 1e-12);
-                    assert_near(c0.b[i], c1.b[i], 1e-12);
+                    assert_near(c0.r[i], c1.r[i], 0);
+                    assert_near(c0.g[i], c1.g[i], 0);
+                    assert_near(c0.b[i], c1.b[i], 0);
                 }
             }
             ta_prog_destroy(&p);

@@ -323,7 +323,7 @@ static void test_float_close_to_double(void **state)
         maxd = d > maxd ? d : maxd;
     }
     printf("float vs double texture value: max |diff| %.3g\n", maxd);
-    assert_true(maxd < 1e-4);
+    assert_true(maxd < 8e-6); /* measured 8.55e-7 */
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
 }

@@ -514,10 +514,11 @@ static void eval_moved(const struct ta_prog *p, double t, const struct pts *q, d
     assert_int_equal(ta_eval(p, t, q->n, q->x, q->y, q->z, ox, oy, oz, NULL), 0);
 }
 
+/* Relative to the point's largest coordinate (at least 1): measured 2.47e-15. */
 static double tol_of(const double r[3])
 {
     double m = fmax(fabs(r[0]), fmax(fabs(r[1]), fabs(r[2])));
-    return 1e-12 * (m > 1 ? m : 1);
+    return 2e-14 * (m > 1 ? m : 1);
 }
 
 /* Checks a stack of motions against the independent formulas at the points
@@ -556,7 +557,8 @@ static void check_stack(const struct mp *m, int nm, int loop, const struct pts *
             assert_near(ox[j], r[0], tol);
             assert_near(oy[j], r[1], tol);
             assert_near(oz[j], r[2], tol);
-            assert_near(v[j], 0.5 + 0.5 * ta_fbm3(4 * r[0], 4 * r[1], 4 * r[2], &fp), 1e-12);
+            /* measured 1.09e-14 */
+            assert_near(v[j], 0.5 + 0.5 * ta_fbm3(4 * r[0], 4 * r[1], 4 * r[2], &fp), 1e-13);
         }
     }
     ta_prog_destroy(&sp);
@@ -783,9 +785,9 @@ static void test_cycloid_is_papers(void **state)
             P2[0] -= 0.05 * (1 - 0.2 * cos(angle));
             P2[1] -= 0.05 * (fi - 0.2 * sin(angle));
             P2[2] -= -0.5 * ntime;
-            assert_near(ox[j], P2[0], 1e-15);
-            assert_near(oy[j], P2[1], 1e-15);
-            assert_near(oz[j], P2[2], 1e-15);
+            assert_near(ox[j], P2[0], 0);
+            assert_near(oy[j], P2[1], 0);
+            assert_near(oz[j], P2[2], 0);
         }
     }
     /* and fi = phase_y shifts y by -0.05 fi */
@@ -837,9 +839,9 @@ static void test_lens_is_papers(void **state)
             for (k = 0; k < 3; k++)
                 P2[k] = P[k] + ntime * away[k];
             /* the displacement field P2 - P */
-            assert_near(ox[j] - P[0], P2[0] - P[0], 1e-15);
-            assert_near(oy[j] - P[1], P2[1] - P[1], 1e-15);
-            assert_near(oz[j] - P[2], P2[2] - P[2], 1e-15);
+            assert_near(ox[j] - P[0], P2[0] - P[0], 0);
+            assert_near(oy[j] - P[1], P2[1] - P[1], 0);
+            assert_near(oz[j] - P[2], P2[2] - P[2], 0);
         }
     }
     assert_true(inside >= 4 && outside >= 4);
@@ -870,9 +872,9 @@ static void test_defaults(void **state)
             for (j = 0; j < q->n; j++) {
                 double P[3] = { q->x[j], q->y[j], q->z[j] }, r[3];
                 ref_motion(&m, 0, t, P, r);
-                assert_near(ox[j], r[0], 1e-12);
-                assert_near(oy[j], r[1], 1e-12);
-                assert_near(oz[j], r[2], 1e-12);
+                assert_near(ox[j], r[0], 1e-15); /* measured 1.11e-16 */
+                assert_near(oy[j], r[1], 1e-15); /* measured 1.11e-16 */
+                assert_near(oz[j], r[2], 2e-15); /* measured 2.22e-16 */
             }
         }
         ta_prog_destroy(&p);
@@ -1053,8 +1055,8 @@ static void test_time_zero(void **state)
         p = moved_prog(s);
         eval_moved(p, 0, q, ox, oy, oz);
         for (j = 0; j < q->n; j++) {
-            assert_near(ox[j], q->x[j] - 0.3 * (1 - 0.6), 1e-15);
-            assert_near(oy[j], q->y[j] - 0.2 * 1.5, 1e-15);
+            assert_near(ox[j], q->x[j] - 0.3 * (1 - 0.6), 0);
+            assert_near(oy[j], q->y[j] - 0.2 * 1.5, 0);
             assert_true(oz[j] == q->z[j]);
         }
         ta_prog_destroy(&p);
@@ -1188,10 +1190,11 @@ static void test_loop_periodic(void **state)
                 maxd = fmax(maxd, fabs(v0[j] - v1[j]));
             if (loop) {
                 for (j = 0; j < q->n; j++) {
-                    assert_near(r0[j], r1[j], 1e-9);
-                    assert_near(g0[j], g1[j], 1e-9);
-                    assert_near(b0[j], b1[j], 1e-9);
-                    assert_near(v0[j], v1[j], 1e-9);
+                    /* measured 6.66e-16 */
+                    assert_near(r0[j], r1[j], 6e-15);
+                    assert_near(g0[j], g1[j], 6e-15);
+                    assert_near(b0[j], b1[j], 6e-15);
+                    assert_near(v0[j], v1[j], 6e-15);
                 }
             } else {
                 /* without loop mode these motions do not come back */
@@ -1217,9 +1220,9 @@ static void test_loop_periodic(void **state)
         eval_moved(p, 0, q, ox, oy, oz);
         eval_moved(p, 1, q, px, py, pz);
         for (j = 0; j < q->n; j++) {
-            assert_near(ox[j], px[j], 1e-9);
-            assert_near(oy[j], py[j], 1e-9);
-            assert_near(oz[j], pz[j], 1e-9);
+            assert_near(ox[j], px[j], 0);
+            assert_near(oy[j], py[j], 1e-16); /* measured 1.39e-17 */
+            assert_near(oz[j], pz[j], 2e-16); /* measured 2.78e-17 */
         }
         ta_prog_destroy(&p);
         ta_scene_destroy(&s);
@@ -1414,12 +1417,12 @@ static void test_degenerate_points(void **state)
     add_motion(s, &m);
     p = moved_prog(s);
     eval_moved(p, 0.5, &q, ox, oy, oz);
-    assert_near(ox[0], 0.5, 1e-15);
-    assert_near(oy[0], 0, 1e-15);
-    assert_near(oz[0], 0, 1e-15);
+    assert_near(ox[0], 0.5, 0);
+    assert_near(oy[0], 0, 0);
+    assert_near(oz[0], 0, 0);
     assert_true(ox[1] == 0 && oy[1] == 0 && oz[1] == 0);
     assert_true(ox[2] == 0 && oy[2] == 0);
-    assert_near(oz[2], 0.3 + 0.3 * exp(-0.09 / 0.25), 1e-15);
+    assert_near(oz[2], 0.3 + 0.3 * exp(-0.09 / 0.25), 0);
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
     /* sphere: inside the ball nothing moves; radius 0 at the centre */
@@ -1436,8 +1439,8 @@ static void test_degenerate_points(void **state)
     p = moved_prog(s);
     eval_moved(p, 0.5, &q, ox, oy, oz);
     assert_true(ox[0] == 0 && oy[0] == 0 && oz[0] == 0);
-    assert_near(ox[1], 0.1 * (1 + 2 * exp(-0.03 / 0.25)), 1e-15);
-    assert_near(ox[2], 0.25 * (1 + 2 * exp(-0.0625 / 0.25)), 1e-15);
+    assert_near(ox[1], 0.1 * (1 + 2 * exp(-0.03 / 0.25)), 0);
+    assert_near(ox[2], 0.25 * (1 + 2 * exp(-0.0625 / 0.25)), 0);
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
     /* spiral: the axis does not move, the drift leaves the height alone */
@@ -1466,10 +1469,10 @@ static void test_degenerate_points(void **state)
     add_motion(s, &m);
     p = moved_prog(s);
     eval_moved(p, 0.6, &q, ox, oy, oz);
-    assert_near(ox[0], -1, 1e-15);
-    assert_near(ox[1], 2, 1e-15);
-    assert_near(ox[2], 0.5, 1e-15);
-    assert_near(oy[2], 0.4, 1e-15);
+    assert_near(ox[0], -1, 0);
+    assert_near(ox[1], 2, 0);
+    assert_near(ox[2], 0.5, 0);
+    assert_near(oy[2], 0.4, 0);
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
 }

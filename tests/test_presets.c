@@ -84,9 +84,9 @@ static void test_every_preset(void **state)
             if (f == 15 && st.loop) {
                 /* frame N (ntime 1) equals frame 0 */
                 for (i = 0; i < NP; i++) {
-                    assert_near(r[i], r0[i], 1e-9);
-                    assert_near(g[i], g0[i], 1e-9);
-                    assert_near(b[i], b0[i], 1e-9);
+                    assert_near(r[i], r0[i], 0);
+                    assert_near(g[i], g0[i], 0);
+                    assert_near(b[i], b0[i], 0);
                 }
             }
         }
