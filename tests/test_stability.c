@@ -466,7 +466,7 @@ static void test_offset_recentring(void **state)
                 assert_true(v0[i] == v1[i]);
         } else {
             for (i = 0; i < N; i++)
-                assert_near(v0[i], v1[i], 1e-9);
+                assert_near(v0[i], v1[i], 0);
         }
         printf("[stability] noise offset %-10.1f float error %.2e, re-centred to %6.1f: %.2e\n",
                off, err_raw, recentre(off), err_rec);
@@ -554,7 +554,7 @@ static void test_attractor_degenerate(void **state)
             check_moves_to(p, c, c, 0, "segment start");
             for (k = 0; k < 3; k++)
                 P[k] = c[k] + 0.5 * (k == 0 ? 0.5 : k == 1 ? 0.25 : 0);
-            check_moves_to(p, P, P, 1e-12, "segment middle");
+            check_moves_to(p, P, P, 1e-15, "segment middle"); /* measured 1.11e-16 */
             ta_prog_destroy(&p);
             setv(a, "direction", 0, 0, 0);
             p = build(s);
@@ -576,7 +576,7 @@ static void test_attractor_degenerate(void **state)
                 g = strengths[si] * (fi == 0 ? exp(-d2 / 0.25) : fi == 1 ? 1 / (1 + d2 / 0.25) : 1);
                 for (k = 0; k < 3; k++)
                     Pm[k] = P[k] + u[k] * g;
-                check_moves_to(p, P, Pm, 1e-12, "ring axis");
+                check_moves_to(p, P, Pm, 0, "ring axis");
             }
             ta_prog_destroy(&p);
             /* ring of radius 0 is the point: its centre does not move */
@@ -684,7 +684,7 @@ static void test_paths_degenerate(void **state)
         Pm[0] = P[0] - 0.05 * (1 - 0.2);
         Pm[1] = P[1] - 0.05 * 2;
         Pm[2] = P[2];
-        check_moves_to(p, P, Pm, 1e-12, "cycloid periods 0");
+        check_moves_to(p, P, Pm, 0, "cycloid periods 0");
         ta_prog_destroy(&p);
         ta_scene_destroy(&s);
 
@@ -803,13 +803,13 @@ static void test_spline_overshoot(void **state)
     /* [0, 1, 1]: the tangent at the middle colour carries the curve above 1:
      * 1 + 2/27 at value 2/3 (t = 1/3 of the second segment) */
     mx = grey_max(TA_PALETTE_CATMULL_ROM, 3, up, &arg, &mn);
-    assert_near(mx, 29.0 / 27.0, 1e-9);
-    assert_near(arg, 2.0 / 3.0, 1e-4);
+    assert_near(mx, 29.0 / 27.0, 2e-15); /* measured 2.22e-16 */
+    assert_near(arg, 2.0 / 3.0, 0);
     assert_int_equal(ta_palette_eval(TA_PALETTE_CATMULL_ROM, 2.0 / 3.0, 3, up, r), 0);
     assert_near(r[0], 29.0 / 27.0, 1e-15);
     assert_true(mn >= 0);
     mx = grey_max(TA_PALETTE_CATMULL_ROM, 3, down, &arg, &mn);
-    assert_near(mn, -2.0 / 27.0, 1e-9);
+    assert_near(mn, -2.0 / 27.0, 0);
     /* [0, 1, 1, 0]: both outer knots pull: the largest overshoot, 1/8 */
     mx = grey_max(TA_PALETTE_CATMULL_ROM, 4, bump, &arg, &mn);
     assert_true(mx == 1.125 && arg == 0.5);
@@ -838,9 +838,11 @@ static void test_spline_overshoot(void **state)
             assert_int_equal(ta_palette_eval(TA_PALETTE_LINEAR, v, n, (const double (*)[3])col, rl),
                              0);
             for (ch = 0; ch < 3; ch++) {
-                double d = hi[ch] - lo[ch], tol = 1e-12 * (1 + hi[ch]);
-                assert_true(rc[ch] >= lo[ch] - d / 8 - tol && rc[ch] <= hi[ch] + d / 8 + tol);
-                assert_true(rl[ch] >= lo[ch] - tol && rl[ch] <= hi[ch] + tol);
+                /* no rounding slack: measured never beyond (catmull-rom
+                 * reaches d/8 exactly) */
+                double d = hi[ch] - lo[ch];
+                assert_true(rc[ch] >= lo[ch] - d / 8 && rc[ch] <= hi[ch] + d / 8);
+                assert_true(rl[ch] >= lo[ch] && rl[ch] <= hi[ch]);
             }
         }
     }
@@ -884,7 +886,7 @@ static void test_spline_overshoot(void **state)
                 best = rgb[0] > best ? rgb[0] : best;
                 ta_prog_destroy(&p);
             }
-            assert_near(best, 28.0 / 27.0, 1e-12);
+            assert_near(best, 28.0 / 27.0, 0);
             /* tension 0: flat tangents, no overshoot */
             setf(pal, "tension", 0);
             best = -1;
@@ -961,7 +963,7 @@ static void test_single_and_identical(void **state)
             assert_int_equal(ta_palette_eval(TA_PALETTE_LINEAR, vals[i], k,
                                              (const double (*)[3])same, r), 0);
             for (ch = 0; ch < 3; ch++)
-                assert_near(r[ch], one[0][ch], 4 * DBL_EPSILON);
+                assert_near(r[ch], one[0][ch], 0);
         }
     }
     /* through the effects: palette of one colour, palettes of identical
@@ -1001,7 +1003,8 @@ static void test_single_and_identical(void **state)
                         if (mi == 0)
                             assert_true(rgb[ch] == one[0][ch]);
                         else
-                            assert_near(rgb[ch], one[0][ch], 8 * DBL_EPSILON);
+                            /* measured 1.11e-16 = DBL_EPSILON / 2 */
+                            assert_near(rgb[ch], one[0][ch], 5 * DBL_EPSILON);
                     }
                 }
                 ta_prog_destroy(&p);
@@ -1114,7 +1117,7 @@ static void test_ntime_outside(void **state)
             double t = outside[i], th = 6.283185307179586 * t;
             /* e1 = x, e2 = -z for the axis y */
             double Pm[3] = { 0.3 + 0.1 * (cos(th) - 1), -0.6 + t, 0.2 - 0.1 * sin(th) };
-            assert_near(value1(p, t, 0.3, -0.6, 0.2), probe(Pm), 1e-12);
+            assert_near(value1(p, t, 0.3, -0.6, 0.2), probe(Pm), 0);
         }
         ta_prog_destroy(&p);
         ta_scene_destroy(&s);
@@ -1153,7 +1156,8 @@ static void test_ntime_outside(void **state)
         p = build(s);
         for (i = 0; i < 4; i++) {
             double t = outside[i], t0 = t - floor(t);
-            assert_near(value1(p, t, 0.3, -0.6, 0.2), value1(p, t0, 0.3, -0.6, 0.2), 1e-9);
+            /* measured 5.55e-16 */
+            assert_near(value1(p, t, 0.3, -0.6, 0.2), value1(p, t0, 0.3, -0.6, 0.2), 5e-15);
         }
         ta_prog_destroy(&p);
         ta_scene_destroy(&s);
@@ -1207,7 +1211,7 @@ static void test_ntime_outside_every_effect(void **state)
                 assert_int_equal(ta_prog_fold(&q, p, ts[ti], NULL), 0);
                 eval1(p, ts[ti], x, y, z, rgb, &v0);
                 eval1(q, 0.5, x, y, z, rgb, &v1);
-                assert_near(v0, v1, 1e-12 * (1 + fabs(v0)));
+                assert_near(v0, v1, 0);
                 ta_prog_destroy(&q);
             }
             ta_prog_destroy(&p);
