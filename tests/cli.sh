@@ -494,7 +494,8 @@ g_compare() {
         mkdir fr
         expect "render the reference frame" 0 "$T" render flame --frames 8 --size 64x64 --range 3:3 --depth 16 --linear --quiet -o fr/flame-frame%d-64.png
         that "--range 3:3: only that frame" is fr "flame-frame3-64.png"
-        expect "frame 3 within 1/65535 of tests/data/flame-frame3-64.png" 0 "$T" compare --tolerance 0.0000153 "$ref" fr/flame-frame3-64.png
+        # measured: identical (the stored frame is the C reference's own)
+        expect "frame 3 identical to tests/data/flame-frame3-64.png" 0 "$T" compare --tolerance 0 "$ref" fr/flame-frame3-64.png
     else
         bad "no reference image $ref"
     fi
@@ -517,7 +518,9 @@ g_pov() {
     that "pov: the 2 frames" is . "err out p-0.png p-1.png ptmp"
     that "pov: its private directory removed" is ptmp "-"
     expect "render the same frames" 0 "$T" render flame --frames 2 --size 32x32 --depth 16 --quiet -o r-%d.png
-    expect "POV-Ray's frames = the C reference's" 0 "$T" compare --tolerance 0.0001 p-%d.png r-%d.png
+    # one 16-bit step as in render.sh (POV-Ray's colours are single precision;
+    # measured identical for these two frames)
+    expect "POV-Ray's frames = the C reference's" 0 "$T" compare --tolerance 1.55e-5 p-%d.png r-%d.png
     expect "pov without SCENE" 2 "$T" pov --frames 2 -o q-%d.png
     that "pov without SCENE: message" err_has "a scene file or preset name is required"
     that "no temporary files left by pov" no_temps .

@@ -1083,7 +1083,9 @@ static void test_conformance_native_splines(void **state)
         report(fold ? "exact with POV-Ray's splines, folded" : "exact with POV-Ray's splines",
                &st);
         assert_int_equal(st.bad, 0);
-        assert_true(st.maxrel <= 1e-9);
+        /* POV-Ray's spline arithmetic rounds differently: measured 4.44e-16 */
+        assert_true(st.maxabs <= 4e-15);
+        assert_true(st.maxrel <= 4e-15);
     }
     points_free(&pt);
     for (i = 0; i < np; i++)
@@ -1162,8 +1164,8 @@ static void check_channel(int c, double in, double got, double want)
             print_error("pigment channel %d of %g: %.17g, want %g\n", c, in, got, want);
         assert_true(got == want);
     } else {
-        /* colours are single precision in POV-Ray */
-        assert_near(got, want, 2e-7);
+        /* colours are single precision in POV-Ray (measured 1.79e-8) */
+        assert_near(got, want, 1.7e-7);
     }
 }
 
