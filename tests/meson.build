@@ -19,16 +19,21 @@ unit_tests = {
   'detail': 'test_detail.c',
   'expand': 'test_expand.c',
 }
+unit_exes = {}
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,
     dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
   test(name, exe, suite: 'unit', timeout: 300)
+  unit_exes += {name: exe}
 endforeach
 
-# POV-Ray conformance: emitted functions evaluated by POV-Ray against ta_eval.
+# The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,
+# errors) and needs no POV-Ray; 'pov' evaluates the emitted functions in
+# POV-Ray against ta_eval and renders (exit 77, skipped, without povray).
 test_pov = executable('test_pov', 'test_pov.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
-test('pov', test_pov, suite: 'render', timeout: 600)
+test('pov emit', test_pov, args: ['emit'], suite: 'unit', timeout: 300)
+test('pov', test_pov, args: ['povray'], suite: 'render', timeout: 600)
 # POV-Ray renders the reference renderer's images: every preset and the camera scenes of
 # tests/data; exact mode to one 16-bit step, native mode measured (tests/render.sh).
 test('render images', find_program('render.sh'),
@@ -36,6 +41,15 @@ test('render images', find_program('render.sh'),
   suite: 'render',
   is_parallel: false,
   timeout: 900)
+
+# A missing tool is a skip (exit 77), and a failure when TA_REQUIRE names it
+# (tests/require.sh, tests/test_common.h): tests that need povray, iinfo,
+# groff or de_DE.UTF-8 run with them hidden (tests/missing-tools.sh).
+test('missing tools', find_program('missing-tools.sh'),
+  args: [meson.project_build_root(), meson.project_source_root()],
+  depends: [test_pov, unit_exes['locale'], texanim_exe],
+  suite: 'render',
+  timeout: 300)
 
 # Stability where methods fail: large coordinates, degenerate motions,
 # overshoot, time outside [0,1], non-finite input, a sweep of random scenes.

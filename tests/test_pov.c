@@ -13,7 +13,9 @@
  *
  * POV-Ray runs in a private mkdtemp directory with HOME pointed there (an
  * empty $HOME/.povray/3.7/povray.conf) and POVINI set to an INI written
- * there. Without povray on PATH the POV-Ray tests are skipped.
+ * there. Two tests (see main()): `test_pov emit` (structure, INI, errors)
+ * needs no POV-Ray; `test_pov povray` (conformance, pigments, renders)
+ * exits 77 without povray on PATH, or fails when TA_REQUIRE names povray.
  */
 #include <dirent.h>
 #include <fcntl.h>
@@ -89,38 +91,6 @@ struct sandbox {
     char home[128];
     char ini[128];
 };
-
-static int have_povray(void)
-{
-    const char *path = getenv("PATH");
-    char buf[4096];
-    const char *s = path;
-    if (!path)
-        return 0;
-    while (*s) {
-        const char *e = strchr(s, ':');
-        size_t n = e ? (size_t)(e - s) : strlen(s);
-        if (n && n < sizeof(buf) - 16) {
-            memcpy(buf, s, n);
-            memcpy(buf + n, "/povray", 8);
-            if (access(buf, X_OK) == 0)
-                return 1;
-        }
-        if (!e)
-            break;
-        s = e + 1;
-    }
-    return 0;
-}
-
-/* POV-Ray tests are skipped, with a message, when povray is missing. */
-static int need_povray(void)
-{
-    if (have_povray())
-        return 1;
-    print_message("povray is not on PATH: test skipped\n");
-    return 0;
-}
 
 static void sb_write(const struct sandbox *sb, const char *name, const char *text, size_t len)
 {
@@ -534,15 +504,16 @@ static void points_free(struct points *pt)
 }
 
 /* TSTP(v) prints v so that it reads back exactly: %.20f for |v| >= 1e-3
- * (17 or more significant digits), otherwise (down to 1e-307) a mantissa
- * scaled by an exact power of two and its exponent ("m p k" = m * 2^k);
- * each record ends with ';'. */
+ * (17 or more significant digits), otherwise, subnormal numbers included,
+ * a mantissa in [1, 2) scaled by exact powers of two (two factors: 2^1074
+ * alone would overflow) and its exponent ("m p k" = m * 2^k); zero prints
+ * as zero. Each record ends with ';'. */
 static const char tstp_macro[] =
     "#macro TSTP(V)\n"
     "  #local TSTA = abs(V);\n"
-    "  #if (TSTA * 1e3 < 1 & TSTA * 1e300 * 1e7 > 1)\n"
+    "  #if (TSTA * 1e3 < 1 & TSTA > 0)\n"
     "    #local TSTK = floor(ln(TSTA) / ln(2));\n"
-    "    #debug concat(str(V * pow(2, -TSTK), 0, 20), \"p\", str(TSTK, 0, 0), \";\\n\")\n"
+    "    #debug concat(str(V * pow(2, 600) * pow(2, -TSTK - 600), 0, 20), \"p\", str(TSTK, 0, 0), \";\\n\")\n"
     "  #else\n"
     "    #debug concat(str(V, 0, 20), \";\\n\")\n"
     "  #end\n"
@@ -631,7 +602,7 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
 struct stats {
     double maxabs, maxrel;
     size_t n, same, bad;
-    size_t differ; /* not bit-identical (beyond 1e-307, where printing is exact) */
+    size_t differ; /* not bit-identical */
 };
 
 static void cmp_value(struct stats *st, double pv, double ref, const char *what, size_t unit,
@@ -655,8 +626,7 @@ static void cmp_value(struct stats *st, double pv, double ref, const char *what,
     }
     d = fabs(pv - ref);
     rel = d / (fabs(ref) > 1 ? fabs(ref) : 1);
-    if (fabs(ref) >= 1e-307 || fabs(pv) >= 1e-307)
-        st->differ++;
+    st->differ++;
     if (d > st->maxabs)
         st->maxabs = d;
     if (rel > st->maxrel)
@@ -764,6 +734,66 @@ static void report(const char *what, const struct stats *st)
                   what, st->n, st->same, st->differ, st->maxabs, st->maxrel, st->bad);
 }
 
+/* The read-back itself is exact: values made in SDL as m * pow(2, k),
+ * normal, subnormal down to 2^-1074, zero, negative, around the 1e-3
+ * switch of TSTP and large, printed by TSTP and read by read_record, equal
+ * ldexp(m, k) bit for bit. Without it "bit for bit" could hide a rounding
+ * in the printing (as it did below 1e-307 before). */
+static void test_readback_exact(void **state)
+{
+    static const struct { double m; int k; } vals[] = {
+        { 1, -1074 }, { -3, -1074 }, { 12345, -1074 }, { 1.5, -1030 }, { -1.75, -1023 },
+        { 1, -1022 }, { 1.9999999999999998, -1022 }, { 1.2345678901234567, -700 },
+        { -1, -11 }, { 1.0000000000000002, -10 }, { 1.9999999999999998, -10 },
+        { 1, -9 }, { -1.3333333333333333, 0 }, { 1.1, 40 }, { -1.5, 1000 }, { 0, 0 },
+    };
+    size_t nv = sizeof(vals) / sizeof(vals[0]), i;
+    struct sandbox sb;
+    struct tbuf scene;
+    const char *args[8];
+    char *out, *s, *e;
+    double secs;
+    int status;
+    (void)state;
+    memset(&scene, 0, sizeof(scene));
+    tb_puts(&scene, "#version 3.7;\n");
+    tb_puts(&scene, tstp_macro);
+    for (i = 0; i < nv; i++) /* m * 2^k is exact: the m have few enough bits */
+        tb_printf(&scene, "TSTP(%.17g * pow(2, %d))\n", vals[i].m, vals[i].k);
+    sb_open(&sb);
+    sb_write(&sb, "rb.pov", scene.d, scene.n);
+    args[0] = "+Irb.pov";
+    args[1] = "+W1";
+    args[2] = "+H1";
+    args[3] = "-D";
+    args[4] = "-F";
+    args[5] = "+GDdebug.txt";
+    args[6] = NULL;
+    status = sb_run(&sb, args, &secs);
+    sb_report(&sb, "read-back", status, secs);
+    assert_int_equal(status, 0);
+    out = sb_read(&sb, "debug.txt", NULL);
+    assert_non_null(out);
+    for (s = e = out; *s; s++)
+        if (*s != ' ' && *s != '\n' && *s != '\r' && *s != '\t')
+            *e++ = *s;
+    *e = 0;
+    s = out;
+    for (i = 0; i < nv; i++) {
+        double got, want = ldexp(vals[i].m, vals[i].k);
+        assert_int_equal(read_record(&s, &got), 0);
+        if (memcmp(&got, &want, sizeof(got)) != 0 && !(got == 0 && want == 0)) {
+            print_error("read-back of %.17g * 2^%d: %a, want %a\n", vals[i].m, vals[i].k, got,
+                        want);
+            fail();
+        }
+    }
+    assert_int_equal(*s, 0);
+    free(out);
+    tb_free(&scene);
+    sb_close(&sb);
+}
+
 /* Every op of the IR, with varying, mixed and uniform arguments, at three
  * times (unfolded: POV-Ray computes the uniform values from ntime). */
 static void test_conformance_ops(void **state)
@@ -777,8 +807,6 @@ static void test_conformance_ops(void **state)
     int op, var, k;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
         if (op == TA_OP_CALL) /* only in expanded programs */
             continue;
@@ -907,8 +935,6 @@ static void test_conformance_effects(void **state)
     int w, k, fold;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     for (w = 0; w < 4; w++)
         progs[w] = effect_prog(w);
     for (w = 0; w < 4; w++)
@@ -934,9 +960,9 @@ static void test_conformance_effects(void **state)
 }
 
 /* Appends every preset's program to progs and a unit per preset and time
- * (two times) to units; `splines` sets ep.native_splines. */
+ * (ntimes times) to units; `splines` sets ep.native_splines. */
 static void preset_units(struct unit *units, size_t *nu, ta_prog **progs, size_t *np,
-                         const double times[2], int splines)
+                         const double *times, int ntimes, int splines)
 {
     struct ta_error err;
     size_t i;
@@ -946,7 +972,7 @@ static void preset_units(struct unit *units, size_t *nu, ta_prog **progs, size_t
         assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
         assert_int_equal(ta_prog_create(&progs[*np], s, NULL, &err), 0);
         ta_scene_destroy(&s);
-        for (k = 0; k < 2; k++) {
+        for (k = 0; k < ntimes; k++) {
             units[*nu].p = progs[*np];
             units[*nu].t = times[k];
             units[*nu].native = 0;
@@ -971,9 +997,7 @@ static void test_conformance_presets(void **state)
     struct ta_error err;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
-    preset_units(units, &nu, progs, &np, times, 0);
+    preset_units(units, &nu, progs, &np, times, 2, 0);
     for (i = 0; i < ta_effect_count(); i++) {
         const struct ta_effect_info *ei = ta_effect_info_get(i);
         ta_scene *s = NULL;
@@ -995,6 +1019,42 @@ static void test_conformance_presets(void **state)
     report("exact, every preset and effect kind", &st);
     assert_int_equal(st.bad, 0);
     assert_true(st.maxrel <= 1e-9);
+    assert_int_equal(st.differ, 0);
+    points_free(&pt);
+    for (i = 0; i < np; i++)
+        ta_prog_destroy(&progs[i]);
+}
+
+/* Every preset's default include (part "include", exact mode, no options)
+ * of the unfolded program, as a user includes it: `#declare ntime = T;`
+ * before it, at three times; POV-Ray's values equal ta_eval's at those
+ * times bit for bit. */
+static void test_conformance_presets_unfolded(void **state)
+{
+    static const double times[3] = { 0.23, 0.61, 1 };
+    struct unit units[96];
+    ta_prog *progs[32];
+    size_t nu = 0, np = 0, i;
+    struct points pt;
+    struct stats st;
+    (void)state;
+    memset(units, 0, sizeof(units));
+    assert_true(ta_preset_count() <= 32);
+    preset_units(units, &nu, progs, &np, times, 3, 0);
+    /* they are animated: the include reads ntime */
+    for (i = 0; i < np; i++) {
+        char *inc = emit_text(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+        assert_true(ta_prog_uses_time(progs[i]));
+        assert_non_null(strstr(inc, "#ifndef (ntime) #declare ntime = 0; #end"));
+        free(inc);
+    }
+    points_make(&pt, 40, 0x0f01du, 1.5);
+    memset(&st, 0, sizeof(st));
+    run_conformance("presets, unfolded", units, nu, &pt, 0, NULL, &st, 1);
+    report("exact, every preset unfolded (ntime declared before the include)", &st);
+    assert_int_equal(st.n, 4 * pt.n * nu);
+    assert_int_equal(st.bad, 0);
+    assert_int_equal(st.differ, 0);
     points_free(&pt);
     for (i = 0; i < np; i++)
         ta_prog_destroy(&progs[i]);
@@ -1014,9 +1074,7 @@ static void test_conformance_native_splines(void **state)
     int fold, ncubic = 0;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
-    preset_units(units, &nu, progs, &np, times, 1);
+    preset_units(units, &nu, progs, &np, times, 2, 1);
     for (i = 0; i < np; i++) {
         char *inc = emit_text_sp(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0, 1);
         ncubic += strstr(inc, "cubic_spline") != NULL;
@@ -1032,7 +1090,9 @@ static void test_conformance_native_splines(void **state)
         report(fold ? "exact with POV-Ray's splines, folded" : "exact with POV-Ray's splines",
                &st);
         assert_int_equal(st.bad, 0);
-        assert_true(st.maxrel <= 1e-9);
+        /* POV-Ray's spline arithmetic rounds differently: measured 4.44e-16 */
+        assert_true(st.maxabs <= 4e-15);
+        assert_true(st.maxrel <= 4e-15);
     }
     points_free(&pt);
     for (i = 0; i < np; i++)
@@ -1050,8 +1110,6 @@ static void test_conformance_clock(void **state)
     int k;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     progs[0] = effect_prog(1);
     progs[1] = effect_prog(2);
     progs[2] = op_prog(TA_OP_FBM, VAR_MIXED, 11, 0, 7);
@@ -1085,8 +1143,6 @@ static void test_native_parses(void **state)
     int k;
     (void)state;
     memset(units, 0, sizeof(units));
-    if (!need_povray())
-        skip();
     progs[0] = effect_prog(0);
     progs[1] = effect_prog(2);
     progs[2] = op_prog(TA_OP_VNOISE3, VAR_VARYING, 5, 0, 7);
@@ -1115,8 +1171,8 @@ static void check_channel(int c, double in, double got, double want)
             print_error("pigment channel %d of %g: %.17g, want %g\n", c, in, got, want);
         assert_true(got == want);
     } else {
-        /* colours are single precision in POV-Ray */
-        assert_near(got, want, 2e-7);
+        /* colours are single precision in POV-Ray (measured 1.79e-8) */
+        assert_near(got, want, 1.7e-7);
     }
 }
 
@@ -1135,8 +1191,6 @@ static void test_pigment_exact(void **state)
     size_t i, j, nv = sizeof(vals) / sizeof(vals[0]);
     int status, c;
     (void)state;
-    if (!need_povray())
-        skip();
     p = prog_new();
     P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
     X = ta_ir_op1(&p->ir, TA_OP_VX, P);
@@ -1494,11 +1548,6 @@ static void test_two_prefixes(void **state)
     double secs;
     int status;
     (void)state;
-    if (!need_povray()) {
-        ta_prog_destroy(&a);
-        ta_prog_destroy(&b);
-        skip();
-    }
     memset(&scene, 0, sizeof(scene));
     tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
                     "#declare ntime = 0.5;\n");
@@ -1601,12 +1650,10 @@ static void test_render(void **state)
     static const double pal[3][3] = { { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 0.5 } };
     const char *args[12];
     char *text, *img;
-    size_t len;
+    size_t len = 0;
     double secs, *rgb, ref[W * H * 3], maxd = 0;
     int status, w, h, i, pass;
     (void)state;
-    if (!need_povray())
-        skip();
     assert_int_equal(ta_scene_create(&s, NULL), 0);
     assert_int_equal(ta_scene_get_settings(s, &st), 0);
     st.width = W;
@@ -1692,21 +1739,43 @@ static void test_render(void **state)
     ta_scene_destroy(&s);
 }
 
-int main(void)
+/* Two groups, two tests: `test_pov emit` needs no POV-Ray (the emitted
+ * text); `test_pov povray` runs POV-Ray and, when it is missing, exits 77
+ * (skipped) or 1 (TA_REQUIRE=povray) before running anything. Without an
+ * argument both run. */
+int main(int argc, char **argv)
 {
-    const struct CMUnitTest tests[] = {
+    const struct CMUnitTest emit_tests[] = {
         cmocka_unit_test(test_structure),
         cmocka_unit_test(test_ini),
         cmocka_unit_test(test_errors),
+    };
+    const struct CMUnitTest povray_tests[] = {
+        cmocka_unit_test(test_readback_exact),
         cmocka_unit_test(test_pigment_exact),
         cmocka_unit_test(test_two_prefixes),
         cmocka_unit_test(test_conformance_effects),
         cmocka_unit_test(test_conformance_presets),
+        cmocka_unit_test(test_conformance_presets_unfolded),
         cmocka_unit_test(test_conformance_clock),
         cmocka_unit_test(test_conformance_native_splines),
         cmocka_unit_test(test_conformance_ops),
         cmocka_unit_test(test_native_parses),
         cmocka_unit_test(test_render),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    const char *group = argc > 1 ? argv[1] : "";
+    int all = argc < 2, failed = 0, need;
+    if (argc > 2 || (!all && strcmp(group, "emit") && strcmp(group, "povray"))) {
+        fprintf(stderr, "usage: %s [emit|povray]\n", argv[0]);
+        return 2;
+    }
+    if (all || !strcmp(group, "emit"))
+        failed += cmocka_run_group_tests_name("emit", emit_tests, NULL, NULL);
+    if (all || !strcmp(group, "povray")) {
+        need = test_require("povray", test_have_program("povray"));
+        if (need)
+            return failed ? 1 : need;
+        failed += cmocka_run_group_tests_name("povray", povray_tests, NULL, NULL);
+    }
+    return failed ? 1 : 0;
 }
