@@ -56,6 +56,7 @@ lib_sources = files(
   'lib/emit.c',
   'lib/loader.c',
   'lib/presets.c',
+  'lib/stats.c',
   'effects/registry.c',
   'effects/fbm.c',
   'effects/noise.c',

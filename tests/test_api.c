@@ -256,6 +256,111 @@ static void test_prog_errors(void **state)
     ta_prog_destroy(NULL);
 }
 
+/* ta_prog_stats against facts known without it: the planet preset's scene
+ * file (effects/presets/planet.yaml: one terrain of 8 octaves, a linear
+ * palette of 9 colours, the gain bound to time) and a scene built here. */
+static void test_prog_stats(void **state)
+{
+    static const double first[3] = { 0.01, 0.02, 0.15 }, last[3] = { 0.95, 0.95, 0.95 };
+    ta_scene *s = NULL;
+    ta_prog *p = NULL, *f = NULL;
+    ta_effect *e = NULL;
+    struct ta_error err;
+    struct ta_prog_stats st;
+    struct ta_binding b;
+    size_t k, sum = 0, fbm = (size_t)-1, splinev = (size_t)-1;
+    double oct = -1;
+    (void)state;
+    assert_int_equal(ta_prog_stats(NULL, &st), TA_ERR_INVAL);
+    assert_null(ta_prog_op_name(TA_PROG_STATS_MAX_OPS));
+
+    assert_int_equal(ta_scene_load_preset(&s, "planet", NULL, &err), 0);
+    assert_int_equal(ta_effect_get_float(ta_scene_get(s, TA_EFFECT_BASE, 0), "octaves", &oct), 0);
+    assert_true(oct == 8);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    assert_int_equal(ta_prog_stats(p, NULL), TA_ERR_INVAL);
+    assert_int_equal(ta_prog_stats(p, &st), 0);
+    assert_int_equal(st.nodes, ta_prog_size(p));
+    assert_true(st.varying > 0 && st.varying < st.nodes);
+    assert_true(st.nops > 0 && st.nops <= TA_PROG_STATS_MAX_OPS);
+    assert_null(ta_prog_op_name(st.nops));
+    for (k = 0; k < st.nops; k++) {
+        assert_non_null(ta_prog_op_name(k));
+        if (!strcmp(ta_prog_op_name(k), "fbm"))
+            fbm = k;
+        if (!strcmp(ta_prog_op_name(k), "splinev"))
+            splinev = k;
+        sum += st.ops[k];
+    }
+    for (; k < TA_PROG_STATS_MAX_OPS; k++)
+        assert_int_equal(st.ops[k], 0);
+    assert_int_equal(sum, st.nodes);
+    assert_string_equal(ta_prog_op_name(0), "const");
+    assert_true(fbm < st.nops && splinev < st.nops);
+    assert_int_equal(st.ops[fbm], 1);     /* the terrain's fractal sum */
+    assert_int_equal(st.ops[splinev], 1); /* the palette */
+    assert_true(st.octaves == oct);
+    assert_int_equal(st.noise_calls, 8);
+    assert_int_equal(st.open_octaves, 0);
+    assert_int_equal(st.uses_time, 1);
+    assert_int_equal(st.uses_time, ta_prog_uses_time(p));
+    /* the palette: its colours with the ends doubled, linear */
+    assert_int_equal(st.color_map, TA_SPLINE_LINEAR);
+    assert_int_equal(st.color_nknots, 9 + 2);
+    for (k = 0; k < 3; k++) {
+        assert_true(st.color_knots[0][k] == first[k] && st.color_knots[1][k] == first[k]);
+        assert_true(st.color_knots[9][k] == last[k] && st.color_knots[10][k] == last[k]);
+    }
+    assert_int_equal(ta_spline_check((enum ta_spline_basis)st.color_map, st.color_nknots, NULL), 0);
+    /* folded: no time left, the same noise */
+    assert_int_equal(ta_prog_fold(&f, p, 0.5, &err), 0);
+    assert_int_equal(ta_prog_stats(f, &st), 0);
+    assert_int_equal(st.uses_time, 0);
+    assert_int_equal(st.noise_calls, 8);
+    assert_int_equal(st.color_nknots, 11);
+    ta_prog_destroy(&f);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+
+    /* A scene built here: a 3-D noise (1), an fBm of 3.5 octaves (4) and a
+     * vector-noise perturbation (3); no colour map. */
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "noise", NULL, &err), 0);
+    assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+    assert_int_equal(ta_effect_set_float(e, "octaves", 3.5, &err), 0);
+    assert_int_equal(ta_scene_add(s, "perturb", NULL, &err), 0);
+    assert_int_equal(ta_effect_set_enum(ta_scene_get(s, TA_EFFECT_MOTION, 0), "noise", "vector",
+                                        &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    assert_int_equal(ta_prog_stats(p, &st), 0);
+    assert_int_equal(st.noise_calls, 1 + 4 + 3);
+    assert_true(st.octaves == 3.5);
+    assert_int_equal(st.open_octaves, 0);
+    assert_int_equal(st.uses_time, 0);
+    assert_int_equal(st.color_map, -1);
+    assert_int_equal(st.color_nknots, 0);
+    ta_prog_destroy(&p);
+    /* octaves bound to time (2 + 4 ntime): not a constant until folded */
+    memset(&b, 0, sizeof(b));
+    ta_timefn_default(&b.f);
+    b.a = 2;
+    b.b = 4;
+    assert_int_equal(ta_effect_bind(e, "octaves", &b, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    assert_int_equal(ta_prog_stats(p, &st), 0);
+    assert_int_equal(st.open_octaves, 1);
+    assert_int_equal(st.noise_calls, 1 + 3);
+    assert_true(st.octaves == 0);
+    assert_int_equal(ta_prog_fold(&f, p, 0.3, &err), 0); /* 3.2 octaves */
+    assert_int_equal(ta_prog_stats(f, &st), 0);
+    assert_int_equal(st.open_octaves, 0);
+    assert_int_equal(st.noise_calls, 1 + 4 + 3);
+    assert_near(st.octaves, 3.2, 1e-12);
+    ta_prog_destroy(&f);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+}
+
 static void test_registry(void **state)
 {
     size_t i, k;
@@ -494,6 +599,7 @@ int main(void)
         cmocka_unit_test(test_strerror_and_version),
         cmocka_unit_test(test_scene_errors),
         cmocka_unit_test(test_prog_errors),
+        cmocka_unit_test(test_prog_stats),
         cmocka_unit_test(test_registry),
         cmocka_unit_test(test_emitter_registry),
         cmocka_unit_test(test_threads),

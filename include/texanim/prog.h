@@ -17,6 +17,7 @@
 
 #include "texanim/common.h"
 #include "texanim/scene.h"
+#include "texanim/spline.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -58,6 +59,45 @@ TA_API size_t ta_prog_size(const ta_prog *p);
 TA_API int ta_prog_uses_time(const ta_prog *p);
 /* The scene settings the program was built with. */
 TA_API void ta_prog_settings(const ta_prog *p, struct ta_scene_settings *st);
+
+/* Room in struct ta_prog_stats for per-op counts: at least the library's
+ * op count (checked when the library is built). Raising it changes the
+ * size of the struct. */
+#define TA_PROG_STATS_MAX_OPS 128
+
+/* Facts about a program, for tools (see ta_prog_stats). */
+struct ta_prog_stats {
+    size_t nodes;         /* IR nodes (ta_prog_size()) */
+    size_t varying;       /* nodes that depend on the point */
+    /* Of the varying nodes (a noise of a uniform argument is computed once
+     * per call, not per point): */
+    size_t noise_calls;   /* lattice noise evaluations per point: each 3-D, 4-D or
+                             signed noise counts 1, a vector noise 3, a fractal sum
+                             its octave count rounded up */
+    size_t open_octaves;  /* fractal sums whose octave count is not a constant (it
+                             changes with ntime: fold the program first); they are
+                             not in noise_calls or octaves */
+    double octaves;       /* the largest constant octave count of a fractal sum
+                             (0 when none) */
+    int uses_time;        /* ta_prog_uses_time() */
+    /* The colour map, when the colour output is one colour spline of the
+     * value output over constant knots (a palette; fold the program first
+     * when its colours change with ntime): */
+    int color_map;        /* its basis (enum ta_spline_basis), or -1 when the colour
+                             is not such a spline (then the knot fields are 0) */
+    size_t color_nknots;  /* its knot count */
+    double color_knots[TA_SPLINE_MAX_KNOTS][3]; /* its knots, linear RGB */
+    /* Node count per IR op: ops[k] for the op named ta_prog_op_name(k);
+     * entries from nops on are 0. */
+    size_t nops;          /* the library's op count */
+    size_t ops[TA_PROG_STATS_MAX_OPS];
+};
+/* Fills *st with the facts about p. Returns 0, or TA_ERR_INVAL when p or
+ * st is NULL (st is then untouched). */
+TA_API int ta_prog_stats(const ta_prog *p, struct ta_prog_stats *st);
+/* The name of IR op k (as the "ir" emitter prints it), for k below
+ * struct ta_prog_stats.nops; NULL otherwise. Static storage. */
+TA_API const char *ta_prog_op_name(size_t k);
 
 /* Evaluates n points (x[i], y[i], z[i]) at `ntime` into linear RGB.
  * Output arrays may be NULL when not wanted; `value` (the scalar texture
