@@ -106,16 +106,6 @@ static void *xmalloc(size_t n)
     return p;
 }
 
-static void *xcalloc(size_t n, size_t m)
-{
-    void *p = calloc(n ? n : 1, m ? m : 1);
-    if (!p) {
-        fprintf(stderr, PROG ": out of memory\n");
-        exit(1);
-    }
-    return p;
-}
-
 /* xorshift64*: deterministic random numbers in [0,1). */
 static unsigned long long rng_state = 0x9e3779b97f4a7c15ULL;
 static double rnd(void)
@@ -553,7 +543,7 @@ static void study_precision(int quick)
 }
 
 /* ------------------------------------------------------------------------
- * Scene helpers: preset text surgery, IR parsing, camera
+ * Scene helpers: preset text surgery, program facts, camera
  * ------------------------------------------------------------------------ */
 
 static const char *const scene_names[] = { "flame", "lens", "planet", "absorption", "apple" };
@@ -661,94 +651,10 @@ static void unbind_all(ta_scene *s)
     }
 }
 
-/* A parsed IR dump (the "ir" emitter): enough to read the colour map's
- * knots and to count noise calls. */
-struct irnode {
-    char op[16];
-    int nargs;
-    int args[TA_SPLINE_MAX_KNOTS + 4];
-    double imm[3];
-    char basis[24];
-    int uniform;
-};
-struct irprog {
-    struct irnode *n;
-    int count, out_color, out_value;
-};
-
-static void ir_free(struct irprog *ir)
-{
-    free(ir->n);
-    memset(ir, 0, sizeof(*ir));
-}
-
-static int ir_parse(const ta_prog *p, struct irprog *ir)
-{
-    struct ta_emit_params ep;
-    struct ta_text t = { NULL, 0 };
-    struct ta_error err;
-    const char *s;
-    int cap;
-    memset(ir, 0, sizeof(*ir));
-    ta_emit_params_default(&ep);
-    ep.backend = "ir";
-    if (ta_emit(p, &ep, &t, &err) < 0) {
-        fprintf(stderr, PROG ": ir dump: %s\n", err.msg);
-        return -1;
-    }
-    cap = (int)ta_prog_size(p) + 2;
-    ir->n = xcalloc((size_t)cap + 1, sizeof(*ir->n));
-    ir->count = cap;
-    for (s = t.data; *s;) {
-        const char *eol = strchr(s, '\n');
-        char line[4096];
-        size_t n = eol ? (size_t)(eol - s) : strlen(s);
-        if (n >= sizeof(line))
-            n = sizeof(line) - 1;
-        memcpy(line, s, n);
-        line[n] = 0;
-        s += eol ? n + 1 : n;
-        if (line[0] == '%') {
-            int id = atoi(line + 1);
-            char *q = strchr(line, '='), *tok, *save = NULL, *semi;
-            struct irnode *nd;
-            int nimm = 0;
-            if (id <= 0 || id >= cap || !q)
-                continue;
-            nd = &ir->n[id];
-            semi = strchr(q, ';');
-            if (semi) {
-                nd->uniform = strstr(semi, "uniform") != NULL;
-                *semi = 0;
-            }
-            tok = strtok_r(q + 1, " ", &save);
-            if (!tok)
-                continue;
-            snprintf(nd->op, sizeof(nd->op), "%s", tok);
-            while ((tok = strtok_r(NULL, " ", &save))) {
-                if (tok[0] == '%') {
-                    if (nd->nargs < (int)(sizeof(nd->args) / sizeof(nd->args[0])))
-                        nd->args[nd->nargs++] = atoi(tok + 1);
-                } else if (!strncmp(tok, "basis=", 6)) {
-                    snprintf(nd->basis, sizeof(nd->basis), "%s", tok + 6);
-                } else if (strchr(tok, '=')) {
-                    continue;
-                } else if (nimm < 3) {
-                    nd->imm[nimm++] = strtod(tok, NULL);
-                }
-            }
-        } else if (!strncmp(line, "out color %", 11)) {
-            ir->out_color = atoi(line + 11);
-        } else if (!strncmp(line, "out value %", 11)) {
-            ir->out_value = atoi(line + 11);
-        }
-    }
-    ta_text_free(&t);
-    return 0;
-}
-
 /* The colour map as knots of a spline over the value, when the program's
- * colour is one spline with constant knots applied to the value. */
+ * colour is one spline with constant knots applied to the value (read
+ * from a program folded at the frame's ntime: knots may be bound to
+ * time). */
 struct cmap {
     int ok;
     enum ta_spline_basis basis;
@@ -756,66 +662,30 @@ struct cmap {
     double knots[TA_SPLINE_MAX_KNOTS][3];
 };
 
-static void ir_colour_map(const struct irprog *ir, struct cmap *cm)
+static void colour_map_of(const ta_prog *p, struct cmap *cm)
 {
-    const struct irnode *c;
-    int k;
+    struct ta_prog_stats ps;
     cm->ok = 0;
-    if (ir->out_color <= 0 || ir->out_color >= ir->count)
+    if (ta_prog_stats(p, &ps) < 0 || ps.color_map < 0 || ps.color_nknots < 4)
         return;
-    c = &ir->n[ir->out_color];
-    if (strcmp(c->op, "splinev") || c->nargs < 5 || c->args[0] != ir->out_value)
-        return;
-    if (ta_spline_basis_from_name(c->basis, &cm->basis) < 0)
-        return;
-    for (k = 1; k < c->nargs; k++) {
-        const struct irnode *a = &ir->n[c->args[k]];
-        if (c->args[k] <= 0 || c->args[k] >= ir->count || strcmp(a->op, "constv"))
-            return;
-        memcpy(cm->knots[k - 1], a->imm, sizeof(cm->knots[0]));
-    }
-    cm->nknots = (size_t)c->nargs - 1;
+    cm->basis = (enum ta_spline_basis)ps.color_map;
+    cm->nknots = ps.color_nknots;
+    memcpy(cm->knots, ps.color_knots, ps.color_nknots * sizeof(cm->knots[0]));
     cm->ok = 1;
 }
 
-/* Noise calls per point: 1 per 3-D/4-D noise, 3 per vector noise, one per
- * (started) octave of a fractal sum. Read from a program folded at one
- * ntime so that octave counts are constants. */
-static double ir_noise_calls(const struct irprog *ir)
-{
-    double calls = 0;
-    for (int i = 1; i < ir->count; i++) {
-        const struct irnode *n = &ir->n[i];
-        int oarg = -1;
-        if (n->uniform || !n->op[0])
-            continue;
-        if (!strcmp(n->op, "noise3") || !strcmp(n->op, "snoise3") || !strcmp(n->op, "noise4"))
-            calls += 1;
-        else if (!strcmp(n->op, "vnoise3"))
-            calls += 3;
-        else if (!strcmp(n->op, "fbm") || !strcmp(n->op, "turb"))
-            oarg = 1;
-        else if (!strcmp(n->op, "fbm4") || !strcmp(n->op, "turb4"))
-            oarg = 2;
-        if (oarg >= 0 && n->nargs > oarg) {
-            const struct irnode *o = &ir->n[n->args[oarg]];
-            calls += !strcmp(o->op, "const") ? ceil(o->imm[0]) : 0;
-        }
-    }
-    return calls;
-}
-
+/* Noise calls per point (ta_prog_stats: 1 per 3-D/4-D noise, 3 per vector
+ * noise, one per started octave of a fractal sum), from the program folded
+ * at one ntime so that octave counts are constants. */
 static double prog_noise_calls(const ta_prog *p, double ntime)
 {
     ta_prog *f = NULL;
-    struct irprog ir;
+    struct ta_prog_stats ps;
     double calls = -1;
     if (ta_prog_fold(&f, p, ntime, NULL) < 0)
         return -1;
-    if (ir_parse(f, &ir) == 0) {
-        calls = ir_noise_calls(&ir);
-        ir_free(&ir);
-    }
+    if (ta_prog_stats(f, &ps) == 0)
+        calls = (double)ps.noise_calls;
     ta_prog_destroy(&f);
     return calls;
 }
@@ -1281,11 +1151,8 @@ static int study_main(int quick, int si)
         cm.ok = 0;
         {
             ta_prog *fold = NULL;
-            struct irprog ir;
-            if (ta_prog_fold(&fold, full, t, NULL) == 0 && ir_parse(fold, &ir) == 0) {
-                ir_colour_map(&ir, &cm);
-                ir_free(&ir);
-            }
+            if (ta_prog_fold(&fold, full, t, NULL) == 0)
+                colour_map_of(fold, &cm);
             ta_prog_destroy(&fold);
         }
         if (!cm.ok)
