@@ -3,13 +3,29 @@ taimage = static_library('taimage', 'image.cc', dependencies: [oiio_dep])
 taimage_dep = declare_dependency(link_with: taimage, include_directories: include_directories('.'),
   dependencies: [oiio_dep])
 
+# The benchmark (tools/bench/: one file per study), in texanim-bench and in
+# `texanim bench`.
+bench_sources = files(
+  'bench/main.c',
+  'bench/report.c',
+  'bench/scene.c',
+  'bench/util.c',
+  'bench/noise.c',
+  'bench/precision.c',
+  'bench/main_study.c',
+  'bench/octaves.c',
+  'bench/pov.c',
+  'bench/rsl.c',
+  'bench/perlin_ref.c',
+)
+
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'povsandbox.c', 'bench.c', 'perlin_ref.c',
+  'povsandbox.c', bench_sources,
   c_args: ['-DTA_BENCH_NO_MAIN'],
   dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep],
   install: true)
 
-bench_exe = executable('texanim-bench', 'bench.c', 'perlin_ref.c', 'povsandbox.c',
+bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c',
   c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')],
   dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep])
 benchmark('speed and accuracy', bench_exe,

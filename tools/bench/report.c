@@ -1,0 +1,470 @@
+/*
+ * report.c: the end of a run: the table of every result, the chart points
+ * (methods aggregated over scenes, with their Pareto fronts), the targets
+ * (each study prints its own), and the files: CSV, the chart data read by
+ * tools/bench-chart.gp, the precision table and, through gnuplot, the
+ * charts.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "bench.h"
+
+const char *bench_verdict(int ok)
+{
+    return ok ? "holds" : "MISSED";
+}
+
+/* One renderer's exact/native per-pixel ratios for the targets: per scene
+ * and the geometric mean, also beyond the constant pigment or shader
+ * (target <= 0: none set, reported as measured). */
+void bench_print_exact_native(const char *num, const char *renderer, const char *constant,
+                              const struct ratio_in *r, int nscenes, double target)
+{
+    double lr = 0, lb = 0;
+    int n = 0, nb = 0;
+    char tg[48];
+    if (target > 0)
+        snprintf(tg, sizeof(tg), "<= %g", target);
+    else
+        snprintf(tg, sizeof(tg), "no target");
+    for (int si = 0; si < nscenes; si++) {
+        const struct ratio_in *p = &r[si];
+        double rb = -1, q;
+        if (!p->ok)
+            continue;
+        if (p->ns_const >= 0 && p->ns_native > p->ns_const)
+            rb = (p->ns_exact - p->ns_const) / (p->ns_native - p->ns_const);
+        q = p->ns_exact / p->ns_native;
+        lr += log(q);
+        n++;
+        if (rb > 0) {
+            lb += log(rb);
+            nb++;
+        }
+        printf("   (%s) %-10s %s exact/native per pixel %.1fx (beyond a constant %s %.1fx) "
+               "[%s]: %s\n",
+               num, bench_scene_names[si], renderer, q, constant, rb, tg,
+               target > 0 ? bench_verdict(q <= target) : "as measured");
+    }
+    if (n)
+        printf("   (%s) overall (geometric mean) %.1fx (beyond constant %.1fx) [%s]: %s\n", num,
+               exp(lr / n), nb ? exp(lb / nb) : -1.0, tg,
+               target > 0 ? bench_verdict(exp(lr / n) <= target) : "as measured");
+    else
+        printf("   (%s) %s: not measured\n", num, renderer);
+}
+
+/* A CSV number: empty when there is none (negative or NaN). `prec` digits,
+ * %g style, or %f style when `fixed`. */
+static void fmt_num(char *buf, size_t n, double v, int prec, int fixed)
+{
+    if (v < 0 || v != v)
+        buf[0] = 0;
+    else if (isinf(v))
+        snprintf(buf, n, "inf");
+    else if (fixed)
+        snprintf(buf, n, "%.*f", prec, v);
+    else
+        snprintf(buf, n, "%.*g", prec, v);
+}
+
+static double row_psnr(const struct row *r)
+{
+    double rms = bench_err_rms(&r->e);
+    return rms > 0 ? 20.0 * log10(1.0 / rms) : (double)INFINITY;
+}
+
+static FILE *open_tmp(const char *path, char **tmp)
+{
+    size_t len = strlen(path) + 32;
+    FILE *f;
+    *tmp = bench_xmalloc(len);
+    snprintf(*tmp, len, "%s.tmp%ld", path, (long)getpid());
+    f = fopen(*tmp, "w");
+    if (!f) {
+        fprintf(stderr, PROG ": cannot write %s: %s\n", *tmp, strerror(errno));
+        free(*tmp);
+        *tmp = NULL;
+    }
+    return f;
+}
+
+static int close_tmp(FILE *f, char *tmp, const char *path)
+{
+    int bad = ferror(f);
+    if (fclose(f) != 0)
+        bad = 1;
+    if (bad || rename(tmp, path) != 0) {
+        fprintf(stderr, PROG ": cannot write %s: %s\n", path, strerror(errno));
+        remove(tmp);
+        free(tmp);
+        return -1;
+    }
+    free(tmp);
+    return 0;
+}
+
+static int write_csv(const struct bench *ctx, const char *path)
+{
+    char *tmp;
+    FILE *f = open_tmp(path, &tmp);
+    if (!f)
+        return -1;
+    fprintf(f, "method,scene,seconds_per_frame,ns_per_sample,max_error,rms_error,psnr,"
+               "time_ratio,study,width,height,frames,error_vs,note\n");
+    for (size_t i = 0; i < ctx->nrows; i++) {
+        const struct row *r = &ctx->rows[i];
+        char spf[32], ns[32], mx[32], rms[32], ps[32], ra[32];
+        fmt_num(spf, sizeof(spf), r->spf, 6, 0);
+        fmt_num(ns, sizeof(ns), r->nsps, 4, 0);
+        fmt_num(ra, sizeof(ra), r->ratio, 4, 1);
+        mx[0] = rms[0] = ps[0] = 0;
+        if (r->has_err) {
+            fmt_num(mx, sizeof(mx), r->e.max, 4, 0);
+            fmt_num(rms, sizeof(rms), bench_err_rms(&r->e), 4, 0);
+            fmt_num(ps, sizeof(ps), row_psnr(r), 2, 1);
+        }
+        fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d,%s,\"%s\"\n", r->method, r->scene, spf,
+                ns, mx, rms, ps, ra, r->study, r->w, r->h, r->frames, r->errvs, r->note);
+    }
+    return close_tmp(f, tmp, path);
+}
+
+/* One chart point: a method aggregated over the scenes it ran on. */
+struct agg {
+    char study[16], method[40];
+    enum panel panel;
+    double ratio;   /* geometric mean of the time ratios */
+    double rms;     /* sqrt of the mean of the scenes' mean squared errors */
+    double max;
+    int nscenes, pareto;
+};
+
+static size_t aggregate(const struct bench *ctx, struct agg *a, size_t cap)
+{
+    size_t na = 0;
+    for (size_t i = 0; i < ctx->nrows; i++) {
+        const struct row *r = &ctx->rows[i];
+        size_t k;
+        if (r->panel == PANEL_NONE || r->ratio <= 0)
+            continue;
+        for (k = 0; k < na; k++)
+            if (!strcmp(a[k].study, r->study) && !strcmp(a[k].method, r->method))
+                break;
+        if (k == na) {
+            if (na == cap)
+                continue;
+            memset(&a[na], 0, sizeof(a[na]));
+            snprintf(a[na].study, sizeof(a[na].study), "%s", r->study);
+            snprintf(a[na].method, sizeof(a[na].method), "%s", r->method);
+            a[na].panel = r->panel;
+            na++;
+        }
+        a[k].ratio += log(r->ratio);
+        a[k].rms += bench_err_rms(&r->e) * bench_err_rms(&r->e);
+        if (r->e.max > a[k].max)
+            a[k].max = r->e.max;
+        a[k].nscenes++;
+    }
+    for (size_t k = 0; k < na; k++) {
+        a[k].ratio = exp(a[k].ratio / a[k].nscenes);
+        a[k].rms = sqrt(a[k].rms / a[k].nscenes);
+    }
+    return na;
+}
+
+#define ERR_FLOOR 1e-9
+
+static double plot_err(const struct agg *a)
+{
+    return a->rms > ERR_FLOOR ? a->rms : ERR_FLOOR;
+}
+
+static void mark_pareto(struct agg *a, size_t na, enum panel panel)
+{
+    size_t idx[64], n = 0;
+    double best = INFINITY;
+    for (size_t k = 0; k < na && n < 64; k++)
+        if (a[k].panel == panel)
+            idx[n++] = k;
+    for (size_t i = 1; i < n; i++)
+        for (size_t j = i; j > 0 && a[idx[j]].ratio < a[idx[j - 1]].ratio; j--) {
+            size_t t = idx[j];
+            idx[j] = idx[j - 1];
+            idx[j - 1] = t;
+        }
+    for (size_t i = 0; i < n; i++) {
+        double e = plot_err(&a[idx[i]]);
+        if (e < best) {
+            a[idx[i]].pareto = 1;
+            best = e;
+        }
+    }
+}
+
+static const char *chart_label(const char *method, char *buf, size_t n)
+{
+    if (!strncmp(method, "octaves-", 8))
+        snprintf(buf, n, "%d", atoi(method + 8));
+    else if (!strcmp(method, "full"))
+        snprintf(buf, n, "own count");
+    else
+        snprintf(buf, n, "%s", method);
+    return buf;
+}
+
+static int close_points(const struct agg *p, const struct agg *q)
+{
+    double rx = p->ratio / q->ratio, ry = plot_err(p) / plot_err(q);
+    return rx > 1 / 1.1 && rx < 1.1 && ry > 1 / 1.1 && ry < 1.1;
+}
+
+static int write_chart_data(const char *dir, struct agg *a, size_t na)
+{
+    char path[1024], *tmp, lab[128];
+    FILE *f;
+    snprintf(path, sizeof(path), "%s/bench-chart.dat", dir);
+    if (!(f = open_tmp(path, &tmp)))
+        return -1;
+    mark_pareto(a, na, PANEL_IMPL);
+    mark_pareto(a, na, PANEL_DETAIL);
+    fprintf(f, "# texanim-bench chart data (read by tools/bench-chart.gp), comma-separated.\n"
+               "# Blocks (gnuplot index): 0 implementation points, 1 octave-count points,\n"
+               "# 2 and 3 the Pareto fronts of the two panels, 4 the preset's own octave\n"
+               "# count (full detail), 5 the footprint cut.\n"
+               "# label,time_ratio,plot_error,rms_error,max_error,scenes\n"
+               "# plot_error is rms_error with a floor of %g (exact methods).\n",
+            ERR_FLOOR);
+    for (int blk = 0; blk < 6; blk++) {
+        size_t idx[64], n = 0;
+        for (size_t k = 0; k < na && n < 64; k++) {
+            const struct agg *p = &a[k];
+            int in;
+            switch (blk) {
+            case 0: in = p->panel == PANEL_IMPL; break;
+            case 1: in = p->panel == PANEL_DETAIL && !strncmp(p->method, "octaves-", 8); break;
+            case 2: in = p->panel == PANEL_IMPL && p->pareto; break;
+            case 3: in = p->panel == PANEL_DETAIL && p->pareto; break;
+            case 4: in = p->panel == PANEL_DETAIL && !strcmp(p->method, "full"); break;
+            default: in = p->panel == PANEL_DETAIL && !strcmp(p->method, "footprint"); break;
+            }
+            if (in)
+                idx[n++] = k;
+        }
+        for (size_t i = 1; i < n; i++)
+            for (size_t j = i; j > 0 && a[idx[j]].ratio < a[idx[j - 1]].ratio; j--) {
+                size_t t = idx[j];
+                idx[j] = idx[j - 1];
+                idx[j - 1] = t;
+            }
+        if (blk)
+            fprintf(f, "\n\n");
+        fprintf(f, "# block %d\n", blk);
+        for (size_t i = 0; i < n; i++) {
+            const struct agg *p = &a[idx[i]];
+            int dup = 0;
+            /* points within 10% of an earlier one in both axes share its
+             * entry, labelled "a = b", so that labels do not overprint */
+            for (size_t j = 0; j < i && !dup; j++)
+                dup = blk == 0 && close_points(&a[idx[j]], p);
+            if (dup)
+                continue;
+            chart_label(p->method, lab, sizeof(lab));
+            for (size_t j = i + 1; j < n; j++) {
+                char l2[64];
+                if (blk == 0 && close_points(p, &a[idx[j]]) &&
+                    strlen(lab) + 3 + strlen(chart_label(a[idx[j]].method, l2, sizeof(l2))) <
+                        sizeof(lab)) {
+                    strcat(lab, " = ");
+                    strcat(lab, l2);
+                }
+            }
+            fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%d\n", lab, p->ratio, plot_err(p), p->rms, p->max,
+                    p->nscenes);
+        }
+    }
+    return close_tmp(f, tmp, path);
+}
+
+static int write_precision_csv(const struct bench *ctx, const char *dir)
+{
+    char path[1024], *tmp;
+    FILE *f;
+    snprintf(path, sizeof(path), "%s/precision.csv", dir);
+    if (!(f = open_tmp(path, &tmp)))
+        return -1;
+    fprintf(f, "magnitude,float_max_error,float_eval_max_error,double_max_error,samples\n");
+    for (int k = 0; k < NMAG; k++)
+        fprintf(f, "%.6g,%.4g,%.4g,%.4g,%d\n", ctx->precision[k].mag, ctx->precision[k].fmax,
+                ctx->precision[k].fevmax, ctx->precision[k].dmax, ctx->precision[k].samples);
+    return close_tmp(f, tmp, path);
+}
+
+/* The gnuplot script: $TEXANIM_BENCH_CHART_GP, TA_BENCH_CHART_GP (a path
+ * the build may define), or tools/bench-chart.gp found from the executable
+ * (build/tools/ -> ../../tools/) or the working directory. */
+static int find_chart_script(char *out, size_t n)
+{
+    const char *env = getenv("TEXANIM_BENCH_CHART_GP");
+    char exe[1024];
+    ssize_t len;
+    if (env && *env && access(env, R_OK) == 0) {
+        snprintf(out, n, "%s", env);
+        return 0;
+    }
+#ifdef TA_BENCH_CHART_GP
+    if (access(TA_BENCH_CHART_GP, R_OK) == 0) {
+        snprintf(out, n, "%s", TA_BENCH_CHART_GP);
+        return 0;
+    }
+#endif
+    len = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
+    if (len > 0) {
+        static const char *const rel[] = { "/../../tools/bench-chart.gp", "/../tools/bench-chart.gp",
+                                           "/bench-chart.gp" };
+        char *slash;
+        exe[len] = 0;
+        slash = strrchr(exe, '/');
+        if (slash) {
+            *slash = 0;
+            for (size_t i = 0; i < sizeof(rel) / sizeof(rel[0]); i++) {
+                snprintf(out, n, "%s%s", exe, rel[i]);
+                if (access(out, R_OK) == 0)
+                    return 0;
+            }
+        }
+    }
+    snprintf(out, n, "tools/bench-chart.gp");
+    if (access(out, R_OK) == 0)
+        return 0;
+    return -1;
+}
+
+static int run_gnuplot(struct bench *ctx, const char *dir)
+{
+    char script[1100], var[1200];
+    pid_t pid;
+    int status;
+    if (strchr(dir, '\'') || strchr(dir, '\\')) {
+        bench_note(ctx, "chart: the directory name has a quote or backslash: gnuplot not run");
+        return -1;
+    }
+    if (find_chart_script(script, sizeof(script)) < 0) {
+        bench_note(ctx, "chart: tools/bench-chart.gp not found (set TEXANIM_BENCH_CHART_GP): "
+                        "no SVG/PNG");
+        return -1;
+    }
+    snprintf(var, sizeof(var), "dir='%s'", dir);
+    pid = fork();
+    if (pid < 0)
+        return -1;
+    if (pid == 0) {
+        execlp("gnuplot", "gnuplot", "-e", var, script, (char *)NULL);
+        _exit(127);
+    }
+    while (waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            return -1;
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        bench_note(ctx, "chart: gnuplot %s (status %d)",
+                   WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "is not installed" : "failed",
+                   status);
+        return -1;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------------------
+ * Summary and targets
+ * ------------------------------------------------------------------------ */
+
+static void print_table(const struct bench *ctx)
+{
+    printf("== results by method and scene (time ratio against the study's baseline; errors "
+           "in linear RGB)\n");
+    printf("   %-8s %-22s %-10s %11s %9s %8s %10s %10s %8s\n", "study", "method", "scene",
+           "s/frame", "ns/sample", "ratio", "max err", "rms err", "psnr");
+    for (size_t i = 0; i < ctx->nrows; i++) {
+        const struct row *r = &ctx->rows[i];
+        char mx[24] = "", rms[24] = "", ps[24] = "";
+        if (!strcmp(r->study, "noise"))
+            continue;
+        if (r->has_err) {
+            snprintf(mx, sizeof(mx), "%.3g", r->e.max);
+            snprintf(rms, sizeof(rms), "%.3g", bench_err_rms(&r->e));
+            if (isinf(row_psnr(r)))
+                snprintf(ps, sizeof(ps), "inf");
+            else
+                snprintf(ps, sizeof(ps), "%.1f", row_psnr(r));
+        }
+        printf("   %-8s %-22s %-10s %11.4g %9.0f %8.3f %10s %10s %8s\n", r->study, r->method,
+               r->scene, r->spf, r->nsps, r->ratio, mx, rms, ps);
+    }
+    printf("\n");
+}
+
+static void print_aggregates(const struct agg *a, size_t na)
+{
+    printf("== chart points (aggregated over scenes: geometric-mean time ratio, rms of rms)\n");
+    printf("   %-8s %-18s %8s %10s %10s %7s\n", "study", "method", "ratio", "rms err", "max err",
+           "scenes");
+    for (size_t k = 0; k < na; k++)
+        printf("   %-8s %-18s %8.3f %10.3g %10.3g %7d%s\n", a[k].study, a[k].method, a[k].ratio,
+               a[k].rms, a[k].max, a[k].nscenes, a[k].pareto ? "  (Pareto)" : "");
+    printf("\n");
+}
+
+/* The targets: each study's lines, in the order of the issue. */
+static void print_targets(const struct bench *ctx)
+{
+    printf("== targets\n");
+    bench_noise_targets(ctx);
+    bench_main_targets(ctx);
+    bench_pov_targets(ctx);
+    bench_rsl_targets(ctx);
+    printf("\n");
+}
+
+#define MAX_AGGS 64
+
+void bench_report(struct bench *ctx, int only)
+{
+    struct agg aggs[MAX_AGGS];
+    size_t na;
+    print_table(ctx);
+    na = aggregate(ctx, aggs, MAX_AGGS);
+    mark_pareto(aggs, na, PANEL_IMPL);
+    mark_pareto(aggs, na, PANEL_DETAIL);
+    print_aggregates(aggs, na);
+    if (!only)
+        print_targets(ctx);
+}
+
+int bench_write_outputs(struct bench *ctx, const char *csv, const char *chart)
+{
+    int fails = 0;
+    if (csv && write_csv(ctx, csv) != 0)
+        fails++;
+    if (chart) {
+        struct agg aggs[MAX_AGGS];
+        size_t na = aggregate(ctx, aggs, MAX_AGGS);
+        char path[1024];
+        snprintf(path, sizeof(path), "%s/bench.csv", chart);
+        if (write_csv(ctx, path) != 0 || write_chart_data(chart, aggs, na) != 0 ||
+            write_precision_csv(ctx, chart) != 0)
+            fails++;
+        else if (run_gnuplot(ctx, chart) == 0)
+            printf("charts: %s/bench.svg, bench.png, precision.svg, precision.png\n", chart);
+        else
+            printf("charts: data in %s, gnuplot not run (%s)\n", chart,
+                   ctx->nnotes ? ctx->notes[ctx->nnotes - 1] : "see notes");
+    }
+    return fails;
+}
