@@ -80,6 +80,7 @@ lib_sources = files(
   'backends/registry.c',
   'backends/ir.c',
   'backends/rsl.c',
+  'backends/rsl_view.c',
   'backends/pov.c',
 )
 

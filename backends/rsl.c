@@ -10,6 +10,10 @@
  *                 PREFIX_P (point) and ntime (float), to paste into a shader
  *   DISPLACEMENT  PREFIX_displace(float ntime = 0; float Km = 0.1; params...)
  *                 moving P along N by Km * (value - 0.5)
+ *   VIEW          PREFIX_view(float ntime = 0; params...): the scene's view
+ *                 as the reference renderer draws it (plane or sphere,
+ *                 orthographic or perspective, Lambert light, background),
+ *                 for the patch of the RIB (backends/rsl_view.c)
  *   RIB           the reference view of the program's settings, one frame
  *                 block per frame, binding ntime on the Surface line
  *
@@ -49,6 +53,7 @@
 #include "emitter.h"
 #include "internal.h"
 #include "noise_int.h"
+#include "rsl_view.h"
 #include "texanim/spline.h"
 
 /* Helper functions, in their fixed print order. */
@@ -78,7 +83,7 @@ static const char *const helper_stem[H_COUNT] = {
 #define NAME_SIZE 48
 
 /* The parts, in the order of rsl_parts[]. */
-enum { TA_PART_MAIN, TA_PART_DISPLACEMENT, TA_PART_RIB, TA_PART_SNIPPET };
+enum { TA_PART_MAIN, TA_PART_DISPLACEMENT, TA_PART_VIEW, TA_PART_RIB, TA_PART_SNIPPET };
 
 struct rsl {
     const struct ta_prog *p;
@@ -1222,6 +1227,39 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part)
 }
 
 /* ------------------------------------------------------------------ */
+/* The view shader: the texture at the reference camera's hit, lit and
+ * backed as the reference renderer does (backends/rsl_view.c); the body
+ * is the surface shader's. */
+
+static int emit_view(struct rsl *r, struct ta_buf *out, struct ta_error *err)
+{
+    const char *prefix = r->names->prefix;
+    struct ta_rsl_view view;
+    char nm[NAME_SIZE];
+    size_t i;
+    int res;
+    snprintf(r->pname, sizeof(r->pname), "%s_P", prefix);
+    for (i = 0; i < r->p->nparams; i++)
+        fresh(r, "param", r->param[i]);
+    scan_needs(r);
+    print_header(r, out, "view shader");
+    print_helpers(r, out);
+    name_nodes(r);
+    ta_buf_printf(out, "surface %s_view(\n    float ntime = 0", prefix);
+    print_params(r, out);
+    ta_buf_puts(out, ")\n{\n");
+    res = ta_rsl_view_begin(out, r->p, r->names, r->pname, &view, err);
+    if (res < 0)
+        return res;
+    print_body(r, out);
+    snprintf(nm, sizeof(nm), "%s_color", prefix);
+    print_color_out(r, out, nm);
+    ta_rsl_view_end(out, r->p, &view, nm);
+    ta_buf_puts(out, "}\n");
+    return 0;
+}
+
+/* ------------------------------------------------------------------ */
 /* The RIB of the reference view. */
 
 static double frame_time(int i, int frames, int loop)
@@ -1360,6 +1398,11 @@ static int emit_rsl(const struct ta_emit_req *rq, struct ta_buf *out)
         if (res == 0)
             res = emit_shader(&r, out, TA_PART_DISPLACEMENT);
         break;
+    case TA_PART_VIEW:
+        res = prepare(&r, 1, 0, err);
+        if (res == 0)
+            res = emit_view(&r, out, err);
+        break;
     default:
         res = emit_rib(&r, out, err);
         break;
@@ -1404,6 +1447,10 @@ static const struct ta_emit_part_info rsl_parts[] = {
     { "displacement", "_displace.sl", "default", 0, "native-splines",
       "the displacement shader PREFIX_displace(float ntime; float Km; ...): P moved along N by "
       "Km (value - 0.5)" },
+    { "view", "_view.sl", "default", 0, "native-splines",
+      "the view shader PREFIX_view(float ntime; ...): the scene's camera (plane or sphere, "
+      "orthographic or perspective), light and background as the reference renderer draws "
+      "them, for the RIB's patch" },
     { "rib", ".rib", "default", 0, "lit",
       "a RIB that renders the scene's view, one frame block per frame" },
     { "snippet", "_snippet.sl", "snippet", 0, "native-splines",

@@ -257,9 +257,10 @@ g_help() {
 g_emit() {
     # every backend, with 3 frames of 32x32
     expect "emit rsl" 0 "$T" emit --backend rsl --frames 3 --size 32x32 flame -o rsl
-    that "rsl: the surface, displacement and RIB files" is rsl "flame.rib flame.sl flame_displace.sl"
+    that "rsl: the surface, displacement, view and RIB files" is rsl "flame.rib flame.sl flame_displace.sl flame_view.sl"
     that "rsl: a surface shader with ntime" sh -c 'grep -q "^surface " rsl/flame.sl && grep -q ntime rsl/flame.sl'
     that "rsl: a displacement shader" grep -q "^displacement " rsl/flame_displace.sl
+    that "rsl: the view shader" grep -q "^surface ta_view(" rsl/flame_view.sl
     that "rsl: one RIB frame block per frame" eq "$(grep -c FrameBegin rsl/flame.rib)" 3
     that "rsl: exact mode by default" grep -q "exact mode" rsl/flame.sl
     expect "emit rsl --snippet" 0 "$T" emit --backend rsl --snippet flame -o rsls
@@ -317,7 +318,7 @@ g_emit() {
     expect "existing files without --force" 1 "$T" emit --backend rsl --frames 2 flame -o ex
     that "existing files: message" err_has "exists (use --force to overwrite)"
     that "existing files: unchanged" eq "$(cksum ex/flame.sl ex/flame_displace.sl)" "$sums"
-    that "existing files: no other file written" is ex "flame.sl flame_displace.sl"
+    that "existing files: no other file written" is ex "flame.sl flame_displace.sl flame_view.sl"
     expect "existing files with --force" 0 "$T" emit --backend rsl --frames 2 --force flame -o ex
     that "--force: replaced" sh -c 'grep -q "^displacement " ex/flame_displace.sl && test -s ex/flame.rib'
     that "--force: as a fresh run" cmp -s ex/flame_displace.sl rsl/flame_displace.sl

@@ -9,7 +9,7 @@
 #   TEXANIM emit --backend pov PRESET -o PRESET/pov --frames 4 --size 64x64
 #   TEXANIM emit --backend ir  PRESET -o PRESET/ir  --frames 4 --size 64x64
 # and compares the result with GOLDEN_DIR:
-#   GOLDEN_DIR/PRESET/rsl/PRESET.sl PRESET_displace.sl PRESET.rib
+#   GOLDEN_DIR/PRESET/rsl/PRESET.sl PRESET_displace.sl PRESET_view.sl PRESET.rib
 #   GOLDEN_DIR/PRESET/pov/PRESET.inc PRESET-0000.pov PRESET-0001.pov
 #   GOLDEN_DIR/PRESET/ir/PRESET.ir
 # Only the first two of the four POV-Ray frame scenes are stored (to keep the

@@ -16,7 +16,12 @@
  *      the float fractal sums, its hash stages equal the integer table for
  *      all 578 stage inputs and its cell reduction equals integer mod 289;
  *   3. the RIB: declares ntime, one FrameBegin per frame with the right
- *      ntime, the view and the image names.
+ *      ntime, the view and the image names;
+ *   4. the view shader for every kind of camera (plane and sphere,
+ *      orthographic and perspective, lit and unlit, the eye inside the
+ *      sphere): structure and the lines that set it apart, and a C float
+ *      emulation of its camera formulas agrees with ta_camera_ray (hits,
+ *      misses, points and normals).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +29,7 @@
 #include "test_common.h"
 #include "test_prog.h"
 
+#include "internal.h"
 #include "ir.h"
 #include "noise_int.h"
 #include "noise_perm.h"
@@ -169,12 +175,13 @@ static struct ta_prog *noise_prog(void)
 }
 
 /* The parts of the rsl backend, by name. */
-enum { TA_PART_MAIN, TA_PART_DISPLACEMENT, TA_PART_RIB };
+enum { TA_PART_MAIN, TA_PART_DISPLACEMENT, TA_PART_VIEW, TA_PART_RIB };
 
 static const char *part_name(int part, int snippet)
 {
     return part == TA_PART_RIB ? "rib"
          : part == TA_PART_DISPLACEMENT ? "displacement"
+         : part == TA_PART_VIEW ? "view"
          : snippet ? "snippet" : "surface";
 }
 
@@ -489,6 +496,7 @@ static void check_program(const ta_prog *p)
         { TA_PART_MAIN, 0, 1 },
         { TA_PART_MAIN, 1, 0 },
         { TA_PART_DISPLACEMENT, 0, 0 },
+        { TA_PART_VIEW, 0, 0 },
     };
     struct scan *sc = malloc(sizeof(*sc)), *sc2 = malloc(sizeof(*sc2));
     size_t i, m, j, k;
@@ -521,6 +529,13 @@ static void check_program(const ta_prog *p)
                 assert_non_null(strstr(a, "float ta_value = "));
                 assert_non_null(strstr(a, "color ta_color = color(xcomp("));
                 assert_null(strstr(a, "ta_P ="));
+            }
+            if (parts[i].part == TA_PART_VIEW) {
+                /* the default camera: orthographic onto the plane z = 0 */
+                assert_non_null(strstr(a, "surface ta_view(\n    float ntime = 0"));
+                assert_non_null(strstr(a, "point ta_P = point(xcomp(ta_w"));
+                assert_non_null(strstr(a, "Oi = Os;\n    Ci = Os * ta_color;\n}\n"));
+                assert_null(strstr(a, "_hit"));
             }
             if (parts[i].part == TA_PART_DISPLACEMENT) {
                 assert_non_null(strstr(a, "displacement ta_displace(\n    float ntime = 0;\n"
@@ -1167,6 +1182,318 @@ static void test_rib(void **state)
     ta_prog_destroy(&q);
 }
 
+/* ------------------------------------------------------------------ */
+/* 4. The view shader. */
+
+/* The cameras: kind, projection, fov, distance, radius, lit, light,
+ * ambient, background, and the view window and z. */
+struct camcase {
+    const char *what;
+    struct ta_camera c;
+    struct ta_view v;
+};
+
+static const struct camcase camcases[] = {
+    { "plane, orthographic",
+      { TA_CAMERA_PLANE, TA_PROJ_ORTHOGRAPHIC, 40, 4, 1, 0, { -1, 1, 1 }, 0.1, { 0, 0, 0 } },
+      { -1, 1, -1, 1, 0 } },
+    { "plane, orthographic, lit, off-centre",
+      { TA_CAMERA_PLANE, TA_PROJ_ORTHOGRAPHIC, 40, 4, 1, 1, { 0.3, -0.5, 1 }, 0.25, { 0, 0, 0 } },
+      { -1.5, 1, -1.2, 1.3, 0.2 } },
+    { "plane, perspective, lit",
+      { TA_CAMERA_PLANE, TA_PROJ_PERSPECTIVE, 60, 3, 1, 1, { 0.3, -0.5, 1 }, 0.25, { 0, 0, 0 } },
+      { -1, 1, -1, 1, 0.5 } },
+    { "sphere, orthographic, lit, off-centre",
+      { TA_CAMERA_SPHERE, TA_PROJ_ORTHOGRAPHIC, 40, 2, 0.9, 1, { 1, -0.5, 0.7 }, 0.3,
+        { 0.2, 0.1, 0.3 } },
+      { -1.5, 1, -1.2, 1.3, 0.2 } },
+    { "sphere, orthographic (planet)",
+      { TA_CAMERA_SPHERE, TA_PROJ_ORTHOGRAPHIC, 40, 4, 1, 1, { -1, 1, 1 }, 0.15, { 0, 0, 0 } },
+      { -1, 1, -1, 1, 0 } },
+    { "sphere, perspective",
+      { TA_CAMERA_SPHERE, TA_PROJ_PERSPECTIVE, 50, 3, 1.2, 0, { -1, 1, 1 }, 0.1,
+        { 0.05, 0.1, 0.2 } },
+      { -1, 1, -1, 1, 0 } },
+    { "sphere, perspective, lit (apple)",
+      { TA_CAMERA_SPHERE, TA_PROJ_PERSPECTIVE, 35, 4, 1, 1, { -1, 1, 1.5 }, 0.2, { 0, 0, 0 } },
+      { -1, 1, -1, 1, 0 } },
+    { "sphere, orthographic, origin inside",
+      { TA_CAMERA_SPHERE, TA_PROJ_ORTHOGRAPHIC, 40, 0.5, 1.25, 1, { 0.4, 0.3, -1 }, 0.2,
+        { 0.1, 0.2, 0.3 } },
+      { -1, 1, -1, 1, 0 } },
+    { "sphere, perspective, eye inside",
+      { TA_CAMERA_SPHERE, TA_PROJ_PERSPECTIVE, 90, 0.5, 2, 1, { 0, 0, -1 }, 0.3, { 0, 0, 0 } },
+      { -1, 1, -1, 1, 0 } },
+};
+
+/* A small program of the scene point (colour: noise, y, z) seen by a camera. */
+static struct ta_prog *camera_prog(const struct camcase *cc)
+{
+    struct ta_prog *p = prog_new();
+    struct ta_ir *ir = &p->ir;
+    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0);
+    uint32_t n = ta_ir_op(ir, TA_OP_NOISE3, &P, 1, 0, 0);
+    uint32_t col = ta_ir_op3(ir, TA_OP_VEC, n, ta_ir_op1(ir, TA_OP_VY, P), ta_ir_op1(ir, TA_OP_VZ, P));
+    p->settings.camera = cc->c;
+    p->settings.view = cc->v;
+    prog_finish(p, col, n);
+    return p;
+}
+
+static int emit_part(const ta_prog *p, const char *part, enum ta_emit_mode mode, int w, int h,
+                     struct ta_text *t, struct ta_error *err)
+{
+    struct ta_emit_params ep;
+    ta_emit_params_default(&ep);
+    ep.backend = "rsl";
+    ep.prefix = "ta";
+    ep.part = part;
+    ep.mode = mode;
+    ep.width = w;
+    ep.height = h;
+    ep.frames = 2;
+    return ta_emit(p, &ep, t, err);
+}
+
+static void assert_has_num(const char *text, const char *before, double v, const char *after)
+{
+    char num[40], want[160];
+    ta_fmt_double(num, sizeof(num), v);
+    snprintf(want, sizeof(want), "%s%s%s", before, num, after);
+    if (!strstr(text, want)) {
+        print_error("missing '%s'\n", want);
+        fail();
+    }
+}
+
+static void test_view_structure(void **state)
+{
+    struct scan *sc = malloc(sizeof(*sc));
+    size_t k;
+    int m;
+    (void)state;
+    assert_non_null(sc);
+    for (k = 0; k < sizeof(camcases) / sizeof(camcases[0]); k++) {
+        const struct camcase *cc = &camcases[k];
+        struct ta_prog *p = camera_prog(cc);
+        int sphere = cc->c.kind == TA_CAMERA_SPHERE;
+        int persp = cc->c.projection == TA_PROJ_PERSPECTIVE;
+        struct ta_text t, t2;
+        struct ta_error err;
+        for (m = 0; m < 2; m++) {
+            enum ta_emit_mode mode = m ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
+            assert_int_equal(emit_part(p, "view", mode, 0, 0, &t, &err), 0);
+            assert_int_equal(emit_part(p, "view", mode, 0, 0, &t2, &err), 0);
+            assert_string_equal(t.data, t2.data);
+            check_rsl(t.data, "ta", 0, sc);
+            assert_non_null(strstr(t.data, "surface ta_view(\n    float ntime = 0"));
+            assert_non_null(strstr(t.data, " = transform(\"shader\", P);\n"));
+            assert_non_null(strstr(t.data, "    point ta_P = point("));
+            assert_non_null(strstr(t.data, "    Oi = Os;\n"));
+            /* no light sources: the shader computes the reference's Lambert */
+            assert_null(strstr(t.data, "illuminance"));
+            assert_null(strstr(t.data, "diffuse("));
+            assert_null(strstr(t.data, "ambient()"));
+            assert_null(strstr(t.data, "specular("));
+            if (sphere) {
+                assert_non_null(strstr(t.data, "    if (ta_hit"));
+                assert_non_null(strstr(t.data, "    } else {\n        Ci = Os * color("));
+                assert_has_num(t.data, "Ci = Os * color(", cc->c.background[0], ", ");
+                assert_has_num(t.data, "zcomp(ta_P) / ", cc->c.radius, ";\n");
+            } else {
+                assert_null(strstr(t.data, "_hit"));
+                assert_null(strstr(t.data, "} else {"));
+            }
+            if (cc->c.lit) {
+                assert_non_null(strstr(t.data, "/* Lambert: ambient + (1 - ambient) max(0, N . L)"));
+            } else {
+                assert_null(strstr(t.data, "Lambert"));
+                assert_non_null(strstr(t.data, "Ci = Os * ta_color;\n"));
+            }
+            if (persp)
+                assert_has_num(t.data, ") * ", tan(cc->c.fov * 3.141592653589793 / 360.0), ";\n");
+            else
+                assert_null(strstr(t.data, "ta_sx"));
+            if (sphere && persp) {
+                double dd = cc->c.distance * cc->c.distance - cc->c.radius * cc->c.radius;
+                /* eye inside: the farther root */
+                assert_true((strstr(t.data, " / (1 + ta_q") != NULL) == (dd < 0));
+            }
+            if (sphere && !persp)
+                assert_non_null(strstr(t.data, "    float ta_z")); /* the hit's z */
+            ta_text_free(&t);
+            ta_text_free(&t2);
+        }
+        prog_free(p);
+    }
+    free(sc);
+}
+
+static void test_view_errors(void **state)
+{
+    struct ta_text t;
+    struct ta_error err;
+    struct camcase cc = camcases[5];
+    struct ta_prog *p;
+    (void)state;
+    /* cameras the reference renderer refuses: the view fails */
+    cc.c.radius = 0;
+    p = camera_prog(&cc);
+    assert_int_equal(emit_part(p, "view", TA_EMIT_EXACT, 0, 0, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "radius"));
+    prog_free(p);
+    cc = camcases[5];
+    cc.c.fov = 0;
+    p = camera_prog(&cc);
+    assert_int_equal(emit_part(p, "view", TA_EMIT_EXACT, 0, 0, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "fov"));
+    prog_free(p);
+    cc = camcases[5];
+    cc.c.lit = 1;
+    cc.c.light[0] = cc.c.light[1] = cc.c.light[2] = 0;
+    p = camera_prog(&cc);
+    assert_int_equal(emit_part(p, "view", TA_EMIT_EXACT, 0, 0, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "light"));
+    prog_free(p);
+    /* a plane camera has no radius to check */
+    cc = camcases[0];
+    cc.c.radius = 0;
+    p = camera_prog(&cc);
+    assert_int_equal(emit_part(p, "view", TA_EMIT_EXACT, 0, 0, &t, &err), 0);
+    ta_text_free(&t);
+    prog_free(p);
+}
+
+/* The view shader's camera in C float, formula for formula as
+ * backends/rsl_view.c prints it: from the window coordinate (wx, wy) to
+ * the hit point and the normal; returns the hit flag. */
+static int view_emulated(const struct ta_scene_settings *st, float wx, float wy, float hit[3],
+                         float nrm[3])
+{
+    const struct ta_camera *c = &st->camera;
+    const float z = (float)st->view.z, D = (float)c->distance, r = (float)c->radius;
+    const float rr = (float)(c->radius * c->radius);
+    const int persp = c->projection == TA_PROJ_PERSPECTIVE;
+    float sx = 0, sy = 0, disc, sq;
+    int h, k;
+    if (persp) {
+        float tx = (float)tan(c->fov * 3.141592653589793 / 360.0);
+        sx = wx * tx;
+        sy = wy * tx;
+    }
+    if (c->kind == TA_CAMERA_PLANE) {
+        hit[0] = persp ? D * sx : wx;
+        hit[1] = persp ? D * sy : wy;
+        hit[2] = z;
+        nrm[0] = nrm[1] = 0;
+        nrm[2] = 1;
+        return 1;
+    }
+    if (!persp) {
+        const double r2 = c->radius * c->radius;
+        const float hi = (float)r2, lo = (float)(r2 - (double)hi);
+        const float oz = (float)(st->view.z + c->distance);
+        disc = (hi - (wx * wx + wy * wy)) + lo;
+        sq = sqrtf(disc > 0 ? disc : 0);
+        hit[0] = wx;
+        hit[1] = wy;
+        hit[2] = oz < sq ? -sq : sq;
+        h = disc < 0 ? 0 : (oz + sq < 0 ? 0 : 1);
+    } else {
+        const double dd = c->distance * c->distance - c->radius * c->radius;
+        const float q = sx * sx + sy * sy;
+        float s;
+        disc = rr - q * (float)dd;
+        sq = sqrtf(disc > 0 ? disc : 0);
+        if (dd >= 0) {
+            s = (float)dd / (D + sq);
+            hit[2] = (D * sq + rr) / (D + sq);
+        } else {
+            s = (D + sq) / (1 + q);
+            hit[2] = (D * q - sq) / (1 + q);
+        }
+        hit[0] = s * sx;
+        hit[1] = s * sy;
+        h = disc < 0 ? 0 : 1;
+    }
+    for (k = 0; k < 3; k++)
+        nrm[k] = hit[k] / r;
+    return h;
+}
+
+static void test_view_maths(void **state)
+{
+    static const int sizes[][2] = { { 64, 64 }, { 128, 64 }, { 48, 80 } };
+    size_t k, si;
+    (void)state;
+    for (k = 0; k < sizeof(camcases) / sizeof(camcases[0]); k++) {
+        for (si = 0; si < sizeof(sizes) / sizeof(sizes[0]); si++) {
+            struct ta_scene_settings st;
+            const struct ta_view *v = &camcases[k].v;
+            double maxh = 0, maxn = 0;
+            int i, j, W = sizes[si][0], H = sizes[si][1], nhit = 0;
+            ta_scene_settings_default(&st);
+            st.camera = camcases[k].c;
+            st.view = *v;
+            st.width = W;
+            st.height = H;
+            for (j = 0; j < H; j++) {
+                for (i = 0; i < W; i++) {
+                    double hd[3], nd[3];
+                    float hf[3], nf[3], wx, wy;
+                    int a, b, q;
+                    /* P at the pixel centre, in float (the RIB's window) */
+                    if (st.camera.projection == TA_PROJ_PERSPECTIVE) {
+                        wx = (float)(2.0 * (i + 0.5) / W - 1.0);
+                        wy = (float)((1.0 - 2.0 * (j + 0.5) / H) * H / W);
+                    } else {
+                        wx = (float)(v->x0 + (i + 0.5) * (v->x1 - v->x0) / W);
+                        wy = (float)(v->y1 - (j + 0.5) * (v->y1 - v->y0) / H);
+                    }
+                    a = ta_camera_ray(&st, i, j, hd, nd);
+                    b = view_emulated(&st, wx, wy, hf, nf);
+                    if (a != b) {
+                        print_error("%s, %dx%d: pixel (%d, %d): the reference %s, the view "
+                                    "shader %s\n", camcases[k].what, W, H, i, j,
+                                    a ? "hits" : "misses", b ? "hits" : "misses");
+                        fail();
+                    }
+                    if (!a)
+                        continue;
+                    nhit++;
+                    /* the cosine between the normal and the ray: a tangent ray
+                     * magnifies the rounding of P (the pixel centre in float) */
+                    {
+                        double dir[3], len, cosi;
+                        if (st.camera.projection == TA_PROJ_PERSPECTIVE) {
+                            dir[0] = hd[0];
+                            dir[1] = hd[1];
+                            dir[2] = hd[2] - ((st.camera.kind == TA_CAMERA_PLANE ? v->z : 0) +
+                                              st.camera.distance);
+                        } else {
+                            dir[0] = dir[1] = 0;
+                            dir[2] = -1;
+                        }
+                        len = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+                        cosi = fabs(nd[0] * dir[0] + nd[1] * dir[1] + nd[2] * dir[2]) / len;
+                        for (q = 0; q < 3; q++) {
+                            double eh = fabs((double)hf[q] - hd[q]) * cosi;
+                            double en = fabs((double)nf[q] - nd[q]) * cosi;
+                            maxh = eh > maxh ? eh : maxh;
+                            maxn = en > maxn ? en : maxn;
+                        }
+                    }
+                }
+            }
+            printf("view camera %-38s %3dx%-3d: %4d hits; max |diff| cos(incidence): "
+                   "hit %.3g, normal %.3g\n", camcases[k].what, W, H, nhit, maxh, maxn);
+            assert_true(nhit > 0);
+            assert_true(maxh <= 5e-7);
+            assert_true(maxn <= 5e-7);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1180,6 +1507,9 @@ int main(void)
         cmocka_unit_test(test_emulated_noise_agrees),
         cmocka_unit_test(test_emulated_fractal_agrees),
         cmocka_unit_test(test_rib),
+        cmocka_unit_test(test_view_structure),
+        cmocka_unit_test(test_view_errors),
+        cmocka_unit_test(test_view_maths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
