@@ -14,8 +14,8 @@
  *                 as the reference renderer draws it (plane or sphere,
  *                 orthographic or perspective, Lambert light, background),
  *                 for the patch of the RIB (backends/rsl_view.c)
- *   RIB           the reference view of the program's settings, one frame
- *                 block per frame, binding ntime on the Surface line
+ *   RIB           the scene's view, one frame block per frame, binding ntime
+ *                 on the Surface line (backends/rsl_view.c)
  *
  * The body is SSA: one local per IR node (constants are printed inline),
  * `uniform` for nodes that depend only on ntime and parameters, points for
@@ -1260,116 +1260,6 @@ static int emit_view(struct rsl *r, struct ta_buf *out, struct ta_error *err)
 }
 
 /* ------------------------------------------------------------------ */
-/* The RIB of the reference view. */
-
-static double frame_time(int i, int frames, int loop)
-{
-    if (loop)
-        return (double)i / frames;
-    return frames > 1 ? (double)i / (frames - 1) : 0.0;
-}
-
-static int emit_rib(struct rsl *r, struct ta_buf *b, struct ta_error *err)
-{
-    const struct ta_scene_settings *st = &r->p->settings;
-    const struct ta_view *v = &st->view;
-    const char *base = r->ep->basename ? r->ep->basename : "texanim";
-    const char *prefix = r->names->prefix;
-    int w = r->ep->width ? r->ep->width : st->width;
-    int h = r->ep->height ? r->ep->height : st->height;
-    int frames = r->ep->frames ? r->ep->frames : st->frames;
-    int i;
-    double d;
-    if (w < 1 || h < 1 || frames < 1 || w > TA_MAX_IMAGE_SIZE || h > TA_MAX_IMAGE_SIZE ||
-        frames > TA_MAX_FRAMES)
-        return ta_fail(err, &r->p->log, TA_ERR_RANGE, "image size or frame count out of range");
-    if (!ta_isfinite(v->x0) || !ta_isfinite(v->x1) || !ta_isfinite(v->y0) ||
-        !ta_isfinite(v->y1) || !ta_isfinite(v->z) || !(v->x0 < v->x1) || !(v->y0 < v->y1))
-        return ta_fail(err, &r->p->log, TA_ERR_INVAL, "the program's view is not a window");
-    /* Camera space is left-handed, looking down +z: world (x, y, z) maps to
-     * camera (x, y, d - z), so the plane z = view.z lies at depth 1 and world
-     * x and y are screen x and y, unflipped. */
-    d = v->z + 1;
-    ta_buf_printf(b,
-                  "##RenderMan RIB\n"
-                  "# texanim reference view: %d frame%s of %d x %d, shader %s_surface\n"
-                  "# (compile the MAIN part to %s_surface.slx first). Pixel centres are the\n"
-                  "# micropolygon vertices: the plane is exactly the screen window.\n"
-                  "Option \"searchpath\" \"shader\" [\".:&\"]\n"
-                  "Declare \"ntime\" \"uniform float\"\n",
-                  frames, frames == 1 ? "" : "s", w, h, prefix, prefix);
-    for (i = 0; i < frames; i++) {
-        double t = frame_time(i, frames, st->loop);
-        ta_buf_printf(b, "FrameBegin %d\n", i);
-        ta_buf_printf(b, "    Display \"%s.%04d.tif\" \"file\" \"rgba\"\n", base, i);
-        ta_buf_printf(b, "    Format %d %d 1\n", w, h);
-        ta_buf_puts(b, "    PixelSamples 1 1\n"
-                       "    PixelFilter \"box\" 1 1\n"
-                       "    Hider \"hidden\" \"jitter\" [0]\n"
-                       "    Quantize \"rgba\" 0 0 0 0\n"
-                       "    Projection \"orthographic\"\n"
-                       "    ScreenWindow ");
-        ta_buf_num(b, v->x0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->x1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y1);
-        ta_buf_puts(b, "\n    Translate 0 0 ");
-        ta_buf_num(b, d);
-        ta_buf_puts(b, "\n    Scale 1 1 -1\n    WorldBegin\n");
-        if (r->lit) {
-            const struct ta_camera *c = &st->camera;
-            ta_buf_puts(b, "        LightSource \"ambientlight\" 1 \"intensity\" [");
-            ta_buf_num(b, c->ambient);
-            ta_buf_puts(b, "]\n        LightSource \"distantlight\" 2 \"intensity\" [");
-            ta_buf_num(b, 1 - c->ambient);
-            ta_buf_puts(b, "] \"from\" [0 0 0] \"to\" [");
-            ta_buf_num(b, -c->light[0]);
-            ta_buf_puts(b, " ");
-            ta_buf_num(b, -c->light[1]);
-            ta_buf_puts(b, " ");
-            ta_buf_num(b, -c->light[2]);
-            ta_buf_puts(b, "]\n");
-        }
-        ta_buf_puts(b, "        ShadingRate 0.25\n"
-                       "        ShadingInterpolation \"smooth\"\n"
-                       "        Color [1 1 1]\n"
-                       "        Opacity [1 1 1]\n");
-        ta_buf_printf(b, "        Surface \"%s_surface\" \"uniform float ntime\" [", prefix);
-        ta_buf_num(b, t);
-        ta_buf_puts(b, "]\n        Patch \"bilinear\" \"P\" [");
-        /* u along +x, v from the top row down */
-        ta_buf_num(b, v->x0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "  ");
-        ta_buf_num(b, v->x1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "  ");
-        ta_buf_num(b, v->x0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "  ");
-        ta_buf_num(b, v->x1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "]\n    WorldEnd\nFrameEnd\n");
-    }
-    return 0;
-}
-
-/* ------------------------------------------------------------------ */
 
 static int emit_rsl(const struct ta_emit_req *rq, struct ta_buf *out)
 {
@@ -1404,7 +1294,7 @@ static int emit_rsl(const struct ta_emit_req *rq, struct ta_buf *out)
             res = emit_view(&r, out, err);
         break;
     default:
-        res = emit_rib(&r, out, err);
+        res = ta_rsl_view_rib(out, p, r.ep, r.names->prefix, err);
         break;
     }
     free(r.live);
@@ -1451,15 +1341,15 @@ static const struct ta_emit_part_info rsl_parts[] = {
       "the view shader PREFIX_view(float ntime; ...): the scene's camera (plane or sphere, "
       "orthographic or perspective), light and background as the reference renderer draws "
       "them, for the RIB's patch" },
-    { "rib", ".rib", "default", 0, "lit",
-      "a RIB that renders the scene's view, one frame block per frame" },
+    { "rib", ".rib", "default", 0, "",
+      "a RIB that renders the scene's view with PREFIX_view, one frame block per frame" },
     { "snippet", "_snippet.sl", "snippet", 0, "native-splines",
       "the helper functions and a block computing PREFIX_value and PREFIX_color, to paste into "
       "one's own shader" },
 };
 
 static const struct ta_emit_option_info rsl_options[] = {
-    { "lit", "the surface shader and the RIB light the texture (the plastic model)" },
+    { "lit", "the surface shader lights the texture (the plastic model)" },
     { "native-splines", "catmull-rom and linear splines through the built-in spline()" },
 };
 

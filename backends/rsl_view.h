@@ -1,11 +1,11 @@
 /*
  * rsl_view.h: the RSL backend's view of the scene (backends/rsl_view.c):
- * the statements of the view shader PREFIX_view around the texture.
- * Internal to backends/rsl.c.
+ * the statements of the view shader PREFIX_view around the texture, and
+ * the RIB that renders it. Internal to backends/rsl.c.
  *
  * The view shader puts the reference renderer's camera (lib/eval.c,
- * ta_camera_ray and ta_render_scene_rows) into the shader: it is drawn on
- * one bilinear patch exactly on the screen window, so the shaded points are
+ * ta_camera_ray and ta_render_scene_rows) into the shader: the RIB draws
+ * one bilinear patch exactly on its screen window, so the shaded points are
  * the pixel centres; from P the shader recovers the pixel's window
  * coordinate, builds the reference ray, meets the scene's plane or sphere
  * and textures the hit point; it lights it (Lambert) itself and gives the
@@ -42,5 +42,13 @@ int ta_rsl_view_begin(struct ta_buf *b, const struct ta_prog *p, struct ta_names
  * camera is lit, the colour otherwise. */
 void ta_rsl_view_end(struct ta_buf *b, const struct ta_prog *p, const struct ta_rsl_view *v,
                      const char *color);
+
+/* The RIB: a frame block for every frame (ep->frames, else the program's;
+ * ntime of each frame as the reference renderer's), the screen window drawn
+ * as a bilinear patch exactly on the screen window (so micropolygon
+ * vertices are the pixel centres), shaded by PREFIX_view with "uniform
+ * float ntime". Images BASENAME.NNNN.tif, float RGBA. */
+int ta_rsl_view_rib(struct ta_buf *b, const struct ta_prog *p, const struct ta_emit_params *ep,
+                    const char *prefix, struct ta_error *err);
 
 #endif /* TA_RSL_VIEW_H */

@@ -16,12 +16,13 @@
  *      the float fractal sums, its hash stages equal the integer table for
  *      all 578 stage inputs and its cell reduction equals integer mod 289;
  *   3. the RIB: declares ntime, one FrameBegin per frame with the right
- *      ntime, the view and the image names;
+ *      ntime, the screen window, the patch on it, the view shader and the
+ *      image names, and no light sources;
  *   4. the view shader for every kind of camera (plane and sphere,
  *      orthographic and perspective, lit and unlit, the eye inside the
  *      sphere): structure and the lines that set it apart, and a C float
  *      emulation of its camera formulas agrees with ta_camera_ray (hits,
- *      misses, points and normals).
+ *      misses, points and normals). Aqsis renders of it are tests/aqsis.sh.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -1125,6 +1126,8 @@ static void check_rib(const ta_prog *p, int frames, int loop, int want_frames)
     ep.width = 64;
     assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
     assert_true(strncmp(t.data, "##RenderMan RIB\n", 16) == 0);
+    assert_non_null(strstr(t.data, "(compile the view part, my-anim.v2_view.sl, to shd_view.slx "
+                                   "first)"));
     assert_non_null(strstr(t.data, "Declare \"ntime\" \"uniform float\"\n"));
     assert_non_null(strstr(t.data, "    Format 64 256 1\n"));
     assert_non_null(strstr(t.data, "    Projection \"orthographic\"\n"));
@@ -1136,6 +1139,9 @@ static void check_rib(const ta_prog *p, int frames, int loop, int want_frames)
     assert_non_null(strstr(t.data, "        ShadingRate 0.25\n"));
     assert_non_null(strstr(t.data, "        ShadingInterpolation \"smooth\"\n"));
     assert_non_null(strstr(t.data, "Patch \"bilinear\" \"P\" [-1 1 0  1 1 0  -1 -1 0  1 -1 0]"));
+    /* the view shader lights the hit itself; the surface shader is not used */
+    assert_null(strstr(t.data, "LightSource"));
+    assert_null(strstr(t.data, "_surface"));
     for (s = t.data; (s = strstr(s, "FrameBegin ")) != NULL; s++)
         count++;
     assert_int_equal(count, want_frames);
@@ -1157,10 +1163,10 @@ static void check_rib(const ta_prog *p, int frames, int loop, int want_frames)
         s = strstr(fb, line);
         assert_non_null(s);
         assert_true(!next || s < next);
-        s = strstr(fb, "Surface \"shd_surface\" \"uniform float ntime\" [");
+        s = strstr(fb, "Surface \"shd_view\" \"uniform float ntime\" [");
         assert_non_null(s);
         assert_true(!next || s < next);
-        s += strlen("Surface \"shd_surface\" \"uniform float ntime\" [");
+        s += strlen("Surface \"shd_view\" \"uniform float ntime\" [");
         snprintf(num, sizeof(num), "%.*s", (int)strcspn(s, "]"), s);
         got = strtod(num, &end);
         assert_true(*end == 0);
@@ -1278,7 +1284,7 @@ static void test_view_structure(void **state)
         struct ta_prog *p = camera_prog(cc);
         int sphere = cc->c.kind == TA_CAMERA_SPHERE;
         int persp = cc->c.projection == TA_PROJ_PERSPECTIVE;
-        struct ta_text t, t2;
+        struct ta_text t, t2, rib;
         struct ta_error err;
         for (m = 0; m < 2; m++) {
             enum ta_emit_mode mode = m ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
@@ -1324,6 +1330,35 @@ static void test_view_structure(void **state)
             ta_text_free(&t);
             ta_text_free(&t2);
         }
+        /* the RIB: the screen window is the view window (orthographic) or
+         * the window coordinate [-1,1] x [-H/W, H/W] (perspective), the patch
+         * exactly on it at the view's z; no light sources */
+        assert_int_equal(emit_part(p, "rib", TA_EMIT_EXACT, 64, 256, &rib, &err), 0);
+        {
+            double win[4], z = cc->v.z;
+            char want[600], n[4][40], zs[40], ds[40];
+            int i;
+            if (persp) {
+                win[0] = -1, win[1] = 1, win[2] = -4, win[3] = 4;
+            } else {
+                win[0] = cc->v.x0, win[1] = cc->v.x1, win[2] = cc->v.y0, win[3] = cc->v.y1;
+            }
+            for (i = 0; i < 4; i++)
+                ta_fmt_double(n[i], sizeof(n[i]), win[i]);
+            ta_fmt_double(zs, sizeof(zs), z);
+            ta_fmt_double(ds, sizeof(ds), z + 1);
+            snprintf(want, sizeof(want), "    ScreenWindow %s %s %s %s\n    Translate 0 0 %s\n",
+                     n[0], n[1], n[2], n[3], ds);
+            assert_non_null(strstr(rib.data, want));
+            snprintf(want, sizeof(want),
+                     "Patch \"bilinear\" \"P\" [%s %s %s  %s %s %s  %s %s %s  %s %s %s]\n", n[0],
+                     n[3], zs, n[1], n[3], zs, n[0], n[2], zs, n[1], n[2], zs);
+            assert_non_null(strstr(rib.data, want));
+            assert_non_null(strstr(rib.data, "Surface \"ta_view\" \"uniform float ntime\" [0]\n"));
+            assert_non_null(strstr(rib.data, "Surface \"ta_view\" \"uniform float ntime\" [1]\n"));
+            assert_null(strstr(rib.data, "LightSource"));
+        }
+        ta_text_free(&rib);
         prog_free(p);
     }
     free(sc);
@@ -1336,11 +1371,12 @@ static void test_view_errors(void **state)
     struct camcase cc = camcases[5];
     struct ta_prog *p;
     (void)state;
-    /* cameras the reference renderer refuses: the view fails */
+    /* cameras the reference renderer refuses: the view and its RIB fail */
     cc.c.radius = 0;
     p = camera_prog(&cc);
     assert_int_equal(emit_part(p, "view", TA_EMIT_EXACT, 0, 0, &t, &err), TA_ERR_INVAL);
     assert_non_null(strstr(err.msg, "radius"));
+    assert_int_equal(emit_part(p, "rib", TA_EMIT_EXACT, 0, 0, &t, &err), TA_ERR_INVAL);
     prog_free(p);
     cc = camcases[5];
     cc.c.fov = 0;
@@ -1361,6 +1397,20 @@ static void test_view_errors(void **state)
     p = camera_prog(&cc);
     assert_int_equal(emit_part(p, "view", TA_EMIT_EXACT, 0, 0, &t, &err), 0);
     ta_text_free(&t);
+    prog_free(p);
+    /* the RIB no longer takes the surface shader's lighting option */
+    p = camera_prog(&camcases[4]);
+    {
+        struct ta_emit_params ep;
+        ta_emit_params_default(&ep);
+        ep.backend = "rsl";
+        ep.part = "rib";
+        ep.options = "lit";
+        assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+        ep.part = "surface";
+        assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+        ta_text_free(&t);
+    }
     prog_free(p);
 }
 

@@ -34,9 +34,10 @@
  *              ntime a uniform shader parameter of the full program), exact
  *              against native mode and a constant shader under the same
  *              RIB; aqsis's CPU time per pixel, and each mode's error
- *              against the C reference on the view's plane (ta_render_rows:
- *              the RIB renders the plane, also for the sphere presets;
- *              unclamped, as the shader writes Ci; float TIFF output).
+ *              against the C reference of the scene's view
+ *              (ta_render_scene_rows: the RIB renders the view shader, the
+ *              scene's camera; unclamped, as the shader writes Ci; float
+ *              TIFF output).
  *   precision  max |noise error| against coordinate magnitude 1..1e9 for
  *              float and double (errors against the re-centred double
  *              evaluation: the noise has period 289).
@@ -2095,7 +2096,7 @@ static void rsl_unlink_frames(const struct rslenv *E)
 
 static void rsl_cleanup(struct rslenv *E)
 {
-    static const char *const ext[] = { ".sl", ".rib", "_surface.slx" };
+    static const char *const ext[] = { ".sl", ".rib", "_view.slx" };
     char path[700];
     if (!E->ready)
         return;
@@ -2190,7 +2191,7 @@ static int rsl_log_find(const struct rslenv *E, const char *key, char *line, siz
     return key ? found : line[0] != 0;
 }
 
-/* Writes PREFIX.sl and compiles it with aqsl to PREFIX_surface.slx (the
+/* Writes PREFIX.sl and compiles it with aqsl to PREFIX_view.slx (the
  * shader name the RIB of that prefix asks for). An unresolved function is
  * a failure (aqsl only warns and exits 0). */
 static int rsl_compile(const struct rslenv *E, const char *prefix, const char *text, char *err,
@@ -2200,7 +2201,7 @@ static int rsl_compile(const struct rslenv *E, const char *prefix, const char *t
     double cpu;
     int st;
     snprintf(srcname, sizeof(srcname), "%s.sl", prefix);
-    snprintf(slxname, sizeof(slxname), "%s_surface.slx", prefix);
+    snprintf(slxname, sizeof(slxname), "%s_view.slx", prefix);
     snprintf(src, sizeof(src), "%s/%s", E->dir, srcname);
     snprintf(slx, sizeof(slx), "%s/%s", E->dir, slxname);
     unlink(slx);
@@ -2289,7 +2290,7 @@ static int rsl_compare(const struct rslenv *E, int w, int h, int nf, const doubl
 
 /* The constant shader: the cost of everything but the texture. */
 static const char rsl_const_sl[] = "/* texanim-bench: a constant surface (the renderer's fixed cost) */\n"
-                                   "surface tc_surface(uniform float ntime = 0)\n"
+                                   "surface tc_view(uniform float ntime = 0)\n"
                                    "{\n    Oi = 1;\n    Ci = color(0.5, 0.5, 0.5);\n}\n";
 
 static int study_rsl(int quick, int si, struct rslenv *E)
@@ -2321,14 +2322,15 @@ static int study_rsl(int quick, int si, struct rslenv *E)
         goto fail;
     }
     plane = st.camera.kind == TA_CAMERA_PLANE;
-    /* The C reference on the view's plane at the pixel centres (the RIB's
-     * micropolygon vertices), every frame; the fastest of PR runs. */
+    /* The C reference of the scene's view (the view shader's camera, cast
+     * from the RIB's micropolygon vertices at the pixel centres), every
+     * frame; the fastest of PR runs. */
     for (f = 0; f < NF; f++) {
         double t = ta_scene_frame_time(s, f), b = INFINITY;
         for (int rep = 0; rep < PR; rep++) {
             double t0 = cpu_s();
-            if (ta_render_rows(full, t, &st.view, W, H, 0, H, ref + (size_t)f * np * 3) < 0) {
-                snprintf(err, sizeof(err), "ta_render_rows failed");
+            if (ta_render_scene_rows(full, t, &st, 0, H, ref + (size_t)f * np * 3) < 0) {
+                snprintf(err, sizeof(err), "ta_render_scene_rows failed");
                 goto fail;
             }
             t0 = cpu_s() - t0;
@@ -2354,7 +2356,7 @@ static int study_rsl(int quick, int si, struct rslenv *E)
         ep.height = H;
         ep.frames = NF;
         if (m < 2) {
-            ep.part = "surface";
+            ep.part = "view";
             if (ta_emit(full, &ep, &sl[m], &te) < 0) {
                 snprintf(merr[m], sizeof(merr[m]), "emit: %.400s", te.msg);
                 ok[m] = 0;
@@ -2416,11 +2418,12 @@ static int study_rsl(int quick, int si, struct rslenv *E)
                 rw->has_err = 1;
                 rw->e = e[m];
                 rw->panel = PANEL_IMPL;
-                snprintf(rw->errvs, sizeof(rw->errvs), "c-double (plane view)");
+                snprintf(rw->errvs, sizeof(rw->errvs), "c-double (scene view)");
                 snprintf(rw->note, sizeof(rw->note),
                          "aqsis CPU time, %d frames per process, ~4 shaded points/px (ShadingRate "
                          "0.25); ratio vs c-double at this size%s",
-                         NF, plane ? "" : "; sphere preset: its plane view");
+                         NF, plane ? "" : "; sphere preset: the RIB shades every pixel, the "
+                                          "reference the sphere's");
             } else {
                 snprintf(rw->note, sizeof(rw->note),
                          "the same RIB with a constant shader (aqsis start-up, grids, output)");
@@ -2435,7 +2438,8 @@ static int study_rsl(int quick, int si, struct rslenv *E)
             rw->h = H;
             rw->frames = NF;
             snprintf(rw->note, sizeof(rw->note),
-                     "C reference on the view's plane at the RSL size (ta_render_rows, CPU time)");
+                     "C reference of the scene's view at the RSL size (ta_render_scene_rows, "
+                     "CPU time)");
         }
         for (m = 0; m < RSL_NSHADERS; m++)
             best[m] = ok[m] ? best[m] / NF / (double)np * 1e9 : -1;
@@ -2446,7 +2450,7 @@ static int study_rsl(int quick, int si, struct rslenv *E)
         printf("   %-10s exact %8.0f ns/px, native %6.0f ns/px, constant %5.0f ns/px: "
                "exact/native %.1fx; error vs C: exact %.2g, native %.2g (max)%s\n",
                name, best[0], best[1], best[2], ok[0] && ok[1] ? best[0] / best[1] : -1.0,
-               ok[0] ? e[0].max : -1.0, ok[1] ? e[1].max : -1.0, plane ? "" : " (plane view)");
+               ok[0] ? e[0].max : -1.0, ok[1] ? e[1].max : -1.0, plane ? "" : " (sphere view)");
         fflush(stdout);
     }
     ret = ok[0] && ok[1] ? 0 : -1;
@@ -3009,7 +3013,7 @@ static void usage(FILE *f, const char *argv0)
             "POV-Ray exact against native mode (128x128 x 2 frames, 1 thread, POV-Ray's\n"
             "Trace Time); when `aqsis` and `aqsl` are on PATH, RSL exact against native\n"
             "mode and a constant shader (128x128 x 8 frames per aqsis process, its CPU\n"
-            "time, errors against the C reference on the view's plane); and the noise's\n"
+            "time, errors against the C reference of the scene's view); and the noise's\n"
             "error against coordinate magnitude (1..1e9) in float and double. Prints every\n"
             "figure, the aggregated chart points and the targets. A full run takes a few\n"
             "minutes.\n"
@@ -3135,7 +3139,7 @@ int ta_bench_main(int argc, char **argv)
         struct rslenv E;
         memset(&E, 0, sizeof(E));
         printf("== rsl: %s, %d frame%s per aqsis process, aqsis CPU time (ShadingRate 0.25: "
-               "~4 shaded points per pixel); the view's plane\n",
+               "~4 shaded points per pixel); the scene's view\n",
                quick ? "16x16" : "128x128", quick ? 1 : RSL_MAX_FRAMES, quick ? "" : "s");
         if (rsl_setup(&E) == 0) {
             for (int si = 0; si < NSCENES; si++)
