@@ -36,6 +36,16 @@ test('render images', find_program('render.sh'),
   is_parallel: false,
   timeout: 900)
 
+# Aqsis renders the emitted RIB and view shader of every preset, the camera scenes of
+# tests/data and two eye-inside-sphere scenes as the reference renderer draws them: exact
+# mode within the thresholds of tests/aqsis.sh, native mode measured. Skipped (77) when aqsl
+# or aqsis is not on PATH, unless TA_REQUIRE contains aqsis.
+test('aqsis', find_program('aqsis.sh'),
+  args: [texanim_exe, meson.current_source_dir() / 'data'],
+  suite: 'aqsis',
+  is_parallel: false,
+  timeout: 900)
+
 # Stability where methods fail: large coordinates, degenerate motions,
 # overshoot, time outside [0,1], non-finite input, a sweep of random scenes.
 test_stability = executable('test_stability', 'test_stability.c',
