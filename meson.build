@@ -83,6 +83,7 @@ lib_sources = files(
   'backends/ir.c',
   'backends/cfamily.c',
   'backends/rsl.c',
+  'backends/rsl_view.c',
   'backends/pov.c',
   'backends/pov_func.c',
 )

@@ -277,6 +277,8 @@ static int plan(struct ta_cprint *c, const uint32_t *roots, int nroots, unsigned
             uint32_t a = ta_ir_args(ir, n)[q];
             live[a] = 1;
             uses[a] += (uint32_t)(reads(c->tmpl[n->op], (int)q) > 1 ? 2 : 1);
+            if (c->L->flat_vsel && n->op == TA_OP_VSELLT && ir->nodes[a].op == TA_OP_VSELLT)
+                uses[a] += 1; /* a local of its own */
         }
     }
     for (i = 1; i < nn; i++) {

@@ -29,6 +29,9 @@ struct ta_clang {
     const char *tfloat, *tvec;   /* type names */
     const char *uniform;         /* keyword of uniform locals ("uniform "), or NULL */
     const char *psep;            /* between function parameters: "; " or ", " */
+    int flat_vsel;               /* a vector select's arms are never vector selects
+                                  * themselves (Aqsis evaluates nested ?: of points
+                                  * wrongly: tests/aqsis.sh) */
     /* Prints a kept composite op (native mode) as a statement's expression;
      * returns TA_ERR_UNSUPPORTED when the language has no such op. */
     int (*native)(struct ta_cprint *c, struct ta_buf *b, uint32_t id);

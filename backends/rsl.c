@@ -8,8 +8,12 @@
  *                 plastic model
  *   displacement  PREFIX_displace(float ntime = 0; float Km = 0.1;
  *                 params...): P moved along N by Km * (value - 0.5)
- *   rib           the reference view of the program's settings, one frame
- *                 block per frame, binding ntime on the Surface line
+ *   view          PREFIX_view(float ntime = 0; params...): the scene's view
+ *                 as the reference renderer draws it (plane or sphere,
+ *                 orthographic or perspective, Lambert light, background),
+ *                 for the patch of the RIB (backends/rsl_view.c)
+ *   rib           the scene's view, one frame block per frame, binding ntime
+ *                 on the Surface line (backends/rsl_view.c)
  *   snippet       the helper functions and a block that computes
  *                 PREFIX_value and PREFIX_color from PREFIX_P and ntime, to
  *                 paste into one's own shader
@@ -42,12 +46,13 @@
 #include "cfamily.h"
 #include "internal.h"
 #include "rsl.h"
+#include "rsl_view.h"
 #include "texanim/spline.h"
 
 extern const struct ta_emitter ta_emitter_rsl;
 
 /* The parts, in the order of rsl_parts[]. */
-enum { PART_SURFACE, PART_DISPLACEMENT, PART_RIB, PART_SNIPPET };
+enum { PART_SURFACE, PART_DISPLACEMENT, PART_VIEW, PART_RIB, PART_SNIPPET };
 
 struct rsl {
     const struct ta_prog *p;
@@ -122,7 +127,7 @@ static int rsl_native(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
 }
 
 static const struct ta_clang rsl_lang = {
-    &ta_emitter_rsl, "float", "point", "uniform ", "; ", rsl_native,
+    &ta_emitter_rsl, "float", "point", "uniform ", "; ", 1, rsl_native,
 };
 
 /* A parameter's original name for a comment: only safe characters. */
@@ -173,12 +178,13 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
     struct ta_expand_params xp;
     struct ta_xprog x;
     struct ta_cprint c;
+    struct ta_rsl_view view;
     char vn[TA_CNAME], cn[TA_CNAME], pn[TA_CNAME];
     const char *rn[2];
     uint32_t roots[2];
     int res, nr = 0;
     ta_rsl_expand_params(r->native, r->splines, &xp);
-    xp.outputs = part == PART_SURFACE ? TA_XOUT_COLOR
+    xp.outputs = part == PART_SURFACE || part == PART_VIEW ? TA_XOUT_COLOR
                : part == PART_DISPLACEMENT ? TA_XOUT_VALUE : 0;
     if ((res = ta_expand(&x, r->p, &xp, err)) < 0) {
         ta_xprog_free(&x);
@@ -189,7 +195,7 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
     snprintf(vn, sizeof(vn), "%s_value", prefix);
     snprintf(cn, sizeof(cn), "%s_color", prefix);
     snprintf(pn, sizeof(pn), "%s_rgb", prefix);
-    if (part != PART_SURFACE) {
+    if (part == PART_DISPLACEMENT || part == PART_SNIPPET) {
         roots[nr] = x.out_value;
         rn[nr++] = vn;
     }
@@ -212,11 +218,20 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
         ta_buf_printf(out,
                       "/* texanim %s (%s): generated, do not edit.\n"
                       " * ntime is the normalised time in [0,1]; IR vectors are points. */\n\n",
-                      part == PART_SURFACE ? "surface shader" : "displacement shader", mode);
+                      part == PART_SURFACE ? "surface shader"
+                      : part == PART_VIEW ? "view shader" : "displacement shader", mode);
     ta_cprint_functions(&c, out);
     if (part == PART_SNIPPET) {
         ta_buf_printf(out, "/* ---- BEGIN %s block ---- */\n", prefix);
         print_params(&c, out, 1);
+    } else if (part == PART_VIEW) {
+        ta_buf_printf(out, "surface %s_view(\n    float ntime = 0", prefix);
+        print_params(&c, out, 0);
+        ta_buf_puts(out, ")\n{\n");
+        if ((res = ta_rsl_view_begin(out, r->p, r->names, c.pname, &view, err)) < 0) {
+            ta_xprog_free(&x);
+            return res;
+        }
     } else if (part == PART_SURFACE) {
         ta_buf_printf(out, "surface %s_surface(\n    float ntime = 0", prefix);
         print_params(&c, out, 0);
@@ -235,6 +250,9 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
         color_of(out, cn, pn);
     if (part == PART_SNIPPET) {
         ta_buf_printf(out, "/* ---- END %s block ---- */\n", prefix);
+    } else if (part == PART_VIEW) {
+        ta_rsl_view_end(out, r->p, &view, cn);
+        ta_buf_puts(out, "}\n");
     } else if (part == PART_SURFACE && r->lit) {
         char nf[TA_CNAME];
         ta_names_fresh(r->names, "Nf", nf, sizeof(nf));
@@ -260,116 +278,6 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
     return 0;
 }
 
-/* ------------------------------------------------------------------ */
-/* The RIB of the reference view. */
-
-static double frame_time(int i, int frames, int loop)
-{
-    if (loop)
-        return (double)i / frames;
-    return frames > 1 ? (double)i / (frames - 1) : 0.0;
-}
-
-static int emit_rib(struct rsl *r, struct ta_buf *b, struct ta_error *err)
-{
-    const struct ta_scene_settings *st = &r->p->settings;
-    const struct ta_view *v = &st->view;
-    const char *base = r->ep->basename ? r->ep->basename : "texanim";
-    const char *prefix = r->names->prefix;
-    int w = r->ep->width ? r->ep->width : st->width;
-    int h = r->ep->height ? r->ep->height : st->height;
-    int frames = r->ep->frames ? r->ep->frames : st->frames;
-    int i;
-    double d;
-    if (w < 1 || h < 1 || frames < 1 || w > TA_MAX_IMAGE_SIZE || h > TA_MAX_IMAGE_SIZE ||
-        frames > TA_MAX_FRAMES)
-        return ta_fail(err, &r->p->log, TA_ERR_RANGE, "image size or frame count out of range");
-    if (!ta_isfinite(v->x0) || !ta_isfinite(v->x1) || !ta_isfinite(v->y0) ||
-        !ta_isfinite(v->y1) || !ta_isfinite(v->z) || !(v->x0 < v->x1) || !(v->y0 < v->y1))
-        return ta_fail(err, &r->p->log, TA_ERR_INVAL, "the program's view is not a window");
-    /* Camera space is left-handed, looking down +z: world (x, y, z) maps to
-     * camera (x, y, d - z), so the plane z = view.z lies at depth 1 and world
-     * x and y are screen x and y, unflipped. */
-    d = v->z + 1;
-    ta_buf_printf(b,
-                  "##RenderMan RIB\n"
-                  "# texanim reference view: %d frame%s of %d x %d, shader %s_surface\n"
-                  "# (compile the MAIN part to %s_surface.slx first). Pixel centres are the\n"
-                  "# micropolygon vertices: the plane is exactly the screen window.\n"
-                  "Option \"searchpath\" \"shader\" [\".:&\"]\n"
-                  "Declare \"ntime\" \"uniform float\"\n",
-                  frames, frames == 1 ? "" : "s", w, h, prefix, prefix);
-    for (i = 0; i < frames; i++) {
-        double t = frame_time(i, frames, st->loop);
-        ta_buf_printf(b, "FrameBegin %d\n", i);
-        ta_buf_printf(b, "    Display \"%s.%04d.tif\" \"file\" \"rgba\"\n", base, i);
-        ta_buf_printf(b, "    Format %d %d 1\n", w, h);
-        ta_buf_puts(b, "    PixelSamples 1 1\n"
-                       "    PixelFilter \"box\" 1 1\n"
-                       "    Hider \"hidden\" \"jitter\" [0]\n"
-                       "    Quantize \"rgba\" 0 0 0 0\n"
-                       "    Projection \"orthographic\"\n"
-                       "    ScreenWindow ");
-        ta_buf_num(b, v->x0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->x1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y1);
-        ta_buf_puts(b, "\n    Translate 0 0 ");
-        ta_buf_num(b, d);
-        ta_buf_puts(b, "\n    Scale 1 1 -1\n    WorldBegin\n");
-        if (r->lit) {
-            const struct ta_camera *c = &st->camera;
-            ta_buf_puts(b, "        LightSource \"ambientlight\" 1 \"intensity\" [");
-            ta_buf_num(b, c->ambient);
-            ta_buf_puts(b, "]\n        LightSource \"distantlight\" 2 \"intensity\" [");
-            ta_buf_num(b, 1 - c->ambient);
-            ta_buf_puts(b, "] \"from\" [0 0 0] \"to\" [");
-            ta_buf_num(b, -c->light[0]);
-            ta_buf_puts(b, " ");
-            ta_buf_num(b, -c->light[1]);
-            ta_buf_puts(b, " ");
-            ta_buf_num(b, -c->light[2]);
-            ta_buf_puts(b, "]\n");
-        }
-        ta_buf_puts(b, "        ShadingRate 0.25\n"
-                       "        ShadingInterpolation \"smooth\"\n"
-                       "        Color [1 1 1]\n"
-                       "        Opacity [1 1 1]\n");
-        ta_buf_printf(b, "        Surface \"%s_surface\" \"uniform float ntime\" [", prefix);
-        ta_buf_num(b, t);
-        ta_buf_puts(b, "]\n        Patch \"bilinear\" \"P\" [");
-        /* u along +x, v from the top row down */
-        ta_buf_num(b, v->x0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "  ");
-        ta_buf_num(b, v->x1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "  ");
-        ta_buf_num(b, v->x0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "  ");
-        ta_buf_num(b, v->x1);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->y0);
-        ta_buf_puts(b, " ");
-        ta_buf_num(b, v->z);
-        ta_buf_puts(b, "]\n    WorldEnd\nFrameEnd\n");
-    }
-    return 0;
-}
-
 static int emit_rsl(const struct ta_emit_req *rq, struct ta_buf *out)
 {
     struct rsl r;
@@ -381,7 +289,7 @@ static int emit_rsl(const struct ta_emit_req *rq, struct ta_buf *out)
     r.lit = ta_emit_has(&ta_emitter_rsl, rq, "lit");
     r.splines = ta_emit_has(&ta_emitter_rsl, rq, "native-splines");
     if (rq->part == PART_RIB)
-        return emit_rib(&r, out, rq->err);
+        return ta_rsl_view_rib(out, r.p, r.ep, r.names->prefix, rq->err);
     return emit_shader(&r, out, rq->part, rq->err);
 }
 
@@ -419,15 +327,19 @@ static const struct ta_emit_part_info rsl_parts[] = {
     { "displacement", "_displace.sl", "default", 0, "native-splines",
       "the displacement shader PREFIX_displace(float ntime; float Km; ...): P moved along N by "
       "Km (value - 0.5)" },
-    { "rib", ".rib", "default", 0, "lit",
-      "a RIB that renders the scene's view, one frame block per frame" },
+    { "view", "_view.sl", "default", 0, "native-splines",
+      "the view shader PREFIX_view(float ntime; ...): the scene's camera (plane or sphere, "
+      "orthographic or perspective), light and background as the reference renderer draws "
+      "them, for the RIB's patch" },
+    { "rib", ".rib", "default", 0, "",
+      "a RIB that renders the scene's view with PREFIX_view, one frame block per frame" },
     { "snippet", "_snippet.sl", "snippet", 0, "native-splines",
       "the helper functions and a block computing PREFIX_value and PREFIX_color, to paste into "
       "one's own shader" },
 };
 
 static const struct ta_emit_option_info rsl_options[] = {
-    { "lit", "the surface shader and the RIB light the texture (the plastic model)" },
+    { "lit", "the surface shader lights the texture (the plastic model)" },
     { "native-splines", "catmull-rom and linear splines through the built-in spline()" },
 };
 

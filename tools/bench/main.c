@@ -33,7 +33,7 @@ static void usage(FILE *f, const char *argv0)
             "POV-Ray exact against native mode (128x128 x 2 frames, 1 thread, POV-Ray's\n"
             "Trace Time); when `aqsis` and `aqsl` are on PATH, RSL exact against native\n"
             "mode and a constant shader (128x128 x 8 frames per aqsis process, its CPU\n"
-            "time, errors against the C reference on the view's plane); and the noise's\n"
+            "time, errors against the C reference of the scene's view); and the noise's\n"
             "error against coordinate magnitude (1..1e9) in float and double. Prints every\n"
             "figure, the aggregated chart points and the targets. A full run takes a few\n"
             "minutes.\n"
