@@ -2,177 +2,146 @@
 //   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
 //   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
 #ifndef (ntime) #declare ntime = 0; #end
-// exact signed 3-D noise (lib/noise_tmpl.h): function(x, y, z, 289 + seed)
-#declare ta_n71 = function(ta_a0, ta_a1, ta_a2) {
-  (0.96*(ta_a1+(ta_a0*(ta_a2-ta_a1))))
+// signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
+#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
+  (0.96*(ta_a2+((((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10))*(ta_a3-ta_a2))))
 }
-#declare ta_n70 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_n71(ta_a1,(ta_a2+(ta_a0*(ta_a3-ta_a2))),(ta_a4+(ta_a0*(ta_a5-ta_a4))))
+#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8) {
+  ta_c71(ta_a1,
+  (ta_a2+(ta_a3*((ta_a4+ta_a5)-ta_a2))),
+  (ta_a6+(ta_a3*((ta_a7+ta_a8)-ta_a6))))
 }
-#declare ta_n69 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_n70(ta_a1,ta_a2,(ta_a3+(ta_a0*(ta_a4-ta_a3))),(ta_a5+(ta_a0*(ta_a6-ta_a5))),(ta_a7+(ta_a0*(ta_a8-ta_a7))),(ta_a9+(ta_a0*(ta_a10-ta_a9))))
+#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12) {
+  ta_c70(ta_a3,
+  (ta_a4+(ta_a5*(select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a6-5),((ta_a1-1)+ta_a3),((-(ta_a1-1))+ta_a3),((ta_a1-1)-ta_a3))),((-(ta_a1-1))-ta_a3),select((ta_a6-11),select((ta_a6-9),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a6-13),((ta_a1-1)+ta_a2),((-ta_a2)+ta_a3),select((ta_a6-15),((-(ta_a1-1))+ta_a2),((-ta_a2)-ta_a3)))))-ta_a4))),
+  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
+  ta_a7,
+  (ta_a5*(ta_a8-ta_a7)),
+  (ta_a9+(ta_a5*(select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a10-5),((ta_a1-1)+(ta_a3-1)),((-(ta_a1-1))+(ta_a3-1)),((ta_a1-1)-(ta_a3-1)))),((-(ta_a1-1))-(ta_a3-1)),select((ta_a10-11),select((ta_a10-9),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-13),((ta_a1-1)+ta_a2),((-ta_a2)+(ta_a3-1)),select((ta_a10-15),((-(ta_a1-1))+ta_a2),((-ta_a2)-(ta_a3-1))))))-ta_a9))),
+  ta_a11,
+  (ta_a5*(ta_a12-ta_a11)))
 }
-#declare ta_n68 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_n69((((ta_a0*ta_a0)*ta_a0)*((ta_a0*((ta_a0*6)-15))+10)),(((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),(((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a3-7),select((ta_a3-3),select((ta_a3-1),(ta_a0+ta_a1),((-ta_a0)+ta_a1),(ta_a0-ta_a1)),((-ta_a0)-ta_a1),select((ta_a3-5),(ta_a0+ta_a2),((-ta_a0)+ta_a2),(ta_a0-ta_a2))),((-ta_a0)-ta_a2),select((ta_a3-11),select((ta_a3-9),(ta_a1+ta_a2),((-ta_a1)+ta_a2),(ta_a1-ta_a2)),((-ta_a1)-ta_a2),select((ta_a3-13),(ta_a0+ta_a1),((-ta_a1)+ta_a2),select((ta_a3-15),((-ta_a0)+ta_a1),((-ta_a1)-ta_a2))))),
-  select((ta_a4-7),select((ta_a4-3),select((ta_a4-1),((ta_a0-1)+ta_a1),((-(ta_a0-1))+ta_a1),((ta_a0-1)-ta_a1)),((-(ta_a0-1))-ta_a1),select((ta_a4-5),((ta_a0-1)+ta_a2),((-(ta_a0-1))+ta_a2),((ta_a0-1)-ta_a2))),((-(ta_a0-1))-ta_a2),select((ta_a4-11),select((ta_a4-9),(ta_a1+ta_a2),((-ta_a1)+ta_a2),(ta_a1-ta_a2)),((-ta_a1)-ta_a2),select((ta_a4-13),((ta_a0-1)+ta_a1),((-ta_a1)+ta_a2),select((ta_a4-15),((-(ta_a0-1))+ta_a1),((-ta_a1)-ta_a2))))),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),(ta_a0+(ta_a1-1)),((-ta_a0)+(ta_a1-1)),(ta_a0-(ta_a1-1))),((-ta_a0)-(ta_a1-1)),select((ta_a5-5),(ta_a0+ta_a2),((-ta_a0)+ta_a2),(ta_a0-ta_a2))),((-ta_a0)-ta_a2),select((ta_a5-11),select((ta_a5-9),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a5-13),(ta_a0+(ta_a1-1)),((-(ta_a1-1))+ta_a2),select((ta_a5-15),((-ta_a0)+(ta_a1-1)),((-(ta_a1-1))-ta_a2))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a0-1)+(ta_a1-1)),((-(ta_a0-1))+(ta_a1-1)),((ta_a0-1)-(ta_a1-1))),((-(ta_a0-1))-(ta_a1-1)),select((ta_a6-5),((ta_a0-1)+ta_a2),((-(ta_a0-1))+ta_a2),((ta_a0-1)-ta_a2))),((-(ta_a0-1))-ta_a2),select((ta_a6-11),select((ta_a6-9),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a6-13),((ta_a0-1)+(ta_a1-1)),((-(ta_a1-1))+ta_a2),select((ta_a6-15),((-(ta_a0-1))+(ta_a1-1)),((-(ta_a1-1))-ta_a2))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(ta_a0+ta_a1),((-ta_a0)+ta_a1),(ta_a0-ta_a1)),((-ta_a0)-ta_a1),select((ta_a7-5),(ta_a0+(ta_a2-1)),((-ta_a0)+(ta_a2-1)),(ta_a0-(ta_a2-1)))),((-ta_a0)-(ta_a2-1)),select((ta_a7-11),select((ta_a7-9),(ta_a1+(ta_a2-1)),((-ta_a1)+(ta_a2-1)),(ta_a1-(ta_a2-1))),((-ta_a1)-(ta_a2-1)),select((ta_a7-13),(ta_a0+ta_a1),((-ta_a1)+(ta_a2-1)),select((ta_a7-15),((-ta_a0)+ta_a1),((-ta_a1)-(ta_a2-1)))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),((ta_a0-1)+ta_a1),((-(ta_a0-1))+ta_a1),((ta_a0-1)-ta_a1)),((-(ta_a0-1))-ta_a1),select((ta_a8-5),((ta_a0-1)+(ta_a2-1)),((-(ta_a0-1))+(ta_a2-1)),((ta_a0-1)-(ta_a2-1)))),((-(ta_a0-1))-(ta_a2-1)),select((ta_a8-11),select((ta_a8-9),(ta_a1+(ta_a2-1)),((-ta_a1)+(ta_a2-1)),(ta_a1-(ta_a2-1))),((-ta_a1)-(ta_a2-1)),select((ta_a8-13),((ta_a0-1)+ta_a1),((-ta_a1)+(ta_a2-1)),select((ta_a8-15),((-(ta_a0-1))+ta_a1),((-ta_a1)-(ta_a2-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),(ta_a0+(ta_a1-1)),((-ta_a0)+(ta_a1-1)),(ta_a0-(ta_a1-1))),((-ta_a0)-(ta_a1-1)),select((ta_a9-5),(ta_a0+(ta_a2-1)),((-ta_a0)+(ta_a2-1)),(ta_a0-(ta_a2-1)))),((-ta_a0)-(ta_a2-1)),select((ta_a9-11),select((ta_a9-9),((ta_a1-1)+(ta_a2-1)),((-(ta_a1-1))+(ta_a2-1)),((ta_a1-1)-(ta_a2-1))),((-(ta_a1-1))-(ta_a2-1)),select((ta_a9-13),(ta_a0+(ta_a1-1)),((-(ta_a1-1))+(ta_a2-1)),select((ta_a9-15),((-ta_a0)+(ta_a1-1)),((-(ta_a1-1))-(ta_a2-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a0-1)+(ta_a1-1)),((-(ta_a0-1))+(ta_a1-1)),((ta_a0-1)-(ta_a1-1))),((-(ta_a0-1))-(ta_a1-1)),select((ta_a10-5),((ta_a0-1)+(ta_a2-1)),((-(ta_a0-1))+(ta_a2-1)),((ta_a0-1)-(ta_a2-1)))),((-(ta_a0-1))-(ta_a2-1)),select((ta_a10-11),select((ta_a10-9),((ta_a1-1)+(ta_a2-1)),((-(ta_a1-1))+(ta_a2-1)),((ta_a1-1)-(ta_a2-1))),((-(ta_a1-1))-(ta_a2-1)),select((ta_a10-13),((ta_a0-1)+(ta_a1-1)),((-(ta_a1-1))+(ta_a2-1)),select((ta_a10-15),((-(ta_a0-1))+(ta_a1-1)),((-(ta_a1-1))-(ta_a2-1)))))))
+#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
+  ta_c69(ta_a2,
+  ta_a3,
+  ta_a4,
+  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
+  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
+  mod(mod(((ta_a6+10)*ta_a5),289),16),
+  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a7-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
+  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a8-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a8-11),select((ta_a8-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a8-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a8-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
+  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a9-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
+  mod(mod(((ta_a6+44)*(ta_a5+1)),289),16),
+  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
+  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
 }
-#declare ta_n67 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_n68(ta_a0,ta_a1,ta_a2,mod(mod((((34*ta_a3)+10)*ta_a3),289),16),mod(mod((((34*ta_a5)+10)*ta_a5),289),16),mod(mod((((34*ta_a4)+10)*ta_a4),289),16),mod(mod((((34*ta_a6)+10)*ta_a6),289),16),mod(mod((((34*ta_a3)+44)*(ta_a3+1)),289),16),mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),mod(mod((((34*ta_a4)+44)*(ta_a4+1)),289),16),mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16))
+#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
+  ta_c68(mod(mod((((34*ta_a4)+10)*ta_a4),289),16),
+  (ta_a1-floor(ta_a1)),
+  (ta_a2-floor(ta_a2)),
+  (ta_a3-floor(ta_a3)),
+  ta_a5,
+  (34*ta_a5),
+  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
+  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
+  mod(mod((((34*ta_a4)+44)*(ta_a4+1)),289),16),
+  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
+  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
 }
-#declare ta_n66 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_n67(ta_a0,ta_a1,ta_a2,(mod((((34*ta_a4)+10)*ta_a4),289)+ta_a3),(mod((((34*ta_a4)+44)*(ta_a4+1)),289)+ta_a3),(mod((((34*ta_a5)+10)*ta_a5),289)+ta_a3),(mod((((34*ta_a5)+44)*(ta_a5+1)),289)+ta_a3))
+#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c67(ta_a1,
+  ta_a2,
+  ta_a4,
+  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a5),
+  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5),
+  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a5))
 }
-#declare ta_n65 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_n66(ta_a0,ta_a1,ta_a2,ta_a5,(mod((((34*ta_a3)+10)*ta_a3),289)+ta_a4),(mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a4))
+#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c66(ta_a1,
+  ta_a4,
+  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  ta_a6,
+  mod((mod((floor(ta_a6)+ta_a2),289)+289),289),
+  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5))
 }
-#declare ta_sn64 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_n65((ta_a0-floor(ta_a0)),(ta_a1-floor(ta_a1)),(ta_a2-floor(ta_a2)),mod((floor(mod(ta_a0,289))+ta_a3),289),mod((floor(mod(ta_a1,289))+ta_a3),289),mod((floor(mod(ta_a2,289))+ta_a3),289))
+#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c65(ta_a1,
+  ta_a4,
+  mod((mod((floor(ta_a1)+ta_a4),289)+289),289),
+  ta_a2,
+  mod((mod((floor(ta_a2)+ta_a4),289)+289),289),
+  ta_a3)
 }
 #declare ta_u72 = (18.84955592153876*ntime);
 #declare ta_u73 = cos(ta_u72);
 #declare ta_u74 = (0.2*ta_u73);
 #declare ta_u75 = (1-ta_u74);
 #declare ta_u76 = (0.05*ta_u75);
-#declare ta_u77 = (0*ta_u76);
-#declare ta_u78 = sin(ta_u72);
-#declare ta_u79 = (0.2*ta_u78);
-#declare ta_u80 = (0-ta_u79);
-#declare ta_u81 = (0.05*ta_u80);
-#declare ta_u82 = ((-0)*ta_u81);
-#declare ta_u83 = (0*ta_u81);
-#declare ta_u84 = (ta_u76+ta_u82);
-#declare ta_u85 = (ta_u77+ta_u83);
-#declare ta_u86 = (ta_u77+ta_u81);
-#declare ta_u87 = (1.5*ntime);
-#declare ta_u88 = (-ta_u87);
-#declare ta_u89 = (0*ta_u88);
-#declare ta_u90 = ((-1)*ta_u88);
-#declare ta_u91 = (ta_u84+ta_u89);
-#declare ta_u92 = (ta_u85+ta_u90);
-#declare ta_u93 = (ta_u86+ta_u89);
-// turbulence, seed 0
-#declare ta_fb94 = function(ta_a0, ta_a1, ta_a2) {
-  (((((abs(ta_sn64(ta_a0,ta_a1,ta_a2,289)))
-  +(0.5*abs(ta_sn64((ta_a0*2),(ta_a1*2),(ta_a2*2),290))))
-  +(0.25*abs(ta_sn64((ta_a0*4),(ta_a1*4),(ta_a2*4),291))))
-  +(0.125*abs(ta_sn64((ta_a0*8),(ta_a1*8),(ta_a2*8),292))))
-  +(0.0625*abs(ta_sn64((ta_a0*16),(ta_a1*16),(ta_a2*16),293))))
-}
+#declare ta_u77 = (1.5*ntime);
+#declare ta_u78 = (-ta_u77);
+#declare ta_u79 = ((-1)*ta_u78);
+#declare ta_u80 = sin(ta_u72);
+#declare ta_u81 = (0.2*ta_u80);
+#declare ta_u82 = (0-ta_u81);
+#declare ta_u83 = (0.05*ta_u82);
 // texture value
-#declare ta_c96 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1)
+#declare ta_c85 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
+  min(max((ta_a1-(0.9*((((abs(ta_sn0(ta_a2,ta_a3,ta_a4,0))+(0.5*abs(ta_sn0((ta_a2*2),(ta_a3*2),(ta_a4*2),1))))+(0.25*abs(ta_sn0((ta_a2*4),(ta_a3*4),(ta_a4*4),2))))+(0.125*abs(ta_sn0((ta_a2*8),(ta_a3*8),(ta_a4*8),3))))+(0.0625*abs(ta_sn0((ta_a2*16),(ta_a3*16),(ta_a4*16),4)))))),0),1)
 }
-#declare ta_c95 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c96(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
+#declare ta_c84 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c85(((1-((ta_a1-(-1))/max(1.9,1.9)))-((ta_a2/max(0.55,0.55))*(ta_a2/max(0.55,0.55)))),
+  (((ta_a2-ta_u76)+ta_a4)*3),
+  ((((ta_a1-ta_u79)+ta_a4)*3)*0.5),
+  (((ta_a3-ta_u83)+ta_a4)*3))
 }
 #declare ta_value = function(x, y, z) {
-  ta_c95(y,
-  (x/max(0.55,0.55)),
-  (x-ta_u91),
-  (y-ta_u92),
-  (z-ta_u93))
+  ta_c84(y,
+  x,
+  z,
+  (ta_sn0(((x-ta_u76)*4),((y-ta_u79)*4),((z-ta_u83)*4),0)*0.05))
 }
 // colour channel
-#declare ta_c101 = function(ta_a0, ta_a1) {
-  select((ta_a0-2),select((ta_a0-1),((((((-0.09999999999999992)*ta_a1)+0.27499999999999997)*ta_a1)+0.175)*ta_a1),(((((((-0.25)*ta_a1)+0.32499999999999996)*ta_a1)+0.425)*ta_a1)+0.35)),select((ta_a0-3),((((((0.09999999999999987*ta_a1)+(-0.2749999999999999))*ta_a1)+0.325)*ta_a1)+0.85),select((ta_a0-4),((((((0.07499999999999996*ta_a1)+(-0.1499999999999999))*ta_a1)+0.07500000000000001)*ta_a1)+1),1)))
+#declare ta_c88 = function(ta_a1, ta_a2) {
+  select((ta_a2-2),select((ta_a2-1),((((((-0.09999999999999992)*(ta_a1-ta_a2))+0.27499999999999997)*(ta_a1-ta_a2))+0.175)*(ta_a1-ta_a2)),(((((((-0.25)*(ta_a1-ta_a2))+0.32499999999999996)*(ta_a1-ta_a2))+0.425)*(ta_a1-ta_a2))+0.35)),select((ta_a2-3),((((((0.09999999999999987*(ta_a1-ta_a2))+(-0.2749999999999999))*(ta_a1-ta_a2))+0.325)*(ta_a1-ta_a2))+0.85),select((ta_a2-4),((((((0.07499999999999996*(ta_a1-ta_a2))+(-0.1499999999999999))*(ta_a1-ta_a2))+0.07500000000000001)*(ta_a1-ta_a2))+1),1)))
 }
-#declare ta_c100 = function(ta_a0, ta_a1) {
-  ta_c101(ta_a1,
-  (ta_a0-ta_a1))
+#declare ta_c87 = function(ta_a1) {
+  ta_c88(ta_a1,
+  min(floor(ta_a1),4))
 }
-#declare ta_c99 = function(ta_a0) {
-  ta_c100(ta_a0,
-  min(floor(ta_a0),4))
-}
-#declare ta_c98 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c99((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1),0),1)))
-}
-#declare ta_c97 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c98(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
+#declare ta_c86 = function(ta_a1) {
+  ta_c87((5*min(max(ta_a1,0),1)))
 }
 #declare ta_r = function(x, y, z) {
-  ta_c97(y,
-  (x/max(0.55,0.55)),
-  (x-ta_u91),
-  (y-ta_u92),
-  (z-ta_u93))
+  ta_c86(ta_value(x,y,z))
 }
 // colour channel
-#declare ta_c106 = function(ta_a0, ta_a1) {
-  select((ta_a0-2),select((ta_a0-1),(((((0.06*ta_a1)+(-0.049999999999999996))*ta_a1)+0.01)*ta_a1),((((((0.035*ta_a1)+0.034999999999999976)*ta_a1)+0.09)*ta_a1)+0.02)),select((ta_a0-3),(((((((-0.11500000000000005)*ta_a1)+0.22000000000000014)*ta_a1)+0.265)*ta_a1)+0.18),select((ta_a0-4),(((((((-0.11499999999999999)*ta_a1)+0.10499999999999998)*ta_a1)+0.36)*ta_a1)+0.55),((((((0.07500000000000018*ta_a1)+(-0.19999999999999996))*ta_a1)+0.22499999999999998)*ta_a1)+0.9))))
+#declare ta_c91 = function(ta_a1, ta_a2) {
+  select((ta_a2-2),select((ta_a2-1),(((((0.06*(ta_a1-ta_a2))+(-0.049999999999999996))*(ta_a1-ta_a2))+0.01)*(ta_a1-ta_a2)),((((((0.035*(ta_a1-ta_a2))+0.034999999999999976)*(ta_a1-ta_a2))+0.09)*(ta_a1-ta_a2))+0.02)),select((ta_a2-3),(((((((-0.11500000000000005)*(ta_a1-ta_a2))+0.22000000000000014)*(ta_a1-ta_a2))+0.265)*(ta_a1-ta_a2))+0.18),select((ta_a2-4),(((((((-0.11499999999999999)*(ta_a1-ta_a2))+0.10499999999999998)*(ta_a1-ta_a2))+0.36)*(ta_a1-ta_a2))+0.55),((((((0.07500000000000018*(ta_a1-ta_a2))+(-0.19999999999999996))*(ta_a1-ta_a2))+0.22499999999999998)*(ta_a1-ta_a2))+0.9))))
 }
-#declare ta_c105 = function(ta_a0, ta_a1) {
-  ta_c106(ta_a1,
-  (ta_a0-ta_a1))
+#declare ta_c90 = function(ta_a1) {
+  ta_c91(ta_a1,
+  min(floor(ta_a1),4))
 }
-#declare ta_c104 = function(ta_a0) {
-  ta_c105(ta_a0,
-  min(floor(ta_a0),4))
-}
-#declare ta_c103 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c104((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1),0),1)))
-}
-#declare ta_c102 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c103(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
+#declare ta_c89 = function(ta_a1) {
+  ta_c90((5*min(max(ta_a1,0),1)))
 }
 #declare ta_g = function(x, y, z) {
-  ta_c102(y,
-  (x/max(0.55,0.55)),
-  (x-ta_u91),
-  (y-ta_u92),
-  (z-ta_u93))
+  ta_c89(ta_value(x,y,z))
 }
 // colour channel
-#declare ta_c111 = function(ta_a0, ta_a1) {
-  select((ta_a0-2),select((ta_a0-1),((((0.005*ta_a1)+(-0.005))*ta_a1)*ta_a1),(((((0.025*ta_a1)+(-0.02))*ta_a1)+0.005)*ta_a1)),select((ta_a0-3),((((((0.12000000000000001*ta_a1)+(-0.09))*ta_a1)+0.04)*ta_a1)+0.01),select((ta_a0-4),(((((((-0.11000000000000004)*ta_a1)+0.25999999999999995)*ta_a1)+0.22)*ta_a1)+0.08),(((((((-0.26500000000000007)*ta_a1)+0.3050000000000001)*ta_a1)+0.41000000000000003)*ta_a1)+0.45))))
+#declare ta_c94 = function(ta_a1, ta_a2) {
+  select((ta_a2-2),select((ta_a2-1),((((0.005*(ta_a1-ta_a2))+(-0.005))*(ta_a1-ta_a2))*(ta_a1-ta_a2)),(((((0.025*(ta_a1-ta_a2))+(-0.02))*(ta_a1-ta_a2))+0.005)*(ta_a1-ta_a2))),select((ta_a2-3),((((((0.12000000000000001*(ta_a1-ta_a2))+(-0.09))*(ta_a1-ta_a2))+0.04)*(ta_a1-ta_a2))+0.01),select((ta_a2-4),(((((((-0.11000000000000004)*(ta_a1-ta_a2))+0.25999999999999995)*(ta_a1-ta_a2))+0.22)*(ta_a1-ta_a2))+0.08),(((((((-0.26500000000000007)*(ta_a1-ta_a2))+0.3050000000000001)*(ta_a1-ta_a2))+0.41000000000000003)*(ta_a1-ta_a2))+0.45))))
 }
-#declare ta_c110 = function(ta_a0, ta_a1) {
-  ta_c111(ta_a1,
-  (ta_a0-ta_a1))
+#declare ta_c93 = function(ta_a1) {
+  ta_c94(ta_a1,
+  min(floor(ta_a1),4))
 }
-#declare ta_c109 = function(ta_a0) {
-  ta_c110(ta_a0,
-  min(floor(ta_a0),4))
-}
-#declare ta_c108 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c109((5*min(max(min(max((((1-((ta_a0-(-1))/max(1.9,1.9)))-(ta_a1*ta_a1))-(0.9*ta_fb94(((ta_a2+ta_a5)*3),(((ta_a3+ta_a5)*3)*0.5),((ta_a4+ta_a5)*3)))),0),1),0),1)))
-}
-#declare ta_c107 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c108(ta_a0,
-  ta_a1,
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  (ta_sn64((ta_a2*4),(ta_a3*4),(ta_a4*4),289)*0.05))
+#declare ta_c92 = function(ta_a1) {
+  ta_c93((5*min(max(ta_a1,0),1)))
 }
 #declare ta_b = function(x, y, z) {
-  ta_c107(y,
-  (x/max(0.55,0.55)),
-  (x-ta_u91),
-  (y-ta_u92),
-  (z-ta_u93))
+  ta_c92(ta_value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])

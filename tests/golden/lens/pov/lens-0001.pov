@@ -7,138 +7,133 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 //   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
 //   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
 // time folded: the frame at t = 0.3333333333333333
-// exact signed 3-D noise (lib/noise_tmpl.h): function(x, y, z, 289 + seed)
-#declare ta_n71 = function(ta_a0, ta_a1, ta_a2) {
-  (0.96*(ta_a1+(ta_a0*(ta_a2-ta_a1))))
+// signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
+#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
+  (0.96*(ta_a2+((((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10))*(ta_a3-ta_a2))))
 }
-#declare ta_n70 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_n71(ta_a1,(ta_a2+(ta_a0*(ta_a3-ta_a2))),(ta_a4+(ta_a0*(ta_a5-ta_a4))))
+#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8) {
+  ta_c71(ta_a1,
+  (ta_a2+(ta_a3*((ta_a4+ta_a5)-ta_a2))),
+  (ta_a6+(ta_a3*((ta_a7+ta_a8)-ta_a6))))
 }
-#declare ta_n69 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_n70(ta_a1,ta_a2,(ta_a3+(ta_a0*(ta_a4-ta_a3))),(ta_a5+(ta_a0*(ta_a6-ta_a5))),(ta_a7+(ta_a0*(ta_a8-ta_a7))),(ta_a9+(ta_a0*(ta_a10-ta_a9))))
+#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12) {
+  ta_c70(ta_a3,
+  (ta_a4+(ta_a5*(select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a6-5),((ta_a1-1)+ta_a3),((-(ta_a1-1))+ta_a3),((ta_a1-1)-ta_a3))),((-(ta_a1-1))-ta_a3),select((ta_a6-11),select((ta_a6-9),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a6-13),((ta_a1-1)+ta_a2),((-ta_a2)+ta_a3),select((ta_a6-15),((-(ta_a1-1))+ta_a2),((-ta_a2)-ta_a3)))))-ta_a4))),
+  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
+  ta_a7,
+  (ta_a5*(ta_a8-ta_a7)),
+  (ta_a9+(ta_a5*(select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a10-5),((ta_a1-1)+(ta_a3-1)),((-(ta_a1-1))+(ta_a3-1)),((ta_a1-1)-(ta_a3-1)))),((-(ta_a1-1))-(ta_a3-1)),select((ta_a10-11),select((ta_a10-9),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-13),((ta_a1-1)+ta_a2),((-ta_a2)+(ta_a3-1)),select((ta_a10-15),((-(ta_a1-1))+ta_a2),((-ta_a2)-(ta_a3-1))))))-ta_a9))),
+  ta_a11,
+  (ta_a5*(ta_a12-ta_a11)))
 }
-#declare ta_n68 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_n69((((ta_a0*ta_a0)*ta_a0)*((ta_a0*((ta_a0*6)-15))+10)),(((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),(((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a3-7),select((ta_a3-3),select((ta_a3-1),(ta_a0+ta_a1),((-ta_a0)+ta_a1),(ta_a0-ta_a1)),((-ta_a0)-ta_a1),select((ta_a3-5),(ta_a0+ta_a2),((-ta_a0)+ta_a2),(ta_a0-ta_a2))),((-ta_a0)-ta_a2),select((ta_a3-11),select((ta_a3-9),(ta_a1+ta_a2),((-ta_a1)+ta_a2),(ta_a1-ta_a2)),((-ta_a1)-ta_a2),select((ta_a3-13),(ta_a0+ta_a1),((-ta_a1)+ta_a2),select((ta_a3-15),((-ta_a0)+ta_a1),((-ta_a1)-ta_a2))))),
-  select((ta_a4-7),select((ta_a4-3),select((ta_a4-1),((ta_a0-1)+ta_a1),((-(ta_a0-1))+ta_a1),((ta_a0-1)-ta_a1)),((-(ta_a0-1))-ta_a1),select((ta_a4-5),((ta_a0-1)+ta_a2),((-(ta_a0-1))+ta_a2),((ta_a0-1)-ta_a2))),((-(ta_a0-1))-ta_a2),select((ta_a4-11),select((ta_a4-9),(ta_a1+ta_a2),((-ta_a1)+ta_a2),(ta_a1-ta_a2)),((-ta_a1)-ta_a2),select((ta_a4-13),((ta_a0-1)+ta_a1),((-ta_a1)+ta_a2),select((ta_a4-15),((-(ta_a0-1))+ta_a1),((-ta_a1)-ta_a2))))),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),(ta_a0+(ta_a1-1)),((-ta_a0)+(ta_a1-1)),(ta_a0-(ta_a1-1))),((-ta_a0)-(ta_a1-1)),select((ta_a5-5),(ta_a0+ta_a2),((-ta_a0)+ta_a2),(ta_a0-ta_a2))),((-ta_a0)-ta_a2),select((ta_a5-11),select((ta_a5-9),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a5-13),(ta_a0+(ta_a1-1)),((-(ta_a1-1))+ta_a2),select((ta_a5-15),((-ta_a0)+(ta_a1-1)),((-(ta_a1-1))-ta_a2))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a0-1)+(ta_a1-1)),((-(ta_a0-1))+(ta_a1-1)),((ta_a0-1)-(ta_a1-1))),((-(ta_a0-1))-(ta_a1-1)),select((ta_a6-5),((ta_a0-1)+ta_a2),((-(ta_a0-1))+ta_a2),((ta_a0-1)-ta_a2))),((-(ta_a0-1))-ta_a2),select((ta_a6-11),select((ta_a6-9),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a6-13),((ta_a0-1)+(ta_a1-1)),((-(ta_a1-1))+ta_a2),select((ta_a6-15),((-(ta_a0-1))+(ta_a1-1)),((-(ta_a1-1))-ta_a2))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(ta_a0+ta_a1),((-ta_a0)+ta_a1),(ta_a0-ta_a1)),((-ta_a0)-ta_a1),select((ta_a7-5),(ta_a0+(ta_a2-1)),((-ta_a0)+(ta_a2-1)),(ta_a0-(ta_a2-1)))),((-ta_a0)-(ta_a2-1)),select((ta_a7-11),select((ta_a7-9),(ta_a1+(ta_a2-1)),((-ta_a1)+(ta_a2-1)),(ta_a1-(ta_a2-1))),((-ta_a1)-(ta_a2-1)),select((ta_a7-13),(ta_a0+ta_a1),((-ta_a1)+(ta_a2-1)),select((ta_a7-15),((-ta_a0)+ta_a1),((-ta_a1)-(ta_a2-1)))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),((ta_a0-1)+ta_a1),((-(ta_a0-1))+ta_a1),((ta_a0-1)-ta_a1)),((-(ta_a0-1))-ta_a1),select((ta_a8-5),((ta_a0-1)+(ta_a2-1)),((-(ta_a0-1))+(ta_a2-1)),((ta_a0-1)-(ta_a2-1)))),((-(ta_a0-1))-(ta_a2-1)),select((ta_a8-11),select((ta_a8-9),(ta_a1+(ta_a2-1)),((-ta_a1)+(ta_a2-1)),(ta_a1-(ta_a2-1))),((-ta_a1)-(ta_a2-1)),select((ta_a8-13),((ta_a0-1)+ta_a1),((-ta_a1)+(ta_a2-1)),select((ta_a8-15),((-(ta_a0-1))+ta_a1),((-ta_a1)-(ta_a2-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),(ta_a0+(ta_a1-1)),((-ta_a0)+(ta_a1-1)),(ta_a0-(ta_a1-1))),((-ta_a0)-(ta_a1-1)),select((ta_a9-5),(ta_a0+(ta_a2-1)),((-ta_a0)+(ta_a2-1)),(ta_a0-(ta_a2-1)))),((-ta_a0)-(ta_a2-1)),select((ta_a9-11),select((ta_a9-9),((ta_a1-1)+(ta_a2-1)),((-(ta_a1-1))+(ta_a2-1)),((ta_a1-1)-(ta_a2-1))),((-(ta_a1-1))-(ta_a2-1)),select((ta_a9-13),(ta_a0+(ta_a1-1)),((-(ta_a1-1))+(ta_a2-1)),select((ta_a9-15),((-ta_a0)+(ta_a1-1)),((-(ta_a1-1))-(ta_a2-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a0-1)+(ta_a1-1)),((-(ta_a0-1))+(ta_a1-1)),((ta_a0-1)-(ta_a1-1))),((-(ta_a0-1))-(ta_a1-1)),select((ta_a10-5),((ta_a0-1)+(ta_a2-1)),((-(ta_a0-1))+(ta_a2-1)),((ta_a0-1)-(ta_a2-1)))),((-(ta_a0-1))-(ta_a2-1)),select((ta_a10-11),select((ta_a10-9),((ta_a1-1)+(ta_a2-1)),((-(ta_a1-1))+(ta_a2-1)),((ta_a1-1)-(ta_a2-1))),((-(ta_a1-1))-(ta_a2-1)),select((ta_a10-13),((ta_a0-1)+(ta_a1-1)),((-(ta_a1-1))+(ta_a2-1)),select((ta_a10-15),((-(ta_a0-1))+(ta_a1-1)),((-(ta_a1-1))-(ta_a2-1)))))))
+#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
+  ta_c69(ta_a2,
+  ta_a3,
+  ta_a4,
+  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
+  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
+  mod(mod(((ta_a6+10)*ta_a5),289),16),
+  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a7-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
+  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a8-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a8-11),select((ta_a8-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a8-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a8-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
+  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a9-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
+  mod(mod(((ta_a6+44)*(ta_a5+1)),289),16),
+  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
+  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
 }
-#declare ta_n67 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_n68(ta_a0,ta_a1,ta_a2,mod(mod((((34*ta_a3)+10)*ta_a3),289),16),mod(mod((((34*ta_a5)+10)*ta_a5),289),16),mod(mod((((34*ta_a4)+10)*ta_a4),289),16),mod(mod((((34*ta_a6)+10)*ta_a6),289),16),mod(mod((((34*ta_a3)+44)*(ta_a3+1)),289),16),mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),mod(mod((((34*ta_a4)+44)*(ta_a4+1)),289),16),mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16))
+#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
+  ta_c68(mod(mod((((34*ta_a4)+10)*ta_a4),289),16),
+  (ta_a1-floor(ta_a1)),
+  (ta_a2-floor(ta_a2)),
+  (ta_a3-floor(ta_a3)),
+  ta_a5,
+  (34*ta_a5),
+  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
+  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
+  mod(mod((((34*ta_a4)+44)*(ta_a4+1)),289),16),
+  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
+  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
 }
-#declare ta_n66 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_n67(ta_a0,ta_a1,ta_a2,(mod((((34*ta_a4)+10)*ta_a4),289)+ta_a3),(mod((((34*ta_a4)+44)*(ta_a4+1)),289)+ta_a3),(mod((((34*ta_a5)+10)*ta_a5),289)+ta_a3),(mod((((34*ta_a5)+44)*(ta_a5+1)),289)+ta_a3))
+#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c67(ta_a1,
+  ta_a2,
+  ta_a4,
+  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a5),
+  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5),
+  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a5))
 }
-#declare ta_n65 = function(ta_a0, ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_n66(ta_a0,ta_a1,ta_a2,ta_a5,(mod((((34*ta_a3)+10)*ta_a3),289)+ta_a4),(mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a4))
+#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c66(ta_a1,
+  ta_a4,
+  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  ta_a6,
+  mod((mod((floor(ta_a6)+ta_a2),289)+289),289),
+  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5))
 }
-#declare ta_sn64 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_n65((ta_a0-floor(ta_a0)),(ta_a1-floor(ta_a1)),(ta_a2-floor(ta_a2)),mod((floor(mod(ta_a0,289))+ta_a3),289),mod((floor(mod(ta_a1,289))+ta_a3),289),mod((floor(mod(ta_a2,289))+ta_a3),289))
-}
-// turbulence, seed 0
-#declare ta_fb72 = function(ta_a0, ta_a1, ta_a2) {
-  ((((abs(ta_sn64(ta_a0,ta_a1,ta_a2,289)))
-  +(0.5*abs(ta_sn64((ta_a0*2),(ta_a1*2),(ta_a2*2),290))))
-  +(0.25*abs(ta_sn64((ta_a0*4),(ta_a1*4),(ta_a2*4),291))))
-  +(0.125*abs(ta_sn64((ta_a0*8),(ta_a1*8),(ta_a2*8),292))))
+#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c65(ta_a1,
+  ta_a4,
+  mod((mod((floor(ta_a1)+ta_a4),289)+289),289),
+  ta_a2,
+  mod((mod((floor(ta_a2)+ta_a4),289)+289),289),
+  ta_a3)
 }
 // texture value
-#declare ta_c74 = function(ta_a0, ta_a1, ta_a2) {
-  (0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15))))
+#declare ta_c73 = function(ta_a1, ta_a2, ta_a3) {
+  (0.5+(0.5*sin(min(max((5*((ta_a1+(ta_a2*0.3))+(0.5*(((abs(ta_sn0((ta_a1*1.2),(ta_a2*1.2),ta_a3,0))+(0.5*abs(ta_sn0(((ta_a1*1.2)*2),((ta_a2*1.2)*2),(ta_a3*2),1))))+(0.25*abs(ta_sn0(((ta_a1*1.2)*4),((ta_a2*1.2)*4),(ta_a3*4),2))))+(0.125*abs(ta_sn0(((ta_a1*1.2)*8),((ta_a2*1.2)*8),(ta_a3*8),3))))))),(-1e+15)),1e+15))))
 }
-#declare ta_c73 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c74((ta_a0+((ta_a0*ta_a3)*0.3333333333333333)),
-  (ta_a1+((ta_a1*ta_a3)*0.3333333333333333)),
-  (ta_a2+((ta_a2*ta_a3)*0.3333333333333333)))
+#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
+  ta_c73((ta_a1+((ta_a1*ta_a4)*0.3333333333333333)),
+  (ta_a2+((ta_a2*ta_a4)*0.3333333333333333)),
+  (((ta_a3+((ta_a3*ta_a4)*0.3333333333333333))*1.2)+0.37))
 }
 #declare ta_value = function(x, y, z) {
-  ta_c73(x,
+  ta_c72(x,
   y,
   z,
   select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
 }
 // colour channel
-#declare ta_c79 = function(ta_a0, ta_a1) {
-  select((ta_a0-1),((((((0.025000000000000022*ta_a1)+0.10000000000000003)*ta_a1)+0.125)*ta_a1)+0.05),select((ta_a0-2),(((((((-0.375)*ta_a1)+0.525)*ta_a1)+0.39999999999999997)*ta_a1)+0.3),((((((0.17500000000000016*ta_a1)+(-0.4))*ta_a1)+0.32499999999999996)*ta_a1)+0.85)))
+#declare ta_c76 = function(ta_a1, ta_a2) {
+  select((ta_a2-1),((((((0.025000000000000022*(ta_a1-ta_a2))+0.10000000000000003)*(ta_a1-ta_a2))+0.125)*(ta_a1-ta_a2))+0.05),select((ta_a2-2),(((((((-0.375)*(ta_a1-ta_a2))+0.525)*(ta_a1-ta_a2))+0.39999999999999997)*(ta_a1-ta_a2))+0.3),((((((0.17500000000000016*(ta_a1-ta_a2))+(-0.4))*(ta_a1-ta_a2))+0.32499999999999996)*(ta_a1-ta_a2))+0.85)))
 }
-#declare ta_c78 = function(ta_a0, ta_a1) {
-  ta_c79(ta_a1,
-  (ta_a0-ta_a1))
+#declare ta_c75 = function(ta_a1) {
+  ta_c76(ta_a1,
+  min(floor(ta_a1),2))
 }
-#declare ta_c77 = function(ta_a0) {
-  ta_c78(ta_a0,
-  min(floor(ta_a0),2))
-}
-#declare ta_c76 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c77((3*min(max((0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
-}
-#declare ta_c75 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c76((ta_a0+((ta_a0*ta_a3)*0.3333333333333333)),
-  (ta_a1+((ta_a1*ta_a3)*0.3333333333333333)),
-  (ta_a2+((ta_a2*ta_a3)*0.3333333333333333)))
+#declare ta_c74 = function(ta_a1) {
+  ta_c75((3*min(max(ta_a1,0),1)))
 }
 #declare ta_r = function(x, y, z) {
-  ta_c75(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  ta_c74(ta_value(x,y,z))
 }
 // colour channel
-#declare ta_c84 = function(ta_a0, ta_a1) {
-  select((ta_a0-1),(((((((-0.04999999999999993)*ta_a1)+0.2)*ta_a1)+0.15)*ta_a1)+0.05),select((ta_a0-2),(((((((-0.4)*ta_a1)+0.5)*ta_a1)+0.39999999999999997)*ta_a1)+0.35),((((((0.34999999999999987*ta_a1)+(-0.6499999999999999))*ta_a1)+0.2)*ta_a1)+0.85)))
+#declare ta_c79 = function(ta_a1, ta_a2) {
+  select((ta_a2-1),(((((((-0.04999999999999993)*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.15)*(ta_a1-ta_a2))+0.05),select((ta_a2-2),(((((((-0.4)*(ta_a1-ta_a2))+0.5)*(ta_a1-ta_a2))+0.39999999999999997)*(ta_a1-ta_a2))+0.35),((((((0.34999999999999987*(ta_a1-ta_a2))+(-0.6499999999999999))*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.85)))
 }
-#declare ta_c83 = function(ta_a0, ta_a1) {
-  ta_c84(ta_a1,
-  (ta_a0-ta_a1))
+#declare ta_c78 = function(ta_a1) {
+  ta_c79(ta_a1,
+  min(floor(ta_a1),2))
 }
-#declare ta_c82 = function(ta_a0) {
-  ta_c83(ta_a0,
-  min(floor(ta_a0),2))
-}
-#declare ta_c81 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c82((3*min(max((0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
-}
-#declare ta_c80 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c81((ta_a0+((ta_a0*ta_a3)*0.3333333333333333)),
-  (ta_a1+((ta_a1*ta_a3)*0.3333333333333333)),
-  (ta_a2+((ta_a2*ta_a3)*0.3333333333333333)))
+#declare ta_c77 = function(ta_a1) {
+  ta_c78((3*min(max(ta_a1,0),1)))
 }
 #declare ta_g = function(x, y, z) {
-  ta_c80(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  ta_c77(ta_value(x,y,z))
 }
 // colour channel
-#declare ta_c89 = function(ta_a0, ta_a1) {
-  select((ta_a0-1),(((((((-0.3799999999999999)*ta_a1)+0.62)*ta_a1)+0.24)*ta_a1)+0.12),select((ta_a0-2),(((((((-0.1600000000000003)*ta_a1)+0.020000000000000184)*ta_a1)+0.34)*ta_a1)+0.6),((((((0.5*ta_a1)+(-0.7999999999999998))*ta_a1)+(-0.09999999999999998))*ta_a1)+0.8)))
+#declare ta_c82 = function(ta_a1, ta_a2) {
+  select((ta_a2-1),(((((((-0.3799999999999999)*(ta_a1-ta_a2))+0.62)*(ta_a1-ta_a2))+0.24)*(ta_a1-ta_a2))+0.12),select((ta_a2-2),(((((((-0.1600000000000003)*(ta_a1-ta_a2))+0.020000000000000184)*(ta_a1-ta_a2))+0.34)*(ta_a1-ta_a2))+0.6),((((((0.5*(ta_a1-ta_a2))+(-0.7999999999999998))*(ta_a1-ta_a2))+(-0.09999999999999998))*(ta_a1-ta_a2))+0.8)))
 }
-#declare ta_c88 = function(ta_a0, ta_a1) {
-  ta_c89(ta_a1,
-  (ta_a0-ta_a1))
+#declare ta_c81 = function(ta_a1) {
+  ta_c82(ta_a1,
+  min(floor(ta_a1),2))
 }
-#declare ta_c87 = function(ta_a0) {
-  ta_c88(ta_a0,
-  min(floor(ta_a0),2))
-}
-#declare ta_c86 = function(ta_a0, ta_a1, ta_a2) {
-  ta_c87((3*min(max((0.5+(0.5*sin(min(max((5*(((ta_a0+(ta_a1*0.3))+(ta_a2*0))+(0.5*ta_fb72((ta_a0*1.2),(ta_a1*1.2),((ta_a2*1.2)+0.37))))),(-1e+15)),1e+15)))),0),1)))
-}
-#declare ta_c85 = function(ta_a0, ta_a1, ta_a2, ta_a3) {
-  ta_c86((ta_a0+((ta_a0*ta_a3)*0.3333333333333333)),
-  (ta_a1+((ta_a1*ta_a3)*0.3333333333333333)),
-  (ta_a2+((ta_a2*ta_a3)*0.3333333333333333)))
+#declare ta_c80 = function(ta_a1) {
+  ta_c81((3*min(max(ta_a1,0),1)))
 }
 #declare ta_b = function(x, y, z) {
-  ta_c85(x,
-  y,
-  z,
-  select((sqrt((((x*x)+(y*y))+(z*z)))-0.5),2,1))
+  ta_c80(ta_value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])

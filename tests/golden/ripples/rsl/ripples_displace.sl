@@ -1,158 +1,96 @@
 /* texanim displacement shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* One hash stage: ((34 r + 10) r) mod 289 with r = v mod 289, v in 0..577;
- * every intermediate is an integer below 2^23, exact in float. */
-float ta_perm0(float ta_v8)
+/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+float ta_perm0(float ta_v7)
 {
-    float ta_r9 = ta_v8 - 289 * floor((ta_v8 + 0.5) / 289);
-    float ta_x10 = (34 * ta_r9 + 10) * ta_r9;
-    float ta_h11 = ta_x10 - 289 * floor((ta_x10 + 0.5) / 289);
-    return ta_h11;
+    float ta_imod8 = ta_v7 - 289 * floor((ta_v7 + 0.5) / 289);
+    float ta_mul9 = (34 * ta_imod8 + 10) * ta_imod8;
+    return ta_mul9 - 289 * floor((ta_mul9 + 0.5) / 289);
 }
 
-float ta_fade1(float ta_t12)
+/* the quintic fade t^3 (t (6 t - 15) + 10) */
+float ta_fade1(float ta_t11)
 {
-    float ta_f13 = ta_t12 * ta_t12 * ta_t12 * (ta_t12 * (ta_t12 * 6 - 15) + 10);
-    return ta_f13;
+    return ta_t11 * ta_t11 * ta_t11 * (ta_t11 * (ta_t11 * 6 - 15) + 10);
 }
 
-float ta_lerp2(float ta_t14; float ta_a15; float ta_b16)
+/* a + t (b - a) */
+float ta_lerp2(float ta_t13; float ta_a14; float ta_b15)
 {
-    float ta_l17 = ta_a15 + ta_t14 * (ta_b16 - ta_a15);
-    return ta_l17;
+    return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
 }
 
-/* The lattice cell of v mod 289 plus the reduced seed sm, in 0..288. */
-float ta_cell3(float ta_v18; float ta_sm19)
+/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+float ta_cell3(float ta_v17; float ta_sm18)
 {
-    float ta_fl20 = floor(ta_v18);
-    float ta_c21 = ta_fl20 - 289 * floor(ta_fl20 / 289);
-    ta_c21 = ta_c21 < 0 ? ta_c21 + 289 : ta_c21;
-    ta_c21 = ta_c21 > 288.5 ? ta_c21 - 289 : ta_c21;
-    ta_c21 = ta_c21 + ta_sm19;
-    ta_c21 = ta_c21 > 288.5 ? ta_c21 - 289 : ta_c21;
-    return ta_c21;
+    float ta_add19 = floor(ta_v17) + ta_sm18;
+    float ta_sub20 = ta_add19 - 289 * floor(ta_add19 * 0.0034602076124567475);
+    float ta_sellt21 = ta_sub20 < 0 ? ta_sub20 + 289 : ta_sub20;
+    return ta_sellt21 < 288.5 ? ta_sellt21 : ta_sellt21 - 289;
 }
 
-/* The w lattice cell of v mod wp (1..289) plus sm mod wp. */
-float ta_cellw4(float ta_v22; float ta_sm23; float ta_wp24)
+/* the w cell of v mod the period wp plus sw = seed mod wp */
+float ta_cellw4(float ta_v23; float ta_sw24; float ta_wp25)
 {
-    float ta_fl25 = floor(ta_v22);
-    float ta_c26 = ta_fl25 - ta_wp24 * floor(ta_fl25 / ta_wp24);
-    float ta_sw27 = ta_sm23 - ta_wp24 * floor(ta_sm23 / ta_wp24);
-    ta_c26 = ta_c26 < 0 ? ta_c26 + ta_wp24 : ta_c26;
-    ta_c26 = ta_c26 > ta_wp24 - 0.5 ? ta_c26 - ta_wp24 : ta_c26;
-    ta_c26 = ta_c26 + ta_sw27;
-    ta_c26 = ta_c26 > ta_wp24 - 0.5 ? ta_c26 - ta_wp24 : ta_c26;
-    return ta_c26;
+    float ta_add26 = floor(ta_v23) + ta_sw24;
+    float ta_sub27 = ta_add26 - ta_wp25 * floor(ta_add26 * (1 / ta_wp25));
+    float ta_sellt28 = ta_sub27 < 0 ? ta_sub27 + ta_wp25 : ta_sub27;
+    return ta_sellt28 < ta_wp25 - 0.5 ? ta_sellt28 : ta_sellt28 - ta_wp25;
 }
 
-/* The 4-D gradient of entry h mod 32: zero on axis (h mod 32) / 8, and on
- * the other three axes, in order, the signs of bits 0, 1, 2 (set = -). */
-float ta_gradw5(float ta_h28; float ta_x29; float ta_y30; float ta_z31; float ta_w32)
+/* the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs from bits 0, 1, 2) dotted with (x, y, z, w) */
+float ta_gradw5(float ta_h30; float ta_x31; float ta_y32; float ta_z33; float ta_w34)
 {
-    float ta_hs33 = ta_h28 - 32 * floor(ta_h28 / 32);
-    float ta_ax34 = floor(ta_hs33 / 8);
-    float ta_s35 = ta_hs33 - 8 * ta_ax34;
-    float ta_b36 = ta_s35 - 2 * floor(ta_s35 / 2);
-    float ta_b37 = floor(ta_s35 / 2) - 2 * floor(ta_s35 / 4);
-    float ta_b38 = floor(ta_s35 / 4);
-    float ta_a39 = ta_ax34 < 0.5 ? ta_y30 : ta_x29;
-    float ta_a40 = ta_ax34 < 1.5 ? ta_z31 : ta_y30;
-    float ta_a41 = ta_ax34 < 2.5 ? ta_w32 : ta_z31;
-    float ta_g42 = (ta_b36 < 0.5 ? ta_a39 : -ta_a39) + (ta_b37 < 0.5 ? ta_a40 : -ta_a40) + (ta_b38 < 0.5 ? ta_a41 : -ta_a41);
-    return ta_g42;
+    float ta_imod35 = ta_h30 - 32 * floor((ta_h30 + 0.5) / 32);
+    float ta_floor36 = floor(ta_imod35 * 0.125);
+    float ta_sub37 = ta_imod35 - 8 * ta_floor36;
+    float ta_sellt38 = ta_floor36 < 0.5 ? ta_y32 : ta_x31;
+    float ta_floor39 = floor(ta_sub37 * 0.5);
+    float ta_sellt40 = ta_floor36 < 1.5 ? ta_z33 : ta_y32;
+    float ta_sellt41 = ta_floor36 < 2.5 ? ta_w34 : ta_z33;
+    return (ta_sub37 - 2 * floor((ta_sub37 + 0.5) / 2) < 0.5 ? ta_sellt38 : -ta_sellt38) + (ta_floor39 - 2 * floor((ta_floor39 + 0.5) / 2) < 0.5 ? ta_sellt40 : -ta_sellt40) + (floor(ta_sub37 * 0.25) < 0.5 ? ta_sellt41 : -ta_sellt41);
 }
 
-/* Signed 4-D reference noise 0.64 n in [-1,1]; periodic in w with the
- * integer period wp (1..289). */
-float ta_snoisew6(point ta_p43; float ta_w44; float ta_sm45; float ta_wp46)
+/* signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp */
+float ta_snoisew6(float ta_x43; float ta_y44; float ta_z45; float ta_w46; float ta_sm47; float ta_wp48; float ta_sw49)
 {
-    float ta_c47 = xcomp(ta_p43);
-    float ta_c48 = ycomp(ta_p43);
-    float ta_c49 = zcomp(ta_p43);
-    float ta_i50 = ta_cell3(ta_c47, ta_sm45);
-    float ta_i51 = ta_cell3(ta_c48, ta_sm45);
-    float ta_i52 = ta_cell3(ta_c49, ta_sm45);
-    float ta_f53 = ta_c47 - floor(ta_c47);
-    float ta_f54 = ta_c48 - floor(ta_c48);
-    float ta_f55 = ta_c49 - floor(ta_c49);
-    float ta_g56 = ta_f53 - 1;
-    float ta_g57 = ta_f54 - 1;
-    float ta_g58 = ta_f55 - 1;
-    float ta_u59 = ta_fade1(ta_f53);
-    float ta_u60 = ta_fade1(ta_f54);
-    float ta_u61 = ta_fade1(ta_f55);
-    float ta_ha62 = ta_perm0(ta_i50);
-    float ta_hb63 = ta_perm0(ta_i50 + 1);
-    float ta_haa64 = ta_perm0(ta_ha62 + ta_i51);
-    float ta_hab65 = ta_perm0(ta_ha62 + ta_i51 + 1);
-    float ta_hba66 = ta_perm0(ta_hb63 + ta_i51);
-    float ta_hbb67 = ta_perm0(ta_hb63 + ta_i51 + 1);
-    float ta_iw68 = ta_cellw4(ta_w44, ta_sm45, ta_wp46);
-    float ta_iw69 = ta_iw68 + 1 > ta_wp46 - 0.5 ? 0 : ta_iw68 + 1;
-    float ta_fw70 = ta_w44 - floor(ta_w44);
-    float ta_gw71 = ta_fw70 - 1;
-    float ta_uw72 = ta_fade1(ta_fw70);
-    float ta_haaa73 = ta_perm0(ta_haa64 + ta_i52);
-    float ta_hbaa74 = ta_perm0(ta_hba66 + ta_i52);
-    float ta_haba75 = ta_perm0(ta_hab65 + ta_i52);
-    float ta_hbba76 = ta_perm0(ta_hbb67 + ta_i52);
-    float ta_haab77 = ta_perm0(ta_haa64 + ta_i52 + 1);
-    float ta_hbab78 = ta_perm0(ta_hba66 + ta_i52 + 1);
-    float ta_habb79 = ta_perm0(ta_hab65 + ta_i52 + 1);
-    float ta_hbbb80 = ta_perm0(ta_hbb67 + ta_i52 + 1);
-    float ta_n81 = ta_gradw5(ta_perm0(ta_haaa73 + ta_iw68), ta_f53, ta_f54, ta_f55, ta_fw70);
-    float ta_n82 = ta_gradw5(ta_perm0(ta_hbaa74 + ta_iw68), ta_g56, ta_f54, ta_f55, ta_fw70);
-    float ta_n83 = ta_gradw5(ta_perm0(ta_haba75 + ta_iw68), ta_f53, ta_g57, ta_f55, ta_fw70);
-    float ta_n84 = ta_gradw5(ta_perm0(ta_hbba76 + ta_iw68), ta_g56, ta_g57, ta_f55, ta_fw70);
-    float ta_n85 = ta_gradw5(ta_perm0(ta_haab77 + ta_iw68), ta_f53, ta_f54, ta_g58, ta_fw70);
-    float ta_n86 = ta_gradw5(ta_perm0(ta_hbab78 + ta_iw68), ta_g56, ta_f54, ta_g58, ta_fw70);
-    float ta_n87 = ta_gradw5(ta_perm0(ta_habb79 + ta_iw68), ta_f53, ta_g57, ta_g58, ta_fw70);
-    float ta_n88 = ta_gradw5(ta_perm0(ta_hbbb80 + ta_iw68), ta_g56, ta_g57, ta_g58, ta_fw70);
-    float ta_y89 = ta_lerp2(ta_u60, ta_lerp2(ta_u59, ta_n81, ta_n82), ta_lerp2(ta_u59, ta_n83, ta_n84));
-    float ta_y90 = ta_lerp2(ta_u60, ta_lerp2(ta_u59, ta_n85, ta_n86), ta_lerp2(ta_u59, ta_n87, ta_n88));
-    float ta_r91 = ta_lerp2(ta_u61, ta_y89, ta_y90);
-    float ta_n92 = ta_gradw5(ta_perm0(ta_haaa73 + ta_iw69), ta_f53, ta_f54, ta_f55, ta_gw71);
-    float ta_n93 = ta_gradw5(ta_perm0(ta_hbaa74 + ta_iw69), ta_g56, ta_f54, ta_f55, ta_gw71);
-    float ta_n94 = ta_gradw5(ta_perm0(ta_haba75 + ta_iw69), ta_f53, ta_g57, ta_f55, ta_gw71);
-    float ta_n95 = ta_gradw5(ta_perm0(ta_hbba76 + ta_iw69), ta_g56, ta_g57, ta_f55, ta_gw71);
-    float ta_n96 = ta_gradw5(ta_perm0(ta_haab77 + ta_iw69), ta_f53, ta_f54, ta_g58, ta_gw71);
-    float ta_n97 = ta_gradw5(ta_perm0(ta_hbab78 + ta_iw69), ta_g56, ta_f54, ta_g58, ta_gw71);
-    float ta_n98 = ta_gradw5(ta_perm0(ta_habb79 + ta_iw69), ta_f53, ta_g57, ta_g58, ta_gw71);
-    float ta_n99 = ta_gradw5(ta_perm0(ta_hbbb80 + ta_iw69), ta_g56, ta_g57, ta_g58, ta_gw71);
-    float ta_y100 = ta_lerp2(ta_u60, ta_lerp2(ta_u59, ta_n92, ta_n93), ta_lerp2(ta_u59, ta_n94, ta_n95));
-    float ta_y101 = ta_lerp2(ta_u60, ta_lerp2(ta_u59, ta_n96, ta_n97), ta_lerp2(ta_u59, ta_n98, ta_n99));
-    float ta_r102 = ta_lerp2(ta_u61, ta_y100, ta_y101);
-    float ta_s103 = 0.64 * ta_lerp2(ta_uw72, ta_r91, ta_r102);
-    return ta_s103;
-}
-
-/* Reference fractal sum: octave k at p * lac^k with seed + k, weight gain^k (|noise| when
- * turb > 0.5); a fractional octave count weights one more octave. */
-float ta_fractalw7(point ta_p104; float ta_w105; float ta_oct106; float ta_lac107; float ta_gain108; float ta_sm109; float ta_wp110; float ta_turb111)
-{
-    float ta_full112 = floor(ta_oct106);
-    float ta_fr113 = ta_oct106 - ta_full112;
-    float ta_nb114 = ta_fr113 > 0 ? ta_full112 + 1 : ta_full112;
-    float ta_f115 = 1;
-    float ta_a116 = 1;
-    float ta_sum117 = 0;
-    float ta_sm118 = ta_sm109;
-    float ta_k119;
-    float ta_wk120;
-    float ta_s121;
-    for (ta_k119 = 0; ta_k119 < ta_nb114; ta_k119 = ta_k119 + 1) {
-        ta_wk120 = ta_k119 < ta_full112 ? ta_a116 : ta_fr113 * ta_a116;
-        ta_s121 = ta_snoisew6(ta_p104 * ta_f115, ta_w105 * ta_f115, ta_sm118, ta_wp110);
-        ta_sum117 = ta_sum117 + ta_wk120 * (ta_turb111 > 0.5 ? abs(ta_s121) : ta_s121);
-        ta_f115 = ta_f115 * ta_lac107;
-        ta_a116 = ta_a116 * ta_gain108;
-        ta_sm118 = ta_sm118 + 1;
-        ta_sm118 = ta_sm118 > 288.5 ? ta_sm118 - 289 : ta_sm118;
-    }
-    return ta_sum117;
+    float ta_sub50 = ta_w46 - floor(ta_w46);
+    float ta_sub51 = ta_z45 - floor(ta_z45);
+    float ta_fade52 = ta_fade1(ta_sub51);
+    float ta_sub53 = ta_y44 - floor(ta_y44);
+    float ta_fade54 = ta_fade1(ta_sub53);
+    float ta_sub55 = ta_x43 - floor(ta_x43);
+    float ta_fade56 = ta_fade1(ta_sub55);
+    float ta_cell57 = ta_cell3(ta_x43, ta_sm47);
+    float ta_cell58 = ta_cell3(ta_y44, ta_sm47);
+    float ta_add59 = ta_perm0(ta_cell57) + ta_cell58;
+    float ta_cell60 = ta_cell3(ta_z45, ta_sm47);
+    float ta_add61 = ta_perm0(ta_add59) + ta_cell60;
+    float ta_perm62 = ta_perm0(ta_add61);
+    float ta_cellw63 = ta_cellw4(ta_w46, ta_sw49, ta_wp48);
+    float ta_add64 = ta_perm0(ta_cell57 + 1) + ta_cell58;
+    float ta_add65 = ta_perm0(ta_add64) + ta_cell60;
+    float ta_perm66 = ta_perm0(ta_add65);
+    float ta_sub67 = ta_sub55 - 1;
+    float ta_add68 = ta_perm0(ta_add59 + 1) + ta_cell60;
+    float ta_perm69 = ta_perm0(ta_add68);
+    float ta_sub70 = ta_sub53 - 1;
+    float ta_add71 = ta_perm0(ta_add64 + 1) + ta_cell60;
+    float ta_perm72 = ta_perm0(ta_add71);
+    float ta_lerp73 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm62 + ta_cellw63), ta_sub55, ta_sub53, ta_sub51, ta_sub50), ta_gradw5(ta_perm0(ta_perm66 + ta_cellw63), ta_sub67, ta_sub53, ta_sub51, ta_sub50)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm69 + ta_cellw63), ta_sub55, ta_sub70, ta_sub51, ta_sub50), ta_gradw5(ta_perm0(ta_perm72 + ta_cellw63), ta_sub67, ta_sub70, ta_sub51, ta_sub50)));
+    float ta_perm74 = ta_perm0(ta_add61 + 1);
+    float ta_sub75 = ta_sub51 - 1;
+    float ta_perm76 = ta_perm0(ta_add65 + 1);
+    float ta_perm77 = ta_perm0(ta_add68 + 1);
+    float ta_perm78 = ta_perm0(ta_add71 + 1);
+    float ta_lerp79 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm74 + ta_cellw63), ta_sub55, ta_sub53, ta_sub75, ta_sub50), ta_gradw5(ta_perm0(ta_perm76 + ta_cellw63), ta_sub67, ta_sub53, ta_sub75, ta_sub50)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm77 + ta_cellw63), ta_sub55, ta_sub70, ta_sub75, ta_sub50), ta_gradw5(ta_perm0(ta_perm78 + ta_cellw63), ta_sub67, ta_sub70, ta_sub75, ta_sub50)));
+    float ta_add80 = ta_cellw63 + 1;
+    float ta_sellt81 = ta_add80 < ta_wp48 - 0.5 ? ta_add80 : 0;
+    float ta_sub82 = ta_sub50 - 1;
+    float ta_lerp83 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm62 + ta_sellt81), ta_sub55, ta_sub53, ta_sub51, ta_sub82), ta_gradw5(ta_perm0(ta_perm66 + ta_sellt81), ta_sub67, ta_sub53, ta_sub51, ta_sub82)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm69 + ta_sellt81), ta_sub55, ta_sub70, ta_sub51, ta_sub82), ta_gradw5(ta_perm0(ta_perm72 + ta_sellt81), ta_sub67, ta_sub70, ta_sub51, ta_sub82)));
+    float ta_lerp84 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm74 + ta_sellt81), ta_sub55, ta_sub53, ta_sub75, ta_sub82), ta_gradw5(ta_perm0(ta_perm76 + ta_sellt81), ta_sub67, ta_sub53, ta_sub75, ta_sub82)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm77 + ta_sellt81), ta_sub55, ta_sub70, ta_sub75, ta_sub82), ta_gradw5(ta_perm0(ta_perm78 + ta_sellt81), ta_sub67, ta_sub70, ta_sub75, ta_sub82)));
+    return 0.64 * ta_lerp2(ta_fade1(ta_sub50), ta_lerp2(ta_fade52, ta_lerp73, ta_lerp79), ta_lerp2(ta_fade52, ta_lerp83, ta_lerp84));
 }
 
 displacement ta_displace(
@@ -160,30 +98,17 @@ displacement ta_displace(
     float Km = 0.1)
 {
     point ta_P = transform("shader", P);
-    point ta_vscale122 = ta_P * 1.5;
-    uniform float ta_mul123 = 2 * ntime;
-    float ta_noise124 = 0.5 + 0.5 * ta_snoisew6(ta_vscale122, ta_mul123, 0, 2);
-    float ta_mul125 = 2 * ta_noise124;
-    float ta_sub126 = ta_mul125 - 1;
-    float ta_noise127 = 0.5 + 0.5 * ta_snoisew6(ta_vscale122, ta_mul123, 101, 2);
-    float ta_mul128 = 2 * ta_noise127;
-    float ta_sub129 = ta_mul128 - 1;
-    float ta_noise130 = 0.5 + 0.5 * ta_snoisew6(ta_vscale122, ta_mul123, 203, 2);
-    float ta_mul131 = 2 * ta_noise130;
-    float ta_sub132 = ta_mul131 - 1;
-    point ta_vec133 = point(ta_sub126, ta_sub129, ta_sub132);
-    point ta_vscale134 = ta_vec133 * 0.08;
-    point ta_vadd135 = ta_P + ta_vscale134;
-    point ta_vscale136 = ta_vadd135 * 3;
-    point ta_vadd137 = ta_vscale136 + point(0, 0, 0.37);
-    uniform float ta_mul138 = 3 * ntime;
-    float ta_turb139 = ta_fractalw7(ta_vadd137, ta_mul138, 2, 2, 0.5, 0, 3, 1);
-    float ta_mul140 = 1.3 * ta_turb139;
-    float ta_div141 = ta_mul140 / 0.6;
-    float ta_clamp142 = min(max(ta_div141, 0), 1);
-    float ta_clamp143 = min(max(ta_clamp142, 0), 1);
-    float ta_pow144 = pow(ta_clamp143, 0.35);
-    float ta_value = ta_pow144;
+    point ta_vscale86 = ta_P * 1.5;
+    float ta_vx87 = xcomp(ta_vscale86);
+    float ta_vy88 = ycomp(ta_vscale86);
+    float ta_vz89 = zcomp(ta_vscale86);
+    uniform float ta_mul90 = 2 * ntime;
+    point ta_vec91 = point(2 * (0.5 + 0.5 * ta_snoisew6(ta_vx87, ta_vy88, ta_vz89, ta_mul90, 0, 2, 0)) - 1, 2 * (0.5 + 0.5 * ta_snoisew6(ta_vx87, ta_vy88, ta_vz89, ta_mul90, 101, 2, 1)) - 1, 2 * (0.5 + 0.5 * ta_snoisew6(ta_vx87, ta_vy88, ta_vz89, ta_mul90, 203, 2, 1)) - 1);
+    point ta_vadd92 = (ta_P + ta_vec91 * 0.08) * 3 + point(0, 0, 0.37);
+    uniform float ta_mul93 = 3 * ntime;
+    point ta_vscale94 = ta_vadd92 * 2;
+    float ta_div95 = 1.3 * (abs(ta_snoisew6(xcomp(ta_vadd92), ycomp(ta_vadd92), zcomp(ta_vadd92), ta_mul93, 0, 3, 0)) + 0.5 * abs(ta_snoisew6(xcomp(ta_vscale94), ycomp(ta_vscale94), zcomp(ta_vscale94), ta_mul93 * 2, 1, 3, 1))) / 0.6;
+    float ta_value = pow(min(max(min(max(ta_div95, 0), 1), 0), 1), 0.35);
     P = P + Km * (ta_value - 0.5) * normalize(N);
     N = calculatenormal(P);
 }

@@ -1,163 +1,107 @@
 /* texanim surface shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* One hash stage: ((34 r + 10) r) mod 289 with r = v mod 289, v in 0..577;
- * every intermediate is an integer below 2^23, exact in float. */
-float ta_perm0(float ta_v7)
+/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+float ta_perm0(float ta_v6)
 {
-    float ta_r8 = ta_v7 - 289 * floor((ta_v7 + 0.5) / 289);
-    float ta_x9 = (34 * ta_r8 + 10) * ta_r8;
-    float ta_h10 = ta_x9 - 289 * floor((ta_x9 + 0.5) / 289);
-    return ta_h10;
+    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
+    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
+    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
 }
 
-float ta_fade1(float ta_t11)
+/* the quintic fade t^3 (t (6 t - 15) + 10) */
+float ta_fade1(float ta_t10)
 {
-    float ta_f12 = ta_t11 * ta_t11 * ta_t11 * (ta_t11 * (ta_t11 * 6 - 15) + 10);
-    return ta_f12;
+    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
 }
 
-float ta_lerp2(float ta_t13; float ta_a14; float ta_b15)
+/* a + t (b - a) */
+float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
 {
-    float ta_l16 = ta_a14 + ta_t13 * (ta_b15 - ta_a14);
-    return ta_l16;
+    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* The lattice cell of v mod 289 plus the reduced seed sm, in 0..288. */
-float ta_cell3(float ta_v17; float ta_sm18)
+/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+float ta_cell3(float ta_v16; float ta_sm17)
 {
-    float ta_fl19 = floor(ta_v17);
-    float ta_c20 = ta_fl19 - 289 * floor(ta_fl19 / 289);
-    ta_c20 = ta_c20 < 0 ? ta_c20 + 289 : ta_c20;
-    ta_c20 = ta_c20 > 288.5 ? ta_c20 - 289 : ta_c20;
-    ta_c20 = ta_c20 + ta_sm18;
-    ta_c20 = ta_c20 > 288.5 ? ta_c20 - 289 : ta_c20;
-    return ta_c20;
+    float ta_add18 = floor(ta_v16) + ta_sm17;
+    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
+    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
+    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
 }
 
-/* Perlin's improved-noise gradient (h mod 16) dotted with (x, y, z). */
-float ta_grad4(float ta_h21; float ta_x22; float ta_y23; float ta_z24)
+/* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
+float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
 {
-    float ta_hs25 = ta_h21 - 16 * floor(ta_h21 / 16);
-    float ta_b26 = ta_hs25 - 2 * floor(ta_hs25 / 2);
-    float ta_b27 = floor(ta_hs25 / 2) - 2 * floor(ta_hs25 / 4);
-    float ta_u28 = ta_hs25 < 7.5 ? ta_x22 : ta_y23;
-    float ta_v29 = ta_hs25 < 3.5 ? ta_y23 : (ta_hs25 < 11.5 ? ta_z24 : (ta_b26 < 0.5 ? ta_x22 : ta_z24));
-    float ta_g30 = (ta_b26 < 0.5 ? ta_u28 : -ta_u28) + (ta_b27 < 0.5 ? ta_v29 : -ta_v29);
-    return ta_g30;
+    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
+    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
+    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
+    float ta_floor29 = floor(ta_imod26 * 0.5);
+    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
+    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
 }
 
-/* Signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289. */
-float ta_snoise5(point ta_p31; float ta_sm32)
+/* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
+float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
 {
-    float ta_c33 = xcomp(ta_p31);
-    float ta_c34 = ycomp(ta_p31);
-    float ta_c35 = zcomp(ta_p31);
-    float ta_i36 = ta_cell3(ta_c33, ta_sm32);
-    float ta_i37 = ta_cell3(ta_c34, ta_sm32);
-    float ta_i38 = ta_cell3(ta_c35, ta_sm32);
-    float ta_f39 = ta_c33 - floor(ta_c33);
-    float ta_f40 = ta_c34 - floor(ta_c34);
-    float ta_f41 = ta_c35 - floor(ta_c35);
-    float ta_g42 = ta_f39 - 1;
-    float ta_g43 = ta_f40 - 1;
-    float ta_g44 = ta_f41 - 1;
-    float ta_u45 = ta_fade1(ta_f39);
-    float ta_u46 = ta_fade1(ta_f40);
-    float ta_u47 = ta_fade1(ta_f41);
-    float ta_ha48 = ta_perm0(ta_i36);
-    float ta_hb49 = ta_perm0(ta_i36 + 1);
-    float ta_haa50 = ta_perm0(ta_ha48 + ta_i37);
-    float ta_hab51 = ta_perm0(ta_ha48 + ta_i37 + 1);
-    float ta_hba52 = ta_perm0(ta_hb49 + ta_i37);
-    float ta_hbb53 = ta_perm0(ta_hb49 + ta_i37 + 1);
-    float ta_n54 = ta_grad4(ta_perm0(ta_haa50 + ta_i38), ta_f39, ta_f40, ta_f41);
-    float ta_n55 = ta_grad4(ta_perm0(ta_hba52 + ta_i38), ta_g42, ta_f40, ta_f41);
-    float ta_n56 = ta_grad4(ta_perm0(ta_hab51 + ta_i38), ta_f39, ta_g43, ta_f41);
-    float ta_n57 = ta_grad4(ta_perm0(ta_hbb53 + ta_i38), ta_g42, ta_g43, ta_f41);
-    float ta_n58 = ta_grad4(ta_perm0(ta_haa50 + ta_i38 + 1), ta_f39, ta_f40, ta_g44);
-    float ta_n59 = ta_grad4(ta_perm0(ta_hba52 + ta_i38 + 1), ta_g42, ta_f40, ta_g44);
-    float ta_n60 = ta_grad4(ta_perm0(ta_hab51 + ta_i38 + 1), ta_f39, ta_g43, ta_g44);
-    float ta_n61 = ta_grad4(ta_perm0(ta_hbb53 + ta_i38 + 1), ta_g42, ta_g43, ta_g44);
-    float ta_y62 = ta_lerp2(ta_u46, ta_lerp2(ta_u45, ta_n54, ta_n55), ta_lerp2(ta_u45, ta_n56, ta_n57));
-    float ta_y63 = ta_lerp2(ta_u46, ta_lerp2(ta_u45, ta_n58, ta_n59), ta_lerp2(ta_u45, ta_n60, ta_n61));
-    float ta_z64 = ta_lerp2(ta_u47, ta_y62, ta_y63);
-    float ta_s65 = 0.96 * ta_z64;
-    return ta_s65;
-}
-
-/* Reference fractal sum: octave k at p * lac^k with seed + k, weight gain^k (|noise| when
- * turb > 0.5); a fractional octave count weights one more octave. */
-float ta_fractal6(point ta_p66; float ta_oct67; float ta_lac68; float ta_gain69; float ta_sm70; float ta_turb71)
-{
-    float ta_full72 = floor(ta_oct67);
-    float ta_fr73 = ta_oct67 - ta_full72;
-    float ta_nb74 = ta_fr73 > 0 ? ta_full72 + 1 : ta_full72;
-    float ta_f75 = 1;
-    float ta_a76 = 1;
-    float ta_sum77 = 0;
-    float ta_sm78 = ta_sm70;
-    float ta_k79;
-    float ta_wk80;
-    float ta_s81;
-    for (ta_k79 = 0; ta_k79 < ta_nb74; ta_k79 = ta_k79 + 1) {
-        ta_wk80 = ta_k79 < ta_full72 ? ta_a76 : ta_fr73 * ta_a76;
-        ta_s81 = ta_snoise5(ta_p66 * ta_f75, ta_sm78);
-        ta_sum77 = ta_sum77 + ta_wk80 * (ta_turb71 > 0.5 ? abs(ta_s81) : ta_s81);
-        ta_f75 = ta_f75 * ta_lac68;
-        ta_a76 = ta_a76 * ta_gain69;
-        ta_sm78 = ta_sm78 + 1;
-        ta_sm78 = ta_sm78 > 288.5 ? ta_sm78 - 289 : ta_sm78;
-    }
-    return ta_sum77;
+    float ta_sub36 = ta_z34 - floor(ta_z34);
+    float ta_sub37 = ta_y33 - floor(ta_y33);
+    float ta_fade38 = ta_fade1(ta_sub37);
+    float ta_sub39 = ta_x32 - floor(ta_x32);
+    float ta_fade40 = ta_fade1(ta_sub39);
+    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
+    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
+    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
+    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
+    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
+    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
+    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
+    float ta_sub48 = ta_sub39 - 1;
+    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
+    float ta_sub50 = ta_sub37 - 1;
+    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
+    float ta_sub52 = ta_sub36 - 1;
+    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
 }
 
 surface ta_surface(
     float ntime = 0)
 {
     point ta_P = transform("shader", P);
-    uniform float ta_mul82 = 0.3 * ntime;
-    float ta_dot83 = xcomp(ta_P) * xcomp(point(1, 0, 0)) + ycomp(ta_P) * ycomp(point(1, 0, 0)) + zcomp(ta_P) * zcomp(point(1, 0, 0));
-    float ta_mul84 = ta_dot83 * ta_dot83;
-    float ta_dot85 = xcomp(ta_P) * xcomp(point(0, 1, 0)) + ycomp(ta_P) * ycomp(point(0, 1, 0)) + zcomp(ta_P) * zcomp(point(0, 1, 0));
-    float ta_mul86 = ta_dot85 * ta_dot85;
-    float ta_add87 = ta_mul84 + ta_mul86;
-    float ta_div88 = ta_add87 / 0.2025;
-    float ta_add89 = 1 + ta_div88;
-    float ta_div90 = 1 / ta_add89;
-    float ta_mul91 = ta_mul82 * ta_div90;
-    float ta_exp92 = exp(ta_mul91);
-    uniform float ta_mul93 = 9.42477796076938 * ntime;
-    float ta_mul94 = ta_mul93 * ta_div90;
-    float ta_cos95 = cos(ta_mul94);
-    float ta_mul96 = ta_dot83 * ta_cos95;
-    float ta_sin97 = sin(ta_mul94);
-    float ta_mul98 = ta_dot85 * ta_sin97;
-    float ta_add99 = ta_mul96 + ta_mul98;
-    float ta_mul100 = ta_exp92 * ta_add99;
-    float ta_sub101 = ta_mul100 - ta_dot83;
-    point ta_vscale102 = point(1, 0, 0) * ta_sub101;
-    float ta_mul103 = ta_dot85 * ta_cos95;
-    float ta_mul104 = ta_dot83 * ta_sin97;
-    float ta_sub105 = ta_mul103 - ta_mul104;
-    float ta_mul106 = ta_exp92 * ta_sub105;
-    float ta_sub107 = ta_mul106 - ta_dot85;
-    point ta_vscale108 = point(0, 1, 0) * ta_sub107;
-    point ta_vadd109 = ta_vscale102 + ta_vscale108;
-    point ta_vadd110 = ta_P + ta_vadd109;
-    float ta_dot111 = xcomp(ta_vadd110) * xcomp(point(1, 0, 0)) + ycomp(ta_vadd110) * ycomp(point(1, 0, 0)) + zcomp(ta_vadd110) * zcomp(point(1, 0, 0));
-    point ta_vscale112 = ta_vadd110 * 2;
-    point ta_vadd113 = ta_vscale112 + point(0, 0, 0.37);
-    float ta_turb114 = ta_fractal6(ta_vadd113, 4, 2, 0.5, 0, 1);
-    float ta_mul115 = 0.8 * ta_turb114;
-    float ta_add116 = ta_dot111 + ta_mul115;
-    float ta_mul117 = 6 * ta_add116;
-    float ta_clamp118 = min(max(ta_mul117, (-1e+15)), 1e+15);
-    float ta_sin119 = sin(ta_clamp118);
-    float ta_mul120 = 0.5 * ta_sin119;
-    float ta_add121 = 0.5 + ta_mul120;
-    point ta_splinev122 = spline("catmull-rom", ta_add121, point(0, 0.05, 0.15), point(0, 0.05, 0.15), point(0, 0.2, 0.4), point(0.1, 0.45, 0.6), point(0.6, 0.85, 0.9), point(0.95, 1, 1), point(0.95, 1, 1));
-    color ta_color = color(xcomp(ta_splinev122), ycomp(ta_splinev122), zcomp(ta_splinev122));
+    float ta_dot55 = xcomp(ta_P) * xcomp(point(1, 0, 0)) + ycomp(ta_P) * ycomp(point(1, 0, 0)) + zcomp(ta_P) * zcomp(point(1, 0, 0));
+    float ta_dot56 = xcomp(ta_P) * xcomp(point(0, 1, 0)) + ycomp(ta_P) * ycomp(point(0, 1, 0)) + zcomp(ta_P) * zcomp(point(0, 1, 0));
+    float ta_div57 = 1 / (1 + (ta_dot55 * ta_dot55 + ta_dot56 * ta_dot56) / 0.2025);
+    float ta_exp58 = exp(0.3 * ntime * ta_div57);
+    float ta_mul59 = 9.42477796076938 * ntime * ta_div57;
+    float ta_cos60 = cos(ta_mul59);
+    float ta_sin61 = sin(ta_mul59);
+    point ta_vadd62 = ta_P + (point(1, 0, 0) * (ta_exp58 * (ta_dot55 * ta_cos60 + ta_dot56 * ta_sin61) - ta_dot55) + point(0, 1, 0) * (ta_exp58 * (ta_dot56 * ta_cos60 - ta_dot55 * ta_sin61) - ta_dot56));
+    point ta_vadd63 = ta_vadd62 * 2 + point(0, 0, 0.37);
+    point ta_vscale64 = ta_vadd63 * 2;
+    point ta_vscale65 = ta_vadd63 * 4;
+    float ta_add66 = abs(ta_snoise5(xcomp(ta_vadd63), ycomp(ta_vadd63), zcomp(ta_vadd63), 0)) + 0.5 * abs(ta_snoise5(xcomp(ta_vscale64), ycomp(ta_vscale64), zcomp(ta_vscale64), 1)) + 0.25 * abs(ta_snoise5(xcomp(ta_vscale65), ycomp(ta_vscale65), zcomp(ta_vscale65), 2));
+    point ta_vscale67 = ta_vadd63 * 8;
+    float ta_add68 = 0.5 + 0.5 * sin(min(max(6 * (xcomp(ta_vadd62) * xcomp(point(1, 0, 0)) + ycomp(ta_vadd62) * ycomp(point(1, 0, 0)) + zcomp(ta_vadd62) * zcomp(point(1, 0, 0)) + 0.8 * (ta_add66 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale67), ycomp(ta_vscale67), zcomp(ta_vscale67), 3)))), (-1e+15)), 1e+15));
+    float ta_mul69 = 4 * min(max(ta_add68, 0), 1);
+    float ta_min70 = min(floor(ta_mul69), 3);
+    point ta_vsellt71 = ta_min70 < 1 ? point(0, 0.05, 0.15) : point(0, 0.05, 0.15);
+    point ta_vsellt72 = ta_min70 < 3 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
+    point ta_vsellt73 = ta_min70 < 2 ? ta_vsellt71 : ta_vsellt72;
+    point ta_vscale74 = ta_vsellt73 * (-0.5);
+    point ta_vsellt75 = ta_min70 < 1 ? point(0, 0.05, 0.15) : point(0, 0.2, 0.4);
+    point ta_vsellt76 = ta_min70 < 3 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
+    point ta_vsellt77 = ta_min70 < 2 ? ta_vsellt75 : ta_vsellt76;
+    point ta_vsellt78 = ta_min70 < 1 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
+    point ta_vsellt79 = ta_min70 < 3 ? point(0.6, 0.85, 0.9) : point(0.95, 1, 1);
+    point ta_vsellt80 = ta_min70 < 2 ? ta_vsellt78 : ta_vsellt79;
+    point ta_vsellt81 = ta_min70 < 1 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
+    point ta_vsellt82 = ta_min70 < 3 ? point(0.95, 1, 1) : point(0.95, 1, 1);
+    point ta_vsellt83 = ta_min70 < 2 ? ta_vsellt81 : ta_vsellt82;
+    float ta_sub84 = ta_mul69 - ta_min70;
+    point ta_vscale85 = ((ta_vscale74 + ta_vsellt77 * 1.5 + ta_vsellt80 * (-1.5) + ta_vsellt83 * 0.5) * ta_sub84 + (ta_vsellt73 + ta_vsellt77 * (-2.5) + ta_vsellt80 * 2 + ta_vsellt83 * (-0.5))) * ta_sub84;
+    point ta_rgb = (ta_vscale85 + (ta_vscale74 + ta_vsellt80 * 0.5)) * ta_sub84 + ta_vsellt77;
+    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;
 }
