@@ -5,6 +5,7 @@
  */
 #include "emitter.h"
 #include "internal.h"
+#include "texanim/noise.h"
 #include "texanim/spline.h"
 
 static int emit_ir(const struct ta_emit_req *rq, struct ta_buf *b)
@@ -23,31 +24,32 @@ static int emit_ir(const struct ta_emit_req *rq, struct ta_buf *b)
         const uint32_t *args = ta_ir_args(ir, n);
         uint32_t k;
         ta_buf_printf(b, "%%%zu = %s", i, ta_opinfo[n->op].name);
-        if (n->op == TA_OP_CONST) {
-            ta_buf_puts(b, " ");
-            ta_buf_num(b, n->imm[0]);
-        } else if (n->op == TA_OP_CONSTV) {
-            for (k = 0; k < 3; k++) {
+        /* immediates before the arguments (constants, parameters) or after */
+        switch (ta_opinfo[n->op].imm) {
+        case TA_IMM_CONST:
+        case TA_IMM_CONSTV:
+            for (k = 0; k < (ta_opinfo[n->op].imm == TA_IMM_CONST ? 1u : 3u); k++) {
                 ta_buf_puts(b, " ");
                 ta_buf_num(b, n->imm[k]);
             }
-        } else if (n->op == TA_OP_PARAM) {
-            ta_buf_printf(b, " #%d", (int)n->i0);
+            break;
+        case TA_IMM_PARAM: ta_buf_printf(b, " #%d", (int)n->i0); break;
+        case TA_IMM_ARG: ta_buf_printf(b, " arg%d", (int)n->i0); break;
+        case TA_IMM_NONE: case TA_IMM_SEED: case TA_IMM_SEEDW: case TA_IMM_BASIS: case TA_IMM_FN:
+            break;
         }
         for (k = 0; k < n->nargs; k++)
             ta_buf_printf(b, " %%%u", (unsigned)args[k]);
-        switch (n->op) {
-        case TA_OP_NOISE3: case TA_OP_SNOISE3: case TA_OP_VNOISE3:
-        case TA_OP_FBM: case TA_OP_TURB:
-            ta_buf_printf(b, " seed=%d", (int)n->i0);
+        switch (ta_opinfo[n->op].imm) {
+        case TA_IMM_SEED: ta_buf_printf(b, " seed=%d", (int)n->i0); break;
+        case TA_IMM_SEEDW:
+            ta_buf_printf(b, " seed=%d wperiod=%d", (int)n->i0, (int)(n->i1 ? n->i1 : TA_NOISE_PERIOD));
             break;
-        case TA_OP_NOISE4: case TA_OP_FBM4: case TA_OP_TURB4:
-            ta_buf_printf(b, " seed=%d wperiod=%d", (int)n->i0, (int)(n->i1 ? n->i1 : 289));
-            break;
-        case TA_OP_SPLINE: case TA_OP_SPLINEV:
+        case TA_IMM_BASIS:
             ta_buf_printf(b, " basis=%s", ta_spline_basis_name((enum ta_spline_basis)n->i0));
             break;
-        default:
+        case TA_IMM_FN: ta_buf_printf(b, " fn=%d", (int)n->i0); break;
+        case TA_IMM_NONE: case TA_IMM_CONST: case TA_IMM_CONSTV: case TA_IMM_PARAM: case TA_IMM_ARG:
             break;
         }
         ta_buf_printf(b, "    ; %s %s\n", n->type == TA_T_V ? "vec" : "float",

@@ -263,6 +263,10 @@ static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx
         uref(P, b, id);
         return;
     }
+    if (!t) {
+        pov_fail(P, TA_ERR_UNSUPPORTED, "the program uses an op with no POV-Ray template");
+        return;
+    }
     for (s = t; *s; s++) {
         if (s[0] == '%' && s[1] >= '0' && s[1] <= '9') {
             arg_text(P, b, A(P, id, (uint32_t)(s[1] - '0')), c);
@@ -491,16 +495,19 @@ static long plan_cost(struct pov *P, struct chain *c)
 {
     size_t np, i;
     long cost;
-    int k;
     if (chain_plan(P, c, &np))
         return LONG_MAX;
     cost = 17L * c->K;
-    for (k = 0; k < c->K; k++)
-        cost += 2L * (long)stage_params(c, k, c->nparams);
     for (i = 0; i < c->nlist; i++) {
         uint32_t id = c->list[i];
-        if (!c->mat[id] && !is_point(P, id) && c->uses[id] > 1 && !c->armonly[id])
+        if (c->mat[id]) {
+            /* a parameter of stages max(level, 1) .. min(last, K) */
+            int lo = c->level[id] > 1 ? c->level[id] : 1, hi = c->last[id] < c->K ? c->last[id] : c->K;
+            if (hi >= lo)
+                cost += 2L * (hi - lo + 1);
+        } else if (!is_point(P, id) && c->uses[id] > 1 && !c->armonly[id]) {
             cost += (long)c->size[id] * ((long)c->uses[id] - 1);
+        }
     }
     return cost;
 }

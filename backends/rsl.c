@@ -47,6 +47,7 @@
 #include "internal.h"
 #include "rsl.h"
 #include "rsl_view.h"
+#include "texanim/noise.h"
 #include "texanim/spline.h"
 
 extern const struct ta_emitter ta_emitter_rsl;
@@ -86,7 +87,7 @@ static int rsl_native(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
     const struct ta_node *n = &c->ir->nodes[id];
     const uint32_t *a = ta_ir_args(c->ir, n);
     uint32_t k;
-    int wp = n->i1 <= 0 || n->i1 > 289 ? 289 : n->i1;
+    int wp = n->i1 <= 0 || n->i1 > TA_NOISE_PERIOD ? TA_NOISE_PERIOD : n->i1;
     switch ((enum ta_op)n->op) {
     case TA_OP_NOISE3:
     case TA_OP_VNOISE3:
@@ -94,11 +95,11 @@ static int rsl_native(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
         ta_cprint_atom(c, b, a[0]);
         break;
     case TA_OP_NOISE4:
-        ta_buf_puts(b, wp < 289 ? "float pnoise(" : "float noise(");
+        ta_buf_puts(b, wp < TA_NOISE_PERIOD ? "float pnoise(" : "float noise(");
         ta_cprint_atom(c, b, a[0]);
         ta_buf_puts(b, ", ");
         ta_cprint_atom(c, b, a[1]);
-        if (wp < 289)
+        if (wp < TA_NOISE_PERIOD)
             ta_buf_printf(b, ", point(%d, %d, %d), %d", NATIVE_PPERIOD, NATIVE_PPERIOD,
                           NATIVE_PPERIOD, wp);
         break;

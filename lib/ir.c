@@ -227,7 +227,7 @@ uint32_t ta_ir_op(struct ta_ir *ir, enum ta_op op, const uint32_t *args, uint32_
         char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
         uint32_t a = args[k];
         if (!a || a >= ir->nnodes ||
-            ir->nodes[a].type != (want == 'V' ? TA_T_V : TA_T_F)) {
+            ir->nodes[a].type != (want == 'V' || want == 'v' ? TA_T_V : TA_T_F)) {
             ir->failed = TA_ERR_INVAL;
             return 0;
         }

@@ -306,22 +306,12 @@ void ta_prog_destroy(ta_prog **pp)
 }
 
 /* Whether argument k of node n is read as a per-point array (otherwise the
- * kernel reads the uniform value directly). */
+ * kernel reads the uniform value directly: lower case in ops.h). */
 static int reads_array(const struct ta_node *n, uint32_t k)
 {
-    switch (n->op) {
-    case TA_OP_FBM:
-    case TA_OP_TURB:
-        return k == 0;
-    case TA_OP_FBM4:
-    case TA_OP_TURB4:
-        return k <= 1;
-    case TA_OP_SPLINE:
-    case TA_OP_SPLINEV:
-        return k == 0;
-    default:
-        return 1;
-    }
+    const struct ta_opinfo *oi = &ta_opinfo[n->op];
+    char t = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+    return t == 'F' || t == 'V';
 }
 
 int ta_prog_plan(struct ta_prog *p)

@@ -7,7 +7,10 @@
  *   nargs  number of arguments, or -1 for a variable count (at least 1)
  *   result F (float) or V (3-vector: point or colour)
  *   args   argument types as a string of F/V; for variable counts the
- *          first letter is the first argument and the second the rest
+ *          first letter is the first argument and the second the rest;
+ *          lower case (f/v): the C kernel reads the argument's value once
+ *          per call when it is uniform (fractal parameters, knots), so the
+ *          block evaluator need not broadcast it
  *   imm    what the node's immediates hold (enum ta_imm in lib/ir.h):
  *          NONE; CONST imm[0]; CONSTV imm[0..2]; PARAM i0 = parameter
  *          index; ARG i0 = argument index of a helper function; SEED i0
@@ -84,10 +87,10 @@ OP(NOISE3,     "noise3",     1, F, "V",     SEED,   FOLD | COMP)   /* [0,1] */
 OP(SNOISE3,    "snoise3",    1, F, "V",     SEED,   FOLD | COMP)   /* [-1,1] */
 OP(NOISE4,     "noise4",     2, F, "VF",    SEEDW,  FOLD | COMP)
 OP(VNOISE3,    "vnoise3",    1, V, "V",     SEED,   FOLD | COMP)
-OP(FBM,        "fbm",        4, F, "VFFF",  SEED,   FOLD | COMP)   /* P, octaves, lacunarity, gain (uniform) */
-OP(TURB,       "turb",       4, F, "VFFF",  SEED,   FOLD | COMP)
-OP(FBM4,       "fbm4",       5, F, "VFFFF", SEEDW,  FOLD | COMP)   /* P, w, octaves, lacunarity, gain */
-OP(TURB4,      "turb4",      5, F, "VFFFF", SEEDW,  FOLD | COMP)
+OP(FBM,        "fbm",        4, F, "Vfff",  SEED,   FOLD | COMP)   /* P, octaves, lacunarity, gain */
+OP(TURB,       "turb",       4, F, "Vfff",  SEED,   FOLD | COMP)
+OP(FBM4,       "fbm4",       5, F, "VFfff", SEEDW,  FOLD | COMP)   /* P, w, octaves, lacunarity, gain */
+OP(TURB4,      "turb4",      5, F, "VFfff", SEEDW,  FOLD | COMP)
 /* splines */
-OP(SPLINE,     "spline",    -1, F, "FF",    BASIS,  FOLD | COMP)   /* value, knots... */
-OP(SPLINEV,    "splinev",   -1, V, "FV",    BASIS,  FOLD | COMP)   /* value, colour knots... */
+OP(SPLINE,     "spline",    -1, F, "Ff",    BASIS,  FOLD | COMP)   /* value, knots... */
+OP(SPLINEV,    "splinev",   -1, V, "Fv",    BASIS,  FOLD | COMP)   /* value, colour knots... */

@@ -33,8 +33,8 @@ static size_t octave_calls(double o)
 static void count_noise(const struct ta_ir *ir, const struct ta_node *n, struct ta_prog_stats *st)
 {
     const struct ta_node *o;
-    uint32_t oarg;
-    switch (n->op) {
+    uint32_t oarg = 0;
+    switch ((enum ta_op)n->op) {
     case TA_OP_NOISE3:
     case TA_OP_SNOISE3:
     case TA_OP_NOISE4:
@@ -51,7 +51,16 @@ static void count_noise(const struct ta_ir *ir, const struct ta_node *n, struct 
     case TA_OP_TURB4:
         oarg = 2; /* P, w, octaves, lacunarity, gain */
         break;
-    default:
+    case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
+    case TA_OP_ARG: case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV:
+    case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR:
+    case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP:
+    case TA_OP_SIN: case TA_OP_COS: case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX:
+    case TA_OP_STEP: case TA_OP_SMOOTHSTEP: case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL:
+    case TA_OP_VEC: case TA_OP_VX: case TA_OP_VY: case TA_OP_VZ: case TA_OP_VADD:
+    case TA_OP_VSUB: case TA_OP_VMUL: case TA_OP_VSCALE: case TA_OP_VMIX: case TA_OP_VCLAMP:
+    case TA_OP_DOT: case TA_OP_LENGTH: case TA_OP_VSELLT: case TA_OP_CALL:
+    case TA_OP_SPLINE: case TA_OP_SPLINEV: case TA_OP_COUNT:
         return;
     }
     if (n->nargs <= oarg)

@@ -145,3 +145,8 @@ test('badinput', find_program('badinput.sh'), args: [meson.project_build_root()]
 # Generated-code safety, POV-Ray isolation and determinism through the tool.
 test('safety', find_program('safety.sh'), args: [meson.project_build_root()],
   depends: [texanim_exe], suite: 'safety', timeout: 600)
+
+# The reference algorithms exist once (lib/expand.c and the C kernels): no
+# copy of the noise hash or the fade under backends/ or tools/.
+test('no copies', find_program('no-copies.sh'), args: [meson.project_source_root()],
+  suite: 'unit')

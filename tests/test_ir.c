@@ -2,6 +2,7 @@
  * test_ir.c: the IR builder, folding and pruning, the batched evaluator
  * against a scalar node-by-node evaluation, and the IR dump.
  */
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -97,7 +98,7 @@ static void test_ops_batch_equals_scalar(void **state)
         if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV)
             nargs = 7;
         for (k = 0; k < nargs; k++) {
-            char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+            char want = (char)toupper((unsigned char)(oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0]));
             if (want == 'V')
                 args[k] = k == 0 ? P : ta_ir_op3(ir, TA_OP_VEC, fargs[(k + 1) % 4], fargs[k % 4], T);
             else

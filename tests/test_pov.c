@@ -20,6 +20,7 @@
 #include <dirent.h>
 #include <fcntl.h>
 #include <stdarg.h>
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -285,7 +286,7 @@ static struct ta_prog *op_prog(int op, int variant, int32_t i0, int32_t i1, int 
     if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV)
         nargs = nargs_spline;
     for (k = 0; k < nargs; k++) {
-        char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+        char want = (char)toupper((unsigned char)(oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0]));
         int vary = variant == VAR_VARYING || (variant == VAR_MIXED && k == 0);
         const uint32_t *f = vary ? vf : uf;
         if (want == 'V')

@@ -6,6 +6,7 @@
 #define TA_TEST_PROG_H
 
 #include <stdio.h>
+#include <ctype.h>
 #include <stdlib.h>
 
 #include "ir.h"
@@ -65,7 +66,7 @@ static inline struct ta_prog *ir_op_prog(int op, int variant)
         nargs = 1 + (int)spline_knots((enum ta_spline_basis)variant);
     }
     for (k = 0; k < nargs; k++) {
-        char want = oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0];
+        char want = (char)toupper((unsigned char)(oi->nargs >= 0 ? oi->args[k] : oi->args[k ? 1 : 0]));
         if (want == 'V')
             args[k] = k == 0 ? P : ta_ir_op3(ir, TA_OP_VEC, fargs[(k + 1) % 4], fargs[k % 4], T);
         else

@@ -1,7 +1,7 @@
 /*
  * precision.c: the precision study: max |noise error| against coordinate
  * magnitude 1..1e9 for float and double (errors against the re-centred
- * double evaluation: the noise has period 289).
+ * double evaluation: the noise is periodic, TA_NOISE_PERIOD).
  */
 #include <math.h>
 #include <stdio.h>
@@ -17,7 +17,7 @@ static double rnd(struct bench *ctx)
     return (double)((ctx->rng * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* One coordinate at magnitude m: the true value is 289 k + r (exactly, as a
+/* One coordinate at magnitude m: the true value is P k + r (P the period) (exactly, as a
  * real number); `c` is the re-centred coordinate the reference uses. */
 static void prec_coord(struct bench *ctx, double m, double *xd, float *xf, double *c)
 {
@@ -62,14 +62,14 @@ void bench_precision(struct bench *ctx)
         }
     }
     printf("== precision: max |noise error| at coordinate magnitude M (%d random points each;\n"
-           "   reference: the double noise at the point re-centred by whole periods of 289)\n",
-           ns);
+           "   reference: the double noise at the point re-centred by whole periods of %d)\n",
+           ns, TA_NOISE_PERIOD);
     printf("   %10s %14s %14s %14s\n", "M", "float", "float (eval)", "double");
     for (int k = 0; k < NMAG; k += 2)
         printf("   %10.0e %14.3g %14.3g %14.3g\n", ctx->precision[k].mag, ctx->precision[k].fmax,
                ctx->precision[k].fevmax, ctx->precision[k].dmax);
     printf("   float: ta_noise3f at the point rounded to float; float (eval): against ta_noise3 "
            "at that\n   same float point; double: ta_noise3 at the point rounded to double "
-           "(0 below M = 289:\n   the point is its own reference there)\n\n");
+           "(0 below M = %d:\n   the point is its own reference there)\n\n", TA_NOISE_PERIOD);
 }
 
