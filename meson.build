@@ -16,7 +16,10 @@ cc = meson.get_compiler('c')
 ver_h = files('include/texanim/version.h')
 ver_parts = meson.project_version().split('.')
 foreach part : [['MAJOR', 0], ['MINOR', 1], ['PATCH', 2]]
-  v = cc.get_define('TA_VERSION_' + part[0], prefix: '#include "include/texanim/version.h"',
+  # (the version in the prefix keeps Meson's cache of this check from
+  # answering for an older version.h)
+  v = cc.get_define('TA_VERSION_' + part[0],
+                    prefix: '/* @0@ */\n#include "include/texanim/version.h"'.format(meson.project_version()),
                     include_directories: include_directories('.'))
   if v != ver_parts[part[1]]
     error('version.h and project version disagree on ' + part[0])
@@ -86,6 +89,7 @@ lib_sources = files(
   'backends/rsl_view.c',
   'backends/pov.c',
   'backends/pov_func.c',
+  'backends/pov_chain.c',
 )
 
 embed_exe = executable('embed', 'tools/embed.c', native: true)
@@ -112,6 +116,9 @@ libtexanim = library('texanim', lib_sources, presets_c,
   dependencies: [m_dep, fyaml_dep],
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),
+  # Before 1.0 every minor version may break the ABI: the soname carries it
+  # (libtexanim.so.0.2); from 1.0 on, the major alone (Meson's default).
+  soversion: ver_parts[0] == '0' ? '0.' + ver_parts[1] : ver_parts[0],
   install: true)
 
 # Internal objects for unit tests that reach below the public API.

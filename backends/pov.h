@@ -41,4 +41,58 @@ int pov_include(struct pov *P, struct ta_buf *b);
 
 extern const char *const ta_pov_tmpl[];
 
+/* The current IR's node id and its argument k. */
+static inline const struct ta_node *N(const struct pov *P, uint32_t id)
+{
+    return &P->ir->nodes[id];
+}
+
+static inline uint32_t A(const struct pov *P, uint32_t id, uint32_t k)
+{
+    return ta_ir_args(P->ir, N(P, id))[k];
+}
+
+/* A varying leaf: the point's components (x, y, z) or a helper's argument. */
+static inline int is_point(const struct pov *P, uint32_t id)
+{
+    const struct ta_node *n = N(P, id);
+    if (n->op == TA_OP_ARG)
+        return 1;
+    return (n->op == TA_OP_VX || n->op == TA_OP_VY || n->op == TA_OP_VZ) &&
+           N(P, A(P, id, 0))->op == TA_OP_P;
+}
+
+/* A value of the main program that is its own function, called with the
+ * point from the first stage of the chain computing `self`. */
+static inline int is_call(const struct pov *P, uint32_t id, uint32_t self)
+{
+    return P->ir == &P->x.ir && id != self && P->shared[id][0];
+}
+
+static inline const char *point_name(const struct pov *P, uint32_t id)
+{
+    static const char *const xyz[3] = { "x", "y", "z" };
+    return xyz[N(P, id)->op - TA_OP_VX];
+}
+
+/* Expression context: how the current stage names its parameters. */
+struct pov_ectx {
+    const char **pname;          /* per node: the parameter name in this stage, or NULL */
+    const unsigned char *mat;
+    int fn;                      /* 1 inside a function body (guards constant divisors) */
+    uint32_t self;               /* the value the chain computes */
+};
+
+/* The text of a uniform value: a literal, the time, a parameter or its
+ * #declare'd name. */
+void pov_uref(struct pov *P, struct ta_buf *b, uint32_t id);
+/* A node's expression through its template, its arguments named as the
+ * stage of `c` names them or expanded. */
+void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c);
+/* The chain of functions computing `root` of the current IR (P->ir),
+ * entered as `entry`: x, y, z are its point (or, nargs > 0, a helper's
+ * arguments in order); backends/pov_chain.c. */
+int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry,
+              uint32_t nargs);
+
 #endif /* TA_POV_H */

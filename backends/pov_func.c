@@ -92,10 +92,6 @@ const char *const ta_pov_tmpl[TA_OP_COUNT] = {
     [TA_OP_CALL] = "%f(%*0)",
 };
 
-#define POV_MAX_PARAMS 56
-#define POV_MAX_DEPTH 40
-#define POV_MAX_SIZE 1500
-
 int pov_fail(struct pov *P, int code, const char *msg)
 {
     if (!P->failed) {
@@ -121,41 +117,13 @@ void pov_lit(struct pov *P, struct ta_buf *b, double v)
     }
 }
 
-static const struct ta_node *N(const struct pov *P, uint32_t id)
-{
-    return &P->ir->nodes[id];
-}
 
-static uint32_t A(const struct pov *P, uint32_t id, uint32_t k)
-{
-    return ta_ir_args(P->ir, N(P, id))[k];
-}
 
-/* A varying leaf: the point's components (x, y, z) or a helper's argument. */
-static int is_point(const struct pov *P, uint32_t id)
-{
-    const struct ta_node *n = N(P, id);
-    if (n->op == TA_OP_ARG)
-        return 1;
-    return (n->op == TA_OP_VX || n->op == TA_OP_VY || n->op == TA_OP_VZ) &&
-           N(P, A(P, id, 0))->op == TA_OP_P;
-}
 
-/* A value of the main program that is its own function, called with the
- * point from the first stage of the chain computing `self`. */
-static int is_call(const struct pov *P, uint32_t id, uint32_t self)
-{
-    return P->ir == &P->x.ir && id != self && P->shared[id][0];
-}
 
-static const char *point_name(const struct pov *P, uint32_t id)
-{
-    static const char *const xyz[3] = { "x", "y", "z" };
-    return xyz[N(P, id)->op - TA_OP_VX];
-}
 
 /* Text of a uniform value: a literal, the time, a parameter or its name. */
-static void uref(struct pov *P, struct ta_buf *b, uint32_t id)
+void pov_uref(struct pov *P, struct ta_buf *b, uint32_t id)
 {
     const struct ta_node *n = N(P, id);
     if (n->op == TA_OP_CONST)
@@ -168,30 +136,22 @@ static void uref(struct pov *P, struct ta_buf *b, uint32_t id)
         pov_fail(P, TA_ERR_INVAL, "internal: undeclared uniform value");
 }
 
-/* Expression context: how the current stage names its parameters. */
-struct ectx {
-    const char **pname;          /* per node: the parameter name in this stage, or NULL */
-    const unsigned char *mat;
-    int fn;                      /* 1 inside a function body (guards constant divisors) */
-    uint32_t self;               /* the value the chain computes */
-};
 
-static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c);
 
-static void arg_text(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c)
+static void arg_text(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c)
 {
     if (N(P, id)->uniform)
-        uref(P, b, id);
+        pov_uref(P, b, id);
     else if (c->pname && c->pname[id])
         ta_buf_puts(b, c->pname[id]);
     else if (c->mat && c->mat[id])
         pov_fail(P, TA_ERR_INVAL, "internal: value not passed to its stage");
     else
-        expr(P, b, id, c);
+        pov_expr(P, b, id, c);
 }
 
 /* Component k of a vector argument of a kept op. */
-static void comp_text(struct pov *P, struct ta_buf *b, uint32_t v, int k, const struct ectx *c)
+static void comp_text(struct pov *P, struct ta_buf *b, uint32_t v, int k, const struct pov_ectx *c)
 {
     static const char *const xyz[3] = { "x", "y", "z" };
     if (N(P, v)->op == TA_OP_VEC)
@@ -203,7 +163,7 @@ static void comp_text(struct pov *P, struct ta_buf *b, uint32_t v, int k, const 
 }
 
 /* POV-Ray's own noise and splines (native mode, native-splines). */
-static void native(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c)
+static void native(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c)
 {
     const struct ta_node *n = N(P, id);
     int k;
@@ -240,7 +200,7 @@ static int nonneg(const struct pov *P, uint32_t id)
 }
 
 /* The expression of a node through its template. */
-static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx *c)
+void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c)
 {
     const struct ta_node *n = N(P, id);
     const char *t = ta_pov_tmpl[n->op], *s;
@@ -260,7 +220,7 @@ static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx
         return;
     }
     if (ta_opinfo[n->op].flags & TA_OPF_LEAF) {
-        uref(P, b, id);
+        pov_uref(P, b, id);
         return;
     }
     if (!t) {
@@ -275,9 +235,9 @@ static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx
             uint32_t a = A(P, id, (uint32_t)(s[2] - '0'));
             if (c->fn && N(P, a)->uniform) {
                 ta_buf_puts(b, "max(");
-                uref(P, b, a);
+                pov_uref(P, b, a);
                 ta_buf_puts(b, ",");
-                uref(P, b, a);
+                pov_uref(P, b, a);
                 ta_buf_puts(b, ")");
             } else {
                 arg_text(P, b, a, c);
@@ -298,453 +258,6 @@ static void expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct ectx
             ta_buf_printf(b, "%c", *s);
         }
     }
-}
-
-/* ------------------------------------------------------------------------
- * Chains of functions.
- */
-
-/* What a node of a chain should be: as the rules decide, recomputed where
- * read, passed from the stage before its first reader, or passed from the
- * earliest stage its inputs allow. */
-enum { PREF_AUTO = 0, PREF_INLINE, PREF_MAT, PREF_MAT_EARLY };
-
-struct chain {
-    uint32_t root;
-    uint32_t *list;       /* varying nodes reachable from the root, ascending */
-    size_t nlist;
-    uint32_t *uses;       /* per node: references from the list */
-    unsigned char *in;    /* per node: in the list */
-    unsigned char *force; /* per node: always recomputed, never a parameter */
-    unsigned char *mat;   /* per node: passed as a parameter */
-    int *depth, *size;    /* per node: of its expansion */
-    int *level;           /* per node: stage that receives it (mat) */
-    int *lvlin;           /* per node: highest level its expansion reads */
-    int *last;            /* per node: last stage that reads it (mat) */
-    int *need;            /* per node: first stage that reads it */
-    unsigned char *armonly; /* per node: read only inside select() branches */
-    unsigned char *pref;  /* per node: PREF_* (what the search below chose) */
-    const char **pname;   /* per node: name in the current stage */
-    uint32_t *params, *nparams; /* scratch: a stage's parameters */
-    int K;                /* the last stage */
-};
-
-static int cmp_u32(const void *x, const void *y)
-{
-    uint32_t a = *(const uint32_t *)x, b = *(const uint32_t *)y;
-    return a < b ? -1 : a > b;
-}
-
-/* Records, for the expression of `id` evaluated at stage `st`, the last
- * use of every parameter it reads. */
-static void note_uses(struct pov *P, struct chain *c, uint32_t id, int st, int top)
-{
-    const struct ta_node *n = N(P, id);
-    uint32_t k;
-    if (n->uniform)
-        return;
-    if (!top && c->mat[id]) {
-        if (c->last[id] < st)
-            c->last[id] = st;
-        return;
-    }
-    for (k = 0; k < n->nargs; k++)
-        note_uses(P, c, A(P, id, k), st, 0);
-}
-
-/* The parameters of stage k + 1 (the values of level <= k + 1 read at
- * stage k + 1 or later), ascending; returns their number. */
-static size_t stage_params(const struct chain *c, int k, uint32_t *out)
-{
-    size_t i, n = 0;
-    for (i = 0; i < c->nlist; i++) {
-        uint32_t id = c->list[i];
-        if (c->mat[id] && c->level[id] <= k + 1 && c->last[id] >= k + 1)
-            out[n++] = id;
-    }
-    return n;
-}
-
-/* Decides which values become parameters and at which stage. Returns 0,
- * or the number of a stage with more than POV_MAX_PARAMS parameters
- * (their ids in c->nparams, *np of them). */
-static int chain_plan(struct pov *P, struct chain *c, size_t *np)
-{
-    size_t i;
-    int k;
-    for (i = 0; i < c->nlist; i++) {
-        uint32_t id = c->list[i], k2;
-        const struct ta_node *n = N(P, id);
-        int d = 0, z = 1, li = 0;
-        c->mat[id] = 0;
-        c->level[id] = 0;
-        if (is_point(P, id) || is_call(P, id, c->root)) {
-            /* a call reads the point: computed in the first stage */
-            c->mat[id] = 1;
-            c->level[id] = is_point(P, id) ? 0 : 1;
-            c->depth[id] = 0;
-            c->size[id] = 1;
-            c->lvlin[id] = 0;
-            continue;
-        }
-        for (k2 = 0; k2 < n->nargs; k2++) {
-            uint32_t a = A(P, id, k2);
-            if (N(P, a)->uniform) {
-                z++;
-                continue;
-            }
-            if (c->mat[a]) {
-                z++;
-                if (c->level[a] > li)
-                    li = c->level[a];
-            } else {
-                if (c->depth[a] > d)
-                    d = c->depth[a];
-                z += c->size[a];
-                if (c->lvlin[a] > li)
-                    li = c->lvlin[a];
-            }
-        }
-        c->depth[id] = d + 1;
-        c->size[id] = z;
-        c->lvlin[id] = li;
-        /* vectors are not values a function can pass; one operation on
-         * passed values is cheaper recomputed than passed; a cheap value
-         * read only by select() branches is computed only where its branch
-         * is taken, as a parameter it would be computed always */
-        if (id != c->root && !c->force[id] && n->type == TA_T_F &&
-            (c->pref[id] >= PREF_MAT || d + 1 > POV_MAX_DEPTH || z > POV_MAX_SIZE ||
-             (!c->pref[id] && z > 3 && !(c->armonly[id] && z <= 24) && c->uses[id] > 1))) {
-            c->mat[id] = 1;
-            c->level[id] = li + 1;
-        }
-    }
-    c->K = c->mat[c->root] ? 0 : c->lvlin[c->root];
-    /* each passed value is computed as late as its first reader allows:
-     * in the stage before it, where its inputs are passed anyway (users
-     * come after their inputs in the list) */
-    for (i = 0; i < c->nlist; i++)
-        c->need[c->list[i]] = INT_MAX;
-    c->need[c->root] = c->K;
-    for (i = c->nlist; i-- > 0;) {
-        uint32_t id = c->list[i], k2;
-        int at;
-        if (c->need[id] == INT_MAX || is_point(P, id) || is_call(P, id, c->root))
-            continue;
-        if (c->mat[id] && id != c->root) {
-            if (c->need[id] > c->level[id] && c->pref[id] != PREF_MAT_EARLY)
-                c->level[id] = c->need[id];
-            at = c->level[id] - 1;
-        } else {
-            at = c->need[id];
-        }
-        for (k2 = 0; k2 < N(P, id)->nargs; k2++) {
-            uint32_t a = A(P, id, k2);
-            if (!N(P, a)->uniform && at < c->need[a])
-                c->need[a] = at;
-        }
-    }
-    for (i = 0; i < c->nlist; i++)
-        c->last[c->list[i]] = -1;
-    for (i = 0; i < c->nlist; i++) {
-        uint32_t id = c->list[i];
-        if (c->mat[id] && !is_point(P, id) && !is_call(P, id, c->root))
-            note_uses(P, c, id, c->level[id] - 1, 1);
-    }
-    if (c->mat[c->root])
-        c->last[c->root] = 0;
-    else
-        note_uses(P, c, c->root, c->K, 1);
-    for (k = 0; k < c->K; k++) {
-        *np = stage_params(c, k, c->nparams);
-        if (*np > POV_MAX_PARAMS)
-            return k + 1;
-    }
-    return 0;
-}
-
-/* Too many live values: recompute the cheapest ones where they are used
- * instead of passing them on. Returns 1 when something changed. */
-static int chain_demote(struct pov *P, struct chain *c, size_t np)
-{
-    size_t i, j, n = 0, want = np - POV_MAX_PARAMS;
-    uint32_t *cand = c->params;
-    for (i = 0; i < np; i++) {
-        uint32_t id = c->nparams[i];
-        if (!is_point(P, id) && c->size[id] <= 64 && c->depth[id] <= POV_MAX_DEPTH / 2)
-            cand[n++] = id;
-    }
-    /* insertion sort by size, then id (small lists) */
-    for (i = 1; i < n; i++)
-        for (j = i; j > 0 && (c->size[cand[j - 1]] > c->size[cand[j]] ||
-                              (c->size[cand[j - 1]] == c->size[cand[j]] && cand[j - 1] > cand[j]));
-             j--) {
-            uint32_t t = cand[j];
-            cand[j] = cand[j - 1];
-            cand[j - 1] = t;
-        }
-    for (i = 0; i < n && i < want; i++)
-        c->force[cand[i]] = 1;
-    return n > 0;
-}
-
-/* The cost of a plan in VM instructions, roughly: a parameter costs 2 in
- * each stage it is passed to, a stage call 17, and a value recomputed where
- * it is read costs its size at each further reader. */
-static long plan_cost(struct pov *P, struct chain *c)
-{
-    size_t np, i;
-    long cost;
-    if (chain_plan(P, c, &np))
-        return LONG_MAX;
-    cost = 17L * c->K;
-    for (i = 0; i < c->nlist; i++) {
-        uint32_t id = c->list[i];
-        if (c->mat[id]) {
-            /* a parameter of stages max(level, 1) .. min(last, K) */
-            int lo = c->level[id] > 1 ? c->level[id] : 1, hi = c->last[id] < c->K ? c->last[id] : c->K;
-            if (hi >= lo)
-                cost += 2L * (hi - lo + 1);
-        } else if (!is_point(P, id) && c->uses[id] > 1 && !c->armonly[id]) {
-            cost += (long)c->size[id] * ((long)c->uses[id] - 1);
-        }
-    }
-    return cost;
-}
-
-/* Improves the plan one node at a time: each value that is worth a
- * parameter is tried recomputed, passed late and passed early, and keeps
- * what makes the chain cheapest (a few passes, a bounded number of plans). */
-static void chain_search(struct pov *P, struct chain *c)
-{
-    long best = plan_cost(P, c);
-    int pass, budget = 400000 / (int)(c->nlist + 1);
-    size_t i;
-    if (best == LONG_MAX)
-        return;
-    for (pass = 0; pass < 4 && budget > 0; pass++) {
-        int improved = 0;
-        for (i = 0; i < c->nlist && budget > 0; i++) {
-            uint32_t id = c->list[i];
-            unsigned char cur = c->pref[id], s;
-            if (is_point(P, id) || is_call(P, id, c->root) || id == c->root ||
-                N(P, id)->type != TA_T_F || c->size[id] <= 3)
-                continue;
-            for (s = PREF_INLINE; s <= PREF_MAT_EARLY; s++) {
-                long cost;
-                if (s == cur)
-                    continue;
-                c->pref[id] = s;
-                c->force[id] = s == PREF_INLINE;
-                cost = plan_cost(P, c);
-                budget--;
-                if (cost < best) {
-                    best = cost;
-                    cur = s;
-                    improved = 1;
-                }
-            }
-            c->pref[id] = cur;
-            c->force[id] = cur == PREF_INLINE;
-        }
-        if (!improved)
-            break;
-    }
-    plan_cost(P, c);
-}
-
-static void fn_head(struct pov *P, struct ta_buf *b, const char *name, size_t nparams)
-{
-    size_t k;
-    ta_buf_printf(b, "#declare %s = function(", name);
-    for (k = 0; k < nparams; k++)
-        ta_buf_printf(b, "%s%s", k ? ", " : "", P->pool[k]);
-    ta_buf_puts(b, ") {\n  ");
-}
-
-/* The chain of functions computing `root` of the current IR, entered as
- * `entry`; the points are x, y, z (or a helper's arguments in order). */
-static int emit_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry,
-                      uint32_t nargs)
-{
-    struct chain c;
-    uint32_t *stack = NULL;
-    size_t sp = 0, i, np = 0, nnp = 0, nn = P->ir->nnodes;
-    int K = 0, k, r = 0, tries;
-    char (*stname)[POV_NAME] = NULL;
-    struct ta_buf *stages = NULL;
-    struct ectx ec;
-    memset(&c, 0, sizeof(c));
-    if (N(P, root)->uniform) {
-        ta_buf_printf(out, "#declare %s = function(x, y, z) { ", entry);
-        uref(P, out, root);
-        ta_buf_puts(out, " }\n");
-        return P->failed;
-    }
-    c.root = root;
-    c.list = malloc(nn * sizeof(*c.list));
-    c.uses = calloc(nn, sizeof(*c.uses));
-    c.in = calloc(nn, 1);
-    c.force = calloc(nn, 1);
-    c.mat = calloc(nn, 1);
-    c.depth = calloc(nn, sizeof(int));
-    c.size = calloc(nn, sizeof(int));
-    c.level = calloc(nn, sizeof(int));
-    c.lvlin = calloc(nn, sizeof(int));
-    c.last = calloc(nn, sizeof(int));
-    c.need = calloc(nn, sizeof(int));
-    c.armonly = malloc(nn);
-    c.pref = calloc(nn, 1);
-    c.pname = calloc(nn, sizeof(*c.pname));
-    c.params = malloc(nn * sizeof(*c.params));
-    c.nparams = malloc(nn * sizeof(*c.nparams));
-    stack = malloc(nn * sizeof(*stack));
-    if (!c.list || !c.uses || !c.in || !c.force || !c.mat || !c.depth || !c.size || !c.level ||
-        !c.lvlin || !c.last || !c.need || !c.armonly || !c.pref || !c.pname || !c.params || !c.nparams || !stack) {
-        r = pov_fail(P, TA_ERR_NOMEM, "out of memory");
-        goto done;
-    }
-    /* the varying nodes the root reads (points are leaves here) */
-    memset(c.armonly, 1, nn);
-    c.in[root] = 1;
-    stack[sp++] = root;
-    while (sp) {
-        uint32_t id = stack[--sp], k2;
-        c.list[c.nlist++] = id;
-        if (is_point(P, id) || is_call(P, id, root))
-            continue;
-        for (k2 = 0; k2 < N(P, id)->nargs; k2++) {
-            uint32_t a = A(P, id, k2);
-            if (N(P, a)->uniform)
-                continue;
-            c.uses[a]++;
-            if (!c.in[a]) {
-                c.in[a] = 1;
-                stack[sp++] = a;
-            }
-        }
-    }
-    qsort(c.list, c.nlist, sizeof(*c.list), cmp_u32);
-    /* read only where a select() branch is taken: every reader is a
-     * select's branch or itself read only so (readers come after) */
-    c.armonly[root] = 0;
-    for (i = c.nlist; i-- > 0;) {
-        uint32_t id = c.list[i], k2;
-        if (is_point(P, id) || is_call(P, id, root))
-            continue;
-        for (k2 = 0; k2 < N(P, id)->nargs; k2++)
-            if (!c.armonly[id] && !((N(P, id)->op == TA_OP_SELLT || N(P, id)->op == TA_OP_SEL3) && k2 >= 2))
-                c.armonly[A(P, id, k2)] = 0;
-    }
-    for (tries = 0;; tries++) {
-        if (!chain_plan(P, &c, &np)) {
-            chain_search(P, &c);
-            break;
-        }
-        if (tries == 64 || !chain_demote(P, &c, np)) {
-            r = pov_fail(P, TA_ERR_LIMIT,
-                         "more than 56 values are live at once: the texture is too complex "
-                         "for one chain of POV-Ray functions");
-            goto done;
-        }
-    }
-    K = c.K;
-    stname = calloc((size_t)K + 1, sizeof(*stname));
-    stages = calloc((size_t)K + 1, sizeof(*stages));
-    if (!stname || !stages) {
-        r = pov_fail(P, TA_ERR_NOMEM, "out of memory");
-        goto done;
-    }
-    snprintf(stname[0], sizeof(stname[0]), "%s", entry);
-    for (k = 1; k <= K; k++)
-        ta_names_fresh(P->names, "c", stname[k], sizeof(stname[k]));
-    ec.pname = c.pname;
-    ec.mat = c.mat;
-    ec.fn = 1;
-    ec.self = root;
-    /* stage k reads its parameters and computes the next stage's */
-    for (k = 0; k <= K && !P->failed; k++) {
-        struct ta_buf *b = &stages[k];
-        size_t j;
-        ta_buf_init(b);
-        if (k == 0) {
-            np = 0;
-            for (i = 0; i < c.nlist; i++) {
-                uint32_t id = c.list[i];
-                if (!is_point(P, id))
-                    continue;
-                c.pname[id] = N(P, id)->op == TA_OP_ARG ? P->pool[N(P, id)->i0] : point_name(P, id);
-                c.params[np++] = id;
-            }
-            if (nargs)
-                fn_head(P, b, stname[0], nargs);
-            else
-                ta_buf_printf(b, "#declare %s = function(x, y, z) {\n  ", stname[0]);
-        } else {
-            for (j = 0; j < np; j++)
-                c.pname[c.params[j]] = P->pool[j];
-            fn_head(P, b, stname[k], np);
-        }
-        if (k == K) {
-            if (c.mat[root])
-                ta_buf_puts(b, c.pname[root]);
-            else
-                expr(P, b, root, &ec);
-            ta_buf_puts(b, "\n}\n");
-        } else {
-            nnp = stage_params(&c, k, c.nparams);
-            ta_buf_printf(b, "%s(", stname[k + 1]);
-            for (j = 0; j < nnp; j++) {
-                uint32_t id = c.nparams[j];
-                if (j)
-                    ta_buf_puts(b, ",\n  ");
-                if (c.level[id] <= k) {
-                    if (!c.pname[id]) {
-                        r = pov_fail(P, TA_ERR_INVAL, "internal: lost a live value");
-                        goto done;
-                    }
-                    ta_buf_puts(b, c.pname[id]);
-                } else {
-                    expr(P, b, id, &ec);
-                }
-            }
-            ta_buf_puts(b, ")\n}\n");
-        }
-        for (j = 0; j < np; j++)
-            c.pname[c.params[j]] = NULL;
-        if (k < K) {
-            memcpy(c.params, c.nparams, nnp * sizeof(*c.params));
-            np = nnp;
-        }
-    }
-    /* callees first */
-    for (k = K; k >= 0; k--)
-        ta_buf_append(out, &stages[k]);
-    r = P->failed;
-done:
-    if (stages)
-        for (k = 0; k <= K; k++)
-            ta_buf_free(&stages[k]);
-    free(stages);
-    free(stname);
-    free(c.list);
-    free(c.uses);
-    free(c.in);
-    free(c.force);
-    free(c.mat);
-    free(c.depth);
-    free(c.size);
-    free(c.level);
-    free(c.lvlin);
-    free(c.last);
-    free(c.need);
-    free(c.armonly);
-    free(c.pref);
-    free(c.pname);
-    free(c.params);
-    free(c.nparams);
-    free(stack);
-    return r ? r : P->failed;
 }
 
 /* ------------------------------------------------------------------------
@@ -823,11 +336,11 @@ static void emit_spline(struct pov *P, struct ta_buf *b, uint32_t id)
             if (ch)
                 ta_buf_puts(b, ", ");
             if (n->op == TA_OP_SPLINE)
-                ch ? ta_buf_puts(b, "0") : uref(P, b, k);
+                ch ? ta_buf_puts(b, "0") : pov_uref(P, b, k);
             else if (N(P, k)->op == TA_OP_CONSTV)
                 pov_lit(P, b, N(P, k)->imm[ch]);
             else
-                uref(P, b, A(P, k, (uint32_t)ch));
+                pov_uref(P, b, A(P, k, (uint32_t)ch));
         }
         ta_buf_puts(b, ">\n");
     }
@@ -895,7 +408,7 @@ static int share(struct pov *P, struct ta_buf *b, const uint32_t *roots)
             ta_names_fresh(P->names, "s", P->shared[i], POV_NAME);
             ta_buf_puts(b, "// a value the outputs share\n");
         }
-        emit_chain(P, b, (uint32_t)i, P->shared[i], 0);
+        pov_chain(P, b, (uint32_t)i, P->shared[i], 0);
     }
     free(mask);
     free(notop);
@@ -908,7 +421,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
     const char *pre = P->names->prefix;
     const struct ta_ir *ir = &P->x.ir;
     const struct ta_node *col = &ir->nodes[P->x.out_color];
-    struct ectx ec = { NULL, NULL, 0, 0 };
+    struct pov_ectx ec = { NULL, NULL, 0, 0 };
     uint32_t roots[4];
     size_t i;
     int h, k;
@@ -948,7 +461,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
             continue;
         P->ir = &P->x.fn[h].ir;
         ta_buf_printf(b, "// %s\n", ta_xhelper_doc((enum ta_xhelper)h));
-        emit_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs);
+        pov_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs);
     }
     P->ir = ir;
     /* uniform values and kept splines, in dependency order */
@@ -964,7 +477,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
             continue;
         ta_names_fresh(P->names, "u", P->uname[i], sizeof(P->uname[i]));
         ta_buf_printf(b, "#declare %s = ", P->uname[i]);
-        expr(P, b, (uint32_t)i, &ec);
+        pov_expr(P, b, (uint32_t)i, &ec);
         ta_buf_puts(b, ";\n");
     }
     /* the outputs: value, then the colour's components */
@@ -997,7 +510,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
             ta_buf_puts(b, " }\n");
             continue;
         }
-        emit_chain(P, b, roots[k], name, 0);
+        pov_chain(P, b, roots[k], name, 0);
     }
     if (roots[1] && roots[1] == roots[2] && roots[2] == roots[3]) {
         /* grey: one function instead of three */
