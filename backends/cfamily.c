@@ -25,6 +25,7 @@ const char *const ta_cfamily_tmpl[TA_OP_COUNT] = {
     [TA_OP_FLOOR] = "floor(%0)",
     [TA_OP_MOD] = "%0 - %1 * floor(%0 / %1)",
     [TA_OP_IMOD] = "%0 - %1 * floor((%0 + 0.5) / %1)",
+    [TA_OP_REM] = "%0 < 0 ? %0 + %1 * floor((0.5 - %0) / %1) : %0 - %1 * floor((%0 + 0.5) / %1)",
     [TA_OP_SQRT] = "sqrt(%0)",
     [TA_OP_POW] = "pow(%0, %1)",
     [TA_OP_EXP] = "exp(%0)",

@@ -91,8 +91,10 @@ void pov_uref(struct pov *P, struct ta_buf *b, uint32_t id);
 void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c);
 /* The chain of functions computing `root` of the current IR (P->ir),
  * entered as `entry`: x, y, z are its point (or, nargs > 0, a helper's
- * arguments in order); backends/pov_chain.c. */
+ * arguments in order). With marks (a helper's layers, struct ta_xfn),
+ * the marked values are the ones passed between stages; without, the
+ * planner chooses them. backends/pov_chain.c. */
 int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry,
-              uint32_t nargs);
+              uint32_t nargs, const uint32_t *marks, size_t nmarks);
 
 #endif /* TA_POV_H */

@@ -42,6 +42,7 @@ struct chain {
     const char **pname;   /* per node: name in the current stage */
     uint32_t *params, *nparams; /* scratch: a stage's parameters */
     int K;                /* the last stage */
+    int staged;           /* the passed values are the marked ones */
 };
 
 static int cmp_u32(const void *x, const void *y)
@@ -129,7 +130,8 @@ static int chain_plan(struct pov *P, struct chain *c, size_t *np)
          * is taken, as a parameter it would be computed always */
         if (id != c->root && !c->force[id] && n->type == TA_T_F &&
             (c->pref[id] >= PREF_MAT || d + 1 > POV_MAX_DEPTH || z > POV_MAX_SIZE ||
-             (!c->pref[id] && z > 3 && !(c->armonly[id] && z <= 24) && c->uses[id] > 1))) {
+             (!c->staged && !c->pref[id] && z > 3 && !(c->armonly[id] && z <= 24) &&
+              c->uses[id] > 1))) {
             c->mat[id] = 1;
             c->level[id] = li + 1;
         }
@@ -280,7 +282,7 @@ static void fn_head(struct pov *P, struct ta_buf *b, const char *name, size_t np
 /* The chain of functions computing `root` of the current IR, entered as
  * `entry`; the points are x, y, z (or a helper's arguments in order). */
 int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry,
-                      uint32_t nargs)
+              uint32_t nargs, const uint32_t *marks, size_t nmarks)
 {
     struct chain c;
     uint32_t *stack = NULL;
@@ -351,9 +353,17 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
             if (!c.armonly[id] && !((N(P, id)->op == TA_OP_SELLT || N(P, id)->op == TA_OP_SEL3) && k2 >= 2))
                 c.armonly[A(P, id, k2)] = 0;
     }
+    /* a helper's layers are its stages: each marked value is computed in
+     * the stage before its first reader and passed on to its last; the
+     * rest is recomputed where it is read */
+    c.staged = nmarks > 0;
+    for (i = 0; i < nmarks; i++)
+        if (c.in[marks[i]] && marks[i] != root && !is_point(P, marks[i]))
+            c.pref[marks[i]] = PREF_MAT;
     for (tries = 0;; tries++) {
         if (!chain_plan(P, &c, &np)) {
-            chain_search(P, &c);
+            if (!c.staged)
+                chain_search(P, &c);
             break;
         }
         if (tries == 64 || !chain_demote(P, &c, np)) {

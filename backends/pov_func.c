@@ -62,6 +62,7 @@ const char *const ta_pov_tmpl[TA_OP_COUNT] = {
     [TA_OP_MOD] = "(%0-(%1*floor((%0/%g1))))",
     /* fmod is exact; the second one brings a negative remainder into [0, b) */
     [TA_OP_IMOD] = "mod((mod(%0,%1)+%1),%1)",
+    [TA_OP_REM] = "mod(%0,%1)",
     [TA_OP_SQRT] = "sqrt(%0)",
     [TA_OP_POW] = "pow(%0,%g1)",
     [TA_OP_EXP] = "exp(%0)",
@@ -184,7 +185,7 @@ static void native(struct pov *P, struct ta_buf *b, uint32_t id, const struct po
 }
 
 /* Whether a value is known to be >= 0 (a remainder, a non-negative
- * constant, and sums, products and floors of such). */
+ * constant, and sums, products, floors and selections of such). */
 static int nonneg(const struct pov *P, uint32_t id)
 {
     const struct ta_node *n = N(P, id);
@@ -196,6 +197,8 @@ static int nonneg(const struct pov *P, uint32_t id)
         return nonneg(P, A(P, id, 0)) && nonneg(P, A(P, id, 1));
     if (n->op == TA_OP_FLOOR)
         return nonneg(P, A(P, id, 0));
+    if (n->op == TA_OP_SELLT)
+        return nonneg(P, A(P, id, 2)) && nonneg(P, A(P, id, 3));
     return 0;
 }
 
@@ -277,6 +280,7 @@ int pov_prepare(struct pov *P)
     xp.functions = 1u << TA_XF_SNOISE3 | 1u << TA_XF_SNOISE4 | 1u << TA_XF_SLICE4;
     xp.keep = P->native ? 1ull << TA_OP_NOISE3 : 0;
     xp.keep_splines = P->splines;
+    xp.stage_marks = 1;
     /* binary fractions: s times them prints short */
     xp.seed_offset[0] = 1.75;
     xp.seed_offset[1] = 3.125;
@@ -408,7 +412,7 @@ static int share(struct pov *P, struct ta_buf *b, const uint32_t *roots)
             ta_names_fresh(P->names, "s", P->shared[i], POV_NAME);
             ta_buf_puts(b, "// a value the outputs share\n");
         }
-        pov_chain(P, b, (uint32_t)i, P->shared[i], 0);
+        pov_chain(P, b, (uint32_t)i, P->shared[i], 0, NULL, 0);
     }
     free(mask);
     free(notop);
@@ -461,7 +465,8 @@ int pov_include(struct pov *P, struct ta_buf *b)
             continue;
         P->ir = &P->x.fn[h].ir;
         ta_buf_printf(b, "// %s\n", ta_xhelper_doc((enum ta_xhelper)h));
-        pov_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs);
+        pov_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs, P->x.fn[h].marks,
+                  P->x.fn[h].nmarks);
     }
     P->ir = ir;
     /* uniform values and kept splines, in dependency order */
@@ -510,7 +515,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
             ta_buf_puts(b, " }\n");
             continue;
         }
-        pov_chain(P, b, roots[k], name, 0);
+        pov_chain(P, b, roots[k], name, 0, NULL, 0);
     }
     if (roots[1] && roots[1] == roots[2] && roots[2] == roots[3]) {
         /* grey: one function instead of three */

@@ -115,7 +115,7 @@ static int rsl_native(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
     case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ARG: case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV:
     case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR:
-    case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN:
+    case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_REM: case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN:
     case TA_OP_COS: case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP:
     case TA_OP_SMOOTHSTEP: case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_VX:
     case TA_OP_VY: case TA_OP_VZ: case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL:

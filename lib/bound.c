@@ -244,6 +244,9 @@ int ta_prog_coord_bound(const ta_prog *p, double *bound)
         case TA_OP_IMOD:
             set1(o, 0, B->hi[0]);
             break;
+        case TA_OP_REM:
+            set1(o, A->lo[0] >= 0 ? 0 : -B->hi[0], A->hi[0] <= 0 ? 0 : B->hi[0]);
+            break;
         case TA_OP_WMUL:
             mul1(A->lo[0], A->hi[0], B->lo[0], B->hi[0], &o->lo[0], &o->hi[0]);
             set1(o, o->lo[0], o->hi[0]);

@@ -38,6 +38,10 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
     case TA_OP_IMOD:
         LOOP o[0][i] = A(0)[i] - A(1)[i] * M_FLOOR((A(0)[i] + LIT(0.5)) / A(1)[i]);
         break;
+    case TA_OP_REM:
+        LOOP o[0][i] = A(0)[i] < 0 ? A(0)[i] + A(1)[i] * M_FLOOR((LIT(0.5) - A(0)[i]) / A(1)[i])
+                                   : A(0)[i] - A(1)[i] * M_FLOOR((A(0)[i] + LIT(0.5)) / A(1)[i]);
+        break;
     case TA_OP_SQRT: LOOP o[0][i] = M_SQRT(A(0)[i]); break;
     case TA_OP_POW: LOOP o[0][i] = M_POW(A(0)[i], A(1)[i]); break;
     case TA_OP_EXP: LOOP o[0][i] = M_EXP(A(0)[i]); break;

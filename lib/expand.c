@@ -43,11 +43,11 @@ static const struct {
     uint32_t nargs;
     const char *args[7];
 } helpers[TA_XF_COUNT] = {
-    [TA_XF_PERM] = { "perm", "one hash stage: ((34 v + 10) v) mod 289 for v in 0..577", 1,
+    [TA_XF_PERM] = { "perm", "one hash stage: ((34 v + 10) v) mod 289 for an integer v", 1,
                      { "v" } },
     [TA_XF_FADE] = { "fade", "the quintic fade t^3 (t (6 t - 15) + 10)", 1, { "t" } },
     [TA_XF_LERP] = { "lerp", "a + t (b - a)", 3, { "t", "a", "b" } },
-    [TA_XF_CELL] = { "cell", "the lattice cell of v mod 289 plus the reduced seed sm, in 0..288",
+    [TA_XF_CELL] = { "cell", "the lattice cell of v plus the reduced seed sm, mod 289",
                      2, { "v", "sm" } },
     [TA_XF_CELLW] = { "cellw", "the w cell of v mod the period wp plus sw = seed mod wp", 3,
                       { "v", "sw", "wp" } },
@@ -88,7 +88,26 @@ struct xb {
     struct ta_xprog *x;
     struct ta_ir *ir;
     const struct ta_expand_params *o;
+    struct ta_xfn *fn; /* the helper being built, or NULL */
 };
+
+/* Records that `v` ends a layer of the helper being built (see struct
+ * ta_xfn); returns v. */
+static uint32_t mark(struct xb *b, uint32_t v)
+{
+    struct ta_xfn *f = b->fn;
+    uint32_t *m;
+    if (!b->o->stage_marks || !f || b->ir->failed)
+        return v;
+    m = realloc(f->marks, (f->nmarks + 1) * sizeof(*m));
+    if (!m) {
+        b->ir->failed = TA_ERR_NOMEM;
+        return v;
+    }
+    f->marks = m;
+    f->marks[f->nmarks++] = v;
+    return v;
+}
 
 static uint32_t K(struct xb *b, double v)
 {
@@ -164,10 +183,13 @@ static uint32_t rem_k(struct xb *b, uint32_t x, double n)
     return sel(b, r, K(b, n - 0.5), r, op2(b, TA_OP_SUB, r, K(b, n)));
 }
 
-/* x mod n for a non-negative integer x (below 2^22) and a constant n. */
+/* x mod n for a non-negative integer x (below 2^22) and a constant n. A
+ * double target takes it as REM, which for x >= 0 is the same number and
+ * has the cheaper form (POV-Ray's one fmod; IMOD of a value not known to
+ * be non-negative takes two). */
 static uint32_t imod(struct xb *b, uint32_t x, double n)
 {
-    return op2(b, TA_OP_IMOD, x, K(b, n));
+    return op2(b, b->o->single ? TA_OP_IMOD : TA_OP_REM, x, K(b, n));
 }
 
 /* ------------------------------------------------------------------ */
@@ -204,16 +226,19 @@ static uint32_t lerp_body(struct xb *b, uint32_t t, uint32_t a, uint32_t c)
 }
 
 /* (floor(v) + s) mod n, the lattice cell plus a seed, for integer-valued
- * n >= 1 and 0 <= s < n (n a constant or an argument). In double the
- * quotient of an integer t below 2^52 by n is correctly rounded and never
- * reaches the next integer, so t - n floor(t / n) is exact as it stands;
- * a float target (whose division may be a * (1/b), one ulp off) takes the
- * quotient by the reciprocal and corrects the remainder by n. */
+ * n >= 1 and 0 <= s < n (n a constant or an argument). In double it is
+ * exact as IMOD; the cells mod 289 are taken as REM, in (-289, 289),
+ * congruent to the cell: the hash is a polynomial mod 289 (perm(v) =
+ * (34 v + 10) v mod 289, whose product is >= 0 for every integer v), so a
+ * congruent cell hashes to the same values, and REM is one fmod where
+ * IMOD of a value of either sign is two. A float target (whose division
+ * may be a * (1/b), one ulp off) takes the quotient by the reciprocal and
+ * corrects the remainder by n. */
 static uint32_t cell_mod(struct xb *b, uint32_t v, uint32_t n, uint32_t s)
 {
     uint32_t t = op2(b, TA_OP_ADD, op1(b, TA_OP_FLOOR, v), s), c;
     if (!b->o->single)
-        return op2(b, TA_OP_IMOD, t, n);
+        return op2(b, is_k(b, n) && node(b, n)->imm[0] == 289 ? TA_OP_REM : TA_OP_IMOD, t, n);
     if (is_k(b, n))
         return rem_k(b, t, node(b, n)->imm[0]);
     c = op2(b, TA_OP_SUB, t, op2(b, TA_OP_MUL, n,
@@ -290,7 +315,7 @@ static uint32_t signed_by(struct xb *b, uint32_t bitv, uint32_t v)
 
 static uint32_t grad3_body(struct xb *b, uint32_t h, const uint32_t *d)
 {
-    uint32_t hs = imod(b, h, 16), b0, u, v;
+    uint32_t hs = mark(b, imod(b, h, 16)), b0, u, v;
     if (b->o->grad_select)
         return grad_tree(b, hs, 0, 15, d, 3);
     /* u = h < 8 ? x : y; v = h < 4 ? y : (h is 12 or 14 ? x : z); signs from bits 0, 1 */
@@ -302,7 +327,7 @@ static uint32_t grad3_body(struct xb *b, uint32_t h, const uint32_t *d)
 
 static uint32_t grad4_body(struct xb *b, uint32_t h, const uint32_t *d)
 {
-    uint32_t h32 = imod(b, h, 32), ax, s, t0, t1, t2;
+    uint32_t h32 = mark(b, imod(b, h, 32)), ax, s, t0, t1, t2;
     if (b->o->grad_select)
         return grad_tree(b, h32, 0, 31, d, 4);
     /* the zero axis h / 8; the others in order take the signs of bits 0, 1, 2 */
@@ -347,17 +372,17 @@ static void noise_head(struct xb *b, const uint32_t *p, uint32_t sm, struct nhea
     int k;
     for (k = 0; k < 3; k++) {
         uint32_t cv[2] = { p[k], sm };
-        z->f[k] = op2(b, TA_OP_SUB, p[k], op1(b, TA_OP_FLOOR, p[k]));
-        z->X[k] = helper(b, TA_XF_CELL, cv);
+        z->f[k] = mark(b, op2(b, TA_OP_SUB, p[k], op1(b, TA_OP_FLOOR, p[k])));
+        z->X[k] = mark(b, helper(b, TA_XF_CELL, cv));
     }
     for (k = 0; k < 3; k++)
         z->g[k] = op2(b, TA_OP_SUB, z->f[k], K(b, 1));
     for (k = 0; k < 3; k++)
-        z->u[k] = fade(b, z->f[k]);
+        z->u[k] = mark(b, fade(b, z->f[k]));
     a = perm(b, z->X[0]);
     c = perm(b, plus1(b, z->X[0]));
-    aY = op2(b, TA_OP_ADD, a, z->X[1]);
-    bY = op2(b, TA_OP_ADD, c, z->X[1]);
+    aY = mark(b, op2(b, TA_OP_ADD, a, z->X[1]));
+    bY = mark(b, op2(b, TA_OP_ADD, c, z->X[1]));
     z->h2[0] = perm(b, aY);           /* aa */
     z->h2[1] = perm(b, bY);           /* ba */
     z->h2[2] = perm(b, plus1(b, aY)); /* ab */
@@ -379,10 +404,12 @@ static uint32_t cube(struct xb *b, const struct nhead *z, const uint32_t *hash, 
         a[2] = c & 2 ? z->g[1] : z->f[1];
         a[3] = c & 4 ? z->g[2] : z->f[2];
         a[4] = dw;
-        n[c] = helper(b, four ? TA_XF_GRAD4 : TA_XF_GRAD3, a);
+        n[c] = mark(b, helper(b, four ? TA_XF_GRAD4 : TA_XF_GRAD3, a));
     }
-    y0 = lerp(b, z->u[1], lerp(b, z->u[0], n[0], n[1]), lerp(b, z->u[0], n[2], n[3]));
-    y1 = lerp(b, z->u[1], lerp(b, z->u[0], n[4], n[5]), lerp(b, z->u[0], n[6], n[7]));
+    for (c = 0; c < 4; c++)
+        n[c] = mark(b, lerp(b, z->u[0], n[2 * c], n[2 * c + 1]));
+    y0 = mark(b, lerp(b, z->u[1], n[0], n[1]));
+    y1 = mark(b, lerp(b, z->u[1], n[2], n[3]));
     return lerp(b, z->u[2], y0, y1);
 }
 
@@ -393,7 +420,7 @@ static uint32_t snoise3_body(struct xb *b, const uint32_t *a)
     int c;
     noise_head(b, a, a[3], &z);
     for (c = 0; c < 8; c++) {
-        uint32_t v = op2(b, TA_OP_ADD, z.h2[c & 3], z.X[2]);
+        uint32_t v = mark(b, op2(b, TA_OP_ADD, z.h2[c & 3], z.X[2]));
         hash[c] = perm(b, c & 4 ? plus1(b, v) : v);
     }
     return op2(b, TA_OP_MUL, K(b, TA_SNOISE3_SCALE), cube(b, &z, hash, 0, 0));
@@ -409,21 +436,22 @@ static uint32_t snoise4_body(struct xb *b, const uint32_t *a)
     cw[0] = a[3];
     cw[1] = a[6];
     cw[2] = a[5];
-    W[0] = helper(b, TA_XF_CELLW, cw);
-    W[1] = sel(b, plus1(b, W[0]), op2(b, TA_OP_SUB, a[5], K(b, 0.5)), plus1(b, W[0]), K(b, 0));
-    z.f[3] = op2(b, TA_OP_SUB, a[3], op1(b, TA_OP_FLOOR, a[3]));
+    W[0] = mark(b, helper(b, TA_XF_CELLW, cw));
+    W[1] = mark(b, sel(b, plus1(b, W[0]), op2(b, TA_OP_SUB, a[5], K(b, 0.5)), plus1(b, W[0]),
+                       K(b, 0)));
+    z.f[3] = mark(b, op2(b, TA_OP_SUB, a[3], op1(b, TA_OP_FLOOR, a[3])));
     z.g[3] = op2(b, TA_OP_SUB, z.f[3], K(b, 1));
-    z.u[3] = fade(b, z.f[3]);
+    z.u[3] = mark(b, fade(b, z.f[3]));
     /* third level: corner (i, j, k) hashes h2[i + 2 j] + Z (+1 for k) */
     for (c = 0; c < 8; c++) {
-        uint32_t v = op2(b, TA_OP_ADD, z.h2[c & 3], z.X[2]);
-        h3[c] = perm(b, c & 4 ? plus1(b, v) : v);
+        uint32_t v = mark(b, op2(b, TA_OP_ADD, z.h2[c & 3], z.X[2]));
+        h3[c] = mark(b, perm(b, c & 4 ? plus1(b, v) : v));
     }
     for (k = 0; k < 2; k++) {
         uint32_t hash[8];
         for (c = 0; c < 8; c++)
             hash[c] = perm(b, op2(b, TA_OP_ADD, h3[c], W[k]));
-        r[k] = cube(b, &z, hash, k ? z.g[3] : z.f[3], 1);
+        r[k] = mark(b, cube(b, &z, hash, k ? z.g[3] : z.f[3], 1));
     }
     return op2(b, TA_OP_MUL, K(b, TA_SNOISE4_SCALE), lerp(b, z.u[3], r[0], r[1]));
 }
@@ -458,7 +486,7 @@ static uint32_t helper(struct xb *b, enum ta_xhelper h, const uint32_t *args)
     if (!(b->o->functions & (1u << h)))
         return helper_body(b, h, args);
     if (!f->built) {
-        struct xb fb = { b->x, &f->ir, b->o };
+        struct xb fb = { b->x, &f->ir, b->o, f };
         uint32_t a[8];
         f->built = 1;
         if (ta_ir_init(&f->ir) < 0) {
@@ -637,10 +665,21 @@ static uint32_t fractal(struct xb *b, uint32_t p, uint32_t w, uint32_t oct, uint
 /* ------------------------------------------------------------------ */
 /* Splines. */
 
+/* Whether leaves lo..hi are one value (a clamped end knot read twice):
+ * no select is needed among them. */
+static int same_leaves(const uint32_t *leaf, int lo, int hi)
+{
+    int k;
+    for (k = lo + 1; k <= hi; k++)
+        if (leaf[k] != leaf[lo])
+            return 0;
+    return 1;
+}
+
 static uint32_t spline_tree(struct xb *b, uint32_t s, const uint32_t *leaf, int lo, int hi)
 {
     int mid;
-    if (lo == hi)
+    if (same_leaves(leaf, lo, hi))
         return leaf[lo];
     mid = (lo + hi + 1) / 2;
     return sel(b, s, K(b, mid), spline_tree(b, s, leaf, lo, mid - 1),
@@ -651,7 +690,7 @@ static uint32_t vspline_tree(struct xb *b, uint32_t s, const uint32_t *leaf, int
 {
     uint32_t v[4];
     int mid;
-    if (lo == hi)
+    if (same_leaves(leaf, lo, hi))
         return leaf[lo];
     mid = (lo + hi + 1) / 2;
     v[0] = s;
@@ -838,7 +877,7 @@ static uint32_t scalar_form(struct xb *b, const struct ta_node *n, const uint32_
         return vec(b, c[0], c[1], c[2]);
     case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ARG: case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV:
-    case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_IMOD:
+    case TA_OP_NEG: case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_IMOD: case TA_OP_REM:
     case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
     case TA_OP_ATAN2: case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC: case TA_OP_CALL:
     case TA_OP_NOISE3: case TA_OP_SNOISE3: case TA_OP_NOISE4: case TA_OP_VNOISE3:
@@ -893,7 +932,7 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
         return 0;
     case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV: case TA_OP_NEG:
-    case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD: case TA_OP_IMOD:
+    case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_REM:
     case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
     case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
     case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC:
@@ -912,8 +951,10 @@ void ta_xprog_free(struct ta_xprog *x)
         return;
     ta_ir_free(&x->ir);
     for (h = 0; h < TA_XF_COUNT; h++)
-        if (x->fn[h].built)
+        if (x->fn[h].built) {
             ta_ir_free(&x->fn[h].ir);
+            free(x->fn[h].marks);
+        }
     memset(x, 0, sizeof(*x));
 }
 
@@ -940,6 +981,25 @@ static int prune(struct ta_ir *ir, uint32_t *roots, size_t nroots)
     return 0;
 }
 
+/* Prunes a helper's body, its marks kept (as roots, which the rebuild
+ * renumbers). */
+static int prune_fn(struct ta_xfn *f)
+{
+    uint32_t *roots = malloc((f->nmarks + 1) * sizeof(*roots));
+    int r;
+    if (!roots)
+        return TA_ERR_NOMEM;
+    roots[0] = f->root;
+    if (f->nmarks)
+        memcpy(roots + 1, f->marks, f->nmarks * sizeof(*roots));
+    r = prune(&f->ir, roots, f->nmarks + 1);
+    f->root = roots[0];
+    if (f->nmarks)
+        memcpy(f->marks, roots + 1, f->nmarks * sizeof(*roots));
+    free(roots);
+    return r;
+}
+
 int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expand_params *o,
               struct ta_error *err)
 {
@@ -958,6 +1018,7 @@ int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expan
     b.x = x;
     b.ir = &x->ir;
     b.o = o;
+    b.fn = NULL;
     for (i = 1; i < src->nnodes && !x->ir.failed; i++) {
         const struct ta_node *n = &src->nodes[i];
         uint32_t a[TA_SPLINE_MAX_KNOTS + 1], k;
@@ -978,7 +1039,7 @@ int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expan
         r = prune(&x->ir, roots, 2);
     for (h = 0; h < TA_XF_COUNT && r == 0; h++)
         if (x->fn[h].built)
-            r = x->fn[h].ir.failed ? x->fn[h].ir.failed : prune(&x->fn[h].ir, &x->fn[h].root, 1);
+            r = x->fn[h].ir.failed ? x->fn[h].ir.failed : prune_fn(&x->fn[h]);
     /* the helpers still called after pruning: callers come after callees */
     x->used = calls(&x->ir);
     for (h = TA_XF_COUNT; h-- > 0 && r == 0;)
@@ -987,6 +1048,7 @@ int ta_expand(struct ta_xprog *x, const struct ta_prog *p, const struct ta_expan
     for (h = 0; h < TA_XF_COUNT; h++)
         if (x->fn[h].built && !((x->used >> h) & 1)) {
             ta_ir_free(&x->fn[h].ir);
+            free(x->fn[h].marks);
             memset(&x->fn[h], 0, sizeof(x->fn[h]));
         }
     if (r < 0)

@@ -62,17 +62,25 @@ struct ta_expand_params {
                          * (the target's own spline) */
     double seed_offset[3]; /* kept noise: seed s moves the point by s * this */
     int outputs;        /* TA_XOUT_* bits: the outputs to keep (0: both) */
+    int stage_marks;    /* record each helper function's layers (struct ta_xfn) */
 };
 
 #define TA_XOUT_COLOR 1
 #define TA_XOUT_VALUE 2
 
-/* A helper function: its body, whose ARG nodes are its arguments. */
+/* A helper function: its body, whose ARG nodes are its arguments. With
+ * stage_marks, `marks` lists the values that end a layer of the algorithm
+ * (the fractions and cells, each hash level, the gradients and fades, each
+ * level of lerps): a target that computes a function in stages (POV-Ray's
+ * chains) passes these from one stage to the next and recomputes the rest
+ * where it is read. */
 struct ta_xfn {
     struct ta_ir ir;
     uint32_t root;
     uint32_t nargs;
     int built;
+    uint32_t *marks;
+    size_t nmarks;
 };
 
 struct ta_xprog {

@@ -325,6 +325,10 @@ int ta_ir_eval_node(const struct ta_ir *ir, const struct ta_node *n, const doubl
     case TA_OP_FLOOR: o[0] = floor(a[0][0]); break;
     case TA_OP_MOD: o[0] = a[0][0] - a[1][0] * floor(a[0][0] / a[1][0]); break;
     case TA_OP_IMOD: o[0] = a[0][0] - a[1][0] * floor((a[0][0] + 0.5) / a[1][0]); break;
+    case TA_OP_REM:
+        o[0] = a[0][0] < 0 ? a[0][0] + a[1][0] * floor((0.5 - a[0][0]) / a[1][0])
+                           : a[0][0] - a[1][0] * floor((a[0][0] + 0.5) / a[1][0]);
+        break;
     case TA_OP_SQRT: o[0] = sqrt(a[0][0]); break;
     case TA_OP_POW: o[0] = pow(a[0][0], a[1][0]); break;
     case TA_OP_EXP: o[0] = exp(a[0][0]); break;

@@ -52,6 +52,10 @@ OP(IMOD,       "imod",       2, F, "FF",    NONE,   FOLD | UNIF)   /* a mod b in
                                                                      * double) and 1 <= b <= 289:
                                                                      * a - b*floor((a + 0.5)/b), or a
                                                                      * target's exact remainder */
+OP(REM,        "rem",        2, F, "FF",    NONE,   FOLD | UNIF)   /* the remainder with the sign
+                                                                     * of a (C fmod), in (-b, b),
+                                                                     * exact for the same integers:
+                                                                     * IMOD of |a|, signed */
 OP(SQRT,       "sqrt",       1, F, "F",     NONE,   FOLD | UNIF)
 OP(POW,        "pow",        2, F, "FF",    NONE,   FOLD | UNIF)
 OP(EXP,        "exp",        1, F, "F",     NONE,   FOLD | UNIF)

@@ -41,16 +41,16 @@ struct cfg {
 
 /* Double targets and double evaluations of every form. */
 static const struct cfg dcfg[] = {
-    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0 } },
-    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0 } },
-    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0 } },
-    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0 } },
+    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1 } },
+    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1 } },
+    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0 } },
+    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0 } },
 };
 
 /* Float targets. */
 static const struct cfg fcfg[] = {
-    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0 } },
-    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0 } },
+    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0 } },
+    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0 } },
 };
 
 static int same(double a, double b)
@@ -467,6 +467,47 @@ static void check_primitive(const struct ta_ir *ir, uint64_t keep)
     }
 }
 
+/* Stage marks: asked for, they name nodes of the helper's body that its
+ * root reads (pruning renumbers them), and a noise has one per layer at
+ * least (fractions, cells, hash levels, gradients, lerps). */
+static void check_marks(const struct ta_xfn *f, int h, int asked)
+{
+    unsigned char *seen;
+    uint32_t *stack;
+    size_t sp = 0, i;
+    if (!asked) {
+        assert_int_equal(f->nmarks, 0);
+        return;
+    }
+    if (h == TA_XF_SNOISE3)
+        assert_true(f->nmarks >= 3 + 3 + 3 + 2 + 4 + 8 + 4 + 2); /* f X u aY/bY h2+Z n lerps */
+    if (h == TA_XF_SNOISE4)
+        assert_true(f->nmarks >= 4 + 3 + 4 + 2 + 2 + 4 + 8 + 2 * (8 + 4 + 2) + 2); /* and W, h3 */
+    seen = calloc(f->ir.nnodes, 1);
+    stack = malloc(f->ir.nnodes * sizeof(*stack));
+    assert_non_null(seen);
+    assert_non_null(stack);
+    seen[f->root] = 1;
+    stack[sp++] = f->root;
+    while (sp) {
+        const struct ta_node *n = &f->ir.nodes[stack[--sp]];
+        uint32_t k;
+        for (k = 0; k < n->nargs; k++) {
+            uint32_t a = ta_ir_args(&f->ir, n)[k];
+            if (!seen[a]) {
+                seen[a] = 1;
+                stack[sp++] = a;
+            }
+        }
+    }
+    for (i = 0; i < f->nmarks; i++) {
+        assert_true(f->marks[i] > 0 && f->marks[i] < f->ir.nnodes);
+        assert_true(seen[f->marks[i]]);
+    }
+    free(seen);
+    free(stack);
+}
+
 static void test_only_primitives(void **state)
 {
     size_t i, c;
@@ -489,6 +530,7 @@ static void test_only_primitives(void **state)
                 if (x.fn[h].built) {
                     assert_true((cf->p.functions >> h) & 1);
                     check_primitive(&x.fn[h].ir, 0);
+                    check_marks(&x.fn[h], h, cf->p.stage_marks);
                 }
             }
             /* a scalar target holds no vector op but VEC, VX/VY/VZ of P */

@@ -93,7 +93,7 @@ static inline struct ta_prog *ir_op_prog(int op, int variant)
     }
     if (op == TA_OP_SQRT || op == TA_OP_POW)
         args[0] = ta_ir_op1(ir, TA_OP_ABS, args[0]);
-    if (op == TA_OP_IMOD) {
+    if (op == TA_OP_IMOD || op == TA_OP_REM) {
         /* integer remainders: an integer of either sign by 17 */
         args[0] = ta_ir_op1(ir, TA_OP_FLOOR, ta_ir_op2(ir, TA_OP_MUL, args[0], ta_ir_const(ir, 37)));
         args[1] = ta_ir_const(ir, 17);

@@ -1,7 +1,7 @@
 /* texanim surface shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;
@@ -82,59 +82,57 @@ surface ta_surface(
     uniform float ta_clamp65 = min(max(ntime, 0), 1);
     uniform float ta_pow66 = pow(ta_clamp65, 4);
     uniform point ta_vmix67 = point(0.1, 0, 0.3) * (1 - ta_pow66) + point(0.02, 0.02, 0.05) * ta_pow66;
-    point ta_vsellt68 = ta_min64 < 1 ? ta_vmix67 : ta_vmix67;
-    uniform float ta_pow69 = pow(ta_clamp65, 3.5);
-    uniform point ta_vmix70 = point(0.2, 0.1, 0.6) * (1 - ta_pow69) + point(0.03, 0.03, 0.06) * ta_pow69;
-    uniform float ta_pow71 = pow(ta_clamp65, 3);
-    uniform point ta_vmix72 = point(0.1, 0.3, 0.8) * (1 - ta_pow71) + point(0.04, 0.04, 0.07) * ta_pow71;
-    point ta_vsellt73 = ta_min64 < 3 ? ta_vmix70 : ta_vmix72;
-    point ta_vsellt74 = ta_min64 < 2 ? ta_vsellt68 : ta_vsellt73;
-    uniform float ta_pow75 = pow(ta_clamp65, 2.5);
-    uniform point ta_vmix76 = point(0, 0.6, 0.7) * (1 - ta_pow75) + point(0.05, 0.05, 0.08) * ta_pow75;
-    uniform float ta_pow77 = pow(ta_clamp65, 2);
-    uniform point ta_vmix78 = point(0.1, 0.7, 0.3) * (1 - ta_pow77) + point(0.06, 0.06, 0.09) * ta_pow77;
-    point ta_vsellt79 = ta_min64 < 5 ? ta_vmix76 : ta_vmix78;
-    uniform float ta_pow80 = pow(ta_clamp65, 1.6);
-    uniform point ta_vmix81 = point(0.6, 0.8, 0.1) * (1 - ta_pow80) + point(0.07, 0.07, 0.1) * ta_pow80;
-    uniform float ta_pow82 = pow(ta_clamp65, 1.3);
-    uniform point ta_vmix83 = point(0.9, 0.8, 0.1) * (1 - ta_pow82) + point(0.08, 0.08, 0.11) * ta_pow82;
-    uniform point ta_vmix84 = point(1, 0.5, 0) * (1 - ta_clamp65) + point(0.09, 0.09, 0.12) * ta_clamp65;
-    point ta_vsellt85 = ta_min64 < 8 ? ta_vmix83 : ta_vmix84;
-    point ta_vsellt86 = ta_min64 < 7 ? ta_vmix81 : ta_vsellt85;
-    point ta_vsellt87 = ta_min64 < 6 ? ta_vsellt79 : ta_vsellt86;
-    point ta_vsellt88 = ta_min64 < 4 ? ta_vsellt74 : ta_vsellt87;
-    point ta_vscale89 = ta_vsellt88 * (-0.5);
-    point ta_vsellt90 = ta_min64 < 1 ? ta_vmix67 : ta_vmix70;
-    point ta_vsellt91 = ta_min64 < 3 ? ta_vmix72 : ta_vmix76;
-    point ta_vsellt92 = ta_min64 < 2 ? ta_vsellt90 : ta_vsellt91;
-    point ta_vsellt93 = ta_min64 < 5 ? ta_vmix78 : ta_vmix81;
-    uniform float ta_pow94 = pow(ta_clamp65, 0.7);
-    uniform point ta_vmix95 = point(0.9, 0.2, 0.1) * (1 - ta_pow94) + point(0.1, 0.1, 0.13) * ta_pow94;
-    point ta_vsellt96 = ta_min64 < 8 ? ta_vmix84 : ta_vmix95;
-    point ta_vsellt97 = ta_min64 < 7 ? ta_vmix83 : ta_vsellt96;
-    point ta_vsellt98 = ta_min64 < 6 ? ta_vsellt93 : ta_vsellt97;
-    point ta_vsellt99 = ta_min64 < 4 ? ta_vsellt92 : ta_vsellt98;
-    point ta_vsellt100 = ta_min64 < 1 ? ta_vmix70 : ta_vmix72;
-    point ta_vsellt101 = ta_min64 < 3 ? ta_vmix76 : ta_vmix78;
-    point ta_vsellt102 = ta_min64 < 2 ? ta_vsellt100 : ta_vsellt101;
-    point ta_vsellt103 = ta_min64 < 5 ? ta_vmix81 : ta_vmix83;
-    uniform float ta_pow104 = pow(ta_clamp65, 0.5);
-    uniform point ta_vmix105 = point(0.7, 0, 0.2) * (1 - ta_pow104) + point(0.11, 0.11, 0.14) * ta_pow104;
-    point ta_vsellt106 = ta_min64 < 8 ? ta_vmix95 : ta_vmix105;
-    point ta_vsellt107 = ta_min64 < 7 ? ta_vmix84 : ta_vsellt106;
-    point ta_vsellt108 = ta_min64 < 6 ? ta_vsellt103 : ta_vsellt107;
-    point ta_vsellt109 = ta_min64 < 4 ? ta_vsellt102 : ta_vsellt108;
-    point ta_vsellt110 = ta_min64 < 1 ? ta_vmix72 : ta_vmix76;
-    point ta_vsellt111 = ta_min64 < 3 ? ta_vmix78 : ta_vmix81;
-    point ta_vsellt112 = ta_min64 < 2 ? ta_vsellt110 : ta_vsellt111;
-    point ta_vsellt113 = ta_min64 < 5 ? ta_vmix83 : ta_vmix84;
-    point ta_vsellt114 = ta_min64 < 8 ? ta_vmix105 : ta_vmix105;
-    point ta_vsellt115 = ta_min64 < 7 ? ta_vmix95 : ta_vsellt114;
-    point ta_vsellt116 = ta_min64 < 6 ? ta_vsellt113 : ta_vsellt115;
-    point ta_vsellt117 = ta_min64 < 4 ? ta_vsellt112 : ta_vsellt116;
-    float ta_sub118 = ta_mul63 - ta_min64;
-    point ta_vscale119 = ((ta_vscale89 + ta_vsellt99 * 1.5 + ta_vsellt109 * (-1.5) + ta_vsellt117 * 0.5) * ta_sub118 + (ta_vsellt88 + ta_vsellt99 * (-2.5) + ta_vsellt109 * 2 + ta_vsellt117 * (-0.5))) * ta_sub118;
-    point ta_rgb = (ta_vscale119 + (ta_vscale89 + ta_vsellt109 * 0.5)) * ta_sub118 + ta_vsellt99;
+    uniform float ta_pow68 = pow(ta_clamp65, 3.5);
+    uniform point ta_vmix69 = point(0.2, 0.1, 0.6) * (1 - ta_pow68) + point(0.03, 0.03, 0.06) * ta_pow68;
+    uniform float ta_pow70 = pow(ta_clamp65, 3);
+    uniform point ta_vmix71 = point(0.1, 0.3, 0.8) * (1 - ta_pow70) + point(0.04, 0.04, 0.07) * ta_pow70;
+    point ta_vsellt72 = ta_min64 < 3 ? ta_vmix69 : ta_vmix71;
+    point ta_vsellt73 = ta_min64 < 2 ? ta_vmix67 : ta_vsellt72;
+    uniform float ta_pow74 = pow(ta_clamp65, 2.5);
+    uniform point ta_vmix75 = point(0, 0.6, 0.7) * (1 - ta_pow74) + point(0.05, 0.05, 0.08) * ta_pow74;
+    uniform float ta_pow76 = pow(ta_clamp65, 2);
+    uniform point ta_vmix77 = point(0.1, 0.7, 0.3) * (1 - ta_pow76) + point(0.06, 0.06, 0.09) * ta_pow76;
+    point ta_vsellt78 = ta_min64 < 5 ? ta_vmix75 : ta_vmix77;
+    uniform float ta_pow79 = pow(ta_clamp65, 1.6);
+    uniform point ta_vmix80 = point(0.6, 0.8, 0.1) * (1 - ta_pow79) + point(0.07, 0.07, 0.1) * ta_pow79;
+    uniform float ta_pow81 = pow(ta_clamp65, 1.3);
+    uniform point ta_vmix82 = point(0.9, 0.8, 0.1) * (1 - ta_pow81) + point(0.08, 0.08, 0.11) * ta_pow81;
+    uniform point ta_vmix83 = point(1, 0.5, 0) * (1 - ta_clamp65) + point(0.09, 0.09, 0.12) * ta_clamp65;
+    point ta_vsellt84 = ta_min64 < 8 ? ta_vmix82 : ta_vmix83;
+    point ta_vsellt85 = ta_min64 < 7 ? ta_vmix80 : ta_vsellt84;
+    point ta_vsellt86 = ta_min64 < 6 ? ta_vsellt78 : ta_vsellt85;
+    point ta_vsellt87 = ta_min64 < 4 ? ta_vsellt73 : ta_vsellt86;
+    point ta_vscale88 = ta_vsellt87 * (-0.5);
+    point ta_vsellt89 = ta_min64 < 1 ? ta_vmix67 : ta_vmix69;
+    point ta_vsellt90 = ta_min64 < 3 ? ta_vmix71 : ta_vmix75;
+    point ta_vsellt91 = ta_min64 < 2 ? ta_vsellt89 : ta_vsellt90;
+    point ta_vsellt92 = ta_min64 < 5 ? ta_vmix77 : ta_vmix80;
+    uniform float ta_pow93 = pow(ta_clamp65, 0.7);
+    uniform point ta_vmix94 = point(0.9, 0.2, 0.1) * (1 - ta_pow93) + point(0.1, 0.1, 0.13) * ta_pow93;
+    point ta_vsellt95 = ta_min64 < 8 ? ta_vmix83 : ta_vmix94;
+    point ta_vsellt96 = ta_min64 < 7 ? ta_vmix82 : ta_vsellt95;
+    point ta_vsellt97 = ta_min64 < 6 ? ta_vsellt92 : ta_vsellt96;
+    point ta_vsellt98 = ta_min64 < 4 ? ta_vsellt91 : ta_vsellt97;
+    point ta_vsellt99 = ta_min64 < 1 ? ta_vmix69 : ta_vmix71;
+    point ta_vsellt100 = ta_min64 < 3 ? ta_vmix75 : ta_vmix77;
+    point ta_vsellt101 = ta_min64 < 2 ? ta_vsellt99 : ta_vsellt100;
+    point ta_vsellt102 = ta_min64 < 5 ? ta_vmix80 : ta_vmix82;
+    uniform float ta_pow103 = pow(ta_clamp65, 0.5);
+    uniform point ta_vmix104 = point(0.7, 0, 0.2) * (1 - ta_pow103) + point(0.11, 0.11, 0.14) * ta_pow103;
+    point ta_vsellt105 = ta_min64 < 8 ? ta_vmix94 : ta_vmix104;
+    point ta_vsellt106 = ta_min64 < 7 ? ta_vmix83 : ta_vsellt105;
+    point ta_vsellt107 = ta_min64 < 6 ? ta_vsellt102 : ta_vsellt106;
+    point ta_vsellt108 = ta_min64 < 4 ? ta_vsellt101 : ta_vsellt107;
+    point ta_vsellt109 = ta_min64 < 1 ? ta_vmix71 : ta_vmix75;
+    point ta_vsellt110 = ta_min64 < 3 ? ta_vmix77 : ta_vmix80;
+    point ta_vsellt111 = ta_min64 < 2 ? ta_vsellt109 : ta_vsellt110;
+    point ta_vsellt112 = ta_min64 < 5 ? ta_vmix82 : ta_vmix83;
+    point ta_vsellt113 = ta_min64 < 7 ? ta_vmix94 : ta_vmix104;
+    point ta_vsellt114 = ta_min64 < 6 ? ta_vsellt112 : ta_vsellt113;
+    point ta_vsellt115 = ta_min64 < 4 ? ta_vsellt111 : ta_vsellt114;
+    float ta_sub116 = ta_mul63 - ta_min64;
+    point ta_vscale117 = ((ta_vscale88 + ta_vsellt98 * 1.5 + ta_vsellt108 * (-1.5) + ta_vsellt115 * 0.5) * ta_sub116 + (ta_vsellt87 + ta_vsellt98 * (-2.5) + ta_vsellt108 * 2 + ta_vsellt115 * (-0.5))) * ta_sub116;
+    point ta_rgb = (ta_vscale117 + (ta_vscale88 + ta_vsellt108 * 0.5)) * ta_sub116 + ta_vsellt98;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

@@ -1,7 +1,7 @@
 /* texanim view shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;
@@ -85,59 +85,57 @@ surface ta_view(
     uniform float ta_clamp66 = min(max(ntime, 0), 1);
     uniform float ta_pow67 = pow(ta_clamp66, 4);
     uniform point ta_vmix68 = point(0.1, 0, 0.3) * (1 - ta_pow67) + point(0.02, 0.02, 0.05) * ta_pow67;
-    point ta_vsellt69 = ta_min65 < 1 ? ta_vmix68 : ta_vmix68;
-    uniform float ta_pow70 = pow(ta_clamp66, 3.5);
-    uniform point ta_vmix71 = point(0.2, 0.1, 0.6) * (1 - ta_pow70) + point(0.03, 0.03, 0.06) * ta_pow70;
-    uniform float ta_pow72 = pow(ta_clamp66, 3);
-    uniform point ta_vmix73 = point(0.1, 0.3, 0.8) * (1 - ta_pow72) + point(0.04, 0.04, 0.07) * ta_pow72;
-    point ta_vsellt74 = ta_min65 < 3 ? ta_vmix71 : ta_vmix73;
-    point ta_vsellt75 = ta_min65 < 2 ? ta_vsellt69 : ta_vsellt74;
-    uniform float ta_pow76 = pow(ta_clamp66, 2.5);
-    uniform point ta_vmix77 = point(0, 0.6, 0.7) * (1 - ta_pow76) + point(0.05, 0.05, 0.08) * ta_pow76;
-    uniform float ta_pow78 = pow(ta_clamp66, 2);
-    uniform point ta_vmix79 = point(0.1, 0.7, 0.3) * (1 - ta_pow78) + point(0.06, 0.06, 0.09) * ta_pow78;
-    point ta_vsellt80 = ta_min65 < 5 ? ta_vmix77 : ta_vmix79;
-    uniform float ta_pow81 = pow(ta_clamp66, 1.6);
-    uniform point ta_vmix82 = point(0.6, 0.8, 0.1) * (1 - ta_pow81) + point(0.07, 0.07, 0.1) * ta_pow81;
-    uniform float ta_pow83 = pow(ta_clamp66, 1.3);
-    uniform point ta_vmix84 = point(0.9, 0.8, 0.1) * (1 - ta_pow83) + point(0.08, 0.08, 0.11) * ta_pow83;
-    uniform point ta_vmix85 = point(1, 0.5, 0) * (1 - ta_clamp66) + point(0.09, 0.09, 0.12) * ta_clamp66;
-    point ta_vsellt86 = ta_min65 < 8 ? ta_vmix84 : ta_vmix85;
-    point ta_vsellt87 = ta_min65 < 7 ? ta_vmix82 : ta_vsellt86;
-    point ta_vsellt88 = ta_min65 < 6 ? ta_vsellt80 : ta_vsellt87;
-    point ta_vsellt89 = ta_min65 < 4 ? ta_vsellt75 : ta_vsellt88;
-    point ta_vscale90 = ta_vsellt89 * (-0.5);
-    point ta_vsellt91 = ta_min65 < 1 ? ta_vmix68 : ta_vmix71;
-    point ta_vsellt92 = ta_min65 < 3 ? ta_vmix73 : ta_vmix77;
-    point ta_vsellt93 = ta_min65 < 2 ? ta_vsellt91 : ta_vsellt92;
-    point ta_vsellt94 = ta_min65 < 5 ? ta_vmix79 : ta_vmix82;
-    uniform float ta_pow95 = pow(ta_clamp66, 0.7);
-    uniform point ta_vmix96 = point(0.9, 0.2, 0.1) * (1 - ta_pow95) + point(0.1, 0.1, 0.13) * ta_pow95;
-    point ta_vsellt97 = ta_min65 < 8 ? ta_vmix85 : ta_vmix96;
-    point ta_vsellt98 = ta_min65 < 7 ? ta_vmix84 : ta_vsellt97;
-    point ta_vsellt99 = ta_min65 < 6 ? ta_vsellt94 : ta_vsellt98;
-    point ta_vsellt100 = ta_min65 < 4 ? ta_vsellt93 : ta_vsellt99;
-    point ta_vsellt101 = ta_min65 < 1 ? ta_vmix71 : ta_vmix73;
-    point ta_vsellt102 = ta_min65 < 3 ? ta_vmix77 : ta_vmix79;
-    point ta_vsellt103 = ta_min65 < 2 ? ta_vsellt101 : ta_vsellt102;
-    point ta_vsellt104 = ta_min65 < 5 ? ta_vmix82 : ta_vmix84;
-    uniform float ta_pow105 = pow(ta_clamp66, 0.5);
-    uniform point ta_vmix106 = point(0.7, 0, 0.2) * (1 - ta_pow105) + point(0.11, 0.11, 0.14) * ta_pow105;
-    point ta_vsellt107 = ta_min65 < 8 ? ta_vmix96 : ta_vmix106;
-    point ta_vsellt108 = ta_min65 < 7 ? ta_vmix85 : ta_vsellt107;
-    point ta_vsellt109 = ta_min65 < 6 ? ta_vsellt104 : ta_vsellt108;
-    point ta_vsellt110 = ta_min65 < 4 ? ta_vsellt103 : ta_vsellt109;
-    point ta_vsellt111 = ta_min65 < 1 ? ta_vmix73 : ta_vmix77;
-    point ta_vsellt112 = ta_min65 < 3 ? ta_vmix79 : ta_vmix82;
-    point ta_vsellt113 = ta_min65 < 2 ? ta_vsellt111 : ta_vsellt112;
-    point ta_vsellt114 = ta_min65 < 5 ? ta_vmix84 : ta_vmix85;
-    point ta_vsellt115 = ta_min65 < 8 ? ta_vmix106 : ta_vmix106;
-    point ta_vsellt116 = ta_min65 < 7 ? ta_vmix96 : ta_vsellt115;
-    point ta_vsellt117 = ta_min65 < 6 ? ta_vsellt114 : ta_vsellt116;
-    point ta_vsellt118 = ta_min65 < 4 ? ta_vsellt113 : ta_vsellt117;
-    float ta_sub119 = ta_mul64 - ta_min65;
-    point ta_vscale120 = ((ta_vscale90 + ta_vsellt100 * 1.5 + ta_vsellt110 * (-1.5) + ta_vsellt118 * 0.5) * ta_sub119 + (ta_vsellt89 + ta_vsellt100 * (-2.5) + ta_vsellt110 * 2 + ta_vsellt118 * (-0.5))) * ta_sub119;
-    point ta_rgb = (ta_vscale120 + (ta_vscale90 + ta_vsellt110 * 0.5)) * ta_sub119 + ta_vsellt100;
+    uniform float ta_pow69 = pow(ta_clamp66, 3.5);
+    uniform point ta_vmix70 = point(0.2, 0.1, 0.6) * (1 - ta_pow69) + point(0.03, 0.03, 0.06) * ta_pow69;
+    uniform float ta_pow71 = pow(ta_clamp66, 3);
+    uniform point ta_vmix72 = point(0.1, 0.3, 0.8) * (1 - ta_pow71) + point(0.04, 0.04, 0.07) * ta_pow71;
+    point ta_vsellt73 = ta_min65 < 3 ? ta_vmix70 : ta_vmix72;
+    point ta_vsellt74 = ta_min65 < 2 ? ta_vmix68 : ta_vsellt73;
+    uniform float ta_pow75 = pow(ta_clamp66, 2.5);
+    uniform point ta_vmix76 = point(0, 0.6, 0.7) * (1 - ta_pow75) + point(0.05, 0.05, 0.08) * ta_pow75;
+    uniform float ta_pow77 = pow(ta_clamp66, 2);
+    uniform point ta_vmix78 = point(0.1, 0.7, 0.3) * (1 - ta_pow77) + point(0.06, 0.06, 0.09) * ta_pow77;
+    point ta_vsellt79 = ta_min65 < 5 ? ta_vmix76 : ta_vmix78;
+    uniform float ta_pow80 = pow(ta_clamp66, 1.6);
+    uniform point ta_vmix81 = point(0.6, 0.8, 0.1) * (1 - ta_pow80) + point(0.07, 0.07, 0.1) * ta_pow80;
+    uniform float ta_pow82 = pow(ta_clamp66, 1.3);
+    uniform point ta_vmix83 = point(0.9, 0.8, 0.1) * (1 - ta_pow82) + point(0.08, 0.08, 0.11) * ta_pow82;
+    uniform point ta_vmix84 = point(1, 0.5, 0) * (1 - ta_clamp66) + point(0.09, 0.09, 0.12) * ta_clamp66;
+    point ta_vsellt85 = ta_min65 < 8 ? ta_vmix83 : ta_vmix84;
+    point ta_vsellt86 = ta_min65 < 7 ? ta_vmix81 : ta_vsellt85;
+    point ta_vsellt87 = ta_min65 < 6 ? ta_vsellt79 : ta_vsellt86;
+    point ta_vsellt88 = ta_min65 < 4 ? ta_vsellt74 : ta_vsellt87;
+    point ta_vscale89 = ta_vsellt88 * (-0.5);
+    point ta_vsellt90 = ta_min65 < 1 ? ta_vmix68 : ta_vmix70;
+    point ta_vsellt91 = ta_min65 < 3 ? ta_vmix72 : ta_vmix76;
+    point ta_vsellt92 = ta_min65 < 2 ? ta_vsellt90 : ta_vsellt91;
+    point ta_vsellt93 = ta_min65 < 5 ? ta_vmix78 : ta_vmix81;
+    uniform float ta_pow94 = pow(ta_clamp66, 0.7);
+    uniform point ta_vmix95 = point(0.9, 0.2, 0.1) * (1 - ta_pow94) + point(0.1, 0.1, 0.13) * ta_pow94;
+    point ta_vsellt96 = ta_min65 < 8 ? ta_vmix84 : ta_vmix95;
+    point ta_vsellt97 = ta_min65 < 7 ? ta_vmix83 : ta_vsellt96;
+    point ta_vsellt98 = ta_min65 < 6 ? ta_vsellt93 : ta_vsellt97;
+    point ta_vsellt99 = ta_min65 < 4 ? ta_vsellt92 : ta_vsellt98;
+    point ta_vsellt100 = ta_min65 < 1 ? ta_vmix70 : ta_vmix72;
+    point ta_vsellt101 = ta_min65 < 3 ? ta_vmix76 : ta_vmix78;
+    point ta_vsellt102 = ta_min65 < 2 ? ta_vsellt100 : ta_vsellt101;
+    point ta_vsellt103 = ta_min65 < 5 ? ta_vmix81 : ta_vmix83;
+    uniform float ta_pow104 = pow(ta_clamp66, 0.5);
+    uniform point ta_vmix105 = point(0.7, 0, 0.2) * (1 - ta_pow104) + point(0.11, 0.11, 0.14) * ta_pow104;
+    point ta_vsellt106 = ta_min65 < 8 ? ta_vmix95 : ta_vmix105;
+    point ta_vsellt107 = ta_min65 < 7 ? ta_vmix84 : ta_vsellt106;
+    point ta_vsellt108 = ta_min65 < 6 ? ta_vsellt103 : ta_vsellt107;
+    point ta_vsellt109 = ta_min65 < 4 ? ta_vsellt102 : ta_vsellt108;
+    point ta_vsellt110 = ta_min65 < 1 ? ta_vmix72 : ta_vmix76;
+    point ta_vsellt111 = ta_min65 < 3 ? ta_vmix78 : ta_vmix81;
+    point ta_vsellt112 = ta_min65 < 2 ? ta_vsellt110 : ta_vsellt111;
+    point ta_vsellt113 = ta_min65 < 5 ? ta_vmix83 : ta_vmix84;
+    point ta_vsellt114 = ta_min65 < 7 ? ta_vmix95 : ta_vmix105;
+    point ta_vsellt115 = ta_min65 < 6 ? ta_vsellt113 : ta_vsellt114;
+    point ta_vsellt116 = ta_min65 < 4 ? ta_vsellt112 : ta_vsellt115;
+    float ta_sub117 = ta_mul64 - ta_min65;
+    point ta_vscale118 = ((ta_vscale89 + ta_vsellt99 * 1.5 + ta_vsellt109 * (-1.5) + ta_vsellt116 * 0.5) * ta_sub117 + (ta_vsellt88 + ta_vsellt99 * (-2.5) + ta_vsellt109 * 2 + ta_vsellt116 * (-0.5))) * ta_sub117;
+    point ta_rgb = (ta_vscale118 + (ta_vscale89 + ta_vsellt109 * 0.5)) * ta_sub117 + ta_vsellt99;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

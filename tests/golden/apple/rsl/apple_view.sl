@@ -1,7 +1,7 @@
 /* texanim view shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;

@@ -9,34 +9,31 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // time folded: the frame at t = 0
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a2+((((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10))*(ta_a3-ta_a2))))
+  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8) {
-  ta_c71(ta_a1,
-  (ta_a2+(ta_a3*((ta_a4+ta_a5)-ta_a2))),
-  (ta_a6+(ta_a3*((ta_a7+ta_a8)-ta_a6))))
+#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
+  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
+  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
+  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12) {
-  ta_c70(ta_a3,
-  (ta_a4+(ta_a5*(select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a6-5),((ta_a1-1)+ta_a3),((-(ta_a1-1))+ta_a3),((ta_a1-1)-ta_a3))),((-(ta_a1-1))-ta_a3),select((ta_a6-11),select((ta_a6-9),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a6-13),((ta_a1-1)+ta_a2),((-ta_a2)+ta_a3),select((ta_a6-15),((-(ta_a1-1))+ta_a2),((-ta_a2)-ta_a3)))))-ta_a4))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  ta_a7,
-  (ta_a5*(ta_a8-ta_a7)),
-  (ta_a9+(ta_a5*(select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a1-1)+ta_a2),((-(ta_a1-1))+ta_a2),((ta_a1-1)-ta_a2)),((-(ta_a1-1))-ta_a2),select((ta_a10-5),((ta_a1-1)+(ta_a3-1)),((-(ta_a1-1))+(ta_a3-1)),((ta_a1-1)-(ta_a3-1)))),((-(ta_a1-1))-(ta_a3-1)),select((ta_a10-11),select((ta_a10-9),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-13),((ta_a1-1)+ta_a2),((-ta_a2)+(ta_a3-1)),select((ta_a10-15),((-(ta_a1-1))+ta_a2),((-ta_a2)-(ta_a3-1))))))-ta_a9))),
-  ta_a11,
-  (ta_a5*(ta_a12-ta_a11)))
+#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
+  ta_c70(ta_a2,
+  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
+  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
+  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
+  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
+  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
 }
 #declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a2,
-  ta_a3,
+  ta_c69(ta_a3,
   ta_a4,
   select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
   (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  mod(mod(((ta_a6+10)*ta_a5),289),16),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a7-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a8-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a8-11),select((ta_a8-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a8-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a8-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a9-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  mod(mod(((ta_a6+44)*(ta_a5+1)),289),16),
+  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
+  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
+  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
+  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
+  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
   select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
   select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
 }
@@ -45,11 +42,11 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (ta_a1-floor(ta_a1)),
   (ta_a2-floor(ta_a2)),
   (ta_a3-floor(ta_a3)),
-  ta_a5,
-  (34*ta_a5),
+  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
   mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
   mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
   mod(mod((((34*ta_a4)+44)*(ta_a4+1)),289),16),
+  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
   mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
   mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
 }
@@ -67,15 +64,15 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ta_a4,
   (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
   ta_a6,
-  mod((mod((floor(ta_a6)+ta_a2),289)+289),289),
+  mod((floor(ta_a6)+ta_a2),289),
   (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5))
 }
 #declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
   ta_c65(ta_a1,
   ta_a4,
-  mod((mod((floor(ta_a1)+ta_a4),289)+289),289),
+  mod((floor(ta_a1)+ta_a4),289),
   ta_a2,
-  mod((mod((floor(ta_a2)+ta_a4),289)+289),289),
+  mod((floor(ta_a2)+ta_a4),289),
   ta_a3)
 }
 // texture value

@@ -1,7 +1,7 @@
 /* texanim view shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;
@@ -88,26 +88,24 @@ surface ta_view(
     float ta_mul69 = 0.9 * (ta_add66 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale67), ycomp(ta_vscale67), zcomp(ta_vscale67), 3)) + 0.0625 * abs(ta_snoise5(xcomp(ta_vscale68), ycomp(ta_vscale68), zcomp(ta_vscale68), 4)));
     float ta_mul70 = 5 * min(max(min(max(1 - (ycomp(ta_P) - (-1)) / 1.9 - ta_div56 * ta_div56 - ta_mul69, 0), 1), 0), 1);
     float ta_min71 = min(floor(ta_mul70), 4);
-    point ta_vsellt72 = ta_min71 < 1 ? point(0, 0, 0) : point(0, 0, 0);
-    point ta_vsellt73 = ta_min71 < 4 ? point(0.85, 0.18, 0.01) : point(1, 0.55, 0.08);
-    point ta_vsellt74 = ta_min71 < 3 ? point(0.35, 0.02, 0) : ta_vsellt73;
-    point ta_vsellt75 = ta_min71 < 2 ? ta_vsellt72 : ta_vsellt74;
-    point ta_vscale76 = ta_vsellt75 * (-0.5);
-    point ta_vsellt77 = ta_min71 < 1 ? point(0, 0, 0) : point(0.35, 0.02, 0);
-    point ta_vsellt78 = ta_min71 < 4 ? point(1, 0.55, 0.08) : point(1, 0.9, 0.45);
-    point ta_vsellt79 = ta_min71 < 3 ? point(0.85, 0.18, 0.01) : ta_vsellt78;
-    point ta_vsellt80 = ta_min71 < 2 ? ta_vsellt77 : ta_vsellt79;
-    point ta_vsellt81 = ta_min71 < 1 ? point(0.35, 0.02, 0) : point(0.85, 0.18, 0.01);
-    point ta_vsellt82 = ta_min71 < 4 ? point(1, 0.9, 0.45) : point(1, 1, 0.9);
-    point ta_vsellt83 = ta_min71 < 3 ? point(1, 0.55, 0.08) : ta_vsellt82;
-    point ta_vsellt84 = ta_min71 < 2 ? ta_vsellt81 : ta_vsellt83;
-    point ta_vsellt85 = ta_min71 < 1 ? point(0.85, 0.18, 0.01) : point(1, 0.55, 0.08);
-    point ta_vsellt86 = ta_min71 < 4 ? point(1, 1, 0.9) : point(1, 1, 0.9);
-    point ta_vsellt87 = ta_min71 < 3 ? point(1, 0.9, 0.45) : ta_vsellt86;
-    point ta_vsellt88 = ta_min71 < 2 ? ta_vsellt85 : ta_vsellt87;
-    float ta_sub89 = ta_mul70 - ta_min71;
-    point ta_vscale90 = ((ta_vscale76 + ta_vsellt80 * 1.5 + ta_vsellt84 * (-1.5) + ta_vsellt88 * 0.5) * ta_sub89 + (ta_vsellt75 + ta_vsellt80 * (-2.5) + ta_vsellt84 * 2 + ta_vsellt88 * (-0.5))) * ta_sub89;
-    point ta_rgb = (ta_vscale90 + (ta_vscale76 + ta_vsellt84 * 0.5)) * ta_sub89 + ta_vsellt80;
+    point ta_vsellt72 = ta_min71 < 4 ? point(0.85, 0.18, 0.01) : point(1, 0.55, 0.08);
+    point ta_vsellt73 = ta_min71 < 3 ? point(0.35, 0.02, 0) : ta_vsellt72;
+    point ta_vsellt74 = ta_min71 < 2 ? point(0, 0, 0) : ta_vsellt73;
+    point ta_vscale75 = ta_vsellt74 * (-0.5);
+    point ta_vsellt76 = ta_min71 < 1 ? point(0, 0, 0) : point(0.35, 0.02, 0);
+    point ta_vsellt77 = ta_min71 < 4 ? point(1, 0.55, 0.08) : point(1, 0.9, 0.45);
+    point ta_vsellt78 = ta_min71 < 3 ? point(0.85, 0.18, 0.01) : ta_vsellt77;
+    point ta_vsellt79 = ta_min71 < 2 ? ta_vsellt76 : ta_vsellt78;
+    point ta_vsellt80 = ta_min71 < 1 ? point(0.35, 0.02, 0) : point(0.85, 0.18, 0.01);
+    point ta_vsellt81 = ta_min71 < 4 ? point(1, 0.9, 0.45) : point(1, 1, 0.9);
+    point ta_vsellt82 = ta_min71 < 3 ? point(1, 0.55, 0.08) : ta_vsellt81;
+    point ta_vsellt83 = ta_min71 < 2 ? ta_vsellt80 : ta_vsellt82;
+    point ta_vsellt84 = ta_min71 < 1 ? point(0.85, 0.18, 0.01) : point(1, 0.55, 0.08);
+    point ta_vsellt85 = ta_min71 < 3 ? point(1, 0.9, 0.45) : point(1, 1, 0.9);
+    point ta_vsellt86 = ta_min71 < 2 ? ta_vsellt84 : ta_vsellt85;
+    float ta_sub87 = ta_mul70 - ta_min71;
+    point ta_vscale88 = ((ta_vscale75 + ta_vsellt79 * 1.5 + ta_vsellt83 * (-1.5) + ta_vsellt86 * 0.5) * ta_sub87 + (ta_vsellt74 + ta_vsellt79 * (-2.5) + ta_vsellt83 * 2 + ta_vsellt86 * (-0.5))) * ta_sub87;
+    point ta_rgb = (ta_vscale88 + (ta_vscale75 + ta_vsellt83 * 0.5)) * ta_sub87 + ta_vsellt79;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

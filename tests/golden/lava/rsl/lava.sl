@@ -1,7 +1,7 @@
 /* texanim surface shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v7)
 {
     float ta_imod8 = ta_v7 - 289 * floor((ta_v7 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t13; float ta_a14; float ta_b15)
     return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v17; float ta_sm18)
 {
     float ta_add19 = floor(ta_v17) + ta_sm18;
@@ -113,22 +113,20 @@ surface ta_surface(
     float ta_add99 = ta_add96 + 0.125 * abs(ta_snoisew6(xcomp(ta_vscale97), ycomp(ta_vscale97), zcomp(ta_vscale97), ta_mul93 * 8, 3, 289, 3)) + 0.0625 * abs(ta_snoisew6(xcomp(ta_vscale98), ycomp(ta_vscale98), zcomp(ta_vscale98), ta_mul93 * 16, 4, 289, 4));
     float ta_mul100 = 4 * min(max(2.2 * ta_add99, 0), 1);
     float ta_min101 = min(floor(ta_mul100), 3);
-    point ta_vsellt102 = ta_min101 < 1 ? point(1, 0.95, 0.5) : point(1, 0.95, 0.5);
-    point ta_vsellt103 = ta_min101 < 3 ? point(1, 0.55, 0.05) : point(0.75, 0.12, 0);
-    point ta_vsellt104 = ta_min101 < 2 ? ta_vsellt102 : ta_vsellt103;
-    point ta_vscale105 = ta_vsellt104 * (-0.5);
-    point ta_vsellt106 = ta_min101 < 1 ? point(1, 0.95, 0.5) : point(1, 0.55, 0.05);
-    point ta_vsellt107 = ta_min101 < 3 ? point(0.75, 0.12, 0) : point(0.25, 0.02, 0);
-    point ta_vsellt108 = ta_min101 < 2 ? ta_vsellt106 : ta_vsellt107;
-    point ta_vsellt109 = ta_min101 < 1 ? point(1, 0.55, 0.05) : point(0.75, 0.12, 0);
-    point ta_vsellt110 = ta_min101 < 3 ? point(0.25, 0.02, 0) : point(0.05, 0.02, 0.02);
-    point ta_vsellt111 = ta_min101 < 2 ? ta_vsellt109 : ta_vsellt110;
-    point ta_vsellt112 = ta_min101 < 1 ? point(0.75, 0.12, 0) : point(0.25, 0.02, 0);
-    point ta_vsellt113 = ta_min101 < 3 ? point(0.05, 0.02, 0.02) : point(0.05, 0.02, 0.02);
-    point ta_vsellt114 = ta_min101 < 2 ? ta_vsellt112 : ta_vsellt113;
-    float ta_sub115 = ta_mul100 - ta_min101;
-    point ta_vscale116 = ((ta_vscale105 + ta_vsellt108 * 1.5 + ta_vsellt111 * (-1.5) + ta_vsellt114 * 0.5) * ta_sub115 + (ta_vsellt104 + ta_vsellt108 * (-2.5) + ta_vsellt111 * 2 + ta_vsellt114 * (-0.5))) * ta_sub115;
-    point ta_rgb = (ta_vscale116 + (ta_vscale105 + ta_vsellt111 * 0.5)) * ta_sub115 + ta_vsellt108;
+    point ta_vsellt102 = ta_min101 < 3 ? point(1, 0.55, 0.05) : point(0.75, 0.12, 0);
+    point ta_vsellt103 = ta_min101 < 2 ? point(1, 0.95, 0.5) : ta_vsellt102;
+    point ta_vscale104 = ta_vsellt103 * (-0.5);
+    point ta_vsellt105 = ta_min101 < 1 ? point(1, 0.95, 0.5) : point(1, 0.55, 0.05);
+    point ta_vsellt106 = ta_min101 < 3 ? point(0.75, 0.12, 0) : point(0.25, 0.02, 0);
+    point ta_vsellt107 = ta_min101 < 2 ? ta_vsellt105 : ta_vsellt106;
+    point ta_vsellt108 = ta_min101 < 1 ? point(1, 0.55, 0.05) : point(0.75, 0.12, 0);
+    point ta_vsellt109 = ta_min101 < 3 ? point(0.25, 0.02, 0) : point(0.05, 0.02, 0.02);
+    point ta_vsellt110 = ta_min101 < 2 ? ta_vsellt108 : ta_vsellt109;
+    point ta_vsellt111 = ta_min101 < 1 ? point(0.75, 0.12, 0) : point(0.25, 0.02, 0);
+    point ta_vsellt112 = ta_min101 < 2 ? ta_vsellt111 : point(0.05, 0.02, 0.02);
+    float ta_sub113 = ta_mul100 - ta_min101;
+    point ta_vscale114 = ((ta_vscale104 + ta_vsellt107 * 1.5 + ta_vsellt110 * (-1.5) + ta_vsellt112 * 0.5) * ta_sub113 + (ta_vsellt103 + ta_vsellt107 * (-2.5) + ta_vsellt110 * 2 + ta_vsellt112 * (-0.5))) * ta_sub113;
+    point ta_rgb = (ta_vscale114 + (ta_vscale104 + ta_vsellt110 * 0.5)) * ta_sub113 + ta_vsellt107;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

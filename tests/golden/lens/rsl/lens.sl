@@ -1,7 +1,7 @@
 /* texanim surface shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;
@@ -85,11 +85,10 @@ surface ta_surface(
     point ta_vsellt68 = ta_min63 < 1 ? point(0.05, 0.05, 0.12) : ta_vsellt67;
     point ta_vsellt69 = ta_min63 < 2 ? point(0.85, 0.85, 0.8) : point(0.95, 0.75, 0.4);
     point ta_vsellt70 = ta_min63 < 1 ? point(0.3, 0.35, 0.6) : ta_vsellt69;
-    point ta_vsellt71 = ta_min63 < 2 ? point(0.95, 0.75, 0.4) : point(0.95, 0.75, 0.4);
-    point ta_vsellt72 = ta_min63 < 1 ? point(0.85, 0.85, 0.8) : ta_vsellt71;
-    float ta_sub73 = ta_mul62 - ta_min63;
-    point ta_vscale74 = ((ta_vscale66 + ta_vsellt68 * 1.5 + ta_vsellt70 * (-1.5) + ta_vsellt72 * 0.5) * ta_sub73 + (ta_vsellt65 + ta_vsellt68 * (-2.5) + ta_vsellt70 * 2 + ta_vsellt72 * (-0.5))) * ta_sub73;
-    point ta_rgb = (ta_vscale74 + (ta_vscale66 + ta_vsellt70 * 0.5)) * ta_sub73 + ta_vsellt68;
+    point ta_vsellt71 = ta_min63 < 1 ? point(0.85, 0.85, 0.8) : point(0.95, 0.75, 0.4);
+    float ta_sub72 = ta_mul62 - ta_min63;
+    point ta_vscale73 = ((ta_vscale66 + ta_vsellt68 * 1.5 + ta_vsellt70 * (-1.5) + ta_vsellt71 * 0.5) * ta_sub72 + (ta_vsellt65 + ta_vsellt68 * (-2.5) + ta_vsellt70 * 2 + ta_vsellt71 * (-0.5))) * ta_sub72;
+    point ta_rgb = (ta_vscale73 + (ta_vscale66 + ta_vsellt70 * 0.5)) * ta_sub72 + ta_vsellt68;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

@@ -1,7 +1,7 @@
 /* texanim surface shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v7)
 {
     float ta_imod8 = ta_v7 - 289 * floor((ta_v7 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t13; float ta_a14; float ta_b15)
     return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v17; float ta_sm18)
 {
     float ta_add19 = floor(ta_v17) + ta_sm18;
@@ -109,14 +109,11 @@ surface ta_surface(
     float ta_div95 = 1.3 * (abs(ta_snoisew6(xcomp(ta_vadd92), ycomp(ta_vadd92), zcomp(ta_vadd92), ta_mul93, 0, 3, 0)) + 0.5 * abs(ta_snoisew6(xcomp(ta_vscale94), ycomp(ta_vscale94), zcomp(ta_vscale94), ta_mul93 * 2, 1, 3, 1))) / 0.6;
     float ta_mul96 = 2 * min(max(pow(min(max(min(max(ta_div95, 0), 1), 0), 1), 0.35), 0), 1);
     float ta_min97 = min(floor(ta_mul96), 1);
-    point ta_vsellt98 = ta_min97 < 1 ? point(0.9, 1, 1) : point(0.9, 1, 1);
-    point ta_vscale99 = ta_vsellt98 * (-0.5);
-    point ta_vsellt100 = ta_min97 < 1 ? point(0.9, 1, 1) : point(0.3, 0.7, 0.85);
-    point ta_vsellt101 = ta_min97 < 1 ? point(0.3, 0.7, 0.85) : point(0.02, 0.25, 0.45);
-    point ta_vsellt102 = ta_min97 < 1 ? point(0.02, 0.25, 0.45) : point(0.02, 0.25, 0.45);
-    float ta_sub103 = ta_mul96 - ta_min97;
-    point ta_vscale104 = ((ta_vscale99 + ta_vsellt100 * 1.5 + ta_vsellt101 * (-1.5) + ta_vsellt102 * 0.5) * ta_sub103 + (ta_vsellt98 + ta_vsellt100 * (-2.5) + ta_vsellt101 * 2 + ta_vsellt102 * (-0.5))) * ta_sub103;
-    point ta_rgb = (ta_vscale104 + (ta_vscale99 + ta_vsellt101 * 0.5)) * ta_sub103 + ta_vsellt100;
+    point ta_vsellt98 = ta_min97 < 1 ? point(0.9, 1, 1) : point(0.3, 0.7, 0.85);
+    point ta_vsellt99 = ta_min97 < 1 ? point(0.3, 0.7, 0.85) : point(0.02, 0.25, 0.45);
+    float ta_sub100 = ta_mul96 - ta_min97;
+    point ta_vadd101 = ((point((-0.45), (-0.5), (-0.5)) + ta_vsellt98 * 1.5 + ta_vsellt99 * (-1.5) + point(0.01, 0.125, 0.225)) * ta_sub100 + (point(0.9, 1, 1) + ta_vsellt98 * (-2.5) + ta_vsellt99 * 2 + point((-0.01), (-0.125), (-0.225)))) * ta_sub100 + (point((-0.45), (-0.5), (-0.5)) + ta_vsellt99 * 0.5);
+    point ta_rgb = ta_vadd101 * ta_sub100 + ta_vsellt98;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

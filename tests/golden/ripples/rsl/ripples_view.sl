@@ -1,7 +1,7 @@
 /* texanim view shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v7)
 {
     float ta_imod8 = ta_v7 - 289 * floor((ta_v7 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t13; float ta_a14; float ta_b15)
     return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v17; float ta_sm18)
 {
     float ta_add19 = floor(ta_v17) + ta_sm18;
@@ -112,14 +112,11 @@ surface ta_view(
     float ta_div96 = 1.3 * (abs(ta_snoisew6(xcomp(ta_vadd93), ycomp(ta_vadd93), zcomp(ta_vadd93), ta_mul94, 0, 3, 0)) + 0.5 * abs(ta_snoisew6(xcomp(ta_vscale95), ycomp(ta_vscale95), zcomp(ta_vscale95), ta_mul94 * 2, 1, 3, 1))) / 0.6;
     float ta_mul97 = 2 * min(max(pow(min(max(min(max(ta_div96, 0), 1), 0), 1), 0.35), 0), 1);
     float ta_min98 = min(floor(ta_mul97), 1);
-    point ta_vsellt99 = ta_min98 < 1 ? point(0.9, 1, 1) : point(0.9, 1, 1);
-    point ta_vscale100 = ta_vsellt99 * (-0.5);
-    point ta_vsellt101 = ta_min98 < 1 ? point(0.9, 1, 1) : point(0.3, 0.7, 0.85);
-    point ta_vsellt102 = ta_min98 < 1 ? point(0.3, 0.7, 0.85) : point(0.02, 0.25, 0.45);
-    point ta_vsellt103 = ta_min98 < 1 ? point(0.02, 0.25, 0.45) : point(0.02, 0.25, 0.45);
-    float ta_sub104 = ta_mul97 - ta_min98;
-    point ta_vscale105 = ((ta_vscale100 + ta_vsellt101 * 1.5 + ta_vsellt102 * (-1.5) + ta_vsellt103 * 0.5) * ta_sub104 + (ta_vsellt99 + ta_vsellt101 * (-2.5) + ta_vsellt102 * 2 + ta_vsellt103 * (-0.5))) * ta_sub104;
-    point ta_rgb = (ta_vscale105 + (ta_vscale100 + ta_vsellt102 * 0.5)) * ta_sub104 + ta_vsellt101;
+    point ta_vsellt99 = ta_min98 < 1 ? point(0.9, 1, 1) : point(0.3, 0.7, 0.85);
+    point ta_vsellt100 = ta_min98 < 1 ? point(0.3, 0.7, 0.85) : point(0.02, 0.25, 0.45);
+    float ta_sub101 = ta_mul97 - ta_min98;
+    point ta_vadd102 = ((point((-0.45), (-0.5), (-0.5)) + ta_vsellt99 * 1.5 + ta_vsellt100 * (-1.5) + point(0.01, 0.125, 0.225)) * ta_sub101 + (point(0.9, 1, 1) + ta_vsellt99 * (-2.5) + ta_vsellt100 * 2 + point((-0.01), (-0.125), (-0.225)))) * ta_sub101 + (point((-0.45), (-0.5), (-0.5)) + ta_vsellt100 * 0.5);
+    point ta_rgb = ta_vadd102 * ta_sub101 + ta_vsellt99;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

@@ -1,7 +1,7 @@
 /* texanim surface shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;
@@ -91,11 +91,10 @@ surface ta_surface(
     point ta_vsellt74 = ta_min69 < 1 ? point(0.02, 0.02, 0.03) : ta_vsellt73;
     point ta_vsellt75 = ta_min69 < 2 ? point(0.6, 0.6, 0.62) : point(0.92, 0.92, 0.95);
     point ta_vsellt76 = ta_min69 < 1 ? point(0.25, 0.25, 0.28) : ta_vsellt75;
-    point ta_vsellt77 = ta_min69 < 2 ? point(0.92, 0.92, 0.95) : point(0.92, 0.92, 0.95);
-    point ta_vsellt78 = ta_min69 < 1 ? point(0.6, 0.6, 0.62) : ta_vsellt77;
-    float ta_sub79 = ta_mul68 - ta_min69;
-    point ta_vscale80 = ((ta_vscale72 + ta_vsellt74 * 1.5 + ta_vsellt76 * (-1.5) + ta_vsellt78 * 0.5) * ta_sub79 + (ta_vsellt71 + ta_vsellt74 * (-2.5) + ta_vsellt76 * 2 + ta_vsellt78 * (-0.5))) * ta_sub79;
-    point ta_rgb = (ta_vscale80 + (ta_vscale72 + ta_vsellt76 * 0.5)) * ta_sub79 + ta_vsellt74;
+    point ta_vsellt77 = ta_min69 < 1 ? point(0.6, 0.6, 0.62) : point(0.92, 0.92, 0.95);
+    float ta_sub78 = ta_mul68 - ta_min69;
+    point ta_vscale79 = ((ta_vscale72 + ta_vsellt74 * 1.5 + ta_vsellt76 * (-1.5) + ta_vsellt77 * 0.5) * ta_sub78 + (ta_vsellt71 + ta_vsellt74 * (-2.5) + ta_vsellt76 * 2 + ta_vsellt77 * (-0.5))) * ta_sub78;
+    point ta_rgb = (ta_vscale79 + (ta_vscale72 + ta_vsellt76 * 0.5)) * ta_sub78 + ta_vsellt74;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;

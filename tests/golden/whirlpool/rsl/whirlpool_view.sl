@@ -1,7 +1,7 @@
 /* texanim view shader (exact mode: the reference noise): generated, do not edit.
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
-/* one hash stage: ((34 v + 10) v) mod 289 for v in 0..577 */
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
 float ta_perm0(float ta_v6)
 {
     float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
@@ -21,7 +21,7 @@ float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
     return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
 }
 
-/* the lattice cell of v mod 289 plus the reduced seed sm, in 0..288 */
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
 float ta_cell3(float ta_v16; float ta_sm17)
 {
     float ta_add18 = floor(ta_v16) + ta_sm17;
@@ -88,22 +88,20 @@ surface ta_view(
     float ta_add69 = 0.5 + 0.5 * sin(min(max(6 * (xcomp(ta_vadd63) * xcomp(point(1, 0, 0)) + ycomp(ta_vadd63) * ycomp(point(1, 0, 0)) + zcomp(ta_vadd63) * zcomp(point(1, 0, 0)) + 0.8 * (ta_add67 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale68), ycomp(ta_vscale68), zcomp(ta_vscale68), 3)))), (-1e+15)), 1e+15));
     float ta_mul70 = 4 * min(max(ta_add69, 0), 1);
     float ta_min71 = min(floor(ta_mul70), 3);
-    point ta_vsellt72 = ta_min71 < 1 ? point(0, 0.05, 0.15) : point(0, 0.05, 0.15);
-    point ta_vsellt73 = ta_min71 < 3 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
-    point ta_vsellt74 = ta_min71 < 2 ? ta_vsellt72 : ta_vsellt73;
-    point ta_vscale75 = ta_vsellt74 * (-0.5);
-    point ta_vsellt76 = ta_min71 < 1 ? point(0, 0.05, 0.15) : point(0, 0.2, 0.4);
-    point ta_vsellt77 = ta_min71 < 3 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
-    point ta_vsellt78 = ta_min71 < 2 ? ta_vsellt76 : ta_vsellt77;
-    point ta_vsellt79 = ta_min71 < 1 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
-    point ta_vsellt80 = ta_min71 < 3 ? point(0.6, 0.85, 0.9) : point(0.95, 1, 1);
-    point ta_vsellt81 = ta_min71 < 2 ? ta_vsellt79 : ta_vsellt80;
-    point ta_vsellt82 = ta_min71 < 1 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
-    point ta_vsellt83 = ta_min71 < 3 ? point(0.95, 1, 1) : point(0.95, 1, 1);
-    point ta_vsellt84 = ta_min71 < 2 ? ta_vsellt82 : ta_vsellt83;
-    float ta_sub85 = ta_mul70 - ta_min71;
-    point ta_vscale86 = ((ta_vscale75 + ta_vsellt78 * 1.5 + ta_vsellt81 * (-1.5) + ta_vsellt84 * 0.5) * ta_sub85 + (ta_vsellt74 + ta_vsellt78 * (-2.5) + ta_vsellt81 * 2 + ta_vsellt84 * (-0.5))) * ta_sub85;
-    point ta_rgb = (ta_vscale86 + (ta_vscale75 + ta_vsellt81 * 0.5)) * ta_sub85 + ta_vsellt78;
+    point ta_vsellt72 = ta_min71 < 3 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
+    point ta_vsellt73 = ta_min71 < 2 ? point(0, 0.05, 0.15) : ta_vsellt72;
+    point ta_vscale74 = ta_vsellt73 * (-0.5);
+    point ta_vsellt75 = ta_min71 < 1 ? point(0, 0.05, 0.15) : point(0, 0.2, 0.4);
+    point ta_vsellt76 = ta_min71 < 3 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
+    point ta_vsellt77 = ta_min71 < 2 ? ta_vsellt75 : ta_vsellt76;
+    point ta_vsellt78 = ta_min71 < 1 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
+    point ta_vsellt79 = ta_min71 < 3 ? point(0.6, 0.85, 0.9) : point(0.95, 1, 1);
+    point ta_vsellt80 = ta_min71 < 2 ? ta_vsellt78 : ta_vsellt79;
+    point ta_vsellt81 = ta_min71 < 1 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
+    point ta_vsellt82 = ta_min71 < 2 ? ta_vsellt81 : point(0.95, 1, 1);
+    float ta_sub83 = ta_mul70 - ta_min71;
+    point ta_vscale84 = ((ta_vscale74 + ta_vsellt77 * 1.5 + ta_vsellt80 * (-1.5) + ta_vsellt82 * 0.5) * ta_sub83 + (ta_vsellt73 + ta_vsellt77 * (-2.5) + ta_vsellt80 * 2 + ta_vsellt82 * (-0.5))) * ta_sub83;
+    point ta_rgb = (ta_vscale84 + (ta_vscale74 + ta_vsellt80 * 0.5)) * ta_sub83 + ta_vsellt77;
     color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
     Oi = Os;
     Ci = Os * ta_color;
