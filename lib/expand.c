@@ -200,13 +200,18 @@ static uint32_t helper(struct xb *b, enum ta_xhelper h, const uint32_t *args);
 static uint32_t perm_body(struct xb *b, uint32_t v)
 {
     const struct ta_node *n = node(b, v);
-    uint32_t x, u;
+    uint32_t x, u, a = 0;
+    int plus1 = 0;
     if (b->o->single)
         v = imod(b, v, 289); /* v mod 289 first: (34 r + 10) r < 2^22 */
-    if (!b->o->single && n->op == TA_OP_ADD && is_k(b, ta_ir_args(b->ir, n)[1]) &&
-        node(b, ta_ir_args(b->ir, n)[1])->imm[0] == 1)
-        /* v = a + 1: 34 v + 10 = 34 a + 44, the same integer */
-        u = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), ta_ir_args(b->ir, n)[0]), K(b, 44));
+    else if (n->op == TA_OP_ADD && is_k(b, ta_ir_args(b->ir, n)[1]) &&
+             node(b, ta_ir_args(b->ir, n)[1])->imm[0] == 1) {
+        /* read before anything is added: adding may move the nodes */
+        a = ta_ir_args(b->ir, n)[0];
+        plus1 = 1;
+    }
+    if (plus1) /* v = a + 1: 34 v + 10 = 34 a + 44, the same integer */
+        u = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), a), K(b, 44));
     else
         u = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, K(b, 34), v), K(b, 10));
     x = op2(b, TA_OP_MUL, u, v);
