@@ -139,7 +139,10 @@ static int chain_plan(struct pov *P, struct chain *c, size_t *np)
     c->K = c->mat[c->root] ? 0 : c->lvlin[c->root];
     /* each passed value is computed as late as its first reader allows:
      * in the stage before it, where its inputs are passed anyway (users
-     * come after their inputs in the list) */
+     * come after their inputs in the list); in a staged helper the layer
+     * read from the arguments alone (fractions, cells) stays in the first
+     * stage, which POV-Ray runs faster than passing the arguments on
+     * (lava's Trace Time 1.02x against 1.06x) */
     for (i = 0; i < c->nlist; i++)
         c->need[c->list[i]] = INT_MAX;
     c->need[c->root] = c->K;
@@ -149,7 +152,8 @@ static int chain_plan(struct pov *P, struct chain *c, size_t *np)
         if (c->need[id] == INT_MAX || is_point(P, id) || is_call(P, id, c->root))
             continue;
         if (c->mat[id] && id != c->root) {
-            if (c->need[id] > c->level[id] && c->pref[id] != PREF_MAT_EARLY)
+            if (c->need[id] > c->level[id] && c->pref[id] != PREF_MAT_EARLY &&
+                !(c->staged && c->lvlin[id] == 0))
                 c->level[id] = c->need[id];
             at = c->level[id] - 1;
         } else {
@@ -353,9 +357,9 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
             if (!c.armonly[id] && !((N(P, id)->op == TA_OP_SELLT || N(P, id)->op == TA_OP_SEL3) && k2 >= 2))
                 c.armonly[A(P, id, k2)] = 0;
     }
-    /* a helper's layers are its stages: each marked value is computed in
-     * the stage before its first reader and passed on to its last; the
-     * rest is recomputed where it is read */
+    /* a helper's layers are its stages: each marked value is passed from
+     * the stage that computes it to its last reader, the rest recomputed
+     * where it is read */
     c.staged = nmarks > 0;
     for (i = 0; i < nmarks; i++)
         if (c.in[marks[i]] && marks[i] != root && !is_point(P, marks[i]))

@@ -118,11 +118,6 @@ void pov_lit(struct pov *P, struct ta_buf *b, double v)
     }
 }
 
-
-
-
-
-
 /* Text of a uniform value: a literal, the time, a parameter or its name. */
 void pov_uref(struct pov *P, struct ta_buf *b, uint32_t id)
 {
@@ -136,8 +131,6 @@ void pov_uref(struct pov *P, struct ta_buf *b, uint32_t id)
     else
         pov_fail(P, TA_ERR_INVAL, "internal: undeclared uniform value");
 }
-
-
 
 static void arg_text(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c)
 {
@@ -184,32 +177,11 @@ static void native(struct pov *P, struct ta_buf *b, uint32_t id, const struct po
     }
 }
 
-/* Whether a value is known to be >= 0 (a remainder, a non-negative
- * constant, and sums, products, floors and selections of such). */
-static int nonneg(const struct pov *P, uint32_t id)
-{
-    const struct ta_node *n = N(P, id);
-    if (n->op == TA_OP_CONST)
-        return n->imm[0] >= 0;
-    if (n->op == TA_OP_IMOD)
-        return 1;
-    if (n->op == TA_OP_ADD || n->op == TA_OP_MUL)
-        return nonneg(P, A(P, id, 0)) && nonneg(P, A(P, id, 1));
-    if (n->op == TA_OP_FLOOR)
-        return nonneg(P, A(P, id, 0));
-    if (n->op == TA_OP_SELLT)
-        return nonneg(P, A(P, id, 2)) && nonneg(P, A(P, id, 3));
-    return 0;
-}
-
 /* The expression of a node through its template. */
 void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ectx *c)
 {
     const struct ta_node *n = N(P, id);
     const char *t = ta_pov_tmpl[n->op], *s;
-    /* a remainder of a non-negative value needs one fmod */
-    if (n->op == TA_OP_IMOD && nonneg(P, A(P, id, 0)))
-        t = "mod(%0,%1)";
     if (is_point(P, id)) {
         pov_fail(P, TA_ERR_INVAL, "internal: point not passed to its stage");
         return;

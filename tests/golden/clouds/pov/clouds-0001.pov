@@ -60,19 +60,19 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   select((ta_a20-15),select((ta_a20-7),select((ta_a20-3),select((ta_a20-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-11),select((ta_a20-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-23),select((ta_a20-19),select((ta_a20-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a20-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a20-27),select((ta_a20-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a20-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a20-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))))
 }
 #declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14) {
-  ta_c69(mod(mod((((34*(ta_a4+ta_a6))+10)*(ta_a4+ta_a6)),289),32),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)),
-  (ta_a5-floor(ta_a5)),
-  (ta_a1-floor(ta_a1)),
-  mod(mod((((34*(ta_a7+ta_a6))+10)*(ta_a7+ta_a6)),289),32),
-  mod(mod((((34*(ta_a8+ta_a6))+10)*(ta_a8+ta_a6)),289),32),
-  mod(mod((((34*(ta_a9+ta_a6))+10)*(ta_a9+ta_a6)),289),32),
-  mod(mod((((34*(ta_a10+ta_a6))+10)*(ta_a10+ta_a6)),289),32),
-  mod(mod((((34*(ta_a11+ta_a6))+10)*(ta_a11+ta_a6)),289),32),
-  mod(mod((((34*(ta_a12+ta_a6))+10)*(ta_a12+ta_a6)),289),32),
-  mod(mod((((34*(ta_a13+ta_a6))+10)*(ta_a13+ta_a6)),289),32),
-  mod(mod((((34*(ta_a4+ta_a14))+10)*(ta_a4+ta_a14)),289),32),
+  ta_c69(mod(mod((((34*(ta_a1+ta_a2))+10)*(ta_a1+ta_a2)),289),32),
+  ta_a3,
+  ta_a4,
+  ta_a5,
+  ta_a6,
+  mod(mod((((34*(ta_a7+ta_a2))+10)*(ta_a7+ta_a2)),289),32),
+  mod(mod((((34*(ta_a8+ta_a2))+10)*(ta_a8+ta_a2)),289),32),
+  mod(mod((((34*(ta_a9+ta_a2))+10)*(ta_a9+ta_a2)),289),32),
+  mod(mod((((34*(ta_a10+ta_a2))+10)*(ta_a10+ta_a2)),289),32),
+  mod(mod((((34*(ta_a11+ta_a2))+10)*(ta_a11+ta_a2)),289),32),
+  mod(mod((((34*(ta_a12+ta_a2))+10)*(ta_a12+ta_a2)),289),32),
+  mod(mod((((34*(ta_a13+ta_a2))+10)*(ta_a13+ta_a2)),289),32),
+  mod(mod((((34*(ta_a1+ta_a14))+10)*(ta_a1+ta_a14)),289),32),
   mod(mod((((34*(ta_a7+ta_a14))+10)*(ta_a7+ta_a14)),289),32),
   mod(mod((((34*(ta_a8+ta_a14))+10)*(ta_a8+ta_a14)),289),32),
   mod(mod((((34*(ta_a9+ta_a14))+10)*(ta_a9+ta_a14)),289),32),
@@ -82,54 +82,54 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   mod(mod((((34*(ta_a13+ta_a14))+10)*(ta_a13+ta_a14)),289),32))
 }
 #declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_c68(ta_a1,
-  ta_a2,
+  ta_c68(mod((((34*ta_a1)+10)*ta_a1),289),
   ta_a3,
-  mod((((34*ta_a4)+10)*ta_a4),289),
+  ta_a4,
   ta_a5,
+  ta_a6,
   ta_a7,
   mod((((34*ta_a8)+10)*ta_a8),289),
   mod((((34*ta_a9)+10)*ta_a9),289),
   mod((((34*ta_a10)+10)*ta_a10),289),
-  mod((((34*ta_a4)+44)*(ta_a4+1)),289),
+  mod((((34*ta_a1)+44)*(ta_a1+1)),289),
   mod((((34*ta_a8)+44)*(ta_a8+1)),289),
   mod((((34*ta_a9)+44)*(ta_a9+1)),289),
   mod((((34*ta_a10)+44)*(ta_a10+1)),289),
-  select(((ta_a7+1)-(ta_a6-0.5)),(ta_a7+1),0))
+  select(((ta_a3+1)-(ta_a2-0.5)),(ta_a3+1),0))
 }
 #declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c67(ta_a1,
-  ta_a2,
+  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
+  ta_a3,
   ta_a4,
-  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  ta_a5,
   ta_a6,
+  ta_a7,
   ta_a8,
-  mod((mod((floor(ta_a6)+ta_a7),ta_a8)+ta_a8),ta_a8),
-  (mod((((34*ta_a9)+10)*ta_a9),289)+ta_a5),
-  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5),
-  (mod((((34*ta_a9)+44)*(ta_a9+1)),289)+ta_a5))
+  (mod((((34*ta_a9)+10)*ta_a9),289)+ta_a2),
+  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
+  (mod((((34*ta_a9)+44)*(ta_a9+1)),289)+ta_a2))
 }
 #declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c66(ta_a1,
+  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
+  ta_a3,
   ta_a4,
-  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  ta_a5,
   ta_a6,
-  mod((floor(ta_a6)+ta_a2),289),
   ta_a7,
   ta_a8,
   ta_a9,
-  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5))
+  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
 }
 #declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c65(ta_a1,
-  ta_a5,
-  mod((floor(ta_a1)+ta_a5),289),
-  ta_a2,
+  ta_c65(mod((floor(ta_a1)+ta_a5),289),
   mod((floor(ta_a2)+ta_a5),289),
-  ta_a3,
-  ta_a4,
-  ta_a7,
-  ta_a6)
+  mod((floor(ta_a3)+ta_a5),289),
+  ta_a6,
+  mod((mod((floor(ta_a4)+ta_a7),ta_a6)+ta_a6),ta_a6),
+  (ta_a2-floor(ta_a2)),
+  (ta_a3-floor(ta_a3)),
+  (ta_a4-floor(ta_a4)),
+  (ta_a1-floor(ta_a1)))
 }
 // texture value
 #declare ta_c75 = function(ta_a1) {

@@ -38,42 +38,42 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
 }
 #declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a4)+10)*ta_a4),289),16),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)),
+  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
+  ta_a2,
+  ta_a3,
+  ta_a4,
   mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
   mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
   mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a4)+44)*(ta_a4+1)),289),16),
+  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
   mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
   mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
   mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
 }
 #declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67(ta_a1,
-  ta_a2,
+  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
+  ta_a3,
   ta_a4,
-  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a5),
-  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a5))
+  ta_a5,
+  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
+  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
+  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
 }
 #declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66(ta_a1,
+  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
+  ta_a3,
   ta_a4,
-  (mod((((34*ta_a3)+10)*ta_a3),289)+ta_a5),
+  ta_a5,
   ta_a6,
-  mod((floor(ta_a6)+ta_a2),289),
-  (mod((((34*ta_a3)+44)*(ta_a3+1)),289)+ta_a5))
+  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
 }
 #declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(ta_a1,
-  ta_a4,
-  mod((floor(ta_a1)+ta_a4),289),
-  ta_a2,
+  ta_c65(mod((floor(ta_a1)+ta_a4),289),
   mod((floor(ta_a2)+ta_a4),289),
-  ta_a3)
+  mod((floor(ta_a3)+ta_a4),289),
+  (ta_a1-floor(ta_a1)),
+  (ta_a2-floor(ta_a2)),
+  (ta_a3-floor(ta_a3)))
 }
 // texture value
 #declare ta_c73 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
