@@ -280,6 +280,8 @@ static int plan(struct ta_cprint *c, const uint32_t *roots, int nroots, unsigned
             uses[a] += (uint32_t)(reads(c->tmpl[n->op], (int)q) > 1 ? 2 : 1);
             if (c->L->flat_vsel && n->op == TA_OP_VSELLT && ir->nodes[a].op == TA_OP_VSELLT)
                 uses[a] += 1; /* a local of its own */
+            if (c->L->flat_knots && q > 0 && (n->op == TA_OP_SPLINE || n->op == TA_OP_SPLINEV))
+                uses[a] += 1;
         }
     }
     for (i = 1; i < nn; i++) {

@@ -32,6 +32,10 @@ struct ta_clang {
     int flat_vsel;               /* a vector select's arms are never vector selects
                                   * themselves (Aqsis evaluates nested ?: of points
                                   * wrongly: tests/aqsis.sh) */
+    int flat_knots;              /* the knots of a kept spline are locals or
+                                  * constants (Aqsis 1.8.4 reports "Accessing
+                                  * float as point" for a spline() call with
+                                  * four or more computed knots) */
     /* Prints a kept composite op (native mode) as a statement's expression;
      * returns TA_ERR_UNSUPPORTED when the language has no such op. */
     int (*native)(struct ta_cprint *c, struct ta_buf *b, uint32_t id);

@@ -128,7 +128,14 @@ static int rsl_native(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
 }
 
 static const struct ta_clang rsl_lang = {
-    &ta_emitter_rsl, "float", "point", "uniform ", "; ", 1, rsl_native,
+    .e = &ta_emitter_rsl,
+    .tfloat = "float",
+    .tvec = "point",
+    .uniform = "uniform ",
+    .psep = "; ",
+    .flat_vsel = 1,
+    .flat_knots = 1,
+    .native = rsl_native,
 };
 
 /* A parameter's original name for a comment: only safe characters. */
