@@ -87,6 +87,7 @@ lib_sources = files(
   'backends/cfamily.c',
   'backends/rsl.c',
   'backends/rsl_view.c',
+  'backends/cview.c',
   'backends/pov.c',
   'backends/pov_func.c',
   'backends/pov_chain.c',

@@ -121,8 +121,8 @@ static int slot_prec(const char *t, const char *at, const char *end)
         if (s > t && (p = op_at(s - 1, &n)) != PR_NONE)
             need = p + 1;
     }
-    /* right: " OP " just after, or a member access */
-    if (*end == '.')
+    /* right: " OP " just after, or a member access or index */
+    if (*end == '.' || *end == '[')
         return PR_ATOM;
     if ((p = op_at(end, &n)) != PR_NONE) {
         int q = p == PR_REL ? PR_ADD : p == PR_TERN ? PR_REL : p;
@@ -131,15 +131,15 @@ static int slot_prec(const char *t, const char *at, const char *end)
     return need;
 }
 
-void ta_cprint_lit(struct ta_buf *b, double v)
+void ta_cprint_lit(const struct ta_clang *L, struct ta_buf *b, double v)
 {
-    if (v < 0) {
-        ta_buf_puts(b, "(");
-        ta_buf_num(b, v);
-        ta_buf_puts(b, ")");
-    } else {
-        ta_buf_num(b, v == 0 ? 0.0 : v); /* no "-0" */
-    }
+    char t[40];
+    ta_fmt_double(t, sizeof(t), v == 0 ? 0.0 : v); /* no "-0" */
+    if (L->float_lits && !strpbrk(t, ".en"))
+        strcat(t, ".0");
+    ta_buf_puts(b, v < 0 ? "(" : "");
+    ta_buf_puts(b, t);
+    ta_buf_puts(b, v < 0 ? ")" : "");
 }
 
 static int is_leaf(const struct ta_ir *ir, uint32_t id)
@@ -157,12 +157,12 @@ static void leaf_text(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
     if (c->name[id][0])
         ta_buf_puts(b, c->name[id]);
     else if (n->op == TA_OP_CONST)
-        ta_cprint_lit(b, n->imm[0]);
+        ta_cprint_lit(c->L, b, n->imm[0]);
     else if (n->op == TA_OP_CONSTV) {
         /* the VEC template over three literals */
         for (s = c->tmpl[TA_OP_VEC]; *s; s++) {
             if (s[0] == '%' && s[1] >= '0' && s[1] <= '2') {
-                ta_cprint_lit(b, n->imm[s[1] - '0']);
+                ta_cprint_lit(c->L, b, n->imm[s[1] - '0']);
                 s++;
             } else {
                 ta_buf_printf(b, "%c", *s);

@@ -32,6 +32,9 @@ struct ta_clang {
     int flat_vsel;               /* a vector select's arms are never vector selects
                                   * themselves (Aqsis evaluates nested ?: of points
                                   * wrongly: tests/aqsis.sh) */
+    int float_lits;              /* literals always carry a '.' or an exponent (GLSL ES
+                                  * has no implicit int to float conversion; OSL's
+                                  * 1 / 2 is an integer division) */
     int flat_knots;              /* the knots of a kept spline are locals or
                                   * constants (Aqsis 1.8.4 reports "Accessing
                                   * float as point" for a spline() call with
@@ -70,7 +73,7 @@ void ta_cprint_functions(struct ta_cprint *c, struct ta_buf *b);
 void ta_cprint_body(struct ta_cprint *c, struct ta_buf *b, const uint32_t *roots,
                     const char *const *rname, int nroots, const char *indent);
 /* A literal in the language (negative ones parenthesised). */
-void ta_cprint_lit(struct ta_buf *b, double v);
+void ta_cprint_lit(const struct ta_clang *L, struct ta_buf *b, double v);
 /* An argument as an atom: a name, a literal or a parenthesised expression. */
 void ta_cprint_atom(struct ta_cprint *c, struct ta_buf *b, uint32_t id);
 

@@ -46,6 +46,7 @@
 #include "cfamily.h"
 #include "internal.h"
 #include "rsl.h"
+#include "cview.h"
 #include "rsl_view.h"
 #include "texanim/noise.h"
 #include "texanim/spline.h"
@@ -186,7 +187,7 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
     struct ta_expand_params xp;
     struct ta_xprog x;
     struct ta_cprint c;
-    struct ta_rsl_view view;
+    struct ta_cview view;
     char vn[TA_CNAME], cn[TA_CNAME], pn[TA_CNAME];
     const char *rn[2];
     uint32_t roots[2];
@@ -236,7 +237,9 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
         ta_buf_printf(out, "surface %s_view(\n    float ntime = 0", prefix);
         print_params(&c, out, 0);
         ta_buf_puts(out, ")\n{\n");
-        if ((res = ta_rsl_view_begin(out, r->p, r->names, c.pname, &view, err)) < 0) {
+        struct ta_cview_src src = { "transform(\"shader\", P)", NULL, NULL, 0, 0 };
+        if ((res = ta_cview_begin(out, &rsl_lang, r->p, r->names, c.pname, &src, &view,
+                                  err)) < 0) {
             ta_xprog_free(&x);
             return res;
         }
@@ -259,7 +262,8 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
     if (part == PART_SNIPPET) {
         ta_buf_printf(out, "/* ---- END %s block ---- */\n", prefix);
     } else if (part == PART_VIEW) {
-        ta_rsl_view_end(out, r->p, &view, cn);
+        ta_buf_puts(out, "    Oi = Os;\n");
+        ta_cview_end(out, &rsl_lang, r->p, &view, cn, "Ci = Os * ", "color");
         ta_buf_puts(out, "}\n");
     } else if (part == PART_SURFACE && r->lit) {
         char nf[TA_CNAME];
