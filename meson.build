@@ -88,6 +88,7 @@ lib_sources = files(
   'backends/rsl.c',
   'backends/rsl_view.c',
   'backends/cview.c',
+  'backends/glsl.c',
   'backends/pov.c',
   'backends/pov_func.c',
   'backends/pov_chain.c',

@@ -61,6 +61,13 @@ test('aqsis', find_program('aqsis.sh'),
   is_parallel: false,
   timeout: 900)
 
+# Every GLSL output of every preset and camera scene, both versions, compiled by
+# glslangValidator (tests/glsl.sh; skipped without it unless TA_REQUIRE has glslang).
+test('glsl', find_program('glsl.sh'),
+  args: [texanim_exe, meson.current_source_dir() / 'data'],
+  suite: 'glsl',
+  timeout: 300)
+
 # Stability where methods fail: large coordinates, degenerate motions,
 # overshoot, time outside [0,1], non-finite input, a sweep of random scenes.
 test_stability = executable('test_stability', 'test_stability.c',

@@ -15,6 +15,7 @@
 #   locale  the comma-decimal locale de_DE.UTF-8 (setlocale succeeds,
 #           decimal point ',')
 #   groff   `groff` on PATH (the man page lint)
+#   glslang the Khronos GLSL reference compiler: `glslangValidator` on PATH
 #
 # ta_have NAME       true when the tool NAME is there
 # ta_required NAME   true when TA_REQUIRE names NAME
@@ -27,7 +28,7 @@
 #                    tool was missing, 77 when ta_want skipped checks,
 #                    otherwise 0
 
-TA_TOOLS="povray oiio locale groff"
+TA_TOOLS="povray oiio locale groff glslang gl"
 ta_skipped=""
 ta_missing_required=""
 
@@ -37,6 +38,8 @@ ta_have() {
     oiio) command -v iinfo >/dev/null 2>&1 ;;
     locale) [ "$(LC_ALL=de_DE.UTF-8 locale decimal_point 2>/dev/null)" = , ] ;;
     groff) command -v groff >/dev/null 2>&1 ;;
+    glslang) command -v glslangValidator >/dev/null 2>&1 ;;
+    gl) false ;; # checked by the C tests that open a context
     *) echo "require.sh: no tool named '$1'" >&2; return 1 ;;
     esac
 }

@@ -45,6 +45,9 @@ static void run_preset(const char *name)
                 struct ta_emit_params ep;
                 struct ta_text t;
                 int k;
+                if (!(ta_emitter_modes(ta_emitter_name(b)) & (1u << (mode ? TA_EMIT_NATIVE
+                                                                         : TA_EMIT_EXACT))))
+                    continue; /* the backend has no such mode */
                 for (k = 0; k < 2; k++) {
                     ta_emit_params_default(&ep);
                     ep.backend = ta_emitter_name(b);

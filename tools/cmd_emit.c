@@ -123,16 +123,18 @@ int cmd_emit(int argc, char **argv)
         { "frames", required_argument, NULL, 'n' }, { "size", required_argument, NULL, 's' },
         { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
         { "help", no_argument, NULL, 'h' },         { "detail", required_argument, NULL, 'D' },
-        { "native-splines", no_argument, NULL, 'N' }, { NULL, 0, NULL, 0 },
+        { "native-splines", no_argument, NULL, 'N' },
+        { "glsl-version", required_argument, NULL, 'G' }, { NULL, 0, NULL, 0 },
     };
     enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = "ta";
     enum ta_emit_mode mode = TA_EMIT_EXACT;
     int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
+    int glsl330 = 0;
     long frames = 0;
     struct outfile *out = NULL;
     size_t nout = 0, k, nopt;
-    const char *set, *opt[4];
+    const char *set, *opt[5];
     struct ta_scene_settings st;
     struct ta_error err;
     ta_scene *s = NULL;
@@ -155,6 +157,16 @@ int cmd_emit(int argc, char **argv)
         case 'S': snippet = 1; break;
         case 'C': clock = 1; break;
         case 'N': native_splines = 1; break;
+        case 'G':
+            if (!strcmp(optarg, "300es"))
+                glsl330 = 0;
+            else if (!strcmp(optarg, "330"))
+                glsl330 = 1;
+            else {
+                cli_error("emit", "--glsl-version takes 300es or 330, not '%s'", optarg);
+                return CLI_USAGE;
+            }
+            break;
         case 'p': prefix = optarg; break;
         case 'l': lit = 1; break;
         case 'n':
@@ -184,7 +196,8 @@ int cmd_emit(int argc, char **argv)
         case 'h':
             printf("usage: texanim emit --backend NAME [--mode exact|native] [--snippet] "
                    "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] "
-                   "[--detail full|footprint] [--native-splines]\n       [--force] SCENE -o DIR\n");
+                   "[--detail full|footprint] [--native-splines]\n       [--glsl-version 300es|330] "
+                   "[--force] SCENE -o DIR\n");
             return CLI_OK;
         default:
             fprintf(stderr, "usage: texanim emit --backend NAME [options] SCENE -o DIR\n");
@@ -214,6 +227,8 @@ int cmd_emit(int argc, char **argv)
         opt[nopt++] = "clock";
     if (native_splines)
         opt[nopt++] = "native-splines";
+    if (glsl330)
+        opt[nopt++] = "glsl330";
     {
         size_t j, q, nparts = ta_emitter_part_count(backend);
         int inset = 0;

@@ -7,7 +7,8 @@ set -eu
 cd "$(dirname "$0")/.."
 
 PKGS="meson ninja-build pkg-config gcc g++ libcmocka-dev libfyaml-dev povray povray-includes
-libopenimageio-dev openimageio-tools gnuplot-nox valgrind groff-base"
+libopenimageio-dev openimageio-tools gnuplot-nox valgrind groff-base glslang-tools
+libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri"
 missing=""
 for p in $PKGS; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
