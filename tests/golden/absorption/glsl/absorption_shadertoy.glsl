@@ -1,0 +1,137 @@
+/* texanim Shadertoy form ta (exact mode: the reference noise): generated, do not edit.
+ * Paste into Shadertoy's Image tab as it is. The scene's 64 x 64 view is
+ * fitted to iResolution; frame i of 4 shows from iTime = i / 24 s, the last
+ * one held after the end.
+ * Colour is sRGB-encoded, as the 8-bit PNGs of texanim render. */
+
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
+highp float ta_perm0(highp float ta_v14)
+{
+    highp float ta_imod15 = ta_v14 - 289.0 * floor((ta_v14 + 0.5) / 289.0);
+    highp float ta_mul16 = (34.0 * ta_imod15 + 10.0) * ta_imod15;
+    return ta_mul16 - 289.0 * floor((ta_mul16 + 0.5) / 289.0);
+}
+
+/* the quintic fade t^3 (t (6 t - 15) + 10) */
+highp float ta_fade1(highp float ta_t18)
+{
+    return ta_t18 * ta_t18 * ta_t18 * (ta_t18 * (ta_t18 * 6.0 - 15.0) + 10.0);
+}
+
+/* a + t (b - a) */
+highp float ta_lerp2(highp float ta_t20, highp float ta_a21, highp float ta_b22)
+{
+    return ta_a21 + ta_t20 * (ta_b22 - ta_a21);
+}
+
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
+highp float ta_cell3(highp float ta_v24, highp float ta_sm25)
+{
+    highp float ta_add26 = floor(ta_v24) + ta_sm25;
+    highp float ta_sub27 = ta_add26 - 289.0 * floor(ta_add26 * 0.0034602076124567475);
+    highp float ta_sellt28 = ta_sub27 < 0.0 ? ta_sub27 + 289.0 : ta_sub27;
+    return ta_sellt28 < 288.5 ? ta_sellt28 : ta_sellt28 - 289.0;
+}
+
+/* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
+highp float ta_grad4(highp float ta_h30, highp float ta_x31, highp float ta_y32, highp float ta_z33)
+{
+    highp float ta_imod34 = ta_h30 - 16.0 * floor((ta_h30 + 0.5) / 16.0);
+    highp float ta_imod35 = ta_imod34 - 2.0 * floor((ta_imod34 + 0.5) / 2.0);
+    highp float ta_sellt36 = ta_imod34 < 7.5 ? ta_x31 : ta_y32;
+    highp float ta_floor37 = floor(ta_imod34 * 0.5);
+    highp float ta_sellt38 = ta_imod34 < 3.5 ? ta_y32 : (ta_imod34 < 11.5 ? ta_z33 : (ta_imod35 < 0.5 ? ta_x31 : ta_z33));
+    return (ta_imod35 < 0.5 ? ta_sellt36 : -ta_sellt36) + (ta_floor37 - 2.0 * floor((ta_floor37 + 0.5) / 2.0) < 0.5 ? ta_sellt38 : -ta_sellt38);
+}
+
+/* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
+highp float ta_snoise5(highp float ta_x40, highp float ta_y41, highp float ta_z42, highp float ta_sm43)
+{
+    highp float ta_sub44 = ta_z42 - floor(ta_z42);
+    highp float ta_sub45 = ta_y41 - floor(ta_y41);
+    highp float ta_fade46 = ta_fade1(ta_sub45);
+    highp float ta_sub47 = ta_x40 - floor(ta_x40);
+    highp float ta_fade48 = ta_fade1(ta_sub47);
+    highp float ta_cell49 = ta_cell3(ta_x40, ta_sm43);
+    highp float ta_cell50 = ta_cell3(ta_y41, ta_sm43);
+    highp float ta_add51 = ta_perm0(ta_cell49) + ta_cell50;
+    highp float ta_cell52 = ta_cell3(ta_z42, ta_sm43);
+    highp float ta_add53 = ta_perm0(ta_add51) + ta_cell52;
+    highp float ta_add54 = ta_perm0(ta_cell49 + 1.0) + ta_cell50;
+    highp float ta_add55 = ta_perm0(ta_add54) + ta_cell52;
+    highp float ta_sub56 = ta_sub47 - 1.0;
+    highp float ta_add57 = ta_perm0(ta_add51 + 1.0) + ta_cell52;
+    highp float ta_sub58 = ta_sub45 - 1.0;
+    highp float ta_add59 = ta_perm0(ta_add54 + 1.0) + ta_cell52;
+    highp float ta_sub60 = ta_sub44 - 1.0;
+    highp float ta_lerp61 = ta_lerp2(ta_fade46, ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add53 + 1.0), ta_sub47, ta_sub45, ta_sub60), ta_grad4(ta_perm0(ta_add55 + 1.0), ta_sub56, ta_sub45, ta_sub60)), ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add57 + 1.0), ta_sub47, ta_sub58, ta_sub60), ta_grad4(ta_perm0(ta_add59 + 1.0), ta_sub56, ta_sub58, ta_sub60)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub44), ta_lerp2(ta_fade46, ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add53), ta_sub47, ta_sub45, ta_sub44), ta_grad4(ta_perm0(ta_add55), ta_sub56, ta_sub45, ta_sub44)), ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add57), ta_sub47, ta_sub58, ta_sub44), ta_grad4(ta_perm0(ta_add59), ta_sub56, ta_sub58, ta_sub44))), ta_lerp61);
+}
+
+highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
+{
+    highp vec3 ta_vadd63 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
+    highp vec3 ta_vscale64 = ta_vadd63 * 2.0;
+    highp vec3 ta_vscale65 = ta_vadd63 * 4.0;
+    highp float ta_add66 = ta_snoise5(ta_vadd63.x, ta_vadd63.y, ta_vadd63.z, 0.0) + 0.5 * ta_snoise5(ta_vscale64.x, ta_vscale64.y, ta_vscale64.z, 1.0) + 0.25 * ta_snoise5(ta_vscale65.x, ta_vscale65.y, ta_vscale65.z, 2.0);
+    highp vec3 ta_vscale67 = ta_vadd63 * 8.0;
+    highp vec3 ta_vscale68 = ta_vadd63 * 16.0;
+    highp vec3 ta_vscale69 = ta_vadd63 * 32.0;
+    highp float ta_add70 = ta_add66 + 0.125 * ta_snoise5(ta_vscale67.x, ta_vscale67.y, ta_vscale67.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale69.x, ta_vscale69.y, ta_vscale69.z, 5.0);
+    highp float ta_mul71 = 9.0 * min(max(0.5 + 0.7 * ta_add70, 0.0), 1.0);
+    highp float ta_min72 = min(floor(ta_mul71), 8.0);
+    highp float ta_clamp73 = min(max(ntime, 0.0), 1.0);
+    highp float ta_pow74 = pow(ta_clamp73, 4.0);
+    highp vec3 ta_vmix75 = vec3(0.1, 0.0, 0.3) * (1.0 - ta_pow74) + vec3(0.02, 0.02, 0.05) * ta_pow74;
+    highp float ta_pow76 = pow(ta_clamp73, 3.5);
+    highp vec3 ta_vmix77 = vec3(0.2, 0.1, 0.6) * (1.0 - ta_pow76) + vec3(0.03, 0.03, 0.06) * ta_pow76;
+    highp float ta_pow78 = pow(ta_clamp73, 3.0);
+    highp vec3 ta_vmix79 = vec3(0.1, 0.3, 0.8) * (1.0 - ta_pow78) + vec3(0.04, 0.04, 0.07) * ta_pow78;
+    highp float ta_pow80 = pow(ta_clamp73, 2.5);
+    highp vec3 ta_vmix81 = vec3(0.0, 0.6, 0.7) * (1.0 - ta_pow80) + vec3(0.05, 0.05, 0.08) * ta_pow80;
+    highp float ta_pow82 = pow(ta_clamp73, 2.0);
+    highp vec3 ta_vmix83 = vec3(0.1, 0.7, 0.3) * (1.0 - ta_pow82) + vec3(0.06, 0.06, 0.09) * ta_pow82;
+    highp float ta_pow84 = pow(ta_clamp73, 1.6);
+    highp vec3 ta_vmix85 = vec3(0.6, 0.8, 0.1) * (1.0 - ta_pow84) + vec3(0.07, 0.07, 0.1) * ta_pow84;
+    highp float ta_pow86 = pow(ta_clamp73, 1.3);
+    highp vec3 ta_vmix87 = vec3(0.9, 0.8, 0.1) * (1.0 - ta_pow86) + vec3(0.08, 0.08, 0.11) * ta_pow86;
+    highp vec3 ta_vmix88 = vec3(1.0, 0.5, 0.0) * (1.0 - ta_clamp73) + vec3(0.09, 0.09, 0.12) * ta_clamp73;
+    highp vec3 ta_vsellt89 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? ta_vmix75 : (ta_min72 < 3.0 ? ta_vmix77 : ta_vmix79)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix81 : ta_vmix83) : (ta_min72 < 7.0 ? ta_vmix85 : (ta_min72 < 8.0 ? ta_vmix87 : ta_vmix88)));
+    highp vec3 ta_vscale90 = ta_vsellt89 * (-0.5);
+    highp float ta_pow91 = pow(ta_clamp73, 0.7);
+    highp vec3 ta_vmix92 = vec3(0.9, 0.2, 0.1) * (1.0 - ta_pow91) + vec3(0.1, 0.1, 0.13) * ta_pow91;
+    highp vec3 ta_vsellt93 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? (ta_min72 < 1.0 ? ta_vmix75 : ta_vmix77) : (ta_min72 < 3.0 ? ta_vmix79 : ta_vmix81)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix83 : ta_vmix85) : (ta_min72 < 7.0 ? ta_vmix87 : (ta_min72 < 8.0 ? ta_vmix88 : ta_vmix92)));
+    highp float ta_pow94 = pow(ta_clamp73, 0.5);
+    highp vec3 ta_vmix95 = vec3(0.7, 0.0, 0.2) * (1.0 - ta_pow94) + vec3(0.11, 0.11, 0.14) * ta_pow94;
+    highp vec3 ta_vsellt96 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? (ta_min72 < 1.0 ? ta_vmix77 : ta_vmix79) : (ta_min72 < 3.0 ? ta_vmix81 : ta_vmix83)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix85 : ta_vmix87) : (ta_min72 < 7.0 ? ta_vmix88 : (ta_min72 < 8.0 ? ta_vmix92 : ta_vmix95)));
+    highp vec3 ta_vsellt97 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? (ta_min72 < 1.0 ? ta_vmix79 : ta_vmix81) : (ta_min72 < 3.0 ? ta_vmix83 : ta_vmix85)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix87 : ta_vmix88) : (ta_min72 < 7.0 ? ta_vmix92 : ta_vmix95));
+    highp float ta_sub98 = ta_mul71 - ta_min72;
+    highp vec3 ta_vscale99 = ((ta_vscale90 + ta_vsellt93 * 1.5 + ta_vsellt96 * (-1.5) + ta_vsellt97 * 0.5) * ta_sub98 + (ta_vsellt89 + ta_vsellt93 * (-2.5) + ta_vsellt96 * 2.0 + ta_vsellt97 * (-0.5))) * ta_sub98;
+    highp vec3 ta_rgb7 = (ta_vscale99 + (ta_vscale90 + ta_vsellt96 * 0.5)) * ta_sub98 + ta_vsellt93;
+    return ta_rgb7;
+}
+
+highp float ta_srgb13(highp float v)
+{
+    v = min(max(v, 0.0), 1.0);
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+
+void mainImage(out vec4 fragColor, in vec2 fragCoord)
+{
+    highp float ta_frame9 = floor(iTime * 24.0);
+    highp float ntime = min(max(ta_frame9, 0.0), 3.0) / 3.0;
+    highp float ta_scale10 = min(iResolution.x / 64.0, iResolution.y / 64.0);
+    highp vec2 ta_px11 = (fragCoord - 0.5 * (iResolution.xy - ta_scale10 * vec2(64.0, 64.0))) / ta_scale10;
+    bool ta_inside12 = ta_px11.x >= 0.0 && ta_px11.y >= 0.0 && ta_px11.x <= 64.0 && ta_px11.y <= 64.0;
+    /* The reference camera: orthographic, down -z onto the plane z = 0;
+     * the texture point is the pixel centre on the view window. */
+    highp vec3 ta_w103 = vec3((-1.0) + ta_px11.x * 0.03125, (-1.0) + ta_px11.y * 0.03125, 0.0);
+    highp vec3 ta_P101 = vec3(ta_w103.x, ta_w103.y, 0.0);
+    highp vec3 ta_c102 = ta_color(ta_P101, ntime);
+    highp vec3 ta_out8;
+    ta_out8 = ta_c102;
+    if (!ta_inside12)
+        ta_out8 = vec3(0.0);
+    fragColor = vec4(ta_srgb13(ta_out8.x), ta_srgb13(ta_out8.y), ta_srgb13(ta_out8.z), 1.0);
+}

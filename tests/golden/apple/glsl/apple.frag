@@ -1,0 +1,134 @@
+#version 300 es
+/* texanim fragment shader ta (exact mode: the reference noise): generated, do not edit.
+ * Draws the scene's view at 64 x 64 pixels (gl_FragCoord) in linear RGB,
+ * as texanim render does; set the uniform ntime (frame i of 4: ntime = i / (N - 1)). */
+precision highp float;
+precision highp int;
+#if defined(GL_ES) && !defined(GL_FRAGMENT_PRECISION_HIGH)
+#error "texanim needs highp floats in fragment shaders"
+#endif
+
+uniform highp float ntime;
+out highp vec4 ta_frag;
+
+/* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
+highp float ta_perm0(highp float ta_v9)
+{
+    highp float ta_imod10 = ta_v9 - 289.0 * floor((ta_v9 + 0.5) / 289.0);
+    highp float ta_mul11 = (34.0 * ta_imod10 + 10.0) * ta_imod10;
+    return ta_mul11 - 289.0 * floor((ta_mul11 + 0.5) / 289.0);
+}
+
+/* the quintic fade t^3 (t (6 t - 15) + 10) */
+highp float ta_fade1(highp float ta_t13)
+{
+    return ta_t13 * ta_t13 * ta_t13 * (ta_t13 * (ta_t13 * 6.0 - 15.0) + 10.0);
+}
+
+/* a + t (b - a) */
+highp float ta_lerp2(highp float ta_t15, highp float ta_a16, highp float ta_b17)
+{
+    return ta_a16 + ta_t15 * (ta_b17 - ta_a16);
+}
+
+/* the lattice cell of v plus the reduced seed sm, mod 289 */
+highp float ta_cell3(highp float ta_v19, highp float ta_sm20)
+{
+    highp float ta_add21 = floor(ta_v19) + ta_sm20;
+    highp float ta_sub22 = ta_add21 - 289.0 * floor(ta_add21 * 0.0034602076124567475);
+    highp float ta_sellt23 = ta_sub22 < 0.0 ? ta_sub22 + 289.0 : ta_sub22;
+    return ta_sellt23 < 288.5 ? ta_sellt23 : ta_sellt23 - 289.0;
+}
+
+/* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
+highp float ta_grad4(highp float ta_h25, highp float ta_x26, highp float ta_y27, highp float ta_z28)
+{
+    highp float ta_imod29 = ta_h25 - 16.0 * floor((ta_h25 + 0.5) / 16.0);
+    highp float ta_imod30 = ta_imod29 - 2.0 * floor((ta_imod29 + 0.5) / 2.0);
+    highp float ta_sellt31 = ta_imod29 < 7.5 ? ta_x26 : ta_y27;
+    highp float ta_floor32 = floor(ta_imod29 * 0.5);
+    highp float ta_sellt33 = ta_imod29 < 3.5 ? ta_y27 : (ta_imod29 < 11.5 ? ta_z28 : (ta_imod30 < 0.5 ? ta_x26 : ta_z28));
+    return (ta_imod30 < 0.5 ? ta_sellt31 : -ta_sellt31) + (ta_floor32 - 2.0 * floor((ta_floor32 + 0.5) / 2.0) < 0.5 ? ta_sellt33 : -ta_sellt33);
+}
+
+/* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
+highp float ta_snoise5(highp float ta_x35, highp float ta_y36, highp float ta_z37, highp float ta_sm38)
+{
+    highp float ta_sub39 = ta_z37 - floor(ta_z37);
+    highp float ta_sub40 = ta_y36 - floor(ta_y36);
+    highp float ta_fade41 = ta_fade1(ta_sub40);
+    highp float ta_sub42 = ta_x35 - floor(ta_x35);
+    highp float ta_fade43 = ta_fade1(ta_sub42);
+    highp float ta_cell44 = ta_cell3(ta_x35, ta_sm38);
+    highp float ta_cell45 = ta_cell3(ta_y36, ta_sm38);
+    highp float ta_add46 = ta_perm0(ta_cell44) + ta_cell45;
+    highp float ta_cell47 = ta_cell3(ta_z37, ta_sm38);
+    highp float ta_add48 = ta_perm0(ta_add46) + ta_cell47;
+    highp float ta_add49 = ta_perm0(ta_cell44 + 1.0) + ta_cell45;
+    highp float ta_add50 = ta_perm0(ta_add49) + ta_cell47;
+    highp float ta_sub51 = ta_sub42 - 1.0;
+    highp float ta_add52 = ta_perm0(ta_add46 + 1.0) + ta_cell47;
+    highp float ta_sub53 = ta_sub40 - 1.0;
+    highp float ta_add54 = ta_perm0(ta_add49 + 1.0) + ta_cell47;
+    highp float ta_sub55 = ta_sub39 - 1.0;
+    highp float ta_lerp56 = ta_lerp2(ta_fade41, ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add48 + 1.0), ta_sub42, ta_sub40, ta_sub55), ta_grad4(ta_perm0(ta_add50 + 1.0), ta_sub51, ta_sub40, ta_sub55)), ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add52 + 1.0), ta_sub42, ta_sub53, ta_sub55), ta_grad4(ta_perm0(ta_add54 + 1.0), ta_sub51, ta_sub53, ta_sub55)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub39), ta_lerp2(ta_fade41, ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add48), ta_sub42, ta_sub40, ta_sub39), ta_grad4(ta_perm0(ta_add50), ta_sub51, ta_sub40, ta_sub39)), ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add52), ta_sub42, ta_sub53, ta_sub39), ta_grad4(ta_perm0(ta_add54), ta_sub51, ta_sub53, ta_sub39))), ta_lerp56);
+}
+
+highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
+{
+    highp vec3 ta_vadd58 = ta_P * 2.5 + vec3(0.5, 0.2, 0.37);
+    highp vec3 ta_vscale59 = ta_vadd58 * 2.0;
+    highp vec3 ta_vscale60 = ta_vadd58 * 4.0;
+    highp float ta_add61 = ta_snoise5(ta_vadd58.x, ta_vadd58.y, ta_vadd58.z, 0.0) + 0.5 * ta_snoise5(ta_vscale59.x, ta_vscale59.y, ta_vscale59.z, 1.0) + 0.25 * ta_snoise5(ta_vscale60.x, ta_vscale60.y, ta_vscale60.z, 2.0);
+    highp vec3 ta_vscale62 = ta_vadd58 * 8.0;
+    highp vec3 ta_vscale63 = ta_vadd58 * 16.0;
+    highp vec3 ta_vadd64 = ta_P * 3.0 + vec3(0.0, 0.0, 0.11);
+    highp vec3 ta_vscale65 = ta_vadd64 * 2.0;
+    highp vec3 ta_vscale66 = ta_vadd64 * 4.0;
+    highp float ta_add67 = abs(ta_snoise5(ta_vadd64.x, ta_vadd64.y, ta_vadd64.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale65.x, ta_vscale65.y, ta_vscale65.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale66.x, ta_vscale66.y, ta_vscale66.z, 2.0));
+    highp vec3 ta_vscale68 = ta_vadd64 * 8.0;
+    highp float ta_add69 = 0.5 + 0.5 * sin(min(max(14.0 * (ta_P.x * vec3(0.0, 1.0, 0.0).x + ta_P.y * vec3(0.0, 1.0, 0.0).y + ta_P.z * vec3(0.0, 1.0, 0.0).z + 0.3 * (ta_add67 + 0.125 * abs(ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 3.0)))), (-1e+15)), 1e+15));
+    highp float ta_add70 = 0.5 + 0.6 * (ta_add61 + 0.125 * ta_snoise5(ta_vscale62.x, ta_vscale62.y, ta_vscale62.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale63.x, ta_vscale63.y, ta_vscale63.z, 4.0)) + 0.3 * ta_add69;
+    highp float ta_mul71 = 3.0 * min(max(0.77 * ta_add70, 0.0), 1.0);
+    highp float ta_min72 = min(floor(ta_mul71), 2.0);
+    highp float ta_mul73 = min(max(ntime, 0.0), 1.0) * 2.0;
+    highp float ta_clamp74 = min(max(floor(ta_mul73), 0.0), 1.0);
+    highp float ta_sub75 = ta_mul73 - ta_clamp74;
+    highp vec3 ta_vmix76 = vec3(ta_clamp74 < 0.5 ? 0.3 : 0.75, ta_clamp74 < 0.5 ? 0.55 : 0.65, ta_clamp74 < 0.5 ? 0.1 : 0.1) * (1.0 - ta_sub75) + vec3(ta_clamp74 < 0.5 ? 0.75 : 0.6, ta_clamp74 < 0.5 ? 0.65 : 0.05, ta_clamp74 < 0.5 ? 0.1 : 0.03) * ta_sub75;
+    highp vec3 ta_vmix77 = vec3(ta_clamp74 < 0.5 ? 0.45 : 0.85, ta_clamp74 < 0.5 ? 0.7 : 0.75, ta_clamp74 < 0.5 ? 0.15 : 0.2) * (1.0 - ta_sub75) + vec3(ta_clamp74 < 0.5 ? 0.85 : 0.8, ta_clamp74 < 0.5 ? 0.75 : 0.15, ta_clamp74 < 0.5 ? 0.2 : 0.05) * ta_sub75;
+    highp vec3 ta_vsellt78 = ta_min72 < 1.0 ? vec3(ta_clamp74 < 0.5 ? 0.15 : 0.5, ta_clamp74 < 0.5 ? 0.35 : 0.45, ta_clamp74 < 0.5 ? 0.05 : 0.05) * (1.0 - ta_sub75) + vec3(ta_clamp74 < 0.5 ? 0.5 : 0.35, ta_clamp74 < 0.5 ? 0.45 : 0.02, ta_clamp74 < 0.5 ? 0.05 : 0.02) * ta_sub75 : (ta_min72 < 2.0 ? ta_vmix76 : ta_vmix77);
+    highp vec3 ta_vscale79 = (ta_vsellt78 * (-1.0) + (ta_min72 < 1.0 ? ta_vmix76 : (ta_min72 < 2.0 ? ta_vmix77 : vec3(ta_clamp74 < 0.5 ? 0.6 : 0.9, ta_clamp74 < 0.5 ? 0.8 : 0.85, ta_clamp74 < 0.5 ? 0.3 : 0.4) * (1.0 - ta_sub75) + vec3(ta_clamp74 < 0.5 ? 0.9 : 0.9, ta_clamp74 < 0.5 ? 0.85 : 0.45, ta_clamp74 < 0.5 ? 0.4 : 0.2) * ta_sub75))) * (ta_mul71 - ta_min72);
+    highp vec3 ta_rgb7 = ta_vscale79 + ta_vsellt78;
+    return ta_rgb7;
+}
+
+void main()
+{
+    /* The reference camera: perspective, eye (0, 0, 4), fov 35, onto the sphere of radius 1.
+     * W is the window coordinate; along (sx, sy, -1), with q = sx^2 + sy^2,
+     * (1 + q) s^2 - 2 D s + D^2 - r^2 = 0 and its discriminant r^2 - q (D^2 - r^2)
+     * (a miss where negative); the eye is outside: the nearer root
+     * s = (D^2 - r^2) / (D + sqrt), z = (D sqrt + r^2) / (D + sqrt). */
+    highp vec3 ta_w83 = vec3(gl_FragCoord.x * 0.03125 - 1.0, (gl_FragCoord.y * 0.03125 - 1.0) * 1.0, 0.0);
+    highp float ta_sx84 = ta_w83.x * 0.3152987888789835;
+    highp float ta_sy85 = ta_w83.y * 0.3152987888789835;
+    highp float ta_q86 = ta_sx84 * ta_sx84 + ta_sy85 * ta_sy85;
+    highp float ta_disc87 = 1.0 - ta_q86 * 15.0;
+    highp float ta_sq88 = sqrt(max(ta_disc87, 0.0));
+    highp float ta_s89 = 15.0 / (4.0 + ta_sq88);
+    highp vec3 ta_P81 = vec3(ta_s89 * ta_sx84, ta_s89 * ta_sy85, (4.0 * ta_sq88 + 1.0) / (4.0 + ta_sq88));
+    highp float ta_hit90 = ta_disc87 < 0.0 ? 0.0 : 1.0;
+    highp float ta_nx91 = ta_P81.x / 1.0;
+    highp float ta_ny92 = ta_P81.y / 1.0;
+    highp float ta_nz93 = ta_P81.z / 1.0;
+    highp vec3 ta_c82 = ta_color(ta_P81, ntime);
+    highp vec3 ta_out8;
+    if (ta_hit90 > 0.5) {
+        /* Lambert: ambient + (1 - ambient) max(0, N . L) */
+        ta_out8 = (ta_c82 * (0.2 + 0.8 * max(0.0, ta_nx91 * (-0.48507125007266594) + ta_ny92 * 0.48507125007266594 + ta_nz93 * 0.7276068751089989)));
+    } else {
+        ta_out8 = vec3(0.0, 0.0, 0.0);
+    }
+    ta_frag = vec4(ta_out8, 1.0);
+}
