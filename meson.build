@@ -89,6 +89,7 @@ lib_sources = files(
   'backends/rsl_view.c',
   'backends/cview.c',
   'backends/glsl.c',
+  'backends/osl.c',
   'backends/pov.c',
   'backends/pov_func.c',
   'backends/pov_chain.c',

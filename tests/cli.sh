@@ -310,8 +310,8 @@ g_emit() {
     that "--native-splines with ir: message" err_has "--native-splines is not an option of the ir backend"
     expect "--lit with pov" 2 "$T" emit --backend pov --lit flame -o x1
     that "--lit with pov: message" err_has "--lit is not an option of the pov backend"
-    expect "--backend unknown" 2 "$T" emit --backend osl flame -o x1
-    that "--backend unknown: the registry's names" err_has "--backend takes one of: ir, rsl, pov"
+    expect "--backend unknown" 2 "$T" emit --backend vrml flame -o x1
+    that "--backend unknown: the registry's names" err_has "--backend takes one of: ir, rsl, pov, glsl, osl"
     expect "emit pov --native-splines" 0 "$T" emit --backend pov --native-splines --frames 2 --size 32x32 flame -o povn
     that "pov --native-splines: the colour map is POV-Ray's cubic_spline" grep -q "cubic_spline" povn/flame.inc
     that "pov without --native-splines: no cubic_spline" sh -c '! grep -q "cubic_spline" pov/flame.inc'

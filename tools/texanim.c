@@ -24,12 +24,26 @@ static int cmd_list(int argc, char **argv)
 {
     size_t i;
     if (is_help(argc, argv)) {
-        printf("usage: texanim list\nThe effects (name, kind, summary) and the presets.\n");
+        printf("usage: texanim list\nThe backends (name, modes, parts), the effects (name, kind, "
+               "summary) and the presets.\n");
         return CLI_OK;
     }
     if (argc > 1) {
         cli_error("list", "takes no arguments");
         return CLI_USAGE;
+    }
+    printf("backends:\n");
+    for (i = 0; i < ta_emitter_count(); i++) {
+        const char *b = ta_emitter_name(i);
+        unsigned m = ta_emitter_modes(b);
+        size_t k;
+        printf("  %-6s %-13s", b,
+               m == (1u << TA_EMIT_EXACT | 1u << TA_EMIT_NATIVE) ? "exact native"
+               : m == (1u << TA_EMIT_NATIVE)                    ? "native"
+                                                                : "exact");
+        for (k = 0; k < ta_emitter_part_count(b); k++)
+            printf(" %s", ta_emitter_part(b, k)->name);
+        printf("\n");
     }
     printf("effects:\n");
     for (i = 0; i < ta_effect_count(); i++) {
