@@ -150,3 +150,17 @@ test('safety', find_program('safety.sh'), args: [meson.project_build_root()],
 # copy of the noise hash or the fade under backends/ or tools/.
 test('no copies', find_program('no-copies.sh'), args: [meson.project_source_root()],
   suite: 'unit')
+
+# The headless OpenGL ES 3 render harness (tests/gl/glrun.h): EGL's
+# surfaceless platform, so Mesa's llvmpipe renders with no display. Built
+# only where EGL and GLESv2 are found.
+egl_dep = dependency('egl', required: false)
+gles_dep = dependency('glesv2', required: false)
+if egl_dep.found() and gles_dep.found()
+  glrun_lib = static_library('glrun', 'gl/glrun.c',
+    dependencies: [egl_dep, gles_dep])
+  glrun_dep = declare_dependency(link_with: glrun_lib,
+    include_directories: include_directories('gl'),
+    dependencies: [egl_dep, gles_dep])
+  glrun_exe = executable('glrun', 'gl/glrun_main.c', dependencies: [glrun_dep])
+endif
