@@ -153,7 +153,9 @@ test('no copies', find_program('no-copies.sh'), args: [meson.project_source_root
 
 # The headless OpenGL ES 3 render harness (tests/gl/glrun.h): EGL's
 # surfaceless platform, so Mesa's llvmpipe renders with no display. Built
-# only where EGL and GLESv2 are found.
+# only where EGL and GLESv2 are found; test_glrun is skipped (77) without a
+# driver, unless TA_REQUIRE contains gl. Under --setup valgrind it shows no
+# errors, but fails on a leak inside Mesa's driver (llvmpipe's first draw).
 egl_dep = dependency('egl', required: false)
 gles_dep = dependency('glesv2', required: false)
 if egl_dep.found() and gles_dep.found()
@@ -163,4 +165,7 @@ if egl_dep.found() and gles_dep.found()
     include_directories: include_directories('gl'),
     dependencies: [egl_dep, gles_dep])
   glrun_exe = executable('glrun', 'gl/glrun_main.c', dependencies: [glrun_dep])
+  test_glrun = executable('test_glrun', 'gl/test_glrun.c',
+    dependencies: [glrun_dep, cmocka_dep, m_dep])
+  test('glrun', test_glrun, suite: 'gpu', timeout: 300)
 endif

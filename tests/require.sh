@@ -15,6 +15,8 @@
 #   locale  the comma-decimal locale de_DE.UTF-8 (setlocale succeeds,
 #           decimal point ',')
 #   groff   `groff` on PATH (the man page lint)
+#   gl      an EGL/OpenGL ES 3 driver (tests/gl/test_glrun.c checks it
+#           by opening a context; no shell test needs it)
 #
 # ta_have NAME       true when the tool NAME is there
 # ta_required NAME   true when TA_REQUIRE names NAME
@@ -27,7 +29,7 @@
 #                    tool was missing, 77 when ta_want skipped checks,
 #                    otherwise 0
 
-TA_TOOLS="povray oiio locale groff"
+TA_TOOLS="povray oiio locale groff gl"
 ta_skipped=""
 ta_missing_required=""
 

@@ -60,6 +60,7 @@ static inline double test_rng_range(uint64_t *s, double lo, double hi)
  *   oiio    OpenImageIO's command-line tools: `iinfo` on PATH
  *   locale  the comma-decimal locale de_DE.UTF-8 (setlocale succeeds)
  *   groff   `groff` on PATH
+ *   gl      an EGL/OpenGL ES 3 driver: gl_open() succeeds (tests/gl/glrun.h)
  */
 
 /* 1 when the comma-separated list holds name (of length n). */
@@ -86,7 +87,7 @@ static inline int test_required(const char *tool)
  * unknown one and returns 0. */
 static inline int test_require_valid(void)
 {
-    static const char tools[] = "povray,oiio,locale,groff";
+    static const char tools[] = "povray,oiio,locale,groff,gl";
     const char *s = getenv("TA_REQUIRE");
     while (s && *s) {
         const char *e = strchr(s, ',');
