@@ -4,6 +4,7 @@
 # with them hidden, and must exit 77 (Meson's skip), then 1 with TA_REQUIRE
 # naming the tool, with a message naming it; an unknown name in TA_REQUIRE
 # fails too, and the tool-free group of test_pov still runs and passes.
+# test_glrun and glrun run with the EGL driver hidden (tests/gl).
 #
 # usage: tests/missing-tools.sh BUILD_DIR [SOURCE_DIR]
 #
@@ -118,6 +119,28 @@ if [ $hidden = 1 ]; then
 else
     echo "skip: LOCPATH does not hide de_DE.UTF-8 here (not in a locale archive)"
     ta_skipped=" locale-hiding"
+fi
+
+# The EGL driver (tests/gl, built where EGL and GLESv2 are found): glvnd
+# reads its vendor list from __EGL_VENDOR_LIBRARY_FILENAMES when it is set,
+# and a file that is not there leaves it no driver.
+tg=$build/tests/test_glrun
+if [ -x "$tg" ]; then
+    noegl=__EGL_VENDOR_LIBRARY_FILENAMES=$tmp/none.json
+    if env "$noegl" "$tg" >/dev/null 2>&1; then
+        echo "skip: __EGL_VENDOR_LIBRARY_FILENAMES does not hide the EGL driver here"
+        ta_skipped="$ta_skipped gl-hiding"
+    else
+        run "test_glrun without an EGL driver: skipped" 77 "gl is missing" \
+            env "$noegl" "$tg"
+        run "... with TA_REQUIRE=gl: failed" 1 "gl is missing and TA_REQUIRE" \
+            env "$noegl" TA_REQUIRE=gl "$tg"
+        printf '#version 300 es\nout highp vec4 c;\nvoid main() { c = vec4(1.0); }\n' \
+            >"$tmp/one.frag"
+        run "glrun without an EGL driver: exit 77 naming the shader" 77 "one.frag: not rendered" \
+            env "$noegl" "$build/tests/glrun" "$tmp/one.frag" "$tmp/one.raw"
+        [ ! -e "$tmp/one.raw" ] || bad "glrun without an EGL driver left $tmp/one.raw"
+    fi
 fi
 
 echo "$pass passed, $fail failed"
