@@ -16,6 +16,8 @@
 #           decimal point ',')
 #   groff   `groff` on PATH (the man page lint)
 #   glslang the Khronos GLSL reference compiler: `glslangValidator` on PATH
+#   gl      an EGL/OpenGL ES 3 driver (tests/gl/test_glrun.c checks it
+#           by opening a context; no shell test needs it)
 #
 # ta_have NAME       true when the tool NAME is there
 # ta_required NAME   true when TA_REQUIRE names NAME

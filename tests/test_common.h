@@ -61,7 +61,7 @@ static inline double test_rng_range(uint64_t *s, double lo, double hi)
  *   locale  the comma-decimal locale de_DE.UTF-8 (setlocale succeeds)
  *   groff   `groff` on PATH
  *   glslang `glslangValidator` on PATH
- *   gl      an OpenGL ES 3 context through EGL (Mesa's llvmpipe)
+ *   gl      an EGL/OpenGL ES 3 driver: gl_open() succeeds (tests/gl/glrun.h)
  */
 
 /* 1 when the comma-separated list holds name (of length n). */
