@@ -175,4 +175,9 @@ if egl_dep.found() and gles_dep.found()
   test_glrun = executable('test_glrun', 'gl/test_glrun.c',
     dependencies: [glrun_dep, cmocka_dep, m_dep])
   test('glrun', test_glrun, suite: 'gpu', timeout: 300)
+  # The GLSL backend rendered on the GPU: every preset's snippet, fragment
+  # shader and Shadertoy form against the C evaluators (tests/gl/test_glsl.c).
+  test_glsl = executable('test_glsl', 'gl/test_glsl.c',
+    dependencies: [glrun_dep, texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
+  test('glsl gpu', test_glsl, suite: 'gpu', timeout: 600)
 endif
