@@ -1,6 +1,6 @@
 /*
  * emit.h: printing a program as code through a registered emitter
- * ("ir" text dump; "rsl" and "pov" backends).
+ * ("ir" text dump; "rsl", "pov", "glsl" and "osl" backends).
  *
  * Each backend describes itself: the files it writes (its parts, with
  * their suffixes and the output sets they belong to), the options it
