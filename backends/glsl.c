@@ -105,6 +105,7 @@ static void expand_params(struct ta_expand_params *xp)
     memset(xp, 0, sizeof(*xp));
     xp->single = 1;
     xp->functions = (1u << TA_XF_COUNT) - 1;
+    xp->atan2_poly = 1; /* llvmpipe's atan(y, x) is 50 ulp off near 45 degrees */
 }
 
 /* "highp float NAME(highp vec3 P, highp float ntime) { ... return R; }" */

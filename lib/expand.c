@@ -66,6 +66,9 @@ static const struct {
     [TA_XF_SLICE4] = { "nnoisew", "native 4-D noise in [0,1]: the renderer's 3-D noise at the w "
                                   "cell and the next (seed sw mod the period wp), faded over w",
                        6, { "x", "y", "z", "w", "sw", "wp" } },
+    [TA_XF_ATAN2] = { "atan2", "atan2(y, x): the octant's atan(min / max) as an odd polynomial of "
+                               "degree 17, then reflected",
+                      2, { "y", "x" } },
 };
 
 const char *ta_xhelper_stem(enum ta_xhelper h)
@@ -463,9 +466,42 @@ static uint32_t snoise4_body(struct xb *b, const uint32_t *a)
 
 static uint32_t slice4_body(struct xb *b, const uint32_t *a);
 
+/* atan2(y, x) from arithmetic and selects: a = min(|x|, |y|) / max(|x|,
+ * |y|) in [0, 1], atan(a) = a P(a^2) with the coefficients below (fitted
+ * here to the minimax error: 5.8e-9 on [0, 1] in exact arithmetic, a few
+ * float roundings more in float), then pi/2 - r when |y| > |x|, pi - r
+ * when x < 0, -r when y < 0. atan2(0, 0) = 0; the sign of a zero y is not
+ * kept (atan2(-0, -1) gives +pi). */
+static uint32_t atan2_body(struct xb *b, const uint32_t *a)
+{
+    static const double c[9] = { 0.999999887, -0.333326017, 0.199859706, -0.141616252,
+                                 0.105002521, -0.0723730618, 0.0398074126, -0.0144162364,
+                                 0.0024602082 };
+    const double pi = 3.141592653589793;
+    uint32_t y = a[0], x = a[1], ax, ay, mx, mn, t, s, r;
+    int k;
+    ax = op1(b, TA_OP_ABS, x);
+    ay = op1(b, TA_OP_ABS, y);
+    mx = op2(b, TA_OP_MAX, ax, ay);
+    mn = op2(b, TA_OP_MIN, ax, ay);
+    /* max(mx, the smallest normal float): 0 / that is 0 at the origin */
+    t = op2(b, TA_OP_DIV, mn, op2(b, TA_OP_MAX, mx, K(b, 1.1754943508222875e-38)));
+    s = op2(b, TA_OP_MUL, t, t);
+    r = K(b, b->o->single ? (double)(float)c[8] : c[8]);
+    for (k = 7; k >= 0; k--)
+        r = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, r, s),
+                K(b, b->o->single ? (double)(float)c[k] : c[k]));
+    r = op2(b, TA_OP_MUL, t, r);
+    r = sel(b, ax, ay, op2(b, TA_OP_SUB, K(b, b->o->single ? (double)(float)(pi / 2) : pi / 2), r),
+            r);
+    r = sel(b, x, K(b, 0), op2(b, TA_OP_SUB, K(b, b->o->single ? (double)(float)pi : pi), r), r);
+    return sel(b, y, K(b, 0), op1(b, TA_OP_NEG, r), r);
+}
+
 static uint32_t helper_body(struct xb *b, enum ta_xhelper h, const uint32_t *a)
 {
     switch (h) {
+    case TA_XF_ATAN2: return atan2_body(b, a);
     case TA_XF_SLICE4: return slice4_body(b, a);
     case TA_XF_PERM: return perm_body(b, a[0]);
     case TA_XF_FADE: return fade_body(b, a[0]);
@@ -930,6 +966,10 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
                        n->op == TA_OP_TURB4);
     case TA_OP_SPLINE: return spline(b, n, a, 0);
     case TA_OP_SPLINEV: return spline(b, n, a, 1);
+    case TA_OP_ATAN2:
+        if (b->o->atan2_poly)
+            return helper(b, TA_XF_ATAN2, a);
+        break;
     case TA_OP_ARG:
     case TA_OP_CALL:
     case TA_OP_COUNT:
@@ -939,7 +979,7 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
     case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV: case TA_OP_NEG:
     case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_REM:
     case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
-    case TA_OP_ATAN2: case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
+    case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
     case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC:
     case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL: case TA_OP_VSCALE:
     case TA_OP_VMIX: case TA_OP_VCLAMP: case TA_OP_DOT: case TA_OP_LENGTH: case TA_OP_VSELLT:

@@ -43,6 +43,7 @@ enum ta_xhelper {
     TA_XF_SNOISE3, /* signed 3-D noise of (x, y, z) with a reduced seed */
     TA_XF_SNOISE4, /* signed 4-D noise of (x, y, z, w), seed, w period */
     TA_XF_SLICE4,  /* native 4-D noise from two slices of the target's 3-D noise */
+    TA_XF_ATAN2,   /* atan2(y, x) by octant reduction and a polynomial */
     TA_XF_COUNT
 };
 
@@ -63,6 +64,9 @@ struct ta_expand_params {
     double seed_offset[3]; /* kept noise: seed s moves the point by s * this */
     int outputs;        /* TA_XOUT_* bits: the outputs to keep (0: both) */
     int stage_marks;    /* record each helper function's layers (struct ta_xfn) */
+    int atan2_poly;     /* ATAN2 as helper TA_XF_ATAN2 (arithmetic and selects), for a
+                         * target whose atan is not accurate (llvmpipe's is 50 ulp off
+                         * near 45 degrees) */
 };
 
 #define TA_XOUT_COLOR 1

@@ -41,16 +41,16 @@ struct cfg {
 
 /* Double targets and double evaluations of every form. */
 static const struct cfg dcfg[] = {
-    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1 } },
-    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1 } },
-    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0 } },
-    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0 } },
+    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1, 0 } },
+    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1, 0 } },
+    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
+    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
 };
 
 /* Float targets. */
 static const struct cfg fcfg[] = {
-    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0 } },
-    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0 } },
+    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
+    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
 };
 
 static int same(double a, double b)
@@ -580,6 +580,56 @@ static void test_keep(void **state)
     ta_prog_destroy(&p);
 }
 
+/* The atan2 helper of targets whose own atan is inaccurate (GLSL: llvmpipe
+ * is 50 ulp off near 45 degrees), run in float: within 4 ulp of the exact
+ * atan2 on a grid of every octant, the axes and the diagonals, at
+ * magnitudes 1e-3..1e3. */
+static void test_atan2(void **state)
+{
+    struct ta_prog *p = prog_new();
+    struct ta_ir *ir = &p->ir;
+    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), a[2], v;
+    struct ta_expand_params xp;
+    struct ta_xprog x;
+    struct ta_error err;
+    enum { N = 41 };
+    static float px[N * N * 7], py[N * N * 7], pz[N * N * 7], got[N * N * 7];
+    double worst = 0;
+    size_t n = 0, i;
+    int j, k, m;
+    (void)state;
+    a[0] = ta_ir_op1(ir, TA_OP_VY, P);
+    a[1] = ta_ir_op1(ir, TA_OP_VX, P);
+    v = ta_ir_op(ir, TA_OP_ATAN2, a, 2, 0, 0);
+    prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
+    memset(&xp, 0, sizeof(xp));
+    xp.single = 1;
+    xp.functions = (1u << TA_XF_COUNT) - 1;
+    xp.atan2_poly = 1;
+    assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
+    assert_true((x.used >> TA_XF_ATAN2) & 1);
+    for (m = -3; m <= 3; m++)
+        for (j = 0; j < N; j++)
+            for (k = 0; k < N; k++) {
+                px[n] = (float)((j - N / 2) * pow(10, m) / (N / 2));
+                py[n] = (float)((k - N / 2) * pow(10, m) / (N / 2));
+                pz[n++] = 0;
+            }
+    assert_int_equal(ta_xevalf(&x, 0, n, px, py, pz, NULL, NULL, NULL, got), 0);
+    for (i = 0; i < n; i++) {
+        double want = atan2((double)py[i], (double)px[i]);
+        double ulp = want == 0 ? ldexp(1, -149) : ldexp(1, ilogb(want) - 23);
+        double e = fabs((double)got[i] - want) / ulp;
+        if (!(e <= 4))
+            fail_msg("atan2(%.9g, %.9g) = %.9g, exact %.9g: %.1f ulp", (double)py[i],
+                     (double)px[i], (double)got[i], want, e);
+        worst = e > worst ? e : worst;
+    }
+    print_message("atan2: %zu float values, largest error %.2f ulp\n", n, worst);
+    ta_xprog_free(&x);
+    ta_prog_destroy(&p);
+}
+
 /* Every backend has a template for every primitive op. */
 static void test_templates(void **state)
 {
@@ -609,6 +659,7 @@ int main(void)
         cmocka_unit_test(test_splines_float),
         cmocka_unit_test(test_only_primitives),
         cmocka_unit_test(test_keep),
+        cmocka_unit_test(test_atan2),
         cmocka_unit_test(test_templates),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

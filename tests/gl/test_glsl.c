@@ -6,9 +6,11 @@
  *              computes in C with the same float operations as the shader
  *              (x0 + px dx, y0 + py dy, z), against the C float evaluator
  *              (ta_evalf) at those points: max |difference| <= SNIPPET_MAX
- *              in linear RGB (the target is 1e-5; whirlpool measures 1.3e-5
- *              because llvmpipe's atan(y, x) is up to 3.3e-6 off, about 50
- *              ulp near 45 degrees, and its vortex angle goes through it);
+ *              in linear RGB (the target is 1e-5; whirlpool measures 1.3e-5,
+ *              every other preset at most 3.9e-6: its marble, sin(6 (x + 0.8
+ *              turbulence)) after a vortex of exp, sin and cos, magnifies
+ *              the GPU's different float roundings; the cause is not yet
+ *              isolated);
  *   fragment   the scene's view (camera, light, background) against the C
  *              reference renderer (ta_render_scene_rows, double): no pixel
  *              more than one 8-bit sRGB level apart (what texanim render
