@@ -218,7 +218,14 @@ static void expr(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
         return;
     }
     for (s = t; *s; s++) {
-        if (s[0] == '%' && s[1] >= '0' && s[1] <= '9') {
+        if (s[0] == '%' && s[1] >= '0' && s[1] <= '9' && s[2] == '[' && s[3] >= '0' &&
+            s[3] <= '2' && s[4] == ']' && c->ir->nodes[a[s[1] - '0']].op == TA_OP_CONSTV &&
+            !c->name[a[s[1] - '0']][0]) {
+            /* a constant vector's component: the literal (OSL cannot index
+             * a constructor) */
+            ta_cprint_lit(c->L, b, c->ir->nodes[a[s[1] - '0']].imm[s[3] - '0']);
+            s += 4;
+        } else if (s[0] == '%' && s[1] >= '0' && s[1] <= '9') {
             arg(c, b, a[s[1] - '0'], slot_prec(t, s, s + 2));
             s++;
         } else if (s[0] == '%' && s[1] == '*') {

@@ -8,14 +8,18 @@
 #   TEXANIM emit --backend rsl PRESET -o PRESET/rsl --frames 4 --size 64x64
 #   TEXANIM emit --backend pov PRESET -o PRESET/pov --frames 4 --size 64x64
 #   TEXANIM emit --backend glsl PRESET -o PRESET/glsl --frames 4 --size 64x64
+#   TEXANIM emit --backend osl PRESET -o PRESET/osl --frames 4 --size 64x64
 # and compares the result with GOLDEN_DIR:
 #   GOLDEN_DIR/PRESET/rsl/PRESET.sl PRESET_displace.sl PRESET_view.sl PRESET.rib
 #   GOLDEN_DIR/PRESET/pov/PRESET.inc PRESET-0000.pov PRESET-0001.pov
 #   GOLDEN_DIR/PRESET/glsl/PRESET.frag PRESET_snippet.glsl PRESET_shadertoy.glsl
+#   GOLDEN_DIR/PRESET/osl/PRESET.osl PRESET_displace.osl PRESET.h
 # Each kind is also checked on its own: POV-Ray evaluates every preset's
 # include, folded and unfolded, against the C reference (tests/test_pov.c),
 # Aqsis renders every preset's RSL against it (tests/aqsis.sh), and
-# glslangValidator compiles every GLSL output (tests/glsl.sh); the IR
+# glslangValidator compiles every GLSL output (tests/glsl.sh) and llvmpipe
+# renders it (tests/gl/test_glsl.c), and oslc and testshade run the OSL
+# (tests/osl.sh, where OSL is installed); the IR
 # dump is no golden kind (the expansion and its evaluation are checked by
 # tests/test_expand.c instead).
 # Only the first two of the four POV-Ray frame scenes are stored (to keep the
@@ -63,7 +67,7 @@ presets=$("$exe" list | sed -n '/^presets:/,$p' | sed 1d | awk '{print $1}')
 
 # Regenerate everything into $tmp/new, one background job per preset.
 emit_preset() {
-    for b in rsl pov glsl; do
+    for b in rsl pov glsl osl; do
         if ! "$exe" emit --backend $b "$1" -o "$tmp/new/$1/$b" --frames $frames --size $size \
                 > "$tmp/log.$1.$b" 2>&1; then
             { echo "golden: emit --backend $b $1 failed:"; cat "$tmp/log.$1.$b"; } > "$tmp/fail.$1"

@@ -68,6 +68,16 @@ test('glsl', find_program('glsl.sh'),
   suite: 'glsl',
   timeout: 300)
 
+# OSL compiles every preset's shaders with oslc (no warning) and testshade runs
+# the shader at the reference renderer's pixel centres against the C reference
+# (tests/osl.sh; skipped without oslc and testshade unless TA_REQUIRE has osl).
+osl_ref = executable('osl_ref', 'osl_ref.c', dependencies: [texanim_dep, m_dep])
+test('osl', find_program('osl.sh'),
+  args: [texanim_exe, osl_ref],
+  suite: 'osl',
+  is_parallel: false,
+  timeout: 900)
+
 # Stability where methods fail: large coordinates, degenerate motions,
 # overshoot, time outside [0,1], non-finite input, a sweep of random scenes.
 test_stability = executable('test_stability', 'test_stability.c',

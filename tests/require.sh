@@ -16,6 +16,8 @@
 #           decimal point ',')
 #   groff   `groff` on PATH (the man page lint)
 #   glslang the Khronos GLSL reference compiler: `glslangValidator` on PATH
+#   osl     Open Shading Language: `oslc` and `testshade` on PATH (built
+#           outside the project; CI has none)
 #   gl      an EGL/OpenGL ES 3 driver (tests/gl/test_glrun.c checks it
 #           by opening a context; no shell test needs it)
 #
@@ -30,7 +32,7 @@
 #                    tool was missing, 77 when ta_want skipped checks,
 #                    otherwise 0
 
-TA_TOOLS="povray oiio locale groff glslang gl"
+TA_TOOLS="povray oiio locale groff glslang gl osl"
 ta_skipped=""
 ta_missing_required=""
 
@@ -41,6 +43,7 @@ ta_have() {
     locale) [ "$(LC_ALL=de_DE.UTF-8 locale decimal_point 2>/dev/null)" = , ] ;;
     groff) command -v groff >/dev/null 2>&1 ;;
     glslang) command -v glslangValidator >/dev/null 2>&1 ;;
+    osl) command -v oslc >/dev/null 2>&1 && command -v testshade >/dev/null 2>&1 ;;
     gl) false ;; # checked by the C tests that open a context
     *) echo "require.sh: no tool named '$1'" >&2; return 1 ;;
     esac
