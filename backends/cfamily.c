@@ -433,6 +433,15 @@ void ta_cprint_functions(struct ta_cprint *c, struct ta_buf *b)
     c->argname = NULL;
 }
 
+void ta_cprint_param_block(struct ta_cprint *c, struct ta_buf *b)
+{
+    if (!c->p->nparams)
+        return;
+    ta_buf_puts(b, "/*\n");
+    ta_emit_param_lines(c->p, c->names->prefix, " * ", b);
+    ta_buf_puts(b, " */\n\n");
+}
+
 int ta_cprint_init(struct ta_cprint *c, const struct ta_clang *L, const struct ta_xprog *x,
                    struct ta_names *names)
 {
@@ -446,7 +455,7 @@ int ta_cprint_init(struct ta_cprint *c, const struct ta_clang *L, const struct t
     for (i = 0; i < TA_OP_COUNT; i++)
         c->tmpl[i] = ta_emitter_tmpl(L->e, (unsigned)i);
     for (i = 0; i < x->src->nparams; i++)
-        ta_names_fresh(names, "param", c->param[i], TA_CNAME);
+        ta_emit_ident(names->prefix, x->src->params[i].name, c->param[i], TA_CNAME);
     for (h = 0; h < TA_XF_COUNT; h++)
         if ((x->used >> h) & 1)
             ta_names_fresh(names, ta_xhelper_stem((enum ta_xhelper)h), c->fname[h], TA_CNAME);

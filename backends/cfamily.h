@@ -66,6 +66,9 @@ struct ta_cprint {
 /* Prepares printing `x` (names: the point PREFIX_P, the parameters). */
 int ta_cprint_init(struct ta_cprint *c, const struct ta_clang *L, const struct ta_xprog *x,
                    struct ta_names *names);
+/* A comment listing the exposed parameters (identifier, default, range);
+ * nothing when there are none. */
+void ta_cprint_param_block(struct ta_cprint *c, struct ta_buf *b);
 /* The helper functions the program calls, callees first. */
 void ta_cprint_functions(struct ta_cprint *c, struct ta_buf *b);
 /* Statements (each line starting with `indent`) that compute the roots

@@ -194,6 +194,7 @@ static int emit_glsl(const struct ta_emit_req *rq, struct ta_buf *out)
                       prefix, vf, cf, prefix);
         ta_buf_puts(out, highp_check);
         ta_buf_puts(out, "\n");
+        ta_cprint_param_block(&c, out);
         print_params(&c, out, 0);
         ta_cprint_functions(&c, out);
         texture_fn(&c, out, x.out_value, vf, vn);
@@ -212,6 +213,7 @@ static int emit_glsl(const struct ta_emit_req *rq, struct ta_buf *out)
         ta_buf_puts(out, "precision highp float;\nprecision highp int;\n");
         ta_buf_puts(out, highp_check);
         ta_buf_puts(out, "\nuniform highp float ntime;\n");
+        ta_cprint_param_block(&c, out);
         print_params(&c, out, 0);
         ta_buf_printf(out, "out highp vec4 %s_frag;\n\n", prefix);
         ta_cprint_functions(&c, out);
@@ -237,6 +239,7 @@ static int emit_glsl(const struct ta_emit_req *rq, struct ta_buf *out)
         ta_buf_puts(out, st->loop ? " and the\n * animation loops.\n"
                                   : ", the last\n * one held after the end.\n");
         ta_buf_puts(out, " * Colour is sRGB-encoded, as the 8-bit PNGs of texanim render. */\n\n");
+        ta_cprint_param_block(&c, out);
         print_params(&c, out, 1);
         ta_cprint_functions(&c, out);
         texture_fn(&c, out, x.out_color, cf, cn);

@@ -203,6 +203,7 @@ static int emit_osl(const struct ta_emit_req *rq, struct ta_buf *out)
                       " * (e.g. transform(\"object\", P)); the exposed parameters follow ntime. "
                       "Every\n * name starts with %s_. */\n\n",
                       prefix, mode, vf, cf, prefix);
+        ta_cprint_param_block(&c, out);
         ta_cprint_functions(&c, out);
         /* locals apart from the functions' names */
         ta_names_fresh(names, "v", vn, sizeof(vn));
@@ -219,6 +220,7 @@ static int emit_osl(const struct ta_emit_req *rq, struct ta_buf *out)
                   " * number, frame / (N - 1) for N frames (a Blender driver, a RenderMan\n"
                   " * expression). P is read in `space` (\"object\" by default). */\n\n",
                   rq->part == PART_SHADER ? "OSL shader" : "OSL displacement shader", mode);
+    ta_cprint_param_block(&c, out);
     ta_cprint_functions(&c, out);
     if (rq->part == PART_SHADER) {
         ta_buf_printf(out, "shader %s(\n    float ntime = 0.0\n        [[ float min = 0.0, "

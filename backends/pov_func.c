@@ -422,11 +422,14 @@ int pov_include(struct pov *P, struct ta_buf *b)
     if (!P->clock && pov_uses_time(P))
         ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
     P->ir = ir;
+    /* the exposed parameters: a scene may #declare them before the #include */
+    ta_emit_param_lines(P->p, P->names->prefix, "// ", b);
     for (i = 1; i < ir->nnodes; i++) {
         const struct ta_node *n = &ir->nodes[i];
         if (!P->live[i] || n->op != TA_OP_PARAM)
             continue;
-        ta_names_fresh(P->names, "par", P->uname[i], sizeof(P->uname[i]));
+        ta_emit_ident(P->names->prefix, P->p->params[n->i0].name, P->uname[i],
+                      sizeof(P->uname[i]));
         ta_buf_printf(b, "#ifndef (%s) #declare %s = ", P->uname[i], P->uname[i]);
         pov_lit(P, b, P->p->params[n->i0].def);
         ta_buf_puts(b, "; #end\n");

@@ -229,6 +229,7 @@ static int emit_shader(struct rsl *r, struct ta_buf *out, int part, struct ta_er
                       " * ntime is the normalised time in [0,1]; IR vectors are points. */\n\n",
                       part == PART_SURFACE ? "surface shader"
                       : part == PART_VIEW ? "view shader" : "displacement shader", mode);
+    ta_cprint_param_block(&c, out);
     ta_cprint_functions(&c, out);
     if (part == PART_SNIPPET) {
         ta_buf_printf(out, "/* ---- BEGIN %s block ---- */\n", prefix);

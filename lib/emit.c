@@ -3,6 +3,7 @@
  */
 #include <math.h>
 #include <stdlib.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "emitter.h"
@@ -176,6 +177,43 @@ static int prefix_ok(const char *s)
     return 1;
 }
 
+void ta_emit_ident(const char *prefix, const char *name, char *out, size_t size)
+{
+    snprintf(out, size, "%s_%s%s", prefix, name, strchr(name, '_') ? "" : "_");
+}
+
+void ta_emit_param_lines(const struct ta_prog *p, const char *prefix, const char *lead,
+                         struct ta_buf *b)
+{
+    size_t i;
+    char id[80];
+    if (!p->nparams)
+        return;
+    ta_buf_printf(b, "%sexposed parameters (identifier, default, range):\n", lead);
+    for (i = 0; i < p->nparams; i++) {
+        ta_emit_ident(prefix, p->params[i].name, id, sizeof(id));
+        ta_buf_printf(b, "%s  %s = ", lead, id);
+        ta_buf_num(b, p->params[i].def);
+        ta_buf_puts(b, " in [");
+        ta_buf_num(b, p->params[i].min);
+        ta_buf_puts(b, ", ");
+        ta_buf_num(b, p->params[i].max);
+        ta_buf_puts(b, "]\n");
+    }
+}
+
+int ta_emit_param_ident(const ta_prog *p, const struct ta_emit_params *ep, size_t index,
+                        char *buf, size_t size)
+{
+    const char *prefix = ep && ep->prefix ? ep->prefix : "ta";
+    if (!p || !buf || index >= p->nparams || !prefix_ok(prefix))
+        return TA_ERR_INVAL;
+    if (strlen(prefix) + strlen(p->params[index].name) + 3 > size)
+        return TA_ERR_RANGE;
+    ta_emit_ident(prefix, p->params[index].name, buf, size);
+    return 0;
+}
+
 int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *out,
             struct ta_error *err)
 {
@@ -234,6 +272,19 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
                 return ta_fail(err, &p->log, TA_ERR_INVAL,
                                "identifier prefix '%s' is a reserved word of %s", prefix,
                                e->name);
+    }
+    /* exposed parameters name identifiers (ta_effect_expose checks them;
+     * a program built otherwise is refused rather than printed) */
+    for (size_t pi = 0; pi < p->nparams; pi++) {
+        const char *nm = p->params[pi].name;
+        size_t k, n = strlen(nm);
+        int ok = n >= 1 && n <= 31 && ((nm[0] >= 'a' && nm[0] <= 'z') || (nm[0] >= 'A' && nm[0] <= 'Z'));
+        for (k = 1; ok && k < n; k++)
+            ok = (nm[k] >= 'a' && nm[k] <= 'z') || (nm[k] >= 'A' && nm[k] <= 'Z') ||
+                 (nm[k] >= '0' && nm[k] <= '9') || nm[k] == '_';
+        if (!ok)
+            return ta_fail(err, &p->log, TA_ERR_INVAL,
+                           "exposed parameter %zu has no identifier for a name", pi);
     }
     if (e->single_precision) {
         /* Half an 8-bit step of noise error: 3 R 2^-24 = 1/512. */

@@ -49,6 +49,16 @@ struct ta_emitter {
 /* The template of `op`: the override, else the table's entry (NULL: none). */
 const char *ta_emitter_tmpl(const struct ta_emitter *e, unsigned op);
 
+/* The identifier of an exposed parameter: PREFIX_NAME, and a trailing '_'
+ * when NAME has no '_' (generated names never hold one after the prefix's
+ * nor end in one). */
+void ta_emit_ident(const char *prefix, const char *name, char *out, size_t size);
+
+/* The header lines that list the exposed parameters, each starting with
+ * `lead` (e.g. " * " or "// "); nothing when there are none. */
+void ta_emit_param_lines(const struct ta_prog *p, const char *prefix, const char *lead,
+                         struct ta_buf *b);
+
 /* Whether the request has option `name` of its backend. */
 int ta_emit_has(const struct ta_emitter *e, const struct ta_emit_req *rq, const char *name);
 

@@ -89,6 +89,8 @@
 
 #define LD_MAXKEYS 64     /* keys of one mapping we track (effect parameters and more) */
 #define LD_NAME 64        /* longest key or name we compare */
+#define LD_MAXIDS 64      /* effect ids and exposed parameters of one scene */
+#define LD_IDLEN 15       /* longest effect id */
 #define LD_MAXDEPTH 256   /* nesting guard of the alias/tag walk */
 #define LD_MAXEFFECTS 256 /* effects of one kind listed in a suggestion */
 
@@ -103,6 +105,11 @@ struct ld {
     struct fy_diag *diag;
     ta_scene *scene;
     char diag_text[256];  /* the last text libfyaml wanted to print */
+    /* the effects' ids and the exposed parameters' names so far */
+    char ids[LD_MAXIDS][LD_IDLEN + 1];
+    int nids;
+    char exposed[LD_MAXIDS][LD_NAME];
+    int nexposed;
 };
 
 static void diag_output(struct fy_diag *diag, void *user, const char *buf, size_t len)
@@ -847,6 +854,87 @@ static const int section_max[TA_EFFECT_KIND_COUNT] = {
     [TA_EFFECT_COLOR] = 1,
 };
 
+/* An effect's id: [a-z][a-z0-9]*, at most LD_IDLEN characters, unique in
+ * the scene (it names the effect's exposed parameters). */
+static int load_id(struct ld *L, struct fy_node *v, const char *effect, char *id)
+{
+    size_t n, k;
+    int j;
+    if (scalar_name(v, id, LD_IDLEN + 1) < 0)
+        return fail(L, TA_ERR_PARSE, v, NULL, "%s: an id is a name of 1 to %d lower-case letters "
+                    "and digits, a letter first", effect, LD_IDLEN);
+    n = strlen(id);
+    for (k = 0; k < n; k++)
+        if (!((id[k] >= 'a' && id[k] <= 'z') || (k && id[k] >= '0' && id[k] <= '9')))
+            return fail(L, TA_ERR_PARSE, v, NULL, "%s: an id is a name of 1 to %d lower-case "
+                        "letters and digits, a letter first, not '%s'", effect, LD_IDLEN, id);
+    for (j = 0; j < L->nids; j++)
+        if (!strcmp(L->ids[j], id))
+            return fail(L, TA_ERR_PARSE, v, NULL, "%s: the id '%s' is already used by another "
+                        "effect", effect, id);
+    if (L->nids == LD_MAXIDS)
+        return fail(L, TA_ERR_LIMIT, v, NULL, "a scene holds at most %d ids", LD_MAXIDS);
+    snprintf(L->ids[L->nids++], LD_IDLEN + 1, "%s", id);
+    return 0;
+}
+
+/* expose: [key, ...] (or one key): each a number parameter of the effect,
+ * exposed as STEM_key (STEM: the id, else the effect's name). */
+static int load_expose(struct ld *L, ta_effect *e, const struct ta_effect_info *info,
+                       struct fy_node *v, struct fy_node *k, const char *stem)
+{
+    struct fy_node *list[LD_MAXIDS], *c;
+    void *it = NULL;
+    int r, j, n = 0, m;
+    if (is_scalar(v)) {
+        list[n++] = v;
+    } else if (!is_seq(v)) {
+        return fail(L, TA_ERR_TYPE, v, k, "%s: expose takes a parameter name or a list of them",
+                    info->name);
+    } else {
+        while ((c = fy_node_sequence_iterate(v, &it)) != NULL) {
+            if (n == LD_MAXIDS)
+                return fail(L, TA_ERR_LIMIT, c, v, "a scene exposes at most %d parameters",
+                            LD_MAXIDS);
+            list[n++] = c;
+        }
+    }
+    for (m = 0; m < n; m++) {
+        char key[LD_NAME], name[2 * LD_NAME], t[128];
+        struct ta_error lerr;
+        size_t q;
+        c = list[m];
+        if (scalar_name(c, key, sizeof(key)) < 0)
+            return fail(L, TA_ERR_PARSE, c, v, "%s: expose lists parameter names, got %s",
+                        info->name, describe(c, t, sizeof(t)));
+        for (q = 0; q < info->nparams; q++)
+            if (!strcmp(info->params[q].key, key))
+                break;
+        if (q == info->nparams)
+            return fail(L, TA_ERR_NOTFOUND, c, NULL, "%s has no parameter '%s' to expose",
+                        info->name, key);
+        if (info->params[q].type != TA_PARAM_FLOAT)
+            return fail(L, TA_ERR_TYPE, c, NULL, "%s.%s is not a number parameter: only those "
+                        "can be exposed", info->name, key);
+        snprintf(name, sizeof(name), "%s_%s", stem, key);
+        if (strlen(name) > 31)
+            return fail(L, TA_ERR_RANGE, c, NULL, "the exposed name '%s' is longer than 31 "
+                        "characters: give %s a shorter id", name, info->name);
+        for (j = 0; j < L->nexposed; j++)
+            if (!strcmp(L->exposed[j], name))
+                return fail(L, TA_ERR_PARSE, c, NULL, "'%s' is exposed twice: give one of the "
+                            "%s effects an id (id: NAME)", name, info->name);
+        if (L->nexposed == LD_MAXIDS)
+            return fail(L, TA_ERR_LIMIT, c, NULL, "a scene exposes at most %d parameters",
+                        LD_MAXIDS);
+        memset(&lerr, 0, sizeof(lerr));
+        if ((r = ta_effect_expose(e, key, name, &lerr)) < 0)
+            return fail(L, r, c, NULL, "%s", lerr.msg);
+        snprintf(L->exposed[L->nexposed++], LD_NAME, "%s", name);
+    }
+    return 0;
+}
+
 static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind kind)
 {
     const char *section = section_names[kind];
@@ -857,7 +945,8 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
     struct ta_error lerr;
     struct names pn;
     ta_effect *e = NULL;
-    char name[LD_NAME], t[128], h[320], w[160];
+    char name[LD_NAME], t[128], h[320], w[160], id[LD_IDLEN + 1] = "";
+    struct fy_node *idn = NULL, *expn = NULL, *expk = NULL;
     const char *s;
     size_t len = 0;
     void *it = NULL;
@@ -927,11 +1016,29 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
     pn.n = info->nparams;
     while ((pr = fy_node_mapping_iterate(params, &it)) != NULL) {
         struct fy_node *kn = fy_node_pair_key(pr);
+        char key[LD_NAME];
+        if (scalar_name(kn, key, sizeof(key)) == 0 && !strcmp(key, "id")) {
+            if (idn)
+                return fail(L, TA_ERR_PARSE, kn, NULL, "%s: 'id' is given twice", info->name);
+            idn = fy_node_pair_value(pr);
+            continue;
+        }
+        if (scalar_name(kn, key, sizeof(key)) == 0 && !strcmp(key, "expose")) {
+            if (expn)
+                return fail(L, TA_ERR_PARSE, kn, NULL, "%s: 'expose' is given twice", info->name);
+            expn = fy_node_pair_value(pr);
+            expk = kn;
+            continue;
+        }
         if ((i = match_key(L, kn, info->name, &pn, seen)) < 0)
             return i;
         if ((r = set_param(L, e, &info->params[i], fy_node_pair_value(pr), kn)) < 0)
             return r;
     }
+    if (idn && (r = load_id(L, idn, info->name, id)) < 0)
+        return r;
+    if (expn)
+        return load_expose(L, e, info, expn, expk, idn ? id : info->name);
     return 0;
 }
 

@@ -548,6 +548,22 @@ int ta_prog_uses_time(const ta_prog *p)
     return 0;
 }
 
+size_t ta_prog_param_count(const ta_prog *p)
+{
+    return p ? p->nparams : 0;
+}
+
+int ta_prog_param_info(const ta_prog *p, size_t index, struct ta_prog_param_info *out)
+{
+    if (!p || !out || index >= p->nparams)
+        return TA_ERR_INVAL;
+    out->name = p->params[index].name;
+    out->def = p->params[index].def;
+    out->min = p->params[index].min;
+    out->max = p->params[index].max;
+    return 0;
+}
+
 void ta_prog_settings(const ta_prog *p, struct ta_scene_settings *st)
 {
     if (p && st)

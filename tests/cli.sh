@@ -317,6 +317,24 @@ g_emit() {
     that "pov without --native-splines: no cubic_spline" sh -c '! grep -q "cubic_spline" pov/flame.inc'
     that "usage errors make no directory" test ! -e x1
 
+    # --expose SECTION.N.KEY[=NAME]: a parameter of the emitted code in every backend
+    expect "emit glsl --expose" 0 "$T" emit --backend glsl --expose base.1.scale --expose base.1.amplitude=amp flame -o exg
+    that "--expose: a GLSL uniform named EFFECT_KEY" grep -q "uniform highp float ta_flame_scale;" exg/flame.frag
+    that "--expose: named by =NAME, a trailing _ without a _ of its own" grep -q "uniform highp float ta_amp_;" exg/flame.frag
+    that "--expose: listed in the header" grep -q "ta_flame_scale = " exg/flame_snippet.glsl
+    that "--expose: a #define in the Shadertoy form" grep -q "#define ta_flame_scale " exg/flame_shadertoy.glsl
+    expect "emit pov --expose" 0 "$T" emit --backend pov --expose base.1.scale flame -o exp
+    that "--expose: an overridable #declare" grep -q "#ifndef (ta_flame_scale) #declare ta_flame_scale = " exp/flame.inc
+    expect "emit osl --expose" 0 "$T" emit --backend osl --expose base.1.scale flame -o exo
+    that "--expose: an OSL parameter with metadata" grep -q "float min = " exo/flame.osl
+    expect "--expose without an index" 1 "$T" emit --backend glsl --expose base.scale flame -o x3
+    that "--expose without an index: message" err_has "--expose takes SECTION.N.KEY[=NAME]"
+    expect "--expose past the section" 1 "$T" emit --backend glsl --expose base.7.scale flame -o x3
+    that "--expose past the section: message" err_has "numbered from 1"
+    expect "--expose an unknown key" 1 "$T" emit --backend glsl --expose base.1.nope flame -o x3
+    that "--expose an unknown key: message" err_has "--expose base.1.nope"
+    that "--expose errors write nothing" test ! -e x3
+
     # bad prefix: failure 1, a message, nothing written
     expect "bad prefix (a digit first)" 1 "$T" emit --backend rsl --prefix 9lives flame -o x2
     that "bad prefix: message" err_has "identifier prefix must be a letter"

@@ -534,7 +534,7 @@ static void test_expose(void **state)
     ta_emit_params_default(&ep);
     ep.backend = "rsl";
     assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
-    assert_non_null(strstr(t.data, "float ta_param0 = 3"));
+    assert_non_null(strstr(t.data, "float ta_freq_ = 3"));
     ta_text_free(&t);
     ep.backend = "ir";
     assert_int_equal(ta_emit(p, &ep, &t, &err), 0);

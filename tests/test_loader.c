@@ -771,6 +771,69 @@ static void test_err_effects(void **state)
                 "found a second key 'weight'");
 }
 
+/* expose: and id: inside an effect's parameters: the exposed names are
+ * STEM_key (STEM the id, else the effect's name), and the emitted
+ * identifiers PREFIX_STEM_key. */
+static void test_expose(void **state)
+{
+    static const char text[] =
+        "texanim: 1\n"
+        "base:\n"
+        "  - fbm: {id: hills, expose: [gain, lacunarity], gain: 0.6}\n"
+        "  - fbm: {expose: gain, gain: 0.3}\n";
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    struct ta_error err;
+    struct ta_prog_param_info pi;
+    struct ta_emit_params ep;
+    const char *want[3] = { "fbm_gain", "hills_gain", "hills_lacunarity" };
+    int seen[3] = { 0, 0, 0 }, k;
+    char id[64];
+    size_t i;
+    (void)state;
+    assert_int_equal(ta_scene_load_string(&s, text, strlen(text), "e.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    assert_int_equal(ta_prog_param_count(p), 3);
+    for (i = 0; i < 3; i++) {
+        assert_int_equal(ta_prog_param_info(p, i, &pi), 0);
+        for (k = 0; k < 3; k++)
+            if (!strcmp(pi.name, want[k]))
+                seen[k]++;
+        if (!strcmp(pi.name, "hills_gain"))
+            assert_true(pi.def == 0.6 && pi.min == 0 && pi.max == 1);
+        if (!strcmp(pi.name, "fbm_gain"))
+            assert_true(pi.def == 0.3);
+    }
+    assert_true(seen[0] == 1 && seen[1] == 1 && seen[2] == 1);
+    assert_int_equal(ta_prog_param_info(p, 3, &pi), TA_ERR_INVAL);
+    ta_emit_params_default(&ep);
+    ep.prefix = "tex";
+    for (i = 0; i < 3; i++) {
+        assert_int_equal(ta_prog_param_info(p, i, &pi), 0);
+        assert_int_equal(ta_emit_param_ident(p, &ep, i, id, sizeof(id)), 0);
+        assert_true(!strncmp(id, "tex_", 4) && !strcmp(id + 4, pi.name));
+    }
+    assert_int_equal(ta_emit_param_ident(p, &ep, 0, id, 5), TA_ERR_RANGE);
+    assert_int_equal(ta_emit_param_ident(p, &ep, 3, id, sizeof(id)), TA_ERR_INVAL);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+    /* errors name the place */
+    check_error("texanim: 1\nbase:\n  - fbm: {expose: [gian]}\n", TA_ERR_NOTFOUND, 3, 20,
+                "fbm has no parameter 'gian' to expose");
+    check_error("texanim: 1\nbase:\n  - fbm: {expose: [seed]}\n", TA_ERR_TYPE, 3, 20,
+                "fbm.seed is not a number parameter");
+    check_error("texanim: 1\nbase:\n  - fbm: {expose: gain}\n  - fbm: {expose: gain}\n",
+                TA_ERR_PARSE, 4, 19, "'fbm_gain' is exposed twice: give one of the fbm effects an id");
+    check_error("texanim: 1\nbase:\n  - fbm: {id: Hills}\n", TA_ERR_PARSE, 3, 15,
+                "an id is a name of 1 to 15 lower-case letters and digits");
+    check_error("texanim: 1\nbase:\n  - fbm: {id: a}\n  - fbm: {id: a}\n", TA_ERR_PARSE, 4, 15,
+                "the id 'a' is already used");
+    check_error("texanim: 1\nbase:\n  - fbm: {expose: {gain: 1}}\n", TA_ERR_TYPE, 3, 19,
+                "expose takes a parameter name or a list of them");
+    check_error("texanim: 1\nbase:\n  - fbm: {expose: [gain], gain: {a: 0.2, b: 0.5}}\n",
+                TA_ERR_STATE, 3, 20, "changes over time and cannot be exposed");
+}
+
 static void test_err_version(void **state)
 {
     (void)state;
@@ -955,6 +1018,7 @@ int main(void)
         cmocka_unit_test(test_err_unknown_keys),
         cmocka_unit_test(test_err_duplicate_key),
         cmocka_unit_test(test_err_effects),
+        cmocka_unit_test(test_expose),
         cmocka_unit_test(test_err_version),
         cmocka_unit_test(test_err_empty),
         cmocka_unit_test(test_err_timefn),

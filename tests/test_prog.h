@@ -57,9 +57,9 @@ static inline struct ta_prog *ir_op_prog(int op, int variant)
     int nargs = oi->nargs, k;
     int32_t i0 = 3, i1 = 0;
     p->nparams = 2;
-    snprintf(p->params[0].name, sizeof(p->params[0].name), "fbm.scale");
+    snprintf(p->params[0].name, sizeof(p->params[0].name), "fbm_scale");
     p->params[0].def = 0.25;
-    snprintf(p->params[1].name, sizeof(p->params[1].name), "weird */ name");
+    snprintf(p->params[1].name, sizeof(p->params[1].name), "weird");
     p->params[1].def = -2;
     if (op == TA_OP_SPLINE || op == TA_OP_SPLINEV) {
         i0 = variant;

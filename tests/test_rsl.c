@@ -540,12 +540,11 @@ static void test_printed_details(void **state)
      * uniform chain on ntime is a uniform local, the point never */
     p = ir_op_prog(TA_OP_SPLINE, TA_SPLINE_CATMULL_ROM);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 0, 0);
-    assert_non_null(strstr(t, ";\n    float ta_param"));
-    assert_non_null(strstr(t, " = 0.25 /* fbm.scale */"));
-    assert_non_null(strstr(t, " = -2 /* weird ?? name */)"));
+    assert_non_null(strstr(t, ";\n    float ta_fbm_scale = 0.25 /* fbm_scale */"));
+    assert_non_null(strstr(t, ";\n    float ta_weird_ = -2 /* weird */)"));
     sub = strstr(t, "    uniform float ta_add");
     assert_non_null(sub);
-    assert_true(strstr(sub, "= sin(ntime) + ta_param") == strchr(sub, '='));
+    assert_true(strstr(sub, "= sin(ntime) + ta_fbm_scale") == strchr(sub, '='));
     assert_null(strstr(t, "uniform float ta_vx")); /* varying */
     /* exact mode: the spline written out, a select tree over 4 segments */
     assert_null(strstr(t, "spline(\""));
@@ -555,9 +554,25 @@ static void test_printed_details(void **state)
     assert_non_null(strstr(t, " < 2 ? ("));
     free(t);
     t = emit_text(p, "ta", TA_PART_MAIN, TA_EMIT_EXACT, 1, 0);
-    assert_non_null(strstr(t, "    uniform float ta_param"));
-    assert_non_null(strstr(t, " = 0.25; /* fbm.scale */"));
+    assert_non_null(strstr(t, "    uniform float ta_fbm_scale = 0.25; /* fbm_scale */"));
     free(t);
+    /* a parameter whose name is no identifier is refused, in every backend */
+    {
+        static const char *const bad[] = { "weird */ name", "9lives", "" };
+        size_t q, b;
+        for (q = 0; q < TA_ARRAY_SIZE(bad); q++)
+            for (b = 0; b < ta_emitter_count(); b++) {
+                struct ta_emit_params ep;
+                struct ta_text tx;
+                struct ta_error err;
+                snprintf(p->params[1].name, sizeof(p->params[1].name), "%s", bad[q]);
+                ta_emit_params_default(&ep);
+                ep.backend = ta_emitter_name(b);
+                assert_int_equal(ta_emit(p, &ep, &tx, &err), TA_ERR_INVAL);
+                assert_non_null(strstr(err.msg, "has no identifier for a name"));
+            }
+        snprintf(p->params[1].name, sizeof(p->params[1].name), "weird");
+    }
     prog_free(p);
     /* native-splines: the built-in spline where the knots are uniform */
     p = ir_op_prog(TA_OP_SPLINEV, TA_SPLINE_LINEAR);

@@ -114,6 +114,60 @@ static int has_word(const char *list, const char *word)
     return 0;
 }
 
+#define TA_EMIT_MAX_EXPOSE 32
+
+/* --expose SECTION.N.KEY[=NAME]: parameter KEY of effect N (from 1) of the
+ * section (base, motions, shapes, color, or the kind's name) made a
+ * parameter of the emitted code, named NAME (default EFFECT_KEY). */
+static int expose_one(ta_scene *s, const char *arg)
+{
+    static const char *const sect[][2] = {
+        { "base", "base" }, { "motions", "motion" }, { "shapes", "shape" }, { "color", "color" },
+    };
+    static const enum ta_effect_kind kinds[] = { TA_EFFECT_BASE, TA_EFFECT_MOTION,
+                                                 TA_EFFECT_SHAPE, TA_EFFECT_COLOR };
+    char buf[160], key[64], nm[160];
+    const char *dot1 = strchr(arg, '.'), *dot2 = dot1 ? strchr(dot1 + 1, '.') : NULL;
+    const char *eq = strchr(arg, '=');
+    size_t k, n1;
+    long idx;
+    char *end;
+    ta_effect *e;
+    struct ta_error err;
+    if (!dot1 || !dot2 || (eq && eq < dot2) || strlen(arg) >= sizeof(buf)) {
+        cli_error("emit", "--expose takes SECTION.N.KEY[=NAME], e.g. base.1.gain, not '%s'", arg);
+        return -1;
+    }
+    n1 = (size_t)(dot1 - arg);
+    for (k = 0; k < (sizeof(kinds) / sizeof(kinds[0])); k++)
+        if ((strlen(sect[k][0]) == n1 && !strncmp(arg, sect[k][0], n1)) ||
+            (strlen(sect[k][1]) == n1 && !strncmp(arg, sect[k][1], n1)))
+            break;
+    if (k == (sizeof(kinds) / sizeof(kinds[0]))) {
+        cli_error("emit", "--expose %s: the section is base, motions, shapes or color", arg);
+        return -1;
+    }
+    idx = strtol(dot1 + 1, &end, 10);
+    if (end != dot2 || idx < 1 || (size_t)idx > ta_scene_count(s, kinds[k])) {
+        cli_error("emit", "--expose %s: the scene's %s has %zu effect(s), numbered from 1", arg,
+                  sect[k][0], ta_scene_count(s, kinds[k]));
+        return -1;
+    }
+    e = ta_scene_get(s, kinds[k], (size_t)idx - 1);
+    snprintf(key, sizeof(key), "%.*s", (int)(eq ? (size_t)(eq - dot2 - 1) : strlen(dot2 + 1)),
+             dot2 + 1);
+    if (eq)
+        snprintf(nm, sizeof(nm), "%s", eq + 1);
+    else
+        snprintf(nm, sizeof(nm), "%s_%s", ta_effect_info_of(e)->name, key);
+    memset(&err, 0, sizeof(err));
+    if (ta_effect_expose(e, key, nm, &err) < 0) {
+        cli_error("emit", "--expose %s: %s", arg, err.msg);
+        return -1;
+    }
+    return 0;
+}
+
 int cmd_emit(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -124,13 +178,15 @@ int cmd_emit(int argc, char **argv)
         { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
         { "help", no_argument, NULL, 'h' },         { "detail", required_argument, NULL, 'D' },
         { "native-splines", no_argument, NULL, 'N' },
-        { "glsl-version", required_argument, NULL, 'G' }, { NULL, 0, NULL, 0 },
+        { "glsl-version", required_argument, NULL, 'G' },
+        { "expose", required_argument, NULL, 'E' }, { NULL, 0, NULL, 0 },
     };
     enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = "ta";
     enum ta_emit_mode mode = TA_EMIT_EXACT;
     int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
-    int glsl330 = 0;
+    int glsl330 = 0, nexpose = 0;
+    const char *expose[TA_EMIT_MAX_EXPOSE];
     long frames = 0;
     struct outfile *out = NULL;
     size_t nout = 0, k, nopt;
@@ -157,6 +213,13 @@ int cmd_emit(int argc, char **argv)
         case 'S': snippet = 1; break;
         case 'C': clock = 1; break;
         case 'N': native_splines = 1; break;
+        case 'E':
+            if (nexpose == TA_EMIT_MAX_EXPOSE) {
+                cli_error("emit", "--expose is given more than %d times", TA_EMIT_MAX_EXPOSE);
+                return CLI_USAGE;
+            }
+            expose[nexpose++] = optarg;
+            break;
         case 'G':
             if (!strcmp(optarg, "300es"))
                 glsl330 = 0;
@@ -197,7 +260,7 @@ int cmd_emit(int argc, char **argv)
             printf("usage: texanim emit --backend NAME [--mode exact|native] [--snippet] "
                    "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] "
                    "[--detail full|footprint] [--native-splines]\n       [--glsl-version 300es|330] "
-                   "[--force] SCENE -o DIR\n");
+                   "[--expose SECTION.N.KEY[=NAME]]... [--force] SCENE -o DIR\n");
             return CLI_OK;
         default:
             fprintf(stderr, "usage: texanim emit --backend NAME [options] SCENE -o DIR\n");
@@ -255,6 +318,9 @@ int cmd_emit(int argc, char **argv)
     }
     if (cli_load_scene("emit", argv[optind], &s, name, sizeof(name)) < 0)
         return CLI_FAIL;
+    for (i = 0; i < nexpose; i++)
+        if (expose_one(s, expose[i]) < 0)
+            goto done;
     ta_scene_get_settings(s, &st);
     if (frames)
         st.frames = (int)frames;

@@ -95,6 +95,16 @@ TA_API const struct ta_emit_part_info *ta_emitter_part(const char *name, size_t 
 TA_API size_t ta_emitter_option_count(const char *name);
 TA_API const struct ta_emit_option_info *ta_emitter_option(const char *name, size_t index);
 
+/* The identifier emitted code gives exposed parameter `index` of `p`
+ * (ta_prog_param_info()): PREFIX_NAME with the prefix of `ep` (NULL:
+ * "ta"), and a trailing '_' when NAME has no '_' of its own (so it never
+ * meets a generated name). The same in every backend: a GLSL uniform, an
+ * OSL or RSL shader parameter, a POV-Ray #declare that a scene may set
+ * before the #include. Returns 0, TA_ERR_INVAL (NULL arguments, index past
+ * the end, a malformed prefix) or TA_ERR_RANGE (size too small). */
+TA_API int ta_emit_param_ident(const ta_prog *p, const struct ta_emit_params *ep, size_t index,
+                               char *buf, size_t size);
+
 /* Prints part ep->part of `p` with the chosen emitter into *out. Errors:
  * TA_ERR_INVAL (NULL arguments or backend, a malformed prefix or base
  * name, an unknown or inapplicable option), TA_ERR_NOTFOUND (no such

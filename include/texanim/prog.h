@@ -99,6 +99,18 @@ TA_API int ta_prog_stats(const ta_prog *p, struct ta_prog_stats *st);
  * struct ta_prog_stats.nops; NULL otherwise. Static storage. */
 TA_API const char *ta_prog_op_name(size_t k);
 
+/* The program's exposed parameters (ta_effect_expose(), or `expose:` in a
+ * scene file), in a fixed order: the count, and entry `index` (0, or
+ * TA_ERR_INVAL for a NULL argument or an index past the end). `name` is
+ * owned by the program; the C evaluators use `def`. */
+struct ta_prog_param_info {
+    const char *name;  /* as exposed, e.g. "fbm_gain" */
+    double def;        /* the default: the value in the scene */
+    double min, max;   /* the parameter's range from the effect descriptor */
+};
+TA_API size_t ta_prog_param_count(const ta_prog *p);
+TA_API int ta_prog_param_info(const ta_prog *p, size_t index, struct ta_prog_param_info *out);
+
 /* Evaluates n points (x[i], y[i], z[i]) at `ntime` into linear RGB.
  * Output arrays may be NULL when not wanted; `value` (the scalar texture
  * value before the colour map) likewise. Returns 0 or TA_ERR_INVAL

@@ -207,6 +207,88 @@ static void test_presets(void **state)
                   all.snippet_max, all.view_max, all.view_levels, all.toy_levels);
 }
 
+/* An exposed parameter is a uniform: rendered with the uniform at another
+ * value, the fragment shader draws what the C reference draws for a scene
+ * with that value (within one 8-bit level), and not what it draws with the
+ * default. */
+static void render_gain(struct gl_ctx *gc, const char *frag, double gain, int set,
+                        float *gpu)
+{
+    struct gl_uniform u[2] = { { "ntime", 0.5f }, { "ta_hills_gain", (float)gain } };
+    char e[4096];
+    if (gl_render(gc, frag, S, S, u, set ? 2 : 1, gpu, e, sizeof(e)) != 0) {
+        print_error("exposed: %s\n", e);
+        fail();
+    }
+}
+
+static int levels_apart(const float *gpu, const double *ref)
+{
+    int k, l = 0;
+    for (k = 0; k < 3 * S * S; k++) {
+        int d = abs(level(srgb(gpu[4 * (k / 3) + k % 3])) - level(srgb((float)ref[k])));
+        l = d > l ? d : l;
+    }
+    return l;
+}
+
+static void c_render(const char *text, double *ref)
+{
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    struct ta_error err;
+    struct ta_scene_settings st;
+    assert_int_equal(ta_scene_load_string(&s, text, strlen(text), "g.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    ta_scene_get_settings(s, &st);
+    assert_int_equal(ta_render_scene_rows(p, 0.5, &st, 0, S, ref), 0);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+}
+
+static void test_exposed(void **state)
+{
+    static const char fmt[] =
+        "texanim: 1\nsize: [128, 128]\nbase:\n  - fbm: {id: hills, %sgain: %s, octaves: 5}\n"
+        "color:\n  palette:\n    colors: [[0, 0, 0.2], [0.2, 0.6, 0.2], [1, 1, 0.9]]\n";
+    struct gl_ctx *gc = *state;
+    char text[512];
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    struct ta_error err;
+    struct ta_emit_params ep;
+    float *gpu = malloc(sizeof(float) * 4 * S * S);
+    double *ref = malloc(sizeof(double) * 3 * S * S);
+    char *frag;
+    int l_def, l_set, l_cross;
+    assert_true(gpu && ref);
+    snprintf(text, sizeof(text), fmt, "expose: [gain], ", "0.6");
+    assert_int_equal(ta_scene_load_string(&s, text, strlen(text), "g.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    ta_emit_params_default(&ep);
+    frag = emit_part(p, "fragment", &ep);
+    assert_non_null(frag);
+    assert_non_null(strstr(frag, "uniform highp float ta_hills_gain;"));
+    render_gain(gc, frag, 0.6, 1, gpu);
+    snprintf(text, sizeof(text), fmt, "", "0.6");
+    c_render(text, ref);
+    l_def = levels_apart(gpu, ref);
+    render_gain(gc, frag, 0.35, 1, gpu);
+    l_cross = levels_apart(gpu, ref);
+    snprintf(text, sizeof(text), fmt, "", "0.35");
+    c_render(text, ref);
+    l_set = levels_apart(gpu, ref);
+    print_message("exposed gain: at 0.6 %d level(s) from the C reference; set to 0.35, %d "
+                  "level(s) from the C reference at 0.35 and %d from the one at 0.6\n",
+                  l_def, l_set, l_cross);
+    assert_true(l_def <= 1 && l_set <= 1 && l_cross > 8);
+    ta_text_free(&(struct ta_text){ frag, strlen(frag) });
+    free(gpu);
+    free(ref);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+}
+
 int main(void)
 {
     char err[512] = "";
@@ -223,6 +305,7 @@ int main(void)
     {
         const struct CMUnitTest tests[] = {
             cmocka_unit_test_prestate(test_presets, c),
+            cmocka_unit_test_prestate(test_exposed, c),
         };
         failed = cmocka_run_group_tests_name("glsl", tests, NULL, NULL);
     }
