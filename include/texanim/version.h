@@ -6,7 +6,7 @@
 #define TEXANIM_VERSION_H
 
 #define TA_VERSION_MAJOR 0
-#define TA_VERSION_MINOR 2
+#define TA_VERSION_MINOR 3
 #define TA_VERSION_PATCH 0
 
 /* Packed version for compile-time comparisons. */
