@@ -34,6 +34,7 @@
 
 #include "cfamily.h"
 #include "cview.h"
+#include "glsl.h"
 #include "internal.h"
 
 extern const struct ta_emitter ta_emitter_glsl;
@@ -51,6 +52,10 @@ static const struct ta_tmpl_over glsl_over[] = {
     { TA_OP_MIX, "%0 * (1.0 - %2) + %1 * %2" },
     { TA_OP_VMIX, "%0 * (1.0 - %2) + %1 * %2" },
     { TA_OP_WMUL, "%0 != 0.0 ? %0 * %1 : 0.0" },
+    /* GLSL leaves smoothstep undefined for lo >= hi; the IR's: 0 below lo,
+     * else 1 from hi on, else the Hermite of v = (x - lo) / (hi - lo) */
+    { TA_OP_SMOOTHSTEP, "%2 < %0 ? 0.0 : (%2 >= %1 ? 1.0 : (%2 - %0) / (%1 - %0) * ((%2 - %0) / "
+                        "(%1 - %0)) * (3.0 - 2.0 * ((%2 - %0) / (%1 - %0))))" },
 };
 
 static const struct ta_clang glsl_lang = {
@@ -100,7 +105,7 @@ static void print_params(struct ta_cprint *c, struct ta_buf *b, int defines)
         ta_buf_puts(b, "\n");
 }
 
-static void expand_params(struct ta_expand_params *xp)
+void ta_glsl_expand_params(struct ta_expand_params *xp)
 {
     memset(xp, 0, sizeof(*xp));
     xp->single = 1;
@@ -169,7 +174,7 @@ static int emit_glsl(const struct ta_emit_req *rq, struct ta_buf *out)
     if (w < 1 || h < 1 || frames < 1 || w > TA_MAX_IMAGE_SIZE || h > TA_MAX_IMAGE_SIZE ||
         frames > TA_MAX_FRAMES)
         return ta_fail(rq->err, &p->log, TA_ERR_RANGE, "image size or frame count out of range");
-    expand_params(&xp);
+    ta_glsl_expand_params(&xp);
     xp.outputs = rq->part == PART_SNIPPET ? 0 : TA_XOUT_COLOR;
     if ((res = ta_expand(&x, p, &xp, rq->err)) < 0) {
         ta_xprog_free(&x);

@@ -190,4 +190,9 @@ if egl_dep.found() and gles_dep.found()
   test_glsl = executable('test_glsl', 'gl/test_glsl.c',
     dependencies: [glrun_dep, texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
   test('glsl gpu', test_glsl, suite: 'gpu', timeout: 600)
+  # Every op through the GLSL backend on the GPU against the C float
+  # evaluator of the expanded program (tests/gl/test_glsl_ops.c).
+  test_glsl_ops = executable('test_glsl_ops', 'gl/test_glsl_ops.c',
+    dependencies: [glrun_dep, texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
+  test('glsl ops', test_glsl_ops, suite: 'gpu', timeout: 600)
 endif

@@ -115,10 +115,11 @@ highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
     highp vec3 ta_vscale96 = ta_vadd89 * 32.0;
     highp float ta_add97 = ta_add93 + 0.125 * ta_snoisew6(ta_vscale94.x, ta_vscale94.y, ta_vscale94.z, ta_mul90 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale95.x, ta_vscale95.y, ta_vscale95.z, ta_mul90 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale96.x, ta_vscale96.y, ta_vscale96.z, ta_mul90 * 32.0, 5.0, 3.0, 2.0);
     highp vec3 ta_vscale98 = ta_vadd89 * 64.0;
-    highp float ta_mul99 = 3.0 * min(max(smoothstep(0.45, 0.95, 0.5 + 0.8 * (ta_add97 + 0.015625 * ta_snoisew6(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, ta_mul90 * 64.0, 6.0, 3.0, 0.0))), 0.0), 1.0);
-    highp float ta_min100 = min(floor(ta_mul99), 2.0);
-    highp vec3 ta_vsellt101 = ta_min100 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min100 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
-    highp vec3 ta_rgb8 = (ta_vsellt101 * (-1.0) + (ta_min100 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min100 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul99 - ta_min100) + ta_vsellt101;
+    highp float ta_add99 = 0.5 + 0.8 * (ta_add97 + 0.015625 * ta_snoisew6(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, ta_mul90 * 64.0, 6.0, 3.0, 0.0));
+    highp float ta_mul100 = 3.0 * min(max(ta_add99 < 0.45 ? 0.0 : (ta_add99 >= 0.95 ? 1.0 : (ta_add99 - 0.45) / (0.95 - 0.45) * ((ta_add99 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((ta_add99 - 0.45) / (0.95 - 0.45)))), 0.0), 1.0);
+    highp float ta_min101 = min(floor(ta_mul100), 2.0);
+    highp vec3 ta_vsellt102 = ta_min101 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min101 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
+    highp vec3 ta_rgb8 = (ta_vsellt102 * (-1.0) + (ta_min101 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min101 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul100 - ta_min101) + ta_vsellt102;
     return ta_rgb8;
 }
 
@@ -126,10 +127,10 @@ void main()
 {
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * the texture point is the pixel centre on the view window. */
-    highp vec3 ta_w105 = vec3((-1.0) + gl_FragCoord.x * 0.03125, (-1.0) + gl_FragCoord.y * 0.03125, 0.0);
-    highp vec3 ta_P103 = vec3(ta_w105.x, ta_w105.y, 0.0);
-    highp vec3 ta_c104 = ta_color(ta_P103, ntime);
+    highp vec3 ta_w106 = vec3((-1.0) + gl_FragCoord.x * 0.03125, (-1.0) + gl_FragCoord.y * 0.03125, 0.0);
+    highp vec3 ta_P104 = vec3(ta_w106.x, ta_w106.y, 0.0);
+    highp vec3 ta_c105 = ta_color(ta_P104, ntime);
     highp vec3 ta_out9;
-    ta_out9 = ta_c104;
+    ta_out9 = ta_c105;
     ta_frag = vec4(ta_out9, 1.0);
 }

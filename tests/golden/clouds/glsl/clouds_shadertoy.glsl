@@ -108,10 +108,11 @@ highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
     highp vec3 ta_vscale101 = ta_vadd94 * 32.0;
     highp float ta_add102 = ta_add98 + 0.125 * ta_snoisew6(ta_vscale99.x, ta_vscale99.y, ta_vscale99.z, ta_mul95 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale100.x, ta_vscale100.y, ta_vscale100.z, ta_mul95 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale101.x, ta_vscale101.y, ta_vscale101.z, ta_mul95 * 32.0, 5.0, 3.0, 2.0);
     highp vec3 ta_vscale103 = ta_vadd94 * 64.0;
-    highp float ta_mul104 = 3.0 * min(max(smoothstep(0.45, 0.95, 0.5 + 0.8 * (ta_add102 + 0.015625 * ta_snoisew6(ta_vscale103.x, ta_vscale103.y, ta_vscale103.z, ta_mul95 * 64.0, 6.0, 3.0, 0.0))), 0.0), 1.0);
-    highp float ta_min105 = min(floor(ta_mul104), 2.0);
-    highp vec3 ta_vsellt106 = ta_min105 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min105 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
-    highp vec3 ta_rgb8 = (ta_vsellt106 * (-1.0) + (ta_min105 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min105 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul104 - ta_min105) + ta_vsellt106;
+    highp float ta_add104 = 0.5 + 0.8 * (ta_add102 + 0.015625 * ta_snoisew6(ta_vscale103.x, ta_vscale103.y, ta_vscale103.z, ta_mul95 * 64.0, 6.0, 3.0, 0.0));
+    highp float ta_mul105 = 3.0 * min(max(ta_add104 < 0.45 ? 0.0 : (ta_add104 >= 0.95 ? 1.0 : (ta_add104 - 0.45) / (0.95 - 0.45) * ((ta_add104 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((ta_add104 - 0.45) / (0.95 - 0.45)))), 0.0), 1.0);
+    highp float ta_min106 = min(floor(ta_mul105), 2.0);
+    highp vec3 ta_vsellt107 = ta_min106 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min106 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
+    highp vec3 ta_rgb8 = (ta_vsellt107 * (-1.0) + (ta_min106 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min106 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul105 - ta_min106) + ta_vsellt107;
     return ta_rgb8;
 }
 
@@ -130,11 +131,11 @@ void mainImage(out vec4 fragColor, in vec2 fragCoord)
     bool ta_inside13 = ta_px12.x >= 0.0 && ta_px12.y >= 0.0 && ta_px12.x <= 64.0 && ta_px12.y <= 64.0;
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * the texture point is the pixel centre on the view window. */
-    highp vec3 ta_w110 = vec3((-1.0) + ta_px12.x * 0.03125, (-1.0) + ta_px12.y * 0.03125, 0.0);
-    highp vec3 ta_P108 = vec3(ta_w110.x, ta_w110.y, 0.0);
-    highp vec3 ta_c109 = ta_color(ta_P108, ntime);
+    highp vec3 ta_w111 = vec3((-1.0) + ta_px12.x * 0.03125, (-1.0) + ta_px12.y * 0.03125, 0.0);
+    highp vec3 ta_P109 = vec3(ta_w111.x, ta_w111.y, 0.0);
+    highp vec3 ta_c110 = ta_color(ta_P109, ntime);
     highp vec3 ta_out9;
-    ta_out9 = ta_c109;
+    ta_out9 = ta_c110;
     if (!ta_inside13)
         ta_out9 = vec3(0.0);
     fragColor = vec4(ta_srgb14(ta_out9.x), ta_srgb14(ta_out9.y), ta_srgb14(ta_out9.z), 1.0);

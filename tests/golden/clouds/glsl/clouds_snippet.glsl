@@ -113,26 +113,28 @@ highp float ta_value(highp vec3 ta_P, highp float ntime)
     highp vec3 ta_vscale96 = ta_vadd89 * 32.0;
     highp float ta_add97 = ta_add93 + 0.125 * ta_snoisew6(ta_vscale94.x, ta_vscale94.y, ta_vscale94.z, ta_mul90 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale95.x, ta_vscale95.y, ta_vscale95.z, ta_mul90 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale96.x, ta_vscale96.y, ta_vscale96.z, ta_mul90 * 32.0, 5.0, 3.0, 2.0);
     highp vec3 ta_vscale98 = ta_vadd89 * 64.0;
-    highp float ta_v7 = smoothstep(0.45, 0.95, 0.5 + 0.8 * (ta_add97 + 0.015625 * ta_snoisew6(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, ta_mul90 * 64.0, 6.0, 3.0, 0.0)));
+    highp float ta_add99 = 0.5 + 0.8 * (ta_add97 + 0.015625 * ta_snoisew6(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, ta_mul90 * 64.0, 6.0, 3.0, 0.0));
+    highp float ta_v7 = ta_add99 < 0.45 ? 0.0 : (ta_add99 >= 0.95 ? 1.0 : (ta_add99 - 0.45) / (0.95 - 0.45) * ((ta_add99 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((ta_add99 - 0.45) / (0.95 - 0.45))));
     return ta_v7;
 }
 
 highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
 {
-    highp vec3 ta_vadd100 = ta_P * 2.0 + vec3(0.3, 0.1, 0.37);
-    highp float ta_mul101 = 3.0 * ntime;
-    highp vec3 ta_vscale102 = ta_vadd100 * 2.0;
-    highp vec3 ta_vscale103 = ta_vadd100 * 4.0;
-    highp float ta_add104 = ta_snoisew6(ta_vadd100.x, ta_vadd100.y, ta_vadd100.z, ta_mul101, 0.0, 3.0, 0.0) + 0.5 * ta_snoisew6(ta_vscale102.x, ta_vscale102.y, ta_vscale102.z, ta_mul101 * 2.0, 1.0, 3.0, 1.0) + 0.25 * ta_snoisew6(ta_vscale103.x, ta_vscale103.y, ta_vscale103.z, ta_mul101 * 4.0, 2.0, 3.0, 2.0);
-    highp vec3 ta_vscale105 = ta_vadd100 * 8.0;
-    highp vec3 ta_vscale106 = ta_vadd100 * 16.0;
-    highp vec3 ta_vscale107 = ta_vadd100 * 32.0;
-    highp float ta_add108 = ta_add104 + 0.125 * ta_snoisew6(ta_vscale105.x, ta_vscale105.y, ta_vscale105.z, ta_mul101 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale106.x, ta_vscale106.y, ta_vscale106.z, ta_mul101 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale107.x, ta_vscale107.y, ta_vscale107.z, ta_mul101 * 32.0, 5.0, 3.0, 2.0);
-    highp vec3 ta_vscale109 = ta_vadd100 * 64.0;
-    highp float ta_mul110 = 3.0 * min(max(smoothstep(0.45, 0.95, 0.5 + 0.8 * (ta_add108 + 0.015625 * ta_snoisew6(ta_vscale109.x, ta_vscale109.y, ta_vscale109.z, ta_mul101 * 64.0, 6.0, 3.0, 0.0))), 0.0), 1.0);
-    highp float ta_min111 = min(floor(ta_mul110), 2.0);
-    highp vec3 ta_vsellt112 = ta_min111 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min111 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
-    highp vec3 ta_rgb8 = (ta_vsellt112 * (-1.0) + (ta_min111 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min111 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul110 - ta_min111) + ta_vsellt112;
+    highp vec3 ta_vadd101 = ta_P * 2.0 + vec3(0.3, 0.1, 0.37);
+    highp float ta_mul102 = 3.0 * ntime;
+    highp vec3 ta_vscale103 = ta_vadd101 * 2.0;
+    highp vec3 ta_vscale104 = ta_vadd101 * 4.0;
+    highp float ta_add105 = ta_snoisew6(ta_vadd101.x, ta_vadd101.y, ta_vadd101.z, ta_mul102, 0.0, 3.0, 0.0) + 0.5 * ta_snoisew6(ta_vscale103.x, ta_vscale103.y, ta_vscale103.z, ta_mul102 * 2.0, 1.0, 3.0, 1.0) + 0.25 * ta_snoisew6(ta_vscale104.x, ta_vscale104.y, ta_vscale104.z, ta_mul102 * 4.0, 2.0, 3.0, 2.0);
+    highp vec3 ta_vscale106 = ta_vadd101 * 8.0;
+    highp vec3 ta_vscale107 = ta_vadd101 * 16.0;
+    highp vec3 ta_vscale108 = ta_vadd101 * 32.0;
+    highp float ta_add109 = ta_add105 + 0.125 * ta_snoisew6(ta_vscale106.x, ta_vscale106.y, ta_vscale106.z, ta_mul102 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale107.x, ta_vscale107.y, ta_vscale107.z, ta_mul102 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale108.x, ta_vscale108.y, ta_vscale108.z, ta_mul102 * 32.0, 5.0, 3.0, 2.0);
+    highp vec3 ta_vscale110 = ta_vadd101 * 64.0;
+    highp float ta_add111 = 0.5 + 0.8 * (ta_add109 + 0.015625 * ta_snoisew6(ta_vscale110.x, ta_vscale110.y, ta_vscale110.z, ta_mul102 * 64.0, 6.0, 3.0, 0.0));
+    highp float ta_mul112 = 3.0 * min(max(ta_add111 < 0.45 ? 0.0 : (ta_add111 >= 0.95 ? 1.0 : (ta_add111 - 0.45) / (0.95 - 0.45) * ((ta_add111 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((ta_add111 - 0.45) / (0.95 - 0.45)))), 0.0), 1.0);
+    highp float ta_min113 = min(floor(ta_mul112), 2.0);
+    highp vec3 ta_vsellt114 = ta_min113 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min113 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
+    highp vec3 ta_rgb8 = (ta_vsellt114 * (-1.0) + (ta_min113 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min113 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul112 - ta_min113) + ta_vsellt114;
     return ta_rgb8;
 }
 

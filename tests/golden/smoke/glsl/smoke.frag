@@ -90,7 +90,7 @@ highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
     highp vec3 ta_vscale68 = ta_vadd64 * 8.0;
     highp vec3 ta_vscale69 = ta_vadd64 * 16.0;
     highp float ta_mul70 = 0.9 * (ta_add67 + 0.125 * abs(ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 3.0)) + 0.0625 * abs(ta_snoise5(ta_vscale69.x, ta_vscale69.y, ta_vscale69.z, 4.0)));
-    highp float ta_mul71 = 3.0 * min(max(smoothstep(0.15, 1.1, ta_mul70), 0.0), 1.0);
+    highp float ta_mul71 = 3.0 * min(max(ta_mul70 < 0.15 ? 0.0 : (ta_mul70 >= 1.1 ? 1.0 : (ta_mul70 - 0.15) / (1.1 - 0.15) * ((ta_mul70 - 0.15) / (1.1 - 0.15)) * (3.0 - 2.0 * ((ta_mul70 - 0.15) / (1.1 - 0.15)))), 0.0), 1.0);
     highp float ta_min72 = min(floor(ta_mul71), 2.0);
     highp vec3 ta_vsellt73 = ta_min72 < 1.0 ? vec3(0.02, 0.02, 0.03) : (ta_min72 < 2.0 ? vec3(0.02, 0.02, 0.03) : vec3(0.25, 0.25, 0.28));
     highp vec3 ta_vscale74 = ta_vsellt73 * (-0.5);

@@ -83,7 +83,7 @@ highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
     highp vec3 ta_vscale73 = ta_vadd69 * 8.0;
     highp vec3 ta_vscale74 = ta_vadd69 * 16.0;
     highp float ta_mul75 = 0.9 * (ta_add72 + 0.125 * abs(ta_snoise5(ta_vscale73.x, ta_vscale73.y, ta_vscale73.z, 3.0)) + 0.0625 * abs(ta_snoise5(ta_vscale74.x, ta_vscale74.y, ta_vscale74.z, 4.0)));
-    highp float ta_mul76 = 3.0 * min(max(smoothstep(0.15, 1.1, ta_mul75), 0.0), 1.0);
+    highp float ta_mul76 = 3.0 * min(max(ta_mul75 < 0.15 ? 0.0 : (ta_mul75 >= 1.1 ? 1.0 : (ta_mul75 - 0.15) / (1.1 - 0.15) * ((ta_mul75 - 0.15) / (1.1 - 0.15)) * (3.0 - 2.0 * ((ta_mul75 - 0.15) / (1.1 - 0.15)))), 0.0), 1.0);
     highp float ta_min77 = min(floor(ta_mul76), 2.0);
     highp vec3 ta_vsellt78 = ta_min77 < 1.0 ? vec3(0.02, 0.02, 0.03) : (ta_min77 < 2.0 ? vec3(0.02, 0.02, 0.03) : vec3(0.25, 0.25, 0.28));
     highp vec3 ta_vscale79 = ta_vsellt78 * (-0.5);
