@@ -26,7 +26,9 @@
  * the reciprocal and correct the remainder. Every float is declared highp,
  * so a shader whose default precision is mediump cannot lower it; a GLSL
  * ES implementation without highp in fragment shaders (which ES 3.00
- * requires) stops with #error.
+ * requires) stops with #error. atan2, sin, cos and exp come from the
+ * expansion (lib/expand.c), since GLSL bounds their error loosely and
+ * llvmpipe's atan and exp are tens of ulp off.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -111,6 +113,8 @@ void ta_glsl_expand_params(struct ta_expand_params *xp)
     xp->single = 1;
     xp->functions = (1u << TA_XF_COUNT) - 1;
     xp->atan2_poly = 1; /* llvmpipe's atan(y, x) is 50 ulp off near 45 degrees */
+    xp->trig_poly = 1;  /* and its exp: whirlpool 1.3e-5 from the C float evaluator
+                         * with it, 7.9e-6 with the expansion's */
 }
 
 /* "highp float NAME(highp vec3 P, highp float ntime) { ... return R; }" */

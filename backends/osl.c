@@ -147,6 +147,7 @@ static void expand_params(int native, struct ta_expand_params *xp)
     xp->functions = (1u << TA_XF_COUNT) - 1;
     xp->keep = native ? 1ull << TA_OP_NOISE3 | 1ull << TA_OP_NOISE4 | 1ull << TA_OP_VNOISE3 : 0;
     memcpy(xp->seed_offset, seed_offset, sizeof(seed_offset));
+    xp->trig_poly = 1; /* OSL's sin and cos are 15 and 80 ulp off */
 }
 
 /* "TYPE NAME(point P, float ntime, params...) { ... return R; }" */

@@ -66,6 +66,13 @@ static const struct {
     [TA_XF_SLICE4] = { "nnoisew", "native 4-D noise in [0,1]: the renderer's 3-D noise at the w "
                                   "cell and the next (seed sw mod the period wp), faded over w",
                        6, { "x", "y", "z", "w", "sw", "wp" } },
+    [TA_XF_SIN] = { "sin", "sin(x): x less k pi/2 in three parts (k the nearest integer to x "
+                           "2/pi), then the sine or cosine polynomial by k mod 4",
+                     1, { "x" } },
+    [TA_XF_COS] = { "cos", "cos(x) as sin(x) one quadrant on", 1, { "x" } },
+    [TA_XF_EXP] = { "exp", "exp(x): k the nearest integer to x / ln 2, the polynomial of x - k ln 2 "
+                           "(ln 2 in two parts) times 2^k built from the bits of k",
+                    1, { "x" } },
     [TA_XF_ATAN2] = { "atan2", "atan2(y, x): the octant's atan(min / max) as an odd polynomial of "
                                "degree 17, then reflected",
                       2, { "y", "x" } },
@@ -498,9 +505,89 @@ static uint32_t atan2_body(struct xb *b, const uint32_t *a)
     return sel(b, y, K(b, 0), op1(b, TA_OP_NEG, r), r);
 }
 
+/* A constant as the target holds it. */
+static uint32_t kt(struct xb *b, double v)
+{
+    return K(b, b->o->single ? (double)(float)v : v);
+}
+
+/* sin(x) (cos: quad = 1): k = floor(x 2/pi + 1/2), r = x - k pi/2 with pi/2
+ * in three parts (the first of 8 bits, so k times it is exact for |k| <
+ * 2^16), then on r in [-pi/4, pi/4] the odd polynomial for the sine or the
+ * even one for the cosine, chosen and signed by (k + quad) mod 4. The
+ * coefficients and the parts of pi/2 are the single-precision ones of the
+ * Cephes library's sinf and cosf. */
+static uint32_t sincos_body(struct xb *b, uint32_t x, int quad)
+{
+    uint32_t k, r, z, sp, cp, q;
+    k = op1(b, TA_OP_FLOOR, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, x, kt(b, 0.63661977236758134)),
+                               K(b, 0.5)));
+    r = op2(b, TA_OP_SUB, x, op2(b, TA_OP_MUL, k, K(b, 1.5703125)));
+    r = op2(b, TA_OP_SUB, r, op2(b, TA_OP_MUL, k, kt(b, 4.837512969970703125e-4)));
+    r = op2(b, TA_OP_SUB, r, op2(b, TA_OP_MUL, k, kt(b, 7.54978995489188216e-8)));
+    z = op2(b, TA_OP_MUL, r, r);
+    /* r + r z (s1 + z (s2 + z s3)) */
+    sp = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, z, kt(b, -1.9515295891e-4)), kt(b, 8.3321608736e-3));
+    sp = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, z, sp), kt(b, -1.6666654611e-1));
+    sp = op2(b, TA_OP_ADD, r, op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, r, z), sp));
+    /* 1 - z / 2 + z^2 (c1 + z (c2 + z c3)) */
+    cp = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, z, kt(b, 2.443315711809948e-5)),
+             kt(b, -1.388731625493765e-3));
+    cp = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, z, cp), kt(b, 4.166664568298827e-2));
+    cp = op2(b, TA_OP_ADD, op2(b, TA_OP_SUB, K(b, 1), op2(b, TA_OP_MUL, z, K(b, 0.5))),
+             op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, z, z), cp));
+    /* q = (k + quad) mod 4, exact: 0.25 is a power of two */
+    if (quad)
+        k = op2(b, TA_OP_ADD, k, K(b, quad));
+    q = op2(b, TA_OP_SUB, k, op2(b, TA_OP_MUL, K(b, 4), op1(b, TA_OP_FLOOR,
+                                                           op2(b, TA_OP_MUL, k, K(b, 0.25)))));
+    /* 0: s, 1: c, 2: -s, 3: -c */
+    return sel(b, q, K(b, 0.5), sp,
+               sel(b, q, K(b, 1.5), cp,
+                   sel(b, q, K(b, 2.5), op1(b, TA_OP_NEG, sp), op1(b, TA_OP_NEG, cp))));
+}
+
+/* exp(x) for x clamped to [-87, 88] (a float's normal range): k =
+ * floor(x / ln 2 + 1/2), r = x - k ln 2 (ln 2 in two parts, the first of 9
+ * bits), exp(r) = 1 + r + r^2 P(r) with the coefficients of the Cephes
+ * library's expf, times 2^k: the product over the bits j of |k| (|k| <=
+ * 127) of 2^(2^j) or, for k < 0, 2^-(2^j), each exact. */
+static uint32_t exp_body(struct xb *b, uint32_t x)
+{
+    static const double pc[6] = { 1.9875691500e-4, 1.3981999507e-3, 8.3334519073e-3,
+                                  4.1665795894e-2, 1.6666665459e-1, 5.0000001201e-1 };
+    uint32_t k, r, p, a, s, neg;
+    int j;
+    x = op2(b, TA_OP_MIN, op2(b, TA_OP_MAX, x, K(b, -87)), K(b, 88));
+    k = op1(b, TA_OP_FLOOR, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, x, kt(b, 1.4426950408889634)),
+                               K(b, 0.5)));
+    r = op2(b, TA_OP_SUB, x, op2(b, TA_OP_MUL, k, K(b, 0.693359375)));
+    r = op2(b, TA_OP_SUB, r, op2(b, TA_OP_MUL, k, kt(b, -2.12194440e-4)));
+    p = kt(b, pc[0]);
+    for (j = 1; j < 6; j++)
+        p = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, p, r), kt(b, pc[j]));
+    p = op2(b, TA_OP_ADD, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, r, r), p), r),
+            K(b, 1));
+    a = op1(b, TA_OP_ABS, k);
+    s = p;
+    for (j = 0; j < 7; j++) {
+        /* bit j of |k|: floor(|k| 2^-j) mod 2, exact */
+        uint32_t aj = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, a, K(b, ldexp(1, -j))));
+        uint32_t bj = op2(b, TA_OP_SUB, aj, op2(b, TA_OP_MUL, K(b, 2),
+                                               op1(b, TA_OP_FLOOR,
+                                                   op2(b, TA_OP_MUL, aj, K(b, 0.5)))));
+        neg = sel(b, k, K(b, 0), K(b, ldexp(1, -(1 << j))), K(b, ldexp(1, 1 << j)));
+        s = op2(b, TA_OP_MUL, s, sel(b, bj, K(b, 0.5), K(b, 1), neg));
+    }
+    return s;
+}
+
 static uint32_t helper_body(struct xb *b, enum ta_xhelper h, const uint32_t *a)
 {
     switch (h) {
+    case TA_XF_EXP: return exp_body(b, a[0]);
+    case TA_XF_SIN: return sincos_body(b, a[0], 0);
+    case TA_XF_COS: return sincos_body(b, a[0], 1);
     case TA_XF_ATAN2: return atan2_body(b, a);
     case TA_XF_SLICE4: return slice4_body(b, a);
     case TA_XF_PERM: return perm_body(b, a[0]);
@@ -970,6 +1057,13 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
         if (b->o->atan2_poly)
             return helper(b, TA_XF_ATAN2, a);
         break;
+    case TA_OP_SIN:
+    case TA_OP_COS:
+    case TA_OP_EXP:
+        if (b->o->trig_poly)
+            return helper(b, n->op == TA_OP_SIN ? TA_XF_SIN
+                             : n->op == TA_OP_COS ? TA_XF_COS : TA_XF_EXP, a);
+        break;
     case TA_OP_ARG:
     case TA_OP_CALL:
     case TA_OP_COUNT:
@@ -978,7 +1072,7 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
     case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV: case TA_OP_NEG:
     case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_REM:
-    case TA_OP_SQRT: case TA_OP_POW: case TA_OP_EXP: case TA_OP_SIN: case TA_OP_COS:
+    case TA_OP_SQRT: case TA_OP_POW:
     case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
     case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC:
     case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL: case TA_OP_VSCALE:

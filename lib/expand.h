@@ -44,6 +44,9 @@ enum ta_xhelper {
     TA_XF_SNOISE4, /* signed 4-D noise of (x, y, z, w), seed, w period */
     TA_XF_SLICE4,  /* native 4-D noise from two slices of the target's 3-D noise */
     TA_XF_ATAN2,   /* atan2(y, x) by octant reduction and a polynomial */
+    TA_XF_SIN,     /* sin(x) by quadrant reduction and polynomials */
+    TA_XF_COS,     /* cos(x), the same */
+    TA_XF_EXP,     /* exp(x) by reduction to [-ln2/2, ln2/2], a polynomial and 2^k */
     TA_XF_COUNT
 };
 
@@ -67,6 +70,9 @@ struct ta_expand_params {
     int atan2_poly;     /* ATAN2 as helper TA_XF_ATAN2 (arithmetic and selects), for a
                          * target whose atan is not accurate (llvmpipe's is 50 ulp off
                          * near 45 degrees) */
+    int trig_poly;      /* SIN, COS and EXP as helpers TA_XF_SIN, TA_XF_COS and TA_XF_EXP,
+                         * for a target whose own are approximations (OSL's: 15, 80 and
+                         * 90 ulp) */
 };
 
 #define TA_XOUT_COLOR 1

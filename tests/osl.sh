@@ -8,9 +8,10 @@
 #   texanim emit --backend osl --size 128x128 --frames 2 [--mode native] PRESET
 #   oslc on the shader, the displacement shader and a shader that #includes
 #     the include: each must compile with no warning
-#   the shader with one printf line added after Cout is set (P, Cout, Fout),
-#   run by testshade on a grid at the x and y of the reference renderer's
-#   pixel centres (testshade's P has z = 1):
+#   the shader with its point moved along z from testshade's plane z = 1 to
+#   the view's (the one line that reads P) and one printf line added after
+#   Cout is set (the point, Cout, Fout), run by testshade on a grid at the
+#   reference renderer's pixel centres:
 #     testshade -g 128 128 --center --scaleuv SU SV --offsetst OU OV
 #               --param space world --param ntime T -t 1 PREFIX
 #   and compared by OSL_REF with the double C reference at each P:
@@ -34,7 +35,7 @@ for s in $presets; do
     grid=$("$ref" grid "$s" $S $S 2 | sed -n 1p)
     times=$("$ref" grid "$s" $S $S 2 | sed -n 2p)
     set -- $grid
-    su=$1 sv=$2 ou=$3 ov=$4
+    su=$1 sv=$2 ou=$3 ov=$4 dz=$5
     for mode in exact native; do
         d=$tmp/$s-$mode
         if ! "$exe" emit --backend osl --mode $mode --size ${S}x$S --frames 2 "$s" -o "$d" \
@@ -52,9 +53,10 @@ for s in $presets; do
                 failed=$((failed + 1))
             fi
         done
-        sed 's|^    Cout = color(\(.*\));$|    Cout = color(\1);\n    printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g\\n", P[0], P[1], P[2], Cout[0], Cout[1], Cout[2], Fout);|' \
+        sed -e 's|^    point ta_P = transform(space, P);$|    point ta_P = transform(space, P) + point(0.0, 0.0, '"$dz"');|' \
+            -e 's|^    Cout = color(\(.*\));$|    Cout = color(\1);\n    printf("%.9g %.9g %.9g %.9g %.9g %.9g %.9g\\n", ta_P[0], ta_P[1], ta_P[2], Cout[0], Cout[1], Cout[2], Fout);|' \
             "$d/$s.osl" > "$d/probe.osl"
-        if ! grep -q printf "$d/probe.osl" || ! (cd "$d" && oslc -o probe.oso probe.osl >/dev/null 2>&1); then
+        if ! grep -q printf "$d/probe.osl" || ! grep -q "point(0.0, 0.0, $dz)" "$d/probe.osl" || ! (cd "$d" && oslc -o probe.oso probe.osl >/dev/null 2>&1); then
             echo "FAIL: $s $mode: the probe shader"; failed=$((failed + 1)); continue
         fi
         k=0

@@ -2,10 +2,11 @@
  * osl_ref.c: the C side of tests/osl.sh.
  *
  *   osl_ref grid SCENE W H FRAMES
- *       prints "SU SV OU OV" for testshade's --scaleuv SU SV --offsetst OU OV
- *       with --center -g W H, which puts P at (OU + SU (x + 0.5) / W,
- *       OV + SV (y + 0.5) / H, 1): the x and y of the reference renderer's
- *       pixel centres of the scene's view; then one line with the ntime of
+ *       prints "SU SV OU OV DZ" for testshade's --scaleuv SU SV --offsetst
+ *       OU OV with --center -g W H, which puts P at (OU + SU (x + 0.5) / W,
+ *       OV + SV (y + 0.5) / H, 1), the x and y of the reference renderer's
+ *       pixel centres of the scene's view, and DZ = view z - 1 that moves
+ *       it onto the view's plane; then one line with the ntime of
  *       each of FRAMES frames
  *   osl_ref compare SCENE NTIME MAX
  *       reads lines "Px Py Pz R G B V" (the shader's P, Cout and Fout) and
@@ -56,8 +57,8 @@ int main(int argc, char **argv)
             fprintf(stderr, "osl_ref: %s\n", err.msg);
             return 1;
         }
-        printf("%.17g %.17g %.17g %.17g\n", st.view.x1 - st.view.x0, st.view.y0 - st.view.y1,
-               st.view.x0, st.view.y1);
+        printf("%.17g %.17g %.17g %.17g %.9e\n", st.view.x1 - st.view.x0, st.view.y0 - st.view.y1,
+               st.view.x0, st.view.y1, st.view.z - 1);
         for (i = 0; i < st.frames; i++)
             printf("%s%.17e", i ? " " : "", ta_scene_frame_time(s, i));
         printf("\n");

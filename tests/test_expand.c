@@ -41,16 +41,16 @@ struct cfg {
 
 /* Double targets and double evaluations of every form. */
 static const struct cfg dcfg[] = {
-    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1, 0 } },
-    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1, 0 } },
-    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
-    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
+    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1, 0, 0 } },
+    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1, 0, 0 } },
+    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
+    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
 };
 
 /* Float targets. */
 static const struct cfg fcfg[] = {
-    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
-    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0 } },
+    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
+    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
 };
 
 static int same(double a, double b)
@@ -580,6 +580,85 @@ static void test_keep(void **state)
     ta_prog_destroy(&p);
 }
 
+/* The sin and cos helpers of targets whose own are approximations (OSL),
+ * run in float over |x| <= 1000: within SINCOS_ABS of the exact value (the
+ * C float evaluator's sinf and cosf are as far from it as one float
+ * rounding, about 6e-8). */
+#define SINCOS_ABS 1.2e-7
+static void test_sincos(void **state)
+{
+    enum { N = 200001 };
+    static float px[N], py[N], pz[N], gs[N], gc[N];
+    double worst[2] = { 0, 0 };
+    int f, i;
+    (void)state;
+    for (i = 0; i < N; i++) {
+        px[i] = (float)((i - N / 2) * 0.01);
+        py[i] = pz[i] = 0;
+    }
+    for (f = 0; f < 2; f++) {
+        struct ta_prog *p = prog_new();
+        struct ta_ir *ir = &p->ir;
+        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), v;
+        struct ta_expand_params xp;
+        struct ta_xprog x;
+        struct ta_error err;
+        v = ta_ir_op1(ir, f ? TA_OP_COS : TA_OP_SIN, ta_ir_op1(ir, TA_OP_VX, P));
+        prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
+        memset(&xp, 0, sizeof(xp));
+        xp.single = 1;
+        xp.functions = (1u << TA_XF_COUNT) - 1;
+        xp.trig_poly = 1;
+        assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
+        assert_true((x.used >> (f ? TA_XF_COS : TA_XF_SIN)) & 1);
+        assert_int_equal(ta_xevalf(&x, 0, N, px, py, pz, NULL, NULL, NULL, f ? gc : gs), 0);
+        for (i = 0; i < N; i++) {
+            double want = f ? cos((double)px[i]) : sin((double)px[i]);
+            double e = fabs((double)(f ? gc : gs)[i] - want);
+            if (!(e <= SINCOS_ABS))
+                fail_msg("%s(%.9g) = %.9g, exact %.9g", f ? "cos" : "sin", (double)px[i],
+                         (double)(f ? gc : gs)[i], want);
+            worst[f] = e > worst[f] ? e : worst[f];
+        }
+        ta_xprog_free(&x);
+        ta_prog_destroy(&p);
+    }
+    print_message("sin, cos: %d float values each over |x| <= 1000, largest error %.3g, %.3g\n",
+                  N, worst[0], worst[1]);
+    /* exp over [-80, 80]: within 4 ulp */
+    {
+        struct ta_prog *p = prog_new();
+        struct ta_ir *ir = &p->ir;
+        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), v;
+        struct ta_expand_params xp;
+        struct ta_xprog x;
+        struct ta_error err;
+        double wu = 0;
+        for (i = 0; i < N; i++)
+            px[i] = (float)((i - N / 2) * 0.0008);
+        v = ta_ir_op1(ir, TA_OP_EXP, ta_ir_op1(ir, TA_OP_VX, P));
+        prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
+        memset(&xp, 0, sizeof(xp));
+        xp.single = 1;
+        xp.functions = (1u << TA_XF_COUNT) - 1;
+        xp.trig_poly = 1;
+        assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
+        assert_true((x.used >> TA_XF_EXP) & 1);
+        assert_int_equal(ta_xevalf(&x, 0, N, px, py, pz, NULL, NULL, NULL, gs), 0);
+        for (i = 0; i < N; i++) {
+            double want = exp((double)px[i]);
+            double e = fabs((double)gs[i] - want) / ldexp(1, ilogb(want) - 23);
+            if (!(e <= 4))
+                fail_msg("exp(%.9g) = %.9g, exact %.9g: %.1f ulp", (double)px[i], (double)gs[i],
+                         want, e);
+            wu = e > wu ? e : wu;
+        }
+        print_message("exp: %d float values over [-80, 80], largest error %.2f ulp\n", N, wu);
+        ta_xprog_free(&x);
+        ta_prog_destroy(&p);
+    }
+}
+
 /* The atan2 helper of targets whose own atan is inaccurate (GLSL: llvmpipe
  * is 50 ulp off near 45 degrees), run in float: within 4 ulp of the exact
  * atan2 on a grid of every octant, the axes and the diagonals, at
@@ -660,6 +739,7 @@ int main(void)
         cmocka_unit_test(test_only_primitives),
         cmocka_unit_test(test_keep),
         cmocka_unit_test(test_atan2),
+        cmocka_unit_test(test_sincos),
         cmocka_unit_test(test_templates),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

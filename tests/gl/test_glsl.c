@@ -6,11 +6,9 @@
  *              computes in C with the same float operations as the shader
  *              (x0 + px dx, y0 + py dy, z), against the C float evaluator
  *              (ta_evalf) at those points: max |difference| <= SNIPPET_MAX
- *              in linear RGB (the target is 1e-5; whirlpool measures 1.3e-5,
- *              every other preset at most 3.9e-6: its marble, sin(6 (x + 0.8
- *              turbulence)) after a vortex of exp, sin and cos, magnifies
- *              the GPU's different float roundings; the cause is not yet
- *              isolated);
+ *              in linear RGB (whirlpool, whose vortex goes through exp,
+ *              measured 1.3e-5 with llvmpipe's exp and 7.9e-6 with the
+ *              expansion's, which GLSL now uses);
  *   fragment   the scene's view (camera, light, background) against the C
  *              reference renderer (ta_render_scene_rows, double): no pixel
  *              more than one 8-bit sRGB level apart (what texanim render
@@ -31,7 +29,7 @@
 #define S 128
 #define FRAMES 2
 #define FPS 24
-#define SNIPPET_MAX 2e-5
+#define SNIPPET_MAX 1e-5
 
 static float srgb(float v)
 {

@@ -9,8 +9,8 @@
  * 0.375:
  *
  *   exp, sin, cos, atan2 and division: the op's own value within 4 ulp of
- *   the C float value (the GLSL ES bounds are looser; llvmpipe's atan is
- *   not within them, so atan2 comes from the expansion); pow within
+ *   the C float value (the GLSL ES bounds are looser; llvmpipe's atan and
+ *   exp are not within them, so these four come from the expansion); pow within
  *   POW_ULP: llvmpipe computes it as exp2(y log2 x) and measures 9 ulp on
  *   this grid (|x| <= 4, |y| <= 4), short of the 4 ulp target;
  *   every other op: every output channel within 1e-6 absolute.

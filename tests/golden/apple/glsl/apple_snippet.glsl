@@ -10,113 +10,125 @@
 #endif
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-highp float ta_perm0(highp float ta_v9)
+highp float ta_perm0(highp float ta_v10)
 {
-    highp float ta_imod10 = ta_v9 - 289.0 * floor((ta_v9 + 0.5) / 289.0);
-    highp float ta_mul11 = (34.0 * ta_imod10 + 10.0) * ta_imod10;
-    return ta_mul11 - 289.0 * floor((ta_mul11 + 0.5) / 289.0);
+    highp float ta_imod11 = ta_v10 - 289.0 * floor((ta_v10 + 0.5) / 289.0);
+    highp float ta_mul12 = (34.0 * ta_imod11 + 10.0) * ta_imod11;
+    return ta_mul12 - 289.0 * floor((ta_mul12 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-highp float ta_fade1(highp float ta_t13)
+highp float ta_fade1(highp float ta_t14)
 {
-    return ta_t13 * ta_t13 * ta_t13 * (ta_t13 * (ta_t13 * 6.0 - 15.0) + 10.0);
+    return ta_t14 * ta_t14 * ta_t14 * (ta_t14 * (ta_t14 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-highp float ta_lerp2(highp float ta_t15, highp float ta_a16, highp float ta_b17)
+highp float ta_lerp2(highp float ta_t16, highp float ta_a17, highp float ta_b18)
 {
-    return ta_a16 + ta_t15 * (ta_b17 - ta_a16);
+    return ta_a17 + ta_t16 * (ta_b18 - ta_a17);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-highp float ta_cell3(highp float ta_v19, highp float ta_sm20)
+highp float ta_cell3(highp float ta_v20, highp float ta_sm21)
 {
-    highp float ta_add21 = floor(ta_v19) + ta_sm20;
-    highp float ta_sub22 = ta_add21 - 289.0 * floor(ta_add21 * 0.0034602076124567475);
-    highp float ta_sellt23 = ta_sub22 < 0.0 ? ta_sub22 + 289.0 : ta_sub22;
-    return ta_sellt23 < 288.5 ? ta_sellt23 : ta_sellt23 - 289.0;
+    highp float ta_add22 = floor(ta_v20) + ta_sm21;
+    highp float ta_sub23 = ta_add22 - 289.0 * floor(ta_add22 * 0.0034602076124567475);
+    highp float ta_sellt24 = ta_sub23 < 0.0 ? ta_sub23 + 289.0 : ta_sub23;
+    return ta_sellt24 < 288.5 ? ta_sellt24 : ta_sellt24 - 289.0;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-highp float ta_grad4(highp float ta_h25, highp float ta_x26, highp float ta_y27, highp float ta_z28)
+highp float ta_grad4(highp float ta_h26, highp float ta_x27, highp float ta_y28, highp float ta_z29)
 {
-    highp float ta_imod29 = ta_h25 - 16.0 * floor((ta_h25 + 0.5) / 16.0);
-    highp float ta_imod30 = ta_imod29 - 2.0 * floor((ta_imod29 + 0.5) / 2.0);
-    highp float ta_sellt31 = ta_imod29 < 7.5 ? ta_x26 : ta_y27;
-    highp float ta_floor32 = floor(ta_imod29 * 0.5);
-    highp float ta_sellt33 = ta_imod29 < 3.5 ? ta_y27 : (ta_imod29 < 11.5 ? ta_z28 : (ta_imod30 < 0.5 ? ta_x26 : ta_z28));
-    return (ta_imod30 < 0.5 ? ta_sellt31 : -ta_sellt31) + (ta_floor32 - 2.0 * floor((ta_floor32 + 0.5) / 2.0) < 0.5 ? ta_sellt33 : -ta_sellt33);
+    highp float ta_imod30 = ta_h26 - 16.0 * floor((ta_h26 + 0.5) / 16.0);
+    highp float ta_imod31 = ta_imod30 - 2.0 * floor((ta_imod30 + 0.5) / 2.0);
+    highp float ta_sellt32 = ta_imod30 < 7.5 ? ta_x27 : ta_y28;
+    highp float ta_floor33 = floor(ta_imod30 * 0.5);
+    highp float ta_sellt34 = ta_imod30 < 3.5 ? ta_y28 : (ta_imod30 < 11.5 ? ta_z29 : (ta_imod31 < 0.5 ? ta_x27 : ta_z29));
+    return (ta_imod31 < 0.5 ? ta_sellt32 : -ta_sellt32) + (ta_floor33 - 2.0 * floor((ta_floor33 + 0.5) / 2.0) < 0.5 ? ta_sellt34 : -ta_sellt34);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-highp float ta_snoise5(highp float ta_x35, highp float ta_y36, highp float ta_z37, highp float ta_sm38)
+highp float ta_snoise5(highp float ta_x36, highp float ta_y37, highp float ta_z38, highp float ta_sm39)
 {
-    highp float ta_sub39 = ta_z37 - floor(ta_z37);
-    highp float ta_sub40 = ta_y36 - floor(ta_y36);
-    highp float ta_fade41 = ta_fade1(ta_sub40);
-    highp float ta_sub42 = ta_x35 - floor(ta_x35);
-    highp float ta_fade43 = ta_fade1(ta_sub42);
-    highp float ta_cell44 = ta_cell3(ta_x35, ta_sm38);
-    highp float ta_cell45 = ta_cell3(ta_y36, ta_sm38);
-    highp float ta_add46 = ta_perm0(ta_cell44) + ta_cell45;
-    highp float ta_cell47 = ta_cell3(ta_z37, ta_sm38);
-    highp float ta_add48 = ta_perm0(ta_add46) + ta_cell47;
-    highp float ta_add49 = ta_perm0(ta_cell44 + 1.0) + ta_cell45;
-    highp float ta_add50 = ta_perm0(ta_add49) + ta_cell47;
-    highp float ta_sub51 = ta_sub42 - 1.0;
-    highp float ta_add52 = ta_perm0(ta_add46 + 1.0) + ta_cell47;
-    highp float ta_sub53 = ta_sub40 - 1.0;
-    highp float ta_add54 = ta_perm0(ta_add49 + 1.0) + ta_cell47;
-    highp float ta_sub55 = ta_sub39 - 1.0;
-    highp float ta_lerp56 = ta_lerp2(ta_fade41, ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add48 + 1.0), ta_sub42, ta_sub40, ta_sub55), ta_grad4(ta_perm0(ta_add50 + 1.0), ta_sub51, ta_sub40, ta_sub55)), ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add52 + 1.0), ta_sub42, ta_sub53, ta_sub55), ta_grad4(ta_perm0(ta_add54 + 1.0), ta_sub51, ta_sub53, ta_sub55)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub39), ta_lerp2(ta_fade41, ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add48), ta_sub42, ta_sub40, ta_sub39), ta_grad4(ta_perm0(ta_add50), ta_sub51, ta_sub40, ta_sub39)), ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add52), ta_sub42, ta_sub53, ta_sub39), ta_grad4(ta_perm0(ta_add54), ta_sub51, ta_sub53, ta_sub39))), ta_lerp56);
+    highp float ta_sub40 = ta_z38 - floor(ta_z38);
+    highp float ta_sub41 = ta_y37 - floor(ta_y37);
+    highp float ta_fade42 = ta_fade1(ta_sub41);
+    highp float ta_sub43 = ta_x36 - floor(ta_x36);
+    highp float ta_fade44 = ta_fade1(ta_sub43);
+    highp float ta_cell45 = ta_cell3(ta_x36, ta_sm39);
+    highp float ta_cell46 = ta_cell3(ta_y37, ta_sm39);
+    highp float ta_add47 = ta_perm0(ta_cell45) + ta_cell46;
+    highp float ta_cell48 = ta_cell3(ta_z38, ta_sm39);
+    highp float ta_add49 = ta_perm0(ta_add47) + ta_cell48;
+    highp float ta_add50 = ta_perm0(ta_cell45 + 1.0) + ta_cell46;
+    highp float ta_add51 = ta_perm0(ta_add50) + ta_cell48;
+    highp float ta_sub52 = ta_sub43 - 1.0;
+    highp float ta_add53 = ta_perm0(ta_add47 + 1.0) + ta_cell48;
+    highp float ta_sub54 = ta_sub41 - 1.0;
+    highp float ta_add55 = ta_perm0(ta_add50 + 1.0) + ta_cell48;
+    highp float ta_sub56 = ta_sub40 - 1.0;
+    highp float ta_lerp57 = ta_lerp2(ta_fade42, ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add49 + 1.0), ta_sub43, ta_sub41, ta_sub56), ta_grad4(ta_perm0(ta_add51 + 1.0), ta_sub52, ta_sub41, ta_sub56)), ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add53 + 1.0), ta_sub43, ta_sub54, ta_sub56), ta_grad4(ta_perm0(ta_add55 + 1.0), ta_sub52, ta_sub54, ta_sub56)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub40), ta_lerp2(ta_fade42, ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add49), ta_sub43, ta_sub41, ta_sub40), ta_grad4(ta_perm0(ta_add51), ta_sub52, ta_sub41, ta_sub40)), ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add53), ta_sub43, ta_sub54, ta_sub40), ta_grad4(ta_perm0(ta_add55), ta_sub52, ta_sub54, ta_sub40))), ta_lerp57);
+}
+
+/* sin(x): x less k pi/2 in three parts (k the nearest integer to x 2/pi), then the sine or cosine polynomial by k mod 4 */
+highp float ta_sin6(highp float ta_x59)
+{
+    highp float ta_floor60 = floor(ta_x59 * 0.6366197466850281 + 0.5);
+    highp float ta_sub61 = ta_floor60 - 4.0 * floor(ta_floor60 * 0.25);
+    highp float ta_sub62 = ta_x59 - ta_floor60 * 1.5703125 - ta_floor60 * 0.0004837512969970703 - ta_floor60 * 7.549790126404332e-08;
+    highp float ta_mul63 = ta_sub62 * ta_sub62;
+    highp float ta_add64 = ta_sub62 + ta_sub62 * ta_mul63 * (ta_mul63 * (ta_mul63 * (-0.00019515295571181923) + 0.008332161232829094) + (-0.16666655242443085));
+    highp float ta_add65 = 1.0 - ta_mul63 * 0.5 + ta_mul63 * ta_mul63 * (ta_mul63 * (ta_mul63 * 2.44331567955669e-05 + (-0.0013887316454201937)) + 0.04166664555668831);
+    return ta_sub61 < 0.5 ? ta_add64 : (ta_sub61 < 1.5 ? ta_add65 : (ta_sub61 < 2.5 ? -ta_add64 : -ta_add65));
 }
 
 highp float ta_value(highp vec3 ta_P, highp float ntime)
 {
-    highp vec3 ta_vadd58 = ta_P * 2.5 + vec3(0.5, 0.2, 0.37);
-    highp vec3 ta_vscale59 = ta_vadd58 * 2.0;
-    highp vec3 ta_vscale60 = ta_vadd58 * 4.0;
-    highp float ta_add61 = ta_snoise5(ta_vadd58.x, ta_vadd58.y, ta_vadd58.z, 0.0) + 0.5 * ta_snoise5(ta_vscale59.x, ta_vscale59.y, ta_vscale59.z, 1.0) + 0.25 * ta_snoise5(ta_vscale60.x, ta_vscale60.y, ta_vscale60.z, 2.0);
-    highp vec3 ta_vscale62 = ta_vadd58 * 8.0;
-    highp vec3 ta_vscale63 = ta_vadd58 * 16.0;
-    highp vec3 ta_vadd64 = ta_P * 3.0 + vec3(0.0, 0.0, 0.11);
-    highp vec3 ta_vscale65 = ta_vadd64 * 2.0;
-    highp vec3 ta_vscale66 = ta_vadd64 * 4.0;
-    highp float ta_add67 = abs(ta_snoise5(ta_vadd64.x, ta_vadd64.y, ta_vadd64.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale65.x, ta_vscale65.y, ta_vscale65.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale66.x, ta_vscale66.y, ta_vscale66.z, 2.0));
-    highp vec3 ta_vscale68 = ta_vadd64 * 8.0;
-    highp float ta_add69 = 0.5 + 0.5 * sin(min(max(14.0 * (ta_P.x * vec3(0.0, 1.0, 0.0).x + ta_P.y * vec3(0.0, 1.0, 0.0).y + ta_P.z * vec3(0.0, 1.0, 0.0).z + 0.3 * (ta_add67 + 0.125 * abs(ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 3.0)))), (-1e+15)), 1e+15));
-    highp float ta_add70 = 0.5 + 0.6 * (ta_add61 + 0.125 * ta_snoise5(ta_vscale62.x, ta_vscale62.y, ta_vscale62.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale63.x, ta_vscale63.y, ta_vscale63.z, 4.0)) + 0.3 * ta_add69;
-    highp float ta_v6 = 0.77 * ta_add70;
-    return ta_v6;
+    highp vec3 ta_vadd67 = ta_P * 2.5 + vec3(0.5, 0.2, 0.37);
+    highp vec3 ta_vscale68 = ta_vadd67 * 2.0;
+    highp vec3 ta_vscale69 = ta_vadd67 * 4.0;
+    highp float ta_add70 = ta_snoise5(ta_vadd67.x, ta_vadd67.y, ta_vadd67.z, 0.0) + 0.5 * ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 1.0) + 0.25 * ta_snoise5(ta_vscale69.x, ta_vscale69.y, ta_vscale69.z, 2.0);
+    highp vec3 ta_vscale71 = ta_vadd67 * 8.0;
+    highp vec3 ta_vscale72 = ta_vadd67 * 16.0;
+    highp vec3 ta_vadd73 = ta_P * 3.0 + vec3(0.0, 0.0, 0.11);
+    highp vec3 ta_vscale74 = ta_vadd73 * 2.0;
+    highp vec3 ta_vscale75 = ta_vadd73 * 4.0;
+    highp float ta_add76 = abs(ta_snoise5(ta_vadd73.x, ta_vadd73.y, ta_vadd73.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale74.x, ta_vscale74.y, ta_vscale74.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale75.x, ta_vscale75.y, ta_vscale75.z, 2.0));
+    highp vec3 ta_vscale77 = ta_vadd73 * 8.0;
+    highp float ta_add78 = 0.5 + 0.5 * ta_sin6(min(max(14.0 * (ta_P.x * vec3(0.0, 1.0, 0.0).x + ta_P.y * vec3(0.0, 1.0, 0.0).y + ta_P.z * vec3(0.0, 1.0, 0.0).z + 0.3 * (ta_add76 + 0.125 * abs(ta_snoise5(ta_vscale77.x, ta_vscale77.y, ta_vscale77.z, 3.0)))), (-1e+15)), 1e+15));
+    highp float ta_add79 = 0.5 + 0.6 * (ta_add70 + 0.125 * ta_snoise5(ta_vscale71.x, ta_vscale71.y, ta_vscale71.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale72.x, ta_vscale72.y, ta_vscale72.z, 4.0)) + 0.3 * ta_add78;
+    highp float ta_v7 = 0.77 * ta_add79;
+    return ta_v7;
 }
 
 highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
 {
-    highp vec3 ta_vadd72 = ta_P * 2.5 + vec3(0.5, 0.2, 0.37);
-    highp vec3 ta_vscale73 = ta_vadd72 * 2.0;
-    highp vec3 ta_vscale74 = ta_vadd72 * 4.0;
-    highp float ta_add75 = ta_snoise5(ta_vadd72.x, ta_vadd72.y, ta_vadd72.z, 0.0) + 0.5 * ta_snoise5(ta_vscale73.x, ta_vscale73.y, ta_vscale73.z, 1.0) + 0.25 * ta_snoise5(ta_vscale74.x, ta_vscale74.y, ta_vscale74.z, 2.0);
-    highp vec3 ta_vscale76 = ta_vadd72 * 8.0;
-    highp vec3 ta_vscale77 = ta_vadd72 * 16.0;
-    highp vec3 ta_vadd78 = ta_P * 3.0 + vec3(0.0, 0.0, 0.11);
-    highp vec3 ta_vscale79 = ta_vadd78 * 2.0;
-    highp vec3 ta_vscale80 = ta_vadd78 * 4.0;
-    highp float ta_add81 = abs(ta_snoise5(ta_vadd78.x, ta_vadd78.y, ta_vadd78.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale79.x, ta_vscale79.y, ta_vscale79.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale80.x, ta_vscale80.y, ta_vscale80.z, 2.0));
-    highp vec3 ta_vscale82 = ta_vadd78 * 8.0;
-    highp float ta_add83 = 0.5 + 0.5 * sin(min(max(14.0 * (ta_P.x * vec3(0.0, 1.0, 0.0).x + ta_P.y * vec3(0.0, 1.0, 0.0).y + ta_P.z * vec3(0.0, 1.0, 0.0).z + 0.3 * (ta_add81 + 0.125 * abs(ta_snoise5(ta_vscale82.x, ta_vscale82.y, ta_vscale82.z, 3.0)))), (-1e+15)), 1e+15));
-    highp float ta_add84 = 0.5 + 0.6 * (ta_add75 + 0.125 * ta_snoise5(ta_vscale76.x, ta_vscale76.y, ta_vscale76.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale77.x, ta_vscale77.y, ta_vscale77.z, 4.0)) + 0.3 * ta_add83;
-    highp float ta_mul85 = 3.0 * min(max(0.77 * ta_add84, 0.0), 1.0);
-    highp float ta_min86 = min(floor(ta_mul85), 2.0);
-    highp float ta_mul87 = min(max(ntime, 0.0), 1.0) * 2.0;
-    highp float ta_clamp88 = min(max(floor(ta_mul87), 0.0), 1.0);
-    highp float ta_sub89 = ta_mul87 - ta_clamp88;
-    highp vec3 ta_vmix90 = vec3(ta_clamp88 < 0.5 ? 0.3 : 0.75, ta_clamp88 < 0.5 ? 0.55 : 0.65, ta_clamp88 < 0.5 ? 0.1 : 0.1) * (1.0 - ta_sub89) + vec3(ta_clamp88 < 0.5 ? 0.75 : 0.6, ta_clamp88 < 0.5 ? 0.65 : 0.05, ta_clamp88 < 0.5 ? 0.1 : 0.03) * ta_sub89;
-    highp vec3 ta_vmix91 = vec3(ta_clamp88 < 0.5 ? 0.45 : 0.85, ta_clamp88 < 0.5 ? 0.7 : 0.75, ta_clamp88 < 0.5 ? 0.15 : 0.2) * (1.0 - ta_sub89) + vec3(ta_clamp88 < 0.5 ? 0.85 : 0.8, ta_clamp88 < 0.5 ? 0.75 : 0.15, ta_clamp88 < 0.5 ? 0.2 : 0.05) * ta_sub89;
-    highp vec3 ta_vsellt92 = ta_min86 < 1.0 ? vec3(ta_clamp88 < 0.5 ? 0.15 : 0.5, ta_clamp88 < 0.5 ? 0.35 : 0.45, ta_clamp88 < 0.5 ? 0.05 : 0.05) * (1.0 - ta_sub89) + vec3(ta_clamp88 < 0.5 ? 0.5 : 0.35, ta_clamp88 < 0.5 ? 0.45 : 0.02, ta_clamp88 < 0.5 ? 0.05 : 0.02) * ta_sub89 : (ta_min86 < 2.0 ? ta_vmix90 : ta_vmix91);
-    highp vec3 ta_vscale93 = (ta_vsellt92 * (-1.0) + (ta_min86 < 1.0 ? ta_vmix90 : (ta_min86 < 2.0 ? ta_vmix91 : vec3(ta_clamp88 < 0.5 ? 0.6 : 0.9, ta_clamp88 < 0.5 ? 0.8 : 0.85, ta_clamp88 < 0.5 ? 0.3 : 0.4) * (1.0 - ta_sub89) + vec3(ta_clamp88 < 0.5 ? 0.9 : 0.9, ta_clamp88 < 0.5 ? 0.85 : 0.45, ta_clamp88 < 0.5 ? 0.4 : 0.2) * ta_sub89))) * (ta_mul85 - ta_min86);
-    highp vec3 ta_rgb7 = ta_vscale93 + ta_vsellt92;
-    return ta_rgb7;
+    highp vec3 ta_vadd81 = ta_P * 2.5 + vec3(0.5, 0.2, 0.37);
+    highp vec3 ta_vscale82 = ta_vadd81 * 2.0;
+    highp vec3 ta_vscale83 = ta_vadd81 * 4.0;
+    highp float ta_add84 = ta_snoise5(ta_vadd81.x, ta_vadd81.y, ta_vadd81.z, 0.0) + 0.5 * ta_snoise5(ta_vscale82.x, ta_vscale82.y, ta_vscale82.z, 1.0) + 0.25 * ta_snoise5(ta_vscale83.x, ta_vscale83.y, ta_vscale83.z, 2.0);
+    highp vec3 ta_vscale85 = ta_vadd81 * 8.0;
+    highp vec3 ta_vscale86 = ta_vadd81 * 16.0;
+    highp vec3 ta_vadd87 = ta_P * 3.0 + vec3(0.0, 0.0, 0.11);
+    highp vec3 ta_vscale88 = ta_vadd87 * 2.0;
+    highp vec3 ta_vscale89 = ta_vadd87 * 4.0;
+    highp float ta_add90 = abs(ta_snoise5(ta_vadd87.x, ta_vadd87.y, ta_vadd87.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale88.x, ta_vscale88.y, ta_vscale88.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale89.x, ta_vscale89.y, ta_vscale89.z, 2.0));
+    highp vec3 ta_vscale91 = ta_vadd87 * 8.0;
+    highp float ta_add92 = 0.5 + 0.5 * ta_sin6(min(max(14.0 * (ta_P.x * vec3(0.0, 1.0, 0.0).x + ta_P.y * vec3(0.0, 1.0, 0.0).y + ta_P.z * vec3(0.0, 1.0, 0.0).z + 0.3 * (ta_add90 + 0.125 * abs(ta_snoise5(ta_vscale91.x, ta_vscale91.y, ta_vscale91.z, 3.0)))), (-1e+15)), 1e+15));
+    highp float ta_add93 = 0.5 + 0.6 * (ta_add84 + 0.125 * ta_snoise5(ta_vscale85.x, ta_vscale85.y, ta_vscale85.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale86.x, ta_vscale86.y, ta_vscale86.z, 4.0)) + 0.3 * ta_add92;
+    highp float ta_mul94 = 3.0 * min(max(0.77 * ta_add93, 0.0), 1.0);
+    highp float ta_min95 = min(floor(ta_mul94), 2.0);
+    highp float ta_mul96 = min(max(ntime, 0.0), 1.0) * 2.0;
+    highp float ta_clamp97 = min(max(floor(ta_mul96), 0.0), 1.0);
+    highp float ta_sub98 = ta_mul96 - ta_clamp97;
+    highp vec3 ta_vmix99 = vec3(ta_clamp97 < 0.5 ? 0.3 : 0.75, ta_clamp97 < 0.5 ? 0.55 : 0.65, ta_clamp97 < 0.5 ? 0.1 : 0.1) * (1.0 - ta_sub98) + vec3(ta_clamp97 < 0.5 ? 0.75 : 0.6, ta_clamp97 < 0.5 ? 0.65 : 0.05, ta_clamp97 < 0.5 ? 0.1 : 0.03) * ta_sub98;
+    highp vec3 ta_vmix100 = vec3(ta_clamp97 < 0.5 ? 0.45 : 0.85, ta_clamp97 < 0.5 ? 0.7 : 0.75, ta_clamp97 < 0.5 ? 0.15 : 0.2) * (1.0 - ta_sub98) + vec3(ta_clamp97 < 0.5 ? 0.85 : 0.8, ta_clamp97 < 0.5 ? 0.75 : 0.15, ta_clamp97 < 0.5 ? 0.2 : 0.05) * ta_sub98;
+    highp vec3 ta_vsellt101 = ta_min95 < 1.0 ? vec3(ta_clamp97 < 0.5 ? 0.15 : 0.5, ta_clamp97 < 0.5 ? 0.35 : 0.45, ta_clamp97 < 0.5 ? 0.05 : 0.05) * (1.0 - ta_sub98) + vec3(ta_clamp97 < 0.5 ? 0.5 : 0.35, ta_clamp97 < 0.5 ? 0.45 : 0.02, ta_clamp97 < 0.5 ? 0.05 : 0.02) * ta_sub98 : (ta_min95 < 2.0 ? ta_vmix99 : ta_vmix100);
+    highp vec3 ta_vscale102 = (ta_vsellt101 * (-1.0) + (ta_min95 < 1.0 ? ta_vmix99 : (ta_min95 < 2.0 ? ta_vmix100 : vec3(ta_clamp97 < 0.5 ? 0.6 : 0.9, ta_clamp97 < 0.5 ? 0.8 : 0.85, ta_clamp97 < 0.5 ? 0.3 : 0.4) * (1.0 - ta_sub98) + vec3(ta_clamp97 < 0.5 ? 0.9 : 0.9, ta_clamp97 < 0.5 ? 0.85 : 0.45, ta_clamp97 < 0.5 ? 0.4 : 0.2) * ta_sub98))) * (ta_mul94 - ta_min95);
+    highp vec3 ta_rgb8 = ta_vscale102 + ta_vsellt101;
+    return ta_rgb8;
 }
 

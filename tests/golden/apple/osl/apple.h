@@ -7,118 +7,130 @@
  * name starts with ta_. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float ta_perm0(float ta_v7)
 {
-    float ta_imod7 = ta_v6 - 289.0 * floor((ta_v6 + 0.5) / 289.0);
-    float ta_mul8 = (34.0 * ta_imod7 + 10.0) * ta_imod7;
-    return ta_mul8 - 289.0 * floor((ta_mul8 + 0.5) / 289.0);
+    float ta_imod8 = ta_v7 - 289.0 * floor((ta_v7 + 0.5) / 289.0);
+    float ta_mul9 = (34.0 * ta_imod8 + 10.0) * ta_imod8;
+    return ta_mul9 - 289.0 * floor((ta_mul9 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float ta_fade1(float ta_t11)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6.0 - 15.0) + 10.0);
+    return ta_t11 * ta_t11 * ta_t11 * (ta_t11 * (ta_t11 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12, float ta_a13, float ta_b14)
+float ta_lerp2(float ta_t13, float ta_a14, float ta_b15)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16, float ta_sm17)
+float ta_cell3(float ta_v17, float ta_sm18)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289.0 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0.0 ? ta_sub19 + 289.0 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289.0;
+    float ta_add19 = floor(ta_v17) + ta_sm18;
+    float ta_sub20 = ta_add19 - 289.0 * floor(ta_add19 * 0.0034602076124567475);
+    float ta_sellt21 = ta_sub20 < 0.0 ? ta_sub20 + 289.0 : ta_sub20;
+    return ta_sellt21 < 288.5 ? ta_sellt21 : ta_sellt21 - 289.0;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22, float ta_x23, float ta_y24, float ta_z25)
+float ta_grad4(float ta_h23, float ta_x24, float ta_y25, float ta_z26)
 {
-    float ta_imod26 = ta_h22 - 16.0 * floor((ta_h22 + 0.5) / 16.0);
-    float ta_imod27 = ta_imod26 - 2.0 * floor((ta_imod26 + 0.5) / 2.0);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2.0 * floor((ta_floor29 + 0.5) / 2.0) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float ta_imod27 = ta_h23 - 16.0 * floor((ta_h23 + 0.5) / 16.0);
+    float ta_imod28 = ta_imod27 - 2.0 * floor((ta_imod27 + 0.5) / 2.0);
+    float ta_sellt29 = ta_imod27 < 7.5 ? ta_x24 : ta_y25;
+    float ta_floor30 = floor(ta_imod27 * 0.5);
+    float ta_sellt31 = ta_imod27 < 3.5 ? ta_y25 : (ta_imod27 < 11.5 ? ta_z26 : (ta_imod28 < 0.5 ? ta_x24 : ta_z26));
+    return (ta_imod28 < 0.5 ? ta_sellt29 : -ta_sellt29) + (ta_floor30 - 2.0 * floor((ta_floor30 + 0.5) / 2.0) < 0.5 ? ta_sellt31 : -ta_sellt31);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32, float ta_y33, float ta_z34, float ta_sm35)
+float ta_snoise5(float ta_x33, float ta_y34, float ta_z35, float ta_sm36)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1.0) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1.0;
-    float ta_add49 = ta_perm0(ta_add43 + 1.0) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1.0;
-    float ta_add51 = ta_perm0(ta_add46 + 1.0) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1.0;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1.0), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1.0), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1.0), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1.0), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float ta_sub37 = ta_z35 - floor(ta_z35);
+    float ta_sub38 = ta_y34 - floor(ta_y34);
+    float ta_fade39 = ta_fade1(ta_sub38);
+    float ta_sub40 = ta_x33 - floor(ta_x33);
+    float ta_fade41 = ta_fade1(ta_sub40);
+    float ta_cell42 = ta_cell3(ta_x33, ta_sm36);
+    float ta_cell43 = ta_cell3(ta_y34, ta_sm36);
+    float ta_add44 = ta_perm0(ta_cell42) + ta_cell43;
+    float ta_cell45 = ta_cell3(ta_z35, ta_sm36);
+    float ta_add46 = ta_perm0(ta_add44) + ta_cell45;
+    float ta_add47 = ta_perm0(ta_cell42 + 1.0) + ta_cell43;
+    float ta_add48 = ta_perm0(ta_add47) + ta_cell45;
+    float ta_sub49 = ta_sub40 - 1.0;
+    float ta_add50 = ta_perm0(ta_add44 + 1.0) + ta_cell45;
+    float ta_sub51 = ta_sub38 - 1.0;
+    float ta_add52 = ta_perm0(ta_add47 + 1.0) + ta_cell45;
+    float ta_sub53 = ta_sub37 - 1.0;
+    float ta_lerp54 = ta_lerp2(ta_fade39, ta_lerp2(ta_fade41, ta_grad4(ta_perm0(ta_add46 + 1.0), ta_sub40, ta_sub38, ta_sub53), ta_grad4(ta_perm0(ta_add48 + 1.0), ta_sub49, ta_sub38, ta_sub53)), ta_lerp2(ta_fade41, ta_grad4(ta_perm0(ta_add50 + 1.0), ta_sub40, ta_sub51, ta_sub53), ta_grad4(ta_perm0(ta_add52 + 1.0), ta_sub49, ta_sub51, ta_sub53)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub37), ta_lerp2(ta_fade39, ta_lerp2(ta_fade41, ta_grad4(ta_perm0(ta_add46), ta_sub40, ta_sub38, ta_sub37), ta_grad4(ta_perm0(ta_add48), ta_sub49, ta_sub38, ta_sub37)), ta_lerp2(ta_fade41, ta_grad4(ta_perm0(ta_add50), ta_sub40, ta_sub51, ta_sub37), ta_grad4(ta_perm0(ta_add52), ta_sub49, ta_sub51, ta_sub37))), ta_lerp54);
+}
+
+/* sin(x): x less k pi/2 in three parts (k the nearest integer to x 2/pi), then the sine or cosine polynomial by k mod 4 */
+float ta_sin6(float ta_x56)
+{
+    float ta_floor57 = floor(ta_x56 * 0.6366197466850281 + 0.5);
+    float ta_sub58 = ta_floor57 - 4.0 * floor(ta_floor57 * 0.25);
+    float ta_sub59 = ta_x56 - ta_floor57 * 1.5703125 - ta_floor57 * 0.0004837512969970703 - ta_floor57 * 7.549790126404332e-08;
+    float ta_mul60 = ta_sub59 * ta_sub59;
+    float ta_add61 = ta_sub59 + ta_sub59 * ta_mul60 * (ta_mul60 * (ta_mul60 * (-0.00019515295571181923) + 0.008332161232829094) + (-0.16666655242443085));
+    float ta_add62 = 1.0 - ta_mul60 * 0.5 + ta_mul60 * ta_mul60 * (ta_mul60 * (ta_mul60 * 2.44331567955669e-05 + (-0.0013887316454201937)) + 0.04166664555668831);
+    return ta_sub58 < 0.5 ? ta_add61 : (ta_sub58 < 1.5 ? ta_add62 : (ta_sub58 < 2.5 ? -ta_add61 : -ta_add62));
 }
 
 float ta_value(
     point ta_P,
     float ntime)
 {
-    point ta_vadd58 = ta_P * 2.5 + point(0.5, 0.2, 0.37);
-    point ta_vscale59 = ta_vadd58 * 2.0;
-    point ta_vscale60 = ta_vadd58 * 4.0;
-    float ta_add61 = ta_snoise5(ta_vadd58[0], ta_vadd58[1], ta_vadd58[2], 0.0) + 0.5 * ta_snoise5(ta_vscale59[0], ta_vscale59[1], ta_vscale59[2], 1.0) + 0.25 * ta_snoise5(ta_vscale60[0], ta_vscale60[1], ta_vscale60[2], 2.0);
-    point ta_vscale62 = ta_vadd58 * 8.0;
-    point ta_vscale63 = ta_vadd58 * 16.0;
-    point ta_vadd64 = ta_P * 3.0 + point(0.0, 0.0, 0.11);
-    point ta_vscale65 = ta_vadd64 * 2.0;
-    point ta_vscale66 = ta_vadd64 * 4.0;
-    float ta_add67 = abs(ta_snoise5(ta_vadd64[0], ta_vadd64[1], ta_vadd64[2], 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale65[0], ta_vscale65[1], ta_vscale65[2], 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale66[0], ta_vscale66[1], ta_vscale66[2], 2.0));
-    point ta_vscale68 = ta_vadd64 * 8.0;
-    float ta_add69 = 0.5 + 0.5 * sin(min(max(14.0 * (ta_P[0] * 0.0 + ta_P[1] * 1.0 + ta_P[2] * 0.0 + 0.3 * (ta_add67 + 0.125 * abs(ta_snoise5(ta_vscale68[0], ta_vscale68[1], ta_vscale68[2], 3.0)))), (-1e+15)), 1e+15));
-    float ta_add70 = 0.5 + 0.6 * (ta_add61 + 0.125 * ta_snoise5(ta_vscale62[0], ta_vscale62[1], ta_vscale62[2], 3.0) + 0.0625 * ta_snoise5(ta_vscale63[0], ta_vscale63[1], ta_vscale63[2], 4.0)) + 0.3 * ta_add69;
-    float ta_v55 = 0.77 * ta_add70;
-    return ta_v55;
+    point ta_vadd67 = ta_P * 2.5 + point(0.5, 0.2, 0.37);
+    point ta_vscale68 = ta_vadd67 * 2.0;
+    point ta_vscale69 = ta_vadd67 * 4.0;
+    float ta_add70 = ta_snoise5(ta_vadd67[0], ta_vadd67[1], ta_vadd67[2], 0.0) + 0.5 * ta_snoise5(ta_vscale68[0], ta_vscale68[1], ta_vscale68[2], 1.0) + 0.25 * ta_snoise5(ta_vscale69[0], ta_vscale69[1], ta_vscale69[2], 2.0);
+    point ta_vscale71 = ta_vadd67 * 8.0;
+    point ta_vscale72 = ta_vadd67 * 16.0;
+    point ta_vadd73 = ta_P * 3.0 + point(0.0, 0.0, 0.11);
+    point ta_vscale74 = ta_vadd73 * 2.0;
+    point ta_vscale75 = ta_vadd73 * 4.0;
+    float ta_add76 = abs(ta_snoise5(ta_vadd73[0], ta_vadd73[1], ta_vadd73[2], 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale74[0], ta_vscale74[1], ta_vscale74[2], 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale75[0], ta_vscale75[1], ta_vscale75[2], 2.0));
+    point ta_vscale77 = ta_vadd73 * 8.0;
+    float ta_add78 = 0.5 + 0.5 * ta_sin6(min(max(14.0 * (ta_P[0] * 0.0 + ta_P[1] * 1.0 + ta_P[2] * 0.0 + 0.3 * (ta_add76 + 0.125 * abs(ta_snoise5(ta_vscale77[0], ta_vscale77[1], ta_vscale77[2], 3.0)))), (-1e+15)), 1e+15));
+    float ta_add79 = 0.5 + 0.6 * (ta_add70 + 0.125 * ta_snoise5(ta_vscale71[0], ta_vscale71[1], ta_vscale71[2], 3.0) + 0.0625 * ta_snoise5(ta_vscale72[0], ta_vscale72[1], ta_vscale72[2], 4.0)) + 0.3 * ta_add78;
+    float ta_v64 = 0.77 * ta_add79;
+    return ta_v64;
 }
 
 color ta_color(
     point ta_P,
     float ntime)
 {
-    point ta_vadd72 = ta_P * 2.5 + point(0.5, 0.2, 0.37);
-    point ta_vscale73 = ta_vadd72 * 2.0;
-    point ta_vscale74 = ta_vadd72 * 4.0;
-    float ta_add75 = ta_snoise5(ta_vadd72[0], ta_vadd72[1], ta_vadd72[2], 0.0) + 0.5 * ta_snoise5(ta_vscale73[0], ta_vscale73[1], ta_vscale73[2], 1.0) + 0.25 * ta_snoise5(ta_vscale74[0], ta_vscale74[1], ta_vscale74[2], 2.0);
-    point ta_vscale76 = ta_vadd72 * 8.0;
-    point ta_vscale77 = ta_vadd72 * 16.0;
-    point ta_vadd78 = ta_P * 3.0 + point(0.0, 0.0, 0.11);
-    point ta_vscale79 = ta_vadd78 * 2.0;
-    point ta_vscale80 = ta_vadd78 * 4.0;
-    float ta_add81 = abs(ta_snoise5(ta_vadd78[0], ta_vadd78[1], ta_vadd78[2], 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale79[0], ta_vscale79[1], ta_vscale79[2], 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale80[0], ta_vscale80[1], ta_vscale80[2], 2.0));
-    point ta_vscale82 = ta_vadd78 * 8.0;
-    float ta_add83 = 0.5 + 0.5 * sin(min(max(14.0 * (ta_P[0] * 0.0 + ta_P[1] * 1.0 + ta_P[2] * 0.0 + 0.3 * (ta_add81 + 0.125 * abs(ta_snoise5(ta_vscale82[0], ta_vscale82[1], ta_vscale82[2], 3.0)))), (-1e+15)), 1e+15));
-    float ta_add84 = 0.5 + 0.6 * (ta_add75 + 0.125 * ta_snoise5(ta_vscale76[0], ta_vscale76[1], ta_vscale76[2], 3.0) + 0.0625 * ta_snoise5(ta_vscale77[0], ta_vscale77[1], ta_vscale77[2], 4.0)) + 0.3 * ta_add83;
-    float ta_mul85 = 3.0 * min(max(0.77 * ta_add84, 0.0), 1.0);
-    float ta_min86 = min(floor(ta_mul85), 2.0);
-    float ta_mul87 = min(max(ntime, 0.0), 1.0) * 2.0;
-    float ta_clamp88 = min(max(floor(ta_mul87), 0.0), 1.0);
-    float ta_sub89 = ta_mul87 - ta_clamp88;
-    point ta_vmix90 = point(ta_clamp88 < 0.5 ? 0.3 : 0.75, ta_clamp88 < 0.5 ? 0.55 : 0.65, ta_clamp88 < 0.5 ? 0.1 : 0.1) * (1 - ta_sub89) + point(ta_clamp88 < 0.5 ? 0.75 : 0.6, ta_clamp88 < 0.5 ? 0.65 : 0.05, ta_clamp88 < 0.5 ? 0.1 : 0.03) * ta_sub89;
-    point ta_vmix91 = point(ta_clamp88 < 0.5 ? 0.45 : 0.85, ta_clamp88 < 0.5 ? 0.7 : 0.75, ta_clamp88 < 0.5 ? 0.15 : 0.2) * (1 - ta_sub89) + point(ta_clamp88 < 0.5 ? 0.85 : 0.8, ta_clamp88 < 0.5 ? 0.75 : 0.15, ta_clamp88 < 0.5 ? 0.2 : 0.05) * ta_sub89;
-    point ta_vsellt92 = ta_min86 < 1.0 ? point(ta_clamp88 < 0.5 ? 0.15 : 0.5, ta_clamp88 < 0.5 ? 0.35 : 0.45, ta_clamp88 < 0.5 ? 0.05 : 0.05) * (1 - ta_sub89) + point(ta_clamp88 < 0.5 ? 0.5 : 0.35, ta_clamp88 < 0.5 ? 0.45 : 0.02, ta_clamp88 < 0.5 ? 0.05 : 0.02) * ta_sub89 : (ta_min86 < 2.0 ? ta_vmix90 : ta_vmix91);
-    point ta_vscale93 = (ta_vsellt92 * (-1.0) + (ta_min86 < 1.0 ? ta_vmix90 : (ta_min86 < 2.0 ? ta_vmix91 : point(ta_clamp88 < 0.5 ? 0.6 : 0.9, ta_clamp88 < 0.5 ? 0.8 : 0.85, ta_clamp88 < 0.5 ? 0.3 : 0.4) * (1 - ta_sub89) + point(ta_clamp88 < 0.5 ? 0.9 : 0.9, ta_clamp88 < 0.5 ? 0.85 : 0.45, ta_clamp88 < 0.5 ? 0.4 : 0.2) * ta_sub89))) * (ta_mul85 - ta_min86);
-    point ta_rgb56 = ta_vscale93 + ta_vsellt92;
-    color ta_c57 = color(ta_rgb56[0], ta_rgb56[1], ta_rgb56[2]);
-    return ta_c57;
+    point ta_vadd81 = ta_P * 2.5 + point(0.5, 0.2, 0.37);
+    point ta_vscale82 = ta_vadd81 * 2.0;
+    point ta_vscale83 = ta_vadd81 * 4.0;
+    float ta_add84 = ta_snoise5(ta_vadd81[0], ta_vadd81[1], ta_vadd81[2], 0.0) + 0.5 * ta_snoise5(ta_vscale82[0], ta_vscale82[1], ta_vscale82[2], 1.0) + 0.25 * ta_snoise5(ta_vscale83[0], ta_vscale83[1], ta_vscale83[2], 2.0);
+    point ta_vscale85 = ta_vadd81 * 8.0;
+    point ta_vscale86 = ta_vadd81 * 16.0;
+    point ta_vadd87 = ta_P * 3.0 + point(0.0, 0.0, 0.11);
+    point ta_vscale88 = ta_vadd87 * 2.0;
+    point ta_vscale89 = ta_vadd87 * 4.0;
+    float ta_add90 = abs(ta_snoise5(ta_vadd87[0], ta_vadd87[1], ta_vadd87[2], 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale88[0], ta_vscale88[1], ta_vscale88[2], 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale89[0], ta_vscale89[1], ta_vscale89[2], 2.0));
+    point ta_vscale91 = ta_vadd87 * 8.0;
+    float ta_add92 = 0.5 + 0.5 * ta_sin6(min(max(14.0 * (ta_P[0] * 0.0 + ta_P[1] * 1.0 + ta_P[2] * 0.0 + 0.3 * (ta_add90 + 0.125 * abs(ta_snoise5(ta_vscale91[0], ta_vscale91[1], ta_vscale91[2], 3.0)))), (-1e+15)), 1e+15));
+    float ta_add93 = 0.5 + 0.6 * (ta_add84 + 0.125 * ta_snoise5(ta_vscale85[0], ta_vscale85[1], ta_vscale85[2], 3.0) + 0.0625 * ta_snoise5(ta_vscale86[0], ta_vscale86[1], ta_vscale86[2], 4.0)) + 0.3 * ta_add92;
+    float ta_mul94 = 3.0 * min(max(0.77 * ta_add93, 0.0), 1.0);
+    float ta_min95 = min(floor(ta_mul94), 2.0);
+    float ta_mul96 = min(max(ntime, 0.0), 1.0) * 2.0;
+    float ta_clamp97 = min(max(floor(ta_mul96), 0.0), 1.0);
+    float ta_sub98 = ta_mul96 - ta_clamp97;
+    point ta_vmix99 = point(ta_clamp97 < 0.5 ? 0.3 : 0.75, ta_clamp97 < 0.5 ? 0.55 : 0.65, ta_clamp97 < 0.5 ? 0.1 : 0.1) * (1 - ta_sub98) + point(ta_clamp97 < 0.5 ? 0.75 : 0.6, ta_clamp97 < 0.5 ? 0.65 : 0.05, ta_clamp97 < 0.5 ? 0.1 : 0.03) * ta_sub98;
+    point ta_vmix100 = point(ta_clamp97 < 0.5 ? 0.45 : 0.85, ta_clamp97 < 0.5 ? 0.7 : 0.75, ta_clamp97 < 0.5 ? 0.15 : 0.2) * (1 - ta_sub98) + point(ta_clamp97 < 0.5 ? 0.85 : 0.8, ta_clamp97 < 0.5 ? 0.75 : 0.15, ta_clamp97 < 0.5 ? 0.2 : 0.05) * ta_sub98;
+    point ta_vsellt101 = ta_min95 < 1.0 ? point(ta_clamp97 < 0.5 ? 0.15 : 0.5, ta_clamp97 < 0.5 ? 0.35 : 0.45, ta_clamp97 < 0.5 ? 0.05 : 0.05) * (1 - ta_sub98) + point(ta_clamp97 < 0.5 ? 0.5 : 0.35, ta_clamp97 < 0.5 ? 0.45 : 0.02, ta_clamp97 < 0.5 ? 0.05 : 0.02) * ta_sub98 : (ta_min95 < 2.0 ? ta_vmix99 : ta_vmix100);
+    point ta_vscale102 = (ta_vsellt101 * (-1.0) + (ta_min95 < 1.0 ? ta_vmix99 : (ta_min95 < 2.0 ? ta_vmix100 : point(ta_clamp97 < 0.5 ? 0.6 : 0.9, ta_clamp97 < 0.5 ? 0.8 : 0.85, ta_clamp97 < 0.5 ? 0.3 : 0.4) * (1 - ta_sub98) + point(ta_clamp97 < 0.5 ? 0.9 : 0.9, ta_clamp97 < 0.5 ? 0.85 : 0.45, ta_clamp97 < 0.5 ? 0.4 : 0.2) * ta_sub98))) * (ta_mul94 - ta_min95);
+    point ta_rgb65 = ta_vscale102 + ta_vsellt101;
+    color ta_c66 = color(ta_rgb65[0], ta_rgb65[1], ta_rgb65[2]);
+    return ta_c66;
 }
 
