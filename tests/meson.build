@@ -195,4 +195,8 @@ if egl_dep.found() and gles_dep.found()
   test_glsl_ops = executable('test_glsl_ops', 'gl/test_glsl_ops.c',
     dependencies: [glrun_dep, texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
   test('glsl ops', test_glsl_ops, suite: 'gpu', timeout: 600)
+  # GLSL on llvmpipe against the C reference, ns per pixel (meson benchmark).
+  bench_glsl = executable('bench_glsl', 'gl/bench_glsl.c',
+    dependencies: [glrun_dep, texanim_dep, m_dep])
+  benchmark('glsl llvmpipe', bench_glsl, timeout: 600)
 endif

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "glrun.h"
 
@@ -320,8 +321,22 @@ static void flip_rows(float *rgba, int w, int h)
     }
 }
 
+static double now_seconds(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
 int gl_render(struct gl_ctx *c, const char *frag, int w, int h,
               const struct gl_uniform *u, int n, float *rgba, char *err, size_t errlen)
+{
+    return gl_render_timed(c, frag, w, h, u, n, 1, NULL, rgba, err, errlen);
+}
+
+int gl_render_timed(struct gl_ctx *c, const char *frag, int w, int h,
+                    const struct gl_uniform *u, int n, int reps, double *best, float *rgba,
+                    char *err, size_t errlen)
 {
     GLuint fs = 0, prog = 0, fbo = 0, rb = 0;
     GLint ok = GL_FALSE, max_size = 0;
@@ -409,7 +424,16 @@ int gl_render(struct gl_ctx *c, const char *frag, int w, int h,
     }
 
     glBindVertexArray(c->vao);
-    glDrawArrays(GL_TRIANGLES, 0, 6);
+    if (best)
+        *best = 0;
+    for (i = 0; i < (reps > 0 ? reps : 1); i++) {
+        double t0 = now_seconds(), t;
+        glDrawArrays(GL_TRIANGLES, 0, 6);
+        glFinish();
+        t = now_seconds() - t0;
+        if (best && (i == 0 || t < *best))
+            *best = t;
+    }
     if (check_gl("gl_render: drawing", err, errlen))
         goto done;
     /* Rows of 4 floats a pixel are always 4-byte aligned; set anyway. */

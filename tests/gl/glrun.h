@@ -62,4 +62,11 @@ struct gl_uniform {
 int gl_render(struct gl_ctx *c, const char *frag, int w, int h,
               const struct gl_uniform *u, int n, float *rgba, char *err, size_t errlen);
 
+/* The same, drawing reps times (at least once), each draw followed by
+ * glFinish; *best (when not NULL) receives the shortest draw in seconds
+ * (wall clock, compiling and reading back not counted). */
+int gl_render_timed(struct gl_ctx *c, const char *frag, int w, int h,
+                    const struct gl_uniform *u, int n, int reps, double *best, float *rgba,
+                    char *err, size_t errlen);
+
 #endif /* TA_TESTS_GLRUN_H */
