@@ -106,18 +106,6 @@ static const struct ta_clang osl_lang = {
     .native = osl_native,
 };
 
-/* A parameter's original name inside a string or comment: only safe
- * characters. */
-static void safe_text(struct ta_buf *b, const char *s)
-{
-    for (; *s; s++) {
-        char c = *s;
-        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                 c == '_' || c == '.' || c == '-' || c == ' ';
-        ta_buf_printf(b, "%c", ok ? c : '?');
-    }
-}
-
 /* The parameters: shader parameters with their metadata, or a function's
  * (",\n    float NAME" each). */
 static void print_params(struct ta_cprint *c, struct ta_buf *b, int shader)
@@ -135,7 +123,7 @@ static void print_params(struct ta_cprint *c, struct ta_buf *b, int shader)
         ta_buf_puts(b, ", float max = ");
         ta_cprint_lit(c->L, b, pp->max);
         ta_buf_puts(b, ", string help = \"");
-        safe_text(b, pp->name);
+        ta_buf_puts(b, pp->name); /* an identifier (ta_emit checks) */
         ta_buf_puts(b, "\" ]]");
     }
 }

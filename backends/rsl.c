@@ -139,17 +139,6 @@ static const struct ta_clang rsl_lang = {
     .native = rsl_native,
 };
 
-/* A parameter's original name for a comment: only safe characters. */
-static void comment_text(struct ta_buf *b, const char *s)
-{
-    for (; *s; s++) {
-        char c = *s;
-        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                 c == '_' || c == '.' || c == '-' || c == ' ';
-        ta_buf_printf(b, "%c", ok ? c : '?');
-    }
-}
-
 /* The parameters: as shader parameters (sep ";\n    ") or as uniform
  * locals of a snippet block. */
 static void print_params(struct ta_cprint *c, struct ta_buf *b, int locals)
@@ -159,7 +148,7 @@ static void print_params(struct ta_cprint *c, struct ta_buf *b, int locals)
         ta_buf_printf(b, locals ? "    uniform float %s = " : ";\n    float %s = ", c->param[i]);
         ta_buf_num(b, c->p->params[i].def);
         ta_buf_puts(b, locals ? "; /* " : " /* ");
-        comment_text(b, c->p->params[i].name);
+        ta_buf_puts(b, c->p->params[i].name); /* an identifier (ta_emit checks) */
         ta_buf_puts(b, locals ? " */\n" : " */");
     }
 }

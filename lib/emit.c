@@ -163,18 +163,7 @@ static int parse_options(const struct ta_emitter *e, const struct ta_prog *p, co
 
 static int prefix_ok(const char *s)
 {
-    size_t n = strlen(s), i;
-    if (n < 1 || n > 16)
-        return 0;
-    if (!((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z')))
-        return 0;
-    for (i = 1; i < n; i++) {
-        char c = s[i];
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-              c == '_'))
-            return 0;
-    }
-    return 1;
+    return ta_is_ident(s, 16);
 }
 
 void ta_emit_ident(const char *prefix, const char *name, char *out, size_t size)
@@ -222,6 +211,7 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
     struct ta_names names;
     struct ta_buf b;
     const char *prefix;
+    size_t k;
     int r;
     if (out) {
         out->data = NULL;
@@ -275,17 +265,10 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
     }
     /* exposed parameters name identifiers (ta_effect_expose checks them;
      * a program built otherwise is refused rather than printed) */
-    for (size_t pi = 0; pi < p->nparams; pi++) {
-        const char *nm = p->params[pi].name;
-        size_t k, n = strlen(nm);
-        int ok = n >= 1 && n <= 31 && ((nm[0] >= 'a' && nm[0] <= 'z') || (nm[0] >= 'A' && nm[0] <= 'Z'));
-        for (k = 1; ok && k < n; k++)
-            ok = (nm[k] >= 'a' && nm[k] <= 'z') || (nm[k] >= 'A' && nm[k] <= 'Z') ||
-                 (nm[k] >= '0' && nm[k] <= '9') || nm[k] == '_';
-        if (!ok)
+    for (k = 0; k < p->nparams; k++)
+        if (!ta_is_ident(p->params[k].name, 31))
             return ta_fail(err, &p->log, TA_ERR_INVAL,
-                           "exposed parameter %zu has no identifier for a name", pi);
-    }
+                           "exposed parameter %zu has no identifier for a name", k);
     if (e->single_precision) {
         /* Half an 8-bit step of noise error: 3 R 2^-24 = 1/512. */
         double R;

@@ -65,3 +65,17 @@ int ta_parse_double(const char *s, double *out, const char **end)
         *end = e;
     return 0;
 }
+
+int ta_is_ident(const char *s, size_t max)
+{
+    size_t n = strlen(s), i;
+    if (n < 1 || n > max || !((s[0] >= 'A' && s[0] <= 'Z') || (s[0] >= 'a' && s[0] <= 'z')))
+        return 0;
+    for (i = 1; i < n; i++) {
+        char c = s[i];
+        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+              c == '_'))
+            return 0;
+    }
+    return 1;
+}

@@ -38,6 +38,10 @@ void ta_log(const struct ta_logger *log, enum ta_log_level level, const char *fm
 int ta_fmt_double(char *buf, size_t size, double v);
 int ta_parse_double(const char *s, double *out, const char **end);
 
+/* 1 when s is an identifier of 1 to max characters: a letter, then
+ * letters, digits or '_' (identifier prefixes, exposed parameter names). */
+int ta_is_ident(const char *s, size_t max);
+
 /* Hash mixing for the hash-consing tables (IR builder, POV-Ray scalar
  * DAG): one step, and the bits of a double (so that -0 and 0 differ). */
 static inline uint64_t ta_hash_mix(uint64_t h, uint64_t v)

@@ -506,23 +506,16 @@ int ta_effect_bind(ta_effect *e, const char *key, const struct ta_binding *b,
 int ta_effect_expose(ta_effect *e, const char *key, const char *name, struct ta_error *err)
 {
     int i = param_of_type(e, key, TA_PARAM_FLOAT, "a number parameter", err);
-    size_t n, k;
+    size_t n;
     if (i < 0)
         return i;
     if (!name)
         return ta_fail(err, NULL, TA_ERR_INVAL, "%s.%s: NULL parameter name", e->def->info.name, key);
-    n = strlen(name);
-    if (n < 1 || n > 31 || !((name[0] >= 'A' && name[0] <= 'Z') || (name[0] >= 'a' && name[0] <= 'z')))
+    if (!ta_is_ident(name, 31))
         return ta_fail(err, NULL, TA_ERR_INVAL,
                        "%s.%s: a parameter name is a letter followed by up to 30 letters, digits "
                        "or '_'", e->def->info.name, key);
-    for (k = 1; k < n; k++) {
-        char c = name[k];
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'))
-            return ta_fail(err, NULL, TA_ERR_INVAL,
-                           "%s.%s: a parameter name is a letter followed by up to 30 letters, "
-                           "digits or '_'", e->def->info.name, key);
-    }
+    n = strlen(name);
     if (e->values[i].bound)
         return ta_fail(err, NULL, TA_ERR_STATE, "%s.%s changes over time and cannot be exposed",
                        e->def->info.name, key);
