@@ -473,6 +473,12 @@ static uint32_t snoise4_body(struct xb *b, const uint32_t *a)
 
 static uint32_t slice4_body(struct xb *b, const uint32_t *a);
 
+/* A constant as the target holds it. */
+static uint32_t kt(struct xb *b, double v)
+{
+    return K(b, b->o->single ? (double)(float)v : v);
+}
+
 /* atan2(y, x) from arithmetic and selects: a = min(|x|, |y|) / max(|x|,
  * |y|) in [0, 1], atan(a) = a P(a^2) with the coefficients below (fitted
  * here to the minimax error: 5.8e-9 on [0, 1] in exact arithmetic, a few
@@ -494,21 +500,13 @@ static uint32_t atan2_body(struct xb *b, const uint32_t *a)
     /* max(mx, the smallest normal float): 0 / that is 0 at the origin */
     t = op2(b, TA_OP_DIV, mn, op2(b, TA_OP_MAX, mx, K(b, 1.1754943508222875e-38)));
     s = op2(b, TA_OP_MUL, t, t);
-    r = K(b, b->o->single ? (double)(float)c[8] : c[8]);
+    r = kt(b, c[8]);
     for (k = 7; k >= 0; k--)
-        r = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, r, s),
-                K(b, b->o->single ? (double)(float)c[k] : c[k]));
+        r = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, r, s), kt(b, c[k]));
     r = op2(b, TA_OP_MUL, t, r);
-    r = sel(b, ax, ay, op2(b, TA_OP_SUB, K(b, b->o->single ? (double)(float)(pi / 2) : pi / 2), r),
-            r);
-    r = sel(b, x, K(b, 0), op2(b, TA_OP_SUB, K(b, b->o->single ? (double)(float)pi : pi), r), r);
+    r = sel(b, ax, ay, op2(b, TA_OP_SUB, kt(b, pi / 2), r), r);
+    r = sel(b, x, K(b, 0), op2(b, TA_OP_SUB, kt(b, pi), r), r);
     return sel(b, y, K(b, 0), op1(b, TA_OP_NEG, r), r);
-}
-
-/* A constant as the target holds it. */
-static uint32_t kt(struct xb *b, double v)
-{
-    return K(b, b->o->single ? (double)(float)v : v);
 }
 
 /* sin(x) (cos: quad = 1): k = floor(x 2/pi + 1/2), r = x - k pi/2 with pi/2

@@ -580,83 +580,77 @@ static void test_keep(void **state)
     ta_prog_destroy(&p);
 }
 
+/* The values of op(x) (op(y, x) for atan2) at n points (x, y, 0) from
+ * the op's helper (atan2_poly and trig_poly on), expanded for a float
+ * target and run in float. */
+static void helper_values(int op, size_t n, const float *px, const float *py, float *out)
+{
+    struct ta_prog *p = prog_new();
+    struct ta_ir *ir = &p->ir;
+    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), a[2], v;
+    struct ta_expand_params xp;
+    struct ta_xprog x;
+    struct ta_error err;
+    float *pz = calloc(n ? n : 1, sizeof(*pz));
+    int h = op == TA_OP_ATAN2 ? TA_XF_ATAN2 : op == TA_OP_SIN ? TA_XF_SIN
+          : op == TA_OP_COS ? TA_XF_COS : TA_XF_EXP;
+    assert_non_null(pz);
+    a[0] = ta_ir_op1(ir, op == TA_OP_ATAN2 ? TA_OP_VY : TA_OP_VX, P);
+    a[1] = ta_ir_op1(ir, TA_OP_VX, P);
+    v = ta_ir_op(ir, (enum ta_op)op, a, op == TA_OP_ATAN2 ? 2 : 1, 0, 0);
+    prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
+    memset(&xp, 0, sizeof(xp));
+    xp.single = 1;
+    xp.functions = (1u << TA_XF_COUNT) - 1;
+    xp.atan2_poly = 1;
+    xp.trig_poly = 1;
+    assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
+    assert_true((x.used >> h) & 1);
+    assert_int_equal(ta_xevalf(&x, 0, n, px, py ? py : pz, pz, NULL, NULL, NULL, out), 0);
+    free(pz);
+    ta_xprog_free(&x);
+    ta_prog_destroy(&p);
+}
+
 /* The sin and cos helpers of targets whose own are approximations (OSL),
  * run in float over |x| <= 1000: within SINCOS_ABS of the exact value (the
  * C float evaluator's sinf and cosf are as far from it as one float
- * rounding, about 6e-8). */
+ * rounding, about 6e-8); exp over [-80, 80] within 4 ulp. */
 #define SINCOS_ABS 1.2e-7
 static void test_sincos(void **state)
 {
     enum { N = 200001 };
-    static float px[N], py[N], pz[N], gs[N], gc[N];
-    double worst[2] = { 0, 0 };
+    static float px[N], got[N];
+    double worst[3] = { 0, 0, 0 };
     int f, i;
     (void)state;
-    for (i = 0; i < N; i++) {
+    for (i = 0; i < N; i++)
         px[i] = (float)((i - N / 2) * 0.01);
-        py[i] = pz[i] = 0;
-    }
     for (f = 0; f < 2; f++) {
-        struct ta_prog *p = prog_new();
-        struct ta_ir *ir = &p->ir;
-        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), v;
-        struct ta_expand_params xp;
-        struct ta_xprog x;
-        struct ta_error err;
-        v = ta_ir_op1(ir, f ? TA_OP_COS : TA_OP_SIN, ta_ir_op1(ir, TA_OP_VX, P));
-        prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
-        memset(&xp, 0, sizeof(xp));
-        xp.single = 1;
-        xp.functions = (1u << TA_XF_COUNT) - 1;
-        xp.trig_poly = 1;
-        assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
-        assert_true((x.used >> (f ? TA_XF_COS : TA_XF_SIN)) & 1);
-        assert_int_equal(ta_xevalf(&x, 0, N, px, py, pz, NULL, NULL, NULL, f ? gc : gs), 0);
+        helper_values(f ? TA_OP_COS : TA_OP_SIN, N, px, NULL, got);
         for (i = 0; i < N; i++) {
             double want = f ? cos((double)px[i]) : sin((double)px[i]);
-            double e = fabs((double)(f ? gc : gs)[i] - want);
+            double e = fabs((double)got[i] - want);
             if (!(e <= SINCOS_ABS))
                 fail_msg("%s(%.9g) = %.9g, exact %.9g", f ? "cos" : "sin", (double)px[i],
-                         (double)(f ? gc : gs)[i], want);
+                         (double)got[i], want);
             worst[f] = e > worst[f] ? e : worst[f];
         }
-        ta_xprog_free(&x);
-        ta_prog_destroy(&p);
     }
     print_message("sin, cos: %d float values each over |x| <= 1000, largest error %.3g, %.3g\n",
                   N, worst[0], worst[1]);
-    /* exp over [-80, 80]: within 4 ulp */
-    {
-        struct ta_prog *p = prog_new();
-        struct ta_ir *ir = &p->ir;
-        uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), v;
-        struct ta_expand_params xp;
-        struct ta_xprog x;
-        struct ta_error err;
-        double wu = 0;
-        for (i = 0; i < N; i++)
-            px[i] = (float)((i - N / 2) * 0.0008);
-        v = ta_ir_op1(ir, TA_OP_EXP, ta_ir_op1(ir, TA_OP_VX, P));
-        prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
-        memset(&xp, 0, sizeof(xp));
-        xp.single = 1;
-        xp.functions = (1u << TA_XF_COUNT) - 1;
-        xp.trig_poly = 1;
-        assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
-        assert_true((x.used >> TA_XF_EXP) & 1);
-        assert_int_equal(ta_xevalf(&x, 0, N, px, py, pz, NULL, NULL, NULL, gs), 0);
-        for (i = 0; i < N; i++) {
-            double want = exp((double)px[i]);
-            double e = fabs((double)gs[i] - want) / ldexp(1, ilogb(want) - 23);
-            if (!(e <= 4))
-                fail_msg("exp(%.9g) = %.9g, exact %.9g: %.1f ulp", (double)px[i], (double)gs[i],
-                         want, e);
-            wu = e > wu ? e : wu;
-        }
-        print_message("exp: %d float values over [-80, 80], largest error %.2f ulp\n", N, wu);
-        ta_xprog_free(&x);
-        ta_prog_destroy(&p);
+    for (i = 0; i < N; i++)
+        px[i] = (float)((i - N / 2) * 0.0008);
+    helper_values(TA_OP_EXP, N, px, NULL, got);
+    for (i = 0; i < N; i++) {
+        double want = exp((double)px[i]);
+        double e = fabs((double)got[i] - want) / ldexp(1, ilogb(want) - 23);
+        if (!(e <= 4))
+            fail_msg("exp(%.9g) = %.9g, exact %.9g: %.1f ulp", (double)px[i], (double)got[i],
+                     want, e);
+        worst[2] = e > worst[2] ? e : worst[2];
     }
+    print_message("exp: %d float values over [-80, 80], largest error %.2f ulp\n", N, worst[2]);
 }
 
 /* The atan2 helper of targets whose own atan is inaccurate (GLSL: llvmpipe
@@ -665,36 +659,19 @@ static void test_sincos(void **state)
  * magnitudes 1e-3..1e3. */
 static void test_atan2(void **state)
 {
-    struct ta_prog *p = prog_new();
-    struct ta_ir *ir = &p->ir;
-    uint32_t P = ta_ir_op(ir, TA_OP_P, NULL, 0, 0, 0), a[2], v;
-    struct ta_expand_params xp;
-    struct ta_xprog x;
-    struct ta_error err;
     enum { N = 41 };
-    static float px[N * N * 7], py[N * N * 7], pz[N * N * 7], got[N * N * 7];
+    static float px[N * N * 7], py[N * N * 7], got[N * N * 7];
     double worst = 0;
     size_t n = 0, i;
     int j, k, m;
     (void)state;
-    a[0] = ta_ir_op1(ir, TA_OP_VY, P);
-    a[1] = ta_ir_op1(ir, TA_OP_VX, P);
-    v = ta_ir_op(ir, TA_OP_ATAN2, a, 2, 0, 0);
-    prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
-    memset(&xp, 0, sizeof(xp));
-    xp.single = 1;
-    xp.functions = (1u << TA_XF_COUNT) - 1;
-    xp.atan2_poly = 1;
-    assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
-    assert_true((x.used >> TA_XF_ATAN2) & 1);
     for (m = -3; m <= 3; m++)
         for (j = 0; j < N; j++)
             for (k = 0; k < N; k++) {
                 px[n] = (float)((j - N / 2) * pow(10, m) / (N / 2));
-                py[n] = (float)((k - N / 2) * pow(10, m) / (N / 2));
-                pz[n++] = 0;
+                py[n++] = (float)((k - N / 2) * pow(10, m) / (N / 2));
             }
-    assert_int_equal(ta_xevalf(&x, 0, n, px, py, pz, NULL, NULL, NULL, got), 0);
+    helper_values(TA_OP_ATAN2, n, px, py, got);
     for (i = 0; i < n; i++) {
         double want = atan2((double)py[i], (double)px[i]);
         double ulp = want == 0 ? ldexp(1, -149) : ldexp(1, ilogb(want) - 23);
@@ -705,8 +682,6 @@ static void test_atan2(void **state)
         worst = e > worst ? e : worst;
     }
     print_message("atan2: %zu float values, largest error %.2f ulp\n", n, worst);
-    ta_xprog_free(&x);
-    ta_prog_destroy(&p);
 }
 
 /* Every backend has a template for every primitive op. */
