@@ -209,6 +209,17 @@ static void lit_text(const struct ta_clang *L, char *out, size_t size, double v)
     ta_buf_free(&t);
 }
 
+/* Component k of the vector named v, as text. */
+static void comp_text(const struct ta_clang *L, const char *v, int k, char *out, size_t size)
+{
+    struct ta_buf t;
+    struct vw w = { &t, L, "0", "1" };
+    ta_buf_init(&t);
+    comp(&w, v, k);
+    snprintf(out, size, "%s", t.data ? t.data : "");
+    ta_buf_free(&t);
+}
+
 int ta_cview_begin(struct ta_buf *b, const struct ta_clang *L, const struct ta_prog *p,
                    struct ta_names *names, const char *pname, const struct ta_cview_src *src,
                    struct ta_cview *v, struct ta_error *err)
@@ -239,18 +250,8 @@ int ta_cview_begin(struct ta_buf *b, const struct ta_clang *L, const struct ta_p
                                   : ";\n     * the texture point is the pixel centre on the view "
                                     "window. */\n");
         window_point(&w, p, src, names, win);
-        {
-            struct ta_buf t;
-            ta_buf_init(&t);
-            w.b = &t;
-            comp(&w, win, 0);
-            snprintf(e0, sizeof(e0), "%s", t.data ? t.data : "");
-            t.len = 0;
-            comp(&w, win, 1);
-            snprintf(e1, sizeof(e1), "%s", t.data ? t.data : "");
-            ta_buf_free(&t);
-            w.b = b;
-        }
+        comp_text(L, win, 0, e0, sizeof(e0));
+        comp_text(L, win, 1, e1, sizeof(e1));
         lit_text(L, zt, sizeof(zt), z);
         vec_decl(&w, pname, e0, e1, zt);
         return 0;

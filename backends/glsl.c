@@ -69,39 +69,19 @@ static const struct ta_clang glsl_lang = {
     .float_lits = 1,
 };
 
-/* A parameter's original name for a comment: only safe characters. */
-static void comment_text(struct ta_buf *b, const char *s)
-{
-    for (; *s; s++) {
-        char c = *s;
-        int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                 c == '_' || c == '.' || c == '-' || c == ' ';
-        ta_buf_printf(b, "%c", ok ? c : '?');
-    }
-}
-
 /* The exposed parameters: uniforms (GLSL ES has no initialisers: the
- * default is in the comment) or #defines (Shadertoy). */
+ * defaults are in the parameter block above) or #defines (Shadertoy). */
 static void print_params(struct ta_cprint *c, struct ta_buf *b, int defines)
 {
     size_t i;
     for (i = 0; i < c->p->nparams; i++) {
-        const struct ta_prog_param *pp = &c->p->params[i];
         if (defines) {
             ta_buf_printf(b, "#define %s ", c->param[i]);
-            ta_cprint_lit(c->L, b, pp->def);
-            ta_buf_puts(b, " /* ");
+            ta_cprint_lit(c->L, b, c->p->params[i].def);
+            ta_buf_puts(b, "\n");
         } else {
-            ta_buf_printf(b, "uniform highp float %s; /* default ", c->param[i]);
-            ta_buf_num(b, pp->def);
-            ta_buf_puts(b, ", ");
+            ta_buf_printf(b, "uniform highp float %s;\n", c->param[i]);
         }
-        comment_text(b, pp->name);
-        ta_buf_puts(b, " in [");
-        ta_buf_num(b, pp->min);
-        ta_buf_puts(b, ", ");
-        ta_buf_num(b, pp->max);
-        ta_buf_puts(b, "] */\n");
     }
     if (c->p->nparams)
         ta_buf_puts(b, "\n");
@@ -170,10 +150,10 @@ static int emit_glsl(const struct ta_emit_req *rq, struct ta_buf *out)
     struct ta_cprint c;
     char vf[TA_CNAME], cf[TA_CNAME], vn[TA_CNAME], cn[TA_CNAME], o[TA_CNAME];
     int res = 0;
-    size_t n = strlen(prefix);
-    if (!strcmp(prefix, "gl") || prefix[n - 1] == '_')
+    /* ("gl" is in the reserved words: gl_ names are GLSL's) */
+    if (prefix[strlen(prefix) - 1] == '_')
         return ta_fail(rq->err, &p->log, TA_ERR_INVAL,
-                       "glsl: the prefix '%s' would make names GLSL reserves (gl_..., __)",
+                       "glsl: the prefix '%s' would make names with '__', which GLSL reserves",
                        prefix);
     if (w < 1 || h < 1 || frames < 1 || w > TA_MAX_IMAGE_SIZE || h > TA_MAX_IMAGE_SIZE ||
         frames > TA_MAX_FRAMES)
@@ -360,8 +340,9 @@ static const char *const glsl_reserved[] = {
     "texelFetchOffset", "textureProjOffset", "textureLodOffset", "textureProjLod",
     "textureProjLodOffset", "textureGrad", "textureGradOffset", "textureProjGrad",
     "textureProjGradOffset", "dFdx", "dFdy", "fwidth", "main",
-    /* the generated code's own names; Shadertoy's */
-    "ntime", "mainImage", "fragColor", "fragCoord", "iResolution", "iTime", "iTimeDelta",
+    /* the prefix of GLSL's own names (gl_...); the generated code's own
+     * names; Shadertoy's */
+    "gl", "ntime", "mainImage", "fragColor", "fragCoord", "iResolution", "iTime", "iTimeDelta",
     "iFrame", "iMouse", "iDate", "iChannel0", "iChannel1", "iChannel2", "iChannel3",
     "iChannelTime", "iChannelResolution", "iSampleRate", "iFrameRate",
     NULL,

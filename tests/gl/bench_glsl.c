@@ -97,7 +97,8 @@ int main(void)
         ta_prog_destroy(&p);
         ta_scene_destroy(&s);
     }
-    printf("  geometric mean ratio GLSL/C: %.2fx\n", exp(lg / 5));
+    printf("  geometric mean ratio GLSL/C: %.2fx\n",
+           exp(lg / (double)(sizeof(scenes) / sizeof(scenes[0]))));
     gl_close(c);
     return 0;
 }

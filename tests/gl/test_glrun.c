@@ -10,6 +10,7 @@
 #include "../test_common.h"
 
 #include "glrun.h"
+#include "gl_test.h"
 
 #define W 5
 #define H 3
@@ -149,18 +150,11 @@ static void test_bad_arguments(void **state)
 
 int main(void)
 {
-    char err[512] = "";
-    struct gl_ctx *c = gl_open(err, sizeof(err));
-    int need, failed;
+    int code, failed;
+    struct gl_ctx *c = gl_test_open(&code);
     if (!c)
-        fprintf(stderr, "%s\n", err);
-    need = test_require("gl", c != NULL);
-    if (need) {
-        gl_close(c);
-        return need;
-    }
-    fprintf(stderr, "GL_RENDERER %s, GL_VERSION %s, highp float %d bits\n",
-            gl_renderer(c), gl_version(c), gl_highp_bits(c));
+        return code;
+    fprintf(stderr, "highp float %d bits\n", gl_highp_bits(c));
     {
         const struct CMUnitTest tests[] = {
             cmocka_unit_test_prestate(test_precision, c),

@@ -24,6 +24,7 @@
 #include "../test_common.h"
 
 #include "glrun.h"
+#include "gl_test.h"
 #include "texanim/texanim.h"
 
 #define S 128
@@ -289,17 +290,10 @@ static void test_exposed(void **state)
 
 int main(void)
 {
-    char err[512] = "";
-    struct gl_ctx *c = gl_open(err, sizeof(err));
-    int need, failed;
+    int code, failed;
+    struct gl_ctx *c = gl_test_open(&code);
     if (!c)
-        fprintf(stderr, "%s\n", err);
-    need = test_require("gl", c != NULL);
-    if (need) {
-        gl_close(c);
-        return need;
-    }
-    fprintf(stderr, "GL_RENDERER %s, GL_VERSION %s\n", gl_renderer(c), gl_version(c));
+        return code;
     {
         const struct CMUnitTest tests[] = {
             cmocka_unit_test_prestate(test_presets, c),

@@ -24,6 +24,7 @@
 #include "../test_prog.h"
 
 #include "glrun.h"
+#include "gl_test.h"
 #include "glsl.h"
 #include "texanim/texanim.h"
 
@@ -140,16 +141,10 @@ static void test_ops(void **state)
 
 int main(void)
 {
-    char err[512] = "";
-    struct gl_ctx *c = gl_open(err, sizeof(err));
-    int need, failed;
+    int code, failed;
+    struct gl_ctx *c = gl_test_open(&code);
     if (!c)
-        fprintf(stderr, "%s\n", err);
-    need = test_require("gl", c != NULL);
-    if (need) {
-        gl_close(c);
-        return need;
-    }
+        return code;
     {
         const struct CMUnitTest tests[] = {
             cmocka_unit_test_prestate(test_ops, c),
