@@ -95,6 +95,7 @@ void ta_glsl_expand_params(struct ta_expand_params *xp)
     xp->atan2_poly = 1; /* llvmpipe's atan(y, x) is 50 ulp off near 45 degrees */
     xp->trig_poly = 1;  /* and its exp: whirlpool 1.3e-5 from the C float evaluator
                          * with it, 7.9e-6 with the expansion's */
+    xp->pow_poly = 1;   /* and its pow is exp2(y log2 x): 9 ulp on |x|, |y| <= 4 */
 }
 
 /* "highp float NAME(highp vec3 P, highp float ntime) { ... return R; }" */

@@ -73,6 +73,9 @@ static const struct {
     [TA_XF_EXP] = { "exp", "exp(x): k the nearest integer to x / ln 2, the polynomial of x - k ln 2 "
                            "(ln 2 in two parts) times 2^k built from the bits of k",
                     1, { "x" } },
+    [TA_XF_POW] = { "pow", "pow(x, y) = 2^(y log2 x): x = m 2^e exactly (m in [sqrt 1/2, sqrt 2]), "
+                    "y e in exact parts, log2 m by the atanh series, 2^w by a polynomial", 2,
+                    { "x", "y" } },
     [TA_XF_ATAN2] = { "atan2", "atan2(y, x): the octant's atan(min / max) as an odd polynomial of "
                                "degree 17, then reflected",
                       2, { "y", "x" } },
@@ -580,9 +583,109 @@ static uint32_t exp_body(struct xb *b, uint32_t x)
     return s;
 }
 
+/* pow(x, y) = 2^t, t = y log2 |x|, for a target whose own pow loses the
+ * exponent of x in float. x = m 2^e by exact scalings (selects over the
+ * bits of e, down to the smallest subnormal), m in [sqrt(1/2), sqrt(2)];
+ * y = yh + yl with yh = y rounded to a multiple of 2^-8, so that yh e is
+ * exact for |y| < 256 (beyond, 2^t is 0 or infinite unless e = 0, and
+ * then nothing is lost); log2 m = 2/ln 2 atanh(s), s = (m - 1) / (m + 1),
+ * |s| <= 0.1716, by its series to s^9. t = n + w with n an integer (the
+ * integer parts of yh e and of the rest taken off exactly) and w in
+ * [-1/2, 1/2]; 2^w by its Taylor polynomial to w^7, times 2^n (clamped to
+ * [-151, 129]: 0 and infinity) over the bits of n. The error grows with
+ * |y log2 m| <= |y| / 2 only, not with the size of e. x = 0 gives 0 for
+ * y > 0, 1 for y = 0, infinity for y < 0; x < 0 gives |x|^y, negated
+ * for an odd integer y (C's pow is NaN for x < 0 and non-integer y). */
+static uint32_t pow_body(struct xb *b, uint32_t x, uint32_t y)
+{
+    static const double ln2 = 0.6931471805599453;
+    uint32_t ax = op1(b, TA_OP_ABS, x), m = ax, e = K(b, 0), f, s, z, q, lm;
+    uint32_t yh, yl, A, nA, C, nC, u, n, w, p, r, yi, odd;
+    static const int up[8] = { 64, 64, 32, 16, 8, 4, 2, 1 };
+    double c;
+    int j;
+    for (j = 6; j >= 0; j--) { /* m >= 2^(2^j): m 2^-(2^j), e + 2^j; then m < 2 */
+        int k = 1 << j;
+        uint32_t lt = K(b, ldexp(1, k));
+        e = sel(b, m, lt, e, op2(b, TA_OP_ADD, e, K(b, k)));
+        m = sel(b, m, lt, m, op2(b, TA_OP_MUL, m, K(b, ldexp(1, -k))));
+    }
+    for (j = 0; j < 8; j++) { /* m < 2^(1 - 2^j): m 2^(2^j), e - 2^j; then m >= 1 */
+        int k = up[j];
+        uint32_t lt = K(b, ldexp(1, 1 - k));
+        e = sel(b, m, lt, op2(b, TA_OP_SUB, e, K(b, k)), e);
+        m = sel(b, m, lt, op2(b, TA_OP_MUL, m, K(b, ldexp(1, k))), m);
+    }
+    c = (double)(float)1.4142135623730951;
+    e = sel(b, K(b, c), m, op2(b, TA_OP_ADD, e, K(b, 1)), e);
+    m = sel(b, K(b, c), m, op2(b, TA_OP_MUL, m, K(b, 0.5)), m);
+    /* x = 0: m 1 (log2 m = 0) and e -1000, so that 2^t is 0, 1 or infinite */
+    e = sel(b, K(b, 0), ax, e, K(b, -1000));
+    m = sel(b, K(b, 0), ax, m, K(b, 1));
+    f = op2(b, TA_OP_SUB, m, K(b, 1)); /* exact: m in [1/2, 2] */
+    s = op2(b, TA_OP_DIV, f, op2(b, TA_OP_ADD, m, K(b, 1)));
+    z = op2(b, TA_OP_MUL, s, s);
+    q = kt(b, 1.0 / 9);
+    q = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, q, z), kt(b, 1.0 / 7));
+    q = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, q, z), kt(b, 1.0 / 5));
+    q = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, q, z), kt(b, 1.0 / 3));
+    q = op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, s, z), q);
+    lm = op2(b, TA_OP_MUL, op2(b, TA_OP_ADD, s, q), kt(b, 2 / ln2));
+    /* t = yh e + (yl e + y log2 m), yh e exact, its integer part taken off */
+    yh = op2(b, TA_OP_MUL, op1(b, TA_OP_FLOOR, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, y, K(b, 256)),
+                                                   K(b, 0.5))),
+             K(b, 1.0 / 256));
+    yl = op2(b, TA_OP_SUB, y, yh);
+    A = op2(b, TA_OP_MUL, yh, e);
+    nA = op1(b, TA_OP_FLOOR, A);
+    C = op2(b, TA_OP_MUL, y, lm);
+    nC = op1(b, TA_OP_FLOOR, op2(b, TA_OP_ADD, C, K(b, 0.5)));
+    u = op2(b, TA_OP_ADD, op2(b, TA_OP_ADD, op2(b, TA_OP_SUB, A, nA), op2(b, TA_OP_MUL, yl, e)),
+            op2(b, TA_OP_SUB, C, nC));
+    n = op1(b, TA_OP_FLOOR, op2(b, TA_OP_ADD, u, K(b, 0.5)));
+    w = op2(b, TA_OP_SUB, u, n);
+    n = op2(b, TA_OP_ADD, op2(b, TA_OP_ADD, n, nA), nC);
+    n = op2(b, TA_OP_MIN, op2(b, TA_OP_MAX, n, K(b, -151)), K(b, 129));
+    /* 2^w = sum (w ln 2)^k / k!, k <= 7 */
+    p = kt(b, pow(ln2, 7) / 5040);
+    for (j = 6; j >= 1; j--) {
+        double fact = 1;
+        int i;
+        for (i = 2; i <= j; i++)
+            fact *= i;
+        p = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, p, w), kt(b, pow(ln2, j) / fact));
+    }
+    p = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, p, w), K(b, 1));
+    /* n in 128..129: 2^(n - 127) into p, then n = 127 */
+    p = op2(b, TA_OP_MUL, p, sel(b, K(b, 127), n, sel(b, K(b, 128), n, K(b, 4), K(b, 2)), K(b, 1)));
+    n = op2(b, TA_OP_MIN, n, K(b, 127));
+    {
+        uint32_t a = op1(b, TA_OP_ABS, n);
+        r = p;
+        for (j = 0; j < 8; j++) {
+            /* bit j of |n|: floor(|n| 2^-j) mod 2, exact; smaller factors first, so a
+             * subnormal result is rounded once */
+            uint32_t aj = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, a, K(b, ldexp(1, -j))));
+            uint32_t bj = op2(b, TA_OP_SUB, aj, op2(b, TA_OP_MUL, K(b, 2),
+                                                   op1(b, TA_OP_FLOOR,
+                                                       op2(b, TA_OP_MUL, aj, K(b, 0.5)))));
+            uint32_t fj = sel(b, n, K(b, 0), K(b, ldexp(1, -(1 << j))),
+                              K(b, j < 7 ? ldexp(1, 1 << j) : 1));
+            r = op2(b, TA_OP_MUL, r, sel(b, bj, K(b, 0.5), K(b, 1), fj));
+        }
+    }
+    /* x < 0 and y an odd integer: -|x|^y */
+    yi = op1(b, TA_OP_FLOOR, y);
+    odd = op2(b, TA_OP_SUB, yi, op2(b, TA_OP_MUL, K(b, 2),
+                                    op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, yi, K(b, 0.5)))));
+    odd = sel(b, yi, y, K(b, 0), odd); /* y not an integer: 0 */
+    return sel(b, x, K(b, 0), sel(b, odd, K(b, 0.5), r, op1(b, TA_OP_NEG, r)), r);
+}
+
 static uint32_t helper_body(struct xb *b, enum ta_xhelper h, const uint32_t *a)
 {
     switch (h) {
+    case TA_XF_POW: return pow_body(b, a[0], a[1]);
     case TA_XF_EXP: return exp_body(b, a[0]);
     case TA_XF_SIN: return sincos_body(b, a[0], 0);
     case TA_XF_COS: return sincos_body(b, a[0], 1);
@@ -1055,6 +1158,10 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
         if (b->o->atan2_poly)
             return helper(b, TA_XF_ATAN2, a);
         break;
+    case TA_OP_POW:
+        if (b->o->pow_poly)
+            return helper(b, TA_XF_POW, a);
+        break;
     case TA_OP_SIN:
     case TA_OP_COS:
     case TA_OP_EXP:
@@ -1070,7 +1177,7 @@ static uint32_t expand_node(struct xb *b, const struct ta_node *n, const uint32_
     case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
     case TA_OP_ADD: case TA_OP_SUB: case TA_OP_MUL: case TA_OP_DIV: case TA_OP_NEG:
     case TA_OP_MIN: case TA_OP_MAX: case TA_OP_ABS: case TA_OP_FLOOR: case TA_OP_MOD: case TA_OP_IMOD: case TA_OP_REM:
-    case TA_OP_SQRT: case TA_OP_POW:
+    case TA_OP_SQRT:
     case TA_OP_CLAMP: case TA_OP_MIX: case TA_OP_STEP: case TA_OP_SMOOTHSTEP:
     case TA_OP_SELLT: case TA_OP_SEL3: case TA_OP_WMUL: case TA_OP_VEC:
     case TA_OP_VADD: case TA_OP_VSUB: case TA_OP_VMUL: case TA_OP_VSCALE:

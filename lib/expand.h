@@ -47,6 +47,7 @@ enum ta_xhelper {
     TA_XF_SIN,     /* sin(x) by quadrant reduction and polynomials */
     TA_XF_COS,     /* cos(x), the same */
     TA_XF_EXP,     /* exp(x) by reduction to [-ln2/2, ln2/2], a polynomial and 2^k */
+    TA_XF_POW,     /* pow(x, y) as 2^(y log2 x) with the exponent of x split off exactly */
     TA_XF_COUNT
 };
 
@@ -73,6 +74,9 @@ struct ta_expand_params {
     int trig_poly;      /* SIN, COS and EXP as helpers TA_XF_SIN, TA_XF_COS and TA_XF_EXP,
                          * for a target whose own are approximations (OSL's: 15, 80 and
                          * 90 ulp) */
+    int pow_poly;       /* POW as helper TA_XF_POW, for a target whose pow is
+                         * exp2(y log2 x) in float (llvmpipe and SwiftShader: 9 and 10 ulp
+                         * on |x| <= 4, |y| <= 4) */
 };
 
 #define TA_XOUT_COLOR 1

@@ -41,16 +41,18 @@ struct cfg {
 
 /* Double targets and double evaluations of every form. */
 static const struct cfg dcfg[] = {
-    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1, 0, 0 } },
-    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1, 0, 0 } },
-    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
-    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
+    { "scalar, select gradients, noise functions (POV-Ray)", { 0, 1, 1, NOISEFN, 0, 0, { 0, 0, 0 }, 0, 1, 0, 0, 0 } },
+    { "vector, bit gradients, every helper a function", { 0, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 1, 0, 0, 0 } },
+    { "vector, bit gradients, inline", { 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0, 0 } },
+    { "scalar, bit gradients, every helper a function", { 0, 0, 1, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0, 0 } },
 };
 
 /* Float targets. */
 static const struct cfg fcfg[] = {
-    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
-    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0 } },
+    { "float: vector, bit gradients, every helper a function (RSL)", { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0, 0 } },
+    { "float: scalar, select gradients, inline", { 1, 1, 1, 0, 0, 0, { 0, 0, 0 }, 0, 0, 0, 0, 0 } },
+    { "float: vector, every helper a function, atan2, sin, cos, exp, pow as helpers (GLSL)",
+      { 1, 0, 0, ALLFN, 0, 0, { 0, 0, 0 }, 0, 0, 1, 1, 1 } },
 };
 
 static int same(double a, double b)
@@ -592,18 +594,24 @@ static void helper_values(int op, size_t n, const float *px, const float *py, fl
     struct ta_xprog x;
     struct ta_error err;
     float *pz = calloc(n ? n : 1, sizeof(*pz));
-    int h = op == TA_OP_ATAN2 ? TA_XF_ATAN2 : op == TA_OP_SIN ? TA_XF_SIN
-          : op == TA_OP_COS ? TA_XF_COS : TA_XF_EXP;
+    int two = op == TA_OP_ATAN2 || op == TA_OP_POW;
+    int h = op == TA_OP_ATAN2 ? TA_XF_ATAN2 : op == TA_OP_POW ? TA_XF_POW
+          : op == TA_OP_SIN ? TA_XF_SIN : op == TA_OP_COS ? TA_XF_COS : TA_XF_EXP;
     assert_non_null(pz);
     a[0] = ta_ir_op1(ir, op == TA_OP_ATAN2 ? TA_OP_VY : TA_OP_VX, P);
     a[1] = ta_ir_op1(ir, TA_OP_VX, P);
-    v = ta_ir_op(ir, (enum ta_op)op, a, op == TA_OP_ATAN2 ? 2 : 1, 0, 0);
+    if (op == TA_OP_POW) { /* pow(x, y) */
+        a[0] = ta_ir_op1(ir, TA_OP_VX, P);
+        a[1] = ta_ir_op1(ir, TA_OP_VY, P);
+    }
+    v = ta_ir_op(ir, (enum ta_op)op, a, two ? 2 : 1, 0, 0);
     prog_finish(p, ta_ir_op3(ir, TA_OP_VEC, v, v, v), v);
     memset(&xp, 0, sizeof(xp));
     xp.single = 1;
     xp.functions = (1u << TA_XF_COUNT) - 1;
     xp.atan2_poly = 1;
     xp.trig_poly = 1;
+    xp.pow_poly = 1;
     assert_int_equal(ta_expand(&x, p, &xp, &err), 0);
     assert_true((x.used >> h) & 1);
     assert_int_equal(ta_xevalf(&x, 0, n, px, py ? py : pz, pz, NULL, NULL, NULL, out), 0);
@@ -684,6 +692,69 @@ static void test_atan2(void **state)
     print_message("atan2: %zu float values, largest error %.2f ulp\n", n, worst);
 }
 
+/* The pow helper of targets whose own pow is exp2(y log2 x) in float
+ * (GLSL on llvmpipe and SwiftShader), run in float against the exact
+ * value: within 4 ulp for |y| <= 4 at every size of x (its error grows
+ * with |y log2 m|, m the mantissa of x in [sqrt 1/2, sqrt 2], not with
+ * the exponent of x: 5.8 ulp at |y| <= 8), on x = 2^(k/16 + i/64) (k/16
+ * in [-148, 127], i in 0..3) times y in [-4, 4] where the result is a normal
+ * float, and on the time functions' range, x in [0, 1] in steps of
+ * 2^-12, y in (0, 4] (power: t^p); the
+ * edges: x = 0 (0, 1, infinity), x < 0 with an integer y (the sign),
+ * overflow to infinity and underflow to 0. */
+static void test_pow(void **state)
+{
+    enum { NX = 275 * 16 + 1, NY = 65, NT = 4097, NT_Y = 64 };
+    static float px[NX * NY + NT * NT_Y], py[NX * NY + NT * NT_Y];
+    static float got[NX * NY + NT * NT_Y];
+    static const float ex[][3] = {
+        { 0, 2, 0 }, { 0, 0, 1 }, { 0, -1, INFINITY }, { -2, 3, -8 }, { -2, 2, 4 },
+        { -0.5f, -3, -8 }, { 2, 128, INFINITY }, { 4, 64.5f, INFINITY }, { 2, -150, 0 },
+        { 1, 1e30f, 1 }, { 0.5f, 127, 0x1p-127f }, { 2, -149, 0x1p-149f },
+    };
+    float ax[TA_ARRAY_SIZE(ex)], ay[TA_ARRAY_SIZE(ex)], ag[TA_ARRAY_SIZE(ex)];
+    double worst = 0, worst_t = 0;
+    size_t n = 0, i;
+    int j, k;
+    (void)state;
+    for (k = 0; k < NX; k++)
+        for (j = 0; j < NY; j++) {
+            px[n] = (float)exp2((k - 148 * 16) / 16.0 + 1.0 / 64 * (j % 4));
+            py[n++] = (float)((j - NY / 2) * 0.125);
+        }
+    for (k = 0; k < NT; k++)
+        for (j = 1; j <= NT_Y; j++) {
+            px[n] = (float)(k / 4096.0);
+            py[n++] = (float)(j * 0.0625);
+        }
+    helper_values(TA_OP_POW, n, px, py, got);
+    for (i = 0; i < n; i++) {
+        double want = pow((double)px[i], (double)py[i]), e;
+        if (!(fabs(want) >= 0x1p-126 && fabs(want) <= 0x1.fffffep127))
+            continue; /* subnormal, 0 or infinite: the edges below */
+        e = fabs((double)got[i] - want) / ldexp(1, ilogb(want) - 23);
+        if (!(e <= 4))
+            fail_msg("pow(%.9g, %.9g) = %.9g, exact %.9g: %.1f ulp", (double)px[i],
+                     (double)py[i], (double)got[i], want, e);
+        if (i < (size_t)NX * NY)
+            worst = e > worst ? e : worst;
+        else
+            worst_t = e > worst_t ? e : worst_t;
+    }
+    for (i = 0; i < TA_ARRAY_SIZE(ex); i++) {
+        ax[i] = ex[i][0];
+        ay[i] = ex[i][1];
+    }
+    helper_values(TA_OP_POW, TA_ARRAY_SIZE(ex), ax, ay, ag);
+    for (i = 0; i < TA_ARRAY_SIZE(ex); i++)
+        if (!(ag[i] == ex[i][2]))
+            fail_msg("pow(%.9g, %.9g) = %.9g, not %.9g", (double)ax[i], (double)ay[i],
+                     (double)ag[i], (double)ex[i][2]);
+    print_message("pow: %d float values, x = 2^-148..2^127, |y| <= 4: largest error %.2f ulp; "
+                  "%d on x in [0, 1], y in (0, 4]: %.2f ulp\n",
+                  NX * NY, worst, NT * NT_Y, worst_t);
+}
+
 /* Every backend has a template for every primitive op. */
 static void test_templates(void **state)
 {
@@ -714,6 +785,7 @@ int main(void)
         cmocka_unit_test(test_only_primitives),
         cmocka_unit_test(test_keep),
         cmocka_unit_test(test_atan2),
+        cmocka_unit_test(test_pow),
         cmocka_unit_test(test_sincos),
         cmocka_unit_test(test_templates),
     };

@@ -5,113 +5,178 @@
  * Colour is sRGB-encoded, as the 8-bit PNGs of texanim render. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-highp float ta_perm0(highp float ta_v14)
+highp float ta_perm0(highp float ta_v15)
 {
-    highp float ta_imod15 = ta_v14 - 289.0 * floor((ta_v14 + 0.5) / 289.0);
-    highp float ta_mul16 = (34.0 * ta_imod15 + 10.0) * ta_imod15;
-    return ta_mul16 - 289.0 * floor((ta_mul16 + 0.5) / 289.0);
+    highp float ta_imod16 = ta_v15 - 289.0 * floor((ta_v15 + 0.5) / 289.0);
+    highp float ta_mul17 = (34.0 * ta_imod16 + 10.0) * ta_imod16;
+    return ta_mul17 - 289.0 * floor((ta_mul17 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-highp float ta_fade1(highp float ta_t18)
+highp float ta_fade1(highp float ta_t19)
 {
-    return ta_t18 * ta_t18 * ta_t18 * (ta_t18 * (ta_t18 * 6.0 - 15.0) + 10.0);
+    return ta_t19 * ta_t19 * ta_t19 * (ta_t19 * (ta_t19 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-highp float ta_lerp2(highp float ta_t20, highp float ta_a21, highp float ta_b22)
+highp float ta_lerp2(highp float ta_t21, highp float ta_a22, highp float ta_b23)
 {
-    return ta_a21 + ta_t20 * (ta_b22 - ta_a21);
+    return ta_a22 + ta_t21 * (ta_b23 - ta_a22);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-highp float ta_cell3(highp float ta_v24, highp float ta_sm25)
+highp float ta_cell3(highp float ta_v25, highp float ta_sm26)
 {
-    highp float ta_add26 = floor(ta_v24) + ta_sm25;
-    highp float ta_sub27 = ta_add26 - 289.0 * floor(ta_add26 * 0.0034602076124567475);
-    highp float ta_sellt28 = ta_sub27 < 0.0 ? ta_sub27 + 289.0 : ta_sub27;
-    return ta_sellt28 < 288.5 ? ta_sellt28 : ta_sellt28 - 289.0;
+    highp float ta_add27 = floor(ta_v25) + ta_sm26;
+    highp float ta_sub28 = ta_add27 - 289.0 * floor(ta_add27 * 0.0034602076124567475);
+    highp float ta_sellt29 = ta_sub28 < 0.0 ? ta_sub28 + 289.0 : ta_sub28;
+    return ta_sellt29 < 288.5 ? ta_sellt29 : ta_sellt29 - 289.0;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-highp float ta_grad4(highp float ta_h30, highp float ta_x31, highp float ta_y32, highp float ta_z33)
+highp float ta_grad4(highp float ta_h31, highp float ta_x32, highp float ta_y33, highp float ta_z34)
 {
-    highp float ta_imod34 = ta_h30 - 16.0 * floor((ta_h30 + 0.5) / 16.0);
-    highp float ta_imod35 = ta_imod34 - 2.0 * floor((ta_imod34 + 0.5) / 2.0);
-    highp float ta_sellt36 = ta_imod34 < 7.5 ? ta_x31 : ta_y32;
-    highp float ta_floor37 = floor(ta_imod34 * 0.5);
-    highp float ta_sellt38 = ta_imod34 < 3.5 ? ta_y32 : (ta_imod34 < 11.5 ? ta_z33 : (ta_imod35 < 0.5 ? ta_x31 : ta_z33));
-    return (ta_imod35 < 0.5 ? ta_sellt36 : -ta_sellt36) + (ta_floor37 - 2.0 * floor((ta_floor37 + 0.5) / 2.0) < 0.5 ? ta_sellt38 : -ta_sellt38);
+    highp float ta_imod35 = ta_h31 - 16.0 * floor((ta_h31 + 0.5) / 16.0);
+    highp float ta_imod36 = ta_imod35 - 2.0 * floor((ta_imod35 + 0.5) / 2.0);
+    highp float ta_sellt37 = ta_imod35 < 7.5 ? ta_x32 : ta_y33;
+    highp float ta_floor38 = floor(ta_imod35 * 0.5);
+    highp float ta_sellt39 = ta_imod35 < 3.5 ? ta_y33 : (ta_imod35 < 11.5 ? ta_z34 : (ta_imod36 < 0.5 ? ta_x32 : ta_z34));
+    return (ta_imod36 < 0.5 ? ta_sellt37 : -ta_sellt37) + (ta_floor38 - 2.0 * floor((ta_floor38 + 0.5) / 2.0) < 0.5 ? ta_sellt39 : -ta_sellt39);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-highp float ta_snoise5(highp float ta_x40, highp float ta_y41, highp float ta_z42, highp float ta_sm43)
+highp float ta_snoise5(highp float ta_x41, highp float ta_y42, highp float ta_z43, highp float ta_sm44)
 {
-    highp float ta_sub44 = ta_z42 - floor(ta_z42);
-    highp float ta_sub45 = ta_y41 - floor(ta_y41);
-    highp float ta_fade46 = ta_fade1(ta_sub45);
-    highp float ta_sub47 = ta_x40 - floor(ta_x40);
-    highp float ta_fade48 = ta_fade1(ta_sub47);
-    highp float ta_cell49 = ta_cell3(ta_x40, ta_sm43);
-    highp float ta_cell50 = ta_cell3(ta_y41, ta_sm43);
-    highp float ta_add51 = ta_perm0(ta_cell49) + ta_cell50;
-    highp float ta_cell52 = ta_cell3(ta_z42, ta_sm43);
-    highp float ta_add53 = ta_perm0(ta_add51) + ta_cell52;
-    highp float ta_add54 = ta_perm0(ta_cell49 + 1.0) + ta_cell50;
-    highp float ta_add55 = ta_perm0(ta_add54) + ta_cell52;
-    highp float ta_sub56 = ta_sub47 - 1.0;
-    highp float ta_add57 = ta_perm0(ta_add51 + 1.0) + ta_cell52;
-    highp float ta_sub58 = ta_sub45 - 1.0;
-    highp float ta_add59 = ta_perm0(ta_add54 + 1.0) + ta_cell52;
-    highp float ta_sub60 = ta_sub44 - 1.0;
-    highp float ta_lerp61 = ta_lerp2(ta_fade46, ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add53 + 1.0), ta_sub47, ta_sub45, ta_sub60), ta_grad4(ta_perm0(ta_add55 + 1.0), ta_sub56, ta_sub45, ta_sub60)), ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add57 + 1.0), ta_sub47, ta_sub58, ta_sub60), ta_grad4(ta_perm0(ta_add59 + 1.0), ta_sub56, ta_sub58, ta_sub60)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub44), ta_lerp2(ta_fade46, ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add53), ta_sub47, ta_sub45, ta_sub44), ta_grad4(ta_perm0(ta_add55), ta_sub56, ta_sub45, ta_sub44)), ta_lerp2(ta_fade48, ta_grad4(ta_perm0(ta_add57), ta_sub47, ta_sub58, ta_sub44), ta_grad4(ta_perm0(ta_add59), ta_sub56, ta_sub58, ta_sub44))), ta_lerp61);
+    highp float ta_sub45 = ta_z43 - floor(ta_z43);
+    highp float ta_sub46 = ta_y42 - floor(ta_y42);
+    highp float ta_fade47 = ta_fade1(ta_sub46);
+    highp float ta_sub48 = ta_x41 - floor(ta_x41);
+    highp float ta_fade49 = ta_fade1(ta_sub48);
+    highp float ta_cell50 = ta_cell3(ta_x41, ta_sm44);
+    highp float ta_cell51 = ta_cell3(ta_y42, ta_sm44);
+    highp float ta_add52 = ta_perm0(ta_cell50) + ta_cell51;
+    highp float ta_cell53 = ta_cell3(ta_z43, ta_sm44);
+    highp float ta_add54 = ta_perm0(ta_add52) + ta_cell53;
+    highp float ta_add55 = ta_perm0(ta_cell50 + 1.0) + ta_cell51;
+    highp float ta_add56 = ta_perm0(ta_add55) + ta_cell53;
+    highp float ta_sub57 = ta_sub48 - 1.0;
+    highp float ta_add58 = ta_perm0(ta_add52 + 1.0) + ta_cell53;
+    highp float ta_sub59 = ta_sub46 - 1.0;
+    highp float ta_add60 = ta_perm0(ta_add55 + 1.0) + ta_cell53;
+    highp float ta_sub61 = ta_sub45 - 1.0;
+    highp float ta_lerp62 = ta_lerp2(ta_fade47, ta_lerp2(ta_fade49, ta_grad4(ta_perm0(ta_add54 + 1.0), ta_sub48, ta_sub46, ta_sub61), ta_grad4(ta_perm0(ta_add56 + 1.0), ta_sub57, ta_sub46, ta_sub61)), ta_lerp2(ta_fade49, ta_grad4(ta_perm0(ta_add58 + 1.0), ta_sub48, ta_sub59, ta_sub61), ta_grad4(ta_perm0(ta_add60 + 1.0), ta_sub57, ta_sub59, ta_sub61)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub45), ta_lerp2(ta_fade47, ta_lerp2(ta_fade49, ta_grad4(ta_perm0(ta_add54), ta_sub48, ta_sub46, ta_sub45), ta_grad4(ta_perm0(ta_add56), ta_sub57, ta_sub46, ta_sub45)), ta_lerp2(ta_fade49, ta_grad4(ta_perm0(ta_add58), ta_sub48, ta_sub59, ta_sub45), ta_grad4(ta_perm0(ta_add60), ta_sub57, ta_sub59, ta_sub45))), ta_lerp62);
+}
+
+/* pow(x, y) = 2^(y log2 x): x = m 2^e exactly (m in [sqrt 1/2, sqrt 2]), y e in exact parts, log2 m by the atanh series, 2^w by a polynomial */
+highp float ta_pow6(highp float ta_x64, highp float ta_y65)
+{
+    highp float ta_floor66 = floor(ta_y65);
+    highp float ta_mul67 = floor(ta_y65 * 256.0 + 0.5) * 0.00390625;
+    highp float ta_abs68 = abs(ta_x64);
+    highp float ta_sellt69 = ta_abs68 < 1.8446744073709552e+19 ? ta_abs68 : ta_abs68 * 5.421010862427522e-20;
+    highp float ta_sellt70 = ta_sellt69 < 4294967296.0 ? ta_sellt69 : ta_sellt69 * 2.3283064365386963e-10;
+    highp float ta_sellt71 = ta_sellt70 < 65536.0 ? ta_sellt70 : ta_sellt70 * 1.52587890625e-05;
+    highp float ta_sellt72 = ta_sellt71 < 256.0 ? ta_sellt71 : ta_sellt71 * 0.00390625;
+    highp float ta_sellt73 = ta_sellt72 < 16.0 ? ta_sellt72 : ta_sellt72 * 0.0625;
+    highp float ta_sellt74 = ta_sellt73 < 4.0 ? ta_sellt73 : ta_sellt73 * 0.25;
+    highp float ta_sellt75 = ta_sellt74 < 2.0 ? ta_sellt74 : ta_sellt74 * 0.5;
+    highp float ta_sellt76 = ta_sellt75 < 1.0842021724855044e-19 ? ta_sellt75 * 1.8446744073709552e+19 : ta_sellt75;
+    highp float ta_sellt77 = ta_sellt76 < 1.0842021724855044e-19 ? ta_sellt76 * 1.8446744073709552e+19 : ta_sellt76;
+    highp float ta_sellt78 = ta_sellt77 < 4.656612873077393e-10 ? ta_sellt77 * 4294967296.0 : ta_sellt77;
+    highp float ta_sellt79 = ta_sellt78 < 3.0517578125e-05 ? ta_sellt78 * 65536.0 : ta_sellt78;
+    highp float ta_sellt80 = ta_sellt79 < 0.0078125 ? ta_sellt79 * 256.0 : ta_sellt79;
+    highp float ta_sellt81 = ta_sellt80 < 0.125 ? ta_sellt80 * 16.0 : ta_sellt80;
+    highp float ta_sellt82 = ta_sellt81 < 0.5 ? ta_sellt81 * 4.0 : ta_sellt81;
+    highp float ta_sellt83 = ta_sellt82 < 1.0 ? ta_sellt82 * 2.0 : ta_sellt82;
+    highp float ta_sellt84 = ta_abs68 < 1.8446744073709552e+19 ? 0.0 : 64.0;
+    highp float ta_sellt85 = ta_sellt69 < 4294967296.0 ? ta_sellt84 : ta_sellt84 + 32.0;
+    highp float ta_sellt86 = ta_sellt70 < 65536.0 ? ta_sellt85 : ta_sellt85 + 16.0;
+    highp float ta_sellt87 = ta_sellt71 < 256.0 ? ta_sellt86 : ta_sellt86 + 8.0;
+    highp float ta_sellt88 = ta_sellt72 < 16.0 ? ta_sellt87 : ta_sellt87 + 4.0;
+    highp float ta_sellt89 = ta_sellt73 < 4.0 ? ta_sellt88 : ta_sellt88 + 2.0;
+    highp float ta_sellt90 = ta_sellt74 < 2.0 ? ta_sellt89 : ta_sellt89 + 1.0;
+    highp float ta_sellt91 = ta_sellt75 < 1.0842021724855044e-19 ? ta_sellt90 - 64.0 : ta_sellt90;
+    highp float ta_sellt92 = ta_sellt76 < 1.0842021724855044e-19 ? ta_sellt91 - 64.0 : ta_sellt91;
+    highp float ta_sellt93 = ta_sellt77 < 4.656612873077393e-10 ? ta_sellt92 - 32.0 : ta_sellt92;
+    highp float ta_sellt94 = ta_sellt78 < 3.0517578125e-05 ? ta_sellt93 - 16.0 : ta_sellt93;
+    highp float ta_sellt95 = ta_sellt79 < 0.0078125 ? ta_sellt94 - 8.0 : ta_sellt94;
+    highp float ta_sellt96 = ta_sellt80 < 0.125 ? ta_sellt95 - 4.0 : ta_sellt95;
+    highp float ta_sellt97 = ta_sellt81 < 0.5 ? ta_sellt96 - 2.0 : ta_sellt96;
+    highp float ta_sellt98 = ta_sellt82 < 1.0 ? ta_sellt97 - 1.0 : ta_sellt97;
+    highp float ta_sellt99 = 0.0 < ta_abs68 ? (1.4142135381698608 < ta_sellt83 ? ta_sellt98 + 1.0 : ta_sellt98) : (-1000.0);
+    highp float ta_mul100 = ta_mul67 * ta_sellt99;
+    highp float ta_floor101 = floor(ta_mul100);
+    highp float ta_sellt102 = 0.0 < ta_abs68 ? (1.4142135381698608 < ta_sellt83 ? ta_sellt83 * 0.5 : ta_sellt83) : 1.0;
+    highp float ta_div103 = (ta_sellt102 - 1.0) / (ta_sellt102 + 1.0);
+    highp float ta_mul104 = ta_div103 * ta_div103;
+    highp float ta_mul105 = ta_y65 * ((ta_div103 + ta_div103 * ta_mul104 * (((0.1111111119389534 * ta_mul104 + 0.1428571492433548) * ta_mul104 + 0.20000000298023224) * ta_mul104 + 0.3333333432674408)) * 2.885390043258667);
+    highp float ta_floor106 = floor(ta_mul105 + 0.5);
+    highp float ta_add107 = ta_mul100 - ta_floor101 + (ta_y65 - ta_mul67) * ta_sellt99 + (ta_mul105 - ta_floor106);
+    highp float ta_floor108 = floor(ta_add107 + 0.5);
+    highp float ta_sub109 = ta_add107 - ta_floor108;
+    highp float ta_min110 = min(max(ta_floor108 + ta_floor101 + ta_floor106, (-151.0)), 129.0);
+    highp float ta_mul111 = (((((((1.5252733646775596e-05 * ta_sub109 + 0.0001540352968731895) * ta_sub109 + 0.0013333557872101665) * ta_sub109 + 0.009618128649890423) * ta_sub109 + 0.05550410971045494) * ta_sub109 + 0.24022650718688965) * ta_sub109 + 0.6931471824645996) * ta_sub109 + 1.0) * (127.0 < ta_min110 ? (128.0 < ta_min110 ? 4.0 : 2.0) : 1.0);
+    highp float ta_min112 = min(ta_min110, 127.0);
+    highp float ta_abs113 = abs(ta_min112);
+    highp float ta_floor114 = floor(ta_abs113);
+    highp float ta_floor115 = floor(ta_abs113 * 0.5);
+    highp float ta_floor116 = floor(ta_abs113 * 0.25);
+    highp float ta_mul117 = ta_mul111 * (ta_floor114 - 2.0 * floor(ta_floor114 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 0.5 : 2.0)) * (ta_floor115 - 2.0 * floor(ta_floor115 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 0.25 : 4.0)) * (ta_floor116 - 2.0 * floor(ta_floor116 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 0.0625 : 16.0));
+    highp float ta_floor118 = floor(ta_abs113 * 0.125);
+    highp float ta_floor119 = floor(ta_abs113 * 0.0625);
+    highp float ta_floor120 = floor(ta_abs113 * 0.03125);
+    highp float ta_mul121 = ta_mul117 * (ta_floor118 - 2.0 * floor(ta_floor118 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 0.00390625 : 256.0)) * (ta_floor119 - 2.0 * floor(ta_floor119 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 1.52587890625e-05 : 65536.0)) * (ta_floor120 - 2.0 * floor(ta_floor120 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 2.3283064365386963e-10 : 4294967296.0));
+    highp float ta_floor122 = floor(ta_abs113 * 0.015625);
+    highp float ta_floor123 = floor(ta_abs113 * 0.0078125);
+    highp float ta_mul124 = ta_mul121 * (ta_floor122 - 2.0 * floor(ta_floor122 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 5.421010862427522e-20 : 1.8446744073709552e+19)) * (ta_floor123 - 2.0 * floor(ta_floor123 * 0.5) < 0.5 ? 1.0 : (ta_min112 < 0.0 ? 2.938735877055719e-39 : 1.0));
+    return ta_x64 < 0.0 ? ((ta_floor66 < ta_y65 ? 0.0 : ta_floor66 - 2.0 * floor(ta_floor66 * 0.5)) < 0.5 ? ta_mul124 : -ta_mul124) : ta_mul124;
 }
 
 highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
 {
-    highp vec3 ta_vadd63 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
-    highp vec3 ta_vscale64 = ta_vadd63 * 2.0;
-    highp vec3 ta_vscale65 = ta_vadd63 * 4.0;
-    highp float ta_add66 = ta_snoise5(ta_vadd63.x, ta_vadd63.y, ta_vadd63.z, 0.0) + 0.5 * ta_snoise5(ta_vscale64.x, ta_vscale64.y, ta_vscale64.z, 1.0) + 0.25 * ta_snoise5(ta_vscale65.x, ta_vscale65.y, ta_vscale65.z, 2.0);
-    highp vec3 ta_vscale67 = ta_vadd63 * 8.0;
-    highp vec3 ta_vscale68 = ta_vadd63 * 16.0;
-    highp vec3 ta_vscale69 = ta_vadd63 * 32.0;
-    highp float ta_add70 = ta_add66 + 0.125 * ta_snoise5(ta_vscale67.x, ta_vscale67.y, ta_vscale67.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale69.x, ta_vscale69.y, ta_vscale69.z, 5.0);
-    highp float ta_mul71 = 9.0 * min(max(0.5 + 0.7 * ta_add70, 0.0), 1.0);
-    highp float ta_min72 = min(floor(ta_mul71), 8.0);
-    highp float ta_clamp73 = min(max(ntime, 0.0), 1.0);
-    highp float ta_pow74 = pow(ta_clamp73, 4.0);
-    highp vec3 ta_vmix75 = vec3(0.1, 0.0, 0.3) * (1.0 - ta_pow74) + vec3(0.02, 0.02, 0.05) * ta_pow74;
-    highp float ta_pow76 = pow(ta_clamp73, 3.5);
-    highp vec3 ta_vmix77 = vec3(0.2, 0.1, 0.6) * (1.0 - ta_pow76) + vec3(0.03, 0.03, 0.06) * ta_pow76;
-    highp float ta_pow78 = pow(ta_clamp73, 3.0);
-    highp vec3 ta_vmix79 = vec3(0.1, 0.3, 0.8) * (1.0 - ta_pow78) + vec3(0.04, 0.04, 0.07) * ta_pow78;
-    highp float ta_pow80 = pow(ta_clamp73, 2.5);
-    highp vec3 ta_vmix81 = vec3(0.0, 0.6, 0.7) * (1.0 - ta_pow80) + vec3(0.05, 0.05, 0.08) * ta_pow80;
-    highp float ta_pow82 = pow(ta_clamp73, 2.0);
-    highp vec3 ta_vmix83 = vec3(0.1, 0.7, 0.3) * (1.0 - ta_pow82) + vec3(0.06, 0.06, 0.09) * ta_pow82;
-    highp float ta_pow84 = pow(ta_clamp73, 1.6);
-    highp vec3 ta_vmix85 = vec3(0.6, 0.8, 0.1) * (1.0 - ta_pow84) + vec3(0.07, 0.07, 0.1) * ta_pow84;
-    highp float ta_pow86 = pow(ta_clamp73, 1.3);
-    highp vec3 ta_vmix87 = vec3(0.9, 0.8, 0.1) * (1.0 - ta_pow86) + vec3(0.08, 0.08, 0.11) * ta_pow86;
-    highp vec3 ta_vmix88 = vec3(1.0, 0.5, 0.0) * (1.0 - ta_clamp73) + vec3(0.09, 0.09, 0.12) * ta_clamp73;
-    highp vec3 ta_vsellt89 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? ta_vmix75 : (ta_min72 < 3.0 ? ta_vmix77 : ta_vmix79)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix81 : ta_vmix83) : (ta_min72 < 7.0 ? ta_vmix85 : (ta_min72 < 8.0 ? ta_vmix87 : ta_vmix88)));
-    highp vec3 ta_vscale90 = ta_vsellt89 * (-0.5);
-    highp float ta_pow91 = pow(ta_clamp73, 0.7);
-    highp vec3 ta_vmix92 = vec3(0.9, 0.2, 0.1) * (1.0 - ta_pow91) + vec3(0.1, 0.1, 0.13) * ta_pow91;
-    highp vec3 ta_vsellt93 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? (ta_min72 < 1.0 ? ta_vmix75 : ta_vmix77) : (ta_min72 < 3.0 ? ta_vmix79 : ta_vmix81)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix83 : ta_vmix85) : (ta_min72 < 7.0 ? ta_vmix87 : (ta_min72 < 8.0 ? ta_vmix88 : ta_vmix92)));
-    highp float ta_pow94 = pow(ta_clamp73, 0.5);
-    highp vec3 ta_vmix95 = vec3(0.7, 0.0, 0.2) * (1.0 - ta_pow94) + vec3(0.11, 0.11, 0.14) * ta_pow94;
-    highp vec3 ta_vsellt96 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? (ta_min72 < 1.0 ? ta_vmix77 : ta_vmix79) : (ta_min72 < 3.0 ? ta_vmix81 : ta_vmix83)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix85 : ta_vmix87) : (ta_min72 < 7.0 ? ta_vmix88 : (ta_min72 < 8.0 ? ta_vmix92 : ta_vmix95)));
-    highp vec3 ta_vsellt97 = ta_min72 < 4.0 ? (ta_min72 < 2.0 ? (ta_min72 < 1.0 ? ta_vmix79 : ta_vmix81) : (ta_min72 < 3.0 ? ta_vmix83 : ta_vmix85)) : (ta_min72 < 6.0 ? (ta_min72 < 5.0 ? ta_vmix87 : ta_vmix88) : (ta_min72 < 7.0 ? ta_vmix92 : ta_vmix95));
-    highp float ta_sub98 = ta_mul71 - ta_min72;
-    highp vec3 ta_vscale99 = ((ta_vscale90 + ta_vsellt93 * 1.5 + ta_vsellt96 * (-1.5) + ta_vsellt97 * 0.5) * ta_sub98 + (ta_vsellt89 + ta_vsellt93 * (-2.5) + ta_vsellt96 * 2.0 + ta_vsellt97 * (-0.5))) * ta_sub98;
-    highp vec3 ta_rgb7 = (ta_vscale99 + (ta_vscale90 + ta_vsellt96 * 0.5)) * ta_sub98 + ta_vsellt93;
-    return ta_rgb7;
+    highp vec3 ta_vadd126 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
+    highp vec3 ta_vscale127 = ta_vadd126 * 2.0;
+    highp vec3 ta_vscale128 = ta_vadd126 * 4.0;
+    highp float ta_add129 = ta_snoise5(ta_vadd126.x, ta_vadd126.y, ta_vadd126.z, 0.0) + 0.5 * ta_snoise5(ta_vscale127.x, ta_vscale127.y, ta_vscale127.z, 1.0) + 0.25 * ta_snoise5(ta_vscale128.x, ta_vscale128.y, ta_vscale128.z, 2.0);
+    highp vec3 ta_vscale130 = ta_vadd126 * 8.0;
+    highp vec3 ta_vscale131 = ta_vadd126 * 16.0;
+    highp vec3 ta_vscale132 = ta_vadd126 * 32.0;
+    highp float ta_add133 = ta_add129 + 0.125 * ta_snoise5(ta_vscale130.x, ta_vscale130.y, ta_vscale130.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale131.x, ta_vscale131.y, ta_vscale131.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale132.x, ta_vscale132.y, ta_vscale132.z, 5.0);
+    highp float ta_mul134 = 9.0 * min(max(0.5 + 0.7 * ta_add133, 0.0), 1.0);
+    highp float ta_min135 = min(floor(ta_mul134), 8.0);
+    highp float ta_clamp136 = min(max(ntime, 0.0), 1.0);
+    highp float ta_pow137 = ta_pow6(ta_clamp136, 4.0);
+    highp vec3 ta_vmix138 = vec3(0.1, 0.0, 0.3) * (1.0 - ta_pow137) + vec3(0.02, 0.02, 0.05) * ta_pow137;
+    highp float ta_pow139 = ta_pow6(ta_clamp136, 3.5);
+    highp vec3 ta_vmix140 = vec3(0.2, 0.1, 0.6) * (1.0 - ta_pow139) + vec3(0.03, 0.03, 0.06) * ta_pow139;
+    highp float ta_pow141 = ta_pow6(ta_clamp136, 3.0);
+    highp vec3 ta_vmix142 = vec3(0.1, 0.3, 0.8) * (1.0 - ta_pow141) + vec3(0.04, 0.04, 0.07) * ta_pow141;
+    highp float ta_pow143 = ta_pow6(ta_clamp136, 2.5);
+    highp vec3 ta_vmix144 = vec3(0.0, 0.6, 0.7) * (1.0 - ta_pow143) + vec3(0.05, 0.05, 0.08) * ta_pow143;
+    highp float ta_pow145 = ta_pow6(ta_clamp136, 2.0);
+    highp vec3 ta_vmix146 = vec3(0.1, 0.7, 0.3) * (1.0 - ta_pow145) + vec3(0.06, 0.06, 0.09) * ta_pow145;
+    highp float ta_pow147 = ta_pow6(ta_clamp136, 1.6);
+    highp vec3 ta_vmix148 = vec3(0.6, 0.8, 0.1) * (1.0 - ta_pow147) + vec3(0.07, 0.07, 0.1) * ta_pow147;
+    highp float ta_pow149 = ta_pow6(ta_clamp136, 1.3);
+    highp vec3 ta_vmix150 = vec3(0.9, 0.8, 0.1) * (1.0 - ta_pow149) + vec3(0.08, 0.08, 0.11) * ta_pow149;
+    highp vec3 ta_vmix151 = vec3(1.0, 0.5, 0.0) * (1.0 - ta_clamp136) + vec3(0.09, 0.09, 0.12) * ta_clamp136;
+    highp vec3 ta_vsellt152 = ta_min135 < 4.0 ? (ta_min135 < 2.0 ? ta_vmix138 : (ta_min135 < 3.0 ? ta_vmix140 : ta_vmix142)) : (ta_min135 < 6.0 ? (ta_min135 < 5.0 ? ta_vmix144 : ta_vmix146) : (ta_min135 < 7.0 ? ta_vmix148 : (ta_min135 < 8.0 ? ta_vmix150 : ta_vmix151)));
+    highp vec3 ta_vscale153 = ta_vsellt152 * (-0.5);
+    highp float ta_pow154 = ta_pow6(ta_clamp136, 0.7);
+    highp vec3 ta_vmix155 = vec3(0.9, 0.2, 0.1) * (1.0 - ta_pow154) + vec3(0.1, 0.1, 0.13) * ta_pow154;
+    highp vec3 ta_vsellt156 = ta_min135 < 4.0 ? (ta_min135 < 2.0 ? (ta_min135 < 1.0 ? ta_vmix138 : ta_vmix140) : (ta_min135 < 3.0 ? ta_vmix142 : ta_vmix144)) : (ta_min135 < 6.0 ? (ta_min135 < 5.0 ? ta_vmix146 : ta_vmix148) : (ta_min135 < 7.0 ? ta_vmix150 : (ta_min135 < 8.0 ? ta_vmix151 : ta_vmix155)));
+    highp float ta_pow157 = ta_pow6(ta_clamp136, 0.5);
+    highp vec3 ta_vmix158 = vec3(0.7, 0.0, 0.2) * (1.0 - ta_pow157) + vec3(0.11, 0.11, 0.14) * ta_pow157;
+    highp vec3 ta_vsellt159 = ta_min135 < 4.0 ? (ta_min135 < 2.0 ? (ta_min135 < 1.0 ? ta_vmix140 : ta_vmix142) : (ta_min135 < 3.0 ? ta_vmix144 : ta_vmix146)) : (ta_min135 < 6.0 ? (ta_min135 < 5.0 ? ta_vmix148 : ta_vmix150) : (ta_min135 < 7.0 ? ta_vmix151 : (ta_min135 < 8.0 ? ta_vmix155 : ta_vmix158)));
+    highp vec3 ta_vsellt160 = ta_min135 < 4.0 ? (ta_min135 < 2.0 ? (ta_min135 < 1.0 ? ta_vmix142 : ta_vmix144) : (ta_min135 < 3.0 ? ta_vmix146 : ta_vmix148)) : (ta_min135 < 6.0 ? (ta_min135 < 5.0 ? ta_vmix150 : ta_vmix151) : (ta_min135 < 7.0 ? ta_vmix155 : ta_vmix158));
+    highp float ta_sub161 = ta_mul134 - ta_min135;
+    highp vec3 ta_vscale162 = ((ta_vscale153 + ta_vsellt156 * 1.5 + ta_vsellt159 * (-1.5) + ta_vsellt160 * 0.5) * ta_sub161 + (ta_vsellt152 + ta_vsellt156 * (-2.5) + ta_vsellt159 * 2.0 + ta_vsellt160 * (-0.5))) * ta_sub161;
+    highp vec3 ta_rgb8 = (ta_vscale162 + (ta_vscale153 + ta_vsellt159 * 0.5)) * ta_sub161 + ta_vsellt156;
+    return ta_rgb8;
 }
 
-highp float ta_srgb13(highp float v)
+highp float ta_srgb14(highp float v)
 {
     v = min(max(v, 0.0), 1.0);
     return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
@@ -119,19 +184,19 @@ highp float ta_srgb13(highp float v)
 
 void mainImage(out vec4 fragColor, in vec2 fragCoord)
 {
-    highp float ta_frame9 = floor(iTime * 24.0);
-    highp float ntime = min(max(ta_frame9, 0.0), 3.0) / 3.0;
-    highp float ta_scale10 = min(iResolution.x / 64.0, iResolution.y / 64.0);
-    highp vec2 ta_px11 = (fragCoord - 0.5 * (iResolution.xy - ta_scale10 * vec2(64.0, 64.0))) / ta_scale10;
-    bool ta_inside12 = ta_px11.x >= 0.0 && ta_px11.y >= 0.0 && ta_px11.x <= 64.0 && ta_px11.y <= 64.0;
+    highp float ta_frame10 = floor(iTime * 24.0);
+    highp float ntime = min(max(ta_frame10, 0.0), 3.0) / 3.0;
+    highp float ta_scale11 = min(iResolution.x / 64.0, iResolution.y / 64.0);
+    highp vec2 ta_px12 = (fragCoord - 0.5 * (iResolution.xy - ta_scale11 * vec2(64.0, 64.0))) / ta_scale11;
+    bool ta_inside13 = ta_px12.x >= 0.0 && ta_px12.y >= 0.0 && ta_px12.x <= 64.0 && ta_px12.y <= 64.0;
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * the texture point is the pixel centre on the view window. */
-    highp vec3 ta_w103 = vec3((-1.0) + ta_px11.x * 0.03125, (-1.0) + ta_px11.y * 0.03125, 0.0);
-    highp vec3 ta_P101 = vec3(ta_w103.x, ta_w103.y, 0.0);
-    highp vec3 ta_c102 = ta_color(ta_P101, ntime);
-    highp vec3 ta_out8;
-    ta_out8 = ta_c102;
-    if (!ta_inside12)
-        ta_out8 = vec3(0.0);
-    fragColor = vec4(ta_srgb13(ta_out8.x), ta_srgb13(ta_out8.y), ta_srgb13(ta_out8.z), 1.0);
+    highp vec3 ta_w166 = vec3((-1.0) + ta_px12.x * 0.03125, (-1.0) + ta_px12.y * 0.03125, 0.0);
+    highp vec3 ta_P164 = vec3(ta_w166.x, ta_w166.y, 0.0);
+    highp vec3 ta_c165 = ta_color(ta_P164, ntime);
+    highp vec3 ta_out9;
+    ta_out9 = ta_c165;
+    if (!ta_inside13)
+        ta_out9 = vec3(0.0);
+    fragColor = vec4(ta_srgb14(ta_out9.x), ta_srgb14(ta_out9.y), ta_srgb14(ta_out9.z), 1.0);
 }

@@ -10,123 +10,188 @@
 #endif
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-highp float ta_perm0(highp float ta_v9)
+highp float ta_perm0(highp float ta_v10)
 {
-    highp float ta_imod10 = ta_v9 - 289.0 * floor((ta_v9 + 0.5) / 289.0);
-    highp float ta_mul11 = (34.0 * ta_imod10 + 10.0) * ta_imod10;
-    return ta_mul11 - 289.0 * floor((ta_mul11 + 0.5) / 289.0);
+    highp float ta_imod11 = ta_v10 - 289.0 * floor((ta_v10 + 0.5) / 289.0);
+    highp float ta_mul12 = (34.0 * ta_imod11 + 10.0) * ta_imod11;
+    return ta_mul12 - 289.0 * floor((ta_mul12 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-highp float ta_fade1(highp float ta_t13)
+highp float ta_fade1(highp float ta_t14)
 {
-    return ta_t13 * ta_t13 * ta_t13 * (ta_t13 * (ta_t13 * 6.0 - 15.0) + 10.0);
+    return ta_t14 * ta_t14 * ta_t14 * (ta_t14 * (ta_t14 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-highp float ta_lerp2(highp float ta_t15, highp float ta_a16, highp float ta_b17)
+highp float ta_lerp2(highp float ta_t16, highp float ta_a17, highp float ta_b18)
 {
-    return ta_a16 + ta_t15 * (ta_b17 - ta_a16);
+    return ta_a17 + ta_t16 * (ta_b18 - ta_a17);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-highp float ta_cell3(highp float ta_v19, highp float ta_sm20)
+highp float ta_cell3(highp float ta_v20, highp float ta_sm21)
 {
-    highp float ta_add21 = floor(ta_v19) + ta_sm20;
-    highp float ta_sub22 = ta_add21 - 289.0 * floor(ta_add21 * 0.0034602076124567475);
-    highp float ta_sellt23 = ta_sub22 < 0.0 ? ta_sub22 + 289.0 : ta_sub22;
-    return ta_sellt23 < 288.5 ? ta_sellt23 : ta_sellt23 - 289.0;
+    highp float ta_add22 = floor(ta_v20) + ta_sm21;
+    highp float ta_sub23 = ta_add22 - 289.0 * floor(ta_add22 * 0.0034602076124567475);
+    highp float ta_sellt24 = ta_sub23 < 0.0 ? ta_sub23 + 289.0 : ta_sub23;
+    return ta_sellt24 < 288.5 ? ta_sellt24 : ta_sellt24 - 289.0;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-highp float ta_grad4(highp float ta_h25, highp float ta_x26, highp float ta_y27, highp float ta_z28)
+highp float ta_grad4(highp float ta_h26, highp float ta_x27, highp float ta_y28, highp float ta_z29)
 {
-    highp float ta_imod29 = ta_h25 - 16.0 * floor((ta_h25 + 0.5) / 16.0);
-    highp float ta_imod30 = ta_imod29 - 2.0 * floor((ta_imod29 + 0.5) / 2.0);
-    highp float ta_sellt31 = ta_imod29 < 7.5 ? ta_x26 : ta_y27;
-    highp float ta_floor32 = floor(ta_imod29 * 0.5);
-    highp float ta_sellt33 = ta_imod29 < 3.5 ? ta_y27 : (ta_imod29 < 11.5 ? ta_z28 : (ta_imod30 < 0.5 ? ta_x26 : ta_z28));
-    return (ta_imod30 < 0.5 ? ta_sellt31 : -ta_sellt31) + (ta_floor32 - 2.0 * floor((ta_floor32 + 0.5) / 2.0) < 0.5 ? ta_sellt33 : -ta_sellt33);
+    highp float ta_imod30 = ta_h26 - 16.0 * floor((ta_h26 + 0.5) / 16.0);
+    highp float ta_imod31 = ta_imod30 - 2.0 * floor((ta_imod30 + 0.5) / 2.0);
+    highp float ta_sellt32 = ta_imod30 < 7.5 ? ta_x27 : ta_y28;
+    highp float ta_floor33 = floor(ta_imod30 * 0.5);
+    highp float ta_sellt34 = ta_imod30 < 3.5 ? ta_y28 : (ta_imod30 < 11.5 ? ta_z29 : (ta_imod31 < 0.5 ? ta_x27 : ta_z29));
+    return (ta_imod31 < 0.5 ? ta_sellt32 : -ta_sellt32) + (ta_floor33 - 2.0 * floor((ta_floor33 + 0.5) / 2.0) < 0.5 ? ta_sellt34 : -ta_sellt34);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-highp float ta_snoise5(highp float ta_x35, highp float ta_y36, highp float ta_z37, highp float ta_sm38)
+highp float ta_snoise5(highp float ta_x36, highp float ta_y37, highp float ta_z38, highp float ta_sm39)
 {
-    highp float ta_sub39 = ta_z37 - floor(ta_z37);
-    highp float ta_sub40 = ta_y36 - floor(ta_y36);
-    highp float ta_fade41 = ta_fade1(ta_sub40);
-    highp float ta_sub42 = ta_x35 - floor(ta_x35);
-    highp float ta_fade43 = ta_fade1(ta_sub42);
-    highp float ta_cell44 = ta_cell3(ta_x35, ta_sm38);
-    highp float ta_cell45 = ta_cell3(ta_y36, ta_sm38);
-    highp float ta_add46 = ta_perm0(ta_cell44) + ta_cell45;
-    highp float ta_cell47 = ta_cell3(ta_z37, ta_sm38);
-    highp float ta_add48 = ta_perm0(ta_add46) + ta_cell47;
-    highp float ta_add49 = ta_perm0(ta_cell44 + 1.0) + ta_cell45;
-    highp float ta_add50 = ta_perm0(ta_add49) + ta_cell47;
-    highp float ta_sub51 = ta_sub42 - 1.0;
-    highp float ta_add52 = ta_perm0(ta_add46 + 1.0) + ta_cell47;
-    highp float ta_sub53 = ta_sub40 - 1.0;
-    highp float ta_add54 = ta_perm0(ta_add49 + 1.0) + ta_cell47;
-    highp float ta_sub55 = ta_sub39 - 1.0;
-    highp float ta_lerp56 = ta_lerp2(ta_fade41, ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add48 + 1.0), ta_sub42, ta_sub40, ta_sub55), ta_grad4(ta_perm0(ta_add50 + 1.0), ta_sub51, ta_sub40, ta_sub55)), ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add52 + 1.0), ta_sub42, ta_sub53, ta_sub55), ta_grad4(ta_perm0(ta_add54 + 1.0), ta_sub51, ta_sub53, ta_sub55)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub39), ta_lerp2(ta_fade41, ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add48), ta_sub42, ta_sub40, ta_sub39), ta_grad4(ta_perm0(ta_add50), ta_sub51, ta_sub40, ta_sub39)), ta_lerp2(ta_fade43, ta_grad4(ta_perm0(ta_add52), ta_sub42, ta_sub53, ta_sub39), ta_grad4(ta_perm0(ta_add54), ta_sub51, ta_sub53, ta_sub39))), ta_lerp56);
+    highp float ta_sub40 = ta_z38 - floor(ta_z38);
+    highp float ta_sub41 = ta_y37 - floor(ta_y37);
+    highp float ta_fade42 = ta_fade1(ta_sub41);
+    highp float ta_sub43 = ta_x36 - floor(ta_x36);
+    highp float ta_fade44 = ta_fade1(ta_sub43);
+    highp float ta_cell45 = ta_cell3(ta_x36, ta_sm39);
+    highp float ta_cell46 = ta_cell3(ta_y37, ta_sm39);
+    highp float ta_add47 = ta_perm0(ta_cell45) + ta_cell46;
+    highp float ta_cell48 = ta_cell3(ta_z38, ta_sm39);
+    highp float ta_add49 = ta_perm0(ta_add47) + ta_cell48;
+    highp float ta_add50 = ta_perm0(ta_cell45 + 1.0) + ta_cell46;
+    highp float ta_add51 = ta_perm0(ta_add50) + ta_cell48;
+    highp float ta_sub52 = ta_sub43 - 1.0;
+    highp float ta_add53 = ta_perm0(ta_add47 + 1.0) + ta_cell48;
+    highp float ta_sub54 = ta_sub41 - 1.0;
+    highp float ta_add55 = ta_perm0(ta_add50 + 1.0) + ta_cell48;
+    highp float ta_sub56 = ta_sub40 - 1.0;
+    highp float ta_lerp57 = ta_lerp2(ta_fade42, ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add49 + 1.0), ta_sub43, ta_sub41, ta_sub56), ta_grad4(ta_perm0(ta_add51 + 1.0), ta_sub52, ta_sub41, ta_sub56)), ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add53 + 1.0), ta_sub43, ta_sub54, ta_sub56), ta_grad4(ta_perm0(ta_add55 + 1.0), ta_sub52, ta_sub54, ta_sub56)));
+    return 0.96 * ta_lerp2(ta_fade1(ta_sub40), ta_lerp2(ta_fade42, ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add49), ta_sub43, ta_sub41, ta_sub40), ta_grad4(ta_perm0(ta_add51), ta_sub52, ta_sub41, ta_sub40)), ta_lerp2(ta_fade44, ta_grad4(ta_perm0(ta_add53), ta_sub43, ta_sub54, ta_sub40), ta_grad4(ta_perm0(ta_add55), ta_sub52, ta_sub54, ta_sub40))), ta_lerp57);
+}
+
+/* pow(x, y) = 2^(y log2 x): x = m 2^e exactly (m in [sqrt 1/2, sqrt 2]), y e in exact parts, log2 m by the atanh series, 2^w by a polynomial */
+highp float ta_pow6(highp float ta_x59, highp float ta_y60)
+{
+    highp float ta_floor61 = floor(ta_y60);
+    highp float ta_mul62 = floor(ta_y60 * 256.0 + 0.5) * 0.00390625;
+    highp float ta_abs63 = abs(ta_x59);
+    highp float ta_sellt64 = ta_abs63 < 1.8446744073709552e+19 ? ta_abs63 : ta_abs63 * 5.421010862427522e-20;
+    highp float ta_sellt65 = ta_sellt64 < 4294967296.0 ? ta_sellt64 : ta_sellt64 * 2.3283064365386963e-10;
+    highp float ta_sellt66 = ta_sellt65 < 65536.0 ? ta_sellt65 : ta_sellt65 * 1.52587890625e-05;
+    highp float ta_sellt67 = ta_sellt66 < 256.0 ? ta_sellt66 : ta_sellt66 * 0.00390625;
+    highp float ta_sellt68 = ta_sellt67 < 16.0 ? ta_sellt67 : ta_sellt67 * 0.0625;
+    highp float ta_sellt69 = ta_sellt68 < 4.0 ? ta_sellt68 : ta_sellt68 * 0.25;
+    highp float ta_sellt70 = ta_sellt69 < 2.0 ? ta_sellt69 : ta_sellt69 * 0.5;
+    highp float ta_sellt71 = ta_sellt70 < 1.0842021724855044e-19 ? ta_sellt70 * 1.8446744073709552e+19 : ta_sellt70;
+    highp float ta_sellt72 = ta_sellt71 < 1.0842021724855044e-19 ? ta_sellt71 * 1.8446744073709552e+19 : ta_sellt71;
+    highp float ta_sellt73 = ta_sellt72 < 4.656612873077393e-10 ? ta_sellt72 * 4294967296.0 : ta_sellt72;
+    highp float ta_sellt74 = ta_sellt73 < 3.0517578125e-05 ? ta_sellt73 * 65536.0 : ta_sellt73;
+    highp float ta_sellt75 = ta_sellt74 < 0.0078125 ? ta_sellt74 * 256.0 : ta_sellt74;
+    highp float ta_sellt76 = ta_sellt75 < 0.125 ? ta_sellt75 * 16.0 : ta_sellt75;
+    highp float ta_sellt77 = ta_sellt76 < 0.5 ? ta_sellt76 * 4.0 : ta_sellt76;
+    highp float ta_sellt78 = ta_sellt77 < 1.0 ? ta_sellt77 * 2.0 : ta_sellt77;
+    highp float ta_sellt79 = ta_abs63 < 1.8446744073709552e+19 ? 0.0 : 64.0;
+    highp float ta_sellt80 = ta_sellt64 < 4294967296.0 ? ta_sellt79 : ta_sellt79 + 32.0;
+    highp float ta_sellt81 = ta_sellt65 < 65536.0 ? ta_sellt80 : ta_sellt80 + 16.0;
+    highp float ta_sellt82 = ta_sellt66 < 256.0 ? ta_sellt81 : ta_sellt81 + 8.0;
+    highp float ta_sellt83 = ta_sellt67 < 16.0 ? ta_sellt82 : ta_sellt82 + 4.0;
+    highp float ta_sellt84 = ta_sellt68 < 4.0 ? ta_sellt83 : ta_sellt83 + 2.0;
+    highp float ta_sellt85 = ta_sellt69 < 2.0 ? ta_sellt84 : ta_sellt84 + 1.0;
+    highp float ta_sellt86 = ta_sellt70 < 1.0842021724855044e-19 ? ta_sellt85 - 64.0 : ta_sellt85;
+    highp float ta_sellt87 = ta_sellt71 < 1.0842021724855044e-19 ? ta_sellt86 - 64.0 : ta_sellt86;
+    highp float ta_sellt88 = ta_sellt72 < 4.656612873077393e-10 ? ta_sellt87 - 32.0 : ta_sellt87;
+    highp float ta_sellt89 = ta_sellt73 < 3.0517578125e-05 ? ta_sellt88 - 16.0 : ta_sellt88;
+    highp float ta_sellt90 = ta_sellt74 < 0.0078125 ? ta_sellt89 - 8.0 : ta_sellt89;
+    highp float ta_sellt91 = ta_sellt75 < 0.125 ? ta_sellt90 - 4.0 : ta_sellt90;
+    highp float ta_sellt92 = ta_sellt76 < 0.5 ? ta_sellt91 - 2.0 : ta_sellt91;
+    highp float ta_sellt93 = ta_sellt77 < 1.0 ? ta_sellt92 - 1.0 : ta_sellt92;
+    highp float ta_sellt94 = 0.0 < ta_abs63 ? (1.4142135381698608 < ta_sellt78 ? ta_sellt93 + 1.0 : ta_sellt93) : (-1000.0);
+    highp float ta_mul95 = ta_mul62 * ta_sellt94;
+    highp float ta_floor96 = floor(ta_mul95);
+    highp float ta_sellt97 = 0.0 < ta_abs63 ? (1.4142135381698608 < ta_sellt78 ? ta_sellt78 * 0.5 : ta_sellt78) : 1.0;
+    highp float ta_div98 = (ta_sellt97 - 1.0) / (ta_sellt97 + 1.0);
+    highp float ta_mul99 = ta_div98 * ta_div98;
+    highp float ta_mul100 = ta_y60 * ((ta_div98 + ta_div98 * ta_mul99 * (((0.1111111119389534 * ta_mul99 + 0.1428571492433548) * ta_mul99 + 0.20000000298023224) * ta_mul99 + 0.3333333432674408)) * 2.885390043258667);
+    highp float ta_floor101 = floor(ta_mul100 + 0.5);
+    highp float ta_add102 = ta_mul95 - ta_floor96 + (ta_y60 - ta_mul62) * ta_sellt94 + (ta_mul100 - ta_floor101);
+    highp float ta_floor103 = floor(ta_add102 + 0.5);
+    highp float ta_sub104 = ta_add102 - ta_floor103;
+    highp float ta_min105 = min(max(ta_floor103 + ta_floor96 + ta_floor101, (-151.0)), 129.0);
+    highp float ta_mul106 = (((((((1.5252733646775596e-05 * ta_sub104 + 0.0001540352968731895) * ta_sub104 + 0.0013333557872101665) * ta_sub104 + 0.009618128649890423) * ta_sub104 + 0.05550410971045494) * ta_sub104 + 0.24022650718688965) * ta_sub104 + 0.6931471824645996) * ta_sub104 + 1.0) * (127.0 < ta_min105 ? (128.0 < ta_min105 ? 4.0 : 2.0) : 1.0);
+    highp float ta_min107 = min(ta_min105, 127.0);
+    highp float ta_abs108 = abs(ta_min107);
+    highp float ta_floor109 = floor(ta_abs108);
+    highp float ta_floor110 = floor(ta_abs108 * 0.5);
+    highp float ta_floor111 = floor(ta_abs108 * 0.25);
+    highp float ta_mul112 = ta_mul106 * (ta_floor109 - 2.0 * floor(ta_floor109 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 0.5 : 2.0)) * (ta_floor110 - 2.0 * floor(ta_floor110 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 0.25 : 4.0)) * (ta_floor111 - 2.0 * floor(ta_floor111 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 0.0625 : 16.0));
+    highp float ta_floor113 = floor(ta_abs108 * 0.125);
+    highp float ta_floor114 = floor(ta_abs108 * 0.0625);
+    highp float ta_floor115 = floor(ta_abs108 * 0.03125);
+    highp float ta_mul116 = ta_mul112 * (ta_floor113 - 2.0 * floor(ta_floor113 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 0.00390625 : 256.0)) * (ta_floor114 - 2.0 * floor(ta_floor114 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 1.52587890625e-05 : 65536.0)) * (ta_floor115 - 2.0 * floor(ta_floor115 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 2.3283064365386963e-10 : 4294967296.0));
+    highp float ta_floor117 = floor(ta_abs108 * 0.015625);
+    highp float ta_floor118 = floor(ta_abs108 * 0.0078125);
+    highp float ta_mul119 = ta_mul116 * (ta_floor117 - 2.0 * floor(ta_floor117 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 5.421010862427522e-20 : 1.8446744073709552e+19)) * (ta_floor118 - 2.0 * floor(ta_floor118 * 0.5) < 0.5 ? 1.0 : (ta_min107 < 0.0 ? 2.938735877055719e-39 : 1.0));
+    return ta_x59 < 0.0 ? ((ta_floor61 < ta_y60 ? 0.0 : ta_floor61 - 2.0 * floor(ta_floor61 * 0.5)) < 0.5 ? ta_mul119 : -ta_mul119) : ta_mul119;
 }
 
 highp float ta_value(highp vec3 ta_P, highp float ntime)
 {
-    highp vec3 ta_vadd58 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
-    highp vec3 ta_vscale59 = ta_vadd58 * 2.0;
-    highp vec3 ta_vscale60 = ta_vadd58 * 4.0;
-    highp float ta_add61 = ta_snoise5(ta_vadd58.x, ta_vadd58.y, ta_vadd58.z, 0.0) + 0.5 * ta_snoise5(ta_vscale59.x, ta_vscale59.y, ta_vscale59.z, 1.0) + 0.25 * ta_snoise5(ta_vscale60.x, ta_vscale60.y, ta_vscale60.z, 2.0);
-    highp vec3 ta_vscale62 = ta_vadd58 * 8.0;
-    highp vec3 ta_vscale63 = ta_vadd58 * 16.0;
-    highp vec3 ta_vscale64 = ta_vadd58 * 32.0;
-    highp float ta_add65 = ta_add61 + 0.125 * ta_snoise5(ta_vscale62.x, ta_vscale62.y, ta_vscale62.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale63.x, ta_vscale63.y, ta_vscale63.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale64.x, ta_vscale64.y, ta_vscale64.z, 5.0);
-    highp float ta_v6 = 0.5 + 0.7 * ta_add65;
-    return ta_v6;
+    highp vec3 ta_vadd121 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
+    highp vec3 ta_vscale122 = ta_vadd121 * 2.0;
+    highp vec3 ta_vscale123 = ta_vadd121 * 4.0;
+    highp float ta_add124 = ta_snoise5(ta_vadd121.x, ta_vadd121.y, ta_vadd121.z, 0.0) + 0.5 * ta_snoise5(ta_vscale122.x, ta_vscale122.y, ta_vscale122.z, 1.0) + 0.25 * ta_snoise5(ta_vscale123.x, ta_vscale123.y, ta_vscale123.z, 2.0);
+    highp vec3 ta_vscale125 = ta_vadd121 * 8.0;
+    highp vec3 ta_vscale126 = ta_vadd121 * 16.0;
+    highp vec3 ta_vscale127 = ta_vadd121 * 32.0;
+    highp float ta_add128 = ta_add124 + 0.125 * ta_snoise5(ta_vscale125.x, ta_vscale125.y, ta_vscale125.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale126.x, ta_vscale126.y, ta_vscale126.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale127.x, ta_vscale127.y, ta_vscale127.z, 5.0);
+    highp float ta_v7 = 0.5 + 0.7 * ta_add128;
+    return ta_v7;
 }
 
 highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
 {
-    highp vec3 ta_vadd67 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
-    highp vec3 ta_vscale68 = ta_vadd67 * 2.0;
-    highp vec3 ta_vscale69 = ta_vadd67 * 4.0;
-    highp float ta_add70 = ta_snoise5(ta_vadd67.x, ta_vadd67.y, ta_vadd67.z, 0.0) + 0.5 * ta_snoise5(ta_vscale68.x, ta_vscale68.y, ta_vscale68.z, 1.0) + 0.25 * ta_snoise5(ta_vscale69.x, ta_vscale69.y, ta_vscale69.z, 2.0);
-    highp vec3 ta_vscale71 = ta_vadd67 * 8.0;
-    highp vec3 ta_vscale72 = ta_vadd67 * 16.0;
-    highp vec3 ta_vscale73 = ta_vadd67 * 32.0;
-    highp float ta_add74 = ta_add70 + 0.125 * ta_snoise5(ta_vscale71.x, ta_vscale71.y, ta_vscale71.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale72.x, ta_vscale72.y, ta_vscale72.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale73.x, ta_vscale73.y, ta_vscale73.z, 5.0);
-    highp float ta_mul75 = 9.0 * min(max(0.5 + 0.7 * ta_add74, 0.0), 1.0);
-    highp float ta_min76 = min(floor(ta_mul75), 8.0);
-    highp float ta_clamp77 = min(max(ntime, 0.0), 1.0);
-    highp float ta_pow78 = pow(ta_clamp77, 4.0);
-    highp vec3 ta_vmix79 = vec3(0.1, 0.0, 0.3) * (1.0 - ta_pow78) + vec3(0.02, 0.02, 0.05) * ta_pow78;
-    highp float ta_pow80 = pow(ta_clamp77, 3.5);
-    highp vec3 ta_vmix81 = vec3(0.2, 0.1, 0.6) * (1.0 - ta_pow80) + vec3(0.03, 0.03, 0.06) * ta_pow80;
-    highp float ta_pow82 = pow(ta_clamp77, 3.0);
-    highp vec3 ta_vmix83 = vec3(0.1, 0.3, 0.8) * (1.0 - ta_pow82) + vec3(0.04, 0.04, 0.07) * ta_pow82;
-    highp float ta_pow84 = pow(ta_clamp77, 2.5);
-    highp vec3 ta_vmix85 = vec3(0.0, 0.6, 0.7) * (1.0 - ta_pow84) + vec3(0.05, 0.05, 0.08) * ta_pow84;
-    highp float ta_pow86 = pow(ta_clamp77, 2.0);
-    highp vec3 ta_vmix87 = vec3(0.1, 0.7, 0.3) * (1.0 - ta_pow86) + vec3(0.06, 0.06, 0.09) * ta_pow86;
-    highp float ta_pow88 = pow(ta_clamp77, 1.6);
-    highp vec3 ta_vmix89 = vec3(0.6, 0.8, 0.1) * (1.0 - ta_pow88) + vec3(0.07, 0.07, 0.1) * ta_pow88;
-    highp float ta_pow90 = pow(ta_clamp77, 1.3);
-    highp vec3 ta_vmix91 = vec3(0.9, 0.8, 0.1) * (1.0 - ta_pow90) + vec3(0.08, 0.08, 0.11) * ta_pow90;
-    highp vec3 ta_vmix92 = vec3(1.0, 0.5, 0.0) * (1.0 - ta_clamp77) + vec3(0.09, 0.09, 0.12) * ta_clamp77;
-    highp vec3 ta_vsellt93 = ta_min76 < 4.0 ? (ta_min76 < 2.0 ? ta_vmix79 : (ta_min76 < 3.0 ? ta_vmix81 : ta_vmix83)) : (ta_min76 < 6.0 ? (ta_min76 < 5.0 ? ta_vmix85 : ta_vmix87) : (ta_min76 < 7.0 ? ta_vmix89 : (ta_min76 < 8.0 ? ta_vmix91 : ta_vmix92)));
-    highp vec3 ta_vscale94 = ta_vsellt93 * (-0.5);
-    highp float ta_pow95 = pow(ta_clamp77, 0.7);
-    highp vec3 ta_vmix96 = vec3(0.9, 0.2, 0.1) * (1.0 - ta_pow95) + vec3(0.1, 0.1, 0.13) * ta_pow95;
-    highp vec3 ta_vsellt97 = ta_min76 < 4.0 ? (ta_min76 < 2.0 ? (ta_min76 < 1.0 ? ta_vmix79 : ta_vmix81) : (ta_min76 < 3.0 ? ta_vmix83 : ta_vmix85)) : (ta_min76 < 6.0 ? (ta_min76 < 5.0 ? ta_vmix87 : ta_vmix89) : (ta_min76 < 7.0 ? ta_vmix91 : (ta_min76 < 8.0 ? ta_vmix92 : ta_vmix96)));
-    highp float ta_pow98 = pow(ta_clamp77, 0.5);
-    highp vec3 ta_vmix99 = vec3(0.7, 0.0, 0.2) * (1.0 - ta_pow98) + vec3(0.11, 0.11, 0.14) * ta_pow98;
-    highp vec3 ta_vsellt100 = ta_min76 < 4.0 ? (ta_min76 < 2.0 ? (ta_min76 < 1.0 ? ta_vmix81 : ta_vmix83) : (ta_min76 < 3.0 ? ta_vmix85 : ta_vmix87)) : (ta_min76 < 6.0 ? (ta_min76 < 5.0 ? ta_vmix89 : ta_vmix91) : (ta_min76 < 7.0 ? ta_vmix92 : (ta_min76 < 8.0 ? ta_vmix96 : ta_vmix99)));
-    highp vec3 ta_vsellt101 = ta_min76 < 4.0 ? (ta_min76 < 2.0 ? (ta_min76 < 1.0 ? ta_vmix83 : ta_vmix85) : (ta_min76 < 3.0 ? ta_vmix87 : ta_vmix89)) : (ta_min76 < 6.0 ? (ta_min76 < 5.0 ? ta_vmix91 : ta_vmix92) : (ta_min76 < 7.0 ? ta_vmix96 : ta_vmix99));
-    highp float ta_sub102 = ta_mul75 - ta_min76;
-    highp vec3 ta_vscale103 = ((ta_vscale94 + ta_vsellt97 * 1.5 + ta_vsellt100 * (-1.5) + ta_vsellt101 * 0.5) * ta_sub102 + (ta_vsellt93 + ta_vsellt97 * (-2.5) + ta_vsellt100 * 2.0 + ta_vsellt101 * (-0.5))) * ta_sub102;
-    highp vec3 ta_rgb7 = (ta_vscale103 + (ta_vscale94 + ta_vsellt100 * 0.5)) * ta_sub102 + ta_vsellt97;
-    return ta_rgb7;
+    highp vec3 ta_vadd130 = ta_P * 3.0 + vec3(0.2, 0.4, 0.37);
+    highp vec3 ta_vscale131 = ta_vadd130 * 2.0;
+    highp vec3 ta_vscale132 = ta_vadd130 * 4.0;
+    highp float ta_add133 = ta_snoise5(ta_vadd130.x, ta_vadd130.y, ta_vadd130.z, 0.0) + 0.5 * ta_snoise5(ta_vscale131.x, ta_vscale131.y, ta_vscale131.z, 1.0) + 0.25 * ta_snoise5(ta_vscale132.x, ta_vscale132.y, ta_vscale132.z, 2.0);
+    highp vec3 ta_vscale134 = ta_vadd130 * 8.0;
+    highp vec3 ta_vscale135 = ta_vadd130 * 16.0;
+    highp vec3 ta_vscale136 = ta_vadd130 * 32.0;
+    highp float ta_add137 = ta_add133 + 0.125 * ta_snoise5(ta_vscale134.x, ta_vscale134.y, ta_vscale134.z, 3.0) + 0.0625 * ta_snoise5(ta_vscale135.x, ta_vscale135.y, ta_vscale135.z, 4.0) + 0.03125 * ta_snoise5(ta_vscale136.x, ta_vscale136.y, ta_vscale136.z, 5.0);
+    highp float ta_mul138 = 9.0 * min(max(0.5 + 0.7 * ta_add137, 0.0), 1.0);
+    highp float ta_min139 = min(floor(ta_mul138), 8.0);
+    highp float ta_clamp140 = min(max(ntime, 0.0), 1.0);
+    highp float ta_pow141 = ta_pow6(ta_clamp140, 4.0);
+    highp vec3 ta_vmix142 = vec3(0.1, 0.0, 0.3) * (1.0 - ta_pow141) + vec3(0.02, 0.02, 0.05) * ta_pow141;
+    highp float ta_pow143 = ta_pow6(ta_clamp140, 3.5);
+    highp vec3 ta_vmix144 = vec3(0.2, 0.1, 0.6) * (1.0 - ta_pow143) + vec3(0.03, 0.03, 0.06) * ta_pow143;
+    highp float ta_pow145 = ta_pow6(ta_clamp140, 3.0);
+    highp vec3 ta_vmix146 = vec3(0.1, 0.3, 0.8) * (1.0 - ta_pow145) + vec3(0.04, 0.04, 0.07) * ta_pow145;
+    highp float ta_pow147 = ta_pow6(ta_clamp140, 2.5);
+    highp vec3 ta_vmix148 = vec3(0.0, 0.6, 0.7) * (1.0 - ta_pow147) + vec3(0.05, 0.05, 0.08) * ta_pow147;
+    highp float ta_pow149 = ta_pow6(ta_clamp140, 2.0);
+    highp vec3 ta_vmix150 = vec3(0.1, 0.7, 0.3) * (1.0 - ta_pow149) + vec3(0.06, 0.06, 0.09) * ta_pow149;
+    highp float ta_pow151 = ta_pow6(ta_clamp140, 1.6);
+    highp vec3 ta_vmix152 = vec3(0.6, 0.8, 0.1) * (1.0 - ta_pow151) + vec3(0.07, 0.07, 0.1) * ta_pow151;
+    highp float ta_pow153 = ta_pow6(ta_clamp140, 1.3);
+    highp vec3 ta_vmix154 = vec3(0.9, 0.8, 0.1) * (1.0 - ta_pow153) + vec3(0.08, 0.08, 0.11) * ta_pow153;
+    highp vec3 ta_vmix155 = vec3(1.0, 0.5, 0.0) * (1.0 - ta_clamp140) + vec3(0.09, 0.09, 0.12) * ta_clamp140;
+    highp vec3 ta_vsellt156 = ta_min139 < 4.0 ? (ta_min139 < 2.0 ? ta_vmix142 : (ta_min139 < 3.0 ? ta_vmix144 : ta_vmix146)) : (ta_min139 < 6.0 ? (ta_min139 < 5.0 ? ta_vmix148 : ta_vmix150) : (ta_min139 < 7.0 ? ta_vmix152 : (ta_min139 < 8.0 ? ta_vmix154 : ta_vmix155)));
+    highp vec3 ta_vscale157 = ta_vsellt156 * (-0.5);
+    highp float ta_pow158 = ta_pow6(ta_clamp140, 0.7);
+    highp vec3 ta_vmix159 = vec3(0.9, 0.2, 0.1) * (1.0 - ta_pow158) + vec3(0.1, 0.1, 0.13) * ta_pow158;
+    highp vec3 ta_vsellt160 = ta_min139 < 4.0 ? (ta_min139 < 2.0 ? (ta_min139 < 1.0 ? ta_vmix142 : ta_vmix144) : (ta_min139 < 3.0 ? ta_vmix146 : ta_vmix148)) : (ta_min139 < 6.0 ? (ta_min139 < 5.0 ? ta_vmix150 : ta_vmix152) : (ta_min139 < 7.0 ? ta_vmix154 : (ta_min139 < 8.0 ? ta_vmix155 : ta_vmix159)));
+    highp float ta_pow161 = ta_pow6(ta_clamp140, 0.5);
+    highp vec3 ta_vmix162 = vec3(0.7, 0.0, 0.2) * (1.0 - ta_pow161) + vec3(0.11, 0.11, 0.14) * ta_pow161;
+    highp vec3 ta_vsellt163 = ta_min139 < 4.0 ? (ta_min139 < 2.0 ? (ta_min139 < 1.0 ? ta_vmix144 : ta_vmix146) : (ta_min139 < 3.0 ? ta_vmix148 : ta_vmix150)) : (ta_min139 < 6.0 ? (ta_min139 < 5.0 ? ta_vmix152 : ta_vmix154) : (ta_min139 < 7.0 ? ta_vmix155 : (ta_min139 < 8.0 ? ta_vmix159 : ta_vmix162)));
+    highp vec3 ta_vsellt164 = ta_min139 < 4.0 ? (ta_min139 < 2.0 ? (ta_min139 < 1.0 ? ta_vmix146 : ta_vmix148) : (ta_min139 < 3.0 ? ta_vmix150 : ta_vmix152)) : (ta_min139 < 6.0 ? (ta_min139 < 5.0 ? ta_vmix154 : ta_vmix155) : (ta_min139 < 7.0 ? ta_vmix159 : ta_vmix162));
+    highp float ta_sub165 = ta_mul138 - ta_min139;
+    highp vec3 ta_vscale166 = ((ta_vscale157 + ta_vsellt160 * 1.5 + ta_vsellt163 * (-1.5) + ta_vsellt164 * 0.5) * ta_sub165 + (ta_vsellt156 + ta_vsellt160 * (-2.5) + ta_vsellt163 * 2.0 + ta_vsellt164 * (-0.5))) * ta_sub165;
+    highp vec3 ta_rgb8 = (ta_vscale166 + (ta_vscale157 + ta_vsellt163 * 0.5)) * ta_sub165 + ta_vsellt160;
+    return ta_rgb8;
 }
 
