@@ -42,12 +42,19 @@ test('render images', find_program('render.sh'),
   is_parallel: false,
   timeout: 900)
 
+# The per-op GPU cases of tests/gl/test_glsl_ops.c in headless Chromium's
+# WebGL2 on SwiftShader (tests/webgl.sh, tests/browser; no EGL needed here:
+# skipped without the browser tool unless TA_REQUIRE has it).
+webgl_ops = executable('webgl_ops', 'gl/webgl_ops.c',
+  dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
+test('webgl ops', find_program('webgl.sh'), args: [webgl_ops], suite: 'gpu', timeout: 600)
+
 # A missing tool is a skip (exit 77), and a failure when TA_REQUIRE names it
 # (tests/require.sh, tests/test_common.h): tests that need povray, iinfo,
 # groff or de_DE.UTF-8 run with them hidden (tests/missing-tools.sh).
 test('missing tools', find_program('missing-tools.sh'),
   args: [meson.project_build_root(), meson.project_source_root()],
-  depends: [test_pov, unit_exes['locale'], texanim_exe],
+  depends: [test_pov, unit_exes['locale'], texanim_exe, webgl_ops],
   suite: 'render',
   timeout: 300)
 

@@ -1,6 +1,7 @@
 #!/bin/sh
 # A missing tool is a skip, and a failure when TA_REQUIRE names it: the
-# tests that need povray, iinfo (oiio), groff or the de_DE.UTF-8 locale run
+# tests that need povray, iinfo (oiio), groff, chromium (browser) or the
+# de_DE.UTF-8 locale run
 # with them hidden, and must exit 77 (Meson's skip), then 1 with TA_REQUIRE
 # naming the tool, with a message naming it; an unknown name in TA_REQUIRE
 # fails too, and the tool-free group of test_pov still runs and passes.
@@ -24,7 +25,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/texanim-tools-XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
 trap 'exit 130' INT TERM HUP
 
-# PATH without povray, iinfo and groff: the first of each name wins, as on PATH.
+# PATH without povray, iinfo, groff and chromium: the first of each name wins, as on PATH.
 mkdir "$tmp/bin" "$tmp/locales"
 (
     IFS=:
@@ -32,7 +33,7 @@ mkdir "$tmp/bin" "$tmp/locales"
         [ -d "$d" ] || continue
         for f in "$d"/*; do
             n=${f##*/}
-            case $n in povray|iinfo|groff) continue ;; esac
+            case $n in povray|iinfo|groff|chromium) continue ;; esac
             [ -x "$f" ] && [ ! -e "$tmp/bin/$n" ] && ln -s "$f" "$tmp/bin/$n"
         done
     done
@@ -64,7 +65,7 @@ run() {
     fi
 }
 
-for n in povray iinfo groff; do
+for n in povray iinfo groff chromium; do
     if env PATH="$bare" sh -c "command -v $n" >/dev/null 2>&1; then
         fail=$((fail + 1))
         echo "FAIL: $n is still on the trimmed PATH"
@@ -96,6 +97,14 @@ run "cli.sh (group pov) without povray: skipped" 77 "skip: pov (povray is missin
     env PATH="$bare" TA_CLI_GROUPS=pov sh "$src/tests/cli.sh" "$build" "$src"
 run "... with TA_REQUIRE=povray: failed" 1 "FAIL: pov: povray is missing" \
     env PATH="$bare" TA_CLI_GROUPS=pov TA_REQUIRE=povray sh "$src/tests/cli.sh" "$build" "$src"
+
+wo=$build/tests/webgl_ops
+if [ -x "$wo" ]; then
+    run "webgl.sh without chromium: skipped" 77 "browser is missing" \
+        env -u CHROMIUM PATH="$bare" sh "$src/tests/webgl.sh" "$wo"
+    run "... with TA_REQUIRE=browser: failed" 1 "browser is missing and TA_REQUIRE" \
+        env -u CHROMIUM PATH="$bare" TA_REQUIRE=browser sh "$src/tests/webgl.sh" "$wo"
+fi
 
 run "man-lint.sh without groff: skipped" 77 "groff is missing" \
     env PATH="$bare" sh "$src/tests/man-lint.sh" "$src/man"

@@ -20,6 +20,9 @@
 #           outside the project; CI has none)
 #   gl      an EGL/OpenGL ES 3 driver (tests/gl/test_glrun.c checks it
 #           by opening a context; no shell test needs it)
+#   browser headless Chromium for the browser tests: `chromium` on PATH (or
+#           $CHROMIUM), `node`, and playwright-core in tests/browser
+#           (`npm ci` there)
 #
 # ta_have NAME       true when the tool NAME is there
 # ta_required NAME   true when TA_REQUIRE names NAME
@@ -32,7 +35,7 @@
 #                    tool was missing, 77 when ta_want skipped checks,
 #                    otherwise 0
 
-TA_TOOLS="povray oiio locale groff glslang gl osl"
+TA_TOOLS="povray oiio locale groff glslang gl osl browser"
 ta_skipped=""
 ta_missing_required=""
 
@@ -45,6 +48,9 @@ ta_have() {
     glslang) command -v glslangValidator >/dev/null 2>&1 ;;
     osl) command -v oslc >/dev/null 2>&1 && command -v testshade >/dev/null 2>&1 ;;
     gl) false ;; # checked by the C tests that open a context
+    browser) { [ -n "${CHROMIUM:-}" ] && [ -x "$CHROMIUM" ] || command -v chromium >/dev/null 2>&1; } &&
+        command -v node >/dev/null 2>&1 &&
+        [ -f "$(dirname "$0")/browser/node_modules/playwright-core/package.json" ] ;;
     *) echo "require.sh: no tool named '$1'" >&2; return 1 ;;
     esac
 }

@@ -9,6 +9,9 @@ cd "$(dirname "$0")/.."
 PKGS="meson ninja-build pkg-config gcc g++ libcmocka-dev libfyaml-dev povray povray-includes
 libopenimageio-dev openimageio-tools gnuplot-nox valgrind groff-base glslang-tools
 libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri"
+# The test suite's browser tests need Debian's Chromium too (and Node.js's npm,
+# which is not installed here: Debian's npm would replace the one on the machine).
+[ "${1:-}" != test ] || PKGS="$PKGS chromium"
 missing=""
 for p in $PKGS; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
@@ -27,6 +30,12 @@ fi
 ninja -C build
 
 if [ "${1:-}" = test ]; then
+    # playwright-core for the browser tests, as tests/browser/package-lock.json has it
+    lock=tests/browser/package-lock.json
+    if command -v npm >/dev/null 2>&1 && { [ ! -f tests/browser/node_modules/.package-lock.json ] ||
+        [ $lock -nt tests/browser/node_modules/.package-lock.json ]; }; then
+        (cd tests/browser && npm ci --no-audit --no-fund --loglevel=error)
+    fi
     meson test -C build --print-errorlogs
 else
     build/tools/texanim demo --force -o out
