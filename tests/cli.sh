@@ -265,7 +265,7 @@ g_help() {
     expect "bench --only octaves --quick" 0 "$T" bench --quick --only octaves
     that "bench --only octaves: that study alone" sh -c 'grep -q "== octaves" out && ! grep -q "== main" out && ! grep -q "== targets" out'
     expect "bench --only with a bad study" 2 "$T" bench --only nosuch
-    that "bench --only nosuch: message" err_has "--only takes noise, main, octaves, pov or rsl"
+    that "bench --only nosuch: message" err_has "--only takes noise, main, octaves, pov, rsl or glsl"
 }
 
 g_emit() {

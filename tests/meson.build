@@ -128,7 +128,11 @@ test('cli', find_program('cli.sh'),
 # Its own suite: it links OpenImageIO (the RSL study reads Aqsis's TIFFs), whose
 # start-up code valgrind cannot run (SIGILL in libhwy), so .ci/run gives it to
 # the sanitizer build but not to the valgrind run of the unit suite.
-test('bench smoke', bench_exe, args: ['--quick', '--no-pov'], suite: 'bench', timeout: 120)
+test('bench smoke', bench_exe, args: ['--quick', '--no-pov', '--no-glsl'], suite: 'bench',
+  timeout: 120)
+# The GLSL study opens the GL driver: suite gpu, outside the sanitizer runs.
+test('bench glsl smoke', bench_exe, args: ['--quick', '--only', 'glsl'], suite: 'gpu',
+  timeout: 120)
 
 # The effect reference in texanim(5) is the descriptors' (see tools/update-man.sh).
 test('man effects', find_program('../tools/update-man.sh'),
@@ -202,8 +206,4 @@ if egl_dep.found() and gles_dep.found()
   test_glsl_ops = executable('test_glsl_ops', 'gl/test_glsl_ops.c',
     dependencies: [glrun_dep, texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
   test('glsl ops', test_glsl_ops, suite: 'gpu', timeout: 600)
-  # GLSL on llvmpipe against the C reference, ns per pixel (meson benchmark).
-  bench_glsl = executable('bench_glsl', 'gl/bench_glsl.c',
-    dependencies: [glrun_dep, texanim_dep, m_dep])
-  benchmark('glsl llvmpipe', bench_glsl, timeout: 600)
 endif

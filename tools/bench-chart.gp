@@ -51,7 +51,7 @@ do for [fmt in "svg png"] {
     set key bottom right box opaque
     set xlabel "time per frame / double C reference, 1 thread (log)"
     set ylabel "rms error against the double C reference (linear RGB, log)"
-    set title "Implementation: 512x512 x 8 frames (POV-Ray: 128x128 x 2; RSL in Aqsis: 128x128 x 8)"
+    set title "Implementation: 512x512 x 8 frames (POV-Ray: 128x128 x 2; RSL in Aqsis: 128x128 x 8; GLSL on llvmpipe: 256x256 x 8)"
     set xrange [0.5:1000]
     set yrange [5e-10:1]
     set label 1 "exact (error 0) plotted at 10^{-9}" at graph 0.02, graph 0.97 font ",9" tc rgb "#666666"

@@ -16,6 +16,7 @@ bench_sources = files(
   'bench/octaves.c',
   'bench/pov.c',
   'bench/rsl.c',
+  'bench/glsl.c',
   'bench/perlin_ref.c',
 )
 
@@ -25,11 +26,27 @@ texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', '
   dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep],
   install: true)
 
-bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c',
-  c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')],
-  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep])
+# texanim-bench's GLSL study draws through the tests' headless GL harness
+# (tests/gl/glrun.c) where EGL and GLESv2 are found; the CLI links no GL.
+bench_gl_args = []
+bench_gl_deps = []
+bench_egl_dep = dependency('egl', required: false)
+bench_gles_dep = dependency('glesv2', required: false)
+bench_gl_sources = []
+if bench_egl_dep.found() and bench_gles_dep.found()
+  bench_gl_args = ['-DTA_BENCH_GL']
+  bench_gl_deps = [bench_egl_dep, bench_gles_dep]
+  bench_gl_sources = files('../tests/gl/glrun.c')
+endif
+bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c', bench_gl_sources,
+  c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')]
+    + bench_gl_args,
+  include_directories: include_directories('../tests/gl'),
+  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep] + bench_gl_deps)
 benchmark('speed and accuracy', bench_exe,
   args: ['--chart', meson.current_build_dir() / 'bench'], timeout: 900)
+# Its GLSL study alone: the fragment shader on llvmpipe against the C reference.
+benchmark('glsl llvmpipe', bench_exe, args: ['--only', 'glsl'], timeout: 600)
 
 gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])

@@ -16,6 +16,7 @@
  *                reference
  *   pov.c        POV-Ray exact against native mode
  *   rsl.c        RenderMan SL exact against native mode (Aqsis)
+ *   glsl.c       the GLSL fragment shader on llvmpipe (texanim-bench only)
  *
  * and main.c (options, the order of the studies), report.c (the tables,
  * the targets, CSV and chart output), scene.c (presets, programs, the
@@ -129,6 +130,12 @@ struct rsl_res {
     double ns_exact, ns_native, ns_const;
 };
 
+/* The GLSL study, per scene (glsl.c). */
+struct glsl_res {
+    int ok;
+    double ns_glsl, ns_c, rms, max;
+};
+
 #define BENCH_MAX_NOTES 64
 
 /* The run's context. */
@@ -136,6 +143,7 @@ struct bench {
     /* options */
     int quick;           /* tiny sizes, 1 repetition */
     int no_pov;          /* skip the POV-Ray study */
+    int no_glsl;         /* skip the GLSL study */
     /* output */
     struct row *rows;
     size_t nrows, caprows;
@@ -151,6 +159,8 @@ struct bench {
     struct pov_res pov[NSCENES];
     int did_pov;
     struct rsl_res rsl[NSCENES];
+    struct glsl_res glsl[NSCENES];
+    int did_glsl;
 };
 
 /* util.c */
@@ -189,6 +199,8 @@ void bench_pov(struct bench *ctx);                  /* sets ctx->did_pov */
 void bench_pov_targets(const struct bench *ctx);
 void bench_rsl(struct bench *ctx);
 void bench_rsl_targets(const struct bench *ctx);
+void bench_glsl(struct bench *ctx);
+void bench_glsl_summary(const struct bench *ctx);
 
 /* report.c */
 const char *bench_verdict(int ok);

@@ -4,7 +4,7 @@
  * the end of the run.
  *
  * Usage: texanim-bench [--quick] [--csv FILE] [--chart DIR] [--no-pov]
- *                      [--only STUDY] [--help]
+ *                      [--no-glsl] [--only STUDY] [--help]
  */
 #include <errno.h>
 #include <stdio.h>
@@ -17,12 +17,13 @@
 #include "bench.h"
 
 /* The names --only takes. */
-static const char *const studies[] = { "noise", "main", "octaves", "pov", "rsl" };
+static const char *const studies[] = { "noise", "main", "octaves", "pov", "rsl", "glsl" };
 
 static void usage(FILE *f, const char *argv0)
 {
     fprintf(f,
-            "usage: %s [--quick] [--csv FILE] [--chart DIR] [--no-pov] [--only STUDY] [--help]\n"
+            "usage: %s [--quick] [--csv FILE] [--chart DIR] [--no-pov] [--no-glsl]\n"
+            "          [--only STUDY] [--help]\n"
             "The speed-against-accuracy benchmark (issue 6). For the presets flame, lens,\n"
             "planet, absorption and apple it measures, in one run: the noise against a\n"
             "scalar Perlin improved noise (%dx%d grid, spacings 1/32 and 1.618, %d-octave\n"
@@ -33,18 +34,21 @@ static void usage(FILE *f, const char *argv0)
             "POV-Ray exact against native mode (128x128 x 2 frames, 1 thread, POV-Ray's\n"
             "Trace Time); when `aqsis` and `aqsl` are on PATH, RSL exact against native\n"
             "mode and a constant shader (128x128 x 8 frames per aqsis process, its CPU\n"
-            "time, errors against the C reference of the scene's view); and the noise's\n"
-            "error against coordinate magnitude (1..1e9) in float and double. Prints every\n"
-            "figure, the aggregated chart points and the targets. A full run takes a few\n"
-            "minutes.\n"
+            "time, errors against the C reference of the scene's view); the GLSL fragment\n"
+            "shader on Mesa's llvmpipe, one thread (256x256 x 8 frames; texanim-bench only);\n"
+            "and the noise's error against coordinate magnitude (1..1e9) in float and\n"
+            "double. Prints every figure, the aggregated chart points and the targets. A\n"
+            "full run takes a few minutes.\n"
             "  --quick      tiny sizes, 1 repetition (a smoke test; figures meaningless)\n"
             "  --csv FILE   write one row per method x scene as CSV to FILE\n"
             "  --chart DIR  write DIR/bench.csv, bench-chart.dat, precision.csv and, with\n"
             "               gnuplot, bench.svg, bench.png, precision.svg, precision.png\n"
             "               (script: tools/bench-chart.gp, or $TEXANIM_BENCH_CHART_GP)\n"
             "  --no-pov     skip the POV-Ray study\n"
-            "  --only STUDY run one study: noise (with the precision study), main,\n"
-            "               octaves, pov or rsl (no targets are printed)\n"
+            "  --no-glsl    skip the GLSL study (it opens the GL driver)\n"
+            "  --only STUDY run one study (exit 77 for glsl without a GL driver):\n"
+            "               noise (with the precision study), main,\n"
+            "               octaves, pov, rsl or glsl (no targets are printed)\n"
             "  --help       this text\n",
             argv0, NOISE_GRID_MAX, NOISE_GRID_MAX, NOISE_OCTAVES);
 }
@@ -67,13 +71,15 @@ int ta_bench_main(int argc, char **argv)
             ctx->quick = 1;
         } else if (strcmp(argv[a], "--no-pov") == 0) {
             ctx->no_pov = 1;
+        } else if (strcmp(argv[a], "--no-glsl") == 0) {
+            ctx->no_glsl = 1;
         } else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc) {
             only = argv[++a];
             only_ok = 0;
             for (size_t k = 0; k < sizeof(studies) / sizeof(studies[0]); k++)
                 only_ok |= !strcmp(only, studies[k]);
             if (!only_ok) {
-                fprintf(stderr, PROG ": --only takes noise, main, octaves, pov or rsl, not '%s'\n",
+                fprintf(stderr, PROG ": --only takes noise, main, octaves, pov, rsl or glsl, not '%s'\n",
                         only);
                 ret = 2;
                 goto done;
@@ -130,6 +136,8 @@ int ta_bench_main(int argc, char **argv)
     }
     if (RUN("rsl"))
         bench_rsl(ctx);
+    if (RUN("glsl") && !ctx->no_glsl)
+        bench_glsl(ctx);
 #undef RUN
 
     bench_report(ctx, only != NULL);
@@ -143,6 +151,8 @@ int ta_bench_main(int argc, char **argv)
     printf(PROG ": done in %.1f s (load average now %.2f)\n", bench_wall_s() - t_start,
            bench_load_average());
     ret = fails ? 1 : 0;
+    if (!ret && only && !strcmp(only, "glsl") && !ctx->did_glsl)
+        ret = 77; /* the study alone, and no GL driver: a test's skip */
 done:
     free(ctx->rows);
     free(ctx);

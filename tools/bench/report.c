@@ -429,6 +429,7 @@ static void print_targets(const struct bench *ctx)
     bench_main_targets(ctx);
     bench_pov_targets(ctx);
     bench_rsl_targets(ctx);
+    bench_glsl_summary(ctx);
     printf("\n");
 }
 
