@@ -64,7 +64,7 @@ int main(int argc, char **argv)
         printf("\n");
     } else if (argc == 5 && !strcmp(argv[1], "compare")) {
         double t = atof(argv[3]), lim = atof(argv[4]), worst = 0, wv = 0, wf = 0;
-        double x, y, z, c[3], v, r, g, b, rv;
+        double x, y, z, c[3], v, r, g, b, rv, sumsq = 0;
         int lev = 0, k;
         long n = 0;
         if (load(argv[2], &s, &p) < 0)
@@ -82,6 +82,7 @@ int main(int argc, char **argv)
             ref[2] = b;
             for (k = 0; k < 3; k++) {
                 double d = fabs(c[k] - ref[k]);
+                sumsq += d * d;
                 int l = abs((int)floor(srgb(c[k]) * 255 + 0.5) - (int)floor(srgb(ref[k]) * 255 + 0.5));
                 worst = d > worst || d != d ? d : worst;
                 lev = l > lev ? l : lev;
@@ -89,8 +90,9 @@ int main(int argc, char **argv)
             wv = fabs(v - rv) > wv || v != v ? fabs(v - rv) : wv;
             n++;
         }
-        printf("%ld points: colour max %.3g, value max %.3g, %d level(s); colour max %.3g "
-               "against the C float evaluator\n", n, worst, wv, lev, wf);
+        printf("%ld points: colour max %.3g, rms %.3g, value max %.3g, %d level(s); colour max "
+               "%.3g against the C float evaluator\n",
+               n, worst, n ? sqrt(sumsq / (3.0 * (double)n)) : 0.0, wv, lev, wf);
         if (!n || (lim >= 0 && (!(worst <= lim) || !(wv <= lim) || lev > 1)))
             return 1;
     } else {
