@@ -4,7 +4,8 @@
 #   gnuplot -e "dir='docs'" tools/bench-chart.gp
 #
 # Reads DIR/bench-chart.dat (chart points: blocks 0/1 the implementation and
-# detail points, 2/3 their Pareto fronts; label,time_ratio,plot_error,...)
+# detail points, 2/3 their Pareto fronts; label,time_ratio,plot_error,...,
+# label_y: the factor on plot_error where the label goes)
 # and DIR/precision.csv; writes DIR/bench.svg, DIR/bench.png,
 # DIR/precision.svg and DIR/precision.png.
 
@@ -51,13 +52,13 @@ do for [fmt in "svg png"] {
     set key bottom right box opaque
     set xlabel "time per frame / double C reference, 1 thread (log)"
     set ylabel "rms error against the double C reference (linear RGB, log)"
-    set title "Implementation: 512x512 x 8 frames (POV-Ray: 128x128 x 2; RSL in Aqsis: 128x128 x 8; GLSL on llvmpipe: 256x256 x 8)"
+    set title "Implementation: 512x512 x 8 frames\n(POV-Ray 128x128 x 2, RSL in Aqsis 128x128 x 8, GLSL on llvmpipe 256x256 x 8)"
     set xrange [0.5:1000]
     set yrange [5e-10:1]
     set label 1 "exact (error 0) plotted at 10^{-9}" at graph 0.02, graph 0.97 font ",9" tc rgb "#666666"
     plot dat index 0 using 2:3 with points pt 7 ps 1.2 lc rgb "#1f77b4" title "method", \
          dat index 2 using 2:3 with lines lw 2 lc rgb "#d62728" title "Pareto front", \
-         dat index 0 using 2:3:1 with labels offset char 0.8,char 0.6 left font ",9" notitle
+         dat index 0 using 2:($3*$7):1 with labels offset char 0.8,char 0.6 left font ",9" notitle
     unset label 1
 
     set xlabel "time per frame / the preset's own octave count, 128x128 (log)"

@@ -239,11 +239,13 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
                "# Blocks (gnuplot index): 0 implementation points, 1 octave-count points,\n"
                "# 2 and 3 the Pareto fronts of the two panels, 4 the preset's own octave\n"
                "# count (full detail), 5 the footprint cut.\n"
-               "# label,time_ratio,plot_error,rms_error,max_error,scenes\n"
+               "# label,time_ratio,plot_error,rms_error,max_error,scenes,label_y\n"
+               "# label_y: the factor on plot_error where the label is drawn (1, or above or\n"
+               "# below the point when an earlier label of the block would overprint it).\n"
                "# plot_error is rms_error with a floor of %g (exact methods).\n",
             ERR_FLOOR);
     for (int blk = 0; blk < 6; blk++) {
-        size_t idx[64], n = 0;
+        size_t idx[64], n = 0, shown[64], nshown = 0;
         for (size_t k = 0; k < na && n < 64; k++) {
             const struct agg *p = &a[k];
             int in;
@@ -286,8 +288,22 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
                     strcat(lab, l2);
                 }
             }
-            fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%d\n", lab, p->ratio, plot_err(p), p->rms, p->max,
-                    p->nscenes);
+            {
+                /* a label starts right of its point and spans about half a
+                 * decade; one that an earlier label (left of it, at about the
+                 * same height) would overprint goes above the point when the
+                 * point is higher, otherwise below */
+                double ly = 1;
+                for (size_t j = 0; j < nshown; j++) {
+                    const struct agg *q = &a[shown[j]];
+                    if (fabs(log10(p->ratio / q->ratio)) < 0.45 &&
+                        fabs(log10(plot_err(p) / plot_err(q))) < 0.4)
+                        ly = plot_err(p) > 1.2 * plot_err(q) ? 2.5 : 0.3;
+                }
+                shown[nshown++] = idx[i];
+                fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%d,%g\n", lab, p->ratio, plot_err(p), p->rms,
+                        p->max, p->nscenes, ly);
+            }
         }
     }
     return close_tmp(f, tmp, path);
