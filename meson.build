@@ -150,6 +150,7 @@ summary({
   'build type': get_option('buildtype'),
   'library': get_option('default_library'),
   'cmocka': cmocka_dep.found(),
+  'preview (libmicrohttpd)': mhd_dep.found(),
 }, section: 'texanim')
 
 add_test_setup('valgrind',

@@ -258,7 +258,7 @@ g_info() {
 }
 
 g_help() {
-    for c in list show check emit render pov compare bench demo; do
+    for c in list show check emit render pov compare bench demo preview; do
         expect "$c --help" 0 "$T" $c --help
         that "$c --help: a usage line on stdout" out_has "usage:"
     done
@@ -266,6 +266,14 @@ g_help() {
     that "bench --only octaves: that study alone" sh -c 'grep -q "== octaves" out && ! grep -q "== main" out && ! grep -q "== targets" out'
     expect "bench --only with a bad study" 2 "$T" bench --only nosuch
     that "bench --only nosuch: message" err_has "--only takes noise, main, octaves, pov or rsl"
+    # preview's argument errors, before any server starts
+    expect "preview --port 70000" 2 "$T" preview --port 70000 --no-open
+    that "preview --port: message" err_has "--port takes 0..65535"
+    expect "preview with two scenes" 2 "$T" preview flame lava --no-open
+    expect "preview of an unknown preset" 1 "$T" preview nosuch --no-open
+    that "preview nosuch: message" err_has "neither a scene file nor a preset"
+    expect "preview --save into a missing directory" 1 "$T" preview flame --no-open --save /nonexistent/dir/x.yaml
+    that "preview --save: message" err_has "its directory does not exist"
 }
 
 g_emit() {

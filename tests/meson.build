@@ -27,6 +27,14 @@ foreach name, src : unit_tests
   unit_exes += {name: exe}
 endforeach
 
+# texanim preview's request handling and JSON writer, without sockets
+# (tools/preview/server.c; built with or without libmicrohttpd).
+test_preview = executable('test_preview', 'test_preview.c', '../tools/cli_util.c',
+  include_directories: preview_inc,
+  link_with: preview_lib,
+  dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep])
+test('preview', test_preview, suite: 'unit', timeout: 300)
+
 # The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,
 # errors) and needs no POV-Ray; 'pov' evaluates the emitted functions in
 # POV-Ray against ta_eval and renders (exit 77, skipped, without povray).

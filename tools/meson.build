@@ -19,10 +19,27 @@ bench_sources = files(
   'bench/perlin_ref.c',
 )
 
+# texanim preview (tools/cmd_preview.c): the request handling
+# (tools/preview/server.c, no HTTP; unit-tested in tests/test_preview.c) and
+# the page's files embedded as the presets are; the HTTP layer needs
+# libmicrohttpd (the Meson feature 'preview').
+mhd_dep = dependency('libmicrohttpd', required: get_option('preview'))
+page_files = files('preview/index.html', 'preview/app.js', 'preview/style.css')
+page_c = custom_target('page_data.c',
+  output: 'page_data.c',
+  input: page_files,
+  command: [embed_exe, '--page', '@OUTPUT@', '@INPUT@'])
+preview_inc = include_directories('.', 'preview')
+preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c', page_c,
+  include_directories: preview_inc,
+  dependencies: [texanim_dep])
+
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'povsandbox.c', bench_sources,
-  c_args: ['-DTA_BENCH_NO_MAIN'],
-  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep],
+  'cmd_preview.c', 'povsandbox.c', bench_sources,
+  c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0)],
+  include_directories: preview_inc,
+  link_with: [preview_lib],
+  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep, mhd_dep],
   install: true)
 
 bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c',

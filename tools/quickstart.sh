@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 PKGS="meson ninja-build pkg-config gcc g++ libcmocka-dev libfyaml-dev povray povray-includes
 libopenimageio-dev openimageio-tools gnuplot-nox valgrind groff-base glslang-tools
-libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri"
+libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libmicrohttpd-dev"
 # The test suite's browser tests need Debian's Chromium too (and Node.js's npm,
 # which is not installed here: Debian's npm would replace the one on the machine).
 [ "${1:-}" != test ] || PKGS="$PKGS chromium"

@@ -300,6 +300,7 @@ static const struct {
     { "render", cmd_render, "render frames with the C reference renderer" },
     { "pov", cmd_pov, "render frames with POV-Ray" },
     { "compare", cmd_compare, "differences between two images or frame sequences" },
+    { "preview", cmd_preview, "the designer page in the browser (a local server)" },
     { "bench", cmd_bench, "the speed and accuracy benchmark" },
     { "demo", cmd_demo, "the quick-start job: frames, GIF, sheet and code of a preset" },
 };

@@ -1,0 +1,897 @@
+/*
+ * server.c: the request handling of `texanim preview` (preview.h): access
+ * checks, the endpoints, and the scene the page edits. No HTTP here.
+ */
+#include <errno.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+#include "json.h"
+#include "page.h"
+#include "preview.h"
+
+/* What identifies a file's content on disk without reading it. */
+struct pv_stamp {
+    int exists;
+    dev_t dev;
+    ino_t ino;
+    off_t size;
+    struct timespec mtime;
+};
+
+struct pv_server {
+    char token[PV_TOKEN_LEN + 1];
+    int port;
+    char host_ip[32], host_name[32];  /* "127.0.0.1:PORT", "localhost:PORT" */
+    char origin_ip[40], origin_name[40];
+    char name[128];
+    char label[PATH_MAX];             /* the file in messages: base name or preset:NAME */
+    char file[PATH_MAX];              /* the scene file, "" for a preset */
+    char save[PATH_MAX];              /* where save writes, "" for read-only */
+    char *text;                       /* the current scene (it loads) */
+    size_t len;
+    char *saved;                      /* the text last read from or written to disk */
+    size_t saved_len;
+    struct pv_stamp disk;             /* the file as last read or written */
+    unsigned long version;
+};
+
+static const char json_type[] = "application/json; charset=utf-8";
+
+/* ------------------------------------------------------------------ */
+/* Responses */
+
+void pv_response_free(struct pv_response *r)
+{
+    free(r->body);
+    r->body = NULL;
+    r->len = 0;
+}
+
+static void set_body(struct pv_response *r, int status, const char *type, char *body, size_t len)
+{
+    r->status = status;
+    r->type = type;
+    r->body = body;
+    r->len = len;
+    r->kind = PV_BODY;
+}
+
+/* The writer's text as the response; 500 when the writer failed. */
+static void reply_json(struct pv_response *r, int status, struct json *j)
+{
+    size_t len = 0;
+    char *t = json_finish(j, &len);
+    if (!t) {
+        static const char msg[] = "{\"error\":\"out of memory\"}";
+        char *b = malloc(sizeof(msg));
+        if (b)
+            memcpy(b, msg, sizeof(msg));
+        set_body(r, 500, json_type, b, b ? sizeof(msg) - 1 : 0);
+        return;
+    }
+    set_body(r, status, json_type, t, len);
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void reply_error(struct pv_response *r, int status, const char *fmt, ...)
+{
+    char msg[1024];
+    struct json j;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof(msg), fmt, ap);
+    va_end(ap);
+    json_init(&j);
+    json_object(&j);
+    json_kstr(&j, "error", msg);
+    json_end(&j);
+    reply_json(r, status, &j);
+}
+
+/* ------------------------------------------------------------------ */
+/* State */
+
+static int copy_text(char **dst, size_t *dlen, const char *src, size_t len)
+{
+    char *t = malloc(len + 1);
+    if (!t)
+        return -1;
+    memcpy(t, src, len);
+    t[len] = 0;
+    free(*dst);
+    *dst = t;
+    *dlen = len;
+    return 0;
+}
+
+static void stamp_of(const char *path, struct pv_stamp *st)
+{
+    struct stat sb;
+    memset(st, 0, sizeof(*st));
+    if (!path[0] || stat(path, &sb) != 0)
+        return;
+    st->exists = 1;
+    st->dev = sb.st_dev;
+    st->ino = sb.st_ino;
+    st->size = sb.st_size;
+    st->mtime = sb.st_mtim;
+}
+
+static int stamp_eq(const struct pv_stamp *a, const struct pv_stamp *b)
+{
+    if (a->exists != b->exists)
+        return 0;
+    return !a->exists || (a->dev == b->dev && a->ino == b->ino && a->size == b->size &&
+                          a->mtime.tv_sec == b->mtime.tv_sec &&
+                          a->mtime.tv_nsec == b->mtime.tv_nsec);
+}
+
+static int is_token(const char *t)
+{
+    size_t i;
+    for (i = 0; i < PV_TOKEN_LEN; i++)
+        if (!((t[i] >= '0' && t[i] <= '9') || (t[i] >= 'a' && t[i] <= 'f')))
+            return 0;
+    return t[i] == 0;
+}
+
+static int load(const pv_server *s, const char *text, size_t len, ta_scene **out,
+                struct ta_error *err)
+{
+    memset(err, 0, sizeof(*err));
+    return ta_scene_load_string(out, text, len, s->label, NULL, err);
+}
+
+int pv_create(pv_server **out, const struct pv_config *c, char *err, size_t errsize)
+{
+    pv_server *s;
+    ta_scene *sc = NULL;
+    struct ta_error e;
+    const char *base;
+    *out = NULL;
+    if (!c->token || !is_token(c->token) || c->port < 1 || c->port > 65535 || !c->text ||
+        !c->name || c->len > PV_BODY_MAX) {
+        snprintf(err, errsize, "invalid preview settings");
+        return -1;
+    }
+    if (!(s = calloc(1, sizeof(*s)))) {
+        snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    memcpy(s->token, c->token, PV_TOKEN_LEN + 1);
+    s->port = c->port;
+    snprintf(s->host_ip, sizeof(s->host_ip), "127.0.0.1:%d", c->port);
+    snprintf(s->host_name, sizeof(s->host_name), "localhost:%d", c->port);
+    snprintf(s->origin_ip, sizeof(s->origin_ip), "http://%s", s->host_ip);
+    snprintf(s->origin_name, sizeof(s->origin_name), "http://%s", s->host_name);
+    snprintf(s->name, sizeof(s->name), "%s", c->name);
+    if (c->file) {
+        if (snprintf(s->file, sizeof(s->file), "%s", c->file) >= (int)sizeof(s->file))
+            goto toolong;
+        base = strrchr(c->file, '/') ? strrchr(c->file, '/') + 1 : c->file;
+        snprintf(s->label, sizeof(s->label), "%s", base);
+    } else {
+        snprintf(s->label, sizeof(s->label), "preset:%s", c->name);
+    }
+    if (c->save && snprintf(s->save, sizeof(s->save), "%s", c->save) >= (int)sizeof(s->save))
+        goto toolong;
+    if (load(s, c->text, c->len, &sc, &e) < 0) {
+        if (e.line > 0)
+            snprintf(err, errsize, "%s:%d:%d: %s", e.file, e.line, e.col, e.msg);
+        else
+            snprintf(err, errsize, "%s: %s", s->label, e.msg);
+        pv_destroy(&s);
+        return -1;
+    }
+    ta_scene_destroy(&sc);
+    if (copy_text(&s->text, &s->len, c->text, c->len) < 0 ||
+        copy_text(&s->saved, &s->saved_len, c->text, c->len) < 0) {
+        snprintf(err, errsize, "out of memory");
+        pv_destroy(&s);
+        return -1;
+    }
+    stamp_of(s->file, &s->disk);
+    *out = s;
+    return 0;
+toolong:
+    snprintf(err, errsize, "path too long");
+    pv_destroy(&s);
+    return -1;
+}
+
+void pv_destroy(pv_server **pp)
+{
+    if (!pp || !*pp)
+        return;
+    free((*pp)->text);
+    free((*pp)->saved);
+    free(*pp);
+    *pp = NULL;
+}
+
+const char *pv_watch_file(const pv_server *s)
+{
+    return s->file;
+}
+
+int pv_file_changed(pv_server *s)
+{
+    struct pv_stamp now;
+    if (!s->file[0])
+        return 0;
+    stamp_of(s->file, &now);
+    if (stamp_eq(&now, &s->disk))
+        return 0;
+    s->disk = now;
+    s->version++;
+    return 1;
+}
+
+unsigned long pv_version(const pv_server *s)
+{
+    return s->version;
+}
+
+int pv_event_text(const pv_server *s, unsigned long v, char *buf, size_t size)
+{
+    (void)s;
+    return snprintf(buf, size, "event: file\ndata: {\"version\":%lu}\n\n", v) < (int)size ? 0 : -1;
+}
+
+/* ------------------------------------------------------------------ */
+/* Access */
+
+static const char *query_get(const struct pv_request *rq, const char *key)
+{
+    size_t i;
+    for (i = 0; i < rq->nquery; i++)
+        if (rq->query[i].key && !strcmp(rq->query[i].key, key))
+            return rq->query[i].value ? rq->query[i].value : "";
+    return NULL;
+}
+
+/* Compares a given token with ours in time that does not depend on where
+ * they differ. */
+static int token_ok(const pv_server *s, const char *t)
+{
+    unsigned diff = 0;
+    size_t i;
+    if (!t || strlen(t) != PV_TOKEN_LEN)
+        return 0;
+    for (i = 0; i < PV_TOKEN_LEN; i++)
+        diff |= (unsigned)(unsigned char)(t[i] ^ s->token[i]);
+    return diff == 0;
+}
+
+int pv_check(const pv_server *s, const struct pv_request *rq, size_t declared_len,
+             struct pv_response *r)
+{
+    const char *t;
+    int post = rq->method && !strcmp(rq->method, "POST");
+    if (!rq->host || (strcmp(rq->host, s->host_ip) && strcmp(rq->host, s->host_name))) {
+        reply_error(r, 403, "the Host header must be %s or %s", s->host_ip, s->host_name);
+        return -1;
+    }
+    t = rq->token ? rq->token : query_get(rq, "token");
+    if (!token_ok(s, t)) {
+        reply_error(r, 403, "%s: open the URL that texanim preview printed",
+                    t ? "wrong token" : "no token");
+        return -1;
+    }
+    if (post) {
+        /* the page's own origin: the one of the Host it was loaded from */
+        const char *want = !strcmp(rq->host, s->host_ip) ? s->origin_ip : s->origin_name;
+        if (!rq->origin || strcmp(rq->origin, want)) {
+            reply_error(r, 403, "a POST must come from the page (Origin %s)", want);
+            return -1;
+        }
+    }
+    if (declared_len > PV_BODY_MAX) {
+        reply_error(r, 413, "the request body is larger than %d bytes", PV_BODY_MAX);
+        return -1;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* Compiling a scene for the page */
+
+/* Section names as the scene file has them, by kind. */
+static const char *section_of(enum ta_effect_kind k)
+{
+    switch (k) {
+    case TA_EFFECT_BASE: return "base";
+    case TA_EFFECT_MOTION: return "motions";
+    case TA_EFFECT_SHAPE: return "shapes";
+    case TA_EFFECT_COLOR: return "color";
+    default: return "?";
+    }
+}
+
+static const char *stem_of(enum ta_effect_kind k)
+{
+    switch (k) {
+    case TA_EFFECT_BASE: return "base";
+    case TA_EFFECT_MOTION: return "motion";
+    case TA_EFFECT_SHAPE: return "shape";
+    case TA_EFFECT_COLOR: return "color";
+    default: return "x";
+    }
+}
+
+/* The order the sections appear in the scene file and the panel. */
+static const enum ta_effect_kind kind_order[] = { TA_EFFECT_MOTION, TA_EFFECT_BASE,
+                                                  TA_EFFECT_SHAPE, TA_EFFECT_COLOR };
+#define NKINDS (sizeof(kind_order) / sizeof(kind_order[0]))
+
+/* One parameter the preview exposed. */
+struct exposed {
+    char name[32];
+    enum ta_effect_kind kind;
+    size_t index; /* from 0 */
+    const struct ta_effect_info *info;
+    const struct ta_param_def *def;
+};
+
+/* Exposes every float parameter that is not bound to time, as
+ * STEM<N>_KEY (base1_gain, motion2_speed), up to the program's limit
+ * (64: the first ones in file order). Returns the count. */
+static size_t expose_all(ta_scene *sc, struct exposed *ex, size_t max)
+{
+    size_t n = 0, k, i, q;
+    for (k = 0; k < NKINDS; k++) {
+        enum ta_effect_kind kind = kind_order[k];
+        for (i = 0; i < ta_scene_count(sc, kind); i++) {
+            ta_effect *e = ta_scene_get(sc, kind, i);
+            const struct ta_effect_info *info = ta_effect_info_of(e);
+            for (q = 0; q < info->nparams && n < max; q++) {
+                const struct ta_param_def *d = &info->params[q];
+                struct ta_error err;
+                if (d->type != TA_PARAM_FLOAT)
+                    continue;
+                snprintf(ex[n].name, sizeof(ex[n].name), "%s%zu_%s", stem_of(kind), i + 1, d->key);
+                if (ta_effect_expose(e, d->key, ex[n].name, &err) < 0)
+                    continue; /* bound to time */
+                ex[n].kind = kind;
+                ex[n].index = i;
+                ex[n].info = info;
+                ex[n].def = d;
+                n++;
+            }
+        }
+    }
+    return n;
+}
+
+static void error_json(struct json *j, const struct ta_error *e)
+{
+    char text[1024];
+    json_key(j, "error");
+    json_object(j);
+    json_kstr(j, "message", e->msg);
+    json_kint(j, "line", e->line);
+    json_kint(j, "col", e->col);
+    if (e->line > 0)
+        snprintf(text, sizeof(text), "%s:%d:%d: %s", e->file, e->line, e->col, e->msg);
+    else
+        snprintf(text, sizeof(text), "%s", e->msg);
+    json_kstr(j, "text", text);
+    json_end(j);
+}
+
+static void settings_json(struct json *j, const struct ta_scene_settings *st)
+{
+    json_kint(j, "frames", st->frames);
+    json_kint(j, "width", st->width);
+    json_kint(j, "height", st->height);
+    json_kbool(j, "loop", st->loop);
+}
+
+/* Loads, exposes, lowers and emits `text`; writes the fields of the
+ * answer into the open object of j. Returns 0, or the HTTP status of the
+ * failure (the fields say why). */
+static int compile(const pv_server *s, const char *text, size_t len, struct json *j)
+{
+    enum { MAXEX = 64 };
+    struct exposed ex[MAXEX];
+    ta_scene *sc = NULL;
+    ta_prog *p = NULL;
+    struct ta_error err;
+    struct ta_emit_params ep;
+    struct ta_scene_settings st;
+    struct ta_text code = { NULL, 0 };
+    size_t nex, i, k;
+    int status = 422;
+    if (load(s, text, len, &sc, &err) < 0) {
+        json_kbool(j, "ok", 0);
+        error_json(j, &err);
+        goto done;
+    }
+    nex = expose_all(sc, ex, MAXEX);
+    memset(&err, 0, sizeof(err));
+    if (ta_prog_create(&p, sc, NULL, &err) < 0) {
+        json_kbool(j, "ok", 0);
+        error_json(j, &err);
+        goto done;
+    }
+    ta_emit_params_default(&ep);
+    ep.backend = "glsl";
+    ep.part = "fragment";
+    ep.prefix = PV_PREFIX;
+    memset(&err, 0, sizeof(err));
+    if (ta_emit(p, &ep, &code, &err) < 0) {
+        json_kbool(j, "ok", 0);
+        error_json(j, &err);
+        goto done;
+    }
+    ta_scene_get_settings(sc, &st);
+    json_kbool(j, "ok", 1);
+    settings_json(j, &st);
+    json_kstr(j, "shader", code.data);
+    json_key(j, "uniforms");
+    json_array(j);
+    for (i = 0; i < ta_prog_param_count(p); i++) {
+        struct ta_prog_param_info pi;
+        char ident[64];
+        const struct exposed *x = NULL;
+        if (ta_prog_param_info(p, i, &pi) < 0 ||
+            ta_emit_param_ident(p, &ep, i, ident, sizeof(ident)) < 0)
+            continue;
+        for (k = 0; k < nex && !x; k++)
+            if (!strcmp(ex[k].name, pi.name))
+                x = &ex[k];
+        if (!x)
+            continue;
+        json_object(j);
+        json_kstr(j, "uniform", ident);
+        json_kstr(j, "name", pi.name);
+        json_kstr(j, "section", section_of(x->kind));
+        json_kint(j, "index", (long long)x->index + 1);
+        json_kstr(j, "effect", x->info->name);
+        json_kstr(j, "key", x->def->key);
+        json_knum(j, "min", pi.min);
+        json_knum(j, "max", pi.max);
+        json_knum(j, "default", x->def->def[0]);
+        json_knum(j, "value", pi.def);
+        json_kstr(j, "doc", x->def->doc);
+        json_end(j);
+    }
+    json_end(j);
+    status = 0;
+done:
+    ta_text_free(&code);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&sc);
+    return status;
+}
+
+/* The scene's description: name, file, read-only, dirty, the text. */
+static void scene_fields(const pv_server *s, struct json *j)
+{
+    json_kstr(j, "name", s->name);
+    json_kstr(j, "file", s->label);
+    json_kbool(j, "readonly", !s->save[0]);
+    if (!s->save[0])
+        json_kstr(j, "readonly_reason",
+                  s->file[0] ? "no file to save to"
+                             : "a preset opens read-only: start texanim preview with --save FILE "
+                               "to save it");
+    json_kbool(j, "dirty", s->len != s->saved_len || memcmp(s->text, s->saved, s->len) != 0);
+    json_kint(j, "version", (long long)s->version);
+    json_key(j, "yaml");
+    json_strn(j, s->text, s->len);
+}
+
+/* ------------------------------------------------------------------ */
+/* Endpoints */
+
+static void get_page(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    static const char *const types[][2] = {
+        { ".html", "text/html; charset=utf-8" },
+        { ".js", "text/javascript; charset=utf-8" },
+        { ".css", "text/css; charset=utf-8" },
+    };
+    const char *want = !strcmp(rq->path, "/") ? "index.html" : rq->path + 1;
+    const char *type = "application/octet-stream", *text, *at;
+    static const char mark[] = "__TA_TOKEN__";
+    size_t i, n, len, cnt = 0;
+    char *out, *o;
+    for (i = 0; i < pv_npage_files; i++)
+        if (!strcmp(pv_page_files[i].name, want))
+            break;
+    if (i == pv_npage_files) {
+        reply_error(r, 404, "no page file %s", rq->path);
+        return;
+    }
+    text = pv_page_files[i].text;
+    n = strlen(want);
+    for (i = 0; i < sizeof(types) / sizeof(types[0]); i++) {
+        size_t m = strlen(types[i][0]);
+        if (n > m && !strcmp(want + n - m, types[i][0]))
+            type = types[i][1];
+    }
+    /* the token goes where the page names it (its script and style URLs) */
+    for (at = strstr(text, mark); at; at = strstr(at + 1, mark))
+        cnt++;
+    len = strlen(text) + cnt * PV_TOKEN_LEN;
+    if (!(out = malloc(len + 1))) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    for (o = out; (at = strstr(text, mark)); text = at + sizeof(mark) - 1) {
+        memcpy(o, text, (size_t)(at - text));
+        o += at - text;
+        memcpy(o, s->token, PV_TOKEN_LEN);
+        o += PV_TOKEN_LEN;
+    }
+    strcpy(o, text);
+    set_body(r, 200, type, out, strlen(out));
+}
+
+static void get_scene(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    struct json j;
+    (void)rq;
+    json_init(&j);
+    json_object(&j);
+    scene_fields(s, &j);
+    compile(s, s->text, s->len, &j);
+    json_end(&j);
+    reply_json(r, 200, &j);
+}
+
+static void post_scene(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    struct json j;
+    int status;
+    json_init(&j);
+    json_object(&j);
+    status = compile(s, rq->body, rq->len, &j);
+    if (!status && copy_text(&s->text, &s->len, rq->body, rq->len) < 0) {
+        json_free(&j);
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    json_kbool(&j, "dirty", s->len != s->saved_len || memcmp(s->text, s->saved, s->len) != 0);
+    json_end(&j);
+    reply_json(r, status ? status : 200, &j);
+}
+
+static void put_kind_name(struct json *j, enum ta_param_type t)
+{
+    static const char *const names[] = { "float", "int", "bool", "vec3", "choice",
+                                         "colors", "floats", "timefn", "timefns" };
+    json_str(j, (size_t)t < sizeof(names) / sizeof(names[0]) ? names[t] : "?");
+}
+
+static void get_registry(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    struct json j;
+    size_t i, k;
+    (void)s;
+    (void)rq;
+    json_init(&j);
+    json_object(&j);
+    json_key(&j, "effects");
+    json_array(&j);
+    for (i = 0; i < ta_effect_count(); i++) {
+        const struct ta_effect_info *e = ta_effect_info_get(i);
+        json_object(&j);
+        json_kstr(&j, "name", e->name);
+        json_kstr(&j, "kind", ta_effect_kind_name(e->kind));
+        json_kstr(&j, "section", section_of(e->kind));
+        json_kstr(&j, "doc", e->doc);
+        json_key(&j, "params");
+        json_array(&j);
+        for (k = 0; k < e->nparams; k++) {
+            const struct ta_param_def *p = &e->params[k];
+            json_object(&j);
+            json_kstr(&j, "key", p->key);
+            json_key(&j, "type");
+            put_kind_name(&j, p->type);
+            json_kstr(&j, "doc", p->doc);
+            json_knum(&j, "min", p->min);
+            json_knum(&j, "max", p->max);
+            switch (p->type) {
+            case TA_PARAM_FLOAT:
+            case TA_PARAM_INT:
+                json_knum(&j, "default", p->def[0]);
+                break;
+            case TA_PARAM_BOOL:
+                json_kbool(&j, "default", p->def[0] != 0);
+                break;
+            case TA_PARAM_VEC3:
+                json_key(&j, "default");
+                json_array(&j);
+                json_num(&j, p->def[0]);
+                json_num(&j, p->def[1]);
+                json_num(&j, p->def[2]);
+                json_end(&j);
+                break;
+            case TA_PARAM_ENUM: {
+                size_t c;
+                json_kstr(&j, "default", p->enums[(size_t)p->def[0]]);
+                json_key(&j, "choices");
+                json_array(&j);
+                for (c = 0; p->enums[c]; c++)
+                    json_str(&j, p->enums[c]);
+                json_end(&j);
+                break;
+            }
+            default:
+                break;
+            }
+            json_end(&j);
+        }
+        json_end(&j);
+        json_end(&j);
+    }
+    json_end(&j);
+    json_key(&j, "timefns");
+    json_array(&j);
+    for (i = 0; i < TA_TIMEFN_KIND_COUNT; i++)
+        json_str(&j, ta_timefn_kind_name((enum ta_timefn_kind)i));
+    json_end(&j);
+    json_key(&j, "palette");
+    json_object(&j);
+    json_kint(&j, "max_colors", TA_PALETTE_MAX);
+    json_kstr(&j, "space", "linear");
+    json_end(&j);
+    json_key(&j, "backends");
+    json_array(&j);
+    for (i = 0; i < ta_emitter_count(); i++)
+        json_str(&j, ta_emitter_name(i));
+    json_end(&j);
+    json_end(&j);
+    reply_json(r, 200, &j);
+}
+
+static int has_word(const char *list, const char *word)
+{
+    size_t n = strlen(word);
+    while (list && *list) {
+        size_t m = strcspn(list, " ");
+        if (m == n && !strncmp(list, word, n))
+            return 1;
+        list += m;
+        list += strspn(list, " ");
+    }
+    return 0;
+}
+
+static void get_export(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *backend = query_get(rq, "backend");
+    ta_scene *sc = NULL;
+    ta_prog *p = NULL;
+    struct ta_error err;
+    struct ta_emit_params ep;
+    struct json j;
+    size_t k, n;
+    if (!backend || !ta_emitter_extension(backend)) {
+        char list[256] = "";
+        for (k = 0; k < ta_emitter_count(); k++) {
+            strncat(list, k ? ", " : "", sizeof(list) - strlen(list) - 1);
+            strncat(list, ta_emitter_name(k), sizeof(list) - strlen(list) - 1);
+        }
+        reply_error(r, 400, "backend= takes one of: %s", list);
+        return;
+    }
+    if (load(s, s->text, s->len, &sc, &err) < 0 || ta_prog_create(&p, sc, NULL, &err) < 0) {
+        ta_scene_destroy(&sc);
+        reply_error(r, 500, "%s", err.msg);
+        return;
+    }
+    ta_emit_params_default(&ep);
+    ep.backend = backend;
+    ep.basename = s->name;
+    json_init(&j);
+    json_object(&j);
+    json_kstr(&j, "backend", backend);
+    json_key(&j, "files");
+    json_array(&j);
+    n = ta_emitter_part_count(backend);
+    for (k = 0; k < n; k++) {
+        const struct ta_emit_part_info *pi = ta_emitter_part(backend, k);
+        struct ta_text t = { NULL, 0 };
+        char fname[256];
+        if (!has_word(pi->sets, "default") || pi->per_frame)
+            continue;
+        ep.part = pi->name;
+        memset(&err, 0, sizeof(err));
+        if (ta_emit(p, &ep, &t, &err) < 0) {
+            json_free(&j);
+            ta_prog_destroy(&p);
+            ta_scene_destroy(&sc);
+            reply_error(r, 422, "%s %s: %s", backend, pi->name, err.msg);
+            return;
+        }
+        snprintf(fname, sizeof(fname), "%s%s", s->name, pi->suffix);
+        json_object(&j);
+        json_kstr(&j, "part", pi->name);
+        json_kstr(&j, "file", fname);
+        json_key(&j, "text");
+        json_strn(&j, t.data, t.len);
+        json_end(&j);
+        ta_text_free(&t);
+    }
+    json_end(&j);
+    json_end(&j);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&sc);
+    reply_json(r, 200, &j);
+}
+
+static void post_save(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    char msg[PATH_MAX + 256];
+    struct json j;
+    const char *base;
+    if (!s->save[0]) {
+        reply_error(r, 409, "%s is read-only: start texanim preview with --save FILE to save it",
+                    s->label);
+        return;
+    }
+    if (rq->len > 0) {
+        ta_scene *sc = NULL;
+        struct ta_error err;
+        if (load(s, rq->body, rq->len, &sc, &err) < 0) {
+            json_init(&j);
+            json_object(&j);
+            json_kbool(&j, "ok", 0);
+            error_json(&j, &err);
+            json_end(&j);
+            reply_json(r, 422, &j);
+            return;
+        }
+        ta_scene_destroy(&sc);
+        if (copy_text(&s->text, &s->len, rq->body, rq->len) < 0) {
+            reply_error(r, 500, "out of memory");
+            return;
+        }
+    }
+    if (cli_write_text(s->save, s->text, s->len, msg, sizeof(msg)) < 0) {
+        reply_error(r, 500, "save: %s", msg);
+        return;
+    }
+    if (copy_text(&s->saved, &s->saved_len, s->text, s->len) < 0) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    /* our own write is no change on disk */
+    if (s->file[0] && !strcmp(s->file, s->save))
+        stamp_of(s->file, &s->disk);
+    base = strrchr(s->save, '/') ? strrchr(s->save, '/') + 1 : s->save;
+    json_init(&j);
+    json_object(&j);
+    json_kbool(&j, "ok", 1);
+    json_kstr(&j, "file", base);
+    json_kint(&j, "bytes", (long long)s->len);
+    json_end(&j);
+    reply_json(r, 200, &j);
+}
+
+int pv_read_file(const char *path, char **out, size_t *len, char *err, size_t errsize)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf;
+    size_t n;
+    if (!f) {
+        snprintf(err, errsize, "%s: %s", path, strerror(errno));
+        return -1;
+    }
+    if (!(buf = malloc(PV_BODY_MAX + 1))) {
+        fclose(f);
+        snprintf(err, errsize, "out of memory");
+        return -1;
+    }
+    n = fread(buf, 1, PV_BODY_MAX + 1, f);
+    if (ferror(f) || n > PV_BODY_MAX) {
+        snprintf(err, errsize, "%s: %s", path,
+                 n > PV_BODY_MAX ? "larger than the scene file limit" : strerror(errno));
+        fclose(f);
+        free(buf);
+        return -1;
+    }
+    fclose(f);
+    buf[n] = 0;
+    *out = buf;
+    *len = n;
+    return 0;
+}
+
+static void post_reload(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    char msg[PATH_MAX + 128], *text = NULL;
+    size_t len = 0;
+    struct json j;
+    int status;
+    (void)rq;
+    if (!s->file[0]) {
+        reply_error(r, 409, "%s has no file to reload", s->label);
+        return;
+    }
+    stamp_of(s->file, &s->disk);
+    if (pv_read_file(s->file, &text, &len, msg, sizeof(msg)) < 0) {
+        reply_error(r, 500, "reload: %s", msg);
+        return;
+    }
+    json_init(&j);
+    json_object(&j);
+    status = compile(s, text, len, &j);
+    if (!status) {
+        free(s->text);
+        s->text = text;
+        s->len = len;
+        text = NULL;
+        if (copy_text(&s->saved, &s->saved_len, s->text, s->len) < 0) {
+            json_free(&j);
+            reply_error(r, 500, "out of memory");
+            return;
+        }
+        scene_fields(s, &j);
+    }
+    free(text);
+    json_end(&j);
+    reply_json(r, status ? status : 200, &j);
+}
+
+static void get_events(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    (void)s;
+    (void)rq;
+    set_body(r, 200, "text/event-stream", NULL, 0);
+    r->kind = PV_EVENTS;
+}
+
+static const struct {
+    const char *method, *path;
+    void (*fn)(pv_server *, const struct pv_request *, struct pv_response *);
+} routes[] = {
+    { "GET", "/", get_page },
+    { "GET", "/index.html", get_page },
+    { "GET", "/app.js", get_page },
+    { "GET", "/style.css", get_page },
+    { "GET", "/api/scene", get_scene },
+    { "POST", "/api/scene", post_scene },
+    { "GET", "/api/registry", get_registry },
+    { "GET", "/api/export", get_export },
+    { "POST", "/api/save", post_save },
+    { "POST", "/api/reload", post_reload },
+    { "GET", "/api/events", get_events },
+};
+
+void pv_handle(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    size_t i;
+    int path_known = 0;
+    memset(r, 0, sizeof(*r));
+    if (!rq->method || !rq->path) {
+        reply_error(r, 400, "malformed request");
+        return;
+    }
+    if (pv_check(s, rq, rq->len, r) < 0)
+        return;
+    for (i = 0; i < sizeof(routes) / sizeof(routes[0]); i++) {
+        if (strcmp(routes[i].path, rq->path))
+            continue;
+        path_known = 1;
+        if (!strcmp(routes[i].method, rq->method)) {
+            routes[i].fn(s, rq, r);
+            return;
+        }
+    }
+    if (path_known)
+        reply_error(r, 405, "%s does not take %s", rq->path, rq->method);
+    else
+        reply_error(r, 404, "no such page or endpoint: %s", rq->path);
+}
