@@ -57,6 +57,17 @@ webgl_ops = executable('webgl_ops', 'gl/webgl_ops.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
 test('webgl ops', find_program('webgl.sh'), args: [webgl_ops], suite: 'gpu', timeout: 600)
 
+# texanim preview's page in headless Chromium (tests/preview.sh,
+# tests/browser/preview.mjs): every preset loads with no console error and
+# draws what texanim render draws (linear within 1/255, 8-bit within one
+# step); the security checks through real HTTP. Skipped without the browser
+# tool or without libmicrohttpd.
+test('preview browser', find_program('preview.sh'),
+  args: [texanim_exe, meson.current_build_dir() / 'preview.png'],
+  suite: 'browser',
+  is_parallel: false,
+  timeout: 900)
+
 # A missing tool is a skip (exit 77), and a failure when TA_REQUIRE names it
 # (tests/require.sh, tests/test_common.h): tests that need povray, iinfo,
 # groff or de_DE.UTF-8 run with them hidden (tests/missing-tools.sh).

@@ -105,6 +105,10 @@ if [ -x "$wo" ]; then
     run "... with TA_REQUIRE=browser: failed" 1 "browser is missing and TA_REQUIRE" \
         env -u CHROMIUM PATH="$bare" TA_REQUIRE=browser sh "$src/tests/webgl.sh" "$wo"
 fi
+run "preview.sh without chromium: skipped" 77 "browser is missing" \
+    env -u CHROMIUM PATH="$bare" sh "$src/tests/preview.sh" "$build/tools/texanim"
+run "... with TA_REQUIRE=browser: failed" 1 "browser is missing and TA_REQUIRE" \
+    env -u CHROMIUM PATH="$bare" TA_REQUIRE=browser sh "$src/tests/preview.sh" "$build/tools/texanim"
 
 run "man-lint.sh without groff: skipped" 77 "groff is missing" \
     env PATH="$bare" sh "$src/tests/man-lint.sh" "$src/man"

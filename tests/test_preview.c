@@ -253,6 +253,7 @@ static void test_page(void **state)
     struct pv_response r;
     assert_int_equal(call(f->s, &rq, &r), 200);
     assert_string_equal(r.type, "text/html; charset=utf-8");
+    assert_has(&r, "<canvas");
     /* the token is in the page's own URLs, the placeholder is gone */
     assert_has(&r, "app.js?token=" TOKEN);
     assert_null(strstr(r.body, "__TA_TOKEN__"));
@@ -261,6 +262,7 @@ static void test_page(void **state)
     rq = req("GET", "/app.js", NULL);
     assert_int_equal(call(f->s, &rq, &r), 200);
     assert_string_equal(r.type, "text/javascript; charset=utf-8");
+    assert_has(&r, "webgl2");
     pv_response_free(&r);
     rq = req("GET", "/style.css", NULL);
     assert_int_equal(call(f->s, &rq, &r), 200);

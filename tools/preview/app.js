@@ -1,1 +1,573 @@
+// app.js: the texanim preview page. The server (tools/preview/server.c)
+// compiles the scene into a GLSL ES 3.00 fragment shader that draws the
+// scene's own view at its size in linear RGB; the page draws it into a
+// float framebuffer, shows it sRGB-encoded, and sets the exposed
+// parameters' uniforms from the sliders. Plain web platform: WebGL2,
+// fetch, EventSource.
 'use strict';
+
+const token = new URL(location.href).searchParams.get('token') || '';
+const $ = (id) => document.getElementById(id);
+
+// ---- the server ----------------------------------------------------------
+
+async function api(method, path, body) {
+  const opt = { method, headers: { 'X-Texanim-Token': token } };
+  if (body !== undefined) {
+    opt.body = body;
+    opt.headers['Content-Type'] = 'text/yaml; charset=utf-8';
+  }
+  const r = await fetch(path, opt);
+  let data = null;
+  try {
+    data = await r.json();
+  } catch (e) {
+    data = { error: 'the server sent no JSON (' + r.status + ')' };
+  }
+  return { status: r.status, data };
+}
+
+// ---- WebGL2 --------------------------------------------------------------
+
+const VERTEX = `#version 300 es
+void main() {
+    const vec2 corner[4] = vec2[4](vec2(-1.0, -1.0), vec2(1.0, -1.0),
+                                   vec2(-1.0, 1.0), vec2(1.0, 1.0));
+    gl_Position = vec4(corner[gl_VertexID], 0.0, 1.0);
+}
+`;
+
+// The float image to the canvas, sRGB-encoded as texanim render's 8-bit PNGs.
+const SHOW = `#version 300 es
+precision highp float;
+uniform highp sampler2D img;
+out highp vec4 color;
+highp float enc(highp float v) {
+    v = clamp(v, 0.0, 1.0);
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+}
+void main() {
+    highp vec3 c = texelFetch(img, ivec2(gl_FragCoord.xy), 0).rgb;
+    color = vec4(enc(c.r), enc(c.g), enc(c.b), 1.0);
+}
+`;
+
+const gl = $('canvas').getContext('webgl2', {
+  antialias: false, preserveDrawingBuffer: true, premultipliedAlpha: false,
+});
+
+function glFail(msg) {
+  $('gl-error').textContent = msg;
+  $('gl-error').hidden = false;
+  console.error(msg);
+}
+
+function compile(type, src) {
+  const s = gl.createShader(type);
+  gl.shaderSource(s, src);
+  gl.compileShader(s);
+  if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) {
+    const log = gl.getShaderInfoLog(s);
+    gl.deleteShader(s);
+    throw new Error('shader compile: ' + log);
+  }
+  return s;
+}
+
+function link(vs, fsrc) {
+  const fs = compile(gl.FRAGMENT_SHADER, fsrc);
+  const p = gl.createProgram();
+  gl.attachShader(p, vs);
+  gl.attachShader(p, fs);
+  gl.linkProgram(p);
+  gl.deleteShader(fs);
+  if (!gl.getProgramParameter(p, gl.LINK_STATUS)) {
+    const log = gl.getProgramInfoLog(p);
+    gl.deleteProgram(p);
+    throw new Error('shader link: ' + log);
+  }
+  return p;
+}
+
+const G = { vs: null, show: null, scene: null, fb: null, tex: null, w: 0, h: 0, locs: {} };
+
+function glSetup() {
+  if (!gl) throw new Error('this browser has no WebGL2');
+  if (!gl.getExtension('EXT_color_buffer_float'))
+    throw new Error('WebGL2 without EXT_color_buffer_float: no float framebuffer');
+  G.vs = compile(gl.VERTEX_SHADER, VERTEX);
+  G.show = link(G.vs, SHOW);
+  G.fb = gl.createFramebuffer();
+  gl.bindVertexArray(gl.createVertexArray());
+  gl.disable(gl.DITHER);
+}
+
+function glResize(w, h) {
+  if (G.w === w && G.h === h) return;
+  const c = $('canvas');
+  c.width = w;
+  c.height = h;
+  if (G.tex) gl.deleteTexture(G.tex);
+  G.tex = gl.createTexture();
+  gl.bindTexture(gl.TEXTURE_2D, G.tex);
+  gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA32F, w, h);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, G.fb);
+  gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, G.tex, 0);
+  if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE)
+    throw new Error('the RGBA32F framebuffer is incomplete');
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  G.w = w;
+  G.h = h;
+  fitCanvas();
+}
+
+// A new scene shader; the uniforms take their values from `values`.
+function glProgram(src, uniforms) {
+  const p = link(G.vs, src);
+  if (G.scene) gl.deleteProgram(G.scene);
+  G.scene = p;
+  G.locs = {};
+  G.ntime = gl.getUniformLocation(p, 'ntime');
+  for (const u of uniforms) G.locs[u.name] = gl.getUniformLocation(p, u.uniform);
+}
+
+function draw() {
+  if (!G.scene) return;
+  gl.bindFramebuffer(gl.FRAMEBUFFER, G.fb);
+  gl.viewport(0, 0, G.w, G.h);
+  gl.useProgram(G.scene);
+  if (G.ntime !== null) gl.uniform1f(G.ntime, ntimeOf(S.frame));
+  for (const u of S.uniforms) {
+    const loc = G.locs[u.name];
+    if (loc) gl.uniform1f(loc, valueOf(u)); // a uniform the compiler dropped has none
+  }
+  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.viewport(0, 0, G.w, G.h);
+  gl.useProgram(G.show);
+  gl.activeTexture(gl.TEXTURE0);
+  gl.bindTexture(gl.TEXTURE_2D, G.tex);
+  gl.uniform1i(gl.getUniformLocation(G.show, 'img'), 0);
+  gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4);
+  const err = gl.getError();
+  if (err !== gl.NO_ERROR) glFail('WebGL error 0x' + err.toString(16));
+}
+
+// ---- the page's state ----------------------------------------------------
+
+const S = {
+  frames: 1, loop: false, width: 256, height: 256, frame: 0,
+  uniforms: [],       // as the server lists them
+  live: new Map(),    // name -> { value, base }: slider values not in the scene text
+  text: '',           // the scene text the server holds
+  dirty: false,       // the server's scene differs from the file
+  readonly: true,
+  playing: false, speed: 1, last: 0, acc: 0,
+  version: 0, redraw: true,
+};
+
+// The ntime of frame i, as ta_scene_frame_time computes it.
+function ntimeOf(i) {
+  if (S.loop) return i / S.frames;
+  return S.frames > 1 ? i / (S.frames - 1) : 0;
+}
+
+function valueOf(u) {
+  const l = S.live.get(u.name);
+  return l ? l.value : u.value;
+}
+
+function showFrame() {
+  $('scrub').max = String(S.frames - 1);
+  $('scrub').value = String(S.frame);
+  $('frame-label').textContent = 'frame ' + S.frame + ' of ' + S.frames;
+  $('ntime').textContent = String(ntimeOf(S.frame));
+  S.redraw = true;
+}
+
+function setFrame(i) {
+  S.frame = Math.min(Math.max(i | 0, 0), S.frames - 1);
+  showFrame();
+}
+
+function fitCanvas() {
+  const c = $('canvas');
+  if ($('fit').checked) {
+    const box = $('canvas-box').getBoundingClientRect();
+    const k = Math.max(0.05, Math.min(box.width / G.w, (window.innerHeight * 0.7) / G.h));
+    c.style.width = Math.floor(G.w * k) + 'px';
+    c.style.height = Math.floor(G.h * k) + 'px';
+  } else {
+    c.style.width = G.w + 'px';
+    c.style.height = G.h + 'px';
+  }
+}
+
+// ---- the parameter panel -------------------------------------------------
+
+function fmt(v) {
+  return String(Math.round(v * 1e6) / 1e6);
+}
+
+function paramRow(u) {
+  const row = document.createElement('div');
+  row.className = 'param';
+  const label = document.createElement('label');
+  label.textContent = u.key;
+  label.title = u.doc;
+  const wide = !(u.max - u.min <= 1000); // a slider over [-1e9, 1e9] says nothing
+  const range = document.createElement('input');
+  range.type = 'range';
+  range.min = String(u.min);
+  range.max = String(u.max);
+  range.step = String((u.max - u.min) / 1000);
+  range.hidden = wide;
+  if (wide) row.classList.add('wide');
+  const num = document.createElement('input');
+  num.type = 'number';
+  num.step = 'any';
+  num.min = String(u.min);
+  num.max = String(u.max);
+  const reset = document.createElement('button');
+  reset.type = 'button';
+  reset.textContent = '\u21ba';
+  reset.title = 'the scene\'s value (' + fmt(u.value) + ')';
+  const err = document.createElement('span');
+  err.className = 'error';
+  const doc = document.createElement('div');
+  doc.className = 'doc';
+  doc.textContent = u.doc + ' [' + fmt(u.min) + ', ' + fmt(u.max) + '], default ' + fmt(u.default);
+  const sync = () => {
+    const v = valueOf(u);
+    range.value = String(v);
+    num.value = fmt(v);
+    row.classList.toggle('changed', S.live.has(u.name));
+  };
+  const set = (v, from) => {
+    if (!Number.isFinite(v) || v < u.min || v > u.max) {
+      err.textContent = u.key + ' takes a number in [' + fmt(u.min) + ', ' + fmt(u.max) + ']';
+      return;
+    }
+    err.textContent = '';
+    if (v === u.value) S.live.delete(u.name);
+    else S.live.set(u.name, { value: v, base: u.value });
+    if (from !== range) range.value = String(v);
+    if (from !== num) num.value = fmt(v);
+    row.classList.toggle('changed', S.live.has(u.name));
+    S.redraw = true;
+  };
+  range.addEventListener('input', () => set(Number(range.value), range));
+  num.addEventListener('change', () => set(num.value === '' ? NaN : Number(num.value), num));
+  reset.addEventListener('click', () => set(u.value, null));
+  row.append(label, range, num, reset, err, doc);
+  sync();
+  return row;
+}
+
+function buildPanel() {
+  const list = $('param-list');
+  list.textContent = '';
+  let group = null, gkey = '';
+  for (const u of S.uniforms) {
+    const k = u.section + '.' + u.index;
+    if (k !== gkey) {
+      gkey = k;
+      group = document.createElement('fieldset');
+      const lg = document.createElement('legend');
+      lg.textContent = u.section + ' ' + u.index + ': ' + u.effect;
+      group.append(lg);
+      list.append(group);
+    }
+    group.append(paramRow(u));
+  }
+  if (!S.uniforms.length) list.textContent = 'This scene has no parameters to set.';
+}
+
+// ---- scenes --------------------------------------------------------------
+
+function showYamlError(e) {
+  const box = $('yaml-error');
+  if (!e) {
+    box.hidden = true;
+    box.textContent = '';
+    return;
+  }
+  box.textContent = e.line > 0 ? 'line ' + e.line + ', column ' + e.col + ': ' + e.message
+                               : e.message;
+  box.hidden = false;
+  if (e.line > 0) {
+    // put the cursor on the offending spot
+    const ta = $('yaml');
+    const lines = ta.value.split('\n');
+    let pos = 0;
+    for (let i = 0; i < e.line - 1 && i < lines.length; i++) pos += lines[i].length + 1;
+    pos += Math.max(0, e.col - 1);
+    ta.setSelectionRange(pos, pos);
+  }
+}
+
+// Takes a compile answer (GET/POST /api/scene, POST /api/reload).
+function takeScene(d) {
+  if (!d.ok) {
+    showYamlError(d.error);
+    return false;
+  }
+  showYamlError(null);
+  S.frames = d.frames;
+  S.loop = d.loop;
+  S.width = d.width;
+  S.height = d.height;
+  // slider values survive a new shader while the scene keeps their parameter's value
+  const next = new Map();
+  for (const u of d.uniforms) {
+    const l = S.live.get(u.name);
+    if (l && l.base === u.value) next.set(u.name, l);
+  }
+  S.live = next;
+  S.uniforms = d.uniforms;
+  try {
+    glResize(d.width, d.height);
+    glProgram(d.shader, d.uniforms);
+    $('gl-error').hidden = true;
+  } catch (e) {
+    glFail(e.message);
+  }
+  buildPanel();
+  setFrame(Math.min(S.frame, S.frames - 1));
+  return true;
+}
+
+function takeMeta(d) {
+  if (d.name !== undefined) {
+    $('scene-name').textContent = d.name;
+    $('scene-file').textContent = d.file;
+    S.readonly = d.readonly;
+    $('readonly').hidden = !d.readonly;
+    $('save').disabled = d.readonly;
+    $('save').title = d.readonly ? d.readonly_reason : 'write the scene to ' + d.file;
+    if (d.readonly) notice('Read-only: ' + d.readonly_reason + '.');
+    S.version = d.version;
+  }
+  if (d.yaml !== undefined) {
+    S.text = d.yaml;
+    $('yaml').value = d.yaml;
+  }
+  if (d.dirty !== undefined) S.dirty = d.dirty;
+  showDirty();
+}
+
+function edited() {
+  return $('yaml').value !== S.text;
+}
+
+function showDirty() {
+  $('dirty').hidden = !(S.dirty || edited());
+  $('yaml-status').textContent = edited() ? 'edited, not applied' : '';
+}
+
+function notice(msg) {
+  $('notice').textContent = msg;
+  $('notice').hidden = !msg;
+}
+
+async function apply() {
+  const text = $('yaml').value;
+  const { status, data } = await api('POST', '/api/scene', text);
+  if (status === 200 && takeScene(data)) {
+    S.text = text;
+    S.dirty = data.dirty;
+  } else if (status !== 422) {
+    showYamlError({ line: 0, col: 0, message: data.error || 'error ' + status });
+  } else {
+    takeScene(data);
+  }
+  showDirty();
+}
+
+async function save() {
+  const wasEdited = edited();
+  const { status, data } = await api('POST', '/api/save', $('yaml').value);
+  if (status === 200) {
+    if (wasEdited) await apply(); // the saved text is the server's scene: draw it
+    S.dirty = false;
+    notice('Saved ' + data.file + ' (' + data.bytes + ' bytes).');
+  } else if (data.error && typeof data.error === 'object') {
+    showYamlError(data.error);
+  } else {
+    notice('Not saved: ' + data.error);
+  }
+  showDirty();
+}
+
+async function reload() {
+  const { status, data } = await api('POST', '/api/reload');
+  if (status === 200) {
+    takeMeta(data);
+    takeScene(data);
+    notice('The file changed on disk: reloaded.');
+  } else if (data.error && typeof data.error === 'object') {
+    showYamlError(data.error);
+    notice('The file changed on disk and does not load.');
+  } else {
+    notice(data.error || 'reload failed');
+  }
+}
+
+async function exportCode() {
+  const backend = $('export-backend').value;
+  const { status, data } = await api('GET', '/api/export?backend=' + encodeURIComponent(backend));
+  const out = $('export-files');
+  out.textContent = '';
+  if (status !== 200) {
+    out.textContent = data.error;
+  } else {
+    for (const f of data.files) {
+      const h = document.createElement('h3');
+      const a = document.createElement('a');
+      a.textContent = f.file;
+      a.download = f.file;
+      a.href = URL.createObjectURL(new Blob([f.text], { type: 'text/plain' }));
+      h.append(a, ' (' + f.part + ')');
+      const pre = document.createElement('pre');
+      pre.textContent = f.text;
+      out.append(h, pre);
+    }
+  }
+  $('export-out').hidden = false;
+}
+
+// ---- time ----------------------------------------------------------------
+
+const FPS = 12; // texanim render's GIF rate
+
+function tick(now) {
+  if (S.playing) {
+    const dt = S.last ? now - S.last : 0;
+    S.acc += dt * FPS * S.speed / 1000;
+    while (S.acc >= 1) {
+      S.acc -= 1;
+      if (S.frame + 1 < S.frames) {
+        S.frame++;
+      } else if ($('loop').checked) {
+        S.frame = 0;
+      } else {
+        S.playing = false;
+        $('play').textContent = 'Play';
+        break;
+      }
+    }
+    showFrame();
+  }
+  S.last = now;
+  if (S.redraw) {
+    S.redraw = false;
+    draw();
+  }
+  requestAnimationFrame(tick);
+}
+
+function play(on) {
+  S.playing = on;
+  S.acc = 0;
+  $('play').textContent = on ? 'Pause' : 'Play';
+}
+
+// ---- start ---------------------------------------------------------------
+
+function wire() {
+  $('play').addEventListener('click', () => play(!S.playing));
+  $('prev').addEventListener('click', () => { play(false); setFrame(S.frame - 1); });
+  $('next').addEventListener('click', () => { play(false); setFrame(S.frame + 1); });
+  $('scrub').addEventListener('input', () => { play(false); setFrame(Number($('scrub').value)); });
+  $('speed').addEventListener('change', () => { S.speed = Number($('speed').value); });
+  $('fit').addEventListener('change', fitCanvas);
+  window.addEventListener('resize', fitCanvas);
+  $('apply').addEventListener('click', apply);
+  $('save').addEventListener('click', save);
+  $('export').addEventListener('click', exportCode);
+  $('export-close').addEventListener('click', () => { $('export-out').hidden = true; });
+  $('yaml').addEventListener('input', showDirty);
+  $('yaml').addEventListener('keydown', (e) => {
+    if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) {
+      e.preventDefault();
+      apply();
+    }
+  });
+  document.addEventListener('keydown', (e) => {
+    if (e.target === $('yaml') || e.target.tagName === 'INPUT') return;
+    if (e.key === ' ') { e.preventDefault(); play(!S.playing); }
+    else if (e.key === 'ArrowLeft') setFrame(S.frame - 1);
+    else if (e.key === 'ArrowRight') setFrame(S.frame + 1);
+  });
+  const ev = new EventSource('/api/events?token=' + encodeURIComponent(token));
+  ev.addEventListener('file', (e) => {
+    const v = JSON.parse(e.data).version;
+    if (v === S.version) return;
+    S.version = v;
+    if (!S.dirty && !edited()) reload();
+    else if (window.confirm('The scene file changed on disk. Reload it and drop your changes?'))
+      reload();
+    else notice('The scene file changed on disk; your changes are kept here.');
+  });
+}
+
+async function start() {
+  wire();
+  glSetup();
+  const reg = await api('GET', '/api/registry');
+  for (const b of reg.data.backends || []) {
+    if (b === 'ir') continue;
+    const o = document.createElement('option');
+    o.value = o.textContent = b;
+    $('export-backend').append(o);
+  }
+  const { status, data } = await api('GET', '/api/scene');
+  if (status !== 200) throw new Error(data.error || 'no scene (' + status + ')');
+  takeMeta(data);
+  takeScene(data);
+  requestAnimationFrame(tick);
+}
+
+// For tests and tools: draw frame i now and read the float image back
+// (RGBA, bottom row first) or the canvas's 8-bit pixels.
+window.taPreview = {
+  ready: null,
+  state: S,
+  frame(i) {
+    play(false);
+    setFrame(i);
+    S.redraw = false;
+    draw();
+    return { frame: S.frame, frames: S.frames, ntime: ntimeOf(S.frame) };
+  },
+  readLinear() {
+    const px = new Float32Array(4 * G.w * G.h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, G.fb);
+    gl.readPixels(0, 0, G.w, G.h, gl.RGBA, gl.FLOAT, px);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    return px;
+  },
+  readCanvas() {
+    const px = new Uint8Array(4 * G.w * G.h);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.readPixels(0, 0, G.w, G.h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return px;
+  },
+  setParam(name, v) {
+    const u = S.uniforms.find((x) => x.name === name);
+    if (!u) return false;
+    if (v === u.value) S.live.delete(name);
+    else S.live.set(name, { value: v, base: u.value });
+    buildPanel();
+    S.redraw = true;
+    return true;
+  },
+  apply,
+};
+
+window.taPreview.ready = start().catch((e) => {
+  glFail(e.message);
+  throw e;
+});

@@ -1,0 +1,203 @@
+// preview.mjs DIR [SCREENSHOT.png]: the texanim preview page in headless
+// Chromium. DIR/servers.txt lists "PRESET URL" (one `texanim preview
+// PRESET --no-open --port 0` each, started by tests/preview.sh). For every
+// preset the page must load with no console error; at frames 0, N/2 and
+// N-1 it writes what the page drew: DIR/PRESET-web-NNNN.pfm (the float
+// framebuffer, linear) and DIR/PRESET-web8-NNNN.ppm (the 8-bit canvas),
+// and DIR/PRESET.frames (the frame numbers and ntimes). For the first
+// preset it also checks that a slider moves the canvas, that a bad scene
+// shows the loader's message and changes nothing, and that requests
+// without the token or with a foreign Host get 403. Exit 1 on a failure.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import http from 'node:http';
+import { launch } from './chromium.mjs';
+
+const [dir, shot] = process.argv.slice(2);
+if (!dir) {
+  console.error('usage: node preview.mjs DIR [SCREENSHOT.png]');
+  process.exit(2);
+}
+const servers = readFileSync(join(dir, 'servers.txt'), 'utf8').trim().split('\n')
+  .map((l) => l.split(' '));
+let failures = 0;
+const fail = (msg) => {
+  failures++;
+  console.log('FAIL: ' + msg);
+};
+const ok = (msg) => console.log('ok: ' + msg);
+
+// A raw request with any Host header (fetch does not let one set it).
+function request(url, { method = 'GET', host, headers = {}, body } = {}) {
+  const u = new URL(url);
+  return new Promise((resolve, reject) => {
+    const req = http.request({
+      host: u.hostname, port: u.port, path: u.pathname + u.search, method,
+      headers: { Host: host || u.host, ...headers },
+    }, (res) => {
+      let data = '';
+      res.on('data', (c) => { data += c; });
+      res.on('end', () => resolve({ status: res.statusCode, body: data }));
+    });
+    req.on('error', reject);
+    if (body) req.write(body);
+    req.end();
+  });
+}
+
+async function security(url) {
+  const u = new URL(url);
+  const base = u.origin;
+  const tok = u.searchParams.get('token');
+  const cases = [
+    ['GET / without the token', base + '/', {}, 403],
+    ['GET /api/scene without the token', base + '/api/scene', {}, 403],
+    ['GET /api/scene with a wrong token', base + '/api/scene?token=' + '0'.repeat(32), {}, 403],
+    ['GET / with a foreign Host', url, { host: 'evil.example:' + u.port }, 403],
+    ['GET / with Host localhost', url, { host: 'localhost:' + u.port }, 200],
+    ['POST /api/scene from a foreign Origin', base + '/api/scene?token=' + tok,
+      { method: 'POST', headers: { Origin: 'http://evil.example' }, body: 'texanim: 1\n' }, 403],
+    ['POST /api/scene without an Origin', base + '/api/scene?token=' + tok,
+      { method: 'POST', body: 'texanim: 1\n' }, 403],
+    ['POST /api/save of a preset', base + '/api/save?token=' + tok,
+      { method: 'POST', headers: { Origin: base } }, 409],
+  ];
+  for (const [what, target, opt, want] of cases) {
+    const r = await request(target, opt);
+    if (r.status === want) ok(`${what}: ${r.status}`);
+    else fail(`${what}: ${r.status}, expected ${want} (${r.body.slice(0, 200)})`);
+  }
+}
+
+function writePfm(path, w, h, rgba) {
+  // PFM rows go from the bottom up, as readPixels gives them
+  const head = Buffer.from(`PF\n${w} ${h}\n-1.0\n`, 'latin1');
+  const px = new Float32Array(3 * w * h);
+  for (let i = 0; i < w * h; i++) {
+    px[3 * i] = rgba[4 * i];
+    px[3 * i + 1] = rgba[4 * i + 1];
+    px[3 * i + 2] = rgba[4 * i + 2];
+  }
+  writeFileSync(path, Buffer.concat([head, Buffer.from(px.buffer)]));
+}
+
+function writePpm(path, w, h, rgba) {
+  // PPM rows go from the top down
+  const head = Buffer.from(`P6\n${w} ${h}\n255\n`, 'latin1');
+  const px = Buffer.alloc(3 * w * h);
+  for (let y = 0; y < h; y++) {
+    for (let x = 0; x < w; x++) {
+      const s = 4 * ((h - 1 - y) * w + x), d = 3 * (y * w + x);
+      px[d] = rgba[s];
+      px[d + 1] = rgba[s + 1];
+      px[d + 2] = rgba[s + 2];
+    }
+  }
+  writeFileSync(path, Buffer.concat([head, px]));
+}
+
+const b64 = (buf) => Buffer.from(buf, 'base64');
+
+const browser = await launch();
+try {
+  for (let n = 0; n < servers.length; n++) {
+    const [preset, url] = servers[n];
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(url);
+    try {
+      await page.evaluate(() => window.taPreview.ready);
+    } catch (e) {
+      errors.push('the page did not start: ' + e.message);
+    }
+    if (errors.length) {
+      fail(`${preset}: console errors: ${errors.join(' | ')}`);
+      await page.close();
+      continue;
+    }
+    const info = await page.evaluate(() => ({
+      frames: window.taPreview.state.frames, w: window.taPreview.state.width,
+      h: window.taPreview.state.height, uniforms: window.taPreview.state.uniforms.length,
+    }));
+    const frames = [...new Set([0, Math.floor(info.frames / 2), info.frames - 1])];
+    const lines = [];
+    for (const i of frames) {
+      const r = await page.evaluate(async (k) => {
+        const f = window.taPreview.frame(k);
+        const enc = (a) => {
+          const bytes = new Uint8Array(a.buffer);
+          let s = '';
+          for (let j = 0; j < bytes.length; j += 0x8000)
+            s += String.fromCharCode.apply(null, bytes.subarray(j, j + 0x8000));
+          return btoa(s);
+        };
+        return { ...f, lin: enc(window.taPreview.readLinear()), c8: enc(window.taPreview.readCanvas()) };
+      }, i);
+      const tag = String(i).padStart(4, '0');
+      writePfm(join(dir, `${preset}-web-${tag}.pfm`), info.w, info.h, new Float32Array(new Uint8Array(b64(r.lin)).buffer));
+      writePpm(join(dir, `${preset}-web8-${tag}.ppm`), info.w, info.h, new Uint8Array(b64(r.c8)));
+      lines.push(`${i} ${r.ntime}`);
+    }
+    writeFileSync(join(dir, `${preset}.frames`), lines.join('\n') + '\n');
+    ok(`${preset}: loaded with no console error, ${info.w}x${info.h}, ${info.frames} frames, ` +
+       `${info.uniforms} uniforms; drew frames ${frames.join(', ')}`);
+
+    if (n === 0) {
+      // a slider: the canvas changes; back to the scene's value: it is as before
+      const moved = await page.evaluate(() => {
+        const T = window.taPreview, S = T.state;
+        const sum = (a) => a.reduce((s, v) => s + v, 0);
+        T.frame(0);
+        const before = sum(T.readCanvas());
+        const u = S.uniforms.find((x) => x.max - x.min <= 1000 && x.key !== 'weight') || S.uniforms[0];
+        const v = u.value + 0.25 * (u.max - u.min) <= u.max ? u.value + 0.25 * (u.max - u.min)
+                                                           : u.value - 0.25 * (u.max - u.min);
+        T.setParam(u.name, v);
+        T.frame(0);
+        const after = sum(T.readCanvas());
+        T.setParam(u.name, u.value);
+        T.frame(0);
+        const back = sum(T.readCanvas());
+        return { name: u.name, before, after, back };
+      });
+      if (moved.after !== moved.before && moved.back === moved.before)
+        ok(`${preset}: moving ${moved.name} changes the canvas, and moving it back restores it`);
+      else fail(`${preset}: slider ${moved.name}: canvas sums ${moved.before}, ${moved.after}, ${moved.back}`);
+      // a bad scene: the loader's message with its line, nothing else changes
+      const bad = await page.evaluate(async () => {
+        const T = window.taPreview;
+        const ta = document.getElementById('yaml');
+        const sum = (a) => a.reduce((s, v) => s + v, 0);
+        const good = ta.value, shaderBefore = T.state.uniforms.length;
+        T.frame(0);
+        const canvasBefore = sum(T.readCanvas());
+        ta.value = good.replace(/^frames: *\d+/m, 'frames: many');
+        await T.apply();
+        const msg = document.getElementById('yaml-error').textContent;
+        const shown = !document.getElementById('yaml-error').hidden;
+        T.frame(0);
+        const canvasSame = sum(T.readCanvas()) === canvasBefore;
+        ta.value = good;
+        await T.apply();
+        return { msg, shown, same: canvasSame && T.state.uniforms.length === shaderBefore,
+                 cleared: document.getElementById('yaml-error').hidden };
+      });
+      if (bad.shown && /^line \d+, column \d+: frames/.test(bad.msg) && bad.same && bad.cleared)
+        ok(`${preset}: a bad value shows '${bad.msg}' and changes nothing`);
+      else fail(`${preset}: bad scene: ${JSON.stringify(bad)}`);
+      if (shot) {
+        await page.setViewportSize({ width: 1200, height: 900 });
+        await page.evaluate(() => window.taPreview.frame(Math.floor(window.taPreview.state.frames / 2)));
+        await page.screenshot({ path: shot, fullPage: false });
+        ok(`screenshot ${shot}`);
+      }
+      await security(url);
+    }
+    await page.close();
+  }
+} finally {
+  await browser.close();
+}
+process.exit(failures ? 1 : 0);
