@@ -27,6 +27,14 @@ foreach name, src : unit_tests
   unit_exes += {name: exe}
 endforeach
 
+# texanim preview's request handling and JSON writer, without sockets
+# (tools/preview/server.c; built with or without libmicrohttpd).
+test_preview = executable('test_preview', 'test_preview.c', '../tools/cli_util.c',
+  include_directories: preview_inc,
+  link_with: preview_lib,
+  dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep])
+test('preview', test_preview, suite: 'unit', timeout: 300)
+
 # The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,
 # errors) and needs no POV-Ray; 'pov' evaluates the emitted functions in
 # POV-Ray against ta_eval and renders (exit 77, skipped, without povray).
@@ -48,6 +56,17 @@ test('render images', find_program('render.sh'),
 webgl_ops = executable('webgl_ops', 'gl/webgl_ops.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
 test('webgl ops', find_program('webgl.sh'), args: [webgl_ops], suite: 'gpu', timeout: 600)
+
+# texanim preview's page in headless Chromium (tests/preview.sh,
+# tests/browser/preview.mjs): every preset loads with no console error and
+# draws what texanim render draws (linear within 1/255, 8-bit within one
+# step); the security checks through real HTTP. Skipped without the browser
+# tool or without libmicrohttpd.
+test('preview browser', find_program('preview.sh'),
+  args: [texanim_exe, meson.current_build_dir() / 'preview.png'],
+  suite: 'browser',
+  is_parallel: false,
+  timeout: 900)
 
 # A missing tool is a skip (exit 77), and a failure when TA_REQUIRE names it
 # (tests/require.sh, tests/test_common.h): tests that need povray, iinfo,
