@@ -28,11 +28,12 @@ foreach name, src : unit_tests
 endforeach
 
 # texanim preview's request handling and JSON writer, without sockets
-# (tools/preview/server.c; built with or without libmicrohttpd).
+# (tools/preview/server.c; built with or without libmicrohttpd), and the
+# in-place edits of the scene text (tools/preview/yedit.c).
 test_preview = executable('test_preview', 'test_preview.c', '../tools/cli_util.c',
   include_directories: preview_inc,
   link_with: preview_lib,
-  dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep])
+  dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep, fyaml_dep])
 test('preview', test_preview, suite: 'unit', timeout: 300)
 
 # The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,

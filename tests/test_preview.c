@@ -10,8 +10,11 @@
 #include <sys/stat.h>
 #include <time.h>
 
+#include <libfyaml.h>
+
 #include "json.h"
 #include "preview.h"
+#include "yedit.h"
 
 #define TOKEN "0123456789abcdef0123456789abcdef"
 #define PORT 4711
@@ -119,7 +122,7 @@ static int call(pv_server *s, const struct pv_request *rq, struct pv_response *r
 static void assert_has(const struct pv_response *r, const char *needle)
 {
     if (!r->body || !strstr(r->body, needle)) {
-        print_error("'%s' not in the answer: %.600s\n", needle, r->body ? r->body : "(none)");
+        print_error("'%s' not in the answer: %.600s\n", needle, r->body ? (strstr(r->body, "\"changed\"") ? strstr(r->body, "\"changed\"") : r->body) : "(none)");
         fail();
     }
 }
@@ -495,6 +498,278 @@ static void test_save(void **state)
     }
 }
 
+/* A scene with every kind of comment, blank lines, flow and block
+ * parameters, an effect given by name only and one with no parameters. */
+static const char commented[] = "# head comment\n"
+                                "texanim: 1\n"
+                                "# before frames\n"
+                                "frames: 8   # trailing\n"
+                                "size: [64, 32]\n"
+                                "\n"
+                                "base:\n"
+                                "  # before the first term\n"
+                                "  - fbm: {octaves: 3, gain: 0.5}  # after fbm\n"
+                                "  - noise:\n"
+                                "      scale: 2   # trailing scale\n"
+                                "      # own line\n"
+                                "      weight: 0.5\n"
+                                "  - noise\n"
+                                "  - noise:\n"
+                                "color:\n"
+                                "  palette: {colors: [[0, 0, 0], [1, 1, 1]]}  # grey\n"
+                                "# the end\n";
+
+/* commented[] with `from` replaced by `to` (once). */
+static char *replaced(const char *from, const char *to)
+{
+    const char *at = strstr(commented, from);
+    char *t;
+    assert_non_null(at);
+    t = malloc(sizeof(commented) + strlen(to));
+    memcpy(t, commented, (size_t)(at - commented));
+    strcpy(t + (at - commented), to);
+    strcat(t, at + strlen(from));
+    return t;
+}
+
+static void check_set(const char *section, size_t index, const char *key, const char *value,
+                      const char *from, const char *to)
+{
+    struct ye_addr a = { section, index, key };
+    struct ye_result r;
+    char err[256], *want = replaced(from, to);
+    ta_scene *sc = NULL;
+    struct ta_error e;
+    if (ye_set_param(commented, strlen(commented), &a, value, &r, err, sizeof(err)) < 0) {
+        print_error("ye_set_param %s %zu %s: %s\n", section, index, key, err);
+        fail();
+    }
+    assert_string_equal(r.text, want);
+    assert_int_equal(r.len, strlen(want));
+    /* the new value is where the answer says */
+    assert_true(r.at + r.span <= r.len);
+    if (ta_scene_load_string(&sc, r.text, r.len, "t", NULL, &e) < 0) {
+        print_error("%d:%d: %s\n%s", e.line, e.col, e.msg, r.text);
+        fail();
+    }
+    ta_scene_destroy(&sc);
+    free(want);
+    free(r.text);
+}
+
+/* Edits in place: only the value's bytes change; comments, blank lines,
+ * key order and styles stay. */
+static void test_yedit(void **state)
+{
+    struct ye_addr a = { "base", 1, "gain" };
+    struct ye_result r;
+    char err[256];
+    (void)state;
+    /* a value replaced, flow and block */
+    check_set("base", 1, "gain", "0.75", "gain: 0.5}", "gain: 0.75}");
+    check_set("base", 2, "scale", "2.5", "scale: 2 ", "scale: 2.5 ");
+    /* a key added to a flow mapping, to a block one (after the last key's
+     * line, at its indentation), to a name-only effect, to `noise:` */
+    check_set("base", 1, "scale", "4", "gain: 0.5}", "gain: 0.5, scale: 4}");
+    check_set("base", 2, "evolve", "2", "weight: 0.5\n", "weight: 0.5\n      evolve: 2\n");
+    check_set("base", 3, "scale", "3", "  - noise\n", "  - {noise: {scale: 3}}\n");
+    check_set("base", 4, "scale", "3", "  - noise:\ncolor", "  - noise: {scale: 3}\ncolor");
+    /* a binding for a number, and a number for a binding */
+    check_set("base", 1, "gain", "{a: 0.5, b: 0.25, f: {kind: power, p: 2}}", "gain: 0.5}",
+              "gain: {a: 0.5, b: 0.25, f: {kind: power, p: 2}}}");
+    /* a palette: the flow sequence replaced, its comment kept */
+    check_set("color", 1, "colors", "[[0, 0, 0.5], [1, 0.5, 0], [1, 1, 1]]",
+              "[[0, 0, 0], [1, 1, 1]]", "[[0, 0, 0.5], [1, 0.5, 0], [1, 1, 1]]");
+    /* libfyaml writes the value: nothing reaches outside it */
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "'0.5, octaves: 9'", &r, err,
+                                  sizeof(err)), 0);
+    assert_non_null(strstr(r.text, "gain: '0.5, octaves: 9'}  # after fbm\n  - noise:\n"));
+    free(r.text);
+    /* errors */
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "1\nframes: 2", &r, err,
+                                  sizeof(err)), -1);
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "0.5, octaves: 9", &r, err,
+                                  sizeof(err)), 0);
+    assert_non_null(strstr(r.text, "gain: {0.5, octaves: 9}}  # after fbm\n"));
+    free(r.text);
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "1}, octaves: {", &r, err,
+                                  sizeof(err)), -1);
+    assert_non_null(strstr(err, "not a YAML value"));
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "1, 2", &r, err,
+                                  sizeof(err)), -1);
+    assert_non_null(strstr(err, "not one value"));
+    a.index = 9;
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "1", &r, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "holds 4 effects"));
+    a.section = "shapes";
+    a.index = 1;
+    assert_int_equal(ye_set_param(commented, strlen(commented), &a, "1", &r, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "no section"));
+}
+
+/* What libfyaml's own emitter keeps of `commented` (its comment support
+ * is experimental in 0.7.12), printed for the record: the reason the
+ * preview splices values into the text instead (yedit.h). Nothing is
+ * asserted about the emitter but that it writes something. */
+static void test_fyaml_emit(void **state)
+{
+    static const char *const marks[] = { "# head comment", "# before frames", "# trailing",
+                                         "# before the first term", "# after fbm",
+                                         "# trailing scale", "# own line", "# grey", "# the end",
+                                         "size: [64, 32]", "\n\n" };
+    struct fy_parse_cfg pc;
+    struct fy_document *d;
+    char *out;
+    size_t i, kept = 0;
+    (void)state;
+    memset(&pc, 0, sizeof(pc));
+    pc.flags = (enum fy_parse_cfg_flags)(FYPCF_PARSE_COMMENTS | FYPCF_QUIET);
+    d = fy_document_build_from_string(&pc, commented, strlen(commented));
+    assert_non_null(d);
+    out = fy_emit_document_to_string(d, (enum fy_emitter_cfg_flags)(FYECF_OUTPUT_COMMENTS |
+                                                                    FYECF_MODE_ORIGINAL));
+    assert_non_null(out);
+    for (i = 0; i < sizeof(marks) / sizeof(marks[0]); i++) {
+        int has = strstr(out, marks[i]) != NULL;
+        kept += (size_t)has;
+        print_message("libfyaml %s emitter %s '%s'\n", fy_library_version(),
+                      has ? "keeps" : "drops", marks[i][0] == '\n' ? "(blank line)" : marks[i]);
+    }
+    print_message("libfyaml keeps %zu of %zu; the in-place edit keeps all\n", kept,
+                  sizeof(marks) / sizeof(marks[0]));
+    free(out);
+    fy_document_destroy(d);
+}
+
+/* The IR dump of a scene text. */
+static char *ir_of(const char *text)
+{
+    ta_scene *sc = NULL;
+    ta_prog *p = NULL;
+    struct ta_error e;
+    struct ta_emit_params ep;
+    struct ta_text t = { NULL, 0 };
+    char *out;
+    assert_int_equal(ta_scene_load_string(&sc, text, strlen(text), "t", NULL, &e), 0);
+    assert_int_equal(ta_prog_create(&p, sc, NULL, &e), 0);
+    ta_emit_params_default(&ep);
+    ep.backend = "ir";
+    assert_int_equal(ta_emit(p, &ep, &t, &e), 0);
+    out = strdup(t.data);
+    ta_text_free(&t);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&sc);
+    return out;
+}
+
+/* POST /api/edit: the server's scene changes in place; a bad value is the
+ * field's error and changes nothing; save writes the edited text, whose
+ * program is the one of the scene with the new values. */
+static void test_edit_save(void **state)
+{
+    struct fx *f = *state;
+    struct pv_query q[3] = { { "section", "base" }, { "index", "1" }, { "key", "gain" } };
+    struct pv_request rq;
+    struct pv_response r;
+    char *t, *want, *ir_saved, *ir_want;
+    pv_destroy(&f->s);
+    write_text(f->file, commented);
+    f->s = make_server(commented, f->file, f->file);
+    rq = req("POST", "/api/edit", "0.75");
+    rq.query = q;
+    rq.nquery = 3;
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    assert_has(&r, "\"ok\":true");
+    assert_has(&r, "\"dirty\":true");
+    assert_has(&r, "\"dropped_comments\":0");
+    assert_has(&r, "\"changed\":{\"line\":9,\"col\":29,\"end_line\":9,\"end_col\":33}");
+    assert_has(&r, "gain: 0.75}  # after fbm");
+    pv_response_free(&r);
+    /* the palette, a key added in a block mapping */
+    q[0].value = "color";
+    q[2].value = "colors";
+    rq = req("POST", "/api/edit", "[[0, 0, 0.5], [1, 0.5, 0], [1, 1, 1]]");
+    rq.query = q;
+    rq.nquery = 3;
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    pv_response_free(&r);
+    q[0].value = "base";
+    q[1].value = "2";
+    q[2].value = "evolve";
+    rq = req("POST", "/api/edit", "1.5");
+    rq.query = q;
+    rq.nquery = 3;
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    pv_response_free(&r);
+    /* a value out of range: the loader's message, at the field; no change */
+    q[2].value = "scale";
+    rq = req("POST", "/api/edit", "-3");
+    rq.query = q;
+    rq.nquery = 3;
+    assert_int_equal(call(f->s, &rq, &r), 422);
+    assert_has(&r, "\"ok\":false");
+    assert_has(&r, "\"line\":11");
+    assert_has(&r, "\"field\":true");
+    pv_response_free(&r);
+    /* no such parameter: the loader's suggestion */
+    q[2].value = "scal";
+    rq = req("POST", "/api/edit", "3");
+    rq.query = q;
+    rq.nquery = 3;
+    assert_int_equal(call(f->s, &rq, &r), 422);
+    assert_has(&r, "did you mean 'scale'?");
+    pv_response_free(&r);
+    /* save: the text with the three values changed, comments and all */
+    rq = req("POST", "/api/save", NULL);
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    pv_response_free(&r);
+    t = slurp(f->file);
+    want = replaced("gain: 0.5}", "gain: 0.75}");
+    {
+        char *w2 = strstr(want, "[[0, 0, 0], [1, 1, 1]]"), *w3;
+        size_t n = strlen(want) + 64;
+        w3 = malloc(n);
+        assert_non_null(w2);
+        snprintf(w3, n, "%.*s[[0, 0, 0.5], [1, 0.5, 0], [1, 1, 1]]%s", (int)(w2 - want), want,
+                 w2 + strlen("[[0, 0, 0], [1, 1, 1]]"));
+        free(want);
+        want = w3;
+        w2 = strstr(want, "weight: 0.5\n");
+        w3 = malloc(n);
+        snprintf(w3, n, "%.*sweight: 0.5\n      evolve: 1.5\n%s", (int)(w2 - want), want,
+                 w2 + strlen("weight: 0.5\n"));
+        free(want);
+        want = w3;
+    }
+    assert_string_equal(t, want);
+    /* its program is the one of the scene with the values set by the API */
+    ir_saved = ir_of(t);
+    {
+        ta_scene *sc = NULL;
+        ta_prog *p = NULL;
+        struct ta_error e;
+        struct ta_emit_params ep;
+        struct ta_text tx = { NULL, 0 };
+        static const double pal[3][3] = { { 0, 0, 0.5 }, { 1, 0.5, 0 }, { 1, 1, 1 } };
+        assert_int_equal(ta_scene_load_string(&sc, commented, strlen(commented), "t", NULL, &e), 0);
+        assert_int_equal(ta_effect_set_float(ta_scene_get(sc, TA_EFFECT_BASE, 0), "gain", 0.75, &e), 0);
+        assert_int_equal(ta_effect_set_float(ta_scene_get(sc, TA_EFFECT_BASE, 1), "evolve", 1.5, &e), 0);
+        assert_int_equal(ta_effect_set_colors(ta_scene_get(sc, TA_EFFECT_COLOR, 0), "colors", 3, pal, &e), 0);
+        assert_int_equal(ta_prog_create(&p, sc, NULL, &e), 0);
+        ta_emit_params_default(&ep);
+        ep.backend = "ir";
+        assert_int_equal(ta_emit(p, &ep, &tx, &e), 0);
+        ir_want = strdup(tx.data);
+        ta_text_free(&tx);
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&sc);
+    }
+    assert_string_equal(ir_saved, ir_want);
+    free(ir_saved);
+    free(ir_want);
+    free(want);
+    free(t);
+}
 static void test_create_errors(void **state)
 {
     struct pv_config c;
@@ -640,6 +915,9 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_export, setup_preset, teardown),
         cmocka_unit_test_setup_teardown(test_save_readonly, setup_preset, teardown),
         cmocka_unit_test_setup_teardown(test_save, setup_file, teardown),
+        cmocka_unit_test_setup_teardown(test_edit_save, setup_file, teardown),
+        cmocka_unit_test(test_yedit),
+        cmocka_unit_test(test_fyaml_emit),
         cmocka_unit_test(test_create_errors),
         cmocka_unit_test(test_json),
     };

@@ -31,9 +31,10 @@ page_c = custom_target('page_data.c',
   input: page_files,
   command: [embed_exe, '--page', '@OUTPUT@', '@INPUT@'])
 preview_inc = include_directories('.', 'preview')
-preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c', page_c,
+preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c',
+  'preview/yedit.c', page_c,
   include_directories: preview_inc,
-  dependencies: [texanim_dep])
+  dependencies: [texanim_dep, fyaml_dep])
 
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
   'cmd_preview.c', 'povsandbox.c', bench_sources,

@@ -27,6 +27,12 @@
  *                        every effect exposed as a uniform, and the list
  *                        of those uniforms; a good scene becomes the
  *                        server's scene
+ *   POST /api/edit?section=S&index=I&key=K   body: a parameter's new
+ *                        value (YAML); edits the scene text in place
+ *                        (yedit.h: comments, layout and key order kept)
+ *                        and answers as POST /api/scene, with the new
+ *                        text, where the value went (line:col), and
+ *                        "field" when the loader's error lies in it
  *   GET  /api/registry   the effects and their parameters, time functions,
  *                        palette limits, backends
  *   GET  /api/export?backend=NAME   the code of the scene (every file of

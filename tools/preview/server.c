@@ -14,6 +14,7 @@
 #include "json.h"
 #include "page.h"
 #include "preview.h"
+#include "yedit.h"
 
 /* What identifies a file's content on disk without reading it. */
 struct pv_stamp {
@@ -566,6 +567,101 @@ static void post_scene(pv_server *s, const struct pv_request *rq, struct pv_resp
     reply_json(r, status ? status : 200, &j);
 }
 
+/* The 1-based line and column of byte `at` of text. */
+static void line_col(const char *text, size_t at, int *line, int *col)
+{
+    size_t i;
+    *line = *col = 1;
+    for (i = 0; i < at; i++) {
+        if (text[i] == '\n') {
+            (*line)++;
+            *col = 1;
+        } else if (((unsigned char)text[i] & 0xc0) != 0x80) {
+            (*col)++;
+        }
+    }
+}
+
+/* POST /api/edit?section=S&index=I&key=K, body: the new value (YAML).
+ * The value replaces the parameter's in the scene text (yedit.h: in
+ * place, comments kept); the edited scene must load, and becomes the
+ * server's scene. A loader error inside the new value is the field's
+ * ("field": true). */
+static void post_edit(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *section = query_get(rq, "section"), *idx = query_get(rq, "index"),
+               *key = query_get(rq, "key");
+    struct ye_addr a;
+    struct ye_result ed;
+    struct json j;
+    char msg[512], *value, *end;
+    unsigned long index;
+    int status, l0, c0, l1, c1;
+    if (!section || !idx || !key) {
+        reply_error(r, 400, "edit takes section=, index= and key=, and the value as the body");
+        return;
+    }
+    index = strtoul(idx, &end, 10);
+    if (!*idx || *end || index < 1 || index > 1000) {
+        reply_error(r, 400, "index= takes the effect's number in its section, from 1");
+        return;
+    }
+    if (!(value = malloc(rq->len + 1))) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    memcpy(value, rq->body ? rq->body : "", rq->len);
+    value[rq->len] = 0;
+    if (strlen(value) != rq->len) {
+        free(value);
+        reply_error(r, 400, "the value holds a NUL byte");
+        return;
+    }
+    a.section = section;
+    a.index = index;
+    a.key = key;
+    if (ye_set_param(s->text, s->len, &a, value, &ed, msg, sizeof(msg)) < 0) {
+        free(value);
+        reply_error(r, 400, "%s", msg);
+        return;
+    }
+    free(value);
+    json_init(&j);
+    json_object(&j);
+    status = compile(s, ed.text, ed.len, &j);
+    line_col(ed.text, ed.at, &l0, &c0);
+    line_col(ed.text, ed.at + ed.span, &l1, &c1);
+    json_key(&j, "changed");
+    json_object(&j);
+    json_kint(&j, "line", l0);
+    json_kint(&j, "col", c0);
+    json_kint(&j, "end_line", l1);
+    json_kint(&j, "end_col", c1);
+    json_end(&j);
+    if (status) {
+        /* the loader's position, inside the new value or not */
+        ta_scene *sc = NULL;
+        struct ta_error err;
+        int field = 0;
+        if (load(s, ed.text, ed.len, &sc, &err) < 0 && err.line > 0)
+            field = (err.line > l0 || (err.line == l0 && err.col >= c0)) &&
+                    (err.line < l1 || (err.line == l1 && err.col < c1));
+        ta_scene_destroy(&sc);
+        json_kbool(&j, "field", field);
+        free(ed.text);
+    } else {
+        free(s->text);
+        s->text = ed.text;
+        s->len = ed.len;
+        json_kint(&j, "dropped_comments", ed.dropped_comments);
+        json_key(&j, "yaml");
+        json_strn(&j, s->text, s->len);
+    }
+    json_kbool(&j, "dirty", s->len != s->saved_len || memcmp(s->text, s->saved, s->len) != 0);
+    json_end(&j);
+    reply_json(r, status ? status : 200, &j);
+}
+
 static void put_kind_name(struct json *j, enum ta_param_type t)
 {
     static const char *const names[] = { "float", "int", "bool", "vec3", "choice",
@@ -863,6 +959,7 @@ static const struct {
     { "GET", "/style.css", get_page },
     { "GET", "/api/scene", get_scene },
     { "POST", "/api/scene", post_scene },
+    { "POST", "/api/edit", post_edit },
     { "GET", "/api/registry", get_registry },
     { "GET", "/api/export", get_export },
     { "POST", "/api/save", post_save },
