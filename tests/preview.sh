@@ -6,7 +6,14 @@
 # same frames within 1/255 per channel, and the 8-bit canvas the 8-bit
 # sRGB PNG within one step; a slider moves the canvas, a bad scene shows
 # the loader's message, requests without the token or with a foreign Host
-# get 403. The largest differences are printed per preset.
+# get 403. The largest differences are printed per preset. One more server
+# edits a scene file with comments: a slider move reaches the scene the
+# server holds (in place, no shader compiled again), a bad value shows the
+# loader's message at the field and changes nothing, save writes the file
+# with only that value changed (comments kept), `texanim check` passes and
+# `texanim emit --backend ir` of it equals that of the scene edited by
+# hand; an edit of the file on disk reaches the page within a second, or
+# makes the page ask when it has unsaved changes.
 #
 # usage: preview.sh TEXANIM [SCREENSHOT.png]
 #
@@ -58,8 +65,68 @@ for p in $presets; do
     echo "$p $url" >>"$tmp/servers.txt"
 done
 
+# the scene file the page edits (in a directory of its own: the server
+# watches the directory)
+mkdir "$tmp/edit"
+cat >"$tmp/edit/scene.yaml" <<'EOF'
+# a scene with comments (tests/preview.sh): the page edits it
+texanim: 1
+frames: 4
+size: [64, 64]   # small
+
+base:
+  # the only term
+  - fbm: {scale: 3, octaves: 4, gain: 0.5}  # gain moves
+color:
+  palette: {colors: [[0, 0, 0.2], [1, 0.8, 0.3]]}
+# the end
+EOF
+cp "$tmp/edit/scene.yaml" "$tmp/original.yaml"
+"$T" preview "$tmp/edit/scene.yaml" --no-open --port 0 >"$tmp/file.out" 2>"$tmp/file.err" &
+pids="$pids $!"
+n=0
+while [ $n -lt 100 ] && ! grep -q '^http://' "$tmp/file.out" 2>/dev/null; do
+    sleep 0.1
+    n=$((n + 1))
+done
+if ! grep -m1 '^http://' "$tmp/file.out" >"$tmp/file.txt"; then
+    echo "FAIL: texanim preview of a file printed no URL"
+    cat "$tmp/file.err"
+    exit 1
+fi
+
 failed=0
 node "$here/browser/preview.mjs" "$tmp" $shot || failed=1
+
+# what the page saved: the file with gain 0.625 and nothing else changed
+sed 's/gain: 0.5}/gain: 0.625}/' "$tmp/original.yaml" >"$tmp/want.yaml"
+if [ -f "$tmp/saved.yaml" ]; then
+    if cmp -s "$tmp/saved.yaml" "$tmp/want.yaml"; then
+        echo "ok: the saved file is the original with gain: 0.625, comments and layout kept"
+    else
+        echo "FAIL: the saved file differs from the original with gain: 0.625:"
+        diff "$tmp/want.yaml" "$tmp/saved.yaml"
+        failed=1
+    fi
+    if "$T" check "$tmp/saved.yaml" >/dev/null; then
+        echo "ok: texanim check passes on the saved file"
+    else
+        echo "FAIL: texanim check of the saved file"
+        failed=1
+    fi
+    mkdir "$tmp/ir-saved" "$tmp/ir-want"
+    if "$T" emit --backend ir "$tmp/saved.yaml" -o "$tmp/ir-saved" >/dev/null &&
+        "$T" emit --backend ir "$tmp/want.yaml" -o "$tmp/ir-want" >/dev/null &&
+        cmp -s "$tmp/ir-saved/saved.ir" "$tmp/ir-want/want.ir"; then
+        echo "ok: the saved file's program (emit --backend ir) is the edited scene's"
+    else
+        echo "FAIL: the saved file's program differs from the edited scene's"
+        failed=1
+    fi
+else
+    echo "FAIL: the page saved nothing"
+    failed=1
+fi
 
 # the page's pixels against the C reference at the same frames
 tol_lin=0.0039215687 # 1/255

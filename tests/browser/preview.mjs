@@ -7,8 +7,13 @@
 // and DIR/PRESET.frames (the frame numbers and ntimes). For the first
 // preset it also checks that a slider moves the canvas, that a bad scene
 // shows the loader's message and changes nothing, and that requests
-// without the token or with a foreign Host get 403. Exit 1 on a failure.
-import { readFileSync, writeFileSync } from 'node:fs';
+// without the token or with a foreign Host get 403. DIR/file.txt has the
+// URL of a server for DIR/edit/scene.yaml: there a slider edit reaches the
+// server's scene without a new shader, a bad value shows the loader's
+// message at its field, save writes the file (copied to DIR/saved.yaml
+// for tests/preview.sh to check), and edits of the file on disk reach
+// the page, or make it ask. Exit 1 on a failure.
+import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import http from 'node:http';
 import { launch } from './chromium.mjs';
@@ -19,7 +24,7 @@ if (!dir) {
   process.exit(2);
 }
 const servers = readFileSync(join(dir, 'servers.txt'), 'utf8').trim().split('\n')
-  .map((l) => l.split(' '));
+  .filter((l) => l).map((l) => l.split(' '));
 let failures = 0;
 const fail = (msg) => {
   failures++;
@@ -97,6 +102,103 @@ function writePpm(path, w, h, rgba) {
 }
 
 const b64 = (buf) => Buffer.from(buf, 'base64');
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+// The scene the server holds (GET /api/scene from the page).
+const serverYaml = (page) => page.evaluate(async () => {
+  const tok = new URL(location.href).searchParams.get('token');
+  const r = await fetch('/api/scene', { headers: { 'X-Texanim-Token': tok } });
+  return (await r.json()).yaml;
+});
+
+// Writes the scene file as an editor does: a new file renamed over it.
+function writeScene(file, text) {
+  writeFileSync(file + '.new', text);
+  renameSync(file + '.new', file);
+}
+
+async function fileTests(browser, url) {
+  const file = join(dir, 'edit', 'scene.yaml');
+  const page = await browser.newPage();
+  const errors = [];
+  // (the browser logs the 422 that answers the bad value below)
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !/status of 422/.test(m.text())) errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(url);
+  await page.evaluate(() => window.taPreview.ready);
+  // a slider edit: the canvas moves, no shader is compiled, the server's
+  // scene has the value in place
+  const edit = await page.evaluate(async () => {
+    const T = window.taPreview;
+    const sum = (a) => a.reduce((s, v) => s + v, 0);
+    T.frame(0);
+    const before = sum(T.readCanvas()), links = T.links();
+    await T.setParam('base1_gain', 0.625);
+    T.frame(0);
+    return { before, after: sum(T.readCanvas()), links, linksAfter: T.links(),
+             text: document.getElementById('yaml').value };
+  });
+  let yaml = await serverYaml(page);
+  if (edit.after !== edit.before && edit.links === edit.linksAfter &&
+      yaml.includes('gain: 0.625}  # gain moves') && edit.text === yaml)
+    ok('file: a slider edit moves the canvas, reaches the server\'s scene in place ' +
+       `and compiles no shader (${edit.links} link${edit.links > 1 ? 's' : ''})`);
+  else fail(`file: slider edit: ${JSON.stringify({ ...edit, yaml })}`);
+  // a bad value: the loader's message at the field, nothing changes
+  const bad = await page.evaluate(async () => {
+    const T = window.taPreview;
+    const sum = (a) => a.reduce((s, v) => s + v, 0);
+    T.frame(0);
+    const before = sum(T.readCanvas());
+    await T.setParam('base1_scale', -5);
+    T.frame(0);
+    return { msg: T.errorOf('base1_scale'), same: sum(T.readCanvas()) === before };
+  });
+  const yaml2 = await serverYaml(page);
+  if (/scale/.test(bad.msg) && bad.same && yaml2 === yaml)
+    ok(`file: a bad value shows '${bad.msg}' at its field and changes nothing`);
+  else fail(`file: bad value: ${JSON.stringify(bad)}; scene changed: ${yaml2 !== yaml}`);
+  // save
+  const saved = await page.evaluate(async () => {
+    await window.taPreview.save();
+    return { notice: document.getElementById('notice').textContent,
+             dirty: !document.getElementById('dirty').hidden };
+  });
+  writeFileSync(join(dir, 'saved.yaml'), readFileSync(file));
+  if (/^Saved scene\.yaml/.test(saved.notice) && !saved.dirty) ok(`file: ${saved.notice}`);
+  else fail(`file: save: ${JSON.stringify(saved)}`);
+  // the file edited on disk with no unsaved changes: the page reloads it
+  let text = readFileSync(file, 'utf8').replace('scale: 3,', 'scale: 2.5,');
+  const t0 = Date.now();
+  writeScene(file, text);
+  let took = -1;
+  while (Date.now() - t0 < 3000) {
+    const t = await page.evaluate(() => window.taPreview.state.text);
+    if (t === text) {
+      took = Date.now() - t0;
+      break;
+    }
+    await sleep(20);
+  }
+  if (took >= 0 && took < 1000) ok(`file: an edit on disk reached the page in ${took} ms`);
+  else fail(`file: an edit on disk reached the page in ${took} ms (limit 1000)`);
+  // with unsaved changes the page asks (and keeps them when told no)
+  await page.evaluate(() => window.taPreview.setParam('base1_gain', 0.75));
+  let asked = null;
+  page.once('dialog', async (d) => { asked = d.message(); await d.dismiss(); });
+  text = text.replace('scale: 2.5,', 'scale: 2,');
+  writeScene(file, text);
+  const t1 = Date.now();
+  while (asked === null && Date.now() - t1 < 3000) await sleep(20);
+  const kept = await page.evaluate(() => window.taPreview.state.text);
+  if (asked && kept.includes('gain: 0.75}') && !kept.includes('scale: 2,'))
+    ok(`file: with unsaved changes an edit on disk asks ('${asked}'), and no keeps them`);
+  else fail(`file: unsaved changes and an edit on disk: asked ${asked}`);
+  if (errors.length) fail(`file: console errors: ${errors.join(' | ')}`);
+  await page.close();
+}
 
 const browser = await launch();
 try {
@@ -146,7 +248,7 @@ try {
 
     if (n === 0) {
       // a slider: the canvas changes; back to the scene's value: it is as before
-      const moved = await page.evaluate(() => {
+      const moved = await page.evaluate(async () => {
         const T = window.taPreview, S = T.state;
         const sum = (a) => a.reduce((s, v) => s + v, 0);
         T.frame(0);
@@ -154,10 +256,11 @@ try {
         const u = S.uniforms.find((x) => x.max - x.min <= 1000 && x.key !== 'weight') || S.uniforms[0];
         const v = u.value + 0.25 * (u.max - u.min) <= u.max ? u.value + 0.25 * (u.max - u.min)
                                                            : u.value - 0.25 * (u.max - u.min);
-        T.setParam(u.name, v);
+        const value = u.value;
+        await T.setParam(u.name, v);
         T.frame(0);
         const after = sum(T.readCanvas());
-        T.setParam(u.name, u.value);
+        await T.setParam(u.name, value);
         T.frame(0);
         const back = sum(T.readCanvas());
         return { name: u.name, before, after, back };
@@ -197,6 +300,8 @@ try {
     }
     await page.close();
   }
+  if (existsSync(join(dir, 'file.txt')))
+    await fileTests(browser, readFileSync(join(dir, 'file.txt'), 'utf8').trim());
 } finally {
   await browser.close();
 }

@@ -2,8 +2,11 @@
 // compiles the scene into a GLSL ES 3.00 fragment shader that draws the
 // scene's own view at its size in linear RGB; the page draws it into a
 // float framebuffer, shows it sRGB-encoded, and sets the exposed
-// parameters' uniforms from the sliders. Plain web platform: WebGL2,
-// fetch, EventSource.
+// parameters' uniforms from the sliders. Every panel edit also goes to
+// the server (POST /api/edit), which writes the value into the scene
+// text in place (comments kept) and answers with the new shader: when
+// only a uniform moved the shader is the same and is not compiled again.
+// Plain web platform: WebGL2, fetch, EventSource.
 'use strict';
 
 const token = new URL(location.href).searchParams.get('token') || '';
@@ -12,7 +15,7 @@ const $ = (id) => document.getElementById(id);
 // ---- the server ----------------------------------------------------------
 
 async function api(method, path, body) {
-  const opt = { method, headers: { 'X-Texanim-Token': token } };
+  const opt = { method, headers: { 'X-Texanim-Token': token }, cache: 'no-store' };
   if (body !== undefined) {
     opt.body = body;
     opt.headers['Content-Type'] = 'text/yaml; charset=utf-8';
@@ -89,7 +92,10 @@ function link(vs, fsrc) {
   return p;
 }
 
-const G = { vs: null, show: null, scene: null, fb: null, tex: null, w: 0, h: 0, locs: {} };
+const G = {
+  vs: null, show: null, scene: null, fb: null, tex: null, w: 0, h: 0, locs: {},
+  program: '', links: 0, // the scene shader's program key, and how many were linked
+};
 
 function glSetup() {
   if (!gl) throw new Error('this browser has no WebGL2');
@@ -124,10 +130,12 @@ function glResize(w, h) {
 }
 
 // A new scene shader; the uniforms take their values from `values`.
-function glProgram(src, uniforms) {
+function glProgram(src, uniforms, key) {
   const p = link(G.vs, src);
   if (G.scene) gl.deleteProgram(G.scene);
   G.scene = p;
+  G.program = key;
+  G.links++;
   G.locs = {};
   G.ntime = gl.getUniformLocation(p, 'ntime');
   for (const u of uniforms) G.locs[u.name] = gl.getUniformLocation(p, u.uniform);
@@ -160,7 +168,10 @@ function draw() {
 const S = {
   frames: 1, loop: false, width: 256, height: 256, frame: 0,
   uniforms: [],       // as the server lists them
-  live: new Map(),    // name -> { value, base }: slider values not in the scene text
+  live: new Map(),    // name -> { value, base }: slider values not yet in the scene text
+  pending: new Map(), // name -> value: edits not yet sent to the server
+  sending: null,      // the promise of the edits in flight
+  rows: new Map(),    // name -> the panel row's { err, sync }
   text: '',           // the scene text the server holds
   dirty: false,       // the server's scene differs from the file
   readonly: true,
@@ -232,8 +243,6 @@ function paramRow(u) {
   num.max = String(u.max);
   const reset = document.createElement('button');
   reset.type = 'button';
-  reset.textContent = '\u21ba';
-  reset.title = 'the scene\'s value (' + fmt(u.value) + ')';
   const err = document.createElement('span');
   err.className = 'error';
   const doc = document.createElement('div');
@@ -251,17 +260,17 @@ function paramRow(u) {
       return;
     }
     err.textContent = '';
-    if (v === u.value) S.live.delete(u.name);
-    else S.live.set(u.name, { value: v, base: u.value });
     if (from !== range) range.value = String(v);
     if (from !== num) num.value = fmt(v);
-    row.classList.toggle('changed', S.live.has(u.name));
-    S.redraw = true;
+    editParam(u, v);
   };
   range.addEventListener('input', () => set(Number(range.value), range));
   num.addEventListener('change', () => set(num.value === '' ? NaN : Number(num.value), num));
-  reset.addEventListener('click', () => set(u.value, null));
+  reset.textContent = 'default';
+  reset.title = 'the effect\'s default (' + fmt(u.default) + ')';
+  reset.addEventListener('click', () => set(u.default, null));
   row.append(label, range, num, reset, err, doc);
+  S.rows.set(u.name, { err, sync });
   sync();
   return row;
 }
@@ -269,6 +278,7 @@ function paramRow(u) {
 function buildPanel() {
   const list = $('param-list');
   list.textContent = '';
+  S.rows = new Map();
   let group = null, gkey = '';
   for (const u of S.uniforms) {
     const k = u.section + '.' + u.index;
@@ -283,6 +293,74 @@ function buildPanel() {
     group.append(paramRow(u));
   }
   if (!S.uniforms.length) list.textContent = 'This scene has no parameters to set.';
+}
+
+// A panel edit: the uniform moves at once, and the value goes to the
+// server's scene (one request at a time; the latest value of each
+// parameter wins).
+function editParam(u, v) {
+  S.live.set(u.name, { value: v, base: u.value });
+  const row = S.rows.get(u.name);
+  if (row) row.err.textContent = '';
+  S.redraw = true;
+  S.pending.set(u.name, { u, v });
+  if (!S.sending) S.sending = sendEdits().finally(() => { S.sending = null; });
+  return S.sending;
+}
+
+async function sendEdits() {
+  while (S.pending.size) {
+    const [name, { u, v }] = S.pending.entries().next().value;
+    S.pending.delete(name);
+    const q = 'section=' + encodeURIComponent(u.section) + '&index=' + u.index +
+              '&key=' + encodeURIComponent(u.key);
+    const { status, data } = await api('POST', '/api/edit?' + q, String(v));
+    const row = S.rows.get(name);
+    if (status === 200 && data.ok) {
+      takeEdit(data);
+    } else {
+      // the scene keeps its value: the uniform goes back to it
+      const e = data.error;
+      const msg = typeof e === 'object'
+        ? (e.line > 0 && !data.field ? 'line ' + e.line + ', column ' + e.col + ': ' : '') + e.message
+        : (e || 'error ' + status);
+      S.live.delete(name);
+      S.pending.delete(name);
+      S.redraw = true;
+      if (row) {
+        row.sync();
+        row.err.textContent = msg;
+      } else {
+        notice(msg);
+      }
+    }
+  }
+}
+
+// Takes the answer of a good edit: the scene text, and the shader only
+// when its program changed (not just the values its comment lists).
+function takeEdit(d) {
+  const wasEdited = edited();
+  S.text = d.yaml;
+  if (!wasEdited) $('yaml').value = d.yaml;
+  S.dirty = d.dirty;
+  if (d.program !== G.program) {
+    takeScene(d);
+  } else {
+    const byName = new Map(d.uniforms.map((x) => [x.name, x]));
+    for (const u of S.uniforms) {
+      const x = byName.get(u.name);
+      if (x) u.value = x.value;
+      const l = S.live.get(u.name);
+      if (l && l.value === u.value && !S.pending.has(u.name)) S.live.delete(u.name);
+    }
+    S.redraw = true;
+  }
+  if (d.dropped_comments > 0)
+    notice('That edit replaced a value with ' + d.dropped_comments + ' comment' +
+           (d.dropped_comments > 1 ? 's' : '') + ' inside it: they are no longer in the ' +
+           'scene text, and Save would write it without them.');
+  showDirty();
 }
 
 // ---- scenes --------------------------------------------------------------
@@ -323,13 +401,15 @@ function takeScene(d) {
   const next = new Map();
   for (const u of d.uniforms) {
     const l = S.live.get(u.name);
-    if (l && l.base === u.value) next.set(u.name, l);
+    if (l && (S.pending.has(u.name) || (l.base === u.value && l.value !== u.value)))
+      next.set(u.name, l);
   }
   S.live = next;
   S.uniforms = d.uniforms;
   try {
     glResize(d.width, d.height);
-    glProgram(d.shader, d.uniforms);
+    // the same program (only values differ): no compile
+    if (d.program !== G.program || !G.scene) glProgram(d.shader, d.uniforms, d.program);
     $('gl-error').hidden = true;
   } catch (e) {
     glFail(e.message);
@@ -386,9 +466,14 @@ async function apply() {
   showDirty();
 }
 
+async function flushEdits() {
+  while (S.sending) await S.sending;
+}
+
 async function save() {
+  await flushEdits();
   const wasEdited = edited();
-  const { status, data } = await api('POST', '/api/save', $('yaml').value);
+  const { status, data } = await api('POST', '/api/save', wasEdited ? $('yaml').value : undefined);
   if (status === 200) {
     if (wasEdited) await apply(); // the saved text is the server's scene: draw it
     S.dirty = false;
@@ -555,15 +640,19 @@ window.taPreview = {
     gl.readPixels(0, 0, G.w, G.h, gl.RGBA, gl.UNSIGNED_BYTE, px);
     return px;
   },
-  setParam(name, v) {
+  // a panel edit, as the slider makes it; resolves when the server has it
+  async setParam(name, v) {
     const u = S.uniforms.find((x) => x.name === name);
     if (!u) return false;
-    if (v === u.value) S.live.delete(name);
-    else S.live.set(name, { value: v, base: u.value });
-    buildPanel();
-    S.redraw = true;
+    const row = S.rows.get(name);
+    await editParam(u, v);
+    if (row) row.sync();
     return true;
   },
+  links: () => G.links,
+  errorOf: (name) => (S.rows.get(name) ? S.rows.get(name).err.textContent : null),
+  flushEdits,
+  save,
   apply,
 };
 

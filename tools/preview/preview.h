@@ -25,8 +25,10 @@
  *                        error (422, with line and column) or the GLSL
  *                        fragment shader with every float parameter of
  *                        every effect exposed as a uniform, and the list
- *                        of those uniforms; a good scene becomes the
- *                        server's scene
+ *                        of those uniforms, and "program": a key of the
+ *                        shader without its comments (the same when only
+ *                        uniform values changed); a good scene becomes
+ *                        the server's scene
  *   POST /api/edit?section=S&index=I&key=K   body: a parameter's new
  *                        value (YAML); edits the scene text in place
  *                        (yedit.h: comments, layout and key order kept)

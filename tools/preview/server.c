@@ -396,6 +396,29 @@ static void settings_json(struct json *j, const struct ta_scene_settings *st)
     json_kbool(j, "loop", st->loop);
 }
 
+/* A fingerprint of a GLSL text without its comments (FNV-1a, 64 bits,
+ * as 16 hex digits): the shader's header comment lists the exposed
+ * parameters' current values, so two scenes that differ only in those
+ * give the same program, which the page need not compile again. GLSL has
+ * no string literals, so comments are all that is skipped. */
+static void program_key(const char *t, char out[17])
+{
+    unsigned long long h = 1469598103934665603ULL;
+    while (*t) {
+        if (t[0] == '/' && t[1] == '*') {
+            const char *e = strstr(t + 2, "*/");
+            t = e ? e + 2 : t + strlen(t);
+            continue;
+        }
+        if (t[0] == '/' && t[1] == '/') {
+            t += strcspn(t, "\n");
+            continue;
+        }
+        h = (h ^ (unsigned char)*t++) * 1099511628211ULL;
+    }
+    snprintf(out, 17, "%016llx", h);
+}
+
 /* Loads, exposes, lowers and emits `text`; writes the fields of the
  * answer into the open object of j. Returns 0, or the HTTP status of the
  * failure (the fields say why). */
@@ -437,6 +460,11 @@ static int compile(const pv_server *s, const char *text, size_t len, struct json
     json_kbool(j, "ok", 1);
     settings_json(j, &st);
     json_kstr(j, "shader", code.data);
+    {
+        char key[17];
+        program_key(code.data, key);
+        json_kstr(j, "program", key);
+    }
     json_key(j, "uniforms");
     json_array(j);
     for (i = 0; i < ta_prog_param_count(p); i++) {

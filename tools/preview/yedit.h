@@ -8,7 +8,7 @@
  * every comment on a line of its own, the comments after flow
  * collections, the blank lines, and writes each flow collection over one
  * line per item (test_fyaml_emit in tests/test_preview.c prints what it
- * it). So the scene is not emitted again: the edit finds the value's node
+ * keeps). So the scene is not emitted again: the edit finds the value's node
  * through the document API (mapping lookups, sequence items, the scalar
  * tokens' marks, the collections' first tokens from a node report) and
  * replaces only that value's bytes in the text, or inserts a new key
@@ -20,8 +20,8 @@
  * it is parsed alone and written back by libfyaml on one line in flow
  * style, and must then be one bracketed collection, one quoted scalar or
  * a plain scalar with no flow indicator (libfyaml's flow writing leaves
- * "a, b" unquoted), so it cannot reach outside its place. Comments inside a replaced
- * collection value are lost, and counted.
+ * "a, b" unquoted), so it cannot reach outside its place. Comments inside
+ * a replaced collection value are lost, and counted.
  */
 #ifndef TA_PREVIEW_YEDIT_H
 #define TA_PREVIEW_YEDIT_H
