@@ -607,6 +607,107 @@ static void test_yedit(void **state)
     assert_non_null(strstr(err, "no section"));
 }
 
+static void check_edit(int rc, const struct ye_result *r, const char *want, int dropped,
+                       const char *err)
+{
+    ta_scene *sc = NULL;
+    struct ta_error e;
+    if (rc < 0)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    assert_string_equal(r->text, want);
+    assert_int_equal(r->dropped_comments, dropped);
+    if (ta_scene_load_string(&sc, r->text, r->len, "t", NULL, &e) < 0) {
+        print_error("%d:%d: %s\n%s", e.line, e.col, e.msg, r->text);
+        fail();
+    }
+    ta_scene_destroy(&sc);
+    free(r->text);
+}
+
+/* Effects added and removed in place: block and flow lists, a section
+ * that is one effect, a new section. */
+static void test_yedit_effects(void **state)
+{
+    static const char flow[] = "texanim: 1\nshapes: [power, {scale: {factor: 2}}]  # two\n";
+    struct ye_result r;
+    char err[256], *want;
+    (void)state;
+    want = replaced("  - noise:\ncolor", "  - noise:\n  - marble\ncolor");
+    check_edit(ye_add_effect(commented, strlen(commented), "base", "marble", &r, err, sizeof(err)),
+               &r, want, 0, err);
+    free(want);
+    want = replaced("  - noise:\n      scale: 2   # trailing scale\n      # own line\n"
+                    "      weight: 0.5\n", "");
+    check_edit(ye_remove_effect(commented, strlen(commented), "base", 2, &r, err, sizeof(err)), &r,
+               want, 2, err);
+    free(want);
+    want = replaced("  - fbm: {octaves: 3, gain: 0.5}  # after fbm\n", "");
+    check_edit(ye_remove_effect(commented, strlen(commented), "base", 1, &r, err, sizeof(err)), &r,
+               want, 1, err);
+    free(want);
+    want = replaced("palette: {colors: [[0, 0, 0], [1, 1, 1]]}", "[]");
+    check_edit(ye_remove_effect(commented, strlen(commented), "color", 1, &r, err, sizeof(err)),
+               &r, want, 0, err);
+    free(want);
+    want = replaced("palette: {colors: [[0, 0, 0], [1, 1, 1]]}", "hermite");
+    check_edit(ye_add_effect(commented, strlen(commented), "color", "hermite", &r, err,
+                             sizeof(err)), &r, want, 0, err);
+    free(want);
+    want = replaced("# the end\n", "# the end\nmotions:\n  - linear\n");
+    check_edit(ye_add_effect(commented, strlen(commented), "motions", "linear", &r, err,
+                             sizeof(err)), &r, want, 0, err);
+    free(want);
+    check_edit(ye_add_effect(flow, strlen(flow), "shapes", "{remap: {}}", &r, err, sizeof(err)),
+               &r, "texanim: 1\nshapes: [power, {scale: {factor: 2}}, {remap: {}}]  # two\n", 0, err);
+    check_edit(ye_remove_effect(flow, strlen(flow), "shapes", 1, &r, err, sizeof(err)), &r,
+               "texanim: 1\nshapes: [{scale: {factor: 2}}]  # two\n", 0, err);
+    check_edit(ye_remove_effect(flow, strlen(flow), "shapes", 2, &r, err, sizeof(err)), &r,
+               "texanim: 1\nshapes: [power]  # two\n", 0, err);
+    assert_int_equal(ye_remove_effect(flow, strlen(flow), "shapes", 3, &r, err, sizeof(err)), -1);
+}
+
+/* POST /api/add and /api/remove; the effects as written, in the answer. */
+static void test_add_remove(void **state)
+{
+    struct fx *f = *state;
+    struct pv_query q[2] = { { "section", "shapes" }, { "index", "1" } };
+    struct pv_request rq;
+    struct pv_response r;
+    rq = req("POST", "/api/add", "{power: {exponent: 2}}");
+    rq.query = q;
+    rq.nquery = 1;
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    assert_has(&r, "\"section\":\"shapes\",\"index\":1,\"effect\":\"power\",\"params\":{\"exponent\":2}");
+    assert_has(&r, "\"section\":\"base\",\"index\":1,\"effect\":\"fbm\",\"params\":{\"octaves\":3,\"gain\":0.5}");
+    assert_has(&r, "shapes:\\n  - {power: {exponent: 2}}\\n");
+    pv_response_free(&r);
+    /* an unknown effect: the loader's message */
+    rq = req("POST", "/api/add", "powr");
+    rq.query = q;
+    rq.nquery = 1;
+    assert_int_equal(call(f->s, &rq, &r), 422);
+    assert_has(&r, "did you mean 'power'?");
+    pv_response_free(&r);
+    rq = req("POST", "/api/remove", NULL);
+    rq.query = q;
+    rq.nquery = 2;
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    assert_has(&r, "shapes:\\n  []\\n");
+    pv_response_free(&r);
+    rq = req("POST", "/api/remove", NULL);
+    rq.query = q;
+    rq.nquery = 2;
+    assert_int_equal(call(f->s, &rq, &r), 400);
+    pv_response_free(&r);
+    q[0].value = "secret";
+    rq = req("POST", "/api/add", "fbm");
+    rq.query = q;
+    rq.nquery = 1;
+    assert_int_equal(call(f->s, &rq, &r), 400);
+    pv_response_free(&r);
+}
+
 /* What libfyaml's own emitter keeps of `commented` (its comment support
  * is experimental in 0.7.12), printed for the record: the reason the
  * preview splices values into the text instead (yedit.h). Nothing is
@@ -917,6 +1018,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_save, setup_file, teardown),
         cmocka_unit_test_setup_teardown(test_edit_save, setup_file, teardown),
         cmocka_unit_test(test_yedit),
+        cmocka_unit_test(test_yedit_effects),
+        cmocka_unit_test_setup_teardown(test_add_remove, setup_file, teardown),
         cmocka_unit_test(test_fyaml_emit),
         cmocka_unit_test(test_create_errors),
         cmocka_unit_test(test_json),

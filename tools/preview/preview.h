@@ -28,13 +28,18 @@
  *                        of those uniforms, and "program": a key of the
  *                        shader without its comments (the same when only
  *                        uniform values changed); a good scene becomes
- *                        the server's scene
+ *                        the server's scene; "effects": each effect of the
+ *                        scene with its parameters as the file writes them
  *   POST /api/edit?section=S&index=I&key=K   body: a parameter's new
  *                        value (YAML); edits the scene text in place
  *                        (yedit.h: comments, layout and key order kept)
  *                        and answers as POST /api/scene, with the new
  *                        text, where the value went (line:col), and
  *                        "field" when the loader's error lies in it
+ *   POST /api/add?section=S   body: an effect (YAML: a name or
+ *                        {name: {params}}), appended to the section
+ *   POST /api/remove?section=S&index=I   removes an effect; both answer
+ *                        as /api/edit
  *   GET  /api/registry   the effects and their parameters, time functions,
  *                        palette limits, backends
  *   GET  /api/export?backend=NAME   the code of the scene (every file of

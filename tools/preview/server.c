@@ -10,6 +10,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include <libfyaml.h>
+
 #include "cli.h"
 #include "json.h"
 #include "page.h"
@@ -396,6 +398,97 @@ static void settings_json(struct json *j, const struct ta_scene_settings *st)
     json_kbool(j, "loop", st->loop);
 }
 
+/* A YAML value as JSON: numbers (as strtod reads the whole scalar),
+ * true and false, text; sequences and mappings. */
+static void yaml_json(struct json *j, struct fy_node *n, int depth)
+{
+    if (!n || depth > 16) {
+        json_null(j);
+    } else if (fy_node_get_type(n) == FYNT_SEQUENCE) {
+        void *it = NULL;
+        struct fy_node *c;
+        json_array(j);
+        while ((c = fy_node_sequence_iterate(n, &it)) != NULL)
+            yaml_json(j, c, depth + 1);
+        json_end(j);
+    } else if (fy_node_get_type(n) == FYNT_MAPPING) {
+        void *it = NULL;
+        struct fy_node_pair *p;
+        json_object(j);
+        while ((p = fy_node_mapping_iterate(n, &it)) != NULL) {
+            const char *k = fy_node_get_scalar0(fy_node_pair_key(p));
+            json_key(j, k ? k : "");
+            yaml_json(j, fy_node_pair_value(p), depth + 1);
+        }
+        json_end(j);
+    } else {
+        const char *t = fy_node_get_scalar0(n);
+        char *end;
+        double v;
+        if (!t || !*t) {
+            json_null(j);
+            return;
+        }
+        v = strtod(t, &end);
+        if (fy_node_get_style(n) == FYNS_PLAIN && !*end)
+            json_num(j, v);
+        else if (fy_node_get_style(n) == FYNS_PLAIN && (!strcmp(t, "true") || !strcmp(t, "false")))
+            json_bool(j, t[0] == 't');
+        else
+            json_str(j, t);
+    }
+}
+
+/* The effects of a scene text as the file writes them: "effects": [{
+ * section, index (from 1), effect, params: {key: value as written}}] in
+ * the panel's order. The text loads (the loader checked it). */
+static void effects_json(struct json *j, const char *text, size_t len)
+{
+    struct fy_parse_cfg pc;
+    struct fy_document *d;
+    size_t k;
+    memset(&pc, 0, sizeof(pc));
+    pc.flags = (enum fy_parse_cfg_flags)(FYPCF_QUIET | FYPCF_JSON_NONE | FYPCF_DISABLE_MMAP_OPT);
+    json_key(j, "effects");
+    json_array(j);
+    d = fy_document_build_from_string(&pc, text, len);
+    for (k = 0; d && k < NKINDS; k++) {
+        const char *sec = section_of(kind_order[k]);
+        struct fy_node *v = fy_node_mapping_lookup_by_string(fy_document_root(d), sec, FY_NT);
+        struct fy_node *item;
+        void *it = NULL;
+        int i = 0, seq = v && fy_node_get_type(v) == FYNT_SEQUENCE;
+        if (!v || (fy_node_get_type(v) == FYNT_SCALAR && !fy_node_get_scalar0(v)[0]))
+            continue;
+        while ((item = seq ? fy_node_sequence_iterate(v, &it) : (i ? NULL : v)) != NULL) {
+            struct fy_node *params = NULL;
+            const char *name;
+            i++;
+            if (fy_node_get_type(item) == FYNT_MAPPING) {
+                struct fy_node_pair *p = fy_node_mapping_get_by_index(item, 0);
+                name = fy_node_get_scalar0(fy_node_pair_key(p));
+                params = fy_node_pair_value(p);
+            } else {
+                name = fy_node_get_scalar0(item);
+            }
+            json_object(j);
+            json_kstr(j, "section", sec);
+            json_kint(j, "index", i);
+            json_kstr(j, "effect", name ? name : "");
+            json_key(j, "params");
+            if (params && fy_node_get_type(params) == FYNT_MAPPING)
+                yaml_json(j, params, 0);
+            else {
+                json_object(j);
+                json_end(j);
+            }
+            json_end(j);
+        }
+    }
+    json_end(j);
+    fy_document_destroy(d);
+}
+
 /* A fingerprint of a GLSL text without its comments (FNV-1a, 64 bits,
  * as 16 hex digits): the shader's header comment lists the exposed
  * parameters' current values, so two scenes that differ only in those
@@ -459,6 +552,7 @@ static int compile(const pv_server *s, const char *text, size_t len, struct json
     ta_scene_get_settings(sc, &st);
     json_kbool(j, "ok", 1);
     settings_json(j, &st);
+    effects_json(j, text, len);
     json_kstr(j, "shader", code.data);
     {
         char key[17];
@@ -610,50 +704,15 @@ static void line_col(const char *text, size_t at, int *line, int *col)
     }
 }
 
-/* POST /api/edit?section=S&index=I&key=K, body: the new value (YAML).
- * The value replaces the parameter's in the scene text (yedit.h: in
- * place, comments kept); the edited scene must load, and becomes the
- * server's scene. A loader error inside the new value is the field's
- * ("field": true). */
-static void post_edit(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+/* Answers an edit of the scene text (ed, whose text it takes): as POST
+ * /api/scene, with where the new text went and, when the edited scene
+ * does not load, whether the loader's position lies in it ("field");
+ * a scene that loads becomes the server's. */
+static void answer_edit(pv_server *s, struct ye_result *edp, struct pv_response *r)
 {
-    const char *section = query_get(rq, "section"), *idx = query_get(rq, "index"),
-               *key = query_get(rq, "key");
-    struct ye_addr a;
-    struct ye_result ed;
+    struct ye_result ed = *edp;
     struct json j;
-    char msg[512], *value, *end;
-    unsigned long index;
     int status, l0, c0, l1, c1;
-    if (!section || !idx || !key) {
-        reply_error(r, 400, "edit takes section=, index= and key=, and the value as the body");
-        return;
-    }
-    index = strtoul(idx, &end, 10);
-    if (!*idx || *end || index < 1 || index > 1000) {
-        reply_error(r, 400, "index= takes the effect's number in its section, from 1");
-        return;
-    }
-    if (!(value = malloc(rq->len + 1))) {
-        reply_error(r, 500, "out of memory");
-        return;
-    }
-    memcpy(value, rq->body ? rq->body : "", rq->len);
-    value[rq->len] = 0;
-    if (strlen(value) != rq->len) {
-        free(value);
-        reply_error(r, 400, "the value holds a NUL byte");
-        return;
-    }
-    a.section = section;
-    a.index = index;
-    a.key = key;
-    if (ye_set_param(s->text, s->len, &a, value, &ed, msg, sizeof(msg)) < 0) {
-        free(value);
-        reply_error(r, 400, "%s", msg);
-        return;
-    }
-    free(value);
     json_init(&j);
     json_object(&j);
     status = compile(s, ed.text, ed.len, &j);
@@ -688,6 +747,113 @@ static void post_edit(pv_server *s, const struct pv_request *rq, struct pv_respo
     json_kbool(&j, "dirty", s->len != s->saved_len || memcmp(s->text, s->saved, s->len) != 0);
     json_end(&j);
     reply_json(r, status ? status : 200, &j);
+}
+
+/* POST /api/edit?section=S&index=I&key=K, body: the new value (YAML).
+ * The value replaces the parameter's in the scene text (yedit.h: in
+ * place, comments kept); the edited scene must load, and becomes the
+ * server's scene. A loader error inside the new value is the field's
+ * ("field": true). */
+static void post_edit(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *section = query_get(rq, "section"), *idx = query_get(rq, "index"),
+               *key = query_get(rq, "key");
+    struct ye_addr a;
+    struct ye_result ed;
+    char msg[512], *value, *end;
+    unsigned long index;
+    if (!section || !idx || !key) {
+        reply_error(r, 400, "edit takes section=, index= and key=, and the value as the body");
+        return;
+    }
+    index = strtoul(idx, &end, 10);
+    if (!*idx || *end || index < 1 || index > 1000) {
+        reply_error(r, 400, "index= takes the effect's number in its section, from 1");
+        return;
+    }
+    if (!(value = malloc(rq->len + 1))) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    memcpy(value, rq->body ? rq->body : "", rq->len);
+    value[rq->len] = 0;
+    if (strlen(value) != rq->len) {
+        free(value);
+        reply_error(r, 400, "the value holds a NUL byte");
+        return;
+    }
+    a.section = section;
+    a.index = index;
+    a.key = key;
+    if (ye_set_param(s->text, s->len, &a, value, &ed, msg, sizeof(msg)) < 0) {
+        free(value);
+        reply_error(r, 400, "%s", msg);
+        return;
+    }
+    free(value);
+    answer_edit(s, &ed, r);
+}
+
+static int known_section(const char *sec)
+{
+    size_t k;
+    for (k = 0; k < NKINDS; k++)
+        if (!strcmp(sec, section_of(kind_order[k])))
+            return 1;
+    return 0;
+}
+
+/* POST /api/add?section=S, body: the effect (YAML: its name, or
+ * {name: {params}}). */
+static void post_add(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *section = query_get(rq, "section");
+    struct ye_result ed;
+    char msg[512], *item;
+    if (!section || !known_section(section)) {
+        reply_error(r, 400, "add takes section= (motions, base, shapes or color), and the effect "
+                            "as the body");
+        return;
+    }
+    if (!(item = malloc(rq->len + 1))) {
+        reply_error(r, 500, "out of memory");
+        return;
+    }
+    memcpy(item, rq->body ? rq->body : "", rq->len);
+    item[rq->len] = 0;
+    if (strlen(item) != rq->len)
+        snprintf(msg, sizeof(msg), "the effect holds a NUL byte");
+    if (strlen(item) != rq->len || ye_add_effect(s->text, s->len, section, item, &ed, msg,
+                                                 sizeof(msg)) < 0) {
+        free(item);
+        reply_error(r, 400, "%s", msg);
+        return;
+    }
+    free(item);
+    answer_edit(s, &ed, r);
+}
+
+/* POST /api/remove?section=S&index=I */
+static void post_remove(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *section = query_get(rq, "section"), *idx = query_get(rq, "index");
+    struct ye_result ed;
+    char msg[512], *end;
+    unsigned long index;
+    if (!section || !idx || !known_section(section)) {
+        reply_error(r, 400, "remove takes section= and index=");
+        return;
+    }
+    index = strtoul(idx, &end, 10);
+    if (!*idx || *end || index < 1 || index > 1000) {
+        reply_error(r, 400, "index= takes the effect's number in its section, from 1");
+        return;
+    }
+    if (ye_remove_effect(s->text, s->len, section, index, &ed, msg, sizeof(msg)) < 0) {
+        reply_error(r, 400, "%s", msg);
+        return;
+    }
+    answer_edit(s, &ed, r);
 }
 
 static void put_kind_name(struct json *j, enum ta_param_type t)
@@ -988,6 +1154,8 @@ static const struct {
     { "GET", "/api/scene", get_scene },
     { "POST", "/api/scene", post_scene },
     { "POST", "/api/edit", post_edit },
+    { "POST", "/api/add", post_add },
+    { "POST", "/api/remove", post_remove },
     { "GET", "/api/registry", get_registry },
     { "GET", "/api/export", get_export },
     { "POST", "/api/save", post_save },

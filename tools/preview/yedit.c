@@ -89,9 +89,14 @@ static long offset_of(const struct ye *Y, int line, int col)
     return c == col ? (long)i : -1;
 }
 
+static int span(struct ye *Y, struct fy_node *n, long *b, long *e, int depth);
+static long dash_of(const struct ye *Y, long b);
+
 /* Where a collection starts: its first token ('[', '{', '-' or first
- * key), from a report about the node that our diag collects. */
-static long coll_start(struct ye *Y, struct fy_node *n)
+ * key), from a report about the node that our diag collects; when there
+ * is none (libfyaml gives none for a block mapping whose only value is
+ * empty), the first child's start, or the dash before it. */
+static long coll_start(struct ye *Y, struct fy_node *n, int depth)
 {
     struct fy_diag_error *e, *last = NULL;
     void *it = NULL;
@@ -104,9 +109,19 @@ static long coll_start(struct ye *Y, struct fy_node *n)
         after++;
         last = e;
     }
-    if (after <= before || !last || last->line <= 0 || last->column <= 0)
-        return -1;
-    return offset_of(Y, last->line, last->column);
+    if (after > before && last && last->line > 0 && last->column > 0)
+        return offset_of(Y, last->line, last->column);
+    {
+        long b, end, d;
+        if (fy_node_get_type(n) == FYNT_MAPPING) {
+            struct fy_node_pair *p = fy_node_mapping_get_by_index(n, 0);
+            return p && span(Y, fy_node_pair_key(p), &b, &end, depth + 1) == 0 ? b : -1;
+        }
+        if (span(Y, fy_node_sequence_get_by_index(n, 0), &b, &end, depth + 1) < 0)
+            return -1;
+        d = dash_of(Y, b);
+        return d >= 0 ? d : b;
+    }
 }
 
 /* Past the end of a quoted scalar starting at i (at its quote). */
@@ -191,7 +206,7 @@ static int span(struct ye *Y, struct fy_node *n, long *b, long *e, int depth)
         }
         return 0;
     }
-    if ((*b = coll_start(Y, n)) < 0)
+    if ((*b = coll_start(Y, n, depth)) < 0)
         return -1;
     if (Y->text[*b] == '[' || Y->text[*b] == '{')
         return (*e = flow_end(Y, (size_t)*b)) < 0 ? -1 : 0;
@@ -495,5 +510,188 @@ done:
     free(val);
     fy_document_destroy(Y.doc);
     fy_diag_destroy(Y.diag);
+    return r;
+}
+
+/* Sets up Y over text: parsed, diag ready. */
+static int ye_open(struct ye *Y, const char *text, size_t len, char *err, size_t errsize)
+{
+    memset(Y, 0, sizeof(*Y));
+    Y->text = text;
+    Y->len = len;
+    Y->err = err;
+    Y->errsize = errsize;
+    if (!(Y->diag = make_diag()))
+        return fail(Y, "out of memory");
+    if (!(Y->doc = parse(Y->diag, text, len)) || fy_diag_got_error(Y->diag))
+        return fail(Y, "the scene is not well-formed YAML");
+    return 0;
+}
+
+static void ye_close(struct ye *Y)
+{
+    fy_document_destroy(Y->doc);
+    fy_diag_destroy(Y->diag);
+}
+
+static long line_start(const struct ye *Y, long i)
+{
+    while (i > 0 && Y->text[i - 1] != '\n')
+        i--;
+    return i;
+}
+
+/* Past the newline ending the line of byte i (or the end of the text). */
+static long line_end(const struct ye *Y, long i)
+{
+    while ((size_t)i < Y->len && Y->text[i] != '\n')
+        i++;
+    return (size_t)i < Y->len ? i + 1 : i;
+}
+
+/* The '-' before a block sequence item starting at b, or -1. */
+static long dash_of(const struct ye *Y, long b)
+{
+    long i = b - 1;
+    while (i >= 0 && (Y->text[i] == ' ' || Y->text[i] == '\t' || Y->text[i] == '\n'))
+        i--;
+    return i >= 0 && Y->text[i] == '-' ? i : -1;
+}
+
+int ye_add_effect(const char *text, size_t len, const char *section, const char *item,
+                  struct ye_result *out, char *err, size_t errsize)
+{
+    struct ye Y;
+    struct fy_node *sec;
+    struct fy_node_pair *p;
+    char *val = NULL, *pre = NULL;
+    long b, e;
+    int r = -1;
+    memset(out, 0, sizeof(*out));
+    if (ye_open(&Y, text, len, err, errsize) < 0)
+        goto done;
+    if (!(val = flow_value(&Y, item)))
+        goto done;
+    p = lookup(fy_document_root(Y.doc), section);
+    if (!p) {
+        /* a new section at the end */
+        const char *nl = len && text[len - 1] != '\n' ? "\n" : "";
+        if (!(pre = malloc(strlen(section) + 16))) {
+            fail(&Y, "out of memory");
+            goto done;
+        }
+        sprintf(pre, "%s%s:\n  - ", nl, section);
+        r = splice(&Y, (long)len, (long)len, pre, val, "\n", out);
+        goto done;
+    }
+    sec = fy_node_pair_value(p);
+    if (is_null(sec)) {
+        long kb, ke;
+        if (span(&Y, fy_node_pair_key(p), &kb, &ke, 0) < 0 || (b = after_colon(&Y, ke)) < 0) {
+            fail(&Y, "cannot find the section %s in the text", section);
+            goto done;
+        }
+        r = splice(&Y, b, b, " [", val, "]", out);
+        goto done;
+    }
+    if (fy_node_get_type(sec) != FYNT_SEQUENCE || !strcmp(section, "color")) {
+        /* one effect: the colour map is replaced; others become a list */
+        if (span(&Y, sec, &b, &e, 0) < 0) {
+            fail(&Y, "cannot find the section %s in the text", section);
+            goto done;
+        }
+        if (!strcmp(section, "color")) {
+            out->dropped_comments = count_comments(&Y, b, e);
+            r = splice(&Y, b, e, "", val, "", out);
+        } else if (text[b] == '{' || fy_node_get_type(sec) == FYNT_SCALAR) {
+            if (!(pre = malloc((size_t)(e - b) + 8))) {
+                fail(&Y, "out of memory");
+                goto done;
+            }
+            sprintf(pre, "[%.*s, ", (int)(e - b), text + b);
+            r = splice(&Y, b, e, pre, val, "]", out);
+        } else {
+            fail(&Y, "%s holds one effect written as a block: write it as a list item "
+                 "(- ...) to add another", section);
+        }
+        goto done;
+    }
+    if (span(&Y, sec, &b, &e, 0) < 0) {
+        fail(&Y, "cannot find the section %s in the text", section);
+        goto done;
+    }
+    if (text[b] == '[') {
+        int cnt = fy_node_sequence_item_count(sec);
+        r = splice(&Y, e - 1, e - 1, cnt ? ", " : "", val, "", out);
+    } else {
+        /* block: a line after the last item's, at the first dash's column */
+        long eol = line_end(&Y, e), indent = b - line_start(&Y, b);
+        if (!(pre = malloc((size_t)indent + 8))) {
+            fail(&Y, "out of memory");
+            goto done;
+        }
+        sprintf(pre, "%s%*s- ", (size_t)eol == len && len && text[len - 1] != '\n' ? "\n" : "",
+                (int)indent, "");
+        r = splice(&Y, eol, eol, pre, val, "\n", out);
+    }
+done:
+    free(pre);
+    free(val);
+    ye_close(&Y);
+    return r;
+}
+
+int ye_remove_effect(const char *text, size_t len, const char *section, size_t index,
+                     struct ye_result *out, char *err, size_t errsize)
+{
+    struct ye Y;
+    struct fy_node *sec, *item;
+    long b, e, sb, se;
+    int r = -1, cnt;
+    memset(out, 0, sizeof(*out));
+    if (ye_open(&Y, text, len, err, errsize) < 0 || !(item = find_item(&Y, section, index)))
+        goto done;
+    sec = fy_node_pair_value(lookup(fy_document_root(Y.doc), section));
+    cnt = fy_node_get_type(sec) == FYNT_SEQUENCE ? fy_node_sequence_item_count(sec) : 1;
+    if (span(&Y, sec, &sb, &se, 0) < 0 || span(&Y, item, &b, &e, 0) < 0) {
+        fail(&Y, "cannot find %s %zu in the text", section, index);
+        goto done;
+    }
+    if (cnt == 1) {
+        /* the section becomes empty */
+        out->dropped_comments = count_comments(&Y, sb, se);
+        r = splice(&Y, sb, se, "", "[]", "", out);
+    } else if (text[sb] == '[') {
+        /* flow: the item and the comma after it (before it, for the last) */
+        long i;
+        if ((size_t)index < (size_t)cnt) {
+            struct fy_node *next = fy_node_sequence_get_by_index(sec, (int)index);
+            long nb, ne;
+            if (span(&Y, next, &nb, &ne, 0) < 0) {
+                fail(&Y, "cannot find %s %zu in the text", section, index + 1);
+                goto done;
+            }
+            e = nb;
+        } else {
+            for (i = b - 1; i > sb && text[i] != ','; i--)
+                ;
+            b = i;
+        }
+        out->dropped_comments = count_comments(&Y, b, e);
+        r = splice(&Y, b, e, "", "", "", out);
+    } else {
+        /* block: the item's lines, from its dash to the end of its last line */
+        long d = dash_of(&Y, b);
+        if (d < 0) {
+            fail(&Y, "cannot find %s %zu in the text", section, index);
+            goto done;
+        }
+        b = line_start(&Y, d);
+        e = line_end(&Y, e);
+        out->dropped_comments = count_comments(&Y, b, e);
+        r = splice(&Y, b, e, "", "", "", out);
+    }
+done:
+    ye_close(&Y);
     return r;
 }

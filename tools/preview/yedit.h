@@ -51,4 +51,16 @@ struct ye_addr {
 int ye_set_param(const char *text, size_t len, const struct ye_addr *a, const char *value,
                  struct ye_result *out, char *err, size_t errsize);
 
+/* Appends the effect `item` (YAML: a name, or {name: {params}}) to
+ * `section`: a new line of a block list, an item of a flow list, the
+ * section's new value when it was empty (or, for color, which holds one
+ * effect, in place of the old one), or a new section at the end. Removes
+ * the effect at `index` (from 1): its lines in a block list, the item and
+ * a comma in a flow list, or the section's value (then []). Same returns
+ * as ye_set_param. */
+int ye_add_effect(const char *text, size_t len, const char *section, const char *item,
+                  struct ye_result *out, char *err, size_t errsize);
+int ye_remove_effect(const char *text, size_t len, const char *section, size_t index,
+                     struct ye_result *out, char *err, size_t errsize);
+
 #endif /* TA_PREVIEW_YEDIT_H */
