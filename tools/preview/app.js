@@ -169,7 +169,9 @@ const S = {
   frames: 1, loop: false, width: 256, height: 256, frame: 0,
   uniforms: [],       // as the server lists them
   live: new Map(),    // name -> { value, base }: slider values not yet in the scene text
-  pending: new Map(), // name -> value: edits not yet sent to the server
+  pending: new Map(), // SECTION.INDEX.KEY -> edits not yet sent to the server
+  effects: [],        // the scene's effects, parameters as the file writes them
+  registry: null,     // GET /api/registry
   sending: null,      // the promise of the edits in flight
   rows: new Map(),    // name -> the panel row's { err, sync }
   text: '',           // the scene text the server holds
@@ -275,76 +277,268 @@ function paramRow(u) {
   return row;
 }
 
+// YAML flow text of a JSON value (numbers, names, lists, mappings).
+function yamlOf(v) {
+  if (Array.isArray(v)) return '[' + v.map(yamlOf).join(', ') + ']';
+  if (v && typeof v === 'object')
+    return '{' + Object.entries(v).map(([k, x]) => k + ': ' + yamlOf(x)).join(', ') + '}';
+  if (typeof v === 'string')
+    return /^[A-Za-z][A-Za-z0-9_-]*$/.test(v) && !/^(true|false|null|yes|no|on|off)$/i.test(v)
+      ? v : JSON.stringify(v);
+  return String(v);
+}
+
+const el = (tag, props, ...kids) => {
+  const e = document.createElement(tag);
+  Object.assign(e, props || {});
+  e.append(...kids);
+  return e;
+};
+
+// sRGB <-> linear, as texanim render encodes 8-bit PNGs.
+const toSrgb = (c) => (c <= 0.0031308 ? 12.92 * c : 1.055 * Math.pow(c, 1 / 2.4) - 0.055);
+const toLinear = (c) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4));
+function hexOf(rgb) {
+  return '#' + rgb.map((c) => {
+    const v = Math.round(255 * Math.min(1, Math.max(0, toSrgb(c))));
+    return v.toString(16).padStart(2, '0');
+  }).join('');
+}
+function linearOf(hex) {
+  return [1, 3, 5].map((i) => {
+    const v = toLinear(parseInt(hex.slice(i, i + 2), 16) / 255);
+    return Math.round(v * 1e5) / 1e5;
+  });
+}
+
+// A row of the panel: label, the controls, the doc and an error line.
+function row(e, p, controls, extraClass) {
+  const id = e.section + '.' + e.index + '.' + p.key;
+  const r = el('div', { className: 'param ' + (extraClass || '') });
+  const err = el('span', { className: 'error' });
+  const range = p.min !== undefined && p.type !== 'colors'
+    ? ' [' + fmt(p.min) + ', ' + fmt(p.max) + ']' : '';
+  const def = p.default !== undefined ? ', default ' + yamlOf(p.default) : '';
+  r.append(el('label', { textContent: p.key, title: p.doc }),
+           el('div', { className: 'controls' }, ...controls),
+           err, el('div', { className: 'doc', textContent: p.doc + range + def }));
+  S.rows.set(id, { err });
+  return r;
+}
+
+const addrOf = (e, p) => ({ section: e.section, index: e.index, key: p.key });
+const numberInput = (v, step, onChange) => {
+  const n = el('input', { type: 'number', step: step || 'any', value: v === undefined ? '' : fmt(v) });
+  n.addEventListener('change', () => onChange(n.value));
+  return n;
+};
+
+// A float bound to time: a + b * f(t), f from the registry's list.
+function bindingRow(e, p, b) {
+  const f = typeof b.f === 'object' && b.f ? b.f : { kind: b.f || 'identity' };
+  const cur = { a: b.a !== undefined ? b.a : 0, b: b.b !== undefined ? b.b : 1, f };
+  const send = () => {
+    const fv = cur.f.kind === 'power' ? { kind: 'power', p: cur.f.p !== undefined ? cur.f.p : 2 }
+      : cur.f.kind === 'piecewise' ? { kind: 'piecewise', points: cur.f.points || [[0, 0], [1, 1]] }
+      : cur.f.kind;
+    sendEdit(addrOf(e, p), yamlOf({ a: cur.a, b: cur.b, f: fv }));
+  };
+  const a = numberInput(cur.a, 'any', (v) => { cur.a = Number(v); send(); });
+  const bb = numberInput(cur.b, 'any', (v) => { cur.b = Number(v); send(); });
+  const sel = el('select', { title: 'f(t)' });
+  for (const name of S.registry.timefns) sel.append(el('option', { value: name, textContent: name }));
+  sel.value = f.kind;
+  sel.addEventListener('change', () => { cur.f = { kind: sel.value }; send(); });
+  const kids = [el('span', { textContent: 'a' }), a, el('span', { textContent: '+ b' }), bb,
+                el('span', { textContent: '\u00b7' }), sel];
+  if (f.kind === 'power') {
+    kids.push(el('span', { textContent: 'p' }),
+              numberInput(f.p !== undefined ? f.p : 2, 'any', (v) => { cur.f.p = Number(v); send(); }));
+  }
+  const fixed = el('button', { type: 'button', textContent: 'fixed', title: 'a number again (a)' });
+  fixed.addEventListener('click', () => sendEdit(addrOf(e, p), String(cur.a)));
+  kids.push(fixed);
+  return row(e, p, kids, 'binding');
+}
+
+// A palette: a row of colour pickers (sRGB) per colour (stored linear),
+// with reorder, remove and add.
+function colorsRow(e, p, colors) {
+  const list = colors ? colors.map((c) => c.slice()) : null;
+  const send = () => sendEdit(addrOf(e, p), yamlOf(list));
+  const box = el('div', { className: 'palette' });
+  if (!list) {
+    const start = el('button', { type: 'button', textContent: 'set colours',
+                                 title: 'the effect\'s own colours until set' });
+    start.addEventListener('click', () => sendEdit(addrOf(e, p), '[[0, 0, 0], [1, 1, 1]]'));
+    box.append(el('span', { textContent: 'the effect\'s own ' }), start);
+    return row(e, p, [box], 'colors');
+  }
+  list.forEach((c, i) => {
+    const pick = el('input', { type: 'color', value: hexOf(c), title: 'linear ' + c.join(', ') });
+    pick.addEventListener('change', () => { list[i] = linearOf(pick.value); send(); });
+    const up = el('button', { type: 'button', textContent: '\u2191', title: 'move up', disabled: i === 0 });
+    up.addEventListener('click', () => { [list[i - 1], list[i]] = [list[i], list[i - 1]]; send(); });
+    const down = el('button', { type: 'button', textContent: '\u2193', title: 'move down',
+                                disabled: i === list.length - 1 });
+    down.addEventListener('click', () => { [list[i + 1], list[i]] = [list[i], list[i + 1]]; send(); });
+    const rm = el('button', { type: 'button', textContent: '\u2715', title: 'remove this colour' });
+    rm.addEventListener('click', () => { list.splice(i, 1); send(); });
+    box.append(el('div', { className: 'swatch' }, pick,
+                  el('code', { textContent: c.map((x) => fmt(x)).join(' ') }), up, down, rm));
+  });
+  const add = el('button', { type: 'button', textContent: '+ colour' });
+  add.addEventListener('click', () => { list.push(list[list.length - 1].slice()); send(); });
+  box.append(add);
+  return row(e, p, [box], 'colors');
+}
+
+function effectBox(e) {
+  const info = S.registry.effects.find((x) => x.name === e.effect);
+  const group = el('fieldset', { className: 'effect' });
+  const rm = el('button', { type: 'button', textContent: 'remove', className: 'remove',
+                            title: 'remove this effect from the scene' });
+  rm.addEventListener('click', () =>
+    structural('/api/remove?section=' + e.section + '&index=' + e.index));
+  group.append(el('legend', {}, e.section + ' ' + e.index + ': ' + e.effect + ' ', rm));
+  if (info && info.doc) group.append(el('p', { className: 'hint', textContent: info.doc }));
+  for (const p of info ? info.params : []) {
+    const v = e.params[p.key];
+    const u = S.uniforms.find((x) => x.section === e.section && x.index === e.index && x.key === p.key);
+    const set = (text) => sendEdit(addrOf(e, p), text);
+    if (p.type === 'float' && v && typeof v === 'object') {
+      group.append(bindingRow(e, p, v));
+    } else if (p.type === 'float' && u) {
+      const r = paramRow(u);
+      const bind = el('button', { type: 'button', textContent: 't', title: 'bind to time: a + b\u00b7f(t)' });
+      bind.addEventListener('click', () => set(yamlOf({ a: valueOf(u), b: 0, f: 'identity' })));
+      r.insertBefore(bind, r.querySelector('.error'));
+      group.append(r);
+    } else if (p.type === 'float' || p.type === 'int') {
+      group.append(row(e, p, [numberInput(v !== undefined ? v : p.default, p.type === 'int' ? '1' : 'any',
+                                          (t) => set(t))]));
+    } else if (p.type === 'bool') {
+      const c = el('input', { type: 'checkbox', checked: v !== undefined ? !!v : !!p.default });
+      c.addEventListener('change', () => set(c.checked ? 'true' : 'false'));
+      group.append(row(e, p, [c]));
+    } else if (p.type === 'choice') {
+      const sel = el('select');
+      for (const c of p.choices) sel.append(el('option', { value: c, textContent: c }));
+      sel.value = v !== undefined ? v : p.default;
+      sel.addEventListener('change', () => set(sel.value));
+      group.append(row(e, p, [sel]));
+    } else if (p.type === 'vec3') {
+      const cur = (Array.isArray(v) ? v : p.default).slice();
+      group.append(row(e, p, cur.map((x, i) => numberInput(x, 'any', (t) => {
+        cur[i] = Number(t);
+        set(yamlOf(cur));
+      })), 'vec3'));
+    } else if (p.type === 'colors') {
+      group.append(colorsRow(e, p, Array.isArray(v) ? v : null));
+    } else {
+      // lists and time functions: their YAML
+      const t = el('input', { type: 'text', value: v !== undefined ? yamlOf(v) : '',
+                              placeholder: 'YAML (' + p.type + ')' });
+      t.addEventListener('change', () => set(t.value));
+      group.append(row(e, p, [t], 'text'));
+    }
+  }
+  return group;
+}
+
 function buildPanel() {
   const list = $('param-list');
   list.textContent = '';
   S.rows = new Map();
-  let group = null, gkey = '';
-  for (const u of S.uniforms) {
-    const k = u.section + '.' + u.index;
-    if (k !== gkey) {
-      gkey = k;
-      group = document.createElement('fieldset');
-      const lg = document.createElement('legend');
-      lg.textContent = u.section + ' ' + u.index + ': ' + u.effect;
-      group.append(lg);
-      list.append(group);
-    }
-    group.append(paramRow(u));
+  if (!S.registry) return;
+  for (const e of S.effects) list.append(effectBox(e));
+  if (!S.effects.length) list.append(el('p', { textContent: 'This scene has no effects yet.' }));
+  // add an effect from the registry
+  const sel = el('select', { id: 'add-effect' });
+  for (const sec of ['motions', 'base', 'shapes', 'color']) {
+    const og = el('optgroup', { label: sec });
+    for (const x of S.registry.effects.filter((y) => y.section === sec))
+      og.append(el('option', { value: sec + ':' + x.name, textContent: x.name, title: x.doc }));
+    sel.append(og);
   }
-  if (!S.uniforms.length) list.textContent = 'This scene has no parameters to set.';
+  const add = el('button', { type: 'button', textContent: 'Add effect' });
+  add.addEventListener('click', () => {
+    const [sec, name] = sel.value.split(':');
+    structural('/api/add?section=' + sec, name);
+  });
+  list.append(el('div', { className: 'row add' }, sel, add));
 }
 
-// A panel edit: the uniform moves at once, and the value goes to the
-// server's scene (one request at a time; the latest value of each
-// parameter wins).
+// A panel edit of a uniform: it moves at once, and the value goes to the
+// server's scene like every other edit (sendEdit).
 function editParam(u, v) {
   S.live.set(u.name, { value: v, base: u.value });
-  const row = S.rows.get(u.name);
-  if (row) row.err.textContent = '';
   S.redraw = true;
-  S.pending.set(u.name, { u, v });
+  return sendEdit({ section: u.section, index: u.index, key: u.key }, String(v), u.name);
+}
+
+// An edit of one parameter, as YAML text: one request at a time, the
+// latest text of each parameter wins. `uniform` names the uniform that
+// shows it, if any.
+function sendEdit(addr, text, uniform) {
+  const id = addr.section + '.' + addr.index + '.' + addr.key;
+  const row = S.rows.get(uniform || id);
+  if (row) row.err.textContent = '';
+  S.pending.set(id, { addr, text, uniform });
   if (!S.sending) S.sending = sendEdits().finally(() => { S.sending = null; });
   return S.sending;
 }
 
+function errorText(status, data) {
+  const e = data.error;
+  if (typeof e !== 'object') return e || 'error ' + status;
+  return (e.line > 0 && !data.field ? 'line ' + e.line + ', column ' + e.col + ': ' : '') + e.message;
+}
+
 async function sendEdits() {
   while (S.pending.size) {
-    const [name, { u, v }] = S.pending.entries().next().value;
-    S.pending.delete(name);
-    const q = 'section=' + encodeURIComponent(u.section) + '&index=' + u.index +
-              '&key=' + encodeURIComponent(u.key);
-    const { status, data } = await api('POST', '/api/edit?' + q, String(v));
-    const row = S.rows.get(name);
+    const [id, { addr, text, uniform }] = S.pending.entries().next().value;
+    S.pending.delete(id);
+    const q = 'section=' + encodeURIComponent(addr.section) + '&index=' + addr.index +
+              '&key=' + encodeURIComponent(addr.key);
+    const { status, data } = await api('POST', '/api/edit?' + q, text);
     if (status === 200 && data.ok) {
       takeEdit(data);
-    } else {
-      // the scene keeps its value: the uniform goes back to it
-      const e = data.error;
-      const msg = typeof e === 'object'
-        ? (e.line > 0 && !data.field ? 'line ' + e.line + ', column ' + e.col + ': ' : '') + e.message
-        : (e || 'error ' + status);
-      S.live.delete(name);
-      S.pending.delete(name);
+      continue;
+    }
+    // the scene keeps its value (a uniform goes back to it)
+    const msg = errorText(status, data);
+    if (uniform) {
+      S.live.delete(uniform);
       S.redraw = true;
-      if (row) {
-        row.sync();
-        row.err.textContent = msg;
-      } else {
-        notice(msg);
-      }
+    }
+    const row = S.rows.get(uniform || id);
+    if (row) {
+      if (row.sync) row.sync();
+      row.err.textContent = msg;
+    } else {
+      notice(msg);
     }
   }
 }
 
+// Adds or removes an effect (POST /api/add, /api/remove).
+async function structural(path, body) {
+  await flushEdits();
+  const { status, data } = await api('POST', path, body);
+  if (status === 200 && data.ok) takeEdit(data, true);
+  else notice(errorText(status, data));
+  return status;
+}
+
 // Takes the answer of a good edit: the scene text, and the shader only
 // when its program changed (not just the values its comment lists).
-function takeEdit(d) {
+function takeEdit(d, rebuild) {
   const wasEdited = edited();
   S.text = d.yaml;
   if (!wasEdited) $('yaml').value = d.yaml;
   S.dirty = d.dirty;
-  if (d.program !== G.program) {
+  if (d.program !== G.program || rebuild) {
     takeScene(d);
   } else {
     const byName = new Map(d.uniforms.map((x) => [x.name, x]));
@@ -354,6 +548,7 @@ function takeEdit(d) {
       const l = S.live.get(u.name);
       if (l && l.value === u.value && !S.pending.has(u.name)) S.live.delete(u.name);
     }
+    S.effects = d.effects;
     S.redraw = true;
   }
   if (d.dropped_comments > 0)
@@ -406,6 +601,7 @@ function takeScene(d) {
   }
   S.live = next;
   S.uniforms = d.uniforms;
+  S.effects = d.effects || [];
   try {
     glResize(d.width, d.height);
     // the same program (only values differ): no compile
@@ -602,6 +798,7 @@ async function start() {
   wire();
   glSetup();
   const reg = await api('GET', '/api/registry');
+  S.registry = reg.data;
   for (const b of reg.data.backends || []) {
     if (b === 'ir') continue;
     const o = document.createElement('option');
@@ -650,6 +847,8 @@ window.taPreview = {
     return true;
   },
   links: () => G.links,
+  edit: (section, index, key, text) => sendEdit({ section, index, key }, text),
+  structural,
   errorOf: (name) => (S.rows.get(name) ? S.rows.get(name).err.textContent : null),
   flushEdits,
   save,
