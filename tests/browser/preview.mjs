@@ -12,7 +12,11 @@
 // server's scene without a new shader, a bad value shows the loader's
 // message at its field, save writes the file (copied to DIR/saved.yaml
 // for tests/preview.sh to check), and edits of the file on disk reach
-// the page, or make it ask. Exit 1 on a failure.
+// the page, or make it ask; then the panel's controls: a palette colour
+// picked, added, moved and removed, a float bound to time and its
+// function chosen, a bad binding, an effect added and removed. The
+// screenshot is of the planet preset's page (or the first one's) at
+// 1280x900. Exit 1 on a failure.
 import { existsSync, readFileSync, renameSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import http from 'node:http';
@@ -196,8 +200,89 @@ async function fileTests(browser, url) {
   if (asked && kept.includes('gain: 0.75}') && !kept.includes('scale: 2,'))
     ok(`file: with unsaved changes an edit on disk asks ('${asked}'), and no keeps them`);
   else fail(`file: unsaved changes and an edit on disk: asked ${asked}`);
+  await panelTests(page);
   if (errors.length) fail(`file: console errors: ${errors.join(' | ')}`);
   await page.close();
+}
+
+// The rest of the panel, through its controls: a palette colour, its
+// add, reorder and remove; a time binding and its function; an effect
+// added from the registry's list and removed.
+async function panelTests(page) {
+  const r = await page.evaluate(async () => {
+    const T = window.taPreview;
+    const sum = (a) => a.reduce((s, v) => s + v, 0);
+    const canvas = (i) => { T.frame(i); return sum(T.readCanvas()); };
+    const box = (title) => [...document.querySelectorAll('#param-list fieldset')]
+      .find((f) => f.querySelector('legend').textContent.startsWith(title));
+    const rowOf = (title, key) => [...box(title).querySelectorAll('.param')]
+      .find((x) => x.querySelector('label').textContent === key);
+    const fire = (elm, type) => elm.dispatchEvent(new Event(type, { bubbles: true }));
+    const settle = async () => { await T.flushEdits(); };
+    const text = () => T.state.text;
+    const out = {};
+    // a palette colour: shown sRGB, stored linear
+    let before = canvas(3);
+    const pick = rowOf('color 1', 'colors').querySelector('input[type=color]');
+    pick.value = '#ff0000';
+    fire(pick, 'change');
+    await settle();
+    out.colour = { changed: canvas(3) !== before, text: /colors: \[\[1, 0, 0\], \[1, 0.8, 0.3\]\]/.test(text()) };
+    [...rowOf('color 1', 'colors').querySelectorAll('button')].find((b) => b.textContent === '+ colour').click();
+    await settle();
+    out.add = /colors: \[\[1, 0, 0\], \[1, 0.8, 0.3\], \[1, 0.8, 0.3\]\]/.test(text());
+    rowOf('color 1', 'colors').querySelector('button[title="move down"]').click();
+    await settle();
+    out.reorder = /colors: \[\[1, 0.8, 0.3\], \[1, 0, 0\], \[1, 0.8, 0.3\]\]/.test(text());
+    rowOf('color 1', 'colors').querySelector('button[title="remove this colour"]').click();
+    await settle();
+    out.remove = /colors: \[\[1, 0, 0\], \[1, 0.8, 0.3\]\]/.test(text());
+    out.comments = text().includes('# gain moves') && text().includes('# the end');
+    // a time binding: gain bound, then b and f changed
+    rowOf('base 1', 'gain').querySelector('button[title^="bind"]').click();
+    await settle();
+    out.bound = /gain: \{a: 0.75, b: 0, f: identity\}/.test(text());
+    before = canvas(1); // ntime 1/3: identity and smoothstep differ there
+    const inputs = rowOf('base 1', 'gain').querySelectorAll('input[type=number]');
+    inputs[1].value = '-0.5';
+    fire(inputs[1], 'change');
+    await settle();
+    const afterB = canvas(1);
+    const sel = rowOf('base 1', 'gain').querySelector('select');
+    sel.value = 'smoothstep';
+    fire(sel, 'change');
+    await settle();
+    out.binding = { b: afterB !== before, f: canvas(1) !== afterB,
+                    text: /gain: \{a: 0.75, b: -0.5, f: smoothstep\}/.test(text()) };
+    // a bad binding: the loader's message at the row, nothing changes
+    const t0 = text();
+    const b2 = rowOf('base 1', 'gain').querySelectorAll('input[type=number]')[1];
+    b2.value = '100';
+    fire(b2, 'change');
+    await settle();
+    out.badBinding = { msg: rowOf('base 1', 'gain').querySelector('.error').textContent,
+                       same: text() === t0 };
+    // an effect added from the registry's list, then removed
+    const add = document.getElementById('add-effect');
+    add.value = 'shapes:power';
+    [...document.querySelectorAll('#param-list button')].find((b) => b.textContent === 'Add effect').click();
+    await new Promise((res) => setTimeout(res, 50));
+    await settle();
+    for (let k = 0; k < 100 && !box('shapes 1'); k++) await new Promise((res) => setTimeout(res, 20));
+    out.added = !!box('shapes 1') && /shapes:\n {2}- power\n/.test(text());
+    box('shapes 1').querySelector('legend button').click();
+    for (let k = 0; k < 100 && box('shapes 1'); k++) await new Promise((res) => setTimeout(res, 20));
+    out.removed = !box('shapes 1');
+    return out;
+  });
+  const check = (cond, what) => (cond ? ok('panel: ' + what) : fail('panel: ' + what + ': ' + JSON.stringify(r)));
+  check(r.colour.changed && r.colour.text, 'a colour picked (sRGB #ff0000) is stored linear [1, 0, 0] and changes the canvas');
+  check(r.add && r.reorder && r.remove, 'a palette colour added, moved down and removed');
+  check(r.comments, 'the comments stay through the panel edits');
+  check(r.bound, 'a float bound to time from its row');
+  check(r.binding.b && r.binding.f && r.binding.text, 'the binding\'s b and its function f (from the list) change the canvas');
+  check(/gain/.test(r.badBinding.msg) && r.badBinding.same, `a bad binding shows '${r.badBinding.msg}' at its row and changes nothing`);
+  check(r.added && r.removed, 'an effect added from the registry\'s list and removed');
 }
 
 const browser = await launch();
@@ -246,6 +331,12 @@ try {
     ok(`${preset}: loaded with no console error, ${info.w}x${info.h}, ${info.frames} frames, ` +
        `${info.uniforms} uniforms; drew frames ${frames.join(', ')}`);
 
+    if (shot && (preset === 'planet' || (n === 0 && !servers.some(([p]) => p === 'planet')))) {
+      await page.setViewportSize({ width: 1280, height: 900 });
+      await page.evaluate(() => window.taPreview.frame(Math.floor(window.taPreview.state.frames / 2)));
+      await page.screenshot({ path: shot, fullPage: false });
+      ok(`screenshot ${shot} (${preset})`);
+    }
     if (n === 0) {
       // a slider: the canvas changes; back to the scene's value: it is as before
       const moved = await page.evaluate(async () => {
@@ -290,12 +381,6 @@ try {
       if (bad.shown && /^line \d+, column \d+: frames/.test(bad.msg) && bad.same && bad.cleared)
         ok(`${preset}: a bad value shows '${bad.msg}' and changes nothing`);
       else fail(`${preset}: bad scene: ${JSON.stringify(bad)}`);
-      if (shot) {
-        await page.setViewportSize({ width: 1200, height: 900 });
-        await page.evaluate(() => window.taPreview.frame(Math.floor(window.taPreview.state.frames / 2)));
-        await page.screenshot({ path: shot, fullPage: false });
-        ok(`screenshot ${shot}`);
-      }
       await security(url);
     }
     await page.close();
