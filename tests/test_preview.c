@@ -708,6 +708,146 @@ static void test_add_remove(void **state)
     pv_response_free(&r);
 }
 
+/* A stand-in for texanim render: records the arguments, and writes the
+ * files render would (the frames of --range, the GIF, the sheet). */
+struct fake_render {
+    char args[1024];
+    int fail;
+};
+
+static int fake_spawn(void *ctx, char *const argv[], const char *log, char *err, size_t errsize)
+{
+    struct fake_render *fr = ctx;
+    const char *out = NULL, *gif = NULL, *sheet = NULL, *range = NULL;
+    size_t i;
+    int a, b, k;
+    (void)err;
+    (void)errsize;
+    fr->args[0] = 0;
+    for (i = 0; argv[i]; i++) {
+        strncat(fr->args, argv[i], sizeof(fr->args) - strlen(fr->args) - 2);
+        strcat(fr->args, " ");
+        if (argv[i + 1] && !strcmp(argv[i], "-o"))
+            out = argv[i + 1];
+        if (argv[i + 1] && !strcmp(argv[i], "--gif"))
+            gif = argv[i + 1];
+        if (argv[i + 1] && !strcmp(argv[i], "--sheet"))
+            sheet = argv[i + 1];
+        if (argv[i + 1] && !strcmp(argv[i], "--range"))
+            range = argv[i + 1];
+    }
+    assert_non_null(out);
+    assert_non_null(range);
+    assert_int_equal(sscanf(range, "%d:%d", &a, &b), 2);
+    assert_non_null(strstr(out, "%04d"));
+    for (k = a; k <= b; k++) {
+        char path[512];
+        const char *at = strstr(out, "%04d");
+        snprintf(path, sizeof(path), "%.*s%04d%s", (int)(at - out), out, k, at + 4);
+        write_text(path, "PNG frame");
+    }
+    write_text(gif, "GIF89a");
+    write_text(sheet, "PNG sheet");
+    write_text(log, fr->fail ? "render: out of disk\n" : "");
+    return 0;
+}
+
+/* POST /api/render: texanim render into the private folder, progress, the
+ * files by number; a second render while one runs is refused. */
+static void test_render(void **state)
+{
+    struct fx *f = *state;
+    struct fake_render fr;
+    struct pv_config c;
+    struct pv_query q[1] = { { "range", "2:4" } };
+    struct pv_request rq;
+    struct pv_response r;
+    char err[512], ev[4096];
+    memset(&fr, 0, sizeof(fr));
+    memset(&c, 0, sizeof(c));
+    c.token = TOKEN;
+    c.port = PORT;
+    c.text = good_scene;
+    c.len = strlen(good_scene);
+    c.name = "my scene";
+    c.workdir = f->dir;
+    c.spawn = fake_spawn;
+    c.spawn_ctx = &fr;
+    pv_destroy(&f->s);
+    assert_int_equal(pv_create(&f->s, &c, err, sizeof(err)), 0);
+    rq = req("POST", "/api/render", NULL);
+    rq.query = q;
+    rq.nquery = 1;
+    assert_int_equal(call(f->s, &rq, &r), 202);
+    assert_has(&r, "\"state\":\"running\",\"first\":2,\"last\":4,\"done\":0,\"total\":3");
+    pv_response_free(&r);
+    assert_non_null(strstr(fr.args, "render "));
+    assert_non_null(strstr(fr.args, "--range 2:4 "));
+    assert_non_null(strstr(fr.args, "/my_scene-%04d.png"));
+    assert_int_equal(call(f->s, &rq, &r), 409);
+    pv_response_free(&r);
+    pv_render_poll(f->s);
+    assert_int_equal(pv_render_event_text(f->s, ev, sizeof(ev)), 0);
+    assert_non_null(strstr(ev, "event: render\ndata: {\"state\":\"running\""));
+    assert_non_null(strstr(ev, "\"done\":3"));
+    pv_render_finished(f->s, 0);
+    rq = req("GET", "/api/render", NULL);
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    assert_has(&r, "\"files\":[\"my_scene-0002.png\",\"my_scene-0003.png\",\"my_scene-0004.png\","
+                   "\"my_scene.gif\",\"my_scene-sheet.png\"]");
+    pv_response_free(&r);
+    {
+        struct pv_query d[1] = { { "id", "3" } };
+        rq = req("GET", "/api/download", NULL);
+        rq.query = d;
+        rq.nquery = 1;
+        assert_int_equal(call(f->s, &rq, &r), 200);
+        assert_string_equal(r.type, "image/gif");
+        assert_string_equal(r.filename, "my_scene.gif");
+        assert_int_equal(r.len, 6);
+        pv_response_free(&r);
+        d[0].value = "5";
+        assert_int_equal(call(f->s, &rq, &r), 404);
+        pv_response_free(&r);
+        d[0].value = "../scene.yaml";
+        assert_int_equal(call(f->s, &rq, &r), 404);
+        pv_response_free(&r);
+    }
+    /* a bad range; a failed render says why */
+    q[0].value = "3:99";
+    rq = req("POST", "/api/render", NULL);
+    rq.query = q;
+    rq.nquery = 1;
+    assert_int_equal(call(f->s, &rq, &r), 400);
+    pv_response_free(&r);
+    fr.fail = 1;
+    q[0].value = "0:0";
+    assert_int_equal(call(f->s, &rq, &r), 202);
+    pv_response_free(&r);
+    pv_render_finished(f->s, 1 << 8);
+    rq = req("GET", "/api/render", NULL);
+    assert_int_equal(call(f->s, &rq, &r), 200);
+    assert_has(&r, "\"state\":\"failed\"");
+    assert_has(&r, "\"message\":\"render: out of disk\"");
+    pv_response_free(&r);
+    /* the folder holds only what the server made */
+    {
+        char path[256];
+        int k;
+        for (k = 0; k < 8; k++) {
+            snprintf(path, sizeof(path), "%s/my_scene-%04d.png", f->dir, k);
+            unlink(path);
+        }
+        snprintf(path, sizeof(path), "%s/my_scene.gif", f->dir);
+        unlink(path);
+        snprintf(path, sizeof(path), "%s/my_scene-sheet.png", f->dir);
+        unlink(path);
+        snprintf(path, sizeof(path), "%s/render.log", f->dir);
+        assert_int_equal(unlink(path), 0);
+        /* scene.yaml, the render's scene, is the fixture's file: teardown */
+    }
+}
+
 /* What libfyaml's own emitter keeps of `commented` (its comment support
  * is experimental in 0.7.12), printed for the record: the reason the
  * preview splices values into the text instead (yedit.h). Nothing is
@@ -1019,6 +1159,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_edit_save, setup_file, teardown),
         cmocka_unit_test(test_yedit),
         cmocka_unit_test(test_yedit_effects),
+        cmocka_unit_test_setup_teardown(test_render, setup_file, teardown),
         cmocka_unit_test_setup_teardown(test_add_remove, setup_file, teardown),
         cmocka_unit_test(test_fyaml_emit),
         cmocka_unit_test(test_create_errors),

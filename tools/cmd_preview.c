@@ -26,7 +26,9 @@
 #if TA_PREVIEW
 
 #include <arpa/inet.h>
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <microhttpd.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -47,9 +49,10 @@ extern char **environ;
 
 struct glue {
     pthread_mutex_t lock;
-    pthread_cond_t changed;  /* the file changed on disk, or stopping */
+    pthread_cond_t changed;  /* the file changed on disk, a render moved, or stopping */
     pv_server *s;            /* NULL until the port is known */
     int stopping;
+    pid_t render;            /* the running texanim render, or 0 */
 };
 
 /* One request while its body arrives. */
@@ -61,7 +64,7 @@ struct conn {
 
 struct events {
     struct glue *g;
-    unsigned long seen;
+    unsigned long seen, seen_render;
     int started;
 };
 
@@ -111,16 +114,24 @@ static ssize_t events_read(void *cls, uint64_t pos, char *buf, size_t max)
     if (!ev->started) {
         ev->started = 1;
         ev->seen = pv_version(g->s);
+        ev->seen_render = pv_render_version(g->s);
         n = snprintf(buf, max, "retry: 1000\nevent: hello\ndata: {\"version\":%lu}\n\n", ev->seen);
         goto done;
     }
     clock_gettime(CLOCK_REALTIME, &until);
     until.tv_sec += KEEPALIVE_S;
-    while (!g->stopping && pv_version(g->s) == ev->seen)
+    while (!g->stopping && pv_version(g->s) == ev->seen &&
+           pv_render_version(g->s) == ev->seen_render)
         if (pthread_cond_timedwait(&g->changed, &g->lock, &until) == ETIMEDOUT)
             break;
     if (g->stopping) {
         n = MHD_CONTENT_READER_END_OF_STREAM;
+    } else if (pv_render_version(g->s) != ev->seen_render) {
+        ev->seen_render = pv_render_version(g->s);
+        if (pv_render_event_text(g->s, buf, max) < 0)
+            n = MHD_CONTENT_READER_END_WITH_ERROR;
+        else
+            n = (ssize_t)strlen(buf);
     } else if (pv_version(g->s) != ev->seen) {
         ev->seen = pv_version(g->s);
         if (pv_event_text(g->s, ev->seen, buf, max) < 0)
@@ -150,7 +161,7 @@ static enum MHD_Result send_response(struct MHD_Connection *c, struct glue *g,
         if (!ev)
             return MHD_NO;
         ev->g = g;
-        resp = MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 1024, events_read, ev,
+        resp = MHD_create_response_from_callback(MHD_SIZE_UNKNOWN, 4096, events_read, ev,
                                                  events_free);
         if (!resp) {
             free(ev);
@@ -167,6 +178,11 @@ static enum MHD_Result send_response(struct MHD_Connection *c, struct glue *g,
         r->body = NULL; /* libmicrohttpd frees it */
     }
     MHD_add_response_header(resp, MHD_HTTP_HEADER_CONTENT_TYPE, r->type);
+    if (r->filename[0]) {
+        char cd[128];
+        snprintf(cd, sizeof(cd), "attachment; filename=\"%s\"", r->filename);
+        MHD_add_response_header(resp, "Content-Disposition", cd);
+    }
     MHD_add_response_header(resp, MHD_HTTP_HEADER_CACHE_CONTROL, "no-store");
     MHD_add_response_header(resp, "X-Content-Type-Options", "nosniff");
     MHD_add_response_header(resp, "Referrer-Policy", "no-referrer");
@@ -298,11 +314,58 @@ static void open_browser(const char *url)
     posix_spawn_file_actions_destroy(&fa);
 }
 
+/* Starts `texanim render` (this executable) for the server (the lock is
+ * held): its output to `log`. */
+static int spawn_render(void *ctx, char *const argv[], const char *log, char *err, size_t errsize)
+{
+    struct glue *g = ctx;
+    posix_spawn_file_actions_t fa;
+    pid_t pid;
+    int rc;
+    if (g->render) {
+        snprintf(err, errsize, "a render is running");
+        return -1;
+    }
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    posix_spawn_file_actions_adddup2(&fa, 1, 2);
+    rc = posix_spawn(&pid, "/proc/self/exe", &fa, NULL, argv, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) {
+        snprintf(err, errsize, "cannot start texanim render: %s", strerror(rc));
+        return -1;
+    }
+    g->render = pid;
+    return 0;
+}
+
+/* Removes the private folder and what the server put in it (nothing else
+ * can be there: it is made by mkdtemp, mode 0700). */
+static void remove_workdir(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char path[PATH_MAX];
+    if (d) {
+        while ((e = readdir(d)) != NULL) {
+            if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+                continue;
+            if (snprintf(path, sizeof(path), "%s/%s", dir, e->d_name) < (int)sizeof(path))
+                unlink(path);
+        }
+        closedir(d);
+    }
+    rmdir(dir);
+}
+
 /* Serves the scene until SIGINT or SIGTERM. */
 static int serve(const char *text, size_t len, const char *name, const char *file,
                  const char *save, long port, int no_open)
 {
-    char token[PV_TOKEN_LEN + 1], dir[PATH_MAX], url[128], err[PATH_MAX + 256];
+    char token[PV_TOKEN_LEN + 1], dir[PATH_MAX], url[128], err[PATH_MAX + 256],
+        work[PATH_MAX];
+    const char *tmpdir = getenv("TMPDIR");
     int ret = CLI_FAIL, ifd = -1;
     struct sockaddr_in addr;
     struct MHD_Daemon *d = NULL;
@@ -310,6 +373,7 @@ static int serve(const char *text, size_t len, const char *name, const char *fil
     struct pv_config cfg;
     struct glue g;
     pv_server *s = NULL;
+    work[0] = 0;
     if (make_token(token) < 0) {
         cli_error("preview", "no random numbers for the access token: %s", strerror(errno));
         return CLI_FAIL;
@@ -338,7 +402,19 @@ static int serve(const char *text, size_t len, const char *name, const char *fil
         cli_error("preview", "cannot tell which port the server listens on");
         goto stop;
     }
+    /* the private folder of renders */
+    snprintf(work, sizeof(work), "%s/texanim-preview.XXXXXX", tmpdir && *tmpdir ? tmpdir : "/tmp");
+    if (!mkdtemp(work)) {
+        fprintf(stderr, "texanim preview: warning: no private folder for renders (%s): render "
+                        "is off\n", strerror(errno));
+        work[0] = 0;
+    }
     memset(&cfg, 0, sizeof(cfg));
+    if (work[0]) {
+        cfg.workdir = work;
+        cfg.spawn = spawn_render;
+        cfg.spawn_ctx = &g;
+    }
     cfg.token = token;
     cfg.port = info->port;
     cfg.text = text;
@@ -381,9 +457,21 @@ static int serve(const char *text, size_t len, const char *name, const char *fil
     cli_install_signals();
     while (!cli_interrupted) {
         struct pollfd pf = { ifd, POLLIN, 0 };
-        int n = poll(&pf, ifd >= 0 ? 1 : 0, 250);
-        while (waitpid(-1, NULL, WNOHANG) > 0)
-            ; /* xdg-open */
+        int n = poll(&pf, ifd >= 0 ? 1 : 0, 250), st;
+        pid_t pid;
+        unsigned long rv;
+        pthread_mutex_lock(&g.lock);
+        rv = pv_render_version(s);
+        while ((pid = waitpid(-1, &st, WNOHANG)) > 0) {
+            if (pid == g.render) { /* else xdg-open */
+                g.render = 0;
+                pv_render_finished(s, st);
+            }
+        }
+        pv_render_poll(s);
+        if (pv_render_version(s) != rv)
+            pthread_cond_broadcast(&g.changed);
+        pthread_mutex_unlock(&g.lock);
         if (n > 0 && (pf.revents & POLLIN)) {
             char buf[4096];
             while (read(ifd, buf, sizeof(buf)) > 0)
@@ -401,6 +489,13 @@ stop:
     pthread_cond_broadcast(&g.changed);
     pthread_mutex_unlock(&g.lock);
     MHD_stop_daemon(d);
+    if (g.render > 0) {
+        kill(g.render, SIGTERM);
+        waitpid(g.render, NULL, 0);
+        g.render = 0;
+    }
+    if (work[0])
+        remove_workdir(work);
 destroy_sync:
     pthread_cond_destroy(&g.changed);
     pthread_mutex_destroy(&g.lock);

@@ -49,8 +49,16 @@
  *                        409 when it opened read-only
  *   POST /api/reload     reads the scene file again (after a change on
  *                        disk)
+ *   POST /api/render?range=A:B   renders frames A..B (all: no range) of
+ *                        the current scene with the C reference (texanim
+ *                        render) into the private folder: PNG frames, a
+ *                        GIF and a contact sheet; 202, then "render" events
+ *   GET  /api/render     the render's state and its files (by number)
+ *   GET  /api/download?id=N   file N of the last render (only files the
+ *                        server made; the client names no path)
  *   GET  /api/events     server-sent events (kind PV_EVENTS: the HTTP layer
- *                        streams them): "file" when the file changed on disk
+ *                        streams them): "file" when the file changed on
+ *                        disk, "render" as a render progresses
  */
 #ifndef TA_PREVIEW_H
 #define TA_PREVIEW_H
@@ -76,6 +84,12 @@ struct pv_config {
     const char *name;       /* the scene's name (a preset's, or the file's stem) */
     const char *file;       /* the scene file (reloaded, watched), NULL for a preset */
     const char *save;       /* where save writes; NULL: read-only */
+    /* render: a private folder for its outputs (made and removed by the
+     * caller; NULL: no render), and how to start `texanim render` with
+     * the NULL-terminated arguments argv (0, or -1 with a message) */
+    const char *workdir;
+    int (*spawn)(void *ctx, char *const argv[], const char *log, char *err, size_t errsize);
+    void *spawn_ctx;
 };
 
 /* Creates the state; the scene must load. 0, or -1 with a message. */
@@ -109,6 +123,7 @@ struct pv_response {
     char *body;          /* malloc'ed, NUL-terminated; free with pv_response_free */
     size_t len;
     enum pv_kind kind;
+    char filename[64];   /* a download's name (Content-Disposition), or "" */
 };
 
 /* The checks every request passes before its body is read (Host, token,
@@ -133,5 +148,15 @@ int pv_file_changed(pv_server *s);
 unsigned long pv_version(const pv_server *s);
 /* The text of the event announcing version `v` ("event: file\ndata: ..."). */
 int pv_event_text(const pv_server *s, unsigned long v, char *buf, size_t size);
+
+/* Render progress: the HTTP layer calls pv_render_poll() a few times a
+ * second (it counts the frames written) and pv_render_finished() with
+ * the wait status when the render process ends. Each change bumps
+ * pv_render_version(); pv_render_event_text() is its event ("event:
+ * render\ndata: {state, done, total, files, message}"). */
+void pv_render_poll(pv_server *s);
+void pv_render_finished(pv_server *s, int wait_status);
+unsigned long pv_render_version(const pv_server *s);
+int pv_render_event_text(const pv_server *s, char *buf, size_t size);
 
 #endif /* TA_PREVIEW_H */

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <libfyaml.h>
 
@@ -17,6 +19,9 @@
 #include "page.h"
 #include "preview.h"
 #include "yedit.h"
+
+/* The most files one render lists: its frames, the GIF, the sheet. */
+#define PV_RENDER_FILES 1026
 
 /* What identifies a file's content on disk without reading it. */
 struct pv_stamp {
@@ -42,7 +47,22 @@ struct pv_server {
     size_t saved_len;
     struct pv_stamp disk;             /* the file as last read or written */
     unsigned long version;
+    /* render */
+    char workdir[PATH_MAX];           /* "" : no render */
+    int (*spawn)(void *, char *const[], const char *, char *, size_t);
+    void *spawn_ctx;
+    struct {
+        int state;                    /* PV_R_* */
+        int first, last, done;
+        char stem[64];                /* the output files' stem */
+        char msg[256];
+        char files[PV_RENDER_FILES][80];
+        size_t nfiles;
+        unsigned long version;
+    } render;
 };
+
+enum { PV_R_NONE = 0, PV_R_RUNNING, PV_R_DONE, PV_R_FAILED };
 
 static const char json_type[] = "application/json; charset=utf-8";
 
@@ -186,6 +206,23 @@ int pv_create(pv_server **out, const struct pv_config *c, char *err, size_t errs
     }
     if (c->save && snprintf(s->save, sizeof(s->save), "%s", c->save) >= (int)sizeof(s->save))
         goto toolong;
+    if (c->workdir && c->spawn) {
+        size_t i, n = 0;
+        if (snprintf(s->workdir, sizeof(s->workdir), "%s", c->workdir) >= (int)sizeof(s->workdir))
+            goto toolong;
+        s->spawn = c->spawn;
+        s->spawn_ctx = c->spawn_ctx;
+        /* the output files' stem: the scene's name, letters, digits, - and _ */
+        for (i = 0; c->name[i] && n < sizeof(s->render.stem) - 1; i++) {
+            char ch = c->name[i];
+            int ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                     (ch >= '0' && ch <= '9') || ch == '-' || ch == '_';
+            s->render.stem[n++] = ok ? ch : '_';
+        }
+        s->render.stem[n] = 0;
+        if (!n)
+            strcpy(s->render.stem, "scene");
+    }
     if (load(s, c->text, c->len, &sc, &e) < 0) {
         if (e.line > 0)
             snprintf(err, errsize, "%s:%d:%d: %s", e.file, e.line, e.col, e.msg);
@@ -856,6 +893,262 @@ static void post_remove(pv_server *s, const struct pv_request *rq, struct pv_res
     answer_edit(s, &ed, r);
 }
 
+/* ------------------------------------------------------------------ */
+/* Render */
+
+static const char *const render_states[] = { "none", "running", "done", "failed" };
+
+static void render_fields(const pv_server *s, struct json *j)
+{
+    size_t i;
+    json_kstr(j, "state", render_states[s->render.state]);
+    json_kint(j, "first", s->render.first);
+    json_kint(j, "last", s->render.last);
+    json_kint(j, "done", s->render.done);
+    json_kint(j, "total", s->render.state ? s->render.last - s->render.first + 1 : 0);
+    json_kstr(j, "message", s->render.msg);
+    json_key(j, "files");
+    json_array(j);
+    for (i = 0; i < s->render.nfiles; i++)
+        json_str(j, s->render.files[i]);
+    json_end(j);
+}
+
+static int in_workdir(const pv_server *s, const char *name, char *out, size_t size)
+{
+    return snprintf(out, size, "%s/%s", s->workdir, name) < (int)size ? 0 : -1;
+}
+
+static void frame_name(const pv_server *s, int i, char *out, size_t size)
+{
+    snprintf(out, size, "%s-%04d.png", s->render.stem, i);
+}
+
+/* Removes the files of the last render (only those the server named). */
+static void render_clean(pv_server *s)
+{
+    char path[PATH_MAX + 100], name[96];
+    int i;
+    if (s->render.state == PV_R_NONE)
+        return;
+    for (i = s->render.first; i <= s->render.last; i++) {
+        frame_name(s, i, name, sizeof(name));
+        if (!in_workdir(s, name, path, sizeof(path)))
+            unlink(path);
+    }
+    snprintf(name, sizeof(name), "%s.gif", s->render.stem);
+    if (!in_workdir(s, name, path, sizeof(path)))
+        unlink(path);
+    snprintf(name, sizeof(name), "%s-sheet.png", s->render.stem);
+    if (!in_workdir(s, name, path, sizeof(path)))
+        unlink(path);
+    s->render.nfiles = 0;
+}
+
+static int exists(const char *path)
+{
+    struct stat sb;
+    return stat(path, &sb) == 0 && S_ISREG(sb.st_mode);
+}
+
+void pv_render_poll(pv_server *s)
+{
+    char path[PATH_MAX + 100], name[96];
+    int i, n = 0;
+    if (s->render.state != PV_R_RUNNING)
+        return;
+    for (i = s->render.first; i <= s->render.last; i++) {
+        frame_name(s, i, name, sizeof(name));
+        n += !in_workdir(s, name, path, sizeof(path)) && exists(path);
+    }
+    if (n != s->render.done) {
+        s->render.done = n;
+        s->render.version++;
+    }
+}
+
+void pv_render_finished(pv_server *s, int wait_status)
+{
+    char path[PATH_MAX + 100];
+    int i;
+    if (s->render.state != PV_R_RUNNING)
+        return;
+    pv_render_poll(s);
+    s->render.nfiles = 0;
+    if (WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0) {
+        s->render.state = PV_R_DONE;
+        snprintf(s->render.msg, sizeof(s->render.msg), "rendered %d frames",
+                 s->render.last - s->render.first + 1);
+        for (i = s->render.first; i <= s->render.last && s->render.nfiles < PV_RENDER_FILES; i++)
+            frame_name(s, i, s->render.files[s->render.nfiles++], sizeof(s->render.files[0]));
+        snprintf(s->render.files[s->render.nfiles++], sizeof(s->render.files[0]), "%s.gif",
+                 s->render.stem);
+        snprintf(s->render.files[s->render.nfiles++], sizeof(s->render.files[0]),
+                 "%s-sheet.png", s->render.stem);
+    } else {
+        /* the last line texanim render wrote */
+        FILE *f;
+        s->render.state = PV_R_FAILED;
+        snprintf(s->render.msg, sizeof(s->render.msg), "texanim render failed");
+        if (!in_workdir(s, "render.log", path, sizeof(path)) && (f = fopen(path, "r"))) {
+            char line[256];
+            while (fgets(line, sizeof(line), f))
+                if (line[0] && line[0] != '\n') {
+                    line[strcspn(line, "\n")] = 0;
+                    snprintf(s->render.msg, sizeof(s->render.msg), "%s", line);
+                }
+            fclose(f);
+        }
+    }
+    s->render.version++;
+}
+
+unsigned long pv_render_version(const pv_server *s)
+{
+    return s->render.version;
+}
+
+int pv_render_event_text(const pv_server *s, char *buf, size_t size)
+{
+    struct json j;
+    size_t len = 0;
+    char *t;
+    int n;
+    json_init(&j);
+    json_object(&j);
+    render_fields(s, &j);
+    json_end(&j);
+    if (!(t = json_finish(&j, &len)))
+        return -1;
+    n = snprintf(buf, size, "event: render\ndata: %s\n\n", t);
+    free(t);
+    return n >= 0 && (size_t)n < size ? 0 : -1;
+}
+
+/* POST /api/render?range=A:B */
+static void post_render(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *range = query_get(rq, "range");
+    char scene[PATH_MAX + 100], log[PATH_MAX + 100], gif[PATH_MAX + 100], sheet[PATH_MAX + 100],
+        out[PATH_MAX + 100], rng[32], name[96], msg[PATH_MAX + 256];
+    struct ta_scene_settings st;
+    ta_scene *sc = NULL;
+    struct ta_error err;
+    struct json j;
+    int a = 0, b;
+    if (!s->workdir[0]) {
+        reply_error(r, 409, "this server does not render");
+        return;
+    }
+    if (s->render.state == PV_R_RUNNING) {
+        reply_error(r, 409, "a render is running (%d of %d frames)", s->render.done,
+                    s->render.last - s->render.first + 1);
+        return;
+    }
+    if (load(s, s->text, s->len, &sc, &err) < 0) {
+        reply_error(r, 500, "%s", err.msg);
+        return;
+    }
+    ta_scene_get_settings(sc, &st);
+    ta_scene_destroy(&sc);
+    b = st.frames - 1;
+    if (range && (cli_range(range, &a, &b) < 0 || a < 0 || b >= st.frames || a > b)) {
+        reply_error(r, 400, "range= takes A:B with 0 <= A <= B < %d (the scene's frames)",
+                    st.frames);
+        return;
+    }
+    if (b - a + 1 > PV_RENDER_FILES - 2) {
+        reply_error(r, 400, "a render from the page makes at most %d frames",
+                    PV_RENDER_FILES - 2);
+        return;
+    }
+    render_clean(s);
+    snprintf(name, sizeof(name), "%s-%%04d.png", s->render.stem);
+    if (in_workdir(s, "scene.yaml", scene, sizeof(scene)) < 0 ||
+        in_workdir(s, "render.log", log, sizeof(log)) < 0 ||
+        in_workdir(s, name, out, sizeof(out)) < 0) {
+        reply_error(r, 500, "path too long");
+        return;
+    }
+    snprintf(name, sizeof(name), "%s.gif", s->render.stem);
+    in_workdir(s, name, gif, sizeof(gif));
+    snprintf(name, sizeof(name), "%s-sheet.png", s->render.stem);
+    in_workdir(s, name, sheet, sizeof(sheet));
+    snprintf(rng, sizeof(rng), "%d:%d", a, b);
+    if (cli_write_text(scene, s->text, s->len, msg, sizeof(msg)) < 0) {
+        reply_error(r, 500, "render: %s", msg);
+        return;
+    }
+    {
+        char *const argv[] = { (char *)"texanim", (char *)"render", scene, (char *)"--range", rng,
+                               (char *)"--gif", gif, (char *)"--sheet", sheet, (char *)"--force",
+                               (char *)"--quiet", (char *)"-o", out, NULL };
+        if (s->spawn(s->spawn_ctx, argv, log, msg, sizeof(msg)) < 0) {
+            reply_error(r, 500, "render: %s", msg);
+            return;
+        }
+    }
+    s->render.state = PV_R_RUNNING;
+    s->render.first = a;
+    s->render.last = b;
+    s->render.done = 0;
+    snprintf(s->render.msg, sizeof(s->render.msg), "rendering frames %d to %d", a, b);
+    s->render.version++;
+    json_init(&j);
+    json_object(&j);
+    render_fields(s, &j);
+    json_end(&j);
+    reply_json(r, 202, &j);
+}
+
+static void get_render(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    struct json j;
+    (void)rq;
+    json_init(&j);
+    json_object(&j);
+    json_kbool(&j, "available", s->workdir[0] != 0);
+    render_fields(s, &j);
+    json_end(&j);
+    reply_json(r, 200, &j);
+}
+
+/* GET /api/download?id=N: a file of the last render, by its number. */
+static void get_download(pv_server *s, const struct pv_request *rq, struct pv_response *r)
+{
+    const char *id = query_get(rq, "id"), *name;
+    char path[PATH_MAX + 100], *end, *buf;
+    unsigned long k;
+    FILE *f;
+    long n;
+    if (!id || !*id || (k = strtoul(id, &end, 10), *end) || s->render.state != PV_R_DONE ||
+        k >= s->render.nfiles) {
+        reply_error(r, 404, "no such render file: id= takes a number from GET /api/render");
+        return;
+    }
+    name = s->render.files[k];
+    if (in_workdir(s, name, path, sizeof(path)) < 0 || !(f = fopen(path, "rb"))) {
+        reply_error(r, 404, "%s is not there", name);
+        return;
+    }
+    if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0 ||
+        !(buf = malloc((size_t)n + 1))) {
+        fclose(f);
+        reply_error(r, 500, "cannot read %s", name);
+        return;
+    }
+    if (fread(buf, 1, (size_t)n, f) != (size_t)n) {
+        fclose(f);
+        free(buf);
+        reply_error(r, 500, "cannot read %s", name);
+        return;
+    }
+    fclose(f);
+    buf[n] = 0;
+    set_body(r, 200, strstr(name, ".gif") ? "image/gif" : "image/png", buf, (size_t)n);
+    snprintf(r->filename, sizeof(r->filename), "%s", name);
+}
+
 static void put_kind_name(struct json *j, enum ta_param_type t)
 {
     static const char *const names[] = { "float", "int", "bool", "vec3", "choice",
@@ -1156,6 +1449,9 @@ static const struct {
     { "POST", "/api/edit", post_edit },
     { "POST", "/api/add", post_add },
     { "POST", "/api/remove", post_remove },
+    { "POST", "/api/render", post_render },
+    { "GET", "/api/render", get_render },
+    { "GET", "/api/download", get_download },
     { "GET", "/api/registry", get_registry },
     { "GET", "/api/export", get_export },
     { "POST", "/api/save", post_save },
