@@ -82,8 +82,11 @@ color:
 # the end
 EOF
 cp "$tmp/edit/scene.yaml" "$tmp/original.yaml"
-"$T" preview "$tmp/edit/scene.yaml" --no-open --port 0 >"$tmp/file.out" 2>"$tmp/file.err" &
-pids="$pids $!"
+mkdir "$tmp/tmpdir"
+TMPDIR="$tmp/tmpdir" "$T" preview "$tmp/edit/scene.yaml" --no-open --port 0 \
+    >"$tmp/file.out" 2>"$tmp/file.err" &
+file_pid=$!
+pids="$pids $file_pid"
 n=0
 while [ $n -lt 100 ] && ! grep -q '^http://' "$tmp/file.out" 2>/dev/null; do
     sleep 0.1
@@ -97,6 +100,20 @@ fi
 
 failed=0
 node "$here/browser/preview.mjs" "$tmp" $shot || failed=1
+
+# the render folder goes with the server
+if [ -z "$(ls -A "$tmp/tmpdir")" ]; then
+    echo "FAIL: the file's server made no private render folder in \$TMPDIR"
+    failed=1
+fi
+kill "$file_pid"
+wait "$file_pid" 2>/dev/null
+if [ -n "$(ls -A "$tmp/tmpdir")" ]; then
+    echo "FAIL: the render folder is left after the server stopped: $(ls -A "$tmp/tmpdir")"
+    failed=1
+else
+    echo "ok: the private render folder is removed when the server stops"
+fi
 
 # what the page saved: the file with gain 0.625 and nothing else changed
 sed 's/gain: 0.5}/gain: 0.625}/' "$tmp/original.yaml" >"$tmp/want.yaml"

@@ -263,7 +263,12 @@ static enum MHD_Result on_request(void *cls, struct MHD_Connection *c, const cha
     rq.body = cn->body;
     rq.len = cn->len;
     pthread_mutex_lock(&g->lock);
-    pv_handle(g->s, &rq, &r);
+    {
+        unsigned long rv = pv_render_version(g->s);
+        pv_handle(g->s, &rq, &r);
+        if (pv_render_version(g->s) != rv) /* a render started */
+            pthread_cond_broadcast(&g->changed);
+    }
     pthread_mutex_unlock(&g->lock);
     return send_response(c, g, &r);
 }

@@ -201,8 +201,47 @@ async function fileTests(browser, url) {
     ok(`file: with unsaved changes an edit on disk asks ('${asked}'), and no keeps them`);
   else fail(`file: unsaved changes and an edit on disk: asked ${asked}`);
   await panelTests(page);
+  await renderTests(page);
   if (errors.length) fail(`file: console errors: ${errors.join(' | ')}`);
   await page.close();
+}
+
+// Render on the server: progress over server-sent events, then the
+// frames, the GIF and the contact sheet to download.
+async function renderTests(page) {
+  const t0 = Date.now();
+  const r = await page.evaluate(async () => {
+    const T = window.taPreview, S = T.state;
+    const seen = [];
+    const ev = new EventSource('/api/events?token=' + new URL(location.href).searchParams.get('token'));
+    ev.addEventListener('render', (e) => seen.push(JSON.parse(e.data)));
+    await new Promise((res) => setTimeout(res, 200));
+    document.getElementById('render-from').value = '0';
+    document.getElementById('render-to').value = '3';
+    document.getElementById('render').click();
+    for (let k = 0; k < 1200 && !(S.render && /done|failed/.test(S.render.state)); k++)
+      await new Promise((res) => setTimeout(res, 50));
+    ev.close();
+    const links = [...document.querySelectorAll('#render-files a')];
+    const got = [];
+    for (const a of links) {
+      const resp = await fetch(a.href);
+      const b = new Uint8Array(await resp.arrayBuffer());
+      got.push({ name: a.textContent, status: resp.status, type: resp.headers.get('Content-Type'),
+                 disp: resp.headers.get('Content-Disposition'), magic: String.fromCharCode(...b.slice(1, 4)) });
+    }
+    return { state: S.render && S.render.state, message: S.render && S.render.message,
+             events: seen.map((x) => x.state + ':' + x.done), got,
+             sheet: !document.getElementById('render-sheet').hidden };
+  });
+  const names = r.got.map((x) => x.name).join(' ');
+  const good = r.state === 'done' && r.got.length === 6 &&
+    r.got.every((x) => x.status === 200 && /^attachment/.test(x.disp)) &&
+    r.got.filter((x) => x.magic === 'PNG').length === 5 && r.got.filter((x) => x.magic === 'IF8').length === 1;
+  if (good && r.sheet && r.events.length >= 2)
+    ok(`render: frames 0-3 on the server in ${Date.now() - t0} ms, events ${r.events.join(' ')}; ` +
+       `downloads ${names}`);
+  else fail(`render: ${JSON.stringify(r)}`);
 }
 
 // The rest of the panel, through its controls: a palette colour, its

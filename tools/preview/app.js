@@ -612,6 +612,12 @@ function takeScene(d) {
   }
   buildPanel();
   setFrame(Math.min(S.frame, S.frames - 1));
+  for (const id of ['render-from', 'render-to']) $(id).max = String(S.frames - 1);
+  if (Number($('render-to').value) > S.frames - 1 || !S.rangeSet) {
+    $('render-from').value = '0';
+    $('render-to').value = String(S.frames - 1);
+    S.rangeSet = true;
+  }
   return true;
 }
 
@@ -719,6 +725,39 @@ async function exportCode() {
   $('export-out').hidden = false;
 }
 
+// ---- render on the server ------------------------------------------------
+
+function showRender(d) {
+  S.render = d;
+  $('render-out').hidden = false;
+  const total = d.total || 1;
+  $('render-progress').max = total;
+  $('render-progress').value = d.state === 'done' ? total : d.done;
+  $('render-status').textContent = d.state === 'running'
+    ? d.done + ' of ' + d.total + ' frames' : d.message;
+  $('render').disabled = d.state === 'running';
+  const ul = $('render-files');
+  ul.textContent = '';
+  $('render-sheet').hidden = true;
+  if (d.state !== 'done') return;
+  d.files.forEach((name, i) => {
+    const href = '/api/download?id=' + i + '&token=' + encodeURIComponent(token);
+    ul.append(el('li', {}, el('a', { href, download: name, textContent: name })));
+    if (/-sheet\.png$/.test(name)) {
+      $('render-sheet').src = href;
+      $('render-sheet').hidden = false;
+    }
+  });
+}
+
+async function render() {
+  await flushEdits();
+  const a = Number($('render-from').value), b = Number($('render-to').value);
+  const { status, data } = await api('POST', '/api/render?range=' + a + ':' + b);
+  if (status === 202) showRender(data);
+  else notice('Not rendered: ' + data.error);
+}
+
 // ---- time ----------------------------------------------------------------
 
 const FPS = 12; // texanim render's GIF rate
@@ -768,6 +807,8 @@ function wire() {
   $('apply').addEventListener('click', apply);
   $('save').addEventListener('click', save);
   $('export').addEventListener('click', exportCode);
+  $('render').addEventListener('click', render);
+  $('render-close').addEventListener('click', () => { $('render-out').hidden = true; });
   $('export-close').addEventListener('click', () => { $('export-out').hidden = true; });
   $('yaml').addEventListener('input', showDirty);
   $('yaml').addEventListener('keydown', (e) => {
@@ -783,6 +824,7 @@ function wire() {
     else if (e.key === 'ArrowRight') setFrame(S.frame + 1);
   });
   const ev = new EventSource('/api/events?token=' + encodeURIComponent(token));
+  ev.addEventListener('render', (e) => showRender(JSON.parse(e.data)));
   ev.addEventListener('file', (e) => {
     const v = JSON.parse(e.data).version;
     if (v === S.version) return;
@@ -807,6 +849,11 @@ async function start() {
   }
   const { status, data } = await api('GET', '/api/scene');
   if (status !== 200) throw new Error(data.error || 'no scene (' + status + ')');
+  const rs = await api('GET', '/api/render');
+  if (!rs.data.available) {
+    $('render').disabled = true;
+    $('render').title = 'this server does not render';
+  }
   takeMeta(data);
   takeScene(data);
   requestAnimationFrame(tick);
@@ -852,6 +899,7 @@ window.taPreview = {
   errorOf: (name) => (S.rows.get(name) ? S.rows.get(name).err.textContent : null),
   flushEdits,
   save,
+  render,
   apply,
 };
 
