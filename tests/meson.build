@@ -69,6 +69,12 @@ test('preview browser', find_program('preview.sh'),
   is_parallel: false,
   timeout: 900)
 
+# The page's milliseconds per frame at 256x256 and 512x512 (SwiftShader)
+# next to texanim render's on the same machine (tests/bench-preview.sh).
+benchmark('preview', find_program('bench-preview.sh'),
+  args: [texanim_exe, meson.project_source_root() / 'effects' / 'presets'],
+  timeout: 900)
+
 # A missing tool is a skip (exit 77), and a failure when TA_REQUIRE names it
 # (tests/require.sh, tests/test_common.h): tests that need povray, iinfo,
 # groff or de_DE.UTF-8 run with them hidden (tests/missing-tools.sh).

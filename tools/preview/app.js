@@ -871,6 +871,12 @@ window.taPreview = {
     draw();
     return { frame: S.frame, frames: S.frames, ntime: ntimeOf(S.frame) };
   },
+  // waits for the GPU to finish what it was given (one pixel read back)
+  finish() {
+    const px = new Uint8Array(4);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    return px[0];
+  },
   readLinear() {
     const px = new Float32Array(4 * G.w * G.h);
     gl.bindFramebuffer(gl.FRAMEBUFFER, G.fb);
