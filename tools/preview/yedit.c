@@ -390,6 +390,29 @@ static struct fy_node *find_item(struct ye *Y, const char *section, size_t index
     return sec;
 }
 
+/* Sets up Y over text: parsed, diag ready. */
+static int ye_open(struct ye *Y, const char *text, size_t len, char *err, size_t errsize)
+{
+    memset(Y, 0, sizeof(*Y));
+    Y->text = text;
+    Y->len = len;
+    Y->err = err;
+    Y->errsize = errsize;
+    if (!(Y->diag = make_diag()))
+        return fail(Y, "out of memory");
+    if (!(Y->doc = parse(Y->diag, text, len)) || fy_diag_got_error(Y->diag))
+        return fail(Y, "the scene is not well-formed YAML");
+    return 0;
+}
+
+static void ye_close(struct ye *Y)
+{
+    if (Y->doc)
+        fy_document_destroy(Y->doc);
+    if (Y->diag)
+        fy_diag_destroy(Y->diag);
+}
+
 int ye_set_param(const char *text, size_t len, const struct ye_addr *a, const char *value,
                  struct ye_result *out, char *err, size_t errsize)
 {
@@ -399,18 +422,9 @@ int ye_set_param(const char *text, size_t len, const struct ye_addr *a, const ch
     char *val = NULL, *ins = NULL;
     long b, e;
     int r = -1;
-    memset(&Y, 0, sizeof(Y));
     memset(out, 0, sizeof(*out));
-    Y.text = text;
-    Y.len = len;
-    Y.err = err;
-    Y.errsize = errsize;
-    if (!(Y.diag = make_diag()))
-        return fail(&Y, "out of memory");
-    if (!(Y.doc = parse(Y.diag, text, len)) || fy_diag_got_error(Y.diag)) {
-        fail(&Y, "the scene is not well-formed YAML");
+    if (ye_open(&Y, text, len, err, errsize) < 0)
         goto done;
-    }
     if (!(val = flow_value(&Y, value)) || !(item = find_item(&Y, a->section, a->index)))
         goto done;
     if (fy_node_get_type(item) == FYNT_MAPPING && fy_node_mapping_item_count(item) == 1) {
@@ -508,30 +522,8 @@ int ye_set_param(const char *text, size_t len, const struct ye_addr *a, const ch
 done:
     free(ins);
     free(val);
-    fy_document_destroy(Y.doc);
-    fy_diag_destroy(Y.diag);
+    ye_close(&Y);
     return r;
-}
-
-/* Sets up Y over text: parsed, diag ready. */
-static int ye_open(struct ye *Y, const char *text, size_t len, char *err, size_t errsize)
-{
-    memset(Y, 0, sizeof(*Y));
-    Y->text = text;
-    Y->len = len;
-    Y->err = err;
-    Y->errsize = errsize;
-    if (!(Y->diag = make_diag()))
-        return fail(Y, "out of memory");
-    if (!(Y->doc = parse(Y->diag, text, len)) || fy_diag_got_error(Y->diag))
-        return fail(Y, "the scene is not well-formed YAML");
-    return 0;
-}
-
-static void ye_close(struct ye *Y)
-{
-    fy_document_destroy(Y->doc);
-    fy_diag_destroy(Y->diag);
 }
 
 static long line_start(const struct ye *Y, long i)
