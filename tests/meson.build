@@ -35,6 +35,10 @@ test_preview = executable('test_preview', 'test_preview.c', '../tools/cli_util.c
   link_with: preview_lib,
   dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep, fyaml_dep])
 test('preview', test_preview, suite: 'unit', timeout: 300)
+# What libfyaml's emitter keeps of comments and layout (printed): why the
+# preview edits the text in place (tools/preview/yedit.h).
+test('libfyaml emitter', executable('fyaml_emit', 'fyaml_emit.c', dependencies: [fyaml_dep]),
+  suite: 'docs')
 
 # The POV-Ray emitter: 'pov emit' checks the emitted text (structure, INI,
 # errors) and needs no POV-Ray; 'pov' evaluates the emitted functions in

@@ -10,8 +10,6 @@
 #include <sys/stat.h>
 #include <time.h>
 
-#include <libfyaml.h>
-
 #include "json.h"
 #include "preview.h"
 #include "yedit.h"
@@ -848,40 +846,6 @@ static void test_render(void **state)
     }
 }
 
-/* What libfyaml's own emitter keeps of `commented` (its comment support
- * is experimental in 0.7.12), printed for the record: the reason the
- * preview splices values into the text instead (yedit.h). Nothing is
- * asserted about the emitter but that it writes something. */
-static void test_fyaml_emit(void **state)
-{
-    static const char *const marks[] = { "# head comment", "# before frames", "# trailing",
-                                         "# before the first term", "# after fbm",
-                                         "# trailing scale", "# own line", "# grey", "# the end",
-                                         "size: [64, 32]", "\n\n" };
-    struct fy_parse_cfg pc;
-    struct fy_document *d;
-    char *out;
-    size_t i, kept = 0;
-    (void)state;
-    memset(&pc, 0, sizeof(pc));
-    pc.flags = (enum fy_parse_cfg_flags)(FYPCF_PARSE_COMMENTS | FYPCF_QUIET);
-    d = fy_document_build_from_string(&pc, commented, strlen(commented));
-    assert_non_null(d);
-    out = fy_emit_document_to_string(d, (enum fy_emitter_cfg_flags)(FYECF_OUTPUT_COMMENTS |
-                                                                    FYECF_MODE_ORIGINAL));
-    assert_non_null(out);
-    for (i = 0; i < sizeof(marks) / sizeof(marks[0]); i++) {
-        int has = strstr(out, marks[i]) != NULL;
-        kept += (size_t)has;
-        print_message("libfyaml %s emitter %s '%s'\n", fy_library_version(),
-                      has ? "keeps" : "drops", marks[i][0] == '\n' ? "(blank line)" : marks[i]);
-    }
-    print_message("libfyaml keeps %zu of %zu; the in-place edit keeps all\n", kept,
-                  sizeof(marks) / sizeof(marks[0]));
-    free(out);
-    fy_document_destroy(d);
-}
-
 /* The IR dump of a scene text. */
 static char *ir_of(const char *text)
 {
@@ -1161,7 +1125,6 @@ int main(void)
         cmocka_unit_test(test_yedit_effects),
         cmocka_unit_test_setup_teardown(test_render, setup_file, teardown),
         cmocka_unit_test_setup_teardown(test_add_remove, setup_file, teardown),
-        cmocka_unit_test(test_fyaml_emit),
         cmocka_unit_test(test_create_errors),
         cmocka_unit_test(test_json),
     };

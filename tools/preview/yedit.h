@@ -7,7 +7,7 @@
  * comments of block values; it drops the comments above the first key,
  * every comment on a line of its own, the comments after flow
  * collections, the blank lines, and writes each flow collection over one
- * line per item (test_fyaml_emit in tests/test_preview.c prints what it
+ * line per item (tests/fyaml_emit.c prints what it
  * keeps). So the scene is not emitted again: the edit finds the value's node
  * through the document API (mapping lookups, sequence items, the scalar
  * tokens' marks, the collections' first tokens from a node report) and
