@@ -63,11 +63,11 @@ int main(void)
     for (i = 0; i < sizeof(marks) / sizeof(marks[0]); i++) {
         int has = strstr(out, marks[i]) != NULL;
         kept += (size_t)has;
-        printf("libfyaml %s emitter %s '%s'\n", fy_library_version(),
-                      has ? "keeps" : "drops", marks[i][0] == '\n' ? "(blank line)" : marks[i]);
+        printf("libfyaml %s emitter %s '%s'\n", fy_library_version(), has ? "keeps" : "drops",
+               marks[i][0] == '\n' ? "(blank line)" : marks[i]);
     }
-    printf("libfyaml keeps %zu of %zu (the in-place edit keeps all: tests/test_preview.c)\n", kept,
-                  sizeof(marks) / sizeof(marks[0]));
+    printf("libfyaml keeps %zu of %zu (the in-place edit keeps all: tests/test_preview.c)\n",
+           kept, sizeof(marks) / sizeof(marks[0]));
     free(out);
     fy_parse_document_destroy(fyp, d);
     fy_parser_destroy(fyp);

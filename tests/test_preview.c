@@ -120,7 +120,10 @@ static int call(pv_server *s, const struct pv_request *rq, struct pv_response *r
 static void assert_has(const struct pv_response *r, const char *needle)
 {
     if (!r->body || !strstr(r->body, needle)) {
-        print_error("'%s' not in the answer: %.600s\n", needle, r->body ? (strstr(r->body, "\"changed\"") ? strstr(r->body, "\"changed\"") : r->body) : "(none)");
+        /* from the fields after the shader, when there are some */
+        const char *at = r->body ? strstr(r->body, "\"changed\"") : NULL;
+        print_error("'%s' not in the answer: %.600s\n", needle,
+                    at ? at : r->body ? r->body : "(none)");
         fail();
     }
 }
@@ -657,7 +660,8 @@ static void test_yedit_effects(void **state)
                              sizeof(err)), &r, want, 0, err);
     free(want);
     check_edit(ye_add_effect(flow, strlen(flow), "shapes", "{remap: {}}", &r, err, sizeof(err)),
-               &r, "texanim: 1\nshapes: [power, {scale: {factor: 2}}, {remap: {}}]  # two\n", 0, err);
+               &r, "texanim: 1\nshapes: [power, {scale: {factor: 2}}, {remap: {}}]  # two\n", 0,
+               err);
     check_edit(ye_remove_effect(flow, strlen(flow), "shapes", 1, &r, err, sizeof(err)), &r,
                "texanim: 1\nshapes: [{scale: {factor: 2}}]  # two\n", 0, err);
     check_edit(ye_remove_effect(flow, strlen(flow), "shapes", 2, &r, err, sizeof(err)), &r,
@@ -676,8 +680,10 @@ static void test_add_remove(void **state)
     rq.query = q;
     rq.nquery = 1;
     assert_int_equal(call(f->s, &rq, &r), 200);
-    assert_has(&r, "\"section\":\"shapes\",\"index\":1,\"effect\":\"power\",\"params\":{\"exponent\":2}");
-    assert_has(&r, "\"section\":\"base\",\"index\":1,\"effect\":\"fbm\",\"params\":{\"octaves\":3,\"gain\":0.5}");
+    assert_has(&r, "\"section\":\"shapes\",\"index\":1,\"effect\":\"power\","
+                   "\"params\":{\"exponent\":2}");
+    assert_has(&r, "\"section\":\"base\",\"index\":1,\"effect\":\"fbm\","
+                   "\"params\":{\"octaves\":3,\"gain\":0.5}");
     assert_has(&r, "shapes:\\n  - {power: {exponent: 2}}\\n");
     pv_response_free(&r);
     /* an unknown effect: the loader's message */
@@ -957,9 +963,12 @@ static void test_edit_save(void **state)
         struct ta_text tx = { NULL, 0 };
         static const double pal[3][3] = { { 0, 0, 0.5 }, { 1, 0.5, 0 }, { 1, 1, 1 } };
         assert_int_equal(ta_scene_load_string(&sc, commented, strlen(commented), "t", NULL, &e), 0);
-        assert_int_equal(ta_effect_set_float(ta_scene_get(sc, TA_EFFECT_BASE, 0), "gain", 0.75, &e), 0);
-        assert_int_equal(ta_effect_set_float(ta_scene_get(sc, TA_EFFECT_BASE, 1), "evolve", 1.5, &e), 0);
-        assert_int_equal(ta_effect_set_colors(ta_scene_get(sc, TA_EFFECT_COLOR, 0), "colors", 3, pal, &e), 0);
+        ta_effect *fbm = ta_scene_get(sc, TA_EFFECT_BASE, 0);
+        ta_effect *noise = ta_scene_get(sc, TA_EFFECT_BASE, 1);
+        ta_effect *palette = ta_scene_get(sc, TA_EFFECT_COLOR, 0);
+        assert_int_equal(ta_effect_set_float(fbm, "gain", 0.75, &e), 0);
+        assert_int_equal(ta_effect_set_float(noise, "evolve", 1.5, &e), 0);
+        assert_int_equal(ta_effect_set_colors(palette, "colors", 3, pal, &e), 0);
         assert_int_equal(ta_prog_create(&p, sc, NULL, &e), 0);
         ta_emit_params_default(&ep);
         ep.backend = "ir";
