@@ -537,6 +537,9 @@ function takeEdit(d, rebuild) {
   const wasEdited = edited();
   S.text = d.yaml;
   if (!wasEdited) $('yaml').value = d.yaml;
+  else
+    notice('The panel\'s edit is in the scene, but the text below has edits not applied: ' +
+           'Apply or Save would replace the scene with that text.');
   S.dirty = d.dirty;
   if (d.program !== G.program || rebuild) {
     takeScene(d);
