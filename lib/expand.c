@@ -548,16 +548,37 @@ static uint32_t sincos_body(struct xb *b, uint32_t x, int quad)
                    sel(b, q, K(b, 2.5), op1(b, TA_OP_NEG, sp), op1(b, TA_OP_NEG, cp))));
 }
 
+/* s 2^k for an integer k with -2^nbits < k <= 127 (nbits <= 8): the
+ * product over the bits j of |k| of 2^(2^j) or, for k < 0, 2^-(2^j), each
+ * exact, the smaller factors first, so that a subnormal result is rounded
+ * once. */
+static uint32_t times_pow2(struct xb *b, uint32_t s, uint32_t k, int nbits)
+{
+    uint32_t a = op1(b, TA_OP_ABS, k);
+    int j;
+    for (j = 0; j < nbits; j++) {
+        /* bit j of |k|: floor(|k| 2^-j) mod 2, exact */
+        uint32_t aj = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, a, K(b, ldexp(1, -j))));
+        uint32_t bj = op2(b, TA_OP_SUB, aj, op2(b, TA_OP_MUL, K(b, 2),
+                                               op1(b, TA_OP_FLOOR,
+                                                   op2(b, TA_OP_MUL, aj, K(b, 0.5)))));
+        /* k <= 127: bit 7 is set for negative k only (2^128 is no float) */
+        uint32_t fj = sel(b, k, K(b, 0), K(b, ldexp(1, -(1 << j))),
+                          K(b, j < 7 ? ldexp(1, 1 << j) : 1));
+        s = op2(b, TA_OP_MUL, s, sel(b, bj, K(b, 0.5), K(b, 1), fj));
+    }
+    return s;
+}
+
 /* exp(x) for x clamped to [-87, 88] (a float's normal range): k =
  * floor(x / ln 2 + 1/2), r = x - k ln 2 (ln 2 in two parts, the first of 9
  * bits), exp(r) = 1 + r + r^2 P(r) with the coefficients of the Cephes
- * library's expf, times 2^k: the product over the bits j of |k| (|k| <=
- * 127) of 2^(2^j) or, for k < 0, 2^-(2^j), each exact. */
+ * library's expf, times 2^k (times_pow2, |k| <= 127). */
 static uint32_t exp_body(struct xb *b, uint32_t x)
 {
     static const double pc[6] = { 1.9875691500e-4, 1.3981999507e-3, 8.3334519073e-3,
                                   4.1665795894e-2, 1.6666665459e-1, 5.0000001201e-1 };
-    uint32_t k, r, p, a, s, neg;
+    uint32_t k, r, p;
     int j;
     x = op2(b, TA_OP_MIN, op2(b, TA_OP_MAX, x, K(b, -87)), K(b, 88));
     k = op1(b, TA_OP_FLOOR, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, x, kt(b, 1.4426950408889634)),
@@ -569,18 +590,7 @@ static uint32_t exp_body(struct xb *b, uint32_t x)
         p = op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, p, r), kt(b, pc[j]));
     p = op2(b, TA_OP_ADD, op2(b, TA_OP_ADD, op2(b, TA_OP_MUL, op2(b, TA_OP_MUL, r, r), p), r),
             K(b, 1));
-    a = op1(b, TA_OP_ABS, k);
-    s = p;
-    for (j = 0; j < 7; j++) {
-        /* bit j of |k|: floor(|k| 2^-j) mod 2, exact */
-        uint32_t aj = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, a, K(b, ldexp(1, -j))));
-        uint32_t bj = op2(b, TA_OP_SUB, aj, op2(b, TA_OP_MUL, K(b, 2),
-                                               op1(b, TA_OP_FLOOR,
-                                                   op2(b, TA_OP_MUL, aj, K(b, 0.5)))));
-        neg = sel(b, k, K(b, 0), K(b, ldexp(1, -(1 << j))), K(b, ldexp(1, 1 << j)));
-        s = op2(b, TA_OP_MUL, s, sel(b, bj, K(b, 0.5), K(b, 1), neg));
-    }
-    return s;
+    return times_pow2(b, p, k, 7);
 }
 
 /* pow(x, y) = 2^t, t = y log2 |x|, for a target whose own pow loses the
@@ -659,21 +669,7 @@ static uint32_t pow_body(struct xb *b, uint32_t x, uint32_t y)
     /* n in 128..129: 2^(n - 127) into p, then n = 127 */
     p = op2(b, TA_OP_MUL, p, sel(b, K(b, 127), n, sel(b, K(b, 128), n, K(b, 4), K(b, 2)), K(b, 1)));
     n = op2(b, TA_OP_MIN, n, K(b, 127));
-    {
-        uint32_t a = op1(b, TA_OP_ABS, n);
-        r = p;
-        for (j = 0; j < 8; j++) {
-            /* bit j of |n|: floor(|n| 2^-j) mod 2, exact; smaller factors first, so a
-             * subnormal result is rounded once */
-            uint32_t aj = op1(b, TA_OP_FLOOR, op2(b, TA_OP_MUL, a, K(b, ldexp(1, -j))));
-            uint32_t bj = op2(b, TA_OP_SUB, aj, op2(b, TA_OP_MUL, K(b, 2),
-                                                   op1(b, TA_OP_FLOOR,
-                                                       op2(b, TA_OP_MUL, aj, K(b, 0.5)))));
-            uint32_t fj = sel(b, n, K(b, 0), K(b, ldexp(1, -(1 << j))),
-                              K(b, j < 7 ? ldexp(1, 1 << j) : 1));
-            r = op2(b, TA_OP_MUL, r, sel(b, bj, K(b, 0.5), K(b, 1), fj));
-        }
-    }
+    r = times_pow2(b, p, n, 8);
     /* x < 0 and y an odd integer: -|x|^y */
     yi = op1(b, TA_OP_FLOOR, y);
     odd = op2(b, TA_OP_SUB, yi, op2(b, TA_OP_MUL, K(b, 2),

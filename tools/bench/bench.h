@@ -172,6 +172,10 @@ int bench_on_path(const char *exe);
 void bench_err_add(struct err_acc *e, const double *a, const double *ref, size_t n);
 double bench_err_rms(const struct err_acc *e);
 struct row *bench_row(struct bench *ctx, const char *study, const char *method, const char *scene);
+/* A row with its time: seconds per frame spf of w x h pixels (ns per
+ * sample from it), w, h and frames set. */
+struct row *bench_row_timed(struct bench *ctx, const char *study, const char *method,
+                            const char *scene, double spf, int w, int h, int frames);
 void bench_note(struct bench *ctx, const char *fmt, ...) BENCH_PRINTF(2, 3);
 int bench_write_file(const char *path, const char *text, size_t len);
 int bench_run_logged(const char *dir, const char *logp, const char *povini,

@@ -106,33 +106,23 @@ static int glsl_scene(struct bench *ctx, struct gl_ctx *gc, int si, float *gpu, 
     }
     ta_text_free(&t);
     {
-        struct row *rw = bench_row(ctx, "glsl", "glsl-llvmpipe", name);
-        rw->spf = tg / FR;
-        rw->nsps = rw->spf / (double)np * 1e9;
+        struct row *rw = bench_row_timed(ctx, "glsl", "glsl-llvmpipe", name, tg / FR, W, H, FR);
         rw->ratio = tg / tc;
         rw->has_err = 1;
         rw->e = acc;
-        rw->w = W;
-        rw->h = H;
-        rw->frames = FR;
         rw->panel = PANEL_IMPL;
+        ctx->glsl[si].ns_glsl = rw->nsps;
         snprintf(rw->errvs, sizeof(rw->errvs), "c-double");
         snprintf(rw->note, sizeof(rw->note),
                  "fragment shader on %s, LP_NUM_THREADS=%s, draw wall time; ratio vs c-double "
                  "at this size (thread CPU time)",
                  gl_renderer(gc), getenv("LP_NUM_THREADS") ? getenv("LP_NUM_THREADS") : "");
-        rw = bench_row(ctx, "glsl", "c-double", name);
-        rw->spf = tc / FR;
-        rw->nsps = rw->spf / (double)np * 1e9;
+        rw = bench_row_timed(ctx, "glsl", "c-double", name, tc / FR, W, H, FR);
         rw->ratio = 1;
-        rw->w = W;
-        rw->h = H;
-        rw->frames = FR;
         snprintf(rw->note, sizeof(rw->note), "C reference at the GLSL size (CPU time)");
+        ctx->glsl[si].ns_c = rw->nsps;
     }
     ctx->glsl[si].ok = 1;
-    ctx->glsl[si].ns_glsl = tg / FR / (double)np * 1e9;
-    ctx->glsl[si].ns_c = tc / FR / (double)np * 1e9;
     ctx->glsl[si].rms = bench_err_rms(&acc);
     ctx->glsl[si].max = acc.max;
     printf("   %-11s %10.1f %10.1f %7.2fx %10.2g %10.2g\n", name, ctx->glsl[si].ns_glsl,

@@ -112,15 +112,10 @@ static int octaves_scene(struct bench *ctx, int si)
         char errvs[40];
         snprintf(errvs, sizeof(errvs), "supersampled-%dx%d", SS, SS);
         for (v = 0; v < nv; v++) {
-            struct row *rw = bench_row(ctx, "octaves", mname[v], name);
-            rw->spf = tsum[v] / F;
-            rw->nsps = rw->spf / (double)np * 1e9;
+            struct row *rw = bench_row_timed(ctx, "octaves", mname[v], name, tsum[v] / F, W, H, F);
             rw->ratio = tsum[v] / tsum[nv - 2];
             rw->has_err = 1;
             rw->e = e[v];
-            rw->w = W;
-            rw->h = H;
-            rw->frames = F;
             rw->panel = PANEL_DETAIL;
             snprintf(rw->errvs, sizeof(rw->errvs), "%s", errvs);
             if (v == nv - 2)

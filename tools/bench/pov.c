@@ -299,15 +299,10 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
         static const char *const mn[3] = { "pov-exact", "pov-native", "pov-exact-splines" };
         const double cref = tc / FR;
         for (m = 0; m < 3; m++) {
-            struct row *rw = bench_row(ctx, "pov", mn[m], name);
-            rw->spf = tr[m] / FR;
-            rw->nsps = rw->spf / (double)np * 1e9;
+            struct row *rw = bench_row_timed(ctx, "pov", mn[m], name, tr[m] / FR, W, H, FR);
             rw->ratio = rw->spf / cref;
             rw->has_err = 1;
             rw->e = e[m];
-            rw->w = W;
-            rw->h = H;
-            rw->frames = FR;
             rw->panel = PANEL_IMPL;
             snprintf(rw->errvs, sizeof(rw->errvs), "c-double (clamped)");
             snprintf(rw->note, sizeof(rw->note),
@@ -318,23 +313,13 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
                             : "");
         }
         {
-            struct row *rw = bench_row(ctx, "pov", "c-double", name);
-            rw->spf = cref;
-            rw->nsps = cref / (double)np * 1e9;
+            struct row *rw = bench_row_timed(ctx, "pov", "c-double", name, cref, W, H, FR);
             rw->ratio = 1;
-            rw->w = W;
-            rw->h = H;
-            rw->frames = FR;
             snprintf(rw->note, sizeof(rw->note), "C reference at the POV size (CPU time)");
         }
         if (tconst >= 0) {
-            struct row *rw = bench_row(ctx, "pov", "pov-constant", name);
-            rw->spf = tconst;
-            rw->nsps = tconst / (double)np * 1e9;
+            struct row *rw = bench_row_timed(ctx, "pov", "pov-constant", name, tconst, W, H, 1);
             rw->ratio = tconst / cref;
-            rw->w = W;
-            rw->h = H;
-            rw->frames = 1;
             snprintf(rw->note, sizeof(rw->note),
                      "the same scene with a constant pigment (everything but the texture)");
         }

@@ -375,13 +375,8 @@ static int rsl_scene(struct bench *ctx, int si, struct rslenv *E)
             struct row *rw;
             if (!ok[m])
                 continue;
-            rw = bench_row(ctx, "rsl", mn[m], name);
-            rw->spf = best[m] / NF;
-            rw->nsps = rw->spf / (double)np * 1e9;
+            rw = bench_row_timed(ctx, "rsl", mn[m], name, best[m] / NF, W, H, NF);
             rw->ratio = rw->spf / cref;
-            rw->w = W;
-            rw->h = H;
-            rw->frames = NF;
             if (m < 2) {
                 rw->has_err = 1;
                 rw->e = e[m];
@@ -398,13 +393,8 @@ static int rsl_scene(struct bench *ctx, int si, struct rslenv *E)
             }
         }
         {
-            struct row *rw = bench_row(ctx, "rsl", "c-double", name);
-            rw->spf = cref;
-            rw->nsps = cref / (double)np * 1e9;
+            struct row *rw = bench_row_timed(ctx, "rsl", "c-double", name, cref, W, H, NF);
             rw->ratio = 1;
-            rw->w = W;
-            rw->h = H;
-            rw->frames = NF;
             snprintf(rw->note, sizeof(rw->note),
                      "C reference of the scene's view at the RSL size (ta_render_scene_rows, "
                      "CPU time)");

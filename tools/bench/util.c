@@ -120,6 +120,18 @@ struct row *bench_row(struct bench *ctx, const char *study, const char *method, 
     return r;
 }
 
+struct row *bench_row_timed(struct bench *ctx, const char *study, const char *method,
+                            const char *scene, double spf, int w, int h, int frames)
+{
+    struct row *r = bench_row(ctx, study, method, scene);
+    r->spf = spf;
+    r->nsps = spf / ((double)w * h) * 1e9;
+    r->w = w;
+    r->h = h;
+    r->frames = frames;
+    return r;
+}
+
 /* A note printed at the end (skips, substitutions); past BENCH_MAX_NOTES
  * they are dropped. */
 void bench_note(struct bench *ctx, const char *fmt, ...)
