@@ -85,6 +85,7 @@
 
 #include "texanim/loader.h"
 #include "texanim/spline.h"
+#include "fy_pos.h"
 #include "internal.h"
 
 #define LD_MAXKEYS 64     /* keys of one mapping we track (effect parameters and more) */
@@ -155,26 +156,8 @@ static int node_loc(struct ld *L, struct fy_node *n, int *line, int *col, int de
         }
         return 1;
     }
-    if (L->diag) {
-        /* A report about the node, collected by our diag, carries the
-         * position of the node's first token ('[', '{', '-' or first key). */
-        struct fy_diag_error *e, *last = NULL;
-        void *it = NULL;
-        size_t before = 0, after = 0;
-        while ((e = fy_diag_errors_iterate(L->diag, &it)) != NULL)
-            before++;
-        fy_diag_node_report(L->diag, n, FYET_ERROR, "position");
-        it = NULL;
-        while ((e = fy_diag_errors_iterate(L->diag, &it)) != NULL) {
-            after++;
-            last = e;
-        }
-        if (after > before && last && last->line > 0 && last->column > 0) {
-            *line = last->line;
-            *col = last->column;
-            return 1;
-        }
-    }
+    if (L->diag && ta_fy_report_pos(L->diag, n, line, col))
+        return 1;
     /* Fallback: the position of the first child. */
     if (fy_node_get_type(n) == FYNT_MAPPING) {
         struct fy_node_pair *p = fy_node_mapping_get_by_index(n, 0);

@@ -48,6 +48,10 @@ int cli_check_new(const char *cmd, const char *path, int force);
  * pattern does not hold exactly one integer conversion. */
 int cli_pattern(const char *pattern, int frame, char *out, size_t size);
 
+/* Whether `word` is one of the space-separated words of `list` (an
+ * emitter part's sets and options). */
+int cli_has_word(const char *list, const char *word);
+
 /* The number of online CPUs (at least 1). */
 int cli_ncpu(void);
 

@@ -337,3 +337,16 @@ void cli_progress_end(struct cli_progress *p)
     if (!p->quiet && p->tty)
         fputc('\n', stderr);
 }
+
+int cli_has_word(const char *list, const char *word)
+{
+    size_t n = strlen(word);
+    while (list && *list) {
+        size_t m = strcspn(list, " ");
+        if (m == n && !strncmp(list, word, n))
+            return 1;
+        list += m;
+        list += strspn(list, " ");
+    }
+    return 0;
+}

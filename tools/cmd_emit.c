@@ -100,20 +100,6 @@ done:
     return ret;
 }
 
-/* Whether `word` is one of the space-separated words of `list`. */
-static int has_word(const char *list, const char *word)
-{
-    size_t n = strlen(word);
-    while (list && *list) {
-        size_t m = strcspn(list, " ");
-        if (m == n && !strncmp(list, word, n))
-            return 1;
-        list += m;
-        list += strspn(list, " ");
-    }
-    return 0;
-}
-
 #define TA_EMIT_MAX_EXPOSE 32
 
 /* --expose SECTION.N.KEY[=NAME]: parameter KEY of effect N (from 1) of the
@@ -296,7 +282,7 @@ int cmd_emit(int argc, char **argv)
         size_t j, q, nparts = ta_emitter_part_count(backend);
         int inset = 0;
         for (j = 0; j < nparts; j++)
-            inset |= has_word(ta_emitter_part(backend, j)->sets, set);
+            inset |= cli_has_word(ta_emitter_part(backend, j)->sets, set);
         if (!inset) {
             cli_error("emit", "the %s backend has no %s outputs (--%s)", backend, set,
                       snippet ? "snippet" : "clock");
@@ -306,7 +292,7 @@ int cmd_emit(int argc, char **argv)
             int used = 0;
             for (j = 0; j < nparts; j++) {
                 const struct ta_emit_part_info *pi = ta_emitter_part(backend, j);
-                used |= has_word(pi->sets, set) && has_word(pi->options, opt[q]);
+                used |= cli_has_word(pi->sets, set) && cli_has_word(pi->options, opt[q]);
             }
             /* --clock selects the clock set; as an option it only reaches the include */
             if (!used && !(clock && !strcmp(opt[q], "clock"))) {
@@ -358,10 +344,10 @@ int cmd_emit(int argc, char **argv)
             char optbuf[64] = "";
             size_t q;
             int f0, f1;
-            if (!has_word(pi->sets, set))
+            if (!cli_has_word(pi->sets, set))
                 continue;
             for (q = 0; q < nopt; q++) {
-                if (!has_word(pi->options, opt[q]))
+                if (!cli_has_word(pi->options, opt[q]))
                     continue;
                 strncat(optbuf, *optbuf ? "," : "", sizeof(optbuf) - strlen(optbuf) - 1);
                 strncat(optbuf, opt[q], sizeof(optbuf) - strlen(optbuf) - 1);

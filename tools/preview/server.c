@@ -1238,19 +1238,6 @@ static void get_registry(pv_server *s, const struct pv_request *rq, struct pv_re
     reply_json(r, 200, &j);
 }
 
-static int has_word(const char *list, const char *word)
-{
-    size_t n = strlen(word);
-    while (list && *list) {
-        size_t m = strcspn(list, " ");
-        if (m == n && !strncmp(list, word, n))
-            return 1;
-        list += m;
-        list += strspn(list, " ");
-    }
-    return 0;
-}
-
 static void get_export(pv_server *s, const struct pv_request *rq, struct pv_response *r)
 {
     const char *backend = query_get(rq, "backend");
@@ -1287,7 +1274,7 @@ static void get_export(pv_server *s, const struct pv_request *rq, struct pv_resp
         const struct ta_emit_part_info *pi = ta_emitter_part(backend, k);
         struct ta_text t = { NULL, 0 };
         char fname[256];
-        if (!has_word(pi->sets, "default") || pi->per_frame)
+        if (!cli_has_word(pi->sets, "default") || pi->per_frame)
             continue;
         ep.part = pi->name;
         memset(&err, 0, sizeof(err));

@@ -8,6 +8,7 @@
 
 #include <libfyaml.h>
 
+#include "fy_pos.h"
 #include "yedit.h"
 
 #define YE_MAXDEPTH 64
@@ -98,19 +99,9 @@ static long dash_of(const struct ye *Y, long b);
  * empty), the first child's start, or the dash before it. */
 static long coll_start(struct ye *Y, struct fy_node *n, int depth)
 {
-    struct fy_diag_error *e, *last = NULL;
-    void *it = NULL;
-    size_t before = 0, after = 0;
-    while ((e = fy_diag_errors_iterate(Y->diag, &it)) != NULL)
-        before++;
-    fy_diag_node_report(Y->diag, n, FYET_ERROR, "position");
-    it = NULL;
-    while ((e = fy_diag_errors_iterate(Y->diag, &it)) != NULL) {
-        after++;
-        last = e;
-    }
-    if (after > before && last && last->line > 0 && last->column > 0)
-        return offset_of(Y, last->line, last->column);
+    int line, col;
+    if (ta_fy_report_pos(Y->diag, n, &line, &col))
+        return offset_of(Y, line, col);
     {
         long b, end, d;
         if (fy_node_get_type(n) == FYNT_MAPPING) {

@@ -1,0 +1,39 @@
+/*
+ * fy_pos.h: where libfyaml says a node starts, for the loader
+ * (lib/loader.c) and the preview's in-place edits (tools/preview/yedit.c).
+ * Header only: the library exports no libfyaml helpers.
+ */
+#ifndef TA_FY_POS_H
+#define TA_FY_POS_H
+
+#include <stddef.h>
+
+#include <libfyaml.h>
+
+/* The 1-based line:col of a collection node's first token ('[', '{', '-'
+ * or its first key), from a report about the node that `diag` (collecting
+ * its errors) records: libfyaml has no direct call for it. 1 with *line
+ * and *col set, or 0 when the report carries no position (libfyaml gives
+ * none for a block mapping whose only value is empty). */
+static inline int ta_fy_report_pos(struct fy_diag *diag, struct fy_node *n, int *line, int *col)
+{
+    struct fy_diag_error *e, *last = NULL;
+    void *it = NULL;
+    size_t before = 0, after = 0;
+    while ((e = fy_diag_errors_iterate(diag, &it)) != NULL)
+        before++;
+    fy_diag_node_report(diag, n, FYET_ERROR, "position");
+    it = NULL;
+    while ((e = fy_diag_errors_iterate(diag, &it)) != NULL) {
+        after++;
+        last = e;
+    }
+    if (after > before && last && last->line > 0 && last->column > 0) {
+        *line = last->line;
+        *col = last->column;
+        return 1;
+    }
+    return 0;
+}
+
+#endif /* TA_FY_POS_H */
