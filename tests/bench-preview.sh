@@ -12,9 +12,8 @@ T=$1
 presets=$2
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/require.sh"
+. "$here/preview-lib.sh"
 ta_need browser
-[ -n "${CHROMIUM:-}" ] || CHROMIUM=$(command -v chromium)
-export CHROMIUM
 preset=${PRESET:-flame}
 frames=16
 tmp=$(mktemp -d)
@@ -33,17 +32,13 @@ for n in 256 512; do
         "$presets/$preset.yaml" >"$tmp/$preset-$n.yaml"
     "$T" preview "$tmp/$preset-$n.yaml" --no-open --port 0 >"$tmp/out" 2>"$tmp/err" &
     pid=$!
-    k=0
-    while [ $k -lt 100 ] && ! grep -q '^http://' "$tmp/out" 2>/dev/null; do
-        if grep -q 'built without the preview server' "$tmp/err" 2>/dev/null; then
-            echo "skip: this texanim has no preview server"
-            exit 77
-        fi
-        sleep 0.1
-        k=$((k + 1))
-    done
-    url=$(grep -m1 '^http://' "$tmp/out")
-    [ -n "$url" ] || { echo "texanim preview printed no URL"; cat "$tmp/err"; exit 1; }
+    rc=0
+    url=$(pv_url "$tmp/out" "$tmp/err") || rc=$?
+    if [ $rc -eq 77 ]; then
+        echo "skip: this texanim has no preview server"
+        exit 77
+    fi
+    [ $rc -eq 0 ] || { echo "texanim preview printed no URL"; cat "$tmp/err"; exit 1; }
     page=$(node "$here/browser/bench_preview.mjs" "$url" $frames $frames | sed -n 's/^ms_per_frame //p')
     kill "$pid"
     wait "$pid" 2>/dev/null

@@ -9,25 +9,7 @@
 
 #include <libfyaml.h>
 
-/* The scene of tests/test_preview.c's in-place edit tests. */
-static const char commented[] = "# head comment\n"
-                                "texanim: 1\n"
-                                "# before frames\n"
-                                "frames: 8   # trailing\n"
-                                "size: [64, 32]\n"
-                                "\n"
-                                "base:\n"
-                                "  # before the first term\n"
-                                "  - fbm: {octaves: 3, gain: 0.5}  # after fbm\n"
-                                "  - noise:\n"
-                                "      scale: 2   # trailing scale\n"
-                                "      # own line\n"
-                                "      weight: 0.5\n"
-                                "  - noise\n"
-                                "  - noise:\n"
-                                "color:\n"
-                                "  palette: {colors: [[0, 0, 0], [1, 1, 1]]}  # grey\n"
-                                "# the end\n";
+#include "scene_commented.h" /* the scene of tests/test_preview.c's edit tests */
 
 /* What libfyaml's own emitter keeps of `commented` (its comment support
  * is experimental in 0.7.12), printed for the record: the reason the

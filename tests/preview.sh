@@ -25,9 +25,8 @@ T=$1
 shot=${2:-}
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/require.sh"
+. "$here/preview-lib.sh"
 ta_need browser
-[ -n "${CHROMIUM:-}" ] || CHROMIUM=$(command -v chromium)
-export CHROMIUM
 tmp=$(mktemp -d)
 pids=""
 cleanup() {
@@ -45,19 +44,13 @@ for p in $presets; do
     pids="$pids $!"
 done
 for p in $presets; do
-    url=""
-    n=0
-    while [ $n -lt 100 ]; do
-        url=$(grep -m1 '^http://127\.0\.0\.1:[0-9]*/?token=[0-9a-f]\{32\}$' "$tmp/$p.out" 2>/dev/null)
-        [ -n "$url" ] && break
-        if grep -q 'built without the preview server' "$tmp/$p.err" 2>/dev/null; then
-            echo "skip: this texanim has no preview server"
-            exit 77
-        fi
-        sleep 0.1
-        n=$((n + 1))
-    done
-    if [ -z "$url" ]; then
+    rc=0
+    url=$(pv_url "$tmp/$p.out" "$tmp/$p.err") || rc=$?
+    if [ $rc -eq 77 ]; then
+        echo "skip: this texanim has no preview server"
+        exit 77
+    fi
+    if [ $rc -ne 0 ]; then
         echo "FAIL: texanim preview $p printed no URL"
         cat "$tmp/$p.err"
         exit 1

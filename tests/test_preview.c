@@ -12,6 +12,7 @@
 
 #include "json.h"
 #include "preview.h"
+#include "scene_commented.h"
 #include "yedit.h"
 
 #define TOKEN "0123456789abcdef0123456789abcdef"
@@ -498,27 +499,6 @@ static void test_save(void **state)
         assert_int_equal(access(tmp, F_OK), -1);
     }
 }
-
-/* A scene with every kind of comment, blank lines, flow and block
- * parameters, an effect given by name only and one with no parameters. */
-static const char commented[] = "# head comment\n"
-                                "texanim: 1\n"
-                                "# before frames\n"
-                                "frames: 8   # trailing\n"
-                                "size: [64, 32]\n"
-                                "\n"
-                                "base:\n"
-                                "  # before the first term\n"
-                                "  - fbm: {octaves: 3, gain: 0.5}  # after fbm\n"
-                                "  - noise:\n"
-                                "      scale: 2   # trailing scale\n"
-                                "      # own line\n"
-                                "      weight: 0.5\n"
-                                "  - noise\n"
-                                "  - noise:\n"
-                                "color:\n"
-                                "  palette: {colors: [[0, 0, 0], [1, 1, 1]]}  # grey\n"
-                                "# the end\n";
 
 /* commented[] with `from` replaced by `to` (once). */
 static char *replaced(const char *from, const char *to)

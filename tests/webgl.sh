@@ -15,8 +15,6 @@ ops=$1
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/require.sh"
 ta_need browser
-[ -n "${CHROMIUM:-}" ] || CHROMIUM=$(command -v chromium)
-export CHROMIUM
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$ops" write "$tmp" || exit 1
