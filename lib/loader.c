@@ -85,7 +85,7 @@
 
 #include "texanim/loader.h"
 #include "texanim/spline.h"
-#include "fy_pos.h"
+#include "fy_util.h"
 #include "internal.h"
 
 #define LD_MAXKEYS 64     /* keys of one mapping we track (effect parameters and more) */
@@ -1378,7 +1378,6 @@ static int load_text(ta_scene **out, const char *text, size_t len, const char *f
                      const struct ta_scene_params *p, struct ta_error *err)
 {
     struct ld L;
-    struct fy_diag_cfg dc;
     struct fy_parse_cfg pc;
     struct fy_parser *fyp = NULL;
     struct fy_document *doc = NULL, *doc2 = NULL;
@@ -1405,20 +1404,9 @@ static int load_text(ta_scene **out, const char *text, size_t len, const char *f
     if (len == 0 || only_comments(text, len))
         return fail_loc(&L, TA_ERR_PARSE, 1, 1, "empty scene file");
 
-    fy_diag_cfg_default(&dc);
-    dc.fp = NULL;
-    dc.output_fn = diag_output;
-    dc.user = &L;
-    dc.level = FYET_ERROR;
-    dc.colorize = false;
-    dc.show_source = false;
-    dc.show_position = false;
-    dc.show_type = false;
-    dc.show_module = false;
-    L.diag = fy_diag_create(&dc);
+    L.diag = ta_fy_diag_create(diag_output, &L);
     if (!L.diag)
         return fail_loc(&L, TA_ERR_NOMEM, 0, 0, "out of memory (YAML diagnostics)");
-    fy_diag_set_collect_errors(L.diag, true);
 
     memset(&pc, 0, sizeof(pc));
     pc.flags = (enum fy_parse_cfg_flags)(FYPCF_QUIET | FYPCF_ALLOW_DUPLICATE_KEYS |

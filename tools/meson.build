@@ -33,7 +33,7 @@ page_c = custom_target('page_data.c',
 preview_inc = include_directories('.', 'preview')
 preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c',
   'preview/yedit.c', page_c,
-  include_directories: [preview_inc, include_directories('../lib')], # lib/fy_pos.h
+  include_directories: [preview_inc, include_directories('../lib')], # lib/fy_util.h
   dependencies: [texanim_dep, fyaml_dep])
 
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',

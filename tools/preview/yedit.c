@@ -8,7 +8,7 @@
 
 #include <libfyaml.h>
 
-#include "fy_pos.h"
+#include "fy_util.h"
 #include "yedit.h"
 
 #define YE_MAXDEPTH 64
@@ -45,21 +45,7 @@ static void diag_quiet(struct fy_diag *diag, void *user, const char *buf, size_t
 /* A private diag (libfyaml would print to stderr) that collects reports. */
 static struct fy_diag *make_diag(void)
 {
-    struct fy_diag_cfg dc;
-    struct fy_diag *d;
-    fy_diag_cfg_default(&dc);
-    dc.fp = NULL;
-    dc.output_fn = diag_quiet;
-    dc.level = FYET_ERROR;
-    dc.colorize = false;
-    dc.show_source = false;
-    dc.show_position = false;
-    dc.show_type = false;
-    dc.show_module = false;
-    d = fy_diag_create(&dc);
-    if (d)
-        fy_diag_set_collect_errors(d, true);
-    return d;
+    return ta_fy_diag_create(diag_quiet, NULL);
 }
 
 static struct fy_document *parse(struct fy_diag *diag, const char *text, size_t len)
