@@ -46,6 +46,7 @@ lib_inc = include_directories('lib')
 
 lib_sources = files(
   'lib/error.c',
+  'lib/cpu.c',
   'lib/fmt.c',
   'lib/noise.c',
   'lib/spline.c',
@@ -113,9 +114,17 @@ presets_c = custom_target('presets.c',
   input: preset_files,
   command: [embed_exe, '@OUTPUT@', '@INPUT@'])
 
+# The SIMD paths (lib/cpu.h): on x86-64 with GCC or Clang the vectorising
+# kernels are also built for AVX2 and AVX-512 and chosen at run time.
+simd_x86 = host_machine.cpu_family() == 'x86_64' and cc.get_id() in ['gcc', 'clang']
+lib_c_args = ['-DTA_BUILDING_LIB']
+if simd_x86
+  lib_c_args += ['-DTA_HAVE_X86_PATHS']
+endif
+
 libtexanim = library('texanim', lib_sources, presets_c,
   include_directories: [inc, lib_inc],
-  c_args: ['-DTA_BUILDING_LIB'],
+  c_args: lib_c_args,
   dependencies: [m_dep, fyaml_dep],
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),
