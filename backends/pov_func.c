@@ -501,7 +501,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
                       "  function { max(0, min(1, %s_r(x, y, z))) }\n"
                       "  color_map { [0 rgb 0] [1 rgb 1] }\n"
                       "}\n"
-                      "#declare %s_normal = normal { function { %s_value(x, y, z) } }\n",
+                      "#declare %s_normal = normal { function { max(0, min(1, %s_value(x, y, z))) } }\n",
                       pre, pre, pre, pre);
         return P->failed;
     }
@@ -516,7 +516,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
                   "    [1 function { max(0, min(1, %s_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]\n"
                   "  }\n"
                   "}\n"
-                  "#declare %s_normal = normal { function { %s_value(x, y, z) } }\n",
+                  "#declare %s_normal = normal { function { max(0, min(1, %s_value(x, y, z))) } }\n",
                   pre, pre, pre, pre, pre, pre);
     return P->failed;
 }

@@ -137,7 +137,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
     [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
 }
-#declare ta_normal = normal { function { ta_value(x, y, z) } }
+#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
 background { rgb <0, 0, 0> }
 camera {
   orthographic
