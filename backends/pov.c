@@ -42,7 +42,11 @@
  * through fmod(v, 1.00001)), so each channel is clamped to [0,1] inside
  * its function and the three channels are averaged from pigments with the
  * colour maps [0 rgb 0][1 rgb <3,0,0>] etc.: a channel of exactly 0 or 1
- * comes out exactly (colours are single precision in POV-Ray).
+ * comes out exactly (colours are single precision in POV-Ray). The
+ * normal's function is the value clamped the same way (wrapped, it drew
+ * false cliffs where the value leaves [0,1]). Option color-map evaluates
+ * the value once per point under a color_map along the palette spline
+ * instead (backends/pov_func.c).
  *
  * The text contains no #fopen/#read/#write, and no #include but
  * "functions.inc" in native mode; the only file names are in the INI.
@@ -315,6 +319,7 @@ static int emit_pov(const struct ta_emit_req *rq, struct ta_buf *b)
     P.native = rq->native;
     P.clock = rq->part == PART_ANIMATION || ta_emit_has(&ta_emitter_pov, rq, "clock");
     P.splines = ta_emit_has(&ta_emitter_pov, rq, "native-splines");
+    P.colormap = ta_emit_has(&ta_emitter_pov, rq, "color-map");
     if (rq->part == PART_INI)
         return emit_ini(&P, b);
     if (pov_prepare(&P) == 0) {
@@ -332,11 +337,11 @@ static int emit_pov(const struct ta_emit_req *rq, struct ta_buf *b)
 }
 
 static const struct ta_emit_part_info pov_parts[] = {
-    { "scene", ".pov", "default", 1, "native-splines",
+    { "scene", ".pov", "default", 1, "native-splines color-map",
       "a complete scene: the texture's functions, the scene's camera, object and light" },
-    { "include", ".inc", "default snippet", 0, "clock native-splines",
+    { "include", ".inc", "default snippet", 0, "clock native-splines color-map",
       "the texture as functions, a pigment and a normal, for one's own scenes" },
-    { "animation", ".pov", "clock", 0, "native-splines",
+    { "animation", ".pov", "clock", 0, "native-splines color-map",
       "one scene for every frame, timed by POV-Ray's clock" },
     { "ini", ".ini", "clock", 0, "",
       "the INI that renders the animation scene's frames" },
@@ -346,6 +351,8 @@ static const struct ta_emit_option_info pov_options[] = {
     { "clock", "the include reads ntime from POV-Ray's clock instead of a declared ntime" },
     { "native-splines", "catmull-rom and linear colour maps as POV-Ray's own cubic_spline and "
                         "linear_spline (slower, equal to rounding)" },
+    { "color-map", "the texture value once per point under a color_map along the palette "
+                   "spline (within 0.5/255 of it), instead of the texture once per channel" },
 };
 
 const struct ta_emitter ta_emitter_pov = {

@@ -17,6 +17,7 @@ struct pov {
     struct ta_names *names;
     struct ta_error *err;
     int native, clock, splines;
+    int colormap;                  /* option color-map */
     int failed;                    /* sticky TA_ERR_* */
     struct ta_xprog x;             /* the expanded program */
     const struct ta_ir *ir;        /* the IR being printed: x.ir or a helper's */

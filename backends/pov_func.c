@@ -43,6 +43,7 @@
 
 #include "internal.h"
 #include "pov.h"
+#include "texanim/prog.h"
 #include "texanim/spline.h"
 
 /* %N an argument, %gN an argument guarded against constant folding, %*N
@@ -392,6 +393,177 @@ static int share(struct pov *P, struct ta_buf *b, const uint32_t *roots)
     return P->failed;
 }
 
+/* ------------------------------------------------------------------------
+ * Option color-map: the texture value once per point, its colour from a
+ * POV-Ray color_map placed along the palette spline.
+ *
+ * The exact pigment evaluates the texture three times (a function per
+ * channel). When the colour is one colour spline of the value over
+ * constant knots (ta_prog_stats(): a palette; per-frame scenes are folded,
+ * so a palette animated in time is constant within a frame), the pigment
+ * is instead the value clamped to [0,1], as the spline clamps its
+ * parameter (POV-Ray would wrap it), under a color_map of at most 256
+ * entries (POV-Ray's documented limit): the clamped spline colour at
+ * positions chosen so that the map's linear interpolation stays within
+ * CMAP_BOUND of the spline in every channel, in linear RGB and after sRGB
+ * encoding (what an 8-bit PNG stores), so no 8-bit level is off by more
+ * than one. Otherwise (a colour that is not such a spline, e.g. a palette
+ * that changes with time in a clock-driven include, or one needing more
+ * than 256 entries) the pigment is the per-channel one, with a comment
+ * saying why.
+ *
+ * Placement: candidate positions are a grid of about 4096 steps that
+ * contains the spline's segment ends (where it bends abruptly: a linear
+ * palette is then exact); the error is checked at CMAP_SUB points per
+ * step against the clamped spline (ta_spline_eval_color). From each entry
+ * the next is the farthest grid position whose chord stays within
+ * CMAP_TOL (found by doubling, then bisection; every accepted chord is
+ * checked in full). CMAP_TOL leaves CMAP_BOUND - CMAP_TOL for what lies
+ * between the checked points and for POV-Ray's single-precision colours.
+ * The sRGB error is bounded through the encoding's slope: sRGB is concave,
+ * so between two linear values it moves by at most its slope at the
+ * smaller one times their difference, and that slope is at most
+ * min(12.92, 0.4396 v^-3/4) (the true one is 0.4396 v^-7/12 above
+ * v = 0.0031308): only sqrt and arithmetic, so the placement is the same
+ * bytes on every machine.
+ */
+#define CMAP_MAX 256
+#define CMAP_BOUND (0.5 / 255)
+#define CMAP_TOL (0.4 / 255)
+#define CMAP_SUB 16
+#define CMAP_GRID 4096
+
+/* An upper bound on the slope of sRGB encoding at linear v in [0,1]. */
+static double srgb_slope(double v)
+{
+    double s;
+    if (v <= 0.0031308)
+        return 12.92;
+    s = 1.055 / 2.4 / (sqrt(v) * sqrt(sqrt(v)));
+    return s < 12.92 ? s : 12.92;
+}
+
+/* Whether the chord from grid position a to b of the samples c (CMAP_SUB
+ * per grid step) stays within CMAP_TOL. */
+static int cmap_chord_ok(const double (*c)[3], size_t a, size_t b)
+{
+    size_t m, m0 = a * CMAP_SUB, m1 = b * CMAP_SUB;
+    int ch;
+    for (m = m0 + 1; m < m1; m++) {
+        double t = (double)(m - m0) / (double)(m1 - m0);
+        for (ch = 0; ch < 3; ch++) {
+            double l = c[m0][ch] + t * (c[m1][ch] - c[m0][ch]), e = fabs(l - c[m][ch]);
+            double lo = l < c[m][ch] ? l : c[m][ch], s = srgb_slope(lo);
+            if (e * (s > 1 ? s : 1) > CMAP_TOL)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* The color_map entries (grid positions in pos[], n of them, grid of g
+ * steps): 0 when more than CMAP_MAX would be needed. */
+static size_t cmap_place(const double (*c)[3], size_t g, size_t *pos)
+{
+    size_t n = 0, a = 0;
+    pos[n++] = 0;
+    while (a < g) {
+        size_t good = a, bad = 0, step = 1;
+        for (;;) {
+            size_t t = a + step > g ? g : a + step;
+            if (!cmap_chord_ok(c, a, t)) {
+                bad = t;
+                break;
+            }
+            good = t;
+            if (t == g)
+                break;
+            step *= 2;
+        }
+        while (bad && bad - good > 1) {
+            size_t mid = good + (bad - good) / 2;
+            if (cmap_chord_ok(c, a, mid))
+                good = mid;
+            else
+                bad = mid;
+        }
+        if (good == a || n == CMAP_MAX)
+            return 0;
+        pos[n++] = good;
+        a = good;
+    }
+    return n;
+}
+
+/* The colour-map pigment: 1 when written, 0 when the per-channel pigment
+ * is to be written instead (a comment says why), or a TA_ERR_*. */
+static int cmap_pigment(struct pov *P, struct ta_buf *b)
+{
+    const char *pre = P->names->prefix;
+    struct ta_prog_stats *st = malloc(sizeof(*st));
+    double m[16], (*c)[3] = NULL;
+    size_t pos[CMAP_MAX], g = 0, ns, i, n = 0, nseg;
+    int step, ch, r = 0;
+    if (!st)
+        return pov_fail(P, TA_ERR_NOMEM, "out of memory");
+    if (ta_prog_stats(P->p, st) < 0 || st->color_map < 0 ||
+        ta_spline_basis_matrix((enum ta_spline_basis)st->color_map, m, &step) < 0) {
+        ta_buf_puts(b, "// color-map: the colour is not one colour spline of the value over constant\n"
+                       "// knots (a palette that changes with time is constant only in a per-frame\n"
+                       "// scene), so each channel evaluates the texture on its own\n");
+        free(st);
+        return 0;
+    }
+    nseg = (st->color_nknots - 4) / (size_t)step + 1;
+    g = nseg * ((CMAP_GRID + nseg - 1) / nseg);
+    ns = g * CMAP_SUB + 1;
+    c = malloc(ns * sizeof(*c));
+    if (!c) {
+        free(st);
+        return pov_fail(P, TA_ERR_NOMEM, "out of memory");
+    }
+    for (i = 0; i < ns; i++) {
+        ta_spline_eval_color((enum ta_spline_basis)st->color_map, (double)i / (double)(ns - 1),
+                             st->color_nknots, (const double (*)[3])st->color_knots, c[i]);
+        for (ch = 0; ch < 3; ch++)
+            c[i][ch] = c[i][ch] <= 0 ? 0 : c[i][ch] > 1 ? 1 : c[i][ch]; /* no -0 */
+    }
+    n = cmap_place((const double (*)[3])c, g, pos);
+    if (!n) {
+        ta_buf_printf(b, "// color-map: the palette needs more than %d colour map entries, so each\n"
+                         "// channel evaluates the texture on its own\n", CMAP_MAX);
+    } else {
+        ta_buf_printf(b,
+                      "// the colour: the texture value once, clamped to [0,1] as the colour\n"
+                      "// spline clamps it (a function pattern wraps values outside [0,1]),\n"
+                      "// under %zu colour map entries along the %s spline: within 0.5/255\n"
+                      "// of it in every channel, linear and sRGB-encoded\n"
+                      "#declare %s_pigment = pigment {\n"
+                      "  function { max(0, min(1, %s_value(x, y, z))) }\n"
+                      "  color_map {\n",
+                      n, ta_spline_basis_name((enum ta_spline_basis)st->color_map), pre, pre);
+        for (i = 0; i < n; i++) {
+            const double *e = c[pos[i] * CMAP_SUB];
+            ta_buf_puts(b, "    [");
+            ta_buf_num(b, (double)pos[i] / (double)g);
+            ta_buf_puts(b, " rgb <");
+            for (ch = 0; ch < 3; ch++) {
+                if (ch)
+                    ta_buf_puts(b, ", ");
+                ta_buf_num(b, e[ch]);
+            }
+            ta_buf_puts(b, ">]\n");
+        }
+        ta_buf_printf(b, "  }\n}\n"
+                         "#declare %s_normal = normal { function { max(0, min(1, %s_value(x, y, z))) } }\n",
+                      pre, pre);
+        r = 1;
+    }
+    free(c);
+    free(st);
+    return r;
+}
+
 int pov_include(struct pov *P, struct ta_buf *b)
 {
     const char *pre = P->names->prefix;
@@ -492,6 +664,8 @@ int pov_include(struct pov *P, struct ta_buf *b)
         }
         pov_chain(P, b, roots[k], name, 0, NULL, 0);
     }
+    if (P->colormap && (h = cmap_pigment(P, b)) != 0)
+        return h < 0 ? h : P->failed;
     if (roots[1] && roots[1] == roots[2] && roots[2] == roots[3]) {
         /* grey: one function instead of three */
         ta_buf_printf(b,

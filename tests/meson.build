@@ -47,6 +47,9 @@ test_pov = executable('test_pov', 'test_pov.c',
   dependencies: [texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
 test('pov emit', test_pov, args: ['emit'], suite: 'unit', timeout: 300)
 test('pov', test_pov, args: ['povray'], suite: 'render', timeout: 600)
+# Option color-map: every preset at 128x128 x 2 frames within one 8-bit sRGB level of
+# the C reference (exit 77 without povray).
+test('pov color-map', test_pov, args: ['colormap'], suite: 'render', timeout: 600)
 # POV-Ray renders the reference renderer's images: every preset and the camera scenes of
 # tests/data; exact mode to one 16-bit step, native mode measured (tests/render.sh).
 test('render images', find_program('render.sh'),

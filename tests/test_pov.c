@@ -1740,6 +1740,370 @@ static void test_render(void **state)
     ta_scene_destroy(&s);
 }
 
+/* ------------------------------------------------------------------------
+ * Option color-map and the normal's clamp.
+ */
+
+static char *emit_opts(const ta_prog *p, const char *part, enum ta_emit_mode mode,
+                       const char *opts)
+{
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    int r;
+    ta_emit_params_default(&ep);
+    ep.backend = "pov";
+    ep.prefix = "ta";
+    ep.part = part;
+    ep.mode = mode;
+    ep.options = opts;
+    ep.width = 128;
+    ep.height = 128;
+    r = ta_emit(p, &ep, &t, &err);
+    if (r != 0)
+        print_error("ta_emit: %s\n", err.msg);
+    assert_int_equal(r, 0);
+    return t.data;
+}
+
+/* The 8-bit sRGB level of a linear value, as `texanim render` writes an
+ * 8-bit PNG (tools/image.cc, in double here). */
+static double srgb_d(double v)
+{
+    v = v < 0 ? 0 : v > 1 ? 1 : v;
+    return v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+}
+
+static int srgb_level(double v)
+{
+    return (int)floor(srgb_d(v) * 255 + 0.5);
+}
+
+enum { CM_MAX = 256 };
+
+/* The entries of the color-map pigment in t: their count, 0 when t has
+ * none. */
+static size_t cmap_parse(const char *t, double *pos, double (*col)[3])
+{
+    const char *s = strstr(t, "#declare ta_pigment = pigment {\n"
+                              "  function { max(0, min(1, ta_value(x, y, z))) }\n"
+                              "  color_map {\n");
+    size_t n = 0;
+    if (!s)
+        return 0;
+    s = strchr(strstr(s, "color_map {"), '\n') + 1;
+    while (!strncmp(s, "    [", 5)) {
+        assert_true(n < CM_MAX);
+        assert_int_equal(sscanf(s, "    [%lf rgb <%lf, %lf, %lf>]", &pos[n], &col[n][0],
+                                &col[n][1], &col[n][2]),
+                         4);
+        n++;
+        s = strchr(s, '\n') + 1;
+    }
+    assert_true(!strncmp(s, "  }\n}\n", 6));
+    return n;
+}
+
+/* The map's colour at v (in the gap between entries j - 1 and j) against
+ * the clamped colour spline: within 0.5/255 in every channel, linear and
+ * sRGB-encoded. */
+static void cmap_check(const struct ta_prog_stats *st, const double *pos, const double (*col)[3],
+                       size_t j, double v, const char *what, double *worst, double *worst_s)
+{
+    double want[3];
+    int ch;
+    assert_int_equal(ta_spline_eval_color((enum ta_spline_basis)st->color_map, v,
+                                          st->color_nknots,
+                                          (const double (*)[3])st->color_knots, want),
+                     0);
+    for (ch = 0; ch < 3; ch++) {
+        double w = want[ch] < 0 ? 0 : want[ch] > 1 ? 1 : want[ch];
+        double t = (v - pos[j - 1]) / (pos[j] - pos[j - 1]);
+        /* POV-Ray's colours are single precision */
+        double c0 = (float)col[j - 1][ch], c1 = (float)col[j][ch];
+        double l = c0 + t * (c1 - c0), d = fabs(l - w), ds = fabs(srgb_d(l) - srgb_d(w));
+        if (d > *worst)
+            *worst = d;
+        if (ds > *worst_s)
+            *worst_s = ds;
+        if (d > 0.5 / 255 || ds > 0.5 / 255)
+            print_error("%s: v=%.9g ch %d map %.9g spline %.9g\n", what, v, ch, l, w);
+        assert_true(d <= 0.5 / 255 && ds <= 0.5 / 255);
+    }
+}
+
+/* Every preset at two times with option color-map (the per-frame scene,
+ * folded): the pigment is the clamped value under 2..256 map entries from 0
+ * to 1 whose linear interpolation is within 0.5/255 of the clamped colour
+ * spline in every channel, linear and sRGB-encoded, at 2^20 + 1 points
+ * and every entry gap's midpoint; the same bytes twice; the normal is
+ * clamped too. A colour that is not a spline of the value, and an animated
+ * palette in the unfolded include, fall back to the per-channel pigment
+ * with a comment. */
+static void test_colormap_text(void **state)
+{
+    static const double times[2] = { 0.23, 0.8 };
+    struct ta_error err;
+    size_t i, fallbacks = 0;
+    double worst = 0, worst_s = 0;
+    int k;
+    (void)state;
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        ta_prog *p = NULL, *f = NULL;
+        char *inc;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        for (k = 0; k < 2; k++) {
+            static double pos[CM_MAX], col[CM_MAX][3];
+            struct ta_prog_stats st;
+            char *a, *b;
+            size_t n, j, m, M = (size_t)1 << 20;
+            assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
+            assert_int_equal(ta_prog_stats(f, &st), 0);
+            assert_true(st.color_map >= 0);
+            a = emit_opts(f, "scene", TA_EMIT_EXACT, "color-map");
+            b = emit_opts(f, "scene", TA_EMIT_EXACT, "color-map");
+            assert_string_equal(a, b);
+            check_safe(a, 0);
+            assert_non_null(strstr(a, "#declare ta_normal = normal { function { max(0, min(1, "
+                                      "ta_value(x, y, z))) } }"));
+            n = cmap_parse(a, pos, col);
+            assert_true(n >= 2 && n <= CM_MAX);
+            assert_true(pos[0] == 0 && pos[n - 1] == 1);
+            for (j = 1; j < n; j++)
+                assert_true(pos[j] > pos[j - 1]);
+            /* the uniform points and the gaps' midpoints */
+            for (m = 0, j = 1; m <= M; m++) {
+                double v = (double)m / (double)M;
+                while (j < n - 1 && v > pos[j])
+                    j++;
+                cmap_check(&st, pos, col, j, v, ta_preset_name(i), &worst, &worst_s);
+            }
+            for (j = 1; j < n; j++)
+                cmap_check(&st, pos, col, j, 0.5 * (pos[j - 1] + pos[j]), ta_preset_name(i),
+                           &worst, &worst_s);
+            free(a);
+            free(b);
+            /* native noise too: the same map */
+            a = emit_opts(f, "scene", TA_EMIT_NATIVE, "color-map");
+            assert_int_equal(cmap_parse(a, pos, col), n);
+            free(a);
+            ta_prog_destroy(&f);
+        }
+        /* the unfolded include: the map when the palette is constant */
+        {
+            struct ta_prog_stats st;
+            static double pos[CM_MAX], col[CM_MAX][3];
+            assert_int_equal(ta_prog_stats(p, &st), 0);
+            inc = emit_opts(p, "include", TA_EMIT_EXACT, "color-map");
+            if (st.color_map < 0) {
+                assert_int_equal(cmap_parse(inc, pos, col), 0);
+                assert_non_null(strstr(inc, "// color-map: the colour is not one colour spline"));
+                assert_non_null(strstr(inc, "  average\n"));
+                fallbacks++;
+            } else {
+                assert_true(cmap_parse(inc, pos, col) >= 2);
+            }
+            free(inc);
+        }
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
+    print_message("color-map: largest map error %.3g linear, %.3g sRGB (bound 0.5/255 = %.3g); "
+                  "%zu unfolded include(s) fall back\n",
+                  worst, worst_s, 0.5 / 255, fallbacks);
+    /* a colour that is not a spline of the value: the per-channel pigment */
+    {
+        struct ta_prog *q = effect_prog(0);
+        struct ta_prog_stats st;
+        char *a;
+        assert_int_equal(ta_prog_stats(q, &st), 0);
+        if (st.color_map < 0) {
+            a = emit_opts(q, "scene", TA_EMIT_EXACT, "color-map");
+            assert_non_null(strstr(a, "// color-map: the colour is not one colour spline"));
+            assert_non_null(strstr(a, "ta_r(x, y, z)"));
+            free(a);
+        }
+        ta_prog_destroy(&q);
+    }
+    {
+        /* value x, colour (x, y, z): never a colour map */
+        struct ta_prog *q = prog_new();
+        uint32_t P = ta_ir_op(&q->ir, TA_OP_P, NULL, 0, 0, 0);
+        uint32_t X = ta_ir_op1(&q->ir, TA_OP_VX, P), Y = ta_ir_op1(&q->ir, TA_OP_VY, P);
+        uint32_t Z = ta_ir_op1(&q->ir, TA_OP_VZ, P);
+        char *a;
+        prog_finish(q, ta_ir_op3(&q->ir, TA_OP_VEC, X, Y, Z), X);
+        a = emit_opts(q, "include", TA_EMIT_EXACT, "color-map");
+        assert_non_null(strstr(a, "// color-map: the colour is not one colour spline"));
+        assert_non_null(strstr(a, "  average\n"));
+        assert_non_null(strstr(a, "#declare ta_normal = normal { function { max(0, min(1, "
+                                  "ta_value(x, y, z))) } }"));
+        free(a);
+        /* without the option: no colour map, the normal clamped all the same */
+        a = emit_opts(q, "include", TA_EMIT_EXACT, "");
+        assert_null(strstr(a, "color-map"));
+        assert_non_null(strstr(a, "#declare ta_normal = normal { function { max(0, min(1, "
+                                  "ta_value(x, y, z))) } }"));
+        free(a);
+        ta_prog_destroy(&q);
+    }
+}
+
+/* The normal pattern's function, evaluated in POV-Ray where the texture
+ * value leaves [0,1]: it is the value clamped to [0,1] (a function pattern
+ * wraps what is outside, which drew false cliffs). */
+static void test_normal_clamp(void **state)
+{
+    static const double vals[] = { -0.75, -0.25, 0, 0.3, 1, 1.5, 2.25, 3.5 };
+    struct ta_prog *p;
+    struct sandbox sb;
+    struct tbuf scene;
+    const char *args[8];
+    char *inc, *out, *s, *e, *fn;
+    uint32_t P, X;
+    double secs;
+    size_t i, nv = sizeof(vals) / sizeof(vals[0]);
+    int status, outside = 0;
+    (void)state;
+    p = prog_new();
+    P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
+    X = ta_ir_op1(&p->ir, TA_OP_VX, P);
+    prog_finish(p, ta_ir_op3(&p->ir, TA_OP_VEC, X, X, X), X);
+    inc = emit_text(p, "nm", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
+    /* the normal's function body, as a function of its own */
+    fn = strstr(inc, "#declare nm_normal = normal { function { ");
+    assert_non_null(fn);
+    fn += strlen("#declare nm_normal = normal { function { ");
+    e = strstr(fn, " } }\n");
+    assert_non_null(e);
+    memset(&scene, 0, sizeof(scene));
+    tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+    tb_puts(&scene, inc);
+    tb_printf(&scene, "#declare TSTN = function(x, y, z) { %.*s }\n", (int)(e - fn), fn);
+    for (i = 0; i < nv; i++)
+        tb_printf(&scene, "#debug concat(str(TSTN(%.17g, 0, 0), 0, 20), \"\\n\")\n", vals[i]);
+    sb_open(&sb);
+    sb_write(&sb, "nrm.pov", scene.d, scene.n);
+    args[0] = "+Inrm.pov";
+    args[1] = "+W1";
+    args[2] = "+H1";
+    args[3] = "-D";
+    args[4] = "-F";
+    args[5] = "+GDdebug.txt";
+    args[6] = NULL;
+    status = sb_run(&sb, args, &secs);
+    sb_report(&sb, "normal", status, secs);
+    assert_int_equal(status, 0);
+    out = sb_read(&sb, "debug.txt", NULL);
+    assert_non_null(out);
+    s = out;
+    for (i = 0; i < nv; i++) {
+        double got = strtod(s, &e), want = vals[i] < 0 ? 0 : vals[i] > 1 ? 1 : vals[i];
+        assert_true(e != s);
+        s = e;
+        outside += vals[i] < 0 || vals[i] > 1;
+        if (got != want)
+            print_error("normal at value %g: %.17g, want %g\n", vals[i], got, want);
+        assert_true(got == want);
+    }
+    assert_true(outside >= 4);
+    free(out);
+    free(inc);
+    tb_free(&scene);
+    sb_close(&sb);
+    ta_prog_destroy(&p);
+}
+
+/* Every preset at 128 x 128, frames 2 and 5 of 8, in a per-frame scene
+ * with option color-map and exact noise, rendered by POV-Ray (16-bit PPM):
+ * no pixel is more than one 8-bit sRGB level (how `texanim render` writes
+ * an 8-bit PNG) from the C reference renderer's. */
+static void test_colormap_render(void **state)
+{
+    enum { W = 128, H = 128 };
+    static const int frames[2] = { 2, 5 };
+    static double ref[W * H * 3];
+    struct ta_error err;
+    size_t i;
+    int fi, worst = 0;
+    double worst_lin = 0;
+    (void)state;
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        ta_prog *p = NULL, *f = NULL;
+        struct ta_scene_settings st;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_scene_get_settings(s, &st), 0);
+        st.width = W;
+        st.height = H;
+        st.frames = 8;
+        assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        for (fi = 0; fi < 2; fi++) {
+            double t = ta_scene_frame_time(s, frames[fi]), secs, *rgb, maxl = 0;
+            struct sandbox sb;
+            const char *args[10];
+            char *text, *img, what[64];
+            size_t len = 0;
+            int status, w, h, q, lev = 0;
+            assert_int_equal(ta_prog_fold(&f, p, t, &err), 0);
+            text = emit_opts(f, "scene", TA_EMIT_EXACT, "color-map");
+            assert_non_null(strstr(text, "color_map {\n    [0 rgb"));
+            sb_open(&sb);
+            sb_write(&sb, "scene.pov", text, strlen(text));
+            args[0] = "+Iscene.pov";
+            args[1] = "+W128";
+            args[2] = "+H128";
+            args[3] = "-D";
+            args[4] = "-A";
+            args[5] = "+FP16";
+            args[6] = "File_Gamma=1.0";
+            args[7] = "+Orender.ppm";
+            args[8] = NULL;
+            status = sb_run(&sb, args, &secs);
+            snprintf(what, sizeof(what), "color-map %s frame %d", ta_preset_name(i), frames[fi]);
+            sb_report(&sb, what, status, secs);
+            assert_int_equal(status, 0);
+            img = sb_read(&sb, "render.ppm", &len);
+            assert_non_null(img);
+            rgb = read_ppm(img, len, &w, &h);
+            assert_non_null(rgb);
+            assert_int_equal(w, W);
+            assert_int_equal(h, H);
+            assert_int_equal(ta_render_scene_rows(p, t, &st, 0, H, ref), 0);
+            for (q = 0; q < W * H * 3; q++) {
+                double r = ref[q] < 0 ? 0 : ref[q] > 1 ? 1 : ref[q];
+                int d = abs(srgb_level(rgb[q]) - srgb_level(r));
+                if (fabs(rgb[q] - r) > maxl)
+                    maxl = fabs(rgb[q] - r);
+                if (d > lev)
+                    lev = d;
+                if (d > 1)
+                    print_error("%s: pixel %d,%d ch %d: pov %.6f ref %.6f\n", what, (q / 3) % W,
+                                (q / 3) / W, q % 3, rgb[q], r);
+            }
+            print_message("%s: max |pixel - reference| %.3g linear, %d 8-bit sRGB level(s)\n",
+                          what, maxl, lev);
+            assert_true(lev <= 1);
+            if (lev > worst)
+                worst = lev;
+            if (maxl > worst_lin)
+                worst_lin = maxl;
+            free(rgb);
+            free(img);
+            free(text);
+            sb_close(&sb);
+            ta_prog_destroy(&f);
+        }
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
+    print_message("color-map, every preset: at most %d 8-bit sRGB level(s), %.3g linear\n", worst,
+                  worst_lin);
+}
+
 /* Two groups, two tests: `test_pov emit` needs no POV-Ray (the emitted
  * text); `test_pov povray` runs POV-Ray and, when it is missing, exits 77
  * (skipped) or 1 (TA_REQUIRE=povray) before running anything. Without an
@@ -1750,6 +2114,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_structure),
         cmocka_unit_test(test_ini),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_colormap_text),
     };
     const struct CMUnitTest povray_tests[] = {
         cmocka_unit_test(test_readback_exact),
@@ -1763,11 +2128,16 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_conformance_ops),
         cmocka_unit_test(test_native_parses),
         cmocka_unit_test(test_render),
+        cmocka_unit_test(test_normal_clamp),
+    };
+    const struct CMUnitTest colormap_tests[] = {
+        cmocka_unit_test(test_colormap_render),
     };
     const char *group = argc > 1 ? argv[1] : "";
     int all = argc < 2, failed = 0, need;
-    if (argc > 2 || (!all && strcmp(group, "emit") && strcmp(group, "povray"))) {
-        fprintf(stderr, "usage: %s [emit|povray]\n", argv[0]);
+    if (argc > 2 ||
+        (!all && strcmp(group, "emit") && strcmp(group, "povray") && strcmp(group, "colormap"))) {
+        fprintf(stderr, "usage: %s [emit|povray|colormap]\n", argv[0]);
         return 2;
     }
     if (all || !strcmp(group, "emit"))
@@ -1777,6 +2147,12 @@ int main(int argc, char **argv)
         if (need)
             return failed ? 1 : need;
         failed += cmocka_run_group_tests_name("povray", povray_tests, NULL, NULL);
+    }
+    if (all || !strcmp(group, "colormap")) {
+        need = test_require("povray", test_have_program("povray"));
+        if (need)
+            return failed ? 1 : need;
+        failed += cmocka_run_group_tests_name("colormap", colormap_tests, NULL, NULL);
     }
     return failed ? 1 : 0;
 }

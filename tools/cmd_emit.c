@@ -163,14 +163,14 @@ int cmd_emit(int argc, char **argv)
         { "frames", required_argument, NULL, 'n' }, { "size", required_argument, NULL, 's' },
         { "output", required_argument, NULL, 'o' }, { "force", no_argument, NULL, 'f' },
         { "help", no_argument, NULL, 'h' },         { "detail", required_argument, NULL, 'D' },
-        { "native-splines", no_argument, NULL, 'N' },
+        { "native-splines", no_argument, NULL, 'N' }, { "color-map", no_argument, NULL, 'M' },
         { "glsl-version", required_argument, NULL, 'G' },
         { "expose", required_argument, NULL, 'E' }, { NULL, 0, NULL, 0 },
     };
     enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = "ta";
     enum ta_emit_mode mode = TA_EMIT_EXACT;
-    int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
+    int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, color_map = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
     int glsl330 = 0, nexpose = 0;
     const char *expose[TA_EMIT_MAX_EXPOSE];
     long frames = 0;
@@ -199,6 +199,7 @@ int cmd_emit(int argc, char **argv)
         case 'S': snippet = 1; break;
         case 'C': clock = 1; break;
         case 'N': native_splines = 1; break;
+        case 'M': color_map = 1; break;
         case 'E':
             if (nexpose == TA_EMIT_MAX_EXPOSE) {
                 cli_error("emit", "--expose is given more than %d times", TA_EMIT_MAX_EXPOSE);
@@ -245,7 +246,7 @@ int cmd_emit(int argc, char **argv)
         case 'h':
             printf("usage: texanim emit --backend NAME [--mode exact|native] [--snippet] "
                    "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] "
-                   "[--detail full|footprint] [--native-splines]\n       [--glsl-version 300es|330] "
+                   "[--detail full|footprint] [--native-splines] [--color-map]\n       [--glsl-version 300es|330] "
                    "[--expose SECTION.N.KEY[=NAME]]... [--force] SCENE -o DIR\n");
             return CLI_OK;
         default:
@@ -276,6 +277,8 @@ int cmd_emit(int argc, char **argv)
         opt[nopt++] = "clock";
     if (native_splines)
         opt[nopt++] = "native-splines";
+    if (color_map)
+        opt[nopt++] = "color-map";
     if (glsl330)
         opt[nopt++] = "glsl330";
     {
