@@ -122,6 +122,8 @@ struct pov_res {
     int ok;
     double ns_exact, ns_native, ns_const, ns_spline;
     double spline_max; /* POV-Ray's splines against the polynomial, max |diff| */
+    double ns_cmap;    /* option color-map (exact noise) */
+    int cmap_levels;   /* its largest 8-bit sRGB level difference from the C reference */
 };
 
 /* The RSL study, per scene (rsl.c). */

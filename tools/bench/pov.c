@@ -3,7 +3,9 @@
  * against native mode, POV-Ray's own "Trace Time" per pixel (its
  * CPU-seconds figure), and a constant-pigment scene; each mode's error
  * against the C reference (clamped to [0,1] as POV-Ray clamps its colours;
- * 16-bit PPM output). Target 4.
+ * 16-bit PPM output). Also exact noise with option color-map (the value
+ * once per point under a color_map) and its largest 8-bit sRGB level
+ * difference from the reference. Targets 4 and 4b.
  */
 #include <math.h>
 #include <stdio.h>
@@ -187,6 +189,15 @@ static int pov_run(struct povenv *P, const char *text, int w, int h, double *tra
     return 0;
 }
 
+/* The 8-bit sRGB level of a linear value, as `texanim render` writes an
+ * 8-bit PNG (tools/image.cc). */
+static int bench_srgb_level(double v)
+{
+    v = v < 0 ? 0 : v > 1 ? 1 : v;
+    v = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1 / 2.4) - 0.055;
+    return (int)floor(v * 255 + 0.5);
+}
+
 /* One scene. */
 static int pov_scene(struct bench *ctx, int si, struct povenv *P)
 {
@@ -201,8 +212,9 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
     double *ref = bench_xmalloc(np * 3 * sizeof(double));
     double *img = bench_xmalloc(np * 3 * sizeof(double));
     double *img0 = bench_xmalloc(np * 3 * sizeof(double));
-    double tr[3] = { 0, 0, 0 }, tconst = 0, tc = 0;
-    struct err_acc e[3], esp;
+    double tr[4] = { 0, 0, 0, 0 }, tconst = 0, tc = 0;
+    struct err_acc e[4], esp;
+    int levels = 0;
     char err[512] = "";
     int ret = -1, m, fi;
     memset(e, 0, sizeof(e));
@@ -222,18 +234,19 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
         if (ta_prog_fold(&fold, full, t, NULL) < 0)
             goto done;
         {
-            /* exact, native, and exact with POV-Ray's own splines */
-            struct ta_text text[3] = { { NULL, 0 }, { NULL, 0 }, { NULL, 0 } };
-            double best[3] = { INFINITY, INFINITY, INFINITY }, trace;
+            /* exact, native, exact with POV-Ray's own splines, and exact
+             * with the colour map */
+            struct ta_text text[4] = { { NULL, 0 }, { NULL, 0 }, { NULL, 0 }, { NULL, 0 } };
+            double best[4] = { INFINITY, INFINITY, INFINITY, INFINITY }, trace;
             int bad = 0;
-            for (m = 0; m < 3 && !bad; m++) {
+            for (m = 0; m < 4 && !bad; m++) {
                 struct ta_emit_params ep;
                 struct ta_error te;
                 ta_emit_params_default(&ep);
                 ep.backend = "pov";
                 ep.mode = m == 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT;
                 ep.part = "scene";
-                ep.options = m == 2 ? "native-splines" : NULL;
+                ep.options = m == 2 ? "native-splines" : m == 3 ? "color-map" : NULL;
                 ep.width = W;
                 ep.height = H;
                 if (ta_emit(fold, &ep, &text[m], &te) < 0) {
@@ -245,7 +258,7 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
             /* native traces are short (~0.05 s a frame here): three times
              * as many runs of it, for a steadier denominator */
             for (int rep = 0; rep < 3 * PR && !bad; rep++) {
-                for (m = 0; m < 3 && !bad; m++) {
+                for (m = 0; m < 4 && !bad; m++) {
                     if (m != 1 && rep >= PR)
                         continue;
                     if (pov_run(P, text[m].data, W, H, &trace, rep == 0 ? img : NULL, err,
@@ -261,6 +274,11 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
                             memcpy(img0, img, np * 3 * sizeof(double));
                         else if (m == 2)
                             bench_err_add(&esp, img, img0, np * 3);
+                        else if (m == 3)
+                            for (size_t q = 0; q < np * 3; q++) {
+                                int d = abs(bench_srgb_level(img[q]) - bench_srgb_level(ref[q]));
+                                levels = d > levels ? d : levels;
+                            }
                     }
                 }
             }
@@ -284,21 +302,22 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
                     free(t2);
                 }
             }
-            for (m = 0; m < 3; m++)
+            for (m = 0; m < 4; m++)
                 ta_text_free(&text[m]);
             if (bad) {
                 ta_prog_destroy(&fold);
                 goto fail;
             }
-            for (m = 0; m < 3; m++)
+            for (m = 0; m < 4; m++)
                 tr[m] += best[m];
         }
         ta_prog_destroy(&fold);
     }
     {
-        static const char *const mn[3] = { "pov-exact", "pov-native", "pov-exact-splines" };
+        static const char *const mn[4] = { "pov-exact", "pov-native", "pov-exact-splines",
+                                           "pov-colormap" };
         const double cref = tc / FR;
-        for (m = 0; m < 3; m++) {
+        for (m = 0; m < 4; m++) {
             struct row *rw = bench_row_timed(ctx, "pov", mn[m], name, tr[m] / FR, W, H, FR);
             rw->ratio = rw->spf / cref;
             rw->has_err = 1;
@@ -310,7 +329,9 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
                      "c-double at this size%s",
                      m == 2 ? "; catmull-rom/linear colour maps as POV-Ray's cubic_spline/"
                               "linear_spline instead of the expanded polynomial"
-                            : "");
+                     : m == 3 ? "; option color-map: the value once per point under a color_map "
+                                "within 0.5/255 of the palette"
+                              : "");
         }
         {
             struct row *rw = bench_row_timed(ctx, "pov", "c-double", name, cref, W, H, FR);
@@ -329,6 +350,8 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
         ctx->pov[si].ns_const = tconst >= 0 ? tconst / (double)np * 1e9 : -1;
         ctx->pov[si].ns_spline = tr[2] / FR / (double)np * 1e9;
         ctx->pov[si].spline_max = esp.max;
+        ctx->pov[si].ns_cmap = tr[3] / FR / (double)np * 1e9;
+        ctx->pov[si].cmap_levels = levels;
         printf("   %-10s exact %8.0f ns/px, native %6.0f ns/px, constant %5.0f ns/px: "
                "exact/native %.1fx; error vs C: exact %.2g, native %.2g (max)\n",
                name, ctx->pov[si].ns_exact, ctx->pov[si].ns_native, ctx->pov[si].ns_const,
@@ -336,6 +359,10 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
         printf("   %-10s POV-Ray's splines %8.0f ns/px: %.2fx the polynomial; image difference "
                "%.2g (max), error vs C %.2g\n",
                name, ctx->pov[si].ns_spline, tr[2] / tr[0], esp.max, e[2].max);
+        printf("   %-10s color-map %8.0f ns/px: %.2fx native, %.2fx exact; error vs C %.2g (max), "
+               "%d 8-bit sRGB level%s at most\n",
+               name, ctx->pov[si].ns_cmap, tr[3] / tr[1], tr[3] / tr[0], e[3].max, levels,
+               levels == 1 ? "" : "s");
         fflush(stdout);
     }
     ret = 0;
@@ -378,7 +405,9 @@ void bench_pov(struct bench *ctx)
     printf("\n");
 }
 
-/* Target 4: exact mode at most 10 times native mode's time per pixel; and
+/* Target 4: exact mode at most 10 times native mode's time per pixel;
+ * 4b: exact noise with option color-map at most 5 times native mode, and no
+ * 8-bit sRGB level more than one from the reference; and
  * POV-Ray's own splines against the expanded polynomial (reported). */
 void bench_pov_targets(const struct bench *ctx)
 {
@@ -391,6 +420,19 @@ void bench_pov_targets(const struct bench *ctx)
             r[si].ns_const = ctx->pov[si].ns_const;
         }
         bench_print_exact_native("4", "POV", "pigment", r, NSCENES, 10);
+        /* 4b: option color-map with exact noise at most 5 times native mode */
+        {
+            int worst = 0;
+            for (int si = 0; si < NSCENES; si++) {
+                r[si].ns_exact = ctx->pov[si].ns_cmap;
+                if (r[si].ok && ctx->pov[si].cmap_levels > worst)
+                    worst = ctx->pov[si].cmap_levels;
+            }
+            bench_print_exact_native("4b", "POV color-map", "pigment", r, NSCENES, 5);
+            printf("   (4b) color-map: at most %d 8-bit sRGB level%s from the C reference [<= 1]: "
+                   "%s\n",
+                   worst, worst == 1 ? "" : "s", bench_verdict(worst <= 1));
+        }
         /* SDL splines: POV-Ray's cubic_spline against the expanded polynomial */
         {
             double ls = 0, mx = 0;
