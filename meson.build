@@ -46,6 +46,7 @@ lib_inc = include_directories('lib')
 
 lib_sources = files(
   'lib/error.c',
+  'lib/suggest.c',
   'lib/cpu.c',
   'lib/fmt.c',
   'lib/noise.c',

@@ -71,6 +71,16 @@ static inline double ta_smoothstep(double lo, double hi, double x)
     return v * v * (3 - 2 * v);
 }
 
+/* Names for suggestions: name i of a list of n is at(ctx, i). */
+typedef const char *(*ta_name_at_fn)(const void *ctx, size_t i);
+/* The closest of the n names to `word`: within edit distance 2, or one a
+ * prefix of the other; NULL when none is (or word is NULL or empty). */
+const char *ta_suggest(ta_name_at_fn at, const void *ctx, size_t n, const char *word);
+/* Writes "; did you mean 'x'?" (the ta_suggest() name), or else
+ * "; expected one of: a, b, c" (truncated to size), into buf. */
+void ta_suggest_hint(ta_name_at_fn at, const void *ctx, size_t n, const char *word, char *buf,
+                     size_t size);
+
 /* True when v is neither NaN nor infinite. */
 int ta_isfinite(double v);
 

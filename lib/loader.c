@@ -337,61 +337,16 @@ static int find_name(const struct names *nm, const char *s, size_t len)
     return -1;
 }
 
-/* Levenshtein distance (names are short; longer ones count as far). */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t row[LD_NAME + 1], la = strlen(a), lb = strlen(b), i, j;
-    if (la > LD_NAME || lb > LD_NAME)
-        return SIZE_MAX;
-    for (j = 0; j <= lb; j++)
-        row[j] = j;
-    for (i = 1; i <= la; i++) {
-        size_t diag = row[0];
-        row[0] = i;
-        for (j = 1; j <= lb; j++) {
-            size_t up = row[j], best = diag + (a[i - 1] != b[j - 1]);
-            if (up + 1 < best)
-                best = up + 1;
-            if (row[j - 1] + 1 < best)
-                best = row[j - 1] + 1;
-            diag = up;
-            row[j] = best;
-        }
-    }
-    return row[lb];
-}
-
-/* The closest name: within edit distance 2, or one a prefix of the other. */
+/* The closest name (lib/suggest.c, shared with the C API). */
 static const char *suggest(const struct names *nm, const char *word)
 {
-    const char *best = NULL;
-    size_t bestd = SIZE_MAX, i, lw = strlen(word);
-    if (!lw)
-        return NULL;
-    for (i = 0; i < nm->n; i++) {
-        const char *k = nm->at(nm->ctx, i);
-        size_t d = edit_distance(word, k), lk = strlen(k);
-        int prefix = (lw < lk && !strncmp(k, word, lw)) || (lk < lw && !strncmp(k, word, lk));
-        if ((d <= 2 || prefix) && d < bestd) {
-            best = k;
-            bestd = d;
-        }
-    }
-    return best;
+    return ta_suggest(nm->at, nm->ctx, nm->n, word);
 }
 
 /* "; did you mean 'x'?" or "; expected one of: a, b, c". */
 static void hint(const struct names *nm, const char *word, char *buf, size_t size)
 {
-    const char *s = word ? suggest(nm, word) : NULL;
-    size_t i, o;
-    if (s) {
-        snprintf(buf, size, "; did you mean '%s'?", s);
-        return;
-    }
-    o = (size_t)snprintf(buf, size, "; expected one of: ");
-    for (i = 0; i < nm->n && o < size; i++)
-        o += (size_t)snprintf(buf + o, size - o, "%s%s", i ? ", " : "", nm->at(nm->ctx, i));
+    ta_suggest_hint(nm->at, nm->ctx, nm->n, word, buf, size);
 }
 
 /* Checks one key of a mapping against the known names. Returns its index,
