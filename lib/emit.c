@@ -203,6 +203,18 @@ int ta_emit_param_ident(const ta_prog *p, const struct ta_emit_params *ep, size_
     return 0;
 }
 
+/* Name lists for the suggestions of an unknown backend or part. */
+static const char *emitter_name_at(const void *ctx, size_t i)
+{
+    (void)ctx;
+    return ta_emitters[i]->name;
+}
+
+static const char *part_name_at(const void *ctx, size_t i)
+{
+    return ((const struct ta_emitter *)ctx)->parts[i].name;
+}
+
 int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *out,
             struct ta_error *err)
 {
@@ -217,14 +229,25 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
         out->data = NULL;
         out->len = 0;
     }
-    if (!p || !out || !ep)
-        return ta_fail(err, NULL, TA_ERR_INVAL, "ta_emit: NULL program, parameters or output");
+    if (!p || !out)
+        return ta_fail(err, p ? &p->log : NULL, TA_ERR_INVAL, "ta_emit: NULL %s",
+                       p ? "output text" : "program");
+    /* No default backend: a NULL ep or backend is a mistake, not a request
+     * for the "ir" dump (emit.h). */
+    if (!ep)
+        return ta_fail(err, &p->log, TA_ERR_INVAL,
+                       "ta_emit: NULL emit parameters (fill them with ta_emit_params_default() "
+                       "and set the backend)");
     if (!ep->backend)
         return ta_fail(err, &p->log, TA_ERR_INVAL, "ta_emit: no backend given (backend is NULL)");
     memset(&rq, 0, sizeof(rq));
     e = find(ep->backend);
-    if (!e)
-        return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "no emitter named '%.64s'", ep->backend);
+    if (!e) {
+        char h[320];
+        ta_suggest_hint(emitter_name_at, NULL, ta_nemitters, ep->backend, h, sizeof(h));
+        return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "no emitter named '%.64s'%s", ep->backend,
+                       h);
+    }
     if (ep->mode != TA_EMIT_EXACT && ep->mode != TA_EMIT_NATIVE)
         return ta_fail(err, &p->log, TA_ERR_INVAL, "emit mode must be exact or native");
     if (!((e->modes >> ep->mode) & 1))
@@ -236,9 +259,12 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
         for (i = 0; i < e->nparts; i++)
             if (!strcmp(e->parts[i].name, ep->part))
                 break;
-        if (i == e->nparts)
-            return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "the %s backend has no part '%.64s'",
-                           e->name, ep->part);
+        if (i == e->nparts) {
+            char h[320];
+            ta_suggest_hint(part_name_at, e, e->nparts, ep->part, h, sizeof(h));
+            return ta_fail(err, &p->log, TA_ERR_NOTFOUND, "the %s backend has no part '%.64s'%s",
+                           e->name, ep->part, h);
+        }
         rq.part = (int)i;
     }
     if ((r = parse_options(e, p, ep->options, &e->parts[rq.part], &rq.opts, err)) < 0)

@@ -30,17 +30,30 @@ const char *ta_preset_text(const char *name)
     return NULL;
 }
 
+static const char *preset_name_at(const void *ctx, size_t i)
+{
+    (void)ctx;
+    return ta_preset_srcs[i].name;
+}
+
 int ta_scene_load_preset(ta_scene **out, const char *name, const struct ta_scene_params *p,
                          struct ta_error *err)
 {
     const char *text = ta_preset_text(name);
-    char label[96];
+    const struct ta_logger *log = p ? &p->log : NULL;
+    char label[96], h[320];
     if (out)
         *out = NULL;
     if (!out || !name)
-        return ta_fail(err, p ? &p->log : NULL, TA_ERR_INVAL, "ta_scene_load_preset: NULL argument");
-    if (!text)
-        return ta_fail(err, p ? &p->log : NULL, TA_ERR_NOTFOUND, "no preset named '%s'", name);
-    snprintf(label, sizeof(label), "preset:%s", name);
+        return ta_fail(err, log, TA_ERR_INVAL, "ta_scene_load_preset: NULL %s",
+                       out ? "preset name" : "output pointer");
+    /* The file is "preset:NAME" for every error about a named preset,
+     * as presets.h says, the unknown one included. */
+    snprintf(label, sizeof(label), "preset:%.80s", name);
+    if (!text) {
+        ta_suggest_hint(preset_name_at, NULL, ta_npresets, name, h, sizeof(h));
+        return ta_fail_at(err, log, TA_ERR_NOTFOUND, label, 0, 0, "no preset named '%.64s'%s",
+                          name, h);
+    }
     return ta_scene_load_string(out, text, strlen(text), label, p, err);
 }

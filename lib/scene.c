@@ -55,6 +55,23 @@ const struct ta_effect_info *ta_effect_info_find(const char *name)
     return d ? &d->info : NULL;
 }
 
+/* Name lists for the suggestions of an unknown name (ta_suggest_hint). */
+static const char *effect_name_at(const void *ctx, size_t i)
+{
+    (void)ctx;
+    return ta_effect_defs[i]->info.name;
+}
+
+static const char *param_key_at(const void *ctx, size_t i)
+{
+    return ((const struct ta_param_def *)ctx)[i].key;
+}
+
+static const char *enum_name_at(const void *ctx, size_t i)
+{
+    return ((const char *const *)ctx)[i];
+}
+
 const char *ta_effect_kind_name(enum ta_effect_kind kind)
 {
     switch (kind) {
@@ -245,8 +262,11 @@ int ta_scene_add(ta_scene *s, const char *name, ta_effect **out, struct ta_error
     if (!s || !name)
         return ta_fail(err, s ? &s->log : NULL, TA_ERR_INVAL, "ta_scene_add: NULL argument");
     d = ta_effect_def_find(name);
-    if (!d)
-        return ta_fail(err, &s->log, TA_ERR_NOTFOUND, "no effect named '%s'", name);
+    if (!d) {
+        char h[320];
+        ta_suggest_hint(effect_name_at, NULL, ta_effect_ndefs, name, h, sizeof(h));
+        return ta_fail(err, &s->log, TA_ERR_NOTFOUND, "no effect named '%.64s'%s", name, h);
+    }
     if (d->info.kind != TA_EFFECT_COLOR && s->n[d->info.kind] >= kind_max[d->info.kind])
         return ta_fail(err, &s->log, TA_ERR_LIMIT, "a scene holds at most %zu %s effects",
                        kind_max[d->info.kind], ta_effect_kind_name(d->info.kind));
@@ -288,13 +308,16 @@ int ta_effect_param_index(const struct ta_effect_def *d, const char *key)
 
 static int find_param(const ta_effect *e, const char *key, struct ta_error *err)
 {
+    char h[320];
     int i;
     if (!e || !key)
-        return ta_fail(err, NULL, TA_ERR_INVAL, "effect parameter: NULL argument");
+        return ta_fail(err, NULL, TA_ERR_INVAL, "effect parameter: NULL %s",
+                       e ? "key" : "effect");
     if ((i = ta_effect_param_index(e->def, key)) >= 0)
         return i;
-    return ta_fail(err, NULL, TA_ERR_NOTFOUND, "effect '%s' has no parameter '%s'",
-                   e->def->info.name, key);
+    ta_suggest_hint(param_key_at, e->def->info.params, e->def->info.nparams, key, h, sizeof(h));
+    return ta_fail(err, NULL, TA_ERR_NOTFOUND, "effect '%s' has no parameter '%.64s'%s",
+                   e->def->info.name, key, h);
 }
 
 static int check_range(const ta_effect *e, const struct ta_param_def *pd, double v,
@@ -378,8 +401,12 @@ int ta_effect_set_enum(ta_effect *e, const char *key, const char *name, struct t
             return 0;
         }
     }
-    return ta_fail(err, NULL, TA_ERR_NOTFOUND, "%s.%s: unknown choice '%s'", e->def->info.name,
-                   key, name);
+    {
+        char h[320];
+        ta_suggest_hint(enum_name_at, pd->enums, (size_t)k, name, h, sizeof(h));
+        return ta_fail(err, NULL, TA_ERR_NOTFOUND, "%s.%s: unknown choice '%.64s'%s",
+                       e->def->info.name, key, name, h);
+    }
 }
 
 int ta_effect_set_colors(ta_effect *e, const char *key, size_t n, const double (*rgb)[3],
@@ -394,7 +421,10 @@ int ta_effect_set_colors(ta_effect *e, const char *key, size_t n, const double (
     if (pd->type != TA_PARAM_COLORS)
         return ta_fail(err, NULL, TA_ERR_TYPE, "%s.%s is not a colour list",
                        e->def->info.name, key);
-    if (!rgb || n < (size_t)pd->min || n > (size_t)pd->max)
+    if (!rgb && n)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "%s.%s: NULL colour array for %zu colours",
+                       e->def->info.name, key, n);
+    if (n < (size_t)pd->min || n > (size_t)pd->max)
         return ta_fail(err, NULL, TA_ERR_RANGE, "%s.%s needs %g to %g colours (got %zu)",
                        e->def->info.name, key, pd->min, pd->max, n);
     for (k = 0; k < n; k++) {
@@ -428,7 +458,10 @@ int ta_effect_set_floats(ta_effect *e, const char *key, size_t n, const double *
     size_t k;
     if (i < 0)
         return i;
-    if (n > TA_LIST_MAX || (n && !v))
+    if (n && !v)
+        return ta_fail(err, NULL, TA_ERR_INVAL, "%s.%s: NULL number array for %zu numbers",
+                       e->def->info.name, key, n);
+    if (n > TA_LIST_MAX)
         return ta_fail(err, NULL, TA_ERR_RANGE, "%s.%s holds at most %d numbers (got %zu)",
                        e->def->info.name, key, TA_LIST_MAX, n);
     for (k = 0; k < n; k++)
@@ -461,7 +494,11 @@ int ta_effect_set_timefns(ta_effect *e, const char *key, size_t n, const struct 
     size_t k;
     if (i < 0)
         return i;
-    if (n > TA_LIST_MAX || (n && !f))
+    if (n && !f)
+        return ta_fail(err, NULL, TA_ERR_INVAL,
+                       "%s.%s: NULL time function array for %zu functions", e->def->info.name,
+                       key, n);
+    if (n > TA_LIST_MAX)
         return ta_fail(err, NULL, TA_ERR_RANGE, "%s.%s holds at most %d time functions (got %zu)",
                        e->def->info.name, key, TA_LIST_MAX, n);
     for (k = 0; k < n; k++)

@@ -127,7 +127,7 @@ static void test_scene_errors(void **state)
     assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
     assert_int_equal(ta_effect_set_colors(e, "colors", 0, cols, &err), TA_ERR_RANGE);
     assert_int_equal(ta_effect_set_colors(e, "colors", 65, cols, &err), TA_ERR_RANGE);
-    assert_int_equal(ta_effect_set_colors(e, "colors", 2, NULL, &err), TA_ERR_RANGE);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 2, NULL, &err), TA_ERR_INVAL);
     cols[1][1] = NAN;
     assert_int_equal(ta_effect_set_colors(e, "colors", 2, cols, &err), TA_ERR_RANGE);
     cols[1][1] = 1;
@@ -254,6 +254,111 @@ static void test_prog_errors(void **state)
     assert_null(p);
     ta_prog_destroy(&p);
     ta_prog_destroy(NULL);
+}
+
+/* The C API suggests the closest known name (the loader's suggestion,
+ * lib/suggest.c) for an unknown effect, parameter, choice, preset, backend
+ * or part, and lists the names when none is close. */
+static void test_api_suggestions(void **state)
+{
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_effect *e = NULL;
+    ta_prog *p = NULL;
+    struct ta_emit_params ep;
+    struct ta_text t;
+    (void)state;
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "terain", &e, &err), TA_ERR_NOTFOUND);
+    assert_string_equal(err.msg, "no effect named 'terain'; did you mean 'terrain'?");
+    assert_int_equal(ta_scene_add(s, "zzzzzzzz", &e, &err), TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "; expected one of: "));
+    assert_non_null(strstr(err.msg, "terrain"));
+    assert_int_equal(ta_scene_add(s, "fbm", &e, &err), 0);
+    assert_int_equal(ta_effect_set_float(e, "octave", 3, &err), TA_ERR_NOTFOUND);
+    assert_string_equal(err.msg, "effect 'fbm' has no parameter 'octave'; did you mean 'octaves'?");
+    assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+    assert_int_equal(ta_effect_set_enum(e, "interp", "linaer", &err), TA_ERR_NOTFOUND);
+    assert_string_equal(err.msg, "palette.interp: unknown choice 'linaer'; did you mean 'linear'?");
+    ta_scene_destroy(&s);
+    assert_int_equal(ta_scene_load_preset(&s, "planett", NULL, &err), TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "; did you mean 'planet'?"));
+    assert_int_equal(ta_scene_load_preset(&s, "planet", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    ta_scene_destroy(&s);
+    ta_emit_params_default(&ep);
+    ep.backend = "povray";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    assert_string_equal(err.msg, "no emitter named 'povray'; did you mean 'pov'?");
+    ep.backend = "pov";
+    ep.part = "includ";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    assert_string_equal(err.msg, "the pov backend has no part 'includ'; did you mean 'include'?");
+    ta_prog_destroy(&p);
+}
+
+/* A NULL array with a count is an argument error that says so, not a
+ * count outside the range. */
+static void test_api_null_arrays(void **state)
+{
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_effect *e = NULL;
+    (void)state;
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    assert_int_equal(ta_scene_add(s, "palette", &e, &err), 0);
+    assert_int_equal(ta_effect_set_colors(e, "colors", 3, NULL, &err), TA_ERR_INVAL);
+    assert_string_equal(err.msg, "palette.colors: NULL colour array for 3 colours");
+    assert_int_equal(ta_scene_add(s, "palettes", &e, &err), 0);
+    assert_int_equal(ta_effect_set_floats(e, "weights", 3, NULL, &err), TA_ERR_INVAL);
+    assert_string_equal(err.msg, "palettes.weights: NULL number array for 3 numbers");
+    assert_int_equal(ta_effect_set_timefns(e, "functions", 3, NULL, &err), TA_ERR_INVAL);
+    assert_string_equal(err.msg, "palettes.functions: NULL time function array for 3 functions");
+    assert_int_equal(ta_effect_set_floats(e, "weights", 0, NULL, &err), 0);
+    assert_int_equal(ta_effect_set_timefns(e, "functions", 0, NULL, &err), 0);
+    ta_scene_destroy(&s);
+}
+
+/* Every error of ta_scene_load_preset() about a named preset has the file
+ * "preset:NAME" (presets.h), the unknown name included. */
+static void test_preset_error_file(void **state)
+{
+    struct ta_error err;
+    ta_scene *s = NULL;
+    (void)state;
+    assert_int_equal(ta_scene_load_preset(&s, "planett", NULL, &err), TA_ERR_NOTFOUND);
+    assert_null(s);
+    assert_int_equal(err.code, TA_ERR_NOTFOUND);
+    assert_string_equal(err.file, "preset:planett");
+    assert_int_equal(err.line, 0);
+    assert_int_equal(ta_scene_load_preset(&s, NULL, NULL, &err), TA_ERR_INVAL);
+    assert_string_equal(err.msg, "ta_scene_load_preset: NULL preset name");
+    assert_string_equal(err.file, "");
+}
+
+/* ta_emit has no default backend: a NULL ep and a NULL ep->backend are
+ * argument errors that say which (emit.h). */
+static void test_emit_null_params(void **state)
+{
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    struct ta_emit_params ep;
+    struct ta_text t;
+    (void)state;
+    assert_int_equal(ta_scene_load_preset(&s, "planet", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+    ta_scene_destroy(&s);
+    t.data = (char *)"x";
+    assert_int_equal(ta_emit(p, NULL, &t, &err), TA_ERR_INVAL);
+    assert_null(t.data);
+    assert_string_equal(err.msg, "ta_emit: NULL emit parameters (fill them with "
+                        "ta_emit_params_default() and set the backend)");
+    ta_emit_params_default(&ep);
+    ep.backend = NULL;
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_string_equal(err.msg, "ta_emit: no backend given (backend is NULL)");
+    ta_prog_destroy(&p);
 }
 
 /* ta_prog_stats against facts known without it: the planet preset's scene
@@ -600,6 +705,10 @@ int main(void)
         cmocka_unit_test(test_strerror_and_version),
         cmocka_unit_test(test_scene_errors),
         cmocka_unit_test(test_prog_errors),
+        cmocka_unit_test(test_api_suggestions),
+        cmocka_unit_test(test_api_null_arrays),
+        cmocka_unit_test(test_preset_error_file),
+        cmocka_unit_test(test_emit_null_params),
         cmocka_unit_test(test_prog_stats),
         cmocka_unit_test(test_registry),
         cmocka_unit_test(test_emitter_registry),

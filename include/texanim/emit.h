@@ -50,7 +50,8 @@ struct ta_emit_option_info {
 };
 
 struct ta_emit_params {
-    const char *backend;   /* registered emitter name, e.g. "rsl"; required */
+    const char *backend;   /* registered emitter name, e.g. "rsl"; default "ir". Required:
+                            * NULL is TA_ERR_INVAL (there is no implicit backend) */
     const char *part;      /* one of the backend's part names; NULL: its first part */
     const char *prefix;    /* identifier prefix: [A-Za-z][A-Za-z0-9_]*, <= 16 chars; default "ta" */
     enum ta_emit_mode mode;
@@ -105,11 +106,15 @@ TA_API const struct ta_emit_option_info *ta_emitter_option(const char *name, siz
 TA_API int ta_emit_param_ident(const ta_prog *p, const struct ta_emit_params *ep, size_t index,
                                char *buf, size_t size);
 
-/* Prints part ep->part of `p` with the chosen emitter into *out. Errors:
- * TA_ERR_INVAL (NULL arguments or backend, a malformed prefix or base
- * name, an unknown or inapplicable option), TA_ERR_NOTFOUND (no such
- * backend or part), TA_ERR_UNSUPPORTED (the program uses something the
- * target cannot express), TA_ERR_RANGE, TA_ERR_LIMIT, TA_ERR_NOMEM. */
+/* Prints part ep->part of `p` with the chosen emitter into *out. `ep` is
+ * required: a NULL ep, like a NULL ep->backend, is TA_ERR_INVAL with a
+ * message saying so (no backend is chosen for the caller; fill ep with
+ * ta_emit_params_default(), whose backend is "ir"). Errors: TA_ERR_INVAL
+ * (NULL p, ep, ep->backend or out, a malformed prefix or base name, an
+ * unknown or inapplicable option), TA_ERR_NOTFOUND (no such backend or
+ * part; the message suggests the closest name), TA_ERR_UNSUPPORTED (the
+ * program uses something the target cannot express), TA_ERR_RANGE,
+ * TA_ERR_LIMIT, TA_ERR_NOMEM. On failure out->data is NULL. */
 TA_API int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *out,
                    struct ta_error *err);
 
