@@ -1,6 +1,6 @@
 /*
- * loader.h: reading scenes from YAML scene files (the format is texanim(5);
- * lib/loader.c has a summary at its top).
+ * loader.h: reading scenes from YAML scene files (the format is
+ * texanim(5); the functions are in texanim(3)).
  *
  * A scene file is one YAML document: a mapping with the format version
  * (`texanim: 1`), the scene settings (frames, size, loop, view, camera) and

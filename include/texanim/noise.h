@@ -15,7 +15,7 @@
  *
  * Ranges (proven, no clamp): the unscaled 3-D sum n satisfies |n| <= B3 with
  * B3 < 1.0417 and the 4-D one |n| <= B4 < 1.5625 (the tests check the bound
- * over every gradient assignment, see tests/test_noise.c). The signed noise is
+ * over every gradient assignment in the library's tests). The signed noise is
  * s = 0.96 n (3-D) or s = 0.64 n (4-D), in [-1,1], and the noise is
  * 0.5 + 0.5 s, in [0,1]; it is exactly 0.5 at every lattice point. Observed
  * over a million random points: 3-D noise 0.04..0.97, 4-D 0.17..0.85, mean 0.5
