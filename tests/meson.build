@@ -171,6 +171,13 @@ test('man effects', find_program('../tools/update-man.sh'),
 test('man lint', find_program('man-lint.sh'),
   args: [meson.project_source_root() / 'man'],
   suite: 'docs')
+# Every TA_API function and every member of every public struct has an
+# entry in texanim(3) (the entry format is at the top of man-complete.sh).
+test('man complete', find_program('man-complete.sh'),
+  args: [meson.project_source_root() / 'man' / 'texanim.3',
+         meson.project_source_root() / 'include',
+         meson.current_source_dir() / 'man-pending.txt'],
+  suite: 'docs')
 test('man example', find_program('man-example.sh'),
   args: [meson.project_source_root() / 'man' / 'texanim.3',
          meson.project_source_root() / 'include', meson.project_build_root()],
