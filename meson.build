@@ -49,6 +49,7 @@ lib_sources = files(
   'lib/cpu.c',
   'lib/fmt.c',
   'lib/noise.c',
+  'lib/noise_api.c',
   'lib/spline.c',
   'lib/timefn.c',
   'lib/scene.c',

@@ -179,28 +179,6 @@ void ta_snoise4f_batch(size_t n, const float *x, const float *y, const float *z,
     snoise4_b_f(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
 }
 
-void ta_noise3_batch(size_t n, const double *x, const double *y, const double *z, int seed,
-                     double *out)
-{
-    size_t i;
-    if (!n || !x || !y || !z || !out)
-        return;
-    snoise3_b_d(n, x, y, z, ta_seed_reduce(seed), out);
-    for (i = 0; i < n; i++)
-        out[i] = 0.5 + 0.5 * out[i];
-}
-
-void ta_noise3f_batch(size_t n, const float *x, const float *y, const float *z, int seed,
-                      float *out)
-{
-    size_t i;
-    if (!n || !x || !y || !z || !out)
-        return;
-    snoise3_b_f(n, x, y, z, ta_seed_reduce(seed), out);
-    for (i = 0; i < n; i++)
-        out[i] = 0.5f + 0.5f * out[i];
-}
-
 void ta_fractal_batch(size_t n, const double *x, const double *y, const double *z,
                       const double *w, int wperiod, double octaves, double lacunarity,
                       double gain, int seed, int turb, double *out)
@@ -213,12 +191,4 @@ void ta_fractalf_batch(size_t n, const float *x, const float *y, const float *z,
                        float gain, int seed, int turb, float *out)
 {
     fractal_b_f(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain, seed, turb, out);
-}
-
-void ta_fbm3_batch(size_t n, const double *x, const double *y, const double *z,
-                   const struct ta_fractal_params *p, double *out)
-{
-    if (!n || !x || !y || !z || !out || ta_fractal_params_check(p, NULL) < 0)
-        return;
-    fractal_b_d(n, x, y, z, NULL, 289, p->octaves, p->lacunarity, p->gain, p->seed, 0, out);
 }
