@@ -26,6 +26,12 @@
  * reduction: seeds that differ by a multiple of 289 give the same noise.
  * The noise has period 289 along every axis.
  *
+ * The scalar forms return their value and cannot fail: a fractal sum with
+ * NULL or out-of-range parameters is NaN, and ta_vnoise3() with a NULL
+ * `out` writes nothing (it stays void: its only failure is a programming
+ * error that an error code would not make safer). The batched calls, which
+ * take pointers, counts and strides, return 0 or a TA_ERR_* code.
+ *
  * All functions are pure, thread-safe and allocation-free. The float forms
  * run the same operations in single precision; their hash and gradient
  * choices equal the double forms' exactly (tested), the rest differs by
