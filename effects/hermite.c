@@ -29,6 +29,17 @@ static const struct ta_param_def params[] = {
     [TENSION] = { "tension", TA_PARAM_FLOAT, { 1 }, 0, 4, "tangent scale: 0 flat (ease), 1 catmull-rom-like, above 1 overshoots; bind to time to animate", NULL },
 };
 
+static int check(struct ta_lower *L, const struct ta_effect *e, int *param)
+{
+    size_t n = e->values[COLORS].ncolors;
+    *param = COLORS;
+    if (n < 2 || n > HERMITE_MAX_COLORS)
+        return ta_lower_fail(L, TA_ERR_RANGE, "hermite.colors needs 2 to %d colours (got %zu)",
+                             HERMITE_MAX_COLORS, n);
+    *param = -1;
+    return 0;
+}
+
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
@@ -37,9 +48,6 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     uint32_t tension = ta_lower_param(L, e, TENSION);
     size_t n = pv->ncolors, k;
 
-    if (n < 2 || n > HERMITE_MAX_COLORS)
-        return ta_lower_fail(L, TA_ERR_RANGE, "hermite.colors needs 2 to %d colours (got %zu)",
-                             HERMITE_MAX_COLORS, n);
     for (k = 0; k < n; k++)
         c[k] = ta_ir_constv(ir, pv->colors[k][0], pv->colors[k][1], pv->colors[k][2]);
     args[0] = in;
@@ -64,4 +72,5 @@ const struct ta_effect_def ta_effect_hermite = {
         .params = params,
     },
     .lower = lower,
+    .check = check,
 };

@@ -25,6 +25,11 @@ static const struct ta_param_def params[] = {
     [WEIGHT] = { "weight", TA_PARAM_FLOAT, { 1 }, -16, 16, "weight of this term in the sum of base textures", NULL },
 };
 
+static int check(struct ta_lower *L, const struct ta_effect *e, int *param)
+{
+    return ta_check_evolve(L, e, EVOLVE, param);
+}
+
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
@@ -52,4 +57,5 @@ const struct ta_effect_def ta_effect_noise = {
         .params = params,
     },
     .lower = lower,
+    .check = check,
 };

@@ -98,6 +98,55 @@ static uint32_t blend(struct ta_ir *ir, const struct ta_pvalue *const *pal, size
     return ta_ir_op3(ir, TA_OP_VMIX, a, b, u);
 }
 
+static int check(struct ta_lower *L, const struct ta_effect *e, int *param)
+{
+    const struct ta_pvalue *pal[4];
+    const struct ta_pvalue *wv = &e->values[WEIGHTS], *fv = &e->values[FUNCTIONS];
+    size_t n, np, k, i;
+
+    for (k = 0; k < 4; k++)
+        pal[k] = &e->values[PALETTE1 + k];
+    n = pal[0]->ncolors;
+    *param = PALETTE1;
+    if (n < 1 || n > TA_PALETTE_MAX)
+        return ta_lower_fail(L, TA_ERR_RANGE, "palettes.palette1 needs 1 to %d colours (got %zu)",
+                             TA_PALETTE_MAX, n);
+    *param = PALETTE4;
+    if (pal[3]->ncolors && !pal[2]->ncolors)
+        return ta_lower_fail(L, TA_ERR_RANGE,
+                             "palettes.palette4 is set but palette3 is empty: palettes are "
+                             "used in order");
+    np = pal[2]->ncolors ? (pal[3]->ncolors ? 4 : 3) : 2;
+    for (k = 1; k < np; k++) {
+        *param = (int)(PALETTE1 + k);
+        if (pal[k]->ncolors != n)
+            return ta_lower_fail(L, TA_ERR_RANGE,
+                                 "palettes.palette%zu has %zu colours but palette1 has %zu: "
+                                 "every palette needs the same number of colours",
+                                 k + 1, pal[k]->ncolors, n);
+    }
+    *param = WEIGHTS;
+    if (wv->nlist != 0 && wv->nlist != n)
+        return ta_lower_fail(L, TA_ERR_RANGE,
+                             "palettes.weights holds %zu numbers: it must be empty or hold one "
+                             "per colour (%zu)", wv->nlist, n);
+    *param = FUNCTIONS;
+    if (fv->nlist != 0 && fv->nlist != n)
+        return ta_lower_fail(L, TA_ERR_RANGE,
+                             "palettes.functions holds %zu time functions: it must be empty or "
+                             "hold one per colour (%zu)", fv->nlist, n);
+    for (i = 0; i < fv->nlist; i++) {
+        struct ta_error e2;
+        memset(&e2, 0, sizeof(e2));
+        if (ta_timefn_check_bijective(&fv->fns[i], &e2) < 0)
+            return ta_lower_fail(L, TA_ERR_RANGE,
+                                 "palettes.functions[%zu]: the time function of knot %zu must "
+                                 "be a bijection of [0,1] (eq. 5): %s", i, i, e2.msg);
+    }
+    *param = -1;
+    return 0;
+}
+
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
@@ -112,37 +161,7 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     for (k = 0; k < 4; k++)
         pal[k] = &e->values[PALETTE1 + k];
     n = pal[0]->ncolors;
-    if (n < 1 || n > TA_PALETTE_MAX)
-        return ta_lower_fail(L, TA_ERR_RANGE, "palettes.palette1 needs 1 to %d colours (got %zu)",
-                             TA_PALETTE_MAX, n);
-    if (pal[3]->ncolors && !pal[2]->ncolors)
-        return ta_lower_fail(L, TA_ERR_RANGE,
-                             "palettes.palette4 is set but palette3 is empty: palettes are "
-                             "used in order");
     np = pal[2]->ncolors ? (pal[3]->ncolors ? 4 : 3) : 2;
-    for (k = 1; k < np; k++)
-        if (pal[k]->ncolors != n)
-            return ta_lower_fail(L, TA_ERR_RANGE,
-                                 "palettes.palette%zu has %zu colours but palette1 has %zu: "
-                                 "every palette needs the same number of colours",
-                                 k + 1, pal[k]->ncolors, n);
-    if (wv->nlist != 0 && wv->nlist != n)
-        return ta_lower_fail(L, TA_ERR_RANGE,
-                             "palettes.weights holds %zu numbers: it must be empty or hold one "
-                             "per colour (%zu)", wv->nlist, n);
-    if (fv->nlist != 0 && fv->nlist != n)
-        return ta_lower_fail(L, TA_ERR_RANGE,
-                             "palettes.functions holds %zu time functions: it must be empty or "
-                             "hold one per colour (%zu)", fv->nlist, n);
-    for (i = 0; i < fv->nlist; i++) {
-        struct ta_error e2;
-        memset(&e2, 0, sizeof(e2));
-        if (ta_timefn_check_bijective(&fv->fns[i], &e2) < 0)
-            return ta_lower_fail(L, TA_ERR_RANGE,
-                                 "palettes.functions[%zu]: the time function of knot %zu must "
-                                 "be a bijection of [0,1] (eq. 5): %s", i, i, e2.msg);
-    }
-
     ta_timefn_default(&ident);
     for (i = 0; i < n; i++) {
         uint32_t s = ta_lower_timefn(L, fv->nlist ? &fv->fns[i] : &ident);
@@ -170,4 +189,5 @@ const struct ta_effect_def ta_effect_palettes = {
         .params = params,
     },
     .lower = lower,
+    .check = check,
 };

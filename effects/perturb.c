@@ -48,6 +48,11 @@ static uint32_t signed_of(struct ta_ir *ir, uint32_t x)
                      ta_ir_const(ir, 1));
 }
 
+static int check(struct ta_lower *L, const struct ta_effect *e, int *param)
+{
+    return ta_check_evolve(L, e, EVOLVE, param);
+}
+
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
@@ -105,4 +110,5 @@ const struct ta_effect_def ta_effect_perturb = {
         .params = params,
     },
     .lower = lower,
+    .check = check,
 };

@@ -3,8 +3,9 @@
  *     linear: v' = clamp((v - lo) / (hi - lo), 0, 1)
  *     smooth: v' = smoothstep(lo, hi, v)   (3u^2 - 2u^3 of the linear u)
  * Values below lo give 0 and above hi give 1. lo must lie below hi at every
- * time: a range check is per parameter, so the pair is checked when the
- * program is built (ta_prog_create fails with TA_ERR_RANGE otherwise). For
+ * time: a range check is per parameter, so the pair is checked by the
+ * effect's check hook (the loader, with the place in the file, and
+ * ta_prog_create fail with TA_ERR_RANGE otherwise). For
  * bound parameters (a + b f(t), f in [0,1]) the check is exact when at most
  * one is bound or both use the same time function (hi - lo is then linear
  * in f, so its values at f = 0 and f = 1 decide), and otherwise requires
@@ -50,12 +51,10 @@ static void ends(const struct ta_pvalue *pv, double *v0, double *v1)
     }
 }
 
-static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
+static int check(struct ta_lower *L, const struct ta_effect *e, int *param)
 {
-    struct ta_ir *ir = L->ir;
     const struct ta_pvalue *pl = &e->values[LO], *ph = &e->values[HI];
     double l0, l1, h0, h1;
-    uint32_t lo, hi;
     int ok;
     ends(pl, &l0, &l1);
     ends(ph, &h0, &h1);
@@ -63,11 +62,19 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
         ok = h0 > l0 && h1 > l1;
     else
         ok = (h0 < h1 ? h0 : h1) > (l0 > l1 ? l0 : l1);
-    if (!ok)
-        return ta_lower_fail(L, TA_ERR_RANGE,
-                             "remap: lo must be below hi at every time (lo %g..%g, hi %g..%g)",
-                             l0 < l1 ? l0 : l1, l0 > l1 ? l0 : l1, h0 < h1 ? h0 : h1,
-                             h0 > h1 ? h0 : h1);
+    if (ok)
+        return 0;
+    *param = HI;
+    return ta_lower_fail(L, TA_ERR_RANGE,
+                         "remap: lo must be below hi at every time (lo %g..%g, hi %g..%g)",
+                         l0 < l1 ? l0 : l1, l0 > l1 ? l0 : l1, h0 < h1 ? h0 : h1,
+                         h0 > h1 ? h0 : h1);
+}
+
+static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
+{
+    struct ta_ir *ir = L->ir;
+    uint32_t lo, hi;
     lo = ta_lower_param(L, e, LO);
     hi = ta_lower_param(L, e, HI);
     if (ta_effect_value(e, CURVE) == 1)
@@ -89,4 +96,5 @@ const struct ta_effect_def ta_effect_remap = {
         .params = params,
     },
     .lower = lower,
+    .check = check,
 };

@@ -38,6 +38,16 @@ static const struct ta_param_def params[] = {
 
 #define TWO_PI 6.283185307179586
 
+static int check(struct ta_lower *L, const struct ta_effect *e, int *param)
+{
+    const double *ax = e->values[AXIS].v;
+    if (ax[0] == 0 && ax[1] == 0 && ax[2] == 0) {
+        *param = AXIS;
+        return ta_lower_fail(L, TA_ERR_RANGE, "wood: axis must not be the zero vector");
+    }
+    return 0;
+}
+
 static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uint32_t *out)
 {
     struct ta_ir *ir = L->ir;
@@ -47,8 +57,6 @@ static int lower(struct ta_lower *L, const struct ta_effect *e, uint32_t in, uin
     int k;
     for (k = 0; k < 3; k++)
         m = fabs(ax[k]) > m ? fabs(ax[k]) : m;
-    if (!(m > 0))
-        return ta_lower_fail(L, TA_ERR_RANGE, "wood: axis must not be the zero vector");
     /* scale by the largest component first: no overflow or underflow */
     for (k = 0; k < 3; k++)
         a[k] = ax[k] / m;
@@ -95,4 +103,5 @@ const struct ta_effect_def ta_effect_wood = {
         .params = params,
     },
     .lower = lower,
+    .check = check,
 };

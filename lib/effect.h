@@ -21,9 +21,19 @@ struct ta_effect;
 typedef int (*ta_lower_fn)(struct ta_lower *L, const struct ta_effect *e, uint32_t in,
                            uint32_t *out);
 
+/* Check hook: what a per-parameter range cannot say, on the parameters
+ * together (remap's lo below hi, palettes of one size, a bound evolve in a
+ * looping scene). Returns 0, or a negative error made with ta_lower_fail
+ * and *param set to the index of the parameter at fault (-1: the effect as
+ * a whole). L->ir is NULL: the loader runs it on each effect as it is read,
+ * so that the error names the effect's place in the file, and
+ * ta_prog_create runs it before lowering (lower then assumes it passed). */
+typedef int (*ta_check_fn)(struct ta_lower *L, const struct ta_effect *e, int *param);
+
 struct ta_effect_def {
     struct ta_effect_info info;
     ta_lower_fn lower;
+    ta_check_fn check; /* NULL: nothing to check */
 };
 
 /* One parameter value of an instance. */
@@ -118,5 +128,14 @@ uint32_t ta_lower_fractal(struct ta_lower *L, uint32_t q, uint32_t w, int wp, do
                           uint32_t lacunarity, uint32_t gain, int32_t seed, int flags);
 
 int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...) TA_PRINTF(3, 4);
+
+/* Runs e's check hook (if any) for a scene that loops (loop 1) or not; on
+ * failure err holds the message, log (may be NULL) has it logged and
+ * *param (may be NULL) names the parameter at fault (an index, or -1). */
+int ta_effect_check(const struct ta_effect *e, int loop, struct ta_error *err,
+                    const struct ta_logger *log, int *param);
+/* The shared check of an evolve parameter (ta_lower_evolve): in a looping
+ * scene it must not be bound to time. */
+int ta_check_evolve(struct ta_lower *L, const struct ta_effect *e, size_t evolve_idx, int *param);
 
 #endif /* TA_EFFECT_H */

@@ -61,7 +61,11 @@
  *
  * Rejected: unknown keys anywhere (with the closest known key suggested),
  * duplicate keys, YAML aliases and tags, more than one document, an empty
- * file, files larger than TA_MAX_SCENE_FILE bytes.
+ * file, files larger than TA_MAX_SCENE_FILE bytes; parameters that do not
+ * go together (each effect's check hook, effect.h: remap's lo above hi,
+ * palettes of different sizes...), at the parameter at fault; and a scene
+ * with no base texture. These would otherwise fail only at ta_prog_create,
+ * with no place in the file.
  *
  * libfyaml notes (0.7.12): there is no fy_node_get_start_mark, so node
  * positions come from fy_token_start_mark of the scalar token, and for
@@ -85,6 +89,7 @@
 
 #include "texanim/loader.h"
 #include "texanim/spline.h"
+#include "effect.h"
 #include "fy_util.h"
 #include "internal.h"
 
@@ -105,6 +110,7 @@ struct ld {
     size_t len;
     struct fy_diag *diag;
     ta_scene *scene;
+    int loop;             /* the scene loops (the effects' checks depend on it) */
     char diag_text[256];  /* the last text libfyaml wanted to print */
     /* the effects' ids and the exposed parameters' names so far */
     char ids[LD_MAXIDS][LD_IDLEN + 1];
@@ -924,6 +930,7 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
     struct names effects = { effect_at, NULL, ta_effect_count() };
     const struct ta_effect_info *info;
     struct fy_node *namen, *params = NULL, *seen[LD_MAXKEYS] = { NULL };
+    struct fy_node *vals[LD_MAXKEYS] = { NULL };
     struct fy_node_pair *pr;
     struct ta_error lerr;
     struct names pn;
@@ -990,7 +997,7 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
     if ((r = ta_scene_add(L->scene, info->name, &e, &lerr)) < 0)
         return fail(L, r, namen, NULL, "%s", lerr.msg);
     if (is_empty(params))
-        return 0;
+        goto check;
     snprintf(w, sizeof(w), "parameters of %s", info->name);
     if ((r = need_map(L, params, namen, w)) < 0)
         return r;
@@ -1015,13 +1022,24 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
         }
         if ((i = match_key(L, kn, info->name, &pn, seen)) < 0)
             return i;
-        if ((r = set_param(L, e, &info->params[i], fy_node_pair_value(pr), kn)) < 0)
+        vals[i] = fy_node_pair_value(pr);
+        if ((r = set_param(L, e, &info->params[i], vals[i], kn)) < 0)
             return r;
     }
     if (idn && (r = load_id(L, idn, info->name, id)) < 0)
         return r;
-    if (expn)
-        return load_expose(L, e, info, expn, expk, idn ? id : info->name);
+    if (expn && (r = load_expose(L, e, info, expn, expk, idn ? id : info->name)) < 0)
+        return r;
+check:
+    /* What the parameters' ranges cannot say (remap's lo below hi, palettes
+     * of one size...), here rather than at ta_prog_create, so that the
+     * message has a place: the parameter at fault, or the effect's name when
+     * it was not given. */
+    memset(&lerr, 0, sizeof(lerr));
+    if ((r = ta_effect_check(e, L->loop, &lerr, NULL, &i)) < 0)
+        return fail(L, r, i >= 0 && (size_t)i < info->nparams ? vals[i] : NULL,
+                    i >= 0 && (size_t)i < info->nparams && seen[i] ? seen[i] : namen, "%s",
+                    lerr.msg);
     return 0;
 }
 
@@ -1225,11 +1243,18 @@ static int load_root(struct ld *L, struct fy_node *root)
     if ((r = ta_scene_set_settings(L->scene, &st, &lerr)) < 0)
         return fail(L, r, root, NULL, "%s", lerr.msg);
 
+    L->loop = st.loop;
     if ((r = load_section(L, val[K_MOTIONS], TA_EFFECT_MOTION)) < 0 ||
         (r = load_section(L, val[K_BASE], TA_EFFECT_BASE)) < 0 ||
         (r = load_section(L, val[K_SHAPES], TA_EFFECT_SHAPE)) < 0 ||
         (r = load_section(L, val[K_COLOR], TA_EFFECT_COLOR)) < 0)
         return r;
+    /* ta_prog_create needs a base texture: say so here, at the empty base
+     * section (its key) or at the top of the file. */
+    if (!ta_scene_count(L->scene, TA_EFFECT_BASE))
+        return fail(L, TA_ERR_STATE, seen[K_BASE] ? val[K_BASE] : root, seen[K_BASE],
+                    "the scene has no base texture: give at least one under 'base' "
+                    "(e.g. 'base: fbm')");
     return 0;
 }
 

@@ -32,6 +32,36 @@ int ta_lower_fail(struct ta_lower *L, int code, const char *fmt, ...)
     return ta_fail(L->err, L->log, code, "%s", msg);
 }
 
+int ta_effect_check(const struct ta_effect *e, int loop, struct ta_error *err,
+                    const struct ta_logger *log, int *param)
+{
+    struct ta_lower L;
+    int dummy = -1;
+    if (!param)
+        param = &dummy;
+    *param = -1;
+    if (!e)
+        return ta_fail(err, log, TA_ERR_INVAL, "ta_effect_check: NULL effect");
+    if (!e->def->check)
+        return 0;
+    memset(&L, 0, sizeof(L));
+    L.err = err;
+    L.log = log;
+    L.loop = loop;
+    return e->def->check(&L, e, param);
+}
+
+int ta_check_evolve(struct ta_lower *L, const struct ta_effect *e, size_t evolve_idx, int *param)
+{
+    if (!L->loop || !e->values[evolve_idx].bound)
+        return 0;
+    *param = (int)evolve_idx;
+    return ta_lower_fail(L, TA_ERR_UNSUPPORTED,
+                         "%s: %s cannot be bound to time in a looping scene "
+                         "(it sets the period of the noise in w)",
+                         e->def->info.name, e->def->info.params[evolve_idx].key);
+}
+
 double ta_effect_value(const struct ta_effect *e, size_t idx)
 {
     return e->values[idx].v[0];
@@ -184,11 +214,10 @@ int ta_lower_evolve(struct ta_lower *L, const struct ta_effect *e, size_t evolve
         *w = ta_ir_op2(L->ir, TA_OP_MUL, ta_lower_param(L, e, evolve_idx), ta_lower_ntime(L));
         return 1;
     }
-    if (pv->bound)
-        return ta_lower_fail(L, TA_ERR_UNSUPPORTED,
-                             "%s: %s cannot be bound to time in a looping scene "
-                             "(it sets the period of the noise in w)",
-                             e->def->info.name, e->def->info.params[evolve_idx].key);
+    if (pv->bound) {
+        int param;
+        return ta_check_evolve(L, e, evolve_idx, &param); /* (ta_prog_create checked it) */
+    }
     r = floor(pv->v[0] + 0.5);
     if (r < 1)
         r = 1;
@@ -433,7 +462,7 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     const struct ta_logger *log = pp ? &pp->log : NULL;
     uint32_t pt, val, col;
     size_t i;
-    int r;
+    int r, k;
     if (!out)
         return ta_fail(err, log, TA_ERR_INVAL, "ta_prog_create: NULL output pointer");
     *out = NULL;
@@ -457,6 +486,12 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     L.loop = p->settings.loop;
     L.prog = p;
     L.pixel = pp && pp->detail == TA_DETAIL_FOOTPRINT ? footprint(&p->settings) : 0;
+    /* Every effect's check first: lowering assumes they passed. */
+    for (k = 0; k < TA_EFFECT_KIND_COUNT; k++)
+        for (i = 0; i < ta_scene_count(s, (enum ta_effect_kind)k); i++)
+            if ((r = ta_effect_check(ta_scene_get(s, (enum ta_effect_kind)k, i), L.loop, err, log,
+                                     NULL)) < 0)
+                goto fail;
     pt = ta_ir_op(&ir, TA_OP_P, NULL, 0, 0, 0);
     for (i = 0; i < ta_scene_count(s, TA_EFFECT_MOTION); i++) {
         const struct ta_effect *m = ta_scene_get(s, TA_EFFECT_MOTION, i);

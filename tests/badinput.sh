@@ -96,9 +96,17 @@ scene "empty file" "$D/empty.yaml" 1 "empty scene file" 1:1
 scene "binary garbage" "$D/binary-garbage.bin" 1 "not text: a NUL byte" 1:8
 scene "non-UTF-8 key" "$D/non-utf8-key.yaml" 1 "not UTF-8 text: byte 0xe9" 3:13
 scene "non-UTF-8 effect name" "$D/non-utf8-name.yaml" 1 "not UTF-8 text: byte 0xff" 3:6
-# Valid YAML that fails when lowered: no position, the file named.
-scene "lowering error" "$D/lowering.yaml" 1 \
-    "lowering.yaml: palettes.functions holds 1 time functions"
+# Valid YAML whose parameters do not go together (the effects' checks, which
+# ta_prog_create runs too): reported at the parameter at fault.
+scene "list not one per colour" "$D/lowering.yaml" 1 \
+    "palettes.functions holds 1 time functions" 6:16
+scene "remap with lo above hi" "$D/remap-order.yaml" 1 "remap: lo must be below hi" 4:26
+scene "palettes of different sizes" "$D/palette-sizes.yaml" 1 \
+    "palettes.palette2 has 2 colours but palette1 has 3" 6:15
+scene "no base texture" "$D/no-base.yaml" 1 "the scene has no base texture" 1:1
+scene "bound evolve in a loop" "$D/evolve-loop.yaml" 1 \
+    "fbm: evolve cannot be bound to time in a looping scene" 4:19
+scene "zero wood axis" "$D/wood-axis.yaml" 1 "wood: axis must not be the zero vector" 3:18
 # Over the 1 MiB limit (made here, not stored): no position.
 {
     echo "texanim: 1"

@@ -323,15 +323,15 @@ static void test_file_equals_c_api(void **state)
 static void test_variants(void **state)
 {
     static const char *const ok[] = {
-        "texanim: 1\n",
-        "texanim: 1.0\nframes: 1\nsize: [1, 1]\n",
+        "texanim: 1\nbase: fbm\n",
+        "texanim: 1.0\nframes: 1\nsize: [1, 1]\nbase: noise\n",
         "texanim: 1\nbase: fbm\ncolor: palette\n",
         "texanim: 1\nbase: {fbm: {scale: 2}}\n",
         "texanim: 1\nbase:\n  - fbm:\n  - 'fbm': {}\nmotions: []\nshapes:\n",
         "texanim: 1\nbase: [{fbm: {\"scale\": 0x10, weight: -1e-1}}]\n",
-        "texanim: 1\nloop: 0\ncamera: {lit: 1, type: \"plane\"}\n",
-        "%YAML 1.2\n---\ntexanim: 1\n...\n",
-        "texanim: 1\nframes: &unused 3\n", /* anchors alone are harmless */
+        "texanim: 1\nloop: 0\ncamera: {lit: 1, type: \"plane\"}\nbase: fbm\n",
+        "%YAML 1.2\n---\ntexanim: 1\nbase: fbm\n...\n",
+        "texanim: 1\nframes: &unused 3\nbase: fbm\n", /* anchors alone are harmless */
     };
     struct ta_error err;
     ta_scene *s = NULL;
@@ -355,7 +355,7 @@ static void test_variants(void **state)
     ta_scene_destroy(&s);
     /* the text need not be NUL-terminated: only len bytes are read */
     {
-        const char text[] = "texanim: 1\nframes: 5!!!!";
+        const char text[] = "texanim: 1\nbase: fbm\nframes: 5!!!!";
         struct ta_scene_settings st;
         assert_int_equal(ta_scene_load_string(&s, text, strlen(text) - 4, "n.yaml", NULL, &err), 0);
         assert_int_equal(ta_scene_get_settings(s, &st), 0);
@@ -454,12 +454,13 @@ static void param_both(const struct ta_param_def *pd, int bind, char *buf, size_
         break;
     }
     case TA_PARAM_FLOATS: {
-        double list[3];
+        /* one per colour: the lists that go with a palette (palettes.weights,
+         * hermite.tangents) must match its 2 colours (the COLORS case) */
+        double list[2];
         list[0] = pick_value(pd);
         list[1] = pd->min;
-        list[2] = pd->max > 100 ? 100 : pd->max;
-        append(buf, size, o, "[%.17g, %.17g, %.17g]", list[0], list[1], list[2]);
-        assert_int_equal(ta_effect_set_floats(e, pd->key, 3, list, &err), 0);
+        append(buf, size, o, "[%.17g, %.17g]", list[0], list[1]);
+        assert_int_equal(ta_effect_set_floats(e, pd->key, 2, list, &err), 0);
         break;
     }
     case TA_PARAM_TIMEFN: {
@@ -545,6 +546,17 @@ static void test_every_parameter(void **state)
             }
             append(buf, 65536, &o, "}\n");
             ra = ta_scene_load_string(&a, buf, o, "every.yaml", NULL, &err);
+            if (ra != 0 && err.line > 0 && ra == TA_ERR_RANGE) {
+                /* A combination the effect's check refuses (remap with lo
+                 * = hi): the loader says so at a place, ta_prog_create on
+                 * the same scene built through the C API the same words. */
+                struct ta_error perr;
+                ta_prog *p = NULL;
+                assert_int_equal(ta_prog_create(&p, b, NULL, &perr), ra);
+                assert_string_equal(perr.msg, err.msg);
+                ta_scene_destroy(&b);
+                continue;
+            }
             if (ra != 0)
                 print_error("%s\n%s:%d:%d: %s\n", buf, err.file, err.line, err.col, err.msg);
             assert_int_equal(ra, 0);
@@ -962,8 +974,8 @@ static void test_err_files(void **state)
     /* too large: checked before parsing, for files and strings */
     big = malloc((size_t)TA_MAX_SCENE_FILE + 2);
     assert_non_null(big);
-    memcpy(big, "texanim: 1\n", 11);
-    memset(big + 11, '#', (size_t)TA_MAX_SCENE_FILE - 11);
+    memcpy(big, "texanim: 1\nbase: fbm\n", 21);
+    memset(big + 21, '#', (size_t)TA_MAX_SCENE_FILE - 21);
     big[TA_MAX_SCENE_FILE] = '\n'; /* TA_MAX_SCENE_FILE + 1 bytes */
     params_with_log(&sp, &lb);
     r = load_temp(big, (size_t)TA_MAX_SCENE_FILE + 1, path, &s, &sp, &err);
@@ -983,6 +995,46 @@ static void test_err_files(void **state)
     free(big);
     assert_int_equal(r, 0);
     ta_scene_destroy(&s);
+}
+
+/* Parameters that do not go together (each effect's check hook), and a
+ * scene with no base texture: reported by the loader at the parameter at
+ * fault (the effect's name when it was left at its default), not later by
+ * ta_prog_create without a place. */
+static void test_err_checks(void **state)
+{
+    (void)state;
+    check_error("texanim: 1\nbase: fbm\nshapes:\n  - remap: {lo: 0.8, hi: 0.2}\n",
+                TA_ERR_RANGE, 4, 26, "remap: lo must be below hi at every time");
+    /* bound: lo 0..1 and hi 0.5 cross */
+    check_error("texanim: 1\nbase: fbm\nshapes:\n  - remap:\n      lo: {a: 0, b: 1}\n"
+                "      hi: 0.5\n", TA_ERR_RANGE, 6, 11, "(lo 0..1, hi 0.5..0.5)");
+    /* hi left at its default (1): the effect's name */
+    check_error("texanim: 1\nbase: fbm\nshapes: {remap: {lo: 2}}\n", TA_ERR_RANGE, 3, 10,
+                "remap: lo must be below hi");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  palettes:\n"
+                "    palette1: [[0, 0, 0], [1, 1, 1]]\n    palette2: [[1, 0, 0]]\n",
+                TA_ERR_RANGE, 6, 15, "palettes.palette2 has 1 colours but palette1 has 2");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  palettes:\n"
+                "    palette4: [[0, 0, 0], [1, 1, 1]]\n", TA_ERR_RANGE, 5, 15,
+                "palette4 is set but palette3 is empty");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  palettes: {weights: [1, 0.5, 0]}\n",
+                TA_ERR_RANGE, 4, 23, "palettes.weights holds 3 numbers");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  palettes:\n    functions:\n      - identity\n"
+                "      - {kind: piecewise, points: [[0, 0], [0.5, 1], [1, 0]]}\n",
+                TA_ERR_RANGE, 6, 7, "palettes.functions[1]: the time function of knot 1 must");
+    check_error("texanim: 1\nbase:\n  - wood: {axis: [0, 0, 0]}\n", TA_ERR_RANGE, 3, 18,
+                "wood: axis must not be the zero vector");
+    check_error("texanim: 1\nloop: true\nbase:\n  - turbulence: {evolve: {a: 1, b: 1}}\n",
+                TA_ERR_UNSUPPORTED, 4, 26, "turbulence: evolve cannot be bound to time");
+    /* the same evolve is fine when the scene does not loop */
+    check_error("texanim: 1\nbase:\n  - turbulence: {evolve: {a: 1, b: 1}}\nshapes: {remap: {lo: 3}}\n",
+                TA_ERR_RANGE, 4, 10, "remap: lo must be below hi");
+    /* no base texture: at the top, or at an empty base section */
+    check_error("texanim: 1\nframes: 3\n", TA_ERR_STATE, 1, 1, "the scene has no base texture");
+    check_error("texanim: 1\nbase: []\n", TA_ERR_STATE, 2, 7, "the scene has no base texture");
+    check_error("texanim: 1\nbase:\ncolor: palette\n", TA_ERR_STATE, 2, 1,
+                "the scene has no base texture");
 }
 
 static void test_bad_arguments(void **state)
@@ -1025,6 +1077,7 @@ int main(void)
         cmocka_unit_test(test_err_enum),
         cmocka_unit_test(test_err_alias),
         cmocka_unit_test(test_err_files),
+        cmocka_unit_test(test_err_checks),
         cmocka_unit_test(test_bad_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

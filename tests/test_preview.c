@@ -610,7 +610,7 @@ static void check_edit(int rc, const struct ye_result *r, const char *want, int 
  * that is one effect, a new section. */
 static void test_yedit_effects(void **state)
 {
-    static const char flow[] = "texanim: 1\nshapes: [power, {scale: {factor: 2}}]  # two\n";
+    static const char flow[] = "texanim: 1\nbase: fbm\nshapes: [power, {scale: {factor: 2}}]  # two\n";
     struct ye_result r;
     char err[256], *want;
     (void)state;
@@ -640,12 +640,12 @@ static void test_yedit_effects(void **state)
                              sizeof(err)), &r, want, 0, err);
     free(want);
     check_edit(ye_add_effect(flow, strlen(flow), "shapes", "{remap: {}}", &r, err, sizeof(err)),
-               &r, "texanim: 1\nshapes: [power, {scale: {factor: 2}}, {remap: {}}]  # two\n", 0,
+               &r, "texanim: 1\nbase: fbm\nshapes: [power, {scale: {factor: 2}}, {remap: {}}]  # two\n", 0,
                err);
     check_edit(ye_remove_effect(flow, strlen(flow), "shapes", 1, &r, err, sizeof(err)), &r,
-               "texanim: 1\nshapes: [{scale: {factor: 2}}]  # two\n", 0, err);
+               "texanim: 1\nbase: fbm\nshapes: [{scale: {factor: 2}}]  # two\n", 0, err);
     check_edit(ye_remove_effect(flow, strlen(flow), "shapes", 2, &r, err, sizeof(err)), &r,
-               "texanim: 1\nshapes: [power]  # two\n", 0, err);
+               "texanim: 1\nbase: fbm\nshapes: [power]  # two\n", 0, err);
     assert_int_equal(ye_remove_effect(flow, strlen(flow), "shapes", 3, &r, err, sizeof(err)), -1);
 }
 

@@ -1,0 +1,4 @@
+texanim: 1
+loop: true
+base:
+  - fbm: {evolve: {a: 1, b: 2}}

@@ -1,0 +1,3 @@
+texanim: 1
+frames: 4
+color: palette

@@ -1,0 +1,3 @@
+texanim: 1
+base:
+  - wood: {axis: [0, 0, 0]}
