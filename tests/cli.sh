@@ -218,6 +218,9 @@ g_info() {
     done
     that "list shows every preset, with its summary" eq "${missing:-none}" none
     that "10 presets, 10 preset lines" eq "$np $(grep -c '^  ' presets.txt)" "10 10"
+    # each summary one complete sentence: every preset line ends with '.'
+    that "list: every preset summary ends a sentence" eq \
+        "$(grep '^  ' presets.txt | grep -cv '\.$')" 0
     expect "list with an argument" 2 "$T" list extra
 
     # show

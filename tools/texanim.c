@@ -53,11 +53,24 @@ static int cmd_list(int argc, char **argv)
     printf("presets:\n");
     for (i = 0; i < ta_preset_count(); i++) {
         const char *t = ta_preset_text(ta_preset_name(i)), *nl;
-        /* the first comment line, after "# NAME: " */
+        /* The summary: the header comment after "# NAME: " up to the first
+         * line that ends a sentence ('.'), its lines joined, so that a
+         * sentence wrapped over lines is never cut. */
         const char *c = t[0] == '#' ? strchr(t, ':') : NULL;
+        int first = 1;
         c = c ? c + 2 : "";
-        nl = strchr(c, '\n');
-        printf("  %-12s %.*s\n", ta_preset_name(i), nl ? (int)(nl - c) : (int)strlen(c), c);
+        printf("  %-12s ", ta_preset_name(i));
+        for (;;) {
+            size_t n;
+            nl = strchr(c, '\n');
+            n = nl ? (size_t)(nl - c) : strlen(c);
+            printf("%s%.*s", first ? "" : " ", (int)n, c);
+            first = 0;
+            if (!nl || (n && c[n - 1] == '.') || strncmp(nl + 1, "# ", 2))
+                break;
+            c = nl + 3;
+        }
+        printf("\n");
     }
     return CLI_OK;
 }

@@ -1,4 +1,5 @@
-# absorption: the paper's fig. 4. Only the colour palette (10 colours)
+# absorption: the paper's fig. 4: only the palette of 10 colours changes, absorbed into ink.
+# Only the colour palette (10 colours)
 # changes over time: the colours are absorbed one after another, the warm
 # end first, into a dark ink.
 texanim: 1

@@ -1,4 +1,5 @@
-# apple: the paper's fig. 5. Ripening by linear interpolation between
+# apple: the paper's fig. 5: an apple ripening from green through yellow to red.
+# Ripening by linear interpolation between
 # palettes of four colours: green, then yellow, then red.
 texanim: 1
 frames: 16

@@ -1,4 +1,5 @@
-# clouds: fBm evolving in place along a periodic fourth axis, so the
+# clouds: fBm evolving in place along a periodic fourth axis, looping without a seam.
+# FBm evolving in place along a periodic fourth axis, so the
 # animation loops without a seam.
 texanim: 1
 frames: 24

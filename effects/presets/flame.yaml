@@ -1,4 +1,5 @@
-# flame: the paper's fig. 1. A flame texture whose points move along a
+# flame: the paper's fig. 1: a flame whose tongues rise along a vertical cycloid.
+# A flame texture whose points move along a
 # vertical cycloid (three periods, as in the paper's sample) with a
 # turbulent perturbation, so the tongues rise and flicker.
 texanim: 1

@@ -1,4 +1,5 @@
-# lava: slow, glowing turbulence crossed by a dark crust, flowing along a
+# lava: slow, glowing turbulence under a dark crust, flowing and churning.
+# Slow, glowing turbulence crossed by a dark crust, flowing along a
 # line and churning in place.
 texanim: 1
 frames: 16

@@ -1,4 +1,5 @@
-# lens: the paper's fig. 2. A circular attractor/repulsor that strengthens
+# lens: the paper's fig. 2: a wide-angle lens that strengthens over marble.
+# A circular attractor/repulsor that strengthens
 # over time (the paper's code: away = P - centre, doubled inside the
 # radius, P2 = P + ntime*away), giving a wide-angle objective effect on a
 # marble texture.

@@ -1,4 +1,5 @@
-# planet: the paper's fig. 3. A fractal terrain whose amplitude multiplier
+# planet: the paper's fig. 3: a fractal planet whose coastlines reshape.
+# A fractal terrain whose amplitude multiplier
 # (the gain per octave) grows as 0.5 + 0.2*ntime, so coastlines reshape and
 # islands appear, while the altitude is evened out by 1 - ntime^2/2.
 texanim: 1

@@ -1,4 +1,5 @@
-# ripples: caustic-like light on water: sharp bright ridges of turbulence
+# ripples: caustic-like light on water, evolving in place and looping.
+# Caustic-like light on water: sharp bright ridges of turbulence
 # that evolve in place and loop seamlessly.
 texanim: 1
 frames: 24

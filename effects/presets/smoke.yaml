@@ -1,4 +1,5 @@
-# smoke: turbulent smoke rising on a helix: the points spiral down, so the
+# smoke: turbulent smoke rising and twisting on a helix.
+# Turbulent smoke rising on a helix: the points spiral down, so the
 # texture rises and twists; a perturbation breaks the regular path.
 texanim: 1
 frames: 16

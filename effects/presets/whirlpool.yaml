@@ -1,4 +1,5 @@
-# whirlpool: a vortex whose angular speed falls off with the distance from
+# whirlpool: a vortex drawing the water in, fastest near its axis.
+# A vortex whose angular speed falls off with the distance from
 # its axis, drawing the water in.
 texanim: 1
 frames: 16
