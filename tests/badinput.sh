@@ -107,6 +107,8 @@ scene "no base texture" "$D/no-base.yaml" 1 "the scene has no base texture" 1:1
 scene "bound evolve in a loop" "$D/evolve-loop.yaml" 1 \
     "fbm: evolve cannot be bound to time in a looping scene" 4:19
 scene "zero wood axis" "$D/wood-axis.yaml" 1 "wood: axis must not be the zero vector" 3:18
+scene "hermite tangents not one per colour" "$D/hermite-tangents.yaml" 1 \
+    "hermite.tangents holds 3 numbers" 6:15
 # Over the 1 MiB limit (made here, not stored): no position.
 {
     echo "texanim: 1"

@@ -6,11 +6,14 @@
  * leaves *out NULL.
  */
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "test_common.h"
+#include "ir.h"
+#include "prog_int.h"
 
 #include <texanim/texanim.h>
 #include <texanim/loader.h>
@@ -590,6 +593,171 @@ static void test_every_parameter(void **state)
     free(buf);
 }
 
+/* ---- hermite: a tangent per knot, bound to time ---------------------------- */
+
+/* The colour of hermite at value v (clamped to [0,1]) written out: knots
+ * c_k at k/(n-1), segment tangents T_k = s_k (c_hi - c_lo) / (hi - lo)
+ * (one-sided at the ends), s_k the knot's scale at this time. */
+static void hermite_knots_ref(size_t n, const double (*c)[3], const double *s, double v,
+                              double out[3])
+{
+    double u = (v < 0 ? 0 : (v > 1 ? 1 : v)) * (double)(n - 1), t;
+    size_t seg = (size_t)u, e;
+    int ch;
+    if (seg > n - 2)
+        seg = n - 2;
+    t = u - (double)seg;
+    for (ch = 0; ch < 3; ch++) {
+        double T[2];
+        for (e = 0; e < 2; e++) {
+            size_t k = seg + e, lo = k ? k - 1 : 0, hi = k + 1 < n ? k + 1 : n - 1;
+            T[e] = s[k] * (c[hi][ch] - c[lo][ch]) / (double)(hi - lo);
+        }
+        out[ch] = (2 * t * t * t - 3 * t * t + 1) * c[seg][ch] + (t * t * t - 2 * t * t + t) * T[0] +
+                  (-2 * t * t * t + 3 * t * t) * c[seg + 1][ch] + (t * t * t - t * t) * T[1];
+    }
+}
+
+/* Walks the program's IR node by node with the scalar node evaluator (the
+ * IR every backend prints, evaluated apart from the block kernels). */
+static void ir_walk(const struct ta_prog *p, double x, double y, double z, double t,
+                    double rgb[3])
+{
+    const struct ta_ir *ir = &p->ir;
+    double (*val)[3] = calloc(ir->nnodes, sizeof(*val));
+    double argv[TA_SPLINE_MAX_KNOTS + 1][3];
+    size_t i;
+    assert_non_null(val);
+    for (i = 1; i < ir->nnodes; i++) {
+        const struct ta_node *nd = &ir->nodes[i];
+        uint32_t k;
+        if (nd->op == TA_OP_P) {
+            val[i][0] = x;
+            val[i][1] = y;
+            val[i][2] = z;
+            continue;
+        }
+        for (k = 0; k < nd->nargs; k++)
+            memcpy(argv[k], val[ta_ir_args(ir, nd)[k]], sizeof(argv[k]));
+        assert_int_equal(ta_ir_eval_node(ir, nd, (const double (*)[3])argv, t, NULL, val[i]), 0);
+    }
+    memcpy(rgb, val[p->out_color], 3 * sizeof(double));
+    free(val);
+}
+
+/* The paper animates the interpolating function "by changing tangent
+ * vectors in all points": each knot's tangent scale s_k(t) = a_k + (e_k -
+ * a_k) f_k(t), on its own. The colour follows the curve written out at
+ * every time, changes over time only where a knot's scale does, keeps
+ * passing through the colours, equals the IR walked node by node, and is
+ * the one-tension curve when the scales are the tension's. */
+static void test_hermite_tangents(void **state)
+{
+    static const char text[] =
+        "texanim: 1\n"
+        "base: {fbm: {octaves: 0, amplitude: 1}}\n"
+        "color:\n"
+        "  hermite:\n"
+        "    colors: [[0, 0, 0], [0.9, 0.1, 0.2], [0.3, 0.8, 0.1], [1, 1, 0.5]]\n"
+        "    tangents: [1, 0.5, 2, 1]\n"
+        "    tangents_end: [1, 3, 0, 1]\n"
+        "    tangent_functions: [identity, smoothstep, ease-in, identity]\n";
+    static const double c[4][3] = { { 0, 0, 0 }, { 0.9, 0.1, 0.2 }, { 0.3, 0.8, 0.1 },
+                                    { 1, 1, 0.5 } };
+    static const double a[4] = { 1, 0.5, 2, 1 }, e[4] = { 1, 3, 0, 1 };
+    struct ta_timefn f[4];
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_effect *base, *col;
+    int ti, vi, k;
+    (void)state;
+    for (k = 0; k < 4; k++)
+        ta_timefn_default(&f[k]);
+    f[1].kind = TA_TIMEFN_SMOOTHSTEP;
+    f[2].kind = TA_TIMEFN_EASE_IN;
+    assert_int_equal(ta_scene_load_string(&s, text, strlen(text), "h.yaml", NULL, &err), 0);
+    base = ta_scene_get(s, TA_EFFECT_BASE, 0);
+    col = ta_scene_get(s, TA_EFFECT_COLOR, 0);
+    for (vi = 0; vi <= 12; vi++) {
+        /* 0 octaves: the fBm is 0, the term 0.5, the value the weight / 2 */
+        double v = vi / 12.0, first[3] = { 0, 0, 0 };
+        ta_prog *p = NULL;
+        assert_int_equal(ta_effect_set_float(base, "weight", 2 * v, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        assert_int_equal(ta_prog_uses_time(p), 1);
+        for (ti = 0; ti <= 8; ti++) {
+            double t = ti / 8.0, sk[4], ref[3], got[3], walked[3], x = 0.25, y = -0.5, z = 0.125, val;
+            for (k = 0; k < 4; k++)
+                sk[k] = a[k] + (e[k] - a[k]) * ta_timefn_eval(&f[k], t);
+            hermite_knots_ref(4, c, sk, v, ref);
+            assert_int_equal(ta_eval(p, t, 1, &x, &y, &z, &got[0], &got[1], &got[2], &val), 0);
+            for (k = 0; k < 3; k++)
+                assert_near(got[k], ref[k], 1e-14);
+            ir_walk(p, x, y, z, t, walked);
+            assert_memory_equal(walked, got, sizeof(got));
+            if (ti == 0)
+                memcpy(first, got, sizeof(first));
+            /* at a knot the colour is the knot's, whatever the tangents */
+            if (vi % 4 == 0)
+                for (k = 0; k < 3; k++)
+                    assert_near(got[k], c[vi / 4][k], 1e-15);
+        }
+        /* v in (1/3, 1): segments touching the animated knots 1 and 2 change
+         * between ntime 0 and 1; the knots themselves do not */
+        if (vi % 4 != 0) {
+            double last[3], x = 0.25, y = -0.5, z = 0.125, val;
+            assert_int_equal(ta_eval(p, 1, 1, &x, &y, &z, &last[0], &last[1], &last[2], &val), 0);
+            assert_true(fabs(last[0] - first[0]) + fabs(last[1] - first[1]) +
+                        fabs(last[2] - first[2]) > 1e-3);
+        }
+        ta_prog_destroy(&p);
+    }
+    /* tangents all equal to the tension and no change: the one-tension
+     * program, text for text */
+    {
+        static const char one[] = "texanim: 1\nbase: fbm\ncolor:\n  hermite: {colors: "
+                                  "[[0, 0, 0], [0.9, 0.1, 0.2], [1, 1, 0.5]], tension: 0.75}\n";
+        static const char per[] = "texanim: 1\nbase: fbm\ncolor:\n  hermite: {colors: "
+                                  "[[0, 0, 0], [0.9, 0.1, 0.2], [1, 1, 0.5]], tension: 0.75, "
+                                  "tangents: [0.75, 0.75, 0.75]}\n";
+        ta_scene *s1 = NULL, *s2 = NULL;
+        struct ta_text t1, t2;
+        assert_int_equal(ta_scene_load_string(&s1, one, strlen(one), "one.yaml", NULL, &err), 0);
+        assert_int_equal(ta_scene_load_string(&s2, per, strlen(per), "per.yaml", NULL, &err), 0);
+        assert_int_equal(prog_text(s1, &t1), 0);
+        assert_int_equal(prog_text(s2, &t2), 0);
+        assert_true(t1.len > 0);
+        assert_int_equal(t1.len, t2.len);
+        assert_memory_equal(t1.data, t2.data, t1.len);
+        ta_text_free(&t1);
+        ta_text_free(&t2);
+        ta_scene_destroy(&s1);
+        ta_scene_destroy(&s2);
+    }
+    /* every backend prints it (the IR is shared; the op set is unchanged) */
+    {
+        ta_prog *p = NULL;
+        size_t b;
+        assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        for (b = 0; b < ta_emitter_count(); b++) {
+            struct ta_emit_params ep;
+            struct ta_text t;
+            ta_emit_params_default(&ep);
+            ep.backend = ta_emitter_name(b);
+            if (!(ta_emitter_modes(ep.backend) & (1u << TA_EMIT_EXACT)))
+                continue;
+            ep.mode = TA_EMIT_EXACT;
+            if (ta_emit(p, &ep, &t, &err) != 0)
+                print_error("%s: %s\n", ep.backend, err.msg);
+            assert_true(t.len > 0);
+            ta_text_free(&t);
+        }
+        ta_prog_destroy(&p);
+    }
+    (void)col;
+    ta_scene_destroy(&s);
+}
+
 /* ---- errors --------------------------------------------------------------- */
 
 /* Loads `text` as "t.yaml" and checks the error code, location, message,
@@ -1030,6 +1198,13 @@ static void test_err_checks(void **state)
     /* the same evolve is fine when the scene does not loop */
     check_error("texanim: 1\nbase:\n  - turbulence: {evolve: {a: 1, b: 1}}\nshapes: {remap: {lo: 3}}\n",
                 TA_ERR_RANGE, 4, 10, "remap: lo must be below hi");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  hermite: {tangents: [1, 2, 3]}\n",
+                TA_ERR_RANGE, 4, 23, "hermite.tangents holds 3 numbers");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  hermite: {tangents_end: [1, 2]}\n",
+                TA_ERR_RANGE, 4, 27, "tangents_end is set but tangents is empty");
+    check_error("texanim: 1\nbase: fbm\ncolor:\n  hermite: {tangents: [1, 2], "
+                "tangent_functions: [smoothstep, identity]}\n", TA_ERR_RANGE, 4, 50,
+                "tangent_functions is set but tangents_end is empty");
     /* no base texture: at the top, or at an empty base section */
     check_error("texanim: 1\nframes: 3\n", TA_ERR_STATE, 1, 1, "the scene has no base texture");
     check_error("texanim: 1\nbase: []\n", TA_ERR_STATE, 2, 7, "the scene has no base texture");
@@ -1077,6 +1252,7 @@ int main(void)
         cmocka_unit_test(test_err_enum),
         cmocka_unit_test(test_err_alias),
         cmocka_unit_test(test_err_files),
+        cmocka_unit_test(test_hermite_tangents),
         cmocka_unit_test(test_err_checks),
         cmocka_unit_test(test_bad_arguments),
     };
