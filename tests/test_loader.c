@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "test_common.h"
+#include "effect.h"
 #include "ir.h"
 #include "prog_int.h"
 
@@ -758,6 +759,56 @@ static void test_hermite_tangents(void **state)
     ta_scene_destroy(&s);
 }
 
+/* The facts texanim(5) states under "Parameter values" and "Values and
+ * colours": the colour lists' defaults, fbm's bound A for 6 octaves of gain
+ * 0.5, and the two catmull-rom palettes that leave the colours' range. */
+static void test_documented_facts(void **state)
+{
+    static const char *const black_white[][2] = { { "palette", "colors" },
+                                                  { "palettes", "palette1" },
+                                                  { "palettes", "palette2" },
+                                                  { "hermite", "colors" } };
+    static const double p1[4][3] = { { 1, 1, 1 }, { 0, 0, 0 }, { 0, 0, 0 }, { 1, 1, 1 } };
+    static const double p2[3][3] = { { 0, 0, 0 }, { 1, 1, 1 }, { 0.2, 0.2, 0.2 } };
+    struct ta_fractal_params fp;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_effect *e;
+    double o[3], lo = 1, hi = 0;
+    size_t i;
+    int k;
+    (void)state;
+    for (i = 0; i < sizeof(black_white) / sizeof(black_white[0]); i++) {
+        const struct ta_pvalue *v;
+        assert_int_equal(ta_scene_create(&s, NULL), 0);
+        assert_int_equal(ta_scene_add(s, black_white[i][0], &e, &err), 0);
+        v = &e->values[ta_effect_param_index(e->def, black_white[i][1])];
+        assert_int_equal(v->ncolors, 2);
+        for (k = 0; k < 3; k++) {
+            assert_near(v->colors[0][k], 0, 0);
+            assert_near(v->colors[1][k], 1, 0);
+        }
+        if (!strcmp(black_white[i][0], "palettes")) {
+            assert_int_equal(e->values[ta_effect_param_index(e->def, "palette3")].ncolors, 0);
+            assert_int_equal(e->values[ta_effect_param_index(e->def, "palette4")].ncolors, 0);
+        }
+        ta_scene_destroy(&s);
+    }
+    ta_fractal_params_default(&fp);
+    fp.octaves = 6;
+    fp.gain = 0.5;
+    assert_near(ta_fractal_amplitude(&fp), 1.96875, 0);
+    assert_int_equal(ta_palette_eval(TA_PALETTE_CATMULL_ROM, 0.5, 4, p1, o), 0);
+    assert_near(o[0], -0.125, 1e-15);
+    for (k = 0; k <= 1000; k++) {
+        assert_int_equal(ta_palette_eval(TA_PALETTE_CATMULL_ROM, k / 1000.0, 3, p2, o), 0);
+        hi = fmax(hi, o[0]);
+        lo = fmin(lo, o[0]);
+    }
+    assert_near(hi, 1.00115, 5e-6);
+    assert_near(lo, 0, 0);
+}
+
 /* ---- errors --------------------------------------------------------------- */
 
 /* Loads `text` as "t.yaml" and checks the error code, location, message,
@@ -1253,6 +1304,7 @@ int main(void)
         cmocka_unit_test(test_err_alias),
         cmocka_unit_test(test_err_files),
         cmocka_unit_test(test_hermite_tangents),
+        cmocka_unit_test(test_documented_facts),
         cmocka_unit_test(test_err_checks),
         cmocka_unit_test(test_bad_arguments),
     };
