@@ -122,9 +122,27 @@ if simd_x86
   lib_c_args += ['-DTA_HAVE_X86_PATHS']
 endif
 
+# The batched noise kernels (lib/noise_simd_path.c), once per path. No
+# contraction into FMA: the paths must give the reference's bits.
+simd_paths = [['portable', []]]
+if simd_x86
+  simd_paths += [['avx2', ['-mavx2', '-mfma']],
+                 ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl']]]
+endif
+simd_libs = []
+foreach p : simd_paths
+  simd_libs += static_library('noise_' + p[0], 'lib/noise_simd_path.c',
+    include_directories: [inc, lib_inc],
+    c_args: lib_c_args + p[1] + cc.get_supported_arguments('-ffp-contract=off', '-Wno-psabi')
+            + ['-DTA_SIMD_PATH=' + p[0]],
+    gnu_symbol_visibility: 'hidden',
+    pic: true)
+endforeach
+
 libtexanim = library('texanim', lib_sources, presets_c,
   include_directories: [inc, lib_inc],
   c_args: lib_c_args,
+  link_whole: simd_libs,
   dependencies: [m_dep, fyaml_dep],
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),

@@ -6,6 +6,7 @@
 #include "internal.h"
 #include "noise_int.h"
 #include "noise_perm.h"
+#include "noise_simd.h"
 
 /* Gradients: Perlin's improved-noise set indexed by h mod 16 (3-D), and
  * the 32 edge directions of the 4-cube indexed by h mod 32, entry g having
@@ -27,6 +28,63 @@
 #undef REAL
 #undef SFX
 #undef LIT
+
+void ta_noise_split_d(double v, int seedm, int *cell, double *frac)
+{
+    split_d(v, seedm, cell, frac);
+}
+
+void ta_noise_split_f(float v, int seedm, int *cell, float *frac)
+{
+    split_f(v, seedm, cell, frac);
+}
+
+void ta_noise_split_w_d(double v, int seedm, int wp, int *cell, int *cell1, double *frac)
+{
+    split_w_d(v, seedm, wp, cell, cell1, frac);
+}
+
+void ta_noise_split_w_f(float v, int seedm, int wp, int *cell, int *cell1, float *frac)
+{
+    split_w_f(v, seedm, wp, cell, cell1, frac);
+}
+
+static const struct ta_noise_kernels kernels_ref = {
+    snoise3_b_d, snoise3_b_f, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,
+};
+
+const struct ta_noise_kernels *ta_noise_kernels_ref(void)
+{
+    return &kernels_ref;
+}
+
+const struct ta_noise_kernels *ta_noise_kernels_for(enum ta_simd level)
+{
+    if (!ta_simd_supported(level))
+        return NULL;
+    switch (level) {
+    case TA_SIMD_PORTABLE:
+#if defined(__GNUC__)
+        return &ta_noise_kernels_portable;
+#else
+        return &kernels_ref;
+#endif
+#if defined(TA_HAVE_X86_PATHS)
+    case TA_SIMD_AVX2:
+        return &ta_noise_kernels_avx2;
+    case TA_SIMD_AVX512:
+        return &ta_noise_kernels_avx512;
+#endif
+    default:
+        return NULL;
+    }
+}
+
+const struct ta_noise_kernels *ta_noise_kernels(void)
+{
+    /* ta_simd_level() is cached; the lookup is a switch. */
+    return ta_noise_kernels_for(ta_simd_level());
+}
 
 double ta_noise_recentre(double x)
 {
@@ -158,25 +216,25 @@ double ta_turbulence3(double x, double y, double z, const struct ta_fractal_para
 void ta_snoise3_batch(size_t n, const double *x, const double *y, const double *z, int seed,
                       double *out)
 {
-    snoise3_b_d(n, x, y, z, ta_seed_reduce(seed), out);
+    ta_noise_kernels()->snoise3_d(n, x, y, z, ta_seed_reduce(seed), out);
 }
 
 void ta_snoise3f_batch(size_t n, const float *x, const float *y, const float *z, int seed,
                        float *out)
 {
-    snoise3_b_f(n, x, y, z, ta_seed_reduce(seed), out);
+    ta_noise_kernels()->snoise3_f(n, x, y, z, ta_seed_reduce(seed), out);
 }
 
 void ta_snoise4_batch(size_t n, const double *x, const double *y, const double *z,
                       const double *w, int seed, int wperiod, double *out)
 {
-    snoise4_b_d(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
+    ta_noise_kernels()->snoise4_d(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
 }
 
 void ta_snoise4f_batch(size_t n, const float *x, const float *y, const float *z,
                        const float *w, int seed, int wperiod, float *out)
 {
-    snoise4_b_f(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
+    ta_noise_kernels()->snoise4_f(n, x, y, z, w, ta_seed_reduce(seed), wperiod_ok(wperiod), out);
 }
 
 void ta_noise3_batch(size_t n, const double *x, const double *y, const double *z, int seed,
@@ -185,7 +243,7 @@ void ta_noise3_batch(size_t n, const double *x, const double *y, const double *z
     size_t i;
     if (!n || !x || !y || !z || !out)
         return;
-    snoise3_b_d(n, x, y, z, ta_seed_reduce(seed), out);
+    ta_snoise3_batch(n, x, y, z, seed, out);
     for (i = 0; i < n; i++)
         out[i] = 0.5 + 0.5 * out[i];
 }
@@ -196,7 +254,7 @@ void ta_noise3f_batch(size_t n, const float *x, const float *y, const float *z, 
     size_t i;
     if (!n || !x || !y || !z || !out)
         return;
-    snoise3_b_f(n, x, y, z, ta_seed_reduce(seed), out);
+    ta_snoise3f_batch(n, x, y, z, seed, out);
     for (i = 0; i < n; i++)
         out[i] = 0.5f + 0.5f * out[i];
 }
@@ -205,14 +263,16 @@ void ta_fractal_batch(size_t n, const double *x, const double *y, const double *
                       const double *w, int wperiod, double octaves, double lacunarity,
                       double gain, int seed, int turb, double *out)
 {
-    fractal_b_d(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain, seed, turb, out);
+    ta_noise_kernels()->fractal_d(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain,
+                                  seed, turb, out);
 }
 
 void ta_fractalf_batch(size_t n, const float *x, const float *y, const float *z,
                        const float *w, int wperiod, float octaves, float lacunarity,
                        float gain, int seed, int turb, float *out)
 {
-    fractal_b_f(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain, seed, turb, out);
+    ta_noise_kernels()->fractal_f(n, x, y, z, w, wperiod_ok(wperiod), octaves, lacunarity, gain,
+                                  seed, turb, out);
 }
 
 void ta_fbm3_batch(size_t n, const double *x, const double *y, const double *z,
@@ -220,5 +280,5 @@ void ta_fbm3_batch(size_t n, const double *x, const double *y, const double *z,
 {
     if (!n || !x || !y || !z || !out || ta_fractal_params_check(p, NULL) < 0)
         return;
-    fractal_b_d(n, x, y, z, NULL, 289, p->octaves, p->lacunarity, p->gain, p->seed, 0, out);
+    ta_fractal_batch(n, x, y, z, NULL, 289, p->octaves, p->lacunarity, p->gain, p->seed, 0, out);
 }

@@ -1,0 +1,71 @@
+/*
+ * noise_simd_path.c: the batched noise kernels of one SIMD path, built once
+ * per path (meson.build) with TA_SIMD_PATH (portable, avx2, avx512) and
+ * that path's compiler flags, and always with -ffp-contract=off: a fused
+ * multiply-add would round differently from the reference.
+ */
+#include <stdint.h>
+#include <string.h>
+
+#include "noise_int.h"
+#include "noise_simd.h"
+
+#define TA_PCAT2(a, b) a##b
+#define TA_PCAT(a, b) TA_PCAT2(a, b)
+
+#if defined(__GNUC__)
+
+/* The widest vector of the path, in bytes. */
+#if defined(__AVX512F__)
+#define TA_VBYTES 64
+#elif defined(__AVX__)
+#define TA_VBYTES 32
+#else
+#define TA_VBYTES 16
+#endif
+
+#ifndef TA_LANES_D
+#define TA_LANES_D (TA_VBYTES / 4)
+#endif
+
+#define REAL double
+#define RINT int64_t
+#define SFX _d
+#define LIT(x) x
+#define L TA_LANES_D
+#define SPLIT_REF ta_noise_split_d
+#define SPLIT_W_REF ta_noise_split_w_d
+#include "noise_simd_tmpl.h"
+#undef REAL
+#undef RINT
+#undef SFX
+#undef LIT
+#undef L
+#undef SPLIT_REF
+#undef SPLIT_W_REF
+
+#define REAL float
+#define RINT int32_t
+#define SFX _f
+#define LIT(x) x##f
+#define L (TA_VBYTES / 4)
+#define SPLIT_REF ta_noise_split_f
+#define SPLIT_W_REF ta_noise_split_w_f
+#include "noise_simd_tmpl.h"
+#undef REAL
+#undef RINT
+#undef SFX
+#undef LIT
+#undef L
+#undef SPLIT_REF
+#undef SPLIT_W_REF
+
+const struct ta_noise_kernels TA_PCAT(ta_noise_kernels_, TA_SIMD_PATH) = {
+    snoise3_b_d, snoise3_b_f, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,
+};
+
+#else
+/* Without vector extensions noise.c uses the reference as the portable
+ * path. */
+typedef int ta_noise_simd_path_unused;
+#endif
