@@ -30,6 +30,7 @@
 
 #define REAL double
 #define RINT int64_t
+#define RUINT uint64_t
 #define SFX _d
 #define LIT(x) x
 #define L TA_LANES_D
@@ -38,6 +39,7 @@
 #include "noise_simd_tmpl.h"
 #undef REAL
 #undef RINT
+#undef RUINT
 #undef SFX
 #undef LIT
 #undef L
@@ -46,6 +48,7 @@
 
 #define REAL float
 #define RINT int32_t
+#define RUINT uint32_t
 #define SFX _f
 #define LIT(x) x##f
 #define L (TA_VBYTES / 4)
@@ -54,6 +57,7 @@
 #include "noise_simd_tmpl.h"
 #undef REAL
 #undef RINT
+#undef RUINT
 #undef SFX
 #undef LIT
 #undef L

@@ -1,8 +1,8 @@
 /*
  * noise_simd_tmpl.h: the batched noise of noise_tmpl.h in vector lanes
  * (GCC vector extensions), written once for double and once for float.
- * Included by noise_simd_path.c with REAL, RINT (the integer of REAL's
- * width), SFX, LIT(x), L (lanes) and the reference split functions
+ * Included by noise_simd_path.c with REAL, RINT and RUINT (the signed and
+ * unsigned integers of REAL's width), SFX, LIT(x), L (lanes) and the reference split functions
  * SPLIT_REF / SPLIT_W_REF defined.
  *
  * Bit identity with the reference, step by step:
@@ -51,24 +51,52 @@ typedef double VD __attribute__((vector_size(L * 8)));
 typedef int64_t VDI __attribute__((vector_size(L * 8)));
 
 /* Whether every lane of a comparison mask is set. */
-static TA_VINLINE int FN(all_set)(VRI m)
+static TA_VINLINE int FN(all_set)(VHI m)
 {
-    RINT acc = -1;
+    int32_t acc = -1;
     int k;
     for (k = 0; k < L; k++)
         acc &= m[k];
     return acc != 0;
 }
 
-/* The fast split of split() in noise_tmpl.h; returns the mask of the lanes
- * it handled (the others are left to the reference). */
-static TA_VINLINE VRI FN(split_v)(VR v, int seedm, VHI *cell, VR *frac)
+#define SHIFT_SIGN ((int)(8 * sizeof(REAL) - 1))
+
+/* The lanes where a REAL is negative (sign bit set), as a mask: a shift
+ * and a negation instead of a comparison, which GCC splits into scalar
+ * code when REAL vectors are wider than the registers (double on AVX2). */
+static TA_VINLINE VRI FN(neg_mask)(VR v)
 {
-    VRI in = (v > LIT(-2147483000.0)) & (v < LIT(2147483000.0));
-    VR vs = (VR)((VRI)v & in);
-    VHI i = __builtin_convertvector(vs, VHI), c;
-    i += __builtin_convertvector(vs < __builtin_convertvector(i, VR), VHI);
-    *frac = vs - __builtin_convertvector(i, VR);
+    typedef RUINT FN(vru) __attribute__((vector_size(L * sizeof(REAL))));
+    return -(VRI)((FN(vru))v >> SHIFT_SIGN);
+}
+
+/* The fast split of split() in noise_tmpl.h; returns the mask of the lanes
+ * it handled (|v| < 2e9 in float, inside the reference's fast range; the
+ * other lanes are left to the reference).
+ * With i = trunc(v), d = v - i is exact (i is a multiple of ulp(v) within
+ * 1 of v), so v < i exactly when d < 0, which is the sign of d + 0 (that
+ * makes the d = -0 of v = -0 positive, as v < i is false there); then
+ * v - (i - 1) = d + 1 exactly before rounding, so frac = fl(d + 1) is the
+ * reference's v - (REAL)(i - 1). */
+static TA_VINLINE VHI FN(split_fast)(VR v, VR *frac, VHI *ifl)
+{
+    VH vf = __builtin_convertvector(v, VH);
+    VHI in = (vf > -2.0e9f) & (vf < 2.0e9f);
+    VR vs = (VR)((VRI)v & __builtin_convertvector(in, VRI));
+    VHI i = __builtin_convertvector(vs, VHI);
+    VR d = vs - __builtin_convertvector(i, VR);
+    VRI neg = FN(neg_mask)(d + LIT(0.0));
+    i += __builtin_convertvector(neg, VHI);
+    *frac = (VR)(((VRI)(d + LIT(1.0)) & neg) | ((VRI)d & ~neg));
+    *ifl = i;
+    return in;
+}
+
+static TA_VINLINE VHI FN(split_v)(VR v, int seedm, VHI *cell, VR *frac)
+{
+    VHI i, c;
+    VHI in = FN(split_fast)(v, frac, &i);
     c = i % 289;
     c += (c < 0) & 289;
     c += seedm;
@@ -77,7 +105,7 @@ static TA_VINLINE VRI FN(split_v)(VR v, int seedm, VHI *cell, VR *frac)
     return in;
 }
 
-static TA_VINLINE void FN(split_fix)(VR v, VRI in, int seedm, VHI *cell, VR *frac)
+static TA_VINLINE void FN(split_fix)(VR v, VHI in, int seedm, VHI *cell, VR *frac)
 {
     int k;
     for (k = 0; k < L; k++) {
@@ -95,24 +123,23 @@ static TA_VINLINE void FN(split_fix)(VR v, VRI in, int seedm, VHI *cell, VR *fra
  * successor cell. For wp < 289 the remainder comes from a double multiply
  * by 1/wp rounded to the nearest integer: for |i| < 2^31 its error (2^-21)
  * is far below the distance 1/(2 wp) of i / wp to a non-tie half integer,
- * so i - wp q lies in [-wp/2, wp/2] and one conditional + wp is exact. */
-static TA_VINLINE VRI FN(split_wv)(VR v, int seedm, int wp, VHI *cell, VHI *cell1, VR *frac)
+ * so i - wp q lies in [-wp/2, wp/2] (never -0) and one conditional + wp is
+ * exact. */
+static TA_VINLINE VHI FN(split_wv)(VR v, int seedm, int wp, VHI *cell, VHI *cell1, VR *frac)
 {
-    VRI in = (v > LIT(-2147483000.0)) & (v < LIT(2147483000.0));
-    VR vs = (VR)((VRI)v & in);
-    VHI i = __builtin_convertvector(vs, VHI), c, c1;
-    i += __builtin_convertvector(vs < __builtin_convertvector(i, VR), VHI);
-    *frac = vs - __builtin_convertvector(i, VR);
+    VHI i, c, c1;
+    VHI in = FN(split_fast)(v, frac, &i);
     if (wp == 289) {
         c = i % 289;
         c += (c < 0) & 289;
     } else {
+        typedef uint64_t FN(vdu) __attribute__((vector_size(L * 8)));
         const double magic = 6755399441055744.0; /* 1.5 * 2^52 */
         VD di = __builtin_convertvector(i, VD), q, r;
         VD wpv = (VD){ 0 } + (double)wp;
         q = (di * (1.0 / wp) + magic) - magic;
         r = di - q * wpv;
-        r += (VD)((VDI)wpv & (r < 0.0));
+        r += (VD)((VDI)wpv & -(VDI)((FN(vdu))r >> 63));
         c = __builtin_convertvector(r, VHI);
     }
     c += seedm % wp;
@@ -124,8 +151,8 @@ static TA_VINLINE VRI FN(split_wv)(VR v, int seedm, int wp, VHI *cell, VHI *cell
     return in;
 }
 
-static TA_VINLINE void FN(split_w_fix)(VR v, VRI in, int seedm, int wp, VHI *cell, VHI *cell1,
-                                   VR *frac)
+static TA_VINLINE void FN(split_w_fix)(VR v, VHI in, int seedm, int wp, VHI *cell, VHI *cell1,
+                                       VR *frac)
 {
     int k;
     for (k = 0; k < L; k++) {
@@ -265,9 +292,9 @@ static TA_VINLINE VR FN(snoise3_v)(VR x, VR y, VR z, int seedm)
 {
     VHI X, Y, Z;
     VR fx, fy, fz;
-    VRI ix = FN(split_v)(x, seedm, &X, &fx);
-    VRI iy = FN(split_v)(y, seedm, &Y, &fy);
-    VRI iz = FN(split_v)(z, seedm, &Z, &fz);
+    VHI ix = FN(split_v)(x, seedm, &X, &fx);
+    VHI iy = FN(split_v)(y, seedm, &Y, &fy);
+    VHI iz = FN(split_v)(z, seedm, &Z, &fz);
     if (!FN(all_set)(ix & iy & iz)) {
         FN(split_fix)(x, ix, seedm, &X, &fx);
         FN(split_fix)(y, iy, seedm, &Y, &fy);
@@ -280,10 +307,10 @@ static TA_VINLINE VR FN(snoise4_v)(VR x, VR y, VR z, VR w, int seedm, int wp)
 {
     VHI X, Y, Z, W, W1;
     VR fx, fy, fz, fw;
-    VRI ix = FN(split_v)(x, seedm, &X, &fx);
-    VRI iy = FN(split_v)(y, seedm, &Y, &fy);
-    VRI iz = FN(split_v)(z, seedm, &Z, &fz);
-    VRI iw = FN(split_wv)(w, seedm, wp, &W, &W1, &fw);
+    VHI ix = FN(split_v)(x, seedm, &X, &fx);
+    VHI iy = FN(split_v)(y, seedm, &Y, &fy);
+    VHI iz = FN(split_v)(z, seedm, &Z, &fz);
+    VHI iw = FN(split_wv)(w, seedm, wp, &W, &W1, &fw);
     if (!FN(all_set)(ix & iy & iz & iw)) {
         FN(split_fix)(x, ix, seedm, &X, &fx);
         FN(split_fix)(y, iy, seedm, &Y, &fy);
@@ -359,6 +386,7 @@ static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
 #undef TA_NB
 
 #undef ONE_BITS
+#undef SHIFT_SIGN
 #undef SIGN_BITS
 #undef VR
 #undef VRI

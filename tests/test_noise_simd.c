@@ -102,15 +102,22 @@ static void poison(void)
     memset(P.of_simd, 0x5a, sizeof P.of_simd);
 }
 
+/* Failures printed so far (the first few are enough). */
+static int n_printed;
+
 static int check(const char *what, enum ta_simd level, size_t n, int seed, int wp)
 {
     size_t i;
     for (i = 0; i < NMAX; i++) {
+        if (n_printed > 20 && (memcmp(&P.o_ref[i], &P.o_simd[i], sizeof P.o_ref[i]) != 0 ||
+                               memcmp(&P.of_ref[i], &P.of_simd[i], sizeof P.of_ref[i]) != 0))
+            return 1;
         if (memcmp(&P.o_ref[i], &P.o_simd[i], sizeof P.o_ref[i]) != 0) {
             print_error("%s %s n=%zu seed=%d wp=%d: i=%zu (%.17g %.17g %.17g %.17g): "
                         "ref %.17g simd %.17g\n",
                         ta_simd_name(level), what, n, seed, wp, i, P.x[i], P.y[i], P.z[i],
                         P.w[i], P.o_ref[i], P.o_simd[i]);
+            n_printed++;
             return 1;
         }
         if (memcmp(&P.of_ref[i], &P.of_simd[i], sizeof P.of_ref[i]) != 0) {
@@ -119,6 +126,7 @@ static int check(const char *what, enum ta_simd level, size_t n, int seed, int w
                         ta_simd_name(level), what, n, seed, wp, i, (double)P.xf[i],
                         (double)P.yf[i], (double)P.zf[i], (double)P.wf[i],
                         (double)P.of_ref[i], (double)P.of_simd[i]);
+            n_printed++;
             return 1;
         }
     }
