@@ -122,22 +122,21 @@ if simd_x86
   lib_c_args += ['-DTA_HAVE_X86_PATHS']
 endif
 
-# The batched noise kernels (lib/noise_simd_path.c), once per path. No
+# The batched noise kernels (lib/noise_simd_path.c), once per x86 path; the
+# portable path is the scalar reference (faster than 128-bit lanes). No
 # contraction into FMA: the paths must give the reference's bits.
-simd_paths = [['portable', []]]
-if simd_x86
-  simd_paths += [['avx2', ['-mavx2', '-mfma']],
-                 ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl']]]
-endif
 simd_libs = []
-foreach p : simd_paths
-  simd_libs += static_library('noise_' + p[0], 'lib/noise_simd_path.c',
-    include_directories: [inc, lib_inc],
-    c_args: lib_c_args + p[1] + cc.get_supported_arguments('-ffp-contract=off', '-Wno-psabi')
-            + ['-DTA_SIMD_PATH=' + p[0]],
-    gnu_symbol_visibility: 'hidden',
-    pic: true)
-endforeach
+if simd_x86
+  foreach p : [['avx2', ['-mavx2', '-mfma']],
+               ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl']]]
+    simd_libs += static_library('noise_' + p[0], 'lib/noise_simd_path.c',
+      include_directories: [inc, lib_inc],
+      c_args: lib_c_args + p[1] + cc.get_supported_arguments('-ffp-contract=off', '-Wno-psabi')
+              + ['-DTA_SIMD_PATH=' + p[0]],
+      gnu_symbol_visibility: 'hidden',
+      pic: true)
+  endforeach
+endif
 
 libtexanim = library('texanim', lib_sources, presets_c,
   include_directories: [inc, lib_inc],

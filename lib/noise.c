@@ -64,11 +64,8 @@ const struct ta_noise_kernels *ta_noise_kernels_for(enum ta_simd level)
         return NULL;
     switch (level) {
     case TA_SIMD_PORTABLE:
-#if defined(__GNUC__)
-        return &ta_noise_kernels_portable;
-#else
+        /* The scalar code: 128-bit lanes (SSE2) measured slower than it. */
         return &kernels_ref;
-#endif
 #if defined(TA_HAVE_X86_PATHS)
     case TA_SIMD_AVX2:
         return &ta_noise_kernels_avx2;

@@ -1,8 +1,9 @@
 /*
  * noise_simd.h: the batched noise kernels of one SIMD path (lib/cpu.h).
  *
- * lib/noise_simd_path.c is compiled once per path with that path's flags
- * and fills one table; noise.c holds the scalar reference table and picks
+ * lib/noise_simd_path.c is compiled once per x86 vector path (AVX2,
+ * AVX-512) with that path's flags and fills one table; the portable path is
+ * the scalar reference. noise.c holds the reference table and picks
  * the table of ta_simd_level() for the entry points of noise_int.h. Every
  * table gives the bits of the reference (tests/test_noise_simd.c compares
  * them with memcmp).
@@ -49,8 +50,8 @@ void ta_noise_split_f(float v, int seedm, int *cell, float *frac);
 void ta_noise_split_w_d(double v, int seedm, int wp, int *cell, int *cell1, double *frac);
 void ta_noise_split_w_f(float v, int seedm, int wp, int *cell, int *cell1, float *frac);
 
-/* The tables of the paths (noise_simd_path.c, one object per path). */
-extern const struct ta_noise_kernels ta_noise_kernels_portable;
+/* The tables of the vector paths (noise_simd_path.c, one object per
+ * path). */
 #if defined(TA_HAVE_X86_PATHS)
 extern const struct ta_noise_kernels ta_noise_kernels_avx2;
 extern const struct ta_noise_kernels ta_noise_kernels_avx512;

@@ -1,6 +1,6 @@
 /*
  * noise_simd_path.c: the batched noise kernels of one SIMD path, built once
- * per path (meson.build) with TA_SIMD_PATH (portable, avx2, avx512) and
+ * per x86 vector path (meson.build) with TA_SIMD_PATH (avx2, avx512) and
  * that path's compiler flags, and always with -ffp-contract=off: a fused
  * multiply-add would round differently from the reference.
  */
@@ -12,8 +12,6 @@
 
 #define TA_PCAT2(a, b) a##b
 #define TA_PCAT(a, b) TA_PCAT2(a, b)
-
-#if defined(__GNUC__)
 
 /* The widest vector of the path, in bytes. */
 #if defined(__AVX512F__)
@@ -67,9 +65,3 @@
 const struct ta_noise_kernels TA_PCAT(ta_noise_kernels_, TA_SIMD_PATH) = {
     snoise3_b_d, snoise3_b_f, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,
 };
-
-#else
-/* Without vector extensions noise.c uses the reference as the portable
- * path. */
-typedef int ta_noise_simd_path_unused;
-#endif
