@@ -34,6 +34,9 @@
 #define L TA_LANES_D
 #define SPLIT_REF ta_noise_split_d
 #define SPLIT_W_REF ta_noise_split_w_d
+/* (a seed in 0..288 and a period in 1..289 pass through unchanged) */
+#define SNOISE3_REF ta_snoise3
+#define SNOISE4_REF ta_snoise4
 #include "noise_simd_tmpl.h"
 #undef REAL
 #undef RINT
@@ -43,6 +46,8 @@
 #undef L
 #undef SPLIT_REF
 #undef SPLIT_W_REF
+#undef SNOISE3_REF
+#undef SNOISE4_REF
 
 #define REAL float
 #define RINT int32_t
@@ -52,6 +57,8 @@
 #define L (TA_VBYTES / 4)
 #define SPLIT_REF ta_noise_split_f
 #define SPLIT_W_REF ta_noise_split_w_f
+#define SNOISE3_REF ta_snoise3f
+#define SNOISE4_REF ta_snoise4f
 #include "noise_simd_tmpl.h"
 #undef REAL
 #undef RINT
@@ -61,6 +68,8 @@
 #undef L
 #undef SPLIT_REF
 #undef SPLIT_W_REF
+#undef SNOISE3_REF
+#undef SNOISE4_REF
 
 const struct ta_noise_kernels TA_PCAT(ta_noise_kernels_, TA_SIMD_PATH) = {
     snoise3_b_d, snoise3_b_f, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,

@@ -2,13 +2,14 @@
  * noise_simd_tmpl.h: the batched noise of noise_tmpl.h in vector lanes
  * (GCC vector extensions), written once for double and once for float.
  * Included by noise_simd_path.c with REAL, RINT and RUINT (the signed and
- * unsigned integers of REAL's width), SFX, LIT(x), L (lanes) and the reference split functions
- * SPLIT_REF / SPLIT_W_REF defined.
+ * unsigned integers of REAL's width), SFX, LIT(x), L (lanes), the reference
+ * split functions SPLIT_REF / SPLIT_W_REF and the reference one-point
+ * noises SNOISE3_REF / SNOISE4_REF defined.
  *
  * Bit identity with the reference, step by step:
  * - split: the same truncation, floor correction and i % 289 per lane;
- *   lanes outside (-2147483000, 2147483000) (huge, infinite, NaN) go to the
- *   reference split itself.
+ *   lanes with |v| >= 2e9 (huge, infinite, NaN) go to the reference split
+ *   itself.
  * - the hash: perm(v) = ((34 v + 10) v) mod 289 computed in float instead of
  *   read from ta_perm578. For v <= 577, (34 v + 10) v <= 11325356 < 2^24, so
  *   the product is exact; q = round(t / 289) from a float multiply is at
@@ -344,7 +345,11 @@ static void FN(snoise3_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
         r = FN(snoise3_v)(vx, vy, vz, seedm);
         memcpy(out + i, &r, sizeof r);
     }
-    if (i < n) {
+    if (i < n && (n - i) * 4 <= L) {
+        /* A few points: one vector pass costs about L reference calls. */
+        for (; i < n; i++)
+            out[i] = SNOISE3_REF(x[i], y[i], z[i], seedm);
+    } else if (i < n) {
         size_t m = n - i;
         VR r = FN(snoise3_v)(FN(load_part)(x + i, m), FN(load_part)(y + i, m),
                              FN(load_part)(z + i, m), seedm);
@@ -367,7 +372,10 @@ static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
         r = FN(snoise4_v)(vx, vy, vz, vw, seedm, wp);
         memcpy(out + i, &r, sizeof r);
     }
-    if (i < n) {
+    if (i < n && (n - i) * 4 <= L) {
+        for (; i < n; i++)
+            out[i] = SNOISE4_REF(x[i], y[i], z[i], w[i], seedm, wp);
+    } else if (i < n) {
         size_t m = n - i;
         VR r = FN(snoise4_v)(FN(load_part)(x + i, m), FN(load_part)(y + i, m),
                              FN(load_part)(z + i, m), FN(load_part)(w + i, m), seedm, wp);
