@@ -19,6 +19,7 @@ unit_tests = {
   'detail': 'test_detail.c',
   'expand': 'test_expand.c',
   'noise_api': 'test_noise_api.c',
+  'noise_simd': 'test_noise_simd.c',
 }
 unit_exes = {}
 foreach name, src : unit_tests
