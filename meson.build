@@ -55,6 +55,7 @@ lib_sources = files(
   'lib/ir.c',
   'lib/lower.c',
   'lib/eval.c',
+  'lib/eval_plan.c',
   'lib/expand.c',
   'lib/bound.c',
   'lib/buf.c',
@@ -122,9 +123,30 @@ if simd_x86
   lib_c_args += ['-DTA_HAVE_X86_PATHS']
 endif
 
+# The evaluator's op kernels and block loop (lib/eval_kern.c), once per
+# path. -ffp-contract=off on every path: no multiply-add is fused that the
+# reference rounds twice, so every path gives the reference's bits.
+eval_kern_args = lib_c_args + ['-ffp-contract=off', '-fno-math-errno', '-fno-trapping-math']
+eval_kern_paths = [['portable', ['-DTA_EVAL_PORTABLE']]]
+if simd_x86
+  eval_kern_paths += [['avx2', ['-mavx2', '-mfma']],
+                      ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl',
+                                  '-mprefer-vector-width=512']]]
+endif
+eval_kern_libs = []
+foreach path : eval_kern_paths
+  eval_kern_libs += static_library('eval_' + path[0], 'lib/eval_kern.c',
+    include_directories: [inc, lib_inc],
+    c_args: eval_kern_args + ['-DTA_EVAL_PATH=' + path[0]] + path[1],
+    dependencies: [fyaml_dep],
+    gnu_symbol_visibility: 'hidden',
+    pic: true)
+endforeach
+
 libtexanim = library('texanim', lib_sources, presets_c,
   include_directories: [inc, lib_inc],
   c_args: lib_c_args,
+  link_whole: eval_kern_libs,
   dependencies: [m_dep, fyaml_dep],
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "effect.h"
+#include "eval_int.h"
 #include "internal.h"
 #include "noise_int.h"
 #include "prog_int.h"
@@ -292,6 +293,7 @@ static void plan_free(struct ta_plan *pl)
     free(pl->slot);
     free(pl->bcast);
     free(pl->bslot);
+    ta_eplan_free(&pl->ev);
     memset(pl, 0, sizeof(*pl));
 }
 
@@ -378,7 +380,7 @@ int ta_prog_plan(struct ta_prog *p)
                 free1[nfree1++] = pl->slot[a];
         }
     }
-    r = 0;
+    r = ta_eplan_build(p);
 fail:
     free(last);
     free(free1);

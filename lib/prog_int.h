@@ -26,6 +26,7 @@ struct ta_plan {
     size_t nbcast;
     int32_t *bslot;     /* per node: first broadcast slot, or -1 */
     size_t nbslots;
+    struct ta_eplan *ev; /* what eval precomputes (lib/eval_int.h) */
 };
 
 struct ta_prog {
