@@ -21,6 +21,9 @@
  * once per block (each as lib/spline.c's eval_core computes them), then
  * per point the clamp, the segment and the cubic, with the same
  * operations in the same order as eval_core, so the same bits. */
+#if defined(__GNUC__)
+__attribute__((noinline)) /* its tables stay out of the block loop's frame */
+#endif
 static void FN(spline_uniform)(int basis, int nch, size_t m, REAL *const *o,
                                const REAL *restrict val, const double *const *kn, uint32_t nk)
 {
@@ -65,6 +68,42 @@ static void FN(spline_uniform)(int basis, int nch, size_t m, REAL *const *o,
             sg = (int)(ok ? fseg : 0);
             r = ((c0[sg] * t + c1[sg]) * t + c2[sg]) * t + c3[sg];
             out[i] = ok ? (REAL)r : (REAL)NAN;
+        }
+    }
+}
+
+/* A spline with varying knots: each point's knots through lib/spline.c. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void FN(spline_varying)(const struct ta_ir *ir, const struct ta_node *n, size_t m,
+                               REAL *const *o, REAL *const (*a)[3], const double *const *u)
+{
+    const uint32_t *args = ta_ir_args(ir, n);
+    double knots[TA_SPLINE_MAX_KNOTS][3], res[3];
+    uint32_t k, nk = n->nargs - 1;
+    size_t i;
+    int c;
+    for (i = 0; i < m; i++) {
+        for (k = 0; k < nk; k++) {
+            const struct ta_node *kn = &ir->nodes[args[k + 1]];
+            for (c = 0; c < 3; c++)
+                knots[k][c] = kn->uniform ? u[k + 1][c]
+                            : (c < (kn->type == TA_T_V ? 3 : 1) ? (double)a[k + 1][c][i] : 0);
+        }
+        if (n->op == TA_OP_SPLINE) {
+            double kf[TA_SPLINE_MAX_KNOTS];
+            for (k = 0; k < nk; k++)
+                kf[k] = knots[k][0];
+            if (ta_spline_eval((enum ta_spline_basis)n->i0, (double)a[0][0][i], nk, kf, res) < 0)
+                res[0] = NAN;
+            o[0][i] = (REAL)res[0];
+        } else {
+            if (ta_spline_eval_color((enum ta_spline_basis)n->i0, (double)a[0][0][i], nk,
+                                     (const double (*)[3])knots, res) < 0)
+                res[0] = res[1] = res[2] = NAN;
+            for (c = 0; c < 3; c++)
+                o[c][i] = (REAL)res[c];
         }
     }
 }
@@ -228,38 +267,15 @@ static void FN(kernel)(const struct ta_ir *ir, const struct ta_node *n, size_t m
     case TA_OP_SPLINE:
     case TA_OP_SPLINEV: {
         /* Knots are uniform in every effect; varying knots are read per point. */
-        double knots[TA_SPLINE_MAX_KNOTS][3], res[3];
-        uint32_t k, nk = n->nargs - 1;
+        uint32_t k;
         int uni = 1;
         for (k = 1; k < n->nargs; k++)
             uni &= ir->nodes[args[k]].uniform;
-        if (uni) {
-            FN(spline_uniform)(n->i0, n->op == TA_OP_SPLINE ? 1 : 3, m, o, a[0][0], u + 1, nk);
-            break;
-        }
-        LOOP {
-            for (k = 0; k < nk; k++) {
-                const struct ta_node *kn = &ir->nodes[args[k + 1]];
-                for (c = 0; c < 3; c++)
-                    knots[k][c] = kn->uniform ? u[k + 1][c]
-                                : (c < (kn->type == TA_T_V ? 3 : 1) ? (double)a[k + 1][c][i] : 0);
-            }
-            if (n->op == TA_OP_SPLINE) {
-                double kf[TA_SPLINE_MAX_KNOTS];
-                for (k = 0; k < nk; k++)
-                    kf[k] = knots[k][0];
-                if (ta_spline_eval((enum ta_spline_basis)n->i0, (double)a[0][0][i], nk, kf,
-                                   res) < 0)
-                    res[0] = NAN;
-                o0[i] = (REAL)res[0];
-            } else {
-                if (ta_spline_eval_color((enum ta_spline_basis)n->i0, (double)a[0][0][i], nk,
-                                         (const double (*)[3])knots, res) < 0)
-                    res[0] = res[1] = res[2] = NAN;
-                for (c = 0; c < 3; c++)
-                    o[c][i] = (REAL)res[c];
-            }
-        }
+        if (uni)
+            FN(spline_uniform)(n->i0, n->op == TA_OP_SPLINE ? 1 : 3, m, o, a[0][0], u + 1,
+                               n->nargs - 1);
+        else
+            FN(spline_varying)(ir, n, m, o, a, u);
         break;
     }
     case TA_OP_CONST: case TA_OP_CONSTV: case TA_OP_P: case TA_OP_NTIME: case TA_OP_PARAM:
@@ -341,6 +357,12 @@ void EV_PATH(CAT(ta_erun, CAT(SFX, _)))(const ECALL *c)
                 REAL v = c->oval[k];
                 for (i = 0; i < m; i++)
                     dst[i] = v;
+            } else if (m < 16) {
+                /* (a call costs more than the copy; forward, so dst == src
+                 * is fine) */
+                const REAL *sp = RESOLVE_SOME(s);
+                for (i = 0; i < m; i++)
+                    dst[i] = sp[i];
             } else {
                 memmove(dst, RESOLVE_SOME(s), m * sizeof(REAL));
             }
