@@ -18,6 +18,7 @@ unit_tests = {
   'fullrun': 'test_fullrun.c',
   'detail': 'test_detail.c',
   'expand': 'test_expand.c',
+  'eval_paths': 'test_eval_paths.c',
 }
 unit_exes = {}
 foreach name, src : unit_tests
