@@ -39,8 +39,8 @@ static int reads_uniform(unsigned op)
 }
 
 /* The source of component c of node v's block. */
-static uint32_t src_of(const struct ta_prog *p, const struct ta_eplan *ep, const int32_t *cbi,
-                       const int32_t *tbi, uint32_t v, int c)
+static uint32_t src_of(const struct ta_prog *p, const int32_t *cbi, const int32_t *tbi, uint32_t v,
+                       int c)
 {
     const struct ta_node *n = &p->ir.nodes[v];
     if (c >= (n->type == TA_T_V ? 3 : 1))
@@ -55,7 +55,6 @@ static uint32_t src_of(const struct ta_prog *p, const struct ta_eplan *ep, const
         return TA_ESRC(TA_ESRC_WORK, (uint32_t)tbi[v] + c);
     if (cbi[v] >= 0)
         return TA_ESRC(TA_ESRC_CONST, (uint32_t)cbi[v] + c);
-    (void)ep;
     return TA_ESRC_NONE;
 }
 
@@ -159,13 +158,13 @@ int ta_eplan_build(struct ta_prog *p)
         in->uni = (uint32_t)reads_uniform(n->op);
         for (a = 0; a < n->nargs; a++)
             for (c = 0; c < 3; c++)
-                ep->src[nsrc++] = src_of(p, ep, cbi, tbi, ta_ir_args(ir, n)[a], c);
+                ep->src[nsrc++] = src_of(p, cbi, tbi, ta_ir_args(ir, n)[a], c);
     }
     for (k = 0; k < 4; k++) {
         ep->out_node[k] = outn[k];
         ep->out_src[k] = ir->nodes[outn[k]].uniform
                              ? TA_ESRC_NONE
-                             : src_of(p, ep, cbi, tbi, outn[k], k < 3 ? (int)k : 0);
+                             : src_of(p, cbi, tbi, outn[k], k < 3 ? (int)k : 0);
     }
     p->plan.ev = ep;
     ep = NULL;
