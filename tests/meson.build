@@ -20,6 +20,7 @@ unit_tests = {
   'expand': 'test_expand.c',
   'noise_api': 'test_noise_api.c',
   'noise_simd': 'test_noise_simd.c',
+  'eval_paths': 'test_eval_paths.c',
 }
 unit_exes = {}
 foreach name, src : unit_tests
