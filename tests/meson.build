@@ -180,8 +180,7 @@ test('man lint', find_program('man-lint.sh'),
 # entry in texanim(3) (the entry format is at the top of man-complete.sh).
 test('man complete', find_program('man-complete.sh'),
   args: [meson.project_source_root() / 'man' / 'texanim.3',
-         meson.project_source_root() / 'include',
-         meson.current_source_dir() / 'man-pending.txt'],
+         meson.project_source_root() / 'include'],
   suite: 'docs')
 test('man example', find_program('man-example.sh'),
   args: [meson.project_source_root() / 'man' / 'texanim.3',
