@@ -103,22 +103,22 @@ static int wperiod_ok(int wp)
 
 double ta_noise3(double x, double y, double z, int seed)
 {
-    return 0.5 + 0.5 * snoise3_s_d(x, y, z, ta_seed_reduce(seed));
+    return 0.5 + 0.5 * snoise3_s_d(x, y, z, seed);
 }
 
 float ta_noise3f(float x, float y, float z, int seed)
 {
-    return 0.5f + 0.5f * snoise3_s_f(x, y, z, ta_seed_reduce(seed));
+    return 0.5f + 0.5f * snoise3_s_f(x, y, z, seed);
 }
 
 double ta_snoise3(double x, double y, double z, int seed)
 {
-    return snoise3_s_d(x, y, z, ta_seed_reduce(seed));
+    return snoise3_s_d(x, y, z, seed);
 }
 
 float ta_snoise3f(float x, float y, float z, int seed)
 {
-    return snoise3_s_f(x, y, z, ta_seed_reduce(seed));
+    return snoise3_s_f(x, y, z, seed);
 }
 
 double ta_snoise4(double x, double y, double z, double w, int seed, int wperiod)

@@ -46,4 +46,29 @@ static const unsigned short ta_perm578[578] = {
     116,  24,
 };
 
+/* The 3-D gradient of hash h (Perlin's improved-noise set indexed by
+ * h mod 16, as in noise_tmpl.h) as integer constant expressions: component
+ * k + 1 of gradient g is packed in bits 2g, 2g + 1 of one word per axis. */
+#define TA_GRAD3_C(word, h) ((int)(((word) >> (2 * ((h) & 15))) & 3u) - 1)
+#define TA_GRAD3_X(h) TA_GRAD3_C(0x46552222u, h)
+#define TA_GRAD3_Y(h) TA_GRAD3_C(0x2222550au, h)
+#define TA_GRAD3_Z(h) TA_GRAD3_C(0x190a0a55u, h)
+
+/* perm(v) as an integer constant expression, for tables built from it. */
+#define TA_PERM(v) ((34 * ((v) % 289) + 10) * ((v) % 289) % 289)
+
+/* Expands E(v) for v = 0..577, so that a table indexed like ta_perm578 can
+ * be written as a constant initialiser: TA_PERM578_LIST(E) with E(v)
+ * giving one element and its comma. */
+#define TA_PL10_(E, b) E((b)) E((b) + 1) E((b) + 2) E((b) + 3) E((b) + 4) \
+    E((b) + 5) E((b) + 6) E((b) + 7) E((b) + 8) E((b) + 9)
+#define TA_PL100_(E, b) TA_PL10_(E, (b)) TA_PL10_(E, (b) + 10) TA_PL10_(E, (b) + 20) \
+    TA_PL10_(E, (b) + 30) TA_PL10_(E, (b) + 40) TA_PL10_(E, (b) + 50) \
+    TA_PL10_(E, (b) + 60) TA_PL10_(E, (b) + 70) TA_PL10_(E, (b) + 80) \
+    TA_PL10_(E, (b) + 90)
+#define TA_PERM578_LIST(E) TA_PL100_(E, 0) TA_PL100_(E, 100) TA_PL100_(E, 200) \
+    TA_PL100_(E, 300) TA_PL100_(E, 400) TA_PL10_(E, 500) TA_PL10_(E, 510) \
+    TA_PL10_(E, 520) TA_PL10_(E, 530) TA_PL10_(E, 540) TA_PL10_(E, 550) \
+    TA_PL10_(E, 560) E(570) E(571) E(572) E(573) E(574) E(575) E(576) E(577)
+
 #endif /* TA_NOISE_PERM_H */

@@ -62,6 +62,16 @@ static const REAL FN(grad4_tab)[32][4] = {
 #undef G4
 };
 
+/* The last hash stage and the gradient lookup in one load: entry v is
+ * grad3_tab[ta_perm578[v] & 15], which takes a dependent load and the index
+ * arithmetic off every corner of the scalar noise. */
+static const REAL FN(pgrad3_tab)[578][4] = {
+#define PG(v) { (REAL)TA_GRAD3_X(TA_PERM(v)), (REAL)TA_GRAD3_Y(TA_PERM(v)), \
+                (REAL)TA_GRAD3_Z(TA_PERM(v)), 0 },
+    TA_PERM578_LIST(PG)
+#undef PG
+};
+
 static inline REAL FN(fade)(REAL t)
 {
     return t * t * t * (t * (t * LIT(6.0) - LIT(15.0)) + LIT(10.0));
@@ -84,22 +94,29 @@ static inline REAL FN(grad4)(int h, REAL x, REAL y, REAL z, REAL w)
     return g[0] * x + g[1] * y + g[2] * z + g[3] * w;
 }
 
-/* The unscaled 3-D sum n from split coordinates. */
-static inline REAL FN(core3)(int X, int Y, int Z, REAL fx, REAL fy, REAL fz)
+static inline REAL FN(gdot3)(const REAL *g, REAL x, REAL y, REAL z)
 {
+    return g[0] * x + g[1] * y + g[2] * z;
+}
+
+/* The unscaled 3-D sum n from split coordinates. */
+static inline REAL FN(core3)(unsigned X, unsigned Y, unsigned Z, REAL fx, REAL fy, REAL fz)
+{
+    /* Unsigned indices: no sign extension before each table address. */
     const unsigned short *P = ta_perm578;
-    int a = P[X], b = P[X + 1];
-    int aa = P[a + Y], ab = P[a + Y + 1], ba = P[b + Y], bb = P[b + Y + 1];
+    const REAL(*G)[4] = FN(pgrad3_tab);
+    unsigned a = P[X], b = P[X + 1];
+    unsigned aa = P[a + Y], ab = P[a + Y + 1], ba = P[b + Y], bb = P[b + Y + 1];
     REAL gx = fx - 1, gy = fy - 1, gz = fz - 1;
     REAL u = FN(fade)(fx), v = FN(fade)(fy), w = FN(fade)(fz);
-    REAL n000 = FN(grad3)(P[aa + Z], fx, fy, fz);
-    REAL n100 = FN(grad3)(P[ba + Z], gx, fy, fz);
-    REAL n010 = FN(grad3)(P[ab + Z], fx, gy, fz);
-    REAL n110 = FN(grad3)(P[bb + Z], gx, gy, fz);
-    REAL n001 = FN(grad3)(P[aa + Z + 1], fx, fy, gz);
-    REAL n101 = FN(grad3)(P[ba + Z + 1], gx, fy, gz);
-    REAL n011 = FN(grad3)(P[ab + Z + 1], fx, gy, gz);
-    REAL n111 = FN(grad3)(P[bb + Z + 1], gx, gy, gz);
+    REAL n000 = FN(gdot3)(G[aa + Z], fx, fy, fz);
+    REAL n100 = FN(gdot3)(G[ba + Z], gx, fy, fz);
+    REAL n010 = FN(gdot3)(G[ab + Z], fx, gy, fz);
+    REAL n110 = FN(gdot3)(G[bb + Z], gx, gy, fz);
+    REAL n001 = FN(gdot3)(G[aa + Z + 1], fx, fy, gz);
+    REAL n101 = FN(gdot3)(G[ba + Z + 1], gx, fy, gz);
+    REAL n011 = FN(gdot3)(G[ab + Z + 1], fx, gy, gz);
+    REAL n111 = FN(gdot3)(G[bb + Z + 1], gx, gy, gz);
     REAL y0 = FN(lerp)(v, FN(lerp)(u, n000, n100), FN(lerp)(u, n010, n110));
     REAL y1 = FN(lerp)(v, FN(lerp)(u, n001, n101), FN(lerp)(u, n011, n111));
     return FN(lerp)(w, y0, y1);
@@ -158,13 +175,38 @@ static inline void FN(split_w)(REAL v, int seedm, int wp, int *cell, int *cell1,
     *cell1 = c + 1 == wp ? 0 : c + 1;
 }
 
-static REAL FN(snoise3_s)(REAL x, REAL y, REAL z, int seedm)
+/* split() for one point per call, with the unreduced seed: the same cell
+ * and fraction in fewer operations. One range test covers |v| < 2^62, where
+ * the 64-bit truncation is exact (beyond 2^31, as beyond 2^24 in float, v is
+ * either an integer or a double whose floor is exact, so this equals the
+ * floor/fmod branch of split()), and one unsigned remainder by a constant
+ * gives (floor(v) + seed) mod 289 = ((floor(v) mod 289) + (seed mod 289))
+ * mod 289: the offset 289 * 2^55 makes the sum positive and stays below
+ * 2^64 for |floor(v) + seed| < 2^62 + 2^31. */
+static inline unsigned FN(split_s)(REAL v, int seed, REAL *frac)
 {
-    int X, Y, Z;
+    long long i;
+    if (fabs((double)v) < 4611686018427387904.0) {
+        i = (long long)v;
+        i -= (v < (REAL)i);
+        *frac = v - (REAL)i;
+    } else if (v == v && v - v == 0) {
+        REAL f = (REAL)floor((double)v);
+        *frac = v - f;
+        i = (long long)fmod((double)f, 289.0);
+    } else {
+        *frac = 0;
+        i = 0;
+    }
+    return (unsigned)(((unsigned long long)(i + seed) + 289ull * (1ull << 55)) % 289u);
+}
+
+static inline REAL FN(snoise3_s)(REAL x, REAL y, REAL z, int seed)
+{
     REAL fx, fy, fz;
-    FN(split)(x, seedm, &X, &fx);
-    FN(split)(y, seedm, &Y, &fy);
-    FN(split)(z, seedm, &Z, &fz);
+    unsigned X = FN(split_s)(x, seed, &fx);
+    unsigned Y = FN(split_s)(y, seed, &fy);
+    unsigned Z = FN(split_s)(z, seed, &fz);
     return LIT(0.96) * FN(core3)(X, Y, Z, fx, fy, fz);
 }
 

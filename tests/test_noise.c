@@ -161,6 +161,71 @@ static void test_perm_table(void **state)
         assert_true(seen[v]);
 }
 
+/* The constant-expression forms of noise_perm.h, from which the scalar
+ * noise builds its combined hash-and-gradient table: every element of the
+ * list, perm and the packed gradient components against the tables. */
+static void test_perm_macros(void **state)
+{
+#define TA_TEST_PV(v) (v),
+    static const int vs[578] = { TA_PERM578_LIST(TA_TEST_PV) };
+#undef TA_TEST_PV
+    int v, h;
+    (void)state;
+    for (v = 0; v < 578; v++) {
+        assert_int_equal(vs[v], v);
+        assert_int_equal(TA_PERM(v), ta_perm578[v]);
+    }
+    for (h = 0; h < 32; h++) {
+        assert_int_equal(TA_GRAD3_X(h), ref_grad3[h & 15][0]);
+        assert_int_equal(TA_GRAD3_Y(h), ref_grad3[h & 15][1]);
+        assert_int_equal(TA_GRAD3_Z(h), ref_grad3[h & 15][2]);
+    }
+}
+
+/* The one-point calls (their own split, the unreduced seed) against the
+ * batched reference on cells far apart, signed zeros, the 2^31 and 2^62
+ * boundaries, non-finite input and extreme seeds. */
+static void test_scalar_matches_batch(void **state)
+{
+    static const double vals[] = {
+        0.0, -0.0, 0.25, -0.25, 1e-300, -1e-300, 0.999999999999, -1e-17, 288.5, 289.0, -289.0,
+        12345.678, -98765.4321, 2147482999.5, 2147483000.5, -2147483000.5, 2147483648.0,
+        -2147483649.25, 4503599627370495.5, -4503599627370497.0, 4611686018427387904.0,
+        -4611686018427387904.0, 4611686018427387903.0 * 0.999, 1e19, -1e19, 1e300, -1e300,
+        INFINITY, -INFINITY, NAN,
+    };
+    static const int seeds[] = { 0, 1, -1, 288, 289, -289, 12345, INT_MAX, INT_MIN };
+    const size_t nv = sizeof vals / sizeof vals[0];
+    size_t i, j, k, s;
+    (void)state;
+    for (s = 0; s < sizeof seeds / sizeof seeds[0]; s++) {
+        for (i = 0; i < nv; i++) {
+            for (j = 0; j < nv; j++) {
+                for (k = 0; k < nv; k += 3) {
+                    double x = vals[i] + 0.37, y = vals[j] - 0.61, z = vals[k] * 0.5;
+                    float xf = (float)x, yf = (float)y, zf = (float)z;
+                    double bd, sd = ta_snoise3(x, y, z, seeds[s]);
+                    float bf, sf = ta_snoise3f(xf, yf, zf, seeds[s]);
+                    double nd = ta_noise3(x, y, z, seeds[s]);
+                    float nf = ta_noise3f(xf, yf, zf, seeds[s]);
+                    ta_snoise3_batch(1, &x, &y, &z, seeds[s], &bd);
+                    ta_snoise3f_batch(1, &xf, &yf, &zf, seeds[s], &bf);
+                    if (memcmp(&sd, &bd, sizeof sd) != 0 || memcmp(&sf, &bf, sizeof sf) != 0) {
+                        print_error("snoise3(%.17g, %.17g, %.17g, %d) = %.17g / %.9g, batch "
+                                    "%.17g / %.9g\n", x, y, z, seeds[s], sd, (double)sf, bd,
+                                    (double)bf);
+                        fail();
+                    }
+                    bd = 0.5 + 0.5 * bd;
+                    bf = 0.5f + 0.5f * bf;
+                    assert_memory_equal(&nd, &bd, sizeof nd);
+                    assert_memory_equal(&nf, &bf, sizeof nf);
+                }
+            }
+        }
+    }
+}
+
 /* ---- 2. the hash in shading-language arithmetic ---- */
 
 /* ((34 v + 10) v) mod 289 as x - 289 floor(x / 289) (or x * (1/289)). */
@@ -1285,6 +1350,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_perm_table),
+        cmocka_unit_test(test_perm_macros),
+        cmocka_unit_test(test_scalar_matches_batch),
         cmocka_unit_test(test_hash_exact_arith),
         cmocka_unit_test(test_range),
         cmocka_unit_test(test_bound),
