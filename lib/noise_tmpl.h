@@ -187,9 +187,15 @@ static inline unsigned FN(split_s)(REAL v, int seed, REAL *frac)
 {
     long long i;
     if (fabs((double)v) < 4611686018427387904.0) {
+        /* The remainder of the truncation starts before the floor test, and
+         * the test then steps the cell back: the hash waits less. */
+        unsigned c;
+        int below;
         i = (long long)v;
-        i -= (v < (REAL)i);
-        *frac = v - (REAL)i;
+        c = (unsigned)(((unsigned long long)(i + seed) + 289ull * (1ull << 55)) % 289u);
+        below = v < (REAL)i;
+        *frac = v - (REAL)(i - below);
+        return below ? (c == 0 ? 288u : c - 1) : c;
     } else if (v == v && v - v == 0) {
         REAL f = (REAL)floor((double)v);
         *frac = v - f;
