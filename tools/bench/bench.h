@@ -86,16 +86,21 @@ enum noise_method {
     M_TA_NOISE3,
     M_TA_NOISE3_BATCH,
     M_TA_NOISE3F_BATCH,
+    M_TA_NOISE4,
     M_PERLIN_NOISE3,
     M_TA_FBM3,
     M_TA_FBM3_BATCH,
+    M_TA_EVAL_FBM,       /* ta_eval of an 8-octave fBm scene, one grid row per call */
+    M_TA_EVALF_FBM,      /* the same through ta_evalf */
     M_PERLIN_FBM3,
+    M_TA_EVAL_N1,        /* one ta_eval call per sample, n = 1, constant program */
     M_COUNT
 };
 
 struct noise_res {
     int n;               /* grid side */
     int reps_done;
+    size_t n1_nodes;     /* IR nodes of the M_TA_EVAL_N1 program */
     /* per block, its fastest time over both passes */
     double best[NOISE_SPACINGS][M_COUNT][NOISE_GRID_MAX / NOISE_BLOCK_ROWS + 1];
     double ns[M_COUNT][NOISE_SPACINGS]; /* ns per sample (bench_noise_report) */

@@ -48,7 +48,8 @@ static void usage(FILE *f, const char *argv0)
             "  --no-glsl    skip the GLSL study (it opens the GL driver)\n"
             "  --only STUDY run one study (exit 77 for glsl without a GL driver):\n"
             "               noise (with the precision study), main,\n"
-            "               octaves, pov, rsl or glsl (no targets are printed)\n"
+            "               octaves, pov, rsl or glsl (no targets are printed,\n"
+            "               but the noise study's)\n"
             "  --help       this text\n",
             argv0, NOISE_GRID_MAX, NOISE_GRID_MAX, NOISE_OCTAVES);
 }
@@ -141,6 +142,12 @@ int ta_bench_main(int argc, char **argv)
 #undef RUN
 
     bench_report(ctx, only != NULL);
+    if (only && !strcmp(only, "noise")) {
+        /* The noise targets need no other study: print them alone too. */
+        printf("== targets\n");
+        bench_noise_targets(ctx);
+        printf("\n");
+    }
     if (ctx->nnotes) {
         printf("== notes\n");
         for (int i = 0; i < ctx->nnotes; i++)

@@ -6,6 +6,25 @@
  * block its fastest run over two passes (the start and the end of the
  * run, so that a spell of load from other processes does not decide it
  * alone). Target 1.
+ *
+ * Rows: the noise one point per call and batched (double, float), the 4-D
+ * noise, the 8-octave fBm scalar and batched, ta_eval and ta_evalf of an
+ * 8-octave fBm scene, and the fixed cost of one ta_eval call (n = 1 on a
+ * constant program, one call per sample).
+ *
+ * The targets are stated against what users would otherwise pick,
+ * FastNoiseLite (FNL, github.com/Auburn/FastNoiseLite, 1.1.1: 3-D Perlin,
+ * frequency 1, and its 8-octave fBm), but FNL is not part of this project,
+ * so the bench measures against perlin_ref and converts each target by the
+ * ratio perlin_ref / FNL measured once, outside the repository, with FNL
+ * fetched separately and timed in one process with perlin_ref on the same
+ * grid (gcc 12 -O3, the 2-core AVX-512 machine of the README figures, min
+ * of 21 passes of thread CPU time):
+ *     perlin_ref_noise3 = 1.41x FNL Perlin 3-D  (20.3 against 14.4 ns)
+ *     perlin_ref_fbm3   = 1.47x FNL 8-octave fBm (175 against 119 ns)
+ * so, e.g., 0.5x FNL is 0.5 / 1.41 = 0.35x perlin_ref_noise3. On another
+ * machine or compiler the ratio can move; the verdicts are only as good as
+ * that calibration.
  */
 #include <math.h>
 #include <stdio.h>
@@ -15,21 +34,71 @@
 #include "bench.h"
 #include "perlin_ref.h"
 
+/* perlin_ref / FNL, measured as said at the top. */
+#define REF_PER_FNL_NOISE 1.41
+#define REF_PER_FNL_FBM 1.47
+/* perlin_ref_noise3's ns per sample in that calibration run: converts the
+ * absolute fixed-cost target into perlin_ref calls. */
+#define REF_NOISE3_NS 20.3
+/* The fixed cost of one ta_eval call, target in ns (on the calibration
+ * machine); judged as REF_N1_TARGET_NS / REF_NOISE3_NS perlin_ref_noise3
+ * calls so that a slower or faster machine moves both alike. */
+#define REF_N1_TARGET_NS 50.0
+/* n = 1 calls per grid point are too many: the fixed-cost row runs this
+ * many calls per grid row. */
+#define N1_CALLS_PER_ROW 64
+
 static const char *const method_name[M_COUNT] = {
     "ta_noise3",
     "ta_noise3_batch",
     "ta_noise3f_batch",
+    "ta_noise4",
     "perlin_noise3",
     "ta_fbm3",
     "ta_fbm3_batch",
+    "ta_eval_fbm8",
+    "ta_evalf_fbm8",
     "perlin_fbm3",
+    "ta_eval_n1",
 };
 
 /* The Perlin method each one is compared with. */
 static const enum noise_method method_base[M_COUNT] = {
-    M_PERLIN_NOISE3, M_PERLIN_NOISE3, M_PERLIN_NOISE3, M_PERLIN_NOISE3,
-    M_PERLIN_FBM3, M_PERLIN_FBM3, M_PERLIN_FBM3,
+    [M_TA_NOISE3] = M_PERLIN_NOISE3,
+    [M_TA_NOISE3_BATCH] = M_PERLIN_NOISE3,
+    [M_TA_NOISE3F_BATCH] = M_PERLIN_NOISE3,
+    [M_TA_NOISE4] = M_PERLIN_NOISE3,
+    [M_PERLIN_NOISE3] = M_PERLIN_NOISE3,
+    [M_TA_FBM3] = M_PERLIN_FBM3,
+    [M_TA_FBM3_BATCH] = M_PERLIN_FBM3,
+    [M_TA_EVAL_FBM] = M_PERLIN_FBM3,
+    [M_TA_EVALF_FBM] = M_PERLIN_FBM3,
+    [M_PERLIN_FBM3] = M_PERLIN_FBM3,
+    [M_TA_EVAL_N1] = M_PERLIN_NOISE3, /* ns per call against ns per perlin_ref sample */
 };
+
+/* The issue's targets as ratios to FNL, each against the FNL method of its
+ * base (Perlin 3-D for the noise rows, 8-octave fBm for the fBm rows);
+ * M_TA_EVAL_N1's is absolute (REF_N1_TARGET_NS). */
+static const struct noise_target {
+    enum noise_method m;
+    double vs_fnl;
+    const char *what;
+} noise_targets[] = {
+    { M_TA_NOISE3, 1.2, "one point per call" },
+    { M_TA_NOISE3_BATCH, 0.5, "batched 3-D" },
+    { M_TA_NOISE3F_BATCH, 0.35, "batched 3-D float" },
+    { M_TA_FBM3_BATCH, 0.5, "batched 8-octave fBm" },
+    { M_TA_EVAL_FBM, 0.55, "ta_eval, 8-octave fBm scene" },
+    { M_TA_EVAL_N1, 0, "ta_eval fixed cost, n = 1" },
+};
+
+/* An 8-octave fBm over the point itself (scale 1: the same lattice cells as
+ * the ta_fbm3 rows), and a scene whose program is a constant (weight 0
+ * folds the texture away) for the fixed cost of a call. */
+static const char fbm_scene[] =
+    "texanim: 1\nbase:\n  - fbm: {scale: 1, octaves: 8, lacunarity: 2, gain: 0.5}\n";
+static const char const_scene[] = "texanim: 1\nbase:\n  - fbm: {weight: 0}\n";
 
 static const double spacing_value[NOISE_SPACINGS] = { 1.0 / 32.0, 1.618 };
 static const char *const spacing_label[NOISE_SPACINGS] = { "1/32", "1.618" };
@@ -38,6 +107,7 @@ static const char *const spacing_kind[NOISE_SPACINGS] = { "coherent", "incoheren
 #define X0 0.123
 #define Y0 0.456
 #define Z0 0.789
+#define W0 0.25
 
 /* Everything one pass of the noise table needs. */
 struct nbench {
@@ -46,9 +116,13 @@ struct nbench {
     struct perlin_ref perlin;
     struct ta_fractal_params fp;
     double xrow[NOISE_GRID_MAX], yrow[NOISE_GRID_MAX], zrow[NOISE_GRID_MAX];
+    double wrow[NOISE_GRID_MAX];
     double out[NOISE_GRID_MAX];
     float xrowf[NOISE_GRID_MAX], yrowf[NOISE_GRID_MAX], zrowf[NOISE_GRID_MAX];
     float outf[NOISE_GRID_MAX];
+    double r[NOISE_GRID_MAX], g[NOISE_GRID_MAX], bl[NOISE_GRID_MAX];
+    float rf[NOISE_GRID_MAX], gf[NOISE_GRID_MAX], blf[NOISE_GRID_MAX];
+    ta_prog *fbm_prog, *const_prog;
 };
 
 static void setup_spacing(struct nbench *b, double s)
@@ -57,6 +131,7 @@ static void setup_spacing(struct nbench *b, double s)
     for (int i = 0; i < b->n; i++) {
         b->xrow[i] = (double)i * s + X0;
         b->zrow[i] = Z0;
+        b->wrow[i] = W0;
         b->xrowf[i] = (float)b->xrow[i];
         b->zrowf[i] = (float)b->zrow[i];
     }
@@ -101,6 +176,13 @@ static double nrun(struct nbench *b, enum noise_method m, int j0, int j1)
                 sum += (double)b->outf[i];
         }
         break;
+    case M_TA_NOISE4:
+        for (int j = j0; j < j1; j++) {
+            double y = (double)j * s + Y0;
+            for (int i = 0; i < n; i++)
+                sum += ta_noise4(b->xrow[i], y, b->zrow[i], b->wrow[i], 0, 0);
+        }
+        break;
     case M_PERLIN_NOISE3:
         for (int j = j0; j < j1; j++) {
             double y = (double)j * s + Y0;
@@ -124,6 +206,37 @@ static double nrun(struct nbench *b, enum noise_method m, int j0, int j1)
             for (int i = 0; i < n; i++)
                 sum += b->out[i];
         }
+        break;
+    case M_TA_EVAL_FBM:
+        /* Colour and value, as a renderer asks for them. */
+        for (int j = j0; j < j1; j++) {
+            double y = (double)j * s + Y0;
+            for (int i = 0; i < n; i++)
+                b->yrow[i] = y;
+            ta_eval(b->fbm_prog, 0.5, (size_t)n, b->xrow, b->yrow, b->zrow, b->r, b->g, b->bl,
+                    b->out);
+            for (int i = 0; i < n; i++)
+                sum += b->out[i] + b->r[i];
+        }
+        break;
+    case M_TA_EVALF_FBM:
+        for (int j = j0; j < j1; j++) {
+            float y = (float)((double)j * s + Y0);
+            for (int i = 0; i < n; i++)
+                b->yrowf[i] = y;
+            ta_evalf(b->fbm_prog, 0.5f, (size_t)n, b->xrowf, b->yrowf, b->zrowf, b->rf, b->gf,
+                     b->blf, b->outf);
+            for (int i = 0; i < n; i++)
+                sum += (double)b->outf[i] + (double)b->rf[i];
+        }
+        break;
+    case M_TA_EVAL_N1:
+        for (int j = j0; j < j1; j++)
+            for (int i = 0; i < N1_CALLS_PER_ROW; i++) {
+                ta_eval(b->const_prog, 0.5, 1, b->xrow + i, b->xrow + j % n, b->zrow, b->r,
+                        b->g, b->bl, b->out);
+                sum += b->out[0];
+            }
         break;
     case M_PERLIN_FBM3:
         for (int j = j0; j < j1; j++) {
@@ -168,6 +281,23 @@ int bench_noise_pass(struct bench *ctx, int first)
         free(b);
         return -1;
     }
+    b->fbm_prog = b->const_prog = NULL;
+    {
+        ta_scene *sc = NULL;
+        int bad = bench_load_text(&sc, fbm_scene, "noise-fbm8", NULL) < 0 ||
+                  !(b->fbm_prog = bench_make_prog(sc, TA_DETAIL_FULL, "noise-fbm8"));
+        ta_scene_destroy(&sc);
+        bad = bad || bench_load_text(&sc, const_scene, "noise-const", NULL) < 0 ||
+              !(b->const_prog = bench_make_prog(sc, TA_DETAIL_FULL, "noise-const"));
+        ta_scene_destroy(&sc);
+        if (bad) {
+            ta_prog_destroy(&b->fbm_prog);
+            ta_prog_destroy(&b->const_prog);
+            free(b);
+            return -1;
+        }
+        res->n1_nodes = ta_prog_size(b->const_prog);
+    }
     for (int si = 0; si < NOISE_SPACINGS; si++) {
         setup_spacing(b, spacing_value[si]);
         if (!quick)
@@ -193,6 +323,8 @@ int bench_noise_pass(struct bench *ctx, int first)
         }
     }
     res->reps_done += reps;
+    ta_prog_destroy(&b->fbm_prog);
+    ta_prog_destroy(&b->const_prog);
     free(b);
     return 0;
 }
@@ -207,13 +339,17 @@ void bench_noise_report(struct bench *ctx)
             double tot = 0;
             for (int k = 0; k * NOISE_BLOCK_ROWS < n; k++)
                 tot += res->best[si][m][k];
-            res->ns[m][si] = tot * 1e9 / samples;
+            /* The n = 1 row makes N1_CALLS_PER_ROW calls per grid row. */
+            res->ns[m][si] = tot * 1e9 / (m == M_TA_EVAL_N1 ? (double)n * N1_CALLS_PER_ROW
+                                                             : samples);
         }
     printf("== noise: %dx%d grid, z = %g; %d-row blocks, each the fastest of %d runs in two "
            "passes\n   (start and end of the run; wall clock); %d-octave fBm (lacunarity 2, "
            "gain 0.5)\n",
            n, n, Z0, NOISE_BLOCK_ROWS, res->reps_done, NOISE_OCTAVES);
-    printf("   ratio = ns / ns of the Perlin improved-noise method at the same spacing\n");
+    printf("   ratio = ns / ns of the Perlin improved-noise method at the same spacing; "
+           "ta_eval_n1: ns per\n   call (n = 1, a %zu-node constant program) against "
+           "perlin_noise3's ns per sample\n", res->n1_nodes);
     printf("   %-18s %-18s %12s %10s\n", "method", "spacing", "ns/sample", "ratio");
     for (int si = 0; si < NOISE_SPACINGS; si++) {
         char sp[32], scene[24];
@@ -235,21 +371,38 @@ void bench_noise_report(struct bench *ctx)
     printf("\n");
 }
 
-/* Target 1: the batched noise and 8-octave fBm at most as slow as Perlin's
- * improved noise. */
+/* Target 1: the issue's targets against FastNoiseLite, each converted to
+ * perlin_ref by the calibration at the top; every target at both spacings. */
 void bench_noise_targets(const struct bench *ctx)
 {
     const struct noise_res *res = &ctx->noise;
     int ok = 1;
-    for (int si = 0; si < NOISE_SPACINGS; si++) {
-        double rn = res->ns[M_TA_NOISE3_BATCH][si] / res->ns[M_PERLIN_NOISE3][si];
-        double rs = res->ns[M_TA_NOISE3][si] / res->ns[M_PERLIN_NOISE3][si];
-        double rf = res->ns[M_TA_FBM3_BATCH][si] / res->ns[M_PERLIN_FBM3][si];
-        double rfs = res->ns[M_TA_FBM3][si] / res->ns[M_PERLIN_FBM3][si];
-        ok &= rn <= 1.0 && rf <= 1.0;
-        printf("   (1) spacing %-5s noise batch %.3fx (scalar %.3fx), 8-octave fBm batch "
-               "%.3fx (scalar %.3fx) of Perlin [<= 1.0]: %s\n",
-               spacing_label[si], rn, rs, rf, rfs, bench_verdict(rn <= 1.0 && rf <= 1.0));
+    printf("   (1) against FastNoiseLite (FNL), through perlin_ref = %.2fx FNL noise, %.2fx "
+           "FNL fBm\n       (measured once outside the repository, see tools/bench/noise.c)\n",
+           REF_PER_FNL_NOISE, REF_PER_FNL_FBM);
+    for (size_t t = 0; t < sizeof(noise_targets) / sizeof(noise_targets[0]); t++) {
+        const struct noise_target *nt = &noise_targets[t];
+        const int fbm = method_base[nt->m] == M_PERLIN_FBM3;
+        const double cal = fbm ? REF_PER_FNL_FBM : REF_PER_FNL_NOISE;
+        /* vs perlin_ref: the FNL target over the calibration; the fixed
+         * cost in perlin_ref_noise3 calls. */
+        const double lim = nt->m == M_TA_EVAL_N1 ? REF_N1_TARGET_NS / REF_NOISE3_NS
+                                                 : nt->vs_fnl / cal;
+        for (int si = 0; si < NOISE_SPACINGS; si++) {
+            double r = res->ns[nt->m][si] / res->ns[method_base[nt->m]][si];
+            int hit = r <= lim;
+            ok &= hit;
+            if (nt->m == M_TA_EVAL_N1)
+                printf("   (1) %-28s spacing %-5s %.1f ns per call = %.2f perlin_ref calls "
+                       "[<= %.2f, i.e. %.0f ns at the calibration]: %s\n",
+                       nt->what, spacing_label[si], res->ns[nt->m][si], r, lim,
+                       REF_N1_TARGET_NS, bench_verdict(hit));
+            else
+                printf("   (1) %-28s spacing %-5s %.3fx perlin_ref = %.2fx FNL [<= %.2fx FNL = "
+                       "%.3fx perlin_ref]: %s\n",
+                       nt->what, spacing_label[si], r, r * cal, nt->vs_fnl, lim,
+                       bench_verdict(hit));
+        }
     }
     printf("   (1) overall: %s\n", bench_verdict(ok));
 }
