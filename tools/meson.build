@@ -65,6 +65,9 @@ benchmark('speed and accuracy', bench_exe,
   args: ['--chart', meson.current_build_dir() / 'bench'], timeout: 900)
 # Its GLSL study alone: the fragment shader on llvmpipe against the C reference.
 benchmark('glsl llvmpipe', bench_exe, args: ['--only', 'glsl'], timeout: 600)
+# The driver of tools/bench-against.sh (which compiles it against each build
+# itself); built here so that it stays warning-clean with the project's flags.
+evalcmp_exe = executable('texanim-evalcmp', 'bench/evalcmp.c', dependencies: [texanim_dep])
 
 gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])

@@ -94,6 +94,7 @@ enum noise_method {
     M_TA_EVALF_FBM,      /* the same through ta_evalf */
     M_PERLIN_FBM3,
     M_TA_EVAL_N1,        /* one ta_eval call per sample, n = 1, constant program */
+    M_TA_EVAL_N1_NOISE,  /* the same on the 3-node program P -> noise3 -> colour */
     M_COUNT
 };
 
@@ -101,6 +102,7 @@ struct noise_res {
     int n;               /* grid side */
     int reps_done;
     size_t n1_nodes;     /* IR nodes of the M_TA_EVAL_N1 program */
+    size_t n1_noise_nodes; /* and of the M_TA_EVAL_N1_NOISE one */
     /* per block, its fastest time over both passes */
     double best[NOISE_SPACINGS][M_COUNT][NOISE_GRID_MAX / NOISE_BLOCK_ROWS + 1];
     double ns[M_COUNT][NOISE_SPACINGS]; /* ns per sample (bench_noise_report) */

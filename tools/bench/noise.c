@@ -9,8 +9,11 @@
  *
  * Rows: the noise one point per call and batched (double, float), the 4-D
  * noise, the 8-octave fBm scalar and batched, ta_eval and ta_evalf of an
- * 8-octave fBm scene, and the fixed cost of one ta_eval call (n = 1 on a
- * constant program, one call per sample).
+ * 8-octave fBm scene, and the fixed cost of one ta_eval call: n = 1, one
+ * call per sample, on a constant program (2 nodes, nothing varying) and on
+ * the smallest varying one (P -> noise3 -> colour, 3 nodes); the target is
+ * on the second less one ta_noise3 sample, the cost a renderer's program
+ * pays per call on top of its per-point work.
  *
  * The targets are stated against what users would otherwise pick,
  * FastNoiseLite (FNL, github.com/Auburn/FastNoiseLite, 1.1.1: 3-D Perlin,
@@ -60,6 +63,7 @@ static const char *const method_name[M_COUNT] = {
     "ta_evalf_fbm8",
     "perlin_fbm3",
     "ta_eval_n1",
+    "ta_eval_n1_noise",
 };
 
 /* The Perlin method each one is compared with. */
@@ -75,11 +79,12 @@ static const enum noise_method method_base[M_COUNT] = {
     [M_TA_EVALF_FBM] = M_PERLIN_FBM3,
     [M_PERLIN_FBM3] = M_PERLIN_FBM3,
     [M_TA_EVAL_N1] = M_PERLIN_NOISE3, /* ns per call against ns per perlin_ref sample */
+    [M_TA_EVAL_N1_NOISE] = M_PERLIN_NOISE3,
 };
 
 /* The issue's targets as ratios to FNL, each against the FNL method of its
  * base (Perlin 3-D for the noise rows, 8-octave fBm for the fBm rows);
- * M_TA_EVAL_N1's is absolute (REF_N1_TARGET_NS). */
+ * M_TA_EVAL_N1_NOISE's is absolute (REF_N1_TARGET_NS, less ta_noise3). */
 static const struct noise_target {
     enum noise_method m;
     double vs_fnl;
@@ -90,7 +95,7 @@ static const struct noise_target {
     { M_TA_NOISE3F_BATCH, 0.35, "batched 3-D float" },
     { M_TA_FBM3_BATCH, 0.5, "batched 8-octave fBm" },
     { M_TA_EVAL_FBM, 0.55, "ta_eval, 8-octave fBm scene" },
-    { M_TA_EVAL_N1, 0, "ta_eval fixed cost, n = 1" },
+    { M_TA_EVAL_N1_NOISE, 0, "ta_eval fixed cost, n = 1" },
 };
 
 /* An 8-octave fBm over the point itself (scale 1: the same lattice cells as
@@ -99,6 +104,7 @@ static const struct noise_target {
 static const char fbm_scene[] =
     "texanim: 1\nbase:\n  - fbm: {scale: 1, octaves: 8, lacunarity: 2, gain: 0.5}\n";
 static const char const_scene[] = "texanim: 1\nbase:\n  - fbm: {weight: 0}\n";
+static const char noise_scene[] = "texanim: 1\nbase:\n  - noise: {scale: 1}\n";
 
 static const double spacing_value[NOISE_SPACINGS] = { 1.0 / 32.0, 1.618 };
 static const char *const spacing_label[NOISE_SPACINGS] = { "1/32", "1.618" };
@@ -122,7 +128,7 @@ struct nbench {
     float outf[NOISE_GRID_MAX];
     double r[NOISE_GRID_MAX], g[NOISE_GRID_MAX], bl[NOISE_GRID_MAX];
     float rf[NOISE_GRID_MAX], gf[NOISE_GRID_MAX], blf[NOISE_GRID_MAX];
-    ta_prog *fbm_prog, *const_prog;
+    ta_prog *fbm_prog, *const_prog, *noise_prog;
 };
 
 static void setup_spacing(struct nbench *b, double s)
@@ -238,6 +244,14 @@ static double nrun(struct nbench *b, enum noise_method m, int j0, int j1)
                 sum += b->out[0];
             }
         break;
+    case M_TA_EVAL_N1_NOISE:
+        for (int j = j0; j < j1; j++)
+            for (int i = 0; i < N1_CALLS_PER_ROW; i++) {
+                ta_eval(b->noise_prog, 0.5, 1, b->xrow + i, b->xrow + j % n, b->zrow, b->r,
+                        b->g, b->bl, b->out);
+                sum += b->out[0];
+            }
+        break;
     case M_PERLIN_FBM3:
         for (int j = j0; j < j1; j++) {
             double y = (double)j * s + Y0;
@@ -281,7 +295,7 @@ int bench_noise_pass(struct bench *ctx, int first)
         free(b);
         return -1;
     }
-    b->fbm_prog = b->const_prog = NULL;
+    b->fbm_prog = b->const_prog = b->noise_prog = NULL;
     {
         ta_scene *sc = NULL;
         int bad = bench_load_text(&sc, fbm_scene, "noise-fbm8", NULL) < 0 ||
@@ -290,13 +304,18 @@ int bench_noise_pass(struct bench *ctx, int first)
         bad = bad || bench_load_text(&sc, const_scene, "noise-const", NULL) < 0 ||
               !(b->const_prog = bench_make_prog(sc, TA_DETAIL_FULL, "noise-const"));
         ta_scene_destroy(&sc);
+        bad = bad || bench_load_text(&sc, noise_scene, "noise-noise", NULL) < 0 ||
+              !(b->noise_prog = bench_make_prog(sc, TA_DETAIL_FULL, "noise-noise"));
+        ta_scene_destroy(&sc);
         if (bad) {
             ta_prog_destroy(&b->fbm_prog);
             ta_prog_destroy(&b->const_prog);
+            ta_prog_destroy(&b->noise_prog);
             free(b);
             return -1;
         }
         res->n1_nodes = ta_prog_size(b->const_prog);
+        res->n1_noise_nodes = ta_prog_size(b->noise_prog);
     }
     for (int si = 0; si < NOISE_SPACINGS; si++) {
         setup_spacing(b, spacing_value[si]);
@@ -325,6 +344,7 @@ int bench_noise_pass(struct bench *ctx, int first)
     res->reps_done += reps;
     ta_prog_destroy(&b->fbm_prog);
     ta_prog_destroy(&b->const_prog);
+    ta_prog_destroy(&b->noise_prog);
     free(b);
     return 0;
 }
@@ -339,17 +359,18 @@ void bench_noise_report(struct bench *ctx)
             double tot = 0;
             for (int k = 0; k * NOISE_BLOCK_ROWS < n; k++)
                 tot += res->best[si][m][k];
-            /* The n = 1 row makes N1_CALLS_PER_ROW calls per grid row. */
-            res->ns[m][si] = tot * 1e9 / (m == M_TA_EVAL_N1 ? (double)n * N1_CALLS_PER_ROW
-                                                             : samples);
+            /* The n = 1 rows make N1_CALLS_PER_ROW calls per grid row. */
+            int n1 = m == M_TA_EVAL_N1 || m == M_TA_EVAL_N1_NOISE;
+            res->ns[m][si] = tot * 1e9 / (n1 ? (double)n * N1_CALLS_PER_ROW : samples);
         }
     printf("== noise: %dx%d grid, z = %g; %d-row blocks, each the fastest of %d runs in two "
            "passes\n   (start and end of the run; wall clock); %d-octave fBm (lacunarity 2, "
            "gain 0.5)\n",
            n, n, Z0, NOISE_BLOCK_ROWS, res->reps_done, NOISE_OCTAVES);
     printf("   ratio = ns / ns of the Perlin improved-noise method at the same spacing; "
-           "ta_eval_n1: ns per\n   call (n = 1, a %zu-node constant program) against "
-           "perlin_noise3's ns per sample\n", res->n1_nodes);
+           "ta_eval_n1*: ns per\n   call (n = 1; a %zu-node constant program, and %zu nodes "
+           "P -> noise3 -> colour) against\n   perlin_noise3's ns per sample\n",
+           res->n1_nodes, res->n1_noise_nodes);
     printf("   %-18s %-18s %12s %10s\n", "method", "spacing", "ns/sample", "ratio");
     for (int si = 0; si < NOISE_SPACINGS; si++) {
         char sp[32], scene[24];
@@ -386,17 +407,26 @@ void bench_noise_targets(const struct bench *ctx)
         const double cal = fbm ? REF_PER_FNL_FBM : REF_PER_FNL_NOISE;
         /* vs perlin_ref: the FNL target over the calibration; the fixed
          * cost in perlin_ref_noise3 calls. */
-        const double lim = nt->m == M_TA_EVAL_N1 ? REF_N1_TARGET_NS / REF_NOISE3_NS
-                                                 : nt->vs_fnl / cal;
+        const double lim = nt->m == M_TA_EVAL_N1_NOISE ? REF_N1_TARGET_NS / REF_NOISE3_NS
+                                                       : nt->vs_fnl / cal;
         for (int si = 0; si < NOISE_SPACINGS; si++) {
-            double r = res->ns[nt->m][si] / res->ns[method_base[nt->m]][si];
-            int hit = r <= lim;
+            double ns = res->ns[nt->m][si];
+            double r, fixed = 0;
+            int hit;
+            if (nt->m == M_TA_EVAL_N1_NOISE) {
+                /* The call less its one noise: what every call costs. */
+                fixed = ns - res->ns[M_TA_NOISE3][si];
+                ns = fixed;
+            }
+            r = ns / res->ns[method_base[nt->m]][si];
+            hit = r <= lim;
             ok &= hit;
-            if (nt->m == M_TA_EVAL_N1)
-                printf("   (1) %-28s spacing %-5s %.1f ns per call = %.2f perlin_ref calls "
-                       "[<= %.2f, i.e. %.0f ns at the calibration]: %s\n",
-                       nt->what, spacing_label[si], res->ns[nt->m][si], r, lim,
-                       REF_N1_TARGET_NS, bench_verdict(hit));
+            if (nt->m == M_TA_EVAL_N1_NOISE)
+                printf("   (1) %-28s spacing %-5s %.1f ns per call less ta_noise3 = %.2f "
+                       "perlin_ref calls\n       [<= %.2f, i.e. %.0f ns at the calibration; "
+                       "constant program %.1f ns]: %s\n",
+                       nt->what, spacing_label[si], fixed, r, lim, REF_N1_TARGET_NS,
+                       res->ns[M_TA_EVAL_N1][si], bench_verdict(hit));
             else
                 printf("   (1) %-28s spacing %-5s %.3fx perlin_ref = %.2fx FNL [<= %.2fx FNL = "
                        "%.3fx perlin_ref]: %s\n",
