@@ -226,6 +226,46 @@ static int close_points(const struct agg *p, const struct agg *q)
     return rx > 1 / 1.1 && rx < 1.1 && ry > 1 / 1.1 && ry < 1.1;
 }
 
+/* A label's box in decades of its panel's log axes. A panel of the chart
+ * (tools/bench-chart.gp, 1200x560) plots about 500 x 430 pixels, a 9-point
+ * character is about 6 x 12 pixels, and the script draws a label 0.8
+ * character right of and 0.6 above its point: with the panel's spans in
+ * decades (x: 0.5..1000 and y: 5e-10..1 for the implementation panel; the
+ * points' range widened as the script does for the detail panel) that
+ * gives the box. */
+struct label_scale {
+    double char_w, line_h; /* decades */
+};
+
+struct label_box {
+    double x0, x1, y0, y1;
+};
+
+static struct label_scale label_scale_of(double xdecades, double ydecades)
+{
+    struct label_scale sc;
+    sc.char_w = xdecades * 6.0 / 500.0;
+    sc.line_h = ydecades * 12.0 / 430.0;
+    return sc;
+}
+
+static struct label_box label_box_at(const struct agg *p, double ly, size_t nchar,
+                                     const struct label_scale *sc)
+{
+    struct label_box b;
+    double y = log10(plot_err(p) * ly) + 0.6 * sc->line_h;
+    b.x0 = log10(p->ratio) + 0.8 * sc->char_w;
+    b.x1 = b.x0 + sc->char_w * (double)nchar;
+    b.y0 = y - 0.5 * sc->line_h;
+    b.y1 = y + 0.5 * sc->line_h;
+    return b;
+}
+
+static int boxes_meet(const struct label_box *a, const struct label_box *b)
+{
+    return a->x0 < b->x1 && b->x0 < a->x1 && a->y0 < b->y1 && b->y0 < a->y1;
+}
+
 static int write_chart_data(const char *dir, struct agg *a, size_t na)
 {
     char path[1024], *tmp, lab[128];
@@ -245,7 +285,9 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
                "# plot_error is rms_error with a floor of %g (exact methods).\n",
             ERR_FLOOR);
     for (int blk = 0; blk < 6; blk++) {
-        size_t idx[64], n = 0, shown[64], nshown = 0;
+        size_t idx[64], n = 0, nshown = 0;
+        struct label_box boxes[64];
+        struct label_scale sc = label_scale_of(log10(1000 / 0.5), log10(1 / 5e-10));
         for (size_t k = 0; k < na && n < 64; k++) {
             const struct agg *p = &a[k];
             int in;
@@ -266,6 +308,17 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
                 idx[j] = idx[j - 1];
                 idx[j - 1] = t;
             }
+        if (blk == 1 && n) {
+            /* the detail panel's ranges, as the script sets them */
+            double x0 = INFINITY, x1 = 0, y0 = INFINITY, y1 = 0;
+            for (size_t i = 0; i < n; i++) {
+                x0 = fmin(x0, a[idx[i]].ratio);
+                x1 = fmax(x1, a[idx[i]].ratio);
+                y0 = fmin(y0, plot_err(&a[idx[i]]));
+                y1 = fmax(y1, plot_err(&a[idx[i]]));
+            }
+            sc = label_scale_of(log10(x1 * 1.25 / (x0 / 1.25)), log10(y1 * 1.4 / (y0 / 1.4)));
+        }
         if (blk)
             fprintf(f, "\n\n");
         fprintf(f, "# block %d\n", blk);
@@ -289,18 +342,27 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
                 }
             }
             {
-                /* a label starts right of its point and spans about half a
-                 * decade; one that an earlier label (left of it, at about the
-                 * same height) would overprint goes above the point when the
-                 * point is higher, otherwise below */
+                /* the label starts right of its point (gnuplot's offset) and
+                 * is placed at the first of a few heights (factors on the
+                 * point's error) where its box meets no earlier label's box
+                 * of the block, or where it meets the fewest */
+                static const double ly_try[] = { 1, 2.5, 0.3, 6, 0.12 };
                 double ly = 1;
-                for (size_t j = 0; j < nshown; j++) {
-                    const struct agg *q = &a[shown[j]];
-                    if (fabs(log10(p->ratio / q->ratio)) < 0.45 &&
-                        fabs(log10(plot_err(p) / plot_err(q))) < 0.4)
-                        ly = plot_err(p) > 1.2 * plot_err(q) ? 2.5 : 0.3;
+                int best_hits = -1;
+                for (size_t c = 0; c < sizeof(ly_try) / sizeof(ly_try[0]); c++) {
+                    struct label_box bx = label_box_at(p, ly_try[c], strlen(lab), &sc);
+                    int hits = 0;
+                    for (size_t j = 0; j < nshown; j++)
+                        hits += boxes_meet(&bx, &boxes[j]);
+                    if (best_hits < 0 || hits < best_hits) {
+                        best_hits = hits;
+                        ly = ly_try[c];
+                    }
+                    if (!hits)
+                        break;
                 }
-                shown[nshown++] = idx[i];
+                boxes[nshown] = label_box_at(p, ly, strlen(lab), &sc);
+                nshown++;
                 fprintf(f, "%s,%.6g,%.6g,%.6g,%.6g,%d,%g\n", lab, p->ratio, plot_err(p), p->rms,
                         p->max, p->nscenes, ly);
             }
