@@ -28,7 +28,11 @@ usage() {
 }
 [ $# -ge 1 ] && [ $# -le 2 ] || usage
 rev=$1
-top=$(git rev-parse --show-toplevel)
+# This tree: the one the script is in (the driver's source, the git
+# repository REV is looked up in).
+top=$(cd "$(dirname "$0")/.." && pwd)
+git -C "$top" rev-parse --git-dir >/dev/null 2>&1 ||
+    { echo "bench-against: $top is not a git checkout" >&2; exit 1; }
 build=${2:-$top/build}
 rounds=${ROUNDS:-11}
 size=${SIZE:-512}

@@ -68,6 +68,11 @@ benchmark('glsl llvmpipe', bench_exe, args: ['--only', 'glsl'], timeout: 600)
 # The driver of tools/bench-against.sh (which compiles it against each build
 # itself); built here so that it stays warning-clean with the project's flags.
 evalcmp_exe = executable('texanim-evalcmp', 'bench/evalcmp.c', dependencies: [texanim_dep])
+# The script's plumbing: this build against itself, one round at 16x16, the
+# same frames for every preset (times are not looked at).
+test('bench-against smoke', find_program('bench/against_smoke.sh'),
+  args: [files('bench-against.sh'), meson.project_build_root()],
+  depends: [evalcmp_exe, libtexanim], suite: 'bench', timeout: 120)
 
 gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])

@@ -25,7 +25,8 @@
  * of 21 passes of thread CPU time):
  *     perlin_ref_noise3 = 1.41x FNL Perlin 3-D  (20.3 against 14.4 ns)
  *     perlin_ref_fbm3   = 1.47x FNL 8-octave fBm (175 against 119 ns)
- * so, e.g., 0.5x FNL is 0.5 / 1.41 = 0.35x perlin_ref_noise3. On another
+ * (1.39..1.42 and 1.47..1.48 over four runs at both spacings), so, e.g.,
+ * 0.5x FNL is 0.5 / 1.41 = 0.355x perlin_ref_noise3. On another
  * machine or compiler the ratio can move; the verdicts are only as good as
  * that calibration.
  */
@@ -99,8 +100,9 @@ static const struct noise_target {
 };
 
 /* An 8-octave fBm over the point itself (scale 1: the same lattice cells as
- * the ta_fbm3 rows), and a scene whose program is a constant (weight 0
- * folds the texture away) for the fixed cost of a call. */
+ * the ta_fbm3 rows); for the fixed cost of a call, a scene whose program is
+ * a constant (weight 0 folds the texture away) and one noise of the point
+ * (the smallest program with a varying node). */
 static const char fbm_scene[] =
     "texanim: 1\nbase:\n  - fbm: {scale: 1, octaves: 8, lacunarity: 2, gain: 0.5}\n";
 static const char const_scene[] = "texanim: 1\nbase:\n  - fbm: {weight: 0}\n";
