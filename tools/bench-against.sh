@@ -64,7 +64,7 @@ else
     revbuild=$tmp/build
     echo "bench-against: building $revname in $worktree" >&2
     git -C "$top" worktree add -q --detach "$worktree" "$revname"
-    meson setup -q --buildtype=release "$revbuild" "$worktree" >"$tmp/setup.log" 2>&1 ||
+    meson setup --buildtype=release "$revbuild" "$worktree" >"$tmp/setup.log" 2>&1 ||
         { cat "$tmp/setup.log" >&2; exit 1; }
     # Only the library: the driver needs nothing else. Some Meson versions
     # do not take the target form; then everything is built.
