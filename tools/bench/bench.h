@@ -87,9 +87,11 @@ enum noise_method {
     M_TA_NOISE3_BATCH,
     M_TA_NOISE3F_BATCH,
     M_TA_NOISE4,
+    M_TA_NOISE4_BATCH,
     M_PERLIN_NOISE3,
     M_TA_FBM3,
     M_TA_FBM3_BATCH,
+    M_TA_FBM3F_BATCH,
     M_TA_EVAL_FBM,       /* ta_eval of an 8-octave fBm scene, one grid row per call */
     M_TA_EVALF_FBM,      /* the same through ta_evalf */
     M_PERLIN_FBM3,

@@ -8,7 +8,8 @@
  * alone). Target 1.
  *
  * Rows: the noise one point per call and batched (double, float), the 4-D
- * noise, the 8-octave fBm scalar and batched, ta_eval and ta_evalf of an
+ * noise one point per call and batched, the 8-octave fBm scalar and batched
+ * (double, float), ta_eval and ta_evalf of an
  * 8-octave fBm scene, and the fixed cost of one ta_eval call: n = 1, one
  * call per sample, on a constant program (2 nodes, nothing varying) and on
  * the smallest varying one (P -> noise3 -> colour, 3 nodes); the target is
@@ -57,9 +58,11 @@ static const char *const method_name[M_COUNT] = {
     "ta_noise3_batch",
     "ta_noise3f_batch",
     "ta_noise4",
+    "ta_noise4_batch",
     "perlin_noise3",
     "ta_fbm3",
     "ta_fbm3_batch",
+    "ta_fbm3f_batch",
     "ta_eval_fbm8",
     "ta_evalf_fbm8",
     "perlin_fbm3",
@@ -73,9 +76,11 @@ static const enum noise_method method_base[M_COUNT] = {
     [M_TA_NOISE3_BATCH] = M_PERLIN_NOISE3,
     [M_TA_NOISE3F_BATCH] = M_PERLIN_NOISE3,
     [M_TA_NOISE4] = M_PERLIN_NOISE3,
+    [M_TA_NOISE4_BATCH] = M_PERLIN_NOISE3,
     [M_PERLIN_NOISE3] = M_PERLIN_NOISE3,
     [M_TA_FBM3] = M_PERLIN_FBM3,
     [M_TA_FBM3_BATCH] = M_PERLIN_FBM3,
+    [M_TA_FBM3F_BATCH] = M_PERLIN_FBM3,
     [M_TA_EVAL_FBM] = M_PERLIN_FBM3,
     [M_TA_EVALF_FBM] = M_PERLIN_FBM3,
     [M_PERLIN_FBM3] = M_PERLIN_FBM3,
@@ -94,6 +99,7 @@ static const struct noise_target {
     { M_TA_NOISE3, 1.2, "one point per call" },
     { M_TA_NOISE3_BATCH, 0.5, "batched 3-D" },
     { M_TA_NOISE3F_BATCH, 0.35, "batched 3-D float" },
+    { M_TA_NOISE4_BATCH, 1.0, "batched 4-D (vs FNL 3-D)" },
     { M_TA_FBM3_BATCH, 0.5, "batched 8-octave fBm" },
     { M_TA_EVAL_FBM, 0.55, "ta_eval, 8-octave fBm scene" },
     { M_TA_EVAL_N1_NOISE, 0, "ta_eval fixed cost, n = 1" },
@@ -191,6 +197,16 @@ static double nrun(struct nbench *b, enum noise_method m, int j0, int j1)
                 sum += ta_noise4(b->xrow[i], y, b->zrow[i], b->wrow[i], 0, 0);
         }
         break;
+    case M_TA_NOISE4_BATCH:
+        for (int j = j0; j < j1; j++) {
+            double y = (double)j * s + Y0;
+            for (int i = 0; i < n; i++)
+                b->yrow[i] = y;
+            ta_noise4_batch((size_t)n, b->xrow, b->yrow, b->zrow, b->wrow, 0, 0, b->out);
+            for (int i = 0; i < n; i++)
+                sum += b->out[i];
+        }
+        break;
     case M_PERLIN_NOISE3:
         for (int j = j0; j < j1; j++) {
             double y = (double)j * s + Y0;
@@ -213,6 +229,16 @@ static double nrun(struct nbench *b, enum noise_method m, int j0, int j1)
             ta_fbm3_batch((size_t)n, b->xrow, b->yrow, b->zrow, fp, b->out);
             for (int i = 0; i < n; i++)
                 sum += b->out[i];
+        }
+        break;
+    case M_TA_FBM3F_BATCH:
+        for (int j = j0; j < j1; j++) {
+            float y = (float)((double)j * s + Y0);
+            for (int i = 0; i < n; i++)
+                b->yrowf[i] = y;
+            ta_fbm3f_batch((size_t)n, b->xrowf, b->yrowf, b->zrowf, fp, b->outf);
+            for (int i = 0; i < n; i++)
+                sum += (double)b->outf[i];
         }
         break;
     case M_TA_EVAL_FBM:
