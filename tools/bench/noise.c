@@ -26,7 +26,7 @@
  * of 21 passes of thread CPU time):
  *     perlin_ref_noise3 = 1.41x FNL Perlin 3-D  (20.3 against 14.4 ns)
  *     perlin_ref_fbm3   = 1.47x FNL 8-octave fBm (175 against 119 ns)
- * (1.39..1.42 and 1.47..1.48 over four runs at both spacings), so, e.g.,
+ * (1.40..1.42 and 1.47..1.52 over five runs at both spacings), so, e.g.,
  * 0.5x FNL is 0.5 / 1.41 = 0.355x perlin_ref_noise3. On another
  * machine or compiler the ratio can move; the verdicts are only as good as
  * that calibration.
