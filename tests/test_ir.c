@@ -11,36 +11,8 @@
 
 #include "ir.h"
 #include "prog_int.h"
+#include "ir_walk.h"
 #include <texanim/texanim.h>
-
-/* Evaluates a program at one point by walking its nodes with the scalar
- * node evaluator (a path independent of the block kernels). */
-static void scalar_eval(const struct ta_prog *p, double x, double y, double z, double t,
-                        double rgb[3], double *value)
-{
-    const struct ta_ir *ir = &p->ir;
-    double (*val)[3] = calloc(ir->nnodes, sizeof(*val));
-    double argv[TA_SPLINE_MAX_KNOTS + 1][3];
-    size_t i;
-    assert_non_null(val);
-    for (i = 1; i < ir->nnodes; i++) {
-        const struct ta_node *n = &ir->nodes[i];
-        uint32_t k;
-        if (n->op == TA_OP_P) {
-            val[i][0] = x;
-            val[i][1] = y;
-            val[i][2] = z;
-            continue;
-        }
-        for (k = 0; k < n->nargs; k++)
-            memcpy(argv[k], val[ta_ir_args(ir, n)[k]], sizeof(argv[k]));
-        assert_int_equal(ta_ir_eval_node(ir, n, (const double (*)[3])argv, t, NULL, val[i]), 0);
-    }
-    memcpy(rgb, val[p->out_color], 3 * sizeof(double));
-    *value = val[p->out_value][0];
-    free(val);
-}
-
 
 static void compare_batch_scalar(struct ta_prog *p, uint64_t seed, int exact)
 {
@@ -62,7 +34,7 @@ static void compare_batch_scalar(struct ta_prog *p, uint64_t seed, int exact)
         assert_int_equal(ta_evalf(p, (float)t, N, xf, yf, zf, rf, gf, bf, vf), 0);
         for (i = 0; i < N; i++) {
             double rgb[3], val;
-            scalar_eval(p, x[i], y[i], z[i], t, rgb, &val);
+            ir_walk(p, x[i], y[i], z[i], t, rgb, &val);
             if (exact) {
                 assert_true(memcmp(&rgb[0], &r[i], sizeof(double)) == 0 || (rgb[0] != rgb[0] && r[i] != r[i]));
                 assert_true(memcmp(&rgb[1], &g[i], sizeof(double)) == 0 || (rgb[1] != rgb[1] && g[i] != g[i]));

@@ -15,6 +15,7 @@
 #include "effect.h"
 #include "ir.h"
 #include "prog_int.h"
+#include "ir_walk.h"
 
 #include <texanim/texanim.h>
 #include <texanim/loader.h>
@@ -619,33 +620,6 @@ static void hermite_knots_ref(size_t n, const double (*c)[3], const double *s, d
     }
 }
 
-/* Walks the program's IR node by node with the scalar node evaluator (the
- * IR every backend prints, evaluated apart from the block kernels). */
-static void ir_walk(const struct ta_prog *p, double x, double y, double z, double t,
-                    double rgb[3])
-{
-    const struct ta_ir *ir = &p->ir;
-    double (*val)[3] = calloc(ir->nnodes, sizeof(*val));
-    double argv[TA_SPLINE_MAX_KNOTS + 1][3];
-    size_t i;
-    assert_non_null(val);
-    for (i = 1; i < ir->nnodes; i++) {
-        const struct ta_node *nd = &ir->nodes[i];
-        uint32_t k;
-        if (nd->op == TA_OP_P) {
-            val[i][0] = x;
-            val[i][1] = y;
-            val[i][2] = z;
-            continue;
-        }
-        for (k = 0; k < nd->nargs; k++)
-            memcpy(argv[k], val[ta_ir_args(ir, nd)[k]], sizeof(argv[k]));
-        assert_int_equal(ta_ir_eval_node(ir, nd, (const double (*)[3])argv, t, NULL, val[i]), 0);
-    }
-    memcpy(rgb, val[p->out_color], 3 * sizeof(double));
-    free(val);
-}
-
 /* The paper animates the interpolating function "by changing tangent
  * vectors in all points": each knot's tangent scale s_k(t) = a_k + (e_k -
  * a_k) f_k(t), on its own. The colour follows the curve written out at
@@ -694,7 +668,7 @@ static void test_hermite_tangents(void **state)
             assert_int_equal(ta_eval(p, t, 1, &x, &y, &z, &got[0], &got[1], &got[2], &val), 0);
             for (k = 0; k < 3; k++)
                 assert_near(got[k], ref[k], 1e-14);
-            ir_walk(p, x, y, z, t, walked);
+            ir_walk(p, x, y, z, t, walked, NULL);
             assert_memory_equal(walked, got, sizeof(got));
             if (ti == 0)
                 memcpy(first, got, sizeof(first));
