@@ -252,6 +252,41 @@ static void sb_report(const struct sandbox *sb, const char *what, int status, do
     free(e);
 }
 
+/* Writes `len` bytes of `text` as `file` in the sandbox and renders it at
+ * 1x1 without output: the scene's #debug lines, returned as sb_read()
+ * returns debug.txt (the run must succeed). */
+static char *sb_debug(struct sandbox *sb, const char *file, const char *text, size_t len,
+                      const char *what)
+{
+    char iarg[64];
+    const char *args[] = { iarg, "+W1", "+H1", "-D", "-F", "+GDdebug.txt", NULL };
+    double secs;
+    int status;
+    snprintf(iarg, sizeof(iarg), "+I%s", file);
+    sb_write(sb, file, text, len);
+    status = sb_run(sb, args, &secs);
+    sb_report(sb, what, status, secs);
+    assert_int_equal(status, 0);
+    return sb_read(sb, "debug.txt", NULL);
+}
+
+/* Renders `file` of the sandbox at w x h, unantialiased, into render.ppm
+ * (16 bits per channel, linear: File_Gamma 1); the run must succeed. */
+static void sb_render_ppm(struct sandbox *sb, const char *file, int w, int h, const char *what)
+{
+    char iarg[64], warg[16], harg[16];
+    const char *args[] = { iarg, warg, harg, "-D", "-A", "+FP16", "File_Gamma=1.0",
+                           "+Orender.ppm", NULL };
+    double secs;
+    int status;
+    snprintf(iarg, sizeof(iarg), "+I%s", file);
+    snprintf(warg, sizeof(warg), "+W%d", w);
+    snprintf(harg, sizeof(harg), "+H%d", h);
+    status = sb_run(sb, args, &secs);
+    sb_report(sb, what, status, secs);
+    assert_int_equal(status, 0);
+}
+
 /* ------------------------------------------------------------------------
  * Programs.
  */
@@ -751,10 +786,7 @@ static void test_readback_exact(void **state)
     size_t nv = sizeof(vals) / sizeof(vals[0]), i;
     struct sandbox sb;
     struct tbuf scene;
-    const char *args[8];
     char *out, *s, *e;
-    double secs;
-    int status;
     (void)state;
     memset(&scene, 0, sizeof(scene));
     tb_puts(&scene, "#version 3.7;\n");
@@ -762,18 +794,7 @@ static void test_readback_exact(void **state)
     for (i = 0; i < nv; i++) /* m * 2^k is exact: the m have few enough bits */
         tb_printf(&scene, "TSTP(%.17g * pow(2, %d))\n", vals[i].m, vals[i].k);
     sb_open(&sb);
-    sb_write(&sb, "rb.pov", scene.d, scene.n);
-    args[0] = "+Irb.pov";
-    args[1] = "+W1";
-    args[2] = "+H1";
-    args[3] = "-D";
-    args[4] = "-F";
-    args[5] = "+GDdebug.txt";
-    args[6] = NULL;
-    status = sb_run(&sb, args, &secs);
-    sb_report(&sb, "read-back", status, secs);
-    assert_int_equal(status, 0);
-    out = sb_read(&sb, "debug.txt", NULL);
+    out = sb_debug(&sb, "rb.pov", scene.d, scene.n, "read-back");
     assert_non_null(out);
     for (s = e = out; *s; s++)
         if (*s != ' ' && *s != '\n' && *s != '\r' && *s != '\t')
@@ -1185,12 +1206,10 @@ static void test_pigment_exact(void **state)
     struct ta_prog *p, *q;
     struct sandbox sb;
     struct tbuf scene;
-    const char *args[8];
     char *inc, *out, *s, *e;
     uint32_t P, X, Y, Z;
-    double secs;
     size_t i, j, nv = sizeof(vals) / sizeof(vals[0]);
-    int status, c;
+    int c;
     (void)state;
     p = prog_new();
     P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
@@ -1227,18 +1246,7 @@ static void test_pigment_exact(void **state)
                   "#debug concat(str(TSTC.blue, 0, 20), \"\\n\")\n",
                   vals[i]);
     sb_open(&sb);
-    sb_write(&sb, "pig.pov", scene.d, scene.n);
-    args[0] = "+Ipig.pov";
-    args[1] = "+W1";
-    args[2] = "+H1";
-    args[3] = "-D";
-    args[4] = "-F";
-    args[5] = "+GDdebug.txt";
-    args[6] = NULL;
-    status = sb_run(&sb, args, &secs);
-    sb_report(&sb, "pigment", status, secs);
-    assert_int_equal(status, 0);
-    out = sb_read(&sb, "debug.txt", NULL);
+    out = sb_debug(&sb, "pig.pov", scene.d, scene.n, "pigment");
     assert_non_null(out);
     s = out;
     for (i = 0; i < nv; i++)
@@ -1649,11 +1657,10 @@ static void test_render(void **state)
     struct ta_error err;
     struct ta_scene_settings st;
     static const double pal[3][3] = { { 0, 0, 1 }, { 1, 1, 0 }, { 1, 0, 0.5 } };
-    const char *args[12];
     char *text, *img;
     size_t len = 0;
-    double secs, *rgb, ref[W * H * 3], maxd = 0;
-    int status, w, h, i, pass;
+    double *rgb, ref[W * H * 3], maxd = 0;
+    int w, h, i, pass;
     (void)state;
     assert_int_equal(ta_scene_create(&s, NULL), 0);
     assert_int_equal(ta_scene_get_settings(s, &st), 0);
@@ -1698,18 +1705,7 @@ static void test_render(void **state)
         check_safe(text, 0);
         sb_open(&sb);
         sb_write(&sb, "scene.pov", text, strlen(text));
-        args[0] = "+Iscene.pov";
-        args[1] = "+W32";
-        args[2] = "+H32";
-        args[3] = "-D";
-        args[4] = "-A";
-        args[5] = "+FP16";
-        args[6] = "File_Gamma=1.0";
-        args[7] = "+Orender.ppm";
-        args[8] = NULL;
-        status = sb_run(&sb, args, &secs);
-        sb_report(&sb, pass ? "render 32x32 fbm" : "render 32x32 gradient", status, secs);
-        assert_int_equal(status, 0);
+        sb_render_ppm(&sb, "scene.pov", 32, 32, pass ? "render 32x32 fbm" : "render 32x32 gradient");
         img = sb_read(&sb, "render.ppm", &len);
         assert_non_null(img);
         rgb = read_ppm(img, len, &w, &h);
@@ -1960,12 +1956,10 @@ static void test_normal_clamp(void **state)
     struct ta_prog *p;
     struct sandbox sb;
     struct tbuf scene;
-    const char *args[8];
     char *inc, *out, *s, *e, *fn;
     uint32_t P, X;
-    double secs;
     size_t i, nv = sizeof(vals) / sizeof(vals[0]);
-    int status, outside = 0;
+    int outside = 0;
     (void)state;
     p = prog_new();
     P = ta_ir_op(&p->ir, TA_OP_P, NULL, 0, 0, 0);
@@ -1985,18 +1979,7 @@ static void test_normal_clamp(void **state)
     for (i = 0; i < nv; i++)
         tb_printf(&scene, "#debug concat(str(TSTN(%.17g, 0, 0), 0, 20), \"\\n\")\n", vals[i]);
     sb_open(&sb);
-    sb_write(&sb, "nrm.pov", scene.d, scene.n);
-    args[0] = "+Inrm.pov";
-    args[1] = "+W1";
-    args[2] = "+H1";
-    args[3] = "-D";
-    args[4] = "-F";
-    args[5] = "+GDdebug.txt";
-    args[6] = NULL;
-    status = sb_run(&sb, args, &secs);
-    sb_report(&sb, "normal", status, secs);
-    assert_int_equal(status, 0);
-    out = sb_read(&sb, "debug.txt", NULL);
+    out = sb_debug(&sb, "nrm.pov", scene.d, scene.n, "normal");
     assert_non_null(out);
     s = out;
     for (i = 0; i < nv; i++) {
@@ -2042,30 +2025,18 @@ static void test_colormap_render(void **state)
         assert_int_equal(ta_scene_set_settings(s, &st, &err), 0);
         assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
         for (fi = 0; fi < 2; fi++) {
-            double t = ta_scene_frame_time(s, frames[fi]), secs, *rgb, maxl = 0;
+            double t = ta_scene_frame_time(s, frames[fi]), *rgb, maxl = 0;
             struct sandbox sb;
-            const char *args[10];
             char *text, *img, what[64];
             size_t len = 0;
-            int status, w, h, q, lev = 0;
+            int w, h, q, lev = 0;
             assert_int_equal(ta_prog_fold(&f, p, t, &err), 0);
             text = emit_opts(f, "scene", TA_EMIT_EXACT, "color-map");
             assert_non_null(strstr(text, "color_map {\n    [0 rgb"));
             sb_open(&sb);
             sb_write(&sb, "scene.pov", text, strlen(text));
-            args[0] = "+Iscene.pov";
-            args[1] = "+W128";
-            args[2] = "+H128";
-            args[3] = "-D";
-            args[4] = "-A";
-            args[5] = "+FP16";
-            args[6] = "File_Gamma=1.0";
-            args[7] = "+Orender.ppm";
-            args[8] = NULL;
-            status = sb_run(&sb, args, &secs);
             snprintf(what, sizeof(what), "color-map %s frame %d", ta_preset_name(i), frames[fi]);
-            sb_report(&sb, what, status, secs);
-            assert_int_equal(status, 0);
+            sb_render_ppm(&sb, "scene.pov", 128, 128, what);
             img = sb_read(&sb, "render.ppm", &len);
             assert_non_null(img);
             rgb = read_ppm(img, len, &w, &h);
