@@ -1,4 +1,6 @@
-project('texanim', 'c', 'cpp',
+# default_library=both only at the top level: a subproject's own default
+# would override the parent's choice (Meson gives it precedence).
+project('texanim', 'c',
   version: run_command(find_program('tools/version.sh'), check: true).stdout().strip(),
   license: 'MIT',
   meson_version: '>= 1.0.0',
@@ -7,8 +9,26 @@ project('texanim', 'c', 'cpp',
     'cpp_std=c++17',
     'warning_level=2',
     'buildtype=release',
-    'default_library=both',
-  ])
+  ] + (meson.is_subproject() ? [] : ['default_library=both']))
+
+# What is built beside the library: 'auto' is on at the top level and off
+# as a subproject, where the parent wants texanim_dep alone (and neither
+# C++ nor OpenImageIO, which only the tools need).
+is_sub = meson.is_subproject()
+want_tools = get_option('tools').disable_auto_if(is_sub).allowed()
+want_tests = get_option('tests').disable_auto_if(is_sub or not want_tools)
+if want_tests.enabled() and not want_tools
+  error('-Dtests=enabled needs the tools (-Dtools=enabled): the tests run texanim')
+endif
+want_tests = want_tests.allowed()
+want_bench = get_option('bench').disable_auto_if(is_sub or not want_tools)
+if want_bench.enabled() and not want_tools
+  error('-Dbench=enabled needs the tools (-Dtools=enabled)')
+endif
+want_bench = want_bench.allowed()
+if want_tools
+  add_languages('cpp', required: true, native: false)
+endif
 
 cc = meson.get_compiler('c')
 
@@ -128,10 +148,17 @@ endif
 # The batched noise kernels (lib/noise_simd_path.c), once per x86 path; the
 # portable path is the scalar reference (faster than 128-bit lanes). No
 # contraction into FMA: the paths must give the reference's bits.
+# GCC 12 stops with an internal compiler error on the AVX-512 file without
+# optimisation (-O0, the debug build type a parent project has by default):
+# that file is then built with -Og (the same bits: nothing is contracted).
+noise_avx512_opt = []
+if cc.get_id() == 'gcc' and get_option('optimization') in ['plain', '0']
+  noise_avx512_opt = ['-Og']
+endif
 simd_libs = []
 if simd_x86
   foreach p : [['avx2', ['-mavx2', '-mfma']],
-               ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl']]]
+               ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl'] + noise_avx512_opt]]
     simd_libs += static_library('noise_' + p[0], 'lib/noise_simd_path.c',
       include_directories: [inc, lib_inc],
       c_args: lib_c_args + p[1] + cc.get_supported_arguments('-ffp-contract=off', '-Wno-psabi')
@@ -172,14 +199,27 @@ libtexanim = library('texanim', lib_sources, presets_c,
   soversion: ver_parts[0] == '0' ? '0.' + ver_parts[1] : ver_parts[0],
   install: true)
 
-# Internal objects for unit tests that reach below the public API.
-libtexanim_static = libtexanim.get_static_lib()
-
-texanim_dep = declare_dependency(link_with: libtexanim, include_directories: inc)
+texanim_dep = declare_dependency(link_with: libtexanim, include_directories: inc,
+  dependencies: get_option('default_library') == 'static' ? [m_dep, fyaml_dep] : [])
 meson.override_dependency('texanim', texanim_dep)
-texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
-  include_directories: [inc, lib_inc, include_directories('backends')],
-  dependencies: [m_dep, fyaml_dep])
+
+# Internal objects for unit tests that reach below the public API: the
+# static half of the library, or (default_library=shared) the shared
+# library's objects and kernels in a static archive of their own.
+if want_tests
+  if get_option('default_library') == 'both'
+    libtexanim_static = libtexanim.get_static_lib()
+  elif get_option('default_library') == 'static'
+    libtexanim_static = libtexanim
+  else
+    libtexanim_static = static_library('texanim_internal',
+      objects: libtexanim.extract_all_objects(recursive: false),
+      link_whole: simd_libs + eval_kern_libs)
+  endif
+  texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
+    include_directories: [inc, lib_inc, include_directories('backends')],
+    dependencies: [m_dep, fyaml_dep])
+endif
 
 install_man('man/texanim.1', 'man/texanim.3', 'man/texanim.5')
 install_subdir('include/texanim', install_dir: get_option('includedir'))
@@ -191,18 +231,27 @@ pkg.generate(libtexanim,
   libraries_private: ['-lm'],
   requires_private: ['libfyaml'])
 
-subdir('tools')
-subdir('tests')
+if want_tools
+  subdir('tools')
+endif
+if want_tests
+  subdir('tests')
+endif
 
 summary({
   'build type': get_option('buildtype'),
   'library': get_option('default_library'),
-  'cmocka': cmocka_dep.found(),
-  'preview (libmicrohttpd)': mhd_dep.found(),
+  'tools': want_tools,
+  'tests': want_tests,
+  'bench': want_bench,
+  'cmocka': want_tests ? cmocka_dep.found() : false,
+  'preview (libmicrohttpd)': want_tools ? mhd_dep.found() : false,
 }, section: 'texanim')
 
-add_test_setup('valgrind',
-  exe_wrapper: [find_program('valgrind', required: false).found() ? 'valgrind' : 'false',
-                '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite,indirect',
-                '--track-origins=yes', '-q'],
-  timeout_multiplier: 20)
+if want_tests
+  add_test_setup('valgrind',
+    exe_wrapper: [find_program('valgrind', required: false).found() ? 'valgrind' : 'false',
+                  '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite,indirect',
+                  '--track-origins=yes', '-q'],
+    timeout_multiplier: 20)
+endif

@@ -164,11 +164,13 @@ test('cli', find_program('cli.sh'),
 # Its own suite: it links OpenImageIO (the RSL study reads Aqsis's TIFFs), whose
 # start-up code valgrind cannot run (SIGILL in libhwy), so .ci/run gives it to
 # the sanitizer build but not to the valgrind run of the unit suite.
-test('bench smoke', bench_exe, args: ['--quick', '--no-pov', '--no-glsl'], suite: 'bench',
-  timeout: 120)
-# The GLSL study opens the GL driver: suite gpu, outside the sanitizer runs.
-test('bench glsl smoke', bench_exe, args: ['--quick', '--only', 'glsl'], suite: 'gpu',
-  timeout: 120)
+if want_bench
+  test('bench smoke', bench_exe, args: ['--quick', '--no-pov', '--no-glsl'], suite: 'bench',
+    timeout: 120)
+  # The GLSL study opens the GL driver: suite gpu, outside the sanitizer runs.
+  test('bench glsl smoke', bench_exe, args: ['--quick', '--only', 'glsl'], suite: 'gpu',
+    timeout: 120)
+endif
 
 # The effect reference in texanim(5) is the descriptors' (see tools/update-man.sh).
 test('man effects', find_program('../tools/update-man.sh'),
@@ -226,8 +228,8 @@ test('no copies', find_program('no-copies.sh'), args: [meson.project_source_root
 # only where EGL and GLESv2 are found; test_glrun is skipped (77) without a
 # driver, unless TA_REQUIRE contains gl. Under --setup valgrind it shows no
 # errors, but fails on a leak inside Mesa's driver (llvmpipe's first draw).
-egl_dep = dependency('egl', required: false)
-gles_dep = dependency('glesv2', required: false)
+egl_dep = dependency('egl', required: get_option('gl'))
+gles_dep = dependency('glesv2', required: get_option('gl'))
 if egl_dep.found() and gles_dep.found()
   glrun_lib = static_library('glrun', 'gl/glrun.c',
     dependencies: [egl_dep, gles_dep])

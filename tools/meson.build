@@ -44,35 +44,39 @@ texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', '
   dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep, mhd_dep],
   install: true)
 
-# texanim-bench's GLSL study draws through the tests' headless GL harness
-# (tests/gl/glrun.c) where EGL and GLESv2 are found; the CLI links no GL.
-bench_gl_args = []
-bench_gl_deps = []
-bench_egl_dep = dependency('egl', required: false)
-bench_gles_dep = dependency('glesv2', required: false)
-bench_gl_sources = []
-if bench_egl_dep.found() and bench_gles_dep.found()
-  bench_gl_args = ['-DTA_BENCH_GL']
-  bench_gl_deps = [bench_egl_dep, bench_gles_dep]
-  bench_gl_sources = files('../tests/gl/glrun.c')
+if want_bench
+  # texanim-bench's GLSL study draws through the tests' headless GL harness
+  # (tests/gl/glrun.c) where EGL and GLESv2 are found; the CLI links no GL.
+  bench_gl_args = []
+  bench_gl_deps = []
+  bench_egl_dep = dependency('egl', required: get_option('gl'))
+  bench_gles_dep = dependency('glesv2', required: get_option('gl'))
+  bench_gl_sources = []
+  if bench_egl_dep.found() and bench_gles_dep.found()
+    bench_gl_args = ['-DTA_BENCH_GL']
+    bench_gl_deps = [bench_egl_dep, bench_gles_dep]
+    bench_gl_sources = files('../tests/gl/glrun.c')
+  endif
+  bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c', bench_gl_sources,
+    c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')]
+      + bench_gl_args,
+    include_directories: include_directories('../tests/gl'),
+    dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep] + bench_gl_deps)
+  benchmark('speed and accuracy', bench_exe,
+    args: ['--chart', meson.current_build_dir() / 'bench'], timeout: 900)
+  # Its GLSL study alone: the fragment shader on llvmpipe against the C reference.
+  benchmark('glsl llvmpipe', bench_exe, args: ['--only', 'glsl'], timeout: 600)
+  # The driver of tools/bench-against.sh (which compiles it against each build
+  # itself); built here so that it stays warning-clean with the project's flags.
+  evalcmp_exe = executable('texanim-evalcmp', 'bench/evalcmp.c', dependencies: [texanim_dep])
+  # The script's plumbing: this build against itself, one round at 16x16, the
+  # same frames for every preset (times are not looked at).
+  if want_tests
+    test('bench-against smoke', find_program('bench/against_smoke.sh'),
+      args: [files('bench-against.sh'), meson.project_build_root()],
+      depends: [evalcmp_exe, libtexanim], suite: 'bench', timeout: 120)
+  endif
 endif
-bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c', bench_gl_sources,
-  c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')]
-    + bench_gl_args,
-  include_directories: include_directories('../tests/gl'),
-  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep] + bench_gl_deps)
-benchmark('speed and accuracy', bench_exe,
-  args: ['--chart', meson.current_build_dir() / 'bench'], timeout: 900)
-# Its GLSL study alone: the fragment shader on llvmpipe against the C reference.
-benchmark('glsl llvmpipe', bench_exe, args: ['--only', 'glsl'], timeout: 600)
-# The driver of tools/bench-against.sh (which compiles it against each build
-# itself); built here so that it stays warning-clean with the project's flags.
-evalcmp_exe = executable('texanim-evalcmp', 'bench/evalcmp.c', dependencies: [texanim_dep])
-# The script's plumbing: this build against itself, one round at 16x16, the
-# same frames for every preset (times are not looked at).
-test('bench-against smoke', find_program('bench/against_smoke.sh'),
-  args: [files('bench-against.sh'), meson.project_build_root()],
-  depends: [evalcmp_exe, libtexanim], suite: 'bench', timeout: 120)
 
 gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])
