@@ -251,3 +251,13 @@ if egl_dep.found() and gles_dep.found()
     dependencies: [glrun_dep, texanim_internal_dep, cmocka_dep, m_dep, thread_dep])
   test('glsl ops', test_glsl_ops, suite: 'gpu', timeout: 600)
 endif
+
+# texanim as a Meson subproject of a temporary parent (tests/subproject.sh):
+# default_library both, static, shared and -Dtexanim:default_library=static
+# build and link texanim_dep, with no tool, test, benchmark or C++ of
+# texanim configured; the top level configures with static and shared.
+test('subproject', find_program('subproject.sh'),
+  args: [meson.project_source_root()],
+  suite: 'build',
+  is_parallel: false,
+  timeout: 300)
