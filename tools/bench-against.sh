@@ -76,7 +76,12 @@ cursrc=$(sed -n 's/.*"source": *"\([^"]*\)".*/\1/p' "$build/meson-info/meson-inf
 # The driver, from this tree, against each build's own headers and library.
 for side in rev cur; do
     if [ $side = rev ]; then s=$revsrc; b=$revbuild; else s=$cursrc; b=$build; fi
-    $cc -std=c99 -O2 -I"$s/include" -I"$b/include" -o "$tmp/evalcmp-$side" \
+    # a library built with sanitizers needs their runtime in the driver too
+    san=$(grep -o '"name": "b_sanitize", "value": "[^"]*"' "$b/meson-info/intro-buildoptions.json" \
+          2>/dev/null | sed 's/.*"value": "//; s/"$//')
+    sanflag=
+    [ -n "$san" ] && [ "$san" != none ] && sanflag="-fsanitize=$san"
+    $cc -std=c99 -O2 $sanflag -I"$s/include" -I"$b/include" -o "$tmp/evalcmp-$side" \
         "$top/tools/bench/evalcmp.c" -L"$b" -ltexanim -Wl,-rpath,"$b" -lm
 done
 
