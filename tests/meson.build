@@ -205,8 +205,11 @@ if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
     args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+  # the library's sources with the fuzzer's coverage; its per-path SIMD
+  # kernels linked as they are built for the library
   executable('fuzz_scene', 'fuzz/fuzz_scene.c', lib_sources, presets_c,
-    c_args: ['-fsanitize=fuzzer', '-DTA_BUILDING_LIB'], link_args: ['-fsanitize=fuzzer'],
+    c_args: lib_c_args + ['-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'],
+    link_whole: simd_libs + eval_kern_libs,
     include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
 endif
 
