@@ -17,26 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "test_common.h"
 #include "texanim/noise.h"
-
-/* ---- a small deterministic generator (xorshift64*) ---- */
-
-struct rng {
-    uint64_t s;
-};
-
-static double rng_unit(struct rng *r)
-{
-    r->s ^= r->s >> 12;
-    r->s ^= r->s << 25;
-    r->s ^= r->s >> 27;
-    return (double)((r->s * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
-}
-
-static double rng_range(struct rng *r, double lo, double hi)
-{
-    return lo + (hi - lo) * rng_unit(r);
-}
 
 static void check_same_d(const double *a, const double *b, size_t n, const char *what)
 {
@@ -154,14 +136,14 @@ struct pts {
 static struct pts *make_points(void)
 {
     struct pts *P = malloc(sizeof *P);
-    struct rng r = { 2027 };
+    uint64_t r = 2027;
     size_t i;
     assert_non_null(P);
     for (i = 0; i < NMAX; i++) {
-        P->x[i] = rng_range(&r, -300, 300);
-        P->y[i] = rng_range(&r, -300, 300);
-        P->z[i] = rng_range(&r, -300, 300);
-        P->w[i] = rng_range(&r, -300, 300);
+        P->x[i] = test_rng_range(&r, -300, 300);
+        P->y[i] = test_rng_range(&r, -300, 300);
+        P->z[i] = test_rng_range(&r, -300, 300);
+        P->w[i] = test_rng_range(&r, -300, 300);
         if (i % 53 == 0)
             P->x[i] = floor(P->x[i]) + (i % 2 ? 0.5 : 0);
         if (i % 211 == 7)

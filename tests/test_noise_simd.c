@@ -15,21 +15,20 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "test_common.h"
 #include "cpu.h"
 #include "noise_int.h"
 #include "noise_simd.h"
 
 #define NMAX 1000
 
-/* xorshift64*, as in test_noise.c. */
+/* The random stream (tests/test_common.h), seeded per test. */
 static uint64_t rng_state;
 
+/* Uniform in [0, 1), from the shared generator. */
 static double rng_unit(void)
 {
-    rng_state ^= rng_state >> 12;
-    rng_state ^= rng_state << 25;
-    rng_state ^= rng_state >> 27;
-    return (double)((rng_state * 2685821657736338717ULL) >> 11) * (1.0 / 9007199254740992.0);
+    return test_rng_range(&rng_state, 0, 1);
 }
 
 /* The kinds of coordinates: random in (-r, r) for several r, lattice
