@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "frames.h"
 #include "povsandbox.h"
 #include "image.h"
 
@@ -36,6 +37,7 @@ struct ropts {
     double fps;
     long sheet_cols;
     int force, quiet;
+    int missing;          /* --missing: only the frames not on disk */
     enum ta_emit_mode mode;
     enum ta_detail detail;
 };
@@ -51,6 +53,7 @@ struct rjob {
     char tmpdir[PATH_MAX];
     pthread_mutex_t lock;
     int next;             /* next frame to take (index into the produced frames) */
+    int *todo, ntodo;     /* --missing: the frames to render (NULL: all) */
     int failed;
     char errmsg[1024];
     struct cli_progress prog_bar;
@@ -61,7 +64,8 @@ static void usage(FILE *f, const char *cmd)
     fprintf(f,
             "usage: texanim %s %s[--frames N] [--size WxH] [--threads N] [--range A:B]\n"
             "       [--depth 8|16|32] [--linear|--srgb] [--gif FILE [--fps F]] [--sheet FILE]\n"
-            "       [--sheet-cols N] [--detail full|footprint] %s[--force] [--quiet] -o PATTERN\n",
+            "       [--sheet-cols N] [--detail full|footprint] %s[--force|--missing] [--quiet]\n"
+            "       -o PATTERN\n",
             cmd, !strcmp(cmd, "render") ? "[SCENE] " : "SCENE ",
             !strcmp(cmd, "pov") ? "[--mode exact|native] " : "");
 }
@@ -271,10 +275,14 @@ static void *worker(void *arg)
         float *img;
         char path[PATH_MAX], err[512];
         pthread_mutex_lock(&J->lock);
-        k = J->failed || cli_interrupted || J->next >= J->count ? -1 : J->next++;
+        k = J->failed || cli_interrupted || J->next >= (J->todo ? J->ntodo : J->count)
+                ? -1
+                : J->next++;
         pthread_mutex_unlock(&J->lock);
         if (k < 0)
             break;
+        if (J->todo)
+            k = J->todo[k] - J->first;
         frame = J->first + k;
         img = render_frame(J, frame);
         if (!img)
@@ -303,25 +311,57 @@ static void *worker(void *arg)
 
 static int write_sheet(struct rjob *J, char *err, size_t errsize)
 {
-    int cols = (int)(J->o->sheet_cols > 0 ? J->o->sheet_cols : (J->count < 4 ? J->count : 4));
-    int rows = (J->count + cols - 1) / cols, gap = 2, W = J->st.width, H = J->st.height;
-    int SW = cols * W + (cols + 1) * gap, SH = rows * H + (rows + 1) * gap, k, j, i, c, r;
-    float *sheet = calloc((size_t)SW * SH * 3, sizeof(float));
-    if (!sheet) {
-        snprintf(err, errsize, "out of memory");
+    return frames_write_sheet(J->o->sheet, J->st.width, J->st.height, J->count, J->keep,
+                              J->o->sheet_cols, err, errsize);
+}
+
+/* --missing: the frames of the range whose file exists and decodes at the
+ * animation's size are done (kept for the GIF and sheet); the temporary
+ * files that killed writers left beside them are removed; the others go
+ * into J->todo, and must be new files. A file that exists but does not
+ * decode is an error, since nothing is replaced. */
+static int plan_missing(struct rjob *J)
+{
+    const struct ropts *o = J->o;
+    char path[PATH_MAX], e2[PATH_MAX + 256];
+    int k, removed, srgb = frames_encoded_srgb(o->pattern, J->depth, J->srgb);
+    if (frames_remove_stale(o->pattern, J->first, J->count, &removed, e2, sizeof(e2)) < 0) {
+        cli_error(o->cmd, "%s", e2);
         return -1;
     }
-    for (k = 0; k < J->count; k++) {
-        int ox = gap + (k % cols) * (W + gap), oy = gap + (k / cols) * (H + gap);
-        for (j = 0; j < H; j++)
-            for (i = 0; i < W; i++)
-                for (c = 0; c < 3; c++)
-                    sheet[((size_t)(oy + j) * SW + ox + i) * 3 + c] =
-                        J->keep[k][((size_t)j * W + i) * 3 + c];
+    if (removed && !o->quiet)
+        fprintf(stderr, "texanim %s: removed %d stale temporary file%s\n", o->cmd, removed,
+                removed == 1 ? "" : "s");
+    J->todo = malloc((size_t)J->count * sizeof(*J->todo));
+    if (!J->todo) {
+        cli_error(o->cmd, "out of memory");
+        return -1;
     }
-    r = tai_write(J->o->sheet, SW, SH, sheet, 8, 1, err, errsize);
-    free(sheet);
-    return r;
+    J->ntodo = 0;
+    for (k = 0; k < J->count; k++) {
+        struct stat sb;
+        float *img = NULL;
+        int w = J->st.width, h = J->st.height;
+        cli_pattern(o->pattern, J->first + k, path, sizeof(path));
+        if (stat(path, &sb) != 0 && errno == ENOENT) {
+            if (cli_check_new(o->cmd, path, 0) < 0)
+                return -1;
+            J->todo[J->ntodo++] = J->first + k;
+            continue;
+        }
+        if (frames_load(path, &w, &h, srgb, &img, e2, sizeof(e2)) < 0) {
+            cli_error(o->cmd, "--missing: %s (the file is not replaced: remove it)", e2);
+            return -1;
+        }
+        if (J->keep)
+            J->keep[k] = img;
+        else
+            free(img);
+    }
+    if (!o->quiet && J->ntodo < J->count)
+        fprintf(stderr, "texanim %s: %d of %d frames on disk, %d to render\n", o->cmd,
+                J->count - J->ntodo, J->count, J->ntodo);
+    return 0;
 }
 
 static int run(struct ropts *o)
@@ -394,7 +434,7 @@ static int run(struct ropts *o)
     }
     J.srgb = J.depth == 8 ? 1 : (o->srgb < 0 ? 0 : o->srgb);
     /* Outputs must be new unless --force. */
-    for (i = 0; o->pattern && i < J.count; i++) {
+    for (i = 0; o->pattern && !o->missing && i < J.count; i++) {
         cli_pattern(o->pattern, J.first + i, path, sizeof(path));
         if (cli_check_new(o->cmd, path, o->force) < 0)
             goto done;
@@ -409,15 +449,17 @@ static int run(struct ropts *o)
             goto done;
         }
     }
-    if (o->pov && pov_setup(&J) < 0) {
+    if (o->missing && plan_missing(&J) < 0)
+        goto done;
+    if (o->pov && (!J.todo || J.ntodo) && pov_setup(&J) < 0) {
         cli_error(o->cmd, "%s", J.errmsg);
         goto done;
     }
     nth = (int)(o->threads ? o->threads : cli_ncpu());
-    if (nth > J.count)
-        nth = J.count;
+    if (nth > (J.todo ? J.ntodo : J.count))
+        nth = J.todo ? J.ntodo : J.count;
     cli_install_signals();
-    cli_progress_start(&J.prog_bar, J.count, o->quiet);
+    cli_progress_start(&J.prog_bar, J.todo ? J.ntodo : J.count, o->quiet);
     for (i = 0; i < nth; i++)
         if (pthread_create(&th[started], NULL, worker, &J) == 0)
             started++;
@@ -432,7 +474,7 @@ static int run(struct ropts *o)
     }
     if (cli_interrupted) {
         cli_error(o->cmd, "interrupted after %d of %d frames (every file written is complete)",
-                  J.prog_bar.done, J.count);
+                  J.prog_bar.done, J.todo ? J.ntodo : J.count);
         ret = 130;
         goto done;
     }
@@ -452,6 +494,7 @@ done:
             free(J.keep[i]);
         free(J.keep);
     }
+    free(J.todo);
     if (J.tmpdir[0])
         remove_tree(J.tmpdir);
     pthread_mutex_destroy(&J.lock);
@@ -471,7 +514,7 @@ static int parse(int argc, char **argv, struct ropts *o)
         { "sheet-cols", required_argument, NULL, 'c' }, { "mode", required_argument, NULL, 'm' },
         { "output", required_argument, NULL, 'o' },  { "force", no_argument, NULL, 'f' },
         { "quiet", no_argument, NULL, 'q' },         { "help", no_argument, NULL, 'h' },
-        { "detail", required_argument, NULL, 'D' },
+        { "detail", required_argument, NULL, 'D' },  { "missing", no_argument, NULL, 'M' },
         { NULL, 0, NULL, 0 },
     };
     int c;
@@ -538,6 +581,7 @@ static int parse(int argc, char **argv, struct ropts *o)
             break;
         case 'o': o->pattern = optarg; break;
         case 'f': o->force = 1; break;
+        case 'M': o->missing = 1; break;
         case 'q': o->quiet = 1; break;
         case 'h': usage(stdout, o->cmd); return 1;
         default: usage(stderr, o->cmd); return -1;
@@ -566,6 +610,11 @@ static int parse(int argc, char **argv, struct ropts *o)
     }
     if (!o->pattern && !o->gif && !o->sheet) {
         cli_error(o->cmd, "nothing to write: give -o PATTERN, --gif FILE or --sheet FILE");
+        return -1;
+    }
+    if (o->missing && (o->force || !o->pattern)) {
+        cli_error(o->cmd, o->force ? "--missing replaces nothing: it excludes --force"
+                                   : "--missing needs the frames' -o PATTERN");
         return -1;
     }
     if (o->pattern && cli_pattern(o->pattern, 0, tmp, sizeof(tmp)) < 0) {
