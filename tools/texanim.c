@@ -312,6 +312,7 @@ static const struct {
     { "emit", cmd_emit, "write RSL, POV-Ray or IR code" },
     { "render", cmd_render, "render frames with the C reference renderer" },
     { "pov", cmd_pov, "render frames with POV-Ray" },
+    { "assemble", cmd_assemble, "the GIF and sheet from frames on disk, checking each" },
     { "compare", cmd_compare, "differences between two images or frame sequences" },
     { "preview", cmd_preview, "the designer page in the browser (a local server)" },
     { "bench", cmd_bench, "the speed and accuracy benchmark" },
