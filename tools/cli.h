@@ -72,5 +72,6 @@ int cmd_emit(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
 int cmd_preview(int argc, char **argv);
 int cmd_assemble(int argc, char **argv);
+int cmd_farm(int argc, char **argv);
 
 #endif /* TA_TOOLS_CLI_H */

@@ -37,7 +37,7 @@ preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c',
   dependencies: [texanim_dep, fyaml_dep])
 
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'cmd_preview.c', 'povsandbox.c', 'frames.c', 'cmd_assemble.c',
+  'cmd_preview.c', 'povsandbox.c', 'frames.c', 'cmd_assemble.c', 'cmd_farm.c',
   bench_sources,
   c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0)],
   include_directories: preview_inc,

@@ -313,6 +313,7 @@ static const struct {
     { "render", cmd_render, "render frames with the C reference renderer" },
     { "pov", cmd_pov, "render frames with POV-Ray" },
     { "assemble", cmd_assemble, "the GIF and sheet from frames on disk, checking each" },
+    { "farm", cmd_farm, "a Slurm job array that renders an animation on a cluster" },
     { "compare", cmd_compare, "differences between two images or frame sequences" },
     { "preview", cmd_preview, "the designer page in the browser (a local server)" },
     { "bench", cmd_bench, "the speed and accuracy benchmark" },
