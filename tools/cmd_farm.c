@@ -368,7 +368,7 @@ int cmd_farm(int argc, char **argv)
     sb_printf(&rs, " --frames %d --size %dx%d", st.frames, st.width, st.height);
     if (pov)
         sb_printf(&rs, " --mode %s", mode);
-    sb_printf(&rs, " \\\n    --range \"$first:$last\" --threads \"$threads\" --missing --quiet "
+    sb_printf(&rs, " \\\n    --range \"$first:$last\" --threads \"$threads\" --missing "
                    "-o 'frames/%s-%%04d.png'\n"
                    "rm -rf -- \"$TMPDIR\"\n",
               name);

@@ -138,8 +138,10 @@ static int run_povray(struct rjob *J, int frame, const char *scene, const char *
     pid_t pid;
     snprintf(wopt, sizeof(wopt), "+W%d", J->st.width);
     snprintf(hopt, sizeof(hopt), "+H%d", J->st.height);
-    snprintf(inopt, sizeof(inopt), "+I%s", scene);
-    snprintf(outopt, sizeof(outopt), "+O%s", png);
+    /* Names relative to the private directory, POV-Ray's working
+     * directory: POV-Ray splits options at spaces, which $TMPDIR may hold. */
+    snprintf(inopt, sizeof(inopt), "+I%s", strrchr(scene, '/') ? strrchr(scene, '/') + 1 : scene);
+    snprintf(outopt, sizeof(outopt), "+O%s", strrchr(png, '/') ? strrchr(png, '/') + 1 : png);
     snprintf(home, sizeof(home), "%s", J->tmpdir);
     snprintf(ini, sizeof(ini), "%s/povray.ini", J->tmpdir);
     (void)frame;
