@@ -264,3 +264,12 @@ test('subproject', find_program('subproject.sh'),
   suite: 'build',
   is_parallel: false,
   timeout: 300)
+
+# texanim farm slurm, render/pov --missing and texanim assemble without a
+# cluster (tests/farm.sh: the job's scripts run by hand, a stand-in sbatch,
+# hostile names), and on a real one-node Slurm brought up and torn down by
+# the test (tests/slurm.sh: a failed task and a SIGKILLed one, resubmitted;
+# skipped without the Slurm and MUNGE packages unless TA_REQUIRE has slurm).
+test('farm', find_program('farm.sh'), args: [texanim_exe], suite: 'farm', timeout: 300)
+test('slurm', find_program('slurm.sh'), args: [texanim_exe], suite: 'farm',
+  is_parallel: false, timeout: 300)

@@ -23,6 +23,9 @@
 #   browser headless Chromium for the browser tests: `chromium` on PATH (or
 #           $CHROMIUM), `node`, and playwright-core in tests/browser
 #           (`npm ci` there)
+#   slurm   Slurm and MUNGE (Debian's slurmctld, slurmd, slurm-client,
+#           munge): `slurmctld`, `slurmd`, `sbatch` and `munged` on PATH
+#           or in /usr/sbin
 #
 # ta_have NAME       true when the tool NAME is there
 # ta_required NAME   true when TA_REQUIRE names NAME
@@ -35,7 +38,7 @@
 #                    tool was missing, 77 when ta_want skipped checks,
 #                    otherwise 0
 
-TA_TOOLS="povray oiio locale groff glslang gl osl browser"
+TA_TOOLS="povray oiio locale groff glslang gl osl browser slurm"
 ta_skipped=""
 ta_missing_required=""
 
@@ -51,6 +54,10 @@ ta_have() {
     browser) { [ -n "${CHROMIUM:-}" ] && [ -x "$CHROMIUM" ] || command -v chromium >/dev/null 2>&1; } &&
         command -v node >/dev/null 2>&1 &&
         [ -f "$(dirname "$0")/browser/node_modules/playwright-core/package.json" ] ;;
+    slurm) PATH="$PATH:/usr/sbin:/sbin" command -v slurmctld >/dev/null 2>&1 &&
+        PATH="$PATH:/usr/sbin:/sbin" command -v slurmd >/dev/null 2>&1 &&
+        PATH="$PATH:/usr/sbin:/sbin" command -v munged >/dev/null 2>&1 &&
+        command -v sbatch >/dev/null 2>&1 ;;
     *) echo "require.sh: no tool named '$1'" >&2; return 1 ;;
     esac
 }

@@ -64,6 +64,7 @@ static inline double test_rng_range(uint64_t *s, double lo, double hi)
  *   gl      an EGL/OpenGL ES 3 driver: gl_open() succeeds (tests/gl/glrun.h)
  *   osl     `oslc` and `testshade` on PATH (tests/osl.sh)
  *   browser Chromium, Node.js and playwright-core (tests/webgl.sh)
+ *   slurm   Slurm and MUNGE daemons and sbatch (tests/slurm.sh)
  */
 
 /* 1 when the comma-separated list holds name (of length n). */
@@ -90,7 +91,7 @@ static inline int test_required(const char *tool)
  * unknown one and returns 0. */
 static inline int test_require_valid(void)
 {
-    static const char tools[] = "povray,oiio,locale,groff,glslang,gl,osl,browser";
+    static const char tools[] = "povray,oiio,locale,groff,glslang,gl,osl,browser,slurm";
     const char *s = getenv("TA_REQUIRE");
     while (s && *s) {
         const char *e = strchr(s, ',');

@@ -12,6 +12,9 @@ libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libmicrohttpd-dev"
 # The test suite's browser tests need Debian's Chromium too (and Node.js's npm,
 # which is not installed here: Debian's npm would replace the one on the machine).
 [ "${1:-}" != test ] || PKGS="$PKGS chromium"
+# And a one-node Slurm with MUNGE for tests/slurm.sh (the test starts and stops
+# its own daemons; no service is set up).
+[ "${1:-}" != test ] || PKGS="$PKGS slurmctld slurmd slurm-client munge"
 missing=""
 for p in $PKGS; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
