@@ -25,7 +25,7 @@
 #           (`npm ci` there)
 #   slurm   Slurm and MUNGE (Debian's slurmctld, slurmd, slurm-client,
 #           munge): `slurmctld`, `slurmd`, `sbatch` and `munged` on PATH
-#           or in /usr/sbin
+#           or in /usr/sbin, and root (slurmd runs the test's jobs as root)
 #
 # ta_have NAME       true when the tool NAME is there
 # ta_required NAME   true when TA_REQUIRE names NAME
@@ -57,7 +57,7 @@ ta_have() {
     slurm) PATH="$PATH:/usr/sbin:/sbin" command -v slurmctld >/dev/null 2>&1 &&
         PATH="$PATH:/usr/sbin:/sbin" command -v slurmd >/dev/null 2>&1 &&
         PATH="$PATH:/usr/sbin:/sbin" command -v munged >/dev/null 2>&1 &&
-        command -v sbatch >/dev/null 2>&1 ;;
+        command -v sbatch >/dev/null 2>&1 && [ "$(id -u)" -eq 0 ] ;;
     *) echo "require.sh: no tool named '$1'" >&2; return 1 ;;
     esac
 }
