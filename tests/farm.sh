@@ -135,6 +135,14 @@ cmp -s "$J/$name-sheet.png" "$R/flame-sheet.png" || bad "farm: the sheet differs
 pwned=$(find "$W" / "$PWD" -maxdepth 1 -name 'PWNED*' 2>/dev/null; find "$W" -name 'PWNED*')
 [ -z "$pwned" ] || bad "a hostile name ran as shell code: $pwned"
 
+# --- --no-gif --no-sheet: the assembly only checks the frames
+"$T" farm slurm flame --frames 4 --size 16x16 --no-gif --no-sheet -o "$W/chk" >/dev/null || bad "farm --no-gif --no-sheet failed"
+(cd / && SLURM_ARRAY_TASK_ID=0 "$W/chk/render.sbatch") >/dev/null 2>&1 || bad "the check job's task failed"
+rm "$W/chk/frames/flame-0002.png"
+(cd / && "$W/chk/assemble.sbatch") >"$W/out" 2>&1 && bad "the check job passed with a frame missing"
+grep -q "frame 2:" "$W/out" || bad "the check job does not name the missing frame: $(cat "$W/out")"
+[ -z "$(ls "$W/chk" | grep 'gif\|sheet')" ] || bad "the check job wrote a GIF or sheet"
+
 # --- the default chunk: about a minute of the per-pixel costs in texanim(1)
 "$T" farm slurm flame --frames 240 --size 1920x1080 -o "$W/d1" | grep -q "5 tasks of 58 frames" ||
     bad "default chunk (C reference, 1920x1080): $("$T" farm slurm flame --frames 240 --size 1920x1080 -o "$W/d1" --force)"

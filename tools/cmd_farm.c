@@ -130,8 +130,8 @@ static int self_path(char *out, size_t size)
 static void usage(FILE *f)
 {
     fprintf(f, "usage: texanim farm slurm SCENE [--frames N] [--size WxH] [--chunk K]\n"
-               "       [--renderer c|pov] [--mode exact|native] [--fps F] [--sbatch ARG]...\n"
-               "       [--force] -o DIR\n"
+               "       [--renderer c|pov] [--mode exact|native] [--fps F] [--no-gif] [--no-sheet]\n"
+               "       [--sbatch ARG]... [--force] -o DIR\n"
                "Writes into DIR a Slurm job: DIR/submit.sh submits a job array rendering K\n"
                "frames per task into DIR/frames/ and a job that assembles the GIF and sheet.\n");
 }
@@ -144,11 +144,13 @@ int cmd_farm(int argc, char **argv)
         { "mode", required_argument, NULL, 'm' },     { "fps", required_argument, NULL, 'F' },
         { "sbatch", required_argument, NULL, 'B' },   { "output", required_argument, NULL, 'o' },
         { "force", no_argument, NULL, 'f' },          { "help", no_argument, NULL, 'h' },
+        { "no-gif", no_argument, NULL, 'G' },         { "no-sheet", no_argument, NULL, 'K' },
         { NULL, 0, NULL, 0 },
     };
     const char *dir = NULL, *scene_arg = NULL, **sb_args = NULL, *mode = "exact";
     long frames = 0, chunk = 0;
     int w = 0, h = 0, pov = 0, force = 0, c, i, nsb = 0, ret = CLI_FAIL, ntasks, preset;
+    int gif = 1, sheet = 1;
     double fps = 12, cost;
     char name[128], adir[PATH_MAX], self[PATH_MAX], path[PATH_MAX + 64], err[PATH_MAX + 256];
     struct sbuf rs = { NULL, 0, 0, 0 }, as = { NULL, 0, 0, 0 }, ss = { NULL, 0, 0, 0 };
@@ -206,6 +208,8 @@ int cmd_farm(int argc, char **argv)
         case 'B': sb_args[nsb++] = optarg; break;
         case 'o': dir = optarg; break;
         case 'f': force = 1; break;
+        case 'G': gif = 0; break;
+        case 'K': sheet = 0; break;
         case 'h': usage(stdout); ret = CLI_OK; goto done;
         default: usage(stderr); ret = CLI_USAGE; goto done;
         }
@@ -388,14 +392,20 @@ int cmd_farm(int argc, char **argv)
     sb_printf(&as, "\ndir=");
     sb_quote(&as, adir);
     sb_printf(&as, "\ncd \"$dir\"\n"
-                   "\"$texanim\" assemble 'frames/%s-%%04d.png' --frames %d --fps %g \\\n"
-                   "    --gif '%s.gif' --sheet '%s-sheet.png' --force\n"
+                   "\"$texanim\" assemble 'frames/%s-%%04d.png' --frames %d",
+              name, st.frames);
+    /* The GIF and the sheet hold every frame in memory; without them the
+     * frames are only checked, one at a time. */
+    if (gif)
+        sb_printf(&as, " --fps %g --gif '%s.gif'", fps, name);
+    if (sheet)
+        sb_printf(&as, " --sheet '%s-sheet.png'", name);
+    sb_printf(&as, " --force\n"
                    "rm -rf -- tmp\n"
                    "for f in frames/.*.tmp*; do\n"
                    "    [ ! -e \"$f\" ] || { echo \"assemble.sbatch: temporary file left: $f\" >&2; "
                    "exit 1; }\n"
-                   "done\n",
-              name, st.frames, fps, name, name);
+                   "done\n");
     if (write_script(adir, "assemble.sbatch", &as, 1) < 0)
         goto done;
 
