@@ -172,7 +172,6 @@ submit() {
 }
 finish() {
     wait_until 90 gone "$array,$final" || bad "$2: the jobs did not finish in 90 s ($(state "$array") / $(state "$final"))"
-    ls "$1/logs" >/dev/null 2>&1
 }
 
 # (shell code that would leave a file named PWNED* somewhere under $W)
@@ -218,9 +217,9 @@ if submit "$J"; then
     finish "$J" "C, resubmission"
     [ "$(state "$array")" = "COMPLETED " ] || bad "C: the resubmitted array is $(state "$array")"
     [ "$(state "$final")" = "COMPLETED " ] || bad "C: the assembly is $(state "$final"): $(cat "$J"/logs/assemble-"$final".log)"
-    grep -q "0 of 4 frames on disk" "$J/logs/render-${array}_2.log" 2>/dev/null ||
-        ! grep -q "frames on disk" "$J/logs/render-${array}_2.log" ||
-        bad "C: task 2 skipped frames it had not rendered"
+    log=$J/logs/render-${array}_2.log
+    grep -q "frame 4/4" "$log" && ! grep -q "frames on disk" "$log" ||
+        bad "C: task 2 did not render its 4 frames: $(cat "$log")"
     grep -q "4 of 4 frames on disk, 0 to render" "$J/logs/render-${array}_0.log" ||
         bad "C: task 0 of the resubmission rendered again: $(cat "$J/logs/render-${array}_0.log")"
     [ "$(stat -c %i "$J/frames/flame-0000.png")" = "$ino" ] || bad "C: frame 0 was replaced"
