@@ -144,7 +144,7 @@ grep -q "frame 2:" "$W/out" || bad "the check job does not name the missing fram
 [ -z "$(ls "$W/chk" | grep 'gif\|sheet')" ] || bad "the check job wrote a GIF or sheet"
 
 # --- the default chunk: about a minute of the per-pixel costs in texanim(1)
-"$T" farm slurm flame --frames 240 --size 1920x1080 -o "$W/d1" | grep -q "5 tasks of 58 frames" ||
+"$T" farm slurm flame --frames 240 --size 1920x1080 -o "$W/d1" | grep -q "13 tasks of 19 frames" ||
     bad "default chunk (C reference, 1920x1080): $("$T" farm slurm flame --frames 240 --size 1920x1080 -o "$W/d1" --force)"
 "$T" farm slurm flame --frames 16 --renderer pov --size 1920x1080 -o "$W/d2" | grep -q "16 tasks of 1 frame " ||
     bad "default chunk (POV-Ray, 1920x1080)"

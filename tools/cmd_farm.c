@@ -23,10 +23,12 @@
 
 static const char *const cmd = "farm";
 
-/* Per-frame cost used for the default chunk, in seconds per pixel on one
- * CPU (measured on a 2-CPU x86-64 machine at 256x256, rounded up): a
- * chunk is about a minute of this. */
-#define FARM_COST_C 0.5e-6
+/* Per-frame cost used for the default chunk, in seconds of CPU time per
+ * pixel (the flame preset on the x86-64 development machine, one thread:
+ * 1.8 us for the C reference at 256x256, 55 us for POV-Ray exact mode at
+ * 128x128 and 6.5 us for native mode at 384x384, POV-Ray's start-up
+ * included): a chunk is about a minute of this. */
+#define FARM_COST_C 1.5e-6
 #define FARM_COST_POV_EXACT 50e-6
 #define FARM_COST_POV_NATIVE 5e-6
 #define FARM_CHUNK_SECONDS 60.0
