@@ -253,5 +253,6 @@ if want_tests
     exe_wrapper: [find_program('valgrind', required: false).found() ? 'valgrind' : 'false',
                   '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite,indirect',
                   '--track-origins=yes', '-q'],
+    env: ['TA_TEST_LIGHT=1'],
     timeout_multiplier: 20)
 endif

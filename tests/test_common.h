@@ -151,4 +151,15 @@ static inline int test_require(const char *tool, int have)
     return 77;
 }
 
+/* The exhaustive sweeps' point count: `full` normally, `light` when
+ * TA_TEST_LIGHT is set and not "0" (the valgrind test setup and the
+ * sanitizer run in .ci/run set it). Those runs look for memory and
+ * undefined-behaviour errors, which a fraction of the points reaches; the
+ * plain run checks every value at the full count. */
+static inline size_t test_count(size_t full, size_t light)
+{
+    const char *s = getenv("TA_TEST_LIGHT");
+    return s && *s && strcmp(s, "0") ? light : full;
+}
+
 #endif /* TA_TEST_COMMON_H */

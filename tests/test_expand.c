@@ -144,7 +144,7 @@ static void test_ops_double(void **state)
     size_t nval = 0, c;
     int op, v, k;
     (void)state;
-    pts_make(&pt, 600, 7u, 40, 3e9);
+    pts_make(&pt, test_count(600, 150), 7u, 40, 3e9);
     for (op = TA_OP_ADD; op < TA_OP_COUNT; op++) {
         int nv = op == TA_OP_SPLINE || op == TA_OP_SPLINEV ? TA_SPLINE_BASIS_COUNT : 2;
         if (op == TA_OP_CALL)
@@ -211,7 +211,7 @@ static void test_effects_double(void **state)
     size_t nval = 0, i, c;
     int k, bound;
     (void)state;
-    pts_make(&pt, 300, 11u, 3, 1e6);
+    pts_make(&pt, test_count(300, 150), 11u, 3, 1e6);
     for (i = 0; i < ta_effect_count(); i++)
         for (bound = 0; bound < 2; bound++) {
             ta_prog *p = effect_prog(i, bound);
@@ -231,7 +231,7 @@ static void test_presets_double(void **state)
     size_t nval = 0, i, c;
     int k, fold;
     (void)state;
-    pts_make(&pt, 400, 13u, 2, 100);
+    pts_make(&pt, test_count(400, 150), 13u, 2, 100);
     for (i = 0; i < ta_preset_count(); i++) {
         ta_scene *s = NULL;
         ta_prog *p = NULL, *f = NULL;
@@ -357,8 +357,8 @@ static void test_noise_float(void **state)
     (void)state;
     /* noise: coordinates up to 1.6e7 (below 2^24 - 289); fractal sums: up
      * to 40 (their octaves reach 40 * 2.7^7 < 2^24) */
-    pts_make(&pn, 700, 21u, 300, 1.6e7);
-    pts_make(&pf, 500, 23u, 20, 40);
+    pts_make(&pn, test_count(700, 150), 21u, 300, 1.6e7);
+    pts_make(&pf, test_count(500, 150), 23u, 20, 40);
     fpts_make(&fn, &pn);
     fpts_make(&ff, &pf);
     for (o = 0; o < TA_ARRAY_SIZE(ops); o++) {
@@ -388,7 +388,7 @@ static void test_noise_float(void **state)
  * hash stages, cells and gradients of every corner, in double and float. */
 static void test_every_cell(void **state)
 {
-    const size_t n = 289 * 289 * 3;
+    const size_t ny = test_count(289, 17), n = 289 * ny * 3; /* light: 17 rows of cells */
     struct pts pt;
     struct fpts fp;
     size_t i, nval = 0;
@@ -401,8 +401,8 @@ static void test_every_cell(void **state)
     assert_true(pt.x && pt.y && pt.z);
     for (i = 0; i < n; i++) {
         pt.x[i] = (double)(i % 289) + 0.3;
-        pt.y[i] = (double)((i / 289) % 289) - 289 + 0.75;
-        pt.z[i] = (double)(i / (289 * 289)) * 144.5 + 0.125;
+        pt.y[i] = (double)((i / 289) % ny) - 289 + 0.75;
+        pt.z[i] = (double)(i / (289 * ny)) * 144.5 + 0.125;
     }
     fpts_make(&fp, &pt);
     for (seed = 0; seed < 2; seed++) {
@@ -433,7 +433,7 @@ static void test_splines_float(void **state)
     double worst = 0, S = 1.25; /* |sin(t) + 0.25|, the uniform knot */
     int op, bs;
     (void)state;
-    pts_make(&pt, 800, 31u, 3, 10);
+    pts_make(&pt, test_count(800, 150), 31u, 3, 10);
     fpts_make(&fp, &pt);
     /* the knots of ir_op_prog are x, y, z, x + y and that uniform */
     for (i = 0; i < pt.n; i++) {

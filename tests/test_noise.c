@@ -24,17 +24,7 @@
 #include "texanim/noise.h"
 #include "noise_int.h"
 #include "noise_perm.h"
-
-/* |a - b| <= tol, printing both values on failure. */
-#define assert_near(a, b, tol)                                                               \
-    do {                                                                                     \
-        double a_ = (a), b_ = (b), tol_ = (tol);                                             \
-        if (!(fabs(a_ - b_) <= tol_)) {                                                      \
-            print_error("%s = %.17g, %s = %.17g, |diff| = %.3g > %.3g\n", #a, a_, #b, b_,    \
-                        fabs(a_ - b_), tol_);                                                \
-            fail();                                                                          \
-        }                                                                                    \
-    } while (0)
+#include "test_common.h"
 
 /* lo <= v <= hi (false for NaN), printing on failure. */
 #define assert_between(v, lo, hi)                                                            \
@@ -329,7 +319,7 @@ static void test_range(void **state)
     ad = ta_fractal_amplitude(&pd);
     a2 = ta_fractal_amplitude(&p2);
     assert_true(ad > 0 && a2 > 0);
-    for (i = 0; i < 2000000; i++) {
+    for (i = 0; i < (long)test_count(2000000, 100000); i++) {
         double x = rng_range(&r, -300, 300), y = rng_range(&r, -300, 300);
         double z = rng_range(&r, -300, 300), w = rng_range(&r, -300, 300);
         int seed = (int)(i % 1000) - 500;
@@ -351,7 +341,7 @@ static void test_range(void **state)
         lo4 = fmin(lo4, n4);
         hi4 = fmax(hi4, n4);
     }
-    printf("    range over 2e6 points: noise3 %.4f..%.4f, noise4 %.4f..%.4f\n", lo3, hi3, lo4,
+    printf("    range over %ld points: noise3 %.4f..%.4f, noise4 %.4f..%.4f\n", i, lo3, hi3, lo4,
            hi4);
 }
 
@@ -526,7 +516,7 @@ static void test_bound(void **state)
     assert_true(b4.certified < target4);
 
     /* The library's unscaled sums stay within the certified bound. */
-    for (i = 0; i < 200000; i++) {
+    for (i = 0; i < (long)test_count(200000, 20000); i++) {
         double x = rng_range(&r, -300, 300), y = rng_range(&r, -300, 300);
         double z = rng_range(&r, -300, 300), w = rng_range(&r, -300, 300);
         double n3 = fabs(ta_snoise3(x, y, z, (int)i)) / TA_SNOISE3_SCALE;

@@ -1854,7 +1854,7 @@ static void test_colormap_text(void **state)
             static double pos[CM_MAX], col[CM_MAX][3];
             struct ta_prog_stats st;
             char *a, *b;
-            size_t n, j, m, M = (size_t)1 << 20;
+            size_t n, j, m, M = test_count((size_t)1 << 20, (size_t)1 << 13);
             assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
             assert_int_equal(ta_prog_stats(f, &st), 0);
             assert_true(st.color_map >= 0);
