@@ -14,6 +14,7 @@
 
 #include "cli.h"
 #include "image.h"
+#include "imgmod.h"
 
 struct outfile {
     char path[PATH_MAX];
@@ -509,6 +510,8 @@ int cmd_compare(int argc, char **argv)
         return CLI_USAGE;
     }
     if (diffpath && cli_check_new("compare", diffpath, force) < 0)
+        return CLI_FAIL;
+    if (tai_module_require() < 0) /* before any work */
         return CLI_FAIL;
     seq = cli_pattern(argv[optind], 0, pa, sizeof(pa)) == 0;
     if (seq != (cli_pattern(argv[optind + 1], 0, pb, sizeof(pb)) == 0)) {

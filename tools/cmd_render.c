@@ -21,6 +21,7 @@
 #include "cli.h"
 #include "povsandbox.h"
 #include "image.h"
+#include "imgmod.h"
 
 struct ropts {
     const char *cmd;
@@ -591,6 +592,9 @@ int cmd_render(int argc, char **argv)
     o.cmd = "render";
     if ((r = parse(argc, argv, &o)) != 0)
         return r > 0 ? CLI_OK : CLI_USAGE;
+    /* the image module before any work (a missing one fails at once) */
+    if ((o.pattern || o.gif || o.sheet) && tai_module_require() < 0)
+        return CLI_FAIL;
     return run(&o);
 }
 
@@ -603,5 +607,7 @@ int cmd_pov(int argc, char **argv)
     o.pov = 1;
     if ((r = parse(argc, argv, &o)) != 0)
         return r > 0 ? CLI_OK : CLI_USAGE;
+    if (tai_module_require() < 0) /* POV-Ray's images are read back */
+        return CLI_FAIL;
     return run(&o);
 }

@@ -36,12 +36,43 @@ preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c',
   include_directories: [preview_inc, include_directories('../lib')], # lib/fy_util.h
   dependencies: [texanim_dep, fyaml_dep])
 
+# The image module (tools/imgmod.h): image.cc and OpenImageIO in
+# texanim-image.so, which the texanim executable opens on its first image,
+# so that the commands that read or write none load no OpenImageIO. It is
+# installed in libdir/texanim and found there relative to the executable
+# (bin/../lib/...) or at the prefix; in the build tree it lies next to
+# tools/texanim.
+imgmod_install_dir = get_option('libdir') / 'texanim'
+imgmod_rel = ''
+if not get_option('bindir').startswith('/') and not get_option('libdir').startswith('/')
+  ups = []
+  foreach part : get_option('bindir').split('/')
+    ups += '..'
+  endforeach
+  imgmod_rel = '/'.join(ups) / imgmod_install_dir
+endif
+imgmod_map = meson.current_source_dir() / 'imgmod.map'
+imgmod = shared_module('texanim-image', 'imgmod.c',
+  name_prefix: '',
+  include_directories: inc,
+  link_whole: taimage,
+  dependencies: [oiio_dep],
+  link_args: ['-Wl,--version-script=' + imgmod_map],
+  link_depends: files('imgmod.map'),
+  install: true,
+  install_dir: imgmod_install_dir)
+dl_dep = dependency('dl')
+
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'cmd_preview.c', 'povsandbox.c', bench_sources,
-  c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0)],
+  'cmd_preview.c', 'povsandbox.c', 'imgmod_load.c', bench_sources,
+  c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0),
+           '-DTAI_MODULE_DIR="@0@"'.format(get_option('prefix') / imgmod_install_dir),
+           '-DTAI_MODULE_REL="@0@"'.format(imgmod_rel)],
   include_directories: preview_inc,
   link_with: [preview_lib],
-  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep, mhd_dep],
+  # the module is built with the executable (the tests run the executable)
+  link_depends: imgmod,
+  dependencies: [texanim_dep, m_dep, thread_dep, mhd_dep, dl_dep],
   install: true)
 
 if want_bench
