@@ -30,6 +30,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <microhttpd.h>
+#include "mhd_lazy.h"
 #include <netinet/in.h>
 #include <poll.h>
 #include <pthread.h>
@@ -379,6 +380,10 @@ static int serve(const char *text, size_t len, const char *name, const char *fil
     struct glue g;
     pv_server *s = NULL;
     work[0] = 0;
+    if (mhd_lazy_load(err, sizeof(err)) < 0) {
+        cli_error("preview", "%s", err);
+        return CLI_FAIL;
+    }
     if (make_token(token) < 0) {
         cli_error("preview", "no random numbers for the access token: %s", strerror(errno));
         return CLI_FAIL;

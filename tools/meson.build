@@ -25,6 +25,44 @@ bench_sources = files(
 # the page's files embedded as the presets are; the HTTP layer needs
 # libmicrohttpd (the Meson feature 'preview').
 mhd_dep = dependency('libmicrohttpd', required: get_option('preview'))
+dl_dep = dependency('dl')
+# The executable opens libmicrohttpd when the preview starts its server
+# (tools/mhd_lazy.h): its headers are used, its library is not linked. The
+# file name to open is the one a program linked with it loads, found by
+# running one (its soname; libmicrohttpd.so.12 when cross-compiling).
+mhd_lib_name = 'libmicrohttpd.so.12'
+mhd_compile_dep = mhd_dep
+if mhd_dep.found()
+  mhd_compile_dep = mhd_dep.partial_dependency(compile_args: true, includes: true)
+  if meson.can_run_host_binaries()
+    mhd_probe = cc.run('''#define _GNU_SOURCE
+#include <link.h>
+#include <stdio.h>
+#include <string.h>
+#include <microhttpd.h>
+static int found(struct dl_phdr_info *info, size_t size, void *data)
+{
+    const char *s = strrchr(info->dlpi_name, '/');
+    (void)size;
+    (void)data;
+    s = s ? s + 1 : info->dlpi_name;
+    if (strncmp(s, "libmicrohttpd.so", 16))
+        return 0;
+    puts(s);
+    return 1;
+}
+int main(int argc, char **argv)
+{
+    (void)argv;
+    if (argc > 99)
+        MHD_stop_daemon(NULL);
+    return dl_iterate_phdr(found, NULL) ? 0 : 1;
+}''', dependencies: [mhd_dep], name: 'the file name of libmicrohttpd')
+    if mhd_probe.compiled() and mhd_probe.returncode() == 0
+      mhd_lib_name = mhd_probe.stdout().strip()
+    endif
+  endif
+endif
 page_files = files('preview/index.html', 'preview/app.js', 'preview/style.css')
 page_c = custom_target('page_data.c',
   output: 'page_data.c',
@@ -61,18 +99,19 @@ imgmod = shared_module('texanim-image', 'imgmod.c',
   link_depends: files('imgmod.map'),
   install: true,
   install_dir: imgmod_install_dir)
-dl_dep = dependency('dl')
 
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'cmd_preview.c', 'povsandbox.c', 'imgmod_load.c', bench_sources,
+  'cmd_preview.c', 'povsandbox.c', 'imgmod_load.c', mhd_dep.found() ? 'mhd_lazy.c' : [],
+  bench_sources,
   c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0),
+           '-DMHD_LIB_NAME="@0@"'.format(mhd_lib_name),
            '-DTAI_MODULE_DIR="@0@"'.format(get_option('prefix') / imgmod_install_dir),
            '-DTAI_MODULE_REL="@0@"'.format(imgmod_rel)],
   include_directories: preview_inc,
   link_with: [preview_lib],
   # the module is built with the executable (the tests run the executable)
   link_depends: imgmod,
-  dependencies: [texanim_dep, m_dep, thread_dep, mhd_dep, dl_dep],
+  dependencies: [texanim_dep, m_dep, thread_dep, mhd_compile_dep, dl_dep],
   install: true)
 
 if want_bench
