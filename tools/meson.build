@@ -152,3 +152,11 @@ gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])
 run_target('update-man', command: [find_program('update-man.sh'), gen_man_effects,
   meson.project_source_root() / 'man' / 'texanim.5', '--update'])
+
+# texanim-startup (tools/bench/startup.c): the CLI's start-up time and
+# resident size for the commands that touch no image, against a 16x16
+# render in the same run (issue 18).
+if want_bench
+  startup_exe = executable('texanim-startup', 'bench/startup.c')
+  benchmark('startup', startup_exe, args: [texanim_exe], timeout: 600)
+endif
