@@ -264,3 +264,15 @@ test('subproject', find_program('subproject.sh'),
   suite: 'build',
   is_parallel: false,
   timeout: 300)
+
+# Start-up (tests/startup.sh): the commands that touch no image load no
+# OpenImageIO and no libmicrohttpd; render loads the image module and writes
+# the stored reference frame byte for byte; a missing or wrong module is a
+# clear error; the texanim of `meson install --destdir` finds its module.
+test('startup', find_program('startup.sh'),
+  args: [meson.project_build_root(), meson.project_source_root(),
+         find_program('meson').full_path(), get_option('prefix'), get_option('bindir'),
+         get_option('libdir')],
+  depends: [texanim_exe, imgmod],
+  suite: 'cli',
+  timeout: 300)
