@@ -55,26 +55,35 @@ static int exe_dir(char *dir, size_t size)
     return 0;
 }
 
-/* The path to open: the first candidate that exists, else the last one
- * (the install prefix), whose dlopen error then says what is missing. */
-static void module_path(char *path, size_t size)
+/* Whether the file `cand` exists; then its canonical path (no "bin/..",
+ * for the messages) is in path (PATH_MAX bytes). */
+static int found(const char *cand, char *path)
+{
+    return access(cand, F_OK) == 0 && realpath(cand, path) != NULL;
+}
+
+/* The path to open (PATH_MAX bytes): the first candidate that exists,
+ * else the last one (the install prefix), whose dlopen error then says
+ * what is missing. */
+static void module_path(char *path)
 {
     const char *env = getenv("TEXANIM_IMAGE_MODULE");
-    char dir[PATH_MAX];
+    char dir[PATH_MAX], cand[PATH_MAX];
     if (env && *env) {
-        snprintf(path, size, "%s", env);
+        snprintf(path, PATH_MAX, "%s", env);
         return;
     }
     if (exe_dir(dir, sizeof(dir)) == 0) {
-        if (snprintf(path, size, "%s/%s", dir, TAI_MODULE_FILE) < (int)size &&
-            access(path, F_OK) == 0)
+        if (snprintf(cand, sizeof(cand), "%s/%s", dir, TAI_MODULE_FILE) < (int)sizeof(cand) &&
+            found(cand, path))
             return;
         if (TAI_MODULE_REL[0] &&
-            snprintf(path, size, "%s/%s/%s", dir, TAI_MODULE_REL, TAI_MODULE_FILE) < (int)size &&
-            access(path, F_OK) == 0)
+            snprintf(cand, sizeof(cand), "%s/%s/%s", dir, TAI_MODULE_REL, TAI_MODULE_FILE) <
+                (int)sizeof(cand) &&
+            found(cand, path))
             return;
     }
-    snprintf(path, size, "%s/%s", TAI_MODULE_DIR, TAI_MODULE_FILE);
+    snprintf(path, PATH_MAX, "%s/%s", TAI_MODULE_DIR, TAI_MODULE_FILE);
 }
 
 static void load(void)
@@ -84,7 +93,7 @@ static void load(void)
     void *h;
     tai_module_fn fn;
     const struct tai_module *t;
-    module_path(path, sizeof(path));
+    module_path(path);
     h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
     if (!h) {
         /* dlerror() usually starts with the path again */
