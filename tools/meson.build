@@ -159,4 +159,9 @@ run_target('update-man', command: [find_program('update-man.sh'), gen_man_effect
 if want_bench
   startup_exe = executable('texanim-startup', 'bench/startup.c')
   benchmark('startup', startup_exe, args: [texanim_exe], timeout: 600)
+  if want_tests
+    # one round: every command runs and exits 0 (times are not looked at)
+    test('startup bench smoke', startup_exe, args: [texanim_exe, '--runs', '1'],
+      depends: [imgmod], suite: 'bench', timeout: 120)
+  endif
 endif
