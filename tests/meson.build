@@ -265,6 +265,18 @@ test('subproject', find_program('subproject.sh'),
   is_parallel: false,
   timeout: 300)
 
+# Start-up (tests/startup.sh): the commands that touch no image load no
+# OpenImageIO and no libmicrohttpd; render loads the image module and writes
+# the stored reference frame byte for byte; a missing or wrong module is a
+# clear error; the texanim of `meson install --destdir` finds its module.
+test('startup', find_program('startup.sh'),
+  args: [meson.project_build_root(), meson.project_source_root(),
+         find_program('meson').full_path(), get_option('prefix'), get_option('bindir'),
+         get_option('libdir')],
+  depends: [texanim_exe, imgmod],
+  suite: 'cli',
+  timeout: 300)
+
 # texanim farm slurm, render/pov --missing and texanim assemble without a
 # cluster (tests/farm.sh: the job's scripts run by hand, a stand-in sbatch,
 # hostile names), and on a real one-node Slurm brought up and torn down by

@@ -12,6 +12,7 @@
 #include "cli.h"
 #include "frames.h"
 #include "image.h"
+#include "imgmod.h"
 
 static const char *const cmd = "assemble";
 
@@ -126,6 +127,8 @@ int cmd_assemble(int argc, char **argv)
         cli_error(cmd, "--sheet needs a file name ending in .png");
         return CLI_USAGE;
     }
+    if (tai_module_require() < 0) /* before any work */
+        return CLI_FAIL;
     /* The encoding render used for these frames: its defaults by extension. */
     if (!depth)
         depth = ends_with(pattern, ".png") ? 8 : ends_with(pattern, ".exr") ? 32 : 16;
