@@ -1,7 +1,11 @@
 /*
  * cli_util.c: argument parsing, scene loading, safe file writes, progress.
  */
+/* renameat2() and RENAME_NOREPLACE (glibc 2.28 and later) are GNU
+ * extensions; without them the no-replace rename falls back to link(). */
+#define _GNU_SOURCE 1
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <pthread.h>
 #include <signal.h>
@@ -16,10 +20,20 @@
 
 volatile sig_atomic_t cli_interrupted;
 
+/* The child processes running now (POV-Ray), 0 in free slots: the handler
+ * forwards the signal to them, so that a signal sent to texanim alone stops
+ * the frame being rendered instead of waiting for it. */
+static volatile sig_atomic_t children[CLI_MAX_CHILDREN];
+
 static void on_signal(int sig)
 {
-    (void)sig;
-    cli_interrupted = 1;
+    int k, e = errno;
+    if (!cli_interrupted)
+        cli_interrupted = sig;
+    for (k = 0; k < CLI_MAX_CHILDREN; k++)
+        if (children[k] > 0)
+            kill((pid_t)children[k], sig);
+    errno = e;
 }
 
 void cli_install_signals(void)
@@ -30,6 +44,53 @@ void cli_install_signals(void)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
+
+int cli_exit_status_signal(void)
+{
+    int sig = cli_interrupted;
+    return sig > 0 && sig < 64 ? 128 + sig : 130;
+}
+
+void cli_signal_set(sigset_t *set)
+{
+    sigemptyset(set);
+    sigaddset(set, SIGINT);
+    sigaddset(set, SIGTERM);
+    sigaddset(set, SIGHUP);
+}
+
+int cli_signal_pending(void)
+{
+    sigset_t pend;
+    if (sigpending(&pend) != 0)
+        return 0;
+    if (sigismember(&pend, SIGINT) == 1)
+        return SIGINT;
+    if (sigismember(&pend, SIGTERM) == 1)
+        return SIGTERM;
+    if (sigismember(&pend, SIGHUP) == 1)
+        return SIGHUP;
+    return 0;
+}
+
+int cli_child_add(int slot, pid_t pid)
+{
+    if (slot < 0 || slot >= CLI_MAX_CHILDREN || pid <= 0)
+        return -1;
+    children[slot] = (sig_atomic_t)pid;
+    /* A signal handled before the slot was filled was not forwarded to
+     * this child: forward it now (twice does no harm). */
+    if (cli_interrupted)
+        kill(pid, cli_interrupted);
+    return 0;
+}
+
+void cli_child_remove(int slot)
+{
+    if (slot >= 0 && slot < CLI_MAX_CHILDREN)
+        children[slot] = 0;
 }
 
 void cli_error(const char *cmd, const char *fmt, ...)
@@ -157,15 +218,13 @@ int cli_load_scene(const char *cmd, const char *arg, ta_scene **out, char *name,
     return 0;
 }
 
-/* SIGINT and SIGTERM are held (in this thread) while a temporary file
+/* SIGINT, SIGTERM and SIGHUP are held (in this thread) while a temporary file
  * exists, so that an interrupt cannot leave one behind: a pending signal is
  * delivered once the file is renamed or removed. */
 static void hold_signals(sigset_t *old)
 {
     sigset_t set;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
+    cli_signal_set(&set);
     pthread_sigmask(SIG_BLOCK, &set, old);
 }
 
@@ -180,7 +239,7 @@ int cli_write_text(const char *path, const char *text, size_t len, char *err, si
     sigset_t old;
     FILE *f;
     int ok, e;
-    if (snprintf(tmp, sizeof(tmp), "%s.tmp%ld", path, (long)getpid()) >= (int)sizeof(tmp)) {
+    if (cli_fmt(tmp, sizeof(tmp), "%s.tmp%ld", path, (long)getpid()) < 0) {
         snprintf(err, errsize, "%s: path too long", path);
         return -1;
     }
@@ -235,10 +294,10 @@ int cli_check_new(const char *cmd, const char *path, int force)
      * directory must exist (checked before anything is written, so that a
      * run does not fail after writing some of its files). */
     if (!slash)
-        snprintf(dir, sizeof(dir), ".");
+        cli_fmt(dir, sizeof(dir), ".");
     else if (slash == path)
-        snprintf(dir, sizeof(dir), "/");
-    else if (snprintf(dir, sizeof(dir), "%.*s", (int)(slash - path), path) >= (int)sizeof(dir)) {
+        cli_fmt(dir, sizeof(dir), "/");
+    else if (cli_fmt(dir, sizeof(dir), "%.*s", (int)(slash - path), path) < 0) {
         cli_error(cmd, "%s: path too long", path);
         return -1;
     }
@@ -256,7 +315,7 @@ int cli_check_new(const char *cmd, const char *path, int force)
 int cli_pattern(const char *pattern, int frame, char *out, size_t size)
 {
     const char *p;
-    int conv = 0;
+    int conv = 0, n, width;
     for (p = pattern; *p; p++) {
         if (*p != '%')
             continue;
@@ -267,8 +326,12 @@ int cli_pattern(const char *pattern, int frame, char *out, size_t size)
         p++;
         while (*p == '0' || *p == '-' || *p == '+' || *p == ' ')
             p++;
-        while (*p >= '0' && *p <= '9')
-            p++;
+        /* The width is bounded before snprintf sees it: a huge one made
+         * snprintf build gigabytes of padding (or fail with -1) before the
+         * name was found too long. */
+        for (width = 0; *p >= '0' && *p <= '9'; p++)
+            if ((width = width * 10 + (*p - '0')) > CLI_PATTERN_MAX_WIDTH)
+                return -2;
         if (*p != 'd' && *p != 'i' && *p != 'u')
             return -1;
         conv++;
@@ -280,11 +343,228 @@ int cli_pattern(const char *pattern, int frame, char *out, size_t size)
 #pragma GCC diagnostic ignored "-Wformat-nonliteral"
 #endif
     /* The pattern was checked above: one integer conversion. */
-    if (snprintf(out, size, pattern, frame) >= (int)size)
-        return -1;
+    n = snprintf(out, size, pattern, frame);
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
+    if (n < 0 || (size_t)n >= size)
+        return -3;
+    return 0;
+}
+
+int cli_fmt(char *out, size_t size, const char *fmt, ...)
+{
+    va_list ap;
+    int n;
+    if (!out || !size || !fmt)
+        return -1;
+    va_start(ap, fmt);
+    n = vsnprintf(out, size, fmt, ap);
+    va_end(ap);
+    if (n < 0 || (size_t)n >= size) {
+        out[0] = 0;
+        return -1;
+    }
+    return 0;
+}
+
+void cli_msg(char *err, size_t size, const char *fmt, ...)
+{
+    va_list ap;
+    if (!err || !size || !fmt)
+        return;
+    va_start(ap, fmt);
+    if (vsnprintf(err, size, fmt, ap) < 0)
+        err[0] = 0;
+    va_end(ap);
+}
+
+int cli_temp_name(const char *path, const char *tag, char *out, size_t size)
+{
+    const char *slash, *base, *dot;
+    if (!path || !tag || !out || !size)
+        return -1;
+    slash = strrchr(path, '/');
+    base = slash ? slash + 1 : path;
+    dot = strrchr(base, '.');
+    /* Hidden, in the same directory (the rename stays on one file system),
+     * with the real extension last (the image writer picks the format by
+     * it). */
+    return cli_fmt(out, size, "%.*s.%s.tmp%ld%s%s", (int)(base - path), path, base, (long)getpid(),
+                   tag, dot ? dot : "");
+}
+
+int cli_rename_new(const char *tmp, const char *path, int force, char *err, size_t errsize)
+{
+    int e, fd;
+    if (!tmp || !path || !err || !errsize)
+        return -1;
+    if (force) {
+        if (rename(tmp, path) == 0)
+            return 0;
+        e = errno;
+        goto fail;
+    }
+    /* Without --force the check that the file is new must hold when the
+     * file appears, not only when the run started: another run may have
+     * written the same name meanwhile. */
+#ifdef RENAME_NOREPLACE
+    if (renameat2(AT_FDCWD, tmp, AT_FDCWD, path, RENAME_NOREPLACE) == 0)
+        return 0;
+    e = errno;
+    if (e != EINVAL && e != ENOSYS)
+        goto fail;
+#endif
+    /* A file system without the flag: link() never replaces either. */
+    if (link(tmp, path) == 0) {
+        unlink(tmp);
+        return 0;
+    }
+    e = errno;
+    if (e != EPERM && e != ENOTSUP && e != EOPNOTSUPP && e != ENOSYS)
+        goto fail;
+    /* No hard links (FAT): the name is taken with O_EXCL, then the file is
+     * renamed over that empty file of our own. */
+    fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
+    if (fd < 0) {
+        e = errno;
+        goto fail;
+    }
+    close(fd);
+    if (rename(tmp, path) == 0)
+        return 0;
+    e = errno;
+    unlink(path);
+fail:
+    unlink(tmp);
+    if (e == EEXIST || e == ENOTEMPTY)
+        snprintf(err, errsize,
+                 "%s exists: it appeared while this run was working (another run writing the same "
+                 "files?); use --force to overwrite",
+                 path);
+    else
+        snprintf(err, errsize, "%s: %s", path, strerror(e));
+    return -1;
+}
+
+int cli_resolve(const char *path, char *out, size_t size)
+{
+    char dir[PATH_MAX], real[PATH_MAX];
+    const char *slash, *base;
+    if (!path || !out || !size)
+        return -1;
+    slash = strrchr(path, '/');
+    base = slash ? slash + 1 : path;
+    if (!slash) {
+        if (cli_fmt(dir, sizeof(dir), ".") < 0)
+            return -1;
+    } else if (slash == path) {
+        if (cli_fmt(dir, sizeof(dir), "/") < 0)
+            return -1;
+    } else if (cli_fmt(dir, sizeof(dir), "%.*s", (int)(slash - path), path) < 0) {
+        return -1;
+    }
+    /* The directory resolved (symbolic links, '.', '..'), the name kept:
+     * the rename replaces the name itself, never what a link points to. */
+    if (!realpath(dir, real))
+        return -1;
+    return cli_fmt(out, size, "%s/%s", strcmp(real, "/") ? real : "", base);
+}
+
+struct outname {
+    char *real, *what; /* one allocation: the resolved path, then the label */
+    int index;
+};
+
+static int cmp_outname(const void *a, const void *b)
+{
+    const struct outname *x = a, *y = b;
+    int c = strcmp(x->real, y->real);
+    return c ? c : (x->index > y->index) - (x->index < y->index);
+}
+
+void cli_outputs_init(struct cli_outputs *o)
+{
+    memset(o, 0, sizeof(*o));
+}
+
+int cli_outputs_add(struct cli_outputs *o, const char *path, const char *what)
+{
+    char real[PATH_MAX];
+    struct outname *n;
+    if (!o || !path || !what)
+        return -1;
+    if (cli_resolve(path, real, sizeof(real)) < 0)
+        return -1;
+    if (o->n == o->cap) {
+        size_t cap = o->cap ? 2 * o->cap : 16;
+        void *p = realloc(o->v, cap * sizeof(struct outname));
+        if (!p)
+            return -1;
+        o->v = p;
+        o->cap = cap;
+    }
+    n = (struct outname *)o->v + o->n;
+    n->real = malloc(strlen(real) + strlen(what) + 2);
+    if (!n->real)
+        return -1;
+    strcpy(n->real, real);
+    n->what = n->real + strlen(real) + 1;
+    strcpy(n->what, what);
+    n->index = (int)o->n;
+    o->n++;
+    return 0;
+}
+
+int cli_outputs_check(struct cli_outputs *o, const char *cmd)
+{
+    struct outname *v;
+    size_t k;
+    if (!o || o->n < 2)
+        return 0;
+    v = o->v;
+    qsort(v, o->n, sizeof(*v), cmp_outname);
+    for (k = 1; k < o->n; k++)
+        if (!strcmp(v[k - 1].real, v[k].real)) {
+            cli_error(cmd, "%s and %s are the same file (%s): one output would replace the other",
+                      v[k - 1].what, v[k].what, v[k].real);
+            return -1;
+        }
+    return 0;
+}
+
+void cli_outputs_free(struct cli_outputs *o)
+{
+    size_t k;
+    if (!o)
+        return;
+    for (k = 0; k < o->n; k++)
+        free(((struct outname *)o->v)[k].real);
+    free(o->v);
+    memset(o, 0, sizeof(*o));
+}
+
+int cli_close_stdout(void)
+{
+    int failed = ferror(stdout), e = 0;
+    errno = 0;
+    if (fflush(stdout) != 0) {
+        failed = 1;
+        e = errno;
+    }
+    /* Like coreutils' close_stdout: a closed stdout (EBADF) is an error
+     * only when something was to be written to it. */
+    if (fclose(stdout) != 0 && errno != EBADF) {
+        failed = 1;
+        e = e ? e : errno;
+    }
+    if (failed) {
+        if (e)
+            cli_error(NULL, "write error on standard output: %s", strerror(e));
+        else
+            cli_error(NULL, "write error on standard output");
+        return -1;
+    }
     return 0;
 }
 

@@ -18,4 +18,8 @@
 int pov_sandbox_make(char *dir, size_t dirsize, const char *tag, const char *ini, char *err,
                      size_t errsize);
 
+/* Removes the directory and everything in it (without running a program;
+ * links are not followed). 0, or -1 when it is still there. */
+int pov_sandbox_remove(const char *dir);
+
 #endif /* TA_TOOLS_POVSANDBOX_H */
