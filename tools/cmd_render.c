@@ -56,6 +56,13 @@ struct rjob {
     struct cli_progress prog_bar;
 };
 
+/* A worker thread: its job and its slot among the child processes the
+ * signal handler forwards to. */
+struct rworker {
+    struct rjob *J;
+    int slot;
+};
+
 static void usage(FILE *f, const char *cmd)
 {
     fprintf(f,
@@ -109,41 +116,40 @@ static int pov_setup(struct rjob *J)
                             sizeof(J->errmsg));
 }
 
-static void remove_tree(const char *dir)
-{
-    /* Only the files we create: frame scenes, images, logs and the config. */
-    char path[PATH_MAX + 64];
-    pid_t pid;
-    if (!dir[0])
-        return;
-    pid = fork();
-    if (pid == 0) {
-        execlp("rm", "rm", "-rf", "--", dir, (char *)NULL);
-        _exit(127);
-    }
-    if (pid > 0)
-        waitpid(pid, NULL, 0);
-    (void)path;
-}
-
-static int run_povray(struct rjob *J, int frame, const char *scene, const char *png, const char *log)
+/* POV-Ray's exit status, 128 + the signal when a signal ended it, 126 when
+ * it could not be started in its directory, 127 when not found, -1 when the
+ * process could not be made. */
+static int run_povray(struct rjob *J, int slot, const char *scene, const char *png, const char *log)
 {
     char wopt[32], hopt[32], inopt[PATH_MAX + 80], outopt[PATH_MAX + 80], home[PATH_MAX + 16],
         ini[PATH_MAX + 32];
+    sigset_t set, old;
     int status;
     pid_t pid;
-    snprintf(wopt, sizeof(wopt), "+W%d", J->st.width);
-    snprintf(hopt, sizeof(hopt), "+H%d", J->st.height);
-    snprintf(inopt, sizeof(inopt), "+I%s", scene);
-    snprintf(outopt, sizeof(outopt), "+O%s", png);
-    snprintf(home, sizeof(home), "%s", J->tmpdir);
-    snprintf(ini, sizeof(ini), "%s/povray.ini", J->tmpdir);
-    (void)frame;
-    pid = fork();
-    if (pid < 0)
+    if (cli_fmt(wopt, sizeof(wopt), "+W%d", J->st.width) < 0 ||
+        cli_fmt(hopt, sizeof(hopt), "+H%d", J->st.height) < 0 ||
+        cli_fmt(inopt, sizeof(inopt), "+I%s", scene) < 0 ||
+        cli_fmt(outopt, sizeof(outopt), "+O%s", png) < 0 ||
+        cli_fmt(home, sizeof(home), "%s", J->tmpdir) < 0 ||
+        cli_fmt(ini, sizeof(ini), "%s/povray.ini", J->tmpdir) < 0)
         return -1;
+    /* The signals wait while the child is made and registered: a signal
+     * then reaches either the child's default action (once it has left our
+     * handler behind) or our handler, which forwards it. */
+    cli_signal_set(&set);
+    pthread_sigmask(SIG_BLOCK, &set, &old);
+    pid = fork();
+    if (pid < 0) {
+        pthread_sigmask(SIG_SETMASK, &old, NULL);
+        return -1;
+    }
     if (pid == 0) {
-        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int fd;
+        signal(SIGINT, SIG_DFL);
+        signal(SIGTERM, SIG_DFL);
+        signal(SIGHUP, SIG_DFL);
+        pthread_sigmask(SIG_SETMASK, &old, NULL);
+        fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
         if (fd >= 0) {
             dup2(fd, 1);
             dup2(fd, 2);
@@ -157,10 +163,16 @@ static int run_povray(struct rjob *J, int frame, const char *scene, const char *
                "File_Gamma=1.0", "Verbose=Off", (char *)NULL);
         _exit(127);
     }
+    cli_child_add(slot, pid);
+    pthread_sigmask(SIG_SETMASK, &old, NULL);
     while (waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
+        if (errno != EINTR) {
+            cli_child_remove(slot);
             return -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+        }
+    cli_child_remove(slot);
+    return WIFEXITED(status) ? WEXITSTATUS(status)
+                             : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
 static void log_tail(const char *log, char *out, size_t size)
@@ -183,8 +195,10 @@ static void log_tail(const char *log, char *out, size_t size)
     }
 }
 
-/* Renders one frame into a new linear RGB float buffer. */
-static float *render_frame(struct rjob *J, int frame)
+/* Renders one frame into a new linear RGB float buffer; NULL on failure
+ * (the job failed) or when POV-Ray stopped for a signal (the run is
+ * interrupted). */
+static float *render_frame(struct rjob *J, int slot, int frame)
 {
     double t = J->st.loop ? (double)frame / J->nframes
                           : (J->nframes <= 1 ? 0.0 : (double)frame / (J->nframes - 1));
@@ -215,9 +229,13 @@ static float *render_frame(struct rjob *J, int frame)
         char scene[PATH_MAX + 64], png[PATH_MAX + 64], log[PATH_MAX + 64], msg[1024], e2[256];
         float *px = NULL;
         int w, h, st;
-        snprintf(scene, sizeof(scene), "%s/f%d.pov", J->tmpdir, frame);
-        snprintf(png, sizeof(png), "%s/f%d.png", J->tmpdir, frame);
-        snprintf(log, sizeof(log), "%s/f%d.log", J->tmpdir, frame);
+        if (cli_fmt(scene, sizeof(scene), "%s/f%d.pov", J->tmpdir, frame) < 0 ||
+            cli_fmt(png, sizeof(png), "%s/f%d.png", J->tmpdir, frame) < 0 ||
+            cli_fmt(log, sizeof(log), "%s/f%d.log", J->tmpdir, frame) < 0) {
+            fail_job(J, "frame %s: the private directory's path is too long%s", fstr, "");
+            free(img);
+            return NULL;
+        }
         ta_emit_params_default(&ep);
         ep.backend = "pov";
         ep.mode = J->o->mode;
@@ -237,7 +255,19 @@ static float *render_frame(struct rjob *J, int frame)
             return NULL;
         }
         ta_text_free(&text);
-        st = run_povray(J, frame, scene, png, log);
+        st = run_povray(J, slot, scene, png, log);
+        if (st != 0 && !cli_interrupted) {
+            /* A signal to the process group reaches POV-Ray and us at once:
+             * POV-Ray may have ended ("Render cancelled by user") before our
+             * handler ran, with the signal still pending here. */
+            int sig = cli_signal_pending();
+            if (sig && !cli_interrupted)
+                cli_interrupted = sig;
+        }
+        if (st != 0 && cli_interrupted) {
+            free(img);
+            return NULL;
+        }
         if (st != 0 || tai_read(png, 0, &w, &h, &px, NULL, e2, sizeof(e2)) < 0) {
             log_tail(log, msg, sizeof(msg));
             if (st == 127)
@@ -263,26 +293,68 @@ static float *render_frame(struct rjob *J, int frame)
     return img;
 }
 
+/* The image writers name the file they were given, our temporary one: the
+ * message names the output instead. Then the temporary file becomes the
+ * output: a new file (never replacing one that appeared meanwhile) unless
+ * --force. */
+static int publish(int r, const char *tmp, const char *path, int force, char *err, size_t errsize)
+{
+    size_t n = strlen(tmp);
+    if (r < 0) {
+        char e2[1024];
+        cli_msg(e2, sizeof(e2), "%s%s", path, !strncmp(err, tmp, n) ? err + n : ": cannot write");
+        cli_msg(err, errsize, "%s", e2);
+        unlink(tmp);
+        return -1;
+    }
+    return cli_rename_new(tmp, path, force, err, errsize);
+}
+
+static int write_image(const char *path, int force, int w, int h, const float *rgb, int depth,
+                       int srgb, char *err, size_t errsize)
+{
+    char tmp[PATH_MAX + 64];
+    if (cli_temp_name(path, "n", tmp, sizeof(tmp)) < 0) {
+        cli_msg(err, errsize, "%s: path too long", path);
+        return -1;
+    }
+    return publish(tai_write(tmp, w, h, rgb, depth, srgb, err, errsize), tmp, path, force, err,
+                   errsize);
+}
+
+static int write_gif(const char *path, int force, int w, int h, int n, const float *const *frames,
+                     double fps, char *err, size_t errsize)
+{
+    char tmp[PATH_MAX + 64];
+    if (cli_temp_name(path, "n", tmp, sizeof(tmp)) < 0) {
+        cli_msg(err, errsize, "%s: path too long", path);
+        return -1;
+    }
+    return publish(tai_write_gif(tmp, w, h, n, frames, fps, err, errsize), tmp, path, force, err,
+                   errsize);
+}
+
 static void *worker(void *arg)
 {
-    struct rjob *J = arg;
+    struct rworker *Wk = arg;
+    struct rjob *J = Wk->J;
     for (;;) {
         int k, frame;
         float *img;
-        char path[PATH_MAX], err[512];
+        char path[PATH_MAX], err[1024];
         pthread_mutex_lock(&J->lock);
         k = J->failed || cli_interrupted || J->next >= J->count ? -1 : J->next++;
         pthread_mutex_unlock(&J->lock);
         if (k < 0)
             break;
         frame = J->first + k;
-        img = render_frame(J, frame);
+        img = render_frame(J, Wk->slot, frame);
         if (!img)
             break;
         if (J->o->pattern) {
             cli_pattern(J->o->pattern, frame, path, sizeof(path));
-            if (tai_write(path, J->st.width, J->st.height, img, J->depth, J->srgb, err,
-                          sizeof(err)) < 0) {
+            if (write_image(path, J->o->force, J->st.width, J->st.height, img, J->depth, J->srgb,
+                            err, sizeof(err)) < 0) {
                 char fstr[32];
                 snprintf(fstr, sizeof(fstr), "%d", frame);
                 fail_job(J, "frame %s: %s", fstr, err);
@@ -319,7 +391,7 @@ static int write_sheet(struct rjob *J, char *err, size_t errsize)
                     sheet[((size_t)(oy + j) * SW + ox + i) * 3 + c] =
                         J->keep[k][((size_t)j * W + i) * 3 + c];
     }
-    r = tai_write(J->o->sheet, SW, SH, sheet, 8, 1, err, errsize);
+    r = write_image(J->o->sheet, J->o->force, SW, SH, sheet, 8, 1, err, errsize);
     free(sheet);
     return r;
 }
@@ -332,9 +404,12 @@ static int run(struct ropts *o)
     ta_scene *s = NULL;
     ta_prog *p = NULL;
     pthread_t th[256];
-    char name[128], path[PATH_MAX], e2[512];
+    struct rworker wk[256];
+    struct cli_outputs outs;
+    char name[128], path[PATH_MAX], e2[1024], what[64];
     int nth, i, ret = CLI_FAIL, started = 0, r_create;
     memset(&J, 0, sizeof(J));
+    cli_outputs_init(&outs);
     pthread_mutex_init(&J.lock, NULL);
     if (cli_load_scene(o->cmd, o->scene_arg, &s, name, sizeof(name)) < 0)
         goto done;
@@ -402,6 +477,26 @@ static int run(struct ropts *o)
     if ((o->gif && cli_check_new(o->cmd, o->gif, o->force) < 0) ||
         (o->sheet && cli_check_new(o->cmd, o->sheet, o->force) < 0))
         goto done;
+    /* No output may be another of the same run (a --sheet naming one of the
+     * frames would replace it), whatever the spelling of its directory. */
+    for (i = 0; o->pattern && i < J.count; i++) {
+        cli_pattern(o->pattern, J.first + i, path, sizeof(path));
+        snprintf(what, sizeof(what), "frame %d (-o)", J.first + i);
+        if (cli_outputs_add(&outs, path, what) < 0) {
+            cli_error(o->cmd, "%s: %s", path, strerror(errno ? errno : ENOMEM));
+            goto done;
+        }
+    }
+    if ((o->gif && cli_outputs_add(&outs, o->gif, "--gif") < 0) ||
+        (o->sheet && cli_outputs_add(&outs, o->sheet, "--sheet") < 0)) {
+        cli_error(o->cmd, "%s: %s", o->gif ? o->gif : o->sheet, strerror(errno ? errno : ENOMEM));
+        goto done;
+    }
+    if (cli_outputs_check(&outs, o->cmd) < 0) {
+        ret = CLI_USAGE;
+        goto done;
+    }
+    cli_outputs_free(&outs);
     if (o->gif || o->sheet) {
         J.keep = calloc((size_t)J.count, sizeof(*J.keep));
         if (!J.keep) {
@@ -409,6 +504,9 @@ static int run(struct ropts *o)
             goto done;
         }
     }
+    /* From here a signal only stops the run (at the next frame, POV-Ray's
+     * frames at once): the private directory is removed on every path. */
+    cli_install_signals();
     if (o->pov && pov_setup(&J) < 0) {
         cli_error(o->cmd, "%s", J.errmsg);
         goto done;
@@ -416,28 +514,35 @@ static int run(struct ropts *o)
     nth = (int)(o->threads ? o->threads : cli_ncpu());
     if (nth > J.count)
         nth = J.count;
-    cli_install_signals();
     cli_progress_start(&J.prog_bar, J.count, o->quiet);
-    for (i = 0; i < nth; i++)
-        if (pthread_create(&th[started], NULL, worker, &J) == 0)
+    for (i = 0; i < nth; i++) {
+        wk[started].J = &J;
+        wk[started].slot = started;
+        if (pthread_create(&th[started], NULL, worker, &wk[started]) == 0)
             started++;
-    if (!started)
-        worker(&J);
+    }
+    if (!started) {
+        wk[0].J = &J;
+        wk[0].slot = 0;
+        worker(&wk[0]);
+    }
     for (i = 0; i < started; i++)
         pthread_join(th[i], NULL);
     cli_progress_end(&J.prog_bar);
+    /* An interrupt first: a frame that failed because of it (POV-Ray got
+     * the signal too) is no failure of its own. */
+    if (cli_interrupted) {
+        cli_error(o->cmd, "interrupted after %d of %d frames (every file written is complete)",
+                  J.prog_bar.done, J.count);
+        ret = cli_exit_status_signal();
+        goto done;
+    }
     if (J.failed) {
         cli_error(o->cmd, "%s", J.errmsg);
         goto done;
     }
-    if (cli_interrupted) {
-        cli_error(o->cmd, "interrupted after %d of %d frames (every file written is complete)",
-                  J.prog_bar.done, J.count);
-        ret = 130;
-        goto done;
-    }
-    if (o->gif && tai_write_gif(o->gif, st.width, st.height, J.count, (const float *const *)J.keep,
-                                o->fps, e2, sizeof(e2)) < 0) {
+    if (o->gif && write_gif(o->gif, o->force, st.width, st.height, J.count,
+                            (const float *const *)J.keep, o->fps, e2, sizeof(e2)) < 0) {
         cli_error(o->cmd, "%s", e2);
         goto done;
     }
@@ -452,8 +557,9 @@ done:
             free(J.keep[i]);
         free(J.keep);
     }
-    if (J.tmpdir[0])
-        remove_tree(J.tmpdir);
+    cli_outputs_free(&outs);
+    if (J.tmpdir[0] && pov_sandbox_remove(J.tmpdir) < 0)
+        cli_error(o->cmd, "could not remove the private directory %s", J.tmpdir);
     pthread_mutex_destroy(&J.lock);
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
@@ -568,9 +674,23 @@ static int parse(int argc, char **argv, struct ropts *o)
         cli_error(o->cmd, "nothing to write: give -o PATTERN, --gif FILE or --sheet FILE");
         return -1;
     }
-    if (o->pattern && cli_pattern(o->pattern, 0, tmp, sizeof(tmp)) < 0) {
-        cli_error(o->cmd, "-o takes a pattern with one integer conversion, e.g. frame-%%04d.png");
-        return -1;
+    if (o->pattern) {
+        /* the last frame possible: the longest number, so every name fits */
+        int r = cli_pattern(o->pattern, TA_MAX_FRAMES - 1, tmp, sizeof(tmp));
+        if (r == -2) {
+            cli_error(o->cmd, "-o %s: the field width of the frame number is at most %d", o->pattern,
+                      CLI_PATTERN_MAX_WIDTH);
+            return -1;
+        }
+        if (r == -3) {
+            cli_error(o->cmd, "-o: the file names are too long (%zu characters in the pattern)",
+                      strlen(o->pattern));
+            return -1;
+        }
+        if (r < 0) {
+            cli_error(o->cmd, "-o takes a pattern with one integer conversion, e.g. frame-%%04d.png");
+            return -1;
+        }
     }
     if (o->gif && !ext_is(o->gif, ".gif")) {
         cli_error(o->cmd, "--gif needs a file name ending in .gif");
