@@ -20,46 +20,77 @@ struct outfile {
     struct ta_text text;
 };
 
-static int mkdirs(const char *dir)
+/* The directories a run made, as prefixes of one path (lengths, deepest
+ * last), so that a failure removes exactly these (and nothing that was
+ * there before). A path of PATH_MAX bytes has fewer than PATH_MAX / 2
+ * names. */
+struct madedirs {
+    char path[PATH_MAX];
+    size_t len[PATH_MAX / 2];
+    int n;
+};
+
+static int mkdirs(const char *dir, struct madedirs *made)
 {
-    char tmp[PATH_MAX], *p;
-    if (snprintf(tmp, sizeof(tmp), "%s", dir) >= (int)sizeof(tmp))
+    char *tmp = made->path, *p;
+    made->n = 0;
+    if (!dir[0]) {
+        errno = ENOENT;
         return -1;
-    for (p = tmp + 1; *p; p++) {
-        if (*p != '/')
+    }
+    if (cli_fmt(tmp, sizeof(made->path), "%s", dir) < 0) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    for (p = tmp + 1;; p++) {
+        int last = !*p;
+        if (!last && *p != '/')
             continue;
         *p = 0;
-        if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
+        if (mkdir(tmp, 0777) == 0)
+            made->len[made->n++] = (size_t)(p - tmp);
+        else if (errno != EEXIST)
             return -1;
+        if (last)
+            break;
         *p = '/';
     }
-    if (mkdir(tmp, 0777) != 0 && errno != EEXIST)
-        return -1;
     return 0;
+}
+
+/* Removes the directories the run made, deepest first; rmdir leaves any
+ * that is not empty (something else was put there meanwhile). */
+static void unmake_dirs(struct madedirs *made)
+{
+    while (made->n > 0) {
+        made->path[made->len[--made->n]] = 0;
+        rmdir(made->path);
+    }
 }
 
 /* Writes every file under a temporary name first and renames them only when
  * all are complete, so that a failure leaves none of them written (and no
- * temporary file); SIGINT and SIGTERM wait until the end. */
-static int write_all(const struct outfile *out, size_t nout, char *err, size_t errsize)
+ * temporary file); SIGINT, SIGTERM and SIGHUP wait until the end. Without
+ * --force no file is replaced, even one that appeared after the check: the
+ * files of this run renamed before such a collision are removed again (they
+ * are new files of this run). */
+static int write_all(const struct outfile *out, size_t nout, int force, char *err, size_t errsize)
 {
     char tmp[PATH_MAX + 32];
     sigset_t set, old;
-    size_t k, made = 0;
+    size_t k, j, made = 0;
     int ret = -1;
-    sigemptyset(&set);
-    sigaddset(&set, SIGINT);
-    sigaddset(&set, SIGTERM);
+    cli_signal_set(&set);
     sigprocmask(SIG_BLOCK, &set, &old);
     for (k = 0; k < nout; k++, made++) {
         FILE *f;
         int ok, e;
-        if (snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid()) >= (int)sizeof(tmp)) {
-            snprintf(err, errsize, "%s: path too long", out[k].path);
+        if (cli_temp_name(out[k].path, "e", tmp, sizeof(tmp)) < 0) {
+            cli_msg(err, errsize, "%s: path too long", out[k].path);
             goto fail;
         }
         if (!(f = fopen(tmp, "wb"))) {
-            snprintf(err, errsize, "%s: %s", out[k].path, strerror(errno));
+            cli_msg(err, errsize, "%s: %s", out[k].path, strerror(errno));
             goto fail;
         }
         errno = 0;
@@ -71,20 +102,22 @@ static int write_all(const struct outfile *out, size_t nout, char *err, size_t e
             e = e ? e : errno;
         }
         if (!ok) {
-            snprintf(err, errsize, "%s: %s", out[k].path, strerror(e ? e : EIO));
+            cli_msg(err, errsize, "%s: %s", out[k].path, strerror(e ? e : EIO));
             made++; /* remove this one too */
             goto fail;
         }
     }
     for (k = 0; k < nout; k++) {
-        snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid());
-        if (rename(tmp, out[k].path) != 0) {
-            snprintf(err, errsize, "%s: %s", out[k].path, strerror(errno));
-            /* the files renamed so far are complete; drop the rest */
-            for (; k < nout; k++) {
-                snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid());
+        cli_temp_name(out[k].path, "e", tmp, sizeof(tmp));
+        if (cli_rename_new(tmp, out[k].path, force, err, errsize) < 0) {
+            /* drop the rest; without --force the ones renamed are this
+             * run's own new files: remove them too */
+            for (j = k + 1; j < nout; j++) {
+                cli_temp_name(out[j].path, "e", tmp, sizeof(tmp));
                 unlink(tmp);
             }
+            for (j = 0; !force && j < k; j++)
+                unlink(out[j].path);
             goto done;
         }
     }
@@ -92,7 +125,7 @@ static int write_all(const struct outfile *out, size_t nout, char *err, size_t e
     goto done;
 fail:
     for (k = 0; k < made; k++) {
-        snprintf(tmp, sizeof(tmp), "%s.tmp%ld", out[k].path, (long)getpid());
+        cli_temp_name(out[k].path, "e", tmp, sizeof(tmp));
         unlink(tmp);
     }
 done:
@@ -181,8 +214,10 @@ int cmd_emit(int argc, char **argv)
     struct ta_error err;
     ta_scene *s = NULL;
     ta_prog *p = NULL;
-    char name[128], e2[512];
+    char name[128], e2[1024];
+    static struct madedirs madedirs;
     optind = 1;
+    madedirs.n = 0;
     while ((c = getopt_long(argc, argv, "b:m:p:n:s:o:fh", opts, NULL)) != -1) {
         switch (c) {
         case 'b': backend = optarg; break;
@@ -385,18 +420,35 @@ int cmd_emit(int argc, char **argv)
             }
         }
     }
-    {
-        struct stat sd;
-        made_dir = stat(dir, &sd) != 0;
-    }
-    if (mkdirs(dir) < 0) {
+    /* A path that fills its buffer was cut short when it was made. */
+    for (k = 0; k < nout; k++)
+        if (strlen(out[k].path) + 1 >= sizeof(out[k].path)) {
+            cli_error("emit", "%s/...: the output file names are too long", dir);
+            goto done;
+        }
+    made_dir = 1;
+    if (mkdirs(dir, &madedirs) < 0) {
         cli_error("emit", "%s: %s", dir, strerror(errno));
         goto done;
     }
     for (k = 0; k < nout; k++)
         if (cli_check_new("emit", out[k].path, force) < 0)
             goto done;
-    if (write_all(out, nout, e2, sizeof(e2)) < 0) {
+    {
+        struct cli_outputs outs;
+        int bad = 0;
+        cli_outputs_init(&outs);
+        for (k = 0; k < nout && !bad; k++)
+            if (cli_outputs_add(&outs, out[k].path, out[k].path) < 0) {
+                cli_error("emit", "%s: %s", out[k].path, strerror(errno ? errno : ENOMEM));
+                bad = 1;
+            }
+        bad = bad || cli_outputs_check(&outs, "emit") < 0;
+        cli_outputs_free(&outs);
+        if (bad)
+            goto done;
+    }
+    if (write_all(out, nout, force, e2, sizeof(e2)) < 0) {
         cli_error("emit", "%s", e2);
         goto done;
     }
@@ -404,7 +456,7 @@ int cmd_emit(int argc, char **argv)
     ret = CLI_OK;
 done:
     if (ret != CLI_OK && made_dir)
-        rmdir(dir); /* only if still empty */
+        unmake_dirs(&madedirs); /* only those this run made, if still empty */
     for (k = 0; out && k < nout; k++)
         ta_text_free(&out[k].text);
     free(out);
@@ -545,15 +597,28 @@ int cmd_compare(int argc, char **argv)
     if (diffpath && diff) {
         size_t i, n = (size_t)dw * dh * 3;
         sigset_t set, old;
+        char tmp[PATH_MAX + 64];
         int r;
         for (i = 0; i < n; i++)
             diff[i] = (float)((double)diff[i] * scale > 1 ? 1 : (double)diff[i] * scale);
-        sigemptyset(&set);
-        sigaddset(&set, SIGINT);
-        sigaddset(&set, SIGTERM);
-        /* no temporary file left by an interrupt */
+        cli_signal_set(&set);
+        /* no temporary file left by an interrupt; no file replaced without
+         * --force, even one made since the check */
         sigprocmask(SIG_BLOCK, &set, &old);
-        r = tai_write(diffpath, dw, dh, diff, 8, 0, err, sizeof(err));
+        if (cli_temp_name(diffpath, "d", tmp, sizeof(tmp)) < 0) {
+            cli_msg(err, sizeof(err), "%s: path too long", diffpath);
+            r = -1;
+        } else if ((r = tai_write(tmp, dw, dh, diff, 8, 0, err, sizeof(err))) < 0) {
+            /* the writer's message names the temporary file */
+            char e2[sizeof(err)];
+            size_t tn = strlen(tmp);
+            cli_msg(e2, sizeof(e2), "%s%s", diffpath,
+                    !strncmp(err, tmp, tn) ? err + tn : ": cannot write");
+            cli_msg(err, sizeof(err), "%s", e2);
+            unlink(tmp);
+        } else {
+            r = cli_rename_new(tmp, diffpath, force, err, sizeof(err));
+        }
         sigprocmask(SIG_SETMASK, &old, NULL);
         if (r < 0) {
             cli_error("compare", "%s", err);
