@@ -210,7 +210,10 @@ static int run_cmd(int (*fn)(int, char **), const char *const *args)
     char store[16][1024], *argv[17];
     int n;
     for (n = 0; args[n] && n < 16; n++) {
-        snprintf(store[n], sizeof(store[n]), "%s", args[n]);
+        if (cli_fmt(store[n], sizeof(store[n]), "%s", args[n]) < 0) {
+            cli_error(args[0], "an argument is too long");
+            return CLI_USAGE;
+        }
         argv[n] = store[n];
     }
     argv[n] = NULL;
@@ -247,11 +250,13 @@ static int cmd_demo(int argc, char **argv)
             return CLI_USAGE;
         }
     }
-    snprintf(pat, sizeof(pat), "%s/%s-%%04d.png", dir, preset);
-    snprintf(gif, sizeof(gif), "%s/%s.gif", dir, preset);
-    snprintf(sheet, sizeof(sheet), "%s/%s-sheet.png", dir, preset);
-    snprintf(rsl, sizeof(rsl), "%s/rsl", dir);
-    snprintf(pov, sizeof(pov), "%s/pov", dir);
+    if (cli_fmt(pat, sizeof(pat), "%s/%s-%%04d.png", dir, preset) < 0 ||
+        cli_fmt(gif, sizeof(gif), "%s/%s.gif", dir, preset) < 0 ||
+        cli_fmt(sheet, sizeof(sheet), "%s/%s-sheet.png", dir, preset) < 0 ||
+        cli_fmt(rsl, sizeof(rsl), "%s/rsl", dir) < 0 || cli_fmt(pov, sizeof(pov), "%s/pov", dir) < 0) {
+        cli_error("demo", "-o: the directory's name is too long (%zu characters)", strlen(dir));
+        return CLI_USAGE;
+    }
     /* emit first: it makes the directories */
     for (b = 0; b < 2; b++) {
         n = 0;
@@ -328,7 +333,7 @@ static int usage(FILE *f)
     return f == stdout ? CLI_OK : CLI_USAGE;
 }
 
-int main(int argc, char **argv)
+static int run_main(int argc, char **argv)
 {
     size_t i;
     /* A full disk or a file-size limit makes writes fail with EFBIG, which
@@ -358,4 +363,15 @@ int main(int argc, char **argv)
             return commands[i].fn(argc - 1, argv + 1);
     cli_error(NULL, "unknown command '%s'", argv[1]);
     return usage(stderr);
+}
+
+int main(int argc, char **argv)
+{
+    int r = run_main(argc, argv);
+    /* Whatever went to stdout must have been written (a full disk, a
+     * closed pipe's file): otherwise exit 1, after the command's own
+     * status when that is a failure already. */
+    if (cli_close_stdout() < 0 && r == CLI_OK)
+        r = CLI_FAIL;
+    return r;
 }
