@@ -160,6 +160,14 @@ test('cli', find_program('cli.sh'),
   suite: 'cli',
   timeout: 600)
 
+# The tool's output files and processes: no file replaced at the rename
+# (concurrent runs), outputs of one run that are one file, stdout write
+# errors, pattern widths, emit's directories, signals during pov.
+test('outputs', find_program('outputs.sh'), args: [meson.project_build_root()],
+  depends: [texanim_exe],
+  suite: 'cli',
+  timeout: 600)
+
 # The benchmark binary runs (figures are not asserted: that is the benchmark's job).
 # Its own suite: it links OpenImageIO (the RSL study reads Aqsis's TIFFs), whose
 # start-up code valgrind cannot run (SIGILL in libhwy), so .ci/run gives it to
