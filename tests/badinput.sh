@@ -163,5 +163,26 @@ for how in default ignored; do
     fi
 done
 
+# A frame pattern's field width beyond 9 (snprintf would make gigabytes of
+# padding, or fail), an output that is another output of the same run, and
+# an emit into new directories on a full disk (the directories it made go
+# too). The same cases with more checks: tests/outputs.sh.
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" render "$D/ok-256.yaml" --quiet -o "$W/out/f-%2147483647d.png" >"$W/log" 2>"$W/err"
+expect "-o with field width 2147483647" 2 $? "the field width of the frame number is at most 9"
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" render "$D/ok-256.yaml" --quiet --frames 4 --size 16x16 -o "$W/out/f-%d.png" \
+    --sheet "$W/out/./f-3.png" >"$W/log" 2>"$W/err"
+expect "--sheet naming a frame file" 2 $? "frame 3 (-o) and --sheet are the same file"
+rm -rf "$W/out" && mkdir "$W/out"
+{
+    (
+        trap '' XFSZ
+        ulimit -f 1 && exec "$T" emit --backend pov --frames 2 "$D/ok-256.yaml" -o "$W/out/a/b/c"
+    ) >"$W/log" 2>"$W/err"
+    st=$?
+} 2>/dev/null
+expect "emit into new directories on a full disk" 1 "$st" "File too large"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
