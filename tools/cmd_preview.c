@@ -356,7 +356,7 @@ static void remove_workdir(const char *dir)
         while ((e = readdir(d)) != NULL) {
             if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
                 continue;
-            if (snprintf(path, sizeof(path), "%s/%s", dir, e->d_name) < (int)sizeof(path))
+            if (cli_fmt(path, sizeof(path), "%s/%s", dir, e->d_name) == 0)
                 unlink(path);
         }
         closedir(d);
@@ -408,10 +408,11 @@ static int serve(const char *text, size_t len, const char *name, const char *fil
         goto stop;
     }
     /* the private folder of renders */
-    snprintf(work, sizeof(work), "%s/texanim-preview.XXXXXX", tmpdir && *tmpdir ? tmpdir : "/tmp");
-    if (!mkdtemp(work)) {
+    if (cli_fmt(work, sizeof(work), "%s/texanim-preview.XXXXXX",
+                tmpdir && *tmpdir ? tmpdir : "/tmp") < 0 ||
+        !mkdtemp(work)) {
         fprintf(stderr, "texanim preview: warning: no private folder for renders (%s): render "
-                        "is off\n", strerror(errno));
+                        "is off\n", work[0] ? strerror(errno) : "$TMPDIR is too long");
         work[0] = 0;
     }
     memset(&cfg, 0, sizeof(cfg));
@@ -438,7 +439,7 @@ static int serve(const char *text, size_t len, const char *name, const char *fil
     /* the scene file's directory: editors often write a new file and rename it */
     if (file) {
         char *slash;
-        snprintf(dir, sizeof(dir), "%s", file);
+        cli_fmt(dir, sizeof(dir), "%s", file); /* file is an absolute path that fits */
         slash = strrchr(dir, '/');
         if (slash == dir)
             slash[1] = 0;
@@ -519,9 +520,7 @@ static int abs_path(const char *in, char *out, size_t size)
     char dir[PATH_MAX], rdir[PATH_MAX];
     const char *slash = strrchr(in, '/'), *base;
     if (realpath(in, rdir)) {
-        if (snprintf(out, size, "%s", rdir) >= (int)size)
-            return -1;
-        return 0;
+        return cli_fmt(out, size, "%s", rdir);
     }
     if (slash) {
         if ((size_t)(slash - in) >= sizeof(dir))
@@ -537,7 +536,7 @@ static int abs_path(const char *in, char *out, size_t size)
     }
     if (!*base || !realpath(dir, rdir))
         return -1;
-    return snprintf(out, size, "%s/%s", strcmp(rdir, "/") ? rdir : "", base) < (int)size ? 0 : -1;
+    return cli_fmt(out, size, "%s/%s", strcmp(rdir, "/") ? rdir : "", base);
 }
 
 static void usage(FILE *f)
@@ -609,7 +608,10 @@ int cmd_preview(int argc, char **argv)
             cli_error("preview", "%s", err);
             return CLI_FAIL;
         }
-        snprintf(save, sizeof(save), "%s", file);
+        if (cli_fmt(save, sizeof(save), "%s", file) < 0) {
+            cli_error("preview", "%s: path too long", file);
+            goto done;
+        }
     }
     if (save_arg) {
         struct stat sb;

@@ -916,7 +916,8 @@ static void render_fields(const pv_server *s, struct json *j)
 
 static int in_workdir(const pv_server *s, const char *name, char *out, size_t size)
 {
-    return snprintf(out, size, "%s/%s", s->workdir, name) < (int)size ? 0 : -1;
+    int n = snprintf(out, size, "%s/%s", s->workdir, name);
+    return n >= 0 && (size_t)n < size ? 0 : -1; /* -1 from snprintf is a failure too */
 }
 
 static void frame_name(const pv_server *s, int i, char *out, size_t size)
