@@ -173,12 +173,15 @@ static int expose_one(ta_scene *s, const char *arg)
         return -1;
     }
     e = ta_scene_get(s, kinds[k], (size_t)idx - 1);
-    snprintf(key, sizeof(key), "%.*s", (int)(eq ? (size_t)(eq - dot2 - 1) : strlen(dot2 + 1)),
-             dot2 + 1);
-    if (eq)
-        snprintf(nm, sizeof(nm), "%s", eq + 1);
-    else
-        snprintf(nm, sizeof(nm), "%s_%s", ta_effect_info_of(e)->name, key);
+    /* a key or name cut short would expose another parameter, or under
+     * another name, than the one asked for */
+    if (cli_fmt(key, sizeof(key), "%.*s", (int)(eq ? (size_t)(eq - dot2 - 1) : strlen(dot2 + 1)),
+                dot2 + 1) < 0 ||
+        (eq ? cli_fmt(nm, sizeof(nm), "%s", eq + 1)
+            : cli_fmt(nm, sizeof(nm), "%s_%s", ta_effect_info_of(e)->name, key)) < 0) {
+        cli_error("emit", "--expose %s: the key or the name is too long", arg);
+        return -1;
+    }
     memset(&err, 0, sizeof(err));
     if (ta_effect_expose(e, key, nm, &err) < 0) {
         cli_error("emit", "--expose %s: %s", arg, err.msg);
