@@ -48,12 +48,12 @@ static void pov_cleanup(struct povenv *P)
     if (!P->ready)
         return;
     for (size_t i = 0; i < sizeof(files) / sizeof(files[0]); i++) {
-        snprintf(path, sizeof(path), "%s/%s", P->dir, files[i]);
-        unlink(path);
+        if (bench_fmt(path, sizeof(path), "%s/%s", P->dir, files[i]) == 0)
+            unlink(path);
     }
     for (size_t i = 0; i < sizeof(dirs) / sizeof(dirs[0]); i++) {
-        snprintf(path, sizeof(path), "%s/%s", P->dir, dirs[i]);
-        rmdir(path);
+        if (bench_fmt(path, sizeof(path), "%s/%s", P->dir, dirs[i]) == 0)
+            rmdir(path);
     }
     P->ready = 0;
 }
@@ -125,14 +125,17 @@ static int pov_run(struct povenv *P, const char *text, int w, int h, double *tra
         line[512];
     int status;
     FILE *lf;
-    snprintf(scene, sizeof(scene), "%s/f.pov", P->dir);
-    snprintf(img, sizeof(img), "%s/f.ppm", P->dir);
-    snprintf(logp, sizeof(logp), "%s/f.log", P->dir);
-    snprintf(ini, sizeof(ini), "%s/povray.ini", P->dir);
-    snprintf(wopt, sizeof(wopt), "+W%d", w);
-    snprintf(hopt, sizeof(hopt), "+H%d", h);
-    snprintf(inopt, sizeof(inopt), "+I%s", scene);
-    snprintf(outopt, sizeof(outopt), "+O%s", img);
+    if (bench_fmt(scene, sizeof(scene), "%s/f.pov", P->dir) < 0 ||
+        bench_fmt(img, sizeof(img), "%s/f.ppm", P->dir) < 0 ||
+        bench_fmt(logp, sizeof(logp), "%s/f.log", P->dir) < 0 ||
+        bench_fmt(ini, sizeof(ini), "%s/povray.ini", P->dir) < 0 ||
+        bench_fmt(wopt, sizeof(wopt), "+W%d", w) < 0 ||
+        bench_fmt(hopt, sizeof(hopt), "+H%d", h) < 0 ||
+        bench_fmt(inopt, sizeof(inopt), "+I%s", scene) < 0 ||
+        bench_fmt(outopt, sizeof(outopt), "+O%s", img) < 0) {
+        snprintf(err, errsize, "the private directory's path is too long");
+        return -1;
+    }
     unlink(img);
     if (bench_write_file(scene, text, strlen(text)) < 0) {
         snprintf(err, errsize, "cannot write the scene file");
