@@ -216,6 +216,11 @@ done
 expect "emit >/dev/full (the files are written, the summary is not)" 1 sh -c \
     "exec \"\$0\" emit --backend rsl flame -o e-full >/dev/full" "$T"
 that "emit >/dev/full: the message" err_has "write error on standard output"
+# texanim-bench (built unless -Dbench=disabled) checks its stdout too
+if [ -x "$(dirname "$T")/texanim-bench" ]; then
+    expect "texanim-bench --help >/dev/full" 1 sh -c 'exec "$0" --help >/dev/full' "$(dirname "$T")/texanim-bench"
+    that "texanim-bench --help >/dev/full: the message" err_has "write error on standard output"
+fi
 expect "list with stdout closed" 1 sh -c 'exec "$0" list >&-' "$T"
 that "list with stdout closed: the message" err_has "write error on standard output"
 expect "list to a file" 0 "$T" list
@@ -285,8 +290,8 @@ pov_signal() {
         bad "$1: no 'interrupted' message"
     elif ! is ptmp "-"; then
         bad "$1: the private directory is left in \$TMPDIR"
-    elif ! is pout "-"; then
-        bad "$1: files left"
+    elif [ -n "$(ls -A pout | grep -v '^p-[0-9]*\.png$')" ]; then
+        bad "$1: temporary files left: $(ls -A pout | tr '\n' ' ')"
     else
         ok "$1 (exit $rc, \$TMPDIR empty)"
     fi

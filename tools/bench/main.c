@@ -169,6 +169,19 @@ done:
 #ifndef TA_BENCH_NO_MAIN
 int main(int argc, char **argv)
 {
-    return ta_bench_main(argc, argv);
+    int r = ta_bench_main(argc, argv), e;
+    /* The report must have reached stdout (a full disk is a failure), as
+     * texanim checks for `texanim bench`. */
+    errno = 0;
+    e = ferror(stdout) || fflush(stdout) != 0;
+    if (fclose(stdout) != 0 && errno != EBADF)
+        e = 1;
+    if (e) {
+        fprintf(stderr, PROG ": write error on standard output%s%s\n", errno ? ": " : "",
+                errno ? strerror(errno) : "");
+        if (!r)
+            r = 1;
+    }
+    return r;
 }
 #endif
