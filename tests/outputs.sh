@@ -267,8 +267,9 @@ that "emit on a full disk: keep/a kept, b and c removed" is keep/a "-"
 
 # ---- 6. signals during texanim pov -----------------------------------------------
 
-# pov_signal DESC SIG STATUS [PATH]: texanim pov in its own session (so its
-# process group is its own), the signal sent to the group as soon as POV-Ray
+# pov_signal DESC SIG STATUS [PATH [pid]]: texanim pov in its own session
+# (so its process group is its own), the signal sent to the group (or with
+# "pid" to texanim alone, which forwards it to POV-Ray) as soon as POV-Ray
 # has started on a frame (its log exists), then the exit status and
 # $TMPDIR checked.
 pov_signal() {
@@ -281,7 +282,11 @@ pov_signal() {
         sleep 0.05
         i=$((i + 1))
     done
-    kill -"$2" -"$pid" 2>/dev/null || :
+    if [ "${5:-}" = pid ]; then
+        kill -"$2" "$pid" 2>/dev/null || :
+    else
+        kill -"$2" -"$pid" 2>/dev/null || :
+    fi
     rc=0
     wait $pid || rc=$?
     if [ "$rc" -ne "$3" ]; then
@@ -308,6 +313,8 @@ if ta_want povray; then
     ln -s "$(command -v povray)" norm/povray
     pov_signal "pov: SIGINT, PATH without rm" INT 130 "$tmp/norm"
     pov_signal "pov: SIGHUP, PATH without rm" HUP 129 "$tmp/norm"
+    pov_signal "pov: SIGINT to texanim alone" INT 130 "$PATH" pid
+    pov_signal "pov: SIGTERM to texanim alone" TERM 143 "$PATH" pid
 fi
 
 echo "$npass passed, $nfail failed"
