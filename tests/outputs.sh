@@ -116,15 +116,17 @@ that "pov --force: frames 1 and 2 are the render's" \
 # Two renders of different scenes to the same new names, started together,
 # a few times: exactly one succeeds (each takes the frames in order, so the
 # one that loses frame 0 stops there), the other exits 1 saying why, and
-# every frame is the winner's.
+# every frame is the winner's. (Large frames, so that both runs are usually
+# past their checks before either has a frame: before the rename refused to
+# replace, both then exited 0.)
 mkdir solo-a solo-b
-"$T" render flame --frames 4 --size 96x96 -j1 --quiet -o solo-a/f-%d.png
-"$T" render planet --frames 4 --size 96x96 -j1 --quiet -o solo-b/f-%d.png
+"$T" render flame --frames 2 --size 768x768 -j1 --quiet -o solo-a/f-%d.png
+"$T" render planet --frames 2 --size 768x768 -j1 --quiet -o solo-b/f-%d.png
 for n in 1 2 3; do
     rm -rf pair && mkdir pair
-    "$T" render flame --frames 4 --size 96x96 -j1 --quiet -o pair/f-%d.png 2>err.a &
+    "$T" render flame --frames 2 --size 768x768 -j1 --quiet -o pair/f-%d.png 2>err.a &
     pa=$!
-    "$T" render planet --frames 4 --size 96x96 -j1 --quiet -o pair/f-%d.png 2>err.b &
+    "$T" render planet --frames 2 --size 768x768 -j1 --quiet -o pair/f-%d.png 2>err.b &
     pb=$!
     ra=0 rb=0
     wait $pa || ra=$?
@@ -138,9 +140,9 @@ for n in 1 2 3; do
     elif ! grep -q "f-0.png exists" "err.$lose"; then
         cp "err.$lose" err
         bad "two renders ($n): the loser's message does not say f-0.png exists"
-    elif ! same_as pair "solo-$win" f-0.png f-1.png f-2.png f-3.png; then
+    elif ! same_as pair "solo-$win" f-0.png f-1.png; then
         bad "two renders ($n): a frame is not the winner's"
-    elif ! is pair "f-0.png f-1.png f-2.png f-3.png"; then
+    elif ! is pair "f-0.png f-1.png"; then
         bad "two renders ($n): other files left"
     else
         ok "two renders to the same names ($n): one wrote every frame, the other refused"
