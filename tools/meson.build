@@ -25,6 +25,44 @@ bench_sources = files(
 # the page's files embedded as the presets are; the HTTP layer needs
 # libmicrohttpd (the Meson feature 'preview').
 mhd_dep = dependency('libmicrohttpd', required: get_option('preview'))
+dl_dep = dependency('dl')
+# The executable opens libmicrohttpd when the preview starts its server
+# (tools/mhd_lazy.h): its headers are used, its library is not linked. The
+# file name to open is the one a program linked with it loads, found by
+# running one (its soname; libmicrohttpd.so.12 when cross-compiling).
+mhd_lib_name = 'libmicrohttpd.so.12'
+mhd_compile_dep = mhd_dep
+if mhd_dep.found()
+  mhd_compile_dep = mhd_dep.partial_dependency(compile_args: true, includes: true)
+  if meson.can_run_host_binaries()
+    mhd_probe = cc.run('''#define _GNU_SOURCE
+#include <link.h>
+#include <stdio.h>
+#include <string.h>
+#include <microhttpd.h>
+static int found(struct dl_phdr_info *info, size_t size, void *data)
+{
+    const char *s = strrchr(info->dlpi_name, '/');
+    (void)size;
+    (void)data;
+    s = s ? s + 1 : info->dlpi_name;
+    if (strncmp(s, "libmicrohttpd.so", 16))
+        return 0;
+    puts(s);
+    return 1;
+}
+int main(int argc, char **argv)
+{
+    (void)argv;
+    if (argc > 99)
+        MHD_stop_daemon(NULL);
+    return dl_iterate_phdr(found, NULL) ? 0 : 1;
+}''', dependencies: [mhd_dep], name: 'the file name of libmicrohttpd')
+    if mhd_probe.compiled() and mhd_probe.returncode() == 0
+      mhd_lib_name = mhd_probe.stdout().strip()
+    endif
+  endif
+endif
 page_files = files('preview/index.html', 'preview/app.js', 'preview/style.css')
 page_c = custom_target('page_data.c',
   output: 'page_data.c',
@@ -36,12 +74,44 @@ preview_lib = static_library('tapreview', 'preview/server.c', 'preview/json.c',
   include_directories: [preview_inc, include_directories('../lib')], # lib/fy_util.h
   dependencies: [texanim_dep, fyaml_dep])
 
+# The image module (tools/imgmod.h): image.cc and OpenImageIO in
+# texanim-image.so, which the texanim executable opens on its first image,
+# so that the commands that read or write none load no OpenImageIO. It is
+# installed in libdir/texanim and found there relative to the executable
+# (bin/../lib/...) or at the prefix; in the build tree it lies next to
+# tools/texanim.
+imgmod_install_dir = get_option('libdir') / 'texanim'
+imgmod_rel = ''
+if not get_option('bindir').startswith('/') and not get_option('libdir').startswith('/')
+  ups = []
+  foreach part : get_option('bindir').split('/')
+    ups += '..'
+  endforeach
+  imgmod_rel = '/'.join(ups) / imgmod_install_dir
+endif
+imgmod_map = meson.current_source_dir() / 'imgmod.map'
+imgmod = shared_module('texanim-image', 'imgmod.c',
+  name_prefix: '',
+  include_directories: inc,
+  link_whole: taimage,
+  dependencies: [oiio_dep],
+  link_args: ['-Wl,--version-script=' + imgmod_map],
+  link_depends: files('imgmod.map'),
+  install: true,
+  install_dir: imgmod_install_dir)
+
 texanim_exe = executable('texanim', 'texanim.c', 'cli_util.c', 'cmd_render.c', 'cmd_emit.c',
-  'cmd_preview.c', 'povsandbox.c', bench_sources,
-  c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0)],
+  'cmd_preview.c', 'povsandbox.c', 'imgmod_load.c', mhd_dep.found() ? 'mhd_lazy.c' : [],
+  bench_sources,
+  c_args: ['-DTA_BENCH_NO_MAIN', '-DTA_PREVIEW=@0@'.format(mhd_dep.found() ? 1 : 0),
+           '-DMHD_LIB_NAME="@0@"'.format(mhd_lib_name),
+           '-DTAI_MODULE_DIR="@0@"'.format(get_option('prefix') / imgmod_install_dir),
+           '-DTAI_MODULE_REL="@0@"'.format(imgmod_rel)],
   include_directories: preview_inc,
   link_with: [preview_lib],
-  dependencies: [texanim_dep, taimage_dep, m_dep, thread_dep, mhd_dep],
+  # the module is built with the executable (the tests run the executable)
+  link_depends: imgmod,
+  dependencies: [texanim_dep, m_dep, thread_dep, mhd_compile_dep, dl_dep],
   install: true)
 
 if want_bench
@@ -82,3 +152,16 @@ gen_man_effects = executable('gen-man-effects', 'gen-man-effects.c',
   dependencies: [texanim_dep])
 run_target('update-man', command: [find_program('update-man.sh'), gen_man_effects,
   meson.project_source_root() / 'man' / 'texanim.5', '--update'])
+
+# texanim-startup (tools/bench/startup.c): the CLI's start-up time and
+# resident size for the commands that touch no image, against a 16x16
+# render in the same run (issue 18).
+if want_bench
+  startup_exe = executable('texanim-startup', 'bench/startup.c')
+  benchmark('startup', startup_exe, args: [texanim_exe], timeout: 600)
+  if want_tests
+    # one round: every command runs and exits 0 (times are not looked at)
+    test('startup bench smoke', startup_exe, args: [texanim_exe, '--runs', '1'],
+      depends: [imgmod], suite: 'bench', timeout: 120)
+  endif
+endif
