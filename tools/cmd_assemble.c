@@ -161,7 +161,7 @@ int cmd_assemble(int argc, char **argv)
     }
     if (cli_interrupted) {
         cli_error(cmd, "interrupted");
-        ret = 130;
+        ret = cli_exit_status_signal();
         goto done;
     }
     if (bad) {
@@ -169,11 +169,12 @@ int cmd_assemble(int argc, char **argv)
                   last);
         goto done;
     }
-    if (gif && tai_write_gif(gif, w, h, count, (const float *const *)keep, fps, err, sizeof(err)) < 0) {
+    if (gif && frames_write_gif(gif, force, w, h, count, (const float *const *)keep, fps, err,
+                                sizeof(err)) < 0) {
         cli_error(cmd, "%s", err);
         goto done;
     }
-    if (sheet && frames_write_sheet(sheet, w, h, count, keep, cols, err, sizeof(err)) < 0) {
+    if (sheet && frames_write_sheet(sheet, force, w, h, count, keep, cols, err, sizeof(err)) < 0) {
         cli_error(cmd, "%s", err);
         goto done;
     }

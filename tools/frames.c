@@ -66,7 +66,48 @@ int frames_load(const char *path, int *w, int *h, int srgb, float **rgb, char *e
     return 0;
 }
 
-int frames_write_sheet(const char *path, int w, int h, int n, float *const *frames, long cols_opt,
+/* The image writers name the file they were given, our temporary one: the
+ * message names the output instead. Then the temporary file becomes the
+ * output: a new file (never replacing one that appeared meanwhile) unless
+ * force. */
+static int publish(int r, const char *tmp, const char *path, int force, char *err, size_t errsize)
+{
+    size_t n = strlen(tmp);
+    if (r < 0) {
+        char e2[1024];
+        cli_msg(e2, sizeof(e2), "%s%s", path, !strncmp(err, tmp, n) ? err + n : ": cannot write");
+        cli_msg(err, errsize, "%s", e2);
+        unlink(tmp);
+        return -1;
+    }
+    return cli_rename_new(tmp, path, force, err, errsize);
+}
+
+int frames_write_image(const char *path, int force, int w, int h, const float *rgb, int depth,
+                       int srgb, char *err, size_t errsize)
+{
+    char tmp[PATH_MAX + 64];
+    if (cli_temp_name(path, "n", tmp, sizeof(tmp)) < 0) {
+        cli_msg(err, errsize, "%s: path too long", path);
+        return -1;
+    }
+    return publish(tai_write(tmp, w, h, rgb, depth, srgb, err, errsize), tmp, path, force, err,
+                   errsize);
+}
+
+int frames_write_gif(const char *path, int force, int w, int h, int n, const float *const *frames,
+                     double fps, char *err, size_t errsize)
+{
+    char tmp[PATH_MAX + 64];
+    if (cli_temp_name(path, "n", tmp, sizeof(tmp)) < 0) {
+        cli_msg(err, errsize, "%s: path too long", path);
+        return -1;
+    }
+    return publish(tai_write_gif(tmp, w, h, n, frames, fps, err, errsize), tmp, path, force, err,
+                   errsize);
+}
+
+int frames_write_sheet(const char *path, int force, int w, int h, int n, float *const *frames, long cols_opt,
                        char *err, size_t errsize)
 {
     int cols = (int)(cols_opt > 0 ? cols_opt : (n < 4 ? n : 4));
@@ -85,7 +126,7 @@ int frames_write_sheet(const char *path, int w, int h, int n, float *const *fram
                     sheet[((size_t)(oy + j) * SW + ox + i) * 3 + c] =
                         frames[k][((size_t)j * w + i) * 3 + c];
     }
-    r = tai_write(path, SW, SH, sheet, 8, 1, err, errsize);
+    r = frames_write_image(path, force, SW, SH, sheet, 8, 1, err, errsize);
     free(sheet);
     return r;
 }
@@ -102,7 +143,8 @@ static int fname_cmp(const void *a, const void *b)
     return d ? d : strcmp(x->base, y->base);
 }
 
-/* The frame name a temporary file ".BASE.tmpPID.EXT" belongs to (BASE, in
+/* The frame name a temporary file ".BASE.tmpPIDTAG.EXT" (cli_temp_name())
+ * belongs to (BASE, in
  * out), and its PID; 0 when `ent` is not such a name. */
 static int parse_temp(const char *ent, char *out, size_t size, long *pid)
 {
@@ -117,6 +159,9 @@ static int parse_temp(const char *ent, char *out, size_t size, long *pid)
             continue;
         while (*d >= '0' && *d <= '9' && v < 100000000L)
             v = v * 10 + (*d++ - '0');
+        /* cli_temp_name()'s tag: letters after the PID */
+        while (*d >= 'a' && *d <= 'z')
+            d++;
         ext = d;
         if (blen == 0 || blen >= size)
             continue;

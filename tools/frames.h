@@ -22,10 +22,20 @@ int frames_load(const char *path, int *w, int *h, int srgb, float **rgb, char *e
  * `srgb` were sRGB-encoded (float formats never are). */
 int frames_encoded_srgb(const char *pattern, int depth, int srgb);
 
+/* An image (tai_write()) or an animated GIF (tai_write_gif()) written to
+ * a temporary name beside `path` (cli_temp_name()) and put in place with
+ * cli_rename_new(): never replacing a file, even one that appeared while
+ * it was written, unless force. 0, or -1 with a message naming path. */
+int frames_write_image(const char *path, int force, int w, int h, const float *rgb, int depth,
+                       int srgb, char *err, size_t errsize);
+int frames_write_gif(const char *path, int force, int w, int h, int n, const float *const *frames,
+                     double fps, char *err, size_t errsize);
+
 /* The contact sheet of n frames of w x h: `cols` columns (0: up to 4), a
- * 2-pixel black gap around each frame, 8-bit sRGB. */
-int frames_write_sheet(const char *path, int w, int h, int n, float *const *frames, long cols,
-                       char *err, size_t errsize);
+ * 2-pixel black gap around each frame, 8-bit sRGB, written as
+ * frames_write_image() writes. */
+int frames_write_sheet(const char *path, int force, int w, int h, int n, float *const *frames,
+                       long cols, char *err, size_t errsize);
 
 /* Removes the temporary files that image writers of other, dead processes
  * left beside frames first .. first + count - 1 of `pattern` (".NAME.tmpPID.EXT",
