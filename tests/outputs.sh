@@ -81,7 +81,7 @@ cat >fake/povray <<'EOF'
 for a; do
     case $a in +O*) out=${a#+O} ;; +I*) in=${a#+I} ;; esac
 done
-case $in in */f"$HOOK_FRAME".pov) printf theirs >"$HOOK_FILE" ;; esac
+case $in in f"$HOOK_FRAME".pov | */f"$HOOK_FRAME".pov) printf theirs >"$HOOK_FILE" ;; esac
 cp "$FAKE_PNG" "$out"
 EOF
 chmod +x fake/povray
