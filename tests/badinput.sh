@@ -163,5 +163,70 @@ for how in default ignored; do
     fi
 done
 
+# ---- images and memory ------------------------------------------------------
+
+# A 74-byte PNG whose header claims 100000x100000 pixels (IHDR with its CRC,
+# a small IDAT, IEND; the bytes are written out here). `compare` must refuse
+# it by its header, before allocating for it (it used to abort, exit 134,
+# with an uncaught std::bad_alloc).
+printf '\211PNG\015\012\032\012\000\000\000\015IHDR\000\001\206\240\000\001\206\240\010\002\000\000\000\0470\234\237' \
+    >"$W/huge.png"
+printf '\000\000\000\021IDATx\234c\140\030\005\243\140\024\014w\000\000\003\350\000\001\263\246\323F' \
+    >>"$W/huge.png"
+printf '\000\000\000\000IEND\256B\140\202' >>"$W/huge.png"
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" render "$D/ok-256.yaml" --quiet --size 8x8 -o "$W/small-%d.png" >"$W/log" 2>"$W/err"
+"$T" compare "$W/huge.png" "$W/small-0.png" --diff "$W/out/d.png" >"$W/log" 2>"$W/err"
+expect "PNG header claiming 100000x100000 (compare)" 1 $? \
+    "huge.png: the image claims 100000x100000 pixels in 3 channels; texanim reads images of 1 to 16384x16384 pixels"
+"$T" compare "$W/small-0.png" "$W/huge.png" >"$W/log" 2>"$W/err"
+expect "PNG header claiming 100000x100000 (second image)" 1 $? "the image claims 100000x100000"
+
+# Out of memory: renders with a GIF or a contact sheet (kept frames, then
+# the sheet or the GIF built in memory) under an address-space limit of
+# 550 MB, from a few frames (fits) to many (cannot). Each must either
+# succeed with its file or exit 1 with "out of memory" and leave nothing;
+# never abort (std::bad_alloc, exit 134) or crash (OpenImageIO's GIF
+# writer's unchecked mallocs, exit 139). At least the largest must run out.
+# Sanitizer runtimes reserve terabytes of address space, so that build
+# skips these cases (the test's environment says which build it is).
+if [ -n "${TA_SANITIZE-}" ] && [ "$TA_SANITIZE" != none ]; then
+    echo "skip out of memory cases (a sanitized build: $TA_SANITIZE)"
+else
+    ran_out=0
+    # (Under the limit here: a 512x512 sheet of 4 frames fits, 16 do not
+    # (the sheet's encoding fails, in C++), a GIF of 30 does not (its
+    # encoder's memory), and 48 frames do not fit at all (a frame's buffer,
+    # in C).)
+    for fk in 4:sheet 16:sheet 48:sheet 4:gif 30:gif 48:gif; do
+        f=${fk%:*} kind=${fk#*:}
+        name="out of memory ($f frames of 512x512, --$kind, ulimit -v 563200)"
+        rm -rf "$W/out" && mkdir "$W/out"
+        {
+            (
+                ulimit -v 563200 &&
+                    exec "$T" render "$D/ok-256.yaml" --quiet --threads 1 --frames $f \
+                        --size 512x512 --$kind "$W/out/x.$([ $kind = gif ] && echo gif || echo png)"
+            ) >"$W/log" 2>"$W/err"
+            st=$?
+        } 2>/dev/null
+        if [ "$st" -eq 0 ]; then
+            if [ "$(leftovers "$W/out")" = "x.gif " ] || [ "$(leftovers "$W/out")" = "x.png " ]; then
+                ok "$name: fits"
+            else
+                bad "$name" "exit 0 but the output is: $(leftovers "$W/out")"
+            fi
+        else
+            ran_out=$((ran_out + 1))
+            expect "$name" 1 "$st" "out of memory"
+        fi
+    done
+    if [ "$ran_out" -eq 0 ]; then
+        bad "out of memory" "no render ran out of memory under ulimit -v 563200 (the cases test nothing)"
+    else
+        ok "out of memory: $ran_out of 6 renders ran out"
+    fi
+fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

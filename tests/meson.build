@@ -214,7 +214,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; retur
 endif
 
 # The bad-input catalogue through the real tool: message, exit code, no file left.
+# TA_SANITIZE: the out-of-memory cases (ulimit -v) skip under the sanitizers.
 test('badinput', find_program('badinput.sh'), args: [meson.project_build_root()],
+  env: ['TA_SANITIZE=' + get_option('b_sanitize')],
   depends: [texanim_exe], suite: 'badinput', timeout: 600)
 
 # Generated-code safety, POV-Ray isolation and determinism through the tool.

@@ -442,6 +442,13 @@ static int compare_one(const char *a, const char *b, struct stats *S, float **di
     n = (size_t)wa * ha * 3;
     if (diff && !*diff) {
         *diff = calloc(n, sizeof(float));
+        if (!*diff) {
+            /* no silent compare without the asked-for difference image */
+            cli_error("compare", "%s: out of memory (difference image)", a);
+            free(pa);
+            free(pb);
+            return -1;
+        }
         *dw = wa;
         *dh = ha;
     }

@@ -198,8 +198,12 @@ static float *render_frame(struct rjob *J, int frame)
     }
     if (!J->o->pov) {
         double *rgb = malloc(np * 3 * sizeof(double));
-        if (!rgb || ta_render_scene_rows(J->prog, t, &J->st, 0, J->st.height, rgb) < 0) {
-            fail_job(J, "frame %s: rendering failed%s", fstr, "");
+        int r = rgb ? ta_render_scene_rows(J->prog, t, &J->st, 0, J->st.height, rgb)
+                    : TA_ERR_NOMEM;
+        if (r < 0) {
+            /* An allocation failure says what every other one says. */
+            fail_job(J, "frame %s: %s", fstr,
+                     r == TA_ERR_NOMEM ? "out of memory" : "rendering failed");
             free(rgb);
             free(img);
             return NULL;
@@ -308,7 +312,7 @@ static int write_sheet(struct rjob *J, char *err, size_t errsize)
     int SW = cols * W + (cols + 1) * gap, SH = rows * H + (rows + 1) * gap, k, j, i, c, r;
     float *sheet = calloc((size_t)SW * SH * 3, sizeof(float));
     if (!sheet) {
-        snprintf(err, errsize, "out of memory");
+        snprintf(err, errsize, "%s: out of memory", J->o->sheet);
         return -1;
     }
     for (k = 0; k < J->count; k++) {

@@ -7,9 +7,11 @@
 #include <cerrno>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,92 @@ void set_err(char *err, size_t n, const std::string &msg)
     if (err && n)
         std::snprintf(err, n, "%s", msg.c_str());
 }
+
+// The same without allocating (for the handlers of allocation failures).
+void set_err2(char *err, size_t n, const char *path, const char *msg)
+{
+    if (err && n)
+        std::snprintf(err, n, "%s: %s", path ? path : "image", msg);
+}
+
+// The one message of every allocation failure, C or C++ (the CLI's other
+// paths say the same).
+const char *const oom = "out of memory";
+
+// The largest image read: the CLI renders frames of at most
+// TA_MAX_IMAGE_SIZE x TA_MAX_IMAGE_SIZE pixels (tools/cli_util.c,
+// cli_size); a header claiming more is refused before anything is
+// allocated for it. (Contact sheets of many frames are wider or taller than
+// a frame, so the bound is on the pixel count; one side alone is bounded by
+// the same number.)
+const uint64_t max_read_pixels = (uint64_t)16384 * 16384;
+
+// Every extern "C" entry point runs its body through this: no C++ exception
+// may cross into C (it would abort the tool). std::bad_alloc (and
+// std::length_error, a size the allocator refuses outright) become the
+// out-of-memory message; anything else becomes a message naming the file.
+template <class F> int guarded(const char *path, char *err, size_t errsize, F body)
+{
+    try {
+        return body();
+    } catch (const std::bad_alloc &) {
+        set_err2(err, errsize, path, oom);
+    } catch (const std::length_error &) {
+        set_err2(err, errsize, path, oom);
+    } catch (const std::exception &e) {
+        set_err2(err, errsize, path, e.what());
+    } catch (...) {
+        set_err2(err, errsize, path, "unexpected failure");
+    }
+    return -1;
+}
+
+// Pixel counts times a per-pixel size without wrapping around.
+bool size_ok(size_t w, size_t h, size_t per, size_t *out)
+{
+    if (w && h > SIZE_MAX / w)
+        return false;
+    if (per && w * h > SIZE_MAX / per)
+        return false;
+    *out = w * h * per;
+    return true;
+}
+
+// OpenImageIO's GIF writer (its copy of gif.h) calls malloc without checking
+// the result: per frame w*h*4 bytes for the palette search and 2 MiB for the
+// LZW code tree, once w*h*4 for the previous frame, and writes through a
+// NULL pointer when they fail (a segmentation fault, not an error). So the
+// writer keeps that much memory itself and lends it to each OpenImageIO
+// call: freed just before the call (the writer is single-threaded there, so
+// its allocations find the room), taken back just after; when it cannot be
+// taken back, memory is short and the writer stops with the out-of-memory
+// message before the next call could crash.
+class reserve {
+public:
+    explicit reserve(size_t n) : n_(n), p_(std::malloc(n)) {}
+    ~reserve() { std::free(p_); }
+    reserve(const reserve &) = delete;
+    reserve &operator=(const reserve &) = delete;
+    bool held() const { return p_ != nullptr; }
+    void lend()
+    {
+        std::free(p_);
+        p_ = nullptr;
+    }
+    // Takes the memory back; touching it makes it real (an over-committing
+    // kernel would otherwise hand out address space it cannot back).
+    bool take_back()
+    {
+        p_ = std::malloc(n_);
+        if (p_)
+            std::memset(p_, 0, n_);
+        return p_ != nullptr;
+    }
+
+private:
+    size_t n_;
+    void *p_;
+};
 
 std::string temp_name(const char *path)
 {
@@ -99,11 +187,14 @@ extern "C" float tai_srgb_decode(float v)
     return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-extern "C" int tai_write(const char *path, int w, int h, const float *rgb, int depth, int srgb,
-                         char *err, size_t errsize)
+namespace {
+
+int write_body(const char *path, int w, int h, const float *rgb, int depth, int srgb, char *err,
+               size_t errsize)
 {
-    if (!path || !rgb || w < 1 || h < 1) {
-        set_err(err, errsize, "invalid image arguments");
+    size_t n;
+    if (!size_ok((size_t)w, (size_t)h, 3 * sizeof(float), &n)) {
+        set_err2(err, errsize, path, oom);
         return -1;
     }
     auto out = ImageOutput::create(path);
@@ -135,11 +226,12 @@ extern "C" int tai_write(const char *path, int w, int h, const float *rgb, int d
     return finish(out, mem, tmp, path, err, errsize);
 }
 
-extern "C" int tai_write_gif(const char *path, int w, int h, int n, const float *const *frames,
-                             double fps, char *err, size_t errsize)
+int write_gif_body(const char *path, int w, int h, int n, const float *const *frames, double fps,
+                   char *err, size_t errsize)
 {
-    if (!path || !frames || w < 1 || h < 1 || n < 1 || !(fps > 0 && fps <= 100)) {
-        set_err(err, errsize, "invalid GIF arguments");
+    size_t px4;
+    if (!size_ok((size_t)w, (size_t)h, 4, &px4) || px4 > (SIZE_MAX - (8u << 20)) / 2) {
+        set_err2(err, errsize, path, oom);
         return -1;
     }
     auto out = ImageOutput::create(path);
@@ -153,32 +245,69 @@ extern "C" int tai_write_gif(const char *path, int w, int h, int n, const float 
     spec.attribute("oiio:ColorSpace", "sRGB");
     std::vector<ImageSpec> specs((size_t)n, spec);
     std::string tmp = temp_name(path);
-    Filesystem::IOVecOutput mem;
-    if (!out->set_ioproxy(&mem) || !out->open(tmp, n, specs.data())) {
+    // The encoded file grows in memory; its room is taken up front (at most
+    // 12-bit codes, 1.5 bytes a pixel, plus sub-block and frame headers,
+    // an eighth of the frames' own floats), so that growing it cannot take
+    // the memory lent below.
+    std::vector<unsigned char> file;
+    double bound = ((double)px4 / 4 * (1.5 + 1.0 / 128) + 4096) * n;
+    if (!(bound < (double)(SIZE_MAX / 2)))
+        return set_err2(err, errsize, path, oom), -1;
+    file.reserve((size_t)bound);
+    Filesystem::IOVecOutput mem(file);
+    reserve room(2 * px4 + (8u << 20));
+    // When the memory cannot be taken back, the writer is abandoned, not
+    // closed: closing encodes the pending frame, with the unchecked
+    // allocations memory is now too short for. (Its memory goes back when
+    // the tool exits; nothing was written to disk yet.)
+    auto short_of_memory = [&] {
+        out.release();
+        set_err2(err, errsize, path, oom);
+        return -1;
+    };
+    if (!room.held())
+        return short_of_memory();
+    room.lend();
+    bool ok = out->set_ioproxy(&mem) && out->open(tmp, n, specs.data());
+    if (!room.take_back())
+        return short_of_memory();
+    if (!ok) {
         set_err(err, errsize, std::string(path) + ": " + out->geterror());
+        room.lend();
+        out->close();
         return -1;
     }
     for (int i = 0; i < n; i++) {
         std::vector<float> px = encode(frames[i], (size_t)w * h * 3, true);
-        if ((i && !out->open(tmp, specs[(size_t)i], ImageOutput::AppendSubimage)) ||
-            !out->write_image(TypeDesc::FLOAT, px.data())) {
+        room.lend();
+        ok = (!i || out->open(tmp, specs[(size_t)i], ImageOutput::AppendSubimage)) &&
+             out->write_image(TypeDesc::FLOAT, px.data());
+        if (!room.take_back())
+            return short_of_memory();
+        if (!ok) {
             set_err(err, errsize, std::string(path) + ": frame " + std::to_string(i) + ": " +
                                       out->geterror());
+            room.lend();
             out->close();
             return -1;
         }
     }
+    // close() encodes the last frame: the same loan. (finish() closes
+    // again, which does nothing on a closed writer.)
+    room.lend();
+    ok = out->close();
+    if (!room.take_back())
+        return short_of_memory();
+    if (!ok) {
+        set_err(err, errsize, std::string(path) + ": " + out->geterror());
+        return -1;
+    }
     return finish(out, mem, tmp, path, err, errsize);
 }
 
-extern "C" int tai_read(const char *path, int sub, int *w, int *h, float **rgb, int *nsub,
-                        char *err, size_t errsize)
+int read_body(const char *path, int sub, int *w, int *h, float **rgb, int *nsub, char *err,
+              size_t errsize)
 {
-    if (!path || !w || !h || !rgb) {
-        set_err(err, errsize, "invalid image arguments");
-        return -1;
-    }
-    *rgb = nullptr;
     auto in = ImageInput::open(path);
     if (!in) {
         set_err(err, errsize, std::string(path) + ": " + geterror());
@@ -196,21 +325,80 @@ extern "C" int tai_read(const char *path, int sub, int *w, int *h, float **rgb, 
     }
     const ImageSpec &spec = in->spec();
     int nc = spec.nchannels;
-    std::vector<float> px((size_t)spec.width * spec.height * nc);
-    if (!in->read_image(sub, 0, 0, nc, TypeDesc::FLOAT, px.data())) {
-        set_err(err, errsize, std::string(path) + ": " + in->geterror());
+    // The header's claims checked before anything is allocated for them.
+    if (spec.width < 1 || spec.height < 1 || nc < 1 || spec.depth != 1 ||
+        (uint64_t)spec.width * (uint64_t)spec.height > max_read_pixels) {
+        set_err(err, errsize,
+                std::string(path) + ": the image claims " + std::to_string(spec.width) + "x" +
+                    std::to_string(spec.height) + " pixels" +
+                    (spec.depth != 1 ? " x " + std::to_string(spec.depth) + " slices" : "") +
+                    " in " + std::to_string(nc) +
+                    " channels; texanim reads images of 1 to 16384x16384 pixels "
+                    "(one slice, at least one channel)");
         return -1;
     }
-    float *outp = (float *)std::malloc((size_t)spec.width * spec.height * 3 * sizeof(float));
+    size_t np = (size_t)spec.width * (size_t)spec.height;
+    float *outp = (float *)std::malloc(np * 3 * sizeof(float));
     if (!outp) {
-        set_err(err, errsize, "out of memory");
+        set_err2(err, errsize, path, oom);
         return -1;
     }
-    for (size_t i = 0; i < (size_t)spec.width * spec.height; i++)
-        for (int c = 0; c < 3; c++)
-            outp[3 * i + c] = px[i * nc + (nc >= 3 ? c : 0)];
+    // Only the channels kept are read (no copy of a many-channel image),
+    // straight into place: grey is expanded, alpha and the rest dropped.
+    int keep = nc >= 3 ? 3 : 1;
+    bool ok;
+    try {
+        ok = in->read_image(sub, 0, 0, keep, TypeDesc::FLOAT, outp, 3 * sizeof(float));
+    } catch (...) {
+        std::free(outp);
+        throw;
+    }
+    if (!ok) {
+        set_err(err, errsize, std::string(path) + ": " + in->geterror());
+        std::free(outp);
+        return -1;
+    }
+    if (keep == 1)
+        for (size_t i = 0; i < np; i++)
+            outp[3 * i + 1] = outp[3 * i + 2] = outp[3 * i];
     *w = spec.width;
     *h = spec.height;
     *rgb = outp;
     return 0;
+}
+
+} // namespace
+
+extern "C" int tai_write(const char *path, int w, int h, const float *rgb, int depth, int srgb,
+                         char *err, size_t errsize)
+{
+    if (!path || !rgb || w < 1 || h < 1) {
+        set_err(err, errsize, "invalid image arguments");
+        return -1;
+    }
+    return guarded(path, err, errsize,
+                   [&] { return write_body(path, w, h, rgb, depth, srgb, err, errsize); });
+}
+
+extern "C" int tai_write_gif(const char *path, int w, int h, int n, const float *const *frames,
+                             double fps, char *err, size_t errsize)
+{
+    if (!path || !frames || w < 1 || h < 1 || n < 1 || !(fps > 0 && fps <= 100)) {
+        set_err(err, errsize, "invalid GIF arguments");
+        return -1;
+    }
+    return guarded(path, err, errsize,
+                   [&] { return write_gif_body(path, w, h, n, frames, fps, err, errsize); });
+}
+
+extern "C" int tai_read(const char *path, int sub, int *w, int *h, float **rgb, int *nsub,
+                        char *err, size_t errsize)
+{
+    if (!path || !w || !h || !rgb) {
+        set_err(err, errsize, "invalid image arguments");
+        return -1;
+    }
+    *rgb = nullptr;
+    return guarded(path, err, errsize,
+                   [&] { return read_body(path, sub, w, h, rgb, nsub, err, errsize); });
 }
