@@ -55,12 +55,16 @@
  * program's locale); the whole scalar must be a number, and NaN and
  * infinities (.nan, .inf, nan, 1e999) are rejected; integers must have no
  * fraction. Booleans are `true` or `false` (0 and 1 are accepted too).
- * Names (keys, effects, choices) may be quoted. Positions in messages are
+ * Names (keys, effects, choices) may be quoted, but not written with
+ * escapes or over several lines (such scalars are read as written, see
+ * scalar_text()). Positions in messages are
  * 1-based line:column of the offending key or value; an empty value is
  * reported at its key.
  *
  * Rejected: unknown keys anywhere (with the closest known key suggested),
- * duplicate keys, YAML aliases and tags, more than one document, an empty
+ * duplicate keys, YAML anchors, aliases and tags (anchors and aliases from
+ * the parser's events, before a document is built), more than one
+ * document, an empty
  * file, files larger than TA_MAX_SCENE_FILE bytes; parameters that do not
  * go together (each effect's check hook, effect.h: remap's lo above hi,
  * palettes of different sizes...), at the parameter at fault; and a scene
@@ -128,6 +132,15 @@ static void diag_output(struct fy_diag *diag, void *user, const char *buf, size_
     while (n && (L->diag_text[n - 1] == '\n' || L->diag_text[n - 1] == ' '))
         n--;
     L->diag_text[n] = 0;
+}
+
+/* The event pass's diag: its syntax errors are the document pass's. */
+static void diag_discard(struct fy_diag *diag, void *user, const char *buf, size_t len)
+{
+    (void)diag;
+    (void)user;
+    (void)buf;
+    (void)len;
 }
 
 static int tok_loc(struct fy_token *t, int *line, int *col)
@@ -211,14 +224,47 @@ static int fail(struct ld *L, int code, struct fy_node *n, struct fy_node *alt, 
 
 /* ---- node helpers -------------------------------------------------------- */
 
-static int is_empty(struct fy_node *n)
+/* The text of a scalar node. libfyaml 0.7.12 builds the text of a scalar
+ * that needs unescaping or line folding through an iterator that can leak
+ * (512 bytes for '''''''''''''''*', 1024 for a longer quoted text) and that
+ * got that one wrong as well (eight quotes, no '*'). A scene file holds
+ * only numbers, names and words, none of which needs an escape, a second
+ * line or a block scalar; so such a scalar is taken as written (its source
+ * text without the quotes: it matches no name, reads as no number and shows
+ * in messages as written), and libfyaml is asked only for text it returns
+ * as it stands. Every scalar the loader reads goes through here. */
+static const char *scalar_text(struct ld *L, struct fy_node *n, size_t *len)
+{
+    struct fy_token *t = fy_node_get_scalar_token(n);
+    const struct fy_mark *m0 = t ? fy_token_start_mark(t) : NULL;
+    const struct fy_mark *m1 = t ? fy_token_end_mark(t) : NULL;
+    enum fy_node_style st = fy_node_get_style(n);
+    const char *raw;
+    size_t rlen, i;
+    int as_is = st != FYNS_LITERAL && st != FYNS_FOLDED;
+    *len = 0;
+    if (!m0 || !m1 || m0->input_pos > m1->input_pos || m1->input_pos > L->len)
+        return st == FYNS_ALIAS ? fy_node_get_scalar(n, len) : NULL;
+    raw = L->text + m0->input_pos;
+    rlen = m1->input_pos - m0->input_pos;
+    for (i = 0; i < rlen && as_is; i++)
+        if (raw[i] == '\n' || raw[i] == '\r' || (st == FYNS_SINGLE_QUOTED && raw[i] == '\'') ||
+            (st == FYNS_DOUBLE_QUOTED && raw[i] == '\\'))
+            as_is = 0;
+    if (as_is)
+        return fy_node_get_scalar(n, len);
+    *len = rlen;
+    return raw;
+}
+
+static int is_empty(struct ld *L, struct fy_node *n)
 {
     size_t len = 0;
     if (!n)
         return 1;
     if (fy_node_get_type(n) != FYNT_SCALAR || fy_node_get_style(n) != FYNS_PLAIN)
         return 0;
-    return !fy_node_get_scalar(n, &len) || len == 0;
+    return !scalar_text(L, n, &len) || len == 0;
 }
 
 static int is_map(struct fy_node *n)
@@ -231,9 +277,9 @@ static int is_seq(struct fy_node *n)
     return n && fy_node_get_type(n) == FYNT_SEQUENCE;
 }
 
-static int is_scalar(struct fy_node *n)
+static int is_scalar(struct ld *L, struct fy_node *n)
 {
-    return !is_empty(n) && fy_node_get_type(n) == FYNT_SCALAR;
+    return !is_empty(L, n) && fy_node_get_type(n) == FYNT_SCALAR;
 }
 
 /* Copies text for a message: printable, at most 40 characters. */
@@ -252,19 +298,19 @@ static void quote_text(const char *s, size_t len, char *buf, size_t size)
 }
 
 /* Describes a node for "got ..." in messages. */
-static const char *describe(struct fy_node *n, char *buf, size_t size)
+static const char *describe(struct ld *L, struct fy_node *n, char *buf, size_t size)
 {
     char t[48];
     const char *s;
     size_t len = 0;
-    if (is_empty(n))
+    if (is_empty(L, n))
         return "nothing";
     switch (fy_node_get_type(n)) {
     case FYNT_MAPPING: return "a mapping";
     case FYNT_SEQUENCE: return "a sequence";
     default: break;
     }
-    s = fy_node_get_scalar(n, &len);
+    s = scalar_text(L, n, &len);
     quote_text(s ? s : "", s ? len : 0, t, sizeof(t));
     if (fy_node_get_style(n) == FYNS_SINGLE_QUOTED || fy_node_get_style(n) == FYNS_DOUBLE_QUOTED)
         snprintf(buf, size, "the quoted string '%s'", t);
@@ -276,13 +322,13 @@ static const char *describe(struct fy_node *n, char *buf, size_t size)
 }
 
 /* The text of a scalar as a C string, when it has no NUL byte and fits. */
-static int scalar_name(struct fy_node *n, char *buf, size_t size)
+static int scalar_name(struct ld *L, struct fy_node *n, char *buf, size_t size)
 {
     const char *s;
     size_t len = 0;
     if (!n || fy_node_get_type(n) != FYNT_SCALAR || fy_node_get_style(n) == FYNS_ALIAS)
         return -1;
-    s = fy_node_get_scalar(n, &len);
+    s = scalar_text(L, n, &len);
     if (!s || len == 0 || len >= size || memchr(s, 0, len))
         return -1;
     memcpy(buf, s, len);
@@ -365,14 +411,14 @@ static int match_key(struct ld *L, struct fy_node *k, const char *where, const s
     const char *s;
     size_t len = 0;
     int i, line = 0, col = 0;
-    if (!k || fy_node_get_type(k) != FYNT_SCALAR || is_empty(k))
+    if (!k || fy_node_get_type(k) != FYNT_SCALAR || is_empty(L, k))
         return fail(L, TA_ERR_PARSE, k, NULL, "keys in %s must be names, got %s", where,
-                    describe(k, t, sizeof(t)));
-    s = fy_node_get_scalar(k, &len);
+                    describe(L, k, t, sizeof(t)));
+    s = scalar_text(L, k, &len);
     i = s ? find_name(nm, s, len) : -1;
     if (i < 0) {
         quote_text(s ? s : "", s ? len : 0, t, sizeof(t));
-        if (scalar_name(k, name, sizeof(name)) < 0)
+        if (scalar_name(L, k, name, sizeof(name)) < 0)
             name[0] = 0;
         hint(nm, name[0] ? name : NULL, h, sizeof(h));
         return fail(L, TA_ERR_PARSE, k, NULL, "unknown key '%s' in %s%s", t, where, h);
@@ -394,7 +440,7 @@ static int need_map(struct ld *L, struct fy_node *v, struct fy_node *k, const ch
     if (is_map(v))
         return 0;
     return fail(L, TA_ERR_TYPE, v, k, "%s: expected a mapping, got %s", what,
-                describe(v, t, sizeof(t)));
+                describe(L, v, t, sizeof(t)));
 }
 
 /* ---- scalars ------------------------------------------------------------- */
@@ -421,10 +467,10 @@ static int get_number(struct ld *L, struct fy_node *v, struct fy_node *k, const 
     const char *s, *end = NULL;
     size_t len = 0;
     double x;
-    if (!is_scalar(v) || fy_node_get_style(v) != FYNS_PLAIN)
+    if (!is_scalar(L, v) || fy_node_get_style(v) != FYNS_PLAIN)
         return fail(L, TA_ERR_TYPE, v, k, "%s: expected a number, got %s", what,
-                    describe(v, t, sizeof(t)));
-    s = fy_node_get_scalar(v, &len);
+                    describe(L, v, t, sizeof(t)));
+    s = scalar_text(L, v, &len);
     quote_text(s, len, t, sizeof(t));
     if (len >= sizeof(buf) || memchr(s, 0, len))
         return fail(L, TA_ERR_TYPE, v, k, "%s: expected a number, got '%s'", what, t);
@@ -450,7 +496,7 @@ static int get_integer(struct ld *L, struct fy_node *v, struct fy_node *k, const
         return r;
     if (*out != floor(*out))
         return fail(L, TA_ERR_TYPE, v, k, "%s: expected an integer, got %s", what,
-                    describe(v, t, sizeof(t)));
+                    describe(L, v, t, sizeof(t)));
     return 0;
 }
 
@@ -474,8 +520,8 @@ static int get_bool(struct ld *L, struct fy_node *v, struct fy_node *k, const ch
     char t[128];
     const char *s;
     size_t len = 0;
-    if (is_scalar(v) && fy_node_get_style(v) == FYNS_PLAIN) {
-        s = fy_node_get_scalar(v, &len);
+    if (is_scalar(L, v) && fy_node_get_style(v) == FYNS_PLAIN) {
+        s = scalar_text(L, v, &len);
         if ((len == 4 && !memcmp(s, "true", 4)) || (len == 1 && s[0] == '1')) {
             *out = 1;
             return 0;
@@ -486,7 +532,7 @@ static int get_bool(struct ld *L, struct fy_node *v, struct fy_node *k, const ch
         }
     }
     return fail(L, TA_ERR_TYPE, v, k, "%s: expected true or false, got %s", what,
-                describe(v, t, sizeof(t)));
+                describe(L, v, t, sizeof(t)));
 }
 
 /* A name out of `nm`, with a suggestion when unknown. */
@@ -497,18 +543,18 @@ static int get_choice(struct ld *L, struct fy_node *v, struct fy_node *k, const 
     const char *s;
     size_t len = 0;
     int i;
-    if (!is_scalar(v) || fy_node_get_style(v) == FYNS_ALIAS) {
+    if (!is_scalar(L, v) || fy_node_get_style(v) == FYNS_ALIAS) {
         hint(nm, NULL, h, sizeof(h));
         return fail(L, TA_ERR_TYPE, v, k, "%s: expected the name of a %s, got %s%s", what, noun,
-                    describe(v, t, sizeof(t)), h);
+                    describe(L, v, t, sizeof(t)), h);
     }
-    s = fy_node_get_scalar(v, &len);
+    s = scalar_text(L, v, &len);
     if ((i = find_name(nm, s, len)) >= 0) {
         *out = i;
         return 0;
     }
     quote_text(s, len, t, sizeof(t));
-    hint(nm, scalar_name(v, name, sizeof(name)) == 0 ? name : NULL, h, sizeof(h));
+    hint(nm, scalar_name(L, v, name, sizeof(name)) == 0 ? name : NULL, h, sizeof(h));
     return fail(L, TA_ERR_NOTFOUND, v, k, "unknown %s '%s' for %s%s", noun, t, what, h);
 }
 
@@ -522,7 +568,7 @@ static int get_numbers(struct ld *L, struct fy_node *v, struct fy_node *k, const
     int i = 0, r;
     if (!is_seq(v))
         return fail(L, TA_ERR_TYPE, v, k, "%s: expected %s, got %s", what, shape,
-                    describe(v, t, sizeof(t)));
+                    describe(L, v, t, sizeof(t)));
     if (fy_node_sequence_item_count(v) != n)
         return fail(L, TA_ERR_TYPE, v, k, "%s: expected %s (%d numbers), got %d", what, shape, n,
                     fy_node_sequence_item_count(v));
@@ -559,7 +605,7 @@ static int get_timefn(struct ld *L, struct fy_node *v, struct fy_node *k, const 
     int kind, r, i;
 
     ta_timefn_default(f);
-    if (is_scalar(v)) {
+    if (is_scalar(L, v)) {
         if ((r = get_choice(L, v, k, what, "time function", &kinds, &kind)) < 0)
             return r;
         f->kind = (enum ta_timefn_kind)kind;
@@ -569,7 +615,7 @@ static int get_timefn(struct ld *L, struct fy_node *v, struct fy_node *k, const 
         return fail(L, TA_ERR_TYPE, v, k,
                     "%s: expected a time function (a name such as smoothstep, {kind: power, "
                     "p: 2} or {kind: piecewise, points: [[t, y], ...]}), got %s",
-                    what, describe(v, t, sizeof(t)));
+                    what, describe(L, v, t, sizeof(t)));
     snprintf(w, sizeof(w), "time function of %s", what);
     while ((pr = fy_node_mapping_iterate(v, &it)) != NULL) {
         if ((i = match_key(L, fy_node_pair_key(pr), w, &keys, seen)) < 0)
@@ -602,7 +648,7 @@ static int get_timefn(struct ld *L, struct fy_node *v, struct fy_node *k, const 
         if (!is_seq(pts))
             return fail(L, TA_ERR_TYPE, pts, seen[TF_POINTS],
                         "%s.points: expected [[t, y], ...], got %s", what,
-                        describe(pts, t, sizeof(t)));
+                        describe(L, pts, t, sizeof(t)));
         n = fy_node_sequence_item_count(pts);
         if (n < 2 || n > TA_TIMEFN_MAX_POINTS)
             return fail(L, TA_ERR_RANGE, pts, seen[TF_POINTS],
@@ -716,7 +762,7 @@ static int set_param(struct ld *L, ta_effect *e, const struct ta_param_def *pd,
         const char *shape = pd->type == TA_PARAM_COLORS ? "[[r, g, b], ...]" : "[v, ...]";
         if (!is_seq(v))
             return fail(L, TA_ERR_TYPE, v, k, "%s: expected %s, got %s", what, shape,
-                        describe(v, t, sizeof(t)));
+                        describe(L, v, t, sizeof(t)));
         n = fy_node_sequence_item_count(v);
         if (n > max)
             return fail(L, TA_ERR_RANGE, v, k, "%s holds at most %d %s, got %d", what, max,
@@ -752,7 +798,7 @@ static int set_param(struct ld *L, ta_effect *e, const struct ta_param_def *pd,
         int n, i = 0;
         if (!is_seq(v))
             return fail(L, TA_ERR_TYPE, v, k, "%s: expected a list of time functions, got %s",
-                        what, describe(v, t, sizeof(t)));
+                        what, describe(L, v, t, sizeof(t)));
         n = fy_node_sequence_item_count(v);
         if (n > TA_LIST_MAX)
             return fail(L, TA_ERR_RANGE, v, k, "%s holds at most %d time functions, got %d", what,
@@ -804,7 +850,7 @@ static int load_id(struct ld *L, struct fy_node *v, const char *effect, char *id
 {
     size_t n, k;
     int j;
-    if (scalar_name(v, id, LD_IDLEN + 1) < 0)
+    if (scalar_name(L, v, id, LD_IDLEN + 1) < 0)
         return fail(L, TA_ERR_PARSE, v, NULL, "%s: an id is a name of 1 to %d lower-case letters "
                     "and digits, a letter first", effect, LD_IDLEN);
     n = strlen(id);
@@ -830,7 +876,7 @@ static int load_expose(struct ld *L, ta_effect *e, const struct ta_effect_info *
     struct fy_node *list[LD_MAXIDS], *c;
     void *it = NULL;
     int r, j, n = 0, m;
-    if (is_scalar(v)) {
+    if (is_scalar(L, v)) {
         list[n++] = v;
     } else if (!is_seq(v)) {
         return fail(L, TA_ERR_TYPE, v, k, "%s: expose takes a parameter name or a list of them",
@@ -848,9 +894,9 @@ static int load_expose(struct ld *L, ta_effect *e, const struct ta_effect_info *
         struct ta_error lerr;
         size_t q;
         c = list[m];
-        if (scalar_name(c, key, sizeof(key)) < 0)
+        if (scalar_name(L, c, key, sizeof(key)) < 0)
             return fail(L, TA_ERR_PARSE, c, v, "%s: expose lists parameter names, got %s",
-                        info->name, describe(c, t, sizeof(t)));
+                        info->name, describe(L, c, t, sizeof(t)));
         for (q = 0; q < info->nparams; q++)
             if (!strcmp(info->params[q].key, key))
                 break;
@@ -905,7 +951,7 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
                 return fail(L, TA_ERR_PARSE, fy_node_pair_key(second), item,
                             "each item of %s is one effect, 'name: {parameters}'; "
                             "found a second key %s (indent parameters under the effect)",
-                            section, describe(fy_node_pair_key(second), t, sizeof(t)));
+                            section, describe(L, fy_node_pair_key(second), t, sizeof(t)));
             return fail(L, TA_ERR_PARSE, item, NULL,
                         "each item of %s is one effect, 'name: {parameters}'; got an empty "
                         "mapping", section);
@@ -913,22 +959,22 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
         pr = fy_node_mapping_get_by_index(item, 0);
         namen = fy_node_pair_key(pr);
         params = fy_node_pair_value(pr);
-    } else if (is_scalar(item)) {
+    } else if (is_scalar(L, item)) {
         namen = item;
     } else {
         return fail(L, TA_ERR_TYPE, item, NULL,
                     "each item of %s is an effect, 'name: {parameters}', got %s", section,
-                    describe(item, t, sizeof(t)));
+                    describe(L, item, t, sizeof(t)));
     }
-    if (!is_scalar(namen))
+    if (!is_scalar(L, namen))
         return fail(L, TA_ERR_PARSE, namen, item, "an effect name in %s must be a name, got %s",
-                    section, describe(namen, t, sizeof(t)));
-    s = fy_node_get_scalar(namen, &len);
-    if (scalar_name(namen, name, sizeof(name)) < 0 || !(info = ta_effect_info_find(name))) {
+                    section, describe(L, namen, t, sizeof(t)));
+    s = scalar_text(L, namen, &len);
+    if (scalar_name(L, namen, name, sizeof(name)) < 0 || !(info = ta_effect_info_find(name))) {
         /* Suggest an effect of this section's kind, else any effect. */
         const char *kinded[LD_MAXEFFECTS], *any;
         struct names kn = { strv_at, kinded, 0 };
-        int named = scalar_name(namen, name, sizeof(name)) == 0;
+        int named = scalar_name(L, namen, name, sizeof(name)) == 0;
         for (i = 0; (size_t)i < effects.n && kn.n < LD_MAXEFFECTS; i++)
             if (ta_effect_info_get((size_t)i)->kind == kind)
                 kinded[kn.n++] = ta_effect_info_get((size_t)i)->name;
@@ -951,7 +997,7 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
     memset(&lerr, 0, sizeof(lerr));
     if ((r = ta_scene_add(L->scene, info->name, &e, &lerr)) < 0)
         return fail(L, r, namen, NULL, "%s", lerr.msg);
-    if (is_empty(params))
+    if (is_empty(L, params))
         goto check;
     snprintf(w, sizeof(w), "parameters of %s", info->name);
     if ((r = need_map(L, params, namen, w)) < 0)
@@ -962,13 +1008,13 @@ static int load_effect(struct ld *L, struct fy_node *item, enum ta_effect_kind k
     while ((pr = fy_node_mapping_iterate(params, &it)) != NULL) {
         struct fy_node *kn = fy_node_pair_key(pr);
         char key[LD_NAME];
-        if (scalar_name(kn, key, sizeof(key)) == 0 && !strcmp(key, "id")) {
+        if (scalar_name(L, kn, key, sizeof(key)) == 0 && !strcmp(key, "id")) {
             if (idn)
                 return fail(L, TA_ERR_PARSE, kn, NULL, "%s: 'id' is given twice", info->name);
             idn = fy_node_pair_value(pr);
             continue;
         }
-        if (scalar_name(kn, key, sizeof(key)) == 0 && !strcmp(key, "expose")) {
+        if (scalar_name(L, kn, key, sizeof(key)) == 0 && !strcmp(key, "expose")) {
             if (expn)
                 return fail(L, TA_ERR_PARSE, kn, NULL, "%s: 'expose' is given twice", info->name);
             expn = fy_node_pair_value(pr);
@@ -1004,7 +1050,7 @@ static int load_section(struct ld *L, struct fy_node *v, enum ta_effect_kind kin
     struct fy_node *c;
     void *it = NULL;
     int r, i = 0, max = section_max[kind];
-    if (is_empty(v))
+    if (is_empty(L, v))
         return 0;
     if (!is_seq(v))
         return load_effect(L, v, kind);
@@ -1148,7 +1194,7 @@ static int load_root(struct ld *L, struct fy_node *root)
     if (!is_map(root))
         return fail(L, TA_ERR_PARSE, root, NULL,
                     "a scene file is a mapping that starts with 'texanim: 1', got %s",
-                    describe(root, t, sizeof(t)));
+                    describe(L, root, t, sizeof(t)));
     while ((pr = fy_node_mapping_iterate(root, &it)) != NULL) {
         if ((i = match_key(L, fy_node_pair_key(pr), "the scene (top level)", &keys, seen)) < 0)
             return i;
@@ -1173,7 +1219,7 @@ static int load_root(struct ld *L, struct fy_node *root)
         struct fy_node *v = val[K_SIZE];
         if (!is_seq(v) || fy_node_sequence_item_count(v) != 2)
             return fail(L, TA_ERR_TYPE, v, seen[K_SIZE],
-                        "size: expected [width, height], got %s", describe(v, t, sizeof(t)));
+                        "size: expected [width, height], got %s", describe(L, v, t, sizeof(t)));
         if ((r = get_int_in(L, fy_node_sequence_get_by_index(v, 0), v, "size (width)", 1,
                             TA_MAX_IMAGE_SIZE, &st.width)) < 0 ||
             (r = get_int_in(L, fy_node_sequence_get_by_index(v, 1), v, "size (height)", 1,
@@ -1227,7 +1273,7 @@ static int check_tree(struct ld *L, struct fy_node *n, int depth)
     if (depth > LD_MAXDEPTH)
         return fail(L, TA_ERR_LIMIT, n, NULL, "nesting deeper than %d levels", LD_MAXDEPTH);
     if (fy_node_get_type(n) == FYNT_SCALAR && fy_node_get_style(n) == FYNS_ALIAS) {
-        const char *s = fy_node_get_scalar(n, &len);
+        const char *s = scalar_text(L, n, &len);
         quote_text(s ? s : "", s ? len : 0, t, sizeof(t));
         return fail(L, TA_ERR_PARSE, n, NULL,
                     "YAML aliases (here *%s) are not allowed in scene files; write the value out",
@@ -1261,6 +1307,76 @@ static int check_tree(struct ld *L, struct fy_node *n, int depth)
                 return r;
     }
     return 0;
+}
+
+/* Refuses YAML anchors (and aliases) from the parser's event stream,
+ * before any document is built. libfyaml's documents keep their anchors in
+ * a list that each node's release searches, so building and freeing a
+ * document costs the square of its anchors (45,000 anchors in a 1 MiB file:
+ * 10-48 s, most of it in fy_node_free) however soon the loader then rejects
+ * it. Events cost nothing per anchor: the first one ends the pass, and the
+ * message gives its place. A syntax error ends the pass too, without a
+ * message: the document pass reports it. 0 or a located error. */
+static int check_events(struct ld *L, const struct fy_parse_cfg *cfg)
+{
+    struct fy_parse_cfg pc = *cfg;
+    struct fy_diag *quiet = ta_fy_diag_create(diag_discard, NULL);
+    struct fy_parser *fyp = NULL;
+    struct fy_event *ev;
+    int r = 0;
+    if (!quiet)
+        return fail_loc(L, TA_ERR_NOMEM, 0, 0, "out of memory (YAML diagnostics)");
+    pc.diag = quiet;
+    fyp = fy_parser_create(&pc);
+    if (!fyp || fy_parser_set_string(fyp, L->text, L->len) != 0) {
+        r = fail_loc(L, TA_ERR_NOMEM, 0, 0, "out of memory (YAML parser)");
+        goto done;
+    }
+    while (r == 0 && (ev = fy_parser_parse(fyp)) != NULL) {
+        struct fy_token *a = NULL, *alias = NULL;
+        switch (ev->type) {
+        case FYET_SCALAR: a = ev->scalar.anchor; break;
+        case FYET_SEQUENCE_START: a = ev->sequence_start.anchor; break;
+        case FYET_MAPPING_START: a = ev->mapping_start.anchor; break;
+        case FYET_ALIAS: alias = ev->alias.anchor; break;
+        default: break;
+        }
+        if (a || alias) {
+            struct fy_token *t = a ? a : alias;
+            const struct fy_mark *m0 = fy_token_start_mark(t), *m1 = fy_token_end_mark(t);
+            const char *s = "";
+            size_t len = 0;
+            char q[128];
+            int line = 0, col = 0;
+            if (m0 && m1 && m0->input_pos <= m1->input_pos && m1->input_pos <= L->len) {
+                s = L->text + m0->input_pos;
+                len = m1->input_pos - m0->input_pos;
+                if (len && (*s == '&' || *s == '*')) {
+                    s++;
+                    len--;
+                }
+            }
+            quote_text(s, len, q, sizeof(q));
+            /* the place of the '&' or '*' (the token starts at the name) */
+            if (tok_loc(t, &line, &col) && col > 1 && m0 && m0->input_pos > 0 &&
+                (L->text[m0->input_pos - 1] == '&' || L->text[m0->input_pos - 1] == '*'))
+                col--;
+            r = a ? fail_loc(L, TA_ERR_PARSE, line, col,
+                             "YAML anchors (here &%s) are not allowed in scene files; write "
+                             "each value out",
+                             q)
+                  : fail_loc(L, TA_ERR_PARSE, line, col,
+                             "YAML aliases (here *%s) are not allowed in scene files; write the "
+                             "value out",
+                             q);
+        }
+        fy_parser_event_free(fyp, ev);
+    }
+done:
+    if (fyp)
+        fy_parser_destroy(fyp);
+    fy_diag_destroy(quiet);
+    return r;
 }
 
 /* The first error libfyaml collected, as a located parse error. */
@@ -1397,6 +1513,8 @@ static int load_text(ta_scene **out, const char *text, size_t len, const char *f
         r = fail_loc(&L, TA_ERR_NOMEM, 0, 0, "out of memory (YAML parser)");
         goto done;
     }
+    if ((r = check_events(&L, &pc)) < 0)
+        goto done;
     doc = fy_parse_load_document(fyp);
     if (!doc) {
         r = syntax_error(&L);
@@ -1414,7 +1532,7 @@ static int load_text(ta_scene **out, const char *text, size_t len, const char *f
         goto done;
     }
     root = fy_document_root(doc);
-    if (is_empty(root)) {
+    if (is_empty(&L, root)) {
         r = fail_loc(&L, TA_ERR_PARSE, 1, 1, "empty scene file");
         goto done;
     }

@@ -88,7 +88,10 @@ scene "duplicate key" "$D/duplicate-key.yaml" 1 \
 scene "huge number (1e400)" "$D/huge-float.yaml" 1 "fbm.scale: expected a finite number, got '1e400'" 3:18
 scene "huge frame count" "$D/huge-frames.yaml" 1 "frames must lie in 1..100000" 2:9
 scene "deep nesting (1000 [)" "$D/deep-nesting.yaml" 1 "YAML syntax error: Max depth" 2:69
-scene "alias bomb (billion laughs)" "$D/alias-bomb.yaml" 1 "YAML aliases (here *lol0) are not allowed" 4:14
+scene "alias bomb (billion laughs)" "$D/alias-bomb.yaml" 1 "YAML anchors (here &lol0) are not allowed" 3:7
+scene "anchor" "$D/anchor.yaml" 1 "YAML anchors (here &n) are not allowed" 2:9
+scene "quoted string with escapes (libfyaml leaked on it)" "$D/quoted-escapes.yaml" 1 \
+    "fbm.scale: expected a number, got the quoted string '''''''''''''''*'" 4:14
 scene "YAML tag" "$D/tag.yaml" 1 "YAML tags (here !!int) are not allowed" 2:9
 scene "two documents" "$D/two-documents.yaml" 1 "a scene file holds one YAML document" 2:1
 scene "no format version" "$D/no-version.yaml" 1 "missing format version" 1:1
@@ -115,6 +118,14 @@ scene "hermite tangents not one per colour" "$D/hermite-tangents.yaml" 1 \
     head -c 1048576 /dev/zero | tr '\0' '#'
 } >"$W/large.yaml"
 scene "file over 1 MiB" "$W/large.yaml" 1 "scene file too large"
+# 45,000 anchors in 0.5 MB (made here): refused at the first, from the
+# parser's events (a built document took 10-48 s to free).
+{
+    echo "texanim: 1"
+    echo "junk:"
+    awk 'BEGIN { for (i = 0; i < 45000; i++) print "- &a" i " " i }'
+} >"$W/anchors.yaml"
+scene "45,000 anchors" "$W/anchors.yaml" 1 "YAML anchors (here &a0) are not allowed" 3:3
 scene "missing file" "$W/no-such.yaml" 1 "cannot open scene file: No such file or directory"
 mkdir "$W/dir.yaml"
 scene "directory as scene" "$W/dir.yaml" 1 "cannot read scene file: Is a directory"

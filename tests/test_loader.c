@@ -336,7 +336,6 @@ static void test_variants(void **state)
         "texanim: 1\nbase: [{fbm: {\"scale\": 0x10, weight: -1e-1}}]\n",
         "texanim: 1\nloop: 0\ncamera: {lit: 1, type: \"plane\"}\nbase: fbm\n",
         "%YAML 1.2\n---\ntexanim: 1\nbase: fbm\n...\n",
-        "texanim: 1\nframes: &unused 3\nbase: fbm\n", /* anchors alone are harmless */
     };
     struct ta_error err;
     ta_scene *s = NULL;
@@ -1112,13 +1111,55 @@ static void test_err_alias(void **state)
         "b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
         "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n"
         "d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n";
+    size_t i, n = 45000, len = 0;
+    char *big;
     (void)state;
-    check_error("texanim: 1\nframes: &f 3\nsize: [*f, 2]\n", TA_ERR_PARSE, 3, 8,
-                "YAML aliases (here *f) are not allowed");
-    check_error(bomb, TA_ERR_PARSE, 3, 8, "YAML aliases (here *a) are not allowed");
-    /* also where an alias would be a key, or point nowhere */
-    check_error("texanim: 1\n*k : 1\n", TA_ERR_PARSE, 2, 1, "aliases");
+    /* Anchors are refused where they stand, before any alias uses them
+     * (and alone: a document of many costs the square of their number to
+     * free), at the '&'. */
+    check_error("texanim: 1\nframes: &f 3\nsize: [*f, 2]\n", TA_ERR_PARSE, 2, 9,
+                "YAML anchors (here &f) are not allowed");
+    check_error(bomb, TA_ERR_PARSE, 2, 4, "YAML anchors (here &a) are not allowed");
+    check_error("texanim: 1\nframes: &unused 3\nbase: fbm\n", TA_ERR_PARSE, 2, 9,
+                "YAML anchors (here &unused) are not allowed");
+    check_error("texanim: 1\nbase: [{fbm: &p {scale: 2}}]\n", TA_ERR_PARSE, 2, 14,
+                "YAML anchors (here &p)");
+    check_error("texanim: 1\nbase: &s\n  - fbm\n", TA_ERR_PARSE, 2, 7, "YAML anchors (here &s)");
+    /* aliases without an anchor: where an alias would be a key, or point
+     * nowhere */
+    check_error("texanim: 1\n*k : 1\n", TA_ERR_PARSE, 2, 1, "aliases (here *k)");
     check_error("texanim: 1\nframes: *nowhere\n", TA_ERR_PARSE, 2, 9, "aliases (here *nowhere)");
+    /* 45,000 anchors in 0.5 MB: the error names the first one, at line 3
+     * (the event pass stopped there; a built document would cost seconds
+     * to free) */
+    big = malloc(16 * n + 64);
+    assert_non_null(big);
+    len += (size_t)sprintf(big, "texanim: 1\njunk:\n");
+    for (i = 0; i < n; i++)
+        len += (size_t)sprintf(big + len, "- &a%zu %zu\n", i, i);
+    check_error_named(big, len, "anchors.yaml", TA_ERR_PARSE, 3, 3, "YAML anchors (here &a0)");
+    free(big);
+}
+
+/* Scalars libfyaml would have to unescape or fold (it leaked 512 bytes on
+ * the first one, through fy_node_get_scalar, and gave eight quotes for
+ * it): no scene value needs that, so they are read as written, matching no
+ * name and no number. Run under valgrind and ASan, the cases also check
+ * that nothing leaks. */
+static void test_err_escaped_scalars(void **state)
+{
+    (void)state;
+    check_error("texanim: 1\nbase:\n  - fbm:\n      scale: '''''''''''''''*'\n", TA_ERR_TYPE, 4,
+                14, "fbm.scale: expected a number, got the quoted string '''''''''''''''*'");
+    check_error("texanim: 1\nbase:\n  - fbm:\n      scale: 'it''s ''quoted'' and ''more'' here'\n",
+                TA_ERR_TYPE, 4, 14,
+                "got the quoted string 'it''s ''quoted'' and ''more'' here'");
+    check_error("texanim: 1\nbase:\n  - \"fb\\x6d\"\n", TA_ERR_NOTFOUND, 3, 5,
+                "unknown effect 'fb\\x6d' in base");
+    check_error("texanim: 1\nbase: fbm\ncamera: {type: 'pla\n  ne'}\n", TA_ERR_NOTFOUND, 3, 16,
+                "unknown camera type 'pla?  ne'");
+    check_error("texanim: 1\n'fr''ames': 2\nbase: fbm\n", TA_ERR_PARSE, 2, 1,
+                "unknown key 'fr''ames' in the scene (top level)");
 }
 
 static void test_err_files(void **state)
@@ -1276,6 +1317,7 @@ int main(void)
         cmocka_unit_test(test_err_timefn),
         cmocka_unit_test(test_err_enum),
         cmocka_unit_test(test_err_alias),
+        cmocka_unit_test(test_err_escaped_scalars),
         cmocka_unit_test(test_err_files),
         cmocka_unit_test(test_hermite_tangents),
         cmocka_unit_test(test_documented_facts),

@@ -1,0 +1,4 @@
+texanim: 1
+base:
+  - fbm:
+      scale: '''''''''''''''*'
