@@ -84,4 +84,29 @@ void ta_suggest_hint(ta_name_at_fn at, const void *ctx, size_t n, const char *wo
 /* True when v is neither NaN nor infinite. */
 int ta_isfinite(double v);
 
+/* The numbers the renderers derive from a view and a camera (the window's
+ * width and centre, the eye, the rays' starts and their squares), checked
+ * before anything renders, and the cameras too near degenerate for the
+ * renderers to agree: a perspective plane camera nearer than 1e-3 of the
+ * view's extent (or whose distance is lost in view.z's rounding), an eye
+ * (or, orthographic, the plane the rays start from) on, inside or within
+ * 1e-3 of the radius of the sphere. 0, or TA_ERR_RANGE with a message and
+ * *field set to the setting at fault. struct ta_scene_settings of
+ * texanim/scene.h. */
+enum ta_settings_field {
+    TA_SF_VIEW_X = 1,
+    TA_SF_VIEW_Y,
+    TA_SF_VIEW_Z,
+    TA_SF_DISTANCE,
+    TA_SF_RADIUS
+};
+struct ta_scene_settings;
+int ta_settings_check_camera(const struct ta_scene_settings *st, enum ta_settings_field *field,
+                             char *msg, size_t size);
+
+/* The start of ta_prog_create()'s message when the view, times the scales,
+ * makes the noise's coordinates overflow (the loader then gives it the
+ * view's place). */
+#define TA_MSG_COORD_OVERFLOW "the noise would be sampled at coordinates that overflow"
+
 #endif /* TA_INTERNAL_H */

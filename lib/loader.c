@@ -92,6 +92,7 @@
 #include <libfyaml.h>
 
 #include "texanim/loader.h"
+#include "texanim/prog.h"
 #include "texanim/spline.h"
 #include "effect.h"
 #include "fy_util.h"
@@ -121,6 +122,10 @@ struct ld {
     int nids;
     char exposed[LD_MAXIDS][LD_NAME];
     int nexposed;
+    /* where the view's and the camera's numbers were given (NULL: not
+     * given), for the checks of what the renderers derive from them */
+    struct fy_node *at_view, *at_x, *at_y, *at_z;
+    struct fy_node *at_camera, *at_distance, *at_radius;
 };
 
 static void diag_output(struct fy_diag *diag, void *user, const char *buf, size_t len)
@@ -1087,8 +1092,13 @@ static int load_view(struct ld *L, struct fy_node *v, struct fy_node *k, struct 
         if (i == V_Z) {
             if ((r = get_number(L, vn, kn, "view.z", &view->z)) < 0)
                 return r;
+            L->at_z = vn;
             continue;
         }
+        if (i == V_X)
+            L->at_x = vn;
+        else
+            L->at_y = vn;
         if ((r = get_numbers(L, vn, kn, i == V_X ? "view.x" : "view.y",
                              i == V_X ? "[x0, x1]" : "[y0, y1]", 2, w)) < 0)
             return r;
@@ -1154,8 +1164,14 @@ static int load_camera(struct ld *L, struct fy_node *v, struct fy_node *k, struc
                 c->projection = (enum ta_projection)x;
             break;
         case C_FOV: r = get_real_in(L, vn, kn, what, 0, 170, 1, &c->fov); break;
-        case C_DISTANCE: r = get_real_in(L, vn, kn, what, 0, 1e6, 1, &c->distance); break;
-        case C_RADIUS: r = get_real_in(L, vn, kn, what, 0, 1e6, 1, &c->radius); break;
+        case C_DISTANCE:
+            r = get_real_in(L, vn, kn, what, 0, 1e6, 1, &c->distance);
+            L->at_distance = vn;
+            break;
+        case C_RADIUS:
+            r = get_real_in(L, vn, kn, what, 0, 1e6, 1, &c->radius);
+            L->at_radius = vn;
+            break;
         case C_LIT: r = get_bool(L, vn, kn, what, &c->lit); break;
         case C_LIGHT: r = get_vec3(L, vn, kn, what, c->light); break;
         case C_AMBIENT: r = get_real_in(L, vn, kn, what, 0, 1, 0, &c->ambient); break;
@@ -1232,6 +1248,28 @@ static int load_root(struct ld *L, struct fy_node *root)
         return r;
     if (seen[K_CAMERA] && (r = load_camera(L, val[K_CAMERA], seen[K_CAMERA], &st.camera)) < 0)
         return r;
+    /* What the renderers derive from the view and the camera, reported at
+     * the number at fault (or the section that left it at its default). */
+    L->at_view = seen[K_VIEW] ? val[K_VIEW] : NULL;
+    L->at_camera = seen[K_CAMERA] ? val[K_CAMERA] : NULL;
+    {
+        enum ta_settings_field f;
+        char msg[300];
+        if (ta_settings_check_camera(&st, &f, msg, sizeof(msg)) < 0) {
+            struct fy_node *at = f == TA_SF_VIEW_X     ? L->at_x
+                                 : f == TA_SF_VIEW_Y   ? L->at_y
+                                 : f == TA_SF_VIEW_Z   ? L->at_z
+                                 : f == TA_SF_DISTANCE ? L->at_distance
+                                                       : L->at_radius;
+            struct fy_node *sect = f <= TA_SF_VIEW_Z ? L->at_view : L->at_camera;
+            /* a camera left at its defaults: the distance is the view's z */
+            if (!at && f == TA_SF_DISTANCE)
+                at = L->at_z ? L->at_z : L->at_radius;
+            if (!at)
+                at = sect ? sect : (L->at_camera ? L->at_camera : L->at_view);
+            return fail(L, TA_ERR_RANGE, at ? at : root, NULL, "%s", msg);
+        }
+    }
     /* Validate on a scratch scene without a logger, so that a failure is
      * logged once, with its location. */
     memset(&lerr, 0, sizeof(lerr));
@@ -1256,6 +1294,26 @@ static int load_root(struct ld *L, struct fy_node *root)
         return fail(L, TA_ERR_STATE, seen[K_BASE] ? val[K_BASE] : root, seen[K_BASE],
                     "the scene has no base texture: give at least one under 'base' "
                     "(e.g. 'base: fbm')");
+    /* A view so far out that the noise's coordinates overflow is known
+     * only once the scene is lowered (the scales multiply it): lowered
+     * here, silently, to report it at the view's largest number. Any other
+     * failure is ta_prog_create's to report to the caller. */
+    if (seen[K_VIEW]) {
+        ta_prog *lowered = NULL;
+        r = ta_prog_create(&lowered, L->scene, NULL, &lerr);
+        ta_prog_destroy(&lowered);
+        if (r == TA_ERR_RANGE &&
+            !strncmp(lerr.msg, TA_MSG_COORD_OVERFLOW, strlen(TA_MSG_COORD_OVERFLOW))) {
+            const struct ta_view *w = &st.view;
+            double X = fabs(w->x0) > fabs(w->x1) ? fabs(w->x0) : fabs(w->x1);
+            double Y = fabs(w->y0) > fabs(w->y1) ? fabs(w->y0) : fabs(w->y1);
+            struct fy_node *at = fabs(w->z) >= X && fabs(w->z) >= Y ? L->at_z
+                                 : X >= Y                           ? L->at_x
+                                                                    : L->at_y;
+            return fail(L, TA_ERR_RANGE, at ? at : val[K_VIEW], seen[K_VIEW], "view: %s",
+                        lerr.msg);
+        }
+    }
     return 0;
 }
 

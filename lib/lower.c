@@ -531,9 +531,49 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
     p->out_value = val;
     if ((r = finish(p, &ir, 0, 0, err)) < 0)
         goto fail;
+    {
+        /* Where the noise is sampled (lib/bound.c). A view near the
+         * largest doubles, times the scales, would give infinities and NaNs:
+         * refused, when the bound is infinite with this view but finite with
+         * the unit one (some ops have no finite bound whatever the view).
+         * Past 1e9 double keeps too few fraction bits for the backends that
+         * evaluate in double (the C renderer, POV-Ray) to agree to 16 bits
+         * (the precision chart: 2e-7 up to 1e9): a warning, as the
+         * single-precision backends give at their limit (lib/emit.c). */
+        double R, R1 = 0;
+        if (ta_prog_coord_bound(p, &R) == 0) {
+            if (!ta_isfinite(R)) {
+                struct ta_view keep = p->settings.view;
+                p->settings.view.x0 = p->settings.view.y0 = -1;
+                p->settings.view.x1 = p->settings.view.y1 = 1;
+                p->settings.view.z = 0;
+                if (ta_prog_coord_bound(p, &R1) < 0)
+                    R1 = INFINITY;
+                p->settings.view = keep;
+            }
+            if (!ta_isfinite(R) && ta_isfinite(R1)) {
+                r = ta_fail(err, log, TA_ERR_RANGE,
+                            TA_MSG_COORD_OVERFLOW " (the view times the scales exceeds the "
+                            "largest double); bring the view or the scales down");
+                goto fail_prog;
+            }
+            if (ta_isfinite(R) && R > 1e9)
+                ta_log(log, TA_LOG_WARN,
+                       "the noise is sampled at coordinates up to %.3g, past 1e9, where doubles "
+                       "keep about %d fraction bits: expect the C renderer and POV-Ray to differ "
+                       "by up to %.2g; bring the texture toward the origin (offsets moved by "
+                       "multiples of 289 give the same noise)",
+                       R, R < 4503599627370496.0 ? 52 - (int)floor(log2(R)) : 0,
+                       R < 4503599627370496.0 ? 3 * R / 9007199254740992.0 : 1.0);
+        }
+    }
     ta_ir_free(&ir);
     *out = p;
     return 0;
+fail_prog:
+    ta_ir_free(&ir);
+    ta_prog_destroy(&p);
+    return r;
 fail:
     ta_ir_free(&ir);
     free(p);

@@ -2,6 +2,7 @@
  * scene.c: scenes, effect instances and their parameters.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -156,6 +157,72 @@ void ta_scene_destroy(ta_scene **ps)
     *ps = NULL;
 }
 
+/* Relative margins of the degenerate cameras (see internal.h). */
+#define CAM_NEAR 1e-3
+
+int ta_settings_check_camera(const struct ta_scene_settings *st, enum ta_settings_field *field,
+                             char *msg, size_t size)
+{
+    const struct ta_view *v = &st->view;
+    const struct ta_camera *c = &st->camera;
+    int sphere = c->kind == TA_CAMERA_SPHERE, persp = c->projection == TA_PROJ_PERSPECTIVE;
+    double w = v->x1 - v->x0, h = v->y1 - v->y0, extent = w > h ? w : h;
+    double z0 = (sphere && persp ? 0 : v->z) + c->distance;
+#define BAD(f, ...)                                                                             \
+    do {                                                                                        \
+        *field = (f);                                                                           \
+        snprintf(msg, size, __VA_ARGS__);                                                       \
+        return TA_ERR_RANGE;                                                                    \
+    } while (0)
+    if (!ta_isfinite(w) || !ta_isfinite(v->x0 + v->x1))
+        BAD(TA_SF_VIEW_X,
+            "view.x: the window [%g, %g] overflows: its width x1 - x0 and its centre must be "
+            "finite",
+            v->x0, v->x1);
+    if (!ta_isfinite(h) || !ta_isfinite(v->y0 + v->y1))
+        BAD(TA_SF_VIEW_Y,
+            "view.y: the window [%g, %g] overflows: its height y1 - y0 and its centre must be "
+            "finite",
+            v->y0, v->y1);
+    if (!ta_isfinite(z0))
+        BAD(TA_SF_VIEW_Z, "view.z: %g plus the camera distance %g overflows", v->z, c->distance);
+    if (sphere && !persp) {
+        /* the rays start at (x, y, z0): |start|^2 - r^2 must be finite */
+        double X = fabs(v->x0) > fabs(v->x1) ? fabs(v->x0) : fabs(v->x1);
+        double Y = fabs(v->y0) > fabs(v->y1) ? fabs(v->y0) : fabs(v->y1);
+        if (!ta_isfinite(X * X + Y * Y + z0 * z0))
+            BAD(X >= Y && X >= fabs(z0) ? TA_SF_VIEW_X : Y >= fabs(z0) ? TA_SF_VIEW_Y : TA_SF_VIEW_Z,
+                "view: the sphere camera's rays start up to %g from the sphere's centre, whose "
+                "square overflows",
+                X > Y ? (X > fabs(z0) ? X : fabs(z0)) : (Y > fabs(z0) ? Y : fabs(z0)));
+        if (!(z0 >= c->radius * (1 + CAM_NEAR)))
+            BAD(TA_SF_DISTANCE,
+                "camera.distance: the orthographic sphere camera's rays start at z = view.z + "
+                "distance = %g, on or inside the sphere of radius %g (or behind it); give view.z "
+                "+ distance of at least %g",
+                z0, c->radius, c->radius * (1 + CAM_NEAR));
+    }
+    if (sphere && persp && !(c->distance >= c->radius * (1 + CAM_NEAR)))
+        BAD(TA_SF_DISTANCE,
+            "camera.distance %g puts the eye on or inside the sphere of radius %g; give a distance "
+            "of at least %g",
+            c->distance, c->radius, c->radius * (1 + CAM_NEAR));
+    if (!sphere && persp) {
+        if (!(c->distance >= CAM_NEAR * extent))
+            BAD(TA_SF_DISTANCE,
+                "camera.distance %g is below 1e-3 of the view's extent %g: so near a perspective "
+                "camera is degenerate; give a distance of at least %g",
+                c->distance, extent, CAM_NEAR * extent);
+        if (!(fabs((z0 - v->z) - c->distance) <= 1e-6 * c->distance))
+            BAD(TA_SF_VIEW_Z,
+                "view.z %g is so large that the camera distance %g is lost in its rounding "
+                "(the eye is %g above the plane)",
+                v->z, c->distance, z0 - v->z);
+    }
+#undef BAD
+    return 0;
+}
+
 int ta_scene_set_settings(ta_scene *s, const struct ta_scene_settings *st, struct ta_error *err)
 {
     const struct ta_logger *log = s ? &s->log : NULL;
@@ -190,6 +257,12 @@ int ta_scene_set_settings(ta_scene *s, const struct ta_scene_settings *st, struc
             return ta_fail(err, log, TA_ERR_RANGE,
                            "camera: fov must lie in (0,170), distance and radius must be "
                            "positive, ambient in [0,1], light a non-zero finite direction");
+    }
+    {
+        enum ta_settings_field f;
+        char msg[300];
+        if (ta_settings_check_camera(st, &f, msg, sizeof(msg)) < 0)
+            return ta_fail(err, log, TA_ERR_RANGE, "%s", msg);
     }
     s->settings = *st;
     return 0;

@@ -112,6 +112,28 @@ scene "bound evolve in a loop" "$D/evolve-loop.yaml" 1 \
 scene "zero wood axis" "$D/wood-axis.yaml" 1 "wood: axis must not be the zero vector" 3:18
 scene "hermite tangents not one per colour" "$D/hermite-tangents.yaml" 1 \
     "hermite.tangents holds 3 numbers" 6:15
+scene "view overflowing (width)" "$D/view-overflow.yaml" 1 \
+    "view.x: the window [-1e+308, 1e+308] overflows" 2:11
+scene "view overflowing (noise coordinates)" "$D/view-noise-overflow.yaml" 1 \
+    "view: the noise would be sampled at coordinates that overflow" 2:31
+scene "perspective camera nearer than 1e-3 of the view" "$D/camera-near.yaml" 1 \
+    "camera.distance 1e-05 is below 1e-3 of the view's extent 2" 2:45
+scene "eye on the sphere" "$D/camera-inside-sphere.yaml" 1 \
+    "camera.distance 1 puts the eye on or inside the sphere of radius 1" 2:59
+# A view at 1e12: accepted, with the double precision warning (render and
+# check go on; the frame is written).
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" render "$D/ok-far-view.yaml" --quiet -o "$W/out/f-%d.png" >"$W/log" 2>"$W/err"
+st=$?
+if [ "$st" -ne 0 ]; then
+    bad "view at 1e12 (precision warning)" "exit status $st, expected 0"
+elif ! grep -qF "texanim: warning: the noise is sampled at coordinates up to 1.28e+14, past 1e9" "$W/err"; then
+    bad "view at 1e12 (precision warning)" "no precision warning"
+elif [ "$(leftovers "$W/out")" != "f-0.png " ]; then
+    bad "view at 1e12 (precision warning)" "outputs: $(leftovers "$W/out")"
+else
+    ok "view at 1e12 (precision warning)"
+fi
 # Over the 1 MiB limit (made here, not stored): no position.
 {
     echo "texanim: 1"

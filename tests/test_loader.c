@@ -1162,6 +1162,112 @@ static void test_err_escaped_scalars(void **state)
                 "unknown key 'fr''ames' in the scene (top level)");
 }
 
+static void check_ok(const char *text)
+{
+    struct ta_error err;
+    ta_scene *s = NULL;
+    int r = ta_scene_load_string(&s, text, strlen(text), "ok.yaml", NULL, &err);
+    if (r != 0)
+        print_error("%s\n-> %s:%d:%d: %s\n", text, err.file, err.line, err.col, err.msg);
+    assert_int_equal(r, 0);
+    ta_scene_destroy(&s);
+}
+
+/* Views and cameras whose derived numbers overflow, and cameras too near
+ * degenerate for POV-Ray and the C renderer to agree: refused at the
+ * number at fault (they passed check and render, and pov failed with "a
+ * constant is not finite" or rendered differently). */
+static void test_err_view_camera(void **state)
+{
+    struct ta_scene_settings st;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    (void)state;
+    /* overflow: the window's width, its centre, the sphere's squares, the
+     * noise's coordinates (the view times the scales) */
+    check_error("texanim: 1\nview: {x: [-1e308, 1e308]}\nbase: fbm\n", TA_ERR_RANGE, 2, 11,
+                "view.x: the window [-1e+308, 1e+308] overflows");
+    check_error("texanim: 1\nview: {y: [1e308, 1.7e308]}\nbase: fbm\n", TA_ERR_RANGE, 2, 11,
+                "view.y: the window [1e+308, 1.7e+308] overflows");
+    check_error("texanim: 1\nview: {x: [-1e300, 1e300], z: 1e308}\nbase: fbm\n", TA_ERR_RANGE,
+                2, 31, "view: the noise would be sampled at coordinates that overflow");
+    check_error("texanim: 1\nview: {z: -1e308}\ncamera: {distance: 999999}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 11, "coordinates that overflow");
+    check_error("texanim: 1\nview: {x: [-1e200, 1e200], y: [0, 1e200]}\n"
+                "camera: {type: sphere, distance: 1e5}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 11, "the sphere camera's rays start up to 1e+200");
+    /* near-degenerate cameras */
+    check_error("texanim: 1\ncamera: {projection: perspective, distance: 1e-5}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 45,
+                "camera.distance 1e-05 is below 1e-3 of the view's extent 2");
+    check_error("texanim: 1\nview: {x: [0, 1e4]}\ncamera: {projection: perspective, distance: 9}\n"
+                "base: fbm\n",
+                TA_ERR_RANGE, 3, 45, "below 1e-3 of the view's extent 10000");
+    check_error("texanim: 1\nview: {z: 1e17}\ncamera: {projection: perspective}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 11, "view.z 1e+17 is so large that the camera distance 4 is lost");
+    check_error("texanim: 1\ncamera: {type: sphere, projection: perspective, distance: 1}\n"
+                "base: fbm\n",
+                TA_ERR_RANGE, 2, 59, "camera.distance 1 puts the eye on or inside the sphere");
+    check_error("texanim: 1\ncamera: {type: sphere, projection: perspective, radius: 4}\n"
+                "base: fbm\n",
+                TA_ERR_RANGE, 2, 57, "camera.distance 4 puts the eye on or inside the sphere of "
+                                     "radius 4");
+    check_error("texanim: 1\nview: {z: -3}\ncamera: {type: sphere}\nbase: fbm\n", TA_ERR_RANGE,
+                2, 11, "the orthographic sphere camera's rays start at z = view.z + distance = 1");
+    /* the edges pass */
+    check_ok("texanim: 1\ncamera: {projection: perspective, distance: 0.002}\nbase: fbm\n");
+    check_ok("texanim: 1\ncamera: {type: sphere, projection: perspective, distance: 1.001}\n"
+             "base: fbm\n");
+    check_ok("texanim: 1\nview: {x: [-1e300, 1e300]}\nbase: fbm\n");
+    /* and the settings call refuses them too (no place there) */
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    ta_scene_settings_default(&st);
+    st.view.x0 = -1e308;
+    st.view.x1 = 1e308;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    assert_non_null(strstr(err.msg, "view.x: the window"));
+    ta_scene_settings_default(&st);
+    st.camera.kind = TA_CAMERA_SPHERE;
+    st.camera.projection = TA_PROJ_PERSPECTIVE;
+    st.camera.distance = 0.5;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    assert_non_null(strstr(err.msg, "inside the sphere"));
+    ta_scene_destroy(&s);
+}
+
+/* Coordinates reaching the noise past 1e9: the double backends (the C
+ * renderer, POV-Ray) no longer agree to 16 bits, and ta_prog_create says so
+ * (as the single-precision backends do at their limit); not below. */
+static void test_precision_warning(void **state)
+{
+    static const char far[] = "texanim: 1\nview: {x: [1e12, 1.000001e12]}\nbase: fbm\n";
+    static const char near[] = "texanim: 1\nview: {x: [1e5, 1.000001e5]}\nbase: fbm\n";
+    struct ta_prog_params pp;
+    struct logbuf lb;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    (void)state;
+    memset(&lb, 0, sizeof(lb));
+    ta_prog_params_default(&pp);
+    pp.log.fn = log_cb;
+    pp.log.priv = &lb;
+    pp.log.max_level = TA_LOG_WARN;
+    assert_int_equal(ta_scene_load_string(&s, far, strlen(far), "far.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+    assert_int_equal(lb.count, 1);
+    assert_non_null(strstr(lb.last, "past 1e9"));
+    assert_non_null(strstr(lb.last, "the C renderer and POV-Ray"));
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+    memset(&lb, 0, sizeof(lb));
+    assert_int_equal(ta_scene_load_string(&s, near, strlen(near), "near.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+    assert_int_equal(lb.count, 0);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+}
+
 static void test_err_files(void **state)
 {
     struct ta_scene_params sp;
@@ -1318,6 +1424,8 @@ int main(void)
         cmocka_unit_test(test_err_enum),
         cmocka_unit_test(test_err_alias),
         cmocka_unit_test(test_err_escaped_scalars),
+        cmocka_unit_test(test_err_view_camera),
+        cmocka_unit_test(test_precision_warning),
         cmocka_unit_test(test_err_files),
         cmocka_unit_test(test_hermite_tangents),
         cmocka_unit_test(test_documented_facts),
