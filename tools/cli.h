@@ -38,6 +38,10 @@ int cli_range(const char *s, int *a, int *b);
  * Prints the error (file:line:col) and returns -1 on failure. */
 int cli_load_scene(const char *cmd, const char *arg, ta_scene **out, char *name, size_t size);
 
+/* A logger printing warnings as "texanim: warning: ..." on stderr (the
+ * scenes' and the programs' warnings, e.g. the precision warnings). */
+void cli_logger(struct ta_logger *log);
+
 /* Writes text to path through a temporary file and a rename. */
 int cli_write_text(const char *path, const char *text, size_t len, char *err, size_t errsize);
 

@@ -105,9 +105,26 @@ int cli_range(const char *s, int *a, int *b)
 
 static void log_stderr(void *priv, enum ta_log_level level, const char *msg)
 {
+    /* A warning repeated word for word (one per emitted part or frame of
+     * the same program) is printed once. */
+    static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+    static char last[512];
     (void)priv;
-    if (level == TA_LOG_WARN)
+    if (level != TA_LOG_WARN)
+        return;
+    pthread_mutex_lock(&lock);
+    if (strncmp(last, msg, sizeof(last) - 1) != 0) {
+        snprintf(last, sizeof(last), "%s", msg);
         fprintf(stderr, "texanim: warning: %s\n", msg);
+    }
+    pthread_mutex_unlock(&lock);
+}
+
+void cli_logger(struct ta_logger *log)
+{
+    log->fn = log_stderr;
+    log->priv = NULL;
+    log->max_level = TA_LOG_WARN;
 }
 
 int cli_load_scene(const char *cmd, const char *arg, ta_scene **out, char *name, size_t size)

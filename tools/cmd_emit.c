@@ -320,6 +320,7 @@ int cmd_emit(int argc, char **argv)
     {
         struct ta_prog_params pp;
         ta_prog_params_default(&pp);
+        cli_logger(&pp.log);
         pp.detail = detail;
         if (ta_scene_set_settings(s, &st, &err) < 0 || ta_prog_create(&p, s, &pp, &err) < 0) {
             cli_error("emit", "%s", err.msg);

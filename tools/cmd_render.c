@@ -356,6 +356,7 @@ static int run(struct ropts *o)
     {
         struct ta_prog_params pp;
         ta_prog_params_default(&pp);
+        cli_logger(&pp.log);
         pp.detail = o->detail;
         r_create = ta_prog_create(&p, s, &pp, &err);
     }
