@@ -298,7 +298,8 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
     if (e->single_precision) {
         /* Half an 8-bit step of noise error: 3 R 2^-24 = 1/512. */
         double R;
-        if (ta_prog_coord_bound(p, &R) == 0 && R > 16777216.0 / (3.0 * 512.0))
+        /* (an infinite bound says only that some op has no finite one) */
+        if (ta_prog_coord_bound(p, &R) == 0 && ta_isfinite(R) && R > 16777216.0 / (3.0 * 512.0))
             ta_log(&p->log, TA_LOG_WARN,
                    "%s: the noise is sampled at coordinates up to %.3g, where 32-bit floats keep "
                    "about %d fraction bits: expect the %s noise to differ from the reference by up "

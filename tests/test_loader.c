@@ -1266,6 +1266,27 @@ static void test_precision_warning(void **state)
     assert_int_equal(lb.count, 0);
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
+    /* An infinite bound (an op with no finite one, as in the whirlpool
+     * preset) says nothing of the coordinates: no warning from the
+     * double check nor from the single-precision backends (rsl said "up to
+     * inf"). */
+    {
+        struct ta_emit_params ep;
+        struct ta_text t = { NULL, 0 };
+        double R = 0;
+        memset(&lb, 0, sizeof(lb));
+        assert_int_equal(ta_scene_load_preset(&s, "whirlpool", NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+        assert_int_equal(ta_prog_coord_bound(p, &R), 0);
+        assert_false(isfinite(R));
+        ta_emit_params_default(&ep);
+        ep.backend = "rsl";
+        assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+        ta_text_free(&t);
+        assert_int_equal(lb.count, 0);
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
 }
 
 static void test_err_files(void **state)
