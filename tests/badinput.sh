@@ -88,7 +88,10 @@ scene "duplicate key" "$D/duplicate-key.yaml" 1 \
 scene "huge number (1e400)" "$D/huge-float.yaml" 1 "fbm.scale: expected a finite number, got '1e400'" 3:18
 scene "huge frame count" "$D/huge-frames.yaml" 1 "frames must lie in 1..100000" 2:9
 scene "deep nesting (1000 [)" "$D/deep-nesting.yaml" 1 "YAML syntax error: Max depth" 2:69
-scene "alias bomb (billion laughs)" "$D/alias-bomb.yaml" 1 "YAML aliases (here *lol0) are not allowed" 4:14
+scene "alias bomb (billion laughs)" "$D/alias-bomb.yaml" 1 "YAML anchors (here &lol0) are not allowed" 3:7
+scene "anchor" "$D/anchor.yaml" 1 "YAML anchors (here &n) are not allowed" 2:9
+scene "quoted string with escapes (libfyaml leaked on it)" "$D/quoted-escapes.yaml" 1 \
+    "fbm.scale: expected a number, got the quoted string '''''''''''''''*'" 4:14
 scene "YAML tag" "$D/tag.yaml" 1 "YAML tags (here !!int) are not allowed" 2:9
 scene "two documents" "$D/two-documents.yaml" 1 "a scene file holds one YAML document" 2:1
 scene "no format version" "$D/no-version.yaml" 1 "missing format version" 1:1
@@ -109,12 +112,42 @@ scene "bound evolve in a loop" "$D/evolve-loop.yaml" 1 \
 scene "zero wood axis" "$D/wood-axis.yaml" 1 "wood: axis must not be the zero vector" 3:18
 scene "hermite tangents not one per colour" "$D/hermite-tangents.yaml" 1 \
     "hermite.tangents holds 3 numbers" 6:15
+scene "view overflowing (width)" "$D/view-overflow.yaml" 1 \
+    "view.x: the window [-1e+308, 1e+308] overflows" 2:11
+scene "view overflowing (noise coordinates)" "$D/view-noise-overflow.yaml" 1 \
+    "view: the noise would be sampled at coordinates that overflow" 2:31
+scene "perspective camera nearer than 1e-3 of the view" "$D/camera-near.yaml" 1 \
+    "camera.distance 1e-05 is below 1e-3 of the view's extent 2" 2:45
+scene "eye on the sphere" "$D/camera-inside-sphere.yaml" 1 \
+    "camera.distance 1 puts the eye on or inside the sphere of radius 1" 2:59
+# A view at 1e12: accepted, with the double precision warning (render and
+# check go on; the frame is written).
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" render "$D/ok-far-view.yaml" --quiet -o "$W/out/f-%d.png" >"$W/log" 2>"$W/err"
+st=$?
+if [ "$st" -ne 0 ]; then
+    bad "view at 1e12 (precision warning)" "exit status $st, expected 0"
+elif ! grep -qF "texanim: warning: the noise is sampled at coordinates up to 1.28e+14, past 1e9" "$W/err"; then
+    bad "view at 1e12 (precision warning)" "no precision warning"
+elif [ "$(leftovers "$W/out")" != "f-0.png " ]; then
+    bad "view at 1e12 (precision warning)" "outputs: $(leftovers "$W/out")"
+else
+    ok "view at 1e12 (precision warning)"
+fi
 # Over the 1 MiB limit (made here, not stored): no position.
 {
     echo "texanim: 1"
     head -c 1048576 /dev/zero | tr '\0' '#'
 } >"$W/large.yaml"
 scene "file over 1 MiB" "$W/large.yaml" 1 "scene file too large"
+# 45,000 anchors in 0.5 MB (made here): refused at the first, from the
+# parser's events (a built document took 10-48 s to free).
+{
+    echo "texanim: 1"
+    echo "junk:"
+    awk 'BEGIN { for (i = 0; i < 45000; i++) print "- &a" i " " i }'
+} >"$W/anchors.yaml"
+scene "45,000 anchors" "$W/anchors.yaml" 1 "YAML anchors (here &a0) are not allowed" 3:3
 scene "missing file" "$W/no-such.yaml" 1 "cannot open scene file: No such file or directory"
 mkdir "$W/dir.yaml"
 scene "directory as scene" "$W/dir.yaml" 1 "cannot read scene file: Is a directory"
@@ -183,6 +216,71 @@ rm -rf "$W/out" && mkdir "$W/out"
     st=$?
 } 2>/dev/null
 expect "emit into new directories on a full disk" 1 "$st" "File too large"
+
+# ---- images and memory ------------------------------------------------------
+
+# A 74-byte PNG whose header claims 100000x100000 pixels (IHDR with its CRC,
+# a small IDAT, IEND; the bytes are written out here). `compare` must refuse
+# it by its header, before allocating for it (it used to abort, exit 134,
+# with an uncaught std::bad_alloc).
+printf '\211PNG\015\012\032\012\000\000\000\015IHDR\000\001\206\240\000\001\206\240\010\002\000\000\000\0470\234\237' \
+    >"$W/huge.png"
+printf '\000\000\000\021IDATx\234c\140\030\005\243\140\024\014w\000\000\003\350\000\001\263\246\323F' \
+    >>"$W/huge.png"
+printf '\000\000\000\000IEND\256B\140\202' >>"$W/huge.png"
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" render "$D/ok-256.yaml" --quiet --size 8x8 -o "$W/small-%d.png" >"$W/log" 2>"$W/err"
+"$T" compare "$W/huge.png" "$W/small-0.png" --diff "$W/out/d.png" >"$W/log" 2>"$W/err"
+expect "PNG header claiming 100000x100000 (compare)" 1 $? \
+    "huge.png: the image claims 100000x100000 pixels in 3 channels; texanim reads images of 1 to 16384x16384 pixels"
+"$T" compare "$W/small-0.png" "$W/huge.png" >"$W/log" 2>"$W/err"
+expect "PNG header claiming 100000x100000 (second image)" 1 $? "the image claims 100000x100000"
+
+# Out of memory: renders with a GIF or a contact sheet (kept frames, then
+# the sheet or the GIF built in memory) under an address-space limit of
+# 550 MB, from a few frames (fits) to many (cannot). Each must either
+# succeed with its file or exit 1 with "out of memory" and leave nothing;
+# never abort (std::bad_alloc, exit 134) or crash (OpenImageIO's GIF
+# writer's unchecked mallocs, exit 139). At least the largest must run out.
+# Sanitizer runtimes reserve terabytes of address space, so that build
+# skips these cases (the test's environment says which build it is).
+if [ -n "${TA_SANITIZE-}" ] && [ "$TA_SANITIZE" != none ]; then
+    echo "skip out of memory cases (a sanitized build: $TA_SANITIZE)"
+else
+    ran_out=0
+    # (Under the limit here: a 512x512 sheet of 4 frames fits, 16 do not
+    # (the sheet's encoding fails, in C++), a GIF of 30 does not (its
+    # encoder's memory), and 48 frames do not fit at all (a frame's buffer,
+    # in C).)
+    for fk in 4:sheet 16:sheet 48:sheet 4:gif 30:gif 48:gif; do
+        f=${fk%:*} kind=${fk#*:}
+        name="out of memory ($f frames of 512x512, --$kind, ulimit -v 563200)"
+        rm -rf "$W/out" && mkdir "$W/out"
+        {
+            (
+                ulimit -v 563200 &&
+                    exec "$T" render "$D/ok-256.yaml" --quiet --threads 1 --frames $f \
+                        --size 512x512 --$kind "$W/out/x.$([ $kind = gif ] && echo gif || echo png)"
+            ) >"$W/log" 2>"$W/err"
+            st=$?
+        } 2>/dev/null
+        if [ "$st" -eq 0 ]; then
+            if [ "$(leftovers "$W/out")" = "x.gif " ] || [ "$(leftovers "$W/out")" = "x.png " ]; then
+                ok "$name: fits"
+            else
+                bad "$name" "exit 0 but the output is: $(leftovers "$W/out")"
+            fi
+        else
+            ran_out=$((ran_out + 1))
+            expect "$name" 1 "$st" "out of memory"
+        fi
+    done
+    if [ "$ran_out" -eq 0 ]; then
+        bad "out of memory" "no render ran out of memory under ulimit -v 563200 (the cases test nothing)"
+    else
+        ok "out of memory: $ran_out of 6 renders ran out"
+    fi
+fi
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

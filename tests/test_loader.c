@@ -336,7 +336,6 @@ static void test_variants(void **state)
         "texanim: 1\nbase: [{fbm: {\"scale\": 0x10, weight: -1e-1}}]\n",
         "texanim: 1\nloop: 0\ncamera: {lit: 1, type: \"plane\"}\nbase: fbm\n",
         "%YAML 1.2\n---\ntexanim: 1\nbase: fbm\n...\n",
-        "texanim: 1\nframes: &unused 3\nbase: fbm\n", /* anchors alone are harmless */
     };
     struct ta_error err;
     ta_scene *s = NULL;
@@ -1112,13 +1111,182 @@ static void test_err_alias(void **state)
         "b: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
         "c: &c [*b, *b, *b, *b, *b, *b, *b, *b, *b, *b]\n"
         "d: &d [*c, *c, *c, *c, *c, *c, *c, *c, *c, *c]\n";
+    size_t i, n = 45000, len = 0;
+    char *big;
     (void)state;
-    check_error("texanim: 1\nframes: &f 3\nsize: [*f, 2]\n", TA_ERR_PARSE, 3, 8,
-                "YAML aliases (here *f) are not allowed");
-    check_error(bomb, TA_ERR_PARSE, 3, 8, "YAML aliases (here *a) are not allowed");
-    /* also where an alias would be a key, or point nowhere */
-    check_error("texanim: 1\n*k : 1\n", TA_ERR_PARSE, 2, 1, "aliases");
+    /* Anchors are refused where they stand, before any alias uses them
+     * (and alone: a document of many costs the square of their number to
+     * free), at the '&'. */
+    check_error("texanim: 1\nframes: &f 3\nsize: [*f, 2]\n", TA_ERR_PARSE, 2, 9,
+                "YAML anchors (here &f) are not allowed");
+    check_error(bomb, TA_ERR_PARSE, 2, 4, "YAML anchors (here &a) are not allowed");
+    check_error("texanim: 1\nframes: &unused 3\nbase: fbm\n", TA_ERR_PARSE, 2, 9,
+                "YAML anchors (here &unused) are not allowed");
+    check_error("texanim: 1\nbase: [{fbm: &p {scale: 2}}]\n", TA_ERR_PARSE, 2, 14,
+                "YAML anchors (here &p)");
+    check_error("texanim: 1\nbase: &s\n  - fbm\n", TA_ERR_PARSE, 2, 7, "YAML anchors (here &s)");
+    /* aliases without an anchor: where an alias would be a key, or point
+     * nowhere */
+    check_error("texanim: 1\n*k : 1\n", TA_ERR_PARSE, 2, 1, "aliases (here *k)");
     check_error("texanim: 1\nframes: *nowhere\n", TA_ERR_PARSE, 2, 9, "aliases (here *nowhere)");
+    /* 45,000 anchors in 0.5 MB: the error names the first one, at line 3
+     * (the event pass stopped there; a built document would cost seconds
+     * to free) */
+    big = malloc(16 * n + 64);
+    assert_non_null(big);
+    len += (size_t)sprintf(big, "texanim: 1\njunk:\n");
+    for (i = 0; i < n; i++)
+        len += (size_t)sprintf(big + len, "- &a%zu %zu\n", i, i);
+    check_error_named(big, len, "anchors.yaml", TA_ERR_PARSE, 3, 3, "YAML anchors (here &a0)");
+    free(big);
+}
+
+/* Scalars libfyaml would have to unescape or fold (it leaked 512 bytes on
+ * the first one, through fy_node_get_scalar, and gave eight quotes for
+ * it): no scene value needs that, so they are read as written, matching no
+ * name and no number. Run under valgrind and ASan, the cases also check
+ * that nothing leaks. */
+static void test_err_escaped_scalars(void **state)
+{
+    (void)state;
+    check_error("texanim: 1\nbase:\n  - fbm:\n      scale: '''''''''''''''*'\n", TA_ERR_TYPE, 4,
+                14, "fbm.scale: expected a number, got the quoted string '''''''''''''''*'");
+    check_error("texanim: 1\nbase:\n  - fbm:\n      scale: 'it''s ''quoted'' and ''more'' here'\n",
+                TA_ERR_TYPE, 4, 14,
+                "got the quoted string 'it''s ''quoted'' and ''more'' here'");
+    check_error("texanim: 1\nbase:\n  - \"fb\\x6d\"\n", TA_ERR_NOTFOUND, 3, 5,
+                "unknown effect 'fb\\x6d' in base");
+    check_error("texanim: 1\nbase: fbm\ncamera: {type: 'pla\n  ne'}\n", TA_ERR_NOTFOUND, 3, 16,
+                "unknown camera type 'pla?  ne'");
+    check_error("texanim: 1\n'fr''ames': 2\nbase: fbm\n", TA_ERR_PARSE, 2, 1,
+                "unknown key 'fr''ames' in the scene (top level)");
+}
+
+static void check_ok(const char *text)
+{
+    struct ta_error err;
+    ta_scene *s = NULL;
+    int r = ta_scene_load_string(&s, text, strlen(text), "ok.yaml", NULL, &err);
+    if (r != 0)
+        print_error("%s\n-> %s:%d:%d: %s\n", text, err.file, err.line, err.col, err.msg);
+    assert_int_equal(r, 0);
+    ta_scene_destroy(&s);
+}
+
+/* Views and cameras whose derived numbers overflow, and cameras too near
+ * degenerate for POV-Ray and the C renderer to agree: refused at the
+ * number at fault (they passed check and render, and pov failed with "a
+ * constant is not finite" or rendered differently). */
+static void test_err_view_camera(void **state)
+{
+    struct ta_scene_settings st;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    (void)state;
+    /* overflow: the window's width, its centre, the sphere's squares, the
+     * noise's coordinates (the view times the scales) */
+    check_error("texanim: 1\nview: {x: [-1e308, 1e308]}\nbase: fbm\n", TA_ERR_RANGE, 2, 11,
+                "view.x: the window [-1e+308, 1e+308] overflows");
+    check_error("texanim: 1\nview: {y: [1e308, 1.7e308]}\nbase: fbm\n", TA_ERR_RANGE, 2, 11,
+                "view.y: the window [1e+308, 1.7e+308] overflows");
+    check_error("texanim: 1\nview: {x: [-1e300, 1e300], z: 1e308}\nbase: fbm\n", TA_ERR_RANGE,
+                2, 31, "view: the noise would be sampled at coordinates that overflow");
+    check_error("texanim: 1\nview: {z: -1e308}\ncamera: {distance: 999999}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 11, "coordinates that overflow");
+    check_error("texanim: 1\nview: {x: [-1e200, 1e200], y: [0, 1e200]}\n"
+                "camera: {type: sphere, distance: 1e5}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 11, "the sphere camera's rays start up to 1e+200");
+    /* near-degenerate cameras */
+    check_error("texanim: 1\ncamera: {projection: perspective, distance: 1e-5}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 45,
+                "camera.distance 1e-05 is below 1e-3 of the view's extent 2");
+    check_error("texanim: 1\nview: {x: [0, 1e4]}\ncamera: {projection: perspective, distance: 9}\n"
+                "base: fbm\n",
+                TA_ERR_RANGE, 3, 45, "below 1e-3 of the view's extent 10000");
+    check_error("texanim: 1\nview: {z: 1e17}\ncamera: {projection: perspective}\nbase: fbm\n",
+                TA_ERR_RANGE, 2, 11, "view.z 1e+17 is so large that the camera distance 4 is lost");
+    check_error("texanim: 1\ncamera: {type: sphere, projection: perspective, distance: 1}\n"
+                "base: fbm\n",
+                TA_ERR_RANGE, 2, 59, "camera.distance 1 puts the eye on or inside the sphere");
+    check_error("texanim: 1\ncamera: {type: sphere, projection: perspective, radius: 4}\n"
+                "base: fbm\n",
+                TA_ERR_RANGE, 2, 57, "camera.distance 4 puts the eye on or inside the sphere of "
+                                     "radius 4");
+    check_error("texanim: 1\nview: {z: -3}\ncamera: {type: sphere}\nbase: fbm\n", TA_ERR_RANGE,
+                2, 11, "the orthographic sphere camera's rays start at z = view.z + distance = 1");
+    /* the edges pass */
+    check_ok("texanim: 1\ncamera: {projection: perspective, distance: 0.002}\nbase: fbm\n");
+    check_ok("texanim: 1\ncamera: {type: sphere, projection: perspective, distance: 1.001}\n"
+             "base: fbm\n");
+    check_ok("texanim: 1\nview: {x: [-1e300, 1e300]}\nbase: fbm\n");
+    /* and the settings call refuses them too (no place there) */
+    assert_int_equal(ta_scene_create(&s, NULL), 0);
+    ta_scene_settings_default(&st);
+    st.view.x0 = -1e308;
+    st.view.x1 = 1e308;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    assert_non_null(strstr(err.msg, "view.x: the window"));
+    ta_scene_settings_default(&st);
+    st.camera.kind = TA_CAMERA_SPHERE;
+    st.camera.projection = TA_PROJ_PERSPECTIVE;
+    st.camera.distance = 0.5;
+    assert_int_equal(ta_scene_set_settings(s, &st, &err), TA_ERR_RANGE);
+    assert_non_null(strstr(err.msg, "inside the sphere"));
+    ta_scene_destroy(&s);
+}
+
+/* Coordinates reaching the noise past 1e9: the double backends (the C
+ * renderer, POV-Ray) no longer agree to 16 bits, and ta_prog_create says so
+ * (as the single-precision backends do at their limit); not below. */
+static void test_precision_warning(void **state)
+{
+    static const char far[] = "texanim: 1\nview: {x: [1e12, 1.000001e12]}\nbase: fbm\n";
+    static const char near[] = "texanim: 1\nview: {x: [1e5, 1.000001e5]}\nbase: fbm\n";
+    struct ta_prog_params pp;
+    struct logbuf lb;
+    struct ta_error err;
+    ta_scene *s = NULL;
+    ta_prog *p = NULL;
+    (void)state;
+    memset(&lb, 0, sizeof(lb));
+    ta_prog_params_default(&pp);
+    pp.log.fn = log_cb;
+    pp.log.priv = &lb;
+    pp.log.max_level = TA_LOG_WARN;
+    assert_int_equal(ta_scene_load_string(&s, far, strlen(far), "far.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+    assert_int_equal(lb.count, 1);
+    assert_non_null(strstr(lb.last, "past 1e9"));
+    assert_non_null(strstr(lb.last, "the C renderer and POV-Ray"));
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+    memset(&lb, 0, sizeof(lb));
+    assert_int_equal(ta_scene_load_string(&s, near, strlen(near), "near.yaml", NULL, &err), 0);
+    assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+    assert_int_equal(lb.count, 0);
+    ta_prog_destroy(&p);
+    ta_scene_destroy(&s);
+    /* An infinite bound (an op with no finite one, as in the whirlpool
+     * preset) says nothing of the coordinates: no warning from the
+     * double check nor from the single-precision backends (rsl said "up to
+     * inf"). */
+    {
+        struct ta_emit_params ep;
+        struct ta_text t = { NULL, 0 };
+        double R = 0;
+        memset(&lb, 0, sizeof(lb));
+        assert_int_equal(ta_scene_load_preset(&s, "whirlpool", NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, &pp, &err), 0);
+        assert_int_equal(ta_prog_coord_bound(p, &R), 0);
+        assert_false(isfinite(R));
+        ta_emit_params_default(&ep);
+        ep.backend = "rsl";
+        assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+        ta_text_free(&t);
+        assert_int_equal(lb.count, 0);
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
 }
 
 static void test_err_files(void **state)
@@ -1276,6 +1444,9 @@ int main(void)
         cmocka_unit_test(test_err_timefn),
         cmocka_unit_test(test_err_enum),
         cmocka_unit_test(test_err_alias),
+        cmocka_unit_test(test_err_escaped_scalars),
+        cmocka_unit_test(test_err_view_camera),
+        cmocka_unit_test(test_precision_warning),
         cmocka_unit_test(test_err_files),
         cmocka_unit_test(test_hermite_tangents),
         cmocka_unit_test(test_documented_facts),

@@ -359,6 +359,7 @@ int cmd_emit(int argc, char **argv)
     {
         struct ta_prog_params pp;
         ta_prog_params_default(&pp);
+        cli_logger(&pp.log);
         pp.detail = detail;
         if (ta_scene_set_settings(s, &st, &err) < 0 || ta_prog_create(&p, s, &pp, &err) < 0) {
             cli_error("emit", "%s", err.msg);
@@ -498,6 +499,13 @@ static int compare_one(const char *a, const char *b, struct stats *S, float **di
     n = (size_t)wa * ha * 3;
     if (diff && !*diff) {
         *diff = calloc(n, sizeof(float));
+        if (!*diff) {
+            /* no silent compare without the asked-for difference image */
+            cli_error("compare", "%s: out of memory (difference image)", a);
+            free(pa);
+            free(pb);
+            return -1;
+        }
         *dw = wa;
         *dh = ha;
     }

@@ -219,8 +219,12 @@ static float *render_frame(struct rjob *J, int slot, int frame)
     }
     if (!J->o->pov) {
         double *rgb = malloc(np * 3 * sizeof(double));
-        if (!rgb || ta_render_scene_rows(J->prog, t, &J->st, 0, J->st.height, rgb) < 0) {
-            fail_job(J, "frame %s: rendering failed%s", fstr, "");
+        int r = rgb ? ta_render_scene_rows(J->prog, t, &J->st, 0, J->st.height, rgb)
+                    : TA_ERR_NOMEM;
+        if (r < 0) {
+            /* An allocation failure says what every other one says. */
+            fail_job(J, "frame %s: %s", fstr,
+                     r == TA_ERR_NOMEM ? "out of memory" : "rendering failed");
             free(rgb);
             free(img);
             return NULL;
@@ -441,6 +445,7 @@ static int run(struct ropts *o)
     {
         struct ta_prog_params pp;
         ta_prog_params_default(&pp);
+        cli_logger(&pp.log);
         pp.detail = o->detail;
         r_create = ta_prog_create(&p, s, &pp, &err);
     }

@@ -115,7 +115,7 @@ int frames_write_sheet(const char *path, int force, int w, int h, int n, float *
     int SW = cols * w + (cols + 1) * gap, SH = rows * h + (rows + 1) * gap, k, j, i, c, r;
     float *sheet = calloc((size_t)SW * SH * 3, sizeof(float));
     if (!sheet) {
-        snprintf(err, errsize, "out of memory");
+        cli_msg(err, errsize, "%s: out of memory", path);
         return -1;
     }
     for (k = 0; k < n; k++) {
