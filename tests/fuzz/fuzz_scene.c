@@ -17,9 +17,14 @@
  * Work is capped: the loader's limits bound the scene (at most 1 MiB of
  * text, 8 terms, 32 motions, 32 shapes), and programs with more than
  * FUZZ_MAX_EMIT_NODES IR nodes skip the emitters and the folding (they
- * are still evaluated). The emit flags (snippet, lit, clock) and the
- * image size of the scene parts come from a hash of the input, so one
- * input always takes the same path.
+ * are still evaluated); above FUZZ_FULL_EMIT_NODES nodes one emit
+ * chosen from the input stands for all of them. The emitters are asked
+ * for at most FUZZ_MAX_FRAMES frames of at most FUZZ_MAX_SIZE pixels a
+ * side (a scene may say 100000 frames of 16384 x 16384: its RIB alone
+ * was 57 MB), and once the texts emitted for one input reach
+ * FUZZ_MAX_TEXT bytes the remaining emits are skipped. The emit flags (snippet, lit, clock) and
+ * the image size of the scene parts come from a hash of the input, so
+ * one input always takes the same path.
  *
  * Built two ways (tests/meson.build): with libFuzzer (-fsanitize=fuzzer,
  * clang) as the fuzzer, and with tests/fuzz/replay.c, whose main() runs
@@ -43,6 +48,28 @@
  * reaches it. */
 #ifndef FUZZ_MAX_EMIT_NODES
 #define FUZZ_MAX_EMIT_NODES 4096
+#endif
+/* Larger programs make one emit per input, of a part, mode and backend
+ * chosen by the input's hash (or of the folded program), instead of every
+ * one: the POV-Ray backend's chain planner takes about 0.5 s per emit of a
+ * program of 650 nodes under the fuzzer's instrumentation, and every part
+ * of every backend in both modes is 29 emits. The presets have 22..96
+ * nodes. */
+#ifndef FUZZ_FULL_EMIT_NODES
+#define FUZZ_FULL_EMIT_NODES 256
+#endif
+/* The frames and the image side the emitters are asked for (the scene's
+ * own when smaller), and the emitted bytes per input after which the
+ * remaining emits are skipped: an input's work stays in milliseconds
+ * whatever its settings say (the emitters' text grows with frames). */
+#ifndef FUZZ_MAX_FRAMES
+#define FUZZ_MAX_FRAMES 64
+#endif
+#ifndef FUZZ_MAX_SIZE
+#define FUZZ_MAX_SIZE 256
+#endif
+#ifndef FUZZ_MAX_TEXT
+#define FUZZ_MAX_TEXT (4u << 20)
 #endif
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -96,6 +123,18 @@ static uint32_t hash_bytes(const uint8_t *d, size_t n)
     return h;
 }
 
+/* The bounds of one input's emits (FUZZ_MAX_*): the frames and size asked
+ * for, and the bytes emitted so far. */
+struct budget {
+    int frames, width, height;
+    size_t text;
+};
+
+static int at_most(int v, int max)
+{
+    return v < max ? v : max;
+}
+
 #define NPTS 5
 
 static const double px[NPTS] = { 0, 0.5, -0.75, 3.25, -1e3 };
@@ -128,7 +167,7 @@ static void eval_prog(const ta_prog *p, double t, double out[4][NPTS])
 
 /* Emits part `part` of a backend with some of the part's options (bits of h). */
 static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mode, size_t part,
-                     uint32_t h)
+                     uint32_t h, struct budget *bu)
 {
     const struct ta_emit_part_info *pi = ta_emitter_part(backend, part);
     struct ta_emit_params ep;
@@ -138,6 +177,8 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
     size_t k;
     int r, bit = 0;
     CHECK(pi != NULL);
+    if (bu->text >= FUZZ_MAX_TEXT)
+        return;
     ta_emit_params_default(&ep);
     ep.backend = backend;
     ep.mode = mode;
@@ -155,6 +196,10 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
         ep.width = 1 + (int)((h >> 4) & 63);
         ep.height = 1 + (int)((h >> 10) & 63);
         ep.frames = 1 + (int)((h >> 16) & 7);
+    } else {
+        ep.width = bu->width;
+        ep.height = bu->height;
+        ep.frames = bu->frames;
     }
     memset(&err, 0, sizeof(err));
     r = ta_emit(p, &ep, &t, &err);
@@ -168,6 +213,7 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
     }
     CHECK(t.data != NULL);
     CHECK(strlen(t.data) == t.len);
+    bu->text += t.len;
     /* deterministic: the cheap first part of ir, emitted again */
     if (!strcmp(backend, "ir")) {
         CHECK(ta_emit(p, &ep, &t2, &err) == 0);
@@ -178,23 +224,38 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
     CHECK(t.data == NULL);
 }
 
-/* Every part of every registered emitter, in each of its modes. */
-static void emit_all(const ta_prog *p, uint32_t h)
+/* Every part of every registered emitter, in each of its modes; or, when
+ * `pick` is not negative, only combination number pick (modulo their
+ * count) of that order. */
+static void emit_all(const ta_prog *p, uint32_t h, long pick, struct budget *bu)
 {
-    size_t b, k;
-    int m;
-    for (b = 0; b < ta_emitter_count(); b++) {
-        const char *name = ta_emitter_name(b);
-        for (m = 0; m < 2; m++) {
-            if (!((ta_emitter_modes(name) >> m) & 1))
-                continue;
-            for (k = 0; k < ta_emitter_part_count(name); k++)
-                emit_one(p, name, m ? TA_EMIT_NATIVE : TA_EMIT_EXACT, k, h);
+    size_t b, k, total = 0;
+    long at = 0;
+    int m, pass;
+    for (pass = pick < 0; pass < 2; pass++) {
+        if (pass == 1 && pick >= 0) {
+            if (!total)
+                return;
+            pick %= (long)total;
+        }
+        for (b = 0; b < ta_emitter_count(); b++) {
+            const char *name = ta_emitter_name(b);
+            for (m = 0; m < 2; m++) {
+                if (!((ta_emitter_modes(name) >> m) & 1))
+                    continue;
+                for (k = 0; k < ta_emitter_part_count(name); k++) {
+                    if (pass == 0)
+                        total++;
+                    else if (pick < 0 || at++ == pick)
+                        emit_one(p, name, m ? TA_EMIT_NATIVE : TA_EMIT_EXACT, k, h, bu);
+                }
+            }
         }
     }
 }
 
-static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS], uint32_t h)
+static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS], uint32_t h,
+                           int emit, struct budget *bu)
 {
     struct ta_error err;
     ta_prog *f = NULL;
@@ -217,7 +278,8 @@ static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS]
                         t, c, i, ref[c][i], got[c][i]);
                 CHECK(!"ta_prog_fold changed a value");
             }
-    emit_one(f, "pov", (h >> 20) & 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT, 0, h);
+    if (emit)
+        emit_one(f, "pov", (h >> 20) & 1 ? TA_EMIT_NATIVE : TA_EMIT_EXACT, 0, h, bu);
     ta_prog_destroy(&f);
     CHECK(f == NULL);
 }
@@ -228,6 +290,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     struct ta_scene_settings st;
     struct logcount lc;
     struct ta_error err;
+    struct budget bu;
     ta_scene *s = (ta_scene *)&lc; /* not NULL: the loader must clear it */
     ta_prog *p = NULL;
     double v1[4][NPTS], v2[4][NPTS], rgb[3 * 3 * 2];
@@ -271,8 +334,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     CHECK(ta_render_scene_rows(p, 0.5, &st, 0, 2, rgb) == 0);
 
     if (ta_prog_size(p) <= FUZZ_MAX_EMIT_NODES) {
-        emit_all(p, h);
-        fold_and_check(p, 0.625, (const double(*)[NPTS])v2, h);
+        ta_prog_settings(p, &st);
+        bu.frames = at_most(st.frames, FUZZ_MAX_FRAMES);
+        bu.width = at_most(st.width, FUZZ_MAX_SIZE);
+        bu.height = at_most(st.height, FUZZ_MAX_SIZE);
+        bu.text = 0;
+        if (ta_prog_size(p) <= FUZZ_FULL_EMIT_NODES) {
+            emit_all(p, h, -1, &bu);
+            fold_and_check(p, 0.625, (const double(*)[NPTS])v2, h, 1, &bu);
+        } else {
+            /* one emit of the program or of the folded one */
+            if ((h >> 21) & 1)
+                emit_all(p, h, (long)(h >> 22), &bu);
+            fold_and_check(p, 0.625, (const double(*)[NPTS])v2, h, !((h >> 21) & 1), &bu);
+        }
     }
 
     ta_prog_destroy(&p);
