@@ -213,6 +213,28 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; retur
     include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
 endif
 
+# The emitter registry with hostile requests (tests/fuzz/fuzz_emit.c): every
+# backend, part, mode and option, bad prefixes, base names, sizes and exposed
+# names; a replay over its corpus in suite 'fuzz', a libFuzzer target with
+# clang (built like fuzz_scene).
+fuzz_emit_replay = executable('fuzz_emit_replay', 'fuzz/fuzz_emit.c', 'fuzz/replay.c',
+  dependencies: [texanim_internal_dep, m_dep])
+test('fuzz emit corpus', fuzz_emit_replay,
+  args: [meson.current_source_dir() / 'fuzz' / 'corpus-emit'],
+  env: ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
+        'UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1'],
+  suite: 'fuzz', timeout: 300)
+if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
+    args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+  executable('fuzz_emit', 'fuzz/fuzz_emit.c', lib_sources, presets_c,
+    c_args: lib_c_args + ['-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'],
+    link_whole: simd_libs + eval_kern_libs,
+    include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
+endif
+
 # The bad-input catalogue through the real tool: message, exit code, no file left.
 test('badinput', find_program('badinput.sh'), args: [meson.project_build_root()],
   depends: [texanim_exe], suite: 'badinput', timeout: 600)
