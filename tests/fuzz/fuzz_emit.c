@@ -313,7 +313,7 @@ static size_t emit_one(const ta_prog *p, struct fz_in *in)
     struct ta_error err;
     const struct ta_emit_part_info *pi = NULL;
     const char *prefix, *base;
-    unsigned s, faults = 0, known = 1;
+    unsigned s, faults = 0, known = 1, exact = 1;
     int want = 0, r, m;
     size_t k, len;
 
@@ -361,7 +361,7 @@ static size_t emit_one(const ta_prog *p, struct fz_in *in)
     s = fz_u8(in);
     if (s == 0xff) {
         ep.options = fz_str(in, rawo, sizeof(rawo), 64);
-        known = 0; /* raw: no expectation */
+        exact = 0; /* raw text may fail before any other fault */
     } else if (known) {
         static const char *const seps[] = { ",", " ", ", " };
         const char *sep = seps[fz_u8(in) % NELEM(seps)];
@@ -404,15 +404,16 @@ static size_t emit_one(const ta_prog *p, struct fz_in *in)
     r = ta_emit(p, &ep, &t, &err);
 #ifdef FUZZ_TRACE
     /* what each input asks for (-DFUZZ_TRACE, for writing seeds) */
-    fprintf(stderr, "emit %s/%s mode %d options '%s' prefix '%s' base '%s' %dx%d x%d: %d %s\n",
+    fprintf(stderr, "emit %s/%s mode %d options '%s' prefix '%s' base '%s' %dx%d x%d: %d (faults %u, want %d) %s\n",
             ep.backend ? ep.backend : "(null)", ep.part ? ep.part : "(null)", m,
             ep.options ? ep.options : "(null)", prefix, base, ep.width, ep.height, ep.frames, r,
+            faults, want,
             r < 0 ? err.msg : "");
 #endif
     if (r < 0) {
         fz_check_error(r, &err);
         CHECK(t.data == NULL && t.len == 0);
-        if (faults == 1)
+        if (faults == 1 && exact)
             CHECK(r == want);
         return 0;
     }
