@@ -235,6 +235,33 @@ int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; retur
     include_directories: [inc, lib_inc], dependencies: [m_dep, fyaml_dep])
 endif
 
+# texanim preview's request handler without sockets (tests/fuzz/fuzz_preview.c):
+# requests from the input against a server on a private folder, a stand-in
+# for the render process; built like fuzz_scene.
+fuzz_preview_replay = executable('fuzz_preview_replay', 'fuzz/fuzz_preview.c', 'fuzz/replay.c',
+  '../tools/cli_util.c',
+  include_directories: preview_inc,
+  link_with: preview_lib,
+  dependencies: [texanim_dep, m_dep, thread_dep, fyaml_dep])
+test('fuzz preview corpus', fuzz_preview_replay,
+  args: [meson.current_source_dir() / 'fuzz' / 'corpus-preview'],
+  env: ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
+        'UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1'],
+  suite: 'fuzz', timeout: 300)
+if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
+    args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+  executable('fuzz_preview', 'fuzz/fuzz_preview.c', '../tools/preview/server.c',
+    '../tools/preview/json.c', '../tools/preview/yedit.c', page_c, '../tools/cli_util.c',
+    lib_sources, presets_c,
+    c_args: lib_c_args + ['-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'],
+    link_whole: simd_libs + eval_kern_libs,
+    include_directories: [inc, lib_inc, preview_inc],
+    dependencies: [m_dep, thread_dep, fyaml_dep])
+endif
+
 # The bad-input catalogue through the real tool: message, exit code, no file left.
 test('badinput', find_program('badinput.sh'), args: [meson.project_build_root()],
   depends: [texanim_exe], suite: 'badinput', timeout: 600)
