@@ -72,6 +72,9 @@ static void log_fn(void *priv, enum ta_log_level level, const char *msg)
     (void)level;
     CHECK(msg != NULL);
     CHECK(strlen(msg) < 4096);
+    /* one line (common.h): raw names must not break it */
+    if (strchr(msg, '\n'))
+        fprintf(stderr, "fuzz_emit: a log message of several lines: [%s]\n", msg);
     CHECK(!strchr(msg, '\n'));
 }
 
