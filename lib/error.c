@@ -37,12 +37,22 @@ const char *ta_version_string(void)
     return TA_STR(TA_VERSION_MAJOR) "." TA_STR(TA_VERSION_MINOR) "." TA_STR(TA_VERSION_PATCH);
 }
 
+/* Messages are one line (common.h): a control character that came with a
+ * quoted name (a newline in a backend or part name, say) becomes '?'. */
+static void one_line(char *s)
+{
+    for (; *s; s++)
+        if ((unsigned char)*s < 0x20 || *s == 0x7f)
+            *s = '?';
+}
+
 static void vlog(const struct ta_logger *log, enum ta_log_level level, const char *fmt, va_list ap)
 {
     char line[768];
     if (!log || !log->fn || level > log->max_level)
         return;
     vsnprintf(line, sizeof(line), fmt, ap);
+    one_line(line);
     log->fn(log->priv, level, line);
 }
 
@@ -59,6 +69,7 @@ static int vfail(struct ta_error *err, const struct ta_logger *log, int code, co
 {
     char msg[512];
     vsnprintf(msg, sizeof(msg), fmt, ap);
+    one_line(msg);
     if (err) {
         memset(err, 0, sizeof(*err));
         err->code = code;

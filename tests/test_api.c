@@ -294,6 +294,14 @@ static void test_api_suggestions(void **state)
     ep.part = "includ";
     assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
     assert_string_equal(err.msg, "the pov backend has no part 'includ'; did you mean 'include'?");
+    /* a message is one line, whatever the name it quotes */
+    ep.part = "a\nb\tc";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    assert_non_null(strstr(err.msg, "no part 'a?b?c'"));
+    ep.part = NULL;
+    ep.backend = "a\nb";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_NOTFOUND);
+    assert_null(strchr(err.msg, '\n'));
     ta_prog_destroy(&p);
 }
 
