@@ -88,6 +88,9 @@ void cli_msg(char *err, size_t size, const char *fmt, ...)
 #endif
     ;
 
+/* 1 when path ends in ext (lower case, e.g. ".png"), in any case. */
+int cli_ext_is(const char *path, const char *ext);
+
 /* The temporary name for `path`: hidden, beside it, the process id and
  * `tag` in it, path's extension last. 0, or -1 when it does not fit. */
 int cli_temp_name(const char *path, const char *tag, char *out, size_t size);

@@ -396,6 +396,21 @@ void cli_msg(char *err, size_t size, const char *fmt, ...)
     va_end(ap);
 }
 
+int cli_ext_is(const char *path, const char *ext)
+{
+    size_t n = strlen(path), m = strlen(ext), i;
+    if (n < m)
+        return 0;
+    for (i = 0; i < m; i++) {
+        char c = path[n - m + i];
+        if (c >= 'A' && c <= 'Z')
+            c = (char)(c - 'A' + 'a');
+        if (c != ext[i])
+            return 0;
+    }
+    return 1;
+}
+
 int cli_temp_name(const char *path, const char *tag, char *out, size_t size)
 {
     const char *slash, *base, *dot;

@@ -25,21 +25,6 @@ static void usage(FILE *f)
                "decodes at one size, and writes the GIF and contact sheet that render would.\n");
 }
 
-static int ends_with(const char *s, const char *ext)
-{
-    size_t n = strlen(s), m = strlen(ext), i;
-    if (n < m)
-        return 0;
-    for (i = 0; i < m; i++) {
-        char c = s[n - m + i];
-        if (c >= 'A' && c <= 'Z')
-            c = (char)(c - 'A' + 'a');
-        if (c != ext[i])
-            return 0;
-    }
-    return 1;
-}
-
 int cmd_assemble(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -119,11 +104,11 @@ int cmd_assemble(int argc, char **argv)
     }
     if (!has_range)
         last = (int)frames - 1;
-    if (gif && !ends_with(gif, ".gif")) {
+    if (gif && !cli_ext_is(gif, ".gif")) {
         cli_error(cmd, "--gif needs a file name ending in .gif");
         return CLI_USAGE;
     }
-    if (sheet && !ends_with(sheet, ".png")) {
+    if (sheet && !cli_ext_is(sheet, ".png")) {
         cli_error(cmd, "--sheet needs a file name ending in .png");
         return CLI_USAGE;
     }
@@ -131,7 +116,7 @@ int cmd_assemble(int argc, char **argv)
         return CLI_FAIL;
     /* The encoding render used for these frames: its defaults by extension. */
     if (!depth)
-        depth = ends_with(pattern, ".png") ? 8 : ends_with(pattern, ".exr") ? 32 : 16;
+        depth = cli_ext_is(pattern, ".png") ? 8 : cli_ext_is(pattern, ".exr") ? 32 : 16;
     srgb = frames_encoded_srgb(pattern, (int)depth, depth == 8 ? 1 : (srgb_opt < 0 ? 0 : srgb_opt));
     if ((gif && cli_check_new(cmd, gif, force) < 0) || (sheet && cli_check_new(cmd, sheet, force) < 0))
         return CLI_FAIL;

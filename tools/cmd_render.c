@@ -78,21 +78,6 @@ static void usage(FILE *f, const char *cmd)
             !strcmp(cmd, "pov") ? "[--mode exact|native] " : "");
 }
 
-static int ext_is(const char *path, const char *ext)
-{
-    size_t n = strlen(path), m = strlen(ext), i;
-    if (n < m)
-        return 0;
-    for (i = 0; i < m; i++) {
-        char c = path[n - m + i];
-        if (c >= 'A' && c <= 'Z')
-            c = (char)(c - 'A' + 'a');
-        if (c != ext[i])
-            return 0;
-    }
-    return 1;
-}
-
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))
 #endif
@@ -471,8 +456,8 @@ static int run(struct ropts *o)
     /* Encoding. */
     J.depth = (int)o->depth;
     if (o->pattern) {
-        int png = ext_is(o->pattern, ".png"), exr = ext_is(o->pattern, ".exr"),
-            tif = ext_is(o->pattern, ".tif") || ext_is(o->pattern, ".tiff");
+        int png = cli_ext_is(o->pattern, ".png"), exr = cli_ext_is(o->pattern, ".exr"),
+            tif = cli_ext_is(o->pattern, ".tif") || cli_ext_is(o->pattern, ".tiff");
         if (!png && !exr && !tif) {
             cli_error(o->cmd, "the output pattern must end in .png, .exr, .tif or .tiff");
             ret = CLI_USAGE;
@@ -720,11 +705,11 @@ static int parse(int argc, char **argv, struct ropts *o)
             return -1;
         }
     }
-    if (o->gif && !ext_is(o->gif, ".gif")) {
+    if (o->gif && !cli_ext_is(o->gif, ".gif")) {
         cli_error(o->cmd, "--gif needs a file name ending in .gif");
         return -1;
     }
-    if (o->sheet && !ext_is(o->sheet, ".png")) {
+    if (o->sheet && !cli_ext_is(o->sheet, ".png")) {
         cli_error(o->cmd, "--sheet needs a file name ending in .png");
         return -1;
     }

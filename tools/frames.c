@@ -16,25 +16,10 @@
 #include "cli.h"
 #include "image.h"
 
-static int ends_with_ci(const char *s, const char *ext)
-{
-    size_t n = strlen(s), m = strlen(ext), i;
-    if (n < m)
-        return 0;
-    for (i = 0; i < m; i++) {
-        char c = s[n - m + i];
-        if (c >= 'A' && c <= 'Z')
-            c = (char)(c - 'A' + 'a');
-        if (c != ext[i])
-            return 0;
-    }
-    return 1;
-}
-
 int frames_encoded_srgb(const char *pattern, int depth, int srgb)
 {
     /* tai_write stores floats (32 bits, and EXR's half at 16) as they are. */
-    if (depth == 32 || ends_with_ci(pattern, ".exr"))
+    if (depth == 32 || cli_ext_is(pattern, ".exr"))
         return 0;
     return srgb;
 }
