@@ -2,6 +2,7 @@
  * emit.c: the public emitter entry points: validation, then dispatch.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
@@ -20,18 +21,35 @@ void ta_emit_params_default(struct ta_emit_params *p)
     p->basename = "texanim";
 }
 
-static int basename_ok(const char *s)
+/* What is wrong with a file base name, in `why` (empty when it is good). */
+static void basename_check(const char *s, char *why, size_t size)
 {
     size_t n = strlen(s), i;
-    if (n < 1 || n > 64 || s[0] == '.' || s[0] == '-')
-        return 0;
-    for (i = 0; i < n; i++) {
-        char c = s[i];
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-              c == '_' || c == '-' || c == '.'))
-            return 0;
+    why[0] = 0;
+    if (n < 1) {
+        snprintf(why, size, "is empty");
+        return;
     }
-    return 1;
+    if (n > 64) {
+        snprintf(why, size, "has %zu characters, more than 64 (ta_emit_default_basename() "
+                            "shortens a longer name)", n);
+        return;
+    }
+    if (s[0] == '.' || s[0] == '-') {
+        snprintf(why, size, "starts with '%c'", s[0]);
+        return;
+    }
+    for (i = 0; i < n; i++) {
+        unsigned char c = (unsigned char)s[i];
+        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+              c == '_' || c == '-' || c == '.')) {
+            if (c >= 32 && c < 127)
+                snprintf(why, size, "has '%c' at character %zu", c, i + 1);
+            else
+                snprintf(why, size, "has byte 0x%02x at character %zu", c, i + 1);
+            return;
+        }
+    }
 }
 
 void ta_text_free(struct ta_text *t)
@@ -166,6 +184,140 @@ static int prefix_ok(const char *s)
     return ta_is_ident(s, 16);
 }
 
+/* ------------------------------------------------------------------------
+ * Default names from a scene's or preset's name: one rule for every
+ * backend, so that the outputs of two scenes never share identifiers or
+ * files unless the caller asks for it.
+ */
+
+/* FNV-1a (32 bits) of the whole name, as 5 base-36 digits: a long name is
+ * cut and ends with these, so two long names that agree on the kept part
+ * still differ (36^5 is about 6e7 values). */
+static void name_hash(const char *name, char out[6])
+{
+    static const char digits[] = "0123456789abcdefghijklmnopqrstuvwxyz";
+    uint32_t h = 2166136261u;
+    const unsigned char *s;
+    int k;
+    for (s = (const unsigned char *)name; *s; s++) {
+        h ^= *s;
+        h *= 16777619u;
+    }
+    for (k = 4; k >= 0; k--) {
+        out[k] = digits[h % 36];
+        h /= 36;
+    }
+    out[5] = 0;
+}
+
+static int reserved_anywhere(const char *s)
+{
+    size_t i, k;
+    for (i = 0; i < ta_nemitters; i++)
+        for (k = 0; ta_emitters[i]->reserved && ta_emitters[i]->reserved[k]; k++)
+            if (!strcmp(ta_emitters[i]->reserved[k], s))
+                return 1;
+    return 0;
+}
+
+#define PREFIX_MAX 16 /* a letter and up to 15 more (prefix_ok) */
+
+static int is_letter(char c)
+{
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
+}
+
+int ta_emit_default_prefix(const char *name, char *buf, size_t size)
+{
+    char t[PREFIX_MAX + 4], h[6];
+    const char *s;
+    size_t n = 0;
+    int longer = 0;
+    if (!name || !buf || !size)
+        return TA_ERR_INVAL;
+    /* [A-Za-z0-9_] only, a letter first, runs of '_' as one and none at
+     * the end: GLSL reserves names with "__", which a prefix ending in '_'
+     * makes */
+    for (s = name; *s; s++) {
+        char c = *s;
+        if (!is_letter(c) && !(c >= '0' && c <= '9') && c != '_')
+            continue;
+        if (!n && !is_letter(c))
+            t[n++] = 't';
+        if (c == '_' && t[n - 1] == '_')
+            continue;
+        if (n == sizeof(t) - 1) {
+            longer = 1;
+            break;
+        }
+        t[n++] = c;
+    }
+    while (!longer && n && t[n - 1] == '_')
+        n--;
+    if (!n)
+        t[n++] = 't';
+    t[n] = 0;
+    if (!longer && n <= PREFIX_MAX && reserved_anywhere(t)) {
+        /* a word some backend reserves: "_t" after it */
+        if (n + 2 <= PREFIX_MAX) {
+            memcpy(t + n, "_t", 3);
+            n += 2;
+        } else {
+            longer = 1;
+        }
+    }
+    if (longer || n > PREFIX_MAX) {
+        /* the first 10 characters, '_' and the hash of the whole name */
+        n = 10;
+        while (t[n - 1] == '_')
+            n--;
+        name_hash(name, h);
+        t[n] = '_';
+        memcpy(t + n + 1, h, 6);
+        n += 6;
+    }
+    if (n + 1 > size)
+        return TA_ERR_RANGE;
+    memcpy(buf, t, n + 1);
+    return 0;
+}
+
+#define BASENAME_MAX 64
+
+int ta_emit_default_basename(const char *name, char *buf, size_t size)
+{
+    size_t len, n, i;
+    char h[6];
+    if (!name || !buf || !size)
+        return TA_ERR_INVAL;
+    len = strlen(name);
+    if (!len || name[0] == '-' || name[0] == '.') {
+        if (size < 6)
+            return TA_ERR_RANGE;
+        memcpy(buf, "scene", 6);
+        return 0;
+    }
+    /* longer than a base name may be: cut, then '_' and the hash */
+    n = len > BASENAME_MAX ? BASENAME_MAX - 6 : len;
+    if ((len > BASENAME_MAX ? BASENAME_MAX : len) + 1 > size)
+        return TA_ERR_RANGE;
+    for (i = 0; i < n; i++) {
+        char c = name[i];
+        buf[i] = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+                         c == '_' || c == '-' || c == '.'
+                     ? c
+                     : '_';
+    }
+    if (len > BASENAME_MAX) {
+        name_hash(name, h);
+        buf[n] = '_';
+        memcpy(buf + n + 1, h, 6);
+    } else {
+        buf[n] = 0;
+    }
+    return 0;
+}
+
 void ta_emit_ident(const char *prefix, const char *name, char *out, size_t size)
 {
     snprintf(out, size, "%s_%s%s", prefix, name, strchr(name, '_') ? "" : "_");
@@ -269,10 +421,14 @@ int ta_emit(const ta_prog *p, const struct ta_emit_params *ep, struct ta_text *o
     }
     if ((r = parse_options(e, p, ep->options, &e->parts[rq.part], &rq.opts, err)) < 0)
         return r;
-    if (ep->basename && !basename_ok(ep->basename))
-        return ta_fail(err, &p->log, TA_ERR_INVAL,
-                       "file base name must be 1..64 letters, digits, '_', '-' or '.', "
-                       "not starting with '.' or '-'");
+    if (ep->basename) {
+        char why[160];
+        basename_check(ep->basename, why, sizeof(why));
+        if (why[0])
+            return ta_fail(err, &p->log, TA_ERR_INVAL,
+                           "the file base name %s: it must be 1..64 letters, digits, '_', '-' "
+                           "or '.', not starting with '.' or '-'", why);
+    }
     if (ep->width < 0 || ep->height < 0 || ep->width > TA_MAX_IMAGE_SIZE ||
         ep->height > TA_MAX_IMAGE_SIZE || ep->frames < 0 || ep->frames > TA_MAX_FRAMES)
         return ta_fail(err, &p->log, TA_ERR_RANGE, "image size or frame count out of range");

@@ -285,7 +285,7 @@ g_emit() {
     that "rsl: the surface, displacement, view and RIB files" is rsl "flame.rib flame.sl flame_displace.sl flame_view.sl"
     that "rsl: a surface shader with ntime" sh -c 'grep -q "^surface " rsl/flame.sl && grep -q ntime rsl/flame.sl'
     that "rsl: a displacement shader" grep -q "^displacement " rsl/flame_displace.sl
-    that "rsl: the view shader, named by the RIB" sh -c 'grep -q "^surface ta_view(" rsl/flame_view.sl && grep -q "Surface \"ta_view\"" rsl/flame.rib'
+    that "rsl: the view shader, named by the RIB" sh -c 'grep -q "^surface flame_view(" rsl/flame_view.sl && grep -q "Surface \"flame_view\"" rsl/flame.rib'
     that "rsl: one RIB frame block per frame" eq "$(grep -c FrameBegin rsl/flame.rib)" 3
     that "rsl: exact mode by default" grep -q "exact mode" rsl/flame.sl
     expect "emit rsl --snippet" 0 "$T" emit --backend rsl --snippet flame -o rsls

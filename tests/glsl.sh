@@ -44,7 +44,7 @@ for s in $scenes; do
     name=$(basename "$s" .yaml)
     for v in 300es 330; do
         d=$tmp/$name-$v
-        if ! "$exe" emit --backend glsl --glsl-version $v --size 64x64 --frames 2 "$s" -o "$d" \
+        if ! "$exe" emit --backend glsl --prefix ta --glsl-version $v --size 64x64 --frames 2 "$s" -o "$d" \
             >"$tmp/log" 2>&1; then
             echo "FAIL: $name: emit --glsl-version $v"; sed 's/^/    /' "$tmp/log"
             failed=$((failed + 1)); continue
@@ -66,7 +66,7 @@ for s in $scenes; do
 done
 # a mediump default cannot lower the snippet's precision: it still compiles
 d=$tmp/mediump
-"$exe" emit --backend glsl --snippet flame -o "$d" >/dev/null 2>&1
+"$exe" emit --backend glsl --prefix ta --snippet flame -o "$d" >/dev/null 2>&1
 { echo "#version 300 es"; echo "precision mediump float;"; echo "out vec4 t_out;"
   cat "$d/flame_snippet.glsl"
   echo "void main() { t_out = vec4(ta_color(vec3(gl_FragCoord.xy, 0.5), 0.25), 1.0); }"

@@ -38,7 +38,7 @@ for s in $presets; do
     su=$1 sv=$2 ou=$3 ov=$4 dz=$5
     for mode in exact native; do
         d=$tmp/$s-$mode
-        if ! "$exe" emit --backend osl --mode $mode --size ${S}x$S --frames 2 "$s" -o "$d" \
+        if ! "$exe" emit --backend osl --prefix ta --mode $mode --size ${S}x$S --frames 2 "$s" -o "$d" \
             >"$tmp/log" 2>&1; then
             echo "FAIL: $s $mode: emit"; sed 's/^/    /' "$tmp/log"
             failed=$((failed + 1)); continue

@@ -1595,6 +1595,109 @@ static void test_two_prefixes(void **state)
     ta_prog_destroy(&b);
 }
 
+/* The default names (ta_emit_default_prefix, ta_emit_default_basename):
+ * every result is a prefix ta_emit accepts for every backend, reserved
+ * words get "_t", long names are cut and end in a hash of the whole name,
+ * so two long names agreeing on the kept part still differ. */
+static void test_default_names(void **state)
+{
+    static const char *const cases[][2] = {
+        { "flame", "flame" },       { "color", "color_t" },  { "01-fire", "t01fire" },
+        { "a-b", "ab" },            { "a_b", "a_b" },        { "_x__y_", "t_x_y" },
+        { "", "t_t" },              { "t", "t_t" },          { "-.-", "t_t" },
+        { "Abcdefghijklmnop", "Abcdefghijklmnop" },
+    };
+    char longa[201], longb[201], pa[32], pb[32], ba[80], bb[80];
+    size_t i, j, nb = ta_emitter_count();
+    (void)state;
+    for (i = 0; i < sizeof(cases) / sizeof(cases[0]); i++) {
+        assert_int_equal(ta_emit_default_prefix(cases[i][0], pa, sizeof(pa)), 0);
+        if (strcmp(pa, cases[i][1]))
+            print_error("prefix of '%s': '%s', want '%s'\n", cases[i][0], pa, cases[i][1]);
+        assert_string_equal(pa, cases[i][1]);
+    }
+    memset(longa, 'x', 200);
+    longa[200] = 0;
+    memcpy(longb, longa, sizeof(longb));
+    longb[199] = 'y';
+    assert_int_equal(ta_emit_default_prefix(longa, pa, sizeof(pa)), 0);
+    assert_int_equal(ta_emit_default_prefix(longb, pb, sizeof(pb)), 0);
+    assert_int_equal(strlen(pa), 16);
+    assert_true(strncmp(pa, "xxxxxxxxxx_", 11) == 0);
+    assert_string_not_equal(pa, pb);
+    /* a 17-character name is cut too */
+    assert_int_equal(ta_emit_default_prefix("Abcdefghijklmnopq", pa, sizeof(pa)), 0);
+    assert_int_equal(strlen(pa), 16);
+    assert_true(strncmp(pa, "Abcdefghij_", 11) == 0);
+    /* every backend takes every result */
+    {
+        const char *names[] = { "flame", "color", "01-fire", longa, "_", "a-b", "surface" };
+        for (i = 0; i < sizeof(names) / sizeof(names[0]); i++) {
+            ta_prog *p = effect_prog(1);
+            assert_int_equal(ta_emit_default_prefix(names[i], pa, sizeof(pa)), 0);
+            for (j = 0; j < nb; j++) {
+                struct ta_emit_params ep;
+                struct ta_text t;
+                struct ta_error err;
+                int r;
+                ta_emit_params_default(&ep);
+                ep.backend = ta_emitter_name(j);
+                ep.prefix = pa;
+                r = ta_emit(p, &ep, &t, &err);
+                if (r)
+                    print_error("%s with prefix '%s': %s\n", ep.backend, pa, err.msg);
+                assert_int_equal(r, 0);
+                ta_text_free(&t);
+            }
+            ta_prog_destroy(&p);
+        }
+    }
+    /* base names: kept up to 64 characters, cut and hashed beyond */
+    assert_int_equal(ta_emit_default_basename("01-fire", ba, sizeof(ba)), 0);
+    assert_string_equal(ba, "01-fire");
+    assert_int_equal(ta_emit_default_basename("a b", ba, sizeof(ba)), 0);
+    assert_string_equal(ba, "a_b");
+    assert_int_equal(ta_emit_default_basename("-x", ba, sizeof(ba)), 0);
+    assert_string_equal(ba, "scene");
+    assert_int_equal(ta_emit_default_basename(longa, ba, sizeof(ba)), 0);
+    assert_int_equal(ta_emit_default_basename(longb, bb, sizeof(bb)), 0);
+    assert_int_equal(strlen(ba), 64);
+    assert_string_not_equal(ba, bb);
+    assert_true(strncmp(ba, longa, 58) == 0 && ba[58] == '_');
+    memset(longa + 64, 0, 1);
+    assert_int_equal(ta_emit_default_basename(longa, ba, sizeof(ba)), 0);
+    assert_string_equal(ba, longa);
+    /* errors */
+    assert_int_equal(ta_emit_default_prefix(NULL, pa, sizeof(pa)), TA_ERR_INVAL);
+    assert_int_equal(ta_emit_default_prefix("x", NULL, 4), TA_ERR_INVAL);
+    assert_int_equal(ta_emit_default_prefix("flame", pa, 3), TA_ERR_RANGE);
+    assert_int_equal(ta_emit_default_basename(NULL, ba, sizeof(ba)), TA_ERR_INVAL);
+    assert_int_equal(ta_emit_default_basename("flame", ba, 3), TA_ERR_RANGE);
+}
+
+/* A base name ta_emit refuses says what is wrong with it. */
+static void test_basename_message(void **state)
+{
+    char longname[80];
+    struct ta_emit_params ep;
+    struct ta_text t;
+    struct ta_error err;
+    ta_prog *p = effect_prog(1);
+    (void)state;
+    memset(longname, 'a', 70);
+    longname[70] = 0;
+    ta_emit_params_default(&ep);
+    ep.backend = "pov";
+    ep.basename = longname;
+    memset(&err, 0, sizeof(err));
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "70 characters, more than 64"));
+    ep.basename = "a b";
+    assert_int_equal(ta_emit(p, &ep, &t, &err), TA_ERR_INVAL);
+    assert_non_null(strstr(err.msg, "has ' ' at character 2"));
+    ta_prog_destroy(&p);
+}
+
 /* ------------------------------------------------------------------------
  * Render.
  */
@@ -2086,6 +2189,8 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_ini),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_colormap_text),
+        cmocka_unit_test(test_default_names),
+        cmocka_unit_test(test_basename_message),
     };
     const struct CMUnitTest povray_tests[] = {
         cmocka_unit_test(test_readback_exact),

@@ -168,7 +168,7 @@ int cmd_emit(int argc, char **argv)
         { "expose", required_argument, NULL, 'E' }, { NULL, 0, NULL, 0 },
     };
     enum ta_detail detail = TA_DETAIL_FULL;
-    const char *backend = NULL, *dir = NULL, *prefix = "ta";
+    const char *backend = NULL, *dir = NULL, *prefix = NULL;
     enum ta_emit_mode mode = TA_EMIT_EXACT;
     int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, color_map = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
     int glsl330 = 0, nexpose = 0;
@@ -181,7 +181,7 @@ int cmd_emit(int argc, char **argv)
     struct ta_error err;
     ta_scene *s = NULL;
     ta_prog *p = NULL;
-    char name[128], e2[512];
+    char name[128], e2[512], defprefix[32];
     optind = 1;
     while ((c = getopt_long(argc, argv, "b:m:p:n:s:o:fh", opts, NULL)) != -1) {
         switch (c) {
@@ -307,6 +307,28 @@ int cmd_emit(int argc, char **argv)
     }
     if (cli_load_scene("emit", argv[optind], &s, name, sizeof(name)) < 0)
         return CLI_FAIL;
+    {
+        /* The names come from the scene's or preset's own name (the file
+         * name up to its first '.'), by the library's rule for every
+         * backend: two scenes' outputs share no identifier, and a long name
+         * is cut and hashed rather than refused. */
+        const char *arg = argv[optind], *base = arg;
+        char stem[PATH_MAX];
+        size_t n;
+        if (!ta_preset_text(arg) && strrchr(arg, '/'))
+            base = strrchr(arg, '/') + 1;
+        n = strcspn(base, ".");
+        if (n == 0)
+            n = strlen(base);
+        snprintf(stem, sizeof(stem), "%.*s", (int)(n < sizeof(stem) ? n : sizeof(stem) - 1), base);
+        if (ta_emit_default_basename(stem, name, sizeof(name)) < 0 ||
+            (!prefix && ta_emit_default_prefix(stem, defprefix, sizeof(defprefix)) < 0)) {
+            cli_error("emit", "%s: no default names for this scene name", arg);
+            goto done;
+        }
+        if (!prefix)
+            prefix = defprefix;
+    }
     for (i = 0; i < nexpose; i++)
         if (expose_one(s, expose[i]) < 0)
             goto done;

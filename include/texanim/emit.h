@@ -106,6 +106,28 @@ TA_API const struct ta_emit_option_info *ta_emitter_option(const char *name, siz
 TA_API int ta_emit_param_ident(const ta_prog *p, const struct ta_emit_params *ep, size_t index,
                                char *buf, size_t size);
 
+/* The default names of the outputs of a scene or preset called `name`
+ * (a preset's name, or a scene file's name without its directory and
+ * extension), the same rule for every backend; `texanim emit` uses them.
+ *
+ * ta_emit_default_prefix(): the identifier prefix. It keeps the letters,
+ * digits and '_' of `name` (runs of '_' as one, none at the end, since
+ * GLSL reserves "__"), puts 't' first unless it starts with a letter
+ * ("01-fire" gives "t01fire", "" gives "t"), adds "_t" when the result is a
+ * reserved word of any registered backend ("color" gives "color_t"), and
+ * when it is longer than 16 characters keeps its first 10, then '_' and 5
+ * base-36 digits of the FNV-1a hash of the whole of `name`. Names that
+ * differ only in dropped characters ("a-b" and "ab") get the same prefix
+ * unless they are cut. ta_emit_default_basename(): the file base name:
+ * characters other than letters, digits, '_', '-' and '.' become '_',
+ * "scene" for an empty name or one starting with '-' or '.', and a name
+ * longer than 64 characters becomes its first 58, '_' and the same hash.
+ * Both write a NUL-terminated string into buf and return 0, TA_ERR_INVAL
+ * (NULL name or buf, size 0) or TA_ERR_RANGE (size too small: 17 and 65
+ * bytes always suffice). */
+TA_API int ta_emit_default_prefix(const char *name, char *buf, size_t size);
+TA_API int ta_emit_default_basename(const char *name, char *buf, size_t size);
+
 /* Prints part ep->part of `p` with the chosen emitter into *out. `ep` is
  * required: a NULL ep, like a NULL ep->backend, is TA_ERR_INVAL with a
  * message saying so (no backend is chosen for the caller; fill ep with
