@@ -184,6 +184,8 @@ static int emit_main(struct pov *P, struct ta_buf *b)
     ta_buf_puts(b, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 ambient_light rgb 1 }\n");
     if (pov_include(P, b) < 0)
         return P->failed;
+    if (!P->clock && pov_uses_time(P))
+        ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
     ta_buf_puts(b, "background { rgb ");
     vec3(P, b, c->background[0], c->background[1], c->background[2]);
     ta_buf_puts(b, " }\n");
@@ -248,7 +250,9 @@ static int emit_main(struct pov *P, struct ta_buf *b)
         ta_buf_puts(b, "plane {\n  z, ");
         pov_lit(P, b, v->z);
     }
-    ta_buf_printf(b, "\n  texture {\n    pigment { %s_pigment }\n", P->names->prefix);
+    /* the time: the clock, the scene's ntime, or none (folded) */
+    ta_buf_printf(b, "\n  texture {\n    pigment { %s_pigment(%s) }\n", P->names->prefix,
+                  !pov_uses_time(P) ? "0" : P->clock ? "clock" : "ntime");
     if (c->lit) {
         ta_buf_puts(b, "    finish { ambient ");
         pov_lit(P, b, c->ambient);

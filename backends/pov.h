@@ -19,6 +19,11 @@ struct pov {
     int native, clock, splines;
     int colormap;                  /* option color-map */
     int failed;                    /* sticky TA_ERR_* */
+    /* "#declare" for what the include declares once (the noise helpers),
+     * "#local" inside its macro (everything that reads the time or an
+     * exposed parameter) */
+    const char *decl;
+    char tname[POV_NAME];          /* the macro's time parameter */
     struct ta_xprog x;             /* the expanded program */
     const struct ta_ir *ir;        /* the IR being printed: x.ir or a helper's */
     unsigned char *live;           /* per node of x.ir: reaches an output */
@@ -37,8 +42,12 @@ void pov_lit(struct pov *P, struct ta_buf *b, double v);
 int pov_uses_time(const struct pov *P);
 /* Expands the program and marks what the outputs read. */
 int pov_prepare(struct pov *P);
-/* The include text: the texture's functions, pigment and normal. */
+/* The include text: the guard, the noise helpers, the macro
+ * PREFIX__at(T, K) and the public macros (backends/pov_func.c). */
 int pov_include(struct pov *P, struct ta_buf *b);
+/* Wraps the lines of b from `from` on at token boundaries (backends/pov.c). */
+void pov_wrap(struct ta_buf *b, size_t from);
+#define POV_WRAP 120
 
 extern const char *const ta_pov_tmpl[];
 

@@ -277,7 +277,7 @@ static void chain_search(struct pov *P, struct chain *c)
 static void fn_head(struct pov *P, struct ta_buf *b, const char *name, size_t nparams)
 {
     size_t k;
-    ta_buf_printf(b, "#declare %s = function(", name);
+    ta_buf_printf(b, "%s %s = function(", P->decl, name);
     for (k = 0; k < nparams; k++)
         ta_buf_printf(b, "%s%s", k ? ", " : "", P->pool[k]);
     ta_buf_puts(b, ") {\n  ");
@@ -297,7 +297,7 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
     struct pov_ectx ec;
     memset(&c, 0, sizeof(c));
     if (N(P, root)->uniform) {
-        ta_buf_printf(out, "#declare %s = function(x, y, z) { ", entry);
+        ta_buf_printf(out, "%s %s = function(x, y, z) { ", P->decl, entry);
         pov_uref(P, out, root);
         ta_buf_puts(out, " }\n");
         return P->failed;
@@ -386,7 +386,7 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
     }
     snprintf(stname[0], sizeof(stname[0]), "%s", entry);
     for (k = 1; k <= K; k++)
-        ta_names_fresh(P->names, "c", stname[k], sizeof(stname[k]));
+        ta_names_fresh(P->names, "_c", stname[k], sizeof(stname[k]));
     ec.pname = c.pname;
     ec.mat = c.mat;
     ec.fn = 1;
@@ -408,7 +408,7 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
             if (nargs)
                 fn_head(P, b, stname[0], nargs);
             else
-                ta_buf_printf(b, "#declare %s = function(x, y, z) {\n  ", stname[0]);
+                ta_buf_printf(b, "%s %s = function(x, y, z) {\n  ", P->decl, stname[0]);
         } else {
             for (j = 0; j < np; j++)
                 c.pname[c.params[j]] = P->pool[j];

@@ -126,7 +126,7 @@ void pov_uref(struct pov *P, struct ta_buf *b, uint32_t id)
     if (n->op == TA_OP_CONST)
         pov_lit(P, b, n->imm[0]);
     else if (n->op == TA_OP_NTIME)
-        ta_buf_puts(b, P->clock ? "clock" : "ntime");
+        ta_buf_puts(b, P->tname);
     else if (P->ir == &P->x.ir && P->uname[id][0])
         ta_buf_puts(b, P->uname[id]);
     else
@@ -278,9 +278,11 @@ int pov_prepare(struct pov *P)
         }
     for (k = 0; k < TA_XF_COUNT; k++)
         if ((P->x.used >> k) & 1)
-            ta_names_fresh(P->names, "sn", P->fname[k], sizeof(P->fname[k]));
+            ta_names_fresh(P->names, "_sn", P->fname[k], sizeof(P->fname[k]));
     for (k = 0; k < 64; k++)
-        ta_names_fresh(P->names, "a", P->pool[k], sizeof(P->pool[k]));
+        ta_names_fresh(P->names, "_a", P->pool[k], sizeof(P->pool[k]));
+    snprintf(P->tname, sizeof(P->tname), "%s__t", P->names->prefix);
+    P->decl = "#declare";
     return 0;
 }
 
@@ -299,10 +301,10 @@ static void emit_spline(struct pov *P, struct ta_buf *b, uint32_t id)
     const struct ta_node *n = N(P, id);
     uint32_t j, nk = n->nargs - 1;
     int ch;
-    ta_names_fresh(P->names, "sp", P->uname[id], sizeof(P->uname[id]));
+    ta_names_fresh(P->names, "_sp", P->uname[id], sizeof(P->uname[id]));
     ta_buf_printf(b, "// %s spline over %u knots (POV-Ray's own)\n",
                   n->i0 == TA_SPLINE_LINEAR ? "linear" : "catmull-rom", (unsigned)nk);
-    ta_buf_printf(b, "#declare %s = function { spline { %s\n", P->uname[id],
+    ta_buf_printf(b, "%s %s = function { spline { %s\n", P->decl, P->uname[id],
                   n->i0 == TA_SPLINE_LINEAR ? "linear_spline" : "cubic_spline");
     for (j = 0; j < nk; j++) {
         uint32_t k = A(P, id, j + 1);
@@ -379,10 +381,10 @@ static int share(struct pov *P, struct ta_buf *b, const uint32_t *roots)
             if (roots[k] == i && !(mask[i] & ((1u << k) - 1)))
                 break;
         if (k < 4) {
-            snprintf(P->shared[i], POV_NAME, "%s_%s", P->names->prefix, out_names[k]);
+            snprintf(P->shared[i], POV_NAME, "%s__%s", P->names->prefix, out_names[k]);
             ta_buf_printf(b, "// %s\n", k ? "colour channel" : "texture value");
         } else {
-            ta_names_fresh(P->names, "s", P->shared[i], POV_NAME);
+            ta_names_fresh(P->names, "_s", P->shared[i], POV_NAME);
             ta_buf_puts(b, "// a value the outputs share\n");
         }
         pov_chain(P, b, (uint32_t)i, P->shared[i], 0, NULL, 0);
@@ -495,9 +497,15 @@ static size_t cmap_place(const double (*c)[3], size_t g, size_t *pos)
     return n;
 }
 
-/* The colour-map pigment: 1 when written, 0 when the per-channel pigment
- * is to be written instead (a comment says why), or a TA_ERR_*. */
-static int cmap_pigment(struct pov *P, struct ta_buf *b)
+/* The pigment, transmit and density bodies of the macro (its cases 0, 2
+ * and 3). */
+struct bodies {
+    struct ta_buf pig, tr, den;
+};
+
+/* The colour-map bodies: 1 when written, 0 when the per-channel ones are
+ * to be written instead (a comment in b says why), or a TA_ERR_*. */
+static int cmap_bodies(struct pov *P, struct ta_buf *b, struct bodies *o)
 {
     const char *pre = P->names->prefix;
     struct ta_prog_stats *st = malloc(sizeof(*st));
@@ -533,35 +541,158 @@ static int cmap_pigment(struct pov *P, struct ta_buf *b)
         ta_buf_printf(b, "// color-map: the palette needs more than %d colour map entries, so each\n"
                          "// channel evaluates the texture on its own\n", CMAP_MAX);
     } else {
+        int k;
         ta_buf_printf(b,
                       "// the colour: the texture value once, clamped to [0,1] as the colour\n"
                       "// spline clamps it (a function pattern wraps values outside [0,1]),\n"
                       "// under %zu colour map entries along the %s spline: within 0.5/255\n"
-                      "// of it in every channel, linear and sRGB-encoded\n"
-                      "#declare %s_pigment = pigment {\n"
-                      "  function { max(0, min(1, %s_value(x, y, z))) }\n"
-                      "  color_map {\n",
-                      n, ta_spline_basis_name((enum ta_spline_basis)st->color_map), pre, pre);
-        for (i = 0; i < n; i++) {
-            const double *e = c[pos[i] * CMAP_SUB];
-            ta_buf_puts(b, "    [");
-            ta_buf_num(b, (double)pos[i] / (double)g);
-            ta_buf_puts(b, " rgb <");
-            for (ch = 0; ch < 3; ch++) {
-                if (ch)
-                    ta_buf_puts(b, ", ");
-                ta_buf_num(b, e[ch]);
+                      "// of it in every channel, linear and sRGB-encoded\n",
+                      n, ta_spline_basis_name((enum ta_spline_basis)st->color_map));
+        /* the pigment and the density the same; transmit 1 - value */
+        for (k = 0; k < 2; k++) {
+            struct ta_buf *t = k ? &o->tr : &o->pig;
+            ta_buf_printf(t, "function { max(0, min(1, %s__value(x, y, z))) }\n  color_map {\n", pre);
+            for (i = 0; i < n; i++) {
+                const double *e = c[pos[i] * CMAP_SUB];
+                double at = (double)pos[i] / (double)g;
+                ta_buf_puts(t, "    [");
+                ta_buf_num(t, at);
+                ta_buf_puts(t, k ? " rgbt <" : " rgb <");
+                for (ch = 0; ch < 3; ch++) {
+                    if (ch)
+                        ta_buf_puts(t, ", ");
+                    ta_buf_num(t, e[ch]);
+                }
+                if (k) {
+                    ta_buf_puts(t, ", ");
+                    ta_buf_num(t, 1 - at);
+                }
+                ta_buf_puts(t, ">]\n");
             }
-            ta_buf_puts(b, ">]\n");
+            ta_buf_puts(t, "  }\n");
         }
-        ta_buf_printf(b, "  }\n}\n"
-                         "#declare %s_normal = normal { function { max(0, min(1, %s_value(x, y, z))) } }\n",
-                      pre, pre);
+        ta_buf_append(&o->den, &o->pig);
         r = 1;
     }
     free(c);
     free(st);
     return r;
+}
+
+/* The exact bodies: each channel clamped inside its function, the three
+ * averaged from colour maps scaled by their number (a channel of 0 or 1
+ * comes out exactly); transmit adds the value's complement as a fourth
+ * (or, grey, second) entry. */
+static void exact_bodies(struct pov *P, struct ta_buf *b, int grey, struct bodies *o)
+{
+    static const char *const ch3[3] = { "<3, 0, 0>", "<0, 3, 0>", "<0, 0, 3>" };
+    static const char *const ch4[3] = { "<4, 0, 0, 0>", "<0, 4, 0, 0>", "<0, 0, 4, 0>" };
+    static const char *const fn[3] = { "r", "g", "b" };
+    const char *pre = P->names->prefix;
+    int k;
+    if (grey) {
+        ta_buf_puts(b, "// the colour, exactly: grey, clamped to [0,1] inside the function\n"
+                       "// (a function pattern wraps values outside [0,1])\n");
+        ta_buf_printf(&o->pig, "function { max(0, min(1, %s__r(x, y, z))) }\n"
+                               "  color_map { [0 rgb 0] [1 rgb 1] }\n", pre);
+        ta_buf_append(&o->den, &o->pig);
+        ta_buf_printf(&o->tr,
+                      "average\n  pigment_map {\n"
+                      "    [1 function { max(0, min(1, %s__r(x, y, z))) }\n"
+                      "      color_map { [0 rgbt 0] [1 rgbt <2, 2, 2, 0>] }]\n"
+                      "    [1 function { max(0, min(1, %s__value(x, y, z))) }\n"
+                      "      color_map { [0 rgbt <0, 0, 0, 2>] [1 rgbt 0] }]\n"
+                      "  }\n", pre, pre);
+        return;
+    }
+    ta_buf_puts(b, "// the colour, exactly: each channel clamped to [0,1] inside its function\n"
+                   "// (a function pattern wraps values outside [0,1])\n");
+    ta_buf_puts(&o->pig, "average\n  pigment_map {\n");
+    ta_buf_puts(&o->den, "average\n  density_map {\n");
+    ta_buf_puts(&o->tr, "average\n  pigment_map {\n");
+    for (k = 0; k < 3; k++) {
+        ta_buf_printf(&o->pig, "    [1 function { max(0, min(1, %s__%s(x, y, z))) }\n"
+                               "      color_map { [0 rgb 0] [1 rgb %s] }]\n", pre, fn[k], ch3[k]);
+        ta_buf_printf(&o->den, "    [1 function { max(0, min(1, %s__%s(x, y, z))) }\n"
+                               "      color_map { [0 rgb 0] [1 rgb %s] }]\n", pre, fn[k], ch3[k]);
+        ta_buf_printf(&o->tr, "    [1 function { max(0, min(1, %s__%s(x, y, z))) }\n"
+                              "      color_map { [0 rgbt 0] [1 rgbt %s] }]\n", pre, fn[k], ch4[k]);
+    }
+    ta_buf_printf(&o->tr, "    [1 function { max(0, min(1, %s__value(x, y, z))) }\n"
+                          "      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]\n", pre);
+    ta_buf_puts(&o->pig, "  }\n");
+    ta_buf_puts(&o->den, "  }\n");
+    ta_buf_puts(&o->tr, "  }\n");
+}
+
+/* The header comment: what a user of the include needs. */
+static void pov_header(struct pov *P, struct ta_buf *b)
+{
+    const char *pre = P->names->prefix;
+    const struct ta_view *v = &P->p->settings.view;
+    const struct ta_camera *cam = &P->p->settings.camera;
+    ta_buf_printf(b,
+                  "// texanim: a texture for POV-Ray 3.7 (%s noise)%s",
+                  P->native ? "native" : "exact", P->p->time_folded ? ", time folded: t = " : "\n");
+    if (P->p->time_folded) {
+        ta_buf_num(b, P->p->folded_ntime);
+        ta_buf_puts(b, " always\n");
+    }
+    if (P->native)
+        ta_buf_puts(b, "// native mode: POV-Ray's noise; values differ from texanim's reference\n");
+    ta_buf_puts(b, "// Colours are linear: use global_settings { assumed_gamma 1.0 }.\n");
+    ta_buf_puts(b, "// The scene shows it ");
+    if (cam->kind == TA_CAMERA_SPHERE) {
+        ta_buf_puts(b, "on a sphere of radius ");
+        ta_buf_num(b, cam->radius);
+        ta_buf_puts(b, " at the origin");
+    } else {
+        ta_buf_puts(b, "over x in [");
+        ta_buf_num(b, v->x0);
+        ta_buf_puts(b, ", ");
+        ta_buf_num(b, v->x1);
+        ta_buf_puts(b, "], y in [");
+        ta_buf_num(b, v->y0);
+        ta_buf_puts(b, ", ");
+        ta_buf_num(b, v->y1);
+        ta_buf_puts(b, "] at z = ");
+        ta_buf_num(b, v->z);
+    }
+    ta_buf_puts(b, ",\n// in the object's coordinates (scale or translate the texture to fit).\n");
+    ta_buf_printf(b,
+                  "// Public identifiers (all others begin with %s__; T is the animation's\n"
+                  "// ntime, 0 to 1, read when the macro is called):\n"
+                  "//   %s_pigment(T)      macro, a pigment: pigment { %s_pigment(0.5) }\n"
+                  "//   %s_transmit(T)     macro, the same colour with transmit 1 - value, to put\n"
+                  "//                       it over other objects (fire): pigment { %s_transmit(0.5) }\n"
+                  "//   %s_normal(T)       macro, the value as bumps: normal { %s_normal(0.5) 0.5 }\n"
+                  "//   %s_density(T)      macro, the colour as a media density (below)\n"
+                  "//   %s_function(T, C)  macro, a function(x, y, z) of the value (C = 0) or of\n"
+                  "//                       the red, green, blue channel (C = 1, 2, 3), unclamped:\n"
+                  "//                       #declare F = %s_function(0.5, 0);\n"
+                  "//   %s_value(x, y, z), %s_r, %s_g, %s_b (x, y, z): those functions at the\n"
+                  "//                       time when the file is included: %s\n"
+                  "//   %s__inc            defined once the file is included (it can be included\n"
+                  "//                       twice)\n",
+                  pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre,
+                  !pov_uses_time(P) ? "any (the texture does not change)"
+                  : P->clock ? "clock"
+                             : "ntime if declared, else 0", pre);
+    ta_buf_printf(b,
+                  "// Only %s_value and %s_r/_g/_b depend on where ntime is declared; the macros\n"
+                  "// take the time as their argument, so one include serves any number of\n"
+                  "// objects at any times.\n"
+                  "// Media: density { %s_pigment(T) } fails (a density is not a pigment); use\n"
+                  "//   interior { media { emission 1 density { %s_density(0.5) } } }\n"
+                  "// or a density of the value under a colour map of one's own:\n"
+                  "//   #declare F = %s_function(0.5, 0);\n"
+                  "//   interior { media { emission 1 density { function { max(0, min(1,\n"
+                  "//     F(x, y, z))) } color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } } } }\n"
+                  "// in a hollow object with pigment { rgbt 1 }.\n",
+                  pre, pre, pre, pre, pre);
+    if (P->p->nparams)
+        ta_buf_puts(b, "// Exposed parameters: #declare one (before calling a macro) to change it.\n");
+    ta_emit_param_lines(P->p, pre, "// ", b);
 }
 
 int pov_include(struct pov *P, struct ta_buf *b)
@@ -570,32 +701,21 @@ int pov_include(struct pov *P, struct ta_buf *b)
     const struct ta_ir *ir = &P->x.ir;
     const struct ta_node *col = &ir->nodes[P->x.out_color];
     struct pov_ectx ec = { NULL, NULL, 0, 0 };
+    struct bodies bo;
     uint32_t roots[4];
     size_t i;
     int h, k;
-    ta_buf_printf(b,
-                  "// texanim: texture functions for POV-Ray 3.7 (%s noise)\n"
-                  "//   %s_value(x,y,z): the texture value; %s_r/_g/_b(x,y,z): its colour\n"
-                  "//   %s_pigment: that colour as a pigment; %s_normal: the value as bumps\n",
-                  P->native ? "native" : "exact", pre, pre, pre, pre);
-    if (P->p->time_folded) {
-        ta_buf_puts(b, "// time folded: the frame at t = ");
-        ta_buf_num(b, P->p->folded_ntime);
-        ta_buf_puts(b, "\n");
-    }
+    pov_header(P, b);
+    ta_buf_printf(b, "#ifndef (%s__inc)\n#declare %s__inc = 1;\n", pre, pre);
     if (P->native) {
-        ta_buf_puts(b, "// native mode: POV-Ray's noise; values differ from texanim's reference\n");
         for (i = 1; i < ir->nnodes; i++)
             if (P->live[i] && ir->nodes[i].op == TA_OP_NOISE3)
                 break;
         if (i < ir->nnodes || (P->x.used >> TA_XF_SLICE4) & 1)
             ta_buf_puts(b, "#include \"functions.inc\"\n");
     }
-    if (!P->clock && pov_uses_time(P))
-        ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
     P->ir = ir;
-    /* the exposed parameters: a scene may #declare them before the #include */
-    ta_emit_param_lines(P->p, P->names->prefix, "// ", b);
+    /* the exposed parameters' defaults; the macro reads them when called */
     for (i = 1; i < ir->nnodes; i++) {
         const struct ta_node *n = &ir->nodes[i];
         if (!P->live[i] || n->op != TA_OP_PARAM)
@@ -606,7 +726,8 @@ int pov_include(struct pov *P, struct ta_buf *b)
         pov_lit(P, b, P->p->params[n->i0].def);
         ta_buf_puts(b, "; #end\n");
     }
-    /* the noise helpers, each a chain over its arguments */
+    /* the noise helpers, each a chain over its arguments, declared once */
+    P->decl = "#declare";
     for (h = 0; h < TA_XF_COUNT && !P->failed; h++) {
         if (!((P->x.used >> h) & 1))
             continue;
@@ -616,6 +737,15 @@ int pov_include(struct pov *P, struct ta_buf *b)
                   P->x.fn[h].nmarks);
     }
     P->ir = ir;
+    /* the rest at the macro's time: POV-Ray copies a float into a function
+     * when it compiles the function, so the functions are #local, made
+     * anew by every call from the uniform values of its time */
+    ta_buf_printf(b,
+                  "// the texture at time %s, K: 0 pigment, 1 normal, 2 transmit, 3 density,\n"
+                  "// 4..7 the value's and the channels' functions, 8 the file's own functions\n"
+                  "#macro %s__at(%s, %s__k)\n",
+                  P->tname, pre, P->tname, pre);
+    P->decl = "#local";
     /* uniform values and kept splines, in dependency order */
     for (i = 1; i < ir->nnodes && !P->failed; i++) {
         const struct ta_node *n = &ir->nodes[i];
@@ -627,8 +757,8 @@ int pov_include(struct pov *P, struct ta_buf *b)
         }
         if (!n->uniform || (ta_opinfo[n->op].flags & TA_OPF_LEAF))
             continue;
-        ta_names_fresh(P->names, "u", P->uname[i], sizeof(P->uname[i]));
-        ta_buf_printf(b, "#declare %s = ", P->uname[i]);
+        ta_names_fresh(P->names, "_u", P->uname[i], sizeof(P->uname[i]));
+        ta_buf_printf(b, "#local %s = ", P->uname[i]);
         pov_expr(P, b, (uint32_t)i, &ec);
         ta_buf_puts(b, ";\n");
     }
@@ -641,12 +771,12 @@ int pov_include(struct pov *P, struct ta_buf *b)
     for (k = 0; k < 4 && !P->failed; k++) {
         char name[POV_NAME];
         int j;
-        snprintf(name, sizeof(name), "%s_%s", pre, out_names[k]);
+        snprintf(name, sizeof(name), "%s__%s", pre, out_names[k]);
         for (j = 0; j < k; j++)
             if (roots[j] && roots[j] == roots[k])
                 break;
         if (j < k) {
-            ta_buf_printf(b, "#declare %s = function(x, y, z) { %s_%s(x, y, z) }\n", name, pre,
+            ta_buf_printf(b, "#local %s = function(x, y, z) { %s__%s(x, y, z) }\n", name, pre,
                           out_names[j]);
             continue;
         }
@@ -657,40 +787,73 @@ int pov_include(struct pov *P, struct ta_buf *b)
             /* a constant colour */
             if (col->op != TA_OP_CONSTV)
                 return pov_fail(P, TA_ERR_INVAL, "internal: the colour has no components");
-            ta_buf_printf(b, "#declare %s = function(x, y, z) { ", name);
+            ta_buf_printf(b, "#local %s = function(x, y, z) { ", name);
             pov_lit(P, b, col->imm[k - 1]);
             ta_buf_puts(b, " }\n");
             continue;
         }
         pov_chain(P, b, roots[k], name, 0, NULL, 0);
     }
-    if (P->colormap && (h = cmap_pigment(P, b)) != 0)
-        return h < 0 ? h : P->failed;
-    if (roots[1] && roots[1] == roots[2] && roots[2] == roots[3]) {
-        /* grey: one function instead of three */
-        ta_buf_printf(b,
-                      "// the colour, exactly: grey, clamped to [0,1] inside the function\n"
-                      "// (a function pattern wraps values outside [0,1])\n"
-                      "#declare %s_pigment = pigment {\n"
-                      "  function { max(0, min(1, %s_r(x, y, z))) }\n"
-                      "  color_map { [0 rgb 0] [1 rgb 1] }\n"
-                      "}\n"
-                      "#declare %s_normal = normal { function { max(0, min(1, %s_value(x, y, z))) } }\n",
-                      pre, pre, pre, pre);
+    if (P->failed)
         return P->failed;
+    ta_buf_init(&bo.pig);
+    ta_buf_init(&bo.tr);
+    ta_buf_init(&bo.den);
+    h = P->colormap ? cmap_bodies(P, b, &bo) : 0;
+    if (h == 0)
+        exact_bodies(P, b, roots[1] && roots[1] == roots[2] && roots[2] == roots[3], &bo);
+    if (h >= 0) {
+        ta_buf_printf(b, "#switch (%s__k)\n#case (0)\n  ", pre);
+        ta_buf_append(b, &bo.pig);
+        ta_buf_printf(b, "#break\n#case (1)\n  function { max(0, min(1, %s__value(x, y, z))) }\n"
+                         "#break\n#case (2)\n  ", pre);
+        ta_buf_append(b, &bo.tr);
+        ta_buf_puts(b, "#break\n#case (3)\n  ");
+        ta_buf_append(b, &bo.den);
+        ta_buf_puts(b, "#break\n");
+        /* a function the caller's #declare copies (the function must be the
+         * last thing of PREFIX_function, or a ';' after it would not parse) */
+        for (k = 0; k < 4; k++)
+            ta_buf_printf(b,
+                          "#case (%d)\n  #ifdef (%s__fn) #undef %s__fn #end\n"
+                          "  #declare %s__fn = function(x, y, z) { %s__%s(x, y, z) }\n#break\n",
+                          4 + k, pre, pre, pre, pre, out_names[k]);
+        ta_buf_puts(b, "#case (8)\n");
+        for (k = 0; k < 4; k++)
+            ta_buf_printf(b, "  #declare %s_%s = function(x, y, z) { %s__%s(x, y, z) }\n", pre,
+                          out_names[k], pre, out_names[k]);
+        ta_buf_puts(b, "#break\n#end\n#end\n");
+        ta_buf_printf(b,
+                      "#macro %s_pigment(%s) %s__at(%s, 0) #end\n"
+                      "#macro %s_normal(%s) %s__at(%s, 1) #end\n"
+                      "#macro %s_transmit(%s) %s__at(%s, 2) #end\n"
+                      "#macro %s_density(%s) %s__at(%s, 3) #end\n",
+                      pre, P->tname, pre, P->tname, pre, P->tname, pre, P->tname, pre, P->tname,
+                      pre, P->tname, pre, P->tname, pre, P->tname);
+        ta_buf_printf(b,
+                      "#macro %s_function(%s, %s__c)\n"
+                      "  #if (%s__c < 0 | %s__c > 3 | %s__c != int(%s__c))\n"
+                      "    #error \"%s_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, "
+                      "blue)\"\n"
+                      "  #end\n"
+                      "  %s__at(%s, 4 + %s__c)\n"
+                      "  function(x, y, z) { %s__fn(x, y, z) }\n"
+                      "#end\n",
+                      pre, P->tname, pre, pre, pre, pre, pre, pre, pre, P->tname, pre, pre);
+        /* the functions of the file itself, at the time of the #include */
+        ta_buf_puts(b, "// the functions at the time the file is included\n");
+        if (!pov_uses_time(P))
+            ta_buf_printf(b, "%s__at(0, 8)\n", pre);
+        else if (P->clock)
+            ta_buf_printf(b, "%s__at(clock, 8)\n", pre);
+        else
+            ta_buf_printf(b, "#ifdef (ntime) %s__at(ntime, 8) #else %s__at(0, 8) #end\n", pre, pre);
+        ta_buf_puts(b, "#end\n");
     }
-    ta_buf_printf(b,
-                  "// the colour, exactly: each channel clamped to [0,1] inside its function\n"
-                  "// (a function pattern wraps values outside [0,1])\n"
-                  "#declare %s_pigment = pigment {\n"
-                  "  average\n"
-                  "  pigment_map {\n"
-                  "    [1 function { max(0, min(1, %s_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]\n"
-                  "    [1 function { max(0, min(1, %s_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]\n"
-                  "    [1 function { max(0, min(1, %s_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]\n"
-                  "  }\n"
-                  "}\n"
-                  "#declare %s_normal = normal { function { max(0, min(1, %s_value(x, y, z))) } }\n",
-                  pre, pre, pre, pre, pre, pre);
-    return P->failed;
+    if (bo.pig.failed || bo.tr.failed || bo.den.failed)
+        pov_fail(P, TA_ERR_NOMEM, "out of memory");
+    ta_buf_free(&bo.pig);
+    ta_buf_free(&bo.tr);
+    ta_buf_free(&bo.den);
+    return h < 0 ? h : P->failed;
 }

@@ -462,6 +462,29 @@ static ta_prog *effect_prog(int which)
  * the include (the snippet) and the INI. */
 enum { TA_PART_MAIN, TA_PART_INCLUDE, TA_PART_INI, TA_PART_RIB, TA_PART_DISPLACEMENT };
 
+/* The text without its comment lines (the header names ntime and clock in
+ * its prose); the caller frees it. */
+static char *code_only(const char *t)
+{
+    char *c = malloc(strlen(t) + 1), *o = c;
+    const char *s = t;
+    assert_non_null(c);
+    while (*s) {
+        const char *e = strchr(s, '\n');
+        size_t n = e ? (size_t)(e - s) + 1 : strlen(s);
+        const char *q = s;
+        while (q < s + n && (*q == ' ' || *q == '\t'))
+            q++;
+        if (strncmp(q, "//", 2)) {
+            memcpy(o, s, n);
+            o += n;
+        }
+        s += n;
+    }
+    *o = 0;
+    return c;
+}
+
 static char *emit_text_sp(const ta_prog *p, const char *prefix, int part,
                           enum ta_emit_mode mode, int clock, int snippet, int splines)
 {
@@ -614,15 +637,36 @@ static void unit_sdl(struct tbuf *b, const struct unit *u, const char *prefix, i
         inc = emit_text_sp(f, prefix, TA_PART_INCLUDE,
                            u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT, clock, 0, u->splines);
         ta_prog_destroy(&f);
-        assert_null(strstr(inc, "ntime"));
+        {
+            char *code = code_only(inc);
+            assert_null(strstr(code, "ntime"));
+            free(code);
+        }
     } else {
-        if (!clock)
-            tb_printf(b, "#declare ntime = %.17g;\n", u->t);
         inc = emit_text_sp(u->p, prefix, TA_PART_INCLUDE,
                            u->native ? TA_EMIT_NATIVE : TA_EMIT_EXACT, clock, 0, u->splines);
     }
     tb_puts(b, inc);
     free(inc);
+    if (!fold && !clock) {
+        /* through the macro, at the unit's time: no ntime is declared (the
+         * file's own functions are at 0, the macro's at t) */
+        int c;
+        for (c = 0; c < 4; c++)
+            tb_printf(b, "#declare %s_f%d = %s_function(%.17g, %d);\n", prefix, c, prefix,
+                      u->t, c);
+        tb_printf(b,
+                  "#declare TSTI = 0;\n"
+                  "#while (TSTI < TSTN)\n"
+                  "TSTP(%s_f0(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+                  "TSTP(%s_f1(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+                  "TSTP(%s_f2(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+                  "TSTP(%s_f3(TSTX[TSTI], TSTY[TSTI], TSTZ[TSTI]))\n"
+                  "#declare TSTI = TSTI + 1;\n"
+                  "#end\n",
+                  prefix, prefix, prefix, prefix);
+        return;
+    }
     tb_printf(b,
               "#declare TSTI = 0;\n"
               "#while (TSTI < TSTN)\n"
@@ -1067,13 +1111,13 @@ static void test_conformance_presets_unfolded(void **state)
     for (i = 0; i < np; i++) {
         char *inc = emit_text(progs[i], "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
         assert_true(ta_prog_uses_time(progs[i]));
-        assert_non_null(strstr(inc, "#ifndef (ntime) #declare ntime = 0; #end"));
+        assert_non_null(strstr(inc, "#ifdef (ntime) ta__at(ntime, 8) #else ta__at(0, 8) #end"));
         free(inc);
     }
     points_make(&pt, 40, 0x0f01du, 1.5);
     memset(&st, 0, sizeof(st));
     run_conformance("presets, unfolded", units, nu, &pt, 0, NULL, &st, 1);
-    report("exact, every preset unfolded (ntime declared before the include)", &st);
+    report("exact, every preset unfolded (through the macro, at its argument's time)", &st);
     assert_int_equal(st.n, 4 * pt.n * nu);
     assert_int_equal(st.bad, 0);
     assert_int_equal(st.differ, 0);
@@ -1230,8 +1274,8 @@ static void test_pigment_exact(void **state)
     inc = emit_text(q, "gr", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
     tb_puts(&scene, inc);
     free(inc);
-    tb_puts(&scene, "#declare TSTPF = function { pigment { pg_pigment } }\n"
-                    "#declare TSTGF = function { pigment { gr_pigment } }\n");
+    tb_puts(&scene, "#declare TSTPF = function { pigment { pg_pigment(0) } }\n"
+                    "#declare TSTGF = function { pigment { gr_pigment(0) } }\n");
     for (i = 0; i < nv; i++)
         for (j = 0; j < nv; j++)
             tb_printf(&scene,
@@ -1287,12 +1331,12 @@ static void check_safe(const char *t, int native)
 {
     static const char *const banned[] = {
         "#fopen", "#read", "#write", "#fclose", "#system", "file_exists", "image_map",
-        "density_file", "load_file", "save_file", "height_field", "ttf", "Command", "#macro",
-        "#undef", "#local", "#render", "#statistics", "#warning", "#error", "#debug",
+        "density_file", "load_file", "save_file", "height_field", "ttf", "Command",
+        "#render", "#statistics", "#warning", "#debug",
     };
     const char *s;
     size_t i;
-    int includes = 0;
+    int includes = 0, errors = 0;
     for (i = 0; i < sizeof(banned) / sizeof(banned[0]); i++) {
         if (strstr(t, banned[i]))
             print_error("forbidden '%s' in output\n", banned[i]);
@@ -1300,7 +1344,9 @@ static void check_safe(const char *t, int native)
     }
     for (s = strchr(t, '#'); s; s = strchr(s + 1, '#')) {
         static const char *const ok[] = { "#declare ", "#ifndef (", "#if (", "#end",
-                                          "#version 3.7;", "#include \"functions.inc\"\n" };
+                                          "#version 3.7;", "#include \"functions.inc\"\n",
+                                          "#local ", "#macro ", "#switch (", "#case (",
+                                          "#break", "#else", "#ifdef (", "#error \"", "#undef " };
         int good = 0;
         for (i = 0; i < sizeof(ok) / sizeof(ok[0]); i++)
             if (!strncmp(s, ok[i], strlen(ok[i])))
@@ -1310,14 +1356,18 @@ static void check_safe(const char *t, int native)
         assert_true(good);
         if (!strncmp(s, "#include", 8))
             includes++;
+        if (!strncmp(s, "#error", 6))
+            errors++;
     }
     assert_int_equal(includes, native ? 1 : 0);
-    /* quotes only around functions.inc: no other file name */
+    assert_true(errors <= 1);
+    /* quotes only around functions.inc and the one #error message: no
+     * other file name */
     {
         int quotes = 0;
         for (s = strchr(t, '"'); s; s = strchr(s + 1, '"'))
             quotes++;
-        assert_int_equal(quotes, 2 * includes);
+        assert_int_equal(quotes, 2 * includes + 2 * errors);
     }
 }
 
@@ -1326,47 +1376,80 @@ static int ident_char(char c)
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 
-/* Every #declare'd identifier and every function parameter (but x, y, z)
- * starts with the prefix and an underscore, and is at most 40 characters. */
+/* Every #declare'd, #local and #macro identifier and every function or
+ * macro parameter (but x, y, z) starts with the prefix and an underscore,
+ * and is at most 40 characters; the only ones without the internal infix
+ * PREFIX__ are the public names of the header and the exposed parameters
+ * (declared as defaults, #ifndef (ID) #declare ID). */
 static void check_prefix(const char *t, const char *prefix)
 {
-    size_t pl = strlen(prefix);
+    static const char *const pub[] = { "value", "r", "g", "b", "pigment", "normal",
+                                       "transmit", "density", "function" };
+    static const char *const kw[] = { "#declare ", "#local ", "#macro " };
+    size_t pl = strlen(prefix), k, i;
     const char *s;
     size_t ndecl = 0;
-    for (s = strstr(t, "#declare "); s; s = strstr(s + 1, "#declare ")) {
-        const char *id = s + 9, *e = id;
-        while (ident_char(*e))
-            e++;
-        assert_true(e - id <= 40);
-        if (e - id == 5 && !strncmp(id, "ntime", 5))
-            continue;
-        if (!(strncmp(id, prefix, pl) == 0 && id[pl] == '_'))
-            print_error("identifier %.*s without prefix %s\n", (int)(e - id), id, prefix);
-        assert_true(strncmp(id, prefix, pl) == 0 && id[pl] == '_');
-        ndecl++;
-    }
-    assert_true(ndecl >= 6);
-    for (s = strstr(t, "function("); s; s = strstr(s + 1, "function(")) {
-        const char *q = s + 9, *ls = s;
-        while (ls > t && ls[-1] != '\n')
-            ls--;
-        if (!strncmp(ls, "//", 2))
-            continue; /* a comment */
-        while (*q && *q != ')') {
-            const char *e;
-            while (*q == ' ' || *q == ',')
-                q++;
-            e = q;
+    for (k = 0; k < 3; k++)
+        for (s = strstr(t, kw[k]); s; s = strstr(s + 1, kw[k])) {
+            const char *id = s + strlen(kw[k]), *e = id, *ls = s;
+            int ok;
+            char guard[64];
+            while (ls > t && ls[-1] != '\n')
+                ls--;
+            if (!strncmp(ls, "//", 2))
+                continue; /* the header's examples */
             while (ident_char(*e))
                 e++;
-            assert_true(e > q);
-            if (!(e - q == 1 && (*q == 'x' || *q == 'y' || *q == 'z'))) {
-                assert_true(strncmp(q, prefix, pl) == 0 && q[pl] == '_');
-                assert_true(e - q <= 40);
-            }
-            q = e;
+            assert_true(e - id <= 40);
+            if (e - id == 5 && !strncmp(id, "ntime", 5))
+                continue;
+            if (!(strncmp(id, prefix, pl) == 0 && id[pl] == '_'))
+                print_error("identifier %.*s without prefix %s\n", (int)(e - id), id, prefix);
+            assert_true(strncmp(id, prefix, pl) == 0 && id[pl] == '_');
+            ok = id[pl + 1] == '_';
+            for (i = 0; !ok && i < sizeof(pub) / sizeof(pub[0]); i++)
+                ok = (size_t)(e - id) == pl + 1 + strlen(pub[i]) &&
+                     !strncmp(id + pl + 1, pub[i], strlen(pub[i]));
+            snprintf(guard, sizeof(guard), "#ifndef (%.*s) #declare", (int)(e - id), id);
+            if (!ok && strstr(t, guard))
+                ok = 1; /* an exposed parameter */
+            if (!ok)
+                print_error("public identifier %.*s is not in the header's list\n",
+                            (int)(e - id), id);
+            assert_true(ok);
+            ndecl++;
         }
-    }
+    assert_true(ndecl >= 6);
+    for (k = 0; k < 2; k++)
+        for (s = strstr(t, k ? "#macro " : "function("); s;
+             s = strstr(s + 1, k ? "#macro " : "function(")) {
+            const char *q = s + 9, *ls = s;
+            while (ls > t && ls[-1] != '\n')
+                ls--;
+            if (!strncmp(ls, "//", 2))
+                continue; /* a comment */
+            if (k) {
+                q = strchr(s, '(');
+                assert_non_null(q);
+                q++;
+            }
+            while (*q && *q != ')') {
+                const char *e;
+                while (*q == ' ' || *q == ',')
+                    q++;
+                e = q;
+                while (ident_char(*e))
+                    e++;
+                assert_true(e > q);
+                if (!(e - q == 1 && (*q == 'x' || *q == 'y' || *q == 'z'))) {
+                    if (!(strncmp(q, prefix, pl) == 0 && q[pl] == '_' && q[pl + 1] == '_'))
+                        print_error("parameter %.*s without %s__\n", (int)(e - q), q, prefix);
+                    assert_true(strncmp(q, prefix, pl) == 0 && q[pl] == '_' && q[pl + 1] == '_');
+                    assert_true(e - q <= 40);
+                }
+                q = e;
+            }
+        }
 }
 
 static void test_structure(void **state)
@@ -1392,20 +1475,28 @@ static void test_structure(void **state)
                     assert_string_equal(a, b);
                     if (pp != TA_PART_INI) {
                         int native_inc = strstr(a, "f_noise_generator(") != NULL;
+                        char *code = code_only(a), want[96];
                         if (mode == TA_EMIT_EXACT)
                             assert_false(native_inc);
                         check_safe(a, native_inc);
                         check_prefix(a, pre);
                         if (!uses_time) {
-                            assert_null(strstr(a, "ntime"));
-                            assert_null(strstr(a, "clock"));
+                            assert_null(strstr(code, "ntime"));
+                            assert_null(strstr(code, "clock"));
                         } else if (clock) {
-                            assert_null(strstr(a, "ntime"));
-                            assert_non_null(strstr(a, "clock"));
+                            assert_null(strstr(code, "ntime"));
+                            assert_non_null(strstr(code, "clock"));
                         } else {
-                            assert_non_null(strstr(a, "#ifndef (ntime) #declare ntime = 0; #end"));
-                            assert_null(strstr(a, "clock"));
+                            /* the file's own functions at the time of the #include */
+                            snprintf(want, sizeof(want),
+                                     "#ifdef (ntime) %s__at(ntime, 8) #else %s__at(0, 8) #end", pre,
+                                     pre);
+                            assert_non_null(strstr(code, want));
+                            if (pp == TA_PART_MAIN)
+                                assert_non_null(strstr(code, "#ifndef (ntime) #declare ntime = 0; #end"));
+                            assert_null(strstr(code, "clock"));
                         }
+                        free(code);
                         if (pp == TA_PART_MAIN) {
                             assert_true(!strncmp(a, "//", 2));
                             assert_non_null(strstr(a, "#version 3.7;"));
@@ -1422,8 +1513,10 @@ static void test_structure(void **state)
         for (clock = 0; clock < 2; clock++) {
             char *a = emit_text(f, "ta", TA_PART_INCLUDE, TA_EMIT_EXACT, clock, 0);
             char *m = emit_text(f, "ta", TA_PART_MAIN, TA_EMIT_EXACT, clock, 1);
-            assert_null(strstr(a, "ntime"));
-            assert_null(strstr(a, "clock"));
+            char *code = code_only(a);
+            assert_null(strstr(code, "ntime"));
+            assert_null(strstr(code, "clock"));
+            free(code);
             /* the snippet is the include text */
             assert_string_equal(a, m);
             free(a);
@@ -1573,11 +1666,11 @@ static void test_two_prefixes(void **state)
             "camera { orthographic location <0, 0, 5> direction <0, 0, -1> right <2, 0, 0>"
             " up <0, 2, 0> }\n"
             "light_source { <0, 0, 10> rgb 1 }\n"
-            "box { <-1, -1, 0>, <0, 1, 0.1> texture { pigment { first_pigment }"
-            " normal { first_normal } finish { ambient 1 diffuse 0 } } }\n"
-            "box { <0, -1, 0>, <1, 0, 0.1> texture { pigment { second_pigment }"
-            " normal { second_normal } } }\n"
-            "box { <0, 0, 0>, <1, 1, 0.1> texture { pigment { third_pigment } } }\n");
+            "box { <-1, -1, 0>, <0, 1, 0.1> texture { pigment { first_pigment(0.5) }"
+            " normal { first_normal(0.5) } finish { ambient 1 diffuse 0 } } }\n"
+            "box { <0, -1, 0>, <1, 0, 0.1> texture { pigment { second_pigment(0.5) }"
+            " normal { second_normal(0.5) } } }\n"
+            "box { <0, 0, 0>, <1, 1, 0.1> texture { pigment { third_pigment(0.5) } } }\n");
     sb_open(&sb);
     sb_write(&sb, "two.pov", scene.d, scene.n);
     args[0] = "+Itwo.pov";
@@ -1884,8 +1977,8 @@ enum { CM_MAX = 256 };
  * none. */
 static size_t cmap_parse(const char *t, double *pos, double (*col)[3])
 {
-    const char *s = strstr(t, "#declare ta_pigment = pigment {\n"
-                              "  function { max(0, min(1, ta_value(x, y, z))) }\n"
+    const char *s = strstr(t, "#case (0)\n"
+                              "  function { max(0, min(1, ta__value(x, y, z))) }\n"
                               "  color_map {\n");
     size_t n = 0;
     if (!s)
@@ -1899,7 +1992,7 @@ static size_t cmap_parse(const char *t, double *pos, double (*col)[3])
         n++;
         s = strchr(s, '\n') + 1;
     }
-    assert_true(!strncmp(s, "  }\n}\n", 6));
+    assert_true(!strncmp(s, "  }\n#break\n", 10));
     return n;
 }
 
@@ -1965,8 +2058,8 @@ static void test_colormap_text(void **state)
             b = emit_opts(f, "scene", TA_EMIT_EXACT, "color-map");
             assert_string_equal(a, b);
             check_safe(a, 0);
-            assert_non_null(strstr(a, "#declare ta_normal = normal { function { max(0, min(1, "
-                                      "ta_value(x, y, z))) } }"));
+            assert_non_null(strstr(a, "#case (1)\n  function { max(0, min(1, "
+                                      "ta__value(x, y, z))) }\n#break"));
             n = cmap_parse(a, pos, col);
             assert_true(n >= 2 && n <= CM_MAX);
             assert_true(pos[0] == 0 && pos[n - 1] == 1);
@@ -1999,7 +2092,7 @@ static void test_colormap_text(void **state)
             if (st.color_map < 0) {
                 assert_int_equal(cmap_parse(inc, pos, col), 0);
                 assert_non_null(strstr(inc, "// color-map: the colour is not one colour spline"));
-                assert_non_null(strstr(inc, "  average\n"));
+                assert_non_null(strstr(inc, "#case (0)\n  average\n"));
                 fallbacks++;
             } else {
                 assert_true(cmap_parse(inc, pos, col) >= 2);
@@ -2021,7 +2114,7 @@ static void test_colormap_text(void **state)
         if (st.color_map < 0) {
             a = emit_opts(q, "scene", TA_EMIT_EXACT, "color-map");
             assert_non_null(strstr(a, "// color-map: the colour is not one colour spline"));
-            assert_non_null(strstr(a, "ta_r(x, y, z)"));
+            assert_non_null(strstr(a, "ta__r(x, y, z)"));
             free(a);
         }
         ta_prog_destroy(&q);
@@ -2037,14 +2130,14 @@ static void test_colormap_text(void **state)
         a = emit_opts(q, "include", TA_EMIT_EXACT, "color-map");
         assert_non_null(strstr(a, "// color-map: the colour is not one colour spline"));
         assert_non_null(strstr(a, "  average\n"));
-        assert_non_null(strstr(a, "#declare ta_normal = normal { function { max(0, min(1, "
-                                  "ta_value(x, y, z))) } }"));
+        assert_non_null(strstr(a, "#case (1)\n  function { max(0, min(1, "
+                                  "ta__value(x, y, z))) }\n#break"));
         free(a);
         /* without the option: no colour map, the normal clamped all the same */
         a = emit_opts(q, "include", TA_EMIT_EXACT, "");
         assert_null(strstr(a, "color-map"));
-        assert_non_null(strstr(a, "#declare ta_normal = normal { function { max(0, min(1, "
-                                  "ta_value(x, y, z))) } }"));
+        assert_non_null(strstr(a, "#case (1)\n  function { max(0, min(1, "
+                                  "ta__value(x, y, z))) }\n#break"));
         free(a);
         ta_prog_destroy(&q);
     }
@@ -2070,15 +2163,16 @@ static void test_normal_clamp(void **state)
     prog_finish(p, ta_ir_op3(&p->ir, TA_OP_VEC, X, X, X), X);
     inc = emit_text(p, "nm", TA_PART_INCLUDE, TA_EMIT_EXACT, 0, 0);
     /* the normal's function body, as a function of its own */
-    fn = strstr(inc, "#declare nm_normal = normal { function { ");
+    fn = strstr(inc, "#case (1)\n  function { ");
     assert_non_null(fn);
-    fn += strlen("#declare nm_normal = normal { function { ");
-    e = strstr(fn, " } }\n");
+    fn += strlen("#case (1)\n  function { ");
+    e = strstr(fn, " }\n#break\n");
     assert_non_null(e);
     memset(&scene, 0, sizeof(scene));
     tb_puts(&scene, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
     tb_puts(&scene, inc);
-    tb_printf(&scene, "#declare TSTN = function(x, y, z) { %.*s }\n", (int)(e - fn), fn);
+    tb_printf(&scene, "#declare nm__value = function(x, y, z) { nm_value(x, y, z) }\n"
+                      "#declare TSTN = function(x, y, z) { %.*s }\n", (int)(e - fn), fn);
     for (i = 0; i < nv; i++)
         tb_printf(&scene, "#debug concat(str(TSTN(%.17g, 0, 0), 0, 20), \"\\n\")\n", vals[i]);
     sb_open(&sb);
