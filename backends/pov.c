@@ -302,6 +302,110 @@ static int emit_ini(struct pov *P, struct ta_buf *b)
     return 0;
 }
 
+/* ------------------------------------------------------------------------
+ * Wrapping: a chain stage is one expression, up to about 1,900 characters
+ * on a line. SDL reads any white space between tokens alike, so a long
+ * line is broken after a ',' or a '(' (neither is ever inside a number or
+ * a name), the continuation indented four more columns; a long comment is
+ * broken at spaces into comment lines; lines with a string are left as
+ * they are (the generator keeps them short). A stretch with no such place
+ * stays long.
+ */
+static void wrap_line(struct ta_buf *o, const char *s, size_t n)
+{
+    size_t ind = 0, start, first = 1;
+    while (ind < n && s[ind] == ' ')
+        ind++;
+    start = 0;
+    while (n - start > (first ? POV_WRAP : POV_WRAP - ind - 4)) {
+        size_t lim = start + (first ? POV_WRAP : POV_WRAP - ind - 4), i, cut = 0, paren = 0;
+        /* the last ',' that fits, else the last '(', else the first place */
+        for (i = start + 1; i < n && i <= lim; i++) {
+            if (s[i - 1] == ',')
+                cut = i;
+            else if (s[i - 1] == '(')
+                paren = i;
+        }
+        if (!cut)
+            cut = paren;
+        for (i = lim + 1; !cut && i < n; i++)
+            if (s[i - 1] == ',' || s[i - 1] == '(')
+                cut = i;
+        if (!cut || cut >= n)
+            break;
+        if (!first)
+            ta_buf_printf(o, "%*s", (int)(ind + 4), "");
+        ta_buf_printf(o, "%.*s\n", (int)(cut - start), s + start);
+        start = cut;
+        while (start < n && s[start] == ' ')
+            start++;
+        first = 0;
+    }
+    if (!first)
+        ta_buf_printf(o, "%*s", (int)(ind + 4), "");
+    ta_buf_printf(o, "%.*s", (int)(n - start), s + start);
+}
+
+/* A long comment line: broken at spaces, each piece a comment. */
+static void wrap_comment(struct ta_buf *o, const char *s, size_t n, size_t k)
+{
+    size_t start = k + 2, first = 1;
+    while (start < n && s[start] == ' ')
+        start++;
+    while (start < n) {
+        size_t room = POV_WRAP - k - 3, cut = n, i;
+        if (n - start > room) {
+            for (cut = 0, i = start + room; i > start; i--)
+                if (s[i] == ' ') {
+                    cut = i;
+                    break;
+                }
+            if (!cut)
+                cut = n;
+        }
+        ta_buf_printf(o, "%s%*s// %.*s", first ? "" : "\n", (int)k, "", (int)(cut - start),
+                      s + start);
+        start = cut;
+        while (start < n && s[start] == ' ')
+            start++;
+        first = 0;
+    }
+}
+
+void pov_wrap(struct ta_buf *b, size_t from)
+{
+    struct ta_buf o;
+    const char *s, *end;
+    if (b->failed || !b->data || b->len <= from)
+        return;
+    ta_buf_init(&o);
+    s = b->data + from;
+    end = b->data + b->len;
+    while (s < end) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        size_t n = e ? (size_t)(e - s) : (size_t)(end - s), k = 0;
+        while (k < n && s[k] == ' ')
+            k++;
+        if (n <= POV_WRAP || memchr(s, '"', n))
+            ta_buf_printf(&o, "%.*s", (int)n, s);
+        else if (n - k >= 2 && s[k] == '/' && s[k + 1] == '/')
+            wrap_comment(&o, s, n, k);
+        else
+            wrap_line(&o, s, n);
+        if (e)
+            ta_buf_puts(&o, "\n");
+        s = e ? e + 1 : end;
+    }
+    if (o.failed) {
+        b->failed = o.failed;
+        ta_buf_free(&o);
+        return;
+    }
+    b->len = from;
+    ta_buf_append(b, &o);
+    ta_buf_free(&o);
+}
+
 /* The parts, in the order of pov_parts[]. */
 enum { PART_SCENE, PART_INCLUDE, PART_ANIMATION, PART_INI };
 
@@ -327,10 +431,12 @@ static int emit_pov(const struct ta_emit_req *rq, struct ta_buf *b)
     if (rq->part == PART_INI)
         return emit_ini(&P, b);
     if (pov_prepare(&P) == 0) {
+        size_t from = b->len;
         if (rq->part == PART_INCLUDE)
             pov_include(&P, b);
         else
             emit_main(&P, b);
+        pov_wrap(b, from);
     }
     r = P.failed;
     ta_xprog_free(&P.x);

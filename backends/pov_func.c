@@ -631,12 +631,12 @@ static void pov_header(struct pov *P, struct ta_buf *b)
     const char *pre = P->names->prefix;
     const struct ta_view *v = &P->p->settings.view;
     const struct ta_camera *cam = &P->p->settings.camera;
-    ta_buf_printf(b,
-                  "// texanim: a texture for POV-Ray 3.7 (%s noise)%s",
-                  P->native ? "native" : "exact", P->p->time_folded ? ", time folded: t = " : "\n");
+    ta_buf_printf(b, "// texanim: a texture for POV-Ray 3.7 (%s noise)\n",
+                  P->native ? "native" : "exact");
     if (P->p->time_folded) {
+        ta_buf_puts(b, "// time folded: the frame at t = ");
         ta_buf_num(b, P->p->folded_ntime);
-        ta_buf_puts(b, " always\n");
+        ta_buf_puts(b, " whatever T is\n");
     }
     if (P->native)
         ta_buf_puts(b, "// native mode: POV-Ray's noise; values differ from texanim's reference\n");
@@ -658,38 +658,39 @@ static void pov_header(struct pov *P, struct ta_buf *b)
         ta_buf_puts(b, "] at z = ");
         ta_buf_num(b, v->z);
     }
-    ta_buf_puts(b, ",\n// in the object's coordinates (scale or translate the texture to fit).\n");
+    ta_buf_puts(b, ", in the\n// object's coordinates (scale or translate the texture to fit it).\n");
     ta_buf_printf(b,
-                  "// Public identifiers (all others begin with %s__; T is the animation's\n"
-                  "// ntime, 0 to 1, read when the macro is called):\n"
-                  "//   %s_pigment(T)      macro, a pigment: pigment { %s_pigment(0.5) }\n"
-                  "//   %s_transmit(T)     macro, the same colour with transmit 1 - value, to put\n"
-                  "//                       it over other objects (fire): pigment { %s_transmit(0.5) }\n"
-                  "//   %s_normal(T)       macro, the value as bumps: normal { %s_normal(0.5) 0.5 }\n"
-                  "//   %s_density(T)      macro, the colour as a media density (below)\n"
-                  "//   %s_function(T, C)  macro, a function(x, y, z) of the value (C = 0) or of\n"
-                  "//                       the red, green, blue channel (C = 1, 2, 3), unclamped:\n"
-                  "//                       #declare F = %s_function(0.5, 0);\n"
-                  "//   %s_value(x, y, z), %s_r, %s_g, %s_b (x, y, z): those functions at the\n"
-                  "//                       time when the file is included: %s\n"
-                  "//   %s__inc            defined once the file is included (it can be included\n"
-                  "//                       twice)\n",
-                  pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre,
+                  "// Public identifiers (all others begin with %s__). T is the animation's\n"
+                  "// time ntime, 0 to 1; the macros read it when they are called.\n"
+                  "//   %s_pigment(T): macro, the colour as a pigment:\n"
+                  "//       pigment { %s_pigment(0.5) }\n"
+                  "//   %s_transmit(T): macro, the colour with transmit 1 - value, to lay it\n"
+                  "//       over other objects (fire): pigment { %s_transmit(0.5) }\n"
+                  "//   %s_normal(T): macro, the value as bumps:\n"
+                  "//       normal { %s_normal(0.5) 0.5 }\n"
+                  "//   %s_density(T): macro, the colour as a media density:\n"
+                  "//       interior { media { emission 1 density { %s_density(0.5) } } }\n"
+                  "//       in a hollow object with pigment { rgbt 1 }\n"
+                  "//   %s_function(T, C): macro, a function(x, y, z) of the value (C = 0) or\n"
+                  "//       of the red, green or blue channel (C = 1, 2, 3), unclamped:\n"
+                  "//       #declare F = %s_function(0.5, 0);\n"
+                  "//   %s_value(x, y, z), %s_r(x, y, z),\n"
+                  "//   %s_g(x, y, z), %s_b(x, y, z): those functions at the time when the\n"
+                  "//       file is included: %s\n"
+                  "//   %s__inc: declared by the file, which may be included more than once\n",
+                  pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre,
                   !pov_uses_time(P) ? "any (the texture does not change)"
                   : P->clock ? "clock"
-                             : "ntime if declared, else 0", pre);
+                             : "ntime if declared by then, else 0 (the\n"
+                               "//       only names for which that order matters)",
+                  pre);
     ta_buf_printf(b,
-                  "// Only %s_value and %s_r/_g/_b depend on where ntime is declared; the macros\n"
-                  "// take the time as their argument, so one include serves any number of\n"
-                  "// objects at any times.\n"
                   "// Media: density { %s_pigment(T) } fails (a density is not a pigment); use\n"
-                  "//   interior { media { emission 1 density { %s_density(0.5) } } }\n"
-                  "// or a density of the value under a colour map of one's own:\n"
+                  "// %s_density(T) or the value under a colour map of one's own:\n"
                   "//   #declare F = %s_function(0.5, 0);\n"
-                  "//   interior { media { emission 1 density { function { max(0, min(1,\n"
-                  "//     F(x, y, z))) } color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } } } }\n"
-                  "// in a hollow object with pigment { rgbt 1 }.\n",
-                  pre, pre, pre, pre, pre);
+                  "//   ... density { function { max(0, min(1, F(x, y, z))) }\n"
+                  "//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }\n",
+                  pre, pre, pre);
     if (P->p->nparams)
         ta_buf_puts(b, "// Exposed parameters: #declare one (before calling a macro) to change it.\n");
     ta_emit_param_lines(P->p, pre, "// ", b);

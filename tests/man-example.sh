@@ -13,7 +13,7 @@ cc -std=c99 -Wall -Wextra -Werror -I"$inc" "$dir/example.c" -o "$dir/example" \
 "$dir/example" > "$dir/out.txt"
 head -1 "$dir/out.txt"
 grep -q '^value 0\.[0-9]* colour' "$dir/out.txt" || { echo "unexpected output"; exit 1; }
-grep -q '#declare planet_pigment' "$dir/out.txt" || { echo "no POV-Ray pigment"; cat "$dir/out.txt" | head; exit 1; }
+grep -q '#macro planet_pigment(' "$dir/out.txt" || { echo "no POV-Ray pigment"; cat "$dir/out.txt" | head; exit 1; }
 # The example sets a palette: the colour is not the default grey ramp.
 awk '/^value/ { exit !($4 != $5 || $5 != $6) }' "$dir/out.txt" ||
     { echo "the example's colour is grey (r = g = b): no palette"; exit 1; }

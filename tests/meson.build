@@ -264,3 +264,20 @@ test('subproject', find_program('subproject.sh'),
   suite: 'build',
   is_parallel: false,
   timeout: 300)
+
+# POV-Ray includes used in one's own scenes (tests/povinc.sh): two presets'
+# includes with their default prefixes in one scene, one include twice,
+# media densities, the transmit pigment over a checker, and
+# docs/pov-two-times.pov (two spheres from one include at two times) equal
+# to includes folded at those times. Skipped without povray.
+test('povinc', find_program('povinc.sh'),
+  args: [texanim_exe],
+  suite: 'render',
+  timeout: 600)
+
+# The default prefix and file names of `texanim emit` from the scene's or
+# preset's name, long names cut and hashed (tests/emit-names.sh).
+test('emit names', find_program('emit-names.sh'),
+  args: [texanim_exe],
+  suite: 'cli',
+  timeout: 300)

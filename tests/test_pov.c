@@ -1435,7 +1435,7 @@ static void check_prefix(const char *t, const char *prefix)
             }
             while (*q && *q != ')') {
                 const char *e;
-                while (*q == ' ' || *q == ',')
+                while (*q == ' ' || *q == ',' || *q == '\n')
                     q++;
                 e = q;
                 while (ident_char(*e))
@@ -2143,6 +2143,62 @@ static void test_colormap_text(void **state)
     }
 }
 
+/* No emitted line is longer than 120 columns: every preset, unfolded and
+ * folded, in both modes, with every option, in the scene, include and
+ * animation parts, with a prefix of the longest length (16). The long
+ * chain stages are wrapped (backends/pov.c); the header's lines are short
+ * for any prefix. */
+static void test_line_width(void **state)
+{
+    static const char *const opts[] = { "", "native-splines", "color-map",
+                                         "native-splines,color-map" };
+    static const char *const parts[] = { "scene", "include", "animation" };
+    struct ta_error err;
+    size_t i, o, q, worst = 0, checked = 0;
+    int mode, fold;
+    (void)state;
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        ta_prog *p = NULL, *f = NULL;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        assert_int_equal(ta_prog_fold(&f, p, 0.4, &err), 0);
+        for (fold = 0; fold < 2; fold++)
+            for (mode = 0; mode < 2; mode++)
+                for (o = 0; o < sizeof(opts) / sizeof(opts[0]); o++)
+                    for (q = 0; q < sizeof(parts) / sizeof(parts[0]); q++) {
+                        struct ta_emit_params ep;
+                        struct ta_text t;
+                        const char *l;
+                        ta_emit_params_default(&ep);
+                        ep.backend = "pov";
+                        ep.prefix = "Abcdefghij_k1m2n";
+                        ep.part = parts[q];
+                        ep.mode = (enum ta_emit_mode)mode;
+                        ep.options = opts[o];
+                        assert_int_equal(ta_emit(fold ? f : p, &ep, &t, &err), 0);
+                        for (l = t.data; *l;) {
+                            const char *e = strchr(l, '\n');
+                            size_t n = e ? (size_t)(e - l) : strlen(l);
+                            if (n > worst)
+                                worst = n;
+                            if (n > 120)
+                                print_error("%s %s %s %s: a line of %zu characters: %.60s...\n",
+                                            ta_preset_name(i), parts[q], mode ? "native" : "exact",
+                                            opts[o], n, l);
+                            assert_true(n <= 120);
+                            l = e ? e + 1 : l + n;
+                        }
+                        checked++;
+                        ta_text_free(&t);
+                    }
+        ta_prog_destroy(&f);
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
+    print_message("line width: %zu outputs, longest line %zu characters\n", checked, worst);
+}
+
 /* The normal pattern's function, evaluated in POV-Ray where the texture
  * value leaves [0,1]: it is the value clamped to [0,1] (a function pattern
  * wraps what is outside, which drew false cliffs). */
@@ -2285,6 +2341,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_colormap_text),
         cmocka_unit_test(test_default_names),
         cmocka_unit_test(test_basename_message),
+        cmocka_unit_test(test_line_width),
     };
     const struct CMUnitTest povray_tests[] = {
         cmocka_unit_test(test_readback_exact),

@@ -101,7 +101,7 @@ TA_API const struct ta_emit_option_info *ta_emitter_option(const char *name, siz
  * "ta"), and a trailing '_' when NAME has no '_' of its own (so it never
  * meets a generated name). The same in every backend: a GLSL uniform, an
  * OSL or RSL shader parameter, a POV-Ray #declare that a scene may set
- * before the #include. Returns 0, TA_ERR_INVAL (NULL arguments, index past
+ * before the #include (or before calling its macros). Returns 0, TA_ERR_INVAL (NULL arguments, index past
  * the end, a malformed prefix) or TA_ERR_RANGE (size too small). */
 TA_API int ta_emit_param_ident(const ta_prog *p, const struct ta_emit_params *ep, size_t index,
                                char *buf, size_t size);

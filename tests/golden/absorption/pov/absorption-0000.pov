@@ -3,140 +3,379 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with absorption_t__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   absorption_t_pigment(T): macro, the colour as a pigment:
+//       pigment { absorption_t_pigment(0.5) }
+//   absorption_t_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { absorption_t_transmit(0.5) }
+//   absorption_t_normal(T): macro, the value as bumps:
+//       normal { absorption_t_normal(0.5) 0.5 }
+//   absorption_t_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { absorption_t_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   absorption_t_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = absorption_t_function(0.5, 0);
+//   absorption_t_value(x, y, z), absorption_t_r(x, y, z),
+//   absorption_t_g(x, y, z), absorption_t_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   absorption_t__inc: declared by the file, which may be included more than once
+// Media: density { absorption_t_pigment(T) } fails (a density is not a pigment); use
+// absorption_t_density(T) or the value under a colour map of one's own:
+//   #declare F = absorption_t_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (absorption_t__inc)
+#declare absorption_t__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare absorption_t__c71 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
+  (0.96*(absorption_t__a1+(absorption_t__a2*(absorption_t__a3-absorption_t__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare absorption_t__c70 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6) {
+  absorption_t__c71((absorption_t__a2+(absorption_t__a3*(absorption_t__a4-absorption_t__a2))),
+  (((absorption_t__a1*absorption_t__a1)*absorption_t__a1)*((absorption_t__a1*((absorption_t__a1*6)-15))+10)),
+  (absorption_t__a5+(absorption_t__a3*(absorption_t__a6-absorption_t__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare absorption_t__c69 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6, absorption_t__a7, absorption_t__a8, absorption_t__a9, absorption_t__a10,
+    absorption_t__a11) {
+  absorption_t__c70(absorption_t__a2,
+  (absorption_t__a3+(absorption_t__a4*(absorption_t__a5-absorption_t__a3))),
+  (((absorption_t__a1*absorption_t__a1)*absorption_t__a1)*((absorption_t__a1*((absorption_t__a1*6)-15))+10)),
+  (absorption_t__a6+(absorption_t__a4*(absorption_t__a7-absorption_t__a6))),
+  (absorption_t__a8+(absorption_t__a4*(absorption_t__a9-absorption_t__a8))),
+  (absorption_t__a10+(absorption_t__a4*(absorption_t__a11-absorption_t__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare absorption_t__c68 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6, absorption_t__a7, absorption_t__a8, absorption_t__a9, absorption_t__a10,
+    absorption_t__a11) {
+  absorption_t__c69(absorption_t__a3,
+  absorption_t__a4,
+  select((absorption_t__a1-7),select((absorption_t__a1-3),select((absorption_t__a1-1),
+      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3),(absorption_t__a2-absorption_t__a3)),
+      ((-absorption_t__a2)-absorption_t__a3),select((absorption_t__a1-5),(absorption_t__a2+absorption_t__a4),
+      ((-absorption_t__a2)+absorption_t__a4),(absorption_t__a2-absorption_t__a4))),
+      ((-absorption_t__a2)-absorption_t__a4),select((absorption_t__a1-11),select((absorption_t__a1-9),
+      (absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4),(absorption_t__a3-absorption_t__a4)),
+      ((-absorption_t__a3)-absorption_t__a4),select((absorption_t__a1-13),(absorption_t__a2+absorption_t__a3),
+      ((-absorption_t__a3)+absorption_t__a4),select((absorption_t__a1-15),((-absorption_t__a2)+absorption_t__a3),
+      ((-absorption_t__a3)-absorption_t__a4))))),
+  (((absorption_t__a2*absorption_t__a2)*absorption_t__a2)*((absorption_t__a2*((absorption_t__a2*6)-15))+10)),
+  select((absorption_t__a5-7),select((absorption_t__a5-3),select((absorption_t__a5-1),
+      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3),
+      ((absorption_t__a2-1)-absorption_t__a3)),((-(absorption_t__a2-1))-absorption_t__a3),select((absorption_t__a5-5),
+      ((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4),
+      ((absorption_t__a2-1)-absorption_t__a4))),((-(absorption_t__a2-1))-absorption_t__a4),select((absorption_t__a5-11),
+      select((absorption_t__a5-9),(absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4),
+      (absorption_t__a3-absorption_t__a4)),((-absorption_t__a3)-absorption_t__a4),select((absorption_t__a5-13),
+      ((absorption_t__a2-1)+absorption_t__a3),((-absorption_t__a3)+absorption_t__a4),select((absorption_t__a5-15),
+      ((-(absorption_t__a2-1))+absorption_t__a3),((-absorption_t__a3)-absorption_t__a4))))),
+  select((absorption_t__a6-7),select((absorption_t__a6-3),select((absorption_t__a6-1),
+      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1)),
+      (absorption_t__a2-(absorption_t__a3-1))),((-absorption_t__a2)-(absorption_t__a3-1)),select((absorption_t__a6-5),
+      (absorption_t__a2+absorption_t__a4),((-absorption_t__a2)+absorption_t__a4),(absorption_t__a2-absorption_t__a4))),
+      ((-absorption_t__a2)-absorption_t__a4),select((absorption_t__a6-11),select((absorption_t__a6-9),
+      ((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4),
+      ((absorption_t__a3-1)-absorption_t__a4)),((-(absorption_t__a3-1))-absorption_t__a4),select((absorption_t__a6-13),
+      (absorption_t__a2+(absorption_t__a3-1)),((-(absorption_t__a3-1))+absorption_t__a4),select((absorption_t__a6-15),
+      ((-absorption_t__a2)+(absorption_t__a3-1)),((-(absorption_t__a3-1))-absorption_t__a4))))),
+  select((absorption_t__a7-7),select((absorption_t__a7-3),select((absorption_t__a7-1),
+      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1)),
+      ((absorption_t__a2-1)-(absorption_t__a3-1))),((-(absorption_t__a2-1))-(absorption_t__a3-1)),
+      select((absorption_t__a7-5),((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4),
+      ((absorption_t__a2-1)-absorption_t__a4))),((-(absorption_t__a2-1))-absorption_t__a4),select((absorption_t__a7-11),
+      select((absorption_t__a7-9),((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4),
+      ((absorption_t__a3-1)-absorption_t__a4)),((-(absorption_t__a3-1))-absorption_t__a4),select((absorption_t__a7-13),
+      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a3-1))+absorption_t__a4),
+      select((absorption_t__a7-15),((-(absorption_t__a2-1))+(absorption_t__a3-1)),
+      ((-(absorption_t__a3-1))-absorption_t__a4))))),
+  select((absorption_t__a8-7),select((absorption_t__a8-3),select((absorption_t__a8-1),
+      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3),(absorption_t__a2-absorption_t__a3)),
+      ((-absorption_t__a2)-absorption_t__a3),select((absorption_t__a8-5),(absorption_t__a2+(absorption_t__a4-1)),
+      ((-absorption_t__a2)+(absorption_t__a4-1)),(absorption_t__a2-(absorption_t__a4-1)))),
+      ((-absorption_t__a2)-(absorption_t__a4-1)),select((absorption_t__a8-11),select((absorption_t__a8-9),
+      (absorption_t__a3+(absorption_t__a4-1)),((-absorption_t__a3)+(absorption_t__a4-1)),
+      (absorption_t__a3-(absorption_t__a4-1))),((-absorption_t__a3)-(absorption_t__a4-1)),select((absorption_t__a8-13),
+      (absorption_t__a2+absorption_t__a3),((-absorption_t__a3)+(absorption_t__a4-1)),select((absorption_t__a8-15),
+      ((-absorption_t__a2)+absorption_t__a3),((-absorption_t__a3)-(absorption_t__a4-1)))))),
+  select((absorption_t__a9-7),select((absorption_t__a9-3),select((absorption_t__a9-1),
+      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3),
+      ((absorption_t__a2-1)-absorption_t__a3)),((-(absorption_t__a2-1))-absorption_t__a3),select((absorption_t__a9-5),
+      ((absorption_t__a2-1)+(absorption_t__a4-1)),((-(absorption_t__a2-1))+(absorption_t__a4-1)),
+      ((absorption_t__a2-1)-(absorption_t__a4-1)))),((-(absorption_t__a2-1))-(absorption_t__a4-1)),
+      select((absorption_t__a9-11),select((absorption_t__a9-9),(absorption_t__a3+(absorption_t__a4-1)),
+      ((-absorption_t__a3)+(absorption_t__a4-1)),(absorption_t__a3-(absorption_t__a4-1))),
+      ((-absorption_t__a3)-(absorption_t__a4-1)),select((absorption_t__a9-13),((absorption_t__a2-1)+absorption_t__a3),
+      ((-absorption_t__a3)+(absorption_t__a4-1)),select((absorption_t__a9-15),
+      ((-(absorption_t__a2-1))+absorption_t__a3),((-absorption_t__a3)-(absorption_t__a4-1)))))),
+  select((absorption_t__a10-7),select((absorption_t__a10-3),select((absorption_t__a10-1),
+      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1)),
+      (absorption_t__a2-(absorption_t__a3-1))),((-absorption_t__a2)-(absorption_t__a3-1)),select((absorption_t__a10-5),
+      (absorption_t__a2+(absorption_t__a4-1)),((-absorption_t__a2)+(absorption_t__a4-1)),
+      (absorption_t__a2-(absorption_t__a4-1)))),((-absorption_t__a2)-(absorption_t__a4-1)),
+      select((absorption_t__a10-11),select((absorption_t__a10-9),((absorption_t__a3-1)+(absorption_t__a4-1)),
+      ((-(absorption_t__a3-1))+(absorption_t__a4-1)),((absorption_t__a3-1)-(absorption_t__a4-1))),
+      ((-(absorption_t__a3-1))-(absorption_t__a4-1)),select((absorption_t__a10-13),
+      (absorption_t__a2+(absorption_t__a3-1)),((-(absorption_t__a3-1))+(absorption_t__a4-1)),
+      select((absorption_t__a10-15),((-absorption_t__a2)+(absorption_t__a3-1)),
+      ((-(absorption_t__a3-1))-(absorption_t__a4-1)))))),
+  select((absorption_t__a11-7),select((absorption_t__a11-3),select((absorption_t__a11-1),
+      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1)),
+      ((absorption_t__a2-1)-(absorption_t__a3-1))),((-(absorption_t__a2-1))-(absorption_t__a3-1)),
+      select((absorption_t__a11-5),((absorption_t__a2-1)+(absorption_t__a4-1)),
+      ((-(absorption_t__a2-1))+(absorption_t__a4-1)),((absorption_t__a2-1)-(absorption_t__a4-1)))),
+      ((-(absorption_t__a2-1))-(absorption_t__a4-1)),select((absorption_t__a11-11),select((absorption_t__a11-9),
+      ((absorption_t__a3-1)+(absorption_t__a4-1)),((-(absorption_t__a3-1))+(absorption_t__a4-1)),
+      ((absorption_t__a3-1)-(absorption_t__a4-1))),((-(absorption_t__a3-1))-(absorption_t__a4-1)),
+      select((absorption_t__a11-13),((absorption_t__a2-1)+(absorption_t__a3-1)),
+      ((-(absorption_t__a3-1))+(absorption_t__a4-1)),select((absorption_t__a11-15),
+      ((-(absorption_t__a2-1))+(absorption_t__a3-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare absorption_t__c67 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6, absorption_t__a7) {
+  absorption_t__c68(mod(mod((((34*absorption_t__a1)+10)*absorption_t__a1),289),16),
+  absorption_t__a2,
+  absorption_t__a3,
+  absorption_t__a4,
+  mod(mod((((34*absorption_t__a5)+10)*absorption_t__a5),289),16),
+  mod(mod((((34*absorption_t__a6)+10)*absorption_t__a6),289),16),
+  mod(mod((((34*absorption_t__a7)+10)*absorption_t__a7),289),16),
+  mod(mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289),16),
+  mod(mod((((34*absorption_t__a5)+44)*(absorption_t__a5+1)),289),16),
+  mod(mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289),16),
+  mod(mod((((34*absorption_t__a7)+44)*(absorption_t__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare absorption_t__c66 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6) {
+  absorption_t__c67((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__a3,
+  absorption_t__a4,
+  absorption_t__a5,
+  (mod((((34*absorption_t__a6)+10)*absorption_t__a6),289)+absorption_t__a2),
+  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2),
+  (mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289)+absorption_t__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare absorption_t__c65 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6) {
+  absorption_t__c66((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__a3,
+  absorption_t__a4,
+  absorption_t__a5,
+  absorption_t__a6,
+  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare absorption_t__sn0 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4) {
+  absorption_t__c65(mod((floor(absorption_t__a1)+absorption_t__a4),289),
+  mod((floor(absorption_t__a2)+absorption_t__a4),289),
+  mod((floor(absorption_t__a3)+absorption_t__a4),289),
+  (absorption_t__a1-floor(absorption_t__a1)),
+  (absorption_t__a2-floor(absorption_t__a2)),
+  (absorption_t__a3-floor(absorption_t__a3)))
 }
+// the texture at time absorption_t__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro absorption_t__at(absorption_t__t, absorption_t__k)
 // texture value
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3) {
-  (0.5+(0.7*(((((ta_sn0(ta_a1,ta_a2,ta_a3,0)+(0.5*ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),1)))+(0.25*ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),2)))+(0.125*ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),3)))+(0.0625*ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),4)))+(0.03125*ta_sn0((ta_a1*32),(ta_a2*32),(ta_a3*32),5)))))
+#local absorption_t__c72 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
+  (0.5+(0.7*(((((absorption_t__sn0(absorption_t__a1,absorption_t__a2,absorption_t__a3,
+      0)+(0.5*absorption_t__sn0((absorption_t__a1*2),(absorption_t__a2*2),(absorption_t__a3*2),
+      1)))+(0.25*absorption_t__sn0((absorption_t__a1*4),(absorption_t__a2*4),(absorption_t__a3*4),
+      2)))+(0.125*absorption_t__sn0((absorption_t__a1*8),(absorption_t__a2*8),(absorption_t__a3*8),
+      3)))+(0.0625*absorption_t__sn0((absorption_t__a1*16),(absorption_t__a2*16),(absorption_t__a3*16),
+      4)))+(0.03125*absorption_t__sn0((absorption_t__a1*32),(absorption_t__a2*32),(absorption_t__a3*32),5)))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c72(((x*3)+0.2),
+#local absorption_t__value = function(x, y, z) {
+  absorption_t__c72(((x*3)+0.2),
   ((y*3)+0.4),
   ((z*3)+0.37))
 }
 // colour channel
-#declare ta_c75 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),(((((((-0.15000000000000002)*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.05)*(ta_a1-ta_a2))+0.1),(((((0.10000000000000003*(ta_a1-ta_a2))+(-0.2))*(ta_a1-ta_a2))*(ta_a1-ta_a2))+0.2)),select((ta_a2-3),((((((0.10000000000000002*(ta_a1-ta_a2))+(-0.09999999999999999))*(ta_a1-ta_a2))+(-0.1))*(ta_a1-ta_a2))+0.1),((((0.09999999999999998*(ta_a1-ta_a2))+5.551115123125783e-17)*(ta_a1-ta_a2))*(ta_a1-ta_a2)))),select((ta_a2-6),select((ta_a2-5),(((((((-0.2999999999999999)*(ta_a1-ta_a2))+0.49999999999999994)*(ta_a1-ta_a2))+0.3)*(ta_a1-ta_a2))+0.1),(((((((-2.220446049250313e-16)*(ta_a1-ta_a2))+(-0.09999999999999987))*(ta_a1-ta_a2))+0.4)*(ta_a1-ta_a2))+0.6)),select((ta_a2-7),((((((5.551115123125783e-17*(ta_a1-ta_a2))+(-0.09999999999999992))*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.9),select((ta_a2-8),(((((0.04999999999999993*(ta_a1-ta_a2))+(-0.15000000000000002))*(ta_a1-ta_a2))*(ta_a1-ta_a2))+1),((((((0.15000000000000024*(ta_a1-ta_a2))+(-0.20000000000000007))*(ta_a1-ta_a2))+(-0.15000000000000002))*(ta_a1-ta_a2))+0.9)))))
+#local absorption_t__c75 = function(absorption_t__a1, absorption_t__a2) {
+  select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
+      (((((((-0.15000000000000002)*(absorption_t__a1-absorption_t__a2))+0.2)*(
+      absorption_t__a1-absorption_t__a2))+0.05)*(absorption_t__a1-absorption_t__a2))+0.1),
+      (((((0.10000000000000003*(absorption_t__a1-absorption_t__a2))+(-0.2))*(absorption_t__a1-absorption_t__a2))*(
+      absorption_t__a1-absorption_t__a2))+0.2)),select((absorption_t__a2-3),
+      ((((((0.10000000000000002*(absorption_t__a1-absorption_t__a2))+(-0.09999999999999999))*(
+      absorption_t__a1-absorption_t__a2))+(-0.1))*(absorption_t__a1-absorption_t__a2))+0.1),
+      ((((0.09999999999999998*(absorption_t__a1-absorption_t__a2))+5.551115123125783e-17)*(
+      absorption_t__a1-absorption_t__a2))*(absorption_t__a1-absorption_t__a2)))),select((absorption_t__a2-6),
+      select((absorption_t__a2-5),
+      (((((((-0.2999999999999999)*(absorption_t__a1-absorption_t__a2))+0.49999999999999994)*(
+      absorption_t__a1-absorption_t__a2))+0.3)*(absorption_t__a1-absorption_t__a2))+0.1),
+      (((((((-2.220446049250313e-16)*(absorption_t__a1-absorption_t__a2))+(-0.09999999999999987))*(
+      absorption_t__a1-absorption_t__a2))+0.4)*(absorption_t__a1-absorption_t__a2))+0.6)),select((absorption_t__a2-7),
+      ((((((5.551115123125783e-17*(absorption_t__a1-absorption_t__a2))+(-0.09999999999999992))*(
+      absorption_t__a1-absorption_t__a2))+0.2)*(absorption_t__a1-absorption_t__a2))+0.9),select((absorption_t__a2-8),
+      (((((0.04999999999999993*(absorption_t__a1-absorption_t__a2))+(-0.15000000000000002))*(
+      absorption_t__a1-absorption_t__a2))*(absorption_t__a1-absorption_t__a2))+1),
+      ((((((0.15000000000000024*(absorption_t__a1-absorption_t__a2))+(-0.20000000000000007))*(
+      absorption_t__a1-absorption_t__a2))+(-0.15000000000000002))*(absorption_t__a1-absorption_t__a2))+0.9)))))
 }
-#declare ta_c74 = function(ta_a1) {
-  ta_c75(ta_a1,
-  min(floor(ta_a1),8))
+#local absorption_t__c74 = function(absorption_t__a1) {
+  absorption_t__c75(absorption_t__a1,
+  min(floor(absorption_t__a1),8))
 }
-#declare ta_c73 = function(ta_a1) {
-  ta_c74((9*min(max(ta_a1,0),1)))
+#local absorption_t__c73 = function(absorption_t__a1) {
+  absorption_t__c74((9*min(max(absorption_t__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c73(ta_value(x,y,z))
+#local absorption_t__r = function(x, y, z) {
+  absorption_t__c73(absorption_t__value(x,y,z))
 }
 // colour channel
-#declare ta_c78 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((((((-2.7755575615628914e-17)*(ta_a1-ta_a2))+0.05000000000000002)*(ta_a1-ta_a2))+0.05)*(ta_a1-ta_a2)),((((((5.551115123125783e-17*(ta_a1-ta_a2))+0.04999999999999999)*(ta_a1-ta_a2))+0.15)*(ta_a1-ta_a2))+0.1)),select((ta_a2-3),(((((((-0.14999999999999997)*(ta_a1-ta_a2))+0.19999999999999996)*(ta_a1-ta_a2))+0.25)*(ta_a1-ta_a2))+0.3),((((((0.10000000000000009*(ta_a1-ta_a2))+(-0.20000000000000007))*(ta_a1-ta_a2))+0.19999999999999998)*(ta_a1-ta_a2))+0.6))),select((ta_a2-6),select((ta_a2-5),(((((((-0.05000000000000038)*(ta_a1-ta_a2))+0.050000000000000155)*(ta_a1-ta_a2))+0.10000000000000003)*(ta_a1-ta_a2))+0.7),(((((((-0.09999999999999998)*(ta_a1-ta_a2))+0.050000000000000044)*(ta_a1-ta_a2))+0.050000000000000044)*(ta_a1-ta_a2))+0.8)),select((ta_a2-7),((((((0.15000000000000016*(ta_a1-ta_a2))+(-0.29999999999999993))*(ta_a1-ta_a2))+(-0.15000000000000002))*(ta_a1-ta_a2))+0.8),select((ta_a2-8),((((((0.04999999999999993*(ta_a1-ta_a2))+(-0.04999999999999993))*(ta_a1-ta_a2))+(-0.30000000000000004))*(ta_a1-ta_a2))+0.5),(((((0.050000000000000044*(ta_a1-ta_a2))*(ta_a1-ta_a2))+(-0.25))*(ta_a1-ta_a2))+0.2)))))
+#local absorption_t__c78 = function(absorption_t__a1, absorption_t__a2) {
+  select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
+      ((((((-2.7755575615628914e-17)*(absorption_t__a1-absorption_t__a2))+0.05000000000000002)*(
+      absorption_t__a1-absorption_t__a2))+0.05)*(absorption_t__a1-absorption_t__a2)),
+      ((((((5.551115123125783e-17*(absorption_t__a1-absorption_t__a2))+0.04999999999999999)*(
+      absorption_t__a1-absorption_t__a2))+0.15)*(absorption_t__a1-absorption_t__a2))+0.1)),select((absorption_t__a2-3),
+      (((((((-0.14999999999999997)*(absorption_t__a1-absorption_t__a2))+0.19999999999999996)*(
+      absorption_t__a1-absorption_t__a2))+0.25)*(absorption_t__a1-absorption_t__a2))+0.3),
+      ((((((0.10000000000000009*(absorption_t__a1-absorption_t__a2))+(-0.20000000000000007))*(
+      absorption_t__a1-absorption_t__a2))+0.19999999999999998)*(absorption_t__a1-absorption_t__a2))+0.6))),
+      select((absorption_t__a2-6),select((absorption_t__a2-5),
+      (((((((-0.05000000000000038)*(absorption_t__a1-absorption_t__a2))+0.050000000000000155)*(
+      absorption_t__a1-absorption_t__a2))+0.10000000000000003)*(absorption_t__a1-absorption_t__a2))+0.7),
+      (((((((-0.09999999999999998)*(absorption_t__a1-absorption_t__a2))+0.050000000000000044)*(
+      absorption_t__a1-absorption_t__a2))+0.050000000000000044)*(absorption_t__a1-absorption_t__a2))+0.8)),
+      select((absorption_t__a2-7),
+      ((((((0.15000000000000016*(absorption_t__a1-absorption_t__a2))+(-0.29999999999999993))*(
+      absorption_t__a1-absorption_t__a2))+(-0.15000000000000002))*(absorption_t__a1-absorption_t__a2))+0.8),
+      select((absorption_t__a2-8),
+      ((((((0.04999999999999993*(absorption_t__a1-absorption_t__a2))+(-0.04999999999999993))*(
+      absorption_t__a1-absorption_t__a2))+(-0.30000000000000004))*(absorption_t__a1-absorption_t__a2))+0.5),
+      (((((0.050000000000000044*(absorption_t__a1-absorption_t__a2))*(absorption_t__a1-absorption_t__a2))+(-0.25))*(
+      absorption_t__a1-absorption_t__a2))+0.2)))))
 }
-#declare ta_c77 = function(ta_a1) {
-  ta_c78(ta_a1,
-  min(floor(ta_a1),8))
+#local absorption_t__c77 = function(absorption_t__a1) {
+  absorption_t__c78(absorption_t__a1,
+  min(floor(absorption_t__a1),8))
 }
-#declare ta_c76 = function(ta_a1) {
-  ta_c77((9*min(max(ta_a1,0),1)))
+#local absorption_t__c76 = function(absorption_t__a1) {
+  absorption_t__c77((9*min(max(absorption_t__a1,0),1)))
 }
-#declare ta_g = function(x, y, z) {
-  ta_c76(ta_value(x,y,z))
+#local absorption_t__g = function(x, y, z) {
+  absorption_t__c76(absorption_t__value(x,y,z))
 }
 // colour channel
-#declare ta_c81 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),(((((((-0.19999999999999996)*(ta_a1-ta_a2))+0.35)*(ta_a1-ta_a2))+0.15)*(ta_a1-ta_a2))+0.3),(((((((-0.10000000000000031)*(ta_a1-ta_a2))+0.050000000000000155)*(ta_a1-ta_a2))+0.25)*(ta_a1-ta_a2))+0.6)),select((ta_a2-3),((((((3.0531133177191805e-16*(ta_a1-ta_a2))+(-0.15))*(ta_a1-ta_a2))+0.04999999999999999)*(ta_a1-ta_a2))+0.8),((((((0.24999999999999983*(ta_a1-ta_a2))+(-0.39999999999999997))*(ta_a1-ta_a2))+(-0.25))*(ta_a1-ta_a2))+0.7))),select((ta_a2-6),select((ta_a2-5),(((((((-4.163336342344337e-17)*(ta_a1-ta_a2))+0.09999999999999996)*(ta_a1-ta_a2))+(-0.3))*(ta_a1-ta_a2))+0.3),(((((((-0.15)*(ta_a1-ta_a2))+0.25)*(ta_a1-ta_a2))+(-0.09999999999999999))*(ta_a1-ta_a2))+0.1)),select((ta_a2-7),((((((0.15000000000000002*(ta_a1-ta_a2))+(-0.2))*(ta_a1-ta_a2))+(-0.05))*(ta_a1-ta_a2))+0.1),select((ta_a2-8),(((((-0.1)*(ta_a1-ta_a2))+0.20000000000000004)*(ta_a1-ta_a2))*(ta_a1-ta_a2)),(((((((-0.05000000000000002)*(ta_a1-ta_a2))+0.05000000000000002)*(ta_a1-ta_a2))+0.1)*(ta_a1-ta_a2))+0.1)))))
+#local absorption_t__c81 = function(absorption_t__a1, absorption_t__a2) {
+  select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
+      (((((((-0.19999999999999996)*(absorption_t__a1-absorption_t__a2))+0.35)*(
+      absorption_t__a1-absorption_t__a2))+0.15)*(absorption_t__a1-absorption_t__a2))+0.3),
+      (((((((-0.10000000000000031)*(absorption_t__a1-absorption_t__a2))+0.050000000000000155)*(
+      absorption_t__a1-absorption_t__a2))+0.25)*(absorption_t__a1-absorption_t__a2))+0.6)),select((absorption_t__a2-3),
+      ((((((3.0531133177191805e-16*(absorption_t__a1-absorption_t__a2))+(-0.15))*(
+      absorption_t__a1-absorption_t__a2))+0.04999999999999999)*(absorption_t__a1-absorption_t__a2))+0.8),
+      ((((((0.24999999999999983*(absorption_t__a1-absorption_t__a2))+(-0.39999999999999997))*(
+      absorption_t__a1-absorption_t__a2))+(-0.25))*(absorption_t__a1-absorption_t__a2))+0.7))),
+      select((absorption_t__a2-6),select((absorption_t__a2-5),
+      (((((((-4.163336342344337e-17)*(absorption_t__a1-absorption_t__a2))+0.09999999999999996)*(
+      absorption_t__a1-absorption_t__a2))+(-0.3))*(absorption_t__a1-absorption_t__a2))+0.3),
+      (((((((-0.15)*(absorption_t__a1-absorption_t__a2))+0.25)*(absorption_t__a1-absorption_t__a2))+(
+      -0.09999999999999999))*(absorption_t__a1-absorption_t__a2))+0.1)),select((absorption_t__a2-7),
+      ((((((0.15000000000000002*(absorption_t__a1-absorption_t__a2))+(-0.2))*(absorption_t__a1-absorption_t__a2))+(
+      -0.05))*(absorption_t__a1-absorption_t__a2))+0.1),select((absorption_t__a2-8),
+      (((((-0.1)*(absorption_t__a1-absorption_t__a2))+0.20000000000000004)*(absorption_t__a1-absorption_t__a2))*(
+      absorption_t__a1-absorption_t__a2)),
+      (((((((-0.05000000000000002)*(absorption_t__a1-absorption_t__a2))+0.05000000000000002)*(
+      absorption_t__a1-absorption_t__a2))+0.1)*(absorption_t__a1-absorption_t__a2))+0.1)))))
 }
-#declare ta_c80 = function(ta_a1) {
-  ta_c81(ta_a1,
-  min(floor(ta_a1),8))
+#local absorption_t__c80 = function(absorption_t__a1) {
+  absorption_t__c81(absorption_t__a1,
+  min(floor(absorption_t__a1),8))
 }
-#declare ta_c79 = function(ta_a1) {
-  ta_c80((9*min(max(ta_a1,0),1)))
+#local absorption_t__c79 = function(absorption_t__a1) {
+  absorption_t__c80((9*min(max(absorption_t__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c79(ta_value(x,y,z))
+#local absorption_t__b = function(x, y, z) {
+  absorption_t__c79(absorption_t__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (absorption_t__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, absorption_t__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, absorption_t__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, absorption_t__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, absorption_t__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, absorption_t__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, absorption_t__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, absorption_t__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__b(x, y, z) }
+#break
+#case (8)
+  #declare absorption_t_value = function(x, y, z) { absorption_t__value(x, y, z) }
+  #declare absorption_t_r = function(x, y, z) { absorption_t__r(x, y, z) }
+  #declare absorption_t_g = function(x, y, z) { absorption_t__g(x, y, z) }
+  #declare absorption_t_b = function(x, y, z) { absorption_t__b(x, y, z) }
+#break
+#end
+#end
+#macro absorption_t_pigment(absorption_t__t) absorption_t__at(absorption_t__t, 0) #end
+#macro absorption_t_normal(absorption_t__t) absorption_t__at(absorption_t__t, 1) #end
+#macro absorption_t_transmit(absorption_t__t) absorption_t__at(absorption_t__t, 2) #end
+#macro absorption_t_density(absorption_t__t) absorption_t__at(absorption_t__t, 3) #end
+#macro absorption_t_function(absorption_t__t, absorption_t__c)
+  #if (absorption_t__c < 0 | absorption_t__c > 3 | absorption_t__c != int(absorption_t__c))
+    #error "absorption_t_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  absorption_t__at(absorption_t__t, 4 + absorption_t__c)
+  function(x, y, z) { absorption_t__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+absorption_t__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -148,7 +387,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { absorption_t_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

@@ -1,580 +1,829 @@
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-#ifndef (ntime) #declare ntime = 0; #end
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with absorption_t__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   absorption_t_pigment(T): macro, the colour as a pigment:
+//       pigment { absorption_t_pigment(0.5) }
+//   absorption_t_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { absorption_t_transmit(0.5) }
+//   absorption_t_normal(T): macro, the value as bumps:
+//       normal { absorption_t_normal(0.5) 0.5 }
+//   absorption_t_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { absorption_t_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   absorption_t_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = absorption_t_function(0.5, 0);
+//   absorption_t_value(x, y, z), absorption_t_r(x, y, z),
+//   absorption_t_g(x, y, z), absorption_t_b(x, y, z): those functions at the time when the
+//       file is included: ntime if declared by then, else 0 (the
+//       only names for which that order matters)
+//   absorption_t__inc: declared by the file, which may be included more than once
+// Media: density { absorption_t_pigment(T) } fails (a density is not a pigment); use
+// absorption_t_density(T) or the value under a colour map of one's own:
+//   #declare F = absorption_t_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (absorption_t__inc)
+#declare absorption_t__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare absorption_t__c71 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
+  (0.96*(absorption_t__a1+(absorption_t__a2*(absorption_t__a3-absorption_t__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare absorption_t__c70 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6) {
+  absorption_t__c71((absorption_t__a2+(absorption_t__a3*(absorption_t__a4-absorption_t__a2))),
+  (((absorption_t__a1*absorption_t__a1)*absorption_t__a1)*((absorption_t__a1*((absorption_t__a1*6)-15))+10)),
+  (absorption_t__a5+(absorption_t__a3*(absorption_t__a6-absorption_t__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare absorption_t__c69 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6, absorption_t__a7, absorption_t__a8, absorption_t__a9, absorption_t__a10,
+    absorption_t__a11) {
+  absorption_t__c70(absorption_t__a2,
+  (absorption_t__a3+(absorption_t__a4*(absorption_t__a5-absorption_t__a3))),
+  (((absorption_t__a1*absorption_t__a1)*absorption_t__a1)*((absorption_t__a1*((absorption_t__a1*6)-15))+10)),
+  (absorption_t__a6+(absorption_t__a4*(absorption_t__a7-absorption_t__a6))),
+  (absorption_t__a8+(absorption_t__a4*(absorption_t__a9-absorption_t__a8))),
+  (absorption_t__a10+(absorption_t__a4*(absorption_t__a11-absorption_t__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare absorption_t__c68 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6, absorption_t__a7, absorption_t__a8, absorption_t__a9, absorption_t__a10,
+    absorption_t__a11) {
+  absorption_t__c69(absorption_t__a3,
+  absorption_t__a4,
+  select((absorption_t__a1-7),select((absorption_t__a1-3),select((absorption_t__a1-1),
+      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3),(absorption_t__a2-absorption_t__a3)),
+      ((-absorption_t__a2)-absorption_t__a3),select((absorption_t__a1-5),(absorption_t__a2+absorption_t__a4),
+      ((-absorption_t__a2)+absorption_t__a4),(absorption_t__a2-absorption_t__a4))),
+      ((-absorption_t__a2)-absorption_t__a4),select((absorption_t__a1-11),select((absorption_t__a1-9),
+      (absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4),(absorption_t__a3-absorption_t__a4)),
+      ((-absorption_t__a3)-absorption_t__a4),select((absorption_t__a1-13),(absorption_t__a2+absorption_t__a3),
+      ((-absorption_t__a3)+absorption_t__a4),select((absorption_t__a1-15),((-absorption_t__a2)+absorption_t__a3),
+      ((-absorption_t__a3)-absorption_t__a4))))),
+  (((absorption_t__a2*absorption_t__a2)*absorption_t__a2)*((absorption_t__a2*((absorption_t__a2*6)-15))+10)),
+  select((absorption_t__a5-7),select((absorption_t__a5-3),select((absorption_t__a5-1),
+      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3),
+      ((absorption_t__a2-1)-absorption_t__a3)),((-(absorption_t__a2-1))-absorption_t__a3),select((absorption_t__a5-5),
+      ((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4),
+      ((absorption_t__a2-1)-absorption_t__a4))),((-(absorption_t__a2-1))-absorption_t__a4),select((absorption_t__a5-11),
+      select((absorption_t__a5-9),(absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4),
+      (absorption_t__a3-absorption_t__a4)),((-absorption_t__a3)-absorption_t__a4),select((absorption_t__a5-13),
+      ((absorption_t__a2-1)+absorption_t__a3),((-absorption_t__a3)+absorption_t__a4),select((absorption_t__a5-15),
+      ((-(absorption_t__a2-1))+absorption_t__a3),((-absorption_t__a3)-absorption_t__a4))))),
+  select((absorption_t__a6-7),select((absorption_t__a6-3),select((absorption_t__a6-1),
+      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1)),
+      (absorption_t__a2-(absorption_t__a3-1))),((-absorption_t__a2)-(absorption_t__a3-1)),select((absorption_t__a6-5),
+      (absorption_t__a2+absorption_t__a4),((-absorption_t__a2)+absorption_t__a4),(absorption_t__a2-absorption_t__a4))),
+      ((-absorption_t__a2)-absorption_t__a4),select((absorption_t__a6-11),select((absorption_t__a6-9),
+      ((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4),
+      ((absorption_t__a3-1)-absorption_t__a4)),((-(absorption_t__a3-1))-absorption_t__a4),select((absorption_t__a6-13),
+      (absorption_t__a2+(absorption_t__a3-1)),((-(absorption_t__a3-1))+absorption_t__a4),select((absorption_t__a6-15),
+      ((-absorption_t__a2)+(absorption_t__a3-1)),((-(absorption_t__a3-1))-absorption_t__a4))))),
+  select((absorption_t__a7-7),select((absorption_t__a7-3),select((absorption_t__a7-1),
+      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1)),
+      ((absorption_t__a2-1)-(absorption_t__a3-1))),((-(absorption_t__a2-1))-(absorption_t__a3-1)),
+      select((absorption_t__a7-5),((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4),
+      ((absorption_t__a2-1)-absorption_t__a4))),((-(absorption_t__a2-1))-absorption_t__a4),select((absorption_t__a7-11),
+      select((absorption_t__a7-9),((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4),
+      ((absorption_t__a3-1)-absorption_t__a4)),((-(absorption_t__a3-1))-absorption_t__a4),select((absorption_t__a7-13),
+      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a3-1))+absorption_t__a4),
+      select((absorption_t__a7-15),((-(absorption_t__a2-1))+(absorption_t__a3-1)),
+      ((-(absorption_t__a3-1))-absorption_t__a4))))),
+  select((absorption_t__a8-7),select((absorption_t__a8-3),select((absorption_t__a8-1),
+      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3),(absorption_t__a2-absorption_t__a3)),
+      ((-absorption_t__a2)-absorption_t__a3),select((absorption_t__a8-5),(absorption_t__a2+(absorption_t__a4-1)),
+      ((-absorption_t__a2)+(absorption_t__a4-1)),(absorption_t__a2-(absorption_t__a4-1)))),
+      ((-absorption_t__a2)-(absorption_t__a4-1)),select((absorption_t__a8-11),select((absorption_t__a8-9),
+      (absorption_t__a3+(absorption_t__a4-1)),((-absorption_t__a3)+(absorption_t__a4-1)),
+      (absorption_t__a3-(absorption_t__a4-1))),((-absorption_t__a3)-(absorption_t__a4-1)),select((absorption_t__a8-13),
+      (absorption_t__a2+absorption_t__a3),((-absorption_t__a3)+(absorption_t__a4-1)),select((absorption_t__a8-15),
+      ((-absorption_t__a2)+absorption_t__a3),((-absorption_t__a3)-(absorption_t__a4-1)))))),
+  select((absorption_t__a9-7),select((absorption_t__a9-3),select((absorption_t__a9-1),
+      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3),
+      ((absorption_t__a2-1)-absorption_t__a3)),((-(absorption_t__a2-1))-absorption_t__a3),select((absorption_t__a9-5),
+      ((absorption_t__a2-1)+(absorption_t__a4-1)),((-(absorption_t__a2-1))+(absorption_t__a4-1)),
+      ((absorption_t__a2-1)-(absorption_t__a4-1)))),((-(absorption_t__a2-1))-(absorption_t__a4-1)),
+      select((absorption_t__a9-11),select((absorption_t__a9-9),(absorption_t__a3+(absorption_t__a4-1)),
+      ((-absorption_t__a3)+(absorption_t__a4-1)),(absorption_t__a3-(absorption_t__a4-1))),
+      ((-absorption_t__a3)-(absorption_t__a4-1)),select((absorption_t__a9-13),((absorption_t__a2-1)+absorption_t__a3),
+      ((-absorption_t__a3)+(absorption_t__a4-1)),select((absorption_t__a9-15),
+      ((-(absorption_t__a2-1))+absorption_t__a3),((-absorption_t__a3)-(absorption_t__a4-1)))))),
+  select((absorption_t__a10-7),select((absorption_t__a10-3),select((absorption_t__a10-1),
+      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1)),
+      (absorption_t__a2-(absorption_t__a3-1))),((-absorption_t__a2)-(absorption_t__a3-1)),select((absorption_t__a10-5),
+      (absorption_t__a2+(absorption_t__a4-1)),((-absorption_t__a2)+(absorption_t__a4-1)),
+      (absorption_t__a2-(absorption_t__a4-1)))),((-absorption_t__a2)-(absorption_t__a4-1)),
+      select((absorption_t__a10-11),select((absorption_t__a10-9),((absorption_t__a3-1)+(absorption_t__a4-1)),
+      ((-(absorption_t__a3-1))+(absorption_t__a4-1)),((absorption_t__a3-1)-(absorption_t__a4-1))),
+      ((-(absorption_t__a3-1))-(absorption_t__a4-1)),select((absorption_t__a10-13),
+      (absorption_t__a2+(absorption_t__a3-1)),((-(absorption_t__a3-1))+(absorption_t__a4-1)),
+      select((absorption_t__a10-15),((-absorption_t__a2)+(absorption_t__a3-1)),
+      ((-(absorption_t__a3-1))-(absorption_t__a4-1)))))),
+  select((absorption_t__a11-7),select((absorption_t__a11-3),select((absorption_t__a11-1),
+      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1)),
+      ((absorption_t__a2-1)-(absorption_t__a3-1))),((-(absorption_t__a2-1))-(absorption_t__a3-1)),
+      select((absorption_t__a11-5),((absorption_t__a2-1)+(absorption_t__a4-1)),
+      ((-(absorption_t__a2-1))+(absorption_t__a4-1)),((absorption_t__a2-1)-(absorption_t__a4-1)))),
+      ((-(absorption_t__a2-1))-(absorption_t__a4-1)),select((absorption_t__a11-11),select((absorption_t__a11-9),
+      ((absorption_t__a3-1)+(absorption_t__a4-1)),((-(absorption_t__a3-1))+(absorption_t__a4-1)),
+      ((absorption_t__a3-1)-(absorption_t__a4-1))),((-(absorption_t__a3-1))-(absorption_t__a4-1)),
+      select((absorption_t__a11-13),((absorption_t__a2-1)+(absorption_t__a3-1)),
+      ((-(absorption_t__a3-1))+(absorption_t__a4-1)),select((absorption_t__a11-15),
+      ((-(absorption_t__a2-1))+(absorption_t__a3-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare absorption_t__c67 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6, absorption_t__a7) {
+  absorption_t__c68(mod(mod((((34*absorption_t__a1)+10)*absorption_t__a1),289),16),
+  absorption_t__a2,
+  absorption_t__a3,
+  absorption_t__a4,
+  mod(mod((((34*absorption_t__a5)+10)*absorption_t__a5),289),16),
+  mod(mod((((34*absorption_t__a6)+10)*absorption_t__a6),289),16),
+  mod(mod((((34*absorption_t__a7)+10)*absorption_t__a7),289),16),
+  mod(mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289),16),
+  mod(mod((((34*absorption_t__a5)+44)*(absorption_t__a5+1)),289),16),
+  mod(mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289),16),
+  mod(mod((((34*absorption_t__a7)+44)*(absorption_t__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare absorption_t__c66 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6) {
+  absorption_t__c67((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__a3,
+  absorption_t__a4,
+  absorption_t__a5,
+  (mod((((34*absorption_t__a6)+10)*absorption_t__a6),289)+absorption_t__a2),
+  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2),
+  (mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289)+absorption_t__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare absorption_t__c65 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
+    absorption_t__a5, absorption_t__a6) {
+  absorption_t__c66((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__a3,
+  absorption_t__a4,
+  absorption_t__a5,
+  absorption_t__a6,
+  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare absorption_t__sn0 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4) {
+  absorption_t__c65(mod((floor(absorption_t__a1)+absorption_t__a4),289),
+  mod((floor(absorption_t__a2)+absorption_t__a4),289),
+  mod((floor(absorption_t__a3)+absorption_t__a4),289),
+  (absorption_t__a1-floor(absorption_t__a1)),
+  (absorption_t__a2-floor(absorption_t__a2)),
+  (absorption_t__a3-floor(absorption_t__a3)))
 }
-#declare ta_u72 = max(ntime,0);
-#declare ta_u73 = min(ta_u72,1);
-#declare ta_u74 = pow(ta_u73,4);
-#declare ta_u75 = (1-ta_u74);
-#declare ta_u76 = (0.1*ta_u75);
-#declare ta_u77 = (0.02*ta_u74);
-#declare ta_u78 = (ta_u76+ta_u77);
-#declare ta_u79 = ((-0.5)*ta_u78);
-#declare ta_u80 = (1.5*ta_u78);
-#declare ta_u81 = (ta_u79+ta_u80);
-#declare ta_u82 = pow(ta_u73,3.5);
-#declare ta_u83 = (1-ta_u82);
-#declare ta_u84 = (0.2*ta_u83);
-#declare ta_u85 = (0.03*ta_u82);
-#declare ta_u86 = (ta_u84+ta_u85);
-#declare ta_u87 = ((-1.5)*ta_u86);
-#declare ta_u88 = (ta_u81+ta_u87);
-#declare ta_u89 = pow(ta_u73,3);
-#declare ta_u90 = (1-ta_u89);
-#declare ta_u91 = (0.1*ta_u90);
-#declare ta_u92 = (0.04*ta_u89);
-#declare ta_u93 = (ta_u91+ta_u92);
-#declare ta_u94 = (0.5*ta_u93);
-#declare ta_u95 = (ta_u88+ta_u94);
-#declare ta_u96 = ((-2.5)*ta_u78);
-#declare ta_u97 = (ta_u78+ta_u96);
-#declare ta_u98 = (2*ta_u86);
-#declare ta_u99 = (ta_u97+ta_u98);
-#declare ta_u100 = ((-0.5)*ta_u93);
-#declare ta_u101 = (ta_u99+ta_u100);
-#declare ta_u102 = (0.5*ta_u86);
-#declare ta_u103 = (ta_u79+ta_u102);
-#declare ta_u104 = (1.5*ta_u86);
-#declare ta_u105 = (ta_u79+ta_u104);
-#declare ta_u106 = ((-1.5)*ta_u93);
-#declare ta_u107 = (ta_u105+ta_u106);
-#declare ta_u108 = pow(ta_u73,2.5);
-#declare ta_u109 = (0.05*ta_u108);
-#declare ta_u110 = (0.5*ta_u109);
-#declare ta_u111 = (ta_u107+ta_u110);
-#declare ta_u112 = ((-2.5)*ta_u86);
-#declare ta_u113 = (ta_u78+ta_u112);
-#declare ta_u114 = (2*ta_u93);
-#declare ta_u115 = (ta_u113+ta_u114);
-#declare ta_u116 = ((-0.5)*ta_u109);
-#declare ta_u117 = (ta_u115+ta_u116);
-#declare ta_u118 = (ta_u79+ta_u94);
-#declare ta_u119 = ((-0.5)*ta_u86);
-#declare ta_u120 = (1.5*ta_u93);
-#declare ta_u121 = (ta_u119+ta_u120);
-#declare ta_u122 = ((-1.5)*ta_u109);
-#declare ta_u123 = (ta_u121+ta_u122);
-#declare ta_u124 = pow(ta_u73,2);
-#declare ta_u125 = (1-ta_u124);
-#declare ta_u126 = (0.1*ta_u125);
-#declare ta_u127 = (0.06*ta_u124);
-#declare ta_u128 = (ta_u126+ta_u127);
-#declare ta_u129 = (0.5*ta_u128);
-#declare ta_u130 = (ta_u123+ta_u129);
-#declare ta_u131 = ((-2.5)*ta_u93);
-#declare ta_u132 = (ta_u86+ta_u131);
-#declare ta_u133 = (2*ta_u109);
-#declare ta_u134 = (ta_u132+ta_u133);
-#declare ta_u135 = ((-0.5)*ta_u128);
-#declare ta_u136 = (ta_u134+ta_u135);
-#declare ta_u137 = (ta_u119+ta_u110);
-#declare ta_u138 = (1.5*ta_u109);
-#declare ta_u139 = (ta_u100+ta_u138);
-#declare ta_u140 = ((-1.5)*ta_u128);
-#declare ta_u141 = (ta_u139+ta_u140);
-#declare ta_u142 = pow(ta_u73,1.6);
-#declare ta_u143 = (1-ta_u142);
-#declare ta_u144 = (0.6*ta_u143);
-#declare ta_u145 = (0.07*ta_u142);
-#declare ta_u146 = (ta_u144+ta_u145);
-#declare ta_u147 = (0.5*ta_u146);
-#declare ta_u148 = (ta_u141+ta_u147);
-#declare ta_u149 = ((-2.5)*ta_u109);
-#declare ta_u150 = (ta_u93+ta_u149);
-#declare ta_u151 = (2*ta_u128);
-#declare ta_u152 = (ta_u150+ta_u151);
-#declare ta_u153 = ((-0.5)*ta_u146);
-#declare ta_u154 = (ta_u152+ta_u153);
-#declare ta_u155 = (ta_u100+ta_u129);
-#declare ta_u156 = (1.5*ta_u128);
-#declare ta_u157 = (ta_u116+ta_u156);
-#declare ta_u158 = ((-1.5)*ta_u146);
-#declare ta_u159 = (ta_u157+ta_u158);
-#declare ta_u160 = pow(ta_u73,1.3);
-#declare ta_u161 = (1-ta_u160);
-#declare ta_u162 = (0.9*ta_u161);
-#declare ta_u163 = (0.08*ta_u160);
-#declare ta_u164 = (ta_u162+ta_u163);
-#declare ta_u165 = (0.5*ta_u164);
-#declare ta_u166 = (ta_u159+ta_u165);
-#declare ta_u167 = ((-2.5)*ta_u128);
-#declare ta_u168 = (ta_u109+ta_u167);
-#declare ta_u169 = (2*ta_u146);
-#declare ta_u170 = (ta_u168+ta_u169);
-#declare ta_u171 = ((-0.5)*ta_u164);
-#declare ta_u172 = (ta_u170+ta_u171);
-#declare ta_u173 = (ta_u116+ta_u147);
-#declare ta_u174 = (1.5*ta_u146);
-#declare ta_u175 = (ta_u135+ta_u174);
-#declare ta_u176 = ((-1.5)*ta_u164);
-#declare ta_u177 = (ta_u175+ta_u176);
-#declare ta_u178 = (1-ta_u73);
-#declare ta_u179 = (0.09*ta_u73);
-#declare ta_u180 = (ta_u178+ta_u179);
-#declare ta_u181 = (0.5*ta_u180);
-#declare ta_u182 = (ta_u177+ta_u181);
-#declare ta_u183 = ((-2.5)*ta_u146);
-#declare ta_u184 = (ta_u128+ta_u183);
-#declare ta_u185 = (2*ta_u164);
-#declare ta_u186 = (ta_u184+ta_u185);
-#declare ta_u187 = ((-0.5)*ta_u180);
-#declare ta_u188 = (ta_u186+ta_u187);
-#declare ta_u189 = (ta_u135+ta_u165);
-#declare ta_u190 = (1.5*ta_u164);
-#declare ta_u191 = (ta_u153+ta_u190);
-#declare ta_u192 = ((-1.5)*ta_u180);
-#declare ta_u193 = (ta_u191+ta_u192);
-#declare ta_u194 = pow(ta_u73,0.7);
-#declare ta_u195 = (1-ta_u194);
-#declare ta_u196 = (0.9*ta_u195);
-#declare ta_u197 = (0.1*ta_u194);
-#declare ta_u198 = (ta_u196+ta_u197);
-#declare ta_u199 = (0.5*ta_u198);
-#declare ta_u200 = (ta_u193+ta_u199);
-#declare ta_u201 = ((-2.5)*ta_u164);
-#declare ta_u202 = (ta_u146+ta_u201);
-#declare ta_u203 = (2*ta_u180);
-#declare ta_u204 = (ta_u202+ta_u203);
-#declare ta_u205 = ((-0.5)*ta_u198);
-#declare ta_u206 = (ta_u204+ta_u205);
-#declare ta_u207 = (ta_u153+ta_u181);
-#declare ta_u208 = (1.5*ta_u180);
-#declare ta_u209 = (ta_u171+ta_u208);
-#declare ta_u210 = ((-1.5)*ta_u198);
-#declare ta_u211 = (ta_u209+ta_u210);
-#declare ta_u212 = pow(ta_u73,0.5);
-#declare ta_u213 = (1-ta_u212);
-#declare ta_u214 = (0.7*ta_u213);
-#declare ta_u215 = (0.11*ta_u212);
-#declare ta_u216 = (ta_u214+ta_u215);
-#declare ta_u217 = (0.5*ta_u216);
-#declare ta_u218 = (ta_u211+ta_u217);
-#declare ta_u219 = ((-2.5)*ta_u180);
-#declare ta_u220 = (ta_u164+ta_u219);
-#declare ta_u221 = (2*ta_u198);
-#declare ta_u222 = (ta_u220+ta_u221);
-#declare ta_u223 = ((-0.5)*ta_u216);
-#declare ta_u224 = (ta_u222+ta_u223);
-#declare ta_u225 = (ta_u171+ta_u199);
-#declare ta_u226 = (1.5*ta_u198);
-#declare ta_u227 = (ta_u187+ta_u226);
-#declare ta_u228 = ((-1.5)*ta_u216);
-#declare ta_u229 = (ta_u227+ta_u228);
-#declare ta_u230 = (ta_u229+ta_u217);
-#declare ta_u231 = ((-2.5)*ta_u198);
-#declare ta_u232 = (ta_u180+ta_u231);
-#declare ta_u233 = (2*ta_u216);
-#declare ta_u234 = (ta_u232+ta_u233);
-#declare ta_u235 = (ta_u234+ta_u223);
-#declare ta_u236 = (ta_u187+ta_u217);
-#declare ta_u237 = ((-0.5)*ta_u77);
-#declare ta_u238 = (1.5*ta_u77);
-#declare ta_u239 = (ta_u237+ta_u238);
-#declare ta_u240 = (0.1*ta_u83);
-#declare ta_u241 = (ta_u240+ta_u85);
-#declare ta_u242 = ((-1.5)*ta_u241);
-#declare ta_u243 = (ta_u239+ta_u242);
-#declare ta_u244 = (0.3*ta_u90);
-#declare ta_u245 = (ta_u244+ta_u92);
-#declare ta_u246 = (0.5*ta_u245);
-#declare ta_u247 = (ta_u243+ta_u246);
-#declare ta_u248 = ((-2.5)*ta_u77);
-#declare ta_u249 = (ta_u77+ta_u248);
-#declare ta_u250 = (2*ta_u241);
-#declare ta_u251 = (ta_u249+ta_u250);
-#declare ta_u252 = ((-0.5)*ta_u245);
-#declare ta_u253 = (ta_u251+ta_u252);
-#declare ta_u254 = (0.5*ta_u241);
-#declare ta_u255 = (ta_u237+ta_u254);
-#declare ta_u256 = (1.5*ta_u241);
-#declare ta_u257 = (ta_u237+ta_u256);
-#declare ta_u258 = ((-1.5)*ta_u245);
-#declare ta_u259 = (ta_u257+ta_u258);
-#declare ta_u260 = (1-ta_u108);
-#declare ta_u261 = (0.6*ta_u260);
-#declare ta_u262 = (ta_u261+ta_u109);
-#declare ta_u263 = (0.5*ta_u262);
-#declare ta_u264 = (ta_u259+ta_u263);
-#declare ta_u265 = ((-2.5)*ta_u241);
-#declare ta_u266 = (ta_u77+ta_u265);
-#declare ta_u267 = (2*ta_u245);
-#declare ta_u268 = (ta_u266+ta_u267);
-#declare ta_u269 = ((-0.5)*ta_u262);
-#declare ta_u270 = (ta_u268+ta_u269);
-#declare ta_u271 = (ta_u237+ta_u246);
-#declare ta_u272 = ((-0.5)*ta_u241);
-#declare ta_u273 = (1.5*ta_u245);
-#declare ta_u274 = (ta_u272+ta_u273);
-#declare ta_u275 = ((-1.5)*ta_u262);
-#declare ta_u276 = (ta_u274+ta_u275);
-#declare ta_u277 = (0.7*ta_u125);
-#declare ta_u278 = (ta_u277+ta_u127);
-#declare ta_u279 = (0.5*ta_u278);
-#declare ta_u280 = (ta_u276+ta_u279);
-#declare ta_u281 = ((-2.5)*ta_u245);
-#declare ta_u282 = (ta_u241+ta_u281);
-#declare ta_u283 = (2*ta_u262);
-#declare ta_u284 = (ta_u282+ta_u283);
-#declare ta_u285 = ((-0.5)*ta_u278);
-#declare ta_u286 = (ta_u284+ta_u285);
-#declare ta_u287 = (ta_u272+ta_u263);
-#declare ta_u288 = (1.5*ta_u262);
-#declare ta_u289 = (ta_u252+ta_u288);
-#declare ta_u290 = ((-1.5)*ta_u278);
-#declare ta_u291 = (ta_u289+ta_u290);
-#declare ta_u292 = (0.8*ta_u143);
-#declare ta_u293 = (ta_u292+ta_u145);
-#declare ta_u294 = (0.5*ta_u293);
-#declare ta_u295 = (ta_u291+ta_u294);
-#declare ta_u296 = ((-2.5)*ta_u262);
-#declare ta_u297 = (ta_u245+ta_u296);
-#declare ta_u298 = (2*ta_u278);
-#declare ta_u299 = (ta_u297+ta_u298);
-#declare ta_u300 = ((-0.5)*ta_u293);
-#declare ta_u301 = (ta_u299+ta_u300);
-#declare ta_u302 = (ta_u252+ta_u279);
-#declare ta_u303 = (1.5*ta_u278);
-#declare ta_u304 = (ta_u269+ta_u303);
-#declare ta_u305 = ((-1.5)*ta_u293);
-#declare ta_u306 = (ta_u304+ta_u305);
-#declare ta_u307 = (0.8*ta_u161);
-#declare ta_u308 = (ta_u307+ta_u163);
-#declare ta_u309 = (0.5*ta_u308);
-#declare ta_u310 = (ta_u306+ta_u309);
-#declare ta_u311 = ((-2.5)*ta_u278);
-#declare ta_u312 = (ta_u262+ta_u311);
-#declare ta_u313 = (2*ta_u293);
-#declare ta_u314 = (ta_u312+ta_u313);
-#declare ta_u315 = ((-0.5)*ta_u308);
-#declare ta_u316 = (ta_u314+ta_u315);
-#declare ta_u317 = (ta_u269+ta_u294);
-#declare ta_u318 = (1.5*ta_u293);
-#declare ta_u319 = (ta_u285+ta_u318);
-#declare ta_u320 = ((-1.5)*ta_u308);
-#declare ta_u321 = (ta_u319+ta_u320);
-#declare ta_u322 = (0.5*ta_u178);
-#declare ta_u323 = (ta_u322+ta_u179);
-#declare ta_u324 = (0.5*ta_u323);
-#declare ta_u325 = (ta_u321+ta_u324);
-#declare ta_u326 = ((-2.5)*ta_u293);
-#declare ta_u327 = (ta_u278+ta_u326);
-#declare ta_u328 = (2*ta_u308);
-#declare ta_u329 = (ta_u327+ta_u328);
-#declare ta_u330 = ((-0.5)*ta_u323);
-#declare ta_u331 = (ta_u329+ta_u330);
-#declare ta_u332 = (ta_u285+ta_u309);
-#declare ta_u333 = (1.5*ta_u308);
-#declare ta_u334 = (ta_u300+ta_u333);
-#declare ta_u335 = ((-1.5)*ta_u323);
-#declare ta_u336 = (ta_u334+ta_u335);
-#declare ta_u337 = (0.2*ta_u195);
-#declare ta_u338 = (ta_u337+ta_u197);
-#declare ta_u339 = (0.5*ta_u338);
-#declare ta_u340 = (ta_u336+ta_u339);
-#declare ta_u341 = ((-2.5)*ta_u308);
-#declare ta_u342 = (ta_u293+ta_u341);
-#declare ta_u343 = (2*ta_u323);
-#declare ta_u344 = (ta_u342+ta_u343);
-#declare ta_u345 = ((-0.5)*ta_u338);
-#declare ta_u346 = (ta_u344+ta_u345);
-#declare ta_u347 = (ta_u300+ta_u324);
-#declare ta_u348 = (1.5*ta_u323);
-#declare ta_u349 = (ta_u315+ta_u348);
-#declare ta_u350 = ((-1.5)*ta_u338);
-#declare ta_u351 = (ta_u349+ta_u350);
-#declare ta_u352 = (0.5*ta_u215);
-#declare ta_u353 = (ta_u351+ta_u352);
-#declare ta_u354 = ((-2.5)*ta_u323);
-#declare ta_u355 = (ta_u308+ta_u354);
-#declare ta_u356 = (2*ta_u338);
-#declare ta_u357 = (ta_u355+ta_u356);
-#declare ta_u358 = ((-0.5)*ta_u215);
-#declare ta_u359 = (ta_u357+ta_u358);
-#declare ta_u360 = (ta_u315+ta_u339);
-#declare ta_u361 = (1.5*ta_u338);
-#declare ta_u362 = (ta_u330+ta_u361);
-#declare ta_u363 = ((-1.5)*ta_u215);
-#declare ta_u364 = (ta_u362+ta_u363);
-#declare ta_u365 = (ta_u364+ta_u352);
-#declare ta_u366 = ((-2.5)*ta_u338);
-#declare ta_u367 = (ta_u323+ta_u366);
-#declare ta_u368 = (2*ta_u215);
-#declare ta_u369 = (ta_u367+ta_u368);
-#declare ta_u370 = (ta_u369+ta_u358);
-#declare ta_u371 = (ta_u330+ta_u352);
-#declare ta_u372 = (0.3*ta_u75);
-#declare ta_u373 = (0.05*ta_u74);
-#declare ta_u374 = (ta_u372+ta_u373);
-#declare ta_u375 = ((-0.5)*ta_u374);
-#declare ta_u376 = (1.5*ta_u374);
-#declare ta_u377 = (ta_u375+ta_u376);
-#declare ta_u378 = (0.6*ta_u83);
-#declare ta_u379 = (0.06*ta_u82);
-#declare ta_u380 = (ta_u378+ta_u379);
-#declare ta_u381 = ((-1.5)*ta_u380);
-#declare ta_u382 = (ta_u377+ta_u381);
-#declare ta_u383 = (0.8*ta_u90);
-#declare ta_u384 = (0.07*ta_u89);
-#declare ta_u385 = (ta_u383+ta_u384);
-#declare ta_u386 = (0.5*ta_u385);
-#declare ta_u387 = (ta_u382+ta_u386);
-#declare ta_u388 = ((-2.5)*ta_u374);
-#declare ta_u389 = (ta_u374+ta_u388);
-#declare ta_u390 = (2*ta_u380);
-#declare ta_u391 = (ta_u389+ta_u390);
-#declare ta_u392 = ((-0.5)*ta_u385);
-#declare ta_u393 = (ta_u391+ta_u392);
-#declare ta_u394 = (0.5*ta_u380);
-#declare ta_u395 = (ta_u375+ta_u394);
-#declare ta_u396 = (1.5*ta_u380);
-#declare ta_u397 = (ta_u375+ta_u396);
-#declare ta_u398 = ((-1.5)*ta_u385);
-#declare ta_u399 = (ta_u397+ta_u398);
-#declare ta_u400 = (0.7*ta_u260);
-#declare ta_u401 = (0.08*ta_u108);
-#declare ta_u402 = (ta_u400+ta_u401);
-#declare ta_u403 = (0.5*ta_u402);
-#declare ta_u404 = (ta_u399+ta_u403);
-#declare ta_u405 = ((-2.5)*ta_u380);
-#declare ta_u406 = (ta_u374+ta_u405);
-#declare ta_u407 = (2*ta_u385);
-#declare ta_u408 = (ta_u406+ta_u407);
-#declare ta_u409 = ((-0.5)*ta_u402);
-#declare ta_u410 = (ta_u408+ta_u409);
-#declare ta_u411 = (ta_u375+ta_u386);
-#declare ta_u412 = ((-0.5)*ta_u380);
-#declare ta_u413 = (1.5*ta_u385);
-#declare ta_u414 = (ta_u412+ta_u413);
-#declare ta_u415 = ((-1.5)*ta_u402);
-#declare ta_u416 = (ta_u414+ta_u415);
-#declare ta_u417 = (0.3*ta_u125);
-#declare ta_u418 = (0.09*ta_u124);
-#declare ta_u419 = (ta_u417+ta_u418);
-#declare ta_u420 = (0.5*ta_u419);
-#declare ta_u421 = (ta_u416+ta_u420);
-#declare ta_u422 = ((-2.5)*ta_u385);
-#declare ta_u423 = (ta_u380+ta_u422);
-#declare ta_u424 = (2*ta_u402);
-#declare ta_u425 = (ta_u423+ta_u424);
-#declare ta_u426 = ((-0.5)*ta_u419);
-#declare ta_u427 = (ta_u425+ta_u426);
-#declare ta_u428 = (ta_u412+ta_u403);
-#declare ta_u429 = (1.5*ta_u402);
-#declare ta_u430 = (ta_u392+ta_u429);
-#declare ta_u431 = ((-1.5)*ta_u419);
-#declare ta_u432 = (ta_u430+ta_u431);
-#declare ta_u433 = (0.1*ta_u143);
-#declare ta_u434 = (0.1*ta_u142);
-#declare ta_u435 = (ta_u433+ta_u434);
-#declare ta_u436 = (0.5*ta_u435);
-#declare ta_u437 = (ta_u432+ta_u436);
-#declare ta_u438 = ((-2.5)*ta_u402);
-#declare ta_u439 = (ta_u385+ta_u438);
-#declare ta_u440 = (2*ta_u419);
-#declare ta_u441 = (ta_u439+ta_u440);
-#declare ta_u442 = ((-0.5)*ta_u435);
-#declare ta_u443 = (ta_u441+ta_u442);
-#declare ta_u444 = (ta_u392+ta_u420);
-#declare ta_u445 = (1.5*ta_u419);
-#declare ta_u446 = (ta_u409+ta_u445);
-#declare ta_u447 = ((-1.5)*ta_u435);
-#declare ta_u448 = (ta_u446+ta_u447);
-#declare ta_u449 = (0.1*ta_u161);
-#declare ta_u450 = (0.11*ta_u160);
-#declare ta_u451 = (ta_u449+ta_u450);
-#declare ta_u452 = (0.5*ta_u451);
-#declare ta_u453 = (ta_u448+ta_u452);
-#declare ta_u454 = ((-2.5)*ta_u419);
-#declare ta_u455 = (ta_u402+ta_u454);
-#declare ta_u456 = (2*ta_u435);
-#declare ta_u457 = (ta_u455+ta_u456);
-#declare ta_u458 = ((-0.5)*ta_u451);
-#declare ta_u459 = (ta_u457+ta_u458);
-#declare ta_u460 = (ta_u409+ta_u436);
-#declare ta_u461 = (1.5*ta_u435);
-#declare ta_u462 = (ta_u426+ta_u461);
-#declare ta_u463 = ((-1.5)*ta_u451);
-#declare ta_u464 = (ta_u462+ta_u463);
-#declare ta_u465 = (0.12*ta_u73);
-#declare ta_u466 = (0.5*ta_u465);
-#declare ta_u467 = (ta_u464+ta_u466);
-#declare ta_u468 = ((-2.5)*ta_u435);
-#declare ta_u469 = (ta_u419+ta_u468);
-#declare ta_u470 = (2*ta_u451);
-#declare ta_u471 = (ta_u469+ta_u470);
-#declare ta_u472 = ((-0.5)*ta_u465);
-#declare ta_u473 = (ta_u471+ta_u472);
-#declare ta_u474 = (ta_u426+ta_u452);
-#declare ta_u475 = (1.5*ta_u451);
-#declare ta_u476 = (ta_u442+ta_u475);
-#declare ta_u477 = ((-1.5)*ta_u465);
-#declare ta_u478 = (ta_u476+ta_u477);
-#declare ta_u479 = (0.1*ta_u195);
-#declare ta_u480 = (0.13*ta_u194);
-#declare ta_u481 = (ta_u479+ta_u480);
-#declare ta_u482 = (0.5*ta_u481);
-#declare ta_u483 = (ta_u478+ta_u482);
-#declare ta_u484 = ((-2.5)*ta_u451);
-#declare ta_u485 = (ta_u435+ta_u484);
-#declare ta_u486 = (2*ta_u465);
-#declare ta_u487 = (ta_u485+ta_u486);
-#declare ta_u488 = ((-0.5)*ta_u481);
-#declare ta_u489 = (ta_u487+ta_u488);
-#declare ta_u490 = (ta_u442+ta_u466);
-#declare ta_u491 = (1.5*ta_u465);
-#declare ta_u492 = (ta_u458+ta_u491);
-#declare ta_u493 = ((-1.5)*ta_u481);
-#declare ta_u494 = (ta_u492+ta_u493);
-#declare ta_u495 = (0.2*ta_u213);
-#declare ta_u496 = (0.14*ta_u212);
-#declare ta_u497 = (ta_u495+ta_u496);
-#declare ta_u498 = (0.5*ta_u497);
-#declare ta_u499 = (ta_u494+ta_u498);
-#declare ta_u500 = ((-2.5)*ta_u465);
-#declare ta_u501 = (ta_u451+ta_u500);
-#declare ta_u502 = (2*ta_u481);
-#declare ta_u503 = (ta_u501+ta_u502);
-#declare ta_u504 = ((-0.5)*ta_u497);
-#declare ta_u505 = (ta_u503+ta_u504);
-#declare ta_u506 = (ta_u458+ta_u482);
-#declare ta_u507 = (1.5*ta_u481);
-#declare ta_u508 = (ta_u472+ta_u507);
-#declare ta_u509 = ((-1.5)*ta_u497);
-#declare ta_u510 = (ta_u508+ta_u509);
-#declare ta_u511 = (ta_u510+ta_u498);
-#declare ta_u512 = ((-2.5)*ta_u481);
-#declare ta_u513 = (ta_u465+ta_u512);
-#declare ta_u514 = (2*ta_u497);
-#declare ta_u515 = (ta_u513+ta_u514);
-#declare ta_u516 = (ta_u515+ta_u504);
-#declare ta_u517 = (ta_u472+ta_u498);
+// the texture at time absorption_t__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro absorption_t__at(absorption_t__t, absorption_t__k)
+#local absorption_t__u72 = max(absorption_t__t,0);
+#local absorption_t__u73 = min(absorption_t__u72,1);
+#local absorption_t__u74 = pow(absorption_t__u73,4);
+#local absorption_t__u75 = (1-absorption_t__u74);
+#local absorption_t__u76 = (0.1*absorption_t__u75);
+#local absorption_t__u77 = (0.02*absorption_t__u74);
+#local absorption_t__u78 = (absorption_t__u76+absorption_t__u77);
+#local absorption_t__u79 = ((-0.5)*absorption_t__u78);
+#local absorption_t__u80 = (1.5*absorption_t__u78);
+#local absorption_t__u81 = (absorption_t__u79+absorption_t__u80);
+#local absorption_t__u82 = pow(absorption_t__u73,3.5);
+#local absorption_t__u83 = (1-absorption_t__u82);
+#local absorption_t__u84 = (0.2*absorption_t__u83);
+#local absorption_t__u85 = (0.03*absorption_t__u82);
+#local absorption_t__u86 = (absorption_t__u84+absorption_t__u85);
+#local absorption_t__u87 = ((-1.5)*absorption_t__u86);
+#local absorption_t__u88 = (absorption_t__u81+absorption_t__u87);
+#local absorption_t__u89 = pow(absorption_t__u73,3);
+#local absorption_t__u90 = (1-absorption_t__u89);
+#local absorption_t__u91 = (0.1*absorption_t__u90);
+#local absorption_t__u92 = (0.04*absorption_t__u89);
+#local absorption_t__u93 = (absorption_t__u91+absorption_t__u92);
+#local absorption_t__u94 = (0.5*absorption_t__u93);
+#local absorption_t__u95 = (absorption_t__u88+absorption_t__u94);
+#local absorption_t__u96 = ((-2.5)*absorption_t__u78);
+#local absorption_t__u97 = (absorption_t__u78+absorption_t__u96);
+#local absorption_t__u98 = (2*absorption_t__u86);
+#local absorption_t__u99 = (absorption_t__u97+absorption_t__u98);
+#local absorption_t__u100 = ((-0.5)*absorption_t__u93);
+#local absorption_t__u101 = (absorption_t__u99+absorption_t__u100);
+#local absorption_t__u102 = (0.5*absorption_t__u86);
+#local absorption_t__u103 = (absorption_t__u79+absorption_t__u102);
+#local absorption_t__u104 = (1.5*absorption_t__u86);
+#local absorption_t__u105 = (absorption_t__u79+absorption_t__u104);
+#local absorption_t__u106 = ((-1.5)*absorption_t__u93);
+#local absorption_t__u107 = (absorption_t__u105+absorption_t__u106);
+#local absorption_t__u108 = pow(absorption_t__u73,2.5);
+#local absorption_t__u109 = (0.05*absorption_t__u108);
+#local absorption_t__u110 = (0.5*absorption_t__u109);
+#local absorption_t__u111 = (absorption_t__u107+absorption_t__u110);
+#local absorption_t__u112 = ((-2.5)*absorption_t__u86);
+#local absorption_t__u113 = (absorption_t__u78+absorption_t__u112);
+#local absorption_t__u114 = (2*absorption_t__u93);
+#local absorption_t__u115 = (absorption_t__u113+absorption_t__u114);
+#local absorption_t__u116 = ((-0.5)*absorption_t__u109);
+#local absorption_t__u117 = (absorption_t__u115+absorption_t__u116);
+#local absorption_t__u118 = (absorption_t__u79+absorption_t__u94);
+#local absorption_t__u119 = ((-0.5)*absorption_t__u86);
+#local absorption_t__u120 = (1.5*absorption_t__u93);
+#local absorption_t__u121 = (absorption_t__u119+absorption_t__u120);
+#local absorption_t__u122 = ((-1.5)*absorption_t__u109);
+#local absorption_t__u123 = (absorption_t__u121+absorption_t__u122);
+#local absorption_t__u124 = pow(absorption_t__u73,2);
+#local absorption_t__u125 = (1-absorption_t__u124);
+#local absorption_t__u126 = (0.1*absorption_t__u125);
+#local absorption_t__u127 = (0.06*absorption_t__u124);
+#local absorption_t__u128 = (absorption_t__u126+absorption_t__u127);
+#local absorption_t__u129 = (0.5*absorption_t__u128);
+#local absorption_t__u130 = (absorption_t__u123+absorption_t__u129);
+#local absorption_t__u131 = ((-2.5)*absorption_t__u93);
+#local absorption_t__u132 = (absorption_t__u86+absorption_t__u131);
+#local absorption_t__u133 = (2*absorption_t__u109);
+#local absorption_t__u134 = (absorption_t__u132+absorption_t__u133);
+#local absorption_t__u135 = ((-0.5)*absorption_t__u128);
+#local absorption_t__u136 = (absorption_t__u134+absorption_t__u135);
+#local absorption_t__u137 = (absorption_t__u119+absorption_t__u110);
+#local absorption_t__u138 = (1.5*absorption_t__u109);
+#local absorption_t__u139 = (absorption_t__u100+absorption_t__u138);
+#local absorption_t__u140 = ((-1.5)*absorption_t__u128);
+#local absorption_t__u141 = (absorption_t__u139+absorption_t__u140);
+#local absorption_t__u142 = pow(absorption_t__u73,1.6);
+#local absorption_t__u143 = (1-absorption_t__u142);
+#local absorption_t__u144 = (0.6*absorption_t__u143);
+#local absorption_t__u145 = (0.07*absorption_t__u142);
+#local absorption_t__u146 = (absorption_t__u144+absorption_t__u145);
+#local absorption_t__u147 = (0.5*absorption_t__u146);
+#local absorption_t__u148 = (absorption_t__u141+absorption_t__u147);
+#local absorption_t__u149 = ((-2.5)*absorption_t__u109);
+#local absorption_t__u150 = (absorption_t__u93+absorption_t__u149);
+#local absorption_t__u151 = (2*absorption_t__u128);
+#local absorption_t__u152 = (absorption_t__u150+absorption_t__u151);
+#local absorption_t__u153 = ((-0.5)*absorption_t__u146);
+#local absorption_t__u154 = (absorption_t__u152+absorption_t__u153);
+#local absorption_t__u155 = (absorption_t__u100+absorption_t__u129);
+#local absorption_t__u156 = (1.5*absorption_t__u128);
+#local absorption_t__u157 = (absorption_t__u116+absorption_t__u156);
+#local absorption_t__u158 = ((-1.5)*absorption_t__u146);
+#local absorption_t__u159 = (absorption_t__u157+absorption_t__u158);
+#local absorption_t__u160 = pow(absorption_t__u73,1.3);
+#local absorption_t__u161 = (1-absorption_t__u160);
+#local absorption_t__u162 = (0.9*absorption_t__u161);
+#local absorption_t__u163 = (0.08*absorption_t__u160);
+#local absorption_t__u164 = (absorption_t__u162+absorption_t__u163);
+#local absorption_t__u165 = (0.5*absorption_t__u164);
+#local absorption_t__u166 = (absorption_t__u159+absorption_t__u165);
+#local absorption_t__u167 = ((-2.5)*absorption_t__u128);
+#local absorption_t__u168 = (absorption_t__u109+absorption_t__u167);
+#local absorption_t__u169 = (2*absorption_t__u146);
+#local absorption_t__u170 = (absorption_t__u168+absorption_t__u169);
+#local absorption_t__u171 = ((-0.5)*absorption_t__u164);
+#local absorption_t__u172 = (absorption_t__u170+absorption_t__u171);
+#local absorption_t__u173 = (absorption_t__u116+absorption_t__u147);
+#local absorption_t__u174 = (1.5*absorption_t__u146);
+#local absorption_t__u175 = (absorption_t__u135+absorption_t__u174);
+#local absorption_t__u176 = ((-1.5)*absorption_t__u164);
+#local absorption_t__u177 = (absorption_t__u175+absorption_t__u176);
+#local absorption_t__u178 = (1-absorption_t__u73);
+#local absorption_t__u179 = (0.09*absorption_t__u73);
+#local absorption_t__u180 = (absorption_t__u178+absorption_t__u179);
+#local absorption_t__u181 = (0.5*absorption_t__u180);
+#local absorption_t__u182 = (absorption_t__u177+absorption_t__u181);
+#local absorption_t__u183 = ((-2.5)*absorption_t__u146);
+#local absorption_t__u184 = (absorption_t__u128+absorption_t__u183);
+#local absorption_t__u185 = (2*absorption_t__u164);
+#local absorption_t__u186 = (absorption_t__u184+absorption_t__u185);
+#local absorption_t__u187 = ((-0.5)*absorption_t__u180);
+#local absorption_t__u188 = (absorption_t__u186+absorption_t__u187);
+#local absorption_t__u189 = (absorption_t__u135+absorption_t__u165);
+#local absorption_t__u190 = (1.5*absorption_t__u164);
+#local absorption_t__u191 = (absorption_t__u153+absorption_t__u190);
+#local absorption_t__u192 = ((-1.5)*absorption_t__u180);
+#local absorption_t__u193 = (absorption_t__u191+absorption_t__u192);
+#local absorption_t__u194 = pow(absorption_t__u73,0.7);
+#local absorption_t__u195 = (1-absorption_t__u194);
+#local absorption_t__u196 = (0.9*absorption_t__u195);
+#local absorption_t__u197 = (0.1*absorption_t__u194);
+#local absorption_t__u198 = (absorption_t__u196+absorption_t__u197);
+#local absorption_t__u199 = (0.5*absorption_t__u198);
+#local absorption_t__u200 = (absorption_t__u193+absorption_t__u199);
+#local absorption_t__u201 = ((-2.5)*absorption_t__u164);
+#local absorption_t__u202 = (absorption_t__u146+absorption_t__u201);
+#local absorption_t__u203 = (2*absorption_t__u180);
+#local absorption_t__u204 = (absorption_t__u202+absorption_t__u203);
+#local absorption_t__u205 = ((-0.5)*absorption_t__u198);
+#local absorption_t__u206 = (absorption_t__u204+absorption_t__u205);
+#local absorption_t__u207 = (absorption_t__u153+absorption_t__u181);
+#local absorption_t__u208 = (1.5*absorption_t__u180);
+#local absorption_t__u209 = (absorption_t__u171+absorption_t__u208);
+#local absorption_t__u210 = ((-1.5)*absorption_t__u198);
+#local absorption_t__u211 = (absorption_t__u209+absorption_t__u210);
+#local absorption_t__u212 = pow(absorption_t__u73,0.5);
+#local absorption_t__u213 = (1-absorption_t__u212);
+#local absorption_t__u214 = (0.7*absorption_t__u213);
+#local absorption_t__u215 = (0.11*absorption_t__u212);
+#local absorption_t__u216 = (absorption_t__u214+absorption_t__u215);
+#local absorption_t__u217 = (0.5*absorption_t__u216);
+#local absorption_t__u218 = (absorption_t__u211+absorption_t__u217);
+#local absorption_t__u219 = ((-2.5)*absorption_t__u180);
+#local absorption_t__u220 = (absorption_t__u164+absorption_t__u219);
+#local absorption_t__u221 = (2*absorption_t__u198);
+#local absorption_t__u222 = (absorption_t__u220+absorption_t__u221);
+#local absorption_t__u223 = ((-0.5)*absorption_t__u216);
+#local absorption_t__u224 = (absorption_t__u222+absorption_t__u223);
+#local absorption_t__u225 = (absorption_t__u171+absorption_t__u199);
+#local absorption_t__u226 = (1.5*absorption_t__u198);
+#local absorption_t__u227 = (absorption_t__u187+absorption_t__u226);
+#local absorption_t__u228 = ((-1.5)*absorption_t__u216);
+#local absorption_t__u229 = (absorption_t__u227+absorption_t__u228);
+#local absorption_t__u230 = (absorption_t__u229+absorption_t__u217);
+#local absorption_t__u231 = ((-2.5)*absorption_t__u198);
+#local absorption_t__u232 = (absorption_t__u180+absorption_t__u231);
+#local absorption_t__u233 = (2*absorption_t__u216);
+#local absorption_t__u234 = (absorption_t__u232+absorption_t__u233);
+#local absorption_t__u235 = (absorption_t__u234+absorption_t__u223);
+#local absorption_t__u236 = (absorption_t__u187+absorption_t__u217);
+#local absorption_t__u237 = ((-0.5)*absorption_t__u77);
+#local absorption_t__u238 = (1.5*absorption_t__u77);
+#local absorption_t__u239 = (absorption_t__u237+absorption_t__u238);
+#local absorption_t__u240 = (0.1*absorption_t__u83);
+#local absorption_t__u241 = (absorption_t__u240+absorption_t__u85);
+#local absorption_t__u242 = ((-1.5)*absorption_t__u241);
+#local absorption_t__u243 = (absorption_t__u239+absorption_t__u242);
+#local absorption_t__u244 = (0.3*absorption_t__u90);
+#local absorption_t__u245 = (absorption_t__u244+absorption_t__u92);
+#local absorption_t__u246 = (0.5*absorption_t__u245);
+#local absorption_t__u247 = (absorption_t__u243+absorption_t__u246);
+#local absorption_t__u248 = ((-2.5)*absorption_t__u77);
+#local absorption_t__u249 = (absorption_t__u77+absorption_t__u248);
+#local absorption_t__u250 = (2*absorption_t__u241);
+#local absorption_t__u251 = (absorption_t__u249+absorption_t__u250);
+#local absorption_t__u252 = ((-0.5)*absorption_t__u245);
+#local absorption_t__u253 = (absorption_t__u251+absorption_t__u252);
+#local absorption_t__u254 = (0.5*absorption_t__u241);
+#local absorption_t__u255 = (absorption_t__u237+absorption_t__u254);
+#local absorption_t__u256 = (1.5*absorption_t__u241);
+#local absorption_t__u257 = (absorption_t__u237+absorption_t__u256);
+#local absorption_t__u258 = ((-1.5)*absorption_t__u245);
+#local absorption_t__u259 = (absorption_t__u257+absorption_t__u258);
+#local absorption_t__u260 = (1-absorption_t__u108);
+#local absorption_t__u261 = (0.6*absorption_t__u260);
+#local absorption_t__u262 = (absorption_t__u261+absorption_t__u109);
+#local absorption_t__u263 = (0.5*absorption_t__u262);
+#local absorption_t__u264 = (absorption_t__u259+absorption_t__u263);
+#local absorption_t__u265 = ((-2.5)*absorption_t__u241);
+#local absorption_t__u266 = (absorption_t__u77+absorption_t__u265);
+#local absorption_t__u267 = (2*absorption_t__u245);
+#local absorption_t__u268 = (absorption_t__u266+absorption_t__u267);
+#local absorption_t__u269 = ((-0.5)*absorption_t__u262);
+#local absorption_t__u270 = (absorption_t__u268+absorption_t__u269);
+#local absorption_t__u271 = (absorption_t__u237+absorption_t__u246);
+#local absorption_t__u272 = ((-0.5)*absorption_t__u241);
+#local absorption_t__u273 = (1.5*absorption_t__u245);
+#local absorption_t__u274 = (absorption_t__u272+absorption_t__u273);
+#local absorption_t__u275 = ((-1.5)*absorption_t__u262);
+#local absorption_t__u276 = (absorption_t__u274+absorption_t__u275);
+#local absorption_t__u277 = (0.7*absorption_t__u125);
+#local absorption_t__u278 = (absorption_t__u277+absorption_t__u127);
+#local absorption_t__u279 = (0.5*absorption_t__u278);
+#local absorption_t__u280 = (absorption_t__u276+absorption_t__u279);
+#local absorption_t__u281 = ((-2.5)*absorption_t__u245);
+#local absorption_t__u282 = (absorption_t__u241+absorption_t__u281);
+#local absorption_t__u283 = (2*absorption_t__u262);
+#local absorption_t__u284 = (absorption_t__u282+absorption_t__u283);
+#local absorption_t__u285 = ((-0.5)*absorption_t__u278);
+#local absorption_t__u286 = (absorption_t__u284+absorption_t__u285);
+#local absorption_t__u287 = (absorption_t__u272+absorption_t__u263);
+#local absorption_t__u288 = (1.5*absorption_t__u262);
+#local absorption_t__u289 = (absorption_t__u252+absorption_t__u288);
+#local absorption_t__u290 = ((-1.5)*absorption_t__u278);
+#local absorption_t__u291 = (absorption_t__u289+absorption_t__u290);
+#local absorption_t__u292 = (0.8*absorption_t__u143);
+#local absorption_t__u293 = (absorption_t__u292+absorption_t__u145);
+#local absorption_t__u294 = (0.5*absorption_t__u293);
+#local absorption_t__u295 = (absorption_t__u291+absorption_t__u294);
+#local absorption_t__u296 = ((-2.5)*absorption_t__u262);
+#local absorption_t__u297 = (absorption_t__u245+absorption_t__u296);
+#local absorption_t__u298 = (2*absorption_t__u278);
+#local absorption_t__u299 = (absorption_t__u297+absorption_t__u298);
+#local absorption_t__u300 = ((-0.5)*absorption_t__u293);
+#local absorption_t__u301 = (absorption_t__u299+absorption_t__u300);
+#local absorption_t__u302 = (absorption_t__u252+absorption_t__u279);
+#local absorption_t__u303 = (1.5*absorption_t__u278);
+#local absorption_t__u304 = (absorption_t__u269+absorption_t__u303);
+#local absorption_t__u305 = ((-1.5)*absorption_t__u293);
+#local absorption_t__u306 = (absorption_t__u304+absorption_t__u305);
+#local absorption_t__u307 = (0.8*absorption_t__u161);
+#local absorption_t__u308 = (absorption_t__u307+absorption_t__u163);
+#local absorption_t__u309 = (0.5*absorption_t__u308);
+#local absorption_t__u310 = (absorption_t__u306+absorption_t__u309);
+#local absorption_t__u311 = ((-2.5)*absorption_t__u278);
+#local absorption_t__u312 = (absorption_t__u262+absorption_t__u311);
+#local absorption_t__u313 = (2*absorption_t__u293);
+#local absorption_t__u314 = (absorption_t__u312+absorption_t__u313);
+#local absorption_t__u315 = ((-0.5)*absorption_t__u308);
+#local absorption_t__u316 = (absorption_t__u314+absorption_t__u315);
+#local absorption_t__u317 = (absorption_t__u269+absorption_t__u294);
+#local absorption_t__u318 = (1.5*absorption_t__u293);
+#local absorption_t__u319 = (absorption_t__u285+absorption_t__u318);
+#local absorption_t__u320 = ((-1.5)*absorption_t__u308);
+#local absorption_t__u321 = (absorption_t__u319+absorption_t__u320);
+#local absorption_t__u322 = (0.5*absorption_t__u178);
+#local absorption_t__u323 = (absorption_t__u322+absorption_t__u179);
+#local absorption_t__u324 = (0.5*absorption_t__u323);
+#local absorption_t__u325 = (absorption_t__u321+absorption_t__u324);
+#local absorption_t__u326 = ((-2.5)*absorption_t__u293);
+#local absorption_t__u327 = (absorption_t__u278+absorption_t__u326);
+#local absorption_t__u328 = (2*absorption_t__u308);
+#local absorption_t__u329 = (absorption_t__u327+absorption_t__u328);
+#local absorption_t__u330 = ((-0.5)*absorption_t__u323);
+#local absorption_t__u331 = (absorption_t__u329+absorption_t__u330);
+#local absorption_t__u332 = (absorption_t__u285+absorption_t__u309);
+#local absorption_t__u333 = (1.5*absorption_t__u308);
+#local absorption_t__u334 = (absorption_t__u300+absorption_t__u333);
+#local absorption_t__u335 = ((-1.5)*absorption_t__u323);
+#local absorption_t__u336 = (absorption_t__u334+absorption_t__u335);
+#local absorption_t__u337 = (0.2*absorption_t__u195);
+#local absorption_t__u338 = (absorption_t__u337+absorption_t__u197);
+#local absorption_t__u339 = (0.5*absorption_t__u338);
+#local absorption_t__u340 = (absorption_t__u336+absorption_t__u339);
+#local absorption_t__u341 = ((-2.5)*absorption_t__u308);
+#local absorption_t__u342 = (absorption_t__u293+absorption_t__u341);
+#local absorption_t__u343 = (2*absorption_t__u323);
+#local absorption_t__u344 = (absorption_t__u342+absorption_t__u343);
+#local absorption_t__u345 = ((-0.5)*absorption_t__u338);
+#local absorption_t__u346 = (absorption_t__u344+absorption_t__u345);
+#local absorption_t__u347 = (absorption_t__u300+absorption_t__u324);
+#local absorption_t__u348 = (1.5*absorption_t__u323);
+#local absorption_t__u349 = (absorption_t__u315+absorption_t__u348);
+#local absorption_t__u350 = ((-1.5)*absorption_t__u338);
+#local absorption_t__u351 = (absorption_t__u349+absorption_t__u350);
+#local absorption_t__u352 = (0.5*absorption_t__u215);
+#local absorption_t__u353 = (absorption_t__u351+absorption_t__u352);
+#local absorption_t__u354 = ((-2.5)*absorption_t__u323);
+#local absorption_t__u355 = (absorption_t__u308+absorption_t__u354);
+#local absorption_t__u356 = (2*absorption_t__u338);
+#local absorption_t__u357 = (absorption_t__u355+absorption_t__u356);
+#local absorption_t__u358 = ((-0.5)*absorption_t__u215);
+#local absorption_t__u359 = (absorption_t__u357+absorption_t__u358);
+#local absorption_t__u360 = (absorption_t__u315+absorption_t__u339);
+#local absorption_t__u361 = (1.5*absorption_t__u338);
+#local absorption_t__u362 = (absorption_t__u330+absorption_t__u361);
+#local absorption_t__u363 = ((-1.5)*absorption_t__u215);
+#local absorption_t__u364 = (absorption_t__u362+absorption_t__u363);
+#local absorption_t__u365 = (absorption_t__u364+absorption_t__u352);
+#local absorption_t__u366 = ((-2.5)*absorption_t__u338);
+#local absorption_t__u367 = (absorption_t__u323+absorption_t__u366);
+#local absorption_t__u368 = (2*absorption_t__u215);
+#local absorption_t__u369 = (absorption_t__u367+absorption_t__u368);
+#local absorption_t__u370 = (absorption_t__u369+absorption_t__u358);
+#local absorption_t__u371 = (absorption_t__u330+absorption_t__u352);
+#local absorption_t__u372 = (0.3*absorption_t__u75);
+#local absorption_t__u373 = (0.05*absorption_t__u74);
+#local absorption_t__u374 = (absorption_t__u372+absorption_t__u373);
+#local absorption_t__u375 = ((-0.5)*absorption_t__u374);
+#local absorption_t__u376 = (1.5*absorption_t__u374);
+#local absorption_t__u377 = (absorption_t__u375+absorption_t__u376);
+#local absorption_t__u378 = (0.6*absorption_t__u83);
+#local absorption_t__u379 = (0.06*absorption_t__u82);
+#local absorption_t__u380 = (absorption_t__u378+absorption_t__u379);
+#local absorption_t__u381 = ((-1.5)*absorption_t__u380);
+#local absorption_t__u382 = (absorption_t__u377+absorption_t__u381);
+#local absorption_t__u383 = (0.8*absorption_t__u90);
+#local absorption_t__u384 = (0.07*absorption_t__u89);
+#local absorption_t__u385 = (absorption_t__u383+absorption_t__u384);
+#local absorption_t__u386 = (0.5*absorption_t__u385);
+#local absorption_t__u387 = (absorption_t__u382+absorption_t__u386);
+#local absorption_t__u388 = ((-2.5)*absorption_t__u374);
+#local absorption_t__u389 = (absorption_t__u374+absorption_t__u388);
+#local absorption_t__u390 = (2*absorption_t__u380);
+#local absorption_t__u391 = (absorption_t__u389+absorption_t__u390);
+#local absorption_t__u392 = ((-0.5)*absorption_t__u385);
+#local absorption_t__u393 = (absorption_t__u391+absorption_t__u392);
+#local absorption_t__u394 = (0.5*absorption_t__u380);
+#local absorption_t__u395 = (absorption_t__u375+absorption_t__u394);
+#local absorption_t__u396 = (1.5*absorption_t__u380);
+#local absorption_t__u397 = (absorption_t__u375+absorption_t__u396);
+#local absorption_t__u398 = ((-1.5)*absorption_t__u385);
+#local absorption_t__u399 = (absorption_t__u397+absorption_t__u398);
+#local absorption_t__u400 = (0.7*absorption_t__u260);
+#local absorption_t__u401 = (0.08*absorption_t__u108);
+#local absorption_t__u402 = (absorption_t__u400+absorption_t__u401);
+#local absorption_t__u403 = (0.5*absorption_t__u402);
+#local absorption_t__u404 = (absorption_t__u399+absorption_t__u403);
+#local absorption_t__u405 = ((-2.5)*absorption_t__u380);
+#local absorption_t__u406 = (absorption_t__u374+absorption_t__u405);
+#local absorption_t__u407 = (2*absorption_t__u385);
+#local absorption_t__u408 = (absorption_t__u406+absorption_t__u407);
+#local absorption_t__u409 = ((-0.5)*absorption_t__u402);
+#local absorption_t__u410 = (absorption_t__u408+absorption_t__u409);
+#local absorption_t__u411 = (absorption_t__u375+absorption_t__u386);
+#local absorption_t__u412 = ((-0.5)*absorption_t__u380);
+#local absorption_t__u413 = (1.5*absorption_t__u385);
+#local absorption_t__u414 = (absorption_t__u412+absorption_t__u413);
+#local absorption_t__u415 = ((-1.5)*absorption_t__u402);
+#local absorption_t__u416 = (absorption_t__u414+absorption_t__u415);
+#local absorption_t__u417 = (0.3*absorption_t__u125);
+#local absorption_t__u418 = (0.09*absorption_t__u124);
+#local absorption_t__u419 = (absorption_t__u417+absorption_t__u418);
+#local absorption_t__u420 = (0.5*absorption_t__u419);
+#local absorption_t__u421 = (absorption_t__u416+absorption_t__u420);
+#local absorption_t__u422 = ((-2.5)*absorption_t__u385);
+#local absorption_t__u423 = (absorption_t__u380+absorption_t__u422);
+#local absorption_t__u424 = (2*absorption_t__u402);
+#local absorption_t__u425 = (absorption_t__u423+absorption_t__u424);
+#local absorption_t__u426 = ((-0.5)*absorption_t__u419);
+#local absorption_t__u427 = (absorption_t__u425+absorption_t__u426);
+#local absorption_t__u428 = (absorption_t__u412+absorption_t__u403);
+#local absorption_t__u429 = (1.5*absorption_t__u402);
+#local absorption_t__u430 = (absorption_t__u392+absorption_t__u429);
+#local absorption_t__u431 = ((-1.5)*absorption_t__u419);
+#local absorption_t__u432 = (absorption_t__u430+absorption_t__u431);
+#local absorption_t__u433 = (0.1*absorption_t__u143);
+#local absorption_t__u434 = (0.1*absorption_t__u142);
+#local absorption_t__u435 = (absorption_t__u433+absorption_t__u434);
+#local absorption_t__u436 = (0.5*absorption_t__u435);
+#local absorption_t__u437 = (absorption_t__u432+absorption_t__u436);
+#local absorption_t__u438 = ((-2.5)*absorption_t__u402);
+#local absorption_t__u439 = (absorption_t__u385+absorption_t__u438);
+#local absorption_t__u440 = (2*absorption_t__u419);
+#local absorption_t__u441 = (absorption_t__u439+absorption_t__u440);
+#local absorption_t__u442 = ((-0.5)*absorption_t__u435);
+#local absorption_t__u443 = (absorption_t__u441+absorption_t__u442);
+#local absorption_t__u444 = (absorption_t__u392+absorption_t__u420);
+#local absorption_t__u445 = (1.5*absorption_t__u419);
+#local absorption_t__u446 = (absorption_t__u409+absorption_t__u445);
+#local absorption_t__u447 = ((-1.5)*absorption_t__u435);
+#local absorption_t__u448 = (absorption_t__u446+absorption_t__u447);
+#local absorption_t__u449 = (0.1*absorption_t__u161);
+#local absorption_t__u450 = (0.11*absorption_t__u160);
+#local absorption_t__u451 = (absorption_t__u449+absorption_t__u450);
+#local absorption_t__u452 = (0.5*absorption_t__u451);
+#local absorption_t__u453 = (absorption_t__u448+absorption_t__u452);
+#local absorption_t__u454 = ((-2.5)*absorption_t__u419);
+#local absorption_t__u455 = (absorption_t__u402+absorption_t__u454);
+#local absorption_t__u456 = (2*absorption_t__u435);
+#local absorption_t__u457 = (absorption_t__u455+absorption_t__u456);
+#local absorption_t__u458 = ((-0.5)*absorption_t__u451);
+#local absorption_t__u459 = (absorption_t__u457+absorption_t__u458);
+#local absorption_t__u460 = (absorption_t__u409+absorption_t__u436);
+#local absorption_t__u461 = (1.5*absorption_t__u435);
+#local absorption_t__u462 = (absorption_t__u426+absorption_t__u461);
+#local absorption_t__u463 = ((-1.5)*absorption_t__u451);
+#local absorption_t__u464 = (absorption_t__u462+absorption_t__u463);
+#local absorption_t__u465 = (0.12*absorption_t__u73);
+#local absorption_t__u466 = (0.5*absorption_t__u465);
+#local absorption_t__u467 = (absorption_t__u464+absorption_t__u466);
+#local absorption_t__u468 = ((-2.5)*absorption_t__u435);
+#local absorption_t__u469 = (absorption_t__u419+absorption_t__u468);
+#local absorption_t__u470 = (2*absorption_t__u451);
+#local absorption_t__u471 = (absorption_t__u469+absorption_t__u470);
+#local absorption_t__u472 = ((-0.5)*absorption_t__u465);
+#local absorption_t__u473 = (absorption_t__u471+absorption_t__u472);
+#local absorption_t__u474 = (absorption_t__u426+absorption_t__u452);
+#local absorption_t__u475 = (1.5*absorption_t__u451);
+#local absorption_t__u476 = (absorption_t__u442+absorption_t__u475);
+#local absorption_t__u477 = ((-1.5)*absorption_t__u465);
+#local absorption_t__u478 = (absorption_t__u476+absorption_t__u477);
+#local absorption_t__u479 = (0.1*absorption_t__u195);
+#local absorption_t__u480 = (0.13*absorption_t__u194);
+#local absorption_t__u481 = (absorption_t__u479+absorption_t__u480);
+#local absorption_t__u482 = (0.5*absorption_t__u481);
+#local absorption_t__u483 = (absorption_t__u478+absorption_t__u482);
+#local absorption_t__u484 = ((-2.5)*absorption_t__u451);
+#local absorption_t__u485 = (absorption_t__u435+absorption_t__u484);
+#local absorption_t__u486 = (2*absorption_t__u465);
+#local absorption_t__u487 = (absorption_t__u485+absorption_t__u486);
+#local absorption_t__u488 = ((-0.5)*absorption_t__u481);
+#local absorption_t__u489 = (absorption_t__u487+absorption_t__u488);
+#local absorption_t__u490 = (absorption_t__u442+absorption_t__u466);
+#local absorption_t__u491 = (1.5*absorption_t__u465);
+#local absorption_t__u492 = (absorption_t__u458+absorption_t__u491);
+#local absorption_t__u493 = ((-1.5)*absorption_t__u481);
+#local absorption_t__u494 = (absorption_t__u492+absorption_t__u493);
+#local absorption_t__u495 = (0.2*absorption_t__u213);
+#local absorption_t__u496 = (0.14*absorption_t__u212);
+#local absorption_t__u497 = (absorption_t__u495+absorption_t__u496);
+#local absorption_t__u498 = (0.5*absorption_t__u497);
+#local absorption_t__u499 = (absorption_t__u494+absorption_t__u498);
+#local absorption_t__u500 = ((-2.5)*absorption_t__u465);
+#local absorption_t__u501 = (absorption_t__u451+absorption_t__u500);
+#local absorption_t__u502 = (2*absorption_t__u481);
+#local absorption_t__u503 = (absorption_t__u501+absorption_t__u502);
+#local absorption_t__u504 = ((-0.5)*absorption_t__u497);
+#local absorption_t__u505 = (absorption_t__u503+absorption_t__u504);
+#local absorption_t__u506 = (absorption_t__u458+absorption_t__u482);
+#local absorption_t__u507 = (1.5*absorption_t__u481);
+#local absorption_t__u508 = (absorption_t__u472+absorption_t__u507);
+#local absorption_t__u509 = ((-1.5)*absorption_t__u497);
+#local absorption_t__u510 = (absorption_t__u508+absorption_t__u509);
+#local absorption_t__u511 = (absorption_t__u510+absorption_t__u498);
+#local absorption_t__u512 = ((-2.5)*absorption_t__u481);
+#local absorption_t__u513 = (absorption_t__u465+absorption_t__u512);
+#local absorption_t__u514 = (2*absorption_t__u497);
+#local absorption_t__u515 = (absorption_t__u513+absorption_t__u514);
+#local absorption_t__u516 = (absorption_t__u515+absorption_t__u504);
+#local absorption_t__u517 = (absorption_t__u472+absorption_t__u498);
 // texture value
-#declare ta_c518 = function(ta_a1, ta_a2, ta_a3) {
-  (0.5+(0.7*(((((ta_sn0(ta_a1,ta_a2,ta_a3,0)+(0.5*ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),1)))+(0.25*ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),2)))+(0.125*ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),3)))+(0.0625*ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),4)))+(0.03125*ta_sn0((ta_a1*32),(ta_a2*32),(ta_a3*32),5)))))
+#local absorption_t__c518 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
+  (0.5+(0.7*(((((absorption_t__sn0(absorption_t__a1,absorption_t__a2,absorption_t__a3,
+      0)+(0.5*absorption_t__sn0((absorption_t__a1*2),(absorption_t__a2*2),(absorption_t__a3*2),
+      1)))+(0.25*absorption_t__sn0((absorption_t__a1*4),(absorption_t__a2*4),(absorption_t__a3*4),
+      2)))+(0.125*absorption_t__sn0((absorption_t__a1*8),(absorption_t__a2*8),(absorption_t__a3*8),
+      3)))+(0.0625*absorption_t__sn0((absorption_t__a1*16),(absorption_t__a2*16),(absorption_t__a3*16),
+      4)))+(0.03125*absorption_t__sn0((absorption_t__a1*32),(absorption_t__a2*32),(absorption_t__a3*32),5)))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c518(((x*3)+0.2),
+#local absorption_t__value = function(x, y, z) {
+  absorption_t__c518(((x*3)+0.2),
   ((y*3)+0.4),
   ((z*3)+0.37))
 }
 // colour channel
-#declare ta_c521 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((((((ta_u95*(ta_a1-ta_a2))+ta_u101)*(ta_a1-ta_a2))+ta_u103)*(ta_a1-ta_a2))+ta_u78),((((((ta_u111*(ta_a1-ta_a2))+ta_u117)*(ta_a1-ta_a2))+ta_u118)*(ta_a1-ta_a2))+ta_u86)),select((ta_a2-3),((((((ta_u130*(ta_a1-ta_a2))+ta_u136)*(ta_a1-ta_a2))+ta_u137)*(ta_a1-ta_a2))+ta_u93),((((((ta_u148*(ta_a1-ta_a2))+ta_u154)*(ta_a1-ta_a2))+ta_u155)*(ta_a1-ta_a2))+ta_u109))),select((ta_a2-6),select((ta_a2-5),((((((ta_u166*(ta_a1-ta_a2))+ta_u172)*(ta_a1-ta_a2))+ta_u173)*(ta_a1-ta_a2))+ta_u128),((((((ta_u182*(ta_a1-ta_a2))+ta_u188)*(ta_a1-ta_a2))+ta_u189)*(ta_a1-ta_a2))+ta_u146)),select((ta_a2-7),((((((ta_u200*(ta_a1-ta_a2))+ta_u206)*(ta_a1-ta_a2))+ta_u207)*(ta_a1-ta_a2))+ta_u164),select((ta_a2-8),((((((ta_u218*(ta_a1-ta_a2))+ta_u224)*(ta_a1-ta_a2))+ta_u225)*(ta_a1-ta_a2))+ta_u180),((((((ta_u230*(ta_a1-ta_a2))+ta_u235)*(ta_a1-ta_a2))+ta_u236)*(ta_a1-ta_a2))+ta_u198)))))
+#local absorption_t__c521 = function(absorption_t__a1, absorption_t__a2) {
+  select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
+      ((((((absorption_t__u95*(absorption_t__a1-absorption_t__a2))+absorption_t__u101)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u103)*(absorption_t__a1-absorption_t__a2))+absorption_t__u78),
+      ((((((absorption_t__u111*(absorption_t__a1-absorption_t__a2))+absorption_t__u117)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u118)*(absorption_t__a1-absorption_t__a2))+absorption_t__u86)),
+      select((absorption_t__a2-3),
+      ((((((absorption_t__u130*(absorption_t__a1-absorption_t__a2))+absorption_t__u136)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u137)*(absorption_t__a1-absorption_t__a2))+absorption_t__u93),
+      ((((((absorption_t__u148*(absorption_t__a1-absorption_t__a2))+absorption_t__u154)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u155)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u109))),select((absorption_t__a2-6),select((absorption_t__a2-5),
+      ((((((absorption_t__u166*(absorption_t__a1-absorption_t__a2))+absorption_t__u172)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u173)*(absorption_t__a1-absorption_t__a2))+absorption_t__u128),
+      ((((((absorption_t__u182*(absorption_t__a1-absorption_t__a2))+absorption_t__u188)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u189)*(absorption_t__a1-absorption_t__a2))+absorption_t__u146)),
+      select((absorption_t__a2-7),
+      ((((((absorption_t__u200*(absorption_t__a1-absorption_t__a2))+absorption_t__u206)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u207)*(absorption_t__a1-absorption_t__a2))+absorption_t__u164),
+      select((absorption_t__a2-8),
+      ((((((absorption_t__u218*(absorption_t__a1-absorption_t__a2))+absorption_t__u224)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u225)*(absorption_t__a1-absorption_t__a2))+absorption_t__u180),
+      ((((((absorption_t__u230*(absorption_t__a1-absorption_t__a2))+absorption_t__u235)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u236)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u198)))))
 }
-#declare ta_c520 = function(ta_a1) {
-  ta_c521(ta_a1,
-  min(floor(ta_a1),8))
+#local absorption_t__c520 = function(absorption_t__a1) {
+  absorption_t__c521(absorption_t__a1,
+  min(floor(absorption_t__a1),8))
 }
-#declare ta_c519 = function(ta_a1) {
-  ta_c520((9*min(max(ta_a1,0),1)))
+#local absorption_t__c519 = function(absorption_t__a1) {
+  absorption_t__c520((9*min(max(absorption_t__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c519(ta_value(x,y,z))
+#local absorption_t__r = function(x, y, z) {
+  absorption_t__c519(absorption_t__value(x,y,z))
 }
 // colour channel
-#declare ta_c524 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((((((ta_u247*(ta_a1-ta_a2))+ta_u253)*(ta_a1-ta_a2))+ta_u255)*(ta_a1-ta_a2))+ta_u77),((((((ta_u264*(ta_a1-ta_a2))+ta_u270)*(ta_a1-ta_a2))+ta_u271)*(ta_a1-ta_a2))+ta_u241)),select((ta_a2-3),((((((ta_u280*(ta_a1-ta_a2))+ta_u286)*(ta_a1-ta_a2))+ta_u287)*(ta_a1-ta_a2))+ta_u245),((((((ta_u295*(ta_a1-ta_a2))+ta_u301)*(ta_a1-ta_a2))+ta_u302)*(ta_a1-ta_a2))+ta_u262))),select((ta_a2-6),select((ta_a2-5),((((((ta_u310*(ta_a1-ta_a2))+ta_u316)*(ta_a1-ta_a2))+ta_u317)*(ta_a1-ta_a2))+ta_u278),((((((ta_u325*(ta_a1-ta_a2))+ta_u331)*(ta_a1-ta_a2))+ta_u332)*(ta_a1-ta_a2))+ta_u293)),select((ta_a2-7),((((((ta_u340*(ta_a1-ta_a2))+ta_u346)*(ta_a1-ta_a2))+ta_u347)*(ta_a1-ta_a2))+ta_u308),select((ta_a2-8),((((((ta_u353*(ta_a1-ta_a2))+ta_u359)*(ta_a1-ta_a2))+ta_u360)*(ta_a1-ta_a2))+ta_u323),((((((ta_u365*(ta_a1-ta_a2))+ta_u370)*(ta_a1-ta_a2))+ta_u371)*(ta_a1-ta_a2))+ta_u338)))))
+#local absorption_t__c524 = function(absorption_t__a1, absorption_t__a2) {
+  select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
+      ((((((absorption_t__u247*(absorption_t__a1-absorption_t__a2))+absorption_t__u253)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u255)*(absorption_t__a1-absorption_t__a2))+absorption_t__u77),
+      ((((((absorption_t__u264*(absorption_t__a1-absorption_t__a2))+absorption_t__u270)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u271)*(absorption_t__a1-absorption_t__a2))+absorption_t__u241)),
+      select((absorption_t__a2-3),
+      ((((((absorption_t__u280*(absorption_t__a1-absorption_t__a2))+absorption_t__u286)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u287)*(absorption_t__a1-absorption_t__a2))+absorption_t__u245),
+      ((((((absorption_t__u295*(absorption_t__a1-absorption_t__a2))+absorption_t__u301)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u302)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u262))),select((absorption_t__a2-6),select((absorption_t__a2-5),
+      ((((((absorption_t__u310*(absorption_t__a1-absorption_t__a2))+absorption_t__u316)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u317)*(absorption_t__a1-absorption_t__a2))+absorption_t__u278),
+      ((((((absorption_t__u325*(absorption_t__a1-absorption_t__a2))+absorption_t__u331)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u332)*(absorption_t__a1-absorption_t__a2))+absorption_t__u293)),
+      select((absorption_t__a2-7),
+      ((((((absorption_t__u340*(absorption_t__a1-absorption_t__a2))+absorption_t__u346)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u347)*(absorption_t__a1-absorption_t__a2))+absorption_t__u308),
+      select((absorption_t__a2-8),
+      ((((((absorption_t__u353*(absorption_t__a1-absorption_t__a2))+absorption_t__u359)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u360)*(absorption_t__a1-absorption_t__a2))+absorption_t__u323),
+      ((((((absorption_t__u365*(absorption_t__a1-absorption_t__a2))+absorption_t__u370)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u371)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u338)))))
 }
-#declare ta_c523 = function(ta_a1) {
-  ta_c524(ta_a1,
-  min(floor(ta_a1),8))
+#local absorption_t__c523 = function(absorption_t__a1) {
+  absorption_t__c524(absorption_t__a1,
+  min(floor(absorption_t__a1),8))
 }
-#declare ta_c522 = function(ta_a1) {
-  ta_c523((9*min(max(ta_a1,0),1)))
+#local absorption_t__c522 = function(absorption_t__a1) {
+  absorption_t__c523((9*min(max(absorption_t__a1,0),1)))
 }
-#declare ta_g = function(x, y, z) {
-  ta_c522(ta_value(x,y,z))
+#local absorption_t__g = function(x, y, z) {
+  absorption_t__c522(absorption_t__value(x,y,z))
 }
 // colour channel
-#declare ta_c527 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((((((ta_u387*(ta_a1-ta_a2))+ta_u393)*(ta_a1-ta_a2))+ta_u395)*(ta_a1-ta_a2))+ta_u374),((((((ta_u404*(ta_a1-ta_a2))+ta_u410)*(ta_a1-ta_a2))+ta_u411)*(ta_a1-ta_a2))+ta_u380)),select((ta_a2-3),((((((ta_u421*(ta_a1-ta_a2))+ta_u427)*(ta_a1-ta_a2))+ta_u428)*(ta_a1-ta_a2))+ta_u385),((((((ta_u437*(ta_a1-ta_a2))+ta_u443)*(ta_a1-ta_a2))+ta_u444)*(ta_a1-ta_a2))+ta_u402))),select((ta_a2-6),select((ta_a2-5),((((((ta_u453*(ta_a1-ta_a2))+ta_u459)*(ta_a1-ta_a2))+ta_u460)*(ta_a1-ta_a2))+ta_u419),((((((ta_u467*(ta_a1-ta_a2))+ta_u473)*(ta_a1-ta_a2))+ta_u474)*(ta_a1-ta_a2))+ta_u435)),select((ta_a2-7),((((((ta_u483*(ta_a1-ta_a2))+ta_u489)*(ta_a1-ta_a2))+ta_u490)*(ta_a1-ta_a2))+ta_u451),select((ta_a2-8),((((((ta_u499*(ta_a1-ta_a2))+ta_u505)*(ta_a1-ta_a2))+ta_u506)*(ta_a1-ta_a2))+ta_u465),((((((ta_u511*(ta_a1-ta_a2))+ta_u516)*(ta_a1-ta_a2))+ta_u517)*(ta_a1-ta_a2))+ta_u481)))))
+#local absorption_t__c527 = function(absorption_t__a1, absorption_t__a2) {
+  select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
+      ((((((absorption_t__u387*(absorption_t__a1-absorption_t__a2))+absorption_t__u393)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u395)*(absorption_t__a1-absorption_t__a2))+absorption_t__u374),
+      ((((((absorption_t__u404*(absorption_t__a1-absorption_t__a2))+absorption_t__u410)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u411)*(absorption_t__a1-absorption_t__a2))+absorption_t__u380)),
+      select((absorption_t__a2-3),
+      ((((((absorption_t__u421*(absorption_t__a1-absorption_t__a2))+absorption_t__u427)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u428)*(absorption_t__a1-absorption_t__a2))+absorption_t__u385),
+      ((((((absorption_t__u437*(absorption_t__a1-absorption_t__a2))+absorption_t__u443)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u444)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u402))),select((absorption_t__a2-6),select((absorption_t__a2-5),
+      ((((((absorption_t__u453*(absorption_t__a1-absorption_t__a2))+absorption_t__u459)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u460)*(absorption_t__a1-absorption_t__a2))+absorption_t__u419),
+      ((((((absorption_t__u467*(absorption_t__a1-absorption_t__a2))+absorption_t__u473)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u474)*(absorption_t__a1-absorption_t__a2))+absorption_t__u435)),
+      select((absorption_t__a2-7),
+      ((((((absorption_t__u483*(absorption_t__a1-absorption_t__a2))+absorption_t__u489)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u490)*(absorption_t__a1-absorption_t__a2))+absorption_t__u451),
+      select((absorption_t__a2-8),
+      ((((((absorption_t__u499*(absorption_t__a1-absorption_t__a2))+absorption_t__u505)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u506)*(absorption_t__a1-absorption_t__a2))+absorption_t__u465),
+      ((((((absorption_t__u511*(absorption_t__a1-absorption_t__a2))+absorption_t__u516)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u517)*(
+      absorption_t__a1-absorption_t__a2))+absorption_t__u481)))))
 }
-#declare ta_c526 = function(ta_a1) {
-  ta_c527(ta_a1,
-  min(floor(ta_a1),8))
+#local absorption_t__c526 = function(absorption_t__a1) {
+  absorption_t__c527(absorption_t__a1,
+  min(floor(absorption_t__a1),8))
 }
-#declare ta_c525 = function(ta_a1) {
-  ta_c526((9*min(max(ta_a1,0),1)))
+#local absorption_t__c525 = function(absorption_t__a1) {
+  absorption_t__c526((9*min(max(absorption_t__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c525(ta_value(x,y,z))
+#local absorption_t__b = function(x, y, z) {
+  absorption_t__c525(absorption_t__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (absorption_t__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, absorption_t__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, absorption_t__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, absorption_t__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, absorption_t__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, absorption_t__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, absorption_t__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, absorption_t__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, absorption_t__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (absorption_t__fn) #undef absorption_t__fn #end
+  #declare absorption_t__fn = function(x, y, z) { absorption_t__b(x, y, z) }
+#break
+#case (8)
+  #declare absorption_t_value = function(x, y, z) { absorption_t__value(x, y, z) }
+  #declare absorption_t_r = function(x, y, z) { absorption_t__r(x, y, z) }
+  #declare absorption_t_g = function(x, y, z) { absorption_t__g(x, y, z) }
+  #declare absorption_t_b = function(x, y, z) { absorption_t__b(x, y, z) }
+#break
+#end
+#end
+#macro absorption_t_pigment(absorption_t__t) absorption_t__at(absorption_t__t, 0) #end
+#macro absorption_t_normal(absorption_t__t) absorption_t__at(absorption_t__t, 1) #end
+#macro absorption_t_transmit(absorption_t__t) absorption_t__at(absorption_t__t, 2) #end
+#macro absorption_t_density(absorption_t__t) absorption_t__at(absorption_t__t, 3) #end
+#macro absorption_t_function(absorption_t__t, absorption_t__c)
+  #if (absorption_t__c < 0 | absorption_t__c > 3 | absorption_t__c != int(absorption_t__c))
+    #error "absorption_t_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  absorption_t__at(absorption_t__t, 4 + absorption_t__c)
+  function(x, y, z) { absorption_t__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+#ifdef (ntime) absorption_t__at(ntime, 8) #else absorption_t__at(0, 8) #end
+#end

@@ -2,138 +2,138 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float absorption_t_perm0(float absorption_t_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float absorption_t_imod7 = absorption_t_v6 - 289 * floor((absorption_t_v6 + 0.5) / 289);
+    float absorption_t_mul8 = (34 * absorption_t_imod7 + 10) * absorption_t_imod7;
+    return absorption_t_mul8 - 289 * floor((absorption_t_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float absorption_t_fade1(float absorption_t_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return absorption_t_t10 * absorption_t_t10 * absorption_t_t10 * (absorption_t_t10 * (absorption_t_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float absorption_t_lerp2(float absorption_t_t12; float absorption_t_a13; float absorption_t_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return absorption_t_a13 + absorption_t_t12 * (absorption_t_b14 - absorption_t_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float absorption_t_cell3(float absorption_t_v16; float absorption_t_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float absorption_t_add18 = floor(absorption_t_v16) + absorption_t_sm17;
+    float absorption_t_sub19 = absorption_t_add18 - 289 * floor(absorption_t_add18 * 0.0034602076124567475);
+    float absorption_t_sellt20 = absorption_t_sub19 < 0 ? absorption_t_sub19 + 289 : absorption_t_sub19;
+    return absorption_t_sellt20 < 288.5 ? absorption_t_sellt20 : absorption_t_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float absorption_t_grad4(float absorption_t_h22; float absorption_t_x23; float absorption_t_y24; float absorption_t_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float absorption_t_imod26 = absorption_t_h22 - 16 * floor((absorption_t_h22 + 0.5) / 16);
+    float absorption_t_imod27 = absorption_t_imod26 - 2 * floor((absorption_t_imod26 + 0.5) / 2);
+    float absorption_t_sellt28 = absorption_t_imod26 < 7.5 ? absorption_t_x23 : absorption_t_y24;
+    float absorption_t_floor29 = floor(absorption_t_imod26 * 0.5);
+    float absorption_t_sellt30 = absorption_t_imod26 < 3.5 ? absorption_t_y24 : (absorption_t_imod26 < 11.5 ? absorption_t_z25 : (absorption_t_imod27 < 0.5 ? absorption_t_x23 : absorption_t_z25));
+    return (absorption_t_imod27 < 0.5 ? absorption_t_sellt28 : -absorption_t_sellt28) + (absorption_t_floor29 - 2 * floor((absorption_t_floor29 + 0.5) / 2) < 0.5 ? absorption_t_sellt30 : -absorption_t_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float absorption_t_snoise5(float absorption_t_x32; float absorption_t_y33; float absorption_t_z34; float absorption_t_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float absorption_t_sub36 = absorption_t_z34 - floor(absorption_t_z34);
+    float absorption_t_sub37 = absorption_t_y33 - floor(absorption_t_y33);
+    float absorption_t_fade38 = absorption_t_fade1(absorption_t_sub37);
+    float absorption_t_sub39 = absorption_t_x32 - floor(absorption_t_x32);
+    float absorption_t_fade40 = absorption_t_fade1(absorption_t_sub39);
+    float absorption_t_cell41 = absorption_t_cell3(absorption_t_x32, absorption_t_sm35);
+    float absorption_t_cell42 = absorption_t_cell3(absorption_t_y33, absorption_t_sm35);
+    float absorption_t_add43 = absorption_t_perm0(absorption_t_cell41) + absorption_t_cell42;
+    float absorption_t_cell44 = absorption_t_cell3(absorption_t_z34, absorption_t_sm35);
+    float absorption_t_add45 = absorption_t_perm0(absorption_t_add43) + absorption_t_cell44;
+    float absorption_t_add46 = absorption_t_perm0(absorption_t_cell41 + 1) + absorption_t_cell42;
+    float absorption_t_add47 = absorption_t_perm0(absorption_t_add46) + absorption_t_cell44;
+    float absorption_t_sub48 = absorption_t_sub39 - 1;
+    float absorption_t_add49 = absorption_t_perm0(absorption_t_add43 + 1) + absorption_t_cell44;
+    float absorption_t_sub50 = absorption_t_sub37 - 1;
+    float absorption_t_add51 = absorption_t_perm0(absorption_t_add46 + 1) + absorption_t_cell44;
+    float absorption_t_sub52 = absorption_t_sub36 - 1;
+    float absorption_t_lerp53 = absorption_t_lerp2(absorption_t_fade38, absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add45 + 1), absorption_t_sub39, absorption_t_sub37, absorption_t_sub52), absorption_t_grad4(absorption_t_perm0(absorption_t_add47 + 1), absorption_t_sub48, absorption_t_sub37, absorption_t_sub52)), absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add49 + 1), absorption_t_sub39, absorption_t_sub50, absorption_t_sub52), absorption_t_grad4(absorption_t_perm0(absorption_t_add51 + 1), absorption_t_sub48, absorption_t_sub50, absorption_t_sub52)));
+    return 0.96 * absorption_t_lerp2(absorption_t_fade1(absorption_t_sub36), absorption_t_lerp2(absorption_t_fade38, absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add45), absorption_t_sub39, absorption_t_sub37, absorption_t_sub36), absorption_t_grad4(absorption_t_perm0(absorption_t_add47), absorption_t_sub48, absorption_t_sub37, absorption_t_sub36)), absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add49), absorption_t_sub39, absorption_t_sub50, absorption_t_sub36), absorption_t_grad4(absorption_t_perm0(absorption_t_add51), absorption_t_sub48, absorption_t_sub50, absorption_t_sub36))), absorption_t_lerp53);
 }
 
-surface ta_surface(
+surface absorption_t_surface(
     float ntime = 0)
 {
-    point ta_P = transform("shader", P);
-    point ta_vadd55 = ta_P * 3 + point(0.2, 0.4, 0.37);
-    point ta_vscale56 = ta_vadd55 * 2;
-    point ta_vscale57 = ta_vadd55 * 4;
-    float ta_add58 = ta_snoise5(xcomp(ta_vadd55), ycomp(ta_vadd55), zcomp(ta_vadd55), 0) + 0.5 * ta_snoise5(xcomp(ta_vscale56), ycomp(ta_vscale56), zcomp(ta_vscale56), 1) + 0.25 * ta_snoise5(xcomp(ta_vscale57), ycomp(ta_vscale57), zcomp(ta_vscale57), 2);
-    point ta_vscale59 = ta_vadd55 * 8;
-    point ta_vscale60 = ta_vadd55 * 16;
-    point ta_vscale61 = ta_vadd55 * 32;
-    float ta_add62 = ta_add58 + 0.125 * ta_snoise5(xcomp(ta_vscale59), ycomp(ta_vscale59), zcomp(ta_vscale59), 3) + 0.0625 * ta_snoise5(xcomp(ta_vscale60), ycomp(ta_vscale60), zcomp(ta_vscale60), 4) + 0.03125 * ta_snoise5(xcomp(ta_vscale61), ycomp(ta_vscale61), zcomp(ta_vscale61), 5);
-    float ta_mul63 = 9 * min(max(0.5 + 0.7 * ta_add62, 0), 1);
-    float ta_min64 = min(floor(ta_mul63), 8);
-    uniform float ta_clamp65 = min(max(ntime, 0), 1);
-    uniform float ta_pow66 = pow(ta_clamp65, 4);
-    uniform point ta_vmix67 = point(0.1, 0, 0.3) * (1 - ta_pow66) + point(0.02, 0.02, 0.05) * ta_pow66;
-    uniform float ta_pow68 = pow(ta_clamp65, 3.5);
-    uniform point ta_vmix69 = point(0.2, 0.1, 0.6) * (1 - ta_pow68) + point(0.03, 0.03, 0.06) * ta_pow68;
-    uniform float ta_pow70 = pow(ta_clamp65, 3);
-    uniform point ta_vmix71 = point(0.1, 0.3, 0.8) * (1 - ta_pow70) + point(0.04, 0.04, 0.07) * ta_pow70;
-    point ta_vsellt72 = ta_min64 < 3 ? ta_vmix69 : ta_vmix71;
-    point ta_vsellt73 = ta_min64 < 2 ? ta_vmix67 : ta_vsellt72;
-    uniform float ta_pow74 = pow(ta_clamp65, 2.5);
-    uniform point ta_vmix75 = point(0, 0.6, 0.7) * (1 - ta_pow74) + point(0.05, 0.05, 0.08) * ta_pow74;
-    uniform float ta_pow76 = pow(ta_clamp65, 2);
-    uniform point ta_vmix77 = point(0.1, 0.7, 0.3) * (1 - ta_pow76) + point(0.06, 0.06, 0.09) * ta_pow76;
-    point ta_vsellt78 = ta_min64 < 5 ? ta_vmix75 : ta_vmix77;
-    uniform float ta_pow79 = pow(ta_clamp65, 1.6);
-    uniform point ta_vmix80 = point(0.6, 0.8, 0.1) * (1 - ta_pow79) + point(0.07, 0.07, 0.1) * ta_pow79;
-    uniform float ta_pow81 = pow(ta_clamp65, 1.3);
-    uniform point ta_vmix82 = point(0.9, 0.8, 0.1) * (1 - ta_pow81) + point(0.08, 0.08, 0.11) * ta_pow81;
-    uniform point ta_vmix83 = point(1, 0.5, 0) * (1 - ta_clamp65) + point(0.09, 0.09, 0.12) * ta_clamp65;
-    point ta_vsellt84 = ta_min64 < 8 ? ta_vmix82 : ta_vmix83;
-    point ta_vsellt85 = ta_min64 < 7 ? ta_vmix80 : ta_vsellt84;
-    point ta_vsellt86 = ta_min64 < 6 ? ta_vsellt78 : ta_vsellt85;
-    point ta_vsellt87 = ta_min64 < 4 ? ta_vsellt73 : ta_vsellt86;
-    point ta_vscale88 = ta_vsellt87 * (-0.5);
-    point ta_vsellt89 = ta_min64 < 1 ? ta_vmix67 : ta_vmix69;
-    point ta_vsellt90 = ta_min64 < 3 ? ta_vmix71 : ta_vmix75;
-    point ta_vsellt91 = ta_min64 < 2 ? ta_vsellt89 : ta_vsellt90;
-    point ta_vsellt92 = ta_min64 < 5 ? ta_vmix77 : ta_vmix80;
-    uniform float ta_pow93 = pow(ta_clamp65, 0.7);
-    uniform point ta_vmix94 = point(0.9, 0.2, 0.1) * (1 - ta_pow93) + point(0.1, 0.1, 0.13) * ta_pow93;
-    point ta_vsellt95 = ta_min64 < 8 ? ta_vmix83 : ta_vmix94;
-    point ta_vsellt96 = ta_min64 < 7 ? ta_vmix82 : ta_vsellt95;
-    point ta_vsellt97 = ta_min64 < 6 ? ta_vsellt92 : ta_vsellt96;
-    point ta_vsellt98 = ta_min64 < 4 ? ta_vsellt91 : ta_vsellt97;
-    point ta_vsellt99 = ta_min64 < 1 ? ta_vmix69 : ta_vmix71;
-    point ta_vsellt100 = ta_min64 < 3 ? ta_vmix75 : ta_vmix77;
-    point ta_vsellt101 = ta_min64 < 2 ? ta_vsellt99 : ta_vsellt100;
-    point ta_vsellt102 = ta_min64 < 5 ? ta_vmix80 : ta_vmix82;
-    uniform float ta_pow103 = pow(ta_clamp65, 0.5);
-    uniform point ta_vmix104 = point(0.7, 0, 0.2) * (1 - ta_pow103) + point(0.11, 0.11, 0.14) * ta_pow103;
-    point ta_vsellt105 = ta_min64 < 8 ? ta_vmix94 : ta_vmix104;
-    point ta_vsellt106 = ta_min64 < 7 ? ta_vmix83 : ta_vsellt105;
-    point ta_vsellt107 = ta_min64 < 6 ? ta_vsellt102 : ta_vsellt106;
-    point ta_vsellt108 = ta_min64 < 4 ? ta_vsellt101 : ta_vsellt107;
-    point ta_vsellt109 = ta_min64 < 1 ? ta_vmix71 : ta_vmix75;
-    point ta_vsellt110 = ta_min64 < 3 ? ta_vmix77 : ta_vmix80;
-    point ta_vsellt111 = ta_min64 < 2 ? ta_vsellt109 : ta_vsellt110;
-    point ta_vsellt112 = ta_min64 < 5 ? ta_vmix82 : ta_vmix83;
-    point ta_vsellt113 = ta_min64 < 7 ? ta_vmix94 : ta_vmix104;
-    point ta_vsellt114 = ta_min64 < 6 ? ta_vsellt112 : ta_vsellt113;
-    point ta_vsellt115 = ta_min64 < 4 ? ta_vsellt111 : ta_vsellt114;
-    float ta_sub116 = ta_mul63 - ta_min64;
-    point ta_vscale117 = ((ta_vscale88 + ta_vsellt98 * 1.5 + ta_vsellt108 * (-1.5) + ta_vsellt115 * 0.5) * ta_sub116 + (ta_vsellt87 + ta_vsellt98 * (-2.5) + ta_vsellt108 * 2 + ta_vsellt115 * (-0.5))) * ta_sub116;
-    point ta_rgb = (ta_vscale117 + (ta_vscale88 + ta_vsellt108 * 0.5)) * ta_sub116 + ta_vsellt98;
-    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
+    point absorption_t_P = transform("shader", P);
+    point absorption_t_vadd55 = absorption_t_P * 3 + point(0.2, 0.4, 0.37);
+    point absorption_t_vscale56 = absorption_t_vadd55 * 2;
+    point absorption_t_vscale57 = absorption_t_vadd55 * 4;
+    float absorption_t_add58 = absorption_t_snoise5(xcomp(absorption_t_vadd55), ycomp(absorption_t_vadd55), zcomp(absorption_t_vadd55), 0) + 0.5 * absorption_t_snoise5(xcomp(absorption_t_vscale56), ycomp(absorption_t_vscale56), zcomp(absorption_t_vscale56), 1) + 0.25 * absorption_t_snoise5(xcomp(absorption_t_vscale57), ycomp(absorption_t_vscale57), zcomp(absorption_t_vscale57), 2);
+    point absorption_t_vscale59 = absorption_t_vadd55 * 8;
+    point absorption_t_vscale60 = absorption_t_vadd55 * 16;
+    point absorption_t_vscale61 = absorption_t_vadd55 * 32;
+    float absorption_t_add62 = absorption_t_add58 + 0.125 * absorption_t_snoise5(xcomp(absorption_t_vscale59), ycomp(absorption_t_vscale59), zcomp(absorption_t_vscale59), 3) + 0.0625 * absorption_t_snoise5(xcomp(absorption_t_vscale60), ycomp(absorption_t_vscale60), zcomp(absorption_t_vscale60), 4) + 0.03125 * absorption_t_snoise5(xcomp(absorption_t_vscale61), ycomp(absorption_t_vscale61), zcomp(absorption_t_vscale61), 5);
+    float absorption_t_mul63 = 9 * min(max(0.5 + 0.7 * absorption_t_add62, 0), 1);
+    float absorption_t_min64 = min(floor(absorption_t_mul63), 8);
+    uniform float absorption_t_clamp65 = min(max(ntime, 0), 1);
+    uniform float absorption_t_pow66 = pow(absorption_t_clamp65, 4);
+    uniform point absorption_t_vmix67 = point(0.1, 0, 0.3) * (1 - absorption_t_pow66) + point(0.02, 0.02, 0.05) * absorption_t_pow66;
+    uniform float absorption_t_pow68 = pow(absorption_t_clamp65, 3.5);
+    uniform point absorption_t_vmix69 = point(0.2, 0.1, 0.6) * (1 - absorption_t_pow68) + point(0.03, 0.03, 0.06) * absorption_t_pow68;
+    uniform float absorption_t_pow70 = pow(absorption_t_clamp65, 3);
+    uniform point absorption_t_vmix71 = point(0.1, 0.3, 0.8) * (1 - absorption_t_pow70) + point(0.04, 0.04, 0.07) * absorption_t_pow70;
+    point absorption_t_vsellt72 = absorption_t_min64 < 3 ? absorption_t_vmix69 : absorption_t_vmix71;
+    point absorption_t_vsellt73 = absorption_t_min64 < 2 ? absorption_t_vmix67 : absorption_t_vsellt72;
+    uniform float absorption_t_pow74 = pow(absorption_t_clamp65, 2.5);
+    uniform point absorption_t_vmix75 = point(0, 0.6, 0.7) * (1 - absorption_t_pow74) + point(0.05, 0.05, 0.08) * absorption_t_pow74;
+    uniform float absorption_t_pow76 = pow(absorption_t_clamp65, 2);
+    uniform point absorption_t_vmix77 = point(0.1, 0.7, 0.3) * (1 - absorption_t_pow76) + point(0.06, 0.06, 0.09) * absorption_t_pow76;
+    point absorption_t_vsellt78 = absorption_t_min64 < 5 ? absorption_t_vmix75 : absorption_t_vmix77;
+    uniform float absorption_t_pow79 = pow(absorption_t_clamp65, 1.6);
+    uniform point absorption_t_vmix80 = point(0.6, 0.8, 0.1) * (1 - absorption_t_pow79) + point(0.07, 0.07, 0.1) * absorption_t_pow79;
+    uniform float absorption_t_pow81 = pow(absorption_t_clamp65, 1.3);
+    uniform point absorption_t_vmix82 = point(0.9, 0.8, 0.1) * (1 - absorption_t_pow81) + point(0.08, 0.08, 0.11) * absorption_t_pow81;
+    uniform point absorption_t_vmix83 = point(1, 0.5, 0) * (1 - absorption_t_clamp65) + point(0.09, 0.09, 0.12) * absorption_t_clamp65;
+    point absorption_t_vsellt84 = absorption_t_min64 < 8 ? absorption_t_vmix82 : absorption_t_vmix83;
+    point absorption_t_vsellt85 = absorption_t_min64 < 7 ? absorption_t_vmix80 : absorption_t_vsellt84;
+    point absorption_t_vsellt86 = absorption_t_min64 < 6 ? absorption_t_vsellt78 : absorption_t_vsellt85;
+    point absorption_t_vsellt87 = absorption_t_min64 < 4 ? absorption_t_vsellt73 : absorption_t_vsellt86;
+    point absorption_t_vscale88 = absorption_t_vsellt87 * (-0.5);
+    point absorption_t_vsellt89 = absorption_t_min64 < 1 ? absorption_t_vmix67 : absorption_t_vmix69;
+    point absorption_t_vsellt90 = absorption_t_min64 < 3 ? absorption_t_vmix71 : absorption_t_vmix75;
+    point absorption_t_vsellt91 = absorption_t_min64 < 2 ? absorption_t_vsellt89 : absorption_t_vsellt90;
+    point absorption_t_vsellt92 = absorption_t_min64 < 5 ? absorption_t_vmix77 : absorption_t_vmix80;
+    uniform float absorption_t_pow93 = pow(absorption_t_clamp65, 0.7);
+    uniform point absorption_t_vmix94 = point(0.9, 0.2, 0.1) * (1 - absorption_t_pow93) + point(0.1, 0.1, 0.13) * absorption_t_pow93;
+    point absorption_t_vsellt95 = absorption_t_min64 < 8 ? absorption_t_vmix83 : absorption_t_vmix94;
+    point absorption_t_vsellt96 = absorption_t_min64 < 7 ? absorption_t_vmix82 : absorption_t_vsellt95;
+    point absorption_t_vsellt97 = absorption_t_min64 < 6 ? absorption_t_vsellt92 : absorption_t_vsellt96;
+    point absorption_t_vsellt98 = absorption_t_min64 < 4 ? absorption_t_vsellt91 : absorption_t_vsellt97;
+    point absorption_t_vsellt99 = absorption_t_min64 < 1 ? absorption_t_vmix69 : absorption_t_vmix71;
+    point absorption_t_vsellt100 = absorption_t_min64 < 3 ? absorption_t_vmix75 : absorption_t_vmix77;
+    point absorption_t_vsellt101 = absorption_t_min64 < 2 ? absorption_t_vsellt99 : absorption_t_vsellt100;
+    point absorption_t_vsellt102 = absorption_t_min64 < 5 ? absorption_t_vmix80 : absorption_t_vmix82;
+    uniform float absorption_t_pow103 = pow(absorption_t_clamp65, 0.5);
+    uniform point absorption_t_vmix104 = point(0.7, 0, 0.2) * (1 - absorption_t_pow103) + point(0.11, 0.11, 0.14) * absorption_t_pow103;
+    point absorption_t_vsellt105 = absorption_t_min64 < 8 ? absorption_t_vmix94 : absorption_t_vmix104;
+    point absorption_t_vsellt106 = absorption_t_min64 < 7 ? absorption_t_vmix83 : absorption_t_vsellt105;
+    point absorption_t_vsellt107 = absorption_t_min64 < 6 ? absorption_t_vsellt102 : absorption_t_vsellt106;
+    point absorption_t_vsellt108 = absorption_t_min64 < 4 ? absorption_t_vsellt101 : absorption_t_vsellt107;
+    point absorption_t_vsellt109 = absorption_t_min64 < 1 ? absorption_t_vmix71 : absorption_t_vmix75;
+    point absorption_t_vsellt110 = absorption_t_min64 < 3 ? absorption_t_vmix77 : absorption_t_vmix80;
+    point absorption_t_vsellt111 = absorption_t_min64 < 2 ? absorption_t_vsellt109 : absorption_t_vsellt110;
+    point absorption_t_vsellt112 = absorption_t_min64 < 5 ? absorption_t_vmix82 : absorption_t_vmix83;
+    point absorption_t_vsellt113 = absorption_t_min64 < 7 ? absorption_t_vmix94 : absorption_t_vmix104;
+    point absorption_t_vsellt114 = absorption_t_min64 < 6 ? absorption_t_vsellt112 : absorption_t_vsellt113;
+    point absorption_t_vsellt115 = absorption_t_min64 < 4 ? absorption_t_vsellt111 : absorption_t_vsellt114;
+    float absorption_t_sub116 = absorption_t_mul63 - absorption_t_min64;
+    point absorption_t_vscale117 = ((absorption_t_vscale88 + absorption_t_vsellt98 * 1.5 + absorption_t_vsellt108 * (-1.5) + absorption_t_vsellt115 * 0.5) * absorption_t_sub116 + (absorption_t_vsellt87 + absorption_t_vsellt98 * (-2.5) + absorption_t_vsellt108 * 2 + absorption_t_vsellt115 * (-0.5))) * absorption_t_sub116;
+    point absorption_t_rgb = (absorption_t_vscale117 + (absorption_t_vscale88 + absorption_t_vsellt108 * 0.5)) * absorption_t_sub116 + absorption_t_vsellt98;
+    color absorption_t_color = color(xcomp(absorption_t_rgb), ycomp(absorption_t_rgb), zcomp(absorption_t_rgb));
     Oi = Os;
-    Ci = Os * ta_color;
+    Ci = Os * absorption_t_color;
 }

@@ -2,83 +2,83 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float absorption_t_perm0(float absorption_t_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float absorption_t_imod7 = absorption_t_v6 - 289 * floor((absorption_t_v6 + 0.5) / 289);
+    float absorption_t_mul8 = (34 * absorption_t_imod7 + 10) * absorption_t_imod7;
+    return absorption_t_mul8 - 289 * floor((absorption_t_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float absorption_t_fade1(float absorption_t_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return absorption_t_t10 * absorption_t_t10 * absorption_t_t10 * (absorption_t_t10 * (absorption_t_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float absorption_t_lerp2(float absorption_t_t12; float absorption_t_a13; float absorption_t_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return absorption_t_a13 + absorption_t_t12 * (absorption_t_b14 - absorption_t_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float absorption_t_cell3(float absorption_t_v16; float absorption_t_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float absorption_t_add18 = floor(absorption_t_v16) + absorption_t_sm17;
+    float absorption_t_sub19 = absorption_t_add18 - 289 * floor(absorption_t_add18 * 0.0034602076124567475);
+    float absorption_t_sellt20 = absorption_t_sub19 < 0 ? absorption_t_sub19 + 289 : absorption_t_sub19;
+    return absorption_t_sellt20 < 288.5 ? absorption_t_sellt20 : absorption_t_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float absorption_t_grad4(float absorption_t_h22; float absorption_t_x23; float absorption_t_y24; float absorption_t_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float absorption_t_imod26 = absorption_t_h22 - 16 * floor((absorption_t_h22 + 0.5) / 16);
+    float absorption_t_imod27 = absorption_t_imod26 - 2 * floor((absorption_t_imod26 + 0.5) / 2);
+    float absorption_t_sellt28 = absorption_t_imod26 < 7.5 ? absorption_t_x23 : absorption_t_y24;
+    float absorption_t_floor29 = floor(absorption_t_imod26 * 0.5);
+    float absorption_t_sellt30 = absorption_t_imod26 < 3.5 ? absorption_t_y24 : (absorption_t_imod26 < 11.5 ? absorption_t_z25 : (absorption_t_imod27 < 0.5 ? absorption_t_x23 : absorption_t_z25));
+    return (absorption_t_imod27 < 0.5 ? absorption_t_sellt28 : -absorption_t_sellt28) + (absorption_t_floor29 - 2 * floor((absorption_t_floor29 + 0.5) / 2) < 0.5 ? absorption_t_sellt30 : -absorption_t_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float absorption_t_snoise5(float absorption_t_x32; float absorption_t_y33; float absorption_t_z34; float absorption_t_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float absorption_t_sub36 = absorption_t_z34 - floor(absorption_t_z34);
+    float absorption_t_sub37 = absorption_t_y33 - floor(absorption_t_y33);
+    float absorption_t_fade38 = absorption_t_fade1(absorption_t_sub37);
+    float absorption_t_sub39 = absorption_t_x32 - floor(absorption_t_x32);
+    float absorption_t_fade40 = absorption_t_fade1(absorption_t_sub39);
+    float absorption_t_cell41 = absorption_t_cell3(absorption_t_x32, absorption_t_sm35);
+    float absorption_t_cell42 = absorption_t_cell3(absorption_t_y33, absorption_t_sm35);
+    float absorption_t_add43 = absorption_t_perm0(absorption_t_cell41) + absorption_t_cell42;
+    float absorption_t_cell44 = absorption_t_cell3(absorption_t_z34, absorption_t_sm35);
+    float absorption_t_add45 = absorption_t_perm0(absorption_t_add43) + absorption_t_cell44;
+    float absorption_t_add46 = absorption_t_perm0(absorption_t_cell41 + 1) + absorption_t_cell42;
+    float absorption_t_add47 = absorption_t_perm0(absorption_t_add46) + absorption_t_cell44;
+    float absorption_t_sub48 = absorption_t_sub39 - 1;
+    float absorption_t_add49 = absorption_t_perm0(absorption_t_add43 + 1) + absorption_t_cell44;
+    float absorption_t_sub50 = absorption_t_sub37 - 1;
+    float absorption_t_add51 = absorption_t_perm0(absorption_t_add46 + 1) + absorption_t_cell44;
+    float absorption_t_sub52 = absorption_t_sub36 - 1;
+    float absorption_t_lerp53 = absorption_t_lerp2(absorption_t_fade38, absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add45 + 1), absorption_t_sub39, absorption_t_sub37, absorption_t_sub52), absorption_t_grad4(absorption_t_perm0(absorption_t_add47 + 1), absorption_t_sub48, absorption_t_sub37, absorption_t_sub52)), absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add49 + 1), absorption_t_sub39, absorption_t_sub50, absorption_t_sub52), absorption_t_grad4(absorption_t_perm0(absorption_t_add51 + 1), absorption_t_sub48, absorption_t_sub50, absorption_t_sub52)));
+    return 0.96 * absorption_t_lerp2(absorption_t_fade1(absorption_t_sub36), absorption_t_lerp2(absorption_t_fade38, absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add45), absorption_t_sub39, absorption_t_sub37, absorption_t_sub36), absorption_t_grad4(absorption_t_perm0(absorption_t_add47), absorption_t_sub48, absorption_t_sub37, absorption_t_sub36)), absorption_t_lerp2(absorption_t_fade40, absorption_t_grad4(absorption_t_perm0(absorption_t_add49), absorption_t_sub39, absorption_t_sub50, absorption_t_sub36), absorption_t_grad4(absorption_t_perm0(absorption_t_add51), absorption_t_sub48, absorption_t_sub50, absorption_t_sub36))), absorption_t_lerp53);
 }
 
-displacement ta_displace(
+displacement absorption_t_displace(
     float ntime = 0;
     float Km = 0.1)
 {
-    point ta_P = transform("shader", P);
-    point ta_vadd55 = ta_P * 3 + point(0.2, 0.4, 0.37);
-    point ta_vscale56 = ta_vadd55 * 2;
-    point ta_vscale57 = ta_vadd55 * 4;
-    float ta_add58 = ta_snoise5(xcomp(ta_vadd55), ycomp(ta_vadd55), zcomp(ta_vadd55), 0) + 0.5 * ta_snoise5(xcomp(ta_vscale56), ycomp(ta_vscale56), zcomp(ta_vscale56), 1) + 0.25 * ta_snoise5(xcomp(ta_vscale57), ycomp(ta_vscale57), zcomp(ta_vscale57), 2);
-    point ta_vscale59 = ta_vadd55 * 8;
-    point ta_vscale60 = ta_vadd55 * 16;
-    point ta_vscale61 = ta_vadd55 * 32;
-    float ta_add62 = ta_add58 + 0.125 * ta_snoise5(xcomp(ta_vscale59), ycomp(ta_vscale59), zcomp(ta_vscale59), 3) + 0.0625 * ta_snoise5(xcomp(ta_vscale60), ycomp(ta_vscale60), zcomp(ta_vscale60), 4) + 0.03125 * ta_snoise5(xcomp(ta_vscale61), ycomp(ta_vscale61), zcomp(ta_vscale61), 5);
-    float ta_value = 0.5 + 0.7 * ta_add62;
-    P = P + Km * (ta_value - 0.5) * normalize(N);
+    point absorption_t_P = transform("shader", P);
+    point absorption_t_vadd55 = absorption_t_P * 3 + point(0.2, 0.4, 0.37);
+    point absorption_t_vscale56 = absorption_t_vadd55 * 2;
+    point absorption_t_vscale57 = absorption_t_vadd55 * 4;
+    float absorption_t_add58 = absorption_t_snoise5(xcomp(absorption_t_vadd55), ycomp(absorption_t_vadd55), zcomp(absorption_t_vadd55), 0) + 0.5 * absorption_t_snoise5(xcomp(absorption_t_vscale56), ycomp(absorption_t_vscale56), zcomp(absorption_t_vscale56), 1) + 0.25 * absorption_t_snoise5(xcomp(absorption_t_vscale57), ycomp(absorption_t_vscale57), zcomp(absorption_t_vscale57), 2);
+    point absorption_t_vscale59 = absorption_t_vadd55 * 8;
+    point absorption_t_vscale60 = absorption_t_vadd55 * 16;
+    point absorption_t_vscale61 = absorption_t_vadd55 * 32;
+    float absorption_t_add62 = absorption_t_add58 + 0.125 * absorption_t_snoise5(xcomp(absorption_t_vscale59), ycomp(absorption_t_vscale59), zcomp(absorption_t_vscale59), 3) + 0.0625 * absorption_t_snoise5(xcomp(absorption_t_vscale60), ycomp(absorption_t_vscale60), zcomp(absorption_t_vscale60), 4) + 0.03125 * absorption_t_snoise5(xcomp(absorption_t_vscale61), ycomp(absorption_t_vscale61), zcomp(absorption_t_vscale61), 5);
+    float absorption_t_value = 0.5 + 0.7 * absorption_t_add62;
+    P = P + Km * (absorption_t_value - 0.5) * normalize(N);
     N = calculatenormal(P);
 }

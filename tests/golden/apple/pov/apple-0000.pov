@@ -3,84 +3,166 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it on a sphere of radius 1 at the origin, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with apple__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   apple_pigment(T): macro, the colour as a pigment:
+//       pigment { apple_pigment(0.5) }
+//   apple_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { apple_transmit(0.5) }
+//   apple_normal(T): macro, the value as bumps:
+//       normal { apple_normal(0.5) 0.5 }
+//   apple_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { apple_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   apple_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = apple_function(0.5, 0);
+//   apple_value(x, y, z), apple_r(x, y, z),
+//   apple_g(x, y, z), apple_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   apple__inc: declared by the file, which may be included more than once
+// Media: density { apple_pigment(T) } fails (a density is not a pigment); use
+// apple_density(T) or the value under a colour map of one's own:
+//   #declare F = apple_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (apple__inc)
+#declare apple__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare apple__c71 = function(apple__a1, apple__a2, apple__a3) {
+  (0.96*(apple__a1+(apple__a2*(apple__a3-apple__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare apple__c70 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  apple__c71((apple__a2+(apple__a3*(apple__a4-apple__a2))),
+  (((apple__a1*apple__a1)*apple__a1)*((apple__a1*((apple__a1*6)-15))+10)),
+  (apple__a5+(apple__a3*(apple__a6-apple__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare apple__c69 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7, apple__a8,
+    apple__a9, apple__a10, apple__a11) {
+  apple__c70(apple__a2,
+  (apple__a3+(apple__a4*(apple__a5-apple__a3))),
+  (((apple__a1*apple__a1)*apple__a1)*((apple__a1*((apple__a1*6)-15))+10)),
+  (apple__a6+(apple__a4*(apple__a7-apple__a6))),
+  (apple__a8+(apple__a4*(apple__a9-apple__a8))),
+  (apple__a10+(apple__a4*(apple__a11-apple__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare apple__c68 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7, apple__a8,
+    apple__a9, apple__a10, apple__a11) {
+  apple__c69(apple__a3,
+  apple__a4,
+  select((apple__a1-7),select((apple__a1-3),select((apple__a1-1),(apple__a2+apple__a3),((-apple__a2)+apple__a3),
+      (apple__a2-apple__a3)),((-apple__a2)-apple__a3),select((apple__a1-5),(apple__a2+apple__a4),
+      ((-apple__a2)+apple__a4),(apple__a2-apple__a4))),((-apple__a2)-apple__a4),select((apple__a1-11),
+      select((apple__a1-9),(apple__a3+apple__a4),((-apple__a3)+apple__a4),(apple__a3-apple__a4)),
+      ((-apple__a3)-apple__a4),select((apple__a1-13),(apple__a2+apple__a3),((-apple__a3)+apple__a4),
+      select((apple__a1-15),((-apple__a2)+apple__a3),((-apple__a3)-apple__a4))))),
+  (((apple__a2*apple__a2)*apple__a2)*((apple__a2*((apple__a2*6)-15))+10)),
+  select((apple__a5-7),select((apple__a5-3),select((apple__a5-1),((apple__a2-1)+apple__a3),((-(apple__a2-1))+apple__a3),
+      ((apple__a2-1)-apple__a3)),((-(apple__a2-1))-apple__a3),select((apple__a5-5),((apple__a2-1)+apple__a4),
+      ((-(apple__a2-1))+apple__a4),((apple__a2-1)-apple__a4))),((-(apple__a2-1))-apple__a4),select((apple__a5-11),
+      select((apple__a5-9),(apple__a3+apple__a4),((-apple__a3)+apple__a4),(apple__a3-apple__a4)),
+      ((-apple__a3)-apple__a4),select((apple__a5-13),((apple__a2-1)+apple__a3),((-apple__a3)+apple__a4),
+      select((apple__a5-15),((-(apple__a2-1))+apple__a3),((-apple__a3)-apple__a4))))),
+  select((apple__a6-7),select((apple__a6-3),select((apple__a6-1),(apple__a2+(apple__a3-1)),((-apple__a2)+(apple__a3-1)),
+      (apple__a2-(apple__a3-1))),((-apple__a2)-(apple__a3-1)),select((apple__a6-5),(apple__a2+apple__a4),
+      ((-apple__a2)+apple__a4),(apple__a2-apple__a4))),((-apple__a2)-apple__a4),select((apple__a6-11),
+      select((apple__a6-9),((apple__a3-1)+apple__a4),((-(apple__a3-1))+apple__a4),((apple__a3-1)-apple__a4)),
+      ((-(apple__a3-1))-apple__a4),select((apple__a6-13),(apple__a2+(apple__a3-1)),((-(apple__a3-1))+apple__a4),
+      select((apple__a6-15),((-apple__a2)+(apple__a3-1)),((-(apple__a3-1))-apple__a4))))),
+  select((apple__a7-7),select((apple__a7-3),select((apple__a7-1),((apple__a2-1)+(apple__a3-1)),
+      ((-(apple__a2-1))+(apple__a3-1)),((apple__a2-1)-(apple__a3-1))),((-(apple__a2-1))-(apple__a3-1)),
+      select((apple__a7-5),((apple__a2-1)+apple__a4),((-(apple__a2-1))+apple__a4),((apple__a2-1)-apple__a4))),
+      ((-(apple__a2-1))-apple__a4),select((apple__a7-11),select((apple__a7-9),((apple__a3-1)+apple__a4),
+      ((-(apple__a3-1))+apple__a4),((apple__a3-1)-apple__a4)),((-(apple__a3-1))-apple__a4),select((apple__a7-13),
+      ((apple__a2-1)+(apple__a3-1)),((-(apple__a3-1))+apple__a4),select((apple__a7-15),((-(apple__a2-1))+(apple__a3-1)),
+      ((-(apple__a3-1))-apple__a4))))),
+  select((apple__a8-7),select((apple__a8-3),select((apple__a8-1),(apple__a2+apple__a3),((-apple__a2)+apple__a3),
+      (apple__a2-apple__a3)),((-apple__a2)-apple__a3),select((apple__a8-5),(apple__a2+(apple__a4-1)),
+      ((-apple__a2)+(apple__a4-1)),(apple__a2-(apple__a4-1)))),((-apple__a2)-(apple__a4-1)),select((apple__a8-11),
+      select((apple__a8-9),(apple__a3+(apple__a4-1)),((-apple__a3)+(apple__a4-1)),(apple__a3-(apple__a4-1))),
+      ((-apple__a3)-(apple__a4-1)),select((apple__a8-13),(apple__a2+apple__a3),((-apple__a3)+(apple__a4-1)),
+      select((apple__a8-15),((-apple__a2)+apple__a3),((-apple__a3)-(apple__a4-1)))))),
+  select((apple__a9-7),select((apple__a9-3),select((apple__a9-1),((apple__a2-1)+apple__a3),((-(apple__a2-1))+apple__a3),
+      ((apple__a2-1)-apple__a3)),((-(apple__a2-1))-apple__a3),select((apple__a9-5),((apple__a2-1)+(apple__a4-1)),
+      ((-(apple__a2-1))+(apple__a4-1)),((apple__a2-1)-(apple__a4-1)))),((-(apple__a2-1))-(apple__a4-1)),
+      select((apple__a9-11),select((apple__a9-9),(apple__a3+(apple__a4-1)),((-apple__a3)+(apple__a4-1)),
+      (apple__a3-(apple__a4-1))),((-apple__a3)-(apple__a4-1)),select((apple__a9-13),((apple__a2-1)+apple__a3),
+      ((-apple__a3)+(apple__a4-1)),select((apple__a9-15),((-(apple__a2-1))+apple__a3),((-apple__a3)-(apple__a4-1)))))),
+  select((apple__a10-7),select((apple__a10-3),select((apple__a10-1),(apple__a2+(apple__a3-1)),
+      ((-apple__a2)+(apple__a3-1)),(apple__a2-(apple__a3-1))),((-apple__a2)-(apple__a3-1)),select((apple__a10-5),
+      (apple__a2+(apple__a4-1)),((-apple__a2)+(apple__a4-1)),(apple__a2-(apple__a4-1)))),((-apple__a2)-(apple__a4-1)),
+      select((apple__a10-11),select((apple__a10-9),((apple__a3-1)+(apple__a4-1)),((-(apple__a3-1))+(apple__a4-1)),
+      ((apple__a3-1)-(apple__a4-1))),((-(apple__a3-1))-(apple__a4-1)),select((apple__a10-13),(apple__a2+(apple__a3-1)),
+      ((-(apple__a3-1))+(apple__a4-1)),select((apple__a10-15),((-apple__a2)+(apple__a3-1)),
+      ((-(apple__a3-1))-(apple__a4-1)))))),
+  select((apple__a11-7),select((apple__a11-3),select((apple__a11-1),((apple__a2-1)+(apple__a3-1)),
+      ((-(apple__a2-1))+(apple__a3-1)),((apple__a2-1)-(apple__a3-1))),((-(apple__a2-1))-(apple__a3-1)),
+      select((apple__a11-5),((apple__a2-1)+(apple__a4-1)),((-(apple__a2-1))+(apple__a4-1)),
+      ((apple__a2-1)-(apple__a4-1)))),((-(apple__a2-1))-(apple__a4-1)),select((apple__a11-11),select((apple__a11-9),
+      ((apple__a3-1)+(apple__a4-1)),((-(apple__a3-1))+(apple__a4-1)),((apple__a3-1)-(apple__a4-1))),
+      ((-(apple__a3-1))-(apple__a4-1)),select((apple__a11-13),((apple__a2-1)+(apple__a3-1)),
+      ((-(apple__a3-1))+(apple__a4-1)),select((apple__a11-15),((-(apple__a2-1))+(apple__a3-1)),
+      ((-(apple__a3-1))-(apple__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare apple__c67 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7) {
+  apple__c68(mod(mod((((34*apple__a1)+10)*apple__a1),289),16),
+  apple__a2,
+  apple__a3,
+  apple__a4,
+  mod(mod((((34*apple__a5)+10)*apple__a5),289),16),
+  mod(mod((((34*apple__a6)+10)*apple__a6),289),16),
+  mod(mod((((34*apple__a7)+10)*apple__a7),289),16),
+  mod(mod((((34*apple__a1)+44)*(apple__a1+1)),289),16),
+  mod(mod((((34*apple__a5)+44)*(apple__a5+1)),289),16),
+  mod(mod((((34*apple__a6)+44)*(apple__a6+1)),289),16),
+  mod(mod((((34*apple__a7)+44)*(apple__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare apple__c66 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  apple__c67((mod((((34*apple__a1)+10)*apple__a1),289)+apple__a2),
+  apple__a3,
+  apple__a4,
+  apple__a5,
+  (mod((((34*apple__a6)+10)*apple__a6),289)+apple__a2),
+  (mod((((34*apple__a1)+44)*(apple__a1+1)),289)+apple__a2),
+  (mod((((34*apple__a6)+44)*(apple__a6+1)),289)+apple__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare apple__c65 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  apple__c66((mod((((34*apple__a1)+10)*apple__a1),289)+apple__a2),
+  apple__a3,
+  apple__a4,
+  apple__a5,
+  apple__a6,
+  (mod((((34*apple__a1)+44)*(apple__a1+1)),289)+apple__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare apple__sn0 = function(apple__a1, apple__a2, apple__a3, apple__a4) {
+  apple__c65(mod((floor(apple__a1)+apple__a4),289),
+  mod((floor(apple__a2)+apple__a4),289),
+  mod((floor(apple__a3)+apple__a4),289),
+  (apple__a1-floor(apple__a1)),
+  (apple__a2-floor(apple__a2)),
+  (apple__a3-floor(apple__a3)))
 }
+// the texture at time apple__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro apple__at(apple__t, apple__k)
 // texture value
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  (0.77*((0.5+(0.6*((((ta_sn0(ta_a2,ta_a4,ta_a5,0)+(0.5*ta_sn0((ta_a2*2),(ta_a4*2),(ta_a5*2),1)))+(0.25*ta_sn0((ta_a2*4),(ta_a4*4),(ta_a5*4),2)))+(0.125*ta_sn0((ta_a2*8),(ta_a4*8),(ta_a5*8),3)))+(0.0625*ta_sn0((ta_a2*16),(ta_a4*16),(ta_a5*16),4)))))+(0.3*(0.5+(0.5*sin(min(max((14*(ta_a3+(0.3*(((abs(ta_sn0((ta_a1*3),(ta_a3*3),ta_a6,0))+(0.5*abs(ta_sn0(((ta_a1*3)*2),((ta_a3*3)*2),(ta_a6*2),1))))+(0.25*abs(ta_sn0(((ta_a1*3)*4),((ta_a3*3)*4),(ta_a6*4),2))))+(0.125*abs(ta_sn0(((ta_a1*3)*8),((ta_a3*3)*8),(ta_a6*8),3))))))),(-1e+15)),1e+15)))))))
+#local apple__c72 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  (0.77*((0.5+(0.6*((((apple__sn0(apple__a2,apple__a4,apple__a5,0)+(0.5*apple__sn0((apple__a2*2),(apple__a4*2),
+      (apple__a5*2),1)))+(0.25*apple__sn0((apple__a2*4),(apple__a4*4),(apple__a5*4),
+      2)))+(0.125*apple__sn0((apple__a2*8),(apple__a4*8),(apple__a5*8),3)))+(0.0625*apple__sn0((apple__a2*16),
+      (apple__a4*16),(apple__a5*16),
+      4)))))+(0.3*(0.5+(0.5*sin(min(max((14*(apple__a3+(0.3*(((abs(apple__sn0((apple__a1*3),(apple__a3*3),apple__a6,
+      0))+(0.5*abs(apple__sn0(((apple__a1*3)*2),((apple__a3*3)*2),(apple__a6*2),
+      1))))+(0.25*abs(apple__sn0(((apple__a1*3)*4),((apple__a3*3)*4),(apple__a6*4),
+      2))))+(0.125*abs(apple__sn0(((apple__a1*3)*8),((apple__a3*3)*8),(apple__a6*8),3))))))),(-1e+15)),1e+15)))))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c72(x,
+#local apple__value = function(x, y, z) {
+  apple__c72(x,
   ((x*2.5)+0.5),
   y,
   ((y*2.5)+0.2),
@@ -88,58 +170,129 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   ((z*3)+0.11))
 }
 // colour channel
-#declare ta_c75 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((0.15*(ta_a1-ta_a2))+0.15),select((ta_a2-2),((0.15000000000000002*(ta_a1-ta_a2))+0.3),((0.14999999999999997*(ta_a1-ta_a2))+0.45)))
+#local apple__c75 = function(apple__a1, apple__a2) {
+  select((apple__a2-1),((0.15*(apple__a1-apple__a2))+0.15),select((apple__a2-2),
+      ((0.15000000000000002*(apple__a1-apple__a2))+0.3),((0.14999999999999997*(apple__a1-apple__a2))+0.45)))
 }
-#declare ta_c74 = function(ta_a1) {
-  ta_c75(ta_a1,
-  min(floor(ta_a1),2))
+#local apple__c74 = function(apple__a1) {
+  apple__c75(apple__a1,
+  min(floor(apple__a1),2))
 }
-#declare ta_c73 = function(ta_a1) {
-  ta_c74((3*min(max(ta_a1,0),1)))
+#local apple__c73 = function(apple__a1) {
+  apple__c74((3*min(max(apple__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c73(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c78 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((0.20000000000000007*(ta_a1-ta_a2))+0.35),select((ta_a2-2),((0.1499999999999999*(ta_a1-ta_a2))+0.55),((0.10000000000000009*(ta_a1-ta_a2))+0.7)))
-}
-#declare ta_c77 = function(ta_a1) {
-  ta_c78(ta_a1,
-  min(floor(ta_a1),2))
-}
-#declare ta_c76 = function(ta_a1) {
-  ta_c77((3*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c76(ta_value(x,y,z))
+#local apple__r = function(x, y, z) {
+  apple__c73(apple__value(x,y,z))
 }
 // colour channel
-#declare ta_c81 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((0.05*(ta_a1-ta_a2))+0.05),select((ta_a2-2),((0.04999999999999999*(ta_a1-ta_a2))+0.1),((0.15*(ta_a1-ta_a2))+0.15)))
+#local apple__c78 = function(apple__a1, apple__a2) {
+  select((apple__a2-1),((0.20000000000000007*(apple__a1-apple__a2))+0.35),select((apple__a2-2),
+      ((0.1499999999999999*(apple__a1-apple__a2))+0.55),((0.10000000000000009*(apple__a1-apple__a2))+0.7)))
 }
-#declare ta_c80 = function(ta_a1) {
-  ta_c81(ta_a1,
-  min(floor(ta_a1),2))
+#local apple__c77 = function(apple__a1) {
+  apple__c78(apple__a1,
+  min(floor(apple__a1),2))
 }
-#declare ta_c79 = function(ta_a1) {
-  ta_c80((3*min(max(ta_a1,0),1)))
+#local apple__c76 = function(apple__a1) {
+  apple__c77((3*min(max(apple__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c79(ta_value(x,y,z))
+#local apple__g = function(x, y, z) {
+  apple__c76(apple__value(x,y,z))
+}
+// colour channel
+#local apple__c81 = function(apple__a1, apple__a2) {
+  select((apple__a2-1),((0.05*(apple__a1-apple__a2))+0.05),select((apple__a2-2),
+      ((0.04999999999999999*(apple__a1-apple__a2))+0.1),((0.15*(apple__a1-apple__a2))+0.15)))
+}
+#local apple__c80 = function(apple__a1) {
+  apple__c81(apple__a1,
+  min(floor(apple__a1),2))
+}
+#local apple__c79 = function(apple__a1) {
+  apple__c80((3*min(max(apple__a1,0),1)))
+}
+#local apple__b = function(x, y, z) {
+  apple__c79(apple__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (apple__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, apple__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, apple__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, apple__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, apple__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, apple__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, apple__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, apple__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, apple__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, apple__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, apple__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, apple__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__b(x, y, z) }
+#break
+#case (8)
+  #declare apple_value = function(x, y, z) { apple__value(x, y, z) }
+  #declare apple_r = function(x, y, z) { apple__r(x, y, z) }
+  #declare apple_g = function(x, y, z) { apple__g(x, y, z) }
+  #declare apple_b = function(x, y, z) { apple__b(x, y, z) }
+#break
+#end
+#end
+#macro apple_pigment(apple__t) apple__at(apple__t, 0) #end
+#macro apple_normal(apple__t) apple__at(apple__t, 1) #end
+#macro apple_transmit(apple__t) apple__at(apple__t, 2) #end
+#macro apple_density(apple__t) apple__at(apple__t, 3) #end
+#macro apple_function(apple__t, apple__c)
+  #if (apple__c < 0 | apple__c > 3 | apple__c != int(apple__c))
+    #error "apple_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  apple__at(apple__t, 4 + apple__c)
+  function(x, y, z) { apple__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+apple__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   perspective
@@ -158,7 +311,7 @@ light_source {
 sphere {
   <0, 0, 0>, 1
   texture {
-    pigment { ta_pigment }
+    pigment { apple_pigment(0) }
     finish { ambient 0.2 diffuse 0.8 brilliance 1 specular 0 phong 0 }
   }
 }

@@ -1,167 +1,249 @@
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-#ifndef (ntime) #declare ntime = 0; #end
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it on a sphere of radius 1 at the origin, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with apple__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   apple_pigment(T): macro, the colour as a pigment:
+//       pigment { apple_pigment(0.5) }
+//   apple_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { apple_transmit(0.5) }
+//   apple_normal(T): macro, the value as bumps:
+//       normal { apple_normal(0.5) 0.5 }
+//   apple_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { apple_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   apple_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = apple_function(0.5, 0);
+//   apple_value(x, y, z), apple_r(x, y, z),
+//   apple_g(x, y, z), apple_b(x, y, z): those functions at the time when the
+//       file is included: ntime if declared by then, else 0 (the
+//       only names for which that order matters)
+//   apple__inc: declared by the file, which may be included more than once
+// Media: density { apple_pigment(T) } fails (a density is not a pigment); use
+// apple_density(T) or the value under a colour map of one's own:
+//   #declare F = apple_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (apple__inc)
+#declare apple__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare apple__c71 = function(apple__a1, apple__a2, apple__a3) {
+  (0.96*(apple__a1+(apple__a2*(apple__a3-apple__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare apple__c70 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  apple__c71((apple__a2+(apple__a3*(apple__a4-apple__a2))),
+  (((apple__a1*apple__a1)*apple__a1)*((apple__a1*((apple__a1*6)-15))+10)),
+  (apple__a5+(apple__a3*(apple__a6-apple__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare apple__c69 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7, apple__a8,
+    apple__a9, apple__a10, apple__a11) {
+  apple__c70(apple__a2,
+  (apple__a3+(apple__a4*(apple__a5-apple__a3))),
+  (((apple__a1*apple__a1)*apple__a1)*((apple__a1*((apple__a1*6)-15))+10)),
+  (apple__a6+(apple__a4*(apple__a7-apple__a6))),
+  (apple__a8+(apple__a4*(apple__a9-apple__a8))),
+  (apple__a10+(apple__a4*(apple__a11-apple__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare apple__c68 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7, apple__a8,
+    apple__a9, apple__a10, apple__a11) {
+  apple__c69(apple__a3,
+  apple__a4,
+  select((apple__a1-7),select((apple__a1-3),select((apple__a1-1),(apple__a2+apple__a3),((-apple__a2)+apple__a3),
+      (apple__a2-apple__a3)),((-apple__a2)-apple__a3),select((apple__a1-5),(apple__a2+apple__a4),
+      ((-apple__a2)+apple__a4),(apple__a2-apple__a4))),((-apple__a2)-apple__a4),select((apple__a1-11),
+      select((apple__a1-9),(apple__a3+apple__a4),((-apple__a3)+apple__a4),(apple__a3-apple__a4)),
+      ((-apple__a3)-apple__a4),select((apple__a1-13),(apple__a2+apple__a3),((-apple__a3)+apple__a4),
+      select((apple__a1-15),((-apple__a2)+apple__a3),((-apple__a3)-apple__a4))))),
+  (((apple__a2*apple__a2)*apple__a2)*((apple__a2*((apple__a2*6)-15))+10)),
+  select((apple__a5-7),select((apple__a5-3),select((apple__a5-1),((apple__a2-1)+apple__a3),((-(apple__a2-1))+apple__a3),
+      ((apple__a2-1)-apple__a3)),((-(apple__a2-1))-apple__a3),select((apple__a5-5),((apple__a2-1)+apple__a4),
+      ((-(apple__a2-1))+apple__a4),((apple__a2-1)-apple__a4))),((-(apple__a2-1))-apple__a4),select((apple__a5-11),
+      select((apple__a5-9),(apple__a3+apple__a4),((-apple__a3)+apple__a4),(apple__a3-apple__a4)),
+      ((-apple__a3)-apple__a4),select((apple__a5-13),((apple__a2-1)+apple__a3),((-apple__a3)+apple__a4),
+      select((apple__a5-15),((-(apple__a2-1))+apple__a3),((-apple__a3)-apple__a4))))),
+  select((apple__a6-7),select((apple__a6-3),select((apple__a6-1),(apple__a2+(apple__a3-1)),((-apple__a2)+(apple__a3-1)),
+      (apple__a2-(apple__a3-1))),((-apple__a2)-(apple__a3-1)),select((apple__a6-5),(apple__a2+apple__a4),
+      ((-apple__a2)+apple__a4),(apple__a2-apple__a4))),((-apple__a2)-apple__a4),select((apple__a6-11),
+      select((apple__a6-9),((apple__a3-1)+apple__a4),((-(apple__a3-1))+apple__a4),((apple__a3-1)-apple__a4)),
+      ((-(apple__a3-1))-apple__a4),select((apple__a6-13),(apple__a2+(apple__a3-1)),((-(apple__a3-1))+apple__a4),
+      select((apple__a6-15),((-apple__a2)+(apple__a3-1)),((-(apple__a3-1))-apple__a4))))),
+  select((apple__a7-7),select((apple__a7-3),select((apple__a7-1),((apple__a2-1)+(apple__a3-1)),
+      ((-(apple__a2-1))+(apple__a3-1)),((apple__a2-1)-(apple__a3-1))),((-(apple__a2-1))-(apple__a3-1)),
+      select((apple__a7-5),((apple__a2-1)+apple__a4),((-(apple__a2-1))+apple__a4),((apple__a2-1)-apple__a4))),
+      ((-(apple__a2-1))-apple__a4),select((apple__a7-11),select((apple__a7-9),((apple__a3-1)+apple__a4),
+      ((-(apple__a3-1))+apple__a4),((apple__a3-1)-apple__a4)),((-(apple__a3-1))-apple__a4),select((apple__a7-13),
+      ((apple__a2-1)+(apple__a3-1)),((-(apple__a3-1))+apple__a4),select((apple__a7-15),((-(apple__a2-1))+(apple__a3-1)),
+      ((-(apple__a3-1))-apple__a4))))),
+  select((apple__a8-7),select((apple__a8-3),select((apple__a8-1),(apple__a2+apple__a3),((-apple__a2)+apple__a3),
+      (apple__a2-apple__a3)),((-apple__a2)-apple__a3),select((apple__a8-5),(apple__a2+(apple__a4-1)),
+      ((-apple__a2)+(apple__a4-1)),(apple__a2-(apple__a4-1)))),((-apple__a2)-(apple__a4-1)),select((apple__a8-11),
+      select((apple__a8-9),(apple__a3+(apple__a4-1)),((-apple__a3)+(apple__a4-1)),(apple__a3-(apple__a4-1))),
+      ((-apple__a3)-(apple__a4-1)),select((apple__a8-13),(apple__a2+apple__a3),((-apple__a3)+(apple__a4-1)),
+      select((apple__a8-15),((-apple__a2)+apple__a3),((-apple__a3)-(apple__a4-1)))))),
+  select((apple__a9-7),select((apple__a9-3),select((apple__a9-1),((apple__a2-1)+apple__a3),((-(apple__a2-1))+apple__a3),
+      ((apple__a2-1)-apple__a3)),((-(apple__a2-1))-apple__a3),select((apple__a9-5),((apple__a2-1)+(apple__a4-1)),
+      ((-(apple__a2-1))+(apple__a4-1)),((apple__a2-1)-(apple__a4-1)))),((-(apple__a2-1))-(apple__a4-1)),
+      select((apple__a9-11),select((apple__a9-9),(apple__a3+(apple__a4-1)),((-apple__a3)+(apple__a4-1)),
+      (apple__a3-(apple__a4-1))),((-apple__a3)-(apple__a4-1)),select((apple__a9-13),((apple__a2-1)+apple__a3),
+      ((-apple__a3)+(apple__a4-1)),select((apple__a9-15),((-(apple__a2-1))+apple__a3),((-apple__a3)-(apple__a4-1)))))),
+  select((apple__a10-7),select((apple__a10-3),select((apple__a10-1),(apple__a2+(apple__a3-1)),
+      ((-apple__a2)+(apple__a3-1)),(apple__a2-(apple__a3-1))),((-apple__a2)-(apple__a3-1)),select((apple__a10-5),
+      (apple__a2+(apple__a4-1)),((-apple__a2)+(apple__a4-1)),(apple__a2-(apple__a4-1)))),((-apple__a2)-(apple__a4-1)),
+      select((apple__a10-11),select((apple__a10-9),((apple__a3-1)+(apple__a4-1)),((-(apple__a3-1))+(apple__a4-1)),
+      ((apple__a3-1)-(apple__a4-1))),((-(apple__a3-1))-(apple__a4-1)),select((apple__a10-13),(apple__a2+(apple__a3-1)),
+      ((-(apple__a3-1))+(apple__a4-1)),select((apple__a10-15),((-apple__a2)+(apple__a3-1)),
+      ((-(apple__a3-1))-(apple__a4-1)))))),
+  select((apple__a11-7),select((apple__a11-3),select((apple__a11-1),((apple__a2-1)+(apple__a3-1)),
+      ((-(apple__a2-1))+(apple__a3-1)),((apple__a2-1)-(apple__a3-1))),((-(apple__a2-1))-(apple__a3-1)),
+      select((apple__a11-5),((apple__a2-1)+(apple__a4-1)),((-(apple__a2-1))+(apple__a4-1)),
+      ((apple__a2-1)-(apple__a4-1)))),((-(apple__a2-1))-(apple__a4-1)),select((apple__a11-11),select((apple__a11-9),
+      ((apple__a3-1)+(apple__a4-1)),((-(apple__a3-1))+(apple__a4-1)),((apple__a3-1)-(apple__a4-1))),
+      ((-(apple__a3-1))-(apple__a4-1)),select((apple__a11-13),((apple__a2-1)+(apple__a3-1)),
+      ((-(apple__a3-1))+(apple__a4-1)),select((apple__a11-15),((-(apple__a2-1))+(apple__a3-1)),
+      ((-(apple__a3-1))-(apple__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare apple__c67 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7) {
+  apple__c68(mod(mod((((34*apple__a1)+10)*apple__a1),289),16),
+  apple__a2,
+  apple__a3,
+  apple__a4,
+  mod(mod((((34*apple__a5)+10)*apple__a5),289),16),
+  mod(mod((((34*apple__a6)+10)*apple__a6),289),16),
+  mod(mod((((34*apple__a7)+10)*apple__a7),289),16),
+  mod(mod((((34*apple__a1)+44)*(apple__a1+1)),289),16),
+  mod(mod((((34*apple__a5)+44)*(apple__a5+1)),289),16),
+  mod(mod((((34*apple__a6)+44)*(apple__a6+1)),289),16),
+  mod(mod((((34*apple__a7)+44)*(apple__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare apple__c66 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  apple__c67((mod((((34*apple__a1)+10)*apple__a1),289)+apple__a2),
+  apple__a3,
+  apple__a4,
+  apple__a5,
+  (mod((((34*apple__a6)+10)*apple__a6),289)+apple__a2),
+  (mod((((34*apple__a1)+44)*(apple__a1+1)),289)+apple__a2),
+  (mod((((34*apple__a6)+44)*(apple__a6+1)),289)+apple__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare apple__c65 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  apple__c66((mod((((34*apple__a1)+10)*apple__a1),289)+apple__a2),
+  apple__a3,
+  apple__a4,
+  apple__a5,
+  apple__a6,
+  (mod((((34*apple__a1)+44)*(apple__a1+1)),289)+apple__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare apple__sn0 = function(apple__a1, apple__a2, apple__a3, apple__a4) {
+  apple__c65(mod((floor(apple__a1)+apple__a4),289),
+  mod((floor(apple__a2)+apple__a4),289),
+  mod((floor(apple__a3)+apple__a4),289),
+  (apple__a1-floor(apple__a1)),
+  (apple__a2-floor(apple__a2)),
+  (apple__a3-floor(apple__a3)))
 }
-#declare ta_u72 = max(ntime,0);
-#declare ta_u73 = min(ta_u72,1);
-#declare ta_u74 = (ta_u73*2);
-#declare ta_u75 = floor(ta_u74);
-#declare ta_u76 = max(ta_u75,0);
-#declare ta_u77 = min(ta_u76,1);
-#declare ta_u78 = select((ta_u77-0.5),0.15,0.5);
-#declare ta_u79 = (ta_u74-ta_u77);
-#declare ta_u80 = (1-ta_u79);
-#declare ta_u81 = (ta_u78*ta_u80);
-#declare ta_u82 = select((ta_u77-0.5),0.5,0.35);
-#declare ta_u83 = (ta_u82*ta_u79);
-#declare ta_u84 = (ta_u81+ta_u83);
-#declare ta_u85 = (-ta_u84);
-#declare ta_u86 = select((ta_u77-0.5),0.3,0.75);
-#declare ta_u87 = (ta_u86*ta_u80);
-#declare ta_u88 = select((ta_u77-0.5),0.75,0.6);
-#declare ta_u89 = (ta_u88*ta_u79);
-#declare ta_u90 = (ta_u87+ta_u89);
-#declare ta_u91 = (ta_u85+ta_u90);
-#declare ta_u92 = (-ta_u90);
-#declare ta_u93 = select((ta_u77-0.5),0.45,0.85);
-#declare ta_u94 = (ta_u93*ta_u80);
-#declare ta_u95 = select((ta_u77-0.5),0.85,0.8);
-#declare ta_u96 = (ta_u95*ta_u79);
-#declare ta_u97 = (ta_u94+ta_u96);
-#declare ta_u98 = (ta_u92+ta_u97);
-#declare ta_u99 = (-ta_u97);
-#declare ta_u100 = select((ta_u77-0.5),0.6,0.9);
-#declare ta_u101 = (ta_u100*ta_u80);
-#declare ta_u102 = select((ta_u77-0.5),0.9,0.9);
-#declare ta_u103 = (ta_u102*ta_u79);
-#declare ta_u104 = (ta_u101+ta_u103);
-#declare ta_u105 = (ta_u99+ta_u104);
-#declare ta_u106 = select((ta_u77-0.5),0.35,0.45);
-#declare ta_u107 = (ta_u106*ta_u80);
-#declare ta_u108 = select((ta_u77-0.5),0.45,0.02);
-#declare ta_u109 = (ta_u108*ta_u79);
-#declare ta_u110 = (ta_u107+ta_u109);
-#declare ta_u111 = (-ta_u110);
-#declare ta_u112 = select((ta_u77-0.5),0.55,0.65);
-#declare ta_u113 = (ta_u112*ta_u80);
-#declare ta_u114 = select((ta_u77-0.5),0.65,0.05);
-#declare ta_u115 = (ta_u114*ta_u79);
-#declare ta_u116 = (ta_u113+ta_u115);
-#declare ta_u117 = (ta_u111+ta_u116);
-#declare ta_u118 = (-ta_u116);
-#declare ta_u119 = select((ta_u77-0.5),0.7,0.75);
-#declare ta_u120 = (ta_u119*ta_u80);
-#declare ta_u121 = select((ta_u77-0.5),0.75,0.15);
-#declare ta_u122 = (ta_u121*ta_u79);
-#declare ta_u123 = (ta_u120+ta_u122);
-#declare ta_u124 = (ta_u118+ta_u123);
-#declare ta_u125 = (-ta_u123);
-#declare ta_u126 = select((ta_u77-0.5),0.8,0.85);
-#declare ta_u127 = (ta_u126*ta_u80);
-#declare ta_u128 = select((ta_u77-0.5),0.85,0.45);
-#declare ta_u129 = (ta_u128*ta_u79);
-#declare ta_u130 = (ta_u127+ta_u129);
-#declare ta_u131 = (ta_u125+ta_u130);
-#declare ta_u132 = select((ta_u77-0.5),0.05,0.05);
-#declare ta_u133 = (ta_u132*ta_u80);
-#declare ta_u134 = select((ta_u77-0.5),0.05,0.02);
-#declare ta_u135 = (ta_u134*ta_u79);
-#declare ta_u136 = (ta_u133+ta_u135);
-#declare ta_u137 = (-ta_u136);
-#declare ta_u138 = select((ta_u77-0.5),0.1,0.1);
-#declare ta_u139 = (ta_u138*ta_u80);
-#declare ta_u140 = select((ta_u77-0.5),0.1,0.03);
-#declare ta_u141 = (ta_u140*ta_u79);
-#declare ta_u142 = (ta_u139+ta_u141);
-#declare ta_u143 = (ta_u137+ta_u142);
-#declare ta_u144 = (-ta_u142);
-#declare ta_u145 = select((ta_u77-0.5),0.15,0.2);
-#declare ta_u146 = (ta_u145*ta_u80);
-#declare ta_u147 = select((ta_u77-0.5),0.2,0.05);
-#declare ta_u148 = (ta_u147*ta_u79);
-#declare ta_u149 = (ta_u146+ta_u148);
-#declare ta_u150 = (ta_u144+ta_u149);
-#declare ta_u151 = (-ta_u149);
-#declare ta_u152 = select((ta_u77-0.5),0.3,0.4);
-#declare ta_u153 = (ta_u152*ta_u80);
-#declare ta_u154 = select((ta_u77-0.5),0.4,0.2);
-#declare ta_u155 = (ta_u154*ta_u79);
-#declare ta_u156 = (ta_u153+ta_u155);
-#declare ta_u157 = (ta_u151+ta_u156);
+// the texture at time apple__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro apple__at(apple__t, apple__k)
+#local apple__u72 = max(apple__t,0);
+#local apple__u73 = min(apple__u72,1);
+#local apple__u74 = (apple__u73*2);
+#local apple__u75 = floor(apple__u74);
+#local apple__u76 = max(apple__u75,0);
+#local apple__u77 = min(apple__u76,1);
+#local apple__u78 = select((apple__u77-0.5),0.15,0.5);
+#local apple__u79 = (apple__u74-apple__u77);
+#local apple__u80 = (1-apple__u79);
+#local apple__u81 = (apple__u78*apple__u80);
+#local apple__u82 = select((apple__u77-0.5),0.5,0.35);
+#local apple__u83 = (apple__u82*apple__u79);
+#local apple__u84 = (apple__u81+apple__u83);
+#local apple__u85 = (-apple__u84);
+#local apple__u86 = select((apple__u77-0.5),0.3,0.75);
+#local apple__u87 = (apple__u86*apple__u80);
+#local apple__u88 = select((apple__u77-0.5),0.75,0.6);
+#local apple__u89 = (apple__u88*apple__u79);
+#local apple__u90 = (apple__u87+apple__u89);
+#local apple__u91 = (apple__u85+apple__u90);
+#local apple__u92 = (-apple__u90);
+#local apple__u93 = select((apple__u77-0.5),0.45,0.85);
+#local apple__u94 = (apple__u93*apple__u80);
+#local apple__u95 = select((apple__u77-0.5),0.85,0.8);
+#local apple__u96 = (apple__u95*apple__u79);
+#local apple__u97 = (apple__u94+apple__u96);
+#local apple__u98 = (apple__u92+apple__u97);
+#local apple__u99 = (-apple__u97);
+#local apple__u100 = select((apple__u77-0.5),0.6,0.9);
+#local apple__u101 = (apple__u100*apple__u80);
+#local apple__u102 = select((apple__u77-0.5),0.9,0.9);
+#local apple__u103 = (apple__u102*apple__u79);
+#local apple__u104 = (apple__u101+apple__u103);
+#local apple__u105 = (apple__u99+apple__u104);
+#local apple__u106 = select((apple__u77-0.5),0.35,0.45);
+#local apple__u107 = (apple__u106*apple__u80);
+#local apple__u108 = select((apple__u77-0.5),0.45,0.02);
+#local apple__u109 = (apple__u108*apple__u79);
+#local apple__u110 = (apple__u107+apple__u109);
+#local apple__u111 = (-apple__u110);
+#local apple__u112 = select((apple__u77-0.5),0.55,0.65);
+#local apple__u113 = (apple__u112*apple__u80);
+#local apple__u114 = select((apple__u77-0.5),0.65,0.05);
+#local apple__u115 = (apple__u114*apple__u79);
+#local apple__u116 = (apple__u113+apple__u115);
+#local apple__u117 = (apple__u111+apple__u116);
+#local apple__u118 = (-apple__u116);
+#local apple__u119 = select((apple__u77-0.5),0.7,0.75);
+#local apple__u120 = (apple__u119*apple__u80);
+#local apple__u121 = select((apple__u77-0.5),0.75,0.15);
+#local apple__u122 = (apple__u121*apple__u79);
+#local apple__u123 = (apple__u120+apple__u122);
+#local apple__u124 = (apple__u118+apple__u123);
+#local apple__u125 = (-apple__u123);
+#local apple__u126 = select((apple__u77-0.5),0.8,0.85);
+#local apple__u127 = (apple__u126*apple__u80);
+#local apple__u128 = select((apple__u77-0.5),0.85,0.45);
+#local apple__u129 = (apple__u128*apple__u79);
+#local apple__u130 = (apple__u127+apple__u129);
+#local apple__u131 = (apple__u125+apple__u130);
+#local apple__u132 = select((apple__u77-0.5),0.05,0.05);
+#local apple__u133 = (apple__u132*apple__u80);
+#local apple__u134 = select((apple__u77-0.5),0.05,0.02);
+#local apple__u135 = (apple__u134*apple__u79);
+#local apple__u136 = (apple__u133+apple__u135);
+#local apple__u137 = (-apple__u136);
+#local apple__u138 = select((apple__u77-0.5),0.1,0.1);
+#local apple__u139 = (apple__u138*apple__u80);
+#local apple__u140 = select((apple__u77-0.5),0.1,0.03);
+#local apple__u141 = (apple__u140*apple__u79);
+#local apple__u142 = (apple__u139+apple__u141);
+#local apple__u143 = (apple__u137+apple__u142);
+#local apple__u144 = (-apple__u142);
+#local apple__u145 = select((apple__u77-0.5),0.15,0.2);
+#local apple__u146 = (apple__u145*apple__u80);
+#local apple__u147 = select((apple__u77-0.5),0.2,0.05);
+#local apple__u148 = (apple__u147*apple__u79);
+#local apple__u149 = (apple__u146+apple__u148);
+#local apple__u150 = (apple__u144+apple__u149);
+#local apple__u151 = (-apple__u149);
+#local apple__u152 = select((apple__u77-0.5),0.3,0.4);
+#local apple__u153 = (apple__u152*apple__u80);
+#local apple__u154 = select((apple__u77-0.5),0.4,0.2);
+#local apple__u155 = (apple__u154*apple__u79);
+#local apple__u156 = (apple__u153+apple__u155);
+#local apple__u157 = (apple__u151+apple__u156);
 // texture value
-#declare ta_c158 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  (0.77*((0.5+(0.6*((((ta_sn0(ta_a2,ta_a4,ta_a5,0)+(0.5*ta_sn0((ta_a2*2),(ta_a4*2),(ta_a5*2),1)))+(0.25*ta_sn0((ta_a2*4),(ta_a4*4),(ta_a5*4),2)))+(0.125*ta_sn0((ta_a2*8),(ta_a4*8),(ta_a5*8),3)))+(0.0625*ta_sn0((ta_a2*16),(ta_a4*16),(ta_a5*16),4)))))+(0.3*(0.5+(0.5*sin(min(max((14*(ta_a3+(0.3*(((abs(ta_sn0((ta_a1*3),(ta_a3*3),ta_a6,0))+(0.5*abs(ta_sn0(((ta_a1*3)*2),((ta_a3*3)*2),(ta_a6*2),1))))+(0.25*abs(ta_sn0(((ta_a1*3)*4),((ta_a3*3)*4),(ta_a6*4),2))))+(0.125*abs(ta_sn0(((ta_a1*3)*8),((ta_a3*3)*8),(ta_a6*8),3))))))),(-1e+15)),1e+15)))))))
+#local apple__c158 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
+  (0.77*((0.5+(0.6*((((apple__sn0(apple__a2,apple__a4,apple__a5,0)+(0.5*apple__sn0((apple__a2*2),(apple__a4*2),
+      (apple__a5*2),1)))+(0.25*apple__sn0((apple__a2*4),(apple__a4*4),(apple__a5*4),
+      2)))+(0.125*apple__sn0((apple__a2*8),(apple__a4*8),(apple__a5*8),3)))+(0.0625*apple__sn0((apple__a2*16),
+      (apple__a4*16),(apple__a5*16),
+      4)))))+(0.3*(0.5+(0.5*sin(min(max((14*(apple__a3+(0.3*(((abs(apple__sn0((apple__a1*3),(apple__a3*3),apple__a6,
+      0))+(0.5*abs(apple__sn0(((apple__a1*3)*2),((apple__a3*3)*2),(apple__a6*2),
+      1))))+(0.25*abs(apple__sn0(((apple__a1*3)*4),((apple__a3*3)*4),(apple__a6*4),
+      2))))+(0.125*abs(apple__sn0(((apple__a1*3)*8),((apple__a3*3)*8),(apple__a6*8),3))))))),(-1e+15)),1e+15)))))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c158(x,
+#local apple__value = function(x, y, z) {
+  apple__c158(x,
   ((x*2.5)+0.5),
   y,
   ((y*2.5)+0.2),
@@ -169,55 +251,126 @@
   ((z*3)+0.11))
 }
 // colour channel
-#declare ta_c161 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((ta_u91*(ta_a1-ta_a2))+ta_u84),select((ta_a2-2),((ta_u98*(ta_a1-ta_a2))+ta_u90),((ta_u105*(ta_a1-ta_a2))+ta_u97)))
+#local apple__c161 = function(apple__a1, apple__a2) {
+  select((apple__a2-1),((apple__u91*(apple__a1-apple__a2))+apple__u84),select((apple__a2-2),
+      ((apple__u98*(apple__a1-apple__a2))+apple__u90),((apple__u105*(apple__a1-apple__a2))+apple__u97)))
 }
-#declare ta_c160 = function(ta_a1) {
-  ta_c161(ta_a1,
-  min(floor(ta_a1),2))
+#local apple__c160 = function(apple__a1) {
+  apple__c161(apple__a1,
+  min(floor(apple__a1),2))
 }
-#declare ta_c159 = function(ta_a1) {
-  ta_c160((3*min(max(ta_a1,0),1)))
+#local apple__c159 = function(apple__a1) {
+  apple__c160((3*min(max(apple__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c159(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c164 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((ta_u117*(ta_a1-ta_a2))+ta_u110),select((ta_a2-2),((ta_u124*(ta_a1-ta_a2))+ta_u116),((ta_u131*(ta_a1-ta_a2))+ta_u123)))
-}
-#declare ta_c163 = function(ta_a1) {
-  ta_c164(ta_a1,
-  min(floor(ta_a1),2))
-}
-#declare ta_c162 = function(ta_a1) {
-  ta_c163((3*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c162(ta_value(x,y,z))
+#local apple__r = function(x, y, z) {
+  apple__c159(apple__value(x,y,z))
 }
 // colour channel
-#declare ta_c167 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((ta_u143*(ta_a1-ta_a2))+ta_u136),select((ta_a2-2),((ta_u150*(ta_a1-ta_a2))+ta_u142),((ta_u157*(ta_a1-ta_a2))+ta_u149)))
+#local apple__c164 = function(apple__a1, apple__a2) {
+  select((apple__a2-1),((apple__u117*(apple__a1-apple__a2))+apple__u110),select((apple__a2-2),
+      ((apple__u124*(apple__a1-apple__a2))+apple__u116),((apple__u131*(apple__a1-apple__a2))+apple__u123)))
 }
-#declare ta_c166 = function(ta_a1) {
-  ta_c167(ta_a1,
-  min(floor(ta_a1),2))
+#local apple__c163 = function(apple__a1) {
+  apple__c164(apple__a1,
+  min(floor(apple__a1),2))
 }
-#declare ta_c165 = function(ta_a1) {
-  ta_c166((3*min(max(ta_a1,0),1)))
+#local apple__c162 = function(apple__a1) {
+  apple__c163((3*min(max(apple__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c165(ta_value(x,y,z))
+#local apple__g = function(x, y, z) {
+  apple__c162(apple__value(x,y,z))
+}
+// colour channel
+#local apple__c167 = function(apple__a1, apple__a2) {
+  select((apple__a2-1),((apple__u143*(apple__a1-apple__a2))+apple__u136),select((apple__a2-2),
+      ((apple__u150*(apple__a1-apple__a2))+apple__u142),((apple__u157*(apple__a1-apple__a2))+apple__u149)))
+}
+#local apple__c166 = function(apple__a1) {
+  apple__c167(apple__a1,
+  min(floor(apple__a1),2))
+}
+#local apple__c165 = function(apple__a1) {
+  apple__c166((3*min(max(apple__a1,0),1)))
+}
+#local apple__b = function(x, y, z) {
+  apple__c165(apple__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (apple__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, apple__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, apple__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, apple__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, apple__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, apple__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, apple__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, apple__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, apple__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, apple__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, apple__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, apple__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (apple__fn) #undef apple__fn #end
+  #declare apple__fn = function(x, y, z) { apple__b(x, y, z) }
+#break
+#case (8)
+  #declare apple_value = function(x, y, z) { apple__value(x, y, z) }
+  #declare apple_r = function(x, y, z) { apple__r(x, y, z) }
+  #declare apple_g = function(x, y, z) { apple__g(x, y, z) }
+  #declare apple_b = function(x, y, z) { apple__b(x, y, z) }
+#break
+#end
+#end
+#macro apple_pigment(apple__t) apple__at(apple__t, 0) #end
+#macro apple_normal(apple__t) apple__at(apple__t, 1) #end
+#macro apple_transmit(apple__t) apple__at(apple__t, 2) #end
+#macro apple_density(apple__t) apple__at(apple__t, 3) #end
+#macro apple_function(apple__t, apple__c)
+  #if (apple__c < 0 | apple__c > 3 | apple__c != int(apple__c))
+    #error "apple_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  apple__at(apple__t, 4 + apple__c)
+  function(x, y, z) { apple__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+#ifdef (ntime) apple__at(ntime, 8) #else apple__at(0, 8) #end
+#end

@@ -2,88 +2,88 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float apple_perm0(float apple_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float apple_imod7 = apple_v6 - 289 * floor((apple_v6 + 0.5) / 289);
+    float apple_mul8 = (34 * apple_imod7 + 10) * apple_imod7;
+    return apple_mul8 - 289 * floor((apple_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float apple_fade1(float apple_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return apple_t10 * apple_t10 * apple_t10 * (apple_t10 * (apple_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float apple_lerp2(float apple_t12; float apple_a13; float apple_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return apple_a13 + apple_t12 * (apple_b14 - apple_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float apple_cell3(float apple_v16; float apple_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float apple_add18 = floor(apple_v16) + apple_sm17;
+    float apple_sub19 = apple_add18 - 289 * floor(apple_add18 * 0.0034602076124567475);
+    float apple_sellt20 = apple_sub19 < 0 ? apple_sub19 + 289 : apple_sub19;
+    return apple_sellt20 < 288.5 ? apple_sellt20 : apple_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float apple_grad4(float apple_h22; float apple_x23; float apple_y24; float apple_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float apple_imod26 = apple_h22 - 16 * floor((apple_h22 + 0.5) / 16);
+    float apple_imod27 = apple_imod26 - 2 * floor((apple_imod26 + 0.5) / 2);
+    float apple_sellt28 = apple_imod26 < 7.5 ? apple_x23 : apple_y24;
+    float apple_floor29 = floor(apple_imod26 * 0.5);
+    float apple_sellt30 = apple_imod26 < 3.5 ? apple_y24 : (apple_imod26 < 11.5 ? apple_z25 : (apple_imod27 < 0.5 ? apple_x23 : apple_z25));
+    return (apple_imod27 < 0.5 ? apple_sellt28 : -apple_sellt28) + (apple_floor29 - 2 * floor((apple_floor29 + 0.5) / 2) < 0.5 ? apple_sellt30 : -apple_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float apple_snoise5(float apple_x32; float apple_y33; float apple_z34; float apple_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float apple_sub36 = apple_z34 - floor(apple_z34);
+    float apple_sub37 = apple_y33 - floor(apple_y33);
+    float apple_fade38 = apple_fade1(apple_sub37);
+    float apple_sub39 = apple_x32 - floor(apple_x32);
+    float apple_fade40 = apple_fade1(apple_sub39);
+    float apple_cell41 = apple_cell3(apple_x32, apple_sm35);
+    float apple_cell42 = apple_cell3(apple_y33, apple_sm35);
+    float apple_add43 = apple_perm0(apple_cell41) + apple_cell42;
+    float apple_cell44 = apple_cell3(apple_z34, apple_sm35);
+    float apple_add45 = apple_perm0(apple_add43) + apple_cell44;
+    float apple_add46 = apple_perm0(apple_cell41 + 1) + apple_cell42;
+    float apple_add47 = apple_perm0(apple_add46) + apple_cell44;
+    float apple_sub48 = apple_sub39 - 1;
+    float apple_add49 = apple_perm0(apple_add43 + 1) + apple_cell44;
+    float apple_sub50 = apple_sub37 - 1;
+    float apple_add51 = apple_perm0(apple_add46 + 1) + apple_cell44;
+    float apple_sub52 = apple_sub36 - 1;
+    float apple_lerp53 = apple_lerp2(apple_fade38, apple_lerp2(apple_fade40, apple_grad4(apple_perm0(apple_add45 + 1), apple_sub39, apple_sub37, apple_sub52), apple_grad4(apple_perm0(apple_add47 + 1), apple_sub48, apple_sub37, apple_sub52)), apple_lerp2(apple_fade40, apple_grad4(apple_perm0(apple_add49 + 1), apple_sub39, apple_sub50, apple_sub52), apple_grad4(apple_perm0(apple_add51 + 1), apple_sub48, apple_sub50, apple_sub52)));
+    return 0.96 * apple_lerp2(apple_fade1(apple_sub36), apple_lerp2(apple_fade38, apple_lerp2(apple_fade40, apple_grad4(apple_perm0(apple_add45), apple_sub39, apple_sub37, apple_sub36), apple_grad4(apple_perm0(apple_add47), apple_sub48, apple_sub37, apple_sub36)), apple_lerp2(apple_fade40, apple_grad4(apple_perm0(apple_add49), apple_sub39, apple_sub50, apple_sub36), apple_grad4(apple_perm0(apple_add51), apple_sub48, apple_sub50, apple_sub36))), apple_lerp53);
 }
 
-displacement ta_displace(
+displacement apple_displace(
     float ntime = 0;
     float Km = 0.1)
 {
-    point ta_P = transform("shader", P);
-    point ta_vadd55 = ta_P * 2.5 + point(0.5, 0.2, 0.37);
-    point ta_vscale56 = ta_vadd55 * 2;
-    point ta_vscale57 = ta_vadd55 * 4;
-    float ta_add58 = ta_snoise5(xcomp(ta_vadd55), ycomp(ta_vadd55), zcomp(ta_vadd55), 0) + 0.5 * ta_snoise5(xcomp(ta_vscale56), ycomp(ta_vscale56), zcomp(ta_vscale56), 1) + 0.25 * ta_snoise5(xcomp(ta_vscale57), ycomp(ta_vscale57), zcomp(ta_vscale57), 2);
-    point ta_vscale59 = ta_vadd55 * 8;
-    point ta_vscale60 = ta_vadd55 * 16;
-    point ta_vadd61 = ta_P * 3 + point(0, 0, 0.11);
-    point ta_vscale62 = ta_vadd61 * 2;
-    point ta_vscale63 = ta_vadd61 * 4;
-    float ta_add64 = abs(ta_snoise5(xcomp(ta_vadd61), ycomp(ta_vadd61), zcomp(ta_vadd61), 0)) + 0.5 * abs(ta_snoise5(xcomp(ta_vscale62), ycomp(ta_vscale62), zcomp(ta_vscale62), 1)) + 0.25 * abs(ta_snoise5(xcomp(ta_vscale63), ycomp(ta_vscale63), zcomp(ta_vscale63), 2));
-    point ta_vscale65 = ta_vadd61 * 8;
-    float ta_add66 = 0.5 + 0.5 * sin(min(max(14 * (xcomp(ta_P) * xcomp(point(0, 1, 0)) + ycomp(ta_P) * ycomp(point(0, 1, 0)) + zcomp(ta_P) * zcomp(point(0, 1, 0)) + 0.3 * (ta_add64 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale65), ycomp(ta_vscale65), zcomp(ta_vscale65), 3)))), (-1e+15)), 1e+15));
-    float ta_add67 = 0.5 + 0.6 * (ta_add58 + 0.125 * ta_snoise5(xcomp(ta_vscale59), ycomp(ta_vscale59), zcomp(ta_vscale59), 3) + 0.0625 * ta_snoise5(xcomp(ta_vscale60), ycomp(ta_vscale60), zcomp(ta_vscale60), 4)) + 0.3 * ta_add66;
-    float ta_value = 0.77 * ta_add67;
-    P = P + Km * (ta_value - 0.5) * normalize(N);
+    point apple_P = transform("shader", P);
+    point apple_vadd55 = apple_P * 2.5 + point(0.5, 0.2, 0.37);
+    point apple_vscale56 = apple_vadd55 * 2;
+    point apple_vscale57 = apple_vadd55 * 4;
+    float apple_add58 = apple_snoise5(xcomp(apple_vadd55), ycomp(apple_vadd55), zcomp(apple_vadd55), 0) + 0.5 * apple_snoise5(xcomp(apple_vscale56), ycomp(apple_vscale56), zcomp(apple_vscale56), 1) + 0.25 * apple_snoise5(xcomp(apple_vscale57), ycomp(apple_vscale57), zcomp(apple_vscale57), 2);
+    point apple_vscale59 = apple_vadd55 * 8;
+    point apple_vscale60 = apple_vadd55 * 16;
+    point apple_vadd61 = apple_P * 3 + point(0, 0, 0.11);
+    point apple_vscale62 = apple_vadd61 * 2;
+    point apple_vscale63 = apple_vadd61 * 4;
+    float apple_add64 = abs(apple_snoise5(xcomp(apple_vadd61), ycomp(apple_vadd61), zcomp(apple_vadd61), 0)) + 0.5 * abs(apple_snoise5(xcomp(apple_vscale62), ycomp(apple_vscale62), zcomp(apple_vscale62), 1)) + 0.25 * abs(apple_snoise5(xcomp(apple_vscale63), ycomp(apple_vscale63), zcomp(apple_vscale63), 2));
+    point apple_vscale65 = apple_vadd61 * 8;
+    float apple_add66 = 0.5 + 0.5 * sin(min(max(14 * (xcomp(apple_P) * xcomp(point(0, 1, 0)) + ycomp(apple_P) * ycomp(point(0, 1, 0)) + zcomp(apple_P) * zcomp(point(0, 1, 0)) + 0.3 * (apple_add64 + 0.125 * abs(apple_snoise5(xcomp(apple_vscale65), ycomp(apple_vscale65), zcomp(apple_vscale65), 3)))), (-1e+15)), 1e+15));
+    float apple_add67 = 0.5 + 0.6 * (apple_add58 + 0.125 * apple_snoise5(xcomp(apple_vscale59), ycomp(apple_vscale59), zcomp(apple_vscale59), 3) + 0.0625 * apple_snoise5(xcomp(apple_vscale60), ycomp(apple_vscale60), zcomp(apple_vscale60), 4)) + 0.3 * apple_add66;
+    float apple_value = 0.77 * apple_add67;
+    P = P + Km * (apple_value - 0.5) * normalize(N);
     N = calculatenormal(P);
 }

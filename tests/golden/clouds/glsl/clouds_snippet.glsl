@@ -1,8 +1,8 @@
-/* texanim GLSL snippet ta (exact mode: the reference noise): generated, do not edit.
+/* texanim GLSL snippet clouds (exact mode: the reference noise): generated, do not edit.
  * GLSL ES 3.00 or GLSL 3.30: paste at file scope, then call
- *   highp float ta_value(highp vec3 P, highp float ntime)  the texture value
- *   highp vec3  ta_color(highp vec3 P, highp float ntime)  its linear RGB colour
- * with ntime the normalised time in [0,1]. Every name starts with ta_; the
+ *   highp float clouds_value(highp vec3 P, highp float ntime)  the texture value
+ *   highp vec3  clouds_color(highp vec3 P, highp float ntime)  its linear RGB colour
+ * with ntime the normalised time in [0,1]. Every name starts with clouds_; the
  * exposed parameters are uniforms the host sets. Needs highp floats. */
 
 #if defined(GL_ES) && !defined(GL_FRAGMENT_PRECISION_HIGH)
@@ -10,131 +10,131 @@
 #endif
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-highp float ta_perm0(highp float ta_v10)
+highp float clouds_perm0(highp float clouds_v10)
 {
-    highp float ta_imod11 = ta_v10 - 289.0 * floor((ta_v10 + 0.5) / 289.0);
-    highp float ta_mul12 = (34.0 * ta_imod11 + 10.0) * ta_imod11;
-    return ta_mul12 - 289.0 * floor((ta_mul12 + 0.5) / 289.0);
+    highp float clouds_imod11 = clouds_v10 - 289.0 * floor((clouds_v10 + 0.5) / 289.0);
+    highp float clouds_mul12 = (34.0 * clouds_imod11 + 10.0) * clouds_imod11;
+    return clouds_mul12 - 289.0 * floor((clouds_mul12 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-highp float ta_fade1(highp float ta_t14)
+highp float clouds_fade1(highp float clouds_t14)
 {
-    return ta_t14 * ta_t14 * ta_t14 * (ta_t14 * (ta_t14 * 6.0 - 15.0) + 10.0);
+    return clouds_t14 * clouds_t14 * clouds_t14 * (clouds_t14 * (clouds_t14 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-highp float ta_lerp2(highp float ta_t16, highp float ta_a17, highp float ta_b18)
+highp float clouds_lerp2(highp float clouds_t16, highp float clouds_a17, highp float clouds_b18)
 {
-    return ta_a17 + ta_t16 * (ta_b18 - ta_a17);
+    return clouds_a17 + clouds_t16 * (clouds_b18 - clouds_a17);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-highp float ta_cell3(highp float ta_v20, highp float ta_sm21)
+highp float clouds_cell3(highp float clouds_v20, highp float clouds_sm21)
 {
-    highp float ta_add22 = floor(ta_v20) + ta_sm21;
-    highp float ta_sub23 = ta_add22 - 289.0 * floor(ta_add22 * 0.0034602076124567475);
-    highp float ta_sellt24 = ta_sub23 < 0.0 ? ta_sub23 + 289.0 : ta_sub23;
-    return ta_sellt24 < 288.5 ? ta_sellt24 : ta_sellt24 - 289.0;
+    highp float clouds_add22 = floor(clouds_v20) + clouds_sm21;
+    highp float clouds_sub23 = clouds_add22 - 289.0 * floor(clouds_add22 * 0.0034602076124567475);
+    highp float clouds_sellt24 = clouds_sub23 < 0.0 ? clouds_sub23 + 289.0 : clouds_sub23;
+    return clouds_sellt24 < 288.5 ? clouds_sellt24 : clouds_sellt24 - 289.0;
 }
 
 /* the w cell of v mod the period wp plus sw = seed mod wp */
-highp float ta_cellw4(highp float ta_v26, highp float ta_sw27, highp float ta_wp28)
+highp float clouds_cellw4(highp float clouds_v26, highp float clouds_sw27, highp float clouds_wp28)
 {
-    highp float ta_add29 = floor(ta_v26) + ta_sw27;
-    highp float ta_sub30 = ta_add29 - ta_wp28 * floor(ta_add29 * (1.0 / ta_wp28));
-    highp float ta_sellt31 = ta_sub30 < 0.0 ? ta_sub30 + ta_wp28 : ta_sub30;
-    return ta_sellt31 < ta_wp28 - 0.5 ? ta_sellt31 : ta_sellt31 - ta_wp28;
+    highp float clouds_add29 = floor(clouds_v26) + clouds_sw27;
+    highp float clouds_sub30 = clouds_add29 - clouds_wp28 * floor(clouds_add29 * (1.0 / clouds_wp28));
+    highp float clouds_sellt31 = clouds_sub30 < 0.0 ? clouds_sub30 + clouds_wp28 : clouds_sub30;
+    return clouds_sellt31 < clouds_wp28 - 0.5 ? clouds_sellt31 : clouds_sellt31 - clouds_wp28;
 }
 
 /* the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs from bits 0, 1, 2) dotted with (x, y, z, w) */
-highp float ta_gradw5(highp float ta_h33, highp float ta_x34, highp float ta_y35, highp float ta_z36, highp float ta_w37)
+highp float clouds_gradw5(highp float clouds_h33, highp float clouds_x34, highp float clouds_y35, highp float clouds_z36, highp float clouds_w37)
 {
-    highp float ta_imod38 = ta_h33 - 32.0 * floor((ta_h33 + 0.5) / 32.0);
-    highp float ta_floor39 = floor(ta_imod38 * 0.125);
-    highp float ta_sub40 = ta_imod38 - 8.0 * ta_floor39;
-    highp float ta_sellt41 = ta_floor39 < 0.5 ? ta_y35 : ta_x34;
-    highp float ta_floor42 = floor(ta_sub40 * 0.5);
-    highp float ta_sellt43 = ta_floor39 < 1.5 ? ta_z36 : ta_y35;
-    highp float ta_sellt44 = ta_floor39 < 2.5 ? ta_w37 : ta_z36;
-    return (ta_sub40 - 2.0 * floor((ta_sub40 + 0.5) / 2.0) < 0.5 ? ta_sellt41 : -ta_sellt41) + (ta_floor42 - 2.0 * floor((ta_floor42 + 0.5) / 2.0) < 0.5 ? ta_sellt43 : -ta_sellt43) + (floor(ta_sub40 * 0.25) < 0.5 ? ta_sellt44 : -ta_sellt44);
+    highp float clouds_imod38 = clouds_h33 - 32.0 * floor((clouds_h33 + 0.5) / 32.0);
+    highp float clouds_floor39 = floor(clouds_imod38 * 0.125);
+    highp float clouds_sub40 = clouds_imod38 - 8.0 * clouds_floor39;
+    highp float clouds_sellt41 = clouds_floor39 < 0.5 ? clouds_y35 : clouds_x34;
+    highp float clouds_floor42 = floor(clouds_sub40 * 0.5);
+    highp float clouds_sellt43 = clouds_floor39 < 1.5 ? clouds_z36 : clouds_y35;
+    highp float clouds_sellt44 = clouds_floor39 < 2.5 ? clouds_w37 : clouds_z36;
+    return (clouds_sub40 - 2.0 * floor((clouds_sub40 + 0.5) / 2.0) < 0.5 ? clouds_sellt41 : -clouds_sellt41) + (clouds_floor42 - 2.0 * floor((clouds_floor42 + 0.5) / 2.0) < 0.5 ? clouds_sellt43 : -clouds_sellt43) + (floor(clouds_sub40 * 0.25) < 0.5 ? clouds_sellt44 : -clouds_sellt44);
 }
 
 /* signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp */
-highp float ta_snoisew6(highp float ta_x46, highp float ta_y47, highp float ta_z48, highp float ta_w49, highp float ta_sm50, highp float ta_wp51, highp float ta_sw52)
+highp float clouds_snoisew6(highp float clouds_x46, highp float clouds_y47, highp float clouds_z48, highp float clouds_w49, highp float clouds_sm50, highp float clouds_wp51, highp float clouds_sw52)
 {
-    highp float ta_sub53 = ta_w49 - floor(ta_w49);
-    highp float ta_sub54 = ta_z48 - floor(ta_z48);
-    highp float ta_fade55 = ta_fade1(ta_sub54);
-    highp float ta_sub56 = ta_y47 - floor(ta_y47);
-    highp float ta_fade57 = ta_fade1(ta_sub56);
-    highp float ta_sub58 = ta_x46 - floor(ta_x46);
-    highp float ta_fade59 = ta_fade1(ta_sub58);
-    highp float ta_cell60 = ta_cell3(ta_x46, ta_sm50);
-    highp float ta_cell61 = ta_cell3(ta_y47, ta_sm50);
-    highp float ta_add62 = ta_perm0(ta_cell60) + ta_cell61;
-    highp float ta_cell63 = ta_cell3(ta_z48, ta_sm50);
-    highp float ta_add64 = ta_perm0(ta_add62) + ta_cell63;
-    highp float ta_perm65 = ta_perm0(ta_add64);
-    highp float ta_cellw66 = ta_cellw4(ta_w49, ta_sw52, ta_wp51);
-    highp float ta_add67 = ta_perm0(ta_cell60 + 1.0) + ta_cell61;
-    highp float ta_add68 = ta_perm0(ta_add67) + ta_cell63;
-    highp float ta_perm69 = ta_perm0(ta_add68);
-    highp float ta_sub70 = ta_sub58 - 1.0;
-    highp float ta_add71 = ta_perm0(ta_add62 + 1.0) + ta_cell63;
-    highp float ta_perm72 = ta_perm0(ta_add71);
-    highp float ta_sub73 = ta_sub56 - 1.0;
-    highp float ta_add74 = ta_perm0(ta_add67 + 1.0) + ta_cell63;
-    highp float ta_perm75 = ta_perm0(ta_add74);
-    highp float ta_lerp76 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm65 + ta_cellw66), ta_sub58, ta_sub56, ta_sub54, ta_sub53), ta_gradw5(ta_perm0(ta_perm69 + ta_cellw66), ta_sub70, ta_sub56, ta_sub54, ta_sub53)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm72 + ta_cellw66), ta_sub58, ta_sub73, ta_sub54, ta_sub53), ta_gradw5(ta_perm0(ta_perm75 + ta_cellw66), ta_sub70, ta_sub73, ta_sub54, ta_sub53)));
-    highp float ta_perm77 = ta_perm0(ta_add64 + 1.0);
-    highp float ta_sub78 = ta_sub54 - 1.0;
-    highp float ta_perm79 = ta_perm0(ta_add68 + 1.0);
-    highp float ta_perm80 = ta_perm0(ta_add71 + 1.0);
-    highp float ta_perm81 = ta_perm0(ta_add74 + 1.0);
-    highp float ta_lerp82 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm77 + ta_cellw66), ta_sub58, ta_sub56, ta_sub78, ta_sub53), ta_gradw5(ta_perm0(ta_perm79 + ta_cellw66), ta_sub70, ta_sub56, ta_sub78, ta_sub53)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm80 + ta_cellw66), ta_sub58, ta_sub73, ta_sub78, ta_sub53), ta_gradw5(ta_perm0(ta_perm81 + ta_cellw66), ta_sub70, ta_sub73, ta_sub78, ta_sub53)));
-    highp float ta_add83 = ta_cellw66 + 1.0;
-    highp float ta_sellt84 = ta_add83 < ta_wp51 - 0.5 ? ta_add83 : 0.0;
-    highp float ta_sub85 = ta_sub53 - 1.0;
-    highp float ta_lerp86 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm65 + ta_sellt84), ta_sub58, ta_sub56, ta_sub54, ta_sub85), ta_gradw5(ta_perm0(ta_perm69 + ta_sellt84), ta_sub70, ta_sub56, ta_sub54, ta_sub85)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm72 + ta_sellt84), ta_sub58, ta_sub73, ta_sub54, ta_sub85), ta_gradw5(ta_perm0(ta_perm75 + ta_sellt84), ta_sub70, ta_sub73, ta_sub54, ta_sub85)));
-    highp float ta_lerp87 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm77 + ta_sellt84), ta_sub58, ta_sub56, ta_sub78, ta_sub85), ta_gradw5(ta_perm0(ta_perm79 + ta_sellt84), ta_sub70, ta_sub56, ta_sub78, ta_sub85)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm80 + ta_sellt84), ta_sub58, ta_sub73, ta_sub78, ta_sub85), ta_gradw5(ta_perm0(ta_perm81 + ta_sellt84), ta_sub70, ta_sub73, ta_sub78, ta_sub85)));
-    return 0.64 * ta_lerp2(ta_fade1(ta_sub53), ta_lerp2(ta_fade55, ta_lerp76, ta_lerp82), ta_lerp2(ta_fade55, ta_lerp86, ta_lerp87));
+    highp float clouds_sub53 = clouds_w49 - floor(clouds_w49);
+    highp float clouds_sub54 = clouds_z48 - floor(clouds_z48);
+    highp float clouds_fade55 = clouds_fade1(clouds_sub54);
+    highp float clouds_sub56 = clouds_y47 - floor(clouds_y47);
+    highp float clouds_fade57 = clouds_fade1(clouds_sub56);
+    highp float clouds_sub58 = clouds_x46 - floor(clouds_x46);
+    highp float clouds_fade59 = clouds_fade1(clouds_sub58);
+    highp float clouds_cell60 = clouds_cell3(clouds_x46, clouds_sm50);
+    highp float clouds_cell61 = clouds_cell3(clouds_y47, clouds_sm50);
+    highp float clouds_add62 = clouds_perm0(clouds_cell60) + clouds_cell61;
+    highp float clouds_cell63 = clouds_cell3(clouds_z48, clouds_sm50);
+    highp float clouds_add64 = clouds_perm0(clouds_add62) + clouds_cell63;
+    highp float clouds_perm65 = clouds_perm0(clouds_add64);
+    highp float clouds_cellw66 = clouds_cellw4(clouds_w49, clouds_sw52, clouds_wp51);
+    highp float clouds_add67 = clouds_perm0(clouds_cell60 + 1.0) + clouds_cell61;
+    highp float clouds_add68 = clouds_perm0(clouds_add67) + clouds_cell63;
+    highp float clouds_perm69 = clouds_perm0(clouds_add68);
+    highp float clouds_sub70 = clouds_sub58 - 1.0;
+    highp float clouds_add71 = clouds_perm0(clouds_add62 + 1.0) + clouds_cell63;
+    highp float clouds_perm72 = clouds_perm0(clouds_add71);
+    highp float clouds_sub73 = clouds_sub56 - 1.0;
+    highp float clouds_add74 = clouds_perm0(clouds_add67 + 1.0) + clouds_cell63;
+    highp float clouds_perm75 = clouds_perm0(clouds_add74);
+    highp float clouds_lerp76 = clouds_lerp2(clouds_fade57, clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm65 + clouds_cellw66), clouds_sub58, clouds_sub56, clouds_sub54, clouds_sub53), clouds_gradw5(clouds_perm0(clouds_perm69 + clouds_cellw66), clouds_sub70, clouds_sub56, clouds_sub54, clouds_sub53)), clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm72 + clouds_cellw66), clouds_sub58, clouds_sub73, clouds_sub54, clouds_sub53), clouds_gradw5(clouds_perm0(clouds_perm75 + clouds_cellw66), clouds_sub70, clouds_sub73, clouds_sub54, clouds_sub53)));
+    highp float clouds_perm77 = clouds_perm0(clouds_add64 + 1.0);
+    highp float clouds_sub78 = clouds_sub54 - 1.0;
+    highp float clouds_perm79 = clouds_perm0(clouds_add68 + 1.0);
+    highp float clouds_perm80 = clouds_perm0(clouds_add71 + 1.0);
+    highp float clouds_perm81 = clouds_perm0(clouds_add74 + 1.0);
+    highp float clouds_lerp82 = clouds_lerp2(clouds_fade57, clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm77 + clouds_cellw66), clouds_sub58, clouds_sub56, clouds_sub78, clouds_sub53), clouds_gradw5(clouds_perm0(clouds_perm79 + clouds_cellw66), clouds_sub70, clouds_sub56, clouds_sub78, clouds_sub53)), clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm80 + clouds_cellw66), clouds_sub58, clouds_sub73, clouds_sub78, clouds_sub53), clouds_gradw5(clouds_perm0(clouds_perm81 + clouds_cellw66), clouds_sub70, clouds_sub73, clouds_sub78, clouds_sub53)));
+    highp float clouds_add83 = clouds_cellw66 + 1.0;
+    highp float clouds_sellt84 = clouds_add83 < clouds_wp51 - 0.5 ? clouds_add83 : 0.0;
+    highp float clouds_sub85 = clouds_sub53 - 1.0;
+    highp float clouds_lerp86 = clouds_lerp2(clouds_fade57, clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm65 + clouds_sellt84), clouds_sub58, clouds_sub56, clouds_sub54, clouds_sub85), clouds_gradw5(clouds_perm0(clouds_perm69 + clouds_sellt84), clouds_sub70, clouds_sub56, clouds_sub54, clouds_sub85)), clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm72 + clouds_sellt84), clouds_sub58, clouds_sub73, clouds_sub54, clouds_sub85), clouds_gradw5(clouds_perm0(clouds_perm75 + clouds_sellt84), clouds_sub70, clouds_sub73, clouds_sub54, clouds_sub85)));
+    highp float clouds_lerp87 = clouds_lerp2(clouds_fade57, clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm77 + clouds_sellt84), clouds_sub58, clouds_sub56, clouds_sub78, clouds_sub85), clouds_gradw5(clouds_perm0(clouds_perm79 + clouds_sellt84), clouds_sub70, clouds_sub56, clouds_sub78, clouds_sub85)), clouds_lerp2(clouds_fade59, clouds_gradw5(clouds_perm0(clouds_perm80 + clouds_sellt84), clouds_sub58, clouds_sub73, clouds_sub78, clouds_sub85), clouds_gradw5(clouds_perm0(clouds_perm81 + clouds_sellt84), clouds_sub70, clouds_sub73, clouds_sub78, clouds_sub85)));
+    return 0.64 * clouds_lerp2(clouds_fade1(clouds_sub53), clouds_lerp2(clouds_fade55, clouds_lerp76, clouds_lerp82), clouds_lerp2(clouds_fade55, clouds_lerp86, clouds_lerp87));
 }
 
-highp float ta_value(highp vec3 ta_P, highp float ntime)
+highp float clouds_value(highp vec3 clouds_P, highp float ntime)
 {
-    highp vec3 ta_vadd89 = ta_P * 2.0 + vec3(0.3, 0.1, 0.37);
-    highp float ta_mul90 = 3.0 * ntime;
-    highp vec3 ta_vscale91 = ta_vadd89 * 2.0;
-    highp vec3 ta_vscale92 = ta_vadd89 * 4.0;
-    highp float ta_add93 = ta_snoisew6(ta_vadd89.x, ta_vadd89.y, ta_vadd89.z, ta_mul90, 0.0, 3.0, 0.0) + 0.5 * ta_snoisew6(ta_vscale91.x, ta_vscale91.y, ta_vscale91.z, ta_mul90 * 2.0, 1.0, 3.0, 1.0) + 0.25 * ta_snoisew6(ta_vscale92.x, ta_vscale92.y, ta_vscale92.z, ta_mul90 * 4.0, 2.0, 3.0, 2.0);
-    highp vec3 ta_vscale94 = ta_vadd89 * 8.0;
-    highp vec3 ta_vscale95 = ta_vadd89 * 16.0;
-    highp vec3 ta_vscale96 = ta_vadd89 * 32.0;
-    highp float ta_add97 = ta_add93 + 0.125 * ta_snoisew6(ta_vscale94.x, ta_vscale94.y, ta_vscale94.z, ta_mul90 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale95.x, ta_vscale95.y, ta_vscale95.z, ta_mul90 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale96.x, ta_vscale96.y, ta_vscale96.z, ta_mul90 * 32.0, 5.0, 3.0, 2.0);
-    highp vec3 ta_vscale98 = ta_vadd89 * 64.0;
-    highp float ta_add99 = 0.5 + 0.8 * (ta_add97 + 0.015625 * ta_snoisew6(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, ta_mul90 * 64.0, 6.0, 3.0, 0.0));
-    highp float ta_v7 = ta_add99 < 0.45 ? 0.0 : (ta_add99 >= 0.95 ? 1.0 : (ta_add99 - 0.45) / (0.95 - 0.45) * ((ta_add99 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((ta_add99 - 0.45) / (0.95 - 0.45))));
-    return ta_v7;
+    highp vec3 clouds_vadd89 = clouds_P * 2.0 + vec3(0.3, 0.1, 0.37);
+    highp float clouds_mul90 = 3.0 * ntime;
+    highp vec3 clouds_vscale91 = clouds_vadd89 * 2.0;
+    highp vec3 clouds_vscale92 = clouds_vadd89 * 4.0;
+    highp float clouds_add93 = clouds_snoisew6(clouds_vadd89.x, clouds_vadd89.y, clouds_vadd89.z, clouds_mul90, 0.0, 3.0, 0.0) + 0.5 * clouds_snoisew6(clouds_vscale91.x, clouds_vscale91.y, clouds_vscale91.z, clouds_mul90 * 2.0, 1.0, 3.0, 1.0) + 0.25 * clouds_snoisew6(clouds_vscale92.x, clouds_vscale92.y, clouds_vscale92.z, clouds_mul90 * 4.0, 2.0, 3.0, 2.0);
+    highp vec3 clouds_vscale94 = clouds_vadd89 * 8.0;
+    highp vec3 clouds_vscale95 = clouds_vadd89 * 16.0;
+    highp vec3 clouds_vscale96 = clouds_vadd89 * 32.0;
+    highp float clouds_add97 = clouds_add93 + 0.125 * clouds_snoisew6(clouds_vscale94.x, clouds_vscale94.y, clouds_vscale94.z, clouds_mul90 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * clouds_snoisew6(clouds_vscale95.x, clouds_vscale95.y, clouds_vscale95.z, clouds_mul90 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * clouds_snoisew6(clouds_vscale96.x, clouds_vscale96.y, clouds_vscale96.z, clouds_mul90 * 32.0, 5.0, 3.0, 2.0);
+    highp vec3 clouds_vscale98 = clouds_vadd89 * 64.0;
+    highp float clouds_add99 = 0.5 + 0.8 * (clouds_add97 + 0.015625 * clouds_snoisew6(clouds_vscale98.x, clouds_vscale98.y, clouds_vscale98.z, clouds_mul90 * 64.0, 6.0, 3.0, 0.0));
+    highp float clouds_v7 = clouds_add99 < 0.45 ? 0.0 : (clouds_add99 >= 0.95 ? 1.0 : (clouds_add99 - 0.45) / (0.95 - 0.45) * ((clouds_add99 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((clouds_add99 - 0.45) / (0.95 - 0.45))));
+    return clouds_v7;
 }
 
-highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
+highp vec3 clouds_color(highp vec3 clouds_P, highp float ntime)
 {
-    highp vec3 ta_vadd101 = ta_P * 2.0 + vec3(0.3, 0.1, 0.37);
-    highp float ta_mul102 = 3.0 * ntime;
-    highp vec3 ta_vscale103 = ta_vadd101 * 2.0;
-    highp vec3 ta_vscale104 = ta_vadd101 * 4.0;
-    highp float ta_add105 = ta_snoisew6(ta_vadd101.x, ta_vadd101.y, ta_vadd101.z, ta_mul102, 0.0, 3.0, 0.0) + 0.5 * ta_snoisew6(ta_vscale103.x, ta_vscale103.y, ta_vscale103.z, ta_mul102 * 2.0, 1.0, 3.0, 1.0) + 0.25 * ta_snoisew6(ta_vscale104.x, ta_vscale104.y, ta_vscale104.z, ta_mul102 * 4.0, 2.0, 3.0, 2.0);
-    highp vec3 ta_vscale106 = ta_vadd101 * 8.0;
-    highp vec3 ta_vscale107 = ta_vadd101 * 16.0;
-    highp vec3 ta_vscale108 = ta_vadd101 * 32.0;
-    highp float ta_add109 = ta_add105 + 0.125 * ta_snoisew6(ta_vscale106.x, ta_vscale106.y, ta_vscale106.z, ta_mul102 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale107.x, ta_vscale107.y, ta_vscale107.z, ta_mul102 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale108.x, ta_vscale108.y, ta_vscale108.z, ta_mul102 * 32.0, 5.0, 3.0, 2.0);
-    highp vec3 ta_vscale110 = ta_vadd101 * 64.0;
-    highp float ta_add111 = 0.5 + 0.8 * (ta_add109 + 0.015625 * ta_snoisew6(ta_vscale110.x, ta_vscale110.y, ta_vscale110.z, ta_mul102 * 64.0, 6.0, 3.0, 0.0));
-    highp float ta_mul112 = 3.0 * min(max(ta_add111 < 0.45 ? 0.0 : (ta_add111 >= 0.95 ? 1.0 : (ta_add111 - 0.45) / (0.95 - 0.45) * ((ta_add111 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((ta_add111 - 0.45) / (0.95 - 0.45)))), 0.0), 1.0);
-    highp float ta_min113 = min(floor(ta_mul112), 2.0);
-    highp vec3 ta_vsellt114 = ta_min113 < 1.0 ? vec3(0.2, 0.4, 0.85) : (ta_min113 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
-    highp vec3 ta_rgb8 = (ta_vsellt114 * (-1.0) + (ta_min113 < 1.0 ? vec3(0.5, 0.65, 0.9) : (ta_min113 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (ta_mul112 - ta_min113) + ta_vsellt114;
-    return ta_rgb8;
+    highp vec3 clouds_vadd101 = clouds_P * 2.0 + vec3(0.3, 0.1, 0.37);
+    highp float clouds_mul102 = 3.0 * ntime;
+    highp vec3 clouds_vscale103 = clouds_vadd101 * 2.0;
+    highp vec3 clouds_vscale104 = clouds_vadd101 * 4.0;
+    highp float clouds_add105 = clouds_snoisew6(clouds_vadd101.x, clouds_vadd101.y, clouds_vadd101.z, clouds_mul102, 0.0, 3.0, 0.0) + 0.5 * clouds_snoisew6(clouds_vscale103.x, clouds_vscale103.y, clouds_vscale103.z, clouds_mul102 * 2.0, 1.0, 3.0, 1.0) + 0.25 * clouds_snoisew6(clouds_vscale104.x, clouds_vscale104.y, clouds_vscale104.z, clouds_mul102 * 4.0, 2.0, 3.0, 2.0);
+    highp vec3 clouds_vscale106 = clouds_vadd101 * 8.0;
+    highp vec3 clouds_vscale107 = clouds_vadd101 * 16.0;
+    highp vec3 clouds_vscale108 = clouds_vadd101 * 32.0;
+    highp float clouds_add109 = clouds_add105 + 0.125 * clouds_snoisew6(clouds_vscale106.x, clouds_vscale106.y, clouds_vscale106.z, clouds_mul102 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * clouds_snoisew6(clouds_vscale107.x, clouds_vscale107.y, clouds_vscale107.z, clouds_mul102 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * clouds_snoisew6(clouds_vscale108.x, clouds_vscale108.y, clouds_vscale108.z, clouds_mul102 * 32.0, 5.0, 3.0, 2.0);
+    highp vec3 clouds_vscale110 = clouds_vadd101 * 64.0;
+    highp float clouds_add111 = 0.5 + 0.8 * (clouds_add109 + 0.015625 * clouds_snoisew6(clouds_vscale110.x, clouds_vscale110.y, clouds_vscale110.z, clouds_mul102 * 64.0, 6.0, 3.0, 0.0));
+    highp float clouds_mul112 = 3.0 * min(max(clouds_add111 < 0.45 ? 0.0 : (clouds_add111 >= 0.95 ? 1.0 : (clouds_add111 - 0.45) / (0.95 - 0.45) * ((clouds_add111 - 0.45) / (0.95 - 0.45)) * (3.0 - 2.0 * ((clouds_add111 - 0.45) / (0.95 - 0.45)))), 0.0), 1.0);
+    highp float clouds_min113 = min(floor(clouds_mul112), 2.0);
+    highp vec3 clouds_vsellt114 = clouds_min113 < 1.0 ? vec3(0.2, 0.4, 0.85) : (clouds_min113 < 2.0 ? vec3(0.5, 0.65, 0.9) : vec3(0.95, 0.95, 0.97));
+    highp vec3 clouds_rgb8 = (clouds_vsellt114 * (-1.0) + (clouds_min113 < 1.0 ? vec3(0.5, 0.65, 0.9) : (clouds_min113 < 2.0 ? vec3(0.95, 0.95, 0.97) : vec3(1.0, 1.0, 1.0)))) * (clouds_mul112 - clouds_min113) + clouds_vsellt114;
+    return clouds_rgb8;
 }
 

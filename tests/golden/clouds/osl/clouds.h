@@ -1,140 +1,140 @@
-/* texanim OSL include ta (exact mode: the reference noise): generated, do not edit.
+/* texanim OSL include clouds (exact mode: the reference noise): generated, do not edit.
  * #include it in a shader, then call
- *   float ta_value(point P, float ntime, ...)  the texture value
- *   color ta_color(point P, float ntime, ...)  its linear colour
+ *   float clouds_value(point P, float ntime, ...)  the texture value
+ *   color clouds_color(point P, float ntime, ...)  its linear colour
  * with ntime the normalised time in [0,1] and P in the texture's space
  * (e.g. transform("object", P)); the exposed parameters follow ntime. Every
- * name starts with ta_. */
+ * name starts with clouds_. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v7)
+float clouds_perm0(float clouds_v7)
 {
-    float ta_imod8 = ta_v7 - 289.0 * floor((ta_v7 + 0.5) / 289.0);
-    float ta_mul9 = (34.0 * ta_imod8 + 10.0) * ta_imod8;
-    return ta_mul9 - 289.0 * floor((ta_mul9 + 0.5) / 289.0);
+    float clouds_imod8 = clouds_v7 - 289.0 * floor((clouds_v7 + 0.5) / 289.0);
+    float clouds_mul9 = (34.0 * clouds_imod8 + 10.0) * clouds_imod8;
+    return clouds_mul9 - 289.0 * floor((clouds_mul9 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t11)
+float clouds_fade1(float clouds_t11)
 {
-    return ta_t11 * ta_t11 * ta_t11 * (ta_t11 * (ta_t11 * 6.0 - 15.0) + 10.0);
+    return clouds_t11 * clouds_t11 * clouds_t11 * (clouds_t11 * (clouds_t11 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t13, float ta_a14, float ta_b15)
+float clouds_lerp2(float clouds_t13, float clouds_a14, float clouds_b15)
 {
-    return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
+    return clouds_a14 + clouds_t13 * (clouds_b15 - clouds_a14);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v17, float ta_sm18)
+float clouds_cell3(float clouds_v17, float clouds_sm18)
 {
-    float ta_add19 = floor(ta_v17) + ta_sm18;
-    float ta_sub20 = ta_add19 - 289.0 * floor(ta_add19 * 0.0034602076124567475);
-    float ta_sellt21 = ta_sub20 < 0.0 ? ta_sub20 + 289.0 : ta_sub20;
-    return ta_sellt21 < 288.5 ? ta_sellt21 : ta_sellt21 - 289.0;
+    float clouds_add19 = floor(clouds_v17) + clouds_sm18;
+    float clouds_sub20 = clouds_add19 - 289.0 * floor(clouds_add19 * 0.0034602076124567475);
+    float clouds_sellt21 = clouds_sub20 < 0.0 ? clouds_sub20 + 289.0 : clouds_sub20;
+    return clouds_sellt21 < 288.5 ? clouds_sellt21 : clouds_sellt21 - 289.0;
 }
 
 /* the w cell of v mod the period wp plus sw = seed mod wp */
-float ta_cellw4(float ta_v23, float ta_sw24, float ta_wp25)
+float clouds_cellw4(float clouds_v23, float clouds_sw24, float clouds_wp25)
 {
-    float ta_add26 = floor(ta_v23) + ta_sw24;
-    float ta_sub27 = ta_add26 - ta_wp25 * floor(ta_add26 * (1.0 / ta_wp25));
-    float ta_sellt28 = ta_sub27 < 0.0 ? ta_sub27 + ta_wp25 : ta_sub27;
-    return ta_sellt28 < ta_wp25 - 0.5 ? ta_sellt28 : ta_sellt28 - ta_wp25;
+    float clouds_add26 = floor(clouds_v23) + clouds_sw24;
+    float clouds_sub27 = clouds_add26 - clouds_wp25 * floor(clouds_add26 * (1.0 / clouds_wp25));
+    float clouds_sellt28 = clouds_sub27 < 0.0 ? clouds_sub27 + clouds_wp25 : clouds_sub27;
+    return clouds_sellt28 < clouds_wp25 - 0.5 ? clouds_sellt28 : clouds_sellt28 - clouds_wp25;
 }
 
 /* the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs from bits 0, 1, 2) dotted with (x, y, z, w) */
-float ta_gradw5(float ta_h30, float ta_x31, float ta_y32, float ta_z33, float ta_w34)
+float clouds_gradw5(float clouds_h30, float clouds_x31, float clouds_y32, float clouds_z33, float clouds_w34)
 {
-    float ta_imod35 = ta_h30 - 32.0 * floor((ta_h30 + 0.5) / 32.0);
-    float ta_floor36 = floor(ta_imod35 * 0.125);
-    float ta_sub37 = ta_imod35 - 8.0 * ta_floor36;
-    float ta_sellt38 = ta_floor36 < 0.5 ? ta_y32 : ta_x31;
-    float ta_floor39 = floor(ta_sub37 * 0.5);
-    float ta_sellt40 = ta_floor36 < 1.5 ? ta_z33 : ta_y32;
-    float ta_sellt41 = ta_floor36 < 2.5 ? ta_w34 : ta_z33;
-    return (ta_sub37 - 2.0 * floor((ta_sub37 + 0.5) / 2.0) < 0.5 ? ta_sellt38 : -ta_sellt38) + (ta_floor39 - 2.0 * floor((ta_floor39 + 0.5) / 2.0) < 0.5 ? ta_sellt40 : -ta_sellt40) + (floor(ta_sub37 * 0.25) < 0.5 ? ta_sellt41 : -ta_sellt41);
+    float clouds_imod35 = clouds_h30 - 32.0 * floor((clouds_h30 + 0.5) / 32.0);
+    float clouds_floor36 = floor(clouds_imod35 * 0.125);
+    float clouds_sub37 = clouds_imod35 - 8.0 * clouds_floor36;
+    float clouds_sellt38 = clouds_floor36 < 0.5 ? clouds_y32 : clouds_x31;
+    float clouds_floor39 = floor(clouds_sub37 * 0.5);
+    float clouds_sellt40 = clouds_floor36 < 1.5 ? clouds_z33 : clouds_y32;
+    float clouds_sellt41 = clouds_floor36 < 2.5 ? clouds_w34 : clouds_z33;
+    return (clouds_sub37 - 2.0 * floor((clouds_sub37 + 0.5) / 2.0) < 0.5 ? clouds_sellt38 : -clouds_sellt38) + (clouds_floor39 - 2.0 * floor((clouds_floor39 + 0.5) / 2.0) < 0.5 ? clouds_sellt40 : -clouds_sellt40) + (floor(clouds_sub37 * 0.25) < 0.5 ? clouds_sellt41 : -clouds_sellt41);
 }
 
 /* signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp */
-float ta_snoisew6(float ta_x43, float ta_y44, float ta_z45, float ta_w46, float ta_sm47, float ta_wp48, float ta_sw49)
+float clouds_snoisew6(float clouds_x43, float clouds_y44, float clouds_z45, float clouds_w46, float clouds_sm47, float clouds_wp48, float clouds_sw49)
 {
-    float ta_sub50 = ta_w46 - floor(ta_w46);
-    float ta_sub51 = ta_z45 - floor(ta_z45);
-    float ta_fade52 = ta_fade1(ta_sub51);
-    float ta_sub53 = ta_y44 - floor(ta_y44);
-    float ta_fade54 = ta_fade1(ta_sub53);
-    float ta_sub55 = ta_x43 - floor(ta_x43);
-    float ta_fade56 = ta_fade1(ta_sub55);
-    float ta_cell57 = ta_cell3(ta_x43, ta_sm47);
-    float ta_cell58 = ta_cell3(ta_y44, ta_sm47);
-    float ta_add59 = ta_perm0(ta_cell57) + ta_cell58;
-    float ta_cell60 = ta_cell3(ta_z45, ta_sm47);
-    float ta_add61 = ta_perm0(ta_add59) + ta_cell60;
-    float ta_perm62 = ta_perm0(ta_add61);
-    float ta_cellw63 = ta_cellw4(ta_w46, ta_sw49, ta_wp48);
-    float ta_add64 = ta_perm0(ta_cell57 + 1.0) + ta_cell58;
-    float ta_add65 = ta_perm0(ta_add64) + ta_cell60;
-    float ta_perm66 = ta_perm0(ta_add65);
-    float ta_sub67 = ta_sub55 - 1.0;
-    float ta_add68 = ta_perm0(ta_add59 + 1.0) + ta_cell60;
-    float ta_perm69 = ta_perm0(ta_add68);
-    float ta_sub70 = ta_sub53 - 1.0;
-    float ta_add71 = ta_perm0(ta_add64 + 1.0) + ta_cell60;
-    float ta_perm72 = ta_perm0(ta_add71);
-    float ta_lerp73 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm62 + ta_cellw63), ta_sub55, ta_sub53, ta_sub51, ta_sub50), ta_gradw5(ta_perm0(ta_perm66 + ta_cellw63), ta_sub67, ta_sub53, ta_sub51, ta_sub50)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm69 + ta_cellw63), ta_sub55, ta_sub70, ta_sub51, ta_sub50), ta_gradw5(ta_perm0(ta_perm72 + ta_cellw63), ta_sub67, ta_sub70, ta_sub51, ta_sub50)));
-    float ta_perm74 = ta_perm0(ta_add61 + 1.0);
-    float ta_sub75 = ta_sub51 - 1.0;
-    float ta_perm76 = ta_perm0(ta_add65 + 1.0);
-    float ta_perm77 = ta_perm0(ta_add68 + 1.0);
-    float ta_perm78 = ta_perm0(ta_add71 + 1.0);
-    float ta_lerp79 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm74 + ta_cellw63), ta_sub55, ta_sub53, ta_sub75, ta_sub50), ta_gradw5(ta_perm0(ta_perm76 + ta_cellw63), ta_sub67, ta_sub53, ta_sub75, ta_sub50)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm77 + ta_cellw63), ta_sub55, ta_sub70, ta_sub75, ta_sub50), ta_gradw5(ta_perm0(ta_perm78 + ta_cellw63), ta_sub67, ta_sub70, ta_sub75, ta_sub50)));
-    float ta_add80 = ta_cellw63 + 1.0;
-    float ta_sellt81 = ta_add80 < ta_wp48 - 0.5 ? ta_add80 : 0.0;
-    float ta_sub82 = ta_sub50 - 1.0;
-    float ta_lerp83 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm62 + ta_sellt81), ta_sub55, ta_sub53, ta_sub51, ta_sub82), ta_gradw5(ta_perm0(ta_perm66 + ta_sellt81), ta_sub67, ta_sub53, ta_sub51, ta_sub82)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm69 + ta_sellt81), ta_sub55, ta_sub70, ta_sub51, ta_sub82), ta_gradw5(ta_perm0(ta_perm72 + ta_sellt81), ta_sub67, ta_sub70, ta_sub51, ta_sub82)));
-    float ta_lerp84 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm74 + ta_sellt81), ta_sub55, ta_sub53, ta_sub75, ta_sub82), ta_gradw5(ta_perm0(ta_perm76 + ta_sellt81), ta_sub67, ta_sub53, ta_sub75, ta_sub82)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm77 + ta_sellt81), ta_sub55, ta_sub70, ta_sub75, ta_sub82), ta_gradw5(ta_perm0(ta_perm78 + ta_sellt81), ta_sub67, ta_sub70, ta_sub75, ta_sub82)));
-    return 0.64 * ta_lerp2(ta_fade1(ta_sub50), ta_lerp2(ta_fade52, ta_lerp73, ta_lerp79), ta_lerp2(ta_fade52, ta_lerp83, ta_lerp84));
+    float clouds_sub50 = clouds_w46 - floor(clouds_w46);
+    float clouds_sub51 = clouds_z45 - floor(clouds_z45);
+    float clouds_fade52 = clouds_fade1(clouds_sub51);
+    float clouds_sub53 = clouds_y44 - floor(clouds_y44);
+    float clouds_fade54 = clouds_fade1(clouds_sub53);
+    float clouds_sub55 = clouds_x43 - floor(clouds_x43);
+    float clouds_fade56 = clouds_fade1(clouds_sub55);
+    float clouds_cell57 = clouds_cell3(clouds_x43, clouds_sm47);
+    float clouds_cell58 = clouds_cell3(clouds_y44, clouds_sm47);
+    float clouds_add59 = clouds_perm0(clouds_cell57) + clouds_cell58;
+    float clouds_cell60 = clouds_cell3(clouds_z45, clouds_sm47);
+    float clouds_add61 = clouds_perm0(clouds_add59) + clouds_cell60;
+    float clouds_perm62 = clouds_perm0(clouds_add61);
+    float clouds_cellw63 = clouds_cellw4(clouds_w46, clouds_sw49, clouds_wp48);
+    float clouds_add64 = clouds_perm0(clouds_cell57 + 1.0) + clouds_cell58;
+    float clouds_add65 = clouds_perm0(clouds_add64) + clouds_cell60;
+    float clouds_perm66 = clouds_perm0(clouds_add65);
+    float clouds_sub67 = clouds_sub55 - 1.0;
+    float clouds_add68 = clouds_perm0(clouds_add59 + 1.0) + clouds_cell60;
+    float clouds_perm69 = clouds_perm0(clouds_add68);
+    float clouds_sub70 = clouds_sub53 - 1.0;
+    float clouds_add71 = clouds_perm0(clouds_add64 + 1.0) + clouds_cell60;
+    float clouds_perm72 = clouds_perm0(clouds_add71);
+    float clouds_lerp73 = clouds_lerp2(clouds_fade54, clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm62 + clouds_cellw63), clouds_sub55, clouds_sub53, clouds_sub51, clouds_sub50), clouds_gradw5(clouds_perm0(clouds_perm66 + clouds_cellw63), clouds_sub67, clouds_sub53, clouds_sub51, clouds_sub50)), clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm69 + clouds_cellw63), clouds_sub55, clouds_sub70, clouds_sub51, clouds_sub50), clouds_gradw5(clouds_perm0(clouds_perm72 + clouds_cellw63), clouds_sub67, clouds_sub70, clouds_sub51, clouds_sub50)));
+    float clouds_perm74 = clouds_perm0(clouds_add61 + 1.0);
+    float clouds_sub75 = clouds_sub51 - 1.0;
+    float clouds_perm76 = clouds_perm0(clouds_add65 + 1.0);
+    float clouds_perm77 = clouds_perm0(clouds_add68 + 1.0);
+    float clouds_perm78 = clouds_perm0(clouds_add71 + 1.0);
+    float clouds_lerp79 = clouds_lerp2(clouds_fade54, clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm74 + clouds_cellw63), clouds_sub55, clouds_sub53, clouds_sub75, clouds_sub50), clouds_gradw5(clouds_perm0(clouds_perm76 + clouds_cellw63), clouds_sub67, clouds_sub53, clouds_sub75, clouds_sub50)), clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm77 + clouds_cellw63), clouds_sub55, clouds_sub70, clouds_sub75, clouds_sub50), clouds_gradw5(clouds_perm0(clouds_perm78 + clouds_cellw63), clouds_sub67, clouds_sub70, clouds_sub75, clouds_sub50)));
+    float clouds_add80 = clouds_cellw63 + 1.0;
+    float clouds_sellt81 = clouds_add80 < clouds_wp48 - 0.5 ? clouds_add80 : 0.0;
+    float clouds_sub82 = clouds_sub50 - 1.0;
+    float clouds_lerp83 = clouds_lerp2(clouds_fade54, clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm62 + clouds_sellt81), clouds_sub55, clouds_sub53, clouds_sub51, clouds_sub82), clouds_gradw5(clouds_perm0(clouds_perm66 + clouds_sellt81), clouds_sub67, clouds_sub53, clouds_sub51, clouds_sub82)), clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm69 + clouds_sellt81), clouds_sub55, clouds_sub70, clouds_sub51, clouds_sub82), clouds_gradw5(clouds_perm0(clouds_perm72 + clouds_sellt81), clouds_sub67, clouds_sub70, clouds_sub51, clouds_sub82)));
+    float clouds_lerp84 = clouds_lerp2(clouds_fade54, clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm74 + clouds_sellt81), clouds_sub55, clouds_sub53, clouds_sub75, clouds_sub82), clouds_gradw5(clouds_perm0(clouds_perm76 + clouds_sellt81), clouds_sub67, clouds_sub53, clouds_sub75, clouds_sub82)), clouds_lerp2(clouds_fade56, clouds_gradw5(clouds_perm0(clouds_perm77 + clouds_sellt81), clouds_sub55, clouds_sub70, clouds_sub75, clouds_sub82), clouds_gradw5(clouds_perm0(clouds_perm78 + clouds_sellt81), clouds_sub67, clouds_sub70, clouds_sub75, clouds_sub82)));
+    return 0.64 * clouds_lerp2(clouds_fade1(clouds_sub50), clouds_lerp2(clouds_fade52, clouds_lerp73, clouds_lerp79), clouds_lerp2(clouds_fade52, clouds_lerp83, clouds_lerp84));
 }
 
-float ta_value(
-    point ta_P,
+float clouds_value(
+    point clouds_P,
     float ntime)
 {
-    point ta_vadd89 = ta_P * 2.0 + point(0.3, 0.1, 0.37);
-    float ta_mul90 = 3.0 * ntime;
-    point ta_vscale91 = ta_vadd89 * 2.0;
-    point ta_vscale92 = ta_vadd89 * 4.0;
-    float ta_add93 = ta_snoisew6(ta_vadd89[0], ta_vadd89[1], ta_vadd89[2], ta_mul90, 0.0, 3.0, 0.0) + 0.5 * ta_snoisew6(ta_vscale91[0], ta_vscale91[1], ta_vscale91[2], ta_mul90 * 2.0, 1.0, 3.0, 1.0) + 0.25 * ta_snoisew6(ta_vscale92[0], ta_vscale92[1], ta_vscale92[2], ta_mul90 * 4.0, 2.0, 3.0, 2.0);
-    point ta_vscale94 = ta_vadd89 * 8.0;
-    point ta_vscale95 = ta_vadd89 * 16.0;
-    point ta_vscale96 = ta_vadd89 * 32.0;
-    float ta_add97 = ta_add93 + 0.125 * ta_snoisew6(ta_vscale94[0], ta_vscale94[1], ta_vscale94[2], ta_mul90 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale95[0], ta_vscale95[1], ta_vscale95[2], ta_mul90 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale96[0], ta_vscale96[1], ta_vscale96[2], ta_mul90 * 32.0, 5.0, 3.0, 2.0);
-    point ta_vscale98 = ta_vadd89 * 64.0;
-    float ta_v86 = smoothstep(0.45, 0.95, 0.5 + 0.8 * (ta_add97 + 0.015625 * ta_snoisew6(ta_vscale98[0], ta_vscale98[1], ta_vscale98[2], ta_mul90 * 64.0, 6.0, 3.0, 0.0)));
-    return ta_v86;
+    point clouds_vadd89 = clouds_P * 2.0 + point(0.3, 0.1, 0.37);
+    float clouds_mul90 = 3.0 * ntime;
+    point clouds_vscale91 = clouds_vadd89 * 2.0;
+    point clouds_vscale92 = clouds_vadd89 * 4.0;
+    float clouds_add93 = clouds_snoisew6(clouds_vadd89[0], clouds_vadd89[1], clouds_vadd89[2], clouds_mul90, 0.0, 3.0, 0.0) + 0.5 * clouds_snoisew6(clouds_vscale91[0], clouds_vscale91[1], clouds_vscale91[2], clouds_mul90 * 2.0, 1.0, 3.0, 1.0) + 0.25 * clouds_snoisew6(clouds_vscale92[0], clouds_vscale92[1], clouds_vscale92[2], clouds_mul90 * 4.0, 2.0, 3.0, 2.0);
+    point clouds_vscale94 = clouds_vadd89 * 8.0;
+    point clouds_vscale95 = clouds_vadd89 * 16.0;
+    point clouds_vscale96 = clouds_vadd89 * 32.0;
+    float clouds_add97 = clouds_add93 + 0.125 * clouds_snoisew6(clouds_vscale94[0], clouds_vscale94[1], clouds_vscale94[2], clouds_mul90 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * clouds_snoisew6(clouds_vscale95[0], clouds_vscale95[1], clouds_vscale95[2], clouds_mul90 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * clouds_snoisew6(clouds_vscale96[0], clouds_vscale96[1], clouds_vscale96[2], clouds_mul90 * 32.0, 5.0, 3.0, 2.0);
+    point clouds_vscale98 = clouds_vadd89 * 64.0;
+    float clouds_v86 = smoothstep(0.45, 0.95, 0.5 + 0.8 * (clouds_add97 + 0.015625 * clouds_snoisew6(clouds_vscale98[0], clouds_vscale98[1], clouds_vscale98[2], clouds_mul90 * 64.0, 6.0, 3.0, 0.0)));
+    return clouds_v86;
 }
 
-color ta_color(
-    point ta_P,
+color clouds_color(
+    point clouds_P,
     float ntime)
 {
-    point ta_vadd100 = ta_P * 2.0 + point(0.3, 0.1, 0.37);
-    float ta_mul101 = 3.0 * ntime;
-    point ta_vscale102 = ta_vadd100 * 2.0;
-    point ta_vscale103 = ta_vadd100 * 4.0;
-    float ta_add104 = ta_snoisew6(ta_vadd100[0], ta_vadd100[1], ta_vadd100[2], ta_mul101, 0.0, 3.0, 0.0) + 0.5 * ta_snoisew6(ta_vscale102[0], ta_vscale102[1], ta_vscale102[2], ta_mul101 * 2.0, 1.0, 3.0, 1.0) + 0.25 * ta_snoisew6(ta_vscale103[0], ta_vscale103[1], ta_vscale103[2], ta_mul101 * 4.0, 2.0, 3.0, 2.0);
-    point ta_vscale105 = ta_vadd100 * 8.0;
-    point ta_vscale106 = ta_vadd100 * 16.0;
-    point ta_vscale107 = ta_vadd100 * 32.0;
-    float ta_add108 = ta_add104 + 0.125 * ta_snoisew6(ta_vscale105[0], ta_vscale105[1], ta_vscale105[2], ta_mul101 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * ta_snoisew6(ta_vscale106[0], ta_vscale106[1], ta_vscale106[2], ta_mul101 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * ta_snoisew6(ta_vscale107[0], ta_vscale107[1], ta_vscale107[2], ta_mul101 * 32.0, 5.0, 3.0, 2.0);
-    point ta_vscale109 = ta_vadd100 * 64.0;
-    float ta_mul110 = 3.0 * min(max(smoothstep(0.45, 0.95, 0.5 + 0.8 * (ta_add108 + 0.015625 * ta_snoisew6(ta_vscale109[0], ta_vscale109[1], ta_vscale109[2], ta_mul101 * 64.0, 6.0, 3.0, 0.0))), 0.0), 1.0);
-    float ta_min111 = min(floor(ta_mul110), 2.0);
-    point ta_vsellt112 = ta_min111 < 1.0 ? point(0.2, 0.4, 0.85) : (ta_min111 < 2.0 ? point(0.5, 0.65, 0.9) : point(0.95, 0.95, 0.97));
-    point ta_rgb87 = (ta_vsellt112 * (-1.0) + (ta_min111 < 1.0 ? point(0.5, 0.65, 0.9) : (ta_min111 < 2.0 ? point(0.95, 0.95, 0.97) : point(1.0, 1.0, 1.0)))) * (ta_mul110 - ta_min111) + ta_vsellt112;
-    color ta_c88 = color(ta_rgb87[0], ta_rgb87[1], ta_rgb87[2]);
-    return ta_c88;
+    point clouds_vadd100 = clouds_P * 2.0 + point(0.3, 0.1, 0.37);
+    float clouds_mul101 = 3.0 * ntime;
+    point clouds_vscale102 = clouds_vadd100 * 2.0;
+    point clouds_vscale103 = clouds_vadd100 * 4.0;
+    float clouds_add104 = clouds_snoisew6(clouds_vadd100[0], clouds_vadd100[1], clouds_vadd100[2], clouds_mul101, 0.0, 3.0, 0.0) + 0.5 * clouds_snoisew6(clouds_vscale102[0], clouds_vscale102[1], clouds_vscale102[2], clouds_mul101 * 2.0, 1.0, 3.0, 1.0) + 0.25 * clouds_snoisew6(clouds_vscale103[0], clouds_vscale103[1], clouds_vscale103[2], clouds_mul101 * 4.0, 2.0, 3.0, 2.0);
+    point clouds_vscale105 = clouds_vadd100 * 8.0;
+    point clouds_vscale106 = clouds_vadd100 * 16.0;
+    point clouds_vscale107 = clouds_vadd100 * 32.0;
+    float clouds_add108 = clouds_add104 + 0.125 * clouds_snoisew6(clouds_vscale105[0], clouds_vscale105[1], clouds_vscale105[2], clouds_mul101 * 8.0, 3.0, 3.0, 0.0) + 0.0625 * clouds_snoisew6(clouds_vscale106[0], clouds_vscale106[1], clouds_vscale106[2], clouds_mul101 * 16.0, 4.0, 3.0, 1.0) + 0.03125 * clouds_snoisew6(clouds_vscale107[0], clouds_vscale107[1], clouds_vscale107[2], clouds_mul101 * 32.0, 5.0, 3.0, 2.0);
+    point clouds_vscale109 = clouds_vadd100 * 64.0;
+    float clouds_mul110 = 3.0 * min(max(smoothstep(0.45, 0.95, 0.5 + 0.8 * (clouds_add108 + 0.015625 * clouds_snoisew6(clouds_vscale109[0], clouds_vscale109[1], clouds_vscale109[2], clouds_mul101 * 64.0, 6.0, 3.0, 0.0))), 0.0), 1.0);
+    float clouds_min111 = min(floor(clouds_mul110), 2.0);
+    point clouds_vsellt112 = clouds_min111 < 1.0 ? point(0.2, 0.4, 0.85) : (clouds_min111 < 2.0 ? point(0.5, 0.65, 0.9) : point(0.95, 0.95, 0.97));
+    point clouds_rgb87 = (clouds_vsellt112 * (-1.0) + (clouds_min111 < 1.0 ? point(0.5, 0.65, 0.9) : (clouds_min111 < 2.0 ? point(0.95, 0.95, 0.97) : point(1.0, 1.0, 1.0)))) * (clouds_mul110 - clouds_min111) + clouds_vsellt112;
+    color clouds_c88 = color(clouds_rgb87[0], clouds_rgb87[1], clouds_rgb87[2]);
+    return clouds_c88;
 }
 

@@ -3,199 +3,619 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0
-// signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp
-#declare ta_c73 = function(ta_a1, ta_a2, ta_a3) {
-  (0.64*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with clouds__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   clouds_pigment(T): macro, the colour as a pigment:
+//       pigment { clouds_pigment(0.5) }
+//   clouds_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { clouds_transmit(0.5) }
+//   clouds_normal(T): macro, the value as bumps:
+//       normal { clouds_normal(0.5) 0.5 }
+//   clouds_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { clouds_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   clouds_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = clouds_function(0.5, 0);
+//   clouds_value(x, y, z), clouds_r(x, y, z),
+//   clouds_g(x, y, z), clouds_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   clouds__inc: declared by the file, which may be included more than once
+// Media: density { clouds_pigment(T) } fails (a density is not a pigment); use
+// clouds_density(T) or the value under a colour map of one's own:
+//   #declare F = clouds_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (clouds__inc)
+#declare clouds__inc = 1;
+// signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the
+// seed mod wp
+#declare clouds__c73 = function(clouds__a1, clouds__a2, clouds__a3) {
+  (0.64*(clouds__a1+(clouds__a2*(clouds__a3-clouds__a1))))
 }
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c73((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare clouds__c72 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6) {
+  clouds__c73((clouds__a2+(clouds__a3*(clouds__a4-clouds__a2))),
+  (((clouds__a1*clouds__a1)*clouds__a1)*((clouds__a1*((clouds__a1*6)-15))+10)),
+  (clouds__a5+(clouds__a3*(clouds__a6-clouds__a5))))
 }
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c72(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare clouds__c71 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9, clouds__a10, clouds__a11) {
+  clouds__c72(clouds__a2,
+  (clouds__a3+(clouds__a4*(clouds__a5-clouds__a3))),
+  (((clouds__a1*clouds__a1)*clouds__a1)*((clouds__a1*((clouds__a1*6)-15))+10)),
+  (clouds__a6+(clouds__a4*(clouds__a7-clouds__a6))),
+  (clouds__a8+(clouds__a4*(clouds__a9-clouds__a8))),
+  (clouds__a10+(clouds__a4*(clouds__a11-clouds__a10))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14, ta_a15, ta_a16, ta_a17, ta_a18, ta_a19, ta_a20) {
-  ta_c71(ta_a2,
-  ta_a3,
-  (ta_a4+(ta_a5*(ta_a6-ta_a4))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a7+(ta_a5*(ta_a8-ta_a7))),
-  (ta_a9+(ta_a5*(ta_a10-ta_a9))),
-  (ta_a11+(ta_a5*(ta_a12-ta_a11))),
-  (ta_a13+(ta_a5*(ta_a14-ta_a13))),
-  (ta_a15+(ta_a5*(ta_a16-ta_a15))),
-  (ta_a17+(ta_a5*(ta_a18-ta_a17))),
-  (ta_a19+(ta_a5*(ta_a20-ta_a19))))
+#declare clouds__c70 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9, clouds__a10, clouds__a11, clouds__a12, clouds__a13, clouds__a14, clouds__a15, clouds__a16,
+    clouds__a17, clouds__a18, clouds__a19, clouds__a20) {
+  clouds__c71(clouds__a2,
+  clouds__a3,
+  (clouds__a4+(clouds__a5*(clouds__a6-clouds__a4))),
+  (((clouds__a1*clouds__a1)*clouds__a1)*((clouds__a1*((clouds__a1*6)-15))+10)),
+  (clouds__a7+(clouds__a5*(clouds__a8-clouds__a7))),
+  (clouds__a9+(clouds__a5*(clouds__a10-clouds__a9))),
+  (clouds__a11+(clouds__a5*(clouds__a12-clouds__a11))),
+  (clouds__a13+(clouds__a5*(clouds__a14-clouds__a13))),
+  (clouds__a15+(clouds__a5*(clouds__a16-clouds__a15))),
+  (clouds__a17+(clouds__a5*(clouds__a18-clouds__a17))),
+  (clouds__a19+(clouds__a5*(clouds__a20-clouds__a19))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14, ta_a15, ta_a16, ta_a17, ta_a18, ta_a19, ta_a20) {
-  ta_c70(ta_a2,
-  ta_a3,
-  ta_a4,
-  select((ta_a1-15),select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),((ta_a2+ta_a3)+ta_a4),(((-ta_a2)+ta_a3)+ta_a4),((ta_a2-ta_a3)+ta_a4)),(((-ta_a2)-ta_a3)+ta_a4),select((ta_a1-5),((ta_a2+ta_a3)-ta_a4),(((-ta_a2)+ta_a3)-ta_a4),((ta_a2-ta_a3)-ta_a4))),(((-ta_a2)-ta_a3)-ta_a4),select((ta_a1-11),select((ta_a1-9),((ta_a5+ta_a3)+ta_a4),(((-ta_a5)+ta_a3)+ta_a4),((ta_a5-ta_a3)+ta_a4)),(((-ta_a5)-ta_a3)+ta_a4),select((ta_a1-13),((ta_a5+ta_a3)-ta_a4),(((-ta_a5)+ta_a3)-ta_a4),((ta_a5-ta_a3)-ta_a4)))),(((-ta_a5)-ta_a3)-ta_a4),select((ta_a1-23),select((ta_a1-19),select((ta_a1-17),((ta_a5+ta_a2)+ta_a4),(((-ta_a5)+ta_a2)+ta_a4),((ta_a5-ta_a2)+ta_a4)),(((-ta_a5)-ta_a2)+ta_a4),select((ta_a1-21),((ta_a5+ta_a2)-ta_a4),(((-ta_a5)+ta_a2)-ta_a4),((ta_a5-ta_a2)-ta_a4))),(((-ta_a5)-ta_a2)-ta_a4),select((ta_a1-27),select((ta_a1-25),((ta_a5+ta_a2)+ta_a3),(((-ta_a5)+ta_a2)+ta_a3),((ta_a5-ta_a2)+ta_a3)),(((-ta_a5)-ta_a2)+ta_a3),select((ta_a1-29),((ta_a5+ta_a2)-ta_a3),(((-ta_a5)+ta_a2)-ta_a3),select((ta_a1-31),((ta_a5-ta_a2)-ta_a3),(((-ta_a5)-ta_a2)-ta_a3)))))),
-  (((ta_a5*ta_a5)*ta_a5)*((ta_a5*((ta_a5*6)-15))+10)),
-  select((ta_a6-15),select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a2+ta_a3)+ta_a4),(((-ta_a2)+ta_a3)+ta_a4),((ta_a2-ta_a3)+ta_a4)),(((-ta_a2)-ta_a3)+ta_a4),select((ta_a6-5),((ta_a2+ta_a3)-ta_a4),(((-ta_a2)+ta_a3)-ta_a4),((ta_a2-ta_a3)-ta_a4))),(((-ta_a2)-ta_a3)-ta_a4),select((ta_a6-11),select((ta_a6-9),(((ta_a5-1)+ta_a3)+ta_a4),(((-(ta_a5-1))+ta_a3)+ta_a4),(((ta_a5-1)-ta_a3)+ta_a4)),(((-(ta_a5-1))-ta_a3)+ta_a4),select((ta_a6-13),(((ta_a5-1)+ta_a3)-ta_a4),(((-(ta_a5-1))+ta_a3)-ta_a4),(((ta_a5-1)-ta_a3)-ta_a4)))),(((-(ta_a5-1))-ta_a3)-ta_a4),select((ta_a6-23),select((ta_a6-19),select((ta_a6-17),(((ta_a5-1)+ta_a2)+ta_a4),(((-(ta_a5-1))+ta_a2)+ta_a4),(((ta_a5-1)-ta_a2)+ta_a4)),(((-(ta_a5-1))-ta_a2)+ta_a4),select((ta_a6-21),(((ta_a5-1)+ta_a2)-ta_a4),(((-(ta_a5-1))+ta_a2)-ta_a4),(((ta_a5-1)-ta_a2)-ta_a4))),(((-(ta_a5-1))-ta_a2)-ta_a4),select((ta_a6-27),select((ta_a6-25),(((ta_a5-1)+ta_a2)+ta_a3),(((-(ta_a5-1))+ta_a2)+ta_a3),(((ta_a5-1)-ta_a2)+ta_a3)),(((-(ta_a5-1))-ta_a2)+ta_a3),select((ta_a6-29),(((ta_a5-1)+ta_a2)-ta_a3),(((-(ta_a5-1))+ta_a2)-ta_a3),select((ta_a6-31),(((ta_a5-1)-ta_a2)-ta_a3),(((-(ta_a5-1))-ta_a2)-ta_a3)))))),
-  select((ta_a7-15),select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(((ta_a2-1)+ta_a3)+ta_a4),(((-(ta_a2-1))+ta_a3)+ta_a4),(((ta_a2-1)-ta_a3)+ta_a4)),(((-(ta_a2-1))-ta_a3)+ta_a4),select((ta_a7-5),(((ta_a2-1)+ta_a3)-ta_a4),(((-(ta_a2-1))+ta_a3)-ta_a4),(((ta_a2-1)-ta_a3)-ta_a4))),(((-(ta_a2-1))-ta_a3)-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a5+ta_a3)+ta_a4),(((-ta_a5)+ta_a3)+ta_a4),((ta_a5-ta_a3)+ta_a4)),(((-ta_a5)-ta_a3)+ta_a4),select((ta_a7-13),((ta_a5+ta_a3)-ta_a4),(((-ta_a5)+ta_a3)-ta_a4),((ta_a5-ta_a3)-ta_a4)))),(((-ta_a5)-ta_a3)-ta_a4),select((ta_a7-23),select((ta_a7-19),select((ta_a7-17),((ta_a5+(ta_a2-1))+ta_a4),(((-ta_a5)+(ta_a2-1))+ta_a4),((ta_a5-(ta_a2-1))+ta_a4)),(((-ta_a5)-(ta_a2-1))+ta_a4),select((ta_a7-21),((ta_a5+(ta_a2-1))-ta_a4),(((-ta_a5)+(ta_a2-1))-ta_a4),((ta_a5-(ta_a2-1))-ta_a4))),(((-ta_a5)-(ta_a2-1))-ta_a4),select((ta_a7-27),select((ta_a7-25),((ta_a5+(ta_a2-1))+ta_a3),(((-ta_a5)+(ta_a2-1))+ta_a3),((ta_a5-(ta_a2-1))+ta_a3)),(((-ta_a5)-(ta_a2-1))+ta_a3),select((ta_a7-29),((ta_a5+(ta_a2-1))-ta_a3),(((-ta_a5)+(ta_a2-1))-ta_a3),select((ta_a7-31),((ta_a5-(ta_a2-1))-ta_a3),(((-ta_a5)-(ta_a2-1))-ta_a3)))))),
-  select((ta_a8-15),select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(((ta_a2-1)+ta_a3)+ta_a4),(((-(ta_a2-1))+ta_a3)+ta_a4),(((ta_a2-1)-ta_a3)+ta_a4)),(((-(ta_a2-1))-ta_a3)+ta_a4),select((ta_a8-5),(((ta_a2-1)+ta_a3)-ta_a4),(((-(ta_a2-1))+ta_a3)-ta_a4),(((ta_a2-1)-ta_a3)-ta_a4))),(((-(ta_a2-1))-ta_a3)-ta_a4),select((ta_a8-11),select((ta_a8-9),(((ta_a5-1)+ta_a3)+ta_a4),(((-(ta_a5-1))+ta_a3)+ta_a4),(((ta_a5-1)-ta_a3)+ta_a4)),(((-(ta_a5-1))-ta_a3)+ta_a4),select((ta_a8-13),(((ta_a5-1)+ta_a3)-ta_a4),(((-(ta_a5-1))+ta_a3)-ta_a4),(((ta_a5-1)-ta_a3)-ta_a4)))),(((-(ta_a5-1))-ta_a3)-ta_a4),select((ta_a8-23),select((ta_a8-19),select((ta_a8-17),(((ta_a5-1)+(ta_a2-1))+ta_a4),(((-(ta_a5-1))+(ta_a2-1))+ta_a4),(((ta_a5-1)-(ta_a2-1))+ta_a4)),(((-(ta_a5-1))-(ta_a2-1))+ta_a4),select((ta_a8-21),(((ta_a5-1)+(ta_a2-1))-ta_a4),(((-(ta_a5-1))+(ta_a2-1))-ta_a4),(((ta_a5-1)-(ta_a2-1))-ta_a4))),(((-(ta_a5-1))-(ta_a2-1))-ta_a4),select((ta_a8-27),select((ta_a8-25),(((ta_a5-1)+(ta_a2-1))+ta_a3),(((-(ta_a5-1))+(ta_a2-1))+ta_a3),(((ta_a5-1)-(ta_a2-1))+ta_a3)),(((-(ta_a5-1))-(ta_a2-1))+ta_a3),select((ta_a8-29),(((ta_a5-1)+(ta_a2-1))-ta_a3),(((-(ta_a5-1))+(ta_a2-1))-ta_a3),select((ta_a8-31),(((ta_a5-1)-(ta_a2-1))-ta_a3),(((-(ta_a5-1))-(ta_a2-1))-ta_a3)))))),
-  select((ta_a9-15),select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2+(ta_a3-1))+ta_a4),(((-ta_a2)+(ta_a3-1))+ta_a4),((ta_a2-(ta_a3-1))+ta_a4)),(((-ta_a2)-(ta_a3-1))+ta_a4),select((ta_a9-5),((ta_a2+(ta_a3-1))-ta_a4),(((-ta_a2)+(ta_a3-1))-ta_a4),((ta_a2-(ta_a3-1))-ta_a4))),(((-ta_a2)-(ta_a3-1))-ta_a4),select((ta_a9-11),select((ta_a9-9),((ta_a5+(ta_a3-1))+ta_a4),(((-ta_a5)+(ta_a3-1))+ta_a4),((ta_a5-(ta_a3-1))+ta_a4)),(((-ta_a5)-(ta_a3-1))+ta_a4),select((ta_a9-13),((ta_a5+(ta_a3-1))-ta_a4),(((-ta_a5)+(ta_a3-1))-ta_a4),((ta_a5-(ta_a3-1))-ta_a4)))),(((-ta_a5)-(ta_a3-1))-ta_a4),select((ta_a9-23),select((ta_a9-19),select((ta_a9-17),((ta_a5+ta_a2)+ta_a4),(((-ta_a5)+ta_a2)+ta_a4),((ta_a5-ta_a2)+ta_a4)),(((-ta_a5)-ta_a2)+ta_a4),select((ta_a9-21),((ta_a5+ta_a2)-ta_a4),(((-ta_a5)+ta_a2)-ta_a4),((ta_a5-ta_a2)-ta_a4))),(((-ta_a5)-ta_a2)-ta_a4),select((ta_a9-27),select((ta_a9-25),((ta_a5+ta_a2)+(ta_a3-1)),(((-ta_a5)+ta_a2)+(ta_a3-1)),((ta_a5-ta_a2)+(ta_a3-1))),(((-ta_a5)-ta_a2)+(ta_a3-1)),select((ta_a9-29),((ta_a5+ta_a2)-(ta_a3-1)),(((-ta_a5)+ta_a2)-(ta_a3-1)),select((ta_a9-31),((ta_a5-ta_a2)-(ta_a3-1)),(((-ta_a5)-ta_a2)-(ta_a3-1))))))),
-  select((ta_a10-15),select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a2+(ta_a3-1))+ta_a4),(((-ta_a2)+(ta_a3-1))+ta_a4),((ta_a2-(ta_a3-1))+ta_a4)),(((-ta_a2)-(ta_a3-1))+ta_a4),select((ta_a10-5),((ta_a2+(ta_a3-1))-ta_a4),(((-ta_a2)+(ta_a3-1))-ta_a4),((ta_a2-(ta_a3-1))-ta_a4))),(((-ta_a2)-(ta_a3-1))-ta_a4),select((ta_a10-11),select((ta_a10-9),(((ta_a5-1)+(ta_a3-1))+ta_a4),(((-(ta_a5-1))+(ta_a3-1))+ta_a4),(((ta_a5-1)-(ta_a3-1))+ta_a4)),(((-(ta_a5-1))-(ta_a3-1))+ta_a4),select((ta_a10-13),(((ta_a5-1)+(ta_a3-1))-ta_a4),(((-(ta_a5-1))+(ta_a3-1))-ta_a4),(((ta_a5-1)-(ta_a3-1))-ta_a4)))),(((-(ta_a5-1))-(ta_a3-1))-ta_a4),select((ta_a10-23),select((ta_a10-19),select((ta_a10-17),(((ta_a5-1)+ta_a2)+ta_a4),(((-(ta_a5-1))+ta_a2)+ta_a4),(((ta_a5-1)-ta_a2)+ta_a4)),(((-(ta_a5-1))-ta_a2)+ta_a4),select((ta_a10-21),(((ta_a5-1)+ta_a2)-ta_a4),(((-(ta_a5-1))+ta_a2)-ta_a4),(((ta_a5-1)-ta_a2)-ta_a4))),(((-(ta_a5-1))-ta_a2)-ta_a4),select((ta_a10-27),select((ta_a10-25),(((ta_a5-1)+ta_a2)+(ta_a3-1)),(((-(ta_a5-1))+ta_a2)+(ta_a3-1)),(((ta_a5-1)-ta_a2)+(ta_a3-1))),(((-(ta_a5-1))-ta_a2)+(ta_a3-1)),select((ta_a10-29),(((ta_a5-1)+ta_a2)-(ta_a3-1)),(((-(ta_a5-1))+ta_a2)-(ta_a3-1)),select((ta_a10-31),(((ta_a5-1)-ta_a2)-(ta_a3-1)),(((-(ta_a5-1))-ta_a2)-(ta_a3-1))))))),
-  select((ta_a11-15),select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),(((ta_a2-1)+(ta_a3-1))+ta_a4),(((-(ta_a2-1))+(ta_a3-1))+ta_a4),(((ta_a2-1)-(ta_a3-1))+ta_a4)),(((-(ta_a2-1))-(ta_a3-1))+ta_a4),select((ta_a11-5),(((ta_a2-1)+(ta_a3-1))-ta_a4),(((-(ta_a2-1))+(ta_a3-1))-ta_a4),(((ta_a2-1)-(ta_a3-1))-ta_a4))),(((-(ta_a2-1))-(ta_a3-1))-ta_a4),select((ta_a11-11),select((ta_a11-9),((ta_a5+(ta_a3-1))+ta_a4),(((-ta_a5)+(ta_a3-1))+ta_a4),((ta_a5-(ta_a3-1))+ta_a4)),(((-ta_a5)-(ta_a3-1))+ta_a4),select((ta_a11-13),((ta_a5+(ta_a3-1))-ta_a4),(((-ta_a5)+(ta_a3-1))-ta_a4),((ta_a5-(ta_a3-1))-ta_a4)))),(((-ta_a5)-(ta_a3-1))-ta_a4),select((ta_a11-23),select((ta_a11-19),select((ta_a11-17),((ta_a5+(ta_a2-1))+ta_a4),(((-ta_a5)+(ta_a2-1))+ta_a4),((ta_a5-(ta_a2-1))+ta_a4)),(((-ta_a5)-(ta_a2-1))+ta_a4),select((ta_a11-21),((ta_a5+(ta_a2-1))-ta_a4),(((-ta_a5)+(ta_a2-1))-ta_a4),((ta_a5-(ta_a2-1))-ta_a4))),(((-ta_a5)-(ta_a2-1))-ta_a4),select((ta_a11-27),select((ta_a11-25),((ta_a5+(ta_a2-1))+(ta_a3-1)),(((-ta_a5)+(ta_a2-1))+(ta_a3-1)),((ta_a5-(ta_a2-1))+(ta_a3-1))),(((-ta_a5)-(ta_a2-1))+(ta_a3-1)),select((ta_a11-29),((ta_a5+(ta_a2-1))-(ta_a3-1)),(((-ta_a5)+(ta_a2-1))-(ta_a3-1)),select((ta_a11-31),((ta_a5-(ta_a2-1))-(ta_a3-1)),(((-ta_a5)-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a12-15),select((ta_a12-7),select((ta_a12-3),select((ta_a12-1),(((ta_a2-1)+(ta_a3-1))+ta_a4),(((-(ta_a2-1))+(ta_a3-1))+ta_a4),(((ta_a2-1)-(ta_a3-1))+ta_a4)),(((-(ta_a2-1))-(ta_a3-1))+ta_a4),select((ta_a12-5),(((ta_a2-1)+(ta_a3-1))-ta_a4),(((-(ta_a2-1))+(ta_a3-1))-ta_a4),(((ta_a2-1)-(ta_a3-1))-ta_a4))),(((-(ta_a2-1))-(ta_a3-1))-ta_a4),select((ta_a12-11),select((ta_a12-9),(((ta_a5-1)+(ta_a3-1))+ta_a4),(((-(ta_a5-1))+(ta_a3-1))+ta_a4),(((ta_a5-1)-(ta_a3-1))+ta_a4)),(((-(ta_a5-1))-(ta_a3-1))+ta_a4),select((ta_a12-13),(((ta_a5-1)+(ta_a3-1))-ta_a4),(((-(ta_a5-1))+(ta_a3-1))-ta_a4),(((ta_a5-1)-(ta_a3-1))-ta_a4)))),(((-(ta_a5-1))-(ta_a3-1))-ta_a4),select((ta_a12-23),select((ta_a12-19),select((ta_a12-17),(((ta_a5-1)+(ta_a2-1))+ta_a4),(((-(ta_a5-1))+(ta_a2-1))+ta_a4),(((ta_a5-1)-(ta_a2-1))+ta_a4)),(((-(ta_a5-1))-(ta_a2-1))+ta_a4),select((ta_a12-21),(((ta_a5-1)+(ta_a2-1))-ta_a4),(((-(ta_a5-1))+(ta_a2-1))-ta_a4),(((ta_a5-1)-(ta_a2-1))-ta_a4))),(((-(ta_a5-1))-(ta_a2-1))-ta_a4),select((ta_a12-27),select((ta_a12-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a12-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a12-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a13-15),select((ta_a13-7),select((ta_a13-3),select((ta_a13-1),((ta_a2+ta_a3)+(ta_a4-1)),(((-ta_a2)+ta_a3)+(ta_a4-1)),((ta_a2-ta_a3)+(ta_a4-1))),(((-ta_a2)-ta_a3)+(ta_a4-1)),select((ta_a13-5),((ta_a2+ta_a3)-(ta_a4-1)),(((-ta_a2)+ta_a3)-(ta_a4-1)),((ta_a2-ta_a3)-(ta_a4-1)))),(((-ta_a2)-ta_a3)-(ta_a4-1)),select((ta_a13-11),select((ta_a13-9),((ta_a5+ta_a3)+(ta_a4-1)),(((-ta_a5)+ta_a3)+(ta_a4-1)),((ta_a5-ta_a3)+(ta_a4-1))),(((-ta_a5)-ta_a3)+(ta_a4-1)),select((ta_a13-13),((ta_a5+ta_a3)-(ta_a4-1)),(((-ta_a5)+ta_a3)-(ta_a4-1)),((ta_a5-ta_a3)-(ta_a4-1))))),(((-ta_a5)-ta_a3)-(ta_a4-1)),select((ta_a13-23),select((ta_a13-19),select((ta_a13-17),((ta_a5+ta_a2)+(ta_a4-1)),(((-ta_a5)+ta_a2)+(ta_a4-1)),((ta_a5-ta_a2)+(ta_a4-1))),(((-ta_a5)-ta_a2)+(ta_a4-1)),select((ta_a13-21),((ta_a5+ta_a2)-(ta_a4-1)),(((-ta_a5)+ta_a2)-(ta_a4-1)),((ta_a5-ta_a2)-(ta_a4-1)))),(((-ta_a5)-ta_a2)-(ta_a4-1)),select((ta_a13-27),select((ta_a13-25),((ta_a5+ta_a2)+ta_a3),(((-ta_a5)+ta_a2)+ta_a3),((ta_a5-ta_a2)+ta_a3)),(((-ta_a5)-ta_a2)+ta_a3),select((ta_a13-29),((ta_a5+ta_a2)-ta_a3),(((-ta_a5)+ta_a2)-ta_a3),select((ta_a13-31),((ta_a5-ta_a2)-ta_a3),(((-ta_a5)-ta_a2)-ta_a3)))))),
-  select((ta_a14-15),select((ta_a14-7),select((ta_a14-3),select((ta_a14-1),((ta_a2+ta_a3)+(ta_a4-1)),(((-ta_a2)+ta_a3)+(ta_a4-1)),((ta_a2-ta_a3)+(ta_a4-1))),(((-ta_a2)-ta_a3)+(ta_a4-1)),select((ta_a14-5),((ta_a2+ta_a3)-(ta_a4-1)),(((-ta_a2)+ta_a3)-(ta_a4-1)),((ta_a2-ta_a3)-(ta_a4-1)))),(((-ta_a2)-ta_a3)-(ta_a4-1)),select((ta_a14-11),select((ta_a14-9),(((ta_a5-1)+ta_a3)+(ta_a4-1)),(((-(ta_a5-1))+ta_a3)+(ta_a4-1)),(((ta_a5-1)-ta_a3)+(ta_a4-1))),(((-(ta_a5-1))-ta_a3)+(ta_a4-1)),select((ta_a14-13),(((ta_a5-1)+ta_a3)-(ta_a4-1)),(((-(ta_a5-1))+ta_a3)-(ta_a4-1)),(((ta_a5-1)-ta_a3)-(ta_a4-1))))),(((-(ta_a5-1))-ta_a3)-(ta_a4-1)),select((ta_a14-23),select((ta_a14-19),select((ta_a14-17),(((ta_a5-1)+ta_a2)+(ta_a4-1)),(((-(ta_a5-1))+ta_a2)+(ta_a4-1)),(((ta_a5-1)-ta_a2)+(ta_a4-1))),(((-(ta_a5-1))-ta_a2)+(ta_a4-1)),select((ta_a14-21),(((ta_a5-1)+ta_a2)-(ta_a4-1)),(((-(ta_a5-1))+ta_a2)-(ta_a4-1)),(((ta_a5-1)-ta_a2)-(ta_a4-1)))),(((-(ta_a5-1))-ta_a2)-(ta_a4-1)),select((ta_a14-27),select((ta_a14-25),(((ta_a5-1)+ta_a2)+ta_a3),(((-(ta_a5-1))+ta_a2)+ta_a3),(((ta_a5-1)-ta_a2)+ta_a3)),(((-(ta_a5-1))-ta_a2)+ta_a3),select((ta_a14-29),(((ta_a5-1)+ta_a2)-ta_a3),(((-(ta_a5-1))+ta_a2)-ta_a3),select((ta_a14-31),(((ta_a5-1)-ta_a2)-ta_a3),(((-(ta_a5-1))-ta_a2)-ta_a3)))))),
-  select((ta_a15-15),select((ta_a15-7),select((ta_a15-3),select((ta_a15-1),(((ta_a2-1)+ta_a3)+(ta_a4-1)),(((-(ta_a2-1))+ta_a3)+(ta_a4-1)),(((ta_a2-1)-ta_a3)+(ta_a4-1))),(((-(ta_a2-1))-ta_a3)+(ta_a4-1)),select((ta_a15-5),(((ta_a2-1)+ta_a3)-(ta_a4-1)),(((-(ta_a2-1))+ta_a3)-(ta_a4-1)),(((ta_a2-1)-ta_a3)-(ta_a4-1)))),(((-(ta_a2-1))-ta_a3)-(ta_a4-1)),select((ta_a15-11),select((ta_a15-9),((ta_a5+ta_a3)+(ta_a4-1)),(((-ta_a5)+ta_a3)+(ta_a4-1)),((ta_a5-ta_a3)+(ta_a4-1))),(((-ta_a5)-ta_a3)+(ta_a4-1)),select((ta_a15-13),((ta_a5+ta_a3)-(ta_a4-1)),(((-ta_a5)+ta_a3)-(ta_a4-1)),((ta_a5-ta_a3)-(ta_a4-1))))),(((-ta_a5)-ta_a3)-(ta_a4-1)),select((ta_a15-23),select((ta_a15-19),select((ta_a15-17),((ta_a5+(ta_a2-1))+(ta_a4-1)),(((-ta_a5)+(ta_a2-1))+(ta_a4-1)),((ta_a5-(ta_a2-1))+(ta_a4-1))),(((-ta_a5)-(ta_a2-1))+(ta_a4-1)),select((ta_a15-21),((ta_a5+(ta_a2-1))-(ta_a4-1)),(((-ta_a5)+(ta_a2-1))-(ta_a4-1)),((ta_a5-(ta_a2-1))-(ta_a4-1)))),(((-ta_a5)-(ta_a2-1))-(ta_a4-1)),select((ta_a15-27),select((ta_a15-25),((ta_a5+(ta_a2-1))+ta_a3),(((-ta_a5)+(ta_a2-1))+ta_a3),((ta_a5-(ta_a2-1))+ta_a3)),(((-ta_a5)-(ta_a2-1))+ta_a3),select((ta_a15-29),((ta_a5+(ta_a2-1))-ta_a3),(((-ta_a5)+(ta_a2-1))-ta_a3),select((ta_a15-31),((ta_a5-(ta_a2-1))-ta_a3),(((-ta_a5)-(ta_a2-1))-ta_a3)))))),
-  select((ta_a16-15),select((ta_a16-7),select((ta_a16-3),select((ta_a16-1),(((ta_a2-1)+ta_a3)+(ta_a4-1)),(((-(ta_a2-1))+ta_a3)+(ta_a4-1)),(((ta_a2-1)-ta_a3)+(ta_a4-1))),(((-(ta_a2-1))-ta_a3)+(ta_a4-1)),select((ta_a16-5),(((ta_a2-1)+ta_a3)-(ta_a4-1)),(((-(ta_a2-1))+ta_a3)-(ta_a4-1)),(((ta_a2-1)-ta_a3)-(ta_a4-1)))),(((-(ta_a2-1))-ta_a3)-(ta_a4-1)),select((ta_a16-11),select((ta_a16-9),(((ta_a5-1)+ta_a3)+(ta_a4-1)),(((-(ta_a5-1))+ta_a3)+(ta_a4-1)),(((ta_a5-1)-ta_a3)+(ta_a4-1))),(((-(ta_a5-1))-ta_a3)+(ta_a4-1)),select((ta_a16-13),(((ta_a5-1)+ta_a3)-(ta_a4-1)),(((-(ta_a5-1))+ta_a3)-(ta_a4-1)),(((ta_a5-1)-ta_a3)-(ta_a4-1))))),(((-(ta_a5-1))-ta_a3)-(ta_a4-1)),select((ta_a16-23),select((ta_a16-19),select((ta_a16-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a16-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a16-27),select((ta_a16-25),(((ta_a5-1)+(ta_a2-1))+ta_a3),(((-(ta_a5-1))+(ta_a2-1))+ta_a3),(((ta_a5-1)-(ta_a2-1))+ta_a3)),(((-(ta_a5-1))-(ta_a2-1))+ta_a3),select((ta_a16-29),(((ta_a5-1)+(ta_a2-1))-ta_a3),(((-(ta_a5-1))+(ta_a2-1))-ta_a3),select((ta_a16-31),(((ta_a5-1)-(ta_a2-1))-ta_a3),(((-(ta_a5-1))-(ta_a2-1))-ta_a3)))))),
-  select((ta_a17-15),select((ta_a17-7),select((ta_a17-3),select((ta_a17-1),((ta_a2+(ta_a3-1))+(ta_a4-1)),(((-ta_a2)+(ta_a3-1))+(ta_a4-1)),((ta_a2-(ta_a3-1))+(ta_a4-1))),(((-ta_a2)-(ta_a3-1))+(ta_a4-1)),select((ta_a17-5),((ta_a2+(ta_a3-1))-(ta_a4-1)),(((-ta_a2)+(ta_a3-1))-(ta_a4-1)),((ta_a2-(ta_a3-1))-(ta_a4-1)))),(((-ta_a2)-(ta_a3-1))-(ta_a4-1)),select((ta_a17-11),select((ta_a17-9),((ta_a5+(ta_a3-1))+(ta_a4-1)),(((-ta_a5)+(ta_a3-1))+(ta_a4-1)),((ta_a5-(ta_a3-1))+(ta_a4-1))),(((-ta_a5)-(ta_a3-1))+(ta_a4-1)),select((ta_a17-13),((ta_a5+(ta_a3-1))-(ta_a4-1)),(((-ta_a5)+(ta_a3-1))-(ta_a4-1)),((ta_a5-(ta_a3-1))-(ta_a4-1))))),(((-ta_a5)-(ta_a3-1))-(ta_a4-1)),select((ta_a17-23),select((ta_a17-19),select((ta_a17-17),((ta_a5+ta_a2)+(ta_a4-1)),(((-ta_a5)+ta_a2)+(ta_a4-1)),((ta_a5-ta_a2)+(ta_a4-1))),(((-ta_a5)-ta_a2)+(ta_a4-1)),select((ta_a17-21),((ta_a5+ta_a2)-(ta_a4-1)),(((-ta_a5)+ta_a2)-(ta_a4-1)),((ta_a5-ta_a2)-(ta_a4-1)))),(((-ta_a5)-ta_a2)-(ta_a4-1)),select((ta_a17-27),select((ta_a17-25),((ta_a5+ta_a2)+(ta_a3-1)),(((-ta_a5)+ta_a2)+(ta_a3-1)),((ta_a5-ta_a2)+(ta_a3-1))),(((-ta_a5)-ta_a2)+(ta_a3-1)),select((ta_a17-29),((ta_a5+ta_a2)-(ta_a3-1)),(((-ta_a5)+ta_a2)-(ta_a3-1)),select((ta_a17-31),((ta_a5-ta_a2)-(ta_a3-1)),(((-ta_a5)-ta_a2)-(ta_a3-1))))))),
-  select((ta_a18-15),select((ta_a18-7),select((ta_a18-3),select((ta_a18-1),((ta_a2+(ta_a3-1))+(ta_a4-1)),(((-ta_a2)+(ta_a3-1))+(ta_a4-1)),((ta_a2-(ta_a3-1))+(ta_a4-1))),(((-ta_a2)-(ta_a3-1))+(ta_a4-1)),select((ta_a18-5),((ta_a2+(ta_a3-1))-(ta_a4-1)),(((-ta_a2)+(ta_a3-1))-(ta_a4-1)),((ta_a2-(ta_a3-1))-(ta_a4-1)))),(((-ta_a2)-(ta_a3-1))-(ta_a4-1)),select((ta_a18-11),select((ta_a18-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a18-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a18-23),select((ta_a18-19),select((ta_a18-17),(((ta_a5-1)+ta_a2)+(ta_a4-1)),(((-(ta_a5-1))+ta_a2)+(ta_a4-1)),(((ta_a5-1)-ta_a2)+(ta_a4-1))),(((-(ta_a5-1))-ta_a2)+(ta_a4-1)),select((ta_a18-21),(((ta_a5-1)+ta_a2)-(ta_a4-1)),(((-(ta_a5-1))+ta_a2)-(ta_a4-1)),(((ta_a5-1)-ta_a2)-(ta_a4-1)))),(((-(ta_a5-1))-ta_a2)-(ta_a4-1)),select((ta_a18-27),select((ta_a18-25),(((ta_a5-1)+ta_a2)+(ta_a3-1)),(((-(ta_a5-1))+ta_a2)+(ta_a3-1)),(((ta_a5-1)-ta_a2)+(ta_a3-1))),(((-(ta_a5-1))-ta_a2)+(ta_a3-1)),select((ta_a18-29),(((ta_a5-1)+ta_a2)-(ta_a3-1)),(((-(ta_a5-1))+ta_a2)-(ta_a3-1)),select((ta_a18-31),(((ta_a5-1)-ta_a2)-(ta_a3-1)),(((-(ta_a5-1))-ta_a2)-(ta_a3-1))))))),
-  select((ta_a19-15),select((ta_a19-7),select((ta_a19-3),select((ta_a19-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a19-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a19-11),select((ta_a19-9),((ta_a5+(ta_a3-1))+(ta_a4-1)),(((-ta_a5)+(ta_a3-1))+(ta_a4-1)),((ta_a5-(ta_a3-1))+(ta_a4-1))),(((-ta_a5)-(ta_a3-1))+(ta_a4-1)),select((ta_a19-13),((ta_a5+(ta_a3-1))-(ta_a4-1)),(((-ta_a5)+(ta_a3-1))-(ta_a4-1)),((ta_a5-(ta_a3-1))-(ta_a4-1))))),(((-ta_a5)-(ta_a3-1))-(ta_a4-1)),select((ta_a19-23),select((ta_a19-19),select((ta_a19-17),((ta_a5+(ta_a2-1))+(ta_a4-1)),(((-ta_a5)+(ta_a2-1))+(ta_a4-1)),((ta_a5-(ta_a2-1))+(ta_a4-1))),(((-ta_a5)-(ta_a2-1))+(ta_a4-1)),select((ta_a19-21),((ta_a5+(ta_a2-1))-(ta_a4-1)),(((-ta_a5)+(ta_a2-1))-(ta_a4-1)),((ta_a5-(ta_a2-1))-(ta_a4-1)))),(((-ta_a5)-(ta_a2-1))-(ta_a4-1)),select((ta_a19-27),select((ta_a19-25),((ta_a5+(ta_a2-1))+(ta_a3-1)),(((-ta_a5)+(ta_a2-1))+(ta_a3-1)),((ta_a5-(ta_a2-1))+(ta_a3-1))),(((-ta_a5)-(ta_a2-1))+(ta_a3-1)),select((ta_a19-29),((ta_a5+(ta_a2-1))-(ta_a3-1)),(((-ta_a5)+(ta_a2-1))-(ta_a3-1)),select((ta_a19-31),((ta_a5-(ta_a2-1))-(ta_a3-1)),(((-ta_a5)-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a20-15),select((ta_a20-7),select((ta_a20-3),select((ta_a20-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-11),select((ta_a20-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-23),select((ta_a20-19),select((ta_a20-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a20-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a20-27),select((ta_a20-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a20-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a20-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))))
+#declare clouds__c69 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9, clouds__a10, clouds__a11, clouds__a12, clouds__a13, clouds__a14, clouds__a15, clouds__a16,
+    clouds__a17, clouds__a18, clouds__a19, clouds__a20) {
+  clouds__c70(clouds__a2,
+  clouds__a3,
+  clouds__a4,
+  select((clouds__a1-15),select((clouds__a1-7),select((clouds__a1-3),select((clouds__a1-1),
+      ((clouds__a2+clouds__a3)+clouds__a4),(((-clouds__a2)+clouds__a3)+clouds__a4),
+      ((clouds__a2-clouds__a3)+clouds__a4)),(((-clouds__a2)-clouds__a3)+clouds__a4),select((clouds__a1-5),
+      ((clouds__a2+clouds__a3)-clouds__a4),(((-clouds__a2)+clouds__a3)-clouds__a4),
+      ((clouds__a2-clouds__a3)-clouds__a4))),(((-clouds__a2)-clouds__a3)-clouds__a4),select((clouds__a1-11),
+      select((clouds__a1-9),((clouds__a5+clouds__a3)+clouds__a4),(((-clouds__a5)+clouds__a3)+clouds__a4),
+      ((clouds__a5-clouds__a3)+clouds__a4)),(((-clouds__a5)-clouds__a3)+clouds__a4),select((clouds__a1-13),
+      ((clouds__a5+clouds__a3)-clouds__a4),(((-clouds__a5)+clouds__a3)-clouds__a4),
+      ((clouds__a5-clouds__a3)-clouds__a4)))),(((-clouds__a5)-clouds__a3)-clouds__a4),select((clouds__a1-23),
+      select((clouds__a1-19),select((clouds__a1-17),((clouds__a5+clouds__a2)+clouds__a4),
+      (((-clouds__a5)+clouds__a2)+clouds__a4),((clouds__a5-clouds__a2)+clouds__a4)),
+      (((-clouds__a5)-clouds__a2)+clouds__a4),select((clouds__a1-21),((clouds__a5+clouds__a2)-clouds__a4),
+      (((-clouds__a5)+clouds__a2)-clouds__a4),((clouds__a5-clouds__a2)-clouds__a4))),
+      (((-clouds__a5)-clouds__a2)-clouds__a4),select((clouds__a1-27),select((clouds__a1-25),
+      ((clouds__a5+clouds__a2)+clouds__a3),(((-clouds__a5)+clouds__a2)+clouds__a3),
+      ((clouds__a5-clouds__a2)+clouds__a3)),(((-clouds__a5)-clouds__a2)+clouds__a3),select((clouds__a1-29),
+      ((clouds__a5+clouds__a2)-clouds__a3),(((-clouds__a5)+clouds__a2)-clouds__a3),select((clouds__a1-31),
+      ((clouds__a5-clouds__a2)-clouds__a3),(((-clouds__a5)-clouds__a2)-clouds__a3)))))),
+  (((clouds__a5*clouds__a5)*clouds__a5)*((clouds__a5*((clouds__a5*6)-15))+10)),
+  select((clouds__a6-15),select((clouds__a6-7),select((clouds__a6-3),select((clouds__a6-1),
+      ((clouds__a2+clouds__a3)+clouds__a4),(((-clouds__a2)+clouds__a3)+clouds__a4),
+      ((clouds__a2-clouds__a3)+clouds__a4)),(((-clouds__a2)-clouds__a3)+clouds__a4),select((clouds__a6-5),
+      ((clouds__a2+clouds__a3)-clouds__a4),(((-clouds__a2)+clouds__a3)-clouds__a4),
+      ((clouds__a2-clouds__a3)-clouds__a4))),(((-clouds__a2)-clouds__a3)-clouds__a4),select((clouds__a6-11),
+      select((clouds__a6-9),(((clouds__a5-1)+clouds__a3)+clouds__a4),(((-(clouds__a5-1))+clouds__a3)+clouds__a4),
+      (((clouds__a5-1)-clouds__a3)+clouds__a4)),(((-(clouds__a5-1))-clouds__a3)+clouds__a4),select((clouds__a6-13),
+      (((clouds__a5-1)+clouds__a3)-clouds__a4),(((-(clouds__a5-1))+clouds__a3)-clouds__a4),
+      (((clouds__a5-1)-clouds__a3)-clouds__a4)))),(((-(clouds__a5-1))-clouds__a3)-clouds__a4),select((clouds__a6-23),
+      select((clouds__a6-19),select((clouds__a6-17),(((clouds__a5-1)+clouds__a2)+clouds__a4),
+      (((-(clouds__a5-1))+clouds__a2)+clouds__a4),(((clouds__a5-1)-clouds__a2)+clouds__a4)),
+      (((-(clouds__a5-1))-clouds__a2)+clouds__a4),select((clouds__a6-21),(((clouds__a5-1)+clouds__a2)-clouds__a4),
+      (((-(clouds__a5-1))+clouds__a2)-clouds__a4),(((clouds__a5-1)-clouds__a2)-clouds__a4))),
+      (((-(clouds__a5-1))-clouds__a2)-clouds__a4),select((clouds__a6-27),select((clouds__a6-25),
+      (((clouds__a5-1)+clouds__a2)+clouds__a3),(((-(clouds__a5-1))+clouds__a2)+clouds__a3),
+      (((clouds__a5-1)-clouds__a2)+clouds__a3)),(((-(clouds__a5-1))-clouds__a2)+clouds__a3),select((clouds__a6-29),
+      (((clouds__a5-1)+clouds__a2)-clouds__a3),(((-(clouds__a5-1))+clouds__a2)-clouds__a3),select((clouds__a6-31),
+      (((clouds__a5-1)-clouds__a2)-clouds__a3),(((-(clouds__a5-1))-clouds__a2)-clouds__a3)))))),
+  select((clouds__a7-15),select((clouds__a7-7),select((clouds__a7-3),select((clouds__a7-1),
+      (((clouds__a2-1)+clouds__a3)+clouds__a4),(((-(clouds__a2-1))+clouds__a3)+clouds__a4),
+      (((clouds__a2-1)-clouds__a3)+clouds__a4)),(((-(clouds__a2-1))-clouds__a3)+clouds__a4),select((clouds__a7-5),
+      (((clouds__a2-1)+clouds__a3)-clouds__a4),(((-(clouds__a2-1))+clouds__a3)-clouds__a4),
+      (((clouds__a2-1)-clouds__a3)-clouds__a4))),(((-(clouds__a2-1))-clouds__a3)-clouds__a4),select((clouds__a7-11),
+      select((clouds__a7-9),((clouds__a5+clouds__a3)+clouds__a4),(((-clouds__a5)+clouds__a3)+clouds__a4),
+      ((clouds__a5-clouds__a3)+clouds__a4)),(((-clouds__a5)-clouds__a3)+clouds__a4),select((clouds__a7-13),
+      ((clouds__a5+clouds__a3)-clouds__a4),(((-clouds__a5)+clouds__a3)-clouds__a4),
+      ((clouds__a5-clouds__a3)-clouds__a4)))),(((-clouds__a5)-clouds__a3)-clouds__a4),select((clouds__a7-23),
+      select((clouds__a7-19),select((clouds__a7-17),((clouds__a5+(clouds__a2-1))+clouds__a4),
+      (((-clouds__a5)+(clouds__a2-1))+clouds__a4),((clouds__a5-(clouds__a2-1))+clouds__a4)),
+      (((-clouds__a5)-(clouds__a2-1))+clouds__a4),select((clouds__a7-21),((clouds__a5+(clouds__a2-1))-clouds__a4),
+      (((-clouds__a5)+(clouds__a2-1))-clouds__a4),((clouds__a5-(clouds__a2-1))-clouds__a4))),
+      (((-clouds__a5)-(clouds__a2-1))-clouds__a4),select((clouds__a7-27),select((clouds__a7-25),
+      ((clouds__a5+(clouds__a2-1))+clouds__a3),(((-clouds__a5)+(clouds__a2-1))+clouds__a3),
+      ((clouds__a5-(clouds__a2-1))+clouds__a3)),(((-clouds__a5)-(clouds__a2-1))+clouds__a3),select((clouds__a7-29),
+      ((clouds__a5+(clouds__a2-1))-clouds__a3),(((-clouds__a5)+(clouds__a2-1))-clouds__a3),select((clouds__a7-31),
+      ((clouds__a5-(clouds__a2-1))-clouds__a3),(((-clouds__a5)-(clouds__a2-1))-clouds__a3)))))),
+  select((clouds__a8-15),select((clouds__a8-7),select((clouds__a8-3),select((clouds__a8-1),
+      (((clouds__a2-1)+clouds__a3)+clouds__a4),(((-(clouds__a2-1))+clouds__a3)+clouds__a4),
+      (((clouds__a2-1)-clouds__a3)+clouds__a4)),(((-(clouds__a2-1))-clouds__a3)+clouds__a4),select((clouds__a8-5),
+      (((clouds__a2-1)+clouds__a3)-clouds__a4),(((-(clouds__a2-1))+clouds__a3)-clouds__a4),
+      (((clouds__a2-1)-clouds__a3)-clouds__a4))),(((-(clouds__a2-1))-clouds__a3)-clouds__a4),select((clouds__a8-11),
+      select((clouds__a8-9),(((clouds__a5-1)+clouds__a3)+clouds__a4),(((-(clouds__a5-1))+clouds__a3)+clouds__a4),
+      (((clouds__a5-1)-clouds__a3)+clouds__a4)),(((-(clouds__a5-1))-clouds__a3)+clouds__a4),select((clouds__a8-13),
+      (((clouds__a5-1)+clouds__a3)-clouds__a4),(((-(clouds__a5-1))+clouds__a3)-clouds__a4),
+      (((clouds__a5-1)-clouds__a3)-clouds__a4)))),(((-(clouds__a5-1))-clouds__a3)-clouds__a4),select((clouds__a8-23),
+      select((clouds__a8-19),select((clouds__a8-17),(((clouds__a5-1)+(clouds__a2-1))+clouds__a4),
+      (((-(clouds__a5-1))+(clouds__a2-1))+clouds__a4),(((clouds__a5-1)-(clouds__a2-1))+clouds__a4)),
+      (((-(clouds__a5-1))-(clouds__a2-1))+clouds__a4),select((clouds__a8-21),
+      (((clouds__a5-1)+(clouds__a2-1))-clouds__a4),(((-(clouds__a5-1))+(clouds__a2-1))-clouds__a4),
+      (((clouds__a5-1)-(clouds__a2-1))-clouds__a4))),(((-(clouds__a5-1))-(clouds__a2-1))-clouds__a4),
+      select((clouds__a8-27),select((clouds__a8-25),(((clouds__a5-1)+(clouds__a2-1))+clouds__a3),
+      (((-(clouds__a5-1))+(clouds__a2-1))+clouds__a3),(((clouds__a5-1)-(clouds__a2-1))+clouds__a3)),
+      (((-(clouds__a5-1))-(clouds__a2-1))+clouds__a3),select((clouds__a8-29),
+      (((clouds__a5-1)+(clouds__a2-1))-clouds__a3),(((-(clouds__a5-1))+(clouds__a2-1))-clouds__a3),
+      select((clouds__a8-31),(((clouds__a5-1)-(clouds__a2-1))-clouds__a3),
+      (((-(clouds__a5-1))-(clouds__a2-1))-clouds__a3)))))),
+  select((clouds__a9-15),select((clouds__a9-7),select((clouds__a9-3),select((clouds__a9-1),
+      ((clouds__a2+(clouds__a3-1))+clouds__a4),(((-clouds__a2)+(clouds__a3-1))+clouds__a4),
+      ((clouds__a2-(clouds__a3-1))+clouds__a4)),(((-clouds__a2)-(clouds__a3-1))+clouds__a4),select((clouds__a9-5),
+      ((clouds__a2+(clouds__a3-1))-clouds__a4),(((-clouds__a2)+(clouds__a3-1))-clouds__a4),
+      ((clouds__a2-(clouds__a3-1))-clouds__a4))),(((-clouds__a2)-(clouds__a3-1))-clouds__a4),select((clouds__a9-11),
+      select((clouds__a9-9),((clouds__a5+(clouds__a3-1))+clouds__a4),(((-clouds__a5)+(clouds__a3-1))+clouds__a4),
+      ((clouds__a5-(clouds__a3-1))+clouds__a4)),(((-clouds__a5)-(clouds__a3-1))+clouds__a4),select((clouds__a9-13),
+      ((clouds__a5+(clouds__a3-1))-clouds__a4),(((-clouds__a5)+(clouds__a3-1))-clouds__a4),
+      ((clouds__a5-(clouds__a3-1))-clouds__a4)))),(((-clouds__a5)-(clouds__a3-1))-clouds__a4),select((clouds__a9-23),
+      select((clouds__a9-19),select((clouds__a9-17),((clouds__a5+clouds__a2)+clouds__a4),
+      (((-clouds__a5)+clouds__a2)+clouds__a4),((clouds__a5-clouds__a2)+clouds__a4)),
+      (((-clouds__a5)-clouds__a2)+clouds__a4),select((clouds__a9-21),((clouds__a5+clouds__a2)-clouds__a4),
+      (((-clouds__a5)+clouds__a2)-clouds__a4),((clouds__a5-clouds__a2)-clouds__a4))),
+      (((-clouds__a5)-clouds__a2)-clouds__a4),select((clouds__a9-27),select((clouds__a9-25),
+      ((clouds__a5+clouds__a2)+(clouds__a3-1)),(((-clouds__a5)+clouds__a2)+(clouds__a3-1)),
+      ((clouds__a5-clouds__a2)+(clouds__a3-1))),(((-clouds__a5)-clouds__a2)+(clouds__a3-1)),select((clouds__a9-29),
+      ((clouds__a5+clouds__a2)-(clouds__a3-1)),(((-clouds__a5)+clouds__a2)-(clouds__a3-1)),select((clouds__a9-31),
+      ((clouds__a5-clouds__a2)-(clouds__a3-1)),(((-clouds__a5)-clouds__a2)-(clouds__a3-1))))))),
+  select((clouds__a10-15),select((clouds__a10-7),select((clouds__a10-3),select((clouds__a10-1),
+      ((clouds__a2+(clouds__a3-1))+clouds__a4),(((-clouds__a2)+(clouds__a3-1))+clouds__a4),
+      ((clouds__a2-(clouds__a3-1))+clouds__a4)),(((-clouds__a2)-(clouds__a3-1))+clouds__a4),select((clouds__a10-5),
+      ((clouds__a2+(clouds__a3-1))-clouds__a4),(((-clouds__a2)+(clouds__a3-1))-clouds__a4),
+      ((clouds__a2-(clouds__a3-1))-clouds__a4))),(((-clouds__a2)-(clouds__a3-1))-clouds__a4),select((clouds__a10-11),
+      select((clouds__a10-9),(((clouds__a5-1)+(clouds__a3-1))+clouds__a4),
+      (((-(clouds__a5-1))+(clouds__a3-1))+clouds__a4),(((clouds__a5-1)-(clouds__a3-1))+clouds__a4)),
+      (((-(clouds__a5-1))-(clouds__a3-1))+clouds__a4),select((clouds__a10-13),
+      (((clouds__a5-1)+(clouds__a3-1))-clouds__a4),(((-(clouds__a5-1))+(clouds__a3-1))-clouds__a4),
+      (((clouds__a5-1)-(clouds__a3-1))-clouds__a4)))),(((-(clouds__a5-1))-(clouds__a3-1))-clouds__a4),
+      select((clouds__a10-23),select((clouds__a10-19),select((clouds__a10-17),(((clouds__a5-1)+clouds__a2)+clouds__a4),
+      (((-(clouds__a5-1))+clouds__a2)+clouds__a4),(((clouds__a5-1)-clouds__a2)+clouds__a4)),
+      (((-(clouds__a5-1))-clouds__a2)+clouds__a4),select((clouds__a10-21),(((clouds__a5-1)+clouds__a2)-clouds__a4),
+      (((-(clouds__a5-1))+clouds__a2)-clouds__a4),(((clouds__a5-1)-clouds__a2)-clouds__a4))),
+      (((-(clouds__a5-1))-clouds__a2)-clouds__a4),select((clouds__a10-27),select((clouds__a10-25),
+      (((clouds__a5-1)+clouds__a2)+(clouds__a3-1)),(((-(clouds__a5-1))+clouds__a2)+(clouds__a3-1)),
+      (((clouds__a5-1)-clouds__a2)+(clouds__a3-1))),(((-(clouds__a5-1))-clouds__a2)+(clouds__a3-1)),
+      select((clouds__a10-29),(((clouds__a5-1)+clouds__a2)-(clouds__a3-1)),
+      (((-(clouds__a5-1))+clouds__a2)-(clouds__a3-1)),select((clouds__a10-31),
+      (((clouds__a5-1)-clouds__a2)-(clouds__a3-1)),(((-(clouds__a5-1))-clouds__a2)-(clouds__a3-1))))))),
+  select((clouds__a11-15),select((clouds__a11-7),select((clouds__a11-3),select((clouds__a11-1),
+      (((clouds__a2-1)+(clouds__a3-1))+clouds__a4),(((-(clouds__a2-1))+(clouds__a3-1))+clouds__a4),
+      (((clouds__a2-1)-(clouds__a3-1))+clouds__a4)),(((-(clouds__a2-1))-(clouds__a3-1))+clouds__a4),
+      select((clouds__a11-5),(((clouds__a2-1)+(clouds__a3-1))-clouds__a4),
+      (((-(clouds__a2-1))+(clouds__a3-1))-clouds__a4),(((clouds__a2-1)-(clouds__a3-1))-clouds__a4))),
+      (((-(clouds__a2-1))-(clouds__a3-1))-clouds__a4),select((clouds__a11-11),select((clouds__a11-9),
+      ((clouds__a5+(clouds__a3-1))+clouds__a4),(((-clouds__a5)+(clouds__a3-1))+clouds__a4),
+      ((clouds__a5-(clouds__a3-1))+clouds__a4)),(((-clouds__a5)-(clouds__a3-1))+clouds__a4),select((clouds__a11-13),
+      ((clouds__a5+(clouds__a3-1))-clouds__a4),(((-clouds__a5)+(clouds__a3-1))-clouds__a4),
+      ((clouds__a5-(clouds__a3-1))-clouds__a4)))),(((-clouds__a5)-(clouds__a3-1))-clouds__a4),select((clouds__a11-23),
+      select((clouds__a11-19),select((clouds__a11-17),((clouds__a5+(clouds__a2-1))+clouds__a4),
+      (((-clouds__a5)+(clouds__a2-1))+clouds__a4),((clouds__a5-(clouds__a2-1))+clouds__a4)),
+      (((-clouds__a5)-(clouds__a2-1))+clouds__a4),select((clouds__a11-21),((clouds__a5+(clouds__a2-1))-clouds__a4),
+      (((-clouds__a5)+(clouds__a2-1))-clouds__a4),((clouds__a5-(clouds__a2-1))-clouds__a4))),
+      (((-clouds__a5)-(clouds__a2-1))-clouds__a4),select((clouds__a11-27),select((clouds__a11-25),
+      ((clouds__a5+(clouds__a2-1))+(clouds__a3-1)),(((-clouds__a5)+(clouds__a2-1))+(clouds__a3-1)),
+      ((clouds__a5-(clouds__a2-1))+(clouds__a3-1))),(((-clouds__a5)-(clouds__a2-1))+(clouds__a3-1)),
+      select((clouds__a11-29),((clouds__a5+(clouds__a2-1))-(clouds__a3-1)),
+      (((-clouds__a5)+(clouds__a2-1))-(clouds__a3-1)),select((clouds__a11-31),
+      ((clouds__a5-(clouds__a2-1))-(clouds__a3-1)),(((-clouds__a5)-(clouds__a2-1))-(clouds__a3-1))))))),
+  select((clouds__a12-15),select((clouds__a12-7),select((clouds__a12-3),select((clouds__a12-1),
+      (((clouds__a2-1)+(clouds__a3-1))+clouds__a4),(((-(clouds__a2-1))+(clouds__a3-1))+clouds__a4),
+      (((clouds__a2-1)-(clouds__a3-1))+clouds__a4)),(((-(clouds__a2-1))-(clouds__a3-1))+clouds__a4),
+      select((clouds__a12-5),(((clouds__a2-1)+(clouds__a3-1))-clouds__a4),
+      (((-(clouds__a2-1))+(clouds__a3-1))-clouds__a4),(((clouds__a2-1)-(clouds__a3-1))-clouds__a4))),
+      (((-(clouds__a2-1))-(clouds__a3-1))-clouds__a4),select((clouds__a12-11),select((clouds__a12-9),
+      (((clouds__a5-1)+(clouds__a3-1))+clouds__a4),(((-(clouds__a5-1))+(clouds__a3-1))+clouds__a4),
+      (((clouds__a5-1)-(clouds__a3-1))+clouds__a4)),(((-(clouds__a5-1))-(clouds__a3-1))+clouds__a4),
+      select((clouds__a12-13),(((clouds__a5-1)+(clouds__a3-1))-clouds__a4),
+      (((-(clouds__a5-1))+(clouds__a3-1))-clouds__a4),(((clouds__a5-1)-(clouds__a3-1))-clouds__a4)))),
+      (((-(clouds__a5-1))-(clouds__a3-1))-clouds__a4),select((clouds__a12-23),select((clouds__a12-19),
+      select((clouds__a12-17),(((clouds__a5-1)+(clouds__a2-1))+clouds__a4),
+      (((-(clouds__a5-1))+(clouds__a2-1))+clouds__a4),(((clouds__a5-1)-(clouds__a2-1))+clouds__a4)),
+      (((-(clouds__a5-1))-(clouds__a2-1))+clouds__a4),select((clouds__a12-21),
+      (((clouds__a5-1)+(clouds__a2-1))-clouds__a4),(((-(clouds__a5-1))+(clouds__a2-1))-clouds__a4),
+      (((clouds__a5-1)-(clouds__a2-1))-clouds__a4))),(((-(clouds__a5-1))-(clouds__a2-1))-clouds__a4),
+      select((clouds__a12-27),select((clouds__a12-25),(((clouds__a5-1)+(clouds__a2-1))+(clouds__a3-1)),
+      (((-(clouds__a5-1))+(clouds__a2-1))+(clouds__a3-1)),(((clouds__a5-1)-(clouds__a2-1))+(clouds__a3-1))),
+      (((-(clouds__a5-1))-(clouds__a2-1))+(clouds__a3-1)),select((clouds__a12-29),
+      (((clouds__a5-1)+(clouds__a2-1))-(clouds__a3-1)),(((-(clouds__a5-1))+(clouds__a2-1))-(clouds__a3-1)),
+      select((clouds__a12-31),(((clouds__a5-1)-(clouds__a2-1))-(clouds__a3-1)),
+      (((-(clouds__a5-1))-(clouds__a2-1))-(clouds__a3-1))))))),
+  select((clouds__a13-15),select((clouds__a13-7),select((clouds__a13-3),select((clouds__a13-1),
+      ((clouds__a2+clouds__a3)+(clouds__a4-1)),(((-clouds__a2)+clouds__a3)+(clouds__a4-1)),
+      ((clouds__a2-clouds__a3)+(clouds__a4-1))),(((-clouds__a2)-clouds__a3)+(clouds__a4-1)),select((clouds__a13-5),
+      ((clouds__a2+clouds__a3)-(clouds__a4-1)),(((-clouds__a2)+clouds__a3)-(clouds__a4-1)),
+      ((clouds__a2-clouds__a3)-(clouds__a4-1)))),(((-clouds__a2)-clouds__a3)-(clouds__a4-1)),select((clouds__a13-11),
+      select((clouds__a13-9),((clouds__a5+clouds__a3)+(clouds__a4-1)),(((-clouds__a5)+clouds__a3)+(clouds__a4-1)),
+      ((clouds__a5-clouds__a3)+(clouds__a4-1))),(((-clouds__a5)-clouds__a3)+(clouds__a4-1)),select((clouds__a13-13),
+      ((clouds__a5+clouds__a3)-(clouds__a4-1)),(((-clouds__a5)+clouds__a3)-(clouds__a4-1)),
+      ((clouds__a5-clouds__a3)-(clouds__a4-1))))),(((-clouds__a5)-clouds__a3)-(clouds__a4-1)),select((clouds__a13-23),
+      select((clouds__a13-19),select((clouds__a13-17),((clouds__a5+clouds__a2)+(clouds__a4-1)),
+      (((-clouds__a5)+clouds__a2)+(clouds__a4-1)),((clouds__a5-clouds__a2)+(clouds__a4-1))),
+      (((-clouds__a5)-clouds__a2)+(clouds__a4-1)),select((clouds__a13-21),((clouds__a5+clouds__a2)-(clouds__a4-1)),
+      (((-clouds__a5)+clouds__a2)-(clouds__a4-1)),((clouds__a5-clouds__a2)-(clouds__a4-1)))),
+      (((-clouds__a5)-clouds__a2)-(clouds__a4-1)),select((clouds__a13-27),select((clouds__a13-25),
+      ((clouds__a5+clouds__a2)+clouds__a3),(((-clouds__a5)+clouds__a2)+clouds__a3),
+      ((clouds__a5-clouds__a2)+clouds__a3)),(((-clouds__a5)-clouds__a2)+clouds__a3),select((clouds__a13-29),
+      ((clouds__a5+clouds__a2)-clouds__a3),(((-clouds__a5)+clouds__a2)-clouds__a3),select((clouds__a13-31),
+      ((clouds__a5-clouds__a2)-clouds__a3),(((-clouds__a5)-clouds__a2)-clouds__a3)))))),
+  select((clouds__a14-15),select((clouds__a14-7),select((clouds__a14-3),select((clouds__a14-1),
+      ((clouds__a2+clouds__a3)+(clouds__a4-1)),(((-clouds__a2)+clouds__a3)+(clouds__a4-1)),
+      ((clouds__a2-clouds__a3)+(clouds__a4-1))),(((-clouds__a2)-clouds__a3)+(clouds__a4-1)),select((clouds__a14-5),
+      ((clouds__a2+clouds__a3)-(clouds__a4-1)),(((-clouds__a2)+clouds__a3)-(clouds__a4-1)),
+      ((clouds__a2-clouds__a3)-(clouds__a4-1)))),(((-clouds__a2)-clouds__a3)-(clouds__a4-1)),select((clouds__a14-11),
+      select((clouds__a14-9),(((clouds__a5-1)+clouds__a3)+(clouds__a4-1)),
+      (((-(clouds__a5-1))+clouds__a3)+(clouds__a4-1)),(((clouds__a5-1)-clouds__a3)+(clouds__a4-1))),
+      (((-(clouds__a5-1))-clouds__a3)+(clouds__a4-1)),select((clouds__a14-13),
+      (((clouds__a5-1)+clouds__a3)-(clouds__a4-1)),(((-(clouds__a5-1))+clouds__a3)-(clouds__a4-1)),
+      (((clouds__a5-1)-clouds__a3)-(clouds__a4-1))))),(((-(clouds__a5-1))-clouds__a3)-(clouds__a4-1)),
+      select((clouds__a14-23),select((clouds__a14-19),select((clouds__a14-17),
+      (((clouds__a5-1)+clouds__a2)+(clouds__a4-1)),(((-(clouds__a5-1))+clouds__a2)+(clouds__a4-1)),
+      (((clouds__a5-1)-clouds__a2)+(clouds__a4-1))),(((-(clouds__a5-1))-clouds__a2)+(clouds__a4-1)),
+      select((clouds__a14-21),(((clouds__a5-1)+clouds__a2)-(clouds__a4-1)),
+      (((-(clouds__a5-1))+clouds__a2)-(clouds__a4-1)),(((clouds__a5-1)-clouds__a2)-(clouds__a4-1)))),
+      (((-(clouds__a5-1))-clouds__a2)-(clouds__a4-1)),select((clouds__a14-27),select((clouds__a14-25),
+      (((clouds__a5-1)+clouds__a2)+clouds__a3),(((-(clouds__a5-1))+clouds__a2)+clouds__a3),
+      (((clouds__a5-1)-clouds__a2)+clouds__a3)),(((-(clouds__a5-1))-clouds__a2)+clouds__a3),select((clouds__a14-29),
+      (((clouds__a5-1)+clouds__a2)-clouds__a3),(((-(clouds__a5-1))+clouds__a2)-clouds__a3),select((clouds__a14-31),
+      (((clouds__a5-1)-clouds__a2)-clouds__a3),(((-(clouds__a5-1))-clouds__a2)-clouds__a3)))))),
+  select((clouds__a15-15),select((clouds__a15-7),select((clouds__a15-3),select((clouds__a15-1),
+      (((clouds__a2-1)+clouds__a3)+(clouds__a4-1)),(((-(clouds__a2-1))+clouds__a3)+(clouds__a4-1)),
+      (((clouds__a2-1)-clouds__a3)+(clouds__a4-1))),(((-(clouds__a2-1))-clouds__a3)+(clouds__a4-1)),
+      select((clouds__a15-5),(((clouds__a2-1)+clouds__a3)-(clouds__a4-1)),
+      (((-(clouds__a2-1))+clouds__a3)-(clouds__a4-1)),(((clouds__a2-1)-clouds__a3)-(clouds__a4-1)))),
+      (((-(clouds__a2-1))-clouds__a3)-(clouds__a4-1)),select((clouds__a15-11),select((clouds__a15-9),
+      ((clouds__a5+clouds__a3)+(clouds__a4-1)),(((-clouds__a5)+clouds__a3)+(clouds__a4-1)),
+      ((clouds__a5-clouds__a3)+(clouds__a4-1))),(((-clouds__a5)-clouds__a3)+(clouds__a4-1)),select((clouds__a15-13),
+      ((clouds__a5+clouds__a3)-(clouds__a4-1)),(((-clouds__a5)+clouds__a3)-(clouds__a4-1)),
+      ((clouds__a5-clouds__a3)-(clouds__a4-1))))),(((-clouds__a5)-clouds__a3)-(clouds__a4-1)),select((clouds__a15-23),
+      select((clouds__a15-19),select((clouds__a15-17),((clouds__a5+(clouds__a2-1))+(clouds__a4-1)),
+      (((-clouds__a5)+(clouds__a2-1))+(clouds__a4-1)),((clouds__a5-(clouds__a2-1))+(clouds__a4-1))),
+      (((-clouds__a5)-(clouds__a2-1))+(clouds__a4-1)),select((clouds__a15-21),
+      ((clouds__a5+(clouds__a2-1))-(clouds__a4-1)),(((-clouds__a5)+(clouds__a2-1))-(clouds__a4-1)),
+      ((clouds__a5-(clouds__a2-1))-(clouds__a4-1)))),(((-clouds__a5)-(clouds__a2-1))-(clouds__a4-1)),
+      select((clouds__a15-27),select((clouds__a15-25),((clouds__a5+(clouds__a2-1))+clouds__a3),
+      (((-clouds__a5)+(clouds__a2-1))+clouds__a3),((clouds__a5-(clouds__a2-1))+clouds__a3)),
+      (((-clouds__a5)-(clouds__a2-1))+clouds__a3),select((clouds__a15-29),((clouds__a5+(clouds__a2-1))-clouds__a3),
+      (((-clouds__a5)+(clouds__a2-1))-clouds__a3),select((clouds__a15-31),((clouds__a5-(clouds__a2-1))-clouds__a3),
+      (((-clouds__a5)-(clouds__a2-1))-clouds__a3)))))),
+  select((clouds__a16-15),select((clouds__a16-7),select((clouds__a16-3),select((clouds__a16-1),
+      (((clouds__a2-1)+clouds__a3)+(clouds__a4-1)),(((-(clouds__a2-1))+clouds__a3)+(clouds__a4-1)),
+      (((clouds__a2-1)-clouds__a3)+(clouds__a4-1))),(((-(clouds__a2-1))-clouds__a3)+(clouds__a4-1)),
+      select((clouds__a16-5),(((clouds__a2-1)+clouds__a3)-(clouds__a4-1)),
+      (((-(clouds__a2-1))+clouds__a3)-(clouds__a4-1)),(((clouds__a2-1)-clouds__a3)-(clouds__a4-1)))),
+      (((-(clouds__a2-1))-clouds__a3)-(clouds__a4-1)),select((clouds__a16-11),select((clouds__a16-9),
+      (((clouds__a5-1)+clouds__a3)+(clouds__a4-1)),(((-(clouds__a5-1))+clouds__a3)+(clouds__a4-1)),
+      (((clouds__a5-1)-clouds__a3)+(clouds__a4-1))),(((-(clouds__a5-1))-clouds__a3)+(clouds__a4-1)),
+      select((clouds__a16-13),(((clouds__a5-1)+clouds__a3)-(clouds__a4-1)),
+      (((-(clouds__a5-1))+clouds__a3)-(clouds__a4-1)),(((clouds__a5-1)-clouds__a3)-(clouds__a4-1))))),
+      (((-(clouds__a5-1))-clouds__a3)-(clouds__a4-1)),select((clouds__a16-23),select((clouds__a16-19),
+      select((clouds__a16-17),(((clouds__a5-1)+(clouds__a2-1))+(clouds__a4-1)),
+      (((-(clouds__a5-1))+(clouds__a2-1))+(clouds__a4-1)),(((clouds__a5-1)-(clouds__a2-1))+(clouds__a4-1))),
+      (((-(clouds__a5-1))-(clouds__a2-1))+(clouds__a4-1)),select((clouds__a16-21),
+      (((clouds__a5-1)+(clouds__a2-1))-(clouds__a4-1)),(((-(clouds__a5-1))+(clouds__a2-1))-(clouds__a4-1)),
+      (((clouds__a5-1)-(clouds__a2-1))-(clouds__a4-1)))),(((-(clouds__a5-1))-(clouds__a2-1))-(clouds__a4-1)),
+      select((clouds__a16-27),select((clouds__a16-25),(((clouds__a5-1)+(clouds__a2-1))+clouds__a3),
+      (((-(clouds__a5-1))+(clouds__a2-1))+clouds__a3),(((clouds__a5-1)-(clouds__a2-1))+clouds__a3)),
+      (((-(clouds__a5-1))-(clouds__a2-1))+clouds__a3),select((clouds__a16-29),
+      (((clouds__a5-1)+(clouds__a2-1))-clouds__a3),(((-(clouds__a5-1))+(clouds__a2-1))-clouds__a3),
+      select((clouds__a16-31),(((clouds__a5-1)-(clouds__a2-1))-clouds__a3),
+      (((-(clouds__a5-1))-(clouds__a2-1))-clouds__a3)))))),
+  select((clouds__a17-15),select((clouds__a17-7),select((clouds__a17-3),select((clouds__a17-1),
+      ((clouds__a2+(clouds__a3-1))+(clouds__a4-1)),(((-clouds__a2)+(clouds__a3-1))+(clouds__a4-1)),
+      ((clouds__a2-(clouds__a3-1))+(clouds__a4-1))),(((-clouds__a2)-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a17-5),((clouds__a2+(clouds__a3-1))-(clouds__a4-1)),
+      (((-clouds__a2)+(clouds__a3-1))-(clouds__a4-1)),((clouds__a2-(clouds__a3-1))-(clouds__a4-1)))),
+      (((-clouds__a2)-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a17-11),select((clouds__a17-9),
+      ((clouds__a5+(clouds__a3-1))+(clouds__a4-1)),(((-clouds__a5)+(clouds__a3-1))+(clouds__a4-1)),
+      ((clouds__a5-(clouds__a3-1))+(clouds__a4-1))),(((-clouds__a5)-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a17-13),((clouds__a5+(clouds__a3-1))-(clouds__a4-1)),
+      (((-clouds__a5)+(clouds__a3-1))-(clouds__a4-1)),((clouds__a5-(clouds__a3-1))-(clouds__a4-1))))),
+      (((-clouds__a5)-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a17-23),select((clouds__a17-19),
+      select((clouds__a17-17),((clouds__a5+clouds__a2)+(clouds__a4-1)),(((-clouds__a5)+clouds__a2)+(clouds__a4-1)),
+      ((clouds__a5-clouds__a2)+(clouds__a4-1))),(((-clouds__a5)-clouds__a2)+(clouds__a4-1)),select((clouds__a17-21),
+      ((clouds__a5+clouds__a2)-(clouds__a4-1)),(((-clouds__a5)+clouds__a2)-(clouds__a4-1)),
+      ((clouds__a5-clouds__a2)-(clouds__a4-1)))),(((-clouds__a5)-clouds__a2)-(clouds__a4-1)),select((clouds__a17-27),
+      select((clouds__a17-25),((clouds__a5+clouds__a2)+(clouds__a3-1)),(((-clouds__a5)+clouds__a2)+(clouds__a3-1)),
+      ((clouds__a5-clouds__a2)+(clouds__a3-1))),(((-clouds__a5)-clouds__a2)+(clouds__a3-1)),select((clouds__a17-29),
+      ((clouds__a5+clouds__a2)-(clouds__a3-1)),(((-clouds__a5)+clouds__a2)-(clouds__a3-1)),select((clouds__a17-31),
+      ((clouds__a5-clouds__a2)-(clouds__a3-1)),(((-clouds__a5)-clouds__a2)-(clouds__a3-1))))))),
+  select((clouds__a18-15),select((clouds__a18-7),select((clouds__a18-3),select((clouds__a18-1),
+      ((clouds__a2+(clouds__a3-1))+(clouds__a4-1)),(((-clouds__a2)+(clouds__a3-1))+(clouds__a4-1)),
+      ((clouds__a2-(clouds__a3-1))+(clouds__a4-1))),(((-clouds__a2)-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a18-5),((clouds__a2+(clouds__a3-1))-(clouds__a4-1)),
+      (((-clouds__a2)+(clouds__a3-1))-(clouds__a4-1)),((clouds__a2-(clouds__a3-1))-(clouds__a4-1)))),
+      (((-clouds__a2)-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a18-11),select((clouds__a18-9),
+      (((clouds__a5-1)+(clouds__a3-1))+(clouds__a4-1)),(((-(clouds__a5-1))+(clouds__a3-1))+(clouds__a4-1)),
+      (((clouds__a5-1)-(clouds__a3-1))+(clouds__a4-1))),(((-(clouds__a5-1))-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a18-13),(((clouds__a5-1)+(clouds__a3-1))-(clouds__a4-1)),
+      (((-(clouds__a5-1))+(clouds__a3-1))-(clouds__a4-1)),(((clouds__a5-1)-(clouds__a3-1))-(clouds__a4-1))))),
+      (((-(clouds__a5-1))-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a18-23),select((clouds__a18-19),
+      select((clouds__a18-17),(((clouds__a5-1)+clouds__a2)+(clouds__a4-1)),
+      (((-(clouds__a5-1))+clouds__a2)+(clouds__a4-1)),(((clouds__a5-1)-clouds__a2)+(clouds__a4-1))),
+      (((-(clouds__a5-1))-clouds__a2)+(clouds__a4-1)),select((clouds__a18-21),
+      (((clouds__a5-1)+clouds__a2)-(clouds__a4-1)),(((-(clouds__a5-1))+clouds__a2)-(clouds__a4-1)),
+      (((clouds__a5-1)-clouds__a2)-(clouds__a4-1)))),(((-(clouds__a5-1))-clouds__a2)-(clouds__a4-1)),
+      select((clouds__a18-27),select((clouds__a18-25),(((clouds__a5-1)+clouds__a2)+(clouds__a3-1)),
+      (((-(clouds__a5-1))+clouds__a2)+(clouds__a3-1)),(((clouds__a5-1)-clouds__a2)+(clouds__a3-1))),
+      (((-(clouds__a5-1))-clouds__a2)+(clouds__a3-1)),select((clouds__a18-29),
+      (((clouds__a5-1)+clouds__a2)-(clouds__a3-1)),(((-(clouds__a5-1))+clouds__a2)-(clouds__a3-1)),
+      select((clouds__a18-31),(((clouds__a5-1)-clouds__a2)-(clouds__a3-1)),
+      (((-(clouds__a5-1))-clouds__a2)-(clouds__a3-1))))))),
+  select((clouds__a19-15),select((clouds__a19-7),select((clouds__a19-3),select((clouds__a19-1),
+      (((clouds__a2-1)+(clouds__a3-1))+(clouds__a4-1)),(((-(clouds__a2-1))+(clouds__a3-1))+(clouds__a4-1)),
+      (((clouds__a2-1)-(clouds__a3-1))+(clouds__a4-1))),(((-(clouds__a2-1))-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a19-5),(((clouds__a2-1)+(clouds__a3-1))-(clouds__a4-1)),
+      (((-(clouds__a2-1))+(clouds__a3-1))-(clouds__a4-1)),(((clouds__a2-1)-(clouds__a3-1))-(clouds__a4-1)))),
+      (((-(clouds__a2-1))-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a19-11),select((clouds__a19-9),
+      ((clouds__a5+(clouds__a3-1))+(clouds__a4-1)),(((-clouds__a5)+(clouds__a3-1))+(clouds__a4-1)),
+      ((clouds__a5-(clouds__a3-1))+(clouds__a4-1))),(((-clouds__a5)-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a19-13),((clouds__a5+(clouds__a3-1))-(clouds__a4-1)),
+      (((-clouds__a5)+(clouds__a3-1))-(clouds__a4-1)),((clouds__a5-(clouds__a3-1))-(clouds__a4-1))))),
+      (((-clouds__a5)-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a19-23),select((clouds__a19-19),
+      select((clouds__a19-17),((clouds__a5+(clouds__a2-1))+(clouds__a4-1)),
+      (((-clouds__a5)+(clouds__a2-1))+(clouds__a4-1)),((clouds__a5-(clouds__a2-1))+(clouds__a4-1))),
+      (((-clouds__a5)-(clouds__a2-1))+(clouds__a4-1)),select((clouds__a19-21),
+      ((clouds__a5+(clouds__a2-1))-(clouds__a4-1)),(((-clouds__a5)+(clouds__a2-1))-(clouds__a4-1)),
+      ((clouds__a5-(clouds__a2-1))-(clouds__a4-1)))),(((-clouds__a5)-(clouds__a2-1))-(clouds__a4-1)),
+      select((clouds__a19-27),select((clouds__a19-25),((clouds__a5+(clouds__a2-1))+(clouds__a3-1)),
+      (((-clouds__a5)+(clouds__a2-1))+(clouds__a3-1)),((clouds__a5-(clouds__a2-1))+(clouds__a3-1))),
+      (((-clouds__a5)-(clouds__a2-1))+(clouds__a3-1)),select((clouds__a19-29),
+      ((clouds__a5+(clouds__a2-1))-(clouds__a3-1)),(((-clouds__a5)+(clouds__a2-1))-(clouds__a3-1)),
+      select((clouds__a19-31),((clouds__a5-(clouds__a2-1))-(clouds__a3-1)),
+      (((-clouds__a5)-(clouds__a2-1))-(clouds__a3-1))))))),
+  select((clouds__a20-15),select((clouds__a20-7),select((clouds__a20-3),select((clouds__a20-1),
+      (((clouds__a2-1)+(clouds__a3-1))+(clouds__a4-1)),(((-(clouds__a2-1))+(clouds__a3-1))+(clouds__a4-1)),
+      (((clouds__a2-1)-(clouds__a3-1))+(clouds__a4-1))),(((-(clouds__a2-1))-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a20-5),(((clouds__a2-1)+(clouds__a3-1))-(clouds__a4-1)),
+      (((-(clouds__a2-1))+(clouds__a3-1))-(clouds__a4-1)),(((clouds__a2-1)-(clouds__a3-1))-(clouds__a4-1)))),
+      (((-(clouds__a2-1))-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a20-11),select((clouds__a20-9),
+      (((clouds__a5-1)+(clouds__a3-1))+(clouds__a4-1)),(((-(clouds__a5-1))+(clouds__a3-1))+(clouds__a4-1)),
+      (((clouds__a5-1)-(clouds__a3-1))+(clouds__a4-1))),(((-(clouds__a5-1))-(clouds__a3-1))+(clouds__a4-1)),
+      select((clouds__a20-13),(((clouds__a5-1)+(clouds__a3-1))-(clouds__a4-1)),
+      (((-(clouds__a5-1))+(clouds__a3-1))-(clouds__a4-1)),(((clouds__a5-1)-(clouds__a3-1))-(clouds__a4-1))))),
+      (((-(clouds__a5-1))-(clouds__a3-1))-(clouds__a4-1)),select((clouds__a20-23),select((clouds__a20-19),
+      select((clouds__a20-17),(((clouds__a5-1)+(clouds__a2-1))+(clouds__a4-1)),
+      (((-(clouds__a5-1))+(clouds__a2-1))+(clouds__a4-1)),(((clouds__a5-1)-(clouds__a2-1))+(clouds__a4-1))),
+      (((-(clouds__a5-1))-(clouds__a2-1))+(clouds__a4-1)),select((clouds__a20-21),
+      (((clouds__a5-1)+(clouds__a2-1))-(clouds__a4-1)),(((-(clouds__a5-1))+(clouds__a2-1))-(clouds__a4-1)),
+      (((clouds__a5-1)-(clouds__a2-1))-(clouds__a4-1)))),(((-(clouds__a5-1))-(clouds__a2-1))-(clouds__a4-1)),
+      select((clouds__a20-27),select((clouds__a20-25),(((clouds__a5-1)+(clouds__a2-1))+(clouds__a3-1)),
+      (((-(clouds__a5-1))+(clouds__a2-1))+(clouds__a3-1)),(((clouds__a5-1)-(clouds__a2-1))+(clouds__a3-1))),
+      (((-(clouds__a5-1))-(clouds__a2-1))+(clouds__a3-1)),select((clouds__a20-29),
+      (((clouds__a5-1)+(clouds__a2-1))-(clouds__a3-1)),(((-(clouds__a5-1))+(clouds__a2-1))-(clouds__a3-1)),
+      select((clouds__a20-31),(((clouds__a5-1)-(clouds__a2-1))-(clouds__a3-1)),
+      (((-(clouds__a5-1))-(clouds__a2-1))-(clouds__a3-1))))))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14) {
-  ta_c69(mod(mod((((34*(ta_a1+ta_a2))+10)*(ta_a1+ta_a2)),289),32),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  mod(mod((((34*(ta_a7+ta_a2))+10)*(ta_a7+ta_a2)),289),32),
-  mod(mod((((34*(ta_a8+ta_a2))+10)*(ta_a8+ta_a2)),289),32),
-  mod(mod((((34*(ta_a9+ta_a2))+10)*(ta_a9+ta_a2)),289),32),
-  mod(mod((((34*(ta_a10+ta_a2))+10)*(ta_a10+ta_a2)),289),32),
-  mod(mod((((34*(ta_a11+ta_a2))+10)*(ta_a11+ta_a2)),289),32),
-  mod(mod((((34*(ta_a12+ta_a2))+10)*(ta_a12+ta_a2)),289),32),
-  mod(mod((((34*(ta_a13+ta_a2))+10)*(ta_a13+ta_a2)),289),32),
-  mod(mod((((34*(ta_a1+ta_a14))+10)*(ta_a1+ta_a14)),289),32),
-  mod(mod((((34*(ta_a7+ta_a14))+10)*(ta_a7+ta_a14)),289),32),
-  mod(mod((((34*(ta_a8+ta_a14))+10)*(ta_a8+ta_a14)),289),32),
-  mod(mod((((34*(ta_a9+ta_a14))+10)*(ta_a9+ta_a14)),289),32),
-  mod(mod((((34*(ta_a10+ta_a14))+10)*(ta_a10+ta_a14)),289),32),
-  mod(mod((((34*(ta_a11+ta_a14))+10)*(ta_a11+ta_a14)),289),32),
-  mod(mod((((34*(ta_a12+ta_a14))+10)*(ta_a12+ta_a14)),289),32),
-  mod(mod((((34*(ta_a13+ta_a14))+10)*(ta_a13+ta_a14)),289),32))
+#declare clouds__c68 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9, clouds__a10, clouds__a11, clouds__a12, clouds__a13, clouds__a14) {
+  clouds__c69(mod(mod((((34*(clouds__a1+clouds__a2))+10)*(clouds__a1+clouds__a2)),289),32),
+  clouds__a3,
+  clouds__a4,
+  clouds__a5,
+  clouds__a6,
+  mod(mod((((34*(clouds__a7+clouds__a2))+10)*(clouds__a7+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a8+clouds__a2))+10)*(clouds__a8+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a9+clouds__a2))+10)*(clouds__a9+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a10+clouds__a2))+10)*(clouds__a10+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a11+clouds__a2))+10)*(clouds__a11+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a12+clouds__a2))+10)*(clouds__a12+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a13+clouds__a2))+10)*(clouds__a13+clouds__a2)),289),32),
+  mod(mod((((34*(clouds__a1+clouds__a14))+10)*(clouds__a1+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a7+clouds__a14))+10)*(clouds__a7+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a8+clouds__a14))+10)*(clouds__a8+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a9+clouds__a14))+10)*(clouds__a9+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a10+clouds__a14))+10)*(clouds__a10+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a11+clouds__a14))+10)*(clouds__a11+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a12+clouds__a14))+10)*(clouds__a12+clouds__a14)),289),32),
+  mod(mod((((34*(clouds__a13+clouds__a14))+10)*(clouds__a13+clouds__a14)),289),32))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_c68(mod((((34*ta_a1)+10)*ta_a1),289),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  mod((((34*ta_a8)+10)*ta_a8),289),
-  mod((((34*ta_a9)+10)*ta_a9),289),
-  mod((((34*ta_a10)+10)*ta_a10),289),
-  mod((((34*ta_a1)+44)*(ta_a1+1)),289),
-  mod((((34*ta_a8)+44)*(ta_a8+1)),289),
-  mod((((34*ta_a9)+44)*(ta_a9+1)),289),
-  mod((((34*ta_a10)+44)*(ta_a10+1)),289),
-  select(((ta_a3+1)-(ta_a2-0.5)),(ta_a3+1),0))
+#declare clouds__c67 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9, clouds__a10) {
+  clouds__c68(mod((((34*clouds__a1)+10)*clouds__a1),289),
+  clouds__a3,
+  clouds__a4,
+  clouds__a5,
+  clouds__a6,
+  clouds__a7,
+  mod((((34*clouds__a8)+10)*clouds__a8),289),
+  mod((((34*clouds__a9)+10)*clouds__a9),289),
+  mod((((34*clouds__a10)+10)*clouds__a10),289),
+  mod((((34*clouds__a1)+44)*(clouds__a1+1)),289),
+  mod((((34*clouds__a8)+44)*(clouds__a8+1)),289),
+  mod((((34*clouds__a9)+44)*(clouds__a9+1)),289),
+  mod((((34*clouds__a10)+44)*(clouds__a10+1)),289),
+  select(((clouds__a3+1)-(clouds__a2-0.5)),(clouds__a3+1),0))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  ta_a8,
-  (mod((((34*ta_a9)+10)*ta_a9),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a9)+44)*(ta_a9+1)),289)+ta_a2))
+#declare clouds__c66 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9) {
+  clouds__c67((mod((((34*clouds__a1)+10)*clouds__a1),289)+clouds__a2),
+  clouds__a3,
+  clouds__a4,
+  clouds__a5,
+  clouds__a6,
+  clouds__a7,
+  clouds__a8,
+  (mod((((34*clouds__a9)+10)*clouds__a9),289)+clouds__a2),
+  (mod((((34*clouds__a1)+44)*(clouds__a1+1)),289)+clouds__a2),
+  (mod((((34*clouds__a9)+44)*(clouds__a9+1)),289)+clouds__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  ta_a8,
-  ta_a9,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare clouds__c65 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7,
+    clouds__a8, clouds__a9) {
+  clouds__c66((mod((((34*clouds__a1)+10)*clouds__a1),289)+clouds__a2),
+  clouds__a3,
+  clouds__a4,
+  clouds__a5,
+  clouds__a6,
+  clouds__a7,
+  clouds__a8,
+  clouds__a9,
+  (mod((((34*clouds__a1)+44)*(clouds__a1+1)),289)+clouds__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c65(mod((floor(ta_a1)+ta_a5),289),
-  mod((floor(ta_a2)+ta_a5),289),
-  mod((floor(ta_a3)+ta_a5),289),
-  ta_a6,
-  mod((mod((floor(ta_a4)+ta_a7),ta_a6)+ta_a6),ta_a6),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)),
-  (ta_a4-floor(ta_a4)),
-  (ta_a1-floor(ta_a1)))
+#declare clouds__sn0 = function(clouds__a1, clouds__a2, clouds__a3, clouds__a4, clouds__a5, clouds__a6, clouds__a7) {
+  clouds__c65(mod((floor(clouds__a1)+clouds__a5),289),
+  mod((floor(clouds__a2)+clouds__a5),289),
+  mod((floor(clouds__a3)+clouds__a5),289),
+  clouds__a6,
+  mod((mod((floor(clouds__a4)+clouds__a7),clouds__a6)+clouds__a6),clouds__a6),
+  (clouds__a2-floor(clouds__a2)),
+  (clouds__a3-floor(clouds__a3)),
+  (clouds__a4-floor(clouds__a4)),
+  (clouds__a1-floor(clouds__a1)))
 }
+// the texture at time clouds__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro clouds__at(clouds__t, clouds__k)
 // texture value
-#declare ta_c75 = function(ta_a1) {
-  select((ta_a1-0.45),0,select((ta_a1-0.95),((((ta_a1-0.45)/max(0.49999999999999994,0.49999999999999994))*((ta_a1-0.45)/max(0.49999999999999994,0.49999999999999994)))*(3-(2*((ta_a1-0.45)/max(0.49999999999999994,0.49999999999999994))))),1))
+#local clouds__c75 = function(clouds__a1) {
+  select((clouds__a1-0.45),0,select((clouds__a1-0.95),((((clouds__a1-0.45)/max(0.49999999999999994,
+      0.49999999999999994))*((clouds__a1-0.45)/max(0.49999999999999994,
+      0.49999999999999994)))*(3-(2*((clouds__a1-0.45)/max(0.49999999999999994,0.49999999999999994))))),1))
 }
-#declare ta_c74 = function(ta_a1, ta_a2, ta_a3) {
-  ta_c75((0.5+(0.8*((((((ta_sn0(ta_a1,ta_a2,ta_a3,0,0,3,0)+(0.5*ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),0,1,3,1)))+(0.25*ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),0,2,3,2)))+(0.125*ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),0,3,3,0)))+(0.0625*ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),0,4,3,1)))+(0.03125*ta_sn0((ta_a1*32),(ta_a2*32),(ta_a3*32),0,5,3,2)))+(0.015625*ta_sn0((ta_a1*64),(ta_a2*64),(ta_a3*64),0,6,3,0))))))
+#local clouds__c74 = function(clouds__a1, clouds__a2, clouds__a3) {
+  clouds__c75((0.5+(0.8*((((((clouds__sn0(clouds__a1,clouds__a2,clouds__a3,0,0,3,0)+(0.5*clouds__sn0((clouds__a1*2),
+      (clouds__a2*2),(clouds__a3*2),0,1,3,1)))+(0.25*clouds__sn0((clouds__a1*4),(clouds__a2*4),(clouds__a3*4),0,2,3,
+      2)))+(0.125*clouds__sn0((clouds__a1*8),(clouds__a2*8),(clouds__a3*8),0,3,3,
+      0)))+(0.0625*clouds__sn0((clouds__a1*16),(clouds__a2*16),(clouds__a3*16),0,4,3,
+      1)))+(0.03125*clouds__sn0((clouds__a1*32),(clouds__a2*32),(clouds__a3*32),0,5,3,
+      2)))+(0.015625*clouds__sn0((clouds__a1*64),(clouds__a2*64),(clouds__a3*64),0,6,3,0))))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c74(((x*2)+0.3),
+#local clouds__value = function(x, y, z) {
+  clouds__c74(((x*2)+0.3),
   ((y*2)+0.1),
   ((z*2)+0.37))
 }
 // colour channel
-#declare ta_c78 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((0.3*(ta_a1-ta_a2))+0.2),select((ta_a2-2),((0.44999999999999996*(ta_a1-ta_a2))+0.5),((0.050000000000000044*(ta_a1-ta_a2))+0.95)))
+#local clouds__c78 = function(clouds__a1, clouds__a2) {
+  select((clouds__a2-1),((0.3*(clouds__a1-clouds__a2))+0.2),select((clouds__a2-2),
+      ((0.44999999999999996*(clouds__a1-clouds__a2))+0.5),((0.050000000000000044*(clouds__a1-clouds__a2))+0.95)))
 }
-#declare ta_c77 = function(ta_a1) {
-  ta_c78(ta_a1,
-  min(floor(ta_a1),2))
+#local clouds__c77 = function(clouds__a1) {
+  clouds__c78(clouds__a1,
+  min(floor(clouds__a1),2))
 }
-#declare ta_c76 = function(ta_a1) {
-  ta_c77((3*min(max(ta_a1,0),1)))
+#local clouds__c76 = function(clouds__a1) {
+  clouds__c77((3*min(max(clouds__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c76(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c81 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((0.25*(ta_a1-ta_a2))+0.4),select((ta_a2-2),((0.29999999999999993*(ta_a1-ta_a2))+0.65),((0.050000000000000044*(ta_a1-ta_a2))+0.95)))
-}
-#declare ta_c80 = function(ta_a1) {
-  ta_c81(ta_a1,
-  min(floor(ta_a1),2))
-}
-#declare ta_c79 = function(ta_a1) {
-  ta_c80((3*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c79(ta_value(x,y,z))
+#local clouds__r = function(x, y, z) {
+  clouds__c76(clouds__value(x,y,z))
 }
 // colour channel
-#declare ta_c84 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((0.050000000000000044*(ta_a1-ta_a2))+0.85),select((ta_a2-2),((0.06999999999999995*(ta_a1-ta_a2))+0.9),((0.030000000000000027*(ta_a1-ta_a2))+0.97)))
+#local clouds__c81 = function(clouds__a1, clouds__a2) {
+  select((clouds__a2-1),((0.25*(clouds__a1-clouds__a2))+0.4),select((clouds__a2-2),
+      ((0.29999999999999993*(clouds__a1-clouds__a2))+0.65),((0.050000000000000044*(clouds__a1-clouds__a2))+0.95)))
 }
-#declare ta_c83 = function(ta_a1) {
-  ta_c84(ta_a1,
-  min(floor(ta_a1),2))
+#local clouds__c80 = function(clouds__a1) {
+  clouds__c81(clouds__a1,
+  min(floor(clouds__a1),2))
 }
-#declare ta_c82 = function(ta_a1) {
-  ta_c83((3*min(max(ta_a1,0),1)))
+#local clouds__c79 = function(clouds__a1) {
+  clouds__c80((3*min(max(clouds__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c82(ta_value(x,y,z))
+#local clouds__g = function(x, y, z) {
+  clouds__c79(clouds__value(x,y,z))
+}
+// colour channel
+#local clouds__c84 = function(clouds__a1, clouds__a2) {
+  select((clouds__a2-1),((0.050000000000000044*(clouds__a1-clouds__a2))+0.85),select((clouds__a2-2),
+      ((0.06999999999999995*(clouds__a1-clouds__a2))+0.9),((0.030000000000000027*(clouds__a1-clouds__a2))+0.97)))
+}
+#local clouds__c83 = function(clouds__a1) {
+  clouds__c84(clouds__a1,
+  min(floor(clouds__a1),2))
+}
+#local clouds__c82 = function(clouds__a1) {
+  clouds__c83((3*min(max(clouds__a1,0),1)))
+}
+#local clouds__b = function(x, y, z) {
+  clouds__c82(clouds__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (clouds__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, clouds__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, clouds__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, clouds__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, clouds__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, clouds__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, clouds__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, clouds__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, clouds__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, clouds__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, clouds__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, clouds__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (clouds__fn) #undef clouds__fn #end
+  #declare clouds__fn = function(x, y, z) { clouds__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (clouds__fn) #undef clouds__fn #end
+  #declare clouds__fn = function(x, y, z) { clouds__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (clouds__fn) #undef clouds__fn #end
+  #declare clouds__fn = function(x, y, z) { clouds__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (clouds__fn) #undef clouds__fn #end
+  #declare clouds__fn = function(x, y, z) { clouds__b(x, y, z) }
+#break
+#case (8)
+  #declare clouds_value = function(x, y, z) { clouds__value(x, y, z) }
+  #declare clouds_r = function(x, y, z) { clouds__r(x, y, z) }
+  #declare clouds_g = function(x, y, z) { clouds__g(x, y, z) }
+  #declare clouds_b = function(x, y, z) { clouds__b(x, y, z) }
+#break
+#end
+#end
+#macro clouds_pigment(clouds__t) clouds__at(clouds__t, 0) #end
+#macro clouds_normal(clouds__t) clouds__at(clouds__t, 1) #end
+#macro clouds_transmit(clouds__t) clouds__at(clouds__t, 2) #end
+#macro clouds_density(clouds__t) clouds__at(clouds__t, 3) #end
+#macro clouds_function(clouds__t, clouds__c)
+  #if (clouds__c < 0 | clouds__c > 3 | clouds__c != int(clouds__c))
+    #error "clouds_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  clouds__at(clouds__t, 4 + clouds__c)
+  function(x, y, z) { clouds__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+clouds__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -207,7 +627,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { clouds_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

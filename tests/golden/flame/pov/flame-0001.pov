@@ -3,147 +3,319 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0.3333333333333333
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0.3333333333333333 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with flame__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   flame_pigment(T): macro, the colour as a pigment:
+//       pigment { flame_pigment(0.5) }
+//   flame_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { flame_transmit(0.5) }
+//   flame_normal(T): macro, the value as bumps:
+//       normal { flame_normal(0.5) 0.5 }
+//   flame_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { flame_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   flame_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = flame_function(0.5, 0);
+//   flame_value(x, y, z), flame_r(x, y, z),
+//   flame_g(x, y, z), flame_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   flame__inc: declared by the file, which may be included more than once
+// Media: density { flame_pigment(T) } fails (a density is not a pigment); use
+// flame_density(T) or the value under a colour map of one's own:
+//   #declare F = flame_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (flame__inc)
+#declare flame__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare flame__c71 = function(flame__a1, flame__a2, flame__a3) {
+  (0.96*(flame__a1+(flame__a2*(flame__a3-flame__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare flame__c70 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6) {
+  flame__c71((flame__a2+(flame__a3*(flame__a4-flame__a2))),
+  (((flame__a1*flame__a1)*flame__a1)*((flame__a1*((flame__a1*6)-15))+10)),
+  (flame__a5+(flame__a3*(flame__a6-flame__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare flame__c69 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6, flame__a7, flame__a8,
+    flame__a9, flame__a10, flame__a11) {
+  flame__c70(flame__a2,
+  (flame__a3+(flame__a4*(flame__a5-flame__a3))),
+  (((flame__a1*flame__a1)*flame__a1)*((flame__a1*((flame__a1*6)-15))+10)),
+  (flame__a6+(flame__a4*(flame__a7-flame__a6))),
+  (flame__a8+(flame__a4*(flame__a9-flame__a8))),
+  (flame__a10+(flame__a4*(flame__a11-flame__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare flame__c68 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6, flame__a7, flame__a8,
+    flame__a9, flame__a10, flame__a11) {
+  flame__c69(flame__a3,
+  flame__a4,
+  select((flame__a1-7),select((flame__a1-3),select((flame__a1-1),(flame__a2+flame__a3),((-flame__a2)+flame__a3),
+      (flame__a2-flame__a3)),((-flame__a2)-flame__a3),select((flame__a1-5),(flame__a2+flame__a4),
+      ((-flame__a2)+flame__a4),(flame__a2-flame__a4))),((-flame__a2)-flame__a4),select((flame__a1-11),
+      select((flame__a1-9),(flame__a3+flame__a4),((-flame__a3)+flame__a4),(flame__a3-flame__a4)),
+      ((-flame__a3)-flame__a4),select((flame__a1-13),(flame__a2+flame__a3),((-flame__a3)+flame__a4),
+      select((flame__a1-15),((-flame__a2)+flame__a3),((-flame__a3)-flame__a4))))),
+  (((flame__a2*flame__a2)*flame__a2)*((flame__a2*((flame__a2*6)-15))+10)),
+  select((flame__a5-7),select((flame__a5-3),select((flame__a5-1),((flame__a2-1)+flame__a3),((-(flame__a2-1))+flame__a3),
+      ((flame__a2-1)-flame__a3)),((-(flame__a2-1))-flame__a3),select((flame__a5-5),((flame__a2-1)+flame__a4),
+      ((-(flame__a2-1))+flame__a4),((flame__a2-1)-flame__a4))),((-(flame__a2-1))-flame__a4),select((flame__a5-11),
+      select((flame__a5-9),(flame__a3+flame__a4),((-flame__a3)+flame__a4),(flame__a3-flame__a4)),
+      ((-flame__a3)-flame__a4),select((flame__a5-13),((flame__a2-1)+flame__a3),((-flame__a3)+flame__a4),
+      select((flame__a5-15),((-(flame__a2-1))+flame__a3),((-flame__a3)-flame__a4))))),
+  select((flame__a6-7),select((flame__a6-3),select((flame__a6-1),(flame__a2+(flame__a3-1)),((-flame__a2)+(flame__a3-1)),
+      (flame__a2-(flame__a3-1))),((-flame__a2)-(flame__a3-1)),select((flame__a6-5),(flame__a2+flame__a4),
+      ((-flame__a2)+flame__a4),(flame__a2-flame__a4))),((-flame__a2)-flame__a4),select((flame__a6-11),
+      select((flame__a6-9),((flame__a3-1)+flame__a4),((-(flame__a3-1))+flame__a4),((flame__a3-1)-flame__a4)),
+      ((-(flame__a3-1))-flame__a4),select((flame__a6-13),(flame__a2+(flame__a3-1)),((-(flame__a3-1))+flame__a4),
+      select((flame__a6-15),((-flame__a2)+(flame__a3-1)),((-(flame__a3-1))-flame__a4))))),
+  select((flame__a7-7),select((flame__a7-3),select((flame__a7-1),((flame__a2-1)+(flame__a3-1)),
+      ((-(flame__a2-1))+(flame__a3-1)),((flame__a2-1)-(flame__a3-1))),((-(flame__a2-1))-(flame__a3-1)),
+      select((flame__a7-5),((flame__a2-1)+flame__a4),((-(flame__a2-1))+flame__a4),((flame__a2-1)-flame__a4))),
+      ((-(flame__a2-1))-flame__a4),select((flame__a7-11),select((flame__a7-9),((flame__a3-1)+flame__a4),
+      ((-(flame__a3-1))+flame__a4),((flame__a3-1)-flame__a4)),((-(flame__a3-1))-flame__a4),select((flame__a7-13),
+      ((flame__a2-1)+(flame__a3-1)),((-(flame__a3-1))+flame__a4),select((flame__a7-15),((-(flame__a2-1))+(flame__a3-1)),
+      ((-(flame__a3-1))-flame__a4))))),
+  select((flame__a8-7),select((flame__a8-3),select((flame__a8-1),(flame__a2+flame__a3),((-flame__a2)+flame__a3),
+      (flame__a2-flame__a3)),((-flame__a2)-flame__a3),select((flame__a8-5),(flame__a2+(flame__a4-1)),
+      ((-flame__a2)+(flame__a4-1)),(flame__a2-(flame__a4-1)))),((-flame__a2)-(flame__a4-1)),select((flame__a8-11),
+      select((flame__a8-9),(flame__a3+(flame__a4-1)),((-flame__a3)+(flame__a4-1)),(flame__a3-(flame__a4-1))),
+      ((-flame__a3)-(flame__a4-1)),select((flame__a8-13),(flame__a2+flame__a3),((-flame__a3)+(flame__a4-1)),
+      select((flame__a8-15),((-flame__a2)+flame__a3),((-flame__a3)-(flame__a4-1)))))),
+  select((flame__a9-7),select((flame__a9-3),select((flame__a9-1),((flame__a2-1)+flame__a3),((-(flame__a2-1))+flame__a3),
+      ((flame__a2-1)-flame__a3)),((-(flame__a2-1))-flame__a3),select((flame__a9-5),((flame__a2-1)+(flame__a4-1)),
+      ((-(flame__a2-1))+(flame__a4-1)),((flame__a2-1)-(flame__a4-1)))),((-(flame__a2-1))-(flame__a4-1)),
+      select((flame__a9-11),select((flame__a9-9),(flame__a3+(flame__a4-1)),((-flame__a3)+(flame__a4-1)),
+      (flame__a3-(flame__a4-1))),((-flame__a3)-(flame__a4-1)),select((flame__a9-13),((flame__a2-1)+flame__a3),
+      ((-flame__a3)+(flame__a4-1)),select((flame__a9-15),((-(flame__a2-1))+flame__a3),((-flame__a3)-(flame__a4-1)))))),
+  select((flame__a10-7),select((flame__a10-3),select((flame__a10-1),(flame__a2+(flame__a3-1)),
+      ((-flame__a2)+(flame__a3-1)),(flame__a2-(flame__a3-1))),((-flame__a2)-(flame__a3-1)),select((flame__a10-5),
+      (flame__a2+(flame__a4-1)),((-flame__a2)+(flame__a4-1)),(flame__a2-(flame__a4-1)))),((-flame__a2)-(flame__a4-1)),
+      select((flame__a10-11),select((flame__a10-9),((flame__a3-1)+(flame__a4-1)),((-(flame__a3-1))+(flame__a4-1)),
+      ((flame__a3-1)-(flame__a4-1))),((-(flame__a3-1))-(flame__a4-1)),select((flame__a10-13),(flame__a2+(flame__a3-1)),
+      ((-(flame__a3-1))+(flame__a4-1)),select((flame__a10-15),((-flame__a2)+(flame__a3-1)),
+      ((-(flame__a3-1))-(flame__a4-1)))))),
+  select((flame__a11-7),select((flame__a11-3),select((flame__a11-1),((flame__a2-1)+(flame__a3-1)),
+      ((-(flame__a2-1))+(flame__a3-1)),((flame__a2-1)-(flame__a3-1))),((-(flame__a2-1))-(flame__a3-1)),
+      select((flame__a11-5),((flame__a2-1)+(flame__a4-1)),((-(flame__a2-1))+(flame__a4-1)),
+      ((flame__a2-1)-(flame__a4-1)))),((-(flame__a2-1))-(flame__a4-1)),select((flame__a11-11),select((flame__a11-9),
+      ((flame__a3-1)+(flame__a4-1)),((-(flame__a3-1))+(flame__a4-1)),((flame__a3-1)-(flame__a4-1))),
+      ((-(flame__a3-1))-(flame__a4-1)),select((flame__a11-13),((flame__a2-1)+(flame__a3-1)),
+      ((-(flame__a3-1))+(flame__a4-1)),select((flame__a11-15),((-(flame__a2-1))+(flame__a3-1)),
+      ((-(flame__a3-1))-(flame__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare flame__c67 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6, flame__a7) {
+  flame__c68(mod(mod((((34*flame__a1)+10)*flame__a1),289),16),
+  flame__a2,
+  flame__a3,
+  flame__a4,
+  mod(mod((((34*flame__a5)+10)*flame__a5),289),16),
+  mod(mod((((34*flame__a6)+10)*flame__a6),289),16),
+  mod(mod((((34*flame__a7)+10)*flame__a7),289),16),
+  mod(mod((((34*flame__a1)+44)*(flame__a1+1)),289),16),
+  mod(mod((((34*flame__a5)+44)*(flame__a5+1)),289),16),
+  mod(mod((((34*flame__a6)+44)*(flame__a6+1)),289),16),
+  mod(mod((((34*flame__a7)+44)*(flame__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare flame__c66 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6) {
+  flame__c67((mod((((34*flame__a1)+10)*flame__a1),289)+flame__a2),
+  flame__a3,
+  flame__a4,
+  flame__a5,
+  (mod((((34*flame__a6)+10)*flame__a6),289)+flame__a2),
+  (mod((((34*flame__a1)+44)*(flame__a1+1)),289)+flame__a2),
+  (mod((((34*flame__a6)+44)*(flame__a6+1)),289)+flame__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare flame__c65 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6) {
+  flame__c66((mod((((34*flame__a1)+10)*flame__a1),289)+flame__a2),
+  flame__a3,
+  flame__a4,
+  flame__a5,
+  flame__a6,
+  (mod((((34*flame__a1)+44)*(flame__a1+1)),289)+flame__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare flame__sn0 = function(flame__a1, flame__a2, flame__a3, flame__a4) {
+  flame__c65(mod((floor(flame__a1)+flame__a4),289),
+  mod((floor(flame__a2)+flame__a4),289),
+  mod((floor(flame__a3)+flame__a4),289),
+  (flame__a1-floor(flame__a1)),
+  (flame__a2-floor(flame__a2)),
+  (flame__a3-floor(flame__a3)))
 }
+// the texture at time flame__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro flame__at(flame__t, flame__k)
 // texture value
-#declare ta_c73 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  min(max((ta_a1-(0.9*((((abs(ta_sn0(ta_a2,ta_a3,ta_a4,0))+(0.5*abs(ta_sn0((ta_a2*2),(ta_a3*2),(ta_a4*2),1))))+(0.25*abs(ta_sn0((ta_a2*4),(ta_a3*4),(ta_a4*4),2))))+(0.125*abs(ta_sn0((ta_a2*8),(ta_a3*8),(ta_a4*8),3))))+(0.0625*abs(ta_sn0((ta_a2*16),(ta_a3*16),(ta_a4*16),4)))))),0),1)
+#local flame__c73 = function(flame__a1, flame__a2, flame__a3, flame__a4) {
+  min(max((flame__a1-(0.9*((((abs(flame__sn0(flame__a2,flame__a3,flame__a4,0))+(0.5*abs(flame__sn0((flame__a2*2),
+      (flame__a3*2),(flame__a4*2),1))))+(0.25*abs(flame__sn0((flame__a2*4),(flame__a3*4),(flame__a4*4),
+      2))))+(0.125*abs(flame__sn0((flame__a2*8),(flame__a3*8),(flame__a4*8),3))))+(0.0625*abs(flame__sn0((flame__a2*16),
+      (flame__a3*16),(flame__a4*16),4)))))),0),1)
 }
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c73(((1-((ta_a1-(-1))/max(1.9,1.9)))-((ta_a2/max(0.55,0.55))*(ta_a2/max(0.55,0.55)))),
-  (((ta_a2-0.04000000000000001)+ta_a4)*3),
-  ((((ta_a1-0.5)+ta_a4)*3)*0.5),
-  (((ta_a3-2.4492935982947068e-18)+ta_a4)*3))
+#local flame__c72 = function(flame__a1, flame__a2, flame__a3, flame__a4) {
+  flame__c73(((1-((flame__a1-(-1))/max(1.9,1.9)))-((flame__a2/max(0.55,0.55))*(flame__a2/max(0.55,0.55)))),
+  (((flame__a2-0.04000000000000001)+flame__a4)*3),
+  ((((flame__a1-0.5)+flame__a4)*3)*0.5),
+  (((flame__a3-2.4492935982947068e-18)+flame__a4)*3))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c72(y,
+#local flame__value = function(x, y, z) {
+  flame__c72(y,
   x,
   z,
-  (ta_sn0(((x-0.04000000000000001)*4),((y-0.5)*4),((z-2.4492935982947068e-18)*4),0)*0.05))
+  (flame__sn0(((x-0.04000000000000001)*4),((y-0.5)*4),((z-2.4492935982947068e-18)*4),0)*0.05))
 }
 // colour channel
-#declare ta_c76 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),((((((-0.09999999999999992)*(ta_a1-ta_a2))+0.27499999999999997)*(ta_a1-ta_a2))+0.175)*(ta_a1-ta_a2)),(((((((-0.25)*(ta_a1-ta_a2))+0.32499999999999996)*(ta_a1-ta_a2))+0.425)*(ta_a1-ta_a2))+0.35)),select((ta_a2-3),((((((0.09999999999999987*(ta_a1-ta_a2))+(-0.2749999999999999))*(ta_a1-ta_a2))+0.325)*(ta_a1-ta_a2))+0.85),select((ta_a2-4),((((((0.07499999999999996*(ta_a1-ta_a2))+(-0.1499999999999999))*(ta_a1-ta_a2))+0.07500000000000001)*(ta_a1-ta_a2))+1),1)))
+#local flame__c76 = function(flame__a1, flame__a2) {
+  select((flame__a2-2),select((flame__a2-1),
+      ((((((-0.09999999999999992)*(flame__a1-flame__a2))+0.27499999999999997)*(flame__a1-flame__a2))+0.175)*(
+      flame__a1-flame__a2)),
+      (((((((-0.25)*(flame__a1-flame__a2))+0.32499999999999996)*(flame__a1-flame__a2))+0.425)*(
+      flame__a1-flame__a2))+0.35)),select((flame__a2-3),
+      ((((((0.09999999999999987*(flame__a1-flame__a2))+(-0.2749999999999999))*(flame__a1-flame__a2))+0.325)*(
+      flame__a1-flame__a2))+0.85),select((flame__a2-4),
+      ((((((0.07499999999999996*(flame__a1-flame__a2))+(-0.1499999999999999))*(
+      flame__a1-flame__a2))+0.07500000000000001)*(flame__a1-flame__a2))+1),1)))
 }
-#declare ta_c75 = function(ta_a1) {
-  ta_c76(ta_a1,
-  min(floor(ta_a1),4))
+#local flame__c75 = function(flame__a1) {
+  flame__c76(flame__a1,
+  min(floor(flame__a1),4))
 }
-#declare ta_c74 = function(ta_a1) {
-  ta_c75((5*min(max(ta_a1,0),1)))
+#local flame__c74 = function(flame__a1) {
+  flame__c75((5*min(max(flame__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c74(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c79 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),(((((0.06*(ta_a1-ta_a2))+(-0.049999999999999996))*(ta_a1-ta_a2))+0.01)*(ta_a1-ta_a2)),((((((0.035*(ta_a1-ta_a2))+0.034999999999999976)*(ta_a1-ta_a2))+0.09)*(ta_a1-ta_a2))+0.02)),select((ta_a2-3),(((((((-0.11500000000000005)*(ta_a1-ta_a2))+0.22000000000000014)*(ta_a1-ta_a2))+0.265)*(ta_a1-ta_a2))+0.18),select((ta_a2-4),(((((((-0.11499999999999999)*(ta_a1-ta_a2))+0.10499999999999998)*(ta_a1-ta_a2))+0.36)*(ta_a1-ta_a2))+0.55),((((((0.07500000000000018*(ta_a1-ta_a2))+(-0.19999999999999996))*(ta_a1-ta_a2))+0.22499999999999998)*(ta_a1-ta_a2))+0.9))))
-}
-#declare ta_c78 = function(ta_a1) {
-  ta_c79(ta_a1,
-  min(floor(ta_a1),4))
-}
-#declare ta_c77 = function(ta_a1) {
-  ta_c78((5*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c77(ta_value(x,y,z))
+#local flame__r = function(x, y, z) {
+  flame__c74(flame__value(x,y,z))
 }
 // colour channel
-#declare ta_c82 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),((((0.005*(ta_a1-ta_a2))+(-0.005))*(ta_a1-ta_a2))*(ta_a1-ta_a2)),(((((0.025*(ta_a1-ta_a2))+(-0.02))*(ta_a1-ta_a2))+0.005)*(ta_a1-ta_a2))),select((ta_a2-3),((((((0.12000000000000001*(ta_a1-ta_a2))+(-0.09))*(ta_a1-ta_a2))+0.04)*(ta_a1-ta_a2))+0.01),select((ta_a2-4),(((((((-0.11000000000000004)*(ta_a1-ta_a2))+0.25999999999999995)*(ta_a1-ta_a2))+0.22)*(ta_a1-ta_a2))+0.08),(((((((-0.26500000000000007)*(ta_a1-ta_a2))+0.3050000000000001)*(ta_a1-ta_a2))+0.41000000000000003)*(ta_a1-ta_a2))+0.45))))
+#local flame__c79 = function(flame__a1, flame__a2) {
+  select((flame__a2-2),select((flame__a2-1),
+      (((((0.06*(flame__a1-flame__a2))+(-0.049999999999999996))*(flame__a1-flame__a2))+0.01)*(flame__a1-flame__a2)),
+      ((((((0.035*(flame__a1-flame__a2))+0.034999999999999976)*(flame__a1-flame__a2))+0.09)*(
+      flame__a1-flame__a2))+0.02)),select((flame__a2-3),
+      (((((((-0.11500000000000005)*(flame__a1-flame__a2))+0.22000000000000014)*(flame__a1-flame__a2))+0.265)*(
+      flame__a1-flame__a2))+0.18),select((flame__a2-4),
+      (((((((-0.11499999999999999)*(flame__a1-flame__a2))+0.10499999999999998)*(flame__a1-flame__a2))+0.36)*(
+      flame__a1-flame__a2))+0.55),
+      ((((((0.07500000000000018*(flame__a1-flame__a2))+(-0.19999999999999996))*(
+      flame__a1-flame__a2))+0.22499999999999998)*(flame__a1-flame__a2))+0.9))))
 }
-#declare ta_c81 = function(ta_a1) {
-  ta_c82(ta_a1,
-  min(floor(ta_a1),4))
+#local flame__c78 = function(flame__a1) {
+  flame__c79(flame__a1,
+  min(floor(flame__a1),4))
 }
-#declare ta_c80 = function(ta_a1) {
-  ta_c81((5*min(max(ta_a1,0),1)))
+#local flame__c77 = function(flame__a1) {
+  flame__c78((5*min(max(flame__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c80(ta_value(x,y,z))
+#local flame__g = function(x, y, z) {
+  flame__c77(flame__value(x,y,z))
+}
+// colour channel
+#local flame__c82 = function(flame__a1, flame__a2) {
+  select((flame__a2-2),select((flame__a2-1),
+      ((((0.005*(flame__a1-flame__a2))+(-0.005))*(flame__a1-flame__a2))*(flame__a1-flame__a2)),
+      (((((0.025*(flame__a1-flame__a2))+(-0.02))*(flame__a1-flame__a2))+0.005)*(flame__a1-flame__a2))),
+      select((flame__a2-3),
+      ((((((0.12000000000000001*(flame__a1-flame__a2))+(-0.09))*(flame__a1-flame__a2))+0.04)*(
+      flame__a1-flame__a2))+0.01),select((flame__a2-4),
+      (((((((-0.11000000000000004)*(flame__a1-flame__a2))+0.25999999999999995)*(flame__a1-flame__a2))+0.22)*(
+      flame__a1-flame__a2))+0.08),
+      (((((((-0.26500000000000007)*(flame__a1-flame__a2))+0.3050000000000001)*(
+      flame__a1-flame__a2))+0.41000000000000003)*(flame__a1-flame__a2))+0.45))))
+}
+#local flame__c81 = function(flame__a1) {
+  flame__c82(flame__a1,
+  min(floor(flame__a1),4))
+}
+#local flame__c80 = function(flame__a1) {
+  flame__c81((5*min(max(flame__a1,0),1)))
+}
+#local flame__b = function(x, y, z) {
+  flame__c80(flame__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (flame__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, flame__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, flame__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, flame__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, flame__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, flame__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, flame__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, flame__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, flame__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, flame__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, flame__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, flame__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (flame__fn) #undef flame__fn #end
+  #declare flame__fn = function(x, y, z) { flame__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (flame__fn) #undef flame__fn #end
+  #declare flame__fn = function(x, y, z) { flame__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (flame__fn) #undef flame__fn #end
+  #declare flame__fn = function(x, y, z) { flame__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (flame__fn) #undef flame__fn #end
+  #declare flame__fn = function(x, y, z) { flame__b(x, y, z) }
+#break
+#case (8)
+  #declare flame_value = function(x, y, z) { flame__value(x, y, z) }
+  #declare flame_r = function(x, y, z) { flame__r(x, y, z) }
+  #declare flame_g = function(x, y, z) { flame__g(x, y, z) }
+  #declare flame_b = function(x, y, z) { flame__b(x, y, z) }
+#break
+#end
+#end
+#macro flame_pigment(flame__t) flame__at(flame__t, 0) #end
+#macro flame_normal(flame__t) flame__at(flame__t, 1) #end
+#macro flame_transmit(flame__t) flame__at(flame__t, 2) #end
+#macro flame_density(flame__t) flame__at(flame__t, 3) #end
+#macro flame_function(flame__t, flame__c)
+  #if (flame__c < 0 | flame__c > 3 | flame__c != int(flame__c))
+    #error "flame_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  flame__at(flame__t, 4 + flame__c)
+  function(x, y, z) { flame__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+flame__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -155,7 +327,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { flame_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

@@ -1,5 +1,5 @@
 #version 300 es
-/* texanim fragment shader ta (exact mode: the reference noise): generated, do not edit.
+/* texanim fragment shader lava (exact mode: the reference noise): generated, do not edit.
  * Draws the scene's view at 64 x 64 pixels (gl_FragCoord) in linear RGB,
  * as texanim render does; set the uniform ntime (frame i of 4: ntime = i / (N - 1)). */
 precision highp float;
@@ -9,137 +9,137 @@ precision highp int;
 #endif
 
 uniform highp float ntime;
-out highp vec4 ta_frag;
+out highp vec4 lava_frag;
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-highp float ta_perm0(highp float ta_v10)
+highp float lava_perm0(highp float lava_v10)
 {
-    highp float ta_imod11 = ta_v10 - 289.0 * floor((ta_v10 + 0.5) / 289.0);
-    highp float ta_mul12 = (34.0 * ta_imod11 + 10.0) * ta_imod11;
-    return ta_mul12 - 289.0 * floor((ta_mul12 + 0.5) / 289.0);
+    highp float lava_imod11 = lava_v10 - 289.0 * floor((lava_v10 + 0.5) / 289.0);
+    highp float lava_mul12 = (34.0 * lava_imod11 + 10.0) * lava_imod11;
+    return lava_mul12 - 289.0 * floor((lava_mul12 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-highp float ta_fade1(highp float ta_t14)
+highp float lava_fade1(highp float lava_t14)
 {
-    return ta_t14 * ta_t14 * ta_t14 * (ta_t14 * (ta_t14 * 6.0 - 15.0) + 10.0);
+    return lava_t14 * lava_t14 * lava_t14 * (lava_t14 * (lava_t14 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-highp float ta_lerp2(highp float ta_t16, highp float ta_a17, highp float ta_b18)
+highp float lava_lerp2(highp float lava_t16, highp float lava_a17, highp float lava_b18)
 {
-    return ta_a17 + ta_t16 * (ta_b18 - ta_a17);
+    return lava_a17 + lava_t16 * (lava_b18 - lava_a17);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-highp float ta_cell3(highp float ta_v20, highp float ta_sm21)
+highp float lava_cell3(highp float lava_v20, highp float lava_sm21)
 {
-    highp float ta_add22 = floor(ta_v20) + ta_sm21;
-    highp float ta_sub23 = ta_add22 - 289.0 * floor(ta_add22 * 0.0034602076124567475);
-    highp float ta_sellt24 = ta_sub23 < 0.0 ? ta_sub23 + 289.0 : ta_sub23;
-    return ta_sellt24 < 288.5 ? ta_sellt24 : ta_sellt24 - 289.0;
+    highp float lava_add22 = floor(lava_v20) + lava_sm21;
+    highp float lava_sub23 = lava_add22 - 289.0 * floor(lava_add22 * 0.0034602076124567475);
+    highp float lava_sellt24 = lava_sub23 < 0.0 ? lava_sub23 + 289.0 : lava_sub23;
+    return lava_sellt24 < 288.5 ? lava_sellt24 : lava_sellt24 - 289.0;
 }
 
 /* the w cell of v mod the period wp plus sw = seed mod wp */
-highp float ta_cellw4(highp float ta_v26, highp float ta_sw27, highp float ta_wp28)
+highp float lava_cellw4(highp float lava_v26, highp float lava_sw27, highp float lava_wp28)
 {
-    highp float ta_add29 = floor(ta_v26) + ta_sw27;
-    highp float ta_sub30 = ta_add29 - ta_wp28 * floor(ta_add29 * (1.0 / ta_wp28));
-    highp float ta_sellt31 = ta_sub30 < 0.0 ? ta_sub30 + ta_wp28 : ta_sub30;
-    return ta_sellt31 < ta_wp28 - 0.5 ? ta_sellt31 : ta_sellt31 - ta_wp28;
+    highp float lava_add29 = floor(lava_v26) + lava_sw27;
+    highp float lava_sub30 = lava_add29 - lava_wp28 * floor(lava_add29 * (1.0 / lava_wp28));
+    highp float lava_sellt31 = lava_sub30 < 0.0 ? lava_sub30 + lava_wp28 : lava_sub30;
+    return lava_sellt31 < lava_wp28 - 0.5 ? lava_sellt31 : lava_sellt31 - lava_wp28;
 }
 
 /* the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs from bits 0, 1, 2) dotted with (x, y, z, w) */
-highp float ta_gradw5(highp float ta_h33, highp float ta_x34, highp float ta_y35, highp float ta_z36, highp float ta_w37)
+highp float lava_gradw5(highp float lava_h33, highp float lava_x34, highp float lava_y35, highp float lava_z36, highp float lava_w37)
 {
-    highp float ta_imod38 = ta_h33 - 32.0 * floor((ta_h33 + 0.5) / 32.0);
-    highp float ta_floor39 = floor(ta_imod38 * 0.125);
-    highp float ta_sub40 = ta_imod38 - 8.0 * ta_floor39;
-    highp float ta_sellt41 = ta_floor39 < 0.5 ? ta_y35 : ta_x34;
-    highp float ta_floor42 = floor(ta_sub40 * 0.5);
-    highp float ta_sellt43 = ta_floor39 < 1.5 ? ta_z36 : ta_y35;
-    highp float ta_sellt44 = ta_floor39 < 2.5 ? ta_w37 : ta_z36;
-    return (ta_sub40 - 2.0 * floor((ta_sub40 + 0.5) / 2.0) < 0.5 ? ta_sellt41 : -ta_sellt41) + (ta_floor42 - 2.0 * floor((ta_floor42 + 0.5) / 2.0) < 0.5 ? ta_sellt43 : -ta_sellt43) + (floor(ta_sub40 * 0.25) < 0.5 ? ta_sellt44 : -ta_sellt44);
+    highp float lava_imod38 = lava_h33 - 32.0 * floor((lava_h33 + 0.5) / 32.0);
+    highp float lava_floor39 = floor(lava_imod38 * 0.125);
+    highp float lava_sub40 = lava_imod38 - 8.0 * lava_floor39;
+    highp float lava_sellt41 = lava_floor39 < 0.5 ? lava_y35 : lava_x34;
+    highp float lava_floor42 = floor(lava_sub40 * 0.5);
+    highp float lava_sellt43 = lava_floor39 < 1.5 ? lava_z36 : lava_y35;
+    highp float lava_sellt44 = lava_floor39 < 2.5 ? lava_w37 : lava_z36;
+    return (lava_sub40 - 2.0 * floor((lava_sub40 + 0.5) / 2.0) < 0.5 ? lava_sellt41 : -lava_sellt41) + (lava_floor42 - 2.0 * floor((lava_floor42 + 0.5) / 2.0) < 0.5 ? lava_sellt43 : -lava_sellt43) + (floor(lava_sub40 * 0.25) < 0.5 ? lava_sellt44 : -lava_sellt44);
 }
 
 /* signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp */
-highp float ta_snoisew6(highp float ta_x46, highp float ta_y47, highp float ta_z48, highp float ta_w49, highp float ta_sm50, highp float ta_wp51, highp float ta_sw52)
+highp float lava_snoisew6(highp float lava_x46, highp float lava_y47, highp float lava_z48, highp float lava_w49, highp float lava_sm50, highp float lava_wp51, highp float lava_sw52)
 {
-    highp float ta_sub53 = ta_w49 - floor(ta_w49);
-    highp float ta_sub54 = ta_z48 - floor(ta_z48);
-    highp float ta_fade55 = ta_fade1(ta_sub54);
-    highp float ta_sub56 = ta_y47 - floor(ta_y47);
-    highp float ta_fade57 = ta_fade1(ta_sub56);
-    highp float ta_sub58 = ta_x46 - floor(ta_x46);
-    highp float ta_fade59 = ta_fade1(ta_sub58);
-    highp float ta_cell60 = ta_cell3(ta_x46, ta_sm50);
-    highp float ta_cell61 = ta_cell3(ta_y47, ta_sm50);
-    highp float ta_add62 = ta_perm0(ta_cell60) + ta_cell61;
-    highp float ta_cell63 = ta_cell3(ta_z48, ta_sm50);
-    highp float ta_add64 = ta_perm0(ta_add62) + ta_cell63;
-    highp float ta_perm65 = ta_perm0(ta_add64);
-    highp float ta_cellw66 = ta_cellw4(ta_w49, ta_sw52, ta_wp51);
-    highp float ta_add67 = ta_perm0(ta_cell60 + 1.0) + ta_cell61;
-    highp float ta_add68 = ta_perm0(ta_add67) + ta_cell63;
-    highp float ta_perm69 = ta_perm0(ta_add68);
-    highp float ta_sub70 = ta_sub58 - 1.0;
-    highp float ta_add71 = ta_perm0(ta_add62 + 1.0) + ta_cell63;
-    highp float ta_perm72 = ta_perm0(ta_add71);
-    highp float ta_sub73 = ta_sub56 - 1.0;
-    highp float ta_add74 = ta_perm0(ta_add67 + 1.0) + ta_cell63;
-    highp float ta_perm75 = ta_perm0(ta_add74);
-    highp float ta_lerp76 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm65 + ta_cellw66), ta_sub58, ta_sub56, ta_sub54, ta_sub53), ta_gradw5(ta_perm0(ta_perm69 + ta_cellw66), ta_sub70, ta_sub56, ta_sub54, ta_sub53)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm72 + ta_cellw66), ta_sub58, ta_sub73, ta_sub54, ta_sub53), ta_gradw5(ta_perm0(ta_perm75 + ta_cellw66), ta_sub70, ta_sub73, ta_sub54, ta_sub53)));
-    highp float ta_perm77 = ta_perm0(ta_add64 + 1.0);
-    highp float ta_sub78 = ta_sub54 - 1.0;
-    highp float ta_perm79 = ta_perm0(ta_add68 + 1.0);
-    highp float ta_perm80 = ta_perm0(ta_add71 + 1.0);
-    highp float ta_perm81 = ta_perm0(ta_add74 + 1.0);
-    highp float ta_lerp82 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm77 + ta_cellw66), ta_sub58, ta_sub56, ta_sub78, ta_sub53), ta_gradw5(ta_perm0(ta_perm79 + ta_cellw66), ta_sub70, ta_sub56, ta_sub78, ta_sub53)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm80 + ta_cellw66), ta_sub58, ta_sub73, ta_sub78, ta_sub53), ta_gradw5(ta_perm0(ta_perm81 + ta_cellw66), ta_sub70, ta_sub73, ta_sub78, ta_sub53)));
-    highp float ta_add83 = ta_cellw66 + 1.0;
-    highp float ta_sellt84 = ta_add83 < ta_wp51 - 0.5 ? ta_add83 : 0.0;
-    highp float ta_sub85 = ta_sub53 - 1.0;
-    highp float ta_lerp86 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm65 + ta_sellt84), ta_sub58, ta_sub56, ta_sub54, ta_sub85), ta_gradw5(ta_perm0(ta_perm69 + ta_sellt84), ta_sub70, ta_sub56, ta_sub54, ta_sub85)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm72 + ta_sellt84), ta_sub58, ta_sub73, ta_sub54, ta_sub85), ta_gradw5(ta_perm0(ta_perm75 + ta_sellt84), ta_sub70, ta_sub73, ta_sub54, ta_sub85)));
-    highp float ta_lerp87 = ta_lerp2(ta_fade57, ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm77 + ta_sellt84), ta_sub58, ta_sub56, ta_sub78, ta_sub85), ta_gradw5(ta_perm0(ta_perm79 + ta_sellt84), ta_sub70, ta_sub56, ta_sub78, ta_sub85)), ta_lerp2(ta_fade59, ta_gradw5(ta_perm0(ta_perm80 + ta_sellt84), ta_sub58, ta_sub73, ta_sub78, ta_sub85), ta_gradw5(ta_perm0(ta_perm81 + ta_sellt84), ta_sub70, ta_sub73, ta_sub78, ta_sub85)));
-    return 0.64 * ta_lerp2(ta_fade1(ta_sub53), ta_lerp2(ta_fade55, ta_lerp76, ta_lerp82), ta_lerp2(ta_fade55, ta_lerp86, ta_lerp87));
+    highp float lava_sub53 = lava_w49 - floor(lava_w49);
+    highp float lava_sub54 = lava_z48 - floor(lava_z48);
+    highp float lava_fade55 = lava_fade1(lava_sub54);
+    highp float lava_sub56 = lava_y47 - floor(lava_y47);
+    highp float lava_fade57 = lava_fade1(lava_sub56);
+    highp float lava_sub58 = lava_x46 - floor(lava_x46);
+    highp float lava_fade59 = lava_fade1(lava_sub58);
+    highp float lava_cell60 = lava_cell3(lava_x46, lava_sm50);
+    highp float lava_cell61 = lava_cell3(lava_y47, lava_sm50);
+    highp float lava_add62 = lava_perm0(lava_cell60) + lava_cell61;
+    highp float lava_cell63 = lava_cell3(lava_z48, lava_sm50);
+    highp float lava_add64 = lava_perm0(lava_add62) + lava_cell63;
+    highp float lava_perm65 = lava_perm0(lava_add64);
+    highp float lava_cellw66 = lava_cellw4(lava_w49, lava_sw52, lava_wp51);
+    highp float lava_add67 = lava_perm0(lava_cell60 + 1.0) + lava_cell61;
+    highp float lava_add68 = lava_perm0(lava_add67) + lava_cell63;
+    highp float lava_perm69 = lava_perm0(lava_add68);
+    highp float lava_sub70 = lava_sub58 - 1.0;
+    highp float lava_add71 = lava_perm0(lava_add62 + 1.0) + lava_cell63;
+    highp float lava_perm72 = lava_perm0(lava_add71);
+    highp float lava_sub73 = lava_sub56 - 1.0;
+    highp float lava_add74 = lava_perm0(lava_add67 + 1.0) + lava_cell63;
+    highp float lava_perm75 = lava_perm0(lava_add74);
+    highp float lava_lerp76 = lava_lerp2(lava_fade57, lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm65 + lava_cellw66), lava_sub58, lava_sub56, lava_sub54, lava_sub53), lava_gradw5(lava_perm0(lava_perm69 + lava_cellw66), lava_sub70, lava_sub56, lava_sub54, lava_sub53)), lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm72 + lava_cellw66), lava_sub58, lava_sub73, lava_sub54, lava_sub53), lava_gradw5(lava_perm0(lava_perm75 + lava_cellw66), lava_sub70, lava_sub73, lava_sub54, lava_sub53)));
+    highp float lava_perm77 = lava_perm0(lava_add64 + 1.0);
+    highp float lava_sub78 = lava_sub54 - 1.0;
+    highp float lava_perm79 = lava_perm0(lava_add68 + 1.0);
+    highp float lava_perm80 = lava_perm0(lava_add71 + 1.0);
+    highp float lava_perm81 = lava_perm0(lava_add74 + 1.0);
+    highp float lava_lerp82 = lava_lerp2(lava_fade57, lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm77 + lava_cellw66), lava_sub58, lava_sub56, lava_sub78, lava_sub53), lava_gradw5(lava_perm0(lava_perm79 + lava_cellw66), lava_sub70, lava_sub56, lava_sub78, lava_sub53)), lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm80 + lava_cellw66), lava_sub58, lava_sub73, lava_sub78, lava_sub53), lava_gradw5(lava_perm0(lava_perm81 + lava_cellw66), lava_sub70, lava_sub73, lava_sub78, lava_sub53)));
+    highp float lava_add83 = lava_cellw66 + 1.0;
+    highp float lava_sellt84 = lava_add83 < lava_wp51 - 0.5 ? lava_add83 : 0.0;
+    highp float lava_sub85 = lava_sub53 - 1.0;
+    highp float lava_lerp86 = lava_lerp2(lava_fade57, lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm65 + lava_sellt84), lava_sub58, lava_sub56, lava_sub54, lava_sub85), lava_gradw5(lava_perm0(lava_perm69 + lava_sellt84), lava_sub70, lava_sub56, lava_sub54, lava_sub85)), lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm72 + lava_sellt84), lava_sub58, lava_sub73, lava_sub54, lava_sub85), lava_gradw5(lava_perm0(lava_perm75 + lava_sellt84), lava_sub70, lava_sub73, lava_sub54, lava_sub85)));
+    highp float lava_lerp87 = lava_lerp2(lava_fade57, lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm77 + lava_sellt84), lava_sub58, lava_sub56, lava_sub78, lava_sub85), lava_gradw5(lava_perm0(lava_perm79 + lava_sellt84), lava_sub70, lava_sub56, lava_sub78, lava_sub85)), lava_lerp2(lava_fade59, lava_gradw5(lava_perm0(lava_perm80 + lava_sellt84), lava_sub58, lava_sub73, lava_sub78, lava_sub85), lava_gradw5(lava_perm0(lava_perm81 + lava_sellt84), lava_sub70, lava_sub73, lava_sub78, lava_sub85)));
+    return 0.64 * lava_lerp2(lava_fade1(lava_sub53), lava_lerp2(lava_fade55, lava_lerp76, lava_lerp82), lava_lerp2(lava_fade55, lava_lerp86, lava_lerp87));
 }
 
-highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
+highp vec3 lava_color(highp vec3 lava_P, highp float ntime)
 {
-    highp vec3 ta_vadd89 = ta_P + vec3(1.0, 0.2, 0.0) * (0.4 * ntime);
-    highp vec3 ta_vscale90 = ta_vadd89 * 1.2;
-    highp float ta_vx91 = ta_vscale90.x;
-    highp float ta_vy92 = ta_vscale90.y;
-    highp float ta_vz93 = ta_vscale90.z;
-    highp vec3 ta_vec94 = vec3(2.0 * (0.5 + 0.5 * ta_snoisew6(ta_vx91, ta_vy92, ta_vz93, ntime, 0.0, 289.0, 0.0)) - 1.0, 2.0 * (0.5 + 0.5 * ta_snoisew6(ta_vx91, ta_vy92, ta_vz93, ntime, 101.0, 289.0, 101.0)) - 1.0, 2.0 * (0.5 + 0.5 * ta_snoisew6(ta_vx91, ta_vy92, ta_vz93, ntime, 203.0, 289.0, 203.0)) - 1.0);
-    highp vec3 ta_vadd95 = (ta_vadd89 + ta_vec94 * 0.15) * 2.0 + vec3(0.0, 0.0, 0.37);
-    highp float ta_mul96 = 1.5 * ntime;
-    highp vec3 ta_vscale97 = ta_vadd95 * 2.0;
-    highp vec3 ta_vscale98 = ta_vadd95 * 4.0;
-    highp float ta_add99 = abs(ta_snoisew6(ta_vadd95.x, ta_vadd95.y, ta_vadd95.z, ta_mul96, 0.0, 289.0, 0.0)) + 0.5 * abs(ta_snoisew6(ta_vscale97.x, ta_vscale97.y, ta_vscale97.z, ta_mul96 * 2.0, 1.0, 289.0, 1.0)) + 0.25 * abs(ta_snoisew6(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, ta_mul96 * 4.0, 2.0, 289.0, 2.0));
-    highp vec3 ta_vscale100 = ta_vadd95 * 8.0;
-    highp vec3 ta_vscale101 = ta_vadd95 * 16.0;
-    highp float ta_add102 = ta_add99 + 0.125 * abs(ta_snoisew6(ta_vscale100.x, ta_vscale100.y, ta_vscale100.z, ta_mul96 * 8.0, 3.0, 289.0, 3.0)) + 0.0625 * abs(ta_snoisew6(ta_vscale101.x, ta_vscale101.y, ta_vscale101.z, ta_mul96 * 16.0, 4.0, 289.0, 4.0));
-    highp float ta_mul103 = 4.0 * min(max(2.2 * ta_add102, 0.0), 1.0);
-    highp float ta_min104 = min(floor(ta_mul103), 3.0);
-    highp vec3 ta_vsellt105 = ta_min104 < 2.0 ? vec3(1.0, 0.95, 0.5) : (ta_min104 < 3.0 ? vec3(1.0, 0.55, 0.05) : vec3(0.75, 0.12, 0.0));
-    highp vec3 ta_vscale106 = ta_vsellt105 * (-0.5);
-    highp vec3 ta_vsellt107 = ta_min104 < 2.0 ? (ta_min104 < 1.0 ? vec3(1.0, 0.95, 0.5) : vec3(1.0, 0.55, 0.05)) : (ta_min104 < 3.0 ? vec3(0.75, 0.12, 0.0) : vec3(0.25, 0.02, 0.0));
-    highp vec3 ta_vsellt108 = ta_min104 < 2.0 ? (ta_min104 < 1.0 ? vec3(1.0, 0.55, 0.05) : vec3(0.75, 0.12, 0.0)) : (ta_min104 < 3.0 ? vec3(0.25, 0.02, 0.0) : vec3(0.05, 0.02, 0.02));
-    highp vec3 ta_vsellt109 = ta_min104 < 2.0 ? (ta_min104 < 1.0 ? vec3(0.75, 0.12, 0.0) : vec3(0.25, 0.02, 0.0)) : vec3(0.05, 0.02, 0.02);
-    highp float ta_sub110 = ta_mul103 - ta_min104;
-    highp vec3 ta_vscale111 = ((ta_vscale106 + ta_vsellt107 * 1.5 + ta_vsellt108 * (-1.5) + ta_vsellt109 * 0.5) * ta_sub110 + (ta_vsellt105 + ta_vsellt107 * (-2.5) + ta_vsellt108 * 2.0 + ta_vsellt109 * (-0.5))) * ta_sub110;
-    highp vec3 ta_rgb8 = (ta_vscale111 + (ta_vscale106 + ta_vsellt108 * 0.5)) * ta_sub110 + ta_vsellt107;
-    return ta_rgb8;
+    highp vec3 lava_vadd89 = lava_P + vec3(1.0, 0.2, 0.0) * (0.4 * ntime);
+    highp vec3 lava_vscale90 = lava_vadd89 * 1.2;
+    highp float lava_vx91 = lava_vscale90.x;
+    highp float lava_vy92 = lava_vscale90.y;
+    highp float lava_vz93 = lava_vscale90.z;
+    highp vec3 lava_vec94 = vec3(2.0 * (0.5 + 0.5 * lava_snoisew6(lava_vx91, lava_vy92, lava_vz93, ntime, 0.0, 289.0, 0.0)) - 1.0, 2.0 * (0.5 + 0.5 * lava_snoisew6(lava_vx91, lava_vy92, lava_vz93, ntime, 101.0, 289.0, 101.0)) - 1.0, 2.0 * (0.5 + 0.5 * lava_snoisew6(lava_vx91, lava_vy92, lava_vz93, ntime, 203.0, 289.0, 203.0)) - 1.0);
+    highp vec3 lava_vadd95 = (lava_vadd89 + lava_vec94 * 0.15) * 2.0 + vec3(0.0, 0.0, 0.37);
+    highp float lava_mul96 = 1.5 * ntime;
+    highp vec3 lava_vscale97 = lava_vadd95 * 2.0;
+    highp vec3 lava_vscale98 = lava_vadd95 * 4.0;
+    highp float lava_add99 = abs(lava_snoisew6(lava_vadd95.x, lava_vadd95.y, lava_vadd95.z, lava_mul96, 0.0, 289.0, 0.0)) + 0.5 * abs(lava_snoisew6(lava_vscale97.x, lava_vscale97.y, lava_vscale97.z, lava_mul96 * 2.0, 1.0, 289.0, 1.0)) + 0.25 * abs(lava_snoisew6(lava_vscale98.x, lava_vscale98.y, lava_vscale98.z, lava_mul96 * 4.0, 2.0, 289.0, 2.0));
+    highp vec3 lava_vscale100 = lava_vadd95 * 8.0;
+    highp vec3 lava_vscale101 = lava_vadd95 * 16.0;
+    highp float lava_add102 = lava_add99 + 0.125 * abs(lava_snoisew6(lava_vscale100.x, lava_vscale100.y, lava_vscale100.z, lava_mul96 * 8.0, 3.0, 289.0, 3.0)) + 0.0625 * abs(lava_snoisew6(lava_vscale101.x, lava_vscale101.y, lava_vscale101.z, lava_mul96 * 16.0, 4.0, 289.0, 4.0));
+    highp float lava_mul103 = 4.0 * min(max(2.2 * lava_add102, 0.0), 1.0);
+    highp float lava_min104 = min(floor(lava_mul103), 3.0);
+    highp vec3 lava_vsellt105 = lava_min104 < 2.0 ? vec3(1.0, 0.95, 0.5) : (lava_min104 < 3.0 ? vec3(1.0, 0.55, 0.05) : vec3(0.75, 0.12, 0.0));
+    highp vec3 lava_vscale106 = lava_vsellt105 * (-0.5);
+    highp vec3 lava_vsellt107 = lava_min104 < 2.0 ? (lava_min104 < 1.0 ? vec3(1.0, 0.95, 0.5) : vec3(1.0, 0.55, 0.05)) : (lava_min104 < 3.0 ? vec3(0.75, 0.12, 0.0) : vec3(0.25, 0.02, 0.0));
+    highp vec3 lava_vsellt108 = lava_min104 < 2.0 ? (lava_min104 < 1.0 ? vec3(1.0, 0.55, 0.05) : vec3(0.75, 0.12, 0.0)) : (lava_min104 < 3.0 ? vec3(0.25, 0.02, 0.0) : vec3(0.05, 0.02, 0.02));
+    highp vec3 lava_vsellt109 = lava_min104 < 2.0 ? (lava_min104 < 1.0 ? vec3(0.75, 0.12, 0.0) : vec3(0.25, 0.02, 0.0)) : vec3(0.05, 0.02, 0.02);
+    highp float lava_sub110 = lava_mul103 - lava_min104;
+    highp vec3 lava_vscale111 = ((lava_vscale106 + lava_vsellt107 * 1.5 + lava_vsellt108 * (-1.5) + lava_vsellt109 * 0.5) * lava_sub110 + (lava_vsellt105 + lava_vsellt107 * (-2.5) + lava_vsellt108 * 2.0 + lava_vsellt109 * (-0.5))) * lava_sub110;
+    highp vec3 lava_rgb8 = (lava_vscale111 + (lava_vscale106 + lava_vsellt108 * 0.5)) * lava_sub110 + lava_vsellt107;
+    return lava_rgb8;
 }
 
 void main()
 {
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * the texture point is the pixel centre on the view window. */
-    highp vec3 ta_w115 = vec3((-1.0) + gl_FragCoord.x * 0.03125, (-1.0) + gl_FragCoord.y * 0.03125, 0.0);
-    highp vec3 ta_P113 = vec3(ta_w115.x, ta_w115.y, 0.0);
-    highp vec3 ta_c114 = ta_color(ta_P113, ntime);
-    highp vec3 ta_out9;
-    ta_out9 = ta_c114;
-    ta_frag = vec4(ta_out9, 1.0);
+    highp vec3 lava_w115 = vec3((-1.0) + gl_FragCoord.x * 0.03125, (-1.0) + gl_FragCoord.y * 0.03125, 0.0);
+    highp vec3 lava_P113 = vec3(lava_w115.x, lava_w115.y, 0.0);
+    highp vec3 lava_c114 = lava_color(lava_P113, ntime);
+    highp vec3 lava_out9;
+    lava_out9 = lava_c114;
+    lava_frag = vec4(lava_out9, 1.0);
 }

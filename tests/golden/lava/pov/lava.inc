@@ -1,204 +1,582 @@
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-#ifndef (ntime) #declare ntime = 0; #end
-// signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp
-#declare ta_c73 = function(ta_a1, ta_a2, ta_a3) {
-  (0.64*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with lava__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   lava_pigment(T): macro, the colour as a pigment:
+//       pigment { lava_pigment(0.5) }
+//   lava_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { lava_transmit(0.5) }
+//   lava_normal(T): macro, the value as bumps:
+//       normal { lava_normal(0.5) 0.5 }
+//   lava_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { lava_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   lava_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = lava_function(0.5, 0);
+//   lava_value(x, y, z), lava_r(x, y, z),
+//   lava_g(x, y, z), lava_b(x, y, z): those functions at the time when the
+//       file is included: ntime if declared by then, else 0 (the
+//       only names for which that order matters)
+//   lava__inc: declared by the file, which may be included more than once
+// Media: density { lava_pigment(T) } fails (a density is not a pigment); use
+// lava_density(T) or the value under a colour map of one's own:
+//   #declare F = lava_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (lava__inc)
+#declare lava__inc = 1;
+// signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the
+// seed mod wp
+#declare lava__c73 = function(lava__a1, lava__a2, lava__a3) {
+  (0.64*(lava__a1+(lava__a2*(lava__a3-lava__a1))))
 }
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c73((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare lava__c72 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6) {
+  lava__c73((lava__a2+(lava__a3*(lava__a4-lava__a2))),
+  (((lava__a1*lava__a1)*lava__a1)*((lava__a1*((lava__a1*6)-15))+10)),
+  (lava__a5+(lava__a3*(lava__a6-lava__a5))))
 }
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c72(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare lava__c71 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8, lava__a9,
+    lava__a10, lava__a11) {
+  lava__c72(lava__a2,
+  (lava__a3+(lava__a4*(lava__a5-lava__a3))),
+  (((lava__a1*lava__a1)*lava__a1)*((lava__a1*((lava__a1*6)-15))+10)),
+  (lava__a6+(lava__a4*(lava__a7-lava__a6))),
+  (lava__a8+(lava__a4*(lava__a9-lava__a8))),
+  (lava__a10+(lava__a4*(lava__a11-lava__a10))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14, ta_a15, ta_a16, ta_a17, ta_a18, ta_a19, ta_a20) {
-  ta_c71(ta_a2,
-  ta_a3,
-  (ta_a4+(ta_a5*(ta_a6-ta_a4))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a7+(ta_a5*(ta_a8-ta_a7))),
-  (ta_a9+(ta_a5*(ta_a10-ta_a9))),
-  (ta_a11+(ta_a5*(ta_a12-ta_a11))),
-  (ta_a13+(ta_a5*(ta_a14-ta_a13))),
-  (ta_a15+(ta_a5*(ta_a16-ta_a15))),
-  (ta_a17+(ta_a5*(ta_a18-ta_a17))),
-  (ta_a19+(ta_a5*(ta_a20-ta_a19))))
+#declare lava__c70 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8, lava__a9,
+    lava__a10, lava__a11, lava__a12, lava__a13, lava__a14, lava__a15, lava__a16, lava__a17, lava__a18, lava__a19,
+    lava__a20) {
+  lava__c71(lava__a2,
+  lava__a3,
+  (lava__a4+(lava__a5*(lava__a6-lava__a4))),
+  (((lava__a1*lava__a1)*lava__a1)*((lava__a1*((lava__a1*6)-15))+10)),
+  (lava__a7+(lava__a5*(lava__a8-lava__a7))),
+  (lava__a9+(lava__a5*(lava__a10-lava__a9))),
+  (lava__a11+(lava__a5*(lava__a12-lava__a11))),
+  (lava__a13+(lava__a5*(lava__a14-lava__a13))),
+  (lava__a15+(lava__a5*(lava__a16-lava__a15))),
+  (lava__a17+(lava__a5*(lava__a18-lava__a17))),
+  (lava__a19+(lava__a5*(lava__a20-lava__a19))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14, ta_a15, ta_a16, ta_a17, ta_a18, ta_a19, ta_a20) {
-  ta_c70(ta_a2,
-  ta_a3,
-  ta_a4,
-  select((ta_a1-15),select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),((ta_a2+ta_a3)+ta_a4),(((-ta_a2)+ta_a3)+ta_a4),((ta_a2-ta_a3)+ta_a4)),(((-ta_a2)-ta_a3)+ta_a4),select((ta_a1-5),((ta_a2+ta_a3)-ta_a4),(((-ta_a2)+ta_a3)-ta_a4),((ta_a2-ta_a3)-ta_a4))),(((-ta_a2)-ta_a3)-ta_a4),select((ta_a1-11),select((ta_a1-9),((ta_a5+ta_a3)+ta_a4),(((-ta_a5)+ta_a3)+ta_a4),((ta_a5-ta_a3)+ta_a4)),(((-ta_a5)-ta_a3)+ta_a4),select((ta_a1-13),((ta_a5+ta_a3)-ta_a4),(((-ta_a5)+ta_a3)-ta_a4),((ta_a5-ta_a3)-ta_a4)))),(((-ta_a5)-ta_a3)-ta_a4),select((ta_a1-23),select((ta_a1-19),select((ta_a1-17),((ta_a5+ta_a2)+ta_a4),(((-ta_a5)+ta_a2)+ta_a4),((ta_a5-ta_a2)+ta_a4)),(((-ta_a5)-ta_a2)+ta_a4),select((ta_a1-21),((ta_a5+ta_a2)-ta_a4),(((-ta_a5)+ta_a2)-ta_a4),((ta_a5-ta_a2)-ta_a4))),(((-ta_a5)-ta_a2)-ta_a4),select((ta_a1-27),select((ta_a1-25),((ta_a5+ta_a2)+ta_a3),(((-ta_a5)+ta_a2)+ta_a3),((ta_a5-ta_a2)+ta_a3)),(((-ta_a5)-ta_a2)+ta_a3),select((ta_a1-29),((ta_a5+ta_a2)-ta_a3),(((-ta_a5)+ta_a2)-ta_a3),select((ta_a1-31),((ta_a5-ta_a2)-ta_a3),(((-ta_a5)-ta_a2)-ta_a3)))))),
-  (((ta_a5*ta_a5)*ta_a5)*((ta_a5*((ta_a5*6)-15))+10)),
-  select((ta_a6-15),select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a2+ta_a3)+ta_a4),(((-ta_a2)+ta_a3)+ta_a4),((ta_a2-ta_a3)+ta_a4)),(((-ta_a2)-ta_a3)+ta_a4),select((ta_a6-5),((ta_a2+ta_a3)-ta_a4),(((-ta_a2)+ta_a3)-ta_a4),((ta_a2-ta_a3)-ta_a4))),(((-ta_a2)-ta_a3)-ta_a4),select((ta_a6-11),select((ta_a6-9),(((ta_a5-1)+ta_a3)+ta_a4),(((-(ta_a5-1))+ta_a3)+ta_a4),(((ta_a5-1)-ta_a3)+ta_a4)),(((-(ta_a5-1))-ta_a3)+ta_a4),select((ta_a6-13),(((ta_a5-1)+ta_a3)-ta_a4),(((-(ta_a5-1))+ta_a3)-ta_a4),(((ta_a5-1)-ta_a3)-ta_a4)))),(((-(ta_a5-1))-ta_a3)-ta_a4),select((ta_a6-23),select((ta_a6-19),select((ta_a6-17),(((ta_a5-1)+ta_a2)+ta_a4),(((-(ta_a5-1))+ta_a2)+ta_a4),(((ta_a5-1)-ta_a2)+ta_a4)),(((-(ta_a5-1))-ta_a2)+ta_a4),select((ta_a6-21),(((ta_a5-1)+ta_a2)-ta_a4),(((-(ta_a5-1))+ta_a2)-ta_a4),(((ta_a5-1)-ta_a2)-ta_a4))),(((-(ta_a5-1))-ta_a2)-ta_a4),select((ta_a6-27),select((ta_a6-25),(((ta_a5-1)+ta_a2)+ta_a3),(((-(ta_a5-1))+ta_a2)+ta_a3),(((ta_a5-1)-ta_a2)+ta_a3)),(((-(ta_a5-1))-ta_a2)+ta_a3),select((ta_a6-29),(((ta_a5-1)+ta_a2)-ta_a3),(((-(ta_a5-1))+ta_a2)-ta_a3),select((ta_a6-31),(((ta_a5-1)-ta_a2)-ta_a3),(((-(ta_a5-1))-ta_a2)-ta_a3)))))),
-  select((ta_a7-15),select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(((ta_a2-1)+ta_a3)+ta_a4),(((-(ta_a2-1))+ta_a3)+ta_a4),(((ta_a2-1)-ta_a3)+ta_a4)),(((-(ta_a2-1))-ta_a3)+ta_a4),select((ta_a7-5),(((ta_a2-1)+ta_a3)-ta_a4),(((-(ta_a2-1))+ta_a3)-ta_a4),(((ta_a2-1)-ta_a3)-ta_a4))),(((-(ta_a2-1))-ta_a3)-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a5+ta_a3)+ta_a4),(((-ta_a5)+ta_a3)+ta_a4),((ta_a5-ta_a3)+ta_a4)),(((-ta_a5)-ta_a3)+ta_a4),select((ta_a7-13),((ta_a5+ta_a3)-ta_a4),(((-ta_a5)+ta_a3)-ta_a4),((ta_a5-ta_a3)-ta_a4)))),(((-ta_a5)-ta_a3)-ta_a4),select((ta_a7-23),select((ta_a7-19),select((ta_a7-17),((ta_a5+(ta_a2-1))+ta_a4),(((-ta_a5)+(ta_a2-1))+ta_a4),((ta_a5-(ta_a2-1))+ta_a4)),(((-ta_a5)-(ta_a2-1))+ta_a4),select((ta_a7-21),((ta_a5+(ta_a2-1))-ta_a4),(((-ta_a5)+(ta_a2-1))-ta_a4),((ta_a5-(ta_a2-1))-ta_a4))),(((-ta_a5)-(ta_a2-1))-ta_a4),select((ta_a7-27),select((ta_a7-25),((ta_a5+(ta_a2-1))+ta_a3),(((-ta_a5)+(ta_a2-1))+ta_a3),((ta_a5-(ta_a2-1))+ta_a3)),(((-ta_a5)-(ta_a2-1))+ta_a3),select((ta_a7-29),((ta_a5+(ta_a2-1))-ta_a3),(((-ta_a5)+(ta_a2-1))-ta_a3),select((ta_a7-31),((ta_a5-(ta_a2-1))-ta_a3),(((-ta_a5)-(ta_a2-1))-ta_a3)))))),
-  select((ta_a8-15),select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(((ta_a2-1)+ta_a3)+ta_a4),(((-(ta_a2-1))+ta_a3)+ta_a4),(((ta_a2-1)-ta_a3)+ta_a4)),(((-(ta_a2-1))-ta_a3)+ta_a4),select((ta_a8-5),(((ta_a2-1)+ta_a3)-ta_a4),(((-(ta_a2-1))+ta_a3)-ta_a4),(((ta_a2-1)-ta_a3)-ta_a4))),(((-(ta_a2-1))-ta_a3)-ta_a4),select((ta_a8-11),select((ta_a8-9),(((ta_a5-1)+ta_a3)+ta_a4),(((-(ta_a5-1))+ta_a3)+ta_a4),(((ta_a5-1)-ta_a3)+ta_a4)),(((-(ta_a5-1))-ta_a3)+ta_a4),select((ta_a8-13),(((ta_a5-1)+ta_a3)-ta_a4),(((-(ta_a5-1))+ta_a3)-ta_a4),(((ta_a5-1)-ta_a3)-ta_a4)))),(((-(ta_a5-1))-ta_a3)-ta_a4),select((ta_a8-23),select((ta_a8-19),select((ta_a8-17),(((ta_a5-1)+(ta_a2-1))+ta_a4),(((-(ta_a5-1))+(ta_a2-1))+ta_a4),(((ta_a5-1)-(ta_a2-1))+ta_a4)),(((-(ta_a5-1))-(ta_a2-1))+ta_a4),select((ta_a8-21),(((ta_a5-1)+(ta_a2-1))-ta_a4),(((-(ta_a5-1))+(ta_a2-1))-ta_a4),(((ta_a5-1)-(ta_a2-1))-ta_a4))),(((-(ta_a5-1))-(ta_a2-1))-ta_a4),select((ta_a8-27),select((ta_a8-25),(((ta_a5-1)+(ta_a2-1))+ta_a3),(((-(ta_a5-1))+(ta_a2-1))+ta_a3),(((ta_a5-1)-(ta_a2-1))+ta_a3)),(((-(ta_a5-1))-(ta_a2-1))+ta_a3),select((ta_a8-29),(((ta_a5-1)+(ta_a2-1))-ta_a3),(((-(ta_a5-1))+(ta_a2-1))-ta_a3),select((ta_a8-31),(((ta_a5-1)-(ta_a2-1))-ta_a3),(((-(ta_a5-1))-(ta_a2-1))-ta_a3)))))),
-  select((ta_a9-15),select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2+(ta_a3-1))+ta_a4),(((-ta_a2)+(ta_a3-1))+ta_a4),((ta_a2-(ta_a3-1))+ta_a4)),(((-ta_a2)-(ta_a3-1))+ta_a4),select((ta_a9-5),((ta_a2+(ta_a3-1))-ta_a4),(((-ta_a2)+(ta_a3-1))-ta_a4),((ta_a2-(ta_a3-1))-ta_a4))),(((-ta_a2)-(ta_a3-1))-ta_a4),select((ta_a9-11),select((ta_a9-9),((ta_a5+(ta_a3-1))+ta_a4),(((-ta_a5)+(ta_a3-1))+ta_a4),((ta_a5-(ta_a3-1))+ta_a4)),(((-ta_a5)-(ta_a3-1))+ta_a4),select((ta_a9-13),((ta_a5+(ta_a3-1))-ta_a4),(((-ta_a5)+(ta_a3-1))-ta_a4),((ta_a5-(ta_a3-1))-ta_a4)))),(((-ta_a5)-(ta_a3-1))-ta_a4),select((ta_a9-23),select((ta_a9-19),select((ta_a9-17),((ta_a5+ta_a2)+ta_a4),(((-ta_a5)+ta_a2)+ta_a4),((ta_a5-ta_a2)+ta_a4)),(((-ta_a5)-ta_a2)+ta_a4),select((ta_a9-21),((ta_a5+ta_a2)-ta_a4),(((-ta_a5)+ta_a2)-ta_a4),((ta_a5-ta_a2)-ta_a4))),(((-ta_a5)-ta_a2)-ta_a4),select((ta_a9-27),select((ta_a9-25),((ta_a5+ta_a2)+(ta_a3-1)),(((-ta_a5)+ta_a2)+(ta_a3-1)),((ta_a5-ta_a2)+(ta_a3-1))),(((-ta_a5)-ta_a2)+(ta_a3-1)),select((ta_a9-29),((ta_a5+ta_a2)-(ta_a3-1)),(((-ta_a5)+ta_a2)-(ta_a3-1)),select((ta_a9-31),((ta_a5-ta_a2)-(ta_a3-1)),(((-ta_a5)-ta_a2)-(ta_a3-1))))))),
-  select((ta_a10-15),select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a2+(ta_a3-1))+ta_a4),(((-ta_a2)+(ta_a3-1))+ta_a4),((ta_a2-(ta_a3-1))+ta_a4)),(((-ta_a2)-(ta_a3-1))+ta_a4),select((ta_a10-5),((ta_a2+(ta_a3-1))-ta_a4),(((-ta_a2)+(ta_a3-1))-ta_a4),((ta_a2-(ta_a3-1))-ta_a4))),(((-ta_a2)-(ta_a3-1))-ta_a4),select((ta_a10-11),select((ta_a10-9),(((ta_a5-1)+(ta_a3-1))+ta_a4),(((-(ta_a5-1))+(ta_a3-1))+ta_a4),(((ta_a5-1)-(ta_a3-1))+ta_a4)),(((-(ta_a5-1))-(ta_a3-1))+ta_a4),select((ta_a10-13),(((ta_a5-1)+(ta_a3-1))-ta_a4),(((-(ta_a5-1))+(ta_a3-1))-ta_a4),(((ta_a5-1)-(ta_a3-1))-ta_a4)))),(((-(ta_a5-1))-(ta_a3-1))-ta_a4),select((ta_a10-23),select((ta_a10-19),select((ta_a10-17),(((ta_a5-1)+ta_a2)+ta_a4),(((-(ta_a5-1))+ta_a2)+ta_a4),(((ta_a5-1)-ta_a2)+ta_a4)),(((-(ta_a5-1))-ta_a2)+ta_a4),select((ta_a10-21),(((ta_a5-1)+ta_a2)-ta_a4),(((-(ta_a5-1))+ta_a2)-ta_a4),(((ta_a5-1)-ta_a2)-ta_a4))),(((-(ta_a5-1))-ta_a2)-ta_a4),select((ta_a10-27),select((ta_a10-25),(((ta_a5-1)+ta_a2)+(ta_a3-1)),(((-(ta_a5-1))+ta_a2)+(ta_a3-1)),(((ta_a5-1)-ta_a2)+(ta_a3-1))),(((-(ta_a5-1))-ta_a2)+(ta_a3-1)),select((ta_a10-29),(((ta_a5-1)+ta_a2)-(ta_a3-1)),(((-(ta_a5-1))+ta_a2)-(ta_a3-1)),select((ta_a10-31),(((ta_a5-1)-ta_a2)-(ta_a3-1)),(((-(ta_a5-1))-ta_a2)-(ta_a3-1))))))),
-  select((ta_a11-15),select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),(((ta_a2-1)+(ta_a3-1))+ta_a4),(((-(ta_a2-1))+(ta_a3-1))+ta_a4),(((ta_a2-1)-(ta_a3-1))+ta_a4)),(((-(ta_a2-1))-(ta_a3-1))+ta_a4),select((ta_a11-5),(((ta_a2-1)+(ta_a3-1))-ta_a4),(((-(ta_a2-1))+(ta_a3-1))-ta_a4),(((ta_a2-1)-(ta_a3-1))-ta_a4))),(((-(ta_a2-1))-(ta_a3-1))-ta_a4),select((ta_a11-11),select((ta_a11-9),((ta_a5+(ta_a3-1))+ta_a4),(((-ta_a5)+(ta_a3-1))+ta_a4),((ta_a5-(ta_a3-1))+ta_a4)),(((-ta_a5)-(ta_a3-1))+ta_a4),select((ta_a11-13),((ta_a5+(ta_a3-1))-ta_a4),(((-ta_a5)+(ta_a3-1))-ta_a4),((ta_a5-(ta_a3-1))-ta_a4)))),(((-ta_a5)-(ta_a3-1))-ta_a4),select((ta_a11-23),select((ta_a11-19),select((ta_a11-17),((ta_a5+(ta_a2-1))+ta_a4),(((-ta_a5)+(ta_a2-1))+ta_a4),((ta_a5-(ta_a2-1))+ta_a4)),(((-ta_a5)-(ta_a2-1))+ta_a4),select((ta_a11-21),((ta_a5+(ta_a2-1))-ta_a4),(((-ta_a5)+(ta_a2-1))-ta_a4),((ta_a5-(ta_a2-1))-ta_a4))),(((-ta_a5)-(ta_a2-1))-ta_a4),select((ta_a11-27),select((ta_a11-25),((ta_a5+(ta_a2-1))+(ta_a3-1)),(((-ta_a5)+(ta_a2-1))+(ta_a3-1)),((ta_a5-(ta_a2-1))+(ta_a3-1))),(((-ta_a5)-(ta_a2-1))+(ta_a3-1)),select((ta_a11-29),((ta_a5+(ta_a2-1))-(ta_a3-1)),(((-ta_a5)+(ta_a2-1))-(ta_a3-1)),select((ta_a11-31),((ta_a5-(ta_a2-1))-(ta_a3-1)),(((-ta_a5)-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a12-15),select((ta_a12-7),select((ta_a12-3),select((ta_a12-1),(((ta_a2-1)+(ta_a3-1))+ta_a4),(((-(ta_a2-1))+(ta_a3-1))+ta_a4),(((ta_a2-1)-(ta_a3-1))+ta_a4)),(((-(ta_a2-1))-(ta_a3-1))+ta_a4),select((ta_a12-5),(((ta_a2-1)+(ta_a3-1))-ta_a4),(((-(ta_a2-1))+(ta_a3-1))-ta_a4),(((ta_a2-1)-(ta_a3-1))-ta_a4))),(((-(ta_a2-1))-(ta_a3-1))-ta_a4),select((ta_a12-11),select((ta_a12-9),(((ta_a5-1)+(ta_a3-1))+ta_a4),(((-(ta_a5-1))+(ta_a3-1))+ta_a4),(((ta_a5-1)-(ta_a3-1))+ta_a4)),(((-(ta_a5-1))-(ta_a3-1))+ta_a4),select((ta_a12-13),(((ta_a5-1)+(ta_a3-1))-ta_a4),(((-(ta_a5-1))+(ta_a3-1))-ta_a4),(((ta_a5-1)-(ta_a3-1))-ta_a4)))),(((-(ta_a5-1))-(ta_a3-1))-ta_a4),select((ta_a12-23),select((ta_a12-19),select((ta_a12-17),(((ta_a5-1)+(ta_a2-1))+ta_a4),(((-(ta_a5-1))+(ta_a2-1))+ta_a4),(((ta_a5-1)-(ta_a2-1))+ta_a4)),(((-(ta_a5-1))-(ta_a2-1))+ta_a4),select((ta_a12-21),(((ta_a5-1)+(ta_a2-1))-ta_a4),(((-(ta_a5-1))+(ta_a2-1))-ta_a4),(((ta_a5-1)-(ta_a2-1))-ta_a4))),(((-(ta_a5-1))-(ta_a2-1))-ta_a4),select((ta_a12-27),select((ta_a12-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a12-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a12-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a13-15),select((ta_a13-7),select((ta_a13-3),select((ta_a13-1),((ta_a2+ta_a3)+(ta_a4-1)),(((-ta_a2)+ta_a3)+(ta_a4-1)),((ta_a2-ta_a3)+(ta_a4-1))),(((-ta_a2)-ta_a3)+(ta_a4-1)),select((ta_a13-5),((ta_a2+ta_a3)-(ta_a4-1)),(((-ta_a2)+ta_a3)-(ta_a4-1)),((ta_a2-ta_a3)-(ta_a4-1)))),(((-ta_a2)-ta_a3)-(ta_a4-1)),select((ta_a13-11),select((ta_a13-9),((ta_a5+ta_a3)+(ta_a4-1)),(((-ta_a5)+ta_a3)+(ta_a4-1)),((ta_a5-ta_a3)+(ta_a4-1))),(((-ta_a5)-ta_a3)+(ta_a4-1)),select((ta_a13-13),((ta_a5+ta_a3)-(ta_a4-1)),(((-ta_a5)+ta_a3)-(ta_a4-1)),((ta_a5-ta_a3)-(ta_a4-1))))),(((-ta_a5)-ta_a3)-(ta_a4-1)),select((ta_a13-23),select((ta_a13-19),select((ta_a13-17),((ta_a5+ta_a2)+(ta_a4-1)),(((-ta_a5)+ta_a2)+(ta_a4-1)),((ta_a5-ta_a2)+(ta_a4-1))),(((-ta_a5)-ta_a2)+(ta_a4-1)),select((ta_a13-21),((ta_a5+ta_a2)-(ta_a4-1)),(((-ta_a5)+ta_a2)-(ta_a4-1)),((ta_a5-ta_a2)-(ta_a4-1)))),(((-ta_a5)-ta_a2)-(ta_a4-1)),select((ta_a13-27),select((ta_a13-25),((ta_a5+ta_a2)+ta_a3),(((-ta_a5)+ta_a2)+ta_a3),((ta_a5-ta_a2)+ta_a3)),(((-ta_a5)-ta_a2)+ta_a3),select((ta_a13-29),((ta_a5+ta_a2)-ta_a3),(((-ta_a5)+ta_a2)-ta_a3),select((ta_a13-31),((ta_a5-ta_a2)-ta_a3),(((-ta_a5)-ta_a2)-ta_a3)))))),
-  select((ta_a14-15),select((ta_a14-7),select((ta_a14-3),select((ta_a14-1),((ta_a2+ta_a3)+(ta_a4-1)),(((-ta_a2)+ta_a3)+(ta_a4-1)),((ta_a2-ta_a3)+(ta_a4-1))),(((-ta_a2)-ta_a3)+(ta_a4-1)),select((ta_a14-5),((ta_a2+ta_a3)-(ta_a4-1)),(((-ta_a2)+ta_a3)-(ta_a4-1)),((ta_a2-ta_a3)-(ta_a4-1)))),(((-ta_a2)-ta_a3)-(ta_a4-1)),select((ta_a14-11),select((ta_a14-9),(((ta_a5-1)+ta_a3)+(ta_a4-1)),(((-(ta_a5-1))+ta_a3)+(ta_a4-1)),(((ta_a5-1)-ta_a3)+(ta_a4-1))),(((-(ta_a5-1))-ta_a3)+(ta_a4-1)),select((ta_a14-13),(((ta_a5-1)+ta_a3)-(ta_a4-1)),(((-(ta_a5-1))+ta_a3)-(ta_a4-1)),(((ta_a5-1)-ta_a3)-(ta_a4-1))))),(((-(ta_a5-1))-ta_a3)-(ta_a4-1)),select((ta_a14-23),select((ta_a14-19),select((ta_a14-17),(((ta_a5-1)+ta_a2)+(ta_a4-1)),(((-(ta_a5-1))+ta_a2)+(ta_a4-1)),(((ta_a5-1)-ta_a2)+(ta_a4-1))),(((-(ta_a5-1))-ta_a2)+(ta_a4-1)),select((ta_a14-21),(((ta_a5-1)+ta_a2)-(ta_a4-1)),(((-(ta_a5-1))+ta_a2)-(ta_a4-1)),(((ta_a5-1)-ta_a2)-(ta_a4-1)))),(((-(ta_a5-1))-ta_a2)-(ta_a4-1)),select((ta_a14-27),select((ta_a14-25),(((ta_a5-1)+ta_a2)+ta_a3),(((-(ta_a5-1))+ta_a2)+ta_a3),(((ta_a5-1)-ta_a2)+ta_a3)),(((-(ta_a5-1))-ta_a2)+ta_a3),select((ta_a14-29),(((ta_a5-1)+ta_a2)-ta_a3),(((-(ta_a5-1))+ta_a2)-ta_a3),select((ta_a14-31),(((ta_a5-1)-ta_a2)-ta_a3),(((-(ta_a5-1))-ta_a2)-ta_a3)))))),
-  select((ta_a15-15),select((ta_a15-7),select((ta_a15-3),select((ta_a15-1),(((ta_a2-1)+ta_a3)+(ta_a4-1)),(((-(ta_a2-1))+ta_a3)+(ta_a4-1)),(((ta_a2-1)-ta_a3)+(ta_a4-1))),(((-(ta_a2-1))-ta_a3)+(ta_a4-1)),select((ta_a15-5),(((ta_a2-1)+ta_a3)-(ta_a4-1)),(((-(ta_a2-1))+ta_a3)-(ta_a4-1)),(((ta_a2-1)-ta_a3)-(ta_a4-1)))),(((-(ta_a2-1))-ta_a3)-(ta_a4-1)),select((ta_a15-11),select((ta_a15-9),((ta_a5+ta_a3)+(ta_a4-1)),(((-ta_a5)+ta_a3)+(ta_a4-1)),((ta_a5-ta_a3)+(ta_a4-1))),(((-ta_a5)-ta_a3)+(ta_a4-1)),select((ta_a15-13),((ta_a5+ta_a3)-(ta_a4-1)),(((-ta_a5)+ta_a3)-(ta_a4-1)),((ta_a5-ta_a3)-(ta_a4-1))))),(((-ta_a5)-ta_a3)-(ta_a4-1)),select((ta_a15-23),select((ta_a15-19),select((ta_a15-17),((ta_a5+(ta_a2-1))+(ta_a4-1)),(((-ta_a5)+(ta_a2-1))+(ta_a4-1)),((ta_a5-(ta_a2-1))+(ta_a4-1))),(((-ta_a5)-(ta_a2-1))+(ta_a4-1)),select((ta_a15-21),((ta_a5+(ta_a2-1))-(ta_a4-1)),(((-ta_a5)+(ta_a2-1))-(ta_a4-1)),((ta_a5-(ta_a2-1))-(ta_a4-1)))),(((-ta_a5)-(ta_a2-1))-(ta_a4-1)),select((ta_a15-27),select((ta_a15-25),((ta_a5+(ta_a2-1))+ta_a3),(((-ta_a5)+(ta_a2-1))+ta_a3),((ta_a5-(ta_a2-1))+ta_a3)),(((-ta_a5)-(ta_a2-1))+ta_a3),select((ta_a15-29),((ta_a5+(ta_a2-1))-ta_a3),(((-ta_a5)+(ta_a2-1))-ta_a3),select((ta_a15-31),((ta_a5-(ta_a2-1))-ta_a3),(((-ta_a5)-(ta_a2-1))-ta_a3)))))),
-  select((ta_a16-15),select((ta_a16-7),select((ta_a16-3),select((ta_a16-1),(((ta_a2-1)+ta_a3)+(ta_a4-1)),(((-(ta_a2-1))+ta_a3)+(ta_a4-1)),(((ta_a2-1)-ta_a3)+(ta_a4-1))),(((-(ta_a2-1))-ta_a3)+(ta_a4-1)),select((ta_a16-5),(((ta_a2-1)+ta_a3)-(ta_a4-1)),(((-(ta_a2-1))+ta_a3)-(ta_a4-1)),(((ta_a2-1)-ta_a3)-(ta_a4-1)))),(((-(ta_a2-1))-ta_a3)-(ta_a4-1)),select((ta_a16-11),select((ta_a16-9),(((ta_a5-1)+ta_a3)+(ta_a4-1)),(((-(ta_a5-1))+ta_a3)+(ta_a4-1)),(((ta_a5-1)-ta_a3)+(ta_a4-1))),(((-(ta_a5-1))-ta_a3)+(ta_a4-1)),select((ta_a16-13),(((ta_a5-1)+ta_a3)-(ta_a4-1)),(((-(ta_a5-1))+ta_a3)-(ta_a4-1)),(((ta_a5-1)-ta_a3)-(ta_a4-1))))),(((-(ta_a5-1))-ta_a3)-(ta_a4-1)),select((ta_a16-23),select((ta_a16-19),select((ta_a16-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a16-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a16-27),select((ta_a16-25),(((ta_a5-1)+(ta_a2-1))+ta_a3),(((-(ta_a5-1))+(ta_a2-1))+ta_a3),(((ta_a5-1)-(ta_a2-1))+ta_a3)),(((-(ta_a5-1))-(ta_a2-1))+ta_a3),select((ta_a16-29),(((ta_a5-1)+(ta_a2-1))-ta_a3),(((-(ta_a5-1))+(ta_a2-1))-ta_a3),select((ta_a16-31),(((ta_a5-1)-(ta_a2-1))-ta_a3),(((-(ta_a5-1))-(ta_a2-1))-ta_a3)))))),
-  select((ta_a17-15),select((ta_a17-7),select((ta_a17-3),select((ta_a17-1),((ta_a2+(ta_a3-1))+(ta_a4-1)),(((-ta_a2)+(ta_a3-1))+(ta_a4-1)),((ta_a2-(ta_a3-1))+(ta_a4-1))),(((-ta_a2)-(ta_a3-1))+(ta_a4-1)),select((ta_a17-5),((ta_a2+(ta_a3-1))-(ta_a4-1)),(((-ta_a2)+(ta_a3-1))-(ta_a4-1)),((ta_a2-(ta_a3-1))-(ta_a4-1)))),(((-ta_a2)-(ta_a3-1))-(ta_a4-1)),select((ta_a17-11),select((ta_a17-9),((ta_a5+(ta_a3-1))+(ta_a4-1)),(((-ta_a5)+(ta_a3-1))+(ta_a4-1)),((ta_a5-(ta_a3-1))+(ta_a4-1))),(((-ta_a5)-(ta_a3-1))+(ta_a4-1)),select((ta_a17-13),((ta_a5+(ta_a3-1))-(ta_a4-1)),(((-ta_a5)+(ta_a3-1))-(ta_a4-1)),((ta_a5-(ta_a3-1))-(ta_a4-1))))),(((-ta_a5)-(ta_a3-1))-(ta_a4-1)),select((ta_a17-23),select((ta_a17-19),select((ta_a17-17),((ta_a5+ta_a2)+(ta_a4-1)),(((-ta_a5)+ta_a2)+(ta_a4-1)),((ta_a5-ta_a2)+(ta_a4-1))),(((-ta_a5)-ta_a2)+(ta_a4-1)),select((ta_a17-21),((ta_a5+ta_a2)-(ta_a4-1)),(((-ta_a5)+ta_a2)-(ta_a4-1)),((ta_a5-ta_a2)-(ta_a4-1)))),(((-ta_a5)-ta_a2)-(ta_a4-1)),select((ta_a17-27),select((ta_a17-25),((ta_a5+ta_a2)+(ta_a3-1)),(((-ta_a5)+ta_a2)+(ta_a3-1)),((ta_a5-ta_a2)+(ta_a3-1))),(((-ta_a5)-ta_a2)+(ta_a3-1)),select((ta_a17-29),((ta_a5+ta_a2)-(ta_a3-1)),(((-ta_a5)+ta_a2)-(ta_a3-1)),select((ta_a17-31),((ta_a5-ta_a2)-(ta_a3-1)),(((-ta_a5)-ta_a2)-(ta_a3-1))))))),
-  select((ta_a18-15),select((ta_a18-7),select((ta_a18-3),select((ta_a18-1),((ta_a2+(ta_a3-1))+(ta_a4-1)),(((-ta_a2)+(ta_a3-1))+(ta_a4-1)),((ta_a2-(ta_a3-1))+(ta_a4-1))),(((-ta_a2)-(ta_a3-1))+(ta_a4-1)),select((ta_a18-5),((ta_a2+(ta_a3-1))-(ta_a4-1)),(((-ta_a2)+(ta_a3-1))-(ta_a4-1)),((ta_a2-(ta_a3-1))-(ta_a4-1)))),(((-ta_a2)-(ta_a3-1))-(ta_a4-1)),select((ta_a18-11),select((ta_a18-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a18-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a18-23),select((ta_a18-19),select((ta_a18-17),(((ta_a5-1)+ta_a2)+(ta_a4-1)),(((-(ta_a5-1))+ta_a2)+(ta_a4-1)),(((ta_a5-1)-ta_a2)+(ta_a4-1))),(((-(ta_a5-1))-ta_a2)+(ta_a4-1)),select((ta_a18-21),(((ta_a5-1)+ta_a2)-(ta_a4-1)),(((-(ta_a5-1))+ta_a2)-(ta_a4-1)),(((ta_a5-1)-ta_a2)-(ta_a4-1)))),(((-(ta_a5-1))-ta_a2)-(ta_a4-1)),select((ta_a18-27),select((ta_a18-25),(((ta_a5-1)+ta_a2)+(ta_a3-1)),(((-(ta_a5-1))+ta_a2)+(ta_a3-1)),(((ta_a5-1)-ta_a2)+(ta_a3-1))),(((-(ta_a5-1))-ta_a2)+(ta_a3-1)),select((ta_a18-29),(((ta_a5-1)+ta_a2)-(ta_a3-1)),(((-(ta_a5-1))+ta_a2)-(ta_a3-1)),select((ta_a18-31),(((ta_a5-1)-ta_a2)-(ta_a3-1)),(((-(ta_a5-1))-ta_a2)-(ta_a3-1))))))),
-  select((ta_a19-15),select((ta_a19-7),select((ta_a19-3),select((ta_a19-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a19-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a19-11),select((ta_a19-9),((ta_a5+(ta_a3-1))+(ta_a4-1)),(((-ta_a5)+(ta_a3-1))+(ta_a4-1)),((ta_a5-(ta_a3-1))+(ta_a4-1))),(((-ta_a5)-(ta_a3-1))+(ta_a4-1)),select((ta_a19-13),((ta_a5+(ta_a3-1))-(ta_a4-1)),(((-ta_a5)+(ta_a3-1))-(ta_a4-1)),((ta_a5-(ta_a3-1))-(ta_a4-1))))),(((-ta_a5)-(ta_a3-1))-(ta_a4-1)),select((ta_a19-23),select((ta_a19-19),select((ta_a19-17),((ta_a5+(ta_a2-1))+(ta_a4-1)),(((-ta_a5)+(ta_a2-1))+(ta_a4-1)),((ta_a5-(ta_a2-1))+(ta_a4-1))),(((-ta_a5)-(ta_a2-1))+(ta_a4-1)),select((ta_a19-21),((ta_a5+(ta_a2-1))-(ta_a4-1)),(((-ta_a5)+(ta_a2-1))-(ta_a4-1)),((ta_a5-(ta_a2-1))-(ta_a4-1)))),(((-ta_a5)-(ta_a2-1))-(ta_a4-1)),select((ta_a19-27),select((ta_a19-25),((ta_a5+(ta_a2-1))+(ta_a3-1)),(((-ta_a5)+(ta_a2-1))+(ta_a3-1)),((ta_a5-(ta_a2-1))+(ta_a3-1))),(((-ta_a5)-(ta_a2-1))+(ta_a3-1)),select((ta_a19-29),((ta_a5+(ta_a2-1))-(ta_a3-1)),(((-ta_a5)+(ta_a2-1))-(ta_a3-1)),select((ta_a19-31),((ta_a5-(ta_a2-1))-(ta_a3-1)),(((-ta_a5)-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a20-15),select((ta_a20-7),select((ta_a20-3),select((ta_a20-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-11),select((ta_a20-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-23),select((ta_a20-19),select((ta_a20-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a20-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a20-27),select((ta_a20-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a20-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a20-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))))
+#declare lava__c69 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8, lava__a9,
+    lava__a10, lava__a11, lava__a12, lava__a13, lava__a14, lava__a15, lava__a16, lava__a17, lava__a18, lava__a19,
+    lava__a20) {
+  lava__c70(lava__a2,
+  lava__a3,
+  lava__a4,
+  select((lava__a1-15),select((lava__a1-7),select((lava__a1-3),select((lava__a1-1),((lava__a2+lava__a3)+lava__a4),
+      (((-lava__a2)+lava__a3)+lava__a4),((lava__a2-lava__a3)+lava__a4)),(((-lava__a2)-lava__a3)+lava__a4),
+      select((lava__a1-5),((lava__a2+lava__a3)-lava__a4),(((-lava__a2)+lava__a3)-lava__a4),
+      ((lava__a2-lava__a3)-lava__a4))),(((-lava__a2)-lava__a3)-lava__a4),select((lava__a1-11),select((lava__a1-9),
+      ((lava__a5+lava__a3)+lava__a4),(((-lava__a5)+lava__a3)+lava__a4),((lava__a5-lava__a3)+lava__a4)),
+      (((-lava__a5)-lava__a3)+lava__a4),select((lava__a1-13),((lava__a5+lava__a3)-lava__a4),
+      (((-lava__a5)+lava__a3)-lava__a4),((lava__a5-lava__a3)-lava__a4)))),(((-lava__a5)-lava__a3)-lava__a4),
+      select((lava__a1-23),select((lava__a1-19),select((lava__a1-17),((lava__a5+lava__a2)+lava__a4),
+      (((-lava__a5)+lava__a2)+lava__a4),((lava__a5-lava__a2)+lava__a4)),(((-lava__a5)-lava__a2)+lava__a4),
+      select((lava__a1-21),((lava__a5+lava__a2)-lava__a4),(((-lava__a5)+lava__a2)-lava__a4),
+      ((lava__a5-lava__a2)-lava__a4))),(((-lava__a5)-lava__a2)-lava__a4),select((lava__a1-27),select((lava__a1-25),
+      ((lava__a5+lava__a2)+lava__a3),(((-lava__a5)+lava__a2)+lava__a3),((lava__a5-lava__a2)+lava__a3)),
+      (((-lava__a5)-lava__a2)+lava__a3),select((lava__a1-29),((lava__a5+lava__a2)-lava__a3),
+      (((-lava__a5)+lava__a2)-lava__a3),select((lava__a1-31),((lava__a5-lava__a2)-lava__a3),
+      (((-lava__a5)-lava__a2)-lava__a3)))))),
+  (((lava__a5*lava__a5)*lava__a5)*((lava__a5*((lava__a5*6)-15))+10)),
+  select((lava__a6-15),select((lava__a6-7),select((lava__a6-3),select((lava__a6-1),((lava__a2+lava__a3)+lava__a4),
+      (((-lava__a2)+lava__a3)+lava__a4),((lava__a2-lava__a3)+lava__a4)),(((-lava__a2)-lava__a3)+lava__a4),
+      select((lava__a6-5),((lava__a2+lava__a3)-lava__a4),(((-lava__a2)+lava__a3)-lava__a4),
+      ((lava__a2-lava__a3)-lava__a4))),(((-lava__a2)-lava__a3)-lava__a4),select((lava__a6-11),select((lava__a6-9),
+      (((lava__a5-1)+lava__a3)+lava__a4),(((-(lava__a5-1))+lava__a3)+lava__a4),(((lava__a5-1)-lava__a3)+lava__a4)),
+      (((-(lava__a5-1))-lava__a3)+lava__a4),select((lava__a6-13),(((lava__a5-1)+lava__a3)-lava__a4),
+      (((-(lava__a5-1))+lava__a3)-lava__a4),(((lava__a5-1)-lava__a3)-lava__a4)))),(((-(lava__a5-1))-lava__a3)-lava__a4),
+      select((lava__a6-23),select((lava__a6-19),select((lava__a6-17),(((lava__a5-1)+lava__a2)+lava__a4),
+      (((-(lava__a5-1))+lava__a2)+lava__a4),(((lava__a5-1)-lava__a2)+lava__a4)),(((-(lava__a5-1))-lava__a2)+lava__a4),
+      select((lava__a6-21),(((lava__a5-1)+lava__a2)-lava__a4),(((-(lava__a5-1))+lava__a2)-lava__a4),
+      (((lava__a5-1)-lava__a2)-lava__a4))),(((-(lava__a5-1))-lava__a2)-lava__a4),select((lava__a6-27),
+      select((lava__a6-25),(((lava__a5-1)+lava__a2)+lava__a3),(((-(lava__a5-1))+lava__a2)+lava__a3),
+      (((lava__a5-1)-lava__a2)+lava__a3)),(((-(lava__a5-1))-lava__a2)+lava__a3),select((lava__a6-29),
+      (((lava__a5-1)+lava__a2)-lava__a3),(((-(lava__a5-1))+lava__a2)-lava__a3),select((lava__a6-31),
+      (((lava__a5-1)-lava__a2)-lava__a3),(((-(lava__a5-1))-lava__a2)-lava__a3)))))),
+  select((lava__a7-15),select((lava__a7-7),select((lava__a7-3),select((lava__a7-1),(((lava__a2-1)+lava__a3)+lava__a4),
+      (((-(lava__a2-1))+lava__a3)+lava__a4),(((lava__a2-1)-lava__a3)+lava__a4)),(((-(lava__a2-1))-lava__a3)+lava__a4),
+      select((lava__a7-5),(((lava__a2-1)+lava__a3)-lava__a4),(((-(lava__a2-1))+lava__a3)-lava__a4),
+      (((lava__a2-1)-lava__a3)-lava__a4))),(((-(lava__a2-1))-lava__a3)-lava__a4),select((lava__a7-11),
+      select((lava__a7-9),((lava__a5+lava__a3)+lava__a4),(((-lava__a5)+lava__a3)+lava__a4),
+      ((lava__a5-lava__a3)+lava__a4)),(((-lava__a5)-lava__a3)+lava__a4),select((lava__a7-13),
+      ((lava__a5+lava__a3)-lava__a4),(((-lava__a5)+lava__a3)-lava__a4),((lava__a5-lava__a3)-lava__a4)))),
+      (((-lava__a5)-lava__a3)-lava__a4),select((lava__a7-23),select((lava__a7-19),select((lava__a7-17),
+      ((lava__a5+(lava__a2-1))+lava__a4),(((-lava__a5)+(lava__a2-1))+lava__a4),((lava__a5-(lava__a2-1))+lava__a4)),
+      (((-lava__a5)-(lava__a2-1))+lava__a4),select((lava__a7-21),((lava__a5+(lava__a2-1))-lava__a4),
+      (((-lava__a5)+(lava__a2-1))-lava__a4),((lava__a5-(lava__a2-1))-lava__a4))),(((-lava__a5)-(lava__a2-1))-lava__a4),
+      select((lava__a7-27),select((lava__a7-25),((lava__a5+(lava__a2-1))+lava__a3),
+      (((-lava__a5)+(lava__a2-1))+lava__a3),((lava__a5-(lava__a2-1))+lava__a3)),(((-lava__a5)-(lava__a2-1))+lava__a3),
+      select((lava__a7-29),((lava__a5+(lava__a2-1))-lava__a3),(((-lava__a5)+(lava__a2-1))-lava__a3),
+      select((lava__a7-31),((lava__a5-(lava__a2-1))-lava__a3),(((-lava__a5)-(lava__a2-1))-lava__a3)))))),
+  select((lava__a8-15),select((lava__a8-7),select((lava__a8-3),select((lava__a8-1),(((lava__a2-1)+lava__a3)+lava__a4),
+      (((-(lava__a2-1))+lava__a3)+lava__a4),(((lava__a2-1)-lava__a3)+lava__a4)),(((-(lava__a2-1))-lava__a3)+lava__a4),
+      select((lava__a8-5),(((lava__a2-1)+lava__a3)-lava__a4),(((-(lava__a2-1))+lava__a3)-lava__a4),
+      (((lava__a2-1)-lava__a3)-lava__a4))),(((-(lava__a2-1))-lava__a3)-lava__a4),select((lava__a8-11),
+      select((lava__a8-9),(((lava__a5-1)+lava__a3)+lava__a4),(((-(lava__a5-1))+lava__a3)+lava__a4),
+      (((lava__a5-1)-lava__a3)+lava__a4)),(((-(lava__a5-1))-lava__a3)+lava__a4),select((lava__a8-13),
+      (((lava__a5-1)+lava__a3)-lava__a4),(((-(lava__a5-1))+lava__a3)-lava__a4),(((lava__a5-1)-lava__a3)-lava__a4)))),
+      (((-(lava__a5-1))-lava__a3)-lava__a4),select((lava__a8-23),select((lava__a8-19),select((lava__a8-17),
+      (((lava__a5-1)+(lava__a2-1))+lava__a4),(((-(lava__a5-1))+(lava__a2-1))+lava__a4),
+      (((lava__a5-1)-(lava__a2-1))+lava__a4)),(((-(lava__a5-1))-(lava__a2-1))+lava__a4),select((lava__a8-21),
+      (((lava__a5-1)+(lava__a2-1))-lava__a4),(((-(lava__a5-1))+(lava__a2-1))-lava__a4),
+      (((lava__a5-1)-(lava__a2-1))-lava__a4))),(((-(lava__a5-1))-(lava__a2-1))-lava__a4),select((lava__a8-27),
+      select((lava__a8-25),(((lava__a5-1)+(lava__a2-1))+lava__a3),(((-(lava__a5-1))+(lava__a2-1))+lava__a3),
+      (((lava__a5-1)-(lava__a2-1))+lava__a3)),(((-(lava__a5-1))-(lava__a2-1))+lava__a3),select((lava__a8-29),
+      (((lava__a5-1)+(lava__a2-1))-lava__a3),(((-(lava__a5-1))+(lava__a2-1))-lava__a3),select((lava__a8-31),
+      (((lava__a5-1)-(lava__a2-1))-lava__a3),(((-(lava__a5-1))-(lava__a2-1))-lava__a3)))))),
+  select((lava__a9-15),select((lava__a9-7),select((lava__a9-3),select((lava__a9-1),((lava__a2+(lava__a3-1))+lava__a4),
+      (((-lava__a2)+(lava__a3-1))+lava__a4),((lava__a2-(lava__a3-1))+lava__a4)),(((-lava__a2)-(lava__a3-1))+lava__a4),
+      select((lava__a9-5),((lava__a2+(lava__a3-1))-lava__a4),(((-lava__a2)+(lava__a3-1))-lava__a4),
+      ((lava__a2-(lava__a3-1))-lava__a4))),(((-lava__a2)-(lava__a3-1))-lava__a4),select((lava__a9-11),
+      select((lava__a9-9),((lava__a5+(lava__a3-1))+lava__a4),(((-lava__a5)+(lava__a3-1))+lava__a4),
+      ((lava__a5-(lava__a3-1))+lava__a4)),(((-lava__a5)-(lava__a3-1))+lava__a4),select((lava__a9-13),
+      ((lava__a5+(lava__a3-1))-lava__a4),(((-lava__a5)+(lava__a3-1))-lava__a4),((lava__a5-(lava__a3-1))-lava__a4)))),
+      (((-lava__a5)-(lava__a3-1))-lava__a4),select((lava__a9-23),select((lava__a9-19),select((lava__a9-17),
+      ((lava__a5+lava__a2)+lava__a4),(((-lava__a5)+lava__a2)+lava__a4),((lava__a5-lava__a2)+lava__a4)),
+      (((-lava__a5)-lava__a2)+lava__a4),select((lava__a9-21),((lava__a5+lava__a2)-lava__a4),
+      (((-lava__a5)+lava__a2)-lava__a4),((lava__a5-lava__a2)-lava__a4))),(((-lava__a5)-lava__a2)-lava__a4),
+      select((lava__a9-27),select((lava__a9-25),((lava__a5+lava__a2)+(lava__a3-1)),
+      (((-lava__a5)+lava__a2)+(lava__a3-1)),((lava__a5-lava__a2)+(lava__a3-1))),(((-lava__a5)-lava__a2)+(lava__a3-1)),
+      select((lava__a9-29),((lava__a5+lava__a2)-(lava__a3-1)),(((-lava__a5)+lava__a2)-(lava__a3-1)),
+      select((lava__a9-31),((lava__a5-lava__a2)-(lava__a3-1)),(((-lava__a5)-lava__a2)-(lava__a3-1))))))),
+  select((lava__a10-15),select((lava__a10-7),select((lava__a10-3),select((lava__a10-1),
+      ((lava__a2+(lava__a3-1))+lava__a4),(((-lava__a2)+(lava__a3-1))+lava__a4),((lava__a2-(lava__a3-1))+lava__a4)),
+      (((-lava__a2)-(lava__a3-1))+lava__a4),select((lava__a10-5),((lava__a2+(lava__a3-1))-lava__a4),
+      (((-lava__a2)+(lava__a3-1))-lava__a4),((lava__a2-(lava__a3-1))-lava__a4))),(((-lava__a2)-(lava__a3-1))-lava__a4),
+      select((lava__a10-11),select((lava__a10-9),(((lava__a5-1)+(lava__a3-1))+lava__a4),
+      (((-(lava__a5-1))+(lava__a3-1))+lava__a4),(((lava__a5-1)-(lava__a3-1))+lava__a4)),
+      (((-(lava__a5-1))-(lava__a3-1))+lava__a4),select((lava__a10-13),(((lava__a5-1)+(lava__a3-1))-lava__a4),
+      (((-(lava__a5-1))+(lava__a3-1))-lava__a4),(((lava__a5-1)-(lava__a3-1))-lava__a4)))),
+      (((-(lava__a5-1))-(lava__a3-1))-lava__a4),select((lava__a10-23),select((lava__a10-19),select((lava__a10-17),
+      (((lava__a5-1)+lava__a2)+lava__a4),(((-(lava__a5-1))+lava__a2)+lava__a4),(((lava__a5-1)-lava__a2)+lava__a4)),
+      (((-(lava__a5-1))-lava__a2)+lava__a4),select((lava__a10-21),(((lava__a5-1)+lava__a2)-lava__a4),
+      (((-(lava__a5-1))+lava__a2)-lava__a4),(((lava__a5-1)-lava__a2)-lava__a4))),(((-(lava__a5-1))-lava__a2)-lava__a4),
+      select((lava__a10-27),select((lava__a10-25),(((lava__a5-1)+lava__a2)+(lava__a3-1)),
+      (((-(lava__a5-1))+lava__a2)+(lava__a3-1)),(((lava__a5-1)-lava__a2)+(lava__a3-1))),
+      (((-(lava__a5-1))-lava__a2)+(lava__a3-1)),select((lava__a10-29),(((lava__a5-1)+lava__a2)-(lava__a3-1)),
+      (((-(lava__a5-1))+lava__a2)-(lava__a3-1)),select((lava__a10-31),(((lava__a5-1)-lava__a2)-(lava__a3-1)),
+      (((-(lava__a5-1))-lava__a2)-(lava__a3-1))))))),
+  select((lava__a11-15),select((lava__a11-7),select((lava__a11-3),select((lava__a11-1),
+      (((lava__a2-1)+(lava__a3-1))+lava__a4),(((-(lava__a2-1))+(lava__a3-1))+lava__a4),
+      (((lava__a2-1)-(lava__a3-1))+lava__a4)),(((-(lava__a2-1))-(lava__a3-1))+lava__a4),select((lava__a11-5),
+      (((lava__a2-1)+(lava__a3-1))-lava__a4),(((-(lava__a2-1))+(lava__a3-1))-lava__a4),
+      (((lava__a2-1)-(lava__a3-1))-lava__a4))),(((-(lava__a2-1))-(lava__a3-1))-lava__a4),select((lava__a11-11),
+      select((lava__a11-9),((lava__a5+(lava__a3-1))+lava__a4),(((-lava__a5)+(lava__a3-1))+lava__a4),
+      ((lava__a5-(lava__a3-1))+lava__a4)),(((-lava__a5)-(lava__a3-1))+lava__a4),select((lava__a11-13),
+      ((lava__a5+(lava__a3-1))-lava__a4),(((-lava__a5)+(lava__a3-1))-lava__a4),((lava__a5-(lava__a3-1))-lava__a4)))),
+      (((-lava__a5)-(lava__a3-1))-lava__a4),select((lava__a11-23),select((lava__a11-19),select((lava__a11-17),
+      ((lava__a5+(lava__a2-1))+lava__a4),(((-lava__a5)+(lava__a2-1))+lava__a4),((lava__a5-(lava__a2-1))+lava__a4)),
+      (((-lava__a5)-(lava__a2-1))+lava__a4),select((lava__a11-21),((lava__a5+(lava__a2-1))-lava__a4),
+      (((-lava__a5)+(lava__a2-1))-lava__a4),((lava__a5-(lava__a2-1))-lava__a4))),(((-lava__a5)-(lava__a2-1))-lava__a4),
+      select((lava__a11-27),select((lava__a11-25),((lava__a5+(lava__a2-1))+(lava__a3-1)),
+      (((-lava__a5)+(lava__a2-1))+(lava__a3-1)),((lava__a5-(lava__a2-1))+(lava__a3-1))),
+      (((-lava__a5)-(lava__a2-1))+(lava__a3-1)),select((lava__a11-29),((lava__a5+(lava__a2-1))-(lava__a3-1)),
+      (((-lava__a5)+(lava__a2-1))-(lava__a3-1)),select((lava__a11-31),((lava__a5-(lava__a2-1))-(lava__a3-1)),
+      (((-lava__a5)-(lava__a2-1))-(lava__a3-1))))))),
+  select((lava__a12-15),select((lava__a12-7),select((lava__a12-3),select((lava__a12-1),
+      (((lava__a2-1)+(lava__a3-1))+lava__a4),(((-(lava__a2-1))+(lava__a3-1))+lava__a4),
+      (((lava__a2-1)-(lava__a3-1))+lava__a4)),(((-(lava__a2-1))-(lava__a3-1))+lava__a4),select((lava__a12-5),
+      (((lava__a2-1)+(lava__a3-1))-lava__a4),(((-(lava__a2-1))+(lava__a3-1))-lava__a4),
+      (((lava__a2-1)-(lava__a3-1))-lava__a4))),(((-(lava__a2-1))-(lava__a3-1))-lava__a4),select((lava__a12-11),
+      select((lava__a12-9),(((lava__a5-1)+(lava__a3-1))+lava__a4),(((-(lava__a5-1))+(lava__a3-1))+lava__a4),
+      (((lava__a5-1)-(lava__a3-1))+lava__a4)),(((-(lava__a5-1))-(lava__a3-1))+lava__a4),select((lava__a12-13),
+      (((lava__a5-1)+(lava__a3-1))-lava__a4),(((-(lava__a5-1))+(lava__a3-1))-lava__a4),
+      (((lava__a5-1)-(lava__a3-1))-lava__a4)))),(((-(lava__a5-1))-(lava__a3-1))-lava__a4),select((lava__a12-23),
+      select((lava__a12-19),select((lava__a12-17),(((lava__a5-1)+(lava__a2-1))+lava__a4),
+      (((-(lava__a5-1))+(lava__a2-1))+lava__a4),(((lava__a5-1)-(lava__a2-1))+lava__a4)),
+      (((-(lava__a5-1))-(lava__a2-1))+lava__a4),select((lava__a12-21),(((lava__a5-1)+(lava__a2-1))-lava__a4),
+      (((-(lava__a5-1))+(lava__a2-1))-lava__a4),(((lava__a5-1)-(lava__a2-1))-lava__a4))),
+      (((-(lava__a5-1))-(lava__a2-1))-lava__a4),select((lava__a12-27),select((lava__a12-25),
+      (((lava__a5-1)+(lava__a2-1))+(lava__a3-1)),(((-(lava__a5-1))+(lava__a2-1))+(lava__a3-1)),
+      (((lava__a5-1)-(lava__a2-1))+(lava__a3-1))),(((-(lava__a5-1))-(lava__a2-1))+(lava__a3-1)),select((lava__a12-29),
+      (((lava__a5-1)+(lava__a2-1))-(lava__a3-1)),(((-(lava__a5-1))+(lava__a2-1))-(lava__a3-1)),select((lava__a12-31),
+      (((lava__a5-1)-(lava__a2-1))-(lava__a3-1)),(((-(lava__a5-1))-(lava__a2-1))-(lava__a3-1))))))),
+  select((lava__a13-15),select((lava__a13-7),select((lava__a13-3),select((lava__a13-1),
+      ((lava__a2+lava__a3)+(lava__a4-1)),(((-lava__a2)+lava__a3)+(lava__a4-1)),((lava__a2-lava__a3)+(lava__a4-1))),
+      (((-lava__a2)-lava__a3)+(lava__a4-1)),select((lava__a13-5),((lava__a2+lava__a3)-(lava__a4-1)),
+      (((-lava__a2)+lava__a3)-(lava__a4-1)),((lava__a2-lava__a3)-(lava__a4-1)))),(((-lava__a2)-lava__a3)-(lava__a4-1)),
+      select((lava__a13-11),select((lava__a13-9),((lava__a5+lava__a3)+(lava__a4-1)),
+      (((-lava__a5)+lava__a3)+(lava__a4-1)),((lava__a5-lava__a3)+(lava__a4-1))),(((-lava__a5)-lava__a3)+(lava__a4-1)),
+      select((lava__a13-13),((lava__a5+lava__a3)-(lava__a4-1)),(((-lava__a5)+lava__a3)-(lava__a4-1)),
+      ((lava__a5-lava__a3)-(lava__a4-1))))),(((-lava__a5)-lava__a3)-(lava__a4-1)),select((lava__a13-23),
+      select((lava__a13-19),select((lava__a13-17),((lava__a5+lava__a2)+(lava__a4-1)),
+      (((-lava__a5)+lava__a2)+(lava__a4-1)),((lava__a5-lava__a2)+(lava__a4-1))),(((-lava__a5)-lava__a2)+(lava__a4-1)),
+      select((lava__a13-21),((lava__a5+lava__a2)-(lava__a4-1)),(((-lava__a5)+lava__a2)-(lava__a4-1)),
+      ((lava__a5-lava__a2)-(lava__a4-1)))),(((-lava__a5)-lava__a2)-(lava__a4-1)),select((lava__a13-27),
+      select((lava__a13-25),((lava__a5+lava__a2)+lava__a3),(((-lava__a5)+lava__a2)+lava__a3),
+      ((lava__a5-lava__a2)+lava__a3)),(((-lava__a5)-lava__a2)+lava__a3),select((lava__a13-29),
+      ((lava__a5+lava__a2)-lava__a3),(((-lava__a5)+lava__a2)-lava__a3),select((lava__a13-31),
+      ((lava__a5-lava__a2)-lava__a3),(((-lava__a5)-lava__a2)-lava__a3)))))),
+  select((lava__a14-15),select((lava__a14-7),select((lava__a14-3),select((lava__a14-1),
+      ((lava__a2+lava__a3)+(lava__a4-1)),(((-lava__a2)+lava__a3)+(lava__a4-1)),((lava__a2-lava__a3)+(lava__a4-1))),
+      (((-lava__a2)-lava__a3)+(lava__a4-1)),select((lava__a14-5),((lava__a2+lava__a3)-(lava__a4-1)),
+      (((-lava__a2)+lava__a3)-(lava__a4-1)),((lava__a2-lava__a3)-(lava__a4-1)))),(((-lava__a2)-lava__a3)-(lava__a4-1)),
+      select((lava__a14-11),select((lava__a14-9),(((lava__a5-1)+lava__a3)+(lava__a4-1)),
+      (((-(lava__a5-1))+lava__a3)+(lava__a4-1)),(((lava__a5-1)-lava__a3)+(lava__a4-1))),
+      (((-(lava__a5-1))-lava__a3)+(lava__a4-1)),select((lava__a14-13),(((lava__a5-1)+lava__a3)-(lava__a4-1)),
+      (((-(lava__a5-1))+lava__a3)-(lava__a4-1)),(((lava__a5-1)-lava__a3)-(lava__a4-1))))),
+      (((-(lava__a5-1))-lava__a3)-(lava__a4-1)),select((lava__a14-23),select((lava__a14-19),select((lava__a14-17),
+      (((lava__a5-1)+lava__a2)+(lava__a4-1)),(((-(lava__a5-1))+lava__a2)+(lava__a4-1)),
+      (((lava__a5-1)-lava__a2)+(lava__a4-1))),(((-(lava__a5-1))-lava__a2)+(lava__a4-1)),select((lava__a14-21),
+      (((lava__a5-1)+lava__a2)-(lava__a4-1)),(((-(lava__a5-1))+lava__a2)-(lava__a4-1)),
+      (((lava__a5-1)-lava__a2)-(lava__a4-1)))),(((-(lava__a5-1))-lava__a2)-(lava__a4-1)),select((lava__a14-27),
+      select((lava__a14-25),(((lava__a5-1)+lava__a2)+lava__a3),(((-(lava__a5-1))+lava__a2)+lava__a3),
+      (((lava__a5-1)-lava__a2)+lava__a3)),(((-(lava__a5-1))-lava__a2)+lava__a3),select((lava__a14-29),
+      (((lava__a5-1)+lava__a2)-lava__a3),(((-(lava__a5-1))+lava__a2)-lava__a3),select((lava__a14-31),
+      (((lava__a5-1)-lava__a2)-lava__a3),(((-(lava__a5-1))-lava__a2)-lava__a3)))))),
+  select((lava__a15-15),select((lava__a15-7),select((lava__a15-3),select((lava__a15-1),
+      (((lava__a2-1)+lava__a3)+(lava__a4-1)),(((-(lava__a2-1))+lava__a3)+(lava__a4-1)),
+      (((lava__a2-1)-lava__a3)+(lava__a4-1))),(((-(lava__a2-1))-lava__a3)+(lava__a4-1)),select((lava__a15-5),
+      (((lava__a2-1)+lava__a3)-(lava__a4-1)),(((-(lava__a2-1))+lava__a3)-(lava__a4-1)),
+      (((lava__a2-1)-lava__a3)-(lava__a4-1)))),(((-(lava__a2-1))-lava__a3)-(lava__a4-1)),select((lava__a15-11),
+      select((lava__a15-9),((lava__a5+lava__a3)+(lava__a4-1)),(((-lava__a5)+lava__a3)+(lava__a4-1)),
+      ((lava__a5-lava__a3)+(lava__a4-1))),(((-lava__a5)-lava__a3)+(lava__a4-1)),select((lava__a15-13),
+      ((lava__a5+lava__a3)-(lava__a4-1)),(((-lava__a5)+lava__a3)-(lava__a4-1)),((lava__a5-lava__a3)-(lava__a4-1))))),
+      (((-lava__a5)-lava__a3)-(lava__a4-1)),select((lava__a15-23),select((lava__a15-19),select((lava__a15-17),
+      ((lava__a5+(lava__a2-1))+(lava__a4-1)),(((-lava__a5)+(lava__a2-1))+(lava__a4-1)),
+      ((lava__a5-(lava__a2-1))+(lava__a4-1))),(((-lava__a5)-(lava__a2-1))+(lava__a4-1)),select((lava__a15-21),
+      ((lava__a5+(lava__a2-1))-(lava__a4-1)),(((-lava__a5)+(lava__a2-1))-(lava__a4-1)),
+      ((lava__a5-(lava__a2-1))-(lava__a4-1)))),(((-lava__a5)-(lava__a2-1))-(lava__a4-1)),select((lava__a15-27),
+      select((lava__a15-25),((lava__a5+(lava__a2-1))+lava__a3),(((-lava__a5)+(lava__a2-1))+lava__a3),
+      ((lava__a5-(lava__a2-1))+lava__a3)),(((-lava__a5)-(lava__a2-1))+lava__a3),select((lava__a15-29),
+      ((lava__a5+(lava__a2-1))-lava__a3),(((-lava__a5)+(lava__a2-1))-lava__a3),select((lava__a15-31),
+      ((lava__a5-(lava__a2-1))-lava__a3),(((-lava__a5)-(lava__a2-1))-lava__a3)))))),
+  select((lava__a16-15),select((lava__a16-7),select((lava__a16-3),select((lava__a16-1),
+      (((lava__a2-1)+lava__a3)+(lava__a4-1)),(((-(lava__a2-1))+lava__a3)+(lava__a4-1)),
+      (((lava__a2-1)-lava__a3)+(lava__a4-1))),(((-(lava__a2-1))-lava__a3)+(lava__a4-1)),select((lava__a16-5),
+      (((lava__a2-1)+lava__a3)-(lava__a4-1)),(((-(lava__a2-1))+lava__a3)-(lava__a4-1)),
+      (((lava__a2-1)-lava__a3)-(lava__a4-1)))),(((-(lava__a2-1))-lava__a3)-(lava__a4-1)),select((lava__a16-11),
+      select((lava__a16-9),(((lava__a5-1)+lava__a3)+(lava__a4-1)),(((-(lava__a5-1))+lava__a3)+(lava__a4-1)),
+      (((lava__a5-1)-lava__a3)+(lava__a4-1))),(((-(lava__a5-1))-lava__a3)+(lava__a4-1)),select((lava__a16-13),
+      (((lava__a5-1)+lava__a3)-(lava__a4-1)),(((-(lava__a5-1))+lava__a3)-(lava__a4-1)),
+      (((lava__a5-1)-lava__a3)-(lava__a4-1))))),(((-(lava__a5-1))-lava__a3)-(lava__a4-1)),select((lava__a16-23),
+      select((lava__a16-19),select((lava__a16-17),(((lava__a5-1)+(lava__a2-1))+(lava__a4-1)),
+      (((-(lava__a5-1))+(lava__a2-1))+(lava__a4-1)),(((lava__a5-1)-(lava__a2-1))+(lava__a4-1))),
+      (((-(lava__a5-1))-(lava__a2-1))+(lava__a4-1)),select((lava__a16-21),(((lava__a5-1)+(lava__a2-1))-(lava__a4-1)),
+      (((-(lava__a5-1))+(lava__a2-1))-(lava__a4-1)),(((lava__a5-1)-(lava__a2-1))-(lava__a4-1)))),
+      (((-(lava__a5-1))-(lava__a2-1))-(lava__a4-1)),select((lava__a16-27),select((lava__a16-25),
+      (((lava__a5-1)+(lava__a2-1))+lava__a3),(((-(lava__a5-1))+(lava__a2-1))+lava__a3),
+      (((lava__a5-1)-(lava__a2-1))+lava__a3)),(((-(lava__a5-1))-(lava__a2-1))+lava__a3),select((lava__a16-29),
+      (((lava__a5-1)+(lava__a2-1))-lava__a3),(((-(lava__a5-1))+(lava__a2-1))-lava__a3),select((lava__a16-31),
+      (((lava__a5-1)-(lava__a2-1))-lava__a3),(((-(lava__a5-1))-(lava__a2-1))-lava__a3)))))),
+  select((lava__a17-15),select((lava__a17-7),select((lava__a17-3),select((lava__a17-1),
+      ((lava__a2+(lava__a3-1))+(lava__a4-1)),(((-lava__a2)+(lava__a3-1))+(lava__a4-1)),
+      ((lava__a2-(lava__a3-1))+(lava__a4-1))),(((-lava__a2)-(lava__a3-1))+(lava__a4-1)),select((lava__a17-5),
+      ((lava__a2+(lava__a3-1))-(lava__a4-1)),(((-lava__a2)+(lava__a3-1))-(lava__a4-1)),
+      ((lava__a2-(lava__a3-1))-(lava__a4-1)))),(((-lava__a2)-(lava__a3-1))-(lava__a4-1)),select((lava__a17-11),
+      select((lava__a17-9),((lava__a5+(lava__a3-1))+(lava__a4-1)),(((-lava__a5)+(lava__a3-1))+(lava__a4-1)),
+      ((lava__a5-(lava__a3-1))+(lava__a4-1))),(((-lava__a5)-(lava__a3-1))+(lava__a4-1)),select((lava__a17-13),
+      ((lava__a5+(lava__a3-1))-(lava__a4-1)),(((-lava__a5)+(lava__a3-1))-(lava__a4-1)),
+      ((lava__a5-(lava__a3-1))-(lava__a4-1))))),(((-lava__a5)-(lava__a3-1))-(lava__a4-1)),select((lava__a17-23),
+      select((lava__a17-19),select((lava__a17-17),((lava__a5+lava__a2)+(lava__a4-1)),
+      (((-lava__a5)+lava__a2)+(lava__a4-1)),((lava__a5-lava__a2)+(lava__a4-1))),(((-lava__a5)-lava__a2)+(lava__a4-1)),
+      select((lava__a17-21),((lava__a5+lava__a2)-(lava__a4-1)),(((-lava__a5)+lava__a2)-(lava__a4-1)),
+      ((lava__a5-lava__a2)-(lava__a4-1)))),(((-lava__a5)-lava__a2)-(lava__a4-1)),select((lava__a17-27),
+      select((lava__a17-25),((lava__a5+lava__a2)+(lava__a3-1)),(((-lava__a5)+lava__a2)+(lava__a3-1)),
+      ((lava__a5-lava__a2)+(lava__a3-1))),(((-lava__a5)-lava__a2)+(lava__a3-1)),select((lava__a17-29),
+      ((lava__a5+lava__a2)-(lava__a3-1)),(((-lava__a5)+lava__a2)-(lava__a3-1)),select((lava__a17-31),
+      ((lava__a5-lava__a2)-(lava__a3-1)),(((-lava__a5)-lava__a2)-(lava__a3-1))))))),
+  select((lava__a18-15),select((lava__a18-7),select((lava__a18-3),select((lava__a18-1),
+      ((lava__a2+(lava__a3-1))+(lava__a4-1)),(((-lava__a2)+(lava__a3-1))+(lava__a4-1)),
+      ((lava__a2-(lava__a3-1))+(lava__a4-1))),(((-lava__a2)-(lava__a3-1))+(lava__a4-1)),select((lava__a18-5),
+      ((lava__a2+(lava__a3-1))-(lava__a4-1)),(((-lava__a2)+(lava__a3-1))-(lava__a4-1)),
+      ((lava__a2-(lava__a3-1))-(lava__a4-1)))),(((-lava__a2)-(lava__a3-1))-(lava__a4-1)),select((lava__a18-11),
+      select((lava__a18-9),(((lava__a5-1)+(lava__a3-1))+(lava__a4-1)),(((-(lava__a5-1))+(lava__a3-1))+(lava__a4-1)),
+      (((lava__a5-1)-(lava__a3-1))+(lava__a4-1))),(((-(lava__a5-1))-(lava__a3-1))+(lava__a4-1)),select((lava__a18-13),
+      (((lava__a5-1)+(lava__a3-1))-(lava__a4-1)),(((-(lava__a5-1))+(lava__a3-1))-(lava__a4-1)),
+      (((lava__a5-1)-(lava__a3-1))-(lava__a4-1))))),(((-(lava__a5-1))-(lava__a3-1))-(lava__a4-1)),select((lava__a18-23),
+      select((lava__a18-19),select((lava__a18-17),(((lava__a5-1)+lava__a2)+(lava__a4-1)),
+      (((-(lava__a5-1))+lava__a2)+(lava__a4-1)),(((lava__a5-1)-lava__a2)+(lava__a4-1))),
+      (((-(lava__a5-1))-lava__a2)+(lava__a4-1)),select((lava__a18-21),(((lava__a5-1)+lava__a2)-(lava__a4-1)),
+      (((-(lava__a5-1))+lava__a2)-(lava__a4-1)),(((lava__a5-1)-lava__a2)-(lava__a4-1)))),
+      (((-(lava__a5-1))-lava__a2)-(lava__a4-1)),select((lava__a18-27),select((lava__a18-25),
+      (((lava__a5-1)+lava__a2)+(lava__a3-1)),(((-(lava__a5-1))+lava__a2)+(lava__a3-1)),
+      (((lava__a5-1)-lava__a2)+(lava__a3-1))),(((-(lava__a5-1))-lava__a2)+(lava__a3-1)),select((lava__a18-29),
+      (((lava__a5-1)+lava__a2)-(lava__a3-1)),(((-(lava__a5-1))+lava__a2)-(lava__a3-1)),select((lava__a18-31),
+      (((lava__a5-1)-lava__a2)-(lava__a3-1)),(((-(lava__a5-1))-lava__a2)-(lava__a3-1))))))),
+  select((lava__a19-15),select((lava__a19-7),select((lava__a19-3),select((lava__a19-1),
+      (((lava__a2-1)+(lava__a3-1))+(lava__a4-1)),(((-(lava__a2-1))+(lava__a3-1))+(lava__a4-1)),
+      (((lava__a2-1)-(lava__a3-1))+(lava__a4-1))),(((-(lava__a2-1))-(lava__a3-1))+(lava__a4-1)),select((lava__a19-5),
+      (((lava__a2-1)+(lava__a3-1))-(lava__a4-1)),(((-(lava__a2-1))+(lava__a3-1))-(lava__a4-1)),
+      (((lava__a2-1)-(lava__a3-1))-(lava__a4-1)))),(((-(lava__a2-1))-(lava__a3-1))-(lava__a4-1)),select((lava__a19-11),
+      select((lava__a19-9),((lava__a5+(lava__a3-1))+(lava__a4-1)),(((-lava__a5)+(lava__a3-1))+(lava__a4-1)),
+      ((lava__a5-(lava__a3-1))+(lava__a4-1))),(((-lava__a5)-(lava__a3-1))+(lava__a4-1)),select((lava__a19-13),
+      ((lava__a5+(lava__a3-1))-(lava__a4-1)),(((-lava__a5)+(lava__a3-1))-(lava__a4-1)),
+      ((lava__a5-(lava__a3-1))-(lava__a4-1))))),(((-lava__a5)-(lava__a3-1))-(lava__a4-1)),select((lava__a19-23),
+      select((lava__a19-19),select((lava__a19-17),((lava__a5+(lava__a2-1))+(lava__a4-1)),
+      (((-lava__a5)+(lava__a2-1))+(lava__a4-1)),((lava__a5-(lava__a2-1))+(lava__a4-1))),
+      (((-lava__a5)-(lava__a2-1))+(lava__a4-1)),select((lava__a19-21),((lava__a5+(lava__a2-1))-(lava__a4-1)),
+      (((-lava__a5)+(lava__a2-1))-(lava__a4-1)),((lava__a5-(lava__a2-1))-(lava__a4-1)))),
+      (((-lava__a5)-(lava__a2-1))-(lava__a4-1)),select((lava__a19-27),select((lava__a19-25),
+      ((lava__a5+(lava__a2-1))+(lava__a3-1)),(((-lava__a5)+(lava__a2-1))+(lava__a3-1)),
+      ((lava__a5-(lava__a2-1))+(lava__a3-1))),(((-lava__a5)-(lava__a2-1))+(lava__a3-1)),select((lava__a19-29),
+      ((lava__a5+(lava__a2-1))-(lava__a3-1)),(((-lava__a5)+(lava__a2-1))-(lava__a3-1)),select((lava__a19-31),
+      ((lava__a5-(lava__a2-1))-(lava__a3-1)),(((-lava__a5)-(lava__a2-1))-(lava__a3-1))))))),
+  select((lava__a20-15),select((lava__a20-7),select((lava__a20-3),select((lava__a20-1),
+      (((lava__a2-1)+(lava__a3-1))+(lava__a4-1)),(((-(lava__a2-1))+(lava__a3-1))+(lava__a4-1)),
+      (((lava__a2-1)-(lava__a3-1))+(lava__a4-1))),(((-(lava__a2-1))-(lava__a3-1))+(lava__a4-1)),select((lava__a20-5),
+      (((lava__a2-1)+(lava__a3-1))-(lava__a4-1)),(((-(lava__a2-1))+(lava__a3-1))-(lava__a4-1)),
+      (((lava__a2-1)-(lava__a3-1))-(lava__a4-1)))),(((-(lava__a2-1))-(lava__a3-1))-(lava__a4-1)),select((lava__a20-11),
+      select((lava__a20-9),(((lava__a5-1)+(lava__a3-1))+(lava__a4-1)),(((-(lava__a5-1))+(lava__a3-1))+(lava__a4-1)),
+      (((lava__a5-1)-(lava__a3-1))+(lava__a4-1))),(((-(lava__a5-1))-(lava__a3-1))+(lava__a4-1)),select((lava__a20-13),
+      (((lava__a5-1)+(lava__a3-1))-(lava__a4-1)),(((-(lava__a5-1))+(lava__a3-1))-(lava__a4-1)),
+      (((lava__a5-1)-(lava__a3-1))-(lava__a4-1))))),(((-(lava__a5-1))-(lava__a3-1))-(lava__a4-1)),select((lava__a20-23),
+      select((lava__a20-19),select((lava__a20-17),(((lava__a5-1)+(lava__a2-1))+(lava__a4-1)),
+      (((-(lava__a5-1))+(lava__a2-1))+(lava__a4-1)),(((lava__a5-1)-(lava__a2-1))+(lava__a4-1))),
+      (((-(lava__a5-1))-(lava__a2-1))+(lava__a4-1)),select((lava__a20-21),(((lava__a5-1)+(lava__a2-1))-(lava__a4-1)),
+      (((-(lava__a5-1))+(lava__a2-1))-(lava__a4-1)),(((lava__a5-1)-(lava__a2-1))-(lava__a4-1)))),
+      (((-(lava__a5-1))-(lava__a2-1))-(lava__a4-1)),select((lava__a20-27),select((lava__a20-25),
+      (((lava__a5-1)+(lava__a2-1))+(lava__a3-1)),(((-(lava__a5-1))+(lava__a2-1))+(lava__a3-1)),
+      (((lava__a5-1)-(lava__a2-1))+(lava__a3-1))),(((-(lava__a5-1))-(lava__a2-1))+(lava__a3-1)),select((lava__a20-29),
+      (((lava__a5-1)+(lava__a2-1))-(lava__a3-1)),(((-(lava__a5-1))+(lava__a2-1))-(lava__a3-1)),select((lava__a20-31),
+      (((lava__a5-1)-(lava__a2-1))-(lava__a3-1)),(((-(lava__a5-1))-(lava__a2-1))-(lava__a3-1))))))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14) {
-  ta_c69(mod(mod((((34*(ta_a1+ta_a2))+10)*(ta_a1+ta_a2)),289),32),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  mod(mod((((34*(ta_a7+ta_a2))+10)*(ta_a7+ta_a2)),289),32),
-  mod(mod((((34*(ta_a8+ta_a2))+10)*(ta_a8+ta_a2)),289),32),
-  mod(mod((((34*(ta_a9+ta_a2))+10)*(ta_a9+ta_a2)),289),32),
-  mod(mod((((34*(ta_a10+ta_a2))+10)*(ta_a10+ta_a2)),289),32),
-  mod(mod((((34*(ta_a11+ta_a2))+10)*(ta_a11+ta_a2)),289),32),
-  mod(mod((((34*(ta_a12+ta_a2))+10)*(ta_a12+ta_a2)),289),32),
-  mod(mod((((34*(ta_a13+ta_a2))+10)*(ta_a13+ta_a2)),289),32),
-  mod(mod((((34*(ta_a1+ta_a14))+10)*(ta_a1+ta_a14)),289),32),
-  mod(mod((((34*(ta_a7+ta_a14))+10)*(ta_a7+ta_a14)),289),32),
-  mod(mod((((34*(ta_a8+ta_a14))+10)*(ta_a8+ta_a14)),289),32),
-  mod(mod((((34*(ta_a9+ta_a14))+10)*(ta_a9+ta_a14)),289),32),
-  mod(mod((((34*(ta_a10+ta_a14))+10)*(ta_a10+ta_a14)),289),32),
-  mod(mod((((34*(ta_a11+ta_a14))+10)*(ta_a11+ta_a14)),289),32),
-  mod(mod((((34*(ta_a12+ta_a14))+10)*(ta_a12+ta_a14)),289),32),
-  mod(mod((((34*(ta_a13+ta_a14))+10)*(ta_a13+ta_a14)),289),32))
+#declare lava__c68 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8, lava__a9,
+    lava__a10, lava__a11, lava__a12, lava__a13, lava__a14) {
+  lava__c69(mod(mod((((34*(lava__a1+lava__a2))+10)*(lava__a1+lava__a2)),289),32),
+  lava__a3,
+  lava__a4,
+  lava__a5,
+  lava__a6,
+  mod(mod((((34*(lava__a7+lava__a2))+10)*(lava__a7+lava__a2)),289),32),
+  mod(mod((((34*(lava__a8+lava__a2))+10)*(lava__a8+lava__a2)),289),32),
+  mod(mod((((34*(lava__a9+lava__a2))+10)*(lava__a9+lava__a2)),289),32),
+  mod(mod((((34*(lava__a10+lava__a2))+10)*(lava__a10+lava__a2)),289),32),
+  mod(mod((((34*(lava__a11+lava__a2))+10)*(lava__a11+lava__a2)),289),32),
+  mod(mod((((34*(lava__a12+lava__a2))+10)*(lava__a12+lava__a2)),289),32),
+  mod(mod((((34*(lava__a13+lava__a2))+10)*(lava__a13+lava__a2)),289),32),
+  mod(mod((((34*(lava__a1+lava__a14))+10)*(lava__a1+lava__a14)),289),32),
+  mod(mod((((34*(lava__a7+lava__a14))+10)*(lava__a7+lava__a14)),289),32),
+  mod(mod((((34*(lava__a8+lava__a14))+10)*(lava__a8+lava__a14)),289),32),
+  mod(mod((((34*(lava__a9+lava__a14))+10)*(lava__a9+lava__a14)),289),32),
+  mod(mod((((34*(lava__a10+lava__a14))+10)*(lava__a10+lava__a14)),289),32),
+  mod(mod((((34*(lava__a11+lava__a14))+10)*(lava__a11+lava__a14)),289),32),
+  mod(mod((((34*(lava__a12+lava__a14))+10)*(lava__a12+lava__a14)),289),32),
+  mod(mod((((34*(lava__a13+lava__a14))+10)*(lava__a13+lava__a14)),289),32))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_c68(mod((((34*ta_a1)+10)*ta_a1),289),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  mod((((34*ta_a8)+10)*ta_a8),289),
-  mod((((34*ta_a9)+10)*ta_a9),289),
-  mod((((34*ta_a10)+10)*ta_a10),289),
-  mod((((34*ta_a1)+44)*(ta_a1+1)),289),
-  mod((((34*ta_a8)+44)*(ta_a8+1)),289),
-  mod((((34*ta_a9)+44)*(ta_a9+1)),289),
-  mod((((34*ta_a10)+44)*(ta_a10+1)),289),
-  select(((ta_a3+1)-(ta_a2-0.5)),(ta_a3+1),0))
+#declare lava__c67 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8, lava__a9,
+    lava__a10) {
+  lava__c68(mod((((34*lava__a1)+10)*lava__a1),289),
+  lava__a3,
+  lava__a4,
+  lava__a5,
+  lava__a6,
+  lava__a7,
+  mod((((34*lava__a8)+10)*lava__a8),289),
+  mod((((34*lava__a9)+10)*lava__a9),289),
+  mod((((34*lava__a10)+10)*lava__a10),289),
+  mod((((34*lava__a1)+44)*(lava__a1+1)),289),
+  mod((((34*lava__a8)+44)*(lava__a8+1)),289),
+  mod((((34*lava__a9)+44)*(lava__a9+1)),289),
+  mod((((34*lava__a10)+44)*(lava__a10+1)),289),
+  select(((lava__a3+1)-(lava__a2-0.5)),(lava__a3+1),0))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  ta_a8,
-  (mod((((34*ta_a9)+10)*ta_a9),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a9)+44)*(ta_a9+1)),289)+ta_a2))
+#declare lava__c66 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8,
+    lava__a9) {
+  lava__c67((mod((((34*lava__a1)+10)*lava__a1),289)+lava__a2),
+  lava__a3,
+  lava__a4,
+  lava__a5,
+  lava__a6,
+  lava__a7,
+  lava__a8,
+  (mod((((34*lava__a9)+10)*lava__a9),289)+lava__a2),
+  (mod((((34*lava__a1)+44)*(lava__a1+1)),289)+lava__a2),
+  (mod((((34*lava__a9)+44)*(lava__a9+1)),289)+lava__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  ta_a8,
-  ta_a9,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare lava__c65 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7, lava__a8,
+    lava__a9) {
+  lava__c66((mod((((34*lava__a1)+10)*lava__a1),289)+lava__a2),
+  lava__a3,
+  lava__a4,
+  lava__a5,
+  lava__a6,
+  lava__a7,
+  lava__a8,
+  lava__a9,
+  (mod((((34*lava__a1)+44)*(lava__a1+1)),289)+lava__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c65(mod((floor(ta_a1)+ta_a5),289),
-  mod((floor(ta_a2)+ta_a5),289),
-  mod((floor(ta_a3)+ta_a5),289),
-  ta_a6,
-  mod((mod((floor(ta_a4)+ta_a7),ta_a6)+ta_a6),ta_a6),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)),
-  (ta_a4-floor(ta_a4)),
-  (ta_a1-floor(ta_a1)))
+#declare lava__sn0 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5, lava__a6, lava__a7) {
+  lava__c65(mod((floor(lava__a1)+lava__a5),289),
+  mod((floor(lava__a2)+lava__a5),289),
+  mod((floor(lava__a3)+lava__a5),289),
+  lava__a6,
+  mod((mod((floor(lava__a4)+lava__a7),lava__a6)+lava__a6),lava__a6),
+  (lava__a2-floor(lava__a2)),
+  (lava__a3-floor(lava__a3)),
+  (lava__a4-floor(lava__a4)),
+  (lava__a1-floor(lava__a1)))
 }
-#declare ta_u74 = (0.4*ntime);
-#declare ta_u75 = (0.2*ta_u74);
-#declare ta_u76 = (1.5*ntime);
-#declare ta_u77 = (ta_u76*2);
-#declare ta_u78 = (ta_u76*4);
-#declare ta_u79 = (ta_u76*8);
-#declare ta_u80 = (ta_u76*16);
+// the texture at time lava__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro lava__at(lava__t, lava__k)
+#local lava__u74 = (0.4*lava__t);
+#local lava__u75 = (0.2*lava__u74);
+#local lava__u76 = (1.5*lava__t);
+#local lava__u77 = (lava__u76*2);
+#local lava__u78 = (lava__u76*4);
+#local lava__u79 = (lava__u76*8);
+#local lava__u80 = (lava__u76*16);
 // texture value
-#declare ta_c82 = function(ta_a1, ta_a2, ta_a3) {
-  (2.2*((((abs(ta_sn0(ta_a1,ta_a2,ta_a3,ta_u76,0,289,0))+(0.5*abs(ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),ta_u77,1,289,1))))+(0.25*abs(ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),ta_u78,2,289,2))))+(0.125*abs(ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),ta_u79,3,289,3))))+(0.0625*abs(ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),ta_u80,4,289,4)))))
+#local lava__c82 = function(lava__a1, lava__a2, lava__a3) {
+  (2.2*((((abs(lava__sn0(lava__a1,lava__a2,lava__a3,lava__u76,0,289,0))+(0.5*abs(lava__sn0((lava__a1*2),(lava__a2*2),
+      (lava__a3*2),lava__u77,1,289,1))))+(0.25*abs(lava__sn0((lava__a1*4),(lava__a2*4),(lava__a3*4),lava__u78,2,289,
+      2))))+(0.125*abs(lava__sn0((lava__a1*8),(lava__a2*8),(lava__a3*8),lava__u79,3,289,
+      3))))+(0.0625*abs(lava__sn0((lava__a1*16),(lava__a2*16),(lava__a3*16),lava__u80,4,289,4)))))
 }
-#declare ta_c81 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5) {
-  ta_c82((((ta_a1+ta_u74)+(((2*(0.5+(0.5*ta_sn0(ta_a2,ta_a4,(ta_a5*1.2),ntime,0,289,0))))-1)*0.15))*2),
-  (((ta_a3+ta_u75)+(((2*(0.5+(0.5*ta_sn0(ta_a2,ta_a4,(ta_a5*1.2),ntime,101,289,101))))-1)*0.15))*2),
-  (((ta_a5+(((2*(0.5+(0.5*ta_sn0(ta_a2,ta_a4,(ta_a5*1.2),ntime,203,289,203))))-1)*0.15))*2)+0.37))
+#local lava__c81 = function(lava__a1, lava__a2, lava__a3, lava__a4, lava__a5) {
+  lava__c82((((lava__a1+lava__u74)+(((2*(0.5+(0.5*lava__sn0(lava__a2,lava__a4,(lava__a5*1.2),lava__t,0,289,
+      0))))-1)*0.15))*2),
+  (((lava__a3+lava__u75)+(((2*(0.5+(0.5*lava__sn0(lava__a2,lava__a4,(lava__a5*1.2),lava__t,101,289,101))))-1)*0.15))*2),
+  (((lava__a5+(((2*(0.5+(0.5*lava__sn0(lava__a2,lava__a4,(lava__a5*1.2),lava__t,203,289,203))))-1)*0.15))*2)+0.37))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c81(x,
-  ((x+ta_u74)*1.2),
+#local lava__value = function(x, y, z) {
+  lava__c81(x,
+  ((x+lava__u74)*1.2),
   y,
-  ((y+ta_u75)*1.2),
+  ((y+lava__u75)*1.2),
   z)
 }
 // colour channel
-#declare ta_c85 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),((((((-0.125)*(ta_a1-ta_a2))+0.125)*(ta_a1-ta_a2))*(ta_a1-ta_a2))+1),(((((-0.125)*(ta_a1-ta_a2))+(-0.125))*(ta_a1-ta_a2))+1)),select((ta_a2-3),((((((0.275*(ta_a1-ta_a2))+(-0.4))*(ta_a1-ta_a2))+(-0.375))*(ta_a1-ta_a2))+0.75),(((((((-0.05000000000000001)*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+(-0.35))*(ta_a1-ta_a2))+0.25)))
+#local lava__c85 = function(lava__a1, lava__a2) {
+  select((lava__a2-2),select((lava__a2-1),
+      ((((((-0.125)*(lava__a1-lava__a2))+0.125)*(lava__a1-lava__a2))*(lava__a1-lava__a2))+1),
+      (((((-0.125)*(lava__a1-lava__a2))+(-0.125))*(lava__a1-lava__a2))+1)),select((lava__a2-3),
+      ((((((0.275*(lava__a1-lava__a2))+(-0.4))*(lava__a1-lava__a2))+(-0.375))*(lava__a1-lava__a2))+0.75),
+      (((((((-0.05000000000000001)*(lava__a1-lava__a2))+0.2)*(lava__a1-lava__a2))+(-0.35))*(lava__a1-lava__a2))+0.25)))
 }
-#declare ta_c84 = function(ta_a1) {
-  ta_c85(ta_a1,
-  min(floor(ta_a1),3))
+#local lava__c84 = function(lava__a1) {
+  lava__c85(lava__a1,
+  min(floor(lava__a1),3))
 }
-#declare ta_c83 = function(ta_a1) {
-  ta_c84((4*min(max(ta_a1,0),1)))
+#local lava__c83 = function(lava__a1) {
+  lava__c84((4*min(max(lava__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c83(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c88 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),((((((0.18499999999999978*(ta_a1-ta_a2))+(-0.38499999999999995))*(ta_a1-ta_a2))+(-0.19999999999999996))*(ta_a1-ta_a2))+0.95),((((((0.1800000000000001*(ta_a1-ta_a2))+(-0.19500000000000006))*(ta_a1-ta_a2))+(-0.415))*(ta_a1-ta_a2))+0.55)),select((ta_a2-3),(((((((-0.11500000000000003)*(ta_a1-ta_a2))+0.28)*(ta_a1-ta_a2))+(-0.265))*(ta_a1-ta_a2))+0.12),(((((((-0.049999999999999996)*(ta_a1-ta_a2))+0.09999999999999999)*(ta_a1-ta_a2))+(-0.049999999999999996))*(ta_a1-ta_a2))+0.02)))
-}
-#declare ta_c87 = function(ta_a1) {
-  ta_c88(ta_a1,
-  min(floor(ta_a1),3))
-}
-#declare ta_c86 = function(ta_a1) {
-  ta_c87((4*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c86(ta_value(x,y,z))
+#local lava__r = function(x, y, z) {
+  lava__c83(lava__value(x,y,z))
 }
 // colour channel
-#declare ta_c91 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),((((((0.425*(ta_a1-ta_a2))+(-0.65))*(ta_a1-ta_a2))+(-0.225))*(ta_a1-ta_a2))+0.5),(((((((-0.175)*(ta_a1-ta_a2))+0.375)*(ta_a1-ta_a2))+(-0.25))*(ta_a1-ta_a2))+0.05)),select((ta_a2-3),((((((-0.015000000000000001)*(ta_a1-ta_a2))+0.04)*(ta_a1-ta_a2))+(-0.025))*(ta_a1-ta_a2)),((((((-0.019999999999999997)*(ta_a1-ta_a2))+0.03)*(ta_a1-ta_a2))+0.01)*(ta_a1-ta_a2))))
+#local lava__c88 = function(lava__a1, lava__a2) {
+  select((lava__a2-2),select((lava__a2-1),
+      ((((((0.18499999999999978*(lava__a1-lava__a2))+(-0.38499999999999995))*(lava__a1-lava__a2))+(
+      -0.19999999999999996))*(lava__a1-lava__a2))+0.95),
+      ((((((0.1800000000000001*(lava__a1-lava__a2))+(-0.19500000000000006))*(lava__a1-lava__a2))+(-0.415))*(
+      lava__a1-lava__a2))+0.55)),select((lava__a2-3),
+      (((((((-0.11500000000000003)*(lava__a1-lava__a2))+0.28)*(lava__a1-lava__a2))+(-0.265))*(lava__a1-lava__a2))+0.12),
+      (((((((-0.049999999999999996)*(lava__a1-lava__a2))+0.09999999999999999)*(lava__a1-lava__a2))+(
+      -0.049999999999999996))*(lava__a1-lava__a2))+0.02)))
 }
-#declare ta_c90 = function(ta_a1) {
-  ta_c91(ta_a1,
-  min(floor(ta_a1),3))
+#local lava__c87 = function(lava__a1) {
+  lava__c88(lava__a1,
+  min(floor(lava__a1),3))
 }
-#declare ta_c89 = function(ta_a1) {
-  ta_c90((4*min(max(ta_a1,0),1)))
+#local lava__c86 = function(lava__a1) {
+  lava__c87((4*min(max(lava__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c89(ta_value(x,y,z))
+#local lava__g = function(x, y, z) {
+  lava__c86(lava__value(x,y,z))
+}
+// colour channel
+#local lava__c91 = function(lava__a1, lava__a2) {
+  select((lava__a2-2),select((lava__a2-1),
+      ((((((0.425*(lava__a1-lava__a2))+(-0.65))*(lava__a1-lava__a2))+(-0.225))*(lava__a1-lava__a2))+0.5),
+      (((((((-0.175)*(lava__a1-lava__a2))+0.375)*(lava__a1-lava__a2))+(-0.25))*(lava__a1-lava__a2))+0.05)),
+      select((lava__a2-3),
+      ((((((-0.015000000000000001)*(lava__a1-lava__a2))+0.04)*(lava__a1-lava__a2))+(-0.025))*(lava__a1-lava__a2)),
+      ((((((-0.019999999999999997)*(lava__a1-lava__a2))+0.03)*(lava__a1-lava__a2))+0.01)*(lava__a1-lava__a2))))
+}
+#local lava__c90 = function(lava__a1) {
+  lava__c91(lava__a1,
+  min(floor(lava__a1),3))
+}
+#local lava__c89 = function(lava__a1) {
+  lava__c90((4*min(max(lava__a1,0),1)))
+}
+#local lava__b = function(x, y, z) {
+  lava__c89(lava__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (lava__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, lava__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, lava__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, lava__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, lava__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, lava__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, lava__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, lava__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, lava__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, lava__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, lava__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, lava__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (lava__fn) #undef lava__fn #end
+  #declare lava__fn = function(x, y, z) { lava__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (lava__fn) #undef lava__fn #end
+  #declare lava__fn = function(x, y, z) { lava__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (lava__fn) #undef lava__fn #end
+  #declare lava__fn = function(x, y, z) { lava__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (lava__fn) #undef lava__fn #end
+  #declare lava__fn = function(x, y, z) { lava__b(x, y, z) }
+#break
+#case (8)
+  #declare lava_value = function(x, y, z) { lava__value(x, y, z) }
+  #declare lava_r = function(x, y, z) { lava__r(x, y, z) }
+  #declare lava_g = function(x, y, z) { lava__g(x, y, z) }
+  #declare lava_b = function(x, y, z) { lava__b(x, y, z) }
+#break
+#end
+#end
+#macro lava_pigment(lava__t) lava__at(lava__t, 0) #end
+#macro lava_normal(lava__t) lava__at(lava__t, 1) #end
+#macro lava_transmit(lava__t) lava__at(lava__t, 2) #end
+#macro lava_density(lava__t) lava__at(lava__t, 3) #end
+#macro lava_function(lava__t, lava__c)
+  #if (lava__c < 0 | lava__c > 3 | lava__c != int(lava__c))
+    #error "lava_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  lava__at(lava__t, 4 + lava__c)
+  function(x, y, z) { lava__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+#ifdef (ntime) lava__at(ntime, 8) #else lava__at(0, 8) #end
+#end

@@ -3,135 +3,293 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with lens__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   lens_pigment(T): macro, the colour as a pigment:
+//       pigment { lens_pigment(0.5) }
+//   lens_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { lens_transmit(0.5) }
+//   lens_normal(T): macro, the value as bumps:
+//       normal { lens_normal(0.5) 0.5 }
+//   lens_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { lens_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   lens_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = lens_function(0.5, 0);
+//   lens_value(x, y, z), lens_r(x, y, z),
+//   lens_g(x, y, z), lens_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   lens__inc: declared by the file, which may be included more than once
+// Media: density { lens_pigment(T) } fails (a density is not a pigment); use
+// lens_density(T) or the value under a colour map of one's own:
+//   #declare F = lens_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (lens__inc)
+#declare lens__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare lens__c71 = function(lens__a1, lens__a2, lens__a3) {
+  (0.96*(lens__a1+(lens__a2*(lens__a3-lens__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare lens__c70 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6) {
+  lens__c71((lens__a2+(lens__a3*(lens__a4-lens__a2))),
+  (((lens__a1*lens__a1)*lens__a1)*((lens__a1*((lens__a1*6)-15))+10)),
+  (lens__a5+(lens__a3*(lens__a6-lens__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare lens__c69 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6, lens__a7, lens__a8, lens__a9,
+    lens__a10, lens__a11) {
+  lens__c70(lens__a2,
+  (lens__a3+(lens__a4*(lens__a5-lens__a3))),
+  (((lens__a1*lens__a1)*lens__a1)*((lens__a1*((lens__a1*6)-15))+10)),
+  (lens__a6+(lens__a4*(lens__a7-lens__a6))),
+  (lens__a8+(lens__a4*(lens__a9-lens__a8))),
+  (lens__a10+(lens__a4*(lens__a11-lens__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare lens__c68 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6, lens__a7, lens__a8, lens__a9,
+    lens__a10, lens__a11) {
+  lens__c69(lens__a3,
+  lens__a4,
+  select((lens__a1-7),select((lens__a1-3),select((lens__a1-1),(lens__a2+lens__a3),((-lens__a2)+lens__a3),
+      (lens__a2-lens__a3)),((-lens__a2)-lens__a3),select((lens__a1-5),(lens__a2+lens__a4),((-lens__a2)+lens__a4),
+      (lens__a2-lens__a4))),((-lens__a2)-lens__a4),select((lens__a1-11),select((lens__a1-9),(lens__a3+lens__a4),
+      ((-lens__a3)+lens__a4),(lens__a3-lens__a4)),((-lens__a3)-lens__a4),select((lens__a1-13),(lens__a2+lens__a3),
+      ((-lens__a3)+lens__a4),select((lens__a1-15),((-lens__a2)+lens__a3),((-lens__a3)-lens__a4))))),
+  (((lens__a2*lens__a2)*lens__a2)*((lens__a2*((lens__a2*6)-15))+10)),
+  select((lens__a5-7),select((lens__a5-3),select((lens__a5-1),((lens__a2-1)+lens__a3),((-(lens__a2-1))+lens__a3),
+      ((lens__a2-1)-lens__a3)),((-(lens__a2-1))-lens__a3),select((lens__a5-5),((lens__a2-1)+lens__a4),
+      ((-(lens__a2-1))+lens__a4),((lens__a2-1)-lens__a4))),((-(lens__a2-1))-lens__a4),select((lens__a5-11),
+      select((lens__a5-9),(lens__a3+lens__a4),((-lens__a3)+lens__a4),(lens__a3-lens__a4)),((-lens__a3)-lens__a4),
+      select((lens__a5-13),((lens__a2-1)+lens__a3),((-lens__a3)+lens__a4),select((lens__a5-15),
+      ((-(lens__a2-1))+lens__a3),((-lens__a3)-lens__a4))))),
+  select((lens__a6-7),select((lens__a6-3),select((lens__a6-1),(lens__a2+(lens__a3-1)),((-lens__a2)+(lens__a3-1)),
+      (lens__a2-(lens__a3-1))),((-lens__a2)-(lens__a3-1)),select((lens__a6-5),(lens__a2+lens__a4),
+      ((-lens__a2)+lens__a4),(lens__a2-lens__a4))),((-lens__a2)-lens__a4),select((lens__a6-11),select((lens__a6-9),
+      ((lens__a3-1)+lens__a4),((-(lens__a3-1))+lens__a4),((lens__a3-1)-lens__a4)),((-(lens__a3-1))-lens__a4),
+      select((lens__a6-13),(lens__a2+(lens__a3-1)),((-(lens__a3-1))+lens__a4),select((lens__a6-15),
+      ((-lens__a2)+(lens__a3-1)),((-(lens__a3-1))-lens__a4))))),
+  select((lens__a7-7),select((lens__a7-3),select((lens__a7-1),((lens__a2-1)+(lens__a3-1)),
+      ((-(lens__a2-1))+(lens__a3-1)),((lens__a2-1)-(lens__a3-1))),((-(lens__a2-1))-(lens__a3-1)),select((lens__a7-5),
+      ((lens__a2-1)+lens__a4),((-(lens__a2-1))+lens__a4),((lens__a2-1)-lens__a4))),((-(lens__a2-1))-lens__a4),
+      select((lens__a7-11),select((lens__a7-9),((lens__a3-1)+lens__a4),((-(lens__a3-1))+lens__a4),
+      ((lens__a3-1)-lens__a4)),((-(lens__a3-1))-lens__a4),select((lens__a7-13),((lens__a2-1)+(lens__a3-1)),
+      ((-(lens__a3-1))+lens__a4),select((lens__a7-15),((-(lens__a2-1))+(lens__a3-1)),((-(lens__a3-1))-lens__a4))))),
+  select((lens__a8-7),select((lens__a8-3),select((lens__a8-1),(lens__a2+lens__a3),((-lens__a2)+lens__a3),
+      (lens__a2-lens__a3)),((-lens__a2)-lens__a3),select((lens__a8-5),(lens__a2+(lens__a4-1)),
+      ((-lens__a2)+(lens__a4-1)),(lens__a2-(lens__a4-1)))),((-lens__a2)-(lens__a4-1)),select((lens__a8-11),
+      select((lens__a8-9),(lens__a3+(lens__a4-1)),((-lens__a3)+(lens__a4-1)),(lens__a3-(lens__a4-1))),
+      ((-lens__a3)-(lens__a4-1)),select((lens__a8-13),(lens__a2+lens__a3),((-lens__a3)+(lens__a4-1)),
+      select((lens__a8-15),((-lens__a2)+lens__a3),((-lens__a3)-(lens__a4-1)))))),
+  select((lens__a9-7),select((lens__a9-3),select((lens__a9-1),((lens__a2-1)+lens__a3),((-(lens__a2-1))+lens__a3),
+      ((lens__a2-1)-lens__a3)),((-(lens__a2-1))-lens__a3),select((lens__a9-5),((lens__a2-1)+(lens__a4-1)),
+      ((-(lens__a2-1))+(lens__a4-1)),((lens__a2-1)-(lens__a4-1)))),((-(lens__a2-1))-(lens__a4-1)),select((lens__a9-11),
+      select((lens__a9-9),(lens__a3+(lens__a4-1)),((-lens__a3)+(lens__a4-1)),(lens__a3-(lens__a4-1))),
+      ((-lens__a3)-(lens__a4-1)),select((lens__a9-13),((lens__a2-1)+lens__a3),((-lens__a3)+(lens__a4-1)),
+      select((lens__a9-15),((-(lens__a2-1))+lens__a3),((-lens__a3)-(lens__a4-1)))))),
+  select((lens__a10-7),select((lens__a10-3),select((lens__a10-1),(lens__a2+(lens__a3-1)),((-lens__a2)+(lens__a3-1)),
+      (lens__a2-(lens__a3-1))),((-lens__a2)-(lens__a3-1)),select((lens__a10-5),(lens__a2+(lens__a4-1)),
+      ((-lens__a2)+(lens__a4-1)),(lens__a2-(lens__a4-1)))),((-lens__a2)-(lens__a4-1)),select((lens__a10-11),
+      select((lens__a10-9),((lens__a3-1)+(lens__a4-1)),((-(lens__a3-1))+(lens__a4-1)),((lens__a3-1)-(lens__a4-1))),
+      ((-(lens__a3-1))-(lens__a4-1)),select((lens__a10-13),(lens__a2+(lens__a3-1)),((-(lens__a3-1))+(lens__a4-1)),
+      select((lens__a10-15),((-lens__a2)+(lens__a3-1)),((-(lens__a3-1))-(lens__a4-1)))))),
+  select((lens__a11-7),select((lens__a11-3),select((lens__a11-1),((lens__a2-1)+(lens__a3-1)),
+      ((-(lens__a2-1))+(lens__a3-1)),((lens__a2-1)-(lens__a3-1))),((-(lens__a2-1))-(lens__a3-1)),select((lens__a11-5),
+      ((lens__a2-1)+(lens__a4-1)),((-(lens__a2-1))+(lens__a4-1)),((lens__a2-1)-(lens__a4-1)))),
+      ((-(lens__a2-1))-(lens__a4-1)),select((lens__a11-11),select((lens__a11-9),((lens__a3-1)+(lens__a4-1)),
+      ((-(lens__a3-1))+(lens__a4-1)),((lens__a3-1)-(lens__a4-1))),((-(lens__a3-1))-(lens__a4-1)),select((lens__a11-13),
+      ((lens__a2-1)+(lens__a3-1)),((-(lens__a3-1))+(lens__a4-1)),select((lens__a11-15),((-(lens__a2-1))+(lens__a3-1)),
+      ((-(lens__a3-1))-(lens__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare lens__c67 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6, lens__a7) {
+  lens__c68(mod(mod((((34*lens__a1)+10)*lens__a1),289),16),
+  lens__a2,
+  lens__a3,
+  lens__a4,
+  mod(mod((((34*lens__a5)+10)*lens__a5),289),16),
+  mod(mod((((34*lens__a6)+10)*lens__a6),289),16),
+  mod(mod((((34*lens__a7)+10)*lens__a7),289),16),
+  mod(mod((((34*lens__a1)+44)*(lens__a1+1)),289),16),
+  mod(mod((((34*lens__a5)+44)*(lens__a5+1)),289),16),
+  mod(mod((((34*lens__a6)+44)*(lens__a6+1)),289),16),
+  mod(mod((((34*lens__a7)+44)*(lens__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare lens__c66 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6) {
+  lens__c67((mod((((34*lens__a1)+10)*lens__a1),289)+lens__a2),
+  lens__a3,
+  lens__a4,
+  lens__a5,
+  (mod((((34*lens__a6)+10)*lens__a6),289)+lens__a2),
+  (mod((((34*lens__a1)+44)*(lens__a1+1)),289)+lens__a2),
+  (mod((((34*lens__a6)+44)*(lens__a6+1)),289)+lens__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare lens__c65 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6) {
+  lens__c66((mod((((34*lens__a1)+10)*lens__a1),289)+lens__a2),
+  lens__a3,
+  lens__a4,
+  lens__a5,
+  lens__a6,
+  (mod((((34*lens__a1)+44)*(lens__a1+1)),289)+lens__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare lens__sn0 = function(lens__a1, lens__a2, lens__a3, lens__a4) {
+  lens__c65(mod((floor(lens__a1)+lens__a4),289),
+  mod((floor(lens__a2)+lens__a4),289),
+  mod((floor(lens__a3)+lens__a4),289),
+  (lens__a1-floor(lens__a1)),
+  (lens__a2-floor(lens__a2)),
+  (lens__a3-floor(lens__a3)))
 }
+// the texture at time lens__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro lens__at(lens__t, lens__k)
 // texture value
-#declare ta_value = function(x, y, z) {
-  (0.5+(0.5*sin(min(max((5*((x+(y*0.3))+(0.5*(((abs(ta_sn0((x*1.2),(y*1.2),((z*1.2)+0.37),0))+(0.5*abs(ta_sn0(((x*1.2)*2),((y*1.2)*2),(((z*1.2)+0.37)*2),1))))+(0.25*abs(ta_sn0(((x*1.2)*4),((y*1.2)*4),(((z*1.2)+0.37)*4),2))))+(0.125*abs(ta_sn0(((x*1.2)*8),((y*1.2)*8),(((z*1.2)+0.37)*8),3))))))),(-1e+15)),1e+15))))
+#local lens__value = function(x, y, z) {
+  (0.5+(0.5*sin(min(max((5*((x+(y*0.3))+(0.5*(((abs(lens__sn0((x*1.2),(y*1.2),((z*1.2)+0.37),
+      0))+(0.5*abs(lens__sn0(((x*1.2)*2),((y*1.2)*2),(((z*1.2)+0.37)*2),1))))+(0.25*abs(lens__sn0(((x*1.2)*4),
+      ((y*1.2)*4),(((z*1.2)+0.37)*4),2))))+(0.125*abs(lens__sn0(((x*1.2)*8),((y*1.2)*8),(((z*1.2)+0.37)*8),3))))))),
+      (-1e+15)),1e+15))))
 }
 // colour channel
-#declare ta_c74 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((((((0.025000000000000022*(ta_a1-ta_a2))+0.10000000000000003)*(ta_a1-ta_a2))+0.125)*(ta_a1-ta_a2))+0.05),select((ta_a2-2),(((((((-0.375)*(ta_a1-ta_a2))+0.525)*(ta_a1-ta_a2))+0.39999999999999997)*(ta_a1-ta_a2))+0.3),((((((0.17500000000000016*(ta_a1-ta_a2))+(-0.4))*(ta_a1-ta_a2))+0.32499999999999996)*(ta_a1-ta_a2))+0.85)))
+#local lens__c74 = function(lens__a1, lens__a2) {
+  select((lens__a2-1),
+      ((((((0.025000000000000022*(lens__a1-lens__a2))+0.10000000000000003)*(lens__a1-lens__a2))+0.125)*(
+      lens__a1-lens__a2))+0.05),select((lens__a2-2),
+      (((((((-0.375)*(lens__a1-lens__a2))+0.525)*(lens__a1-lens__a2))+0.39999999999999997)*(lens__a1-lens__a2))+0.3),
+      ((((((0.17500000000000016*(lens__a1-lens__a2))+(-0.4))*(lens__a1-lens__a2))+0.32499999999999996)*(
+      lens__a1-lens__a2))+0.85)))
 }
-#declare ta_c73 = function(ta_a1) {
-  ta_c74(ta_a1,
-  min(floor(ta_a1),2))
+#local lens__c73 = function(lens__a1) {
+  lens__c74(lens__a1,
+  min(floor(lens__a1),2))
 }
-#declare ta_c72 = function(ta_a1) {
-  ta_c73((3*min(max(ta_a1,0),1)))
+#local lens__c72 = function(lens__a1) {
+  lens__c73((3*min(max(lens__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c72(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c77 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),(((((((-0.04999999999999993)*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.15)*(ta_a1-ta_a2))+0.05),select((ta_a2-2),(((((((-0.4)*(ta_a1-ta_a2))+0.5)*(ta_a1-ta_a2))+0.39999999999999997)*(ta_a1-ta_a2))+0.35),((((((0.34999999999999987*(ta_a1-ta_a2))+(-0.6499999999999999))*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.85)))
-}
-#declare ta_c76 = function(ta_a1) {
-  ta_c77(ta_a1,
-  min(floor(ta_a1),2))
-}
-#declare ta_c75 = function(ta_a1) {
-  ta_c76((3*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c75(ta_value(x,y,z))
+#local lens__r = function(x, y, z) {
+  lens__c72(lens__value(x,y,z))
 }
 // colour channel
-#declare ta_c80 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),(((((((-0.3799999999999999)*(ta_a1-ta_a2))+0.62)*(ta_a1-ta_a2))+0.24)*(ta_a1-ta_a2))+0.12),select((ta_a2-2),(((((((-0.1600000000000003)*(ta_a1-ta_a2))+0.020000000000000184)*(ta_a1-ta_a2))+0.34)*(ta_a1-ta_a2))+0.6),((((((0.5*(ta_a1-ta_a2))+(-0.7999999999999998))*(ta_a1-ta_a2))+(-0.09999999999999998))*(ta_a1-ta_a2))+0.8)))
+#local lens__c77 = function(lens__a1, lens__a2) {
+  select((lens__a2-1),
+      (((((((-0.04999999999999993)*(lens__a1-lens__a2))+0.2)*(lens__a1-lens__a2))+0.15)*(lens__a1-lens__a2))+0.05),
+      select((lens__a2-2),
+      (((((((-0.4)*(lens__a1-lens__a2))+0.5)*(lens__a1-lens__a2))+0.39999999999999997)*(lens__a1-lens__a2))+0.35),
+      ((((((0.34999999999999987*(lens__a1-lens__a2))+(-0.6499999999999999))*(lens__a1-lens__a2))+0.2)*(
+      lens__a1-lens__a2))+0.85)))
 }
-#declare ta_c79 = function(ta_a1) {
-  ta_c80(ta_a1,
-  min(floor(ta_a1),2))
+#local lens__c76 = function(lens__a1) {
+  lens__c77(lens__a1,
+  min(floor(lens__a1),2))
 }
-#declare ta_c78 = function(ta_a1) {
-  ta_c79((3*min(max(ta_a1,0),1)))
+#local lens__c75 = function(lens__a1) {
+  lens__c76((3*min(max(lens__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c78(ta_value(x,y,z))
+#local lens__g = function(x, y, z) {
+  lens__c75(lens__value(x,y,z))
+}
+// colour channel
+#local lens__c80 = function(lens__a1, lens__a2) {
+  select((lens__a2-1),
+      (((((((-0.3799999999999999)*(lens__a1-lens__a2))+0.62)*(lens__a1-lens__a2))+0.24)*(lens__a1-lens__a2))+0.12),
+      select((lens__a2-2),
+      (((((((-0.1600000000000003)*(lens__a1-lens__a2))+0.020000000000000184)*(lens__a1-lens__a2))+0.34)*(
+      lens__a1-lens__a2))+0.6),
+      ((((((0.5*(lens__a1-lens__a2))+(-0.7999999999999998))*(lens__a1-lens__a2))+(-0.09999999999999998))*(
+      lens__a1-lens__a2))+0.8)))
+}
+#local lens__c79 = function(lens__a1) {
+  lens__c80(lens__a1,
+  min(floor(lens__a1),2))
+}
+#local lens__c78 = function(lens__a1) {
+  lens__c79((3*min(max(lens__a1,0),1)))
+}
+#local lens__b = function(x, y, z) {
+  lens__c78(lens__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (lens__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, lens__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, lens__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, lens__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, lens__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, lens__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, lens__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, lens__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, lens__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, lens__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, lens__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, lens__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (lens__fn) #undef lens__fn #end
+  #declare lens__fn = function(x, y, z) { lens__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (lens__fn) #undef lens__fn #end
+  #declare lens__fn = function(x, y, z) { lens__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (lens__fn) #undef lens__fn #end
+  #declare lens__fn = function(x, y, z) { lens__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (lens__fn) #undef lens__fn #end
+  #declare lens__fn = function(x, y, z) { lens__b(x, y, z) }
+#break
+#case (8)
+  #declare lens_value = function(x, y, z) { lens__value(x, y, z) }
+  #declare lens_r = function(x, y, z) { lens__r(x, y, z) }
+  #declare lens_g = function(x, y, z) { lens__g(x, y, z) }
+  #declare lens_b = function(x, y, z) { lens__b(x, y, z) }
+#break
+#end
+#end
+#macro lens_pigment(lens__t) lens__at(lens__t, 0) #end
+#macro lens_normal(lens__t) lens__at(lens__t, 1) #end
+#macro lens_transmit(lens__t) lens__at(lens__t, 2) #end
+#macro lens_density(lens__t) lens__at(lens__t, 3) #end
+#macro lens_function(lens__t, lens__c)
+  #if (lens__c < 0 | lens__c > 3 | lens__c != int(lens__c))
+    #error "lens_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  lens__at(lens__t, 4 + lens__c)
+  function(x, y, z) { lens__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+lens__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -143,7 +301,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { lens_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

@@ -2,97 +2,97 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float lens_perm0(float lens_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float lens_imod7 = lens_v6 - 289 * floor((lens_v6 + 0.5) / 289);
+    float lens_mul8 = (34 * lens_imod7 + 10) * lens_imod7;
+    return lens_mul8 - 289 * floor((lens_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float lens_fade1(float lens_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return lens_t10 * lens_t10 * lens_t10 * (lens_t10 * (lens_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float lens_lerp2(float lens_t12; float lens_a13; float lens_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return lens_a13 + lens_t12 * (lens_b14 - lens_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float lens_cell3(float lens_v16; float lens_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float lens_add18 = floor(lens_v16) + lens_sm17;
+    float lens_sub19 = lens_add18 - 289 * floor(lens_add18 * 0.0034602076124567475);
+    float lens_sellt20 = lens_sub19 < 0 ? lens_sub19 + 289 : lens_sub19;
+    return lens_sellt20 < 288.5 ? lens_sellt20 : lens_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float lens_grad4(float lens_h22; float lens_x23; float lens_y24; float lens_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float lens_imod26 = lens_h22 - 16 * floor((lens_h22 + 0.5) / 16);
+    float lens_imod27 = lens_imod26 - 2 * floor((lens_imod26 + 0.5) / 2);
+    float lens_sellt28 = lens_imod26 < 7.5 ? lens_x23 : lens_y24;
+    float lens_floor29 = floor(lens_imod26 * 0.5);
+    float lens_sellt30 = lens_imod26 < 3.5 ? lens_y24 : (lens_imod26 < 11.5 ? lens_z25 : (lens_imod27 < 0.5 ? lens_x23 : lens_z25));
+    return (lens_imod27 < 0.5 ? lens_sellt28 : -lens_sellt28) + (lens_floor29 - 2 * floor((lens_floor29 + 0.5) / 2) < 0.5 ? lens_sellt30 : -lens_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float lens_snoise5(float lens_x32; float lens_y33; float lens_z34; float lens_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float lens_sub36 = lens_z34 - floor(lens_z34);
+    float lens_sub37 = lens_y33 - floor(lens_y33);
+    float lens_fade38 = lens_fade1(lens_sub37);
+    float lens_sub39 = lens_x32 - floor(lens_x32);
+    float lens_fade40 = lens_fade1(lens_sub39);
+    float lens_cell41 = lens_cell3(lens_x32, lens_sm35);
+    float lens_cell42 = lens_cell3(lens_y33, lens_sm35);
+    float lens_add43 = lens_perm0(lens_cell41) + lens_cell42;
+    float lens_cell44 = lens_cell3(lens_z34, lens_sm35);
+    float lens_add45 = lens_perm0(lens_add43) + lens_cell44;
+    float lens_add46 = lens_perm0(lens_cell41 + 1) + lens_cell42;
+    float lens_add47 = lens_perm0(lens_add46) + lens_cell44;
+    float lens_sub48 = lens_sub39 - 1;
+    float lens_add49 = lens_perm0(lens_add43 + 1) + lens_cell44;
+    float lens_sub50 = lens_sub37 - 1;
+    float lens_add51 = lens_perm0(lens_add46 + 1) + lens_cell44;
+    float lens_sub52 = lens_sub36 - 1;
+    float lens_lerp53 = lens_lerp2(lens_fade38, lens_lerp2(lens_fade40, lens_grad4(lens_perm0(lens_add45 + 1), lens_sub39, lens_sub37, lens_sub52), lens_grad4(lens_perm0(lens_add47 + 1), lens_sub48, lens_sub37, lens_sub52)), lens_lerp2(lens_fade40, lens_grad4(lens_perm0(lens_add49 + 1), lens_sub39, lens_sub50, lens_sub52), lens_grad4(lens_perm0(lens_add51 + 1), lens_sub48, lens_sub50, lens_sub52)));
+    return 0.96 * lens_lerp2(lens_fade1(lens_sub36), lens_lerp2(lens_fade38, lens_lerp2(lens_fade40, lens_grad4(lens_perm0(lens_add45), lens_sub39, lens_sub37, lens_sub36), lens_grad4(lens_perm0(lens_add47), lens_sub48, lens_sub37, lens_sub36)), lens_lerp2(lens_fade40, lens_grad4(lens_perm0(lens_add49), lens_sub39, lens_sub50, lens_sub36), lens_grad4(lens_perm0(lens_add51), lens_sub48, lens_sub50, lens_sub36))), lens_lerp53);
 }
 
-surface ta_view(
+surface lens_view(
     float ntime = 0)
 {
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * P lies on the view window there: the texture point is P. */
-    point ta_w55 = transform("shader", P);
-    point ta_P = point(xcomp(ta_w55), ycomp(ta_w55), 0);
-    point ta_vadd56 = ta_P + ta_P * (sqrt(xcomp(ta_P) * xcomp(ta_P) + ycomp(ta_P) * ycomp(ta_P) + zcomp(ta_P) * zcomp(ta_P)) < 0.5 ? 2 : 1) * ntime;
-    point ta_vadd57 = ta_vadd56 * 1.2 + point(0, 0, 0.37);
-    point ta_vscale58 = ta_vadd57 * 2;
-    point ta_vscale59 = ta_vadd57 * 4;
-    float ta_add60 = abs(ta_snoise5(xcomp(ta_vadd57), ycomp(ta_vadd57), zcomp(ta_vadd57), 0)) + 0.5 * abs(ta_snoise5(xcomp(ta_vscale58), ycomp(ta_vscale58), zcomp(ta_vscale58), 1)) + 0.25 * abs(ta_snoise5(xcomp(ta_vscale59), ycomp(ta_vscale59), zcomp(ta_vscale59), 2));
-    point ta_vscale61 = ta_vadd57 * 8;
-    float ta_add62 = 0.5 + 0.5 * sin(min(max(5 * (xcomp(ta_vadd56) * xcomp(point(1, 0.3, 0)) + ycomp(ta_vadd56) * ycomp(point(1, 0.3, 0)) + zcomp(ta_vadd56) * zcomp(point(1, 0.3, 0)) + 0.5 * (ta_add60 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale61), ycomp(ta_vscale61), zcomp(ta_vscale61), 3)))), (-1e+15)), 1e+15));
-    float ta_mul63 = 3 * min(max(ta_add62, 0), 1);
-    float ta_min64 = min(floor(ta_mul63), 2);
-    point ta_vsellt65 = ta_min64 < 2 ? point(0.05, 0.05, 0.12) : point(0.3, 0.35, 0.6);
-    point ta_vsellt66 = ta_min64 < 1 ? point(0.05, 0.05, 0.12) : ta_vsellt65;
-    point ta_vscale67 = ta_vsellt66 * (-0.5);
-    point ta_vsellt68 = ta_min64 < 2 ? point(0.3, 0.35, 0.6) : point(0.85, 0.85, 0.8);
-    point ta_vsellt69 = ta_min64 < 1 ? point(0.05, 0.05, 0.12) : ta_vsellt68;
-    point ta_vsellt70 = ta_min64 < 2 ? point(0.85, 0.85, 0.8) : point(0.95, 0.75, 0.4);
-    point ta_vsellt71 = ta_min64 < 1 ? point(0.3, 0.35, 0.6) : ta_vsellt70;
-    point ta_vsellt72 = ta_min64 < 1 ? point(0.85, 0.85, 0.8) : point(0.95, 0.75, 0.4);
-    float ta_sub73 = ta_mul63 - ta_min64;
-    point ta_vscale74 = ((ta_vscale67 + ta_vsellt69 * 1.5 + ta_vsellt71 * (-1.5) + ta_vsellt72 * 0.5) * ta_sub73 + (ta_vsellt66 + ta_vsellt69 * (-2.5) + ta_vsellt71 * 2 + ta_vsellt72 * (-0.5))) * ta_sub73;
-    point ta_rgb = (ta_vscale74 + (ta_vscale67 + ta_vsellt71 * 0.5)) * ta_sub73 + ta_vsellt69;
-    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
+    point lens_w55 = transform("shader", P);
+    point lens_P = point(xcomp(lens_w55), ycomp(lens_w55), 0);
+    point lens_vadd56 = lens_P + lens_P * (sqrt(xcomp(lens_P) * xcomp(lens_P) + ycomp(lens_P) * ycomp(lens_P) + zcomp(lens_P) * zcomp(lens_P)) < 0.5 ? 2 : 1) * ntime;
+    point lens_vadd57 = lens_vadd56 * 1.2 + point(0, 0, 0.37);
+    point lens_vscale58 = lens_vadd57 * 2;
+    point lens_vscale59 = lens_vadd57 * 4;
+    float lens_add60 = abs(lens_snoise5(xcomp(lens_vadd57), ycomp(lens_vadd57), zcomp(lens_vadd57), 0)) + 0.5 * abs(lens_snoise5(xcomp(lens_vscale58), ycomp(lens_vscale58), zcomp(lens_vscale58), 1)) + 0.25 * abs(lens_snoise5(xcomp(lens_vscale59), ycomp(lens_vscale59), zcomp(lens_vscale59), 2));
+    point lens_vscale61 = lens_vadd57 * 8;
+    float lens_add62 = 0.5 + 0.5 * sin(min(max(5 * (xcomp(lens_vadd56) * xcomp(point(1, 0.3, 0)) + ycomp(lens_vadd56) * ycomp(point(1, 0.3, 0)) + zcomp(lens_vadd56) * zcomp(point(1, 0.3, 0)) + 0.5 * (lens_add60 + 0.125 * abs(lens_snoise5(xcomp(lens_vscale61), ycomp(lens_vscale61), zcomp(lens_vscale61), 3)))), (-1e+15)), 1e+15));
+    float lens_mul63 = 3 * min(max(lens_add62, 0), 1);
+    float lens_min64 = min(floor(lens_mul63), 2);
+    point lens_vsellt65 = lens_min64 < 2 ? point(0.05, 0.05, 0.12) : point(0.3, 0.35, 0.6);
+    point lens_vsellt66 = lens_min64 < 1 ? point(0.05, 0.05, 0.12) : lens_vsellt65;
+    point lens_vscale67 = lens_vsellt66 * (-0.5);
+    point lens_vsellt68 = lens_min64 < 2 ? point(0.3, 0.35, 0.6) : point(0.85, 0.85, 0.8);
+    point lens_vsellt69 = lens_min64 < 1 ? point(0.05, 0.05, 0.12) : lens_vsellt68;
+    point lens_vsellt70 = lens_min64 < 2 ? point(0.85, 0.85, 0.8) : point(0.95, 0.75, 0.4);
+    point lens_vsellt71 = lens_min64 < 1 ? point(0.3, 0.35, 0.6) : lens_vsellt70;
+    point lens_vsellt72 = lens_min64 < 1 ? point(0.85, 0.85, 0.8) : point(0.95, 0.75, 0.4);
+    float lens_sub73 = lens_mul63 - lens_min64;
+    point lens_vscale74 = ((lens_vscale67 + lens_vsellt69 * 1.5 + lens_vsellt71 * (-1.5) + lens_vsellt72 * 0.5) * lens_sub73 + (lens_vsellt66 + lens_vsellt69 * (-2.5) + lens_vsellt71 * 2 + lens_vsellt72 * (-0.5))) * lens_sub73;
+    point lens_rgb = (lens_vscale74 + (lens_vscale67 + lens_vsellt71 * 0.5)) * lens_sub73 + lens_vsellt69;
+    color lens_color = color(xcomp(lens_rgb), ycomp(lens_rgb), zcomp(lens_rgb));
     Oi = Os;
-    Ci = Os * ta_color;
+    Ci = Os * lens_color;
 }

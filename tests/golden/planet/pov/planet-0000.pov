@@ -3,140 +3,307 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it on a sphere of radius 1 at the origin, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with planet__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   planet_pigment(T): macro, the colour as a pigment:
+//       pigment { planet_pigment(0.5) }
+//   planet_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { planet_transmit(0.5) }
+//   planet_normal(T): macro, the value as bumps:
+//       normal { planet_normal(0.5) 0.5 }
+//   planet_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { planet_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   planet_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = planet_function(0.5, 0);
+//   planet_value(x, y, z), planet_r(x, y, z),
+//   planet_g(x, y, z), planet_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   planet__inc: declared by the file, which may be included more than once
+// Media: density { planet_pigment(T) } fails (a density is not a pigment); use
+// planet_density(T) or the value under a colour map of one's own:
+//   #declare F = planet_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (planet__inc)
+#declare planet__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare planet__c71 = function(planet__a1, planet__a2, planet__a3) {
+  (0.96*(planet__a1+(planet__a2*(planet__a3-planet__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare planet__c70 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
+  planet__c71((planet__a2+(planet__a3*(planet__a4-planet__a2))),
+  (((planet__a1*planet__a1)*planet__a1)*((planet__a1*((planet__a1*6)-15))+10)),
+  (planet__a5+(planet__a3*(planet__a6-planet__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare planet__c69 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7,
+    planet__a8, planet__a9, planet__a10, planet__a11) {
+  planet__c70(planet__a2,
+  (planet__a3+(planet__a4*(planet__a5-planet__a3))),
+  (((planet__a1*planet__a1)*planet__a1)*((planet__a1*((planet__a1*6)-15))+10)),
+  (planet__a6+(planet__a4*(planet__a7-planet__a6))),
+  (planet__a8+(planet__a4*(planet__a9-planet__a8))),
+  (planet__a10+(planet__a4*(planet__a11-planet__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare planet__c68 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7,
+    planet__a8, planet__a9, planet__a10, planet__a11) {
+  planet__c69(planet__a3,
+  planet__a4,
+  select((planet__a1-7),select((planet__a1-3),select((planet__a1-1),(planet__a2+planet__a3),((-planet__a2)+planet__a3),
+      (planet__a2-planet__a3)),((-planet__a2)-planet__a3),select((planet__a1-5),(planet__a2+planet__a4),
+      ((-planet__a2)+planet__a4),(planet__a2-planet__a4))),((-planet__a2)-planet__a4),select((planet__a1-11),
+      select((planet__a1-9),(planet__a3+planet__a4),((-planet__a3)+planet__a4),(planet__a3-planet__a4)),
+      ((-planet__a3)-planet__a4),select((planet__a1-13),(planet__a2+planet__a3),((-planet__a3)+planet__a4),
+      select((planet__a1-15),((-planet__a2)+planet__a3),((-planet__a3)-planet__a4))))),
+  (((planet__a2*planet__a2)*planet__a2)*((planet__a2*((planet__a2*6)-15))+10)),
+  select((planet__a5-7),select((planet__a5-3),select((planet__a5-1),((planet__a2-1)+planet__a3),
+      ((-(planet__a2-1))+planet__a3),((planet__a2-1)-planet__a3)),((-(planet__a2-1))-planet__a3),select((planet__a5-5),
+      ((planet__a2-1)+planet__a4),((-(planet__a2-1))+planet__a4),((planet__a2-1)-planet__a4))),
+      ((-(planet__a2-1))-planet__a4),select((planet__a5-11),select((planet__a5-9),(planet__a3+planet__a4),
+      ((-planet__a3)+planet__a4),(planet__a3-planet__a4)),((-planet__a3)-planet__a4),select((planet__a5-13),
+      ((planet__a2-1)+planet__a3),((-planet__a3)+planet__a4),select((planet__a5-15),((-(planet__a2-1))+planet__a3),
+      ((-planet__a3)-planet__a4))))),
+  select((planet__a6-7),select((planet__a6-3),select((planet__a6-1),(planet__a2+(planet__a3-1)),
+      ((-planet__a2)+(planet__a3-1)),(planet__a2-(planet__a3-1))),((-planet__a2)-(planet__a3-1)),select((planet__a6-5),
+      (planet__a2+planet__a4),((-planet__a2)+planet__a4),(planet__a2-planet__a4))),((-planet__a2)-planet__a4),
+      select((planet__a6-11),select((planet__a6-9),((planet__a3-1)+planet__a4),((-(planet__a3-1))+planet__a4),
+      ((planet__a3-1)-planet__a4)),((-(planet__a3-1))-planet__a4),select((planet__a6-13),(planet__a2+(planet__a3-1)),
+      ((-(planet__a3-1))+planet__a4),select((planet__a6-15),((-planet__a2)+(planet__a3-1)),
+      ((-(planet__a3-1))-planet__a4))))),
+  select((planet__a7-7),select((planet__a7-3),select((planet__a7-1),((planet__a2-1)+(planet__a3-1)),
+      ((-(planet__a2-1))+(planet__a3-1)),((planet__a2-1)-(planet__a3-1))),((-(planet__a2-1))-(planet__a3-1)),
+      select((planet__a7-5),((planet__a2-1)+planet__a4),((-(planet__a2-1))+planet__a4),((planet__a2-1)-planet__a4))),
+      ((-(planet__a2-1))-planet__a4),select((planet__a7-11),select((planet__a7-9),((planet__a3-1)+planet__a4),
+      ((-(planet__a3-1))+planet__a4),((planet__a3-1)-planet__a4)),((-(planet__a3-1))-planet__a4),select((planet__a7-13),
+      ((planet__a2-1)+(planet__a3-1)),((-(planet__a3-1))+planet__a4),select((planet__a7-15),
+      ((-(planet__a2-1))+(planet__a3-1)),((-(planet__a3-1))-planet__a4))))),
+  select((planet__a8-7),select((planet__a8-3),select((planet__a8-1),(planet__a2+planet__a3),((-planet__a2)+planet__a3),
+      (planet__a2-planet__a3)),((-planet__a2)-planet__a3),select((planet__a8-5),(planet__a2+(planet__a4-1)),
+      ((-planet__a2)+(planet__a4-1)),(planet__a2-(planet__a4-1)))),((-planet__a2)-(planet__a4-1)),
+      select((planet__a8-11),select((planet__a8-9),(planet__a3+(planet__a4-1)),((-planet__a3)+(planet__a4-1)),
+      (planet__a3-(planet__a4-1))),((-planet__a3)-(planet__a4-1)),select((planet__a8-13),(planet__a2+planet__a3),
+      ((-planet__a3)+(planet__a4-1)),select((planet__a8-15),((-planet__a2)+planet__a3),
+      ((-planet__a3)-(planet__a4-1)))))),
+  select((planet__a9-7),select((planet__a9-3),select((planet__a9-1),((planet__a2-1)+planet__a3),
+      ((-(planet__a2-1))+planet__a3),((planet__a2-1)-planet__a3)),((-(planet__a2-1))-planet__a3),select((planet__a9-5),
+      ((planet__a2-1)+(planet__a4-1)),((-(planet__a2-1))+(planet__a4-1)),((planet__a2-1)-(planet__a4-1)))),
+      ((-(planet__a2-1))-(planet__a4-1)),select((planet__a9-11),select((planet__a9-9),(planet__a3+(planet__a4-1)),
+      ((-planet__a3)+(planet__a4-1)),(planet__a3-(planet__a4-1))),((-planet__a3)-(planet__a4-1)),select((planet__a9-13),
+      ((planet__a2-1)+planet__a3),((-planet__a3)+(planet__a4-1)),select((planet__a9-15),((-(planet__a2-1))+planet__a3),
+      ((-planet__a3)-(planet__a4-1)))))),
+  select((planet__a10-7),select((planet__a10-3),select((planet__a10-1),(planet__a2+(planet__a3-1)),
+      ((-planet__a2)+(planet__a3-1)),(planet__a2-(planet__a3-1))),((-planet__a2)-(planet__a3-1)),select((planet__a10-5),
+      (planet__a2+(planet__a4-1)),((-planet__a2)+(planet__a4-1)),(planet__a2-(planet__a4-1)))),
+      ((-planet__a2)-(planet__a4-1)),select((planet__a10-11),select((planet__a10-9),((planet__a3-1)+(planet__a4-1)),
+      ((-(planet__a3-1))+(planet__a4-1)),((planet__a3-1)-(planet__a4-1))),((-(planet__a3-1))-(planet__a4-1)),
+      select((planet__a10-13),(planet__a2+(planet__a3-1)),((-(planet__a3-1))+(planet__a4-1)),select((planet__a10-15),
+      ((-planet__a2)+(planet__a3-1)),((-(planet__a3-1))-(planet__a4-1)))))),
+  select((planet__a11-7),select((planet__a11-3),select((planet__a11-1),((planet__a2-1)+(planet__a3-1)),
+      ((-(planet__a2-1))+(planet__a3-1)),((planet__a2-1)-(planet__a3-1))),((-(planet__a2-1))-(planet__a3-1)),
+      select((planet__a11-5),((planet__a2-1)+(planet__a4-1)),((-(planet__a2-1))+(planet__a4-1)),
+      ((planet__a2-1)-(planet__a4-1)))),((-(planet__a2-1))-(planet__a4-1)),select((planet__a11-11),
+      select((planet__a11-9),((planet__a3-1)+(planet__a4-1)),((-(planet__a3-1))+(planet__a4-1)),
+      ((planet__a3-1)-(planet__a4-1))),((-(planet__a3-1))-(planet__a4-1)),select((planet__a11-13),
+      ((planet__a2-1)+(planet__a3-1)),((-(planet__a3-1))+(planet__a4-1)),select((planet__a11-15),
+      ((-(planet__a2-1))+(planet__a3-1)),((-(planet__a3-1))-(planet__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare planet__c67 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7) {
+  planet__c68(mod(mod((((34*planet__a1)+10)*planet__a1),289),16),
+  planet__a2,
+  planet__a3,
+  planet__a4,
+  mod(mod((((34*planet__a5)+10)*planet__a5),289),16),
+  mod(mod((((34*planet__a6)+10)*planet__a6),289),16),
+  mod(mod((((34*planet__a7)+10)*planet__a7),289),16),
+  mod(mod((((34*planet__a1)+44)*(planet__a1+1)),289),16),
+  mod(mod((((34*planet__a5)+44)*(planet__a5+1)),289),16),
+  mod(mod((((34*planet__a6)+44)*(planet__a6+1)),289),16),
+  mod(mod((((34*planet__a7)+44)*(planet__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare planet__c66 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
+  planet__c67((mod((((34*planet__a1)+10)*planet__a1),289)+planet__a2),
+  planet__a3,
+  planet__a4,
+  planet__a5,
+  (mod((((34*planet__a6)+10)*planet__a6),289)+planet__a2),
+  (mod((((34*planet__a1)+44)*(planet__a1+1)),289)+planet__a2),
+  (mod((((34*planet__a6)+44)*(planet__a6+1)),289)+planet__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare planet__c65 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
+  planet__c66((mod((((34*planet__a1)+10)*planet__a1),289)+planet__a2),
+  planet__a3,
+  planet__a4,
+  planet__a5,
+  planet__a6,
+  (mod((((34*planet__a1)+44)*(planet__a1+1)),289)+planet__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare planet__sn0 = function(planet__a1, planet__a2, planet__a3, planet__a4) {
+  planet__c65(mod((floor(planet__a1)+planet__a4),289),
+  mod((floor(planet__a2)+planet__a4),289),
+  mod((floor(planet__a3)+planet__a4),289),
+  (planet__a1-floor(planet__a1)),
+  (planet__a2-floor(planet__a2)),
+  (planet__a3-floor(planet__a3)))
 }
+// the texture at time planet__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro planet__at(planet__t, planet__k)
 // texture value
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3) {
-  (0.5+(1.25*(((((((ta_sn0(ta_a1,ta_a2,ta_a3,0)+(0.5*ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),1)))+(0.25*ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),2)))+(0.125*ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),3)))+(0.0625*ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),4)))+(0.03125*ta_sn0((ta_a1*32),(ta_a2*32),(ta_a3*32),5)))+(0.015625*ta_sn0((ta_a1*64),(ta_a2*64),(ta_a3*64),6)))+(0.0078125*ta_sn0((ta_a1*128),(ta_a2*128),(ta_a3*128),7)))))
+#local planet__c72 = function(planet__a1, planet__a2, planet__a3) {
+  (0.5+(1.25*(((((((planet__sn0(planet__a1,planet__a2,planet__a3,0)+(0.5*planet__sn0((planet__a1*2),(planet__a2*2),
+      (planet__a3*2),1)))+(0.25*planet__sn0((planet__a1*4),(planet__a2*4),(planet__a3*4),
+      2)))+(0.125*planet__sn0((planet__a1*8),(planet__a2*8),(planet__a3*8),3)))+(0.0625*planet__sn0((planet__a1*16),
+      (planet__a2*16),(planet__a3*16),4)))+(0.03125*planet__sn0((planet__a1*32),(planet__a2*32),(planet__a3*32),
+      5)))+(0.015625*planet__sn0((planet__a1*64),(planet__a2*64),(planet__a3*64),
+      6)))+(0.0078125*planet__sn0((planet__a1*128),(planet__a2*128),(planet__a3*128),7)))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c72(((x*1.5)+0.3),
+#local planet__value = function(x, y, z) {
+  planet__c72(((x*1.5)+0.3),
   ((y*1.5)+0.1),
   ((z*1.5)+0.7))
 }
 // colour channel
-#declare ta_c75 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),0.01,((0.01*(ta_a1-ta_a2))+0.01)),select((ta_a2-3),((0.06*(ta_a1-ta_a2))+0.02),((0.68*(ta_a1-ta_a2))+0.08))),select((ta_a2-6),select((ta_a2-5),(((-0.61)*(ta_a1-ta_a2))+0.76),(((-0.09999999999999999)*(ta_a1-ta_a2))+0.15)),select((ta_a2-7),((0.35000000000000003*(ta_a1-ta_a2))+0.05),((0.5499999999999999*(ta_a1-ta_a2))+0.4))))
+#local planet__c75 = function(planet__a1, planet__a2) {
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),0.01,((0.01*(planet__a1-planet__a2))+0.01)),
+      select((planet__a2-3),((0.06*(planet__a1-planet__a2))+0.02),((0.68*(planet__a1-planet__a2))+0.08))),
+      select((planet__a2-6),select((planet__a2-5),(((-0.61)*(planet__a1-planet__a2))+0.76),
+      (((-0.09999999999999999)*(planet__a1-planet__a2))+0.15)),select((planet__a2-7),
+      ((0.35000000000000003*(planet__a1-planet__a2))+0.05),((0.5499999999999999*(planet__a1-planet__a2))+0.4))))
 }
-#declare ta_c74 = function(ta_a1) {
-  ta_c75(ta_a1,
-  min(floor(ta_a1),7))
+#local planet__c74 = function(planet__a1) {
+  planet__c75(planet__a1,
+  min(floor(planet__a1),7))
 }
-#declare ta_c73 = function(ta_a1) {
-  ta_c74((8*min(max(ta_a1,0),1)))
+#local planet__c73 = function(planet__a1) {
+  planet__c74((8*min(max(planet__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c73(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c78 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((0.039999999999999994*(ta_a1-ta_a2))+0.02),((0.09*(ta_a1-ta_a2))+0.06)),select((ta_a2-3),((0.19999999999999998*(ta_a1-ta_a2))+0.15),((0.35*(ta_a1-ta_a2))+0.35))),select((ta_a2-6),select((ta_a2-5),(((-0.24999999999999994)*(ta_a1-ta_a2))+0.7),(((-0.16999999999999998)*(ta_a1-ta_a2))+0.45)),select((ta_a2-7),((0.019999999999999962*(ta_a1-ta_a2))+0.28),((0.6499999999999999*(ta_a1-ta_a2))+0.3))))
-}
-#declare ta_c77 = function(ta_a1) {
-  ta_c78(ta_a1,
-  min(floor(ta_a1),7))
-}
-#declare ta_c76 = function(ta_a1) {
-  ta_c77((8*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c76(ta_value(x,y,z))
+#local planet__r = function(x, y, z) {
+  planet__c73(planet__value(x,y,z))
 }
 // colour channel
-#declare ta_c81 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((0.15*(ta_a1-ta_a2))+0.15),((0.15000000000000002*(ta_a1-ta_a2))+0.3)),select((ta_a2-3),((0.14999999999999997*(ta_a1-ta_a2))+0.45),(((-0.14999999999999997)*(ta_a1-ta_a2))+0.6))),select((ta_a2-6),select((ta_a2-5),(((-0.35)*(ta_a1-ta_a2))+0.45),(((-0.05)*(ta_a1-ta_a2))+0.1)),select((ta_a2-7),((0.15000000000000002*(ta_a1-ta_a2))+0.05),((0.75*(ta_a1-ta_a2))+0.2))))
+#local planet__c78 = function(planet__a1, planet__a2) {
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),
+      ((0.039999999999999994*(planet__a1-planet__a2))+0.02),((0.09*(planet__a1-planet__a2))+0.06)),
+      select((planet__a2-3),((0.19999999999999998*(planet__a1-planet__a2))+0.15),
+      ((0.35*(planet__a1-planet__a2))+0.35))),select((planet__a2-6),select((planet__a2-5),
+      (((-0.24999999999999994)*(planet__a1-planet__a2))+0.7),(((-0.16999999999999998)*(planet__a1-planet__a2))+0.45)),
+      select((planet__a2-7),((0.019999999999999962*(planet__a1-planet__a2))+0.28),
+      ((0.6499999999999999*(planet__a1-planet__a2))+0.3))))
 }
-#declare ta_c80 = function(ta_a1) {
-  ta_c81(ta_a1,
-  min(floor(ta_a1),7))
+#local planet__c77 = function(planet__a1) {
+  planet__c78(planet__a1,
+  min(floor(planet__a1),7))
 }
-#declare ta_c79 = function(ta_a1) {
-  ta_c80((8*min(max(ta_a1,0),1)))
+#local planet__c76 = function(planet__a1) {
+  planet__c77((8*min(max(planet__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c79(ta_value(x,y,z))
+#local planet__g = function(x, y, z) {
+  planet__c76(planet__value(x,y,z))
+}
+// colour channel
+#local planet__c81 = function(planet__a1, planet__a2) {
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),((0.15*(planet__a1-planet__a2))+0.15),
+      ((0.15000000000000002*(planet__a1-planet__a2))+0.3)),select((planet__a2-3),
+      ((0.14999999999999997*(planet__a1-planet__a2))+0.45),(((-0.14999999999999997)*(planet__a1-planet__a2))+0.6))),
+      select((planet__a2-6),select((planet__a2-5),(((-0.35)*(planet__a1-planet__a2))+0.45),
+      (((-0.05)*(planet__a1-planet__a2))+0.1)),select((planet__a2-7),
+      ((0.15000000000000002*(planet__a1-planet__a2))+0.05),((0.75*(planet__a1-planet__a2))+0.2))))
+}
+#local planet__c80 = function(planet__a1) {
+  planet__c81(planet__a1,
+  min(floor(planet__a1),7))
+}
+#local planet__c79 = function(planet__a1) {
+  planet__c80((8*min(max(planet__a1,0),1)))
+}
+#local planet__b = function(x, y, z) {
+  planet__c79(planet__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (planet__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, planet__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, planet__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, planet__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, planet__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, planet__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, planet__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, planet__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, planet__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, planet__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, planet__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, planet__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__b(x, y, z) }
+#break
+#case (8)
+  #declare planet_value = function(x, y, z) { planet__value(x, y, z) }
+  #declare planet_r = function(x, y, z) { planet__r(x, y, z) }
+  #declare planet_g = function(x, y, z) { planet__g(x, y, z) }
+  #declare planet_b = function(x, y, z) { planet__b(x, y, z) }
+#break
+#end
+#end
+#macro planet_pigment(planet__t) planet__at(planet__t, 0) #end
+#macro planet_normal(planet__t) planet__at(planet__t, 1) #end
+#macro planet_transmit(planet__t) planet__at(planet__t, 2) #end
+#macro planet_density(planet__t) planet__at(planet__t, 3) #end
+#macro planet_function(planet__t, planet__c)
+  #if (planet__c < 0 | planet__c > 3 | planet__c != int(planet__c))
+    #error "planet_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  planet__at(planet__t, 4 + planet__c)
+  function(x, y, z) { planet__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+planet__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -155,7 +322,7 @@ light_source {
 sphere {
   <0, 0, 0>, 1
   texture {
-    pigment { ta_pigment }
+    pigment { planet_pigment(0) }
     finish { ambient 0.15 diffuse 0.85 brilliance 1 specular 0 phong 0 }
   }
 }

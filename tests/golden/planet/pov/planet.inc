@@ -1,148 +1,316 @@
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-#ifndef (ntime) #declare ntime = 0; #end
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it on a sphere of radius 1 at the origin, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with planet__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   planet_pigment(T): macro, the colour as a pigment:
+//       pigment { planet_pigment(0.5) }
+//   planet_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { planet_transmit(0.5) }
+//   planet_normal(T): macro, the value as bumps:
+//       normal { planet_normal(0.5) 0.5 }
+//   planet_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { planet_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   planet_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = planet_function(0.5, 0);
+//   planet_value(x, y, z), planet_r(x, y, z),
+//   planet_g(x, y, z), planet_b(x, y, z): those functions at the time when the
+//       file is included: ntime if declared by then, else 0 (the
+//       only names for which that order matters)
+//   planet__inc: declared by the file, which may be included more than once
+// Media: density { planet_pigment(T) } fails (a density is not a pigment); use
+// planet_density(T) or the value under a colour map of one's own:
+//   #declare F = planet_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (planet__inc)
+#declare planet__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare planet__c71 = function(planet__a1, planet__a2, planet__a3) {
+  (0.96*(planet__a1+(planet__a2*(planet__a3-planet__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare planet__c70 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
+  planet__c71((planet__a2+(planet__a3*(planet__a4-planet__a2))),
+  (((planet__a1*planet__a1)*planet__a1)*((planet__a1*((planet__a1*6)-15))+10)),
+  (planet__a5+(planet__a3*(planet__a6-planet__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare planet__c69 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7,
+    planet__a8, planet__a9, planet__a10, planet__a11) {
+  planet__c70(planet__a2,
+  (planet__a3+(planet__a4*(planet__a5-planet__a3))),
+  (((planet__a1*planet__a1)*planet__a1)*((planet__a1*((planet__a1*6)-15))+10)),
+  (planet__a6+(planet__a4*(planet__a7-planet__a6))),
+  (planet__a8+(planet__a4*(planet__a9-planet__a8))),
+  (planet__a10+(planet__a4*(planet__a11-planet__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare planet__c68 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7,
+    planet__a8, planet__a9, planet__a10, planet__a11) {
+  planet__c69(planet__a3,
+  planet__a4,
+  select((planet__a1-7),select((planet__a1-3),select((planet__a1-1),(planet__a2+planet__a3),((-planet__a2)+planet__a3),
+      (planet__a2-planet__a3)),((-planet__a2)-planet__a3),select((planet__a1-5),(planet__a2+planet__a4),
+      ((-planet__a2)+planet__a4),(planet__a2-planet__a4))),((-planet__a2)-planet__a4),select((planet__a1-11),
+      select((planet__a1-9),(planet__a3+planet__a4),((-planet__a3)+planet__a4),(planet__a3-planet__a4)),
+      ((-planet__a3)-planet__a4),select((planet__a1-13),(planet__a2+planet__a3),((-planet__a3)+planet__a4),
+      select((planet__a1-15),((-planet__a2)+planet__a3),((-planet__a3)-planet__a4))))),
+  (((planet__a2*planet__a2)*planet__a2)*((planet__a2*((planet__a2*6)-15))+10)),
+  select((planet__a5-7),select((planet__a5-3),select((planet__a5-1),((planet__a2-1)+planet__a3),
+      ((-(planet__a2-1))+planet__a3),((planet__a2-1)-planet__a3)),((-(planet__a2-1))-planet__a3),select((planet__a5-5),
+      ((planet__a2-1)+planet__a4),((-(planet__a2-1))+planet__a4),((planet__a2-1)-planet__a4))),
+      ((-(planet__a2-1))-planet__a4),select((planet__a5-11),select((planet__a5-9),(planet__a3+planet__a4),
+      ((-planet__a3)+planet__a4),(planet__a3-planet__a4)),((-planet__a3)-planet__a4),select((planet__a5-13),
+      ((planet__a2-1)+planet__a3),((-planet__a3)+planet__a4),select((planet__a5-15),((-(planet__a2-1))+planet__a3),
+      ((-planet__a3)-planet__a4))))),
+  select((planet__a6-7),select((planet__a6-3),select((planet__a6-1),(planet__a2+(planet__a3-1)),
+      ((-planet__a2)+(planet__a3-1)),(planet__a2-(planet__a3-1))),((-planet__a2)-(planet__a3-1)),select((planet__a6-5),
+      (planet__a2+planet__a4),((-planet__a2)+planet__a4),(planet__a2-planet__a4))),((-planet__a2)-planet__a4),
+      select((planet__a6-11),select((planet__a6-9),((planet__a3-1)+planet__a4),((-(planet__a3-1))+planet__a4),
+      ((planet__a3-1)-planet__a4)),((-(planet__a3-1))-planet__a4),select((planet__a6-13),(planet__a2+(planet__a3-1)),
+      ((-(planet__a3-1))+planet__a4),select((planet__a6-15),((-planet__a2)+(planet__a3-1)),
+      ((-(planet__a3-1))-planet__a4))))),
+  select((planet__a7-7),select((planet__a7-3),select((planet__a7-1),((planet__a2-1)+(planet__a3-1)),
+      ((-(planet__a2-1))+(planet__a3-1)),((planet__a2-1)-(planet__a3-1))),((-(planet__a2-1))-(planet__a3-1)),
+      select((planet__a7-5),((planet__a2-1)+planet__a4),((-(planet__a2-1))+planet__a4),((planet__a2-1)-planet__a4))),
+      ((-(planet__a2-1))-planet__a4),select((planet__a7-11),select((planet__a7-9),((planet__a3-1)+planet__a4),
+      ((-(planet__a3-1))+planet__a4),((planet__a3-1)-planet__a4)),((-(planet__a3-1))-planet__a4),select((planet__a7-13),
+      ((planet__a2-1)+(planet__a3-1)),((-(planet__a3-1))+planet__a4),select((planet__a7-15),
+      ((-(planet__a2-1))+(planet__a3-1)),((-(planet__a3-1))-planet__a4))))),
+  select((planet__a8-7),select((planet__a8-3),select((planet__a8-1),(planet__a2+planet__a3),((-planet__a2)+planet__a3),
+      (planet__a2-planet__a3)),((-planet__a2)-planet__a3),select((planet__a8-5),(planet__a2+(planet__a4-1)),
+      ((-planet__a2)+(planet__a4-1)),(planet__a2-(planet__a4-1)))),((-planet__a2)-(planet__a4-1)),
+      select((planet__a8-11),select((planet__a8-9),(planet__a3+(planet__a4-1)),((-planet__a3)+(planet__a4-1)),
+      (planet__a3-(planet__a4-1))),((-planet__a3)-(planet__a4-1)),select((planet__a8-13),(planet__a2+planet__a3),
+      ((-planet__a3)+(planet__a4-1)),select((planet__a8-15),((-planet__a2)+planet__a3),
+      ((-planet__a3)-(planet__a4-1)))))),
+  select((planet__a9-7),select((planet__a9-3),select((planet__a9-1),((planet__a2-1)+planet__a3),
+      ((-(planet__a2-1))+planet__a3),((planet__a2-1)-planet__a3)),((-(planet__a2-1))-planet__a3),select((planet__a9-5),
+      ((planet__a2-1)+(planet__a4-1)),((-(planet__a2-1))+(planet__a4-1)),((planet__a2-1)-(planet__a4-1)))),
+      ((-(planet__a2-1))-(planet__a4-1)),select((planet__a9-11),select((planet__a9-9),(planet__a3+(planet__a4-1)),
+      ((-planet__a3)+(planet__a4-1)),(planet__a3-(planet__a4-1))),((-planet__a3)-(planet__a4-1)),select((planet__a9-13),
+      ((planet__a2-1)+planet__a3),((-planet__a3)+(planet__a4-1)),select((planet__a9-15),((-(planet__a2-1))+planet__a3),
+      ((-planet__a3)-(planet__a4-1)))))),
+  select((planet__a10-7),select((planet__a10-3),select((planet__a10-1),(planet__a2+(planet__a3-1)),
+      ((-planet__a2)+(planet__a3-1)),(planet__a2-(planet__a3-1))),((-planet__a2)-(planet__a3-1)),select((planet__a10-5),
+      (planet__a2+(planet__a4-1)),((-planet__a2)+(planet__a4-1)),(planet__a2-(planet__a4-1)))),
+      ((-planet__a2)-(planet__a4-1)),select((planet__a10-11),select((planet__a10-9),((planet__a3-1)+(planet__a4-1)),
+      ((-(planet__a3-1))+(planet__a4-1)),((planet__a3-1)-(planet__a4-1))),((-(planet__a3-1))-(planet__a4-1)),
+      select((planet__a10-13),(planet__a2+(planet__a3-1)),((-(planet__a3-1))+(planet__a4-1)),select((planet__a10-15),
+      ((-planet__a2)+(planet__a3-1)),((-(planet__a3-1))-(planet__a4-1)))))),
+  select((planet__a11-7),select((planet__a11-3),select((planet__a11-1),((planet__a2-1)+(planet__a3-1)),
+      ((-(planet__a2-1))+(planet__a3-1)),((planet__a2-1)-(planet__a3-1))),((-(planet__a2-1))-(planet__a3-1)),
+      select((planet__a11-5),((planet__a2-1)+(planet__a4-1)),((-(planet__a2-1))+(planet__a4-1)),
+      ((planet__a2-1)-(planet__a4-1)))),((-(planet__a2-1))-(planet__a4-1)),select((planet__a11-11),
+      select((planet__a11-9),((planet__a3-1)+(planet__a4-1)),((-(planet__a3-1))+(planet__a4-1)),
+      ((planet__a3-1)-(planet__a4-1))),((-(planet__a3-1))-(planet__a4-1)),select((planet__a11-13),
+      ((planet__a2-1)+(planet__a3-1)),((-(planet__a3-1))+(planet__a4-1)),select((planet__a11-15),
+      ((-(planet__a2-1))+(planet__a3-1)),((-(planet__a3-1))-(planet__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare planet__c67 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7) {
+  planet__c68(mod(mod((((34*planet__a1)+10)*planet__a1),289),16),
+  planet__a2,
+  planet__a3,
+  planet__a4,
+  mod(mod((((34*planet__a5)+10)*planet__a5),289),16),
+  mod(mod((((34*planet__a6)+10)*planet__a6),289),16),
+  mod(mod((((34*planet__a7)+10)*planet__a7),289),16),
+  mod(mod((((34*planet__a1)+44)*(planet__a1+1)),289),16),
+  mod(mod((((34*planet__a5)+44)*(planet__a5+1)),289),16),
+  mod(mod((((34*planet__a6)+44)*(planet__a6+1)),289),16),
+  mod(mod((((34*planet__a7)+44)*(planet__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare planet__c66 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
+  planet__c67((mod((((34*planet__a1)+10)*planet__a1),289)+planet__a2),
+  planet__a3,
+  planet__a4,
+  planet__a5,
+  (mod((((34*planet__a6)+10)*planet__a6),289)+planet__a2),
+  (mod((((34*planet__a1)+44)*(planet__a1+1)),289)+planet__a2),
+  (mod((((34*planet__a6)+44)*(planet__a6+1)),289)+planet__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare planet__c65 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
+  planet__c66((mod((((34*planet__a1)+10)*planet__a1),289)+planet__a2),
+  planet__a3,
+  planet__a4,
+  planet__a5,
+  planet__a6,
+  (mod((((34*planet__a1)+44)*(planet__a1+1)),289)+planet__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare planet__sn0 = function(planet__a1, planet__a2, planet__a3, planet__a4) {
+  planet__c65(mod((floor(planet__a1)+planet__a4),289),
+  mod((floor(planet__a2)+planet__a4),289),
+  mod((floor(planet__a3)+planet__a4),289),
+  (planet__a1-floor(planet__a1)),
+  (planet__a2-floor(planet__a2)),
+  (planet__a3-floor(planet__a3)))
 }
-#declare ta_u72 = max(ntime,0);
-#declare ta_u73 = min(ta_u72,1);
-#declare ta_u74 = pow(ta_u73,2);
-#declare ta_u75 = ((-1.25)*ta_u74);
-#declare ta_u76 = (2.5+ta_u75);
-#declare ta_u77 = (0.5*ta_u76);
-#declare ta_u78 = (0.2*ta_u73);
-#declare ta_u79 = (0.5+ta_u78);
-#declare ta_u80 = (ta_u79*ta_u79);
-#declare ta_u81 = (ta_u80*ta_u79);
-#declare ta_u82 = (ta_u81*ta_u79);
-#declare ta_u83 = (ta_u82*ta_u79);
-#declare ta_u84 = (ta_u83*ta_u79);
-#declare ta_u85 = (ta_u84*ta_u79);
+// the texture at time planet__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro planet__at(planet__t, planet__k)
+#local planet__u72 = max(planet__t,0);
+#local planet__u73 = min(planet__u72,1);
+#local planet__u74 = pow(planet__u73,2);
+#local planet__u75 = ((-1.25)*planet__u74);
+#local planet__u76 = (2.5+planet__u75);
+#local planet__u77 = (0.5*planet__u76);
+#local planet__u78 = (0.2*planet__u73);
+#local planet__u79 = (0.5+planet__u78);
+#local planet__u80 = (planet__u79*planet__u79);
+#local planet__u81 = (planet__u80*planet__u79);
+#local planet__u82 = (planet__u81*planet__u79);
+#local planet__u83 = (planet__u82*planet__u79);
+#local planet__u84 = (planet__u83*planet__u79);
+#local planet__u85 = (planet__u84*planet__u79);
 // texture value
-#declare ta_c86 = function(ta_a1, ta_a2, ta_a3) {
-  (0.5+(ta_u77*(((((((ta_sn0(ta_a1,ta_a2,ta_a3,0)+(ta_u79*ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),1)))+(ta_u80*ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),2)))+(ta_u81*ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),3)))+(ta_u82*ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),4)))+(ta_u83*ta_sn0((ta_a1*32),(ta_a2*32),(ta_a3*32),5)))+(ta_u84*ta_sn0((ta_a1*64),(ta_a2*64),(ta_a3*64),6)))+(ta_u85*ta_sn0((ta_a1*128),(ta_a2*128),(ta_a3*128),7)))))
+#local planet__c86 = function(planet__a1, planet__a2, planet__a3) {
+  (0.5+(planet__u77*(((((((planet__sn0(planet__a1,planet__a2,planet__a3,0)+(planet__u79*planet__sn0((planet__a1*2),
+      (planet__a2*2),(planet__a3*2),1)))+(planet__u80*planet__sn0((planet__a1*4),(planet__a2*4),(planet__a3*4),
+      2)))+(planet__u81*planet__sn0((planet__a1*8),(planet__a2*8),(planet__a3*8),
+      3)))+(planet__u82*planet__sn0((planet__a1*16),(planet__a2*16),(planet__a3*16),
+      4)))+(planet__u83*planet__sn0((planet__a1*32),(planet__a2*32),(planet__a3*32),
+      5)))+(planet__u84*planet__sn0((planet__a1*64),(planet__a2*64),(planet__a3*64),
+      6)))+(planet__u85*planet__sn0((planet__a1*128),(planet__a2*128),(planet__a3*128),7)))))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c86(((x*1.5)+0.3),
+#local planet__value = function(x, y, z) {
+  planet__c86(((x*1.5)+0.3),
   ((y*1.5)+0.1),
   ((z*1.5)+0.7))
 }
 // colour channel
-#declare ta_c89 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),0.01,((0.01*(ta_a1-ta_a2))+0.01)),select((ta_a2-3),((0.06*(ta_a1-ta_a2))+0.02),((0.68*(ta_a1-ta_a2))+0.08))),select((ta_a2-6),select((ta_a2-5),(((-0.61)*(ta_a1-ta_a2))+0.76),(((-0.09999999999999999)*(ta_a1-ta_a2))+0.15)),select((ta_a2-7),((0.35000000000000003*(ta_a1-ta_a2))+0.05),((0.5499999999999999*(ta_a1-ta_a2))+0.4))))
+#local planet__c89 = function(planet__a1, planet__a2) {
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),0.01,((0.01*(planet__a1-planet__a2))+0.01)),
+      select((planet__a2-3),((0.06*(planet__a1-planet__a2))+0.02),((0.68*(planet__a1-planet__a2))+0.08))),
+      select((planet__a2-6),select((planet__a2-5),(((-0.61)*(planet__a1-planet__a2))+0.76),
+      (((-0.09999999999999999)*(planet__a1-planet__a2))+0.15)),select((planet__a2-7),
+      ((0.35000000000000003*(planet__a1-planet__a2))+0.05),((0.5499999999999999*(planet__a1-planet__a2))+0.4))))
 }
-#declare ta_c88 = function(ta_a1) {
-  ta_c89(ta_a1,
-  min(floor(ta_a1),7))
+#local planet__c88 = function(planet__a1) {
+  planet__c89(planet__a1,
+  min(floor(planet__a1),7))
 }
-#declare ta_c87 = function(ta_a1) {
-  ta_c88((8*min(max(ta_a1,0),1)))
+#local planet__c87 = function(planet__a1) {
+  planet__c88((8*min(max(planet__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c87(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c92 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((0.039999999999999994*(ta_a1-ta_a2))+0.02),((0.09*(ta_a1-ta_a2))+0.06)),select((ta_a2-3),((0.19999999999999998*(ta_a1-ta_a2))+0.15),((0.35*(ta_a1-ta_a2))+0.35))),select((ta_a2-6),select((ta_a2-5),(((-0.24999999999999994)*(ta_a1-ta_a2))+0.7),(((-0.16999999999999998)*(ta_a1-ta_a2))+0.45)),select((ta_a2-7),((0.019999999999999962*(ta_a1-ta_a2))+0.28),((0.6499999999999999*(ta_a1-ta_a2))+0.3))))
-}
-#declare ta_c91 = function(ta_a1) {
-  ta_c92(ta_a1,
-  min(floor(ta_a1),7))
-}
-#declare ta_c90 = function(ta_a1) {
-  ta_c91((8*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c90(ta_value(x,y,z))
+#local planet__r = function(x, y, z) {
+  planet__c87(planet__value(x,y,z))
 }
 // colour channel
-#declare ta_c95 = function(ta_a1, ta_a2) {
-  select((ta_a2-4),select((ta_a2-2),select((ta_a2-1),((0.15*(ta_a1-ta_a2))+0.15),((0.15000000000000002*(ta_a1-ta_a2))+0.3)),select((ta_a2-3),((0.14999999999999997*(ta_a1-ta_a2))+0.45),(((-0.14999999999999997)*(ta_a1-ta_a2))+0.6))),select((ta_a2-6),select((ta_a2-5),(((-0.35)*(ta_a1-ta_a2))+0.45),(((-0.05)*(ta_a1-ta_a2))+0.1)),select((ta_a2-7),((0.15000000000000002*(ta_a1-ta_a2))+0.05),((0.75*(ta_a1-ta_a2))+0.2))))
+#local planet__c92 = function(planet__a1, planet__a2) {
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),
+      ((0.039999999999999994*(planet__a1-planet__a2))+0.02),((0.09*(planet__a1-planet__a2))+0.06)),
+      select((planet__a2-3),((0.19999999999999998*(planet__a1-planet__a2))+0.15),
+      ((0.35*(planet__a1-planet__a2))+0.35))),select((planet__a2-6),select((planet__a2-5),
+      (((-0.24999999999999994)*(planet__a1-planet__a2))+0.7),(((-0.16999999999999998)*(planet__a1-planet__a2))+0.45)),
+      select((planet__a2-7),((0.019999999999999962*(planet__a1-planet__a2))+0.28),
+      ((0.6499999999999999*(planet__a1-planet__a2))+0.3))))
 }
-#declare ta_c94 = function(ta_a1) {
-  ta_c95(ta_a1,
-  min(floor(ta_a1),7))
+#local planet__c91 = function(planet__a1) {
+  planet__c92(planet__a1,
+  min(floor(planet__a1),7))
 }
-#declare ta_c93 = function(ta_a1) {
-  ta_c94((8*min(max(ta_a1,0),1)))
+#local planet__c90 = function(planet__a1) {
+  planet__c91((8*min(max(planet__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c93(ta_value(x,y,z))
+#local planet__g = function(x, y, z) {
+  planet__c90(planet__value(x,y,z))
+}
+// colour channel
+#local planet__c95 = function(planet__a1, planet__a2) {
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),((0.15*(planet__a1-planet__a2))+0.15),
+      ((0.15000000000000002*(planet__a1-planet__a2))+0.3)),select((planet__a2-3),
+      ((0.14999999999999997*(planet__a1-planet__a2))+0.45),(((-0.14999999999999997)*(planet__a1-planet__a2))+0.6))),
+      select((planet__a2-6),select((planet__a2-5),(((-0.35)*(planet__a1-planet__a2))+0.45),
+      (((-0.05)*(planet__a1-planet__a2))+0.1)),select((planet__a2-7),
+      ((0.15000000000000002*(planet__a1-planet__a2))+0.05),((0.75*(planet__a1-planet__a2))+0.2))))
+}
+#local planet__c94 = function(planet__a1) {
+  planet__c95(planet__a1,
+  min(floor(planet__a1),7))
+}
+#local planet__c93 = function(planet__a1) {
+  planet__c94((8*min(max(planet__a1,0),1)))
+}
+#local planet__b = function(x, y, z) {
+  planet__c93(planet__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (planet__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, planet__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, planet__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, planet__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, planet__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, planet__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, planet__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, planet__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, planet__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, planet__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, planet__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, planet__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (planet__fn) #undef planet__fn #end
+  #declare planet__fn = function(x, y, z) { planet__b(x, y, z) }
+#break
+#case (8)
+  #declare planet_value = function(x, y, z) { planet__value(x, y, z) }
+  #declare planet_r = function(x, y, z) { planet__r(x, y, z) }
+  #declare planet_g = function(x, y, z) { planet__g(x, y, z) }
+  #declare planet_b = function(x, y, z) { planet__b(x, y, z) }
+#break
+#end
+#end
+#macro planet_pigment(planet__t) planet__at(planet__t, 0) #end
+#macro planet_normal(planet__t) planet__at(planet__t, 1) #end
+#macro planet_transmit(planet__t) planet__at(planet__t, 2) #end
+#macro planet_density(planet__t) planet__at(planet__t, 3) #end
+#macro planet_function(planet__t, planet__c)
+  #if (planet__c < 0 | planet__c > 3 | planet__c != int(planet__c))
+    #error "planet_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  planet__at(planet__t, 4 + planet__c)
+  function(x, y, z) { planet__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+#ifdef (ntime) planet__at(ntime, 8) #else planet__at(0, 8) #end
+#end

@@ -2,108 +2,108 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float planet_perm0(float planet_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float planet_imod7 = planet_v6 - 289 * floor((planet_v6 + 0.5) / 289);
+    float planet_mul8 = (34 * planet_imod7 + 10) * planet_imod7;
+    return planet_mul8 - 289 * floor((planet_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float planet_fade1(float planet_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return planet_t10 * planet_t10 * planet_t10 * (planet_t10 * (planet_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float planet_lerp2(float planet_t12; float planet_a13; float planet_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return planet_a13 + planet_t12 * (planet_b14 - planet_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float planet_cell3(float planet_v16; float planet_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float planet_add18 = floor(planet_v16) + planet_sm17;
+    float planet_sub19 = planet_add18 - 289 * floor(planet_add18 * 0.0034602076124567475);
+    float planet_sellt20 = planet_sub19 < 0 ? planet_sub19 + 289 : planet_sub19;
+    return planet_sellt20 < 288.5 ? planet_sellt20 : planet_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float planet_grad4(float planet_h22; float planet_x23; float planet_y24; float planet_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float planet_imod26 = planet_h22 - 16 * floor((planet_h22 + 0.5) / 16);
+    float planet_imod27 = planet_imod26 - 2 * floor((planet_imod26 + 0.5) / 2);
+    float planet_sellt28 = planet_imod26 < 7.5 ? planet_x23 : planet_y24;
+    float planet_floor29 = floor(planet_imod26 * 0.5);
+    float planet_sellt30 = planet_imod26 < 3.5 ? planet_y24 : (planet_imod26 < 11.5 ? planet_z25 : (planet_imod27 < 0.5 ? planet_x23 : planet_z25));
+    return (planet_imod27 < 0.5 ? planet_sellt28 : -planet_sellt28) + (planet_floor29 - 2 * floor((planet_floor29 + 0.5) / 2) < 0.5 ? planet_sellt30 : -planet_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float planet_snoise5(float planet_x32; float planet_y33; float planet_z34; float planet_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float planet_sub36 = planet_z34 - floor(planet_z34);
+    float planet_sub37 = planet_y33 - floor(planet_y33);
+    float planet_fade38 = planet_fade1(planet_sub37);
+    float planet_sub39 = planet_x32 - floor(planet_x32);
+    float planet_fade40 = planet_fade1(planet_sub39);
+    float planet_cell41 = planet_cell3(planet_x32, planet_sm35);
+    float planet_cell42 = planet_cell3(planet_y33, planet_sm35);
+    float planet_add43 = planet_perm0(planet_cell41) + planet_cell42;
+    float planet_cell44 = planet_cell3(planet_z34, planet_sm35);
+    float planet_add45 = planet_perm0(planet_add43) + planet_cell44;
+    float planet_add46 = planet_perm0(planet_cell41 + 1) + planet_cell42;
+    float planet_add47 = planet_perm0(planet_add46) + planet_cell44;
+    float planet_sub48 = planet_sub39 - 1;
+    float planet_add49 = planet_perm0(planet_add43 + 1) + planet_cell44;
+    float planet_sub50 = planet_sub37 - 1;
+    float planet_add51 = planet_perm0(planet_add46 + 1) + planet_cell44;
+    float planet_sub52 = planet_sub36 - 1;
+    float planet_lerp53 = planet_lerp2(planet_fade38, planet_lerp2(planet_fade40, planet_grad4(planet_perm0(planet_add45 + 1), planet_sub39, planet_sub37, planet_sub52), planet_grad4(planet_perm0(planet_add47 + 1), planet_sub48, planet_sub37, planet_sub52)), planet_lerp2(planet_fade40, planet_grad4(planet_perm0(planet_add49 + 1), planet_sub39, planet_sub50, planet_sub52), planet_grad4(planet_perm0(planet_add51 + 1), planet_sub48, planet_sub50, planet_sub52)));
+    return 0.96 * planet_lerp2(planet_fade1(planet_sub36), planet_lerp2(planet_fade38, planet_lerp2(planet_fade40, planet_grad4(planet_perm0(planet_add45), planet_sub39, planet_sub37, planet_sub36), planet_grad4(planet_perm0(planet_add47), planet_sub48, planet_sub37, planet_sub36)), planet_lerp2(planet_fade40, planet_grad4(planet_perm0(planet_add49), planet_sub39, planet_sub50, planet_sub36), planet_grad4(planet_perm0(planet_add51), planet_sub48, planet_sub50, planet_sub36))), planet_lerp53);
 }
 
-surface ta_surface(
+surface planet_surface(
     float ntime = 0)
 {
-    point ta_P = transform("shader", P);
-    uniform float ta_clamp55 = min(max(ntime, 0), 1);
-    point ta_vadd56 = ta_P * 1.5 + point(0.3, 0.1, 0.7);
-    uniform float ta_add57 = 0.5 + 0.2 * ta_clamp55;
-    point ta_vscale58 = ta_vadd56 * 2;
-    uniform float ta_mul59 = ta_add57 * ta_add57;
-    point ta_vscale60 = ta_vadd56 * 4;
-    float ta_add61 = ta_snoise5(xcomp(ta_vadd56), ycomp(ta_vadd56), zcomp(ta_vadd56), 0) + ta_add57 * ta_snoise5(xcomp(ta_vscale58), ycomp(ta_vscale58), zcomp(ta_vscale58), 1) + ta_mul59 * ta_snoise5(xcomp(ta_vscale60), ycomp(ta_vscale60), zcomp(ta_vscale60), 2);
-    uniform float ta_mul62 = ta_mul59 * ta_add57;
-    point ta_vscale63 = ta_vadd56 * 8;
-    uniform float ta_mul64 = ta_mul62 * ta_add57;
-    point ta_vscale65 = ta_vadd56 * 16;
-    uniform float ta_mul66 = ta_mul64 * ta_add57;
-    point ta_vscale67 = ta_vadd56 * 32;
-    float ta_add68 = ta_add61 + ta_mul62 * ta_snoise5(xcomp(ta_vscale63), ycomp(ta_vscale63), zcomp(ta_vscale63), 3) + ta_mul64 * ta_snoise5(xcomp(ta_vscale65), ycomp(ta_vscale65), zcomp(ta_vscale65), 4) + ta_mul66 * ta_snoise5(xcomp(ta_vscale67), ycomp(ta_vscale67), zcomp(ta_vscale67), 5);
-    uniform float ta_mul69 = ta_mul66 * ta_add57;
-    point ta_vscale70 = ta_vadd56 * 64;
-    point ta_vscale71 = ta_vadd56 * 128;
-    float ta_mul72 = 0.5 * (2.5 + (-1.25) * pow(ta_clamp55, 2)) * (ta_add68 + ta_mul69 * ta_snoise5(xcomp(ta_vscale70), ycomp(ta_vscale70), zcomp(ta_vscale70), 6) + ta_mul69 * ta_add57 * ta_snoise5(xcomp(ta_vscale71), ycomp(ta_vscale71), zcomp(ta_vscale71), 7));
-    float ta_mul73 = 8 * min(max(0.5 + ta_mul72, 0), 1);
-    float ta_min74 = min(floor(ta_mul73), 7);
-    point ta_vsellt75 = ta_min74 < 1 ? point(0.01, 0.02, 0.15) : point(0.01, 0.06, 0.3);
-    point ta_vsellt76 = ta_min74 < 3 ? point(0.02, 0.15, 0.45) : point(0.08, 0.35, 0.6);
-    point ta_vsellt77 = ta_min74 < 2 ? ta_vsellt75 : ta_vsellt76;
-    point ta_vsellt78 = ta_min74 < 5 ? point(0.76, 0.7, 0.45) : point(0.15, 0.45, 0.1);
-    point ta_vsellt79 = ta_min74 < 7 ? point(0.05, 0.28, 0.05) : point(0.4, 0.3, 0.2);
-    point ta_vsellt80 = ta_min74 < 6 ? ta_vsellt78 : ta_vsellt79;
-    point ta_vsellt81 = ta_min74 < 4 ? ta_vsellt77 : ta_vsellt80;
-    point ta_vsellt82 = ta_min74 < 1 ? point(0.01, 0.06, 0.3) : point(0.02, 0.15, 0.45);
-    point ta_vsellt83 = ta_min74 < 3 ? point(0.08, 0.35, 0.6) : point(0.76, 0.7, 0.45);
-    point ta_vsellt84 = ta_min74 < 2 ? ta_vsellt82 : ta_vsellt83;
-    point ta_vsellt85 = ta_min74 < 5 ? point(0.15, 0.45, 0.1) : point(0.05, 0.28, 0.05);
-    point ta_vsellt86 = ta_min74 < 7 ? point(0.4, 0.3, 0.2) : point(0.95, 0.95, 0.95);
-    point ta_vsellt87 = ta_min74 < 6 ? ta_vsellt85 : ta_vsellt86;
-    point ta_rgb = (ta_vsellt81 * (-1) + (ta_min74 < 4 ? ta_vsellt84 : ta_vsellt87)) * (ta_mul73 - ta_min74) + ta_vsellt81;
-    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
+    point planet_P = transform("shader", P);
+    uniform float planet_clamp55 = min(max(ntime, 0), 1);
+    point planet_vadd56 = planet_P * 1.5 + point(0.3, 0.1, 0.7);
+    uniform float planet_add57 = 0.5 + 0.2 * planet_clamp55;
+    point planet_vscale58 = planet_vadd56 * 2;
+    uniform float planet_mul59 = planet_add57 * planet_add57;
+    point planet_vscale60 = planet_vadd56 * 4;
+    float planet_add61 = planet_snoise5(xcomp(planet_vadd56), ycomp(planet_vadd56), zcomp(planet_vadd56), 0) + planet_add57 * planet_snoise5(xcomp(planet_vscale58), ycomp(planet_vscale58), zcomp(planet_vscale58), 1) + planet_mul59 * planet_snoise5(xcomp(planet_vscale60), ycomp(planet_vscale60), zcomp(planet_vscale60), 2);
+    uniform float planet_mul62 = planet_mul59 * planet_add57;
+    point planet_vscale63 = planet_vadd56 * 8;
+    uniform float planet_mul64 = planet_mul62 * planet_add57;
+    point planet_vscale65 = planet_vadd56 * 16;
+    uniform float planet_mul66 = planet_mul64 * planet_add57;
+    point planet_vscale67 = planet_vadd56 * 32;
+    float planet_add68 = planet_add61 + planet_mul62 * planet_snoise5(xcomp(planet_vscale63), ycomp(planet_vscale63), zcomp(planet_vscale63), 3) + planet_mul64 * planet_snoise5(xcomp(planet_vscale65), ycomp(planet_vscale65), zcomp(planet_vscale65), 4) + planet_mul66 * planet_snoise5(xcomp(planet_vscale67), ycomp(planet_vscale67), zcomp(planet_vscale67), 5);
+    uniform float planet_mul69 = planet_mul66 * planet_add57;
+    point planet_vscale70 = planet_vadd56 * 64;
+    point planet_vscale71 = planet_vadd56 * 128;
+    float planet_mul72 = 0.5 * (2.5 + (-1.25) * pow(planet_clamp55, 2)) * (planet_add68 + planet_mul69 * planet_snoise5(xcomp(planet_vscale70), ycomp(planet_vscale70), zcomp(planet_vscale70), 6) + planet_mul69 * planet_add57 * planet_snoise5(xcomp(planet_vscale71), ycomp(planet_vscale71), zcomp(planet_vscale71), 7));
+    float planet_mul73 = 8 * min(max(0.5 + planet_mul72, 0), 1);
+    float planet_min74 = min(floor(planet_mul73), 7);
+    point planet_vsellt75 = planet_min74 < 1 ? point(0.01, 0.02, 0.15) : point(0.01, 0.06, 0.3);
+    point planet_vsellt76 = planet_min74 < 3 ? point(0.02, 0.15, 0.45) : point(0.08, 0.35, 0.6);
+    point planet_vsellt77 = planet_min74 < 2 ? planet_vsellt75 : planet_vsellt76;
+    point planet_vsellt78 = planet_min74 < 5 ? point(0.76, 0.7, 0.45) : point(0.15, 0.45, 0.1);
+    point planet_vsellt79 = planet_min74 < 7 ? point(0.05, 0.28, 0.05) : point(0.4, 0.3, 0.2);
+    point planet_vsellt80 = planet_min74 < 6 ? planet_vsellt78 : planet_vsellt79;
+    point planet_vsellt81 = planet_min74 < 4 ? planet_vsellt77 : planet_vsellt80;
+    point planet_vsellt82 = planet_min74 < 1 ? point(0.01, 0.06, 0.3) : point(0.02, 0.15, 0.45);
+    point planet_vsellt83 = planet_min74 < 3 ? point(0.08, 0.35, 0.6) : point(0.76, 0.7, 0.45);
+    point planet_vsellt84 = planet_min74 < 2 ? planet_vsellt82 : planet_vsellt83;
+    point planet_vsellt85 = planet_min74 < 5 ? point(0.15, 0.45, 0.1) : point(0.05, 0.28, 0.05);
+    point planet_vsellt86 = planet_min74 < 7 ? point(0.4, 0.3, 0.2) : point(0.95, 0.95, 0.95);
+    point planet_vsellt87 = planet_min74 < 6 ? planet_vsellt85 : planet_vsellt86;
+    point planet_rgb = (planet_vsellt81 * (-1) + (planet_min74 < 4 ? planet_vsellt84 : planet_vsellt87)) * (planet_mul73 - planet_min74) + planet_vsellt81;
+    color planet_color = color(xcomp(planet_rgb), ycomp(planet_rgb), zcomp(planet_rgb));
     Oi = Os;
-    Ci = Os * ta_color;
+    Ci = Os * planet_color;
 }

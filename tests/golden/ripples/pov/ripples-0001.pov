@@ -3,196 +3,680 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0.25
-// signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp
-#declare ta_c73 = function(ta_a1, ta_a2, ta_a3) {
-  (0.64*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0.25 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with ripples_t__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   ripples_t_pigment(T): macro, the colour as a pigment:
+//       pigment { ripples_t_pigment(0.5) }
+//   ripples_t_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { ripples_t_transmit(0.5) }
+//   ripples_t_normal(T): macro, the value as bumps:
+//       normal { ripples_t_normal(0.5) 0.5 }
+//   ripples_t_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { ripples_t_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   ripples_t_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = ripples_t_function(0.5, 0);
+//   ripples_t_value(x, y, z), ripples_t_r(x, y, z),
+//   ripples_t_g(x, y, z), ripples_t_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   ripples_t__inc: declared by the file, which may be included more than once
+// Media: density { ripples_t_pigment(T) } fails (a density is not a pigment); use
+// ripples_t_density(T) or the value under a colour map of one's own:
+//   #declare F = ripples_t_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (ripples_t__inc)
+#declare ripples_t__inc = 1;
+// signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the
+// seed mod wp
+#declare ripples_t__c73 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3) {
+  (0.64*(ripples_t__a1+(ripples_t__a2*(ripples_t__a3-ripples_t__a1))))
 }
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c73((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare ripples_t__c72 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6) {
+  ripples_t__c73((ripples_t__a2+(ripples_t__a3*(ripples_t__a4-ripples_t__a2))),
+  (((ripples_t__a1*ripples_t__a1)*ripples_t__a1)*((ripples_t__a1*((ripples_t__a1*6)-15))+10)),
+  (ripples_t__a5+(ripples_t__a3*(ripples_t__a6-ripples_t__a5))))
 }
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c72(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare ripples_t__c71 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9, ripples_t__a10, ripples_t__a11) {
+  ripples_t__c72(ripples_t__a2,
+  (ripples_t__a3+(ripples_t__a4*(ripples_t__a5-ripples_t__a3))),
+  (((ripples_t__a1*ripples_t__a1)*ripples_t__a1)*((ripples_t__a1*((ripples_t__a1*6)-15))+10)),
+  (ripples_t__a6+(ripples_t__a4*(ripples_t__a7-ripples_t__a6))),
+  (ripples_t__a8+(ripples_t__a4*(ripples_t__a9-ripples_t__a8))),
+  (ripples_t__a10+(ripples_t__a4*(ripples_t__a11-ripples_t__a10))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14, ta_a15, ta_a16, ta_a17, ta_a18, ta_a19, ta_a20) {
-  ta_c71(ta_a2,
-  ta_a3,
-  (ta_a4+(ta_a5*(ta_a6-ta_a4))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a7+(ta_a5*(ta_a8-ta_a7))),
-  (ta_a9+(ta_a5*(ta_a10-ta_a9))),
-  (ta_a11+(ta_a5*(ta_a12-ta_a11))),
-  (ta_a13+(ta_a5*(ta_a14-ta_a13))),
-  (ta_a15+(ta_a5*(ta_a16-ta_a15))),
-  (ta_a17+(ta_a5*(ta_a18-ta_a17))),
-  (ta_a19+(ta_a5*(ta_a20-ta_a19))))
+#declare ripples_t__c70 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9, ripples_t__a10, ripples_t__a11, ripples_t__a12,
+    ripples_t__a13, ripples_t__a14, ripples_t__a15, ripples_t__a16, ripples_t__a17, ripples_t__a18, ripples_t__a19,
+    ripples_t__a20) {
+  ripples_t__c71(ripples_t__a2,
+  ripples_t__a3,
+  (ripples_t__a4+(ripples_t__a5*(ripples_t__a6-ripples_t__a4))),
+  (((ripples_t__a1*ripples_t__a1)*ripples_t__a1)*((ripples_t__a1*((ripples_t__a1*6)-15))+10)),
+  (ripples_t__a7+(ripples_t__a5*(ripples_t__a8-ripples_t__a7))),
+  (ripples_t__a9+(ripples_t__a5*(ripples_t__a10-ripples_t__a9))),
+  (ripples_t__a11+(ripples_t__a5*(ripples_t__a12-ripples_t__a11))),
+  (ripples_t__a13+(ripples_t__a5*(ripples_t__a14-ripples_t__a13))),
+  (ripples_t__a15+(ripples_t__a5*(ripples_t__a16-ripples_t__a15))),
+  (ripples_t__a17+(ripples_t__a5*(ripples_t__a18-ripples_t__a17))),
+  (ripples_t__a19+(ripples_t__a5*(ripples_t__a20-ripples_t__a19))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14, ta_a15, ta_a16, ta_a17, ta_a18, ta_a19, ta_a20) {
-  ta_c70(ta_a2,
-  ta_a3,
-  ta_a4,
-  select((ta_a1-15),select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),((ta_a2+ta_a3)+ta_a4),(((-ta_a2)+ta_a3)+ta_a4),((ta_a2-ta_a3)+ta_a4)),(((-ta_a2)-ta_a3)+ta_a4),select((ta_a1-5),((ta_a2+ta_a3)-ta_a4),(((-ta_a2)+ta_a3)-ta_a4),((ta_a2-ta_a3)-ta_a4))),(((-ta_a2)-ta_a3)-ta_a4),select((ta_a1-11),select((ta_a1-9),((ta_a5+ta_a3)+ta_a4),(((-ta_a5)+ta_a3)+ta_a4),((ta_a5-ta_a3)+ta_a4)),(((-ta_a5)-ta_a3)+ta_a4),select((ta_a1-13),((ta_a5+ta_a3)-ta_a4),(((-ta_a5)+ta_a3)-ta_a4),((ta_a5-ta_a3)-ta_a4)))),(((-ta_a5)-ta_a3)-ta_a4),select((ta_a1-23),select((ta_a1-19),select((ta_a1-17),((ta_a5+ta_a2)+ta_a4),(((-ta_a5)+ta_a2)+ta_a4),((ta_a5-ta_a2)+ta_a4)),(((-ta_a5)-ta_a2)+ta_a4),select((ta_a1-21),((ta_a5+ta_a2)-ta_a4),(((-ta_a5)+ta_a2)-ta_a4),((ta_a5-ta_a2)-ta_a4))),(((-ta_a5)-ta_a2)-ta_a4),select((ta_a1-27),select((ta_a1-25),((ta_a5+ta_a2)+ta_a3),(((-ta_a5)+ta_a2)+ta_a3),((ta_a5-ta_a2)+ta_a3)),(((-ta_a5)-ta_a2)+ta_a3),select((ta_a1-29),((ta_a5+ta_a2)-ta_a3),(((-ta_a5)+ta_a2)-ta_a3),select((ta_a1-31),((ta_a5-ta_a2)-ta_a3),(((-ta_a5)-ta_a2)-ta_a3)))))),
-  (((ta_a5*ta_a5)*ta_a5)*((ta_a5*((ta_a5*6)-15))+10)),
-  select((ta_a6-15),select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),((ta_a2+ta_a3)+ta_a4),(((-ta_a2)+ta_a3)+ta_a4),((ta_a2-ta_a3)+ta_a4)),(((-ta_a2)-ta_a3)+ta_a4),select((ta_a6-5),((ta_a2+ta_a3)-ta_a4),(((-ta_a2)+ta_a3)-ta_a4),((ta_a2-ta_a3)-ta_a4))),(((-ta_a2)-ta_a3)-ta_a4),select((ta_a6-11),select((ta_a6-9),(((ta_a5-1)+ta_a3)+ta_a4),(((-(ta_a5-1))+ta_a3)+ta_a4),(((ta_a5-1)-ta_a3)+ta_a4)),(((-(ta_a5-1))-ta_a3)+ta_a4),select((ta_a6-13),(((ta_a5-1)+ta_a3)-ta_a4),(((-(ta_a5-1))+ta_a3)-ta_a4),(((ta_a5-1)-ta_a3)-ta_a4)))),(((-(ta_a5-1))-ta_a3)-ta_a4),select((ta_a6-23),select((ta_a6-19),select((ta_a6-17),(((ta_a5-1)+ta_a2)+ta_a4),(((-(ta_a5-1))+ta_a2)+ta_a4),(((ta_a5-1)-ta_a2)+ta_a4)),(((-(ta_a5-1))-ta_a2)+ta_a4),select((ta_a6-21),(((ta_a5-1)+ta_a2)-ta_a4),(((-(ta_a5-1))+ta_a2)-ta_a4),(((ta_a5-1)-ta_a2)-ta_a4))),(((-(ta_a5-1))-ta_a2)-ta_a4),select((ta_a6-27),select((ta_a6-25),(((ta_a5-1)+ta_a2)+ta_a3),(((-(ta_a5-1))+ta_a2)+ta_a3),(((ta_a5-1)-ta_a2)+ta_a3)),(((-(ta_a5-1))-ta_a2)+ta_a3),select((ta_a6-29),(((ta_a5-1)+ta_a2)-ta_a3),(((-(ta_a5-1))+ta_a2)-ta_a3),select((ta_a6-31),(((ta_a5-1)-ta_a2)-ta_a3),(((-(ta_a5-1))-ta_a2)-ta_a3)))))),
-  select((ta_a7-15),select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),(((ta_a2-1)+ta_a3)+ta_a4),(((-(ta_a2-1))+ta_a3)+ta_a4),(((ta_a2-1)-ta_a3)+ta_a4)),(((-(ta_a2-1))-ta_a3)+ta_a4),select((ta_a7-5),(((ta_a2-1)+ta_a3)-ta_a4),(((-(ta_a2-1))+ta_a3)-ta_a4),(((ta_a2-1)-ta_a3)-ta_a4))),(((-(ta_a2-1))-ta_a3)-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a5+ta_a3)+ta_a4),(((-ta_a5)+ta_a3)+ta_a4),((ta_a5-ta_a3)+ta_a4)),(((-ta_a5)-ta_a3)+ta_a4),select((ta_a7-13),((ta_a5+ta_a3)-ta_a4),(((-ta_a5)+ta_a3)-ta_a4),((ta_a5-ta_a3)-ta_a4)))),(((-ta_a5)-ta_a3)-ta_a4),select((ta_a7-23),select((ta_a7-19),select((ta_a7-17),((ta_a5+(ta_a2-1))+ta_a4),(((-ta_a5)+(ta_a2-1))+ta_a4),((ta_a5-(ta_a2-1))+ta_a4)),(((-ta_a5)-(ta_a2-1))+ta_a4),select((ta_a7-21),((ta_a5+(ta_a2-1))-ta_a4),(((-ta_a5)+(ta_a2-1))-ta_a4),((ta_a5-(ta_a2-1))-ta_a4))),(((-ta_a5)-(ta_a2-1))-ta_a4),select((ta_a7-27),select((ta_a7-25),((ta_a5+(ta_a2-1))+ta_a3),(((-ta_a5)+(ta_a2-1))+ta_a3),((ta_a5-(ta_a2-1))+ta_a3)),(((-ta_a5)-(ta_a2-1))+ta_a3),select((ta_a7-29),((ta_a5+(ta_a2-1))-ta_a3),(((-ta_a5)+(ta_a2-1))-ta_a3),select((ta_a7-31),((ta_a5-(ta_a2-1))-ta_a3),(((-ta_a5)-(ta_a2-1))-ta_a3)))))),
-  select((ta_a8-15),select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(((ta_a2-1)+ta_a3)+ta_a4),(((-(ta_a2-1))+ta_a3)+ta_a4),(((ta_a2-1)-ta_a3)+ta_a4)),(((-(ta_a2-1))-ta_a3)+ta_a4),select((ta_a8-5),(((ta_a2-1)+ta_a3)-ta_a4),(((-(ta_a2-1))+ta_a3)-ta_a4),(((ta_a2-1)-ta_a3)-ta_a4))),(((-(ta_a2-1))-ta_a3)-ta_a4),select((ta_a8-11),select((ta_a8-9),(((ta_a5-1)+ta_a3)+ta_a4),(((-(ta_a5-1))+ta_a3)+ta_a4),(((ta_a5-1)-ta_a3)+ta_a4)),(((-(ta_a5-1))-ta_a3)+ta_a4),select((ta_a8-13),(((ta_a5-1)+ta_a3)-ta_a4),(((-(ta_a5-1))+ta_a3)-ta_a4),(((ta_a5-1)-ta_a3)-ta_a4)))),(((-(ta_a5-1))-ta_a3)-ta_a4),select((ta_a8-23),select((ta_a8-19),select((ta_a8-17),(((ta_a5-1)+(ta_a2-1))+ta_a4),(((-(ta_a5-1))+(ta_a2-1))+ta_a4),(((ta_a5-1)-(ta_a2-1))+ta_a4)),(((-(ta_a5-1))-(ta_a2-1))+ta_a4),select((ta_a8-21),(((ta_a5-1)+(ta_a2-1))-ta_a4),(((-(ta_a5-1))+(ta_a2-1))-ta_a4),(((ta_a5-1)-(ta_a2-1))-ta_a4))),(((-(ta_a5-1))-(ta_a2-1))-ta_a4),select((ta_a8-27),select((ta_a8-25),(((ta_a5-1)+(ta_a2-1))+ta_a3),(((-(ta_a5-1))+(ta_a2-1))+ta_a3),(((ta_a5-1)-(ta_a2-1))+ta_a3)),(((-(ta_a5-1))-(ta_a2-1))+ta_a3),select((ta_a8-29),(((ta_a5-1)+(ta_a2-1))-ta_a3),(((-(ta_a5-1))+(ta_a2-1))-ta_a3),select((ta_a8-31),(((ta_a5-1)-(ta_a2-1))-ta_a3),(((-(ta_a5-1))-(ta_a2-1))-ta_a3)))))),
-  select((ta_a9-15),select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2+(ta_a3-1))+ta_a4),(((-ta_a2)+(ta_a3-1))+ta_a4),((ta_a2-(ta_a3-1))+ta_a4)),(((-ta_a2)-(ta_a3-1))+ta_a4),select((ta_a9-5),((ta_a2+(ta_a3-1))-ta_a4),(((-ta_a2)+(ta_a3-1))-ta_a4),((ta_a2-(ta_a3-1))-ta_a4))),(((-ta_a2)-(ta_a3-1))-ta_a4),select((ta_a9-11),select((ta_a9-9),((ta_a5+(ta_a3-1))+ta_a4),(((-ta_a5)+(ta_a3-1))+ta_a4),((ta_a5-(ta_a3-1))+ta_a4)),(((-ta_a5)-(ta_a3-1))+ta_a4),select((ta_a9-13),((ta_a5+(ta_a3-1))-ta_a4),(((-ta_a5)+(ta_a3-1))-ta_a4),((ta_a5-(ta_a3-1))-ta_a4)))),(((-ta_a5)-(ta_a3-1))-ta_a4),select((ta_a9-23),select((ta_a9-19),select((ta_a9-17),((ta_a5+ta_a2)+ta_a4),(((-ta_a5)+ta_a2)+ta_a4),((ta_a5-ta_a2)+ta_a4)),(((-ta_a5)-ta_a2)+ta_a4),select((ta_a9-21),((ta_a5+ta_a2)-ta_a4),(((-ta_a5)+ta_a2)-ta_a4),((ta_a5-ta_a2)-ta_a4))),(((-ta_a5)-ta_a2)-ta_a4),select((ta_a9-27),select((ta_a9-25),((ta_a5+ta_a2)+(ta_a3-1)),(((-ta_a5)+ta_a2)+(ta_a3-1)),((ta_a5-ta_a2)+(ta_a3-1))),(((-ta_a5)-ta_a2)+(ta_a3-1)),select((ta_a9-29),((ta_a5+ta_a2)-(ta_a3-1)),(((-ta_a5)+ta_a2)-(ta_a3-1)),select((ta_a9-31),((ta_a5-ta_a2)-(ta_a3-1)),(((-ta_a5)-ta_a2)-(ta_a3-1))))))),
-  select((ta_a10-15),select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),((ta_a2+(ta_a3-1))+ta_a4),(((-ta_a2)+(ta_a3-1))+ta_a4),((ta_a2-(ta_a3-1))+ta_a4)),(((-ta_a2)-(ta_a3-1))+ta_a4),select((ta_a10-5),((ta_a2+(ta_a3-1))-ta_a4),(((-ta_a2)+(ta_a3-1))-ta_a4),((ta_a2-(ta_a3-1))-ta_a4))),(((-ta_a2)-(ta_a3-1))-ta_a4),select((ta_a10-11),select((ta_a10-9),(((ta_a5-1)+(ta_a3-1))+ta_a4),(((-(ta_a5-1))+(ta_a3-1))+ta_a4),(((ta_a5-1)-(ta_a3-1))+ta_a4)),(((-(ta_a5-1))-(ta_a3-1))+ta_a4),select((ta_a10-13),(((ta_a5-1)+(ta_a3-1))-ta_a4),(((-(ta_a5-1))+(ta_a3-1))-ta_a4),(((ta_a5-1)-(ta_a3-1))-ta_a4)))),(((-(ta_a5-1))-(ta_a3-1))-ta_a4),select((ta_a10-23),select((ta_a10-19),select((ta_a10-17),(((ta_a5-1)+ta_a2)+ta_a4),(((-(ta_a5-1))+ta_a2)+ta_a4),(((ta_a5-1)-ta_a2)+ta_a4)),(((-(ta_a5-1))-ta_a2)+ta_a4),select((ta_a10-21),(((ta_a5-1)+ta_a2)-ta_a4),(((-(ta_a5-1))+ta_a2)-ta_a4),(((ta_a5-1)-ta_a2)-ta_a4))),(((-(ta_a5-1))-ta_a2)-ta_a4),select((ta_a10-27),select((ta_a10-25),(((ta_a5-1)+ta_a2)+(ta_a3-1)),(((-(ta_a5-1))+ta_a2)+(ta_a3-1)),(((ta_a5-1)-ta_a2)+(ta_a3-1))),(((-(ta_a5-1))-ta_a2)+(ta_a3-1)),select((ta_a10-29),(((ta_a5-1)+ta_a2)-(ta_a3-1)),(((-(ta_a5-1))+ta_a2)-(ta_a3-1)),select((ta_a10-31),(((ta_a5-1)-ta_a2)-(ta_a3-1)),(((-(ta_a5-1))-ta_a2)-(ta_a3-1))))))),
-  select((ta_a11-15),select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),(((ta_a2-1)+(ta_a3-1))+ta_a4),(((-(ta_a2-1))+(ta_a3-1))+ta_a4),(((ta_a2-1)-(ta_a3-1))+ta_a4)),(((-(ta_a2-1))-(ta_a3-1))+ta_a4),select((ta_a11-5),(((ta_a2-1)+(ta_a3-1))-ta_a4),(((-(ta_a2-1))+(ta_a3-1))-ta_a4),(((ta_a2-1)-(ta_a3-1))-ta_a4))),(((-(ta_a2-1))-(ta_a3-1))-ta_a4),select((ta_a11-11),select((ta_a11-9),((ta_a5+(ta_a3-1))+ta_a4),(((-ta_a5)+(ta_a3-1))+ta_a4),((ta_a5-(ta_a3-1))+ta_a4)),(((-ta_a5)-(ta_a3-1))+ta_a4),select((ta_a11-13),((ta_a5+(ta_a3-1))-ta_a4),(((-ta_a5)+(ta_a3-1))-ta_a4),((ta_a5-(ta_a3-1))-ta_a4)))),(((-ta_a5)-(ta_a3-1))-ta_a4),select((ta_a11-23),select((ta_a11-19),select((ta_a11-17),((ta_a5+(ta_a2-1))+ta_a4),(((-ta_a5)+(ta_a2-1))+ta_a4),((ta_a5-(ta_a2-1))+ta_a4)),(((-ta_a5)-(ta_a2-1))+ta_a4),select((ta_a11-21),((ta_a5+(ta_a2-1))-ta_a4),(((-ta_a5)+(ta_a2-1))-ta_a4),((ta_a5-(ta_a2-1))-ta_a4))),(((-ta_a5)-(ta_a2-1))-ta_a4),select((ta_a11-27),select((ta_a11-25),((ta_a5+(ta_a2-1))+(ta_a3-1)),(((-ta_a5)+(ta_a2-1))+(ta_a3-1)),((ta_a5-(ta_a2-1))+(ta_a3-1))),(((-ta_a5)-(ta_a2-1))+(ta_a3-1)),select((ta_a11-29),((ta_a5+(ta_a2-1))-(ta_a3-1)),(((-ta_a5)+(ta_a2-1))-(ta_a3-1)),select((ta_a11-31),((ta_a5-(ta_a2-1))-(ta_a3-1)),(((-ta_a5)-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a12-15),select((ta_a12-7),select((ta_a12-3),select((ta_a12-1),(((ta_a2-1)+(ta_a3-1))+ta_a4),(((-(ta_a2-1))+(ta_a3-1))+ta_a4),(((ta_a2-1)-(ta_a3-1))+ta_a4)),(((-(ta_a2-1))-(ta_a3-1))+ta_a4),select((ta_a12-5),(((ta_a2-1)+(ta_a3-1))-ta_a4),(((-(ta_a2-1))+(ta_a3-1))-ta_a4),(((ta_a2-1)-(ta_a3-1))-ta_a4))),(((-(ta_a2-1))-(ta_a3-1))-ta_a4),select((ta_a12-11),select((ta_a12-9),(((ta_a5-1)+(ta_a3-1))+ta_a4),(((-(ta_a5-1))+(ta_a3-1))+ta_a4),(((ta_a5-1)-(ta_a3-1))+ta_a4)),(((-(ta_a5-1))-(ta_a3-1))+ta_a4),select((ta_a12-13),(((ta_a5-1)+(ta_a3-1))-ta_a4),(((-(ta_a5-1))+(ta_a3-1))-ta_a4),(((ta_a5-1)-(ta_a3-1))-ta_a4)))),(((-(ta_a5-1))-(ta_a3-1))-ta_a4),select((ta_a12-23),select((ta_a12-19),select((ta_a12-17),(((ta_a5-1)+(ta_a2-1))+ta_a4),(((-(ta_a5-1))+(ta_a2-1))+ta_a4),(((ta_a5-1)-(ta_a2-1))+ta_a4)),(((-(ta_a5-1))-(ta_a2-1))+ta_a4),select((ta_a12-21),(((ta_a5-1)+(ta_a2-1))-ta_a4),(((-(ta_a5-1))+(ta_a2-1))-ta_a4),(((ta_a5-1)-(ta_a2-1))-ta_a4))),(((-(ta_a5-1))-(ta_a2-1))-ta_a4),select((ta_a12-27),select((ta_a12-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a12-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a12-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a13-15),select((ta_a13-7),select((ta_a13-3),select((ta_a13-1),((ta_a2+ta_a3)+(ta_a4-1)),(((-ta_a2)+ta_a3)+(ta_a4-1)),((ta_a2-ta_a3)+(ta_a4-1))),(((-ta_a2)-ta_a3)+(ta_a4-1)),select((ta_a13-5),((ta_a2+ta_a3)-(ta_a4-1)),(((-ta_a2)+ta_a3)-(ta_a4-1)),((ta_a2-ta_a3)-(ta_a4-1)))),(((-ta_a2)-ta_a3)-(ta_a4-1)),select((ta_a13-11),select((ta_a13-9),((ta_a5+ta_a3)+(ta_a4-1)),(((-ta_a5)+ta_a3)+(ta_a4-1)),((ta_a5-ta_a3)+(ta_a4-1))),(((-ta_a5)-ta_a3)+(ta_a4-1)),select((ta_a13-13),((ta_a5+ta_a3)-(ta_a4-1)),(((-ta_a5)+ta_a3)-(ta_a4-1)),((ta_a5-ta_a3)-(ta_a4-1))))),(((-ta_a5)-ta_a3)-(ta_a4-1)),select((ta_a13-23),select((ta_a13-19),select((ta_a13-17),((ta_a5+ta_a2)+(ta_a4-1)),(((-ta_a5)+ta_a2)+(ta_a4-1)),((ta_a5-ta_a2)+(ta_a4-1))),(((-ta_a5)-ta_a2)+(ta_a4-1)),select((ta_a13-21),((ta_a5+ta_a2)-(ta_a4-1)),(((-ta_a5)+ta_a2)-(ta_a4-1)),((ta_a5-ta_a2)-(ta_a4-1)))),(((-ta_a5)-ta_a2)-(ta_a4-1)),select((ta_a13-27),select((ta_a13-25),((ta_a5+ta_a2)+ta_a3),(((-ta_a5)+ta_a2)+ta_a3),((ta_a5-ta_a2)+ta_a3)),(((-ta_a5)-ta_a2)+ta_a3),select((ta_a13-29),((ta_a5+ta_a2)-ta_a3),(((-ta_a5)+ta_a2)-ta_a3),select((ta_a13-31),((ta_a5-ta_a2)-ta_a3),(((-ta_a5)-ta_a2)-ta_a3)))))),
-  select((ta_a14-15),select((ta_a14-7),select((ta_a14-3),select((ta_a14-1),((ta_a2+ta_a3)+(ta_a4-1)),(((-ta_a2)+ta_a3)+(ta_a4-1)),((ta_a2-ta_a3)+(ta_a4-1))),(((-ta_a2)-ta_a3)+(ta_a4-1)),select((ta_a14-5),((ta_a2+ta_a3)-(ta_a4-1)),(((-ta_a2)+ta_a3)-(ta_a4-1)),((ta_a2-ta_a3)-(ta_a4-1)))),(((-ta_a2)-ta_a3)-(ta_a4-1)),select((ta_a14-11),select((ta_a14-9),(((ta_a5-1)+ta_a3)+(ta_a4-1)),(((-(ta_a5-1))+ta_a3)+(ta_a4-1)),(((ta_a5-1)-ta_a3)+(ta_a4-1))),(((-(ta_a5-1))-ta_a3)+(ta_a4-1)),select((ta_a14-13),(((ta_a5-1)+ta_a3)-(ta_a4-1)),(((-(ta_a5-1))+ta_a3)-(ta_a4-1)),(((ta_a5-1)-ta_a3)-(ta_a4-1))))),(((-(ta_a5-1))-ta_a3)-(ta_a4-1)),select((ta_a14-23),select((ta_a14-19),select((ta_a14-17),(((ta_a5-1)+ta_a2)+(ta_a4-1)),(((-(ta_a5-1))+ta_a2)+(ta_a4-1)),(((ta_a5-1)-ta_a2)+(ta_a4-1))),(((-(ta_a5-1))-ta_a2)+(ta_a4-1)),select((ta_a14-21),(((ta_a5-1)+ta_a2)-(ta_a4-1)),(((-(ta_a5-1))+ta_a2)-(ta_a4-1)),(((ta_a5-1)-ta_a2)-(ta_a4-1)))),(((-(ta_a5-1))-ta_a2)-(ta_a4-1)),select((ta_a14-27),select((ta_a14-25),(((ta_a5-1)+ta_a2)+ta_a3),(((-(ta_a5-1))+ta_a2)+ta_a3),(((ta_a5-1)-ta_a2)+ta_a3)),(((-(ta_a5-1))-ta_a2)+ta_a3),select((ta_a14-29),(((ta_a5-1)+ta_a2)-ta_a3),(((-(ta_a5-1))+ta_a2)-ta_a3),select((ta_a14-31),(((ta_a5-1)-ta_a2)-ta_a3),(((-(ta_a5-1))-ta_a2)-ta_a3)))))),
-  select((ta_a15-15),select((ta_a15-7),select((ta_a15-3),select((ta_a15-1),(((ta_a2-1)+ta_a3)+(ta_a4-1)),(((-(ta_a2-1))+ta_a3)+(ta_a4-1)),(((ta_a2-1)-ta_a3)+(ta_a4-1))),(((-(ta_a2-1))-ta_a3)+(ta_a4-1)),select((ta_a15-5),(((ta_a2-1)+ta_a3)-(ta_a4-1)),(((-(ta_a2-1))+ta_a3)-(ta_a4-1)),(((ta_a2-1)-ta_a3)-(ta_a4-1)))),(((-(ta_a2-1))-ta_a3)-(ta_a4-1)),select((ta_a15-11),select((ta_a15-9),((ta_a5+ta_a3)+(ta_a4-1)),(((-ta_a5)+ta_a3)+(ta_a4-1)),((ta_a5-ta_a3)+(ta_a4-1))),(((-ta_a5)-ta_a3)+(ta_a4-1)),select((ta_a15-13),((ta_a5+ta_a3)-(ta_a4-1)),(((-ta_a5)+ta_a3)-(ta_a4-1)),((ta_a5-ta_a3)-(ta_a4-1))))),(((-ta_a5)-ta_a3)-(ta_a4-1)),select((ta_a15-23),select((ta_a15-19),select((ta_a15-17),((ta_a5+(ta_a2-1))+(ta_a4-1)),(((-ta_a5)+(ta_a2-1))+(ta_a4-1)),((ta_a5-(ta_a2-1))+(ta_a4-1))),(((-ta_a5)-(ta_a2-1))+(ta_a4-1)),select((ta_a15-21),((ta_a5+(ta_a2-1))-(ta_a4-1)),(((-ta_a5)+(ta_a2-1))-(ta_a4-1)),((ta_a5-(ta_a2-1))-(ta_a4-1)))),(((-ta_a5)-(ta_a2-1))-(ta_a4-1)),select((ta_a15-27),select((ta_a15-25),((ta_a5+(ta_a2-1))+ta_a3),(((-ta_a5)+(ta_a2-1))+ta_a3),((ta_a5-(ta_a2-1))+ta_a3)),(((-ta_a5)-(ta_a2-1))+ta_a3),select((ta_a15-29),((ta_a5+(ta_a2-1))-ta_a3),(((-ta_a5)+(ta_a2-1))-ta_a3),select((ta_a15-31),((ta_a5-(ta_a2-1))-ta_a3),(((-ta_a5)-(ta_a2-1))-ta_a3)))))),
-  select((ta_a16-15),select((ta_a16-7),select((ta_a16-3),select((ta_a16-1),(((ta_a2-1)+ta_a3)+(ta_a4-1)),(((-(ta_a2-1))+ta_a3)+(ta_a4-1)),(((ta_a2-1)-ta_a3)+(ta_a4-1))),(((-(ta_a2-1))-ta_a3)+(ta_a4-1)),select((ta_a16-5),(((ta_a2-1)+ta_a3)-(ta_a4-1)),(((-(ta_a2-1))+ta_a3)-(ta_a4-1)),(((ta_a2-1)-ta_a3)-(ta_a4-1)))),(((-(ta_a2-1))-ta_a3)-(ta_a4-1)),select((ta_a16-11),select((ta_a16-9),(((ta_a5-1)+ta_a3)+(ta_a4-1)),(((-(ta_a5-1))+ta_a3)+(ta_a4-1)),(((ta_a5-1)-ta_a3)+(ta_a4-1))),(((-(ta_a5-1))-ta_a3)+(ta_a4-1)),select((ta_a16-13),(((ta_a5-1)+ta_a3)-(ta_a4-1)),(((-(ta_a5-1))+ta_a3)-(ta_a4-1)),(((ta_a5-1)-ta_a3)-(ta_a4-1))))),(((-(ta_a5-1))-ta_a3)-(ta_a4-1)),select((ta_a16-23),select((ta_a16-19),select((ta_a16-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a16-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a16-27),select((ta_a16-25),(((ta_a5-1)+(ta_a2-1))+ta_a3),(((-(ta_a5-1))+(ta_a2-1))+ta_a3),(((ta_a5-1)-(ta_a2-1))+ta_a3)),(((-(ta_a5-1))-(ta_a2-1))+ta_a3),select((ta_a16-29),(((ta_a5-1)+(ta_a2-1))-ta_a3),(((-(ta_a5-1))+(ta_a2-1))-ta_a3),select((ta_a16-31),(((ta_a5-1)-(ta_a2-1))-ta_a3),(((-(ta_a5-1))-(ta_a2-1))-ta_a3)))))),
-  select((ta_a17-15),select((ta_a17-7),select((ta_a17-3),select((ta_a17-1),((ta_a2+(ta_a3-1))+(ta_a4-1)),(((-ta_a2)+(ta_a3-1))+(ta_a4-1)),((ta_a2-(ta_a3-1))+(ta_a4-1))),(((-ta_a2)-(ta_a3-1))+(ta_a4-1)),select((ta_a17-5),((ta_a2+(ta_a3-1))-(ta_a4-1)),(((-ta_a2)+(ta_a3-1))-(ta_a4-1)),((ta_a2-(ta_a3-1))-(ta_a4-1)))),(((-ta_a2)-(ta_a3-1))-(ta_a4-1)),select((ta_a17-11),select((ta_a17-9),((ta_a5+(ta_a3-1))+(ta_a4-1)),(((-ta_a5)+(ta_a3-1))+(ta_a4-1)),((ta_a5-(ta_a3-1))+(ta_a4-1))),(((-ta_a5)-(ta_a3-1))+(ta_a4-1)),select((ta_a17-13),((ta_a5+(ta_a3-1))-(ta_a4-1)),(((-ta_a5)+(ta_a3-1))-(ta_a4-1)),((ta_a5-(ta_a3-1))-(ta_a4-1))))),(((-ta_a5)-(ta_a3-1))-(ta_a4-1)),select((ta_a17-23),select((ta_a17-19),select((ta_a17-17),((ta_a5+ta_a2)+(ta_a4-1)),(((-ta_a5)+ta_a2)+(ta_a4-1)),((ta_a5-ta_a2)+(ta_a4-1))),(((-ta_a5)-ta_a2)+(ta_a4-1)),select((ta_a17-21),((ta_a5+ta_a2)-(ta_a4-1)),(((-ta_a5)+ta_a2)-(ta_a4-1)),((ta_a5-ta_a2)-(ta_a4-1)))),(((-ta_a5)-ta_a2)-(ta_a4-1)),select((ta_a17-27),select((ta_a17-25),((ta_a5+ta_a2)+(ta_a3-1)),(((-ta_a5)+ta_a2)+(ta_a3-1)),((ta_a5-ta_a2)+(ta_a3-1))),(((-ta_a5)-ta_a2)+(ta_a3-1)),select((ta_a17-29),((ta_a5+ta_a2)-(ta_a3-1)),(((-ta_a5)+ta_a2)-(ta_a3-1)),select((ta_a17-31),((ta_a5-ta_a2)-(ta_a3-1)),(((-ta_a5)-ta_a2)-(ta_a3-1))))))),
-  select((ta_a18-15),select((ta_a18-7),select((ta_a18-3),select((ta_a18-1),((ta_a2+(ta_a3-1))+(ta_a4-1)),(((-ta_a2)+(ta_a3-1))+(ta_a4-1)),((ta_a2-(ta_a3-1))+(ta_a4-1))),(((-ta_a2)-(ta_a3-1))+(ta_a4-1)),select((ta_a18-5),((ta_a2+(ta_a3-1))-(ta_a4-1)),(((-ta_a2)+(ta_a3-1))-(ta_a4-1)),((ta_a2-(ta_a3-1))-(ta_a4-1)))),(((-ta_a2)-(ta_a3-1))-(ta_a4-1)),select((ta_a18-11),select((ta_a18-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a18-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a18-23),select((ta_a18-19),select((ta_a18-17),(((ta_a5-1)+ta_a2)+(ta_a4-1)),(((-(ta_a5-1))+ta_a2)+(ta_a4-1)),(((ta_a5-1)-ta_a2)+(ta_a4-1))),(((-(ta_a5-1))-ta_a2)+(ta_a4-1)),select((ta_a18-21),(((ta_a5-1)+ta_a2)-(ta_a4-1)),(((-(ta_a5-1))+ta_a2)-(ta_a4-1)),(((ta_a5-1)-ta_a2)-(ta_a4-1)))),(((-(ta_a5-1))-ta_a2)-(ta_a4-1)),select((ta_a18-27),select((ta_a18-25),(((ta_a5-1)+ta_a2)+(ta_a3-1)),(((-(ta_a5-1))+ta_a2)+(ta_a3-1)),(((ta_a5-1)-ta_a2)+(ta_a3-1))),(((-(ta_a5-1))-ta_a2)+(ta_a3-1)),select((ta_a18-29),(((ta_a5-1)+ta_a2)-(ta_a3-1)),(((-(ta_a5-1))+ta_a2)-(ta_a3-1)),select((ta_a18-31),(((ta_a5-1)-ta_a2)-(ta_a3-1)),(((-(ta_a5-1))-ta_a2)-(ta_a3-1))))))),
-  select((ta_a19-15),select((ta_a19-7),select((ta_a19-3),select((ta_a19-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a19-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a19-11),select((ta_a19-9),((ta_a5+(ta_a3-1))+(ta_a4-1)),(((-ta_a5)+(ta_a3-1))+(ta_a4-1)),((ta_a5-(ta_a3-1))+(ta_a4-1))),(((-ta_a5)-(ta_a3-1))+(ta_a4-1)),select((ta_a19-13),((ta_a5+(ta_a3-1))-(ta_a4-1)),(((-ta_a5)+(ta_a3-1))-(ta_a4-1)),((ta_a5-(ta_a3-1))-(ta_a4-1))))),(((-ta_a5)-(ta_a3-1))-(ta_a4-1)),select((ta_a19-23),select((ta_a19-19),select((ta_a19-17),((ta_a5+(ta_a2-1))+(ta_a4-1)),(((-ta_a5)+(ta_a2-1))+(ta_a4-1)),((ta_a5-(ta_a2-1))+(ta_a4-1))),(((-ta_a5)-(ta_a2-1))+(ta_a4-1)),select((ta_a19-21),((ta_a5+(ta_a2-1))-(ta_a4-1)),(((-ta_a5)+(ta_a2-1))-(ta_a4-1)),((ta_a5-(ta_a2-1))-(ta_a4-1)))),(((-ta_a5)-(ta_a2-1))-(ta_a4-1)),select((ta_a19-27),select((ta_a19-25),((ta_a5+(ta_a2-1))+(ta_a3-1)),(((-ta_a5)+(ta_a2-1))+(ta_a3-1)),((ta_a5-(ta_a2-1))+(ta_a3-1))),(((-ta_a5)-(ta_a2-1))+(ta_a3-1)),select((ta_a19-29),((ta_a5+(ta_a2-1))-(ta_a3-1)),(((-ta_a5)+(ta_a2-1))-(ta_a3-1)),select((ta_a19-31),((ta_a5-(ta_a2-1))-(ta_a3-1)),(((-ta_a5)-(ta_a2-1))-(ta_a3-1))))))),
-  select((ta_a20-15),select((ta_a20-7),select((ta_a20-3),select((ta_a20-1),(((ta_a2-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a2-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-5),(((ta_a2-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a2-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a2-1)-(ta_a3-1))-(ta_a4-1)))),(((-(ta_a2-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-11),select((ta_a20-9),(((ta_a5-1)+(ta_a3-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a3-1))+(ta_a4-1)),select((ta_a20-13),(((ta_a5-1)+(ta_a3-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a3-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a3-1))-(ta_a4-1))))),(((-(ta_a5-1))-(ta_a3-1))-(ta_a4-1)),select((ta_a20-23),select((ta_a20-19),select((ta_a20-17),(((ta_a5-1)+(ta_a2-1))+(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a4-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a4-1)),select((ta_a20-21),(((ta_a5-1)+(ta_a2-1))-(ta_a4-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a4-1)),(((ta_a5-1)-(ta_a2-1))-(ta_a4-1)))),(((-(ta_a5-1))-(ta_a2-1))-(ta_a4-1)),select((ta_a20-27),select((ta_a20-25),(((ta_a5-1)+(ta_a2-1))+(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))+(ta_a3-1)),(((ta_a5-1)-(ta_a2-1))+(ta_a3-1))),(((-(ta_a5-1))-(ta_a2-1))+(ta_a3-1)),select((ta_a20-29),(((ta_a5-1)+(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))+(ta_a2-1))-(ta_a3-1)),select((ta_a20-31),(((ta_a5-1)-(ta_a2-1))-(ta_a3-1)),(((-(ta_a5-1))-(ta_a2-1))-(ta_a3-1))))))))
+#declare ripples_t__c69 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9, ripples_t__a10, ripples_t__a11, ripples_t__a12,
+    ripples_t__a13, ripples_t__a14, ripples_t__a15, ripples_t__a16, ripples_t__a17, ripples_t__a18, ripples_t__a19,
+    ripples_t__a20) {
+  ripples_t__c70(ripples_t__a2,
+  ripples_t__a3,
+  ripples_t__a4,
+  select((ripples_t__a1-15),select((ripples_t__a1-7),select((ripples_t__a1-3),select((ripples_t__a1-1),
+      ((ripples_t__a2+ripples_t__a3)+ripples_t__a4),(((-ripples_t__a2)+ripples_t__a3)+ripples_t__a4),
+      ((ripples_t__a2-ripples_t__a3)+ripples_t__a4)),(((-ripples_t__a2)-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a1-5),((ripples_t__a2+ripples_t__a3)-ripples_t__a4),
+      (((-ripples_t__a2)+ripples_t__a3)-ripples_t__a4),((ripples_t__a2-ripples_t__a3)-ripples_t__a4))),
+      (((-ripples_t__a2)-ripples_t__a3)-ripples_t__a4),select((ripples_t__a1-11),select((ripples_t__a1-9),
+      ((ripples_t__a5+ripples_t__a3)+ripples_t__a4),(((-ripples_t__a5)+ripples_t__a3)+ripples_t__a4),
+      ((ripples_t__a5-ripples_t__a3)+ripples_t__a4)),(((-ripples_t__a5)-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a1-13),((ripples_t__a5+ripples_t__a3)-ripples_t__a4),
+      (((-ripples_t__a5)+ripples_t__a3)-ripples_t__a4),((ripples_t__a5-ripples_t__a3)-ripples_t__a4)))),
+      (((-ripples_t__a5)-ripples_t__a3)-ripples_t__a4),select((ripples_t__a1-23),select((ripples_t__a1-19),
+      select((ripples_t__a1-17),((ripples_t__a5+ripples_t__a2)+ripples_t__a4),
+      (((-ripples_t__a5)+ripples_t__a2)+ripples_t__a4),((ripples_t__a5-ripples_t__a2)+ripples_t__a4)),
+      (((-ripples_t__a5)-ripples_t__a2)+ripples_t__a4),select((ripples_t__a1-21),
+      ((ripples_t__a5+ripples_t__a2)-ripples_t__a4),(((-ripples_t__a5)+ripples_t__a2)-ripples_t__a4),
+      ((ripples_t__a5-ripples_t__a2)-ripples_t__a4))),(((-ripples_t__a5)-ripples_t__a2)-ripples_t__a4),
+      select((ripples_t__a1-27),select((ripples_t__a1-25),((ripples_t__a5+ripples_t__a2)+ripples_t__a3),
+      (((-ripples_t__a5)+ripples_t__a2)+ripples_t__a3),((ripples_t__a5-ripples_t__a2)+ripples_t__a3)),
+      (((-ripples_t__a5)-ripples_t__a2)+ripples_t__a3),select((ripples_t__a1-29),
+      ((ripples_t__a5+ripples_t__a2)-ripples_t__a3),(((-ripples_t__a5)+ripples_t__a2)-ripples_t__a3),
+      select((ripples_t__a1-31),((ripples_t__a5-ripples_t__a2)-ripples_t__a3),
+      (((-ripples_t__a5)-ripples_t__a2)-ripples_t__a3)))))),
+  (((ripples_t__a5*ripples_t__a5)*ripples_t__a5)*((ripples_t__a5*((ripples_t__a5*6)-15))+10)),
+  select((ripples_t__a6-15),select((ripples_t__a6-7),select((ripples_t__a6-3),select((ripples_t__a6-1),
+      ((ripples_t__a2+ripples_t__a3)+ripples_t__a4),(((-ripples_t__a2)+ripples_t__a3)+ripples_t__a4),
+      ((ripples_t__a2-ripples_t__a3)+ripples_t__a4)),(((-ripples_t__a2)-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a6-5),((ripples_t__a2+ripples_t__a3)-ripples_t__a4),
+      (((-ripples_t__a2)+ripples_t__a3)-ripples_t__a4),((ripples_t__a2-ripples_t__a3)-ripples_t__a4))),
+      (((-ripples_t__a2)-ripples_t__a3)-ripples_t__a4),select((ripples_t__a6-11),select((ripples_t__a6-9),
+      (((ripples_t__a5-1)+ripples_t__a3)+ripples_t__a4),(((-(ripples_t__a5-1))+ripples_t__a3)+ripples_t__a4),
+      (((ripples_t__a5-1)-ripples_t__a3)+ripples_t__a4)),(((-(ripples_t__a5-1))-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a6-13),(((ripples_t__a5-1)+ripples_t__a3)-ripples_t__a4),
+      (((-(ripples_t__a5-1))+ripples_t__a3)-ripples_t__a4),(((ripples_t__a5-1)-ripples_t__a3)-ripples_t__a4)))),
+      (((-(ripples_t__a5-1))-ripples_t__a3)-ripples_t__a4),select((ripples_t__a6-23),select((ripples_t__a6-19),
+      select((ripples_t__a6-17),(((ripples_t__a5-1)+ripples_t__a2)+ripples_t__a4),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+ripples_t__a4),(((ripples_t__a5-1)-ripples_t__a2)+ripples_t__a4)),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+ripples_t__a4),select((ripples_t__a6-21),
+      (((ripples_t__a5-1)+ripples_t__a2)-ripples_t__a4),(((-(ripples_t__a5-1))+ripples_t__a2)-ripples_t__a4),
+      (((ripples_t__a5-1)-ripples_t__a2)-ripples_t__a4))),(((-(ripples_t__a5-1))-ripples_t__a2)-ripples_t__a4),
+      select((ripples_t__a6-27),select((ripples_t__a6-25),(((ripples_t__a5-1)+ripples_t__a2)+ripples_t__a3),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+ripples_t__a3),(((ripples_t__a5-1)-ripples_t__a2)+ripples_t__a3)),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+ripples_t__a3),select((ripples_t__a6-29),
+      (((ripples_t__a5-1)+ripples_t__a2)-ripples_t__a3),(((-(ripples_t__a5-1))+ripples_t__a2)-ripples_t__a3),
+      select((ripples_t__a6-31),(((ripples_t__a5-1)-ripples_t__a2)-ripples_t__a3),
+      (((-(ripples_t__a5-1))-ripples_t__a2)-ripples_t__a3)))))),
+  select((ripples_t__a7-15),select((ripples_t__a7-7),select((ripples_t__a7-3),select((ripples_t__a7-1),
+      (((ripples_t__a2-1)+ripples_t__a3)+ripples_t__a4),(((-(ripples_t__a2-1))+ripples_t__a3)+ripples_t__a4),
+      (((ripples_t__a2-1)-ripples_t__a3)+ripples_t__a4)),(((-(ripples_t__a2-1))-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a7-5),(((ripples_t__a2-1)+ripples_t__a3)-ripples_t__a4),
+      (((-(ripples_t__a2-1))+ripples_t__a3)-ripples_t__a4),(((ripples_t__a2-1)-ripples_t__a3)-ripples_t__a4))),
+      (((-(ripples_t__a2-1))-ripples_t__a3)-ripples_t__a4),select((ripples_t__a7-11),select((ripples_t__a7-9),
+      ((ripples_t__a5+ripples_t__a3)+ripples_t__a4),(((-ripples_t__a5)+ripples_t__a3)+ripples_t__a4),
+      ((ripples_t__a5-ripples_t__a3)+ripples_t__a4)),(((-ripples_t__a5)-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a7-13),((ripples_t__a5+ripples_t__a3)-ripples_t__a4),
+      (((-ripples_t__a5)+ripples_t__a3)-ripples_t__a4),((ripples_t__a5-ripples_t__a3)-ripples_t__a4)))),
+      (((-ripples_t__a5)-ripples_t__a3)-ripples_t__a4),select((ripples_t__a7-23),select((ripples_t__a7-19),
+      select((ripples_t__a7-17),((ripples_t__a5+(ripples_t__a2-1))+ripples_t__a4),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+ripples_t__a4),((ripples_t__a5-(ripples_t__a2-1))+ripples_t__a4)),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+ripples_t__a4),select((ripples_t__a7-21),
+      ((ripples_t__a5+(ripples_t__a2-1))-ripples_t__a4),(((-ripples_t__a5)+(ripples_t__a2-1))-ripples_t__a4),
+      ((ripples_t__a5-(ripples_t__a2-1))-ripples_t__a4))),(((-ripples_t__a5)-(ripples_t__a2-1))-ripples_t__a4),
+      select((ripples_t__a7-27),select((ripples_t__a7-25),((ripples_t__a5+(ripples_t__a2-1))+ripples_t__a3),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+ripples_t__a3),((ripples_t__a5-(ripples_t__a2-1))+ripples_t__a3)),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+ripples_t__a3),select((ripples_t__a7-29),
+      ((ripples_t__a5+(ripples_t__a2-1))-ripples_t__a3),(((-ripples_t__a5)+(ripples_t__a2-1))-ripples_t__a3),
+      select((ripples_t__a7-31),((ripples_t__a5-(ripples_t__a2-1))-ripples_t__a3),
+      (((-ripples_t__a5)-(ripples_t__a2-1))-ripples_t__a3)))))),
+  select((ripples_t__a8-15),select((ripples_t__a8-7),select((ripples_t__a8-3),select((ripples_t__a8-1),
+      (((ripples_t__a2-1)+ripples_t__a3)+ripples_t__a4),(((-(ripples_t__a2-1))+ripples_t__a3)+ripples_t__a4),
+      (((ripples_t__a2-1)-ripples_t__a3)+ripples_t__a4)),(((-(ripples_t__a2-1))-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a8-5),(((ripples_t__a2-1)+ripples_t__a3)-ripples_t__a4),
+      (((-(ripples_t__a2-1))+ripples_t__a3)-ripples_t__a4),(((ripples_t__a2-1)-ripples_t__a3)-ripples_t__a4))),
+      (((-(ripples_t__a2-1))-ripples_t__a3)-ripples_t__a4),select((ripples_t__a8-11),select((ripples_t__a8-9),
+      (((ripples_t__a5-1)+ripples_t__a3)+ripples_t__a4),(((-(ripples_t__a5-1))+ripples_t__a3)+ripples_t__a4),
+      (((ripples_t__a5-1)-ripples_t__a3)+ripples_t__a4)),(((-(ripples_t__a5-1))-ripples_t__a3)+ripples_t__a4),
+      select((ripples_t__a8-13),(((ripples_t__a5-1)+ripples_t__a3)-ripples_t__a4),
+      (((-(ripples_t__a5-1))+ripples_t__a3)-ripples_t__a4),(((ripples_t__a5-1)-ripples_t__a3)-ripples_t__a4)))),
+      (((-(ripples_t__a5-1))-ripples_t__a3)-ripples_t__a4),select((ripples_t__a8-23),select((ripples_t__a8-19),
+      select((ripples_t__a8-17),(((ripples_t__a5-1)+(ripples_t__a2-1))+ripples_t__a4),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+ripples_t__a4),(((ripples_t__a5-1)-(ripples_t__a2-1))+ripples_t__a4)),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+ripples_t__a4),select((ripples_t__a8-21),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-ripples_t__a4),(((-(ripples_t__a5-1))+(ripples_t__a2-1))-ripples_t__a4),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))-ripples_t__a4))),(((-(ripples_t__a5-1))-(ripples_t__a2-1))-ripples_t__a4),
+      select((ripples_t__a8-27),select((ripples_t__a8-25),(((ripples_t__a5-1)+(ripples_t__a2-1))+ripples_t__a3),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+ripples_t__a3),(((ripples_t__a5-1)-(ripples_t__a2-1))+ripples_t__a3)),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+ripples_t__a3),select((ripples_t__a8-29),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-ripples_t__a3),(((-(ripples_t__a5-1))+(ripples_t__a2-1))-ripples_t__a3),
+      select((ripples_t__a8-31),(((ripples_t__a5-1)-(ripples_t__a2-1))-ripples_t__a3),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))-ripples_t__a3)))))),
+  select((ripples_t__a9-15),select((ripples_t__a9-7),select((ripples_t__a9-3),select((ripples_t__a9-1),
+      ((ripples_t__a2+(ripples_t__a3-1))+ripples_t__a4),(((-ripples_t__a2)+(ripples_t__a3-1))+ripples_t__a4),
+      ((ripples_t__a2-(ripples_t__a3-1))+ripples_t__a4)),(((-ripples_t__a2)-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a9-5),((ripples_t__a2+(ripples_t__a3-1))-ripples_t__a4),
+      (((-ripples_t__a2)+(ripples_t__a3-1))-ripples_t__a4),((ripples_t__a2-(ripples_t__a3-1))-ripples_t__a4))),
+      (((-ripples_t__a2)-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a9-11),select((ripples_t__a9-9),
+      ((ripples_t__a5+(ripples_t__a3-1))+ripples_t__a4),(((-ripples_t__a5)+(ripples_t__a3-1))+ripples_t__a4),
+      ((ripples_t__a5-(ripples_t__a3-1))+ripples_t__a4)),(((-ripples_t__a5)-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a9-13),((ripples_t__a5+(ripples_t__a3-1))-ripples_t__a4),
+      (((-ripples_t__a5)+(ripples_t__a3-1))-ripples_t__a4),((ripples_t__a5-(ripples_t__a3-1))-ripples_t__a4)))),
+      (((-ripples_t__a5)-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a9-23),select((ripples_t__a9-19),
+      select((ripples_t__a9-17),((ripples_t__a5+ripples_t__a2)+ripples_t__a4),
+      (((-ripples_t__a5)+ripples_t__a2)+ripples_t__a4),((ripples_t__a5-ripples_t__a2)+ripples_t__a4)),
+      (((-ripples_t__a5)-ripples_t__a2)+ripples_t__a4),select((ripples_t__a9-21),
+      ((ripples_t__a5+ripples_t__a2)-ripples_t__a4),(((-ripples_t__a5)+ripples_t__a2)-ripples_t__a4),
+      ((ripples_t__a5-ripples_t__a2)-ripples_t__a4))),(((-ripples_t__a5)-ripples_t__a2)-ripples_t__a4),
+      select((ripples_t__a9-27),select((ripples_t__a9-25),((ripples_t__a5+ripples_t__a2)+(ripples_t__a3-1)),
+      (((-ripples_t__a5)+ripples_t__a2)+(ripples_t__a3-1)),((ripples_t__a5-ripples_t__a2)+(ripples_t__a3-1))),
+      (((-ripples_t__a5)-ripples_t__a2)+(ripples_t__a3-1)),select((ripples_t__a9-29),
+      ((ripples_t__a5+ripples_t__a2)-(ripples_t__a3-1)),(((-ripples_t__a5)+ripples_t__a2)-(ripples_t__a3-1)),
+      select((ripples_t__a9-31),((ripples_t__a5-ripples_t__a2)-(ripples_t__a3-1)),
+      (((-ripples_t__a5)-ripples_t__a2)-(ripples_t__a3-1))))))),
+  select((ripples_t__a10-15),select((ripples_t__a10-7),select((ripples_t__a10-3),select((ripples_t__a10-1),
+      ((ripples_t__a2+(ripples_t__a3-1))+ripples_t__a4),(((-ripples_t__a2)+(ripples_t__a3-1))+ripples_t__a4),
+      ((ripples_t__a2-(ripples_t__a3-1))+ripples_t__a4)),(((-ripples_t__a2)-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a10-5),((ripples_t__a2+(ripples_t__a3-1))-ripples_t__a4),
+      (((-ripples_t__a2)+(ripples_t__a3-1))-ripples_t__a4),((ripples_t__a2-(ripples_t__a3-1))-ripples_t__a4))),
+      (((-ripples_t__a2)-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a10-11),select((ripples_t__a10-9),
+      (((ripples_t__a5-1)+(ripples_t__a3-1))+ripples_t__a4),(((-(ripples_t__a5-1))+(ripples_t__a3-1))+ripples_t__a4),
+      (((ripples_t__a5-1)-(ripples_t__a3-1))+ripples_t__a4)),(((-(ripples_t__a5-1))-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a10-13),(((ripples_t__a5-1)+(ripples_t__a3-1))-ripples_t__a4),
+      (((-(ripples_t__a5-1))+(ripples_t__a3-1))-ripples_t__a4),(((ripples_t__a5-1)-(ripples_t__a3-1))-ripples_t__a4)))),
+      (((-(ripples_t__a5-1))-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a10-23),select((ripples_t__a10-19),
+      select((ripples_t__a10-17),(((ripples_t__a5-1)+ripples_t__a2)+ripples_t__a4),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+ripples_t__a4),(((ripples_t__a5-1)-ripples_t__a2)+ripples_t__a4)),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+ripples_t__a4),select((ripples_t__a10-21),
+      (((ripples_t__a5-1)+ripples_t__a2)-ripples_t__a4),(((-(ripples_t__a5-1))+ripples_t__a2)-ripples_t__a4),
+      (((ripples_t__a5-1)-ripples_t__a2)-ripples_t__a4))),(((-(ripples_t__a5-1))-ripples_t__a2)-ripples_t__a4),
+      select((ripples_t__a10-27),select((ripples_t__a10-25),(((ripples_t__a5-1)+ripples_t__a2)+(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+(ripples_t__a3-1)),(((ripples_t__a5-1)-ripples_t__a2)+(ripples_t__a3-1))),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+(ripples_t__a3-1)),select((ripples_t__a10-29),
+      (((ripples_t__a5-1)+ripples_t__a2)-(ripples_t__a3-1)),(((-(ripples_t__a5-1))+ripples_t__a2)-(ripples_t__a3-1)),
+      select((ripples_t__a10-31),(((ripples_t__a5-1)-ripples_t__a2)-(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))-ripples_t__a2)-(ripples_t__a3-1))))))),
+  select((ripples_t__a11-15),select((ripples_t__a11-7),select((ripples_t__a11-3),select((ripples_t__a11-1),
+      (((ripples_t__a2-1)+(ripples_t__a3-1))+ripples_t__a4),(((-(ripples_t__a2-1))+(ripples_t__a3-1))+ripples_t__a4),
+      (((ripples_t__a2-1)-(ripples_t__a3-1))+ripples_t__a4)),(((-(ripples_t__a2-1))-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a11-5),(((ripples_t__a2-1)+(ripples_t__a3-1))-ripples_t__a4),
+      (((-(ripples_t__a2-1))+(ripples_t__a3-1))-ripples_t__a4),(((ripples_t__a2-1)-(ripples_t__a3-1))-ripples_t__a4))),
+      (((-(ripples_t__a2-1))-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a11-11),select((ripples_t__a11-9),
+      ((ripples_t__a5+(ripples_t__a3-1))+ripples_t__a4),(((-ripples_t__a5)+(ripples_t__a3-1))+ripples_t__a4),
+      ((ripples_t__a5-(ripples_t__a3-1))+ripples_t__a4)),(((-ripples_t__a5)-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a11-13),((ripples_t__a5+(ripples_t__a3-1))-ripples_t__a4),
+      (((-ripples_t__a5)+(ripples_t__a3-1))-ripples_t__a4),((ripples_t__a5-(ripples_t__a3-1))-ripples_t__a4)))),
+      (((-ripples_t__a5)-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a11-23),select((ripples_t__a11-19),
+      select((ripples_t__a11-17),((ripples_t__a5+(ripples_t__a2-1))+ripples_t__a4),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+ripples_t__a4),((ripples_t__a5-(ripples_t__a2-1))+ripples_t__a4)),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+ripples_t__a4),select((ripples_t__a11-21),
+      ((ripples_t__a5+(ripples_t__a2-1))-ripples_t__a4),(((-ripples_t__a5)+(ripples_t__a2-1))-ripples_t__a4),
+      ((ripples_t__a5-(ripples_t__a2-1))-ripples_t__a4))),(((-ripples_t__a5)-(ripples_t__a2-1))-ripples_t__a4),
+      select((ripples_t__a11-27),select((ripples_t__a11-25),((ripples_t__a5+(ripples_t__a2-1))+(ripples_t__a3-1)),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+(ripples_t__a3-1)),((ripples_t__a5-(ripples_t__a2-1))+(ripples_t__a3-1))),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+(ripples_t__a3-1)),select((ripples_t__a11-29),
+      ((ripples_t__a5+(ripples_t__a2-1))-(ripples_t__a3-1)),(((-ripples_t__a5)+(ripples_t__a2-1))-(ripples_t__a3-1)),
+      select((ripples_t__a11-31),((ripples_t__a5-(ripples_t__a2-1))-(ripples_t__a3-1)),
+      (((-ripples_t__a5)-(ripples_t__a2-1))-(ripples_t__a3-1))))))),
+  select((ripples_t__a12-15),select((ripples_t__a12-7),select((ripples_t__a12-3),select((ripples_t__a12-1),
+      (((ripples_t__a2-1)+(ripples_t__a3-1))+ripples_t__a4),(((-(ripples_t__a2-1))+(ripples_t__a3-1))+ripples_t__a4),
+      (((ripples_t__a2-1)-(ripples_t__a3-1))+ripples_t__a4)),(((-(ripples_t__a2-1))-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a12-5),(((ripples_t__a2-1)+(ripples_t__a3-1))-ripples_t__a4),
+      (((-(ripples_t__a2-1))+(ripples_t__a3-1))-ripples_t__a4),(((ripples_t__a2-1)-(ripples_t__a3-1))-ripples_t__a4))),
+      (((-(ripples_t__a2-1))-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a12-11),select((ripples_t__a12-9),
+      (((ripples_t__a5-1)+(ripples_t__a3-1))+ripples_t__a4),(((-(ripples_t__a5-1))+(ripples_t__a3-1))+ripples_t__a4),
+      (((ripples_t__a5-1)-(ripples_t__a3-1))+ripples_t__a4)),(((-(ripples_t__a5-1))-(ripples_t__a3-1))+ripples_t__a4),
+      select((ripples_t__a12-13),(((ripples_t__a5-1)+(ripples_t__a3-1))-ripples_t__a4),
+      (((-(ripples_t__a5-1))+(ripples_t__a3-1))-ripples_t__a4),(((ripples_t__a5-1)-(ripples_t__a3-1))-ripples_t__a4)))),
+      (((-(ripples_t__a5-1))-(ripples_t__a3-1))-ripples_t__a4),select((ripples_t__a12-23),select((ripples_t__a12-19),
+      select((ripples_t__a12-17),(((ripples_t__a5-1)+(ripples_t__a2-1))+ripples_t__a4),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+ripples_t__a4),(((ripples_t__a5-1)-(ripples_t__a2-1))+ripples_t__a4)),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+ripples_t__a4),select((ripples_t__a12-21),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-ripples_t__a4),(((-(ripples_t__a5-1))+(ripples_t__a2-1))-ripples_t__a4),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))-ripples_t__a4))),(((-(ripples_t__a5-1))-(ripples_t__a2-1))-ripples_t__a4),
+      select((ripples_t__a12-27),select((ripples_t__a12-25),(((ripples_t__a5-1)+(ripples_t__a2-1))+(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+(ripples_t__a3-1)),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))+(ripples_t__a3-1))),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+(ripples_t__a3-1)),select((ripples_t__a12-29),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))-(ripples_t__a3-1)),select((ripples_t__a12-31),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))-(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))-(ripples_t__a3-1))))))),
+  select((ripples_t__a13-15),select((ripples_t__a13-7),select((ripples_t__a13-3),select((ripples_t__a13-1),
+      ((ripples_t__a2+ripples_t__a3)+(ripples_t__a4-1)),(((-ripples_t__a2)+ripples_t__a3)+(ripples_t__a4-1)),
+      ((ripples_t__a2-ripples_t__a3)+(ripples_t__a4-1))),(((-ripples_t__a2)-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a13-5),((ripples_t__a2+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-ripples_t__a2)+ripples_t__a3)-(ripples_t__a4-1)),((ripples_t__a2-ripples_t__a3)-(ripples_t__a4-1)))),
+      (((-ripples_t__a2)-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a13-11),select((ripples_t__a13-9),
+      ((ripples_t__a5+ripples_t__a3)+(ripples_t__a4-1)),(((-ripples_t__a5)+ripples_t__a3)+(ripples_t__a4-1)),
+      ((ripples_t__a5-ripples_t__a3)+(ripples_t__a4-1))),(((-ripples_t__a5)-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a13-13),((ripples_t__a5+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-ripples_t__a5)+ripples_t__a3)-(ripples_t__a4-1)),((ripples_t__a5-ripples_t__a3)-(ripples_t__a4-1))))),
+      (((-ripples_t__a5)-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a13-23),select((ripples_t__a13-19),
+      select((ripples_t__a13-17),((ripples_t__a5+ripples_t__a2)+(ripples_t__a4-1)),
+      (((-ripples_t__a5)+ripples_t__a2)+(ripples_t__a4-1)),((ripples_t__a5-ripples_t__a2)+(ripples_t__a4-1))),
+      (((-ripples_t__a5)-ripples_t__a2)+(ripples_t__a4-1)),select((ripples_t__a13-21),
+      ((ripples_t__a5+ripples_t__a2)-(ripples_t__a4-1)),(((-ripples_t__a5)+ripples_t__a2)-(ripples_t__a4-1)),
+      ((ripples_t__a5-ripples_t__a2)-(ripples_t__a4-1)))),(((-ripples_t__a5)-ripples_t__a2)-(ripples_t__a4-1)),
+      select((ripples_t__a13-27),select((ripples_t__a13-25),((ripples_t__a5+ripples_t__a2)+ripples_t__a3),
+      (((-ripples_t__a5)+ripples_t__a2)+ripples_t__a3),((ripples_t__a5-ripples_t__a2)+ripples_t__a3)),
+      (((-ripples_t__a5)-ripples_t__a2)+ripples_t__a3),select((ripples_t__a13-29),
+      ((ripples_t__a5+ripples_t__a2)-ripples_t__a3),(((-ripples_t__a5)+ripples_t__a2)-ripples_t__a3),
+      select((ripples_t__a13-31),((ripples_t__a5-ripples_t__a2)-ripples_t__a3),
+      (((-ripples_t__a5)-ripples_t__a2)-ripples_t__a3)))))),
+  select((ripples_t__a14-15),select((ripples_t__a14-7),select((ripples_t__a14-3),select((ripples_t__a14-1),
+      ((ripples_t__a2+ripples_t__a3)+(ripples_t__a4-1)),(((-ripples_t__a2)+ripples_t__a3)+(ripples_t__a4-1)),
+      ((ripples_t__a2-ripples_t__a3)+(ripples_t__a4-1))),(((-ripples_t__a2)-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a14-5),((ripples_t__a2+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-ripples_t__a2)+ripples_t__a3)-(ripples_t__a4-1)),((ripples_t__a2-ripples_t__a3)-(ripples_t__a4-1)))),
+      (((-ripples_t__a2)-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a14-11),select((ripples_t__a14-9),
+      (((ripples_t__a5-1)+ripples_t__a3)+(ripples_t__a4-1)),(((-(ripples_t__a5-1))+ripples_t__a3)+(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-ripples_t__a3)+(ripples_t__a4-1))),(((-(ripples_t__a5-1))-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a14-13),(((ripples_t__a5-1)+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+ripples_t__a3)-(ripples_t__a4-1)),(((ripples_t__a5-1)-ripples_t__a3)-(ripples_t__a4-1))))),
+      (((-(ripples_t__a5-1))-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a14-23),select((ripples_t__a14-19),
+      select((ripples_t__a14-17),(((ripples_t__a5-1)+ripples_t__a2)+(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+(ripples_t__a4-1)),(((ripples_t__a5-1)-ripples_t__a2)+(ripples_t__a4-1))),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+(ripples_t__a4-1)),select((ripples_t__a14-21),
+      (((ripples_t__a5-1)+ripples_t__a2)-(ripples_t__a4-1)),(((-(ripples_t__a5-1))+ripples_t__a2)-(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-ripples_t__a2)-(ripples_t__a4-1)))),(((-(ripples_t__a5-1))-ripples_t__a2)-(ripples_t__a4-1)),
+      select((ripples_t__a14-27),select((ripples_t__a14-25),(((ripples_t__a5-1)+ripples_t__a2)+ripples_t__a3),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+ripples_t__a3),(((ripples_t__a5-1)-ripples_t__a2)+ripples_t__a3)),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+ripples_t__a3),select((ripples_t__a14-29),
+      (((ripples_t__a5-1)+ripples_t__a2)-ripples_t__a3),(((-(ripples_t__a5-1))+ripples_t__a2)-ripples_t__a3),
+      select((ripples_t__a14-31),(((ripples_t__a5-1)-ripples_t__a2)-ripples_t__a3),
+      (((-(ripples_t__a5-1))-ripples_t__a2)-ripples_t__a3)))))),
+  select((ripples_t__a15-15),select((ripples_t__a15-7),select((ripples_t__a15-3),select((ripples_t__a15-1),
+      (((ripples_t__a2-1)+ripples_t__a3)+(ripples_t__a4-1)),(((-(ripples_t__a2-1))+ripples_t__a3)+(ripples_t__a4-1)),
+      (((ripples_t__a2-1)-ripples_t__a3)+(ripples_t__a4-1))),(((-(ripples_t__a2-1))-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a15-5),(((ripples_t__a2-1)+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-(ripples_t__a2-1))+ripples_t__a3)-(ripples_t__a4-1)),(((ripples_t__a2-1)-ripples_t__a3)-(ripples_t__a4-1)))),
+      (((-(ripples_t__a2-1))-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a15-11),select((ripples_t__a15-9),
+      ((ripples_t__a5+ripples_t__a3)+(ripples_t__a4-1)),(((-ripples_t__a5)+ripples_t__a3)+(ripples_t__a4-1)),
+      ((ripples_t__a5-ripples_t__a3)+(ripples_t__a4-1))),(((-ripples_t__a5)-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a15-13),((ripples_t__a5+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-ripples_t__a5)+ripples_t__a3)-(ripples_t__a4-1)),((ripples_t__a5-ripples_t__a3)-(ripples_t__a4-1))))),
+      (((-ripples_t__a5)-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a15-23),select((ripples_t__a15-19),
+      select((ripples_t__a15-17),((ripples_t__a5+(ripples_t__a2-1))+(ripples_t__a4-1)),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+(ripples_t__a4-1)),((ripples_t__a5-(ripples_t__a2-1))+(ripples_t__a4-1))),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+(ripples_t__a4-1)),select((ripples_t__a15-21),
+      ((ripples_t__a5+(ripples_t__a2-1))-(ripples_t__a4-1)),(((-ripples_t__a5)+(ripples_t__a2-1))-(ripples_t__a4-1)),
+      ((ripples_t__a5-(ripples_t__a2-1))-(ripples_t__a4-1)))),(((-ripples_t__a5)-(ripples_t__a2-1))-(ripples_t__a4-1)),
+      select((ripples_t__a15-27),select((ripples_t__a15-25),((ripples_t__a5+(ripples_t__a2-1))+ripples_t__a3),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+ripples_t__a3),((ripples_t__a5-(ripples_t__a2-1))+ripples_t__a3)),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+ripples_t__a3),select((ripples_t__a15-29),
+      ((ripples_t__a5+(ripples_t__a2-1))-ripples_t__a3),(((-ripples_t__a5)+(ripples_t__a2-1))-ripples_t__a3),
+      select((ripples_t__a15-31),((ripples_t__a5-(ripples_t__a2-1))-ripples_t__a3),
+      (((-ripples_t__a5)-(ripples_t__a2-1))-ripples_t__a3)))))),
+  select((ripples_t__a16-15),select((ripples_t__a16-7),select((ripples_t__a16-3),select((ripples_t__a16-1),
+      (((ripples_t__a2-1)+ripples_t__a3)+(ripples_t__a4-1)),(((-(ripples_t__a2-1))+ripples_t__a3)+(ripples_t__a4-1)),
+      (((ripples_t__a2-1)-ripples_t__a3)+(ripples_t__a4-1))),(((-(ripples_t__a2-1))-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a16-5),(((ripples_t__a2-1)+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-(ripples_t__a2-1))+ripples_t__a3)-(ripples_t__a4-1)),(((ripples_t__a2-1)-ripples_t__a3)-(ripples_t__a4-1)))),
+      (((-(ripples_t__a2-1))-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a16-11),select((ripples_t__a16-9),
+      (((ripples_t__a5-1)+ripples_t__a3)+(ripples_t__a4-1)),(((-(ripples_t__a5-1))+ripples_t__a3)+(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-ripples_t__a3)+(ripples_t__a4-1))),(((-(ripples_t__a5-1))-ripples_t__a3)+(ripples_t__a4-1)),
+      select((ripples_t__a16-13),(((ripples_t__a5-1)+ripples_t__a3)-(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+ripples_t__a3)-(ripples_t__a4-1)),(((ripples_t__a5-1)-ripples_t__a3)-(ripples_t__a4-1))))),
+      (((-(ripples_t__a5-1))-ripples_t__a3)-(ripples_t__a4-1)),select((ripples_t__a16-23),select((ripples_t__a16-19),
+      select((ripples_t__a16-17),(((ripples_t__a5-1)+(ripples_t__a2-1))+(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))+(ripples_t__a4-1))),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+(ripples_t__a4-1)),select((ripples_t__a16-21),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))-(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))-(ripples_t__a4-1)))),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))-(ripples_t__a4-1)),select((ripples_t__a16-27),
+      select((ripples_t__a16-25),(((ripples_t__a5-1)+(ripples_t__a2-1))+ripples_t__a3),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+ripples_t__a3),(((ripples_t__a5-1)-(ripples_t__a2-1))+ripples_t__a3)),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+ripples_t__a3),select((ripples_t__a16-29),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-ripples_t__a3),(((-(ripples_t__a5-1))+(ripples_t__a2-1))-ripples_t__a3),
+      select((ripples_t__a16-31),(((ripples_t__a5-1)-(ripples_t__a2-1))-ripples_t__a3),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))-ripples_t__a3)))))),
+  select((ripples_t__a17-15),select((ripples_t__a17-7),select((ripples_t__a17-3),select((ripples_t__a17-1),
+      ((ripples_t__a2+(ripples_t__a3-1))+(ripples_t__a4-1)),(((-ripples_t__a2)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      ((ripples_t__a2-(ripples_t__a3-1))+(ripples_t__a4-1))),(((-ripples_t__a2)-(ripples_t__a3-1))+(ripples_t__a4-1)),
+      select((ripples_t__a17-5),((ripples_t__a2+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-ripples_t__a2)+(ripples_t__a3-1))-(ripples_t__a4-1)),((ripples_t__a2-(ripples_t__a3-1))-(ripples_t__a4-1)))),
+      (((-ripples_t__a2)-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a17-11),select((ripples_t__a17-9),
+      ((ripples_t__a5+(ripples_t__a3-1))+(ripples_t__a4-1)),(((-ripples_t__a5)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      ((ripples_t__a5-(ripples_t__a3-1))+(ripples_t__a4-1))),(((-ripples_t__a5)-(ripples_t__a3-1))+(ripples_t__a4-1)),
+      select((ripples_t__a17-13),((ripples_t__a5+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-ripples_t__a5)+(ripples_t__a3-1))-(ripples_t__a4-1)),((ripples_t__a5-(ripples_t__a3-1))-(ripples_t__a4-1))))),
+      (((-ripples_t__a5)-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a17-23),select((ripples_t__a17-19),
+      select((ripples_t__a17-17),((ripples_t__a5+ripples_t__a2)+(ripples_t__a4-1)),
+      (((-ripples_t__a5)+ripples_t__a2)+(ripples_t__a4-1)),((ripples_t__a5-ripples_t__a2)+(ripples_t__a4-1))),
+      (((-ripples_t__a5)-ripples_t__a2)+(ripples_t__a4-1)),select((ripples_t__a17-21),
+      ((ripples_t__a5+ripples_t__a2)-(ripples_t__a4-1)),(((-ripples_t__a5)+ripples_t__a2)-(ripples_t__a4-1)),
+      ((ripples_t__a5-ripples_t__a2)-(ripples_t__a4-1)))),(((-ripples_t__a5)-ripples_t__a2)-(ripples_t__a4-1)),
+      select((ripples_t__a17-27),select((ripples_t__a17-25),((ripples_t__a5+ripples_t__a2)+(ripples_t__a3-1)),
+      (((-ripples_t__a5)+ripples_t__a2)+(ripples_t__a3-1)),((ripples_t__a5-ripples_t__a2)+(ripples_t__a3-1))),
+      (((-ripples_t__a5)-ripples_t__a2)+(ripples_t__a3-1)),select((ripples_t__a17-29),
+      ((ripples_t__a5+ripples_t__a2)-(ripples_t__a3-1)),(((-ripples_t__a5)+ripples_t__a2)-(ripples_t__a3-1)),
+      select((ripples_t__a17-31),((ripples_t__a5-ripples_t__a2)-(ripples_t__a3-1)),
+      (((-ripples_t__a5)-ripples_t__a2)-(ripples_t__a3-1))))))),
+  select((ripples_t__a18-15),select((ripples_t__a18-7),select((ripples_t__a18-3),select((ripples_t__a18-1),
+      ((ripples_t__a2+(ripples_t__a3-1))+(ripples_t__a4-1)),(((-ripples_t__a2)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      ((ripples_t__a2-(ripples_t__a3-1))+(ripples_t__a4-1))),(((-ripples_t__a2)-(ripples_t__a3-1))+(ripples_t__a4-1)),
+      select((ripples_t__a18-5),((ripples_t__a2+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-ripples_t__a2)+(ripples_t__a3-1))-(ripples_t__a4-1)),((ripples_t__a2-(ripples_t__a3-1))-(ripples_t__a4-1)))),
+      (((-ripples_t__a2)-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a18-11),select((ripples_t__a18-9),
+      (((ripples_t__a5-1)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a3-1))+(ripples_t__a4-1))),
+      (((-(ripples_t__a5-1))-(ripples_t__a3-1))+(ripples_t__a4-1)),select((ripples_t__a18-13),
+      (((ripples_t__a5-1)+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a3-1))-(ripples_t__a4-1))))),
+      (((-(ripples_t__a5-1))-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a18-23),
+      select((ripples_t__a18-19),select((ripples_t__a18-17),(((ripples_t__a5-1)+ripples_t__a2)+(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+(ripples_t__a4-1)),(((ripples_t__a5-1)-ripples_t__a2)+(ripples_t__a4-1))),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+(ripples_t__a4-1)),select((ripples_t__a18-21),
+      (((ripples_t__a5-1)+ripples_t__a2)-(ripples_t__a4-1)),(((-(ripples_t__a5-1))+ripples_t__a2)-(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-ripples_t__a2)-(ripples_t__a4-1)))),(((-(ripples_t__a5-1))-ripples_t__a2)-(ripples_t__a4-1)),
+      select((ripples_t__a18-27),select((ripples_t__a18-25),(((ripples_t__a5-1)+ripples_t__a2)+(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))+ripples_t__a2)+(ripples_t__a3-1)),(((ripples_t__a5-1)-ripples_t__a2)+(ripples_t__a3-1))),
+      (((-(ripples_t__a5-1))-ripples_t__a2)+(ripples_t__a3-1)),select((ripples_t__a18-29),
+      (((ripples_t__a5-1)+ripples_t__a2)-(ripples_t__a3-1)),(((-(ripples_t__a5-1))+ripples_t__a2)-(ripples_t__a3-1)),
+      select((ripples_t__a18-31),(((ripples_t__a5-1)-ripples_t__a2)-(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))-ripples_t__a2)-(ripples_t__a3-1))))))),
+  select((ripples_t__a19-15),select((ripples_t__a19-7),select((ripples_t__a19-3),select((ripples_t__a19-1),
+      (((ripples_t__a2-1)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((-(ripples_t__a2-1))+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((ripples_t__a2-1)-(ripples_t__a3-1))+(ripples_t__a4-1))),
+      (((-(ripples_t__a2-1))-(ripples_t__a3-1))+(ripples_t__a4-1)),select((ripples_t__a19-5),
+      (((ripples_t__a2-1)+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-(ripples_t__a2-1))+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((ripples_t__a2-1)-(ripples_t__a3-1))-(ripples_t__a4-1)))),
+      (((-(ripples_t__a2-1))-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a19-11),select((ripples_t__a19-9),
+      ((ripples_t__a5+(ripples_t__a3-1))+(ripples_t__a4-1)),(((-ripples_t__a5)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      ((ripples_t__a5-(ripples_t__a3-1))+(ripples_t__a4-1))),(((-ripples_t__a5)-(ripples_t__a3-1))+(ripples_t__a4-1)),
+      select((ripples_t__a19-13),((ripples_t__a5+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-ripples_t__a5)+(ripples_t__a3-1))-(ripples_t__a4-1)),((ripples_t__a5-(ripples_t__a3-1))-(ripples_t__a4-1))))),
+      (((-ripples_t__a5)-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a19-23),select((ripples_t__a19-19),
+      select((ripples_t__a19-17),((ripples_t__a5+(ripples_t__a2-1))+(ripples_t__a4-1)),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+(ripples_t__a4-1)),((ripples_t__a5-(ripples_t__a2-1))+(ripples_t__a4-1))),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+(ripples_t__a4-1)),select((ripples_t__a19-21),
+      ((ripples_t__a5+(ripples_t__a2-1))-(ripples_t__a4-1)),(((-ripples_t__a5)+(ripples_t__a2-1))-(ripples_t__a4-1)),
+      ((ripples_t__a5-(ripples_t__a2-1))-(ripples_t__a4-1)))),(((-ripples_t__a5)-(ripples_t__a2-1))-(ripples_t__a4-1)),
+      select((ripples_t__a19-27),select((ripples_t__a19-25),((ripples_t__a5+(ripples_t__a2-1))+(ripples_t__a3-1)),
+      (((-ripples_t__a5)+(ripples_t__a2-1))+(ripples_t__a3-1)),((ripples_t__a5-(ripples_t__a2-1))+(ripples_t__a3-1))),
+      (((-ripples_t__a5)-(ripples_t__a2-1))+(ripples_t__a3-1)),select((ripples_t__a19-29),
+      ((ripples_t__a5+(ripples_t__a2-1))-(ripples_t__a3-1)),(((-ripples_t__a5)+(ripples_t__a2-1))-(ripples_t__a3-1)),
+      select((ripples_t__a19-31),((ripples_t__a5-(ripples_t__a2-1))-(ripples_t__a3-1)),
+      (((-ripples_t__a5)-(ripples_t__a2-1))-(ripples_t__a3-1))))))),
+  select((ripples_t__a20-15),select((ripples_t__a20-7),select((ripples_t__a20-3),select((ripples_t__a20-1),
+      (((ripples_t__a2-1)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((-(ripples_t__a2-1))+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((ripples_t__a2-1)-(ripples_t__a3-1))+(ripples_t__a4-1))),
+      (((-(ripples_t__a2-1))-(ripples_t__a3-1))+(ripples_t__a4-1)),select((ripples_t__a20-5),
+      (((ripples_t__a2-1)+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-(ripples_t__a2-1))+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((ripples_t__a2-1)-(ripples_t__a3-1))-(ripples_t__a4-1)))),
+      (((-(ripples_t__a2-1))-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a20-11),select((ripples_t__a20-9),
+      (((ripples_t__a5-1)+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a3-1))+(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a3-1))+(ripples_t__a4-1))),
+      (((-(ripples_t__a5-1))-(ripples_t__a3-1))+(ripples_t__a4-1)),select((ripples_t__a20-13),
+      (((ripples_t__a5-1)+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a3-1))-(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a3-1))-(ripples_t__a4-1))))),
+      (((-(ripples_t__a5-1))-(ripples_t__a3-1))-(ripples_t__a4-1)),select((ripples_t__a20-23),
+      select((ripples_t__a20-19),select((ripples_t__a20-17),(((ripples_t__a5-1)+(ripples_t__a2-1))+(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))+(ripples_t__a4-1))),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+(ripples_t__a4-1)),select((ripples_t__a20-21),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-(ripples_t__a4-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))-(ripples_t__a4-1)),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))-(ripples_t__a4-1)))),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))-(ripples_t__a4-1)),select((ripples_t__a20-27),
+      select((ripples_t__a20-25),(((ripples_t__a5-1)+(ripples_t__a2-1))+(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))+(ripples_t__a3-1)),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))+(ripples_t__a3-1))),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))+(ripples_t__a3-1)),select((ripples_t__a20-29),
+      (((ripples_t__a5-1)+(ripples_t__a2-1))-(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))+(ripples_t__a2-1))-(ripples_t__a3-1)),select((ripples_t__a20-31),
+      (((ripples_t__a5-1)-(ripples_t__a2-1))-(ripples_t__a3-1)),
+      (((-(ripples_t__a5-1))-(ripples_t__a2-1))-(ripples_t__a3-1))))))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11, ta_a12, ta_a13, ta_a14) {
-  ta_c69(mod(mod((((34*(ta_a1+ta_a2))+10)*(ta_a1+ta_a2)),289),32),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  mod(mod((((34*(ta_a7+ta_a2))+10)*(ta_a7+ta_a2)),289),32),
-  mod(mod((((34*(ta_a8+ta_a2))+10)*(ta_a8+ta_a2)),289),32),
-  mod(mod((((34*(ta_a9+ta_a2))+10)*(ta_a9+ta_a2)),289),32),
-  mod(mod((((34*(ta_a10+ta_a2))+10)*(ta_a10+ta_a2)),289),32),
-  mod(mod((((34*(ta_a11+ta_a2))+10)*(ta_a11+ta_a2)),289),32),
-  mod(mod((((34*(ta_a12+ta_a2))+10)*(ta_a12+ta_a2)),289),32),
-  mod(mod((((34*(ta_a13+ta_a2))+10)*(ta_a13+ta_a2)),289),32),
-  mod(mod((((34*(ta_a1+ta_a14))+10)*(ta_a1+ta_a14)),289),32),
-  mod(mod((((34*(ta_a7+ta_a14))+10)*(ta_a7+ta_a14)),289),32),
-  mod(mod((((34*(ta_a8+ta_a14))+10)*(ta_a8+ta_a14)),289),32),
-  mod(mod((((34*(ta_a9+ta_a14))+10)*(ta_a9+ta_a14)),289),32),
-  mod(mod((((34*(ta_a10+ta_a14))+10)*(ta_a10+ta_a14)),289),32),
-  mod(mod((((34*(ta_a11+ta_a14))+10)*(ta_a11+ta_a14)),289),32),
-  mod(mod((((34*(ta_a12+ta_a14))+10)*(ta_a12+ta_a14)),289),32),
-  mod(mod((((34*(ta_a13+ta_a14))+10)*(ta_a13+ta_a14)),289),32))
+#declare ripples_t__c68 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9, ripples_t__a10, ripples_t__a11, ripples_t__a12,
+    ripples_t__a13, ripples_t__a14) {
+  ripples_t__c69(mod(mod((((34*(ripples_t__a1+ripples_t__a2))+10)*(ripples_t__a1+ripples_t__a2)),289),32),
+  ripples_t__a3,
+  ripples_t__a4,
+  ripples_t__a5,
+  ripples_t__a6,
+  mod(mod((((34*(ripples_t__a7+ripples_t__a2))+10)*(ripples_t__a7+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a8+ripples_t__a2))+10)*(ripples_t__a8+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a9+ripples_t__a2))+10)*(ripples_t__a9+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a10+ripples_t__a2))+10)*(ripples_t__a10+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a11+ripples_t__a2))+10)*(ripples_t__a11+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a12+ripples_t__a2))+10)*(ripples_t__a12+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a13+ripples_t__a2))+10)*(ripples_t__a13+ripples_t__a2)),289),32),
+  mod(mod((((34*(ripples_t__a1+ripples_t__a14))+10)*(ripples_t__a1+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a7+ripples_t__a14))+10)*(ripples_t__a7+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a8+ripples_t__a14))+10)*(ripples_t__a8+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a9+ripples_t__a14))+10)*(ripples_t__a9+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a10+ripples_t__a14))+10)*(ripples_t__a10+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a11+ripples_t__a14))+10)*(ripples_t__a11+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a12+ripples_t__a14))+10)*(ripples_t__a12+ripples_t__a14)),289),32),
+  mod(mod((((34*(ripples_t__a13+ripples_t__a14))+10)*(ripples_t__a13+ripples_t__a14)),289),32))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10) {
-  ta_c68(mod((((34*ta_a1)+10)*ta_a1),289),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  mod((((34*ta_a8)+10)*ta_a8),289),
-  mod((((34*ta_a9)+10)*ta_a9),289),
-  mod((((34*ta_a10)+10)*ta_a10),289),
-  mod((((34*ta_a1)+44)*(ta_a1+1)),289),
-  mod((((34*ta_a8)+44)*(ta_a8+1)),289),
-  mod((((34*ta_a9)+44)*(ta_a9+1)),289),
-  mod((((34*ta_a10)+44)*(ta_a10+1)),289),
-  select(((ta_a3+1)-(ta_a2-0.5)),(ta_a3+1),0))
+#declare ripples_t__c67 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9, ripples_t__a10) {
+  ripples_t__c68(mod((((34*ripples_t__a1)+10)*ripples_t__a1),289),
+  ripples_t__a3,
+  ripples_t__a4,
+  ripples_t__a5,
+  ripples_t__a6,
+  ripples_t__a7,
+  mod((((34*ripples_t__a8)+10)*ripples_t__a8),289),
+  mod((((34*ripples_t__a9)+10)*ripples_t__a9),289),
+  mod((((34*ripples_t__a10)+10)*ripples_t__a10),289),
+  mod((((34*ripples_t__a1)+44)*(ripples_t__a1+1)),289),
+  mod((((34*ripples_t__a8)+44)*(ripples_t__a8+1)),289),
+  mod((((34*ripples_t__a9)+44)*(ripples_t__a9+1)),289),
+  mod((((34*ripples_t__a10)+44)*(ripples_t__a10+1)),289),
+  select(((ripples_t__a3+1)-(ripples_t__a2-0.5)),(ripples_t__a3+1),0))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  ta_a8,
-  (mod((((34*ta_a9)+10)*ta_a9),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a9)+44)*(ta_a9+1)),289)+ta_a2))
+#declare ripples_t__c66 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9) {
+  ripples_t__c67((mod((((34*ripples_t__a1)+10)*ripples_t__a1),289)+ripples_t__a2),
+  ripples_t__a3,
+  ripples_t__a4,
+  ripples_t__a5,
+  ripples_t__a6,
+  ripples_t__a7,
+  ripples_t__a8,
+  (mod((((34*ripples_t__a9)+10)*ripples_t__a9),289)+ripples_t__a2),
+  (mod((((34*ripples_t__a1)+44)*(ripples_t__a1+1)),289)+ripples_t__a2),
+  (mod((((34*ripples_t__a9)+44)*(ripples_t__a9+1)),289)+ripples_t__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  ta_a7,
-  ta_a8,
-  ta_a9,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare ripples_t__c65 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7, ripples_t__a8, ripples_t__a9) {
+  ripples_t__c66((mod((((34*ripples_t__a1)+10)*ripples_t__a1),289)+ripples_t__a2),
+  ripples_t__a3,
+  ripples_t__a4,
+  ripples_t__a5,
+  ripples_t__a6,
+  ripples_t__a7,
+  ripples_t__a8,
+  ripples_t__a9,
+  (mod((((34*ripples_t__a1)+44)*(ripples_t__a1+1)),289)+ripples_t__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c65(mod((floor(ta_a1)+ta_a5),289),
-  mod((floor(ta_a2)+ta_a5),289),
-  mod((floor(ta_a3)+ta_a5),289),
-  ta_a6,
-  mod((mod((floor(ta_a4)+ta_a7),ta_a6)+ta_a6),ta_a6),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)),
-  (ta_a4-floor(ta_a4)),
-  (ta_a1-floor(ta_a1)))
+#declare ripples_t__sn0 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3, ripples_t__a4, ripples_t__a5,
+    ripples_t__a6, ripples_t__a7) {
+  ripples_t__c65(mod((floor(ripples_t__a1)+ripples_t__a5),289),
+  mod((floor(ripples_t__a2)+ripples_t__a5),289),
+  mod((floor(ripples_t__a3)+ripples_t__a5),289),
+  ripples_t__a6,
+  mod((mod((floor(ripples_t__a4)+ripples_t__a7),ripples_t__a6)+ripples_t__a6),ripples_t__a6),
+  (ripples_t__a2-floor(ripples_t__a2)),
+  (ripples_t__a3-floor(ripples_t__a3)),
+  (ripples_t__a4-floor(ripples_t__a4)),
+  (ripples_t__a1-floor(ripples_t__a1)))
 }
+// the texture at time ripples_t__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro ripples_t__at(ripples_t__t, ripples_t__k)
 // texture value
-#declare ta_c74 = function(ta_a1, ta_a2, ta_a3) {
-  pow(min(max(min(max(((1.3*(abs(ta_sn0(ta_a1,ta_a2,ta_a3,0.75,0,3,0))+(0.5*abs(ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),1.5,1,3,1)))))/max(0.6,0.6)),0),1),0),1),max(0.35,0.35))
+#local ripples_t__c74 = function(ripples_t__a1, ripples_t__a2, ripples_t__a3) {
+  pow(min(max(min(max(((1.3*(abs(ripples_t__sn0(ripples_t__a1,ripples_t__a2,ripples_t__a3,0.75,0,3,
+      0))+(0.5*abs(ripples_t__sn0((ripples_t__a1*2),(ripples_t__a2*2),(ripples_t__a3*2),1.5,1,3,1)))))/max(0.6,0.6)),0),
+      1),0),1),max(0.35,0.35))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c74(((x+(((2*(0.5+(0.5*ta_sn0((x*1.5),(y*1.5),(z*1.5),0.5,0,2,0))))-1)*0.08))*3),
-  ((y+(((2*(0.5+(0.5*ta_sn0((x*1.5),(y*1.5),(z*1.5),0.5,101,2,1))))-1)*0.08))*3),
-  (((z+(((2*(0.5+(0.5*ta_sn0((x*1.5),(y*1.5),(z*1.5),0.5,203,2,1))))-1)*0.08))*3)+0.37))
-}
-// colour channel
-#declare ta_c77 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((((((0.4600000000000002*(ta_a1-ta_a2))+(-0.7600000000000001))*(ta_a1-ta_a2))+(-0.30000000000000004))*(ta_a1-ta_a2))+0.9),(((((((-0.020000000000000052)*(ta_a1-ta_a2))+0.18000000000000002)*(ta_a1-ta_a2))+(-0.44))*(ta_a1-ta_a2))+0.3))
-}
-#declare ta_c76 = function(ta_a1) {
-  ta_c77(ta_a1,
-  min(floor(ta_a1),1))
-}
-#declare ta_c75 = function(ta_a1) {
-  ta_c76((2*min(max(ta_a1,0),1)))
-}
-#declare ta_r = function(x, y, z) {
-  ta_c75(ta_value(x,y,z))
+#local ripples_t__value = function(x, y, z) {
+  ripples_t__c74(((x+(((2*(0.5+(0.5*ripples_t__sn0((x*1.5),(y*1.5),(z*1.5),0.5,0,2,0))))-1)*0.08))*3),
+  ((y+(((2*(0.5+(0.5*ripples_t__sn0((x*1.5),(y*1.5),(z*1.5),0.5,101,2,1))))-1)*0.08))*3),
+  (((z+(((2*(0.5+(0.5*ripples_t__sn0((x*1.5),(y*1.5),(z*1.5),0.5,203,2,1))))-1)*0.08))*3)+0.37))
 }
 // colour channel
-#declare ta_c80 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),((((((0.07500000000000018*(ta_a1-ta_a2))+(-0.2250000000000001))*(ta_a1-ta_a2))+(-0.15000000000000002))*(ta_a1-ta_a2))+1),((((((0.2999999999999998*(ta_a1-ta_a2))+(-0.375))*(ta_a1-ta_a2))+(-0.375))*(ta_a1-ta_a2))+0.7))
+#local ripples_t__c77 = function(ripples_t__a1, ripples_t__a2) {
+  select((ripples_t__a2-1),
+      ((((((0.4600000000000002*(ripples_t__a1-ripples_t__a2))+(-0.7600000000000001))*(ripples_t__a1-ripples_t__a2))+(
+      -0.30000000000000004))*(ripples_t__a1-ripples_t__a2))+0.9),
+      (((((((-0.020000000000000052)*(ripples_t__a1-ripples_t__a2))+0.18000000000000002)*(ripples_t__a1-ripples_t__a2))+(
+      -0.44))*(ripples_t__a1-ripples_t__a2))+0.3))
 }
-#declare ta_c79 = function(ta_a1) {
-  ta_c80(ta_a1,
-  min(floor(ta_a1),1))
+#local ripples_t__c76 = function(ripples_t__a1) {
+  ripples_t__c77(ripples_t__a1,
+  min(floor(ripples_t__a1),1))
 }
-#declare ta_c78 = function(ta_a1) {
-  ta_c79((2*min(max(ta_a1,0),1)))
+#local ripples_t__c75 = function(ripples_t__a1) {
+  ripples_t__c76((2*min(max(ripples_t__a1,0),1)))
 }
-#declare ta_g = function(x, y, z) {
-  ta_c78(ta_value(x,y,z))
+#local ripples_t__r = function(x, y, z) {
+  ripples_t__c75(ripples_t__value(x,y,z))
 }
 // colour channel
-#declare ta_c83 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),(((((((-0.049999999999999906)*(ta_a1-ta_a2))+(-0.02500000000000005))*(ta_a1-ta_a2))+(-0.07500000000000001))*(ta_a1-ta_a2))+1),((((((0.32499999999999984*(ta_a1-ta_a2))+(-0.44999999999999996))*(ta_a1-ta_a2))+(-0.275))*(ta_a1-ta_a2))+0.85))
+#local ripples_t__c80 = function(ripples_t__a1, ripples_t__a2) {
+  select((ripples_t__a2-1),
+      ((((((0.07500000000000018*(ripples_t__a1-ripples_t__a2))+(-0.2250000000000001))*(ripples_t__a1-ripples_t__a2))+(
+      -0.15000000000000002))*(ripples_t__a1-ripples_t__a2))+1),
+      ((((((0.2999999999999998*(ripples_t__a1-ripples_t__a2))+(-0.375))*(ripples_t__a1-ripples_t__a2))+(-0.375))*(
+      ripples_t__a1-ripples_t__a2))+0.7))
 }
-#declare ta_c82 = function(ta_a1) {
-  ta_c83(ta_a1,
-  min(floor(ta_a1),1))
+#local ripples_t__c79 = function(ripples_t__a1) {
+  ripples_t__c80(ripples_t__a1,
+  min(floor(ripples_t__a1),1))
 }
-#declare ta_c81 = function(ta_a1) {
-  ta_c82((2*min(max(ta_a1,0),1)))
+#local ripples_t__c78 = function(ripples_t__a1) {
+  ripples_t__c79((2*min(max(ripples_t__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c81(ta_value(x,y,z))
+#local ripples_t__g = function(x, y, z) {
+  ripples_t__c78(ripples_t__value(x,y,z))
+}
+// colour channel
+#local ripples_t__c83 = function(ripples_t__a1, ripples_t__a2) {
+  select((ripples_t__a2-1),
+      (((((((-0.049999999999999906)*(ripples_t__a1-ripples_t__a2))+(-0.02500000000000005))*(
+      ripples_t__a1-ripples_t__a2))+(-0.07500000000000001))*(ripples_t__a1-ripples_t__a2))+1),
+      ((((((0.32499999999999984*(ripples_t__a1-ripples_t__a2))+(-0.44999999999999996))*(ripples_t__a1-ripples_t__a2))+(
+      -0.275))*(ripples_t__a1-ripples_t__a2))+0.85))
+}
+#local ripples_t__c82 = function(ripples_t__a1) {
+  ripples_t__c83(ripples_t__a1,
+  min(floor(ripples_t__a1),1))
+}
+#local ripples_t__c81 = function(ripples_t__a1) {
+  ripples_t__c82((2*min(max(ripples_t__a1,0),1)))
+}
+#local ripples_t__b = function(x, y, z) {
+  ripples_t__c81(ripples_t__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (ripples_t__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, ripples_t__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, ripples_t__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, ripples_t__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, ripples_t__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, ripples_t__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, ripples_t__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, ripples_t__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, ripples_t__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, ripples_t__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, ripples_t__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, ripples_t__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (ripples_t__fn) #undef ripples_t__fn #end
+  #declare ripples_t__fn = function(x, y, z) { ripples_t__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (ripples_t__fn) #undef ripples_t__fn #end
+  #declare ripples_t__fn = function(x, y, z) { ripples_t__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (ripples_t__fn) #undef ripples_t__fn #end
+  #declare ripples_t__fn = function(x, y, z) { ripples_t__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (ripples_t__fn) #undef ripples_t__fn #end
+  #declare ripples_t__fn = function(x, y, z) { ripples_t__b(x, y, z) }
+#break
+#case (8)
+  #declare ripples_t_value = function(x, y, z) { ripples_t__value(x, y, z) }
+  #declare ripples_t_r = function(x, y, z) { ripples_t__r(x, y, z) }
+  #declare ripples_t_g = function(x, y, z) { ripples_t__g(x, y, z) }
+  #declare ripples_t_b = function(x, y, z) { ripples_t__b(x, y, z) }
+#break
+#end
+#end
+#macro ripples_t_pigment(ripples_t__t) ripples_t__at(ripples_t__t, 0) #end
+#macro ripples_t_normal(ripples_t__t) ripples_t__at(ripples_t__t, 1) #end
+#macro ripples_t_transmit(ripples_t__t) ripples_t__at(ripples_t__t, 2) #end
+#macro ripples_t_density(ripples_t__t) ripples_t__at(ripples_t__t, 3) #end
+#macro ripples_t_function(ripples_t__t, ripples_t__c)
+  #if (ripples_t__c < 0 | ripples_t__c > 3 | ripples_t__c != int(ripples_t__c))
+    #error "ripples_t_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  ripples_t__at(ripples_t__t, 4 + ripples_t__c)
+  function(x, y, z) { ripples_t__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+ripples_t__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -204,7 +688,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { ripples_t_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

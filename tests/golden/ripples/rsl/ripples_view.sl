@@ -2,122 +2,122 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v7)
+float ripples_t_perm0(float ripples_t_v7)
 {
-    float ta_imod8 = ta_v7 - 289 * floor((ta_v7 + 0.5) / 289);
-    float ta_mul9 = (34 * ta_imod8 + 10) * ta_imod8;
-    return ta_mul9 - 289 * floor((ta_mul9 + 0.5) / 289);
+    float ripples_t_imod8 = ripples_t_v7 - 289 * floor((ripples_t_v7 + 0.5) / 289);
+    float ripples_t_mul9 = (34 * ripples_t_imod8 + 10) * ripples_t_imod8;
+    return ripples_t_mul9 - 289 * floor((ripples_t_mul9 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t11)
+float ripples_t_fade1(float ripples_t_t11)
 {
-    return ta_t11 * ta_t11 * ta_t11 * (ta_t11 * (ta_t11 * 6 - 15) + 10);
+    return ripples_t_t11 * ripples_t_t11 * ripples_t_t11 * (ripples_t_t11 * (ripples_t_t11 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t13; float ta_a14; float ta_b15)
+float ripples_t_lerp2(float ripples_t_t13; float ripples_t_a14; float ripples_t_b15)
 {
-    return ta_a14 + ta_t13 * (ta_b15 - ta_a14);
+    return ripples_t_a14 + ripples_t_t13 * (ripples_t_b15 - ripples_t_a14);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v17; float ta_sm18)
+float ripples_t_cell3(float ripples_t_v17; float ripples_t_sm18)
 {
-    float ta_add19 = floor(ta_v17) + ta_sm18;
-    float ta_sub20 = ta_add19 - 289 * floor(ta_add19 * 0.0034602076124567475);
-    float ta_sellt21 = ta_sub20 < 0 ? ta_sub20 + 289 : ta_sub20;
-    return ta_sellt21 < 288.5 ? ta_sellt21 : ta_sellt21 - 289;
+    float ripples_t_add19 = floor(ripples_t_v17) + ripples_t_sm18;
+    float ripples_t_sub20 = ripples_t_add19 - 289 * floor(ripples_t_add19 * 0.0034602076124567475);
+    float ripples_t_sellt21 = ripples_t_sub20 < 0 ? ripples_t_sub20 + 289 : ripples_t_sub20;
+    return ripples_t_sellt21 < 288.5 ? ripples_t_sellt21 : ripples_t_sellt21 - 289;
 }
 
 /* the w cell of v mod the period wp plus sw = seed mod wp */
-float ta_cellw4(float ta_v23; float ta_sw24; float ta_wp25)
+float ripples_t_cellw4(float ripples_t_v23; float ripples_t_sw24; float ripples_t_wp25)
 {
-    float ta_add26 = floor(ta_v23) + ta_sw24;
-    float ta_sub27 = ta_add26 - ta_wp25 * floor(ta_add26 * (1 / ta_wp25));
-    float ta_sellt28 = ta_sub27 < 0 ? ta_sub27 + ta_wp25 : ta_sub27;
-    return ta_sellt28 < ta_wp25 - 0.5 ? ta_sellt28 : ta_sellt28 - ta_wp25;
+    float ripples_t_add26 = floor(ripples_t_v23) + ripples_t_sw24;
+    float ripples_t_sub27 = ripples_t_add26 - ripples_t_wp25 * floor(ripples_t_add26 * (1 / ripples_t_wp25));
+    float ripples_t_sellt28 = ripples_t_sub27 < 0 ? ripples_t_sub27 + ripples_t_wp25 : ripples_t_sub27;
+    return ripples_t_sellt28 < ripples_t_wp25 - 0.5 ? ripples_t_sellt28 : ripples_t_sellt28 - ripples_t_wp25;
 }
 
 /* the 4-D gradient h mod 32 (zero on axis h mod 32 / 8, signs from bits 0, 1, 2) dotted with (x, y, z, w) */
-float ta_gradw5(float ta_h30; float ta_x31; float ta_y32; float ta_z33; float ta_w34)
+float ripples_t_gradw5(float ripples_t_h30; float ripples_t_x31; float ripples_t_y32; float ripples_t_z33; float ripples_t_w34)
 {
-    float ta_imod35 = ta_h30 - 32 * floor((ta_h30 + 0.5) / 32);
-    float ta_floor36 = floor(ta_imod35 * 0.125);
-    float ta_sub37 = ta_imod35 - 8 * ta_floor36;
-    float ta_sellt38 = ta_floor36 < 0.5 ? ta_y32 : ta_x31;
-    float ta_floor39 = floor(ta_sub37 * 0.5);
-    float ta_sellt40 = ta_floor36 < 1.5 ? ta_z33 : ta_y32;
-    float ta_sellt41 = ta_floor36 < 2.5 ? ta_w34 : ta_z33;
-    return (ta_sub37 - 2 * floor((ta_sub37 + 0.5) / 2) < 0.5 ? ta_sellt38 : -ta_sellt38) + (ta_floor39 - 2 * floor((ta_floor39 + 0.5) / 2) < 0.5 ? ta_sellt40 : -ta_sellt40) + (floor(ta_sub37 * 0.25) < 0.5 ? ta_sellt41 : -ta_sellt41);
+    float ripples_t_imod35 = ripples_t_h30 - 32 * floor((ripples_t_h30 + 0.5) / 32);
+    float ripples_t_floor36 = floor(ripples_t_imod35 * 0.125);
+    float ripples_t_sub37 = ripples_t_imod35 - 8 * ripples_t_floor36;
+    float ripples_t_sellt38 = ripples_t_floor36 < 0.5 ? ripples_t_y32 : ripples_t_x31;
+    float ripples_t_floor39 = floor(ripples_t_sub37 * 0.5);
+    float ripples_t_sellt40 = ripples_t_floor36 < 1.5 ? ripples_t_z33 : ripples_t_y32;
+    float ripples_t_sellt41 = ripples_t_floor36 < 2.5 ? ripples_t_w34 : ripples_t_z33;
+    return (ripples_t_sub37 - 2 * floor((ripples_t_sub37 + 0.5) / 2) < 0.5 ? ripples_t_sellt38 : -ripples_t_sellt38) + (ripples_t_floor39 - 2 * floor((ripples_t_floor39 + 0.5) / 2) < 0.5 ? ripples_t_sellt40 : -ripples_t_sellt40) + (floor(ripples_t_sub37 * 0.25) < 0.5 ? ripples_t_sellt41 : -ripples_t_sellt41);
 }
 
 /* signed 4-D reference noise 0.64 n in [-1,1], periodic in w with the integer period wp; sm the seed mod 289, sw the seed mod wp */
-float ta_snoisew6(float ta_x43; float ta_y44; float ta_z45; float ta_w46; float ta_sm47; float ta_wp48; float ta_sw49)
+float ripples_t_snoisew6(float ripples_t_x43; float ripples_t_y44; float ripples_t_z45; float ripples_t_w46; float ripples_t_sm47; float ripples_t_wp48; float ripples_t_sw49)
 {
-    float ta_sub50 = ta_w46 - floor(ta_w46);
-    float ta_sub51 = ta_z45 - floor(ta_z45);
-    float ta_fade52 = ta_fade1(ta_sub51);
-    float ta_sub53 = ta_y44 - floor(ta_y44);
-    float ta_fade54 = ta_fade1(ta_sub53);
-    float ta_sub55 = ta_x43 - floor(ta_x43);
-    float ta_fade56 = ta_fade1(ta_sub55);
-    float ta_cell57 = ta_cell3(ta_x43, ta_sm47);
-    float ta_cell58 = ta_cell3(ta_y44, ta_sm47);
-    float ta_add59 = ta_perm0(ta_cell57) + ta_cell58;
-    float ta_cell60 = ta_cell3(ta_z45, ta_sm47);
-    float ta_add61 = ta_perm0(ta_add59) + ta_cell60;
-    float ta_perm62 = ta_perm0(ta_add61);
-    float ta_cellw63 = ta_cellw4(ta_w46, ta_sw49, ta_wp48);
-    float ta_add64 = ta_perm0(ta_cell57 + 1) + ta_cell58;
-    float ta_add65 = ta_perm0(ta_add64) + ta_cell60;
-    float ta_perm66 = ta_perm0(ta_add65);
-    float ta_sub67 = ta_sub55 - 1;
-    float ta_add68 = ta_perm0(ta_add59 + 1) + ta_cell60;
-    float ta_perm69 = ta_perm0(ta_add68);
-    float ta_sub70 = ta_sub53 - 1;
-    float ta_add71 = ta_perm0(ta_add64 + 1) + ta_cell60;
-    float ta_perm72 = ta_perm0(ta_add71);
-    float ta_lerp73 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm62 + ta_cellw63), ta_sub55, ta_sub53, ta_sub51, ta_sub50), ta_gradw5(ta_perm0(ta_perm66 + ta_cellw63), ta_sub67, ta_sub53, ta_sub51, ta_sub50)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm69 + ta_cellw63), ta_sub55, ta_sub70, ta_sub51, ta_sub50), ta_gradw5(ta_perm0(ta_perm72 + ta_cellw63), ta_sub67, ta_sub70, ta_sub51, ta_sub50)));
-    float ta_perm74 = ta_perm0(ta_add61 + 1);
-    float ta_sub75 = ta_sub51 - 1;
-    float ta_perm76 = ta_perm0(ta_add65 + 1);
-    float ta_perm77 = ta_perm0(ta_add68 + 1);
-    float ta_perm78 = ta_perm0(ta_add71 + 1);
-    float ta_lerp79 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm74 + ta_cellw63), ta_sub55, ta_sub53, ta_sub75, ta_sub50), ta_gradw5(ta_perm0(ta_perm76 + ta_cellw63), ta_sub67, ta_sub53, ta_sub75, ta_sub50)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm77 + ta_cellw63), ta_sub55, ta_sub70, ta_sub75, ta_sub50), ta_gradw5(ta_perm0(ta_perm78 + ta_cellw63), ta_sub67, ta_sub70, ta_sub75, ta_sub50)));
-    float ta_add80 = ta_cellw63 + 1;
-    float ta_sellt81 = ta_add80 < ta_wp48 - 0.5 ? ta_add80 : 0;
-    float ta_sub82 = ta_sub50 - 1;
-    float ta_lerp83 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm62 + ta_sellt81), ta_sub55, ta_sub53, ta_sub51, ta_sub82), ta_gradw5(ta_perm0(ta_perm66 + ta_sellt81), ta_sub67, ta_sub53, ta_sub51, ta_sub82)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm69 + ta_sellt81), ta_sub55, ta_sub70, ta_sub51, ta_sub82), ta_gradw5(ta_perm0(ta_perm72 + ta_sellt81), ta_sub67, ta_sub70, ta_sub51, ta_sub82)));
-    float ta_lerp84 = ta_lerp2(ta_fade54, ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm74 + ta_sellt81), ta_sub55, ta_sub53, ta_sub75, ta_sub82), ta_gradw5(ta_perm0(ta_perm76 + ta_sellt81), ta_sub67, ta_sub53, ta_sub75, ta_sub82)), ta_lerp2(ta_fade56, ta_gradw5(ta_perm0(ta_perm77 + ta_sellt81), ta_sub55, ta_sub70, ta_sub75, ta_sub82), ta_gradw5(ta_perm0(ta_perm78 + ta_sellt81), ta_sub67, ta_sub70, ta_sub75, ta_sub82)));
-    return 0.64 * ta_lerp2(ta_fade1(ta_sub50), ta_lerp2(ta_fade52, ta_lerp73, ta_lerp79), ta_lerp2(ta_fade52, ta_lerp83, ta_lerp84));
+    float ripples_t_sub50 = ripples_t_w46 - floor(ripples_t_w46);
+    float ripples_t_sub51 = ripples_t_z45 - floor(ripples_t_z45);
+    float ripples_t_fade52 = ripples_t_fade1(ripples_t_sub51);
+    float ripples_t_sub53 = ripples_t_y44 - floor(ripples_t_y44);
+    float ripples_t_fade54 = ripples_t_fade1(ripples_t_sub53);
+    float ripples_t_sub55 = ripples_t_x43 - floor(ripples_t_x43);
+    float ripples_t_fade56 = ripples_t_fade1(ripples_t_sub55);
+    float ripples_t_cell57 = ripples_t_cell3(ripples_t_x43, ripples_t_sm47);
+    float ripples_t_cell58 = ripples_t_cell3(ripples_t_y44, ripples_t_sm47);
+    float ripples_t_add59 = ripples_t_perm0(ripples_t_cell57) + ripples_t_cell58;
+    float ripples_t_cell60 = ripples_t_cell3(ripples_t_z45, ripples_t_sm47);
+    float ripples_t_add61 = ripples_t_perm0(ripples_t_add59) + ripples_t_cell60;
+    float ripples_t_perm62 = ripples_t_perm0(ripples_t_add61);
+    float ripples_t_cellw63 = ripples_t_cellw4(ripples_t_w46, ripples_t_sw49, ripples_t_wp48);
+    float ripples_t_add64 = ripples_t_perm0(ripples_t_cell57 + 1) + ripples_t_cell58;
+    float ripples_t_add65 = ripples_t_perm0(ripples_t_add64) + ripples_t_cell60;
+    float ripples_t_perm66 = ripples_t_perm0(ripples_t_add65);
+    float ripples_t_sub67 = ripples_t_sub55 - 1;
+    float ripples_t_add68 = ripples_t_perm0(ripples_t_add59 + 1) + ripples_t_cell60;
+    float ripples_t_perm69 = ripples_t_perm0(ripples_t_add68);
+    float ripples_t_sub70 = ripples_t_sub53 - 1;
+    float ripples_t_add71 = ripples_t_perm0(ripples_t_add64 + 1) + ripples_t_cell60;
+    float ripples_t_perm72 = ripples_t_perm0(ripples_t_add71);
+    float ripples_t_lerp73 = ripples_t_lerp2(ripples_t_fade54, ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm62 + ripples_t_cellw63), ripples_t_sub55, ripples_t_sub53, ripples_t_sub51, ripples_t_sub50), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm66 + ripples_t_cellw63), ripples_t_sub67, ripples_t_sub53, ripples_t_sub51, ripples_t_sub50)), ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm69 + ripples_t_cellw63), ripples_t_sub55, ripples_t_sub70, ripples_t_sub51, ripples_t_sub50), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm72 + ripples_t_cellw63), ripples_t_sub67, ripples_t_sub70, ripples_t_sub51, ripples_t_sub50)));
+    float ripples_t_perm74 = ripples_t_perm0(ripples_t_add61 + 1);
+    float ripples_t_sub75 = ripples_t_sub51 - 1;
+    float ripples_t_perm76 = ripples_t_perm0(ripples_t_add65 + 1);
+    float ripples_t_perm77 = ripples_t_perm0(ripples_t_add68 + 1);
+    float ripples_t_perm78 = ripples_t_perm0(ripples_t_add71 + 1);
+    float ripples_t_lerp79 = ripples_t_lerp2(ripples_t_fade54, ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm74 + ripples_t_cellw63), ripples_t_sub55, ripples_t_sub53, ripples_t_sub75, ripples_t_sub50), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm76 + ripples_t_cellw63), ripples_t_sub67, ripples_t_sub53, ripples_t_sub75, ripples_t_sub50)), ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm77 + ripples_t_cellw63), ripples_t_sub55, ripples_t_sub70, ripples_t_sub75, ripples_t_sub50), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm78 + ripples_t_cellw63), ripples_t_sub67, ripples_t_sub70, ripples_t_sub75, ripples_t_sub50)));
+    float ripples_t_add80 = ripples_t_cellw63 + 1;
+    float ripples_t_sellt81 = ripples_t_add80 < ripples_t_wp48 - 0.5 ? ripples_t_add80 : 0;
+    float ripples_t_sub82 = ripples_t_sub50 - 1;
+    float ripples_t_lerp83 = ripples_t_lerp2(ripples_t_fade54, ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm62 + ripples_t_sellt81), ripples_t_sub55, ripples_t_sub53, ripples_t_sub51, ripples_t_sub82), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm66 + ripples_t_sellt81), ripples_t_sub67, ripples_t_sub53, ripples_t_sub51, ripples_t_sub82)), ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm69 + ripples_t_sellt81), ripples_t_sub55, ripples_t_sub70, ripples_t_sub51, ripples_t_sub82), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm72 + ripples_t_sellt81), ripples_t_sub67, ripples_t_sub70, ripples_t_sub51, ripples_t_sub82)));
+    float ripples_t_lerp84 = ripples_t_lerp2(ripples_t_fade54, ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm74 + ripples_t_sellt81), ripples_t_sub55, ripples_t_sub53, ripples_t_sub75, ripples_t_sub82), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm76 + ripples_t_sellt81), ripples_t_sub67, ripples_t_sub53, ripples_t_sub75, ripples_t_sub82)), ripples_t_lerp2(ripples_t_fade56, ripples_t_gradw5(ripples_t_perm0(ripples_t_perm77 + ripples_t_sellt81), ripples_t_sub55, ripples_t_sub70, ripples_t_sub75, ripples_t_sub82), ripples_t_gradw5(ripples_t_perm0(ripples_t_perm78 + ripples_t_sellt81), ripples_t_sub67, ripples_t_sub70, ripples_t_sub75, ripples_t_sub82)));
+    return 0.64 * ripples_t_lerp2(ripples_t_fade1(ripples_t_sub50), ripples_t_lerp2(ripples_t_fade52, ripples_t_lerp73, ripples_t_lerp79), ripples_t_lerp2(ripples_t_fade52, ripples_t_lerp83, ripples_t_lerp84));
 }
 
-surface ta_view(
+surface ripples_t_view(
     float ntime = 0)
 {
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * P lies on the view window there: the texture point is P. */
-    point ta_w86 = transform("shader", P);
-    point ta_P = point(xcomp(ta_w86), ycomp(ta_w86), 0);
-    point ta_vscale87 = ta_P * 1.5;
-    float ta_vx88 = xcomp(ta_vscale87);
-    float ta_vy89 = ycomp(ta_vscale87);
-    float ta_vz90 = zcomp(ta_vscale87);
-    uniform float ta_mul91 = 2 * ntime;
-    point ta_vec92 = point(2 * (0.5 + 0.5 * ta_snoisew6(ta_vx88, ta_vy89, ta_vz90, ta_mul91, 0, 2, 0)) - 1, 2 * (0.5 + 0.5 * ta_snoisew6(ta_vx88, ta_vy89, ta_vz90, ta_mul91, 101, 2, 1)) - 1, 2 * (0.5 + 0.5 * ta_snoisew6(ta_vx88, ta_vy89, ta_vz90, ta_mul91, 203, 2, 1)) - 1);
-    point ta_vadd93 = (ta_P + ta_vec92 * 0.08) * 3 + point(0, 0, 0.37);
-    uniform float ta_mul94 = 3 * ntime;
-    point ta_vscale95 = ta_vadd93 * 2;
-    float ta_div96 = 1.3 * (abs(ta_snoisew6(xcomp(ta_vadd93), ycomp(ta_vadd93), zcomp(ta_vadd93), ta_mul94, 0, 3, 0)) + 0.5 * abs(ta_snoisew6(xcomp(ta_vscale95), ycomp(ta_vscale95), zcomp(ta_vscale95), ta_mul94 * 2, 1, 3, 1))) / 0.6;
-    float ta_mul97 = 2 * min(max(pow(min(max(min(max(ta_div96, 0), 1), 0), 1), 0.35), 0), 1);
-    float ta_min98 = min(floor(ta_mul97), 1);
-    point ta_vsellt99 = ta_min98 < 1 ? point(0.9, 1, 1) : point(0.3, 0.7, 0.85);
-    point ta_vsellt100 = ta_min98 < 1 ? point(0.3, 0.7, 0.85) : point(0.02, 0.25, 0.45);
-    float ta_sub101 = ta_mul97 - ta_min98;
-    point ta_vadd102 = ((point((-0.45), (-0.5), (-0.5)) + ta_vsellt99 * 1.5 + ta_vsellt100 * (-1.5) + point(0.01, 0.125, 0.225)) * ta_sub101 + (point(0.9, 1, 1) + ta_vsellt99 * (-2.5) + ta_vsellt100 * 2 + point((-0.01), (-0.125), (-0.225)))) * ta_sub101 + (point((-0.45), (-0.5), (-0.5)) + ta_vsellt100 * 0.5);
-    point ta_rgb = ta_vadd102 * ta_sub101 + ta_vsellt99;
-    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
+    point ripples_t_w86 = transform("shader", P);
+    point ripples_t_P = point(xcomp(ripples_t_w86), ycomp(ripples_t_w86), 0);
+    point ripples_t_vscale87 = ripples_t_P * 1.5;
+    float ripples_t_vx88 = xcomp(ripples_t_vscale87);
+    float ripples_t_vy89 = ycomp(ripples_t_vscale87);
+    float ripples_t_vz90 = zcomp(ripples_t_vscale87);
+    uniform float ripples_t_mul91 = 2 * ntime;
+    point ripples_t_vec92 = point(2 * (0.5 + 0.5 * ripples_t_snoisew6(ripples_t_vx88, ripples_t_vy89, ripples_t_vz90, ripples_t_mul91, 0, 2, 0)) - 1, 2 * (0.5 + 0.5 * ripples_t_snoisew6(ripples_t_vx88, ripples_t_vy89, ripples_t_vz90, ripples_t_mul91, 101, 2, 1)) - 1, 2 * (0.5 + 0.5 * ripples_t_snoisew6(ripples_t_vx88, ripples_t_vy89, ripples_t_vz90, ripples_t_mul91, 203, 2, 1)) - 1);
+    point ripples_t_vadd93 = (ripples_t_P + ripples_t_vec92 * 0.08) * 3 + point(0, 0, 0.37);
+    uniform float ripples_t_mul94 = 3 * ntime;
+    point ripples_t_vscale95 = ripples_t_vadd93 * 2;
+    float ripples_t_div96 = 1.3 * (abs(ripples_t_snoisew6(xcomp(ripples_t_vadd93), ycomp(ripples_t_vadd93), zcomp(ripples_t_vadd93), ripples_t_mul94, 0, 3, 0)) + 0.5 * abs(ripples_t_snoisew6(xcomp(ripples_t_vscale95), ycomp(ripples_t_vscale95), zcomp(ripples_t_vscale95), ripples_t_mul94 * 2, 1, 3, 1))) / 0.6;
+    float ripples_t_mul97 = 2 * min(max(pow(min(max(min(max(ripples_t_div96, 0), 1), 0), 1), 0.35), 0), 1);
+    float ripples_t_min98 = min(floor(ripples_t_mul97), 1);
+    point ripples_t_vsellt99 = ripples_t_min98 < 1 ? point(0.9, 1, 1) : point(0.3, 0.7, 0.85);
+    point ripples_t_vsellt100 = ripples_t_min98 < 1 ? point(0.3, 0.7, 0.85) : point(0.02, 0.25, 0.45);
+    float ripples_t_sub101 = ripples_t_mul97 - ripples_t_min98;
+    point ripples_t_vadd102 = ((point((-0.45), (-0.5), (-0.5)) + ripples_t_vsellt99 * 1.5 + ripples_t_vsellt100 * (-1.5) + point(0.01, 0.125, 0.225)) * ripples_t_sub101 + (point(0.9, 1, 1) + ripples_t_vsellt99 * (-2.5) + ripples_t_vsellt100 * 2 + point((-0.01), (-0.125), (-0.225)))) * ripples_t_sub101 + (point((-0.45), (-0.5), (-0.5)) + ripples_t_vsellt100 * 0.5);
+    point ripples_t_rgb = ripples_t_vadd102 * ripples_t_sub101 + ripples_t_vsellt99;
+    color ripples_t_color = color(xcomp(ripples_t_rgb), ycomp(ripples_t_rgb), zcomp(ripples_t_rgb));
     Oi = Os;
-    Ci = Os * ta_color;
+    Ci = Os * ripples_t_color;
 }

@@ -1,8 +1,8 @@
-/* texanim GLSL snippet ta (exact mode: the reference noise): generated, do not edit.
+/* texanim GLSL snippet smoke (exact mode: the reference noise): generated, do not edit.
  * GLSL ES 3.00 or GLSL 3.30: paste at file scope, then call
- *   highp float ta_value(highp vec3 P, highp float ntime)  the texture value
- *   highp vec3  ta_color(highp vec3 P, highp float ntime)  its linear RGB colour
- * with ntime the normalised time in [0,1]. Every name starts with ta_; the
+ *   highp float smoke_value(highp vec3 P, highp float ntime)  the texture value
+ *   highp vec3  smoke_color(highp vec3 P, highp float ntime)  its linear RGB colour
+ * with ntime the normalised time in [0,1]. Every name starts with smoke_; the
  * exposed parameters are uniforms the host sets. Needs highp floats. */
 
 #if defined(GL_ES) && !defined(GL_FRAGMENT_PRECISION_HIGH)
@@ -10,138 +10,138 @@
 #endif
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-highp float ta_perm0(highp float ta_v11)
+highp float smoke_perm0(highp float smoke_v11)
 {
-    highp float ta_imod12 = ta_v11 - 289.0 * floor((ta_v11 + 0.5) / 289.0);
-    highp float ta_mul13 = (34.0 * ta_imod12 + 10.0) * ta_imod12;
-    return ta_mul13 - 289.0 * floor((ta_mul13 + 0.5) / 289.0);
+    highp float smoke_imod12 = smoke_v11 - 289.0 * floor((smoke_v11 + 0.5) / 289.0);
+    highp float smoke_mul13 = (34.0 * smoke_imod12 + 10.0) * smoke_imod12;
+    return smoke_mul13 - 289.0 * floor((smoke_mul13 + 0.5) / 289.0);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-highp float ta_fade1(highp float ta_t15)
+highp float smoke_fade1(highp float smoke_t15)
 {
-    return ta_t15 * ta_t15 * ta_t15 * (ta_t15 * (ta_t15 * 6.0 - 15.0) + 10.0);
+    return smoke_t15 * smoke_t15 * smoke_t15 * (smoke_t15 * (smoke_t15 * 6.0 - 15.0) + 10.0);
 }
 
 /* a + t (b - a) */
-highp float ta_lerp2(highp float ta_t17, highp float ta_a18, highp float ta_b19)
+highp float smoke_lerp2(highp float smoke_t17, highp float smoke_a18, highp float smoke_b19)
 {
-    return ta_a18 + ta_t17 * (ta_b19 - ta_a18);
+    return smoke_a18 + smoke_t17 * (smoke_b19 - smoke_a18);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-highp float ta_cell3(highp float ta_v21, highp float ta_sm22)
+highp float smoke_cell3(highp float smoke_v21, highp float smoke_sm22)
 {
-    highp float ta_add23 = floor(ta_v21) + ta_sm22;
-    highp float ta_sub24 = ta_add23 - 289.0 * floor(ta_add23 * 0.0034602076124567475);
-    highp float ta_sellt25 = ta_sub24 < 0.0 ? ta_sub24 + 289.0 : ta_sub24;
-    return ta_sellt25 < 288.5 ? ta_sellt25 : ta_sellt25 - 289.0;
+    highp float smoke_add23 = floor(smoke_v21) + smoke_sm22;
+    highp float smoke_sub24 = smoke_add23 - 289.0 * floor(smoke_add23 * 0.0034602076124567475);
+    highp float smoke_sellt25 = smoke_sub24 < 0.0 ? smoke_sub24 + 289.0 : smoke_sub24;
+    return smoke_sellt25 < 288.5 ? smoke_sellt25 : smoke_sellt25 - 289.0;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-highp float ta_grad4(highp float ta_h27, highp float ta_x28, highp float ta_y29, highp float ta_z30)
+highp float smoke_grad4(highp float smoke_h27, highp float smoke_x28, highp float smoke_y29, highp float smoke_z30)
 {
-    highp float ta_imod31 = ta_h27 - 16.0 * floor((ta_h27 + 0.5) / 16.0);
-    highp float ta_imod32 = ta_imod31 - 2.0 * floor((ta_imod31 + 0.5) / 2.0);
-    highp float ta_sellt33 = ta_imod31 < 7.5 ? ta_x28 : ta_y29;
-    highp float ta_floor34 = floor(ta_imod31 * 0.5);
-    highp float ta_sellt35 = ta_imod31 < 3.5 ? ta_y29 : (ta_imod31 < 11.5 ? ta_z30 : (ta_imod32 < 0.5 ? ta_x28 : ta_z30));
-    return (ta_imod32 < 0.5 ? ta_sellt33 : -ta_sellt33) + (ta_floor34 - 2.0 * floor((ta_floor34 + 0.5) / 2.0) < 0.5 ? ta_sellt35 : -ta_sellt35);
+    highp float smoke_imod31 = smoke_h27 - 16.0 * floor((smoke_h27 + 0.5) / 16.0);
+    highp float smoke_imod32 = smoke_imod31 - 2.0 * floor((smoke_imod31 + 0.5) / 2.0);
+    highp float smoke_sellt33 = smoke_imod31 < 7.5 ? smoke_x28 : smoke_y29;
+    highp float smoke_floor34 = floor(smoke_imod31 * 0.5);
+    highp float smoke_sellt35 = smoke_imod31 < 3.5 ? smoke_y29 : (smoke_imod31 < 11.5 ? smoke_z30 : (smoke_imod32 < 0.5 ? smoke_x28 : smoke_z30));
+    return (smoke_imod32 < 0.5 ? smoke_sellt33 : -smoke_sellt33) + (smoke_floor34 - 2.0 * floor((smoke_floor34 + 0.5) / 2.0) < 0.5 ? smoke_sellt35 : -smoke_sellt35);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-highp float ta_snoise5(highp float ta_x37, highp float ta_y38, highp float ta_z39, highp float ta_sm40)
+highp float smoke_snoise5(highp float smoke_x37, highp float smoke_y38, highp float smoke_z39, highp float smoke_sm40)
 {
-    highp float ta_sub41 = ta_z39 - floor(ta_z39);
-    highp float ta_sub42 = ta_y38 - floor(ta_y38);
-    highp float ta_fade43 = ta_fade1(ta_sub42);
-    highp float ta_sub44 = ta_x37 - floor(ta_x37);
-    highp float ta_fade45 = ta_fade1(ta_sub44);
-    highp float ta_cell46 = ta_cell3(ta_x37, ta_sm40);
-    highp float ta_cell47 = ta_cell3(ta_y38, ta_sm40);
-    highp float ta_add48 = ta_perm0(ta_cell46) + ta_cell47;
-    highp float ta_cell49 = ta_cell3(ta_z39, ta_sm40);
-    highp float ta_add50 = ta_perm0(ta_add48) + ta_cell49;
-    highp float ta_add51 = ta_perm0(ta_cell46 + 1.0) + ta_cell47;
-    highp float ta_add52 = ta_perm0(ta_add51) + ta_cell49;
-    highp float ta_sub53 = ta_sub44 - 1.0;
-    highp float ta_add54 = ta_perm0(ta_add48 + 1.0) + ta_cell49;
-    highp float ta_sub55 = ta_sub42 - 1.0;
-    highp float ta_add56 = ta_perm0(ta_add51 + 1.0) + ta_cell49;
-    highp float ta_sub57 = ta_sub41 - 1.0;
-    highp float ta_lerp58 = ta_lerp2(ta_fade43, ta_lerp2(ta_fade45, ta_grad4(ta_perm0(ta_add50 + 1.0), ta_sub44, ta_sub42, ta_sub57), ta_grad4(ta_perm0(ta_add52 + 1.0), ta_sub53, ta_sub42, ta_sub57)), ta_lerp2(ta_fade45, ta_grad4(ta_perm0(ta_add54 + 1.0), ta_sub44, ta_sub55, ta_sub57), ta_grad4(ta_perm0(ta_add56 + 1.0), ta_sub53, ta_sub55, ta_sub57)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub41), ta_lerp2(ta_fade43, ta_lerp2(ta_fade45, ta_grad4(ta_perm0(ta_add50), ta_sub44, ta_sub42, ta_sub41), ta_grad4(ta_perm0(ta_add52), ta_sub53, ta_sub42, ta_sub41)), ta_lerp2(ta_fade45, ta_grad4(ta_perm0(ta_add54), ta_sub44, ta_sub55, ta_sub41), ta_grad4(ta_perm0(ta_add56), ta_sub53, ta_sub55, ta_sub41))), ta_lerp58);
+    highp float smoke_sub41 = smoke_z39 - floor(smoke_z39);
+    highp float smoke_sub42 = smoke_y38 - floor(smoke_y38);
+    highp float smoke_fade43 = smoke_fade1(smoke_sub42);
+    highp float smoke_sub44 = smoke_x37 - floor(smoke_x37);
+    highp float smoke_fade45 = smoke_fade1(smoke_sub44);
+    highp float smoke_cell46 = smoke_cell3(smoke_x37, smoke_sm40);
+    highp float smoke_cell47 = smoke_cell3(smoke_y38, smoke_sm40);
+    highp float smoke_add48 = smoke_perm0(smoke_cell46) + smoke_cell47;
+    highp float smoke_cell49 = smoke_cell3(smoke_z39, smoke_sm40);
+    highp float smoke_add50 = smoke_perm0(smoke_add48) + smoke_cell49;
+    highp float smoke_add51 = smoke_perm0(smoke_cell46 + 1.0) + smoke_cell47;
+    highp float smoke_add52 = smoke_perm0(smoke_add51) + smoke_cell49;
+    highp float smoke_sub53 = smoke_sub44 - 1.0;
+    highp float smoke_add54 = smoke_perm0(smoke_add48 + 1.0) + smoke_cell49;
+    highp float smoke_sub55 = smoke_sub42 - 1.0;
+    highp float smoke_add56 = smoke_perm0(smoke_add51 + 1.0) + smoke_cell49;
+    highp float smoke_sub57 = smoke_sub41 - 1.0;
+    highp float smoke_lerp58 = smoke_lerp2(smoke_fade43, smoke_lerp2(smoke_fade45, smoke_grad4(smoke_perm0(smoke_add50 + 1.0), smoke_sub44, smoke_sub42, smoke_sub57), smoke_grad4(smoke_perm0(smoke_add52 + 1.0), smoke_sub53, smoke_sub42, smoke_sub57)), smoke_lerp2(smoke_fade45, smoke_grad4(smoke_perm0(smoke_add54 + 1.0), smoke_sub44, smoke_sub55, smoke_sub57), smoke_grad4(smoke_perm0(smoke_add56 + 1.0), smoke_sub53, smoke_sub55, smoke_sub57)));
+    return 0.96 * smoke_lerp2(smoke_fade1(smoke_sub41), smoke_lerp2(smoke_fade43, smoke_lerp2(smoke_fade45, smoke_grad4(smoke_perm0(smoke_add50), smoke_sub44, smoke_sub42, smoke_sub41), smoke_grad4(smoke_perm0(smoke_add52), smoke_sub53, smoke_sub42, smoke_sub41)), smoke_lerp2(smoke_fade45, smoke_grad4(smoke_perm0(smoke_add54), smoke_sub44, smoke_sub55, smoke_sub41), smoke_grad4(smoke_perm0(smoke_add56), smoke_sub53, smoke_sub55, smoke_sub41))), smoke_lerp58);
 }
 
 /* sin(x): x less k pi/2 in three parts (k the nearest integer to x 2/pi), then the sine or cosine polynomial by k mod 4 */
-highp float ta_sin6(highp float ta_x60)
+highp float smoke_sin6(highp float smoke_x60)
 {
-    highp float ta_floor61 = floor(ta_x60 * 0.6366197466850281 + 0.5);
-    highp float ta_sub62 = ta_floor61 - 4.0 * floor(ta_floor61 * 0.25);
-    highp float ta_sub63 = ta_x60 - ta_floor61 * 1.5703125 - ta_floor61 * 0.0004837512969970703 - ta_floor61 * 7.549790126404332e-08;
-    highp float ta_mul64 = ta_sub63 * ta_sub63;
-    highp float ta_add65 = ta_sub63 + ta_sub63 * ta_mul64 * (ta_mul64 * (ta_mul64 * (-0.00019515295571181923) + 0.008332161232829094) + (-0.16666655242443085));
-    highp float ta_add66 = 1.0 - ta_mul64 * 0.5 + ta_mul64 * ta_mul64 * (ta_mul64 * (ta_mul64 * 2.44331567955669e-05 + (-0.0013887316454201937)) + 0.04166664555668831);
-    return ta_sub62 < 0.5 ? ta_add65 : (ta_sub62 < 1.5 ? ta_add66 : (ta_sub62 < 2.5 ? -ta_add65 : -ta_add66));
+    highp float smoke_floor61 = floor(smoke_x60 * 0.6366197466850281 + 0.5);
+    highp float smoke_sub62 = smoke_floor61 - 4.0 * floor(smoke_floor61 * 0.25);
+    highp float smoke_sub63 = smoke_x60 - smoke_floor61 * 1.5703125 - smoke_floor61 * 0.0004837512969970703 - smoke_floor61 * 7.549790126404332e-08;
+    highp float smoke_mul64 = smoke_sub63 * smoke_sub63;
+    highp float smoke_add65 = smoke_sub63 + smoke_sub63 * smoke_mul64 * (smoke_mul64 * (smoke_mul64 * (-0.00019515295571181923) + 0.008332161232829094) + (-0.16666655242443085));
+    highp float smoke_add66 = 1.0 - smoke_mul64 * 0.5 + smoke_mul64 * smoke_mul64 * (smoke_mul64 * (smoke_mul64 * 2.44331567955669e-05 + (-0.0013887316454201937)) + 0.04166664555668831);
+    return smoke_sub62 < 0.5 ? smoke_add65 : (smoke_sub62 < 1.5 ? smoke_add66 : (smoke_sub62 < 2.5 ? -smoke_add65 : -smoke_add66));
 }
 
 /* cos(x) as sin(x) one quadrant on */
-highp float ta_cos7(highp float ta_x68)
+highp float smoke_cos7(highp float smoke_x68)
 {
-    highp float ta_floor69 = floor(ta_x68 * 0.6366197466850281 + 0.5);
-    highp float ta_add70 = ta_floor69 + 1.0;
-    highp float ta_sub71 = ta_add70 - 4.0 * floor(ta_add70 * 0.25);
-    highp float ta_sub72 = ta_x68 - ta_floor69 * 1.5703125 - ta_floor69 * 0.0004837512969970703 - ta_floor69 * 7.549790126404332e-08;
-    highp float ta_mul73 = ta_sub72 * ta_sub72;
-    highp float ta_add74 = ta_sub72 + ta_sub72 * ta_mul73 * (ta_mul73 * (ta_mul73 * (-0.00019515295571181923) + 0.008332161232829094) + (-0.16666655242443085));
-    highp float ta_add75 = 1.0 - ta_mul73 * 0.5 + ta_mul73 * ta_mul73 * (ta_mul73 * (ta_mul73 * 2.44331567955669e-05 + (-0.0013887316454201937)) + 0.04166664555668831);
-    return ta_sub71 < 0.5 ? ta_add74 : (ta_sub71 < 1.5 ? ta_add75 : (ta_sub71 < 2.5 ? -ta_add74 : -ta_add75));
+    highp float smoke_floor69 = floor(smoke_x68 * 0.6366197466850281 + 0.5);
+    highp float smoke_add70 = smoke_floor69 + 1.0;
+    highp float smoke_sub71 = smoke_add70 - 4.0 * floor(smoke_add70 * 0.25);
+    highp float smoke_sub72 = smoke_x68 - smoke_floor69 * 1.5703125 - smoke_floor69 * 0.0004837512969970703 - smoke_floor69 * 7.549790126404332e-08;
+    highp float smoke_mul73 = smoke_sub72 * smoke_sub72;
+    highp float smoke_add74 = smoke_sub72 + smoke_sub72 * smoke_mul73 * (smoke_mul73 * (smoke_mul73 * (-0.00019515295571181923) + 0.008332161232829094) + (-0.16666655242443085));
+    highp float smoke_add75 = 1.0 - smoke_mul73 * 0.5 + smoke_mul73 * smoke_mul73 * (smoke_mul73 * (smoke_mul73 * 2.44331567955669e-05 + (-0.0013887316454201937)) + 0.04166664555668831);
+    return smoke_sub71 < 0.5 ? smoke_add74 : (smoke_sub71 < 1.5 ? smoke_add75 : (smoke_sub71 < 2.5 ? -smoke_add74 : -smoke_add75));
 }
 
-highp float ta_value(highp vec3 ta_P, highp float ntime)
+highp float smoke_value(highp vec3 smoke_P, highp float ntime)
 {
-    highp float ta_mul77 = 6.283185307179586 * ntime;
-    highp vec3 ta_vadd78 = ta_P + ((vec3(1.0, 0.0, 0.0) * ta_cos7(ta_mul77) + vec3(0.0, 0.0, 1.0) * ta_sin6(ta_mul77) - vec3(1.0, 0.0, 0.0)) * 0.15 + vec3(0.0, (-1.0), 0.0) * (1.2 * ntime));
-    highp vec3 ta_vscale79 = ta_vadd78 * 2.0;
-    highp vec3 ta_vscale80 = ta_vscale79 * 2.0;
-    highp vec3 ta_vscale81 = ta_vscale79 * 4.0;
-    highp float ta_add82 = abs(ta_snoise5(ta_vscale79.x, ta_vscale79.y, ta_vscale79.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale80.x, ta_vscale80.y, ta_vscale80.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale81.x, ta_vscale81.y, ta_vscale81.z, 2.0));
-    highp vec3 ta_vadd83 = (ta_vadd78 + vec3(ta_add82, ta_add82, ta_add82) * 0.12) * 2.5 + vec3(0.1, 0.2, 0.37);
-    highp vec3 ta_vscale84 = ta_vadd83 * 2.0;
-    highp vec3 ta_vscale85 = ta_vadd83 * 4.0;
-    highp float ta_add86 = abs(ta_snoise5(ta_vadd83.x, ta_vadd83.y, ta_vadd83.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale84.x, ta_vscale84.y, ta_vscale84.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale85.x, ta_vscale85.y, ta_vscale85.z, 2.0));
-    highp vec3 ta_vscale87 = ta_vadd83 * 8.0;
-    highp vec3 ta_vscale88 = ta_vadd83 * 16.0;
-    highp float ta_mul89 = 0.9 * (ta_add86 + 0.125 * abs(ta_snoise5(ta_vscale87.x, ta_vscale87.y, ta_vscale87.z, 3.0)) + 0.0625 * abs(ta_snoise5(ta_vscale88.x, ta_vscale88.y, ta_vscale88.z, 4.0)));
-    highp float ta_v8 = ta_mul89 < 0.15 ? 0.0 : (ta_mul89 >= 1.1 ? 1.0 : (ta_mul89 - 0.15) / (1.1 - 0.15) * ((ta_mul89 - 0.15) / (1.1 - 0.15)) * (3.0 - 2.0 * ((ta_mul89 - 0.15) / (1.1 - 0.15))));
-    return ta_v8;
+    highp float smoke_mul77 = 6.283185307179586 * ntime;
+    highp vec3 smoke_vadd78 = smoke_P + ((vec3(1.0, 0.0, 0.0) * smoke_cos7(smoke_mul77) + vec3(0.0, 0.0, 1.0) * smoke_sin6(smoke_mul77) - vec3(1.0, 0.0, 0.0)) * 0.15 + vec3(0.0, (-1.0), 0.0) * (1.2 * ntime));
+    highp vec3 smoke_vscale79 = smoke_vadd78 * 2.0;
+    highp vec3 smoke_vscale80 = smoke_vscale79 * 2.0;
+    highp vec3 smoke_vscale81 = smoke_vscale79 * 4.0;
+    highp float smoke_add82 = abs(smoke_snoise5(smoke_vscale79.x, smoke_vscale79.y, smoke_vscale79.z, 0.0)) + 0.5 * abs(smoke_snoise5(smoke_vscale80.x, smoke_vscale80.y, smoke_vscale80.z, 1.0)) + 0.25 * abs(smoke_snoise5(smoke_vscale81.x, smoke_vscale81.y, smoke_vscale81.z, 2.0));
+    highp vec3 smoke_vadd83 = (smoke_vadd78 + vec3(smoke_add82, smoke_add82, smoke_add82) * 0.12) * 2.5 + vec3(0.1, 0.2, 0.37);
+    highp vec3 smoke_vscale84 = smoke_vadd83 * 2.0;
+    highp vec3 smoke_vscale85 = smoke_vadd83 * 4.0;
+    highp float smoke_add86 = abs(smoke_snoise5(smoke_vadd83.x, smoke_vadd83.y, smoke_vadd83.z, 0.0)) + 0.5 * abs(smoke_snoise5(smoke_vscale84.x, smoke_vscale84.y, smoke_vscale84.z, 1.0)) + 0.25 * abs(smoke_snoise5(smoke_vscale85.x, smoke_vscale85.y, smoke_vscale85.z, 2.0));
+    highp vec3 smoke_vscale87 = smoke_vadd83 * 8.0;
+    highp vec3 smoke_vscale88 = smoke_vadd83 * 16.0;
+    highp float smoke_mul89 = 0.9 * (smoke_add86 + 0.125 * abs(smoke_snoise5(smoke_vscale87.x, smoke_vscale87.y, smoke_vscale87.z, 3.0)) + 0.0625 * abs(smoke_snoise5(smoke_vscale88.x, smoke_vscale88.y, smoke_vscale88.z, 4.0)));
+    highp float smoke_v8 = smoke_mul89 < 0.15 ? 0.0 : (smoke_mul89 >= 1.1 ? 1.0 : (smoke_mul89 - 0.15) / (1.1 - 0.15) * ((smoke_mul89 - 0.15) / (1.1 - 0.15)) * (3.0 - 2.0 * ((smoke_mul89 - 0.15) / (1.1 - 0.15))));
+    return smoke_v8;
 }
 
-highp vec3 ta_color(highp vec3 ta_P, highp float ntime)
+highp vec3 smoke_color(highp vec3 smoke_P, highp float ntime)
 {
-    highp float ta_mul91 = 6.283185307179586 * ntime;
-    highp vec3 ta_vadd92 = ta_P + ((vec3(1.0, 0.0, 0.0) * ta_cos7(ta_mul91) + vec3(0.0, 0.0, 1.0) * ta_sin6(ta_mul91) - vec3(1.0, 0.0, 0.0)) * 0.15 + vec3(0.0, (-1.0), 0.0) * (1.2 * ntime));
-    highp vec3 ta_vscale93 = ta_vadd92 * 2.0;
-    highp vec3 ta_vscale94 = ta_vscale93 * 2.0;
-    highp vec3 ta_vscale95 = ta_vscale93 * 4.0;
-    highp float ta_add96 = abs(ta_snoise5(ta_vscale93.x, ta_vscale93.y, ta_vscale93.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale94.x, ta_vscale94.y, ta_vscale94.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale95.x, ta_vscale95.y, ta_vscale95.z, 2.0));
-    highp vec3 ta_vadd97 = (ta_vadd92 + vec3(ta_add96, ta_add96, ta_add96) * 0.12) * 2.5 + vec3(0.1, 0.2, 0.37);
-    highp vec3 ta_vscale98 = ta_vadd97 * 2.0;
-    highp vec3 ta_vscale99 = ta_vadd97 * 4.0;
-    highp float ta_add100 = abs(ta_snoise5(ta_vadd97.x, ta_vadd97.y, ta_vadd97.z, 0.0)) + 0.5 * abs(ta_snoise5(ta_vscale98.x, ta_vscale98.y, ta_vscale98.z, 1.0)) + 0.25 * abs(ta_snoise5(ta_vscale99.x, ta_vscale99.y, ta_vscale99.z, 2.0));
-    highp vec3 ta_vscale101 = ta_vadd97 * 8.0;
-    highp vec3 ta_vscale102 = ta_vadd97 * 16.0;
-    highp float ta_mul103 = 0.9 * (ta_add100 + 0.125 * abs(ta_snoise5(ta_vscale101.x, ta_vscale101.y, ta_vscale101.z, 3.0)) + 0.0625 * abs(ta_snoise5(ta_vscale102.x, ta_vscale102.y, ta_vscale102.z, 4.0)));
-    highp float ta_mul104 = 3.0 * min(max(ta_mul103 < 0.15 ? 0.0 : (ta_mul103 >= 1.1 ? 1.0 : (ta_mul103 - 0.15) / (1.1 - 0.15) * ((ta_mul103 - 0.15) / (1.1 - 0.15)) * (3.0 - 2.0 * ((ta_mul103 - 0.15) / (1.1 - 0.15)))), 0.0), 1.0);
-    highp float ta_min105 = min(floor(ta_mul104), 2.0);
-    highp vec3 ta_vsellt106 = ta_min105 < 1.0 ? vec3(0.02, 0.02, 0.03) : (ta_min105 < 2.0 ? vec3(0.02, 0.02, 0.03) : vec3(0.25, 0.25, 0.28));
-    highp vec3 ta_vscale107 = ta_vsellt106 * (-0.5);
-    highp vec3 ta_vsellt108 = ta_min105 < 1.0 ? vec3(0.02, 0.02, 0.03) : (ta_min105 < 2.0 ? vec3(0.25, 0.25, 0.28) : vec3(0.6, 0.6, 0.62));
-    highp vec3 ta_vsellt109 = ta_min105 < 1.0 ? vec3(0.25, 0.25, 0.28) : (ta_min105 < 2.0 ? vec3(0.6, 0.6, 0.62) : vec3(0.92, 0.92, 0.95));
-    highp vec3 ta_vsellt110 = ta_min105 < 1.0 ? vec3(0.6, 0.6, 0.62) : vec3(0.92, 0.92, 0.95);
-    highp float ta_sub111 = ta_mul104 - ta_min105;
-    highp vec3 ta_vscale112 = ((ta_vscale107 + ta_vsellt108 * 1.5 + ta_vsellt109 * (-1.5) + ta_vsellt110 * 0.5) * ta_sub111 + (ta_vsellt106 + ta_vsellt108 * (-2.5) + ta_vsellt109 * 2.0 + ta_vsellt110 * (-0.5))) * ta_sub111;
-    highp vec3 ta_rgb9 = (ta_vscale112 + (ta_vscale107 + ta_vsellt109 * 0.5)) * ta_sub111 + ta_vsellt108;
-    return ta_rgb9;
+    highp float smoke_mul91 = 6.283185307179586 * ntime;
+    highp vec3 smoke_vadd92 = smoke_P + ((vec3(1.0, 0.0, 0.0) * smoke_cos7(smoke_mul91) + vec3(0.0, 0.0, 1.0) * smoke_sin6(smoke_mul91) - vec3(1.0, 0.0, 0.0)) * 0.15 + vec3(0.0, (-1.0), 0.0) * (1.2 * ntime));
+    highp vec3 smoke_vscale93 = smoke_vadd92 * 2.0;
+    highp vec3 smoke_vscale94 = smoke_vscale93 * 2.0;
+    highp vec3 smoke_vscale95 = smoke_vscale93 * 4.0;
+    highp float smoke_add96 = abs(smoke_snoise5(smoke_vscale93.x, smoke_vscale93.y, smoke_vscale93.z, 0.0)) + 0.5 * abs(smoke_snoise5(smoke_vscale94.x, smoke_vscale94.y, smoke_vscale94.z, 1.0)) + 0.25 * abs(smoke_snoise5(smoke_vscale95.x, smoke_vscale95.y, smoke_vscale95.z, 2.0));
+    highp vec3 smoke_vadd97 = (smoke_vadd92 + vec3(smoke_add96, smoke_add96, smoke_add96) * 0.12) * 2.5 + vec3(0.1, 0.2, 0.37);
+    highp vec3 smoke_vscale98 = smoke_vadd97 * 2.0;
+    highp vec3 smoke_vscale99 = smoke_vadd97 * 4.0;
+    highp float smoke_add100 = abs(smoke_snoise5(smoke_vadd97.x, smoke_vadd97.y, smoke_vadd97.z, 0.0)) + 0.5 * abs(smoke_snoise5(smoke_vscale98.x, smoke_vscale98.y, smoke_vscale98.z, 1.0)) + 0.25 * abs(smoke_snoise5(smoke_vscale99.x, smoke_vscale99.y, smoke_vscale99.z, 2.0));
+    highp vec3 smoke_vscale101 = smoke_vadd97 * 8.0;
+    highp vec3 smoke_vscale102 = smoke_vadd97 * 16.0;
+    highp float smoke_mul103 = 0.9 * (smoke_add100 + 0.125 * abs(smoke_snoise5(smoke_vscale101.x, smoke_vscale101.y, smoke_vscale101.z, 3.0)) + 0.0625 * abs(smoke_snoise5(smoke_vscale102.x, smoke_vscale102.y, smoke_vscale102.z, 4.0)));
+    highp float smoke_mul104 = 3.0 * min(max(smoke_mul103 < 0.15 ? 0.0 : (smoke_mul103 >= 1.1 ? 1.0 : (smoke_mul103 - 0.15) / (1.1 - 0.15) * ((smoke_mul103 - 0.15) / (1.1 - 0.15)) * (3.0 - 2.0 * ((smoke_mul103 - 0.15) / (1.1 - 0.15)))), 0.0), 1.0);
+    highp float smoke_min105 = min(floor(smoke_mul104), 2.0);
+    highp vec3 smoke_vsellt106 = smoke_min105 < 1.0 ? vec3(0.02, 0.02, 0.03) : (smoke_min105 < 2.0 ? vec3(0.02, 0.02, 0.03) : vec3(0.25, 0.25, 0.28));
+    highp vec3 smoke_vscale107 = smoke_vsellt106 * (-0.5);
+    highp vec3 smoke_vsellt108 = smoke_min105 < 1.0 ? vec3(0.02, 0.02, 0.03) : (smoke_min105 < 2.0 ? vec3(0.25, 0.25, 0.28) : vec3(0.6, 0.6, 0.62));
+    highp vec3 smoke_vsellt109 = smoke_min105 < 1.0 ? vec3(0.25, 0.25, 0.28) : (smoke_min105 < 2.0 ? vec3(0.6, 0.6, 0.62) : vec3(0.92, 0.92, 0.95));
+    highp vec3 smoke_vsellt110 = smoke_min105 < 1.0 ? vec3(0.6, 0.6, 0.62) : vec3(0.92, 0.92, 0.95);
+    highp float smoke_sub111 = smoke_mul104 - smoke_min105;
+    highp vec3 smoke_vscale112 = ((smoke_vscale107 + smoke_vsellt108 * 1.5 + smoke_vsellt109 * (-1.5) + smoke_vsellt110 * 0.5) * smoke_sub111 + (smoke_vsellt106 + smoke_vsellt108 * (-2.5) + smoke_vsellt109 * 2.0 + smoke_vsellt110 * (-0.5))) * smoke_sub111;
+    highp vec3 smoke_rgb9 = (smoke_vscale112 + (smoke_vscale107 + smoke_vsellt109 * 0.5)) * smoke_sub111 + smoke_vsellt108;
+    return smoke_rgb9;
 }
 

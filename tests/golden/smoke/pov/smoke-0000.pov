@@ -3,136 +3,297 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with smoke__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   smoke_pigment(T): macro, the colour as a pigment:
+//       pigment { smoke_pigment(0.5) }
+//   smoke_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { smoke_transmit(0.5) }
+//   smoke_normal(T): macro, the value as bumps:
+//       normal { smoke_normal(0.5) 0.5 }
+//   smoke_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { smoke_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   smoke_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = smoke_function(0.5, 0);
+//   smoke_value(x, y, z), smoke_r(x, y, z),
+//   smoke_g(x, y, z), smoke_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   smoke__inc: declared by the file, which may be included more than once
+// Media: density { smoke_pigment(T) } fails (a density is not a pigment); use
+// smoke_density(T) or the value under a colour map of one's own:
+//   #declare F = smoke_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (smoke__inc)
+#declare smoke__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare smoke__c71 = function(smoke__a1, smoke__a2, smoke__a3) {
+  (0.96*(smoke__a1+(smoke__a2*(smoke__a3-smoke__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare smoke__c70 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6) {
+  smoke__c71((smoke__a2+(smoke__a3*(smoke__a4-smoke__a2))),
+  (((smoke__a1*smoke__a1)*smoke__a1)*((smoke__a1*((smoke__a1*6)-15))+10)),
+  (smoke__a5+(smoke__a3*(smoke__a6-smoke__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare smoke__c69 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6, smoke__a7, smoke__a8,
+    smoke__a9, smoke__a10, smoke__a11) {
+  smoke__c70(smoke__a2,
+  (smoke__a3+(smoke__a4*(smoke__a5-smoke__a3))),
+  (((smoke__a1*smoke__a1)*smoke__a1)*((smoke__a1*((smoke__a1*6)-15))+10)),
+  (smoke__a6+(smoke__a4*(smoke__a7-smoke__a6))),
+  (smoke__a8+(smoke__a4*(smoke__a9-smoke__a8))),
+  (smoke__a10+(smoke__a4*(smoke__a11-smoke__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare smoke__c68 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6, smoke__a7, smoke__a8,
+    smoke__a9, smoke__a10, smoke__a11) {
+  smoke__c69(smoke__a3,
+  smoke__a4,
+  select((smoke__a1-7),select((smoke__a1-3),select((smoke__a1-1),(smoke__a2+smoke__a3),((-smoke__a2)+smoke__a3),
+      (smoke__a2-smoke__a3)),((-smoke__a2)-smoke__a3),select((smoke__a1-5),(smoke__a2+smoke__a4),
+      ((-smoke__a2)+smoke__a4),(smoke__a2-smoke__a4))),((-smoke__a2)-smoke__a4),select((smoke__a1-11),
+      select((smoke__a1-9),(smoke__a3+smoke__a4),((-smoke__a3)+smoke__a4),(smoke__a3-smoke__a4)),
+      ((-smoke__a3)-smoke__a4),select((smoke__a1-13),(smoke__a2+smoke__a3),((-smoke__a3)+smoke__a4),
+      select((smoke__a1-15),((-smoke__a2)+smoke__a3),((-smoke__a3)-smoke__a4))))),
+  (((smoke__a2*smoke__a2)*smoke__a2)*((smoke__a2*((smoke__a2*6)-15))+10)),
+  select((smoke__a5-7),select((smoke__a5-3),select((smoke__a5-1),((smoke__a2-1)+smoke__a3),((-(smoke__a2-1))+smoke__a3),
+      ((smoke__a2-1)-smoke__a3)),((-(smoke__a2-1))-smoke__a3),select((smoke__a5-5),((smoke__a2-1)+smoke__a4),
+      ((-(smoke__a2-1))+smoke__a4),((smoke__a2-1)-smoke__a4))),((-(smoke__a2-1))-smoke__a4),select((smoke__a5-11),
+      select((smoke__a5-9),(smoke__a3+smoke__a4),((-smoke__a3)+smoke__a4),(smoke__a3-smoke__a4)),
+      ((-smoke__a3)-smoke__a4),select((smoke__a5-13),((smoke__a2-1)+smoke__a3),((-smoke__a3)+smoke__a4),
+      select((smoke__a5-15),((-(smoke__a2-1))+smoke__a3),((-smoke__a3)-smoke__a4))))),
+  select((smoke__a6-7),select((smoke__a6-3),select((smoke__a6-1),(smoke__a2+(smoke__a3-1)),((-smoke__a2)+(smoke__a3-1)),
+      (smoke__a2-(smoke__a3-1))),((-smoke__a2)-(smoke__a3-1)),select((smoke__a6-5),(smoke__a2+smoke__a4),
+      ((-smoke__a2)+smoke__a4),(smoke__a2-smoke__a4))),((-smoke__a2)-smoke__a4),select((smoke__a6-11),
+      select((smoke__a6-9),((smoke__a3-1)+smoke__a4),((-(smoke__a3-1))+smoke__a4),((smoke__a3-1)-smoke__a4)),
+      ((-(smoke__a3-1))-smoke__a4),select((smoke__a6-13),(smoke__a2+(smoke__a3-1)),((-(smoke__a3-1))+smoke__a4),
+      select((smoke__a6-15),((-smoke__a2)+(smoke__a3-1)),((-(smoke__a3-1))-smoke__a4))))),
+  select((smoke__a7-7),select((smoke__a7-3),select((smoke__a7-1),((smoke__a2-1)+(smoke__a3-1)),
+      ((-(smoke__a2-1))+(smoke__a3-1)),((smoke__a2-1)-(smoke__a3-1))),((-(smoke__a2-1))-(smoke__a3-1)),
+      select((smoke__a7-5),((smoke__a2-1)+smoke__a4),((-(smoke__a2-1))+smoke__a4),((smoke__a2-1)-smoke__a4))),
+      ((-(smoke__a2-1))-smoke__a4),select((smoke__a7-11),select((smoke__a7-9),((smoke__a3-1)+smoke__a4),
+      ((-(smoke__a3-1))+smoke__a4),((smoke__a3-1)-smoke__a4)),((-(smoke__a3-1))-smoke__a4),select((smoke__a7-13),
+      ((smoke__a2-1)+(smoke__a3-1)),((-(smoke__a3-1))+smoke__a4),select((smoke__a7-15),((-(smoke__a2-1))+(smoke__a3-1)),
+      ((-(smoke__a3-1))-smoke__a4))))),
+  select((smoke__a8-7),select((smoke__a8-3),select((smoke__a8-1),(smoke__a2+smoke__a3),((-smoke__a2)+smoke__a3),
+      (smoke__a2-smoke__a3)),((-smoke__a2)-smoke__a3),select((smoke__a8-5),(smoke__a2+(smoke__a4-1)),
+      ((-smoke__a2)+(smoke__a4-1)),(smoke__a2-(smoke__a4-1)))),((-smoke__a2)-(smoke__a4-1)),select((smoke__a8-11),
+      select((smoke__a8-9),(smoke__a3+(smoke__a4-1)),((-smoke__a3)+(smoke__a4-1)),(smoke__a3-(smoke__a4-1))),
+      ((-smoke__a3)-(smoke__a4-1)),select((smoke__a8-13),(smoke__a2+smoke__a3),((-smoke__a3)+(smoke__a4-1)),
+      select((smoke__a8-15),((-smoke__a2)+smoke__a3),((-smoke__a3)-(smoke__a4-1)))))),
+  select((smoke__a9-7),select((smoke__a9-3),select((smoke__a9-1),((smoke__a2-1)+smoke__a3),((-(smoke__a2-1))+smoke__a3),
+      ((smoke__a2-1)-smoke__a3)),((-(smoke__a2-1))-smoke__a3),select((smoke__a9-5),((smoke__a2-1)+(smoke__a4-1)),
+      ((-(smoke__a2-1))+(smoke__a4-1)),((smoke__a2-1)-(smoke__a4-1)))),((-(smoke__a2-1))-(smoke__a4-1)),
+      select((smoke__a9-11),select((smoke__a9-9),(smoke__a3+(smoke__a4-1)),((-smoke__a3)+(smoke__a4-1)),
+      (smoke__a3-(smoke__a4-1))),((-smoke__a3)-(smoke__a4-1)),select((smoke__a9-13),((smoke__a2-1)+smoke__a3),
+      ((-smoke__a3)+(smoke__a4-1)),select((smoke__a9-15),((-(smoke__a2-1))+smoke__a3),((-smoke__a3)-(smoke__a4-1)))))),
+  select((smoke__a10-7),select((smoke__a10-3),select((smoke__a10-1),(smoke__a2+(smoke__a3-1)),
+      ((-smoke__a2)+(smoke__a3-1)),(smoke__a2-(smoke__a3-1))),((-smoke__a2)-(smoke__a3-1)),select((smoke__a10-5),
+      (smoke__a2+(smoke__a4-1)),((-smoke__a2)+(smoke__a4-1)),(smoke__a2-(smoke__a4-1)))),((-smoke__a2)-(smoke__a4-1)),
+      select((smoke__a10-11),select((smoke__a10-9),((smoke__a3-1)+(smoke__a4-1)),((-(smoke__a3-1))+(smoke__a4-1)),
+      ((smoke__a3-1)-(smoke__a4-1))),((-(smoke__a3-1))-(smoke__a4-1)),select((smoke__a10-13),(smoke__a2+(smoke__a3-1)),
+      ((-(smoke__a3-1))+(smoke__a4-1)),select((smoke__a10-15),((-smoke__a2)+(smoke__a3-1)),
+      ((-(smoke__a3-1))-(smoke__a4-1)))))),
+  select((smoke__a11-7),select((smoke__a11-3),select((smoke__a11-1),((smoke__a2-1)+(smoke__a3-1)),
+      ((-(smoke__a2-1))+(smoke__a3-1)),((smoke__a2-1)-(smoke__a3-1))),((-(smoke__a2-1))-(smoke__a3-1)),
+      select((smoke__a11-5),((smoke__a2-1)+(smoke__a4-1)),((-(smoke__a2-1))+(smoke__a4-1)),
+      ((smoke__a2-1)-(smoke__a4-1)))),((-(smoke__a2-1))-(smoke__a4-1)),select((smoke__a11-11),select((smoke__a11-9),
+      ((smoke__a3-1)+(smoke__a4-1)),((-(smoke__a3-1))+(smoke__a4-1)),((smoke__a3-1)-(smoke__a4-1))),
+      ((-(smoke__a3-1))-(smoke__a4-1)),select((smoke__a11-13),((smoke__a2-1)+(smoke__a3-1)),
+      ((-(smoke__a3-1))+(smoke__a4-1)),select((smoke__a11-15),((-(smoke__a2-1))+(smoke__a3-1)),
+      ((-(smoke__a3-1))-(smoke__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare smoke__c67 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6, smoke__a7) {
+  smoke__c68(mod(mod((((34*smoke__a1)+10)*smoke__a1),289),16),
+  smoke__a2,
+  smoke__a3,
+  smoke__a4,
+  mod(mod((((34*smoke__a5)+10)*smoke__a5),289),16),
+  mod(mod((((34*smoke__a6)+10)*smoke__a6),289),16),
+  mod(mod((((34*smoke__a7)+10)*smoke__a7),289),16),
+  mod(mod((((34*smoke__a1)+44)*(smoke__a1+1)),289),16),
+  mod(mod((((34*smoke__a5)+44)*(smoke__a5+1)),289),16),
+  mod(mod((((34*smoke__a6)+44)*(smoke__a6+1)),289),16),
+  mod(mod((((34*smoke__a7)+44)*(smoke__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare smoke__c66 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6) {
+  smoke__c67((mod((((34*smoke__a1)+10)*smoke__a1),289)+smoke__a2),
+  smoke__a3,
+  smoke__a4,
+  smoke__a5,
+  (mod((((34*smoke__a6)+10)*smoke__a6),289)+smoke__a2),
+  (mod((((34*smoke__a1)+44)*(smoke__a1+1)),289)+smoke__a2),
+  (mod((((34*smoke__a6)+44)*(smoke__a6+1)),289)+smoke__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare smoke__c65 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6) {
+  smoke__c66((mod((((34*smoke__a1)+10)*smoke__a1),289)+smoke__a2),
+  smoke__a3,
+  smoke__a4,
+  smoke__a5,
+  smoke__a6,
+  (mod((((34*smoke__a1)+44)*(smoke__a1+1)),289)+smoke__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare smoke__sn0 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4) {
+  smoke__c65(mod((floor(smoke__a1)+smoke__a4),289),
+  mod((floor(smoke__a2)+smoke__a4),289),
+  mod((floor(smoke__a3)+smoke__a4),289),
+  (smoke__a1-floor(smoke__a1)),
+  (smoke__a2-floor(smoke__a2)),
+  (smoke__a3-floor(smoke__a3)))
 }
+// the texture at time smoke__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro smoke__at(smoke__t, smoke__k)
 // texture value
-#declare ta_c74 = function(ta_a1) {
-  select((ta_a1-0.15),0,select((ta_a1-1.1),((((ta_a1-0.15)/max(0.9500000000000001,0.9500000000000001))*((ta_a1-0.15)/max(0.9500000000000001,0.9500000000000001)))*(3-(2*((ta_a1-0.15)/max(0.9500000000000001,0.9500000000000001))))),1))
+#local smoke__c74 = function(smoke__a1) {
+  select((smoke__a1-0.15),0,select((smoke__a1-1.1),((((smoke__a1-0.15)/max(0.9500000000000001,
+      0.9500000000000001))*((smoke__a1-0.15)/max(0.9500000000000001,
+      0.9500000000000001)))*(3-(2*((smoke__a1-0.15)/max(0.9500000000000001,0.9500000000000001))))),1))
 }
-#declare ta_c73 = function(ta_a1, ta_a2, ta_a3) {
-  ta_c74((0.9*((((abs(ta_sn0(ta_a1,ta_a2,ta_a3,0))+(0.5*abs(ta_sn0((ta_a1*2),(ta_a2*2),(ta_a3*2),1))))+(0.25*abs(ta_sn0((ta_a1*4),(ta_a2*4),(ta_a3*4),2))))+(0.125*abs(ta_sn0((ta_a1*8),(ta_a2*8),(ta_a3*8),3))))+(0.0625*abs(ta_sn0((ta_a1*16),(ta_a2*16),(ta_a3*16),4))))))
+#local smoke__c73 = function(smoke__a1, smoke__a2, smoke__a3) {
+  smoke__c74((0.9*((((abs(smoke__sn0(smoke__a1,smoke__a2,smoke__a3,0))+(0.5*abs(smoke__sn0((smoke__a1*2),(smoke__a2*2),
+      (smoke__a3*2),1))))+(0.25*abs(smoke__sn0((smoke__a1*4),(smoke__a2*4),(smoke__a3*4),
+      2))))+(0.125*abs(smoke__sn0((smoke__a1*8),(smoke__a2*8),(smoke__a3*8),3))))+(0.0625*abs(smoke__sn0((smoke__a1*16),
+      (smoke__a2*16),(smoke__a3*16),4))))))
 }
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c73((((ta_a1+ta_a4)*2.5)+0.1),
-  (((ta_a2+ta_a4)*2.5)+0.2),
-  (((ta_a3+ta_a4)*2.5)+0.37))
+#local smoke__c72 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4) {
+  smoke__c73((((smoke__a1+smoke__a4)*2.5)+0.1),
+  (((smoke__a2+smoke__a4)*2.5)+0.2),
+  (((smoke__a3+smoke__a4)*2.5)+0.37))
 }
-#declare ta_value = function(x, y, z) {
-  ta_c72(x,
+#local smoke__value = function(x, y, z) {
+  smoke__c72(x,
   y,
   z,
-  (((abs(ta_sn0((x*2),(y*2),(z*2),0))+(0.5*abs(ta_sn0(((x*2)*2),((y*2)*2),((z*2)*2),1))))+(0.25*abs(ta_sn0(((x*2)*4),((y*2)*4),((z*2)*4),2))))*0.12))
+  (((abs(smoke__sn0((x*2),(y*2),(z*2),0))+(0.5*abs(smoke__sn0(((x*2)*2),((y*2)*2),((z*2)*2),
+      1))))+(0.25*abs(smoke__sn0(((x*2)*4),((y*2)*4),((z*2)*4),2))))*0.12))
 }
 // colour channel
-#declare ta_c77 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),(((((((-0.05499999999999999)*(ta_a1-ta_a2))+0.16999999999999998)*(ta_a1-ta_a2))+0.115)*(ta_a1-ta_a2))+0.02),select((ta_a2-2),(((((((-0.0749999999999999)*(ta_a1-ta_a2))+0.13499999999999995)*(ta_a1-ta_a2))+0.29)*(ta_a1-ta_a2))+0.25),(((((((-0.14500000000000018)*(ta_a1-ta_a2))+0.13000000000000006)*(ta_a1-ta_a2))+0.335)*(ta_a1-ta_a2))+0.6)))
+#local smoke__c77 = function(smoke__a1, smoke__a2) {
+  select((smoke__a2-1),
+      (((((((-0.05499999999999999)*(smoke__a1-smoke__a2))+0.16999999999999998)*(smoke__a1-smoke__a2))+0.115)*(
+      smoke__a1-smoke__a2))+0.02),select((smoke__a2-2),
+      (((((((-0.0749999999999999)*(smoke__a1-smoke__a2))+0.13499999999999995)*(smoke__a1-smoke__a2))+0.29)*(
+      smoke__a1-smoke__a2))+0.25),
+      (((((((-0.14500000000000018)*(smoke__a1-smoke__a2))+0.13000000000000006)*(smoke__a1-smoke__a2))+0.335)*(
+      smoke__a1-smoke__a2))+0.6)))
 }
-#declare ta_c76 = function(ta_a1) {
-  ta_c77(ta_a1,
-  min(floor(ta_a1),2))
+#local smoke__c76 = function(smoke__a1) {
+  smoke__c77(smoke__a1,
+  min(floor(smoke__a1),2))
 }
-#declare ta_c75 = function(ta_a1) {
-  ta_c76((3*min(max(ta_a1,0),1)))
+#local smoke__c75 = function(smoke__a1) {
+  smoke__c76((3*min(max(smoke__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c75(ta_value(x,y,z))
+#local smoke__r = function(x, y, z) {
+  smoke__c75(smoke__value(x,y,z))
 }
-#declare ta_g = function(x, y, z) { ta_r(x, y, z) }
+#local smoke__g = function(x, y, z) { smoke__r(x, y, z) }
 // colour channel
-#declare ta_c80 = function(ta_a1, ta_a2) {
-  select((ta_a2-1),(((((((-0.08000000000000002)*(ta_a1-ta_a2))+0.20500000000000002)*(ta_a1-ta_a2))+0.125)*(ta_a1-ta_a2))+0.03),select((ta_a2-2),(((((((-0.04999999999999993)*(ta_a1-ta_a2))+0.09499999999999997)*(ta_a1-ta_a2))+0.295)*(ta_a1-ta_a2))+0.28),(((((((-0.15999999999999992)*(ta_a1-ta_a2))+0.15499999999999992)*(ta_a1-ta_a2))+0.33499999999999996)*(ta_a1-ta_a2))+0.62)))
+#local smoke__c80 = function(smoke__a1, smoke__a2) {
+  select((smoke__a2-1),
+      (((((((-0.08000000000000002)*(smoke__a1-smoke__a2))+0.20500000000000002)*(smoke__a1-smoke__a2))+0.125)*(
+      smoke__a1-smoke__a2))+0.03),select((smoke__a2-2),
+      (((((((-0.04999999999999993)*(smoke__a1-smoke__a2))+0.09499999999999997)*(smoke__a1-smoke__a2))+0.295)*(
+      smoke__a1-smoke__a2))+0.28),
+      (((((((-0.15999999999999992)*(smoke__a1-smoke__a2))+0.15499999999999992)*(
+      smoke__a1-smoke__a2))+0.33499999999999996)*(smoke__a1-smoke__a2))+0.62)))
 }
-#declare ta_c79 = function(ta_a1) {
-  ta_c80(ta_a1,
-  min(floor(ta_a1),2))
+#local smoke__c79 = function(smoke__a1) {
+  smoke__c80(smoke__a1,
+  min(floor(smoke__a1),2))
 }
-#declare ta_c78 = function(ta_a1) {
-  ta_c79((3*min(max(ta_a1,0),1)))
+#local smoke__c78 = function(smoke__a1) {
+  smoke__c79((3*min(max(smoke__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c78(ta_value(x,y,z))
+#local smoke__b = function(x, y, z) {
+  smoke__c78(smoke__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (smoke__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, smoke__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, smoke__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, smoke__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, smoke__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, smoke__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, smoke__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, smoke__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, smoke__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, smoke__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, smoke__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, smoke__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (smoke__fn) #undef smoke__fn #end
+  #declare smoke__fn = function(x, y, z) { smoke__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (smoke__fn) #undef smoke__fn #end
+  #declare smoke__fn = function(x, y, z) { smoke__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (smoke__fn) #undef smoke__fn #end
+  #declare smoke__fn = function(x, y, z) { smoke__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (smoke__fn) #undef smoke__fn #end
+  #declare smoke__fn = function(x, y, z) { smoke__b(x, y, z) }
+#break
+#case (8)
+  #declare smoke_value = function(x, y, z) { smoke__value(x, y, z) }
+  #declare smoke_r = function(x, y, z) { smoke__r(x, y, z) }
+  #declare smoke_g = function(x, y, z) { smoke__g(x, y, z) }
+  #declare smoke_b = function(x, y, z) { smoke__b(x, y, z) }
+#break
+#end
+#end
+#macro smoke_pigment(smoke__t) smoke__at(smoke__t, 0) #end
+#macro smoke_normal(smoke__t) smoke__at(smoke__t, 1) #end
+#macro smoke_transmit(smoke__t) smoke__at(smoke__t, 2) #end
+#macro smoke_density(smoke__t) smoke__at(smoke__t, 3) #end
+#macro smoke_function(smoke__t, smoke__c)
+  #if (smoke__c < 0 | smoke__c > 3 | smoke__c != int(smoke__c))
+    #error "smoke_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  smoke__at(smoke__t, 4 + smoke__c)
+  function(x, y, z) { smoke__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+smoke__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -144,7 +305,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { smoke_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

@@ -2,100 +2,100 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float smoke_perm0(float smoke_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float smoke_imod7 = smoke_v6 - 289 * floor((smoke_v6 + 0.5) / 289);
+    float smoke_mul8 = (34 * smoke_imod7 + 10) * smoke_imod7;
+    return smoke_mul8 - 289 * floor((smoke_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float smoke_fade1(float smoke_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return smoke_t10 * smoke_t10 * smoke_t10 * (smoke_t10 * (smoke_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float smoke_lerp2(float smoke_t12; float smoke_a13; float smoke_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return smoke_a13 + smoke_t12 * (smoke_b14 - smoke_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float smoke_cell3(float smoke_v16; float smoke_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float smoke_add18 = floor(smoke_v16) + smoke_sm17;
+    float smoke_sub19 = smoke_add18 - 289 * floor(smoke_add18 * 0.0034602076124567475);
+    float smoke_sellt20 = smoke_sub19 < 0 ? smoke_sub19 + 289 : smoke_sub19;
+    return smoke_sellt20 < 288.5 ? smoke_sellt20 : smoke_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float smoke_grad4(float smoke_h22; float smoke_x23; float smoke_y24; float smoke_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float smoke_imod26 = smoke_h22 - 16 * floor((smoke_h22 + 0.5) / 16);
+    float smoke_imod27 = smoke_imod26 - 2 * floor((smoke_imod26 + 0.5) / 2);
+    float smoke_sellt28 = smoke_imod26 < 7.5 ? smoke_x23 : smoke_y24;
+    float smoke_floor29 = floor(smoke_imod26 * 0.5);
+    float smoke_sellt30 = smoke_imod26 < 3.5 ? smoke_y24 : (smoke_imod26 < 11.5 ? smoke_z25 : (smoke_imod27 < 0.5 ? smoke_x23 : smoke_z25));
+    return (smoke_imod27 < 0.5 ? smoke_sellt28 : -smoke_sellt28) + (smoke_floor29 - 2 * floor((smoke_floor29 + 0.5) / 2) < 0.5 ? smoke_sellt30 : -smoke_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float smoke_snoise5(float smoke_x32; float smoke_y33; float smoke_z34; float smoke_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float smoke_sub36 = smoke_z34 - floor(smoke_z34);
+    float smoke_sub37 = smoke_y33 - floor(smoke_y33);
+    float smoke_fade38 = smoke_fade1(smoke_sub37);
+    float smoke_sub39 = smoke_x32 - floor(smoke_x32);
+    float smoke_fade40 = smoke_fade1(smoke_sub39);
+    float smoke_cell41 = smoke_cell3(smoke_x32, smoke_sm35);
+    float smoke_cell42 = smoke_cell3(smoke_y33, smoke_sm35);
+    float smoke_add43 = smoke_perm0(smoke_cell41) + smoke_cell42;
+    float smoke_cell44 = smoke_cell3(smoke_z34, smoke_sm35);
+    float smoke_add45 = smoke_perm0(smoke_add43) + smoke_cell44;
+    float smoke_add46 = smoke_perm0(smoke_cell41 + 1) + smoke_cell42;
+    float smoke_add47 = smoke_perm0(smoke_add46) + smoke_cell44;
+    float smoke_sub48 = smoke_sub39 - 1;
+    float smoke_add49 = smoke_perm0(smoke_add43 + 1) + smoke_cell44;
+    float smoke_sub50 = smoke_sub37 - 1;
+    float smoke_add51 = smoke_perm0(smoke_add46 + 1) + smoke_cell44;
+    float smoke_sub52 = smoke_sub36 - 1;
+    float smoke_lerp53 = smoke_lerp2(smoke_fade38, smoke_lerp2(smoke_fade40, smoke_grad4(smoke_perm0(smoke_add45 + 1), smoke_sub39, smoke_sub37, smoke_sub52), smoke_grad4(smoke_perm0(smoke_add47 + 1), smoke_sub48, smoke_sub37, smoke_sub52)), smoke_lerp2(smoke_fade40, smoke_grad4(smoke_perm0(smoke_add49 + 1), smoke_sub39, smoke_sub50, smoke_sub52), smoke_grad4(smoke_perm0(smoke_add51 + 1), smoke_sub48, smoke_sub50, smoke_sub52)));
+    return 0.96 * smoke_lerp2(smoke_fade1(smoke_sub36), smoke_lerp2(smoke_fade38, smoke_lerp2(smoke_fade40, smoke_grad4(smoke_perm0(smoke_add45), smoke_sub39, smoke_sub37, smoke_sub36), smoke_grad4(smoke_perm0(smoke_add47), smoke_sub48, smoke_sub37, smoke_sub36)), smoke_lerp2(smoke_fade40, smoke_grad4(smoke_perm0(smoke_add49), smoke_sub39, smoke_sub50, smoke_sub36), smoke_grad4(smoke_perm0(smoke_add51), smoke_sub48, smoke_sub50, smoke_sub36))), smoke_lerp53);
 }
 
-surface ta_surface(
+surface smoke_surface(
     float ntime = 0)
 {
-    point ta_P = transform("shader", P);
-    uniform float ta_mul55 = 6.283185307179586 * ntime;
-    point ta_vadd56 = ta_P + ((point(1, 0, 0) * cos(ta_mul55) + point(0, 0, 1) * sin(ta_mul55) - point(1, 0, 0)) * 0.15 + point(0, (-1), 0) * (1.2 * ntime));
-    point ta_vscale57 = ta_vadd56 * 2;
-    point ta_vscale58 = ta_vscale57 * 2;
-    point ta_vscale59 = ta_vscale57 * 4;
-    float ta_add60 = abs(ta_snoise5(xcomp(ta_vscale57), ycomp(ta_vscale57), zcomp(ta_vscale57), 0)) + 0.5 * abs(ta_snoise5(xcomp(ta_vscale58), ycomp(ta_vscale58), zcomp(ta_vscale58), 1)) + 0.25 * abs(ta_snoise5(xcomp(ta_vscale59), ycomp(ta_vscale59), zcomp(ta_vscale59), 2));
-    point ta_vadd61 = (ta_vadd56 + point(ta_add60, ta_add60, ta_add60) * 0.12) * 2.5 + point(0.1, 0.2, 0.37);
-    point ta_vscale62 = ta_vadd61 * 2;
-    point ta_vscale63 = ta_vadd61 * 4;
-    float ta_add64 = abs(ta_snoise5(xcomp(ta_vadd61), ycomp(ta_vadd61), zcomp(ta_vadd61), 0)) + 0.5 * abs(ta_snoise5(xcomp(ta_vscale62), ycomp(ta_vscale62), zcomp(ta_vscale62), 1)) + 0.25 * abs(ta_snoise5(xcomp(ta_vscale63), ycomp(ta_vscale63), zcomp(ta_vscale63), 2));
-    point ta_vscale65 = ta_vadd61 * 8;
-    point ta_vscale66 = ta_vadd61 * 16;
-    float ta_mul67 = 0.9 * (ta_add64 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale65), ycomp(ta_vscale65), zcomp(ta_vscale65), 3)) + 0.0625 * abs(ta_snoise5(xcomp(ta_vscale66), ycomp(ta_vscale66), zcomp(ta_vscale66), 4)));
-    float ta_mul68 = 3 * min(max(smoothstep(0.15, 1.1, ta_mul67), 0), 1);
-    float ta_min69 = min(floor(ta_mul68), 2);
-    point ta_vsellt70 = ta_min69 < 2 ? point(0.02, 0.02, 0.03) : point(0.25, 0.25, 0.28);
-    point ta_vsellt71 = ta_min69 < 1 ? point(0.02, 0.02, 0.03) : ta_vsellt70;
-    point ta_vscale72 = ta_vsellt71 * (-0.5);
-    point ta_vsellt73 = ta_min69 < 2 ? point(0.25, 0.25, 0.28) : point(0.6, 0.6, 0.62);
-    point ta_vsellt74 = ta_min69 < 1 ? point(0.02, 0.02, 0.03) : ta_vsellt73;
-    point ta_vsellt75 = ta_min69 < 2 ? point(0.6, 0.6, 0.62) : point(0.92, 0.92, 0.95);
-    point ta_vsellt76 = ta_min69 < 1 ? point(0.25, 0.25, 0.28) : ta_vsellt75;
-    point ta_vsellt77 = ta_min69 < 1 ? point(0.6, 0.6, 0.62) : point(0.92, 0.92, 0.95);
-    float ta_sub78 = ta_mul68 - ta_min69;
-    point ta_vscale79 = ((ta_vscale72 + ta_vsellt74 * 1.5 + ta_vsellt76 * (-1.5) + ta_vsellt77 * 0.5) * ta_sub78 + (ta_vsellt71 + ta_vsellt74 * (-2.5) + ta_vsellt76 * 2 + ta_vsellt77 * (-0.5))) * ta_sub78;
-    point ta_rgb = (ta_vscale79 + (ta_vscale72 + ta_vsellt76 * 0.5)) * ta_sub78 + ta_vsellt74;
-    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
+    point smoke_P = transform("shader", P);
+    uniform float smoke_mul55 = 6.283185307179586 * ntime;
+    point smoke_vadd56 = smoke_P + ((point(1, 0, 0) * cos(smoke_mul55) + point(0, 0, 1) * sin(smoke_mul55) - point(1, 0, 0)) * 0.15 + point(0, (-1), 0) * (1.2 * ntime));
+    point smoke_vscale57 = smoke_vadd56 * 2;
+    point smoke_vscale58 = smoke_vscale57 * 2;
+    point smoke_vscale59 = smoke_vscale57 * 4;
+    float smoke_add60 = abs(smoke_snoise5(xcomp(smoke_vscale57), ycomp(smoke_vscale57), zcomp(smoke_vscale57), 0)) + 0.5 * abs(smoke_snoise5(xcomp(smoke_vscale58), ycomp(smoke_vscale58), zcomp(smoke_vscale58), 1)) + 0.25 * abs(smoke_snoise5(xcomp(smoke_vscale59), ycomp(smoke_vscale59), zcomp(smoke_vscale59), 2));
+    point smoke_vadd61 = (smoke_vadd56 + point(smoke_add60, smoke_add60, smoke_add60) * 0.12) * 2.5 + point(0.1, 0.2, 0.37);
+    point smoke_vscale62 = smoke_vadd61 * 2;
+    point smoke_vscale63 = smoke_vadd61 * 4;
+    float smoke_add64 = abs(smoke_snoise5(xcomp(smoke_vadd61), ycomp(smoke_vadd61), zcomp(smoke_vadd61), 0)) + 0.5 * abs(smoke_snoise5(xcomp(smoke_vscale62), ycomp(smoke_vscale62), zcomp(smoke_vscale62), 1)) + 0.25 * abs(smoke_snoise5(xcomp(smoke_vscale63), ycomp(smoke_vscale63), zcomp(smoke_vscale63), 2));
+    point smoke_vscale65 = smoke_vadd61 * 8;
+    point smoke_vscale66 = smoke_vadd61 * 16;
+    float smoke_mul67 = 0.9 * (smoke_add64 + 0.125 * abs(smoke_snoise5(xcomp(smoke_vscale65), ycomp(smoke_vscale65), zcomp(smoke_vscale65), 3)) + 0.0625 * abs(smoke_snoise5(xcomp(smoke_vscale66), ycomp(smoke_vscale66), zcomp(smoke_vscale66), 4)));
+    float smoke_mul68 = 3 * min(max(smoothstep(0.15, 1.1, smoke_mul67), 0), 1);
+    float smoke_min69 = min(floor(smoke_mul68), 2);
+    point smoke_vsellt70 = smoke_min69 < 2 ? point(0.02, 0.02, 0.03) : point(0.25, 0.25, 0.28);
+    point smoke_vsellt71 = smoke_min69 < 1 ? point(0.02, 0.02, 0.03) : smoke_vsellt70;
+    point smoke_vscale72 = smoke_vsellt71 * (-0.5);
+    point smoke_vsellt73 = smoke_min69 < 2 ? point(0.25, 0.25, 0.28) : point(0.6, 0.6, 0.62);
+    point smoke_vsellt74 = smoke_min69 < 1 ? point(0.02, 0.02, 0.03) : smoke_vsellt73;
+    point smoke_vsellt75 = smoke_min69 < 2 ? point(0.6, 0.6, 0.62) : point(0.92, 0.92, 0.95);
+    point smoke_vsellt76 = smoke_min69 < 1 ? point(0.25, 0.25, 0.28) : smoke_vsellt75;
+    point smoke_vsellt77 = smoke_min69 < 1 ? point(0.6, 0.6, 0.62) : point(0.92, 0.92, 0.95);
+    float smoke_sub78 = smoke_mul68 - smoke_min69;
+    point smoke_vscale79 = ((smoke_vscale72 + smoke_vsellt74 * 1.5 + smoke_vsellt76 * (-1.5) + smoke_vsellt77 * 0.5) * smoke_sub78 + (smoke_vsellt71 + smoke_vsellt74 * (-2.5) + smoke_vsellt76 * 2 + smoke_vsellt77 * (-0.5))) * smoke_sub78;
+    point smoke_rgb = (smoke_vscale79 + (smoke_vscale72 + smoke_vsellt76 * 0.5)) * smoke_sub78 + smoke_vsellt74;
+    color smoke_color = color(xcomp(smoke_rgb), ycomp(smoke_rgb), zcomp(smoke_rgb));
     Oi = Os;
-    Ci = Os * ta_color;
+    Ci = Os * smoke_color;
 }

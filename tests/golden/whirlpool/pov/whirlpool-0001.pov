@@ -3,154 +3,343 @@
 // e.g. +FN16 for 16-bit PNG.
 #version 3.7;
 global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
-// texanim: texture functions for POV-Ray 3.7 (exact noise)
-//   ta_value(x,y,z): the texture value; ta_r/_g/_b(x,y,z): its colour
-//   ta_pigment: that colour as a pigment; ta_normal: the value as bumps
-// time folded: the frame at t = 0.3333333333333333
+// texanim: a texture for POV-Ray 3.7 (exact noise)
+// time folded: the frame at t = 0.3333333333333333 whatever T is
+// Colours are linear: use global_settings { assumed_gamma 1.0 }.
+// The scene shows it over x in [-1, 1], y in [-1, 1] at z = 0, in the
+// object's coordinates (scale or translate the texture to fit it).
+// Public identifiers (all others begin with whirlpool__). T is the animation's
+// time ntime, 0 to 1; the macros read it when they are called.
+//   whirlpool_pigment(T): macro, the colour as a pigment:
+//       pigment { whirlpool_pigment(0.5) }
+//   whirlpool_transmit(T): macro, the colour with transmit 1 - value, to lay it
+//       over other objects (fire): pigment { whirlpool_transmit(0.5) }
+//   whirlpool_normal(T): macro, the value as bumps:
+//       normal { whirlpool_normal(0.5) 0.5 }
+//   whirlpool_density(T): macro, the colour as a media density:
+//       interior { media { emission 1 density { whirlpool_density(0.5) } } }
+//       in a hollow object with pigment { rgbt 1 }
+//   whirlpool_function(T, C): macro, a function(x, y, z) of the value (C = 0) or
+//       of the red, green or blue channel (C = 1, 2, 3), unclamped:
+//       #declare F = whirlpool_function(0.5, 0);
+//   whirlpool_value(x, y, z), whirlpool_r(x, y, z),
+//   whirlpool_g(x, y, z), whirlpool_b(x, y, z): those functions at the time when the
+//       file is included: any (the texture does not change)
+//   whirlpool__inc: declared by the file, which may be included more than once
+// Media: density { whirlpool_pigment(T) } fails (a density is not a pigment); use
+// whirlpool_density(T) or the value under a colour map of one's own:
+//   #declare F = whirlpool_function(0.5, 0);
+//   ... density { function { max(0, min(1, F(x, y, z))) }
+//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }
+#ifndef (whirlpool__inc)
+#declare whirlpool__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
-#declare ta_c71 = function(ta_a1, ta_a2, ta_a3) {
-  (0.96*(ta_a1+(ta_a2*(ta_a3-ta_a1))))
+#declare whirlpool__c71 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3) {
+  (0.96*(whirlpool__a1+(whirlpool__a2*(whirlpool__a3-whirlpool__a1))))
 }
-#declare ta_c70 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c71((ta_a2+(ta_a3*(ta_a4-ta_a2))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a5+(ta_a3*(ta_a6-ta_a5))))
+#declare whirlpool__c70 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6) {
+  whirlpool__c71((whirlpool__a2+(whirlpool__a3*(whirlpool__a4-whirlpool__a2))),
+  (((whirlpool__a1*whirlpool__a1)*whirlpool__a1)*((whirlpool__a1*((whirlpool__a1*6)-15))+10)),
+  (whirlpool__a5+(whirlpool__a3*(whirlpool__a6-whirlpool__a5))))
 }
-#declare ta_c69 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c70(ta_a2,
-  (ta_a3+(ta_a4*(ta_a5-ta_a3))),
-  (((ta_a1*ta_a1)*ta_a1)*((ta_a1*((ta_a1*6)-15))+10)),
-  (ta_a6+(ta_a4*(ta_a7-ta_a6))),
-  (ta_a8+(ta_a4*(ta_a9-ta_a8))),
-  (ta_a10+(ta_a4*(ta_a11-ta_a10))))
+#declare whirlpool__c69 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6, whirlpool__a7, whirlpool__a8, whirlpool__a9, whirlpool__a10, whirlpool__a11) {
+  whirlpool__c70(whirlpool__a2,
+  (whirlpool__a3+(whirlpool__a4*(whirlpool__a5-whirlpool__a3))),
+  (((whirlpool__a1*whirlpool__a1)*whirlpool__a1)*((whirlpool__a1*((whirlpool__a1*6)-15))+10)),
+  (whirlpool__a6+(whirlpool__a4*(whirlpool__a7-whirlpool__a6))),
+  (whirlpool__a8+(whirlpool__a4*(whirlpool__a9-whirlpool__a8))),
+  (whirlpool__a10+(whirlpool__a4*(whirlpool__a11-whirlpool__a10))))
 }
-#declare ta_c68 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7, ta_a8, ta_a9, ta_a10, ta_a11) {
-  ta_c69(ta_a3,
-  ta_a4,
-  select((ta_a1-7),select((ta_a1-3),select((ta_a1-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a1-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a1-11),select((ta_a1-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a1-13),(ta_a2+ta_a3),((-ta_a3)+ta_a4),select((ta_a1-15),((-ta_a2)+ta_a3),((-ta_a3)-ta_a4))))),
-  (((ta_a2*ta_a2)*ta_a2)*((ta_a2*((ta_a2*6)-15))+10)),
-  select((ta_a5-7),select((ta_a5-3),select((ta_a5-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a5-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a5-11),select((ta_a5-9),(ta_a3+ta_a4),((-ta_a3)+ta_a4),(ta_a3-ta_a4)),((-ta_a3)-ta_a4),select((ta_a5-13),((ta_a2-1)+ta_a3),((-ta_a3)+ta_a4),select((ta_a5-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-ta_a4))))),
-  select((ta_a6-7),select((ta_a6-3),select((ta_a6-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a6-5),(ta_a2+ta_a4),((-ta_a2)+ta_a4),(ta_a2-ta_a4))),((-ta_a2)-ta_a4),select((ta_a6-11),select((ta_a6-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a6-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a6-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a7-7),select((ta_a7-3),select((ta_a7-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a7-5),((ta_a2-1)+ta_a4),((-(ta_a2-1))+ta_a4),((ta_a2-1)-ta_a4))),((-(ta_a2-1))-ta_a4),select((ta_a7-11),select((ta_a7-9),((ta_a3-1)+ta_a4),((-(ta_a3-1))+ta_a4),((ta_a3-1)-ta_a4)),((-(ta_a3-1))-ta_a4),select((ta_a7-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+ta_a4),select((ta_a7-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-ta_a4))))),
-  select((ta_a8-7),select((ta_a8-3),select((ta_a8-1),(ta_a2+ta_a3),((-ta_a2)+ta_a3),(ta_a2-ta_a3)),((-ta_a2)-ta_a3),select((ta_a8-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a8-11),select((ta_a8-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a8-13),(ta_a2+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a8-15),((-ta_a2)+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a9-7),select((ta_a9-3),select((ta_a9-1),((ta_a2-1)+ta_a3),((-(ta_a2-1))+ta_a3),((ta_a2-1)-ta_a3)),((-(ta_a2-1))-ta_a3),select((ta_a9-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a9-11),select((ta_a9-9),(ta_a3+(ta_a4-1)),((-ta_a3)+(ta_a4-1)),(ta_a3-(ta_a4-1))),((-ta_a3)-(ta_a4-1)),select((ta_a9-13),((ta_a2-1)+ta_a3),((-ta_a3)+(ta_a4-1)),select((ta_a9-15),((-(ta_a2-1))+ta_a3),((-ta_a3)-(ta_a4-1)))))),
-  select((ta_a10-7),select((ta_a10-3),select((ta_a10-1),(ta_a2+(ta_a3-1)),((-ta_a2)+(ta_a3-1)),(ta_a2-(ta_a3-1))),((-ta_a2)-(ta_a3-1)),select((ta_a10-5),(ta_a2+(ta_a4-1)),((-ta_a2)+(ta_a4-1)),(ta_a2-(ta_a4-1)))),((-ta_a2)-(ta_a4-1)),select((ta_a10-11),select((ta_a10-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a10-13),(ta_a2+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a10-15),((-ta_a2)+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))),
-  select((ta_a11-7),select((ta_a11-3),select((ta_a11-1),((ta_a2-1)+(ta_a3-1)),((-(ta_a2-1))+(ta_a3-1)),((ta_a2-1)-(ta_a3-1))),((-(ta_a2-1))-(ta_a3-1)),select((ta_a11-5),((ta_a2-1)+(ta_a4-1)),((-(ta_a2-1))+(ta_a4-1)),((ta_a2-1)-(ta_a4-1)))),((-(ta_a2-1))-(ta_a4-1)),select((ta_a11-11),select((ta_a11-9),((ta_a3-1)+(ta_a4-1)),((-(ta_a3-1))+(ta_a4-1)),((ta_a3-1)-(ta_a4-1))),((-(ta_a3-1))-(ta_a4-1)),select((ta_a11-13),((ta_a2-1)+(ta_a3-1)),((-(ta_a3-1))+(ta_a4-1)),select((ta_a11-15),((-(ta_a2-1))+(ta_a3-1)),((-(ta_a3-1))-(ta_a4-1)))))))
+#declare whirlpool__c68 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6, whirlpool__a7, whirlpool__a8, whirlpool__a9, whirlpool__a10, whirlpool__a11) {
+  whirlpool__c69(whirlpool__a3,
+  whirlpool__a4,
+  select((whirlpool__a1-7),select((whirlpool__a1-3),select((whirlpool__a1-1),(whirlpool__a2+whirlpool__a3),
+      ((-whirlpool__a2)+whirlpool__a3),(whirlpool__a2-whirlpool__a3)),((-whirlpool__a2)-whirlpool__a3),
+      select((whirlpool__a1-5),(whirlpool__a2+whirlpool__a4),((-whirlpool__a2)+whirlpool__a4),
+      (whirlpool__a2-whirlpool__a4))),((-whirlpool__a2)-whirlpool__a4),select((whirlpool__a1-11),
+      select((whirlpool__a1-9),(whirlpool__a3+whirlpool__a4),((-whirlpool__a3)+whirlpool__a4),
+      (whirlpool__a3-whirlpool__a4)),((-whirlpool__a3)-whirlpool__a4),select((whirlpool__a1-13),
+      (whirlpool__a2+whirlpool__a3),((-whirlpool__a3)+whirlpool__a4),select((whirlpool__a1-15),
+      ((-whirlpool__a2)+whirlpool__a3),((-whirlpool__a3)-whirlpool__a4))))),
+  (((whirlpool__a2*whirlpool__a2)*whirlpool__a2)*((whirlpool__a2*((whirlpool__a2*6)-15))+10)),
+  select((whirlpool__a5-7),select((whirlpool__a5-3),select((whirlpool__a5-1),((whirlpool__a2-1)+whirlpool__a3),
+      ((-(whirlpool__a2-1))+whirlpool__a3),((whirlpool__a2-1)-whirlpool__a3)),((-(whirlpool__a2-1))-whirlpool__a3),
+      select((whirlpool__a5-5),((whirlpool__a2-1)+whirlpool__a4),((-(whirlpool__a2-1))+whirlpool__a4),
+      ((whirlpool__a2-1)-whirlpool__a4))),((-(whirlpool__a2-1))-whirlpool__a4),select((whirlpool__a5-11),
+      select((whirlpool__a5-9),(whirlpool__a3+whirlpool__a4),((-whirlpool__a3)+whirlpool__a4),
+      (whirlpool__a3-whirlpool__a4)),((-whirlpool__a3)-whirlpool__a4),select((whirlpool__a5-13),
+      ((whirlpool__a2-1)+whirlpool__a3),((-whirlpool__a3)+whirlpool__a4),select((whirlpool__a5-15),
+      ((-(whirlpool__a2-1))+whirlpool__a3),((-whirlpool__a3)-whirlpool__a4))))),
+  select((whirlpool__a6-7),select((whirlpool__a6-3),select((whirlpool__a6-1),(whirlpool__a2+(whirlpool__a3-1)),
+      ((-whirlpool__a2)+(whirlpool__a3-1)),(whirlpool__a2-(whirlpool__a3-1))),((-whirlpool__a2)-(whirlpool__a3-1)),
+      select((whirlpool__a6-5),(whirlpool__a2+whirlpool__a4),((-whirlpool__a2)+whirlpool__a4),
+      (whirlpool__a2-whirlpool__a4))),((-whirlpool__a2)-whirlpool__a4),select((whirlpool__a6-11),
+      select((whirlpool__a6-9),((whirlpool__a3-1)+whirlpool__a4),((-(whirlpool__a3-1))+whirlpool__a4),
+      ((whirlpool__a3-1)-whirlpool__a4)),((-(whirlpool__a3-1))-whirlpool__a4),select((whirlpool__a6-13),
+      (whirlpool__a2+(whirlpool__a3-1)),((-(whirlpool__a3-1))+whirlpool__a4),select((whirlpool__a6-15),
+      ((-whirlpool__a2)+(whirlpool__a3-1)),((-(whirlpool__a3-1))-whirlpool__a4))))),
+  select((whirlpool__a7-7),select((whirlpool__a7-3),select((whirlpool__a7-1),((whirlpool__a2-1)+(whirlpool__a3-1)),
+      ((-(whirlpool__a2-1))+(whirlpool__a3-1)),((whirlpool__a2-1)-(whirlpool__a3-1))),
+      ((-(whirlpool__a2-1))-(whirlpool__a3-1)),select((whirlpool__a7-5),((whirlpool__a2-1)+whirlpool__a4),
+      ((-(whirlpool__a2-1))+whirlpool__a4),((whirlpool__a2-1)-whirlpool__a4))),((-(whirlpool__a2-1))-whirlpool__a4),
+      select((whirlpool__a7-11),select((whirlpool__a7-9),((whirlpool__a3-1)+whirlpool__a4),
+      ((-(whirlpool__a3-1))+whirlpool__a4),((whirlpool__a3-1)-whirlpool__a4)),((-(whirlpool__a3-1))-whirlpool__a4),
+      select((whirlpool__a7-13),((whirlpool__a2-1)+(whirlpool__a3-1)),((-(whirlpool__a3-1))+whirlpool__a4),
+      select((whirlpool__a7-15),((-(whirlpool__a2-1))+(whirlpool__a3-1)),((-(whirlpool__a3-1))-whirlpool__a4))))),
+  select((whirlpool__a8-7),select((whirlpool__a8-3),select((whirlpool__a8-1),(whirlpool__a2+whirlpool__a3),
+      ((-whirlpool__a2)+whirlpool__a3),(whirlpool__a2-whirlpool__a3)),((-whirlpool__a2)-whirlpool__a3),
+      select((whirlpool__a8-5),(whirlpool__a2+(whirlpool__a4-1)),((-whirlpool__a2)+(whirlpool__a4-1)),
+      (whirlpool__a2-(whirlpool__a4-1)))),((-whirlpool__a2)-(whirlpool__a4-1)),select((whirlpool__a8-11),
+      select((whirlpool__a8-9),(whirlpool__a3+(whirlpool__a4-1)),((-whirlpool__a3)+(whirlpool__a4-1)),
+      (whirlpool__a3-(whirlpool__a4-1))),((-whirlpool__a3)-(whirlpool__a4-1)),select((whirlpool__a8-13),
+      (whirlpool__a2+whirlpool__a3),((-whirlpool__a3)+(whirlpool__a4-1)),select((whirlpool__a8-15),
+      ((-whirlpool__a2)+whirlpool__a3),((-whirlpool__a3)-(whirlpool__a4-1)))))),
+  select((whirlpool__a9-7),select((whirlpool__a9-3),select((whirlpool__a9-1),((whirlpool__a2-1)+whirlpool__a3),
+      ((-(whirlpool__a2-1))+whirlpool__a3),((whirlpool__a2-1)-whirlpool__a3)),((-(whirlpool__a2-1))-whirlpool__a3),
+      select((whirlpool__a9-5),((whirlpool__a2-1)+(whirlpool__a4-1)),((-(whirlpool__a2-1))+(whirlpool__a4-1)),
+      ((whirlpool__a2-1)-(whirlpool__a4-1)))),((-(whirlpool__a2-1))-(whirlpool__a4-1)),select((whirlpool__a9-11),
+      select((whirlpool__a9-9),(whirlpool__a3+(whirlpool__a4-1)),((-whirlpool__a3)+(whirlpool__a4-1)),
+      (whirlpool__a3-(whirlpool__a4-1))),((-whirlpool__a3)-(whirlpool__a4-1)),select((whirlpool__a9-13),
+      ((whirlpool__a2-1)+whirlpool__a3),((-whirlpool__a3)+(whirlpool__a4-1)),select((whirlpool__a9-15),
+      ((-(whirlpool__a2-1))+whirlpool__a3),((-whirlpool__a3)-(whirlpool__a4-1)))))),
+  select((whirlpool__a10-7),select((whirlpool__a10-3),select((whirlpool__a10-1),(whirlpool__a2+(whirlpool__a3-1)),
+      ((-whirlpool__a2)+(whirlpool__a3-1)),(whirlpool__a2-(whirlpool__a3-1))),((-whirlpool__a2)-(whirlpool__a3-1)),
+      select((whirlpool__a10-5),(whirlpool__a2+(whirlpool__a4-1)),((-whirlpool__a2)+(whirlpool__a4-1)),
+      (whirlpool__a2-(whirlpool__a4-1)))),((-whirlpool__a2)-(whirlpool__a4-1)),select((whirlpool__a10-11),
+      select((whirlpool__a10-9),((whirlpool__a3-1)+(whirlpool__a4-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1)),
+      ((whirlpool__a3-1)-(whirlpool__a4-1))),((-(whirlpool__a3-1))-(whirlpool__a4-1)),select((whirlpool__a10-13),
+      (whirlpool__a2+(whirlpool__a3-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1)),select((whirlpool__a10-15),
+      ((-whirlpool__a2)+(whirlpool__a3-1)),((-(whirlpool__a3-1))-(whirlpool__a4-1)))))),
+  select((whirlpool__a11-7),select((whirlpool__a11-3),select((whirlpool__a11-1),((whirlpool__a2-1)+(whirlpool__a3-1)),
+      ((-(whirlpool__a2-1))+(whirlpool__a3-1)),((whirlpool__a2-1)-(whirlpool__a3-1))),
+      ((-(whirlpool__a2-1))-(whirlpool__a3-1)),select((whirlpool__a11-5),((whirlpool__a2-1)+(whirlpool__a4-1)),
+      ((-(whirlpool__a2-1))+(whirlpool__a4-1)),((whirlpool__a2-1)-(whirlpool__a4-1)))),
+      ((-(whirlpool__a2-1))-(whirlpool__a4-1)),select((whirlpool__a11-11),select((whirlpool__a11-9),
+      ((whirlpool__a3-1)+(whirlpool__a4-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1)),
+      ((whirlpool__a3-1)-(whirlpool__a4-1))),((-(whirlpool__a3-1))-(whirlpool__a4-1)),select((whirlpool__a11-13),
+      ((whirlpool__a2-1)+(whirlpool__a3-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1)),select((whirlpool__a11-15),
+      ((-(whirlpool__a2-1))+(whirlpool__a3-1)),((-(whirlpool__a3-1))-(whirlpool__a4-1)))))))
 }
-#declare ta_c67 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6, ta_a7) {
-  ta_c68(mod(mod((((34*ta_a1)+10)*ta_a1),289),16),
-  ta_a2,
-  ta_a3,
-  ta_a4,
-  mod(mod((((34*ta_a5)+10)*ta_a5),289),16),
-  mod(mod((((34*ta_a6)+10)*ta_a6),289),16),
-  mod(mod((((34*ta_a7)+10)*ta_a7),289),16),
-  mod(mod((((34*ta_a1)+44)*(ta_a1+1)),289),16),
-  mod(mod((((34*ta_a5)+44)*(ta_a5+1)),289),16),
-  mod(mod((((34*ta_a6)+44)*(ta_a6+1)),289),16),
-  mod(mod((((34*ta_a7)+44)*(ta_a7+1)),289),16))
+#declare whirlpool__c67 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6, whirlpool__a7) {
+  whirlpool__c68(mod(mod((((34*whirlpool__a1)+10)*whirlpool__a1),289),16),
+  whirlpool__a2,
+  whirlpool__a3,
+  whirlpool__a4,
+  mod(mod((((34*whirlpool__a5)+10)*whirlpool__a5),289),16),
+  mod(mod((((34*whirlpool__a6)+10)*whirlpool__a6),289),16),
+  mod(mod((((34*whirlpool__a7)+10)*whirlpool__a7),289),16),
+  mod(mod((((34*whirlpool__a1)+44)*(whirlpool__a1+1)),289),16),
+  mod(mod((((34*whirlpool__a5)+44)*(whirlpool__a5+1)),289),16),
+  mod(mod((((34*whirlpool__a6)+44)*(whirlpool__a6+1)),289),16),
+  mod(mod((((34*whirlpool__a7)+44)*(whirlpool__a7+1)),289),16))
 }
-#declare ta_c66 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c67((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  (mod((((34*ta_a6)+10)*ta_a6),289)+ta_a2),
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2),
-  (mod((((34*ta_a6)+44)*(ta_a6+1)),289)+ta_a2))
+#declare whirlpool__c66 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6) {
+  whirlpool__c67((mod((((34*whirlpool__a1)+10)*whirlpool__a1),289)+whirlpool__a2),
+  whirlpool__a3,
+  whirlpool__a4,
+  whirlpool__a5,
+  (mod((((34*whirlpool__a6)+10)*whirlpool__a6),289)+whirlpool__a2),
+  (mod((((34*whirlpool__a1)+44)*(whirlpool__a1+1)),289)+whirlpool__a2),
+  (mod((((34*whirlpool__a6)+44)*(whirlpool__a6+1)),289)+whirlpool__a2))
 }
-#declare ta_c65 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c66((mod((((34*ta_a1)+10)*ta_a1),289)+ta_a2),
-  ta_a3,
-  ta_a4,
-  ta_a5,
-  ta_a6,
-  (mod((((34*ta_a1)+44)*(ta_a1+1)),289)+ta_a2))
+#declare whirlpool__c65 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6) {
+  whirlpool__c66((mod((((34*whirlpool__a1)+10)*whirlpool__a1),289)+whirlpool__a2),
+  whirlpool__a3,
+  whirlpool__a4,
+  whirlpool__a5,
+  whirlpool__a6,
+  (mod((((34*whirlpool__a1)+44)*(whirlpool__a1+1)),289)+whirlpool__a2))
 }
-#declare ta_sn0 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c65(mod((floor(ta_a1)+ta_a4),289),
-  mod((floor(ta_a2)+ta_a4),289),
-  mod((floor(ta_a3)+ta_a4),289),
-  (ta_a1-floor(ta_a1)),
-  (ta_a2-floor(ta_a2)),
-  (ta_a3-floor(ta_a3)))
+#declare whirlpool__sn0 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4) {
+  whirlpool__c65(mod((floor(whirlpool__a1)+whirlpool__a4),289),
+  mod((floor(whirlpool__a2)+whirlpool__a4),289),
+  mod((floor(whirlpool__a3)+whirlpool__a4),289),
+  (whirlpool__a1-floor(whirlpool__a1)),
+  (whirlpool__a2-floor(whirlpool__a2)),
+  (whirlpool__a3-floor(whirlpool__a3)))
 }
+// the texture at time whirlpool__t, K: 0 pigment, 1 normal, 2 transmit, 3 density,
+// 4..7 the value's and the channels' functions, 8 the file's own functions
+#macro whirlpool__at(whirlpool__t, whirlpool__k)
 // texture value
-#declare ta_c74 = function(ta_a1, ta_a2, ta_a3) {
-  (0.5+(0.5*sin(min(max((6*(ta_a1+(0.8*(((abs(ta_sn0((ta_a1*2),ta_a2,ta_a3,0))+(0.5*abs(ta_sn0(((ta_a1*2)*2),(ta_a2*2),(ta_a3*2),1))))+(0.25*abs(ta_sn0(((ta_a1*2)*4),(ta_a2*4),(ta_a3*4),2))))+(0.125*abs(ta_sn0(((ta_a1*2)*8),(ta_a2*8),(ta_a3*8),3))))))),(-1e+15)),1e+15))))
+#local whirlpool__c74 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3) {
+  (0.5+(0.5*sin(min(max((6*(whirlpool__a1+(0.8*(((abs(whirlpool__sn0((whirlpool__a1*2),whirlpool__a2,whirlpool__a3,
+      0))+(0.5*abs(whirlpool__sn0(((whirlpool__a1*2)*2),(whirlpool__a2*2),(whirlpool__a3*2),
+      1))))+(0.25*abs(whirlpool__sn0(((whirlpool__a1*2)*4),(whirlpool__a2*4),(whirlpool__a3*4),
+      2))))+(0.125*abs(whirlpool__sn0(((whirlpool__a1*2)*8),(whirlpool__a2*8),(whirlpool__a3*8),3))))))),(-1e+15)),
+      1e+15))))
 }
-#declare ta_c73 = function(ta_a1, ta_a2, ta_a3, ta_a4, ta_a5, ta_a6) {
-  ta_c74((ta_a1+((ta_a3*((ta_a1*ta_a4)+(ta_a2*ta_a5)))-ta_a1)),
-  ((ta_a2+((ta_a3*((ta_a2*ta_a4)-(ta_a1*ta_a5)))-ta_a2))*2),
-  ((ta_a6*2)+0.37))
+#local whirlpool__c73 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
+    whirlpool__a6) {
+  whirlpool__c74((whirlpool__a1+((whirlpool__a3*((whirlpool__a1*whirlpool__a4)+(
+      whirlpool__a2*whirlpool__a5)))-whirlpool__a1)),
+  ((whirlpool__a2+((whirlpool__a3*((whirlpool__a2*whirlpool__a4)-(whirlpool__a1*whirlpool__a5)))-whirlpool__a2))*2),
+  ((whirlpool__a6*2)+0.37))
 }
-#declare ta_c72 = function(ta_a1, ta_a2, ta_a3, ta_a4) {
-  ta_c73(ta_a1,
-  ta_a2,
-  exp((0.09999999999999999*ta_a3)),
-  cos((3.141592653589793*ta_a3)),
-  sin((3.141592653589793*ta_a3)),
-  ta_a4)
+#local whirlpool__c72 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4) {
+  whirlpool__c73(whirlpool__a1,
+  whirlpool__a2,
+  exp((0.09999999999999999*whirlpool__a3)),
+  cos((3.141592653589793*whirlpool__a3)),
+  sin((3.141592653589793*whirlpool__a3)),
+  whirlpool__a4)
 }
-#declare ta_value = function(x, y, z) {
-  ta_c72(x,
+#local whirlpool__value = function(x, y, z) {
+  whirlpool__c72(x,
   y,
   (1/(1+(((x*x)+(y*y))/max(0.2025,0.2025)))),
   z)
 }
 // colour channel
-#declare ta_c77 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),((((0.05*(ta_a1-ta_a2))+(-0.05))*(ta_a1-ta_a2))*(ta_a1-ta_a2)),(((((0.14999999999999997*(ta_a1-ta_a2))+(-0.09999999999999998))*(ta_a1-ta_a2))+0.05)*(ta_a1-ta_a2))),select((ta_a2-3),(((((((-0.2749999999999999)*(ta_a1-ta_a2))+0.475)*(ta_a1-ta_a2))+0.3)*(ta_a1-ta_a2))+0.1),(((((((-0.09999999999999998)*(ta_a1-ta_a2))+0.025000000000000022)*(ta_a1-ta_a2))+0.425)*(ta_a1-ta_a2))+0.6)))
+#local whirlpool__c77 = function(whirlpool__a1, whirlpool__a2) {
+  select((whirlpool__a2-2),select((whirlpool__a2-1),
+      ((((0.05*(whirlpool__a1-whirlpool__a2))+(-0.05))*(whirlpool__a1-whirlpool__a2))*(whirlpool__a1-whirlpool__a2)),
+      (((((0.14999999999999997*(whirlpool__a1-whirlpool__a2))+(-0.09999999999999998))*(
+      whirlpool__a1-whirlpool__a2))+0.05)*(whirlpool__a1-whirlpool__a2))),select((whirlpool__a2-3),
+      (((((((-0.2749999999999999)*(whirlpool__a1-whirlpool__a2))+0.475)*(whirlpool__a1-whirlpool__a2))+0.3)*(
+      whirlpool__a1-whirlpool__a2))+0.1),
+      (((((((-0.09999999999999998)*(whirlpool__a1-whirlpool__a2))+0.025000000000000022)*(
+      whirlpool__a1-whirlpool__a2))+0.425)*(whirlpool__a1-whirlpool__a2))+0.6)))
 }
-#declare ta_c76 = function(ta_a1) {
-  ta_c77(ta_a1,
-  min(floor(ta_a1),3))
+#local whirlpool__c76 = function(whirlpool__a1) {
+  whirlpool__c77(whirlpool__a1,
+  min(floor(whirlpool__a1),3))
 }
-#declare ta_c75 = function(ta_a1) {
-  ta_c76((4*min(max(ta_a1,0),1)))
+#local whirlpool__c75 = function(whirlpool__a1) {
+  whirlpool__c76((4*min(max(whirlpool__a1,0),1)))
 }
-#declare ta_r = function(x, y, z) {
-  ta_c75(ta_value(x,y,z))
-}
-// colour channel
-#declare ta_c80 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),(((((((-0.02500000000000005)*(ta_a1-ta_a2))+0.1)*(ta_a1-ta_a2))+0.07500000000000001)*(ta_a1-ta_a2))+0.05),((((((0.024999999999999967*(ta_a1-ta_a2))+0.025000000000000022)*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.2)),select((ta_a2-3),(((((((-0.19999999999999984)*(ta_a1-ta_a2))+0.2749999999999999)*(ta_a1-ta_a2))+0.32499999999999996)*(ta_a1-ta_a2))+0.45),((((((0.04999999999999982*(ta_a1-ta_a2))+(-0.17500000000000004))*(ta_a1-ta_a2))+0.275)*(ta_a1-ta_a2))+0.85)))
-}
-#declare ta_c79 = function(ta_a1) {
-  ta_c80(ta_a1,
-  min(floor(ta_a1),3))
-}
-#declare ta_c78 = function(ta_a1) {
-  ta_c79((4*min(max(ta_a1,0),1)))
-}
-#declare ta_g = function(x, y, z) {
-  ta_c78(ta_value(x,y,z))
+#local whirlpool__r = function(x, y, z) {
+  whirlpool__c75(whirlpool__value(x,y,z))
 }
 // colour channel
-#declare ta_c83 = function(ta_a1, ta_a2) {
-  select((ta_a2-2),select((ta_a2-1),(((((((-0.15000000000000013)*(ta_a1-ta_a2))+0.2750000000000001)*(ta_a1-ta_a2))+0.125)*(ta_a1-ta_a2))+0.15),((((((0.07500000000000023*(ta_a1-ta_a2))+(-0.10000000000000003))*(ta_a1-ta_a2))+0.22499999999999998)*(ta_a1-ta_a2))+0.4)),select((ta_a2-3),(((((((-0.15000000000000013)*(ta_a1-ta_a2))+0.19999999999999996)*(ta_a1-ta_a2))+0.25)*(ta_a1-ta_a2))+0.6),((((((0.050000000000000044*(ta_a1-ta_a2))+(-0.1499999999999999))*(ta_a1-ta_a2))+0.2)*(ta_a1-ta_a2))+0.9)))
+#local whirlpool__c80 = function(whirlpool__a1, whirlpool__a2) {
+  select((whirlpool__a2-2),select((whirlpool__a2-1),
+      (((((((-0.02500000000000005)*(whirlpool__a1-whirlpool__a2))+0.1)*(
+      whirlpool__a1-whirlpool__a2))+0.07500000000000001)*(whirlpool__a1-whirlpool__a2))+0.05),
+      ((((((0.024999999999999967*(whirlpool__a1-whirlpool__a2))+0.025000000000000022)*(
+      whirlpool__a1-whirlpool__a2))+0.2)*(whirlpool__a1-whirlpool__a2))+0.2)),select((whirlpool__a2-3),
+      (((((((-0.19999999999999984)*(whirlpool__a1-whirlpool__a2))+0.2749999999999999)*(
+      whirlpool__a1-whirlpool__a2))+0.32499999999999996)*(whirlpool__a1-whirlpool__a2))+0.45),
+      ((((((0.04999999999999982*(whirlpool__a1-whirlpool__a2))+(-0.17500000000000004))*(
+      whirlpool__a1-whirlpool__a2))+0.275)*(whirlpool__a1-whirlpool__a2))+0.85)))
 }
-#declare ta_c82 = function(ta_a1) {
-  ta_c83(ta_a1,
-  min(floor(ta_a1),3))
+#local whirlpool__c79 = function(whirlpool__a1) {
+  whirlpool__c80(whirlpool__a1,
+  min(floor(whirlpool__a1),3))
 }
-#declare ta_c81 = function(ta_a1) {
-  ta_c82((4*min(max(ta_a1,0),1)))
+#local whirlpool__c78 = function(whirlpool__a1) {
+  whirlpool__c79((4*min(max(whirlpool__a1,0),1)))
 }
-#declare ta_b = function(x, y, z) {
-  ta_c81(ta_value(x,y,z))
+#local whirlpool__g = function(x, y, z) {
+  whirlpool__c78(whirlpool__value(x,y,z))
+}
+// colour channel
+#local whirlpool__c83 = function(whirlpool__a1, whirlpool__a2) {
+  select((whirlpool__a2-2),select((whirlpool__a2-1),
+      (((((((-0.15000000000000013)*(whirlpool__a1-whirlpool__a2))+0.2750000000000001)*(
+      whirlpool__a1-whirlpool__a2))+0.125)*(whirlpool__a1-whirlpool__a2))+0.15),
+      ((((((0.07500000000000023*(whirlpool__a1-whirlpool__a2))+(-0.10000000000000003))*(
+      whirlpool__a1-whirlpool__a2))+0.22499999999999998)*(whirlpool__a1-whirlpool__a2))+0.4)),select((whirlpool__a2-3),
+      (((((((-0.15000000000000013)*(whirlpool__a1-whirlpool__a2))+0.19999999999999996)*(
+      whirlpool__a1-whirlpool__a2))+0.25)*(whirlpool__a1-whirlpool__a2))+0.6),
+      ((((((0.050000000000000044*(whirlpool__a1-whirlpool__a2))+(-0.1499999999999999))*(
+      whirlpool__a1-whirlpool__a2))+0.2)*(whirlpool__a1-whirlpool__a2))+0.9)))
+}
+#local whirlpool__c82 = function(whirlpool__a1) {
+  whirlpool__c83(whirlpool__a1,
+  min(floor(whirlpool__a1),3))
+}
+#local whirlpool__c81 = function(whirlpool__a1) {
+  whirlpool__c82((4*min(max(whirlpool__a1,0),1)))
+}
+#local whirlpool__b = function(x, y, z) {
+  whirlpool__c81(whirlpool__value(x,y,z))
 }
 // the colour, exactly: each channel clamped to [0,1] inside its function
 // (a function pattern wraps values outside [0,1])
-#declare ta_pigment = pigment {
+#switch (whirlpool__k)
+#case (0)
   average
   pigment_map {
-    [1 function { max(0, min(1, ta_r(x, y, z))) } color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
-    [1 function { max(0, min(1, ta_g(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
-    [1 function { max(0, min(1, ta_b(x, y, z))) } color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+    [1 function { max(0, min(1, whirlpool__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, whirlpool__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, whirlpool__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
   }
-}
-#declare ta_normal = normal { function { max(0, min(1, ta_value(x, y, z))) } }
+#break
+#case (1)
+  function { max(0, min(1, whirlpool__value(x, y, z))) }
+#break
+#case (2)
+  average
+  pigment_map {
+    [1 function { max(0, min(1, whirlpool__r(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <4, 0, 0, 0>] }]
+    [1 function { max(0, min(1, whirlpool__g(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 4, 0, 0>] }]
+    [1 function { max(0, min(1, whirlpool__b(x, y, z))) }
+      color_map { [0 rgbt 0] [1 rgbt <0, 0, 4, 0>] }]
+    [1 function { max(0, min(1, whirlpool__value(x, y, z))) }
+      color_map { [0 rgbt <0, 0, 0, 4>] [1 rgbt 0] }]
+  }
+#break
+#case (3)
+  average
+  density_map {
+    [1 function { max(0, min(1, whirlpool__r(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <3, 0, 0>] }]
+    [1 function { max(0, min(1, whirlpool__g(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 3, 0>] }]
+    [1 function { max(0, min(1, whirlpool__b(x, y, z))) }
+      color_map { [0 rgb 0] [1 rgb <0, 0, 3>] }]
+  }
+#break
+#case (4)
+  #ifdef (whirlpool__fn) #undef whirlpool__fn #end
+  #declare whirlpool__fn = function(x, y, z) { whirlpool__value(x, y, z) }
+#break
+#case (5)
+  #ifdef (whirlpool__fn) #undef whirlpool__fn #end
+  #declare whirlpool__fn = function(x, y, z) { whirlpool__r(x, y, z) }
+#break
+#case (6)
+  #ifdef (whirlpool__fn) #undef whirlpool__fn #end
+  #declare whirlpool__fn = function(x, y, z) { whirlpool__g(x, y, z) }
+#break
+#case (7)
+  #ifdef (whirlpool__fn) #undef whirlpool__fn #end
+  #declare whirlpool__fn = function(x, y, z) { whirlpool__b(x, y, z) }
+#break
+#case (8)
+  #declare whirlpool_value = function(x, y, z) { whirlpool__value(x, y, z) }
+  #declare whirlpool_r = function(x, y, z) { whirlpool__r(x, y, z) }
+  #declare whirlpool_g = function(x, y, z) { whirlpool__g(x, y, z) }
+  #declare whirlpool_b = function(x, y, z) { whirlpool__b(x, y, z) }
+#break
+#end
+#end
+#macro whirlpool_pigment(whirlpool__t) whirlpool__at(whirlpool__t, 0) #end
+#macro whirlpool_normal(whirlpool__t) whirlpool__at(whirlpool__t, 1) #end
+#macro whirlpool_transmit(whirlpool__t) whirlpool__at(whirlpool__t, 2) #end
+#macro whirlpool_density(whirlpool__t) whirlpool__at(whirlpool__t, 3) #end
+#macro whirlpool_function(whirlpool__t, whirlpool__c)
+  #if (whirlpool__c < 0 | whirlpool__c > 3 | whirlpool__c != int(whirlpool__c))
+    #error "whirlpool_function: its second argument is 0 (the value), 1, 2 or 3 (red, green, blue)"
+  #end
+  whirlpool__at(whirlpool__t, 4 + whirlpool__c)
+  function(x, y, z) { whirlpool__fn(x, y, z) }
+#end
+// the functions at the time the file is included
+whirlpool__at(0, 8)
+#end
 background { rgb <0, 0, 0> }
 camera {
   orthographic
@@ -162,7 +351,7 @@ camera {
 plane {
   z, 0
   texture {
-    pigment { ta_pigment }
+    pigment { whirlpool_pigment(0) }
     finish { ambient 1 diffuse 0 }
   }
 }

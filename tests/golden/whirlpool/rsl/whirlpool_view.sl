@@ -2,107 +2,107 @@
  * ntime is the normalised time in [0,1]; IR vectors are points. */
 
 /* one hash stage: ((34 v + 10) v) mod 289 for an integer v */
-float ta_perm0(float ta_v6)
+float whirlpool_perm0(float whirlpool_v6)
 {
-    float ta_imod7 = ta_v6 - 289 * floor((ta_v6 + 0.5) / 289);
-    float ta_mul8 = (34 * ta_imod7 + 10) * ta_imod7;
-    return ta_mul8 - 289 * floor((ta_mul8 + 0.5) / 289);
+    float whirlpool_imod7 = whirlpool_v6 - 289 * floor((whirlpool_v6 + 0.5) / 289);
+    float whirlpool_mul8 = (34 * whirlpool_imod7 + 10) * whirlpool_imod7;
+    return whirlpool_mul8 - 289 * floor((whirlpool_mul8 + 0.5) / 289);
 }
 
 /* the quintic fade t^3 (t (6 t - 15) + 10) */
-float ta_fade1(float ta_t10)
+float whirlpool_fade1(float whirlpool_t10)
 {
-    return ta_t10 * ta_t10 * ta_t10 * (ta_t10 * (ta_t10 * 6 - 15) + 10);
+    return whirlpool_t10 * whirlpool_t10 * whirlpool_t10 * (whirlpool_t10 * (whirlpool_t10 * 6 - 15) + 10);
 }
 
 /* a + t (b - a) */
-float ta_lerp2(float ta_t12; float ta_a13; float ta_b14)
+float whirlpool_lerp2(float whirlpool_t12; float whirlpool_a13; float whirlpool_b14)
 {
-    return ta_a13 + ta_t12 * (ta_b14 - ta_a13);
+    return whirlpool_a13 + whirlpool_t12 * (whirlpool_b14 - whirlpool_a13);
 }
 
 /* the lattice cell of v plus the reduced seed sm, mod 289 */
-float ta_cell3(float ta_v16; float ta_sm17)
+float whirlpool_cell3(float whirlpool_v16; float whirlpool_sm17)
 {
-    float ta_add18 = floor(ta_v16) + ta_sm17;
-    float ta_sub19 = ta_add18 - 289 * floor(ta_add18 * 0.0034602076124567475);
-    float ta_sellt20 = ta_sub19 < 0 ? ta_sub19 + 289 : ta_sub19;
-    return ta_sellt20 < 288.5 ? ta_sellt20 : ta_sellt20 - 289;
+    float whirlpool_add18 = floor(whirlpool_v16) + whirlpool_sm17;
+    float whirlpool_sub19 = whirlpool_add18 - 289 * floor(whirlpool_add18 * 0.0034602076124567475);
+    float whirlpool_sellt20 = whirlpool_sub19 < 0 ? whirlpool_sub19 + 289 : whirlpool_sub19;
+    return whirlpool_sellt20 < 288.5 ? whirlpool_sellt20 : whirlpool_sellt20 - 289;
 }
 
 /* Perlin's improved-noise gradient h mod 16 dotted with (x, y, z) */
-float ta_grad4(float ta_h22; float ta_x23; float ta_y24; float ta_z25)
+float whirlpool_grad4(float whirlpool_h22; float whirlpool_x23; float whirlpool_y24; float whirlpool_z25)
 {
-    float ta_imod26 = ta_h22 - 16 * floor((ta_h22 + 0.5) / 16);
-    float ta_imod27 = ta_imod26 - 2 * floor((ta_imod26 + 0.5) / 2);
-    float ta_sellt28 = ta_imod26 < 7.5 ? ta_x23 : ta_y24;
-    float ta_floor29 = floor(ta_imod26 * 0.5);
-    float ta_sellt30 = ta_imod26 < 3.5 ? ta_y24 : (ta_imod26 < 11.5 ? ta_z25 : (ta_imod27 < 0.5 ? ta_x23 : ta_z25));
-    return (ta_imod27 < 0.5 ? ta_sellt28 : -ta_sellt28) + (ta_floor29 - 2 * floor((ta_floor29 + 0.5) / 2) < 0.5 ? ta_sellt30 : -ta_sellt30);
+    float whirlpool_imod26 = whirlpool_h22 - 16 * floor((whirlpool_h22 + 0.5) / 16);
+    float whirlpool_imod27 = whirlpool_imod26 - 2 * floor((whirlpool_imod26 + 0.5) / 2);
+    float whirlpool_sellt28 = whirlpool_imod26 < 7.5 ? whirlpool_x23 : whirlpool_y24;
+    float whirlpool_floor29 = floor(whirlpool_imod26 * 0.5);
+    float whirlpool_sellt30 = whirlpool_imod26 < 3.5 ? whirlpool_y24 : (whirlpool_imod26 < 11.5 ? whirlpool_z25 : (whirlpool_imod27 < 0.5 ? whirlpool_x23 : whirlpool_z25));
+    return (whirlpool_imod27 < 0.5 ? whirlpool_sellt28 : -whirlpool_sellt28) + (whirlpool_floor29 - 2 * floor((whirlpool_floor29 + 0.5) / 2) < 0.5 ? whirlpool_sellt30 : -whirlpool_sellt30);
 }
 
 /* signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289 */
-float ta_snoise5(float ta_x32; float ta_y33; float ta_z34; float ta_sm35)
+float whirlpool_snoise5(float whirlpool_x32; float whirlpool_y33; float whirlpool_z34; float whirlpool_sm35)
 {
-    float ta_sub36 = ta_z34 - floor(ta_z34);
-    float ta_sub37 = ta_y33 - floor(ta_y33);
-    float ta_fade38 = ta_fade1(ta_sub37);
-    float ta_sub39 = ta_x32 - floor(ta_x32);
-    float ta_fade40 = ta_fade1(ta_sub39);
-    float ta_cell41 = ta_cell3(ta_x32, ta_sm35);
-    float ta_cell42 = ta_cell3(ta_y33, ta_sm35);
-    float ta_add43 = ta_perm0(ta_cell41) + ta_cell42;
-    float ta_cell44 = ta_cell3(ta_z34, ta_sm35);
-    float ta_add45 = ta_perm0(ta_add43) + ta_cell44;
-    float ta_add46 = ta_perm0(ta_cell41 + 1) + ta_cell42;
-    float ta_add47 = ta_perm0(ta_add46) + ta_cell44;
-    float ta_sub48 = ta_sub39 - 1;
-    float ta_add49 = ta_perm0(ta_add43 + 1) + ta_cell44;
-    float ta_sub50 = ta_sub37 - 1;
-    float ta_add51 = ta_perm0(ta_add46 + 1) + ta_cell44;
-    float ta_sub52 = ta_sub36 - 1;
-    float ta_lerp53 = ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45 + 1), ta_sub39, ta_sub37, ta_sub52), ta_grad4(ta_perm0(ta_add47 + 1), ta_sub48, ta_sub37, ta_sub52)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49 + 1), ta_sub39, ta_sub50, ta_sub52), ta_grad4(ta_perm0(ta_add51 + 1), ta_sub48, ta_sub50, ta_sub52)));
-    return 0.96 * ta_lerp2(ta_fade1(ta_sub36), ta_lerp2(ta_fade38, ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add45), ta_sub39, ta_sub37, ta_sub36), ta_grad4(ta_perm0(ta_add47), ta_sub48, ta_sub37, ta_sub36)), ta_lerp2(ta_fade40, ta_grad4(ta_perm0(ta_add49), ta_sub39, ta_sub50, ta_sub36), ta_grad4(ta_perm0(ta_add51), ta_sub48, ta_sub50, ta_sub36))), ta_lerp53);
+    float whirlpool_sub36 = whirlpool_z34 - floor(whirlpool_z34);
+    float whirlpool_sub37 = whirlpool_y33 - floor(whirlpool_y33);
+    float whirlpool_fade38 = whirlpool_fade1(whirlpool_sub37);
+    float whirlpool_sub39 = whirlpool_x32 - floor(whirlpool_x32);
+    float whirlpool_fade40 = whirlpool_fade1(whirlpool_sub39);
+    float whirlpool_cell41 = whirlpool_cell3(whirlpool_x32, whirlpool_sm35);
+    float whirlpool_cell42 = whirlpool_cell3(whirlpool_y33, whirlpool_sm35);
+    float whirlpool_add43 = whirlpool_perm0(whirlpool_cell41) + whirlpool_cell42;
+    float whirlpool_cell44 = whirlpool_cell3(whirlpool_z34, whirlpool_sm35);
+    float whirlpool_add45 = whirlpool_perm0(whirlpool_add43) + whirlpool_cell44;
+    float whirlpool_add46 = whirlpool_perm0(whirlpool_cell41 + 1) + whirlpool_cell42;
+    float whirlpool_add47 = whirlpool_perm0(whirlpool_add46) + whirlpool_cell44;
+    float whirlpool_sub48 = whirlpool_sub39 - 1;
+    float whirlpool_add49 = whirlpool_perm0(whirlpool_add43 + 1) + whirlpool_cell44;
+    float whirlpool_sub50 = whirlpool_sub37 - 1;
+    float whirlpool_add51 = whirlpool_perm0(whirlpool_add46 + 1) + whirlpool_cell44;
+    float whirlpool_sub52 = whirlpool_sub36 - 1;
+    float whirlpool_lerp53 = whirlpool_lerp2(whirlpool_fade38, whirlpool_lerp2(whirlpool_fade40, whirlpool_grad4(whirlpool_perm0(whirlpool_add45 + 1), whirlpool_sub39, whirlpool_sub37, whirlpool_sub52), whirlpool_grad4(whirlpool_perm0(whirlpool_add47 + 1), whirlpool_sub48, whirlpool_sub37, whirlpool_sub52)), whirlpool_lerp2(whirlpool_fade40, whirlpool_grad4(whirlpool_perm0(whirlpool_add49 + 1), whirlpool_sub39, whirlpool_sub50, whirlpool_sub52), whirlpool_grad4(whirlpool_perm0(whirlpool_add51 + 1), whirlpool_sub48, whirlpool_sub50, whirlpool_sub52)));
+    return 0.96 * whirlpool_lerp2(whirlpool_fade1(whirlpool_sub36), whirlpool_lerp2(whirlpool_fade38, whirlpool_lerp2(whirlpool_fade40, whirlpool_grad4(whirlpool_perm0(whirlpool_add45), whirlpool_sub39, whirlpool_sub37, whirlpool_sub36), whirlpool_grad4(whirlpool_perm0(whirlpool_add47), whirlpool_sub48, whirlpool_sub37, whirlpool_sub36)), whirlpool_lerp2(whirlpool_fade40, whirlpool_grad4(whirlpool_perm0(whirlpool_add49), whirlpool_sub39, whirlpool_sub50, whirlpool_sub36), whirlpool_grad4(whirlpool_perm0(whirlpool_add51), whirlpool_sub48, whirlpool_sub50, whirlpool_sub36))), whirlpool_lerp53);
 }
 
-surface ta_view(
+surface whirlpool_view(
     float ntime = 0)
 {
     /* The reference camera: orthographic, down -z onto the plane z = 0;
      * P lies on the view window there: the texture point is P. */
-    point ta_w55 = transform("shader", P);
-    point ta_P = point(xcomp(ta_w55), ycomp(ta_w55), 0);
-    float ta_dot56 = xcomp(ta_P) * xcomp(point(1, 0, 0)) + ycomp(ta_P) * ycomp(point(1, 0, 0)) + zcomp(ta_P) * zcomp(point(1, 0, 0));
-    float ta_dot57 = xcomp(ta_P) * xcomp(point(0, 1, 0)) + ycomp(ta_P) * ycomp(point(0, 1, 0)) + zcomp(ta_P) * zcomp(point(0, 1, 0));
-    float ta_div58 = 1 / (1 + (ta_dot56 * ta_dot56 + ta_dot57 * ta_dot57) / 0.2025);
-    float ta_exp59 = exp(0.3 * ntime * ta_div58);
-    float ta_mul60 = 9.42477796076938 * ntime * ta_div58;
-    float ta_cos61 = cos(ta_mul60);
-    float ta_sin62 = sin(ta_mul60);
-    point ta_vadd63 = ta_P + (point(1, 0, 0) * (ta_exp59 * (ta_dot56 * ta_cos61 + ta_dot57 * ta_sin62) - ta_dot56) + point(0, 1, 0) * (ta_exp59 * (ta_dot57 * ta_cos61 - ta_dot56 * ta_sin62) - ta_dot57));
-    point ta_vadd64 = ta_vadd63 * 2 + point(0, 0, 0.37);
-    point ta_vscale65 = ta_vadd64 * 2;
-    point ta_vscale66 = ta_vadd64 * 4;
-    float ta_add67 = abs(ta_snoise5(xcomp(ta_vadd64), ycomp(ta_vadd64), zcomp(ta_vadd64), 0)) + 0.5 * abs(ta_snoise5(xcomp(ta_vscale65), ycomp(ta_vscale65), zcomp(ta_vscale65), 1)) + 0.25 * abs(ta_snoise5(xcomp(ta_vscale66), ycomp(ta_vscale66), zcomp(ta_vscale66), 2));
-    point ta_vscale68 = ta_vadd64 * 8;
-    float ta_add69 = 0.5 + 0.5 * sin(min(max(6 * (xcomp(ta_vadd63) * xcomp(point(1, 0, 0)) + ycomp(ta_vadd63) * ycomp(point(1, 0, 0)) + zcomp(ta_vadd63) * zcomp(point(1, 0, 0)) + 0.8 * (ta_add67 + 0.125 * abs(ta_snoise5(xcomp(ta_vscale68), ycomp(ta_vscale68), zcomp(ta_vscale68), 3)))), (-1e+15)), 1e+15));
-    float ta_mul70 = 4 * min(max(ta_add69, 0), 1);
-    float ta_min71 = min(floor(ta_mul70), 3);
-    point ta_vsellt72 = ta_min71 < 3 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
-    point ta_vsellt73 = ta_min71 < 2 ? point(0, 0.05, 0.15) : ta_vsellt72;
-    point ta_vscale74 = ta_vsellt73 * (-0.5);
-    point ta_vsellt75 = ta_min71 < 1 ? point(0, 0.05, 0.15) : point(0, 0.2, 0.4);
-    point ta_vsellt76 = ta_min71 < 3 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
-    point ta_vsellt77 = ta_min71 < 2 ? ta_vsellt75 : ta_vsellt76;
-    point ta_vsellt78 = ta_min71 < 1 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
-    point ta_vsellt79 = ta_min71 < 3 ? point(0.6, 0.85, 0.9) : point(0.95, 1, 1);
-    point ta_vsellt80 = ta_min71 < 2 ? ta_vsellt78 : ta_vsellt79;
-    point ta_vsellt81 = ta_min71 < 1 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
-    point ta_vsellt82 = ta_min71 < 2 ? ta_vsellt81 : point(0.95, 1, 1);
-    float ta_sub83 = ta_mul70 - ta_min71;
-    point ta_vscale84 = ((ta_vscale74 + ta_vsellt77 * 1.5 + ta_vsellt80 * (-1.5) + ta_vsellt82 * 0.5) * ta_sub83 + (ta_vsellt73 + ta_vsellt77 * (-2.5) + ta_vsellt80 * 2 + ta_vsellt82 * (-0.5))) * ta_sub83;
-    point ta_rgb = (ta_vscale84 + (ta_vscale74 + ta_vsellt80 * 0.5)) * ta_sub83 + ta_vsellt77;
-    color ta_color = color(xcomp(ta_rgb), ycomp(ta_rgb), zcomp(ta_rgb));
+    point whirlpool_w55 = transform("shader", P);
+    point whirlpool_P = point(xcomp(whirlpool_w55), ycomp(whirlpool_w55), 0);
+    float whirlpool_dot56 = xcomp(whirlpool_P) * xcomp(point(1, 0, 0)) + ycomp(whirlpool_P) * ycomp(point(1, 0, 0)) + zcomp(whirlpool_P) * zcomp(point(1, 0, 0));
+    float whirlpool_dot57 = xcomp(whirlpool_P) * xcomp(point(0, 1, 0)) + ycomp(whirlpool_P) * ycomp(point(0, 1, 0)) + zcomp(whirlpool_P) * zcomp(point(0, 1, 0));
+    float whirlpool_div58 = 1 / (1 + (whirlpool_dot56 * whirlpool_dot56 + whirlpool_dot57 * whirlpool_dot57) / 0.2025);
+    float whirlpool_exp59 = exp(0.3 * ntime * whirlpool_div58);
+    float whirlpool_mul60 = 9.42477796076938 * ntime * whirlpool_div58;
+    float whirlpool_cos61 = cos(whirlpool_mul60);
+    float whirlpool_sin62 = sin(whirlpool_mul60);
+    point whirlpool_vadd63 = whirlpool_P + (point(1, 0, 0) * (whirlpool_exp59 * (whirlpool_dot56 * whirlpool_cos61 + whirlpool_dot57 * whirlpool_sin62) - whirlpool_dot56) + point(0, 1, 0) * (whirlpool_exp59 * (whirlpool_dot57 * whirlpool_cos61 - whirlpool_dot56 * whirlpool_sin62) - whirlpool_dot57));
+    point whirlpool_vadd64 = whirlpool_vadd63 * 2 + point(0, 0, 0.37);
+    point whirlpool_vscale65 = whirlpool_vadd64 * 2;
+    point whirlpool_vscale66 = whirlpool_vadd64 * 4;
+    float whirlpool_add67 = abs(whirlpool_snoise5(xcomp(whirlpool_vadd64), ycomp(whirlpool_vadd64), zcomp(whirlpool_vadd64), 0)) + 0.5 * abs(whirlpool_snoise5(xcomp(whirlpool_vscale65), ycomp(whirlpool_vscale65), zcomp(whirlpool_vscale65), 1)) + 0.25 * abs(whirlpool_snoise5(xcomp(whirlpool_vscale66), ycomp(whirlpool_vscale66), zcomp(whirlpool_vscale66), 2));
+    point whirlpool_vscale68 = whirlpool_vadd64 * 8;
+    float whirlpool_add69 = 0.5 + 0.5 * sin(min(max(6 * (xcomp(whirlpool_vadd63) * xcomp(point(1, 0, 0)) + ycomp(whirlpool_vadd63) * ycomp(point(1, 0, 0)) + zcomp(whirlpool_vadd63) * zcomp(point(1, 0, 0)) + 0.8 * (whirlpool_add67 + 0.125 * abs(whirlpool_snoise5(xcomp(whirlpool_vscale68), ycomp(whirlpool_vscale68), zcomp(whirlpool_vscale68), 3)))), (-1e+15)), 1e+15));
+    float whirlpool_mul70 = 4 * min(max(whirlpool_add69, 0), 1);
+    float whirlpool_min71 = min(floor(whirlpool_mul70), 3);
+    point whirlpool_vsellt72 = whirlpool_min71 < 3 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
+    point whirlpool_vsellt73 = whirlpool_min71 < 2 ? point(0, 0.05, 0.15) : whirlpool_vsellt72;
+    point whirlpool_vscale74 = whirlpool_vsellt73 * (-0.5);
+    point whirlpool_vsellt75 = whirlpool_min71 < 1 ? point(0, 0.05, 0.15) : point(0, 0.2, 0.4);
+    point whirlpool_vsellt76 = whirlpool_min71 < 3 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
+    point whirlpool_vsellt77 = whirlpool_min71 < 2 ? whirlpool_vsellt75 : whirlpool_vsellt76;
+    point whirlpool_vsellt78 = whirlpool_min71 < 1 ? point(0, 0.2, 0.4) : point(0.1, 0.45, 0.6);
+    point whirlpool_vsellt79 = whirlpool_min71 < 3 ? point(0.6, 0.85, 0.9) : point(0.95, 1, 1);
+    point whirlpool_vsellt80 = whirlpool_min71 < 2 ? whirlpool_vsellt78 : whirlpool_vsellt79;
+    point whirlpool_vsellt81 = whirlpool_min71 < 1 ? point(0.1, 0.45, 0.6) : point(0.6, 0.85, 0.9);
+    point whirlpool_vsellt82 = whirlpool_min71 < 2 ? whirlpool_vsellt81 : point(0.95, 1, 1);
+    float whirlpool_sub83 = whirlpool_mul70 - whirlpool_min71;
+    point whirlpool_vscale84 = ((whirlpool_vscale74 + whirlpool_vsellt77 * 1.5 + whirlpool_vsellt80 * (-1.5) + whirlpool_vsellt82 * 0.5) * whirlpool_sub83 + (whirlpool_vsellt73 + whirlpool_vsellt77 * (-2.5) + whirlpool_vsellt80 * 2 + whirlpool_vsellt82 * (-0.5))) * whirlpool_sub83;
+    point whirlpool_rgb = (whirlpool_vscale84 + (whirlpool_vscale74 + whirlpool_vsellt80 * 0.5)) * whirlpool_sub83 + whirlpool_vsellt77;
+    color whirlpool_color = color(xcomp(whirlpool_rgb), ycomp(whirlpool_rgb), zcomp(whirlpool_rgb));
     Oi = Os;
-    Ci = Os * ta_color;
+    Ci = Os * whirlpool_color;
 }
