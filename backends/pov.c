@@ -26,17 +26,26 @@
  *              along L, so a pixel is colour * (A + (1 - A) max(0, N.L)) as in
  *              the reference (POV-Ray adds nothing for N.L < 1e-10 and keeps
  *              colours in single precision: within one 16-bit step);
- *   include    the texture as #declare'd functions for the user's own scenes:
- *              PREFIX_value(x,y,z), PREFIX_r/_g/_b(x,y,z), PREFIX_pigment and
- *              PREFIX_normal;
+ *   include    the texture for the user's own scenes, inside an include
+ *              guard (PREFIX__inc): the macros PREFIX_pigment(T),
+ *              PREFIX_normal(T), PREFIX_transmit(T), PREFIX_density(T) and
+ *              PREFIX_function(T, C), which build it at time T, and the
+ *              functions PREFIX_value/_r/_g/_b(x,y,z) at the time of the
+ *              #include (backends/pov_func.c; before, PREFIX_pigment and
+ *              PREFIX_normal were objects declared at that time, so one
+ *              include showed one time);
  *   animation  the scene reading ntime from `clock`, one for every frame;
  *   ini        the settings of that clock-driven animation.
  *
  * Time: a time-folded program contains no time at all. Otherwise the
- * uniform values (everything that depends on time only) are #declare'd
- * floats computed when the scene is parsed, from `clock` in the animation
- * (or with option clock) and otherwise from the user's `ntime` (0 when the
- * scene does not declare it).
+ * uniform values (everything that depends on time only) are #local floats
+ * of the include's macro PREFIX__at(T, K), computed from its argument
+ * whenever it is called, with the functions that read them: the scene
+ * passes `clock` in the animation and otherwise the scene's `ntime` (0
+ * when it declares none); the include's own PREFIX_value/_r/_g/_b take
+ * `clock` with option clock, else `ntime` as declared before the #include
+ * (0 if not). The only place where the order of ntime and #include
+ * matters is those four functions.
  *
  * Pigment: POV-Ray wraps function-pattern values outside [0,1] (and maps
  * through fmod(v, 1.00001)), so each channel is clamped to [0,1] inside
@@ -458,7 +467,8 @@ static const struct ta_emit_part_info pov_parts[] = {
 };
 
 static const struct ta_emit_option_info pov_options[] = {
-    { "clock", "the include reads ntime from POV-Ray's clock instead of a declared ntime" },
+    { "clock", "the include's own functions PREFIX_value/_r/_g/_b read POV-Ray's clock "
+               "instead of a declared ntime (its macros take the time as their argument)" },
     { "native-splines", "catmull-rom and linear colour maps as POV-Ray's own cubic_spline and "
                         "linear_spline (slower, equal to rounding)" },
     { "color-map", "the texture value once per point under a color_map along the palette "

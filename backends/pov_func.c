@@ -6,16 +6,21 @@
  * branch of), printed through the op templates below: C and POV-Ray
  * compute the same doubles, so the values are ta_eval's bit for bit.
  *
- * Values that depend only on time and parameters are #declare'd floats
- * computed when the scene is parsed (POV-Ray copies them into a function
- * when it parses the function, so one parse is one frame). SDL functions
+ * Values that depend only on time and parameters are #local floats of the
+ * include's macro PREFIX__at(T, K), computed from its argument T
+ * (POV-Ray copies them into a function when it parses the function, so
+ * the functions that read them are #local there too, made anew by each
+ * call: one call is one time; the noise helpers read no uniform value and
+ * are declared once). SDL functions
  * are single expressions without local variables: a value read more than
  * once (or a very deep one) is computed once and passed on as a
  * parameter, so each output becomes a chain of functions, each stage
  * computing from its parameters the values the next stage needs:
- *     #declare ta_c75 = function(ta_a0, ta_a1) { select((ta_a0-1), ...ta_a1..., ...) }
- *     #declare ta_c74 = function(ta_a0, ta_a1) { ta_c75(ta_a1, (ta_a0-ta_a1)) }
- *     #declare ta_r = function(x, y, z) { ta_c74((3*min(max(...,0),1)), ...) }
+ *     #local ta__c75 = function(ta__a0, ta__a1) { select((ta__a0-1), ...ta__a1..., ...) }
+ *     #local ta__c74 = function(ta__a0, ta__a1) { ta__c75(ta__a1, (ta__a0-ta__a1)) }
+ *     #local ta__r = function(x, y, z) { ta__c74((3*min(max(...,0),1)), ...) }
+ * (every internal name has the infix PREFIX__, so no name a user gives,
+ * PREFIX_radius say, meets one).
  * A single operation on passed values (x + 1, f - 1) is recomputed where
  * it is read instead. The signed noises are helper functions, chains of
  * their own over their arguments, called from the outputs' chains.
@@ -691,9 +696,10 @@ static void pov_header(struct pov *P, struct ta_buf *b)
                   "//   ... density { function { max(0, min(1, F(x, y, z))) }\n"
                   "//                 color_map { [0 rgb 0] [1 rgb <1, 0.5, 0.1>] } }\n",
                   pre, pre, pre);
-    if (P->p->nparams)
-        ta_buf_puts(b, "// Exposed parameters: #declare one (before calling a macro) to change it.\n");
     ta_emit_param_lines(P->p, pre, "// ", b);
+    if (P->p->nparams)
+        ta_buf_puts(b, "//   (#declare one before or after the #include, before a macro call,\n"
+                       "//   to change what that call draws)\n");
 }
 
 int pov_include(struct pov *P, struct ta_buf *b)

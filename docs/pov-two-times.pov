@@ -9,7 +9,8 @@
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 #include "flame.inc"
-camera { perspective location <0, 0.6, -6> look_at <0, 0, 0> angle 42 }
+camera { perspective location <0, 0.6, -6> look_at <0, 0, 0> angle 42
+         right x * image_width / image_height }
 light_source { <-5, 7, -8> color rgb 1 }
 background { rgb <0.02, 0.02, 0.05> }
 plane { y, -1 pigment { checker rgb 0.25 rgb 0.6 } finish { ambient 0.2 diffuse 0.8 } }

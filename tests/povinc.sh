@@ -93,6 +93,25 @@ sed 's/flame_density(0.5)/flame_pigment(0.5)/' media-density.pov > media-bad.pov
 if pov media-bad.pov 32 32 media-bad.png; then bad "density { flame_pigment(T) } parsed (the header says it fails)"
 else ok "density { flame_pigment(T) } fails, as the header says"; fi
 
+# 3b. an exposed parameter declared after the #include changes what the
+# next macro call draws; declared to its default it changes nothing
+"$T" emit --backend pov --snippet --expose base.1.amplitude flame -o exp >/dev/null
+grep -q '^//   flame_flame_amplitude = 0.9 in \[0, 16\]' exp/flame.inc ||
+    bad "the header does not list the exposed parameter with its default and range"
+for v in none 0.9 0.3; do
+    { echo "$prelude"
+      echo '#include "exp/flame.inc"'
+      [ $v = none ] || echo "#declare flame_flame_amplitude = $v;"
+      echo 'camera { orthographic location <0, 0, 5> look_at 0 right 2*x up 2*y }'
+      echo 'plane { z, 0 texture { pigment { flame_pigment(0.5) } finish { ambient 1 diffuse 0 } } }'
+    } > exp-$v.pov
+    pov exp-$v.pov 32 32 exp-$v.png || bad "exposed parameter $v"
+done
+if "$T" compare exp-none.png exp-0.9.png --tolerance 0 >/dev/null 2>&1 &&
+    ! "$T" compare exp-none.png exp-0.3.png --tolerance 0.01 >/dev/null 2>&1; then
+    ok "an exposed parameter declared after the #include reaches the macro"
+else bad "an exposed parameter declared after the #include"; fi
+
 # 4. transmit: the flame over a checker plane, and the plane alone, seen
 # at the left edge (no fire: the flame's value is 0 beyond |x| = 0.55)
 # and at the foot of the flame (fire)
