@@ -682,13 +682,15 @@ static void pov_header(struct pov *P, struct ta_buf *b)
                   "//   %s_value(x, y, z), %s_r(x, y, z),\n"
                   "//   %s_g(x, y, z), %s_b(x, y, z): those functions at the time when the\n"
                   "//       file is included: %s\n"
-                  "//   %s__inc: declared by the file, which may be included more than once\n",
+                  "//   %s__inc: declared by the file, which may be included more than once\n"
+                  "// (Earlier includes declared %s_pigment and %s_normal as objects at the\n"
+                  "// ntime of the #include; write %s_pigment(ntime) for those now.)\n",
                   pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre,
                   !pov_uses_time(P) ? "any (the texture does not change)"
                   : P->clock ? "clock"
                              : "ntime if declared by then, else 0 (the\n"
                                "//       only names for which that order matters)",
-                  pre);
+                  pre, pre, pre, pre);
     ta_buf_printf(b,
                   "// Media: density { %s_pigment(T) } fails (a density is not a pigment); use\n"
                   "// %s_density(T) or the value under a colour map of one's own:\n"

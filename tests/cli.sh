@@ -330,12 +330,12 @@ g_emit() {
 
     # --expose SECTION.N.KEY[=NAME]: a parameter of the emitted code in every backend
     expect "emit glsl --expose" 0 "$T" emit --backend glsl --expose base.1.scale --expose base.1.amplitude=amp flame -o exg
-    that "--expose: a GLSL uniform named EFFECT_KEY" grep -q "uniform highp float ta_flame_scale;" exg/flame.frag
-    that "--expose: named by =NAME, a trailing _ without a _ of its own" grep -q "uniform highp float ta_amp_;" exg/flame.frag
-    that "--expose: listed in the header" grep -q "ta_flame_scale = " exg/flame_snippet.glsl
-    that "--expose: a #define in the Shadertoy form" grep -q "#define ta_flame_scale " exg/flame_shadertoy.glsl
+    that "--expose: a GLSL uniform named EFFECT_KEY" grep -q "uniform highp float flame_flame_scale;" exg/flame.frag
+    that "--expose: named by =NAME, a trailing _ without a _ of its own" grep -q "uniform highp float flame_amp_;" exg/flame.frag
+    that "--expose: listed in the header" grep -q "flame_flame_scale = " exg/flame_snippet.glsl
+    that "--expose: a #define in the Shadertoy form" grep -q "#define flame_flame_scale " exg/flame_shadertoy.glsl
     expect "emit pov --expose" 0 "$T" emit --backend pov --expose base.1.scale flame -o exp
-    that "--expose: an overridable #declare" grep -q "#ifndef (ta_flame_scale) #declare ta_flame_scale = " exp/flame.inc
+    that "--expose: an overridable #declare" grep -q "#ifndef (flame_flame_scale) #declare flame_flame_scale = " exp/flame.inc
     expect "emit osl --expose" 0 "$T" emit --backend osl --expose base.1.scale flame -o exo
     that "--expose: an OSL parameter with metadata" grep -q "float min = " exo/flame.osl
     expect "--expose without an index" 1 "$T" emit --backend glsl --expose base.scale flame -o x3

@@ -41,7 +41,12 @@ line' 'hash#include "x"' 'end*comment' '#fopen F "passwd" read' '#declare ntime 
         else ok; fi
         if grep -rq -e '#fopen' -e '#read' -e '#write' -e '#system' "o$i$be"; then
             bad "file directives in $be code"; else ok; fi
-        # same structure: identical once the base names are mapped
+        # same structure: identical once the base names are mapped (with the
+        # plain scene's identifier prefix: the default one comes from the
+        # name, letters, digits and '_' only)
+        rm -rf "o$i$be"
+        "$tx" emit --backend $be --frames 2 --size 16x16 --prefix plain "$f" -o "o$i$be" > /dev/null 2>err.txt ||
+            bad "emit $be --prefix plain for [$name]: $(cat err.txt)"
         a=$(ls "o$i$be" | wc -l); b=$(ls "p$be" | wc -l)
         [ "$a" -eq "$b" ] && ok || bad "$be: $a files for [$name], $b for the plain scene"
         for pf in "p$be"/*; do

@@ -21,6 +21,8 @@
 //       file is included: ntime if declared by then, else 0 (the
 //       only names for which that order matters)
 //   flame__inc: declared by the file, which may be included more than once
+// (Earlier includes declared flame_pigment and flame_normal as objects at the
+// ntime of the #include; write flame_pigment(ntime) for those now.)
 // Media: density { flame_pigment(T) } fails (a density is not a pigment); use
 // flame_density(T) or the value under a colour map of one's own:
 //   #declare F = flame_function(0.5, 0);
