@@ -684,7 +684,7 @@ static void pov_header(struct pov *P, struct ta_buf *b)
                   "//       file is included: %s\n"
                   "//   %s__inc: declared by the file, which may be included more than once\n"
                   "// (Earlier includes declared %s_pigment and %s_normal as objects at the\n"
-                  "// ntime of the #include; write %s_pigment(ntime) for those now.)\n",
+                  "// ntime when the file was included; write %s_pigment(ntime) for those now.)\n",
                   pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre, pre,
                   !pov_uses_time(P) ? "any (the texture does not change)"
                   : P->clock ? "clock"
@@ -700,8 +700,8 @@ static void pov_header(struct pov *P, struct ta_buf *b)
                   pre, pre, pre);
     ta_emit_param_lines(P->p, pre, "// ", b);
     if (P->p->nparams)
-        ta_buf_puts(b, "//   (#declare one before or after the #include, before a macro call,\n"
-                       "//   to change what that call draws)\n");
+        ta_buf_puts(b, "//   (#declare one before a macro call, before or after including the\n"
+                       "//   file, to change what that call draws)\n");
 }
 
 int pov_include(struct pov *P, struct ta_buf *b)

@@ -27,7 +27,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 //       file is included: any (the texture does not change)
 //   absorption_t__inc: declared by the file, which may be included more than once
 // (Earlier includes declared absorption_t_pigment and absorption_t_normal as objects at the
-// ntime of the #include; write absorption_t_pigment(ntime) for those now.)
+// ntime when the file was included; write absorption_t_pigment(ntime) for those now.)
 // Media: density { absorption_t_pigment(T) } fails (a density is not a pigment); use
 // absorption_t_density(T) or the value under a colour map of one's own:
 //   #declare F = absorption_t_function(0.5, 0);

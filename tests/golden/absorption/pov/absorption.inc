@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   absorption_t__inc: declared by the file, which may be included more than once
 // (Earlier includes declared absorption_t_pigment and absorption_t_normal as objects at the
-// ntime of the #include; write absorption_t_pigment(ntime) for those now.)
+// ntime when the file was included; write absorption_t_pigment(ntime) for those now.)
 // Media: density { absorption_t_pigment(T) } fails (a density is not a pigment); use
 // absorption_t_density(T) or the value under a colour map of one's own:
 //   #declare F = absorption_t_function(0.5, 0);

@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   apple__inc: declared by the file, which may be included more than once
 // (Earlier includes declared apple_pigment and apple_normal as objects at the
-// ntime of the #include; write apple_pigment(ntime) for those now.)
+// ntime when the file was included; write apple_pigment(ntime) for those now.)
 // Media: density { apple_pigment(T) } fails (a density is not a pigment); use
 // apple_density(T) or the value under a colour map of one's own:
 //   #declare F = apple_function(0.5, 0);

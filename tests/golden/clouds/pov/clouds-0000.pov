@@ -27,7 +27,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 //       file is included: any (the texture does not change)
 //   clouds__inc: declared by the file, which may be included more than once
 // (Earlier includes declared clouds_pigment and clouds_normal as objects at the
-// ntime of the #include; write clouds_pigment(ntime) for those now.)
+// ntime when the file was included; write clouds_pigment(ntime) for those now.)
 // Media: density { clouds_pigment(T) } fails (a density is not a pigment); use
 // clouds_density(T) or the value under a colour map of one's own:
 //   #declare F = clouds_function(0.5, 0);

@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   flame__inc: declared by the file, which may be included more than once
 // (Earlier includes declared flame_pigment and flame_normal as objects at the
-// ntime of the #include; write flame_pigment(ntime) for those now.)
+// ntime when the file was included; write flame_pigment(ntime) for those now.)
 // Media: density { flame_pigment(T) } fails (a density is not a pigment); use
 // flame_density(T) or the value under a colour map of one's own:
 //   #declare F = flame_function(0.5, 0);

@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   lava__inc: declared by the file, which may be included more than once
 // (Earlier includes declared lava_pigment and lava_normal as objects at the
-// ntime of the #include; write lava_pigment(ntime) for those now.)
+// ntime when the file was included; write lava_pigment(ntime) for those now.)
 // Media: density { lava_pigment(T) } fails (a density is not a pigment); use
 // lava_density(T) or the value under a colour map of one's own:
 //   #declare F = lava_function(0.5, 0);

@@ -27,7 +27,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 //       file is included: any (the texture does not change)
 //   lens__inc: declared by the file, which may be included more than once
 // (Earlier includes declared lens_pigment and lens_normal as objects at the
-// ntime of the #include; write lens_pigment(ntime) for those now.)
+// ntime when the file was included; write lens_pigment(ntime) for those now.)
 // Media: density { lens_pigment(T) } fails (a density is not a pigment); use
 // lens_density(T) or the value under a colour map of one's own:
 //   #declare F = lens_function(0.5, 0);

@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   lens__inc: declared by the file, which may be included more than once
 // (Earlier includes declared lens_pigment and lens_normal as objects at the
-// ntime of the #include; write lens_pigment(ntime) for those now.)
+// ntime when the file was included; write lens_pigment(ntime) for those now.)
 // Media: density { lens_pigment(T) } fails (a density is not a pigment); use
 // lens_density(T) or the value under a colour map of one's own:
 //   #declare F = lens_function(0.5, 0);

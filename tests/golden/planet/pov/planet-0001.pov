@@ -27,7 +27,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 //       file is included: any (the texture does not change)
 //   planet__inc: declared by the file, which may be included more than once
 // (Earlier includes declared planet_pigment and planet_normal as objects at the
-// ntime of the #include; write planet_pigment(ntime) for those now.)
+// ntime when the file was included; write planet_pigment(ntime) for those now.)
 // Media: density { planet_pigment(T) } fails (a density is not a pigment); use
 // planet_density(T) or the value under a colour map of one's own:
 //   #declare F = planet_function(0.5, 0);

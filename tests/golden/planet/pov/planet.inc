@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   planet__inc: declared by the file, which may be included more than once
 // (Earlier includes declared planet_pigment and planet_normal as objects at the
-// ntime of the #include; write planet_pigment(ntime) for those now.)
+// ntime when the file was included; write planet_pigment(ntime) for those now.)
 // Media: density { planet_pigment(T) } fails (a density is not a pigment); use
 // planet_density(T) or the value under a colour map of one's own:
 //   #declare F = planet_function(0.5, 0);

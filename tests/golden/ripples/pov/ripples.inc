@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   ripples_t__inc: declared by the file, which may be included more than once
 // (Earlier includes declared ripples_t_pigment and ripples_t_normal as objects at the
-// ntime of the #include; write ripples_t_pigment(ntime) for those now.)
+// ntime when the file was included; write ripples_t_pigment(ntime) for those now.)
 // Media: density { ripples_t_pigment(T) } fails (a density is not a pigment); use
 // ripples_t_density(T) or the value under a colour map of one's own:
 //   #declare F = ripples_t_function(0.5, 0);

@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   smoke__inc: declared by the file, which may be included more than once
 // (Earlier includes declared smoke_pigment and smoke_normal as objects at the
-// ntime of the #include; write smoke_pigment(ntime) for those now.)
+// ntime when the file was included; write smoke_pigment(ntime) for those now.)
 // Media: density { smoke_pigment(T) } fails (a density is not a pigment); use
 // smoke_density(T) or the value under a colour map of one's own:
 //   #declare F = smoke_function(0.5, 0);

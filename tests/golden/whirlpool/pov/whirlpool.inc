@@ -22,7 +22,7 @@
 //       only names for which that order matters)
 //   whirlpool__inc: declared by the file, which may be included more than once
 // (Earlier includes declared whirlpool_pigment and whirlpool_normal as objects at the
-// ntime of the #include; write whirlpool_pigment(ntime) for those now.)
+// ntime when the file was included; write whirlpool_pigment(ntime) for those now.)
 // Media: density { whirlpool_pigment(T) } fails (a density is not a pigment); use
 // whirlpool_density(T) or the value under a colour map of one's own:
 //   #declare F = whirlpool_function(0.5, 0);
