@@ -26,17 +26,26 @@
  *              along L, so a pixel is colour * (A + (1 - A) max(0, N.L)) as in
  *              the reference (POV-Ray adds nothing for N.L < 1e-10 and keeps
  *              colours in single precision: within one 16-bit step);
- *   include    the texture as #declare'd functions for the user's own scenes:
- *              PREFIX_value(x,y,z), PREFIX_r/_g/_b(x,y,z), PREFIX_pigment and
- *              PREFIX_normal;
+ *   include    the texture for the user's own scenes, inside an include
+ *              guard (PREFIX__inc): the macros PREFIX_pigment(T),
+ *              PREFIX_normal(T), PREFIX_transmit(T), PREFIX_density(T) and
+ *              PREFIX_function(T, C), which build it at time T, and the
+ *              functions PREFIX_value/_r/_g/_b(x,y,z) at the time of the
+ *              #include (backends/pov_func.c; before, PREFIX_pigment and
+ *              PREFIX_normal were objects declared at that time, so one
+ *              include showed one time);
  *   animation  the scene reading ntime from `clock`, one for every frame;
  *   ini        the settings of that clock-driven animation.
  *
  * Time: a time-folded program contains no time at all. Otherwise the
- * uniform values (everything that depends on time only) are #declare'd
- * floats computed when the scene is parsed, from `clock` in the animation
- * (or with option clock) and otherwise from the user's `ntime` (0 when the
- * scene does not declare it).
+ * uniform values (everything that depends on time only) are #local floats
+ * of the include's macro PREFIX__at(T, K), computed from its argument
+ * whenever it is called, with the functions that read them: the scene
+ * passes `clock` in the animation and otherwise the scene's `ntime` (0
+ * when it declares none); the include's own PREFIX_value/_r/_g/_b take
+ * `clock` with option clock, else `ntime` as declared before the #include
+ * (0 if not). The only place where the order of ntime and #include
+ * matters is those four functions.
  *
  * Pigment: POV-Ray wraps function-pattern values outside [0,1] (and maps
  * through fmod(v, 1.00001)), so each channel is clamped to [0,1] inside
@@ -184,6 +193,8 @@ static int emit_main(struct pov *P, struct ta_buf *b)
     ta_buf_puts(b, "#version 3.7;\nglobal_settings { assumed_gamma 1.0 ambient_light rgb 1 }\n");
     if (pov_include(P, b) < 0)
         return P->failed;
+    if (!P->clock && pov_uses_time(P))
+        ta_buf_puts(b, "#ifndef (ntime) #declare ntime = 0; #end\n");
     ta_buf_puts(b, "background { rgb ");
     vec3(P, b, c->background[0], c->background[1], c->background[2]);
     ta_buf_puts(b, " }\n");
@@ -248,7 +259,9 @@ static int emit_main(struct pov *P, struct ta_buf *b)
         ta_buf_puts(b, "plane {\n  z, ");
         pov_lit(P, b, v->z);
     }
-    ta_buf_printf(b, "\n  texture {\n    pigment { %s_pigment }\n", P->names->prefix);
+    /* the time: the clock, the scene's ntime, or none (folded) */
+    ta_buf_printf(b, "\n  texture {\n    pigment { %s_pigment(%s) }\n", P->names->prefix,
+                  !pov_uses_time(P) ? "0" : P->clock ? "clock" : "ntime");
     if (c->lit) {
         ta_buf_puts(b, "    finish { ambient ");
         pov_lit(P, b, c->ambient);
@@ -298,6 +311,110 @@ static int emit_ini(struct pov *P, struct ta_buf *b)
     return 0;
 }
 
+/* ------------------------------------------------------------------------
+ * Wrapping: a chain stage is one expression, up to about 1,900 characters
+ * on a line. SDL reads any white space between tokens alike, so a long
+ * line is broken after a ',' or a '(' (neither is ever inside a number or
+ * a name), the continuation indented four more columns; a long comment is
+ * broken at spaces into comment lines; lines with a string are left as
+ * they are (the generator keeps them short). A stretch with no such place
+ * stays long.
+ */
+static void wrap_line(struct ta_buf *o, const char *s, size_t n)
+{
+    size_t ind = 0, start, first = 1;
+    while (ind < n && s[ind] == ' ')
+        ind++;
+    start = 0;
+    while (n - start > (first ? POV_WRAP : POV_WRAP - ind - 4)) {
+        size_t lim = start + (first ? POV_WRAP : POV_WRAP - ind - 4), i, cut = 0, paren = 0;
+        /* the last ',' that fits, else the last '(', else the first place */
+        for (i = start + 1; i < n && i <= lim; i++) {
+            if (s[i - 1] == ',')
+                cut = i;
+            else if (s[i - 1] == '(')
+                paren = i;
+        }
+        if (!cut)
+            cut = paren;
+        for (i = lim + 1; !cut && i < n; i++)
+            if (s[i - 1] == ',' || s[i - 1] == '(')
+                cut = i;
+        if (!cut || cut >= n)
+            break;
+        if (!first)
+            ta_buf_printf(o, "%*s", (int)(ind + 4), "");
+        ta_buf_printf(o, "%.*s\n", (int)(cut - start), s + start);
+        start = cut;
+        while (start < n && s[start] == ' ')
+            start++;
+        first = 0;
+    }
+    if (!first)
+        ta_buf_printf(o, "%*s", (int)(ind + 4), "");
+    ta_buf_printf(o, "%.*s", (int)(n - start), s + start);
+}
+
+/* A long comment line: broken at spaces, each piece a comment. */
+static void wrap_comment(struct ta_buf *o, const char *s, size_t n, size_t k)
+{
+    size_t start = k + 2, first = 1;
+    while (start < n && s[start] == ' ')
+        start++;
+    while (start < n) {
+        size_t room = POV_WRAP - k - 3, cut = n, i;
+        if (n - start > room) {
+            for (cut = 0, i = start + room; i > start; i--)
+                if (s[i] == ' ') {
+                    cut = i;
+                    break;
+                }
+            if (!cut)
+                cut = n;
+        }
+        ta_buf_printf(o, "%s%*s// %.*s", first ? "" : "\n", (int)k, "", (int)(cut - start),
+                      s + start);
+        start = cut;
+        while (start < n && s[start] == ' ')
+            start++;
+        first = 0;
+    }
+}
+
+void pov_wrap(struct ta_buf *b, size_t from)
+{
+    struct ta_buf o;
+    const char *s, *end;
+    if (b->failed || !b->data || b->len <= from)
+        return;
+    ta_buf_init(&o);
+    s = b->data + from;
+    end = b->data + b->len;
+    while (s < end) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        size_t n = e ? (size_t)(e - s) : (size_t)(end - s), k = 0;
+        while (k < n && s[k] == ' ')
+            k++;
+        if (n <= POV_WRAP || memchr(s, '"', n))
+            ta_buf_printf(&o, "%.*s", (int)n, s);
+        else if (n - k >= 2 && s[k] == '/' && s[k + 1] == '/')
+            wrap_comment(&o, s, n, k);
+        else
+            wrap_line(&o, s, n);
+        if (e)
+            ta_buf_puts(&o, "\n");
+        s = e ? e + 1 : end;
+    }
+    if (o.failed) {
+        b->failed = o.failed;
+        ta_buf_free(&o);
+        return;
+    }
+    b->len = from;
+    ta_buf_append(b, &o);
+    ta_buf_free(&o);
+}
+
 /* The parts, in the order of pov_parts[]. */
 enum { PART_SCENE, PART_INCLUDE, PART_ANIMATION, PART_INI };
 
@@ -323,10 +440,12 @@ static int emit_pov(const struct ta_emit_req *rq, struct ta_buf *b)
     if (rq->part == PART_INI)
         return emit_ini(&P, b);
     if (pov_prepare(&P) == 0) {
+        size_t from = b->len;
         if (rq->part == PART_INCLUDE)
             pov_include(&P, b);
         else
             emit_main(&P, b);
+        pov_wrap(b, from);
     }
     r = P.failed;
     ta_xprog_free(&P.x);
@@ -348,7 +467,8 @@ static const struct ta_emit_part_info pov_parts[] = {
 };
 
 static const struct ta_emit_option_info pov_options[] = {
-    { "clock", "the include reads ntime from POV-Ray's clock instead of a declared ntime" },
+    { "clock", "the include's own functions PREFIX_value/_r/_g/_b read POV-Ray's clock "
+               "instead of a declared ntime (its macros take the time as their argument)" },
     { "native-splines", "catmull-rom and linear colour maps as POV-Ray's own cubic_spline and "
                         "linear_spline (slower, equal to rounding)" },
     { "color-map", "the texture value once per point under a color_map along the palette "
