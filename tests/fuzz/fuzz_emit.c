@@ -237,6 +237,18 @@ static int ci_contains(const char *t, const char *word)
     return 0;
 }
 
+/* Whether position p of text t is inside a // comment. */
+static int in_comment(const char *t, const char *p)
+{
+    const char *l = p;
+    while (l > t && l[-1] != '\n')
+        l--;
+    for (; l + 1 < p; l++)
+        if (l[0] == '/' && l[1] == '/')
+            return 1;
+    return 0;
+}
+
 static void check_pov(const char *t, const char *prefix, const char *basename)
 {
     const char *p;
@@ -250,7 +262,10 @@ static void check_pov(const char *t, const char *prefix, const char *basename)
         CHECK(!directive_is(q, "system"));
         if (directive_is(q, "include"))
             CHECK(include_ok(q, basename));
-        if (directive_is(q, "declare") || directive_is(q, "local") || directive_is(q, "macro")) {
+        /* what the header's comments show a user writing in their scene
+         * (#declare F = PREFIX_function(...)) names the user's own things */
+        if ((directive_is(q, "declare") || directive_is(q, "local") || directive_is(q, "macro")) &&
+            !in_comment(t, p)) {
             while (*q == ' ' || *q == '\t')
                 q++;
             q += strcspn(q, " \t");
