@@ -405,6 +405,12 @@ g_render() {
     expect ".tif (16-bit by default)" 0 "$T" render grey.yaml --quiet -o fmt/t-%d.tif
     expect ".tiff --depth 32 (float)" 0 "$T" render grey.yaml --depth 32 --quiet -o fmt/t-%d.tiff
     expect "16-bit TIFF = 16-bit linear PNG" 0 "$T" compare --tolerance 0 fmt/t-%d.tif fmt/l-%d.png
+    # the same input, the same bytes: TIFF and OpenEXR carry no time of writing
+    sleep 1.1
+    expect ".tif and .exr again, a second later" 0 "$T" render grey.yaml --quiet -o fmt/t2-%d.tif
+    "$T" render grey.yaml --quiet -o fmt/e2-%d.exr 2>/dev/null
+    that "TIFF bytes the same a second later" cmp -s fmt/t-1.tif fmt/t2-1.tif
+    that "OpenEXR bytes the same a second later" cmp -s fmt/e-1.exr fmt/e2-1.exr
     expect "float EXR = 16-bit PNG within half a step" 0 "$T" compare --tolerance 0.0000077 fmt/e-%d.exr fmt/l-%d.png
     expect "half EXR = 16-bit PNG within half precision" 0 "$T" compare --tolerance 0.00025 fmt/h-%d.exr fmt/l-%d.png
     expect "--depth 32 with PNG" 2 "$T" render --depth 32 --frames 2 -o fmt/x-%d.png

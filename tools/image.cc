@@ -209,6 +209,11 @@ int write_body(const char *path, int w, int h, const float *rgb, int depth, int 
     bool isfloat = t == TypeDesc::FLOAT || t == TypeDesc::HALF;
     ImageSpec spec(w, h, 3, t);
     spec.attribute("oiio:ColorSpace", srgb && !isfloat ? "sRGB" : "linear");
+    /* The TIFF and OpenEXR writers stamp the current time when the spec
+     * has none: a fixed stamp keeps the same input the same bytes (PNG
+     * has no stamp unless given one, and keeps none). */
+    if (std::strcmp(out->format_name(), "png"))
+        spec.attribute("DateTime", "1970:01:01 00:00:00");
     if (!srgb && !std::strcmp(out->format_name(), "png"))
         spec.attribute("oiio:Gamma", 1.0f);
     std::string tmp = temp_name(path);
