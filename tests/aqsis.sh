@@ -5,9 +5,7 @@
 # usage: aqsis.sh TEXANIM [DATADIR]
 #
 # Scenes: every preset (`texanim list`) at 128x128; the camera scenes
-# DATADIR/camera-*.yaml at 128x64 (non-square); and two scenes written
-# here with the eye inside the sphere (orthographic and perspective, at
-# 64x128), where the reference takes the farther root. 2 frames each.
+# DATADIR/camera-*.yaml at 128x64 (non-square). 2 frames each.
 #
 # For each scene and mode (exact, native):
 #   texanim emit --backend rsl --size S --frames 2 [--mode native] SCENE
@@ -48,31 +46,6 @@ trap 'rm -rf "$dir"' EXIT
 start=$(date +%s)
 export LC_ALL=C
 
-# The eye-inside scenes.
-cat > "$dir/inside-ortho.yaml" <<'EOF'
-# The orthographic origin (z = 0.5) inside the sphere: the farther root.
-texanim: 1
-frames: 2
-view: {x: [-1, 1], y: [-1, 1], z: 0}
-camera: {type: sphere, projection: orthographic, radius: 1.25, distance: 0.5, lit: true,
-         light: [0.4, 0.3, -1], ambient: 0.2, background: [0.1, 0.2, 0.3]}
-base:
-  - fbm: {scale: 3, octaves: 4}
-color:
-  palette: {colors: [[0.1, 0.05, 0.0], [0.8, 0.4, 0.1], [1, 0.95, 0.7]]}
-EOF
-cat > "$dir/inside-persp.yaml" <<'EOF'
-# The perspective eye (0, 0, 0.5) inside the sphere of radius 2: the farther root.
-texanim: 1
-frames: 2
-camera: {type: sphere, projection: perspective, fov: 90, distance: 0.5, radius: 2, lit: true,
-         light: [0, 0, -1], ambient: 0.3}
-base:
-  - noise: {scale: 2}
-color:
-  palette: {colors: [[0, 0, 0], [0.2, 0.6, 0.3], [1, 1, 0.8]]}
-EOF
-
 presets=$("$exe" list | awk '/^presets:/ { p = 1; next } p && NF { print $1 }')
 [ -n "$presets" ] || { echo "texanim list shows no presets"; exit 1; }
 scenes=""
@@ -80,7 +53,8 @@ for p in $presets; do scenes="$scenes preset:$p"; done
 for f in "$data"/camera-*.yaml; do
     [ -e "$f" ] && scenes="$scenes data:$f"
 done
-scenes="$scenes inside:$dir/inside-ortho.yaml inside:$dir/inside-persp.yaml"
+# (Cameras with the eye on or inside the sphere are refused when the scene
+# is loaded, texanim(5): there is no such scene to compare.)
 
 # field KEY FILE: the value of "KEY: value" in `texanim compare` output
 field() { awk -v k="$1:" '$1 == k { print $2 }' "$2"; }
@@ -95,7 +69,6 @@ for s in $scenes; do
     case $s in
     preset:*) arg=${s#preset:}; size=128x128 ;;
     data:*) arg=${s#data:}; size=128x64 ;;
-    inside:*) arg=${s#inside:}; size=64x128 ;;
     esac
     name=$(basename "$arg" .yaml)
     d=$dir/$name
