@@ -134,6 +134,10 @@ elif [ "$(leftovers "$W/out")" != "f-0.png " ]; then
 else
     ok "view at 1e12 (precision warning)"
 fi
+rm -rf "$W/out" && mkdir "$W/out"
+"$T" check "$D/ok-far-view.yaml" >"$W/log" 2>"$W/err"
+expect "view at 1e12 (check: the precision warning)" 0 $? \
+    "texanim: warning: the noise is sampled at coordinates up to 1.28e+14, past 1e9"
 # Over the 1 MiB limit (made here, not stored): no position.
 {
     echo "texanim: 1"

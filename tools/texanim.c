@@ -185,7 +185,15 @@ static int cmd_check(int argc, char **argv)
     }
     if (cli_load_scene("check", argv[1], &s, name, sizeof(name)) < 0)
         return CLI_FAIL;
-    if (ta_prog_create(&p, s, NULL, &err) < 0) {
+    {
+        /* the program's warnings (precision) on stderr, as render says them */
+        struct ta_prog_params pp;
+        ta_prog_params_default(&pp);
+        cli_logger(&pp.log);
+        if (ta_prog_create(&p, s, &pp, &err) < 0)
+            p = NULL;
+    }
+    if (!p) {
         cli_error("check", "%s: %s", argv[1], err.msg);
         ta_scene_destroy(&s);
         return CLI_FAIL;
