@@ -208,11 +208,13 @@ test('fuzz corpus', fuzz_replay, args: [meson.current_source_dir() / 'fuzz' / 'c
   env: ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
         'UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1'],
   suite: 'fuzz', timeout: 300)
-if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
+# clang with libFuzzer builds the fuzz_* targets (here and below)
+have_libfuzzer = cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
 #include <stdint.h>
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
 int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
     args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+if have_libfuzzer
   # the library's sources with the fuzzer's coverage; its per-path SIMD
   # kernels linked as they are built for the library
   executable('fuzz_scene', 'fuzz/fuzz_scene.c', lib_sources, presets_c,
@@ -232,11 +234,7 @@ test('fuzz emit corpus', fuzz_emit_replay,
   env: ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
         'UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1'],
   suite: 'fuzz', timeout: 300)
-if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
-#include <stdint.h>
-int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
-int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
-    args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+if have_libfuzzer
   executable('fuzz_emit', 'fuzz/fuzz_emit.c', lib_sources, presets_c,
     c_args: lib_c_args + ['-fsanitize=fuzzer'], link_args: ['-fsanitize=fuzzer'],
     link_whole: simd_libs + eval_kern_libs,
@@ -256,11 +254,7 @@ test('fuzz preview corpus', fuzz_preview_replay,
   env: ['ASAN_OPTIONS=detect_leaks=1:abort_on_error=1',
         'UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1'],
   suite: 'fuzz', timeout: 300)
-if cc.get_id() == 'clang' and cc.links('''#include <stddef.h>
-#include <stdint.h>
-int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n);
-int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }''',
-    args: ['-fsanitize=fuzzer'], name: 'libFuzzer')
+if have_libfuzzer
   executable('fuzz_preview', 'fuzz/fuzz_preview.c', '../tools/preview/server.c',
     '../tools/preview/json.c', '../tools/preview/yedit.c', page_c, '../tools/cli_util.c',
     lib_sources, presets_c,

@@ -289,18 +289,6 @@ static float *render_frame(struct rjob *J, int slot, int frame)
     return img;
 }
 
-static int write_image(const char *path, int force, int w, int h, const float *rgb, int depth,
-                       int srgb, char *err, size_t errsize)
-{
-    return frames_write_image(path, force, w, h, rgb, depth, srgb, err, errsize);
-}
-
-static int write_gif(const char *path, int force, int w, int h, int n, const float *const *frames,
-                     double fps, char *err, size_t errsize)
-{
-    return frames_write_gif(path, force, w, h, n, frames, fps, err, errsize);
-}
-
 static void *worker(void *arg)
 {
     struct rworker *Wk = arg;
@@ -324,8 +312,8 @@ static void *worker(void *arg)
             break;
         if (J->o->pattern) {
             cli_pattern(J->o->pattern, frame, path, sizeof(path));
-            if (write_image(path, J->o->force, J->st.width, J->st.height, img, J->depth, J->srgb,
-                            err, sizeof(err)) < 0) {
+            if (frames_write_image(path, J->o->force, J->st.width, J->st.height, img, J->depth,
+                                   J->srgb, err, sizeof(err)) < 0) {
                 char fstr[32];
                 snprintf(fstr, sizeof(fstr), "%d", frame);
                 fail_job(J, "frame %s: %s", fstr, err);
@@ -547,8 +535,8 @@ static int run(struct ropts *o)
         cli_error(o->cmd, "%s", J.errmsg);
         goto done;
     }
-    if (o->gif && write_gif(o->gif, o->force, st.width, st.height, J.count,
-                            (const float *const *)J.keep, o->fps, e2, sizeof(e2)) < 0) {
+    if (o->gif && frames_write_gif(o->gif, o->force, st.width, st.height, J.count,
+                                   (const float *const *)J.keep, o->fps, e2, sizeof(e2)) < 0) {
         cli_error(o->cmd, "%s", e2);
         goto done;
     }
