@@ -45,19 +45,29 @@ static int reserve(struct ta_buf *b, size_t extra)
 void ta_buf_printf(struct ta_buf *b, const char *fmt, ...)
 {
     va_list ap;
+    size_t room;
     int n;
+    /* one pass when the text fits the room left (most calls print a few
+     * words), a second after growing the buffer when it does not */
+    if (reserve(b, 64) < 0)
+        return;
+    room = b->cap - b->len;
     va_start(ap, fmt);
-    n = vsnprintf(NULL, 0, fmt, ap);
+    n = vsnprintf(b->data + b->len, room, fmt, ap);
     va_end(ap);
     if (n < 0) {
+        b->data[b->len] = 0;
         b->failed = TA_ERR_INVAL;
         return;
     }
-    if (reserve(b, (size_t)n) < 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
-    va_end(ap);
+    if ((size_t)n >= room) {
+        b->data[b->len] = 0;
+        if (reserve(b, (size_t)n) < 0)
+            return;
+        va_start(ap, fmt);
+        vsnprintf(b->data + b->len, (size_t)n + 1, fmt, ap);
+        va_end(ap);
+    }
     b->len += (size_t)n;
 }
 

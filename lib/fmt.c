@@ -6,6 +6,7 @@
  * locale made current for this thread only (POSIX uselocale), so the
  * caller's locale and other threads are untouched.
  */
+#include <langinfo.h>
 #include <locale.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,9 +29,34 @@ static void c_locale_leave(locale_t c, locale_t old)
     }
 }
 
+/* An integer below 1e15 in magnitude: the text "%.15g" gives, without
+ * printf (emitters print thousands of small integers). */
+static int fmt_integer(char *buf, size_t size, double v)
+{
+    char tmp[24], *e = tmp + sizeof(tmp), *q = e;
+    unsigned long long u = (unsigned long long)(v < 0 ? -v : v);
+    int neg = v < 0 || (v == 0 && 1 / v < 0), n;
+    do {
+        *--q = (char)('0' + u % 10);
+        u /= 10;
+    } while (u);
+    if (neg)
+        *--q = '-';
+    n = (int)(e - q);
+    if ((size_t)n < size) {
+        memcpy(buf, q, (size_t)n);
+        buf[n] = 0;
+    } else {
+        memcpy(buf, q, size - 1);
+        buf[size - 1] = 0;
+    }
+    return n;
+}
+
 int ta_fmt_double(char *buf, size_t size, double v)
 {
-    locale_t old, c;
+    locale_t old = (locale_t)0, c = (locale_t)0;
+    const char *radix;
     int prec, n = 0;
     if (!buf || !size)
         return 0;
@@ -38,7 +64,13 @@ int ta_fmt_double(char *buf, size_t size, double v)
         return snprintf(buf, size, "nan");
     if (v - v != 0)
         return snprintf(buf, size, v < 0 ? "-inf" : "inf");
-    c = c_locale_enter(&old);
+    if (v > -1e15 && v < 1e15 && v == (double)(long long)v)
+        return fmt_integer(buf, size, v);
+    /* printf and strtod read only the radix character from LC_NUMERIC
+     * (no grouping without the ' flag): a '.' needs no private locale */
+    radix = nl_langinfo(RADIXCHAR);
+    if (!radix || strcmp(radix, "."))
+        c = c_locale_enter(&old);
     for (prec = 15; prec <= 17; prec++) {
         n = snprintf(buf, size, "%.*g", prec, v);
         if (strtod(buf, NULL) == v)
