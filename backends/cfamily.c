@@ -165,7 +165,7 @@ static void leaf_text(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
                 ta_cprint_lit(c->L, b, n->imm[s[1] - '0']);
                 s++;
             } else {
-                ta_buf_printf(b, "%c", *s);
+                ta_buf_putc(b, *s);
             }
         }
     } else if (n->op == TA_OP_P)
@@ -240,7 +240,7 @@ static void expr(struct ta_cprint *c, struct ta_buf *b, uint32_t id)
             ta_buf_puts(b, c->fname[n->i0]);
             s++;
         } else {
-            ta_buf_printf(b, "%c", *s);
+            ta_buf_putc(b, *s);
         }
     }
 }

@@ -79,7 +79,7 @@ static void fill(struct vw *w, const char *t, const char *const *a)
             ta_buf_puts(w->b, a[t[1] - '0']);
             t++;
         } else {
-            ta_buf_printf(w->b, "%c", *t);
+            ta_buf_putc(w->b, *t);
         }
     }
 }
@@ -175,7 +175,7 @@ static void window_point(struct vw *w, const struct ta_prog *p, const struct ta_
                     lit(w, H / W);
                 }
             } else {
-                ta_buf_printf(w->b, "%c", *t);
+                ta_buf_putc(w->b, *t);
             }
         }
     }

@@ -352,7 +352,7 @@ static void wrap_line(struct ta_buf *o, const char *s, size_t n)
     }
     if (!first)
         ta_buf_printf(o, "%*s", (int)(ind + 4), "");
-    ta_buf_printf(o, "%.*s", (int)(n - start), s + start);
+    ta_buf_putn(o, s + start, n - start);
 }
 
 /* A long comment line: broken at spaces, each piece a comment. */
@@ -396,7 +396,7 @@ void pov_wrap(struct ta_buf *b, size_t from)
         while (k < n && s[k] == ' ')
             k++;
         if (n <= POV_WRAP || memchr(s, '"', n))
-            ta_buf_printf(&o, "%.*s", (int)n, s);
+            ta_buf_putn(&o, s, n);
         else if (n - k >= 2 && s[k] == '/' && s[k + 1] == '/')
             wrap_comment(&o, s, n, k);
         else

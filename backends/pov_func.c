@@ -236,7 +236,7 @@ void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ect
             ta_buf_puts(b, P->fname[n->i0]);
             s++;
         } else {
-            ta_buf_printf(b, "%c", *s);
+            ta_buf_putc(b, *s);
         }
     }
 }

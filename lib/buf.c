@@ -87,6 +87,23 @@ void ta_buf_num(struct ta_buf *b, double v)
     ta_buf_puts(b, tmp);
 }
 
+void ta_buf_putn(struct ta_buf *b, const char *s, size_t n)
+{
+    if (reserve(b, n) < 0)
+        return;
+    memcpy(b->data + b->len, s, n);
+    b->len += n;
+    b->data[b->len] = 0;
+}
+
+void ta_buf_putc(struct ta_buf *b, char c)
+{
+    if (reserve(b, 1) < 0)
+        return;
+    b->data[b->len++] = c;
+    b->data[b->len] = 0;
+}
+
 void ta_buf_append(struct ta_buf *b, const struct ta_buf *src)
 {
     if (src->failed) {

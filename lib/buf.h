@@ -20,6 +20,9 @@ void ta_buf_free(struct ta_buf *b);
 /* printf into the buffer; never use %f/%g/%e here (locale): use ta_buf_num. */
 void ta_buf_printf(struct ta_buf *b, const char *fmt, ...) TA_PRINTF(2, 3);
 void ta_buf_puts(struct ta_buf *b, const char *s);
+/* The n bytes at s (no terminator needed), and one character. */
+void ta_buf_putn(struct ta_buf *b, const char *s, size_t n);
+void ta_buf_putc(struct ta_buf *b, char c);
 /* A double printed so that it reads back to the same value, with '.'. */
 void ta_buf_num(struct ta_buf *b, double v);
 /* Appends another buffer. */
