@@ -69,6 +69,11 @@ static uint64_t node_hash(const struct ta_node *n, const uint32_t *args)
     h = ta_hash_mix(h, ta_hash_dbits(n->imm[2]));
     for (k = 0; k < n->nargs; k++)
         h = ta_hash_mix(h, args[k]);
+    /* the table takes the low bits: mix the high ones into them (the sum
+     * above leaves nearby argument ids in nearby slots, long probe runs) */
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdu;
+    h ^= h >> 33;
     return h;
 }
 
