@@ -29,6 +29,18 @@ static void c_locale_leave(locale_t c, locale_t old)
     }
 }
 
+static int fmt_put(char *buf, size_t size, const char *q, int n)
+{
+    if ((size_t)n < size) {
+        memcpy(buf, q, (size_t)n);
+        buf[n] = 0;
+    } else {
+        memcpy(buf, q, size - 1);
+        buf[size - 1] = 0;
+    }
+    return n;
+}
+
 /* An integer below 1e15 in magnitude: the text "%.15g" gives, without
  * printf (emitters print thousands of small integers). */
 static int fmt_integer(char *buf, size_t size, double v)
@@ -43,14 +55,59 @@ static int fmt_integer(char *buf, size_t size, double v)
     if (neg)
         *--q = '-';
     n = (int)(e - q);
-    if ((size_t)n < size) {
-        memcpy(buf, q, (size_t)n);
-        buf[n] = 0;
-    } else {
-        memcpy(buf, q, size - 1);
-        buf[size - 1] = 0;
+    return fmt_put(buf, size, q, n);
+}
+
+/* A value that is m / 10^d for an integer m below 1e15 and the smallest
+ * such d, at least 1e-4 in magnitude: the text "%.15g" gives, without
+ * printf, or -1. Since m < 2^53 and 10^d are exact, m / 10^d is the
+ * correctly rounded value of the decimal m e-d, so the text reads back to
+ * v; it has at most 15 significant digits and lies within half an ulp of
+ * v, far closer than half a unit of the 15th digit, so rounding v to 15
+ * digits gives the same digits, and %g prints them in fixed notation
+ * (exponent -4 to 14) with the trailing zeros removed. */
+static int fmt_decimal(char *buf, size_t size, double v)
+{
+    static const double p10[18] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9,
+                                     1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17 };
+    static const unsigned long long u10[18] = {
+        1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+        100000000ull, 1000000000ull, 10000000000ull, 100000000000ull, 1000000000000ull,
+        10000000000000ull, 100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+        100000000000000000ull };
+    double a = v < 0 ? -v : v, mv;
+    unsigned long long m, ip, fp;
+    char tmp[48], *q = tmp + sizeof(tmp);
+    int d, k;
+    if (!(a >= 1e-4 && a < 1e15))
+        return -1;
+    for (d = 1; d < 18; d++) {
+        mv = a * p10[d];
+        if (mv >= 1e15)
+            return -1;
+        m = (unsigned long long)(mv + 0.5);
+        if ((double)m / p10[d] == a)
+            break;
     }
-    return n;
+    if (d == 18 || m < u10[d] / 10000)
+        return -1; /* below 1e-4 as a decimal: %g prints an exponent */
+    ip = m / u10[d];
+    fp = m % u10[d];
+    if (!fp)
+        return -1; /* an integer: not here */
+    for (k = 0; k < d; k++) {
+        *--q = (char)('0' + fp % 10);
+        fp /= 10;
+    }
+    *--q = '.';
+    do {
+        *--q = (char)('0' + ip % 10);
+        ip /= 10;
+    } while (ip);
+    if (v < 0)
+        *--q = '-';
+    /* the smallest d has a last digit that is not 0 */
+    return tmp[sizeof(tmp) - 1] == '0' ? -1 : fmt_put(buf, size, q, (int)(tmp + sizeof(tmp) - q));
 }
 
 int ta_fmt_double(char *buf, size_t size, double v)
@@ -66,6 +123,8 @@ int ta_fmt_double(char *buf, size_t size, double v)
         return snprintf(buf, size, v < 0 ? "-inf" : "inf");
     if (v > -1e15 && v < 1e15 && v == (double)(long long)v)
         return fmt_integer(buf, size, v);
+    if ((n = fmt_decimal(buf, size, v)) >= 0)
+        return n;
     /* printf and strtod read only the radix character from LC_NUMERIC
      * (no grouping without the ' flag): a '.' needs no private locale */
     radix = nl_langinfo(RADIXCHAR);
