@@ -68,6 +68,7 @@ lib_sources = files(
   'lib/error.c',
   'lib/suggest.c',
   'lib/cpu.c',
+  'lib/memo.c',
   'lib/fmt.c',
   'lib/noise.c',
   'lib/noise_api.c',
@@ -191,7 +192,7 @@ libtexanim = library('texanim', lib_sources, presets_c,
   include_directories: [inc, lib_inc],
   c_args: lib_c_args,
   link_whole: simd_libs + eval_kern_libs,
-  dependencies: [m_dep, fyaml_dep],
+  dependencies: [m_dep, fyaml_dep, thread_dep],
   gnu_symbol_visibility: 'hidden',
   version: meson.project_version(),
   # Before 1.0 every minor version may break the ABI: the soname carries it
@@ -200,7 +201,7 @@ libtexanim = library('texanim', lib_sources, presets_c,
   install: true)
 
 texanim_dep = declare_dependency(link_with: libtexanim, include_directories: inc,
-  dependencies: get_option('default_library') == 'static' ? [m_dep, fyaml_dep] : [])
+  dependencies: get_option('default_library') == 'static' ? [m_dep, fyaml_dep, thread_dep] : [])
 meson.override_dependency('texanim', texanim_dep)
 
 # Internal objects for unit tests that reach below the public API: the
@@ -218,7 +219,7 @@ if want_tests
   endif
   texanim_internal_dep = declare_dependency(link_with: libtexanim_static,
     include_directories: [inc, lib_inc, include_directories('backends')],
-    dependencies: [m_dep, fyaml_dep])
+    dependencies: [m_dep, fyaml_dep, thread_dep])
 endif
 
 install_man('man/texanim.1', 'man/texanim.3', 'man/texanim.5')

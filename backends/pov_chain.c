@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "memo.h"
 #include "pov.h"
 
 #define POV_MAX_PARAMS 56
@@ -283,15 +284,79 @@ static void fn_head(struct pov *P, struct ta_buf *b, const char *name, size_t np
     ta_buf_puts(b, ") {\n  ");
 }
 
+/* The memo key of a chain's plan: everything the planning above reads.
+ * The list in id order, each node's op, type and flags (a point, a call,
+ * the preference a mark gives) and its varying arguments as positions in
+ * the list; structurally equal chains (the same texture folded at two
+ * frames' times) get the same key and so the same plan. */
+static uint32_t *plan_key(struct pov *P, const struct chain *c, uint32_t *pos, size_t *klen)
+{
+    size_t i, n = 4;
+    uint32_t *key, *w;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        pos[id] = (uint32_t)i;
+        n += 4;
+        if (!is_point(P, id) && !is_call(P, id, c->root))
+            n += N(P, id)->nargs;
+    }
+    key = malloc(n * sizeof(*key));
+    if (!key)
+        return NULL;
+    w = key;
+    *w++ = 1;
+    *w++ = (uint32_t)c->nlist;
+    *w++ = pos[c->root];
+    *w++ = (uint32_t)c->staged;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i], k;
+        const struct ta_node *nd = N(P, id);
+        int pt = is_point(P, id), call = is_call(P, id, c->root);
+        *w++ = (uint32_t)nd->op;
+        *w++ = (uint32_t)nd->type;
+        *w++ = nd->nargs;
+        *w++ = (uint32_t)pt | (uint32_t)call << 1 | (uint32_t)c->pref[id] << 2;
+        if (pt || call)
+            continue;
+        for (k = 0; k < nd->nargs; k++) {
+            uint32_t a = A(P, id, k);
+            *w++ = N(P, a)->uniform ? UINT32_MAX : pos[a];
+        }
+    }
+    *klen = n * sizeof(*key);
+    return key;
+}
+
+/* A plan as the memo keeps it: per position in the list, the preference
+ * and whether the value is always recomputed. */
+static void plan_save(const struct chain *c, unsigned char *v)
+{
+    size_t i;
+    for (i = 0; i < c->nlist; i++) {
+        v[2 * i] = c->pref[c->list[i]];
+        v[2 * i + 1] = c->force[c->list[i]];
+    }
+}
+
+static void plan_load(struct chain *c, const unsigned char *v)
+{
+    size_t i;
+    for (i = 0; i < c->nlist; i++) {
+        c->pref[c->list[i]] = v[2 * i];
+        c->force[c->list[i]] = v[2 * i + 1];
+    }
+}
+
 /* The chain of functions computing `root` of the current IR, entered as
  * `entry`; the points are x, y, z (or a helper's arguments in order). */
 int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entry,
               uint32_t nargs, const uint32_t *marks, size_t nmarks)
 {
     struct chain c;
-    uint32_t *stack = NULL;
-    size_t sp = 0, i, np = 0, nnp = 0, nn = P->ir->nnodes;
-    int K = 0, k, r = 0, tries;
+    uint32_t *stack = NULL, *key = NULL;
+    unsigned char *saved = NULL;
+    size_t sp = 0, i, np = 0, nnp = 0, nn = P->ir->nnodes, klen = 0;
+    int K = 0, k, r = 0, tries, hit = 0;
     char (*stname)[POV_NAME] = NULL;
     struct ta_buf *stages = NULL;
     struct pov_ectx ec;
@@ -364,10 +429,40 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
     for (i = 0; i < nmarks; i++)
         if (c.in[marks[i]] && marks[i] != root && !is_point(P, marks[i]))
             c.pref[marks[i]] = PREF_MAT;
+    /* the same chain in an earlier frame: its plan (the search below
+     * would find the same one) */
+    key = plan_key(P, &c, stack, &klen);
+    saved = malloc(4 * c.nlist + 1);
+    if (key && saved && ta_memo_get(P->p->memo, TA_MEMO_POV_CHAIN, key, klen, saved, 2 * c.nlist)) {
+        if (!ta_memo_verify(P->p->memo)) {
+            plan_load(&c, saved);
+            if (!chain_plan(P, &c, &np))
+                goto planned;
+            memset(c.force, 0, nn);
+            for (i = 0; i < c.nlist; i++)
+                c.pref[c.list[i]] = 0;
+            for (i = 0; i < nmarks; i++)
+                if (c.in[marks[i]] && marks[i] != root && !is_point(P, marks[i]))
+                    c.pref[marks[i]] = PREF_MAT;
+        }
+        hit = 1;
+    }
     for (tries = 0;; tries++) {
         if (!chain_plan(P, &c, &np)) {
             if (!c.staged)
                 chain_search(P, &c);
+            if (hit) {
+                /* verifying (tests): the plan reused must be this one */
+                plan_save(&c, saved + 2 * c.nlist);
+                if (memcmp(saved, saved + 2 * c.nlist, 2 * c.nlist)) {
+                    r = pov_fail(P, TA_ERR_INVAL, "internal: a reused chain plan is not the one "
+                                                  "the search finds (its memo key misses an input)");
+                    goto done;
+                }
+            } else if (key && saved) {
+                plan_save(&c, saved);
+                ta_memo_put(P->p->memo, TA_MEMO_POV_CHAIN, key, klen, saved, 2 * c.nlist);
+            }
             break;
         }
         if (tries == 64 || !chain_demote(P, &c, np)) {
@@ -377,6 +472,7 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
             goto done;
         }
     }
+planned:
     K = c.K;
     stname = calloc((size_t)K + 1, sizeof(*stname));
     stages = calloc((size_t)K + 1, sizeof(*stages));
@@ -473,6 +569,8 @@ done:
     free(c.params);
     free(c.nparams);
     free(stack);
+    free(key);
+    free(saved);
     return r ? r : P->failed;
 }
 

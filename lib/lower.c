@@ -332,6 +332,7 @@ void ta_prog_destroy(ta_prog **pp)
         return;
     ta_ir_free(&(*pp)->ir);
     plan_free(&(*pp)->plan);
+    ta_memo_unref((*pp)->memo);
     free(*pp);
     *pp = NULL;
 }
@@ -477,8 +478,10 @@ int ta_prog_create(ta_prog **out, const ta_scene *s, const struct ta_prog_params
         return ta_fail(err, log, TA_ERR_NOMEM, "out of memory");
     if (pp)
         p->log = pp->log;
+    p->memo = ta_memo_new(); /* NULL: emitters then work without one */
     ta_scene_get_settings(s, &p->settings);
     if ((r = ta_ir_init(&ir)) < 0) {
+        ta_memo_unref(p->memo);
         free(p);
         return ta_fail(err, log, r, "out of memory");
     }
@@ -576,6 +579,7 @@ fail_prog:
     return r;
 fail:
     ta_ir_free(&ir);
+    ta_memo_unref(p->memo);
     free(p);
     return r;
 }
@@ -601,7 +605,9 @@ int ta_prog_fold(ta_prog **out, const ta_prog *in, double ntime, struct ta_error
     p->out_value = in->out_value;
     p->time_folded = 1;
     p->folded_ntime = ntime;
+    p->memo = ta_memo_ref(in->memo);
     if ((r = finish(p, &in->ir, ntime, 1, err)) < 0) {
+        ta_memo_unref(p->memo);
         free(p);
         return r;
     }

@@ -5,6 +5,7 @@
 #define TA_PROG_INT_H
 
 #include "ir.h"
+#include "memo.h"
 #include "texanim/prog.h"
 
 #define TA_MAX_PARAMS 64
@@ -40,6 +41,7 @@ struct ta_prog {
     double folded_ntime;
     struct ta_plan plan;
     struct ta_logger log;
+    struct ta_memo *memo; /* shared with the programs folded from this one (memo.h) */
 };
 
 /* Builds the evaluation plan of a finished program. */

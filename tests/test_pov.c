@@ -2199,6 +2199,114 @@ static void test_line_width(void **state)
     print_message("line width: %zu outputs, longest line %zu characters\n", checked, worst);
 }
 
+/* Chain plans reused across frames (lib/memo.h). Every preset's scene at
+ * five times, emitted in turn from programs folded from one parent (later
+ * frames reuse the plans of earlier ones), is byte for byte the scene
+ * emitted from a program with no memo, in exact and native mode, with and
+ * without color-map; the include emitted twice is the same; plans are
+ * reused. Then all of it again through one memo shared by every preset's
+ * programs and the effect scenes', which checks each reused plan against
+ * the search (ta_memo_set_verify): chains of different textures meet
+ * there, and a key that left out an input of the plan would hand one
+ * texture another's plan. */
+static void test_plan_memo(void **state)
+{
+    static const double times[] = { 0, 0.3, 0.7, 1, 0.3 };
+    static const char *const opts[] = { "", "color-map" };
+    struct ta_memo *shared = ta_memo_new();
+    struct ta_error err;
+    size_t i, o, k, hits_all = 0, compared = 0, entries, hits;
+    int mode, pass;
+    (void)state;
+    assert_non_null(shared);
+    ta_memo_set_verify(shared, 1);
+    for (pass = 0; pass < 2; pass++)
+        for (i = 0; i < ta_preset_count(); i++) {
+            ta_scene *s = NULL;
+            ta_prog *p = NULL, *q = NULL;
+            assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+            assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+            assert_int_equal(ta_prog_create(&q, s, NULL, &err), 0);
+            assert_non_null(p->memo);
+            if (pass) {
+                ta_memo_unref(p->memo);
+                p->memo = ta_memo_ref(shared);
+            }
+            ta_memo_unref(q->memo);
+            q->memo = NULL;
+            for (mode = 0; mode < 2; mode++)
+                for (o = 0; o < sizeof(opts) / sizeof(opts[0]); o++) {
+                    char *inc1 = emit_opts(p, "include", (enum ta_emit_mode)mode, opts[o]);
+                    char *inc2 = emit_opts(p, "include", (enum ta_emit_mode)mode, opts[o]);
+                    char *inc3 = emit_opts(q, "include", (enum ta_emit_mode)mode, opts[o]);
+                    assert_string_equal(inc1, inc2);
+                    assert_string_equal(inc1, inc3);
+                    free(inc1);
+                    free(inc2);
+                    free(inc3);
+                    for (k = 0; k < sizeof(times) / sizeof(times[0]); k++) {
+                        ta_prog *f = NULL, *g = NULL;
+                        char *a, *b;
+                        assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
+                        assert_true(f->memo == p->memo);
+                        a = emit_opts(f, "scene", (enum ta_emit_mode)mode, opts[o]);
+                        assert_int_equal(ta_prog_fold(&g, q, times[k], &err), 0);
+                        assert_null(g->memo);
+                        b = emit_opts(g, "scene", (enum ta_emit_mode)mode, opts[o]);
+                        if (strcmp(a, b))
+                            print_error("%s %s %s at %g%s: the scene differs when plans are "
+                                        "reused\n",
+                                        ta_preset_name(i), mode ? "native" : "exact", opts[o],
+                                        times[k], pass ? " (one memo for every preset)" : "");
+                        assert_string_equal(a, b);
+                        compared++;
+                        free(a);
+                        free(b);
+                        ta_prog_destroy(&g);
+                        ta_prog_destroy(&f);
+                    }
+                }
+            if (!pass) {
+                ta_memo_stats(p->memo, &entries, &hits);
+                /* at least the repeated time and the second include hit */
+                assert_true(entries > 0 && hits > 0);
+                hits_all += hits;
+            }
+            ta_prog_destroy(&q);
+            ta_prog_destroy(&p);
+            ta_scene_destroy(&s);
+        }
+    for (i = 0; i < 4; i++) {
+        ta_prog *p = effect_prog((int)i), *q = effect_prog((int)i);
+        ta_memo_unref(p->memo);
+        p->memo = ta_memo_ref(shared);
+        ta_memo_unref(q->memo);
+        q->memo = NULL;
+        for (mode = 0; mode < 2; mode++)
+            for (k = 0; k < sizeof(times) / sizeof(times[0]); k++) {
+                ta_prog *f = NULL, *g = NULL;
+                char *a, *b;
+                assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
+                assert_int_equal(ta_prog_fold(&g, q, times[k], &err), 0);
+                a = emit_opts(f, "scene", (enum ta_emit_mode)mode, "");
+                b = emit_opts(g, "scene", (enum ta_emit_mode)mode, "");
+                assert_string_equal(a, b);
+                compared++;
+                free(a);
+                free(b);
+                ta_prog_destroy(&g);
+                ta_prog_destroy(&f);
+            }
+        ta_prog_destroy(&q);
+        ta_prog_destroy(&p);
+    }
+    ta_memo_stats(shared, &entries, &hits);
+    print_message("plan memo: %zu scenes the same with and without reuse; %zu plans reused "
+                  "within presets, %zu through one memo of %zu plans for all\n",
+                  compared, hits_all, hits, entries);
+    ta_memo_unref(shared);
+}
+
 /* The normal pattern's function, evaluated in POV-Ray where the texture
  * value leaves [0,1]: it is the value clamped to [0,1] (a function pattern
  * wraps what is outside, which drew false cliffs). */
@@ -2342,6 +2450,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_default_names),
         cmocka_unit_test(test_basename_message),
         cmocka_unit_test(test_line_width),
+        cmocka_unit_test(test_plan_memo),
     };
     const struct CMUnitTest povray_tests[] = {
         cmocka_unit_test(test_readback_exact),
