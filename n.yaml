@@ -1,2 +1,0 @@
-texanim: 1
-base: noise
