@@ -320,6 +320,12 @@ static int emit_ini(struct pov *P, struct ta_buf *b)
  * they are (the generator keeps them short). A stretch with no such place
  * stays long.
  */
+static void pad(struct ta_buf *o, size_t n)
+{
+    while (n--)
+        ta_buf_putc(o, ' ');
+}
+
 static void wrap_line(struct ta_buf *o, const char *s, size_t n)
 {
     size_t ind = 0, start, first = 1;
@@ -343,15 +349,16 @@ static void wrap_line(struct ta_buf *o, const char *s, size_t n)
         if (!cut || cut >= n)
             break;
         if (!first)
-            ta_buf_printf(o, "%*s", (int)(ind + 4), "");
-        ta_buf_printf(o, "%.*s\n", (int)(cut - start), s + start);
+            pad(o, ind + 4);
+        ta_buf_putn(o, s + start, cut - start);
+        ta_buf_putc(o, '\n');
         start = cut;
         while (start < n && s[start] == ' ')
             start++;
         first = 0;
     }
     if (!first)
-        ta_buf_printf(o, "%*s", (int)(ind + 4), "");
+        pad(o, ind + 4);
     ta_buf_putn(o, s + start, n - start);
 }
 
@@ -381,30 +388,52 @@ static void wrap_comment(struct ta_buf *o, const char *s, size_t n, size_t k)
     }
 }
 
+/* Whether a line is broken: a long one with no string in it. */
+static int wrap_needed(const char *s, size_t n)
+{
+    return n > POV_WRAP && !memchr(s, '"', n);
+}
+
 void pov_wrap(struct ta_buf *b, size_t from)
 {
     struct ta_buf o;
-    const char *s, *end;
+    const char *s, *end, *run;
     if (b->failed || !b->data || b->len <= from)
         return;
-    ta_buf_init(&o);
     s = b->data + from;
     end = b->data + b->len;
+    /* the lines before the first one to break stay where they are */
+    for (;;) {
+        const char *e = memchr(s, '\n', (size_t)(end - s));
+        size_t n = e ? (size_t)(e - s) : (size_t)(end - s);
+        if (wrap_needed(s, n))
+            break;
+        if (!e)
+            return;
+        s = e + 1;
+    }
+    from = (size_t)(s - b->data);
+    ta_buf_init(&o);
+    /* from there on the lines kept as they are are copied as runs */
+    run = s;
     while (s < end) {
         const char *e = memchr(s, '\n', (size_t)(end - s));
         size_t n = e ? (size_t)(e - s) : (size_t)(end - s), k = 0;
-        while (k < n && s[k] == ' ')
-            k++;
-        if (n <= POV_WRAP || memchr(s, '"', n))
-            ta_buf_putn(&o, s, n);
-        else if (n - k >= 2 && s[k] == '/' && s[k + 1] == '/')
-            wrap_comment(&o, s, n, k);
-        else
-            wrap_line(&o, s, n);
-        if (e)
-            ta_buf_puts(&o, "\n");
+        if (wrap_needed(s, n)) {
+            ta_buf_putn(&o, run, (size_t)(s - run));
+            while (k < n && s[k] == ' ')
+                k++;
+            if (n - k >= 2 && s[k] == '/' && s[k + 1] == '/')
+                wrap_comment(&o, s, n, k);
+            else
+                wrap_line(&o, s, n);
+            if (e)
+                ta_buf_putc(&o, '\n');
+            run = e ? e + 1 : end;
+        }
         s = e ? e + 1 : end;
     }
+    ta_buf_putn(&o, run, (size_t)(end - run));
     if (o.failed) {
         b->failed = o.failed;
         ta_buf_free(&o);

@@ -38,6 +38,7 @@ struct chain {
     int *lvlin;           /* per node: highest level its expansion reads */
     int *last;            /* per node: last stage that reads it (mat) */
     int *need;            /* per node: first stage that reads it */
+    int *cnt;             /* scratch: parameters per stage */
     unsigned char *armonly; /* per node: read only inside select() branches */
     unsigned char *pref;  /* per node: PREF_* (what the search below chose) */
     const char **pname;   /* per node: name in the current stage */
@@ -177,11 +178,31 @@ static int chain_plan(struct pov *P, struct chain *c, size_t *np)
         c->last[c->root] = 0;
     else
         note_uses(P, c, c->root, c->K, 1);
-    for (k = 0; k < c->K; k++) {
-        *np = stage_params(c, k, c->nparams);
-        if (*np > POV_MAX_PARAMS)
-            return k + 1;
+    /* stage s = k + 1 receives the values with level <= s <= last:
+     * count them per stage at once, list them only for the first stage
+     * over the limit */
+    for (k = 0; k <= c->K + 1; k++)
+        c->cnt[k] = 0;
+    for (i = 0; i < c->nlist; i++) {
+        uint32_t id = c->list[i];
+        int lo, hi;
+        if (!c->mat[id])
+            continue;
+        lo = c->level[id] > 1 ? c->level[id] : 1;
+        hi = c->last[id] < c->K ? c->last[id] : c->K;
+        if (lo <= hi) {
+            c->cnt[lo]++;
+            c->cnt[hi + 1]--;
+        }
     }
+    for (k = 1; k <= c->K; k++) {
+        c->cnt[k] += c->cnt[k - 1];
+        if (c->cnt[k] > POV_MAX_PARAMS) {
+            *np = stage_params(c, k - 1, c->nparams);
+            return k;
+        }
+    }
+    *np = 0;
     return 0;
 }
 
@@ -278,9 +299,15 @@ static void chain_search(struct pov *P, struct chain *c)
 static void fn_head(struct pov *P, struct ta_buf *b, const char *name, size_t nparams)
 {
     size_t k;
-    ta_buf_printf(b, "%s %s = function(", P->decl, name);
-    for (k = 0; k < nparams; k++)
-        ta_buf_printf(b, "%s%s", k ? ", " : "", P->pool[k]);
+    ta_buf_puts(b, P->decl);
+    ta_buf_putc(b, ' ');
+    ta_buf_puts(b, name);
+    ta_buf_puts(b, " = function(");
+    for (k = 0; k < nparams; k++) {
+        if (k)
+            ta_buf_puts(b, ", ");
+        ta_buf_puts(b, P->pool[k]);
+    }
     ta_buf_puts(b, ") {\n  ");
 }
 
@@ -379,6 +406,7 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
     c.lvlin = calloc(nn, sizeof(int));
     c.last = calloc(nn, sizeof(int));
     c.need = calloc(nn, sizeof(int));
+    c.cnt = calloc(nn + 2, sizeof(int));
     c.armonly = malloc(nn);
     c.pref = calloc(nn, 1);
     c.pname = calloc(nn, sizeof(*c.pname));
@@ -386,7 +414,7 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
     c.nparams = malloc(nn * sizeof(*c.nparams));
     stack = malloc(nn * sizeof(*stack));
     if (!c.list || !c.uses || !c.in || !c.force || !c.mat || !c.depth || !c.size || !c.level ||
-        !c.lvlin || !c.last || !c.need || !c.armonly || !c.pref || !c.pname || !c.params || !c.nparams || !stack) {
+        !c.lvlin || !c.last || !c.need || !c.cnt || !c.armonly || !c.pref || !c.pname || !c.params || !c.nparams || !stack) {
         r = pov_fail(P, TA_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -410,7 +438,16 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
             }
         }
     }
-    qsort(c.list, c.nlist, sizeof(*c.list), cmp_u32);
+    /* ascending ids: collected from the marks when the chain holds a good
+     * part of the IR (a helper's), sorted when it is a few nodes of many */
+    if (c.nlist * 8 >= nn) {
+        size_t n = 0;
+        for (i = 0; i < nn; i++)
+            if (c.in[i])
+                c.list[n++] = (uint32_t)i;
+    } else {
+        qsort(c.list, c.nlist, sizeof(*c.list), cmp_u32);
+    }
     /* read only where a select() branch is taken: every reader is a
      * select's branch or itself read only so (readers come after) */
     c.armonly[root] = 0;
@@ -518,7 +555,8 @@ planned:
             ta_buf_puts(b, "\n}\n");
         } else {
             nnp = stage_params(&c, k, c.nparams);
-            ta_buf_printf(b, "%s(", stname[k + 1]);
+            ta_buf_puts(b, stname[k + 1]);
+            ta_buf_putc(b, '(');
             for (j = 0; j < nnp; j++) {
                 uint32_t id = c.nparams[j];
                 if (j)
@@ -563,6 +601,7 @@ done:
     free(c.lvlin);
     free(c.last);
     free(c.need);
+    free(c.cnt);
     free(c.armonly);
     free(c.pref);
     free(c.pname);

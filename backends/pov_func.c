@@ -175,7 +175,8 @@ static void native(struct pov *P, struct ta_buf *b, uint32_t id, const struct po
         }
         ta_buf_puts(b, "2)");
     } else if (n->op == TA_OP_SPLINE || n->op == TA_OP_SPLINEV) {
-        ta_buf_printf(b, "%s(", P->uname[id]);
+        ta_buf_puts(b, P->uname[id]);
+        ta_buf_putc(b, '(');
         arg_text(P, b, A(P, id, 0), c);
         ta_buf_puts(b, n->op == TA_OP_SPLINE ? ").x" : ")");
     } else {
@@ -193,7 +194,8 @@ void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ect
         return;
     }
     if (is_call(P, id, c->self)) {
-        ta_buf_printf(b, "%s(x,y,z)", P->shared[id]);
+        ta_buf_puts(b, P->shared[id]);
+        ta_buf_puts(b, "(x,y,z)");
         return;
     }
     if (ta_opinfo[n->op].flags & TA_OPF_COMP) {
