@@ -47,6 +47,7 @@
 #include <string.h>
 
 #include "internal.h"
+#include "memo.h"
 #include "pov.h"
 #include "texanim/prog.h"
 #include "texanim/spline.h"
@@ -706,6 +707,157 @@ static void pov_header(struct pov *P, struct ta_buf *b)
                        "//   file, to change what that call draws)\n");
 }
 
+/* ------------------------------------------------------------------------
+ * The noise helpers' text. It depends on the helpers' IRs (the same in
+ * every frame: they are built from the expansion's options alone), their
+ * names and the counter of fresh names, so the frames of an animation
+ * write it once and copy it after (lib/memo.h). The key holds all of that,
+ * written field by field (no padding bytes); the value is the text and the
+ * counter after it.
+ */
+
+struct keybuf {
+    unsigned char *d;
+    size_t n, cap;
+    int failed;
+};
+
+static void key_put(struct keybuf *k, const void *p, size_t n)
+{
+    if (k->failed)
+        return;
+    if (k->n + n > k->cap) {
+        size_t nc = k->cap ? k->cap * 2 : 4096;
+        unsigned char *nd;
+        while (nc < k->n + n)
+            nc *= 2;
+        if (!(nd = realloc(k->d, nc))) {
+            k->failed = 1;
+            return;
+        }
+        k->d = nd;
+        k->cap = nc;
+    }
+    memcpy(k->d + k->n, p, n);
+    k->n += n;
+}
+
+static void key_u32(struct keybuf *k, uint32_t v)
+{
+    key_put(k, &v, sizeof(v));
+}
+
+static void key_str(struct keybuf *k, const char *str)
+{
+    size_t n = strlen(str);
+    key_u32(k, (uint32_t)n);
+    key_put(k, str, n);
+}
+
+static void key_ir(struct keybuf *k, const struct ta_ir *ir)
+{
+    size_t i;
+    key_u32(k, (uint32_t)ir->nnodes);
+    key_u32(k, (uint32_t)ir->nargs);
+    for (i = 1; i < ir->nnodes; i++) {
+        const struct ta_node *n = &ir->nodes[i];
+        uint32_t w[5];
+        w[0] = (uint32_t)n->op | (uint32_t)n->type << 16 | (uint32_t)n->uniform << 24;
+        w[1] = n->nargs;
+        w[2] = n->args;
+        w[3] = (uint32_t)n->i0;
+        w[4] = (uint32_t)n->i1;
+        key_put(k, w, sizeof(w));
+        key_put(k, n->imm, sizeof(n->imm));
+    }
+    key_put(k, ir->args, ir->nargs * sizeof(*ir->args));
+}
+
+static void helpers_text(struct pov *P, struct ta_buf *b)
+{
+    int h;
+    for (h = 0; h < TA_XF_COUNT && !P->failed; h++) {
+        if (!((P->x.used >> h) & 1))
+            continue;
+        P->ir = &P->x.fn[h].ir;
+        ta_buf_printf(b, "// %s\n", ta_xhelper_doc((enum ta_xhelper)h));
+        pov_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs, P->x.fn[h].marks,
+                  P->x.fn[h].nmarks);
+    }
+}
+
+static void helpers(struct pov *P, struct ta_buf *b)
+{
+    struct ta_memo *m = P->p->memo;
+    struct keybuf k = { NULL, 0, 0, 0 };
+    size_t i, from = b->len, vlen;
+    unsigned char *v;
+    unsigned after;
+    int h;
+    if (!m || !P->x.used) {
+        helpers_text(P, b);
+        return;
+    }
+    key_u32(&k, 1);
+    key_str(&k, P->names->prefix);
+    key_u32(&k, P->names->counter);
+    key_u32(&k, P->x.used);
+    key_u32(&k, (uint32_t)(P->native | P->clock << 1 | P->splines << 2 | P->colormap << 3));
+    key_str(&k, P->decl);
+    key_str(&k, P->tname);
+    for (i = 0; i < 64; i++)
+        key_str(&k, P->pool[i]);
+    for (h = 0; h < TA_XF_COUNT; h++) {
+        const struct ta_xfn *f = &P->x.fn[h];
+        if (!((P->x.used >> h) & 1))
+            continue;
+        key_str(&k, P->fname[h]);
+        key_u32(&k, f->root);
+        key_u32(&k, f->nargs);
+        key_u32(&k, (uint32_t)f->nmarks);
+        key_put(&k, f->marks, f->nmarks * sizeof(*f->marks));
+        key_ir(&k, &f->ir);
+    }
+    if (k.failed) {
+        free(k.d);
+        helpers_text(P, b);
+        return;
+    }
+    /* the value: the counter after the text, then the text */
+    if (ta_memo_get_copy(m, TA_MEMO_POV_HELPERS, k.d, k.n, (void **)&v, &vlen) &&
+        vlen >= sizeof(after)) {
+        memcpy(&after, v, sizeof(after));
+        if (!ta_memo_verify(m)) {
+            ta_buf_putn(b, (const char *)v + sizeof(after), vlen - sizeof(after));
+            P->names->counter = after;
+        } else {
+            /* verifying (tests): the text reused must be the text made */
+            helpers_text(P, b);
+            if (!P->failed && !b->failed &&
+                (b->len - from != vlen - sizeof(after) ||
+                 memcmp(b->data + from, v + sizeof(after), vlen - sizeof(after)) ||
+                 P->names->counter != after))
+                pov_fail(P, TA_ERR_INVAL, "internal: reused noise helper text differs from the "
+                                          "text made (its memo key misses an input)");
+        }
+        free(v);
+        free(k.d);
+        return;
+    }
+    helpers_text(P, b);
+    if (!P->failed && !b->failed) {
+        size_t n = b->len - from;
+        if ((v = malloc(sizeof(after) + n))) {
+            after = P->names->counter;
+            memcpy(v, &after, sizeof(after));
+            memcpy(v + sizeof(after), b->data + from, n);
+            ta_memo_put(m, TA_MEMO_POV_HELPERS, k.d, k.n, v, sizeof(after) + n);
+            free(v);
+        }
+    }
+    free(k.d);
+}
+
 int pov_include(struct pov *P, struct ta_buf *b)
 {
     const char *pre = P->names->prefix;
@@ -739,14 +891,7 @@ int pov_include(struct pov *P, struct ta_buf *b)
     }
     /* the noise helpers, each a chain over its arguments, declared once */
     P->decl = "#declare";
-    for (h = 0; h < TA_XF_COUNT && !P->failed; h++) {
-        if (!((P->x.used >> h) & 1))
-            continue;
-        P->ir = &P->x.fn[h].ir;
-        ta_buf_printf(b, "// %s\n", ta_xhelper_doc((enum ta_xhelper)h));
-        pov_chain(P, b, P->x.fn[h].root, P->fname[h], P->x.fn[h].nargs, P->x.fn[h].marks,
-                  P->x.fn[h].nmarks);
-    }
+    helpers(P, b);
     P->ir = ir;
     /* the rest at the macro's time: POV-Ray copies a float into a function
      * when it compiles the function, so the functions are #local, made

@@ -29,15 +29,20 @@ struct ta_memo {
     struct memo_entry *bucket[MEMO_BUCKETS];
 };
 
-/* FNV-1a over the kind and the key. */
+/* Over the kind and the key, eight bytes a step (keys run to tens of
+ * kilobytes), then the tail; a multiply-xorshift mix. */
 static uint64_t memo_hash(uint32_t kind, const unsigned char *k, size_t n)
 {
-    uint64_t h = 14695981039346656037u ^ kind;
-    size_t i;
-    for (i = 0; i < n; i++) {
-        h ^= k[i];
-        h *= 1099511628211u;
+    uint64_t h = 14695981039346656037u ^ kind, w;
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+        memcpy(&w, k + i, 8);
+        h = (h ^ w) * 0x9e3779b97f4a7c15u;
+        h ^= h >> 29;
     }
+    for (; i < n; i++)
+        h = (h ^ k[i]) * 1099511628211u;
+    h ^= h >> 32;
     return h;
 }
 
@@ -108,6 +113,31 @@ int ta_memo_get(struct ta_memo *m, uint32_t kind, const void *key, size_t klen, 
     e = find(m, h, kind, key, klen);
     if (e && e->vlen == vlen) {
         memcpy(val, e->data + klen, vlen);
+        m->hits++;
+        hit = 1;
+    }
+    pthread_mutex_unlock(&m->lock);
+    return hit;
+}
+
+int ta_memo_get_copy(struct ta_memo *m, uint32_t kind, const void *key, size_t klen, void **val,
+                     size_t *vlen)
+{
+    struct memo_entry *e;
+    uint64_t h;
+    int hit = 0;
+    if (val)
+        *val = NULL;
+    if (vlen)
+        *vlen = 0;
+    if (!m || !key || !val || !vlen)
+        return 0;
+    h = memo_hash(kind, key, klen);
+    pthread_mutex_lock(&m->lock);
+    e = find(m, h, kind, key, klen);
+    if (e && (*val = malloc(e->vlen + 1))) {
+        memcpy(*val, e->data + klen, e->vlen);
+        *vlen = e->vlen;
         m->hits++;
         hit = 1;
     }

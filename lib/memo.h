@@ -32,6 +32,11 @@ void ta_memo_unref(struct ta_memo *m);
  * has exactly `vlen` bytes: returns 1 then, 0 otherwise. */
 int ta_memo_get(struct ta_memo *m, uint32_t kind, const void *key, size_t klen, void *val,
                 size_t vlen);
+/* The same for a result of any length: a copy in *val (malloc'ed, one
+ * byte more, for the caller to free) of *vlen bytes; returns 1, or 0 with
+ * *val NULL when there is none (or no memory for the copy). */
+int ta_memo_get_copy(struct ta_memo *m, uint32_t kind, const void *key, size_t klen, void **val,
+                     size_t *vlen);
 /* Stores a result under (kind, key), unless one is there or the memo is
  * full (a bounded number of entries and bytes: then nothing is stored). */
 void ta_memo_put(struct ta_memo *m, uint32_t kind, const void *key, size_t klen, const void *val,
@@ -46,6 +51,6 @@ void ta_memo_set_verify(struct ta_memo *m, int on);
 int ta_memo_verify(struct ta_memo *m);
 
 /* Kinds of entries. */
-enum { TA_MEMO_POV_CHAIN = 1 };
+enum { TA_MEMO_POV_CHAIN = 1, TA_MEMO_POV_HELPERS };
 
 #endif /* TA_MEMO_H */

@@ -1936,8 +1936,8 @@ static void test_render(void **state)
  * Option color-map and the normal's clamp.
  */
 
-static char *emit_opts(const ta_prog *p, const char *part, enum ta_emit_mode mode,
-                       const char *opts)
+static char *emit_opts_prefix(const ta_prog *p, const char *part, enum ta_emit_mode mode,
+                              const char *opts, const char *prefix)
 {
     struct ta_emit_params ep;
     struct ta_text t;
@@ -1945,7 +1945,7 @@ static char *emit_opts(const ta_prog *p, const char *part, enum ta_emit_mode mod
     int r;
     ta_emit_params_default(&ep);
     ep.backend = "pov";
-    ep.prefix = "ta";
+    ep.prefix = prefix;
     ep.part = part;
     ep.mode = mode;
     ep.options = opts;
@@ -1956,6 +1956,12 @@ static char *emit_opts(const ta_prog *p, const char *part, enum ta_emit_mode mod
         print_error("ta_emit: %s\n", err.msg);
     assert_int_equal(r, 0);
     return t.data;
+}
+
+static char *emit_opts(const ta_prog *p, const char *part, enum ta_emit_mode mode,
+                       const char *opts)
+{
+    return emit_opts_prefix(p, part, mode, opts, "ta");
 }
 
 /* The 8-bit sRGB level of a linear value, as `texanim render` writes an
@@ -2202,17 +2208,19 @@ static void test_line_width(void **state)
 /* Chain plans reused across frames (lib/memo.h). Every preset's scene at
  * five times, emitted in turn from programs folded from one parent (later
  * frames reuse the plans of earlier ones), is byte for byte the scene
- * emitted from a program with no memo, in exact and native mode, with and
- * without color-map; the include emitted twice is the same; plans are
- * reused. Then all of it again through one memo shared by every preset's
- * programs and the effect scenes', which checks each reused plan against
- * the search (ta_memo_set_verify): chains of different textures meet
+ * emitted from a program with no memo, in exact and native mode, with
+ * options color-map and native-splines; the include emitted twice is the
+ * same; plans are reused. Then all of it again through one memo shared by every preset's
+ * programs and the effect scenes', under three prefixes, which checks each
+ * reused plan against the search and each reused noise helper text against
+ * the text made (ta_memo_set_verify): chains of different textures meet
  * there, and a key that left out an input of the plan would hand one
  * texture another's plan. */
 static void test_plan_memo(void **state)
 {
     static const double times[] = { 0, 0.3, 0.7, 1, 0.3 };
-    static const char *const opts[] = { "", "color-map" };
+    static const char *const opts[] = { "", "color-map", "native-splines" };
+    static const char *const prefixes[] = { "ta", "tb", "t_long_prefix" };
     struct ta_memo *shared = ta_memo_new();
     struct ta_error err;
     size_t i, o, k, hits_all = 0, compared = 0, entries, hits;
@@ -2236,9 +2244,10 @@ static void test_plan_memo(void **state)
             q->memo = NULL;
             for (mode = 0; mode < 2; mode++)
                 for (o = 0; o < sizeof(opts) / sizeof(opts[0]); o++) {
-                    char *inc1 = emit_opts(p, "include", (enum ta_emit_mode)mode, opts[o]);
-                    char *inc2 = emit_opts(p, "include", (enum ta_emit_mode)mode, opts[o]);
-                    char *inc3 = emit_opts(q, "include", (enum ta_emit_mode)mode, opts[o]);
+                    const char *pre = prefixes[pass ? (i + o) % 3 : 0];
+                    char *inc1 = emit_opts_prefix(p, "include", (enum ta_emit_mode)mode, opts[o], pre);
+                    char *inc2 = emit_opts_prefix(p, "include", (enum ta_emit_mode)mode, opts[o], pre);
+                    char *inc3 = emit_opts_prefix(q, "include", (enum ta_emit_mode)mode, opts[o], pre);
                     assert_string_equal(inc1, inc2);
                     assert_string_equal(inc1, inc3);
                     free(inc1);
@@ -2249,10 +2258,10 @@ static void test_plan_memo(void **state)
                         char *a, *b;
                         assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
                         assert_true(f->memo == p->memo);
-                        a = emit_opts(f, "scene", (enum ta_emit_mode)mode, opts[o]);
+                        a = emit_opts_prefix(f, "scene", (enum ta_emit_mode)mode, opts[o], pre);
                         assert_int_equal(ta_prog_fold(&g, q, times[k], &err), 0);
                         assert_null(g->memo);
-                        b = emit_opts(g, "scene", (enum ta_emit_mode)mode, opts[o]);
+                        b = emit_opts_prefix(g, "scene", (enum ta_emit_mode)mode, opts[o], pre);
                         if (strcmp(a, b))
                             print_error("%s %s %s at %g%s: the scene differs when plans are "
                                         "reused\n",
