@@ -56,21 +56,22 @@ void ta_ir_free(struct ta_ir *ir)
     memset(ir, 0, sizeof(*ir));
 }
 
+/* Multiply-xor over the fields, two arguments a step, then a finaliser:
+ * the table takes the low bits, which must depend on every input. */
 static uint64_t node_hash(const struct ta_node *n, const uint32_t *args)
 {
+    const uint64_t m = 0x9e3779b97f4a7c15u;
     uint64_t h = 1469598103934665603u;
     uint32_t k;
-    h = ta_hash_mix(h, n->op);
-    h = ta_hash_mix(h, n->type);
-    h = ta_hash_mix(h, (uint32_t)n->i0);
-    h = ta_hash_mix(h, (uint32_t)n->i1);
-    h = ta_hash_mix(h, ta_hash_dbits(n->imm[0]));
-    h = ta_hash_mix(h, ta_hash_dbits(n->imm[1]));
-    h = ta_hash_mix(h, ta_hash_dbits(n->imm[2]));
-    for (k = 0; k < n->nargs; k++)
-        h = ta_hash_mix(h, args[k]);
-    /* the table takes the low bits: mix the high ones into them (the sum
-     * above leaves nearby argument ids in nearby slots, long probe runs) */
+    h = (h ^ ((uint64_t)n->op | (uint64_t)n->type << 16 | (uint64_t)n->nargs << 32)) * m;
+    h = (h ^ ((uint64_t)(uint32_t)n->i0 | (uint64_t)(uint32_t)n->i1 << 32)) * m;
+    h = (h ^ ta_hash_dbits(n->imm[0])) * m;
+    h = (h ^ ta_hash_dbits(n->imm[1])) * m;
+    h = (h ^ ta_hash_dbits(n->imm[2])) * m;
+    for (k = 0; k + 1 < n->nargs; k += 2)
+        h = (h ^ ((uint64_t)args[k] | (uint64_t)args[k + 1] << 32)) * m;
+    if (k < n->nargs)
+        h = (h ^ args[k]) * m;
     h ^= h >> 33;
     h *= 0xff51afd7ed558ccdu;
     h ^= h >> 33;
@@ -90,18 +91,23 @@ static int node_equal(const struct ta_ir *ir, const struct ta_node *a, const str
     return !a->nargs || !memcmp(ir->args + a->args, bargs, a->nargs * sizeof(*bargs));
 }
 
+/* Table entries: the node's 32-bit hash above its index (0: empty), so
+ * growing moves entries without hashing nodes again and a probe compares
+ * hashes before nodes. */
 static int grow_hash(struct ta_ir *ir)
 {
     size_t ncap = ir->hcap * 2, i;
-    uint32_t *nh = calloc(ncap, sizeof(*nh));
+    uint64_t *nh = calloc(ncap, sizeof(*nh));
     if (!nh)
         return TA_ERR_NOMEM;
-    for (i = 1; i < ir->nnodes; i++) {
-        const struct ta_node *n = &ir->nodes[i];
-        size_t j = (size_t)node_hash(n, ir->args + n->args) & (ncap - 1);
-        while (nh[j])
-            j = (j + 1) & (ncap - 1);
-        nh[j] = (uint32_t)i;
+    for (i = 0; i < ir->hcap; i++) {
+        uint64_t e = ir->hash[i];
+        size_t j;
+        if (!e)
+            continue;
+        for (j = (size_t)(e >> 32) & (ncap - 1); nh[j]; j = (j + 1) & (ncap - 1))
+            ;
+        nh[j] = e;
     }
     free(ir->hash);
     ir->hash = nh;
@@ -116,10 +122,11 @@ static uint32_t intern(struct ta_ir *ir, const struct ta_node *tmpl, const uint3
     struct ta_node *n;
     if (ir->failed)
         return 0;
-    h = node_hash(tmpl, args);
+    h = node_hash(tmpl, args) & 0xffffffffu;
     for (j = (size_t)h & (ir->hcap - 1); ir->hash[j]; j = (j + 1) & (ir->hcap - 1)) {
-        if (node_equal(ir, &ir->nodes[ir->hash[j]], tmpl, args))
-            return ir->hash[j];
+        uint64_t e = ir->hash[j];
+        if (e >> 32 == h && node_equal(ir, &ir->nodes[(uint32_t)e], tmpl, args))
+            return (uint32_t)e;
     }
     if (ir->nnodes >= TA_IR_MAX_NODES) {
         ir->failed = TA_ERR_LIMIT;
@@ -150,7 +157,7 @@ static uint32_t intern(struct ta_ir *ir, const struct ta_node *tmpl, const uint3
     if (tmpl->nargs)
         memcpy(ir->args + ir->nargs, args, tmpl->nargs * sizeof(*args));
     ir->nargs += tmpl->nargs;
-    ir->hash[j] = (uint32_t)ir->nnodes;
+    ir->hash[j] = h << 32 | (uint64_t)ir->nnodes;
     ir->nnodes++;
     if (ir->nnodes * 2 > ir->hcap && grow_hash(ir) < 0) {
         ir->failed = TA_ERR_NOMEM;

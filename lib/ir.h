@@ -81,7 +81,7 @@ struct ta_ir {
     size_t nnodes, cap;
     uint32_t *args;
     size_t nargs, acap;
-    uint32_t *hash;        /* hash-consing table: node indices, 0 = empty */
+    uint64_t *hash;        /* hash-consing table: 32-bit node hash << 32 | node index, 0 = empty */
     size_t hcap;
     int failed;            /* sticky: an allocation failed or a limit was hit */
 };
