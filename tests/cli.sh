@@ -297,6 +297,24 @@ g_emit() {
     that "pov: one scene per frame and the include" is pov "flame-0000.pov flame-0001.pov flame-0002.pov flame.inc"
     that "pov: POV-Ray scenes of 32x32" sh -c 'grep -q global_settings pov/flame-0002.pov && grep -q "+W32 +H32" pov/flame-0000.pov'
     that "pov: the frames differ (time folded in)" sh -c '! cmp -s pov/flame-0000.pov pov/flame-0002.pov'
+    # the outputs made on several threads, reusing the first frame's plans,
+    # equal those made one after another (and every preset's, exact and
+    # native, with 2 and 7 threads against 1)
+    expect "emit pov --threads 1 (12 frames)" 0 "$T" emit --backend pov --frames 12 --threads 1 planet -o povt1
+    expect "emit pov --threads 3 (12 frames)" 0 "$T" emit --backend pov --frames 12 --threads 3 planet -o povt3
+    that "pov: --threads 3 gives the bytes of --threads 1" diff -r povt1 povt3
+    that "pov: every preset, 1, 2 and 7 threads, exact and native" sh -c '
+        for p in $("$1" list | sed -n "/^presets:/,\$p" | awk "NR > 1 && /^  [a-z]/ {print \$1}"); do
+            for m in exact native; do
+                for n in 1 2 7; do
+                    "$1" emit --backend pov --mode $m --frames 5 --size 16x16 --threads $n "$p" \
+                        -o "pt/$p-$m-$n" >/dev/null 2>&1 || exit 1
+                done
+                diff -r "pt/$p-$m-1" "pt/$p-$m-2" >/dev/null && diff -r "pt/$p-$m-1" "pt/$p-$m-7" >/dev/null || exit 1
+            done
+        done' sh "$T"
+    expect "emit --threads 0" 2 "$T" emit --backend pov --threads 0 flame -o x1
+    that "--threads 0: the message" grep -q "threads takes a whole number in 1..256" err
     expect "emit pov --clock" 0 "$T" emit --backend pov --clock --frames 3 --size 32x32 flame -o povc
     that "pov --clock: NAME.pov and NAME.ini" is povc "flame.ini flame.pov"
     that "pov --clock: the scene reads clock" grep -q clock povc/flame.pov

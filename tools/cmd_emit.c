@@ -6,6 +6,7 @@
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -191,6 +192,169 @@ static int expose_one(ta_scene *s, const char *arg)
     return 0;
 }
 
+/* ------------------------------------------------------------------------
+ * The outputs are made as jobs (a part, once or at one frame), the first
+ * alone and the rest on several threads: the frames of an animation are
+ * independent, and after the first they reuse what it planned (the
+ * program's memo). Each job keeps its error and the warnings its program
+ * logs; they are reported in job order up to the first failed job, so the
+ * messages and the files are those of one job after another.
+ */
+
+struct emit_job {
+    const ta_prog *p;
+    const ta_scene *s;
+    struct ta_emit_params ep;
+    char opts[64];
+    int frame;           /* -1: made once */
+    struct outfile *of;
+    int failed;
+    char *msg;           /* the error (malloc'ed) */
+    char *log;           /* messages logged meanwhile: a level digit, the text, '\n' */
+    size_t nlog;
+};
+
+struct emit_pool {
+    struct emit_job *jobs;
+    size_t njobs, next;
+    pthread_mutex_t lock;
+};
+
+/* The program's logger while jobs run: a job's thread keeps what its
+ * program logs with the job; any other thread passes it on. */
+static pthread_key_t job_key;
+static pthread_once_t job_key_once = PTHREAD_ONCE_INIT;
+static int job_key_ok;
+
+static void job_key_make(void)
+{
+    job_key_ok = pthread_key_create(&job_key, NULL) == 0;
+}
+
+static void emit_log(void *priv, enum ta_log_level level, const char *msg)
+{
+    struct emit_job *j = job_key_ok ? pthread_getspecific(job_key) : NULL;
+    struct ta_logger base;
+    (void)priv;
+    cli_logger(&base);
+    if (level > base.max_level)
+        return;
+    if (j) {
+        size_t n = strlen(msg);
+        char *nl = realloc(j->log, j->nlog + n + 3);
+        if (nl) {
+            nl[j->nlog] = (char)('0' + (int)level);
+            memcpy(nl + j->nlog + 1, msg, n);
+            nl[j->nlog + n + 1] = '\n';
+            nl[j->nlog + n + 2] = 0;
+            j->log = nl;
+            j->nlog += n + 2;
+        }
+        return;
+    }
+    base.fn(base.priv, level, msg);
+}
+
+/* The job's error: "frame N: MSG" or "frame PATH" MSG, as given. */
+static void job_fail(struct emit_job *j, const char *a, const char *b)
+{
+    size_t n = strlen(a) + strlen(b) + 1;
+    j->failed = 1;
+    if ((j->msg = malloc(n))) {
+        memcpy(j->msg, a, strlen(a));
+        memcpy(j->msg + strlen(a), b, strlen(b) + 1);
+    }
+}
+
+static void job_run(struct emit_job *j)
+{
+    ta_prog *folded = NULL;
+    const ta_prog *use = j->p;
+    struct ta_error err;
+    char head[64];
+    if (job_key_ok)
+        pthread_setspecific(job_key, j);
+    if (j->frame >= 0) {
+        if (ta_prog_fold(&folded, j->p, ta_scene_frame_time(j->s, j->frame), &err) < 0) {
+            snprintf(head, sizeof(head), "frame %d: ", j->frame);
+            job_fail(j, head, err.msg);
+            goto out;
+        }
+        use = folded;
+    }
+    if (ta_emit(use, &j->ep, &j->of->text, &err) < 0) {
+        if (j->frame >= 0) {
+            char *fp = malloc(strlen(j->of->path) + 7);
+            if (fp) {
+                memcpy(fp, "frame ", 6);
+                memcpy(fp + 6, j->of->path, strlen(j->of->path) + 1);
+                job_fail(j, fp, err.msg);
+                free(fp);
+            } else {
+                job_fail(j, "", err.msg);
+            }
+        } else {
+            job_fail(j, "", err.msg);
+        }
+    }
+out:
+    ta_prog_destroy(&folded);
+    if (job_key_ok)
+        pthread_setspecific(job_key, NULL);
+}
+
+static void *pool_worker(void *arg)
+{
+    struct emit_pool *pl = arg;
+    for (;;) {
+        size_t k;
+        pthread_mutex_lock(&pl->lock);
+        k = pl->next < pl->njobs ? pl->next++ : pl->njobs;
+        pthread_mutex_unlock(&pl->lock);
+        if (k == pl->njobs)
+            return NULL;
+        job_run(&pl->jobs[k]);
+    }
+}
+
+/* Runs the jobs (job 0 first, alone) on up to nth threads; returns the
+ * index of the first failed job, or njobs. */
+static size_t jobs_run(struct emit_job *jobs, size_t njobs, int nth)
+{
+    struct emit_pool pl;
+    pthread_t tid[16];
+    int t, started = 0;
+    size_t k;
+    pthread_once(&job_key_once, job_key_make);
+    if (njobs)
+        job_run(&jobs[0]);
+    pl.jobs = jobs;
+    pl.njobs = njobs;
+    pl.next = 1;
+    if (pthread_mutex_init(&pl.lock, NULL) != 0)
+        nth = 1;
+    if (nth > 16)
+        nth = 16;
+    if ((size_t)nth > njobs - (njobs > 0))
+        nth = (int)(njobs - (njobs > 0));
+    if (nth > 1)
+        for (t = 0; t < nth; t++) {
+            if (pthread_create(&tid[t], NULL, pool_worker, &pl) != 0)
+                break;
+            started++;
+        }
+    /* no thread (one CPU, or none could start): here, in order */
+    pool_worker(&pl);
+    for (t = 0; t < started; t++)
+        pthread_join(tid[t], NULL);
+    if (nth >= 1)
+        pthread_mutex_destroy(&pl.lock);
+    for (k = 0; k < njobs; k++)
+        if (jobs[k].failed)
+            break;
+    return k;
+}
+
 int cmd_emit(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -202,7 +366,8 @@ int cmd_emit(int argc, char **argv)
         { "help", no_argument, NULL, 'h' },         { "detail", required_argument, NULL, 'D' },
         { "native-splines", no_argument, NULL, 'N' }, { "color-map", no_argument, NULL, 'M' },
         { "glsl-version", required_argument, NULL, 'G' },
-        { "expose", required_argument, NULL, 'E' }, { NULL, 0, NULL, 0 },
+        { "expose", required_argument, NULL, 'E' }, { "threads", required_argument, NULL, 'j' },
+        { NULL, 0, NULL, 0 },
     };
     enum ta_detail detail = TA_DETAIL_FULL;
     const char *backend = NULL, *dir = NULL, *prefix = NULL;
@@ -210,8 +375,9 @@ int cmd_emit(int argc, char **argv)
     int snippet = 0, clock = 0, lit = 0, force = 0, native_splines = 0, color_map = 0, w = 0, h = 0, c, ret = CLI_FAIL, i, made_dir = 0;
     int glsl330 = 0, nexpose = 0;
     const char *expose[TA_EMIT_MAX_EXPOSE];
-    long frames = 0;
+    long frames = 0, threads = 0;
     struct outfile *out = NULL;
+    struct emit_job *jobs = NULL;
     size_t nout = 0, k, nopt;
     const char *set, *opt[5];
     struct ta_scene_settings st;
@@ -264,6 +430,12 @@ int cmd_emit(int argc, char **argv)
                 return CLI_USAGE;
             }
             break;
+        case 'j':
+            if (cli_int(optarg, 1, 256, &threads) < 0) {
+                cli_error("emit", "--threads takes a whole number in 1..256");
+                return CLI_USAGE;
+            }
+            break;
         case 's':
             if (cli_size(optarg, &w, &h) < 0) {
                 cli_error("emit", "--size takes WxH, e.g. 256x256");
@@ -286,7 +458,7 @@ int cmd_emit(int argc, char **argv)
             printf("usage: texanim emit --backend NAME [--mode exact|native] [--snippet] "
                    "[--clock] [--prefix ID]\n       [--lit] [--frames N] [--size WxH] "
                    "[--detail full|footprint] [--native-splines] [--color-map]\n       [--glsl-version 300es|330] "
-                   "[--expose SECTION.N.KEY[=NAME]]... [--force] SCENE -o DIR\n");
+                   "[--expose SECTION.N.KEY[=NAME]]... [--threads N] [--force] SCENE -o DIR\n");
             return CLI_OK;
         default:
             fprintf(stderr, "usage: texanim emit --backend NAME [options] SCENE -o DIR\n");
@@ -382,6 +554,7 @@ int cmd_emit(int argc, char **argv)
         struct ta_prog_params pp;
         ta_prog_params_default(&pp);
         cli_logger(&pp.log);
+        pp.log.fn = emit_log; /* the jobs' warnings in job order (jobs_run) */
         pp.detail = detail;
         if (ta_scene_set_settings(s, &st, &err) < 0 || ta_prog_create(&p, s, &pp, &err) < 0) {
             cli_error("emit", "%s", err.msg);
@@ -389,13 +562,14 @@ int cmd_emit(int argc, char **argv)
         }
     }
     out = calloc(ta_emitter_part_count(backend) * ((size_t)st.frames + 1), sizeof(*out));
-    if (!out) {
+    jobs = calloc(ta_emitter_part_count(backend) * ((size_t)st.frames + 1), sizeof(*jobs));
+    if (!out || !jobs) {
         cli_error("emit", "out of memory");
         goto done;
     }
     {
         struct ta_emit_params ep;
-        size_t j, nparts = ta_emitter_part_count(backend);
+        size_t j, nparts = ta_emitter_part_count(backend), njobs = 0, bad, q2;
         ta_emit_params_default(&ep);
         ep.backend = backend;
         ep.mode = mode;
@@ -417,34 +591,44 @@ int cmd_emit(int argc, char **argv)
                 strncat(optbuf, *optbuf ? "," : "", sizeof(optbuf) - strlen(optbuf) - 1);
                 strncat(optbuf, opt[q], sizeof(optbuf) - strlen(optbuf) - 1);
             }
-            ep.part = pi->name;
-            ep.options = optbuf;
             f0 = pi->per_frame ? 0 : -1;
             f1 = pi->per_frame ? st.frames : 0;
             for (i = f0; i < f1 || (f0 < 0 && i == -1); i++) {
-                ta_prog *use = p, *folded = NULL;
-                struct outfile *of = &out[nout];
-                if (i >= 0) {
-                    if (ta_prog_fold(&folded, p, ta_scene_frame_time(s, i), &err) < 0) {
-                        cli_error("emit", "frame %d: %s", i, err.msg);
-                        goto done;
-                    }
-                    use = folded;
+                struct emit_job *jb = &jobs[njobs];
+                struct outfile *of = &out[njobs];
+                jb->p = p;
+                jb->s = s;
+                jb->ep = ep;
+                jb->ep.part = pi->name;
+                memcpy(jb->opts, optbuf, sizeof(jb->opts));
+                jb->ep.options = jb->opts;
+                jb->frame = i;
+                jb->of = of;
+                if (i >= 0)
                     snprintf(of->path, sizeof(of->path), "%s/%s-%04d%s", dir, name, i, pi->suffix);
-                } else {
+                else
                     snprintf(of->path, sizeof(of->path), "%s/%s%s", dir, name, pi->suffix);
-                }
-                if (ta_emit(use, &ep, &of->text, &err) < 0) {
-                    ta_prog_destroy(&folded);
-                    cli_error("emit", "%s%s%s", i >= 0 ? "frame " : "", i >= 0 ? of->path : "",
-                              err.msg);
-                    goto done;
-                }
-                ta_prog_destroy(&folded);
-                nout++;
+                njobs++;
                 if (i == -1)
                     break;
             }
+        }
+        bad = jobs_run(jobs, njobs, (int)(threads ? threads : cli_ncpu()));
+        /* as one job after another: the warnings up to the first failure */
+        for (q2 = 0; q2 < njobs && q2 <= bad; q2++) {
+            char *l = jobs[q2].log, *e;
+            struct ta_logger base;
+            cli_logger(&base);
+            while (l && (e = strchr(l, '\n'))) {
+                *e = 0;
+                base.fn(base.priv, (enum ta_log_level)(l[0] - '0'), l + 1);
+                l = e + 1;
+            }
+        }
+        nout = njobs;
+        if (bad < njobs) {
+            cli_error("emit", "%s", jobs[bad].msg ? jobs[bad].msg : "out of memory");
+            goto done;
         }
     }
     /* A path that fills its buffer was cut short when it was made. */
@@ -486,6 +670,11 @@ done:
         unmake_dirs(&madedirs); /* only those this run made, if still empty */
     for (k = 0; out && k < nout; k++)
         ta_text_free(&out[k].text);
+    for (k = 0; jobs && k < nout; k++) {
+        free(jobs[k].log);
+        free(jobs[k].msg);
+    }
+    free(jobs);
     free(out);
     ta_prog_destroy(&p);
     ta_scene_destroy(&s);
