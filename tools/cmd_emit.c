@@ -216,6 +216,7 @@ struct emit_job {
 
 struct emit_pool {
     struct emit_job *jobs;
+    size_t *order;       /* the jobs in the order they are started */
     size_t njobs, next;
     pthread_mutex_t lock;
 };
@@ -313,12 +314,12 @@ static void *pool_worker(void *arg)
         pthread_mutex_unlock(&pl->lock);
         if (k == pl->njobs)
             return NULL;
-        job_run(&pl->jobs[k]);
+        job_run(&pl->jobs[pl->order ? pl->order[k] : k]);
     }
 }
 
-/* Runs the jobs (job 0 first, alone) on up to nth threads; returns the
- * index of the first failed job, or njobs. */
+/* Runs the jobs (job 0 first, alone) on up to nth threads, this one
+ * among them; returns the index of the first failed job, or njobs. */
 static size_t jobs_run(struct emit_job *jobs, size_t njobs, int nth)
 {
     struct emit_pool pl;
@@ -331,24 +332,40 @@ static size_t jobs_run(struct emit_job *jobs, size_t njobs, int nth)
     pl.jobs = jobs;
     pl.njobs = njobs;
     pl.next = 1;
-    if (pthread_mutex_init(&pl.lock, NULL) != 0)
-        nth = 1;
-    if (nth > 16)
-        nth = 16;
-    if ((size_t)nth > njobs - (njobs > 0))
-        nth = (int)(njobs - (njobs > 0));
-    if (nth > 1)
-        for (t = 0; t < nth; t++) {
+    /* the parts made once (an include of the unfolded program costs many
+     * frames) start before the frames, so no thread is left with one at
+     * the end while the others wait */
+    if ((pl.order = malloc((njobs ? njobs : 1) * sizeof(*pl.order)))) {
+        size_t n = 0;
+        int pass;
+        for (pass = 0; pass < 2; pass++)
+            for (k = 0; k < njobs; k++)
+                if (k == 0 ? pass == 0 : (jobs[k].frame < 0) == (pass == 0))
+                    pl.order[n++] = k;
+    }
+    if (pthread_mutex_init(&pl.lock, NULL) != 0) {
+        /* no lock, so no threads: one after another */
+        for (k = 1; k < njobs; k++)
+            job_run(&jobs[pl.order ? pl.order[k] : k]);
+    } else {
+        if (nth > 16)
+            nth = 16;
+        if (njobs <= 1)
+            nth = 1;
+        else if ((size_t)nth > njobs - 1)
+            nth = (int)(njobs - 1);
+        /* this thread is one of the nth */
+        for (t = 0; t + 1 < nth; t++) {
             if (pthread_create(&tid[t], NULL, pool_worker, &pl) != 0)
                 break;
             started++;
         }
-    /* no thread (one CPU, or none could start): here, in order */
-    pool_worker(&pl);
-    for (t = 0; t < started; t++)
-        pthread_join(tid[t], NULL);
-    if (nth >= 1)
+        pool_worker(&pl);
+        for (t = 0; t < started; t++)
+            pthread_join(tid[t], NULL);
         pthread_mutex_destroy(&pl.lock);
+    }
+    free(pl.order);
     for (k = 0; k < njobs; k++)
         if (jobs[k].failed)
             break;
