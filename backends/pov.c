@@ -333,16 +333,15 @@ static void wrap_line(struct ta_buf *o, const char *s, size_t n)
         ind++;
     start = 0;
     while (n - start > (first ? POV_WRAP : POV_WRAP - ind - 4)) {
-        size_t lim = start + (first ? POV_WRAP : POV_WRAP - ind - 4), i, cut = 0, paren = 0;
+        size_t lim = start + (first ? POV_WRAP : POV_WRAP - ind - 4), i, cut = 0, top;
         /* the last ',' that fits, else the last '(', else the first place */
-        for (i = start + 1; i < n && i <= lim; i++) {
+        top = lim < n - 1 ? lim : n - 1;
+        for (i = top; i > start && !cut; i--)
             if (s[i - 1] == ',')
                 cut = i;
-            else if (s[i - 1] == '(')
-                paren = i;
-        }
-        if (!cut)
-            cut = paren;
+        for (i = top; i > start && !cut; i--)
+            if (s[i - 1] == '(')
+                cut = i;
         for (i = lim + 1; !cut && i < n; i++)
             if (s[i - 1] == ',' || s[i - 1] == '(')
                 cut = i;
