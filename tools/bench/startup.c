@@ -61,6 +61,9 @@ static const struct cmd cmds[] = {
     { "check flame", { "check", "flame", NULL }, 1, 0 },
     { "emit rsl flame", { "emit", "--backend", "rsl", "--force", "flame", "-o", WD "/rsl", NULL }, 1, 0 },
     { "emit pov flame", { "emit", "--backend", "pov", "--force", "flame", "-o", WD "/pov", NULL }, 1, 0 },
+    { "emit pov flame, 1 thread",
+      { "emit", "--backend", "pov", "--threads", "1", "--force", "flame", "-o", WD "/pov1", NULL },
+      1, 0 },
     { "--help", { "--help", NULL }, 1, 0 },
     { "--version", { "--version", NULL }, 1, 0 },
     { "floor: an empty C program", { FLOOR_ARG, NULL }, 0, 1 }, /* last */
