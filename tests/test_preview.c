@@ -34,7 +34,8 @@ struct fx {
     char dir[64], file[128];
 };
 
-static pv_server *make_server(const char *text, const char *file, const char *save)
+static pv_server *make_server_named(const char *text, const char *file, const char *save,
+                                    const char *name)
 {
     struct pv_config c;
     pv_server *s = NULL;
@@ -44,13 +45,18 @@ static pv_server *make_server(const char *text, const char *file, const char *sa
     c.port = PORT;
     c.text = text;
     c.len = strlen(text);
-    c.name = "test";
+    c.name = name;
     c.file = file;
     c.save = save;
     if (pv_create(&s, &c, err, sizeof(err)) < 0)
         print_error("pv_create: %s\n", err);
     assert_non_null(s);
     return s;
+}
+
+static pv_server *make_server(const char *text, const char *file, const char *save)
+{
+    return make_server_named(text, file, save, "test");
 }
 
 static int setup_preset(void **state)
@@ -407,6 +413,41 @@ static void test_export(void **state)
     rq.nquery = 0;
     assert_int_equal(call(f->s, &rq, &r), 400);
     pv_response_free(&r);
+}
+
+/* Export names its files and identifiers as texanim emit does: from the
+ * scene's name by the library's rule, so a name of 70 characters is cut
+ * and hashed (it was refused as a base name) and identifiers carry the
+ * scene's prefix, not "ta". */
+static void test_export_names(void **state)
+{
+    static const char *const backends[] = { "rsl", "pov", "osl", "glsl" };
+    char name[80], prefix[32], base[80], want[160];
+    struct pv_query q = { "backend", "pov" };
+    struct pv_request rq = req("GET", "/api/export", NULL);
+    struct pv_response r;
+    pv_server *s;
+    size_t i;
+    (void)state;
+    memset(name, 'a', 70);
+    memcpy(name + 60, "-fire.x.y", 9);
+    name[70] = 0;
+    assert_int_equal(ta_emit_default_prefix(name, prefix, sizeof(prefix)), 0);
+    assert_int_equal(ta_emit_default_basename(name, base, sizeof(base)), 0);
+    assert_true(strlen(base) <= 64);
+    s = make_server_named(ta_preset_text("flame"), NULL, NULL, name);
+    for (i = 0; i < 4; i++) {
+        q.value = backends[i];
+        rq.query = &q;
+        rq.nquery = 1;
+        assert_int_equal(call(s, &rq, &r), 200);
+        snprintf(want, sizeof(want), "\"file\":\"%s.", base);
+        assert_has(&r, want);
+        snprintf(want, sizeof(want), "%s_", prefix);
+        assert_has(&r, want);
+        pv_response_free(&r);
+    }
+    pv_destroy(&s);
 }
 
 static void test_save_readonly(void **state)
@@ -1107,6 +1148,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_bound_not_exposed, setup_preset, teardown),
         cmocka_unit_test_setup_teardown(test_registry, setup_preset, teardown),
         cmocka_unit_test_setup_teardown(test_export, setup_preset, teardown),
+        cmocka_unit_test(test_export_names),
         cmocka_unit_test_setup_teardown(test_save_readonly, setup_preset, teardown),
         cmocka_unit_test_setup_teardown(test_save, setup_file, teardown),
         cmocka_unit_test_setup_teardown(test_edit_save, setup_file, teardown),

@@ -1247,6 +1247,7 @@ static void get_export(pv_server *s, const struct pv_request *rq, struct pv_resp
     struct ta_error err;
     struct ta_emit_params ep;
     struct json j;
+    char prefix[32], base[80];
     size_t k, n;
     if (!backend || !ta_emitter_extension(backend)) {
         char list[256] = "";
@@ -1262,9 +1263,19 @@ static void get_export(pv_server *s, const struct pv_request *rq, struct pv_resp
         reply_error(r, 500, "%s", err.msg);
         return;
     }
+    /* the names texanim emit gives the scene's outputs (a long name is
+     * cut and hashed, not refused) */
+    if (ta_emit_default_prefix(s->name, prefix, sizeof(prefix)) < 0 ||
+        ta_emit_default_basename(s->name, base, sizeof(base)) < 0) {
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&sc);
+        reply_error(r, 500, "no default names for the scene name");
+        return;
+    }
     ta_emit_params_default(&ep);
     ep.backend = backend;
-    ep.basename = s->name;
+    ep.prefix = prefix;
+    ep.basename = base;
     json_init(&j);
     json_object(&j);
     json_kstr(&j, "backend", backend);
@@ -1286,7 +1297,7 @@ static void get_export(pv_server *s, const struct pv_request *rq, struct pv_resp
             reply_error(r, 422, "%s %s: %s", backend, pi->name, err.msg);
             return;
         }
-        snprintf(fname, sizeof(fname), "%s%s", s->name, pi->suffix);
+        snprintf(fname, sizeof(fname), "%s%s", base, pi->suffix);
         json_object(&j);
         json_kstr(&j, "part", pi->name);
         json_kstr(&j, "file", fname);
