@@ -38,6 +38,13 @@ test_preview = executable('test_preview', 'test_preview.c', '../tools/cli_util.c
   link_with: preview_lib,
   dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep, fyaml_dep])
 test('preview', test_preview, suite: 'unit', timeout: 300)
+
+# The tool's file helpers (tools/cli_util.c): each way of the no-replace
+# rename, forced in turn.
+test_cli = executable('test_cli', 'test_cli.c', '../tools/cli_util.c',
+  include_directories: preview_inc,
+  dependencies: [texanim_dep, cmocka_dep, m_dep, thread_dep])
+test('cli rename', test_cli, suite: 'unit', timeout: 60)
 # What libfyaml's emitter keeps of comments and layout (printed): why the
 # preview edits the text in place (tools/preview/yedit.h).
 test('libfyaml emitter', executable('fyaml_emit', 'fyaml_emit.c', dependencies: [fyaml_dep]),

@@ -100,6 +100,10 @@ int cli_temp_name(const char *path, const char *tag, char *out, size_t size);
  * RENAME_NOREPLACE, else link()); tmp is removed on failure. 0, or -1 with a
  * message in err. */
 int cli_rename_new(const char *tmp, const char *path, int force, char *err, size_t errsize);
+/* The same from one of its ways on (for tests): 0 renameat2, 1 link(),
+ * 2 an O_EXCL file renamed over (a file system without hard links). */
+int cli_rename_new_from(const char *tmp, const char *path, int force, int way, char *err,
+                        size_t errsize);
 
 /* path with its directory resolved by realpath(3) and its last name kept
  * (the directory must exist). 0 or -1. */

@@ -426,10 +426,11 @@ int cli_temp_name(const char *path, const char *tag, char *out, size_t size)
                    tag, dot ? dot : "");
 }
 
-int cli_rename_new(const char *tmp, const char *path, int force, char *err, size_t errsize)
+int cli_rename_new_from(const char *tmp, const char *path, int force, int way, char *err,
+                        size_t errsize)
 {
     int e, fd;
-    if (!tmp || !path || !err || !errsize)
+    if (!tmp || !path || !err || !errsize || way < 0 || way > 2)
         return -1;
     if (force) {
         if (rename(tmp, path) == 0)
@@ -441,20 +442,24 @@ int cli_rename_new(const char *tmp, const char *path, int force, char *err, size
      * file appears, not only when the run started: another run may have
      * written the same name meanwhile. */
 #ifdef RENAME_NOREPLACE
-    if (renameat2(AT_FDCWD, tmp, AT_FDCWD, path, RENAME_NOREPLACE) == 0)
-        return 0;
-    e = errno;
-    if (e != EINVAL && e != ENOSYS)
-        goto fail;
+    if (way == 0) {
+        if (renameat2(AT_FDCWD, tmp, AT_FDCWD, path, RENAME_NOREPLACE) == 0)
+            return 0;
+        e = errno;
+        if (e != EINVAL && e != ENOSYS)
+            goto fail;
+    }
 #endif
     /* A file system without the flag: link() never replaces either. */
-    if (link(tmp, path) == 0) {
-        unlink(tmp);
-        return 0;
+    if (way <= 1) {
+        if (link(tmp, path) == 0) {
+            unlink(tmp);
+            return 0;
+        }
+        e = errno;
+        if (e != EPERM && e != ENOTSUP && e != EOPNOTSUPP && e != ENOSYS)
+            goto fail;
     }
-    e = errno;
-    if (e != EPERM && e != ENOTSUP && e != EOPNOTSUPP && e != ENOSYS)
-        goto fail;
     /* No hard links (FAT): the name is taken with O_EXCL, then the file is
      * renamed over that empty file of our own. */
     fd = open(path, O_WRONLY | O_CREAT | O_EXCL, 0666);
@@ -477,6 +482,11 @@ fail:
     else
         snprintf(err, errsize, "%s: %s", path, strerror(e));
     return -1;
+}
+
+int cli_rename_new(const char *tmp, const char *path, int force, char *err, size_t errsize)
+{
+    return cli_rename_new_from(tmp, path, force, 0, err, errsize);
 }
 
 int cli_resolve(const char *path, char *out, size_t size)
