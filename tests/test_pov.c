@@ -2205,6 +2205,36 @@ static void test_line_width(void **state)
     print_message("line width: %zu outputs, longest line %zu characters\n", checked, worst);
 }
 
+/* The scene of p (reusing plans) and of q (no memo) folded at each of the
+ * times, which must be the same bytes; returns how many were compared. */
+static size_t memo_frames(const ta_prog *p, const ta_prog *q, enum ta_emit_mode mode,
+                          const char *opts, const char *pre, const char *what, int shared)
+{
+    static const double times[] = { 0, 0.3, 0.7, 1, 0.3 };
+    struct ta_error err;
+    size_t k;
+    for (k = 0; k < sizeof(times) / sizeof(times[0]); k++) {
+        ta_prog *f = NULL, *g = NULL;
+        char *a, *b;
+        assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
+        assert_true(f->memo == p->memo);
+        assert_int_equal(ta_prog_fold(&g, q, times[k], &err), 0);
+        assert_null(g->memo);
+        a = emit_opts_prefix(f, "scene", mode, opts, pre);
+        b = emit_opts_prefix(g, "scene", mode, opts, pre);
+        if (strcmp(a, b))
+            print_error("%s %s %s at %g%s: the scene differs when plans are reused\n", what,
+                        mode ? "native" : "exact", opts, times[k],
+                        shared ? " (one memo for every preset)" : "");
+        assert_string_equal(a, b);
+        free(a);
+        free(b);
+        ta_prog_destroy(&g);
+        ta_prog_destroy(&f);
+    }
+    return k;
+}
+
 /* Chain plans reused across frames (lib/memo.h). Every preset's scene at
  * five times, emitted in turn from programs folded from one parent (later
  * frames reuse the plans of earlier ones), is byte for byte the scene
@@ -2218,12 +2248,11 @@ static void test_line_width(void **state)
  * texture another's plan. */
 static void test_plan_memo(void **state)
 {
-    static const double times[] = { 0, 0.3, 0.7, 1, 0.3 };
     static const char *const opts[] = { "", "color-map", "native-splines" };
     static const char *const prefixes[] = { "ta", "tb", "t_long_prefix" };
     struct ta_memo *shared = ta_memo_new();
     struct ta_error err;
-    size_t i, o, k, hits_all = 0, compared = 0, entries, hits;
+    size_t i, o, hits_all = 0, compared = 0, entries, hits;
     int mode, pass;
     (void)state;
     assert_non_null(shared);
@@ -2253,27 +2282,8 @@ static void test_plan_memo(void **state)
                     free(inc1);
                     free(inc2);
                     free(inc3);
-                    for (k = 0; k < sizeof(times) / sizeof(times[0]); k++) {
-                        ta_prog *f = NULL, *g = NULL;
-                        char *a, *b;
-                        assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
-                        assert_true(f->memo == p->memo);
-                        a = emit_opts_prefix(f, "scene", (enum ta_emit_mode)mode, opts[o], pre);
-                        assert_int_equal(ta_prog_fold(&g, q, times[k], &err), 0);
-                        assert_null(g->memo);
-                        b = emit_opts_prefix(g, "scene", (enum ta_emit_mode)mode, opts[o], pre);
-                        if (strcmp(a, b))
-                            print_error("%s %s %s at %g%s: the scene differs when plans are "
-                                        "reused\n",
-                                        ta_preset_name(i), mode ? "native" : "exact", opts[o],
-                                        times[k], pass ? " (one memo for every preset)" : "");
-                        assert_string_equal(a, b);
-                        compared++;
-                        free(a);
-                        free(b);
-                        ta_prog_destroy(&g);
-                        ta_prog_destroy(&f);
-                    }
+                    compared += memo_frames(p, q, (enum ta_emit_mode)mode, opts[o], pre,
+                                            ta_preset_name(i), pass);
                 }
             if (!pass) {
                 ta_memo_stats(p->memo, &entries, &hits);
@@ -2292,20 +2302,7 @@ static void test_plan_memo(void **state)
         ta_memo_unref(q->memo);
         q->memo = NULL;
         for (mode = 0; mode < 2; mode++)
-            for (k = 0; k < sizeof(times) / sizeof(times[0]); k++) {
-                ta_prog *f = NULL, *g = NULL;
-                char *a, *b;
-                assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
-                assert_int_equal(ta_prog_fold(&g, q, times[k], &err), 0);
-                a = emit_opts(f, "scene", (enum ta_emit_mode)mode, "");
-                b = emit_opts(g, "scene", (enum ta_emit_mode)mode, "");
-                assert_string_equal(a, b);
-                compared++;
-                free(a);
-                free(b);
-                ta_prog_destroy(&g);
-                ta_prog_destroy(&f);
-            }
+            compared += memo_frames(p, q, (enum ta_emit_mode)mode, "", "ta", "an effect scene", 1);
         ta_prog_destroy(&q);
         ta_prog_destroy(&p);
     }
