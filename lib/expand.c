@@ -297,6 +297,12 @@ static uint32_t dot_leaf(struct xb *b, const signed char *g, const uint32_t *d, 
     return acc ? acc : K(b, 0);
 }
 
+/* The gradient of h in [lo, hi] as a binary tree of two-way selects. POV-Ray
+ * runs one branch of a select, and h is random, so each test is a branch
+ * the CPU mispredicts about half the time: halving the range with one test
+ * a level (4 tests for 16 gradients, 5 for 32) traces 2-6% faster than
+ * three-way select(h - mid, below, at, above) trees (two tests a level),
+ * though POV-Ray's VM runs about 3% more instructions. */
 static uint32_t grad_tree(struct xb *b, uint32_t h, int lo, int hi, const uint32_t *d, int dim)
 {
     signed char e[4];
@@ -308,15 +314,8 @@ static uint32_t grad_tree(struct xb *b, uint32_t h, int lo, int hi, const uint32
             grad4_entry(lo, e);
         return dot_leaf(b, e, d, dim);
     }
-    if (hi == lo + 1)
-        return sel(b, h, K(b, hi), grad_tree(b, h, lo, lo, d, dim), grad_tree(b, h, hi, hi, d, dim));
-    /* a three-way select: below, at and above the middle */
-    mid = (lo + hi) / 2;
-    {
-        uint32_t v[5] = { h, K(b, mid), grad_tree(b, h, lo, mid - 1, d, dim),
-                          grad_tree(b, h, mid, mid, d, dim), grad_tree(b, h, mid + 1, hi, d, dim) };
-        return ta_ir_op(b->ir, TA_OP_SEL3, v, 5, 0, 0);
-    }
+    mid = (lo + hi + 1) / 2;
+    return sel(b, h, K(b, mid), grad_tree(b, h, lo, mid - 1, d, dim), grad_tree(b, h, mid, hi, d, dim));
 }
 
 /* Bit k (0, 1, 2) of an integer 0..7 as 0/1: floor(s / 2^k) mod 2. */
