@@ -724,8 +724,8 @@ struct keybuf {
 
 static void key_put(struct keybuf *k, const void *p, size_t n)
 {
-    if (k->failed)
-        return;
+    if (k->failed || !n)
+        return; /* (p may be NULL then: no marks, no arguments) */
     if (k->n + n > k->cap) {
         size_t nc = k->cap ? k->cap * 2 : 4096;
         unsigned char *nd;
