@@ -26,6 +26,14 @@
 #define TA_LANES_D (TA_VBYTES / 4)
 #endif
 
+/* AVX-512 has hand-written 3-D kernels (noise_avx512_tmpl.h); the
+ * templates below then use them for the fractal sums too. */
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#include "noise_avx512_tmpl.h"
+#define SNOISE3_B_D a5_snoise3_b_d
+#define SNOISE3_B_F a5_snoise3_b_f
+#endif
+
 #define REAL double
 #define RINT int64_t
 #define RUINT uint64_t
@@ -37,7 +45,11 @@
 /* (a seed in 0..288 and a period in 1..289 pass through unchanged) */
 #define SNOISE3_REF ta_snoise3
 #define SNOISE4_REF ta_snoise4
+#ifdef SNOISE3_B_D
+#define SNOISE3_B_FAST SNOISE3_B_D
+#endif
 #include "noise_simd_tmpl.h"
+#undef SNOISE3_B_FAST
 #undef REAL
 #undef RINT
 #undef RUINT
@@ -59,7 +71,11 @@
 #define SPLIT_W_REF ta_noise_split_w_f
 #define SNOISE3_REF ta_snoise3f
 #define SNOISE4_REF ta_snoise4f
+#ifdef SNOISE3_B_F
+#define SNOISE3_B_FAST SNOISE3_B_F
+#endif
 #include "noise_simd_tmpl.h"
+#undef SNOISE3_B_FAST
 #undef REAL
 #undef RINT
 #undef RUINT
@@ -71,6 +87,11 @@
 #undef SNOISE3_REF
 #undef SNOISE4_REF
 
+#ifndef SNOISE3_B_D
+#define SNOISE3_B_D snoise3_b_d
+#define SNOISE3_B_F snoise3_b_f
+#endif
+
 const struct ta_noise_kernels TA_PCAT(ta_noise_kernels_, TA_SIMD_PATH) = {
-    snoise3_b_d, snoise3_b_f, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,
+    SNOISE3_B_D, SNOISE3_B_F, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,
 };

@@ -333,6 +333,9 @@ static TA_VINLINE VR FN(load_part)(const REAL *p, size_t m)
     return v;
 }
 
+/* Unless the path has a hand-written kernel (SNOISE3_B_FAST, see
+ * noise_simd_path.c). */
+#ifndef SNOISE3_B_FAST
 static void FN(snoise3_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, int seedm,
                           REAL *out)
 {
@@ -358,6 +361,7 @@ static void FN(snoise3_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
         memcpy(out + i, t, m * sizeof *t);
     }
 }
+#endif
 
 static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, const REAL *w,
                           int seedm, int wp, REAL *out)
@@ -386,7 +390,11 @@ static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
 }
 
 #define TA_NB 64
+#ifdef SNOISE3_B_FAST
+#define TA_FRACTAL_N3 SNOISE3_B_FAST
+#else
 #define TA_FRACTAL_N3 FN(snoise3_b)
+#endif
 #define TA_FRACTAL_N4 FN(snoise4_b)
 #include "noise_fractal_tmpl.h"
 #undef TA_FRACTAL_N3
