@@ -353,6 +353,340 @@ static void a5_snoise3_b_f(size_t n, const float *x, const float *y, const float
     }
 }
 
+
+/* ---- 4-D ----
+ * The same hash with one more stage; the w cell is reduced mod the period
+ * wp exactly (it is not a representative mod 289 when wp < 289), in
+ * double: q = round(c / wp) from one multiply is exact for |c| < 2^31 but
+ * at a tie (even wp), where either choice gives r = +-wp / 2, so
+ * r = c - wp q in [-wp / 2, wp / 2] plus wp when negative is c mod wp.
+ * The gradients are grad4_tab[h & 31] read by 32-entry permutes of float
+ * components (+-1, +0; exact in double), and 289 = 1 mod 32 as it is mod 16.
+ * The 16 points are in natural lane order (no interleave): the double
+ * kernel widens each float component to its two halves. */
+
+/* The w cells of 8 coordinates (floor fl, already exact) as floats:
+ * floor mod wp plus seedm mod wp (cell), and its successor mod wp. */
+static inline __attribute__((always_inline)) void a5_wcell8(__m512d fl, int seedm, int wp,
+                                                           __m256 *cell, __m256 *cell1)
+{
+    const __m512d wpv = _mm512_set1_pd((double)wp);
+    __m512d q = _mm512_roundscale_pd(_mm512_mul_pd(fl, _mm512_set1_pd(1.0 / wp)), A5_RN);
+    __m512d r = _mm512_fnmadd_pd(q, wpv, fl), r1;
+    r = _mm512_mask_add_pd(r, _mm512_cmp_pd_mask(r, _mm512_setzero_pd(), _CMP_LT_OQ), r, wpv);
+    r = _mm512_add_pd(r, _mm512_set1_pd((double)(seedm % wp)));
+    r = _mm512_mask_sub_pd(r, _mm512_cmp_pd_mask(r, wpv, _CMP_GE_OQ), r, wpv);
+    r1 = _mm512_add_pd(r, _mm512_set1_pd(1.0));
+    r1 = _mm512_mask_mov_pd(r1, _mm512_cmp_pd_mask(r1, wpv, _CMP_EQ_OQ), _mm512_setzero_pd());
+    *cell = _mm512_cvtpd_ps(r);
+    *cell1 = _mm512_cvtpd_ps(r1);
+}
+
+static inline __attribute__((always_inline)) __m512 a5_cat(__m256 lo, __m256 hi)
+{
+    return _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
+}
+
+/* The 16 last-stage indices (corner xyz bits, then w: h[8 k + c]). */
+static inline __attribute__((always_inline)) void a5_hash4(__m512 X, __m512 Y, __m512 Z,
+                                                           __m512 W, __m512 W1, __m512i *h)
+{
+    const __m512 one = _mm512_set1_ps(1.0f);
+    __m512 Y1 = _mm512_add_ps(Y, one), Z1 = _mm512_add_ps(Z, one);
+    __m512 a = a5_perm(X), b = a5_perm(_mm512_add_ps(X, one));
+    __m512 aa = a5_perm(_mm512_add_ps(a, Y)), ab = a5_perm(_mm512_add_ps(a, Y1));
+    __m512 ba = a5_perm(_mm512_add_ps(b, Y)), bb = a5_perm(_mm512_add_ps(b, Y1));
+    __m512 c[8];
+    int k, j;
+    c[0] = a5_perm(_mm512_add_ps(aa, Z));
+    c[1] = a5_perm(_mm512_add_ps(ba, Z));
+    c[2] = a5_perm(_mm512_add_ps(ab, Z));
+    c[3] = a5_perm(_mm512_add_ps(bb, Z));
+    c[4] = a5_perm(_mm512_add_ps(aa, Z1));
+    c[5] = a5_perm(_mm512_add_ps(ba, Z1));
+    c[6] = a5_perm(_mm512_add_ps(ab, Z1));
+    c[7] = a5_perm(_mm512_add_ps(bb, Z1));
+    for (k = 0; k < 2; k++)
+        for (j = 0; j < 8; j++)
+            h[8 * k + j] = a5_perm_idx(_mm512_add_ps(c[j], k ? W1 : W));
+}
+
+/* grad4_tab (noise_tmpl.h) by component, entries 0..15 and 16..31. */
+#define A5_G4X0 0, 0, 0, 0, 0, 0, 0, 0, 1, -1, 1, -1, 1, -1, 1, -1
+#define A5_G4X1 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1
+#define A5_G4Y0 1, -1, 1, -1, 1, -1, 1, -1, 0, 0, 0, 0, 0, 0, 0, 0
+#define A5_G4Y1 1, 1, -1, -1, 1, 1, -1, -1, 1, 1, -1, -1, 1, 1, -1, -1
+#define A5_G4Z0 1, 1, -1, -1, 1, 1, -1, -1, 1, 1, -1, -1, 1, 1, -1, -1
+#define A5_G4Z1 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, -1, -1, -1, -1
+#define A5_G4W0 1, 1, 1, 1, -1, -1, -1, -1, 1, 1, 1, 1, -1, -1, -1, -1
+#define A5_G4W1 1, 1, 1, 1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0
+
+struct a5_g4tab {
+    __m512 t[4][2];
+};
+
+static inline __attribute__((always_inline)) void a5_g4tab_load(struct a5_g4tab *g)
+{
+    static const float tab[4][2][16] = {
+        { { A5_G4X0 }, { A5_G4X1 } }, { { A5_G4Y0 }, { A5_G4Y1 } },
+        { { A5_G4Z0 }, { A5_G4Z1 } }, { { A5_G4W0 }, { A5_G4W1 } },
+    };
+    int a;
+    for (a = 0; a < 4; a++) {
+        g->t[a][0] = _mm512_loadu_ps(tab[a][0]);
+        g->t[a][1] = _mm512_loadu_ps(tab[a][1]);
+    }
+}
+
+static inline __attribute__((always_inline)) __m512 a5_g4(const struct a5_g4tab *g, int a,
+                                                         __m512i idx)
+{
+    return _mm512_permutex2var_ps(g->t[a][0], idx, g->t[a][1]);
+}
+
+static inline __attribute__((always_inline)) __m512 a5_dot4_f(const struct a5_g4tab *g,
+                                                             __m512i idx, __m512 x, __m512 y,
+                                                             __m512 z, __m512 w)
+{
+    __m512 d = _mm512_mul_ps(a5_g4(g, 0, idx), x);
+    d = _mm512_fmadd_ps(a5_g4(g, 1, idx), y, d);
+    d = _mm512_fmadd_ps(a5_g4(g, 2, idx), z, d);
+    return _mm512_fmadd_ps(a5_g4(g, 3, idx), w, d);
+}
+
+/* The double dot products of the 16 points of one corner: out[0] points
+ * 0..7, out[1] 8..15. */
+static inline __attribute__((always_inline)) void a5_dot4_d(const struct a5_g4tab *g,
+                                                           __m512i idx, const __m512d *x,
+                                                           const __m512d *y, const __m512d *z,
+                                                           const __m512d *w, __m512d *out)
+{
+    __m512 c[4];
+    int a, k;
+    for (a = 0; a < 4; a++)
+        c[a] = a5_g4(g, a, idx);
+    for (k = 0; k < 2; k++) {
+        __m512d g0, g1, g2, g3, d;
+        if (k == 0) {
+            g0 = _mm512_cvtps_pd(_mm512_castps512_ps256(c[0]));
+            g1 = _mm512_cvtps_pd(_mm512_castps512_ps256(c[1]));
+            g2 = _mm512_cvtps_pd(_mm512_castps512_ps256(c[2]));
+            g3 = _mm512_cvtps_pd(_mm512_castps512_ps256(c[3]));
+        } else {
+            g0 = _mm512_cvtps_pd(_mm512_extractf32x8_ps(c[0], 1));
+            g1 = _mm512_cvtps_pd(_mm512_extractf32x8_ps(c[1], 1));
+            g2 = _mm512_cvtps_pd(_mm512_extractf32x8_ps(c[2], 1));
+            g3 = _mm512_cvtps_pd(_mm512_extractf32x8_ps(c[3], 1));
+        }
+        d = _mm512_mul_pd(g0, x[k]);
+        d = _mm512_fmadd_pd(g1, y[k], d);
+        d = _mm512_fmadd_pd(g2, z[k], d);
+        out[k] = _mm512_fmadd_pd(g3, w[k], d);
+    }
+}
+
+static __attribute__((noinline)) void a5_split_w_fix_d(__m512d v, __mmask8 in, int seedm, int wp,
+                                                       __m512d *frac, __m256 *cell,
+                                                       __m256 *cell1)
+{
+    double vv[8], ff[8];
+    float cc[8], c1[8];
+    int k;
+    _mm512_storeu_pd(vv, v);
+    _mm512_storeu_pd(ff, *frac);
+    _mm256_storeu_ps(cc, *cell);
+    _mm256_storeu_ps(c1, *cell1);
+    for (k = 0; k < 8; k++) {
+        if (!((in >> k) & 1)) {
+            int c, d;
+            ta_noise_split_w_d(vv[k], seedm, wp, &c, &d, &ff[k]);
+            cc[k] = (float)c;
+            c1[k] = (float)d;
+        }
+    }
+    *frac = _mm512_loadu_pd(ff);
+    *cell = _mm256_loadu_ps(cc);
+    *cell1 = _mm256_loadu_ps(c1);
+}
+
+static void a5_snoise4_b_d(size_t n, const double *x, const double *y, const double *z,
+                           const double *w, int seedm, int wp, double *out)
+{
+    struct a5_g4tab g;
+    size_t i;
+    a5_g4tab_load(&g);
+    for (i = 0; i < n; i += 16) {
+        size_t m = n - i;
+        __mmask8 mk[2];
+        __m512d v[4][2], f[4][2], gm[4][2], fd[4][2], r[2][2];
+        __m256 c[3][2], cw[2], cw1[2];
+        __mmask8 in[4][2], all = 0xff;
+        __m512i h[16];
+        int a, k, j;
+        if (m <= 4) {
+            for (; i < n; i++)
+                out[i] = ta_snoise4(x[i], y[i], z[i], w[i], seedm, wp);
+            break;
+        }
+        mk[0] = m >= 8 ? 0xff : (__mmask8)((1u << m) - 1);
+        mk[1] = m >= 16 ? 0xff : m <= 8 ? 0 : (__mmask8)((1u << (m - 8)) - 1);
+        for (k = 0; k < 2; k++) {
+            v[0][k] = _mm512_maskz_loadu_pd(mk[k], x + i + 8 * k);
+            v[1][k] = _mm512_maskz_loadu_pd(mk[k], y + i + 8 * k);
+            v[2][k] = _mm512_maskz_loadu_pd(mk[k], z + i + 8 * k);
+            v[3][k] = _mm512_maskz_loadu_pd(mk[k], w + i + 8 * k);
+            for (a = 0; a < 3; a++) {
+                c[a][k] = a5_split8_d(v[a][k], seedm, &f[a][k], &in[a][k]);
+                all &= in[a][k];
+            }
+            {
+                __m512d fl = _mm512_roundscale_pd(v[3][k], A5_FLOOR);
+                in[3][k] = _mm512_cmp_pd_mask(_mm512_abs_pd(v[3][k]),
+                                              _mm512_set1_pd(2147483648.0), _CMP_LT_OQ);
+                f[3][k] = _mm512_sub_pd(v[3][k], _mm512_add_pd(fl, _mm512_setzero_pd()));
+                a5_wcell8(fl, seedm, wp, &cw[k], &cw1[k]);
+                all &= in[3][k];
+            }
+        }
+        if (all != 0xff) {
+            for (k = 0; k < 2; k++) {
+                for (a = 0; a < 3; a++)
+                    if (in[a][k] != 0xff)
+                        a5_split_fix_d(v[a][k], in[a][k], seedm, &f[a][k], &c[a][k]);
+                if (in[3][k] != 0xff)
+                    a5_split_w_fix_d(v[3][k], in[3][k], seedm, wp, &f[3][k], &cw[k], &cw1[k]);
+            }
+        }
+        a5_hash4(a5_cat(c[0][0], c[0][1]), a5_cat(c[1][0], c[1][1]), a5_cat(c[2][0], c[2][1]),
+                 a5_cat(cw[0], cw[1]), a5_cat(cw1[0], cw1[1]), h);
+        for (a = 0; a < 4; a++)
+            for (k = 0; k < 2; k++) {
+                gm[a][k] = _mm512_sub_pd(f[a][k], _mm512_set1_pd(1.0));
+                fd[a][k] = a5_fade_d(f[a][k]);
+            }
+        for (j = 0; j < 2; j++) {
+            const __m512d *dw = j ? gm[3] : f[3];
+            __m512d n0[2], n1[2], n2[2], n3[2], y0[2], y1[2];
+            a5_dot4_d(&g, h[8 * j + 0], f[0], f[1], f[2], dw, n0);
+            a5_dot4_d(&g, h[8 * j + 1], gm[0], f[1], f[2], dw, n1);
+            a5_dot4_d(&g, h[8 * j + 2], f[0], gm[1], f[2], dw, n2);
+            a5_dot4_d(&g, h[8 * j + 3], gm[0], gm[1], f[2], dw, n3);
+            for (k = 0; k < 2; k++)
+                y0[k] = a5_lerp_d(fd[1][k], a5_lerp_d(fd[0][k], n0[k], n1[k]),
+                                  a5_lerp_d(fd[0][k], n2[k], n3[k]));
+            a5_dot4_d(&g, h[8 * j + 4], f[0], f[1], gm[2], dw, n0);
+            a5_dot4_d(&g, h[8 * j + 5], gm[0], f[1], gm[2], dw, n1);
+            a5_dot4_d(&g, h[8 * j + 6], f[0], gm[1], gm[2], dw, n2);
+            a5_dot4_d(&g, h[8 * j + 7], gm[0], gm[1], gm[2], dw, n3);
+            for (k = 0; k < 2; k++) {
+                y1[k] = a5_lerp_d(fd[1][k], a5_lerp_d(fd[0][k], n0[k], n1[k]),
+                                  a5_lerp_d(fd[0][k], n2[k], n3[k]));
+                r[j][k] = a5_lerp_d(fd[2][k], y0[k], y1[k]);
+            }
+        }
+        for (k = 0; k < 2; k++)
+            _mm512_mask_storeu_pd(out + i + 8 * k, mk[k],
+                                  _mm512_mul_pd(_mm512_set1_pd(0.64),
+                                                a5_lerp_d(fd[3][k], r[0][k], r[1][k])));
+    }
+}
+
+static __attribute__((noinline)) void a5_split_w_fix_f(__m512 v, __mmask16 in, int seedm, int wp,
+                                                       __m512 *frac, __m512 *cell,
+                                                       __m512 *cell1)
+{
+    float vv[16], ff[16], cc[16], c1[16];
+    int k;
+    _mm512_storeu_ps(vv, v);
+    _mm512_storeu_ps(ff, *frac);
+    _mm512_storeu_ps(cc, *cell);
+    _mm512_storeu_ps(c1, *cell1);
+    for (k = 0; k < 16; k++) {
+        if (!((in >> k) & 1)) {
+            int c, d;
+            ta_noise_split_w_f(vv[k], seedm, wp, &c, &d, &ff[k]);
+            cc[k] = (float)c;
+            c1[k] = (float)d;
+        }
+    }
+    *frac = _mm512_loadu_ps(ff);
+    *cell = _mm512_loadu_ps(cc);
+    *cell1 = _mm512_loadu_ps(c1);
+}
+
+static void a5_snoise4_b_f(size_t n, const float *x, const float *y, const float *z,
+                           const float *w, int seedm, int wp, float *out)
+{
+    struct a5_g4tab g;
+    size_t i;
+    a5_g4tab_load(&g);
+    for (i = 0; i < n; i += 16) {
+        size_t m = n - i;
+        __mmask16 mk, in[4];
+        __m512 v[4], f[4], gm[4], fd[4], c[3], W, W1, r[2];
+        __m256 wl, wh, wl1, wh1;
+        __m512i h[16];
+        int a, j;
+        if (m <= 4) {
+            for (; i < n; i++)
+                out[i] = ta_snoise4f(x[i], y[i], z[i], w[i], seedm, wp);
+            break;
+        }
+        mk = m >= 16 ? 0xffff : (__mmask16)((1u << m) - 1);
+        v[0] = _mm512_maskz_loadu_ps(mk, x + i);
+        v[1] = _mm512_maskz_loadu_ps(mk, y + i);
+        v[2] = _mm512_maskz_loadu_ps(mk, z + i);
+        v[3] = _mm512_maskz_loadu_ps(mk, w + i);
+        for (a = 0; a < 3; a++)
+            c[a] = a5_split16_f(v[a], (float)seedm, &f[a], &in[a]);
+        {
+            __m512 fl = _mm512_roundscale_ps(v[3], A5_FLOOR);
+            in[3] = _mm512_cmp_ps_mask(_mm512_abs_ps(v[3]), _mm512_set1_ps(8388608.0f),
+                                       _CMP_LT_OQ);
+            f[3] = _mm512_sub_ps(v[3], _mm512_add_ps(fl, _mm512_setzero_ps()));
+            a5_wcell8(_mm512_cvtps_pd(_mm512_castps512_ps256(fl)), seedm, wp, &wl, &wl1);
+            a5_wcell8(_mm512_cvtps_pd(_mm512_extractf32x8_ps(fl, 1)), seedm, wp, &wh, &wh1);
+            W = a5_cat(wl, wh);
+            W1 = a5_cat(wl1, wh1);
+        }
+        if ((__mmask16)(in[0] & in[1] & in[2] & in[3]) != 0xffff) {
+            for (a = 0; a < 3; a++)
+                if (in[a] != 0xffff)
+                    a5_split_fix_f(v[a], in[a], seedm, &f[a], &c[a]);
+            if (in[3] != 0xffff)
+                a5_split_w_fix_f(v[3], in[3], seedm, wp, &f[3], &W, &W1);
+        }
+        a5_hash4(c[0], c[1], c[2], W, W1, h);
+        for (a = 0; a < 4; a++) {
+            gm[a] = _mm512_sub_ps(f[a], _mm512_set1_ps(1.0f));
+            fd[a] = a5_fade_f(f[a]);
+        }
+        for (j = 0; j < 2; j++) {
+            __m512 dw = j ? gm[3] : f[3], y0, y1;
+            y0 = a5_lerp_f(fd[1], a5_lerp_f(fd[0], a5_dot4_f(&g, h[8 * j + 0], f[0], f[1], f[2], dw),
+                                            a5_dot4_f(&g, h[8 * j + 1], gm[0], f[1], f[2], dw)),
+                           a5_lerp_f(fd[0], a5_dot4_f(&g, h[8 * j + 2], f[0], gm[1], f[2], dw),
+                                     a5_dot4_f(&g, h[8 * j + 3], gm[0], gm[1], f[2], dw)));
+            y1 = a5_lerp_f(fd[1], a5_lerp_f(fd[0], a5_dot4_f(&g, h[8 * j + 4], f[0], f[1], gm[2], dw),
+                                            a5_dot4_f(&g, h[8 * j + 5], gm[0], f[1], gm[2], dw)),
+                           a5_lerp_f(fd[0], a5_dot4_f(&g, h[8 * j + 6], f[0], gm[1], gm[2], dw),
+                                     a5_dot4_f(&g, h[8 * j + 7], gm[0], gm[1], gm[2], dw)));
+            r[j] = a5_lerp_f(fd[2], y0, y1);
+        }
+        _mm512_mask_storeu_ps(out + i, mk, _mm512_mul_ps(_mm512_set1_ps(0.64f),
+                                                         a5_lerp_f(fd[3], r[0], r[1])));
+    }
+}
+
+#undef A5_G4X0
+#undef A5_G4X1
+#undef A5_G4Y0
+#undef A5_G4Y1
+#undef A5_G4Z0
+#undef A5_G4Z1
+#undef A5_G4W0
+#undef A5_G4W1
+
 #undef A5_GX
 #undef A5_GY
 #undef A5_GZ

@@ -26,12 +26,14 @@
 #define TA_LANES_D (TA_VBYTES / 4)
 #endif
 
-/* AVX-512 has hand-written 3-D kernels (noise_avx512_tmpl.h); the
+/* AVX-512 has hand-written 3-D and 4-D kernels (noise_avx512_tmpl.h); the
  * templates below then use them for the fractal sums too. */
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
 #include "noise_avx512_tmpl.h"
 #define SNOISE3_B_D a5_snoise3_b_d
 #define SNOISE3_B_F a5_snoise3_b_f
+#define SNOISE4_B_D a5_snoise4_b_d
+#define SNOISE4_B_F a5_snoise4_b_f
 #endif
 
 #define REAL double
@@ -47,9 +49,11 @@
 #define SNOISE4_REF ta_snoise4
 #ifdef SNOISE3_B_D
 #define SNOISE3_B_FAST SNOISE3_B_D
+#define SNOISE4_B_FAST SNOISE4_B_D
 #endif
 #include "noise_simd_tmpl.h"
 #undef SNOISE3_B_FAST
+#undef SNOISE4_B_FAST
 #undef REAL
 #undef RINT
 #undef RUINT
@@ -73,9 +77,11 @@
 #define SNOISE4_REF ta_snoise4f
 #ifdef SNOISE3_B_F
 #define SNOISE3_B_FAST SNOISE3_B_F
+#define SNOISE4_B_FAST SNOISE4_B_F
 #endif
 #include "noise_simd_tmpl.h"
 #undef SNOISE3_B_FAST
+#undef SNOISE4_B_FAST
 #undef REAL
 #undef RINT
 #undef RUINT
@@ -90,8 +96,10 @@
 #ifndef SNOISE3_B_D
 #define SNOISE3_B_D snoise3_b_d
 #define SNOISE3_B_F snoise3_b_f
+#define SNOISE4_B_D snoise4_b_d
+#define SNOISE4_B_F snoise4_b_f
 #endif
 
 const struct ta_noise_kernels TA_PCAT(ta_noise_kernels_, TA_SIMD_PATH) = {
-    SNOISE3_B_D, SNOISE3_B_F, snoise4_b_d, snoise4_b_f, fractal_b_d, fractal_b_f,
+    SNOISE3_B_D, SNOISE3_B_F, SNOISE4_B_D, SNOISE4_B_F, fractal_b_d, fractal_b_f,
 };

@@ -333,8 +333,8 @@ static TA_VINLINE VR FN(load_part)(const REAL *p, size_t m)
     return v;
 }
 
-/* Unless the path has a hand-written kernel (SNOISE3_B_FAST, see
- * noise_simd_path.c). */
+/* Unless the path has a hand-written kernel (SNOISE3_B_FAST and
+ * SNOISE4_B_FAST, see noise_simd_path.c). */
 #ifndef SNOISE3_B_FAST
 static void FN(snoise3_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, int seedm,
                           REAL *out)
@@ -363,6 +363,7 @@ static void FN(snoise3_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
 }
 #endif
 
+#ifndef SNOISE4_B_FAST
 static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z, const REAL *w,
                           int seedm, int wp, REAL *out)
 {
@@ -388,6 +389,7 @@ static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
         memcpy(out + i, t, m * sizeof *t);
     }
 }
+#endif
 
 #define TA_NB 64
 #ifdef SNOISE3_B_FAST
@@ -395,7 +397,11 @@ static void FN(snoise4_b)(size_t n, const REAL *x, const REAL *y, const REAL *z,
 #else
 #define TA_FRACTAL_N3 FN(snoise3_b)
 #endif
+#ifdef SNOISE4_B_FAST
+#define TA_FRACTAL_N4 SNOISE4_B_FAST
+#else
 #define TA_FRACTAL_N4 FN(snoise4_b)
+#endif
 #include "noise_fractal_tmpl.h"
 #undef TA_FRACTAL_N3
 #undef TA_FRACTAL_N4
