@@ -34,6 +34,11 @@
 #define SNOISE3_B_F a5_snoise3_b_f
 #define SNOISE4_B_D a5_snoise4_b_d
 #define SNOISE4_B_F a5_snoise4_b_f
+#elif defined(__AVX2__) && defined(__FMA__)
+/* AVX2 has hand-written 3-D kernels (noise_avx2_tmpl.h). */
+#include "noise_avx2_tmpl.h"
+#define SNOISE3_B_D a2_snoise3_b_d
+#define SNOISE3_B_F a2_snoise3_b_f
 #endif
 
 #define REAL double
@@ -49,6 +54,8 @@
 #define SNOISE4_REF ta_snoise4
 #ifdef SNOISE3_B_D
 #define SNOISE3_B_FAST SNOISE3_B_D
+#endif
+#ifdef SNOISE4_B_D
 #define SNOISE4_B_FAST SNOISE4_B_D
 #endif
 #include "noise_simd_tmpl.h"
@@ -77,6 +84,8 @@
 #define SNOISE4_REF ta_snoise4f
 #ifdef SNOISE3_B_F
 #define SNOISE3_B_FAST SNOISE3_B_F
+#endif
+#ifdef SNOISE4_B_F
 #define SNOISE4_B_FAST SNOISE4_B_F
 #endif
 #include "noise_simd_tmpl.h"
@@ -96,6 +105,8 @@
 #ifndef SNOISE3_B_D
 #define SNOISE3_B_D snoise3_b_d
 #define SNOISE3_B_F snoise3_b_f
+#endif
+#ifndef SNOISE4_B_D
 #define SNOISE4_B_D snoise4_b_d
 #define SNOISE4_B_F snoise4_b_f
 #endif
