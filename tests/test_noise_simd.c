@@ -171,7 +171,9 @@ static int runfr(const struct ta_noise_kernels *k, enum ta_simd level, size_t n,
     return check(four ? "fractal4" : "fractal3", level, n, seed, wp);
 }
 
-static const size_t sizes[] = { 0, 1, 3, 17, 64, 65, 1000 };
+/* (6, 13, 30: tails of 5 to 15 points, the padded and masked steps of the
+ * 8- and 16-point kernels) */
+static const size_t sizes[] = { 0, 1, 3, 6, 13, 17, 30, 64, 65, 1000 };
 static const double ranges[] = { 1, 300, 1e6, 2147483648.0, 1e12 };
 static const int wperiods[] = { 1, 2, 3, 7, 16, 255, 288, 289 };
 
