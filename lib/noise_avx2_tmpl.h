@@ -10,8 +10,10 @@
  * - gradients: AVX2 permutes 8 entries (vpermps, low 3 bits of the index),
  *   so a component of grad3_tab[h & 15] is one of two permutes, picked by
  *   bit 3 moved into the sign bit (blendv). The double kernel widens the
- *   float components (+-1, +0) to double; the dot products are the exact
- *   fused ones of the AVX-512 kernel.
+ *   float components (+-1, +0) to double. The dot products are the
+ *   reference's, unfused: the fused form of the AVX-512 kernel gives the
+ *   same bits on the hardware, but valgrind (which runs this path, not
+ *   AVX-512) rounds an exact zero of fma(1, -0, -0) to +0.
  * - tails of fewer than 8 points go through a zero-padded copy; 4 points
  *   or fewer through the one-point reference.
  */
@@ -96,9 +98,9 @@ static A2_INLINE __m256 a2_dot_f(const struct a2_gtab *g, __m256i idx, __m256 x,
                                  __m256 z)
 {
     __m256 sel = _mm256_castsi256_ps(_mm256_slli_epi32(idx, 28));
-    __m256 d = _mm256_mul_ps(a2_g(g, 0, idx, sel), x);
-    d = _mm256_fmadd_ps(a2_g(g, 1, idx, sel), y, d);
-    return _mm256_fmadd_ps(a2_g(g, 2, idx, sel), z, d);
+    __m256 d = _mm256_add_ps(_mm256_mul_ps(a2_g(g, 0, idx, sel), x),
+                             _mm256_mul_ps(a2_g(g, 1, idx, sel), y));
+    return _mm256_add_ps(d, _mm256_mul_ps(a2_g(g, 2, idx, sel), z));
 }
 
 /* Splits 8 float coordinates (exact for |v| < 2^23); *in gets the lanes
@@ -243,12 +245,12 @@ static A2_INLINE void a2_dot_d(const struct a2_gtab *g, __m256i idx, const __m25
     __m256 sel = _mm256_castsi256_ps(_mm256_slli_epi32(idx, 28));
     __m256 c0 = a2_g(g, 0, idx, sel), c1 = a2_g(g, 1, idx, sel), c2 = a2_g(g, 2, idx, sel);
     __m256d d;
-    d = _mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(c0)), x[0]);
-    d = _mm256_fmadd_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(c1)), y[0], d);
-    out[0] = _mm256_fmadd_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(c2)), z[0], d);
-    d = _mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(c0, 1)), x[1]);
-    d = _mm256_fmadd_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(c1, 1)), y[1], d);
-    out[1] = _mm256_fmadd_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(c2, 1)), z[1], d);
+    d = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(c0)), x[0]),
+                      _mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(c1)), y[0]));
+    out[0] = _mm256_add_pd(d, _mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(c2)), z[0]));
+    d = _mm256_add_pd(_mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(c0, 1)), x[1]),
+                      _mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(c1, 1)), y[1]));
+    out[1] = _mm256_add_pd(d, _mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(c2, 1)), z[1]));
 }
 
 static A2_INLINE void a2_snoise3_v_d(const struct a2_gtab *g, const double *px,
