@@ -35,10 +35,12 @@
 #define SNOISE4_B_D a5_snoise4_b_d
 #define SNOISE4_B_F a5_snoise4_b_f
 #elif defined(__AVX2__) && defined(__FMA__)
-/* AVX2 has hand-written 3-D kernels (noise_avx2_tmpl.h). */
+/* AVX2 has hand-written 3-D and 4-D kernels (noise_avx2_tmpl.h). */
 #include "noise_avx2_tmpl.h"
 #define SNOISE3_B_D a2_snoise3_b_d
 #define SNOISE3_B_F a2_snoise3_b_f
+#define SNOISE4_B_D a2_snoise4_b_d
+#define SNOISE4_B_F a2_snoise4_b_f
 #endif
 
 #define REAL double
