@@ -2,7 +2,10 @@
  * noise_simd_path.c: the batched noise kernels of one SIMD path, built once
  * per x86 vector path (meson.build) with TA_SIMD_PATH (avx2, avx512) and
  * that path's compiler flags, and always with -ffp-contract=off: a fused
- * multiply-add would round differently from the reference.
+ * multiply-add would round differently from the reference. (The
+ * hand-written kernels of noise_avx2_tmpl.h and noise_avx512_tmpl.h fuse
+ * only where the product is exact, so that the one rounding is the
+ * reference's.)
  */
 #include <stdint.h>
 #include <string.h>
