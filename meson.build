@@ -148,17 +148,10 @@ endif
 # The batched noise kernels (lib/noise_simd_path.c), once per x86 path; the
 # portable path is the scalar reference (faster than 128-bit lanes). No
 # contraction into FMA: the paths must give the reference's bits.
-# GCC 12 stops with an internal compiler error on the AVX-512 file without
-# optimisation (-O0, the debug build type a parent project has by default):
-# that file is then built with -Og (the same bits: nothing is contracted).
-noise_avx512_opt = []
-if cc.get_id() == 'gcc' and get_option('optimization') in ['plain', '0']
-  noise_avx512_opt = ['-Og']
-endif
 simd_libs = []
 if simd_x86
   foreach p : [['avx2', ['-mavx2', '-mfma']],
-               ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl'] + noise_avx512_opt]]
+               ['avx512', ['-mavx512f', '-mavx512dq', '-mavx512bw', '-mavx512vl']]]
     simd_libs += static_library('noise_' + p[0], 'lib/noise_simd_path.c',
       include_directories: [inc, lib_inc],
       c_args: lib_c_args + p[1] + cc.get_supported_arguments('-ffp-contract=off', '-Wno-psabi')

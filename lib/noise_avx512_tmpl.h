@@ -1,13 +1,13 @@
 /*
  * noise_avx512_tmpl.h: the batched signed 3-D noise written with AVX-512
  * intrinsics, in double and in float, 16 points per step. Included by
- * noise_simd_path.c on the AVX-512 path only (it needs AVX-512 F and DQ);
- * the generic vector code of noise_simd_tmpl.h keeps the other kernels.
+ * noise_simd_path.c on the AVX-512 path only (it needs AVX-512 F and DQ).
  *
- * Why by hand: with GCC's vector extensions, 16 double lanes are two
- * registers per value, and GCC 12 spills most of them; here each step is
- * the instruction the path has (floor by roundscale, the gradient by a
- * 16-entry register permute, masked loads for the tail).
+ * Why by hand: written with GCC's vector extensions (before these
+ * kernels), 16 double lanes were two registers per value and GCC 12 spilled
+ * most of them, at 0.68x FastNoiseLite's time against 0.28x here; here each
+ * step is the instruction the path has (floor by roundscale, the gradient
+ * by a 16-entry register permute, masked loads for the tail).
  *
  * Bit identity with the reference (noise_tmpl.h), step by step:
  * - split: floor(v) by roundscale, frac = v - (floor(v) + 0); the + 0 turns

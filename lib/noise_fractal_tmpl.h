@@ -1,6 +1,6 @@
 /*
  * noise_fractal_tmpl.h: the fractal sums, written once for the reference
- * (noise_tmpl.h) and for each SIMD path (noise_simd_tmpl.h). Included with
+ * (noise_tmpl.h) and for each SIMD path (noise_simd_path.c). Included with
  * REAL, FN(name) and TA_NB defined and TA_FRACTAL_N3 / TA_FRACTAL_N4 naming
  * the batched 3-D and 4-D signed noise of the includer, so every path sums
  * the octaves in the same order with the same factors.
