@@ -36,6 +36,7 @@
 #include "expand.h"
 #include "internal.h"
 #include "noise_int.h"
+#include "prog_int.h"
 #include "texanim/spline.h"
 
 static const struct {
@@ -701,29 +702,184 @@ static uint32_t helper_body(struct xb *b, enum ta_xhelper h, const uint32_t *a)
     return 0;
 }
 
+/* ------------------------------------------------------------------ */
+/* Helper bodies kept in the program's memo (lib/memo.h): a body depends
+ * only on the helper and the expansion's options, so the frames of an
+ * animation, and the parts of one output set, build each once. The key is
+ * the helper and every field of struct ta_expand_params; the value the
+ * body as built (before pruning): its root, argument count, layer marks
+ * and IR arrays. The helpers it calls are made sure of after a load as
+ * building would have made them. */
+
+struct fnkey {
+    uint32_t w[16];
+    double seed[3];
+};
+
+static void fn_key(enum ta_xhelper h, const struct ta_expand_params *o, struct fnkey *k)
+{
+    memset(k, 0, sizeof(*k));
+    k->w[0] = 1; /* layout version */
+    k->w[1] = (uint32_t)h;
+    k->w[2] = (uint32_t)o->single;
+    k->w[3] = (uint32_t)o->grad_select;
+    k->w[4] = (uint32_t)o->scalar;
+    k->w[5] = o->functions;
+    k->w[6] = (uint32_t)o->keep;
+    k->w[7] = (uint32_t)(o->keep >> 32);
+    k->w[8] = (uint32_t)o->keep_splines;
+    k->w[9] = (uint32_t)o->outputs;
+    k->w[10] = (uint32_t)o->stage_marks;
+    k->w[11] = (uint32_t)o->atan2_poly;
+    k->w[12] = (uint32_t)o->trig_poly;
+    k->w[13] = (uint32_t)o->pow_poly;
+    memcpy(k->seed, o->seed_offset, sizeof(k->seed));
+}
+
+/* The value: a header, the marks, the nodes, the arguments, the table. */
+static unsigned char *fn_pack(const struct ta_xfn *f, size_t *len)
+{
+    const struct ta_ir *ir = &f->ir;
+    uint64_t hd[6];
+    unsigned char *v, *q;
+    hd[0] = f->root;
+    hd[1] = f->nargs;
+    hd[2] = f->nmarks;
+    hd[3] = ir->nnodes;
+    hd[4] = ir->nargs;
+    hd[5] = ir->hcap;
+    *len = sizeof(hd) + f->nmarks * sizeof(*f->marks) + ir->nnodes * sizeof(*ir->nodes) +
+           ir->nargs * sizeof(*ir->args) + ir->hcap * sizeof(*ir->hash);
+    if (!(v = malloc(*len)))
+        return NULL;
+    q = v;
+    memcpy(q, hd, sizeof(hd));
+    q += sizeof(hd);
+    if (f->nmarks)
+        memcpy(q, f->marks, f->nmarks * sizeof(*f->marks));
+    q += f->nmarks * sizeof(*f->marks);
+    memcpy(q, ir->nodes, ir->nnodes * sizeof(*ir->nodes));
+    q += ir->nnodes * sizeof(*ir->nodes);
+    if (ir->nargs)
+        memcpy(q, ir->args, ir->nargs * sizeof(*ir->args));
+    q += ir->nargs * sizeof(*ir->args);
+    memcpy(q, ir->hash, ir->hcap * sizeof(*ir->hash));
+    return v;
+}
+
+/* Loads a packed body into f (built); 0, or -1 (nothing changed). */
+static int fn_unpack(struct ta_xfn *f, const unsigned char *v, size_t len)
+{
+    struct ta_ir *ir = &f->ir;
+    uint64_t hd[6];
+    size_t need;
+    if (len < sizeof(hd))
+        return -1;
+    memcpy(hd, v, sizeof(hd));
+    need = sizeof(hd) + hd[2] * sizeof(*f->marks) + hd[3] * sizeof(*ir->nodes) +
+           hd[4] * sizeof(*ir->args) + hd[5] * sizeof(*ir->hash);
+    if (need != len || hd[3] < 1 || hd[5] < 1)
+        return -1;
+    memset(ir, 0, sizeof(*ir));
+    ir->nodes = malloc(hd[3] * sizeof(*ir->nodes));
+    ir->args = malloc((hd[4] ? hd[4] : 1) * sizeof(*ir->args));
+    ir->hash = malloc(hd[5] * sizeof(*ir->hash));
+    f->marks = hd[2] ? malloc(hd[2] * sizeof(*f->marks)) : NULL;
+    if (!ir->nodes || !ir->args || !ir->hash || (hd[2] && !f->marks)) {
+        ta_ir_free(ir);
+        free(f->marks);
+        f->marks = NULL;
+        return -1;
+    }
+    v += sizeof(hd);
+    if (hd[2])
+        memcpy(f->marks, v, hd[2] * sizeof(*f->marks));
+    v += hd[2] * sizeof(*f->marks);
+    memcpy(ir->nodes, v, hd[3] * sizeof(*ir->nodes));
+    v += hd[3] * sizeof(*ir->nodes);
+    if (hd[4])
+        memcpy(ir->args, v, hd[4] * sizeof(*ir->args));
+    v += hd[4] * sizeof(*ir->args);
+    memcpy(ir->hash, v, hd[5] * sizeof(*ir->hash));
+    ir->nnodes = ir->cap = (size_t)hd[3];
+    ir->nargs = (size_t)hd[4];
+    ir->acap = hd[4] ? (size_t)hd[4] : 1;
+    ir->hcap = (size_t)hd[5];
+    f->root = (uint32_t)hd[0];
+    f->nargs = (uint32_t)hd[1];
+    f->nmarks = (size_t)hd[2];
+    f->built = 1;
+    return 0;
+}
+
+static void fn_build(struct ta_xprog *x, const struct ta_expand_params *o, enum ta_xhelper h,
+                     struct ta_ir *caller);
+
+/* Builds helper h's body into x->fn[h] from its definition. */
+static void fn_make(struct ta_xprog *x, const struct ta_expand_params *o, enum ta_xhelper h,
+                    struct ta_ir *caller)
+{
+    struct ta_xfn *f = &x->fn[h];
+    struct xb fb = { x, &f->ir, o, f };
+    uint32_t a[8], n = helpers[h].nargs, k;
+    f->built = 1;
+    if (ta_ir_init(&f->ir) < 0) {
+        caller->failed = TA_ERR_NOMEM;
+        return;
+    }
+    for (k = 0; k < n; k++)
+        a[k] = ta_ir_op(&f->ir, TA_OP_ARG, NULL, 0, (int32_t)k, 0);
+    f->nargs = n;
+    f->root = helper_body(&fb, h, a);
+    if (f->ir.failed)
+        caller->failed = f->ir.failed;
+}
+
+/* Makes sure helper h's body is built: from the memo when it holds it
+ * (and then the helpers it calls), else from its definition, kept. */
+static void fn_build(struct ta_xprog *x, const struct ta_expand_params *o, enum ta_xhelper h,
+                     struct ta_ir *caller)
+{
+    struct ta_memo *m = x->src ? x->src->memo : NULL;
+    struct ta_xfn *f = &x->fn[h];
+    struct fnkey key;
+    unsigned char *v = NULL, *mine;
+    size_t vlen = 0, mlen, i;
+    if (f->built)
+        return;
+    fn_key(h, o, &key);
+    if (ta_memo_get_copy(m, TA_MEMO_EXPAND_FN, &key, sizeof(key), (void **)&v, &vlen) &&
+        !ta_memo_verify(m) && fn_unpack(f, v, vlen) == 0) {
+        free(v);
+        for (i = 1; i < f->ir.nnodes; i++)
+            if (f->ir.nodes[i].op == TA_OP_CALL)
+                fn_build(x, o, (enum ta_xhelper)f->ir.nodes[i].i0, caller);
+        return;
+    }
+    fn_make(x, o, h, caller);
+    if (f->ir.failed || !(mine = fn_pack(f, &mlen))) {
+        free(v);
+        return;
+    }
+    if (v) {
+        /* verifying (tests): the body kept must be the body built */
+        if (vlen != mlen || memcmp(v, mine, mlen))
+            caller->failed = TA_ERR_INVAL;
+    } else {
+        ta_memo_put(m, TA_MEMO_EXPAND_FN, &key, sizeof(key), mine, mlen);
+    }
+    free(v);
+    free(mine);
+}
+
 /* A helper: called when the target prints it as a function (its body
  * built once, on first use), inlined otherwise. */
 static uint32_t helper(struct xb *b, enum ta_xhelper h, const uint32_t *args)
 {
-    struct ta_xfn *f = &b->x->fn[h];
-    uint32_t n = helpers[h].nargs, k;
+    uint32_t n = helpers[h].nargs;
     if (!(b->o->functions & (1u << h)))
         return helper_body(b, h, args);
-    if (!f->built) {
-        struct xb fb = { b->x, &f->ir, b->o, f };
-        uint32_t a[8];
-        f->built = 1;
-        if (ta_ir_init(&f->ir) < 0) {
-            b->ir->failed = TA_ERR_NOMEM;
-            return 0;
-        }
-        for (k = 0; k < n; k++)
-            a[k] = ta_ir_op(&f->ir, TA_OP_ARG, NULL, 0, (int32_t)k, 0);
-        f->nargs = n;
-        f->root = helper_body(&fb, h, a);
-        if (f->ir.failed)
-            b->ir->failed = f->ir.failed;
-    }
+    fn_build(b->x, b->o, h, b->ir);
     b->x->used |= 1u << h;
     return ta_ir_op(b->ir, TA_OP_CALL, args, n, (int32_t)h, 0);
 }

@@ -52,6 +52,8 @@ enum ta_xhelper {
 };
 
 /* How a target wants its program. */
+/* Every field is part of the key under which expand.c keeps helper
+ * bodies in the program's memo (fn_key): a new field goes there too. */
 struct ta_expand_params {
     int single;         /* the target computes in 32-bit floats: the two-stage hash */
     int grad_select;    /* gradients as a select tree over h mod 16 (mod 32) instead of

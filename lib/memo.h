@@ -51,6 +51,6 @@ void ta_memo_set_verify(struct ta_memo *m, int on);
 int ta_memo_verify(struct ta_memo *m);
 
 /* Kinds of entries. */
-enum { TA_MEMO_POV_CHAIN = 1, TA_MEMO_POV_HELPERS };
+enum { TA_MEMO_POV_CHAIN = 1, TA_MEMO_POV_HELPERS, TA_MEMO_EXPAND_FN };
 
 #endif /* TA_MEMO_H */
