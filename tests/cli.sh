@@ -383,6 +383,19 @@ g_emit() {
     expect "existing files with --force" 0 "$T" emit --backend rsl --frames 2 --force flame -o ex
     that "--force: replaced" sh -c 'grep -q "^displacement " ex/flame_displace.sl && test -s ex/flame.rib'
     that "--force: as a fresh run" cmp -s ex/flame_displace.sl rsl/flame_displace.sl
+    # --force leaves a file that already holds the bytes alone (its inode and
+    # time: make does not remake what reads it), rewrites one that differs,
+    # and replaces a symbolic link with the file
+    "$T" emit --backend pov --frames 3 --size 16x16 flame -o same >/dev/null 2>&1
+    touch -d '2001-01-01 00:00:00' same/flame-0000.pov same/flame-0001.pov
+    echo changed >same/flame-0002.pov
+    cp same/flame.inc same-inc && rm same/flame.inc && ln -s ../same-inc same/flame.inc
+    inode0=$(ls -i same/flame-0000.pov | awk '{print $1}')
+    expect "emit --force over the same files" 0 "$T" emit --backend pov --frames 3 --size 16x16 --force flame -o same
+    that "--force: an unchanged file keeps its inode" eq "$(ls -i same/flame-0000.pov | awk '{print $1}')" "$inode0"
+    that "--force: an unchanged file keeps its time" sh -c '[ "$(date -r same/flame-0001.pov +%Y)" = 2001 ]'
+    that "--force: a changed file is written" sh -c '! grep -q "^changed" same/flame-0002.pov && grep -q global_settings same/flame-0002.pov'
+    that "--force: a link is replaced by the file" sh -c '[ ! -L same/flame.inc ] && cmp -s same/flame.inc same-inc'
     # an output that cannot be written: nothing is left half done
     mkdir -p blocked/flame.rib
     expect "an output path that is a directory (--force)" 1 "$T" emit --backend rsl --force flame -o blocked

@@ -3,6 +3,7 @@
  * `texanim compare`, differences between images or frame sequences.
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
@@ -70,23 +71,62 @@ static void unmake_dirs(struct madedirs *made)
     }
 }
 
+/* Whether path is a regular file (not a link) holding exactly these
+ * bytes: --force then leaves it as it is, time included, so that a
+ * Makefile does not remake what reads it. */
+static int same_file(const char *path, const struct ta_text *t)
+{
+    struct stat st;
+    char buf[65536];
+    size_t off = 0;
+    int fd, same = 0;
+    if (lstat(path, &st) != 0 || !S_ISREG(st.st_mode) || (size_t)st.st_size != t->len)
+        return 0;
+    if ((fd = open(path, O_RDONLY)) < 0)
+        return 0;
+    for (;;) {
+        ssize_t n = read(fd, buf, sizeof(buf));
+        if (n < 0 || (n == 0 && off != t->len) || off + (size_t)n > t->len)
+            break;
+        if (n == 0) {
+            same = 1;
+            break;
+        }
+        if (memcmp(buf, t->data + off, (size_t)n))
+            break;
+        off += (size_t)n;
+    }
+    close(fd);
+    return same;
+}
+
 /* Writes every file under a temporary name first and renames them only when
  * all are complete, so that a failure leaves none of them written (and no
  * temporary file); SIGINT, SIGTERM and SIGHUP wait until the end. Without
  * --force no file is replaced, even one that appeared after the check: the
  * files of this run renamed before such a collision are removed again (they
- * are new files of this run). */
+ * are new files of this run). With --force a file that
+ * already holds the bytes is left alone. */
 static int write_all(const struct outfile *out, size_t nout, int force, char *err, size_t errsize)
 {
     char tmp[PATH_MAX + 32];
     sigset_t set, old;
     size_t k, j, made = 0;
+    unsigned char *keep = calloc(nout ? nout : 1, 1);
     int ret = -1;
+    if (!keep) {
+        cli_msg(err, errsize, "out of memory");
+        return -1;
+    }
     cli_signal_set(&set);
     sigprocmask(SIG_BLOCK, &set, &old);
     for (k = 0; k < nout; k++, made++) {
         FILE *f;
         int ok, e;
+        if (force && same_file(out[k].path, &out[k].text)) {
+            keep[k] = 1;
+            continue;
+        }
         if (cli_temp_name(out[k].path, "e", tmp, sizeof(tmp)) < 0) {
             cli_msg(err, errsize, "%s: path too long", out[k].path);
             goto fail;
@@ -110,11 +150,15 @@ static int write_all(const struct outfile *out, size_t nout, int force, char *er
         }
     }
     for (k = 0; k < nout; k++) {
+        if (keep[k])
+            continue;
         cli_temp_name(out[k].path, "e", tmp, sizeof(tmp));
         if (cli_rename_new(tmp, out[k].path, force, err, errsize) < 0) {
             /* drop the rest; without --force the ones renamed are this
              * run's own new files: remove them too */
             for (j = k + 1; j < nout; j++) {
+                if (keep[j])
+                    continue;
                 cli_temp_name(out[j].path, "e", tmp, sizeof(tmp));
                 unlink(tmp);
             }
@@ -127,11 +171,14 @@ static int write_all(const struct outfile *out, size_t nout, int force, char *er
     goto done;
 fail:
     for (k = 0; k < made; k++) {
+        if (keep[k])
+            continue;
         cli_temp_name(out[k].path, "e", tmp, sizeof(tmp));
         unlink(tmp);
     }
 done:
     sigprocmask(SIG_SETMASK, &old, NULL);
+    free(keep);
     return ret;
 }
 
@@ -630,7 +677,16 @@ int cmd_emit(int argc, char **argv)
                     break;
             }
         }
-        bad = jobs_run(jobs, njobs, (int)(threads ? threads : cli_ncpu()));
+        /* by default a thread per 64 outputs, up to one per CPU: a frame
+         * takes a fraction of a millisecond, and a thread's own heap costs
+         * more than that in fresh pages (measured: 16 frames of flame are
+         * no faster on 2 threads, 256 are 1.38x) */
+        if (!threads) {
+            threads = 1 + (long)(njobs / 64);
+            if (threads > cli_ncpu())
+                threads = cli_ncpu();
+        }
+        bad = jobs_run(jobs, njobs, (int)threads);
         /* as one job after another: the warnings up to the first failure */
         for (q2 = 0; q2 < njobs && q2 <= bad; q2++) {
             char *l = jobs[q2].log, *e;
