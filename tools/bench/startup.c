@@ -41,6 +41,8 @@ static char self[4096];
 
 /* The work directory's place holder in the argument lists. */
 #define WD "@WD@"
+/* The run's number, in an argument (a new directory each run). */
+#define RUN "@RUN@"
 /* Makes this program exit at once (the floor row). */
 #define FLOOR_ARG "--exit-at-once"
 
@@ -64,6 +66,11 @@ static const struct cmd cmds[] = {
     { "emit pov flame, 1 thread",
       { "emit", "--backend", "pov", "--threads", "1", "--force", "flame", "-o", WD "/pov1", NULL },
       1, 0 },
+    /* the same files made anew, none replaced (the rows above replace 17
+     * files each run, which on a journalling file system costs more than
+     * writing them) */
+    { "emit pov flame, new dir",
+      { "emit", "--backend", "pov", "flame", "-o", WD "/new-" RUN, NULL }, 0, 0 },
     { "--help", { "--help", NULL }, 1, 0 },
     { "--version", { "--version", NULL }, 1, 0 },
     { "floor: an empty C program", { FLOOR_ARG, NULL }, 0, 1 }, /* last */
@@ -79,8 +86,8 @@ static double now_s(void)
 
 /* One run: wall and CPU (user + system) seconds and peak resident
  * kilobytes; 0 or -1. */
-static int run_once(const char *exe, const struct cmd *c, const char *wd, double *wall, double *cpu,
-                    long *kb)
+static int run_once(const char *exe, const struct cmd *c, const char *wd, int run, double *wall,
+                    double *cpu, long *kb)
 {
     char store[12][4096], *argv[14];
     struct rusage ru;
@@ -92,10 +99,15 @@ static int run_once(const char *exe, const struct cmd *c, const char *wd, double
     argv[0] = (char *)exe;
     for (n = 0; c->args[n]; n++) {
         const char *a = c->args[n];
+        const char *r = strstr(a, RUN);
         if (!strncmp(a, WD, strlen(WD)))
-            snprintf(store[n], sizeof(store[n]), "%s%s", wd, a + strlen(WD));
+            snprintf(store[n], sizeof(store[n]), "%s%.*s", wd,
+                     (int)((r ? (size_t)(r - a) : strlen(a)) - strlen(WD)), a + strlen(WD));
         else
-            snprintf(store[n], sizeof(store[n]), "%s", a);
+            snprintf(store[n], sizeof(store[n]), "%.*s", (int)(r ? (size_t)(r - a) : strlen(a)), a);
+        if (r)
+            snprintf(store[n] + strlen(store[n]), sizeof(store[n]) - strlen(store[n]), "%d%s",
+                     run, r + strlen(RUN));
         argv[n + 1] = store[n];
     }
     argv[n + 1] = NULL;
@@ -183,12 +195,12 @@ int main(int argc, char **argv)
     for (k = 0; k < NCMD && !ret; k++) {
         double w, c;
         long kb;
-        ret = run_once(exe, &cmds[k], wd, &w, &c, &kb) < 0;
+        ret = run_once(exe, &cmds[k], wd, -1, &w, &c, &kb) < 0;
     }
     for (r = 0; r < runs && !ret; r++)
         for (k = 0; k < NCMD && !ret; k++) {
             long kb;
-            ret = run_once(exe, &cmds[k], wd, &wall[k][r], &cpu[k][r], &kb) < 0;
+            ret = run_once(exe, &cmds[k], wd, (int)r, &wall[k][r], &cpu[k][r], &kb) < 0;
             mb[k][r] = (double)kb / 1024.0;
         }
     snprintf(cmdline, sizeof(cmdline), "rm -rf '%s'", wd);
