@@ -319,5 +319,39 @@ if ta_want povray; then
     pov_signal "pov: SIGTERM to texanim alone" TERM 143 "$PATH" pid
 fi
 
+# ---- 7. signals during texanim emit ----------------------------------------------
+# emit writes each output under a temporary name as soon as it is made and
+# renames them all at the end: a signal once the first temporary file exists
+# stops it there, by that signal, leaving neither a temporary file nor the
+# directory it made.
+emit_signal() {
+    rm -rf sig && mkdir sig
+    # (a shell starts a background job with SIGINT ignored: env restores it)
+    env --default-signal=INT "$T" emit --backend pov --frames 20000 --size 16x16 planet -o sig/a/b \
+        >out 2>err &
+    pid=$!
+    i=0
+    while [ $i -lt 600 ] && [ -z "$(ls -A sig/a/b 2>/dev/null)" ] && kill -0 $pid 2>/dev/null; do
+        sleep 0.01
+        i=$((i + 1))
+    done
+    seen=$(ls -A sig/a/b 2>/dev/null | head -n 1)
+    kill -"$1" "$pid" 2>/dev/null || :
+    rc=0
+    wait $pid || rc=$?
+    if [ -z "$seen" ]; then
+        bad "emit: SIG$1: no temporary file seen before the signal"
+    elif [ "$rc" -ne "$2" ]; then
+        bad "emit: SIG$1 while writing: exit $rc, expected $2"
+    elif ! is sig "-"; then
+        bad "emit: SIG$1 while writing: left behind"
+    else
+        ok "emit: SIG$1 while writing: exit $rc, nothing left (first file seen: $seen)"
+    fi
+}
+emit_signal INT 130
+emit_signal TERM 143
+emit_signal HUP 129
+
 echo "$npass passed, $nfail failed"
 ta_exit "$nfail"

@@ -77,7 +77,7 @@ static void unmake_dirs(struct madedirs *made)
 static int same_file(const char *path, const struct ta_text *t)
 {
     struct stat st;
-    char buf[65536];
+    char buf[4096];
     size_t off = 0;
     int fd, same = 0;
     if (lstat(path, &st) != 0 || !S_ISREG(st.st_mode) || (size_t)st.st_size != t->len)
@@ -100,87 +100,6 @@ static int same_file(const char *path, const struct ta_text *t)
     return same;
 }
 
-/* Writes every file under a temporary name first and renames them only when
- * all are complete, so that a failure leaves none of them written (and no
- * temporary file); SIGINT, SIGTERM and SIGHUP wait until the end. Without
- * --force no file is replaced, even one that appeared after the check: the
- * files of this run renamed before such a collision are removed again (they
- * are new files of this run). With --force a file that
- * already holds the bytes is left alone. */
-static int write_all(const struct outfile *out, size_t nout, int force, char *err, size_t errsize)
-{
-    char tmp[PATH_MAX + 32];
-    sigset_t set, old;
-    size_t k, j, made = 0;
-    unsigned char *keep = calloc(nout ? nout : 1, 1);
-    int ret = -1;
-    if (!keep) {
-        cli_msg(err, errsize, "out of memory");
-        return -1;
-    }
-    cli_signal_set(&set);
-    sigprocmask(SIG_BLOCK, &set, &old);
-    for (k = 0; k < nout; k++, made++) {
-        FILE *f;
-        int ok, e;
-        if (force && same_file(out[k].path, &out[k].text)) {
-            keep[k] = 1;
-            continue;
-        }
-        if (cli_temp_name(out[k].path, "e", tmp, sizeof(tmp)) < 0) {
-            cli_msg(err, errsize, "%s: path too long", out[k].path);
-            goto fail;
-        }
-        if (!(f = fopen(tmp, "wb"))) {
-            cli_msg(err, errsize, "%s: %s", out[k].path, strerror(errno));
-            goto fail;
-        }
-        errno = 0;
-        ok = fwrite(out[k].text.data, 1, out[k].text.len, f) == out[k].text.len;
-        ok &= fflush(f) == 0;
-        e = errno;
-        if (fclose(f) != 0) {
-            ok = 0;
-            e = e ? e : errno;
-        }
-        if (!ok) {
-            cli_msg(err, errsize, "%s: %s", out[k].path, strerror(e ? e : EIO));
-            made++; /* remove this one too */
-            goto fail;
-        }
-    }
-    for (k = 0; k < nout; k++) {
-        if (keep[k])
-            continue;
-        cli_temp_name(out[k].path, "e", tmp, sizeof(tmp));
-        if (cli_rename_new(tmp, out[k].path, force, err, errsize) < 0) {
-            /* drop the rest; without --force the ones renamed are this
-             * run's own new files: remove them too */
-            for (j = k + 1; j < nout; j++) {
-                if (keep[j])
-                    continue;
-                cli_temp_name(out[j].path, "e", tmp, sizeof(tmp));
-                unlink(tmp);
-            }
-            for (j = 0; !force && j < k; j++)
-                unlink(out[j].path);
-            goto done;
-        }
-    }
-    ret = 0;
-    goto done;
-fail:
-    for (k = 0; k < made; k++) {
-        if (keep[k])
-            continue;
-        cli_temp_name(out[k].path, "e", tmp, sizeof(tmp));
-        unlink(tmp);
-    }
-done:
-    sigprocmask(SIG_SETMASK, &old, NULL);
-    free(keep);
-    return ret;
-}
 
 #define TA_EMIT_MAX_EXPOSE 32
 
@@ -255,6 +174,8 @@ struct emit_job {
     char opts[64];
     int frame;           /* -1: made once */
     struct outfile *of;
+    int force;           /* --force: a file with the same bytes is kept */
+    int stored;          /* 1: written to its temporary name, 2: kept as it is */
     int failed;
     char *msg;           /* the error (malloc'ed) */
     char *log;           /* messages logged meanwhile: a level digit, the text, '\n' */
@@ -314,6 +235,48 @@ static void job_fail(struct emit_job *j, const char *a, const char *b)
     }
 }
 
+/* Puts the text at the output's temporary name, or finds the file already
+ * holding it (--force), and frees it: an animation's texts need not all be
+ * in memory at once, and the files are written while the next are made. */
+static void job_store(struct emit_job *j)
+{
+    struct outfile *of = j->of;
+    char tmp[PATH_MAX + 32];
+    size_t off = 0;
+    int fd, e = 0;
+    if (j->force && same_file(of->path, &of->text)) {
+        j->stored = 2;
+        ta_text_free(&of->text);
+        return;
+    }
+    if (cli_temp_name(of->path, "e", tmp, sizeof(tmp)) < 0) {
+        job_fail(j, of->path, ": path too long");
+        ta_text_free(&of->text);
+        return;
+    }
+    fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        e = errno;
+    } else {
+        j->stored = 1; /* removed on failure from here on */
+        while (off < of->text.len && !e) {
+            ssize_t n = write(fd, of->text.data + off, of->text.len - off);
+            if (n < 0 && errno != EINTR)
+                e = errno;
+            else if (n > 0)
+                off += (size_t)n;
+        }
+        if (close(fd) != 0 && !e)
+            e = errno;
+    }
+    if (e) {
+        char msg[160];
+        snprintf(msg, sizeof(msg), ": %s", strerror(e));
+        job_fail(j, of->path, msg);
+    }
+    ta_text_free(&of->text);
+}
+
 static void job_run(struct emit_job *j)
 {
     ta_prog *folded = NULL;
@@ -330,7 +293,9 @@ static void job_run(struct emit_job *j)
         }
         use = folded;
     }
-    if (ta_emit(use, &j->ep, &j->of->text, &err) < 0) {
+    if (ta_emit(use, &j->ep, &j->of->text, &err) == 0) {
+        job_store(j);
+    } else {
         if (j->frame >= 0) {
             char *fp = malloc(strlen(j->of->path) + 7);
             if (fp) {
@@ -351,11 +316,32 @@ out:
         pthread_setspecific(job_key, NULL);
 }
 
+/* Whether SIGINT, SIGTERM or SIGHUP is waiting (blocked while jobs run)
+ * and not ignored (a background job of a shell ignores SIGINT): then no
+ * job is started. */
+static int interrupted(void)
+{
+    sigset_t set, pend;
+    int s;
+    cli_signal_set(&set);
+    if (sigpending(&pend) != 0)
+        return 0;
+    for (s = 1; s < 32; s++) {
+        struct sigaction sa;
+        if (sigismember(&set, s) == 1 && sigismember(&pend, s) == 1 &&
+            sigaction(s, NULL, &sa) == 0 && sa.sa_handler != SIG_IGN)
+            return 1;
+    }
+    return 0;
+}
+
 static void *pool_worker(void *arg)
 {
     struct emit_pool *pl = arg;
     for (;;) {
         size_t k;
+        if (interrupted())
+            return NULL;
         pthread_mutex_lock(&pl->lock);
         k = pl->next < pl->njobs ? pl->next++ : pl->njobs;
         pthread_mutex_unlock(&pl->lock);
@@ -419,6 +405,43 @@ static size_t jobs_run(struct emit_job *jobs, size_t njobs, int nth)
     return k;
 }
 
+/* The jobs' files are at their temporary names when every job is done
+ * (job_store), so that a failure leaves none of them written and no
+ * temporary file: these are renamed in turn (signals are held meanwhile).
+ * Without --force no file is replaced, even one that appeared after the
+ * check: the files of this run renamed before such a collision are removed
+ * again (they are new files of this run). With --force a file that
+ * already held the bytes was left as it is. */
+static void remove_temps(const struct emit_job *jobs, size_t n)
+{
+    char tmp[PATH_MAX + 32];
+    size_t k;
+    for (k = 0; k < n; k++)
+        if (jobs[k].stored == 1 && cli_temp_name(jobs[k].of->path, "e", tmp, sizeof(tmp)) == 0)
+            unlink(tmp);
+}
+
+static int rename_all(const struct emit_job *jobs, size_t n, int force, char *err,
+                      size_t errsize)
+{
+    char tmp[PATH_MAX + 32];
+    size_t k, j;
+    for (k = 0; k < n; k++) {
+        if (jobs[k].stored != 1)
+            continue;
+        cli_temp_name(jobs[k].of->path, "e", tmp, sizeof(tmp));
+        if (cli_rename_new(tmp, jobs[k].of->path, force, err, errsize) < 0) {
+            /* drop the rest; without --force the ones renamed are this
+             * run's own new files: remove them too */
+            remove_temps(jobs + k + 1, n - k - 1);
+            for (j = 0; !force && j < k; j++)
+                unlink(jobs[j].of->path);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 int cmd_emit(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -442,6 +465,8 @@ int cmd_emit(int argc, char **argv)
     long frames = 0, threads = 0;
     struct outfile *out = NULL;
     struct emit_job *jobs = NULL;
+    sigset_t sigs, oldsigs;
+    int blocked = 0;
     size_t nout = 0, k, nopt;
     const char *set, *opt[5];
     struct ta_scene_settings st;
@@ -625,8 +650,17 @@ int cmd_emit(int argc, char **argv)
             goto done;
         }
     }
-    out = calloc(ta_emitter_part_count(backend) * ((size_t)st.frames + 1), sizeof(*out));
-    jobs = calloc(ta_emitter_part_count(backend) * ((size_t)st.frames + 1), sizeof(*jobs));
+    {
+        /* one output per part of the set, or per frame of a per-frame part */
+        size_t j, count = 0;
+        for (j = 0; j < ta_emitter_part_count(backend); j++) {
+            const struct ta_emit_part_info *pi = ta_emitter_part(backend, j);
+            if (cli_has_word(pi->sets, set))
+                count += pi->per_frame ? (size_t)st.frames : 1;
+        }
+        out = calloc(count ? count : 1, sizeof(*out));
+        jobs = calloc(count ? count : 1, sizeof(*jobs));
+    }
     if (!out || !jobs) {
         cli_error("emit", "out of memory");
         goto done;
@@ -677,6 +711,37 @@ int cmd_emit(int argc, char **argv)
                     break;
             }
         }
+        nout = njobs;
+        /* A path that fills its buffer was cut short when it was made. */
+        for (k = 0; k < nout; k++)
+            if (strlen(out[k].path) + 1 >= sizeof(out[k].path)) {
+                cli_error("emit", "%s/...: the output file names are too long", dir);
+                goto done;
+            }
+        made_dir = 1;
+        if (mkdirs(dir, &madedirs) < 0) {
+            cli_error("emit", "%s: %s", dir, strerror(errno));
+            goto done;
+        }
+        for (k = 0; k < nout; k++)
+            if (cli_check_new("emit", out[k].path, force) < 0)
+                goto done;
+        {
+            struct cli_outputs outs;
+            int clash = 0;
+            cli_outputs_init(&outs);
+            for (k = 0; k < nout && !clash; k++)
+                if (cli_outputs_add(&outs, out[k].path, out[k].path) < 0) {
+                    cli_error("emit", "%s: %s", out[k].path, strerror(errno ? errno : ENOMEM));
+                    clash = 1;
+                }
+            clash = clash || cli_outputs_check(&outs, "emit") < 0;
+            cli_outputs_free(&outs);
+            if (clash)
+                goto done;
+        }
+        for (k = 0; k < njobs; k++)
+            jobs[k].force = force;
         /* by default a thread per 64 outputs, up to one per CPU: a frame
          * takes a fraction of a millisecond, and a thread's own heap costs
          * more than that in fresh pages (measured: 16 frames of flame are
@@ -686,6 +751,12 @@ int cmd_emit(int argc, char **argv)
             if (threads > cli_ncpu())
                 threads = cli_ncpu();
         }
+        /* SIGINT, SIGTERM and SIGHUP wait while files are written (the
+         * jobs start none once one is waiting) and come when the
+         * temporary files are gone */
+        cli_signal_set(&sigs);
+        sigprocmask(SIG_BLOCK, &sigs, &oldsigs);
+        blocked = 1;
         bad = jobs_run(jobs, njobs, (int)threads);
         /* as one job after another: the warnings up to the first failure */
         for (q2 = 0; q2 < njobs && q2 <= bad; q2++) {
@@ -698,41 +769,14 @@ int cmd_emit(int argc, char **argv)
                 l = e + 1;
             }
         }
-        nout = njobs;
-        if (bad < njobs) {
-            cli_error("emit", "%s", jobs[bad].msg ? jobs[bad].msg : "out of memory");
+        if (bad < njobs || interrupted()) {
+            if (bad < njobs)
+                cli_error("emit", "%s", jobs[bad].msg ? jobs[bad].msg : "out of memory");
+            remove_temps(jobs, njobs);
             goto done;
         }
     }
-    /* A path that fills its buffer was cut short when it was made. */
-    for (k = 0; k < nout; k++)
-        if (strlen(out[k].path) + 1 >= sizeof(out[k].path)) {
-            cli_error("emit", "%s/...: the output file names are too long", dir);
-            goto done;
-        }
-    made_dir = 1;
-    if (mkdirs(dir, &madedirs) < 0) {
-        cli_error("emit", "%s: %s", dir, strerror(errno));
-        goto done;
-    }
-    for (k = 0; k < nout; k++)
-        if (cli_check_new("emit", out[k].path, force) < 0)
-            goto done;
-    {
-        struct cli_outputs outs;
-        int bad = 0;
-        cli_outputs_init(&outs);
-        for (k = 0; k < nout && !bad; k++)
-            if (cli_outputs_add(&outs, out[k].path, out[k].path) < 0) {
-                cli_error("emit", "%s: %s", out[k].path, strerror(errno ? errno : ENOMEM));
-                bad = 1;
-            }
-        bad = bad || cli_outputs_check(&outs, "emit") < 0;
-        cli_outputs_free(&outs);
-        if (bad)
-            goto done;
-    }
-    if (write_all(out, nout, force, e2, sizeof(e2)) < 0) {
+    if (rename_all(jobs, nout, force, e2, sizeof(e2)) < 0) {
         cli_error("emit", "%s", e2);
         goto done;
     }
@@ -741,6 +785,8 @@ int cmd_emit(int argc, char **argv)
 done:
     if (ret != CLI_OK && made_dir)
         unmake_dirs(&madedirs); /* only those this run made, if still empty */
+    if (blocked)
+        sigprocmask(SIG_SETMASK, &oldsigs, NULL); /* a waiting signal comes now */
     for (k = 0; out && k < nout; k++)
         ta_text_free(&out[k].text);
     for (k = 0; jobs && k < nout; k++) {
