@@ -288,12 +288,15 @@ static int pov_scene(struct bench *ctx, int si, struct povenv *P)
             /* Once per scene: the same scene with a constant pigment, for
              * the cost of everything but the texture. */
             if (!bad && fi == 0) {
-                char *c = strstr(text[0].data, "pigment { ta_pigment }");
+                /* the object's pigment line (the header's examples are
+                 * comments): "    pigment { PREFIX_pigment(T) }" */
+                char *c = strstr(text[0].data, "\n    pigment { ");
+                char *eol = c ? strchr(c + 1, '\n') : NULL;
                 tconst = -1;
-                if (c) {
-                    size_t pre = (size_t)(c - text[0].data);
-                    const char *rep = "pigment { rgb 0.5 }";
-                    const char *post = c + strlen("pigment { ta_pigment }");
+                if (c && eol) {
+                    size_t pre = (size_t)(c + 1 - text[0].data);
+                    const char *rep = "    pigment { rgb 0.5 }";
+                    const char *post = eol;
                     char *t2 = bench_xmalloc(strlen(text[0].data) + 32);
                     memcpy(t2, text[0].data, pre);
                     strcpy(t2 + pre, rep);
