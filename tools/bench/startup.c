@@ -11,7 +11,10 @@
  * under 10 ms and under 10 MB each. The last row, this program started
  * to do nothing, is what the machine's process creation costs alone (on a
  * loaded machine it is most of the wall time); the column CPU-floor is
- * each command's CPU time above it, in ms. Figures are printed, not asserted
+ * each command's CPU time above it, in ms; the column faults the median of
+ * the child's page faults (minor and major), and the row before the floor,
+ * this program touching 1024 pages it has not used, gives what one such
+ * page costs the machine. Figures are printed, not asserted
  * (exit 1 only when a command fails or cannot be run).
  *
  * Usage: texanim-startup TEXANIM [--runs N]
@@ -45,6 +48,10 @@ static char self[4096];
 #define RUN "@RUN@"
 /* Makes this program exit at once (the floor row). */
 #define FLOOR_ARG "--exit-at-once"
+/* Makes this program touch PAGES fresh pages and exit (the cost of a page
+ * the process has not used before, which most of a short run is made of). */
+#define PAGES_ARG "--touch-fresh-pages"
+#define PAGES 1024
 
 struct cmd {
     const char *label;
@@ -73,6 +80,7 @@ static const struct cmd cmds[] = {
       { "emit", "--backend", "pov", "flame", "-o", WD "/new-" RUN, NULL }, 0, 0 },
     { "--help", { "--help", NULL }, 1, 0 },
     { "--version", { "--version", NULL }, 1, 0 },
+    { "floor + 1024 fresh pages", { PAGES_ARG, NULL }, 0, 1 },
     { "floor: an empty C program", { FLOOR_ARG, NULL }, 0, 1 }, /* last */
 };
 #define NCMD (sizeof(cmds) / sizeof(cmds[0]))
@@ -87,7 +95,7 @@ static double now_s(void)
 /* One run: wall and CPU (user + system) seconds and peak resident
  * kilobytes; 0 or -1. */
 static int run_once(const char *exe, const struct cmd *c, const char *wd, int run, double *wall,
-                    double *cpu, long *kb)
+                    double *cpu, long *kb, long *faults)
 {
     char store[12][4096], *argv[14];
     struct rusage ru;
@@ -134,6 +142,7 @@ static int run_once(const char *exe, const struct cmd *c, const char *wd, int ru
     *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
            (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
     *kb = ru.ru_maxrss;
+    *faults = ru.ru_minflt + ru.ru_majflt;
     if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
         fprintf(stderr, "texanim-startup: '%s %s' failed (status %d)\n", exe, c->label,
                 WIFEXITED(st) ? WEXITSTATUS(st) : -1);
@@ -156,8 +165,9 @@ static double median(double *v, int n)
 
 int main(int argc, char **argv)
 {
-    static double wall[NCMD][MAX_RUNS], cpu[NCMD][MAX_RUNS], mb[NCMD][MAX_RUNS];
-    double mw[NCMD], mc[NCMD], mm[NCMD];
+    static double wall[NCMD][MAX_RUNS], cpu[NCMD][MAX_RUNS], mb[NCMD][MAX_RUNS],
+        flt[NCMD][MAX_RUNS];
+    double mw[NCMD], mc[NCMD], mm[NCMD], mf[NCMD];
     char wd[] = "/tmp/texanim-startup.XXXXXX", cmdline[8192];
     const char *exe;
     long runs = 21;
@@ -169,6 +179,15 @@ int main(int argc, char **argv)
     }
     if (argc == 2 && !strcmp(argv[1], FLOOR_ARG))
         return 0;
+    if (argc == 2 && !strcmp(argv[1], PAGES_ARG)) {
+        volatile char *m = malloc((size_t)PAGES * 4096 + 4096);
+        size_t i;
+        if (!m)
+            return 1;
+        for (i = 0; i < (size_t)PAGES; i++)
+            m[i * 4096] = 1;
+        return 0;
+    }
     exe = argv[1];
     {
         ssize_t n = readlink("/proc/self/exe", self, sizeof(self) - 1);
@@ -195,12 +214,15 @@ int main(int argc, char **argv)
     for (k = 0; k < NCMD && !ret; k++) {
         double w, c;
         long kb;
-        ret = run_once(exe, &cmds[k], wd, -1, &w, &c, &kb) < 0;
+        long f;
+        ret = run_once(exe, &cmds[k], wd, -1, &w, &c, &kb, &f) < 0;
     }
     for (r = 0; r < runs && !ret; r++)
         for (k = 0; k < NCMD && !ret; k++) {
             long kb;
-            ret = run_once(exe, &cmds[k], wd, (int)r, &wall[k][r], &cpu[k][r], &kb) < 0;
+            long f;
+            ret = run_once(exe, &cmds[k], wd, (int)r, &wall[k][r], &cpu[k][r], &kb, &f) < 0;
+            flt[k][r] = (double)f;
             mb[k][r] = (double)kb / 1024.0;
         }
     snprintf(cmdline, sizeof(cmdline), "rm -rf '%s'", wd);
@@ -212,10 +234,11 @@ int main(int argc, char **argv)
         mw[k] = median(wall[k], (int)runs);
         mc[k] = median(cpu[k], (int)runs);
         mm[k] = median(mb[k], (int)runs);
+        mf[k] = median(flt[k], (int)runs);
     }
     printf("texanim start-up: medians of %ld runs (%s)\n", runs, exe);
-    printf("  %-26s %8s %8s %7s %11s %10s %10s %10s  %s\n", "command", "wall ms", "CPU ms",
-           "RSS MB", "wall/render", "CPU/render", "RSS/render", "CPU-floor",
+    printf("  %-26s %8s %8s %7s %7s %11s %10s %10s %10s  %s\n", "command", "wall ms", "CPU ms",
+           "RSS MB", "faults", "wall/render", "CPU/render", "RSS/render", "CPU-floor",
            "target (<10 ms wall, <10 MB)");
     for (k = 0; k < NCMD; k++) {
         const char *verdict = "";
@@ -224,10 +247,13 @@ int main(int argc, char **argv)
             verdict = ok ? "met" : "NOT met";
             over += !ok;
         }
-        printf("  %-26s %8.2f %8.2f %7.2f %11.4f %10.4f %10.4f %10.2f  %s\n", cmds[k].label,
-               mw[k] * 1e3, mc[k] * 1e3, mm[k], mw[k] / mw[0], mc[k] / mc[0], mm[k] / mm[0],
-               (mc[k] - mc[NCMD - 1]) * 1e3, verdict);
+        printf("  %-26s %8.2f %8.2f %7.2f %7.0f %11.4f %10.4f %10.4f %10.2f  %s\n",
+               cmds[k].label, mw[k] * 1e3, mc[k] * 1e3, mm[k], mf[k], mw[k] / mw[0],
+               mc[k] / mc[0], mm[k] / mm[0], (mc[k] - mc[NCMD - 1]) * 1e3, verdict);
     }
+    /* the fresh-pages row against the floor: a page's cost on this machine */
+    printf("a fresh page: %.2f us of CPU (the page row's CPU time above the floor's, / %d)\n",
+           (mc[NCMD - 2] - mc[NCMD - 1]) * 1e6 / PAGES, PAGES);
     printf("targets: %s\n", over ? "some NOT met" : "all met");
     return 0;
 }
