@@ -186,6 +186,7 @@ int main(int argc, char **argv)
             return 1;
         for (i = 0; i < (size_t)PAGES; i++)
             m[i * 4096] = 1;
+        free((void *)m);
         return 0;
     }
     exe = argv[1];
