@@ -2213,7 +2213,9 @@ static size_t memo_frames(const ta_prog *p, const ta_prog *q, enum ta_emit_mode 
     static const double times[] = { 0, 0.3, 0.7, 1, 0.3 };
     struct ta_error err;
     size_t k;
-    for (k = 0; k < sizeof(times) / sizeof(times[0]); k++) {
+    /* (a light run: three times, the last not repeated) */
+    size_t nt = test_count(sizeof(times) / sizeof(times[0]), 3);
+    for (k = 0; k < nt; k++) {
         ta_prog *f = NULL, *g = NULL;
         char *a, *b;
         assert_int_equal(ta_prog_fold(&f, p, times[k], &err), 0);
@@ -2257,8 +2259,10 @@ static void test_plan_memo(void **state)
     (void)state;
     assert_non_null(shared);
     ta_memo_set_verify(shared, 1);
+    /* (a light run, under valgrind: every third preset, two option sets) */
+    size_t stride = test_count(1, 3), nopts = test_count(sizeof(opts) / sizeof(opts[0]), 2);
     for (pass = 0; pass < 2; pass++)
-        for (i = 0; i < ta_preset_count(); i++) {
+        for (i = 0; i < ta_preset_count(); i += stride) {
             ta_scene *s = NULL;
             ta_prog *p = NULL, *q = NULL;
             assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
@@ -2272,7 +2276,7 @@ static void test_plan_memo(void **state)
             ta_memo_unref(q->memo);
             q->memo = NULL;
             for (mode = 0; mode < 2; mode++)
-                for (o = 0; o < sizeof(opts) / sizeof(opts[0]); o++) {
+                for (o = 0; o < nopts; o++) {
                     const char *pre = prefixes[pass ? (i + o) % 3 : 0];
                     char *inc1 = emit_opts_prefix(p, "include", (enum ta_emit_mode)mode, opts[o], pre);
                     char *inc2 = emit_opts_prefix(p, "include", (enum ta_emit_mode)mode, opts[o], pre);
