@@ -27,7 +27,7 @@ int cli_exit_status_signal(void);
 /* The signals the handler takes, as a set (to block them around a step that
  * must not be cut in two). */
 void cli_signal_set(sigset_t *set);
-/* One of those signals pending (not yet handled), or 0. */
+/* One of those signals pending (not yet handled, and not ignored), or 0. */
 int cli_signal_pending(void);
 /* Child processes the handler forwards its signal to, one slot per thread
  * (0 .. CLI_MAX_CHILDREN - 1). add returns -1 on a bad slot or pid. */

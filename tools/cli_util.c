@@ -63,15 +63,19 @@ void cli_signal_set(sigset_t *set)
 
 int cli_signal_pending(void)
 {
+    static const int sigs[3] = { SIGINT, SIGTERM, SIGHUP };
     sigset_t pend;
+    int k;
     if (sigpending(&pend) != 0)
         return 0;
-    if (sigismember(&pend, SIGINT) == 1)
-        return SIGINT;
-    if (sigismember(&pend, SIGTERM) == 1)
-        return SIGTERM;
-    if (sigismember(&pend, SIGHUP) == 1)
-        return SIGHUP;
+    for (k = 0; k < 3; k++) {
+        struct sigaction sa;
+        /* a blocked signal stays pending even when it is ignored (a
+         * shell's background job ignores SIGINT): that one stops nothing */
+        if (sigismember(&pend, sigs[k]) == 1 && sigaction(sigs[k], NULL, &sa) == 0 &&
+            sa.sa_handler != SIG_IGN)
+            return sigs[k];
+    }
     return 0;
 }
 

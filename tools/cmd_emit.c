@@ -316,31 +316,12 @@ out:
         pthread_setspecific(job_key, NULL);
 }
 
-/* Whether SIGINT, SIGTERM or SIGHUP is waiting (blocked while jobs run)
- * and not ignored (a background job of a shell ignores SIGINT): then no
- * job is started. */
-static int interrupted(void)
-{
-    sigset_t set, pend;
-    int s;
-    cli_signal_set(&set);
-    if (sigpending(&pend) != 0)
-        return 0;
-    for (s = 1; s < 32; s++) {
-        struct sigaction sa;
-        if (sigismember(&set, s) == 1 && sigismember(&pend, s) == 1 &&
-            sigaction(s, NULL, &sa) == 0 && sa.sa_handler != SIG_IGN)
-            return 1;
-    }
-    return 0;
-}
-
 static void *pool_worker(void *arg)
 {
     struct emit_pool *pl = arg;
     for (;;) {
         size_t k;
-        if (interrupted())
+        if (cli_signal_pending()) /* held while jobs run: start no more */
             return NULL;
         pthread_mutex_lock(&pl->lock);
         k = pl->next < pl->njobs ? pl->next++ : pl->njobs;
@@ -769,7 +750,7 @@ int cmd_emit(int argc, char **argv)
                 l = e + 1;
             }
         }
-        if (bad < njobs || interrupted()) {
+        if (bad < njobs || cli_signal_pending()) {
             if (bad < njobs)
                 cli_error("emit", "%s", jobs[bad].msg ? jobs[bad].msg : "out of memory");
             remove_temps(jobs, njobs);
