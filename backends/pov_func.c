@@ -716,45 +716,27 @@ static void pov_header(struct pov *P, struct ta_buf *b)
  * counter after it.
  */
 
-struct keybuf {
-    unsigned char *d;
-    size_t n, cap;
-    int failed;
-};
-
-static void key_put(struct keybuf *k, const void *p, size_t n)
+/* The key is built in a text buffer (its growth and failure flag); its
+ * bytes are binary. */
+static void key_put(struct ta_buf *k, const void *p, size_t n)
 {
-    if (k->failed || !n)
-        return; /* (p may be NULL then: no marks, no arguments) */
-    if (k->n + n > k->cap) {
-        size_t nc = k->cap ? k->cap * 2 : 4096;
-        unsigned char *nd;
-        while (nc < k->n + n)
-            nc *= 2;
-        if (!(nd = realloc(k->d, nc))) {
-            k->failed = 1;
-            return;
-        }
-        k->d = nd;
-        k->cap = nc;
-    }
-    memcpy(k->d + k->n, p, n);
-    k->n += n;
+    if (n) /* (p may be NULL otherwise: no marks, no arguments) */
+        ta_buf_putn(k, p, n);
 }
 
-static void key_u32(struct keybuf *k, uint32_t v)
+static void key_u32(struct ta_buf *k, uint32_t v)
 {
     key_put(k, &v, sizeof(v));
 }
 
-static void key_str(struct keybuf *k, const char *str)
+static void key_str(struct ta_buf *k, const char *str)
 {
     size_t n = strlen(str);
     key_u32(k, (uint32_t)n);
     key_put(k, str, n);
 }
 
-static void key_ir(struct keybuf *k, const struct ta_ir *ir)
+static void key_ir(struct ta_buf *k, const struct ta_ir *ir)
 {
     size_t i;
     key_u32(k, (uint32_t)ir->nnodes);
@@ -789,7 +771,7 @@ static void helpers_text(struct pov *P, struct ta_buf *b)
 static void helpers(struct pov *P, struct ta_buf *b)
 {
     struct ta_memo *m = P->p->memo;
-    struct keybuf k = { NULL, 0, 0, 0 };
+    struct ta_buf k;
     size_t i, from = b->len, vlen;
     unsigned char *v;
     unsigned after;
@@ -798,6 +780,7 @@ static void helpers(struct pov *P, struct ta_buf *b)
         helpers_text(P, b);
         return;
     }
+    ta_buf_init(&k);
     key_u32(&k, 1);
     key_str(&k, P->names->prefix);
     key_u32(&k, P->names->counter);
@@ -819,12 +802,12 @@ static void helpers(struct pov *P, struct ta_buf *b)
         key_ir(&k, &f->ir);
     }
     if (k.failed) {
-        free(k.d);
+        ta_buf_free(&k);
         helpers_text(P, b);
         return;
     }
     /* the value: the counter after the text, then the text */
-    if (ta_memo_get_copy(m, TA_MEMO_POV_HELPERS, k.d, k.n, (void **)&v, &vlen) &&
+    if (ta_memo_get_copy(m, TA_MEMO_POV_HELPERS, k.data, k.len, (void **)&v, &vlen) &&
         vlen >= sizeof(after)) {
         memcpy(&after, v, sizeof(after));
         if (!ta_memo_verify(m)) {
@@ -841,7 +824,7 @@ static void helpers(struct pov *P, struct ta_buf *b)
                                           "text made (its memo key misses an input)");
         }
         free(v);
-        free(k.d);
+        ta_buf_free(&k);
         return;
     }
     helpers_text(P, b);
@@ -851,11 +834,11 @@ static void helpers(struct pov *P, struct ta_buf *b)
             after = P->names->counter;
             memcpy(v, &after, sizeof(after));
             memcpy(v + sizeof(after), b->data + from, n);
-            ta_memo_put(m, TA_MEMO_POV_HELPERS, k.d, k.n, v, sizeof(after) + n);
+            ta_memo_put(m, TA_MEMO_POV_HELPERS, k.data, k.len, v, sizeof(after) + n);
             free(v);
         }
     }
-    free(k.d);
+    ta_buf_free(&k);
 }
 
 int pov_include(struct pov *P, struct ta_buf *b)
