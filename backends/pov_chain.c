@@ -472,15 +472,12 @@ int pov_chain(struct pov *P, struct ta_buf *out, uint32_t root, const char *entr
     saved = malloc(4 * c.nlist + 1);
     if (key && saved && ta_memo_get(P->p->memo, TA_MEMO_POV_CHAIN, key, klen, saved, 2 * c.nlist)) {
         if (!ta_memo_verify(P->p->memo)) {
+            /* the state before (the marks' preferences) in the second half */
+            plan_save(&c, saved + 2 * c.nlist);
             plan_load(&c, saved);
             if (!chain_plan(P, &c, &np))
                 goto planned;
-            memset(c.force, 0, nn);
-            for (i = 0; i < c.nlist; i++)
-                c.pref[c.list[i]] = 0;
-            for (i = 0; i < nmarks; i++)
-                if (c.in[marks[i]] && marks[i] != root && !is_point(P, marks[i]))
-                    c.pref[marks[i]] = PREF_MAT;
+            plan_load(&c, saved + 2 * c.nlist);
         }
         hit = 1;
     }
