@@ -1,7 +1,7 @@
 /*
- * fuzz_input.h: what the structured fuzz targets (fuzz_emit.c,
- * fuzz_preview.c) share: reading decisions from the input's bytes, the
- * contract check, and the check of a library error record.
+ * fuzz_input.h: what the fuzz targets share: the contract check and the
+ * check of a library error record (all three), and reading decisions from
+ * the input's bytes (the structured ones, fuzz_emit.c and fuzz_preview.c).
  *
  * The input is read front to back; past its end every byte reads as 0, so
  * a short input is a valid one (it takes the first choice everywhere) and

@@ -40,6 +40,9 @@
 #include <texanim/texanim.h>
 #include <texanim/loader.h>
 
+#define FUZZ_NAME "fuzz_scene"
+#include "fuzz_input.h"
+
 /* Programs larger than this skip the emit and fold steps. The presets
  * lower to 22..96 nodes; a scene at every loader limit (8 terms of 16
  * octaves, 32 motions with bindings, 32 shapes, a palettes map of 64
@@ -74,15 +77,6 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
-#define CHECK(cond)                                                                         \
-    do {                                                                                    \
-        if (!(cond)) {                                                                      \
-            fprintf(stderr, "fuzz_scene: contract broken at %s:%d: %s\n", __FILE__,         \
-                    __LINE__, #cond);                                                       \
-            abort();                                                                        \
-        }                                                                                   \
-    } while (0)
-
 struct logcount {
     int errors, total;
 };
@@ -96,22 +90,6 @@ static void log_fn(void *priv, enum ta_log_level level, const char *msg)
     lc->total++;
     if (level == TA_LOG_ERROR)
         lc->errors++;
-}
-
-static int known_code(int r)
-{
-    return r <= 0 && r >= TA_ERR_UNSUPPORTED;
-}
-
-static void check_error_record(int r, const struct ta_error *err)
-{
-    CHECK(known_code(r) && r < 0);
-    CHECK(err->code == r);
-    CHECK(memchr(err->msg, 0, sizeof(err->msg)) != NULL);
-    CHECK(memchr(err->file, 0, sizeof(err->file)) != NULL);
-    CHECK(err->msg[0] != 0);
-    CHECK(err->line >= 0 && err->col >= 0);
-    CHECK(err->line > 0 || err->col == 0);
 }
 
 static uint32_t hash_bytes(const uint8_t *d, size_t n)
@@ -204,7 +182,7 @@ static void emit_one(const ta_prog *p, const char *backend, enum ta_emit_mode mo
     memset(&err, 0, sizeof(err));
     r = ta_emit(p, &ep, &t, &err);
     if (r < 0) {
-        check_error_record(r, &err);
+        fz_check_error(r, &err);
         CHECK(t.data == NULL && t.len == 0);
         /* a valid request fails only for what the target cannot express */
         CHECK(r == TA_ERR_UNSUPPORTED || r == TA_ERR_LIMIT || r == TA_ERR_NOMEM ||
@@ -264,7 +242,7 @@ static void fold_and_check(const ta_prog *p, double t, const double ref[4][NPTS]
     memset(&err, 0, sizeof(err));
     r = ta_prog_fold(&f, p, t, &err);
     if (r < 0) {
-        check_error_record(r, &err);
+        fz_check_error(r, &err);
         CHECK(f == NULL);
         return;
     }
@@ -305,7 +283,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&err, 0, sizeof(err));
     r = ta_scene_load_string(&s, (const char *)data, size, "fuzz.yaml", &sp, &err);
     if (r < 0) {
-        check_error_record(r, &err);
+        fz_check_error(r, &err);
         CHECK(s == NULL);
         CHECK(lc.errors == 1);
         CHECK(!strcmp(err.file, "fuzz.yaml"));
@@ -317,7 +295,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memset(&err, 0, sizeof(err));
     r = ta_prog_create(&p, s, NULL, &err);
     if (r < 0) {
-        check_error_record(r, &err);
+        fz_check_error(r, &err);
         CHECK(p == NULL);
         ta_scene_destroy(&s);
         return 0;
