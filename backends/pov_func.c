@@ -190,6 +190,7 @@ void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ect
 {
     const struct ta_node *n = N(P, id);
     const char *t = ta_pov_tmpl[n->op], *s;
+    int swap;
     if (is_point(P, id)) {
         pov_fail(P, TA_ERR_INVAL, "internal: point not passed to its stage");
         return;
@@ -211,9 +212,15 @@ void pov_expr(struct pov *P, struct ta_buf *b, uint32_t id, const struct pov_ect
         pov_fail(P, TA_ERR_UNSUPPORTED, "the program uses an op with no POV-Ray template");
         return;
     }
+    /* c + e and c * e are printed e + c and e * c (the same double):
+     * POV-Ray's compiler folds a constant right operand into the
+     * instruction (addi, muli) but loads a left one into a register */
+    swap = (n->op == TA_OP_ADD || n->op == TA_OP_MUL) && N(P, A(P, id, 0))->uniform &&
+           !N(P, A(P, id, 1))->uniform;
     for (s = t; *s; s++) {
         if (s[0] == '%' && s[1] >= '0' && s[1] <= '9') {
-            arg_text(P, b, A(P, id, (uint32_t)(s[1] - '0')), c);
+            uint32_t k = (uint32_t)(s[1] - '0');
+            arg_text(P, b, A(P, id, swap && k < 2 ? k ^ 1 : k), c);
             s++;
         } else if (s[0] == '%' && s[1] == 'g') {
             uint32_t a = A(P, id, (uint32_t)(s[2] - '0'));

@@ -282,19 +282,29 @@ static void grad4_entry(int g, signed char out[4])
 }
 
 /* The dot product with a gradient of +-1/0 components in axis order, the
- * zero terms left out (x + 0 y = x). */
+ * zero terms left out (x + 0 y = x). A negative first term followed by a
+ * positive one is written b - a, which is (-a) + b to the bit (IEEE
+ * subtraction adds the negation), and POV-Ray's VM runs it in half the
+ * instructions. */
 static uint32_t dot_leaf(struct xb *b, const signed char *g, const uint32_t *d, int dim)
 {
     uint32_t acc = 0;
-    int k;
+    int k, neg = -1;
     for (k = 0; k < dim; k++) {
         if (!g[k])
             continue;
-        if (!acc)
-            acc = g[k] > 0 ? d[k] : op1(b, TA_OP_NEG, d[k]);
+        if (!acc && neg < 0 && g[k] < 0)
+            neg = k;
+        else if (!acc && neg < 0)
+            acc = d[k];
+        else if (!acc)
+            acc = g[k] > 0 ? op2(b, TA_OP_SUB, d[k], d[neg])
+                           : op2(b, TA_OP_SUB, op1(b, TA_OP_NEG, d[neg]), d[k]);
         else
             acc = op2(b, g[k] > 0 ? TA_OP_ADD : TA_OP_SUB, acc, d[k]);
     }
+    if (!acc && neg >= 0)
+        acc = op1(b, TA_OP_NEG, d[neg]);
     return acc ? acc : K(b, 0);
 }
 
@@ -393,8 +403,10 @@ static void noise_head(struct xb *b, const uint32_t *p, uint32_t sm, struct nhea
         z->f[k] = mark(b, op2(b, TA_OP_SUB, p[k], op1(b, TA_OP_FLOOR, p[k])));
         z->X[k] = mark(b, helper(b, TA_XF_CELL, cv));
     }
+    /* marked: the gradient trees read f - 1 in many leaves, and POV-Ray
+     * runs a passed value faster than the subtraction in each leaf taken */
     for (k = 0; k < 3; k++)
-        z->g[k] = op2(b, TA_OP_SUB, z->f[k], K(b, 1));
+        z->g[k] = mark(b, op2(b, TA_OP_SUB, z->f[k], K(b, 1)));
     for (k = 0; k < 3; k++)
         z->u[k] = mark(b, fade(b, z->f[k]));
     a = perm(b, z->X[0]);
@@ -458,7 +470,7 @@ static uint32_t snoise4_body(struct xb *b, const uint32_t *a)
     W[1] = mark(b, sel(b, plus1(b, W[0]), op2(b, TA_OP_SUB, a[5], K(b, 0.5)), plus1(b, W[0]),
                        K(b, 0)));
     z.f[3] = mark(b, op2(b, TA_OP_SUB, a[3], op1(b, TA_OP_FLOOR, a[3])));
-    z.g[3] = op2(b, TA_OP_SUB, z.f[3], K(b, 1));
+    z.g[3] = mark(b, op2(b, TA_OP_SUB, z.f[3], K(b, 1)));
     z.u[3] = mark(b, fade(b, z.f[3]));
     /* third level: corner (i, j, k) hashes h2[i + 2 j] + Z (+1 for k) */
     for (c = 0; c < 8; c++) {

@@ -37,7 +37,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #declare absorption_t__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare absorption_t__c71 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
-  (0.96*(absorption_t__a1+(absorption_t__a2*(absorption_t__a3-absorption_t__a1))))
+  ((absorption_t__a1+(absorption_t__a2*(absorption_t__a3-absorption_t__a1)))*0.96)
 }
 #declare absorption_t__c70 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6) {
@@ -57,135 +57,126 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 }
 #declare absorption_t__c68 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6, absorption_t__a7, absorption_t__a8, absorption_t__a9, absorption_t__a10,
-    absorption_t__a11) {
+    absorption_t__a11, absorption_t__a12, absorption_t__a13, absorption_t__a14) {
   absorption_t__c69(absorption_t__a3,
   absorption_t__a4,
   select((absorption_t__a1-8),select((absorption_t__a1-4),select((absorption_t__a1-2),select((absorption_t__a1-1),
-      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3)),select((absorption_t__a1-3),
+      (absorption_t__a2+absorption_t__a3),(absorption_t__a3-absorption_t__a2)),select((absorption_t__a1-3),
       (absorption_t__a2-absorption_t__a3),((-absorption_t__a2)-absorption_t__a3))),select((absorption_t__a1-6),
-      select((absorption_t__a1-5),(absorption_t__a2+absorption_t__a4),((-absorption_t__a2)+absorption_t__a4)),
+      select((absorption_t__a1-5),(absorption_t__a2+absorption_t__a4),(absorption_t__a4-absorption_t__a2)),
       select((absorption_t__a1-7),(absorption_t__a2-absorption_t__a4),((-absorption_t__a2)-absorption_t__a4)))),
       select((absorption_t__a1-12),select((absorption_t__a1-10),select((absorption_t__a1-9),
-      (absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4)),select((absorption_t__a1-11),
+      (absorption_t__a3+absorption_t__a4),(absorption_t__a4-absorption_t__a3)),select((absorption_t__a1-11),
       (absorption_t__a3-absorption_t__a4),((-absorption_t__a3)-absorption_t__a4))),select((absorption_t__a1-14),
-      select((absorption_t__a1-13),(absorption_t__a2+absorption_t__a3),((-absorption_t__a3)+absorption_t__a4)),
-      select((absorption_t__a1-15),((-absorption_t__a2)+absorption_t__a3),((-absorption_t__a3)-absorption_t__a4))))),
+      select((absorption_t__a1-13),(absorption_t__a2+absorption_t__a3),(absorption_t__a4-absorption_t__a3)),
+      select((absorption_t__a1-15),(absorption_t__a3-absorption_t__a2),((-absorption_t__a3)-absorption_t__a4))))),
   (((absorption_t__a2*absorption_t__a2)*absorption_t__a2)*((absorption_t__a2*((absorption_t__a2*6)-15))+10)),
   select((absorption_t__a5-8),select((absorption_t__a5-4),select((absorption_t__a5-2),select((absorption_t__a5-1),
-      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3)),select((absorption_t__a5-3),
-      ((absorption_t__a2-1)-absorption_t__a3),((-(absorption_t__a2-1))-absorption_t__a3))),select((absorption_t__a5-6),
-      select((absorption_t__a5-5),((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4)),
-      select((absorption_t__a5-7),((absorption_t__a2-1)-absorption_t__a4),((-(absorption_t__a2-1))-absorption_t__a4)))),
+      (absorption_t__a6+absorption_t__a3),(absorption_t__a3-absorption_t__a6)),select((absorption_t__a5-3),
+      (absorption_t__a6-absorption_t__a3),((-absorption_t__a6)-absorption_t__a3))),select((absorption_t__a5-6),
+      select((absorption_t__a5-5),(absorption_t__a6+absorption_t__a4),(absorption_t__a4-absorption_t__a6)),
+      select((absorption_t__a5-7),(absorption_t__a6-absorption_t__a4),((-absorption_t__a6)-absorption_t__a4)))),
       select((absorption_t__a5-12),select((absorption_t__a5-10),select((absorption_t__a5-9),
-      (absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4)),select((absorption_t__a5-11),
+      (absorption_t__a3+absorption_t__a4),(absorption_t__a4-absorption_t__a3)),select((absorption_t__a5-11),
       (absorption_t__a3-absorption_t__a4),((-absorption_t__a3)-absorption_t__a4))),select((absorption_t__a5-14),
-      select((absorption_t__a5-13),((absorption_t__a2-1)+absorption_t__a3),((-absorption_t__a3)+absorption_t__a4)),
-      select((absorption_t__a5-15),((-(absorption_t__a2-1))+absorption_t__a3),
-      ((-absorption_t__a3)-absorption_t__a4))))),
-  select((absorption_t__a6-8),select((absorption_t__a6-4),select((absorption_t__a6-2),select((absorption_t__a6-1),
-      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1))),select((absorption_t__a6-3),
-      (absorption_t__a2-(absorption_t__a3-1)),((-absorption_t__a2)-(absorption_t__a3-1)))),select((absorption_t__a6-6),
-      select((absorption_t__a6-5),(absorption_t__a2+absorption_t__a4),((-absorption_t__a2)+absorption_t__a4)),
-      select((absorption_t__a6-7),(absorption_t__a2-absorption_t__a4),((-absorption_t__a2)-absorption_t__a4)))),
-      select((absorption_t__a6-12),select((absorption_t__a6-10),select((absorption_t__a6-9),
-      ((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4)),select((absorption_t__a6-11),
-      ((absorption_t__a3-1)-absorption_t__a4),((-(absorption_t__a3-1))-absorption_t__a4))),select((absorption_t__a6-14),
-      select((absorption_t__a6-13),(absorption_t__a2+(absorption_t__a3-1)),((-(absorption_t__a3-1))+absorption_t__a4)),
-      select((absorption_t__a6-15),((-absorption_t__a2)+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))-absorption_t__a4))))),
+      select((absorption_t__a5-13),(absorption_t__a6+absorption_t__a3),(absorption_t__a4-absorption_t__a3)),
+      select((absorption_t__a5-15),(absorption_t__a3-absorption_t__a6),((-absorption_t__a3)-absorption_t__a4))))),
   select((absorption_t__a7-8),select((absorption_t__a7-4),select((absorption_t__a7-2),select((absorption_t__a7-1),
-      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1))),
-      select((absorption_t__a7-3),((absorption_t__a2-1)-(absorption_t__a3-1)),
-      ((-(absorption_t__a2-1))-(absorption_t__a3-1)))),select((absorption_t__a7-6),select((absorption_t__a7-5),
-      ((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4)),select((absorption_t__a7-7),
-      ((absorption_t__a2-1)-absorption_t__a4),((-(absorption_t__a2-1))-absorption_t__a4)))),
+      (absorption_t__a2+absorption_t__a8),(absorption_t__a8-absorption_t__a2)),select((absorption_t__a7-3),
+      (absorption_t__a2-absorption_t__a8),((-absorption_t__a2)-absorption_t__a8))),select((absorption_t__a7-6),
+      select((absorption_t__a7-5),(absorption_t__a2+absorption_t__a4),(absorption_t__a4-absorption_t__a2)),
+      select((absorption_t__a7-7),(absorption_t__a2-absorption_t__a4),((-absorption_t__a2)-absorption_t__a4)))),
       select((absorption_t__a7-12),select((absorption_t__a7-10),select((absorption_t__a7-9),
-      ((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4)),select((absorption_t__a7-11),
-      ((absorption_t__a3-1)-absorption_t__a4),((-(absorption_t__a3-1))-absorption_t__a4))),select((absorption_t__a7-14),
-      select((absorption_t__a7-13),((absorption_t__a2-1)+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))+absorption_t__a4)),select((absorption_t__a7-15),
-      ((-(absorption_t__a2-1))+(absorption_t__a3-1)),((-(absorption_t__a3-1))-absorption_t__a4))))),
-  select((absorption_t__a8-8),select((absorption_t__a8-4),select((absorption_t__a8-2),select((absorption_t__a8-1),
-      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3)),select((absorption_t__a8-3),
-      (absorption_t__a2-absorption_t__a3),((-absorption_t__a2)-absorption_t__a3))),select((absorption_t__a8-6),
-      select((absorption_t__a8-5),(absorption_t__a2+(absorption_t__a4-1)),((-absorption_t__a2)+(absorption_t__a4-1))),
-      select((absorption_t__a8-7),(absorption_t__a2-(absorption_t__a4-1)),((-absorption_t__a2)-(absorption_t__a4-1))))),
-      select((absorption_t__a8-12),select((absorption_t__a8-10),select((absorption_t__a8-9),
-      (absorption_t__a3+(absorption_t__a4-1)),((-absorption_t__a3)+(absorption_t__a4-1))),select((absorption_t__a8-11),
-      (absorption_t__a3-(absorption_t__a4-1)),((-absorption_t__a3)-(absorption_t__a4-1)))),select((absorption_t__a8-14),
-      select((absorption_t__a8-13),(absorption_t__a2+absorption_t__a3),((-absorption_t__a3)+(absorption_t__a4-1))),
-      select((absorption_t__a8-15),((-absorption_t__a2)+absorption_t__a3),
-      ((-absorption_t__a3)-(absorption_t__a4-1)))))),
+      (absorption_t__a8+absorption_t__a4),(absorption_t__a4-absorption_t__a8)),select((absorption_t__a7-11),
+      (absorption_t__a8-absorption_t__a4),((-absorption_t__a8)-absorption_t__a4))),select((absorption_t__a7-14),
+      select((absorption_t__a7-13),(absorption_t__a2+absorption_t__a8),(absorption_t__a4-absorption_t__a8)),
+      select((absorption_t__a7-15),(absorption_t__a8-absorption_t__a2),((-absorption_t__a8)-absorption_t__a4))))),
   select((absorption_t__a9-8),select((absorption_t__a9-4),select((absorption_t__a9-2),select((absorption_t__a9-1),
-      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3)),select((absorption_t__a9-3),
-      ((absorption_t__a2-1)-absorption_t__a3),((-(absorption_t__a2-1))-absorption_t__a3))),select((absorption_t__a9-6),
-      select((absorption_t__a9-5),((absorption_t__a2-1)+(absorption_t__a4-1)),
-      ((-(absorption_t__a2-1))+(absorption_t__a4-1))),select((absorption_t__a9-7),
-      ((absorption_t__a2-1)-(absorption_t__a4-1)),((-(absorption_t__a2-1))-(absorption_t__a4-1))))),
+      (absorption_t__a6+absorption_t__a8),(absorption_t__a8-absorption_t__a6)),select((absorption_t__a9-3),
+      (absorption_t__a6-absorption_t__a8),((-absorption_t__a6)-absorption_t__a8))),select((absorption_t__a9-6),
+      select((absorption_t__a9-5),(absorption_t__a6+absorption_t__a4),(absorption_t__a4-absorption_t__a6)),
+      select((absorption_t__a9-7),(absorption_t__a6-absorption_t__a4),((-absorption_t__a6)-absorption_t__a4)))),
       select((absorption_t__a9-12),select((absorption_t__a9-10),select((absorption_t__a9-9),
-      (absorption_t__a3+(absorption_t__a4-1)),((-absorption_t__a3)+(absorption_t__a4-1))),select((absorption_t__a9-11),
-      (absorption_t__a3-(absorption_t__a4-1)),((-absorption_t__a3)-(absorption_t__a4-1)))),select((absorption_t__a9-14),
-      select((absorption_t__a9-13),((absorption_t__a2-1)+absorption_t__a3),((-absorption_t__a3)+(absorption_t__a4-1))),
-      select((absorption_t__a9-15),((-(absorption_t__a2-1))+absorption_t__a3),
-      ((-absorption_t__a3)-(absorption_t__a4-1)))))),
+      (absorption_t__a8+absorption_t__a4),(absorption_t__a4-absorption_t__a8)),select((absorption_t__a9-11),
+      (absorption_t__a8-absorption_t__a4),((-absorption_t__a8)-absorption_t__a4))),select((absorption_t__a9-14),
+      select((absorption_t__a9-13),(absorption_t__a6+absorption_t__a8),(absorption_t__a4-absorption_t__a8)),
+      select((absorption_t__a9-15),(absorption_t__a8-absorption_t__a6),((-absorption_t__a8)-absorption_t__a4))))),
   select((absorption_t__a10-8),select((absorption_t__a10-4),select((absorption_t__a10-2),select((absorption_t__a10-1),
-      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1))),select((absorption_t__a10-3),
-      (absorption_t__a2-(absorption_t__a3-1)),((-absorption_t__a2)-(absorption_t__a3-1)))),select((absorption_t__a10-6),
-      select((absorption_t__a10-5),(absorption_t__a2+(absorption_t__a4-1)),((-absorption_t__a2)+(absorption_t__a4-1))),
-      select((absorption_t__a10-7),(absorption_t__a2-(absorption_t__a4-1)),
-      ((-absorption_t__a2)-(absorption_t__a4-1))))),select((absorption_t__a10-12),select((absorption_t__a10-10),
-      select((absorption_t__a10-9),((absorption_t__a3-1)+(absorption_t__a4-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a10-11),
-      ((absorption_t__a3-1)-(absorption_t__a4-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))),
-      select((absorption_t__a10-14),select((absorption_t__a10-13),(absorption_t__a2+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a10-15),
-      ((-absorption_t__a2)+(absorption_t__a3-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))))),
-  select((absorption_t__a11-8),select((absorption_t__a11-4),select((absorption_t__a11-2),select((absorption_t__a11-1),
-      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1))),
-      select((absorption_t__a11-3),((absorption_t__a2-1)-(absorption_t__a3-1)),
-      ((-(absorption_t__a2-1))-(absorption_t__a3-1)))),select((absorption_t__a11-6),select((absorption_t__a11-5),
-      ((absorption_t__a2-1)+(absorption_t__a4-1)),((-(absorption_t__a2-1))+(absorption_t__a4-1))),
-      select((absorption_t__a11-7),((absorption_t__a2-1)-(absorption_t__a4-1)),
-      ((-(absorption_t__a2-1))-(absorption_t__a4-1))))),select((absorption_t__a11-12),select((absorption_t__a11-10),
-      select((absorption_t__a11-9),((absorption_t__a3-1)+(absorption_t__a4-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a11-11),
-      ((absorption_t__a3-1)-(absorption_t__a4-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))),
-      select((absorption_t__a11-14),select((absorption_t__a11-13),((absorption_t__a2-1)+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a11-15),
-      ((-(absorption_t__a2-1))+(absorption_t__a3-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))))))
+      (absorption_t__a2+absorption_t__a3),(absorption_t__a3-absorption_t__a2)),select((absorption_t__a10-3),
+      (absorption_t__a2-absorption_t__a3),((-absorption_t__a2)-absorption_t__a3))),select((absorption_t__a10-6),
+      select((absorption_t__a10-5),(absorption_t__a2+absorption_t__a11),(absorption_t__a11-absorption_t__a2)),
+      select((absorption_t__a10-7),(absorption_t__a2-absorption_t__a11),((-absorption_t__a2)-absorption_t__a11)))),
+      select((absorption_t__a10-12),select((absorption_t__a10-10),select((absorption_t__a10-9),
+      (absorption_t__a3+absorption_t__a11),(absorption_t__a11-absorption_t__a3)),select((absorption_t__a10-11),
+      (absorption_t__a3-absorption_t__a11),((-absorption_t__a3)-absorption_t__a11))),select((absorption_t__a10-14),
+      select((absorption_t__a10-13),(absorption_t__a2+absorption_t__a3),(absorption_t__a11-absorption_t__a3)),
+      select((absorption_t__a10-15),(absorption_t__a3-absorption_t__a2),((-absorption_t__a3)-absorption_t__a11))))),
+  select((absorption_t__a12-8),select((absorption_t__a12-4),select((absorption_t__a12-2),select((absorption_t__a12-1),
+      (absorption_t__a6+absorption_t__a3),(absorption_t__a3-absorption_t__a6)),select((absorption_t__a12-3),
+      (absorption_t__a6-absorption_t__a3),((-absorption_t__a6)-absorption_t__a3))),select((absorption_t__a12-6),
+      select((absorption_t__a12-5),(absorption_t__a6+absorption_t__a11),(absorption_t__a11-absorption_t__a6)),
+      select((absorption_t__a12-7),(absorption_t__a6-absorption_t__a11),((-absorption_t__a6)-absorption_t__a11)))),
+      select((absorption_t__a12-12),select((absorption_t__a12-10),select((absorption_t__a12-9),
+      (absorption_t__a3+absorption_t__a11),(absorption_t__a11-absorption_t__a3)),select((absorption_t__a12-11),
+      (absorption_t__a3-absorption_t__a11),((-absorption_t__a3)-absorption_t__a11))),select((absorption_t__a12-14),
+      select((absorption_t__a12-13),(absorption_t__a6+absorption_t__a3),(absorption_t__a11-absorption_t__a3)),
+      select((absorption_t__a12-15),(absorption_t__a3-absorption_t__a6),((-absorption_t__a3)-absorption_t__a11))))),
+  select((absorption_t__a13-8),select((absorption_t__a13-4),select((absorption_t__a13-2),select((absorption_t__a13-1),
+      (absorption_t__a2+absorption_t__a8),(absorption_t__a8-absorption_t__a2)),select((absorption_t__a13-3),
+      (absorption_t__a2-absorption_t__a8),((-absorption_t__a2)-absorption_t__a8))),select((absorption_t__a13-6),
+      select((absorption_t__a13-5),(absorption_t__a2+absorption_t__a11),(absorption_t__a11-absorption_t__a2)),
+      select((absorption_t__a13-7),(absorption_t__a2-absorption_t__a11),((-absorption_t__a2)-absorption_t__a11)))),
+      select((absorption_t__a13-12),select((absorption_t__a13-10),select((absorption_t__a13-9),
+      (absorption_t__a8+absorption_t__a11),(absorption_t__a11-absorption_t__a8)),select((absorption_t__a13-11),
+      (absorption_t__a8-absorption_t__a11),((-absorption_t__a8)-absorption_t__a11))),select((absorption_t__a13-14),
+      select((absorption_t__a13-13),(absorption_t__a2+absorption_t__a8),(absorption_t__a11-absorption_t__a8)),
+      select((absorption_t__a13-15),(absorption_t__a8-absorption_t__a2),((-absorption_t__a8)-absorption_t__a11))))),
+  select((absorption_t__a14-8),select((absorption_t__a14-4),select((absorption_t__a14-2),select((absorption_t__a14-1),
+      (absorption_t__a6+absorption_t__a8),(absorption_t__a8-absorption_t__a6)),select((absorption_t__a14-3),
+      (absorption_t__a6-absorption_t__a8),((-absorption_t__a6)-absorption_t__a8))),select((absorption_t__a14-6),
+      select((absorption_t__a14-5),(absorption_t__a6+absorption_t__a11),(absorption_t__a11-absorption_t__a6)),
+      select((absorption_t__a14-7),(absorption_t__a6-absorption_t__a11),((-absorption_t__a6)-absorption_t__a11)))),
+      select((absorption_t__a14-12),select((absorption_t__a14-10),select((absorption_t__a14-9),
+      (absorption_t__a8+absorption_t__a11),(absorption_t__a11-absorption_t__a8)),select((absorption_t__a14-11),
+      (absorption_t__a8-absorption_t__a11),((-absorption_t__a8)-absorption_t__a11))),select((absorption_t__a14-14),
+      select((absorption_t__a14-13),(absorption_t__a6+absorption_t__a8),(absorption_t__a11-absorption_t__a8)),
+      select((absorption_t__a14-15),(absorption_t__a8-absorption_t__a6),((-absorption_t__a8)-absorption_t__a11))))))
 }
 #declare absorption_t__c67 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6, absorption_t__a7) {
-  absorption_t__c68(mod(mod((((34*absorption_t__a1)+10)*absorption_t__a1),289),16),
+  absorption_t__c68(mod(mod((((absorption_t__a1*34)+10)*absorption_t__a1),289),16),
   absorption_t__a2,
   absorption_t__a3,
   absorption_t__a4,
-  mod(mod((((34*absorption_t__a5)+10)*absorption_t__a5),289),16),
-  mod(mod((((34*absorption_t__a6)+10)*absorption_t__a6),289),16),
-  mod(mod((((34*absorption_t__a7)+10)*absorption_t__a7),289),16),
-  mod(mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289),16),
-  mod(mod((((34*absorption_t__a5)+44)*(absorption_t__a5+1)),289),16),
-  mod(mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289),16),
-  mod(mod((((34*absorption_t__a7)+44)*(absorption_t__a7+1)),289),16))
+  mod(mod((((absorption_t__a5*34)+10)*absorption_t__a5),289),16),
+  (absorption_t__a2-1),
+  mod(mod((((absorption_t__a6*34)+10)*absorption_t__a6),289),16),
+  (absorption_t__a3-1),
+  mod(mod((((absorption_t__a7*34)+10)*absorption_t__a7),289),16),
+  mod(mod((((absorption_t__a1*34)+44)*(absorption_t__a1+1)),289),16),
+  (absorption_t__a4-1),
+  mod(mod((((absorption_t__a5*34)+44)*(absorption_t__a5+1)),289),16),
+  mod(mod((((absorption_t__a6*34)+44)*(absorption_t__a6+1)),289),16),
+  mod(mod((((absorption_t__a7*34)+44)*(absorption_t__a7+1)),289),16))
 }
 #declare absorption_t__c66 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6) {
-  absorption_t__c67((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__c67((mod((((absorption_t__a1*34)+10)*absorption_t__a1),289)+absorption_t__a2),
   absorption_t__a3,
   absorption_t__a4,
   absorption_t__a5,
-  (mod((((34*absorption_t__a6)+10)*absorption_t__a6),289)+absorption_t__a2),
-  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2),
-  (mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289)+absorption_t__a2))
+  (mod((((absorption_t__a6*34)+10)*absorption_t__a6),289)+absorption_t__a2),
+  (mod((((absorption_t__a1*34)+44)*(absorption_t__a1+1)),289)+absorption_t__a2),
+  (mod((((absorption_t__a6*34)+44)*(absorption_t__a6+1)),289)+absorption_t__a2))
 }
 #declare absorption_t__c65 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6) {
-  absorption_t__c66((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__c66((mod((((absorption_t__a1*34)+10)*absorption_t__a1),289)+absorption_t__a2),
   absorption_t__a3,
   absorption_t__a4,
   absorption_t__a5,
   absorption_t__a6,
-  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2))
+  (mod((((absorption_t__a1*34)+44)*(absorption_t__a1+1)),289)+absorption_t__a2))
 }
 #declare absorption_t__sn0 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4) {
   absorption_t__c65(mod((floor(absorption_t__a1)+absorption_t__a4),289),
@@ -200,12 +191,13 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #macro absorption_t__at(absorption_t__t, absorption_t__k)
 // texture value
 #local absorption_t__c72 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
-  (0.5+(0.7*(((((absorption_t__sn0(absorption_t__a1,absorption_t__a2,absorption_t__a3,
-      0)+(0.5*absorption_t__sn0((absorption_t__a1*2),(absorption_t__a2*2),(absorption_t__a3*2),
-      1)))+(0.25*absorption_t__sn0((absorption_t__a1*4),(absorption_t__a2*4),(absorption_t__a3*4),
-      2)))+(0.125*absorption_t__sn0((absorption_t__a1*8),(absorption_t__a2*8),(absorption_t__a3*8),
-      3)))+(0.0625*absorption_t__sn0((absorption_t__a1*16),(absorption_t__a2*16),(absorption_t__a3*16),
-      4)))+(0.03125*absorption_t__sn0((absorption_t__a1*32),(absorption_t__a2*32),(absorption_t__a3*32),5)))))
+  (((((((absorption_t__sn0(absorption_t__a1,absorption_t__a2,absorption_t__a3,
+      0)+(absorption_t__sn0((absorption_t__a1*2),(absorption_t__a2*2),(absorption_t__a3*2),
+      1)*0.5))+(absorption_t__sn0((absorption_t__a1*4),(absorption_t__a2*4),(absorption_t__a3*4),
+      2)*0.25))+(absorption_t__sn0((absorption_t__a1*8),(absorption_t__a2*8),(absorption_t__a3*8),
+      3)*0.125))+(absorption_t__sn0((absorption_t__a1*16),(absorption_t__a2*16),(absorption_t__a3*16),
+      4)*0.0625))+(absorption_t__sn0((absorption_t__a1*32),(absorption_t__a2*32),(absorption_t__a3*32),
+      5)*0.03125))*0.7)+0.5)
 }
 #local absorption_t__value = function(x, y, z) {
   absorption_t__c72(((x*3)+0.2),
@@ -215,24 +207,24 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local absorption_t__c75 = function(absorption_t__a1, absorption_t__a2) {
   select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
-      (((((((-0.15000000000000002)*(absorption_t__a1-absorption_t__a2))+0.2)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.15000000000000002))+0.2)*(
       absorption_t__a1-absorption_t__a2))+0.05)*(absorption_t__a1-absorption_t__a2))+0.1),
-      (((((0.10000000000000003*(absorption_t__a1-absorption_t__a2))+(-0.2))*(absorption_t__a1-absorption_t__a2))*(
+      ((((((absorption_t__a1-absorption_t__a2)*0.10000000000000003)+(-0.2))*(absorption_t__a1-absorption_t__a2))*(
       absorption_t__a1-absorption_t__a2))+0.2)),select((absorption_t__a2-3),
-      ((((((0.10000000000000002*(absorption_t__a1-absorption_t__a2))+(-0.09999999999999999))*(
+      (((((((absorption_t__a1-absorption_t__a2)*0.10000000000000002)+(-0.09999999999999999))*(
       absorption_t__a1-absorption_t__a2))+(-0.1))*(absorption_t__a1-absorption_t__a2))+0.1),
-      ((((0.09999999999999998*(absorption_t__a1-absorption_t__a2))+5.551115123125783e-17)*(
+      (((((absorption_t__a1-absorption_t__a2)*0.09999999999999998)+5.551115123125783e-17)*(
       absorption_t__a1-absorption_t__a2))*(absorption_t__a1-absorption_t__a2)))),select((absorption_t__a2-6),
       select((absorption_t__a2-5),
-      (((((((-0.2999999999999999)*(absorption_t__a1-absorption_t__a2))+0.49999999999999994)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.2999999999999999))+0.49999999999999994)*(
       absorption_t__a1-absorption_t__a2))+0.3)*(absorption_t__a1-absorption_t__a2))+0.1),
-      (((((((-2.220446049250313e-16)*(absorption_t__a1-absorption_t__a2))+(-0.09999999999999987))*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-2.220446049250313e-16))+(-0.09999999999999987))*(
       absorption_t__a1-absorption_t__a2))+0.4)*(absorption_t__a1-absorption_t__a2))+0.6)),select((absorption_t__a2-7),
-      ((((((5.551115123125783e-17*(absorption_t__a1-absorption_t__a2))+(-0.09999999999999992))*(
+      (((((((absorption_t__a1-absorption_t__a2)*5.551115123125783e-17)+(-0.09999999999999992))*(
       absorption_t__a1-absorption_t__a2))+0.2)*(absorption_t__a1-absorption_t__a2))+0.9),select((absorption_t__a2-8),
-      (((((0.04999999999999993*(absorption_t__a1-absorption_t__a2))+(-0.15000000000000002))*(
+      ((((((absorption_t__a1-absorption_t__a2)*0.04999999999999993)+(-0.15000000000000002))*(
       absorption_t__a1-absorption_t__a2))*(absorption_t__a1-absorption_t__a2))+1),
-      ((((((0.15000000000000024*(absorption_t__a1-absorption_t__a2))+(-0.20000000000000007))*(
+      (((((((absorption_t__a1-absorption_t__a2)*0.15000000000000024)+(-0.20000000000000007))*(
       absorption_t__a1-absorption_t__a2))+(-0.15000000000000002))*(absorption_t__a1-absorption_t__a2))+0.9)))))
 }
 #local absorption_t__c74 = function(absorption_t__a1) {
@@ -240,7 +232,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(absorption_t__a1),8))
 }
 #local absorption_t__c73 = function(absorption_t__a1) {
-  absorption_t__c74((9*min(max(absorption_t__a1,0),1)))
+  absorption_t__c74((min(max(absorption_t__a1,0),1)*9))
 }
 #local absorption_t__r = function(x, y, z) {
   absorption_t__c73(absorption_t__value(x,y,z))
@@ -248,26 +240,26 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local absorption_t__c78 = function(absorption_t__a1, absorption_t__a2) {
   select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
-      ((((((-2.7755575615628914e-17)*(absorption_t__a1-absorption_t__a2))+0.05000000000000002)*(
+      ((((((absorption_t__a1-absorption_t__a2)*(-2.7755575615628914e-17))+0.05000000000000002)*(
       absorption_t__a1-absorption_t__a2))+0.05)*(absorption_t__a1-absorption_t__a2)),
-      ((((((5.551115123125783e-17*(absorption_t__a1-absorption_t__a2))+0.04999999999999999)*(
+      (((((((absorption_t__a1-absorption_t__a2)*5.551115123125783e-17)+0.04999999999999999)*(
       absorption_t__a1-absorption_t__a2))+0.15)*(absorption_t__a1-absorption_t__a2))+0.1)),select((absorption_t__a2-3),
-      (((((((-0.14999999999999997)*(absorption_t__a1-absorption_t__a2))+0.19999999999999996)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.14999999999999997))+0.19999999999999996)*(
       absorption_t__a1-absorption_t__a2))+0.25)*(absorption_t__a1-absorption_t__a2))+0.3),
-      ((((((0.10000000000000009*(absorption_t__a1-absorption_t__a2))+(-0.20000000000000007))*(
+      (((((((absorption_t__a1-absorption_t__a2)*0.10000000000000009)+(-0.20000000000000007))*(
       absorption_t__a1-absorption_t__a2))+0.19999999999999998)*(absorption_t__a1-absorption_t__a2))+0.6))),
       select((absorption_t__a2-6),select((absorption_t__a2-5),
-      (((((((-0.05000000000000038)*(absorption_t__a1-absorption_t__a2))+0.050000000000000155)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.05000000000000038))+0.050000000000000155)*(
       absorption_t__a1-absorption_t__a2))+0.10000000000000003)*(absorption_t__a1-absorption_t__a2))+0.7),
-      (((((((-0.09999999999999998)*(absorption_t__a1-absorption_t__a2))+0.050000000000000044)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.09999999999999998))+0.050000000000000044)*(
       absorption_t__a1-absorption_t__a2))+0.050000000000000044)*(absorption_t__a1-absorption_t__a2))+0.8)),
       select((absorption_t__a2-7),
-      ((((((0.15000000000000016*(absorption_t__a1-absorption_t__a2))+(-0.29999999999999993))*(
+      (((((((absorption_t__a1-absorption_t__a2)*0.15000000000000016)+(-0.29999999999999993))*(
       absorption_t__a1-absorption_t__a2))+(-0.15000000000000002))*(absorption_t__a1-absorption_t__a2))+0.8),
       select((absorption_t__a2-8),
-      ((((((0.04999999999999993*(absorption_t__a1-absorption_t__a2))+(-0.04999999999999993))*(
+      (((((((absorption_t__a1-absorption_t__a2)*0.04999999999999993)+(-0.04999999999999993))*(
       absorption_t__a1-absorption_t__a2))+(-0.30000000000000004))*(absorption_t__a1-absorption_t__a2))+0.5),
-      (((((0.050000000000000044*(absorption_t__a1-absorption_t__a2))*(absorption_t__a1-absorption_t__a2))+(-0.25))*(
+      ((((((absorption_t__a1-absorption_t__a2)*0.050000000000000044)*(absorption_t__a1-absorption_t__a2))+(-0.25))*(
       absorption_t__a1-absorption_t__a2))+0.2)))))
 }
 #local absorption_t__c77 = function(absorption_t__a1) {
@@ -275,7 +267,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(absorption_t__a1),8))
 }
 #local absorption_t__c76 = function(absorption_t__a1) {
-  absorption_t__c77((9*min(max(absorption_t__a1,0),1)))
+  absorption_t__c77((min(max(absorption_t__a1,0),1)*9))
 }
 #local absorption_t__g = function(x, y, z) {
   absorption_t__c76(absorption_t__value(x,y,z))
@@ -283,24 +275,24 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local absorption_t__c81 = function(absorption_t__a1, absorption_t__a2) {
   select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
-      (((((((-0.19999999999999996)*(absorption_t__a1-absorption_t__a2))+0.35)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.19999999999999996))+0.35)*(
       absorption_t__a1-absorption_t__a2))+0.15)*(absorption_t__a1-absorption_t__a2))+0.3),
-      (((((((-0.10000000000000031)*(absorption_t__a1-absorption_t__a2))+0.050000000000000155)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.10000000000000031))+0.050000000000000155)*(
       absorption_t__a1-absorption_t__a2))+0.25)*(absorption_t__a1-absorption_t__a2))+0.6)),select((absorption_t__a2-3),
-      ((((((3.0531133177191805e-16*(absorption_t__a1-absorption_t__a2))+(-0.15))*(
+      (((((((absorption_t__a1-absorption_t__a2)*3.0531133177191805e-16)+(-0.15))*(
       absorption_t__a1-absorption_t__a2))+0.04999999999999999)*(absorption_t__a1-absorption_t__a2))+0.8),
-      ((((((0.24999999999999983*(absorption_t__a1-absorption_t__a2))+(-0.39999999999999997))*(
+      (((((((absorption_t__a1-absorption_t__a2)*0.24999999999999983)+(-0.39999999999999997))*(
       absorption_t__a1-absorption_t__a2))+(-0.25))*(absorption_t__a1-absorption_t__a2))+0.7))),
       select((absorption_t__a2-6),select((absorption_t__a2-5),
-      (((((((-4.163336342344337e-17)*(absorption_t__a1-absorption_t__a2))+0.09999999999999996)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-4.163336342344337e-17))+0.09999999999999996)*(
       absorption_t__a1-absorption_t__a2))+(-0.3))*(absorption_t__a1-absorption_t__a2))+0.3),
-      (((((((-0.15)*(absorption_t__a1-absorption_t__a2))+0.25)*(absorption_t__a1-absorption_t__a2))+(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.15))+0.25)*(absorption_t__a1-absorption_t__a2))+(
       -0.09999999999999999))*(absorption_t__a1-absorption_t__a2))+0.1)),select((absorption_t__a2-7),
-      ((((((0.15000000000000002*(absorption_t__a1-absorption_t__a2))+(-0.2))*(absorption_t__a1-absorption_t__a2))+(
+      (((((((absorption_t__a1-absorption_t__a2)*0.15000000000000002)+(-0.2))*(absorption_t__a1-absorption_t__a2))+(
       -0.05))*(absorption_t__a1-absorption_t__a2))+0.1),select((absorption_t__a2-8),
-      (((((-0.1)*(absorption_t__a1-absorption_t__a2))+0.20000000000000004)*(absorption_t__a1-absorption_t__a2))*(
+      (((((absorption_t__a1-absorption_t__a2)*(-0.1))+0.20000000000000004)*(absorption_t__a1-absorption_t__a2))*(
       absorption_t__a1-absorption_t__a2)),
-      (((((((-0.05000000000000002)*(absorption_t__a1-absorption_t__a2))+0.05000000000000002)*(
+      (((((((absorption_t__a1-absorption_t__a2)*(-0.05000000000000002))+0.05000000000000002)*(
       absorption_t__a1-absorption_t__a2))+0.1)*(absorption_t__a1-absorption_t__a2))+0.1)))))
 }
 #local absorption_t__c80 = function(absorption_t__a1) {
@@ -308,7 +300,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(absorption_t__a1),8))
 }
 #local absorption_t__c79 = function(absorption_t__a1) {
-  absorption_t__c80((9*min(max(absorption_t__a1,0),1)))
+  absorption_t__c80((min(max(absorption_t__a1,0),1)*9))
 }
 #local absorption_t__b = function(x, y, z) {
   absorption_t__c79(absorption_t__value(x,y,z))

@@ -32,7 +32,7 @@
 #declare absorption_t__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare absorption_t__c71 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
-  (0.96*(absorption_t__a1+(absorption_t__a2*(absorption_t__a3-absorption_t__a1))))
+  ((absorption_t__a1+(absorption_t__a2*(absorption_t__a3-absorption_t__a1)))*0.96)
 }
 #declare absorption_t__c70 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6) {
@@ -52,135 +52,126 @@
 }
 #declare absorption_t__c68 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6, absorption_t__a7, absorption_t__a8, absorption_t__a9, absorption_t__a10,
-    absorption_t__a11) {
+    absorption_t__a11, absorption_t__a12, absorption_t__a13, absorption_t__a14) {
   absorption_t__c69(absorption_t__a3,
   absorption_t__a4,
   select((absorption_t__a1-8),select((absorption_t__a1-4),select((absorption_t__a1-2),select((absorption_t__a1-1),
-      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3)),select((absorption_t__a1-3),
+      (absorption_t__a2+absorption_t__a3),(absorption_t__a3-absorption_t__a2)),select((absorption_t__a1-3),
       (absorption_t__a2-absorption_t__a3),((-absorption_t__a2)-absorption_t__a3))),select((absorption_t__a1-6),
-      select((absorption_t__a1-5),(absorption_t__a2+absorption_t__a4),((-absorption_t__a2)+absorption_t__a4)),
+      select((absorption_t__a1-5),(absorption_t__a2+absorption_t__a4),(absorption_t__a4-absorption_t__a2)),
       select((absorption_t__a1-7),(absorption_t__a2-absorption_t__a4),((-absorption_t__a2)-absorption_t__a4)))),
       select((absorption_t__a1-12),select((absorption_t__a1-10),select((absorption_t__a1-9),
-      (absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4)),select((absorption_t__a1-11),
+      (absorption_t__a3+absorption_t__a4),(absorption_t__a4-absorption_t__a3)),select((absorption_t__a1-11),
       (absorption_t__a3-absorption_t__a4),((-absorption_t__a3)-absorption_t__a4))),select((absorption_t__a1-14),
-      select((absorption_t__a1-13),(absorption_t__a2+absorption_t__a3),((-absorption_t__a3)+absorption_t__a4)),
-      select((absorption_t__a1-15),((-absorption_t__a2)+absorption_t__a3),((-absorption_t__a3)-absorption_t__a4))))),
+      select((absorption_t__a1-13),(absorption_t__a2+absorption_t__a3),(absorption_t__a4-absorption_t__a3)),
+      select((absorption_t__a1-15),(absorption_t__a3-absorption_t__a2),((-absorption_t__a3)-absorption_t__a4))))),
   (((absorption_t__a2*absorption_t__a2)*absorption_t__a2)*((absorption_t__a2*((absorption_t__a2*6)-15))+10)),
   select((absorption_t__a5-8),select((absorption_t__a5-4),select((absorption_t__a5-2),select((absorption_t__a5-1),
-      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3)),select((absorption_t__a5-3),
-      ((absorption_t__a2-1)-absorption_t__a3),((-(absorption_t__a2-1))-absorption_t__a3))),select((absorption_t__a5-6),
-      select((absorption_t__a5-5),((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4)),
-      select((absorption_t__a5-7),((absorption_t__a2-1)-absorption_t__a4),((-(absorption_t__a2-1))-absorption_t__a4)))),
+      (absorption_t__a6+absorption_t__a3),(absorption_t__a3-absorption_t__a6)),select((absorption_t__a5-3),
+      (absorption_t__a6-absorption_t__a3),((-absorption_t__a6)-absorption_t__a3))),select((absorption_t__a5-6),
+      select((absorption_t__a5-5),(absorption_t__a6+absorption_t__a4),(absorption_t__a4-absorption_t__a6)),
+      select((absorption_t__a5-7),(absorption_t__a6-absorption_t__a4),((-absorption_t__a6)-absorption_t__a4)))),
       select((absorption_t__a5-12),select((absorption_t__a5-10),select((absorption_t__a5-9),
-      (absorption_t__a3+absorption_t__a4),((-absorption_t__a3)+absorption_t__a4)),select((absorption_t__a5-11),
+      (absorption_t__a3+absorption_t__a4),(absorption_t__a4-absorption_t__a3)),select((absorption_t__a5-11),
       (absorption_t__a3-absorption_t__a4),((-absorption_t__a3)-absorption_t__a4))),select((absorption_t__a5-14),
-      select((absorption_t__a5-13),((absorption_t__a2-1)+absorption_t__a3),((-absorption_t__a3)+absorption_t__a4)),
-      select((absorption_t__a5-15),((-(absorption_t__a2-1))+absorption_t__a3),
-      ((-absorption_t__a3)-absorption_t__a4))))),
-  select((absorption_t__a6-8),select((absorption_t__a6-4),select((absorption_t__a6-2),select((absorption_t__a6-1),
-      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1))),select((absorption_t__a6-3),
-      (absorption_t__a2-(absorption_t__a3-1)),((-absorption_t__a2)-(absorption_t__a3-1)))),select((absorption_t__a6-6),
-      select((absorption_t__a6-5),(absorption_t__a2+absorption_t__a4),((-absorption_t__a2)+absorption_t__a4)),
-      select((absorption_t__a6-7),(absorption_t__a2-absorption_t__a4),((-absorption_t__a2)-absorption_t__a4)))),
-      select((absorption_t__a6-12),select((absorption_t__a6-10),select((absorption_t__a6-9),
-      ((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4)),select((absorption_t__a6-11),
-      ((absorption_t__a3-1)-absorption_t__a4),((-(absorption_t__a3-1))-absorption_t__a4))),select((absorption_t__a6-14),
-      select((absorption_t__a6-13),(absorption_t__a2+(absorption_t__a3-1)),((-(absorption_t__a3-1))+absorption_t__a4)),
-      select((absorption_t__a6-15),((-absorption_t__a2)+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))-absorption_t__a4))))),
+      select((absorption_t__a5-13),(absorption_t__a6+absorption_t__a3),(absorption_t__a4-absorption_t__a3)),
+      select((absorption_t__a5-15),(absorption_t__a3-absorption_t__a6),((-absorption_t__a3)-absorption_t__a4))))),
   select((absorption_t__a7-8),select((absorption_t__a7-4),select((absorption_t__a7-2),select((absorption_t__a7-1),
-      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1))),
-      select((absorption_t__a7-3),((absorption_t__a2-1)-(absorption_t__a3-1)),
-      ((-(absorption_t__a2-1))-(absorption_t__a3-1)))),select((absorption_t__a7-6),select((absorption_t__a7-5),
-      ((absorption_t__a2-1)+absorption_t__a4),((-(absorption_t__a2-1))+absorption_t__a4)),select((absorption_t__a7-7),
-      ((absorption_t__a2-1)-absorption_t__a4),((-(absorption_t__a2-1))-absorption_t__a4)))),
+      (absorption_t__a2+absorption_t__a8),(absorption_t__a8-absorption_t__a2)),select((absorption_t__a7-3),
+      (absorption_t__a2-absorption_t__a8),((-absorption_t__a2)-absorption_t__a8))),select((absorption_t__a7-6),
+      select((absorption_t__a7-5),(absorption_t__a2+absorption_t__a4),(absorption_t__a4-absorption_t__a2)),
+      select((absorption_t__a7-7),(absorption_t__a2-absorption_t__a4),((-absorption_t__a2)-absorption_t__a4)))),
       select((absorption_t__a7-12),select((absorption_t__a7-10),select((absorption_t__a7-9),
-      ((absorption_t__a3-1)+absorption_t__a4),((-(absorption_t__a3-1))+absorption_t__a4)),select((absorption_t__a7-11),
-      ((absorption_t__a3-1)-absorption_t__a4),((-(absorption_t__a3-1))-absorption_t__a4))),select((absorption_t__a7-14),
-      select((absorption_t__a7-13),((absorption_t__a2-1)+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))+absorption_t__a4)),select((absorption_t__a7-15),
-      ((-(absorption_t__a2-1))+(absorption_t__a3-1)),((-(absorption_t__a3-1))-absorption_t__a4))))),
-  select((absorption_t__a8-8),select((absorption_t__a8-4),select((absorption_t__a8-2),select((absorption_t__a8-1),
-      (absorption_t__a2+absorption_t__a3),((-absorption_t__a2)+absorption_t__a3)),select((absorption_t__a8-3),
-      (absorption_t__a2-absorption_t__a3),((-absorption_t__a2)-absorption_t__a3))),select((absorption_t__a8-6),
-      select((absorption_t__a8-5),(absorption_t__a2+(absorption_t__a4-1)),((-absorption_t__a2)+(absorption_t__a4-1))),
-      select((absorption_t__a8-7),(absorption_t__a2-(absorption_t__a4-1)),((-absorption_t__a2)-(absorption_t__a4-1))))),
-      select((absorption_t__a8-12),select((absorption_t__a8-10),select((absorption_t__a8-9),
-      (absorption_t__a3+(absorption_t__a4-1)),((-absorption_t__a3)+(absorption_t__a4-1))),select((absorption_t__a8-11),
-      (absorption_t__a3-(absorption_t__a4-1)),((-absorption_t__a3)-(absorption_t__a4-1)))),select((absorption_t__a8-14),
-      select((absorption_t__a8-13),(absorption_t__a2+absorption_t__a3),((-absorption_t__a3)+(absorption_t__a4-1))),
-      select((absorption_t__a8-15),((-absorption_t__a2)+absorption_t__a3),
-      ((-absorption_t__a3)-(absorption_t__a4-1)))))),
+      (absorption_t__a8+absorption_t__a4),(absorption_t__a4-absorption_t__a8)),select((absorption_t__a7-11),
+      (absorption_t__a8-absorption_t__a4),((-absorption_t__a8)-absorption_t__a4))),select((absorption_t__a7-14),
+      select((absorption_t__a7-13),(absorption_t__a2+absorption_t__a8),(absorption_t__a4-absorption_t__a8)),
+      select((absorption_t__a7-15),(absorption_t__a8-absorption_t__a2),((-absorption_t__a8)-absorption_t__a4))))),
   select((absorption_t__a9-8),select((absorption_t__a9-4),select((absorption_t__a9-2),select((absorption_t__a9-1),
-      ((absorption_t__a2-1)+absorption_t__a3),((-(absorption_t__a2-1))+absorption_t__a3)),select((absorption_t__a9-3),
-      ((absorption_t__a2-1)-absorption_t__a3),((-(absorption_t__a2-1))-absorption_t__a3))),select((absorption_t__a9-6),
-      select((absorption_t__a9-5),((absorption_t__a2-1)+(absorption_t__a4-1)),
-      ((-(absorption_t__a2-1))+(absorption_t__a4-1))),select((absorption_t__a9-7),
-      ((absorption_t__a2-1)-(absorption_t__a4-1)),((-(absorption_t__a2-1))-(absorption_t__a4-1))))),
+      (absorption_t__a6+absorption_t__a8),(absorption_t__a8-absorption_t__a6)),select((absorption_t__a9-3),
+      (absorption_t__a6-absorption_t__a8),((-absorption_t__a6)-absorption_t__a8))),select((absorption_t__a9-6),
+      select((absorption_t__a9-5),(absorption_t__a6+absorption_t__a4),(absorption_t__a4-absorption_t__a6)),
+      select((absorption_t__a9-7),(absorption_t__a6-absorption_t__a4),((-absorption_t__a6)-absorption_t__a4)))),
       select((absorption_t__a9-12),select((absorption_t__a9-10),select((absorption_t__a9-9),
-      (absorption_t__a3+(absorption_t__a4-1)),((-absorption_t__a3)+(absorption_t__a4-1))),select((absorption_t__a9-11),
-      (absorption_t__a3-(absorption_t__a4-1)),((-absorption_t__a3)-(absorption_t__a4-1)))),select((absorption_t__a9-14),
-      select((absorption_t__a9-13),((absorption_t__a2-1)+absorption_t__a3),((-absorption_t__a3)+(absorption_t__a4-1))),
-      select((absorption_t__a9-15),((-(absorption_t__a2-1))+absorption_t__a3),
-      ((-absorption_t__a3)-(absorption_t__a4-1)))))),
+      (absorption_t__a8+absorption_t__a4),(absorption_t__a4-absorption_t__a8)),select((absorption_t__a9-11),
+      (absorption_t__a8-absorption_t__a4),((-absorption_t__a8)-absorption_t__a4))),select((absorption_t__a9-14),
+      select((absorption_t__a9-13),(absorption_t__a6+absorption_t__a8),(absorption_t__a4-absorption_t__a8)),
+      select((absorption_t__a9-15),(absorption_t__a8-absorption_t__a6),((-absorption_t__a8)-absorption_t__a4))))),
   select((absorption_t__a10-8),select((absorption_t__a10-4),select((absorption_t__a10-2),select((absorption_t__a10-1),
-      (absorption_t__a2+(absorption_t__a3-1)),((-absorption_t__a2)+(absorption_t__a3-1))),select((absorption_t__a10-3),
-      (absorption_t__a2-(absorption_t__a3-1)),((-absorption_t__a2)-(absorption_t__a3-1)))),select((absorption_t__a10-6),
-      select((absorption_t__a10-5),(absorption_t__a2+(absorption_t__a4-1)),((-absorption_t__a2)+(absorption_t__a4-1))),
-      select((absorption_t__a10-7),(absorption_t__a2-(absorption_t__a4-1)),
-      ((-absorption_t__a2)-(absorption_t__a4-1))))),select((absorption_t__a10-12),select((absorption_t__a10-10),
-      select((absorption_t__a10-9),((absorption_t__a3-1)+(absorption_t__a4-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a10-11),
-      ((absorption_t__a3-1)-(absorption_t__a4-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))),
-      select((absorption_t__a10-14),select((absorption_t__a10-13),(absorption_t__a2+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a10-15),
-      ((-absorption_t__a2)+(absorption_t__a3-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))))),
-  select((absorption_t__a11-8),select((absorption_t__a11-4),select((absorption_t__a11-2),select((absorption_t__a11-1),
-      ((absorption_t__a2-1)+(absorption_t__a3-1)),((-(absorption_t__a2-1))+(absorption_t__a3-1))),
-      select((absorption_t__a11-3),((absorption_t__a2-1)-(absorption_t__a3-1)),
-      ((-(absorption_t__a2-1))-(absorption_t__a3-1)))),select((absorption_t__a11-6),select((absorption_t__a11-5),
-      ((absorption_t__a2-1)+(absorption_t__a4-1)),((-(absorption_t__a2-1))+(absorption_t__a4-1))),
-      select((absorption_t__a11-7),((absorption_t__a2-1)-(absorption_t__a4-1)),
-      ((-(absorption_t__a2-1))-(absorption_t__a4-1))))),select((absorption_t__a11-12),select((absorption_t__a11-10),
-      select((absorption_t__a11-9),((absorption_t__a3-1)+(absorption_t__a4-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a11-11),
-      ((absorption_t__a3-1)-(absorption_t__a4-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))),
-      select((absorption_t__a11-14),select((absorption_t__a11-13),((absorption_t__a2-1)+(absorption_t__a3-1)),
-      ((-(absorption_t__a3-1))+(absorption_t__a4-1))),select((absorption_t__a11-15),
-      ((-(absorption_t__a2-1))+(absorption_t__a3-1)),((-(absorption_t__a3-1))-(absorption_t__a4-1)))))))
+      (absorption_t__a2+absorption_t__a3),(absorption_t__a3-absorption_t__a2)),select((absorption_t__a10-3),
+      (absorption_t__a2-absorption_t__a3),((-absorption_t__a2)-absorption_t__a3))),select((absorption_t__a10-6),
+      select((absorption_t__a10-5),(absorption_t__a2+absorption_t__a11),(absorption_t__a11-absorption_t__a2)),
+      select((absorption_t__a10-7),(absorption_t__a2-absorption_t__a11),((-absorption_t__a2)-absorption_t__a11)))),
+      select((absorption_t__a10-12),select((absorption_t__a10-10),select((absorption_t__a10-9),
+      (absorption_t__a3+absorption_t__a11),(absorption_t__a11-absorption_t__a3)),select((absorption_t__a10-11),
+      (absorption_t__a3-absorption_t__a11),((-absorption_t__a3)-absorption_t__a11))),select((absorption_t__a10-14),
+      select((absorption_t__a10-13),(absorption_t__a2+absorption_t__a3),(absorption_t__a11-absorption_t__a3)),
+      select((absorption_t__a10-15),(absorption_t__a3-absorption_t__a2),((-absorption_t__a3)-absorption_t__a11))))),
+  select((absorption_t__a12-8),select((absorption_t__a12-4),select((absorption_t__a12-2),select((absorption_t__a12-1),
+      (absorption_t__a6+absorption_t__a3),(absorption_t__a3-absorption_t__a6)),select((absorption_t__a12-3),
+      (absorption_t__a6-absorption_t__a3),((-absorption_t__a6)-absorption_t__a3))),select((absorption_t__a12-6),
+      select((absorption_t__a12-5),(absorption_t__a6+absorption_t__a11),(absorption_t__a11-absorption_t__a6)),
+      select((absorption_t__a12-7),(absorption_t__a6-absorption_t__a11),((-absorption_t__a6)-absorption_t__a11)))),
+      select((absorption_t__a12-12),select((absorption_t__a12-10),select((absorption_t__a12-9),
+      (absorption_t__a3+absorption_t__a11),(absorption_t__a11-absorption_t__a3)),select((absorption_t__a12-11),
+      (absorption_t__a3-absorption_t__a11),((-absorption_t__a3)-absorption_t__a11))),select((absorption_t__a12-14),
+      select((absorption_t__a12-13),(absorption_t__a6+absorption_t__a3),(absorption_t__a11-absorption_t__a3)),
+      select((absorption_t__a12-15),(absorption_t__a3-absorption_t__a6),((-absorption_t__a3)-absorption_t__a11))))),
+  select((absorption_t__a13-8),select((absorption_t__a13-4),select((absorption_t__a13-2),select((absorption_t__a13-1),
+      (absorption_t__a2+absorption_t__a8),(absorption_t__a8-absorption_t__a2)),select((absorption_t__a13-3),
+      (absorption_t__a2-absorption_t__a8),((-absorption_t__a2)-absorption_t__a8))),select((absorption_t__a13-6),
+      select((absorption_t__a13-5),(absorption_t__a2+absorption_t__a11),(absorption_t__a11-absorption_t__a2)),
+      select((absorption_t__a13-7),(absorption_t__a2-absorption_t__a11),((-absorption_t__a2)-absorption_t__a11)))),
+      select((absorption_t__a13-12),select((absorption_t__a13-10),select((absorption_t__a13-9),
+      (absorption_t__a8+absorption_t__a11),(absorption_t__a11-absorption_t__a8)),select((absorption_t__a13-11),
+      (absorption_t__a8-absorption_t__a11),((-absorption_t__a8)-absorption_t__a11))),select((absorption_t__a13-14),
+      select((absorption_t__a13-13),(absorption_t__a2+absorption_t__a8),(absorption_t__a11-absorption_t__a8)),
+      select((absorption_t__a13-15),(absorption_t__a8-absorption_t__a2),((-absorption_t__a8)-absorption_t__a11))))),
+  select((absorption_t__a14-8),select((absorption_t__a14-4),select((absorption_t__a14-2),select((absorption_t__a14-1),
+      (absorption_t__a6+absorption_t__a8),(absorption_t__a8-absorption_t__a6)),select((absorption_t__a14-3),
+      (absorption_t__a6-absorption_t__a8),((-absorption_t__a6)-absorption_t__a8))),select((absorption_t__a14-6),
+      select((absorption_t__a14-5),(absorption_t__a6+absorption_t__a11),(absorption_t__a11-absorption_t__a6)),
+      select((absorption_t__a14-7),(absorption_t__a6-absorption_t__a11),((-absorption_t__a6)-absorption_t__a11)))),
+      select((absorption_t__a14-12),select((absorption_t__a14-10),select((absorption_t__a14-9),
+      (absorption_t__a8+absorption_t__a11),(absorption_t__a11-absorption_t__a8)),select((absorption_t__a14-11),
+      (absorption_t__a8-absorption_t__a11),((-absorption_t__a8)-absorption_t__a11))),select((absorption_t__a14-14),
+      select((absorption_t__a14-13),(absorption_t__a6+absorption_t__a8),(absorption_t__a11-absorption_t__a8)),
+      select((absorption_t__a14-15),(absorption_t__a8-absorption_t__a6),((-absorption_t__a8)-absorption_t__a11))))))
 }
 #declare absorption_t__c67 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6, absorption_t__a7) {
-  absorption_t__c68(mod(mod((((34*absorption_t__a1)+10)*absorption_t__a1),289),16),
+  absorption_t__c68(mod(mod((((absorption_t__a1*34)+10)*absorption_t__a1),289),16),
   absorption_t__a2,
   absorption_t__a3,
   absorption_t__a4,
-  mod(mod((((34*absorption_t__a5)+10)*absorption_t__a5),289),16),
-  mod(mod((((34*absorption_t__a6)+10)*absorption_t__a6),289),16),
-  mod(mod((((34*absorption_t__a7)+10)*absorption_t__a7),289),16),
-  mod(mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289),16),
-  mod(mod((((34*absorption_t__a5)+44)*(absorption_t__a5+1)),289),16),
-  mod(mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289),16),
-  mod(mod((((34*absorption_t__a7)+44)*(absorption_t__a7+1)),289),16))
+  mod(mod((((absorption_t__a5*34)+10)*absorption_t__a5),289),16),
+  (absorption_t__a2-1),
+  mod(mod((((absorption_t__a6*34)+10)*absorption_t__a6),289),16),
+  (absorption_t__a3-1),
+  mod(mod((((absorption_t__a7*34)+10)*absorption_t__a7),289),16),
+  mod(mod((((absorption_t__a1*34)+44)*(absorption_t__a1+1)),289),16),
+  (absorption_t__a4-1),
+  mod(mod((((absorption_t__a5*34)+44)*(absorption_t__a5+1)),289),16),
+  mod(mod((((absorption_t__a6*34)+44)*(absorption_t__a6+1)),289),16),
+  mod(mod((((absorption_t__a7*34)+44)*(absorption_t__a7+1)),289),16))
 }
 #declare absorption_t__c66 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6) {
-  absorption_t__c67((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__c67((mod((((absorption_t__a1*34)+10)*absorption_t__a1),289)+absorption_t__a2),
   absorption_t__a3,
   absorption_t__a4,
   absorption_t__a5,
-  (mod((((34*absorption_t__a6)+10)*absorption_t__a6),289)+absorption_t__a2),
-  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2),
-  (mod((((34*absorption_t__a6)+44)*(absorption_t__a6+1)),289)+absorption_t__a2))
+  (mod((((absorption_t__a6*34)+10)*absorption_t__a6),289)+absorption_t__a2),
+  (mod((((absorption_t__a1*34)+44)*(absorption_t__a1+1)),289)+absorption_t__a2),
+  (mod((((absorption_t__a6*34)+44)*(absorption_t__a6+1)),289)+absorption_t__a2))
 }
 #declare absorption_t__c65 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4,
     absorption_t__a5, absorption_t__a6) {
-  absorption_t__c66((mod((((34*absorption_t__a1)+10)*absorption_t__a1),289)+absorption_t__a2),
+  absorption_t__c66((mod((((absorption_t__a1*34)+10)*absorption_t__a1),289)+absorption_t__a2),
   absorption_t__a3,
   absorption_t__a4,
   absorption_t__a5,
   absorption_t__a6,
-  (mod((((34*absorption_t__a1)+44)*(absorption_t__a1+1)),289)+absorption_t__a2))
+  (mod((((absorption_t__a1*34)+44)*(absorption_t__a1+1)),289)+absorption_t__a2))
 }
 #declare absorption_t__sn0 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3, absorption_t__a4) {
   absorption_t__c65(mod((floor(absorption_t__a1)+absorption_t__a4),289),
@@ -641,12 +632,13 @@
 #local absorption_t__u517 = (absorption_t__u472+absorption_t__u498);
 // texture value
 #local absorption_t__c518 = function(absorption_t__a1, absorption_t__a2, absorption_t__a3) {
-  (0.5+(0.7*(((((absorption_t__sn0(absorption_t__a1,absorption_t__a2,absorption_t__a3,
-      0)+(0.5*absorption_t__sn0((absorption_t__a1*2),(absorption_t__a2*2),(absorption_t__a3*2),
-      1)))+(0.25*absorption_t__sn0((absorption_t__a1*4),(absorption_t__a2*4),(absorption_t__a3*4),
-      2)))+(0.125*absorption_t__sn0((absorption_t__a1*8),(absorption_t__a2*8),(absorption_t__a3*8),
-      3)))+(0.0625*absorption_t__sn0((absorption_t__a1*16),(absorption_t__a2*16),(absorption_t__a3*16),
-      4)))+(0.03125*absorption_t__sn0((absorption_t__a1*32),(absorption_t__a2*32),(absorption_t__a3*32),5)))))
+  (((((((absorption_t__sn0(absorption_t__a1,absorption_t__a2,absorption_t__a3,
+      0)+(absorption_t__sn0((absorption_t__a1*2),(absorption_t__a2*2),(absorption_t__a3*2),
+      1)*0.5))+(absorption_t__sn0((absorption_t__a1*4),(absorption_t__a2*4),(absorption_t__a3*4),
+      2)*0.25))+(absorption_t__sn0((absorption_t__a1*8),(absorption_t__a2*8),(absorption_t__a3*8),
+      3)*0.125))+(absorption_t__sn0((absorption_t__a1*16),(absorption_t__a2*16),(absorption_t__a3*16),
+      4)*0.0625))+(absorption_t__sn0((absorption_t__a1*32),(absorption_t__a2*32),(absorption_t__a3*32),
+      5)*0.03125))*0.7)+0.5)
 }
 #local absorption_t__value = function(x, y, z) {
   absorption_t__c518(((x*3)+0.2),
@@ -656,27 +648,27 @@
 // colour channel
 #local absorption_t__c521 = function(absorption_t__a1, absorption_t__a2) {
   select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
-      ((((((absorption_t__u95*(absorption_t__a1-absorption_t__a2))+absorption_t__u101)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u95)+absorption_t__u101)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u103)*(absorption_t__a1-absorption_t__a2))+absorption_t__u78),
-      ((((((absorption_t__u111*(absorption_t__a1-absorption_t__a2))+absorption_t__u117)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u111)+absorption_t__u117)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u118)*(absorption_t__a1-absorption_t__a2))+absorption_t__u86)),
       select((absorption_t__a2-3),
-      ((((((absorption_t__u130*(absorption_t__a1-absorption_t__a2))+absorption_t__u136)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u130)+absorption_t__u136)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u137)*(absorption_t__a1-absorption_t__a2))+absorption_t__u93),
-      ((((((absorption_t__u148*(absorption_t__a1-absorption_t__a2))+absorption_t__u154)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u148)+absorption_t__u154)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u155)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u109))),select((absorption_t__a2-6),select((absorption_t__a2-5),
-      ((((((absorption_t__u166*(absorption_t__a1-absorption_t__a2))+absorption_t__u172)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u166)+absorption_t__u172)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u173)*(absorption_t__a1-absorption_t__a2))+absorption_t__u128),
-      ((((((absorption_t__u182*(absorption_t__a1-absorption_t__a2))+absorption_t__u188)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u182)+absorption_t__u188)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u189)*(absorption_t__a1-absorption_t__a2))+absorption_t__u146)),
       select((absorption_t__a2-7),
-      ((((((absorption_t__u200*(absorption_t__a1-absorption_t__a2))+absorption_t__u206)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u200)+absorption_t__u206)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u207)*(absorption_t__a1-absorption_t__a2))+absorption_t__u164),
       select((absorption_t__a2-8),
-      ((((((absorption_t__u218*(absorption_t__a1-absorption_t__a2))+absorption_t__u224)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u218)+absorption_t__u224)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u225)*(absorption_t__a1-absorption_t__a2))+absorption_t__u180),
-      ((((((absorption_t__u230*(absorption_t__a1-absorption_t__a2))+absorption_t__u235)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u230)+absorption_t__u235)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u236)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u198)))))
 }
@@ -685,7 +677,7 @@
   min(floor(absorption_t__a1),8))
 }
 #local absorption_t__c519 = function(absorption_t__a1) {
-  absorption_t__c520((9*min(max(absorption_t__a1,0),1)))
+  absorption_t__c520((min(max(absorption_t__a1,0),1)*9))
 }
 #local absorption_t__r = function(x, y, z) {
   absorption_t__c519(absorption_t__value(x,y,z))
@@ -693,27 +685,27 @@
 // colour channel
 #local absorption_t__c524 = function(absorption_t__a1, absorption_t__a2) {
   select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
-      ((((((absorption_t__u247*(absorption_t__a1-absorption_t__a2))+absorption_t__u253)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u247)+absorption_t__u253)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u255)*(absorption_t__a1-absorption_t__a2))+absorption_t__u77),
-      ((((((absorption_t__u264*(absorption_t__a1-absorption_t__a2))+absorption_t__u270)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u264)+absorption_t__u270)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u271)*(absorption_t__a1-absorption_t__a2))+absorption_t__u241)),
       select((absorption_t__a2-3),
-      ((((((absorption_t__u280*(absorption_t__a1-absorption_t__a2))+absorption_t__u286)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u280)+absorption_t__u286)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u287)*(absorption_t__a1-absorption_t__a2))+absorption_t__u245),
-      ((((((absorption_t__u295*(absorption_t__a1-absorption_t__a2))+absorption_t__u301)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u295)+absorption_t__u301)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u302)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u262))),select((absorption_t__a2-6),select((absorption_t__a2-5),
-      ((((((absorption_t__u310*(absorption_t__a1-absorption_t__a2))+absorption_t__u316)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u310)+absorption_t__u316)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u317)*(absorption_t__a1-absorption_t__a2))+absorption_t__u278),
-      ((((((absorption_t__u325*(absorption_t__a1-absorption_t__a2))+absorption_t__u331)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u325)+absorption_t__u331)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u332)*(absorption_t__a1-absorption_t__a2))+absorption_t__u293)),
       select((absorption_t__a2-7),
-      ((((((absorption_t__u340*(absorption_t__a1-absorption_t__a2))+absorption_t__u346)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u340)+absorption_t__u346)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u347)*(absorption_t__a1-absorption_t__a2))+absorption_t__u308),
       select((absorption_t__a2-8),
-      ((((((absorption_t__u353*(absorption_t__a1-absorption_t__a2))+absorption_t__u359)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u353)+absorption_t__u359)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u360)*(absorption_t__a1-absorption_t__a2))+absorption_t__u323),
-      ((((((absorption_t__u365*(absorption_t__a1-absorption_t__a2))+absorption_t__u370)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u365)+absorption_t__u370)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u371)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u338)))))
 }
@@ -722,7 +714,7 @@
   min(floor(absorption_t__a1),8))
 }
 #local absorption_t__c522 = function(absorption_t__a1) {
-  absorption_t__c523((9*min(max(absorption_t__a1,0),1)))
+  absorption_t__c523((min(max(absorption_t__a1,0),1)*9))
 }
 #local absorption_t__g = function(x, y, z) {
   absorption_t__c522(absorption_t__value(x,y,z))
@@ -730,27 +722,27 @@
 // colour channel
 #local absorption_t__c527 = function(absorption_t__a1, absorption_t__a2) {
   select((absorption_t__a2-4),select((absorption_t__a2-2),select((absorption_t__a2-1),
-      ((((((absorption_t__u387*(absorption_t__a1-absorption_t__a2))+absorption_t__u393)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u387)+absorption_t__u393)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u395)*(absorption_t__a1-absorption_t__a2))+absorption_t__u374),
-      ((((((absorption_t__u404*(absorption_t__a1-absorption_t__a2))+absorption_t__u410)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u404)+absorption_t__u410)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u411)*(absorption_t__a1-absorption_t__a2))+absorption_t__u380)),
       select((absorption_t__a2-3),
-      ((((((absorption_t__u421*(absorption_t__a1-absorption_t__a2))+absorption_t__u427)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u421)+absorption_t__u427)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u428)*(absorption_t__a1-absorption_t__a2))+absorption_t__u385),
-      ((((((absorption_t__u437*(absorption_t__a1-absorption_t__a2))+absorption_t__u443)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u437)+absorption_t__u443)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u444)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u402))),select((absorption_t__a2-6),select((absorption_t__a2-5),
-      ((((((absorption_t__u453*(absorption_t__a1-absorption_t__a2))+absorption_t__u459)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u453)+absorption_t__u459)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u460)*(absorption_t__a1-absorption_t__a2))+absorption_t__u419),
-      ((((((absorption_t__u467*(absorption_t__a1-absorption_t__a2))+absorption_t__u473)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u467)+absorption_t__u473)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u474)*(absorption_t__a1-absorption_t__a2))+absorption_t__u435)),
       select((absorption_t__a2-7),
-      ((((((absorption_t__u483*(absorption_t__a1-absorption_t__a2))+absorption_t__u489)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u483)+absorption_t__u489)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u490)*(absorption_t__a1-absorption_t__a2))+absorption_t__u451),
       select((absorption_t__a2-8),
-      ((((((absorption_t__u499*(absorption_t__a1-absorption_t__a2))+absorption_t__u505)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u499)+absorption_t__u505)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u506)*(absorption_t__a1-absorption_t__a2))+absorption_t__u465),
-      ((((((absorption_t__u511*(absorption_t__a1-absorption_t__a2))+absorption_t__u516)*(
+      (((((((absorption_t__a1-absorption_t__a2)*absorption_t__u511)+absorption_t__u516)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u517)*(
       absorption_t__a1-absorption_t__a2))+absorption_t__u481)))))
 }
@@ -759,7 +751,7 @@
   min(floor(absorption_t__a1),8))
 }
 #local absorption_t__c525 = function(absorption_t__a1) {
-  absorption_t__c526((9*min(max(absorption_t__a1,0),1)))
+  absorption_t__c526((min(max(absorption_t__a1,0),1)*9))
 }
 #local absorption_t__b = function(x, y, z) {
   absorption_t__c525(absorption_t__value(x,y,z))

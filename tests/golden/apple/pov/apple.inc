@@ -32,7 +32,7 @@
 #declare apple__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare apple__c71 = function(apple__a1, apple__a2, apple__a3) {
-  (0.96*(apple__a1+(apple__a2*(apple__a3-apple__a1))))
+  ((apple__a1+(apple__a2*(apple__a3-apple__a1)))*0.96)
 }
 #declare apple__c70 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
   apple__c71((apple__a2+(apple__a3*(apple__a4-apple__a2))),
@@ -49,104 +49,103 @@
   (apple__a10+(apple__a4*(apple__a11-apple__a10))))
 }
 #declare apple__c68 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7, apple__a8,
-    apple__a9, apple__a10, apple__a11) {
+    apple__a9, apple__a10, apple__a11, apple__a12, apple__a13, apple__a14) {
   apple__c69(apple__a3,
   apple__a4,
   select((apple__a1-8),select((apple__a1-4),select((apple__a1-2),select((apple__a1-1),(apple__a2+apple__a3),
-      ((-apple__a2)+apple__a3)),select((apple__a1-3),(apple__a2-apple__a3),((-apple__a2)-apple__a3))),
-      select((apple__a1-6),select((apple__a1-5),(apple__a2+apple__a4),((-apple__a2)+apple__a4)),select((apple__a1-7),
-      (apple__a2-apple__a4),((-apple__a2)-apple__a4)))),select((apple__a1-12),select((apple__a1-10),
-      select((apple__a1-9),(apple__a3+apple__a4),((-apple__a3)+apple__a4)),select((apple__a1-11),(apple__a3-apple__a4),
+      (apple__a3-apple__a2)),select((apple__a1-3),(apple__a2-apple__a3),((-apple__a2)-apple__a3))),select((apple__a1-6),
+      select((apple__a1-5),(apple__a2+apple__a4),(apple__a4-apple__a2)),select((apple__a1-7),(apple__a2-apple__a4),
+      ((-apple__a2)-apple__a4)))),select((apple__a1-12),select((apple__a1-10),select((apple__a1-9),
+      (apple__a3+apple__a4),(apple__a4-apple__a3)),select((apple__a1-11),(apple__a3-apple__a4),
       ((-apple__a3)-apple__a4))),select((apple__a1-14),select((apple__a1-13),(apple__a2+apple__a3),
-      ((-apple__a3)+apple__a4)),select((apple__a1-15),((-apple__a2)+apple__a3),((-apple__a3)-apple__a4))))),
+      (apple__a4-apple__a3)),select((apple__a1-15),(apple__a3-apple__a2),((-apple__a3)-apple__a4))))),
   (((apple__a2*apple__a2)*apple__a2)*((apple__a2*((apple__a2*6)-15))+10)),
-  select((apple__a5-8),select((apple__a5-4),select((apple__a5-2),select((apple__a5-1),((apple__a2-1)+apple__a3),
-      ((-(apple__a2-1))+apple__a3)),select((apple__a5-3),((apple__a2-1)-apple__a3),((-(apple__a2-1))-apple__a3))),
-      select((apple__a5-6),select((apple__a5-5),((apple__a2-1)+apple__a4),((-(apple__a2-1))+apple__a4)),
-      select((apple__a5-7),((apple__a2-1)-apple__a4),((-(apple__a2-1))-apple__a4)))),select((apple__a5-12),
-      select((apple__a5-10),select((apple__a5-9),(apple__a3+apple__a4),((-apple__a3)+apple__a4)),select((apple__a5-11),
-      (apple__a3-apple__a4),((-apple__a3)-apple__a4))),select((apple__a5-14),select((apple__a5-13),
-      ((apple__a2-1)+apple__a3),((-apple__a3)+apple__a4)),select((apple__a5-15),((-(apple__a2-1))+apple__a3),
-      ((-apple__a3)-apple__a4))))),
-  select((apple__a6-8),select((apple__a6-4),select((apple__a6-2),select((apple__a6-1),(apple__a2+(apple__a3-1)),
-      ((-apple__a2)+(apple__a3-1))),select((apple__a6-3),(apple__a2-(apple__a3-1)),((-apple__a2)-(apple__a3-1)))),
-      select((apple__a6-6),select((apple__a6-5),(apple__a2+apple__a4),((-apple__a2)+apple__a4)),select((apple__a6-7),
-      (apple__a2-apple__a4),((-apple__a2)-apple__a4)))),select((apple__a6-12),select((apple__a6-10),
-      select((apple__a6-9),((apple__a3-1)+apple__a4),((-(apple__a3-1))+apple__a4)),select((apple__a6-11),
-      ((apple__a3-1)-apple__a4),((-(apple__a3-1))-apple__a4))),select((apple__a6-14),select((apple__a6-13),
-      (apple__a2+(apple__a3-1)),((-(apple__a3-1))+apple__a4)),select((apple__a6-15),((-apple__a2)+(apple__a3-1)),
-      ((-(apple__a3-1))-apple__a4))))),
-  select((apple__a7-8),select((apple__a7-4),select((apple__a7-2),select((apple__a7-1),((apple__a2-1)+(apple__a3-1)),
-      ((-(apple__a2-1))+(apple__a3-1))),select((apple__a7-3),((apple__a2-1)-(apple__a3-1)),
-      ((-(apple__a2-1))-(apple__a3-1)))),select((apple__a7-6),select((apple__a7-5),((apple__a2-1)+apple__a4),
-      ((-(apple__a2-1))+apple__a4)),select((apple__a7-7),((apple__a2-1)-apple__a4),((-(apple__a2-1))-apple__a4)))),
-      select((apple__a7-12),select((apple__a7-10),select((apple__a7-9),((apple__a3-1)+apple__a4),
-      ((-(apple__a3-1))+apple__a4)),select((apple__a7-11),((apple__a3-1)-apple__a4),((-(apple__a3-1))-apple__a4))),
-      select((apple__a7-14),select((apple__a7-13),((apple__a2-1)+(apple__a3-1)),((-(apple__a3-1))+apple__a4)),
-      select((apple__a7-15),((-(apple__a2-1))+(apple__a3-1)),((-(apple__a3-1))-apple__a4))))),
-  select((apple__a8-8),select((apple__a8-4),select((apple__a8-2),select((apple__a8-1),(apple__a2+apple__a3),
-      ((-apple__a2)+apple__a3)),select((apple__a8-3),(apple__a2-apple__a3),((-apple__a2)-apple__a3))),
-      select((apple__a8-6),select((apple__a8-5),(apple__a2+(apple__a4-1)),((-apple__a2)+(apple__a4-1))),
-      select((apple__a8-7),(apple__a2-(apple__a4-1)),((-apple__a2)-(apple__a4-1))))),select((apple__a8-12),
-      select((apple__a8-10),select((apple__a8-9),(apple__a3+(apple__a4-1)),((-apple__a3)+(apple__a4-1))),
-      select((apple__a8-11),(apple__a3-(apple__a4-1)),((-apple__a3)-(apple__a4-1)))),select((apple__a8-14),
-      select((apple__a8-13),(apple__a2+apple__a3),((-apple__a3)+(apple__a4-1))),select((apple__a8-15),
-      ((-apple__a2)+apple__a3),((-apple__a3)-(apple__a4-1)))))),
-  select((apple__a9-8),select((apple__a9-4),select((apple__a9-2),select((apple__a9-1),((apple__a2-1)+apple__a3),
-      ((-(apple__a2-1))+apple__a3)),select((apple__a9-3),((apple__a2-1)-apple__a3),((-(apple__a2-1))-apple__a3))),
-      select((apple__a9-6),select((apple__a9-5),((apple__a2-1)+(apple__a4-1)),((-(apple__a2-1))+(apple__a4-1))),
-      select((apple__a9-7),((apple__a2-1)-(apple__a4-1)),((-(apple__a2-1))-(apple__a4-1))))),select((apple__a9-12),
-      select((apple__a9-10),select((apple__a9-9),(apple__a3+(apple__a4-1)),((-apple__a3)+(apple__a4-1))),
-      select((apple__a9-11),(apple__a3-(apple__a4-1)),((-apple__a3)-(apple__a4-1)))),select((apple__a9-14),
-      select((apple__a9-13),((apple__a2-1)+apple__a3),((-apple__a3)+(apple__a4-1))),select((apple__a9-15),
-      ((-(apple__a2-1))+apple__a3),((-apple__a3)-(apple__a4-1)))))),
-  select((apple__a10-8),select((apple__a10-4),select((apple__a10-2),select((apple__a10-1),(apple__a2+(apple__a3-1)),
-      ((-apple__a2)+(apple__a3-1))),select((apple__a10-3),(apple__a2-(apple__a3-1)),((-apple__a2)-(apple__a3-1)))),
-      select((apple__a10-6),select((apple__a10-5),(apple__a2+(apple__a4-1)),((-apple__a2)+(apple__a4-1))),
-      select((apple__a10-7),(apple__a2-(apple__a4-1)),((-apple__a2)-(apple__a4-1))))),select((apple__a10-12),
-      select((apple__a10-10),select((apple__a10-9),((apple__a3-1)+(apple__a4-1)),((-(apple__a3-1))+(apple__a4-1))),
-      select((apple__a10-11),((apple__a3-1)-(apple__a4-1)),((-(apple__a3-1))-(apple__a4-1)))),select((apple__a10-14),
-      select((apple__a10-13),(apple__a2+(apple__a3-1)),((-(apple__a3-1))+(apple__a4-1))),select((apple__a10-15),
-      ((-apple__a2)+(apple__a3-1)),((-(apple__a3-1))-(apple__a4-1)))))),
-  select((apple__a11-8),select((apple__a11-4),select((apple__a11-2),select((apple__a11-1),((apple__a2-1)+(apple__a3-1)),
-      ((-(apple__a2-1))+(apple__a3-1))),select((apple__a11-3),((apple__a2-1)-(apple__a3-1)),
-      ((-(apple__a2-1))-(apple__a3-1)))),select((apple__a11-6),select((apple__a11-5),((apple__a2-1)+(apple__a4-1)),
-      ((-(apple__a2-1))+(apple__a4-1))),select((apple__a11-7),((apple__a2-1)-(apple__a4-1)),
-      ((-(apple__a2-1))-(apple__a4-1))))),select((apple__a11-12),select((apple__a11-10),select((apple__a11-9),
-      ((apple__a3-1)+(apple__a4-1)),((-(apple__a3-1))+(apple__a4-1))),select((apple__a11-11),
-      ((apple__a3-1)-(apple__a4-1)),((-(apple__a3-1))-(apple__a4-1)))),select((apple__a11-14),select((apple__a11-13),
-      ((apple__a2-1)+(apple__a3-1)),((-(apple__a3-1))+(apple__a4-1))),select((apple__a11-15),
-      ((-(apple__a2-1))+(apple__a3-1)),((-(apple__a3-1))-(apple__a4-1)))))))
+  select((apple__a5-8),select((apple__a5-4),select((apple__a5-2),select((apple__a5-1),(apple__a6+apple__a3),
+      (apple__a3-apple__a6)),select((apple__a5-3),(apple__a6-apple__a3),((-apple__a6)-apple__a3))),select((apple__a5-6),
+      select((apple__a5-5),(apple__a6+apple__a4),(apple__a4-apple__a6)),select((apple__a5-7),(apple__a6-apple__a4),
+      ((-apple__a6)-apple__a4)))),select((apple__a5-12),select((apple__a5-10),select((apple__a5-9),
+      (apple__a3+apple__a4),(apple__a4-apple__a3)),select((apple__a5-11),(apple__a3-apple__a4),
+      ((-apple__a3)-apple__a4))),select((apple__a5-14),select((apple__a5-13),(apple__a6+apple__a3),
+      (apple__a4-apple__a3)),select((apple__a5-15),(apple__a3-apple__a6),((-apple__a3)-apple__a4))))),
+  select((apple__a7-8),select((apple__a7-4),select((apple__a7-2),select((apple__a7-1),(apple__a2+apple__a8),
+      (apple__a8-apple__a2)),select((apple__a7-3),(apple__a2-apple__a8),((-apple__a2)-apple__a8))),select((apple__a7-6),
+      select((apple__a7-5),(apple__a2+apple__a4),(apple__a4-apple__a2)),select((apple__a7-7),(apple__a2-apple__a4),
+      ((-apple__a2)-apple__a4)))),select((apple__a7-12),select((apple__a7-10),select((apple__a7-9),
+      (apple__a8+apple__a4),(apple__a4-apple__a8)),select((apple__a7-11),(apple__a8-apple__a4),
+      ((-apple__a8)-apple__a4))),select((apple__a7-14),select((apple__a7-13),(apple__a2+apple__a8),
+      (apple__a4-apple__a8)),select((apple__a7-15),(apple__a8-apple__a2),((-apple__a8)-apple__a4))))),
+  select((apple__a9-8),select((apple__a9-4),select((apple__a9-2),select((apple__a9-1),(apple__a6+apple__a8),
+      (apple__a8-apple__a6)),select((apple__a9-3),(apple__a6-apple__a8),((-apple__a6)-apple__a8))),select((apple__a9-6),
+      select((apple__a9-5),(apple__a6+apple__a4),(apple__a4-apple__a6)),select((apple__a9-7),(apple__a6-apple__a4),
+      ((-apple__a6)-apple__a4)))),select((apple__a9-12),select((apple__a9-10),select((apple__a9-9),
+      (apple__a8+apple__a4),(apple__a4-apple__a8)),select((apple__a9-11),(apple__a8-apple__a4),
+      ((-apple__a8)-apple__a4))),select((apple__a9-14),select((apple__a9-13),(apple__a6+apple__a8),
+      (apple__a4-apple__a8)),select((apple__a9-15),(apple__a8-apple__a6),((-apple__a8)-apple__a4))))),
+  select((apple__a10-8),select((apple__a10-4),select((apple__a10-2),select((apple__a10-1),(apple__a2+apple__a3),
+      (apple__a3-apple__a2)),select((apple__a10-3),(apple__a2-apple__a3),((-apple__a2)-apple__a3))),
+      select((apple__a10-6),select((apple__a10-5),(apple__a2+apple__a11),(apple__a11-apple__a2)),select((apple__a10-7),
+      (apple__a2-apple__a11),((-apple__a2)-apple__a11)))),select((apple__a10-12),select((apple__a10-10),
+      select((apple__a10-9),(apple__a3+apple__a11),(apple__a11-apple__a3)),select((apple__a10-11),
+      (apple__a3-apple__a11),((-apple__a3)-apple__a11))),select((apple__a10-14),select((apple__a10-13),
+      (apple__a2+apple__a3),(apple__a11-apple__a3)),select((apple__a10-15),(apple__a3-apple__a2),
+      ((-apple__a3)-apple__a11))))),
+  select((apple__a12-8),select((apple__a12-4),select((apple__a12-2),select((apple__a12-1),(apple__a6+apple__a3),
+      (apple__a3-apple__a6)),select((apple__a12-3),(apple__a6-apple__a3),((-apple__a6)-apple__a3))),
+      select((apple__a12-6),select((apple__a12-5),(apple__a6+apple__a11),(apple__a11-apple__a6)),select((apple__a12-7),
+      (apple__a6-apple__a11),((-apple__a6)-apple__a11)))),select((apple__a12-12),select((apple__a12-10),
+      select((apple__a12-9),(apple__a3+apple__a11),(apple__a11-apple__a3)),select((apple__a12-11),
+      (apple__a3-apple__a11),((-apple__a3)-apple__a11))),select((apple__a12-14),select((apple__a12-13),
+      (apple__a6+apple__a3),(apple__a11-apple__a3)),select((apple__a12-15),(apple__a3-apple__a6),
+      ((-apple__a3)-apple__a11))))),
+  select((apple__a13-8),select((apple__a13-4),select((apple__a13-2),select((apple__a13-1),(apple__a2+apple__a8),
+      (apple__a8-apple__a2)),select((apple__a13-3),(apple__a2-apple__a8),((-apple__a2)-apple__a8))),
+      select((apple__a13-6),select((apple__a13-5),(apple__a2+apple__a11),(apple__a11-apple__a2)),select((apple__a13-7),
+      (apple__a2-apple__a11),((-apple__a2)-apple__a11)))),select((apple__a13-12),select((apple__a13-10),
+      select((apple__a13-9),(apple__a8+apple__a11),(apple__a11-apple__a8)),select((apple__a13-11),
+      (apple__a8-apple__a11),((-apple__a8)-apple__a11))),select((apple__a13-14),select((apple__a13-13),
+      (apple__a2+apple__a8),(apple__a11-apple__a8)),select((apple__a13-15),(apple__a8-apple__a2),
+      ((-apple__a8)-apple__a11))))),
+  select((apple__a14-8),select((apple__a14-4),select((apple__a14-2),select((apple__a14-1),(apple__a6+apple__a8),
+      (apple__a8-apple__a6)),select((apple__a14-3),(apple__a6-apple__a8),((-apple__a6)-apple__a8))),
+      select((apple__a14-6),select((apple__a14-5),(apple__a6+apple__a11),(apple__a11-apple__a6)),select((apple__a14-7),
+      (apple__a6-apple__a11),((-apple__a6)-apple__a11)))),select((apple__a14-12),select((apple__a14-10),
+      select((apple__a14-9),(apple__a8+apple__a11),(apple__a11-apple__a8)),select((apple__a14-11),
+      (apple__a8-apple__a11),((-apple__a8)-apple__a11))),select((apple__a14-14),select((apple__a14-13),
+      (apple__a6+apple__a8),(apple__a11-apple__a8)),select((apple__a14-15),(apple__a8-apple__a6),
+      ((-apple__a8)-apple__a11))))))
 }
 #declare apple__c67 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6, apple__a7) {
-  apple__c68(mod(mod((((34*apple__a1)+10)*apple__a1),289),16),
+  apple__c68(mod(mod((((apple__a1*34)+10)*apple__a1),289),16),
   apple__a2,
   apple__a3,
   apple__a4,
-  mod(mod((((34*apple__a5)+10)*apple__a5),289),16),
-  mod(mod((((34*apple__a6)+10)*apple__a6),289),16),
-  mod(mod((((34*apple__a7)+10)*apple__a7),289),16),
-  mod(mod((((34*apple__a1)+44)*(apple__a1+1)),289),16),
-  mod(mod((((34*apple__a5)+44)*(apple__a5+1)),289),16),
-  mod(mod((((34*apple__a6)+44)*(apple__a6+1)),289),16),
-  mod(mod((((34*apple__a7)+44)*(apple__a7+1)),289),16))
+  mod(mod((((apple__a5*34)+10)*apple__a5),289),16),
+  (apple__a2-1),
+  mod(mod((((apple__a6*34)+10)*apple__a6),289),16),
+  (apple__a3-1),
+  mod(mod((((apple__a7*34)+10)*apple__a7),289),16),
+  mod(mod((((apple__a1*34)+44)*(apple__a1+1)),289),16),
+  (apple__a4-1),
+  mod(mod((((apple__a5*34)+44)*(apple__a5+1)),289),16),
+  mod(mod((((apple__a6*34)+44)*(apple__a6+1)),289),16),
+  mod(mod((((apple__a7*34)+44)*(apple__a7+1)),289),16))
 }
 #declare apple__c66 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
-  apple__c67((mod((((34*apple__a1)+10)*apple__a1),289)+apple__a2),
+  apple__c67((mod((((apple__a1*34)+10)*apple__a1),289)+apple__a2),
   apple__a3,
   apple__a4,
   apple__a5,
-  (mod((((34*apple__a6)+10)*apple__a6),289)+apple__a2),
-  (mod((((34*apple__a1)+44)*(apple__a1+1)),289)+apple__a2),
-  (mod((((34*apple__a6)+44)*(apple__a6+1)),289)+apple__a2))
+  (mod((((apple__a6*34)+10)*apple__a6),289)+apple__a2),
+  (mod((((apple__a1*34)+44)*(apple__a1+1)),289)+apple__a2),
+  (mod((((apple__a6*34)+44)*(apple__a6+1)),289)+apple__a2))
 }
 #declare apple__c65 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
-  apple__c66((mod((((34*apple__a1)+10)*apple__a1),289)+apple__a2),
+  apple__c66((mod((((apple__a1*34)+10)*apple__a1),289)+apple__a2),
   apple__a3,
   apple__a4,
   apple__a5,
   apple__a6,
-  (mod((((34*apple__a1)+44)*(apple__a1+1)),289)+apple__a2))
+  (mod((((apple__a1*34)+44)*(apple__a1+1)),289)+apple__a2))
 }
 #declare apple__sn0 = function(apple__a1, apple__a2, apple__a3, apple__a4) {
   apple__c65(mod((floor(apple__a1)+apple__a4),289),
@@ -247,14 +246,13 @@
 #local apple__u157 = (apple__u151+apple__u156);
 // texture value
 #local apple__c158 = function(apple__a1, apple__a2, apple__a3, apple__a4, apple__a5, apple__a6) {
-  (0.77*((0.5+(0.6*((((apple__sn0(apple__a2,apple__a4,apple__a5,0)+(0.5*apple__sn0((apple__a2*2),(apple__a4*2),
-      (apple__a5*2),1)))+(0.25*apple__sn0((apple__a2*4),(apple__a4*4),(apple__a5*4),
-      2)))+(0.125*apple__sn0((apple__a2*8),(apple__a4*8),(apple__a5*8),3)))+(0.0625*apple__sn0((apple__a2*16),
-      (apple__a4*16),(apple__a5*16),
-      4)))))+(0.3*(0.5+(0.5*sin(min(max((14*(apple__a3+(0.3*(((abs(apple__sn0((apple__a1*3),(apple__a3*3),apple__a6,
-      0))+(0.5*abs(apple__sn0(((apple__a1*3)*2),((apple__a3*3)*2),(apple__a6*2),
-      1))))+(0.25*abs(apple__sn0(((apple__a1*3)*4),((apple__a3*3)*4),(apple__a6*4),
-      2))))+(0.125*abs(apple__sn0(((apple__a1*3)*8),((apple__a3*3)*8),(apple__a6*8),3))))))),(-1e+15)),1e+15)))))))
+  ((((((((apple__sn0(apple__a2,apple__a4,apple__a5,0)+(apple__sn0((apple__a2*2),(apple__a4*2),(apple__a5*2),
+      1)*0.5))+(apple__sn0((apple__a2*4),(apple__a4*4),(apple__a5*4),2)*0.25))+(apple__sn0((apple__a2*8),(apple__a4*8),
+      (apple__a5*8),3)*0.125))+(apple__sn0((apple__a2*16),(apple__a4*16),(apple__a5*16),
+      4)*0.0625))*0.6)+0.5)+(((sin(min(max(((apple__a3+((((abs(apple__sn0((apple__a1*3),(apple__a3*3),apple__a6,
+      0))+(abs(apple__sn0(((apple__a1*3)*2),((apple__a3*3)*2),(apple__a6*2),1))*0.5))+(abs(apple__sn0(((apple__a1*3)*4),
+      ((apple__a3*3)*4),(apple__a6*4),2))*0.25))+(abs(apple__sn0(((apple__a1*3)*8),((apple__a3*3)*8),(apple__a6*8),
+      3))*0.125))*0.3))*14),(-1e+15)),1e+15))*0.5)+0.5)*0.3))*0.77)
 }
 #local apple__value = function(x, y, z) {
   apple__c158(x,
@@ -266,45 +264,45 @@
 }
 // colour channel
 #local apple__c161 = function(apple__a1, apple__a2) {
-  select((apple__a2-1),((apple__u91*(apple__a1-apple__a2))+apple__u84),select((apple__a2-2),
-      ((apple__u98*(apple__a1-apple__a2))+apple__u90),((apple__u105*(apple__a1-apple__a2))+apple__u97)))
+  select((apple__a2-1),(((apple__a1-apple__a2)*apple__u91)+apple__u84),select((apple__a2-2),
+      (((apple__a1-apple__a2)*apple__u98)+apple__u90),(((apple__a1-apple__a2)*apple__u105)+apple__u97)))
 }
 #local apple__c160 = function(apple__a1) {
   apple__c161(apple__a1,
   min(floor(apple__a1),2))
 }
 #local apple__c159 = function(apple__a1) {
-  apple__c160((3*min(max(apple__a1,0),1)))
+  apple__c160((min(max(apple__a1,0),1)*3))
 }
 #local apple__r = function(x, y, z) {
   apple__c159(apple__value(x,y,z))
 }
 // colour channel
 #local apple__c164 = function(apple__a1, apple__a2) {
-  select((apple__a2-1),((apple__u117*(apple__a1-apple__a2))+apple__u110),select((apple__a2-2),
-      ((apple__u124*(apple__a1-apple__a2))+apple__u116),((apple__u131*(apple__a1-apple__a2))+apple__u123)))
+  select((apple__a2-1),(((apple__a1-apple__a2)*apple__u117)+apple__u110),select((apple__a2-2),
+      (((apple__a1-apple__a2)*apple__u124)+apple__u116),(((apple__a1-apple__a2)*apple__u131)+apple__u123)))
 }
 #local apple__c163 = function(apple__a1) {
   apple__c164(apple__a1,
   min(floor(apple__a1),2))
 }
 #local apple__c162 = function(apple__a1) {
-  apple__c163((3*min(max(apple__a1,0),1)))
+  apple__c163((min(max(apple__a1,0),1)*3))
 }
 #local apple__g = function(x, y, z) {
   apple__c162(apple__value(x,y,z))
 }
 // colour channel
 #local apple__c167 = function(apple__a1, apple__a2) {
-  select((apple__a2-1),((apple__u143*(apple__a1-apple__a2))+apple__u136),select((apple__a2-2),
-      ((apple__u150*(apple__a1-apple__a2))+apple__u142),((apple__u157*(apple__a1-apple__a2))+apple__u149)))
+  select((apple__a2-1),(((apple__a1-apple__a2)*apple__u143)+apple__u136),select((apple__a2-2),
+      (((apple__a1-apple__a2)*apple__u150)+apple__u142),(((apple__a1-apple__a2)*apple__u157)+apple__u149)))
 }
 #local apple__c166 = function(apple__a1) {
   apple__c167(apple__a1,
   min(floor(apple__a1),2))
 }
 #local apple__c165 = function(apple__a1) {
-  apple__c166((3*min(max(apple__a1,0),1)))
+  apple__c166((min(max(apple__a1,0),1)*3))
 }
 #local apple__b = function(x, y, z) {
   apple__c165(apple__value(x,y,z))

@@ -37,7 +37,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #declare flame__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare flame__c71 = function(flame__a1, flame__a2, flame__a3) {
-  (0.96*(flame__a1+(flame__a2*(flame__a3-flame__a1))))
+  ((flame__a1+(flame__a2*(flame__a3-flame__a1)))*0.96)
 }
 #declare flame__c70 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6) {
   flame__c71((flame__a2+(flame__a3*(flame__a4-flame__a2))),
@@ -54,104 +54,103 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (flame__a10+(flame__a4*(flame__a11-flame__a10))))
 }
 #declare flame__c68 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6, flame__a7, flame__a8,
-    flame__a9, flame__a10, flame__a11) {
+    flame__a9, flame__a10, flame__a11, flame__a12, flame__a13, flame__a14) {
   flame__c69(flame__a3,
   flame__a4,
   select((flame__a1-8),select((flame__a1-4),select((flame__a1-2),select((flame__a1-1),(flame__a2+flame__a3),
-      ((-flame__a2)+flame__a3)),select((flame__a1-3),(flame__a2-flame__a3),((-flame__a2)-flame__a3))),
-      select((flame__a1-6),select((flame__a1-5),(flame__a2+flame__a4),((-flame__a2)+flame__a4)),select((flame__a1-7),
-      (flame__a2-flame__a4),((-flame__a2)-flame__a4)))),select((flame__a1-12),select((flame__a1-10),
-      select((flame__a1-9),(flame__a3+flame__a4),((-flame__a3)+flame__a4)),select((flame__a1-11),(flame__a3-flame__a4),
+      (flame__a3-flame__a2)),select((flame__a1-3),(flame__a2-flame__a3),((-flame__a2)-flame__a3))),select((flame__a1-6),
+      select((flame__a1-5),(flame__a2+flame__a4),(flame__a4-flame__a2)),select((flame__a1-7),(flame__a2-flame__a4),
+      ((-flame__a2)-flame__a4)))),select((flame__a1-12),select((flame__a1-10),select((flame__a1-9),
+      (flame__a3+flame__a4),(flame__a4-flame__a3)),select((flame__a1-11),(flame__a3-flame__a4),
       ((-flame__a3)-flame__a4))),select((flame__a1-14),select((flame__a1-13),(flame__a2+flame__a3),
-      ((-flame__a3)+flame__a4)),select((flame__a1-15),((-flame__a2)+flame__a3),((-flame__a3)-flame__a4))))),
+      (flame__a4-flame__a3)),select((flame__a1-15),(flame__a3-flame__a2),((-flame__a3)-flame__a4))))),
   (((flame__a2*flame__a2)*flame__a2)*((flame__a2*((flame__a2*6)-15))+10)),
-  select((flame__a5-8),select((flame__a5-4),select((flame__a5-2),select((flame__a5-1),((flame__a2-1)+flame__a3),
-      ((-(flame__a2-1))+flame__a3)),select((flame__a5-3),((flame__a2-1)-flame__a3),((-(flame__a2-1))-flame__a3))),
-      select((flame__a5-6),select((flame__a5-5),((flame__a2-1)+flame__a4),((-(flame__a2-1))+flame__a4)),
-      select((flame__a5-7),((flame__a2-1)-flame__a4),((-(flame__a2-1))-flame__a4)))),select((flame__a5-12),
-      select((flame__a5-10),select((flame__a5-9),(flame__a3+flame__a4),((-flame__a3)+flame__a4)),select((flame__a5-11),
-      (flame__a3-flame__a4),((-flame__a3)-flame__a4))),select((flame__a5-14),select((flame__a5-13),
-      ((flame__a2-1)+flame__a3),((-flame__a3)+flame__a4)),select((flame__a5-15),((-(flame__a2-1))+flame__a3),
-      ((-flame__a3)-flame__a4))))),
-  select((flame__a6-8),select((flame__a6-4),select((flame__a6-2),select((flame__a6-1),(flame__a2+(flame__a3-1)),
-      ((-flame__a2)+(flame__a3-1))),select((flame__a6-3),(flame__a2-(flame__a3-1)),((-flame__a2)-(flame__a3-1)))),
-      select((flame__a6-6),select((flame__a6-5),(flame__a2+flame__a4),((-flame__a2)+flame__a4)),select((flame__a6-7),
-      (flame__a2-flame__a4),((-flame__a2)-flame__a4)))),select((flame__a6-12),select((flame__a6-10),
-      select((flame__a6-9),((flame__a3-1)+flame__a4),((-(flame__a3-1))+flame__a4)),select((flame__a6-11),
-      ((flame__a3-1)-flame__a4),((-(flame__a3-1))-flame__a4))),select((flame__a6-14),select((flame__a6-13),
-      (flame__a2+(flame__a3-1)),((-(flame__a3-1))+flame__a4)),select((flame__a6-15),((-flame__a2)+(flame__a3-1)),
-      ((-(flame__a3-1))-flame__a4))))),
-  select((flame__a7-8),select((flame__a7-4),select((flame__a7-2),select((flame__a7-1),((flame__a2-1)+(flame__a3-1)),
-      ((-(flame__a2-1))+(flame__a3-1))),select((flame__a7-3),((flame__a2-1)-(flame__a3-1)),
-      ((-(flame__a2-1))-(flame__a3-1)))),select((flame__a7-6),select((flame__a7-5),((flame__a2-1)+flame__a4),
-      ((-(flame__a2-1))+flame__a4)),select((flame__a7-7),((flame__a2-1)-flame__a4),((-(flame__a2-1))-flame__a4)))),
-      select((flame__a7-12),select((flame__a7-10),select((flame__a7-9),((flame__a3-1)+flame__a4),
-      ((-(flame__a3-1))+flame__a4)),select((flame__a7-11),((flame__a3-1)-flame__a4),((-(flame__a3-1))-flame__a4))),
-      select((flame__a7-14),select((flame__a7-13),((flame__a2-1)+(flame__a3-1)),((-(flame__a3-1))+flame__a4)),
-      select((flame__a7-15),((-(flame__a2-1))+(flame__a3-1)),((-(flame__a3-1))-flame__a4))))),
-  select((flame__a8-8),select((flame__a8-4),select((flame__a8-2),select((flame__a8-1),(flame__a2+flame__a3),
-      ((-flame__a2)+flame__a3)),select((flame__a8-3),(flame__a2-flame__a3),((-flame__a2)-flame__a3))),
-      select((flame__a8-6),select((flame__a8-5),(flame__a2+(flame__a4-1)),((-flame__a2)+(flame__a4-1))),
-      select((flame__a8-7),(flame__a2-(flame__a4-1)),((-flame__a2)-(flame__a4-1))))),select((flame__a8-12),
-      select((flame__a8-10),select((flame__a8-9),(flame__a3+(flame__a4-1)),((-flame__a3)+(flame__a4-1))),
-      select((flame__a8-11),(flame__a3-(flame__a4-1)),((-flame__a3)-(flame__a4-1)))),select((flame__a8-14),
-      select((flame__a8-13),(flame__a2+flame__a3),((-flame__a3)+(flame__a4-1))),select((flame__a8-15),
-      ((-flame__a2)+flame__a3),((-flame__a3)-(flame__a4-1)))))),
-  select((flame__a9-8),select((flame__a9-4),select((flame__a9-2),select((flame__a9-1),((flame__a2-1)+flame__a3),
-      ((-(flame__a2-1))+flame__a3)),select((flame__a9-3),((flame__a2-1)-flame__a3),((-(flame__a2-1))-flame__a3))),
-      select((flame__a9-6),select((flame__a9-5),((flame__a2-1)+(flame__a4-1)),((-(flame__a2-1))+(flame__a4-1))),
-      select((flame__a9-7),((flame__a2-1)-(flame__a4-1)),((-(flame__a2-1))-(flame__a4-1))))),select((flame__a9-12),
-      select((flame__a9-10),select((flame__a9-9),(flame__a3+(flame__a4-1)),((-flame__a3)+(flame__a4-1))),
-      select((flame__a9-11),(flame__a3-(flame__a4-1)),((-flame__a3)-(flame__a4-1)))),select((flame__a9-14),
-      select((flame__a9-13),((flame__a2-1)+flame__a3),((-flame__a3)+(flame__a4-1))),select((flame__a9-15),
-      ((-(flame__a2-1))+flame__a3),((-flame__a3)-(flame__a4-1)))))),
-  select((flame__a10-8),select((flame__a10-4),select((flame__a10-2),select((flame__a10-1),(flame__a2+(flame__a3-1)),
-      ((-flame__a2)+(flame__a3-1))),select((flame__a10-3),(flame__a2-(flame__a3-1)),((-flame__a2)-(flame__a3-1)))),
-      select((flame__a10-6),select((flame__a10-5),(flame__a2+(flame__a4-1)),((-flame__a2)+(flame__a4-1))),
-      select((flame__a10-7),(flame__a2-(flame__a4-1)),((-flame__a2)-(flame__a4-1))))),select((flame__a10-12),
-      select((flame__a10-10),select((flame__a10-9),((flame__a3-1)+(flame__a4-1)),((-(flame__a3-1))+(flame__a4-1))),
-      select((flame__a10-11),((flame__a3-1)-(flame__a4-1)),((-(flame__a3-1))-(flame__a4-1)))),select((flame__a10-14),
-      select((flame__a10-13),(flame__a2+(flame__a3-1)),((-(flame__a3-1))+(flame__a4-1))),select((flame__a10-15),
-      ((-flame__a2)+(flame__a3-1)),((-(flame__a3-1))-(flame__a4-1)))))),
-  select((flame__a11-8),select((flame__a11-4),select((flame__a11-2),select((flame__a11-1),((flame__a2-1)+(flame__a3-1)),
-      ((-(flame__a2-1))+(flame__a3-1))),select((flame__a11-3),((flame__a2-1)-(flame__a3-1)),
-      ((-(flame__a2-1))-(flame__a3-1)))),select((flame__a11-6),select((flame__a11-5),((flame__a2-1)+(flame__a4-1)),
-      ((-(flame__a2-1))+(flame__a4-1))),select((flame__a11-7),((flame__a2-1)-(flame__a4-1)),
-      ((-(flame__a2-1))-(flame__a4-1))))),select((flame__a11-12),select((flame__a11-10),select((flame__a11-9),
-      ((flame__a3-1)+(flame__a4-1)),((-(flame__a3-1))+(flame__a4-1))),select((flame__a11-11),
-      ((flame__a3-1)-(flame__a4-1)),((-(flame__a3-1))-(flame__a4-1)))),select((flame__a11-14),select((flame__a11-13),
-      ((flame__a2-1)+(flame__a3-1)),((-(flame__a3-1))+(flame__a4-1))),select((flame__a11-15),
-      ((-(flame__a2-1))+(flame__a3-1)),((-(flame__a3-1))-(flame__a4-1)))))))
+  select((flame__a5-8),select((flame__a5-4),select((flame__a5-2),select((flame__a5-1),(flame__a6+flame__a3),
+      (flame__a3-flame__a6)),select((flame__a5-3),(flame__a6-flame__a3),((-flame__a6)-flame__a3))),select((flame__a5-6),
+      select((flame__a5-5),(flame__a6+flame__a4),(flame__a4-flame__a6)),select((flame__a5-7),(flame__a6-flame__a4),
+      ((-flame__a6)-flame__a4)))),select((flame__a5-12),select((flame__a5-10),select((flame__a5-9),
+      (flame__a3+flame__a4),(flame__a4-flame__a3)),select((flame__a5-11),(flame__a3-flame__a4),
+      ((-flame__a3)-flame__a4))),select((flame__a5-14),select((flame__a5-13),(flame__a6+flame__a3),
+      (flame__a4-flame__a3)),select((flame__a5-15),(flame__a3-flame__a6),((-flame__a3)-flame__a4))))),
+  select((flame__a7-8),select((flame__a7-4),select((flame__a7-2),select((flame__a7-1),(flame__a2+flame__a8),
+      (flame__a8-flame__a2)),select((flame__a7-3),(flame__a2-flame__a8),((-flame__a2)-flame__a8))),select((flame__a7-6),
+      select((flame__a7-5),(flame__a2+flame__a4),(flame__a4-flame__a2)),select((flame__a7-7),(flame__a2-flame__a4),
+      ((-flame__a2)-flame__a4)))),select((flame__a7-12),select((flame__a7-10),select((flame__a7-9),
+      (flame__a8+flame__a4),(flame__a4-flame__a8)),select((flame__a7-11),(flame__a8-flame__a4),
+      ((-flame__a8)-flame__a4))),select((flame__a7-14),select((flame__a7-13),(flame__a2+flame__a8),
+      (flame__a4-flame__a8)),select((flame__a7-15),(flame__a8-flame__a2),((-flame__a8)-flame__a4))))),
+  select((flame__a9-8),select((flame__a9-4),select((flame__a9-2),select((flame__a9-1),(flame__a6+flame__a8),
+      (flame__a8-flame__a6)),select((flame__a9-3),(flame__a6-flame__a8),((-flame__a6)-flame__a8))),select((flame__a9-6),
+      select((flame__a9-5),(flame__a6+flame__a4),(flame__a4-flame__a6)),select((flame__a9-7),(flame__a6-flame__a4),
+      ((-flame__a6)-flame__a4)))),select((flame__a9-12),select((flame__a9-10),select((flame__a9-9),
+      (flame__a8+flame__a4),(flame__a4-flame__a8)),select((flame__a9-11),(flame__a8-flame__a4),
+      ((-flame__a8)-flame__a4))),select((flame__a9-14),select((flame__a9-13),(flame__a6+flame__a8),
+      (flame__a4-flame__a8)),select((flame__a9-15),(flame__a8-flame__a6),((-flame__a8)-flame__a4))))),
+  select((flame__a10-8),select((flame__a10-4),select((flame__a10-2),select((flame__a10-1),(flame__a2+flame__a3),
+      (flame__a3-flame__a2)),select((flame__a10-3),(flame__a2-flame__a3),((-flame__a2)-flame__a3))),
+      select((flame__a10-6),select((flame__a10-5),(flame__a2+flame__a11),(flame__a11-flame__a2)),select((flame__a10-7),
+      (flame__a2-flame__a11),((-flame__a2)-flame__a11)))),select((flame__a10-12),select((flame__a10-10),
+      select((flame__a10-9),(flame__a3+flame__a11),(flame__a11-flame__a3)),select((flame__a10-11),
+      (flame__a3-flame__a11),((-flame__a3)-flame__a11))),select((flame__a10-14),select((flame__a10-13),
+      (flame__a2+flame__a3),(flame__a11-flame__a3)),select((flame__a10-15),(flame__a3-flame__a2),
+      ((-flame__a3)-flame__a11))))),
+  select((flame__a12-8),select((flame__a12-4),select((flame__a12-2),select((flame__a12-1),(flame__a6+flame__a3),
+      (flame__a3-flame__a6)),select((flame__a12-3),(flame__a6-flame__a3),((-flame__a6)-flame__a3))),
+      select((flame__a12-6),select((flame__a12-5),(flame__a6+flame__a11),(flame__a11-flame__a6)),select((flame__a12-7),
+      (flame__a6-flame__a11),((-flame__a6)-flame__a11)))),select((flame__a12-12),select((flame__a12-10),
+      select((flame__a12-9),(flame__a3+flame__a11),(flame__a11-flame__a3)),select((flame__a12-11),
+      (flame__a3-flame__a11),((-flame__a3)-flame__a11))),select((flame__a12-14),select((flame__a12-13),
+      (flame__a6+flame__a3),(flame__a11-flame__a3)),select((flame__a12-15),(flame__a3-flame__a6),
+      ((-flame__a3)-flame__a11))))),
+  select((flame__a13-8),select((flame__a13-4),select((flame__a13-2),select((flame__a13-1),(flame__a2+flame__a8),
+      (flame__a8-flame__a2)),select((flame__a13-3),(flame__a2-flame__a8),((-flame__a2)-flame__a8))),
+      select((flame__a13-6),select((flame__a13-5),(flame__a2+flame__a11),(flame__a11-flame__a2)),select((flame__a13-7),
+      (flame__a2-flame__a11),((-flame__a2)-flame__a11)))),select((flame__a13-12),select((flame__a13-10),
+      select((flame__a13-9),(flame__a8+flame__a11),(flame__a11-flame__a8)),select((flame__a13-11),
+      (flame__a8-flame__a11),((-flame__a8)-flame__a11))),select((flame__a13-14),select((flame__a13-13),
+      (flame__a2+flame__a8),(flame__a11-flame__a8)),select((flame__a13-15),(flame__a8-flame__a2),
+      ((-flame__a8)-flame__a11))))),
+  select((flame__a14-8),select((flame__a14-4),select((flame__a14-2),select((flame__a14-1),(flame__a6+flame__a8),
+      (flame__a8-flame__a6)),select((flame__a14-3),(flame__a6-flame__a8),((-flame__a6)-flame__a8))),
+      select((flame__a14-6),select((flame__a14-5),(flame__a6+flame__a11),(flame__a11-flame__a6)),select((flame__a14-7),
+      (flame__a6-flame__a11),((-flame__a6)-flame__a11)))),select((flame__a14-12),select((flame__a14-10),
+      select((flame__a14-9),(flame__a8+flame__a11),(flame__a11-flame__a8)),select((flame__a14-11),
+      (flame__a8-flame__a11),((-flame__a8)-flame__a11))),select((flame__a14-14),select((flame__a14-13),
+      (flame__a6+flame__a8),(flame__a11-flame__a8)),select((flame__a14-15),(flame__a8-flame__a6),
+      ((-flame__a8)-flame__a11))))))
 }
 #declare flame__c67 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6, flame__a7) {
-  flame__c68(mod(mod((((34*flame__a1)+10)*flame__a1),289),16),
+  flame__c68(mod(mod((((flame__a1*34)+10)*flame__a1),289),16),
   flame__a2,
   flame__a3,
   flame__a4,
-  mod(mod((((34*flame__a5)+10)*flame__a5),289),16),
-  mod(mod((((34*flame__a6)+10)*flame__a6),289),16),
-  mod(mod((((34*flame__a7)+10)*flame__a7),289),16),
-  mod(mod((((34*flame__a1)+44)*(flame__a1+1)),289),16),
-  mod(mod((((34*flame__a5)+44)*(flame__a5+1)),289),16),
-  mod(mod((((34*flame__a6)+44)*(flame__a6+1)),289),16),
-  mod(mod((((34*flame__a7)+44)*(flame__a7+1)),289),16))
+  mod(mod((((flame__a5*34)+10)*flame__a5),289),16),
+  (flame__a2-1),
+  mod(mod((((flame__a6*34)+10)*flame__a6),289),16),
+  (flame__a3-1),
+  mod(mod((((flame__a7*34)+10)*flame__a7),289),16),
+  mod(mod((((flame__a1*34)+44)*(flame__a1+1)),289),16),
+  (flame__a4-1),
+  mod(mod((((flame__a5*34)+44)*(flame__a5+1)),289),16),
+  mod(mod((((flame__a6*34)+44)*(flame__a6+1)),289),16),
+  mod(mod((((flame__a7*34)+44)*(flame__a7+1)),289),16))
 }
 #declare flame__c66 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6) {
-  flame__c67((mod((((34*flame__a1)+10)*flame__a1),289)+flame__a2),
+  flame__c67((mod((((flame__a1*34)+10)*flame__a1),289)+flame__a2),
   flame__a3,
   flame__a4,
   flame__a5,
-  (mod((((34*flame__a6)+10)*flame__a6),289)+flame__a2),
-  (mod((((34*flame__a1)+44)*(flame__a1+1)),289)+flame__a2),
-  (mod((((34*flame__a6)+44)*(flame__a6+1)),289)+flame__a2))
+  (mod((((flame__a6*34)+10)*flame__a6),289)+flame__a2),
+  (mod((((flame__a1*34)+44)*(flame__a1+1)),289)+flame__a2),
+  (mod((((flame__a6*34)+44)*(flame__a6+1)),289)+flame__a2))
 }
 #declare flame__c65 = function(flame__a1, flame__a2, flame__a3, flame__a4, flame__a5, flame__a6) {
-  flame__c66((mod((((34*flame__a1)+10)*flame__a1),289)+flame__a2),
+  flame__c66((mod((((flame__a1*34)+10)*flame__a1),289)+flame__a2),
   flame__a3,
   flame__a4,
   flame__a5,
   flame__a6,
-  (mod((((34*flame__a1)+44)*(flame__a1+1)),289)+flame__a2))
+  (mod((((flame__a1*34)+44)*(flame__a1+1)),289)+flame__a2))
 }
 #declare flame__sn0 = function(flame__a1, flame__a2, flame__a3, flame__a4) {
   flame__c65(mod((floor(flame__a1)+flame__a4),289),
@@ -166,10 +165,10 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #macro flame__at(flame__t, flame__k)
 // texture value
 #local flame__c73 = function(flame__a1, flame__a2, flame__a3, flame__a4) {
-  min(max((flame__a1-(0.9*((((abs(flame__sn0(flame__a2,flame__a3,flame__a4,0))+(0.5*abs(flame__sn0((flame__a2*2),
-      (flame__a3*2),(flame__a4*2),1))))+(0.25*abs(flame__sn0((flame__a2*4),(flame__a3*4),(flame__a4*4),
-      2))))+(0.125*abs(flame__sn0((flame__a2*8),(flame__a3*8),(flame__a4*8),3))))+(0.0625*abs(flame__sn0((flame__a2*16),
-      (flame__a3*16),(flame__a4*16),4)))))),0),1)
+  min(max((flame__a1-(((((abs(flame__sn0(flame__a2,flame__a3,flame__a4,0))+(abs(flame__sn0((flame__a2*2),(flame__a3*2),
+      (flame__a4*2),1))*0.5))+(abs(flame__sn0((flame__a2*4),(flame__a3*4),(flame__a4*4),
+      2))*0.25))+(abs(flame__sn0((flame__a2*8),(flame__a3*8),(flame__a4*8),3))*0.125))+(abs(flame__sn0((flame__a2*16),
+      (flame__a3*16),(flame__a4*16),4))*0.0625))*0.9)),0),1)
 }
 #local flame__c72 = function(flame__a1, flame__a2, flame__a3, flame__a4) {
   flame__c73(((1-((flame__a1-(-1))/max(1.9,1.9)))-((flame__a2/max(0.55,0.55))*(flame__a2/max(0.55,0.55)))),
@@ -186,13 +185,13 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local flame__c76 = function(flame__a1, flame__a2) {
   select((flame__a2-2),select((flame__a2-1),
-      ((((((-0.09999999999999992)*(flame__a1-flame__a2))+0.27499999999999997)*(flame__a1-flame__a2))+0.175)*(
+      ((((((flame__a1-flame__a2)*(-0.09999999999999992))+0.27499999999999997)*(flame__a1-flame__a2))+0.175)*(
       flame__a1-flame__a2)),
-      (((((((-0.25)*(flame__a1-flame__a2))+0.32499999999999996)*(flame__a1-flame__a2))+0.425)*(
+      (((((((flame__a1-flame__a2)*(-0.25))+0.32499999999999996)*(flame__a1-flame__a2))+0.425)*(
       flame__a1-flame__a2))+0.35)),select((flame__a2-3),
-      ((((((0.09999999999999987*(flame__a1-flame__a2))+(-0.2749999999999999))*(flame__a1-flame__a2))+0.325)*(
+      (((((((flame__a1-flame__a2)*0.09999999999999987)+(-0.2749999999999999))*(flame__a1-flame__a2))+0.325)*(
       flame__a1-flame__a2))+0.85),select((flame__a2-4),
-      ((((((0.07499999999999996*(flame__a1-flame__a2))+(-0.1499999999999999))*(
+      (((((((flame__a1-flame__a2)*0.07499999999999996)+(-0.1499999999999999))*(
       flame__a1-flame__a2))+0.07500000000000001)*(flame__a1-flame__a2))+1),1)))
 }
 #local flame__c75 = function(flame__a1) {
@@ -200,7 +199,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(flame__a1),4))
 }
 #local flame__c74 = function(flame__a1) {
-  flame__c75((5*min(max(flame__a1,0),1)))
+  flame__c75((min(max(flame__a1,0),1)*5))
 }
 #local flame__r = function(x, y, z) {
   flame__c74(flame__value(x,y,z))
@@ -208,14 +207,14 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local flame__c79 = function(flame__a1, flame__a2) {
   select((flame__a2-2),select((flame__a2-1),
-      (((((0.06*(flame__a1-flame__a2))+(-0.049999999999999996))*(flame__a1-flame__a2))+0.01)*(flame__a1-flame__a2)),
-      ((((((0.035*(flame__a1-flame__a2))+0.034999999999999976)*(flame__a1-flame__a2))+0.09)*(
+      ((((((flame__a1-flame__a2)*0.06)+(-0.049999999999999996))*(flame__a1-flame__a2))+0.01)*(flame__a1-flame__a2)),
+      (((((((flame__a1-flame__a2)*0.035)+0.034999999999999976)*(flame__a1-flame__a2))+0.09)*(
       flame__a1-flame__a2))+0.02)),select((flame__a2-3),
-      (((((((-0.11500000000000005)*(flame__a1-flame__a2))+0.22000000000000014)*(flame__a1-flame__a2))+0.265)*(
+      (((((((flame__a1-flame__a2)*(-0.11500000000000005))+0.22000000000000014)*(flame__a1-flame__a2))+0.265)*(
       flame__a1-flame__a2))+0.18),select((flame__a2-4),
-      (((((((-0.11499999999999999)*(flame__a1-flame__a2))+0.10499999999999998)*(flame__a1-flame__a2))+0.36)*(
+      (((((((flame__a1-flame__a2)*(-0.11499999999999999))+0.10499999999999998)*(flame__a1-flame__a2))+0.36)*(
       flame__a1-flame__a2))+0.55),
-      ((((((0.07500000000000018*(flame__a1-flame__a2))+(-0.19999999999999996))*(
+      (((((((flame__a1-flame__a2)*0.07500000000000018)+(-0.19999999999999996))*(
       flame__a1-flame__a2))+0.22499999999999998)*(flame__a1-flame__a2))+0.9))))
 }
 #local flame__c78 = function(flame__a1) {
@@ -223,7 +222,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(flame__a1),4))
 }
 #local flame__c77 = function(flame__a1) {
-  flame__c78((5*min(max(flame__a1,0),1)))
+  flame__c78((min(max(flame__a1,0),1)*5))
 }
 #local flame__g = function(x, y, z) {
   flame__c77(flame__value(x,y,z))
@@ -231,14 +230,14 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local flame__c82 = function(flame__a1, flame__a2) {
   select((flame__a2-2),select((flame__a2-1),
-      ((((0.005*(flame__a1-flame__a2))+(-0.005))*(flame__a1-flame__a2))*(flame__a1-flame__a2)),
-      (((((0.025*(flame__a1-flame__a2))+(-0.02))*(flame__a1-flame__a2))+0.005)*(flame__a1-flame__a2))),
+      (((((flame__a1-flame__a2)*0.005)+(-0.005))*(flame__a1-flame__a2))*(flame__a1-flame__a2)),
+      ((((((flame__a1-flame__a2)*0.025)+(-0.02))*(flame__a1-flame__a2))+0.005)*(flame__a1-flame__a2))),
       select((flame__a2-3),
-      ((((((0.12000000000000001*(flame__a1-flame__a2))+(-0.09))*(flame__a1-flame__a2))+0.04)*(
+      (((((((flame__a1-flame__a2)*0.12000000000000001)+(-0.09))*(flame__a1-flame__a2))+0.04)*(
       flame__a1-flame__a2))+0.01),select((flame__a2-4),
-      (((((((-0.11000000000000004)*(flame__a1-flame__a2))+0.25999999999999995)*(flame__a1-flame__a2))+0.22)*(
+      (((((((flame__a1-flame__a2)*(-0.11000000000000004))+0.25999999999999995)*(flame__a1-flame__a2))+0.22)*(
       flame__a1-flame__a2))+0.08),
-      (((((((-0.26500000000000007)*(flame__a1-flame__a2))+0.3050000000000001)*(
+      (((((((flame__a1-flame__a2)*(-0.26500000000000007))+0.3050000000000001)*(
       flame__a1-flame__a2))+0.41000000000000003)*(flame__a1-flame__a2))+0.45))))
 }
 #local flame__c81 = function(flame__a1) {
@@ -246,7 +245,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(flame__a1),4))
 }
 #local flame__c80 = function(flame__a1) {
-  flame__c81((5*min(max(flame__a1,0),1)))
+  flame__c81((min(max(flame__a1,0),1)*5))
 }
 #local flame__b = function(x, y, z) {
   flame__c80(flame__value(x,y,z))

@@ -37,7 +37,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #declare lens__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare lens__c71 = function(lens__a1, lens__a2, lens__a3) {
-  (0.96*(lens__a1+(lens__a2*(lens__a3-lens__a1))))
+  ((lens__a1+(lens__a2*(lens__a3-lens__a1)))*0.96)
 }
 #declare lens__c70 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6) {
   lens__c71((lens__a2+(lens__a3*(lens__a4-lens__a2))),
@@ -54,101 +54,99 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (lens__a10+(lens__a4*(lens__a11-lens__a10))))
 }
 #declare lens__c68 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6, lens__a7, lens__a8, lens__a9,
-    lens__a10, lens__a11) {
+    lens__a10, lens__a11, lens__a12, lens__a13, lens__a14) {
   lens__c69(lens__a3,
   lens__a4,
   select((lens__a1-8),select((lens__a1-4),select((lens__a1-2),select((lens__a1-1),(lens__a2+lens__a3),
-      ((-lens__a2)+lens__a3)),select((lens__a1-3),(lens__a2-lens__a3),((-lens__a2)-lens__a3))),select((lens__a1-6),
-      select((lens__a1-5),(lens__a2+lens__a4),((-lens__a2)+lens__a4)),select((lens__a1-7),(lens__a2-lens__a4),
+      (lens__a3-lens__a2)),select((lens__a1-3),(lens__a2-lens__a3),((-lens__a2)-lens__a3))),select((lens__a1-6),
+      select((lens__a1-5),(lens__a2+lens__a4),(lens__a4-lens__a2)),select((lens__a1-7),(lens__a2-lens__a4),
       ((-lens__a2)-lens__a4)))),select((lens__a1-12),select((lens__a1-10),select((lens__a1-9),(lens__a3+lens__a4),
-      ((-lens__a3)+lens__a4)),select((lens__a1-11),(lens__a3-lens__a4),((-lens__a3)-lens__a4))),select((lens__a1-14),
-      select((lens__a1-13),(lens__a2+lens__a3),((-lens__a3)+lens__a4)),select((lens__a1-15),((-lens__a2)+lens__a3),
+      (lens__a4-lens__a3)),select((lens__a1-11),(lens__a3-lens__a4),((-lens__a3)-lens__a4))),select((lens__a1-14),
+      select((lens__a1-13),(lens__a2+lens__a3),(lens__a4-lens__a3)),select((lens__a1-15),(lens__a3-lens__a2),
       ((-lens__a3)-lens__a4))))),
   (((lens__a2*lens__a2)*lens__a2)*((lens__a2*((lens__a2*6)-15))+10)),
-  select((lens__a5-8),select((lens__a5-4),select((lens__a5-2),select((lens__a5-1),((lens__a2-1)+lens__a3),
-      ((-(lens__a2-1))+lens__a3)),select((lens__a5-3),((lens__a2-1)-lens__a3),((-(lens__a2-1))-lens__a3))),
-      select((lens__a5-6),select((lens__a5-5),((lens__a2-1)+lens__a4),((-(lens__a2-1))+lens__a4)),select((lens__a5-7),
-      ((lens__a2-1)-lens__a4),((-(lens__a2-1))-lens__a4)))),select((lens__a5-12),select((lens__a5-10),
-      select((lens__a5-9),(lens__a3+lens__a4),((-lens__a3)+lens__a4)),select((lens__a5-11),(lens__a3-lens__a4),
-      ((-lens__a3)-lens__a4))),select((lens__a5-14),select((lens__a5-13),((lens__a2-1)+lens__a3),
-      ((-lens__a3)+lens__a4)),select((lens__a5-15),((-(lens__a2-1))+lens__a3),((-lens__a3)-lens__a4))))),
-  select((lens__a6-8),select((lens__a6-4),select((lens__a6-2),select((lens__a6-1),(lens__a2+(lens__a3-1)),
-      ((-lens__a2)+(lens__a3-1))),select((lens__a6-3),(lens__a2-(lens__a3-1)),((-lens__a2)-(lens__a3-1)))),
-      select((lens__a6-6),select((lens__a6-5),(lens__a2+lens__a4),((-lens__a2)+lens__a4)),select((lens__a6-7),
-      (lens__a2-lens__a4),((-lens__a2)-lens__a4)))),select((lens__a6-12),select((lens__a6-10),select((lens__a6-9),
-      ((lens__a3-1)+lens__a4),((-(lens__a3-1))+lens__a4)),select((lens__a6-11),((lens__a3-1)-lens__a4),
-      ((-(lens__a3-1))-lens__a4))),select((lens__a6-14),select((lens__a6-13),(lens__a2+(lens__a3-1)),
-      ((-(lens__a3-1))+lens__a4)),select((lens__a6-15),((-lens__a2)+(lens__a3-1)),((-(lens__a3-1))-lens__a4))))),
-  select((lens__a7-8),select((lens__a7-4),select((lens__a7-2),select((lens__a7-1),((lens__a2-1)+(lens__a3-1)),
-      ((-(lens__a2-1))+(lens__a3-1))),select((lens__a7-3),((lens__a2-1)-(lens__a3-1)),((-(lens__a2-1))-(lens__a3-1)))),
-      select((lens__a7-6),select((lens__a7-5),((lens__a2-1)+lens__a4),((-(lens__a2-1))+lens__a4)),select((lens__a7-7),
-      ((lens__a2-1)-lens__a4),((-(lens__a2-1))-lens__a4)))),select((lens__a7-12),select((lens__a7-10),
-      select((lens__a7-9),((lens__a3-1)+lens__a4),((-(lens__a3-1))+lens__a4)),select((lens__a7-11),
-      ((lens__a3-1)-lens__a4),((-(lens__a3-1))-lens__a4))),select((lens__a7-14),select((lens__a7-13),
-      ((lens__a2-1)+(lens__a3-1)),((-(lens__a3-1))+lens__a4)),select((lens__a7-15),((-(lens__a2-1))+(lens__a3-1)),
-      ((-(lens__a3-1))-lens__a4))))),
-  select((lens__a8-8),select((lens__a8-4),select((lens__a8-2),select((lens__a8-1),(lens__a2+lens__a3),
-      ((-lens__a2)+lens__a3)),select((lens__a8-3),(lens__a2-lens__a3),((-lens__a2)-lens__a3))),select((lens__a8-6),
-      select((lens__a8-5),(lens__a2+(lens__a4-1)),((-lens__a2)+(lens__a4-1))),select((lens__a8-7),
-      (lens__a2-(lens__a4-1)),((-lens__a2)-(lens__a4-1))))),select((lens__a8-12),select((lens__a8-10),
-      select((lens__a8-9),(lens__a3+(lens__a4-1)),((-lens__a3)+(lens__a4-1))),select((lens__a8-11),
-      (lens__a3-(lens__a4-1)),((-lens__a3)-(lens__a4-1)))),select((lens__a8-14),select((lens__a8-13),
-      (lens__a2+lens__a3),((-lens__a3)+(lens__a4-1))),select((lens__a8-15),((-lens__a2)+lens__a3),
-      ((-lens__a3)-(lens__a4-1)))))),
-  select((lens__a9-8),select((lens__a9-4),select((lens__a9-2),select((lens__a9-1),((lens__a2-1)+lens__a3),
-      ((-(lens__a2-1))+lens__a3)),select((lens__a9-3),((lens__a2-1)-lens__a3),((-(lens__a2-1))-lens__a3))),
-      select((lens__a9-6),select((lens__a9-5),((lens__a2-1)+(lens__a4-1)),((-(lens__a2-1))+(lens__a4-1))),
-      select((lens__a9-7),((lens__a2-1)-(lens__a4-1)),((-(lens__a2-1))-(lens__a4-1))))),select((lens__a9-12),
-      select((lens__a9-10),select((lens__a9-9),(lens__a3+(lens__a4-1)),((-lens__a3)+(lens__a4-1))),select((lens__a9-11),
-      (lens__a3-(lens__a4-1)),((-lens__a3)-(lens__a4-1)))),select((lens__a9-14),select((lens__a9-13),
-      ((lens__a2-1)+lens__a3),((-lens__a3)+(lens__a4-1))),select((lens__a9-15),((-(lens__a2-1))+lens__a3),
-      ((-lens__a3)-(lens__a4-1)))))),
-  select((lens__a10-8),select((lens__a10-4),select((lens__a10-2),select((lens__a10-1),(lens__a2+(lens__a3-1)),
-      ((-lens__a2)+(lens__a3-1))),select((lens__a10-3),(lens__a2-(lens__a3-1)),((-lens__a2)-(lens__a3-1)))),
-      select((lens__a10-6),select((lens__a10-5),(lens__a2+(lens__a4-1)),((-lens__a2)+(lens__a4-1))),
-      select((lens__a10-7),(lens__a2-(lens__a4-1)),((-lens__a2)-(lens__a4-1))))),select((lens__a10-12),
-      select((lens__a10-10),select((lens__a10-9),((lens__a3-1)+(lens__a4-1)),((-(lens__a3-1))+(lens__a4-1))),
-      select((lens__a10-11),((lens__a3-1)-(lens__a4-1)),((-(lens__a3-1))-(lens__a4-1)))),select((lens__a10-14),
-      select((lens__a10-13),(lens__a2+(lens__a3-1)),((-(lens__a3-1))+(lens__a4-1))),select((lens__a10-15),
-      ((-lens__a2)+(lens__a3-1)),((-(lens__a3-1))-(lens__a4-1)))))),
-  select((lens__a11-8),select((lens__a11-4),select((lens__a11-2),select((lens__a11-1),((lens__a2-1)+(lens__a3-1)),
-      ((-(lens__a2-1))+(lens__a3-1))),select((lens__a11-3),((lens__a2-1)-(lens__a3-1)),((-(lens__a2-1))-(lens__a3-1)))),
-      select((lens__a11-6),select((lens__a11-5),((lens__a2-1)+(lens__a4-1)),((-(lens__a2-1))+(lens__a4-1))),
-      select((lens__a11-7),((lens__a2-1)-(lens__a4-1)),((-(lens__a2-1))-(lens__a4-1))))),select((lens__a11-12),
-      select((lens__a11-10),select((lens__a11-9),((lens__a3-1)+(lens__a4-1)),((-(lens__a3-1))+(lens__a4-1))),
-      select((lens__a11-11),((lens__a3-1)-(lens__a4-1)),((-(lens__a3-1))-(lens__a4-1)))),select((lens__a11-14),
-      select((lens__a11-13),((lens__a2-1)+(lens__a3-1)),((-(lens__a3-1))+(lens__a4-1))),select((lens__a11-15),
-      ((-(lens__a2-1))+(lens__a3-1)),((-(lens__a3-1))-(lens__a4-1)))))))
+  select((lens__a5-8),select((lens__a5-4),select((lens__a5-2),select((lens__a5-1),(lens__a6+lens__a3),
+      (lens__a3-lens__a6)),select((lens__a5-3),(lens__a6-lens__a3),((-lens__a6)-lens__a3))),select((lens__a5-6),
+      select((lens__a5-5),(lens__a6+lens__a4),(lens__a4-lens__a6)),select((lens__a5-7),(lens__a6-lens__a4),
+      ((-lens__a6)-lens__a4)))),select((lens__a5-12),select((lens__a5-10),select((lens__a5-9),(lens__a3+lens__a4),
+      (lens__a4-lens__a3)),select((lens__a5-11),(lens__a3-lens__a4),((-lens__a3)-lens__a4))),select((lens__a5-14),
+      select((lens__a5-13),(lens__a6+lens__a3),(lens__a4-lens__a3)),select((lens__a5-15),(lens__a3-lens__a6),
+      ((-lens__a3)-lens__a4))))),
+  select((lens__a7-8),select((lens__a7-4),select((lens__a7-2),select((lens__a7-1),(lens__a2+lens__a8),
+      (lens__a8-lens__a2)),select((lens__a7-3),(lens__a2-lens__a8),((-lens__a2)-lens__a8))),select((lens__a7-6),
+      select((lens__a7-5),(lens__a2+lens__a4),(lens__a4-lens__a2)),select((lens__a7-7),(lens__a2-lens__a4),
+      ((-lens__a2)-lens__a4)))),select((lens__a7-12),select((lens__a7-10),select((lens__a7-9),(lens__a8+lens__a4),
+      (lens__a4-lens__a8)),select((lens__a7-11),(lens__a8-lens__a4),((-lens__a8)-lens__a4))),select((lens__a7-14),
+      select((lens__a7-13),(lens__a2+lens__a8),(lens__a4-lens__a8)),select((lens__a7-15),(lens__a8-lens__a2),
+      ((-lens__a8)-lens__a4))))),
+  select((lens__a9-8),select((lens__a9-4),select((lens__a9-2),select((lens__a9-1),(lens__a6+lens__a8),
+      (lens__a8-lens__a6)),select((lens__a9-3),(lens__a6-lens__a8),((-lens__a6)-lens__a8))),select((lens__a9-6),
+      select((lens__a9-5),(lens__a6+lens__a4),(lens__a4-lens__a6)),select((lens__a9-7),(lens__a6-lens__a4),
+      ((-lens__a6)-lens__a4)))),select((lens__a9-12),select((lens__a9-10),select((lens__a9-9),(lens__a8+lens__a4),
+      (lens__a4-lens__a8)),select((lens__a9-11),(lens__a8-lens__a4),((-lens__a8)-lens__a4))),select((lens__a9-14),
+      select((lens__a9-13),(lens__a6+lens__a8),(lens__a4-lens__a8)),select((lens__a9-15),(lens__a8-lens__a6),
+      ((-lens__a8)-lens__a4))))),
+  select((lens__a10-8),select((lens__a10-4),select((lens__a10-2),select((lens__a10-1),(lens__a2+lens__a3),
+      (lens__a3-lens__a2)),select((lens__a10-3),(lens__a2-lens__a3),((-lens__a2)-lens__a3))),select((lens__a10-6),
+      select((lens__a10-5),(lens__a2+lens__a11),(lens__a11-lens__a2)),select((lens__a10-7),(lens__a2-lens__a11),
+      ((-lens__a2)-lens__a11)))),select((lens__a10-12),select((lens__a10-10),select((lens__a10-9),(lens__a3+lens__a11),
+      (lens__a11-lens__a3)),select((lens__a10-11),(lens__a3-lens__a11),((-lens__a3)-lens__a11))),select((lens__a10-14),
+      select((lens__a10-13),(lens__a2+lens__a3),(lens__a11-lens__a3)),select((lens__a10-15),(lens__a3-lens__a2),
+      ((-lens__a3)-lens__a11))))),
+  select((lens__a12-8),select((lens__a12-4),select((lens__a12-2),select((lens__a12-1),(lens__a6+lens__a3),
+      (lens__a3-lens__a6)),select((lens__a12-3),(lens__a6-lens__a3),((-lens__a6)-lens__a3))),select((lens__a12-6),
+      select((lens__a12-5),(lens__a6+lens__a11),(lens__a11-lens__a6)),select((lens__a12-7),(lens__a6-lens__a11),
+      ((-lens__a6)-lens__a11)))),select((lens__a12-12),select((lens__a12-10),select((lens__a12-9),(lens__a3+lens__a11),
+      (lens__a11-lens__a3)),select((lens__a12-11),(lens__a3-lens__a11),((-lens__a3)-lens__a11))),select((lens__a12-14),
+      select((lens__a12-13),(lens__a6+lens__a3),(lens__a11-lens__a3)),select((lens__a12-15),(lens__a3-lens__a6),
+      ((-lens__a3)-lens__a11))))),
+  select((lens__a13-8),select((lens__a13-4),select((lens__a13-2),select((lens__a13-1),(lens__a2+lens__a8),
+      (lens__a8-lens__a2)),select((lens__a13-3),(lens__a2-lens__a8),((-lens__a2)-lens__a8))),select((lens__a13-6),
+      select((lens__a13-5),(lens__a2+lens__a11),(lens__a11-lens__a2)),select((lens__a13-7),(lens__a2-lens__a11),
+      ((-lens__a2)-lens__a11)))),select((lens__a13-12),select((lens__a13-10),select((lens__a13-9),(lens__a8+lens__a11),
+      (lens__a11-lens__a8)),select((lens__a13-11),(lens__a8-lens__a11),((-lens__a8)-lens__a11))),select((lens__a13-14),
+      select((lens__a13-13),(lens__a2+lens__a8),(lens__a11-lens__a8)),select((lens__a13-15),(lens__a8-lens__a2),
+      ((-lens__a8)-lens__a11))))),
+  select((lens__a14-8),select((lens__a14-4),select((lens__a14-2),select((lens__a14-1),(lens__a6+lens__a8),
+      (lens__a8-lens__a6)),select((lens__a14-3),(lens__a6-lens__a8),((-lens__a6)-lens__a8))),select((lens__a14-6),
+      select((lens__a14-5),(lens__a6+lens__a11),(lens__a11-lens__a6)),select((lens__a14-7),(lens__a6-lens__a11),
+      ((-lens__a6)-lens__a11)))),select((lens__a14-12),select((lens__a14-10),select((lens__a14-9),(lens__a8+lens__a11),
+      (lens__a11-lens__a8)),select((lens__a14-11),(lens__a8-lens__a11),((-lens__a8)-lens__a11))),select((lens__a14-14),
+      select((lens__a14-13),(lens__a6+lens__a8),(lens__a11-lens__a8)),select((lens__a14-15),(lens__a8-lens__a6),
+      ((-lens__a8)-lens__a11))))))
 }
 #declare lens__c67 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6, lens__a7) {
-  lens__c68(mod(mod((((34*lens__a1)+10)*lens__a1),289),16),
+  lens__c68(mod(mod((((lens__a1*34)+10)*lens__a1),289),16),
   lens__a2,
   lens__a3,
   lens__a4,
-  mod(mod((((34*lens__a5)+10)*lens__a5),289),16),
-  mod(mod((((34*lens__a6)+10)*lens__a6),289),16),
-  mod(mod((((34*lens__a7)+10)*lens__a7),289),16),
-  mod(mod((((34*lens__a1)+44)*(lens__a1+1)),289),16),
-  mod(mod((((34*lens__a5)+44)*(lens__a5+1)),289),16),
-  mod(mod((((34*lens__a6)+44)*(lens__a6+1)),289),16),
-  mod(mod((((34*lens__a7)+44)*(lens__a7+1)),289),16))
+  mod(mod((((lens__a5*34)+10)*lens__a5),289),16),
+  (lens__a2-1),
+  mod(mod((((lens__a6*34)+10)*lens__a6),289),16),
+  (lens__a3-1),
+  mod(mod((((lens__a7*34)+10)*lens__a7),289),16),
+  mod(mod((((lens__a1*34)+44)*(lens__a1+1)),289),16),
+  (lens__a4-1),
+  mod(mod((((lens__a5*34)+44)*(lens__a5+1)),289),16),
+  mod(mod((((lens__a6*34)+44)*(lens__a6+1)),289),16),
+  mod(mod((((lens__a7*34)+44)*(lens__a7+1)),289),16))
 }
 #declare lens__c66 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6) {
-  lens__c67((mod((((34*lens__a1)+10)*lens__a1),289)+lens__a2),
+  lens__c67((mod((((lens__a1*34)+10)*lens__a1),289)+lens__a2),
   lens__a3,
   lens__a4,
   lens__a5,
-  (mod((((34*lens__a6)+10)*lens__a6),289)+lens__a2),
-  (mod((((34*lens__a1)+44)*(lens__a1+1)),289)+lens__a2),
-  (mod((((34*lens__a6)+44)*(lens__a6+1)),289)+lens__a2))
+  (mod((((lens__a6*34)+10)*lens__a6),289)+lens__a2),
+  (mod((((lens__a1*34)+44)*(lens__a1+1)),289)+lens__a2),
+  (mod((((lens__a6*34)+44)*(lens__a6+1)),289)+lens__a2))
 }
 #declare lens__c65 = function(lens__a1, lens__a2, lens__a3, lens__a4, lens__a5, lens__a6) {
-  lens__c66((mod((((34*lens__a1)+10)*lens__a1),289)+lens__a2),
+  lens__c66((mod((((lens__a1*34)+10)*lens__a1),289)+lens__a2),
   lens__a3,
   lens__a4,
   lens__a5,
   lens__a6,
-  (mod((((34*lens__a1)+44)*(lens__a1+1)),289)+lens__a2))
+  (mod((((lens__a1*34)+44)*(lens__a1+1)),289)+lens__a2))
 }
 #declare lens__sn0 = function(lens__a1, lens__a2, lens__a3, lens__a4) {
   lens__c65(mod((floor(lens__a1)+lens__a4),289),
@@ -163,18 +161,18 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #macro lens__at(lens__t, lens__k)
 // texture value
 #local lens__value = function(x, y, z) {
-  (0.5+(0.5*sin(min(max((5*((x+(y*0.3))+(0.5*(((abs(lens__sn0((x*1.2),(y*1.2),((z*1.2)+0.37),
-      0))+(0.5*abs(lens__sn0(((x*1.2)*2),((y*1.2)*2),(((z*1.2)+0.37)*2),1))))+(0.25*abs(lens__sn0(((x*1.2)*4),
-      ((y*1.2)*4),(((z*1.2)+0.37)*4),2))))+(0.125*abs(lens__sn0(((x*1.2)*8),((y*1.2)*8),(((z*1.2)+0.37)*8),3))))))),
-      (-1e+15)),1e+15))))
+  ((sin(min(max((((x+(y*0.3))+((((abs(lens__sn0((x*1.2),(y*1.2),((z*1.2)+0.37),0))+(abs(lens__sn0(((x*1.2)*2),
+      ((y*1.2)*2),(((z*1.2)+0.37)*2),1))*0.5))+(abs(lens__sn0(((x*1.2)*4),((y*1.2)*4),(((z*1.2)+0.37)*4),
+      2))*0.25))+(abs(lens__sn0(((x*1.2)*8),((y*1.2)*8),(((z*1.2)+0.37)*8),3))*0.125))*0.5))*5),(-1e+15)),
+      1e+15))*0.5)+0.5)
 }
 // colour channel
 #local lens__c74 = function(lens__a1, lens__a2) {
   select((lens__a2-1),
-      ((((((0.025000000000000022*(lens__a1-lens__a2))+0.10000000000000003)*(lens__a1-lens__a2))+0.125)*(
+      (((((((lens__a1-lens__a2)*0.025000000000000022)+0.10000000000000003)*(lens__a1-lens__a2))+0.125)*(
       lens__a1-lens__a2))+0.05),select((lens__a2-2),
-      (((((((-0.375)*(lens__a1-lens__a2))+0.525)*(lens__a1-lens__a2))+0.39999999999999997)*(lens__a1-lens__a2))+0.3),
-      ((((((0.17500000000000016*(lens__a1-lens__a2))+(-0.4))*(lens__a1-lens__a2))+0.32499999999999996)*(
+      (((((((lens__a1-lens__a2)*(-0.375))+0.525)*(lens__a1-lens__a2))+0.39999999999999997)*(lens__a1-lens__a2))+0.3),
+      (((((((lens__a1-lens__a2)*0.17500000000000016)+(-0.4))*(lens__a1-lens__a2))+0.32499999999999996)*(
       lens__a1-lens__a2))+0.85)))
 }
 #local lens__c73 = function(lens__a1) {
@@ -182,7 +180,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(lens__a1),2))
 }
 #local lens__c72 = function(lens__a1) {
-  lens__c73((3*min(max(lens__a1,0),1)))
+  lens__c73((min(max(lens__a1,0),1)*3))
 }
 #local lens__r = function(x, y, z) {
   lens__c72(lens__value(x,y,z))
@@ -190,10 +188,10 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local lens__c77 = function(lens__a1, lens__a2) {
   select((lens__a2-1),
-      (((((((-0.04999999999999993)*(lens__a1-lens__a2))+0.2)*(lens__a1-lens__a2))+0.15)*(lens__a1-lens__a2))+0.05),
+      (((((((lens__a1-lens__a2)*(-0.04999999999999993))+0.2)*(lens__a1-lens__a2))+0.15)*(lens__a1-lens__a2))+0.05),
       select((lens__a2-2),
-      (((((((-0.4)*(lens__a1-lens__a2))+0.5)*(lens__a1-lens__a2))+0.39999999999999997)*(lens__a1-lens__a2))+0.35),
-      ((((((0.34999999999999987*(lens__a1-lens__a2))+(-0.6499999999999999))*(lens__a1-lens__a2))+0.2)*(
+      (((((((lens__a1-lens__a2)*(-0.4))+0.5)*(lens__a1-lens__a2))+0.39999999999999997)*(lens__a1-lens__a2))+0.35),
+      (((((((lens__a1-lens__a2)*0.34999999999999987)+(-0.6499999999999999))*(lens__a1-lens__a2))+0.2)*(
       lens__a1-lens__a2))+0.85)))
 }
 #local lens__c76 = function(lens__a1) {
@@ -201,7 +199,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(lens__a1),2))
 }
 #local lens__c75 = function(lens__a1) {
-  lens__c76((3*min(max(lens__a1,0),1)))
+  lens__c76((min(max(lens__a1,0),1)*3))
 }
 #local lens__g = function(x, y, z) {
   lens__c75(lens__value(x,y,z))
@@ -209,11 +207,11 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local lens__c80 = function(lens__a1, lens__a2) {
   select((lens__a2-1),
-      (((((((-0.3799999999999999)*(lens__a1-lens__a2))+0.62)*(lens__a1-lens__a2))+0.24)*(lens__a1-lens__a2))+0.12),
+      (((((((lens__a1-lens__a2)*(-0.3799999999999999))+0.62)*(lens__a1-lens__a2))+0.24)*(lens__a1-lens__a2))+0.12),
       select((lens__a2-2),
-      (((((((-0.1600000000000003)*(lens__a1-lens__a2))+0.020000000000000184)*(lens__a1-lens__a2))+0.34)*(
+      (((((((lens__a1-lens__a2)*(-0.1600000000000003))+0.020000000000000184)*(lens__a1-lens__a2))+0.34)*(
       lens__a1-lens__a2))+0.6),
-      ((((((0.5*(lens__a1-lens__a2))+(-0.7999999999999998))*(lens__a1-lens__a2))+(-0.09999999999999998))*(
+      (((((((lens__a1-lens__a2)*0.5)+(-0.7999999999999998))*(lens__a1-lens__a2))+(-0.09999999999999998))*(
       lens__a1-lens__a2))+0.8)))
 }
 #local lens__c79 = function(lens__a1) {
@@ -221,7 +219,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(lens__a1),2))
 }
 #local lens__c78 = function(lens__a1) {
-  lens__c79((3*min(max(lens__a1,0),1)))
+  lens__c79((min(max(lens__a1,0),1)*3))
 }
 #local lens__b = function(x, y, z) {
   lens__c78(lens__value(x,y,z))

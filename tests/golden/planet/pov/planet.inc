@@ -32,7 +32,7 @@
 #declare planet__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare planet__c71 = function(planet__a1, planet__a2, planet__a3) {
-  (0.96*(planet__a1+(planet__a2*(planet__a3-planet__a1))))
+  ((planet__a1+(planet__a2*(planet__a3-planet__a1)))*0.96)
 }
 #declare planet__c70 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
   planet__c71((planet__a2+(planet__a3*(planet__a4-planet__a2))),
@@ -49,110 +49,107 @@
   (planet__a10+(planet__a4*(planet__a11-planet__a10))))
 }
 #declare planet__c68 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7,
-    planet__a8, planet__a9, planet__a10, planet__a11) {
+    planet__a8, planet__a9, planet__a10, planet__a11, planet__a12, planet__a13, planet__a14) {
   planet__c69(planet__a3,
   planet__a4,
   select((planet__a1-8),select((planet__a1-4),select((planet__a1-2),select((planet__a1-1),(planet__a2+planet__a3),
-      ((-planet__a2)+planet__a3)),select((planet__a1-3),(planet__a2-planet__a3),((-planet__a2)-planet__a3))),
-      select((planet__a1-6),select((planet__a1-5),(planet__a2+planet__a4),((-planet__a2)+planet__a4)),
+      (planet__a3-planet__a2)),select((planet__a1-3),(planet__a2-planet__a3),((-planet__a2)-planet__a3))),
+      select((planet__a1-6),select((planet__a1-5),(planet__a2+planet__a4),(planet__a4-planet__a2)),
       select((planet__a1-7),(planet__a2-planet__a4),((-planet__a2)-planet__a4)))),select((planet__a1-12),
-      select((planet__a1-10),select((planet__a1-9),(planet__a3+planet__a4),((-planet__a3)+planet__a4)),
+      select((planet__a1-10),select((planet__a1-9),(planet__a3+planet__a4),(planet__a4-planet__a3)),
       select((planet__a1-11),(planet__a3-planet__a4),((-planet__a3)-planet__a4))),select((planet__a1-14),
-      select((planet__a1-13),(planet__a2+planet__a3),((-planet__a3)+planet__a4)),select((planet__a1-15),
-      ((-planet__a2)+planet__a3),((-planet__a3)-planet__a4))))),
+      select((planet__a1-13),(planet__a2+planet__a3),(planet__a4-planet__a3)),select((planet__a1-15),
+      (planet__a3-planet__a2),((-planet__a3)-planet__a4))))),
   (((planet__a2*planet__a2)*planet__a2)*((planet__a2*((planet__a2*6)-15))+10)),
-  select((planet__a5-8),select((planet__a5-4),select((planet__a5-2),select((planet__a5-1),((planet__a2-1)+planet__a3),
-      ((-(planet__a2-1))+planet__a3)),select((planet__a5-3),((planet__a2-1)-planet__a3),
-      ((-(planet__a2-1))-planet__a3))),select((planet__a5-6),select((planet__a5-5),((planet__a2-1)+planet__a4),
-      ((-(planet__a2-1))+planet__a4)),select((planet__a5-7),((planet__a2-1)-planet__a4),
-      ((-(planet__a2-1))-planet__a4)))),select((planet__a5-12),select((planet__a5-10),select((planet__a5-9),
-      (planet__a3+planet__a4),((-planet__a3)+planet__a4)),select((planet__a5-11),(planet__a3-planet__a4),
-      ((-planet__a3)-planet__a4))),select((planet__a5-14),select((planet__a5-13),((planet__a2-1)+planet__a3),
-      ((-planet__a3)+planet__a4)),select((planet__a5-15),((-(planet__a2-1))+planet__a3),((-planet__a3)-planet__a4))))),
-  select((planet__a6-8),select((planet__a6-4),select((planet__a6-2),select((planet__a6-1),(planet__a2+(planet__a3-1)),
-      ((-planet__a2)+(planet__a3-1))),select((planet__a6-3),(planet__a2-(planet__a3-1)),
-      ((-planet__a2)-(planet__a3-1)))),select((planet__a6-6),select((planet__a6-5),(planet__a2+planet__a4),
-      ((-planet__a2)+planet__a4)),select((planet__a6-7),(planet__a2-planet__a4),((-planet__a2)-planet__a4)))),
-      select((planet__a6-12),select((planet__a6-10),select((planet__a6-9),((planet__a3-1)+planet__a4),
-      ((-(planet__a3-1))+planet__a4)),select((planet__a6-11),((planet__a3-1)-planet__a4),
-      ((-(planet__a3-1))-planet__a4))),select((planet__a6-14),select((planet__a6-13),(planet__a2+(planet__a3-1)),
-      ((-(planet__a3-1))+planet__a4)),select((planet__a6-15),((-planet__a2)+(planet__a3-1)),
-      ((-(planet__a3-1))-planet__a4))))),
-  select((planet__a7-8),select((planet__a7-4),select((planet__a7-2),select((planet__a7-1),
-      ((planet__a2-1)+(planet__a3-1)),((-(planet__a2-1))+(planet__a3-1))),select((planet__a7-3),
-      ((planet__a2-1)-(planet__a3-1)),((-(planet__a2-1))-(planet__a3-1)))),select((planet__a7-6),select((planet__a7-5),
-      ((planet__a2-1)+planet__a4),((-(planet__a2-1))+planet__a4)),select((planet__a7-7),((planet__a2-1)-planet__a4),
-      ((-(planet__a2-1))-planet__a4)))),select((planet__a7-12),select((planet__a7-10),select((planet__a7-9),
-      ((planet__a3-1)+planet__a4),((-(planet__a3-1))+planet__a4)),select((planet__a7-11),((planet__a3-1)-planet__a4),
-      ((-(planet__a3-1))-planet__a4))),select((planet__a7-14),select((planet__a7-13),((planet__a2-1)+(planet__a3-1)),
-      ((-(planet__a3-1))+planet__a4)),select((planet__a7-15),((-(planet__a2-1))+(planet__a3-1)),
-      ((-(planet__a3-1))-planet__a4))))),
-  select((planet__a8-8),select((planet__a8-4),select((planet__a8-2),select((planet__a8-1),(planet__a2+planet__a3),
-      ((-planet__a2)+planet__a3)),select((planet__a8-3),(planet__a2-planet__a3),((-planet__a2)-planet__a3))),
-      select((planet__a8-6),select((planet__a8-5),(planet__a2+(planet__a4-1)),((-planet__a2)+(planet__a4-1))),
-      select((planet__a8-7),(planet__a2-(planet__a4-1)),((-planet__a2)-(planet__a4-1))))),select((planet__a8-12),
-      select((planet__a8-10),select((planet__a8-9),(planet__a3+(planet__a4-1)),((-planet__a3)+(planet__a4-1))),
-      select((planet__a8-11),(planet__a3-(planet__a4-1)),((-planet__a3)-(planet__a4-1)))),select((planet__a8-14),
-      select((planet__a8-13),(planet__a2+planet__a3),((-planet__a3)+(planet__a4-1))),select((planet__a8-15),
-      ((-planet__a2)+planet__a3),((-planet__a3)-(planet__a4-1)))))),
-  select((planet__a9-8),select((planet__a9-4),select((planet__a9-2),select((planet__a9-1),((planet__a2-1)+planet__a3),
-      ((-(planet__a2-1))+planet__a3)),select((planet__a9-3),((planet__a2-1)-planet__a3),
-      ((-(planet__a2-1))-planet__a3))),select((planet__a9-6),select((planet__a9-5),((planet__a2-1)+(planet__a4-1)),
-      ((-(planet__a2-1))+(planet__a4-1))),select((planet__a9-7),((planet__a2-1)-(planet__a4-1)),
-      ((-(planet__a2-1))-(planet__a4-1))))),select((planet__a9-12),select((planet__a9-10),select((planet__a9-9),
-      (planet__a3+(planet__a4-1)),((-planet__a3)+(planet__a4-1))),select((planet__a9-11),(planet__a3-(planet__a4-1)),
-      ((-planet__a3)-(planet__a4-1)))),select((planet__a9-14),select((planet__a9-13),((planet__a2-1)+planet__a3),
-      ((-planet__a3)+(planet__a4-1))),select((planet__a9-15),((-(planet__a2-1))+planet__a3),
-      ((-planet__a3)-(planet__a4-1)))))),
-  select((planet__a10-8),select((planet__a10-4),select((planet__a10-2),select((planet__a10-1),
-      (planet__a2+(planet__a3-1)),((-planet__a2)+(planet__a3-1))),select((planet__a10-3),(planet__a2-(planet__a3-1)),
-      ((-planet__a2)-(planet__a3-1)))),select((planet__a10-6),select((planet__a10-5),(planet__a2+(planet__a4-1)),
-      ((-planet__a2)+(planet__a4-1))),select((planet__a10-7),(planet__a2-(planet__a4-1)),
-      ((-planet__a2)-(planet__a4-1))))),select((planet__a10-12),select((planet__a10-10),select((planet__a10-9),
-      ((planet__a3-1)+(planet__a4-1)),((-(planet__a3-1))+(planet__a4-1))),select((planet__a10-11),
-      ((planet__a3-1)-(planet__a4-1)),((-(planet__a3-1))-(planet__a4-1)))),select((planet__a10-14),
-      select((planet__a10-13),(planet__a2+(planet__a3-1)),((-(planet__a3-1))+(planet__a4-1))),select((planet__a10-15),
-      ((-planet__a2)+(planet__a3-1)),((-(planet__a3-1))-(planet__a4-1)))))),
-  select((planet__a11-8),select((planet__a11-4),select((planet__a11-2),select((planet__a11-1),
-      ((planet__a2-1)+(planet__a3-1)),((-(planet__a2-1))+(planet__a3-1))),select((planet__a11-3),
-      ((planet__a2-1)-(planet__a3-1)),((-(planet__a2-1))-(planet__a3-1)))),select((planet__a11-6),
-      select((planet__a11-5),((planet__a2-1)+(planet__a4-1)),((-(planet__a2-1))+(planet__a4-1))),select((planet__a11-7),
-      ((planet__a2-1)-(planet__a4-1)),((-(planet__a2-1))-(planet__a4-1))))),select((planet__a11-12),
-      select((planet__a11-10),select((planet__a11-9),((planet__a3-1)+(planet__a4-1)),
-      ((-(planet__a3-1))+(planet__a4-1))),select((planet__a11-11),((planet__a3-1)-(planet__a4-1)),
-      ((-(planet__a3-1))-(planet__a4-1)))),select((planet__a11-14),select((planet__a11-13),
-      ((planet__a2-1)+(planet__a3-1)),((-(planet__a3-1))+(planet__a4-1))),select((planet__a11-15),
-      ((-(planet__a2-1))+(planet__a3-1)),((-(planet__a3-1))-(planet__a4-1)))))))
+  select((planet__a5-8),select((planet__a5-4),select((planet__a5-2),select((planet__a5-1),(planet__a6+planet__a3),
+      (planet__a3-planet__a6)),select((planet__a5-3),(planet__a6-planet__a3),((-planet__a6)-planet__a3))),
+      select((planet__a5-6),select((planet__a5-5),(planet__a6+planet__a4),(planet__a4-planet__a6)),
+      select((planet__a5-7),(planet__a6-planet__a4),((-planet__a6)-planet__a4)))),select((planet__a5-12),
+      select((planet__a5-10),select((planet__a5-9),(planet__a3+planet__a4),(planet__a4-planet__a3)),
+      select((planet__a5-11),(planet__a3-planet__a4),((-planet__a3)-planet__a4))),select((planet__a5-14),
+      select((planet__a5-13),(planet__a6+planet__a3),(planet__a4-planet__a3)),select((planet__a5-15),
+      (planet__a3-planet__a6),((-planet__a3)-planet__a4))))),
+  select((planet__a7-8),select((planet__a7-4),select((planet__a7-2),select((planet__a7-1),(planet__a2+planet__a8),
+      (planet__a8-planet__a2)),select((planet__a7-3),(planet__a2-planet__a8),((-planet__a2)-planet__a8))),
+      select((planet__a7-6),select((planet__a7-5),(planet__a2+planet__a4),(planet__a4-planet__a2)),
+      select((planet__a7-7),(planet__a2-planet__a4),((-planet__a2)-planet__a4)))),select((planet__a7-12),
+      select((planet__a7-10),select((planet__a7-9),(planet__a8+planet__a4),(planet__a4-planet__a8)),
+      select((planet__a7-11),(planet__a8-planet__a4),((-planet__a8)-planet__a4))),select((planet__a7-14),
+      select((planet__a7-13),(planet__a2+planet__a8),(planet__a4-planet__a8)),select((planet__a7-15),
+      (planet__a8-planet__a2),((-planet__a8)-planet__a4))))),
+  select((planet__a9-8),select((planet__a9-4),select((planet__a9-2),select((planet__a9-1),(planet__a6+planet__a8),
+      (planet__a8-planet__a6)),select((planet__a9-3),(planet__a6-planet__a8),((-planet__a6)-planet__a8))),
+      select((planet__a9-6),select((planet__a9-5),(planet__a6+planet__a4),(planet__a4-planet__a6)),
+      select((planet__a9-7),(planet__a6-planet__a4),((-planet__a6)-planet__a4)))),select((planet__a9-12),
+      select((planet__a9-10),select((planet__a9-9),(planet__a8+planet__a4),(planet__a4-planet__a8)),
+      select((planet__a9-11),(planet__a8-planet__a4),((-planet__a8)-planet__a4))),select((planet__a9-14),
+      select((planet__a9-13),(planet__a6+planet__a8),(planet__a4-planet__a8)),select((planet__a9-15),
+      (planet__a8-planet__a6),((-planet__a8)-planet__a4))))),
+  select((planet__a10-8),select((planet__a10-4),select((planet__a10-2),select((planet__a10-1),(planet__a2+planet__a3),
+      (planet__a3-planet__a2)),select((planet__a10-3),(planet__a2-planet__a3),((-planet__a2)-planet__a3))),
+      select((planet__a10-6),select((planet__a10-5),(planet__a2+planet__a11),(planet__a11-planet__a2)),
+      select((planet__a10-7),(planet__a2-planet__a11),((-planet__a2)-planet__a11)))),select((planet__a10-12),
+      select((planet__a10-10),select((planet__a10-9),(planet__a3+planet__a11),(planet__a11-planet__a3)),
+      select((planet__a10-11),(planet__a3-planet__a11),((-planet__a3)-planet__a11))),select((planet__a10-14),
+      select((planet__a10-13),(planet__a2+planet__a3),(planet__a11-planet__a3)),select((planet__a10-15),
+      (planet__a3-planet__a2),((-planet__a3)-planet__a11))))),
+  select((planet__a12-8),select((planet__a12-4),select((planet__a12-2),select((planet__a12-1),(planet__a6+planet__a3),
+      (planet__a3-planet__a6)),select((planet__a12-3),(planet__a6-planet__a3),((-planet__a6)-planet__a3))),
+      select((planet__a12-6),select((planet__a12-5),(planet__a6+planet__a11),(planet__a11-planet__a6)),
+      select((planet__a12-7),(planet__a6-planet__a11),((-planet__a6)-planet__a11)))),select((planet__a12-12),
+      select((planet__a12-10),select((planet__a12-9),(planet__a3+planet__a11),(planet__a11-planet__a3)),
+      select((planet__a12-11),(planet__a3-planet__a11),((-planet__a3)-planet__a11))),select((planet__a12-14),
+      select((planet__a12-13),(planet__a6+planet__a3),(planet__a11-planet__a3)),select((planet__a12-15),
+      (planet__a3-planet__a6),((-planet__a3)-planet__a11))))),
+  select((planet__a13-8),select((planet__a13-4),select((planet__a13-2),select((planet__a13-1),(planet__a2+planet__a8),
+      (planet__a8-planet__a2)),select((planet__a13-3),(planet__a2-planet__a8),((-planet__a2)-planet__a8))),
+      select((planet__a13-6),select((planet__a13-5),(planet__a2+planet__a11),(planet__a11-planet__a2)),
+      select((planet__a13-7),(planet__a2-planet__a11),((-planet__a2)-planet__a11)))),select((planet__a13-12),
+      select((planet__a13-10),select((planet__a13-9),(planet__a8+planet__a11),(planet__a11-planet__a8)),
+      select((planet__a13-11),(planet__a8-planet__a11),((-planet__a8)-planet__a11))),select((planet__a13-14),
+      select((planet__a13-13),(planet__a2+planet__a8),(planet__a11-planet__a8)),select((planet__a13-15),
+      (planet__a8-planet__a2),((-planet__a8)-planet__a11))))),
+  select((planet__a14-8),select((planet__a14-4),select((planet__a14-2),select((planet__a14-1),(planet__a6+planet__a8),
+      (planet__a8-planet__a6)),select((planet__a14-3),(planet__a6-planet__a8),((-planet__a6)-planet__a8))),
+      select((planet__a14-6),select((planet__a14-5),(planet__a6+planet__a11),(planet__a11-planet__a6)),
+      select((planet__a14-7),(planet__a6-planet__a11),((-planet__a6)-planet__a11)))),select((planet__a14-12),
+      select((planet__a14-10),select((planet__a14-9),(planet__a8+planet__a11),(planet__a11-planet__a8)),
+      select((planet__a14-11),(planet__a8-planet__a11),((-planet__a8)-planet__a11))),select((planet__a14-14),
+      select((planet__a14-13),(planet__a6+planet__a8),(planet__a11-planet__a8)),select((planet__a14-15),
+      (planet__a8-planet__a6),((-planet__a8)-planet__a11))))))
 }
 #declare planet__c67 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6, planet__a7) {
-  planet__c68(mod(mod((((34*planet__a1)+10)*planet__a1),289),16),
+  planet__c68(mod(mod((((planet__a1*34)+10)*planet__a1),289),16),
   planet__a2,
   planet__a3,
   planet__a4,
-  mod(mod((((34*planet__a5)+10)*planet__a5),289),16),
-  mod(mod((((34*planet__a6)+10)*planet__a6),289),16),
-  mod(mod((((34*planet__a7)+10)*planet__a7),289),16),
-  mod(mod((((34*planet__a1)+44)*(planet__a1+1)),289),16),
-  mod(mod((((34*planet__a5)+44)*(planet__a5+1)),289),16),
-  mod(mod((((34*planet__a6)+44)*(planet__a6+1)),289),16),
-  mod(mod((((34*planet__a7)+44)*(planet__a7+1)),289),16))
+  mod(mod((((planet__a5*34)+10)*planet__a5),289),16),
+  (planet__a2-1),
+  mod(mod((((planet__a6*34)+10)*planet__a6),289),16),
+  (planet__a3-1),
+  mod(mod((((planet__a7*34)+10)*planet__a7),289),16),
+  mod(mod((((planet__a1*34)+44)*(planet__a1+1)),289),16),
+  (planet__a4-1),
+  mod(mod((((planet__a5*34)+44)*(planet__a5+1)),289),16),
+  mod(mod((((planet__a6*34)+44)*(planet__a6+1)),289),16),
+  mod(mod((((planet__a7*34)+44)*(planet__a7+1)),289),16))
 }
 #declare planet__c66 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
-  planet__c67((mod((((34*planet__a1)+10)*planet__a1),289)+planet__a2),
+  planet__c67((mod((((planet__a1*34)+10)*planet__a1),289)+planet__a2),
   planet__a3,
   planet__a4,
   planet__a5,
-  (mod((((34*planet__a6)+10)*planet__a6),289)+planet__a2),
-  (mod((((34*planet__a1)+44)*(planet__a1+1)),289)+planet__a2),
-  (mod((((34*planet__a6)+44)*(planet__a6+1)),289)+planet__a2))
+  (mod((((planet__a6*34)+10)*planet__a6),289)+planet__a2),
+  (mod((((planet__a1*34)+44)*(planet__a1+1)),289)+planet__a2),
+  (mod((((planet__a6*34)+44)*(planet__a6+1)),289)+planet__a2))
 }
 #declare planet__c65 = function(planet__a1, planet__a2, planet__a3, planet__a4, planet__a5, planet__a6) {
-  planet__c66((mod((((34*planet__a1)+10)*planet__a1),289)+planet__a2),
+  planet__c66((mod((((planet__a1*34)+10)*planet__a1),289)+planet__a2),
   planet__a3,
   planet__a4,
   planet__a5,
   planet__a6,
-  (mod((((34*planet__a1)+44)*(planet__a1+1)),289)+planet__a2))
+  (mod((((planet__a1*34)+44)*(planet__a1+1)),289)+planet__a2))
 }
 #declare planet__sn0 = function(planet__a1, planet__a2, planet__a3, planet__a4) {
   planet__c65(mod((floor(planet__a1)+planet__a4),289),
@@ -181,13 +178,14 @@
 #local planet__u85 = (planet__u84*planet__u79);
 // texture value
 #local planet__c86 = function(planet__a1, planet__a2, planet__a3) {
-  (0.5+(planet__u77*(((((((planet__sn0(planet__a1,planet__a2,planet__a3,0)+(planet__u79*planet__sn0((planet__a1*2),
-      (planet__a2*2),(planet__a3*2),1)))+(planet__u80*planet__sn0((planet__a1*4),(planet__a2*4),(planet__a3*4),
-      2)))+(planet__u81*planet__sn0((planet__a1*8),(planet__a2*8),(planet__a3*8),
-      3)))+(planet__u82*planet__sn0((planet__a1*16),(planet__a2*16),(planet__a3*16),
-      4)))+(planet__u83*planet__sn0((planet__a1*32),(planet__a2*32),(planet__a3*32),
-      5)))+(planet__u84*planet__sn0((planet__a1*64),(planet__a2*64),(planet__a3*64),
-      6)))+(planet__u85*planet__sn0((planet__a1*128),(planet__a2*128),(planet__a3*128),7)))))
+  (((((((((planet__sn0(planet__a1,planet__a2,planet__a3,0)+(planet__sn0((planet__a1*2),(planet__a2*2),(planet__a3*2),
+      1)*planet__u79))+(planet__sn0((planet__a1*4),(planet__a2*4),(planet__a3*4),
+      2)*planet__u80))+(planet__sn0((planet__a1*8),(planet__a2*8),(planet__a3*8),
+      3)*planet__u81))+(planet__sn0((planet__a1*16),(planet__a2*16),(planet__a3*16),
+      4)*planet__u82))+(planet__sn0((planet__a1*32),(planet__a2*32),(planet__a3*32),
+      5)*planet__u83))+(planet__sn0((planet__a1*64),(planet__a2*64),(planet__a3*64),
+      6)*planet__u84))+(planet__sn0((planet__a1*128),(planet__a2*128),(planet__a3*128),
+      7)*planet__u85))*planet__u77)+0.5)
 }
 #local planet__value = function(x, y, z) {
   planet__c86(((x*1.5)+0.3),
@@ -196,18 +194,18 @@
 }
 // colour channel
 #local planet__c89 = function(planet__a1, planet__a2) {
-  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),0.01,((0.01*(planet__a1-planet__a2))+0.01)),
-      select((planet__a2-3),((0.06*(planet__a1-planet__a2))+0.02),((0.68*(planet__a1-planet__a2))+0.08))),
-      select((planet__a2-6),select((planet__a2-5),(((-0.61)*(planet__a1-planet__a2))+0.76),
-      (((-0.09999999999999999)*(planet__a1-planet__a2))+0.15)),select((planet__a2-7),
-      ((0.35000000000000003*(planet__a1-planet__a2))+0.05),((0.5499999999999999*(planet__a1-planet__a2))+0.4))))
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),0.01,(((planet__a1-planet__a2)*0.01)+0.01)),
+      select((planet__a2-3),(((planet__a1-planet__a2)*0.06)+0.02),(((planet__a1-planet__a2)*0.68)+0.08))),
+      select((planet__a2-6),select((planet__a2-5),(((planet__a1-planet__a2)*(-0.61))+0.76),
+      (((planet__a1-planet__a2)*(-0.09999999999999999))+0.15)),select((planet__a2-7),
+      (((planet__a1-planet__a2)*0.35000000000000003)+0.05),(((planet__a1-planet__a2)*0.5499999999999999)+0.4))))
 }
 #local planet__c88 = function(planet__a1) {
   planet__c89(planet__a1,
   min(floor(planet__a1),7))
 }
 #local planet__c87 = function(planet__a1) {
-  planet__c88((8*min(max(planet__a1,0),1)))
+  planet__c88((min(max(planet__a1,0),1)*8))
 }
 #local planet__r = function(x, y, z) {
   planet__c87(planet__value(x,y,z))
@@ -215,38 +213,38 @@
 // colour channel
 #local planet__c92 = function(planet__a1, planet__a2) {
   select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),
-      ((0.039999999999999994*(planet__a1-planet__a2))+0.02),((0.09*(planet__a1-planet__a2))+0.06)),
-      select((planet__a2-3),((0.19999999999999998*(planet__a1-planet__a2))+0.15),
-      ((0.35*(planet__a1-planet__a2))+0.35))),select((planet__a2-6),select((planet__a2-5),
-      (((-0.24999999999999994)*(planet__a1-planet__a2))+0.7),(((-0.16999999999999998)*(planet__a1-planet__a2))+0.45)),
-      select((planet__a2-7),((0.019999999999999962*(planet__a1-planet__a2))+0.28),
-      ((0.6499999999999999*(planet__a1-planet__a2))+0.3))))
+      (((planet__a1-planet__a2)*0.039999999999999994)+0.02),(((planet__a1-planet__a2)*0.09)+0.06)),
+      select((planet__a2-3),(((planet__a1-planet__a2)*0.19999999999999998)+0.15),
+      (((planet__a1-planet__a2)*0.35)+0.35))),select((planet__a2-6),select((planet__a2-5),
+      (((planet__a1-planet__a2)*(-0.24999999999999994))+0.7),(((planet__a1-planet__a2)*(-0.16999999999999998))+0.45)),
+      select((planet__a2-7),(((planet__a1-planet__a2)*0.019999999999999962)+0.28),
+      (((planet__a1-planet__a2)*0.6499999999999999)+0.3))))
 }
 #local planet__c91 = function(planet__a1) {
   planet__c92(planet__a1,
   min(floor(planet__a1),7))
 }
 #local planet__c90 = function(planet__a1) {
-  planet__c91((8*min(max(planet__a1,0),1)))
+  planet__c91((min(max(planet__a1,0),1)*8))
 }
 #local planet__g = function(x, y, z) {
   planet__c90(planet__value(x,y,z))
 }
 // colour channel
 #local planet__c95 = function(planet__a1, planet__a2) {
-  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),((0.15*(planet__a1-planet__a2))+0.15),
-      ((0.15000000000000002*(planet__a1-planet__a2))+0.3)),select((planet__a2-3),
-      ((0.14999999999999997*(planet__a1-planet__a2))+0.45),(((-0.14999999999999997)*(planet__a1-planet__a2))+0.6))),
-      select((planet__a2-6),select((planet__a2-5),(((-0.35)*(planet__a1-planet__a2))+0.45),
-      (((-0.05)*(planet__a1-planet__a2))+0.1)),select((planet__a2-7),
-      ((0.15000000000000002*(planet__a1-planet__a2))+0.05),((0.75*(planet__a1-planet__a2))+0.2))))
+  select((planet__a2-4),select((planet__a2-2),select((planet__a2-1),(((planet__a1-planet__a2)*0.15)+0.15),
+      (((planet__a1-planet__a2)*0.15000000000000002)+0.3)),select((planet__a2-3),
+      (((planet__a1-planet__a2)*0.14999999999999997)+0.45),(((planet__a1-planet__a2)*(-0.14999999999999997))+0.6))),
+      select((planet__a2-6),select((planet__a2-5),(((planet__a1-planet__a2)*(-0.35))+0.45),
+      (((planet__a1-planet__a2)*(-0.05))+0.1)),select((planet__a2-7),
+      (((planet__a1-planet__a2)*0.15000000000000002)+0.05),(((planet__a1-planet__a2)*0.75)+0.2))))
 }
 #local planet__c94 = function(planet__a1) {
   planet__c95(planet__a1,
   min(floor(planet__a1),7))
 }
 #local planet__c93 = function(planet__a1) {
-  planet__c94((8*min(max(planet__a1,0),1)))
+  planet__c94((min(max(planet__a1,0),1)*8))
 }
 #local planet__b = function(x, y, z) {
   planet__c93(planet__value(x,y,z))

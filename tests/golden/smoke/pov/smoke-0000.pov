@@ -37,7 +37,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #declare smoke__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare smoke__c71 = function(smoke__a1, smoke__a2, smoke__a3) {
-  (0.96*(smoke__a1+(smoke__a2*(smoke__a3-smoke__a1))))
+  ((smoke__a1+(smoke__a2*(smoke__a3-smoke__a1)))*0.96)
 }
 #declare smoke__c70 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6) {
   smoke__c71((smoke__a2+(smoke__a3*(smoke__a4-smoke__a2))),
@@ -54,104 +54,103 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (smoke__a10+(smoke__a4*(smoke__a11-smoke__a10))))
 }
 #declare smoke__c68 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6, smoke__a7, smoke__a8,
-    smoke__a9, smoke__a10, smoke__a11) {
+    smoke__a9, smoke__a10, smoke__a11, smoke__a12, smoke__a13, smoke__a14) {
   smoke__c69(smoke__a3,
   smoke__a4,
   select((smoke__a1-8),select((smoke__a1-4),select((smoke__a1-2),select((smoke__a1-1),(smoke__a2+smoke__a3),
-      ((-smoke__a2)+smoke__a3)),select((smoke__a1-3),(smoke__a2-smoke__a3),((-smoke__a2)-smoke__a3))),
-      select((smoke__a1-6),select((smoke__a1-5),(smoke__a2+smoke__a4),((-smoke__a2)+smoke__a4)),select((smoke__a1-7),
-      (smoke__a2-smoke__a4),((-smoke__a2)-smoke__a4)))),select((smoke__a1-12),select((smoke__a1-10),
-      select((smoke__a1-9),(smoke__a3+smoke__a4),((-smoke__a3)+smoke__a4)),select((smoke__a1-11),(smoke__a3-smoke__a4),
+      (smoke__a3-smoke__a2)),select((smoke__a1-3),(smoke__a2-smoke__a3),((-smoke__a2)-smoke__a3))),select((smoke__a1-6),
+      select((smoke__a1-5),(smoke__a2+smoke__a4),(smoke__a4-smoke__a2)),select((smoke__a1-7),(smoke__a2-smoke__a4),
+      ((-smoke__a2)-smoke__a4)))),select((smoke__a1-12),select((smoke__a1-10),select((smoke__a1-9),
+      (smoke__a3+smoke__a4),(smoke__a4-smoke__a3)),select((smoke__a1-11),(smoke__a3-smoke__a4),
       ((-smoke__a3)-smoke__a4))),select((smoke__a1-14),select((smoke__a1-13),(smoke__a2+smoke__a3),
-      ((-smoke__a3)+smoke__a4)),select((smoke__a1-15),((-smoke__a2)+smoke__a3),((-smoke__a3)-smoke__a4))))),
+      (smoke__a4-smoke__a3)),select((smoke__a1-15),(smoke__a3-smoke__a2),((-smoke__a3)-smoke__a4))))),
   (((smoke__a2*smoke__a2)*smoke__a2)*((smoke__a2*((smoke__a2*6)-15))+10)),
-  select((smoke__a5-8),select((smoke__a5-4),select((smoke__a5-2),select((smoke__a5-1),((smoke__a2-1)+smoke__a3),
-      ((-(smoke__a2-1))+smoke__a3)),select((smoke__a5-3),((smoke__a2-1)-smoke__a3),((-(smoke__a2-1))-smoke__a3))),
-      select((smoke__a5-6),select((smoke__a5-5),((smoke__a2-1)+smoke__a4),((-(smoke__a2-1))+smoke__a4)),
-      select((smoke__a5-7),((smoke__a2-1)-smoke__a4),((-(smoke__a2-1))-smoke__a4)))),select((smoke__a5-12),
-      select((smoke__a5-10),select((smoke__a5-9),(smoke__a3+smoke__a4),((-smoke__a3)+smoke__a4)),select((smoke__a5-11),
-      (smoke__a3-smoke__a4),((-smoke__a3)-smoke__a4))),select((smoke__a5-14),select((smoke__a5-13),
-      ((smoke__a2-1)+smoke__a3),((-smoke__a3)+smoke__a4)),select((smoke__a5-15),((-(smoke__a2-1))+smoke__a3),
-      ((-smoke__a3)-smoke__a4))))),
-  select((smoke__a6-8),select((smoke__a6-4),select((smoke__a6-2),select((smoke__a6-1),(smoke__a2+(smoke__a3-1)),
-      ((-smoke__a2)+(smoke__a3-1))),select((smoke__a6-3),(smoke__a2-(smoke__a3-1)),((-smoke__a2)-(smoke__a3-1)))),
-      select((smoke__a6-6),select((smoke__a6-5),(smoke__a2+smoke__a4),((-smoke__a2)+smoke__a4)),select((smoke__a6-7),
-      (smoke__a2-smoke__a4),((-smoke__a2)-smoke__a4)))),select((smoke__a6-12),select((smoke__a6-10),
-      select((smoke__a6-9),((smoke__a3-1)+smoke__a4),((-(smoke__a3-1))+smoke__a4)),select((smoke__a6-11),
-      ((smoke__a3-1)-smoke__a4),((-(smoke__a3-1))-smoke__a4))),select((smoke__a6-14),select((smoke__a6-13),
-      (smoke__a2+(smoke__a3-1)),((-(smoke__a3-1))+smoke__a4)),select((smoke__a6-15),((-smoke__a2)+(smoke__a3-1)),
-      ((-(smoke__a3-1))-smoke__a4))))),
-  select((smoke__a7-8),select((smoke__a7-4),select((smoke__a7-2),select((smoke__a7-1),((smoke__a2-1)+(smoke__a3-1)),
-      ((-(smoke__a2-1))+(smoke__a3-1))),select((smoke__a7-3),((smoke__a2-1)-(smoke__a3-1)),
-      ((-(smoke__a2-1))-(smoke__a3-1)))),select((smoke__a7-6),select((smoke__a7-5),((smoke__a2-1)+smoke__a4),
-      ((-(smoke__a2-1))+smoke__a4)),select((smoke__a7-7),((smoke__a2-1)-smoke__a4),((-(smoke__a2-1))-smoke__a4)))),
-      select((smoke__a7-12),select((smoke__a7-10),select((smoke__a7-9),((smoke__a3-1)+smoke__a4),
-      ((-(smoke__a3-1))+smoke__a4)),select((smoke__a7-11),((smoke__a3-1)-smoke__a4),((-(smoke__a3-1))-smoke__a4))),
-      select((smoke__a7-14),select((smoke__a7-13),((smoke__a2-1)+(smoke__a3-1)),((-(smoke__a3-1))+smoke__a4)),
-      select((smoke__a7-15),((-(smoke__a2-1))+(smoke__a3-1)),((-(smoke__a3-1))-smoke__a4))))),
-  select((smoke__a8-8),select((smoke__a8-4),select((smoke__a8-2),select((smoke__a8-1),(smoke__a2+smoke__a3),
-      ((-smoke__a2)+smoke__a3)),select((smoke__a8-3),(smoke__a2-smoke__a3),((-smoke__a2)-smoke__a3))),
-      select((smoke__a8-6),select((smoke__a8-5),(smoke__a2+(smoke__a4-1)),((-smoke__a2)+(smoke__a4-1))),
-      select((smoke__a8-7),(smoke__a2-(smoke__a4-1)),((-smoke__a2)-(smoke__a4-1))))),select((smoke__a8-12),
-      select((smoke__a8-10),select((smoke__a8-9),(smoke__a3+(smoke__a4-1)),((-smoke__a3)+(smoke__a4-1))),
-      select((smoke__a8-11),(smoke__a3-(smoke__a4-1)),((-smoke__a3)-(smoke__a4-1)))),select((smoke__a8-14),
-      select((smoke__a8-13),(smoke__a2+smoke__a3),((-smoke__a3)+(smoke__a4-1))),select((smoke__a8-15),
-      ((-smoke__a2)+smoke__a3),((-smoke__a3)-(smoke__a4-1)))))),
-  select((smoke__a9-8),select((smoke__a9-4),select((smoke__a9-2),select((smoke__a9-1),((smoke__a2-1)+smoke__a3),
-      ((-(smoke__a2-1))+smoke__a3)),select((smoke__a9-3),((smoke__a2-1)-smoke__a3),((-(smoke__a2-1))-smoke__a3))),
-      select((smoke__a9-6),select((smoke__a9-5),((smoke__a2-1)+(smoke__a4-1)),((-(smoke__a2-1))+(smoke__a4-1))),
-      select((smoke__a9-7),((smoke__a2-1)-(smoke__a4-1)),((-(smoke__a2-1))-(smoke__a4-1))))),select((smoke__a9-12),
-      select((smoke__a9-10),select((smoke__a9-9),(smoke__a3+(smoke__a4-1)),((-smoke__a3)+(smoke__a4-1))),
-      select((smoke__a9-11),(smoke__a3-(smoke__a4-1)),((-smoke__a3)-(smoke__a4-1)))),select((smoke__a9-14),
-      select((smoke__a9-13),((smoke__a2-1)+smoke__a3),((-smoke__a3)+(smoke__a4-1))),select((smoke__a9-15),
-      ((-(smoke__a2-1))+smoke__a3),((-smoke__a3)-(smoke__a4-1)))))),
-  select((smoke__a10-8),select((smoke__a10-4),select((smoke__a10-2),select((smoke__a10-1),(smoke__a2+(smoke__a3-1)),
-      ((-smoke__a2)+(smoke__a3-1))),select((smoke__a10-3),(smoke__a2-(smoke__a3-1)),((-smoke__a2)-(smoke__a3-1)))),
-      select((smoke__a10-6),select((smoke__a10-5),(smoke__a2+(smoke__a4-1)),((-smoke__a2)+(smoke__a4-1))),
-      select((smoke__a10-7),(smoke__a2-(smoke__a4-1)),((-smoke__a2)-(smoke__a4-1))))),select((smoke__a10-12),
-      select((smoke__a10-10),select((smoke__a10-9),((smoke__a3-1)+(smoke__a4-1)),((-(smoke__a3-1))+(smoke__a4-1))),
-      select((smoke__a10-11),((smoke__a3-1)-(smoke__a4-1)),((-(smoke__a3-1))-(smoke__a4-1)))),select((smoke__a10-14),
-      select((smoke__a10-13),(smoke__a2+(smoke__a3-1)),((-(smoke__a3-1))+(smoke__a4-1))),select((smoke__a10-15),
-      ((-smoke__a2)+(smoke__a3-1)),((-(smoke__a3-1))-(smoke__a4-1)))))),
-  select((smoke__a11-8),select((smoke__a11-4),select((smoke__a11-2),select((smoke__a11-1),((smoke__a2-1)+(smoke__a3-1)),
-      ((-(smoke__a2-1))+(smoke__a3-1))),select((smoke__a11-3),((smoke__a2-1)-(smoke__a3-1)),
-      ((-(smoke__a2-1))-(smoke__a3-1)))),select((smoke__a11-6),select((smoke__a11-5),((smoke__a2-1)+(smoke__a4-1)),
-      ((-(smoke__a2-1))+(smoke__a4-1))),select((smoke__a11-7),((smoke__a2-1)-(smoke__a4-1)),
-      ((-(smoke__a2-1))-(smoke__a4-1))))),select((smoke__a11-12),select((smoke__a11-10),select((smoke__a11-9),
-      ((smoke__a3-1)+(smoke__a4-1)),((-(smoke__a3-1))+(smoke__a4-1))),select((smoke__a11-11),
-      ((smoke__a3-1)-(smoke__a4-1)),((-(smoke__a3-1))-(smoke__a4-1)))),select((smoke__a11-14),select((smoke__a11-13),
-      ((smoke__a2-1)+(smoke__a3-1)),((-(smoke__a3-1))+(smoke__a4-1))),select((smoke__a11-15),
-      ((-(smoke__a2-1))+(smoke__a3-1)),((-(smoke__a3-1))-(smoke__a4-1)))))))
+  select((smoke__a5-8),select((smoke__a5-4),select((smoke__a5-2),select((smoke__a5-1),(smoke__a6+smoke__a3),
+      (smoke__a3-smoke__a6)),select((smoke__a5-3),(smoke__a6-smoke__a3),((-smoke__a6)-smoke__a3))),select((smoke__a5-6),
+      select((smoke__a5-5),(smoke__a6+smoke__a4),(smoke__a4-smoke__a6)),select((smoke__a5-7),(smoke__a6-smoke__a4),
+      ((-smoke__a6)-smoke__a4)))),select((smoke__a5-12),select((smoke__a5-10),select((smoke__a5-9),
+      (smoke__a3+smoke__a4),(smoke__a4-smoke__a3)),select((smoke__a5-11),(smoke__a3-smoke__a4),
+      ((-smoke__a3)-smoke__a4))),select((smoke__a5-14),select((smoke__a5-13),(smoke__a6+smoke__a3),
+      (smoke__a4-smoke__a3)),select((smoke__a5-15),(smoke__a3-smoke__a6),((-smoke__a3)-smoke__a4))))),
+  select((smoke__a7-8),select((smoke__a7-4),select((smoke__a7-2),select((smoke__a7-1),(smoke__a2+smoke__a8),
+      (smoke__a8-smoke__a2)),select((smoke__a7-3),(smoke__a2-smoke__a8),((-smoke__a2)-smoke__a8))),select((smoke__a7-6),
+      select((smoke__a7-5),(smoke__a2+smoke__a4),(smoke__a4-smoke__a2)),select((smoke__a7-7),(smoke__a2-smoke__a4),
+      ((-smoke__a2)-smoke__a4)))),select((smoke__a7-12),select((smoke__a7-10),select((smoke__a7-9),
+      (smoke__a8+smoke__a4),(smoke__a4-smoke__a8)),select((smoke__a7-11),(smoke__a8-smoke__a4),
+      ((-smoke__a8)-smoke__a4))),select((smoke__a7-14),select((smoke__a7-13),(smoke__a2+smoke__a8),
+      (smoke__a4-smoke__a8)),select((smoke__a7-15),(smoke__a8-smoke__a2),((-smoke__a8)-smoke__a4))))),
+  select((smoke__a9-8),select((smoke__a9-4),select((smoke__a9-2),select((smoke__a9-1),(smoke__a6+smoke__a8),
+      (smoke__a8-smoke__a6)),select((smoke__a9-3),(smoke__a6-smoke__a8),((-smoke__a6)-smoke__a8))),select((smoke__a9-6),
+      select((smoke__a9-5),(smoke__a6+smoke__a4),(smoke__a4-smoke__a6)),select((smoke__a9-7),(smoke__a6-smoke__a4),
+      ((-smoke__a6)-smoke__a4)))),select((smoke__a9-12),select((smoke__a9-10),select((smoke__a9-9),
+      (smoke__a8+smoke__a4),(smoke__a4-smoke__a8)),select((smoke__a9-11),(smoke__a8-smoke__a4),
+      ((-smoke__a8)-smoke__a4))),select((smoke__a9-14),select((smoke__a9-13),(smoke__a6+smoke__a8),
+      (smoke__a4-smoke__a8)),select((smoke__a9-15),(smoke__a8-smoke__a6),((-smoke__a8)-smoke__a4))))),
+  select((smoke__a10-8),select((smoke__a10-4),select((smoke__a10-2),select((smoke__a10-1),(smoke__a2+smoke__a3),
+      (smoke__a3-smoke__a2)),select((smoke__a10-3),(smoke__a2-smoke__a3),((-smoke__a2)-smoke__a3))),
+      select((smoke__a10-6),select((smoke__a10-5),(smoke__a2+smoke__a11),(smoke__a11-smoke__a2)),select((smoke__a10-7),
+      (smoke__a2-smoke__a11),((-smoke__a2)-smoke__a11)))),select((smoke__a10-12),select((smoke__a10-10),
+      select((smoke__a10-9),(smoke__a3+smoke__a11),(smoke__a11-smoke__a3)),select((smoke__a10-11),
+      (smoke__a3-smoke__a11),((-smoke__a3)-smoke__a11))),select((smoke__a10-14),select((smoke__a10-13),
+      (smoke__a2+smoke__a3),(smoke__a11-smoke__a3)),select((smoke__a10-15),(smoke__a3-smoke__a2),
+      ((-smoke__a3)-smoke__a11))))),
+  select((smoke__a12-8),select((smoke__a12-4),select((smoke__a12-2),select((smoke__a12-1),(smoke__a6+smoke__a3),
+      (smoke__a3-smoke__a6)),select((smoke__a12-3),(smoke__a6-smoke__a3),((-smoke__a6)-smoke__a3))),
+      select((smoke__a12-6),select((smoke__a12-5),(smoke__a6+smoke__a11),(smoke__a11-smoke__a6)),select((smoke__a12-7),
+      (smoke__a6-smoke__a11),((-smoke__a6)-smoke__a11)))),select((smoke__a12-12),select((smoke__a12-10),
+      select((smoke__a12-9),(smoke__a3+smoke__a11),(smoke__a11-smoke__a3)),select((smoke__a12-11),
+      (smoke__a3-smoke__a11),((-smoke__a3)-smoke__a11))),select((smoke__a12-14),select((smoke__a12-13),
+      (smoke__a6+smoke__a3),(smoke__a11-smoke__a3)),select((smoke__a12-15),(smoke__a3-smoke__a6),
+      ((-smoke__a3)-smoke__a11))))),
+  select((smoke__a13-8),select((smoke__a13-4),select((smoke__a13-2),select((smoke__a13-1),(smoke__a2+smoke__a8),
+      (smoke__a8-smoke__a2)),select((smoke__a13-3),(smoke__a2-smoke__a8),((-smoke__a2)-smoke__a8))),
+      select((smoke__a13-6),select((smoke__a13-5),(smoke__a2+smoke__a11),(smoke__a11-smoke__a2)),select((smoke__a13-7),
+      (smoke__a2-smoke__a11),((-smoke__a2)-smoke__a11)))),select((smoke__a13-12),select((smoke__a13-10),
+      select((smoke__a13-9),(smoke__a8+smoke__a11),(smoke__a11-smoke__a8)),select((smoke__a13-11),
+      (smoke__a8-smoke__a11),((-smoke__a8)-smoke__a11))),select((smoke__a13-14),select((smoke__a13-13),
+      (smoke__a2+smoke__a8),(smoke__a11-smoke__a8)),select((smoke__a13-15),(smoke__a8-smoke__a2),
+      ((-smoke__a8)-smoke__a11))))),
+  select((smoke__a14-8),select((smoke__a14-4),select((smoke__a14-2),select((smoke__a14-1),(smoke__a6+smoke__a8),
+      (smoke__a8-smoke__a6)),select((smoke__a14-3),(smoke__a6-smoke__a8),((-smoke__a6)-smoke__a8))),
+      select((smoke__a14-6),select((smoke__a14-5),(smoke__a6+smoke__a11),(smoke__a11-smoke__a6)),select((smoke__a14-7),
+      (smoke__a6-smoke__a11),((-smoke__a6)-smoke__a11)))),select((smoke__a14-12),select((smoke__a14-10),
+      select((smoke__a14-9),(smoke__a8+smoke__a11),(smoke__a11-smoke__a8)),select((smoke__a14-11),
+      (smoke__a8-smoke__a11),((-smoke__a8)-smoke__a11))),select((smoke__a14-14),select((smoke__a14-13),
+      (smoke__a6+smoke__a8),(smoke__a11-smoke__a8)),select((smoke__a14-15),(smoke__a8-smoke__a6),
+      ((-smoke__a8)-smoke__a11))))))
 }
 #declare smoke__c67 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6, smoke__a7) {
-  smoke__c68(mod(mod((((34*smoke__a1)+10)*smoke__a1),289),16),
+  smoke__c68(mod(mod((((smoke__a1*34)+10)*smoke__a1),289),16),
   smoke__a2,
   smoke__a3,
   smoke__a4,
-  mod(mod((((34*smoke__a5)+10)*smoke__a5),289),16),
-  mod(mod((((34*smoke__a6)+10)*smoke__a6),289),16),
-  mod(mod((((34*smoke__a7)+10)*smoke__a7),289),16),
-  mod(mod((((34*smoke__a1)+44)*(smoke__a1+1)),289),16),
-  mod(mod((((34*smoke__a5)+44)*(smoke__a5+1)),289),16),
-  mod(mod((((34*smoke__a6)+44)*(smoke__a6+1)),289),16),
-  mod(mod((((34*smoke__a7)+44)*(smoke__a7+1)),289),16))
+  mod(mod((((smoke__a5*34)+10)*smoke__a5),289),16),
+  (smoke__a2-1),
+  mod(mod((((smoke__a6*34)+10)*smoke__a6),289),16),
+  (smoke__a3-1),
+  mod(mod((((smoke__a7*34)+10)*smoke__a7),289),16),
+  mod(mod((((smoke__a1*34)+44)*(smoke__a1+1)),289),16),
+  (smoke__a4-1),
+  mod(mod((((smoke__a5*34)+44)*(smoke__a5+1)),289),16),
+  mod(mod((((smoke__a6*34)+44)*(smoke__a6+1)),289),16),
+  mod(mod((((smoke__a7*34)+44)*(smoke__a7+1)),289),16))
 }
 #declare smoke__c66 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6) {
-  smoke__c67((mod((((34*smoke__a1)+10)*smoke__a1),289)+smoke__a2),
+  smoke__c67((mod((((smoke__a1*34)+10)*smoke__a1),289)+smoke__a2),
   smoke__a3,
   smoke__a4,
   smoke__a5,
-  (mod((((34*smoke__a6)+10)*smoke__a6),289)+smoke__a2),
-  (mod((((34*smoke__a1)+44)*(smoke__a1+1)),289)+smoke__a2),
-  (mod((((34*smoke__a6)+44)*(smoke__a6+1)),289)+smoke__a2))
+  (mod((((smoke__a6*34)+10)*smoke__a6),289)+smoke__a2),
+  (mod((((smoke__a1*34)+44)*(smoke__a1+1)),289)+smoke__a2),
+  (mod((((smoke__a6*34)+44)*(smoke__a6+1)),289)+smoke__a2))
 }
 #declare smoke__c65 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4, smoke__a5, smoke__a6) {
-  smoke__c66((mod((((34*smoke__a1)+10)*smoke__a1),289)+smoke__a2),
+  smoke__c66((mod((((smoke__a1*34)+10)*smoke__a1),289)+smoke__a2),
   smoke__a3,
   smoke__a4,
   smoke__a5,
   smoke__a6,
-  (mod((((34*smoke__a1)+44)*(smoke__a1+1)),289)+smoke__a2))
+  (mod((((smoke__a1*34)+44)*(smoke__a1+1)),289)+smoke__a2))
 }
 #declare smoke__sn0 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4) {
   smoke__c65(mod((floor(smoke__a1)+smoke__a4),289),
@@ -168,13 +167,13 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #local smoke__c74 = function(smoke__a1) {
   select((smoke__a1-0.15),0,select((smoke__a1-1.1),((((smoke__a1-0.15)/max(0.9500000000000001,
       0.9500000000000001))*((smoke__a1-0.15)/max(0.9500000000000001,
-      0.9500000000000001)))*(3-(2*((smoke__a1-0.15)/max(0.9500000000000001,0.9500000000000001))))),1))
+      0.9500000000000001)))*(3-(((smoke__a1-0.15)/max(0.9500000000000001,0.9500000000000001))*2))),1))
 }
 #local smoke__c73 = function(smoke__a1, smoke__a2, smoke__a3) {
-  smoke__c74((0.9*((((abs(smoke__sn0(smoke__a1,smoke__a2,smoke__a3,0))+(0.5*abs(smoke__sn0((smoke__a1*2),(smoke__a2*2),
-      (smoke__a3*2),1))))+(0.25*abs(smoke__sn0((smoke__a1*4),(smoke__a2*4),(smoke__a3*4),
-      2))))+(0.125*abs(smoke__sn0((smoke__a1*8),(smoke__a2*8),(smoke__a3*8),3))))+(0.0625*abs(smoke__sn0((smoke__a1*16),
-      (smoke__a2*16),(smoke__a3*16),4))))))
+  smoke__c74((((((abs(smoke__sn0(smoke__a1,smoke__a2,smoke__a3,0))+(abs(smoke__sn0((smoke__a1*2),(smoke__a2*2),
+      (smoke__a3*2),1))*0.5))+(abs(smoke__sn0((smoke__a1*4),(smoke__a2*4),(smoke__a3*4),
+      2))*0.25))+(abs(smoke__sn0((smoke__a1*8),(smoke__a2*8),(smoke__a3*8),3))*0.125))+(abs(smoke__sn0((smoke__a1*16),
+      (smoke__a2*16),(smoke__a3*16),4))*0.0625))*0.9))
 }
 #local smoke__c72 = function(smoke__a1, smoke__a2, smoke__a3, smoke__a4) {
   smoke__c73((((smoke__a1+smoke__a4)*2.5)+0.1),
@@ -185,17 +184,17 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   smoke__c72(x,
   y,
   z,
-  (((abs(smoke__sn0((x*2),(y*2),(z*2),0))+(0.5*abs(smoke__sn0(((x*2)*2),((y*2)*2),((z*2)*2),
-      1))))+(0.25*abs(smoke__sn0(((x*2)*4),((y*2)*4),((z*2)*4),2))))*0.12))
+  (((abs(smoke__sn0((x*2),(y*2),(z*2),0))+(abs(smoke__sn0(((x*2)*2),((y*2)*2),((z*2)*2),
+      1))*0.5))+(abs(smoke__sn0(((x*2)*4),((y*2)*4),((z*2)*4),2))*0.25))*0.12))
 }
 // colour channel
 #local smoke__c77 = function(smoke__a1, smoke__a2) {
   select((smoke__a2-1),
-      (((((((-0.05499999999999999)*(smoke__a1-smoke__a2))+0.16999999999999998)*(smoke__a1-smoke__a2))+0.115)*(
+      (((((((smoke__a1-smoke__a2)*(-0.05499999999999999))+0.16999999999999998)*(smoke__a1-smoke__a2))+0.115)*(
       smoke__a1-smoke__a2))+0.02),select((smoke__a2-2),
-      (((((((-0.0749999999999999)*(smoke__a1-smoke__a2))+0.13499999999999995)*(smoke__a1-smoke__a2))+0.29)*(
+      (((((((smoke__a1-smoke__a2)*(-0.0749999999999999))+0.13499999999999995)*(smoke__a1-smoke__a2))+0.29)*(
       smoke__a1-smoke__a2))+0.25),
-      (((((((-0.14500000000000018)*(smoke__a1-smoke__a2))+0.13000000000000006)*(smoke__a1-smoke__a2))+0.335)*(
+      (((((((smoke__a1-smoke__a2)*(-0.14500000000000018))+0.13000000000000006)*(smoke__a1-smoke__a2))+0.335)*(
       smoke__a1-smoke__a2))+0.6)))
 }
 #local smoke__c76 = function(smoke__a1) {
@@ -203,7 +202,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(smoke__a1),2))
 }
 #local smoke__c75 = function(smoke__a1) {
-  smoke__c76((3*min(max(smoke__a1,0),1)))
+  smoke__c76((min(max(smoke__a1,0),1)*3))
 }
 #local smoke__r = function(x, y, z) {
   smoke__c75(smoke__value(x,y,z))
@@ -212,11 +211,11 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local smoke__c80 = function(smoke__a1, smoke__a2) {
   select((smoke__a2-1),
-      (((((((-0.08000000000000002)*(smoke__a1-smoke__a2))+0.20500000000000002)*(smoke__a1-smoke__a2))+0.125)*(
+      (((((((smoke__a1-smoke__a2)*(-0.08000000000000002))+0.20500000000000002)*(smoke__a1-smoke__a2))+0.125)*(
       smoke__a1-smoke__a2))+0.03),select((smoke__a2-2),
-      (((((((-0.04999999999999993)*(smoke__a1-smoke__a2))+0.09499999999999997)*(smoke__a1-smoke__a2))+0.295)*(
+      (((((((smoke__a1-smoke__a2)*(-0.04999999999999993))+0.09499999999999997)*(smoke__a1-smoke__a2))+0.295)*(
       smoke__a1-smoke__a2))+0.28),
-      (((((((-0.15999999999999992)*(smoke__a1-smoke__a2))+0.15499999999999992)*(
+      (((((((smoke__a1-smoke__a2)*(-0.15999999999999992))+0.15499999999999992)*(
       smoke__a1-smoke__a2))+0.33499999999999996)*(smoke__a1-smoke__a2))+0.62)))
 }
 #local smoke__c79 = function(smoke__a1) {
@@ -224,7 +223,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(smoke__a1),2))
 }
 #local smoke__c78 = function(smoke__a1) {
-  smoke__c79((3*min(max(smoke__a1,0),1)))
+  smoke__c79((min(max(smoke__a1,0),1)*3))
 }
 #local smoke__b = function(x, y, z) {
   smoke__c78(smoke__value(x,y,z))

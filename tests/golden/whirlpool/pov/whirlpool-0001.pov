@@ -37,7 +37,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #declare whirlpool__inc = 1;
 // signed 3-D reference noise 0.96 n in [-1,1]; sm is the seed mod 289
 #declare whirlpool__c71 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3) {
-  (0.96*(whirlpool__a1+(whirlpool__a2*(whirlpool__a3-whirlpool__a1))))
+  ((whirlpool__a1+(whirlpool__a2*(whirlpool__a3-whirlpool__a1)))*0.96)
 }
 #declare whirlpool__c70 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
     whirlpool__a6) {
@@ -55,123 +55,123 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   (whirlpool__a10+(whirlpool__a4*(whirlpool__a11-whirlpool__a10))))
 }
 #declare whirlpool__c68 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
-    whirlpool__a6, whirlpool__a7, whirlpool__a8, whirlpool__a9, whirlpool__a10, whirlpool__a11) {
+    whirlpool__a6, whirlpool__a7, whirlpool__a8, whirlpool__a9, whirlpool__a10, whirlpool__a11, whirlpool__a12,
+    whirlpool__a13, whirlpool__a14) {
   whirlpool__c69(whirlpool__a3,
   whirlpool__a4,
   select((whirlpool__a1-8),select((whirlpool__a1-4),select((whirlpool__a1-2),select((whirlpool__a1-1),
-      (whirlpool__a2+whirlpool__a3),((-whirlpool__a2)+whirlpool__a3)),select((whirlpool__a1-3),
+      (whirlpool__a2+whirlpool__a3),(whirlpool__a3-whirlpool__a2)),select((whirlpool__a1-3),
       (whirlpool__a2-whirlpool__a3),((-whirlpool__a2)-whirlpool__a3))),select((whirlpool__a1-6),
-      select((whirlpool__a1-5),(whirlpool__a2+whirlpool__a4),((-whirlpool__a2)+whirlpool__a4)),select((whirlpool__a1-7),
+      select((whirlpool__a1-5),(whirlpool__a2+whirlpool__a4),(whirlpool__a4-whirlpool__a2)),select((whirlpool__a1-7),
       (whirlpool__a2-whirlpool__a4),((-whirlpool__a2)-whirlpool__a4)))),select((whirlpool__a1-12),
-      select((whirlpool__a1-10),select((whirlpool__a1-9),(whirlpool__a3+whirlpool__a4),
-      ((-whirlpool__a3)+whirlpool__a4)),select((whirlpool__a1-11),(whirlpool__a3-whirlpool__a4),
-      ((-whirlpool__a3)-whirlpool__a4))),select((whirlpool__a1-14),select((whirlpool__a1-13),
-      (whirlpool__a2+whirlpool__a3),((-whirlpool__a3)+whirlpool__a4)),select((whirlpool__a1-15),
-      ((-whirlpool__a2)+whirlpool__a3),((-whirlpool__a3)-whirlpool__a4))))),
+      select((whirlpool__a1-10),select((whirlpool__a1-9),(whirlpool__a3+whirlpool__a4),(whirlpool__a4-whirlpool__a3)),
+      select((whirlpool__a1-11),(whirlpool__a3-whirlpool__a4),((-whirlpool__a3)-whirlpool__a4))),
+      select((whirlpool__a1-14),select((whirlpool__a1-13),(whirlpool__a2+whirlpool__a3),(whirlpool__a4-whirlpool__a3)),
+      select((whirlpool__a1-15),(whirlpool__a3-whirlpool__a2),((-whirlpool__a3)-whirlpool__a4))))),
   (((whirlpool__a2*whirlpool__a2)*whirlpool__a2)*((whirlpool__a2*((whirlpool__a2*6)-15))+10)),
   select((whirlpool__a5-8),select((whirlpool__a5-4),select((whirlpool__a5-2),select((whirlpool__a5-1),
-      ((whirlpool__a2-1)+whirlpool__a3),((-(whirlpool__a2-1))+whirlpool__a3)),select((whirlpool__a5-3),
-      ((whirlpool__a2-1)-whirlpool__a3),((-(whirlpool__a2-1))-whirlpool__a3))),select((whirlpool__a5-6),
-      select((whirlpool__a5-5),((whirlpool__a2-1)+whirlpool__a4),((-(whirlpool__a2-1))+whirlpool__a4)),
-      select((whirlpool__a5-7),((whirlpool__a2-1)-whirlpool__a4),((-(whirlpool__a2-1))-whirlpool__a4)))),
-      select((whirlpool__a5-12),select((whirlpool__a5-10),select((whirlpool__a5-9),(whirlpool__a3+whirlpool__a4),
-      ((-whirlpool__a3)+whirlpool__a4)),select((whirlpool__a5-11),(whirlpool__a3-whirlpool__a4),
-      ((-whirlpool__a3)-whirlpool__a4))),select((whirlpool__a5-14),select((whirlpool__a5-13),
-      ((whirlpool__a2-1)+whirlpool__a3),((-whirlpool__a3)+whirlpool__a4)),select((whirlpool__a5-15),
-      ((-(whirlpool__a2-1))+whirlpool__a3),((-whirlpool__a3)-whirlpool__a4))))),
-  select((whirlpool__a6-8),select((whirlpool__a6-4),select((whirlpool__a6-2),select((whirlpool__a6-1),
-      (whirlpool__a2+(whirlpool__a3-1)),((-whirlpool__a2)+(whirlpool__a3-1))),select((whirlpool__a6-3),
-      (whirlpool__a2-(whirlpool__a3-1)),((-whirlpool__a2)-(whirlpool__a3-1)))),select((whirlpool__a6-6),
-      select((whirlpool__a6-5),(whirlpool__a2+whirlpool__a4),((-whirlpool__a2)+whirlpool__a4)),select((whirlpool__a6-7),
-      (whirlpool__a2-whirlpool__a4),((-whirlpool__a2)-whirlpool__a4)))),select((whirlpool__a6-12),
-      select((whirlpool__a6-10),select((whirlpool__a6-9),((whirlpool__a3-1)+whirlpool__a4),
-      ((-(whirlpool__a3-1))+whirlpool__a4)),select((whirlpool__a6-11),((whirlpool__a3-1)-whirlpool__a4),
-      ((-(whirlpool__a3-1))-whirlpool__a4))),select((whirlpool__a6-14),select((whirlpool__a6-13),
-      (whirlpool__a2+(whirlpool__a3-1)),((-(whirlpool__a3-1))+whirlpool__a4)),select((whirlpool__a6-15),
-      ((-whirlpool__a2)+(whirlpool__a3-1)),((-(whirlpool__a3-1))-whirlpool__a4))))),
+      (whirlpool__a6+whirlpool__a3),(whirlpool__a3-whirlpool__a6)),select((whirlpool__a5-3),
+      (whirlpool__a6-whirlpool__a3),((-whirlpool__a6)-whirlpool__a3))),select((whirlpool__a5-6),
+      select((whirlpool__a5-5),(whirlpool__a6+whirlpool__a4),(whirlpool__a4-whirlpool__a6)),select((whirlpool__a5-7),
+      (whirlpool__a6-whirlpool__a4),((-whirlpool__a6)-whirlpool__a4)))),select((whirlpool__a5-12),
+      select((whirlpool__a5-10),select((whirlpool__a5-9),(whirlpool__a3+whirlpool__a4),(whirlpool__a4-whirlpool__a3)),
+      select((whirlpool__a5-11),(whirlpool__a3-whirlpool__a4),((-whirlpool__a3)-whirlpool__a4))),
+      select((whirlpool__a5-14),select((whirlpool__a5-13),(whirlpool__a6+whirlpool__a3),(whirlpool__a4-whirlpool__a3)),
+      select((whirlpool__a5-15),(whirlpool__a3-whirlpool__a6),((-whirlpool__a3)-whirlpool__a4))))),
   select((whirlpool__a7-8),select((whirlpool__a7-4),select((whirlpool__a7-2),select((whirlpool__a7-1),
-      ((whirlpool__a2-1)+(whirlpool__a3-1)),((-(whirlpool__a2-1))+(whirlpool__a3-1))),select((whirlpool__a7-3),
-      ((whirlpool__a2-1)-(whirlpool__a3-1)),((-(whirlpool__a2-1))-(whirlpool__a3-1)))),select((whirlpool__a7-6),
-      select((whirlpool__a7-5),((whirlpool__a2-1)+whirlpool__a4),((-(whirlpool__a2-1))+whirlpool__a4)),
-      select((whirlpool__a7-7),((whirlpool__a2-1)-whirlpool__a4),((-(whirlpool__a2-1))-whirlpool__a4)))),
-      select((whirlpool__a7-12),select((whirlpool__a7-10),select((whirlpool__a7-9),((whirlpool__a3-1)+whirlpool__a4),
-      ((-(whirlpool__a3-1))+whirlpool__a4)),select((whirlpool__a7-11),((whirlpool__a3-1)-whirlpool__a4),
-      ((-(whirlpool__a3-1))-whirlpool__a4))),select((whirlpool__a7-14),select((whirlpool__a7-13),
-      ((whirlpool__a2-1)+(whirlpool__a3-1)),((-(whirlpool__a3-1))+whirlpool__a4)),select((whirlpool__a7-15),
-      ((-(whirlpool__a2-1))+(whirlpool__a3-1)),((-(whirlpool__a3-1))-whirlpool__a4))))),
-  select((whirlpool__a8-8),select((whirlpool__a8-4),select((whirlpool__a8-2),select((whirlpool__a8-1),
-      (whirlpool__a2+whirlpool__a3),((-whirlpool__a2)+whirlpool__a3)),select((whirlpool__a8-3),
-      (whirlpool__a2-whirlpool__a3),((-whirlpool__a2)-whirlpool__a3))),select((whirlpool__a8-6),
-      select((whirlpool__a8-5),(whirlpool__a2+(whirlpool__a4-1)),((-whirlpool__a2)+(whirlpool__a4-1))),
-      select((whirlpool__a8-7),(whirlpool__a2-(whirlpool__a4-1)),((-whirlpool__a2)-(whirlpool__a4-1))))),
-      select((whirlpool__a8-12),select((whirlpool__a8-10),select((whirlpool__a8-9),(whirlpool__a3+(whirlpool__a4-1)),
-      ((-whirlpool__a3)+(whirlpool__a4-1))),select((whirlpool__a8-11),(whirlpool__a3-(whirlpool__a4-1)),
-      ((-whirlpool__a3)-(whirlpool__a4-1)))),select((whirlpool__a8-14),select((whirlpool__a8-13),
-      (whirlpool__a2+whirlpool__a3),((-whirlpool__a3)+(whirlpool__a4-1))),select((whirlpool__a8-15),
-      ((-whirlpool__a2)+whirlpool__a3),((-whirlpool__a3)-(whirlpool__a4-1)))))),
+      (whirlpool__a2+whirlpool__a8),(whirlpool__a8-whirlpool__a2)),select((whirlpool__a7-3),
+      (whirlpool__a2-whirlpool__a8),((-whirlpool__a2)-whirlpool__a8))),select((whirlpool__a7-6),
+      select((whirlpool__a7-5),(whirlpool__a2+whirlpool__a4),(whirlpool__a4-whirlpool__a2)),select((whirlpool__a7-7),
+      (whirlpool__a2-whirlpool__a4),((-whirlpool__a2)-whirlpool__a4)))),select((whirlpool__a7-12),
+      select((whirlpool__a7-10),select((whirlpool__a7-9),(whirlpool__a8+whirlpool__a4),(whirlpool__a4-whirlpool__a8)),
+      select((whirlpool__a7-11),(whirlpool__a8-whirlpool__a4),((-whirlpool__a8)-whirlpool__a4))),
+      select((whirlpool__a7-14),select((whirlpool__a7-13),(whirlpool__a2+whirlpool__a8),(whirlpool__a4-whirlpool__a8)),
+      select((whirlpool__a7-15),(whirlpool__a8-whirlpool__a2),((-whirlpool__a8)-whirlpool__a4))))),
   select((whirlpool__a9-8),select((whirlpool__a9-4),select((whirlpool__a9-2),select((whirlpool__a9-1),
-      ((whirlpool__a2-1)+whirlpool__a3),((-(whirlpool__a2-1))+whirlpool__a3)),select((whirlpool__a9-3),
-      ((whirlpool__a2-1)-whirlpool__a3),((-(whirlpool__a2-1))-whirlpool__a3))),select((whirlpool__a9-6),
-      select((whirlpool__a9-5),((whirlpool__a2-1)+(whirlpool__a4-1)),((-(whirlpool__a2-1))+(whirlpool__a4-1))),
-      select((whirlpool__a9-7),((whirlpool__a2-1)-(whirlpool__a4-1)),((-(whirlpool__a2-1))-(whirlpool__a4-1))))),
-      select((whirlpool__a9-12),select((whirlpool__a9-10),select((whirlpool__a9-9),(whirlpool__a3+(whirlpool__a4-1)),
-      ((-whirlpool__a3)+(whirlpool__a4-1))),select((whirlpool__a9-11),(whirlpool__a3-(whirlpool__a4-1)),
-      ((-whirlpool__a3)-(whirlpool__a4-1)))),select((whirlpool__a9-14),select((whirlpool__a9-13),
-      ((whirlpool__a2-1)+whirlpool__a3),((-whirlpool__a3)+(whirlpool__a4-1))),select((whirlpool__a9-15),
-      ((-(whirlpool__a2-1))+whirlpool__a3),((-whirlpool__a3)-(whirlpool__a4-1)))))),
+      (whirlpool__a6+whirlpool__a8),(whirlpool__a8-whirlpool__a6)),select((whirlpool__a9-3),
+      (whirlpool__a6-whirlpool__a8),((-whirlpool__a6)-whirlpool__a8))),select((whirlpool__a9-6),
+      select((whirlpool__a9-5),(whirlpool__a6+whirlpool__a4),(whirlpool__a4-whirlpool__a6)),select((whirlpool__a9-7),
+      (whirlpool__a6-whirlpool__a4),((-whirlpool__a6)-whirlpool__a4)))),select((whirlpool__a9-12),
+      select((whirlpool__a9-10),select((whirlpool__a9-9),(whirlpool__a8+whirlpool__a4),(whirlpool__a4-whirlpool__a8)),
+      select((whirlpool__a9-11),(whirlpool__a8-whirlpool__a4),((-whirlpool__a8)-whirlpool__a4))),
+      select((whirlpool__a9-14),select((whirlpool__a9-13),(whirlpool__a6+whirlpool__a8),(whirlpool__a4-whirlpool__a8)),
+      select((whirlpool__a9-15),(whirlpool__a8-whirlpool__a6),((-whirlpool__a8)-whirlpool__a4))))),
   select((whirlpool__a10-8),select((whirlpool__a10-4),select((whirlpool__a10-2),select((whirlpool__a10-1),
-      (whirlpool__a2+(whirlpool__a3-1)),((-whirlpool__a2)+(whirlpool__a3-1))),select((whirlpool__a10-3),
-      (whirlpool__a2-(whirlpool__a3-1)),((-whirlpool__a2)-(whirlpool__a3-1)))),select((whirlpool__a10-6),
-      select((whirlpool__a10-5),(whirlpool__a2+(whirlpool__a4-1)),((-whirlpool__a2)+(whirlpool__a4-1))),
-      select((whirlpool__a10-7),(whirlpool__a2-(whirlpool__a4-1)),((-whirlpool__a2)-(whirlpool__a4-1))))),
-      select((whirlpool__a10-12),select((whirlpool__a10-10),select((whirlpool__a10-9),
-      ((whirlpool__a3-1)+(whirlpool__a4-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1))),select((whirlpool__a10-11),
-      ((whirlpool__a3-1)-(whirlpool__a4-1)),((-(whirlpool__a3-1))-(whirlpool__a4-1)))),select((whirlpool__a10-14),
-      select((whirlpool__a10-13),(whirlpool__a2+(whirlpool__a3-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1))),
-      select((whirlpool__a10-15),((-whirlpool__a2)+(whirlpool__a3-1)),((-(whirlpool__a3-1))-(whirlpool__a4-1)))))),
-  select((whirlpool__a11-8),select((whirlpool__a11-4),select((whirlpool__a11-2),select((whirlpool__a11-1),
-      ((whirlpool__a2-1)+(whirlpool__a3-1)),((-(whirlpool__a2-1))+(whirlpool__a3-1))),select((whirlpool__a11-3),
-      ((whirlpool__a2-1)-(whirlpool__a3-1)),((-(whirlpool__a2-1))-(whirlpool__a3-1)))),select((whirlpool__a11-6),
-      select((whirlpool__a11-5),((whirlpool__a2-1)+(whirlpool__a4-1)),((-(whirlpool__a2-1))+(whirlpool__a4-1))),
-      select((whirlpool__a11-7),((whirlpool__a2-1)-(whirlpool__a4-1)),((-(whirlpool__a2-1))-(whirlpool__a4-1))))),
-      select((whirlpool__a11-12),select((whirlpool__a11-10),select((whirlpool__a11-9),
-      ((whirlpool__a3-1)+(whirlpool__a4-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1))),select((whirlpool__a11-11),
-      ((whirlpool__a3-1)-(whirlpool__a4-1)),((-(whirlpool__a3-1))-(whirlpool__a4-1)))),select((whirlpool__a11-14),
-      select((whirlpool__a11-13),((whirlpool__a2-1)+(whirlpool__a3-1)),((-(whirlpool__a3-1))+(whirlpool__a4-1))),
-      select((whirlpool__a11-15),((-(whirlpool__a2-1))+(whirlpool__a3-1)),((-(whirlpool__a3-1))-(whirlpool__a4-1)))))))
+      (whirlpool__a2+whirlpool__a3),(whirlpool__a3-whirlpool__a2)),select((whirlpool__a10-3),
+      (whirlpool__a2-whirlpool__a3),((-whirlpool__a2)-whirlpool__a3))),select((whirlpool__a10-6),
+      select((whirlpool__a10-5),(whirlpool__a2+whirlpool__a11),(whirlpool__a11-whirlpool__a2)),
+      select((whirlpool__a10-7),(whirlpool__a2-whirlpool__a11),((-whirlpool__a2)-whirlpool__a11)))),
+      select((whirlpool__a10-12),select((whirlpool__a10-10),select((whirlpool__a10-9),(whirlpool__a3+whirlpool__a11),
+      (whirlpool__a11-whirlpool__a3)),select((whirlpool__a10-11),(whirlpool__a3-whirlpool__a11),
+      ((-whirlpool__a3)-whirlpool__a11))),select((whirlpool__a10-14),select((whirlpool__a10-13),
+      (whirlpool__a2+whirlpool__a3),(whirlpool__a11-whirlpool__a3)),select((whirlpool__a10-15),
+      (whirlpool__a3-whirlpool__a2),((-whirlpool__a3)-whirlpool__a11))))),
+  select((whirlpool__a12-8),select((whirlpool__a12-4),select((whirlpool__a12-2),select((whirlpool__a12-1),
+      (whirlpool__a6+whirlpool__a3),(whirlpool__a3-whirlpool__a6)),select((whirlpool__a12-3),
+      (whirlpool__a6-whirlpool__a3),((-whirlpool__a6)-whirlpool__a3))),select((whirlpool__a12-6),
+      select((whirlpool__a12-5),(whirlpool__a6+whirlpool__a11),(whirlpool__a11-whirlpool__a6)),
+      select((whirlpool__a12-7),(whirlpool__a6-whirlpool__a11),((-whirlpool__a6)-whirlpool__a11)))),
+      select((whirlpool__a12-12),select((whirlpool__a12-10),select((whirlpool__a12-9),(whirlpool__a3+whirlpool__a11),
+      (whirlpool__a11-whirlpool__a3)),select((whirlpool__a12-11),(whirlpool__a3-whirlpool__a11),
+      ((-whirlpool__a3)-whirlpool__a11))),select((whirlpool__a12-14),select((whirlpool__a12-13),
+      (whirlpool__a6+whirlpool__a3),(whirlpool__a11-whirlpool__a3)),select((whirlpool__a12-15),
+      (whirlpool__a3-whirlpool__a6),((-whirlpool__a3)-whirlpool__a11))))),
+  select((whirlpool__a13-8),select((whirlpool__a13-4),select((whirlpool__a13-2),select((whirlpool__a13-1),
+      (whirlpool__a2+whirlpool__a8),(whirlpool__a8-whirlpool__a2)),select((whirlpool__a13-3),
+      (whirlpool__a2-whirlpool__a8),((-whirlpool__a2)-whirlpool__a8))),select((whirlpool__a13-6),
+      select((whirlpool__a13-5),(whirlpool__a2+whirlpool__a11),(whirlpool__a11-whirlpool__a2)),
+      select((whirlpool__a13-7),(whirlpool__a2-whirlpool__a11),((-whirlpool__a2)-whirlpool__a11)))),
+      select((whirlpool__a13-12),select((whirlpool__a13-10),select((whirlpool__a13-9),(whirlpool__a8+whirlpool__a11),
+      (whirlpool__a11-whirlpool__a8)),select((whirlpool__a13-11),(whirlpool__a8-whirlpool__a11),
+      ((-whirlpool__a8)-whirlpool__a11))),select((whirlpool__a13-14),select((whirlpool__a13-13),
+      (whirlpool__a2+whirlpool__a8),(whirlpool__a11-whirlpool__a8)),select((whirlpool__a13-15),
+      (whirlpool__a8-whirlpool__a2),((-whirlpool__a8)-whirlpool__a11))))),
+  select((whirlpool__a14-8),select((whirlpool__a14-4),select((whirlpool__a14-2),select((whirlpool__a14-1),
+      (whirlpool__a6+whirlpool__a8),(whirlpool__a8-whirlpool__a6)),select((whirlpool__a14-3),
+      (whirlpool__a6-whirlpool__a8),((-whirlpool__a6)-whirlpool__a8))),select((whirlpool__a14-6),
+      select((whirlpool__a14-5),(whirlpool__a6+whirlpool__a11),(whirlpool__a11-whirlpool__a6)),
+      select((whirlpool__a14-7),(whirlpool__a6-whirlpool__a11),((-whirlpool__a6)-whirlpool__a11)))),
+      select((whirlpool__a14-12),select((whirlpool__a14-10),select((whirlpool__a14-9),(whirlpool__a8+whirlpool__a11),
+      (whirlpool__a11-whirlpool__a8)),select((whirlpool__a14-11),(whirlpool__a8-whirlpool__a11),
+      ((-whirlpool__a8)-whirlpool__a11))),select((whirlpool__a14-14),select((whirlpool__a14-13),
+      (whirlpool__a6+whirlpool__a8),(whirlpool__a11-whirlpool__a8)),select((whirlpool__a14-15),
+      (whirlpool__a8-whirlpool__a6),((-whirlpool__a8)-whirlpool__a11))))))
 }
 #declare whirlpool__c67 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
     whirlpool__a6, whirlpool__a7) {
-  whirlpool__c68(mod(mod((((34*whirlpool__a1)+10)*whirlpool__a1),289),16),
+  whirlpool__c68(mod(mod((((whirlpool__a1*34)+10)*whirlpool__a1),289),16),
   whirlpool__a2,
   whirlpool__a3,
   whirlpool__a4,
-  mod(mod((((34*whirlpool__a5)+10)*whirlpool__a5),289),16),
-  mod(mod((((34*whirlpool__a6)+10)*whirlpool__a6),289),16),
-  mod(mod((((34*whirlpool__a7)+10)*whirlpool__a7),289),16),
-  mod(mod((((34*whirlpool__a1)+44)*(whirlpool__a1+1)),289),16),
-  mod(mod((((34*whirlpool__a5)+44)*(whirlpool__a5+1)),289),16),
-  mod(mod((((34*whirlpool__a6)+44)*(whirlpool__a6+1)),289),16),
-  mod(mod((((34*whirlpool__a7)+44)*(whirlpool__a7+1)),289),16))
+  mod(mod((((whirlpool__a5*34)+10)*whirlpool__a5),289),16),
+  (whirlpool__a2-1),
+  mod(mod((((whirlpool__a6*34)+10)*whirlpool__a6),289),16),
+  (whirlpool__a3-1),
+  mod(mod((((whirlpool__a7*34)+10)*whirlpool__a7),289),16),
+  mod(mod((((whirlpool__a1*34)+44)*(whirlpool__a1+1)),289),16),
+  (whirlpool__a4-1),
+  mod(mod((((whirlpool__a5*34)+44)*(whirlpool__a5+1)),289),16),
+  mod(mod((((whirlpool__a6*34)+44)*(whirlpool__a6+1)),289),16),
+  mod(mod((((whirlpool__a7*34)+44)*(whirlpool__a7+1)),289),16))
 }
 #declare whirlpool__c66 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
     whirlpool__a6) {
-  whirlpool__c67((mod((((34*whirlpool__a1)+10)*whirlpool__a1),289)+whirlpool__a2),
+  whirlpool__c67((mod((((whirlpool__a1*34)+10)*whirlpool__a1),289)+whirlpool__a2),
   whirlpool__a3,
   whirlpool__a4,
   whirlpool__a5,
-  (mod((((34*whirlpool__a6)+10)*whirlpool__a6),289)+whirlpool__a2),
-  (mod((((34*whirlpool__a1)+44)*(whirlpool__a1+1)),289)+whirlpool__a2),
-  (mod((((34*whirlpool__a6)+44)*(whirlpool__a6+1)),289)+whirlpool__a2))
+  (mod((((whirlpool__a6*34)+10)*whirlpool__a6),289)+whirlpool__a2),
+  (mod((((whirlpool__a1*34)+44)*(whirlpool__a1+1)),289)+whirlpool__a2),
+  (mod((((whirlpool__a6*34)+44)*(whirlpool__a6+1)),289)+whirlpool__a2))
 }
 #declare whirlpool__c65 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
     whirlpool__a6) {
-  whirlpool__c66((mod((((34*whirlpool__a1)+10)*whirlpool__a1),289)+whirlpool__a2),
+  whirlpool__c66((mod((((whirlpool__a1*34)+10)*whirlpool__a1),289)+whirlpool__a2),
   whirlpool__a3,
   whirlpool__a4,
   whirlpool__a5,
   whirlpool__a6,
-  (mod((((34*whirlpool__a1)+44)*(whirlpool__a1+1)),289)+whirlpool__a2))
+  (mod((((whirlpool__a1*34)+44)*(whirlpool__a1+1)),289)+whirlpool__a2))
 }
 #declare whirlpool__sn0 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4) {
   whirlpool__c65(mod((floor(whirlpool__a1)+whirlpool__a4),289),
@@ -186,11 +186,11 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #macro whirlpool__at(whirlpool__t, whirlpool__k)
 // texture value
 #local whirlpool__c74 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3) {
-  (0.5+(0.5*sin(min(max((6*(whirlpool__a1+(0.8*(((abs(whirlpool__sn0((whirlpool__a1*2),whirlpool__a2,whirlpool__a3,
-      0))+(0.5*abs(whirlpool__sn0(((whirlpool__a1*2)*2),(whirlpool__a2*2),(whirlpool__a3*2),
-      1))))+(0.25*abs(whirlpool__sn0(((whirlpool__a1*2)*4),(whirlpool__a2*4),(whirlpool__a3*4),
-      2))))+(0.125*abs(whirlpool__sn0(((whirlpool__a1*2)*8),(whirlpool__a2*8),(whirlpool__a3*8),3))))))),(-1e+15)),
-      1e+15))))
+  ((sin(min(max(((whirlpool__a1+((((abs(whirlpool__sn0((whirlpool__a1*2),whirlpool__a2,whirlpool__a3,
+      0))+(abs(whirlpool__sn0(((whirlpool__a1*2)*2),(whirlpool__a2*2),(whirlpool__a3*2),
+      1))*0.5))+(abs(whirlpool__sn0(((whirlpool__a1*2)*4),(whirlpool__a2*4),(whirlpool__a3*4),
+      2))*0.25))+(abs(whirlpool__sn0(((whirlpool__a1*2)*8),(whirlpool__a2*8),(whirlpool__a3*8),3))*0.125))*0.8))*6),
+      (-1e+15)),1e+15))*0.5)+0.5)
 }
 #local whirlpool__c73 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4, whirlpool__a5,
     whirlpool__a6) {
@@ -202,26 +202,26 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 #local whirlpool__c72 = function(whirlpool__a1, whirlpool__a2, whirlpool__a3, whirlpool__a4) {
   whirlpool__c73(whirlpool__a1,
   whirlpool__a2,
-  exp((0.09999999999999999*whirlpool__a3)),
-  cos((3.141592653589793*whirlpool__a3)),
-  sin((3.141592653589793*whirlpool__a3)),
+  exp((whirlpool__a3*0.09999999999999999)),
+  cos((whirlpool__a3*3.141592653589793)),
+  sin((whirlpool__a3*3.141592653589793)),
   whirlpool__a4)
 }
 #local whirlpool__value = function(x, y, z) {
   whirlpool__c72(x,
   y,
-  (1/(1+(((x*x)+(y*y))/max(0.2025,0.2025)))),
+  (1/((((x*x)+(y*y))/max(0.2025,0.2025))+1)),
   z)
 }
 // colour channel
 #local whirlpool__c77 = function(whirlpool__a1, whirlpool__a2) {
   select((whirlpool__a2-2),select((whirlpool__a2-1),
-      ((((0.05*(whirlpool__a1-whirlpool__a2))+(-0.05))*(whirlpool__a1-whirlpool__a2))*(whirlpool__a1-whirlpool__a2)),
-      (((((0.14999999999999997*(whirlpool__a1-whirlpool__a2))+(-0.09999999999999998))*(
+      (((((whirlpool__a1-whirlpool__a2)*0.05)+(-0.05))*(whirlpool__a1-whirlpool__a2))*(whirlpool__a1-whirlpool__a2)),
+      ((((((whirlpool__a1-whirlpool__a2)*0.14999999999999997)+(-0.09999999999999998))*(
       whirlpool__a1-whirlpool__a2))+0.05)*(whirlpool__a1-whirlpool__a2))),select((whirlpool__a2-3),
-      (((((((-0.2749999999999999)*(whirlpool__a1-whirlpool__a2))+0.475)*(whirlpool__a1-whirlpool__a2))+0.3)*(
+      (((((((whirlpool__a1-whirlpool__a2)*(-0.2749999999999999))+0.475)*(whirlpool__a1-whirlpool__a2))+0.3)*(
       whirlpool__a1-whirlpool__a2))+0.1),
-      (((((((-0.09999999999999998)*(whirlpool__a1-whirlpool__a2))+0.025000000000000022)*(
+      (((((((whirlpool__a1-whirlpool__a2)*(-0.09999999999999998))+0.025000000000000022)*(
       whirlpool__a1-whirlpool__a2))+0.425)*(whirlpool__a1-whirlpool__a2))+0.6)))
 }
 #local whirlpool__c76 = function(whirlpool__a1) {
@@ -229,7 +229,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(whirlpool__a1),3))
 }
 #local whirlpool__c75 = function(whirlpool__a1) {
-  whirlpool__c76((4*min(max(whirlpool__a1,0),1)))
+  whirlpool__c76((min(max(whirlpool__a1,0),1)*4))
 }
 #local whirlpool__r = function(x, y, z) {
   whirlpool__c75(whirlpool__value(x,y,z))
@@ -237,13 +237,13 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local whirlpool__c80 = function(whirlpool__a1, whirlpool__a2) {
   select((whirlpool__a2-2),select((whirlpool__a2-1),
-      (((((((-0.02500000000000005)*(whirlpool__a1-whirlpool__a2))+0.1)*(
+      (((((((whirlpool__a1-whirlpool__a2)*(-0.02500000000000005))+0.1)*(
       whirlpool__a1-whirlpool__a2))+0.07500000000000001)*(whirlpool__a1-whirlpool__a2))+0.05),
-      ((((((0.024999999999999967*(whirlpool__a1-whirlpool__a2))+0.025000000000000022)*(
+      (((((((whirlpool__a1-whirlpool__a2)*0.024999999999999967)+0.025000000000000022)*(
       whirlpool__a1-whirlpool__a2))+0.2)*(whirlpool__a1-whirlpool__a2))+0.2)),select((whirlpool__a2-3),
-      (((((((-0.19999999999999984)*(whirlpool__a1-whirlpool__a2))+0.2749999999999999)*(
+      (((((((whirlpool__a1-whirlpool__a2)*(-0.19999999999999984))+0.2749999999999999)*(
       whirlpool__a1-whirlpool__a2))+0.32499999999999996)*(whirlpool__a1-whirlpool__a2))+0.45),
-      ((((((0.04999999999999982*(whirlpool__a1-whirlpool__a2))+(-0.17500000000000004))*(
+      (((((((whirlpool__a1-whirlpool__a2)*0.04999999999999982)+(-0.17500000000000004))*(
       whirlpool__a1-whirlpool__a2))+0.275)*(whirlpool__a1-whirlpool__a2))+0.85)))
 }
 #local whirlpool__c79 = function(whirlpool__a1) {
@@ -251,7 +251,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(whirlpool__a1),3))
 }
 #local whirlpool__c78 = function(whirlpool__a1) {
-  whirlpool__c79((4*min(max(whirlpool__a1,0),1)))
+  whirlpool__c79((min(max(whirlpool__a1,0),1)*4))
 }
 #local whirlpool__g = function(x, y, z) {
   whirlpool__c78(whirlpool__value(x,y,z))
@@ -259,13 +259,13 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
 // colour channel
 #local whirlpool__c83 = function(whirlpool__a1, whirlpool__a2) {
   select((whirlpool__a2-2),select((whirlpool__a2-1),
-      (((((((-0.15000000000000013)*(whirlpool__a1-whirlpool__a2))+0.2750000000000001)*(
+      (((((((whirlpool__a1-whirlpool__a2)*(-0.15000000000000013))+0.2750000000000001)*(
       whirlpool__a1-whirlpool__a2))+0.125)*(whirlpool__a1-whirlpool__a2))+0.15),
-      ((((((0.07500000000000023*(whirlpool__a1-whirlpool__a2))+(-0.10000000000000003))*(
+      (((((((whirlpool__a1-whirlpool__a2)*0.07500000000000023)+(-0.10000000000000003))*(
       whirlpool__a1-whirlpool__a2))+0.22499999999999998)*(whirlpool__a1-whirlpool__a2))+0.4)),select((whirlpool__a2-3),
-      (((((((-0.15000000000000013)*(whirlpool__a1-whirlpool__a2))+0.19999999999999996)*(
+      (((((((whirlpool__a1-whirlpool__a2)*(-0.15000000000000013))+0.19999999999999996)*(
       whirlpool__a1-whirlpool__a2))+0.25)*(whirlpool__a1-whirlpool__a2))+0.6),
-      ((((((0.050000000000000044*(whirlpool__a1-whirlpool__a2))+(-0.1499999999999999))*(
+      (((((((whirlpool__a1-whirlpool__a2)*0.050000000000000044)+(-0.1499999999999999))*(
       whirlpool__a1-whirlpool__a2))+0.2)*(whirlpool__a1-whirlpool__a2))+0.9)))
 }
 #local whirlpool__c82 = function(whirlpool__a1) {
@@ -273,7 +273,7 @@ global_settings { assumed_gamma 1.0 ambient_light rgb 1 }
   min(floor(whirlpool__a1),3))
 }
 #local whirlpool__c81 = function(whirlpool__a1) {
-  whirlpool__c82((4*min(max(whirlpool__a1,0),1)))
+  whirlpool__c82((min(max(whirlpool__a1,0),1)*4))
 }
 #local whirlpool__b = function(x, y, z) {
   whirlpool__c81(whirlpool__value(x,y,z))
