@@ -2205,6 +2205,63 @@ static void test_line_width(void **state)
     print_message("line width: %zu outputs, longest line %zu characters\n", checked, worst);
 }
 
+/* The exact noise helpers (the text before the include's first macro) in
+ * the forms POV-Ray's VM runs fastest: no leaf (-a)+b (written b-a), no
+ * constant left of + or * with a variable right of it (written e+c, e*c). */
+static void check_vm_forms(const char *t, const char *what)
+{
+    const char *end = strstr(t, "#macro"), *s;
+    assert_non_null(end);
+    for (s = t; s < end; s++) {
+        const char *q = s + 1;
+        if (*s != '(')
+            continue;
+        if (q[0] == '(' && q[1] == '-' && ident_char(q[2])) {
+            const char *r = q + 2;
+            while (ident_char(*r))
+                r++;
+            if (r[0] == ')' && r[1] == '+') {
+                print_error("%s: a leaf (-a)+b: %.40s\n", what, s);
+                fail();
+            }
+        }
+        if ((*q >= '0' && *q <= '9') || *q == '.') {
+            while ((*q >= '0' && *q <= '9') || *q == '.' || *q == 'e')
+                q++;
+            if ((*q == '+' || *q == '*') && (ident_char(q[1]) || q[1] == '(') &&
+                !(q[1] >= '0' && q[1] <= '9')) {
+                print_error("%s: a constant left of %c: %.40s\n", what, *q, s);
+                fail();
+            }
+        }
+    }
+}
+
+static void test_vm_forms(void **state)
+{
+    struct ta_error err;
+    size_t i, n = 0;
+    (void)state;
+    for (i = 0; i < ta_preset_count(); i++) {
+        ta_scene *s = NULL;
+        ta_prog *p = NULL;
+        struct ta_emit_params ep;
+        struct ta_text t;
+        assert_int_equal(ta_scene_load_preset(&s, ta_preset_name(i), NULL, &err), 0);
+        assert_int_equal(ta_prog_create(&p, s, NULL, &err), 0);
+        ta_emit_params_default(&ep);
+        ep.backend = "pov";
+        ep.part = "include";
+        assert_int_equal(ta_emit(p, &ep, &t, &err), 0);
+        check_vm_forms(t.data, ta_preset_name(i));
+        n += strstr(t.data, "#macro") - t.data;
+        ta_text_free(&t);
+        ta_prog_destroy(&p);
+        ta_scene_destroy(&s);
+    }
+    print_message("VM forms: %zu presets, %zu characters of noise helpers\n", ta_preset_count(), n);
+}
+
 /* The scene of p (reusing plans) and of q (no memo) folded at each of the
  * times, which must be the same bytes; returns how many were compared. */
 static size_t memo_frames(const ta_prog *p, const ta_prog *q, enum ta_emit_mode mode,
@@ -2460,6 +2517,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_default_names),
         cmocka_unit_test(test_basename_message),
         cmocka_unit_test(test_line_width),
+        cmocka_unit_test(test_vm_forms),
         cmocka_unit_test(test_plan_memo),
     };
     const struct CMUnitTest povray_tests[] = {
