@@ -43,8 +43,8 @@
  * is folded into the op (addi, muli), a left one is loaded; a unary minus
  * costs as much as a binary op; a call of a declared function costs about
  * 17 ops plus 2 per argument; mod() calls fmod, whose loop runs once per
- * bit of the quotient. One exact 3-D noise call runs about 1,170 VM ops:
- * 39% register moves, 27% stack loads and stores, 14 hashes of about 30
+ * bit of the quotient. One exact 3-D noise call runs about 1,200 VM ops:
+ * 40% register moves, 26% stack loads and stores, 14 hashes of about 30
  * ops, 8 gradient trees of about 27, 8 stage calls.
  *
  * Native mode keeps POV-Ray's f_noise_generator(x, y, z, 2) for 3-D noise
