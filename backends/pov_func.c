@@ -36,13 +36,13 @@
  * fold.
  *
  * What POV-Ray's function VM costs (3.7, counted with callgrind over its
- * dispatch loop; about 15 x86 instructions and 5 cycles per VM op): the
+ * dispatch loop; about 15 x86 instructions per VM op): the
  * compiler keeps no values in registers, so each operand list of one
  * precedence costs two register moves beyond its operations, and two more
  * (or a stack store and load) when it is nested; a constant right operand
  * is folded into the op (addi, muli), a left one is loaded; a unary minus
  * costs as much as a binary op; a call of a declared function costs about
- * 17 ops plus 2 per argument; mod() calls fmod, whose loop runs once per
+ * 13 ops plus 2 per argument; mod() calls fmod, whose loop runs once per
  * bit of the quotient. One exact 3-D noise call runs about 1,200 VM ops:
  * 40% register moves, 26% stack loads and stores, 14 hashes of about 30
  * ops, 8 gradient trees of about 27, 8 stage calls.
