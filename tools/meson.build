@@ -128,7 +128,7 @@ if want_bench
     bench_gl_deps = [bench_egl_dep, bench_gles_dep]
     bench_gl_sources = files('../tests/gl/glrun.c')
   endif
-  bench_exe = executable('texanim-bench', bench_sources, 'povsandbox.c', bench_gl_sources,
+  bench_exe = executable('texanim-bench', bench_sources, 'cli_util.c', 'povsandbox.c', bench_gl_sources,
     c_args: ['-DTA_BENCH_CHART_GP="@0@"'.format(meson.current_source_dir() / 'bench-chart.gp')]
       + bench_gl_args,
     include_directories: include_directories('../tests/gl'),

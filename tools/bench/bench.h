@@ -42,6 +42,8 @@
 
 #include <texanim/texanim.h>
 
+#include "../cli.h" /* cli_fmt: names and paths never cut short */
+
 #define PROG "texanim-bench"
 
 #if defined(__GNUC__)
@@ -178,9 +180,6 @@ struct bench {
 double bench_wall_s(void);
 double bench_cpu_s(void); /* CPU time of the calling thread (falls back to wall time) */
 void *bench_xmalloc(size_t n); /* exits on failure */
-/* snprintf for names and paths: -1 (out "") when the text does not fit or
- * snprintf fails, never a name cut short. */
-int bench_fmt(char *out, size_t n, const char *fmt, ...) BENCH_PRINTF(3, 4);
 double bench_load_average(void); /* the 1-minute load average, or -1 */
 int bench_on_path(const char *exe);
 void bench_err_add(struct err_acc *e, const double *a, const double *ref, size_t n);

@@ -143,7 +143,7 @@ static char *read_text(const char *dir, const char *file)
     FILE *f;
     long n;
     char *b;
-    if (bench_fmt(path, sizeof(path), "%s/%s", dir, file) < 0 || !(f = fopen(path, "rb")))
+    if (cli_fmt(path, sizeof(path), "%s/%s", dir, file) < 0 || !(f = fopen(path, "rb")))
         return NULL;
     if (fseek(f, 0, SEEK_END) != 0 || (n = ftell(f)) < 0 || n > (1 << 20) ||
         fseek(f, 0, SEEK_SET) != 0) {

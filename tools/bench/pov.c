@@ -48,11 +48,11 @@ static void pov_cleanup(struct povenv *P)
     if (!P->ready)
         return;
     for (size_t i = 0; i < sizeof(files) / sizeof(files[0]); i++) {
-        if (bench_fmt(path, sizeof(path), "%s/%s", P->dir, files[i]) == 0)
+        if (cli_fmt(path, sizeof(path), "%s/%s", P->dir, files[i]) == 0)
             unlink(path);
     }
     for (size_t i = 0; i < sizeof(dirs) / sizeof(dirs[0]); i++) {
-        if (bench_fmt(path, sizeof(path), "%s/%s", P->dir, dirs[i]) == 0)
+        if (cli_fmt(path, sizeof(path), "%s/%s", P->dir, dirs[i]) == 0)
             rmdir(path);
     }
     P->ready = 0;
@@ -125,14 +125,14 @@ static int pov_run(struct povenv *P, const char *text, int w, int h, double *tra
         line[512];
     int status;
     FILE *lf;
-    if (bench_fmt(scene, sizeof(scene), "%s/f.pov", P->dir) < 0 ||
-        bench_fmt(img, sizeof(img), "%s/f.ppm", P->dir) < 0 ||
-        bench_fmt(logp, sizeof(logp), "%s/f.log", P->dir) < 0 ||
-        bench_fmt(ini, sizeof(ini), "%s/povray.ini", P->dir) < 0 ||
-        bench_fmt(wopt, sizeof(wopt), "+W%d", w) < 0 ||
-        bench_fmt(hopt, sizeof(hopt), "+H%d", h) < 0 ||
-        bench_fmt(inopt, sizeof(inopt), "+I%s", scene) < 0 ||
-        bench_fmt(outopt, sizeof(outopt), "+O%s", img) < 0) {
+    if (cli_fmt(scene, sizeof(scene), "%s/f.pov", P->dir) < 0 ||
+        cli_fmt(img, sizeof(img), "%s/f.ppm", P->dir) < 0 ||
+        cli_fmt(logp, sizeof(logp), "%s/f.log", P->dir) < 0 ||
+        cli_fmt(ini, sizeof(ini), "%s/povray.ini", P->dir) < 0 ||
+        cli_fmt(wopt, sizeof(wopt), "+W%d", w) < 0 ||
+        cli_fmt(hopt, sizeof(hopt), "+H%d", h) < 0 ||
+        cli_fmt(inopt, sizeof(inopt), "+I%s", scene) < 0 ||
+        cli_fmt(outopt, sizeof(outopt), "+O%s", img) < 0) {
         snprintf(err, errsize, "the private directory's path is too long");
         return -1;
     }

@@ -86,7 +86,7 @@ static FILE *open_tmp(const char *path, char **tmp)
     size_t len = strlen(path) + 32;
     FILE *f;
     *tmp = bench_xmalloc(len);
-    if (bench_fmt(*tmp, len, "%s.tmp%ld", path, (long)getpid()) < 0) {
+    if (cli_fmt(*tmp, len, "%s.tmp%ld", path, (long)getpid()) < 0) {
         fprintf(stderr, PROG ": cannot write %s: path too long\n", path);
         free(*tmp);
         *tmp = NULL;
@@ -275,7 +275,7 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
 {
     char path[1024], *tmp, lab[128];
     FILE *f;
-    if (bench_fmt(path, sizeof(path), "%s/bench-chart.dat", dir) < 0 || !(f = open_tmp(path, &tmp)))
+    if (cli_fmt(path, sizeof(path), "%s/bench-chart.dat", dir) < 0 || !(f = open_tmp(path, &tmp)))
         return -1;
     mark_pareto(a, na, PANEL_IMPL);
     mark_pareto(a, na, PANEL_DETAIL);
@@ -379,7 +379,7 @@ static int write_precision_csv(const struct bench *ctx, const char *dir)
 {
     char path[1024], *tmp;
     FILE *f;
-    if (bench_fmt(path, sizeof(path), "%s/precision.csv", dir) < 0 || !(f = open_tmp(path, &tmp)))
+    if (cli_fmt(path, sizeof(path), "%s/precision.csv", dir) < 0 || !(f = open_tmp(path, &tmp)))
         return -1;
     fprintf(f, "magnitude,float_max_error,float_eval_max_error,double_max_error,samples\n");
     for (int k = 0; k < NMAG; k++)
@@ -397,10 +397,10 @@ static int find_chart_script(char *out, size_t n)
     char exe[1024];
     ssize_t len;
     if (env && *env && access(env, R_OK) == 0)
-        return bench_fmt(out, n, "%s", env);
+        return cli_fmt(out, n, "%s", env);
 #ifdef TA_BENCH_CHART_GP
     if (access(TA_BENCH_CHART_GP, R_OK) == 0)
-        return bench_fmt(out, n, "%s", TA_BENCH_CHART_GP);
+        return cli_fmt(out, n, "%s", TA_BENCH_CHART_GP);
 #endif
     len = readlink("/proc/self/exe", exe, sizeof(exe) - 1);
     if (len > 0) {
@@ -412,12 +412,12 @@ static int find_chart_script(char *out, size_t n)
         if (slash) {
             *slash = 0;
             for (size_t i = 0; i < sizeof(rel) / sizeof(rel[0]); i++) {
-                if (bench_fmt(out, n, "%s%s", exe, rel[i]) == 0 && access(out, R_OK) == 0)
+                if (cli_fmt(out, n, "%s%s", exe, rel[i]) == 0 && access(out, R_OK) == 0)
                     return 0;
             }
         }
     }
-    if (bench_fmt(out, n, "tools/bench-chart.gp") == 0 && access(out, R_OK) == 0)
+    if (cli_fmt(out, n, "tools/bench-chart.gp") == 0 && access(out, R_OK) == 0)
         return 0;
     return -1;
 }
@@ -436,7 +436,7 @@ static int run_gnuplot(struct bench *ctx, const char *dir)
                         "no SVG/PNG");
         return -1;
     }
-    if (bench_fmt(var, sizeof(var), "dir='%s'", dir) < 0) {
+    if (cli_fmt(var, sizeof(var), "dir='%s'", dir) < 0) {
         bench_note(ctx, "chart: the directory name is too long: gnuplot not run");
         return -1;
     }

@@ -33,22 +33,6 @@ double bench_cpu_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int bench_fmt(char *out, size_t n, const char *fmt, ...)
-{
-    va_list ap;
-    int r;
-    if (!out || !n || !fmt)
-        return -1;
-    va_start(ap, fmt);
-    r = vsnprintf(out, n, fmt, ap);
-    va_end(ap);
-    if (r < 0 || (size_t)r >= n) {
-        out[0] = 0;
-        return -1;
-    }
-    return 0;
-}
-
 void *bench_xmalloc(size_t n)
 {
     void *p = malloc(n ? n : 1);
