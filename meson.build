@@ -243,10 +243,14 @@ summary({
 }, section: 'texanim')
 
 if want_tests
-  add_test_setup('valgrind',
-    exe_wrapper: [find_program('valgrind', required: false).found() ? 'valgrind' : 'false',
-                  '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite,indirect',
-                  '--track-origins=yes', '-q'],
-    env: ['TA_TEST_LIGHT=1'],
+  # 'valgrind' finds the errors; 'origins', valgrind with --track-origins
+  # (1.5x the time), also says where an uninitialised value came from, for
+  # a failure's rerun.
+  valgrind_args = [find_program('valgrind', required: false).found() ? 'valgrind' : 'false',
+                   '--error-exitcode=1', '--leak-check=full', '--errors-for-leak-kinds=definite,indirect',
+                   '-q']
+  add_test_setup('valgrind', exe_wrapper: valgrind_args, env: ['TA_TEST_LIGHT=1'],
     timeout_multiplier: 20)
+  add_test_setup('origins', exe_wrapper: valgrind_args + ['--track-origins=yes'],
+    env: ['TA_TEST_LIGHT=1'], timeout_multiplier: 20)
 endif
