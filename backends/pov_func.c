@@ -45,7 +45,12 @@
  * 13 ops plus 2 per argument; mod() calls fmod, whose loop runs once per
  * bit of the quotient. One exact 3-D noise call runs about 1,200 VM ops:
  * 40% register moves, 26% stack loads and stores, 14 hashes of about 30
- * ops, 8 gradient trees of about 27, 8 stage calls.
+ * ops, 8 gradient trees of about 27, 8 stage calls. fmod's loop and the
+ * trees branch on the hash: where neighbouring pixels fall in different
+ * cells they are mispredicted and a call costs 1.7x as much. The exact
+ * branch-free remainder (floor, its operand bound by one more stage per
+ * hash level) is 8% cheaper there and 20% dearer in coherent octaves
+ * (README, target 4b).
  *
  * Native mode keeps POV-Ray's f_noise_generator(x, y, z, 2) for 3-D noise
  * (seeds offset the point; 4-D noise blends two 3-D slices over the w
