@@ -25,6 +25,11 @@ volatile sig_atomic_t cli_interrupted;
  * the frame being rendered instead of waiting for it. */
 static volatile sig_atomic_t children[CLI_MAX_CHILDREN];
 
+/* The signals the handler takes (cli_install_signals, cli_signal_set,
+ * cli_signal_pending). */
+static const int handled[] = { SIGINT, SIGTERM, SIGHUP };
+#define NHANDLED (sizeof(handled) / sizeof(handled[0]))
+
 static void on_signal(int sig)
 {
     int k, e = errno;
@@ -39,12 +44,12 @@ static void on_signal(int sig)
 void cli_install_signals(void)
 {
     struct sigaction sa;
+    size_t k;
     memset(&sa, 0, sizeof(sa));
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-    sigaction(SIGHUP, &sa, NULL);
+    for (k = 0; k < NHANDLED; k++)
+        sigaction(handled[k], &sa, NULL);
 }
 
 int cli_exit_status_signal(void)
@@ -55,26 +60,25 @@ int cli_exit_status_signal(void)
 
 void cli_signal_set(sigset_t *set)
 {
+    size_t k;
     sigemptyset(set);
-    sigaddset(set, SIGINT);
-    sigaddset(set, SIGTERM);
-    sigaddset(set, SIGHUP);
+    for (k = 0; k < NHANDLED; k++)
+        sigaddset(set, handled[k]);
 }
 
 int cli_signal_pending(void)
 {
-    static const int sigs[3] = { SIGINT, SIGTERM, SIGHUP };
     sigset_t pend;
-    int k;
+    size_t k;
     if (sigpending(&pend) != 0)
         return 0;
-    for (k = 0; k < 3; k++) {
+    for (k = 0; k < NHANDLED; k++) {
         struct sigaction sa;
         /* a blocked signal stays pending even when it is ignored (a
          * shell's background job ignores SIGINT): that one stops nothing */
-        if (sigismember(&pend, sigs[k]) == 1 && sigaction(sigs[k], NULL, &sa) == 0 &&
+        if (sigismember(&pend, handled[k]) == 1 && sigaction(handled[k], NULL, &sa) == 0 &&
             sa.sa_handler != SIG_IGN)
-            return sigs[k];
+            return handled[k];
     }
     return 0;
 }
