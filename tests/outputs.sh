@@ -151,38 +151,37 @@ done
 
 # emit, deterministically: emit writes every file under a temporary name,
 # then renames them. A FIFO stands at the temporary name of its second file
-# (the name of this version, ".NAME.tmpPIDe.EXT", and the older
-# "NAME.tmpPID"), so emit waits in its open until the test opens it. Once
-# emit's first temporary file exists (emit is past its checks), the test
-# writes "theirs" as the first file, then lets emit go on: emit must refuse
-# that file, keep it, and leave none of its own.
+# (".NAME.tmpPIDe.EXT"), so emit waits in its open until the test opens it.
+# Once emit's first temporary file exists (emit is past its checks), the
+# test writes "theirs" as the first file, then lets emit go on: emit must
+# refuse that file, keep it, and leave none of its own. The FIFO's reader
+# is not killed: a signal that reaches it between fork and exec is taken by
+# this shell's trap and lost, and the reader then waits in its open for
+# ever. It ends when emit closes the FIFO, or after a minute when emit
+# never opens it.
 "$T" show --preset flame >flame.yaml
 mkdir ed
 sh -c 'i=0; while [ ! -e go ] && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done
        exec "$0" emit --backend pov --frames 3 flame.yaml -o ed' "$T" >out 2>err &
 pe=$!
-new1=ed/.flame-0000.pov.tmp${pe}e.pov old1=ed/flame-0000.pov.tmp$pe
-new2=ed/.flame-0001.pov.tmp${pe}e.pov old2=ed/flame-0001.pov.tmp$pe
-mkfifo "$new2" "$old2"
+new1=ed/.flame-0000.pov.tmp${pe}e.pov
+new2=ed/.flame-0001.pov.tmp${pe}e.pov
+mkfifo "$new2"
 : >go
 i=0
-while [ $i -lt 600 ] && [ ! -e "$new1" ] && [ ! -e "$old1" ] && kill -0 $pe 2>/dev/null; do
+while [ $i -lt 600 ] && [ ! -e "$new1" ] && kill -0 $pe 2>/dev/null; do
     sleep 0.05
     i=$((i + 1))
 done
 hooked=0
-[ -e "$new1" ] || [ -e "$old1" ] && hooked=1
+[ -e "$new1" ] && hooked=1
 printf theirs >ed/flame-0000.pov
-cat "$new2" >/dev/null &
+timeout 60 cat "$new2" >/dev/null &
 r1=$!
-cat "$old2" >/dev/null &
-r2=$!
 rc=0
 wait $pe || rc=$?
-# the FIFO emit did not open keeps its reader waiting
-kill $r1 $r2 2>/dev/null || :
-wait 2>/dev/null || :
-rm -f go "$new2" "$old2"
+wait $r1 || :
+rm -f go "$new2"
 if [ $hooked = 0 ]; then
     bad "emit: the hook was not reached (no temporary file of emit's seen)"
 else
