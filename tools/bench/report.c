@@ -81,45 +81,42 @@ static double row_psnr(const struct row *r)
     return rms > 0 ? 20.0 * log10(1.0 / rms) : (double)INFINITY;
 }
 
-static FILE *open_tmp(const char *path, char **tmp)
+/* A report file is made in memory, then written whole by cli_write_text
+ * (at a temporary name, renamed over the old file): no file is left half
+ * written. */
+struct report {
+    char *buf;
+    size_t len;
+};
+
+static FILE *report_open(struct report *r, const char *path)
 {
-    size_t len = strlen(path) + 32;
     FILE *f;
-    *tmp = bench_xmalloc(len);
-    if (cli_fmt(*tmp, len, "%s.tmp%ld", path, (long)getpid()) < 0) {
-        fprintf(stderr, PROG ": cannot write %s: path too long\n", path);
-        free(*tmp);
-        *tmp = NULL;
-        return NULL;
-    }
-    f = fopen(*tmp, "w");
-    if (!f) {
-        fprintf(stderr, PROG ": cannot write %s: %s\n", *tmp, strerror(errno));
-        free(*tmp);
-        *tmp = NULL;
-    }
+    r->buf = NULL;
+    r->len = 0;
+    if (!(f = open_memstream(&r->buf, &r->len)))
+        fprintf(stderr, PROG ": cannot write %s: %s\n", path, strerror(errno));
     return f;
 }
 
-static int close_tmp(FILE *f, char *tmp, const char *path)
+static int report_close(struct report *r, FILE *f, const char *path)
 {
-    int bad = ferror(f);
+    char err[1200];
+    int bad = ferror(f), rc = -1;
     if (fclose(f) != 0)
         bad = 1;
-    if (bad || rename(tmp, path) != 0) {
-        fprintf(stderr, PROG ": cannot write %s: %s\n", path, strerror(errno));
-        remove(tmp);
-        free(tmp);
-        return -1;
-    }
-    free(tmp);
-    return 0;
+    if (bad)
+        fprintf(stderr, PROG ": cannot write %s: %s\n", path, strerror(ENOMEM));
+    else if ((rc = cli_write_text(path, r->buf, r->len, err, sizeof(err))) < 0)
+        fprintf(stderr, PROG ": cannot write %s\n", err);
+    free(r->buf);
+    return rc;
 }
 
 static int write_csv(const struct bench *ctx, const char *path)
 {
-    char *tmp;
-    FILE *f = open_tmp(path, &tmp);
+    struct report rep;
+    FILE *f = report_open(&rep, path);
     if (!f)
         return -1;
     fprintf(f, "method,scene,seconds_per_frame,ns_per_sample,max_error,rms_error,psnr,"
@@ -139,7 +136,7 @@ static int write_csv(const struct bench *ctx, const char *path)
         fprintf(f, "%s,%s,%s,%s,%s,%s,%s,%s,%s,%d,%d,%d,%s,\"%s\"\n", r->method, r->scene, spf,
                 ns, mx, rms, ps, ra, r->study, r->w, r->h, r->frames, r->errvs, r->note);
     }
-    return close_tmp(f, tmp, path);
+    return report_close(&rep, f, path);
 }
 
 /* One chart point: a method aggregated over the scenes it ran on. */
@@ -273,9 +270,10 @@ static int boxes_meet(const struct label_box *a, const struct label_box *b)
 
 static int write_chart_data(const char *dir, struct agg *a, size_t na)
 {
-    char path[1024], *tmp, lab[128];
+    char path[1024], lab[128];
+    struct report rep;
     FILE *f;
-    if (cli_fmt(path, sizeof(path), "%s/bench-chart.dat", dir) < 0 || !(f = open_tmp(path, &tmp)))
+    if (cli_fmt(path, sizeof(path), "%s/bench-chart.dat", dir) < 0 || !(f = report_open(&rep, path)))
         return -1;
     mark_pareto(a, na, PANEL_IMPL);
     mark_pareto(a, na, PANEL_DETAIL);
@@ -372,20 +370,21 @@ static int write_chart_data(const char *dir, struct agg *a, size_t na)
             }
         }
     }
-    return close_tmp(f, tmp, path);
+    return report_close(&rep, f, path);
 }
 
 static int write_precision_csv(const struct bench *ctx, const char *dir)
 {
-    char path[1024], *tmp;
+    char path[1024];
+    struct report rep;
     FILE *f;
-    if (cli_fmt(path, sizeof(path), "%s/precision.csv", dir) < 0 || !(f = open_tmp(path, &tmp)))
+    if (cli_fmt(path, sizeof(path), "%s/precision.csv", dir) < 0 || !(f = report_open(&rep, path)))
         return -1;
     fprintf(f, "magnitude,float_max_error,float_eval_max_error,double_max_error,samples\n");
     for (int k = 0; k < NMAG; k++)
         fprintf(f, "%.6g,%.4g,%.4g,%.4g,%d\n", ctx->precision[k].mag, ctx->precision[k].fmax,
                 ctx->precision[k].fevmax, ctx->precision[k].dmax, ctx->precision[k].samples);
-    return close_tmp(f, tmp, path);
+    return report_close(&rep, f, path);
 }
 
 /* The gnuplot script: $TEXANIM_BENCH_CHART_GP, TA_BENCH_CHART_GP (a path
